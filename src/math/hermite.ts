@@ -1,0 +1,152 @@
+/**
+ * Cubic curves in the lecture's notation (CS 418 "Hermite Curves"):
+ *
+ *   p(t) = [t³ t² t 1] · M · [p0 p1 p′0 p′1]ᵀ
+ *
+ * M is the ONE copy of the Hermite basis in this program. The basis functions H0..H3, their
+ * derivatives, the coefficients A–D, the shader's uniform and the on-screen formulas are all
+ * derived from it. Other books (e.g. Foley–van Dam) write the same product with the geometry
+ * vector on the right of a column of t-powers, or order the rows [1 t t² t³]; the lecture's
+ * layout is used everywhere here.
+ *
+ * Allocation convention: functions that produce vectors write into an optional `out` buffer and
+ * return it, so per-frame callers can preallocate.
+ */
+import { type MutVec2, type MutVec4, type Vec2, type Vec4, vec2, vec4 } from './vec';
+
+/** A 4×4 matrix stored row-major, exactly as written on the slide. */
+export type Mat4 = readonly number[];
+
+/** The Hermite basis matrix, row-major, exactly as the lecture writes it. */
+// biome-ignore format: keep the slide's 4×4 layout
+export const HERMITE_MATRIX: Mat4 = Object.freeze([
+  2, -2, 1, 1,
+  -3, 3, -2, -1,
+  0, 0, 1, 0,
+  1, 0, 0, 0,
+]);
+
+/** The geometry vector G = [p0 p1 p′0 p′1]ᵀ (world units; p′ in world units per unit t). */
+export interface Geometry {
+  readonly p0: Vec2;
+  readonly p1: Vec2;
+  readonly dp0: Vec2;
+  readonly dp1: Vec2;
+}
+
+/** The geometry entries in the order of G's rows. */
+export const GEOMETRY_KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
+/** One of the four geometry entries. */
+export type GeometryKey = (typeof GEOMETRY_KEYS)[number];
+
+/** Entry (row, col) of a row-major 4×4 matrix. */
+export const entry = (m: Mat4, row: number, col: number): number => m[row * 4 + col] ?? 0;
+
+/** The monomial row [t³ t² t 1]. */
+export function monomialRow(t: number, out: MutVec4 = vec4()): MutVec4 {
+  out[0] = t * t * t;
+  out[1] = t * t;
+  out[2] = t;
+  out[3] = 1;
+  return out;
+}
+
+/** Its derivative d/dt [t³ t² t 1] = [3t² 2t 1 0]. */
+export function monomialRowDerivative(t: number, out: MutVec4 = vec4()): MutVec4 {
+  out[0] = 3 * t * t;
+  out[1] = 2 * t;
+  out[2] = 1;
+  out[3] = 0;
+  return out;
+}
+
+/** Its second derivative [6t 2 0 0] (used for the curve's direction at a cusp). */
+export function monomialRowSecondDerivative(t: number, out: MutVec4 = vec4()): MutVec4 {
+  out[0] = 6 * t;
+  out[1] = 2;
+  out[2] = 0;
+  out[3] = 0;
+  return out;
+}
+
+/** row · M, a row 4-vector times a row-major 4×4 matrix. */
+export function rowTimesMatrix(row: Vec4, m: Mat4, out: MutVec4 = vec4()): MutVec4 {
+  const [r0, r1, r2, r3] = row;
+  for (let j = 0; j < 4; j++) {
+    out[j] = r0 * entry(m, 0, j) + r1 * entry(m, 1, j) + r2 * entry(m, 2, j) + r3 * entry(m, 3, j);
+  }
+  return out;
+}
+
+const scratchRow = vec4();
+
+/** Basis values [H0 H1 H2 H3](t) = [t³ t² t 1] · M. */
+export function basisAt(t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec4 = vec4()): MutVec4 {
+  return rowTimesMatrix(monomialRow(t, scratchRow), m, out);
+}
+
+/** Basis derivatives [H0′ H1′ H2′ H3′](t) = [3t² 2t 1 0] · M. */
+export function basisDerivativeAt(t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec4 = vec4()): MutVec4 {
+  return rowTimesMatrix(monomialRowDerivative(t, scratchRow), m, out);
+}
+
+/** Basis second derivatives [6t 2 0 0] · M. */
+export function basisSecondDerivativeAt(t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec4 = vec4()): MutVec4 {
+  return rowTimesMatrix(monomialRowSecondDerivative(t, scratchRow), m, out);
+}
+
+/** Σ wᵢ Gᵢ: the point a weight vector (basis values or their derivatives) picks out of G. */
+export function combine(g: Geometry, w: Vec4, out: MutVec2 = vec2()): MutVec2 {
+  out[0] = w[0] * g.p0[0] + w[1] * g.p1[0] + w[2] * g.dp0[0] + w[3] * g.dp1[0];
+  out[1] = w[0] * g.p0[1] + w[1] * g.p1[1] + w[2] * g.dp0[1] + w[3] * g.dp1[1];
+  return out;
+}
+
+const scratchBasis = vec4();
+
+/** The curve point p(t) = [t³ t² t 1] · M · G. */
+export function curvePoint(g: Geometry, t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec2 = vec2()): MutVec2 {
+  return combine(g, basisAt(t, m, scratchBasis), out);
+}
+
+/** The curve's derivative p′(t) = [3t² 2t 1 0] · M · G (world units per unit t). */
+export function curveTangent(g: Geometry, t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec2 = vec2()): MutVec2 {
+  return combine(g, basisDerivativeAt(t, m, scratchBasis), out);
+}
+
+/** Per-coordinate polynomial coefficients [A B C D] with x(t) = At³ + Bt² + Ct + D. */
+export interface Coefficients {
+  readonly x: Vec4;
+  readonly y: Vec4;
+}
+
+/** The coefficients A–D for x and for y: the rows of M · G. */
+export function coefficients(g: Geometry, m: Mat4 = HERMITE_MATRIX): Coefficients {
+  const x = vec4();
+  const y = vec4();
+  for (let i = 0; i < 4; i++) {
+    const row: Vec4 = [entry(m, i, 0), entry(m, i, 1), entry(m, i, 2), entry(m, i, 3)];
+    const c = combine(g, row);
+    x[i] = c[0];
+    y[i] = c[1];
+  }
+  return { x, y };
+}
+
+/** The coefficients of basis function Hⱼ as [t³ t² t 1] weights: column j of M. */
+export function basisPolynomial(j: number, m: Mat4 = HERMITE_MATRIX): Vec4 {
+  return [entry(m, 0, j), entry(m, 1, j), entry(m, 2, j), entry(m, 3, j)];
+}
+
+/** The equivalent cubic Bézier control points: p0, p0 + p′0/3, p1 − p′1/3, p1. */
+export function bezierControlPoints(g: Geometry): [MutVec2, MutVec2, MutVec2, MutVec2] {
+  return [
+    [g.p0[0], g.p0[1]],
+    [g.p0[0] + g.dp0[0] / 3, g.p0[1] + g.dp0[1] / 3],
+    [g.p1[0] - g.dp1[0] / 3, g.p1[1] - g.dp1[1] / 3],
+    [g.p1[0], g.p1[1]],
+  ];
+}
+
+/** Evaluate a polynomial given as [t³ t² t 1] weights. */
+export const polynomialAt = (c: Vec4, t: number): number => ((c[0] * t + c[1]) * t + c[2]) * t + c[3];

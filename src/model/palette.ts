@@ -1,0 +1,29 @@
+/**
+ * One colour per geometry entry, used identically on the canvas, in the plots and in the matrix
+ * rows. Okabe–Ito (colour-blind safe); the yellow and sky blue are left out for contrast on white.
+ */
+import type { GeometryKey } from '../math/hermite';
+
+/** sRGB colours as CSS hex strings. */
+export const ENTRY_COLOR: Readonly<Record<GeometryKey, string>> = {
+  p0: '#0072B2', // blue
+  p1: '#D55E00', // vermillion
+  dp0: '#009E73', // bluish green
+  dp1: '#CC79A7', // reddish purple
+};
+
+/** Colours of non-entry things on the canvas. */
+export const CANVAS_COLOR = {
+  background: '#FBFBF8',
+  gridMinor: '#E6E6E1',
+  gridMajor: '#CFCFC8',
+  axis: '#8A8A82',
+  curve: '#1F2430',
+  point: '#E69F00', // the moving point p(t): Okabe–Ito orange
+} as const;
+
+/** A CSS hex colour as linear-free [r, g, b] in 0..1 (the canvas is sRGB, no conversion). */
+export function rgb(hex: string): [number, number, number] {
+  const n = Number.parseInt(hex.slice(1), 16);
+  return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
+}

@@ -1,0 +1,26 @@
+import fc from 'fast-check';
+import { expect } from 'vitest';
+import type { Geometry } from '../../src/math/hermite';
+import type { Vec2 } from '../../src/math/vec';
+
+/** Assert two points agree within `tol` on both coordinates, with a readable failure. */
+export function expectClosePoint(actual: Vec2, expected: Vec2, tol = 1e-9): void {
+  const dx = Math.abs(actual[0] - expected[0]);
+  const dy = Math.abs(actual[1] - expected[1]);
+  if (!(dx <= tol && dy <= tol)) {
+    expect.fail(`expected (${expected[0]}, ${expected[1]}) ± ${tol}, got (${actual[0]}, ${actual[1]})`);
+  }
+}
+
+const coord = fc.double({ min: -100, max: 100, noNaN: true, noDefaultInfinity: true });
+/** Arbitrary points with coordinates in [−100, 100]. */
+export const arbPoint = fc.tuple(coord, coord);
+/** Arbitrary Hermite geometry. */
+export const arbGeometry: fc.Arbitrary<Geometry> = fc.record({
+  p0: arbPoint,
+  p1: arbPoint,
+  dp0: arbPoint,
+  dp1: arbPoint,
+});
+/** Arbitrary t in [0, 1]. */
+export const arbT = fc.double({ min: 0, max: 1, noNaN: true });
