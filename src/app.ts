@@ -3,7 +3,13 @@
  * runs one demand-driven rAF loop. Importable without side effects (tests mount it themselves).
  */
 import { createContext } from './gl/context';
-import { createSceneRenderer, DEFAULT_STYLE, type DrawStyle, type SceneRenderer } from './gl/sceneRenderer';
+import {
+  createSceneRenderer,
+  DEFAULT_CURVE_SEGMENTS,
+  DEFAULT_STYLE,
+  type DrawStyle,
+  type SceneRenderer,
+} from './gl/sceneRenderer';
 import { fitView, type View } from './math/space';
 import { defaultScene, type Scene, WORLD_FRAME } from './model/scene';
 import { createStore, type Store } from './model/store';
@@ -26,6 +32,8 @@ export interface App {
   readonly view: View;
   /** Draw now, synchronously (bench and tests; the app itself only draws from rAF). */
   drawNow(): void;
+  /** Rebuild the renderer with `n` curve segments (the bench's N). */
+  setCurveSegments(n: number): void;
   /** performance.now() when the first frame with a curve was drawn, or NaN. */
   readonly firstCurveFrameAt: number;
   dispose(): void;
@@ -43,11 +51,14 @@ export function findElements(doc: Document): AppElements {
 export function createApp(el: AppElements, initial: Scene = defaultScene()): App {
   const store = createStore(initial);
   const style: DrawStyle = DEFAULT_STYLE;
+  performance.mark('hermite:start');
   const context = createContext(el.canvas);
+  performance.measure('hermite:getContext', 'hermite:start');
   const gl = context.ok ? context.gl : null;
   let renderer: SceneRenderer | null = null;
   let view = fitView(WORLD_FRAME, el.canvas.clientWidth, el.canvas.clientHeight, 1);
   let firstCurveFrameAt = Number.NaN;
+  let segments = DEFAULT_CURVE_SEGMENTS;
 
   const showError = (message: string) => {
     el.glError.textContent = message;
@@ -57,7 +68,8 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
   const build = () => {
     if (!gl) return;
     try {
-      renderer = createSceneRenderer(gl);
+      renderer?.dispose();
+      renderer = createSceneRenderer(gl, segments);
       el.glError.hidden = true;
     } catch (e) {
       renderer = null;
@@ -116,6 +128,11 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
       return view;
     },
     drawNow: frame,
+    setCurveSegments(n) {
+      segments = Math.max(1, Math.floor(n));
+      build();
+      loop.invalidate();
+    },
     get firstCurveFrameAt() {
       return firstCurveFrameAt;
     },

@@ -1,16 +1,20 @@
-/** World grid and axes, drawn as one full-screen triangle (see grid.frag). */
+/** World grid and axes: a clear plus one instanced draw of thin quads (see grid.vert). */
+import type { WorldFrame } from '../math/space';
 import { CANVAS_COLOR, rgb } from '../model/palette';
-import vertexSource from './fullscreen.vert?raw';
 import fragmentSource from './grid.frag?raw';
+import vertexSource from './grid.vert?raw';
 import { must } from './must';
 import { createProgram } from './program';
 
-export { fragmentSource as gridFragmentSource, vertexSource as fullscreenVertexSource };
+export { fragmentSource as gridFragmentSource, vertexSource as gridVertexSource };
+
+/** World units between minor grid lines (every 4th line is major: whole units). */
+export const GRID_STEP = 0.25;
 
 /** A grid renderer owning one program. */
 export interface GridRenderer {
-  /** Draw the grid for a world → clip map [sx, sy, ox, oy] at `dpr` device px per CSS px. */
-  draw(worldToClip: Float32Array, dpr: number): void;
+  /** Clear to the background and draw the lines visible in `visible`. */
+  draw(worldToClip: Float32Array, visible: WorldFrame, dpr: number): void;
   dispose(): void;
 }
 
@@ -21,28 +25,37 @@ export function createGridRenderer(gl: WebGL2RenderingContext): GridRenderer {
   const u = {
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
-    pxPerUnit: program.uniform('u_pxPerUnit'),
+    visible: program.uniform('u_visible'),
+    step: program.uniform('u_step'),
+    countX: program.uniform('u_countX'),
     dpr: program.uniform('u_dpr'),
-    background: program.uniform('u_background'),
-    minor: program.uniform('u_minor'),
-    major: program.uniform('u_major'),
-    axis: program.uniform('u_axis'),
   };
-  // Constant colours: set once at creation (and again after a context restore, which recreates us).
+  const background = rgb(CANVAS_COLOR.background);
+  // Constant colours: set once at creation (a context restore recreates this renderer).
   gl.useProgram(program.program);
-  gl.uniform3fv(u.background, rgb(CANVAS_COLOR.background));
-  gl.uniform3fv(u.minor, rgb(CANVAS_COLOR.gridMinor));
-  gl.uniform3fv(u.major, rgb(CANVAS_COLOR.gridMajor));
-  gl.uniform3fv(u.axis, rgb(CANVAS_COLOR.axis));
+  gl.uniform3fv(program.uniform('u_background'), background);
+  gl.uniform3fv(program.uniform('u_minor'), rgb(CANVAS_COLOR.gridMinor));
+  gl.uniform3fv(program.uniform('u_major'), rgb(CANVAS_COLOR.gridMajor));
+  gl.uniform3fv(program.uniform('u_axis'), rgb(CANVAS_COLOR.axis));
+  gl.uniform1f(u.step, GRID_STEP);
   return {
-    draw(worldToClip, dpr) {
+    draw(worldToClip, visible, dpr) {
+      gl.clearColor(background[0], background[1], background[2], 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      const countX = Math.floor(visible.xMax / GRID_STEP) - Math.ceil(visible.xMin / GRID_STEP) + 1;
+      const countY = Math.floor(visible.yMax / GRID_STEP) - Math.ceil(visible.yMin / GRID_STEP) + 1;
+      if (countX + countY <= 0 || countX + countY > 4096) return;
       gl.useProgram(program.program);
       gl.bindVertexArray(vao);
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.uniform1f(u.pxPerUnit, ((worldToClip[0] ?? 0) * gl.drawingBufferWidth) / 2);
+      gl.uniform4f(u.visible, visible.xMin, visible.yMin, visible.xMax, visible.yMax);
+      gl.uniform1i(u.countX, countX);
       gl.uniform1f(u.dpr, dpr);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      gl.enable(gl.BLEND);
+      gl.blendEquation(gl.MIN);
+      gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, countX + countY);
+      gl.blendEquation(gl.FUNC_ADD);
     },
     dispose() {
       program.dispose();

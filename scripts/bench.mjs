@@ -1,0 +1,244 @@
+// npm run bench: drive the production build in headless Chromium (SwiftShader) at 1920×1080,
+// DPR 1, and measure a synthetic drag. Prints a table and writes bench/results.json.
+// Numbers are medians and p95 over the frames of ONE run; compare ratios, not absolute ms
+// (2 shared cores, software GL).
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { launchChromium, serveBuild } from './harness.mjs';
+
+const FRAMES = 300;
+const WARMUP = 30;
+
+// Installed before any page script: counts bytes handed to GL buffers/textures, uniform bytes and
+// draw calls, so "geometry stays on the GPU" is measured, not claimed.
+function instrumentGL() {
+  const counters = { bufferBytes: 0, textureBytes: 0, uniformBytes: 0, drawCalls: 0 };
+  window.__glCounters = counters;
+  const proto = WebGL2RenderingContext.prototype;
+  const sizeOf = (data) =>
+    typeof data === 'number' ? data : data && typeof data.byteLength === 'number' ? data.byteLength : 0;
+  const wrap = (name, count) => {
+    const original = proto[name];
+    if (typeof original !== 'function') return;
+    proto[name] = function (...args) {
+      count(args);
+      return original.apply(this, args);
+    };
+  };
+  wrap('bufferData', (a) => {
+    counters.bufferBytes += sizeOf(a[1]);
+  });
+  wrap('bufferSubData', (a) => {
+    counters.bufferBytes += sizeOf(a[2]);
+  });
+  for (const n of ['texImage2D', 'texSubImage2D', 'texImage3D', 'texSubImage3D']) {
+    wrap(n, (a) => {
+      for (const x of a) counters.textureBytes += x && typeof x === 'object' && 'byteLength' in x ? x.byteLength : 0;
+    });
+  }
+  for (const n of Object.getOwnPropertyNames(proto)) {
+    const m = /^uniform(Matrix)?([234])(x[234])?([fiu])v?$/.exec(n);
+    if (!m) continue;
+    const floats = m[1] ? Number(m[2]) * Number(m[3] ? m[3].slice(1) : m[2]) : Number(m[2]);
+    const single = /^uniform[1234][fiu]$/.test(n) ? Number(m[2]) : 0;
+    wrap(n, (a) => {
+      const data = a.find((x) => x && typeof x === 'object' && 'length' in x);
+      counters.uniformBytes += 4 * (data ? data.length : single || floats);
+    });
+  }
+  for (const n of ['uniform1f', 'uniform1i', 'uniform1ui', 'uniform1fv', 'uniform1iv']) {
+    wrap(n, (a) => {
+      const data = a[1];
+      counters.uniformBytes += 4 * (data && typeof data === 'object' ? data.length : 1);
+    });
+  }
+  for (const n of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+    wrap(n, () => {
+      counters.drawCalls++;
+    });
+  }
+}
+
+// Runs in the page: a synthetic drag of p0 around a circle, FRAMES frames, each
+// state update + draw + GL sync (a 1-pixel readPixels waits for the GPU).
+function measureDrag({ frames, warmup, segments }) {
+  const app = window.hermiteLab;
+  const gl = app.gl;
+  app.setCurveSegments(segments);
+  const c = window.__glCounters;
+  const px = new Uint8Array(4);
+  const frameMs = [];
+  const jsMs = [];
+  let buffer0 = 0;
+  let uniform0 = 0;
+  let draws0 = 0;
+  for (let i = 0; i < frames + warmup; i++) {
+    if (i === warmup) {
+      buffer0 = c.bufferBytes + c.textureBytes;
+      uniform0 = c.uniformBytes;
+      draws0 = c.drawCalls;
+    }
+    const a = (i / 60) * Math.PI * 2;
+    const t0 = performance.now();
+    app.store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.5 + 0.3 * Math.cos(a), -0.2 + 0.3 * Math.sin(a)] });
+    app.drawNow();
+    const t1 = performance.now();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    const t2 = performance.now();
+    if (i >= warmup) {
+      jsMs.push(t1 - t0);
+      frameMs.push(t2 - t0);
+    }
+  }
+  return {
+    frameMs,
+    jsMs,
+    bufferBytesPerFrame: (c.bufferBytes + c.textureBytes - buffer0) / frames,
+    uniformBytesPerFrame: (c.uniformBytes - uniform0) / frames,
+    drawCallsPerFrame: (c.drawCalls - draws0) / frames,
+  };
+}
+
+// Runs in the page: the same curve, same width, drawn with Canvas 2D at the GL canvas's size.
+function measureCanvas2D({ frames, warmup, widthCss }) {
+  const app = window.hermiteLab;
+  const glCanvas = app.gl.canvas;
+  const canvas = document.createElement('canvas');
+  canvas.width = glCanvas.width;
+  canvas.height = glCanvas.height;
+  const ctx = canvas.getContext('2d');
+  const v = app.view;
+  const frameMs = [];
+  const g = app.store.state.geometry;
+  for (let i = 0; i < frames + warmup; i++) {
+    const a = (i / 60) * Math.PI * 2;
+    const p0 = [-1.5 + 0.3 * Math.cos(a), -0.2 + 0.3 * Math.sin(a)];
+    const t0 = performance.now();
+    // The cubic as a Bézier (p0, p0 + p′0/3, p1 − p′1/3, p1), the 2D API's native curve.
+    const pts = [
+      p0,
+      [p0[0] + g.dp0[0] / 3, p0[1] + g.dp0[1] / 3],
+      [g.p1[0] - g.dp1[0] / 3, g.p1[1] - g.dp1[1] / 3],
+      g.p1,
+    ];
+    const css = pts.map(([x, y]) => [
+      (v.cssWidth / 2 + (x - v.centerX) * v.cssPerUnit) * v.dpr,
+      (v.cssHeight / 2 - (y - v.centerY) * v.cssPerUnit) * v.dpr,
+    ]);
+    ctx.fillStyle = '#FBFBF8';
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    ctx.lineWidth = widthCss * v.dpr;
+    ctx.lineCap = 'round';
+    ctx.strokeStyle = '#1F2430';
+    ctx.beginPath();
+    ctx.moveTo(css[0][0], css[0][1]);
+    ctx.bezierCurveTo(css[1][0], css[1][1], css[2][0], css[2][1], css[3][0], css[3][1]);
+    ctx.stroke();
+    ctx.getImageData(0, 0, 1, 1); // sync, as readPixels does for GL
+    if (i >= warmup) frameMs.push(performance.now() - t0);
+  }
+  return { frameMs };
+}
+
+const quantile = (xs, q) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(q * (s.length - 1) + 0.5))];
+};
+const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+// performance.now() is coarsened to 0.1 ms here, so per-frame JS times are also reported as means.
+const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length });
+
+const server = await serveBuild();
+const browser = await launchChromium();
+let results;
+try {
+  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+  await context.addInitScript(instrumentGL);
+  const page = await context.newPage();
+  page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
+  await page.goto(server.url);
+  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
+  const firstFrameMs = await page.evaluate(() => window.hermiteLab.firstCurveFrameAt);
+  const getContextMs = await page.evaluate(
+    () => performance.getEntriesByName('hermite:getContext')[0]?.duration ?? NaN,
+  );
+  // A second navigation in the same browser: the GPU process is already up.
+  const page2 = await context.newPage();
+  await page2.goto(server.url);
+  await page2.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
+  const warmFirstFrameMs = await page2.evaluate(() => window.hermiteLab.firstCurveFrameAt);
+  const warmGetContextMs = await page2.evaluate(
+    () => performance.getEntriesByName('hermite:getContext')[0]?.duration ?? NaN,
+  );
+  await page2.close();
+  const renderer = await page.evaluate(() => {
+    const gl = window.hermiteLab.gl;
+    const ext = gl.getExtension('WEBGL_debug_renderer_info');
+    return String(ext ? gl.getParameter(ext.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+  });
+  const canvasSize = await page.evaluate(() => [
+    window.hermiteLab.gl.drawingBufferWidth,
+    window.hermiteLab.gl.drawingBufferHeight,
+  ]);
+
+  const n64 = await page.evaluate(measureDrag, { frames: FRAMES, warmup: WARMUP, segments: 64 });
+  const n4096 = await page.evaluate(measureDrag, { frames: FRAMES, warmup: WARMUP, segments: 4096 });
+  const dflt = await page.evaluate(measureDrag, { frames: FRAMES, warmup: WARMUP, segments: 256 });
+  const c2d = await page.evaluate(measureCanvas2D, { frames: FRAMES, warmup: WARMUP, widthCss: 5 });
+
+  const frame = stats(dflt.frameMs);
+  const js64 = stats(n64.jsMs);
+  const js4096 = stats(n4096.jsMs);
+  const base = stats(c2d.frameMs);
+  results = {
+    date: new Date().toISOString(),
+    renderer,
+    canvas: canvasSize,
+    frames: FRAMES,
+    dragFrameMs: frame,
+    jsMsN64: js64,
+    jsMsN4096: js4096,
+    jsRatioN4096overN64: js4096.mean / js64.mean,
+    frameMsN64: stats(n64.frameMs),
+    frameMsN4096: stats(n4096.frameMs),
+    bufferBytesPerFrame: dflt.bufferBytesPerFrame,
+    uniformBytesPerFrame: dflt.uniformBytesPerFrame,
+    drawCallsPerFrame: dflt.drawCallsPerFrame,
+    firstCurveFrameMs: firstFrameMs,
+    getContextMs,
+    warmFirstCurveFrameMs: warmFirstFrameMs,
+    warmGetContextMs,
+    canvas2dFrameMs: base,
+    glOverCanvas2dMedian: frame.median / base.median,
+  };
+  const f = (x) => x.toFixed(3);
+  const rows = [
+    ['metric', 'value', 'target'],
+    ['renderer', renderer.slice(0, 60), ''],
+    ['canvas (device px)', `${canvasSize[0]}×${canvasSize[1]}`, ''],
+    ['drag frame ms, median / p95 (N=256)', `${f(frame.median)} / ${f(frame.p95)}`, 'p95 ≤ 8'],
+    ['JS ms per frame N=64, mean / median / p95', `${f(js64.mean)} / ${f(js64.median)} / ${f(js64.p95)}`, ''],
+    ['JS ms per frame N=4096, mean / median / p95', `${f(js4096.mean)} / ${f(js4096.median)} / ${f(js4096.p95)}`, ''],
+    ['JS ratio N=4096 / N=64 (means)', f(results.jsRatioN4096overN64), '≤ 1.2'],
+    ['frame ms N=64 / N=4096 (medians)', `${f(results.frameMsN64.median)} / ${f(results.frameMsN4096.median)}`, ''],
+    ['buffer+texture bytes uploaded per frame', String(dflt.bufferBytesPerFrame), '≤ 64'],
+    ['uniform bytes per frame', String(dflt.uniformBytesPerFrame), ''],
+    ['draw calls per frame', String(dflt.drawCallsPerFrame), ''],
+    ['navigation → first curve frame ms (cold browser)', f(firstFrameMs), '≤ 250'],
+    ['  of which getContext (GPU process start)', f(getContextMs), ''],
+    ['navigation → first curve frame ms (warm, 2nd page)', f(warmFirstFrameMs), '≤ 250'],
+    ['  of which getContext', f(warmGetContextMs), ''],
+    ['Canvas 2D baseline ms, median / p95', `${f(base.median)} / ${f(base.p95)}`, ''],
+    ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
+  ];
+  const widths = [0, 1, 2].map((i) => Math.max(...rows.map((r) => r[i].length)));
+  for (const [i, r] of rows.entries()) {
+    console.log(`| ${r.map((c, j) => c.padEnd(widths[j])).join(' | ')} |`);
+    if (i === 0) console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
+  }
+} finally {
+  await browser.close();
+  await server.close();
+}
+mkdirSync('bench', { recursive: true });
+writeFileSync('bench/results.json', `${JSON.stringify(results, null, 2)}\n`);
+console.log('wrote bench/results.json');
