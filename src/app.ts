@@ -1,6 +1,7 @@
 /**
  * The composition root: builds the store, the canvas renderer and the panels, wires events, and
- * runs one demand-driven rAF loop. Importable without side effects (tests mount it themselves).
+ * runs one demand-driven rAF loop: intent → store → invalidate() → one frame draws the canvas and
+ * updates the panels. Importable without side effects (tests mount it themselves).
  */
 import { createContext } from './gl/context';
 import {
@@ -12,11 +13,15 @@ import {
 } from './gl/sceneRenderer';
 import { fitView, type View } from './math/space';
 import { defaultScene, type Scene, WORLD_FRAME } from './model/scene';
-import { createStore, type Store } from './model/store';
+import { createStore, initialState, type Store } from './model/store';
+import { attachCanvasInput } from './ui/canvasInput';
+import { byId } from './ui/dom';
 import { createFrameLoop, type FrameLoop } from './ui/frameLoop';
+import { createPanels, type Panels } from './ui/panels';
 
 /** The DOM the app needs (see index.html). */
 export interface AppElements {
+  readonly doc: Document;
   readonly canvas: HTMLCanvasElement;
   /** Shown with a message when WebGL2 is unavailable or a shader fails. */
   readonly glError: HTMLElement;
@@ -26,6 +31,7 @@ export interface AppElements {
 export interface App {
   readonly store: Store;
   readonly loop: FrameLoop;
+  readonly panels: Panels;
   /** The context, or null when WebGL2 is unavailable. */
   readonly gl: WebGL2RenderingContext | null;
   /** The view used by the last frame. */
@@ -41,15 +47,15 @@ export interface App {
 
 /** Find the app's elements in a document built from index.html. */
 export function findElements(doc: Document): AppElements {
-  const canvas = doc.getElementById('canvas');
-  const glError = doc.getElementById('gl-error');
-  if (!(canvas instanceof HTMLCanvasElement) || !glError) throw new Error('Hermite Lab: page markup is missing');
-  return { canvas, glError };
+  return { doc, canvas: byId(doc, 'canvas', HTMLCanvasElement), glError: byId(doc, 'gl-error', HTMLElement) };
 }
+
+/** Seconds for t to run from 0 to 1 when playing. */
+const PLAY_PERIOD_S = 4;
 
 /** Start Hermite Lab on the given elements. */
 export function createApp(el: AppElements, initial: Scene = defaultScene()): App {
-  const store = createStore(initial);
+  const store = createStore(initialState(initial));
   const style: DrawStyle = DEFAULT_STYLE;
   performance.mark('hermite:start');
   const context = createContext(el.canvas);
@@ -59,6 +65,7 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
   let view = fitView(WORLD_FRAME, el.canvas.clientWidth, el.canvas.clientHeight, 1);
   let firstCurveFrameAt = Number.NaN;
   let segments = DEFAULT_CURVE_SEGMENTS;
+  let lastFrameAt = Number.NaN;
 
   const showError = (message: string) => {
     el.glError.textContent = message;
@@ -86,11 +93,26 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     if (el.canvas.height !== h) el.canvas.height = h;
     const bw = gl ? gl.drawingBufferWidth : w;
     const bh = gl ? gl.drawingBufferHeight : h;
-    view = fitView(WORLD_FRAME, bw / dpr, bh / dpr, dpr);
+    if (view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr || view.dpr !== dpr) {
+      view = fitView(WORLD_FRAME, bw / dpr, bh / dpr, dpr);
+    }
   };
 
-  const frame = () => {
+  const panels = createPanels(el.doc, store);
+
+  const frame = (now: number = performance.now()) => {
+    const s = store.state;
+    if (s.playing) {
+      const dt = Number.isNaN(lastFrameAt) ? 0 : Math.min(0.1, (now - lastFrameAt) / 1000);
+      const t = s.scene.t + dt / PLAY_PERIOD_S;
+      store.dispatch({ type: 'setT', t: t >= 1 ? t - 1 : t });
+      lastFrameAt = now;
+      loop.invalidate();
+    } else {
+      lastFrameAt = Number.NaN;
+    }
     syncSize();
+    panels.update(store.state, view);
     if (!gl || !renderer || gl.isContextLost()) return;
     renderer.draw(store.state, view, style);
     if (Number.isNaN(firstCurveFrameAt)) {
@@ -115,6 +137,7 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
   resize.observe(el.canvas);
   window.addEventListener('resize', loop.invalidate);
   const unsubscribe = store.subscribe(() => loop.invalidate());
+  const detachInput = attachCanvasInput(el.canvas, store, () => view);
 
   if (context.ok) build();
   else showError(context.message);
@@ -123,11 +146,12 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
   return {
     store,
     loop,
+    panels,
     gl,
     get view() {
       return view;
     },
-    drawNow: frame,
+    drawNow: () => frame(),
     setCurveSegments(n) {
       segments = Math.max(1, Math.floor(n));
       build();
@@ -139,6 +163,7 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     dispose() {
       loop.stop();
       unsubscribe();
+      detachInput();
       resize.disconnect();
       window.removeEventListener('resize', loop.invalidate);
       el.canvas.removeEventListener('webglcontextlost', onLost);

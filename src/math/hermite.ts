@@ -26,6 +26,18 @@ export const HERMITE_MATRIX: Mat4 = Object.freeze([
   1, 0, 0, 0,
 ]);
 
+/**
+ * Linear interpolation written in the same form, so the lecture's first slides use the same
+ * renderer, plots and panels: [t³ t² t 1] · L · G = (1 − t)p0 + t p1 (the tangent rows are unused).
+ */
+// biome-ignore format: keep the 4×4 layout
+export const LERP_MATRIX: Mat4 = Object.freeze([
+  0, 0, 0, 0,
+  0, 0, 0, 0,
+  -1, 1, 0, 0,
+  1, 0, 0, 0,
+]);
+
 /** The geometry vector G = [p0 p1 p′0 p′1]ᵀ (world units; p′ in world units per unit t). */
 export interface Geometry {
   readonly p0: Vec2;
@@ -120,16 +132,23 @@ export interface Coefficients {
   readonly y: Vec4;
 }
 
+/** The coefficients A–D for x and for y: the rows of M · G, written into `x` and `y`. */
+export function coefficientsInto(g: Geometry, m: Mat4, x: MutVec4, y: MutVec4): void {
+  for (let i = 0; i < 4; i++) {
+    const a = entry(m, i, 0);
+    const b = entry(m, i, 1);
+    const c = entry(m, i, 2);
+    const d = entry(m, i, 3);
+    x[i] = a * g.p0[0] + b * g.p1[0] + c * g.dp0[0] + d * g.dp1[0];
+    y[i] = a * g.p0[1] + b * g.p1[1] + c * g.dp0[1] + d * g.dp1[1];
+  }
+}
+
 /** The coefficients A–D for x and for y: the rows of M · G. */
 export function coefficients(g: Geometry, m: Mat4 = HERMITE_MATRIX): Coefficients {
   const x = vec4();
   const y = vec4();
-  for (let i = 0; i < 4; i++) {
-    const row: Vec4 = [entry(m, i, 0), entry(m, i, 1), entry(m, i, 2), entry(m, i, 3)];
-    const c = combine(g, row);
-    x[i] = c[0];
-    y[i] = c[1];
-  }
+  coefficientsInto(g, m, x, y);
   return { x, y };
 }
 

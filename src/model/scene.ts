@@ -1,22 +1,26 @@
 /** The app's pure state: one Hermite segment plus what the lecture needs around it. */
-import type { Geometry, GeometryKey } from '../math/hermite';
+import { type Geometry, type GeometryKey, HERMITE_MATRIX, LERP_MATRIX, type Mat4 } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
 
 /** Which interpolation the canvas teaches: the lecture's first slides (linear) or Hermite. */
 export type Mode = 'linear' | 'hermite';
 
-/** Everything that defines what is on screen; serialisable, immutable. */
+/** Everything that defines the curve on screen; serialisable, immutable. */
 export interface Scene {
   readonly geometry: Geometry;
   /** The curve parameter, 0..1. */
   readonly t: number;
   readonly mode: Mode;
-  /**
-   * Tangent arrows are drawn at this fraction of p′ (default 1/3, so their tips sit on the
-   * equivalent Bézier control points). The numbers shown are always the true p′.
-   */
-  readonly tangentScale: number;
 }
+
+/**
+ * Tangent arrows are drawn at this fraction of p′, so their tips sit on the equivalent Bézier
+ * control points (p0 + p′0/3, p1 − p′1/3). The numbers shown are always the true p′.
+ */
+export const TANGENT_DISPLAY_SCALE = 1 / 3;
+
+/** Largest coordinate magnitude the app accepts anywhere (typed, dragged, linked). */
+export const COORD_LIMIT = 1e6;
 
 /** The world rectangle the canvas always shows. */
 export const WORLD_FRAME: WorldFrame = { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 };
@@ -25,14 +29,21 @@ export const WORLD_FRAME: WorldFrame = { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax
 export const DEFAULT_GEOMETRY: Geometry = {
   p0: [-1.5, -0.2],
   p1: [1.5, 0.2],
-  dp0: [2, 5],
-  dp1: [2, 5],
+  dp0: [1.5, 3],
+  dp1: [1.5, 3],
 };
 
 /** The scene the app opens with. */
 export function defaultScene(): Scene {
-  return { geometry: DEFAULT_GEOMETRY, t: 0.5, mode: 'hermite', tangentScale: 1 / 3 };
+  return { geometry: DEFAULT_GEOMETRY, t: 0.5, mode: 'hermite' };
 }
+
+/** The basis matrix a mode draws with: the lecture's Hermite M, or lerp in the same form. */
+export const basisFor = (mode: Mode): Mat4 => (mode === 'linear' ? LERP_MATRIX : HERMITE_MATRIX);
+
+/** The geometry entries a mode uses (lerp has no tangents). */
+export const entriesFor = (mode: Mode): readonly GeometryKey[] =>
+  mode === 'linear' ? ['p0', 'p1'] : ['p0', 'p1', 'dp0', 'dp1'];
 
 /** A geometry with one entry replaced. */
 export function withEntry(g: Geometry, key: GeometryKey, value: readonly [number, number]): Geometry {

@@ -3,34 +3,53 @@
  * listeners are told after every change (and only when something changed).
  */
 import type { GeometryKey } from '../math/hermite';
-import { type Mode, type Scene, withEntry } from './scene';
+import type { HandleId } from './handles';
+import { COORD_LIMIT, type Mode, type Scene, withEntry } from './scene';
+
+/** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
+export interface AppState {
+  readonly scene: Scene;
+  /** The handle under the pointer, for hover feedback. */
+  readonly hover: HandleId | null;
+  /** The handle being dragged. */
+  readonly active: HandleId | null;
+  /** Show H0·p0, H1·p1, H2·p′0, H3·p′1 tip to tail on the canvas. */
+  readonly showWeights: boolean;
+  /** t is animating. */
+  readonly playing: boolean;
+}
 
 /** Something the user (or a test) wants to happen. */
 export type Intent =
   | { readonly type: 'setEntry'; readonly key: GeometryKey; readonly value: readonly [number, number] }
   | { readonly type: 'setT'; readonly t: number }
   | { readonly type: 'setMode'; readonly mode: Mode }
-  | { readonly type: 'setScene'; readonly scene: Scene };
+  | { readonly type: 'setScene'; readonly scene: Scene }
+  | { readonly type: 'hover'; readonly handle: HandleId | null }
+  | { readonly type: 'activate'; readonly handle: HandleId | null }
+  | { readonly type: 'showWeights'; readonly on: boolean }
+  | { readonly type: 'play'; readonly on: boolean };
 
 /** A listener gets the new and the previous state. */
-export type Listener = (state: Scene, previous: Scene) => void;
+export type Listener = (state: AppState, previous: AppState) => void;
 
 /** A minimal intent store. */
 export interface Store {
-  readonly state: Scene;
+  readonly state: AppState;
   dispatch(intent: Intent): void;
   subscribe(listener: Listener): () => void;
 }
 
-const finite = (v: readonly [number, number]): boolean => Number.isFinite(v[0]) && Number.isFinite(v[1]);
+const valid = (v: readonly [number, number]): boolean =>
+  Number.isFinite(v[0]) && Number.isFinite(v[1]) && Math.abs(v[0]) <= COORD_LIMIT && Math.abs(v[1]) <= COORD_LIMIT;
 const clamp01 = (t: number): number => Math.min(1, Math.max(0, t));
 
-/** Apply an intent; returns the same object when the intent changes nothing or is invalid. */
-export function reduce(s: Scene, intent: Intent): Scene {
+/** Apply an intent to a scene; returns the same object when nothing changes or it is invalid. */
+export function reduceScene(s: Scene, intent: Intent): Scene {
   switch (intent.type) {
     case 'setEntry': {
       const old = s.geometry[intent.key];
-      if (!finite(intent.value) || (old[0] === intent.value[0] && old[1] === intent.value[1])) return s;
+      if (!valid(intent.value) || (old[0] === intent.value[0] && old[1] === intent.value[1])) return s;
       return { ...s, geometry: withEntry(s.geometry, intent.key, intent.value) };
     }
     case 'setT': {
@@ -42,11 +61,40 @@ export function reduce(s: Scene, intent: Intent): Scene {
       return intent.mode === s.mode ? s : { ...s, mode: intent.mode };
     case 'setScene':
       return intent.scene;
+    default:
+      return s;
   }
 }
 
+/** Apply an intent to the whole app state (same object when nothing changes). */
+export function reduce(s: AppState, intent: Intent): AppState {
+  switch (intent.type) {
+    case 'hover':
+      return s.hover === intent.handle ? s : { ...s, hover: intent.handle };
+    case 'activate':
+      return s.active === intent.handle ? s : { ...s, active: intent.handle };
+    case 'showWeights':
+      return s.showWeights === intent.on ? s : { ...s, showWeights: intent.on };
+    case 'play':
+      return s.playing === intent.on ? s : { ...s, playing: intent.on };
+    default: {
+      const scene = reduceScene(s.scene, intent);
+      return scene === s.scene ? s : { ...s, scene };
+    }
+  }
+}
+
+/** The app state around a scene, with no interaction going on. */
+export const initialState = (scene: Scene): AppState => ({
+  scene,
+  hover: null,
+  active: null,
+  showWeights: false,
+  playing: false,
+});
+
 /** Create a store holding `initial`. */
-export function createStore(initial: Scene): Store {
+export function createStore(initial: AppState): Store {
   let state = initial;
   const listeners = new Set<Listener>();
   return {

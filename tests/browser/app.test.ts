@@ -23,13 +23,14 @@ function pixels(gl: WebGL2RenderingContext): Uint8Array {
 describe('app', () => {
   it('draws the default curve: the pixel at the CPU p(0.5) is curve-coloured', async () => {
     app = mountApp();
+    app.store.dispatch({ type: 'setT', t: 0.1 }); // keep the p(t) marker away from p(0.5)
     await frames(2);
     const gl = app.gl;
     if (!gl) throw new Error('no WebGL2');
     const canvas = gl.canvas as HTMLCanvasElement;
     expect(canvas.width).toBe(Math.round(canvas.clientWidth * devicePixelRatio));
     expect(app.firstCurveFrameAt).toBeGreaterThan(0);
-    const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(app.store.state.geometry, 0.5));
+    const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(app.store.state.scene.geometry, 0.5));
     const px = new Uint8Array(4);
     gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
     const ink = rgb(CANVAS_COLOR.curve).map((c) => Math.round(c * 255));

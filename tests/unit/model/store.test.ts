@@ -1,26 +1,26 @@
 import { describe, expect, it, vi } from 'vitest';
 import { defaultScene } from '../../../src/model/scene';
-import { createStore } from '../../../src/model/store';
+import { createStore, initialState } from '../../../src/model/store';
 
 describe('store', () => {
   it('applies intents and notifies once per change', () => {
-    const store = createStore(defaultScene());
+    const store = createStore(initialState(defaultScene()));
     const listener = vi.fn();
     store.subscribe(listener);
     store.dispatch({ type: 'setEntry', key: 'p0', value: [0.5, 0.25] });
-    expect(store.state.geometry.p0).toEqual([0.5, 0.25]);
+    expect(store.state.scene.geometry.p0).toEqual([0.5, 0.25]);
     expect(listener).toHaveBeenCalledTimes(1);
     store.dispatch({ type: 'setEntry', key: 'p0', value: [0.5, 0.25] });
     expect(listener).toHaveBeenCalledTimes(1);
   });
 
   it('rejects non-finite values and clamps t', () => {
-    const store = createStore(defaultScene());
+    const store = createStore(initialState(defaultScene()));
     const before = store.state;
     store.dispatch({ type: 'setEntry', key: 'dp1', value: [Number.NaN, 1] });
     store.dispatch({ type: 'setT', t: Number.POSITIVE_INFINITY });
     expect(store.state).toBe(before);
     store.dispatch({ type: 'setT', t: 2 });
-    expect(store.state.t).toBe(1);
+    expect(store.state.scene.t).toBe(1);
   });
 });

@@ -1,0 +1,123 @@
+/**
+ * What marks the canvas shows for a state, written into a preallocated Float32Array (no
+ * allocation per frame). Pure apart from the layout of the array, so it is unit-tested in node.
+ * Paint order = array order: weighted vectors, tangent arrows, p′(t), handles, p(t).
+ */
+import { basisAt, basisDerivativeAt, combine, type GeometryKey } from '../math/hermite';
+import type { View } from '../math/space';
+import { vec2, vec4 } from '../math/vec';
+import { handlePosition } from '../model/handles';
+import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../model/palette';
+import { basisFor, TANGENT_DISPLAY_SCALE } from '../model/scene';
+import type { AppState } from '../model/store';
+import { MARK_FLOATS, MAX_MARKS } from './marksRenderer';
+
+/** Sizes in CSS px (scaled by devicePixelRatio and the style's scale). */
+export interface MarkStyle {
+  readonly scale: number;
+}
+
+type Rgb = readonly [number, number, number];
+const ENTRY_RGB: Readonly<Record<GeometryKey, Rgb>> = {
+  p0: rgb(ENTRY_COLOR.p0),
+  p1: rgb(ENTRY_COLOR.p1),
+  dp0: rgb(ENTRY_COLOR.dp0),
+  dp1: rgb(ENTRY_COLOR.dp1),
+};
+const POINT_RGB: Rgb = rgb(CANVAS_COLOR.point);
+const KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
+
+const basis = vec4();
+const dbasis = vec4();
+const partial = vec4();
+const p = vec2();
+const dp = vec2();
+const from = vec2();
+const to = vec2();
+
+/** Fill `out` with the marks for `state`; returns how many were written. */
+export function writeMarks(state: AppState, view: View, style: MarkStyle, out: Float32Array): number {
+  const { scene } = state;
+  const g = scene.geometry;
+  const px = view.dpr * style.scale;
+  let n = 0;
+  const put = (
+    ax: number,
+    ay: number,
+    bx: number,
+    by: number,
+    c: Rgb,
+    alpha: number,
+    radius: number,
+    head: number,
+    ring: number,
+    inset: number,
+  ) => {
+    if (n >= MAX_MARKS) return;
+    const o = n * MARK_FLOATS;
+    out[o] = ax;
+    out[o + 1] = ay;
+    out[o + 2] = bx;
+    out[o + 3] = by;
+    out[o + 4] = c[0];
+    out[o + 5] = c[1];
+    out[o + 6] = c[2];
+    out[o + 7] = alpha;
+    out[o + 8] = radius * px;
+    out[o + 9] = head * px;
+    out[o + 10] = ring * px;
+    out[o + 11] = inset * px;
+    n++;
+  };
+  const m = basisFor(scene.mode);
+  basisAt(scene.t, m, basis);
+  combine(g, basis, p);
+  const hermite = scene.mode === 'hermite';
+
+  // The matrix product as geometry: H0·p0, then + H1·p1, + H2·p′0, + H3·p′1, ending at p(t).
+  if (state.showWeights) {
+    from[0] = 0;
+    from[1] = 0;
+    const keys = hermite ? 4 : 2;
+    for (let i = 0; i < keys; i++) {
+      partial[0] = i === 0 ? (basis[0] ?? 0) : 0;
+      partial[1] = i === 1 ? (basis[1] ?? 0) : 0;
+      partial[2] = i === 2 ? (basis[2] ?? 0) : 0;
+      partial[3] = i === 3 ? (basis[3] ?? 0) : 0;
+      combine(g, partial, to);
+      to[0] += from[0];
+      to[1] += from[1];
+      const key = KEYS[i] ?? 'p0';
+      put(from[0], from[1], to[0], to[1], ENTRY_RGB[key], 1, 2.5, 14, 1.5, 0);
+      from[0] = to[0];
+      from[1] = to[1];
+    }
+  }
+
+  if (hermite) {
+    const s = TANGENT_DISPLAY_SCALE;
+    // p′0 leaves p0; p′1 arrives at p1 (stopping short of p1's disc).
+    put(g.p0[0], g.p0[1], g.p0[0] + s * g.dp0[0], g.p0[1] + s * g.dp0[1], ENTRY_RGB.dp0, 1, 2.5, 16, 1.5, 0);
+    put(g.p1[0] - s * g.dp1[0], g.p1[1] - s * g.dp1[1], g.p1[0], g.p1[1], ENTRY_RGB.dp1, 1, 2.5, 16, 1.5, 11);
+    // The tangent at the moving point, at the same display scale.
+    basisDerivativeAt(scene.t, m, dbasis);
+    combine(g, dbasis, dp);
+    put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
+  }
+
+  // Handles: a halo under the hovered/active one, then the discs.
+  const halo = state.active ?? state.hover;
+  if (halo && (hermite || halo === 'p0' || halo === 'p1')) {
+    const h = handlePosition(scene, halo);
+    put(h[0], h[1], h[0], h[1], ENTRY_RGB[halo], state.active ? 0.35 : 0.22, 20, 0, 0, 0);
+  }
+  for (const key of KEYS) {
+    if (!hermite && (key === 'dp0' || key === 'dp1')) continue;
+    const h = handlePosition(scene, key);
+    const point = key === 'p0' || key === 'p1';
+    put(h[0], h[1], h[0], h[1], ENTRY_RGB[key], 1, point ? 9 : 7, 0, 2, 0);
+  }
+  // The moving point p(t) on top.
+  put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
+  return n;
+}

@@ -1,0 +1,164 @@
+/**
+ * The lecture's equations as TeX, generated from the basis matrix (never hand-typed), with
+ * numbered slots `\htmlId{hl-…}` where the live numbers go. Typeset once; the UI patches slots.
+ */
+import { basisPolynomial, entry, HERMITE_MATRIX, type Mat4 } from '../math/hermite';
+import { ENTRY_COLOR } from './palette';
+
+/** What a slot shows: a named quantity the panel computes each frame. */
+export type SlotValue =
+  | { readonly kind: 'row'; readonly i: number } // [t³ t² t 1][i]
+  | { readonly kind: 'entry'; readonly key: 'p0' | 'p1' | 'dp0' | 'dp1'; readonly axis: 0 | 1 }
+  | { readonly kind: 'point'; readonly axis: 0 | 1 } // p(t)
+  | { readonly kind: 'basis'; readonly i: number } // Hᵢ(t)
+  | { readonly kind: 'coef'; readonly i: number; readonly axis: 0 | 1 } // A..D
+  | { readonly kind: 't' };
+
+/** A slot: its element id and what it shows, with how many decimals. */
+export interface Slot {
+  readonly id: string;
+  readonly value: SlotValue;
+  /** Decimals shown; −1 means "show only the sign as + or −" (for sums like a + b − c). */
+  readonly digits: number;
+  /** Show |value| (the sign is shown by a separate sign slot). */
+  readonly abs: boolean;
+}
+
+/** TeX plus the slots it contains. */
+export interface LectureTex {
+  readonly tex: string;
+  readonly slots: readonly Slot[];
+}
+
+const KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
+const POINT_TEX = ['\\mathbf{p}_0', '\\mathbf{p}_1', "\\mathbf{p}'_0", "\\mathbf{p}'_1"];
+const COORD_TEX = (axis: 0 | 1) => {
+  const c = axis === 0 ? 'x' : 'y';
+  return [`${c}_0`, `${c}_1`, `${c}'_0`, `${c}'_1`];
+};
+const COEF_NAMES = ['A', 'B', 'C', 'D'];
+
+const colored = (i: number, tex: string) => `\\textcolor{${ENTRY_COLOR[KEYS[i] ?? 'p0']}}{${tex}}`;
+
+/** A builder that hands out unique slot ids. */
+function slotter() {
+  const slots: Slot[] = [];
+  // width: 'n' and 't' boxes have a minimum width (matrix cells); 'i' is inline, no padding.
+  const slot = (value: SlotValue, digits = 2, width: 'n' | 't' | 'i' = 'n', abs = false) => {
+    const id = `hl-${slots.length}`;
+    slots.push({ id, value, digits, abs });
+    return `\\htmlClass{hl-${width}}{\\htmlId{${id}}{0.00}}`;
+  };
+  /** "+ |v|" or "− |v|", patched live: a sum that reads like the lecture's. */
+  const signed = (value: SlotValue, digits = 2) => {
+    const id = `hl-${slots.length}`;
+    slots.push({ id, value, digits: -1, abs: false });
+    return `\\mathbin{\\htmlId{${id}}{+}}${slot(value, digits, 'i', true)}`;
+  };
+  return { slots, slot, signed };
+}
+
+/** A matrix as a bmatrix, integers as written on the slide. */
+export function matrixTex(m: Mat4): string {
+  const rows: string[] = [];
+  for (let r = 0; r < 4; r++) {
+    rows.push([0, 1, 2, 3].map((c) => String(entry(m, r, c))).join(' & '));
+  }
+  return `\\begin{bmatrix}${rows.join(' \\\\ ')}\\end{bmatrix}`;
+}
+
+/** A polynomial given by [t³ t² t 1] weights, e.g. 2t^3 - 3t^2 + 1. */
+export function polynomialTex(c: readonly number[]): string {
+  const powers = ['t^3', 't^2', 't', ''];
+  let out = '';
+  for (let i = 0; i < 4; i++) {
+    const k = c[i] ?? 0;
+    if (k === 0) continue;
+    const mag = Math.abs(k);
+    const body = powers[i] === '' ? String(mag) : `${mag === 1 ? '' : mag}${powers[i]}`;
+    out += out === '' ? (k < 0 ? `-${body}` : body) : k < 0 ? ` - ${body}` : ` + ${body}`;
+  }
+  return out === '' ? '0' : out;
+}
+
+/** A linear combination Σ cⱼ·symbolⱼ from one matrix row, e.g. 2x_0 - 2x_1 + x'_0 + x'_1. */
+function rowCombination(m: Mat4, row: number, term: (j: number, coef: number) => string): string {
+  let out = '';
+  for (let j = 0; j < 4; j++) {
+    const k = entry(m, row, j);
+    if (k === 0) continue;
+    const mag = Math.abs(k);
+    const body = `${mag === 1 ? '' : mag}${term(j, k)}`;
+    out += out === '' ? (k < 0 ? `-${body}` : body) : k < 0 ? ` - ${body}` : ` + ${body}`;
+  }
+  return out === '' ? '0' : out;
+}
+
+/** The matrix form with live numbers, and the basis form (lecture steps 7 and 8). */
+export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
+  const { slots, slot, signed } = slotter();
+  const G = `\\begin{bmatrix}${POINT_TEX.map((p, i) => colored(i, p)).join(' \\\\ ')}\\end{bmatrix}`;
+  const row = `\\begin{bmatrix}${[0, 1, 2].map((i) => slot({ kind: 'row', i }, 3, 't')).join(' & ')} & 1\\end{bmatrix}`;
+  const Gnum = `\\begin{bmatrix}${KEYS.map(
+    (key, i) =>
+      `${colored(i, slot({ kind: 'entry', key, axis: 0 }))} & ${colored(i, slot({ kind: 'entry', key, axis: 1 }))}`,
+  ).join(' \\\\ ')}\\end{bmatrix}`;
+  const result = `\\begin{bmatrix}${slot({ kind: 'point', axis: 0 })} & ${slot({ kind: 'point', axis: 1 })}\\end{bmatrix}`;
+  const basis = KEYS.map((_, j) => `(${polynomialTex(basisPolynomial(j, m))})\\,${colored(j, POINT_TEX[j] ?? '')}`);
+  const basisNum = KEYS.map(
+    (_, j) =>
+      `${j === 0 ? slot({ kind: 'basis', i: j }, 3, 'i') : signed({ kind: 'basis', i: j }, 3)}\\,${colored(j, POINT_TEX[j] ?? '')}`,
+  );
+  const tex = [
+    '\\begin{aligned}',
+    `\\mathbf{p}(t) &= \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(m)} ${G} \\\\[4pt]`,
+    `&= ${row}\\, M \\, ${Gnum} \\\\[2pt]`,
+    `&= ${result} \\\\[6pt]`,
+    `\\mathbf{p}(t) &= ${basis[0]} + ${basis[1]} \\\\ &\\quad + ${basis[2]} + ${basis[3]} \\\\[4pt]`,
+    `&= ${basisNum.join(' ')}`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots };
+}
+
+/** The coefficients A–D = M·G and the lecture's "solve" formulas with numbers (steps 4–6). */
+export function coefficientsTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
+  const { slots, slot } = slotter();
+  const coef = `\\begin{bmatrix}${COEF_NAMES.map(
+    (_, i) => `${slot({ kind: 'coef', i, axis: 0 })} & ${slot({ kind: 'coef', i, axis: 1 })}`,
+  ).join(' \\\\ ')}\\end{bmatrix}`;
+  const head = `\\begin{bmatrix}A_x & A_y \\\\ B_x & B_y \\\\ C_x & C_y \\\\ D_x & D_y\\end{bmatrix} = M \\begin{bmatrix}${KEYS.map((_, i) => colored(i, POINT_TEX[i] ?? '')).join(' \\\\ ')}\\end{bmatrix} = ${coef}`;
+  const sym = COORD_TEX(0);
+  const lines = COEF_NAMES.map((name, i) => {
+    const symbolic = rowCombination(m, i, (j) => colored(j, sym[j] ?? ''));
+    // A one-term row (C = x′0, D = x0) fits on one line; the others put the numbers underneath.
+    const terms = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length;
+    if (terms <= 1) return `${name}_x &= ${symbolic} = ${slot({ kind: 'coef', i, axis: 0 }, 2, 'i')}`;
+    const numeric = rowCombination(
+      m,
+      i,
+      (j) => `(${colored(j, slot({ kind: 'entry', key: KEYS[j] ?? 'p0', axis: 0 }, 2, 'i'))})`,
+    );
+    return `${name}_x &= ${symbolic} \\\\ &= ${numeric} = ${slot({ kind: 'coef', i, axis: 0 }, 2, 'i')}`;
+  });
+  const tex = [`${head}`, '\\\\[8pt]', `\\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}`].join('\n');
+  return { tex: `\\begin{gathered}${tex}\\end{gathered}`, slots };
+}
+
+/** Linear interpolation with live numbers (steps 1): p(t) = p0 + t(p1 − p0) = (1 − t)p0 + t p1. */
+export function lerpTex(): LectureTex {
+  const { slots, slot } = slotter();
+  const pt = (i: number, key: 'p0' | 'p1') =>
+    colored(
+      i,
+      `(${slot({ kind: 'entry', key, axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'entry', key, axis: 1 }, 2, 'i')})`,
+    );
+  const tex = [
+    '\\begin{aligned}',
+    `\\mathbf{p}(t) &= ${colored(0, POINT_TEX[0] ?? '')} + t(${colored(1, POINT_TEX[1] ?? '')} - ${colored(0, POINT_TEX[0] ?? '')}) = ${colored(0, '(1-t)')}${colored(0, POINT_TEX[0] ?? '')} + ${colored(1, 't')}\\,${colored(1, POINT_TEX[1] ?? '')} \\\\[6pt]`,
+    `&= (1 - ${slot({ kind: 't' }, 3, 'i')})\\,${pt(0, 'p0')} + ${slot({ kind: 't' }, 3, 'i')}\\,${pt(1, 'p1')} \\\\[4pt]`,
+    `&= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots };
+}

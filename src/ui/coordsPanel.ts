@@ -1,0 +1,142 @@
+/**
+ * Exact entry: a table of the geometry's coordinates. Type a value; Enter (or leaving the field)
+ * applies it, Escape restores the current value. Invalid text changes nothing and explains why.
+ */
+import type { GeometryKey } from '../math/hermite';
+import { formatNumber, parseNumber } from '../model/format';
+
+/** Two decimals, or up to six when the value has more (typed values stay exact on screen). */
+const formatEntry = (v: number): string => {
+  for (const d of [2, 3, 4, 5, 6]) if (Math.abs(Number(v.toFixed(d)) - v) < 1e-12) return formatNumber(v, d);
+  return formatNumber(v, 6);
+};
+
+import { ENTRY_COLOR } from '../model/palette';
+import { COORD_LIMIT, entriesFor } from '../model/scene';
+import type { AppState, Store } from '../model/store';
+import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h } from './dom';
+
+const KEYS: readonly GeometryKey[] = ['p0', 'p1', 'dp0', 'dp1'];
+
+/** The coordinates table. */
+export interface CoordsPanel {
+  update(state: AppState): void;
+  /** Focus the x field of an entry (Enter on a canvas handle comes here). */
+  focus(key: GeometryKey): void;
+}
+
+/** Build rows into `tbody`; messages go to `error`. */
+export function createCoordsPanel(
+  tbody: HTMLTableSectionElement,
+  error: HTMLElement,
+  store: Store,
+  hooks: { onCommit?(): void } = {},
+): CoordsPanel {
+  const inputs = new Map<string, HTMLInputElement>();
+  const rows = new Map<GeometryKey, HTMLElement>();
+  const cells = new Map<GeometryKey, HTMLElement[]>(KEYS.map((k) => [k, []]));
+  const current = (key: GeometryKey, axis: 0 | 1) => store.state.scene.geometry[key][axis];
+
+  const commit = (key: GeometryKey, axis: 0 | 1, input: HTMLInputElement): boolean => {
+    const v = parseNumber(input.value, COORD_LIMIT);
+    if (v === null) {
+      input.setAttribute('aria-invalid', 'true');
+      const shown = input.value.length > 24 ? `${input.value.slice(0, 24)}…` : input.value;
+      error.textContent = `“${shown}” is not a number for ${ENTRY_LABEL[key]} ${axis === 0 ? 'x' : 'y'}: type a value like −1.25 (at most ${COORD_LIMIT.toLocaleString('en')} in size). Nothing was changed.`;
+      return false;
+    }
+    input.removeAttribute('aria-invalid');
+    error.textContent = '';
+    const old = store.state.scene.geometry[key];
+    const value: [number, number] = axis === 0 ? [v, old[1]] : [old[0], v];
+    if (value[0] !== old[0] || value[1] !== old[1]) {
+      store.dispatch({ type: 'setEntry', key, value });
+      hooks.onCommit?.();
+    }
+    input.value = formatEntry(v);
+    return true;
+  };
+
+  // Transposed: one column per entry (p0 p1 p′0 p′1), rows x and y — fits the strip under the canvas.
+  const head = tbody.parentElement?.querySelector('thead tr');
+  if (head) {
+    head.replaceChildren(h('th', { scope: 'col' }, ''));
+    for (const key of KEYS) {
+      const th = h('th', { scope: 'col', 'data-entry': key });
+      const swatch = h('span', { class: 'swatch', 'aria-hidden': 'true' });
+      swatch.style.background = ENTRY_COLOR[key];
+      th.append(swatch, ...entryLabelNodes(key));
+      head.appendChild(th);
+      rows.set(key, th);
+    }
+  }
+  for (const axis of [0, 1] as const) {
+    const tr = h('tr');
+    tr.appendChild(h('th', { scope: 'row' }, axis === 0 ? 'x' : 'y'));
+    for (const key of KEYS) {
+      const td = h('td', { 'data-entry': key });
+      const input = h('input', {
+        type: 'text',
+        inputmode: 'decimal',
+        autocomplete: 'off',
+        spellcheck: 'false',
+        class: 'coord-input',
+        'data-key': `${key}.${axis === 0 ? 'x' : 'y'}`,
+        'aria-label': `${ENTRY_LABEL[key]} ${axis === 0 ? 'x' : 'y'} (${ENTRY_DESCRIPTION[key]})`,
+        'aria-describedby': error.id,
+      });
+      input.addEventListener('keydown', (e) => {
+        if (e.key === 'Enter') {
+          e.preventDefault();
+          commit(key, axis, input);
+        } else if (e.key === 'Escape') {
+          e.preventDefault();
+          input.value = formatEntry(current(key, axis));
+          input.removeAttribute('aria-invalid');
+          error.textContent = '';
+        }
+        e.stopPropagation(); // typing here never steps the lecture
+      });
+      input.addEventListener('blur', () => {
+        if (!commit(key, axis, input)) return;
+        input.value = formatEntry(current(key, axis));
+      });
+      inputs.set(`${key}${axis}`, input);
+      cells.get(key)?.push(td);
+      td.appendChild(input);
+      tr.appendChild(td);
+    }
+    tbody.appendChild(tr);
+  }
+
+  let lastGeometry: AppState['scene']['geometry'] | null = null;
+  let lastMode = '';
+  return {
+    update(state) {
+      const g = state.scene.geometry;
+      if (g === lastGeometry && state.scene.mode === lastMode) return;
+      lastGeometry = g;
+      lastMode = state.scene.mode;
+      const visible = entriesFor(state.scene.mode);
+      for (const key of KEYS) {
+        const shown = visible.includes(key);
+        const th = rows.get(key);
+        if (th) th.hidden = !shown;
+        for (const td of cells.get(key) ?? []) td.hidden = !shown;
+        for (const axis of [0, 1] as const) {
+          const input = inputs.get(`${key}${axis}`);
+          // Never overwrite what the person is typing.
+          if (input && document.activeElement !== input) {
+            const text = formatEntry(g[key][axis]);
+            if (input.value !== text) input.value = text;
+          }
+        }
+      }
+    },
+    focus(key) {
+      const input = inputs.get(`${key}0`);
+      input?.focus();
+      input?.select();
+    },
+  };
+}

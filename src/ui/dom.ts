@@ -1,0 +1,48 @@
+/** Small DOM helpers. Text always goes through textContent, never innerHTML. */
+
+/** The element with `id`, checked to be of type `ctor`; throws with a clear message otherwise. */
+export function byId<T extends Element>(root: Document | HTMLElement, id: string, ctor: { new (): T }): T {
+  const el = 'getElementById' in root ? root.getElementById(id) : root.querySelector(`#${id}`);
+  if (!(el instanceof ctor)) throw new Error(`Hermite Lab: page markup is missing #${id}`);
+  return el;
+}
+
+/** Create an element with attributes and text. */
+export function h<K extends keyof HTMLElementTagNameMap>(
+  tag: K,
+  attrs: Readonly<Record<string, string>> = {},
+  text?: string,
+): HTMLElementTagNameMap[K] {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+  if (text !== undefined) el.textContent = text;
+  return el;
+}
+
+/** Set textContent only when it changed (no layout work for unchanged numbers). */
+export function patchText(el: Node, text: string): void {
+  if (el.textContent !== text) el.textContent = text;
+}
+
+/** Set an attribute only when it changed. */
+export function patchAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
+/** The entry's label as the lecture writes it: p0, p1, p′0, p′1. */
+export const ENTRY_LABEL = { p0: 'p0', p1: 'p1', dp0: 'p′0', dp1: 'p′1' } as const;
+
+/** A longer accessible description of each entry. */
+export const ENTRY_DESCRIPTION = {
+  p0: 'start point',
+  p1: 'end point',
+  dp0: 'start tangent',
+  dp1: 'end tangent',
+} as const;
+
+/** Append "p" + subscript, with a prime for tangents, as DOM nodes (e.g. p′₀). */
+export function entryLabelNodes(key: keyof typeof ENTRY_LABEL): Node[] {
+  const tangent = key === 'dp0' || key === 'dp1';
+  const sub = h('sub', {}, key.endsWith('0') ? '0' : '1');
+  return [document.createTextNode(tangent ? 'p′' : 'p'), sub];
+}

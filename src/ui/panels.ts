@@ -1,0 +1,65 @@
+/** All DOM panels, updated together once per frame from the state. */
+import type { View } from '../math/space';
+import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
+import type { AppState, Store } from '../model/store';
+import { createBasisPlot } from './basisPlot';
+import { createCoordPlot } from './coordPlot';
+import { createCoordsPanel } from './coordsPanel';
+import { byId, patchText } from './dom';
+import { createHandleControls } from './handleControls';
+import { createTexPanel } from './texPanel';
+import { createToolbar } from './toolbar';
+
+/** The panels. */
+export interface Panels {
+  update(state: AppState, view: View): void;
+  /** Milliseconds the last update took (the bench reports it). */
+  readonly lastUpdateMs: number;
+}
+
+/** Build every panel on index.html's markup. */
+export function createPanels(doc: Document, store: Store, hooks: { onCommit?(): void } = {}): Panels {
+  const toolbar = createToolbar(doc, store);
+  const basisPlot = createBasisPlot(byId(doc, 'basis-plot', HTMLCanvasElement), store);
+  const coordPlot = createCoordPlot(byId(doc, 'coord-plot', HTMLCanvasElement), store);
+  const coords = createCoordsPanel(
+    byId(doc, 'coords', HTMLTableElement).tBodies[0] ?? doc.createElement('tbody'),
+    byId(doc, 'coords-error', HTMLElement),
+    store,
+    hooks,
+  );
+  const handles = createHandleControls(byId(doc, 'handles', HTMLElement), store, {
+    onEnter: (id) => coords.focus(id),
+    onNudge: () => hooks.onCommit?.(),
+  });
+  const matrixHost = byId(doc, 'matrix-tex', HTMLElement);
+  const hermiteMatrix = createTexPanel(doc.createElement('div'), matrixFormTex());
+  const lerp = createTexPanel(doc.createElement('div'), lerpTex());
+  matrixHost.append(hermiteMatrix.element, lerp.element);
+  const coefPanel = byId(doc, 'coef-panel', HTMLElement);
+  const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
+  const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
+  let lastMs = 0;
+
+  return {
+    update(state, view) {
+      const t0 = performance.now();
+      const hermite = state.scene.mode === 'hermite';
+      toolbar.update(state);
+      basisPlot.update(state);
+      coordPlot.update(state);
+      coords.update(state);
+      handles.update(state, view);
+      hermiteMatrix.element.hidden = !hermite;
+      lerp.element.hidden = hermite;
+      coefPanel.hidden = !hermite;
+      patchText(matrixTitle, hermite ? 'Matrix form and basis functions' : 'Linear interpolation');
+      (hermite ? hermiteMatrix : lerp).update(state);
+      if (hermite) coef.update(state);
+      lastMs = performance.now() - t0;
+    },
+    get lastUpdateMs() {
+      return lastMs;
+    },
+  };
+}

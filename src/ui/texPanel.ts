@@ -1,0 +1,83 @@
+/**
+ * KaTeX panels, typeset once; live numbers are patched into their slots (textContent only), so
+ * nothing is re-typeset while dragging. Numbers use fixed decimals and U+2212; slot boxes have a
+ * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter.
+ */
+import katex from 'katex';
+import 'katex/dist/katex.min.css';
+import { basisAt, coefficientsInto, combine } from '../math/hermite';
+import { vec2, vec4 } from '../math/vec';
+import { formatNumber, MINUS } from '../model/format';
+import type { LectureTex, SlotValue } from '../model/lectureTex';
+import { basisFor } from '../model/scene';
+import type { AppState } from '../model/store';
+import { patchText } from './dom';
+
+/** A typeset panel with live slots. */
+export interface TexPanel {
+  readonly element: HTMLElement;
+  update(state: AppState): void;
+}
+
+// Per-frame scratch, shared by all panels (updates run one after another).
+const row = vec4();
+const basis = vec4();
+const cx = vec4();
+const cy = vec4();
+const p = vec2();
+
+function slotValue(v: SlotValue, state: AppState): number {
+  const g = state.scene.geometry;
+  switch (v.kind) {
+    case 'row':
+      return row[v.i] ?? 0;
+    case 'entry':
+      return g[v.key][v.axis];
+    case 'point':
+      return p[v.axis];
+    case 'basis':
+      return basis[v.i] ?? 0;
+    case 'coef':
+      return (v.axis === 0 ? cx : cy)[v.i] ?? 0;
+    case 't':
+      return state.scene.t;
+  }
+}
+
+/** Typeset `content` into `host` and return a panel that patches its numbers. */
+export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel {
+  katex.render(content.tex, host, {
+    displayMode: true,
+    throwOnError: false,
+    strict: 'ignore',
+    output: 'html',
+    trust: (ctx) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
+  });
+  const slots = content.slots.map((s) => {
+    const el = host.querySelector(`[id="${s.id}"]`);
+    if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
+    // The placeholder "0.00" was typeset as separate glyph spans; one text node replaces them.
+    el.textContent = '';
+    return { el, slot: s };
+  });
+  return {
+    element: host,
+    update(state) {
+      const t = state.scene.t;
+      const m = basisFor(state.scene.mode);
+      row[0] = t * t * t;
+      row[1] = t * t;
+      row[2] = t;
+      row[3] = 1;
+      basisAt(t, m, basis);
+      combine(state.scene.geometry, basis, p);
+      coefficientsInto(state.scene.geometry, m, cx, cy);
+      for (const { el, slot } of slots) {
+        const v = slotValue(slot.value, state);
+        // A sign slot shows + or − for the |value| slot after it (−0.000 counts as +).
+        if (slot.digits < 0) patchText(el, formatNumber(v, 3).startsWith(MINUS) ? MINUS : '+');
+        else patchText(el, formatNumber(slot.abs ? Math.abs(v) : v, slot.digits));
+      }
+    },
+  };
+}
