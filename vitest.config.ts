@@ -1,9 +1,12 @@
 import { playwright } from '@vitest/browser-playwright';
 import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, findChromium } from './scripts/chromium.mjs';
+import { inputCommands } from './tests/browser/commands';
 
 // Two projects: pure maths/model in node, and everything GL/DOM in a real headless Chromium.
 export default defineConfig({
+  // Pre-bundled up front, so Vite does not reload the test page mid-run when it discovers them.
+  optimizeDeps: { include: ['katex', 'axe-core', 'fast-check'] },
   test: {
     projects: [
       {
@@ -26,6 +29,7 @@ export default defineConfig({
               launchOptions: { executablePath: findChromium(), args: CHROMIUM_ARGS },
             }),
             instances: [{ browser: 'chromium', viewport: { width: 1280, height: 800 } }],
+            commands: inputCommands,
           },
         },
       },

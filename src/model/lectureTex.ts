@@ -41,17 +41,17 @@ const COEF_NAMES = ['A', 'B', 'C', 'D'];
 const colored = (i: number, tex: string) => `\\textcolor{${ENTRY_COLOR[KEYS[i] ?? 'p0']}}{${tex}}`;
 
 /** A builder that hands out unique slot ids. */
-function slotter() {
+function slotter(prefix: string) {
   const slots: Slot[] = [];
   // width: 'n' and 't' boxes have a minimum width (matrix cells); 'i' is inline, no padding.
   const slot = (value: SlotValue, digits = 2, width: 'n' | 't' | 'i' = 'n', abs = false) => {
-    const id = `hl-${slots.length}`;
+    const id = `${prefix}-${slots.length}`;
     slots.push({ id, value, digits, abs });
     return `\\htmlClass{hl-${width}}{\\htmlId{${id}}{0.00}}`;
   };
   /** "+ |v|" or "− |v|", patched live: a sum that reads like the lecture's. */
   const signed = (value: SlotValue, digits = 2) => {
-    const id = `hl-${slots.length}`;
+    const id = `${prefix}-${slots.length}`;
     slots.push({ id, value, digits: -1, abs: false });
     return `\\mathbin{\\htmlId{${id}}{+}}${slot(value, digits, 'i', true)}`;
   };
@@ -96,7 +96,7 @@ function rowCombination(m: Mat4, row: number, term: (j: number, coef: number) =>
 
 /** The matrix form with live numbers, and the basis form (lecture steps 7 and 8). */
 export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
-  const { slots, slot, signed } = slotter();
+  const { slots, slot, signed } = slotter('mf');
   const G = `\\begin{bmatrix}${POINT_TEX.map((p, i) => colored(i, p)).join(' \\\\ ')}\\end{bmatrix}`;
   const row = `\\begin{bmatrix}${[0, 1, 2].map((i) => slot({ kind: 'row', i }, 3, 't')).join(' & ')} & 1\\end{bmatrix}`;
   const Gnum = `\\begin{bmatrix}${KEYS.map(
@@ -123,7 +123,7 @@ export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
 
 /** The coefficients A–D = M·G and the lecture's "solve" formulas with numbers (steps 4–6). */
 export function coefficientsTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
-  const { slots, slot } = slotter();
+  const { slots, slot } = slotter('cf');
   const coef = `\\begin{bmatrix}${COEF_NAMES.map(
     (_, i) => `${slot({ kind: 'coef', i, axis: 0 })} & ${slot({ kind: 'coef', i, axis: 1 })}`,
   ).join(' \\\\ ')}\\end{bmatrix}`;
@@ -147,7 +147,7 @@ export function coefficientsTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
 
 /** Linear interpolation with live numbers (steps 1): p(t) = p0 + t(p1 − p0) = (1 − t)p0 + t p1. */
 export function lerpTex(): LectureTex {
-  const { slots, slot } = slotter();
+  const { slots, slot } = slotter('lp');
   const pt = (i: number, key: 'p0' | 'p1') =>
     colored(
       i,

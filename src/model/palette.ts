@@ -1,15 +1,17 @@
 /**
  * One colour per geometry entry, used identically on the canvas, in the plots and in the matrix
- * rows. Okabe–Ito (colour-blind safe); the yellow and sky blue are left out for contrast on white.
+ * rows. Okabe–Ito hues (colour-blind safe), deepened where needed so that each also reads as
+ * text: every entry colour has ≥ 4.5:1 contrast on white and on the canvas background (WCAG AA).
+ * Okabe–Ito's yellow and sky blue are left out (too light on white).
  */
 import type { GeometryKey } from '../math/hermite';
 
 /** sRGB colours as CSS hex strings. */
 export const ENTRY_COLOR: Readonly<Record<GeometryKey, string>> = {
   p0: '#0072B2', // blue
-  p1: '#D55E00', // vermillion
-  dp0: '#009E73', // bluish green
-  dp1: '#CC79A7', // reddish purple
+  p1: '#BF5300', // vermillion (Okabe–Ito #D55E00, deepened: 4.6:1)
+  dp0: '#008060', // bluish green (#009E73, deepened: 4.8:1)
+  dp1: '#A8508A', // reddish purple (#CC79A7, deepened: 4.9:1)
 };
 
 /** Colours of non-entry things on the canvas. */

@@ -42,7 +42,11 @@ export function attachCanvasInput(
     e.preventDefault();
     const at = worldToCss(v, handlePosition(store.state.scene, handle));
     drag = { id: e.pointerId, handle, dx: at[0] - q[0], dy: at[1] - q[1] };
-    canvas.setPointerCapture(e.pointerId);
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // a synthetic or already-released pointer cannot be captured; the drag still works
+    }
     hooks.onDragStart?.(handle);
     store.dispatch({ type: 'activate', handle });
     setCursor('grabbing');

@@ -70,7 +70,11 @@ export function attachScrub(canvas: HTMLCanvasElement, store: Store, rect: () =>
   const down = (e: PointerEvent) => {
     if (id !== null) return;
     id = e.pointerId;
-    canvas.setPointerCapture(e.pointerId);
+    try {
+      canvas.setPointerCapture(e.pointerId);
+    } catch {
+      // synthetic pointers cannot be captured
+    }
     setFrom(e);
   };
   const move = (e: PointerEvent) => {

@@ -1,0 +1,246 @@
+/**
+ * End to end in Chromium with real input: drags (mouse and touch), keyboard nudges, the t slider,
+ * exact entry, the panels' numbers, pixels, an axe audit, and a full-app screenshot.
+ */
+import axe from 'axe-core';
+import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { commands, page, userEvent } from 'vitest/browser';
+import type { App } from '../../src/app';
+import { coefficients, curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
+import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
+import { formatNumber, formatPoint } from '../../src/model/format';
+import { handlePosition } from '../../src/model/handles';
+import { CANVAS_COLOR, rgb } from '../../src/model/palette';
+import { mountApp } from './appHarness';
+import { frames } from './glHelpers';
+
+let app: App;
+beforeEach(async () => {
+  await page.viewport(1280, 800);
+  app = mountApp();
+  await frames(2);
+});
+afterEach(() => app.dispose());
+
+const canvas = () => document.getElementById('canvas') as HTMLCanvasElement;
+const text = (id: string) => document.getElementById(id)?.textContent ?? '';
+
+/** A handle's centre in test-iframe client coordinates. */
+function handleClient(id: 'p0' | 'p1' | 'dp0' | 'dp1'): [number, number] {
+  const r = canvas().getBoundingClientRect();
+  const c = worldToCss(app.view, handlePosition(app.store.state.scene, id));
+  return [r.left + c[0], r.top + c[1]];
+}
+
+function pixelAt(world: readonly [number, number]): [number, number, number] {
+  const gl = app.gl;
+  if (!gl) throw new Error('no WebGL2');
+  app.drawNow();
+  const [x, y] = worldToDeviceBottomUp(app.view, world);
+  const px = new Uint8Array(4);
+  gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return [px[0]!, px[1]!, px[2]!];
+}
+
+const isCurveColoured = (c: [number, number, number]) => {
+  const ink = rgb(CANVAS_COLOR.curve).map((v) => Math.round(v * 255));
+  return Math.abs(c[0] - ink[0]!) + Math.abs(c[1] - ink[1]!) + Math.abs(c[2] - ink[2]!) < 24;
+};
+
+/** Text of a KaTeX slot, by panel prefix and index (see lectureTex.ts). */
+const slotText = (id: string) => document.getElementById(id)?.textContent ?? '';
+
+describe('dragging', () => {
+  it('a mouse drag of p0 moves it; readouts, matrix numbers and pixels agree with the maths', async () => {
+    app.store.dispatch({ type: 'setT', t: 0.1 });
+    await frames(1);
+    const before = app.store.state.scene.geometry.p0;
+    const [x, y] = handleClient('p0');
+    const target: [number, number] = [x + 120, y - 60];
+    await commands.mouseDrag([
+      [x, y],
+      [target[0], target[1]],
+    ]);
+    await frames(2);
+    const g = app.store.state.scene.geometry;
+    const r = canvas().getBoundingClientRect();
+    const expected = cssToWorld(app.view, cssPt(target[0] - r.left, target[1] - r.top));
+    expect(g.p0).not.toEqual(before);
+    expect(g.p0[0]).toBeCloseTo(expected[0], 2);
+    expect(g.p0[1]).toBeCloseTo(expected[1], 2);
+    // The tangent came along unchanged (it is a vector).
+    expect(g.dp0).toEqual([1.5, 3]);
+    // readouts
+    expect(text('pt')).toBe(formatPoint(curvePoint(g, 0.1)));
+    // matrix panel: the G rows (mf slots 3, 4 are p0.x, p0.y after the three t-row slots)
+    expect(slotText('mf-3')).toBe(formatNumber(g.p0[0]));
+    expect(slotText('mf-4')).toBe(formatNumber(g.p0[1]));
+    // coefficient panel: A_x, B_x, D_y
+    const c = coefficients(g, HERMITE_MATRIX);
+    expect(slotText('cf-0')).toBe(formatNumber(c.x[0]));
+    expect(slotText('cf-2')).toBe(formatNumber(c.x[1]));
+    expect(slotText('cf-7')).toBe(formatNumber(c.y[3]));
+    // the exact-entry field followed
+    const field = document.querySelector<HTMLInputElement>('input[data-key="p0.x"]');
+    expect(Number(field?.value.replace('\u2212', '-'))).toBeCloseTo(g.p0[0], 2);
+    // pixels: the GPU curve passes through the CPU p(0.5) of the new geometry
+    expect(isCurveColoured(pixelAt(curvePoint(g, 0.5)))).toBe(true);
+  });
+
+  it('a drag that leaves the canvas keeps the handle (pointer capture)', async () => {
+    const [x, y] = handleClient('p1');
+    const r = canvas().getBoundingClientRect();
+    await commands.mouseDrag([
+      [x, y],
+      [r.right + 80, y], // off the canvas, over the panels
+      [x - 50, y + 30], // and back
+    ]);
+    await frames(1);
+    const expected = cssToWorld(app.view, cssPt(x - 50 - r.left, y + 30 - r.top));
+    expect(app.store.state.scene.geometry.p1[0]).toBeCloseTo(expected[0], 2);
+    expect(app.store.state.scene.geometry.p1[1]).toBeCloseTo(expected[1], 2);
+    expect(app.store.state.active).toBeNull();
+  });
+
+  it('dragging a tangent handle sets p′ = (tip − p0)/(1/3)', async () => {
+    const [x, y] = handleClient('dp0');
+    await commands.mouseDrag([
+      [x, y],
+      [x + 40, y + 40],
+    ]);
+    await frames(1);
+    const g = app.store.state.scene.geometry;
+    const r = canvas().getBoundingClientRect();
+    const tip = cssToWorld(app.view, cssPt(x + 40 - r.left, y + 40 - r.top));
+    expect(g.dp0[0]).toBeCloseTo((tip[0] - g.p0[0]) * 3, 1);
+    expect(g.dp0[1]).toBeCloseTo((tip[1] - g.p0[1]) * 3, 1);
+  });
+
+  it('a touch drag moves p1', async () => {
+    const before = app.store.state.scene.geometry.p1;
+    const [x, y] = handleClient('p1');
+    await commands.touchDrag([
+      [x, y],
+      [x - 90, y + 70],
+    ]);
+    await frames(2);
+    const after = app.store.state.scene.geometry.p1;
+    const r = canvas().getBoundingClientRect();
+    const expected = cssToWorld(app.view, cssPt(x - 90 - r.left, y + 70 - r.top));
+    expect(after).not.toEqual(before);
+    expect(after[0]).toBeCloseTo(expected[0], 1);
+    expect(after[1]).toBeCloseTo(expected[1], 1);
+  });
+
+  it('the nearest handle wins and empty canvas does nothing', async () => {
+    const before = app.store.state.scene;
+    const r = canvas().getBoundingClientRect();
+    await commands.mouseDrag([
+      [r.left + 10, r.top + 10],
+      [r.left + 200, r.top + 200],
+    ]);
+    await frames(1);
+    expect(app.store.state.scene).toBe(before);
+  });
+});
+
+describe('keyboard and exact entry', () => {
+  it('ArrowRight on p′1 changes A and B by the predicted amounts (+0.1 and −0.1)', async () => {
+    const before = coefficients(app.store.state.scene.geometry);
+    const handle = document.querySelector<HTMLElement>('[data-handle="dp1"]');
+    handle?.focus();
+    expect(document.activeElement).toBe(handle);
+    await userEvent.keyboard('{ArrowRight}');
+    await frames(1);
+    const after = coefficients(app.store.state.scene.geometry);
+    // A = … + x′1 and B = … − x′1, so Δx′1 = 0.1 gives ΔA = +0.1, ΔB = −0.1.
+    expect(after.x[0] - before.x[0]).toBeCloseTo(0.1, 9);
+    expect(after.x[1] - before.x[1]).toBeCloseTo(-0.1, 9);
+    expect(slotText('cf-0')).toBe(formatNumber(before.x[0] + 0.1));
+    expect(slotText('cf-2')).toBe(formatNumber(before.x[1] - 0.1));
+    await userEvent.keyboard('{Shift>}{ArrowUp}{/Shift}');
+    await frames(1);
+    expect(app.store.state.scene.geometry.dp1[1]).toBeCloseTo(3 + 1, 9);
+    expect(handle?.getAttribute('aria-valuetext')).toBe(`x ${formatNumber(1.6)}, y ${formatNumber(4)}`);
+  });
+
+  it('Tab cycles through the handles', async () => {
+    document.querySelector<HTMLElement>('[data-handle="p0"]')?.focus();
+    await userEvent.tab();
+    expect(document.activeElement?.getAttribute('data-handle')).toBe('p1');
+    await userEvent.tab();
+    expect(document.activeElement?.getAttribute('data-handle')).toBe('dp0');
+  });
+
+  it('typing an exact value applies on Enter; nonsense changes nothing and says why', async () => {
+    const field = document.querySelector<HTMLInputElement>('input[data-key="p1.y"]');
+    if (!field) throw new Error('no p1.y field');
+    await userEvent.clear(field);
+    await userEvent.type(field, '0.125{Enter}');
+    expect(app.store.state.scene.geometry.p1[1]).toBe(0.125);
+    expect(field.value).toBe('0.125');
+    const before = app.store.state.scene;
+    await userEvent.clear(field);
+    await userEvent.type(field, 'NaN{Enter}');
+    expect(app.store.state.scene).toBe(before);
+    expect(field.getAttribute('aria-invalid')).toBe('true');
+    expect(text('coords-error')).toMatch(/not a number/);
+    await userEvent.keyboard('{Escape}');
+    expect(field.value).toBe('0.125');
+  });
+
+  it('moving the t slider: the p(t) readout equals the CPU value', async () => {
+    const slider = document.getElementById('t') as HTMLInputElement;
+    slider.focus();
+    await userEvent.keyboard('{End}');
+    await frames(1);
+    expect(app.store.state.scene.t).toBe(1);
+    await userEvent.keyboard('{ArrowLeft}{ArrowLeft}{ArrowLeft}');
+    await frames(1);
+    const t = app.store.state.scene.t;
+    expect(t).toBeCloseTo(0.997, 9);
+    expect(text('pt')).toBe(formatPoint(curvePoint(app.store.state.scene.geometry, t)));
+    expect(text('t-value')).toBe('0.997');
+  });
+
+  it('linear mode shows only p0 and p1 and the lerp formula', async () => {
+    const linear = document.querySelector<HTMLInputElement>('input[name="mode"][value="linear"]');
+    await userEvent.click(linear as HTMLInputElement);
+    await frames(1);
+    expect(app.store.state.scene.mode).toBe('linear');
+    expect(document.querySelector<HTMLElement>('[data-handle="dp0"]')?.hidden).toBe(true);
+    expect(document.getElementById('coef-panel')?.hidden).toBe(true);
+    const g = app.store.state.scene.geometry;
+    // p(0.5) is the midpoint of p0 and p1, and that pixel is on the drawn segment
+    const mid: [number, number] = [(g.p0[0] + g.p1[0]) / 2, (g.p0[1] + g.p1[1]) / 2];
+    app.store.dispatch({ type: 'setT', t: 0.2 });
+    await frames(1);
+    expect(isCurveColoured(pixelAt(mid))).toBe(true);
+    expect(text('pt')).toBe(formatPoint([0.8 * g.p0[0] + 0.2 * g.p1[0], 0.8 * g.p0[1] + 0.2 * g.p1[1]]));
+  });
+});
+
+describe('accessibility and look', () => {
+  it('axe reports no serious or critical violations', async () => {
+    const result = await axe.run(document, { resultTypes: ['violations'] });
+    const bad = result.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    const summary = bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+    expect(summary).toEqual([]);
+  });
+
+  it('full app at 1920×1080 (screenshot kept in tests/artifacts)', async () => {
+    await page.viewport(1920, 1080);
+    await frames(3);
+    app.store.dispatch({ type: 'showWeights', on: true });
+    app.store.dispatch({ type: 'setT', t: 0.35 });
+    await frames(2);
+    // Nothing on the page overflows the window: no scrolling at 1920×1080.
+    expect(document.documentElement.scrollHeight).toBeLessThanOrEqual(1080);
+    expect(document.documentElement.scrollWidth).toBeLessThanOrEqual(1920);
+    await page.screenshot({ path: '../artifacts/app-1920x1080.png' });
+    await page.viewport(1366, 768);
+    await frames(3);
+    expect(document.documentElement.scrollHeight).toBeLessThanOrEqual(768);
+    await page.screenshot({ path: '../artifacts/app-1366x768.png' });
+  });
+});
