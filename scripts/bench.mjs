@@ -108,7 +108,7 @@ function measureCanvas2D({ frames, warmup, widthCss }) {
   const ctx = canvas.getContext('2d');
   const v = app.view;
   const frameMs = [];
-  const g = app.store.state.geometry;
+  const g = app.store.state.scene.geometry;
   for (let i = 0; i < frames + warmup; i++) {
     const a = (i / 60) * Math.PI * 2;
     const p0 = [-1.5 + 0.3 * Math.cos(a), -0.2 + 0.3 * Math.sin(a)];
@@ -185,6 +185,42 @@ try {
   const dflt = await page.evaluate(measureDrag, { frames: FRAMES, warmup: WARMUP, segments: 256 });
   const c2d = await page.evaluate(measureCanvas2D, { frames: FRAMES, warmup: WARMUP, widthCss: 5 });
 
+  // A real drag of p0 through the pointer path (Playwright mouse → pointer events → intents →
+  // one rAF per frame → panels + canvas), all panels visible, GPU-synced per frame.
+  await page.evaluate(() => window.hermiteLab.setCurveSegments(256));
+  const start = await page.evaluate(() => {
+    const app = window.hermiteLab;
+    const r = app.gl.canvas.getBoundingClientRect();
+    const g = app.store.state.scene.geometry;
+    const v = app.view;
+    return [
+      r.left + v.cssWidth / 2 + (g.p0[0] - v.centerX) * v.cssPerUnit,
+      r.top + v.cssHeight / 2 - (g.p0[1] - v.centerY) * v.cssPerUnit,
+    ];
+  });
+  await page.mouse.move(start[0], start[1]);
+  await page.mouse.down();
+  await page.evaluate(() => window.hermiteLab.startRecording(true));
+  const c0 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
+  for (let i = 1; i <= FRAMES; i++) {
+    const a = (i / 60) * Math.PI * 2;
+    await page.mouse.move(start[0] + 60 * Math.sin(a), start[1] - 40 + 40 * Math.cos(a));
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+  }
+  const c1 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
+  const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+  await page.mouse.up();
+  const dragFrames = c1.frames - c0.frames;
+  const pointer = {
+    frames: dragFrames,
+    frameMs: stats(rec.frameMs),
+    panelsMs: stats(rec.panelsMs),
+    drawMs: stats(rec.drawMs),
+    bufferBytesPerFrame: (c1.bufferBytes + c1.textureBytes - c0.bufferBytes - c0.textureBytes) / dragFrames,
+    uniformBytesPerFrame: (c1.uniformBytes - c0.uniformBytes) / dragFrames,
+    drawCallsPerFrame: (c1.drawCalls - c0.drawCalls) / dragFrames,
+  };
+
   const frame = stats(dflt.frameMs);
   const js64 = stats(n64.jsMs);
   const js4096 = stats(n4096.jsMs);
@@ -208,6 +244,7 @@ try {
     warmFirstCurveFrameMs: warmFirstFrameMs,
     warmGetContextMs,
     canvas2dFrameMs: base,
+    pointerDrag: pointer,
     glOverCanvas2dMedian: frame.median / base.median,
   };
   const f = (x) => x.toFixed(3);
@@ -228,6 +265,23 @@ try {
     ['navigation → first curve frame ms (warm, 2nd page)', f(warmFirstFrameMs), '≤ 250'],
     ['  of which getContext', f(warmGetContextMs), ''],
     ['Canvas 2D baseline ms, median / p95', `${f(base.median)} / ${f(base.p95)}`, ''],
+    ['POINTER DRAG of p0, all panels (frames)', String(pointer.frames), '≥ 300'],
+    [
+      '  frame ms (panels + draw + GPU sync), median / p95',
+      `${f(pointer.frameMs.median)} / ${f(pointer.frameMs.p95)}`,
+      'p95 ≤ 8',
+    ],
+    [
+      '  panel update ms, median / p95 / mean',
+      `${f(pointer.panelsMs.median)} / ${f(pointer.panelsMs.p95)} / ${f(pointer.panelsMs.mean)}`,
+      '≤ 0.5',
+    ],
+    ['  canvas draw + GPU sync ms, median / p95', `${f(pointer.drawMs.median)} / ${f(pointer.drawMs.p95)}`, ''],
+    [
+      '  buffer bytes / uniform bytes / draws per frame',
+      `${pointer.bufferBytesPerFrame} / ${pointer.uniformBytesPerFrame.toFixed(0)} / ${pointer.drawCallsPerFrame.toFixed(2)}`,
+      '≤ 64 B',
+    ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
   ];
   const widths = [0, 1, 2].map((i) => Math.max(...rows.map((r) => r[i].length)));

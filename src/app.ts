@@ -42,7 +42,20 @@ export interface App {
   setCurveSegments(n: number): void;
   /** performance.now() when the first frame with a curve was drawn, or NaN. */
   readonly firstCurveFrameAt: number;
+  /**
+   * Record per-frame timings (ms) until `stopRecording`; with `syncGpu` each frame waits for the
+   * GPU (a 1-pixel readPixels) so draw time includes rasterisation. For the bench only.
+   */
+  startRecording(syncGpu: boolean): void;
+  stopRecording(): FrameRecord;
   dispose(): void;
+}
+
+/** Per-frame timings recorded for the bench. */
+export interface FrameRecord {
+  readonly frameMs: number[];
+  readonly panelsMs: number[];
+  readonly drawMs: number[];
 }
 
 /** Find the app's elements in a document built from index.html. */
@@ -66,6 +79,8 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
   let firstCurveFrameAt = Number.NaN;
   let segments = DEFAULT_CURVE_SEGMENTS;
   let lastFrameAt = Number.NaN;
+  let record: (FrameRecord & { syncGpu: boolean }) | null = null;
+  const syncPixel = new Uint8Array(4);
 
   const showError = (message: string) => {
     el.glError.textContent = message;
@@ -98,7 +113,7 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     }
   };
 
-  const panels = createPanels(el.doc, store);
+  const panels = createPanels(el.doc, store, { invalidate: () => loop.invalidate() });
 
   const frame = (now: number = performance.now()) => {
     const s = store.state;
@@ -111,10 +126,19 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     } else {
       lastFrameAt = Number.NaN;
     }
+    const t0 = performance.now();
     syncSize();
     panels.update(store.state, view);
+    const t1 = performance.now();
     if (!gl || !renderer || gl.isContextLost()) return;
     renderer.draw(store.state, view, style);
+    if (record) {
+      if (record.syncGpu) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
+      const t2 = performance.now();
+      record.frameMs.push(t2 - t0);
+      record.panelsMs.push(t1 - t0);
+      record.drawMs.push(t2 - t1);
+    }
     if (Number.isNaN(firstCurveFrameAt)) {
       firstCurveFrameAt = performance.now();
       performance.mark('hermite:first-curve-frame');
@@ -159,6 +183,14 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     },
     get firstCurveFrameAt() {
       return firstCurveFrameAt;
+    },
+    startRecording(syncGpu) {
+      record = { frameMs: [], panelsMs: [], drawMs: [], syncGpu };
+    },
+    stopRecording() {
+      const r = record ?? { frameMs: [], panelsMs: [], drawMs: [] };
+      record = null;
+      return { frameMs: r.frameMs, panelsMs: r.panelsMs, drawMs: r.drawMs };
     },
     dispose() {
       loop.stop();

@@ -24,11 +24,12 @@ export interface BasisPlot {
 }
 
 /** Create the basis plot on `canvas`; dragging on it scrubs t. */
-export function createBasisPlot(canvas: HTMLCanvasElement, store: Store): BasisPlot {
-  const surface = createSurface(canvas);
+export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): BasisPlot {
+  const surface = createSurface(canvas, invalidate);
   const layer = document.createElement('canvas');
   let layerMode: Mode | null = null;
   let legendCols = 4;
+  let font = '12px sans-serif'; // read from CSS on resize only (getComputedStyle forces style)
   let legendLine = 16;
   let rect: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
   const values = vec4();
@@ -42,7 +43,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store): BasisP
     const c = layer.getContext('2d');
     if (!c) return;
     c.setTransform(dpr, 0, 0, dpr, 0, 0);
-    const font = plotFont(canvas, 0.85);
+    font = plotFont(canvas, 0.85);
     c.font = font;
     // Legend: one row of four, or two rows of two when the plot is narrow.
     legendCols = w / 4 < 96 ? 2 : 4;
@@ -95,10 +96,14 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store): BasisP
     layerMode = mode;
   };
 
+  let lastT = Number.NaN;
   return {
     update(state) {
       const resized = surface.sync();
       const mode = state.scene.mode;
+      // The plot depends on t and the mode only: dragging a handle never redraws it.
+      if (!resized && mode === layerMode && state.scene.t === lastT) return;
+      lastT = state.scene.t;
       if (resized || layerMode !== mode) drawStatic(mode);
       const { ctx, dpr } = surface;
       ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -114,7 +119,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store): BasisP
       ctx.stroke();
       basisAt(t, basisFor(mode), values);
       const n = entriesFor(mode).length;
-      ctx.font = plotFont(canvas, 0.85);
+      ctx.font = font;
       ctx.textBaseline = 'top';
       ctx.textAlign = 'left';
       const cols = Math.min(n, legendCols);

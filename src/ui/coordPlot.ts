@@ -11,7 +11,8 @@ import { basisFor } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { attachScrub, createSurface, type PlotRect, plotFont, tToX } from './plotCanvas';
 
-const SAMPLES = 96;
+// 40 chords: on a ~300 px plot the chord error of a cubic is < 0.1 px.
+const SAMPLES = 40;
 const SLOPE_LEN_PX = 30;
 
 /** The coordinate-functions plot. */
@@ -20,22 +21,22 @@ export interface CoordPlot {
 }
 
 const p = vec2();
-const samples = new Float64Array(SAMPLES + 1);
+const xs = new Float64Array(SAMPLES + 1);
+const ys = new Float64Array(SAMPLES + 1);
 
 /** Create the plot on `canvas`; dragging on it scrubs t. */
-export function createCoordPlot(canvas: HTMLCanvasElement, store: Store): CoordPlot {
-  const surface = createSurface(canvas);
+export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): CoordPlot {
+  const surface = createSurface(canvas, invalidate);
   let outer: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
   attachScrub(canvas, store, () => outer);
 
   const drawOne = (r: PlotRect, g: Geometry, m: Mat4, axis: 0 | 1, t: number, linear: boolean) => {
     const c = surface.ctx;
+    const samples = axis === 0 ? xs : ys;
     let lo = Number.POSITIVE_INFINITY;
     let hi = Number.NEGATIVE_INFINITY;
     for (let k = 0; k <= SAMPLES; k++) {
-      curvePoint(g, k / SAMPLES, m, p);
-      const v = p[axis];
-      samples[k] = v;
+      const v = samples[k] ?? 0;
       if (v < lo) lo = v;
       if (v > hi) hi = v;
     }
@@ -133,6 +134,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store): CoordP
   };
 
   let lastScene: AppState['scene'] | null = null;
+  let font = '12px sans-serif'; // read from CSS on resize only (getComputedStyle forces style)
   return {
     update(state) {
       const resized = surface.sync();
@@ -142,7 +144,8 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store): CoordP
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.fillStyle = '#fff';
       ctx.fillRect(0, 0, w, hgt);
-      ctx.font = plotFont(canvas, 0.8);
+      if (resized) font = plotFont(canvas, 0.8);
+      ctx.font = font;
       const left = 44;
       const gap = 8;
       const ph = (hgt - gap - 6) / 2;
@@ -151,6 +154,11 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store): CoordP
       const bottom: PlotRect = { left, top: 2 + ph + gap, width: outer.width, height: ph };
       const m = basisFor(state.scene.mode);
       const linear = state.scene.mode === 'linear';
+      for (let k = 0; k <= SAMPLES; k++) {
+        curvePoint(state.scene.geometry, k / SAMPLES, m, p);
+        xs[k] = p[0];
+        ys[k] = p[1];
+      }
       drawOne(top, state.scene.geometry, m, 0, state.scene.t, linear);
       drawOne(bottom, state.scene.geometry, m, 1, state.scene.t, linear);
     },

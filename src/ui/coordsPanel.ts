@@ -115,10 +115,13 @@ export function createCoordsPanel(
     update(state) {
       const g = state.scene.geometry;
       if (g === lastGeometry && state.scene.mode === lastMode) return;
+      const previous = lastGeometry;
+      const modeChanged = state.scene.mode !== lastMode;
       lastGeometry = g;
       lastMode = state.scene.mode;
       const visible = entriesFor(state.scene.mode);
       for (const key of KEYS) {
+        if (previous && previous[key] === g[key] && !modeChanged) continue; // only the entry that moved
         const shown = visible.includes(key);
         const th = rows.get(key);
         if (th) th.hidden = !shown;

@@ -77,6 +77,7 @@ export function createHandleControls(
     update(state, view) {
       const { scene } = state;
       if (scene.geometry === lastGeometry && view === lastView && scene.mode === lastMode) return;
+      const previous = view === lastView && scene.mode === lastMode ? lastGeometry : null;
       lastGeometry = scene.geometry;
       lastView = view;
       lastMode = scene.mode;
@@ -84,6 +85,9 @@ export function createHandleControls(
       for (const id of ORDER) {
         const el = els.get(id);
         if (!el) continue;
+        // A tangent handle moves with its point; anything else unchanged keeps its place.
+        const base = id === 'dp0' ? 'p0' : id === 'dp1' ? 'p1' : id;
+        if (previous && previous[id] === scene.geometry[id] && previous[base] === scene.geometry[base]) continue;
         const shown = visible.includes(id);
         el.hidden = !shown;
         if (!shown) continue;

@@ -15,13 +15,20 @@ export interface Panels {
   update(state: AppState, view: View): void;
   /** Milliseconds the last update took (the bench reports it). */
   readonly lastUpdateMs: number;
+  /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX. */
+  readonly breakdown: Float64Array;
 }
 
 /** Build every panel on index.html's markup. */
-export function createPanels(doc: Document, store: Store, hooks: { onCommit?(): void } = {}): Panels {
+export function createPanels(
+  doc: Document,
+  store: Store,
+  hooks: { onCommit?(): void; invalidate?(): void } = {},
+): Panels {
+  const invalidate = () => hooks.invalidate?.();
   const toolbar = createToolbar(doc, store);
-  const basisPlot = createBasisPlot(byId(doc, 'basis-plot', HTMLCanvasElement), store);
-  const coordPlot = createCoordPlot(byId(doc, 'coord-plot', HTMLCanvasElement), store);
+  const basisPlot = createBasisPlot(byId(doc, 'basis-plot', HTMLCanvasElement), store, invalidate);
+  const coordPlot = createCoordPlot(byId(doc, 'coord-plot', HTMLCanvasElement), store, invalidate);
   const coords = createCoordsPanel(
     byId(doc, 'coords', HTMLTableElement).tBodies[0] ?? doc.createElement('tbody'),
     byId(doc, 'coords-error', HTMLElement),
@@ -40,26 +47,40 @@ export function createPanels(doc: Document, store: Store, hooks: { onCommit?(): 
   const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
   let lastMs = 0;
+  const breakdown = new Float64Array(6);
 
   return {
     update(state, view) {
       const t0 = performance.now();
       const hermite = state.scene.mode === 'hermite';
       toolbar.update(state);
+      const t1 = performance.now();
       basisPlot.update(state);
+      const t2 = performance.now();
       coordPlot.update(state);
+      const t3 = performance.now();
       coords.update(state);
+      const t4 = performance.now();
       handles.update(state, view);
+      const t5 = performance.now();
       hermiteMatrix.element.hidden = !hermite;
       lerp.element.hidden = hermite;
       coefPanel.hidden = !hermite;
       patchText(matrixTitle, hermite ? 'Matrix form and basis functions' : 'Linear interpolation');
       (hermite ? hermiteMatrix : lerp).update(state);
       if (hermite) coef.update(state);
-      lastMs = performance.now() - t0;
+      const t6 = performance.now();
+      breakdown[0] = t1 - t0;
+      breakdown[1] = t2 - t1;
+      breakdown[2] = t3 - t2;
+      breakdown[3] = t4 - t3;
+      breakdown[4] = t5 - t4;
+      breakdown[5] = t6 - t5;
+      lastMs = t6 - t0;
     },
     get lastUpdateMs() {
       return lastMs;
     },
+    breakdown,
   };
 }

@@ -24,10 +24,23 @@ export interface PlotSurface {
   sync(): boolean;
 }
 
-/** Wrap a canvas as a plot surface. */
-export function createSurface(canvas: HTMLCanvasElement): PlotSurface {
+/**
+ * Wrap a canvas as a plot surface. Its CSS size comes from a ResizeObserver, so a frame never
+ * forces a synchronous layout by reading clientWidth after the panels have changed text.
+ */
+export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = () => {}): PlotSurface {
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('Hermite Lab: no 2D canvas context for the plots');
+  let observedW = canvas.clientWidth;
+  let observedH = canvas.clientHeight;
+  const ro = new ResizeObserver((entries) => {
+    for (const e of entries) {
+      observedW = e.contentRect.width;
+      observedH = e.contentRect.height;
+    }
+    onResize();
+  });
+  ro.observe(canvas);
   const s: PlotSurface = {
     canvas,
     ctx,
@@ -36,14 +49,12 @@ export function createSurface(canvas: HTMLCanvasElement): PlotSurface {
     dpr: 1,
     sync() {
       const dpr = window.devicePixelRatio || 1;
-      const w = canvas.clientWidth;
-      const hgt = canvas.clientHeight;
-      if (w === s.cssWidth && hgt === s.cssHeight && dpr === s.dpr) return false;
-      s.cssWidth = w;
-      s.cssHeight = hgt;
+      if (observedW === s.cssWidth && observedH === s.cssHeight && dpr === s.dpr) return false;
+      s.cssWidth = observedW;
+      s.cssHeight = observedH;
       s.dpr = dpr;
-      canvas.width = Math.max(1, Math.round(w * dpr));
-      canvas.height = Math.max(1, Math.round(hgt * dpr));
+      canvas.width = Math.max(1, Math.round(observedW * dpr));
+      canvas.height = Math.max(1, Math.round(observedH * dpr));
       return true;
     },
   };

@@ -58,7 +58,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
     if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
     // The placeholder "0.00" was typeset as separate glyph spans; one text node replaces them.
     el.textContent = '';
-    return { el, slot: s };
+    return { el, slot: s, last: Number.NaN };
   });
   return {
     element: host,
@@ -72,8 +72,11 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
       basisAt(t, m, basis);
       combine(state.scene.geometry, basis, p);
       coefficientsInto(state.scene.geometry, m, cx, cy);
-      for (const { el, slot } of slots) {
+      for (const entry of slots) {
+        const { el, slot } = entry;
         const v = slotValue(slot.value, state);
+        if (v === entry.last) continue; // unchanged numbers cost nothing
+        entry.last = v;
         // A sign slot shows + or − for the |value| slot after it (−0.000 counts as +).
         if (slot.digits < 0) patchText(el, formatNumber(v, 3).startsWith(MINUS) ? MINUS : '+');
         else patchText(el, formatNumber(slot.abs ? Math.abs(v) : v, slot.digits));

@@ -35,9 +35,15 @@ export function createToolbar(root: Document, store: Store): Toolbar {
     });
   }
 
+  let lastScene: AppState['scene'] | null = null;
   return {
     update(state) {
+      patchText(play, state.playing ? 'Pause' : 'Play');
+      patchAttr(play, 'aria-pressed', String(state.playing));
+      if (weights.checked !== state.showWeights) weights.checked = state.showWeights;
       const { scene } = state;
+      if (scene === lastScene) return;
+      lastScene = scene;
       const t = scene.t;
       if (slider.valueAsNumber !== t) slider.value = String(t);
       patchText(tValue, t.toFixed(3));
@@ -47,9 +53,6 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       patchText(pt, formatPoint(p));
       patchText(dpt, formatPoint(dp));
       dptGroup.hidden = false;
-      patchText(play, state.playing ? 'Pause' : 'Play');
-      patchAttr(play, 'aria-pressed', String(state.playing));
-      if (weights.checked !== state.showWeights) weights.checked = state.showWeights;
       for (const r of modes) if (r.checked !== (r.value === scene.mode)) r.checked = r.value === scene.mode;
       patchAttr(slider, 'aria-valuetext', `t = ${formatNumber(t, 3)}`);
     },

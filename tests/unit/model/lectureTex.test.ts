@@ -1,0 +1,34 @@
+import { describe, expect, it } from 'vitest';
+import { HERMITE_MATRIX } from '../../../src/math/hermite';
+import { coefficientsTex, lerpTex, matrixFormTex, matrixTex, polynomialTex } from '../../../src/model/lectureTex';
+
+describe('lecture TeX (generated from the matrix)', () => {
+  it('writes the basis polynomials as the lecture does', () => {
+    const cols = [0, 1, 2, 3].map((j) => [0, 1, 2, 3].map((i) => HERMITE_MATRIX[i * 4 + j] ?? 0));
+    expect(cols.map(polynomialTex)).toEqual(['2t^3 - 3t^2 + 1', '-2t^3 + 3t^2', 't^3 - 2t^2 + t', 't^3 - t^2']);
+  });
+
+  it('shows the matrix exactly as the slide', () => {
+    expect(matrixTex(HERMITE_MATRIX)).toBe(
+      '\\begin{bmatrix}2 & -2 & 1 & 1 \\\\ -3 & 3 & -2 & -1 \\\\ 0 & 0 & 1 & 0 \\\\ 1 & 0 & 0 & 0\\end{bmatrix}',
+    );
+  });
+
+  it('has the solve formulas A = 2x0 − 2x1 + x′0 + x′1 and B = −3x0 + 3x1 − 2x′0 − x′1', () => {
+    const strip = (s: string) => s.replace(/\\textcolor\{#[0-9A-F]+\}\{([^}]*)\}/g, '$1');
+    const tex = strip(coefficientsTex().tex);
+    expect(tex).toContain("A_x &= 2x_0 - 2x_1 + x'_0 + x'_1");
+    expect(tex).toContain("B_x &= -3x_0 + 3x_1 - 2x'_0 - x'_1");
+    expect(tex).toContain("C_x &= x'_0");
+    expect(tex).toContain('D_x &= x_0');
+  });
+
+  it('every slot id is unique across the panels and appears in its TeX once', () => {
+    const all = [matrixFormTex(), coefficientsTex(), lerpTex()];
+    const ids = all.flatMap((p) => p.slots.map((s) => s.id));
+    expect(new Set(ids).size).toBe(ids.length);
+    for (const p of all) {
+      for (const s of p.slots) expect(p.tex.split(`{${s.id}}`).length - 1, s.id).toBe(1);
+    }
+  });
+});
