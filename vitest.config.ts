@@ -1,7 +1,7 @@
 import { playwright } from '@vitest/browser-playwright';
 import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, findChromium } from './scripts/chromium.mjs';
-import { inputCommands } from './tests/browser/commands';
+import { inputCommands } from './tests/browser/commands.ts';
 
 // Two projects: pure maths/model in node, and everything GL/DOM in a real headless Chromium.
 export default defineConfig({

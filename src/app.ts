@@ -12,12 +12,17 @@ import {
   type SceneRenderer,
 } from './gl/sceneRenderer';
 import { fitView, type View } from './math/space';
-import { defaultScene, type Scene, WORLD_FRAME } from './model/scene';
+import type { LinkState } from './model/link';
+import { defaultScene, WORLD_FRAME } from './model/scene';
 import { createStore, initialState, type Store } from './model/store';
 import { attachCanvasInput } from './ui/canvasInput';
 import { byId } from './ui/dom';
 import { createFrameLoop, type FrameLoop } from './ui/frameLoop';
+import { attachKeyboard } from './ui/keyboard';
+import { createNotice, type Notice } from './ui/notice';
 import { createPanels, type Panels } from './ui/panels';
+import { createSession, type Session } from './ui/session';
+import { createSessionBar } from './ui/sessionBar';
 
 /** The DOM the app needs (see index.html). */
 export interface AppElements {
@@ -30,6 +35,8 @@ export interface AppElements {
 /** A running app, exposed to tests and the bench as `window.hermiteLab`. */
 export interface App {
   readonly store: Store;
+  readonly session: Session;
+  readonly notice: Notice;
   readonly loop: FrameLoop;
   readonly panels: Panels;
   /** The context, or null when WebGL2 is unavailable. */
@@ -66,10 +73,26 @@ export function findElements(doc: Document): AppElements {
 /** Seconds for t to run from 0 to 1 when playing. */
 const PLAY_PERIOD_S = 4;
 
+/** How to start. */
+export interface AppOptions {
+  /** The state to open with (from the link or the autosave); default scene when absent. */
+  readonly start?: LinkState | null;
+  /** Follow the URL hash and autosave to localStorage (off in tests that mount several apps). */
+  readonly persist?: boolean;
+}
+
+/** Projector mode: a thicker curve, bigger handles. */
+const PROJECTOR_STYLE: DrawStyle = { curveWidthCss: 8, scale: 1.5 };
+
 /** Start Hermite Lab on the given elements. */
-export function createApp(el: AppElements, initial: Scene = defaultScene()): App {
-  const store = createStore(initialState(initial));
-  const style: DrawStyle = DEFAULT_STYLE;
+export function createApp(el: AppElements, options: AppOptions = {}): App {
+  const start = options.start;
+  const store = createStore({
+    ...initialState(start?.scene ?? defaultScene()),
+    step: start?.step ?? 0,
+    projector: start?.projector ?? false,
+    exercise: start?.exercise ?? null,
+  });
   performance.mark('hermite:start');
   const context = createContext(el.canvas);
   performance.measure('hermite:getContext', 'hermite:start');
@@ -113,7 +136,24 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     }
   };
 
-  const panels = createPanels(el.doc, store, { invalidate: () => loop.invalidate() });
+  const notice = createNotice(byId(el.doc, 'notice', HTMLElement));
+  const panels = createPanels(el.doc, store, { invalidate: () => loop.invalidate(), notice, canvas: el.canvas });
+  let session: Session | null = null;
+  const bar = createSessionBar(el.doc, store, () => mustSession(), notice);
+  session = createSession(
+    store,
+    notice,
+    { onHistory: () => loop.invalidate(), onDisplaced: (on) => bar.showRestore(on) },
+    options.persist ?? false,
+  );
+  const mustSession = (): Session => {
+    if (!session) throw new Error('Hermite Lab: session not ready');
+    return session;
+  };
+  const detachKeys = attachKeyboard(el.doc, store, {
+    undo: () => mustSession().undo(),
+    redo: () => mustSession().redo(),
+  });
 
   const frame = (now: number = performance.now()) => {
     const s = store.state;
@@ -129,9 +169,10 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     const t0 = performance.now();
     syncSize();
     panels.update(store.state, view);
+    bar.update(store.state);
     const t1 = performance.now();
     if (!gl || !renderer || gl.isContextLost()) return;
-    renderer.draw(store.state, view, style);
+    renderer.draw(store.state, view, store.state.projector ? PROJECTOR_STYLE : DEFAULT_STYLE);
     if (record) {
       if (record.syncGpu) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
       const t2 = performance.now();
@@ -169,6 +210,8 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
 
   return {
     store,
+    session: mustSession(),
+    notice,
     loop,
     panels,
     gl,
@@ -194,6 +237,8 @@ export function createApp(el: AppElements, initial: Scene = defaultScene()): App
     },
     dispose() {
       loop.stop();
+      mustSession().dispose();
+      detachKeys();
       unsubscribe();
       detachInput();
       resize.disconnect();

@@ -17,6 +17,7 @@ uniform float u_halfWidthPx; // half the stroke width, device pixels
 out vec2 v_strokePx;         // (along past the end, across) from the centre line, device pixels
 out vec2 v_point;            // p(t), world: captured by transform feedback in the parity tests
 out vec2 v_tangent;          // p'(t), world
+out float v_t;               // the parameter, for dashes
 
 const float AA_PAD_PX = 1.0; // room for the anti-aliased fringe outside the nominal width
 
@@ -52,4 +53,5 @@ void main() {
   v_strokePx = vec2(cap * reach, side * reach);
   v_point = p;
   v_tangent = dp;
+  v_t = t;
 }

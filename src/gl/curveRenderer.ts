@@ -22,6 +22,8 @@ export interface CurveDrawParams {
   readonly widthPx: number;
   /** Straight RGBA, 0..1. */
   readonly color: readonly [number, number, number, number];
+  /** Number of dashes along t; 0 or absent draws a solid stroke. */
+  readonly dashes?: number;
 }
 
 /** A curve renderer owning one program. */
@@ -55,6 +57,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     viewport: program.uniform('u_viewportPx'),
     halfWidth: program.uniform('u_halfWidthPx'),
     color: program.uniform('u_color'),
+    dashes: program.uniform('u_dashes'),
   };
   const basis = new Float32Array(16);
   const geometry = new Float32Array(8);
@@ -82,6 +85,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.uniform1f(u.halfWidth, p.widthPx / 2);
     gl.uniform4f(u.color, p.color[0], p.color[1], p.color[2], p.color[3]);
+    gl.uniform1f(u.dashes, p.dashes ?? 0);
   }
 
   return {

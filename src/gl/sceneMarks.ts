@@ -7,6 +7,7 @@ import { basisAt, basisDerivativeAt, combine, type GeometryKey } from '../math/h
 import type { View } from '../math/space';
 import { vec2, vec4 } from '../math/vec';
 import { handlePosition } from '../model/handles';
+import { stepAt } from '../model/lecture';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../model/palette';
 import { basisFor, TANGENT_DISPLAY_SCALE } from '../model/scene';
 import type { AppState } from '../model/store';
@@ -73,9 +74,11 @@ export function writeMarks(state: AppState, view: View, style: MarkStyle, out: F
   basisAt(scene.t, m, basis);
   combine(g, basis, p);
   const hermite = scene.mode === 'hermite';
+  const step = stepAt(state.step);
+  const tangents = hermite && step.tangents;
 
   // The matrix product as geometry: H0·p0, then + H1·p1, + H2·p′0, + H3·p′1, ending at p(t).
-  if (state.showWeights) {
+  if (state.showWeights || step.weights) {
     from[0] = 0;
     from[1] = 0;
     const keys = hermite ? 4 : 2;
@@ -94,30 +97,32 @@ export function writeMarks(state: AppState, view: View, style: MarkStyle, out: F
     }
   }
 
-  if (hermite) {
+  if (tangents) {
     const s = TANGENT_DISPLAY_SCALE;
     // p′0 leaves p0; p′1 arrives at p1 (stopping short of p1's disc).
     put(g.p0[0], g.p0[1], g.p0[0] + s * g.dp0[0], g.p0[1] + s * g.dp0[1], ENTRY_RGB.dp0, 1, 2.5, 16, 1.5, 0);
     put(g.p1[0] - s * g.dp1[0], g.p1[1] - s * g.dp1[1], g.p1[0], g.p1[1], ENTRY_RGB.dp1, 1, 2.5, 16, 1.5, 11);
     // The tangent at the moving point, at the same display scale.
-    basisDerivativeAt(scene.t, m, dbasis);
-    combine(g, dbasis, dp);
-    put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
+    if (step.movingPoint) {
+      basisDerivativeAt(scene.t, m, dbasis);
+      combine(g, dbasis, dp);
+      put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
+    }
   }
 
   // Handles: a halo under the hovered/active one, then the discs.
   const halo = state.active ?? state.hover;
-  if (halo && (hermite || halo === 'p0' || halo === 'p1')) {
+  if (halo && (tangents || halo === 'p0' || halo === 'p1')) {
     const h = handlePosition(scene, halo);
     put(h[0], h[1], h[0], h[1], ENTRY_RGB[halo], state.active ? 0.35 : 0.22, 20, 0, 0, 0);
   }
   for (const key of KEYS) {
-    if (!hermite && (key === 'dp0' || key === 'dp1')) continue;
+    if (!tangents && (key === 'dp0' || key === 'dp1')) continue;
     const h = handlePosition(scene, key);
     const point = key === 'p0' || key === 'p1';
     put(h[0], h[1], h[0], h[1], ENTRY_RGB[key], 1, point ? 9 : 7, 0, 2, 0);
   }
   // The moving point p(t) on top.
-  put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
+  if (step.movingPoint) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
   return n;
 }

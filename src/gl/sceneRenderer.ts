@@ -3,6 +3,7 @@
  * resources and rebuilds nothing per frame. Per draw it uploads uniforms only (no buffers).
  */
 import { type View, visibleWorld, worldToClipParams } from '../math/space';
+import { exerciseById } from '../model/exercises';
 import { CANVAS_COLOR, rgb } from '../model/palette';
 import { basisFor } from '../model/scene';
 import type { AppState } from '../model/store';
@@ -40,6 +41,7 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
   const markData = new Float32Array(MAX_MARKS * MARK_FLOATS);
   const [cr, cg, cb] = rgb(CANVAS_COLOR.curve);
   const curveColor = [cr, cg, cb, 1] as const;
+  const targetColor = [...rgb(CANVAS_COLOR.target), 0.55] as const;
   return {
     draw(state, view, style = DEFAULT_STYLE) {
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
@@ -47,6 +49,17 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
       grid.draw(worldToClip, visibleWorld(view), view.dpr);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      const target = exerciseById(state.exercise)?.target;
+      if (target) {
+        curve.draw({
+          geometry: target,
+          basis: basisFor('hermite'),
+          worldToClip,
+          widthPx: style.curveWidthCss * 1.6 * view.dpr,
+          color: targetColor,
+          dashes: 24,
+        });
+      }
       curve.draw({
         geometry: state.scene.geometry,
         basis: basisFor(state.scene.mode),

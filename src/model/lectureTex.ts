@@ -162,3 +162,93 @@ export function lerpTex(): LectureTex {
   ].join('\n');
   return { tex, slots };
 }
+
+/** A point entry as "(x, y)" with live slots, in its colour. */
+function pointSlots(slot: ReturnType<typeof slotter>['slot'], key: (typeof KEYS)[number], i: number): string {
+  return colored(
+    i,
+    `(${slot({ kind: 'entry', key, axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'entry', key, axis: 1 }, 2, 'i')})`,
+  );
+}
+
+/**
+ * The equations of lecture step n (1..8) with live numbers, as on the slides. Steps whose numbers
+ * live in a bigger panel (solve, matrix) show the symbolic form and point there.
+ */
+export function stepTex(n: number, m: Mat4 = HERMITE_MATRIX): LectureTex {
+  const { slots, slot } = slotter(`st${n}`);
+  const P = (i: number) => colored(i, POINT_TEX[i] ?? '');
+  const x = COORD_TEX(0);
+  const X = (i: number) => colored(i, x[i] ?? '');
+  let tex: string;
+  switch (n) {
+    case 1:
+      tex = [
+        '\\begin{aligned}',
+        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)}, \\quad \\mathbf{p}(1) = ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\`,
+        `\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)}) = (1-t)${P(0)} + t\\,${P(1)} \\\\`,
+        'x(t) &= x_0 + t(x_1 - x_0) = (1-t)x_0 + t x_1',
+        '\\end{aligned}',
+      ].join('\n');
+      break;
+    case 2:
+      tex = [
+        '\\begin{aligned}',
+        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} & \\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\`,
+        `\\mathbf{p}'(0) &= ${P(2)} = ${pointSlots(slot, 'dp0', 2)} & \\mathbf{p}'(1) &= ${P(3)} = ${pointSlots(slot, 'dp1', 3)}`,
+        '\\end{aligned}',
+      ].join('\n');
+      break;
+    case 3:
+      tex = [
+        '\\begin{aligned}',
+        `x(0) &= ${X(0)} = ${colored(0, slot({ kind: 'entry', key: 'p0', axis: 0 }, 2, 'i'))} & x(1) &= ${X(1)} = ${colored(1, slot({ kind: 'entry', key: 'p1', axis: 0 }, 2, 'i'))} \\\\`,
+        `x'(0) &= ${X(2)} = ${colored(2, slot({ kind: 'entry', key: 'dp0', axis: 0 }, 2, 'i'))} & x'(1) &= ${X(3)} = ${colored(3, slot({ kind: 'entry', key: 'dp1', axis: 0 }, 2, 'i'))}`,
+        '\\end{aligned}',
+        '\\\\[2pt] \\text{(the same for } y\\text{)}',
+      ].join('\n');
+      tex = `\\begin{gathered}${tex}\\end{gathered}`;
+      break;
+    case 4:
+      tex = [
+        '\\begin{aligned}',
+        `x(t) &= At^3 + Bt^2 + Ct + D \\\\`,
+        `&= ${slot({ kind: 'coef', i: 0, axis: 0 }, 2, 'i')}\\,t^3 + (${slot({ kind: 'coef', i: 1, axis: 0 }, 2, 'i')})\\,t^2 + (${slot({ kind: 'coef', i: 2, axis: 0 }, 2, 'i')})\\,t + (${slot({ kind: 'coef', i: 3, axis: 0 }, 2, 'i')}) \\\\`,
+        "x'(t) &= 3At^2 + 2Bt + C",
+        '\\end{aligned}',
+      ].join('\n');
+      break;
+    case 5: {
+      const lines = COEF_NAMES.map((name, i) => `${name} &= ${rowCombination(m, i, (j) => X(j))}`);
+      tex = `\\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}`;
+      break;
+    }
+    case 6: {
+      const powers = ['t^3', 't^2', 't', '(1)'];
+      const terms = COEF_NAMES.map((_, i) => {
+        const comb = rowCombination(m, i, (j) => P(j));
+        const single = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length === 1;
+        return `${single ? comb : `(${comb})`}\\,${powers[i]}`;
+      });
+      const nums = COEF_NAMES.map(
+        (_, i) =>
+          `(${slot({ kind: 'coef', i, axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'coef', i, axis: 1 }, 2, 'i')})\\,${powers[i]}`,
+      );
+      tex = [
+        '\\begin{aligned}',
+        `\\mathbf{p}(t) &= ${terms[0]} \\\\ &+ ${terms[1]} \\\\ &+ ${terms[2]} + ${terms[3]} \\\\[4pt]`,
+        `&= ${nums[0]} + ${nums[1]} \\\\ &+ ${nums[2]} + ${nums[3]}`,
+        '\\end{aligned}',
+      ].join('\n');
+      break;
+    }
+    case 7:
+      tex = `\\mathbf{p}(t) = \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(m)} \\begin{bmatrix}${[0, 1, 2, 3].map(P).join(' \\\\ ')}\\end{bmatrix}`;
+      break;
+    default: {
+      const basis = KEYS.map((_, j) => `(${polynomialTex(basisPolynomial(j, m))})\\,${P(j)}`);
+      tex = `\\begin{aligned}\\mathbf{p}(t) &= ${basis[0]} + ${basis[1]} \\\\ &+ ${basis[2]} + ${basis[3]}\\end{aligned}`;
+    }
+  }
+  return { tex, slots };
+}

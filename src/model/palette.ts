@@ -22,6 +22,7 @@ export const CANVAS_COLOR = {
   axis: '#8A8A82',
   curve: '#1F2430',
   point: '#E69F00', // the moving point p(t): Okabe–Ito orange
+  target: '#56B4E9', // an exercise's dashed target curve: Okabe–Ito sky blue (never text)
 } as const;
 
 /** A CSS hex colour as linear-free [r, g, b] in 0..1 (the canvas is sRGB, no conversion). */

@@ -3,7 +3,9 @@
  * listeners are told after every change (and only when something changed).
  */
 import type { GeometryKey } from '../math/hermite';
+import type { ExerciseId } from './exercises';
 import type { HandleId } from './handles';
+import { LECTURE_LENGTH, stepAt } from './lecture';
 import { COORD_LIMIT, type Mode, type Scene, withEntry } from './scene';
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
@@ -17,6 +19,12 @@ export interface AppState {
   readonly showWeights: boolean;
   /** t is animating. */
   readonly playing: boolean;
+  /** Lecture step 1..8, or 0 for free exploration. */
+  readonly step: number;
+  /** Projector mode: high contrast, large maths, thick curve, no chrome. */
+  readonly projector: boolean;
+  /** The open exercise, if any. */
+  readonly exercise: ExerciseId | null;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -28,7 +36,18 @@ export type Intent =
   | { readonly type: 'hover'; readonly handle: HandleId | null }
   | { readonly type: 'activate'; readonly handle: HandleId | null }
   | { readonly type: 'showWeights'; readonly on: boolean }
-  | { readonly type: 'play'; readonly on: boolean };
+  | { readonly type: 'play'; readonly on: boolean }
+  | { readonly type: 'setStep'; readonly step: number }
+  | { readonly type: 'setProjector'; readonly on: boolean }
+  | { readonly type: 'setExercise'; readonly id: ExerciseId | null }
+  /** Everything a link or saved session holds, at once (one undo step). */
+  | {
+      readonly type: 'load';
+      readonly scene: Scene;
+      readonly step: number;
+      readonly projector: boolean;
+      readonly exercise: ExerciseId | null;
+    };
 
 /** A listener gets the new and the previous state. */
 export type Listener = (state: AppState, previous: AppState) => void;
@@ -77,6 +96,22 @@ export function reduce(s: AppState, intent: Intent): AppState {
       return s.showWeights === intent.on ? s : { ...s, showWeights: intent.on };
     case 'play':
       return s.playing === intent.on ? s : { ...s, playing: intent.on };
+    case 'setStep': {
+      if (!Number.isInteger(intent.step)) return s;
+      const step = Math.max(0, Math.min(LECTURE_LENGTH, intent.step));
+      if (step === s.step) return s;
+      // A lecture step decides the mode; leaving to explore keeps what is on screen.
+      const mode = step > 0 ? stepAt(step).mode : s.scene.mode;
+      return { ...s, step, scene: mode === s.scene.mode ? s.scene : { ...s.scene, mode } };
+    }
+    case 'setProjector':
+      return s.projector === intent.on ? s : { ...s, projector: intent.on };
+    case 'setExercise':
+      return s.exercise === intent.id ? s : { ...s, exercise: intent.id };
+    case 'load': {
+      const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LECTURE_LENGTH, intent.step)) : 0;
+      return { ...s, scene: intent.scene, step, projector: intent.projector, exercise: intent.exercise };
+    }
     default: {
       const scene = reduceScene(s.scene, intent);
       return scene === s.scene ? s : { ...s, scene };
@@ -91,6 +126,9 @@ export const initialState = (scene: Scene): AppState => ({
   active: null,
   showWeights: false,
   playing: false,
+  step: 0,
+  projector: false,
+  exercise: null,
 });
 
 /** Create a store holding `initial`. */

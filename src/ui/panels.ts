@@ -7,8 +7,11 @@ import { createCoordPlot } from './coordPlot';
 import { createCoordsPanel } from './coordsPanel';
 import { byId, patchText } from './dom';
 import { createHandleControls } from './handleControls';
+import { createLecturePanel } from './lecturePanel';
+import type { Notice } from './notice';
 import { createTexPanel } from './texPanel';
 import { createToolbar } from './toolbar';
+import { createToolsPanel } from './toolsPanel';
 
 /** The panels. */
 export interface Panels {
@@ -23,7 +26,7 @@ export interface Panels {
 export function createPanels(
   doc: Document,
   store: Store,
-  hooks: { onCommit?(): void; invalidate?(): void } = {},
+  hooks: { onCommit?(): void; invalidate?(): void; notice: Notice; canvas: HTMLCanvasElement },
 ): Panels {
   const invalidate = () => hooks.invalidate?.();
   const toolbar = createToolbar(doc, store);
@@ -46,6 +49,8 @@ export function createPanels(
   const coefPanel = byId(doc, 'coef-panel', HTMLElement);
   const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
+  const lecture = createLecturePanel(doc, store);
+  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
   let lastMs = 0;
   const breakdown = new Float64Array(6);
 
@@ -69,6 +74,8 @@ export function createPanels(
       patchText(matrixTitle, hermite ? 'Matrix form and basis functions' : 'Linear interpolation');
       (hermite ? hermiteMatrix : lerp).update(state);
       if (hermite) coef.update(state);
+      lecture.update(state);
+      tools.update(state);
       const t6 = performance.now();
       breakdown[0] = t1 - t0;
       breakdown[1] = t2 - t1;

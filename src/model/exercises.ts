@@ -1,0 +1,192 @@
+/**
+ * Exercises that check themselves. Each check is pure: a scene in, a verdict and a sentence out.
+ */
+import { coefficients, curvePoint, curveTangent, type Geometry } from '../math/hermite';
+import { distanceToSegment, vec2 } from '../math/vec';
+import { formatNumber } from './format';
+import type { Scene } from './scene';
+
+/** The exercises' ids (link key `ex`). */
+export type ExerciseId = 'match' | 'loop' | 'cusp' | 'linear-x';
+
+/** A verdict. */
+export interface Verdict {
+  readonly pass: boolean;
+  readonly message: string;
+}
+
+/** One exercise. */
+export interface Exercise {
+  readonly id: ExerciseId;
+  readonly title: string;
+  readonly instructions: string;
+  /** The geometry the exercise starts from. */
+  readonly start: Geometry;
+  /** A dashed target curve to match, if any. */
+  readonly target?: Geometry;
+  check(scene: Scene): Verdict;
+}
+
+const SAMPLES = 200;
+
+/** Points p(k/SAMPLES), k = 0..SAMPLES, as a flat array. */
+export function samplePolyline(g: Geometry, n = SAMPLES): Float64Array {
+  const out = new Float64Array(2 * (n + 1));
+  const p = vec2();
+  for (let k = 0; k <= n; k++) {
+    curvePoint(g, k / n, undefined, p);
+    out[2 * k] = p[0];
+    out[2 * k + 1] = p[1];
+  }
+  return out;
+}
+
+function distanceToPolyline(x: number, y: number, poly: Float64Array): number {
+  let best = Number.POSITIVE_INFINITY;
+  for (let i = 0; i + 3 < poly.length; i += 2) {
+    const d = distanceToSegment([x, y], [poly[i] ?? 0, poly[i + 1] ?? 0], [poly[i + 2] ?? 0, poly[i + 3] ?? 0]);
+    if (d < best) best = d;
+  }
+  return best;
+}
+
+/** The maximum distance between two curves (symmetric Hausdorff distance of dense samples). */
+export function curveDistance(a: Geometry, b: Geometry): number {
+  const pa = samplePolyline(a);
+  const pb = samplePolyline(b);
+  let worst = 0;
+  for (let i = 0; i < pa.length; i += 2) worst = Math.max(worst, distanceToPolyline(pa[i] ?? 0, pa[i + 1] ?? 0, pb));
+  for (let i = 0; i < pb.length; i += 2) worst = Math.max(worst, distanceToPolyline(pb[i] ?? 0, pb[i + 1] ?? 0, pa));
+  return worst;
+}
+
+const cross = (ax: number, ay: number, bx: number, by: number) => ax * by - ay * bx;
+
+/** Does the curve cross itself? (Non-adjacent chords of a dense polyline intersect.) */
+export function selfIntersects(g: Geometry): boolean {
+  const p = samplePolyline(g, 160);
+  const n = p.length / 2 - 1;
+  for (let i = 0; i < n; i++) {
+    const ax = p[2 * i] ?? 0;
+    const ay = p[2 * i + 1] ?? 0;
+    const bx = p[2 * i + 2] ?? 0;
+    const by = p[2 * i + 3] ?? 0;
+    for (let j = i + 2; j < n; j++) {
+      const cx = p[2 * j] ?? 0;
+      const cy = p[2 * j + 1] ?? 0;
+      const dx = p[2 * j + 2] ?? 0;
+      const dy = p[2 * j + 3] ?? 0;
+      const d1 = cross(bx - ax, by - ay, cx - ax, cy - ay);
+      const d2 = cross(bx - ax, by - ay, dx - ax, dy - ay);
+      const d3 = cross(dx - cx, dy - cy, ax - cx, ay - cy);
+      const d4 = cross(dx - cx, dy - cy, bx - cx, by - cy);
+      if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+    }
+  }
+  return false;
+}
+
+/** Slowest interior point: t and |p′(t)| relative to the mean speed, plus the turn there (degrees). */
+export function slowestPoint(g: Geometry): { t: number; relativeSpeed: number; turnDegrees: number } {
+  const v = vec2();
+  let bestT = 0.5;
+  let best = Number.POSITIVE_INFINITY;
+  let sum = 0;
+  const n = 400;
+  for (let k = 0; k <= n; k++) {
+    const t = k / n;
+    const s = Math.hypot(...curveTangent(g, t, undefined, v));
+    sum += s;
+    if (t > 0.02 && t < 0.98 && s < best) {
+      best = s;
+      bestT = t;
+    }
+  }
+  const mean = sum / (n + 1);
+  const a = curveTangent(g, Math.max(0, bestT - 0.04));
+  const b = curveTangent(g, Math.min(1, bestT + 0.04));
+  const cos = (a[0] * b[0] + a[1] * b[1]) / (Math.hypot(...a) * Math.hypot(...b) || 1);
+  return {
+    t: bestT,
+    relativeSpeed: mean > 0 ? best / mean : 0,
+    turnDegrees: (Math.acos(Math.max(-1, Math.min(1, cos))) * 180) / Math.PI,
+  };
+}
+
+/** Pass tolerance for "match the target", world units. */
+export const MATCH_TOLERANCE = 0.05;
+
+const START: Geometry = { p0: [-1.5, -0.2], p1: [1.5, 0.2], dp0: [1.5, 3], dp1: [1.5, 3] };
+
+/** The exercises, in the order the menu lists them. */
+export const EXERCISES: readonly Exercise[] = [
+  {
+    id: 'match',
+    title: 'Match the dashed curve',
+    instructions: `Move the points and tangents until your curve lies on the dashed target everywhere (within ${MATCH_TOLERANCE} units).`,
+    start: START,
+    target: { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] },
+    check(scene) {
+      const d = curveDistance(scene.geometry, this.target ?? START);
+      return d <= MATCH_TOLERANCE
+        ? { pass: true, message: `Matched: the curves are at most ${formatNumber(d, 3)} units apart.` }
+        : {
+            pass: false,
+            message: `Not yet: the curves are up to ${formatNumber(d, 2)} units apart (need ≤ ${MATCH_TOLERANCE}).`,
+          };
+    },
+  },
+  {
+    id: 'loop',
+    title: 'Make a loop',
+    instructions: 'Change only the tangents so that the curve crosses itself.',
+    start: START,
+    check(scene) {
+      return selfIntersects(scene.geometry)
+        ? { pass: true, message: 'A loop: the curve crosses itself.' }
+        : { pass: false, message: 'No crossing yet. Hint: make the tangents long and point them across each other.' };
+    },
+  },
+  {
+    id: 'cusp',
+    title: 'Make a cusp',
+    instructions: 'Make the curve stop and turn back sharply: a point where p′(t) = 0 in the middle of the curve.',
+    start: START,
+    check(scene) {
+      const s = slowestPoint(scene.geometry);
+      const pass = s.relativeSpeed < 0.06 && s.turnDegrees > 120;
+      return pass
+        ? {
+            pass: true,
+            message: `A cusp at t ≈ ${formatNumber(s.t, 2)}: the speed drops to ${formatNumber(s.relativeSpeed * 100, 1)}% of its mean and the curve turns ${formatNumber(s.turnDegrees, 0)}°.`,
+          }
+        : {
+            pass: false,
+            message: `Slowest at t ≈ ${formatNumber(s.t, 2)} with ${formatNumber(s.relativeSpeed * 100, 0)}% of the mean speed (need < 6%) and a ${formatNumber(s.turnDegrees, 0)}° turn (need > 120°). Hint: p′(½) = 1.5(p1 − p0) − 0.25(p′0 + p′1).`,
+          };
+    },
+  },
+  {
+    id: 'linear-x',
+    title: 'Make x(t) linear in t',
+    instructions: 'Make x(t) a straight line in the coordinate-functions plot: A = B = 0 for x.',
+    start: START,
+    check(scene) {
+      const c = coefficients(scene.geometry);
+      const a = c.x[0];
+      const b = c.x[1];
+      return Math.abs(a) <= 0.02 && Math.abs(b) <= 0.02
+        ? {
+            pass: true,
+            message: `x(t) = ${formatNumber(c.x[2])}t ${c.x[3] < 0 ? '−' : '+'} ${formatNumber(Math.abs(c.x[3]))}: linear.`,
+          }
+        : {
+            pass: false,
+            message: `A = ${formatNumber(a)}, B = ${formatNumber(b)} for x; both must be 0 (within 0.02). Hint: x′0 = x′1 = x1 − x0.`,
+          };
+    },
+  },
+];
+
+/** An exercise by id. */
+export const exerciseById = (id: string | null): Exercise | undefined => EXERCISES.find((e) => e.id === id);

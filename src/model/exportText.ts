@@ -1,0 +1,46 @@
+/** The matrix form and the coefficients as copyable LaTeX and plain text, numbers filled in. */
+import { basisAt, coefficients, curvePoint, GEOMETRY_KEYS, HERMITE_MATRIX } from '../math/hermite';
+import { matrixTex } from './lectureTex';
+import type { Scene } from './scene';
+
+const n = (v: number, d = 4): string => {
+  const s = v.toFixed(d);
+  return Number(s) === 0 ? (0).toFixed(d) : s;
+};
+
+/** LaTeX (ASCII minus signs, so it pastes into any document). */
+export function sceneLatex(scene: Scene): string {
+  const g = scene.geometry;
+  const t = scene.t;
+  const c = coefficients(g);
+  const p = curvePoint(g, t);
+  const G = GEOMETRY_KEYS.map((k) => `${n(g[k][0])} & ${n(g[k][1])}`).join(' \\\\ ');
+  const C = [0, 1, 2, 3].map((i) => `${n(c.x[i] ?? 0)} & ${n(c.y[i] ?? 0)}`).join(' \\\\ ');
+  return [
+    "% Hermite Lab: p(t) = [t^3 t^2 t 1] M G (the lecture's layout)",
+    `\\mathbf{p}(t) = \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(HERMITE_MATRIX)} \\begin{bmatrix}${G}\\end{bmatrix}`,
+    `\\begin{bmatrix}A_x & A_y \\\\ B_x & B_y \\\\ C_x & C_y \\\\ D_x & D_y\\end{bmatrix} = \\begin{bmatrix}${C}\\end{bmatrix}`,
+    `\\mathbf{p}(${n(t, 3)}) = (${n(p[0])}, ${n(p[1])})`,
+  ].join('\n');
+}
+
+/** Plain text, one fact per line. */
+export function sceneText(scene: Scene): string {
+  const g = scene.geometry;
+  const c = coefficients(g);
+  const h = basisAt(scene.t);
+  const p = curvePoint(g, scene.t);
+  const rows = [0, 1, 2, 3].map(
+    (r) => `  [${[0, 1, 2, 3].map((col) => String(HERMITE_MATRIX[r * 4 + col]).padStart(2)).join(' ')}]`,
+  );
+  return [
+    "Hermite Lab — p(t) = [t^3 t^2 t 1] · M · [p0 p1 p'0 p'1]^T",
+    'M =',
+    ...rows,
+    `p0 = (${n(g.p0[0])}, ${n(g.p0[1])})   p1 = (${n(g.p1[0])}, ${n(g.p1[1])})`,
+    `p'0 = (${n(g.dp0[0])}, ${n(g.dp0[1])})   p'1 = (${n(g.dp1[0])}, ${n(g.dp1[1])})`,
+    `x(t) = ${n(c.x[0])} t^3 + ${n(c.x[1])} t^2 + ${n(c.x[2])} t + ${n(c.x[3])}`,
+    `y(t) = ${n(c.y[0])} t^3 + ${n(c.y[1])} t^2 + ${n(c.y[2])} t + ${n(c.y[3])}`,
+    `t = ${n(scene.t, 3)}: H = (${h.map((v) => n(v)).join(', ')}), p(t) = (${n(p[0])}, ${n(p[1])})`,
+  ].join('\n');
+}

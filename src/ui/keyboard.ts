@@ -1,0 +1,58 @@
+/**
+ * Page-wide keys. Presentation clickers send → ← PageDown PageUp (and some Space): they step the
+ * lecture. Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo. Keys typed into a field, a slider or
+ * a handle belong to that control and are left alone.
+ */
+import { LECTURE_LENGTH } from '../model/lecture';
+import type { Store } from '../model/store';
+
+/** What the keys drive. */
+export interface KeyTargets {
+  undo(): void;
+  redo(): void;
+}
+
+const ownsKeys = (el: EventTarget | null): boolean =>
+  el instanceof HTMLElement &&
+  (el.isContentEditable ||
+    el instanceof HTMLInputElement ||
+    el instanceof HTMLTextAreaElement ||
+    el instanceof HTMLSelectElement ||
+    el.getAttribute('role') === 'slider');
+
+/** Next/previous lecture step from the current one (explore counts as before step 1). */
+export function stepAfter(step: number, direction: 1 | -1): number {
+  if (direction > 0) return Math.min(LECTURE_LENGTH, step + 1);
+  return step <= 1 ? step : step - 1;
+}
+
+/** Listen on `doc`; returns a function that stops listening. */
+export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets): () => void {
+  const onKey = (e: KeyboardEvent) => {
+    if (e.defaultPrevented) return;
+    const mod = e.ctrlKey || e.metaKey;
+    if (mod && !e.altKey) {
+      const k = e.key.toLowerCase();
+      if (ownsKeys(e.target)) return; // text fields keep their own undo
+      if (k === 'z' && !e.shiftKey) {
+        e.preventDefault();
+        targets.undo();
+      } else if ((k === 'z' && e.shiftKey) || k === 'y') {
+        e.preventDefault();
+        targets.redo();
+      }
+      return;
+    }
+    if (e.altKey || ownsKeys(e.target)) return;
+    const onButton = e.target instanceof HTMLButtonElement || e.target instanceof HTMLAnchorElement;
+    let direction: 1 | -1 | 0 = 0;
+    if (e.key === 'ArrowRight' || e.key === 'PageDown') direction = 1;
+    else if (e.key === 'ArrowLeft' || e.key === 'PageUp') direction = -1;
+    else if (e.key === ' ' && !onButton) direction = e.shiftKey ? -1 : 1;
+    if (direction === 0) return;
+    e.preventDefault();
+    store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, direction) });
+  };
+  doc.addEventListener('keydown', onKey);
+  return () => doc.removeEventListener('keydown', onKey);
+}

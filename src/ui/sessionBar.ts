@@ -1,0 +1,56 @@
+/** The session buttons: undo/redo/reset, copy link, projector, fullscreen, restore earlier work. */
+import { defaultScene } from '../model/scene';
+import type { AppState, Store } from '../model/store';
+import { byId, patchAttr } from './dom';
+import type { Notice } from './notice';
+import type { Session } from './session';
+import { copyText } from './toolsPanel';
+
+/** The session bar. */
+export interface SessionBar {
+  update(state: AppState): void;
+  /** Show or hide the "restore earlier work" offer. */
+  showRestore(on: boolean): void;
+}
+
+/** Bind the session bar markup. */
+export function createSessionBar(doc: Document, store: Store, session: () => Session, notice: Notice): SessionBar {
+  const undo = byId(doc, 'undo', HTMLButtonElement);
+  const redo = byId(doc, 'redo', HTMLButtonElement);
+  const projector = byId(doc, 'projector', HTMLButtonElement);
+  const fullscreen = byId(doc, 'fullscreen', HTMLButtonElement);
+  const restore = byId(doc, 'restore', HTMLElement);
+  undo.addEventListener('click', () => session().undo());
+  redo.addEventListener('click', () => session().redo());
+  byId(doc, 'reset', HTMLButtonElement).addEventListener('click', () => {
+    store.dispatch({ type: 'setScene', scene: defaultScene() });
+    notice.show('Back to the default S-curve. Undo brings back what you had.');
+  });
+  byId(doc, 'copy-link', HTMLButtonElement).addEventListener('click', () => {
+    session().flush();
+    void copyText(window.location.href, notice, 'Link');
+  });
+  projector.addEventListener('click', () => store.dispatch({ type: 'setProjector', on: !store.state.projector }));
+  fullscreen.hidden = !doc.fullscreenEnabled;
+  fullscreen.addEventListener('click', () => {
+    if (doc.fullscreenElement) void doc.exitFullscreen();
+    else void doc.documentElement.requestFullscreen().catch(() => notice.show('Fullscreen was refused.', 'error'));
+  });
+  byId(doc, 'restore-yes', HTMLButtonElement).addEventListener('click', () => session().restorePrevious());
+  byId(doc, 'restore-no', HTMLButtonElement).addEventListener('click', () => (restore.hidden = true));
+  let lastProjector: boolean | null = null;
+  return {
+    update(state) {
+      undo.disabled = !session().canUndo;
+      redo.disabled = !session().canRedo;
+      if (state.projector !== lastProjector) {
+        lastProjector = state.projector;
+        patchAttr(projector, 'aria-pressed', String(state.projector));
+        doc.body.classList.toggle('projector', state.projector);
+      }
+    },
+    showRestore(on) {
+      restore.hidden = !on;
+    },
+  };
+}

@@ -1,0 +1,129 @@
+/**
+ * Presets, exercises, and export/import: PNG of the canvas, the scene as JSON (and back), the
+ * matrix and coefficients as LaTeX or plain text. Files are size-checked and validated; nothing
+ * read from a file reaches innerHTML.
+ */
+import { EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
+import { sceneLatex, sceneText } from '../model/exportText';
+import { PRESETS, presetById } from '../model/presets';
+import { MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
+import type { AppState, Store } from '../model/store';
+import { byId, h, patchText } from './dom';
+import type { Notice } from './notice';
+
+/** The tools panel. */
+export interface ToolsPanel {
+  update(state: AppState): void;
+}
+
+/** Offer `blob` as a download called `name`. */
+export function download(doc: Document, blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  const a = doc.createElement('a');
+  a.href = url;
+  a.download = name;
+  doc.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** Copy text, falling back to a selected text field where the clipboard API is unavailable. */
+export async function copyText(text: string, notice: Notice, what: string): Promise<void> {
+  try {
+    await navigator.clipboard.writeText(text);
+    notice.show(`${what} copied to the clipboard.`);
+  } catch {
+    notice.show(`${what}: the clipboard is not available here; select and copy it from the box below.`, 'error');
+    const box = document.getElementById('copy-fallback');
+    if (box instanceof HTMLTextAreaElement) {
+      box.hidden = false;
+      box.value = text;
+      box.select();
+    }
+  }
+}
+
+/** Bind the tools markup. */
+export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvasElement, notice: Notice): ToolsPanel {
+  const preset = byId(doc, 'preset', HTMLSelectElement);
+  const presetSays = byId(doc, 'preset-says', HTMLElement);
+  const exercise = byId(doc, 'exercise', HTMLSelectElement);
+  const exerciseText = byId(doc, 'exercise-text', HTMLElement);
+  const check = byId(doc, 'exercise-check', HTMLButtonElement);
+  const feedback = byId(doc, 'exercise-feedback', HTMLElement);
+  const fileInput = byId(doc, 'import-file', HTMLInputElement);
+
+  preset.append(h('option', { value: '' }, 'Choose a preset…'));
+  for (const p of PRESETS) preset.append(h('option', { value: p.id }, p.name));
+  preset.addEventListener('change', () => {
+    const p = presetById(preset.value);
+    if (!p) return;
+    store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: p.geometry, mode: 'hermite' } });
+    presetSays.textContent = p.says;
+  });
+
+  exercise.append(h('option', { value: '' }, 'No exercise'));
+  for (const e of EXERCISES) exercise.append(h('option', { value: e.id }, e.title));
+  exercise.addEventListener('change', () => {
+    const e = exerciseById(exercise.value);
+    store.dispatch({ type: 'setExercise', id: e ? e.id : null });
+    if (e) store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: e.start, mode: 'hermite' } });
+    feedback.textContent = '';
+  });
+  check.addEventListener('click', () => {
+    const e = exerciseById(store.state.exercise);
+    if (!e) return;
+    const v = e.check(store.state.scene);
+    feedback.textContent = `${v.pass ? '✓ Passed. ' : '✗ '}${v.message}`;
+    feedback.dataset.pass = String(v.pass);
+  });
+
+  byId(doc, 'export-png', HTMLButtonElement).addEventListener('click', () => {
+    canvas.toBlob((blob) => {
+      if (blob) download(doc, blob, 'hermite-lab.png');
+      else notice.show('The canvas could not be saved as PNG.', 'error');
+    }, 'image/png');
+  });
+  byId(doc, 'export-json', HTMLButtonElement).addEventListener('click', () => {
+    download(doc, new Blob([sceneToJson(store.state.scene)], { type: 'application/json' }), 'hermite-lab-scene.json');
+  });
+  byId(doc, 'copy-latex', HTMLButtonElement).addEventListener('click', () => {
+    void copyText(sceneLatex(store.state.scene), notice, 'LaTeX');
+  });
+  byId(doc, 'copy-text', HTMLButtonElement).addEventListener('click', () => {
+    void copyText(sceneText(store.state.scene), notice, 'Plain text');
+  });
+  fileInput.addEventListener('change', async () => {
+    const file = fileInput.files?.[0];
+    fileInput.value = '';
+    if (!file) return;
+    if (file.size > MAX_FILE_BYTES) {
+      notice.show(
+        `That file is ${Math.round(file.size / 1000)} kB; scene files are under ${MAX_FILE_BYTES / 1000} kB. Nothing changed.`,
+        'error',
+      );
+      return;
+    }
+    const parsed = sceneFromJson(await file.text());
+    if (!parsed.ok) {
+      notice.show(`That file could not be imported, so nothing changed: ${parsed.errors.join(' ')}`, 'error');
+      return;
+    }
+    store.dispatch({ type: 'setScene', scene: parsed.value });
+    notice.show('Scene imported. Undo brings back what you had.');
+  });
+
+  let lastExercise: ExerciseId | null | undefined;
+  return {
+    update(state) {
+      if (state.exercise === lastExercise) return;
+      lastExercise = state.exercise;
+      const e = exerciseById(state.exercise);
+      if (exercise.value !== (e?.id ?? '')) exercise.value = e?.id ?? '';
+      patchText(exerciseText, e ? e.instructions : 'Pick an exercise: each checks itself.');
+      check.hidden = !e;
+      if (!e) feedback.textContent = '';
+    },
+  };
+}
