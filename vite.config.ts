@@ -1,9 +1,29 @@
-import { defineConfig } from 'vite';
+import { readFileSync } from 'node:fs';
+import { defineConfig, type Plugin } from 'vite';
+import { viteSingleFile } from 'vite-plugin-singlefile';
+import { cspPlugin } from './scripts/csp.ts';
+
+/** In the single-file build the favicon travels inside the HTML too (a data: URI). */
+const inlineFavicon: Plugin = {
+  name: 'hermite-lab-inline-favicon',
+  transformIndexHtml(html) {
+    const svg = readFileSync('public/favicon.svg', 'utf8');
+    return html.replace('href="./favicon.svg"', `href="data:image/svg+xml,${encodeURIComponent(svg)}"`);
+  },
+};
 
 // Relative base: the build works from any sub-path and from file://.
-export default defineConfig({
+// `vite build --mode single` writes one self-contained dist-single/index.html.
+export default defineConfig(({ mode }) => ({
   base: './',
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
-  build: { target: 'es2022', sourcemap: true },
-});
+  plugins: mode === 'single' ? [inlineFavicon, viteSingleFile(), cspPlugin()] : [cspPlugin()],
+  // the single file needs nothing from public/
+  publicDir: mode === 'single' ? false : 'public',
+  build: {
+    target: 'es2022',
+    sourcemap: mode !== 'single',
+    outDir: mode === 'single' ? 'dist-single' : 'dist',
+  },
+}));

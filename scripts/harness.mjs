@@ -12,8 +12,8 @@ export async function serveBuild() {
 }
 
 /** Launch headless Chromium with WebGL2 through SwiftShader. */
-export async function launchChromium() {
+export async function launchChromium(extraArgs = []) {
   const executablePath = findChromium();
   if (!executablePath) throw new Error('No Chromium found (set CHROMIUM_PATH, or apt-get install chromium)');
-  return chromium.launch({ executablePath, args: CHROMIUM_ARGS, headless: true });
+  return chromium.launch({ executablePath, args: [...CHROMIUM_ARGS, ...extraArgs], headless: true });
 }

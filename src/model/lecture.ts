@@ -112,3 +112,9 @@ export const LECTURE_LENGTH = STEPS.length - 1;
 /** The step record for a step number (clamped). */
 export const stepAt = (n: number): LectureStep =>
   STEPS[Math.max(0, Math.min(LECTURE_LENGTH, n))] ?? (STEPS[0] as LectureStep);
+
+/** Next/previous lecture step from the current one (explore counts as before step 1). */
+export function stepAfter(step: number, direction: 1 | -1): number {
+  if (direction > 0) return Math.min(LECTURE_LENGTH, step + 1);
+  return step <= 1 ? step : step - 1;
+}

@@ -3,7 +3,7 @@
  * lecture. Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo. Keys typed into a field, a slider or
  * a handle belong to that control and are left alone.
  */
-import { LECTURE_LENGTH } from '../model/lecture';
+import { stepAfter } from '../model/lecture';
 import type { Store } from '../model/store';
 
 /** What the keys drive. */
@@ -19,12 +19,6 @@ const ownsKeys = (el: EventTarget | null): boolean =>
     el instanceof HTMLTextAreaElement ||
     el instanceof HTMLSelectElement ||
     el.getAttribute('role') === 'slider');
-
-/** Next/previous lecture step from the current one (explore counts as before step 1). */
-export function stepAfter(step: number, direction: 1 | -1): number {
-  if (direction > 0) return Math.min(LECTURE_LENGTH, step + 1);
-  return step <= 1 ? step : step - 1;
-}
 
 /** Listen on `doc`; returns a function that stops listening. */
 export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets): () => void {

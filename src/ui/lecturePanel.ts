@@ -4,11 +4,10 @@
  * panels that matter highlighted (the others dimmed).
  */
 
-import { LECTURE_LENGTH, type PanelId, stepAt } from '../model/lecture';
+import { LECTURE_LENGTH, type PanelId, stepAfter, stepAt } from '../model/lecture';
 import { stepTex } from '../model/lectureTex';
 import type { AppState, Store } from '../model/store';
 import { byId, patchText } from './dom';
-import { stepAfter } from './keyboard';
 import { createTexPanel, type TexPanel } from './texPanel';
 
 /** The lecture panel. */

@@ -1,0 +1,288 @@
+/**
+ * The production build in real Chromium: links, autosave, undo, the lecture clicker, exercises,
+ * PNG export, hostile links, the CSP, requests, the single-file build from file://, no WebGL2.
+ */
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchChromium } from '../../scripts/harness.mjs';
+import { curvePoint } from '../../src/math/hermite';
+import { formatPoint } from '../../src/model/format';
+import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+});
+afterAll(async () => {
+  await e.close();
+});
+
+describe('links', () => {
+  it('a hand-written link reproduces the scene (readouts match)', async () => {
+    const page = await openApp(e, '#p0=-1,0.5&p1=1,-0.5&dp0=2,0&dp1=0,2&t=0.25&mode=hermite&step=3&unknown=ignored');
+    const s = await appState(page);
+    expect(s.scene.geometry).toEqual({ p0: [-1, 0.5], p1: [1, -0.5], dp0: [2, 0], dp1: [0, 2] });
+    expect(s.scene.t).toBe(0.25);
+    expect(s.step).toBe(3);
+    expect(await page.textContent('#pt')).toBe(formatPoint(curvePoint(s.scene.geometry, 0.25)));
+    expect(await page.textContent('#step-indicator')).toBe('3 / 8');
+    await page.context().close();
+  });
+
+  it('the hash follows the work (replaceState) and a hashchange applies a new scene', async () => {
+    const page = await openApp(e);
+    const historyLength = await page.evaluate(() => history.length);
+    await page.fill('input[data-key="p0.x"]', '-1.25');
+    await page.press('input[data-key="p0.x"]', 'Enter');
+    await page.waitForFunction(() => location.hash.includes('p0=-1.25,'));
+    expect(await page.evaluate(() => history.length)).toBe(historyLength); // no history spam
+    await page.evaluate(() => {
+      location.hash = '#p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.5';
+    });
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.geometry.p1[0] === 1);
+    expect((await appState(page)).scene.geometry.dp1).toEqual([0, 1]);
+    await page.context().close();
+  });
+
+  it('a script payload in a link is shown as text, never run or parsed as HTML; the state is kept', async () => {
+    const context = await e.browser.newContext();
+    const page = await context.newPage();
+    let dialogs = 0;
+    page.on('dialog', async (d) => {
+      dialogs++;
+      await d.dismiss();
+    });
+    const payload = encodeURIComponent('<img src=x onerror=alert(1)><script>alert(2)</script>');
+    await page.goto(`${e.url}#p0=${payload}&mode=${payload}`);
+    await waitReady(page);
+    const s = await appState(page);
+    expect(s.scene.geometry.p0).toEqual([-1.5, -0.2]); // the default: nothing from the bad link
+    const notice = await page.textContent('#notice');
+    expect(notice).toContain('could not be read');
+    expect(notice).toContain('<img');
+    expect(await page.locator('img[src="x"]').count()).toBe(0);
+    expect(await page.locator('body script:not([src])').count()).toBe(0);
+    expect(dialogs).toBe(0);
+    await context.close();
+  });
+});
+
+describe('never lose work', () => {
+  it('reload restores autosaved work; a link over different work keeps it one click away', async () => {
+    const page = await openApp(e);
+    await page.fill('input[data-key="dp1.y"]', '-2.5');
+    await page.press('input[data-key="dp1.y"]', 'Enter');
+    await page.evaluate(() => window.hermiteLab?.session.flush());
+    await page.goto(e.url); // no hash: the autosave is used
+    await waitReady(page);
+    expect((await appState(page)).scene.geometry.dp1).toEqual([1.5, -2.5]);
+    expect(await page.textContent('#notice')).toContain('Restored');
+    // a lecturer's link replaces the scene, but the earlier work is offered back
+    await page.goto('about:blank');
+    await page.goto(`${e.url}#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1`);
+    await waitReady(page);
+    expect((await appState(page)).scene.geometry.p1).toEqual([1, 0]);
+    expect(await page.isVisible('#restore')).toBe(true);
+    await page.click('#restore-yes');
+    expect((await appState(page)).scene.geometry.dp1).toEqual([1.5, -2.5]);
+    await page.context().close();
+  });
+
+  it('undo after a drag restores the exact numbers; redo re-applies it (one step per drag)', async () => {
+    const page = await openApp(e);
+    const before = (await appState(page)).scene.geometry.p0;
+    const [x, y] = await handleOnPage(page, 'p0');
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; i++) await page.mouse.move(x + 8 * i, y - 5 * i);
+    await page.mouse.up();
+    const dragged = (await appState(page)).scene.geometry.p0;
+    expect(dragged).not.toEqual(before);
+    await page.keyboard.press('Control+z');
+    expect((await appState(page)).scene.geometry.p0).toEqual(before);
+    await page.keyboard.press('Control+Shift+z');
+    expect((await appState(page)).scene.geometry.p0).toEqual(dragged);
+    await page.click('#undo');
+    expect((await appState(page)).scene.geometry.p0).toEqual(before);
+    await page.waitForFunction(() => (document.getElementById('undo') as HTMLButtonElement).disabled); // ten moves were one step
+    await page.context().close();
+  });
+});
+
+describe('lecture', () => {
+  it('clicker keys step through the lecture, and the step is in the link', async () => {
+    const page = await openApp(e);
+    for (let i = 0; i < 3; i++) await page.keyboard.press('PageDown');
+    expect((await appState(page)).step).toBe(3);
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '3 / 8');
+    expect(await page.textContent('#step-title')).toBe('Coordinate functions');
+    await page.keyboard.press('PageUp');
+    expect((await appState(page)).step).toBe(2);
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Space');
+    expect((await appState(page)).step).toBe(4);
+    await page.keyboard.press('ArrowLeft');
+    expect((await appState(page)).step).toBe(3);
+    await page.waitForFunction(() => location.hash.includes('step=3'));
+    // step 1 is linear interpolation
+    await page.keyboard.press('PageUp');
+    await page.keyboard.press('PageUp');
+    expect((await appState(page)).scene.mode).toBe('linear');
+    await page.context().close();
+  });
+
+  it('projector mode from the link: large maths and a thick curve, usable at 1024×768', async () => {
+    const page = await openApp(e, '#step=7&projector=1', { width: 1024, height: 768 });
+    expect(await page.evaluate(() => document.body.classList.contains('projector'))).toBe(true);
+    const fontPx = await page.evaluate(() =>
+      Number.parseFloat(getComputedStyle(document.querySelector('#matrix-tex .katex') as Element).fontSize),
+    );
+    expect(fontPx).toBeGreaterThanOrEqual(17);
+    expect(await page.evaluate(() => document.documentElement.scrollHeight)).toBeLessThanOrEqual(768);
+    await page.setViewportSize({ width: 1920, height: 1080 });
+    await page.waitForTimeout(200);
+    const big = await page.evaluate(() =>
+      Number.parseFloat(getComputedStyle(document.querySelector('#matrix-tex .katex') as Element).fontSize),
+    );
+    expect(big).toBeGreaterThanOrEqual(24);
+    await page.screenshot({ path: resolve('tests/artifacts/projector-1920x1080.png') });
+    await page.context().close();
+  });
+});
+
+describe('exercises', () => {
+  it('"make x(t) linear" fails until x′0 = x′1 = x1 − x0, then passes', async () => {
+    const page = await openApp(e, '#ex=linear-x');
+    await page.click('#exercise-check');
+    expect(await page.textContent('#exercise-feedback')).toMatch(/^✗/);
+    for (const key of ['dp0.x', 'dp1.x']) {
+      await page.fill(`input[data-key="${key}"]`, '3'); // x1 − x0 = 1.5 − (−1.5)
+      await page.press(`input[data-key="${key}"]`, 'Enter');
+    }
+    await page.click('#exercise-check');
+    expect(await page.textContent('#exercise-feedback')).toMatch(/^✓ Passed/);
+    await page.context().close();
+  });
+
+  it('"match the dashed curve" passes on the target and fails elsewhere', async () => {
+    const page = await openApp(e, '#ex=match');
+    await page.click('#exercise-check');
+    expect(await page.textContent('#exercise-feedback')).toMatch(/^✗ Not yet/);
+    await page.evaluate(() => {
+      const app = window.hermiteLab;
+      if (!app) return;
+      const target = { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] } as const;
+      app.store.dispatch({ type: 'setScene', scene: { ...app.store.state.scene, geometry: target } });
+    });
+    await page.click('#exercise-check');
+    expect(await page.textContent('#exercise-feedback')).toMatch(/^✓ Passed/);
+    await page.context().close();
+  });
+});
+
+describe('export', () => {
+  it('the PNG export decodes and holds curve pixels', async () => {
+    const page = await openApp(e);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+    const path = await download.path();
+    const bytes = readFileSync(path);
+    expect(bytes.subarray(1, 4).toString()).toBe('PNG');
+    const dark = await page.evaluate(async (bytes) => {
+      const blob = new Blob([new Uint8Array(bytes)], { type: 'image/png' });
+      const img = await createImageBitmap(blob);
+      const c = new OffscreenCanvas(img.width, img.height);
+      const ctx = c.getContext('2d');
+      if (!ctx) return -1;
+      ctx.drawImage(img, 0, 0);
+      const d = ctx.getImageData(0, 0, img.width, img.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4)
+        if ((d[i] ?? 255) < 60 && (d[i + 1] ?? 255) < 60 && (d[i + 2] ?? 255) < 70) n++;
+      return n;
+    }, Array.from(bytes));
+    expect(dark).toBeGreaterThan(1000); // the 5 px curve is thousands of dark pixels
+    const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+    const text = readFileSync(await json.path(), 'utf8');
+    expect(JSON.parse(text).p0).toEqual([-1.5, -0.2]);
+    await page.context().close();
+  });
+
+  it('importing a broken JSON file says why and keeps the scene', async () => {
+    const page = await openApp(e);
+    const before = await appState(page);
+    await page.setInputFiles('#import-file', {
+      name: 'bad.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from('{"format":"hermite-lab-scene","p0":[1e999,0]}'),
+    });
+    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('could not be imported'));
+    expect((await appState(page)).scene).toEqual(before.scene);
+    await page.context().close();
+  });
+});
+
+describe('offline and safe', () => {
+  it('has a CSP without unsafe-eval or inline scripts, and requests nothing off its origin', async () => {
+    const context = await e.browser.newContext();
+    const page = await context.newPage();
+    const offOrigin: string[] = [];
+    const origin = new URL(e.url).origin;
+    page.on('request', (r) => {
+      const u = r.url();
+      if (!u.startsWith(origin) && !u.startsWith('data:') && !u.startsWith('blob:')) offOrigin.push(u);
+    });
+    await page.goto(`${e.url}#step=8`);
+    await waitReady(page);
+    await page.keyboard.press('PageUp');
+    await page.waitForTimeout(300);
+    const csp = await page.getAttribute('meta[http-equiv="Content-Security-Policy"]', 'content');
+    expect(csp).toContain("script-src 'self'");
+    expect(csp).not.toContain('unsafe-eval');
+    expect(/script-src[^;]*unsafe-inline/.test(csp ?? '')).toBe(false);
+    expect(offOrigin).toEqual([]);
+    await context.close();
+  });
+
+  it('the single-file build loads from file:// with no network and draws the curve', async () => {
+    const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const page = await context.newPage();
+    const requests: string[] = [];
+    page.on('request', (r) => requests.push(r.url()));
+    await page.goto(`file://${resolve('dist-single/index.html')}#step=2`);
+    await waitReady(page);
+    const fetched = requests.filter((u) => !u.startsWith('data:'));
+    expect(fetched.length).toBe(1);
+    expect(fetched[0]).toContain('dist-single/index.html');
+    const drawn = await page.evaluate(() => {
+      const app = window.hermiteLab;
+      const gl = app?.gl;
+      if (!app || !gl) return false;
+      const g = app.store.state.scene.geometry;
+      const v = app.view;
+      // the CPU p(0.25) → device pixel (bottom-up), then the GPU pixel there is curve-dark
+      const t = 0.25;
+      const h = [2 * t ** 3 - 3 * t ** 2 + 1, -2 * t ** 3 + 3 * t ** 2, t ** 3 - 2 * t ** 2 + t, t ** 3 - t ** 2];
+      const x = h[0]! * g.p0[0] + h[1]! * g.p1[0] + h[2]! * g.dp0[0] + h[3]! * g.dp1[0];
+      const y = h[0]! * g.p0[1] + h[1]! * g.p1[1] + h[2]! * g.dp0[1] + h[3]! * g.dp1[1];
+      const px = new Uint8Array(4);
+      const dx = (v.cssWidth / 2 + (x - v.centerX) * v.cssPerUnit) * v.dpr;
+      const dy = (v.cssHeight / 2 + (y - v.centerY) * v.cssPerUnit) * v.dpr;
+      gl.readPixels(Math.floor(dx), Math.floor(dy), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      return px[0]! < 80 && px[1]! < 80;
+    });
+    expect(drawn).toBe(true);
+    await context.close();
+  });
+
+  it('without WebGL2 the page says so clearly (never a blank canvas)', async () => {
+    const noGl = await launchChromium(['--disable-webgl', '--disable-3d-apis']);
+    const page = await noGl.newPage();
+    await page.goto(e.url);
+    await page.waitForSelector('#gl-error:not([hidden])');
+    expect(await page.textContent('#gl-error')).toContain('needs WebGL2');
+    // the panels still work: the maths is shown and t can be changed
+    expect(await page.textContent('#pt')).toBe(formatPoint([0, 0]));
+    await noGl.close();
+  });
+});

@@ -1,0 +1,59 @@
+/** Helpers for end-to-end tests against the production build in headless Chromium. */
+import type { Browser, Page } from 'playwright';
+import { launchChromium, serveBuild } from '../../scripts/harness.mjs';
+
+export interface E2E {
+  browser: Browser;
+  url: string;
+  close(): Promise<void>;
+}
+
+/** Serve dist/ and launch Chromium. */
+export async function startE2E(): Promise<E2E> {
+  const server = await serveBuild();
+  const browser = await launchChromium();
+  return {
+    browser,
+    url: server.url,
+    async close() {
+      await browser.close();
+      await server.close();
+    },
+  };
+}
+
+/** Open the app (optionally with a hash) in a fresh context; waits for the first curve frame. */
+export async function openApp(e: E2E, hash = '', viewport = { width: 1366, height: 768 }): Promise<Page> {
+  const context = await e.browser.newContext({ viewport, acceptDownloads: true });
+  const page = await context.newPage();
+  page.on('pageerror', (err) => {
+    throw err;
+  });
+  await page.goto(`${e.url}${hash}`);
+  await waitReady(page);
+  return page;
+}
+
+/** Wait until the app drew its first curve frame. */
+export async function waitReady(page: Page): Promise<void> {
+  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt), null, { timeout: 20_000 });
+}
+
+/** The store's scene (geometry, t, mode) and presentation state. */
+export const appState = (page: Page) =>
+  page.evaluate(() => {
+    const s = window.hermiteLab?.store.state;
+    if (!s) throw new Error('no app');
+    return { scene: s.scene, step: s.step, projector: s.projector, exercise: s.exercise };
+  });
+
+/** A handle's centre in page coordinates. */
+export const handleOnPage = (page: Page, id: 'p0' | 'p1' | 'dp0' | 'dp1') =>
+  page.evaluate((key) => {
+    const el = document.querySelector<HTMLElement>(`[data-handle="${key}"]`);
+    const canvas = document.getElementById('canvas');
+    if (!el || !canvas) throw new Error('no handle');
+    const r = canvas.getBoundingClientRect();
+    const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(el.style.transform);
+    return [r.left + Number(m?.[1]), r.top + Number(m?.[2])] as [number, number];
+  }, id);

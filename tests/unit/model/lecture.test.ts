@@ -1,0 +1,89 @@
+import { describe, expect, it } from 'vitest';
+import { curveDistance, EXERCISES, exerciseById, selfIntersects, slowestPoint } from '../../../src/model/exercises';
+import { emptyHistory, record, redo, undo } from '../../../src/model/history';
+import { LECTURE_LENGTH, STEPS, stepAfter } from '../../../src/model/lecture';
+import { PRESETS, presetById } from '../../../src/model/presets';
+import { defaultScene, type Scene } from '../../../src/model/scene';
+import { createStore, initialState } from '../../../src/model/store';
+
+const withGeometry = (id: string): Scene => ({
+  ...defaultScene(),
+  geometry: presetById(id)?.geometry ?? defaultScene().geometry,
+});
+
+describe('the lecture', () => {
+  it('has the eight steps in the slides’ order, after explore', () => {
+    expect(LECTURE_LENGTH).toBe(8);
+    expect(STEPS.map((s) => s.title)).toEqual([
+      'Explore',
+      'Linear interpolation',
+      'Hermite interpolation',
+      'Coordinate functions',
+      'A cubic is needed',
+      'Solve for A, B, C, D',
+      'Polynomial in the points',
+      'Matrix form',
+      'Basis functions',
+    ]);
+    expect(STEPS[1]?.mode).toBe('linear');
+  });
+
+  it('next/previous stay within 1..8 (explore leads into step 1)', () => {
+    expect(stepAfter(0, 1)).toBe(1);
+    expect(stepAfter(8, 1)).toBe(8);
+    expect(stepAfter(1, -1)).toBe(1);
+    expect(stepAfter(5, -1)).toBe(4);
+  });
+
+  it('a step sets the mode; a link loads everything at once', () => {
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: 1 });
+    expect(store.state.scene.mode).toBe('linear');
+    store.dispatch({ type: 'setStep', step: 7 });
+    expect(store.state.scene.mode).toBe('hermite');
+    store.dispatch({ type: 'setStep', step: 42 });
+    expect(store.state.step).toBe(8);
+  });
+});
+
+describe('presets and exercises', () => {
+  it('each preset shows what its sentence says', () => {
+    expect(PRESETS.length).toBeGreaterThanOrEqual(7);
+    expect(selfIntersects(withGeometry('loop').geometry)).toBe(true);
+    expect(selfIntersects(withGeometry('s-curve').geometry)).toBe(false);
+    const cusp = slowestPoint(withGeometry('cusp').geometry);
+    expect(cusp.relativeSpeed).toBeLessThan(0.01);
+    expect(cusp.t).toBeCloseTo(0.5, 2);
+    expect(exerciseById('linear-x')?.check(withGeometry('line')).pass).toBe(true);
+  });
+
+  it('exercises pass when solved and fail when not', () => {
+    expect(EXERCISES.length).toBeGreaterThanOrEqual(4);
+    const s = defaultScene();
+    for (const e of EXERCISES) expect(e.check({ ...s, geometry: e.start }).pass, e.id).toBe(false);
+    expect(exerciseById('loop')?.check(withGeometry('loop')).pass).toBe(true);
+    expect(exerciseById('cusp')?.check(withGeometry('cusp')).pass).toBe(true);
+    const match = exerciseById('match');
+    if (!match?.target) throw new Error('match has a target');
+    expect(match.check({ ...s, geometry: match.target }).pass).toBe(true);
+    expect(curveDistance(match.target, match.target)).toBe(0);
+  });
+});
+
+describe('history', () => {
+  it('undo/redo walk back and forth; a new edit clears the future', () => {
+    const a = defaultScene();
+    const b = { ...a, t: 0.1 };
+    const c = { ...a, t: 0.2 };
+    let h = record(emptyHistory(), a); // a → b
+    h = record(h, b); // b → c
+    const u1 = undo(h, c);
+    expect(u1?.scene).toBe(b);
+    const u2 = u1 && undo(u1.history, b);
+    expect(u2?.scene).toBe(a);
+    expect(u2 && undo(u2.history, a)).toBeNull();
+    const r1 = u2 && redo(u2.history, a);
+    expect(r1?.scene).toBe(b);
+    expect(r1 && record(r1.history, b).future).toEqual([]);
+  });
+});

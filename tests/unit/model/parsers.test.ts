@@ -1,0 +1,137 @@
+/** Hostile input: every parser validates, never throws, and valid scenes round-trip. */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { EXERCISES } from '../../../src/model/exercises';
+import { LECTURE_LENGTH } from '../../../src/model/lecture';
+import { type LinkState, linkFor, MAX_LINK_LENGTH, parseLink } from '../../../src/model/link';
+import { defaultScene } from '../../../src/model/scene';
+import { sceneFromJson, sceneToJson } from '../../../src/model/sceneFile';
+
+const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
+const point = fc.tuple(coord, coord);
+const arbScene = fc.record({
+  geometry: fc.record({ p0: point, p1: point, dp0: point, dp1: point }),
+  t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
+  mode: fc.constantFrom('linear' as const, 'hermite' as const),
+});
+const arbLink: fc.Arbitrary<LinkState> = fc.record({
+  scene: arbScene,
+  step: fc.integer({ min: 0, max: LECTURE_LENGTH }),
+  projector: fc.boolean(),
+  exercise: fc.constantFrom(null, ...EXERCISES.map((e) => e.id)),
+});
+const RUNS = { numRuns: 10_000 };
+
+describe('links', () => {
+  it('valid states round-trip through the hash (10 000 cases)', () => {
+    fc.assert(
+      fc.property(arbLink, (l) => {
+        const back = parseLink(`#${linkFor(l)}`);
+        expect(back.ok).toBe(true);
+        if (back.ok) expect(back.value).toEqual(l);
+      }),
+      RUNS,
+    );
+  });
+
+  it('arbitrary strings never throw and never yield a non-finite or out-of-range value (10 000 cases)', () => {
+    const keyish = fc.constantFrom('p0', 'p1', 'dp0', 'dp1', 't', 'mode', 'step', 'ex', 'projector', 'zz');
+    const valueish = fc.oneof(
+      fc.string({ maxLength: 30 }),
+      fc.constantFrom(
+        'NaN',
+        'Infinity',
+        '-Infinity',
+        '1e999',
+        '1,2,3',
+        ',',
+        '%E0%A4%A',
+        '<script>alert(1)</script>',
+        '1e6,1e6',
+        '1000001,0',
+      ),
+    );
+    const hostile = fc.oneof(
+      fc.string({ maxLength: 200 }),
+      fc.array(fc.tuple(keyish, valueish), { maxLength: 8 }).map((kv) => kv.map(([k, v]) => `${k}=${v}`).join('&')),
+    );
+    fc.assert(
+      fc.property(hostile, (h) => {
+        const r = parseLink(h);
+        if (!r.ok) {
+          expect(r.errors.length).toBeGreaterThan(0);
+          return;
+        }
+        const g = r.value.scene.geometry;
+        for (const v of [...g.p0, ...g.p1, ...g.dp0, ...g.dp1, r.value.scene.t]) {
+          expect(Number.isFinite(v) && Math.abs(v) <= 1e6).toBe(true);
+        }
+        expect(r.value.scene.t >= 0 && r.value.scene.t <= 1).toBe(true);
+      }),
+      RUNS,
+    );
+  });
+
+  it('says what is wrong, keeps defaults for missing keys, ignores unknown ones', () => {
+    expect(parseLink('#step=3').ok && parseLink('#step=3')).toMatchObject({
+      value: { step: 3, scene: defaultScene() },
+    });
+    const bad = parseLink('#p0=1,NaN&t=2&mode=bezier&step=99');
+    expect(bad.ok).toBe(false);
+    if (!bad.ok) {
+      expect(bad.errors.join(' ')).toMatch(/p0 should be two numbers/);
+      expect(bad.errors.join(' ')).toMatch(/t must be a number from 0 to 1/);
+      expect(bad.errors.join(' ')).toMatch(/mode must be/);
+      expect(bad.errors.join(' ')).toMatch(/step must be/);
+    }
+    expect(parseLink('#p0=1e7,0').ok).toBe(false);
+    expect(parseLink(`#${'a'.repeat(MAX_LINK_LENGTH + 1)}`).ok).toBe(false);
+    expect(parseLink('#whatever=1&p1=0.5,0.25').ok).toBe(true);
+  });
+});
+
+describe('scene files', () => {
+  it('valid scenes round-trip through JSON (10 000 cases)', () => {
+    fc.assert(
+      fc.property(arbScene, (s) => {
+        const back = sceneFromJson(sceneToJson(s));
+        expect(back).toEqual({ ok: true, value: s });
+      }),
+      RUNS,
+    );
+  });
+
+  it('arbitrary text and JSON values never throw (10 000 cases)', () => {
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          fc.string({ maxLength: 300 }),
+          fc.jsonValue().map((v) => JSON.stringify(v)),
+        ),
+        (text) => {
+          const r = sceneFromJson(text);
+          expect(typeof r.ok).toBe('boolean');
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it('rejects missing keys, NaN-ish numbers, huge values, wrong shapes and huge files', () => {
+    const good = JSON.parse(sceneToJson(defaultScene()));
+    const cases = [
+      { ...good, p0: undefined },
+      { ...good, p1: ['1', 2] },
+      { ...good, dp0: [1e7, 0] },
+      { ...good, dp1: [1, 2, 3] },
+      { ...good, t: -0.5 },
+      { ...good, mode: 'spline' },
+      { ...good, format: 'something-else' },
+    ];
+    for (const c of cases) expect(sceneFromJson(JSON.stringify(c)).ok, JSON.stringify(c)).toBe(false);
+    expect(sceneFromJson('{"format":"hermite-lab-scene","p0":[1e999,0]}').ok).toBe(false);
+    expect(sceneFromJson('not json').ok).toBe(false);
+    expect(sceneFromJson(' '.repeat(200_000)).ok).toBe(false);
+    expect(sceneFromJson(JSON.stringify({ ...good, extra: 'ignored' })).ok).toBe(true);
+  });
+});
