@@ -21,8 +21,8 @@ const KEYS: readonly GeometryKey[] = ['p0', 'p1', 'dp0', 'dp1'];
 /** The coordinates table. */
 export interface CoordsPanel {
   update(state: AppState): void;
-  /** Focus the x field of an entry (Enter on a canvas handle comes here). */
-  focus(key: GeometryKey): void;
+  /** Focus an entry's field (Enter on a canvas handle, or a click on a number, comes here). */
+  focus(key: GeometryKey, axis?: 0 | 1): void;
 }
 
 /** Build rows into `tbody`; messages go to `error`. */
@@ -136,8 +136,8 @@ export function createCoordsPanel(
         }
       }
     },
-    focus(key) {
-      const input = inputs.get(`${key}0`);
+    focus(key, axis = 0) {
+      const input = inputs.get(`${key}${axis}`);
       input?.focus();
       input?.select();
     },

@@ -50,6 +50,12 @@ export function createPanels(
   const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
   const lecture = createLecturePanel(doc, store);
+  // Click any coordinate of G in the typeset maths to type its exact value.
+  byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {
+    const target = e.target instanceof Element ? e.target.closest('[data-edit]') : null;
+    const [key, axis] = (target?.getAttribute('data-edit') ?? '').split('.');
+    if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
+  });
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
   let lastMs = 0;
   const breakdown = new Float64Array(6);

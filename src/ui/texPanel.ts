@@ -58,6 +58,11 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
     if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
     // The placeholder "0.00" was typeset as separate glyph spans; one text node replaces them.
     el.textContent = '';
+    // A coordinate of G can be clicked to type its exact value (see panels.ts).
+    if (s.value.kind === 'entry') {
+      el.setAttribute('data-edit', `${s.value.key}.${s.value.axis === 0 ? 'x' : 'y'}`);
+      el.setAttribute('title', 'Click to type an exact value');
+    }
     return { el, slot: s, last: Number.NaN };
   });
   return {

@@ -189,6 +189,14 @@ describe('keyboard and exact entry', () => {
     expect(field.value).toBe('0.125');
   });
 
+  it('clicking a coordinate in the typeset matrix opens its exact-entry field', async () => {
+    const number = document.querySelector<HTMLElement>('#matrix-tex [data-edit="dp0.y"]');
+    if (!number) throw new Error('no clickable p′0 y in the matrix');
+    // (KaTeX's zero-height vlist boxes fail Playwright's visibility check, so click in the page)
+    number.click();
+    expect(document.activeElement?.getAttribute('data-key')).toBe('dp0.y');
+  });
+
   it('moving the t slider: the p(t) readout equals the CPU value', async () => {
     const slider = document.getElementById('t') as HTMLInputElement;
     slider.focus();
