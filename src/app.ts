@@ -23,6 +23,7 @@ import { createNotice, type Notice } from './ui/notice';
 import { createPanels, type Panels } from './ui/panels';
 import { createSession, type Session } from './ui/session';
 import { createSessionBar } from './ui/sessionBar';
+import { whenKatexReady } from './ui/texPanel';
 
 /** The DOM the app needs (see index.html). */
 export interface AppElements {
@@ -204,9 +205,14 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   const unsubscribe = store.subscribe(() => loop.invalidate());
   const detachInput = attachCanvasInput(el.canvas, store, () => view);
 
+  performance.mark('hermite:panels-built');
   if (context.ok) build();
   else showError(context.message);
-  loop.invalidate();
+  performance.mark('hermite:renderer-built');
+  // The first frame is drawn now, not one rAF later, so the curve is there at first paint.
+  frame();
+  // Typeset panels fill in when KaTeX's chunk arrives.
+  whenKatexReady(() => loop.invalidate());
 
   return {
     store,

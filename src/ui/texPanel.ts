@@ -3,7 +3,6 @@
  * nothing is re-typeset while dragging. Numbers use fixed decimals and U+2212; slot boxes have a
  * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter.
  */
-import katex from 'katex';
 import 'katex/dist/katex.min.css';
 import { basisAt, coefficientsInto, combine } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
@@ -44,27 +43,55 @@ function slotValue(v: SlotValue, state: AppState): number {
   }
 }
 
-/** Typeset `content` into `host` and return a panel that patches its numbers. */
+type Katex = typeof import('katex').default;
+let katexModule: Katex | null = null;
+let katexLoading: Promise<Katex> | null = null;
+const waiting = new Set<() => void>();
+
+/**
+ * KaTeX is loaded as its own chunk, so the canvas draws before ~270 kB of typesetting code has
+ * been parsed; panels typeset as soon as it arrives. `onReady` runs once it has.
+ */
+export function whenKatexReady(onReady: () => void): void {
+  if (katexModule) return onReady();
+  waiting.add(onReady);
+  katexLoading ??= import('katex').then((m) => {
+    katexModule = m.default;
+    for (const f of waiting) f();
+    waiting.clear();
+    return m.default;
+  });
+}
+
+/** Resolves once KaTeX is loaded (and every panel waiting for it has typeset). */
+export const katexReady = (): Promise<void> => new Promise((resolve) => whenKatexReady(resolve));
+
+/** Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. */
 export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel {
-  katex.render(content.tex, host, {
-    displayMode: true,
-    throwOnError: false,
-    strict: 'ignore',
-    output: 'html',
-    trust: (ctx) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
-  });
-  const slots = content.slots.map((s) => {
-    const el = host.querySelector(`[id="${s.id}"]`);
-    if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
-    // The placeholder "0.00" was typeset as separate glyph spans; one text node replaces them.
-    el.textContent = '';
-    // A coordinate of G can be clicked to type its exact value (see panels.ts).
-    if (s.value.kind === 'entry') {
-      el.setAttribute('data-edit', `${s.value.key}.${s.value.axis === 0 ? 'x' : 'y'}`);
-      el.setAttribute('title', 'Click to type an exact value');
-    }
-    return { el, slot: s, last: Number.NaN };
-  });
+  let slots: { el: Element; slot: LectureTex['slots'][number]; last: number }[] = [];
+  const typeset = (katex: Katex) => {
+    katex.render(content.tex, host, {
+      displayMode: true,
+      throwOnError: false,
+      strict: 'ignore',
+      output: 'html',
+      trust: (ctx) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
+    });
+    slots = content.slots.map((s) => {
+      const el = host.querySelector(`[id="${s.id}"]`);
+      if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
+      // The placeholder "0.00" was typeset as separate glyph spans; one text node replaces them.
+      el.textContent = '';
+      // A coordinate of G can be clicked to type its exact value (see panels.ts).
+      if (s.value.kind === 'entry') {
+        el.setAttribute('data-edit', `${s.value.key}.${s.value.axis === 0 ? 'x' : 'y'}`);
+        el.setAttribute('title', 'Click to type an exact value');
+      }
+      return { el, slot: s, last: Number.NaN };
+    });
+  };
+  if (katexModule) typeset(katexModule);
+  else whenKatexReady(() => katexModule && typeset(katexModule));
   return {
     element: host,
     update(state) {

@@ -11,6 +11,7 @@ import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { handlePosition } from '../../src/model/handles';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
+import { katexReady } from '../../src/ui/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 
@@ -18,6 +19,7 @@ let app: App;
 beforeEach(async () => {
   await page.viewport(1280, 800);
   app = mountApp();
+  await katexReady();
   await frames(2);
 });
 afterEach(() => app.dispose());
