@@ -53,7 +53,10 @@ const waiting = new Set<() => void>();
  * been parsed; panels typeset as soon as it arrives. `onReady` runs once it has.
  */
 export function whenKatexReady(onReady: () => void): void {
-  if (katexModule) return onReady();
+  if (katexModule) {
+    onReady();
+    return;
+  }
   waiting.add(onReady);
   katexLoading ??= import('katex').then((m) => {
     katexModule = m.default;
