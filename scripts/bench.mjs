@@ -188,38 +188,45 @@ try {
   // A real drag of p0 through the pointer path (Playwright mouse → pointer events → intents →
   // one rAF per frame → panels + canvas), all panels visible, GPU-synced per frame.
   await page.evaluate(() => window.hermiteLab.setCurveSegments(256));
-  const start = await page.evaluate(() => {
-    const app = window.hermiteLab;
-    const r = app.gl.canvas.getBoundingClientRect();
-    const g = app.store.state.scene.geometry;
-    const v = app.view;
-    return [
-      r.left + v.cssWidth / 2 + (g.p0[0] - v.centerX) * v.cssPerUnit,
-      r.top + v.cssHeight / 2 - (g.p0[1] - v.centerY) * v.cssPerUnit,
-    ];
-  });
-  await page.mouse.move(start[0], start[1]);
-  await page.mouse.down();
-  await page.evaluate(() => window.hermiteLab.startRecording(true));
-  const c0 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
-  for (let i = 1; i <= FRAMES; i++) {
-    const a = (i / 60) * Math.PI * 2;
-    await page.mouse.move(start[0] + 60 * Math.sin(a), start[1] - 40 + 40 * Math.cos(a));
-    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
-  }
-  const c1 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
-  const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
-  await page.mouse.up();
-  const dragFrames = c1.frames - c0.frames;
-  const pointer = {
-    frames: dragFrames,
-    frameMs: stats(rec.frameMs),
-    panelsMs: stats(rec.panelsMs),
-    drawMs: stats(rec.drawMs),
-    bufferBytesPerFrame: (c1.bufferBytes + c1.textureBytes - c0.bufferBytes - c0.textureBytes) / dragFrames,
-    uniformBytesPerFrame: (c1.uniformBytes - c0.uniformBytes) / dragFrames,
-    drawCallsPerFrame: (c1.drawCalls - c0.drawCalls) / dragFrames,
+  await page.waitForSelector('#matrix-tex .katex');
+  const pointerDrag = async () => {
+    const start = await page.evaluate(() => {
+      const app = window.hermiteLab;
+      const r = app.gl.canvas.getBoundingClientRect();
+      const g = app.store.state.scene.geometry;
+      const v = app.view;
+      return [
+        r.left + v.cssWidth / 2 + (g.p0[0] - v.centerX) * v.cssPerUnit,
+        r.top + v.cssHeight / 2 - (g.p0[1] - v.centerY) * v.cssPerUnit,
+      ];
+    });
+    await page.mouse.move(start[0], start[1]);
+    await page.mouse.down();
+    await page.evaluate(() => window.hermiteLab.startRecording(true));
+    const c0 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
+    for (let i = 1; i <= FRAMES; i++) {
+      const a = (i / 60) * Math.PI * 2;
+      await page.mouse.move(start[0] + 60 * Math.sin(a), start[1] - 40 + 40 * Math.cos(a));
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+    }
+    const c1 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
+    const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+    await page.mouse.up();
+    const n = c1.frames - c0.frames;
+    return {
+      frames: n,
+      frameMs: stats(rec.frameMs),
+      panelsMs: stats(rec.panelsMs),
+      drawMs: stats(rec.drawMs),
+      bufferBytesPerFrame: (c1.bufferBytes + c1.textureBytes - c0.bufferBytes - c0.textureBytes) / n,
+      uniformBytesPerFrame: (c1.uniformBytes - c0.uniformBytes) / n,
+      drawCallsPerFrame: (c1.drawCalls - c0.drawCalls) / n,
+    };
   };
+  const pointer = await pointerDrag();
+  // Diagnostic, same run: the typeset maths hidden, to show what repainting it costs.
+  await page.addStyleTag({ content: '.tex { display: none !important; }' });
+  const pointerNoTex = await pointerDrag();
 
   const frame = stats(dflt.frameMs);
   const js64 = stats(n64.jsMs);
@@ -245,6 +252,7 @@ try {
     warmGetContextMs,
     canvas2dFrameMs: base,
     pointerDrag: pointer,
+    pointerDragWithoutTypesetMaths: pointerNoTex,
     glOverCanvas2dMedian: frame.median / base.median,
   };
   const f = (x) => x.toFixed(3);
@@ -281,6 +289,11 @@ try {
       '  buffer bytes / uniform bytes / draws per frame',
       `${pointer.bufferBytesPerFrame} / ${pointer.uniformBytesPerFrame.toFixed(0)} / ${pointer.drawCallsPerFrame.toFixed(2)}`,
       '≤ 64 B',
+    ],
+    [
+      '  diagnostic: same drag, typeset maths hidden: frame median / p95',
+      `${f(pointerNoTex.frameMs.median)} / ${f(pointerNoTex.frameMs.p95)}`,
+      '',
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
   ];

@@ -83,7 +83,7 @@ export interface AppOptions {
 }
 
 /** Projector mode: a thicker curve, bigger handles. */
-const PROJECTOR_STYLE: DrawStyle = { curveWidthCss: 8, scale: 1.5 };
+const PROJECTOR_STYLE: DrawStyle = { curveWidthCss: 8, scale: 1.5, strong: true };
 
 /** Start Hermite Lab on the given elements. */
 export function createApp(el: AppElements, options: AppOptions = {}): App {

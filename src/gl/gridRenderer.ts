@@ -13,8 +13,8 @@ export const GRID_STEP = 0.25;
 
 /** A grid renderer owning one program. */
 export interface GridRenderer {
-  /** Clear to the background and draw the lines visible in `visible`. */
-  draw(worldToClip: Float32Array, visible: WorldFrame, dpr: number): void;
+  /** Clear to the background and draw the lines visible in `visible` (`strong`: projector contrast). */
+  draw(worldToClip: Float32Array, visible: WorldFrame, dpr: number, strong?: boolean): void;
   dispose(): void;
 }
 
@@ -34,12 +34,26 @@ export function createGridRenderer(gl: WebGL2RenderingContext): GridRenderer {
   // Constant colours: set once at creation (a context restore recreates this renderer).
   gl.useProgram(program.program);
   gl.uniform3fv(program.uniform('u_background'), background);
-  gl.uniform3fv(program.uniform('u_minor'), rgb(CANVAS_COLOR.gridMinor));
-  gl.uniform3fv(program.uniform('u_major'), rgb(CANVAS_COLOR.gridMajor));
-  gl.uniform3fv(program.uniform('u_axis'), rgb(CANVAS_COLOR.axis));
+  const palettes = {
+    normal: [rgb(CANVAS_COLOR.gridMinor), rgb(CANVAS_COLOR.gridMajor), rgb(CANVAS_COLOR.axis)],
+    strong: [rgb(CANVAS_COLOR.gridMinorStrong), rgb(CANVAS_COLOR.gridMajorStrong), rgb(CANVAS_COLOR.axisStrong)],
+  } as const;
+  const uMinor = program.uniform('u_minor');
+  const uMajor = program.uniform('u_major');
+  const uAxis = program.uniform('u_axis');
+  let current: 'normal' | 'strong' | null = null;
+  const setPalette = (which: 'normal' | 'strong') => {
+    if (which === current) return;
+    current = which;
+    const [minor, major, axis] = palettes[which];
+    gl.uniform3fv(uMinor, minor);
+    gl.uniform3fv(uMajor, major);
+    gl.uniform3fv(uAxis, axis);
+  };
+  setPalette('normal');
   gl.uniform1f(u.step, GRID_STEP);
   return {
-    draw(worldToClip, visible, dpr) {
+    draw(worldToClip, visible, dpr, strong = false) {
       gl.clearColor(background[0], background[1], background[2], 1);
       gl.clear(gl.COLOR_BUFFER_BIT);
       const countX = Math.floor(visible.xMax / GRID_STEP) - Math.ceil(visible.xMin / GRID_STEP) + 1;
@@ -47,6 +61,7 @@ export function createGridRenderer(gl: WebGL2RenderingContext): GridRenderer {
       if (countX + countY <= 0 || countX + countY > 4096) return;
       gl.useProgram(program.program);
       gl.bindVertexArray(vao);
+      setPalette(strong ? 'strong' : 'normal');
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
       gl.uniform4f(u.visible, visible.xMin, visible.yMin, visible.xMax, visible.yMax);

@@ -18,6 +18,8 @@ export interface DrawStyle {
   readonly curveWidthCss: number;
   /** Size factor for handles and arrows (projector mode enlarges). */
   readonly scale: number;
+  /** High-contrast grid (projector mode). */
+  readonly strong?: boolean;
 }
 
 /** The default style: a curve that reads from the back of a lecture hall. */
@@ -46,7 +48,7 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
     draw(state, view, style = DEFAULT_STYLE) {
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       worldToClipParams(view, worldToClip);
-      grid.draw(worldToClip, visibleWorld(view), view.dpr);
+      grid.draw(worldToClip, visibleWorld(view), view.dpr, style.strong);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       const target = exerciseById(state.exercise)?.target;

@@ -20,6 +20,10 @@ export const CANVAS_COLOR = {
   gridMinor: '#E6E6E1',
   gridMajor: '#CFCFC8',
   axis: '#8A8A82',
+  // projector mode: washed-out projectors lose light greys, so the grid is darker
+  gridMinorStrong: '#D2D2CB',
+  gridMajorStrong: '#A9A9A0',
+  axisStrong: '#4A4A44',
   curve: '#1F2430',
   point: '#E69F00', // the moving point p(t): Okabe–Ito orange
   target: '#56B4E9', // an exercise's dashed target curve: Okabe–Ito sky blue (never text)
