@@ -36,40 +36,49 @@ const dp = vec2();
 const from = vec2();
 const to = vec2();
 
+// The array being written and the CSS→device scale, module-level so `put` is not a new closure
+// every frame.
+let target: Float32Array = new Float32Array(0);
+let px = 1;
+let n = 0;
+
+/** Append one mark (sizes in CSS px); silently drops marks past MAX_MARKS. */
+function put(
+  ax: number,
+  ay: number,
+  bx: number,
+  by: number,
+  c: Rgb,
+  alpha: number,
+  radius: number,
+  head: number,
+  ring: number,
+  inset: number,
+): void {
+  if (n >= MAX_MARKS) return;
+  const o = n * MARK_FLOATS;
+  target[o] = ax;
+  target[o + 1] = ay;
+  target[o + 2] = bx;
+  target[o + 3] = by;
+  target[o + 4] = c[0];
+  target[o + 5] = c[1];
+  target[o + 6] = c[2];
+  target[o + 7] = alpha;
+  target[o + 8] = radius * px;
+  target[o + 9] = head * px;
+  target[o + 10] = ring * px;
+  target[o + 11] = inset * px;
+  n++;
+}
+
 /** Fill `out` with the marks for `state`; returns how many were written. */
 export function writeMarks(state: AppState, view: View, style: MarkStyle, out: Float32Array): number {
   const { scene } = state;
   const g = scene.geometry;
-  const px = view.dpr * style.scale;
-  let n = 0;
-  const put = (
-    ax: number,
-    ay: number,
-    bx: number,
-    by: number,
-    c: Rgb,
-    alpha: number,
-    radius: number,
-    head: number,
-    ring: number,
-    inset: number,
-  ) => {
-    if (n >= MAX_MARKS) return;
-    const o = n * MARK_FLOATS;
-    out[o] = ax;
-    out[o + 1] = ay;
-    out[o + 2] = bx;
-    out[o + 3] = by;
-    out[o + 4] = c[0];
-    out[o + 5] = c[1];
-    out[o + 6] = c[2];
-    out[o + 7] = alpha;
-    out[o + 8] = radius * px;
-    out[o + 9] = head * px;
-    out[o + 10] = ring * px;
-    out[o + 11] = inset * px;
-    n++;
-  };
+  target = out;
+  px = view.dpr * style.scale;
+  n = 0;
   const m = basisFor(scene.mode);
   basisAt(scene.t, m, basis);
   combine(g, basis, p);

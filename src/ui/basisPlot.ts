@@ -9,7 +9,7 @@ import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import { basisFor, entriesFor, type Mode } from '../model/scene';
 import type { AppState, Store } from '../model/store';
-import { attachScrub, createSurface, type PlotRect, plotFont, tToX } from './plotCanvas';
+import { attachScrub, createSurface, drawTLine, type PlotRect, plotFont, tToX } from './plotCanvas';
 
 const KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
 const LABELS = ['H₀', 'H₁', 'H₂', 'H₃'];
@@ -110,13 +110,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       ctx.drawImage(layer, 0, 0);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       const t = state.scene.t;
-      const x = tToX(rect, t);
-      ctx.strokeStyle = CANVAS_COLOR.point;
-      ctx.lineWidth = 2;
-      ctx.beginPath();
-      ctx.moveTo(x, rect.top);
-      ctx.lineTo(x, rect.top + rect.height);
-      ctx.stroke();
+      const x = drawTLine(ctx, rect, t);
       basisAt(t, basisFor(mode), values);
       const n = entriesFor(mode).length;
       ctx.font = font;

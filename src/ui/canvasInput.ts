@@ -87,18 +87,16 @@ export function attachCanvasInput(
     }
   };
 
-  canvas.addEventListener('pointerdown', onDown);
-  canvas.addEventListener('pointermove', onMove);
-  canvas.addEventListener('pointerup', end);
-  canvas.addEventListener('pointercancel', end);
-  canvas.addEventListener('lostpointercapture', end);
-  canvas.addEventListener('pointerleave', onLeave);
+  const listeners: [string, (e: PointerEvent) => void][] = [
+    ['pointerdown', onDown],
+    ['pointermove', onMove],
+    ['pointerup', end],
+    ['pointercancel', end],
+    ['lostpointercapture', end],
+    ['pointerleave', onLeave],
+  ];
+  for (const [type, f] of listeners) canvas.addEventListener(type, f as EventListener);
   return () => {
-    canvas.removeEventListener('pointerdown', onDown);
-    canvas.removeEventListener('pointermove', onMove);
-    canvas.removeEventListener('pointerup', end);
-    canvas.removeEventListener('pointercancel', end);
-    canvas.removeEventListener('lostpointercapture', end);
-    canvas.removeEventListener('pointerleave', onLeave);
+    for (const [type, f] of listeners) canvas.removeEventListener(type, f as EventListener);
   };
 }

@@ -9,7 +9,7 @@ import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import { basisFor } from '../model/scene';
 import type { AppState, Store } from '../model/store';
-import { attachScrub, createSurface, type PlotRect, plotFont, tToX } from './plotCanvas';
+import { attachScrub, createSurface, drawTLine, type PlotRect, plotFont, tToX } from './plotCanvas';
 
 // 40 chords: on a ~300 px plot the chord error of a cubic is < 0.1 px.
 const SAMPLES = 40;
@@ -99,13 +99,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     }
     // current t
     curvePoint(g, t, m, p);
-    const xt = tToX(r, t);
-    c.strokeStyle = CANVAS_COLOR.point;
-    c.lineWidth = 2;
-    c.beginPath();
-    c.moveTo(xt, r.top);
-    c.lineTo(xt, r.top + r.height);
-    c.stroke();
+    const xt = drawTLine(c, r, t);
     c.fillStyle = CANVAS_COLOR.point;
     c.beginPath();
     c.arc(xt, y(p[axis]), 4.5, 0, Math.PI * 2);

@@ -2,6 +2,7 @@
  * Shared plumbing for the Canvas 2D panel plots: sizing to CSS size × devicePixelRatio, the plot
  * rectangle, t ↔ pixel, and scrubbing t by dragging.
  */
+import { CANVAS_COLOR } from '../model/palette';
 import type { Store } from '../model/store';
 
 /** A plot area in CSS px inside its canvas. */
@@ -69,6 +70,18 @@ export function plotFont(canvas: HTMLElement, scale = 1): string {
 
 /** Pixel x of parameter t inside a plot rectangle. */
 export const tToX = (r: PlotRect, t: number): number => r.left + t * r.width;
+
+/** The vertical line at the current t, in the moving point's colour. */
+export function drawTLine(c: CanvasRenderingContext2D, r: PlotRect, t: number): number {
+  const x = tToX(r, t);
+  c.strokeStyle = CANVAS_COLOR.point;
+  c.lineWidth = 2;
+  c.beginPath();
+  c.moveTo(x, r.top);
+  c.lineTo(x, r.top + r.height);
+  c.stroke();
+  return x;
+}
 
 /** Let the user drag on `canvas` to set t (pointer capture; touch included). */
 export function attachScrub(canvas: HTMLCanvasElement, store: Store, rect: () => PlotRect): () => void {
