@@ -57,6 +57,11 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
           p.classList.toggle('is-focus', n > 0 && focus.includes(id));
           p.classList.toggle('is-dim', n > 0 && !focus.includes(id));
         }
+        // Bring the step's main side panel into view (the side column may scroll).
+        const main = panels.find(
+          (p) => p.classList.contains('is-focus') && p.dataset.panel !== 'step' && p.closest('#panels'),
+        );
+        main?.scrollIntoView({ block: 'nearest' });
       }
       typeset.get(n)?.update(state);
     },

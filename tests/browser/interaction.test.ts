@@ -230,6 +230,20 @@ describe('keyboard and exact entry', () => {
   });
 });
 
+describe('lecture steps', () => {
+  it('every step typesets without a KaTeX error and shows its live numbers', async () => {
+    for (let step = 1; step <= 8; step++) {
+      app.store.dispatch({ type: 'setStep', step });
+      await frames(1);
+      expect(document.getElementById('step-indicator')?.textContent).toBe(`${step} / 8`);
+    }
+    expect(document.querySelectorAll('.katex-error').length).toBe(0);
+    // step 3's x0 slot shows p0.x
+    const x0 = document.getElementById('st3-0');
+    expect(x0?.textContent).toBe(formatNumber(app.store.state.scene.geometry.p0[0]));
+  });
+});
+
 describe('accessibility and look', () => {
   it('axe reports no serious or critical violations', async () => {
     const result = await axe.run(document, { resultTypes: ['violations'] });
@@ -252,5 +266,13 @@ describe('accessibility and look', () => {
     await frames(3);
     expect(document.documentElement.scrollHeight).toBeLessThanOrEqual(768);
     await page.screenshot({ path: '../artifacts/app-1366x768.png' });
+    // a phone: the panels stack below a full-width canvas
+    await page.viewport(390, 844);
+    await frames(3);
+    const c = canvas().getBoundingClientRect();
+    const panels = document.getElementById('panels')?.getBoundingClientRect();
+    expect(c.width).toBeGreaterThan(380);
+    expect(panels?.top ?? 0).toBeGreaterThanOrEqual(c.bottom);
+    expect(document.documentElement.scrollWidth).toBeLessThanOrEqual(390);
   });
 });
