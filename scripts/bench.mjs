@@ -213,8 +213,10 @@ try {
     const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
     await page.mouse.up();
     const n = c1.frames - c0.frames;
+    const names = ['toolbar', 'basis plot', 'coord plot', 'table', 'handles', 'TeX + lecture + tools'];
     return {
       frames: n,
+      panelPartsMeanMs: Object.fromEntries(names.map((k, i) => [k, (rec.partsMs[i] ?? 0) / rec.frameMs.length])),
       frameMs: stats(rec.frameMs),
       panelsMs: stats(rec.panelsMs),
       drawMs: stats(rec.drawMs),
@@ -289,6 +291,13 @@ try {
       '  buffer bytes / uniform bytes / draws per frame',
       `${pointer.bufferBytesPerFrame} / ${pointer.uniformBytesPerFrame.toFixed(0)} / ${pointer.drawCallsPerFrame.toFixed(2)}`,
       '≤ 64 B',
+    ],
+    [
+      '  panel parts, mean ms',
+      Object.entries(pointer.panelPartsMeanMs)
+        .map(([k, v]) => `${k} ${v.toFixed(2)}`)
+        .join(', '),
+      '',
     ],
     [
       '  diagnostic: same drag, typeset maths hidden: frame median / p95',

@@ -64,6 +64,8 @@ export interface FrameRecord {
   readonly frameMs: number[];
   readonly panelsMs: number[];
   readonly drawMs: number[];
+  /** Summed ms per panel part (see Panels.breakdown) over the recorded frames. */
+  readonly partsMs: number[];
 }
 
 /** Find the app's elements in a document built from index.html. */
@@ -180,6 +182,8 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       record.frameMs.push(t2 - t0);
       record.panelsMs.push(t1 - t0);
       record.drawMs.push(t2 - t1);
+      for (let i = 0; i < panels.breakdown.length; i++)
+        record.partsMs[i] = (record.partsMs[i] ?? 0) + (panels.breakdown[i] ?? 0);
     }
     if (Number.isNaN(firstCurveFrameAt)) {
       firstCurveFrameAt = performance.now();
@@ -234,12 +238,12 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       return firstCurveFrameAt;
     },
     startRecording(syncGpu) {
-      record = { frameMs: [], panelsMs: [], drawMs: [], syncGpu };
+      record = { frameMs: [], panelsMs: [], drawMs: [], partsMs: [], syncGpu };
     },
     stopRecording() {
-      const r = record ?? { frameMs: [], panelsMs: [], drawMs: [] };
+      const r = record ?? { frameMs: [], panelsMs: [], drawMs: [], partsMs: [] };
       record = null;
-      return { frameMs: r.frameMs, panelsMs: r.panelsMs, drawMs: r.drawMs };
+      return { frameMs: r.frameMs, panelsMs: r.panelsMs, drawMs: r.drawMs, partsMs: r.partsMs };
     },
     dispose() {
       loop.stop();

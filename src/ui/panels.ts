@@ -18,7 +18,7 @@ export interface Panels {
   update(state: AppState, view: View): void;
   /** Milliseconds the last update took (the bench reports it). */
   readonly lastUpdateMs: number;
-  /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX. */
+  /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX and lecture/tools. */
   readonly breakdown: Float64Array;
 }
 
