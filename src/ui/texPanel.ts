@@ -45,8 +45,9 @@ function slotValue(v: SlotValue, state: AppState): number {
 
 type Katex = typeof import('katex').default;
 let katexModule: Katex | null = null;
-let katexLoading: Promise<Katex> | null = null;
+let katexLoading: Promise<Katex | null> | null = null;
 const waiting = new Set<() => void>();
+const failures = new Set<() => void>();
 
 /**
  * KaTeX is loaded as its own chunk, so the canvas draws before ~270 kB of typesetting code has
@@ -58,12 +59,20 @@ export function whenKatexReady(onReady: () => void): void {
     return;
   }
   waiting.add(onReady);
-  katexLoading ??= import('katex').then((m) => {
-    katexModule = m.default;
-    for (const f of waiting) f();
-    waiting.clear();
-    return m.default;
-  });
+  katexLoading ??= import('katex').then(
+    (m) => {
+      katexModule = m.default;
+      for (const f of waiting) f();
+      waiting.clear();
+      return m.default;
+    },
+    (e: unknown) => {
+      // Never a blank panel: say what happened; the numbers stay in the readouts and the table.
+      console.error('Hermite Lab: KaTeX failed to load', e);
+      for (const f of failures) f();
+      return null;
+    },
+  );
 }
 
 /** Resolves once KaTeX is loaded (and every panel waiting for it has typeset). */
@@ -94,7 +103,13 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
     });
   };
   if (katexModule) typeset(katexModule);
-  else whenKatexReady(() => katexModule && typeset(katexModule));
+  else {
+    failures.add(() => {
+      host.textContent =
+        'The typeset maths could not be loaded; the live numbers are in the readouts and the Geometry table.';
+    });
+    whenKatexReady(() => katexModule && typeset(katexModule));
+  }
   return {
     element: host,
     update(state) {
