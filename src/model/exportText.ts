@@ -24,6 +24,18 @@ export function sceneLatex(scene: Scene): string {
   ].join('\n');
 }
 
+/** A cubic a t^3 + b t^2 + c t + d with proper signs ("… - 1.5000", never "+ -1.5000"). */
+function cubicText(c: readonly number[]): string {
+  const terms = ['t^3', 't^2', 't', ''];
+  return terms
+    .map((power, i) => {
+      const v = c[i] ?? 0;
+      const body = `${n(Math.abs(v))}${power ? ` ${power}` : ''}`;
+      return i === 0 ? `${v < 0 ? '-' : ''}${body}` : `${v < 0 ? '-' : '+'} ${body}`;
+    })
+    .join(' ');
+}
+
 /** Plain text, one fact per line. */
 export function sceneText(scene: Scene): string {
   const g = scene.geometry;
@@ -39,8 +51,8 @@ export function sceneText(scene: Scene): string {
     ...rows,
     `p0 = (${n(g.p0[0])}, ${n(g.p0[1])})   p1 = (${n(g.p1[0])}, ${n(g.p1[1])})`,
     `p'0 = (${n(g.dp0[0])}, ${n(g.dp0[1])})   p'1 = (${n(g.dp1[0])}, ${n(g.dp1[1])})`,
-    `x(t) = ${n(c.x[0])} t^3 + ${n(c.x[1])} t^2 + ${n(c.x[2])} t + ${n(c.x[3])}`,
-    `y(t) = ${n(c.y[0])} t^3 + ${n(c.y[1])} t^2 + ${n(c.y[2])} t + ${n(c.y[3])}`,
+    `x(t) = ${cubicText(c.x)}`,
+    `y(t) = ${cubicText(c.y)}`,
     `t = ${n(scene.t, 3)}: H = (${h.map((v) => n(v)).join(', ')}), p(t) = (${n(p[0])}, ${n(p[1])})`,
   ].join('\n');
 }

@@ -44,6 +44,39 @@ export async function copyText(text: string, notice: Notice, what: string): Prom
   }
 }
 
+/**
+ * The whole view as one PNG for homework: the canvas, the two plots beneath it, and the matrix,
+ * coefficients and numbers as text on the right (the same text "Copy as text" gives).
+ */
+export function composeViewPng(doc: Document, canvas: HTMLCanvasElement, text: string): Promise<Blob | null> {
+  const plots = ['basis-plot', 'coord-plot']
+    .map((id) => doc.getElementById(id))
+    .filter((c): c is HTMLCanvasElement => c instanceof HTMLCanvasElement && c.width > 1);
+  const scale = canvas.width / Math.max(1, canvas.clientWidth); // device px per CSS px
+  const plotH = Math.max(0, ...plots.map((p) => p.height));
+  const textW = Math.round(660 * scale);
+  const out = doc.createElement('canvas');
+  out.width = canvas.width + textW;
+  out.height = Math.max(canvas.height + plotH, Math.round(520 * scale));
+  const c = out.getContext('2d');
+  if (!c) return Promise.resolve(null);
+  c.fillStyle = '#ffffff';
+  c.fillRect(0, 0, out.width, out.height);
+  c.drawImage(canvas, 0, 0);
+  let x = 0;
+  for (const p of plots) {
+    c.drawImage(p, x, canvas.height);
+    x += p.width;
+  }
+  c.fillStyle = '#1f2430';
+  c.font = `${Math.round(15 * scale)}px ui-monospace, "DejaVu Sans Mono", monospace`;
+  c.textBaseline = 'top';
+  text.split('\n').forEach((line, i) => {
+    c.fillText(line, canvas.width + 16 * scale, (16 + i * 22) * scale, textW - 24 * scale);
+  });
+  return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
+}
+
 /** Bind the tools markup. */
 export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvasElement, notice: Notice): ToolsPanel {
   const preset = byId(doc, 'preset', HTMLSelectElement);
@@ -84,6 +117,11 @@ export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvas
       if (blob) download(doc, blob, 'hermite-lab.png');
       else notice.show('The canvas could not be saved as PNG.', 'error');
     }, 'image/png');
+  });
+  byId(doc, 'export-view', HTMLButtonElement).addEventListener('click', async () => {
+    const blob = await composeViewPng(doc, canvas, sceneText(store.state.scene));
+    if (blob) download(doc, blob, 'hermite-lab-view.png');
+    else notice.show('The view could not be saved as PNG.', 'error');
   });
   byId(doc, 'export-json', HTMLButtonElement).addEventListener('click', () => {
     download(doc, new Blob([sceneToJson(store.state.scene)], { type: 'application/json' }), 'hermite-lab-scene.json');

@@ -202,6 +202,16 @@ describe('export', () => {
       return n;
     }, Array.from(bytes));
     expect(dark).toBeGreaterThan(1000); // the 5 px curve is thousands of dark pixels
+    // the whole view: canvas + plots + the numbers, wider and taller than the canvas alone
+    const [view] = await Promise.all([page.waitForEvent('download'), page.click('#export-view')]);
+    const viewBytes = readFileSync(await view.path());
+    const size = await page.evaluate(async (b) => {
+      const img = await createImageBitmap(new Blob([new Uint8Array(b)], { type: 'image/png' }));
+      const c = document.getElementById('canvas') as HTMLCanvasElement;
+      return [img.width - c.width, img.height - c.height];
+    }, Array.from(viewBytes));
+    expect(size[0]).toBeGreaterThan(100);
+    expect(size[1]).toBeGreaterThan(50);
     const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
     const text = readFileSync(await json.path(), 'utf8');
     expect(JSON.parse(text).p0).toEqual([-1.5, -0.2]);

@@ -32,3 +32,16 @@ describe('lecture TeX (generated from the matrix)', () => {
     }
   });
 });
+
+describe('copyable text', () => {
+  it('LaTeX and plain text carry the lecture matrix and the live coefficients', async () => {
+    const { sceneLatex, sceneText } = await import('../../../src/model/exportText');
+    const { defaultScene } = await import('../../../src/model/scene');
+    const latex = sceneLatex(defaultScene());
+    expect(latex).toContain('2 & -2 & 1 & 1 \\\\ -3 & 3 & -2 & -1');
+    expect(latex).toContain('-3.0000 & 5.2000'); // A_x, A_y of the default S-curve
+    const text = sceneText(defaultScene());
+    expect(text).toContain('x(t) = -3.0000 t^3 + 4.5000 t^2 + 1.5000 t - 1.5000');
+    expect(text).not.toMatch(/\+ -/);
+  });
+});
