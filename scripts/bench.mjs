@@ -188,7 +188,7 @@ try {
   // A real drag of p0 through the pointer path (Playwright mouse → pointer events → intents →
   // one rAF per frame → panels + canvas), all panels visible, GPU-synced per frame.
   await page.evaluate(() => window.hermiteLab.setCurveSegments(256));
-  await page.waitForSelector('#matrix-tex .katex');
+  await page.waitForSelector('#matrix-tex .katex', { state: 'attached' });
   const pointerDrag = async () => {
     const start = await page.evaluate(() => {
       const app = window.hermiteLab;

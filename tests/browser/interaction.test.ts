@@ -245,11 +245,19 @@ describe('lecture steps', () => {
 });
 
 describe('accessibility and look', () => {
-  it('axe reports no serious or critical violations', async () => {
-    const result = await axe.run(document, { resultTypes: ['violations'] });
-    const bad = result.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-    const summary = bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
-    expect(summary).toEqual([]);
+  it('axe reports no serious or critical violations (explore, a lecture step, projector mode)', async () => {
+    for (const setup of [
+      () => {},
+      () => app.store.dispatch({ type: 'setStep', step: 3 }),
+      () => app.store.dispatch({ type: 'setProjector', on: true }),
+    ]) {
+      setup();
+      await frames(2);
+      const result = await axe.run(document, { resultTypes: ['violations'] });
+      const bad = result.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+      const summary = bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+      expect(summary).toEqual([]);
+    }
   });
 
   it('full app at 1920×1080 (screenshot kept in tests/artifacts)', async () => {

@@ -38,7 +38,7 @@ export async function openApp(e: E2E, hash = '', viewport = { width: 1366, heigh
 export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt), null, { timeout: 20_000 });
   // and the typeset panels are in (KaTeX arrives as its own chunk)
-  await page.waitForSelector('#matrix-tex .katex', { timeout: 20_000 });
+  await page.waitForSelector('#matrix-tex .katex', { state: 'attached', timeout: 20_000 });
 }
 
 /** The store's scene (geometry, t, mode) and presentation state. */
