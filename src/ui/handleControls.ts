@@ -30,6 +30,14 @@ export function createHandleControls(
   hooks: { onNudge?(id: HandleId): void; onEnter?(id: HandleId): void } = {},
 ): HandleControls {
   const els = new Map<HandleId, HTMLElement>();
+  // A burst of key presses on one handle is one edit (one undo step), like a drag: the handle is
+  // "active" from the first press until 700 ms after the last, or until focus leaves.
+  let burstTimer = 0;
+  const endBurst = () => {
+    clearTimeout(burstTimer);
+    burstTimer = 0;
+    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
+  };
   for (const id of ORDER) {
     const el = h('div', {
       class: 'handle',
@@ -58,7 +66,10 @@ export function createHandleControls(
         const v = store.state.scene.geometry[id];
         // Round to the step's decimals so repeated nudges stay exact on screen (0.1 + 0.2 …).
         const round = (x: number) => Math.round(x * 1e6) / 1e6;
+        if (store.state.active !== id) store.dispatch({ type: 'activate', handle: id });
         store.dispatch({ type: 'setEntry', key: id, value: [round(v[0] + delta[0]), round(v[1] + delta[1])] });
+        clearTimeout(burstTimer);
+        burstTimer = window.setTimeout(endBurst, 700);
         hooks.onNudge?.(id);
       } else if (e.key === 'Enter') {
         e.preventDefault();
@@ -66,7 +77,10 @@ export function createHandleControls(
       }
     });
     el.addEventListener('focus', () => store.dispatch({ type: 'hover', handle: id }));
-    el.addEventListener('blur', () => store.dispatch({ type: 'hover', handle: null }));
+    el.addEventListener('blur', () => {
+      endBurst();
+      store.dispatch({ type: 'hover', handle: null });
+    });
     layer.appendChild(el);
     els.set(id, el);
   }

@@ -166,6 +166,17 @@ describe('keyboard and exact entry', () => {
     expect(handle?.getAttribute('aria-valuetext')).toBe(`x ${formatNumber(1.6)}, y ${formatNumber(4)}`);
   });
 
+  it('a burst of arrow presses is one undo step', async () => {
+    const before = app.store.state.scene.geometry.p0;
+    const handle = document.querySelector<HTMLElement>('[data-handle="p0"]');
+    handle?.focus();
+    await userEvent.keyboard('{ArrowRight}{ArrowRight}{ArrowUp}');
+    expect(app.store.state.scene.geometry.p0).toEqual([before[0] + 0.02, before[1] + 0.01]);
+    handle?.blur(); // ends the burst
+    app.session.undo();
+    expect(app.store.state.scene.geometry.p0).toEqual(before);
+  });
+
   it('Tab cycles through the handles', async () => {
     document.querySelector<HTMLElement>('[data-handle="p0"]')?.focus();
     await userEvent.tab();
@@ -211,6 +222,22 @@ describe('keyboard and exact entry', () => {
     expect(t).toBeCloseTo(0.997, 9);
     expect(text('pt')).toBe(formatPoint(curvePoint(app.store.state.scene.geometry, t)));
     expect(text('t-value')).toBe('0.997');
+  });
+
+  it('Play animates t through the rAF loop; Pause stops it', async () => {
+    const play = document.getElementById('play') as HTMLButtonElement;
+    const t0 = app.store.state.scene.t;
+    await userEvent.click(play);
+    await frames(20);
+    expect(play.getAttribute('aria-pressed')).toBe('true');
+    expect(play.textContent).toBe('Pause');
+    const t1 = app.store.state.scene.t;
+    expect(t1).not.toBe(t0);
+    await userEvent.click(play);
+    const t2 = app.store.state.scene.t;
+    await frames(10);
+    expect(app.store.state.scene.t).toBe(t2);
+    expect(text('pt')).toBe(formatPoint(curvePoint(app.store.state.scene.geometry, t2)));
   });
 
   it('linear mode shows only p0 and p1 and the lerp formula', async () => {
