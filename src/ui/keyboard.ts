@@ -37,11 +37,21 @@ export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets)
       }
       return;
     }
-    if (e.altKey || ownsKeys(e.target)) return;
+    if (e.altKey) return;
+    // Clickers send PageDown/PageUp: they step the lecture wherever focus is (a lecturer who just
+    // touched the t slider or a handle must not lose the clicker), except inside lists and text areas.
+    const page = e.key === 'PageDown' || e.key === 'PageUp';
+    const inList = e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement;
+    if (page && !inList) {
+      e.preventDefault();
+      store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, e.key === 'PageDown' ? 1 : -1) });
+      return;
+    }
+    if (ownsKeys(e.target)) return;
     const onButton = e.target instanceof HTMLButtonElement || e.target instanceof HTMLAnchorElement;
     let direction: 1 | -1 | 0 = 0;
-    if (e.key === 'ArrowRight' || e.key === 'PageDown') direction = 1;
-    else if (e.key === 'ArrowLeft' || e.key === 'PageUp') direction = -1;
+    if (e.key === 'ArrowRight') direction = 1;
+    else if (e.key === 'ArrowLeft') direction = -1;
     else if (e.key === ' ' && !onButton) direction = e.shiftKey ? -1 : 1;
     if (direction === 0) return;
     e.preventDefault();

@@ -22,7 +22,6 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const play = byId(root, 'play', HTMLButtonElement);
   const pt = byId(root, 'pt', HTMLOutputElement);
   const dpt = byId(root, 'dpt', HTMLOutputElement);
-  const dptGroup = byId(root, 'dpt-group', HTMLElement);
   const weights = byId(root, 'weights', HTMLInputElement);
   const modes = Array.from(root.querySelectorAll<HTMLInputElement>('input[name="mode"]'));
 
@@ -52,7 +51,6 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       combine(scene.geometry, basisDerivativeAt(t, m, db), dp);
       patchText(pt, formatPoint(p));
       patchText(dpt, formatPoint(dp));
-      dptGroup.hidden = false;
       for (const r of modes) if (r.checked !== (r.value === scene.mode)) r.checked = r.value === scene.mode;
       patchAttr(slider, 'aria-valuetext', `t = ${formatNumber(t, 3)}`);
     },

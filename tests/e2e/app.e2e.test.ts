@@ -125,6 +125,13 @@ describe('lecture', () => {
     await page.keyboard.press('ArrowLeft');
     expect((await appState(page)).step).toBe(3);
     await page.waitForFunction(() => location.hash.includes('step=3'));
+    // the clicker keeps working after the lecturer touched the t slider (PageDown would move t)
+    const t = (await appState(page)).scene.t;
+    await page.focus('#t');
+    await page.keyboard.press('PageDown');
+    expect((await appState(page)).step).toBe(4);
+    expect((await appState(page)).scene.t).toBe(t);
+    await page.keyboard.press('PageUp');
     // step 1 is linear interpolation
     await page.keyboard.press('PageUp');
     await page.keyboard.press('PageUp');
