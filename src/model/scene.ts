@@ -41,9 +41,12 @@ export function defaultScene(): Scene {
 /** The basis matrix a mode draws with: the lecture's Hermite M, or lerp in the same form. */
 export const basisFor = (mode: Mode): Mat4 => (mode === 'linear' ? LERP_MATRIX : HERMITE_MATRIX);
 
-/** The geometry entries a mode uses (lerp has no tangents). */
+const LINEAR_ENTRIES: readonly GeometryKey[] = Object.freeze(['p0', 'p1']);
+const HERMITE_ENTRIES: readonly GeometryKey[] = Object.freeze(['p0', 'p1', 'dp0', 'dp1']);
+
+/** The geometry entries a mode uses (lerp has no tangents); constant arrays, no allocation. */
 export const entriesFor = (mode: Mode): readonly GeometryKey[] =>
-  mode === 'linear' ? ['p0', 'p1'] : ['p0', 'p1', 'dp0', 'dp1'];
+  mode === 'linear' ? LINEAR_ENTRIES : HERMITE_ENTRIES;
 
 /** A geometry with one entry replaced. */
 export function withEntry(g: Geometry, key: GeometryKey, value: readonly [number, number]): Geometry {
