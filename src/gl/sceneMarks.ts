@@ -3,7 +3,7 @@
  * allocation per frame). Pure apart from the layout of the array, so it is unit-tested in node.
  * Paint order = array order: weighted vectors, tangent arrows, p′(t), handles, p(t).
  */
-import { basisAt, basisDerivativeAt, combine, type GeometryKey } from '../math/hermite';
+import { basisAt, basisDerivativeAt, combine, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import type { View } from '../math/space';
 import { vec2, vec4 } from '../math/vec';
 import { handlePosition } from '../model/handles';
@@ -26,7 +26,7 @@ const ENTRY_RGB: Readonly<Record<GeometryKey, Rgb>> = {
   dp1: rgb(ENTRY_COLOR.dp1),
 };
 const POINT_RGB: Rgb = rgb(CANVAS_COLOR.point);
-const KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
+const KEYS = GEOMETRY_KEYS;
 
 const basis = vec4();
 const dbasis = vec4();

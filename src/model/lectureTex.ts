@@ -2,7 +2,7 @@
  * The lecture's equations as TeX, generated from the basis matrix (never hand-typed), with
  * numbered slots `\htmlId{hl-…}` where the live numbers go. Typeset once; the UI patches slots.
  */
-import { basisPolynomial, entry, HERMITE_MATRIX, type Mat4 } from '../math/hermite';
+import { basisPolynomial, entry, GEOMETRY_KEYS, HERMITE_MATRIX, type Mat4 } from '../math/hermite';
 import { ENTRY_COLOR } from './palette';
 
 /** What a slot shows: a named quantity the panel computes each frame. */
@@ -30,7 +30,7 @@ export interface LectureTex {
   readonly slots: readonly Slot[];
 }
 
-const KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
+const KEYS = GEOMETRY_KEYS;
 const POINT_TEX = ['\\mathbf{p}_0', '\\mathbf{p}_1', "\\mathbf{p}'_0", "\\mathbf{p}'_1"];
 const COORD_TEX = (axis: 0 | 1) => {
   const c = axis === 0 ? 'x' : 'y';
@@ -148,11 +148,7 @@ export function coefficientsTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
 /** Linear interpolation with live numbers (steps 1): p(t) = p0 + t(p1 − p0) = (1 − t)p0 + t p1. */
 export function lerpTex(): LectureTex {
   const { slots, slot } = slotter('lp');
-  const pt = (i: number, key: 'p0' | 'p1') =>
-    colored(
-      i,
-      `(${slot({ kind: 'entry', key, axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'entry', key, axis: 1 }, 2, 'i')})`,
-    );
+  const pt = (i: number, key: 'p0' | 'p1') => pointSlots(slot, key, i);
   const tex = [
     '\\begin{aligned}',
     `\\mathbf{p}(t) &= ${colored(0, POINT_TEX[0] ?? '')} + t(${colored(1, POINT_TEX[1] ?? '')} - ${colored(0, POINT_TEX[0] ?? '')}) = ${colored(0, '(1-t)')}${colored(0, POINT_TEX[0] ?? '')} + ${colored(1, 't')}\\,${colored(1, POINT_TEX[1] ?? '')} \\\\[6pt]`,

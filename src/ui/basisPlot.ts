@@ -3,7 +3,7 @@
  * entry's colour, with the current t, dots at Hᵢ(t) and their values. Curves come from
  * basisAt (the one matrix). The static layer is cached and redrawn only on resize or mode change.
  */
-import { basisAt } from '../math/hermite';
+import { basisAt, GEOMETRY_KEYS } from '../math/hermite';
 import { vec4 } from '../math/vec';
 import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
@@ -11,7 +11,7 @@ import { basisFor, entriesFor, type Mode } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { attachScrub, createSurface, drawTLine, type PlotRect, plotFont, tToX } from './plotCanvas';
 
-const KEYS = ['p0', 'p1', 'dp0', 'dp1'] as const;
+const KEYS = GEOMETRY_KEYS;
 const LABELS = ['H₀', 'H₁', 'H₂', 'H₃'];
 const LERP_LABELS = ['1 − t', 't'];
 const Y_MIN = -0.25;

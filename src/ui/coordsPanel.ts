@@ -2,7 +2,7 @@
  * Exact entry: a table of the geometry's coordinates. Type a value; Enter (or leaving the field)
  * applies it, Escape restores the current value. Invalid text changes nothing and explains why.
  */
-import type { GeometryKey } from '../math/hermite';
+import { GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import { formatNumber, parseNumber } from '../model/format';
 
 /** Two decimals, or up to six when the value has more (typed values stay exact on screen). */
@@ -16,7 +16,7 @@ import { COORD_LIMIT, entriesFor } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h } from './dom';
 
-const KEYS: readonly GeometryKey[] = ['p0', 'p1', 'dp0', 'dp1'];
+const KEYS: readonly GeometryKey[] = GEOMETRY_KEYS;
 
 /** The coordinates table. */
 export interface CoordsPanel {

@@ -4,6 +4,7 @@
  * role=slider whose value text gives both coordinates; ←/→ nudge x, ↑/↓ nudge y, Shift ×10,
  * Enter jumps to the exact-entry field.
  */
+import { GEOMETRY_KEYS } from '../math/hermite';
 import { type View, worldToCss } from '../math/space';
 import { formatNumber } from '../model/format';
 import { type HandleId, handlePosition } from '../model/handles';
@@ -21,7 +22,7 @@ export interface HandleControls {
   element(id: HandleId): HTMLElement;
 }
 
-const ORDER: readonly HandleId[] = ['p0', 'p1', 'dp0', 'dp1'];
+const ORDER: readonly HandleId[] = GEOMETRY_KEYS;
 
 /** Build the handle elements inside `layer`. */
 export function createHandleControls(

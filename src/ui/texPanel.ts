@@ -8,7 +8,7 @@ import { basisAt, coefficientsInto, combine } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
 import { formatNumber, MINUS } from '../model/format';
 import type { LectureTex, SlotValue } from '../model/lectureTex';
-import { basisFor } from '../model/scene';
+import { basisFor, type Scene } from '../model/scene';
 import type { AppState } from '../model/store';
 import { patchText } from './dom';
 
@@ -24,6 +24,23 @@ const basis = vec4();
 const cx = vec4();
 const cy = vec4();
 const p = vec2();
+
+// The scene the shared scratch was last computed for: several panels update in one frame.
+let scratchScene: Scene | null = null;
+
+function computeScratch(scene: Scene): void {
+  if (scene === scratchScene) return;
+  scratchScene = scene;
+  const t = scene.t;
+  const m = basisFor(scene.mode);
+  row[0] = t * t * t;
+  row[1] = t * t;
+  row[2] = t;
+  row[3] = 1;
+  basisAt(t, m, basis);
+  combine(scene.geometry, basis, p);
+  coefficientsInto(scene.geometry, m, cx, cy);
+}
 
 function slotValue(v: SlotValue, state: AppState): number {
   const g = state.scene.geometry;
@@ -80,8 +97,10 @@ export const katexReady = (): Promise<void> => new Promise((resolve) => whenKate
 
 /** Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. */
 export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel {
+  let panelScene: Scene | null = null;
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number }[] = [];
   const typeset = (katex: Katex) => {
+    panelScene = null; // new slots: the next update must fill them
     katex.render(content.tex, host, {
       displayMode: true,
       throwOnError: false,
@@ -113,15 +132,9 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
   return {
     element: host,
     update(state) {
-      const t = state.scene.t;
-      const m = basisFor(state.scene.mode);
-      row[0] = t * t * t;
-      row[1] = t * t;
-      row[2] = t;
-      row[3] = 1;
-      basisAt(t, m, basis);
-      combine(state.scene.geometry, basis, p);
-      coefficientsInto(state.scene.geometry, m, cx, cy);
+      if (state.scene === panelScene) return; // nothing on a TeX panel depends on anything else
+      panelScene = state.scene;
+      computeScratch(state.scene);
       for (const entry of slots) {
         const { el, slot } = entry;
         const v = slotValue(slot.value, state);
