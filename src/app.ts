@@ -153,10 +153,12 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     if (!session) throw new Error('Hermite Lab: session not ready');
     return session;
   };
-  const detachKeys = attachKeyboard(el.doc, store, {
-    undo: () => mustSession().undo(),
-    redo: () => mustSession().redo(),
-  });
+  const detachKeys = attachKeyboard(
+    el.doc,
+    store,
+    { undo: () => mustSession().undo(), redo: () => mustSession().redo() },
+    byId(el.doc, 'blank', HTMLElement),
+  );
 
   const frame = (now: number = performance.now()) => {
     const s = store.state;

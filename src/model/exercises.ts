@@ -1,10 +1,18 @@
 /**
  * Exercises that check themselves. Each check is pure: a scene in, a verdict and a sentence out.
  */
-import { coefficients, curvePoint, curveTangent, type Geometry } from '../math/hermite';
+import {
+  coefficients,
+  curvePoint,
+  curveTangent,
+  GEOMETRY_KEYS,
+  type Geometry,
+  type GeometryKey,
+  type Mat4,
+} from '../math/hermite';
 import { distanceToSegment, vec2 } from '../math/vec';
 import { formatNumber } from './format';
-import type { Scene } from './scene';
+import { basisFor, ENTRY_LABEL, type Scene } from './scene';
 
 /** The exercises' ids (link key `ex`). */
 export type ExerciseId = 'match' | 'loop' | 'cusp' | 'linear-x';
@@ -24,17 +32,41 @@ export interface Exercise {
   readonly start: Geometry;
   /** A dashed target curve to match, if any. */
   readonly target?: Geometry;
+  /** The lecture step the exercise belongs to (opened from a step in the other mode, it goes there). */
+  readonly step: number;
+  /** The exercise may change only these entries (the check refuses a curve that moved the others). */
+  readonly edits?: readonly GeometryKey[];
   check(scene: Scene): Verdict;
+}
+
+/**
+ * Check `scene` against exercise `e`: first that only the allowed entries changed from the start,
+ * then the exercise's own test, with the curve drawn in the scene's own mode.
+ */
+export function checkExercise(e: Exercise, scene: Scene): Verdict {
+  if (e.edits) {
+    const moved = GEOMETRY_KEYS.filter(
+      (k) => !e.edits?.includes(k) && (scene.geometry[k][0] !== e.start[k][0] || scene.geometry[k][1] !== e.start[k][1]),
+    );
+    if (moved.length > 0) {
+      const names = moved.map((k) => ENTRY_LABEL[k]).join(' and ');
+      return {
+        pass: false,
+        message: `This exercise changes only ${e.edits.map((k) => ENTRY_LABEL[k]).join(' and ')}, but ${names} moved. Put ${moved.length > 1 ? 'them' : 'it'} back (Undo, or choose the exercise again).`,
+      };
+    }
+  }
+  return e.check(scene);
 }
 
 const SAMPLES = 200;
 
 /** Points p(k/SAMPLES), k = 0..SAMPLES, as a flat array. */
-export function samplePolyline(g: Geometry, n = SAMPLES): Float64Array {
+export function samplePolyline(g: Geometry, m: Mat4, n = SAMPLES): Float64Array {
   const out = new Float64Array(2 * (n + 1));
   const p = vec2();
   for (let k = 0; k <= n; k++) {
-    curvePoint(g, k / n, undefined, p);
+    curvePoint(g, k / n, m, p);
     out[2 * k] = p[0];
     out[2 * k + 1] = p[1];
   }
@@ -51,9 +83,9 @@ function distanceToPolyline(x: number, y: number, poly: Float64Array): number {
 }
 
 /** The maximum distance between two curves (symmetric Hausdorff distance of dense samples). */
-export function curveDistance(a: Geometry, b: Geometry): number {
-  const pa = samplePolyline(a);
-  const pb = samplePolyline(b);
+export function curveDistance(a: Geometry, ma: Mat4, b: Geometry, mb: Mat4): number {
+  const pa = samplePolyline(a, ma);
+  const pb = samplePolyline(b, mb);
   let worst = 0;
   for (let i = 0; i < pa.length; i += 2) worst = Math.max(worst, distanceToPolyline(pa[i] ?? 0, pa[i + 1] ?? 0, pb));
   for (let i = 0; i < pb.length; i += 2) worst = Math.max(worst, distanceToPolyline(pb[i] ?? 0, pb[i + 1] ?? 0, pa));
@@ -63,8 +95,8 @@ export function curveDistance(a: Geometry, b: Geometry): number {
 const cross = (ax: number, ay: number, bx: number, by: number) => ax * by - ay * bx;
 
 /** Does the curve cross itself? (Non-adjacent chords of a dense polyline intersect.) */
-export function selfIntersects(g: Geometry): boolean {
-  const p = samplePolyline(g, 160);
+export function selfIntersects(g: Geometry, m: Mat4): boolean {
+  const p = samplePolyline(g, m, 160);
   const n = p.length / 2 - 1;
   for (let i = 0; i < n; i++) {
     const ax = p[2 * i] ?? 0;
@@ -87,7 +119,7 @@ export function selfIntersects(g: Geometry): boolean {
 }
 
 /** Slowest interior point: t and |p′(t)| relative to the mean speed, plus the turn there (degrees). */
-export function slowestPoint(g: Geometry): { t: number; relativeSpeed: number; turnDegrees: number } {
+export function slowestPoint(g: Geometry, m: Mat4): { t: number; relativeSpeed: number; turnDegrees: number } {
   const v = vec2();
   let bestT = 0.5;
   let best = Number.POSITIVE_INFINITY;
@@ -95,7 +127,7 @@ export function slowestPoint(g: Geometry): { t: number; relativeSpeed: number; t
   const n = 400;
   for (let k = 0; k <= n; k++) {
     const t = k / n;
-    const s = Math.hypot(...curveTangent(g, t, undefined, v));
+    const s = Math.hypot(...curveTangent(g, t, m, v));
     sum += s;
     if (t > 0.02 && t < 0.98 && s < best) {
       best = s;
@@ -103,8 +135,8 @@ export function slowestPoint(g: Geometry): { t: number; relativeSpeed: number; t
     }
   }
   const mean = sum / (n + 1);
-  const a = curveTangent(g, Math.max(0, bestT - 0.04));
-  const b = curveTangent(g, Math.min(1, bestT + 0.04));
+  const a = curveTangent(g, Math.max(0, bestT - 0.04), m);
+  const b = curveTangent(g, Math.min(1, bestT + 0.04), m);
   const cos = (a[0] * b[0] + a[1] * b[1]) / (Math.hypot(...a) * Math.hypot(...b) || 1);
   return {
     t: bestT,
@@ -125,9 +157,10 @@ export const EXERCISES: readonly Exercise[] = [
     title: 'Match the dashed curve',
     instructions: `Move the points and tangents until your curve lies on the dashed target everywhere (within ${MATCH_TOLERANCE} units).`,
     start: START,
+    step: 2,
     target: { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] },
     check(scene) {
-      const d = curveDistance(scene.geometry, this.target ?? START);
+      const d = curveDistance(scene.geometry, basisFor(scene.mode), this.target ?? START, basisFor('hermite'));
       return d <= MATCH_TOLERANCE
         ? { pass: true, message: `Matched: the curves are at most ${formatNumber(d, 3)} units apart.` }
         : {
@@ -139,10 +172,12 @@ export const EXERCISES: readonly Exercise[] = [
   {
     id: 'loop',
     title: 'Make a loop',
-    instructions: 'Change only the tangents so that the curve crosses itself.',
+    instructions: 'Change only the tangents p′0 and p′1 so that the curve crosses itself.',
     start: START,
+    step: 2,
+    edits: ['dp0', 'dp1'],
     check(scene) {
-      return selfIntersects(scene.geometry)
+      return selfIntersects(scene.geometry, basisFor(scene.mode))
         ? { pass: true, message: 'A loop: the curve crosses itself.' }
         : { pass: false, message: 'No crossing yet. Hint: make the tangents long and point them across each other.' };
     },
@@ -152,8 +187,9 @@ export const EXERCISES: readonly Exercise[] = [
     title: 'Make a cusp',
     instructions: 'Make the curve stop and turn back sharply: a point where p′(t) = 0 in the middle of the curve.',
     start: START,
+    step: 2,
     check(scene) {
-      const s = slowestPoint(scene.geometry);
+      const s = slowestPoint(scene.geometry, basisFor(scene.mode));
       const pass = s.relativeSpeed < 0.06 && s.turnDegrees > 120;
       return pass
         ? {
@@ -171,8 +207,9 @@ export const EXERCISES: readonly Exercise[] = [
     title: 'Make x(t) linear in t',
     instructions: 'Make x(t) a straight line in the coordinate-functions plot: A = B = 0 for x.',
     start: START,
+    step: 4,
     check(scene) {
-      const c = coefficients(scene.geometry);
+      const c = coefficients(scene.geometry, basisFor(scene.mode));
       const a = c.x[0];
       const b = c.x[1];
       return Math.abs(a) <= 0.02 && Math.abs(b) <= 0.02

@@ -1,7 +1,7 @@
 /** The matrix form and the coefficients as copyable LaTeX and plain text, numbers filled in. */
-import { basisAt, coefficients, curvePoint, GEOMETRY_KEYS, HERMITE_MATRIX } from '../math/hermite';
+import { basisAt, coefficients, curvePoint, GEOMETRY_KEYS } from '../math/hermite';
 import { matrixTex } from './lectureTex';
-import type { Scene } from './scene';
+import { basisFor, entriesFor, type Scene } from './scene';
 
 const n = (v: number, d = 4): string => {
   const s = v.toFixed(d);
@@ -12,13 +12,14 @@ const n = (v: number, d = 4): string => {
 export function sceneLatex(scene: Scene): string {
   const g = scene.geometry;
   const t = scene.t;
-  const c = coefficients(g);
-  const p = curvePoint(g, t);
+  const m = basisFor(scene.mode);
+  const c = coefficients(g, m);
+  const p = curvePoint(g, t, m);
   const G = GEOMETRY_KEYS.map((k) => `${n(g[k][0])} & ${n(g[k][1])}`).join(' \\\\ ');
   const C = [0, 1, 2, 3].map((i) => `${n(c.x[i] ?? 0)} & ${n(c.y[i] ?? 0)}`).join(' \\\\ ');
   return [
-    "% Hermite Lab: p(t) = [t^3 t^2 t 1] M G (the lecture's layout)",
-    `\\mathbf{p}(t) = \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(HERMITE_MATRIX)} \\begin{bmatrix}${G}\\end{bmatrix}`,
+    `% Hermite Lab (${scene.mode}): p(t) = [t^3 t^2 t 1] M G (the lecture's layout)`,
+    `\\mathbf{p}(t) = \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(m)} \\begin{bmatrix}${G}\\end{bmatrix}`,
     `\\begin{bmatrix}A_x & A_y \\\\ B_x & B_y \\\\ C_x & C_y \\\\ D_x & D_y\\end{bmatrix} = \\begin{bmatrix}${C}\\end{bmatrix}`,
     `\\mathbf{p}(${n(t, 3)}) = (${n(p[0])}, ${n(p[1])})`,
   ].join('\n');
@@ -39,18 +40,22 @@ function cubicText(c: readonly number[]): string {
 /** Plain text, one fact per line. */
 export function sceneText(scene: Scene): string {
   const g = scene.geometry;
-  const c = coefficients(g);
-  const h = basisAt(scene.t);
-  const p = curvePoint(g, scene.t);
+  const m = basisFor(scene.mode);
+  const c = coefficients(g, m);
+  const h = basisAt(scene.t, m).slice(0, entriesFor(scene.mode).length);
+  const p = curvePoint(g, scene.t, m);
   const rows = [0, 1, 2, 3].map(
-    (r) => `  [${[0, 1, 2, 3].map((col) => String(HERMITE_MATRIX[r * 4 + col]).padStart(2)).join(' ')}]`,
+    (r) => `  [${[0, 1, 2, 3].map((col) => String(m[r * 4 + col]).padStart(2)).join(' ')}]`,
   );
+  const linear = scene.mode === 'linear';
   return [
-    "Hermite Lab — p(t) = [t^3 t^2 t 1] · M · [p0 p1 p'0 p'1]^T",
-    'M =',
+    linear
+      ? "Hermite Lab, linear interpolation — p(t) = (1 - t) p0 + t p1 = [t^3 t^2 t 1] · L · [p0 p1 p'0 p'1]^T"
+      : "Hermite Lab — p(t) = [t^3 t^2 t 1] · M · [p0 p1 p'0 p'1]^T",
+    linear ? 'L =' : 'M =',
     ...rows,
     `p0 = (${n(g.p0[0])}, ${n(g.p0[1])})   p1 = (${n(g.p1[0])}, ${n(g.p1[1])})`,
-    `p'0 = (${n(g.dp0[0])}, ${n(g.dp0[1])})   p'1 = (${n(g.dp1[0])}, ${n(g.dp1[1])})`,
+    ...(linear ? [] : [`p'0 = (${n(g.dp0[0])}, ${n(g.dp0[1])})   p'1 = (${n(g.dp1[0])}, ${n(g.dp1[1])})`]),
     `x(t) = ${cubicText(c.x)}`,
     `y(t) = ${cubicText(c.y)}`,
     `t = ${n(scene.t, 3)}: H = (${h.map((v) => n(v)).join(', ')}), p(t) = (${n(p[0])}, ${n(p[1])})`,

@@ -44,8 +44,8 @@ export const PRESETS: readonly Preset[] = [
   {
     id: 'overshoot',
     name: 'Overshoot',
-    says: 'Large tangents carry the curve far past its end points before it comes back.',
-    geometry: { p0: [-1, 0], p1: [1, 0], dp0: [9, 3], dp1: [9, -3] },
+    says: 'A tangent that arrives backwards (x′1 < 0) carries the curve past p1 before it turns back to it: x(t) goes beyond x1.',
+    geometry: { p0: [-1, 0], p1: [1, 0], dp0: [4, 4], dp1: [-4, 4] },
   },
   {
     id: 'reversed',

@@ -33,10 +33,27 @@ export const DEFAULT_GEOMETRY: Geometry = {
   dp1: [1.5, 3],
 };
 
+/**
+ * The parameter the app opens at. Not ½: on the default curve p(½) is the origin and the weights
+ * diagram H0·p0 + H1·p1 would walk out and straight back; at 0.3 every weighted vector reads.
+ */
+export const DEFAULT_T = 0.3;
+
 /** The scene the app opens with. */
 export function defaultScene(): Scene {
-  return { geometry: DEFAULT_GEOMETRY, t: 0.5, mode: 'hermite' };
+  return { geometry: DEFAULT_GEOMETRY, t: DEFAULT_T, mode: 'hermite' };
 }
+
+/** The entry's label as the lecture writes it: p0, p1, p′0, p′1. */
+export const ENTRY_LABEL: Readonly<Record<GeometryKey, string>> = { p0: 'p0', p1: 'p1', dp0: 'p′0', dp1: 'p′1' };
+
+/** A longer accessible description of each entry. */
+export const ENTRY_DESCRIPTION: Readonly<Record<GeometryKey, string>> = {
+  p0: 'start point',
+  p1: 'end point',
+  dp0: 'start tangent',
+  dp1: 'end tangent',
+};
 
 /** The basis matrix a mode draws with: the lecture's Hermite M, or lerp in the same form. */
 export const basisFor = (mode: Mode): Mat4 => (mode === 'linear' ? LERP_MATRIX : HERMITE_MATRIX);

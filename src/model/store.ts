@@ -3,7 +3,7 @@
  * listeners are told after every change (and only when something changed).
  */
 import type { GeometryKey } from '../math/hermite';
-import type { ExerciseId } from './exercises';
+import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
 import { LECTURE_LENGTH, stepAt } from './lecture';
 import { COORD_LIMIT, type Mode, type Scene, withEntry } from './scene';
@@ -85,8 +85,7 @@ export function reduceScene(s: Scene, intent: Intent): Scene {
   }
 }
 
-/** Apply an intent to the whole app state (same object when nothing changes). */
-export function reduce(s: AppState, intent: Intent): AppState {
+function reduceApp(s: AppState, intent: Intent): AppState {
   switch (intent.type) {
     case 'hover':
       return s.hover === intent.handle ? s : { ...s, hover: intent.handle };
@@ -100,23 +99,52 @@ export function reduce(s: AppState, intent: Intent): AppState {
       if (!Number.isInteger(intent.step)) return s;
       const step = Math.max(0, Math.min(LECTURE_LENGTH, intent.step));
       if (step === s.step) return s;
-      // A lecture step decides the mode; leaving to explore keeps what is on screen.
-      const mode = step > 0 ? stepAt(step).mode : s.scene.mode;
-      return { ...s, step, scene: mode === s.scene.mode ? s.scene : { ...s.scene, mode } };
+      // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
+      // on screen.
+      const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
+      return { ...s, step, showWeights };
+    }
+    case 'setMode': {
+      // In a lecture step the mode belongs to the step: asking for the other mode moves to the
+      // step that teaches it (Linear → step 1, Hermite from step 1 → step 2), so the canvas and
+      // the equations never disagree.
+      if (s.step === 0 || intent.mode === stepAt(s.step).mode) break;
+      const step = intent.mode === 'linear' ? 1 : 2;
+      return { ...s, step, showWeights: stepAt(step).weights };
     }
     case 'setProjector':
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
-    case 'setExercise':
-      return s.exercise === intent.id ? s : { ...s, exercise: intent.id };
+    case 'setExercise': {
+      if (s.exercise === intent.id) return s;
+      // Exercises are Hermite curves: opened from the linear step, they go to their own step.
+      const home = exerciseById(intent.id)?.step ?? s.step;
+      const step = s.step > 0 && stepAt(s.step).mode !== stepAt(home).mode ? home : s.step;
+      return { ...s, exercise: intent.id, step };
+    }
     case 'load': {
       const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LECTURE_LENGTH, intent.step)) : 0;
-      return { ...s, scene: intent.scene, step, projector: intent.projector, exercise: intent.exercise };
-    }
-    default: {
-      const scene = reduceScene(s.scene, intent);
-      return scene === s.scene ? s : { ...s, scene };
+      const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
+      return { ...s, scene: intent.scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
     }
   }
+  const scene = reduceScene(s.scene, intent);
+  return scene === s.scene ? s : { ...s, scene };
+}
+
+/**
+ * The one invariant between the lecture and the scene: in a lecture step the scene is drawn in
+ * the step's mode, whatever put it there (a preset, a link, an import, undo, an exercise).
+ */
+function stepMode(s: AppState): AppState {
+  if (s.step === 0) return s;
+  const mode = stepAt(s.step).mode;
+  return s.scene.mode === mode ? s : { ...s, scene: { ...s.scene, mode } };
+}
+
+/** Apply an intent to the whole app state (same object when nothing changes). */
+export function reduce(s: AppState, intent: Intent): AppState {
+  const next = reduceApp(s, intent);
+  return next === s ? s : stepMode(next);
 }
 
 /** The app state around a scene, with no interaction going on. */

@@ -1,3 +1,4 @@
+import type { GeometryKey } from '../math/hermite';
 /** Small DOM helpers. Text always goes through textContent, never innerHTML. */
 
 /** The element with `id`, checked to be of type `ctor`; throws with a clear message otherwise. */
@@ -29,19 +30,10 @@ export function patchAttr(el: Element, name: string, value: string): void {
   if (el.getAttribute(name) !== value) el.setAttribute(name, value);
 }
 
-/** The entry's label as the lecture writes it: p0, p1, p′0, p′1. */
-export const ENTRY_LABEL = { p0: 'p0', p1: 'p1', dp0: 'p′0', dp1: 'p′1' } as const;
-
-/** A longer accessible description of each entry. */
-export const ENTRY_DESCRIPTION = {
-  p0: 'start point',
-  p1: 'end point',
-  dp0: 'start tangent',
-  dp1: 'end tangent',
-} as const;
+export { ENTRY_DESCRIPTION, ENTRY_LABEL } from '../model/scene';
 
 /** Append "p" + subscript, with a prime for tangents, as DOM nodes (e.g. p′₀). */
-export function entryLabelNodes(key: keyof typeof ENTRY_LABEL): Node[] {
+export function entryLabelNodes(key: GeometryKey): Node[] {
   const tangent = key === 'dp0' || key === 'dp1';
   const sub = h('sub', {}, key.endsWith('0') ? '0' : '1');
   return [document.createTextNode(tangent ? 'p′' : 'p'), sub];

@@ -1,7 +1,16 @@
 /**
- * Page-wide keys. Presentation clickers send → ← PageDown PageUp (and some Space): they step the
- * lecture. Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo. Keys typed into a field, a slider or
- * a handle belong to that control and are left alone.
+ * Page-wide keys, handled in the capture phase so the lecture's keys reach the lecture before any
+ * control can act on them (a focused <select> would change the preset, a button would be pressed).
+ *
+ * Clicker keys (presentation remotes send these):
+ *   PageDown / PageUp   next / previous step, whatever has focus;
+ *   → / ←               next / previous, unless focus is in something that moves with arrows
+ *                       (a handle, the t slider, a radio group, a text field);
+ *   Space / Shift+Space next / previous, unless focus is in a text field, a checkbox or a radio
+ *                       (they keep Space: it is their only keyboard toggle);
+ *   . or b              blank the screen (again, Escape or any clicker key brings it back).
+ * Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo — everywhere but in text fields, which keep
+ * their own undo.
  */
 import { stepAfter } from '../model/lecture';
 import type { Store } from '../model/store';
@@ -12,51 +21,103 @@ export interface KeyTargets {
   redo(): void;
 }
 
-const ownsKeys = (el: EventTarget | null): boolean =>
+const TEXT_TYPES = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password']);
+
+/** A field the user types into: it keeps Space, arrows, "." and its own undo. */
+const isTextEntry = (el: EventTarget | null): boolean =>
   el instanceof HTMLElement &&
   (el.isContentEditable ||
-    el instanceof HTMLInputElement ||
-    el instanceof HTMLTextAreaElement ||
-    el instanceof HTMLSelectElement ||
-    el.getAttribute('role') === 'slider');
+    (el instanceof HTMLTextAreaElement && !el.readOnly) ||
+    (el instanceof HTMLInputElement && TEXT_TYPES.has(el.type)));
 
-/** Listen on `doc`; returns a function that stops listening. */
-export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets): () => void {
+const isToggle = (el: EventTarget | null): boolean =>
+  el instanceof HTMLInputElement && (el.type === 'checkbox' || el.type === 'radio');
+
+/** Controls that move with the arrow keys. */
+const ownsArrows = (el: EventTarget | null): boolean =>
+  isTextEntry(el) ||
+  (el instanceof HTMLInputElement && (el.type === 'range' || el.type === 'radio')) ||
+  (el instanceof HTMLElement && el.getAttribute('role') === 'slider');
+
+/** What a key does in the lecture, given where focus is (pure; exported for tests). */
+export function lectureKey(e: Pick<KeyboardEvent, 'key' | 'shiftKey' | 'target'>): 1 | -1 | 'blank' | null {
+  switch (e.key) {
+    case 'PageDown':
+      return 1;
+    case 'PageUp':
+      return -1;
+    case 'ArrowRight':
+      return ownsArrows(e.target) ? null : 1;
+    case 'ArrowLeft':
+      return ownsArrows(e.target) ? null : -1;
+    case ' ':
+      return isTextEntry(e.target) || isToggle(e.target) ? null : e.shiftKey ? -1 : 1;
+    case '.':
+    case 'b':
+    case 'B':
+      return isTextEntry(e.target) ? null : 'blank';
+    default:
+      return null;
+  }
+}
+
+/** Listen on `doc`; `blank` is the full-screen cover for "." / b. Returns a function that stops. */
+export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets, blank?: HTMLElement): () => void {
+  // Space activates a focused button on keyup; the keyup of a Space the lecture took is swallowed.
+  let swallowSpaceUp = false;
+  const setBlank = (on: boolean) => {
+    if (blank) blank.hidden = !on;
+  };
+  const isBlank = () => blank !== undefined && !blank.hidden;
+
   const onKey = (e: KeyboardEvent) => {
-    if (e.defaultPrevented) return;
+    if (e.defaultPrevented || e.isComposing) return;
     const mod = e.ctrlKey || e.metaKey;
     if (mod && !e.altKey) {
+      if (isTextEntry(e.target)) return; // text fields keep their own undo
       const k = e.key.toLowerCase();
-      if (ownsKeys(e.target)) return; // text fields keep their own undo
-      if (k === 'z' && !e.shiftKey) {
-        e.preventDefault();
-        targets.undo();
-      } else if ((k === 'z' && e.shiftKey) || k === 'y') {
-        e.preventDefault();
-        targets.redo();
-      }
+      if (k === 'z' && !e.shiftKey) targets.undo();
+      else if ((k === 'z' && e.shiftKey) || k === 'y') targets.redo();
+      else return;
+      e.preventDefault();
       return;
     }
     if (e.altKey) return;
-    // Clickers send PageDown/PageUp: they step the lecture wherever focus is (a lecturer who just
-    // touched the t slider or a handle must not lose the clicker), except inside lists and text areas.
-    const page = e.key === 'PageDown' || e.key === 'PageUp';
-    const inList = e.target instanceof HTMLSelectElement || e.target instanceof HTMLTextAreaElement;
-    if (page && !inList) {
+    if (isBlank() && e.key === 'Escape') {
       e.preventDefault();
-      store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, e.key === 'PageDown' ? 1 : -1) });
+      setBlank(false);
       return;
     }
-    if (ownsKeys(e.target)) return;
-    const onButton = e.target instanceof HTMLButtonElement || e.target instanceof HTMLAnchorElement;
-    let direction: 1 | -1 | 0 = 0;
-    if (e.key === 'ArrowRight') direction = 1;
-    else if (e.key === 'ArrowLeft') direction = -1;
-    else if (e.key === ' ' && !onButton) direction = e.shiftKey ? -1 : 1;
-    if (direction === 0) return;
+    const action = lectureKey(e);
+    if (action === null) return;
     e.preventDefault();
-    store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, direction) });
+    e.stopPropagation(); // before the focused control sees it
+    if (e.key === ' ') swallowSpaceUp = true;
+    if (action === 'blank') {
+      setBlank(!isBlank());
+      return;
+    }
+    // The first clicker press on a blank screen only brings the slide back.
+    if (isBlank()) {
+      setBlank(false);
+      return;
+    }
+    store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, action) });
   };
-  doc.addEventListener('keydown', onKey);
-  return () => doc.removeEventListener('keydown', onKey);
+  const onKeyUp = (e: KeyboardEvent) => {
+    if (e.key === ' ' && swallowSpaceUp) {
+      swallowSpaceUp = false;
+      e.preventDefault();
+      e.stopPropagation();
+    }
+  };
+  const onBlankClick = () => setBlank(false);
+  doc.addEventListener('keydown', onKey, true);
+  doc.addEventListener('keyup', onKeyUp, true);
+  blank?.addEventListener('click', onBlankClick);
+  return () => {
+    doc.removeEventListener('keydown', onKey, true);
+    doc.removeEventListener('keyup', onKeyUp, true);
+    blank?.removeEventListener('click', onBlankClick);
+  };
 }

@@ -3,10 +3,11 @@
  * matrix and coefficients as LaTeX or plain text. Files are size-checked and validated; nothing
  * read from a file reaches innerHTML.
  */
-import { EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
+import { checkExercise, EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
 import { sceneLatex, sceneText } from '../model/exportText';
 import { PRESETS, presetById } from '../model/presets';
 import { MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
+import type { Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, h, patchText } from './dom';
 import type { Notice } from './notice';
@@ -92,24 +93,40 @@ export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvas
   preset.addEventListener('change', () => {
     const p = presetById(preset.value);
     if (!p) return;
-    store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: p.geometry, mode: 'hermite' } });
+    // A preset is a geometry: the mode stays the step's (in explore, presets are Hermite curves).
+    const mode = store.state.step > 0 ? store.state.scene.mode : 'hermite';
+    store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: p.geometry, mode } });
     presetSays.textContent = p.says;
   });
 
   exercise.append(h('option', { value: '' }, 'No exercise'));
   for (const e of EXERCISES) exercise.append(h('option', { value: e.id }, e.title));
+  // The verdict on screen is always about the curve on screen: once Check was pressed, every
+  // finished edit (a drag released, a typed value) re-checks; while dragging it is cleared.
+  let checkedScene: Scene | null = null;
+  let asked = false; // Check was pressed for the open exercise
+  const showVerdict = (scene: Scene) => {
+    const e = exerciseById(store.state.exercise);
+    if (!e) return;
+    const v = checkExercise(e, scene);
+    checkedScene = scene;
+    patchText(feedback, `${v.pass ? '✓ Passed. ' : '✗ '}${v.message}`);
+    feedback.dataset.pass = String(v.pass);
+  };
+  const clearVerdict = () => {
+    patchText(feedback, '');
+    delete feedback.dataset.pass;
+  };
   exercise.addEventListener('change', () => {
     const e = exerciseById(exercise.value);
     store.dispatch({ type: 'setExercise', id: e ? e.id : null });
     if (e) store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: e.start, mode: 'hermite' } });
-    feedback.textContent = '';
+    asked = false;
+    clearVerdict();
   });
   check.addEventListener('click', () => {
-    const e = exerciseById(store.state.exercise);
-    if (!e) return;
-    const v = e.check(store.state.scene);
-    feedback.textContent = `${v.pass ? '✓ Passed. ' : '✗ '}${v.message}`;
-    feedback.dataset.pass = String(v.pass);
+    asked = true;
+    showVerdict(store.state.scene);
   });
 
   byId(doc, 'export-png', HTMLButtonElement).addEventListener('click', () => {
@@ -155,13 +172,19 @@ export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvas
   let lastExercise: ExerciseId | null | undefined;
   return {
     update(state) {
+      const seen = checkedScene;
+      if (asked && seen && (state.scene.geometry !== seen.geometry || state.scene.mode !== seen.mode)) {
+        if (!state.active) showVerdict(state.scene);
+        else if (feedback.textContent !== '') clearVerdict();
+      }
       if (state.exercise === lastExercise) return;
       lastExercise = state.exercise;
       const e = exerciseById(state.exercise);
       if (exercise.value !== (e?.id ?? '')) exercise.value = e?.id ?? '';
       patchText(exerciseText, e ? e.instructions : 'Pick an exercise: each checks itself.');
       check.hidden = !e;
-      if (!e) feedback.textContent = '';
+      asked = false;
+      clearVerdict();
     },
   };
 }

@@ -1,5 +1,13 @@
 import { describe, expect, it } from 'vitest';
-import { curveDistance, EXERCISES, exerciseById, selfIntersects, slowestPoint } from '../../../src/model/exercises';
+import { HERMITE_MATRIX } from '../../../src/math/hermite';
+import {
+  checkExercise,
+  curveDistance,
+  EXERCISES,
+  exerciseById,
+  selfIntersects,
+  slowestPoint,
+} from '../../../src/model/exercises';
 import { emptyHistory, record, redo, undo } from '../../../src/model/history';
 import { LECTURE_LENGTH, STEPS, stepAfter } from '../../../src/model/lecture';
 import { PRESETS, presetById } from '../../../src/model/presets';
@@ -49,9 +57,9 @@ describe('the lecture', () => {
 describe('presets and exercises', () => {
   it('each preset shows what its sentence says', () => {
     expect(PRESETS.length).toBeGreaterThanOrEqual(7);
-    expect(selfIntersects(withGeometry('loop').geometry)).toBe(true);
-    expect(selfIntersects(withGeometry('s-curve').geometry)).toBe(false);
-    const cusp = slowestPoint(withGeometry('cusp').geometry);
+    expect(selfIntersects(withGeometry('loop').geometry, HERMITE_MATRIX)).toBe(true);
+    expect(selfIntersects(withGeometry('s-curve').geometry, HERMITE_MATRIX)).toBe(false);
+    const cusp = slowestPoint(withGeometry('cusp').geometry, HERMITE_MATRIX);
     expect(cusp.relativeSpeed).toBeLessThan(0.01);
     expect(cusp.t).toBeCloseTo(0.5, 2);
     expect(exerciseById('linear-x')?.check(withGeometry('line')).pass).toBe(true);
@@ -60,13 +68,20 @@ describe('presets and exercises', () => {
   it('exercises pass when solved and fail when not', () => {
     expect(EXERCISES.length).toBeGreaterThanOrEqual(4);
     const s = defaultScene();
-    for (const e of EXERCISES) expect(e.check({ ...s, geometry: e.start }).pass, e.id).toBe(false);
-    expect(exerciseById('loop')?.check(withGeometry('loop')).pass).toBe(true);
-    expect(exerciseById('cusp')?.check(withGeometry('cusp')).pass).toBe(true);
+    for (const e of EXERCISES) expect(checkExercise(e, { ...s, geometry: e.start }).pass, e.id).toBe(false);
+    const loop = exerciseById('loop');
+    if (!loop) throw new Error('loop exists');
+    // solved with the tangents only: passes; the loop preset moves p0 and p1 too: refused, with the reason
+    const byTangents = { ...s, geometry: { ...loop.start, dp0: [12, 12], dp1: [12, -12] } } as const;
+    expect(checkExercise(loop, byTangents).pass).toBe(true);
+    const moved = checkExercise(loop, withGeometry('loop'));
+    expect(moved.pass).toBe(false);
+    expect(moved.message).toContain('p0 and p1 moved');
+    expect(checkExercise(exerciseById('cusp') ?? loop, withGeometry('cusp')).pass).toBe(true);
     const match = exerciseById('match');
     if (!match?.target) throw new Error('match has a target');
-    expect(match.check({ ...s, geometry: match.target }).pass).toBe(true);
-    expect(curveDistance(match.target, match.target)).toBe(0);
+    expect(checkExercise(match, { ...s, geometry: match.target }).pass).toBe(true);
+    expect(curveDistance(match.target, HERMITE_MATRIX, match.target, HERMITE_MATRIX)).toBe(0);
   });
 });
 

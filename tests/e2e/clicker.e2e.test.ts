@@ -1,0 +1,134 @@
+/**
+ * The clicker never dies: PageDown/PageUp, arrows, Space and "." / b drive the lecture whatever
+ * was clicked before — a field just typed into, the preset <select>, a button, the file input, a
+ * handle — and no control acts on a lecture key. Real keyboard input on the production build.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { appState, type E2E, openApp, startE2E } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+});
+afterAll(async () => {
+  await e.close();
+});
+
+const step = async (page: Awaited<ReturnType<typeof openApp>>) => (await appState(page)).step;
+
+describe('the clicker', () => {
+  it('steps after typing a value in the Geometry table (Enter keeps focus there)', async () => {
+    const page = await openApp(e, '#step=2');
+    await page.fill('input[data-key="p1.x"]', '1.25');
+    await page.press('input[data-key="p1.x"]', 'Enter');
+    expect(await page.evaluate(() => document.activeElement?.getAttribute('data-key'))).toBe('p1.x');
+    expect((await appState(page)).scene.geometry.p1[0]).toBe(1.25);
+    await page.keyboard.press('PageDown');
+    expect(await step(page)).toBe(3);
+    await page.keyboard.press('PageUp');
+    expect(await step(page)).toBe(2);
+    // the field keeps its own editing keys: arrows and Space edit text, they do not step
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('Space');
+    expect(await step(page)).toBe(2);
+    await page.context().close();
+  });
+
+  it('steps with the preset menu focused, and the menu does not replace the curve', async () => {
+    const page = await openApp(e, '#step=3');
+    const before = (await appState(page)).scene.geometry;
+    await page.focus('#preset');
+    // 3 → 4 → 5 → 6 → 5 → 4: each key is a lecture step, none moves the menu
+    for (const key of ['PageDown', 'ArrowRight', 'PageDown', 'PageUp', 'ArrowLeft']) await page.keyboard.press(key);
+    const s = await appState(page);
+    expect(s.step).toBe(4);
+    expect(s.scene.geometry).toEqual(before);
+    expect(await page.inputValue('#preset')).toBe('');
+    await page.keyboard.press('PageDown');
+    expect(await step(page)).toBe(5);
+    await page.context().close();
+  });
+
+  it('Space on a focused button steps the lecture and does not press the button', async () => {
+    const page = await openApp(e, '#step=4&p0=-1,0');
+    await page.focus('#reset');
+    await page.keyboard.press('Space');
+    const s = await appState(page);
+    expect(s.step).toBe(5);
+    expect(s.scene.geometry.p0).toEqual([-1, 0]); // Reset was not pressed
+    await page.focus('#step-next');
+    await page.keyboard.press('Space'); // one step, not two (keydown steps, the keyup click is swallowed)
+    expect(await step(page)).toBe(6);
+    await page.context().close();
+  });
+
+  it('steps with the file input focused, and no file chooser opens', async () => {
+    const page = await openApp(e, '#step=1');
+    let chooser = false;
+    page.on('filechooser', () => {
+      chooser = true;
+    });
+    await page.focus('#import-file');
+    await page.keyboard.press('Space');
+    await page.keyboard.press('PageDown');
+    await page.waitForTimeout(200);
+    expect(await step(page)).toBe(3);
+    expect(chooser).toBe(false);
+    await page.context().close();
+  });
+
+  it('Ctrl+Z works while a handle has focus; arrows there nudge, they do not step', async () => {
+    const page = await openApp(e, '#step=2');
+    const before = (await appState(page)).scene.geometry.p0;
+    await page.focus('[data-handle="p0"]');
+    await page.keyboard.press('ArrowRight');
+    expect((await appState(page)).scene.geometry.p0[0]).toBeCloseTo(before[0] + 0.01, 9);
+    expect(await step(page)).toBe(2);
+    await page.waitForTimeout(800); // the nudge burst ends: one undo step
+    await page.keyboard.press('Control+z');
+    expect((await appState(page)).scene.geometry.p0).toEqual(before);
+    await page.keyboard.press('PageDown');
+    expect(await step(page)).toBe(3);
+    await page.context().close();
+  });
+
+  it('"." and b blank the screen; the next clicker key brings it back without stepping', async () => {
+    const page = await openApp(e, '#step=2');
+    const blank = () => page.evaluate(() => !(document.getElementById('blank') as HTMLElement).hidden);
+    await page.keyboard.press('.');
+    expect(await blank()).toBe(true);
+    await page.keyboard.press('PageDown');
+    expect([await blank(), await step(page)]).toEqual([false, 2]);
+    await page.keyboard.press('b');
+    expect(await blank()).toBe(true);
+    await page.keyboard.press('Escape');
+    expect(await blank()).toBe(false);
+    await page.keyboard.press('b');
+    await page.keyboard.press('b');
+    expect(await blank()).toBe(false);
+    await page.context().close();
+  });
+
+  it('a whole lecture at 1024×768 in projector mode from the clicker alone, after clicking around', async () => {
+    const page = await openApp(e, '#projector=1', { width: 1024, height: 768 });
+    // whatever the lecturer clicked before: the t slider, a mode radio, then the canvas
+    await page.focus('#t');
+    await page.keyboard.press('PageDown');
+    const seen: [number, string, string][] = [];
+    for (let i = 0; i < 8; i++) {
+      const s = await appState(page);
+      await page.waitForFunction((n) => document.getElementById('step-indicator')?.textContent === `${n} / 8`, s.step);
+      seen.push([s.step, s.scene.mode, (await page.textContent('#step-indicator')) ?? '']);
+      // mid-lecture the lecturer touches things: the preset menu, a typed value, the Play button
+      if (i === 2) await page.focus('#preset');
+      if (i === 4) await page.fill('input[data-key="p0.y"]', '-0.25');
+      if (i === 5) await page.focus('#play');
+      await page.keyboard.press('PageDown');
+    }
+    expect(seen.map((r) => r[0])).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
+    expect(seen.map((r) => r[1])).toEqual(['linear', ...Array(7).fill('hermite')]);
+    expect(seen[0]?.[2]).toBe('1 / 8');
+    expect(await step(page)).toBe(8);
+    await page.context().close();
+  });
+});
