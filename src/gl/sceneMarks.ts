@@ -87,7 +87,7 @@ export function writeMarks(state: AppState, view: View, style: MarkStyle, out: F
   const tangents = hermite && step.tangents;
 
   // The matrix product as geometry: H0·p0, then + H1·p1, + H2·p′0, + H3·p′1, ending at p(t).
-  if (state.showWeights || step.weights) {
+  if (state.showWeights) {
     from[0] = 0;
     from[1] = 0;
     const keys = hermite ? 4 : 2;

@@ -169,3 +169,66 @@ export function bezierControlPoints(g: Geometry): [MutVec2, MutVec2, MutVec2, Mu
 
 /** Evaluate a polynomial given as [t³ t² t 1] weights. */
 export const polynomialAt = (c: Vec4, t: number): number => ((c[0] * t + c[1]) * t + c[2]) * t + c[3];
+
+/**
+ * The Hermite conditions as a linear system in the coefficients: [x0 x1 x′0 x′1]ᵀ = C · [A B C D]ᵀ.
+ * Its rows are the monomial row and its derivative at the ends, [t³ t² t 1](0), (1),
+ * [3t² 2t 1 0](0), (1) — the lecture's "put the four conditions into x(t) and x′(t)". M = C⁻¹.
+ */
+export function hermiteConditions(): Mat4 {
+  return Object.freeze([
+    ...monomialRow(0),
+    ...monomialRow(1),
+    ...monomialRowDerivative(0),
+    ...monomialRowDerivative(1),
+  ]);
+}
+
+/** a · b for row-major 4×4 matrices. */
+export function matMul(a: Mat4, b: Mat4): Mat4 {
+  const out: number[] = [];
+  for (let r = 0; r < 4; r++)
+    for (let c = 0; c < 4; c++) {
+      let s = 0;
+      for (let k = 0; k < 4; k++) s += entry(a, r, k) * entry(b, k, c);
+      out.push(s);
+    }
+  return out;
+}
+
+/** The inverse of a row-major 4×4 matrix by Gauss–Jordan with partial pivoting; null when singular. */
+export function invert4(m: Mat4): Mat4 | null {
+  const a = [0, 1, 2, 3].map((r) =>
+    [0, 1, 2, 3, 4, 5, 6, 7].map((c) => (c < 4 ? entry(m, r, c) : c - 4 === r ? 1 : 0)),
+  );
+  const scale = Math.max(1e-300, ...m.map(Math.abs));
+  for (let col = 0; col < 4; col++) {
+    let pivot = col;
+    for (let r = col + 1; r < 4; r++) if (Math.abs(a[r]?.[col] ?? 0) > Math.abs(a[pivot]?.[col] ?? 0)) pivot = r;
+    const p = a[pivot];
+    const pv = p?.[col] ?? 0;
+    if (!p || Math.abs(pv) <= 1e-12 * scale) return null;
+    [a[col], a[pivot]] = [p, a[col] ?? p];
+    for (let c = 0; c < 8; c++) p[c] = (p[c] ?? 0) / pv;
+    for (let r = 0; r < 4; r++) {
+      const row = a[r];
+      if (r === col || !row) continue;
+      const f = row[col] ?? 0;
+      if (f !== 0) for (let c = 0; c < 8; c++) row[c] = (row[c] ?? 0) - f * (p[c] ?? 0);
+    }
+  }
+  return a.flatMap((row) => row.slice(4).map(snapRational));
+}
+
+/**
+ * Floating-point elimination leaves 1.9999999999999996 where the exact inverse has 2. Entries
+ * within 1e-9 of a fraction with a small denominator (the cubic bases use 1, 2, 3, 6) are snapped
+ * to it, so an integer or sixths matrix inverts to exactly what a slide would print; −0 becomes 0.
+ */
+function snapRational(v: number): number {
+  for (const d of [1, 2, 3, 4, 6, 8, 12]) {
+    const k = Math.round(v * d);
+    if (Math.abs(v * d - k) < 1e-9 * Math.max(1, Math.abs(k))) return k / d + 0;
+  }
+  return v + 0;
+}

@@ -87,3 +87,10 @@ export function visibleWorld(v: View): WorldFrame {
   const hh = v.cssHeight / 2 / v.cssPerUnit;
   return { xMin: v.centerX - hw, xMax: v.centerX + hw, yMin: v.centerY - hh, yMax: v.centerY + hh };
 }
+
+/** A CSS point pulled inside the view by `margin` px on every side (where an off-view handle shows). */
+export const clampToView = (v: View, q: CssPt, margin: number): CssPt =>
+  cssPt(
+    Math.min(Math.max(q[0], margin), Math.max(margin, v.cssWidth - margin)),
+    Math.min(Math.max(q[1], margin), Math.max(margin, v.cssHeight - margin)),
+  );

@@ -46,7 +46,8 @@ export interface Exercise {
 export function checkExercise(e: Exercise, scene: Scene): Verdict {
   if (e.edits) {
     const moved = GEOMETRY_KEYS.filter(
-      (k) => !e.edits?.includes(k) && (scene.geometry[k][0] !== e.start[k][0] || scene.geometry[k][1] !== e.start[k][1]),
+      (k) =>
+        !e.edits?.includes(k) && (scene.geometry[k][0] !== e.start[k][0] || scene.geometry[k][1] !== e.start[k][1]),
     );
     if (moved.length > 0) {
       const names = moved.map((k) => ENTRY_LABEL[k]).join(' and ');

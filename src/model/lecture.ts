@@ -17,7 +17,12 @@ export interface LectureStep {
   readonly tangents: boolean;
   readonly movingPoint: boolean;
   readonly weights: boolean;
-  /** The panels that matter in this step (others are dimmed). */
+  /**
+   * The panels this step shows. In a lecture step the side column holds only the step (its TeX
+   * carries all of the slide's maths); under the canvas only these plots show, in a row of fixed
+   * height, so the canvas never moves between steps. (The Geometry table stays as an input tool
+   * in normal mode; Explore shows everything.)
+   */
   readonly focus: readonly PanelId[];
 }
 
@@ -34,7 +39,7 @@ export const STEPS: readonly LectureStep[] = [
   },
   {
     title: 'Linear interpolation',
-    say: 'A parametric function with p(0) = p0 and p(1) = p1, one coordinate at a time.',
+    say: 'A parametric function with p(0) = p0 and p(1) = p1; separate it into x(t) and y(t) and interpolate each.',
     mode: 'linear',
     tangents: false,
     movingPoint: true,
@@ -70,12 +75,12 @@ export const STEPS: readonly LectureStep[] = [
   },
   {
     title: 'Solve for A, B, C, D',
-    say: 'Put the four conditions into x(t) and x′(t) and solve.',
+    say: 'Put the four conditions into x(t) and x′(t): four linear equations in A, B, C, D. Solve them.',
     mode: 'hermite',
     tangents: true,
     movingPoint: false,
     weights: false,
-    focus: ['step', 'coef'],
+    focus: ['step', 'coords'],
   },
   {
     title: 'Polynomial in the points',
@@ -84,25 +89,25 @@ export const STEPS: readonly LectureStep[] = [
     tangents: true,
     movingPoint: true,
     weights: false,
-    focus: ['step', 'coef'],
+    focus: ['step', 'coords'],
   },
   {
     title: 'Matrix form',
-    say: 'The same polynomial as [t³ t² t 1] times the Hermite matrix times the geometry.',
+    say: 'The same polynomial as [t³ t² t 1] · M · G: M is the inverse of the conditions matrix of step 5, G the geometry p0, p1, p′0, p′1.',
     mode: 'hermite',
     tangents: true,
     movingPoint: true,
     weights: false,
-    focus: ['step', 'matrix'],
+    focus: ['step', 'coords'],
   },
   {
     title: 'Basis functions',
-    say: 'Multiply the row by the matrix first: each point and tangent gets a weight Hᵢ(t).',
+    say: 'Multiply [t³ t² t 1] · M first: each row Gᵢ of G gets a weight Hᵢ(t), drawn tip to tail on the canvas.',
     mode: 'hermite',
     tangents: true,
     movingPoint: true,
     weights: true,
-    focus: ['step', 'basis', 'matrix'],
+    focus: ['step', 'basis'],
   },
 ];
 

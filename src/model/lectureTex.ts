@@ -2,7 +2,7 @@
  * The lecture's equations as TeX, generated from the basis matrix (never hand-typed), with
  * numbered slots `\htmlId{hl-…}` where the live numbers go. Typeset once; the UI patches slots.
  */
-import { basisPolynomial, entry, GEOMETRY_KEYS, HERMITE_MATRIX, type Mat4 } from '../math/hermite';
+import { basisPolynomial, entry, GEOMETRY_KEYS, HERMITE_MATRIX, hermiteConditions, type Mat4 } from '../math/hermite';
 import { ENTRY_COLOR } from './palette';
 
 /** What a slot shows: a named quantity the panel computes each frame. */
@@ -10,6 +10,7 @@ export type SlotValue =
   | { readonly kind: 'row'; readonly i: number } // [t³ t² t 1][i]
   | { readonly kind: 'entry'; readonly key: 'p0' | 'p1' | 'dp0' | 'dp1'; readonly axis: 0 | 1 }
   | { readonly kind: 'point'; readonly axis: 0 | 1 } // p(t)
+  | { readonly kind: 'tangent'; readonly axis: 0 | 1 } // p′(t)
   | { readonly kind: 'basis'; readonly i: number } // Hᵢ(t)
   | { readonly kind: 'coef'; readonly i: number; readonly axis: 0 | 1 } // A..D
   | { readonly kind: 't' };
@@ -94,6 +95,24 @@ function rowCombination(m: Mat4, row: number, term: (j: number, coef: number) =>
   return out === '' ? '0' : out;
 }
 
+/** The same combination split after `first` terms: [the first terms, the rest with its sign]. */
+function rowCombinationLines(
+  m: Mat4,
+  row: number,
+  term: (j: number, coef: number) => string,
+  first: number,
+): [string, string] {
+  const parts: string[] = [];
+  for (let j = 0; j < 4; j++) {
+    const k = entry(m, row, j);
+    if (k === 0) continue;
+    const mag = Math.abs(k);
+    const body = `${mag === 1 ? '' : mag}${term(j, k)}`;
+    parts.push(parts.length === 0 ? (k < 0 ? `-${body}` : body) : k < 0 ? `- ${body}` : `+ ${body}`);
+  }
+  return [parts.slice(0, first).join(' '), parts.slice(first).join(' ')];
+}
+
 /** The matrix form with live numbers, and the basis form (lecture steps 7 and 8). */
 export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
   const { slots, slot, signed } = slotter('mf');
@@ -111,9 +130,9 @@ export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
   );
   const tex = [
     '\\begin{aligned}',
-    `\\mathbf{p}(t) &= \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(m)} ${G} \\\\[4pt]`,
-    `&= ${row}\\, M \\, ${Gnum} \\\\[2pt]`,
-    `&= ${result} \\\\[6pt]`,
+    `\\mathbf{p}(t) &= \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} \\underbrace{${matrixTex(m)}}_{M} \\, \\mathbf{G} \\\\[4pt]`,
+    `\\mathbf{G} &= ${G} = ${Gnum} \\\\[4pt]`,
+    `\\mathbf{p}(t) &= ${row}\\, M \\, \\mathbf{G} \\\\ &= ${result} \\\\[6pt]`,
     `\\mathbf{p}(t) &= ${basis[0]} + ${basis[1]} \\\\ &\\quad + ${basis[2]} + ${basis[3]} \\\\[4pt]`,
     `&= ${basisNum.join(' ')}`,
     '\\end{aligned}',
@@ -168,55 +187,94 @@ function pointSlots(slot: ReturnType<typeof slotter>['slot'], key: (typeof KEYS)
 }
 
 /**
- * The equations of lecture step n (1..8) with live numbers, as on the slides. Steps whose numbers
- * live in a bigger panel (solve, matrix) show the symbolic form and point there.
+ * The equations of lecture step n (1..8) with live numbers, in the slides' order and notation.
+ * Each step is self-contained (in a lecture step the side column shows only the step), and no
+ * step writes a symbol a later step introduces: M and G first appear in step 7, the basis
+ * polynomials in step 8.
  */
 export function stepTex(n: number, m: Mat4 = HERMITE_MATRIX): LectureTex {
-  const { slots, slot } = slotter(`st${n}`);
+  const { slots, slot, signed } = slotter(`st${n}`);
   const P = (i: number) => colored(i, POINT_TEX[i] ?? '');
-  const x = COORD_TEX(0);
-  const X = (i: number) => colored(i, x[i] ?? '');
+  const coordSym = (axis: 0 | 1) => (i: number) => colored(i, COORD_TEX(axis)[i] ?? '');
+  const X = coordSym(0);
+  const num = (key: (typeof KEYS)[number], axis: 0 | 1, i: number) =>
+    colored(i, slot({ kind: 'entry', key, axis }, 2, 'i'));
+  const t = () => slot({ kind: 't' }, 3, 'i');
   let tex: string;
   switch (n) {
-    case 1:
+    case 1: {
+      const lerpLine = (axis: 0 | 1) => {
+        const c = axis === 0 ? 'x' : 'y';
+        const S = coordSym(axis);
+        return [
+          `${c}(t) &= ${S(0)} + t(${S(1)} - ${S(0)}) = (1-t)\\,${S(0)} + t\\,${S(1)} \\\\`,
+          `&= (1 - ${t()})(${num('p0', axis, 0)}) + ${t()}\\,(${num('p1', axis, 1)}) = ${slot({ kind: 'point', axis }, 2, 'i')}`,
+        ].join('\n');
+      };
       tex = [
         '\\begin{aligned}',
-        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)}, \\quad \\mathbf{p}(1) = ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\`,
-        `\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)}) = (1-t)${P(0)} + t\\,${P(1)} \\\\`,
-        'x(t) &= x_0 + t(x_1 - x_0) = (1-t)x_0 + t x_1',
+        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} \\\\`,
+        `\\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\[4pt]`,
+        `\\mathbf{p}(t) &= (x(t),\\ y(t)) \\\\`,
+        `x(0) &= ${X(0)}, \\quad x(1) = ${X(1)} \\\\`,
+        `y(0) &= ${coordSym(1)(0)}, \\quad y(1) = ${coordSym(1)(1)} \\\\[4pt]`,
+        `\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)}) = (1-t)\\,${P(0)} + t\\,${P(1)} \\\\[4pt]`,
+        `${lerpLine(0)} \\\\[2pt]`,
+        lerpLine(1),
         '\\end{aligned}',
       ].join('\n');
       break;
+    }
     case 2:
       tex = [
         '\\begin{aligned}',
-        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} & \\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\`,
-        `\\mathbf{p}'(0) &= ${P(2)} = ${pointSlots(slot, 'dp0', 2)} & \\mathbf{p}'(1) &= ${P(3)} = ${pointSlots(slot, 'dp1', 3)}`,
+        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} \\\\`,
+        `\\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\`,
+        `\\mathbf{p}'(0) &= ${P(2)} = ${pointSlots(slot, 'dp0', 2)} \\\\`,
+        `\\mathbf{p}'(1) &= ${P(3)} = ${pointSlots(slot, 'dp1', 3)}`,
         '\\end{aligned}',
       ].join('\n');
       break;
-    case 3:
-      tex = [
-        '\\begin{aligned}',
-        `x(0) &= ${X(0)} = ${colored(0, slot({ kind: 'entry', key: 'p0', axis: 0 }, 2, 'i'))} & x(1) &= ${X(1)} = ${colored(1, slot({ kind: 'entry', key: 'p1', axis: 0 }, 2, 'i'))} \\\\`,
-        `x'(0) &= ${X(2)} = ${colored(2, slot({ kind: 'entry', key: 'dp0', axis: 0 }, 2, 'i'))} & x'(1) &= ${X(3)} = ${colored(3, slot({ kind: 'entry', key: 'dp1', axis: 0 }, 2, 'i'))}`,
-        '\\end{aligned}',
-        '\\\\[2pt] \\text{(the same for } y\\text{)}',
-      ].join('\n');
-      tex = `\\begin{gathered}${tex}\\end{gathered}`;
+    case 3: {
+      const rows = ([0, 1] as const).map((axis) => {
+        const c = axis === 0 ? 'x' : 'y';
+        const S = coordSym(axis);
+        return [
+          `${c}(0) &= ${S(0)} = ${num('p0', axis, 0)} & ${c}(1) &= ${S(1)} = ${num('p1', axis, 1)} \\\\`,
+          `${c}'(0) &= ${S(2)} = ${num('dp0', axis, 2)} & ${c}'(1) &= ${S(3)} = ${num('dp1', axis, 3)}`,
+        ].join('\n');
+      });
+      tex = `\\begin{aligned}${rows[0]} \\\\[6pt] ${rows[1]}\\end{aligned}`;
       break;
-    case 4:
+    }
+    case 4: {
+      const c = (i: number) => slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
       tex = [
         '\\begin{aligned}',
         `x(t) &= At^3 + Bt^2 + Ct + D \\\\`,
-        `&= ${slot({ kind: 'coef', i: 0, axis: 0 }, 2, 'i')}\\,t^3 + (${slot({ kind: 'coef', i: 1, axis: 0 }, 2, 'i')})\\,t^2 + (${slot({ kind: 'coef', i: 2, axis: 0 }, 2, 'i')})\\,t + (${slot({ kind: 'coef', i: 3, axis: 0 }, 2, 'i')}) \\\\`,
-        "x'(t) &= 3At^2 + 2Bt + C",
+        `x'(t) &= 3At^2 + 2Bt + C \\\\[6pt]`,
+        `x(t) &= (${c(0)})\\,t^3 + (${c(1)})\\,t^2 \\\\ &\\quad + (${c(2)})\\,t + (${c(3)}) \\\\`,
+        `x'(t) &= 3(${c(0)})\\,t^2 + 2(${c(1)})\\,t + (${c(2)}) \\\\[6pt]`,
+        `x(${t()}) &= ${slot({ kind: 'point', axis: 0 }, 2, 'i')}, \\quad x'(${t()}) = ${slot({ kind: 'tangent', axis: 0 }, 2, 'i')}`,
         '\\end{aligned}',
       ].join('\n');
       break;
+    }
     case 5: {
-      const lines = COEF_NAMES.map((name, i) => `${name} &= ${rowCombination(m, i, (j) => X(j))}`);
-      tex = `\\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}`;
+      const cond = hermiteConditions();
+      const lhs = `\\begin{bmatrix}${[0, 1, 2, 3].map(X).join(' \\\\ ')}\\end{bmatrix}`;
+      const conds = "\\begin{matrix}x(0) \\\\ x(1) \\\\ x'(0) \\\\ x'(1)\\end{matrix}";
+      const system = `${conds} \\;\\; ${lhs} = ${matrixTex(cond)} \\begin{bmatrix}A \\\\ B \\\\ C \\\\ D\\end{bmatrix}`;
+      const lines = COEF_NAMES.map((name, i) => {
+        const symbolic = rowCombination(m, i, (j) => X(j));
+        const value = slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
+        const terms = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length;
+        if (terms <= 1) return `${name} &= ${symbolic} = ${value}`;
+        // the numbers substituted, two terms a line, so the step fits a projector's column
+        const [first, rest] = rowCombinationLines(m, i, (j) => `(${num(KEYS[j] ?? 'p0', 0, j)})`, 2);
+        return `${name} &= ${symbolic} \\\\ &= ${first} \\\\ &\\quad ${rest} = ${value}`;
+      });
+      tex = `\\begin{gathered}${system} \\\\[10pt] \\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}\\end{gathered}`;
       break;
     }
     case 6: {
@@ -232,18 +290,41 @@ export function stepTex(n: number, m: Mat4 = HERMITE_MATRIX): LectureTex {
       );
       tex = [
         '\\begin{aligned}',
-        `\\mathbf{p}(t) &= ${terms[0]} \\\\ &+ ${terms[1]} \\\\ &+ ${terms[2]} + ${terms[3]} \\\\[4pt]`,
-        `&= ${nums[0]} + ${nums[1]} \\\\ &+ ${nums[2]} + ${nums[3]}`,
+        `\\mathbf{p}(t) &= ${terms[0]} \\\\ &+ ${terms[1]} \\\\ &+ ${terms[2]} + ${terms[3]} \\\\[6pt]`,
+        `&= ${nums[0]} \\\\ &+ ${nums[1]} \\\\ &+ ${nums[2]} \\\\ &+ ${nums[3]} \\\\[4pt]`,
+        `\\mathbf{p}(${t()}) &= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
         '\\end{aligned}',
       ].join('\n');
       break;
     }
-    case 7:
-      tex = `\\mathbf{p}(t) = \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} ${matrixTex(m)} \\begin{bmatrix}${[0, 1, 2, 3].map(P).join(' \\\\ ')}\\end{bmatrix}`;
+    case 7: {
+      const G = `\\begin{bmatrix}${[0, 1, 2, 3].map(P).join(' \\\\ ')}\\end{bmatrix}`;
+      const row = `\\begin{bmatrix}${[0, 1, 2].map((i) => slot({ kind: 'row', i }, 3, 't')).join(' & ')} & 1\\end{bmatrix}`;
+      const Gnum = `\\begin{bmatrix}${KEYS.map(
+        (key, i) =>
+          `${colored(i, slot({ kind: 'entry', key, axis: 0 }))} & ${colored(i, slot({ kind: 'entry', key, axis: 1 }))}`,
+      ).join(' \\\\ ')}\\end{bmatrix}`;
+      tex = [
+        '\\begin{aligned}',
+        `\\mathbf{p}(t) &= \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} M \\, \\mathbf{G} \\\\[6pt]`,
+        `M &= ${matrixTex(m)} \\\\ &= ${matrixTex(hermiteConditions())}^{-1} \\\\[6pt]`,
+        `\\mathbf{G} &= ${G} = ${Gnum} \\\\[6pt]`,
+        `\\mathbf{p}(${t()}) &= ${row}\\, M \\, \\mathbf{G} \\\\ &= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
+        '\\end{aligned}',
+      ].join('\n');
       break;
+    }
     default: {
       const basis = KEYS.map((_, j) => `(${polynomialTex(basisPolynomial(j, m))})\\,${P(j)}`);
-      tex = `\\begin{aligned}\\mathbf{p}(t) &= ${basis[0]} + ${basis[1]} \\\\ &+ ${basis[2]} + ${basis[3]}\\end{aligned}`;
+      const h = (j: number) =>
+        `${j === 0 ? slot({ kind: 'basis', i: j }, 3, 'i') : signed({ kind: 'basis', i: j }, 3)}\\,${P(j)}`;
+      tex = [
+        '\\begin{aligned}',
+        `\\mathbf{p}(t) &= ${basis[0]} \\\\ &+ ${basis[1]} \\\\ &+ ${basis[2]} \\\\ &+ ${basis[3]} \\\\[6pt]`,
+        `&= H_0(t)\\,${P(0)} + H_1(t)\\,${P(1)} \\\\ &+ H_2(t)\\,${P(2)} + H_3(t)\\,${P(3)} \\\\[6pt]`,
+        `\\mathbf{p}(${t()}) &= ${h(0)} ${h(1)} \\\\ &\\quad ${h(2)} ${h(3)}`,
+        '\\end{aligned}',
+      ].join('\n');
     }
   }
   return { tex, slots };

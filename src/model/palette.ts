@@ -26,7 +26,9 @@ export const CANVAS_COLOR = {
   axisStrong: '#4A4A44',
   curve: '#1F2430',
   point: '#E69F00', // the moving point p(t): Okabe–Ito orange
-  target: '#56B4E9', // an exercise's dashed target curve: Okabe–Ito sky blue (never text)
+  pointText: '#8A5A00', // p(t) as text: the orange deepened to 5.6:1 on the canvas background
+  // an exercise's dashed target curve: neutral grey, so it is never mistaken for an entry's colour
+  target: '#7C7C7C',
 } as const;
 
 /** A CSS hex colour as linear-free [r, g, b] in 0..1 (the canvas is sRGB, no conversion). */

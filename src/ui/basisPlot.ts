@@ -9,7 +9,17 @@ import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import { basisFor, entriesFor, type Mode } from '../model/scene';
 import type { AppState, Store } from '../model/store';
-import { attachScrub, createSurface, drawTLine, type PlotRect, plotFont, tToX } from './plotCanvas';
+import {
+  attachScrub,
+  createSurface,
+  drawLabel,
+  drawTLine,
+  type PlotLabel,
+  type PlotRect,
+  type PlotStyle,
+  readPlotStyle,
+  tToX,
+} from './plotCanvas';
 
 const KEYS = GEOMETRY_KEYS;
 const LABELS = ['H₀', 'H₁', 'H₂', 'H₃'];
@@ -21,6 +31,9 @@ const SAMPLES = 128;
 /** The basis plot. */
 export interface BasisPlot {
   update(state: AppState): void;
+  /** The labels drawn by the last update (CSS px in the canvas). */
+  readonly labels: readonly PlotLabel[];
+  readonly style: PlotStyle;
 }
 
 /** Create the basis plot on `canvas`; dragging on it scrubs t. */
@@ -28,10 +41,13 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   const surface = createSurface(canvas, invalidate);
   const layer = document.createElement('canvas');
   let layerMode: Mode | null = null;
-  let legendCols = 4;
-  let font = '12px sans-serif'; // read from CSS on resize only (getComputedStyle forces style)
-  let legendLine = 16;
+  // read from CSS on resize only (getComputedStyle forces style)
+  let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
   let rect: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
+  // Legend slots: where "H₀ = 0.500" … go, laid out once per resize from the widest value text.
+  const legendAt: { x: number; y: number }[] = [];
+  const labels: PlotLabel[] = []; // static labels first, then the legend (see staticCount)
+  let staticCount = 0;
   const values = vec4();
   const y = (v: number) => rect.top + ((Y_MAX - v) / (Y_MAX - Y_MIN)) * rect.height;
   attachScrub(canvas, store, () => rect);
@@ -43,19 +59,29 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     const c = layer.getContext('2d');
     if (!c) return;
     c.setTransform(dpr, 0, 0, dpr, 0, 0);
-    font = plotFont(canvas, 0.85);
-    c.font = font;
-    // Legend: one row of four, or two rows of two when the plot is narrow.
-    legendCols = w / 4 < 96 ? 2 : 4;
-    const lineH = Math.round(Number.parseFloat(font) * 1.35);
-    const legendH = lineH * (4 / legendCols) + 2;
-    legendLine = lineH;
-    rect = { left: 34, top: legendH + 6, width: Math.max(10, w - 48), height: Math.max(10, hgt - legendH - 30) };
+    style = readPlotStyle(canvas);
+    c.font = style.font;
+    // Legend: as many "H₀ = −0.000" per row as fit, measured with the widest value.
+    const n = entriesFor(mode).length;
+    const names = mode === 'linear' ? LERP_LABELS : LABELS;
+    const itemW = Math.max(...names.slice(0, n).map((l) => c.measureText(`${l} = −0.000`).width)) + style.fontPx;
+    const cols = Math.max(1, Math.min(n, Math.floor((w - 8) / itemW)));
+    const rows = Math.ceil(n / cols);
+    legendAt.length = 0;
+    for (let i = 0; i < n; i++) legendAt.push({ x: 8 + (i % cols) * itemW, y: 2 + Math.floor(i / cols) * style.lineH });
+    const legendH = rows * style.lineH + 4;
+    const axisW = c.measureText('0.5').width + 10;
+    rect = {
+      left: axisW,
+      top: legendH + style.fontPx / 2,
+      width: Math.max(10, w - axisW - c.measureText('1').width),
+      height: Math.max(10, hgt - legendH - style.fontPx / 2 - style.lineH - 4),
+    };
     c.fillStyle = '#fff';
     c.fillRect(0, 0, w, hgt);
-    // axes and reference lines at H = 0 and H = 1
+    // axes and reference lines at H = 0, ½ and 1
     c.strokeStyle = CANVAS_COLOR.gridMajor;
-    c.lineWidth = 1;
+    c.lineWidth = style.stroke;
     for (const v of [0, 0.5, 1]) {
       c.beginPath();
       c.moveTo(rect.left, Math.round(y(v)) + 0.5);
@@ -67,28 +93,27 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     c.moveTo(rect.left + 0.5, rect.top);
     c.lineTo(rect.left + 0.5, rect.top + rect.height);
     c.stroke();
-    c.fillStyle = '#444';
-    c.textAlign = 'right';
-    c.textBaseline = 'middle';
-    for (const v of [0, 1]) c.fillText(String(v), rect.left - 6, y(v));
-    c.textAlign = 'center';
-    c.textBaseline = 'top';
-    for (const t of [0, 0.5, 1]) c.fillText(String(t), tToX(rect, t), rect.top + rect.height + 4);
-    c.fillText('t', rect.left + rect.width / 2 + 24, rect.top + rect.height + 4);
+    c.fillStyle = '#333';
+    let k = 0;
+    for (const v of [0, 1])
+      k = drawLabel(c, style, labels, k, String(v), rect.left - 5, y(v) - style.lineH / 2, 'right');
+    const below = rect.top + rect.height + 2;
+    for (const t of [0, 0.5, 1]) k = drawLabel(c, style, labels, k, String(t), tToX(rect, t), below, 'center');
+    k = drawLabel(c, style, labels, k, 't', tToX(rect, 0.75), below, 'center');
+    staticCount = k;
     // the basis curves
     const m = basisFor(mode);
-    const n = entriesFor(mode).length;
-    c.lineWidth = 3;
+    c.lineWidth = 3 * style.stroke;
     c.lineJoin = 'round';
     for (let i = 0; i < n; i++) {
       c.strokeStyle = ENTRY_COLOR[KEYS[i] ?? 'p0'];
       c.beginPath();
-      for (let k = 0; k <= SAMPLES; k++) {
-        const t = k / SAMPLES;
+      for (let j = 0; j <= SAMPLES; j++) {
+        const t = j / SAMPLES;
         basisAt(t, m, values);
         const px = tToX(rect, t);
         const py = y(values[i] ?? 0);
-        if (k === 0) c.moveTo(px, py);
+        if (j === 0) c.moveTo(px, py);
         else c.lineTo(px, py);
       }
       c.stroke();
@@ -110,27 +135,30 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       ctx.drawImage(layer, 0, 0);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       const t = state.scene.t;
-      const x = drawTLine(ctx, rect, t);
+      const x = drawTLine(ctx, rect, t, style.stroke);
       basisAt(t, basisFor(mode), values);
       const n = entriesFor(mode).length;
-      ctx.font = font;
-      ctx.textBaseline = 'top';
-      ctx.textAlign = 'left';
-      const cols = Math.min(n, legendCols);
-      const slot = (surface.cssWidth - 8) / cols;
+      ctx.font = style.font;
+      let k = staticCount;
       for (let i = 0; i < n; i++) {
         const color = ENTRY_COLOR[KEYS[i] ?? 'p0'];
         const v = values[i] ?? 0;
         ctx.fillStyle = color;
         ctx.beginPath();
-        ctx.arc(x, y(v), 5, 0, Math.PI * 2);
+        ctx.arc(x, y(v), 4 + style.stroke, 0, Math.PI * 2);
         ctx.fill();
         ctx.strokeStyle = '#fff';
         ctx.lineWidth = 1.5;
         ctx.stroke();
         const label = mode === 'linear' ? LERP_LABELS[i] : LABELS[i];
-        ctx.fillText(`${label} = ${formatNumber(v, 3)}`, 8 + (i % cols) * slot, 4 + Math.floor(i / cols) * legendLine);
+        const at = legendAt[i] ?? { x: 8, y: 2 };
+        k = drawLabel(ctx, style, labels, k, `${label} = ${formatNumber(v, 3)}`, at.x, at.y);
       }
+      labels.length = k;
+    },
+    labels,
+    get style() {
+      return style;
     },
   };
 }

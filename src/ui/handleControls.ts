@@ -5,7 +5,7 @@
  * Enter jumps to the exact-entry field.
  */
 import { GEOMETRY_KEYS } from '../math/hermite';
-import { type View, worldToCss } from '../math/space';
+import { clampToView, type View, worldToCss } from '../math/space';
 import { formatNumber } from '../model/format';
 import { type HandleId, handlePosition } from '../model/handles';
 import { ENTRY_COLOR } from '../model/palette';
@@ -106,7 +106,9 @@ export function createHandleControls(
         const shown = visible.includes(id);
         el.hidden = !shown;
         if (!shown) continue;
-        const c = worldToCss(view, handlePosition(scene, id));
+        // Never outside the canvas: focusing an element there would scroll the stage away. A handle
+        // off the view sits at the edge (its label points to where it is) and keeps working.
+        const c = clampToView(view, worldToCss(view, handlePosition(scene, id)), 22);
         el.style.transform = `translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`;
         const [x, y] = scene.geometry[id];
         patchAttr(el, 'aria-valuenow', String(x));

@@ -25,11 +25,34 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
   const next = byId(doc, 'step-next', HTMLButtonElement);
   const explore = byId(doc, 'step-explore', HTMLButtonElement);
   const panels = Array.from(doc.querySelectorAll<HTMLElement>('[data-panel]'));
+  const app = byId(doc, 'app', HTMLElement);
   const typeset = new Map<number, TexPanel>();
 
   prev.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, -1) }));
   next.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, 1) }));
   explore.addEventListener('click', () => store.dispatch({ type: 'setStep', step: 0 }));
+
+  // The side column, and the height the step's maths may take in it: all of it but what the
+  // rest of the column needs. In projector mode nothing may scroll, so the maths also shrinks
+  // (to its legibility floor) to fit; in normal mode it only grows into free room.
+  const column = host.closest<HTMLElement>('.panels');
+  const room = (el: HTMLElement) => {
+    if (!column) return { height: 0, shrink: false };
+    // the column's content height (its scrollHeight is never less than its own height)
+    let bottom = 0;
+    for (const c of column.children)
+      if (c instanceof HTMLElement && c.offsetParent) bottom = Math.max(bottom, c.offsetTop + c.offsetHeight);
+    const others = bottom + Number.parseFloat(getComputedStyle(column).paddingBottom) - el.offsetHeight;
+    return { height: column.clientHeight - others - 16, shrink: doc.body.classList.contains('projector') };
+  };
+  if (column) {
+    let lastH = -1;
+    new ResizeObserver(() => {
+      if (column.clientHeight === lastH) return;
+      lastH = column.clientHeight;
+      typeset.get(lastStep)?.fit();
+    }).observe(column);
+  }
 
   let lastStep = -1;
   return {
@@ -49,19 +72,23 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
         if (n > 0 && !typeset.has(n)) {
           const el = doc.createElement('div');
           host.appendChild(el);
-          typeset.set(n, createTexPanel(el, stepTex(n)));
+          typeset.set(
+            n,
+            createTexPanel(el, stepTex(n), () => room(el)),
+          );
         }
+        app.classList.toggle('lecture', n > 0);
+        app.dataset.step = String(n);
         const focus: readonly PanelId[] = step.focus;
         for (const p of panels) {
           const id = p.dataset.panel as PanelId;
           p.classList.toggle('is-focus', n > 0 && focus.includes(id));
           p.classList.toggle('is-dim', n > 0 && !focus.includes(id));
         }
-        // Bring the step's main side panel into view (the side column may scroll).
-        const main = panels.find(
-          (p) => p.classList.contains('is-focus') && p.dataset.panel !== 'step' && p.closest('#panels'),
-        );
-        main?.scrollIntoView({ block: 'nearest' });
+        // A new step starts at the top of the side column (its title and maths), its maths as
+        // large as the column's free room allows.
+        column?.scrollTo({ top: 0 });
+        typeset.get(n)?.fit();
       }
       typeset.get(n)?.update(state);
     },

@@ -3,6 +3,7 @@ import type { View } from '../math/space';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
 import type { AppState, Store } from '../model/store';
 import { createBasisPlot } from './basisPlot';
+import { createCanvasLabels } from './canvasLabels';
 import { createCoordPlot } from './coordPlot';
 import { createCoordsPanel } from './coordsPanel';
 import { byId, patchText } from './dom';
@@ -20,6 +21,10 @@ export interface Panels {
   readonly lastUpdateMs: number;
   /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX and lecture/tools. */
   readonly breakdown: Float64Array;
+  /** The plots' label boxes in page (client) CSS px, for tests that prove no two labels overlap. */
+  labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[];
+  /** Each plot's label size and thinnest curve stroke, CSS px (projector legibility tests). */
+  plotStyles(): { name: string; shown: boolean; fontPx: number; strokePx: number }[];
 }
 
 /** Build every panel on index.html's markup. */
@@ -30,8 +35,15 @@ export function createPanels(
 ): Panels {
   const invalidate = () => hooks.invalidate?.();
   const toolbar = createToolbar(doc, store);
-  const basisPlot = createBasisPlot(byId(doc, 'basis-plot', HTMLCanvasElement), store, invalidate);
-  const coordPlot = createCoordPlot(byId(doc, 'coord-plot', HTMLCanvasElement), store, invalidate);
+  const basisCanvas = byId(doc, 'basis-plot', HTMLCanvasElement);
+  const coordCanvas = byId(doc, 'coord-plot', HTMLCanvasElement);
+  const basisPlot = createBasisPlot(basisCanvas, store, invalidate);
+  const coordPlot = createCoordPlot(coordCanvas, store, invalidate);
+  // the thinnest curve each plot draws, in units of its stroke scale (see basisPlot, coordPlot)
+  const plots = [
+    { name: 'basis', plot: basisPlot, canvas: basisCanvas, thinnest: 3 },
+    { name: 'coordinate', plot: coordPlot, canvas: coordCanvas, thinnest: 2.5 },
+  ];
   const coords = createCoordsPanel(
     byId(doc, 'coords', HTMLTableElement).tBodies[0] ?? doc.createElement('tbody'),
     byId(doc, 'coords-error', HTMLElement),
@@ -49,6 +61,8 @@ export function createPanels(
   const coefPanel = byId(doc, 'coef-panel', HTMLElement);
   const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
+  const note = byId(doc, 'scale-note', HTMLElement);
+  const canvasLabels = createCanvasLabels(byId(doc, 'canvas-labels', HTMLElement), note);
   const lecture = createLecturePanel(doc, store);
   // Click any coordinate of G in the typeset maths to type its exact value.
   byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {
@@ -73,7 +87,9 @@ export function createPanels(
       coords.update(state);
       const t4 = performance.now();
       handles.update(state, view);
+      canvasLabels.update(state, view);
       const t5 = performance.now();
+      note.hidden = !hermite; // linear interpolation draws no tangent arrows
       hermiteMatrix.element.hidden = !hermite;
       lerp.element.hidden = hermite;
       coefPanel.hidden = !hermite;
@@ -95,5 +111,20 @@ export function createPanels(
       return lastMs;
     },
     breakdown,
+    labelBoxes() {
+      return plots.flatMap(({ plot, canvas }) => {
+        if (canvas.getClientRects().length === 0) return [];
+        const r = canvas.getBoundingClientRect();
+        return plot.labels.map((b) => ({ ...b, left: r.left + b.left, top: r.top + b.top }));
+      });
+    },
+    plotStyles() {
+      return plots.map(({ name, plot, canvas, thinnest }) => ({
+        name,
+        shown: canvas.getClientRects().length > 0,
+        fontPx: plot.style.fontPx,
+        strokePx: thinnest * plot.style.stroke,
+      }));
+    },
   };
 }

@@ -62,20 +62,71 @@ export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = 
   return s;
 }
 
-/** Font for plot labels, scaled with the panel's computed font size. */
-export function plotFont(canvas: HTMLElement, scale = 1): string {
-  const size = Number.parseFloat(getComputedStyle(canvas).fontSize) || 14;
-  return `${Math.round(size * scale)}px system-ui, "DejaVu Sans", sans-serif`;
+/** How a plot draws text and lines, read from CSS (font-size and --plot-stroke) on resize only. */
+export interface PlotStyle {
+  readonly font: string;
+  /** Label font size, CSS px. */
+  readonly fontPx: number;
+  /** Line-height for a row of labels, CSS px. */
+  readonly lineH: number;
+  /** Stroke width multiplier: 1 normally, larger in projector mode (CSS --plot-stroke). */
+  readonly stroke: number;
+}
+
+/** The plot's label font and stroke scale from its canvas element's computed style. */
+export function readPlotStyle(canvas: HTMLElement): PlotStyle {
+  const cs = getComputedStyle(canvas);
+  const fontPx = Number.parseFloat(cs.fontSize) || 13;
+  const stroke = Number.parseFloat(cs.getPropertyValue('--plot-stroke')) || 1;
+  return { font: `${fontPx}px system-ui, "DejaVu Sans", sans-serif`, fontPx, lineH: Math.ceil(fontPx * 1.3), stroke };
+}
+
+/** A label drawn on a plot: its text and box in CSS px from the canvas's top-left corner. */
+export interface PlotLabel {
+  text: string;
+  left: number;
+  top: number;
+  width: number;
+  height: number;
+}
+
+/**
+ * Draw `text` with its box's top-left at (x, y) — or its top-right when `align` is 'right' — and
+ * record the box in `out` (reused objects; tests read them to prove no two labels overlap).
+ */
+export function drawLabel(
+  c: CanvasRenderingContext2D,
+  style: PlotStyle,
+  out: PlotLabel[],
+  index: number,
+  text: string,
+  x: number,
+  y: number,
+  align: 'left' | 'right' | 'center' = 'left',
+): number {
+  const width = c.measureText(text).width;
+  const left = align === 'left' ? x : align === 'right' ? x - width : x - width / 2;
+  c.textAlign = 'left';
+  c.textBaseline = 'top';
+  c.fillText(text, left, y + (style.lineH - style.fontPx) / 2);
+  const box = out[index] ?? { text: '', left: 0, top: 0, width: 0, height: 0 };
+  box.text = text;
+  box.left = left;
+  box.top = y;
+  box.width = width;
+  box.height = style.lineH;
+  out[index] = box;
+  return index + 1;
 }
 
 /** Pixel x of parameter t inside a plot rectangle. */
 export const tToX = (r: PlotRect, t: number): number => r.left + t * r.width;
 
 /** The vertical line at the current t, in the moving point's colour. */
-export function drawTLine(c: CanvasRenderingContext2D, r: PlotRect, t: number): number {
+export function drawTLine(c: CanvasRenderingContext2D, r: PlotRect, t: number, stroke = 1): number {
   const x = tToX(r, t);
   c.strokeStyle = CANVAS_COLOR.point;
-  c.lineWidth = 2;
+  c.lineWidth = 2 * stroke;
   c.beginPath();
   c.moveTo(x, r.top);
   c.lineTo(x, r.top + r.height);
@@ -117,4 +168,39 @@ export function attachScrub(canvas: HTMLCanvasElement, store: Store, rect: () =>
     canvas.removeEventListener('pointerup', up);
     canvas.removeEventListener('pointercancel', up);
   };
+}
+
+/** A legend entry: its text and colour. */
+export interface LegendItem {
+  text: string;
+  color: string;
+}
+
+/**
+ * Lay `items` out left to right from (x, y) within `width`, wrapping to new rows, each slot as wide
+ * as the widest item; draw them and record their boxes from `out[index]` on. Returns the index after
+ * the last label and the height used (CSS px).
+ */
+export function drawLegend(
+  c: CanvasRenderingContext2D,
+  style: PlotStyle,
+  out: PlotLabel[],
+  index: number,
+  items: readonly LegendItem[],
+  x: number,
+  y: number,
+  width: number,
+): { index: number; height: number } {
+  let widest = 0;
+  for (const it of items) widest = Math.max(widest, c.measureText(it.text).width);
+  const slot = widest + style.fontPx * 0.8;
+  const cols = Math.max(1, Math.min(items.length, Math.floor((width + style.fontPx * 0.8) / slot)));
+  let k = index;
+  for (let i = 0; i < items.length; i++) {
+    const it = items[i];
+    if (!it) continue;
+    c.fillStyle = it.color;
+    k = drawLabel(c, style, out, k, it.text, x + (i % cols) * slot, y + Math.floor(i / cols) * style.lineH);
+  }
+  return { index: k, height: Math.ceil(items.length / cols) * style.lineH };
 }

@@ -4,7 +4,7 @@
  * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter.
  */
 import 'katex/dist/katex.min.css';
-import { basisAt, coefficientsInto, combine } from '../math/hermite';
+import { basisAt, basisDerivativeAt, coefficientsInto, combine } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
 import { formatNumber, MINUS } from '../model/format';
 import type { LectureTex, SlotValue } from '../model/lectureTex';
@@ -16,6 +16,8 @@ import { patchText } from './dom';
 export interface TexPanel {
   readonly element: HTMLElement;
   update(state: AppState): void;
+  /** Size the maths to its room again (after the layout around it changed). */
+  fit(): void;
 }
 
 // Per-frame scratch, shared by all panels (updates run one after another).
@@ -24,6 +26,8 @@ const basis = vec4();
 const cx = vec4();
 const cy = vec4();
 const p = vec2();
+const dp = vec2();
+const dbasis = vec4();
 
 // The scene the shared scratch was last computed for: several panels update in one frame.
 let scratchScene: Scene | null = null;
@@ -39,6 +43,7 @@ function computeScratch(scene: Scene): void {
   row[3] = 1;
   basisAt(t, m, basis);
   combine(scene.geometry, basis, p);
+  combine(scene.geometry, basisDerivativeAt(t, m, dbasis), dp);
   coefficientsInto(scene.geometry, m, cx, cy);
 }
 
@@ -51,6 +56,8 @@ function slotValue(v: SlotValue, state: AppState): number {
       return g[v.key][v.axis];
     case 'point':
       return p[v.axis];
+    case 'tangent':
+      return dp[v.axis];
     case 'basis':
       return basis[v.i] ?? 0;
     case 'coef':
@@ -95,10 +102,66 @@ export function whenKatexReady(onReady: () => void): void {
 /** Resolves once KaTeX is loaded (and every panel waiting for it has typeset). */
 export const katexReady = (): Promise<void> => new Promise((resolve) => whenKatexReady(resolve));
 
+/** Largest factor a panel's maths grows by to fill free room (the step panel in a lecture step). */
+const MAX_GROW = 1.9;
+
+/**
+ * Size the typeset maths to its room: shrink it to the host's width when it is wider, never below
+ * the CSS custom property --tex-min (in projector mode the legibility floor; then the layout must
+ * make room); and, given `room` (the height it may take), grow it to fill the free space of the
+ * side column. Reads layout, so it runs on typesetting, on resize and when a number's length
+ * changed — never on an ordinary drag frame.
+ */
+function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boolean }): void {
+  const display = host.querySelector<HTMLElement>('.katex-display');
+  if (!display || host.clientWidth === 0) return;
+  host.style.removeProperty('font-size');
+  const cs = getComputedStyle(host);
+  const base = Number.parseFloat(cs.fontSize);
+  const min = Number.parseFloat(cs.getPropertyValue('--tex-min')) || base * 0.6;
+  // the maths' own width: the union of KaTeX's line boxes (the display block is as wide as the host)
+  let lo = Number.POSITIVE_INFINITY;
+  let hi = Number.NEGATIVE_INFINITY;
+  for (const b of display.querySelectorAll('.katex-html > *')) {
+    const r = b.getBoundingClientRect();
+    lo = Math.min(lo, r.left);
+    hi = Math.max(hi, r.right);
+  }
+  const overflow = display.scrollWidth > display.clientWidth + 0.5 ? display.scrollWidth : 0;
+  const need = Number.isFinite(hi - lo) ? Math.max(hi - lo, overflow) : display.scrollWidth;
+  const byWidth = display.clientWidth / Math.max(1, need);
+  let k = Math.min(1, byWidth);
+  if (room) {
+    const r = room();
+    const byHeight = r.height / Math.max(1, display.offsetHeight);
+    k = Math.min(byWidth, r.shrink ? byHeight : Math.max(1, byHeight), MAX_GROW);
+  }
+  if (Math.abs(k - 1) > 0.02) host.style.fontSize = `${Math.max(min, Math.floor(base * k * 97) / 100)}px`;
+}
+
+// KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
+const refits = new Set<() => void>();
+if (typeof document !== 'undefined' && document.fonts) {
+  document.fonts.addEventListener('loadingdone', () => {
+    for (const f of refits) f();
+  });
+}
+
 /** Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. */
-export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel {
+export function createTexPanel(
+  host: HTMLElement,
+  content: LectureTex,
+  room?: () => { height: number; shrink: boolean },
+): TexPanel {
   let panelScene: Scene | null = null;
-  let slots: { el: Element; slot: LectureTex['slots'][number]; last: number }[] = [];
+  let lastWidth = -1;
+  new ResizeObserver(() => {
+    if (host.clientWidth === lastWidth) return;
+    lastWidth = host.clientWidth;
+    fitSize(host, room);
+  }).observe(host);
+  refits.add(() => fitSize(host, room));
+  let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
   const typeset = (katex: Katex) => {
     panelScene = null; // new slots: the next update must fill them
     katex.render(content.tex, host, {
@@ -118,8 +181,11 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
         el.setAttribute('data-edit', `${s.value.key}.${s.value.axis === 0 ? 'x' : 'y'}`);
         el.setAttribute('title', 'Click to type an exact value');
       }
-      return { el, slot: s, last: Number.NaN };
+      return { el, slot: s, last: Number.NaN, chars: 0 };
     });
+    fitSize(host, room);
+    // and again once the fonts this typesetting asked for have arrived
+    void document.fonts?.ready.then(() => fitSize(host, room));
   };
   if (katexModule) typeset(katexModule);
   else {
@@ -131,19 +197,30 @@ export function createTexPanel(host: HTMLElement, content: LectureTex): TexPanel
   }
   return {
     element: host,
+    fit: () => fitSize(host, room),
     update(state) {
       if (state.scene === panelScene) return; // nothing on a TeX panel depends on anything else
       panelScene = state.scene;
       computeScratch(state.scene);
+      let longer = false;
       for (const entry of slots) {
         const { el, slot } = entry;
         const v = slotValue(slot.value, state);
         if (v === entry.last) continue; // unchanged numbers cost nothing
         entry.last = v;
         // A sign slot shows + or − for the |value| slot after it (−0.000 counts as +).
-        if (slot.digits < 0) patchText(el, formatNumber(v, 3).startsWith(MINUS) ? MINUS : '+');
-        else patchText(el, formatNumber(slot.abs ? Math.abs(v) : v, slot.digits));
+        const text =
+          slot.digits < 0
+            ? formatNumber(v, 3).startsWith(MINUS)
+              ? MINUS
+              : '+'
+            : formatNumber(slot.abs ? Math.abs(v) : v, slot.digits);
+        patchText(el, text);
+        if (entry.chars > 0 && text.length > entry.chars) longer = true;
+        entry.chars = Math.max(entry.chars, text.length);
       }
+      // A number grew a digit (9.99 → 10.00): make the maths fit again (rare; reads layout).
+      if (longer) fitSize(host, room);
     },
   };
 }

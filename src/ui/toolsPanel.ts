@@ -6,8 +6,8 @@
 import { checkExercise, EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
 import { sceneLatex, sceneText } from '../model/exportText';
 import { PRESETS, presetById } from '../model/presets';
-import { MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
 import type { Scene } from '../model/scene';
+import { MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
 import type { AppState, Store } from '../model/store';
 import { byId, h, patchText } from './dom';
 import type { Notice } from './notice';

@@ -74,9 +74,9 @@ describe('dragging', () => {
     expect(g.dp0).toEqual([1.5, 3]);
     // readouts
     expect(text('pt')).toBe(formatPoint(curvePoint(g, 0.1)));
-    // matrix panel: the G rows (mf slots 3, 4 are p0.x, p0.y after the three t-row slots)
-    expect(slotText('mf-3')).toBe(formatNumber(g.p0[0]));
-    expect(slotText('mf-4')).toBe(formatNumber(g.p0[1]));
+    // matrix panel: the G rows (the slots of p0.x and p0.y)
+    expect(document.querySelector('#matrix-tex [data-edit="p0.x"]')?.textContent).toBe(formatNumber(g.p0[0]));
+    expect(document.querySelector('#matrix-tex [data-edit="p0.y"]')?.textContent).toBe(formatNumber(g.p0[1]));
     // coefficient panel: A_x, B_x, D_y
     const c = coefficients(g, HERMITE_MATRIX);
     expect(slotText('cf-0')).toBe(formatNumber(c.x[0]));
@@ -305,9 +305,13 @@ describe('accessibility and look', () => {
     await page.viewport(390, 844);
     await frames(3);
     const c = canvas().getBoundingClientRect();
-    const panels = document.getElementById('panels')?.getBoundingClientRect();
+    const rect = (id: string) => document.getElementById(id)?.getBoundingClientRect() ?? new DOMRect();
     expect(c.width).toBeGreaterThan(380);
-    expect(panels?.top ?? 0).toBeGreaterThanOrEqual(c.bottom);
+    // the title and the lecture's navigation come first, then the canvas, then the plots and the rest
+    expect(rect('step-panel').bottom).toBeLessThanOrEqual(c.top);
+    expect(rect('step-next').bottom).toBeLessThanOrEqual(c.top);
+    expect(rect('basis-plot').top).toBeGreaterThanOrEqual(c.bottom);
+    expect(rect('tools-panel').top).toBeGreaterThanOrEqual(c.bottom);
     expect(document.documentElement.scrollWidth).toBeLessThanOrEqual(390);
   });
 });

@@ -8,6 +8,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium } from '../../scripts/harness.mjs';
 import { curvePoint } from '../../src/math/hermite';
 import { formatPoint } from '../../src/model/format';
+import { defaultScene } from '../../src/model/scene';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;
@@ -299,7 +300,8 @@ describe('offline and safe', () => {
     await page.waitForSelector('#gl-error:not([hidden])');
     expect(await page.textContent('#gl-error')).toContain('needs WebGL2');
     // the panels still work: the maths is shown and t can be changed
-    expect(await page.textContent('#pt')).toBe(formatPoint([0, 0]));
+    const start = defaultScene();
+    expect(await page.textContent('#pt')).toBe(formatPoint(curvePoint(start.geometry, start.t)));
     await noGl.close();
   });
 });

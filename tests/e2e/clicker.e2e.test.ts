@@ -119,9 +119,9 @@ describe('the clicker', () => {
       const s = await appState(page);
       await page.waitForFunction((n) => document.getElementById('step-indicator')?.textContent === `${n} / 8`, s.step);
       seen.push([s.step, s.scene.mode, (await page.textContent('#step-indicator')) ?? '']);
-      // mid-lecture the lecturer touches things: the preset menu, a typed value, the Play button
+      // mid-lecture the lecturer touches things: the preset menu, the weights checkbox, the Play button
       if (i === 2) await page.focus('#preset');
-      if (i === 4) await page.fill('input[data-key="p0.y"]', '-0.25');
+      if (i === 4) await page.focus('#weights');
       if (i === 5) await page.focus('#play');
       await page.keyboard.press('PageDown');
     }

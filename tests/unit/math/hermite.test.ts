@@ -162,3 +162,35 @@ describe('lerp', () => {
     );
   });
 });
+
+describe('M is the inverse of the conditions system (lecture step 5 → step 7)', () => {
+  it('C is the four conditions: x(0) = D, x(1) = A + B + C + D, x′(0) = C, x′(1) = 3A + 2B + C', async () => {
+    const { hermiteConditions } = await import('../../../src/math/hermite');
+    // biome-ignore format: the 4×4 layout
+    expect(hermiteConditions()).toEqual([
+      0, 0, 0, 1,
+      1, 1, 1, 1,
+      0, 0, 1, 0,
+      3, 2, 1, 0,
+    ]);
+  });
+  it('inverting C gives the lecture’s M exactly, and M · C = I', async () => {
+    const { hermiteConditions, invert4, matMul, HERMITE_MATRIX } = await import('../../../src/math/hermite');
+    expect(invert4(hermiteConditions())).toEqual([...HERMITE_MATRIX]);
+    expect(matMul(HERMITE_MATRIX, hermiteConditions())).toEqual([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+  });
+  it('a singular matrix has no inverse; random invertible ones round-trip', async () => {
+    const { invert4, matMul } = await import('../../../src/math/hermite');
+    expect(invert4([1, 2, 3, 4, 2, 4, 6, 8, 0, 0, 1, 0, 0, 0, 0, 1])).toBeNull();
+    const fc = (await import('fast-check')).default;
+    fc.assert(
+      fc.property(fc.array(fc.integer({ min: -9, max: 9 }), { minLength: 16, maxLength: 16 }), (m) => {
+        const inv = invert4(m);
+        if (!inv) return true;
+        const id = matMul(m, inv);
+        return id.every((v, i) => Math.abs(v - (i % 5 === 0 ? 1 : 0)) < 1e-6);
+      }),
+      { numRuns: 500 },
+    );
+  });
+});

@@ -67,7 +67,10 @@ describe('a lecture step owns the mode', () => {
     });
     const intent: fc.Arbitrary<Intent> = fc.oneof(
       fc.record({ type: fc.constant('setStep' as const), step: fc.integer({ min: -2, max: 10 }) }),
-      fc.record({ type: fc.constant('setMode' as const), mode: fc.constantFrom('linear' as const, 'hermite' as const) }),
+      fc.record({
+        type: fc.constant('setMode' as const),
+        mode: fc.constantFrom('linear' as const, 'hermite' as const),
+      }),
       fc.record({ type: fc.constant('setScene' as const), scene }),
       fc.record({
         type: fc.constant('setExercise' as const),

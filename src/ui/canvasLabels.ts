@@ -1,0 +1,177 @@
+/**
+ * The canvas names things: p0, p1, p′0, p′1 beside their handles (in their colours), p(t) at the
+ * moving point, and the grid's whole-unit numbers along the bottom and left edges. A DOM layer
+ * over the canvas (so it works for any renderer and scales with CSS); aria-hidden, because the
+ * handles carry the accessible names. A handle outside the view is labelled at the edge with an
+ * arrow pointing to it. Positions come from labelPlacement (pure); sizes are measured once per
+ * font change, never per frame.
+ */
+import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
+import { clampToView, type View, visibleWorld, worldToCss } from '../math/space';
+import { vec2 } from '../math/vec';
+import { formatNumber } from '../model/format';
+import { handlePosition } from '../model/handles';
+import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
+import { stepAt } from '../model/lecture';
+import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
+import { basisFor } from '../model/scene';
+import type { AppState } from '../model/store';
+import { entryLabelNodes, h } from './dom';
+
+/** The label layer. */
+export interface CanvasLabels {
+  update(state: AppState, view: View): void;
+}
+
+/** Handle disc radii in CSS px at scale 1 (as the marks shader draws them; see sceneMarks). */
+const RADIUS: Readonly<Record<GeometryKey | 'pt', number>> = { p0: 9, p1: 9, dp0: 7, dp1: 7, pt: 7 };
+/** Axis numbers: at most this many per axis (more would crowd a small canvas). */
+const MAX_TICKS = 24;
+const ARROWS = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
+
+type LabelId = GeometryKey | 'pt';
+
+/** Build the layer inside `layer` (an element stacked over the canvas). */
+export function createCanvasLabels(layer: HTMLElement, note: HTMLElement): CanvasLabels {
+  const ids: readonly LabelId[] = [...GEOMETRY_KEYS, 'pt'];
+  const els = new Map<LabelId, { el: HTMLElement; arrow: HTMLElement }>();
+  for (const id of ids) {
+    const el = h('span', { class: 'canvas-label', 'data-label': id });
+    if (id === 'pt') el.append('p(t)');
+    else el.append(...entryLabelNodes(id));
+    const arrow = h('span', { class: 'canvas-label__arrow' });
+    el.append(arrow);
+    el.style.color = id === 'pt' ? CANVAS_COLOR.pointText : ENTRY_COLOR[id];
+    layer.append(el);
+    els.set(id, { el, arrow });
+  }
+  const xTicks: HTMLElement[] = [];
+  const yTicks: HTMLElement[] = [];
+  const tick = (pool: HTMLElement[], i: number): HTMLElement => {
+    let el = pool[i];
+    if (!el) {
+      el = h('span', { class: 'axis-label' });
+      layer.append(el);
+      pool[i] = el;
+    }
+    return el;
+  };
+  const measure = document.createElement('canvas').getContext('2d');
+
+  // Sizes, measured when the font changes (projector mode, resize); reused boxes otherwise.
+  let fontKey = '';
+  const size = new Map<LabelId, { w: number; h: number }>();
+  let tickH = 14;
+  let tickFont = '';
+  const anchors: LabelAnchor[] = [];
+  const out: Box[] = ids.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
+  const obstacles: Box[] = [];
+  const pt = vec2();
+  let last: { scene: AppState['scene']; view: View; step: number; projector: boolean } | null = null;
+
+  const remeasure = (state: AppState, view: View) => {
+    const key = `${state.projector}:${view.cssWidth}x${view.cssHeight}`;
+    if (key === fontKey) return;
+    fontKey = key;
+    for (const id of ids) {
+      const e = els.get(id);
+      if (!e) continue;
+      const hidden = e.el.hidden;
+      e.el.hidden = false;
+      size.set(id, { w: e.el.offsetWidth + 2, h: e.el.offsetHeight });
+      e.el.hidden = hidden;
+    }
+    const probe = tick(xTicks, 0);
+    const cs = getComputedStyle(probe);
+    tickFont = `${cs.fontSize} ${cs.fontFamily}`;
+    tickH = Math.ceil(Number.parseFloat(cs.fontSize) * 1.25);
+  };
+
+  const textWidth = (s: string) => {
+    if (!measure) return s.length * tickH * 0.6;
+    measure.font = tickFont;
+    return measure.measureText(s).width + 4;
+  };
+
+  return {
+    update(state, view) {
+      if (
+        last &&
+        last.scene === state.scene &&
+        last.view === view &&
+        last.step === state.step &&
+        last.projector === state.projector
+      )
+        return;
+      last = { scene: state.scene, view, step: state.step, projector: state.projector };
+      remeasure(state, view);
+      const W = view.cssWidth;
+      const H = view.cssHeight;
+      obstacles.length = 0;
+
+      // Axis numbers: whole units along the bottom and the left edge.
+      const vis = visibleWorld(view);
+      let nx = 0;
+      let ny = 0;
+      const yColumn = textWidth(formatNumber(-88, 0)) + 4;
+      for (let k = Math.ceil(vis.xMin); k <= Math.floor(vis.xMax) && nx < MAX_TICKS; k++) {
+        const text = formatNumber(k, 0);
+        const w = textWidth(text);
+        const x = worldToCss(view, [k, 0])[0] - w / 2;
+        if (x < yColumn || x + w > W - 2) continue; // the corner belongs to the y numbers
+        const el = tick(xTicks, nx++);
+        el.hidden = false;
+        el.textContent = text;
+        el.style.transform = `translate(${x.toFixed(1)}px, ${(H - tickH - 2).toFixed(1)}px)`;
+        obstacles.push({ x, y: H - tickH - 2, w, h: tickH });
+      }
+      for (let k = Math.ceil(vis.yMin); k <= Math.floor(vis.yMax) && ny < MAX_TICKS; k++) {
+        const text = formatNumber(k, 0);
+        const y = worldToCss(view, [0, k])[1] - tickH / 2;
+        if (y < 2 || y + tickH > H - tickH - 4) continue; // clear of the x numbers' row
+        const el = tick(yTicks, ny++);
+        el.hidden = false;
+        el.textContent = text;
+        el.style.transform = `translate(4px, ${y.toFixed(1)}px)`;
+        obstacles.push({ x: 4, y, w: textWidth(text), h: tickH });
+      }
+      for (let i = nx; i < xTicks.length; i++) (xTicks[i] as HTMLElement).hidden = true;
+      for (let i = ny; i < yTicks.length; i++) (yTicks[i] as HTMLElement).hidden = true;
+      if (!note.hidden && note.offsetParent) {
+        obstacles.push({ x: note.offsetLeft, y: note.offsetTop, w: note.offsetWidth, h: note.offsetHeight });
+      }
+
+      // Handle and p(t) labels, in order: points, tangents, then p(t).
+      const { scene } = state;
+      const step = stepAt(state.step);
+      const tangents = scene.mode === 'hermite' && step.tangents;
+      const scale = state.projector ? 1.5 : 1;
+      anchors.length = 0;
+      const shown: LabelId[] = [];
+      for (const id of ids) {
+        const e = els.get(id);
+        if (!e) continue;
+        const on = id === 'pt' ? step.movingPoint : id === 'p0' || id === 'p1' || tangents;
+        e.el.hidden = !on;
+        if (!on) continue;
+        const world =
+          id === 'pt' ? curvePoint(scene.geometry, scene.t, basisFor(scene.mode), pt) : handlePosition(scene, id);
+        const at = worldToCss(view, world);
+        const inside = clampToView(view, at, RADIUS[id] * scale + 2);
+        const off = inside[0] !== at[0] || inside[1] !== at[1];
+        const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
+        e.arrow.textContent = off ? ` ${ARROWS[dir] ?? ''}` : '';
+        const s = size.get(id) ?? { w: 30, h: 18 };
+        const arrowW = off ? s.h : 0;
+        anchors.push({ x: inside[0], y: inside[1], r: RADIUS[id] * scale, w: s.w + arrowW, h: s.h });
+        shown.push(id);
+      }
+      placeLabels(anchors, obstacles, W, H, out);
+      for (let i = 0; i < shown.length; i++) {
+        const e = els.get(shown[i] as LabelId);
+        const b = out[i];
+        if (e && b) e.el.style.transform = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
+      }
+    },
+  };
+}
