@@ -18,17 +18,8 @@ export function formatNumber(x: number, digits = 2): string {
 export const formatPoint = (p: readonly [number, number], digits = 2): string =>
   `(${formatNumber(p[0], digits)}, ${formatNumber(p[1], digits)})`;
 
-/**
- * Parse a number typed by a person: accepts U+2212 and "−", a leading "+", spaces, and a decimal
- * comma when there is no dot. Returns null for anything else (including NaN, ±Infinity, and
- * magnitudes over `limit`).
- */
-export function parseNumber(text: string, limit = 1e6): number | null {
-  if (text.length > 64) return null;
-  let s = text.trim().replace(/[\u2212\u2013]/g, '-');
-  if (!s.includes('.') && /^[+-]?\d+,\d+$/.test(s)) s = s.replace(',', '.');
-  if (!/^[+-]?(\d+\.?\d*|\.\d+)(e[+-]?\d+)?$/i.test(s)) return null;
-  const v = Number(s);
-  if (!Number.isFinite(v) || Math.abs(v) > limit) return null;
-  return v === 0 ? 0 : v; // no −0
-}
+/** Show at most 40 characters of untrusted text inside a message (it is only ever textContent). */
+export const quote = (s: string): string => `“${s.length > 40 ? `${s.slice(0, 40)}…` : s}”`;
+
+/** An integer in groups of three, as the README writes limits: 1000000 → "1 000 000". */
+export const groupDigits = (n: number): string => String(Math.trunc(n)).replace(/\B(?=(\d{3})+(?!\d))/g, ' ');

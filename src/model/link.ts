@@ -1,14 +1,19 @@
 /**
  * The shareable link: the URL hash holds the whole scene, in a form a lecturer can write by hand:
  *   #p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.5&mode=hermite&step=3&projector=1&ex=loop
- * Missing keys take the default scene's values; unknown keys are ignored; any invalid value
- * rejects the whole link with a message (the current state is kept).
+ * The grammar is written down in the README ("Links"); this file follows it exactly. Missing
+ * keys take the default scene's values; unknown keys are ignored entirely (their values are not
+ * even %-decoded); any invalid value of a known key rejects the whole link with sentences naming
+ * the key and the limit, and the caller keeps the current state. Nothing here throws.
  */
 import { GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
+import type { Vec2 } from '../math/vec';
 import { EXERCISES, type ExerciseId } from './exercises';
+import { groupDigits, quote } from './format';
 import { LECTURE_LENGTH } from './lecture';
-import { defaultScene, type Scene } from './scene';
-import { isCoord, modeFrom, type Parsed, quote, sceneFrom, tFrom } from './validate';
+import { COORD_RANGE, readDecimal, readInteger, T_RANGE } from './number';
+import { defaultScene, type Mode, type Scene } from './scene';
+import { type Parsed, sceneFrom } from './validate';
 
 /** Everything a link carries. */
 export interface LinkState {
@@ -18,16 +23,98 @@ export interface LinkState {
   readonly exercise: ExerciseId | null;
 }
 
-/** Longest hash accepted (characters). */
+/** Longest hash accepted (characters, without the '#'). */
 export const MAX_LINK_LENGTH = 2000;
 
-/** Shortest decimal that round-trips to 6 decimals, e.g. 1.5 → "1.5", −0 → "0". */
+/** The link version this app writes (links carry no `v` while it is 1, so they stay short). */
+export const LINK_VERSION = 1;
+
+/** The value each known key reads to. */
+interface LinkFields {
+  readonly v: number;
+  readonly p0: Vec2;
+  readonly p1: Vec2;
+  readonly dp0: Vec2;
+  readonly dp1: Vec2;
+  readonly t: number;
+  readonly mode: Mode;
+  readonly step: number;
+  readonly projector: boolean;
+  readonly ex: ExerciseId;
+}
+type LinkKey = keyof LinkFields;
+
+/** Reads one key's (already %-decoded) value; errors are whole sentences naming the key. */
+type KeyReader<T> = (value: string, key: string) => Parsed<T>;
+
+const fail = (error: string): Parsed<never> => ({ ok: false, errors: [error] });
+const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
+/** Prefix a reader's fragments with the key: "t: 2 is outside 0 … 1." */
+const about = <T>(key: string, r: Parsed<T>): Parsed<T> =>
+  r.ok ? r : { ok: false, errors: r.errors.map((e) => `${key}: ${e}.`) };
+
+/** point = decimal "," decimal, each within ±1 000 000. */
+const readPoint: KeyReader<Vec2> = (value, key) => {
+  const parts = value.split(',');
+  const [xs, ys] = parts;
+  if (parts.length !== 2 || xs === undefined || ys === undefined)
+    return fail(`${key} must be two numbers x,y with one comma, like ${key}=1.5,0.25, not ${quote(value)}.`);
+  const x = about(`${key} x`, readDecimal(xs, COORD_RANGE));
+  const y = about(`${key} y`, readDecimal(ys, COORD_RANGE));
+  if (!x.ok || !y.ok) return { ok: false, errors: [...(x.ok ? [] : x.errors), ...(y.ok ? [] : y.errors)] };
+  return ok([x.value, y.value]);
+};
+
+/** One of a fixed list of words, exactly (case matters). */
+const oneOf =
+  <T extends string>(words: readonly T[]): KeyReader<T> =>
+  (value, key) => {
+    const found = words.find((w) => w === value);
+    return found !== undefined ? ok(found) : fail(`${key} must be one of ${words.join(', ')}, not ${quote(value)}.`);
+  };
+
+/**
+ * Version 1's keys and how each is read. Adding a key is one entry here (plus its field in
+ * LinkFields, and a line in `linkFor` if the app writes it).
+ */
+const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
+  v: (value, key) => {
+    const n = readInteger(value, { min: 1, max: Number.MAX_SAFE_INTEGER });
+    if (!n.ok) return about(key, n);
+    if (n.value > LINK_VERSION)
+      return fail(
+        `This link was made by a newer Hermite Lab (link version ${n.value}); this one reads version ${LINK_VERSION}.`,
+      );
+    return n;
+  },
+  p0: readPoint,
+  p1: readPoint,
+  dp0: readPoint,
+  dp1: readPoint,
+  t: (value, key) => about(key, readDecimal(value, T_RANGE)),
+  mode: oneOf<Mode>(['hermite', 'linear']),
+  step: (value, key) => about(key, readInteger(value, { min: 0, max: LECTURE_LENGTH })),
+  projector: (value, key) =>
+    value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
+  ex: oneOf(EXERCISES.map((e) => e.id)),
+};
+
+const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
+
+/** Read one known key into `into` (a generic so the key and its value's type stay paired). */
+function readKey<K extends LinkKey>(key: K, value: string, into: { [P in LinkKey]?: LinkFields[P] }, errors: string[]) {
+  const r = READERS[key](value, key);
+  if (r.ok) into[key] = r.value;
+  else errors.push(...r.errors);
+}
+
+/** Shortest decimal that round-trips to 6 decimals, e.g. 1.5 → "1.5", −0 → "0" (always the grammar). */
 const num = (v: number): string => {
   const r = Math.round(v * 1e6) / 1e6;
   return String(r === 0 ? 0 : r);
 };
 
-/** The hash (without '#') for a state. */
+/** The hash (without '#') for a state: the one writer, always the current version. */
 export function linkFor(s: LinkState): string {
   const g = s.scene.geometry;
   const parts = GEOMETRY_KEYS.map((k) => `${k}=${num(g[k][0])},${num(g[k][1])}`);
@@ -45,60 +132,40 @@ export const linkHasState = (hash: string): boolean => hash.replace(/^#/, '').tr
 export function parseLink(hash: string): Parsed<LinkState> {
   const raw = hash.replace(/^#/, '');
   if (raw.length > MAX_LINK_LENGTH) {
-    return {
-      ok: false,
-      errors: [`This link is ${raw.length} characters long; links over ${MAX_LINK_LENGTH} are not read.`],
-    };
+    return fail(
+      `This link is ${groupDigits(raw.length)} characters long; links of more than ${groupDigits(MAX_LINK_LENGTH)} characters are not read.`,
+    );
   }
   const errors: string[] = [];
-  const values = new Map<string, string>();
+  const fields: { [P in LinkKey]?: LinkFields[P] } = {};
+  const seen = new Map<LinkKey, number>();
   for (const pair of raw.split('&')) {
-    if (pair === '') continue;
     const eq = pair.indexOf('=');
     const key = eq < 0 ? pair : pair.slice(0, eq);
-    let value = eq < 0 ? '' : pair.slice(eq + 1);
+    if (!isLinkKey(key)) continue; // unknown (or empty) keys are ignored, value and all
+    seen.set(key, (seen.get(key) ?? 0) + 1);
+    if (seen.get(key) === 2) errors.push(`${key} is given more than once; give each key once.`);
+    if ((seen.get(key) ?? 0) > 1) continue;
+    const encoded = eq < 0 ? '' : pair.slice(eq + 1);
+    let value: string;
     try {
-      value = decodeURIComponent(value.replace(/\+/g, ' '));
+      value = decodeURIComponent(encoded);
     } catch {
-      errors.push(`The value of ${quote(key)} is not valid URL text.`);
+      errors.push(`${key}: ${quote(encoded)} has a broken %-escape (a % must start a UTF-8 byte like %2C).`);
       continue;
     }
-    values.set(key, value);
+    readKey(key, value, fields, errors);
   }
-  const point = (key: GeometryKey): [number, number] | null => {
-    const v = values.get(key);
-    if (v === undefined) return null;
-    const m = /^\s*([^,]+),([^,]+)\s*$/.exec(v);
-    const x = m ? Number(m[1]) : Number.NaN;
-    const y = m ? Number(m[2]) : Number.NaN;
-    if (!m || !isCoord(x) || !isCoord(y) || m[1]?.trim() === '' || m[2]?.trim() === '') {
-      errors.push(`${key} should be two numbers like ${key}=1.5,-0.25, not ${quote(v)}.`);
-      return null;
-    }
-    return [x === 0 ? 0 : x, y === 0 ? 0 : y];
-  };
-  const parts = { p0: point('p0'), p1: point('p1'), dp0: point('dp0'), dp1: point('dp1') };
-  const tText = values.get('t');
-  const t = tText === undefined ? null : tFrom(tText.trim() === '' ? Number.NaN : Number(tText), errors);
-  const modeText = values.get('mode');
-  const mode = modeText === undefined ? null : modeFrom(modeText, errors);
-  let step = 0;
-  const stepText = values.get('step');
-  if (stepText !== undefined) {
-    const n = Number(stepText);
-    if (!Number.isInteger(n) || n < 0 || n > LECTURE_LENGTH)
-      errors.push(`step must be a whole number from 0 to ${LECTURE_LENGTH}, not ${quote(stepText)}.`);
-    else step = n;
-  }
-  const projector = values.get('projector') === '1' || values.get('projector') === 'true';
-  let exercise: ExerciseId | null = null;
-  const ex = values.get('ex');
-  if (ex !== undefined && ex !== '') {
-    const found = EXERCISES.find((e) => e.id === ex);
-    if (!found) errors.push(`There is no exercise called ${quote(ex)}.`);
-    else exercise = found.id;
-  }
-  const scene = sceneFrom(parts, t, mode, defaultScene(), errors);
+  const parts: Partial<Record<GeometryKey, Vec2>> = { p0: fields.p0, p1: fields.p1, dp0: fields.dp0, dp1: fields.dp1 };
+  const scene = sceneFrom(parts, fields.t ?? null, fields.mode ?? null, defaultScene(), errors);
   if (!scene.ok) return scene;
-  return { ok: true, value: { scene: scene.value, step, projector, exercise } };
+  return {
+    ok: true,
+    value: {
+      scene: scene.value,
+      step: fields.step ?? 0,
+      projector: fields.projector ?? false,
+      exercise: fields.ex ?? null,
+    },
+  };
 }

@@ -1,8 +1,10 @@
 /**
- * Validation shared by every parser (link, JSON file, typed values): what a valid scene is, and
- * the sentences that say what was wrong. Nothing here throws.
+ * Validation shared by the scene-file readers and the link: what a valid scene is, and the
+ * sentences that say what was wrong. Nothing here throws.
  */
 import type { Geometry, GeometryKey } from '../math/hermite';
+import { quote } from './format';
+import { COORD_RANGE, inRange, T_RANGE } from './number';
 import { COORD_LIMIT, type Mode, type Scene } from './scene';
 
 /** A parse result: a value, or the problems found (for the user, in plain words). */
@@ -12,8 +14,17 @@ export type Parsed<T> = { readonly ok: true; readonly value: T } | { readonly ok
 export const isCoord = (v: unknown): v is number =>
   typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= COORD_LIMIT;
 
-/** Show at most 40 characters of untrusted text inside a message (it is only ever textContent). */
-export const quote = (s: string): string => `“${s.length > 40 ? `${s.slice(0, 40)}…` : s}”`;
+/** A number from JSON-ish data within a range; errors are "name: …" sentences. */
+function numberFrom(v: unknown, name: string, range: typeof COORD_RANGE, errors: string[]): number | null {
+  if (typeof v !== 'number') {
+    errors.push(`${name} must be a number, not ${v === null ? 'null' : typeof v === 'string' ? quote(v) : typeof v}.`);
+    return null;
+  }
+  const r = inRange(v, String(v), range);
+  if (r.ok) return r.value;
+  errors.push(`${name}: ${r.errors.join('; ')}.`);
+  return null;
+}
 
 /** A point from JSON-ish data: a two-element array of coordinates. */
 export function pointFrom(v: unknown, name: string, errors: string[]): [number, number] | null {
@@ -21,21 +32,14 @@ export function pointFrom(v: unknown, name: string, errors: string[]): [number, 
     errors.push(`${name} must be a pair of numbers [x, y].`);
     return null;
   }
-  const [x, y] = v;
-  if (!isCoord(x) || !isCoord(y)) {
-    errors.push(`${name} must hold finite numbers no larger than ${COORD_LIMIT.toLocaleString('en')} in size.`);
-    return null;
-  }
-  return [x === 0 ? 0 : x, y === 0 ? 0 : y];
+  const x = numberFrom(v[0], `${name} x`, COORD_RANGE, errors);
+  const y = numberFrom(v[1], `${name} y`, COORD_RANGE, errors);
+  return x === null || y === null ? null : [x, y];
 }
 
 /** A t value in [0, 1]. */
 export function tFrom(v: unknown, errors: string[]): number | null {
-  if (typeof v !== 'number' || !Number.isFinite(v) || v < 0 || v > 1) {
-    errors.push('t must be a number from 0 to 1.');
-    return null;
-  }
-  return v;
+  return numberFrom(v, 't', T_RANGE, errors);
 }
 
 /** A mode name. */
@@ -47,7 +51,7 @@ export function modeFrom(v: unknown, errors: string[]): Mode | null {
 
 /** Build a scene from checked parts, or report. */
 export function sceneFrom(
-  parts: Partial<Record<GeometryKey, [number, number] | null>>,
+  parts: Partial<Record<GeometryKey, readonly [number, number] | null>>,
   t: number | null,
   mode: Mode | null,
   base: Scene,

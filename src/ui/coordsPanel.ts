@@ -3,7 +3,8 @@
  * applies it, Escape restores the current value. Invalid text changes nothing and explains why.
  */
 import { GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
-import { formatNumber, parseNumber } from '../model/format';
+import { formatNumber } from '../model/format';
+import { COORD_RANGE, rangeText, readTyped } from '../model/number';
 
 /** Two decimals, or up to six when the value has more (typed values stay exact on screen). */
 const formatEntry = (v: number): string => {
@@ -38,13 +39,13 @@ export function createCoordsPanel(
   const current = (key: GeometryKey, axis: 0 | 1) => store.state.scene.geometry[key][axis];
 
   const commit = (key: GeometryKey, axis: 0 | 1, input: HTMLInputElement): boolean => {
-    const v = parseNumber(input.value, COORD_LIMIT);
-    if (v === null) {
+    const read = readTyped(input.value, COORD_LIMIT);
+    if (!read.ok) {
       input.setAttribute('aria-invalid', 'true');
-      const shown = input.value.length > 24 ? `${input.value.slice(0, 24)}…` : input.value;
-      error.textContent = `“${shown}” is not a number for ${ENTRY_LABEL[key]} ${axis === 0 ? 'x' : 'y'}: type a value like −1.25 (at most ${COORD_LIMIT.toLocaleString('en')} in size). Nothing was changed.`;
+      error.textContent = `${ENTRY_LABEL[key]} ${axis === 0 ? 'x' : 'y'}: ${read.errors.join('; ')}. Type a value like −1.25 within ${rangeText(COORD_RANGE)}. Nothing was changed.`;
       return false;
     }
+    const v = read.value;
     input.removeAttribute('aria-invalid');
     error.textContent = '';
     const old = store.state.scene.geometry[key];

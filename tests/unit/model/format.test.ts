@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { formatNumber, formatPoint, MINUS, parseNumber } from '../../../src/model/format';
+import { formatNumber, formatPoint, MINUS } from '../../../src/model/format';
+import { parseNumber, readTyped } from '../../../src/model/number';
 
 describe('formatNumber', () => {
   it('uses U+2212, fixed decimals, and never shows −0.00, NaN or Infinity', () => {
@@ -20,6 +21,19 @@ describe('parseNumber', () => {
     expect(parseNumber('2,5')).toBe(2.5);
     expect(parseNumber('1e3')).toBe(1000);
     expect(parseNumber('-0')).toBe(0);
+    expect(parseNumber('5.')).toBe(5);
+    expect(parseNumber('-.5')).toBe(-0.5);
+  });
+
+  it('goes through the link grammar, so a typed value that underflows or overflows is refused with the limit', () => {
+    expect(parseNumber('1e-400')).toBeNull(); // not silently 0
+    expect(readTyped('1e-400')).toEqual({
+      ok: false,
+      errors: [`1e${MINUS}400 is too close to 0 to be stored (the smallest is about 5e${MINUS}324); write 0`],
+    });
+    expect(readTyped(`${MINUS}2e6`)).toEqual({ ok: false, errors: [`${MINUS}2e6 is outside ±1 000 000`] });
+    expect(readTyped('1e400')).toEqual({ ok: false, errors: ['1e400 is outside ±1 000 000'] });
+    expect(readTyped('0x10')).toEqual({ ok: false, errors: ['“0x10” is not a number'] });
   });
 
   it('rejects non-numbers, NaN, Infinity, huge values and long strings', () => {

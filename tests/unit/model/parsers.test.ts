@@ -79,10 +79,12 @@ describe('links', () => {
     const bad = parseLink('#p0=1,NaN&t=2&mode=bezier&step=99');
     expect(bad.ok).toBe(false);
     if (!bad.ok) {
-      expect(bad.errors.join(' ')).toMatch(/p0 should be two numbers/);
-      expect(bad.errors.join(' ')).toMatch(/t must be a number from 0 to 1/);
-      expect(bad.errors.join(' ')).toMatch(/mode must be/);
-      expect(bad.errors.join(' ')).toMatch(/step must be/);
+      expect(bad.errors).toEqual([
+        'p0 y: “NaN” is not a decimal number like 1.5, 0.25 or 2e3, with “-” in front for negatives.',
+        't: 2 is outside 0 … 1.',
+        'mode must be one of hermite, linear, not “bezier”.',
+        'step: 99 is outside 0 … 8.',
+      ]);
     }
     expect(parseLink('#p0=1e7,0').ok).toBe(false);
     expect(parseLink(`#${'a'.repeat(MAX_LINK_LENGTH + 1)}`).ok).toBe(false);
@@ -135,3 +137,4 @@ describe('scene files', () => {
     expect(sceneFromJson(JSON.stringify({ ...good, extra: 'ignored' })).ok).toBe(true);
   });
 });
+
