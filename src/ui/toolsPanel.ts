@@ -6,8 +6,8 @@
 import { checkExercise, EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
 import { sceneLatex, sceneText } from '../model/exportText';
 import { PRESETS, presetById } from '../model/presets';
-import { MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
 import type { Scene } from '../model/scene';
+import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
 import type { AppState, Store } from '../model/store';
 import { byId, h, patchText } from './dom';
 import type { Notice } from './notice';
@@ -154,10 +154,7 @@ export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvas
     fileInput.value = '';
     if (!file) return;
     if (file.size > MAX_FILE_BYTES) {
-      notice.show(
-        `That file is ${Math.round(file.size / 1000)} kB; scene files are under ${MAX_FILE_BYTES / 1000} kB. Nothing changed.`,
-        'error',
-      );
+      notice.show(`That file could not be imported, so nothing changed: ${fileTooLarge(file.size)}`, 'error');
       return;
     }
     const parsed = sceneFromJson(await file.text());

@@ -5,7 +5,7 @@ import { EXERCISES } from '../../../src/model/exercises';
 import { LECTURE_LENGTH } from '../../../src/model/lecture';
 import { type LinkState, linkFor, MAX_LINK_LENGTH, parseLink } from '../../../src/model/link';
 import { defaultScene } from '../../../src/model/scene';
-import { sceneFromJson, sceneToJson } from '../../../src/model/sceneFile';
+import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../../src/model/sceneFile';
 
 const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
 const point = fc.tuple(coord, coord);
@@ -138,3 +138,44 @@ describe('scene files', () => {
   });
 });
 
+describe('scene file versions and limits', () => {
+  const good = JSON.parse(sceneToJson(defaultScene()));
+  const errorsOf = (o: unknown) => {
+    const r = sceneFromJson(JSON.stringify(o));
+    return r.ok ? '' : r.errors.join(' ');
+  };
+
+  it('reads exactly version 1, and says why any other version is refused', () => {
+    expect(errorsOf(good)).toBe('');
+    expect(errorsOf({ ...good, version: 99 })).toBe(
+      'The file was made by a newer Hermite Lab (version 99); this one reads version 1.',
+    );
+    expect(errorsOf({ ...good, version: '1' })).toBe(
+      'The file\u2019s "version" is the text “1”, not a number; Hermite Lab scene files say "version": 1.',
+    );
+    expect(errorsOf({ ...good, version: null })).toMatch(/"version" is null, not a number/);
+    expect(errorsOf({ ...good, version: undefined })).toMatch(/^The file has no "version"; .* "version": 1\.$/);
+    expect(errorsOf({ ...good, version: 0.5 })).toMatch(/"version" 0.5 is not a Hermite Lab version/);
+    expect(errorsOf({ ...good, version: 0 })).toMatch(/"version" 0 is not a Hermite Lab version/);
+  });
+
+  it('numbers out of range name the entry and the limit', () => {
+    expect(errorsOf({ ...good, dp0: [2e6, 0] })).toBe('dp0 x: 2000000 is outside ±1 000 000.');
+    expect(errorsOf({ ...good, p1: [0, -3e6] })).toBe('p1 y: \u22123000000 is outside ±1 000 000.');
+    expect(errorsOf({ ...good, t: 1.5 })).toBe('t: 1.5 is outside 0 … 1.');
+  });
+
+  it('a file over the limit is told its exact size in bytes and the limit', () => {
+    const text = `${sceneToJson(defaultScene()).trimEnd()}${' '.repeat(MAX_FILE_BYTES + 1 - sceneToJson(defaultScene()).trimEnd().length)}`;
+    expect(text.length).toBe(100_001);
+    expect(sceneFromJson(text)).toEqual({
+      ok: false,
+      errors: ['The file is 100 001 bytes; scene files can be at most 100 000 bytes.'],
+    });
+    expect(fileTooLarge(100_001)).toBe('The file is 100 001 bytes; scene files can be at most 100 000 bytes.');
+    // the limit counts UTF-8 bytes (as File.size does), not UTF-16 characters
+    const wide = JSON.stringify({ ...good, note: 'é'.repeat(50_001) }); // 2 bytes each in UTF-8
+    expect(wide.length).toBeLessThan(MAX_FILE_BYTES);
+    expect(sceneFromJson(wide).ok).toBe(false);
+  });
+});
