@@ -9,7 +9,7 @@ import { type View, worldToCss } from '../math/space';
 import { formatNumber } from '../model/format';
 import { type HandleId, handlePosition } from '../model/handles';
 import { ENTRY_COLOR } from '../model/palette';
-import { entriesFor } from '../model/scene';
+import { COORD_LIMIT, entriesFor } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr } from './dom';
 
@@ -65,8 +65,9 @@ export function createHandleControls(
         e.preventDefault();
         e.stopPropagation(); // arrows here nudge; they do not step the lecture
         const v = store.state.scene.geometry[id];
-        // Round to the step's decimals so repeated nudges stay exact on screen (0.1 + 0.2 …).
-        const round = (x: number) => Math.round(x * 1e6) / 1e6;
+        // Round to the step's decimals so repeated nudges stay exact on screen (0.1 + 0.2 …), and
+        // stop at the limit rather than refusing the press (the store ignores values beyond it).
+        const round = (x: number) => Math.max(-COORD_LIMIT, Math.min(COORD_LIMIT, Math.round(x * 1e6) / 1e6));
         if (store.state.active !== id) store.dispatch({ type: 'activate', handle: id });
         store.dispatch({ type: 'setEntry', key: id, value: [round(v[0] + delta[0]), round(v[1] + delta[1])] });
         clearTimeout(burstTimer);

@@ -177,6 +177,22 @@ describe('keyboard and exact entry', () => {
     expect(app.store.state.scene.geometry.p0).toEqual(before);
   });
 
+  it('Shift+Arrow past ±1 000 000 stops at the limit instead of doing nothing', async () => {
+    app.store.dispatch({ type: 'setEntry', key: 'dp0', value: [999_999.5, -999_999.5] });
+    const handle = document.querySelector<HTMLElement>('[data-handle="dp0"]');
+    handle?.focus();
+    await userEvent.keyboard('{Shift>}{ArrowRight}{/Shift}'); // +1 would be 1 000 000.5
+    expect(app.store.state.scene.geometry.dp0).toEqual([1_000_000, -999_999.5]);
+    await userEvent.keyboard('{Shift>}{ArrowDown}{/Shift}');
+    expect(app.store.state.scene.geometry.dp0).toEqual([1_000_000, -1_000_000]);
+    await userEvent.keyboard('{Shift>}{ArrowRight}{/Shift}'); // at the limit: stays, never NaN
+    expect(app.store.state.scene.geometry.dp0).toEqual([1_000_000, -1_000_000]);
+    await userEvent.keyboard('{ArrowLeft}'); // and comes back in by one step
+    expect(app.store.state.scene.geometry.dp0).toEqual([999_999.9, -1_000_000]);
+    await frames(1);
+    expect(text('pt')).not.toMatch(/NaN|—/);
+  });
+
   it('Tab cycles through the handles', async () => {
     document.querySelector<HTMLElement>('[data-handle="p0"]')?.focus();
     await userEvent.tab();
