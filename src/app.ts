@@ -18,6 +18,7 @@ import { createStore, initialState, type Store } from './model/store';
 import { attachCanvasInput } from './ui/canvasInput';
 import { byId } from './ui/dom';
 import { createFrameLoop, type FrameLoop } from './ui/frameLoop';
+import { showGlFailure } from './ui/glError';
 import { attachKeyboard } from './ui/keyboard';
 import { createNotice, type Notice } from './ui/notice';
 import { createPanels, type Panels } from './ui/panels';
@@ -121,7 +122,7 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       el.glError.hidden = true;
     } catch (e) {
       renderer = null;
-      showError(e instanceof Error ? e.message : String(e));
+      showGlFailure(el.glError, e); // a sentence for the student; the compiler log folded away
     }
   };
 

@@ -38,7 +38,7 @@ function compile(gl: WebGL2RenderingContext, type: number, source: string, label
   gl.shaderSource(shader, source);
   gl.compileShader(shader);
   if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-    const log = gl.getShaderInfoLog(shader) ?? '';
+    const log = (gl.getShaderInfoLog(shader) ?? '').replace(/\0/g, ''); // ANGLE ends its log with NUL
     gl.deleteShader(shader);
     throw new Error(`${label} shader failed to compile:\n${explainShaderLog(source, log)}`);
   }
@@ -73,7 +73,7 @@ export function createProgram(
   gl.deleteShader(vs);
   gl.deleteShader(fs);
   if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
-    const log = gl.getProgramInfoLog(program) ?? '';
+    const log = (gl.getProgramInfoLog(program) ?? '').replace(/\0/g, '');
     gl.deleteProgram(program);
     throw new Error(`${label} failed to link:\n${log}`);
   }

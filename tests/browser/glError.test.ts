@@ -1,0 +1,52 @@
+/**
+ * A shader the driver refuses: the app shows the student one sentence and keeps the compiler log
+ * (with source line numbers) inside a closed <details>. The failure is real — the app's own
+ * program.ts path compiles a shader that this test breaks on its way into the driver.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import type { App } from '../../src/app';
+import { GL_FAILURE_SENTENCE, GL_FAILURE_SUMMARY } from '../../src/ui/glError';
+import { mountApp } from './appHarness';
+
+const proto = WebGL2RenderingContext.prototype;
+const realShaderSource = proto.shaderSource;
+let app: App | undefined;
+afterEach(() => {
+  proto.shaderSource = realShaderSource;
+  app?.dispose();
+  app = undefined;
+});
+
+describe('a shader that fails to compile', () => {
+  it('shows a sentence, with the log and its line numbers folded in <details>; the panels still work', () => {
+    // Same line, so the log's line numbers still match the source program.ts numbers.
+    proto.shaderSource = function (this: WebGL2RenderingContext, shader: WebGLShader, source: string) {
+      realShaderSource.call(
+        this,
+        shader,
+        source.replace(/void main\(\) \{/, 'void main() { float broken = undeclaredThing;'),
+      );
+    };
+    app = mountApp();
+    const box = document.getElementById('gl-error');
+    if (!box) throw new Error('no #gl-error');
+    expect(box.hidden).toBe(false);
+    const [sentence, details] = Array.from(box.children);
+    expect(sentence?.tagName).toBe('P');
+    expect(sentence?.textContent).toBe(GL_FAILURE_SENTENCE);
+    expect(details).toBeInstanceOf(HTMLDetailsElement);
+    expect((details as HTMLDetailsElement).open).toBe(false);
+    expect(details?.querySelector('summary')?.textContent).toBe(GL_FAILURE_SUMMARY);
+    const log = details?.querySelector('pre')?.textContent ?? '';
+    expect(log).toMatch(/shader failed to compile/);
+    expect(log).toMatch(/undeclaredThing/);
+    expect(log).toMatch(/^ +\d+ \| .*void main\(\)/m); // the offending source line, numbered
+    expect(log).not.toMatch(/\0/); // the driver's trailing NUL is not shown as a box
+    // the sentence is what shows: the log is inside the closed <details>
+    // biome-ignore lint/performance/useDomNodeTextContent: innerText is the rendered text, which is the point
+    expect(box.innerText).not.toMatch(/undeclaredThing|ERROR/);
+    app.store.dispatch({ type: 'setT', t: 0.25 });
+    app.drawNow();
+    expect(document.getElementById('t-value')?.textContent).toBe('0.250');
+  });
+});
