@@ -18,3 +18,5 @@ if (errors.length > 0)
   app.notice.show(`The link could not be read, so it was not applied: ${errors.join(' ')}`, 'error');
 else if (!window.location.hash && start) app.notice.show('Restored your work from last time.');
 window.hermiteLab = app;
+// The app started, so the "could not start" note (index.html) goes.
+document.getElementById('boot-note')?.remove();

@@ -271,6 +271,7 @@ describe('offline and safe', () => {
     const fetched = requests.filter((u) => !u.startsWith('data:'));
     expect(fetched.length).toBe(1);
     expect(fetched[0]).toContain('dist-single/index.html');
+    expect(await page.locator('#boot-note').count()).toBe(0); // the single file starts: no "could not start" note
     const drawn = await page.evaluate(() => {
       const app = window.hermiteLab;
       const gl = app?.gl;
@@ -290,6 +291,28 @@ describe('offline and safe', () => {
     });
     expect(drawn).toBe(true);
     await context.close();
+  });
+
+  it('the multi-file build opened from file:// says how to open it instead of a blank page; served, it says nothing', async () => {
+    const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const page = await context.newPage();
+    await page.goto(`file://${resolve('dist/index.html')}`);
+    await page.waitForTimeout(500); // the module script fails to load; nothing removes the note
+    const note = page.locator('#boot-note');
+    expect(await note.isVisible()).toBe(true);
+    const text = await note.textContent();
+    expect(text).toContain('dist-single/index.html');
+    expect(text).toContain('npm start');
+    // it covers the page (so the unstyled markup is not what the student sees) and is readable
+    const box = await note.boundingBox();
+    expect(box?.width).toBe(1366);
+    expect(box?.height).toBe(768);
+    expect(await note.evaluate((el) => getComputedStyle(el).backgroundColor)).toBe('rgb(255, 255, 255)');
+    await context.close();
+    // served, the app starts and the note is gone
+    const served = await openApp(e);
+    expect(await served.locator('#boot-note').count()).toBe(0);
+    await served.context().close();
   });
 
   it('without WebGL2 the page says so clearly (never a blank canvas)', async () => {
