@@ -231,9 +231,21 @@ describe('export', () => {
     await page.setInputFiles('#import-file', {
       name: 'bad.json',
       mimeType: 'application/json',
-      buffer: Buffer.from('{"format":"hermite-lab-scene","p0":[1e999,0]}'),
+      buffer: Buffer.from('{"format":"hermite-lab-scene","version":1,"p0":[1e999,0]}'),
     });
     await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('could not be imported'));
+    expect(await page.textContent('#notice')).toContain('p0 x: Infinity is outside ±1 000 000.');
+    expect((await appState(page)).scene).toEqual(before.scene);
+    // one byte over the limit is told in exact bytes, never "100 kB; files are under 100 kB"
+    await page.setInputFiles('#import-file', {
+      name: 'big.json',
+      mimeType: 'application/json',
+      buffer: Buffer.alloc(100_001, 0x20),
+    });
+    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('100 001 bytes'));
+    expect(await page.textContent('#notice')).toBe(
+      'That file could not be imported, so nothing changed: The file is 100 001 bytes; scene files can be at most 100 000 bytes.',
+    );
     expect((await appState(page)).scene).toEqual(before.scene);
     await page.context().close();
   });
