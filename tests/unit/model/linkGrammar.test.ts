@@ -48,6 +48,7 @@ describe('the issue’s cases', () => {
       ['step=0x3', /^step: “0x3” is not a whole number from 0 to 8/],
       ['step=8.0000000000000001', /^step: “8\.0000000000000001” is not a whole number from 0 to 8/],
       ['dp0=1e-400,0', /^dp0 x: 1e−400 is too close to 0 to be stored/],
+      ['dp0=1e-400,+5.', /^dp0 x: 1e−400 is too close to 0 .* dp0 y: “\+5\.” is not a decimal number/],
       ['dp0=0,+5.', /^dp0 y: “\+5\.” is not a decimal number/],
       ['projector=yes', /^projector must be 0 or 1, not “yes”/],
       ['mode=Hermite', /^mode must be one of hermite, linear, not “Hermite”/],
