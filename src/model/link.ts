@@ -79,13 +79,13 @@ const oneOf =
  */
 const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   v: (value, key) => {
-    const n = readInteger(value, { min: 1, max: Number.MAX_SAFE_INTEGER });
-    if (!n.ok) return about(key, n);
-    if (n.value > LINK_VERSION)
+    const n = /^[0-9]+$/.test(value) ? Number(value) : Number.NaN; // v = digits
+    if (n === LINK_VERSION) return ok(n);
+    if (n > LINK_VERSION)
       return fail(
-        `This link was made by a newer Hermite Lab (link version ${n.value}); this one reads version ${LINK_VERSION}.`,
+        `This link was made by a newer Hermite Lab (link version ${value}); this one reads version ${LINK_VERSION}.`,
       );
-    return n;
+    return fail(`${key} must be the link version ${LINK_VERSION}, not ${quote(value)}.`);
   },
   p0: readPoint,
   p1: readPoint,

@@ -52,7 +52,7 @@ describe('the issue’s cases', () => {
       ['dp0=0,+5.', /^dp0 y: “\+5\.” is not a decimal number/],
       ['projector=yes', /^projector must be 0 or 1, not “yes”/],
       ['mode=Hermite', /^mode must be one of hermite, linear, not “Hermite”/],
-      ['ex=', /^ex must be one of match, loop, cusp, linear-x, not “”/],
+      ['ex=', new RegExp(`^ex must be one of ${EXERCISES.map((e) => e.id).join(', ')}, not “”`)],
     ];
     for (const [link, message] of cases) expect(errorsOf(`#${link}`), link).toMatch(message);
   });
@@ -89,6 +89,9 @@ describe('the issue’s cases', () => {
   it('refuses links from a newer Hermite Lab and reads v=1', () => {
     expect(errorsOf('#v=2&t=0.5')).toMatch(/newer Hermite Lab \(link version 2\); this one reads version 1/);
     expect(parseLink('#v=1&step=2')).toMatchObject({ ok: true, value: { step: 2 } });
+    expect(parseLink('#v=01')).toMatchObject({ ok: true });
+    for (const bad of ['0', '1.0', '', 'x'])
+      expect(errorsOf(`#v=${bad}`)).toMatch(/^v must be the link version 1, not “/);
   });
 });
 
