@@ -1,5 +1,6 @@
 /**
- * The one number grammar of Hermite Lab, for links and scene files (README "Links"):
+ * The one number grammar of Hermite Lab (README "Links"), and the range checks links, scene
+ * files and typed values share:
  *
  *   decimal = [ "-" ] digits [ "." digits ] [ ( "e" | "E" ) [ "+" | "-" ] digits ]
  *   integer = digits
@@ -9,7 +10,7 @@
  * Infinity/NaN. A literal is the nearest double; one whose digits are not all zero but which
  * rounds to 0 (1e-400) is refused rather than silently becoming 0, and one beyond the caller's
  * range (including overflow to ±Infinity) is refused with the range in the message.
- * Typed values (the Geometry table) are friendlier: `parseTyped` tidies what people type
+ * Typed values (the Geometry table) are friendlier: `readTyped` tidies what people type
  * (U+2212, "+", spaces, a decimal comma, ".5", "5.") into this grammar and reads it with the
  * same function. Nothing here throws.
  */

@@ -4,7 +4,7 @@
  */
 import type { Geometry, GeometryKey } from '../math/hermite';
 import { quote } from './format';
-import { COORD_RANGE, inRange, T_RANGE } from './number';
+import { COORD_RANGE, inRange, type Range, T_RANGE } from './number';
 import { COORD_LIMIT, type Mode, type Scene } from './scene';
 
 /** A parse result: a value, or the problems found (for the user, in plain words). */
@@ -15,7 +15,7 @@ export const isCoord = (v: unknown): v is number =>
   typeof v === 'number' && Number.isFinite(v) && Math.abs(v) <= COORD_LIMIT;
 
 /** A number from JSON-ish data within a range; errors are "name: …" sentences. */
-function numberFrom(v: unknown, name: string, range: typeof COORD_RANGE, errors: string[]): number | null {
+function numberFrom(v: unknown, name: string, range: Range, errors: string[]): number | null {
   if (typeof v !== 'number') {
     errors.push(`${name} must be a number, not ${v === null ? 'null' : typeof v === 'string' ? quote(v) : typeof v}.`);
     return null;
