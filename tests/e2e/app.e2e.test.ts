@@ -66,6 +66,14 @@ describe('links', () => {
     expect(dialogs).toBe(0);
     await context.close();
   });
+  it('a link with a value out of range is refused with the key and the limit; the scene is kept', async () => {
+    const page = await openApp(e, '#p0=0.5,0.5&dp0=2000000,0&utm_source=100%');
+    expect((await appState(page)).scene.geometry.p0).toEqual([-1.5, -0.2]); // nothing from the bad link
+    expect(await page.textContent('#notice')).toBe(
+      'The link could not be read, so it was not applied: dp0 x: 2000000 is outside ±1 000 000.',
+    );
+    await page.context().close();
+  });
 });
 
 describe('never lose work', () => {
