@@ -67,6 +67,14 @@ describe('links', () => {
     expect(dialogs).toBe(0);
     await context.close();
   });
+  it('a link with a value out of range is refused with the key and the limit; the scene is kept', async () => {
+    const page = await openApp(e, '#p0=0.5,0.5&dp0=2000000,0&utm_source=100%');
+    expect((await appState(page)).scene.geometry.p0).toEqual([-1.5, -0.2]); // nothing from the bad link
+    expect(await page.textContent('#notice')).toBe(
+      'The link could not be read, so it was not applied: dp0 x: 2000000 is outside ±1 000 000.',
+    );
+    await page.context().close();
+  });
 });
 
 describe('never lose work', () => {
@@ -232,9 +240,21 @@ describe('export', () => {
     await page.setInputFiles('#import-file', {
       name: 'bad.json',
       mimeType: 'application/json',
-      buffer: Buffer.from('{"format":"hermite-lab-scene","p0":[1e999,0]}'),
+      buffer: Buffer.from('{"format":"hermite-lab-scene","version":1,"p0":[1e999,0]}'),
     });
     await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('could not be imported'));
+    expect(await page.textContent('#notice')).toContain('p0 x: Infinity is outside ±1 000 000.');
+    expect((await appState(page)).scene).toEqual(before.scene);
+    // one byte over the limit is told in exact bytes, never "100 kB; files are under 100 kB"
+    await page.setInputFiles('#import-file', {
+      name: 'big.json',
+      mimeType: 'application/json',
+      buffer: Buffer.alloc(100_001, 0x20),
+    });
+    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('100 001 bytes'));
+    expect(await page.textContent('#notice')).toBe(
+      'That file could not be imported, so nothing changed: The file is 100 001 bytes; scene files can be at most 100 000 bytes.',
+    );
     expect((await appState(page)).scene).toEqual(before.scene);
     await page.context().close();
   });
@@ -272,6 +292,7 @@ describe('offline and safe', () => {
     const fetched = requests.filter((u) => !u.startsWith('data:'));
     expect(fetched.length).toBe(1);
     expect(fetched[0]).toContain('dist-single/index.html');
+    expect(await page.locator('#boot-note').count()).toBe(0); // the single file starts: no "could not start" note
     const drawn = await page.evaluate(() => {
       const app = window.hermiteLab;
       const gl = app?.gl;
@@ -291,6 +312,28 @@ describe('offline and safe', () => {
     });
     expect(drawn).toBe(true);
     await context.close();
+  });
+
+  it('the multi-file build opened from file:// says how to open it instead of a blank page; served, it says nothing', async () => {
+    const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const page = await context.newPage();
+    await page.goto(`file://${resolve('dist/index.html')}`);
+    await page.waitForTimeout(500); // the module script fails to load; nothing removes the note
+    const note = page.locator('#boot-note');
+    expect(await note.isVisible()).toBe(true);
+    const text = await note.textContent();
+    expect(text).toContain('dist-single/index.html');
+    expect(text).toContain('npm start');
+    // it covers the page (so the unstyled markup is not what the student sees) and is readable
+    const box = await note.boundingBox();
+    expect(box?.width).toBe(1366);
+    expect(box?.height).toBe(768);
+    expect(await note.evaluate((el) => getComputedStyle(el).backgroundColor)).toBe('rgb(255, 255, 255)');
+    await context.close();
+    // served, the app starts and the note is gone
+    const served = await openApp(e);
+    expect(await served.locator('#boot-note').count()).toBe(0);
+    await served.context().close();
   });
 
   it('without WebGL2 the page says so clearly (never a blank canvas)', async () => {
