@@ -149,6 +149,8 @@ describe('layout of every step', () => {
         const canvases = new Set<string>();
         for (let step = 0; step <= 8; step++) {
           await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
+          // what a viewer sees once the step's fonts have arrived (KaTeX loads its fonts lazily)
+          await page.evaluate(() => document.fonts.ready);
           await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
           for (const p of await layoutProblems(page, projector)) problems.push(`step ${step}: ${p}`);
           if (step > 0) canvases.add(await canvasBox(page));
