@@ -12,8 +12,9 @@ import {
   type SceneRenderer,
 } from './gl/sceneRenderer';
 import { fitView, type View } from './math/space';
+import { fitFrame, handlesInView } from './model/camera';
 import type { LinkState } from './model/link';
-import { defaultScene, WORLD_FRAME } from './model/scene';
+import { defaultScene } from './model/scene';
 import { createStore, initialState, type Store } from './model/store';
 import { attachCanvasInput } from './ui/canvasInput';
 import { byId } from './ui/dom';
@@ -25,6 +26,7 @@ import { createPanels, type Panels } from './ui/panels';
 import { createSession, type Session } from './ui/session';
 import { createSessionBar } from './ui/sessionBar';
 import { whenKatexReady } from './ui/texPanel';
+import { createViewControls } from './ui/viewControls';
 
 /** The DOM the app needs (see index.html). */
 export interface AppElements {
@@ -102,7 +104,8 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   performance.measure('hermite:getContext', 'hermite:start');
   const gl = context.ok ? context.gl : null;
   let renderer: SceneRenderer | null = null;
-  let view = fitView(WORLD_FRAME, el.canvas.clientWidth, el.canvas.clientHeight, 1);
+  let view = fitView(store.state.frame, el.canvas.clientWidth, el.canvas.clientHeight, 1);
+  let viewFrame = store.state.frame;
   let firstCurveFrameAt = Number.NaN;
   let segments = DEFAULT_CURVE_SEGMENTS;
   let lastFrameAt = Number.NaN;
@@ -135,8 +138,10 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     if (el.canvas.height !== h) el.canvas.height = h;
     const bw = gl ? gl.drawingBufferWidth : w;
     const bh = gl ? gl.drawingBufferHeight : h;
-    if (view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr || view.dpr !== dpr) {
-      view = fitView(WORLD_FRAME, bw / dpr, bh / dpr, dpr);
+    const frame = store.state.frame;
+    if (view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr || view.dpr !== dpr || frame !== viewFrame) {
+      viewFrame = frame;
+      view = fitView(frame, bw / dpr, bh / dpr, dpr);
     }
   };
 
@@ -176,6 +181,7 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     syncSize();
     panels.update(store.state, view);
     bar.update(store.state);
+    viewControls.update(store.state);
     const t1 = performance.now();
     if (!gl || !renderer || gl.isContextLost()) return;
     renderer.draw(store.state, view, store.state.projector ? PROJECTOR_STYLE : DEFAULT_STYLE);
@@ -209,8 +215,15 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   const resize = new ResizeObserver(() => loop.invalidate());
   resize.observe(el.canvas);
   window.addEventListener('resize', loop.invalidate);
-  const unsubscribe = store.subscribe(() => loop.invalidate());
+  const unsubscribe = store.subscribe((s, prev) => {
+    loop.invalidate();
+    // A new scene that is not a drag (a preset, a link, a typed value, undo) with a handle off
+    // the view: fit the view to it, so a 1000-long tangent or a loop never leaves handles unseen.
+    if (s.scene.geometry !== prev.scene.geometry && !s.active && !prev.active && !handlesInView(s.scene, view, 4))
+      store.dispatch({ type: 'setFrame', frame: fitFrame(s.scene) });
+  });
   const detachInput = attachCanvasInput(el.canvas, store, () => view);
+  const viewControls = createViewControls(el.doc, store, () => view);
 
   performance.mark('hermite:panels-built');
   if (context.ok) build();
@@ -254,6 +267,7 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       detachKeys();
       unsubscribe();
       detachInput();
+      viewControls.dispose();
       resize.disconnect();
       window.removeEventListener('resize', loop.invalidate);
       el.canvas.removeEventListener('webglcontextlost', onLost);

@@ -8,13 +8,16 @@ import { createProgram } from './program';
 
 export { fragmentSource as gridFragmentSource, vertexSource as gridVertexSource };
 
-/** World units between minor grid lines (every 4th line is major: whole units). */
+/** World units between minor grid lines in the default view (every 4th line is major: whole units). */
 export const GRID_STEP = 0.25;
 
 /** A grid renderer owning one program. */
 export interface GridRenderer {
-  /** Clear to the background and draw the lines visible in `visible` (`strong`: projector contrast). */
-  draw(worldToClip: Float32Array, visible: WorldFrame, dpr: number, strong?: boolean): void;
+  /**
+   * Clear to the background and draw the lines visible in `visible`, `step` world units apart
+   * (every 4th major; `strong`: projector contrast).
+   */
+  draw(worldToClip: Float32Array, visible: WorldFrame, dpr: number, strong?: boolean, step?: number): void;
   dispose(): void;
 }
 
@@ -51,15 +54,20 @@ export function createGridRenderer(gl: WebGL2RenderingContext): GridRenderer {
     gl.uniform3fv(uAxis, axis);
   };
   setPalette('normal');
+  let currentStep = GRID_STEP;
   gl.uniform1f(u.step, GRID_STEP);
   return {
-    draw(worldToClip, visible, dpr, strong = false) {
+    draw(worldToClip, visible, dpr, strong = false, step = GRID_STEP) {
       gl.clearColor(background[0], background[1], background[2], 1);
       gl.clear(gl.COLOR_BUFFER_BIT);
-      const countX = Math.floor(visible.xMax / GRID_STEP) - Math.ceil(visible.xMin / GRID_STEP) + 1;
-      const countY = Math.floor(visible.yMax / GRID_STEP) - Math.ceil(visible.yMin / GRID_STEP) + 1;
+      const countX = Math.floor(visible.xMax / step) - Math.ceil(visible.xMin / step) + 1;
+      const countY = Math.floor(visible.yMax / step) - Math.ceil(visible.yMin / step) + 1;
       if (countX + countY <= 0 || countX + countY > 4096) return;
       gl.useProgram(program.program);
+      if (step !== currentStep) {
+        currentStep = step;
+        gl.uniform1f(u.step, step);
+      }
       gl.bindVertexArray(vao);
       setPalette(strong ? 'strong' : 'normal');
       gl.uniform4fv(u.worldToClip, worldToClip);

@@ -3,6 +3,7 @@
  * resources and rebuilds nothing per frame. Per draw it uploads uniforms only (no buffers).
  */
 import { type View, visibleWorld, worldToClipParams } from '../math/space';
+import { gridStep } from '../model/camera';
 import { exerciseById } from '../model/exercises';
 import { CANVAS_COLOR, rgb } from '../model/palette';
 import { basisFor } from '../model/scene';
@@ -48,7 +49,7 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
     draw(state, view, style = DEFAULT_STYLE) {
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       worldToClipParams(view, worldToClip);
-      grid.draw(worldToClip, visibleWorld(view), view.dpr, style.strong);
+      grid.draw(worldToClip, visibleWorld(view), view.dpr, style.strong, gridStep(view));
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       const target = exerciseById(state.exercise)?.target;

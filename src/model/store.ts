@@ -3,10 +3,11 @@
  * listeners are told after every change (and only when something changed).
  */
 import type { GeometryKey } from '../math/hermite';
+import type { WorldFrame } from '../math/space';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
 import { LECTURE_LENGTH, stepAt } from './lecture';
-import { COORD_LIMIT, type Mode, type Scene, withEntry } from './scene';
+import { COORD_LIMIT, type Mode, type Scene, WORLD_FRAME, withEntry } from './scene';
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
 export interface AppState {
@@ -25,6 +26,10 @@ export interface AppState {
   readonly projector: boolean;
   /** The open exercise, if any. */
   readonly exercise: ExerciseId | null;
+  /** The world rectangle the canvas shows (zoom and pan; see camera.ts). */
+  readonly frame: WorldFrame;
+  /** Drags snap handles to the grid. */
+  readonly snap: boolean;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -40,6 +45,8 @@ export type Intent =
   | { readonly type: 'setStep'; readonly step: number }
   | { readonly type: 'setProjector'; readonly on: boolean }
   | { readonly type: 'setExercise'; readonly id: ExerciseId | null }
+  | { readonly type: 'setFrame'; readonly frame: WorldFrame }
+  | { readonly type: 'setSnap'; readonly on: boolean }
   /** Everything a link or saved session holds, at once (one undo step). */
   | {
       readonly type: 'load';
@@ -112,6 +119,13 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       const step = intent.mode === 'linear' ? 1 : 2;
       return { ...s, step, showWeights: stepAt(step).weights };
     }
+    case 'setFrame': {
+      const f = intent.frame;
+      const ok = [f.xMin, f.xMax, f.yMin, f.yMax].every(Number.isFinite) && f.xMax > f.xMin && f.yMax > f.yMin;
+      return ok ? { ...s, frame: f } : s;
+    }
+    case 'setSnap':
+      return s.snap === intent.on ? s : { ...s, snap: intent.on };
     case 'setProjector':
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
     case 'setExercise': {
@@ -157,6 +171,8 @@ export const initialState = (scene: Scene): AppState => ({
   step: 0,
   projector: false,
   exercise: null,
+  frame: WORLD_FRAME,
+  snap: false,
 });
 
 /** Create a store holding `initial`. */

@@ -1,10 +1,12 @@
 /**
  * Pointer input on the canvas → intents. Mouse, touch and pen through Pointer Events with pointer
  * capture, so a fast drag or one that leaves the canvas keeps its handle. The grab offset is kept,
- * so a handle never jumps to the pointer.
+ * so a handle never jumps to the pointer. Off the handles: drag pans, two fingers pinch-zoom, the
+ * wheel zooms about the pointer.
  */
-import { type CssPt, cssPt, cssToWorld, type View, worldToCss } from '../math/space';
-import { entryForHandleAt, type HandleId, HIT_RADIUS_CSS, handlePosition, hitTest } from '../model/handles';
+import { type CssPt, cssPt, cssToWorld, fitView, type View, worldToCss } from '../math/space';
+import { dragValue, gridStep, panBy, zoomAt } from '../model/camera';
+import { type HandleId, HIT_RADIUS_CSS, handlePosition, hitTest } from '../model/handles';
 import type { Store } from '../model/store';
 
 /** Callbacks around a drag (the app records one undo step per drag). */
@@ -21,8 +23,15 @@ export function attachCanvasInput(
   hooks: DragHooks = {},
 ): () => void {
   let drag: { id: number; handle: HandleId; dx: number; dy: number } | null = null;
+  // Pointers down on empty canvas (pan with one, pinch with two), at their last CSS position.
+  const loose = new Map<number, CssPt>();
+  // The view for the store's current frame (the app's view is a frame old while events stream in).
+  const current = (): View => {
+    const v = view();
+    return fitView(store.state.frame, v.cssWidth, v.cssHeight, v.dpr);
+  };
 
-  const local = (e: PointerEvent): CssPt => {
+  const local = (e: MouseEvent): CssPt => {
     const r = canvas.getBoundingClientRect();
     return cssPt(e.clientX - r.left, e.clientY - r.top);
   };
@@ -37,8 +46,19 @@ export function attachCanvasInput(
     if (drag || (e.pointerType === 'mouse' && e.button !== 0)) return;
     const q = local(e);
     const v = view();
-    const handle = hitTest(store.state.scene, v, q, radius(e));
-    if (!handle) return;
+    const handle = loose.size === 0 ? hitTest(store.state.scene, v, q, radius(e)) : null;
+    if (!handle) {
+      // empty canvas: pan (or, with a second finger, pinch)
+      e.preventDefault();
+      loose.set(e.pointerId, q);
+      try {
+        canvas.setPointerCapture(e.pointerId);
+      } catch {
+        // synthetic pointers cannot be captured
+      }
+      setCursor('move');
+      return;
+    }
     e.preventDefault();
     const at = worldToCss(v, handlePosition(store.state.scene, handle));
     drag = { id: e.pointerId, handle, dx: at[0] - q[0], dy: at[1] - q[1] };
@@ -57,11 +77,38 @@ export function attachCanvasInput(
     const v = view();
     if (drag && e.pointerId === drag.id) {
       const target = cssToWorld(v, cssPt(q[0] + drag.dx, q[1] + drag.dy));
+      const snap = store.state.snap ? gridStep(v) : null;
       store.dispatch({
         type: 'setEntry',
         key: drag.handle,
-        value: entryForHandleAt(store.state.scene, drag.handle, target),
+        value: dragValue(store.state.scene, drag.handle, target, snap),
       });
+      return;
+    }
+    const was = loose.get(e.pointerId);
+    if (was) {
+      const cur = current();
+      if (loose.size === 1) {
+        store.dispatch({ type: 'setFrame', frame: panBy(cur, q[0] - was[0], q[1] - was[1]) });
+      } else {
+        // pinch: the midpoint follows the fingers, the scale follows their distance
+        const [a, b] = [...loose.entries()];
+        const other = a && a[0] !== e.pointerId ? a[1] : b?.[1];
+        if (other) {
+          const mid0 = cssPt((was[0] + other[0]) / 2, (was[1] + other[1]) / 2);
+          const mid1 = cssPt((q[0] + other[0]) / 2, (q[1] + other[1]) / 2);
+          const d0 = Math.hypot(was[0] - other[0], was[1] - other[1]);
+          const d1 = Math.hypot(q[0] - other[0], q[1] - other[1]);
+          const panned = fitView(
+            panBy(cur, mid1[0] - mid0[0], mid1[1] - mid0[1]),
+            cur.cssWidth,
+            cur.cssHeight,
+            cur.dpr,
+          );
+          store.dispatch({ type: 'setFrame', frame: zoomAt(panned, mid1, d0 > 4 ? d1 / d0 : 1) });
+        }
+      }
+      loose.set(e.pointerId, q);
       return;
     }
     if (drag || e.pointerType !== 'mouse') return;
@@ -71,6 +118,10 @@ export function attachCanvasInput(
   };
 
   const end = (e: PointerEvent) => {
+    if (loose.delete(e.pointerId)) {
+      if (loose.size === 0) setCursor('default');
+      return;
+    }
     if (!drag || e.pointerId !== drag.id) return;
     const { handle } = drag;
     drag = null;
@@ -87,6 +138,15 @@ export function attachCanvasInput(
     }
   };
 
+  // The wheel zooms about the pointer (a trackpad's pinch arrives as a wheel with ctrlKey).
+  const onWheel = (e: WheelEvent) => {
+    e.preventDefault();
+    const px = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? 400 : 1;
+    const factor = Math.exp(-Math.max(-200, Math.min(200, e.deltaY * px)) * (e.ctrlKey ? 0.01 : 0.002));
+    store.dispatch({ type: 'setFrame', frame: zoomAt(current(), local(e), factor) });
+  };
+  canvas.addEventListener('wheel', onWheel, { passive: false });
+
   const listeners: [string, (e: PointerEvent) => void][] = [
     ['pointerdown', onDown],
     ['pointermove', onMove],
@@ -98,5 +158,6 @@ export function attachCanvasInput(
   for (const [type, f] of listeners) canvas.addEventListener(type, f as EventListener);
   return () => {
     for (const [type, f] of listeners) canvas.removeEventListener(type, f as EventListener);
+    canvas.removeEventListener('wheel', onWheel);
   };
 }

@@ -9,6 +9,7 @@
 import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import { clampToView, type View, visibleWorld, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
+import { gridStep } from '../model/camera';
 import { formatNumber } from '../model/format';
 import { handlePosition } from '../model/handles';
 import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
@@ -32,7 +33,7 @@ const ARROWS = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
 type LabelId = GeometryKey | 'pt';
 
 /** Build the layer inside `layer` (an element stacked over the canvas). */
-export function createCanvasLabels(layer: HTMLElement, note: HTMLElement): CanvasLabels {
+export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewbar: HTMLElement): CanvasLabels {
   const ids: readonly LabelId[] = [...GEOMETRY_KEYS, 'pt'];
   const els = new Map<LabelId, { el: HTMLElement; arrow: HTMLElement }>();
   for (const id of ids) {
@@ -109,13 +110,21 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement): Canva
       const H = view.cssHeight;
       obstacles.length = 0;
 
-      // Axis numbers: whole units along the bottom and the left edge.
+      // Axis numbers at the major grid lines (every 4th line: 1, 2 or 5 × 10ⁿ), along the bottom
+      // and the left edge, clear of the view bar.
+      const major = 4 * gridStep(view);
+      const digits = Math.max(0, -Math.floor(Math.log10(major) + 1e-9));
       const vis = visibleWorld(view);
+      const bar = viewbar.offsetParent
+        ? { x: viewbar.offsetLeft, y: viewbar.offsetTop, w: viewbar.offsetWidth, h: viewbar.offsetHeight }
+        : null;
+      if (bar) obstacles.push(bar);
       let nx = 0;
       let ny = 0;
-      const yColumn = textWidth(formatNumber(-88, 0)) + 4;
-      for (let k = Math.ceil(vis.xMin); k <= Math.floor(vis.xMax) && nx < MAX_TICKS; k++) {
-        const text = formatNumber(k, 0);
+      const yColumn = textWidth(formatNumber(-88, digits)) + 4;
+      for (let i = Math.ceil(vis.xMin / major); i * major <= vis.xMax && nx < MAX_TICKS; i++) {
+        const k = i * major;
+        const text = formatNumber(k, digits);
         const w = textWidth(text);
         const x = worldToCss(view, [k, 0])[0] - w / 2;
         if (x < yColumn || x + w > W - 2) continue; // the corner belongs to the y numbers
@@ -125,10 +134,12 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement): Canva
         el.style.transform = `translate(${x.toFixed(1)}px, ${(H - tickH - 2).toFixed(1)}px)`;
         obstacles.push({ x, y: H - tickH - 2, w, h: tickH });
       }
-      for (let k = Math.ceil(vis.yMin); k <= Math.floor(vis.yMax) && ny < MAX_TICKS; k++) {
-        const text = formatNumber(k, 0);
+      for (let i = Math.ceil(vis.yMin / major); i * major <= vis.yMax && ny < MAX_TICKS; i++) {
+        const k = i * major;
+        const text = formatNumber(k, digits);
         const y = worldToCss(view, [0, k])[1] - tickH / 2;
         if (y < 2 || y + tickH > H - tickH - 4) continue; // clear of the x numbers' row
+        if (bar && y < bar.y + bar.h && y + tickH > bar.y && 4 < bar.x + bar.w) continue;
         const el = tick(yTicks, ny++);
         el.hidden = false;
         el.textContent = text;

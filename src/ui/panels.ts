@@ -62,7 +62,11 @@ export function createPanels(
   const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
   const note = byId(doc, 'scale-note', HTMLElement);
-  const canvasLabels = createCanvasLabels(byId(doc, 'canvas-labels', HTMLElement), note);
+  const canvasLabels = createCanvasLabels(
+    byId(doc, 'canvas-labels', HTMLElement),
+    note,
+    doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
+  );
   const lecture = createLecturePanel(doc, store);
   // Click any coordinate of G in the typeset maths to type its exact value.
   byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {

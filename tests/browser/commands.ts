@@ -56,11 +56,45 @@ const touchDrag: BrowserCommand<[points: Pt[], steps?: number]> = async (context
   await cdp.detach();
 };
 
-export const inputCommands = { mouseDrag, touchDrag };
+/** Turn the mouse wheel over a point (deltaY > 0 scrolls down, i.e. zooms out). */
+const mouseWheel: BrowserCommand<[point: Pt, deltaY: number]> = async (context, point, deltaY) => {
+  const ctx = context as unknown as Ctx;
+  const [p] = await toPage(ctx, [point]);
+  if (!p) return;
+  await ctx.page.mouse.move(p[0], p[1]);
+  await ctx.page.mouse.wheel(0, deltaY);
+};
+
+/** Two fingers about `center`, from `d0` to `d1` px apart (horizontally), through CDP touch. */
+const pinch: BrowserCommand<[center: Pt, d0: number, d1: number, steps?: number]> = async (
+  context,
+  center,
+  d0,
+  d1,
+  steps = 8,
+) => {
+  const ctx = context as unknown as Ctx;
+  const [c] = await toPage(ctx, [center]);
+  if (!c) return;
+  const cdp = await ctx.page.context().newCDPSession(ctx.page);
+  const at = (d: number) => [
+    { x: c[0] - d / 2, y: c[1], id: 1 },
+    { x: c[0] + d / 2, y: c[1], id: 2 },
+  ];
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: at(d0) });
+  for (let i = 1; i <= steps; i++)
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: at(d0 + ((d1 - d0) * i) / steps) });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  await cdp.detach();
+};
+
+export const inputCommands = { mouseDrag, touchDrag, mouseWheel, pinch };
 
 declare module 'vitest/browser' {
   interface BrowserCommands {
     mouseDrag(points: Pt[], steps?: number): Promise<void>;
     touchDrag(points: Pt[], steps?: number): Promise<void>;
+    mouseWheel(point: Pt, deltaY: number): Promise<void>;
+    pinch(center: Pt, d0: number, d1: number, steps?: number): Promise<void>;
   }
 }

@@ -273,6 +273,37 @@ describe('keyboard and exact entry', () => {
   });
 });
 
+describe('click to edit', () => {
+  it('every coordinate of G typeset in the panels can be clicked (no KaTeX box covers one)', async () => {
+    for (const step of [0, 2, 3, 7]) {
+      app.store.dispatch({ type: 'setStep', step });
+      await frames(2);
+      const editable = Array.from(document.querySelectorAll<HTMLElement>('.tex [data-edit]')).filter(
+        (el) => el.getClientRects().length > 0,
+      );
+      expect(editable.length, `step ${step}`).toBeGreaterThanOrEqual(step === 0 ? 8 : 4);
+      const missed = editable.filter((el) => {
+        el.scrollIntoView({ block: 'nearest' });
+        const r = el.getBoundingClientRect();
+        const hit = document.elementFromPoint(r.left + r.width / 2, r.top + r.height / 2);
+        return hit?.closest('[data-edit]') !== el;
+      });
+      expect(missed.map((el) => el.dataset.edit)).toEqual([]);
+    }
+    // and a click opens that exact field
+    app.store.dispatch({ type: 'setStep', step: 0 });
+    await frames(2);
+    const dp1y = document.querySelector<HTMLElement>('#matrix-tex [data-edit="dp1.y"]');
+    dp1y?.scrollIntoView({ block: 'nearest' });
+    const r = dp1y?.getBoundingClientRect() ?? new DOMRect();
+    await commands.mouseDrag([
+      [r.left + r.width / 2, r.top + r.height / 2],
+      [r.left + r.width / 2, r.top + r.height / 2],
+    ]);
+    expect(document.activeElement?.getAttribute('data-key')).toBe('dp1.y');
+  });
+});
+
 describe('lecture steps', () => {
   it('every step typesets without a KaTeX error and shows its live numbers', async () => {
     for (let step = 1; step <= 8; step++) {

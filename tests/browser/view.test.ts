@@ -1,0 +1,144 @@
+/**
+ * View control with real input: the wheel zooms about the pointer, a drag on empty canvas pans,
+ * two fingers pinch, Fit and auto-fit bring far handles on screen, snapping and rounding, and an
+ * off-canvas handle that gets focus never scrolls the stage (issue: Tab to p′0 = (30, 0)).
+ */
+import { afterEach, beforeEach, describe, expect, it } from 'vitest';
+import { commands, page, userEvent } from 'vitest/browser';
+import type { App } from '../../src/app';
+import { cssPt, cssToWorld, visibleWorld, worldToCss } from '../../src/math/space';
+import { handlesInView } from '../../src/model/camera';
+import { handlePosition } from '../../src/model/handles';
+import { katexReady } from '../../src/ui/texPanel';
+import { mountApp } from './appHarness';
+import { frames } from './glHelpers';
+
+let app: App;
+beforeEach(async () => {
+  await page.viewport(1280, 800);
+  app = mountApp();
+  await katexReady();
+  await frames(2);
+});
+afterEach(() => app.dispose());
+
+const canvasRect = () => (document.getElementById('canvas') as HTMLElement).getBoundingClientRect();
+const toClient = (q: readonly [number, number]): [number, number] => {
+  const r = canvasRect();
+  return [r.left + q[0], r.top + q[1]];
+};
+
+describe('zoom and pan', () => {
+  it('the wheel zooms about the pointer: the world point under it stays under it', async () => {
+    const q = cssPt(200, 150);
+    const before = cssToWorld(app.view, q);
+    const scale = app.view.cssPerUnit;
+    await commands.mouseWheel(toClient(q), -300);
+    await frames(2);
+    expect(app.view.cssPerUnit).toBeGreaterThan(scale * 1.3);
+    const after = cssToWorld(app.view, q);
+    expect(after[0]).toBeCloseTo(before[0], 2);
+    expect(after[1]).toBeCloseTo(before[1], 2);
+  });
+
+  it('dragging empty canvas pans the picture with the pointer and changes no geometry', async () => {
+    const g = app.store.state.scene.geometry;
+    const from = cssPt(60, app.view.cssHeight - 60);
+    const world = cssToWorld(app.view, from);
+    await commands.mouseDrag([toClient(from), toClient([from[0] + 100, from[1] - 40])]);
+    await frames(2);
+    const now = worldToCss(app.view, world);
+    expect(now[0]).toBeCloseTo(from[0] + 100, 0);
+    expect(now[1]).toBeCloseTo(from[1] - 40, 0);
+    expect(app.store.state.scene.geometry).toBe(g);
+  });
+
+  it('two fingers pinch-zoom', async () => {
+    const scale = app.view.cssPerUnit;
+    await commands.pinch(toClient([app.view.cssWidth / 2, app.view.cssHeight - 50]), 60, 180);
+    await frames(2);
+    expect(app.view.cssPerUnit / scale).toBeGreaterThan(2);
+  });
+
+  it('the buttons zoom, fit and reset; the grid and its numbers follow the scale', async () => {
+    const numbers = () =>
+      Array.from(document.querySelectorAll<HTMLElement>('.axis-label'))
+        .filter((el) => !el.hidden)
+        .map((el) => el.textContent);
+    expect(numbers()).toContain('1'); // the lecture's view: a number at every whole unit
+    const out = document.getElementById('zoom-out') as HTMLButtonElement;
+    out.click();
+    await frames(2);
+    expect(numbers()).toContain('2'); // majors every 2 units at this scale, not every 1
+    expect(numbers()).not.toContain('1');
+    out.click();
+    out.click();
+    await frames(2);
+    expect(numbers()).toContain('5');
+    expect(numbers()).not.toContain('2');
+    (document.getElementById('reset-view') as HTMLButtonElement).click();
+    await frames(2);
+    expect(visibleWorld(app.view).xMin).toBeLessThanOrEqual(-2.2);
+    expect(visibleWorld(app.view).xMax).toBeGreaterThanOrEqual(2.2);
+  });
+});
+
+describe('nothing off screen', () => {
+  it('p′0 = 1000 typed in the table: the view fits so every handle is on screen', async () => {
+    const field = document.querySelector<HTMLInputElement>('input[data-key="dp0.x"]');
+    if (!field) throw new Error('no field');
+    field.focus();
+    field.select();
+    await userEvent.keyboard('1000{Enter}');
+    await frames(3);
+    expect(app.store.state.scene.geometry.dp0[0]).toBe(1000);
+    expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
+  });
+
+  it('the loop preset is fully on screen', async () => {
+    const preset = document.getElementById('preset') as HTMLSelectElement;
+    preset.value = 'loop';
+    preset.dispatchEvent(new Event('change'));
+    await frames(3);
+    expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
+  });
+
+  it('Tab to a handle outside the canvas never scrolls the stage; the handle sits at the edge and works', async () => {
+    app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
+    // far handles without a refit (a drag never refits): the overlay must clamp them
+    app.store.dispatch({ type: 'activate', handle: 'dp0' });
+    app.store.dispatch({ type: 'setEntry', key: 'dp0', value: [30, 0] });
+    app.store.dispatch({ type: 'activate', handle: null });
+    await frames(2);
+    const tip = worldToCss(app.view, handlePosition(app.store.state.scene, 'dp0'));
+    expect(tip[0]).toBeGreaterThan(app.view.cssWidth); // really off the canvas
+    const handle = document.querySelector<HTMLElement>('[data-handle="dp0"]');
+    handle?.focus();
+    await frames(1);
+    const stage = document.querySelector('.stage__view') as HTMLElement;
+    expect([stage.scrollLeft, stage.scrollTop, document.scrollingElement?.scrollTop ?? 0]).toEqual([0, 0, 0]);
+    const r = handle?.getBoundingClientRect() ?? new DOMRect();
+    const c = canvasRect();
+    expect(r.left + r.width / 2).toBeLessThanOrEqual(c.right);
+    // its label points the way it is: an arrow to the right
+    expect(document.querySelector('[data-label="dp0"]')?.textContent).toContain('→');
+    await userEvent.keyboard('{ArrowUp}');
+    expect(app.store.state.scene.geometry.dp0).toEqual([30, 0.1]);
+  });
+});
+
+describe('snap and rounding', () => {
+  it('a drag writes 2-decimal values; with Snap the handle lands on the grid', async () => {
+    const p0 = worldToCss(app.view, handlePosition(app.store.state.scene, 'p0'));
+    await commands.mouseDrag([toClient(p0), toClient([p0[0] + 37.3, p0[1] - 21.7])]);
+    await frames(1);
+    const v = app.store.state.scene.geometry.p0;
+    for (const x of v) expect(Math.abs(x * 100 - Math.round(x * 100))).toBeLessThan(1e-9);
+    (document.getElementById('snap') as HTMLInputElement).click();
+    const p1 = worldToCss(app.view, handlePosition(app.store.state.scene, 'p1'));
+    await commands.mouseDrag([toClient(p1), toClient([p1[0] - 41.3, p1[1] + 17.9])]);
+    await frames(1);
+    for (const x of app.store.state.scene.geometry.p1)
+      expect(Math.abs(x / 0.25 - Math.round(x / 0.25))).toBeLessThan(1e-9);
+  });
+});
