@@ -15,7 +15,7 @@ import { fitView, type View } from './math/space';
 import { fitFrame, handlesInView } from './model/camera';
 import type { LinkState } from './model/link';
 import { defaultScene } from './model/scene';
-import { createStore, initialState, type Store } from './model/store';
+import { createStore, initialState, reduce, type Store } from './model/store';
 import { attachCanvasInput } from './ui/canvasInput';
 import { byId } from './ui/dom';
 import { createFrameLoop, type FrameLoop } from './ui/frameLoop';
@@ -93,12 +93,17 @@ const PROJECTOR_STYLE: DrawStyle = { curveWidthCss: 8, scale: 1.5, strong: true 
 /** Start Hermite Lab on the given elements. */
 export function createApp(el: AppElements, options: AppOptions = {}): App {
   const start = options.start;
-  const store = createStore({
-    ...initialState(start?.scene ?? defaultScene()),
-    step: start?.step ?? 0,
-    projector: start?.projector ?? false,
-    exercise: start?.exercise ?? null,
-  });
+  // Opened like any link is applied, so the step's invariants (its mode, its weights) hold.
+  const scene = start?.scene ?? defaultScene();
+  const store = createStore(
+    reduce(initialState(scene), {
+      type: 'load',
+      scene,
+      step: start?.step ?? 0,
+      projector: start?.projector ?? false,
+      exercise: start?.exercise ?? null,
+    }),
+  );
   performance.mark('hermite:start');
   const context = createContext(el.canvas);
   performance.measure('hermite:getContext', 'hermite:start');
