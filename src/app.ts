@@ -234,7 +234,11 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   if (context.ok) build();
   else showError(context.message);
   performance.mark('hermite:renderer-built');
-  // The first frame is drawn now, not one rAF later, so the curve is there at first paint.
+  // The first frame is drawn now, not one rAF later, so the curve is there at first paint —
+  // fitted first if the opening scene (a link, the autosave) has a handle off the lecture's view.
+  syncSize();
+  if (!handlesInView(store.state.scene, view, 4))
+    store.dispatch({ type: 'setFrame', frame: fitFrame(store.state.scene) });
   frame();
   // Typeset panels fill in when KaTeX's chunk arrives.
   whenKatexReady(() => loop.invalidate());

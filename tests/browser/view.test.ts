@@ -84,6 +84,16 @@ describe('zoom and pan', () => {
 });
 
 describe('nothing off screen', () => {
+  it('an app opened on a scene with p′0 = 1000 (a link) starts fitted', async () => {
+    app.dispose();
+    const g = { p0: [-1.5, -0.2], p1: [1.5, 0.2], dp0: [1000, 0], dp1: [1.5, 3] } as const;
+    app = mountApp({
+      start: { scene: { geometry: g, t: 0.3, mode: 'hermite' }, step: 8, projector: false, exercise: null },
+    });
+    await frames(2);
+    expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
+  });
+
   it('p′0 = 1000 typed in the table: the view fits so every handle is on screen', async () => {
     const field = document.querySelector<HTMLInputElement>('input[data-key="dp0.x"]');
     if (!field) throw new Error('no field');
