@@ -25,6 +25,7 @@ import { createNotice, type Notice } from './ui/notice';
 import { createPanels, type Panels } from './ui/panels';
 import { createSession, type Session } from './ui/session';
 import { createSessionBar } from './ui/sessionBar';
+import { createSafeStorage, type SafeStorage } from './ui/storage';
 import { whenKatexReady } from './ui/texPanel';
 import { createViewControls } from './ui/viewControls';
 
@@ -85,6 +86,8 @@ export interface AppOptions {
   readonly start?: LinkState | null;
   /** Follow the URL hash and autosave to localStorage (off in tests that mount several apps). */
   readonly persist?: boolean;
+  /** The storage to autosave to when persisting (default: localStorage). */
+  readonly storage?: SafeStorage;
 }
 
 /** Projector mode: a thicker curve, bigger handles. */
@@ -157,8 +160,12 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   session = createSession(
     store,
     notice,
-    { onHistory: () => loop.invalidate(), onDisplaced: (on) => bar.showRestore(on) },
-    options.persist ?? false,
+    {
+      onHistory: () => loop.invalidate(),
+      onDisplaced: (on) => bar.showRestore(on),
+      onStorageFailure: (reason) => bar.showStorageWarning(reason),
+    },
+    options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null,
   );
   const mustSession = (): Session => {
     if (!session) throw new Error('Hermite Lab: session not ready');

@@ -1,7 +1,8 @@
 /** Entry point: open the link or the autosaved work, start the app, expose it for tests and the bench. */
 import './style.css';
 import { type App, createApp, findElements } from './app';
-import { keepDisplaced, startingState } from './ui/session';
+import { openingState } from './ui/session';
+import { createSafeStorage } from './ui/storage';
 
 declare global {
   interface Window {
@@ -9,14 +10,11 @@ declare global {
   }
 }
 
-const { start, displaced, errors } = startingState(window.location.hash);
-// A link never silently destroys different saved work: keep it one click away.
-if (displaced) keepDisplaced(displaced);
-const app = createApp(findElements(document), { start, persist: true });
-if (displaced) document.getElementById('restore')?.removeAttribute('hidden');
-if (errors.length > 0)
-  app.notice.show(`The link could not be read, so it was not applied: ${errors.join(' ')}`, 'error');
-else if (!window.location.hash && start) app.notice.show('Restored your work from last time.');
+const storage = createSafeStorage(() => window.localStorage);
+// Decided before the app starts, so a link never autosaves over work it has not kept yet.
+const { start, message } = openingState(window.location.hash, storage);
+const app = createApp(findElements(document), { start, persist: true, storage });
+if (message) app.notice.show(message.text, message.kind);
 window.hermiteLab = app;
 // The app started, so the "could not start" note (index.html) goes.
 document.getElementById('boot-note')?.remove();

@@ -1,17 +1,32 @@
 /**
  * Never lose work: undo/redo (one step per drag, per typed value, per preset…), autosave to
  * localStorage, the URL hash following the scene (debounced replaceState, no history spam), and
- * links clicked from slides (hashchange). Everything read back is validated by parseLink.
+ * links clicked from slides (hashchange). The decisions are pure (model/hashSync, model/savedWork);
+ * this file reads and writes the address and the storage. Everything read back is validated.
  */
+import { readHash } from '../model/hashSync';
 import { emptyHistory, type History, record, redo, undo } from '../model/history';
 import { type LinkState, linkFor, linkHasState, parseLink } from '../model/link';
+import {
+  displace,
+  earlierFrom,
+  earlierText,
+  OPENED_KEY,
+  PREVIOUS_KEY,
+  readSave,
+  recoverySlot,
+  restoreTop,
+  SAVE_KEY,
+  sameWork,
+} from '../model/savedWork';
 import type { Scene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import type { Notice } from './notice';
+import type { SafeStorage } from './storage';
 
-/** localStorage keys. */
-export const STORAGE_KEY = 'hermite-lab/v1/work';
-export const PREVIOUS_KEY = 'hermite-lab/v1/previous';
+/** localStorage keys (the autosave, and the earlier work links displaced). */
+export const STORAGE_KEY = SAVE_KEY;
+export { PREVIOUS_KEY };
 
 /** The session services. */
 export interface Session {
@@ -19,23 +34,14 @@ export interface Session {
   redo(): void;
   readonly canUndo: boolean;
   readonly canRedo: boolean;
-  /** Restore the work that a link displaced (kept one click away). */
+  /** Restore the most recent work a link displaced (kept one click away). */
   restorePrevious(): void;
-  /** Write the hash and the autosave now (tests, and before unload). */
+  /** The user keeps the link's scene: forget the earlier work. */
+  dismissPrevious(): void;
+  /** Open a link found in the address, then write the hash and the autosave now (tests, unload). */
   flush(): void;
   dispose(): void;
 }
-
-const sameWork = (a: Scene, b: Scene) =>
-  a.mode === b.mode &&
-  a.geometry.p0[0] === b.geometry.p0[0] &&
-  a.geometry.p0[1] === b.geometry.p0[1] &&
-  a.geometry.p1[0] === b.geometry.p1[0] &&
-  a.geometry.p1[1] === b.geometry.p1[1] &&
-  a.geometry.dp0[0] === b.geometry.dp0[0] &&
-  a.geometry.dp0[1] === b.geometry.dp0[1] &&
-  a.geometry.dp1[0] === b.geometry.dp1[0] &&
-  a.geometry.dp1[1] === b.geometry.dp1[1];
 
 const linkState = (s: AppState): LinkState => ({
   scene: s.scene,
@@ -44,67 +50,98 @@ const linkState = (s: AppState): LinkState => ({
   exercise: s.exercise,
 });
 
-function readStorage(key: string): string | null {
-  try {
-    return window.localStorage.getItem(key);
-  } catch {
-    return null; // storage disabled (private mode, file:// in some browsers)
-  }
-}
-
-function writeStorage(key: string, value: string): boolean {
-  try {
-    window.localStorage.setItem(key, value);
-    return true;
-  } catch {
-    return false;
-  }
-}
-
 /** Apply a parsed link to the store. */
 export function applyLink(store: Store, l: LinkState): void {
   store.dispatch({ type: 'load', scene: l.scene, step: l.step, projector: l.projector, exercise: l.exercise });
 }
 
+/** Keep what `link` displaces from `work` (none: the unedited last link, the default). True when something is kept. */
+function keepDisplaced(storage: SafeStorage, work: LinkState | null, link: LinkState): boolean {
+  const before = earlierFrom(storage.read(PREVIOUS_KEY));
+  const opened = readSave(storage.read(OPENED_KEY));
+  const d = displace(before, opened.kind === 'ok' ? opened.value : null, work, link);
+  if (!d) return before.length > 0;
+  if (d.kept !== before) storage.write(PREVIOUS_KEY, earlierText(d.kept));
+  storage.write(OPENED_KEY, linkFor(d.opened));
+  return d.kept.length > 0;
+}
+
+/** How the app opens: the state to start with and one message for the user (or null). */
+export interface Opening {
+  readonly start: LinkState | null;
+  readonly message: { readonly text: string; readonly kind: 'info' | 'error' } | null;
+}
+
 /**
  * Decide the starting state: the address's link if valid, else the autosave, else the default.
- * Returns what to start with, and the saved work a link displaced (if any).
+ * Work a link displaces is kept (see displace); an unreadable autosave is copied to a recovery key.
  */
-export function startingState(hash: string): { start: LinkState | null; displaced: string | null; errors: string[] } {
-  const savedText = readStorage(STORAGE_KEY);
-  const saved = savedText ? parseLink(savedText) : null;
+export function openingState(hash: string, storage: SafeStorage): Opening {
+  const savedText = storage.read(SAVE_KEY);
+  const saved = readSave(savedText);
+  const said: string[] = [];
+  let error = false;
+  if (saved.kind === 'unreadable' && savedText !== null) {
+    error = true;
+    const slot = recoverySlot(savedText, (k) => storage.read(k));
+    const kept = slot !== null && (!slot.write || storage.write(slot.key, savedText));
+    said.push(
+      kept
+        ? `Your saved work could not be read (${saved.reason}); it is kept under ${slot.key} in this browser’s storage.`
+        : `Your saved work could not be read (${saved.reason}), and it could not be copied aside: it stays under ${SAVE_KEY} until the scene changes.`,
+    );
+  }
+  const work = saved.kind === 'ok' ? saved.value : null;
+  let start = work;
   if (linkHasState(hash)) {
     const link = parseLink(hash);
     if (link.ok) {
-      const displaced = saved?.ok && !sameWork(saved.value.scene, link.value.scene) ? savedText : null;
-      return { start: link.value, displaced, errors: [] };
+      keepDisplaced(storage, work, link.value);
+      start = link.value;
+    } else {
+      error = true;
+      said.push(`The link could not be read, so it was not applied: ${link.errors.join(' ')}`);
     }
-    return { start: saved?.ok ? saved.value : null, displaced: null, errors: link.errors };
-  }
-  return { start: saved?.ok ? saved.value : null, displaced: null, errors: [] };
+  } else if (work) said.push('Restored your work from last time.');
+  if (saved.kind === 'unreadable' && start === null) said.push('Starting from the default scene.');
+  return { start, message: said.length > 0 ? { text: said.join(' '), kind: error ? 'error' : 'info' } : null };
 }
 
-/** Start the session services on a store. */
+/** Start the session services on a store; `storage` null: follow neither the address nor storage. */
 export function createSession(
   store: Store,
   notice: Notice,
-  ui: { onHistory(): void; onDisplaced(show: boolean): void },
-  persist = true,
+  ui: { onHistory(): void; onDisplaced(show: boolean): void; onStorageFailure(reason: string): void },
+  storage: SafeStorage | null = null,
 ): Session {
   let history: History = emptyHistory();
   let restoring = false;
   let dragStart: Scene | null = null;
   let timer = 0;
+  // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
+  let known = window.location.hash;
 
   const push = (before: Scene) => {
     history = record(history, before);
     ui.onHistory();
   };
 
-  const flush = () => {
+  const openLink = (link: LinkState) => {
+    const keeping = storage ? keepDisplaced(storage, linkState(store.state), link) : false;
+    applyLink(store, link); // recorded in history like any edit: undo brings the old scene back
+    ui.onDisplaced(keeping);
+    notice.show(
+      keeping
+        ? 'Opened the scene from the link. Your earlier work is kept: “Restore my earlier work” brings it back.'
+        : 'Opened the scene from the link. Undo brings back what you had.',
+    );
+  };
+
+  // Write the scene to the address and the autosave.
+  const write = () => {
     clearTimeout(timer);
     timer = 0;
-    if (!persist) return;
+    if (!storage) return;
     const link = linkFor(linkState(store.state));
     if (`#${link}` !== window.location.hash) {
       try {
@@ -113,7 +150,27 @@ export function createSession(
         // some file:// contexts refuse; the autosave still has the work
       }
     }
-    writeStorage(STORAGE_KEY, link);
+    known = window.location.hash; // as the browser spells it
+    storage.write(SAVE_KEY, link);
+  };
+
+  // Read the address before anything overwrites it: a link that arrived (even one whose
+  // hashchange event has not run yet) is opened or refused now, never written over.
+  const readAddress = () => {
+    const hash = window.location.hash;
+    const r = readHash(known, hash);
+    known = hash;
+    if (r.kind === 'open') openLink(r.link);
+    else if (r.kind === 'refuse') {
+      notice.show(`That link could not be read, so nothing changed: ${r.errors.join(' ')}`, 'error');
+      write(); // the address shows what is on screen again, so opening the same link again says so again
+    }
+  };
+
+  const flush = () => {
+    if (!storage) return;
+    readAddress();
+    write();
   };
 
   const unsubscribe = store.subscribe((s, prev) => {
@@ -142,21 +199,12 @@ export function createSession(
     ui.onHistory();
   };
 
-  const onHashChange = () => {
-    const hash = window.location.hash;
-    if (!linkHasState(hash)) return;
-    if (hash === `#${linkFor(linkState(store.state))}`) return;
-    const link = parseLink(hash);
-    if (!link.ok) {
-      notice.show(`That link could not be read, so nothing changed: ${link.errors.join(' ')}`, 'error');
-      return;
-    }
-    applyLink(store, link.value); // recorded in history like any edit: undo brings the old scene back
-    notice.show('Opened the scene from the link. Undo brings back what you had.');
-  };
-  if (persist) {
-    window.addEventListener('hashchange', onHashChange);
+  if (storage) {
+    window.addEventListener('hashchange', readAddress);
     window.addEventListener('pagehide', flush);
+    storage.onFailure(ui.onStorageFailure);
+    // Earlier work stays offered until the user chooses, across reloads too.
+    ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
   }
 
   return {
@@ -179,27 +227,30 @@ export function createSession(
       return history.future.length > 0;
     },
     restorePrevious() {
-      const text = readStorage(PREVIOUS_KEY);
-      const prev = text ? parseLink(text) : null;
-      ui.onDisplaced(false);
-      if (!prev?.ok) {
+      const kept = storage ? earlierFrom(storage.read(PREVIOUS_KEY)) : [];
+      const opened = storage ? readSave(storage.read(OPENED_KEY)) : null;
+      const r = restoreTop(kept, opened?.kind === 'ok' ? opened.value : null, linkState(store.state));
+      ui.onDisplaced(r !== null && r.kept.length > 0);
+      if (!r) {
         notice.show('The earlier work could not be read.', 'error');
         return;
       }
-      store.dispatch({ type: 'setScene', scene: prev.value.scene });
-      notice.show('Your earlier work is back. Undo returns to the link’s scene.');
+      if (r.kept.length > 0) storage?.write(PREVIOUS_KEY, earlierText(r.kept));
+      else storage?.remove(PREVIOUS_KEY);
+      store.dispatch({ type: 'setScene', scene: r.restored.scene });
+      const more = r.kept.length > 0 ? ` ${r.kept.length} more kept (Restore again to see them).` : '';
+      notice.show(`Your earlier work is back. Undo returns to the link’s scene.${more}`);
+    },
+    dismissPrevious() {
+      storage?.remove(PREVIOUS_KEY);
+      ui.onDisplaced(false);
     },
     flush,
     dispose() {
       flush();
       unsubscribe();
-      window.removeEventListener('hashchange', onHashChange);
+      window.removeEventListener('hashchange', readAddress);
       window.removeEventListener('pagehide', flush);
     },
   };
-}
-
-/** Keep displaced work one click away (called before the link's scene is autosaved over it). */
-export function keepDisplaced(text: string): void {
-  writeStorage(PREVIOUS_KEY, text);
 }

@@ -1,4 +1,7 @@
-/** The session buttons: undo/redo/reset, copy link, projector, fullscreen, restore earlier work. */
+/**
+ * The session buttons: undo/redo/reset, copy link, projector, fullscreen, restore earlier work,
+ * and the standing warning when the browser is not keeping the work.
+ */
 import { defaultScene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, patchAttr } from './dom';
@@ -11,6 +14,8 @@ export interface SessionBar {
   update(state: AppState): void;
   /** Show or hide the "restore earlier work" offer. */
   showRestore(on: boolean): void;
+  /** Say (once, until reload) that work is not being saved, with a Save scene (JSON) button. */
+  showStorageWarning(reason: string): void;
 }
 
 /** Bind the session bar markup. */
@@ -20,6 +25,12 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
   const projector = byId(doc, 'projector', HTMLButtonElement);
   const fullscreen = byId(doc, 'fullscreen', HTMLButtonElement);
   const restore = byId(doc, 'restore', HTMLElement);
+  const warning = byId(doc, 'storage-warning', HTMLElement);
+  const warningText = byId(doc, 'storage-warning-text', HTMLElement);
+  // The same export as the tools panel's button, so there is one JSON writer.
+  byId(doc, 'storage-save', HTMLButtonElement).addEventListener('click', () =>
+    byId(doc, 'export-json', HTMLButtonElement).click(),
+  );
   undo.addEventListener('click', () => session().undo());
   redo.addEventListener('click', () => session().redo());
   byId(doc, 'reset', HTMLButtonElement).addEventListener('click', () => {
@@ -37,7 +48,7 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
     else void doc.documentElement.requestFullscreen().catch(() => notice.show('Fullscreen was refused.', 'error'));
   });
   byId(doc, 'restore-yes', HTMLButtonElement).addEventListener('click', () => session().restorePrevious());
-  byId(doc, 'restore-no', HTMLButtonElement).addEventListener('click', () => (restore.hidden = true));
+  byId(doc, 'restore-no', HTMLButtonElement).addEventListener('click', () => session().dismissPrevious());
   let lastProjector: boolean | null = null;
   return {
     update(state) {
@@ -51,6 +62,11 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
     },
     showRestore(on) {
       restore.hidden = !on;
+    },
+    showStorageWarning(reason) {
+      if (!warning.hidden) return;
+      warningText.textContent = `Your work is not being saved in this browser (${reason}). Save scene (JSON) keeps a copy.`;
+      warning.hidden = false;
     },
   };
 }

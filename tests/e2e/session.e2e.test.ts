@@ -1,0 +1,377 @@
+/**
+ * Never lost, adversarially, in the production build: links racing the autosave, earlier work
+ * across fresh loads, hashchanges and reloads, storage that fails, an unreadable autosave, and a
+ * fuzzed stream of links through hashchange (each applied or refused with a message, never dropped).
+ * HASH_FUZZ_N sets the fuzz size (default 500, what CI can afford).
+ */
+import fc from 'fast-check';
+import type { Page } from 'playwright';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { EXERCISES } from '../../src/model/exercises';
+import { LECTURE_LENGTH } from '../../src/model/lecture';
+import { linkFor, parseLink } from '../../src/model/link';
+import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/savedWork';
+import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+});
+afterAll(async () => {
+  await e.close();
+});
+
+const A = '#p0=-1,-1&p1=1,1&dp0=1,0&dp1=1,0&t=0.5&mode=hermite';
+const B = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite';
+const C = '#p0=0,0.5&p1=1.5,0&dp0=2,2&dp1=-2,2&t=0.25&mode=hermite';
+
+/** Open the app in the page's own context (keeps localStorage), as a fresh load. */
+async function load(page: Page, hash = ''): Promise<void> {
+  await page.goto('about:blank');
+  await page.goto(`${e.url}${hash}`);
+  await waitReady(page);
+}
+
+/** Type a value into the geometry table (an edit, as the user makes it) and autosave now. */
+async function edit(page: Page, key: string, value: string): Promise<void> {
+  await page.fill(`input[data-key="${key}"]`, value);
+  await page.press(`input[data-key="${key}"]`, 'Enter');
+  await page.evaluate(() => window.hermiteLab?.session.flush());
+}
+
+describe('a link racing the autosave', () => {
+  it('is applied when the autosave runs between the URL change and hashchange', async () => {
+    const page = await openApp(e);
+    await edit(page, 'p0.x', '-1.25'); // own hash in the URL, nothing pending
+    await page.evaluate((b) => {
+      const app = window.hermiteLab;
+      app?.store.dispatch({ type: 'setT', t: 0.3 }); // an autosave is pending
+      location.hash = b;
+      app?.session.flush(); // it fires before the hashchange event is dispatched
+    }, B);
+    await page.waitForFunction(() => !location.hash.includes('p0=-1.25'), null, { timeout: 5000 });
+    await page.waitForTimeout(50); // the hashchange event has run
+    expect((await appState(page)).scene.geometry).toEqual({ p0: [0, 0], p1: [1, 0], dp0: [0, 1], dp1: [0, 1] });
+    expect(await page.evaluate(() => location.hash)).toContain('p1=1,0');
+    await page.context().close();
+  });
+
+  it('never re-applies its own stale hash (t does not jump back), and a bad link still gets a message', async () => {
+    const page = await openApp(e);
+    await page.evaluate((b) => {
+      const app = window.hermiteLab;
+      location.hash = b;
+      app?.session.flush();
+      app?.store.dispatch({ type: 'setT', t: 0.9 }); // Play moved t on after the autosave
+    }, B);
+    await page.waitForTimeout(50);
+    let s = await appState(page);
+    expect(s.scene.t).toBe(0.9);
+    expect(s.scene.geometry.p1).toEqual([1, 0]);
+    await page.evaluate(() => {
+      location.hash = '#p0=oops&t=0.5';
+      window.hermiteLab?.session.flush();
+    });
+    await page.waitForTimeout(50);
+    expect(await page.textContent('#notice')).toContain('could not be read');
+    s = await appState(page);
+    expect(s.scene.geometry.p1).toEqual([1, 0]);
+    await page.context().close();
+  });
+});
+
+describe('earlier work stays one click away', () => {
+  it('(a) fresh loads of link B then link C keep work A, also across a reload', async () => {
+    const page = await openApp(e);
+    await edit(page, 'dp1.y', '-2.5'); // work A
+    await load(page, B);
+    expect(await page.isVisible('#restore')).toBe(true);
+    await load(page, C); // the offer was not answered
+    expect((await appState(page)).scene.geometry.dp1).toEqual([-2, 2]);
+    expect(await page.isVisible('#restore')).toBe(true);
+    await page.reload();
+    await waitReady(page);
+    expect(await page.isVisible('#restore')).toBe(true);
+    await page.click('#restore-yes');
+    expect((await appState(page)).scene.geometry.dp1).toEqual([1.5, -2.5]);
+    expect(await page.isVisible('#restore')).toBe(false);
+    await page.context().close();
+  });
+
+  it('(b) a link opened by hashchange keeps the work it replaced, also across a reload', async () => {
+    const page = await openApp(e);
+    await edit(page, 'dp1.y', '-2.5'); // work A
+    await page.evaluate((b) => {
+      location.hash = b;
+    }, B);
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.geometry.p1[0] === 1);
+    expect(await page.isVisible('#restore')).toBe(true);
+    await page.evaluate(() => window.hermiteLab?.session.flush()); // the autosave now holds B
+    await page.evaluate((c) => {
+      location.hash = c; // and C on top, unanswered
+    }, C);
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.geometry.p1[0] === 1.5);
+    await page.evaluate(() => window.hermiteLab?.session.flush());
+    await page.reload();
+    await waitReady(page);
+    expect((await appState(page)).scene.geometry.p1).toEqual([1.5, 0]);
+    expect(await page.isVisible('#restore')).toBe(true);
+    await page.click('#restore-yes');
+    expect((await appState(page)).scene.geometry.dp1).toEqual([1.5, -2.5]);
+    await page.context().close();
+  });
+
+  it('an edited link scene is work too: it is kept when the next link replaces it', async () => {
+    const page = await openApp(e, B);
+    await edit(page, 'p0.y', '0.75'); // B edited: B′
+    await load(page, C);
+    await page.click('#restore-yes');
+    expect((await appState(page)).scene.geometry.p0).toEqual([0, 0.75]);
+    await page.context().close();
+  });
+});
+
+describe('storage that fails is reported once', () => {
+  const cases: [string, string, RegExp][] = [
+    [
+      'full (QuotaExceededError)',
+      `Storage.prototype.setItem = function () { throw new DOMException('full', 'QuotaExceededError'); };`,
+      /full/,
+    ],
+    [
+      'getItem throws',
+      `Storage.prototype.getItem = function () { throw new DOMException('no', 'SecurityError'); };`,
+      /not being saved/,
+    ],
+    [
+      'storage absent',
+      `Object.defineProperty(window, 'localStorage', { get() { throw new DOMException('denied', 'SecurityError'); } });`,
+      /not being saved/,
+    ],
+    ['writes that do not stick', `Storage.prototype.setItem = function () {};`, /not being saved/],
+  ];
+  for (const [name, script, reason] of cases) {
+    it(`${name}: a polite notice with Save scene (JSON), said once`, async () => {
+      const context = await e.browser.newContext({ acceptDownloads: true });
+      await context.addInitScript(`${script}
+        window.__warnings = 0; // times the warning's text was (re)written
+        new MutationObserver((ms) => {
+          for (const m of ms) if (m.target.id === 'storage-warning-text' && m.addedNodes.length > 0) window.__warnings++;
+        }).observe(document, { subtree: true, childList: true });`);
+      const page = await context.newPage();
+      await page.goto(e.url);
+      await waitReady(page);
+      for (let i = 0; i < 4; i++) await edit(page, 'p0.x', String(-1 - i / 10));
+      await page.waitForSelector('#storage-warning:not([hidden])');
+      const text = await page.textContent('#storage-warning');
+      expect(text).toContain('Your work is not being saved in this browser');
+      expect(text).toMatch(reason);
+      expect(await page.getAttribute('#storage-warning', 'role')).toBe('status');
+      expect(await page.evaluate(() => (window as unknown as { __warnings: number }).__warnings)).toBe(1);
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#storage-save')]);
+      expect(download.suggestedFilename()).toContain('.json');
+      await context.close();
+    });
+  }
+
+  it('working storage shows no warning', async () => {
+    const page = await openApp(e);
+    await edit(page, 'p0.x', '-1.1');
+    expect(await page.isVisible('#storage-warning')).toBe(false);
+    await page.context().close();
+  });
+});
+
+/** Leave `text` as the autosave when the page goes (after the app's own flush on pagehide). */
+const spoilSave = (page: Page, text: string) =>
+  page.evaluate(([k, v]) => window.addEventListener('pagehide', () => localStorage.setItem(k, v)), [
+    SAVE_KEY,
+    text,
+  ] as const);
+
+describe('an unreadable autosave', () => {
+  it('is reported as unreadable, kept under a recovery key, and never doubled or overwritten', async () => {
+    const page = await openApp(e);
+    await spoilSave(page, 'garbage');
+    await load(page);
+    const notice = await page.textContent('#notice');
+    expect(notice).not.toContain('Restored');
+    expect(notice).toContain('could not be read');
+    expect(notice).toContain(RECOVERY_KEY);
+    expect((await appState(page)).scene.geometry.p0).toEqual([-1.5, -0.2]);
+    expect(await page.evaluate((k) => localStorage.getItem(k), RECOVERY_KEY)).toBe('garbage');
+    await spoilSave(page, 'garbage');
+    await load(page); // the same unreadable value again: the same key, no second copy
+    expect(await page.textContent('#notice')).toContain(RECOVERY_KEY);
+    const keys = () =>
+      page.evaluate(() =>
+        Object.keys(localStorage)
+          .filter((k) => k.startsWith('hermite-lab/v1/unreadable'))
+          .sort(),
+      );
+    expect(await keys()).toEqual([RECOVERY_KEY]);
+    // different garbage later does not overwrite the first recovery
+    await spoilSave(page, '{"half a json');
+    await load(page, B); // with a link: the link opens, the unreadable save is still reported
+    expect((await appState(page)).scene.geometry.p1).toEqual([1, 0]);
+    expect(await page.textContent('#notice')).toContain('could not be read');
+    expect(await page.evaluate((k) => localStorage.getItem(k), RECOVERY_KEY)).toBe('garbage');
+    expect((await keys()).length).toBe(2);
+    await page.context().close();
+  });
+});
+
+// ---- the fuzz ------------------------------------------------------------------------------
+
+const FUZZ_N = Number(process.env.HASH_FUZZ_N ?? 500);
+const coord = fc.double({ min: -50, max: 50, noNaN: true }).map((v) => Math.round(v * 1e4) / 1e4 || 0);
+const validLink = fc
+  .record({
+    scene: fc.record({
+      geometry: fc.record({
+        p0: fc.tuple(coord, coord),
+        p1: fc.tuple(coord, coord),
+        dp0: fc.tuple(coord, coord),
+        dp1: fc.tuple(coord, coord),
+      }),
+      t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e3) / 1e3 || 0),
+      mode: fc.constantFrom('linear' as const, 'hermite' as const),
+    }),
+    step: fc.integer({ min: 0, max: LECTURE_LENGTH }),
+    projector: fc.constant(false),
+    exercise: fc.constantFrom(null, ...EXERCISES.map((x) => x.id)),
+  })
+  .map(linkFor);
+const junk = fc.constantFrom('abc', '1e999', 'NaN', '', '%E0%A4%A', '<b>x</b>', '1,2,3', 'Infinity', '2e6', ' , ');
+const badLink = fc
+  .tuple(validLink, fc.constantFrom('p0', 'p1', 'dp0', 'dp1', 't', 'step', 'mode', 'ex'), junk)
+  .map(([l, key, v]) => l.replace(new RegExp(`(^|&)${key}=[^&]*`), `$1${key}=${v}`));
+const anyText = fc
+  .string({ minLength: 1, maxLength: 60 })
+  .filter((s) => s.trim().length > 0)
+  .map((s) => encodeURIComponent(s));
+const tooLong = fc.nat().map((n) => `p0=1,1&t=0.5&x=${n}${'1'.repeat(2100)}`);
+const fuzzLink = fc.oneof(
+  { weight: 5, arbitrary: validLink },
+  { weight: 3, arbitrary: badLink },
+  { weight: 1, arbitrary: anyText },
+  { weight: 1, arbitrary: tooLong },
+);
+
+interface Outcome {
+  hash: string;
+  how: number;
+  before: unknown;
+  after: { geometry: unknown; mode: string; step: number; exercise: string | null; t: number };
+  errors: number;
+  infos: number;
+  tSet: number;
+  /** The link equalled the address already (no navigation, no hashchange): nothing to open. */
+  same: boolean;
+}
+
+/** Drive links through hashchange in the page, in four timings; returns what happened to each. */
+function drive(page: Page, links: string[], offset: number): Promise<Outcome[]> {
+  return page.evaluate(
+    async ({ links, offset }) => {
+      const app = window.hermiteLab;
+      if (!app) throw new Error('no app');
+      let errors = 0;
+      let infos = 0;
+      const show = app.notice.show.bind(app.notice);
+      app.notice.show = (m, kind) => {
+        if (kind === 'error') errors++;
+        else infos++;
+        show(m, kind);
+      };
+      const out: Outcome[] = [];
+      const nextHashChange = () =>
+        new Promise<void>((res) => {
+          const done = () => {
+            clearTimeout(timer);
+            window.removeEventListener('hashchange', done);
+            res();
+          };
+          const timer = setTimeout(done, 200); // a hash equal to the current one fires no event
+          window.addEventListener('hashchange', done);
+        });
+      for (let i = 0; i < links.length; i++) {
+        const how = (i + offset) % 4;
+        const s = app.store.state;
+        const before = s.scene.geometry;
+        errors = 0;
+        infos = 0;
+        app.store.dispatch({ type: 'play', on: how === 3 });
+        if (how === 3) await new Promise((r) => setTimeout(r, Math.random() * 30));
+        else app.store.dispatch({ type: 'setT', t: (s.scene.t + 0.137) % 1 }); // an autosave pending
+        const event = nextHashChange();
+        const prior = location.hash;
+        location.hash = links[i] ?? '';
+        const hash = location.hash;
+        let tSet = Number.NaN;
+        if (how === 1 || how === 2) app.session.flush(); // the autosave between the change and the event
+        if (how === 2) {
+          tSet = 0.321;
+          app.store.dispatch({ type: 'setT', t: tSet });
+        }
+        await event;
+        await new Promise((r) => setTimeout(r, 0));
+        const a = app.store.state;
+        out.push({
+          hash,
+          how,
+          before,
+          after: { geometry: a.scene.geometry, mode: a.scene.mode, step: a.step, exercise: a.exercise, t: a.scene.t },
+          errors,
+          infos,
+          tSet,
+          same: prior === hash,
+        });
+      }
+      app.store.dispatch({ type: 'play', on: false });
+      app.notice.show = show;
+      return out;
+    },
+    { links, offset },
+  );
+}
+
+describe('fuzzed links through hashchange', () => {
+  it(`${FUZZ_N} links, valid and invalid, in four timings: each applied or refused with a message`, async () => {
+    const links = fc.sample(fuzzLink, { numRuns: FUZZ_N, seed: Number(process.env.HASH_FUZZ_SEED ?? 418) });
+    const page = await openApp(e);
+    const outcomes: Outcome[] = [];
+    for (let i = 0; i < links.length; i += 100) outcomes.push(...(await drive(page, links.slice(i, i + 100), i)));
+    const lost: { hash: string; how: number; why: string }[] = [];
+    let applied = 0;
+    let refused = 0;
+    let unchanged = 0;
+    for (const o of outcomes) {
+      if (o.same) {
+        unchanged++;
+        continue;
+      }
+      const l = parseLink(o.hash);
+      if (l.ok) {
+        const want = l.value;
+        const same =
+          JSON.stringify(o.after.geometry) === JSON.stringify(want.scene.geometry) &&
+          o.after.mode === want.scene.mode &&
+          o.after.step === want.step &&
+          o.after.exercise === want.exercise &&
+          (o.how === 3 || Number.isNaN(o.tSet) || o.after.t === o.tSet);
+        if (same && o.errors === 0) applied++;
+        else lost.push({ hash: o.hash, how: o.how, why: same ? 'error shown' : 'not applied' });
+      } else if (o.errors === 1 && JSON.stringify(o.after.geometry) === JSON.stringify(o.before)) refused++;
+      else lost.push({ hash: o.hash, how: o.how, why: `refused with ${o.errors} messages` });
+    }
+    console.log(
+      `hash fuzz: ${outcomes.length} links, ${applied} applied, ${refused} refused with a message, ` +
+        `${unchanged} equal to the address already, ${lost.length} lost`,
+    );
+    expect(lost.slice(0, 5)).toEqual([]);
+    expect(unchanged).toBeLessThan(FUZZ_N / 100);
+    expect(applied + refused + unchanged).toBe(FUZZ_N);
+    await page.context().close();
+  });
+});
