@@ -10,7 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../src/model/exercises';
 import { LECTURE_LENGTH } from '../../src/model/lecture';
 import { linkFor, parseLink } from '../../src/model/link';
-import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/savedWork';
+import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/savedWork';
 import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;
@@ -21,7 +21,6 @@ afterAll(async () => {
   await e.close();
 });
 
-const A = '#p0=-1,-1&p1=1,1&dp0=1,0&dp1=1,0&t=0.5&mode=hermite';
 const B = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite';
 const C = '#p0=0,0.5&p1=1.5,0&dp0=2,2&dp1=-2,2&t=0.25&mode=hermite';
 
@@ -369,6 +368,11 @@ describe('fuzzed links through hashchange', () => {
       `hash fuzz: ${outcomes.length} links, ${applied} applied, ${refused} refused with a message, ` +
         `${unchanged} equal to the address already, ${lost.length} lost`,
     );
+    const timings = ['hashchange', 'autosave before the event', 'autosave, then t moves', 'Play running'];
+    for (const [i, name] of timings.entries()) {
+      const n = outcomes.filter((o) => o.how === i).length;
+      console.log(`  ${name}: ${n} links, ${lost.filter((x) => x.how === i).length} lost`);
+    }
     expect(lost.slice(0, 5)).toEqual([]);
     expect(unchanged).toBeLessThan(FUZZ_N / 100);
     expect(applied + refused + unchanged).toBe(FUZZ_N);
