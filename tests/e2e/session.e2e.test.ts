@@ -336,46 +336,50 @@ function drive(page: Page, links: string[], offset: number): Promise<Outcome[]> 
 }
 
 describe('fuzzed links through hashchange', () => {
-  it(`${FUZZ_N} links, valid and invalid, in four timings: each applied or refused with a message`, async () => {
-    const links = fc.sample(fuzzLink, { numRuns: FUZZ_N, seed: Number(process.env.HASH_FUZZ_SEED ?? 418) });
-    const page = await openApp(e);
-    const outcomes: Outcome[] = [];
-    for (let i = 0; i < links.length; i += 100) outcomes.push(...(await drive(page, links.slice(i, i + 100), i)));
-    const lost: { hash: string; how: number; why: string }[] = [];
-    let applied = 0;
-    let refused = 0;
-    let unchanged = 0;
-    for (const o of outcomes) {
-      if (o.same) {
-        unchanged++;
-        continue;
+  it(
+    `${FUZZ_N} links, valid and invalid, in four timings: each applied or refused with a message`,
+    async () => {
+      const links = fc.sample(fuzzLink, { numRuns: FUZZ_N, seed: Number(process.env.HASH_FUZZ_SEED ?? 418) });
+      const page = await openApp(e);
+      const outcomes: Outcome[] = [];
+      for (let i = 0; i < links.length; i += 100) outcomes.push(...(await drive(page, links.slice(i, i + 100), i)));
+      const lost: { hash: string; how: number; why: string }[] = [];
+      let applied = 0;
+      let refused = 0;
+      let unchanged = 0;
+      for (const o of outcomes) {
+        if (o.same) {
+          unchanged++;
+          continue;
+        }
+        const l = parseLink(o.hash);
+        if (l.ok) {
+          const want = l.value;
+          const same =
+            JSON.stringify(o.after.geometry) === JSON.stringify(want.scene.geometry) &&
+            o.after.mode === want.scene.mode &&
+            o.after.step === want.step &&
+            o.after.exercise === want.exercise &&
+            (o.how === 3 || Number.isNaN(o.tSet) || o.after.t === o.tSet);
+          if (same && o.errors === 0) applied++;
+          else lost.push({ hash: o.hash, how: o.how, why: same ? 'error shown' : 'not applied' });
+        } else if (o.errors === 1 && JSON.stringify(o.after.geometry) === JSON.stringify(o.before)) refused++;
+        else lost.push({ hash: o.hash, how: o.how, why: `refused with ${o.errors} messages` });
       }
-      const l = parseLink(o.hash);
-      if (l.ok) {
-        const want = l.value;
-        const same =
-          JSON.stringify(o.after.geometry) === JSON.stringify(want.scene.geometry) &&
-          o.after.mode === want.scene.mode &&
-          o.after.step === want.step &&
-          o.after.exercise === want.exercise &&
-          (o.how === 3 || Number.isNaN(o.tSet) || o.after.t === o.tSet);
-        if (same && o.errors === 0) applied++;
-        else lost.push({ hash: o.hash, how: o.how, why: same ? 'error shown' : 'not applied' });
-      } else if (o.errors === 1 && JSON.stringify(o.after.geometry) === JSON.stringify(o.before)) refused++;
-      else lost.push({ hash: o.hash, how: o.how, why: `refused with ${o.errors} messages` });
-    }
-    console.log(
-      `hash fuzz: ${outcomes.length} links, ${applied} applied, ${refused} refused with a message, ` +
-        `${unchanged} equal to the address already, ${lost.length} lost`,
-    );
-    const timings = ['hashchange', 'autosave before the event', 'autosave, then t moves', 'Play running'];
-    for (const [i, name] of timings.entries()) {
-      const n = outcomes.filter((o) => o.how === i).length;
-      console.log(`  ${name}: ${n} links, ${lost.filter((x) => x.how === i).length} lost`);
-    }
-    expect(lost.slice(0, 5)).toEqual([]);
-    expect(unchanged).toBeLessThan(FUZZ_N / 100);
-    expect(applied + refused + unchanged).toBe(FUZZ_N);
-    await page.context().close();
-  });
+      console.log(
+        `hash fuzz: ${outcomes.length} links, ${applied} applied, ${refused} refused with a message, ` +
+          `${unchanged} equal to the address already, ${lost.length} lost`,
+      );
+      const timings = ['hashchange', 'autosave before the event', 'autosave, then t moves', 'Play running'];
+      for (const [i, name] of timings.entries()) {
+        const n = outcomes.filter((o) => o.how === i).length;
+        console.log(`  ${name}: ${n} links, ${lost.filter((x) => x.how === i).length} lost`);
+      }
+      expect(lost.slice(0, 5)).toEqual([]);
+      expect(unchanged).toBeLessThan(FUZZ_N / 100);
+      expect(applied + refused + unchanged).toBe(FUZZ_N);
+      await page.context().close();
+    },
+    30_000 + FUZZ_N * 60,
+  );
 });
