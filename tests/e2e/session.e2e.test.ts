@@ -120,6 +120,18 @@ describe('earlier work stays one click away', () => {
     await page.context().close();
   });
 
+  it('"Keep the link’s scene" is the user’s choice: the offer is gone, also after a reload', async () => {
+    const page = await openApp(e);
+    await edit(page, 'dp1.y', '-2.5');
+    await load(page, B);
+    await page.click('#restore-no');
+    expect(await page.isVisible('#restore')).toBe(false);
+    await page.reload();
+    await waitReady(page);
+    expect(await page.isVisible('#restore')).toBe(false);
+    await page.context().close();
+  });
+
   it('an edited link scene is work too: it is kept when the next link replaces it', async () => {
     const page = await openApp(e, B);
     await edit(page, 'p0.y', '0.75'); // B edited: B′
