@@ -8,7 +8,7 @@ import fc from 'fast-check';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../src/model/exercises';
-import { LECTURE_LENGTH } from '../../src/model/lecture';
+import { LECTURE_LENGTH, stepAt } from '../../src/model/lecture';
 import { linkFor, parseLink } from '../../src/model/link';
 import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/savedWork';
 import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
@@ -52,6 +52,7 @@ describe('a link racing the autosave', () => {
     await page.waitForTimeout(50); // the hashchange event has run
     expect((await appState(page)).scene.geometry).toEqual({ p0: [0, 0], p1: [1, 0], dp0: [0, 1], dp1: [0, 1] });
     expect(await page.evaluate(() => location.hash)).toContain('p1=1,0');
+    expect(await page.isVisible('#storage-warning')).toBe(false); // working storage: no warning
     await page.context().close();
   });
 
@@ -172,7 +173,7 @@ describe('storage that fails is reported once', () => {
       const page = await context.newPage();
       await page.goto(e.url);
       await waitReady(page);
-      for (let i = 0; i < 4; i++) await edit(page, 'p0.x', String(-1 - i / 10));
+      for (let i = 0; i < 3; i++) await edit(page, 'p0.x', String(-1 - i / 10)); // autosaves that fail
       await page.waitForSelector('#storage-warning:not([hidden])');
       const text = await page.textContent('#storage-warning');
       expect(text).toContain('Your work is not being saved in this browser');
@@ -184,13 +185,6 @@ describe('storage that fails is reported once', () => {
       await context.close();
     });
   }
-
-  it('working storage shows no warning', async () => {
-    const page = await openApp(e);
-    await edit(page, 'p0.x', '-1.1');
-    expect(await page.isVisible('#storage-warning')).toBe(false);
-    await page.context().close();
-  });
 });
 
 /** Leave `text` as the autosave when the page goes (after the app's own flush on pagehide). */
@@ -369,7 +363,8 @@ describe('fuzzed links through hashchange', () => {
           const want = l.value;
           const same =
             JSON.stringify(o.after.geometry) === JSON.stringify(want.scene.geometry) &&
-            o.after.mode === want.scene.mode &&
+            // a lecture step owns the mode (the store draws the scene in the step's mode)
+            o.after.mode === (want.step > 0 ? stepAt(want.step).mode : want.scene.mode) &&
             o.after.step === want.step &&
             o.after.exercise === want.exercise &&
             (o.how === 3 || Number.isNaN(o.tSet) || o.after.t === o.tSet);
