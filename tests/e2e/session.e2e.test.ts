@@ -76,6 +76,13 @@ describe('a link racing the autosave', () => {
     expect(await page.textContent('#notice')).toContain('could not be read');
     s = await appState(page);
     expect(s.scene.geometry.p1).toEqual([1, 0]);
+    // the address shows the scene again, so the same bad link opened again is refused again
+    expect(await page.evaluate(() => location.hash)).toContain('p1=1,0');
+    await page.evaluate(() => window.hermiteLab?.notice.clear());
+    await page.evaluate(() => {
+      location.hash = '#p0=oops&t=0.5';
+    });
+    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('could not be read'));
     await page.context().close();
   });
 });
