@@ -76,13 +76,19 @@ describe('a link racing the autosave', () => {
     expect(await page.textContent('#notice')).toContain('could not be read');
     s = await appState(page);
     expect(s.scene.geometry.p1).toEqual([1, 0]);
-    // the address shows the scene again, so the same bad link opened again is refused again
-    expect(await page.evaluate(() => location.hash)).toContain('p1=1,0');
-    await page.evaluate(() => window.hermiteLab?.notice.clear());
-    await page.evaluate(() => {
-      location.hash = '#p0=oops&t=0.5';
-    });
-    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('could not be read'));
+    // after a refusal the address shows the scene again, so the same bad link opened again
+    // (a real hashchange this time, no autosave involved) is refused again
+    for (let i = 0; i < 2; i++) {
+      await page.evaluate(() => {
+        window.hermiteLab?.notice.clear();
+        location.hash = '#p0=bad&t=0.6';
+      });
+      await page.waitForFunction(
+        () => document.getElementById('notice')?.textContent?.includes('could not be read'),
+        null,
+        { timeout: 3000 },
+      );
+    }
     await page.context().close();
   });
 });
