@@ -5,9 +5,9 @@
  * All stored values are link texts (`linkFor`), one per line in the stack.
  */
 import { GEOMETRY_KEYS } from '../math/hermite';
+import { quote } from './format';
 import { type LinkState, linkFor, parseLink } from './link';
 import { defaultScene, type Scene } from './scene';
-import { quote } from './validate';
 
 /** The autosave (a link text). */
 export const SAVE_KEY = 'hermite-lab/v1/work';
