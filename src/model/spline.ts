@@ -1,0 +1,233 @@
+/**
+ * A spline as the scene will hold it (issue 10): knots, each a point with an incoming and an
+ * outgoing tangent and a join kind; open or closed; a tangent rule. Segments are derived, never
+ * stored: segment i is the lecture's Hermite segment G = [pᵢ, pᵢ₊₁, outᵢ, inᵢ₊₁] (CURVES.md), and
+ * the lecture's single segment (p0, p1, p′0, p′1) is the 2-knot manual spline. The global
+ * parameter u runs over [0, segment count], segment ⌊u⌋ at local t = u − ⌊u⌋.
+ *
+ * A knot's `in`/`out`/`join` are the manual tangents: the manual rule draws them; any other rule
+ * computes its tangents from the points and ignores them (editing.ts bakes the computed ones in
+ * when the rule becomes manual, so switching never makes the curve jump).
+ *
+ * Allocation convention: `segments` and `knotTangents` are computed once per spline object
+ * (WeakMap; a spline is immutable, so identity means "unchanged") and returned shared and
+ * frozen — never mutate them. `splinePoint`/`splineTangent`/`splineSecondDerivative` write into
+ * an optional `out` and return it (allocation-free per frame when the caller passes one);
+ * everything else returns fresh values.
+ */
+import {
+  basisSecondDerivativeAt,
+  combine,
+  curvePoint,
+  curveTangent,
+  type Geometry,
+  HERMITE_MATRIX,
+} from '../math/hermite';
+import { type KnotTangents, ruleTangents, type TangentRule } from '../math/splineRules';
+import { distance, length, type MutVec2, type Vec2, vec2, vec4 } from '../math/vec';
+import { groupDigits } from './format';
+import type { Parsed } from './validate';
+
+/** How two segments meet at a knot when tangents are edited by hand. */
+export type JoinKind = 'C0' | 'G1' | 'C1';
+/** The join kinds, weakest first. */
+export const JOIN_KINDS: readonly JoinKind[] = Object.freeze(['C0', 'G1', 'C1']);
+
+/** A knot: a point, its manual tangents (world units per unit local t) and its join kind. */
+export interface Knot {
+  readonly p: Vec2;
+  readonly in: Vec2;
+  readonly out: Vec2;
+  readonly join: JoinKind;
+}
+
+/** The spline: open (knots − 1 segments) or closed (as many segments as knots). */
+export interface Spline {
+  readonly closed: boolean;
+  readonly knots: readonly Knot[];
+  readonly rule: TangentRule;
+}
+
+/** Fewest knots a spline has (one segment). */
+export const MIN_KNOTS = 2;
+/** Most knots a spline may have; beyond it editing and reading return an error, not a throw. */
+export const MAX_KNOTS = 1000;
+
+/** The sentence for a knot count outside MIN_KNOTS … MAX_KNOTS, or null when it is fine. */
+export function knotCountProblem(count: number): string | null {
+  if (count < MIN_KNOTS) return `a spline needs at least ${MIN_KNOTS} knots, not ${groupDigits(count)}`;
+  if (count > MAX_KNOTS)
+    return `a spline has at most ${groupDigits(MAX_KNOTS)} knots; ${groupDigits(count)} is too many`;
+  return null;
+}
+
+/** A spline from parts, or the sentence saying why not (knot count). */
+export function splineOf(knots: readonly Knot[], rule: TangentRule, closed: boolean): Parsed<Spline> {
+  const problem = knotCountProblem(knots.length);
+  if (problem !== null) return { ok: false, errors: [`${capitalise(problem)}.`] };
+  return { ok: true, value: { closed, knots, rule } };
+}
+
+const capitalise = (s: string): string => s.charAt(0).toUpperCase() + s.slice(1);
+
+/** How many segments the spline has: knots − 1 open, knots closed. */
+export const segmentCount = (s: Spline): number => (s.closed ? s.knots.length : s.knots.length - 1);
+
+const tangentMemo = new WeakMap<Spline, KnotTangents>();
+const segmentMemo = new WeakMap<Spline, readonly Geometry[]>();
+
+/** Every knot's tangents as the spline's rule gives them (the manual ones under `manual`). */
+export function knotTangents(s: Spline): KnotTangents {
+  const hit = tangentMemo.get(s);
+  if (hit) return hit;
+  const computed: KnotTangents =
+    s.rule.kind === 'manual'
+      ? { ins: s.knots.map((k) => k.in), outs: s.knots.map((k) => k.out) }
+      : ruleTangents(
+          s.knots.map((k) => k.p),
+          s.closed,
+          s.rule,
+        );
+  const frozen = Object.freeze({ ins: Object.freeze(computed.ins), outs: Object.freeze(computed.outs) });
+  tangentMemo.set(s, frozen);
+  return frozen;
+}
+
+/** The Hermite geometry of every segment, G = [pᵢ, pᵢ₊₁, outᵢ, inᵢ₊₁] (memoised per spline). */
+export function segments(s: Spline): readonly Geometry[] {
+  const hit = segmentMemo.get(s);
+  if (hit) return hit;
+  const { ins, outs } = knotTangents(s);
+  const n = s.knots.length;
+  const out: Geometry[] = [];
+  for (let i = 0; i < segmentCount(s); i++) {
+    const j = (i + 1) % n;
+    const a = s.knots[i];
+    const b = s.knots[j];
+    if (!a || !b) break;
+    out.push({ p0: a.p, p1: b.p, dp0: outs[i] ?? a.out, dp1: ins[j] ?? b.in });
+  }
+  const frozen = Object.freeze(out);
+  segmentMemo.set(s, frozen);
+  return frozen;
+}
+
+/** Where u falls: a segment and the local t in it. */
+export interface SplineLocation {
+  readonly segment: number;
+  readonly t: number;
+}
+
+/**
+ * Segment ⌊u⌋ and t = u − ⌊u⌋; u = segment count is the end of the last segment (t = 1). Open
+ * splines clamp u to [0, count]; closed ones wrap it (u = count stays the end, the same point as
+ * 0); NaN reads as 0.
+ */
+export function locate(s: Spline, u: number): SplineLocation {
+  const count = segmentCount(s);
+  let v = Number.isNaN(u) ? 0 : u;
+  if (s.closed && (v < 0 || v > count)) v = ((v % count) + count) % count;
+  v = Math.min(count, Math.max(0, v));
+  if (v >= count) return { segment: count - 1, t: 1 };
+  const segment = Math.floor(v);
+  return { segment, t: v - segment };
+}
+
+const scratchBasis = vec4();
+
+/** The segment a location names (always one: a spline has at least one segment). */
+function segmentAt(s: Spline, at: SplineLocation): Geometry {
+  const all = segments(s);
+  const g = all[at.segment] ?? all[0];
+  if (!g) throw new Error('a spline always has a segment'); // unreachable: splineOf keeps ≥ 2 knots
+  return g;
+}
+
+/** p(u), through the one Hermite matrix. */
+export function splinePoint(s: Spline, u: number, out: MutVec2 = vec2()): MutVec2 {
+  const at = locate(s, u);
+  return curvePoint(segmentAt(s, at), at.t, HERMITE_MATRIX, out);
+}
+
+/** p′(u) (world units per unit u, which is per unit local t). */
+export function splineTangent(s: Spline, u: number, out: MutVec2 = vec2()): MutVec2 {
+  const at = locate(s, u);
+  return curveTangent(segmentAt(s, at), at.t, HERMITE_MATRIX, out);
+}
+
+/** p″(u), [6t 2 0 0] · M · G. */
+export function splineSecondDerivative(s: Spline, u: number, out: MutVec2 = vec2()): MutVec2 {
+  const at = locate(s, u);
+  return combine(segmentAt(s, at), basisSecondDerivativeAt(at.t, HERMITE_MATRIX, scratchBasis), out);
+}
+
+/** The spline's size for relative tolerances: the larger of its knots' bounding-box diagonal and its longest tangent. */
+export function splineSize(s: Spline): number {
+  let xMin = Infinity;
+  let xMax = -Infinity;
+  let yMin = Infinity;
+  let yMax = -Infinity;
+  for (const k of s.knots) {
+    xMin = Math.min(xMin, k.p[0]);
+    xMax = Math.max(xMax, k.p[0]);
+    yMin = Math.min(yMin, k.p[1]);
+    yMax = Math.max(yMax, k.p[1]);
+  }
+  let size = Math.hypot(xMax - xMin, yMax - yMin);
+  for (const g of segments(s)) size = Math.max(size, length(g.dp0), length(g.dp1));
+  return size;
+}
+
+/** A join "holds" when its jump is at most this fraction of the spline's size (CURVES.md). */
+export const JOIN_TOLERANCE = 1e-9;
+
+/** The measured join at a knot between two segments. */
+export interface JoinMeasure {
+  /** |p(u⁺) − p(u⁻)|, world units. */
+  readonly c0: number;
+  /** |p′(u⁺) − p′(u⁻)|, world units per unit u. */
+  readonly c1: number;
+  /** Angle between p′(u⁻) and p′(u⁺), radians in [0, π]; null when either vanishes (no direction). */
+  readonly g1: number | null;
+  /** |p″(u⁺) − p″(u⁻)|, world units per unit u². */
+  readonly c2: number;
+  /** Which continuities hold within JOIN_TOLERANCE × size (G1 also holds where C1 does). */
+  readonly holds: { readonly C0: boolean; readonly C1: boolean; readonly G1: boolean; readonly C2: boolean };
+}
+
+/**
+ * The join at knot i, measured from the two segments' polynomials (not from the knot's stored
+ * tangents); null for the ends of an open spline and for indices that are not knots.
+ */
+export function measureJoin(s: Spline, i: number): JoinMeasure | null {
+  const n = s.knots.length;
+  if (!Number.isInteger(i) || i < 0 || i >= n || (!s.closed && (i === 0 || i === n - 1))) return null;
+  const all = segments(s);
+  const before = all[(i - 1 + n) % n];
+  const after = all[i];
+  if (!before || !after) return null;
+  const tol = JOIN_TOLERANCE * splineSize(s);
+  const pm = curvePoint(before, 1, HERMITE_MATRIX);
+  const pp = curvePoint(after, 0, HERMITE_MATRIX);
+  const dm = curveTangent(before, 1, HERMITE_MATRIX);
+  const dp = curveTangent(after, 0, HERMITE_MATRIX);
+  const sm = combine(before, basisSecondDerivativeAt(1, HERMITE_MATRIX));
+  const sp = combine(after, basisSecondDerivativeAt(0, HERMITE_MATRIX));
+  const c0 = distance(pm, pp);
+  const c1 = distance(dm, dp);
+  const c2 = distance(sm, sp);
+  const vanishes = length(dm) <= tol || length(dp) <= tol;
+  const g1 = vanishes ? null : Math.atan2(Math.abs(dm[0] * dp[1] - dm[1] * dp[0]), dm[0] * dp[0] + dm[1] * dp[1]);
+  return {
+    c0,
+    c1,
+    g1,
+    c2,
+    holds: {
+      C0: c0 <= tol,
+      C1: c1 <= tol,
+      G1: c1 <= tol || (g1 !== null && g1 <= JOIN_TOLERANCE),
+      C2: c2 <= tol,
+    },
+  };
+}
