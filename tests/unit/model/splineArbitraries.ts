@@ -2,7 +2,14 @@
 import fc from 'fast-check';
 import type { ComputedRule, TangentRule } from '../../../src/math/splineRules';
 import type { Vec2 } from '../../../src/math/vec';
-import { type JoinKind, type Knot, type Spline, segmentCount, splinePoint, splineSize } from '../../../src/model/spline';
+import {
+  type JoinKind,
+  type Knot,
+  type Spline,
+  segmentCount,
+  splinePoint,
+  splineSize,
+} from '../../../src/model/spline';
 
 /** A coordinate in [−100, 100] without −0 (links write −0 as 0). */
 export const arbCoord = fc.double({ min: -100, max: 100, noNaN: true }).map((v) => v + 0);

@@ -55,7 +55,8 @@ describe('every rule', () => {
       fc.property(arbPoints, arbComputedRule, fc.boolean(), (points, rule, closed) => {
         const s = splineFrom(points, rule, closed);
         const tol = relTol(s);
-        for (let i = 0; i <= segmentCount(s); i++) expectClosePoint(splinePoint(s, i), points[i % points.length] ?? [0, 0], tol);
+        for (let i = 0; i <= segmentCount(s); i++)
+          expectClosePoint(splinePoint(s, i), points[i % points.length] ?? [0, 0], tol);
       }),
       RUNS,
     );
@@ -63,14 +64,19 @@ describe('every rule', () => {
 
   it('gives finite tangents (no NaN), also for coincident knots', () => {
     const clustered = fc.array(
-      fc.tuple(fc.integer({ min: 0, max: 2 }), fc.integer({ min: 0, max: 2 }), fc.constantFrom(0, 1e-300, 5e-324, 1e-12)),
+      fc.tuple(
+        fc.integer({ min: 0, max: 2 }),
+        fc.integer({ min: 0, max: 2 }),
+        fc.constantFrom(0, 1e-300, 5e-324, 1e-12),
+      ),
       { minLength: 2, maxLength: 8 },
     );
     fc.assert(
       fc.property(clustered, arbComputedRule, fc.boolean(), (cells, rule, closed) => {
         const points = cells.map(([x, y, e]): Vec2 => [x + e, y]);
         const s = splineFrom(points, rule, closed);
-        for (const g of segments(s)) for (const v of [g.dp0, g.dp1]) expect(Number.isFinite(v[0]) && Number.isFinite(v[1])).toBe(true);
+        for (const g of segments(s))
+          for (const v of [g.dp0, g.dp1]) expect(Number.isFinite(v[0]) && Number.isFinite(v[1])).toBe(true);
         for (let u = 0; u <= segmentCount(s); u += 0.25) {
           const p = splinePoint(s, u);
           expect(Number.isFinite(p[0]) && Number.isFinite(p[1])).toBe(true);
@@ -117,29 +123,33 @@ describe('Catmull-Rom', () => {
   it('centripetal matches the Barry–Goldman pyramid on the knot parameter', () => {
     // An independent evaluation: Yuksel et al.'s recursive lerps over tⱼ₊₁ = tⱼ + |Δ|^α.
     fc.assert(
-      fc.property(arbPoints.filter((p) => p.length >= 4), fc.double({ min: 0, max: 1, noNaN: true }), (points, local) => {
-        const alpha = 0.5;
-        const s = splineFrom(points, { kind: 'catmull-rom', alpha });
-        const [p0, p1, p2, p3] = [points[0], points[1], points[2], points[3]] as [Vec2, Vec2, Vec2, Vec2];
-        const gap = (a: Vec2, b: Vec2) => Math.hypot(b[0] - a[0], b[1] - a[1]) ** alpha;
-        const t0 = 0;
-        const t1 = t0 + gap(p0, p1);
-        const t2 = t1 + gap(p1, p2);
-        const t3 = t2 + gap(p2, p3);
-        fc.pre(t1 - t0 > 1e-3 && t2 - t1 > 1e-3 && t3 - t2 > 1e-3);
-        const mix = (a: Vec2, b: Vec2, ta: number, tb: number, t: number): Vec2 => {
-          const w = (t - ta) / (tb - ta);
-          return [a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])];
-        };
-        const t = t1 + local * (t2 - t1);
-        const a1 = mix(p0, p1, t0, t1, t);
-        const a2 = mix(p1, p2, t1, t2, t);
-        const a3 = mix(p2, p3, t2, t3, t);
-        const b1 = mix(a1, a2, t0, t2, t);
-        const b2 = mix(a2, a3, t1, t3, t);
-        const c = mix(b1, b2, t1, t2, t);
-        expectClosePoint(splinePoint(s, 1 + local), c, 1e-7 * Math.max(1, Math.hypot(...c)));
-      }),
+      fc.property(
+        arbPoints.filter((p) => p.length >= 4),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        (points, local) => {
+          const alpha = 0.5;
+          const s = splineFrom(points, { kind: 'catmull-rom', alpha });
+          const [p0, p1, p2, p3] = [points[0], points[1], points[2], points[3]] as [Vec2, Vec2, Vec2, Vec2];
+          const gap = (a: Vec2, b: Vec2) => Math.hypot(b[0] - a[0], b[1] - a[1]) ** alpha;
+          const t0 = 0;
+          const t1 = t0 + gap(p0, p1);
+          const t2 = t1 + gap(p1, p2);
+          const t3 = t2 + gap(p2, p3);
+          fc.pre(t1 - t0 > 1e-3 && t2 - t1 > 1e-3 && t3 - t2 > 1e-3);
+          const mix = (a: Vec2, b: Vec2, ta: number, tb: number, t: number): Vec2 => {
+            const w = (t - ta) / (tb - ta);
+            return [a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1])];
+          };
+          const t = t1 + local * (t2 - t1);
+          const a1 = mix(p0, p1, t0, t1, t);
+          const a2 = mix(p1, p2, t1, t2, t);
+          const a3 = mix(p2, p3, t2, t3, t);
+          const b1 = mix(a1, a2, t0, t2, t);
+          const b2 = mix(a2, a3, t1, t3, t);
+          const c = mix(b1, b2, t1, t2, t);
+          expectClosePoint(splinePoint(s, 1 + local), c, 1e-7 * Math.max(1, Math.hypot(...c)));
+        },
+      ),
       RUNS,
     );
   });
@@ -194,8 +204,7 @@ describe('Kochanek–Bartels', () => {
         points.forEach((p, i) => {
           const prev = neighbourPoint(points, i - 1, closed);
           const next = neighbourPoint(points, i + 1, closed);
-          const along = (v: Vec2, d: Vec2, k: number) =>
-            expectClosePoint(v, [k * d[0], k * d[1]], 1e-12 * 800);
+          const along = (v: Vec2, d: Vec2, k: number) => expectClosePoint(v, [k * d[0], k * d[1]], 1e-12 * 800);
           along(ins[i] ?? [Number.NaN, 0], [p[0] - prev[0], p[1] - prev[1]], (1 - tension) * (1 + bias));
           along(outs[i] ?? [Number.NaN, 0], [next[0] - p[0], next[1] - p[1]], (1 - tension) * (1 - bias));
         });
