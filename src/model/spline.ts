@@ -125,6 +125,7 @@ export interface SplineLocation {
  */
 export function locate(s: Spline, u: number): SplineLocation {
   const count = segmentCount(s);
+  if (count <= 0) return { segment: 0, t: 0 }; // fewer than 2 knots: nothing to locate in
   let v = Number.isNaN(u) ? 0 : u;
   if (s.closed && (v < 0 || v > count)) v = ((v % count) + count) % count;
   v = Math.min(count, Math.max(0, v));
@@ -135,13 +136,17 @@ export function locate(s: Spline, u: number): SplineLocation {
 
 const scratchBasis = vec4();
 
-/** The segment a location names (always one: a spline has at least one segment). */
+/**
+ * The segment a location names. A spline made by splineOf always has one; a hand-built one with
+ * fewer than 2 knots gets a still point at its first knot (or the origin) instead of a throw.
+ */
 function segmentAt(s: Spline, at: SplineLocation): Geometry {
-  const all = segments(s);
-  const g = all[at.segment] ?? all[0];
-  if (!g) throw new Error('a spline always has a segment'); // unreachable: splineOf keeps ≥ 2 knots
-  return g;
+  const g = segments(s)[at.segment];
+  if (g) return g;
+  const p = s.knots[0]?.p ?? ORIGIN;
+  return { p0: p, p1: p, dp0: ORIGIN, dp1: ORIGIN };
 }
+const ORIGIN: Vec2 = Object.freeze([0, 0]) as Vec2;
 
 /** p(u), through the one Hermite matrix. */
 export function splinePoint(s: Spline, u: number, out: MutVec2 = vec2()): MutVec2 {

@@ -21,7 +21,7 @@
  *
  * Allocation convention: fresh values every call (links are read and written rarely).
  */
-import type { TangentRule } from '../math/splineRules';
+import { RULE_KINDS, type TangentRule } from '../math/splineRules';
 import type { Vec2 } from '../math/vec';
 import { groupDigits, quote } from './format';
 import { COORD_RANGE, type Range, readDecimal, T_RANGE } from './number';
@@ -58,7 +58,6 @@ export const DEFAULT_ALPHA = 0.5;
 const ALPHA_RANGE: Range = { min: 0, max: 1 };
 /** Tension, bias and continuity: ±1 (beyond it the tangents flip or grow without bound). */
 const SHAPE_RANGE: Range = { min: -1, max: 1 };
-const RULES = ['manual', 'catmull-rom', 'cardinal', 'kb', 'natural'] as const;
 /** Which rules each parameter key belongs to. */
 const PARAMETER_RULES: Readonly<Record<string, readonly TangentRule['kind'][]>> = {
   alpha: ['catmull-rom'],
@@ -144,8 +143,8 @@ export function readSplineKeys(values: ReadonlyMap<string, string>): Parsed<Spli
       errors.push(`${key} cannot be given with knots (a spline's points are knots=…, its parameter u=…).`);
   const points = take(readList(knotsText, 'knots', 'knots', readPoint));
   const ruleText = values.get('rule') ?? 'catmull-rom';
-  const kind = RULES.find((r) => r === ruleText);
-  if (kind === undefined) errors.push(`rule must be one of ${RULES.join(', ')}, not ${quote(ruleText)}.`);
+  const kind = RULE_KINDS.find((r) => r === ruleText);
+  if (kind === undefined) errors.push(`rule must be one of ${RULE_KINDS.join(', ')}, not ${quote(ruleText)}.`);
   const closedText = values.get('closed') ?? '0';
   if (closedText !== '0' && closedText !== '1') errors.push(`closed must be 0 or 1, not ${quote(closedText)}.`);
   const closed = closedText === '1';

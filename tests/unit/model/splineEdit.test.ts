@@ -86,6 +86,7 @@ describe('dragging a tangent', () => {
         const k = i % s.knots.length;
         const baked = withRule(s, { kind: 'manual' });
         expect(maxGap(baked, s)).toBeLessThanOrEqual(relTol(s));
+        for (let j = 0; j < baked.knots.length; j++) expect(joinHolds(baked, j), `baked knot ${j}`).toBe(true);
         const after = withTangentDragged(s, k, role, v);
         expect(after.rule.kind).toBe('manual');
         expect(role === 'out' ? after.knots[k]?.out : after.knots[k]?.in).toEqual(v);
