@@ -6,7 +6,7 @@
  * parameter u runs over [0, segment count], segment ⌊u⌋ at local t = u − ⌊u⌋.
  *
  * A knot's `in`/`out`/`join` are the manual tangents: the manual rule draws them; any other rule
- * computes its tangents from the points and ignores them (editing.ts bakes the computed ones in
+ * computes its tangents from the points and ignores them (splineEdit.ts bakes the computed ones in
  * when the rule becomes manual, so switching never makes the curve jump).
  *
  * Allocation convention: `segments` and `knotTangents` are computed once per spline object

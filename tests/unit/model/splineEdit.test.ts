@@ -106,6 +106,8 @@ describe('moving a knot', () => {
         expect(moved.knots.filter((_, j) => j !== k)).toEqual(s.knots.filter((_, j) => j !== k));
         expect(withKnotMoved(s, k, s.knots[k]?.p ?? [0, 0])).toBe(s);
         expect(withKnotMoved(s, s.knots.length, p)).toBe(s);
+        const [x, y] = s.knots[k]?.p ?? [0, 0];
+        expect(withKnotMoved(s, k, [x, y + 1]).knots[k]?.p).toEqual([x, y + 1]); // a vertical drag moves it too
       }),
       RUNS,
     );
