@@ -201,9 +201,10 @@ describe('size limits', () => {
     for (const closed of [false, true])
       for (const [name, rule] of rules) {
         const knots = many(MAX_KNOTS);
-        // Best of 5 fresh splines (the memo is per object): the cost of one real edit.
+        // Best of 10 fresh splines (the memo is per object): the cost of one real edit; single runs
+        // on the shared cores spike to 10–50 ms from GC and other processes, the minimum does not.
         let best = Infinity;
-        for (let k = 0; k < 5; k++) {
+        for (let k = 0; k < 10; k++) {
           const s = { closed, knots, rule };
           const start = performance.now();
           const all = segments(s);
