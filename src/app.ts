@@ -3,23 +3,17 @@
  * runs one demand-driven rAF loop: intent → store → invalidate() → one frame draws the canvas and
  * updates the panels. Importable without side effects (tests mount it themselves).
  */
-import { createContext } from './gl/context';
-import {
-  createSceneRenderer,
-  DEFAULT_CURVE_SEGMENTS,
-  DEFAULT_STYLE,
-  type DrawStyle,
-  type SceneRenderer,
-} from './gl/sceneRenderer';
+import { DEFAULT_CURVE_SEGMENTS } from './gl/sceneRenderer';
 import { fitView, type View } from './math/space';
 import { fitFrame, handlesInView } from './model/camera';
+import { createDisplayList, fillDisplayList } from './model/display';
 import type { LinkState } from './model/link';
 import { defaultScene } from './model/scene';
 import { createStore, initialState, reduce, type Store } from './model/store';
+import { createStage, RESTORE_TIMEOUT_MS, type StageKind } from './stage';
 import { attachCanvasInput } from './ui/canvasInput';
 import { byId } from './ui/dom';
 import { createFrameLoop, type FrameLoop } from './ui/frameLoop';
-import { showGlFailure } from './ui/glError';
 import { attachKeyboard } from './ui/keyboard';
 import { createNotice, type Notice } from './ui/notice';
 import { createPanels, type Panels } from './ui/panels';
@@ -33,8 +27,12 @@ import { createViewControls } from './ui/viewControls';
 export interface AppElements {
   readonly doc: Document;
   readonly canvas: HTMLCanvasElement;
-  /** Shown with a message when WebGL2 is unavailable or a shader fails. */
+  /** The Canvas 2D fallback's canvas, stacked over `canvas`. */
+  readonly canvas2d: HTMLCanvasElement;
+  /** A message over the canvas (the GPU view was lost; nothing can draw). */
   readonly glError: HTMLElement;
+  /** A small note shown while the GPU view is off, saying why. */
+  readonly rendererNote: HTMLElement;
 }
 
 /** A running app, exposed to tests and the bench as `window.hermiteLab`. */
@@ -44,8 +42,12 @@ export interface App {
   readonly notice: Notice;
   readonly loop: FrameLoop;
   readonly panels: Panels;
-  /** The context, or null when WebGL2 is unavailable. */
+  /** The WebGL2 context while it draws (or is lost and awaited), else null (Canvas 2D). */
   readonly gl: WebGL2RenderingContext | null;
+  /** What draws the canvas: 'gl', 'lost' (waiting for the context), '2d' or 'none'. */
+  readonly renderer: StageKind;
+  /** The canvas on screen (the GL one, or the Canvas 2D fallback's). */
+  readonly canvas: HTMLCanvasElement;
   /** The view used by the last frame. */
   readonly view: View;
   /** Draw now, synchronously (bench and tests; the app itself only draws from rAF). */
@@ -74,7 +76,13 @@ export interface FrameRecord {
 
 /** Find the app's elements in a document built from index.html. */
 export function findElements(doc: Document): AppElements {
-  return { doc, canvas: byId(doc, 'canvas', HTMLCanvasElement), glError: byId(doc, 'gl-error', HTMLElement) };
+  return {
+    doc,
+    canvas: byId(doc, 'canvas', HTMLCanvasElement),
+    canvas2d: byId(doc, 'canvas-2d', HTMLCanvasElement),
+    glError: byId(doc, 'gl-error', HTMLElement),
+    rendererNote: byId(doc, 'renderer-note', HTMLElement),
+  };
 }
 
 /** Seconds for t to run from 0 to 1 when playing. */
@@ -88,10 +96,11 @@ export interface AppOptions {
   readonly persist?: boolean;
   /** The storage to autosave to when persisting (default: localStorage). */
   readonly storage?: SafeStorage;
+  /** Which renderer to start with (default: the link's `renderer`, else WebGL2). */
+  readonly renderer?: 'gl' | '2d';
+  /** Milliseconds to wait for a lost GL context before switching to Canvas 2D (tests shorten it). */
+  readonly restoreTimeoutMs?: number;
 }
-
-/** Projector mode: a thicker curve, bigger handles. */
-const PROJECTOR_STYLE: DrawStyle = { curveWidthCss: 8, scale: 1.5, strong: true };
 
 /** Start Hermite Lab on the given elements. */
 export function createApp(el: AppElements, options: AppOptions = {}): App {
@@ -108,42 +117,35 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     }),
   );
   performance.mark('hermite:start');
-  const context = createContext(el.canvas);
-  performance.measure('hermite:getContext', 'hermite:start');
-  const gl = context.ok ? context.gl : null;
-  let renderer: SceneRenderer | null = null;
+  const force2d = (options.renderer ?? start?.renderer) === '2d';
+  // The loop is built below; until then the stage's requests are moot (the first frame is drawn
+  // synchronously at the end of createApp).
+  let requestFrame = () => {};
+  const stage = createStage(el, {
+    force2d,
+    restoreTimeoutMs: options.restoreTimeoutMs ?? RESTORE_TIMEOUT_MS,
+    segments: DEFAULT_CURVE_SEGMENTS,
+    invalidate: () => requestFrame(),
+  });
+  // Refilled in place each frame (see display.ts); the renderers draw it.
+  const list = createDisplayList();
   let view = fitView(store.state.frame, el.canvas.clientWidth, el.canvas.clientHeight, 1);
   let viewFrame = store.state.frame;
   let firstCurveFrameAt = Number.NaN;
-  let segments = DEFAULT_CURVE_SEGMENTS;
   let lastFrameAt = Number.NaN;
   let record: (FrameRecord & { syncGpu: boolean }) | null = null;
   const syncPixel = new Uint8Array(4);
 
-  const showError = (message: string) => {
-    el.glError.textContent = message;
-    el.glError.hidden = false;
-  };
-
-  const build = () => {
-    if (!gl) return;
-    try {
-      renderer?.dispose();
-      renderer = createSceneRenderer(gl, segments);
-      el.glError.hidden = true;
-    } catch (e) {
-      renderer = null;
-      showGlFailure(el.glError, e); // a sentence for the student; the compiler log folded away
-    }
-  };
-
-  // Size from the element's layout size × devicePixelRatio, checked every frame.
+  // Size from the element's layout size × devicePixelRatio, checked every frame. The 2D canvas is
+  // stacked over the GL one with the same layout box.
   const syncSize = () => {
     const dpr = window.devicePixelRatio || 1;
+    const canvas = stage.canvas;
+    const gl = stage.gl;
     const w = Math.max(1, Math.round(el.canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(el.canvas.clientHeight * dpr));
-    if (el.canvas.width !== w) el.canvas.width = w;
-    if (el.canvas.height !== h) el.canvas.height = h;
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
     const bw = gl ? gl.drawingBufferWidth : w;
     const bh = gl ? gl.drawingBufferHeight : h;
     const frame = store.state.frame;
@@ -154,7 +156,11 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   };
 
   const notice = createNotice(byId(el.doc, 'notice', HTMLElement));
-  const panels = createPanels(el.doc, store, { invalidate: () => loop.invalidate(), notice, canvas: el.canvas });
+  const panels = createPanels(el.doc, store, {
+    invalidate: () => loop.invalidate(),
+    notice,
+    canvas: () => stage.canvas,
+  });
   let session: Session | null = null;
   const bar = createSessionBar(el.doc, store, () => mustSession(), notice);
   session = createSession(
@@ -166,6 +172,8 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       onStorageFailure: (reason) => bar.showStorageWarning(reason),
     },
     options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null,
+    // A link that asked for Canvas 2D keeps asking (the hash follows the work).
+    force2d ? { renderer: '2d' } : {},
   );
   const mustSession = (): Session => {
     if (!session) throw new Error('Hermite Lab: session not ready');
@@ -195,10 +203,11 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     bar.update(store.state);
     viewControls.update(store.state);
     const t1 = performance.now();
-    if (!gl || !renderer || gl.isContextLost()) return;
-    renderer.draw(store.state, view, store.state.projector ? PROJECTOR_STYLE : DEFAULT_STYLE);
+    // While the GL context is lost nothing draws, but the panels above stayed live.
+    if (!stage.draw(fillDisplayList(list, store.state, view), view)) return;
     if (record) {
-      if (record.syncGpu) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
+      const gl = stage.gl;
+      if (record.syncGpu && gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
       const t2 = performance.now();
       record.frameMs.push(t2 - t0);
       record.panelsMs.push(t1 - t0);
@@ -212,18 +221,8 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     }
   };
   const loop = createFrameLoop(frame);
+  requestFrame = () => loop.invalidate();
 
-  const onLost = (e: Event) => {
-    e.preventDefault(); // lets the browser restore the context
-    loop.stop();
-    renderer = null; // its handles died with the context
-  };
-  const onRestored = () => {
-    build();
-    loop.start();
-  };
-  el.canvas.addEventListener('webglcontextlost', onLost);
-  el.canvas.addEventListener('webglcontextrestored', onRestored);
   const resize = new ResizeObserver(() => loop.invalidate());
   resize.observe(el.canvas);
   window.addEventListener('resize', loop.invalidate);
@@ -234,13 +233,12 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     if (s.scene.geometry !== prev.scene.geometry && !s.active && !prev.active && !handlesInView(s.scene, view, 4))
       store.dispatch({ type: 'setFrame', frame: fitFrame(s.scene) });
   });
+  // Both canvases listen; only the visible one (see stage.ts) receives pointer events.
   const detachInput = attachCanvasInput(el.canvas, store, () => view);
+  const detachInput2d = attachCanvasInput(el.canvas2d, store, () => view);
   const viewControls = createViewControls(el.doc, store, () => view);
 
   performance.mark('hermite:panels-built');
-  if (context.ok) build();
-  else showError(context.message);
-  performance.mark('hermite:renderer-built');
   // The first frame is drawn now, not one rAF later, so the curve is there at first paint —
   // fitted first if the opening scene (a link, the autosave) has a handle off the lecture's view.
   syncSize();
@@ -256,14 +254,21 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     notice,
     loop,
     panels,
-    gl,
+    get gl() {
+      return stage.gl;
+    },
+    get renderer() {
+      return stage.kind;
+    },
+    get canvas() {
+      return stage.canvas;
+    },
     get view() {
       return view;
     },
     drawNow: () => frame(),
     setCurveSegments(n) {
-      segments = Math.max(1, Math.floor(n));
-      build();
+      stage.setSegments(Math.max(1, Math.floor(n)));
       loop.invalidate();
     },
     get firstCurveFrameAt() {
@@ -284,12 +289,10 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       unsubscribe();
       detachInput();
       viewControls.dispose();
+      detachInput2d();
       resize.disconnect();
       window.removeEventListener('resize', loop.invalidate);
-      el.canvas.removeEventListener('webglcontextlost', onLost);
-      el.canvas.removeEventListener('webglcontextrestored', onRestored);
-      renderer?.dispose();
-      renderer = null;
+      stage.dispose();
     },
   };
 }

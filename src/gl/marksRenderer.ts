@@ -1,15 +1,13 @@
 /** Handles, arrows and points: one instanced draw from a uniform array (see marks.vert). */
+import { MARK_FLOATS, MAX_MARKS } from '../model/display';
 import marksFragment from './marks.frag?raw';
 import marksVertex from './marks.vert?raw';
 import { must } from './must';
 import { createProgram } from './program';
 
-export { marksFragment, marksVertex };
-
-/** Must match MAX_MARKS in marks.vert. */
-export const MAX_MARKS = 16;
-/** Floats per mark: three vec4s. */
-export const MARK_FLOATS = 12;
+/** Must match MAX_MARKS in marks.vert (the display list's default capacity). */
+/** Floats per mark: three vec4s (the display list's layout, sizes in device px here). */
+export { MARK_FLOATS, MAX_MARKS, marksFragment, marksVertex };
 
 /** A marks renderer owning one program. */
 export interface MarksRenderer {
@@ -29,7 +27,8 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   };
   return {
     draw(data, count, worldToClip) {
-      const n = Math.min(count, MAX_MARKS);
+      if (count > MAX_MARKS) throw new Error(`marks: ${count} marks, but marks.vert holds ${MAX_MARKS}`);
+      const n = count;
       if (n <= 0) return;
       gl.useProgram(program.program);
       gl.bindVertexArray(vao);

@@ -1,77 +1,71 @@
 /**
- * Everything on the canvas, drawn from the app state and a View. Reads state only; owns its GL
- * resources and rebuilds nothing per frame. Per draw it uploads uniforms only (no buffers).
+ * The WebGL2 renderer: draws a display list (src/model/display.ts) — grid, curves, marks. Owns its
+ * GL resources and rebuilds nothing per frame; per draw it uploads uniforms only (no buffers).
+ * Sizes arrive in CSS px and become device px here (× view.dpr).
  */
-import { type View, visibleWorld, worldToClipParams } from '../math/space';
-import { gridStep } from '../model/camera';
-import { exerciseById } from '../model/exercises';
-import { CANVAS_COLOR, rgb } from '../model/palette';
-import { basisFor } from '../model/scene';
-import type { AppState } from '../model/store';
+import type { Geometry, Mat4 } from '../math/hermite';
+import { HERMITE_MATRIX } from '../math/hermite';
+import { visibleWorld, worldToClipParams } from '../math/space';
+import type { Rgba, SceneRenderer } from '../model/display';
 import { createCurveRenderer } from './curveRenderer';
 import { createGridRenderer } from './gridRenderer';
 import { createMarksRenderer, MARK_FLOATS, MAX_MARKS } from './marksRenderer';
-import { writeMarks } from './sceneMarks';
 
-/** Drawing options that are not part of the scene. */
-export interface DrawStyle {
-  /** Curve stroke width, CSS pixels. */
-  readonly curveWidthCss: number;
-  /** Size factor for handles and arrows (projector mode enlarges). */
-  readonly scale: number;
-  /** High-contrast grid (projector mode). */
-  readonly strong?: boolean;
-}
-
-/** The default style: a curve that reads from the back of a lecture hall. */
-export const DEFAULT_STYLE: DrawStyle = { curveWidthCss: 5, scale: 1 };
+export type { SceneRenderer };
 
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
 export const DEFAULT_CURVE_SEGMENTS = 256;
 
-/** Draws the whole canvas. */
-export interface SceneRenderer {
-  draw(state: AppState, view: View, style?: DrawStyle): void;
-  dispose(): void;
-}
-
-/** Create the canvas renderer for a context. */
+/** Create the WebGL2 renderer for a context. */
 export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_CURVE_SEGMENTS): SceneRenderer {
   const grid = createGridRenderer(gl);
   const curve = createCurveRenderer(gl, segments);
   const marks = createMarksRenderer(gl);
   const worldToClip = new Float32Array(4);
+  // The marks in device px, as marks.vert wants them (copied per frame, never reallocated).
   const markData = new Float32Array(MAX_MARKS * MARK_FLOATS);
-  const [cr, cg, cb] = rgb(CANVAS_COLOR.curve);
-  const curveColor = [cr, cg, cb, 1] as const;
-  const targetColor = [...rgb(CANVAS_COLOR.target), 0.55] as const;
+  // One reused parameter object for every curve draw.
+  const params: {
+    geometry: Geometry;
+    basis: Mat4;
+    worldToClip: Float32Array;
+    widthPx: number;
+    color: Rgba;
+    dashes: number;
+  } = {
+    geometry: { p0: [0, 0], p1: [0, 0], dp0: [0, 0], dp1: [0, 0] },
+    basis: HERMITE_MATRIX,
+    worldToClip,
+    widthPx: 1,
+    color: [0, 0, 0, 1],
+    dashes: 0,
+  };
   return {
-    draw(state, view, style = DEFAULT_STYLE) {
+    draw(list, view) {
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       worldToClipParams(view, worldToClip);
-      grid.draw(worldToClip, visibleWorld(view), view.dpr, style.strong, gridStep(view));
+      grid.draw(worldToClip, visibleWorld(view), view.dpr, list.grid.strong, list.grid.step);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      const target = exerciseById(state.exercise)?.target;
-      if (target) {
-        curve.draw({
-          geometry: target,
-          basis: basisFor('hermite'),
-          worldToClip,
-          widthPx: style.curveWidthCss * 1.6 * view.dpr,
-          color: targetColor,
-          dashes: 24,
-        });
+      for (let i = 0; i < list.curveCount; i++) {
+        const c = list.curves[i];
+        if (!c) continue;
+        params.geometry = c.geometry;
+        params.basis = c.basis;
+        params.widthPx = c.widthCss * view.dpr;
+        params.color = c.color;
+        params.dashes = c.dashes;
+        curve.draw(params);
       }
-      curve.draw({
-        geometry: state.scene.geometry,
-        basis: basisFor(state.scene.mode),
-        worldToClip,
-        widthPx: style.curveWidthCss * view.dpr,
-        color: curveColor,
-      });
-      const count = writeMarks(state, view, style, markData);
-      marks.draw(markData, count, worldToClip);
+      const n = list.markCount;
+      if (n > MAX_MARKS) throw new Error(`GL marks: the list has ${n} marks, marks.vert holds ${MAX_MARKS}`);
+      const src = list.marks;
+      for (let i = 0; i < n * MARK_FLOATS; i++) {
+        // floats 8..11 of each mark are sizes: CSS px → device px
+        const k = i % MARK_FLOATS;
+        markData[i] = k >= 8 ? (src[i] ?? 0) * view.dpr : (src[i] ?? 0);
+      }
+      marks.draw(markData, n, worldToClip);
     },
     dispose() {
       grid.dispose();

@@ -21,6 +21,8 @@ export interface LinkState {
   readonly step: number;
   readonly projector: boolean;
   readonly exercise: ExerciseId | null;
+  /** `renderer=2d` asks for the Canvas 2D view instead of WebGL2 (read at start; absent = gl). */
+  readonly renderer?: 'gl' | '2d';
 }
 
 /** Longest hash accepted (characters, without the '#'). */
@@ -41,6 +43,7 @@ interface LinkFields {
   readonly step: number;
   readonly projector: boolean;
   readonly ex: ExerciseId;
+  readonly renderer: 'gl' | '2d';
 }
 type LinkKey = keyof LinkFields;
 
@@ -97,6 +100,7 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   projector: (value, key) =>
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
   ex: oneOf(EXERCISES.map((e) => e.id)),
+  renderer: oneOf<'gl' | '2d'>(['gl', '2d']),
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -122,6 +126,7 @@ export function linkFor(s: LinkState): string {
   if (s.step > 0) parts.push(`step=${s.step}`);
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
+  if (s.renderer === '2d') parts.push('renderer=2d');
   return parts.join('&');
 }
 
@@ -166,6 +171,7 @@ export function parseLink(hash: string): Parsed<LinkState> {
       step: fields.step ?? 0,
       projector: fields.projector ?? false,
       exercise: fields.ex ?? null,
+      ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
     },
   };
 }

@@ -13,11 +13,8 @@ export const GL_FAILURE_SENTENCE =
 /** The folded part's label. */
 export const GL_FAILURE_SUMMARY = 'Details for whoever looks after Hermite Lab';
 
-/** Show `error` (what createProgram or a renderer threw) in the #gl-error box and unhide it. */
-export function showGlFailure(box: HTMLElement, error: unknown): void {
-  const doc = box.ownerDocument;
-  const sentence = doc.createElement('p');
-  sentence.textContent = GL_FAILURE_SENTENCE;
+/** The compiler log of `error` folded in a closed <details> (also under the Canvas 2D fallback's note). */
+export function foldedLog(doc: Document, error: unknown): HTMLDetailsElement {
   const details = doc.createElement('details');
   const summary = doc.createElement('summary');
   summary.textContent = GL_FAILURE_SUMMARY;
@@ -25,6 +22,16 @@ export function showGlFailure(box: HTMLElement, error: unknown): void {
   log.className = 'stage__error-log';
   log.textContent = error instanceof Error ? error.message : String(error);
   details.append(summary, log);
-  box.replaceChildren(sentence, details);
+  return details;
+}
+
+/**
+ * Show `error` (what createProgram or a renderer threw) in the #gl-error box and unhide it: only
+ * when nothing can draw at all (normally the Canvas 2D fallback takes over, see stage.ts).
+ */
+export function showGlFailure(box: HTMLElement, error: unknown): void {
+  const sentence = box.ownerDocument.createElement('p');
+  sentence.textContent = GL_FAILURE_SENTENCE;
+  box.replaceChildren(sentence, foldedLog(box.ownerDocument, error));
   box.hidden = false;
 }

@@ -31,7 +31,8 @@ export interface Panels {
 export function createPanels(
   doc: Document,
   store: Store,
-  hooks: { onCommit?(): void; invalidate?(): void; notice: Notice; canvas: HTMLCanvasElement },
+  /** `canvas`: the canvas on screen (GL or the Canvas 2D fallback), for PNG export. */
+  hooks: { onCommit?(): void; invalidate?(): void; notice: Notice; canvas: () => HTMLCanvasElement },
 ): Panels {
   const invalidate = () => hooks.invalidate?.();
   const toolbar = createToolbar(doc, store);

@@ -113,6 +113,8 @@ export function createSession(
   notice: Notice,
   ui: { onHistory(): void; onDisplaced(show: boolean): void; onStorageFailure(reason: string): void },
   storage: SafeStorage | null = null,
+  /** Link keys that are not app state but should stay in the link (e.g. `renderer=2d`). */
+  extra: Pick<LinkState, 'renderer'> = {},
 ): Session {
   let history: History = emptyHistory();
   let restoring = false;
@@ -142,7 +144,7 @@ export function createSession(
     clearTimeout(timer);
     timer = 0;
     if (!storage) return;
-    const link = linkFor(linkState(store.state));
+    const link = linkFor({ ...linkState(store.state), ...extra });
     if (`#${link}` !== window.location.hash) {
       try {
         window.history.replaceState(window.history.state, '', `#${link}`);

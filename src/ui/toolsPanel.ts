@@ -79,7 +79,12 @@ export function composeViewPng(doc: Document, canvas: HTMLCanvasElement, text: s
 }
 
 /** Bind the tools markup. */
-export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvasElement, notice: Notice): ToolsPanel {
+export function createToolsPanel(
+  doc: Document,
+  store: Store,
+  canvas: () => HTMLCanvasElement,
+  notice: Notice,
+): ToolsPanel {
   const preset = byId(doc, 'preset', HTMLSelectElement);
   const presetSays = byId(doc, 'preset-says', HTMLElement);
   const exercise = byId(doc, 'exercise', HTMLSelectElement);
@@ -130,13 +135,13 @@ export function createToolsPanel(doc: Document, store: Store, canvas: HTMLCanvas
   });
 
   byId(doc, 'export-png', HTMLButtonElement).addEventListener('click', () => {
-    canvas.toBlob((blob) => {
+    canvas().toBlob((blob) => {
       if (blob) download(doc, blob, 'hermite-lab.png');
       else notice.show('The canvas could not be saved as PNG.', 'error');
     }, 'image/png');
   });
   byId(doc, 'export-view', HTMLButtonElement).addEventListener('click', async () => {
-    const blob = await composeViewPng(doc, canvas, sceneText(store.state.scene));
+    const blob = await composeViewPng(doc, canvas(), sceneText(store.state.scene));
     if (blob) download(doc, blob, 'hermite-lab-view.png');
     else notice.show('The view could not be saved as PNG.', 'error');
   });

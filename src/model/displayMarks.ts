@@ -1,22 +1,20 @@
 /**
- * What marks the canvas shows for a state, written into a preallocated Float32Array (no
- * allocation per frame). Pure apart from the layout of the array, so it is unit-tested in node.
- * Paint order = array order: weighted vectors, tangent arrows, p′(t), handles, p(t).
+ * What marks the canvas shows for a state (the lecture step's policy), written into the display
+ * list's preallocated array in world units and CSS px (no allocation per frame; layout in
+ * display.ts, MARK_FLOATS). Paint order = array order: weighted vectors, tangent arrows, p′(t),
+ * the hover/active halo, handles, p(t).
  */
 import { basisAt, basisDerivativeAt, combine, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
-import type { View } from '../math/space';
 import { vec2, vec4 } from '../math/vec';
-import { handlePosition } from '../model/handles';
-import { stepAt } from '../model/lecture';
-import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../model/palette';
-import { basisFor, TANGENT_DISPLAY_SCALE } from '../model/scene';
-import type { AppState } from '../model/store';
-import { MARK_FLOATS, MAX_MARKS } from './marksRenderer';
+import { handlePosition } from './handles';
+import { stepAt } from './lecture';
+import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
+import { basisFor, TANGENT_DISPLAY_SCALE } from './scene';
+import type { AppState } from './store';
 
-/** Sizes in CSS px (scaled by devicePixelRatio and the style's scale). */
-export interface MarkStyle {
-  readonly scale: number;
-}
+/** Floats per mark (the layout is documented in display.ts). */
+export const MARK_FLOATS = 12;
+const FLOATS = MARK_FLOATS;
 
 type Rgb = readonly [number, number, number];
 const ENTRY_RGB: Readonly<Record<GeometryKey, Rgb>> = {
@@ -36,13 +34,13 @@ const dp = vec2();
 const from = vec2();
 const to = vec2();
 
-// The array being written and the CSS→device scale, module-level so `put` is not a new closure
-// every frame.
-let target: Float32Array = new Float32Array(0);
+// The array being written and the style's size factor, module-level so `put` is not a new
+// closure every frame.
+let target: Float64Array = new Float64Array(0);
 let px = 1;
 let n = 0;
 
-/** Append one mark (sizes in CSS px); silently drops marks past MAX_MARKS. */
+/** Append one mark (sizes in CSS px before the style's scale); throws when the array is full. */
 function put(
   ax: number,
   ay: number,
@@ -55,8 +53,9 @@ function put(
   ring: number,
   inset: number,
 ): void {
-  if (n >= MAX_MARKS) return;
-  const o = n * MARK_FLOATS;
+  const o = n * FLOATS;
+  if (o + FLOATS > target.length)
+    throw new Error(`display list: more than ${target.length / FLOATS} marks (the preallocated array is full)`);
   target[o] = ax;
   target[o + 1] = ay;
   target[o + 2] = bx;
@@ -72,12 +71,12 @@ function put(
   n++;
 }
 
-/** Fill `out` with the marks for `state`; returns how many were written. */
-export function writeMarks(state: AppState, view: View, style: MarkStyle, out: Float32Array): number {
+/** Fill `out` with the marks for `state` at size factor `scale`; returns how many were written. */
+export function writeMarks(state: AppState, scale: number, out: Float64Array): number {
   const { scene } = state;
   const g = scene.geometry;
   target = out;
-  px = view.dpr * style.scale;
+  px = scale;
   n = 0;
   const m = basisFor(scene.mode);
   basisAt(scene.t, m, basis);

@@ -1,0 +1,156 @@
+/**
+ * The display list: a plain description of everything the canvas shows, in world units plus
+ * CSS-pixel sizes, made from the app state. Lecture policy lives here (what a step shows, the
+ * exercise's target, projector widths and scale, hover/active halos); renderers (WebGL2 in
+ * src/gl, Canvas 2D in src/canvas2d) draw the list and know nothing of steps or exercises.
+ *
+ * Allocation convention: one list is created up front (`createDisplayList`) and refilled in place
+ * by `fillDisplayList` every frame; refilling from the same state object is a no-op. Renderers
+ * read it during `draw` and keep no references into it. Overflowing the preallocated marks is an
+ * error, never a silent drop.
+ */
+import type { Geometry, Mat4 } from '../math/hermite';
+import type { View } from '../math/space';
+import { gridStep } from './camera';
+import { MARK_FLOATS, writeMarks } from './displayMarks';
+import { exerciseById } from './exercises';
+import { CANVAS_COLOR, rgb } from './palette';
+import { basisFor } from './scene';
+import type { AppState } from './store';
+
+/** Straight (not premultiplied) RGBA, 0..1. */
+export type Rgba = readonly [number, number, number, number];
+
+/** One cubic segment to stroke. */
+export interface DisplayCurve {
+  geometry: Geometry;
+  /** Row-major basis matrix in the lecture's [t³ t² t 1] layout. */
+  basis: Mat4;
+  /** Stroke width, CSS px. */
+  widthCss: number;
+  color: Rgba;
+  /** Dashes along t (on for the first 60 % of each 1/dashes of t); 0 is solid. */
+  dashes: number;
+}
+
+/**
+ * Floats per mark in `DisplayList.marks`:
+ *   [0..3]  a.x, a.y, b.x, b.y   world end points (a == b for a disc)
+ *   [4..7]  r, g, b, a           straight colour, 0..1
+ *   [8..11] radius, head, ring, inset   CSS px: half-width, arrow-head length (0 = none), white
+ *                                outline width, and how far the b end is pulled back toward a.
+ * The same layout as marks.vert's uniform array, except that sizes are CSS px, not device px.
+ */
+export { MARK_FLOATS };
+/** Marks a list holds by default (marks.vert's uniform array has this many slots). */
+export const MAX_MARKS = 16;
+/** Curves a list can hold: the exercise's target and the curve itself. */
+export const MAX_CURVES = 2;
+
+/** Everything the canvas draws, back to front: grid, curves (in order), marks (in order). */
+export interface DisplayList {
+  /** `step`: world units between grid lines (every 4th major, 0 is the axis); `strong`: projector contrast. */
+  readonly grid: { step: number; strong: boolean };
+  /** Slots; the first `curveCount` are drawn. */
+  readonly curves: readonly DisplayCurve[];
+  curveCount: number;
+  /** MARK_FLOATS floats per mark; the first `markCount` are drawn, in paint order. */
+  readonly marks: Float64Array;
+  markCount: number;
+  /** The state and view the list was last filled from (refilling from both is skipped). */
+  source: AppState | null;
+  sourceView: View | null;
+}
+
+/** Anything that draws a display list onto a canvas. */
+export interface SceneRenderer {
+  /** Draw `list` in `view` (the caller has sized the drawing surface to the view). */
+  draw(list: DisplayList, view: View): void;
+  dispose(): void;
+}
+
+/** Sizes that depend on the room: the default, or projector mode (read from the back of a hall). */
+export interface DisplayStyle {
+  /** Curve stroke width, CSS px. */
+  readonly curveWidthCss: number;
+  /** Size factor for handles and arrows. */
+  readonly scale: number;
+  /** High-contrast grid. */
+  readonly strong: boolean;
+}
+
+/** The default style: a curve that reads from the back of a lecture hall. */
+export const DEFAULT_STYLE: DisplayStyle = { curveWidthCss: 5, scale: 1, strong: false };
+/** Projector mode: a thicker curve, bigger handles, a darker grid. */
+export const PROJECTOR_STYLE: DisplayStyle = { curveWidthCss: 8, scale: 1.5, strong: true };
+/** The style a state is drawn in. */
+export const styleFor = (state: AppState): DisplayStyle => (state.projector ? PROJECTOR_STYLE : DEFAULT_STYLE);
+
+const [cr, cg, cb] = rgb(CANVAS_COLOR.curve);
+const CURVE_COLOR: Rgba = Object.freeze([cr, cg, cb, 1] as const);
+const [tr, tg, tb] = rgb(CANVAS_COLOR.target);
+/** The exercise's target is translucent so the curve reads through it when they coincide. */
+const TARGET_COLOR: Rgba = Object.freeze([tr, tg, tb, 0.55] as const);
+/** The target is wider than the curve, so matching it leaves a visible halo. */
+const TARGET_WIDTH_FACTOR = 1.6;
+const TARGET_DASHES = 24;
+
+/** An empty list with room for `maxMarks` marks. */
+export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
+  const curves: DisplayCurve[] = [];
+  for (let i = 0; i < MAX_CURVES; i++)
+    curves.push({ geometry: basisless, basis: basisFor('hermite'), widthCss: 0, color: CURVE_COLOR, dashes: 0 });
+  return {
+    grid: { step: 1, strong: false },
+    curves,
+    curveCount: 0,
+    marks: new Float64Array(maxMarks * MARK_FLOATS),
+    markCount: 0,
+    source: null,
+    sourceView: null,
+  };
+}
+
+const basisless: Geometry = { p0: [0, 0], p1: [0, 0], dp0: [0, 0], dp1: [0, 0] };
+
+function setCurve(c: DisplayCurve, geometry: Geometry, basis: Mat4, widthCss: number, color: Rgba, dashes: number) {
+  c.geometry = geometry;
+  c.basis = basis;
+  c.widthCss = widthCss;
+  c.color = color;
+  c.dashes = dashes;
+}
+
+/**
+ * Refill `list` from `state` seen through `view` (in place; a no-op when both are the objects it
+ * was last filled from — the app replaces them, never mutates them).
+ */
+export function fillDisplayList(list: DisplayList, state: AppState, view: View): DisplayList {
+  if (list.source === state && list.sourceView === view) return list;
+  const style = styleFor(state);
+  // The grid's spacing follows the zoom (model/camera.ts).
+  list.grid.step = gridStep(view);
+  list.grid.strong = style.strong;
+  let n = 0;
+  const target = exerciseById(state.exercise)?.target;
+  const slot = (i: number): DisplayCurve => {
+    const c = list.curves[i];
+    if (!c) throw new Error(`display list: more than ${MAX_CURVES} curves`);
+    return c;
+  };
+  if (target)
+    setCurve(
+      slot(n++),
+      target,
+      basisFor('hermite'),
+      style.curveWidthCss * TARGET_WIDTH_FACTOR,
+      TARGET_COLOR,
+      TARGET_DASHES,
+    );
+  setCurve(slot(n++), state.scene.geometry, basisFor(state.scene.mode), style.curveWidthCss, CURVE_COLOR, 0);
+  list.curveCount = n;
+  list.markCount = writeMarks(state, style.scale, list.marks);
+  list.source = state;
+  list.sourceView = view;
+  return list;
+}

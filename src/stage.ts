@@ -1,0 +1,190 @@
+/**
+ * Part of the composition root: which renderer draws the canvas, and what happens when the GPU
+ * goes away. WebGL2 when it is available; Canvas 2D when getContext('webgl2') fails, a shader
+ * fails to build, the link says `renderer=2d`, or the context is lost and not restored within
+ * `restoreTimeoutMs`. While the context is lost the app keeps running its frames (the panels are
+ * CPU maths) and the canvas says it is reconnecting.
+ *
+ * Once on Canvas 2D the app stays there, even if the GL context comes back later: a context
+ * that was lost once is likely to be lost again, and switching back and forth would flicker.
+ * Reloading the page tries WebGL2 again.
+ *
+ * A canvas that has had getContext('webgl2') cannot give a '2d' context, so the 2D renderer
+ * draws on a second canvas stacked over the first (index.html's #canvas-2d); pointer input is
+ * attached to both, and only the visible one receives events.
+ */
+import { createCanvas2dRenderer } from './canvas2d/canvasRenderer';
+import { createContext } from './gl/context';
+import { createSceneRenderer } from './gl/sceneRenderer';
+import type { View } from './math/space';
+import type { DisplayList, SceneRenderer } from './model/display';
+import { foldedLog, showGlFailure } from './ui/glError';
+
+/** What draws the canvas now: WebGL2, nothing while the context is lost, Canvas 2D, or nothing at all. */
+export type StageKind = 'gl' | 'lost' | '2d' | 'none';
+
+/** The elements the stage uses (see index.html). */
+export interface StageElements {
+  /** The WebGL2 canvas. */
+  readonly canvas: HTMLCanvasElement;
+  /** The Canvas 2D canvas, stacked over `canvas`, hidden until used. */
+  readonly canvas2d: HTMLCanvasElement;
+  /** A message over the canvas (context lost; nothing can draw). */
+  readonly glError: HTMLElement;
+  /** A small persistent note: the GPU view is off, and why. */
+  readonly rendererNote: HTMLElement;
+}
+
+/** How the stage starts. */
+export interface StageOptions {
+  /** Start on Canvas 2D without trying WebGL2 (`renderer=2d` in the link). */
+  readonly force2d: boolean;
+  /** Milliseconds to wait for a lost context to come back before switching to Canvas 2D. */
+  readonly restoreTimeoutMs: number;
+  /** Curve samples for the GL renderer. */
+  readonly segments: number;
+  /** Ask for a frame (the stage changed what it can draw). */
+  invalidate(): void;
+}
+
+/** The canvas area. */
+export interface Stage {
+  readonly kind: StageKind;
+  /** The WebGL2 context while it is the renderer (also while it is lost), else null. */
+  readonly gl: WebGL2RenderingContext | null;
+  /** The canvas on screen (size it, export it). */
+  readonly canvas: HTMLCanvasElement;
+  /** Why the GPU view is off ('' while it is on). */
+  readonly reason: string;
+  /** Draw the list; false when nothing could be drawn (context lost, no renderer). */
+  draw(list: DisplayList, view: View): boolean;
+  /** Rebuild the GL renderer with `segments` curve samples (the bench's N). */
+  setSegments(segments: number): void;
+  dispose(): void;
+}
+
+/** Default wait for a lost context (ms): long enough for a driver reset, short enough to notice. */
+export const RESTORE_TIMEOUT_MS = 2500;
+
+const firstLine = (s: string) => s.split('\n')[0] ?? s;
+
+/** Choose and build the renderer for the canvas area. */
+export function createStage(el: StageElements, options: StageOptions): Stage {
+  let kind: StageKind = 'none';
+  let gl: WebGL2RenderingContext | null = null;
+  let renderer: SceneRenderer | null = null;
+  let segments = options.segments;
+  let reason = '';
+  let timer = 0;
+
+  const message = (text: string | null) => {
+    el.glError.textContent = text ?? '';
+    el.glError.hidden = text === null;
+  };
+
+  /** Switch to Canvas 2D because of `why`; `error` (a shader's log) is kept, folded, under the note. */
+  const to2d = (why: string, error?: unknown) => {
+    clearTimeout(timer);
+    if (renderer && gl && !gl.isContextLost()) renderer.dispose();
+    renderer = null;
+    reason = why;
+    const ctx = el.canvas2d.getContext('2d', { alpha: false });
+    if (!ctx) {
+      kind = 'none';
+      if (error !== undefined) showGlFailure(el.glError, error);
+      else message(`Hermite Lab cannot draw the curve: ${why}, and Canvas 2D is unavailable too.`);
+      return;
+    }
+    kind = '2d';
+    renderer = createCanvas2dRenderer(ctx);
+    el.canvas2d.hidden = false;
+    el.canvas.style.visibility = 'hidden';
+    message(null);
+    el.rendererNote.textContent = `GPU view off: ${why}. Drawing with Canvas 2D.`;
+    if (error !== undefined) el.rendererNote.append(foldedLog(el.rendererNote.ownerDocument, error));
+    el.rendererNote.hidden = false;
+    options.invalidate();
+  };
+
+  const buildGl = (context: WebGL2RenderingContext) => {
+    try {
+      renderer?.dispose();
+      renderer = createSceneRenderer(context, segments);
+      kind = 'gl';
+      message(null);
+    } catch (e) {
+      const text = e instanceof Error ? e.message : String(e);
+      console.error(`Hermite Lab: ${text}`);
+      renderer = null;
+      to2d(`the WebGL2 renderer failed to build (${firstLine(text)})`, e);
+    }
+  };
+
+  const onLost = (e: Event) => {
+    e.preventDefault(); // lets the browser restore the context
+    if (kind !== 'gl') return;
+    kind = 'lost';
+    renderer = null; // its handles died with the context
+    message('The GPU view was lost; reconnecting…');
+    const seconds = (options.restoreTimeoutMs / 1000).toFixed(1);
+    timer = window.setTimeout(
+      () => to2d(`the WebGL context was lost and did not come back within ${seconds} s`),
+      options.restoreTimeoutMs,
+    );
+    options.invalidate();
+  };
+  const onRestored = () => {
+    if (kind !== 'lost' || !gl) return; // already on Canvas 2D: stay there (see the top)
+    clearTimeout(timer);
+    buildGl(gl);
+    options.invalidate();
+  };
+
+  if (options.force2d) {
+    to2d('the link asks for the Canvas 2D view (renderer=2d)');
+  } else {
+    performance.mark('hermite:getContext-start');
+    const context = createContext(el.canvas);
+    performance.measure('hermite:getContext', 'hermite:getContext-start');
+    if (context.ok) {
+      gl = context.gl;
+      el.canvas.addEventListener('webglcontextlost', onLost);
+      el.canvas.addEventListener('webglcontextrestored', onRestored);
+      buildGl(gl);
+    } else {
+      to2d('this browser did not provide WebGL2');
+    }
+  }
+
+  return {
+    get kind() {
+      return kind;
+    },
+    get gl() {
+      return kind === 'gl' || kind === 'lost' ? gl : null;
+    },
+    get canvas() {
+      return kind === '2d' ? el.canvas2d : el.canvas;
+    },
+    get reason() {
+      return reason;
+    },
+    draw(list, view) {
+      if (!renderer || kind === 'lost' || kind === 'none') return false;
+      if (kind === 'gl' && gl?.isContextLost()) return false; // the lost event is on its way
+      renderer.draw(list, view);
+      return true;
+    },
+    setSegments(n) {
+      segments = n;
+      if (kind === 'gl' && gl) buildGl(gl);
+    },
+    dispose() {
+      clearTimeout(timer);
+      el.canvas.removeEventListener('webglcontextlost', onLost);
+      el.canvas.removeEventListener('webglcontextrestored', onRestored);
+      if (!(kind === 'gl' && gl?.isContextLost())) renderer?.dispose();
+      renderer = null;
+    },
+  };
+}
