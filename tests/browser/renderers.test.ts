@@ -1,0 +1,192 @@
+/**
+ * Both renderers draw the same display list from the same maths: each is checked against the CPU
+ * curve (pixels within ~2 px of it, no gaps), and against each other on the full default scene.
+ * readPixels is bottom-up; getImageData is top-down: everything here is compared top-down.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import { createCanvas2dRenderer } from '../../src/canvas2d/canvasRenderer';
+import { createSceneRenderer } from '../../src/gl/sceneRenderer';
+import { curvePoint, type Geometry } from '../../src/math/hermite';
+import { fitView, type View, worldToCss } from '../../src/math/space';
+import { createDisplayList, type DisplayList, fillDisplayList, type SceneRenderer } from '../../src/model/display';
+import { defaultScene, type Mode, WORLD_FRAME } from '../../src/model/scene';
+import { type AppState, initialState } from '../../src/model/store';
+import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+const W = 480;
+const H = 320;
+const view: View = fitView(WORLD_FRAME, W, H, 1);
+
+type Kind = 'gl' | '2d';
+
+/** Draw `list` with one renderer on a fresh W×H canvas; RGBA rows top-down. */
+function render(kind: Kind, list: DisplayList): Uint8ClampedArray {
+  const canvas = makeCanvas(W, H);
+  let renderer: SceneRenderer;
+  let read: () => Uint8ClampedArray;
+  if (kind === 'gl') {
+    const gl = webgl2(canvas);
+    renderer = createSceneRenderer(gl);
+    read = () => {
+      const bottomUp = new Uint8Array(W * H * 4);
+      gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
+      const out = new Uint8ClampedArray(W * H * 4);
+      for (let j = 0; j < H; j++) out.set(bottomUp.subarray((H - 1 - j) * W * 4, (H - j) * W * 4), j * W * 4);
+      return out;
+    };
+  } else {
+    const ctx = canvas.getContext('2d', { alpha: false });
+    if (!ctx) throw new Error('no Canvas 2D');
+    renderer = createCanvas2dRenderer(ctx);
+    read = () => ctx.getImageData(0, 0, W, H).data;
+  }
+  renderer.draw(list, view);
+  const px = read();
+  renderer.dispose();
+  canvas.remove();
+  return px;
+}
+
+/** A list with the curve (and grid) only: marks are checked against the other renderer. */
+function curveOnly(geometry: Geometry, mode: Mode, extra: Partial<AppState> = {}): DisplayList {
+  const list = fillDisplayList(createDisplayList(), { ...initialState({ geometry, t: 0.5, mode }), ...extra });
+  list.markCount = 0;
+  return list;
+}
+
+/** The CPU curve in CSS px (= device px here, dpr 1), top-down. */
+function cpuPolyline(g: Geometry, mode: Mode, n = 2000): Float64Array {
+  const m = fillDisplayList(createDisplayList(), initialState({ geometry: g, t: 0, mode })).curves[0]?.basis;
+  const poly = new Float64Array(2 * (n + 1));
+  for (let k = 0; k <= n; k++) {
+    const [x, y] = worldToCss(view, curvePoint(g, k / n, m));
+    poly[2 * k] = x;
+    poly[2 * k + 1] = y;
+  }
+  return poly;
+}
+
+/**
+ * Curve ink (coverage ≳ 0.9): the curve colour #1F2430 has red 31, darker than any grid line (the
+ * projector axis #4A4A44 has 74) and the background (251).
+ */
+const inked = (px: Uint8ClampedArray, i: number, j: number) => (px[4 * (j * W + i)] ?? 255) < 55;
+
+function checkAgainstCpu(px: Uint8ClampedArray, poly: Float64Array, widthPx: number) {
+  let ink = 0;
+  let worst = 0;
+  for (let j = 0; j < H; j++)
+    for (let i = 0; i < W; i++) {
+      if (!inked(px, i, j)) continue;
+      ink++;
+      worst = Math.max(worst, distanceToPolyline(i + 0.5, j + 0.5, poly) - widthPx / 2);
+    }
+  let gaps = 0;
+  for (let k = 0; k < poly.length; k += 2) {
+    const i = Math.floor(poly[k] ?? -1);
+    const j = Math.floor(poly[k + 1] ?? -1);
+    if (i >= 0 && j >= 0 && i < W && j < H && !inked(px, i, j)) gaps++;
+  }
+  return { ink, worst, gaps };
+}
+
+const rand = seededRandom(9);
+const curves: Geometry[] = [defaultScene().geometry, ...Array.from({ length: 3 }, () => randomGeometry(rand))];
+
+describe('both renderers against the CPU curve', () => {
+  for (const kind of ['gl', '2d'] as const) {
+    for (const mode of ['hermite', 'linear'] as const) {
+      for (const projector of [false, true]) {
+        it(`${kind}, ${mode}${projector ? ', projector' : ''}: ink within 2 px of the CPU curve, no gaps`, () => {
+          for (const g of curves) {
+            const list = curveOnly(g, mode, { projector });
+            const width = list.curves[0]?.widthCss ?? 0;
+            const { ink, worst, gaps } = checkAgainstCpu(render(kind, list), cpuPolyline(g, mode), width);
+            expect(ink).toBeGreaterThan(20);
+            expect(worst, 'farthest ink beyond the half-width, px').toBeLessThanOrEqual(2);
+            expect(gaps).toBe(0);
+          }
+        });
+      }
+    }
+  }
+});
+
+describe('the two renderers agree', () => {
+  it('the full default scene (grid, curve, arrows, handles, p(t), weights) matches pixel for pixel up to anti-aliasing', () => {
+    for (const extra of [
+      {},
+      { projector: true },
+      { showWeights: true, hover: 'dp0' as const },
+      { exercise: 'match' as const },
+    ]) {
+      const list = fillDisplayList(createDisplayList(), { ...initialState(defaultScene()), ...extra });
+      const a = render('gl', list);
+      const b = render('2d', list);
+      let far = 0;
+      for (let i = 0; i < a.length; i += 4) {
+        const d = Math.max(
+          Math.abs((a[i] ?? 0) - (b[i] ?? 0)),
+          Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)),
+          Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)),
+        );
+        if (d > 64) far++;
+      }
+      // Only edge pixels may differ (each API anti-aliases its own way): < 0.2 % of the canvas.
+      expect(far, `pixels differing by > 64 for ${JSON.stringify(extra)}`).toBeLessThan(W * H * 0.002);
+    }
+  });
+
+  it('the dashed target is dashed along t in both: on at t = (k + 0.3)/24, off at (k + 0.8)/24', () => {
+    const target: Geometry = { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] };
+    const list = curveOnly(target, 'hermite');
+    const dashes = 24;
+    // Make the target the only curve: same slot, dashed.
+    const c = list.curves[0];
+    if (!c) throw new Error('no curve slot');
+    c.dashes = dashes;
+    for (const kind of ['gl', '2d'] as const) {
+      const px = render(kind, list);
+      let on = 0;
+      let off = 0;
+      for (let k = 1; k < dashes - 1; k++) {
+        const [x1, y1] = worldToCss(view, curvePoint(target, (k + 0.3) / dashes));
+        const [x2, y2] = worldToCss(view, curvePoint(target, (k + 0.8) / dashes));
+        if (inked(px, Math.floor(x1), Math.floor(y1))) on++;
+        if (!inked(px, Math.floor(x2), Math.floor(y2))) off++;
+      }
+      expect([kind, on, off]).toEqual([kind, dashes - 2, dashes - 2]);
+    }
+  });
+
+  it('Canvas 2D draws the default scene in a few ms (reported)', () => {
+    const canvas = makeCanvas(W * 2, H * 2);
+    const ctx = canvas.getContext('2d', { alpha: false });
+    if (!ctx) throw new Error('no Canvas 2D');
+    const renderer = createCanvas2dRenderer(ctx);
+    const big = fitView(WORLD_FRAME, W * 2, H * 2, 1);
+    const list = createDisplayList();
+    const ms: number[] = [];
+    const base = initialState(defaultScene());
+    for (let i = 0; i < 80; i++) {
+      const a = (i / 60) * Math.PI * 2;
+      const state = { ...base, scene: { ...base.scene, t: (i % 50) / 50 }, showWeights: i % 2 === 0 };
+      state.scene = { ...state.scene, geometry: { ...state.scene.geometry, p0: [-1.5 + 0.3 * Math.cos(a), -0.2] } };
+      const t0 = performance.now();
+      renderer.draw(fillDisplayList(list, state), big);
+      ctx.getImageData(0, 0, 1, 1); // wait for the raster, as readPixels does for GL
+      if (i >= 20) ms.push(performance.now() - t0);
+    }
+    ms.sort((x, y) => x - y);
+    const median = ms[Math.floor(ms.length / 2)] ?? Number.NaN;
+    console.info(
+      `Canvas 2D full scene ${W * 2}×${H * 2}: median ${median.toFixed(2)} ms, p95 ${ms[Math.floor(ms.length * 0.95)]?.toFixed(2)} ms`,
+    );
+    expect(ms.length).toBe(60);
+    expect(Number.isFinite(median)).toBe(true);
+  });
+});
