@@ -1,12 +1,73 @@
-/** The app as a whole in a real browser: first frame, sizing, context loss and restore. */
+/** The app as a whole in a real browser: first frame, sizing, context loss and restore, the 2D fallback. */
 import { afterEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
 import type { App } from '../../src/app';
-import { curvePoint } from '../../src/math/hermite';
-import { worldToDeviceBottomUp } from '../../src/math/space';
+import { curvePoint, type Geometry } from '../../src/math/hermite';
+import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
+import { formatNumber, formatPoint } from '../../src/model/format';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
 import { mountApp } from './appHarness';
 import { frames, nextEvent } from './glHelpers';
+
+const INK = rgb(CANVAS_COLOR.curve).map((c) => Math.round(c * 255));
+/** Is this RGB(A) pixel the curve's colour (within anti-aliasing of its centre)? */
+const isInk = (px: ArrayLike<number>, o = 0) =>
+  Math.abs((px[o] ?? 0) - (INK[0] ?? 0)) +
+    Math.abs((px[o + 1] ?? 0) - (INK[1] ?? 0)) +
+    Math.abs((px[o + 2] ?? 0) - (INK[2] ?? 0)) <
+  12;
+
+/** The GL canvas's pixel under the CPU curve point p(t). */
+function glPixelAt(gl: WebGL2RenderingContext, view: View, g: Geometry, t: number): Uint8Array {
+  const [x, y] = worldToDeviceBottomUp(view, curvePoint(g, t));
+  const px = new Uint8Array(4);
+  gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+  return px;
+}
+
+/** The Canvas 2D canvas's pixel under the CPU curve point p(t) (getImageData is top-down). */
+function canvas2dPixelAt(canvas: HTMLCanvasElement, view: View, g: Geometry, t: number): Uint8ClampedArray {
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('no 2D context on the fallback canvas');
+  const [x, y] = worldToCss(view, curvePoint(g, t));
+  return ctx.getImageData(Math.floor(x * view.dpr), Math.floor(y * view.dpr), 1, 1).data;
+}
+
+/** Lose the context with WEBGL_lose_context; returns the extension to restore it. */
+async function loseContext(gl: WebGL2RenderingContext): Promise<WEBGL_lose_context> {
+  const ext = gl.getExtension('WEBGL_lose_context');
+  if (!ext) throw new Error('WEBGL_lose_context is missing');
+  const lost = nextEvent(gl.canvas as HTMLCanvasElement, 'webglcontextlost');
+  ext.loseContext();
+  await lost;
+  // restoreContext() fails if called before the lost event has finished dispatching
+  await new Promise((r) => setTimeout(r, 0));
+  return ext;
+}
+
+/** Wait (in frames) until `ok()` or fail after `ms`. */
+async function until(ok: () => boolean, ms: number, what: string): Promise<void> {
+  const end = performance.now() + ms;
+  while (!ok()) {
+    if (performance.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await frames(1);
+  }
+}
+
+/** While the context is lost, edit: t, a table entry; the panels must follow (frames run). */
+async function editWhileLost(a: App): Promise<Geometry> {
+  await until(() => (document.querySelector('#matrix-tex')?.textContent ?? '').includes('1.50'), 10_000, 'KaTeX');
+  const framesBefore = a.loop.frames;
+  a.store.dispatch({ type: 'setT', t: 0.2 });
+  a.store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.25, 0.35] });
+  await frames(3);
+  expect(a.loop.frames, 'frames run while the context is lost').toBeGreaterThan(framesBefore);
+  const g = a.store.state.scene.geometry;
+  expect(document.getElementById('pt')?.textContent).toBe(formatPoint(curvePoint(g, 0.2)));
+  expect(document.querySelector<HTMLInputElement>('input[data-key="p0.x"]')?.value).toBe(formatNumber(-1.25));
+  expect(document.getElementById('matrix-tex')?.textContent).toContain(formatNumber(0.35));
+  return g;
+}
 
 let app: App | undefined;
 afterEach(() => {
@@ -78,5 +139,69 @@ describe('app', () => {
     let dark = 0;
     for (let i = 0; i < after.length; i += 4) if (after[i]! < 80) dark++;
     expect(dark).toBeGreaterThan(500);
+  });
+
+  it('while the context is lost the panels stay live and the canvas says so; restored, GL draws the edits', async () => {
+    app = mountApp({ restoreTimeoutMs: 60_000 });
+    await frames(2);
+    const gl = app.gl;
+    if (!gl) throw new Error('no WebGL2');
+    const ext = await loseContext(gl);
+    expect(app.renderer).toBe('lost');
+    const message = document.getElementById('gl-error');
+    expect(message?.hidden).toBe(false);
+    expect(message?.textContent).toContain('The GPU view was lost; reconnecting');
+    const g = await editWhileLost(app);
+    const restored = nextEvent(gl.canvas as HTMLCanvasElement, 'webglcontextrestored');
+    ext.restoreContext();
+    await restored;
+    await frames(2);
+    expect(app.renderer).toBe('gl');
+    expect(app.gl).toBe(gl);
+    expect(message?.hidden).toBe(true);
+    expect(document.getElementById('renderer-note')?.hidden).toBe(true);
+    // the curve drawn after the restore is the edited one
+    expect(isInk(glPixelAt(gl, app.view, g, 0.6)), 'GL pixel on the edited curve').toBe(true);
+  });
+
+  it('a context that does not come back: Canvas 2D takes over, says why, and draws the edited curve', async () => {
+    app = mountApp({ restoreTimeoutMs: 300 });
+    await frames(2);
+    const gl = app.gl;
+    if (!gl) throw new Error('no WebGL2');
+    await loseContext(gl);
+    const g = await editWhileLost(app);
+    const a = app;
+    await until(() => a.renderer === '2d', 5_000, 'the Canvas 2D fallback');
+    await frames(2);
+    expect(app.gl).toBeNull();
+    const canvas2d = document.getElementById('canvas-2d') as HTMLCanvasElement;
+    expect(app.canvas).toBe(canvas2d);
+    expect(canvas2d.hidden).toBe(false);
+    expect(canvas2d.width).toBe(Math.round(canvas2d.clientWidth * devicePixelRatio));
+    const note = document.getElementById('renderer-note');
+    expect(note?.hidden).toBe(false);
+    expect(note?.textContent).toMatch(/GPU view off: the WebGL context was lost and did not come back/);
+    expect(document.getElementById('gl-error')?.hidden).toBe(true);
+    expect(isInk(canvas2dPixelAt(canvas2d, app.view, g, 0.6)), '2D pixel on the edited curve').toBe(true);
+    // and it keeps following edits
+    app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.2, -0.6] });
+    await frames(2);
+    const g2 = app.store.state.scene.geometry;
+    expect(isInk(canvas2dPixelAt(canvas2d, app.view, g2, 0.85)), '2D pixel after a later edit').toBe(true);
+  });
+
+  it('renderer 2d: no WebGL context at all, the note says why, the curve is drawn in 2D', async () => {
+    app = mountApp({ renderer: '2d' });
+    await frames(2);
+    expect(app.renderer).toBe('2d');
+    expect(app.gl).toBeNull();
+    expect(document.getElementById('renderer-note')?.textContent).toContain('renderer=2d');
+    const canvas2d = document.getElementById('canvas-2d') as HTMLCanvasElement;
+    expect(getComputedStyle(document.getElementById('canvas') as HTMLElement).visibility).toBe('hidden');
+    app.store.dispatch({ type: 'setT', t: 0.1 }); // keep the p(t) marker away from p(0.5)
+    await frames(2);
+    expect(isInk(canvas2dPixelAt(canvas2d, app.view, app.store.state.scene.geometry, 0.5))).toBe(true);
+    expect(app.firstCurveFrameAt).toBeGreaterThan(0);
   });
 });
