@@ -139,6 +139,23 @@ function measureCanvas2D({ frames, warmup, widthCss }) {
   return { frameMs };
 }
 
+// Runs in the page opened with #renderer=2d: the same synthetic drag drawn by the app's Canvas 2D
+// renderer (grid, curve, arrows, handles, p(t): the whole default scene), synced per frame.
+function measureDrag2d({ frames, warmup }) {
+  const app = window.hermiteLab;
+  const ctx = app.canvas.getContext('2d');
+  const frameMs = [];
+  for (let i = 0; i < frames + warmup; i++) {
+    const a = (i / 60) * Math.PI * 2;
+    const t0 = performance.now();
+    app.store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.5 + 0.3 * Math.cos(a), -0.2 + 0.3 * Math.sin(a)] });
+    app.drawNow();
+    ctx.getImageData(0, 0, 1, 1); // wait for the raster, as readPixels does for GL
+    if (i >= warmup) frameMs.push(performance.now() - t0);
+  }
+  return { renderer: app.renderer, frameMs };
+}
+
 const quantile = (xs, q) => {
   const s = [...xs].sort((a, b) => a - b);
   return s[Math.min(s.length - 1, Math.floor(q * (s.length - 1) + 0.5))];
@@ -184,6 +201,12 @@ try {
   const n4096 = await page.evaluate(measureDrag, { frames: FRAMES, warmup: WARMUP, segments: 4096 });
   const dflt = await page.evaluate(measureDrag, { frames: FRAMES, warmup: WARMUP, segments: 256 });
   const c2d = await page.evaluate(measureCanvas2D, { frames: FRAMES, warmup: WARMUP, widthCss: 5 });
+  const page2d = await context.newPage();
+  await page2d.goto(`${server.url}#renderer=2d`);
+  await page2d.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
+  const drag2d = await page2d.evaluate(measureDrag2d, { frames: FRAMES, warmup: WARMUP });
+  if (drag2d.renderer !== '2d') throw new Error(`#renderer=2d page drew with ${drag2d.renderer}`);
+  await page2d.close();
 
   // A real drag of p0 through the pointer path (Playwright mouse → pointer events → intents →
   // one rAF per frame → panels + canvas), all panels visible, GPU-synced per frame.
@@ -253,6 +276,7 @@ try {
     warmFirstCurveFrameMs: warmFirstFrameMs,
     warmGetContextMs,
     canvas2dFrameMs: base,
+    canvas2dRendererDragFrameMs: stats(drag2d.frameMs),
     pointerDrag: pointer,
     pointerDragWithoutTypesetMaths: pointerNoTex,
     glOverCanvas2dMedian: frame.median / base.median,
@@ -275,6 +299,11 @@ try {
     ['navigation → first curve frame ms (warm, 2nd page)', f(warmFirstFrameMs), '≤ 250'],
     ['  of which getContext', f(warmGetContextMs), ''],
     ['Canvas 2D baseline ms, median / p95', `${f(base.median)} / ${f(base.p95)}`, ''],
+    [
+      'Canvas 2D renderer (renderer=2d), drag frame ms, median / p95',
+      `${f(results.canvas2dRendererDragFrameMs.median)} / ${f(results.canvas2dRendererDragFrameMs.p95)}`,
+      'p95 ≤ 8',
+    ],
     ['POINTER DRAG of p0, all panels (frames)', String(pointer.frames), '≥ 300'],
     [
       '  frame ms (panels + draw + GPU sync), median / p95',

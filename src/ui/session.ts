@@ -113,7 +113,7 @@ export function createSession(
   notice: Notice,
   ui: { onHistory(): void; onDisplaced(show: boolean): void; onStorageFailure(reason: string): void },
   storage: SafeStorage | null = null,
-  /** Link keys that are not app state but should stay in the link (e.g. `renderer=2d`). */
+  /** Keys that are not app state but stay in the address's link (e.g. `renderer=2d`; not autosaved). */
   extra: Pick<LinkState, 'renderer'> = {},
 ): Session {
   let history: History = emptyHistory();
@@ -153,7 +153,8 @@ export function createSession(
       }
     }
     known = window.location.hash; // as the browser spells it
-    storage.write(SAVE_KEY, link);
+    // The autosave is the work only: a renderer choice stays with the link that made it.
+    storage.write(SAVE_KEY, linkFor(linkState(store.state)));
   };
 
   // Read the address before anything overwrites it: a link that arrived (even one whose

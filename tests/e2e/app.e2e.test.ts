@@ -407,6 +407,9 @@ describe('offline and safe', () => {
     await page.press('input[data-key="p1.y"]', 'Enter');
     await page.evaluate(() => window.hermiteLab?.session.flush());
     expect(await page.evaluate(() => location.hash)).toMatch(/p1=1\.5,0\.5.*renderer=2d/);
+    // the autosave keeps the work, not the renderer choice (a bare URL opens WebGL2 again)
+    expect(await page.evaluate(() => localStorage.getItem('hermite-lab/v1/work'))).toMatch(/^p0=.*p1=1\.5,0\.5/);
+    expect(await page.evaluate(() => localStorage.getItem('hermite-lab/v1/work'))).not.toContain('renderer');
     expect(await canvas2dInkAt(page, 0.6)).toBe(true);
     await page.context().close();
   });
