@@ -1,37 +1,15 @@
 /**
  * The production build in real Chromium: links, autosave, undo, the lecture clicker, exercises,
- * PNG export, hostile links, the CSP, requests, the single-file build from file://, no WebGL2.
+ * PNG export, hostile links, the CSP, requests, the single-file build from file:// (no WebGL2 and
+ * renderer=2d: canvas2d.e2e.test.ts).
  */
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchChromium } from '../../scripts/harness.mjs';
 import { curvePoint } from '../../src/math/hermite';
-import { worldToCss } from '../../src/math/space';
 import { formatPoint } from '../../src/model/format';
 import { defaultScene } from '../../src/model/scene';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
-
-/** Is the Canvas 2D fallback's pixel under the CPU p(t) the curve's colour? */
-async function canvas2dInkAt(page: import('playwright').Page, t: number): Promise<boolean> {
-  // let a pending frame draw first
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-  const { scene, view } = await page.evaluate(() => {
-    const app = window.hermiteLab;
-    if (!app) throw new Error('no app');
-    return { scene: app.store.state.scene, view: app.view };
-  });
-  const [x, y] = worldToCss(view, curvePoint(scene.geometry, t));
-  const px = await page.evaluate(
-    ([dx, dy]) => {
-      const c = document.getElementById('canvas-2d') as HTMLCanvasElement;
-      return Array.from(c.getContext('2d')?.getImageData(dx, dy, 1, 1).data ?? []);
-    },
-    [Math.floor(x * view.dpr), Math.floor(y * view.dpr)] as const,
-  );
-  // the curve colour #1F2430
-  return Math.abs((px[0] ?? 0) - 0x1f) + Math.abs((px[1] ?? 0) - 0x24) + Math.abs((px[2] ?? 0) - 0x30) < 12;
-}
 
 let e: E2E;
 beforeAll(async () => {
@@ -356,61 +334,5 @@ describe('offline and safe', () => {
     const served = await openApp(e);
     expect(await served.locator('#boot-note').count()).toBe(0);
     await served.context().close();
-  });
-
-  it('without WebGL2 Canvas 2D draws the scene, a note says why, and t, drags and steps work', async () => {
-    const noGl = await launchChromium(['--disable-webgl', '--disable-3d-apis']);
-    try {
-      const page = await noGl.newPage({ viewport: { width: 1366, height: 768 } });
-      await page.goto(e.url);
-      await waitReady(page);
-      expect(await page.evaluate(() => window.hermiteLab?.renderer)).toBe('2d');
-      expect(await page.textContent('#renderer-note')).toContain('GPU view off: this browser did not provide WebGL2');
-      expect(await page.isVisible('#canvas-2d')).toBe(true);
-      expect(await page.isHidden('#gl-error')).toBe(true);
-      // move t: the readout is the CPU value
-      await page.locator('#t').fill('0.25');
-      await page.waitForFunction(() => window.hermiteLab?.store.state.scene.t === 0.25);
-      const s = await appState(page);
-      await page.waitForFunction(
-        (text) => document.getElementById('pt')?.textContent === text,
-        formatPoint(curvePoint(s.scene.geometry, 0.25)),
-      );
-      // the 2D canvas shows the curve where the CPU says it is
-      expect(await canvas2dInkAt(page, 0.6)).toBe(true);
-      // a real drag of p0 moves it, and the 2D canvas follows
-      const [x, y] = await handleOnPage(page, 'p0');
-      await page.mouse.move(x, y);
-      await page.mouse.down();
-      for (let i = 1; i <= 8; i++) await page.mouse.move(x + 6 * i, y - 6 * i);
-      await page.mouse.up();
-      const dragged = (await appState(page)).scene.geometry.p0;
-      expect(dragged).not.toEqual(s.scene.geometry.p0);
-      expect(await canvas2dInkAt(page, 0.6)).toBe(true);
-      // a lecture step still steps
-      await page.keyboard.press('PageDown');
-      expect((await appState(page)).step).toBe(1);
-    } finally {
-      await noGl.close();
-    }
-  });
-
-  it('renderer=2d in the link draws with Canvas 2D and stays in the link as the work changes', async () => {
-    const page = await openApp(e, '#step=3&t=0.1&renderer=2d');
-    expect(await page.evaluate(() => [window.hermiteLab?.renderer, window.hermiteLab?.gl ?? null])).toEqual([
-      '2d',
-      null,
-    ]);
-    expect(await page.textContent('#renderer-note')).toContain('renderer=2d');
-    expect(await canvas2dInkAt(page, 0.6)).toBe(true);
-    await page.fill('input[data-key="p1.y"]', '0.5');
-    await page.press('input[data-key="p1.y"]', 'Enter');
-    await page.evaluate(() => window.hermiteLab?.session.flush());
-    expect(await page.evaluate(() => location.hash)).toMatch(/p1=1\.5,0\.5.*renderer=2d/);
-    // the autosave keeps the work, not the renderer choice (a bare URL opens WebGL2 again)
-    expect(await page.evaluate(() => localStorage.getItem('hermite-lab/v1/work'))).toMatch(/^p0=.*p1=1\.5,0\.5/);
-    expect(await page.evaluate(() => localStorage.getItem('hermite-lab/v1/work'))).not.toContain('renderer');
-    expect(await canvas2dInkAt(page, 0.6)).toBe(true);
-    await page.context().close();
   });
 });
