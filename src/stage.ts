@@ -66,7 +66,7 @@ export interface Stage {
 /** Default wait for a lost context (ms): long enough for a driver reset, short enough to notice. */
 export const RESTORE_TIMEOUT_MS = 2500;
 
-const firstLine = (s: string) => s.split('\n')[0] ?? s;
+const firstLine = (s: string) => (s.split('\n')[0] ?? s).replace(/:\s*$/, '');
 
 /** Choose and build the renderer for the canvas area. */
 export function createStage(el: StageElements, options: StageOptions): Stage {

@@ -191,6 +191,38 @@ describe('app', () => {
     expect(isInk(canvas2dPixelAt(canvas2d, app.view, g2, 0.85)), '2D pixel after a later edit').toBe(true);
   });
 
+  it('a shader that fails to build: Canvas 2D takes over and the note says why', async () => {
+    const proto = WebGL2RenderingContext.prototype;
+    const getShaderParameter = proto.getShaderParameter;
+    const getShaderInfoLog = proto.getShaderInfoLog;
+    // Every shader "fails" with a driver-style log (the real sources compile fine here).
+    proto.getShaderParameter = function (this: WebGL2RenderingContext, shader: WebGLShader, pname: GLenum) {
+      return pname === this.COMPILE_STATUS ? false : getShaderParameter.call(this, shader, pname);
+    };
+    proto.getShaderInfoLog = () => "ERROR: 0:12: 'u_basis' : undeclared identifier";
+    const errors: unknown[] = [];
+    const consoleError = console.error;
+    console.error = (...args: unknown[]) => errors.push(args.join(' '));
+    try {
+      app = mountApp();
+    } finally {
+      proto.getShaderParameter = getShaderParameter;
+      proto.getShaderInfoLog = getShaderInfoLog;
+      console.error = consoleError;
+    }
+    await frames(2);
+    expect(app.renderer).toBe('2d');
+    expect(document.getElementById('renderer-note')?.textContent).toContain(
+      'GPU view off: the WebGL2 renderer failed to build (grid vertex shader failed to compile)',
+    );
+    // the full message, with the source line, goes to the console
+    expect(String(errors[0])).toContain('12 |');
+    app.store.dispatch({ type: 'setT', t: 0.1 });
+    await frames(2);
+    const canvas2d = document.getElementById('canvas-2d') as HTMLCanvasElement;
+    expect(isInk(canvas2dPixelAt(canvas2d, app.view, app.store.state.scene.geometry, 0.5))).toBe(true);
+  });
+
   it('renderer 2d: no WebGL context at all, the note says why, the curve is drawn in 2D', async () => {
     app = mountApp({ renderer: '2d' });
     await frames(2);
