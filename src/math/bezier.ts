@@ -7,7 +7,7 @@
  * matrix's identity; the bases are frozen constants) and control points are written into a
  * caller's `out` array, so a per-frame caller allocates nothing.
  */
-import { entry, type Geometry, type Mat4 } from './hermite';
+import { entry, type Geometry, invert4, type Mat4, matMul } from './hermite';
 
 /** The cubic Bézier basis matrix, row-major in the lecture's [t³ t² t 1] layout. */
 // biome-ignore format: keep the 4×4 layout
@@ -18,57 +18,16 @@ export const BEZIER_MATRIX: Mat4 = Object.freeze([
   1, 0, 0, 0,
 ]);
 
-/** a · b for row-major 4×4 matrices. */
-export function multiply4(a: Mat4, b: Mat4): number[] {
-  const out: number[] = [];
-  for (let i = 0; i < 4; i++)
-    for (let j = 0; j < 4; j++) {
-      let s = 0;
-      for (let k = 0; k < 4; k++) s += entry(a, i, k) * entry(b, k, j);
-      out.push(s);
-    }
-  return out;
-}
-
-/** The inverse of a row-major 4×4 matrix (Gauss–Jordan with partial pivoting); throws if singular. */
-export function invert4(m: Mat4): number[] {
-  const a = Array.from({ length: 4 }, (_, i) => [0, 1, 2, 3].map((j) => entry(m, i, j)));
-  const inv: number[][] = Array.from({ length: 4 }, (_, i) => [0, 1, 2, 3].map((j) => (i === j ? 1 : 0)));
-  const at = (rows: number[][], i: number): number[] => rows[i] ?? [];
-  for (let c = 0; c < 4; c++) {
-    let pivot = c;
-    for (let r = c + 1; r < 4; r++) if (Math.abs(at(a, r)[c] ?? 0) > Math.abs(at(a, pivot)[c] ?? 0)) pivot = r;
-    const p = at(a, pivot)[c] ?? 0;
-    if (Math.abs(p) < 1e-12) throw new Error('invert4: the matrix is singular');
-    [a[c], a[pivot]] = [at(a, pivot), at(a, c)];
-    [inv[c], inv[pivot]] = [at(inv, pivot), at(inv, c)];
-    const rowA = at(a, c);
-    const rowI = at(inv, c);
-    for (let j = 0; j < 4; j++) {
-      rowA[j] = (rowA[j] ?? 0) / p;
-      rowI[j] = (rowI[j] ?? 0) / p;
-    }
-    for (let r = 0; r < 4; r++) {
-      if (r === c) continue;
-      const f = at(a, r)[c] ?? 0;
-      if (f === 0) continue;
-      for (let j = 0; j < 4; j++) {
-        at(a, r)[j] = (at(a, r)[j] ?? 0) - f * (rowA[j] ?? 0);
-        at(inv, r)[j] = (at(inv, r)[j] ?? 0) - f * (rowI[j] ?? 0);
-      }
-    }
-  }
-  return inv.flat();
-}
-
-const BEZIER_INVERSE: Mat4 = Object.freeze(invert4(BEZIER_MATRIX));
+const inverse = invert4(BEZIER_MATRIX);
+if (!inverse) throw new Error('the Bézier matrix is singular'); // it is not: a constant check
+const BEZIER_INVERSE: Mat4 = Object.freeze(inverse);
 const toBezierCache = new WeakMap<Mat4, Mat4>();
 
 /** The matrix M_bezier⁻¹ · M that maps a geometry vector in basis M to Bézier control points. */
 export function toBezierMatrix(m: Mat4): Mat4 {
   let c = toBezierCache.get(m);
   if (!c) {
-    c = Object.freeze(multiply4(BEZIER_INVERSE, m));
+    c = Object.freeze(matMul(BEZIER_INVERSE, m));
     toBezierCache.set(m, c);
   }
   return c;

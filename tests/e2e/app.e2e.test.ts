@@ -8,7 +8,6 @@ import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { curvePoint } from '../../src/math/hermite';
 import { formatPoint } from '../../src/model/format';
-import { defaultScene } from '../../src/model/scene';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;

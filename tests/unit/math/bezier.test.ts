@@ -5,19 +5,26 @@ import {
   bezierAsGeometry,
   bezierFromBasis,
   bezierPiece,
-  invert4,
-  multiply4,
+  toBezierMatrix,
 } from '../../../src/math/bezier';
-import { bezierControlPoints, curvePoint, HERMITE_MATRIX, LERP_MATRIX } from '../../../src/math/hermite';
+import {
+  bezierControlPoints,
+  curvePoint,
+  HERMITE_MATRIX,
+  invert4,
+  LERP_MATRIX,
+  matMul,
+} from '../../../src/math/hermite';
 import { arbGeometry, arbT, expectClosePoint } from '../helpers';
 
 const identity = [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1];
 
 describe('basis → Bézier through the matrices', () => {
   it('M_bezier⁻¹ · M_bezier is the identity', () => {
-    const p = multiply4(invert4(BEZIER_MATRIX), BEZIER_MATRIX);
+    const p = matMul(invert4(BEZIER_MATRIX) ?? [], BEZIER_MATRIX);
     for (const [i, v] of p.entries()) expect(v).toBeCloseTo(identity[i] ?? Number.NaN, 12);
-    expect(() => invert4(LERP_MATRIX)).toThrow(/singular/);
+    // Bézier to Bézier is the identity conversion
+    for (const [i, v] of toBezierMatrix(BEZIER_MATRIX).entries()) expect(v).toBeCloseTo(identity[i] ?? Number.NaN, 12);
   });
 
   it('Hermite → Bézier gives p0, p0 + p′0/3, p1 − p′1/3, p1 (CURVES.md)', () => {
