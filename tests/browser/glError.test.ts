@@ -1,11 +1,12 @@
 /**
- * A shader the driver refuses: the app shows the student one sentence and keeps the compiler log
- * (with source line numbers) inside a closed <details>. The failure is real — the app's own
- * program.ts path compiles a shader that this test breaks on its way into the driver.
+ * A shader the driver refuses: Canvas 2D takes over, its note says in one sentence that the GPU
+ * view is off and why, and keeps the compiler log (with source line numbers) inside a closed
+ * <details>. The failure is real — the app's own program.ts path compiles a shader that this test
+ * breaks on its way into the driver.
  */
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../src/app';
-import { GL_FAILURE_SENTENCE, GL_FAILURE_SUMMARY } from '../../src/ui/glError';
+import { GL_FAILURE_SUMMARY } from '../../src/ui/glError';
 import { mountApp } from './appHarness';
 
 const proto = WebGL2RenderingContext.prototype;
@@ -18,7 +19,7 @@ afterEach(() => {
 });
 
 describe('a shader that fails to compile', () => {
-  it('shows a sentence, with the log and its line numbers folded in <details>; the panels still work', () => {
+  it('Canvas 2D takes over; its note has a sentence and the log with line numbers folded in <details>', () => {
     // Same line, so the log's line numbers still match the source program.ts numbers.
     proto.shaderSource = function (this: WebGL2RenderingContext, shader: WebGLShader, source: string) {
       realShaderSource.call(
@@ -27,13 +28,24 @@ describe('a shader that fails to compile', () => {
         source.replace(/void main\(\) \{/, 'void main() { float broken = undeclaredThing;'),
       );
     };
-    app = mountApp();
-    const box = document.getElementById('gl-error');
-    if (!box) throw new Error('no #gl-error');
+    const consoleError = console.error;
+    console.error = () => {}; // the stage also logs the full message
+    try {
+      app = mountApp();
+    } finally {
+      console.error = consoleError;
+    }
+    expect(app.renderer).toBe('2d');
+    expect(document.getElementById('gl-error')?.hidden).toBe(true);
+    const box = document.getElementById('renderer-note');
+    if (!box) throw new Error('no #renderer-note');
     expect(box.hidden).toBe(false);
-    const [sentence, details] = Array.from(box.children);
-    expect(sentence?.tagName).toBe('P');
-    expect(sentence?.textContent).toBe(GL_FAILURE_SENTENCE);
+    const sentence = box.firstChild;
+    expect(sentence?.nodeType).toBe(Node.TEXT_NODE);
+    expect(sentence?.textContent).toMatch(
+      /^GPU view off: the WebGL2 renderer failed to build .*Drawing with Canvas 2D\.$/,
+    );
+    const details = box.querySelector('details');
     expect(details).toBeInstanceOf(HTMLDetailsElement);
     expect((details as HTMLDetailsElement).open).toBe(false);
     expect(details?.querySelector('summary')?.textContent).toBe(GL_FAILURE_SUMMARY);

@@ -19,6 +19,6 @@ describe('renderer link key', () => {
   it('another value is refused with a message', () => {
     const bad = parseLink('#renderer=webgpu');
     expect(bad.ok).toBe(false);
-    if (!bad.ok) expect(bad.errors.join(' ')).toContain('renderer must be gl or 2d');
+    if (!bad.ok) expect(bad.errors.join(' ')).toContain('renderer must be one of gl, 2d');
   });
 });
