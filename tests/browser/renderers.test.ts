@@ -53,14 +53,14 @@ function render(kind: Kind, list: DisplayList): Uint8ClampedArray {
 
 /** A list with the curve (and grid) only: marks are checked against the other renderer. */
 function curveOnly(geometry: Geometry, mode: Mode, extra: Partial<AppState> = {}): DisplayList {
-  const list = fillDisplayList(createDisplayList(), { ...initialState({ geometry, t: 0.5, mode }), ...extra });
+  const list = fillDisplayList(createDisplayList(), { ...initialState({ geometry, t: 0.5, mode }), ...extra }, view);
   list.markCount = 0;
   return list;
 }
 
 /** The CPU curve in CSS px (= device px here, dpr 1), top-down. */
 function cpuPolyline(g: Geometry, mode: Mode, n = 2000): Float64Array {
-  const m = fillDisplayList(createDisplayList(), initialState({ geometry: g, t: 0, mode })).curves[0]?.basis;
+  const m = fillDisplayList(createDisplayList(), initialState({ geometry: g, t: 0, mode }), view).curves[0]?.basis;
   const poly = new Float64Array(2 * (n + 1));
   for (let k = 0; k <= n; k++) {
     const [x, y] = worldToCss(view, curvePoint(g, k / n, m));
@@ -124,7 +124,7 @@ describe('the two renderers agree', () => {
       { showWeights: true, hover: 'dp0' as const },
       { exercise: 'match' as const },
     ]) {
-      const list = fillDisplayList(createDisplayList(), { ...initialState(defaultScene()), ...extra });
+      const list = fillDisplayList(createDisplayList(), { ...initialState(defaultScene()), ...extra }, view);
       const a = render('gl', list);
       const b = render('2d', list);
       let far = 0;
@@ -177,7 +177,7 @@ describe('the two renderers agree', () => {
       const state = { ...base, scene: { ...base.scene, t: (i % 50) / 50 }, showWeights: i % 2 === 0 };
       state.scene = { ...state.scene, geometry: { ...state.scene.geometry, p0: [-1.5 + 0.3 * Math.cos(a), -0.2] } };
       const t0 = performance.now();
-      renderer.draw(fillDisplayList(list, state), big);
+      renderer.draw(fillDisplayList(list, state, big), big);
       ctx.getImageData(0, 0, 1, 1); // wait for the raster, as readPixels does for GL
       if (i >= 20) ms.push(performance.now() - t0);
     }
