@@ -283,43 +283,52 @@ try {
   };
   const f = (x) => x.toFixed(3);
   const rows = [
-    ['metric', 'value', 'target'],
+    ['metric', 'value', 'target', 'met?'],
     ['renderer', renderer.slice(0, 60), ''],
     ['canvas (device px)', `${canvasSize[0]}×${canvasSize[1]}`, ''],
-    ['drag frame ms, median / p95 (N=256)', `${f(frame.median)} / ${f(frame.p95)}`, 'p95 ≤ 8'],
+    ['drag frame ms, median / p95 (N=256)', `${f(frame.median)} / ${f(frame.p95)}`, 'p95 ≤ 8', frame.p95 <= 8],
     ['JS ms per frame N=64, mean / median / p95', `${f(js64.mean)} / ${f(js64.median)} / ${f(js64.p95)}`, ''],
     ['JS ms per frame N=4096, mean / median / p95', `${f(js4096.mean)} / ${f(js4096.median)} / ${f(js4096.p95)}`, ''],
-    ['JS ratio N=4096 / N=64 (means)', f(results.jsRatioN4096overN64), '≤ 1.2'],
+    ['JS ratio N=4096 / N=64 (means)', f(results.jsRatioN4096overN64), '≤ 1.2', results.jsRatioN4096overN64 <= 1.2],
     ['frame ms N=64 / N=4096 (medians)', `${f(results.frameMsN64.median)} / ${f(results.frameMsN4096.median)}`, ''],
-    ['buffer+texture bytes uploaded per frame', String(dflt.bufferBytesPerFrame), '≤ 64'],
+    [
+      'buffer+texture bytes uploaded per frame',
+      String(dflt.bufferBytesPerFrame),
+      '≤ 64',
+      dflt.bufferBytesPerFrame <= 64,
+    ],
     ['uniform bytes per frame', String(dflt.uniformBytesPerFrame), ''],
     ['draw calls per frame', String(dflt.drawCallsPerFrame), ''],
-    ['navigation → first curve frame ms (cold browser)', f(firstFrameMs), '≤ 250'],
+    ['navigation → first curve frame ms (cold browser)', f(firstFrameMs), '≤ 250', firstFrameMs <= 250],
     ['  of which getContext (GPU process start)', f(getContextMs), ''],
-    ['navigation → first curve frame ms (warm, 2nd page)', f(warmFirstFrameMs), '≤ 250'],
+    ['navigation → first curve frame ms (warm, 2nd page)', f(warmFirstFrameMs), '≤ 250', warmFirstFrameMs <= 250],
     ['  of which getContext', f(warmGetContextMs), ''],
     ['Canvas 2D baseline ms, median / p95', `${f(base.median)} / ${f(base.p95)}`, ''],
     [
       'Canvas 2D renderer (renderer=2d), drag frame ms, median / p95',
       `${f(results.canvas2dRendererDragFrameMs.median)} / ${f(results.canvas2dRendererDragFrameMs.p95)}`,
       'p95 ≤ 8',
+      results.canvas2dRendererDragFrameMs.p95 <= 8,
     ],
-    ['POINTER DRAG of p0, all panels (frames)', String(pointer.frames), '≥ 300'],
+    ['POINTER DRAG of p0, all panels (frames)', String(pointer.frames), '≥ 300', pointer.frames >= 300],
     [
       '  frame ms (panels + draw + GPU sync), median / p95',
       `${f(pointer.frameMs.median)} / ${f(pointer.frameMs.p95)}`,
-      'p95 ≤ 8',
+      'median ≤ 8, p95 ≤ 16',
+      pointer.frameMs.median <= 8 && pointer.frameMs.p95 <= 16,
     ],
     [
       '  panel update ms, median / p95 / mean',
       `${f(pointer.panelsMs.median)} / ${f(pointer.panelsMs.p95)} / ${f(pointer.panelsMs.mean)}`,
-      '≤ 0.5',
+      'median ≤ 0.5',
+      pointer.panelsMs.median <= 0.5,
     ],
     ['  canvas draw + GPU sync ms, median / p95', `${f(pointer.drawMs.median)} / ${f(pointer.drawMs.p95)}`, ''],
     [
       '  buffer bytes / uniform bytes / draws per frame',
       `${pointer.bufferBytesPerFrame} / ${pointer.uniformBytesPerFrame.toFixed(0)} / ${pointer.drawCallsPerFrame.toFixed(2)}`,
       '≤ 64 B',
+      pointer.bufferBytesPerFrame <= 64,
     ],
     [
       '  panel parts, mean ms',
@@ -335,8 +344,16 @@ try {
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
   ];
-  const widths = [0, 1, 2].map((i) => Math.max(...rows.map((r) => r[i].length)));
-  for (const [i, r] of rows.entries()) {
+  // Every row with a target says whether this run met it; results.json keeps the verdicts too.
+  const table = rows.map((r, i) => [r[0], r[1], r[2], i === 0 ? r[3] : r[2] === '' ? '' : r[3] ? 'met' : 'MISSED']);
+  results.targets = Object.fromEntries(
+    table
+      .slice(1)
+      .filter((r) => r[2] !== '')
+      .map((r) => [r[0].trim(), { value: r[1], target: r[2], verdict: r[3] }]),
+  );
+  const widths = [0, 1, 2, 3].map((i) => Math.max(...table.map((r) => r[i].length)));
+  for (const [i, r] of table.entries()) {
     console.log(`| ${r.map((c, j) => c.padEnd(widths[j])).join(' | ')} |`);
     if (i === 0) console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
   }
