@@ -5,9 +5,11 @@
  */
 
 import { LECTURE_LENGTH, type PanelId, stepAfter, stepAt } from '../model/lecture';
+import { stepSpeech } from '../model/lectureSpeech';
 import { stepTex } from '../model/lectureTex';
 import type { AppState, Store } from '../model/store';
 import { byId, patchText } from './dom';
+import { createSpeechPanel, type SpeechPanel } from './speechPanel';
 import { createTexPanel, type TexPanel } from './texPanel';
 
 /** The lecture panel. */
@@ -15,8 +17,8 @@ export interface LecturePanel {
   update(state: AppState): void;
 }
 
-/** Bind the lecture panel markup. */
-export function createLecturePanel(doc: Document, store: Store): LecturePanel {
+/** Bind the lecture panel markup; `invalidate` asks for a frame (the spoken text's throttle). */
+export function createLecturePanel(doc: Document, store: Store, invalidate: () => void): LecturePanel {
   const indicator = byId(doc, 'step-indicator', HTMLElement);
   const title = byId(doc, 'step-title', HTMLElement);
   const say = byId(doc, 'step-say', HTMLElement);
@@ -27,6 +29,20 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
   const panels = Array.from(doc.querySelectorAll<HTMLElement>('[data-panel]'));
   const app = byId(doc, 'app', HTMLElement);
   const typeset = new Map<number, TexPanel>();
+  // The step's equations as sentences, after the title and the sentence in reading order (the
+  // typeset maths is aria-hidden); "Read the equation" announces them on request.
+  const speechHost = byId(doc, 'step-text', HTMLElement);
+  const read = byId(doc, 'step-read', HTMLButtonElement);
+  const announce = byId(doc, 'step-announce', HTMLElement);
+  const spoken = new Map<number, SpeechPanel>();
+  read.addEventListener('click', () => {
+    const text = spoken.get(store.state.step)?.text(store.state) ?? '';
+    // emptied first, so asking twice for the same equation announces it twice
+    announce.textContent = '';
+    setTimeout(() => {
+      announce.textContent = text;
+    }, 50);
+  });
 
   prev.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, -1) }));
   next.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, 1) }));
@@ -69,6 +85,9 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
         patchText(next, n === 0 ? 'Start the lecture ▶' : 'Next ▶');
         explore.hidden = n === 0;
         for (const [k, p] of typeset) p.element.hidden = k !== n;
+        for (const [k, p] of spoken) p.element.hidden = k !== n;
+        read.hidden = n === 0;
+        announce.textContent = '';
         if (n > 0 && !typeset.has(n)) {
           const el = doc.createElement('div');
           host.appendChild(el);
@@ -76,6 +95,7 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
             n,
             createTexPanel(el, stepTex(n), () => room(el)),
           );
+          spoken.set(n, createSpeechPanel(speechHost.appendChild(doc.createElement('div')), stepSpeech(n), invalidate));
         }
         app.classList.toggle('lecture', n > 0);
         app.dataset.step = String(n);
@@ -91,6 +111,7 @@ export function createLecturePanel(doc: Document, store: Store): LecturePanel {
         typeset.get(n)?.fit();
       }
       typeset.get(n)?.update(state);
+      spoken.get(n)?.update(state);
     },
   };
 }

@@ -1,5 +1,6 @@
 /** All DOM panels, updated together once per frame from the state. */
 import type { View } from '../math/space';
+import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
 import type { AppState, Store } from '../model/store';
 import { createBasisPlot } from './basisPlot';
@@ -10,6 +11,7 @@ import { byId, patchText } from './dom';
 import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
 import type { Notice } from './notice';
+import { createSpeechPanel } from './speechPanel';
 import { createTexPanel } from './texPanel';
 import { createToolbar } from './toolbar';
 import { createToolsPanel } from './toolsPanel';
@@ -61,6 +63,12 @@ export function createPanels(
   matrixHost.append(hermiteMatrix.element, lerp.element);
   const coefPanel = byId(doc, 'coef-panel', HTMLElement);
   const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
+  // The same equations as sentences for screen readers (the typeset maths is aria-hidden).
+  const matrixText = byId(doc, 'matrix-text', HTMLElement);
+  const speechBox = () => matrixText.appendChild(doc.createElement('div'));
+  const hermiteSpeech = createSpeechPanel(speechBox(), matrixFormSpeech(), invalidate);
+  const lerpSpeechPanel = createSpeechPanel(speechBox(), lerpSpeech(), invalidate);
+  const coefSpeech = createSpeechPanel(byId(doc, 'coef-text', HTMLElement), coefficientsSpeech(), invalidate);
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
   const note = byId(doc, 'scale-note', HTMLElement);
   const canvasLabels = createCanvasLabels(
@@ -68,7 +76,7 @@ export function createPanels(
     note,
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
   );
-  const lecture = createLecturePanel(doc, store);
+  const lecture = createLecturePanel(doc, store, invalidate);
   // Click any coordinate of G in the typeset maths to type its exact value.
   byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {
     const target = e.target instanceof Element ? e.target.closest('[data-edit]') : null;
@@ -97,10 +105,16 @@ export function createPanels(
       note.hidden = !hermite; // linear interpolation draws no tangent arrows
       hermiteMatrix.element.hidden = !hermite;
       lerp.element.hidden = hermite;
+      hermiteSpeech.element.hidden = !hermite;
+      lerpSpeechPanel.element.hidden = hermite;
       coefPanel.hidden = !hermite;
       patchText(matrixTitle, hermite ? 'Matrix form and basis functions' : 'Linear interpolation');
       (hermite ? hermiteMatrix : lerp).update(state);
-      if (hermite) coef.update(state);
+      (hermite ? hermiteSpeech : lerpSpeechPanel).update(state);
+      if (hermite) {
+        coef.update(state);
+        coefSpeech.update(state);
+      }
       lecture.update(state);
       tools.update(state);
       const t6 = performance.now();

@@ -67,6 +67,12 @@ function slotValue(v: SlotValue, state: AppState): number {
   }
 }
 
+/** A slot quantity's current value (the spoken equations read the very numbers typeset). */
+export function slotNumber(v: SlotValue, state: AppState): number {
+  computeScratch(state.scene);
+  return slotValue(v, state);
+}
+
 type Katex = typeof import('katex').default;
 let katexModule: Katex | null = null;
 let katexLoading: Promise<Katex | null> | null = null;
