@@ -8,6 +8,7 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { basisAt, coefficients, curvePoint, HERMITE_MATRIX, LERP_MATRIX } from '../../src/math/hermite';
 import { stepAt } from '../../src/model/lecture';
+import { stepSpeech } from '../../src/model/lectureSpeech';
 import { spokenNumber } from '../../src/model/speechWords';
 import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
 
@@ -92,8 +93,12 @@ describe('maths for assistive tech', () => {
       const step = stepAt(n);
       expect(at(step.title), `step ${n} title`).toBeGreaterThanOrEqual(0);
       expect(at(step.say), `step ${n} sentence`).toBeGreaterThan(at(step.title));
+      // between the sentence and the button: this step's sentences, no other step's
+      const button = texts.indexOf('Read the equation');
+      expect(button - at(step.say) - 1, `step ${n} sentences`).toBe(stepSpeech(n).lines.length);
       for (const phrase of phrases) {
         expect(at(phrase), `step ${n}: ${phrase}`).toBeGreaterThan(at(step.say));
+        expect(at(phrase), `step ${n}: ${phrase}`).toBeLessThan(button);
         expect(all.split(phrase).length - 1, `step ${n} says it once`).toBe(1);
       }
     }
