@@ -36,7 +36,7 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
   const paragraphs = speech.lines.map(() => host.appendChild(doc.createElement('p')));
   let writtenScene: AppState['scene'] | null = null;
   let lastWrite = Number.NEGATIVE_INFINITY;
-  let timer: ReturnType<typeof setTimeout> | undefined;
+  let due = false; // a throttled write has a frame coming
 
   const write = (state: AppState) => {
     writtenScene = state.scene;
@@ -47,8 +47,8 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
       if (p) patchText(p, `${speakLine(line, valueAt)}.`);
     });
   };
-  const due = () => {
-    timer = undefined;
+  const wake = () => {
+    due = false;
     invalidate();
   };
 
@@ -59,7 +59,10 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
       if (state.active !== null) return; // mid-drag or nudge burst: the release writes
       const wait = lastWrite + SPEECH_THROTTLE_MS - performance.now();
       if (wait <= 0) write(state);
-      else timer ??= setTimeout(due, wait); // the last value of a scrub still lands
+      else if (!due) {
+        due = true; // the last value of a scrub still lands
+        setTimeout(wake, wait);
+      }
     },
     text(state) {
       if (state.scene !== writtenScene) write(state);
