@@ -142,7 +142,17 @@ function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boole
     const byHeight = r.height / Math.max(1, display.offsetHeight);
     k = Math.min(byWidth, r.shrink ? byHeight : Math.max(1, byHeight), MAX_GROW);
   }
-  if (Math.abs(k - 1) > 0.02) host.style.fontSize = `${Math.max(min, Math.floor(base * k * 97) / 100)}px`;
+  let size = base;
+  if (Math.abs(k - 1) > 0.02) {
+    size = Math.max(min, Math.floor(base * k * 97) / 100);
+    host.style.fontSize = `${size}px`;
+  }
+  // The line boxes can under-measure (KaTeX's struts, a scrollbar that came with the new size):
+  // while the maths still overflows and may shrink, shrink by the overflow, a few times at most.
+  for (let i = 0; i < 3 && display.scrollWidth > display.clientWidth + 0.5 && size > min; i++) {
+    size = Math.max(min, Math.floor(size * (display.clientWidth / display.scrollWidth) * 98) / 100);
+    host.style.fontSize = `${size}px`;
+  }
 }
 
 // KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
