@@ -7,6 +7,9 @@ import type { Mode } from './scene';
 /** Panels a step can point at. */
 export type PanelId = 'step' | 'basis' | 'coords' | 'matrix' | 'coef' | 'geometry';
 
+/** Every panel id, in the page's order (the `panels=` link key takes these). */
+export const PANEL_IDS: readonly PanelId[] = ['step', 'basis', 'coords', 'geometry', 'matrix', 'coef'];
+
 /** What one step shows. */
 export interface LectureStep {
   readonly title: string;

@@ -10,7 +10,7 @@ import { GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import type { Vec2 } from '../math/vec';
 import { EXERCISES, type ExerciseId } from './exercises';
 import { groupDigits, quote } from './format';
-import { LECTURE_LENGTH } from './lecture';
+import { LECTURE_LENGTH, PANEL_IDS, type PanelId } from './lecture';
 import { COORD_RANGE, readDecimal, readInteger, T_RANGE } from './number';
 import { defaultScene, type Mode, type Scene } from './scene';
 import { type Parsed, sceneFrom } from './validate';
@@ -23,6 +23,10 @@ export interface LinkState {
   readonly exercise: ExerciseId | null;
   /** `renderer=2d` asks for the Canvas 2D view instead of WebGL2 (read at start; absent = gl). */
   readonly renderer?: 'gl' | '2d';
+  /** The chrome-free view for an iframe or a slide (`embed=1`); absent: false. */
+  readonly embed?: boolean;
+  /** The panels an embed shows beside the canvas (`panels=`), in the link's order; absent: none. */
+  readonly panels?: readonly PanelId[];
 }
 
 /** Longest hash accepted (characters, without the '#'). */
@@ -44,6 +48,8 @@ interface LinkFields {
   readonly projector: boolean;
   readonly ex: ExerciseId;
   readonly renderer: 'gl' | '2d';
+  readonly embed: boolean;
+  readonly panels: readonly PanelId[];
 }
 type LinkKey = keyof LinkFields;
 
@@ -101,6 +107,20 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
   ex: oneOf(EXERCISES.map((e) => e.id)),
   renderer: oneOf<'gl' | '2d'>(['gl', '2d']),
+  embed: (value, key) =>
+    value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
+  panels: (value, key) => {
+    // panels = panel *( "," panel ), each once; read always, used only with embed=1
+    const ids: PanelId[] = [];
+    for (const part of value.split(',')) {
+      const id = PANEL_IDS.find((p) => p === part);
+      if (id === undefined)
+        return fail(`${key} must be a comma-separated list of ${PANEL_IDS.join(', ')}, not ${quote(value)}.`);
+      if (ids.includes(id)) return fail(`${key} names ${id} more than once; name each panel once.`);
+      ids.push(id);
+    }
+    return ok(ids);
+  },
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -127,6 +147,10 @@ export function linkFor(s: LinkState): string {
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
+  if (s.embed) {
+    parts.push('embed=1');
+    if (s.panels && s.panels.length > 0) parts.push(`panels=${s.panels.join(',')}`);
+  }
   return parts.join('&');
 }
 
@@ -172,6 +196,13 @@ export function parseLink(hash: string): Parsed<LinkState> {
       projector: fields.projector ?? false,
       exercise: fields.ex ?? null,
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
+      ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },
   };
 }
+
+/**
+ * Does this hash ask for the embedded view (an exact `embed=1` pair)? Checked before the link is
+ * read, so an embed whose link is refused still never opens the student's saved work.
+ */
+export const wantsEmbed = (hash: string): boolean => hash.replace(/^#/, '').split('&').includes('embed=1');
