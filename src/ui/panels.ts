@@ -14,7 +14,7 @@ import type { Notice } from './notice';
 import { createSpeechPanel } from './speechPanel';
 import { createTexPanel } from './texPanel';
 import { createToolbar } from './toolbar';
-import { createToolsPanel } from './toolsPanel';
+import { createToolsPanel, type ToolsPanel } from './toolsPanel';
 
 /** The panels. */
 export interface Panels {
@@ -23,6 +23,8 @@ export interface Panels {
   readonly lastUpdateMs: number;
   /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX and lecture/tools. */
   readonly breakdown: Float64Array;
+  /** The exercise tools (their verdict, for the embed). */
+  readonly tools: ToolsPanel;
   /** The plots' label boxes in page (client) CSS px, for tests that prove no two labels overlap. */
   labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[];
   /** Each plot's label size and thinnest curve stroke, CSS px (projector legibility tests). */
@@ -130,6 +132,7 @@ export function createPanels(
       return lastMs;
     },
     breakdown,
+    tools,
     labelBoxes() {
       return plots.flatMap(({ plot, canvas }) => {
         if (canvas.getClientRects().length === 0) return [];

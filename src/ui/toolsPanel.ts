@@ -15,6 +15,17 @@ import type { Notice } from './notice';
 /** The tools panel. */
 export interface ToolsPanel {
   update(state: AppState): void;
+  /** The exercise verdict on screen, or null while none is shown. */
+  readonly verdict: ExerciseVerdict | null;
+  /** Call `fn` each time a verdict is shown (the embed posts it to its parent). */
+  onVerdict(fn: (v: ExerciseVerdict) => void): void;
+}
+
+/** A verdict shown for an exercise. */
+export interface ExerciseVerdict {
+  readonly exercise: ExerciseId;
+  readonly pass: boolean;
+  readonly message: string;
 }
 
 /** Offer `blob` as a download called `name`. */
@@ -110,6 +121,8 @@ export function createToolsPanel(
   // finished edit (a drag released, a typed value) re-checks; while dragging it is cleared.
   let checkedScene: Scene | null = null;
   let asked = false; // Check was pressed for the open exercise
+  let verdict: ExerciseVerdict | null = null;
+  const verdictListeners: ((v: ExerciseVerdict) => void)[] = [];
   const showVerdict = (scene: Scene) => {
     const e = exerciseById(store.state.exercise);
     if (!e) return;
@@ -117,8 +130,11 @@ export function createToolsPanel(
     checkedScene = scene;
     patchText(feedback, `${v.pass ? '✓ Passed. ' : '✗ '}${v.message}`);
     feedback.dataset.pass = String(v.pass);
+    verdict = { exercise: e.id, pass: v.pass, message: v.message };
+    for (const fn of verdictListeners) fn(verdict);
   };
   const clearVerdict = () => {
+    verdict = null;
     patchText(feedback, '');
     delete feedback.dataset.pass;
   };
@@ -187,6 +203,12 @@ export function createToolsPanel(
       check.hidden = !e;
       asked = false;
       clearVerdict();
+    },
+    get verdict() {
+      return verdict;
+    },
+    onVerdict(fn) {
+      verdictListeners.push(fn);
     },
   };
 }
