@@ -83,7 +83,7 @@ describe('embed and panels in the link', () => {
     const list = fc
       .tuple(fc.uniqueArray(fc.constantFrom(...PANEL_IDS), { maxLength: 3 }), word, fc.nat(3))
       .map(([ids, w, at]) => {
-        const out = [...ids];
+        const out: string[] = [...ids];
         out.splice(Math.min(at, out.length), 0, w);
         return out.join(',');
       });
