@@ -108,18 +108,31 @@ describe('everything else is ignored', () => {
     for (const data of bad) expect(kindOf(data), String(JSON.stringify(data))).toBe('ignore');
   });
 
-  it('any value that is not exactly a request shape (fuzzed)', () => {
+  it('objects built from near-miss keys and values are read exactly when the README says (fuzzed)', () => {
+    const key = fc.oneof(fc.constantFrom('hermiteLab', 'type', 'id', 'step', 'link'), fc.string({ maxLength: 6 }));
+    const value = fc.oneof(
+      fc.constantFrom<unknown>(1, 2, 0, '1', true, null, 3, -1, 8, 9, 2.5, 'a', ''),
+      fc.constantFrom<unknown>('setScene', 'setStep', 'getScene', 'getExercise', 'scene', 'SetStep'),
+      fc.constantFrom<unknown>('t=0.5', 'step=2', 't=2', '#p0=0,0'),
+      fc.anything(),
+    );
+    const types = ['setScene', 'setStep', 'getScene', 'getExercise'];
+    // The README's rule, written independently of the reader.
+    const shaped = (m: Record<string, unknown>): boolean => {
+      if (m.hermiteLab !== 1 || typeof m.type !== 'string' || !types.includes(m.type)) return false;
+      const extra = m.type === 'setScene' ? ['link'] : m.type === 'setStep' ? ['step'] : [];
+      const allowed = ['hermiteLab', 'type', 'id', ...extra];
+      if (Object.keys(m).some((k) => !allowed.includes(k)) || extra.some((k) => !(k in m))) return false;
+      const id = m.id;
+      if ('id' in m && !(typeof id === 'string' ? id.length <= 64 : Number.isSafeInteger(id))) return false;
+      if (m.type === 'setStep') return Number.isInteger(m.step);
+      if (m.type === 'setScene') return typeof m.link === 'string' && m.link.length <= 2001;
+      return true;
+    };
     fc.assert(
-      fc.property(
-        fc.anything({ withObjectString: true, withNullPrototype: true, withMap: true, withSet: true }),
-        (v) => {
-          const r = readMessage(v);
-          // only a plain object with hermiteLab: 1 and a request type can be read at all
-          if (r.kind !== 'ignore') {
-            expect(v).toMatchObject({ hermiteLab: 1 });
-          }
-        },
-      ),
+      fc.property(fc.dictionary(key, value, { maxKeys: 5 }), (m) => {
+        expect(kindOf(m) !== 'ignore', JSON.stringify(m)).toBe(shaped(m));
+      }),
       RUNS,
     );
   });
