@@ -25,7 +25,7 @@ if (wantsEmbed(window.location.hash)) {
   const app = createApp(findElements(document), { start, persist: false });
   if (!link.ok) app.notice.show(`The link could not be read, so it was not applied: ${link.errors.join(' ')}`, 'error');
   window.hermiteLab = app;
-  window.hermiteLabEmbed = attachEmbedApi(window, app.store, app.panels.tools, { panels });
+  window.hermiteLabEmbed = attachEmbedApi(window, app.store, app.panels.tools, { panels, renderer: start?.renderer });
 } else {
   const storage = createSafeStorage(() => window.localStorage);
   // Decided before the app starts, so a link never autosaves over work it has not kept yet.

@@ -43,7 +43,7 @@ export function attachEmbedApi(
   win: Window,
   store: Store,
   tools: ToolsPanel,
-  view: { readonly panels: readonly PanelId[] },
+  view: { readonly panels: readonly PanelId[]; readonly renderer?: '2d' | 'gl' },
 ): EmbedApi {
   let ignored = 0;
   let answered = 0;
@@ -64,6 +64,7 @@ export function attachEmbedApi(
       step: store.state.step,
       projector: store.state.projector,
       exercise: store.state.exercise,
+      ...(view.renderer === '2d' ? { renderer: '2d' as const } : {}),
       embed: true,
       panels: view.panels,
     });

@@ -11,7 +11,7 @@ import { linkFor, MAX_LINK_LENGTH, parseLink } from '../../../src/model/link';
 import { defaultScene } from '../../../src/model/scene';
 
 const RUNS = { numRuns: 2000 };
-const KNOWN = ['v', 'p0', 'p1', 'dp0', 'dp1', 't', 'mode', 'step', 'projector', 'ex', 'embed', 'panels'];
+const KNOWN = ['v', 'p0', 'p1', 'dp0', 'dp1', 't', 'mode', 'step', 'projector', 'ex', 'renderer', 'embed', 'panels'];
 const errorsOf = (hash: string): string => {
   const r = parseLink(hash);
   return r.ok ? '' : r.errors.join(' ');
