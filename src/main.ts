@@ -21,8 +21,13 @@ if (wantsEmbed(window.location.hash)) {
   const link = parseLink(window.location.hash);
   const start = link.ok ? link.value : null;
   const panels = start?.panels ?? [];
-  showEmbedView(document, panels, Boolean(start?.exercise));
+  const showExercise = showEmbedView(document, panels);
   const app = createApp(findElements(document), { start, persist: false });
+  // The exercise row shows while an exercise is open (from the link or a setScene message).
+  showExercise(app.store.state.exercise !== null);
+  app.store.subscribe((s, prev) => {
+    if (s.exercise !== prev.exercise) showExercise(s.exercise !== null);
+  });
   if (!link.ok) app.notice.show(`The link could not be read, so it was not applied: ${link.errors.join(' ')}`, 'error');
   window.hermiteLab = app;
   window.hermiteLabEmbed = attachEmbedApi(window, app.store, app.panels.tools, { panels, renderer: start?.renderer });

@@ -220,6 +220,13 @@ describe('the postMessage interface', () => {
     expect(got[3]).toEqual({ hermiteLab: 1, type: 'error', id: 'bad', errors: ['t: 2 is outside 0 … 1.'] });
     expect((await embedState(frame)).scene.t).toBe(0.25);
 
+    // a scene with an exercise brings the exercise's Check button (and nothing else of the tools)
+    expect(await frame.isVisible('#exercise-check')).toBe(false);
+    await ask(page, { hermiteLab: 1, type: 'setScene', id: 'ex', link: 'ex=cusp' });
+    await answers(page, 5);
+    await frame.waitForSelector('#exercise-check', { state: 'visible' });
+    expect(await frame.isVisible('#export-png')).toBe(false);
+
     // an embed is a view of its link: nothing was saved in the embed's storage
     expect(await frame.evaluate(() => localStorage.length)).toBe(0);
     await page.context().close();
