@@ -1,13 +1,15 @@
 /** All DOM panels, updated together once per frame from the state. */
-import type { View } from '../math/space';
+import { fitView, type View } from '../math/space';
 import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
+import { WORLD_FRAME } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { createBasisPlot } from './basisPlot';
 import { createCanvasLabels } from './canvasLabels';
 import { createCoordPlot } from './coordPlot';
 import { createCoordsPanel } from './coordsPanel';
 import { byId, patchText } from './dom';
+import { attachFigureExport } from './figureExport';
 import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
 import type { Notice } from './notice';
@@ -86,12 +88,16 @@ export function createPanels(
     if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
   });
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  // The figures are drawn in the view of the last frame (the lecture's until the first one).
+  let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
+  attachFigureExport(doc, store, hooks.notice, () => lastView);
   let lastMs = 0;
   const breakdown = new Float64Array(6);
 
   return {
     update(state, view) {
       const t0 = performance.now();
+      lastView = view;
       const hermite = state.scene.mode === 'hermite';
       toolbar.update(state);
       const t1 = performance.now();
