@@ -118,6 +118,18 @@ const MAX_GROW = 1.9;
  * side column. Reads layout, so it runs on typesetting, on resize and when a number's length
  * changed — never on an ordinary drag frame.
  */
+/** The width of the typeset maths' own line boxes (CSS px; 0 when there are none). */
+function mathsWidth(host: HTMLElement): number {
+  let lo = Number.POSITIVE_INFINITY;
+  let hi = Number.NEGATIVE_INFINITY;
+  for (const b of host.querySelectorAll('.katex-display .katex-html > *')) {
+    const r = b.getBoundingClientRect();
+    lo = Math.min(lo, r.left);
+    hi = Math.max(hi, r.right);
+  }
+  return Number.isFinite(hi - lo) ? hi - lo : 0;
+}
+
 function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boolean }): void {
   const display = host.querySelector<HTMLElement>('.katex-display');
   if (!display || host.clientWidth === 0) return;
@@ -126,15 +138,9 @@ function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boole
   const base = Number.parseFloat(cs.fontSize);
   const min = Number.parseFloat(cs.getPropertyValue('--tex-min')) || base * 0.6;
   // the maths' own width: the union of KaTeX's line boxes (the display block is as wide as the host)
-  let lo = Number.POSITIVE_INFINITY;
-  let hi = Number.NEGATIVE_INFINITY;
-  for (const b of display.querySelectorAll('.katex-html > *')) {
-    const r = b.getBoundingClientRect();
-    lo = Math.min(lo, r.left);
-    hi = Math.max(hi, r.right);
-  }
+  const own = mathsWidth(host);
   const overflow = display.scrollWidth > display.clientWidth + 0.5 ? display.scrollWidth : 0;
-  const need = Number.isFinite(hi - lo) ? Math.max(hi - lo, overflow) : display.scrollWidth;
+  const need = own > 0 ? Math.max(own, overflow) : display.scrollWidth;
   const byWidth = display.clientWidth / Math.max(1, need);
   let k = Math.min(1, byWidth);
   if (room) {
@@ -149,8 +155,9 @@ function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boole
   }
   // The line boxes can under-measure (KaTeX's struts, a scrollbar that came with the new size):
   // while the maths still overflows and may shrink, shrink by the overflow, a few times at most.
-  for (let i = 0; i < 3 && display.scrollWidth > display.clientWidth + 0.5 && size > min; i++) {
-    size = Math.max(min, Math.floor(size * (display.clientWidth / display.scrollWidth) * 98) / 100);
+  const over = () => Math.max(display.scrollWidth, host.scrollWidth - (host.clientWidth - display.clientWidth));
+  for (let i = 0; i < 3 && over() > display.clientWidth + 0.5 && size > min; i++) {
+    size = Math.max(min, Math.floor(size * (display.clientWidth / over()) * 98) / 100);
     host.style.fontSize = `${size}px`;
   }
 }
@@ -174,9 +181,20 @@ export function createTexPanel(
   new ResizeObserver(() => {
     if (host.clientWidth === lastWidth) return;
     lastWidth = host.clientWidth;
-    fitSize(host, room);
+    refit();
   }).observe(host);
-  refits.add(() => fitSize(host, room));
+  // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
+  // but not for the change a fit itself made (its result is remembered), so this cannot loop.
+  let fitted = -1;
+  const refit = () => {
+    fitSize(host, room);
+    fitted = mathsWidth(host);
+  };
+  const own = new ResizeObserver(() => {
+    const w = mathsWidth(host);
+    if (w > 0 && Math.abs(w - fitted) > 0.5) refit();
+  });
+  refits.add(refit);
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
   const typeset = (katex: Katex) => {
     panelScene = null; // new slots: the next update must fill them
@@ -199,9 +217,10 @@ export function createTexPanel(
       }
       return { el, slot: s, last: Number.NaN, chars: 0 };
     });
-    fitSize(host, room);
+    refit();
+    for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
     // and again once the fonts this typesetting asked for have arrived
-    void document.fonts?.ready.then(() => fitSize(host, room));
+    void document.fonts?.ready.then(refit);
   };
   if (katexModule) typeset(katexModule);
   else {
@@ -213,7 +232,7 @@ export function createTexPanel(
   }
   return {
     element: host,
-    fit: () => fitSize(host, room),
+    fit: () => refit(),
     update(state) {
       if (state.scene === panelScene) return; // nothing on a TeX panel depends on anything else
       panelScene = state.scene;
@@ -236,7 +255,7 @@ export function createTexPanel(
         entry.chars = Math.max(entry.chars, text.length);
       }
       // A number grew a digit (9.99 → 10.00): make the maths fit again (rare; reads layout).
-      if (longer) fitSize(host, room);
+      if (longer) refit();
     },
   };
 }
