@@ -17,7 +17,7 @@ import { stepAt } from '../model/lecture';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import { basisFor } from '../model/scene';
 import type { AppState } from '../model/store';
-import { entryLabelNodes, h } from './dom';
+import { entryLabelNodes, h, patchText } from './dom';
 
 /** The label layer. */
 export interface CanvasLabels {
@@ -67,6 +67,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const anchors: LabelAnchor[] = [];
   const out: Box[] = ids.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
   const obstacles: Box[] = [];
+  const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const pt = vec2();
   let last: { scene: AppState['scene']; view: View; step: number; projector: boolean } | null = null;
 
@@ -104,12 +105,32 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         last.projector === state.projector
       )
         return;
+      const sameFrame =
+        last !== null &&
+        last.view === view &&
+        last.step === state.step &&
+        last.projector === state.projector &&
+        last.scene.mode === state.scene.mode;
       last = { scene: state.scene, view, step: state.step, projector: state.projector };
-      remeasure(state, view);
       const W = view.cssWidth;
       const H = view.cssHeight;
+      // A drag changes only the scene: the axis numbers, the note and the view bar stay where they
+      // are, so they are laid out (and the layout read) only when the view, step, mode or projector
+      // changes — never per drag frame.
+      if (!sameFrame) layoutFixed(state, view);
       obstacles.length = 0;
+      for (const o of fixed) obstacles.push(o);
+      placeMovable(state, view, W, H);
+    },
+  };
 
+  function layoutFixed(state: AppState, view: View): void {
+    remeasure(state, view);
+    const W = view.cssWidth;
+    const H = view.cssHeight;
+    const obstacles = fixed;
+    obstacles.length = 0;
+    {
       // Axis numbers at the major grid lines (every 4th line: 1, 2 or 5 × 10ⁿ), along the bottom
       // and the left edge, clear of the view bar.
       const major = 4 * gridStep(view);
@@ -130,7 +151,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         if (x < yColumn || x + w > W - 2) continue; // the corner belongs to the y numbers
         const el = tick(xTicks, nx++);
         el.hidden = false;
-        el.textContent = text;
+        patchText(el, text);
         el.style.transform = `translate(${x.toFixed(1)}px, ${(H - tickH - 2).toFixed(1)}px)`;
         obstacles.push({ x, y: H - tickH - 2, w, h: tickH });
       }
@@ -142,7 +163,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         if (bar && y < bar.y + bar.h && y + tickH > bar.y && 4 < bar.x + bar.w) continue;
         const el = tick(yTicks, ny++);
         el.hidden = false;
-        el.textContent = text;
+        patchText(el, text);
         el.style.transform = `translate(4px, ${y.toFixed(1)}px)`;
         obstacles.push({ x: 4, y, w: textWidth(text), h: tickH });
       }
@@ -151,7 +172,11 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       if (!note.hidden && note.offsetParent) {
         obstacles.push({ x: note.offsetLeft, y: note.offsetTop, w: note.offsetWidth, h: note.offsetHeight });
       }
+    }
+  }
 
+  function placeMovable(state: AppState, view: View, W: number, H: number): void {
+    {
       // Handle and p(t) labels, in order: points, tangents, then p(t).
       const { scene } = state;
       const step = stepAt(state.step);
@@ -171,7 +196,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const inside = clampToView(view, at, RADIUS[id] * scale + 2);
         const off = inside[0] !== at[0] || inside[1] !== at[1];
         const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
-        e.arrow.textContent = off ? ` ${ARROWS[dir] ?? ''}` : '';
+        patchText(e.arrow, off ? ` ${ARROWS[dir] ?? ''}` : '');
         const s = size.get(id) ?? { w: 30, h: 18 };
         const arrowW = off ? s.h : 0;
         anchors.push({ x: inside[0], y: inside[1], r: RADIUS[id] * scale, w: s.w + arrowW, h: s.h });
@@ -183,6 +208,6 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const b = out[i];
         if (e && b) e.el.style.transform = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
       }
-    },
-  };
+    }
+  }
 }
