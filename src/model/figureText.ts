@@ -4,16 +4,13 @@
  * text widths estimated from the font size instead of measured (a figure has no DOM). Positions
  * are CSS px in the canvas, y down, top-left corner of each text box.
  */
-import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
-import { clampToView, type View, visibleWorld, worldToCss } from '../math/space';
-import { vec2 } from '../math/vec';
+import type { GeometryKey } from '../math/hermite';
+import { type View, visibleWorld, worldToCss } from '../math/space';
 import { gridStep } from './camera';
 import { formatNumber, MINUS } from './format';
-import { handlePosition } from './handles';
+import { LABEL_IDS, type LabelId, labelAnchor, labelShown } from './labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from './labelPlacement';
-import { stepAt } from './lecture';
 import { CANVAS_COLOR, ENTRY_COLOR } from './palette';
-import { basisFor } from './scene';
 import type { AppState } from './store';
 
 /** One positioned text of a figure. */
@@ -35,7 +32,6 @@ export interface FigureText {
   readonly color: string;
 }
 
-type LabelId = GeometryKey | 'pt';
 const LABEL_TEXT: Readonly<Record<LabelId, string>> = { p0: 'p₀', p1: 'p₁', dp0: 'p′₀', dp1: 'p′₁', pt: 'p(t)' };
 const LABEL_TEX: Readonly<Record<LabelId, string>> = {
   p0: '$\\mathbf{p}_0$',
@@ -45,8 +41,6 @@ const LABEL_TEX: Readonly<Record<LabelId, string>> = {
   pt: '$\\mathbf{p}(t)$',
 };
 /** Handle disc radii in CSS px at scale 1 (displayMarks.ts). */
-const RADIUS: Readonly<Record<LabelId, number>> = { p0: 9, p1: 9, dp0: 7, dp1: 7, pt: 7 };
-const ARROWS = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
 const MAX_TICKS = 24;
 /** Average advance of a character as a fraction of the font size (a serif/sans estimate). */
 const CHAR_EM = 0.6;
@@ -95,24 +89,14 @@ export function figureTexts(state: AppState, view: View): FigureText[] {
   }
 
   // Labels beside their handles, in the order the screen places them.
-  const { scene } = state;
-  const step = stepAt(state.step);
-  const tangents = scene.mode === 'hermite' && step.tangents;
   const anchors: LabelAnchor[] = [];
   const shown: { id: LabelId; text: string }[] = [];
-  const pt = vec2();
-  for (const id of [...GEOMETRY_KEYS, 'pt'] as const) {
-    const on = id === 'pt' ? step.movingPoint : id === 'p0' || id === 'p1' || tangents;
-    if (!on) continue;
-    const world =
-      id === 'pt' ? curvePoint(scene.geometry, scene.t, basisFor(scene.mode), pt) : handlePosition(scene, id);
-    const at = worldToCss(view, world);
-    const inside = clampToView(view, at, RADIUS[id] * scale + 2);
-    const off = inside[0] !== at[0] || inside[1] !== at[1];
-    const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
-    const text = off ? `${LABEL_TEXT[id]} ${ARROWS[dir] ?? ''}` : LABEL_TEXT[id];
+  for (const id of LABEL_IDS) {
+    if (!labelShown(state, id)) continue;
+    const a = labelAnchor(state, view, id, scale);
+    const text = a.arrow ? `${LABEL_TEXT[id]} ${a.arrow}` : LABEL_TEXT[id];
     const h = Math.ceil(labelSize * 1.2);
-    anchors.push({ x: inside[0], y: inside[1], r: RADIUS[id] * scale, w: width(text, labelSize), h });
+    anchors.push({ x: a.x, y: a.y, r: a.r, w: width(text, labelSize), h });
     shown.push({ id, text });
   }
   const boxes: Box[] = anchors.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));

@@ -6,16 +6,14 @@
  * arrow pointing to it. Positions come from labelPlacement (pure); sizes are measured once per
  * font change, never per frame.
  */
-import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
-import { clampToView, type View, visibleWorld, worldToCss } from '../math/space';
+import { GEOMETRY_KEYS } from '../math/hermite';
+import { type View, visibleWorld, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
 import { gridStep } from '../model/camera';
 import { formatNumber } from '../model/format';
-import { handlePosition } from '../model/handles';
+import { type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
-import { stepAt } from '../model/lecture';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { basisFor } from '../model/scene';
 import type { AppState } from '../model/store';
 import { entryLabelNodes, h, patchText } from './dom';
 
@@ -25,12 +23,8 @@ export interface CanvasLabels {
 }
 
 /** Handle disc radii in CSS px at scale 1 (as the marks shader draws them; see sceneMarks). */
-const RADIUS: Readonly<Record<GeometryKey | 'pt', number>> = { p0: 9, p1: 9, dp0: 7, dp1: 7, pt: 7 };
 /** Axis numbers: at most this many per axis (more would crowd a small canvas). */
 const MAX_TICKS = 24;
-const ARROWS = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
-
-type LabelId = GeometryKey | 'pt';
 
 /** Build the layer inside `layer` (an element stacked over the canvas). */
 export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewbar: HTMLElement): CanvasLabels {
@@ -68,7 +62,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const out: Box[] = ids.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
-  const pt = vec2();
+  const _pt = vec2();
   let last: { scene: AppState['scene']; view: View; step: number; projector: boolean } | null = null;
 
   const remeasure = (state: AppState, view: View) => {
@@ -178,28 +172,20 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   function placeMovable(state: AppState, view: View, W: number, H: number): void {
     {
       // Handle and p(t) labels, in order: points, tangents, then p(t).
-      const { scene } = state;
-      const step = stepAt(state.step);
-      const tangents = scene.mode === 'hermite' && step.tangents;
       const scale = state.projector ? 1.5 : 1;
       anchors.length = 0;
       const shown: LabelId[] = [];
       for (const id of ids) {
         const e = els.get(id);
         if (!e) continue;
-        const on = id === 'pt' ? step.movingPoint : id === 'p0' || id === 'p1' || tangents;
+        const on = labelShown(state, id);
         e.el.hidden = !on;
         if (!on) continue;
-        const world =
-          id === 'pt' ? curvePoint(scene.geometry, scene.t, basisFor(scene.mode), pt) : handlePosition(scene, id);
-        const at = worldToCss(view, world);
-        const inside = clampToView(view, at, RADIUS[id] * scale + 2);
-        const off = inside[0] !== at[0] || inside[1] !== at[1];
-        const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
-        patchText(e.arrow, off ? ` ${ARROWS[dir] ?? ''}` : '');
+        const a = labelAnchor(state, view, id, scale);
+        patchText(e.arrow, a.arrow ? ` ${a.arrow}` : '');
         const s = size.get(id) ?? { w: 30, h: 18 };
-        const arrowW = off ? s.h : 0;
-        anchors.push({ x: inside[0], y: inside[1], r: RADIUS[id] * scale, w: s.w + arrowW, h: s.h });
+        const arrowW = a.arrow ? s.h : 0;
+        anchors.push({ x: a.x, y: a.y, r: a.r, w: s.w + arrowW, h: s.h });
         shown.push(id);
       }
       placeLabels(anchors, obstacles, W, H, out);

@@ -1,0 +1,54 @@
+/**
+ * Which canvas labels show for a state and where each one's anchor is, in CSS px of the view:
+ * p0 and p1 always, p′0 and p′1 when the step draws tangents, p(t) when it draws the moving
+ * point. An anchor off the view is pulled to its edge and names the arrow that points to it.
+ * Shared by the on-screen label layer and the figure writers, so both name the same things.
+ */
+import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
+import { clampToView, type View, worldToCss } from '../math/space';
+import { vec2 } from '../math/vec';
+import { handlePosition } from './handles';
+import { stepAt } from './lecture';
+import { basisFor } from './scene';
+import type { AppState } from './store';
+
+/** A label's id: a geometry entry, or the moving point. */
+export type LabelId = GeometryKey | 'pt';
+
+/** Every label, in placing order: points, tangents, then p(t). */
+export const LABEL_IDS: readonly LabelId[] = [...GEOMETRY_KEYS, 'pt'];
+
+/** Handle disc radii in CSS px at scale 1 (as the marks are drawn; see displayMarks). */
+export const LABEL_RADIUS: Readonly<Record<LabelId, number>> = { p0: 9, p1: 9, dp0: 7, dp1: 7, pt: 7 };
+
+const ARROWS = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
+
+/** One shown label's anchor: position (inside the view), disc radius, and the off-view arrow or ''. */
+export interface ShownAnchor {
+  readonly id: LabelId;
+  readonly x: number;
+  readonly y: number;
+  readonly r: number;
+  readonly arrow: string;
+}
+
+const pt = vec2();
+
+/** Is label `id` shown in `state`? */
+export function labelShown(state: AppState, id: LabelId): boolean {
+  const step = stepAt(state.step);
+  if (id === 'pt') return step.movingPoint;
+  return id === 'p0' || id === 'p1' || (state.scene.mode === 'hermite' && step.tangents);
+}
+
+/** The anchor of a shown label (`scale`: the projector's handle size factor). */
+export function labelAnchor(state: AppState, view: View, id: LabelId, scale: number): ShownAnchor {
+  const { scene } = state;
+  const world = id === 'pt' ? curvePoint(scene.geometry, scene.t, basisFor(scene.mode), pt) : handlePosition(scene, id);
+  const at = worldToCss(view, world);
+  const r = LABEL_RADIUS[id] * scale;
+  const inside = clampToView(view, at, r + 2);
+  const off = inside[0] !== at[0] || inside[1] !== at[1];
+  const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
+  return { id, x: inside[0], y: inside[1], r, arrow: off ? (ARROWS[dir] ?? '') : '' };
+}
