@@ -8,7 +8,7 @@ import { fitView, type View } from './math/space';
 import { fitFrame, handlesInView } from './model/camera';
 import { createDisplayList, fillDisplayList } from './model/display';
 import type { LinkState } from './model/link';
-import { defaultScene } from './model/scene';
+import { defaultScene, sceneSegment, sceneSegmentCount } from './model/scene';
 import { createStore, initialState, reduce, type Store } from './model/store';
 import { createStage, RESTORE_TIMEOUT_MS, type StageKind } from './stage';
 import { attachCanvasInput } from './ui/canvasInput';
@@ -190,8 +190,10 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     const s = store.state;
     if (s.playing) {
       const dt = Number.isNaN(lastFrameAt) ? 0 : Math.min(0.1, (now - lastFrameAt) / 1000);
-      const t = s.scene.t + dt / PLAY_PERIOD_S;
-      store.dispatch({ type: 'setT', t: t >= 1 ? t - 1 : t });
+      // Play runs at one segment per PLAY_PERIOD_S and loops over the whole spline.
+      const n = sceneSegmentCount(s.scene);
+      const u = s.scene.u + dt / PLAY_PERIOD_S;
+      store.dispatch({ type: 'setU', u: u >= n ? u - n : u });
       lastFrameAt = now;
       loop.invalidate();
     } else {
@@ -230,7 +232,12 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     loop.invalidate();
     // A new scene that is not a drag (a preset, a link, a typed value, undo) with a handle off
     // the view: fit the view to it, so a 1000-long tangent or a loop never leaves handles unseen.
-    if (s.scene.geometry !== prev.scene.geometry && !s.active && !prev.active && !handlesInView(s.scene, view, 4))
+    if (
+      sceneSegment(s.scene) !== sceneSegment(prev.scene) &&
+      !s.active &&
+      !prev.active &&
+      !handlesInView(s.scene, view, 4)
+    )
       store.dispatch({ type: 'setFrame', frame: fitFrame(s.scene) });
   });
   // Both canvases listen; only the visible one (see stage.ts) receives pointer events.

@@ -8,7 +8,7 @@ import { curvePoint } from '../math/hermite';
 import { type CssPt, cssToWorld, type View, visibleWorld, type WorldFrame, type WorldPt } from '../math/space';
 import { vec2 } from '../math/vec';
 import { entryForHandleAt, type HandleId, handlePosition } from './handles';
-import { basisFor, COORD_LIMIT, entriesFor, type Scene, WORLD_FRAME } from './scene';
+import { basisFor, COORD_LIMIT, entriesFor, type Scene, sceneSegment, WORLD_FRAME } from './scene';
 
 /** Smallest and largest frame half-height the zoom allows (world units). */
 export const MIN_HALF_HEIGHT = 0.05;
@@ -65,7 +65,7 @@ export function fitFrame(scene: Scene): WorldFrame {
   };
   const m = basisFor(scene.mode);
   for (let k = 0; k <= 64; k++) {
-    curvePoint(scene.geometry, k / 64, m, p);
+    curvePoint(sceneSegment(scene), k / 64, m, p);
     take(p[0], p[1]);
   }
   for (const id of entriesFor(scene.mode)) {

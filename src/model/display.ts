@@ -15,7 +15,7 @@ import { gridStep } from './camera';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
 import { exerciseById } from './exercises';
 import { CANVAS_COLOR, rgb } from './palette';
-import { basisFor } from './scene';
+import { basisFor, sceneSegment } from './scene';
 import type { AppState } from './store';
 
 /** Straight (not premultiplied) RGBA, 0..1. */
@@ -147,7 +147,7 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
       TARGET_COLOR,
       TARGET_DASHES,
     );
-  setCurve(slot(n++), state.scene.geometry, basisFor(state.scene.mode), style.curveWidthCss, CURVE_COLOR, 0);
+  setCurve(slot(n++), sceneSegment(state.scene), basisFor(state.scene.mode), style.curveWidthCss, CURVE_COLOR, 0);
   list.curveCount = n;
   list.markCount = writeMarks(state, style.scale, list.marks);
   list.source = state;

@@ -9,7 +9,7 @@ import { vec2, vec4 } from '../math/vec';
 import { handlePosition } from './handles';
 import { stepAt } from './lecture';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
-import { basisFor, TANGENT_DISPLAY_SCALE } from './scene';
+import { basisFor, sceneSegment, sceneT, TANGENT_DISPLAY_SCALE } from './scene';
 import type { AppState } from './store';
 
 /** Floats per mark (the layout is documented in display.ts). */
@@ -74,12 +74,12 @@ function put(
 /** Fill `out` with the marks for `state` at size factor `scale`; returns how many were written. */
 export function writeMarks(state: AppState, scale: number, out: Float64Array): number {
   const { scene } = state;
-  const g = scene.geometry;
+  const g = sceneSegment(scene);
   target = out;
   px = scale;
   n = 0;
   const m = basisFor(scene.mode);
-  basisAt(scene.t, m, basis);
+  basisAt(sceneT(scene), m, basis);
   combine(g, basis, p);
   const hermite = scene.mode === 'hermite';
   const step = stepAt(state.step);
@@ -112,7 +112,7 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
     put(g.p1[0] - s * g.dp1[0], g.p1[1] - s * g.dp1[1], g.p1[0], g.p1[1], ENTRY_RGB.dp1, 1, 2.5, 16, 1.5, 11);
     // The tangent at the moving point, at the same display scale.
     if (step.movingPoint) {
-      basisDerivativeAt(scene.t, m, dbasis);
+      basisDerivativeAt(sceneT(scene), m, dbasis);
       combine(g, dbasis, dp);
       put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
     }

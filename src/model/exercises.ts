@@ -12,7 +12,7 @@ import {
 } from '../math/hermite';
 import { distanceToSegment, vec2 } from '../math/vec';
 import { formatNumber } from './format';
-import { basisFor, ENTRY_LABEL, type Scene } from './scene';
+import { basisFor, ENTRY_LABEL, type Scene, sceneSegment } from './scene';
 
 /** The exercises' ids (link key `ex`). */
 export type ExerciseId = 'match' | 'loop' | 'cusp' | 'linear-x';
@@ -47,7 +47,8 @@ export function checkExercise(e: Exercise, scene: Scene): Verdict {
   if (e.edits) {
     const moved = GEOMETRY_KEYS.filter(
       (k) =>
-        !e.edits?.includes(k) && (scene.geometry[k][0] !== e.start[k][0] || scene.geometry[k][1] !== e.start[k][1]),
+        !e.edits?.includes(k) &&
+        (sceneSegment(scene)[k][0] !== e.start[k][0] || sceneSegment(scene)[k][1] !== e.start[k][1]),
     );
     if (moved.length > 0) {
       const names = moved.map((k) => ENTRY_LABEL[k]).join(' and ');
@@ -161,7 +162,7 @@ export const EXERCISES: readonly Exercise[] = [
     step: 2,
     target: { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] },
     check(scene) {
-      const d = curveDistance(scene.geometry, basisFor(scene.mode), this.target ?? START, basisFor('hermite'));
+      const d = curveDistance(sceneSegment(scene), basisFor(scene.mode), this.target ?? START, basisFor('hermite'));
       return d <= MATCH_TOLERANCE
         ? { pass: true, message: `Matched: the curves are at most ${formatNumber(d, 3)} units apart.` }
         : {
@@ -178,7 +179,7 @@ export const EXERCISES: readonly Exercise[] = [
     step: 2,
     edits: ['dp0', 'dp1'],
     check(scene) {
-      return selfIntersects(scene.geometry, basisFor(scene.mode))
+      return selfIntersects(sceneSegment(scene), basisFor(scene.mode))
         ? { pass: true, message: 'A loop: the curve crosses itself.' }
         : { pass: false, message: 'No crossing yet. Hint: make the tangents long and point them across each other.' };
     },
@@ -190,7 +191,7 @@ export const EXERCISES: readonly Exercise[] = [
     start: START,
     step: 2,
     check(scene) {
-      const s = slowestPoint(scene.geometry, basisFor(scene.mode));
+      const s = slowestPoint(sceneSegment(scene), basisFor(scene.mode));
       const pass = s.relativeSpeed < 0.06 && s.turnDegrees > 120;
       return pass
         ? {
@@ -210,7 +211,7 @@ export const EXERCISES: readonly Exercise[] = [
     start: START,
     step: 4,
     check(scene) {
-      const c = coefficients(scene.geometry, basisFor(scene.mode));
+      const c = coefficients(sceneSegment(scene), basisFor(scene.mode));
       const a = c.x[0];
       const b = c.x[1];
       return Math.abs(a) <= 0.02 && Math.abs(b) <= 0.02

@@ -1,7 +1,7 @@
 /** The matrix form and the coefficients as copyable LaTeX and plain text, numbers filled in. */
 import { basisAt, coefficients, curvePoint, GEOMETRY_KEYS } from '../math/hermite';
 import { matrixTex } from './lectureTex';
-import { basisFor, entriesFor, type Scene } from './scene';
+import { basisFor, entriesFor, type Scene, sceneSegment, sceneT } from './scene';
 
 const n = (v: number, d = 4): string => {
   const s = v.toFixed(d);
@@ -10,8 +10,8 @@ const n = (v: number, d = 4): string => {
 
 /** LaTeX (ASCII minus signs, so it pastes into any document). */
 export function sceneLatex(scene: Scene): string {
-  const g = scene.geometry;
-  const t = scene.t;
+  const g = sceneSegment(scene);
+  const t = sceneT(scene);
   const m = basisFor(scene.mode);
   const c = coefficients(g, m);
   const p = curvePoint(g, t, m);
@@ -39,11 +39,11 @@ function cubicText(c: readonly number[]): string {
 
 /** Plain text, one fact per line. */
 export function sceneText(scene: Scene): string {
-  const g = scene.geometry;
+  const g = sceneSegment(scene);
   const m = basisFor(scene.mode);
   const c = coefficients(g, m);
-  const h = basisAt(scene.t, m).slice(0, entriesFor(scene.mode).length);
-  const p = curvePoint(g, scene.t, m);
+  const h = basisAt(sceneT(scene), m).slice(0, entriesFor(scene.mode).length);
+  const p = curvePoint(g, sceneT(scene), m);
   const rows = [0, 1, 2, 3].map(
     (r) => `  [${[0, 1, 2, 3].map((col) => String(m[r * 4 + col]).padStart(2)).join(' ')}]`,
   );
@@ -58,6 +58,6 @@ export function sceneText(scene: Scene): string {
     ...(linear ? [] : [`p'0 = (${n(g.dp0[0])}, ${n(g.dp0[1])})   p'1 = (${n(g.dp1[0])}, ${n(g.dp1[1])})`]),
     `x(t) = ${cubicText(c.x)}`,
     `y(t) = ${cubicText(c.y)}`,
-    `t = ${n(scene.t, 3)}: H = (${h.map((v) => n(v)).join(', ')}), p(t) = (${n(p[0])}, ${n(p[1])})`,
+    `t = ${n(sceneT(scene), 3)}: H = (${h.map((v) => n(v)).join(', ')}), p(t) = (${n(p[0])}, ${n(p[1])})`,
   ].join('\n');
 }

@@ -10,6 +10,7 @@ import { figureTexts } from './figureText';
 import { sceneTikz } from './figureTikz';
 import { LECTURE_LENGTH, stepAt } from './lecture';
 import { plotsSvg } from './plotSvg';
+import { sceneT } from './scene';
 import type { AppState } from './store';
 
 /** The figure's title: the step (and the exercise, if one is open). */
@@ -19,7 +20,7 @@ export function figureMeta(state: AppState): FigureMeta {
   const exercise = exerciseById(state.exercise);
   return {
     title: `Hermite Lab — ${step}${exercise ? ` — exercise: ${exercise.title}` : ''}`,
-    desc: `t = ${state.scene.t}; ${state.scene.mode === 'linear' ? 'linear interpolation' : 'cubic Hermite curve'}`,
+    desc: `t = ${sceneT(state.scene)}; ${state.scene.mode === 'linear' ? 'linear interpolation' : 'cubic Hermite curve'}`,
   };
 }
 

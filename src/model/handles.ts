@@ -6,7 +6,7 @@
  */
 import type { GeometryKey } from '../math/hermite';
 import { type CssPt, type View, type WorldPt, worldPt, worldToCss } from '../math/space';
-import { entriesFor, type Scene, TANGENT_DISPLAY_SCALE } from './scene';
+import { entriesFor, type Scene, sceneSegment, TANGENT_DISPLAY_SCALE } from './scene';
 
 /** A handle is named by the geometry entry it edits. */
 export type HandleId = GeometryKey;
@@ -16,7 +16,7 @@ export const HIT_RADIUS_CSS = 22;
 
 /** Where a handle is drawn, in world coordinates. */
 export function handlePosition(scene: Scene, id: HandleId): WorldPt {
-  const g = scene.geometry;
+  const g = sceneSegment(scene);
   switch (id) {
     case 'p0':
     case 'p1':
@@ -33,7 +33,7 @@ export function handlePosition(scene: Scene, id: HandleId): WorldPt {
  * tangents are vectors, so the arrows come along); a tangent tip at `at` means p′ = (at − p)/s.
  */
 export function entryForHandleAt(scene: Scene, id: HandleId, at: WorldPt): [number, number] {
-  const g = scene.geometry;
+  const g = sceneSegment(scene);
   if (id === 'p0' || id === 'p1') return [at[0], at[1]];
   if (id === 'dp0') return [(at[0] - g.p0[0]) / TANGENT_DISPLAY_SCALE, (at[1] - g.p0[1]) / TANGENT_DISPLAY_SCALE];
   return [(g.p1[0] - at[0]) / TANGENT_DISPLAY_SCALE, (g.p1[1] - at[1]) / TANGENT_DISPLAY_SCALE];

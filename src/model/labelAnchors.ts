@@ -9,7 +9,7 @@ import { clampToView, type View, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
 import { handlePosition } from './handles';
 import { stepAt } from './lecture';
-import { basisFor } from './scene';
+import { basisFor, sceneSegment, sceneT } from './scene';
 import type { AppState } from './store';
 
 /** A label's id: a geometry entry, or the moving point. */
@@ -44,7 +44,8 @@ export function labelShown(state: AppState, id: LabelId): boolean {
 /** The anchor of a shown label (`scale`: the projector's handle size factor). */
 export function labelAnchor(state: AppState, view: View, id: LabelId, scale: number): ShownAnchor {
   const { scene } = state;
-  const world = id === 'pt' ? curvePoint(scene.geometry, scene.t, basisFor(scene.mode), pt) : handlePosition(scene, id);
+  const world =
+    id === 'pt' ? curvePoint(sceneSegment(scene), sceneT(scene), basisFor(scene.mode), pt) : handlePosition(scene, id);
   const at = worldToCss(view, world);
   const r = LABEL_RADIUS[id] * scale;
   const inside = clampToView(view, at, r + 2);

@@ -6,14 +6,13 @@
  * even %-decoded); any invalid value of a known key rejects the whole link with sentences naming
  * the key and the limit, and the caller keeps the current state. Nothing here throws.
  */
-import { GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
-import type { Vec2 } from '../math/vec';
 import { EXERCISES, type ExerciseId } from './exercises';
 import { groupDigits, quote } from './format';
 import { LECTURE_LENGTH, PANEL_IDS, type PanelId } from './lecture';
-import { COORD_RANGE, readDecimal, readInteger, T_RANGE } from './number';
+import { readInteger } from './number';
 import { defaultScene, type Mode, type Scene } from './scene';
-import { type Parsed, sceneFrom } from './validate';
+import { LEGACY_KEYS, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
+import type { Parsed } from './validate';
 
 /** Everything a link carries. */
 export interface LinkState {
@@ -38,11 +37,6 @@ export const LINK_VERSION = 1;
 /** The value each known key reads to. */
 interface LinkFields {
   readonly v: number;
-  readonly p0: Vec2;
-  readonly p1: Vec2;
-  readonly dp0: Vec2;
-  readonly dp1: Vec2;
-  readonly t: number;
   readonly mode: Mode;
   readonly step: number;
   readonly projector: boolean;
@@ -61,18 +55,6 @@ const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
 /** Prefix a reader's fragments with the key: "t: 2 is outside 0 … 1." */
 const about = <T>(key: string, r: Parsed<T>): Parsed<T> =>
   r.ok ? r : { ok: false, errors: r.errors.map((e) => `${key}: ${e}.`) };
-
-/** point = decimal "," decimal, each within ±1 000 000. */
-const readPoint: KeyReader<Vec2> = (value, key) => {
-  const parts = value.split(',');
-  const [xs, ys] = parts;
-  if (parts.length !== 2 || xs === undefined || ys === undefined)
-    return fail(`${key} must be two numbers x,y with one comma, like ${key}=1.5,0.25, not ${quote(value)}.`);
-  const x = about(`${key} x`, readDecimal(xs, COORD_RANGE));
-  const y = about(`${key} y`, readDecimal(ys, COORD_RANGE));
-  if (!x.ok || !y.ok) return { ok: false, errors: [...(x.ok ? [] : x.errors), ...(y.ok ? [] : y.errors)] };
-  return ok([x.value, y.value]);
-};
 
 /** One of a fixed list of words, exactly (case matters). */
 const oneOf =
@@ -96,11 +78,6 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
       );
     return fail(`${key} must be the link version ${LINK_VERSION}, not ${quote(value)}.`);
   },
-  p0: readPoint,
-  p1: readPoint,
-  dp0: readPoint,
-  dp1: readPoint,
-  t: (value, key) => about(key, readDecimal(value, T_RANGE)),
   mode: oneOf<Mode>(['hermite', 'linear']),
   step: (value, key) => about(key, readInteger(value, { min: 0, max: LECTURE_LENGTH })),
   projector: (value, key) =>
@@ -124,6 +101,8 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
+/** The spline's keys (splineLink.ts reads them together: which ones may appear depends on the others). */
+const SCENE_KEYS: ReadonlySet<string> = new Set([...SPLINE_KEYS, ...LEGACY_KEYS]);
 
 /** Read one known key into `into` (a generic so the key and its value's type stay paired). */
 function readKey<K extends LinkKey>(key: K, value: string, into: { [P in LinkKey]?: LinkFields[P] }, errors: string[]) {
@@ -132,17 +111,11 @@ function readKey<K extends LinkKey>(key: K, value: string, into: { [P in LinkKey
   else errors.push(...r.errors);
 }
 
-/** Shortest decimal that round-trips to 6 decimals, e.g. 1.5 → "1.5", −0 → "0" (always the grammar). */
-const num = (v: number): string => {
-  const r = Math.round(v * 1e6) / 1e6;
-  return String(r === 0 ? 0 : r);
-};
-
 /** The hash (without '#') for a state: the one writer, always the current version. */
 export function linkFor(s: LinkState): string {
-  const g = s.scene.geometry;
-  const parts = GEOMETRY_KEYS.map((k) => `${k}=${num(g[k][0])},${num(g[k][1])}`);
-  parts.push(`t=${num(s.scene.t)}`, `mode=${s.scene.mode}`);
+  // The spline keys (the lecture's one segment is written the old way: p0, p1, dp0, dp1, t).
+  const parts = writeSplineKeys(s.scene.spline, s.scene.u);
+  parts.push(`mode=${s.scene.mode}`);
   if (s.step > 0) parts.push(`step=${s.step}`);
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
@@ -167,11 +140,13 @@ export function parseLink(hash: string): Parsed<LinkState> {
   }
   const errors: string[] = [];
   const fields: { [P in LinkKey]?: LinkFields[P] } = {};
-  const seen = new Map<LinkKey, number>();
+  const seen = new Map<string, number>();
+  const sceneValues = new Map<string, string>();
   for (const pair of raw.split('&')) {
     const eq = pair.indexOf('=');
     const key = eq < 0 ? pair : pair.slice(0, eq);
-    if (!isLinkKey(key)) continue; // unknown (or empty) keys are ignored, value and all
+    const sceneKey = SCENE_KEYS.has(key);
+    if (!sceneKey && !isLinkKey(key)) continue; // unknown (or empty) keys are ignored, value and all
     seen.set(key, (seen.get(key) ?? 0) + 1);
     if (seen.get(key) === 2) errors.push(`${key} is given more than once; give each key once.`);
     if ((seen.get(key) ?? 0) > 1) continue;
@@ -183,15 +158,18 @@ export function parseLink(hash: string): Parsed<LinkState> {
       errors.push(`${key}: ${quote(encoded)} has a broken %-escape (a % must start a UTF-8 byte like %2C).`);
       continue;
     }
-    readKey(key, value, fields, errors);
+    if (sceneKey) sceneValues.set(key, value);
+    else if (isLinkKey(key)) readKey(key, value, fields, errors);
   }
-  const parts: Partial<Record<GeometryKey, Vec2>> = { p0: fields.p0, p1: fields.p1, dp0: fields.dp0, dp1: fields.dp1 };
-  const scene = sceneFrom(parts, fields.t ?? null, fields.mode ?? null, defaultScene(), errors);
-  if (!scene.ok) return scene;
+  const spline = readSplineKeys(sceneValues);
+  // The scene's sentences first: links (and the app's writer) put the scene keys first.
+  if (!spline.ok) errors.unshift(...spline.errors);
+  if (!spline.ok || errors.length > 0) return { ok: false, errors };
+  const scene: Scene = { spline: spline.value.spline, u: spline.value.u, mode: fields.mode ?? defaultScene().mode };
   return {
     ok: true,
     value: {
-      scene: scene.value,
+      scene,
       step: fields.step ?? 0,
       projector: fields.projector ?? false,
       exercise: fields.ex ?? null,

@@ -13,7 +13,7 @@ import type { Vec4 } from '../math/vec';
 import { escapeXml, num } from './figureText';
 import { formatNumber } from './format';
 import { CANVAS_COLOR, ENTRY_COLOR } from './palette';
-import { basisFor, entriesFor, type Scene } from './scene';
+import { basisFor, entriesFor, type Scene, sceneSegment, sceneT } from './scene';
 
 /** The monomial basis: [t³ t² t 1] · I · G. */
 // biome-ignore format: keep the 4×4 layout
@@ -78,9 +78,9 @@ export function basisPlotSvg(scene: Scene, x: number, y: number, w: number, h: n
   out.push(text(fx(f, 0.75), f.top + f.height + 16, 't', '#333', 'middle'));
   for (let i = 0; i < n; i++)
     out.push(graph(f, basisPolynomial(i, m), ENTRY_COLOR[GEOMETRY_KEYS[i] ?? 'p0'], 3, `basis basis--${i}`));
-  const xt = fx(f, scene.t);
+  const xt = fx(f, sceneT(scene));
   out.push(line(xt, f.top, xt, f.top + f.height, CANVAS_COLOR.point, 2));
-  const values = basisAt(scene.t, m);
+  const values = basisAt(sceneT(scene), m);
   for (let i = 0; i < n; i++) {
     const color = ENTRY_COLOR[GEOMETRY_KEYS[i] ?? 'p0'];
     const v = values[i] ?? 0;
@@ -94,7 +94,7 @@ export function basisPlotSvg(scene: Scene, x: number, y: number, w: number, h: n
 
 /** One coordinate function (axis 0: x(t), 1: y(t)) in frame box (x, y, w, h). */
 function coordOne(scene: Scene, axis: 0 | 1, x: number, y: number, w: number, h: number): string {
-  const g = scene.geometry;
+  const g = sceneSegment(scene);
   const m = basisFor(scene.mode);
   const c = coefficients(g, m)[axis === 0 ? 'x' : 'y'];
   // The range: the polynomial's extremes on [0, 1] (sampled, as the panel) plus 12 % padding.
@@ -130,9 +130,9 @@ function coordOne(scene: Scene, axis: 0 | 1, x: number, y: number, w: number, h:
     }
   out.push(dot(fx(f, 0), fy(f, polynomialAt(c, 0)), 5, ENTRY_COLOR.p0));
   out.push(dot(fx(f, 1), fy(f, polynomialAt(c, 1)), 5, ENTRY_COLOR.p1));
-  const xt = fx(f, scene.t);
+  const xt = fx(f, sceneT(scene));
   out.push(line(xt, f.top, xt, f.top + f.height, CANVAS_COLOR.point, 2));
-  out.push(dot(xt, fy(f, polynomialAt(c, scene.t)), 4.5, CANVAS_COLOR.point));
+  out.push(dot(xt, fy(f, polynomialAt(c, sceneT(scene))), 4.5, CANVAS_COLOR.point));
   out.push(text(x + 4, f.top + f.height / 2 + 4, `${name}(t)`));
   // The legend: end values and slopes, in their entries' colours.
   const keys = entriesFor(scene.mode);

@@ -8,6 +8,7 @@ import { GEOMETRY_KEYS } from '../math/hermite';
 import { quote } from './format';
 import { type LinkState, linkFor, parseLink } from './link';
 import { defaultScene, type Scene } from './scene';
+import { sameSpline } from './spline';
 
 /** The autosave (a link text). */
 export const SAVE_KEY = 'hermite-lab/v1/work';
@@ -22,10 +23,8 @@ export const EARLIER_LIMIT = 8;
 /** Recovery keys tried before giving up. */
 export const RECOVERY_SLOTS = 10;
 
-/** Same curve (geometry and mode)? t, step and projector are not work. */
-export const sameWork = (a: Scene, b: Scene): boolean =>
-  a.mode === b.mode &&
-  GEOMETRY_KEYS.every((k) => a.geometry[k][0] === b.geometry[k][0] && a.geometry[k][1] === b.geometry[k][1]);
+/** Same curve (spline and mode)? u, step and projector are not work. */
+export const sameWork = (a: Scene, b: Scene): boolean => a.mode === b.mode && sameSpline(a.spline, b.spline);
 
 /** The autosave as read back. */
 export type SaveReading =

@@ -1,15 +1,22 @@
-/** The app's pure state: one Hermite segment plus what the lecture needs around it. */
+/**
+ * The app's pure state: a spline of Hermite segments plus what the lecture needs around it. The
+ * lecture's one segment (p0, p1, p′0, p′1 at t) is the 2-knot manual spline at u = t: there is no
+ * separate one-segment scene. Panels that teach one segment read the segment under u
+ * (`sceneSegment`) at its local t (`sceneT`), named with the lecture's p0, p1, p′0, p′1.
+ */
 import { type Geometry, type GeometryKey, HERMITE_MATRIX, LERP_MATRIX, type Mat4 } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
+import { locate, type Spline, type SplineLocation, segmentCount, segments } from './spline';
+import { splineFromGeometry, withKnotMoved, withTangentDragged } from './splineEdit';
 
 /** Which interpolation the canvas teaches: the lecture's first slides (linear) or Hermite. */
 export type Mode = 'linear' | 'hermite';
 
 /** Everything that defines the curve on screen; serialisable, immutable. */
 export interface Scene {
-  readonly geometry: Geometry;
-  /** The curve parameter, 0..1. */
-  readonly t: number;
+  readonly spline: Spline;
+  /** The spline's parameter, 0 … segment count (segment ⌊u⌋ at local t = u − ⌊u⌋; see spline.ts). */
+  readonly u: number;
   readonly mode: Mode;
 }
 
@@ -41,7 +48,70 @@ export const DEFAULT_T = 0.3;
 
 /** The scene the app opens with. */
 export function defaultScene(): Scene {
-  return { geometry: DEFAULT_GEOMETRY, t: DEFAULT_T, mode: 'hermite' };
+  return lectureScene(DEFAULT_GEOMETRY, DEFAULT_T, 'hermite');
+}
+
+/** The lecture's scene: one segment with geometry g at t, as the 2-knot manual spline at u = t. */
+export function lectureScene(g: Geometry, t: number, mode: Mode): Scene {
+  return { spline: splineFromGeometry(g), u: t, mode };
+}
+
+/** The scene with its spline replaced by the lecture's one segment g (same local t and mode): presets, exercise starts. */
+export const sceneWithGeometry = (scene: Scene, g: Geometry): Scene => lectureScene(g, sceneT(scene), scene.mode);
+
+/** Where u falls: the segment and the local t in it. */
+export const sceneLocation = (scene: Scene): SplineLocation => locate(scene.spline, scene.u);
+
+/** Index of the segment under u. */
+export const segmentIndex = (scene: Scene): number => locate(scene.spline, scene.u).segment;
+
+/** How many segments the scene's spline has (1 for the lecture). */
+export const sceneSegmentCount = (scene: Scene): number => segmentCount(scene.spline);
+
+/**
+ * The Hermite geometry of the segment under u, G = [p0 p1 p′0 p′1] in the lecture's names
+ * (shared and frozen: the same object while the spline is unchanged, so identity means "unchanged").
+ */
+export function sceneSegment(scene: Scene): Geometry {
+  const all = segments(scene.spline);
+  return all[segmentIndex(scene)] ?? all[0] ?? EMPTY_SEGMENT;
+}
+const ZERO = Object.freeze([0, 0] as const);
+const EMPTY_SEGMENT: Geometry = Object.freeze({ p0: ZERO, p1: ZERO, dp0: ZERO, dp1: ZERO });
+
+/** The local t of the segment under u, 0..1 (for the lecture, t itself). */
+export const sceneT = (scene: Scene): number => locate(scene.spline, scene.u).t;
+
+/**
+ * The u that puts local t (clamped to 0..1) on the segment under u: scrubbing a plot of one
+ * segment stays in that segment (t = 1 is its end, just before the next one starts).
+ */
+export function uAtLocalT(scene: Scene, t: number): number {
+  const i = segmentIndex(scene);
+  const c = Math.min(1, Math.max(0, Number.isFinite(t) ? t : 0));
+  const last = i >= segmentCount(scene.spline) - 1;
+  return i + (c < 1 || last ? c : 1 - Number.EPSILON * 4 * (i + 1));
+}
+
+/** The knot a segment entry belongs to: p0, p′0 to knot i; p1, p′1 to knot i + 1 (wrapping when closed). */
+export function entryKnot(scene: Scene, key: GeometryKey): number {
+  const i = segmentIndex(scene);
+  return key === 'p0' || key === 'dp0' ? i : (i + 1) % scene.spline.knots.length;
+}
+
+/**
+ * The scene with one entry of the segment under u replaced: p0/p1 move a knot, p′0 is the knot's
+ * out-tangent, p′1 the next knot's in-tangent (the other tangent follows the knot's join; a
+ * computed rule becomes manual, since a typed or dragged tangent is a manual edit).
+ */
+export function sceneWithEntry(scene: Scene, key: GeometryKey, value: readonly [number, number]): Scene {
+  const k = entryKnot(scene, key);
+  const v: [number, number] = [value[0], value[1]];
+  const spline =
+    key === 'p0' || key === 'p1'
+      ? withKnotMoved(scene.spline, k, v)
+      : withTangentDragged(scene.spline, k, key === 'dp0' ? 'out' : 'in', v);
+  return spline === scene.spline ? scene : { ...scene, spline };
 }
 
 /** The entry's label as the lecture writes it: p0, p1, p′0, p′1. */

@@ -4,9 +4,12 @@
  * version 2 adds a reader and keeps version 1's.
  */
 import { GEOMETRY_KEYS } from '../math/hermite';
+import type { Vec2 } from '../math/vec';
 import { groupDigits, quote } from './format';
 import type { Scene } from './scene';
 import { defaultScene } from './scene';
+import type { Knot } from './spline';
+import { readSplineKeys } from './splineLink';
 import { modeFrom, type Parsed, pointFrom, sceneFrom, tFrom } from './validate';
 
 /** Largest file read, bytes (UTF-8). */
@@ -14,25 +17,20 @@ export const MAX_FILE_BYTES = 100_000;
 /** The format tag written into every file. */
 export const FILE_FORMAT = 'hermite-lab-scene';
 /** The version this app writes. */
-export const FILE_VERSION = 1;
+export const FILE_VERSION = 2;
 
-/** The JSON text for a scene, in the current version. */
+/** The JSON text for a scene, in the current version (2: the spline, as the link's keys say it). */
 export function sceneToJson(scene: Scene): string {
-  const g = scene.geometry;
-  return `${JSON.stringify(
-    {
-      format: FILE_FORMAT,
-      version: FILE_VERSION,
-      p0: g.p0,
-      p1: g.p1,
-      dp0: g.dp0,
-      dp1: g.dp1,
-      t: scene.t,
-      mode: scene.mode,
-    },
-    null,
-    2,
-  )}\n`;
+  const sp = scene.spline;
+  const r = sp.rule;
+  const pts = (f: (k: Knot) => Vec2) => sp.knots.map((k) => [f(k)[0], f(k)[1]]);
+  const spline: Record<string, unknown> = { knots: pts((k) => k.p), rule: r.kind, closed: sp.closed };
+  if (r.kind === 'catmull-rom') spline.alpha = r.alpha;
+  if (r.kind === 'cardinal') spline.tension = r.tension;
+  if (r.kind === 'kb') Object.assign(spline, { tension: r.tension, bias: r.bias, continuity: r.continuity });
+  if (r.kind === 'manual')
+    Object.assign(spline, { in: pts((k) => k.in), out: pts((k) => k.out), joins: sp.knots.map((k) => k.join) });
+  return `${JSON.stringify({ format: FILE_FORMAT, version: FILE_VERSION, spline, u: scene.u, mode: scene.mode }, null, 2)}\n`;
 }
 
 /** The sentence for a file over the limit, in exact bytes (100 001 B is not "100 kB, under 100 kB"). */
@@ -60,8 +58,65 @@ const readV1: FileReader = (o) => {
   return sceneFrom(parts, t, mode, defaultScene(), errors);
 };
 
+/**
+ * Version 2: `spline` (knots, rule and its parameters, in/out/joins for manual, closed), u, mode.
+ * The spline is checked by the link's reader (splineLink.ts), so a file and a link accept exactly
+ * the same splines with the same sentences; here only the JSON shapes are checked first.
+ */
+const readV2: FileReader = (o) => {
+  const errors: string[] = [];
+  const sp = o.spline;
+  if (typeof sp !== 'object' || sp === null || Array.isArray(sp))
+    return { ok: false, errors: ['The file’s "spline" must be an object with "knots" and "rule".'] };
+  const fields = sp as Readonly<Record<string, unknown>>;
+  const values = new Map<string, string>();
+  const points = (key: string): void => {
+    const v = fields[key];
+    if (v === undefined) return;
+    if (!Array.isArray(v) || !v.every((p) => Array.isArray(p) && p.length === 2 && p.every(isFiniteNumber))) {
+      errors.push(`spline ${key} must be a list of [x, y] number pairs.`);
+      return;
+    }
+    values.set(key, v.map((p: readonly number[]) => p.map(decimal).join(',')).join(';'));
+  };
+  points('knots');
+  points('in');
+  points('out');
+  for (const key of ['alpha', 'tension', 'bias', 'continuity'] as const) {
+    const v = fields[key];
+    if (v === undefined) continue;
+    if (isFiniteNumber(v)) values.set(key, decimal(v));
+    else errors.push(`spline ${key} must be a number.`);
+  }
+  if (typeof fields.rule === 'string') values.set('rule', fields.rule);
+  else errors.push('spline rule must be a name like "manual" or "catmull-rom".');
+  if (fields.joins !== undefined) {
+    if (Array.isArray(fields.joins) && fields.joins.every((j) => typeof j === 'string'))
+      values.set('joins', fields.joins.join(';'));
+    else errors.push('spline joins must be a list of "C0", "G1" or "C1".');
+  }
+  if (fields.closed !== undefined) {
+    if (typeof fields.closed === 'boolean') values.set('closed', fields.closed ? '1' : '0');
+    else errors.push('spline closed must be true or false.');
+  }
+  if (isFiniteNumber(o.u)) values.set('u', decimal(o.u));
+  else errors.push('u must be a number.');
+  const mode = modeFrom(o.mode, errors);
+  if (errors.length > 0 || mode === null) return { ok: false, errors };
+  const read = readSplineKeys(values);
+  if (!read.ok) return read;
+  return { ok: true, value: { spline: read.value.spline, u: read.value.u, mode } };
+};
+
+const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
+/** A JSON number as the link grammar's decimal (the shortest round-trip text; −0 is 0). */
+const decimal = (v: number): string => String(v === 0 ? 0 : v);
+
 /** A reader for every version ever written. */
-const READERS: ReadonlyMap<number, FileReader> = new Map([[1, readV1]]);
+const READERS: ReadonlyMap<number, FileReader> = new Map([
+  [1, readV1],
+  [2, readV2],
+]);
 
 /** The file's version, or the sentence saying why it has none this app reads. */
 function versionOf(v: unknown): Parsed<FileReader> {

@@ -166,6 +166,25 @@ export function splineSecondDerivative(s: Spline, u: number, out: MutVec2 = vec2
   return combine(segmentAt(s, at), basisSecondDerivativeAt(at.t, HERMITE_MATRIX, scratchBasis), out);
 }
 
+const sameVec = (a: Vec2, b: Vec2): boolean => a[0] === b[0] && a[1] === b[1];
+/** Same rule and parameters (field by field: key order does not matter). */
+function sameRule(a: TangentRule, b: TangentRule): boolean {
+  const ra = a as unknown as Readonly<Record<string, unknown>>;
+  const rb = b as unknown as Readonly<Record<string, unknown>>;
+  const keys = Object.keys(ra);
+  return keys.length === Object.keys(rb).length && keys.every((k) => ra[k] === rb[k]);
+}
+
+/** Do two splines hold exactly the same knots, joins, rule and closure? */
+export function sameSpline(a: Spline, b: Spline): boolean {
+  if (a === b) return true;
+  if (a.closed !== b.closed || a.knots.length !== b.knots.length || !sameRule(a.rule, b.rule)) return false;
+  return a.knots.every((k, i) => {
+    const o = b.knots[i];
+    return !!o && k.join === o.join && sameVec(k.p, o.p) && sameVec(k.in, o.in) && sameVec(k.out, o.out);
+  });
+}
+
 /** The spline's size for relative tolerances: the larger of its knots' bounding-box diagonal and its longest tangent. */
 export function splineSize(s: Spline): number {
   let xMin = Infinity;

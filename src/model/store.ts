@@ -7,7 +7,16 @@ import type { WorldFrame } from '../math/space';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
 import { LECTURE_LENGTH, stepAt } from './lecture';
-import { COORD_LIMIT, type Mode, type Scene, WORLD_FRAME, withEntry } from './scene';
+import {
+  COORD_LIMIT,
+  type Mode,
+  type Scene,
+  sceneSegment,
+  sceneSegmentCount,
+  sceneWithEntry,
+  WORLD_FRAME,
+} from './scene';
+import { type SplineEdit, sceneEdit } from './sceneEdit';
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
 export interface AppState {
@@ -35,8 +44,11 @@ export interface AppState {
 /** Something the user (or a test) wants to happen. */
 export type Intent =
   | { readonly type: 'setEntry'; readonly key: GeometryKey; readonly value: readonly [number, number] }
-  | { readonly type: 'setT'; readonly t: number }
+  /** The parameter u (for the lecture's one segment, t). */
+  | { readonly type: 'setU'; readonly u: number }
   | { readonly type: 'setMode'; readonly mode: Mode }
+  /** A spline edit (knots, joins, rule, closed; see sceneEdit.ts): refused edits change nothing. */
+  | { readonly type: 'spline'; readonly edit: SplineEdit }
   | { readonly type: 'setScene'; readonly scene: Scene }
   | { readonly type: 'hover'; readonly handle: HandleId | null }
   | { readonly type: 'activate'; readonly handle: HandleId | null }
@@ -68,25 +80,28 @@ export interface Store {
 
 const valid = (v: readonly [number, number]): boolean =>
   Number.isFinite(v[0]) && Number.isFinite(v[1]) && Math.abs(v[0]) <= COORD_LIMIT && Math.abs(v[1]) <= COORD_LIMIT;
-const clamp01 = (t: number): number => Math.min(1, Math.max(0, t));
 
 /** Apply an intent to a scene; returns the same object when nothing changes or it is invalid. */
 export function reduceScene(s: Scene, intent: Intent): Scene {
   switch (intent.type) {
     case 'setEntry': {
-      const old = s.geometry[intent.key];
+      const old = sceneSegment(s)[intent.key];
       if (!valid(intent.value) || (old[0] === intent.value[0] && old[1] === intent.value[1])) return s;
-      return { ...s, geometry: withEntry(s.geometry, intent.key, intent.value) };
+      return sceneWithEntry(s, intent.key, intent.value);
     }
-    case 'setT': {
-      if (!Number.isFinite(intent.t)) return s;
-      const t = clamp01(intent.t);
-      return t === s.t ? s : { ...s, t };
+    case 'setU': {
+      if (!Number.isFinite(intent.u)) return s;
+      const u = Math.min(sceneSegmentCount(s), Math.max(0, intent.u));
+      return u === s.u ? s : { ...s, u };
     }
     case 'setMode':
       return intent.mode === s.mode ? s : { ...s, mode: intent.mode };
     case 'setScene':
       return intent.scene;
+    case 'spline': {
+      const r = sceneEdit(s, intent.edit);
+      return r.ok ? r.value : s;
+    }
     default:
       return s;
   }

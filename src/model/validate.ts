@@ -5,7 +5,7 @@
 import type { Geometry, GeometryKey } from '../math/hermite';
 import { quote } from './format';
 import { COORD_RANGE, inRange, type Range, T_RANGE } from './number';
-import { COORD_LIMIT, type Mode, type Scene } from './scene';
+import { COORD_LIMIT, lectureScene, type Mode, type Scene, sceneSegment, sceneT } from './scene';
 
 /** A parse result: a value, or the problems found (for the user, in plain words). */
 export type Parsed<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly errors: string[] };
@@ -58,11 +58,12 @@ export function sceneFrom(
   errors: string[],
 ): Parsed<Scene> {
   if (errors.length > 0) return { ok: false, errors };
+  const g = sceneSegment(base);
   const geometry: Geometry = {
-    p0: parts.p0 ?? base.geometry.p0,
-    p1: parts.p1 ?? base.geometry.p1,
-    dp0: parts.dp0 ?? base.geometry.dp0,
-    dp1: parts.dp1 ?? base.geometry.dp1,
+    p0: parts.p0 ?? g.p0,
+    p1: parts.p1 ?? g.p1,
+    dp0: parts.dp0 ?? g.dp0,
+    dp1: parts.dp1 ?? g.dp1,
   };
-  return { ok: true, value: { geometry, t: t ?? base.t, mode: mode ?? base.mode } };
+  return { ok: true, value: lectureScene(geometry, t ?? sceneT(base), mode ?? base.mode) };
 }

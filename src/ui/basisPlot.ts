@@ -7,7 +7,7 @@ import { basisAt, GEOMETRY_KEYS } from '../math/hermite';
 import { vec4 } from '../math/vec';
 import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { basisFor, entriesFor, type Mode } from '../model/scene';
+import { basisFor, entriesFor, type Mode, sceneT } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import {
   attachScrub,
@@ -127,14 +127,14 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       const resized = surface.sync();
       const mode = state.scene.mode;
       // The plot depends on t and the mode only: dragging a handle never redraws it.
-      if (!resized && mode === layerMode && state.scene.t === lastT) return;
-      lastT = state.scene.t;
+      if (!resized && mode === layerMode && sceneT(state.scene) === lastT) return;
+      lastT = sceneT(state.scene);
       if (resized || layerMode !== mode) drawStatic(mode);
       const { ctx, dpr } = surface;
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.drawImage(layer, 0, 0);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      const t = state.scene.t;
+      const t = sceneT(state.scene);
       const x = drawTLine(ctx, rect, t, style.stroke);
       basisAt(t, basisFor(mode), values);
       const n = entriesFor(mode).length;

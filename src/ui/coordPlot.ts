@@ -7,7 +7,7 @@ import { curvePoint, type Geometry, type Mat4 } from '../math/hermite';
 import { vec2 } from '../math/vec';
 import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { basisFor } from '../model/scene';
+import { basisFor, sceneSegment, sceneT } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import {
   attachScrub,
@@ -158,7 +158,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       if (resized) style = readPlotStyle(canvas);
       ctx.font = style.font;
       const left = Math.ceil(ctx.measureText('y(t)').width) + 10;
-      const g = state.scene.geometry;
+      const g = sceneSegment(state.scene);
       const m = basisFor(state.scene.mode);
       const linear = state.scene.mode === 'linear';
       for (let j = 0; j <= SAMPLES; j++) {
@@ -178,7 +178,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
         const legend = drawLegend(ctx, style, labels, k, items, left, y, width);
         k = legend.index;
         const ph = Math.max(10, (hgt - 2 - 8) / 2 - legend.height - 2);
-        drawOne({ left, top: y + legend.height + 1, width, height: ph }, g, m, axis, state.scene.t, linear);
+        drawOne({ left, top: y + legend.height + 1, width, height: ph }, g, m, axis, sceneT(state.scene), linear);
         y += legend.height + 1 + ph + 8;
       }
       labels.length = k;

@@ -2,7 +2,7 @@
  * Exact entry: a table of the geometry's coordinates. Type a value; Enter (or leaving the field)
  * applies it, Escape restores the current value. Invalid text changes nothing and explains why.
  */
-import { GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
+import { GEOMETRY_KEYS, type Geometry, type GeometryKey } from '../math/hermite';
 import { formatNumber } from '../model/format';
 import { COORD_RANGE, rangeText, readTyped } from '../model/number';
 
@@ -13,7 +13,7 @@ const formatEntry = (v: number): string => {
 };
 
 import { ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, entriesFor } from '../model/scene';
+import { COORD_LIMIT, entriesFor, sceneSegment } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h } from './dom';
 
@@ -36,7 +36,7 @@ export function createCoordsPanel(
   const inputs = new Map<string, HTMLInputElement>();
   const rows = new Map<GeometryKey, HTMLElement>();
   const cells = new Map<GeometryKey, HTMLElement[]>(KEYS.map((k) => [k, []]));
-  const current = (key: GeometryKey, axis: 0 | 1) => store.state.scene.geometry[key][axis];
+  const current = (key: GeometryKey, axis: 0 | 1) => sceneSegment(store.state.scene)[key][axis];
 
   const commit = (key: GeometryKey, axis: 0 | 1, input: HTMLInputElement): boolean => {
     const read = readTyped(input.value, COORD_LIMIT);
@@ -48,7 +48,7 @@ export function createCoordsPanel(
     const v = read.value;
     input.removeAttribute('aria-invalid');
     error.textContent = '';
-    const old = store.state.scene.geometry[key];
+    const old = sceneSegment(store.state.scene)[key];
     const value: [number, number] = axis === 0 ? [v, old[1]] : [old[0], v];
     if (value[0] !== old[0] || value[1] !== old[1]) {
       store.dispatch({ type: 'setEntry', key, value });
@@ -110,11 +110,11 @@ export function createCoordsPanel(
     tbody.appendChild(tr);
   }
 
-  let lastGeometry: AppState['scene']['geometry'] | null = null;
+  let lastGeometry: Geometry | null = null;
   let lastMode = '';
   return {
     update(state) {
-      const g = state.scene.geometry;
+      const g = sceneSegment(state.scene);
       if (g === lastGeometry && state.scene.mode === lastMode) return;
       const previous = lastGeometry;
       const modeChanged = state.scene.mode !== lastMode;

@@ -4,12 +4,12 @@
  * role=slider whose value text gives both coordinates; ←/→ nudge x, ↑/↓ nudge y, Shift ×10,
  * Enter jumps to the exact-entry field.
  */
-import { GEOMETRY_KEYS } from '../math/hermite';
+import { GEOMETRY_KEYS, type Geometry } from '../math/hermite';
 import { clampToView, type View, worldToCss } from '../math/space';
 import { formatNumber } from '../model/format';
 import { type HandleId, handlePosition } from '../model/handles';
 import { ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, entriesFor } from '../model/scene';
+import { COORD_LIMIT, entriesFor, sceneSegment } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr } from './dom';
 
@@ -64,7 +64,7 @@ export function createHandleControls(
       if (delta) {
         e.preventDefault();
         e.stopPropagation(); // arrows here nudge; they do not step the lecture
-        const v = store.state.scene.geometry[id];
+        const v = sceneSegment(store.state.scene)[id];
         // Round to the step's decimals so repeated nudges stay exact on screen (0.1 + 0.2 …), and
         // stop at the limit rather than refusing the press (the store ignores values beyond it).
         const round = (x: number) => Math.max(-COORD_LIMIT, Math.min(COORD_LIMIT, Math.round(x * 1e6) / 1e6));
@@ -86,15 +86,15 @@ export function createHandleControls(
     layer.appendChild(el);
     els.set(id, el);
   }
-  let lastGeometry: AppState['scene']['geometry'] | null = null;
+  let lastGeometry: Geometry | null = null;
   let lastView: View | null = null;
   let lastMode = '';
   return {
     update(state, view) {
       const { scene } = state;
-      if (scene.geometry === lastGeometry && view === lastView && scene.mode === lastMode) return;
+      if (sceneSegment(scene) === lastGeometry && view === lastView && scene.mode === lastMode) return;
       const previous = view === lastView && scene.mode === lastMode ? lastGeometry : null;
-      lastGeometry = scene.geometry;
+      lastGeometry = sceneSegment(scene);
       lastView = view;
       lastMode = scene.mode;
       const visible = entriesFor(scene.mode);
@@ -103,7 +103,8 @@ export function createHandleControls(
         if (!el) continue;
         // A tangent handle moves with its point; anything else unchanged keeps its place.
         const base = id === 'dp0' ? 'p0' : id === 'dp1' ? 'p1' : id;
-        if (previous && previous[id] === scene.geometry[id] && previous[base] === scene.geometry[base]) continue;
+        if (previous && previous[id] === sceneSegment(scene)[id] && previous[base] === sceneSegment(scene)[base])
+          continue;
         const shown = visible.includes(id);
         el.hidden = !shown;
         if (!shown) continue;
@@ -111,7 +112,7 @@ export function createHandleControls(
         // off the view sits at the edge (its label points to where it is) and keeps working.
         const c = clampToView(view, worldToCss(view, handlePosition(scene, id)), 22);
         el.style.transform = `translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`;
-        const [x, y] = scene.geometry[id];
+        const [x, y] = sceneSegment(scene)[id];
         patchAttr(el, 'aria-valuenow', String(x));
         patchAttr(el, 'aria-valuetext', `x ${formatNumber(x)}, y ${formatNumber(y)}`);
       }

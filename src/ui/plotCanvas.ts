@@ -3,6 +3,7 @@
  * rectangle, t ↔ pixel, and scrubbing t by dragging.
  */
 import { CANVAS_COLOR } from '../model/palette';
+import { uAtLocalT } from '../model/scene';
 import type { Store } from '../model/store';
 
 /** A plot area in CSS px inside its canvas. */
@@ -140,7 +141,7 @@ export function attachScrub(canvas: HTMLCanvasElement, store: Store, rect: () =>
   const setFrom = (e: PointerEvent) => {
     const b = canvas.getBoundingClientRect();
     const r = rect();
-    store.dispatch({ type: 'setT', t: (e.clientX - b.left - r.left) / r.width });
+    store.dispatch({ type: 'setU', u: uAtLocalT(store.state.scene, (e.clientX - b.left - r.left) / r.width) });
   };
   const down = (e: PointerEvent) => {
     if (id !== null) return;

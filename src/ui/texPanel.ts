@@ -8,7 +8,7 @@ import { basisAt, basisDerivativeAt, coefficientsInto, combine } from '../math/h
 import { vec2, vec4 } from '../math/vec';
 import { formatNumber, MINUS } from '../model/format';
 import type { LectureTex, SlotValue } from '../model/lectureTex';
-import { basisFor, type Scene } from '../model/scene';
+import { basisFor, type Scene, sceneSegment, sceneT } from '../model/scene';
 import type { AppState } from '../model/store';
 import { patchText } from './dom';
 
@@ -35,20 +35,20 @@ let scratchScene: Scene | null = null;
 function computeScratch(scene: Scene): void {
   if (scene === scratchScene) return;
   scratchScene = scene;
-  const t = scene.t;
+  const t = sceneT(scene);
   const m = basisFor(scene.mode);
   row[0] = t * t * t;
   row[1] = t * t;
   row[2] = t;
   row[3] = 1;
   basisAt(t, m, basis);
-  combine(scene.geometry, basis, p);
-  combine(scene.geometry, basisDerivativeAt(t, m, dbasis), dp);
-  coefficientsInto(scene.geometry, m, cx, cy);
+  combine(sceneSegment(scene), basis, p);
+  combine(sceneSegment(scene), basisDerivativeAt(t, m, dbasis), dp);
+  coefficientsInto(sceneSegment(scene), m, cx, cy);
 }
 
 function slotValue(v: SlotValue, state: AppState): number {
-  const g = state.scene.geometry;
+  const g = sceneSegment(state.scene);
   switch (v.kind) {
     case 'row':
       return row[v.i] ?? 0;
@@ -63,7 +63,7 @@ function slotValue(v: SlotValue, state: AppState): number {
     case 'coef':
       return (v.axis === 0 ? cx : cy)[v.i] ?? 0;
     case 't':
-      return state.scene.t;
+      return sceneT(state.scene);
   }
 }
 

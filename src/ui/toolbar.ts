@@ -2,7 +2,7 @@
 import { basisDerivativeAt, combine, curvePoint } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
 import { formatNumber, formatPoint } from '../model/format';
-import { basisFor, type Mode } from '../model/scene';
+import { basisFor, type Mode, sceneSegment, sceneT } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, patchAttr, patchText } from './dom';
 
@@ -25,7 +25,7 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const weights = byId(root, 'weights', HTMLInputElement);
   const modes = Array.from(root.querySelectorAll<HTMLInputElement>('input[name="mode"]'));
 
-  slider.addEventListener('input', () => store.dispatch({ type: 'setT', t: slider.valueAsNumber }));
+  slider.addEventListener('input', () => store.dispatch({ type: 'setU', u: slider.valueAsNumber }));
   play.addEventListener('click', () => store.dispatch({ type: 'play', on: !store.state.playing }));
   weights.addEventListener('change', () => store.dispatch({ type: 'showWeights', on: weights.checked }));
   for (const m of modes) {
@@ -43,12 +43,12 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       const { scene } = state;
       if (scene === lastScene) return;
       lastScene = scene;
-      const t = scene.t;
+      const t = sceneT(scene);
       if (slider.valueAsNumber !== t) slider.value = String(t);
       patchText(tValue, t.toFixed(3));
       const m = basisFor(scene.mode);
-      curvePoint(scene.geometry, t, m, p);
-      combine(scene.geometry, basisDerivativeAt(t, m, db), dp);
+      curvePoint(sceneSegment(scene), t, m, p);
+      combine(sceneSegment(scene), basisDerivativeAt(t, m, db), dp);
       patchText(pt, formatPoint(p));
       patchText(dpt, formatPoint(dp));
       for (const r of modes) if (r.checked !== (r.value === scene.mode)) r.checked = r.value === scene.mode;

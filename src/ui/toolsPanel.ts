@@ -6,7 +6,7 @@
 import { checkExercise, EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
 import { sceneLatex, sceneText } from '../model/exportText';
 import { PRESETS, presetById } from '../model/presets';
-import type { Scene } from '../model/scene';
+import { lectureScene, type Scene, sceneT } from '../model/scene';
 import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../model/sceneFile';
 import type { AppState, Store } from '../model/store';
 import { byId, h, patchText } from './dom';
@@ -111,7 +111,8 @@ export function createToolsPanel(
     if (!p) return;
     // A preset is a geometry: the mode stays the step's (in explore, presets are Hermite curves).
     const mode = store.state.step > 0 ? store.state.scene.mode : 'hermite';
-    store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: p.geometry, mode } });
+    // Presets are one-segment curves: they replace the spline with the lecture's segment.
+    store.dispatch({ type: 'setScene', scene: lectureScene(p.geometry, sceneT(store.state.scene), mode) });
     presetSays.textContent = p.says;
   });
 
@@ -141,7 +142,7 @@ export function createToolsPanel(
   exercise.addEventListener('change', () => {
     const e = exerciseById(exercise.value);
     store.dispatch({ type: 'setExercise', id: e ? e.id : null });
-    if (e) store.dispatch({ type: 'setScene', scene: { ...store.state.scene, geometry: e.start, mode: 'hermite' } });
+    if (e) store.dispatch({ type: 'setScene', scene: lectureScene(e.start, sceneT(store.state.scene), 'hermite') });
     asked = false;
     clearVerdict();
   });
@@ -191,7 +192,7 @@ export function createToolsPanel(
   return {
     update(state) {
       const seen = checkedScene;
-      if (asked && seen && (state.scene.geometry !== seen.geometry || state.scene.mode !== seen.mode)) {
+      if (asked && seen && (state.scene.spline !== seen.spline || state.scene.mode !== seen.mode)) {
         if (!state.active) showVerdict(state.scene);
         else if (feedback.textContent !== '') clearVerdict();
       }

@@ -6,6 +6,7 @@ import { curvePoint, type Geometry } from '../../src/math/hermite';
 import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
+import { sceneSegment } from '../../src/model/scene';
 import { mountApp } from './appHarness';
 import { frames, nextEvent } from './glHelpers';
 
@@ -58,11 +59,11 @@ async function until(ok: () => boolean, ms: number, what: string): Promise<void>
 async function editWhileLost(a: App): Promise<Geometry> {
   await until(() => (document.querySelector('#matrix-tex')?.textContent ?? '').includes('1.50'), 10_000, 'KaTeX');
   const framesBefore = a.loop.frames;
-  a.store.dispatch({ type: 'setT', t: 0.2 });
+  a.store.dispatch({ type: 'setU', u: 0.2 });
   a.store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.25, 0.35] });
   await frames(3);
   expect(a.loop.frames, 'frames run while the context is lost').toBeGreaterThan(framesBefore);
-  const g = a.store.state.scene.geometry;
+  const g = sceneSegment(a.store.state.scene);
   expect(document.getElementById('pt')?.textContent).toBe(formatPoint(curvePoint(g, 0.2)));
   expect(document.querySelector<HTMLInputElement>('input[data-key="p0.x"]')?.value).toBe(formatNumber(-1.25));
   expect(document.getElementById('matrix-tex')?.textContent).toContain(formatNumber(0.35));
@@ -84,14 +85,14 @@ function pixels(gl: WebGL2RenderingContext): Uint8Array {
 describe('app', () => {
   it('draws the default curve: the pixel at the CPU p(0.5) is curve-coloured', async () => {
     app = mountApp();
-    app.store.dispatch({ type: 'setT', t: 0.1 }); // keep the p(t) marker away from p(0.5)
+    app.store.dispatch({ type: 'setU', u: 0.1 }); // keep the p(t) marker away from p(0.5)
     await frames(2);
     const gl = app.gl;
     if (!gl) throw new Error('no WebGL2');
     const canvas = gl.canvas as HTMLCanvasElement;
     expect(canvas.width).toBe(Math.round(canvas.clientWidth * devicePixelRatio));
     expect(app.firstCurveFrameAt).toBeGreaterThan(0);
-    const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(app.store.state.scene.geometry, 0.5));
+    const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(sceneSegment(app.store.state.scene), 0.5));
     const px = new Uint8Array(4);
     gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
     const ink = rgb(CANVAS_COLOR.curve).map((c) => Math.round(c * 255));
@@ -187,7 +188,7 @@ describe('app', () => {
     // and it keeps following edits
     app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.2, -0.6] });
     await frames(2);
-    const g2 = app.store.state.scene.geometry;
+    const g2 = sceneSegment(app.store.state.scene);
     expect(isInk(canvas2dPixelAt(canvas2d, app.view, g2, 0.85)), '2D pixel after a later edit').toBe(true);
   });
 
@@ -217,10 +218,10 @@ describe('app', () => {
     );
     // the full message, with the source line, goes to the console
     expect(String(errors[0])).toContain('12 |');
-    app.store.dispatch({ type: 'setT', t: 0.1 });
+    app.store.dispatch({ type: 'setU', u: 0.1 });
     await frames(2);
     const canvas2d = document.getElementById('canvas-2d') as HTMLCanvasElement;
-    expect(isInk(canvas2dPixelAt(canvas2d, app.view, app.store.state.scene.geometry, 0.5))).toBe(true);
+    expect(isInk(canvas2dPixelAt(canvas2d, app.view, sceneSegment(app.store.state.scene), 0.5))).toBe(true);
   });
 
   it('renderer 2d: no WebGL context at all, the note says why, the curve is drawn in 2D', async () => {
@@ -231,9 +232,9 @@ describe('app', () => {
     expect(document.getElementById('renderer-note')?.textContent).toContain('renderer=2d');
     const canvas2d = document.getElementById('canvas-2d') as HTMLCanvasElement;
     expect(getComputedStyle(document.getElementById('canvas') as HTMLElement).visibility).toBe('hidden');
-    app.store.dispatch({ type: 'setT', t: 0.1 }); // keep the p(t) marker away from p(0.5)
+    app.store.dispatch({ type: 'setU', u: 0.1 }); // keep the p(t) marker away from p(0.5)
     await frames(2);
-    expect(isInk(canvas2dPixelAt(canvas2d, app.view, app.store.state.scene.geometry, 0.5))).toBe(true);
+    expect(isInk(canvas2dPixelAt(canvas2d, app.view, sceneSegment(app.store.state.scene), 0.5))).toBe(true);
     expect(app.firstCurveFrameAt).toBeGreaterThan(0);
   });
 });

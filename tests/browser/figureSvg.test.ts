@@ -9,7 +9,7 @@ import { curvePoint, type Geometry } from '../../src/math/hermite';
 import { fitView, type View, worldToCss } from '../../src/math/space';
 import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display';
 import { sceneSvg } from '../../src/model/figureSvg';
-import { defaultScene, type Mode, WORLD_FRAME } from '../../src/model/scene';
+import { defaultScene, lectureScene, type Mode, sceneSegment, WORLD_FRAME } from '../../src/model/scene';
 import { type AppState, initialState } from '../../src/model/store';
 import { importSvg } from '../../src/ui/printView';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom } from './glHelpers';
@@ -53,14 +53,14 @@ function cpuPolyline(g: Geometry, list: DisplayList, n = 2000): Float64Array {
 const inked = (px: Uint8ClampedArray, i: number, j: number) => (px[4 * (j * W + i)] ?? 255) < 55;
 
 const rand = seededRandom(11);
-const curves: Geometry[] = [defaultScene().geometry, ...Array.from({ length: 3 }, () => randomGeometry(rand))];
+const curves: Geometry[] = [sceneSegment(defaultScene()), ...Array.from({ length: 3 }, () => randomGeometry(rand))];
 
 describe('the SVG figure in the browser', () => {
   for (const mode of ['hermite', 'linear'] as const satisfies readonly Mode[])
     for (const projector of [false, true])
       it(`${mode}${projector ? ', projector' : ''}: curve ink within 2 px of the CPU curve, no gaps`, async () => {
         for (const g of curves) {
-          const list = listFor({ ...initialState({ geometry: g, t: 0.5, mode }), projector });
+          const list = listFor({ ...initialState(lectureScene(g, 0.5, mode)), projector });
           list.markCount = 0; // the curve alone
           const px = await rasterise(svgOf(list));
           const poly = cpuPolyline(g, list);

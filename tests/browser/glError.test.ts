@@ -57,7 +57,7 @@ describe('a shader that fails to compile', () => {
     // the sentence is what shows: the log is inside the closed <details>
     // biome-ignore lint/performance/useDomNodeTextContent: innerText is the rendered text, which is the point
     expect(box.innerText).not.toMatch(/undeclaredThing|ERROR/);
-    app.store.dispatch({ type: 'setT', t: 0.25 });
+    app.store.dispatch({ type: 'setU', u: 0.25 });
     app.drawNow();
     expect(document.getElementById('t-value')?.textContent).toBe('0.250');
   });

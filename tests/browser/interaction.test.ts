@@ -11,6 +11,7 @@ import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { handlePosition } from '../../src/model/handles';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
+import { sceneSegment, sceneT } from '../../src/model/scene';
 import { katexReady } from '../../src/ui/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
@@ -54,9 +55,9 @@ const slotText = (id: string) => document.getElementById(id)?.textContent ?? '';
 
 describe('dragging', () => {
   it('a mouse drag of p0 moves it; readouts, matrix numbers and pixels agree with the maths', async () => {
-    app.store.dispatch({ type: 'setT', t: 0.1 });
+    app.store.dispatch({ type: 'setU', u: 0.1 });
     await frames(1);
-    const before = app.store.state.scene.geometry.p0;
+    const before = sceneSegment(app.store.state.scene).p0;
     const [x, y] = handleClient('p0');
     const target: [number, number] = [x + 120, y - 60];
     await commands.mouseDrag([
@@ -64,7 +65,7 @@ describe('dragging', () => {
       [target[0], target[1]],
     ]);
     await frames(2);
-    const g = app.store.state.scene.geometry;
+    const g = sceneSegment(app.store.state.scene);
     const r = canvas().getBoundingClientRect();
     const expected = cssToWorld(app.view, cssPt(target[0] - r.left, target[1] - r.top));
     expect(g.p0).not.toEqual(before);
@@ -99,8 +100,8 @@ describe('dragging', () => {
     ]);
     await frames(1);
     const expected = cssToWorld(app.view, cssPt(x - 50 - r.left, y + 30 - r.top));
-    expect(app.store.state.scene.geometry.p1[0]).toBeCloseTo(expected[0], 2);
-    expect(app.store.state.scene.geometry.p1[1]).toBeCloseTo(expected[1], 2);
+    expect(sceneSegment(app.store.state.scene).p1[0]).toBeCloseTo(expected[0], 2);
+    expect(sceneSegment(app.store.state.scene).p1[1]).toBeCloseTo(expected[1], 2);
     expect(app.store.state.active).toBeNull();
   });
 
@@ -111,7 +112,7 @@ describe('dragging', () => {
       [x + 40, y + 40],
     ]);
     await frames(1);
-    const g = app.store.state.scene.geometry;
+    const g = sceneSegment(app.store.state.scene);
     const r = canvas().getBoundingClientRect();
     const tip = cssToWorld(app.view, cssPt(x + 40 - r.left, y + 40 - r.top));
     expect(g.dp0[0]).toBeCloseTo((tip[0] - g.p0[0]) * 3, 1);
@@ -119,14 +120,14 @@ describe('dragging', () => {
   });
 
   it('a touch drag moves p1', async () => {
-    const before = app.store.state.scene.geometry.p1;
+    const before = sceneSegment(app.store.state.scene).p1;
     const [x, y] = handleClient('p1');
     await commands.touchDrag([
       [x, y],
       [x - 90, y + 70],
     ]);
     await frames(2);
-    const after = app.store.state.scene.geometry.p1;
+    const after = sceneSegment(app.store.state.scene).p1;
     const r = canvas().getBoundingClientRect();
     const expected = cssToWorld(app.view, cssPt(x - 90 - r.left, y + 70 - r.top));
     expect(after).not.toEqual(before);
@@ -148,13 +149,13 @@ describe('dragging', () => {
 
 describe('keyboard and exact entry', () => {
   it('ArrowRight on p′1 changes A and B by the predicted amounts (+0.1 and −0.1)', async () => {
-    const before = coefficients(app.store.state.scene.geometry);
+    const before = coefficients(sceneSegment(app.store.state.scene));
     const handle = document.querySelector<HTMLElement>('[data-handle="dp1"]');
     handle?.focus();
     expect(document.activeElement).toBe(handle);
     await userEvent.keyboard('{ArrowRight}');
     await frames(1);
-    const after = coefficients(app.store.state.scene.geometry);
+    const after = coefficients(sceneSegment(app.store.state.scene));
     // A = … + x′1 and B = … − x′1, so Δx′1 = 0.1 gives ΔA = +0.1, ΔB = −0.1.
     expect(after.x[0] - before.x[0]).toBeCloseTo(0.1, 9);
     expect(after.x[1] - before.x[1]).toBeCloseTo(-0.1, 9);
@@ -162,19 +163,19 @@ describe('keyboard and exact entry', () => {
     expect(slotText('cf-2')).toBe(formatNumber(before.x[1] - 0.1));
     await userEvent.keyboard('{Shift>}{ArrowUp}{/Shift}');
     await frames(1);
-    expect(app.store.state.scene.geometry.dp1[1]).toBeCloseTo(3 + 1, 9);
+    expect(sceneSegment(app.store.state.scene).dp1[1]).toBeCloseTo(3 + 1, 9);
     expect(handle?.getAttribute('aria-valuetext')).toBe(`x ${formatNumber(1.6)}, y ${formatNumber(4)}`);
   });
 
   it('a burst of arrow presses is one undo step', async () => {
-    const before = app.store.state.scene.geometry.p0;
+    const before = sceneSegment(app.store.state.scene).p0;
     const handle = document.querySelector<HTMLElement>('[data-handle="p0"]');
     handle?.focus();
     await userEvent.keyboard('{ArrowRight}{ArrowRight}{ArrowUp}');
-    expect(app.store.state.scene.geometry.p0).toEqual([before[0] + 0.02, before[1] + 0.01]);
+    expect(sceneSegment(app.store.state.scene).p0).toEqual([before[0] + 0.02, before[1] + 0.01]);
     handle?.blur(); // ends the burst
     app.session.undo();
-    expect(app.store.state.scene.geometry.p0).toEqual(before);
+    expect(sceneSegment(app.store.state.scene).p0).toEqual(before);
   });
 
   it('Shift+Arrow past ±1 000 000 stops at the limit instead of doing nothing', async () => {
@@ -182,13 +183,13 @@ describe('keyboard and exact entry', () => {
     const handle = document.querySelector<HTMLElement>('[data-handle="dp0"]');
     handle?.focus();
     await userEvent.keyboard('{Shift>}{ArrowRight}{/Shift}'); // +1 would be 1 000 000.5
-    expect(app.store.state.scene.geometry.dp0).toEqual([1_000_000, -999_999.5]);
+    expect(sceneSegment(app.store.state.scene).dp0).toEqual([1_000_000, -999_999.5]);
     await userEvent.keyboard('{Shift>}{ArrowDown}{/Shift}');
-    expect(app.store.state.scene.geometry.dp0).toEqual([1_000_000, -1_000_000]);
+    expect(sceneSegment(app.store.state.scene).dp0).toEqual([1_000_000, -1_000_000]);
     await userEvent.keyboard('{Shift>}{ArrowRight}{/Shift}'); // at the limit: stays, never NaN
-    expect(app.store.state.scene.geometry.dp0).toEqual([1_000_000, -1_000_000]);
+    expect(sceneSegment(app.store.state.scene).dp0).toEqual([1_000_000, -1_000_000]);
     await userEvent.keyboard('{ArrowLeft}'); // and comes back in by one step
-    expect(app.store.state.scene.geometry.dp0).toEqual([999_999.9, -1_000_000]);
+    expect(sceneSegment(app.store.state.scene).dp0).toEqual([999_999.9, -1_000_000]);
     await frames(1);
     expect(text('pt')).not.toMatch(/NaN|—/);
   });
@@ -206,7 +207,7 @@ describe('keyboard and exact entry', () => {
     if (!field) throw new Error('no p1.y field');
     await userEvent.clear(field);
     await userEvent.type(field, '0.125{Enter}');
-    expect(app.store.state.scene.geometry.p1[1]).toBe(0.125);
+    expect(sceneSegment(app.store.state.scene).p1[1]).toBe(0.125);
     expect(field.value).toBe('0.125');
     const before = app.store.state.scene;
     await userEvent.clear(field);
@@ -231,29 +232,29 @@ describe('keyboard and exact entry', () => {
     slider.focus();
     await userEvent.keyboard('{End}');
     await frames(1);
-    expect(app.store.state.scene.t).toBe(1);
+    expect(sceneT(app.store.state.scene)).toBe(1);
     await userEvent.keyboard('{ArrowLeft}{ArrowLeft}{ArrowLeft}');
     await frames(1);
-    const t = app.store.state.scene.t;
+    const t = sceneT(app.store.state.scene);
     expect(t).toBeCloseTo(0.997, 9);
-    expect(text('pt')).toBe(formatPoint(curvePoint(app.store.state.scene.geometry, t)));
+    expect(text('pt')).toBe(formatPoint(curvePoint(sceneSegment(app.store.state.scene), t)));
     expect(text('t-value')).toBe('0.997');
   });
 
   it('Play animates t through the rAF loop; Pause stops it', async () => {
     const play = document.getElementById('play') as HTMLButtonElement;
-    const t0 = app.store.state.scene.t;
+    const t0 = sceneT(app.store.state.scene);
     await userEvent.click(play);
     await frames(20);
     expect(play.getAttribute('aria-pressed')).toBe('true');
     expect(play.textContent).toBe('Pause');
-    const t1 = app.store.state.scene.t;
+    const t1 = sceneT(app.store.state.scene);
     expect(t1).not.toBe(t0);
     await userEvent.click(play);
-    const t2 = app.store.state.scene.t;
+    const t2 = sceneT(app.store.state.scene);
     await frames(10);
-    expect(app.store.state.scene.t).toBe(t2);
-    expect(text('pt')).toBe(formatPoint(curvePoint(app.store.state.scene.geometry, t2)));
+    expect(sceneT(app.store.state.scene)).toBe(t2);
+    expect(text('pt')).toBe(formatPoint(curvePoint(sceneSegment(app.store.state.scene), t2)));
   });
 
   it('linear mode shows only p0 and p1 and the lerp formula', async () => {
@@ -263,10 +264,10 @@ describe('keyboard and exact entry', () => {
     expect(app.store.state.scene.mode).toBe('linear');
     expect(document.querySelector<HTMLElement>('[data-handle="dp0"]')?.hidden).toBe(true);
     expect(document.getElementById('coef-panel')?.hidden).toBe(true);
-    const g = app.store.state.scene.geometry;
+    const g = sceneSegment(app.store.state.scene);
     // p(0.5) is the midpoint of p0 and p1, and that pixel is on the drawn segment
     const mid: [number, number] = [(g.p0[0] + g.p1[0]) / 2, (g.p0[1] + g.p1[1]) / 2];
-    app.store.dispatch({ type: 'setT', t: 0.2 });
+    app.store.dispatch({ type: 'setU', u: 0.2 });
     await frames(1);
     expect(isCurveColoured(pixelAt(mid))).toBe(true);
     expect(text('pt')).toBe(formatPoint([0.8 * g.p0[0] + 0.2 * g.p1[0], 0.8 * g.p0[1] + 0.2 * g.p1[1]]));
@@ -314,7 +315,7 @@ describe('lecture steps', () => {
     expect(document.querySelectorAll('.katex-error').length).toBe(0);
     // step 3's x0 slot shows p0.x
     const x0 = document.getElementById('st3-0');
-    expect(x0?.textContent).toBe(formatNumber(app.store.state.scene.geometry.p0[0]));
+    expect(x0?.textContent).toBe(formatNumber(sceneSegment(app.store.state.scene).p0[0]));
   });
 });
 
@@ -338,7 +339,7 @@ describe('accessibility and look', () => {
     await page.viewport(1920, 1080);
     await frames(3);
     app.store.dispatch({ type: 'showWeights', on: true });
-    app.store.dispatch({ type: 'setT', t: 0.35 });
+    app.store.dispatch({ type: 'setU', u: 0.35 });
     await frames(2);
     // Nothing on the page overflows the window: no scrolling at 1920×1080.
     expect(document.documentElement.scrollHeight).toBeLessThanOrEqual(1080);

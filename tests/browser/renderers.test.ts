@@ -9,7 +9,14 @@ import { createSceneRenderer } from '../../src/gl/sceneRenderer';
 import { curvePoint, type Geometry } from '../../src/math/hermite';
 import { fitView, type View, worldToCss } from '../../src/math/space';
 import { createDisplayList, type DisplayList, fillDisplayList, type SceneRenderer } from '../../src/model/display';
-import { defaultScene, type Mode, WORLD_FRAME } from '../../src/model/scene';
+import {
+  defaultScene,
+  lectureScene,
+  type Mode,
+  sceneSegment,
+  sceneWithGeometry,
+  WORLD_FRAME,
+} from '../../src/model/scene';
 import { type AppState, initialState } from '../../src/model/store';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
 
@@ -53,14 +60,18 @@ function render(kind: Kind, list: DisplayList): Uint8ClampedArray {
 
 /** A list with the curve (and grid) only: marks are checked against the other renderer. */
 function curveOnly(geometry: Geometry, mode: Mode, extra: Partial<AppState> = {}): DisplayList {
-  const list = fillDisplayList(createDisplayList(), { ...initialState({ geometry, t: 0.5, mode }), ...extra }, view);
+  const list = fillDisplayList(
+    createDisplayList(),
+    { ...initialState(lectureScene(geometry, 0.5, mode)), ...extra },
+    view,
+  );
   list.markCount = 0;
   return list;
 }
 
 /** The CPU curve in CSS px (= device px here, dpr 1), top-down. */
 function cpuPolyline(g: Geometry, mode: Mode, n = 2000): Float64Array {
-  const m = fillDisplayList(createDisplayList(), initialState({ geometry: g, t: 0, mode }), view).curves[0]?.basis;
+  const m = fillDisplayList(createDisplayList(), initialState(lectureScene(g, 0, mode)), view).curves[0]?.basis;
   const poly = new Float64Array(2 * (n + 1));
   for (let k = 0; k <= n; k++) {
     const [x, y] = worldToCss(view, curvePoint(g, k / n, m));
@@ -95,7 +106,7 @@ function checkAgainstCpu(px: Uint8ClampedArray, poly: Float64Array, widthPx: num
 }
 
 const rand = seededRandom(9);
-const curves: Geometry[] = [defaultScene().geometry, ...Array.from({ length: 3 }, () => randomGeometry(rand))];
+const curves: Geometry[] = [sceneSegment(defaultScene()), ...Array.from({ length: 3 }, () => randomGeometry(rand))];
 
 describe('both renderers against the CPU curve', () => {
   for (const kind of ['gl', '2d'] as const) {
@@ -174,8 +185,11 @@ describe('the two renderers agree', () => {
     const base = initialState(defaultScene());
     for (let i = 0; i < 80; i++) {
       const a = (i / 60) * Math.PI * 2;
-      const state = { ...base, scene: { ...base.scene, t: (i % 50) / 50 }, showWeights: i % 2 === 0 };
-      state.scene = { ...state.scene, geometry: { ...state.scene.geometry, p0: [-1.5 + 0.3 * Math.cos(a), -0.2] } };
+      const state = { ...base, scene: { ...base.scene, u: (i % 50) / 50 }, showWeights: i % 2 === 0 };
+      state.scene = sceneWithGeometry(state.scene, {
+        ...sceneSegment(state.scene),
+        p0: [-1.5 + 0.3 * Math.cos(a), -0.2],
+      });
       const t0 = performance.now();
       renderer.draw(fillDisplayList(list, state, big), big);
       ctx.getImageData(0, 0, 1, 1); // wait for the raster, as readPixels does for GL

@@ -7,6 +7,7 @@ import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { userEvent } from 'vitest/browser';
 import type { App } from '../../src/app';
 import { coefficients } from '../../src/math/hermite';
+import { sceneSegment } from '../../src/model/scene';
 import { spokenNumber } from '../../src/model/speechWords';
 import { SPEECH_THROTTLE_MS } from '../../src/ui/speechPanel';
 import { katexReady } from '../../src/ui/texPanel';
@@ -49,7 +50,7 @@ function countWrites(...ids: string[]): { readonly writes: number; readonly time
 describe('spoken equations', () => {
   it('are there before anything moves: the matrix row by row, A–D with the numbers', () => {
     expect(textOf('matrix-text')).toContain('Hermite matrix M, 4 by 4: row 1: 2, minus 2, 1, 1; row 2: minus 3, 3');
-    const c = coefficients(app.store.state.scene.geometry);
+    const c = coefficients(sceneSegment(app.store.state.scene));
     expect(textOf('coef-text')).toContain(`row A: ${spokenNumber(c.x[0] ?? 0, 2)}, ${spokenNumber(c.y[0] ?? 0, 2)}`);
   });
 
@@ -59,7 +60,7 @@ describe('spoken equations', () => {
     let t = 0.3;
     for (let i = 0; i < 40; i++) {
       t = 0.3 + i * 0.01;
-      app.store.dispatch({ type: 'setT', t });
+      app.store.dispatch({ type: 'setU', u: t });
       await frames(1);
     }
     const elapsed = performance.now() - start;
@@ -89,7 +90,7 @@ describe('spoken equations', () => {
     }
     expect(app.store.state.active).toBe('p0');
     expect(count.writes, 'during the burst').toBe(0);
-    const x = app.store.state.scene.geometry.p0[0];
+    const x = sceneSegment(app.store.state.scene).p0[0];
     expect(textOf('matrix-text')).not.toContain(`row 1, p zero: ${spokenNumber(x, 2)},`);
     // the burst ends 700 ms after the last press (handleControls.ts)
     await sleep(800);

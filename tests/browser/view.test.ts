@@ -9,6 +9,7 @@ import type { App } from '../../src/app';
 import { cssPt, cssToWorld, visibleWorld, worldToCss } from '../../src/math/space';
 import { handlesInView } from '../../src/model/camera';
 import { handlePosition } from '../../src/model/handles';
+import { lectureScene, sceneSegment } from '../../src/model/scene';
 import { katexReady } from '../../src/ui/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
@@ -42,7 +43,7 @@ describe('zoom and pan', () => {
   });
 
   it('dragging empty canvas pans the picture with the pointer and changes no geometry', async () => {
-    const g = app.store.state.scene.geometry;
+    const g = sceneSegment(app.store.state.scene);
     const from = cssPt(60, app.view.cssHeight - 60);
     const world = cssToWorld(app.view, from);
     await commands.mouseDrag([toClient(from), toClient([from[0] + 100, from[1] - 40])]);
@@ -50,7 +51,7 @@ describe('zoom and pan', () => {
     const now = worldToCss(app.view, world);
     expect(now[0]).toBeCloseTo(from[0] + 100, 0);
     expect(now[1]).toBeCloseTo(from[1] - 40, 0);
-    expect(app.store.state.scene.geometry).toBe(g);
+    expect(sceneSegment(app.store.state.scene)).toBe(g);
   });
 
   it('two fingers pinch-zoom', async () => {
@@ -88,7 +89,7 @@ describe('nothing off screen', () => {
     app.dispose();
     const g = { p0: [-1.5, -0.2], p1: [1.5, 0.2], dp0: [1000, 0], dp1: [1.5, 3] } as const;
     app = mountApp({
-      start: { scene: { geometry: g, t: 0.3, mode: 'hermite' }, step: 8, projector: false, exercise: null },
+      start: { scene: lectureScene(g, 0.3, 'hermite'), step: 8, projector: false, exercise: null },
     });
     await frames(2);
     expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
@@ -101,7 +102,7 @@ describe('nothing off screen', () => {
     field.select();
     await userEvent.keyboard('1000{Enter}');
     await frames(3);
-    expect(app.store.state.scene.geometry.dp0[0]).toBe(1000);
+    expect(sceneSegment(app.store.state.scene).dp0[0]).toBe(1000);
     expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
   });
 
@@ -133,7 +134,7 @@ describe('nothing off screen', () => {
     // its label points the way it is: an arrow to the right
     expect(document.querySelector('[data-label="dp0"]')?.textContent).toContain('→');
     await userEvent.keyboard('{ArrowUp}');
-    expect(app.store.state.scene.geometry.dp0).toEqual([30, 0.1]);
+    expect(sceneSegment(app.store.state.scene).dp0).toEqual([30, 0.1]);
   });
 });
 
@@ -142,13 +143,13 @@ describe('snap and rounding', () => {
     const p0 = worldToCss(app.view, handlePosition(app.store.state.scene, 'p0'));
     await commands.mouseDrag([toClient(p0), toClient([p0[0] + 37.3, p0[1] - 21.7])]);
     await frames(1);
-    const v = app.store.state.scene.geometry.p0;
+    const v = sceneSegment(app.store.state.scene).p0;
     for (const x of v) expect(Math.abs(x * 100 - Math.round(x * 100))).toBeLessThan(1e-9);
     (document.getElementById('snap') as HTMLInputElement).click();
     const p1 = worldToCss(app.view, handlePosition(app.store.state.scene, 'p1'));
     await commands.mouseDrag([toClient(p1), toClient([p1[0] - 41.3, p1[1] + 17.9])]);
     await frames(1);
-    for (const x of app.store.state.scene.geometry.p1)
+    for (const x of sceneSegment(app.store.state.scene).p1)
       expect(Math.abs(x / 0.25 - Math.round(x / 0.25))).toBeLessThan(1e-9);
   });
 });

@@ -40,7 +40,7 @@ describe('links', () => {
     await page.evaluate(() => {
       location.hash = '#p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.5';
     });
-    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.geometry.p1[0] === 1);
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots[1]?.p[0] === 1);
     expect((await appState(page)).scene.geometry.dp1).toEqual([0, 1]);
     await page.context().close();
   });
@@ -187,8 +187,13 @@ describe('exercises', () => {
     await page.evaluate(() => {
       const app = window.hermiteLab;
       if (!app) return;
-      const target = { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] } as const;
-      app.store.dispatch({ type: 'setScene', scene: { ...app.store.state.scene, geometry: target } });
+      // the target as the 2-knot spline (knot 0: p0 and p′0; knot 1: p1 and p′1)
+      const k = (p: [number, number], d: [number, number]) => ({ p, in: d, out: d, join: 'C1' as const });
+      const spline = {
+        ...app.store.state.scene.spline,
+        knots: [k([-1.2, -0.7], [0.6, 4.2]), k([1.3, 0.5], [3, -1.5])],
+      };
+      app.store.dispatch({ type: 'setScene', scene: { ...app.store.state.scene, spline } });
     });
     await page.click('#exercise-check');
     expect(await page.textContent('#exercise-feedback')).toMatch(/^✓ Passed/);
@@ -229,7 +234,7 @@ describe('export', () => {
     expect(size[1]).toBeGreaterThan(50);
     const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
     const text = readFileSync(await json.path(), 'utf8');
-    expect(JSON.parse(text).p0).toEqual([-1.5, -0.2]);
+    expect(JSON.parse(text).spline.knots[0]).toEqual([-1.5, -0.2]); // version 2: the spline
     await page.context().close();
   });
 
@@ -296,7 +301,8 @@ describe('offline and safe', () => {
       const app = window.hermiteLab;
       const gl = app?.gl;
       if (!app || !gl) return false;
-      const g = app.store.state.scene.geometry;
+      const k = app.store.state.scene.spline.knots;
+      const g = { p0: k[0]?.p ?? [0, 0], p1: k[1]?.p ?? [0, 0], dp0: k[0]?.out ?? [0, 0], dp1: k[1]?.in ?? [0, 0] };
       const v = app.view;
       // the CPU p(0.25) → device pixel (bottom-up), then the GPU pixel there is curve-dark
       const t = 0.25;

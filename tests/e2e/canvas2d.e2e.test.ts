@@ -8,6 +8,7 @@ import { launchChromium } from '../../scripts/harness.mjs';
 import { curvePoint } from '../../src/math/hermite';
 import { worldToCss } from '../../src/math/space';
 import { formatPoint } from '../../src/model/format';
+import { sceneSegment } from '../../src/model/scene';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
 /** Is the Canvas 2D fallback's pixel under the CPU p(t) the curve's colour? */
@@ -19,7 +20,7 @@ async function canvas2dInkAt(page: Page, t: number): Promise<boolean> {
     if (!app) throw new Error('no app');
     return { scene: app.store.state.scene, view: app.view };
   });
-  const [x, y] = worldToCss(view, curvePoint(scene.geometry, t));
+  const [x, y] = worldToCss(view, curvePoint(sceneSegment(scene), t));
   const px = await page.evaluate(
     ([dx, dy]) => {
       const c = document.getElementById('canvas-2d') as HTMLCanvasElement;
@@ -52,7 +53,7 @@ describe('Canvas 2D fallback', () => {
       expect(await page.isHidden('#gl-error')).toBe(true);
       // move t: the readout is the CPU value
       await page.locator('#t').fill('0.25');
-      await page.waitForFunction(() => window.hermiteLab?.store.state.scene.t === 0.25);
+      await page.waitForFunction(() => window.hermiteLab?.store.state.scene.u === 0.25);
       const s = await appState(page);
       await page.waitForFunction(
         (text) => document.getElementById('pt')?.textContent === text,

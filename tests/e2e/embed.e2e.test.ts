@@ -7,6 +7,7 @@
 import { createServer, type Server } from 'node:http';
 import type { Frame, Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { sceneSegment } from '../../src/model/scene';
 import { type E2E, startE2E } from './harness';
 
 let e: E2E;
@@ -201,8 +202,8 @@ describe('the postMessage interface', () => {
     await ask(page, { hermiteLab: 1, type: 'setScene', id: 7, link: 'p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.25&step=2' });
     got = await answers(page, 2);
     const s = await embedState(frame);
-    expect(s.scene.geometry).toEqual({ p0: [0, 0], p1: [1, 1], dp0: [1, 0], dp1: [0, 1] });
-    expect(s.scene.t).toBe(0.25);
+    expect(sceneSegment(s.scene)).toEqual({ p0: [0, 0], p1: [1, 1], dp0: [1, 0], dp1: [0, 1] });
+    expect(s.scene.u).toBe(0.25);
     expect(s.step).toBe(2);
     expect(got[1]).toMatchObject({ type: 'scene', id: 7 });
 
@@ -218,7 +219,7 @@ describe('the postMessage interface', () => {
     await ask(page, { hermiteLab: 1, type: 'setScene', id: 'bad', link: 't=2' });
     got = await answers(page, 4);
     expect(got[3]).toEqual({ hermiteLab: 1, type: 'error', id: 'bad', errors: ['t: 2 is outside 0 … 1.'] });
-    expect((await embedState(frame)).scene.t).toBe(0.25);
+    expect((await embedState(frame)).scene.u).toBe(0.25);
 
     // a scene with an exercise brings the exercise's Check button (and nothing else of the tools)
     expect(await frame.isVisible('#exercise-check')).toBe(false);

@@ -1,6 +1,7 @@
 /** Helpers for end-to-end tests against the production build in headless Chromium. */
 import type { Browser, Page } from 'playwright';
 import { launchChromium, serveBuild } from '../../scripts/harness.mjs';
+import { sceneSegment, sceneT } from '../../src/model/scene';
 
 export interface E2E {
   browser: Browser;
@@ -41,13 +42,18 @@ export async function waitReady(page: Page): Promise<void> {
   await page.waitForSelector('#matrix-tex .katex', { state: 'attached', timeout: 20_000 });
 }
 
-/** The store's scene (geometry, t, mode) and presentation state. */
-export const appState = (page: Page) =>
-  page.evaluate(() => {
+/**
+ * The store's scene and presentation state. The scene is a spline; `geometry` and `t` are the
+ * segment under u in the lecture's names, derived here by the app's own model code.
+ */
+export const appState = async (page: Page) => {
+  const s = await page.evaluate(() => {
     const s = window.hermiteLab?.store.state;
     if (!s) throw new Error('no app');
     return { scene: s.scene, step: s.step, projector: s.projector, exercise: s.exercise };
   });
+  return { ...s, scene: { ...s.scene, geometry: sceneSegment(s.scene), t: sceneT(s.scene) } };
+};
 
 /** A handle's centre in page coordinates. */
 export const handleOnPage = (page: Page, id: 'p0' | 'p1' | 'dp0' | 'dp1') =>

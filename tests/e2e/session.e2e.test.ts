@@ -11,6 +11,7 @@ import { EXERCISES } from '../../src/model/exercises';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lecture';
 import { linkFor, parseLink } from '../../src/model/link';
 import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/savedWork';
+import { lectureScene } from '../../src/model/scene';
 import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;
@@ -44,7 +45,7 @@ describe('a link racing the autosave', () => {
     await edit(page, 'p0.x', '-1.25'); // own hash in the URL, nothing pending
     await page.evaluate((b) => {
       const app = window.hermiteLab;
-      app?.store.dispatch({ type: 'setT', t: 0.3 }); // an autosave is pending
+      app?.store.dispatch({ type: 'setU', u: 0.3 }); // an autosave is pending
       location.hash = b;
       app?.session.flush(); // it fires before the hashchange event is dispatched
     }, B);
@@ -62,7 +63,7 @@ describe('a link racing the autosave', () => {
       const app = window.hermiteLab;
       location.hash = b;
       app?.session.flush();
-      app?.store.dispatch({ type: 'setT', t: 0.9 }); // Play moved t on after the autosave
+      app?.store.dispatch({ type: 'setU', u: 0.9 }); // Play moved t on after the autosave
     }, B);
     await page.waitForTimeout(50);
     let s = await appState(page);
@@ -117,13 +118,13 @@ describe('earlier work stays one click away', () => {
     await page.evaluate((b) => {
       location.hash = b;
     }, B);
-    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.geometry.p1[0] === 1);
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots[1]?.p[0] === 1);
     expect(await page.isVisible('#restore')).toBe(true);
     await page.evaluate(() => window.hermiteLab?.session.flush()); // the autosave now holds B
     await page.evaluate((c) => {
       location.hash = c; // and C on top, unanswered
     }, C);
-    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.geometry.p1[0] === 1.5);
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots[1]?.p[0] === 1.5);
     await page.evaluate(() => window.hermiteLab?.session.flush());
     await page.reload();
     await waitReady(page);
@@ -245,16 +246,18 @@ const FUZZ_N = Number(process.env.HASH_FUZZ_N ?? 500);
 const coord = fc.double({ min: -50, max: 50, noNaN: true }).map((v) => Math.round(v * 1e4) / 1e4 || 0);
 const validLink = fc
   .record({
-    scene: fc.record({
-      geometry: fc.record({
-        p0: fc.tuple(coord, coord),
-        p1: fc.tuple(coord, coord),
-        dp0: fc.tuple(coord, coord),
-        dp1: fc.tuple(coord, coord),
-      }),
-      t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e3) / 1e3 || 0),
-      mode: fc.constantFrom('linear' as const, 'hermite' as const),
-    }),
+    scene: fc
+      .record({
+        geometry: fc.record({
+          p0: fc.tuple(coord, coord),
+          p1: fc.tuple(coord, coord),
+          dp0: fc.tuple(coord, coord),
+          dp1: fc.tuple(coord, coord),
+        }),
+        t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e3) / 1e3 || 0),
+        mode: fc.constantFrom('linear' as const, 'hermite' as const),
+      })
+      .map((r) => lectureScene(r.geometry, r.t, r.mode)),
     step: fc.integer({ min: 0, max: LECTURE_LENGTH }),
     projector: fc.constant(false),
     exercise: fc.constantFrom(null, ...EXERCISES.map((x) => x.id)),
@@ -280,7 +283,7 @@ interface Outcome {
   hash: string;
   how: number;
   before: unknown;
-  after: { geometry: unknown; mode: string; step: number; exercise: string | null; t: number };
+  after: { spline: unknown; mode: string; step: number; exercise: string | null; t: number };
   errors: number;
   infos: number;
   tSet: number;
@@ -316,12 +319,12 @@ function drive(page: Page, links: string[], offset: number): Promise<Outcome[]> 
       for (let i = 0; i < links.length; i++) {
         const how = (i + offset) % 4;
         const s = app.store.state;
-        const before = s.scene.geometry;
+        const before = s.scene.spline;
         errors = 0;
         infos = 0;
         app.store.dispatch({ type: 'play', on: how === 3 });
         if (how === 3) await new Promise((r) => setTimeout(r, Math.random() * 30));
-        else app.store.dispatch({ type: 'setT', t: (s.scene.t + 0.137) % 1 }); // an autosave pending
+        else app.store.dispatch({ type: 'setU', u: (s.scene.u + 0.137) % 1 }); // an autosave pending
         const event = nextHashChange();
         const prior = location.hash;
         location.hash = links[i] ?? '';
@@ -330,7 +333,7 @@ function drive(page: Page, links: string[], offset: number): Promise<Outcome[]> 
         if (how === 1 || how === 2) app.session.flush(); // the autosave between the change and the event
         if (how === 2) {
           tSet = 0.321;
-          app.store.dispatch({ type: 'setT', t: tSet });
+          app.store.dispatch({ type: 'setU', u: tSet });
         }
         await event;
         await new Promise((r) => setTimeout(r, 0));
@@ -339,7 +342,7 @@ function drive(page: Page, links: string[], offset: number): Promise<Outcome[]> 
           hash,
           how,
           before,
-          after: { geometry: a.scene.geometry, mode: a.scene.mode, step: a.step, exercise: a.exercise, t: a.scene.t },
+          after: { spline: a.scene.spline, mode: a.scene.mode, step: a.step, exercise: a.exercise, t: a.scene.u },
           errors,
           infos,
           tSet,
@@ -375,7 +378,7 @@ describe('fuzzed links through hashchange', () => {
         if (l.ok) {
           const want = l.value;
           const same =
-            JSON.stringify(o.after.geometry) === JSON.stringify(want.scene.geometry) &&
+            JSON.stringify(o.after.spline) === JSON.stringify(want.scene.spline) &&
             // a lecture step owns the mode (the store draws the scene in the step's mode)
             o.after.mode === (want.step > 0 ? stepAt(want.step).mode : want.scene.mode) &&
             o.after.step === want.step &&
@@ -383,7 +386,7 @@ describe('fuzzed links through hashchange', () => {
             (o.how === 3 || Number.isNaN(o.tSet) || o.after.t === o.tSet);
           if (same && o.errors === 0) applied++;
           else lost.push({ hash: o.hash, how: o.how, why: same ? 'error shown' : 'not applied' });
-        } else if (o.errors === 1 && JSON.stringify(o.after.geometry) === JSON.stringify(o.before)) refused++;
+        } else if (o.errors === 1 && JSON.stringify(o.after.spline) === JSON.stringify(o.before)) refused++;
         else lost.push({ hash: o.hash, how: o.how, why: `refused with ${o.errors} messages` });
       }
       console.log(

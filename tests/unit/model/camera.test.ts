@@ -13,7 +13,7 @@ import {
 } from '../../../src/model/camera';
 import { handlePosition } from '../../../src/model/handles';
 import { presetById } from '../../../src/model/presets';
-import { defaultScene, WORLD_FRAME } from '../../../src/model/scene';
+import { defaultScene, sceneSegment, sceneWithGeometry, WORLD_FRAME } from '../../../src/model/scene';
 import { expectClosePoint } from '../helpers';
 
 const view = fitView(WORLD_FRAME, 900, 600, 1);
@@ -51,9 +51,12 @@ describe('view control', () => {
   });
 
   it('fit brings every handle on screen: a 1000-long tangent, the loop preset', () => {
-    const big = { ...defaultScene(), geometry: { ...defaultScene().geometry, dp0: [1000, 0] as const } };
+    const big = sceneWithGeometry(defaultScene(), { ...sceneSegment(defaultScene()), dp0: [1000, 0] as const });
     expect(handlesInView(big, view)).toBe(false);
-    for (const s of [big, { ...defaultScene(), geometry: presetById('loop')?.geometry ?? defaultScene().geometry }]) {
+    for (const s of [
+      big,
+      sceneWithGeometry(defaultScene(), presetById('loop')?.geometry ?? sceneSegment(defaultScene())),
+    ]) {
       const fitted = fitView(fitFrame(s), 900, 600, 1);
       expect(handlesInView(s, fitted, 20)).toBe(true);
       expect(handlePosition(s, 'dp0')[0]).toBeLessThanOrEqual(visibleWorld(fitted).xMax);
@@ -93,7 +96,7 @@ describe('view control', () => {
     expect(snapped.map((x) => x / 0.25).every((k) => Number.isInteger(Math.round(k * 1e9) / 1e9))).toBe(true);
     // a tangent snaps its tip (the Bézier control point) to the grid
     const tip = dragValue(s, 'dp0', at, 0.25);
-    const after = { ...s, geometry: { ...s.geometry, dp0: tip } };
+    const after = sceneWithGeometry(s, { ...sceneSegment(s), dp0: tip });
     const h = handlePosition(after, 'dp0');
     expect(Math.abs(h[0] / 0.25 - Math.round(h[0] / 0.25))).toBeLessThan(0.02);
   });

@@ -15,7 +15,7 @@ import {
 import { exerciseById } from '../../../src/model/exercises';
 import { handlePosition } from '../../../src/model/handles';
 import { LECTURE_LENGTH } from '../../../src/model/lecture';
-import { defaultScene, WORLD_FRAME } from '../../../src/model/scene';
+import { defaultScene, lectureScene, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry, arbT, expectClosePoint } from '../helpers';
 
@@ -121,7 +121,7 @@ describe('display list', () => {
     fc.assert(
       fc.property(arbGeometry, arbT, fc.boolean(), fc.boolean(), (geometry, t, showWeights, linear) => {
         const state = {
-          ...initialState({ geometry, t, mode: linear ? 'linear' : 'hermite' }),
+          ...initialState(lectureScene(geometry, t, linear ? 'linear' : 'hermite')),
           showWeights,
           hover: 'dp1' as const,
         };
@@ -133,7 +133,7 @@ describe('display list', () => {
   });
 
   it('the weighted vectors H0·p0 + H1·p1 + H2·p′0 + H3·p′1 laid tip to tail end at p(t)', () => {
-    const scene = { ...defaultScene(), t: 0.3 };
+    const scene = { ...defaultScene(), u: 0.3 };
     const list = fill(createDisplayList(), { ...initialState(scene), showWeights: true });
     expect(list.markCount).toBe(12);
     expectClosePoint([list.marks[0] ?? 1, list.marks[1] ?? 1], [0, 0], 1e-12);
@@ -142,6 +142,6 @@ describe('display list', () => {
       const prevEnd: [number, number] = [mark(list, i - 1)[2] ?? 0, mark(list, i - 1)[3] ?? 0];
       expectClosePoint(start, prevEnd, 1e-12);
     }
-    expectClosePoint([mark(list, 3)[2] ?? 0, mark(list, 3)[3] ?? 0], curvePoint(scene.geometry, 0.3), 1e-12);
+    expectClosePoint([mark(list, 3)[2] ?? 0, mark(list, 3)[3] ?? 0], curvePoint(sceneSegment(scene), 0.3), 1e-12);
   });
 });

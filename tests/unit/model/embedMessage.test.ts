@@ -29,7 +29,11 @@ describe('good requests', () => {
     const r = readMessage({ hermiteLab: 1, type: 'setScene', link: '#p0=0,0&p1=1,1&t=0.25&step=2' });
     expect(r).toMatchObject({
       kind: 'request',
-      request: { type: 'setScene', id: null, link: { step: 2, scene: { t: 0.25, geometry: { p0: [0, 0] } } } },
+      request: {
+        type: 'setScene',
+        id: null,
+        link: { step: 2, scene: { u: 0.25, spline: { knots: [{ p: [0, 0] }, { p: [1, 1] }] } } },
+      },
     });
     expect(readMessage(Object.assign(Object.create(null), { hermiteLab: 1, type: 'getScene' })).kind).toBe('request');
   });

@@ -5,7 +5,7 @@ import { cssPt, cssToWorld, fitView, type View, worldToCss } from '../../../src/
 import { createDisplayList, type DisplayList, fillDisplayList } from '../../../src/model/display';
 import { sceneSvg } from '../../../src/model/figureSvg';
 import { escapeXml, figureTexts } from '../../../src/model/figureText';
-import { defaultScene, WORLD_FRAME } from '../../../src/model/scene';
+import { defaultScene, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry, expectClosePoint } from '../helpers';
 import { checkXml, unescapeXml, type XmlElement } from '../xmlCheck';
@@ -86,7 +86,7 @@ describe('sceneSvg', () => {
     const { elements } = svgOf(state);
     const seg = segments(curvePaths(elements)[0]?.attrs.d ?? '')[0] ?? [];
     const [a, b, c, d] = toWorld(view, seg);
-    const g = state.scene.geometry;
+    const g = sceneSegment(state.scene);
     expectClosePoint(a ?? [0, 0], g.p0);
     expectClosePoint(d ?? [0, 0], g.p1);
     expectClosePoint(b ?? [0, 0], [(2 * g.p0[0] + g.p1[0]) / 3, (2 * g.p0[1] + g.p1[1]) / 3]);
@@ -95,7 +95,7 @@ describe('sceneSvg', () => {
 
   it('y is flipped: a higher world point has a smaller SVG y', () => {
     const state = atStep(0);
-    const g = state.scene.geometry;
+    const g = sceneSegment(state.scene);
     const { elements } = svgOf(state);
     const seg = segments(curvePaths(elements)[0]?.attrs.d ?? '')[0] ?? [];
     expect(seg[1]).toBeCloseTo(worldToCss(view, g.p0)[1], 9);
@@ -134,7 +134,7 @@ describe('sceneSvg', () => {
     // the p0 handle: a disc centred on p0 in p0's colour
     const state = atStep(0);
     const { elements } = svgOf(state);
-    const at = worldToCss(view, state.scene.geometry.p0);
+    const at = worldToCss(view, sceneSegment(state.scene).p0);
     const p0 = elements.find((e) => e.name === 'circle' && e.attrs.fill === '#0072B2');
     expect(Number(p0?.attrs.cx)).toBeCloseTo(at[0], 2);
     expect(Number(p0?.attrs.cy)).toBeCloseTo(at[1], 2);

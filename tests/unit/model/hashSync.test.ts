@@ -3,7 +3,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { readHash } from '../../../src/model/hashSync';
 import { linkFor, parseLink } from '../../../src/model/link';
-import { defaultScene } from '../../../src/model/scene';
+import { defaultScene, sceneSegment } from '../../../src/model/scene';
 
 const own = `#${linkFor({ scene: defaultScene(), step: 0, projector: false, exercise: null })}`;
 const B = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite';
@@ -16,7 +16,7 @@ describe('readHash', () => {
   it('a different hash is a link to open, even when it arrived while an autosave was pending', () => {
     const r = readHash(own, B);
     expect(r.kind).toBe('open');
-    if (r.kind === 'open') expect(r.link.scene.geometry.p1).toEqual([1, 0]);
+    if (r.kind === 'open') expect(sceneSegment(r.link.scene).p1).toEqual([1, 0]);
   });
 
   it('a bad foreign hash is refused with reasons; once handled it is known', () => {

@@ -11,13 +11,11 @@ import {
 import { emptyHistory, record, redo, undo } from '../../../src/model/history';
 import { LECTURE_LENGTH, STEPS, stepAfter } from '../../../src/model/lecture';
 import { PRESETS, presetById } from '../../../src/model/presets';
-import { defaultScene, type Scene } from '../../../src/model/scene';
+import { defaultScene, type Scene, sceneSegment, sceneWithGeometry } from '../../../src/model/scene';
 import { createStore, initialState } from '../../../src/model/store';
 
-const withGeometry = (id: string): Scene => ({
-  ...defaultScene(),
-  geometry: presetById(id)?.geometry ?? defaultScene().geometry,
-});
+const withGeometry = (id: string): Scene =>
+  sceneWithGeometry(defaultScene(), presetById(id)?.geometry ?? sceneSegment(defaultScene()));
 
 describe('the lecture', () => {
   it('has the eight steps in the slides’ order, after explore', () => {
@@ -57,9 +55,9 @@ describe('the lecture', () => {
 describe('presets and exercises', () => {
   it('each preset shows what its sentence says', () => {
     expect(PRESETS.length).toBeGreaterThanOrEqual(7);
-    expect(selfIntersects(withGeometry('loop').geometry, HERMITE_MATRIX)).toBe(true);
-    expect(selfIntersects(withGeometry('s-curve').geometry, HERMITE_MATRIX)).toBe(false);
-    const cusp = slowestPoint(withGeometry('cusp').geometry, HERMITE_MATRIX);
+    expect(selfIntersects(sceneSegment(withGeometry('loop')), HERMITE_MATRIX)).toBe(true);
+    expect(selfIntersects(sceneSegment(withGeometry('s-curve')), HERMITE_MATRIX)).toBe(false);
+    const cusp = slowestPoint(sceneSegment(withGeometry('cusp')), HERMITE_MATRIX);
     expect(cusp.relativeSpeed).toBeLessThan(0.01);
     expect(cusp.t).toBeCloseTo(0.5, 2);
     expect(exerciseById('linear-x')?.check(withGeometry('line')).pass).toBe(true);
@@ -68,11 +66,11 @@ describe('presets and exercises', () => {
   it('exercises pass when solved and fail when not', () => {
     expect(EXERCISES.length).toBeGreaterThanOrEqual(4);
     const s = defaultScene();
-    for (const e of EXERCISES) expect(checkExercise(e, { ...s, geometry: e.start }).pass, e.id).toBe(false);
+    for (const e of EXERCISES) expect(checkExercise(e, sceneWithGeometry(s, e.start)).pass, e.id).toBe(false);
     const loop = exerciseById('loop');
     if (!loop) throw new Error('loop exists');
     // solved with the tangents only: passes; the loop preset moves p0 and p1 too: refused, with the reason
-    const byTangents = { ...s, geometry: { ...loop.start, dp0: [12, 12], dp1: [12, -12] } } as const;
+    const byTangents = sceneWithGeometry(s, { ...loop.start, dp0: [12, 12], dp1: [12, -12] });
     expect(checkExercise(loop, byTangents).pass).toBe(true);
     const moved = checkExercise(loop, withGeometry('loop'));
     expect(moved.pass).toBe(false);
@@ -80,7 +78,7 @@ describe('presets and exercises', () => {
     expect(checkExercise(exerciseById('cusp') ?? loop, withGeometry('cusp')).pass).toBe(true);
     const match = exerciseById('match');
     if (!match?.target) throw new Error('match has a target');
-    expect(checkExercise(match, { ...s, geometry: match.target }).pass).toBe(true);
+    expect(checkExercise(match, sceneWithGeometry(s, match.target)).pass).toBe(true);
     expect(curveDistance(match.target, HERMITE_MATRIX, match.target, HERMITE_MATRIX)).toBe(0);
   });
 });
@@ -88,8 +86,8 @@ describe('presets and exercises', () => {
 describe('history', () => {
   it('undo/redo walk back and forth; a new edit clears the future', () => {
     const a = defaultScene();
-    const b = { ...a, t: 0.1 };
-    const c = { ...a, t: 0.2 };
+    const b = { ...a, u: 0.1 };
+    const c = { ...a, u: 0.2 };
     let h = record(emptyHistory(), a); // a → b
     h = record(h, b); // b → c
     const u1 = undo(h, c);

@@ -55,10 +55,10 @@ describe('copyable text', () => {
   it('in linear mode the exports print the linear curve’s own numbers, not the Hermite ones', async () => {
     const { sceneLatex, sceneText } = await import('../../../src/model/exportText');
     const { defaultScene } = await import('../../../src/model/scene');
-    const scene = { ...defaultScene(), t: 0.5, mode: 'linear' as const };
+    const scene = { ...defaultScene(), u: 0.5, mode: 'linear' as const };
     // lerp of p0 = (−1.5, −0.2) and p1 = (1.5, 0.2) at t = ½ is the origin; the Hermite p(½) is too,
     // so use t = 0.25: lerp gives (−0.75, −0.1), Hermite gives something else
-    const quarter = { ...scene, t: 0.25 };
+    const quarter = { ...scene, u: 0.25 };
     expect(sceneText(quarter)).toContain('p(t) = (-0.7500, -0.1000)');
     expect(sceneLatex(quarter)).toContain('\\mathbf{p}(0.250) = (-0.7500, -0.1000)');
     expect(sceneText(quarter)).toContain('x(t) = 0.0000 t^3 + 0.0000 t^2 + 3.0000 t - 1.5000');

@@ -4,14 +4,31 @@
  * exponents, empty values, bad %-escapes) are refused with a sentence naming the key and the
  * limit, and unknown keys are ignored however malformed they are.
  */
+
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../../src/model/exercises';
 import { linkFor, MAX_LINK_LENGTH, parseLink } from '../../../src/model/link';
-import { defaultScene } from '../../../src/model/scene';
+import { defaultScene, lectureScene, sceneSegment, sceneT, sceneWithGeometry } from '../../../src/model/scene';
+import { SPLINE_KEYS } from '../../../src/model/splineLink';
 
 const RUNS = { numRuns: 2000 };
-const KNOWN = ['v', 'p0', 'p1', 'dp0', 'dp1', 't', 'mode', 'step', 'projector', 'ex', 'renderer', 'embed', 'panels'];
+const KNOWN = [
+  'v',
+  'p0',
+  'p1',
+  'dp0',
+  'dp1',
+  't',
+  'mode',
+  'step',
+  'projector',
+  'ex',
+  'renderer',
+  'embed',
+  'panels',
+  ...SPLINE_KEYS,
+];
 const errorsOf = (hash: string): string => {
   const r = parseLink(hash);
   return r.ok ? '' : r.errors.join(' ');
@@ -68,7 +85,7 @@ describe('the issue’s cases', () => {
     expect(r).toEqual({
       ok: true,
       value: {
-        scene: { ...defaultScene(), geometry: { ...defaultScene().geometry, p0: [0.5, 0.5] } },
+        scene: sceneWithGeometry(defaultScene(), { ...sceneSegment(defaultScene()), p0: [0.5, 0.5] }),
         step: 0,
         projector: false,
         exercise: null,
@@ -105,7 +122,7 @@ describe('fuzzed against the grammar', () => {
         const r = parseLink(axis === 'x' ? `#dp1=${lit},0` : `#dp1=0,${lit}`);
         if (!underflows && Math.abs(v) <= 1e6) {
           expect(r.ok, lit).toBe(true);
-          if (r.ok) expect(r.value.scene.geometry.dp1[axis === 'x' ? 0 : 1]).toBe(meaning(lit));
+          if (r.ok) expect(sceneSegment(r.value.scene).dp1[axis === 'x' ? 0 : 1]).toBe(meaning(lit));
         } else {
           expect(r.ok, lit).toBe(false);
           if (!r.ok)
@@ -150,19 +167,19 @@ describe('fuzzed against the grammar', () => {
         expect(r.ok, hash).toBe(true);
         if (!r.ok) return;
         const d = defaultScene();
-        const pt = (p: [string, string] | undefined, fallback: readonly [number, number]) =>
+        const pt = (p: [string, string] | undefined, fallback: readonly [number, number]): readonly [number, number] =>
           p ? [meaning(p[0]), meaning(p[1])] : fallback;
         expect(r.value).toEqual({
-          scene: {
-            geometry: {
-              p0: pt(f.p0, d.geometry.p0),
-              p1: pt(f.p1, d.geometry.p1),
-              dp0: pt(f.dp0, d.geometry.dp0),
-              dp1: pt(f.dp1, d.geometry.dp1),
+          scene: lectureScene(
+            {
+              p0: pt(f.p0, sceneSegment(d).p0),
+              p1: pt(f.p1, sceneSegment(d).p1),
+              dp0: pt(f.dp0, sceneSegment(d).dp0),
+              dp1: pt(f.dp1, sceneSegment(d).dp1),
             },
-            t: f.t === undefined ? d.t : meaning(f.t),
-            mode: f.mode ?? d.mode,
-          },
+            f.t === undefined ? sceneT(d) : meaning(f.t),
+            f.mode ?? d.mode,
+          ),
           step: f.step === undefined ? 0 : Number(f.step),
           projector: f.projector === '1',
           exercise: f.ex ?? null,

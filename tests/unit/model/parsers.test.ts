@@ -4,16 +4,18 @@ import { describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../../src/model/exercises';
 import { LECTURE_LENGTH } from '../../../src/model/lecture';
 import { type LinkState, linkFor, MAX_LINK_LENGTH, parseLink } from '../../../src/model/link';
-import { defaultScene } from '../../../src/model/scene';
+import { defaultScene, lectureScene, sceneSegment, sceneT } from '../../../src/model/scene';
 import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../../src/model/sceneFile';
 
 const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
 const point = fc.tuple(coord, coord);
-const arbScene = fc.record({
-  geometry: fc.record({ p0: point, p1: point, dp0: point, dp1: point }),
-  t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
-  mode: fc.constantFrom('linear' as const, 'hermite' as const),
-});
+const arbScene = fc
+  .record({
+    geometry: fc.record({ p0: point, p1: point, dp0: point, dp1: point }),
+    t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
+    mode: fc.constantFrom('linear' as const, 'hermite' as const),
+  })
+  .map((r) => lectureScene(r.geometry, r.t, r.mode));
 const arbLink: fc.Arbitrary<LinkState> = fc.record({
   scene: arbScene,
   step: fc.integer({ min: 0, max: LECTURE_LENGTH }),
@@ -62,11 +64,11 @@ describe('links', () => {
           expect(r.errors.length).toBeGreaterThan(0);
           return;
         }
-        const g = r.value.scene.geometry;
-        for (const v of [...g.p0, ...g.p1, ...g.dp0, ...g.dp1, r.value.scene.t]) {
+        const g = sceneSegment(r.value.scene);
+        for (const v of [...g.p0, ...g.p1, ...g.dp0, ...g.dp1, sceneT(r.value.scene)]) {
           expect(Number.isFinite(v) && Math.abs(v) <= 1e6).toBe(true);
         }
-        expect(r.value.scene.t >= 0 && r.value.scene.t <= 1).toBe(true);
+        expect(sceneT(r.value.scene) >= 0 && sceneT(r.value.scene) <= 1).toBe(true);
       }),
       RUNS,
     );
@@ -91,6 +93,18 @@ describe('links', () => {
     expect(parseLink('#whatever=1&p1=0.5,0.25').ok).toBe(true);
   });
 });
+
+/** A version-1 file as the app wrote them before splines: the lecture's one segment. */
+const V1_GOOD = {
+  format: 'hermite-lab-scene',
+  version: 1,
+  p0: [-1.5, -0.2],
+  p1: [1.5, 0.2],
+  dp0: [1.5, 3],
+  dp1: [1.5, 3],
+  t: 0.3,
+  mode: 'hermite',
+};
 
 describe('scene files', () => {
   it('valid scenes round-trip through JSON (10 000 cases)', () => {
@@ -119,8 +133,8 @@ describe('scene files', () => {
     );
   });
 
-  it('rejects missing keys, NaN-ish numbers, huge values, wrong shapes and huge files', () => {
-    const good = JSON.parse(sceneToJson(defaultScene()));
+  it('rejects missing keys, NaN-ish numbers, huge values, wrong shapes and huge files (version 1)', () => {
+    const good = V1_GOOD;
     const cases = [
       { ...good, p0: undefined },
       { ...good, p1: ['1', 2] },
@@ -139,22 +153,23 @@ describe('scene files', () => {
 });
 
 describe('scene file versions and limits', () => {
-  const good = JSON.parse(sceneToJson(defaultScene()));
+  const good = V1_GOOD;
   const errorsOf = (o: unknown) => {
     const r = sceneFromJson(JSON.stringify(o));
     return r.ok ? '' : r.errors.join(' ');
   };
 
-  it('reads exactly version 1, and says why any other version is refused', () => {
+  it('reads exactly versions 1 and 2, and says why any other version is refused', () => {
     expect(errorsOf(good)).toBe('');
+    expect(errorsOf(JSON.parse(sceneToJson(defaultScene())))).toBe('');
     expect(errorsOf({ ...good, version: 99 })).toBe(
-      'The file was made by a newer Hermite Lab (version 99); this one reads version 1.',
+      'The file was made by a newer Hermite Lab (version 99); this one reads version 2.',
     );
     expect(errorsOf({ ...good, version: '1' })).toBe(
-      'The file\u2019s "version" is the text “1”, not a number; Hermite Lab scene files say "version": 1.',
+      'The file\u2019s "version" is the text “1”, not a number; Hermite Lab scene files say "version": 2.',
     );
     expect(errorsOf({ ...good, version: null })).toMatch(/"version" is null, not a number/);
-    expect(errorsOf({ ...good, version: undefined })).toMatch(/^The file has no "version"; .* "version": 1\.$/);
+    expect(errorsOf({ ...good, version: undefined })).toMatch(/^The file has no "version"; .* "version": 2\.$/);
     expect(errorsOf({ ...good, version: 0.5 })).toMatch(/"version" 0.5 is not a Hermite Lab version/);
     expect(errorsOf({ ...good, version: 0 })).toMatch(/"version" 0 is not a Hermite Lab version/);
   });

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { basisPolynomial, coefficients, HERMITE_MATRIX, LERP_MATRIX, polynomialAt } from '../../../src/math/hermite';
 import { plotsSvg, polynomialBezier } from '../../../src/model/plotSvg';
-import { defaultScene, type Scene } from '../../../src/model/scene';
+import { defaultScene, lectureScene, type Scene } from '../../../src/model/scene';
 import { arbGeometry, arbT } from '../helpers';
 import { checkXml, unescapeXml } from '../xmlCheck';
 
@@ -70,7 +70,7 @@ describe('plotsSvg', () => {
   it('x(t) and y(t) are exact cubics through p0 and p1 (their end points in plot px)', () => {
     fc.assert(
       fc.property(arbGeometry, arbT, (geometry, t) => {
-        const s: Scene = { ...scene, geometry, t };
+        const s: Scene = lectureScene(geometry, t, scene.mode);
         const { problems, elements } = checkXml(plotsSvg(s, 'x'));
         expect(problems).toEqual([]);
         for (const [axis, name] of [

@@ -12,7 +12,7 @@ import {
   recoverySlot,
   restoreTop,
 } from '../../../src/model/savedWork';
-import { defaultScene } from '../../../src/model/scene';
+import { defaultScene, sceneSegment } from '../../../src/model/scene';
 
 const link = (hash: string): LinkState => {
   const r = parseLink(hash);
@@ -23,7 +23,7 @@ const A = link('p0=-1,-1&p1=1,1&dp0=1,0&dp1=1,0');
 const B = link('p0=0,0&p1=1,0&dp0=0,1&dp1=0,1');
 const C = link('p0=0,0.5&p1=1.5,0&dp0=2,2&dp1=-2,2');
 const B2 = link('p0=0,0.75&p1=1,0&dp0=0,1&dp1=0,1'); // B, edited
-const p0 = (l: LinkState | undefined) => l?.scene.geometry.p0;
+const p0 = (l: LinkState | undefined) => (l ? sceneSegment(l.scene).p0 : undefined);
 
 describe('readSave', () => {
   it('reads what the app writes', () => {

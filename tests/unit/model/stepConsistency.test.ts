@@ -6,7 +6,15 @@ import { vec2 } from '../../../src/math/vec';
 import { checkExercise, EXERCISES, exerciseById, selfIntersects } from '../../../src/model/exercises';
 import { stepAt } from '../../../src/model/lecture';
 import { presetById } from '../../../src/model/presets';
-import { basisFor, DEFAULT_T, defaultScene } from '../../../src/model/scene';
+import {
+  basisFor,
+  DEFAULT_T,
+  defaultScene,
+  lectureScene,
+  sceneSegment,
+  sceneT,
+  sceneWithGeometry,
+} from '../../../src/model/scene';
 import { createStore, type Intent, initialState } from '../../../src/model/store';
 
 const fresh = (step = 0) => {
@@ -60,11 +68,12 @@ describe('a lecture step owns the mode', () => {
   });
 
   it('property: after any sequence of intents, a lecture step shows its own mode', () => {
-    const scene = fc.record({
-      geometry: fc.constant(defaultScene().geometry),
-      t: fc.double({ min: 0, max: 1, noNaN: true }),
-      mode: fc.constantFrom('linear' as const, 'hermite' as const),
-    });
+    const scene = fc
+      .record({
+        t: fc.double({ min: 0, max: 1, noNaN: true }),
+        mode: fc.constantFrom('linear' as const, 'hermite' as const),
+      })
+      .map((r) => lectureScene(sceneSegment(defaultScene()), r.t, r.mode));
     const intent: fc.Arbitrary<Intent> = fc.oneof(
       fc.record({ type: fc.constant('setStep' as const), step: fc.integer({ min: -2, max: 10 }) }),
       fc.record({
@@ -112,8 +121,8 @@ describe('presets and the default say what they show', () => {
 
   it('the default t makes every weighted vector of the default curve visible (none ≈ 0, no walk back)', () => {
     const s = defaultScene();
-    expect(s.t).toBe(DEFAULT_T);
-    const p = curvePoint(s.geometry, s.t, basisFor('hermite'));
+    expect(sceneT(s)).toBe(DEFAULT_T);
+    const p = curvePoint(sceneSegment(s), sceneT(s), basisFor('hermite'));
     // p(t) is not the origin, so the tip-to-tail chain does not end where it starts
     expect(Math.hypot(p[0], p[1])).toBeGreaterThan(0.3);
   });
@@ -121,8 +130,8 @@ describe('presets and the default say what they show', () => {
   it('an exercise verdict is for the scene it checked (checking is pure)', () => {
     const e = exerciseById('match');
     if (!e?.target) throw new Error('match');
-    const on = { ...defaultScene(), geometry: e.target };
+    const on = sceneWithGeometry(defaultScene(), e.target);
     expect(checkExercise(e, on).pass).toBe(true);
-    expect(checkExercise(e, { ...on, geometry: { ...e.target, p0: [0, 0] } }).pass).toBe(false);
+    expect(checkExercise(e, sceneWithGeometry(on, { ...e.target, p0: [0, 0] })).pass).toBe(false);
   });
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it, vi } from 'vitest';
-import { defaultScene } from '../../../src/model/scene';
+import { defaultScene, sceneSegment, sceneT } from '../../../src/model/scene';
 import { createStore, initialState } from '../../../src/model/store';
 
 describe('store', () => {
@@ -8,7 +8,7 @@ describe('store', () => {
     const listener = vi.fn();
     store.subscribe(listener);
     store.dispatch({ type: 'setEntry', key: 'p0', value: [0.5, 0.25] });
-    expect(store.state.scene.geometry.p0).toEqual([0.5, 0.25]);
+    expect(sceneSegment(store.state.scene).p0).toEqual([0.5, 0.25]);
     expect(listener).toHaveBeenCalledTimes(1);
     store.dispatch({ type: 'setEntry', key: 'p0', value: [0.5, 0.25] });
     expect(listener).toHaveBeenCalledTimes(1);
@@ -18,9 +18,9 @@ describe('store', () => {
     const store = createStore(initialState(defaultScene()));
     const before = store.state;
     store.dispatch({ type: 'setEntry', key: 'dp1', value: [Number.NaN, 1] });
-    store.dispatch({ type: 'setT', t: Number.POSITIVE_INFINITY });
+    store.dispatch({ type: 'setU', u: Number.POSITIVE_INFINITY });
     expect(store.state).toBe(before);
-    store.dispatch({ type: 'setT', t: 2 });
-    expect(store.state.scene.t).toBe(1);
+    store.dispatch({ type: 'setU', u: 2 });
+    expect(sceneT(store.state.scene)).toBe(1);
   });
 });
