@@ -39,6 +39,11 @@ export interface AppState {
   readonly frame: WorldFrame;
   /** Drags snap handles to the grid. */
   readonly snap: boolean;
+  /**
+   * The knot the spline tools act on (Delete, the join menu, the rule's formula): the last knot
+   * clicked, focused or added. Always a knot of the scene's spline (kept in range by `reduce`).
+   */
+  readonly selectedKnot: number;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -59,6 +64,7 @@ export type Intent =
   | { readonly type: 'setExercise'; readonly id: ExerciseId | null }
   | { readonly type: 'setFrame'; readonly frame: WorldFrame }
   | { readonly type: 'setSnap'; readonly on: boolean }
+  | { readonly type: 'selectKnot'; readonly knot: number }
   /** Everything a link or saved session holds, at once (one undo step). */
   | {
       readonly type: 'load';
@@ -141,6 +147,18 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     }
     case 'setSnap':
       return s.snap === intent.on ? s : { ...s, snap: intent.on };
+    case 'spline': {
+      // A new knot is selected: the tools act on what was just made.
+      const scene = reduceScene(s.scene, intent);
+      if (scene === s.scene) return s;
+      const e = intent.edit;
+      const selectedKnot =
+        e.type === 'addKnot' ? scene.spline.knots.length - 1 : e.type === 'insertKnot' ? e.segment + 1 : s.selectedKnot;
+      return { ...s, scene, selectedKnot };
+    }
+    case 'selectKnot':
+      if (!Number.isInteger(intent.knot) || !s.scene.spline.knots[intent.knot]) return s;
+      return s.selectedKnot === intent.knot ? s : { ...s, selectedKnot: intent.knot };
     case 'setProjector':
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
     case 'setExercise': {
@@ -170,10 +188,16 @@ function stepMode(s: AppState): AppState {
   return s.scene.mode === mode ? s : { ...s, scene: { ...s.scene, mode } };
 }
 
+/** The selected knot stays a knot of the spline (a deleted last knot moves the selection down). */
+function selectionInRange(s: AppState): AppState {
+  const k = Math.min(s.selectedKnot, s.scene.spline.knots.length - 1);
+  return k === s.selectedKnot ? s : { ...s, selectedKnot: k };
+}
+
 /** Apply an intent to the whole app state (same object when nothing changes). */
 export function reduce(s: AppState, intent: Intent): AppState {
   const next = reduceApp(s, intent);
-  return next === s ? s : stepMode(next);
+  return next === s ? s : selectionInRange(stepMode(next));
 }
 
 /** The app state around a scene, with no interaction going on. */
@@ -188,6 +212,7 @@ export const initialState = (scene: Scene): AppState => ({
   exercise: null,
   frame: WORLD_FRAME,
   snap: false,
+  selectedKnot: 0,
 });
 
 /** Create a store holding `initial`. */

@@ -178,3 +178,20 @@ describe('edits', () => {
     expect(sceneEdit(s, { type: 'setKnot', knot: 9, role: 'p', value: [0, 0] }).ok).toBe(false);
   });
 });
+
+describe('the selected knot', () => {
+  it('is the knot just added or inserted, and stays in range after a delete', () => {
+    const store = createStore(initialState(defaultScene()));
+    expect(store.state.selectedKnot).toBe(0);
+    store.dispatch({ type: 'spline', edit: { type: 'addKnot', at: [2, 1] } });
+    expect(store.state.selectedKnot).toBe(2);
+    store.dispatch({ type: 'spline', edit: { type: 'insertKnot', segment: 0, t: 0.5 } });
+    expect(store.state.selectedKnot).toBe(1);
+    store.dispatch({ type: 'selectKnot', knot: 3 });
+    expect(store.state.selectedKnot).toBe(3);
+    store.dispatch({ type: 'spline', edit: { type: 'deleteKnot', knot: 3 } });
+    expect(store.state.selectedKnot).toBe(2);
+    store.dispatch({ type: 'selectKnot', knot: 7 }); // not a knot: ignored
+    expect(store.state.selectedKnot).toBe(2);
+  });
+});
