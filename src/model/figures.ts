@@ -8,19 +8,25 @@ import { exerciseById } from './exercises';
 import { type FigureMeta, sceneSvg } from './figureSvg';
 import { figureTexts } from './figureText';
 import { sceneTikz } from './figureTikz';
-import { LECTURE_LENGTH, stepAt } from './lecture';
+import { stepAt, stepLabel } from './lecture';
 import { plotsSvg } from './plotSvg';
-import { sceneT } from './scene';
+import { sceneSegmentCount, sceneT } from './scene';
 import type { AppState } from './store';
 
 /** The figure's title: the step (and the exercise, if one is open). */
 export function figureMeta(state: AppState): FigureMeta {
   const n = state.step;
-  const step = n === 0 ? 'Explore' : `Step ${n} / ${LECTURE_LENGTH}: ${stepAt(n).title}`;
+  const step = n === 0 ? 'Explore' : `Step ${stepLabel(n)}: ${stepAt(n).title}`;
   const exercise = exerciseById(state.exercise);
   return {
     title: `Hermite Lab — ${step}${exercise ? ` — exercise: ${exercise.title}` : ''}`,
-    desc: `t = ${sceneT(state.scene)}; ${state.scene.mode === 'linear' ? 'linear interpolation' : 'cubic Hermite curve'}`,
+    desc: `${sceneSegmentCount(state.scene) > 1 ? `u = ${state.scene.u}` : `t = ${sceneT(state.scene)}`}; ${
+      state.scene.mode === 'linear'
+        ? 'linear interpolation'
+        : sceneSegmentCount(state.scene) > 1
+          ? `a spline of ${sceneSegmentCount(state.scene)} cubic Hermite segments`
+          : 'cubic Hermite curve'
+    }`,
   };
 }
 

@@ -1,8 +1,13 @@
 /**
- * The lecture, step by step, in the order of the slides (CS 418 "Hermite Curves"). Step 0 is free
- * exploration with everything on. Each step says what the canvas shows and which panel to look at.
+ * The lessons, step by step. Steps 1–8 are the seed lecture in the order of the slides (CS 418
+ * "Hermite Curves"); steps 9–13 are the second lesson, Splines, which goes on from the last slide
+ * with the same navigation and clicker keys. Step 0 is free exploration with everything on. Each
+ * step says what the canvas shows and which panel to look at; a spline step also names the tangent
+ * rule it teaches and the spline it starts from when the canvas holds only the lecture's segment.
  */
+import type { TangentRule } from '../math/splineRules';
 import type { Mode } from './scene';
+import type { Knot, Spline } from './spline';
 
 /** Panels a step can point at. */
 export type PanelId = 'step' | 'basis' | 'coords' | 'matrix' | 'coef' | 'geometry';
@@ -27,7 +32,52 @@ export interface LectureStep {
    * in normal mode; Explore shows everything.)
    */
   readonly focus: readonly PanelId[];
+  /** Splines lesson only: the rule the step teaches (set on entering the step). */
+  readonly rule?: TangentRule;
+  /** Splines lesson only: the spline to start from when the scene is the lecture's single segment. */
+  readonly start?: Spline;
 }
+
+/** A knot whose in and out tangents are given (join C1 when they are equal, else C0). */
+const knot = (p: [number, number], inT: [number, number], outT: [number, number] = inT): Knot => ({
+  p,
+  in: inT,
+  out: outT,
+  join: inT[0] === outT[0] && inT[1] === outT[1] ? 'C1' : 'C0',
+});
+
+/**
+ * The splines lesson's curve: three knots, the middle one a C0 corner (in and out differ), so
+ * step 9 shows two segments meeting and step 10 has something to repair.
+ */
+const JOIN_START: Spline = {
+  closed: false,
+  rule: { kind: 'manual' },
+  knots: [knot([-1.6, -0.6], [1.5, 2]), knot([0, 0.4], [2, 0.5], [1, -1.5]), knot([1.6, -0.4], [1.5, 1])],
+};
+
+/** Five knots for the neighbour rules (steps 11–12): a wave. */
+const WAVE_START: Spline = {
+  closed: false,
+  rule: { kind: 'catmull-rom', alpha: 0 },
+  knots: [
+    knot([-1.8, -0.5], [0, 0]),
+    knot([-0.9, 0.6], [0, 0]),
+    knot([0, -0.4], [0, 0]),
+    knot([0.9, 0.7], [0, 0]),
+    knot([1.8, -0.3], [0, 0]),
+  ],
+};
+
+/**
+ * Uneven spacing for step 13: two knots close together between long chords. Uniform Catmull-Rom
+ * overshoots into a loop there; centripetal (α = ½) does not (Yuksel et al. 2011).
+ */
+const LOOP_START: Spline = {
+  closed: false,
+  rule: { kind: 'catmull-rom', alpha: 0.5 },
+  knots: [knot([-1.8, -0.9], [0, 0]), knot([-0.2, 0.9], [0, 0]), knot([0.05, 0.75], [0, 0]), knot([1.8, -0.9], [0, 0])],
+};
 
 /** The eight lecture steps; index 0 is "explore". */
 export const STEPS: readonly LectureStep[] = [
@@ -112,17 +162,102 @@ export const STEPS: readonly LectureStep[] = [
     weights: true,
     focus: ['step', 'basis'],
   },
+  // ---- Lesson 2: Splines (steps 9–13) ----
+  {
+    title: 'Joining two segments',
+    say: 'A spline is Hermite segments end to end: segment i uses G = [pᵢ, pᵢ₊₁, outᵢ, inᵢ₊₁] and the same matrix M.',
+    mode: 'hermite',
+    tangents: true,
+    movingPoint: true,
+    weights: false,
+    focus: ['step', 'coords'],
+    rule: { kind: 'manual' },
+    start: JOIN_START,
+  },
+  {
+    title: 'C0, G1, C1',
+    say: 'The segments always meet (C0); the join is G1 when in and out point the same way, C1 when they are equal.',
+    mode: 'hermite',
+    tangents: true,
+    movingPoint: true,
+    weights: false,
+    focus: ['step', 'coords'],
+    rule: { kind: 'manual' },
+    start: JOIN_START,
+  },
+  {
+    title: 'Catmull-Rom: tangents from the neighbours',
+    say: 'Let the neighbours choose: the tangent at pᵢ is half the chord from pᵢ₋₁ to pᵢ₊₁, so every join is C1.',
+    mode: 'hermite',
+    tangents: true,
+    movingPoint: true,
+    weights: false,
+    focus: ['step', 'coords'],
+    rule: { kind: 'catmull-rom', alpha: 0 },
+    start: WAVE_START,
+  },
+  {
+    title: 'Cardinal splines: tension',
+    say: 'Scale those tangents by (1 − c): c = 0 is Catmull-Rom, c = 1 gives zero tangents and corners at the knots.',
+    mode: 'hermite',
+    tangents: true,
+    movingPoint: true,
+    weights: false,
+    focus: ['step', 'coords'],
+    rule: { kind: 'cardinal', tension: 0.5 },
+    start: WAVE_START,
+  },
+  {
+    title: 'Centripetal: no cusps, no loops',
+    say: 'Space the knots by distance to the power α: α = ½ (centripetal) never loops within a segment; uniform (α = 0) can.',
+    mode: 'hermite',
+    tangents: true,
+    movingPoint: true,
+    weights: false,
+    focus: ['step', 'coords'],
+    rule: { kind: 'catmull-rom', alpha: 0.5 },
+    start: LOOP_START,
+  },
 ];
 
-/** Number of lecture steps (excluding explore). */
-export const LECTURE_LENGTH = STEPS.length - 1;
+/** Number of steps of the seed lecture, Hermite curves (excluding explore). */
+export const LECTURE_LENGTH = 8;
+
+/** The last step of all lessons. */
+export const LAST_STEP = STEPS.length - 1;
+
+/** A lesson: its link name, its title and its steps (global numbers first … last). */
+export interface Lesson {
+  readonly id: 'hermite' | 'splines';
+  readonly title: string;
+  readonly first: number;
+  readonly last: number;
+}
+
+/** The lessons in order: the seed lecture, then splines. */
+export const LESSONS: readonly Lesson[] = [
+  { id: 'hermite', title: 'Hermite curves', first: 1, last: LECTURE_LENGTH },
+  { id: 'splines', title: 'Splines', first: LECTURE_LENGTH + 1, last: LAST_STEP },
+];
+
+/** The lesson a (global) step belongs to; explore (0) counts as the first lesson's. */
+export const lessonOf = (step: number): Lesson =>
+  LESSONS.find((l) => step >= l.first && step <= l.last) ?? (LESSONS[0] as Lesson);
+
+/** "3 / 8" or "Splines 2 / 5": the step as its lesson counts it. */
+export function stepLabel(step: number): string {
+  if (step === 0) return 'Explore';
+  const l = lessonOf(step);
+  const count = `${step - l.first + 1} / ${l.last - l.first + 1}`;
+  return l.id === 'hermite' ? count : `${l.title} ${count}`;
+}
 
 /** The step record for a step number (clamped). */
 export const stepAt = (n: number): LectureStep =>
-  STEPS[Math.max(0, Math.min(LECTURE_LENGTH, n))] ?? (STEPS[0] as LectureStep);
+  STEPS[Math.max(0, Math.min(LAST_STEP, n))] ?? (STEPS[0] as LectureStep);
 
-/** Next/previous lecture step from the current one (explore counts as before step 1). */
+/** Next/previous step from the current one (explore counts as before step 1; lessons follow on). */
 export function stepAfter(step: number, direction: 1 | -1): number {
-  if (direction > 0) return Math.min(LECTURE_LENGTH, step + 1);
+  if (direction > 0) return Math.min(LAST_STEP, step + 1);
   return step <= 1 ? step : step - 1;
 }

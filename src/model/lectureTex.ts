@@ -4,6 +4,7 @@
  */
 import { basisPolynomial, entry, GEOMETRY_KEYS, HERMITE_MATRIX, hermiteConditions, type Mat4 } from '../math/hermite';
 import { ENTRY_COLOR } from './palette';
+import type { AppState } from './store';
 
 /** What a slot shows: a named quantity the panel computes each frame. */
 export type SlotValue =
@@ -13,7 +14,12 @@ export type SlotValue =
   | { readonly kind: 'tangent'; readonly axis: 0 | 1 } // p′(t)
   | { readonly kind: 'basis'; readonly i: number } // Hᵢ(t)
   | { readonly kind: 'coef'; readonly i: number; readonly axis: 0 | 1 } // A..D
-  | { readonly kind: 't' };
+  | { readonly kind: 't' }
+  /**
+   * Any other live quantity of the state (the splines lesson's knots, joins and rule parameters),
+   * named for tests and for the spoken twin's bookkeeping; `read` is pure.
+   */
+  | { readonly kind: 'live'; readonly name: string; readonly read: (state: AppState) => number };
 
 /** A slot: its element id and what it shows, with how many decimals. */
 export interface Slot {
@@ -42,7 +48,7 @@ const COEF_NAMES = ['A', 'B', 'C', 'D'];
 const colored = (i: number, tex: string) => `\\textcolor{${ENTRY_COLOR[KEYS[i] ?? 'p0']}}{${tex}}`;
 
 /** A builder that hands out unique slot ids. */
-function slotter(prefix: string) {
+export function slotter(prefix: string) {
   const slots: Slot[] = [];
   // width: 'n' and 't' boxes have a minimum width (matrix cells); 'i' is inline, no padding.
   const slot = (value: SlotValue, digits = 2, width: 'n' | 't' | 'i' = 'n', abs = false) => {

@@ -8,7 +8,7 @@
  */
 import { EXERCISES, type ExerciseId } from './exercises';
 import { groupDigits, quote } from './format';
-import { LECTURE_LENGTH, PANEL_IDS, type PanelId } from './lecture';
+import { LECTURE_LENGTH, LESSONS, type Lesson, lessonOf, PANEL_IDS, type PanelId } from './lecture';
 import { readInteger } from './number';
 import { defaultScene, type Mode, type Scene } from './scene';
 import { LEGACY_KEYS, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
@@ -39,6 +39,7 @@ interface LinkFields {
   readonly v: number;
   readonly mode: Mode;
   readonly step: number;
+  readonly lesson: Lesson['id'];
   readonly projector: boolean;
   readonly ex: ExerciseId;
   readonly renderer: 'gl' | '2d';
@@ -80,6 +81,7 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   },
   mode: oneOf<Mode>(['hermite', 'linear']),
   step: (value, key) => about(key, readInteger(value, { min: 0, max: LECTURE_LENGTH })),
+  lesson: oneOf<Lesson['id']>(['hermite', 'splines']),
   projector: (value, key) =>
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
   ex: oneOf(EXERCISES.map((e) => e.id)),
@@ -116,7 +118,10 @@ export function linkFor(s: LinkState): string {
   // The spline keys (the lecture's one segment is written the old way: p0, p1, dp0, dp1, t).
   const parts = writeSplineKeys(s.scene.spline, s.scene.u);
   parts.push(`mode=${s.scene.mode}`);
-  if (s.step > 0) parts.push(`step=${s.step}`);
+  // Steps count within their lesson: global step 10 is the splines lesson's step 2.
+  const lesson = lessonOf(s.step);
+  if (lesson.id !== 'hermite') parts.push(`lesson=${lesson.id}`, `step=${s.step - lesson.first + 1}`);
+  else if (s.step > 0) parts.push(`step=${s.step}`);
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
@@ -165,18 +170,37 @@ export function parseLink(hash: string): Parsed<LinkState> {
   // The scene's sentences first: links (and the app's writer) put the scene keys first.
   if (!spline.ok) errors.unshift(...spline.errors);
   if (!spline.ok || errors.length > 0) return { ok: false, errors };
+  const step = globalStep(fields.lesson, fields.step, errors);
+  if (errors.length > 0) return { ok: false, errors };
   const scene: Scene = { spline: spline.value.spline, u: spline.value.u, mode: fields.mode ?? defaultScene().mode };
   return {
     ok: true,
     value: {
       scene,
-      step: fields.step ?? 0,
+      step,
       projector: fields.projector ?? false,
       exercise: fields.ex ?? null,
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },
   };
+}
+
+/**
+ * The app's step number for a lesson and its step: `lesson=splines&step=2` is step 10. Without
+ * `lesson` (or lesson=hermite), step is the seed lecture's 0 … 8; the splines lesson's steps are
+ * 1 … its length (no step means its first).
+ */
+function globalStep(lesson: Lesson['id'] | undefined, step: number | undefined, errors: string[]): number {
+  const l = LESSONS.find((x) => x.id === (lesson ?? 'hermite')) ?? LESSONS[0];
+  if (!l || l.id === 'hermite') return step ?? 0;
+  const length = l.last - l.first + 1;
+  const k = step ?? 1;
+  if (k < 1 || k > length) {
+    errors.push(`step: ${k} is outside 1 … ${length} (the ${l.title.toLowerCase()} lesson has ${length} steps).`);
+    return 0;
+  }
+  return l.first + k - 1;
 }
 
 /**

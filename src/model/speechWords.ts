@@ -122,4 +122,4 @@ export function speechQuantities(speech: Speech): Set<string> {
 
 /** A slot value and its decimals as one comparable key. */
 export const quantityKey = (v: SlotValue, digits: number): string =>
-  `${v.kind}/${'key' in v ? v.key : ''}/${'axis' in v ? v.axis : ''}/${'i' in v ? v.i : ''}@${digits}`;
+  `${v.kind}/${'key' in v ? v.key : ''}/${'axis' in v ? v.axis : ''}/${'i' in v ? v.i : ''}/${'name' in v ? v.name : ''}@${digits}`;

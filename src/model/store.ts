@@ -6,7 +6,7 @@ import type { GeometryKey } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
-import { LECTURE_LENGTH, stepAt } from './lecture';
+import { LAST_STEP, stepAt } from './lecture';
 import {
   COORD_LIMIT,
   type Mode,
@@ -125,12 +125,12 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return s.playing === intent.on ? s : { ...s, playing: intent.on };
     case 'setStep': {
       if (!Number.isInteger(intent.step)) return s;
-      const step = Math.max(0, Math.min(LECTURE_LENGTH, intent.step));
+      const step = Math.max(0, Math.min(LAST_STEP, intent.step));
       if (step === s.step) return s;
       // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
-      // on screen.
+      // on screen. A splines step also sets up its curve (see enterStepScene).
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
-      return { ...s, step, showWeights };
+      return { ...s, step, showWeights, scene: enterStepScene(s.scene, step) };
     }
     case 'setMode': {
       // In a lecture step the mode belongs to the step: asking for the other mode moves to the
@@ -169,13 +169,28 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return { ...s, exercise: intent.id, step };
     }
     case 'load': {
-      const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LECTURE_LENGTH, intent.step)) : 0;
+      const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LAST_STEP, intent.step)) : 0;
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
       return { ...s, scene: intent.scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
     }
   }
   const scene = reduceScene(s.scene, intent);
   return scene === s.scene ? s : { ...s, scene };
+}
+
+/**
+ * The scene on entering step `step`: a splines step that starts from a spline replaces the
+ * lecture's lone segment (fewer than 3 knots) with its own, and sets the rule it teaches (a
+ * manual rule bakes the current tangents in, so the curve does not jump). The student's own
+ * spline of 3 or more knots is kept. Other steps leave the scene alone. A link or a file (`load`)
+ * brings its own scene and is never replaced.
+ */
+function enterStepScene(scene: Scene, step: number): Scene {
+  const st = stepAt(step);
+  if (step === 0 || !st.rule) return scene;
+  const base: Scene = st.start && scene.spline.knots.length < 3 ? { spline: st.start, u: 0.5, mode: 'hermite' } : scene;
+  const r = sceneEdit(base, { type: 'setRule', rule: st.rule });
+  return r.ok ? r.value : base;
 }
 
 /**

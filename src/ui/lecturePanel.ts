@@ -4,9 +4,8 @@
  * panels that matter highlighted (the others dimmed).
  */
 
-import { LECTURE_LENGTH, type PanelId, stepAfter, stepAt } from '../model/lecture';
-import { stepSpeech } from '../model/lectureSpeech';
-import { stepTex } from '../model/lectureTex';
+import { LAST_STEP, LECTURE_LENGTH, type PanelId, stepAfter, stepAt, stepLabel } from '../model/lecture';
+import { lessonStepSpeech, lessonStepTex } from '../model/lessonContent';
 import type { AppState, Store } from '../model/store';
 import { byId, patchText } from './dom';
 import { createSpeechPanel, type SpeechPanel } from './speechPanel';
@@ -77,12 +76,13 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
       if (n !== lastStep) {
         lastStep = n;
         const step = stepAt(n);
-        patchText(indicator, n === 0 ? 'Explore' : `${n} / ${LECTURE_LENGTH}`);
+        patchText(indicator, stepLabel(n));
         patchText(title, step.title);
         patchText(say, step.say);
         prev.disabled = n <= 1;
-        next.disabled = n >= LECTURE_LENGTH;
-        patchText(next, n === 0 ? 'Start the lecture ▶' : 'Next ▶');
+        next.disabled = n >= LAST_STEP;
+        // The seed lecture's last step leads on to the splines lesson.
+        patchText(next, n === 0 ? 'Start the lecture ▶' : n === LECTURE_LENGTH ? 'Next: Splines ▶' : 'Next ▶');
         explore.hidden = n === 0;
         for (const [k, p] of typeset) p.element.hidden = k !== n;
         for (const [k, p] of spoken) p.element.hidden = k !== n;
@@ -93,9 +93,12 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
           host.appendChild(el);
           typeset.set(
             n,
-            createTexPanel(el, stepTex(n), () => room(el)),
+            createTexPanel(el, lessonStepTex(n), () => room(el)),
           );
-          spoken.set(n, createSpeechPanel(speechHost.appendChild(doc.createElement('div')), stepSpeech(n), invalidate));
+          spoken.set(
+            n,
+            createSpeechPanel(speechHost.appendChild(doc.createElement('div')), lessonStepSpeech(n), invalidate),
+          );
         }
         app.classList.toggle('lecture', n > 0);
         app.dataset.step = String(n);

@@ -35,11 +35,13 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
   const doc = host.ownerDocument;
   const paragraphs = speech.lines.map(() => host.appendChild(doc.createElement('p')));
   let writtenScene: AppState['scene'] | null = null;
+  let writtenKnot = -1;
   let lastWrite = Number.NEGATIVE_INFINITY;
   let due = false; // a throttled write has a frame coming
 
   const write = (state: AppState) => {
     writtenScene = state.scene;
+    writtenKnot = state.selectedKnot;
     lastWrite = performance.now();
     const valueAt = (v: Parameters<typeof slotNumber>[0]) => slotNumber(v, state);
     speech.lines.forEach((line, i) => {
@@ -55,7 +57,7 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
   return {
     element: host,
     update(state) {
-      if (state.scene === writtenScene) return;
+      if (state.scene === writtenScene && state.selectedKnot === writtenKnot) return;
       if (state.active !== null) return; // mid-drag or nudge burst: the release writes
       const wait = lastWrite + SPEECH_THROTTLE_MS - performance.now();
       if (wait <= 0) write(state);
@@ -65,7 +67,7 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
       }
     },
     text(state) {
-      if (state.scene !== writtenScene) write(state);
+      if (state.scene !== writtenScene || state.selectedKnot !== writtenKnot) write(state);
       return paragraphs.map((p) => p.textContent ?? '').join(' ');
     },
   };

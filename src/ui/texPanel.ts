@@ -64,6 +64,8 @@ function slotValue(v: SlotValue, state: AppState): number {
       return (v.axis === 0 ? cx : cy)[v.i] ?? 0;
     case 't':
       return sceneT(state.scene);
+    case 'live':
+      return v.read(state);
   }
 }
 
@@ -177,6 +179,7 @@ export function createTexPanel(
   room?: () => { height: number; shrink: boolean },
 ): TexPanel {
   let panelScene: Scene | null = null;
+  let panelKnot = -1;
   let lastWidth = -1;
   new ResizeObserver(() => {
     if (host.clientWidth === lastWidth) return;
@@ -234,8 +237,10 @@ export function createTexPanel(
     element: host,
     fit: () => refit(),
     update(state) {
-      if (state.scene === panelScene) return; // nothing on a TeX panel depends on anything else
+      // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
+      if (state.scene === panelScene && state.selectedKnot === panelKnot) return;
       panelScene = state.scene;
+      panelKnot = state.selectedKnot;
       computeScratch(state.scene);
       let longer = false;
       for (const entry of slots) {

@@ -20,7 +20,7 @@ const withGeometry = (id: string): Scene =>
 describe('the lecture', () => {
   it('has the eight steps in the slides’ order, after explore', () => {
     expect(LECTURE_LENGTH).toBe(8);
-    expect(STEPS.map((s) => s.title)).toEqual([
+    expect(STEPS.slice(0, LECTURE_LENGTH + 1).map((s) => s.title)).toEqual([
       'Explore',
       'Linear interpolation',
       'Hermite interpolation',
@@ -34,9 +34,10 @@ describe('the lecture', () => {
     expect(STEPS[1]?.mode).toBe('linear');
   });
 
-  it('next/previous stay within 1..8 (explore leads into step 1)', () => {
+  it('next/previous stay within 1 … 13 (explore leads into step 1; the lecture leads into splines)', () => {
     expect(stepAfter(0, 1)).toBe(1);
-    expect(stepAfter(8, 1)).toBe(8);
+    expect(stepAfter(8, 1)).toBe(9);
+    expect(stepAfter(13, 1)).toBe(13);
     expect(stepAfter(1, -1)).toBe(1);
     expect(stepAfter(5, -1)).toBe(4);
   });
@@ -48,7 +49,7 @@ describe('the lecture', () => {
     store.dispatch({ type: 'setStep', step: 7 });
     expect(store.state.scene.mode).toBe('hermite');
     store.dispatch({ type: 'setStep', step: 42 });
-    expect(store.state.step).toBe(8);
+    expect(store.state.step).toBe(13); // the last step of the last lesson
   });
 });
 
