@@ -30,6 +30,9 @@ interface KnotFacts {
   readonly pts: readonly [Vec2, Vec2, Vec2, Vec2];
   readonly inT: Vec2;
   readonly outT: Vec2;
+  /** out_{j−1} (starts the segment before) and in_{j+1} (ends the segment after). */
+  readonly outPrev: Vec2;
+  readonly inNext: Vec2;
   /** |p′(j⁺) − p′(j⁻)|, the angle in degrees (NaN without a direction), |p″ jump|. */
   readonly c1: number;
   readonly angle: number;
@@ -59,6 +62,8 @@ function facts(state: AppState): KnotFacts {
     pts,
     inT: ins[j] ?? [0, 0],
     outT: outs[j] ?? [0, 0],
+    outPrev: outs[(j - 1 + s.knots.length) % s.knots.length] ?? [0, 0],
+    inNext: ins[(j + 1) % s.knots.length] ?? [0, 0],
     c1: m?.c1 ?? 0,
     angle: m?.g1 == null ? Number.NaN : (m.g1 * 180) / Math.PI,
     c2: m?.c2 ?? 0,
@@ -89,6 +94,8 @@ const Q = {
   point: (offset: -1 | 0 | 1 | 2, axis: 0 | 1) => live(`p${offset}.${axis}`, (f) => f.pts[offset + 1]?.[axis] ?? 0),
   inT: (axis: 0 | 1) => live(`in.${axis}`, (f) => f.inT[axis]),
   outT: (axis: 0 | 1) => live(`out.${axis}`, (f) => f.outT[axis]),
+  outPrev: (axis: 0 | 1) => live(`outPrev.${axis}`, (f) => f.outPrev[axis]),
+  inNext: (axis: 0 | 1) => live(`inNext.${axis}`, (f) => f.inNext[axis]),
   c1: live('c1', (f) => f.c1),
   angle: live('angle', (f) => f.angle),
   c2: live('c2', (f) => f.c2),
@@ -115,6 +122,11 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
     s(Q.point(offset, 1)),
     ')',
   ];
+  /** G as a 4 × 2 matrix of live numbers: knots j+a and j+b, then two tangents. */
+  const col = (a: -1 | 0, b: 0 | 1, t0: (axis: 0 | 1) => SlotValue, t1: (axis: 0 | 1) => SlotValue) => {
+    const row = (x: SlotValue, y: SlotValue) => `${slot(x, 2)} & ${slot(y, 2)}`;
+    return `\\begin{bmatrix} ${row(Q.point(a, 0), Q.point(a, 1))} \\\\ ${row(Q.point(b, 0), Q.point(b, 1))} \\\\ ${row(t0(0), t0(1))} \\\\ ${row(t1(0), t1(1))} \\end{bmatrix}`;
+  };
   const spokenVec = (f: (axis: 0 | 1) => SlotValue): SpeechLine => ['(', s(f(0)), ', ', s(f(1)), ')'];
   const knotWord = (offset: number): SpeechLine => ['p ', s(Q.index(offset), 0)];
   let body: string[];
@@ -122,9 +134,9 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
     case 9:
       body = [
         `\\mathbf{p}(u) &= [t^3\\ t^2\\ t\\ 1]\\; M\\; G_i, \\quad i = \\lfloor u \\rfloor,\\ t = u - i \\\\[4pt]`,
-        `G_{${idx(-1)}} &= [\\,${P(-1)}\\ \\ ${P(0)}\\ \\ \\mathrm{out}_{${idx(-1)}}\\ \\ \\mathrm{in}_{${idx(0)}}\\,]^{\\mathsf T} \\\\`,
-        `G_{${idx(0)}} &= [\\,${P(0)}\\ \\ ${P(1)}\\ \\ \\mathrm{out}_{${idx(0)}}\\ \\ \\mathrm{in}_{${idx(1)}}\\,]^{\\mathsf T} \\\\[4pt]`,
-        `\\text{join: } ${P(0)} &= ${pt(0)} \\text{ ends one segment and starts the next}`,
+        `G_{${idx(-1)}} &= \\begin{bmatrix} ${P(-1)} \\\\ ${P(0)} \\\\ \\mathrm{out}_{${idx(-1)}} \\\\ \\mathrm{in}_{${idx(0)}} \\end{bmatrix} = ${col(-1, 0, Q.outPrev, Q.inT)} \\\\[4pt]`,
+        `G_{${idx(0)}} &= \\begin{bmatrix} ${P(0)} \\\\ ${P(1)} \\\\ \\mathrm{out}_{${idx(0)}} \\\\ \\mathrm{in}_{${idx(1)}} \\end{bmatrix} = ${col(0, 1, Q.outT, Q.inNext)} \\\\[4pt]`,
+        `\\text{join: } ${P(0)} &= ${pt(0)}`,
       ];
       say(
         'p of u equals the row t cubed, t squared, t, 1, times M, times G i, where i is the whole part of u and t is u minus i',
@@ -140,6 +152,14 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
         s(Q.index(-1), 0),
         ', in ',
         s(Q.index(0), 0),
+        '; equals ',
+        ...spokenPt(-1),
+        ', ',
+        ...spokenPt(0),
+        ', ',
+        ...spokenVec(Q.outPrev),
+        ', ',
+        ...spokenVec(Q.inT),
       );
       say(
         'segment ',
@@ -152,6 +172,14 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
         s(Q.index(0), 0),
         ', in ',
         s(Q.index(1), 0),
+        '; equals ',
+        ...spokenPt(0),
+        ', ',
+        ...spokenPt(1),
+        ', ',
+        ...spokenVec(Q.outT),
+        ', ',
+        ...spokenVec(Q.inNext),
       );
       say(
         'the join ',
@@ -163,8 +191,10 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
       break;
     case 10:
       body = [
-        `\\mathbf{p}'(u^-) &= \\mathrm{in}_{${idx(0)}} = ${vec(Q.inT)}, \\quad \\mathbf{p}'(u^+) = \\mathrm{out}_{${idx(0)}} = ${vec(Q.outT)} \\\\[4pt]`,
-        `|\\mathbf{p}'(u^+) - \\mathbf{p}'(u^-)| &= ${slot(Q.c1, 3, 'i')}, \\quad \\angle = ${slot(Q.angle, 1, 'i')}^\\circ, \\quad |\\Delta \\mathbf{p}''| = ${slot(Q.c2, 2, 'i')} \\\\[4pt]`,
+        `\\mathbf{p}'(u^-) &= \\mathrm{in}_{${idx(0)}} = ${vec(Q.inT)} \\\\`,
+        `\\mathbf{p}'(u^+) &= \\mathrm{out}_{${idx(0)}} = ${vec(Q.outT)} \\\\[4pt]`,
+        `|\\mathbf{p}'(u^+) - \\mathbf{p}'(u^-)| &= ${slot(Q.c1, 3, 'i')} \\\\`,
+        `\\angle(\\mathrm{in}, \\mathrm{out}) &= ${slot(Q.angle, 1, 'i')}^\\circ, \\quad |\\Delta \\mathbf{p}''| = ${slot(Q.c2, 2, 'i')} \\\\[4pt]`,
         `\\text{C0: } & \\mathbf{p}(u^-) = \\mathbf{p}(u^+) \\text{ (always)} \\\\`,
         `\\text{G1: } & \\angle = 0^\\circ \\qquad \\text{C1: } \\mathrm{in} = \\mathrm{out}`,
       ];

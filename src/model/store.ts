@@ -171,7 +171,8 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     case 'load': {
       const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LAST_STEP, intent.step)) : 0;
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
-      return { ...s, scene: intent.scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
+      const scene = enterStepScene(intent.scene, step, true);
+      return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
     }
   }
   const scene = reduceScene(s.scene, intent);
@@ -182,13 +183,16 @@ function reduceApp(s: AppState, intent: Intent): AppState {
  * The scene on entering step `step`: a splines step that starts from a spline replaces the
  * lecture's lone segment (fewer than 3 knots) with its own, and sets the rule it teaches (a
  * manual rule bakes the current tangents in, so the curve does not jump). The student's own
- * spline of 3 or more knots is kept. Other steps leave the scene alone. A link or a file (`load`)
- * brings its own scene and is never replaced.
+ * spline of 3 or more knots is kept. Other steps leave the scene alone. A link or a file (`load`,
+ * `keepRule`) keeps its own spline and rule; only a lone segment is replaced by the step's start
+ * (so `#lesson=splines&step=3` opens on the lesson's curve).
  */
-function enterStepScene(scene: Scene, step: number): Scene {
+function enterStepScene(scene: Scene, step: number, keepRule = false): Scene {
   const st = stepAt(step);
   if (step === 0 || !st.rule) return scene;
-  const base: Scene = st.start && scene.spline.knots.length < 3 ? { spline: st.start, u: 0.5, mode: 'hermite' } : scene;
+  const lone = st.start !== undefined && scene.spline.knots.length < 3;
+  if (keepRule && !lone) return scene;
+  const base: Scene = lone && st.start ? { spline: st.start, u: 0.5, mode: 'hermite' } : scene;
   const r = sceneEdit(base, { type: 'setRule', rule: st.rule });
   return r.ok ? r.value : base;
 }
