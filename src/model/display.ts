@@ -13,7 +13,7 @@ import type { Geometry, Mat4 } from '../math/hermite';
 import type { View } from '../math/space';
 import { gridStep } from './camera';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
-import { exerciseById } from './exercises';
+import { exerciseById, exerciseTarget } from './exercises';
 import { CANVAS_COLOR, rgb } from './palette';
 import { basisFor, sceneSegment } from './scene';
 import type { AppState } from './store';
@@ -132,7 +132,8 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   list.grid.step = gridStep(view);
   list.grid.strong = style.strong;
   let n = 0;
-  const target = exerciseById(state.exercise)?.target;
+  // (one segment until the renderers draw whole splines)
+  const target = exerciseTarget(exerciseById(state.exercise))?.[0];
   const slot = (i: number): DisplayCurve => {
     const c = list.curves[i];
     if (!c) throw new Error(`display list: more than ${MAX_CURVES} curves`);

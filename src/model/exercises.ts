@@ -12,10 +12,12 @@ import {
 } from '../math/hermite';
 import { distanceToSegment, vec2 } from '../math/vec';
 import { formatNumber } from './format';
-import { basisFor, ENTRY_LABEL, type Scene, sceneSegment } from './scene';
+import { basisFor, ENTRY_LABEL, lectureScene, type Scene, sceneSegment, sceneT } from './scene';
+import { type Spline, segments } from './spline';
+import { SPLINE_EXERCISES } from './splineExercises';
 
-/** The exercises' ids (link key `ex`). */
-export type ExerciseId = 'match' | 'loop' | 'cusp' | 'linear-x';
+/** The exercises' ids (link key `ex`): the lecture's, then the splines lesson's. */
+export type ExerciseId = 'match' | 'loop' | 'cusp' | 'linear-x' | 'g1-join' | 'closed-c1' | 'match-spline';
 
 /** A verdict. */
 export interface Verdict {
@@ -36,8 +38,32 @@ export interface Exercise {
   readonly step: number;
   /** The exercise may change only these entries (the check refuses a curve that moved the others). */
   readonly edits?: readonly GeometryKey[];
+  /**
+   * A splines-lesson exercise starts from this spline (and `start` is its first segment), and
+   * may draw a dashed target spline.
+   */
+  readonly spline?: { readonly start: Spline; readonly target?: Spline };
   check(scene: Scene): Verdict;
 }
+
+/** The scene an exercise starts from (keeping the current local t and mode for the lecture's). */
+export function exerciseStart(e: Exercise, current: Scene): Scene {
+  if (e.spline) return { spline: e.spline.start, u: 0.5, mode: 'hermite' };
+  return lectureScene(e.start, sceneT(current), 'hermite');
+}
+
+/** The dashed target's segments, if the exercise has one (shared, memoised; no allocation). */
+export function exerciseTarget(e: Exercise | undefined): readonly Geometry[] | undefined {
+  if (!e) return undefined;
+  if (e.spline?.target) return segments(e.spline.target);
+  return e.target ? (targetMemo.get(e) ?? memoTarget(e, e.target)) : undefined;
+}
+const targetMemo = new WeakMap<Exercise, readonly Geometry[]>();
+const memoTarget = (e: Exercise, g: Geometry): readonly Geometry[] => {
+  const list = Object.freeze([g]);
+  targetMemo.set(e, list);
+  return list;
+};
 
 /**
  * Check `scene` against exercise `e`: first that only the allowed entries changed from the start,
@@ -225,6 +251,7 @@ export const EXERCISES: readonly Exercise[] = [
           };
     },
   },
+  ...SPLINE_EXERCISES,
 ];
 
 /** An exercise by id. */

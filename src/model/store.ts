@@ -6,7 +6,7 @@ import type { GeometryKey } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
-import { LAST_STEP, stepAt } from './lecture';
+import { LAST_STEP, lessonOf, stepAt } from './lecture';
 import {
   COORD_LIMIT,
   type Mode,
@@ -163,9 +163,11 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
     case 'setExercise': {
       if (s.exercise === intent.id) return s;
-      // Exercises are Hermite curves: opened from the linear step, they go to their own step.
+      // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
+      // splines exercise opened during the seed lecture (or the other way round) goes to its lesson.
       const home = exerciseById(intent.id)?.step ?? s.step;
-      const step = s.step > 0 && stepAt(s.step).mode !== stepAt(home).mode ? home : s.step;
+      const elsewhere = stepAt(s.step).mode !== stepAt(home).mode || lessonOf(s.step) !== lessonOf(home);
+      const step = s.step > 0 && elsewhere ? home : s.step;
       return { ...s, exercise: intent.id, step };
     }
     case 'load': {

@@ -3,7 +3,7 @@
  * matrix and coefficients as LaTeX or plain text. Files are size-checked and validated; nothing
  * read from a file reaches innerHTML.
  */
-import { checkExercise, EXERCISES, type ExerciseId, exerciseById } from '../model/exercises';
+import { checkExercise, EXERCISES, type ExerciseId, exerciseById, exerciseStart } from '../model/exercises';
 import { sceneLatex, sceneText } from '../model/exportText';
 import { PRESETS, presetById } from '../model/presets';
 import { lectureScene, type Scene, sceneT } from '../model/scene';
@@ -142,7 +142,7 @@ export function createToolsPanel(
   exercise.addEventListener('change', () => {
     const e = exerciseById(exercise.value);
     store.dispatch({ type: 'setExercise', id: e ? e.id : null });
-    if (e) store.dispatch({ type: 'setScene', scene: lectureScene(e.start, sceneT(store.state.scene), 'hermite') });
+    if (e) store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
     asked = false;
     clearVerdict();
   });

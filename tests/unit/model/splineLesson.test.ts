@@ -4,13 +4,21 @@
  */
 import { describe, expect, it } from 'vitest';
 import { HERMITE_MATRIX } from '../../../src/math/hermite';
-import { selfIntersects } from '../../../src/model/exercises';
+import {
+  checkExercise,
+  exerciseById,
+  exerciseStart,
+  exerciseTarget,
+  selfIntersects,
+} from '../../../src/model/exercises';
 import { LAST_STEP, LECTURE_LENGTH, lessonOf, STEPS, stepAfter, stepAt, stepLabel } from '../../../src/model/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../../src/model/lessonContent';
 import { linkFor, parseLink } from '../../../src/model/link';
 import { defaultScene } from '../../../src/model/scene';
+import type { SplineEdit } from '../../../src/model/sceneEdit';
 import { quantityKey, speechQuantities } from '../../../src/model/speechWords';
 import { knotTangents, type Spline, segments } from '../../../src/model/spline';
+import { splineDistance } from '../../../src/model/splineExercises';
 import { lessonKnot } from '../../../src/model/splineLesson';
 import { createStore, initialState } from '../../../src/model/store';
 
@@ -118,5 +126,61 @@ describe('the splines lesson’s equations', () => {
     const jump = Math.hypot((kn?.out[0] ?? 0) - (kn?.in[0] ?? 0), (kn?.out[1] ?? 0) - (kn?.in[1] ?? 0));
     expect(slot.value.read(c0.state)).toBeCloseTo(jump, 9);
     expect(jump).toBeGreaterThan(0.5);
+  });
+});
+
+describe('the splines exercises check themselves', () => {
+  const ex = (id: string) => {
+    const e = exerciseById(id);
+    if (!e?.spline) throw new Error(id);
+    return e;
+  };
+  const run = (id: string, edits: SplineEdit[]) => {
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: 3 });
+    store.dispatch({ type: 'setExercise', id: ex(id).id });
+    expect(lessonOf(store.state.step).id).toBe('splines'); // opened during the lecture: goes to its lesson
+    store.dispatch({ type: 'setScene', scene: exerciseStart(ex(id), store.state.scene) });
+    expect(checkExercise(ex(id), store.state.scene).pass).toBe(false);
+    for (const edit of edits) store.dispatch({ type: 'spline', edit });
+    return checkExercise(ex(id), store.state.scene);
+  };
+
+  it('G1 but not C1: the join menu then a longer tangent passes; C1 does not', () => {
+    const v = run('g1-join', [
+      { type: 'setJoin', knot: 1, join: 'G1' },
+      { type: 'setKnot', knot: 1, role: 'out', value: [4, 1] },
+    ]);
+    expect(v).toMatchObject({ pass: true });
+    expect(v.message).toMatch(/^G1 but not C1: the angle is 0\.0° and \|Δp′\| = /);
+    const c1 = run('g1-join', [{ type: 'setJoin', knot: 1, join: 'C1' }]);
+    expect(c1.pass).toBe(false);
+    expect(c1.message).toMatch(/That join is C1/);
+  });
+
+  it('closed C1: closing alone fails and says where; uniform Catmull-Rom on the closed loop passes', () => {
+    const open = run('closed-c1', [{ type: 'setClosed', closed: true }]);
+    expect(open.pass).toBe(false);
+    expect(open.message).toMatch(/^Not C1 at knots /);
+    const v = run('closed-c1', [
+      { type: 'setClosed', closed: true },
+      { type: 'setRule', rule: { kind: 'catmull-rom', alpha: 0 } },
+    ]);
+    expect(v.pass).toBe(true);
+    const centripetal = run('closed-c1', [
+      { type: 'setClosed', closed: true },
+      { type: 'setRule', rule: { kind: 'catmull-rom', alpha: 0.5 } },
+    ]);
+    expect(centripetal.pass).toBe(false); // G1 only: d/du jumps at the knots
+  });
+
+  it('match the dashed spline: moving the four knots onto the target’s passes', () => {
+    const target = ex('match-spline').spline?.target;
+    if (!target) throw new Error('target');
+    expect(splineDistance(target, target)).toBe(0);
+    const moves: SplineEdit[] = target.knots.map((k, i) => ({ type: 'setKnot', knot: i, role: 'p', value: k.p }));
+    expect(run('match-spline', moves).pass).toBe(true);
+    expect(run('match-spline', moves.slice(0, 3)).message).toMatch(/^Not yet: the splines are up to /);
+    expect(exerciseTarget(ex('match-spline'))).toHaveLength(3); // three dashed segments
   });
 });
