@@ -108,7 +108,8 @@ function measureCanvas2D({ frames, warmup, widthCss }) {
   const ctx = canvas.getContext('2d');
   const v = app.view;
   const frameMs = [];
-  const g = app.store.state.scene.geometry;
+  const k = app.store.state.scene.spline.knots; // the lecture's segment: knot 0 → knot 1
+  const g = { p0: k[0].p, p1: k[1].p, dp0: k[0].out, dp1: k[1].in };
   for (let i = 0; i < frames + warmup; i++) {
     const a = (i / 60) * Math.PI * 2;
     const p0 = [-1.5 + 0.3 * Math.cos(a), -0.2 + 0.3 * Math.sin(a)];
@@ -216,7 +217,7 @@ try {
     const start = await page.evaluate(() => {
       const app = window.hermiteLab;
       const r = app.gl.canvas.getBoundingClientRect();
-      const g = app.store.state.scene.geometry;
+      const g = { p0: app.store.state.scene.spline.knots[0].p };
       const v = app.view;
       return [
         r.left + v.cssWidth / 2 + (g.p0[0] - v.centerX) * v.cssPerUnit,
