@@ -3,6 +3,7 @@
 // Numbers are medians and p95 over the frames of ONE run; compare ratios, not absolute ms
 // (2 shared cores, software GL).
 import { mkdirSync, writeFileSync } from 'node:fs';
+import { benchSplines } from './bench-spline.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
 
 const FRAMES = 300;
@@ -254,6 +255,9 @@ try {
   await page.addStyleTag({ content: '.tex { display: none !important; }' });
   const pointerNoTex = await pointerDrag();
 
+  // Issue 10: splines of 10 … 1 000 segments (bench-spline.mjs).
+  const splines = await benchSplines(context, server.url);
+
   const frame = stats(dflt.frameMs);
   const js64 = stats(n64.jsMs);
   const js4096 = stats(n4096.jsMs);
@@ -281,6 +285,7 @@ try {
     pointerDrag: pointer,
     pointerDragWithoutTypesetMaths: pointerNoTex,
     glOverCanvas2dMedian: frame.median / base.median,
+    splines: splines.results,
   };
   const f = (x) => x.toFixed(3);
   const rows = [
@@ -344,6 +349,7 @@ try {
       '',
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
+    ...splines.rows,
   ];
   // Every row with a target says whether this run met it; results.json keeps the verdicts too.
   const table = rows.map((r, i) => [r[0], r[1], r[2], i === 0 ? r[3] : r[2] === '' ? '' : r[3] ? 'met' : 'MISSED']);

@@ -1,0 +1,166 @@
+// Issue 10's bench rows (npm run bench): splines of many Hermite segments, 1920×1080, SwiftShader.
+// - a real pointer drag of one knot of a 100-segment spline, GL and Canvas 2D in the same run;
+// - bytes uploaded per drag frame per changed segment (Catmull-Rom is local: moving knot j changes
+//   segments j − 2 … j + 1);
+// - JS per synthetic drag frame for 1 000 segments against 10 segments;
+// - 1 000 segments animating u (Play).
+// Medians and p95 over the frames of one run; compare ratios, not absolute ms.
+
+const FRAMES = 200;
+const WARMUP = 20;
+
+/** A wave of n + 1 knots across the default view (Catmull-Rom α = ½), as the scene a link would give. */
+export function splineScene(segments) {
+  const knots = [];
+  for (let i = 0; i <= segments; i++) {
+    const x = -2 + (4 * i) / segments;
+    const y = 0.8 * Math.sin(i * 0.9) * (segments > 200 ? 0.5 : 1);
+    knots.push({ p: [x, y], in: [0, 0], out: [0, 0], join: 'C1' });
+  }
+  return { spline: { closed: false, rule: { kind: 'catmull-rom', alpha: 0.5 }, knots }, u: 0.5, mode: 'hermite' };
+}
+
+const quantile = (xs, q) => {
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(q * (s.length - 1) + 0.5))];
+};
+const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
+const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length });
+
+/**
+ * Open the app (`renderer2d`: with #renderer=2d) and put a spline of `segments` segments on it
+ * through the store (1 000 knots are more than a 2 000-character link holds).
+ */
+async function open(context, url, segments, renderer2d = false) {
+  const page = await context.newPage();
+  page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
+  await page.goto(`${url}${renderer2d ? '#renderer=2d' : ''}`);
+  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
+  await page.evaluate((scene) => {
+    const app = window.hermiteLab;
+    app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
+    app.store.dispatch({ type: 'setScene', scene });
+    app.drawNow();
+  }, splineScene(segments));
+  await page.waitForTimeout(200);
+  return page;
+}
+
+/** A real pointer drag of knot `k` (mouse → pointer events → intents → rAF), recorded per frame. */
+async function pointerDragKnot(page, k) {
+  const start = await page.evaluate((knot) => {
+    const app = window.hermiteLab;
+    const r = app.canvas.getBoundingClientRect();
+    const p = app.store.state.scene.spline.knots[knot].p;
+    const v = app.view;
+    return [
+      r.left + v.cssWidth / 2 + (p[0] - v.centerX) * v.cssPerUnit,
+      r.top + v.cssHeight / 2 - (p[1] - v.centerY) * v.cssPerUnit,
+    ];
+  }, k);
+  await page.mouse.move(start[0], start[1]);
+  await page.mouse.down();
+  await page.evaluate(() => window.hermiteLab.startRecording(true));
+  const c0 = await page.evaluate(() => ({ ...(window.__glCounters ?? {}), frames: window.hermiteLab.loop.frames }));
+  for (let i = 1; i <= FRAMES; i++) {
+    const a = (i / 60) * Math.PI * 2;
+    await page.mouse.move(start[0] + 30 * Math.sin(a), start[1] - 20 + 20 * Math.cos(a));
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
+  }
+  const c1 = await page.evaluate(() => ({ ...(window.__glCounters ?? {}), frames: window.hermiteLab.loop.frames }));
+  const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+  await page.mouse.up();
+  const moved = await page.evaluate((knot) => window.hermiteLab.store.state.scene.spline.knots[knot].p.join(','), k);
+  const n = c1.frames - c0.frames;
+  return {
+    frames: n,
+    moved,
+    frameMs: stats(rec.frameMs.slice(WARMUP)),
+    bufferBytesPerFrame:
+      ((c1.bufferBytes ?? 0) + (c1.textureBytes ?? 0) - (c0.bufferBytes ?? 0) - (c0.textureBytes ?? 0)) / n,
+  };
+}
+
+/** Synthetic drag of the middle knot: JS per frame (state + display list + draw calls), GPU not synced. */
+function syntheticKnotDrag({ frames, warmup }) {
+  const app = window.hermiteLab;
+  const knots = app.store.state.scene.spline.knots;
+  const k = Math.floor(knots.length / 2);
+  const p = knots[k].p;
+  const js = [];
+  for (let i = 0; i < frames + warmup; i++) {
+    const a = (i / 60) * Math.PI * 2;
+    const t0 = performance.now();
+    app.store.dispatch({
+      type: 'spline',
+      edit: { type: 'setKnot', knot: k, role: 'p', value: [p[0] + 0.05 * Math.cos(a), p[1] + 0.05 * Math.sin(a)] },
+    });
+    app.drawNow();
+    if (i >= warmup) js.push(performance.now() - t0);
+  }
+  return js;
+}
+
+/** Play over 1 000 segments: frame times of the real rAF loop, GPU-synced. */
+async function playFrames(page) {
+  await page.evaluate(() => window.hermiteLab.startRecording(true));
+  await page.evaluate(() => window.hermiteLab.store.dispatch({ type: 'play', on: true }));
+  await page.waitForTimeout(4000);
+  await page.evaluate(() => window.hermiteLab.store.dispatch({ type: 'play', on: false }));
+  const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+  return stats(rec.frameMs.slice(WARMUP));
+}
+
+/** All rows: [metric, value, target, met]. */
+export async function benchSplines(context, url) {
+  const f = (x) => x.toFixed(3);
+  const gl100 = await open(context, url, 100);
+  const renderer = await gl100.evaluate(() => window.hermiteLab.renderer);
+  const glDrag = await pointerDragKnot(gl100, 50);
+  await gl100.close();
+  const c2d100 = await open(context, url, 100, true);
+  const c2dDrag = await pointerDragKnot(c2d100, 50);
+  await c2d100.close();
+
+  const js = {};
+  for (const n of [10, 1000]) {
+    const page = await open(context, url, n);
+    js[n] = stats(await page.evaluate(syntheticKnotDrag, { frames: FRAMES, warmup: WARMUP }));
+    if (n === 1000) js.play = await playFrames(page);
+    await page.close();
+  }
+  const ratio = glDrag.frameMs.p95 / c2dDrag.frameMs.p95;
+  const perSegment = glDrag.bufferBytesPerFrame / 4;
+  const jsRatio = js[1000].mean / js[10].mean;
+  return {
+    results: { renderer, glDrag, c2dDrag, js10: js[10], js1000: js[1000], play1000: js.play, ratio, jsRatio },
+    rows: [
+      ['SPLINES (issue 10), renderer', renderer, ''],
+      [
+        '  100 segments, pointer drag of knot 50: frame ms median / p95',
+        `${f(glDrag.frameMs.median)} / ${f(glDrag.frameMs.p95)} (${glDrag.frames} frames)`,
+        'p95 ≤ 16',
+        glDrag.frameMs.p95 <= 16,
+      ],
+      [
+        '  same drag, Canvas 2D renderer: frame ms median / p95',
+        `${f(c2dDrag.frameMs.median)} / ${f(c2dDrag.frameMs.p95)}`,
+        '',
+      ],
+      ['  GL p95 / Canvas 2D p95', f(ratio), '≤ 1.5', ratio <= 1.5],
+      ['  bytes uploaded per drag frame per changed segment (4 change)', f(perSegment), '≤ 64', perSegment <= 64],
+      [
+        '  JS ms per synthetic knot drag frame, 10 / 1 000 segments (means)',
+        `${f(js[10].mean)} / ${f(js[1000].mean)}`,
+        '',
+      ],
+      ['  JS ratio 1 000 / 10 segments', f(jsRatio), '≤ 1.5', jsRatio <= 1.5],
+      [
+        '  1 000 segments, Play (u animates): frame ms median / p95',
+        `${f(js.play.median)} / ${f(js.play.p95)}`,
+        'p95 ≤ 33',
+        js.play.p95 <= 33,
+      ],
+    ],
+  };
+}
