@@ -105,7 +105,7 @@ const degrees = (rad: number | null) => (rad === null ? '—' : `${formatNumber(
 export const SPLINE_EXERCISES: readonly SplineExercise[] = [
   {
     id: 'g1-join',
-    title: 'Splines: make the join G1 but not C1',
+    title: 'Make a join G1, not C1',
     instructions:
       'Make the two segments meet at knot 1 with in and out pointing the same way but with different lengths (G1, not C1). The join menu keeps G1 while you drag.',
     start: firstSegment(CORNER),
@@ -127,7 +127,7 @@ export const SPLINE_EXERCISES: readonly SplineExercise[] = [
   },
   {
     id: 'closed-c1',
-    title: 'Splines: close the loop, C1 everywhere',
+    title: 'Close the loop, C1',
     instructions:
       'Close the spline and make every join C1 (equal in and out tangents), by hand with the join menu or with a rule that gives C1.',
     start: firstSegment(SQUARE),
@@ -157,7 +157,7 @@ export const SPLINE_EXERCISES: readonly SplineExercise[] = [
   },
   {
     id: 'match-spline',
-    title: 'Splines: match the dashed spline with four knots',
+    title: 'Match the dashed spline',
     instructions: `Move the four knots until your spline lies on the dashed one everywhere (within ${SPLINE_MATCH_TOLERANCE} units).`,
     start: firstSegment(TARGET_START),
     step: 11,

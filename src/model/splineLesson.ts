@@ -222,11 +222,13 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
       const factor = cardinal ? `(1 - ${slot(Q.tension, 2, 'i')})` : '';
       body = [
         `\\mathbf{m}_{${idx(0)}} &= ${cardinal ? '(1 - c)\\,' : ''}\\tfrac{1}{2}\\,(${P(1)} - ${P(-1)}) \\\\`,
-        `&= ${factor}\\tfrac{1}{2}\\,(${pt(1)} - ${pt(-1)}) \\\\`,
+        ...(cardinal
+          ? [`&= ${factor}\\tfrac{1}{2}\\,[\\,${pt(1)} \\\\ &\\qquad - ${pt(-1)}\\,] \\\\`]
+          : [`&= \\tfrac{1}{2}\\,(${pt(1)} - ${pt(-1)}) \\\\`]),
         `&= ${vec(Q.outT)} = \\mathrm{in}_{${idx(0)}} = \\mathrm{out}_{${idx(0)}}`,
         ...(cardinal
           ? [
-              `\\\\[4pt] c &= ${slot(Q.tension, 2, 'i')}:\\ c = 0 \\text{ is Catmull-Rom},\\ c = 1 \\text{ gives } \\mathbf{m} = 0`,
+              `\\\\[4pt] c &= ${slot(Q.tension, 2, 'i')} \\\\ c = 0 &: \\text{Catmull-Rom}, \\quad c = 1: \\mathbf{m} = 0`,
             ]
           : []),
       ];
@@ -258,7 +260,8 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
         `d_{${idx(-1)}} &= ${slot(Q.d(0), 3, 'i')},\\ \\ d_{${idx(0)}} = ${slot(Q.d(1), 3, 'i')},\\ \\ d_{${idx(1)}} = ${slot(Q.d(2), 3, 'i')} \\\\[4pt]`,
         `\\mathbf{m}_{${idx(0)}} &= \\frac{${P(0)} - ${P(-1)}}{d_{${idx(-1)}}} - \\frac{${P(1)} - ${P(-1)}}{d_{${idx(-1)}} + d_{${idx(0)}}} + \\frac{${P(1)} - ${P(0)}}{d_{${idx(0)}}} \\\\[4pt]`,
         `\\mathrm{out}_{${idx(0)}} &= d_{${idx(0)}}\\,\\mathbf{m}_{${idx(0)}} = ${vec(Q.outT)} \\\\`,
-        `\\alpha &= 0 \\text{ uniform},\\ \\tfrac12 \\text{ centripetal (no loops)},\\ 1 \\text{ chordal}`,
+        `\\alpha &= 0 \\text{ uniform},\\ \\ 1 \\text{ chordal} \\\\`,
+        `\\alpha &= \\tfrac12 \\text{ centripetal: no loops}`,
       ];
       say('d k equals the distance from p k to p k plus 1, to the power alpha; alpha equals ', s(Q.alpha));
       say(

@@ -117,7 +117,10 @@ export function createToolsPanel(
   });
 
   exercise.append(h('option', { value: '' }, 'No exercise'));
-  for (const e of EXERCISES) exercise.append(h('option', { value: e.id }, e.title));
+  // The lecture's exercises, then the splines lesson's under their own heading.
+  const splines = h('optgroup', { label: 'Splines' });
+  for (const e of EXERCISES) (e.spline ? splines : exercise).append(h('option', { value: e.id }, e.title));
+  exercise.append(splines);
   // The verdict on screen is always about the curve on screen: once Check was pressed, every
   // finished edit (a drag released, a typed value) re-checks; while dragging it is cleared.
   let checkedScene: Scene | null = null;

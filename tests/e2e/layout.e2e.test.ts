@@ -1,5 +1,5 @@
 /**
- * Legible from the back row, nothing cut off: for every lecture step × {normal, projector} ×
+ * Legible from the back row, nothing cut off: for every step of both lessons × {normal, projector} ×
  * {1920×1080, 1366×768, 1024×768} on the production build —
  *   • no element's content overflows its box (no horizontal scroll anywhere, nothing clipped);
  *   • no two labels overlap (canvas labels, axis numbers, the arrow note, plot labels);
@@ -12,6 +12,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { LAST_STEP } from '../../src/model/lecture';
 import { type E2E, openApp, startE2E } from './harness';
 
 let e: E2E;
@@ -147,7 +148,7 @@ describe('layout of every step', () => {
         const page = await openApp(e, projector ? '#projector=1' : '', { width: w, height: h });
         const problems: string[] = [];
         const canvases = new Set<string>();
-        for (let step = 0; step <= 8; step++) {
+        for (let step = 0; step <= LAST_STEP; step++) {
           await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
           // what a viewer sees once the step's fonts have arrived (KaTeX loads its fonts lazily)
           await page.evaluate(() => document.fonts.ready);

@@ -10,6 +10,7 @@ import { basisAt, coefficients, curvePoint, HERMITE_MATRIX, LERP_MATRIX } from '
 import { stepAt } from '../../src/model/lecture';
 import { stepSpeech } from '../../src/model/lectureSpeech';
 import { spokenNumber } from '../../src/model/speechWords';
+import { knotTangents, measureJoin } from '../../src/model/spline';
 import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
 
 let e: E2E;
@@ -101,6 +102,35 @@ describe('maths for assistive tech', () => {
         expect(at(phrase), `step ${n}: ${phrase}`).toBeLessThan(button);
         expect(all.split(phrase).length - 1, `step ${n} says it once`).toBe(1);
       }
+    }
+    await page.context().close();
+  });
+
+  it('the clicker goes on from the lecture into the splines lesson, and each splines step is heard with its numbers', async () => {
+    const page = await openApp(e, '#step=8');
+    expect(await page.textContent('#step-next')).toBe('Next: Splines ▶');
+    for (let n = 9; n <= 13; n++) {
+      await page.keyboard.press('PageDown');
+      await page.waitForFunction(
+        (k) => document.getElementById('step-indicator')?.textContent === `Splines ${k} / 5`,
+        n - 8,
+      );
+      const { scene } = await appState(page);
+      const sp = scene.spline;
+      const k = sp.knots;
+      const pt = (p: readonly [number, number] | undefined) => `(${say2(p?.[0] ?? 0)}, ${say2(p?.[1] ?? 0)})`;
+      const m = knotTangents(sp).outs[1];
+      const phrase = [
+        `the join p 1 equals ${pt(k[1]?.p)}`,
+        `the jump in p prime is ${say3(measureJoin(sp, 1)?.c1 ?? Number.NaN)}`,
+        `equals one half of ${pt(k[2]?.p)} minus ${pt(k[0]?.p)}; equals ${pt(m)}, the in and the out tangent`,
+        `c equals ${say2(0.5)}`,
+        `out 1 equals d times m, equals ${pt(m)}`,
+      ][n - 9];
+      const texts = (await axTexts(page, '#step-panel')).join('\n');
+      expect(texts, `step ${n}`).toContain(stepAt(n).title);
+      expect(texts, `step ${n}`).toContain(phrase);
+      expect(await page.locator('#step-panel').ariaSnapshot(), `step ${n}`).toContain(phrase ?? '');
     }
     await page.context().close();
   });
