@@ -9,8 +9,17 @@
  * Allocation convention: fresh values every call.
  */
 import { matrixProperties } from '../math/basis';
-import { RAT_ONE, RAT_ZERO, type Rational, type RatMat4, ratInt, ratNeg, ratRowTimes } from '../math/rational';
-import { type BasisChoice, choiceExact, exactDisplay, impliedRoles } from './basisChoice';
+import {
+  RAT_ONE,
+  RAT_ZERO,
+  type Rational,
+  type RatMat4,
+  ratFractionText,
+  ratInt,
+  ratNeg,
+  ratRowTimes,
+} from '../math/rational';
+import { type BasisChoice, choiceExact, impliedRoles } from './basisChoice';
 import { MINUS } from './format';
 
 /** The panel's sentences for one basis. */
@@ -35,7 +44,7 @@ export function weightedSumText(weights: readonly Rational[], names: readonly st
     const negative = w.num < 0n;
     const size = negative ? ratNeg(w) : w;
     const factor =
-      size.num === 1n && size.den === 1n ? '' : size.den === 1n ? exactDisplay(size) : `(${exactDisplay(size)})`;
+      size.num === 1n && size.den === 1n ? '' : size.den === 1n ? `${size.num}` : `(${ratFractionText(size)})`;
     const term = `${factor}${names[i] ?? `G${i}`}`;
     out += out === '' ? `${negative ? MINUS : ''}${term}` : ` ${negative ? MINUS : '+'} ${term}`;
   });
