@@ -123,10 +123,12 @@ export function exactDisplay(r: Rational): string {
 
 /** A choice's M, exact. */
 export function choiceExact(choice: BasisChoice): RatMat4 {
+  // Entries were written by exactText, so they parse; no length limit here (a cardinal s with 15
+  // digits has 34-character entries, which only a link would refuse, and links carry s, not M).
   return Object.freeze(
     choice.entries.map((t) => {
-      const r = readExact(t, { min: -Infinity, max: Infinity });
-      return r.ok ? r.value : RAT_ZERO; // entries were written by exactText: always readable
+      const f = FRACTION.exec(t);
+      return (f ? ratOf(BigInt(f[1] ?? '0'), BigInt(f[2] ?? '1')) : ratFromDecimal(t)) ?? RAT_ZERO;
     }),
   );
 }

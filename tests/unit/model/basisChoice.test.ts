@@ -88,6 +88,11 @@ describe('basis choices', () => {
     const third = cardinalChoice({ num: 1n, den: 3n });
     expect(third.ok && third.value.matrix).toEqual(cardinalBasis(1, 3).matrix);
     expect(third.ok && third.value.name).toBe('Cardinal (s = 1/3)');
+    // 15-digit parts: entries such as −1876543210987650/999999999999997 are 33 characters long
+    const [n, d] = [123456789012344, 999999999999997];
+    const fine = cardinalChoice({ num: BigInt(n), den: BigInt(d) });
+    expect(fine.ok && Math.max(...fine.value.entries.map((e) => e.length))).toBeGreaterThan(32);
+    expect(fine.ok && choiceExact(fine.value)).toEqual(ratMatrix(cardinalBasis(n, d).numerators, d));
     const zero = cardinalChoice({ num: 0n, den: 1n });
     expect(!zero.ok && zero.errors[0]).toMatch(/singular/);
     const far = cardinalChoice({ num: 5n, den: 2n });
