@@ -186,7 +186,7 @@ export function cardinalChoice(s: Rational): Parsed<BasisChoice> {
 const sParts = (s: Rational) => ({ num: Number(s.num), den: Number(s.den) });
 
 /** The row names of a typed matrix: G0 … G3 (the lecture writes G for the geometry column). */
-export const CUSTOM_ROWS: BasisChoice['rows'] = Object.freeze(['G0', 'G1', 'G2', 'G3']) as BasisChoice['rows'];
+export const CUSTOM_ROWS: BasisChoice['rows'] = Object.freeze(['G0', 'G1', 'G2', 'G3'] as const);
 
 /**
  * The point/vector roles M itself implies: r = M⁻¹ · [0 0 0 1]ᵀ is the geometry whose curve is the
@@ -198,8 +198,8 @@ export function impliedRoles(m: RatMat4): { roles: BasisChoice['roles']; affine:
   if (!inv) return null;
   const r = ratTimesColumn(inv, [RAT_ZERO, RAT_ZERO, RAT_ZERO, RAT_ONE]);
   const affine = r.every((x) => ratEquals(x, RAT_ONE) || ratEquals(x, RAT_ZERO));
-  const roles = r.map((x): RowRole => (affine && ratEquals(x, RAT_ZERO) ? 'vector' : 'point'));
-  return { roles: Object.freeze(roles) as unknown as BasisChoice['roles'], affine };
+  const role = (i: number): RowRole => (affine && r[i] && ratEquals(r[i], RAT_ZERO) ? 'vector' : 'point');
+  return { roles: Object.freeze([role(0), role(1), role(2), role(3)] as const), affine };
 }
 
 /** The sentence for a singular matrix (the UI keeps the last good one). */
