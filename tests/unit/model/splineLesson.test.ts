@@ -107,7 +107,7 @@ describe('the splines lesson’s equations', () => {
     expect(j).toBe(1);
     const read = (name: string) => {
       const slot = lessonStepTex(11).slots.find((s) => s.value.kind === 'live' && s.value.name === name);
-      if (!slot || slot.value.kind !== 'live') throw new Error(name);
+      if (slot?.value.kind !== 'live') throw new Error(name);
       return slot.value.read(st);
     };
     const out = knotTangents(st.scene.spline).outs[1];
@@ -121,7 +121,7 @@ describe('the splines lesson’s equations', () => {
     const c0 = createStore(initialState(defaultScene()));
     c0.dispatch({ type: 'setStep', step: 10 });
     const slot = lessonStepTex(10).slots.find((s) => s.value.kind === 'live' && s.value.name === 'c1');
-    if (!slot || slot.value.kind !== 'live') throw new Error('c1');
+    if (slot?.value.kind !== 'live') throw new Error('c1');
     const kn = c0.state.scene.spline.knots[1];
     const jump = Math.hypot((kn?.out[0] ?? 0) - (kn?.in[0] ?? 0), (kn?.out[1] ?? 0) - (kn?.in[1] ?? 0));
     expect(slot.value.read(c0.state)).toBeCloseTo(jump, 9);
