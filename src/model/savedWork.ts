@@ -33,14 +33,15 @@ export type SaveReading =
   | { readonly kind: 'unreadable'; readonly reason: string };
 
 /**
- * Read an autosave. The app always writes all four geometry entries, so a value without them
- * (e.g. `garbage`, which as a link would mean "the default scene") is not a save: never report
- * the default scene as "your work restored".
+ * Read an autosave. The app always writes the whole curve — all four geometry entries of the
+ * lecture's segment, or a spline's knots — so a value with neither (e.g. `garbage`, which as a
+ * link would mean "the default scene") is not a save: never report the default scene as "your
+ * work restored".
  */
 export function readSave(text: string | null): SaveReading {
   if (text === null) return { kind: 'none' };
   const keys = new Set(text.split('&').map((pair) => pair.split('=', 1)[0]));
-  if (!GEOMETRY_KEYS.every((k) => keys.has(k)))
+  if (!keys.has('knots') && !GEOMETRY_KEYS.every((k) => keys.has(k)))
     return { kind: 'unreadable', reason: `it is not a scene: ${quote(text)}` };
   const parsed = parseLink(text);
   return parsed.ok ? { kind: 'ok', value: parsed.value } : { kind: 'unreadable', reason: parsed.errors.join(' ') };

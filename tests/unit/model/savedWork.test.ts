@@ -30,6 +30,13 @@ describe('readSave', () => {
     const r = readSave(linkFor(A));
     expect(r.kind).toBe('ok');
   });
+  it('reads a saved spline (knots, no p0 … dp1) back to the same spline', () => {
+    const spline = parseLink('#knots=0,0;1,1;2,0&rule=natural&u=1.5');
+    if (!spline.ok) throw new Error('link');
+    const r = readSave(linkFor(spline.value));
+    expect(r.kind).toBe('ok');
+    expect(r.kind === 'ok' && r.value.scene).toEqual(spline.value.scene);
+  });
   it('nothing stored is none; text that is not a whole scene is unreadable, never "the default scene"', () => {
     expect(readSave(null)).toEqual({ kind: 'none' });
     for (const bad of ['garbage', '', '{"p0":[1,2]}', 'step=3', `${linkFor(A)}`.replace('p0=-1,-1', 'p0=x,1')])
