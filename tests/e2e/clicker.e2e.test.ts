@@ -128,6 +128,10 @@ describe('the clicker', () => {
     expect(seen.map((r) => r[0])).toEqual([1, 2, 3, 4, 5, 6, 7, 8]);
     expect(seen.map((r) => r[1])).toEqual(['linear', ...Array(7).fill('hermite')]);
     expect(seen[0]?.[2]).toBe('1 / 8');
+    // the last PageDown goes on from the lecture into the splines lesson, and PageUp comes back
+    expect(await step(page)).toBe(9);
+    expect(await page.textContent('#step-indicator')).toBe('Splines 1 / 5');
+    await page.keyboard.press('PageUp');
     expect(await step(page)).toBe(8);
     await page.context().close();
   });
