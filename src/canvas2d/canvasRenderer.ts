@@ -1,8 +1,8 @@
 /**
  * The Canvas 2D renderer: draws the same display list as the WebGL2 renderer, from the same maths
  * — the fallback when WebGL2 is missing, fails or is lost (and `renderer=2d` in the link). Each
- * curve is converted to a cubic Bézier through the basis matrices (src/math/bezier.ts) and
- * stroked with `bezierCurveTo`; the grid, widths, caps, dashes and marks follow the shaders.
+ * segment of a curve is converted to a cubic Bézier through the basis matrices
+ * (src/math/bezier.ts) and the whole chain is one path of `bezierCurveTo`s, stroked once; the grid, widths, caps, dashes and marks follow the shaders.
  * World → device px (y down) is the View's affine map, under which Bézier curves stay Bézier.
  */
 import { bezierFromBasis, bezierPiece } from '../math/bezier';
@@ -79,27 +79,50 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): SceneRend
     ctx.fill();
   };
 
+  /** The chain's outward end direction at one of its two ends, for a dashed curve's caps. */
+  const chainCap = (c: DisplayCurve, end: 0 | 3, r: number) => {
+    const g = end === 0 ? c.segments[0] : c.segments[c.segments.length - 1];
+    if (!g) return;
+    bezierFromBasis(g, c.basis, ctrl);
+    cap(ctrl, end, r);
+  };
+
   const curve = (c: DisplayCurve, v: View) => {
-    bezierFromBasis(c.geometry, c.basis, ctrl);
     const width = c.widthCss * v.dpr;
     ctx.lineWidth = width;
     ctx.strokeStyle = ctx.fillStyle = cssColor(c.color[0], c.color[1], c.color[2], c.color[3]);
     ctx.beginPath();
     if (c.dashes <= 0) {
+      // Every segment in one path, stroked once: joins are round and overlaps count once (as the
+      // GL coverage mask), the spline's two ends get round caps.
       ctx.lineCap = 'round';
-      bezierTo(ctrl, true);
+      ctx.lineJoin = 'round';
+      let endX = Number.NaN;
+      let endY = Number.NaN;
+      for (const g of c.segments) {
+        bezierFromBasis(g, c.basis, ctrl);
+        bezierTo(ctrl, ctrl[0] !== endX || ctrl[1] !== endY);
+        endX = ctrl[6] ?? 0;
+        endY = ctrl[7] ?? 0;
+      }
+      if (c.closed) ctx.closePath();
       ctx.stroke();
       return;
     }
-    // Dashes measured along t, like the shader; flat dash ends, round caps only at t = 0 and 1.
+    // Dashes measured along each segment's t, like the shader; flat dash ends, round caps only
+    // at the chain's two ends.
     ctx.lineCap = 'butt';
-    for (let k = 0; k < c.dashes; k++) {
-      bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + DASH_ON) / c.dashes), piece);
-      bezierTo(piece, true);
+    for (const g of c.segments) {
+      bezierFromBasis(g, c.basis, ctrl);
+      for (let k = 0; k < c.dashes; k++) {
+        bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + DASH_ON) / c.dashes), piece);
+        bezierTo(piece, true);
+      }
     }
     ctx.stroke();
-    cap(ctrl, 0, width / 2);
-    cap(ctrl, 3, width / 2);
+    if (c.closed) return;
+    chainCap(c, 0, width / 2);
+    chainCap(c, 3, width / 2);
   };
 
   return {

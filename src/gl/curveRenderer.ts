@@ -1,20 +1,30 @@
 /**
- * Draws a cubic curve whose every vertex is evaluated by the vertex shader (curve.vert).
- * Nothing is uploaded per frame but uniforms: the basis matrix (a constant), the geometry
- * (8 floats) and the view. Vertices come from gl_VertexID, so there is no vertex buffer at all.
+ * Draws a chain of cubic segments (a whole spline) in one instanced draw: one instance per
+ * segment, its G read from a per-instance buffer (segmentBuffer.ts) that is uploaded only where
+ * segments changed; every vertex is evaluated by curve.vert from gl_VertexID with the same
+ * `u_basis`. The segments draw their coverage into a mask with MAX blending and one composite
+ * pass paints the colour (coverageMask.ts), so joins are seamless and never double-blended.
+ *
+ * Each display-list slot (the target, the curve) keeps its own instance buffer, so drawing two
+ * curves a frame does not re-upload either. Per frame: uniforms, the changed segments, no
+ * allocation.
  */
+import { bezierFromBasis } from '../math/bezier';
 import type { Geometry, Mat4 } from '../math/hermite';
+import { createCoverageMask } from './coverageMask';
 import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
 import { must } from './must';
 import { createProgram, type Program } from './program';
+import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
 
 export { fragmentSource as curveFragmentSource, vertexSource as curveVertexSource };
 
 /** What one curve draw needs. */
 export interface CurveDrawParams {
-  readonly geometry: Geometry;
-  /** Row-major basis matrix (the lecture's Hermite matrix by default). */
+  /** The segments in order (the display list's shared array; identity means "unchanged"). */
+  readonly segments: readonly Geometry[];
+  /** Row-major basis matrix, the same for every segment. */
   readonly basis: Mat4;
   /** World → clip as [sx, sy, ox, oy] (see space.ts). */
   readonly worldToClip: Float32Array;
@@ -22,18 +32,25 @@ export interface CurveDrawParams {
   readonly widthPx: number;
   /** Straight RGBA, 0..1. */
   readonly color: readonly [number, number, number, number];
-  /** Number of dashes along t; 0 or absent draws a solid stroke. */
+  /** Number of dashes along each segment's t; 0 or absent draws a solid stroke. */
   readonly dashes?: number;
 }
 
-/** A curve renderer owning one program. */
+/** A curve renderer owning one program and one instance buffer per slot. */
 export interface CurveRenderer {
+  /** Strip segments per curve segment for a one-segment curve (the most). */
   readonly segments: number;
-  draw(params: CurveDrawParams): void;
+  /** Strip segments per curve segment when a curve has `count` segments. */
+  samplesFor(count: number): number;
+  /** Draw the curve from slot `slot`'s instance buffer (updated first where segments changed). */
+  draw(params: CurveDrawParams, slot?: number): void;
+  /** Bytes of segment data the last `draw` uploaded (0 when no segment changed). */
+  readonly uploadedBytes: number;
   /**
-   * Run the vertex shader with transform feedback and return, per strip vertex, the captured
-   * [p.x, p.y, p′.x, p′.y] (world) and gl_Position (clip, 4 floats). Vertices 2k+2 and 2k+3
-   * are the two sides of t = k / segments; the first and last pairs are the round caps.
+   * Run the vertex shader with transform feedback and return, per instance (segment) and strip
+   * vertex, the captured [p.x, p.y, p′.x, p′.y] (world) and gl_Position (clip, 4 floats).
+   * Instance i's vertices start at i · 2(samplesFor(n) + 3); within it vertices 2k+2 and 2k+3
+   * are the two sides of t = k / samplesFor(n); the first and last pairs are the round caps.
    */
   capture(params: CurveDrawParams): Float32Array;
   dispose(): void;
@@ -42,85 +59,189 @@ export interface CurveRenderer {
 /** Floats per captured vertex: v_point (vec2), v_tangent (vec2), gl_Position (vec4). */
 export const CAPTURE_STRIDE = 8;
 
-/** Create a renderer that draws `segments` strip segments per curve. */
+/**
+ * Strip vertices a whole curve may use before segments get fewer samples each (software GL
+ * pays per vertex): 32 × the one-segment count. A 1000-segment spline gets 32 per segment.
+ */
+const VERTEX_BUDGET_FACTOR = 32;
+/** Fewest strip segments per curve segment. */
+const MIN_SAMPLES = 32;
+/** Slots a renderer keeps buffers for (the display list has MAX_CURVES = 2). */
+const MAX_SLOTS = 8;
+/** Slot used by `capture`, apart from the drawing slots. */
+const CAPTURE_SLOT = MAX_SLOTS;
+
+/** Create a renderer that draws `segments` strip segments per curve segment (fewer for long splines). */
 export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256): CurveRenderer {
   const program: Program = createProgram(gl, vertexSource, fragmentSource, {
     label: 'curve',
     captureVaryings: ['v_point', 'v_tangent', 'gl_Position'],
   });
-  let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
+  const attrs = {
+    points: gl.getAttribLocation(program.program, 'a_points'),
+    tangents: gl.getAttribLocation(program.program, 'a_tangents'),
+  };
+  if ((attrs.points < 0 || attrs.tangents < 0) && !gl.isContextLost())
+    throw new Error('curve vertex shader has no a_points / a_tangents');
   const u = {
     basis: program.uniform('u_basis'),
-    geometry: program.uniform('u_geometry'),
     segments: program.uniform('u_segments'),
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
     halfWidth: program.uniform('u_halfWidthPx'),
-    color: program.uniform('u_color'),
     dashes: program.uniform('u_dashes'),
   };
+  const mask = createCoverageMask(gl);
+  const slots: (SegmentBuffer | undefined)[] = [];
   const basis = new Float32Array(16);
-  const geometry = new Float32Array(8);
-  // Two vertices per sample, plus a pair before t = 0 and after t = 1 for the round caps.
-  const vertexCount = 2 * (segments + 3);
+  const box = new Int32Array(4);
+  // The world box of each slot's curve, cached by segments array and basis identity.
+  const boxes = new Float64Array((MAX_SLOTS + 1) * 4);
+  const boxSegs: (readonly Geometry[] | undefined)[] = [];
+  const boxBasis: (Mat4 | undefined)[] = [];
+  const ctrl = new Float64Array(8);
+  let uploaded = 0;
 
-  function bind(p: CurveDrawParams): void {
+  const samplesFor = (count: number) =>
+    Math.max(
+      Math.min(MIN_SAMPLES, segments),
+      Math.min(segments, Math.round((VERTEX_BUDGET_FACTOR * segments) / count)),
+    );
+  const verticesFor = (count: number) => 2 * (samplesFor(count) + 3);
+
+  const slotBuffer = (slot: number): SegmentBuffer => {
+    if (!Number.isInteger(slot) || slot < 0 || slot > MAX_SLOTS) throw new Error(`curve slot ${slot} out of range`);
+    let b = slots[slot];
+    if (!b) {
+      b = createSegmentBuffer(gl, attrs);
+      slots[slot] = b;
+    }
+    return b;
+  };
+
+  function bind(p: CurveDrawParams, slot: number): SegmentBuffer {
+    const buffer = slotBuffer(slot);
+    uploaded = buffer.sync(p.segments);
     gl.useProgram(program.program);
-    gl.bindVertexArray(vao);
+    gl.bindVertexArray(buffer.vao);
     for (let i = 0; i < 16; i++) basis[i] = p.basis[i] ?? 0;
     // Row-major in, transpose = true: GLSL sees the slide's matrix (WebGL2 allows transpose).
     gl.uniformMatrix4fv(u.basis, true, basis);
-    const g = p.geometry;
-    geometry[0] = g.p0[0];
-    geometry[1] = g.p0[1];
-    geometry[2] = g.p1[0];
-    geometry[3] = g.p1[1];
-    geometry[4] = g.dp0[0];
-    geometry[5] = g.dp0[1];
-    geometry[6] = g.dp1[0];
-    geometry[7] = g.dp1[1];
-    gl.uniformMatrix4x2fv(u.geometry, false, geometry);
-    gl.uniform1i(u.segments, segments);
+    gl.uniform1i(u.segments, samplesFor(p.segments.length));
     gl.uniform4fv(u.worldToClip, p.worldToClip);
     gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.uniform1f(u.halfWidth, p.widthPx / 2);
-    gl.uniform4f(u.color, p.color[0], p.color[1], p.color[2], p.color[3]);
     gl.uniform1f(u.dashes, p.dashes ?? 0);
+    return buffer;
+  }
+
+  /** The curve's device-px box (bottom-up), padded by the half-width and the AA fringe, into `box`. */
+  function pixelBox(p: CurveDrawParams, slot: number): Int32Array {
+    const o = slot * 4;
+    if (boxSegs[slot] !== p.segments || boxBasis[slot] !== p.basis) {
+      // Every Bézier segment lies in its control points' hull (any basis converts exactly).
+      let x0 = Infinity;
+      let y0 = Infinity;
+      let x1 = -Infinity;
+      let y1 = -Infinity;
+      for (const g of p.segments) {
+        bezierFromBasis(g, p.basis, ctrl);
+        for (let k = 0; k < 8; k += 2) {
+          const x = ctrl[k] ?? 0;
+          const y = ctrl[k + 1] ?? 0;
+          x0 = Math.min(x0, x);
+          x1 = Math.max(x1, x);
+          y0 = Math.min(y0, y);
+          y1 = Math.max(y1, y);
+        }
+      }
+      boxes[o] = x0;
+      boxes[o + 1] = y0;
+      boxes[o + 2] = x1;
+      boxes[o + 3] = y1;
+      boxSegs[slot] = p.segments;
+      boxBasis[slot] = p.basis;
+    }
+    // World → device px, bottom-up: ((world · scale + offset) · ½ + ½) · size.
+    const W = gl.drawingBufferWidth;
+    const H = gl.drawingBufferHeight;
+    const m = p.worldToClip;
+    const sx = (m[0] ?? 0) * 0.5 * W;
+    const ox = ((m[2] ?? 0) * 0.5 + 0.5) * W;
+    const sy = (m[1] ?? 0) * 0.5 * H;
+    const oy = ((m[3] ?? 0) * 0.5 + 0.5) * H;
+    const ax = (boxes[o] ?? 0) * sx + ox;
+    const bx = (boxes[o + 2] ?? 0) * sx + ox;
+    const ay = (boxes[o + 1] ?? 0) * sy + oy;
+    const by = (boxes[o + 3] ?? 0) * sy + oy;
+    const pad = p.widthPx / 2 + 3;
+    const left = clamp(Math.floor(Math.min(ax, bx) - pad), W);
+    const right = clamp(Math.ceil(Math.max(ax, bx) + pad), W);
+    const bottom = clamp(Math.floor(Math.min(ay, by) - pad), H);
+    const top = clamp(Math.ceil(Math.max(ay, by) + pad), H);
+    // A NaN box (no segments, non-finite data) draws nothing rather than everything.
+    box[0] = left;
+    box[1] = bottom;
+    box[2] = Number.isFinite(right - left) ? right - left : 0;
+    box[3] = Number.isFinite(top - bottom) ? top - bottom : 0;
+    return box;
   }
 
   return {
     segments,
-    draw(p) {
-      bind(p);
-      gl.drawArrays(gl.TRIANGLE_STRIP, 0, vertexCount);
+    samplesFor,
+    get uploadedBytes() {
+      return uploaded;
+    },
+    draw(p, slot = 0) {
+      const buffer = bind(p, slot);
+      const n = buffer.count;
+      if (n === 0) return;
+      const b = pixelBox(p, slot);
+      if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return;
+      mask.begin(b);
+      gl.useProgram(program.program);
+      gl.bindVertexArray(buffer.vao);
+      gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
+      mask.composite(p.color, b);
+      gl.bindVertexArray(null);
     },
     capture(p) {
-      bind(p);
-      const out = new Float32Array(vertexCount * CAPTURE_STRIDE);
-      const buffer = must(gl.createBuffer(), 'could not create a capture buffer');
+      const buffer = bind(p, CAPTURE_SLOT);
+      const n = buffer.count;
+      const perInstance = verticesFor(n);
+      const out = new Float32Array(n * perInstance * CAPTURE_STRIDE);
+      if (n === 0) return out;
+      const tfBuffer = must(gl.createBuffer(), 'could not create a capture buffer');
       const tf = must(gl.createTransformFeedback(), 'could not create transform feedback');
       gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, tf);
-      gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, buffer);
+      gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, tfBuffer);
       gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, out.byteLength, gl.STREAM_READ);
       gl.enable(gl.RASTERIZER_DISCARD);
       gl.beginTransformFeedback(gl.POINTS);
-      gl.drawArrays(gl.POINTS, 0, vertexCount);
+      // Instanced draws capture instance by instance, each instance's vertices in order.
+      gl.drawArraysInstanced(gl.POINTS, 0, perInstance, n);
       gl.endTransformFeedback();
       gl.disable(gl.RASTERIZER_DISCARD);
       gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
       gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
       // Read through COPY_READ_BUFFER: a buffer may not be read while bound for feedback.
-      gl.bindBuffer(gl.COPY_READ_BUFFER, buffer);
+      gl.bindBuffer(gl.COPY_READ_BUFFER, tfBuffer);
       gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, out);
       gl.bindBuffer(gl.COPY_READ_BUFFER, null);
       gl.deleteTransformFeedback(tf);
-      gl.deleteBuffer(buffer);
+      gl.deleteBuffer(tfBuffer);
+      gl.bindVertexArray(null);
       return out;
     },
     dispose() {
       program.dispose();
-      if (vao) gl.deleteVertexArray(vao);
-      vao = null;
+      mask.dispose();
+      for (const b of slots) b?.dispose();
+      slots.length = 0;
     },
   };
 }
+
+/** v clamped to 0 … max. */
+const clamp = (v: number, max: number): number => Math.max(0, Math.min(max, v));

@@ -15,21 +15,28 @@ import { gridStep } from './camera';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
 import { exerciseById, exerciseTarget } from './exercises';
 import { CANVAS_COLOR, rgb } from './palette';
-import { basisFor, sceneSegment } from './scene';
+import { basisFor } from './scene';
+import { MAX_KNOTS, segments } from './spline';
 import type { AppState } from './store';
 
 /** Straight (not premultiplied) RGBA, 0..1. */
 export type Rgba = readonly [number, number, number, number];
 
-/** One cubic segment to stroke. */
+/** A chain of cubic segments (a spline, or one segment) stroked as one curve. */
 export interface DisplayCurve {
-  geometry: Geometry;
+  /**
+   * The segments in order, each ending where the next starts (shared and frozen: the memoised
+   * array of `segments(spline)`, never a per-frame copy; identity means "unchanged").
+   */
+  segments: readonly Geometry[];
+  /** The last segment ends at the first one's start (no end caps; a join there instead). */
+  closed: boolean;
   /** Row-major basis matrix in the lecture's [t³ t² t 1] layout. */
   basis: Mat4;
   /** Stroke width, CSS px. */
   widthCss: number;
   color: Rgba;
-  /** Dashes along t (on for the first 60 % of each 1/dashes of t); 0 is solid. */
+  /** Dashes along each segment's t (on for the first 60 % of each 1/dashes of t); 0 is solid. */
   dashes: number;
 }
 
@@ -42,8 +49,12 @@ export interface DisplayCurve {
  * The same layout as marks.vert's uniform array, except that sizes are CSS px, not device px.
  */
 export { MARK_FLOATS };
-/** Marks a list holds by default (marks.vert's uniform array has this many slots). */
-export const MAX_MARKS = 16;
+/**
+ * Marks a list holds by default: a handle, an in- and an out-arrow for every knot of the largest
+ * spline, plus room for the lecture's extras (weights, halo, p(t), p′(t)). The renderers draw any
+ * count (GL from an instance buffer), so this is the only limit.
+ */
+export const MAX_MARKS = 3 * MAX_KNOTS + 64;
 /** Curves a list can hold: the exercise's target and the curve itself. */
 export const MAX_CURVES = 2;
 
@@ -99,7 +110,14 @@ const TARGET_DASHES = 24;
 export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
   const curves: DisplayCurve[] = [];
   for (let i = 0; i < MAX_CURVES; i++)
-    curves.push({ geometry: basisless, basis: basisFor('hermite'), widthCss: 0, color: CURVE_COLOR, dashes: 0 });
+    curves.push({
+      segments: NO_SEGMENTS,
+      closed: false,
+      basis: basisFor('hermite'),
+      widthCss: 0,
+      color: CURVE_COLOR,
+      dashes: 0,
+    });
   return {
     grid: { step: 1, strong: false },
     curves,
@@ -111,10 +129,30 @@ export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
   };
 }
 
-const basisless: Geometry = { p0: [0, 0], p1: [0, 0], dp0: [0, 0], dp1: [0, 0] };
+const NO_SEGMENTS: readonly Geometry[] = Object.freeze([]);
 
-function setCurve(c: DisplayCurve, geometry: Geometry, basis: Mat4, widthCss: number, color: Rgba, dashes: number) {
-  c.geometry = geometry;
+/** One-segment arrays for the exercises' targets, made once per target (no allocation per frame). */
+const single = new WeakMap<Geometry, readonly Geometry[]>();
+function oneSegment(g: Geometry): readonly Geometry[] {
+  let a = single.get(g);
+  if (!a) {
+    a = Object.freeze([g]);
+    single.set(g, a);
+  }
+  return a;
+}
+
+function setCurve(
+  c: DisplayCurve,
+  segs: readonly Geometry[],
+  closed: boolean,
+  basis: Mat4,
+  widthCss: number,
+  color: Rgba,
+  dashes: number,
+) {
+  c.segments = segs;
+  c.closed = closed;
   c.basis = basis;
   c.widthCss = widthCss;
   c.color = color;
@@ -142,13 +180,16 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   if (target)
     setCurve(
       slot(n++),
-      target,
+      oneSegment(target),
+      false,
       basisFor('hermite'),
       style.curveWidthCss * TARGET_WIDTH_FACTOR,
       TARGET_COLOR,
       TARGET_DASHES,
     );
-  setCurve(slot(n++), sceneSegment(state.scene), basisFor(state.scene.mode), style.curveWidthCss, CURVE_COLOR, 0);
+  // The whole spline; in linear mode the lerp matrix makes it the polyline through the knots.
+  const { spline } = state.scene;
+  setCurve(slot(n++), segments(spline), spline.closed, basisFor(state.scene.mode), style.curveWidthCss, CURVE_COLOR, 0);
   list.curveCount = n;
   list.markCount = writeMarks(state, style.scale, list.marks);
   list.source = state;

@@ -1,7 +1,8 @@
 /**
  * The canvas view as a standalone SVG, from the same display list the renderers draw (one source
  * of truth), mirroring the Canvas 2D renderer (src/canvas2d): the grid (minor, major, axes), each
- * curve as exact cubic Bézier path segments (src/math/bezier.ts, through the basis matrices),
+ * curve (every segment of the spline) as exact cubic Bézier path segments of one path
+ * (src/math/bezier.ts, through the basis matrices),
  * widths in CSS px with round caps, dashes along t for an exercise's target, the marks (handles
  * as outlined circles, arrows with heads, weights, halos) and the texts as <text>.
  * Coordinates are CSS px of the view, y down (the View's world → CSS map flips y); path
@@ -9,6 +10,7 @@
  * Every text goes through escapeXml. Pure: returns a string.
  */
 import { bezierFromBasis, bezierPiece } from '../math/bezier';
+import type { Geometry } from '../math/hermite';
 import { type View, visibleWorld, worldToCss } from '../math/space';
 import type { DisplayCurve, DisplayList } from './display';
 import { MARK_FLOATS } from './displayMarks';
@@ -75,23 +77,48 @@ export function gridSvg(list: DisplayList, view: View): string {
     .join('\n');
 }
 
-/** One curve as SVG: one `C` segment (or one per dash), exact control points in CSS px. */
+/**
+ * One curve as SVG: one path, `M` then one exact `C` per segment (`Z` when closed), round caps and
+ * joins — or, dashed, one `M…C` piece per dash of every segment with half-disc caps at the chain's
+ * two ends. Control points in CSS px.
+ */
 export function curveSvg(c: DisplayCurve, view: View): string {
   const { x, y } = cssMap(view);
-  const ctrl = bezierFromBasis(c.geometry, c.basis, new Float64Array(8));
-  const seg = (b: Float64Array) =>
-    `M${num(x(b[0] ?? 0))} ${num(y(b[1] ?? 0))}C${num(x(b[2] ?? 0))} ${num(y(b[3] ?? 0))} ${num(x(b[4] ?? 0))} ${num(y(b[5] ?? 0))} ${num(x(b[6] ?? 0))} ${num(y(b[7] ?? 0))}`;
+  const ctrl = new Float64Array(8);
+  const at = (b: Float64Array, k: number) => `${num(x(b[2 * k] ?? 0))} ${num(y(b[2 * k + 1] ?? 0))}`;
+  const cubic = (b: Float64Array) => `C${at(b, 1)} ${at(b, 2)} ${at(b, 3)}`;
   const color = hexColor(c.color[0], c.color[1], c.color[2]);
   const paint = `stroke="${color}" stroke-opacity="${num(c.color[3], 3)}" stroke-width="${num(c.widthCss, 3)}"`;
-  if (c.dashes <= 0)
-    return `<path class="curve" d="${seg(ctrl)}" fill="none" ${paint} stroke-linecap="round" stroke-linejoin="round"/>`;
-  // Dashes measured along t (like the shader): flat ends, half-disc caps only at t = 0 and 1.
+  if (c.dashes <= 0) {
+    const d: string[] = [];
+    let endX = Number.NaN;
+    let endY = Number.NaN;
+    for (const g of c.segments) {
+      bezierFromBasis(g, c.basis, ctrl);
+      // A new subpath only where a segment does not start at the previous one's end.
+      if (ctrl[0] !== endX || ctrl[1] !== endY) d.push(`M${at(ctrl, 0)}`);
+      d.push(cubic(ctrl));
+      endX = ctrl[6] ?? 0;
+      endY = ctrl[7] ?? 0;
+    }
+    if (c.closed && d.length) d.push('Z');
+    return `<path class="curve" d="${d.join('')}" fill="none" ${paint} stroke-linecap="round" stroke-linejoin="round"/>`;
+  }
+  // Dashes measured along each segment's t (like the shader): flat ends, half-disc caps only at
+  // the chain's start and end.
   const piece = new Float64Array(8);
   const d: string[] = [];
-  for (let k = 0; k < c.dashes; k++)
-    d.push(seg(bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + DASH_ON) / c.dashes), piece)));
+  for (const g of c.segments) {
+    bezierFromBasis(g, c.basis, ctrl);
+    for (let k = 0; k < c.dashes; k++) {
+      bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + DASH_ON) / c.dashes), piece);
+      d.push(`M${at(piece, 0)}${cubic(piece)}`);
+    }
+  }
   const r = c.widthCss / 2;
-  const cap = (end: 0 | 3) => {
+  const cap = (g: Geometry | undefined, end: 0 | 3) => {
+    if (!g) return '';
+    bezierFromBasis(g, c.basis, ctrl);
     const px = x(ctrl[2 * end] ?? 0);
     const py = y(ctrl[2 * end + 1] ?? 0);
     let dx = 0;
@@ -103,12 +130,13 @@ export function curveSvg(c: DisplayCurve, view: View): string {
     }
     const a = Math.atan2(dy, dx);
     // From a − 90° through a to a + 90°: increasing angle, SVG's sweep flag 1 (y down).
-    const at = (t: number) => `${num(px + r * Math.cos(t), 3)} ${num(py + r * Math.sin(t), 3)}`;
+    const on = (t: number) => `${num(px + r * Math.cos(t), 3)} ${num(py + r * Math.sin(t), 3)}`;
     const R = num(r, 3);
-    return `M${at(a - Math.PI / 2)}A${R} ${R} 0 0 1 ${at(a)}A${R} ${R} 0 0 1 ${at(a + Math.PI / 2)}Z`;
+    return `M${on(a - Math.PI / 2)}A${R} ${R} 0 0 1 ${on(a)}A${R} ${R} 0 0 1 ${on(a + Math.PI / 2)}Z`;
   };
   const fill = `fill="${color}" fill-opacity="${num(c.color[3], 3)}"`;
-  return `<g class="curve curve--dashed"><path d="${d.join('')}" fill="none" ${paint} stroke-linecap="butt"/><path d="${cap(0)}${cap(3)}" ${fill}/></g>`;
+  const caps = c.closed ? '' : `${cap(c.segments[0], 0)}${cap(c.segments[c.segments.length - 1], 3)}`;
+  return `<g class="curve curve--dashed"><path d="${d.join('')}" fill="none" ${paint} stroke-linecap="butt"/>${caps ? `<path d="${caps}" ${fill}/>` : ''}</g>`;
 }
 
 /** The marks as SVG (shaped as marks2d.ts draws them: outlined discs, capsules, arrow heads). */

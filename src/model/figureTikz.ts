@@ -1,7 +1,7 @@
 /**
  * The canvas view as a standalone TikZ document (compiles with pdflatex), from the same display
- * list as the renderers and sceneSvg: the grid, each curve as `.. controls (a) and (b) .. (c)`
- * Bézier segments (src/math/bezier.ts), the marks shaped as the Canvas 2D renderer draws them
+ * list as the renderers and sceneSvg: the grid, each curve (every segment of the spline, one path)
+ * as `.. controls (a) and (b) .. (c)` Bézier segments (src/math/bezier.ts), the marks shaped as the Canvas 2D renderer draws them
  * (outlined discs; arrows as a round-capped shaft plus a triangular head under a white outline),
  * and the labels in the lecture's notation ($\mathbf{p}_0$, $\mathbf{p}'_0$, $\mathbf{p}(t)$).
  * Colours are \definecolor'd from the palette. Units: centimetres, origin at the view's
@@ -96,25 +96,49 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     });
   }
 
-  // Curves.
-  const ctrlPath = (b: Float64Array) =>
-    `${pt(b[0] ?? 0, b[1] ?? 0)} .. controls ${pt(b[2] ?? 0, b[3] ?? 0)} and ${pt(b[4] ?? 0, b[5] ?? 0)} .. ${pt(b[6] ?? 0, b[7] ?? 0)}`;
+  // Curves: one path per curve, `.. controls (a) and (b) ..` per segment (`-- cycle` when closed).
+  const controls = (b: Float64Array) =>
+    ` .. controls ${pt(b[2] ?? 0, b[3] ?? 0)} and ${pt(b[4] ?? 0, b[5] ?? 0)} .. ${pt(b[6] ?? 0, b[7] ?? 0)}`;
   const curve = (cv: DisplayCurve) => {
-    const ctrl = bezierFromBasis(cv.geometry, cv.basis, new Float64Array(8));
+    const ctrl = new Float64Array(8);
     const col = color(hexColor(cv.color[0], cv.color[1], cv.color[2]));
     const op = num(cv.color[3], 3);
     const style = `${col}, line width=${cm(cv.widthCss)}, opacity=${op}`;
     if (cv.dashes <= 0) {
-      body.push(`\\draw[${style}, line cap=round] ${ctrlPath(ctrl)};`);
+      const path: string[] = [];
+      let endX = Number.NaN;
+      let endY = Number.NaN;
+      for (const g of cv.segments) {
+        bezierFromBasis(g, cv.basis, ctrl);
+        // A new subpath only where a segment does not start at the previous one's end.
+        if (ctrl[0] !== endX || ctrl[1] !== endY)
+          path.push(`${path.length ? ' ' : ''}${pt(ctrl[0] ?? 0, ctrl[1] ?? 0)}`);
+        path.push(controls(ctrl));
+        endX = ctrl[6] ?? 0;
+        endY = ctrl[7] ?? 0;
+      }
+      if (!path.length) return;
+      if (cv.closed) path.push(' -- cycle');
+      body.push(`\\draw[${style}, line cap=round, line join=round] ${path.join('')};`);
       return;
     }
     const piece = new Float64Array(8);
     const pieces: string[] = [];
-    for (let i = 0; i < cv.dashes; i++)
-      pieces.push(ctrlPath(bezierPiece(ctrl, i / cv.dashes, Math.min(1, (i + DASH_ON) / cv.dashes), piece)));
+    for (const g of cv.segments) {
+      bezierFromBasis(g, cv.basis, ctrl);
+      for (let i = 0; i < cv.dashes; i++) {
+        bezierPiece(ctrl, i / cv.dashes, Math.min(1, (i + DASH_ON) / cv.dashes), piece);
+        pieces.push(`${pt(piece[0] ?? 0, piece[1] ?? 0)}${controls(piece)}`);
+      }
+    }
+    if (!pieces.length) return;
     body.push(`\\draw[${style}, line cap=butt] ${pieces.join(' ')};`);
-    // Half-disc caps at t = 0 and 1, facing away from the curve (as the Canvas 2D renderer).
+    if (cv.closed) return;
+    // Half-disc caps at the chain's two ends, facing away from the curve (as the Canvas 2D renderer).
     for (const end of [0, 3] as const) {
+      const g = end === 0 ? cv.segments[0] : cv.segments[cv.segments.length - 1];
+      if (!g) continue;
+      bezierFromBasis(g, cv.basis, ctrl);
       const px = ctrl[2 * end] ?? 0;
       const py = ctrl[2 * end + 1] ?? 0;
       let dx = 0;

@@ -22,7 +22,7 @@ describe('WebGL2', () => {
 });
 
 function params(g: Geometry, worldToClip: Float32Array, widthPx = 2): CurveDrawParams {
-  return { geometry: g, basis: HERMITE_MATRIX, worldToClip, widthPx, color: [0, 0, 0, 1] };
+  return { segments: [g], basis: HERMITE_MATRIX, worldToClip, widthPx, color: [0, 0, 0, 1] };
 }
 
 describe('GPU parity (transform feedback)', () => {

@@ -16,6 +16,7 @@ import { exerciseById } from '../../../src/model/exercises';
 import { handlePosition } from '../../../src/model/handles';
 import { LECTURE_LENGTH } from '../../../src/model/lecture';
 import { defaultScene, lectureScene, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
+import { MAX_KNOTS, segments, splineOf } from '../../../src/model/spline';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry, arbT, expectClosePoint } from '../helpers';
 
@@ -91,10 +92,45 @@ describe('display list', () => {
     const list = fill(createDisplayList(), atStep(0, { exercise: 'match' }));
     expect(list.curveCount).toBe(2);
     const [target, curve] = list.curves;
-    expect(target?.geometry).toBe(exerciseById('match')?.target);
+    expect(target?.segments).toEqual([exerciseById('match')?.target]);
+    expect(target?.segments[0]).toBe(exerciseById('match')?.target);
+    // The same one-segment array every frame (made once per target, not per fill).
+    const again = fill(createDisplayList(), atStep(0, { exercise: 'match' }));
+    expect(again.curves[0]?.segments).toBe(target?.segments);
     expect(target?.dashes).toBeGreaterThan(0);
     expect(target?.color[3]).toBeLessThan(1);
     expect(target?.widthCss).toBeGreaterThan(curve?.widthCss ?? Number.POSITIVE_INFINITY);
+  });
+
+  it('the curve is the whole spline: the memoised segments array itself, its closure and mode', () => {
+    const points: [number, number][] = [
+      [-1.5, 0],
+      [-0.5, 0.8],
+      [0.5, -0.8],
+      [1.5, 0],
+    ];
+    const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+    for (const closed of [false, true])
+      for (const mode of ['hermite', 'linear'] as const) {
+        const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0 }, closed);
+        if (!made.ok) throw new Error(made.errors.join());
+        const state = initialState({ spline: made.value, u: 1.5, mode });
+        const list = fill(createDisplayList(), state);
+        const curve = list.curves[list.curveCount - 1];
+        expect(curve?.segments).toBe(segments(made.value)); // shared, not copied
+        expect(curve?.segments).toHaveLength(closed ? 4 : 3);
+        expect(curve?.closed).toBe(closed);
+        expect(curve?.basis).toBe(mode === 'linear' ? LERP_MATRIX : HERMITE_MATRIX);
+        // Refilling from a new state with the same spline keeps the same array (nothing to upload).
+        const before = curve?.segments;
+        fill(list, { ...state, scene: { ...state.scene, u: 0.25 } });
+        expect(list.curves[list.curveCount - 1]?.segments).toBe(before);
+      }
+  });
+
+  it('holds marks for the largest spline: 3 per knot plus extras', () => {
+    expect(MAX_MARKS).toBe(3 * MAX_KNOTS + 64);
+    expect(createDisplayList().marks.length).toBe(MAX_MARKS * MARK_FLOATS);
   });
 
   it('the grid step follows the view (zoomed in: finer)', () => {

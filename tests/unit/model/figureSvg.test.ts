@@ -5,7 +5,7 @@ import { cssPt, cssToWorld, fitView, type View, worldToCss } from '../../../src/
 import { createDisplayList, type DisplayList, fillDisplayList } from '../../../src/model/display';
 import { sceneSvg } from '../../../src/model/figureSvg';
 import { escapeXml, figureTexts } from '../../../src/model/figureText';
-import { defaultScene, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
+import { defaultScene, sceneSegment, sceneWithGeometry, WORLD_FRAME } from '../../../src/model/scene';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry, expectClosePoint } from '../helpers';
 import { checkXml, unescapeXml, type XmlElement } from '../xmlCheck';
@@ -56,7 +56,7 @@ describe('sceneSvg', () => {
     fc.assert(
       fc.property(arbGeometry, fc.constantFrom(0, 1, 3), (geometry, step) => {
         const s = atStep(step);
-        const state = { ...s, scene: { ...s.scene, geometry } };
+        const state = { ...s, scene: sceneWithGeometry(s.scene, geometry) };
         const v = fitView({ xMin: -120, xMax: 120, yMin: -110, yMax: 110 }, 800, 600, 1);
         const { list, elements, problems } = svgOf(state, v);
         expect(problems).toEqual([]);
@@ -66,7 +66,7 @@ describe('sceneSvg', () => {
         expect(segs).toHaveLength(1);
         const curve = list.curves[0];
         if (!curve) throw new Error('no curve');
-        const expected = bezierFromBasis(curve.geometry, curve.basis);
+        const expected = bezierFromBasis(curve.segments[0] ?? arbitrary(), curve.basis);
         for (const [k, p] of toWorld(v, segs[0] ?? []).entries())
           expectClosePoint(
             p,
@@ -111,7 +111,7 @@ describe('sceneSvg', () => {
     expect(dashed).toHaveLength(1);
     const segs = segments(dashed[0]?.attrs.d ?? '');
     expect(segs).toHaveLength(target.dashes);
-    const ctrl = bezierFromBasis(target.geometry, target.basis);
+    const ctrl = bezierFromBasis(target.segments[0] ?? arbitrary(), target.basis);
     const piece = bezierPiece(ctrl, 5 / target.dashes, 5.6 / target.dashes, new Float64Array(8));
     toWorld(view, segs[5] ?? []).forEach((p, k) => {
       expectClosePoint(p, [piece[2 * k] ?? 0, piece[2 * k + 1] ?? 0]);
@@ -165,3 +165,8 @@ describe('sceneSvg', () => {
     expect(escapeXml('a<b>&"\'')).toBe('a&lt;b&gt;&amp;&quot;&apos;');
   });
 });
+
+/** A stand-in geometry, only for the type checker: the curves above always have a segment. */
+function arbitrary(): never {
+  throw new Error('the curve has no segment');
+}

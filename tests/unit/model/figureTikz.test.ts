@@ -5,7 +5,7 @@ import { fitView, type View } from '../../../src/math/space';
 import { createDisplayList, fillDisplayList } from '../../../src/model/display';
 import { figureTexts } from '../../../src/model/figureText';
 import { FIGURE_WIDTH_CM, sceneTikz } from '../../../src/model/figureTikz';
-import { defaultScene, WORLD_FRAME } from '../../../src/model/scene';
+import { defaultScene, sceneWithGeometry, WORLD_FRAME } from '../../../src/model/scene';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry } from '../helpers';
 
@@ -74,7 +74,7 @@ describe('sceneTikz', () => {
     fc.assert(
       fc.property(arbGeometry, fc.constantFrom(0, 1, 4), (geometry, step) => {
         const s = atStep(step);
-        const state = { ...s, scene: { ...s.scene, geometry } };
+        const state = { ...s, scene: sceneWithGeometry(s.scene, geometry) };
         const v = fitView({ xMin: -120, xMax: 120, yMin: -110, yMax: 110 }, 800, 600, 1);
         const { list, tex } = tikzOf(state, v);
         const solid = bezierLines(tex).filter((l) => l.line.includes('line cap=round'));
@@ -82,7 +82,7 @@ describe('sceneTikz', () => {
         expect(solid[0]?.segs).toHaveLength(1);
         const curve = list.curves[0];
         if (!curve) throw new Error('no curve');
-        const b = bezierFromBasis(curve.geometry, curve.basis);
+        const b = bezierFromBasis(curve.segments[0] ?? arbitrary(), curve.basis);
         const got = solid[0]?.segs[0] ?? [];
         for (let i = 0; i < 4; i++) {
           const [x, y] = toCm(v, b[2 * i] ?? 0, b[2 * i + 1] ?? 0);
@@ -136,3 +136,8 @@ describe('sceneTikz', () => {
     expect(lines.filter((l) => l === '\\end{document}')).toHaveLength(1);
   });
 });
+
+/** A stand-in geometry, only for the type checker: the curves above always have a segment. */
+function arbitrary(): never {
+  throw new Error('the curve has no segment');
+}

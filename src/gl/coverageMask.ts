@@ -1,0 +1,105 @@
+/**
+ * The curve's coverage mask: an R8 texture the size of the drawing buffer into which a curve's
+ * segments draw their anti-aliased coverage with MAX blending, then one pass paints the curve's
+ * colour through it. This is how joins stay seamless: every segment keeps round caps (so a C0
+ * corner gets a round join and nothing gaps), and where two segments' caps and fringes overlap the
+ * mask keeps the larger coverage instead of blending twice, so joins are never darker. It also
+ * makes a translucent curve (an exercise's target) or a self-overlapping loop read as one stroke,
+ * as Canvas 2D and SVG stroke a path. Both passes are scissored to the curve's box.
+ *
+ * Allocation convention: the texture is reallocated only when the drawing buffer's size changes.
+ */
+import compositeFragment from './curveComposite.frag?raw';
+import compositeVertex from './curveComposite.vert?raw';
+import { must } from './must';
+import { createProgram } from './program';
+
+export { compositeFragment, compositeVertex };
+
+/** A device-pixel box [x, y, w, h] (bottom-up, as gl.scissor takes it). */
+export type PixelBox = Int32Array;
+
+/** The mask and its composite pass. */
+export interface CoverageMask {
+  /** Bind the mask as the target, clear `box` to 0 and set MAX blending for coverage. */
+  begin(box: PixelBox): void;
+  /** Back to the canvas: paint straight RGBA `color` through the mask over `box`, premultiplied. */
+  composite(color: readonly [number, number, number, number], box: PixelBox): void;
+  dispose(): void;
+}
+
+/** Create the mask (its texture sized lazily from the drawing buffer). */
+export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
+  const program = createProgram(gl, compositeVertex, compositeFragment, { label: 'curve composite' });
+  const u = { mask: program.uniform('u_mask'), color: program.uniform('u_color') };
+  let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
+  let fbo: WebGLFramebuffer | null = must(gl.createFramebuffer(), 'could not create a framebuffer');
+  let texture: WebGLTexture | null = null;
+  let w = 0;
+  let h = 0;
+
+  const ensureSize = () => {
+    const bw = gl.drawingBufferWidth;
+    const bh = gl.drawingBufferHeight;
+    if (texture && bw === w && bh === h) return;
+    if (texture) gl.deleteTexture(texture);
+    texture = must(gl.createTexture(), 'could not create the coverage mask');
+    w = bw;
+    h = bh;
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.texStorage2D(gl.TEXTURE_2D, 1, gl.R8, w, h);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl.NEAREST);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl.NEAREST);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+    const status = gl.checkFramebufferStatus(gl.FRAMEBUFFER);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    if (status !== gl.FRAMEBUFFER_COMPLETE && !gl.isContextLost())
+      throw new Error(`the curve's coverage mask is not renderable (framebuffer status 0x${status.toString(16)})`);
+  };
+
+  const scissor = (box: PixelBox) => {
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(box[0] ?? 0, box[1] ?? 0, box[2] ?? 0, box[3] ?? 0);
+  };
+
+  return {
+    begin(box) {
+      ensureSize();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.viewport(0, 0, w, h);
+      scissor(box);
+      gl.clearColor(0, 0, 0, 0);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.enable(gl.BLEND);
+      gl.blendEquation(gl.MAX);
+      gl.blendFunc(gl.ONE, gl.ONE);
+    },
+    composite(color, box) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      scissor(box);
+      gl.blendEquation(gl.FUNC_ADD);
+      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.useProgram(program.program);
+      gl.bindVertexArray(vao);
+      gl.activeTexture(gl.TEXTURE0);
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      gl.uniform1i(u.mask, 0);
+      gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
+      gl.drawArrays(gl.TRIANGLES, 0, 3);
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      gl.disable(gl.SCISSOR_TEST);
+    },
+    dispose() {
+      program.dispose();
+      if (vao) gl.deleteVertexArray(vao);
+      if (fbo) gl.deleteFramebuffer(fbo);
+      if (texture) gl.deleteTexture(texture);
+      vao = null;
+      fbo = null;
+      texture = null;
+    },
+  };
+}
