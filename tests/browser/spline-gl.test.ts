@@ -1,0 +1,387 @@
+/**
+ * The whole spline on the GPU: one instanced draw per curve. Transform-feedback parity for every
+ * segment, seamless joins (no gap, no double-blended overlap, also at sharp C0 corners and in
+ * linear mode's polyline), only changed segments uploaded, a 1000-knot spline and thousands of
+ * marks. Pixels are read bottom-up (readPixels); the CPU reference is mapped the same way.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import { rendererName } from '../../src/gl/context';
+import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
+import { createSceneRenderer } from '../../src/gl/sceneRenderer';
+import { SEGMENT_BYTES } from '../../src/gl/segmentBuffer';
+import {
+  curvePoint,
+  curveTangent,
+  type Geometry,
+  HERMITE_MATRIX,
+  LERP_MATRIX,
+  type Mat4,
+} from '../../src/math/hermite';
+import { fitView, type View, worldToClipParams, worldToDeviceBottomUp } from '../../src/math/space';
+import type { TangentRule } from '../../src/math/splineRules';
+import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display';
+import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline';
+import { withKnotMoved } from '../../src/model/splineEdit';
+import { initialState } from '../../src/model/store';
+import { distanceToPolyline, makeCanvas, readAll, seededRandom, webgl2 } from './glHelpers';
+import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+type P = [number, number];
+
+function randomSpline(rand: () => number): Spline {
+  const n = 3 + Math.floor(rand() * 10);
+  const points: P[] = Array.from({ length: n }, () => [rand() * 3 - 1.5, rand() * 2 - 1]);
+  const rules: TangentRule[] = [
+    { kind: 'catmull-rom', alpha: 0 },
+    { kind: 'catmull-rom', alpha: 0.5 },
+    { kind: 'cardinal', tension: 0.3 },
+    { kind: 'kb', tension: 0.2, bias: -0.3, continuity: 0.5 },
+    { kind: 'natural' },
+    { kind: 'manual' },
+  ];
+  const rule = rules[Math.floor(rand() * rules.length)] ?? { kind: 'manual' };
+  const r = (): P => [rand() * 6 - 3, rand() * 6 - 3];
+  return makeSpline(
+    points,
+    rule,
+    rand() < 0.4,
+    points.map(() => [r(), r()]),
+  );
+}
+
+describe('GPU parity for every segment (transform feedback)', () => {
+  it('p(t), p′(t) of all segments of 20 random splines × 64 t equal the CPU maths within 1e-5', () => {
+    const gl = webgl2(makeCanvas(64, 64));
+    const renderer = createCurveRenderer(gl, 63); // up to 32 segments: 64 samples each, t = k/63
+    const worldToClip = new Float32Array([0.4, 0.4, 0, 0]);
+    const rand = seededRandom(1000);
+    const p: P = [0, 0];
+    const dp: P = [0, 0];
+    let maxP = 0;
+    let maxD = 0;
+    let compared = 0;
+    let segs = 0;
+    for (let s = 0; s < 20; s++) {
+      const all = segments(randomSpline(rand));
+      const params: CurveDrawParams = {
+        segments: all,
+        basis: HERMITE_MATRIX,
+        worldToClip,
+        widthPx: 4,
+        color: [0, 0, 0, 1],
+      };
+      const samples = renderer.samplesFor(all.length);
+      expect(samples).toBe(63);
+      const perInstance = 2 * (samples + 3);
+      const out = renderer.capture(params);
+      expect(out.length).toBe(all.length * perInstance * CAPTURE_STRIDE);
+      all.forEach((g, i) => {
+        for (let v = 0; v < perInstance; v++) {
+          const t = Math.min(samples, Math.max(0, (v >> 1) - 1)) / samples; // first/last pairs: caps
+          curvePoint(g, t, HERMITE_MATRIX, p);
+          curveTangent(g, t, HERMITE_MATRIX, dp);
+          const o = (i * perInstance + v) * CAPTURE_STRIDE;
+          maxP = Math.max(maxP, Math.abs((out[o] ?? Number.NaN) - p[0]), Math.abs((out[o + 1] ?? Number.NaN) - p[1]));
+          maxD = Math.max(
+            maxD,
+            Math.abs((out[o + 2] ?? Number.NaN) - dp[0]),
+            Math.abs((out[o + 3] ?? Number.NaN) - dp[1]),
+          );
+          compared++;
+        }
+        segs++;
+      });
+    }
+    console.info(
+      `spline parity: ${segs} segments, ${compared} vertices, max |Δp| = ${maxP.toExponential(2)}, max |Δp′| = ${maxD.toExponential(2)}`,
+    );
+    expect(segs).toBeGreaterThan(100);
+    expect(maxP).toBeLessThan(1e-5);
+    expect(maxD).toBeLessThan(1e-5);
+    renderer.dispose();
+  });
+});
+
+const W = 320;
+const H = 240;
+const view: View = fitView({ xMin: -2, xMax: 2, yMin: -1.5, yMax: 1.5 }, W, H, 1);
+const toDevice = (p: readonly [number, number]) => worldToDeviceBottomUp(view, p);
+
+/** Draw one curve (all its segments) on white with the curve renderer; bottom-up RGBA. */
+function drawChain(segs: readonly Geometry[], basis: Mat4, widthPx: number, alpha: number): Uint8Array {
+  const gl = webgl2(makeCanvas(W, H));
+  const renderer = createCurveRenderer(gl);
+  gl.viewport(0, 0, W, H);
+  gl.clearColor(1, 1, 1, 1);
+  gl.clear(gl.COLOR_BUFFER_BIT);
+  gl.enable(gl.BLEND);
+  gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+  const worldToClip = worldToClipParams(view, new Float32Array(4));
+  renderer.draw({ segments: segs, basis, worldToClip, widthPx, color: [0, 0, 0, alpha] });
+  const px = readAll(gl);
+  renderer.dispose();
+  return px;
+}
+
+/** 0..1 darkness of pixel (i, j) on white. */
+const ink = (px: Uint8Array, i: number, j: number) => 1 - (px[4 * (j * W + i)] ?? 255) / 255;
+
+interface JoinCase {
+  readonly name: string;
+  readonly segs: readonly Geometry[];
+  readonly basis: Mat4;
+}
+
+const zigzag: P[] = [
+  [-1.6, -0.6],
+  [-0.8, 0.7],
+  [0, -0.7],
+  [0.8, 0.7],
+  [1.6, -0.6],
+];
+const cases: JoinCase[] = [
+  {
+    name: 'closed manual spline with three sharp C0 corners',
+    segs: segments(
+      cornerSpline(
+        [
+          [-1.3, -0.9],
+          [0, 1],
+          [1.3, -0.9],
+        ],
+        true,
+      ),
+    ),
+    basis: HERMITE_MATRIX,
+  },
+  {
+    name: 'linear mode: the polyline through 5 knots (C0 corners)',
+    segs: segments(makeSpline(zigzag)),
+    basis: LERP_MATRIX,
+  },
+  { name: 'open Catmull-Rom through 5 knots (C1 joins)', segs: segments(makeSpline(zigzag)), basis: HERMITE_MATRIX },
+];
+
+describe('seamless joins', () => {
+  for (const c of cases) {
+    it(`${c.name}: translucent stroke is as dark at joins as mid-segment, everywhere as its distance says`, () => {
+      const widthPx = 12;
+      const hw = widthPx / 2;
+      const alpha = 0.5;
+      const px = drawChain(c.segs, c.basis, widthPx, alpha);
+      const poly = chainPolyline(c.segs, c.basis, toDevice, 200);
+      // 1. Every pixel: darkness = alpha × coverage of its distance to the CPU curve, within 0.08
+      //    (a double-blended overlap would read alpha(2 − alpha) = 0.75; a gap would read 0).
+      let worstDarker = 0;
+      let worstLighter = 0;
+      for (let j = 0; j < H; j++)
+        for (let i = 0; i < W; i++) {
+          const d = distanceToPolyline(i + 0.5, j + 0.5, poly);
+          if (d > hw + 3) {
+            worstDarker = Math.max(worstDarker, ink(px, i, j));
+            continue;
+          }
+          const expected = alpha * Math.min(1, Math.max(0, hw + 0.5 - d));
+          worstDarker = Math.max(worstDarker, ink(px, i, j) - expected);
+          worstLighter = Math.max(worstLighter, expected - ink(px, i, j));
+        }
+      // 2. Along the centre line: near a knot vs mid-segment.
+      const near: number[] = [];
+      const mid: number[] = [];
+      c.segs.forEach((g, s) => {
+        const a = toDevice(curvePoint(g, 0, c.basis));
+        const b = toDevice(curvePoint(g, 1, c.basis));
+        for (let k = 0; k <= 400; k++) {
+          const [x, y] = toDevice(curvePoint(g, k / 400, c.basis));
+          const v = ink(px, Math.floor(x), Math.floor(y));
+          const toKnot = Math.min(Math.hypot(x - a[0], y - a[1]), Math.hypot(x - b[0], y - b[1]));
+          if (toKnot < 2 * widthPx && (s > 0 || k > 200) && (s < c.segs.length - 1 || k < 200)) near.push(v);
+          else if (toKnot > 3 * widthPx) mid.push(v);
+        }
+      });
+      mid.sort((x, y) => x - y);
+      const median = mid[Math.floor(mid.length / 2)] ?? Number.NaN;
+      const nearMax = Math.max(...near);
+      const nearMin = Math.min(...near);
+      console.info(
+        `${c.name}: mid-segment centre ink ${median.toFixed(3)}, near joins ${nearMin.toFixed(3)}…${nearMax.toFixed(3)}; worst pixel darker ${worstDarker.toFixed(3)} / lighter ${worstLighter.toFixed(3)} than its distance says`,
+      );
+      expect(near.length).toBeGreaterThan(20);
+      expect(median).toBeCloseTo(alpha, 1);
+      expect(nearMax - median, 'join pixels darker than mid-segment').toBeLessThanOrEqual(0.03);
+      expect(median - nearMin, 'join pixels lighter than mid-segment (a gap)').toBeLessThanOrEqual(0.03);
+      expect(worstDarker, 'a pixel darker than its distance to the curve allows (double blend)').toBeLessThanOrEqual(
+        0.08,
+      );
+      expect(worstLighter, 'a pixel lighter than its distance to the curve needs (a gap)').toBeLessThanOrEqual(0.08);
+    });
+
+    it(`${c.name}: opaque stroke has no gap: every pixel within half-width − 1 of the curve is fully inked`, () => {
+      for (const widthPx of [5, 12]) {
+        const px = drawChain(c.segs, c.basis, widthPx, 1);
+        const poly = chainPolyline(c.segs, c.basis, toDevice, 200);
+        let inside = 0;
+        let gaps = 0;
+        for (let j = 0; j < H; j++)
+          for (let i = 0; i < W; i++) {
+            if (distanceToPolyline(i + 0.5, j + 0.5, poly) > widthPx / 2 - 1) continue;
+            inside++;
+            if (ink(px, i, j) < 0.97) gaps++;
+          }
+        expect(inside).toBeGreaterThan(100);
+        expect(gaps, `unfilled pixels inside the stroke at width ${widthPx}`).toBe(0);
+      }
+    });
+  }
+});
+
+/** A 101-knot (100-segment) open Catmull-Rom spline. */
+const wave = makeSpline(Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.7)]));
+
+/** Segments whose values differ between two splines of the same count. */
+function changedSegments(a: Spline, b: Spline): number {
+  const sa = segments(a);
+  const sb = segments(b);
+  let n = 0;
+  sa.forEach((g, i) => {
+    const h = sb[i];
+    const same =
+      !!h &&
+      [g.p0, g.p1, g.dp0, g.dp1].every((v, k) => {
+        const w = [h.p0, h.p1, h.dp0, h.dp1][k] ?? [Number.NaN, Number.NaN];
+        return Math.fround(v[0]) === Math.fround(w[0]) && Math.fround(v[1]) === Math.fround(w[1]);
+      });
+    if (!same) n++;
+  });
+  return n;
+}
+
+describe('uploads only what changed', () => {
+  it('dragging one knot of a 100-segment Catmull-Rom spline uploads ≤ 64 bytes per changed segment', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite' });
+    renderer.draw(fillDisplayList(list, base, view), view);
+    expect(renderer.curveBytes).toBe(100 * SEGMENT_BYTES); // the first frame uploads everything
+    renderer.draw(list, view);
+    expect(renderer.curveBytes).toBe(0); // the same list: nothing
+    let spline = wave;
+    const report: string[] = [];
+    for (const [k, frames] of [
+      [50, 10],
+      [0, 3],
+      [100, 3],
+      [7, 3],
+    ] as const) {
+      for (let f = 1; f <= frames; f++) {
+        const knot = spline.knots[k];
+        if (!knot) throw new Error('no knot');
+        const moved = withKnotMoved(spline, k, [knot.p[0] + 0.01, knot.p[1] - 0.02 * f]);
+        const changed = changedSegments(spline, moved);
+        spline = moved;
+        renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline } }, view), view);
+        report.push(`knot ${k}: ${changed} segments, ${renderer.curveBytes} B`);
+        expect(changed).toBeGreaterThan(0);
+        expect(changed).toBeLessThanOrEqual(4);
+        expect(renderer.curveBytes, `knot ${k}`).toBeLessThanOrEqual(64 * changed);
+        expect(renderer.curveBytes).toBeGreaterThan(0);
+      }
+    }
+    // A new state with the same spline (u moved): segments unchanged, nothing uploaded.
+    renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline, u: 3.2 } }, view), view);
+    expect(renderer.curveBytes).toBe(0);
+    console.info(`drag frames: ${[...new Set(report)].join('; ')}`);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
+
+describe('large splines', () => {
+  it(`a ${MAX_KNOTS}-knot spline draws in one instanced draw without error on SwiftShader`, () => {
+    const gl = webgl2(makeCanvas(480, 320));
+    expect(rendererName(gl)).toMatch(/SwiftShader/i);
+    const big = fitView({ xMin: -1.6, xMax: 1.6, yMin: -1.1, yMax: 1.1 }, 480, 320, 1);
+    const spiral = makeSpline(
+      Array.from({ length: MAX_KNOTS }, (_, i): P => {
+        const a = i * 0.045;
+        const r = 0.1 + (0.9 * i) / MAX_KNOTS;
+        return [r * Math.cos(a), r * Math.sin(a)];
+      }),
+    );
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    // Grow from 3 knots to MAX_KNOTS on the same renderer: the instance buffer grows.
+    renderer.draw(
+      fillDisplayList(list, initialState({ spline: makeSpline(zigzag.slice(0, 3)), u: 0, mode: 'hermite' }), big),
+      big,
+    );
+    const state = initialState({ spline: spiral, u: 0, mode: 'hermite' });
+    renderer.draw(fillDisplayList(list, state, big), big);
+    expect(renderer.curveBytes).toBe((MAX_KNOTS - 1) * SEGMENT_BYTES);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    const px = readAll(gl);
+    let inked = 0;
+    let checked = 0;
+    for (let i = 20; i < MAX_KNOTS; i += 20) {
+      const knot = spiral.knots[i];
+      if (!knot) continue;
+      const [x, y] = worldToDeviceBottomUp(big, knot.p);
+      checked++;
+      if ((px[4 * (Math.floor(y) * 480 + Math.floor(x))] ?? 255) < 80) inked++;
+    }
+    expect(inked).toBe(checked);
+    // Draw time with the pixels read back (a forced sync), median of 10 frames, every segment changed.
+    const ms: number[] = [];
+    const one = new Uint8Array(4);
+    for (let f = 0; f < 10; f++) {
+      const s = initialState({ spline: withKnotMoved(spiral, 500, [0.01 * f, 0]), u: 0, mode: 'hermite' });
+      const t0 = performance.now();
+      renderer.draw(fillDisplayList(list, s, big), big);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+      ms.push(performance.now() - t0);
+    }
+    ms.sort((a, b) => a - b);
+    console.info(
+      `${MAX_KNOTS - 1} segments, 480×320: median draw ${ms[5]?.toFixed(2)} ms (SwiftShader, incl. readPixels sync)`,
+    );
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+
+  it(`draws all ${MAX_MARKS} marks a list can hold (instanced from a buffer, not a 16-slot uniform array)`, () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createSceneRenderer(gl);
+    const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
+    list.curveCount = 0;
+    // A 60 × 52 lattice of small red discs (MAX_MARKS = 3064 fits), the last ones on top.
+    const cols = 60;
+    const at = (m: number): P => [-1.9 + (3.8 * (m % cols)) / (cols - 1), -1.4 + (2.8 * Math.floor(m / cols)) / 52];
+    for (let m = 0; m < MAX_MARKS; m++) {
+      const [x, y] = at(m);
+      list.marks.set([x, y, x, y, 0.9, 0.1, 0.1, 1, 1.5, 0, 0, 0], m * MARK_FLOATS);
+    }
+    list.markCount = MAX_MARKS;
+    renderer.draw(list, view);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    const px = readAll(gl);
+    let red = 0;
+    const probes = [0, 1, 500, 1777, 2999, MAX_MARKS - 1];
+    for (const m of probes) {
+      const [x, y] = worldToDeviceBottomUp(view, at(m));
+      const o = 4 * (Math.floor(y) * W + Math.floor(x));
+      if ((px[o] ?? 0) > 150 && (px[o + 1] ?? 255) < 100) red++;
+    }
+    expect(red).toBe(probes.length);
+    expect(renderer.markBytes).toBe(MAX_MARKS * MARK_FLOATS * 4);
+    renderer.dispose();
+  });
+});
+
+function makeSceneFor(spline: Spline) {
+  return { spline, u: 0, mode: 'hermite' as const };
+}
