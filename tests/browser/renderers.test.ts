@@ -19,6 +19,7 @@ import {
 } from '../../src/model/scene';
 import { type AppState, initialState } from '../../src/model/store';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
+import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
@@ -125,6 +126,66 @@ describe('both renderers against the CPU curve', () => {
       }
     }
   }
+});
+
+/** A 5-knot spline with a sharp C0 corner (manual tangents) and its CPU curve in CSS px. */
+const corner = cornerSpline(
+  [
+    [-1.7, -0.6],
+    [-0.8, 0.9],
+    [0.1, -0.8],
+    [0.9, 0.8],
+    [1.8, -0.2],
+  ],
+  false,
+  30,
+);
+const wavy = makeSpline(
+  [
+    [-1.8, 0],
+    [-1, 0.9],
+    [-0.2, -0.9],
+    [0.6, 0.9],
+    [1.4, -0.9],
+    [1.9, 0.3],
+  ],
+  { kind: 'catmull-rom', alpha: 0.5 },
+  true,
+);
+
+describe('both renderers draw every segment of a spline', () => {
+  for (const kind of ['gl', '2d'] as const)
+    for (const [name, spline] of [
+      ['C0 corners, open', corner],
+      ['centripetal Catmull-Rom, closed', wavy],
+    ] as const)
+      for (const mode of ['hermite', 'linear'] as const) {
+        it(`${kind}, ${name}, ${mode}: ink within 2 px of the CPU spline, no gaps`, () => {
+          const state: AppState = initialState({ spline, u: 1.5, mode });
+          const list = fillDisplayList(createDisplayList(), state, view);
+          list.markCount = 0;
+          const c = list.curves[0];
+          if (!c) throw new Error('no curve');
+          expect(c.segments.length).toBe(spline.closed ? 6 : 4);
+          const poly = chainPolyline(c.segments, c.basis, (p) => worldToCss(view, p), 500);
+          const { ink, worst, gaps } = checkAgainstCpu(render(kind, list), poly, c.widthCss);
+          expect(ink).toBeGreaterThan(500);
+          expect(worst, 'farthest ink beyond the half-width, px').toBeLessThanOrEqual(2);
+          expect(gaps).toBe(0);
+        });
+      }
+
+  it('GL and Canvas 2D agree on a multi-segment spline scene up to anti-aliasing', () => {
+    for (const spline of [corner, wavy]) {
+      const list = fillDisplayList(createDisplayList(), initialState({ spline, u: 2.5, mode: 'hermite' }), view);
+      const a = render('gl', list);
+      const b = render('2d', list);
+      let far = 0;
+      for (let i = 0; i < a.length; i += 4)
+        if (Math.abs((a[i] ?? 0) - (b[i] ?? 0)) > 64 || Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)) > 64) far++;
+      expect(far).toBeLessThan(W * H * 0.003);
+    }
+  });
 });
 
 describe('the two renderers agree', () => {

@@ -6,6 +6,7 @@ import { createDisplayList, type DisplayList, fillDisplayList } from '../../../s
 import { sceneSvg } from '../../../src/model/figureSvg';
 import { escapeXml, figureTexts } from '../../../src/model/figureText';
 import { defaultScene, sceneSegment, sceneWithGeometry, WORLD_FRAME } from '../../../src/model/scene';
+import { splineOf } from '../../../src/model/spline';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry, expectClosePoint } from '../helpers';
 import { checkXml, unescapeXml, type XmlElement } from '../xmlCheck';
@@ -170,3 +171,42 @@ describe('sceneSvg', () => {
 function arbitrary(): never {
   throw new Error('the curve has no segment');
 }
+
+describe('sceneSvg of a spline', () => {
+  const points: [number, number][] = [
+    [-1.5, 0],
+    [-0.5, 0.8],
+    [0.5, -0.8],
+    [1.5, 0],
+  ];
+  const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+  for (const closed of [false, true])
+    for (const mode of ['hermite', 'linear'] as const)
+      it(`${closed ? 'closed' : 'open'}, ${mode}: one path, one exact C per segment${closed ? ', closed with Z' : ''}`, () => {
+        const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0 }, closed);
+        if (!made.ok) throw new Error(made.errors.join());
+        const { list, elements, problems } = svgOf(initialState({ spline: made.value, u: 1.5, mode }));
+        expect(problems).toEqual([]);
+        const paths = curvePaths(elements);
+        expect(paths).toHaveLength(1);
+        const d = paths[0]?.attrs.d ?? '';
+        const num = String.raw`(-?[\d.e]+)`;
+        expect(d).toMatch(new RegExp(String.raw`^M${num} ${num}(C[-\d.e ]+)+${closed ? 'Z' : ''}$`));
+        expect(paths[0]?.attrs['stroke-linejoin']).toBe('round');
+        const curve = list.curves[0];
+        if (!curve) throw new Error('no curve');
+        const cs = d.replace(/Z$/, '').split('C').slice(1);
+        expect(cs).toHaveLength(closed ? 4 : 3);
+        const start = d.slice(1).split('C')[0]?.split(' ').map(Number) ?? [];
+        curve.segments.forEach((g, i) => {
+          const b = bezierFromBasis(g, curve.basis);
+          const nums = [
+            ...(i === 0 ? start : (cs[i - 1]?.split(' ').slice(4).map(Number) ?? [])),
+            ...(cs[i]?.split(' ').map(Number) ?? []),
+          ];
+          toWorld(view, nums).forEach((p, k) => {
+            expectClosePoint(p, [b[2 * k] ?? 0, b[2 * k + 1] ?? 0], 1e-9);
+          });
+        });
+      });
+});

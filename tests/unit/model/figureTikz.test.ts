@@ -6,6 +6,7 @@ import { createDisplayList, fillDisplayList } from '../../../src/model/display';
 import { figureTexts } from '../../../src/model/figureText';
 import { FIGURE_WIDTH_CM, sceneTikz } from '../../../src/model/figureTikz';
 import { defaultScene, sceneWithGeometry, WORLD_FRAME } from '../../../src/model/scene';
+import { splineOf } from '../../../src/model/spline';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry } from '../helpers';
 
@@ -141,3 +142,37 @@ describe('sceneTikz', () => {
 function arbitrary(): never {
   throw new Error('the curve has no segment');
 }
+
+describe('sceneTikz of a spline', () => {
+  const points: [number, number][] = [
+    [-1.5, 0],
+    [-0.5, 0.8],
+    [0.5, -0.8],
+    [1.5, 0],
+  ];
+  const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+  for (const closed of [false, true])
+    it(`${closed ? 'closed' : 'open'}: one \\draw, one exact .. controls .. per segment${closed ? ', -- cycle' : ''}`, () => {
+      const made = splineOf(knots, { kind: 'natural' }, closed);
+      if (!made.ok) throw new Error(made.errors.join());
+      const { list, tex } = tikzOf(initialState({ spline: made.value, u: 0.5, mode: 'hermite' }));
+      const lines = tex.split('\n').filter((l) => l.includes('controls'));
+      expect(lines).toHaveLength(1);
+      const line = lines[0] ?? '';
+      expect(line).toContain('line join=round');
+      expect(line.trimEnd().endsWith(closed ? '-- cycle;' : ');')).toBe(true);
+      const pts = [...line.matchAll(/\((-?[\d.]+),(-?[\d.]+)\)/g)].map((m) => [Number(m[1]), Number(m[2])]);
+      const curve = list.curves[0];
+      if (!curve) throw new Error('no curve');
+      expect(pts).toHaveLength(1 + 3 * curve.segments.length);
+      curve.segments.forEach((g, i) => {
+        const b = bezierFromBasis(g, curve.basis);
+        for (let k = 0; k < 4; k++) {
+          const [x, y] = toCm(view, b[2 * k] ?? 0, b[2 * k + 1] ?? 0);
+          const got = pts[3 * i + k] ?? [];
+          expect(Math.abs((got[0] ?? Number.NaN) - (x ?? 0))).toBeLessThanOrEqual(5.1e-6);
+          expect(Math.abs((got[1] ?? Number.NaN) - (y ?? 0))).toBeLessThanOrEqual(5.1e-6);
+        }
+      });
+    });
+});
