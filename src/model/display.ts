@@ -131,17 +131,6 @@ export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
 
 const NO_SEGMENTS: readonly Geometry[] = Object.freeze([]);
 
-/** One-segment arrays for the exercises' targets, made once per target (no allocation per frame). */
-const single = new WeakMap<Geometry, readonly Geometry[]>();
-function oneSegment(g: Geometry): readonly Geometry[] {
-  let a = single.get(g);
-  if (!a) {
-    a = Object.freeze([g]);
-    single.set(g, a);
-  }
-  return a;
-}
-
 function setCurve(
   c: DisplayCurve,
   segs: readonly Geometry[],
@@ -170,8 +159,9 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   list.grid.step = gridStep(view);
   list.grid.strong = style.strong;
   let n = 0;
-  // (one segment until the renderers draw whole splines)
-  const target = exerciseTarget(exerciseById(state.exercise))?.[0];
+  // The target: the exercise's whole spline (shared, memoised segments) or its one segment.
+  const exercise = exerciseById(state.exercise);
+  const target = exerciseTarget(exercise);
   const slot = (i: number): DisplayCurve => {
     const c = list.curves[i];
     if (!c) throw new Error(`display list: more than ${MAX_CURVES} curves`);
@@ -180,8 +170,8 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   if (target)
     setCurve(
       slot(n++),
-      oneSegment(target),
-      false,
+      target,
+      exercise?.spline?.target?.closed ?? false,
       basisFor('hermite'),
       style.curveWidthCss * TARGET_WIDTH_FACTOR,
       TARGET_COLOR,

@@ -128,6 +128,18 @@ describe('display list', () => {
       }
   });
 
+  it("a spline exercise's dashed target is its whole target spline (the memoised segments)", () => {
+    const ex = exerciseById('match-spline');
+    const target = ex?.spline?.target;
+    if (!target) throw new Error('match-spline has no target spline');
+    const list = fill(createDisplayList(), atStep(0, { exercise: 'match-spline' }));
+    expect(list.curveCount).toBe(2);
+    expect(list.curves[0]?.segments).toBe(segments(target));
+    expect(list.curves[0]?.segments.length).toBeGreaterThan(1);
+    expect(list.curves[0]?.closed).toBe(target.closed);
+    expect(list.curves[0]?.dashes).toBeGreaterThan(0);
+  });
+
   it('holds marks for the largest spline: 3 per knot plus extras', () => {
     expect(MAX_MARKS).toBe(3 * MAX_KNOTS + 64);
     expect(createDisplayList().marks.length).toBe(MAX_MARKS * MARK_FLOATS);
