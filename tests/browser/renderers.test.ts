@@ -17,6 +17,7 @@ import {
   sceneWithGeometry,
   WORLD_FRAME,
 } from '../../src/model/scene';
+import { MAX_KNOTS } from '../../src/model/spline';
 import { type AppState, initialState } from '../../src/model/store';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
 import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
@@ -174,6 +175,42 @@ describe('both renderers draw every segment of a spline', () => {
           expect(gaps).toBe(0);
         });
       }
+
+  it(`Canvas 2D draws a ${MAX_KNOTS}-knot spline as one path (every 20th knot inked; time reported)`, () => {
+    const spiral = makeSpline(
+      Array.from({ length: MAX_KNOTS }, (_, i): [number, number] => {
+        const a = i * 0.045;
+        const r = 0.1 + (1.1 * i) / MAX_KNOTS;
+        return [r * Math.cos(a), r * Math.sin(a)];
+      }),
+    );
+    const list = fillDisplayList(createDisplayList(), initialState({ spline: spiral, u: 0, mode: 'hermite' }), view);
+    list.markCount = 0;
+    const canvas = makeCanvas(W, H);
+    const ctx = canvas.getContext('2d', { alpha: false });
+    if (!ctx) throw new Error('no Canvas 2D');
+    const renderer = createCanvas2dRenderer(ctx);
+    const ms: number[] = [];
+    for (let f = 0; f < 7; f++) {
+      const t0 = performance.now();
+      renderer.draw(list, view);
+      ctx.getImageData(0, 0, 1, 1);
+      ms.push(performance.now() - t0);
+    }
+    ms.sort((a, b) => a - b);
+    console.info(`Canvas 2D, ${MAX_KNOTS - 1} segments ${W}×${H}: median ${ms[3]?.toFixed(2)} ms`);
+    const px = ctx.getImageData(0, 0, W, H).data;
+    let checked = 0;
+    let inkedKnots = 0;
+    for (let i = 20; i < MAX_KNOTS; i += 20) {
+      const k = spiral.knots[i];
+      if (!k) continue;
+      const [x, y] = worldToCss(view, k.p);
+      checked++;
+      if (inked(px, Math.floor(x), Math.floor(y))) inkedKnots++;
+    }
+    expect(inkedKnots).toBe(checked);
+  });
 
   it('GL and Canvas 2D agree on a multi-segment spline scene up to anti-aliasing', () => {
     for (const spline of [corner, wavy]) {

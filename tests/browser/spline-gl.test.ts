@@ -23,7 +23,7 @@ import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../.
 import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline';
 import { withKnotMoved } from '../../src/model/splineEdit';
 import { initialState } from '../../src/model/store';
-import { distanceToPolyline, makeCanvas, readAll, seededRandom, webgl2 } from './glHelpers';
+import { distanceToPolyline, makeCanvas, nextEvent, readAll, seededRandom, webgl2 } from './glHelpers';
 import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 
 afterEach(() => {
@@ -298,6 +298,37 @@ describe('uploads only what changed', () => {
     console.info(`drag frames: ${[...new Set(report)].join('; ')}`);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
+  });
+});
+
+describe('context loss', () => {
+  it('a renderer built on the restored context re-uploads every segment and draws the same pixels', async () => {
+    const canvas = makeCanvas(W, H);
+    const gl = webgl2(canvas);
+    const lose = gl.getExtension('WEBGL_lose_context');
+    if (!lose) throw new Error('WEBGL_lose_context is missing');
+    canvas.addEventListener('webglcontextlost', (e) => e.preventDefault()); // allow the restore
+    const list = fillDisplayList(createDisplayList(), initialState({ spline: wave, u: 0.5, mode: 'hermite' }), view);
+    const first = createSceneRenderer(gl);
+    first.draw(list, view);
+    const before = readAll(gl);
+    const lost = nextEvent(canvas, 'webglcontextlost');
+    lose.loseContext();
+    await lost;
+    // restoreContext() fails if called before the lost event has finished dispatching
+    await new Promise((r) => setTimeout(r, 0));
+    const restored = nextEvent(canvas, 'webglcontextrestored');
+    lose.restoreContext();
+    await restored;
+    const second = createSceneRenderer(gl); // the stage does this on webglcontextrestored
+    second.draw(list, view);
+    expect(second.curveBytes).toBe(100 * SEGMENT_BYTES);
+    const after = readAll(gl);
+    let differ = 0;
+    for (let i = 0; i < before.length; i++) if (before[i] !== after[i]) differ++;
+    expect(differ).toBe(0);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    second.dispose();
   });
 });
 
