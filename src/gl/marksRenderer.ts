@@ -1,8 +1,9 @@
 /**
- * Handles, arrows and points: one instanced draw, one instance per mark from a per-instance
- * buffer (see marks.vert), so a spline of any size draws all its marks. The buffer grows
- * (doubling) when a frame has more marks than ever before; otherwise a frame uploads its marks
- * with one bufferSubData and allocates nothing.
+ * Handles, arrows and points: one instanced draw, one instance per mark (see marks.vert). Up to
+ * UNIFORM_MARKS marks travel as a uniform array, as the lecture's few marks always have (a drag
+ * frame uploads no buffer bytes); beyond that they come from a per-instance buffer, so a spline
+ * of any size draws all its marks. The buffer grows (doubling) when a frame has more marks than
+ * ever before; otherwise a frame uploads its marks with one bufferSubData and allocates nothing.
  */
 import { MARK_FLOATS } from '../model/display';
 import marksFragment from './marks.frag?raw';
@@ -14,12 +15,14 @@ import { createProgram } from './program';
 export { MARK_FLOATS, marksFragment, marksVertex };
 
 const MARK_BYTES = MARK_FLOATS * 4;
+/** Marks drawn from the uniform array (must match UNIFORM_MARKS in marks.vert). */
+export const UNIFORM_MARKS = 64;
 
 /** A marks renderer owning one program and its instance buffer. */
 export interface MarksRenderer {
   /** Draw the first `count` marks of `data` (MARK_FLOATS floats each). */
   draw(data: Float32Array, count: number, worldToClip: Float32Array): void;
-  /** Bytes the last `draw` uploaded. */
+  /** Buffer bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
   readonly uploadedBytes: number;
   dispose(): void;
 }
@@ -28,8 +31,12 @@ export interface MarksRenderer {
 export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   const program = createProgram(gl, marksVertex, marksFragment, { label: 'marks' });
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
+  // No attributes enabled: disabled attributes read a constant, so no buffer size is validated.
+  let uniformVao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
   let buffer: WebGLBuffer | null = must(gl.createBuffer(), 'could not create a marks buffer');
   const u = {
+    marks: program.uniform('u_marks'),
+    fromBuffer: program.uniform('u_fromBuffer'),
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
   };
@@ -58,15 +65,22 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
       if (n <= 0) return;
-      gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-      if (n > capacity) {
-        capacity = Math.max(n, capacity * 2, 16);
-        gl.bufferData(gl.ARRAY_BUFFER, capacity * MARK_BYTES, gl.DYNAMIC_DRAW);
-      }
-      gl.bufferSubData(gl.ARRAY_BUFFER, 0, data, 0, n * MARK_FLOATS);
-      uploaded = n * MARK_BYTES;
       gl.useProgram(program.program);
-      gl.bindVertexArray(vao);
+      const fromBuffer = n > UNIFORM_MARKS;
+      gl.uniform1i(u.fromBuffer, fromBuffer ? 1 : 0);
+      if (fromBuffer) {
+        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
+        if (n > capacity) {
+          capacity = Math.max(n, capacity * 2, 16);
+          gl.bufferData(gl.ARRAY_BUFFER, capacity * MARK_BYTES, gl.DYNAMIC_DRAW);
+        }
+        gl.bufferSubData(gl.ARRAY_BUFFER, 0, data, 0, n * MARK_FLOATS);
+        uploaded = n * MARK_BYTES;
+        gl.bindVertexArray(vao);
+      } else {
+        gl.uniform4fv(u.marks, data, 0, n * MARK_FLOATS);
+        gl.bindVertexArray(uniformVao);
+      }
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
       gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, n);
@@ -75,8 +89,10 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     dispose() {
       program.dispose();
       if (vao) gl.deleteVertexArray(vao);
+      if (uniformVao) gl.deleteVertexArray(uniformVao);
       if (buffer) gl.deleteBuffer(buffer);
       vao = null;
+      uniformVao = null;
       buffer = null;
     },
   };

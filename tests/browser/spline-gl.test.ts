@@ -7,6 +7,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { rendererName } from '../../src/gl/context';
 import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
+import { UNIFORM_MARKS } from '../../src/gl/marksRenderer';
 import { createSceneRenderer } from '../../src/gl/sceneRenderer';
 import { SEGMENT_BYTES } from '../../src/gl/segmentBuffer';
 import {
@@ -20,6 +21,7 @@ import {
 import { fitView, type View, worldToClipParams, worldToDeviceBottomUp } from '../../src/math/space';
 import type { TangentRule } from '../../src/math/splineRules';
 import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display';
+import { defaultScene, sceneWithEntry } from '../../src/model/scene';
 import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline';
 import { withKnotMoved } from '../../src/model/splineEdit';
 import { initialState } from '../../src/model/store';
@@ -384,31 +386,49 @@ describe('large splines', () => {
     renderer.dispose();
   });
 
-  it(`draws all ${MAX_MARKS} marks a list can hold (instanced from a buffer, not a 16-slot uniform array)`, () => {
+  for (const count of [13, UNIFORM_MARKS, UNIFORM_MARKS + 1, MAX_MARKS])
+    it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, instance buffer beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
+      const gl = webgl2(makeCanvas(W, H));
+      const renderer = createSceneRenderer(gl);
+      const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
+      list.curveCount = 0;
+      // A 60 × 52 lattice of small red discs (MAX_MARKS = 3064 fits), spread over the count.
+      const cols = 60;
+      const stride = Math.max(1, Math.floor(MAX_MARKS / count));
+      const at = (m: number): P => {
+        const q = m * stride;
+        return [-1.9 + (3.8 * (q % cols)) / (cols - 1), -1.4 + (2.8 * Math.floor(q / cols)) / 52];
+      };
+      for (let m = 0; m < count; m++) {
+        const [x, y] = at(m);
+        list.marks.set([x, y, x, y, 0.9, 0.1, 0.1, 1, 1.5, 0, 0, 0], m * MARK_FLOATS);
+      }
+      list.markCount = count;
+      renderer.draw(list, view);
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+      const px = readAll(gl);
+      let red = 0;
+      for (let m = 0; m < count; m++) {
+        const [x, y] = worldToDeviceBottomUp(view, at(m));
+        const o = 4 * (Math.floor(y) * W + Math.floor(x));
+        if ((px[o] ?? 0) > 150 && (px[o + 1] ?? 255) < 100) red++;
+      }
+      expect(red).toBe(count);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
+      renderer.dispose();
+    });
+
+  it('a lecture drag frame uploads one segment (32 B) and no mark bytes', () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createSceneRenderer(gl);
-    const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
-    list.curveCount = 0;
-    // A 60 × 52 lattice of small red discs (MAX_MARKS = 3064 fits), the last ones on top.
-    const cols = 60;
-    const at = (m: number): P => [-1.9 + (3.8 * (m % cols)) / (cols - 1), -1.4 + (2.8 * Math.floor(m / cols)) / 52];
-    for (let m = 0; m < MAX_MARKS; m++) {
-      const [x, y] = at(m);
-      list.marks.set([x, y, x, y, 0.9, 0.1, 0.1, 1, 1.5, 0, 0, 0], m * MARK_FLOATS);
+    const list = createDisplayList();
+    let state = initialState(defaultScene());
+    renderer.draw(fillDisplayList(list, state, view), view);
+    for (let f = 1; f <= 5; f++) {
+      state = { ...state, scene: sceneWithEntry(state.scene, 'p0', [-1.5 + 0.05 * f, -0.2]) };
+      renderer.draw(fillDisplayList(list, state, view), view);
+      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES, 0]);
     }
-    list.markCount = MAX_MARKS;
-    renderer.draw(list, view);
-    expect(gl.getError()).toBe(gl.NO_ERROR);
-    const px = readAll(gl);
-    let red = 0;
-    const probes = [0, 1, 500, 1777, 2999, MAX_MARKS - 1];
-    for (const m of probes) {
-      const [x, y] = worldToDeviceBottomUp(view, at(m));
-      const o = 4 * (Math.floor(y) * W + Math.floor(x));
-      if ((px[o] ?? 0) > 150 && (px[o + 1] ?? 255) < 100) red++;
-    }
-    expect(red).toBe(probes.length);
-    expect(renderer.markBytes).toBe(MAX_MARKS * MARK_FLOATS * 4);
     renderer.dispose();
   });
 });
