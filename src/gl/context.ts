@@ -1,12 +1,13 @@
 /** WebGL2 context creation and the reason when there is none. */
 
 /** The attributes every Hermite Lab context uses: no MSAA (≈9× slower in software GL; the
- * shaders anti-alias), no depth, opaque, premultiplied, and a buffer kept for readPixels/PNG export. */
+ * shaders anti-alias), no depth, a stencil (so a curve paints each pixel once), opaque,
+ * premultiplied, and a buffer kept for readPixels/PNG export. */
 export const CONTEXT_ATTRIBUTES: WebGLContextAttributes = {
   alpha: false,
   antialias: false,
   depth: false,
-  stencil: false,
+  stencil: true, // the curve's once-per-pixel composite (gl/coverageMask.ts)
   premultipliedAlpha: true,
   preserveDrawingBuffer: true,
   powerPreference: 'high-performance',

@@ -1,11 +1,16 @@
 /**
  * The curve's coverage mask: an R8 texture the size of the drawing buffer into which a curve's
- * segments draw their anti-aliased coverage with MAX blending, then one pass paints the curve's
- * colour through it. This is how joins stay seamless: every segment keeps round caps (so a C0
+ * segments draw their anti-aliased coverage with MAX blending; then the colour is painted through
+ * it once per pixel. This is how joins stay seamless: every segment keeps round caps (so a C0
  * corner gets a round join and nothing gaps), and where two segments' caps and fringes overlap the
  * mask keeps the larger coverage instead of blending twice, so joins are never darker. It also
  * makes a translucent curve (an exercise's target) or a self-overlapping loop read as one stroke,
- * as Canvas 2D and SVG stroke a path. Both passes are scissored to the curve's box.
+ * as Canvas 2D and SVG stroke a path.
+ *
+ * The paint pass: with a stencil buffer, the caller draws the same strips again with
+ * curveComposite.frag under a stencil test that lets only the first fragment of each pixel through
+ * (cost: the stroke's area, twice). Without one, a triangle over the curve's box (cost: the box's
+ * area, ~15 ms at 1080p in SwiftShader — the fallback only). Both are scissored to the box.
  *
  * Allocation convention: the texture is reallocated only when the drawing buffer's size changes.
  */
@@ -19,17 +24,29 @@ export { compositeFragment, compositeVertex };
 /** A device-pixel box [x, y, w, h] (bottom-up, as gl.scissor takes it). */
 export type PixelBox = Int32Array;
 
-/** The mask and its composite pass. */
+/** The mask and its paint pass. */
 export interface CoverageMask {
+  /** Does the paint pass redraw the strips (true: stencil) or cover the box (false)? */
+  readonly strips: boolean;
   /** Bind the mask as the target, clear `box` to 0 and set MAX blending for coverage. */
   begin(box: PixelBox): void;
-  /** Back to the canvas: paint straight RGBA `color` through the mask over `box`, premultiplied. */
-  composite(color: readonly [number, number, number, number], box: PixelBox): void;
+  /**
+   * Back to the canvas, ready to paint over `box`: the mask bound to texture unit 0, blending
+   * premultiplied, and (strips) the stencil cleared and set to pass each pixel once. The caller
+   * then draws the strips with a program using curveComposite.frag — or, without strips, calls
+   * `paintBox`.
+   */
+  beginPaint(box: PixelBox): void;
+  /** The fallback paint: straight RGBA `color` through the mask over the whole box. */
+  paintBox(color: readonly [number, number, number, number]): void;
+  /** Restore the state the rest of the frame expects (no scissor, no stencil test). */
+  endPaint(): void;
   dispose(): void;
 }
 
 /** Create the mask (its texture sized lazily from the drawing buffer). */
 export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
+  const strips = (gl.getContextAttributes()?.stencil ?? false) && gl.getParameter(gl.STENCIL_BITS) > 0;
   const program = createProgram(gl, compositeVertex, compositeFragment, { label: 'curve composite' });
   const u = { mask: program.uniform('u_mask'), color: program.uniform('u_color') };
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
@@ -65,6 +82,7 @@ export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
   };
 
   return {
+    strips,
     begin(box) {
       ensureSize();
       gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
@@ -76,20 +94,33 @@ export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
       gl.blendEquation(gl.MAX);
       gl.blendFunc(gl.ONE, gl.ONE);
     },
-    composite(color, box) {
+    beginPaint(box) {
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       scissor(box);
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      gl.useProgram(program.program);
-      gl.bindVertexArray(vao);
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D, texture);
+      if (!strips) return;
+      gl.stencilMask(0xff);
+      gl.clearStencil(0);
+      gl.clear(gl.STENCIL_BUFFER_BIT);
+      gl.enable(gl.STENCIL_TEST);
+      // The first fragment at a pixel passes (0) and marks it (1); later ones fail.
+      gl.stencilFunc(gl.EQUAL, 0, 0xff);
+      gl.stencilOp(gl.KEEP, gl.KEEP, gl.INCR);
+    },
+    paintBox(color) {
+      gl.useProgram(program.program);
+      gl.bindVertexArray(vao);
       gl.uniform1i(u.mask, 0);
       gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
       gl.drawArrays(gl.TRIANGLES, 0, 3);
+    },
+    endPaint() {
       gl.bindTexture(gl.TEXTURE_2D, null);
+      gl.disable(gl.STENCIL_TEST);
       gl.disable(gl.SCISSOR_TEST);
     },
     dispose() {

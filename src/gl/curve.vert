@@ -16,8 +16,8 @@ uniform vec4 u_worldToClip;  // clip = world * xy + zw
 uniform vec2 u_viewportPx;   // drawing buffer size, device pixels
 uniform float u_halfWidthPx; // half the stroke width, device pixels
 
-in vec4 a_points;            // per instance: p0.xy, p1.xy (world units)
-in vec4 a_tangents;          // per instance: p'0.xy, p'1.xy (world units per unit t)
+layout(location = 0) in vec4 a_points;   // per instance: p0.xy, p1.xy (world units)
+layout(location = 1) in vec4 a_tangents; // per instance: p'0.xy, p'1.xy (world units per unit t)
 
 out vec2 v_strokePx;         // (along past the end, across) from the centre line, device pixels
 out vec2 v_point;            // p(t), world: captured by transform feedback in the parity tests

@@ -2,8 +2,10 @@
  * Draws a chain of cubic segments (a whole spline) in one instanced draw: one instance per
  * segment, its G read from a per-instance buffer (segmentBuffer.ts) that is uploaded only where
  * segments changed; every vertex is evaluated by curve.vert from gl_VertexID with the same
- * `u_basis`. The segments draw their coverage into a mask with MAX blending and one composite
- * pass paints the colour (coverageMask.ts), so joins are seamless and never double-blended.
+ * `u_basis`. The segments draw their coverage into a mask with MAX blending, then the same strips
+ * are drawn again painting the colour through the mask once per pixel (coverageMask.ts), so
+ * joins are seamless and never double-blended. Two instanced draws per curve, no per-pixel cost
+ * beyond the stroke's area.
  *
  * Each display-list slot (the target, the curve) keeps its own instance buffer, so drawing two
  * curves a frame does not re-upload either. Per frame: uniforms, the changed segments, no
@@ -11,7 +13,7 @@
  */
 import { bezierFromBasis } from '../math/bezier';
 import type { Geometry, Mat4 } from '../math/hermite';
-import { createCoverageMask } from './coverageMask';
+import { compositeFragment, createCoverageMask } from './coverageMask';
 import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
 import { must } from './must';
@@ -83,15 +85,18 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   };
   if ((attrs.points < 0 || attrs.tangents < 0) && !gl.isContextLost())
     throw new Error('curve vertex shader has no a_points / a_tangents');
-  const u = {
-    basis: program.uniform('u_basis'),
-    segments: program.uniform('u_segments'),
-    worldToClip: program.uniform('u_worldToClip'),
-    viewport: program.uniform('u_viewportPx'),
-    halfWidth: program.uniform('u_halfWidthPx'),
-    dashes: program.uniform('u_dashes'),
-  };
   const mask = createCoverageMask(gl);
+  // The paint pass: the same strips (curve.vert) painting the colour through the mask.
+  const paint: Program = createProgram(gl, vertexSource, compositeFragment, { label: 'curve paint' });
+  const strokeUniforms = (q: Program) => ({
+    basis: q.uniform('u_basis'),
+    segments: q.uniform('u_segments'),
+    worldToClip: q.uniform('u_worldToClip'),
+    viewport: q.uniform('u_viewportPx'),
+    halfWidth: q.uniform('u_halfWidthPx'),
+  });
+  const u = { ...strokeUniforms(program), dashes: program.uniform('u_dashes') };
+  const up = { ...strokeUniforms(paint), mask: paint.uniform('u_mask'), color: paint.uniform('u_color') };
   const slots: (SegmentBuffer | undefined)[] = [];
   const basis = new Float32Array(16);
   const box = new Int32Array(4);
@@ -119,18 +124,23 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     return b;
   };
 
+  /** Set the strip uniforms shared by the coverage and paint programs (the program in use). */
+  function strokeUniformsFor(loc: ReturnType<typeof strokeUniforms>, p: CurveDrawParams): void {
+    // Row-major in, transpose = true: GLSL sees the slide's matrix (WebGL2 allows transpose).
+    gl.uniformMatrix4fv(loc.basis, true, basis);
+    gl.uniform1i(loc.segments, samplesFor(p.segments.length));
+    gl.uniform4fv(loc.worldToClip, p.worldToClip);
+    gl.uniform2f(loc.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    gl.uniform1f(loc.halfWidth, p.widthPx / 2);
+  }
+
   function bind(p: CurveDrawParams, slot: number): SegmentBuffer {
     const buffer = slotBuffer(slot);
     uploaded = buffer.sync(p.segments);
     gl.useProgram(program.program);
     gl.bindVertexArray(buffer.vao);
     for (let i = 0; i < 16; i++) basis[i] = p.basis[i] ?? 0;
-    // Row-major in, transpose = true: GLSL sees the slide's matrix (WebGL2 allows transpose).
-    gl.uniformMatrix4fv(u.basis, true, basis);
-    gl.uniform1i(u.segments, samplesFor(p.segments.length));
-    gl.uniform4fv(u.worldToClip, p.worldToClip);
-    gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-    gl.uniform1f(u.halfWidth, p.widthPx / 2);
+    strokeUniformsFor(u, p);
     gl.uniform1f(u.dashes, p.dashes ?? 0);
     return buffer;
   }
@@ -200,10 +210,18 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       const b = pixelBox(p, slot);
       if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return;
       mask.begin(b);
-      gl.useProgram(program.program);
-      gl.bindVertexArray(buffer.vao);
       gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
-      mask.composite(p.color, b);
+      mask.beginPaint(b);
+      if (mask.strips) {
+        gl.useProgram(paint.program);
+        strokeUniformsFor(up, p);
+        gl.uniform1i(up.mask, 0);
+        gl.uniform4f(up.color, p.color[0], p.color[1], p.color[2], p.color[3]);
+        gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
+      } else {
+        mask.paintBox(p.color);
+      }
+      mask.endPaint();
       gl.bindVertexArray(null);
     },
     capture(p) {
@@ -236,6 +254,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     },
     dispose() {
       program.dispose();
+      paint.dispose();
       mask.dispose();
       for (const b of slots) b?.dispose();
       slots.length = 0;

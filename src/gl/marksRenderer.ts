@@ -2,8 +2,10 @@
  * Handles, arrows and points: one instanced draw, one instance per mark (see marks.vert). Up to
  * UNIFORM_MARKS marks travel as a uniform array, as the lecture's few marks always have (a drag
  * frame uploads no buffer bytes); beyond that they come from a per-instance buffer, so a spline
- * of any size draws all its marks. The buffer grows (doubling) when a frame has more marks than
- * ever before; otherwise a frame uploads its marks with one bufferSubData and allocates nothing.
+ * of any size draws all its marks. Only marks that changed since the last frame are uploaded (a
+ * CPU mirror, compared float by float; changed marks sent in contiguous runs), so dragging one
+ * knot of a long spline re-sends that knot's few marks, not thousands. The buffer and mirror grow
+ * (doubling) when a frame has more marks than ever before; otherwise nothing is allocated.
  */
 import { MARK_FLOATS } from '../model/display';
 import marksFragment from './marks.frag?raw';
@@ -55,6 +57,25 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   gl.bindVertexArray(null);
   let capacity = 0;
   let uploaded = 0;
+  // What the buffer holds (float32, as uploaded); NaN-filled on growth so everything is re-sent.
+  let mirror = new Float32Array(0);
+
+  /** Copy mark m of `data` into the mirror; true when any float changed. */
+  const changed = (data: Float32Array, m: number): boolean => {
+    let diff = false;
+    for (let k = m * MARK_FLOATS; k < (m + 1) * MARK_FLOATS; k++) {
+      const v = data[k] ?? 0;
+      if (mirror[k] !== v) {
+        mirror[k] = v;
+        diff = true;
+      }
+    }
+    return diff;
+  };
+  const upload = (data: Float32Array, from: number, to: number): void => {
+    gl.bufferSubData(gl.ARRAY_BUFFER, from * MARK_BYTES, data, from * MARK_FLOATS, (to - from) * MARK_FLOATS);
+    uploaded += (to - from) * MARK_BYTES;
+  };
 
   return {
     get uploadedBytes() {
@@ -73,9 +94,18 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
         if (n > capacity) {
           capacity = Math.max(n, capacity * 2, 16);
           gl.bufferData(gl.ARRAY_BUFFER, capacity * MARK_BYTES, gl.DYNAMIC_DRAW);
+          mirror = new Float32Array(capacity * MARK_FLOATS).fill(Number.NaN);
         }
-        gl.bufferSubData(gl.ARRAY_BUFFER, 0, data, 0, n * MARK_FLOATS);
-        uploaded = n * MARK_BYTES;
+        let run = -1;
+        for (let m = 0; m < n; m++) {
+          const dirty = changed(data, m);
+          if (dirty && run < 0) run = m;
+          else if (!dirty && run >= 0) {
+            upload(data, run, m);
+            run = -1;
+          }
+        }
+        if (run >= 0) upload(data, run, n);
         gl.bindVertexArray(vao);
       } else {
         gl.uniform4fv(u.marks, data, 0, n * MARK_FLOATS);
