@@ -28,8 +28,15 @@ function instrumentGL() {
   wrap('bufferData', (a) => {
     counters.bufferBytes += sizeOf(a[1]);
   });
+  // WebGL2's (…, srcData, srcOffset, length) overloads send a sub-range: count what is sent.
+  const sent = (data, offset, length) => {
+    if (!data || typeof data !== 'object' || !('byteLength' in data)) return sizeOf(data);
+    const per = data.BYTES_PER_ELEMENT ?? 1;
+    if (typeof length === 'number' && length > 0) return length * per;
+    return data.byteLength - (typeof offset === 'number' ? offset * per : 0);
+  };
   wrap('bufferSubData', (a) => {
-    counters.bufferBytes += sizeOf(a[2]);
+    counters.bufferBytes += sent(a[2], a[3], a[4]);
   });
   for (const n of ['texImage2D', 'texSubImage2D', 'texImage3D', 'texSubImage3D']) {
     wrap(n, (a) => {
@@ -42,14 +49,14 @@ function instrumentGL() {
     const floats = m[1] ? Number(m[2]) * Number(m[3] ? m[3].slice(1) : m[2]) : Number(m[2]);
     const single = /^uniform[1234][fiu]$/.test(n) ? Number(m[2]) : 0;
     wrap(n, (a) => {
-      const data = a.find((x) => x && typeof x === 'object' && 'length' in x);
-      counters.uniformBytes += 4 * (data ? data.length : single || floats);
+      const i = a.findIndex((x) => x && typeof x === 'object' && 'length' in x);
+      counters.uniformBytes += i >= 0 ? sent(a[i], a[i + 1], a[i + 2]) : 4 * (single || floats);
     });
   }
   for (const n of ['uniform1f', 'uniform1i', 'uniform1ui', 'uniform1fv', 'uniform1iv']) {
     wrap(n, (a) => {
       const data = a[1];
-      counters.uniformBytes += 4 * (data && typeof data === 'object' ? data.length : 1);
+      counters.uniformBytes += data && typeof data === 'object' ? sent(data, a[2], a[3]) : 4;
     });
   }
   for (const n of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
