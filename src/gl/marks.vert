@@ -1,17 +1,23 @@
 #version 300 es
 // Flat 2D marks (handles, arrows, the moving point) as instanced quads with a signed-distance
-// fragment shader. All mark data comes from a uniform array: no vertex buffers, no uploads but
-// uniforms. Mark i occupies u_marks[3i .. 3i+2]:
-//   [0] a.xy, b.xy      world end points (a == b for a disc)
-//   [1] rgba            straight colour
-//   [2] radius, head, ring, inset   device px: half-width, arrow-head length (0 = no head),
-//                       white outline width, and how far the b end is pulled back toward a.
+// fragment shader. One instance per mark. Up to UNIFORM_MARKS marks come from a uniform array
+// (u_marks[3i .. 3i+2], no buffer upload: the lecture's handful of marks per drag frame); more
+// come from a per-instance buffer (any number: a spline's handles for every knot). Per mark:
+//   a_ends   a.xy, b.xy      world end points (a == b for a disc)
+//   a_color  rgba            straight colour
+//   a_shape  radius, head, ring, inset   device px: half-width, arrow-head length (0 = no head),
+//                            white outline width, and how far the b end is pulled back toward a.
 precision highp float;
 
-const int MAX_MARKS = 16;
-uniform vec4 u_marks[MAX_MARKS * 3];
+const int UNIFORM_MARKS = 64;  // 192 vectors: within WebGL2's minimum of 256 vertex uniform vectors
+uniform vec4 u_marks[UNIFORM_MARKS * 3];
+uniform bool u_fromBuffer;   // true: the a_* attributes; false: u_marks
 uniform vec4 u_worldToClip;  // clip = world * xy + zw
 uniform vec2 u_viewportPx;   // device pixels
+
+in vec4 a_ends;
+in vec4 a_color;
+in vec4 a_shape;
 
 out vec2 v_local;            // device px in the mark's frame: x along a→b from a, y across
 flat out vec4 v_color;
@@ -22,9 +28,10 @@ vec2 toPx(vec2 world) {
 }
 
 void main() {
-  vec4 ends = u_marks[gl_InstanceID * 3];
-  vec4 color = u_marks[gl_InstanceID * 3 + 1];
-  vec4 shape = u_marks[gl_InstanceID * 3 + 2];
+  int i = min(gl_InstanceID, UNIFORM_MARKS - 1) * 3; // in range even when the buffer is read
+  vec4 ends = u_fromBuffer ? a_ends : u_marks[i];
+  vec4 color = u_fromBuffer ? a_color : u_marks[i + 1];
+  vec4 shape = u_fromBuffer ? a_shape : u_marks[i + 2];
   vec2 a = toPx(ends.xy);
   vec2 b = toPx(ends.zw);
   vec2 d = b - a;

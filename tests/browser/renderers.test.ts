@@ -17,8 +17,10 @@ import {
   sceneWithGeometry,
   WORLD_FRAME,
 } from '../../src/model/scene';
+import { MAX_KNOTS } from '../../src/model/spline';
 import { type AppState, initialState } from '../../src/model/store';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
+import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
@@ -125,6 +127,102 @@ describe('both renderers against the CPU curve', () => {
       }
     }
   }
+});
+
+/** A 5-knot spline with a sharp C0 corner (manual tangents) and its CPU curve in CSS px. */
+const corner = cornerSpline(
+  [
+    [-1.7, -0.6],
+    [-0.8, 0.9],
+    [0.1, -0.8],
+    [0.9, 0.8],
+    [1.8, -0.2],
+  ],
+  false,
+  30,
+);
+const wavy = makeSpline(
+  [
+    [-1.8, 0],
+    [-1, 0.9],
+    [-0.2, -0.9],
+    [0.6, 0.9],
+    [1.4, -0.9],
+    [1.9, 0.3],
+  ],
+  { kind: 'catmull-rom', alpha: 0.5 },
+  true,
+);
+
+describe('both renderers draw every segment of a spline', () => {
+  for (const kind of ['gl', '2d'] as const)
+    for (const [name, spline] of [
+      ['C0 corners, open', corner],
+      ['centripetal Catmull-Rom, closed', wavy],
+    ] as const)
+      for (const mode of ['hermite', 'linear'] as const) {
+        it(`${kind}, ${name}, ${mode}: ink within 2 px of the CPU spline, no gaps`, () => {
+          const state: AppState = initialState({ spline, u: 1.5, mode });
+          const list = fillDisplayList(createDisplayList(), state, view);
+          list.markCount = 0;
+          const c = list.curves[0];
+          if (!c) throw new Error('no curve');
+          expect(c.segments.length).toBe(spline.closed ? 6 : 4);
+          const poly = chainPolyline(c.segments, c.basis, (p) => worldToCss(view, p), 500);
+          const { ink, worst, gaps } = checkAgainstCpu(render(kind, list), poly, c.widthCss);
+          expect(ink).toBeGreaterThan(500);
+          expect(worst, 'farthest ink beyond the half-width, px').toBeLessThanOrEqual(2);
+          expect(gaps).toBe(0);
+        });
+      }
+
+  it(`Canvas 2D draws a ${MAX_KNOTS}-knot spline as one path (every 20th knot inked; time reported)`, () => {
+    const spiral = makeSpline(
+      Array.from({ length: MAX_KNOTS }, (_, i): [number, number] => {
+        const a = i * 0.045;
+        const r = 0.1 + (1.1 * i) / MAX_KNOTS;
+        return [r * Math.cos(a), r * Math.sin(a)];
+      }),
+    );
+    const list = fillDisplayList(createDisplayList(), initialState({ spline: spiral, u: 0, mode: 'hermite' }), view);
+    list.markCount = 0;
+    const canvas = makeCanvas(W, H);
+    const ctx = canvas.getContext('2d', { alpha: false });
+    if (!ctx) throw new Error('no Canvas 2D');
+    const renderer = createCanvas2dRenderer(ctx);
+    const ms: number[] = [];
+    for (let f = 0; f < 7; f++) {
+      const t0 = performance.now();
+      renderer.draw(list, view);
+      ctx.getImageData(0, 0, 1, 1);
+      ms.push(performance.now() - t0);
+    }
+    ms.sort((a, b) => a - b);
+    console.info(`Canvas 2D, ${MAX_KNOTS - 1} segments ${W}×${H}: median ${ms[3]?.toFixed(2)} ms`);
+    const px = ctx.getImageData(0, 0, W, H).data;
+    let checked = 0;
+    let inkedKnots = 0;
+    for (let i = 20; i < MAX_KNOTS; i += 20) {
+      const k = spiral.knots[i];
+      if (!k) continue;
+      const [x, y] = worldToCss(view, k.p);
+      checked++;
+      if (inked(px, Math.floor(x), Math.floor(y))) inkedKnots++;
+    }
+    expect(inkedKnots).toBe(checked);
+  });
+
+  it('GL and Canvas 2D agree on a multi-segment spline scene up to anti-aliasing', () => {
+    for (const spline of [corner, wavy]) {
+      const list = fillDisplayList(createDisplayList(), initialState({ spline, u: 2.5, mode: 'hermite' }), view);
+      const a = render('gl', list);
+      const b = render('2d', list);
+      let far = 0;
+      for (let i = 0; i < a.length; i += 4)
+        if (Math.abs((a[i] ?? 0) - (b[i] ?? 0)) > 64 || Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)) > 64) far++;
+      expect(far).toBeLessThan(W * H * 0.003);
+    }
+  });
 });
 
 describe('the two renderers agree', () => {

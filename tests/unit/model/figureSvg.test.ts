@@ -5,7 +5,8 @@ import { cssPt, cssToWorld, fitView, type View, worldToCss } from '../../../src/
 import { createDisplayList, type DisplayList, fillDisplayList } from '../../../src/model/display';
 import { sceneSvg } from '../../../src/model/figureSvg';
 import { escapeXml, figureTexts } from '../../../src/model/figureText';
-import { defaultScene, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
+import { defaultScene, sceneSegment, sceneWithGeometry, WORLD_FRAME } from '../../../src/model/scene';
+import { splineOf } from '../../../src/model/spline';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { arbGeometry, expectClosePoint } from '../helpers';
 import { checkXml, unescapeXml, type XmlElement } from '../xmlCheck';
@@ -56,7 +57,7 @@ describe('sceneSvg', () => {
     fc.assert(
       fc.property(arbGeometry, fc.constantFrom(0, 1, 3), (geometry, step) => {
         const s = atStep(step);
-        const state = { ...s, scene: { ...s.scene, geometry } };
+        const state = { ...s, scene: sceneWithGeometry(s.scene, geometry) };
         const v = fitView({ xMin: -120, xMax: 120, yMin: -110, yMax: 110 }, 800, 600, 1);
         const { list, elements, problems } = svgOf(state, v);
         expect(problems).toEqual([]);
@@ -66,7 +67,7 @@ describe('sceneSvg', () => {
         expect(segs).toHaveLength(1);
         const curve = list.curves[0];
         if (!curve) throw new Error('no curve');
-        const expected = bezierFromBasis(curve.geometry, curve.basis);
+        const expected = bezierFromBasis(curve.segments[0] ?? arbitrary(), curve.basis);
         for (const [k, p] of toWorld(v, segs[0] ?? []).entries())
           expectClosePoint(
             p,
@@ -111,7 +112,7 @@ describe('sceneSvg', () => {
     expect(dashed).toHaveLength(1);
     const segs = segments(dashed[0]?.attrs.d ?? '');
     expect(segs).toHaveLength(target.dashes);
-    const ctrl = bezierFromBasis(target.geometry, target.basis);
+    const ctrl = bezierFromBasis(target.segments[0] ?? arbitrary(), target.basis);
     const piece = bezierPiece(ctrl, 5 / target.dashes, 5.6 / target.dashes, new Float64Array(8));
     toWorld(view, segs[5] ?? []).forEach((p, k) => {
       expectClosePoint(p, [piece[2 * k] ?? 0, piece[2 * k + 1] ?? 0]);
@@ -164,4 +165,48 @@ describe('sceneSvg', () => {
     expect(unescapeXml(elements.find((e) => e.name === 'title')?.text ?? '')).toBe(hostile);
     expect(escapeXml('a<b>&"\'')).toBe('a&lt;b&gt;&amp;&quot;&apos;');
   });
+});
+
+/** A stand-in geometry, only for the type checker: the curves above always have a segment. */
+function arbitrary(): never {
+  throw new Error('the curve has no segment');
+}
+
+describe('sceneSvg of a spline', () => {
+  const points: [number, number][] = [
+    [-1.5, 0],
+    [-0.5, 0.8],
+    [0.5, -0.8],
+    [1.5, 0],
+  ];
+  const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+  for (const closed of [false, true])
+    for (const mode of ['hermite', 'linear'] as const)
+      it(`${closed ? 'closed' : 'open'}, ${mode}: one path, one exact C per segment${closed ? ', closed with Z' : ''}`, () => {
+        const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0 }, closed);
+        if (!made.ok) throw new Error(made.errors.join());
+        const { list, elements, problems } = svgOf(initialState({ spline: made.value, u: 1.5, mode }));
+        expect(problems).toEqual([]);
+        const paths = curvePaths(elements);
+        expect(paths).toHaveLength(1);
+        const d = paths[0]?.attrs.d ?? '';
+        const num = String.raw`(-?[\d.e]+)`;
+        expect(d).toMatch(new RegExp(String.raw`^M${num} ${num}(C[-\d.e ]+)+${closed ? 'Z' : ''}$`));
+        expect(paths[0]?.attrs['stroke-linejoin']).toBe('round');
+        const curve = list.curves[0];
+        if (!curve) throw new Error('no curve');
+        const cs = d.replace(/Z$/, '').split('C').slice(1);
+        expect(cs).toHaveLength(closed ? 4 : 3);
+        const start = d.slice(1).split('C')[0]?.split(' ').map(Number) ?? [];
+        curve.segments.forEach((g, i) => {
+          const b = bezierFromBasis(g, curve.basis);
+          const nums = [
+            ...(i === 0 ? start : (cs[i - 1]?.split(' ').slice(4).map(Number) ?? [])),
+            ...(cs[i]?.split(' ').map(Number) ?? []),
+          ];
+          toWorld(view, nums).forEach((p, k) => {
+            expectClosePoint(p, [b[2 * k] ?? 0, b[2 * k + 1] ?? 0], 1e-9);
+          });
+        });
+      });
 });

@@ -1,0 +1,319 @@
+/**
+ * The whole spline on the GPU: one instanced draw per curve. Transform-feedback parity for every
+ * segment, only changed segments uploaded, context loss, a 1000-knot spline and thousands of
+ * marks (the joins are in spline-joins.test.ts). Pixels are read bottom-up (readPixels).
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import { rendererName } from '../../src/gl/context';
+import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
+import { UNIFORM_MARKS } from '../../src/gl/marksRenderer';
+import { createSceneRenderer } from '../../src/gl/sceneRenderer';
+import { SEGMENT_BYTES } from '../../src/gl/segmentBuffer';
+import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../src/math/hermite';
+import { fitView, type View, worldToDeviceBottomUp } from '../../src/math/space';
+import type { TangentRule } from '../../src/math/splineRules';
+import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display';
+import { defaultScene, sceneWithEntry } from '../../src/model/scene';
+import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline';
+import { withKnotMoved } from '../../src/model/splineEdit';
+import { initialState } from '../../src/model/store';
+import { makeCanvas, nextEvent, readAll, seededRandom, webgl2 } from './glHelpers';
+import { makeSpline } from './splineHelpers';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+type P = [number, number];
+
+function randomSpline(rand: () => number): Spline {
+  const n = 3 + Math.floor(rand() * 10);
+  const points: P[] = Array.from({ length: n }, () => [rand() * 3 - 1.5, rand() * 2 - 1]);
+  const rules: TangentRule[] = [
+    { kind: 'catmull-rom', alpha: 0 },
+    { kind: 'catmull-rom', alpha: 0.5 },
+    { kind: 'cardinal', tension: 0.3 },
+    { kind: 'kb', tension: 0.2, bias: -0.3, continuity: 0.5 },
+    { kind: 'natural' },
+    { kind: 'manual' },
+  ];
+  const rule = rules[Math.floor(rand() * rules.length)] ?? { kind: 'manual' };
+  const r = (): P => [rand() * 6 - 3, rand() * 6 - 3];
+  return makeSpline(
+    points,
+    rule,
+    rand() < 0.4,
+    points.map(() => [r(), r()]),
+  );
+}
+
+describe('GPU parity for every segment (transform feedback)', () => {
+  it('p(t), p′(t) of all segments of 20 random splines × 64 t equal the CPU maths within 1e-5', () => {
+    const gl = webgl2(makeCanvas(64, 64));
+    const renderer = createCurveRenderer(gl, 63); // up to 32 segments: 64 samples each, t = k/63
+    const worldToClip = new Float32Array([0.4, 0.4, 0, 0]);
+    const rand = seededRandom(1000);
+    const p: P = [0, 0];
+    const dp: P = [0, 0];
+    let maxP = 0;
+    let maxD = 0;
+    let compared = 0;
+    let segs = 0;
+    for (let s = 0; s < 20; s++) {
+      const all = segments(randomSpline(rand));
+      const params: CurveDrawParams = {
+        segments: all,
+        basis: HERMITE_MATRIX,
+        worldToClip,
+        widthPx: 4,
+        color: [0, 0, 0, 1],
+      };
+      const samples = renderer.samplesFor(all.length);
+      expect(samples).toBe(63);
+      const perInstance = 2 * (samples + 3);
+      const out = renderer.capture(params);
+      expect(out.length).toBe(all.length * perInstance * CAPTURE_STRIDE);
+      all.forEach((g, i) => {
+        for (let v = 0; v < perInstance; v++) {
+          const t = Math.min(samples, Math.max(0, (v >> 1) - 1)) / samples; // first/last pairs: caps
+          curvePoint(g, t, HERMITE_MATRIX, p);
+          curveTangent(g, t, HERMITE_MATRIX, dp);
+          const o = (i * perInstance + v) * CAPTURE_STRIDE;
+          maxP = Math.max(maxP, Math.abs((out[o] ?? Number.NaN) - p[0]), Math.abs((out[o + 1] ?? Number.NaN) - p[1]));
+          maxD = Math.max(
+            maxD,
+            Math.abs((out[o + 2] ?? Number.NaN) - dp[0]),
+            Math.abs((out[o + 3] ?? Number.NaN) - dp[1]),
+          );
+          compared++;
+        }
+        segs++;
+      });
+    }
+    console.info(
+      `spline parity: ${segs} segments, ${compared} vertices, max |Δp| = ${maxP.toExponential(2)}, max |Δp′| = ${maxD.toExponential(2)}`,
+    );
+    expect(segs).toBeGreaterThan(100);
+    expect(maxP).toBeLessThan(1e-5);
+    expect(maxD).toBeLessThan(1e-5);
+    renderer.dispose();
+  });
+});
+
+const W = 320;
+const H = 240;
+const view: View = fitView({ xMin: -2, xMax: 2, yMin: -1.5, yMax: 1.5 }, W, H, 1);
+
+/** A 101-knot (100-segment) open Catmull-Rom spline. */
+const wave = makeSpline(Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.7)]));
+
+/** Segments whose values differ between two splines of the same count. */
+function changedSegments(a: Spline, b: Spline): number {
+  const sa = segments(a);
+  const sb = segments(b);
+  let n = 0;
+  sa.forEach((g, i) => {
+    const h = sb[i];
+    const same =
+      !!h &&
+      [g.p0, g.p1, g.dp0, g.dp1].every((v, k) => {
+        const w = [h.p0, h.p1, h.dp0, h.dp1][k] ?? [Number.NaN, Number.NaN];
+        return Math.fround(v[0]) === Math.fround(w[0]) && Math.fround(v[1]) === Math.fround(w[1]);
+      });
+    if (!same) n++;
+  });
+  return n;
+}
+
+describe('uploads only what changed', () => {
+  it('dragging one knot of a 100-segment Catmull-Rom spline uploads ≤ 64 bytes per changed segment', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite' });
+    renderer.draw(fillDisplayList(list, base, view), view);
+    expect(renderer.curveBytes).toBe(100 * SEGMENT_BYTES); // the first frame uploads everything
+    renderer.draw(list, view);
+    expect(renderer.curveBytes).toBe(0); // the same list: nothing
+    let spline = wave;
+    const report: string[] = [];
+    for (const [k, frames] of [
+      [50, 10],
+      [0, 3],
+      [100, 3],
+      [7, 3],
+    ] as const) {
+      for (let f = 1; f <= frames; f++) {
+        const knot = spline.knots[k];
+        if (!knot) throw new Error('no knot');
+        const moved = withKnotMoved(spline, k, [knot.p[0] + 0.01, knot.p[1] - 0.02 * f]);
+        const changed = changedSegments(spline, moved);
+        spline = moved;
+        renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline } }, view), view);
+        report.push(`knot ${k}: ${changed} segments, ${renderer.curveBytes} B`);
+        expect(changed).toBeGreaterThan(0);
+        expect(changed).toBeLessThanOrEqual(4);
+        expect(renderer.curveBytes, `knot ${k}`).toBeLessThanOrEqual(64 * changed);
+        expect(renderer.curveBytes).toBeGreaterThan(0);
+      }
+    }
+    // A new state with the same spline (u moved): segments unchanged, nothing uploaded.
+    renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline, u: 3.2 } }, view), view);
+    expect(renderer.curveBytes).toBe(0);
+    console.info(`drag frames: ${[...new Set(report)].join('; ')}`);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
+
+describe('context loss', () => {
+  it('a renderer built on the restored context re-uploads every segment and draws the same pixels', async () => {
+    const canvas = makeCanvas(W, H);
+    const gl = webgl2(canvas);
+    const lose = gl.getExtension('WEBGL_lose_context');
+    if (!lose) throw new Error('WEBGL_lose_context is missing');
+    canvas.addEventListener('webglcontextlost', (e) => e.preventDefault()); // allow the restore
+    const list = fillDisplayList(createDisplayList(), initialState({ spline: wave, u: 0.5, mode: 'hermite' }), view);
+    const first = createSceneRenderer(gl);
+    first.draw(list, view);
+    const before = readAll(gl);
+    const lost = nextEvent(canvas, 'webglcontextlost');
+    lose.loseContext();
+    await lost;
+    // restoreContext() fails if called before the lost event has finished dispatching
+    await new Promise((r) => setTimeout(r, 0));
+    const restored = nextEvent(canvas, 'webglcontextrestored');
+    lose.restoreContext();
+    await restored;
+    const second = createSceneRenderer(gl); // the stage does this on webglcontextrestored
+    second.draw(list, view);
+    expect(second.curveBytes).toBe(100 * SEGMENT_BYTES);
+    const after = readAll(gl);
+    let differ = 0;
+    for (let i = 0; i < before.length; i++) if (before[i] !== after[i]) differ++;
+    expect(differ).toBe(0);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    second.dispose();
+  });
+});
+
+describe('large splines', () => {
+  it(`a ${MAX_KNOTS}-knot spline draws in one instanced draw without error on SwiftShader`, () => {
+    const gl = webgl2(makeCanvas(480, 320));
+    expect(rendererName(gl)).toMatch(/SwiftShader/i);
+    const big = fitView({ xMin: -1.6, xMax: 1.6, yMin: -1.1, yMax: 1.1 }, 480, 320, 1);
+    const spiral = makeSpline(
+      Array.from({ length: MAX_KNOTS }, (_, i): P => {
+        const a = i * 0.045;
+        const r = 0.1 + (0.9 * i) / MAX_KNOTS;
+        return [r * Math.cos(a), r * Math.sin(a)];
+      }),
+    );
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    // Grow from 3 knots to MAX_KNOTS on the same renderer: the instance buffer grows.
+    renderer.draw(
+      fillDisplayList(
+        list,
+        initialState({
+          spline: makeSpline([
+            [-1, 0],
+            [0, 0.5],
+            [1, 0],
+          ]),
+          u: 0,
+          mode: 'hermite',
+        }),
+        big,
+      ),
+      big,
+    );
+    const state = initialState({ spline: spiral, u: 0, mode: 'hermite' });
+    renderer.draw(fillDisplayList(list, state, big), big);
+    expect(renderer.curveBytes).toBe((MAX_KNOTS - 1) * SEGMENT_BYTES);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    const px = readAll(gl);
+    let inked = 0;
+    let checked = 0;
+    for (let i = 20; i < MAX_KNOTS; i += 20) {
+      const knot = spiral.knots[i];
+      if (!knot) continue;
+      const [x, y] = worldToDeviceBottomUp(big, knot.p);
+      checked++;
+      if ((px[4 * (Math.floor(y) * 480 + Math.floor(x))] ?? 255) < 80) inked++;
+    }
+    expect(inked).toBe(checked);
+    // Draw time with the pixels read back (a forced sync), median of 10 frames, every segment changed.
+    const ms: number[] = [];
+    const one = new Uint8Array(4);
+    for (let f = 0; f < 10; f++) {
+      const s = initialState({ spline: withKnotMoved(spiral, 500, [0.01 * f, 0]), u: 0, mode: 'hermite' });
+      const t0 = performance.now();
+      renderer.draw(fillDisplayList(list, s, big), big);
+      gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
+      ms.push(performance.now() - t0);
+    }
+    ms.sort((a, b) => a - b);
+    console.info(
+      `${MAX_KNOTS - 1} segments, 480×320: median draw ${ms[5]?.toFixed(2)} ms (SwiftShader, incl. readPixels sync)`,
+    );
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+
+  for (const count of [13, UNIFORM_MARKS, UNIFORM_MARKS + 1, MAX_MARKS])
+    it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, instance buffer beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
+      const gl = webgl2(makeCanvas(W, H));
+      const renderer = createSceneRenderer(gl);
+      const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
+      list.curveCount = 0;
+      // A 60 × 52 lattice of small red discs (MAX_MARKS = 3064 fits), spread over the count.
+      const cols = 60;
+      const stride = Math.max(1, Math.floor(MAX_MARKS / count));
+      const at = (m: number): P => {
+        const q = m * stride;
+        return [-1.9 + (3.8 * (q % cols)) / (cols - 1), -1.4 + (2.8 * Math.floor(q / cols)) / 52];
+      };
+      for (let m = 0; m < count; m++) {
+        const [x, y] = at(m);
+        list.marks.set([x, y, x, y, 0.9, 0.1, 0.1, 1, 1.5, 0, 0, 0], m * MARK_FLOATS);
+      }
+      list.markCount = count;
+      renderer.draw(list, view);
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+      const px = readAll(gl);
+      let red = 0;
+      for (let m = 0; m < count; m++) {
+        const [x, y] = worldToDeviceBottomUp(view, at(m));
+        const o = 4 * (Math.floor(y) * W + Math.floor(x));
+        if ((px[o] ?? 0) > 150 && (px[o + 1] ?? 255) < 100) red++;
+      }
+      expect(red).toBe(count);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
+      // Unchanged marks are not re-sent; moving one re-sends just that one.
+      renderer.draw(list, view);
+      expect(renderer.markBytes).toBe(0);
+      list.marks[(count - 1) * MARK_FLOATS + 4] = 0.8; // the last mark's red
+      renderer.draw(list, view);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? MARK_FLOATS * 4 : 0);
+      renderer.dispose();
+    });
+
+  it('a lecture drag frame uploads one segment (32 B) and no mark bytes', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    let state = initialState(defaultScene());
+    renderer.draw(fillDisplayList(list, state, view), view);
+    for (let f = 1; f <= 5; f++) {
+      state = { ...state, scene: sceneWithEntry(state.scene, 'p0', [-1.5 + 0.05 * f, -0.2]) };
+      renderer.draw(fillDisplayList(list, state, view), view);
+      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES, 0]);
+    }
+    renderer.dispose();
+  });
+});
+
+function makeSceneFor(spline: Spline) {
+  return { spline, u: 0, mode: 'hermite' as const };
+}
