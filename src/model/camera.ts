@@ -4,11 +4,10 @@
  * curve, the grid step for a scale, and the values a drag writes (rounded as displayed, or
  * snapped to the grid). World units throughout, except where a name says css.
  */
-import { curvePoint } from '../math/hermite';
 import { type CssPt, cssToWorld, type View, visibleWorld, type WorldFrame, type WorldPt } from '../math/space';
-import { vec2 } from '../math/vec';
-import { entryForHandleAt, type HandleId, handlePosition } from './handles';
-import { basisFor, COORD_LIMIT, entriesFor, type Scene, sceneSegment, WORLD_FRAME } from './scene';
+import { type MutVec2, vec2 } from '../math/vec';
+import { entryForHandleAt, type HandleId, handlePositionInto, hasHandle, KNOT_ROLES } from './handles';
+import { COORD_LIMIT, type Scene, WORLD_FRAME } from './scene';
 
 /** Smallest and largest frame half-height the zoom allows (world units). */
 export const MIN_HALF_HEIGHT = 0.05;
@@ -48,30 +47,35 @@ export function panBy(view: View, dx: number, dy: number): WorldFrame {
 
 const p = vec2();
 
+/** Call `f` with the world position of every handle of `scene` (scratch: copy what you keep). */
+function eachHandle(scene: Scene, f: (h: MutVec2) => boolean | undefined): boolean {
+  for (let k = 0; k < scene.spline.knots.length; k++)
+    for (const role of KNOT_ROLES) {
+      if (!hasHandle(scene, k, role)) continue;
+      if (f(handlePositionInto(scene, k, role, p)) === false) return false;
+    }
+  return true;
+}
+
 /**
  * The frame that shows the whole curve and every handle of `scene`, with a margin (15 % and at
  * least the default frame's shape around small curves), so a large tangent or a loop is on screen.
+ * The handles' box holds the curve: each Hermite segment lies in the hull of its Bézier control
+ * points, which are its four handles (p0, p0 + p′0/3, p1 − p′1/3, p1); a lerp, in its two points.
  */
 export function fitFrame(scene: Scene): WorldFrame {
   let xMin = Number.POSITIVE_INFINITY;
   let xMax = Number.NEGATIVE_INFINITY;
   let yMin = Number.POSITIVE_INFINITY;
   let yMax = Number.NEGATIVE_INFINITY;
-  const take = (x: number, y: number) => {
-    xMin = Math.min(xMin, x);
-    xMax = Math.max(xMax, x);
-    yMin = Math.min(yMin, y);
-    yMax = Math.max(yMax, y);
-  };
-  const m = basisFor(scene.mode);
-  for (let k = 0; k <= 64; k++) {
-    curvePoint(sceneSegment(scene), k / 64, m, p);
-    take(p[0], p[1]);
-  }
-  for (const id of entriesFor(scene.mode)) {
-    const h = handlePosition(scene, id);
-    take(h[0], h[1]);
-  }
+  eachHandle(scene, (h) => {
+    xMin = Math.min(xMin, h[0]);
+    xMax = Math.max(xMax, h[0]);
+    yMin = Math.min(yMin, h[1]);
+    yMax = Math.max(yMax, h[1]);
+    return true;
+  });
+  if (!Number.isFinite(xMin)) return WORLD_FRAME;
   const cx = (xMin + xMax) / 2;
   const cy = (yMin + yMax) / 2;
   // never tighter than a tenth of the default frame: a tiny curve still has room around it
@@ -80,14 +84,14 @@ export function fitFrame(scene: Scene): WorldFrame {
   return frameAround(cx, cy, hw, hh);
 }
 
-/** Is every handle of `scene` inside `view` (with `marginCss` px to spare)? */
+/** Is every handle of `scene` (every knot's) inside `view` (with `marginCss` px to spare)? */
 export function handlesInView(scene: Scene, view: View, marginCss = 0): boolean {
   const vis = visibleWorld(view);
   const m = marginCss / view.cssPerUnit;
-  return entriesFor(scene.mode).every((id) => {
-    const h = handlePosition(scene, id);
-    return h[0] >= vis.xMin + m && h[0] <= vis.xMax - m && h[1] >= vis.yMin + m && h[1] <= vis.yMax - m;
-  });
+  return eachHandle(
+    scene,
+    (h) => h[0] >= vis.xMin + m && h[0] <= vis.xMax - m && h[1] >= vis.yMin + m && h[1] <= vis.yMax - m,
+  );
 }
 
 /**
@@ -110,8 +114,9 @@ export function gridStep(view: View): number {
 export const roundShown = (v: number): number => Math.round(v * 100) / 100 + 0;
 
 /**
- * The value a drag of handle `id` to world point `at` writes: the handle's position snapped to
- * the grid (`snap` = the grid step) or not, then the entry rounded as displayed.
+ * The value a drag of handle `id` to world point `at` writes (a knot's point or tangent, for a
+ * `setKnot` edit): the handle's position snapped to the grid (`snap` = the grid step) or not, then
+ * the value rounded as displayed.
  */
 export function dragValue(scene: Scene, id: HandleId, at: WorldPt, snap: number | null): [number, number] {
   const target = snap ? ([Math.round(at[0] / snap) * snap, Math.round(at[1] / snap) * snap] as unknown as WorldPt) : at;

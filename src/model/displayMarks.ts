@@ -1,16 +1,28 @@
 /**
  * What marks the canvas shows for a state (the lecture step's policy), written into the display
  * list's preallocated array in world units and CSS px (no allocation per frame; layout in
- * display.ts, MARK_FLOATS). Paint order = array order: weighted vectors, tangent arrows, p′(t),
- * the hover/active halo, handles, p(t).
+ * display.ts, MARK_FLOATS). Paint order = array order: weighted vectors, the other knots' tangent
+ * arrows, the segment under u's tangent arrows, p′(t), the selected knot's ring, the hover/active
+ * halo, the other knots' discs, the segment's handles, p(t).
+ *
+ * The segment under u is drawn as the lecture draws its one segment (p0, p1, p′0, p′1 in their
+ * colours, tangent tips as discs); every other knot costs at most three marks (a neutral disc and
+ * its tangent arrows, whose heads are the tangent handles), so a spline needs 3 · knots + 16.
+ * Until the renderers take that many, a smaller list shows the segment under u whole and as many
+ * of the other knots' marks as fit after it (knot order); the segment's own marks never overflow.
  */
 import { basisAt, basisDerivativeAt, combine, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
-import { vec2, vec4 } from '../math/vec';
-import { handlePosition } from './handles';
+import { type MutVec2, vec2, vec4 } from '../math/vec';
+import { handleEntry, handlePositionInto, hasHandle, knotValue, parseHandle } from './handles';
 import { stepAt } from './lecture';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
 import { basisFor, sceneSegment, sceneT, TANGENT_DISPLAY_SCALE } from './scene';
 import type { AppState } from './store';
+
+/** Marks the segment under u can need beyond the knots' own: weights 4, arrows 2, p′(t), halo, ring, tips 2, p(t). */
+export const SEGMENT_MARKS = 16;
+/** Marks a state can need at most for a spline of `knots` knots. */
+export const marksNeeded = (knots: number): number => 3 * knots + SEGMENT_MARKS;
 
 /** Floats per mark (the layout is documented in display.ts). */
 export const MARK_FLOATS = 12;
@@ -24,6 +36,7 @@ const ENTRY_RGB: Readonly<Record<GeometryKey, Rgb>> = {
   dp1: rgb(ENTRY_COLOR.dp1),
 };
 const POINT_RGB: Rgb = rgb(CANVAS_COLOR.point);
+const KNOT_RGB: Rgb = rgb(CANVAS_COLOR.knot);
 const KEYS = GEOMETRY_KEYS;
 
 const basis = vec4();
@@ -33,6 +46,7 @@ const p = vec2();
 const dp = vec2();
 const from = vec2();
 const to = vec2();
+const hp: MutVec2 = vec2();
 
 // The array being written and the style's size factor, module-level so `put` is not a new
 // closure every frame.
@@ -105,8 +119,23 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
     }
   }
 
+  // The other knots: as many as fit after the segment's own marks (all of them in a list of
+  // marksNeeded(knots); see the module note).
+  const knots = scene.spline.knots.length;
+  const many = knots > 2 || scene.spline.closed;
+  const halo = state.active ?? state.hover;
+  const ref = halo ? parseHandle(halo) : null;
+  const haloOn = ref !== null && hasHandle(scene, ref.knot, ref.role) && (tangents || ref.role === 'p');
+  const own =
+    (tangents ? 2 + (step.movingPoint ? 1 : 0) + 4 : 2) +
+    (many ? 1 : 0) +
+    (haloOn ? 1 : 0) +
+    (step.movingPoint ? 1 : 0);
+  const others = many ? otherKnotsThatFit(state, tangents, Math.floor(out.length / FLOATS) - n - own) : 0;
+  if (others > 0) writeOtherKnots(state, tangents, others, 'arrows');
+
+  const s = TANGENT_DISPLAY_SCALE;
   if (tangents) {
-    const s = TANGENT_DISPLAY_SCALE;
     // p′0 leaves p0; p′1 arrives at p1 (stopping short of p1's disc).
     put(g.p0[0], g.p0[1], g.p0[0] + s * g.dp0[0], g.p0[1] + s * g.dp0[1], ENTRY_RGB.dp0, 1, 2.5, 16, 1.5, 0);
     put(g.p1[0] - s * g.dp1[0], g.p1[1] - s * g.dp1[1], g.p1[0], g.p1[1], ENTRY_RGB.dp1, 1, 2.5, 16, 1.5, 11);
@@ -118,19 +147,80 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
     }
   }
 
-  // Handles: a halo under the hovered/active one, then the discs.
-  const halo = state.active ?? state.hover;
-  if (halo && (tangents || halo === 'p0' || halo === 'p1')) {
-    const h = handlePosition(scene, halo);
-    put(h[0], h[1], h[0], h[1], ENTRY_RGB[halo], state.active ? 0.35 : 0.22, 20, 0, 0, 0);
+  // The selected knot (what Delete and the spline tools act on) gets a faint ring, once there is
+  // more than the lecture's one segment to choose from.
+  if (many) {
+    handlePositionInto(scene, state.selectedKnot, 'p', hp);
+    const e = handleEntry(scene, state.selectedKnot, 'p');
+    put(hp[0], hp[1], hp[0], hp[1], e ? ENTRY_RGB[e] : KNOT_RGB, 0.18, 16, 0, 0, 0);
   }
-  for (const key of KEYS) {
-    if (!tangents && (key === 'dp0' || key === 'dp1')) continue;
-    const h = handlePosition(scene, key);
-    const point = key === 'p0' || key === 'p1';
-    put(h[0], h[1], h[0], h[1], ENTRY_RGB[key], 1, point ? 9 : 7, 0, 2, 0);
+
+  // Handles: a halo under the hovered/active one, then the discs (the other knots' under the segment's).
+  if (ref && haloOn) {
+    handlePositionInto(scene, ref.knot, ref.role, hp);
+    const e = handleEntry(scene, ref.knot, ref.role);
+    put(hp[0], hp[1], hp[0], hp[1], e ? ENTRY_RGB[e] : KNOT_RGB, state.active ? 0.35 : 0.22, 20, 0, 0, 0);
+  }
+  if (others > 0) writeOtherKnots(state, tangents, others, 'discs');
+  put(g.p0[0], g.p0[1], g.p0[0], g.p0[1], ENTRY_RGB.p0, 1, 9, 0, 2, 0);
+  put(g.p1[0], g.p1[1], g.p1[0], g.p1[1], ENTRY_RGB.p1, 1, 9, 0, 2, 0);
+  if (tangents) {
+    const x0 = g.p0[0] + s * g.dp0[0];
+    const y0 = g.p0[1] + s * g.dp0[1];
+    const x1 = g.p1[0] - s * g.dp1[0];
+    const y1 = g.p1[1] - s * g.dp1[1];
+    put(x0, y0, x0, y0, ENTRY_RGB.dp0, 1, 7, 0, 2, 0);
+    put(x1, y1, x1, y1, ENTRY_RGB.dp1, 1, 7, 0, 2, 0);
   }
   // The moving point p(t) on top.
   if (step.movingPoint) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
   return n;
+}
+
+/** Marks knot k draws when it is not part of the segment under u: its disc and its tangent arrows. */
+function otherMarks(state: AppState, tangents: boolean, k: number): number {
+  const { scene } = state;
+  let c = handleEntry(scene, k, 'p') === null ? 1 : 0;
+  if (tangents) {
+    if (hasHandle(scene, k, 'in') && handleEntry(scene, k, 'in') === null) c++;
+    if (hasHandle(scene, k, 'out') && handleEntry(scene, k, 'out') === null) c++;
+  }
+  return c;
+}
+
+/** How many knots (from knot 0) have all their other-knot marks within `room` marks. */
+function otherKnotsThatFit(state: AppState, tangents: boolean, room: number): number {
+  const knots = state.scene.spline.knots.length;
+  let used = 0;
+  for (let k = 0; k < knots; k++) {
+    used += otherMarks(state, tangents, k);
+    if (used > room) return k;
+  }
+  return knots;
+}
+
+/**
+ * The first `count` knots' marks that the segment under u does not draw: tangent arrows (the
+ * in-arrow ends short of the knot's disc, like p′1's) or the neutral discs.
+ */
+function writeOtherKnots(state: AppState, tangents: boolean, count: number, phase: 'arrows' | 'discs'): void {
+  const { scene } = state;
+  const s = TANGENT_DISPLAY_SCALE;
+  for (let k = 0; k < count; k++) {
+    const q = scene.spline.knots[k]?.p;
+    if (!q) continue;
+    if (phase === 'discs') {
+      if (handleEntry(scene, k, 'p') === null) put(q[0], q[1], q[0], q[1], KNOT_RGB, 1, 8, 0, 2, 0);
+      continue;
+    }
+    if (!tangents) continue;
+    if (hasHandle(scene, k, 'in') && handleEntry(scene, k, 'in') === null) {
+      const v = knotValue(scene, k, 'in');
+      put(q[0] - s * v[0], q[1] - s * v[1], q[0], q[1], KNOT_RGB, 1, 2, 14, 1.5, 10);
+    }
+    if (hasHandle(scene, k, 'out') && handleEntry(scene, k, 'out') === null) {
+      const v = knotValue(scene, k, 'out');
+      put(q[0], q[1], q[0] + s * v[0], q[1] + s * v[1], KNOT_RGB, 1, 2, 14, 1.5, 0);
+    }
+  }
 }

@@ -1,58 +1,192 @@
 /**
- * The draggable handles: p0 and p1 where they are; p′0 and p′1 on the equivalent Bézier control
- * points p0 + s·p′0 and p1 − s·p′1 (s = TANGENT_DISPLAY_SCALE = 1/3). Each tangent arrow points
- * the way the curve travels: out of p0 toward p0 + s·p′0, and from p1 − s·p′1 into p1.
- * Pure: positions, drags, hit tests.
+ * The draggable handles: a handle is a knot reference, written as a string so equality checks
+ * (`state.hover === id`) keep working: `k3` is knot 3's point, `k3.in` / `k3.out` its tangents.
+ * Points sit where they are; tangents on the equivalent Bézier control points p + s·out and
+ * p − s·in (s = TANGENT_DISPLAY_SCALE = 1/3), so each arrow points the way the curve travels.
+ * The segment under u names its four handles with the lecture's entries: knot i.p ↔ p0,
+ * knot i.out ↔ p′0, knot i+1.p ↔ p1, knot i+1.in ↔ p′1.
+ *
+ * Allocation convention: ids are cached strings (no allocation per call); `handlePositionInto`
+ * and `hitTest` write into module scratch, so a pointer move allocates nothing per knot;
+ * `handlePosition` and `entryForHandleAt` return fresh tuples (one per call).
  */
 import type { GeometryKey } from '../math/hermite';
-import { type CssPt, type View, type WorldPt, worldPt, worldToCss } from '../math/space';
-import { entriesFor, type Scene, sceneSegment, TANGENT_DISPLAY_SCALE } from './scene';
+import { type CssPt, type View, type WorldPt, worldPt } from '../math/space';
+import type { MutVec2, Vec2 } from '../math/vec';
+import { type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from './scene';
+import type { KnotRole } from './sceneEdit';
+import { knotTangents, segmentCount } from './spline';
 
-/** A handle is named by the geometry entry it edits. */
-export type HandleId = GeometryKey;
+export type { KnotRole };
+
+/** A handle: knot i's point `ki`, its in-tangent `ki.in` or its out-tangent `ki.out`. */
+export type HandleId = `k${number}` | `k${number}.in` | `k${number}.out`;
+
+/** A handle taken apart. */
+export interface HandleRef {
+  readonly knot: number;
+  readonly role: KnotRole;
+}
 
 /** Smallest hit radius in CSS px: a 44 px target. */
 export const HIT_RADIUS_CSS = 22;
 
-/** Where a handle is drawn, in world coordinates. */
-export function handlePosition(scene: Scene, id: HandleId): WorldPt {
-  const g = sceneSegment(scene);
-  switch (id) {
-    case 'p0':
-    case 'p1':
-      return worldPt(g[id][0], g[id][1]);
-    case 'dp0':
-      return worldPt(g.p0[0] + TANGENT_DISPLAY_SCALE * g.dp0[0], g.p0[1] + TANGENT_DISPLAY_SCALE * g.dp0[1]);
-    case 'dp1':
-      return worldPt(g.p1[0] - TANGENT_DISPLAY_SCALE * g.dp1[0], g.p1[1] - TANGENT_DISPLAY_SCALE * g.dp1[1]);
+/** The roles in a knot's order (point, then the tangent arriving, then the one leaving). */
+export const KNOT_ROLES: readonly KnotRole[] = Object.freeze(['p', 'in', 'out']);
+
+const ROLE_INDEX: Readonly<Record<KnotRole, number>> = { p: 0, in: 1, out: 2 };
+const idCache: HandleId[][] = [[], [], []];
+
+/** The id of knot `knot`'s `role` handle (the same string object every time). */
+export function handleId(knot: number, role: KnotRole): HandleId {
+  const row = idCache[ROLE_INDEX[role]] as HandleId[];
+  let id = row[knot];
+  if (id === undefined) {
+    id = (role === 'p' ? `k${knot}` : `k${knot}.${role}`) as HandleId;
+    row[knot] = id;
   }
+  return id;
+}
+
+const ID_PATTERN = /^k(0|[1-9]\d*)(?:\.(in|out))?$/;
+
+/** A handle id taken apart, or null for a string that is not one. */
+export function parseHandle(id: string): HandleRef | null {
+  const m = ID_PATTERN.exec(id);
+  if (!m) return null;
+  return { knot: Number(m[1]), role: (m[2] as KnotRole | undefined) ?? 'p' };
 }
 
 /**
- * The entry value that puts handle `id` at world position `at`. Points move to `at` (their
- * tangents are vectors, so the arrows come along); a tangent tip at `at` means p′ = (at − p)/s.
+ * Does knot `knot` have a `role` handle in `scene`? Every knot has its point; in Hermite mode a
+ * knot has its out-tangent when segment `knot` exists and its in-tangent when segment `knot − 1`
+ * does (open ends have one tangent each; closed splines wrap). Linear mode has no tangents.
+ */
+export function hasHandle(scene: Scene, knot: number, role: KnotRole): boolean {
+  const n = scene.spline.knots.length;
+  if (!Number.isInteger(knot) || knot < 0 || knot >= n) return false;
+  if (role === 'p') return true;
+  if (scene.mode === 'linear') return false;
+  if (scene.spline.closed) return true;
+  return role === 'out' ? knot < n - 1 : knot > 0;
+}
+
+/** The value a handle edits: the knot's point, or its tangent as the rule gives it (world units per unit t). */
+export function knotValue(scene: Scene, knot: number, role: KnotRole): Vec2 {
+  const k = scene.spline.knots[knot];
+  if (!k) return ZERO;
+  if (role === 'p') return k.p;
+  const t = knotTangents(scene.spline);
+  return (role === 'in' ? t.ins[knot] : t.outs[knot]) ?? ZERO;
+}
+const ZERO: Vec2 = Object.freeze([0, 0]) as Vec2;
+
+/** Where knot `knot`'s `role` handle is drawn, in world coordinates, written into `out`. */
+export function handlePositionInto(scene: Scene, knot: number, role: KnotRole, out: MutVec2): MutVec2 {
+  const p = scene.spline.knots[knot]?.p ?? ZERO;
+  if (role === 'p') {
+    out[0] = p[0];
+    out[1] = p[1];
+    return out;
+  }
+  const v = knotValue(scene, knot, role);
+  const s = role === 'out' ? TANGENT_DISPLAY_SCALE : -TANGENT_DISPLAY_SCALE;
+  out[0] = p[0] + s * v[0];
+  out[1] = p[1] + s * v[1];
+  return out;
+}
+
+/** Where a handle is drawn, in world coordinates (the origin for an id that names no knot). */
+export function handlePosition(scene: Scene, id: HandleId): WorldPt {
+  const r = parseHandle(id);
+  if (!r) return worldPt(0, 0);
+  const out: MutVec2 = [0, 0];
+  handlePositionInto(scene, r.knot, r.role, out);
+  return worldPt(out[0], out[1]);
+}
+
+/**
+ * The value that puts handle `id` at world position `at`: a point moves to `at` (its tangents are
+ * vectors and come along); an out-tangent tip at `at` means out = (at − p)/s, an in-tangent's
+ * tail at `at` means in = (p − at)/s.
  */
 export function entryForHandleAt(scene: Scene, id: HandleId, at: WorldPt): [number, number] {
-  const g = sceneSegment(scene);
-  if (id === 'p0' || id === 'p1') return [at[0], at[1]];
-  if (id === 'dp0') return [(at[0] - g.p0[0]) / TANGENT_DISPLAY_SCALE, (at[1] - g.p0[1]) / TANGENT_DISPLAY_SCALE];
-  return [(g.p1[0] - at[0]) / TANGENT_DISPLAY_SCALE, (g.p1[1] - at[1]) / TANGENT_DISPLAY_SCALE];
+  const r = parseHandle(id);
+  const p = (r && scene.spline.knots[r.knot]?.p) ?? ZERO;
+  if (!r || r.role === 'p') return [at[0], at[1]];
+  const s = TANGENT_DISPLAY_SCALE;
+  return r.role === 'out' ? [(at[0] - p[0]) / s, (at[1] - p[1]) / s] : [(p[0] - at[0]) / s, (p[1] - at[1]) / s];
 }
 
+/** The handle of the segment under u that edits entry `key` (p0 → knot i, p′1 → knot i+1's in, …). */
+export function entryHandle(scene: Scene, key: GeometryKey): HandleId {
+  const i = segmentIndex(scene);
+  const n = scene.spline.knots.length;
+  const next = n > 0 ? (i + 1) % n : 0;
+  switch (key) {
+    case 'p0':
+      return handleId(i, 'p');
+    case 'dp0':
+      return handleId(i, 'out');
+    case 'p1':
+      return handleId(next, 'p');
+    case 'dp1':
+      return handleId(next, 'in');
+  }
+}
+
+/** The lecture's entry a handle is in the segment under u, or null for another knot's handle. */
+export function handleEntry(scene: Scene, knot: number, role: KnotRole): GeometryKey | null {
+  const n = scene.spline.knots.length;
+  if (segmentCount(scene.spline) <= 0) return null;
+  const i = segmentIndex(scene);
+  const next = (i + 1) % n;
+  if (knot === i && role === 'p') return 'p0';
+  if (knot === i && role === 'out') return 'dp0';
+  if (knot === next && role === 'p') return 'p1';
+  if (knot === next && role === 'in') return 'dp1';
+  return null;
+}
+
+const scratch: MutVec2 = [0, 0];
+
 /**
- * The handle under a pointer at CSS position `q`: the nearest visible handle within `radius`
- * CSS px, or null. Ties go to the later handle in draw order (tangent tips sit on top).
+ * The handle under a pointer at CSS position `q`: the nearest existing handle within `radius` CSS
+ * px, or null. Points are tried first, then tangents, and ties go to the later one (tangent tips
+ * sit on top). O(knots), no allocation per knot.
  */
 export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_CSS): HandleId | null {
-  let best: HandleId | null = null;
+  const n = scene.spline.knots.length;
+  let bestKnot = -1;
+  let bestRole: KnotRole = 'p';
   let bestD = radius;
-  for (const id of entriesFor(scene.mode)) {
-    const c = worldToCss(view, handlePosition(scene, id));
-    const d = Math.hypot(c[0] - q[0], c[1] - q[1]);
-    if (d <= bestD) {
-      best = id;
-      bestD = d;
+  const cx = view.cssWidth / 2;
+  const cy = view.cssHeight / 2;
+  for (let pass = 0; pass < 2; pass++) {
+    for (let k = 0; k < n; k++) {
+      for (let r = pass === 0 ? 0 : 1; r < (pass === 0 ? 1 : 3); r++) {
+        const role = KNOT_ROLES[r] as KnotRole;
+        if (!hasHandle(scene, k, role)) continue;
+        handlePositionInto(scene, k, role, scratch);
+        // worldToCss inline: no tuple per handle
+        const x = cx + (scratch[0] - view.centerX) * view.cssPerUnit;
+        const y = cy - (scratch[1] - view.centerY) * view.cssPerUnit;
+        const d = Math.hypot(x - q[0], y - q[1]);
+        if (d <= bestD) {
+          bestKnot = k;
+          bestRole = role;
+          bestD = d;
+        }
+      }
     }
   }
-  return best;
+  return bestKnot < 0 ? null : handleId(bestKnot, bestRole);
+}
+
+/** Every handle of `scene`, knot by knot (point, in, out): for lists and tests, not per frame. */
+export function allHandles(scene: Scene): HandleId[] {
+  const out: HandleId[] = [];
+  for (let k = 0; k < scene.spline.knots.length; k++)
+    for (const role of KNOT_ROLES) if (hasHandle(scene, k, role)) out.push(handleId(k, role));
+  return out;
 }

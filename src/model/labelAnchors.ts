@@ -1,13 +1,14 @@
 /**
- * Which canvas labels show for a state and where each one's anchor is, in CSS px of the view:
- * p0 and p1 always, p′0 and p′1 when the step draws tangents, p(t) when it draws the moving
+ * Which canvas labels show for a state and where each one's anchor is, in CSS px of the view.
+ * Only the segment under u is named (in the lecture's names, whatever knots it joins), so a long
+ * spline stays uncluttered: p0 and p1 always, p′0 and p′1 when the step draws tangents, p(t) when it draws the moving
  * point. An anchor off the view is pulled to its edge and names the arrow that points to it.
  * Shared by the on-screen label layer and the figure writers, so both name the same things.
  */
 import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import { clampToView, type View, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
-import { handlePosition } from './handles';
+import { entryHandle, handlePosition } from './handles';
 import { stepAt } from './lecture';
 import { basisFor, sceneSegment, sceneT } from './scene';
 import type { AppState } from './store';
@@ -45,7 +46,9 @@ export function labelShown(state: AppState, id: LabelId): boolean {
 export function labelAnchor(state: AppState, view: View, id: LabelId, scale: number): ShownAnchor {
   const { scene } = state;
   const world =
-    id === 'pt' ? curvePoint(sceneSegment(scene), sceneT(scene), basisFor(scene.mode), pt) : handlePosition(scene, id);
+    id === 'pt'
+      ? curvePoint(sceneSegment(scene), sceneT(scene), basisFor(scene.mode), pt)
+      : handlePosition(scene, entryHandle(scene, id));
   const at = worldToCss(view, world);
   const r = LABEL_RADIUS[id] * scale;
   const inside = clampToView(view, at, r + 2);

@@ -27,6 +27,9 @@ export const CANVAS_COLOR = {
   curve: '#1F2430',
   point: '#E69F00', // the moving point p(t): Okabe–Ito orange
   pointText: '#8A5A00', // p(t) as text: the orange deepened to 5.6:1 on the canvas background
+  // knots outside the segment under u: a neutral dark grey (no hue, so never mistaken for an
+  // entry's colour by any colour vision; 6.9:1 on the background, clear of the 3:1 for graphics)
+  knot: '#55554F',
   // an exercise's dashed target curve: neutral grey, so it is never mistaken for an entry's colour
   target: '#7C7C7C',
 } as const;

@@ -1,18 +1,27 @@
 /**
  * Pointer input on the canvas → intents. Mouse, touch and pen through Pointer Events with pointer
  * capture, so a fast drag or one that leaves the canvas keeps its handle. The grab offset is kept,
- * so a handle never jumps to the pointer. Off the handles: drag pans, two fingers pinch-zoom, the
- * wheel zooms about the pointer.
+ * so a handle never jumps to the pointer. Any knot's handle drags (a `setKnot` spline edit; the
+ * other tangent follows the knot's join, a computed rule becomes manual) and pressing one selects
+ * its knot. Off the handles: drag pans, two fingers pinch-zoom, the wheel zooms about the pointer;
+ * a double-click on the curve inserts a knot there (the shape stays), elsewhere appends one.
  */
-import { type CssPt, cssPt, cssToWorld, fitView, type View, worldToCss } from '../math/space';
-import { dragValue, gridStep, panBy, zoomAt } from '../model/camera';
-import { type HandleId, HIT_RADIUS_CSS, handlePosition, hitTest } from '../model/handles';
+import { type CssPt, cssPt, cssToWorld, fitView, type View, worldPt, worldToCss } from '../math/space';
+import { dragValue, gridStep, panBy, roundShown, zoomAt } from '../model/camera';
+import { curveHit } from '../model/curveHit';
+import { type HandleId, type HandleRef, HIT_RADIUS_CSS, handlePosition, hitTest, parseHandle } from '../model/handles';
+import type { SplineEdit } from '../model/sceneEdit';
+import { sceneEdit } from '../model/sceneEdit';
 import type { Store } from '../model/store';
+import { pageNotice } from './dom';
+import type { Notice } from './notice';
 
-/** Callbacks around a drag (the app records one undo step per drag). */
+/** Callbacks around a drag (the app records one undo step per drag), and where refusals are said. */
 export interface DragHooks {
   onDragStart?(handle: HandleId): void;
   onDragEnd?(handle: HandleId): void;
+  /** Where a refused edit's sentence goes (default: the page's #notice). */
+  notice?: Notice;
 }
 
 /** Attach pointer input; returns a function that detaches it. */
@@ -22,7 +31,7 @@ export function attachCanvasInput(
   view: () => View,
   hooks: DragHooks = {},
 ): () => void {
-  let drag: { id: number; handle: HandleId; dx: number; dy: number } | null = null;
+  let drag: { id: number; handle: HandleId; ref: HandleRef; dx: number; dy: number } | null = null;
   // Pointers down on empty canvas (pan with one, pinch with two), at their last CSS position.
   const loose = new Map<number, CssPt>();
   // The view for the store's current frame (the app's view is a frame old while events stream in).
@@ -60,8 +69,11 @@ export function attachCanvasInput(
       return;
     }
     e.preventDefault();
+    const ref = parseHandle(handle);
+    if (!ref) return;
     const at = worldToCss(v, handlePosition(store.state.scene, handle));
-    drag = { id: e.pointerId, handle, dx: at[0] - q[0], dy: at[1] - q[1] };
+    drag = { id: e.pointerId, handle, ref, dx: at[0] - q[0], dy: at[1] - q[1] };
+    store.dispatch({ type: 'selectKnot', knot: ref.knot });
     try {
       canvas.setPointerCapture(e.pointerId);
     } catch {
@@ -78,11 +90,8 @@ export function attachCanvasInput(
     if (drag && e.pointerId === drag.id) {
       const target = cssToWorld(v, cssPt(q[0] + drag.dx, q[1] + drag.dy));
       const snap = store.state.snap ? gridStep(v) : null;
-      store.dispatch({
-        type: 'setEntry',
-        key: drag.handle,
-        value: dragValue(store.state.scene, drag.handle, target, snap),
-      });
+      const value = dragValue(store.state.scene, drag.handle, target, snap);
+      store.dispatch({ type: 'spline', edit: { type: 'setKnot', knot: drag.ref.knot, role: drag.ref.role, value } });
       return;
     }
     const was = loose.get(e.pointerId);
@@ -147,6 +156,36 @@ export function attachCanvasInput(
   };
   canvas.addEventListener('wheel', onWheel, { passive: false });
 
+  // Double-click: on a handle nothing more (the press selected its knot); on the curve (within the
+  // hit radius of the CPU curve) a knot inserted there; on empty canvas a knot appended there.
+  const apply = (edit: SplineEdit) => {
+    const r = sceneEdit(store.state.scene, edit);
+    if (!r.ok) {
+      (hooks.notice ?? pageNotice(canvas.ownerDocument))?.show(r.errors.join(' '), 'error');
+      return;
+    }
+    store.dispatch({ type: 'spline', edit });
+  };
+  const onDoubleClick = (e: MouseEvent) => {
+    if (e.button !== 0) return;
+    const q = local(e);
+    const v = current();
+    const scene = store.state.scene;
+    if (hitTest(scene, v, q)) return;
+    e.preventDefault();
+    const on = curveHit(scene, v, q);
+    if (on && on.t > 1e-6 && on.t < 1 - 1e-6) {
+      apply({ type: 'insertKnot', segment: on.segment, t: on.t });
+      return;
+    }
+    if (on) return; // on a knot's end of the curve: that knot's handle is the thing there
+    const w = cssToWorld(v, q);
+    const snap = store.state.snap ? gridStep(v) : null;
+    const at = snap ? worldPt(Math.round(w[0] / snap) * snap, Math.round(w[1] / snap) * snap) : w;
+    apply({ type: 'addKnot', at: [roundShown(at[0]), roundShown(at[1])] });
+  };
+  canvas.addEventListener('dblclick', onDoubleClick);
+
   const listeners: [string, (e: PointerEvent) => void][] = [
     ['pointerdown', onDown],
     ['pointermove', onMove],
@@ -159,5 +198,6 @@ export function attachCanvasInput(
   return () => {
     for (const [type, f] of listeners) canvas.removeEventListener(type, f as EventListener);
     canvas.removeEventListener('wheel', onWheel);
+    canvas.removeEventListener('dblclick', onDoubleClick);
   };
 }

@@ -1,5 +1,6 @@
-import type { GeometryKey } from '../math/hermite';
 /** Small DOM helpers. Text always goes through textContent, never innerHTML. */
+import type { GeometryKey } from '../math/hermite';
+import { createNotice, type Notice } from './notice';
 
 /** The element with `id`, checked to be of type `ctor`; throws with a clear message otherwise. */
 export function byId<T extends Element>(root: Document | HTMLElement, id: string, ctor: { new (): T }): T {
@@ -37,4 +38,20 @@ export function entryLabelNodes(key: GeometryKey): Node[] {
   const tangent = key === 'dp0' || key === 'dp1';
   const sub = h('sub', {}, key.endsWith('0') ? '0' : '1');
   return [document.createTextNode(tangent ? 'p′' : 'p'), sub];
+}
+
+const notices = new WeakMap<Document, Notice>();
+
+/**
+ * A notice on the page's #notice live region, for input code that was not handed the app's one
+ * (one per document; null when the page has no #notice).
+ */
+export function pageNotice(doc: Document): Notice | null {
+  const hit = notices.get(doc);
+  if (hit) return hit;
+  const el = doc.getElementById('notice');
+  if (!el) return null;
+  const n = createNotice(el);
+  notices.set(doc, n);
+  return n;
 }

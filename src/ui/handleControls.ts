@@ -1,36 +1,108 @@
 /**
- * Keyboard and assistive-technology access to the handles: one focusable element per handle,
- * laid over the canvas at the handle (so the focus ring is where the handle is). Each is a
- * role=slider whose value text gives both coordinates; ←/→ nudge x, ↑/↓ nudge y, Shift ×10,
- * Enter jumps to the exact-entry field.
+ * Keyboard and assistive-technology access to the handles: one focusable element per handle of
+ * every knot, laid over the canvas at the handle (so the focus ring is where the handle is). Each
+ * is a role=slider whose value text gives both coordinates; ←/→ nudge x, ↑/↓ nudge y, Shift ×10,
+ * Enter jumps to the exact-entry field (for the segment under u). Focusing one selects its knot.
+ *
+ * The list is built from the spline when its set of handles changes (knot count, closed, the
+ * lecture's naming) and patched otherwise: per frame only handles whose position, value or role
+ * in the segment under u changed are touched, so a drag on a 1000-knot spline writes a few nodes.
+ * Events are delegated to the layer (no listeners per node).
+ *
+ * Names: the 2-knot lecture keeps its names (p0, start point; …) and its order (points, then
+ * tangents); longer splines say "knot i", "knot i in-tangent", "knot i out-tangent" in knot order.
+ * `data-handle` is the handle id (k0, k0.out, …); `data-entry` marks the segment under u's four
+ * handles with the lecture's entries (p0, p1, dp0, dp1) — a stable selector for the lecture.
  */
-import { GEOMETRY_KEYS, type Geometry } from '../math/hermite';
-import { clampToView, type View, worldToCss } from '../math/space';
+import type { GeometryKey } from '../math/hermite';
+import { clampToView, cssPt, type View } from '../math/space';
+import type { MutVec2 } from '../math/vec';
 import { formatNumber } from '../model/format';
-import { type HandleId, handlePosition } from '../model/handles';
-import { ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, entriesFor, sceneSegment } from '../model/scene';
+import {
+  type HandleId,
+  handleEntry,
+  handleId,
+  handlePositionInto,
+  hasHandle,
+  KNOT_ROLES,
+  type KnotRole,
+  knotValue,
+  parseHandle,
+} from '../model/handles';
+import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
+import { COORD_LIMIT, type Scene, segmentIndex } from '../model/scene';
+import type { Spline } from '../model/spline';
 import type { AppState, Store } from '../model/store';
-import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr } from './dom';
+import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr, patchText } from './dom';
 
 /** World units per arrow press (Shift ×10): points move finely, tangents are ~10× longer. */
-export const NUDGE_STEP: Readonly<Record<HandleId, number>> = { p0: 0.01, p1: 0.01, dp0: 0.1, dp1: 0.1 };
+export const NUDGE_STEP: Readonly<Record<KnotRole, number>> = { p: 0.01, in: 0.1, out: 0.1 };
 
 /** The overlay of focusable handles. */
 export interface HandleControls {
   update(state: AppState, view: View): void;
+  /** The element of handle `id` (throws when the spline has no such handle). */
   element(id: HandleId): HTMLElement;
 }
 
-const ORDER: readonly HandleId[] = GEOMETRY_KEYS;
+/** One built handle and what was last written to it (so unchanged ones are skipped). */
+interface Slot {
+  readonly el: HTMLElement;
+  readonly knot: number;
+  readonly role: KnotRole;
+  x: number;
+  y: number;
+  vx: number;
+  vy: number;
+  entry: GeometryKey | null | undefined;
+  shown: boolean | undefined;
+}
+
+const ROLE_NAME: Readonly<Record<KnotRole, string>> = { p: '', in: ' in-tangent', out: ' out-tangent' };
+const RULE_NAME: Readonly<Record<string, string>> = {
+  'catmull-rom': 'Catmull-Rom',
+  cardinal: 'cardinal',
+  kb: 'Kochanek–Bartels',
+  natural: 'natural',
+};
+
+/** Is this the lecture's one segment (named p0, p1, p′0, p′1 and ordered as the lecture has it)? */
+const isLecture = (s: Spline): boolean => s.knots.length === 2 && !s.closed;
+
+/** The handles a spline has, in Tab order (mode aside: linear mode hides the tangents). */
+function handleOrder(scene: Scene): { knot: number; role: KnotRole }[] {
+  const hermite: Scene = scene.mode === 'hermite' ? scene : { ...scene, mode: 'hermite' };
+  const out: { knot: number; role: KnotRole }[] = [];
+  const n = scene.spline.knots.length;
+  if (isLecture(scene.spline)) {
+    for (const role of ['p', 'out', 'in'] as const)
+      for (let k = 0; k < n; k++) if (hasHandle(hermite, k, role)) out.push({ knot: k, role });
+    return out;
+  }
+  for (let k = 0; k < n; k++)
+    for (const role of KNOT_ROLES) if (hasHandle(hermite, k, role)) out.push({ knot: k, role });
+  return out;
+}
 
 /** Build the handle elements inside `layer`. */
 export function createHandleControls(
   layer: HTMLElement,
   store: Store,
-  hooks: { onNudge?(id: HandleId): void; onEnter?(id: HandleId): void } = {},
+  hooks: { onNudge?(id: HandleId): void; onEnter?(key: GeometryKey): void } = {},
 ): HandleControls {
-  const els = new Map<HandleId, HTMLElement>();
+  // Tangents under a computed rule say that moving one makes the spline manual.
+  const ruleHelp = h('span', { id: 'handles-rule-help', hidden: '' });
+  layer.append(ruleHelp);
+  let slots: Slot[] = [];
+  const byId = new Map<HandleId, Slot>();
+  let builtFor = '';
+  let lastSpline: Spline | null = null;
+  let lastView: View | null = null;
+  let lastMode = '';
+  let lastSegment = -1;
+  let lastRule = '';
+  const pos: MutVec2 = [0, 0];
+
   // A burst of key presses on one handle is one edit (one undo step), like a drag: the handle is
   // "active" from the first press until 700 ms after the last, or until focus leaves.
   let burstTimer = 0;
@@ -39,88 +111,160 @@ export function createHandleControls(
     burstTimer = 0;
     if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
   };
-  for (const id of ORDER) {
-    const el = h('div', {
-      class: 'handle',
-      role: 'slider',
-      tabindex: '0',
-      'aria-label': `${ENTRY_LABEL[id]}, ${ENTRY_DESCRIPTION[id]}`,
-      'aria-valuemin': '-1000000',
-      'aria-valuemax': '1000000',
-      'aria-roledescription': '2D handle',
-      'data-handle': id,
-      'aria-describedby': 'handles-help',
-    });
-    el.style.setProperty('--c', ENTRY_COLOR[id]);
-    el.addEventListener('keydown', (e) => {
-      const step = NUDGE_STEP[id] * (e.shiftKey ? 10 : 1);
-      const d: Record<string, [number, number]> = {
-        ArrowLeft: [-step, 0],
-        ArrowRight: [step, 0],
-        ArrowUp: [0, step],
-        ArrowDown: [0, -step],
+  const slotOf = (e: Event): Slot | null => {
+    const el = e.target instanceof Element ? e.target.closest('[data-handle]') : null;
+    const id = el?.getAttribute('data-handle') ?? '';
+    return parseHandle(id) ? (byId.get(id as HandleId) ?? null) : null;
+  };
+
+  layer.addEventListener('keydown', (e) => {
+    const slot = slotOf(e);
+    if (!slot) return;
+    const id = handleId(slot.knot, slot.role);
+    const step = NUDGE_STEP[slot.role] * (e.shiftKey ? 10 : 1);
+    const dx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
+    const dy = e.key === 'ArrowDown' ? -step : e.key === 'ArrowUp' ? step : 0;
+    if (dx !== 0 || dy !== 0) {
+      e.preventDefault();
+      e.stopPropagation(); // arrows here nudge; they do not step the lecture
+      const v = knotValue(store.state.scene, slot.knot, slot.role);
+      // Round to the step's decimals so repeated nudges stay exact on screen (0.1 + 0.2 …), and
+      // stop at the limit rather than refusing the press (the store ignores values beyond it).
+      const round = (x: number) => Math.max(-COORD_LIMIT, Math.min(COORD_LIMIT, Math.round(x * 1e6) / 1e6));
+      if (store.state.active !== id) store.dispatch({ type: 'activate', handle: id });
+      const value: [number, number] = [round(v[0] + dx), round(v[1] + dy)];
+      store.dispatch({ type: 'spline', edit: { type: 'setKnot', knot: slot.knot, role: slot.role, value } });
+      clearTimeout(burstTimer);
+      burstTimer = window.setTimeout(endBurst, 700);
+      hooks.onNudge?.(id);
+    } else if (e.key === 'Enter') {
+      const entry = handleEntry(store.state.scene, slot.knot, slot.role);
+      if (entry === null) return;
+      e.preventDefault();
+      hooks.onEnter?.(entry);
+    }
+  });
+  layer.addEventListener('focusin', (e) => {
+    const slot = slotOf(e);
+    if (!slot) return;
+    store.dispatch({ type: 'selectKnot', knot: slot.knot });
+    store.dispatch({ type: 'hover', handle: handleId(slot.knot, slot.role) });
+  });
+  layer.addEventListener('focusout', (e) => {
+    if (!slotOf(e)) return;
+    endBurst();
+    store.dispatch({ type: 'hover', handle: null });
+  });
+
+  const build = (scene: Scene) => {
+    const lecture = isLecture(scene.spline);
+    for (const s of slots) s.el.remove();
+    slots = [];
+    byId.clear();
+    const frag = document.createDocumentFragment();
+    for (const { knot, role } of handleOrder(scene)) {
+      const id = handleId(knot, role);
+      const el = h('div', {
+        class: 'handle',
+        role: 'slider',
+        tabindex: '0',
+        'aria-valuemin': '-1000000',
+        'aria-valuemax': '1000000',
+        'aria-roledescription': '2D handle',
+        'data-handle': id,
+        'data-knot': String(knot),
+        'aria-describedby': 'handles-help',
+      });
+      if (!lecture) el.setAttribute('aria-label', `knot ${knot}${ROLE_NAME[role]}`);
+      frag.append(el);
+      const slot: Slot = {
+        el,
+        knot,
+        role,
+        x: Number.NaN,
+        y: 0,
+        vx: Number.NaN,
+        vy: 0,
+        entry: undefined,
+        shown: undefined,
       };
-      const delta = d[e.key];
-      if (delta) {
-        e.preventDefault();
-        e.stopPropagation(); // arrows here nudge; they do not step the lecture
-        const v = sceneSegment(store.state.scene)[id];
-        // Round to the step's decimals so repeated nudges stay exact on screen (0.1 + 0.2 …), and
-        // stop at the limit rather than refusing the press (the store ignores values beyond it).
-        const round = (x: number) => Math.max(-COORD_LIMIT, Math.min(COORD_LIMIT, Math.round(x * 1e6) / 1e6));
-        if (store.state.active !== id) store.dispatch({ type: 'activate', handle: id });
-        store.dispatch({ type: 'setEntry', key: id, value: [round(v[0] + delta[0]), round(v[1] + delta[1])] });
-        clearTimeout(burstTimer);
-        burstTimer = window.setTimeout(endBurst, 700);
-        hooks.onNudge?.(id);
-      } else if (e.key === 'Enter') {
-        e.preventDefault();
-        hooks.onEnter?.(id);
-      }
-    });
-    el.addEventListener('focus', () => store.dispatch({ type: 'hover', handle: id }));
-    el.addEventListener('blur', () => {
-      endBurst();
-      store.dispatch({ type: 'hover', handle: null });
-    });
-    layer.appendChild(el);
-    els.set(id, el);
-  }
-  let lastGeometry: Geometry | null = null;
-  let lastView: View | null = null;
-  let lastMode = '';
+      slots.push(slot);
+      byId.set(id, slot);
+    }
+    layer.append(frag);
+  };
+
   return {
     update(state, view) {
       const { scene } = state;
-      if (sceneSegment(scene) === lastGeometry && view === lastView && scene.mode === lastMode) return;
-      const previous = view === lastView && scene.mode === lastMode ? lastGeometry : null;
-      lastGeometry = sceneSegment(scene);
+      const spline = scene.spline;
+      const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}`;
+      if (key !== builtFor) {
+        build(scene);
+        builtFor = key;
+        lastSpline = null;
+        lastRule = '';
+      }
+      const segment = segmentIndex(scene); // the segment under u names four handles
+      if (spline === lastSpline && view === lastView && scene.mode === lastMode && segment === lastSegment) return;
+      lastSpline = spline;
       lastView = view;
       lastMode = scene.mode;
-      const visible = entriesFor(scene.mode);
-      for (const id of ORDER) {
-        const el = els.get(id);
-        if (!el) continue;
-        // A tangent handle moves with its point; anything else unchanged keeps its place.
-        const base = id === 'dp0' ? 'p0' : id === 'dp1' ? 'p1' : id;
-        if (previous && previous[id] === sceneSegment(scene)[id] && previous[base] === sceneSegment(scene)[base])
-          continue;
-        const shown = visible.includes(id);
-        el.hidden = !shown;
+      lastSegment = segment;
+      const rule = spline.rule.kind;
+      if (rule !== lastRule) {
+        lastRule = rule;
+        const name = RULE_NAME[rule];
+        patchText(ruleHelp, name ? `Its tangents follow the ${name} rule: moving one makes the spline manual.` : '');
+        const describedBy = name ? 'handles-help handles-rule-help' : 'handles-help';
+        for (const slot of slots) if (slot.role !== 'p') patchAttr(slot.el, 'aria-describedby', describedBy);
+      }
+      const lecture = isLecture(spline);
+      for (const slot of slots) {
+        const { el, knot, role } = slot;
+        const entry = handleEntry(scene, knot, role);
+        if (entry !== slot.entry) {
+          slot.entry = entry;
+          if (entry) el.setAttribute('data-entry', entry);
+          else el.removeAttribute('data-entry');
+          el.style.setProperty('--c', entry ? ENTRY_COLOR[entry] : CANVAS_COLOR.knot);
+          if (lecture && entry) el.setAttribute('aria-label', `${ENTRY_LABEL[entry]}, ${ENTRY_DESCRIPTION[entry]}`);
+        }
+        const shown = hasHandle(scene, knot, role);
+        if (shown !== slot.shown) {
+          slot.shown = shown;
+          el.hidden = !shown;
+        }
         if (!shown) continue;
         // Never outside the canvas: focusing an element there would scroll the stage away. A handle
         // off the view sits at the edge (its label points to where it is) and keeps working.
-        const c = clampToView(view, worldToCss(view, handlePosition(scene, id)), 22);
-        el.style.transform = `translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`;
-        const [x, y] = sceneSegment(scene)[id];
-        patchAttr(el, 'aria-valuenow', String(x));
-        patchAttr(el, 'aria-valuetext', `x ${formatNumber(x)}, y ${formatNumber(y)}`);
+        handlePositionInto(scene, knot, role, pos);
+        const c = clampToView(
+          view,
+          cssPt(
+            view.cssWidth / 2 + (pos[0] - view.centerX) * view.cssPerUnit,
+            view.cssHeight / 2 - (pos[1] - view.centerY) * view.cssPerUnit,
+          ),
+          22,
+        );
+        if (c[0] !== slot.x || c[1] !== slot.y) {
+          slot.x = c[0];
+          slot.y = c[1];
+          el.style.transform = `translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`;
+        }
+        const [x, y] = knotValue(scene, knot, role);
+        if (x !== slot.vx || y !== slot.vy) {
+          slot.vx = x;
+          slot.vy = y;
+          el.setAttribute('aria-valuenow', String(x));
+          el.setAttribute('aria-valuetext', `x ${formatNumber(x)}, y ${formatNumber(y)}`);
+        }
       }
     },
     element(id) {
-      const el = els.get(id);
-      if (!el) throw new Error(`no handle ${id}`);
-      return el;
+      const slot = byId.get(id);
+      if (!slot) throw new Error(`no handle ${id}`);
+      return slot.el;
     },
   };
 }

@@ -10,10 +10,14 @@
  *                       (they keep Space: it is their only keyboard toggle);
  *   . or b              blank the screen (again, Escape or any clicker key brings it back).
  * Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo — everywhere but in text fields, which keep
- * their own undo.
+ * their own undo. Delete / Backspace delete the focused handle's knot, or else the selected knot
+ * (never while typing); a refused delete (the last two knots) changes nothing and says why.
  */
 import { stepAfter } from '../model/lecture';
+import { sceneEdit } from '../model/sceneEdit';
 import type { Store } from '../model/store';
+import { pageNotice } from './dom';
+import type { Notice } from './notice';
 
 /** What the keys drive. */
 export interface KeyTargets {
@@ -61,8 +65,24 @@ export function lectureKey(e: Pick<KeyboardEvent, 'key' | 'shiftKey' | 'target'>
   }
 }
 
-/** Listen on `doc`; `blank` is the full-screen cover for "." / b. Returns a function that stops. */
-export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets, blank?: HTMLElement): () => void {
+/** The knot Delete acts on: the focused handle's (its `data-knot`), else the selected one. */
+export function knotToDelete(target: EventTarget | null, selected: number): number {
+  const el = target instanceof Element ? target.closest('[data-knot]') : null;
+  const k = Number(el?.getAttribute('data-knot') ?? Number.NaN);
+  return Number.isInteger(k) && k >= 0 ? k : selected;
+}
+
+/**
+ * Listen on `doc`; `blank` is the full-screen cover for "." / b; `notice` says why an edit was
+ * refused (default: the page's #notice). Returns a function that stops.
+ */
+export function attachKeyboard(
+  doc: Document,
+  store: Store,
+  targets: KeyTargets,
+  blank?: HTMLElement,
+  notice?: Notice,
+): () => void {
   // Space activates a focused button on keyup; the keyup of a Space the lecture took is swallowed.
   let swallowSpaceUp = false;
   const setBlank = (on: boolean) => {
@@ -83,6 +103,15 @@ export function attachKeyboard(doc: Document, store: Store, targets: KeyTargets,
       return;
     }
     if (e.altKey) return;
+    if ((e.key === 'Delete' || e.key === 'Backspace') && !isTextEntry(e.target) && !isBlank()) {
+      e.preventDefault();
+      const edit = { type: 'deleteKnot', knot: knotToDelete(e.target, store.state.selectedKnot) } as const;
+      // The pure edit first: a refusal (two knots left) keeps the scene and shows its sentence.
+      const r = sceneEdit(store.state.scene, edit);
+      if (r.ok) store.dispatch({ type: 'spline', edit });
+      else (notice ?? pageNotice(doc))?.show(r.errors.join(' '), 'error');
+      return;
+    }
     if (isBlank() && e.key === 'Escape') {
       e.preventDefault();
       setBlank(false);

@@ -89,7 +89,7 @@ describe('the SVG figure in the browser', () => {
     for (const extra of [
       {},
       { projector: true },
-      { showWeights: true, hover: 'dp0' as const },
+      { showWeights: true, hover: 'k0.out' as const },
       { exercise: 'match' as const },
     ]) {
       const list = listFor({ ...initialState(defaultScene()), ...extra });

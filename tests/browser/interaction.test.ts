@@ -9,7 +9,7 @@ import type { App } from '../../src/app';
 import { coefficients, curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
 import { formatNumber, formatPoint } from '../../src/model/format';
-import { handlePosition } from '../../src/model/handles';
+import { entryHandle, handlePosition } from '../../src/model/handles';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
 import { sceneSegment, sceneT } from '../../src/model/scene';
 import { katexReady } from '../../src/ui/texPanel';
@@ -31,7 +31,7 @@ const text = (id: string) => document.getElementById(id)?.textContent ?? '';
 /** A handle's centre in test-iframe client coordinates. */
 function handleClient(id: 'p0' | 'p1' | 'dp0' | 'dp1'): [number, number] {
   const r = canvas().getBoundingClientRect();
-  const c = worldToCss(app.view, handlePosition(app.store.state.scene, id));
+  const c = worldToCss(app.view, handlePosition(app.store.state.scene, entryHandle(app.store.state.scene, id)));
   return [r.left + c[0], r.top + c[1]];
 }
 
@@ -150,7 +150,7 @@ describe('dragging', () => {
 describe('keyboard and exact entry', () => {
   it('ArrowRight on p′1 changes A and B by the predicted amounts (+0.1 and −0.1)', async () => {
     const before = coefficients(sceneSegment(app.store.state.scene));
-    const handle = document.querySelector<HTMLElement>('[data-handle="dp1"]');
+    const handle = document.querySelector<HTMLElement>('[data-entry="dp1"]');
     handle?.focus();
     expect(document.activeElement).toBe(handle);
     await userEvent.keyboard('{ArrowRight}');
@@ -169,7 +169,7 @@ describe('keyboard and exact entry', () => {
 
   it('a burst of arrow presses is one undo step', async () => {
     const before = sceneSegment(app.store.state.scene).p0;
-    const handle = document.querySelector<HTMLElement>('[data-handle="p0"]');
+    const handle = document.querySelector<HTMLElement>('[data-entry="p0"]');
     handle?.focus();
     await userEvent.keyboard('{ArrowRight}{ArrowRight}{ArrowUp}');
     expect(sceneSegment(app.store.state.scene).p0).toEqual([before[0] + 0.02, before[1] + 0.01]);
@@ -180,7 +180,7 @@ describe('keyboard and exact entry', () => {
 
   it('Shift+Arrow past ±1 000 000 stops at the limit instead of doing nothing', async () => {
     app.store.dispatch({ type: 'setEntry', key: 'dp0', value: [999_999.5, -999_999.5] });
-    const handle = document.querySelector<HTMLElement>('[data-handle="dp0"]');
+    const handle = document.querySelector<HTMLElement>('[data-entry="dp0"]');
     handle?.focus();
     await userEvent.keyboard('{Shift>}{ArrowRight}{/Shift}'); // +1 would be 1 000 000.5
     expect(sceneSegment(app.store.state.scene).dp0).toEqual([1_000_000, -999_999.5]);
@@ -195,11 +195,11 @@ describe('keyboard and exact entry', () => {
   });
 
   it('Tab cycles through the handles', async () => {
-    document.querySelector<HTMLElement>('[data-handle="p0"]')?.focus();
+    document.querySelector<HTMLElement>('[data-entry="p0"]')?.focus();
     await userEvent.tab();
-    expect(document.activeElement?.getAttribute('data-handle')).toBe('p1');
+    expect(document.activeElement?.getAttribute('data-entry')).toBe('p1');
     await userEvent.tab();
-    expect(document.activeElement?.getAttribute('data-handle')).toBe('dp0');
+    expect(document.activeElement?.getAttribute('data-entry')).toBe('dp0');
   });
 
   it('typing an exact value applies on Enter; nonsense changes nothing and says why', async () => {
@@ -262,7 +262,7 @@ describe('keyboard and exact entry', () => {
     await userEvent.click(linear as HTMLInputElement);
     await frames(1);
     expect(app.store.state.scene.mode).toBe('linear');
-    expect(document.querySelector<HTMLElement>('[data-handle="dp0"]')?.hidden).toBe(true);
+    expect(document.querySelector<HTMLElement>('[data-entry="dp0"]')?.hidden).toBe(true);
     expect(document.getElementById('coef-panel')?.hidden).toBe(true);
     const g = sceneSegment(app.store.state.scene);
     // p(0.5) is the midpoint of p0 and p1, and that pixel is on the drawn segment

@@ -230,7 +230,7 @@ describe('the two renderers agree', () => {
     for (const extra of [
       {},
       { projector: true },
-      { showWeights: true, hover: 'dp0' as const },
+      { showWeights: true, hover: 'k0.out' as const },
       { exercise: 'match' as const },
     ]) {
       const list = fillDisplayList(createDisplayList(), { ...initialState(defaultScene()), ...extra }, view);

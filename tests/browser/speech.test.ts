@@ -77,7 +77,7 @@ describe('spoken equations', () => {
   });
 
   it('a keyboard nudge burst is written once, when it ends', async () => {
-    const handle = document.querySelector<HTMLElement>('[data-handle="p0"]');
+    const handle = document.querySelector<HTMLElement>('[data-entry="p0"]');
     handle?.focus();
     expect(document.activeElement).toBe(handle);
     // let a write still due from mounting (a restored session) land first
@@ -88,7 +88,7 @@ describe('spoken equations', () => {
       await userEvent.keyboard('{ArrowRight}');
       await frames(2);
     }
-    expect(app.store.state.active).toBe('p0');
+    expect(app.store.state.active).toBe('k0');
     expect(count.writes, 'during the burst').toBe(0);
     const x = sceneSegment(app.store.state.scene).p0[0];
     expect(textOf('matrix-text')).not.toContain(`row 1, p zero: ${spokenNumber(x, 2)},`);

@@ -117,13 +117,13 @@ describe('nothing off screen', () => {
   it('Tab to a handle outside the canvas never scrolls the stage; the handle sits at the edge and works', async () => {
     app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
     // far handles without a refit (a drag never refits): the overlay must clamp them
-    app.store.dispatch({ type: 'activate', handle: 'dp0' });
+    app.store.dispatch({ type: 'activate', handle: 'k0.out' });
     app.store.dispatch({ type: 'setEntry', key: 'dp0', value: [30, 0] });
     app.store.dispatch({ type: 'activate', handle: null });
     await frames(2);
-    const tip = worldToCss(app.view, handlePosition(app.store.state.scene, 'dp0'));
+    const tip = worldToCss(app.view, handlePosition(app.store.state.scene, 'k0.out'));
     expect(tip[0]).toBeGreaterThan(app.view.cssWidth); // really off the canvas
-    const handle = document.querySelector<HTMLElement>('[data-handle="dp0"]');
+    const handle = document.querySelector<HTMLElement>('[data-entry="dp0"]');
     handle?.focus();
     await frames(1);
     const stage = document.querySelector('.stage__view') as HTMLElement;
@@ -140,13 +140,13 @@ describe('nothing off screen', () => {
 
 describe('snap and rounding', () => {
   it('a drag writes 2-decimal values; with Snap the handle lands on the grid', async () => {
-    const p0 = worldToCss(app.view, handlePosition(app.store.state.scene, 'p0'));
+    const p0 = worldToCss(app.view, handlePosition(app.store.state.scene, 'k0'));
     await commands.mouseDrag([toClient(p0), toClient([p0[0] + 37.3, p0[1] - 21.7])]);
     await frames(1);
     const v = sceneSegment(app.store.state.scene).p0;
     for (const x of v) expect(Math.abs(x * 100 - Math.round(x * 100))).toBeLessThan(1e-9);
     (document.getElementById('snap') as HTMLInputElement).click();
-    const p1 = worldToCss(app.view, handlePosition(app.store.state.scene, 'p1'));
+    const p1 = worldToCss(app.view, handlePosition(app.store.state.scene, 'k1'));
     await commands.mouseDrag([toClient(p1), toClient([p1[0] - 41.3, p1[1] + 17.9])]);
     await frames(1);
     for (const x of sceneSegment(app.store.state.scene).p1)

@@ -80,7 +80,7 @@ describe('the clicker', () => {
   it('Ctrl+Z works while a handle has focus; arrows there nudge, they do not step', async () => {
     const page = await openApp(e, '#step=2');
     const before = (await appState(page)).scene.geometry.p0;
-    await page.focus('[data-handle="p0"]');
+    await page.focus('[data-entry="p0"]');
     await page.keyboard.press('ArrowRight');
     expect((await appState(page)).scene.geometry.p0[0]).toBeCloseTo(before[0] + 0.01, 9);
     expect(await step(page)).toBe(2);

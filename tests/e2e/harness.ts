@@ -58,7 +58,7 @@ export const appState = async (page: Page) => {
 /** A handle's centre in page coordinates. */
 export const handleOnPage = (page: Page, id: 'p0' | 'p1' | 'dp0' | 'dp1') =>
   page.evaluate((key) => {
-    const el = document.querySelector<HTMLElement>(`[data-handle="${key}"]`);
+    const el = document.querySelector<HTMLElement>(`[data-entry="${key}"]`);
     const canvas = document.getElementById('canvas');
     if (!el || !canvas) throw new Error('no handle');
     const r = canvas.getBoundingClientRect();

@@ -59,7 +59,7 @@ describe('view control', () => {
     ]) {
       const fitted = fitView(fitFrame(s), 900, 600, 1);
       expect(handlesInView(s, fitted, 20)).toBe(true);
-      expect(handlePosition(s, 'dp0')[0]).toBeLessThanOrEqual(visibleWorld(fitted).xMax);
+      expect(handlePosition(s, 'k0.out')[0]).toBeLessThanOrEqual(visibleWorld(fitted).xMax);
     }
   });
 
@@ -89,15 +89,15 @@ describe('view control', () => {
   it('a drag writes what the table shows (2 decimals), or snaps the handle to the grid', () => {
     const s = defaultScene();
     const at = cssToWorld(view, cssPt(123.4567, 321.987));
-    const v = dragValue(s, 'p0', at, null);
+    const v = dragValue(s, 'k0', at, null);
     expect(v).toEqual([roundShown(at[0]), roundShown(at[1])]);
     expect(v.every((x) => Math.abs(x * 100 - Math.round(x * 100)) < 1e-9)).toBe(true);
-    const snapped = dragValue(s, 'p0', at, 0.25);
+    const snapped = dragValue(s, 'k0', at, 0.25);
     expect(snapped.map((x) => x / 0.25).every((k) => Number.isInteger(Math.round(k * 1e9) / 1e9))).toBe(true);
     // a tangent snaps its tip (the Bézier control point) to the grid
-    const tip = dragValue(s, 'dp0', at, 0.25);
+    const tip = dragValue(s, 'k0.out', at, 0.25);
     const after = sceneWithGeometry(s, { ...sceneSegment(s), dp0: tip });
-    const h = handlePosition(after, 'dp0');
+    const h = handlePosition(after, 'k0.out');
     expect(Math.abs(h[0] / 0.25 - Math.round(h[0] / 0.25))).toBeLessThan(0.02);
   });
 });

@@ -50,28 +50,28 @@ describe('display list', () => {
   it('weights in linear mode are two vectors; a hover or drag adds one halo', () => {
     const linear = atStep(1, { showWeights: true });
     expect(fill(createDisplayList(), linear).markCount).toBe(3 + 2);
-    expect(fill(createDisplayList(), { ...linear, hover: 'p1' }).markCount).toBe(3 + 2 + 1);
+    expect(fill(createDisplayList(), { ...linear, hover: 'k1' }).markCount).toBe(3 + 2 + 1);
     // a tangent handle has no halo where tangents are hidden
-    expect(fill(createDisplayList(), { ...linear, hover: 'dp0' }).markCount).toBe(3 + 2);
-    const all = atStep(0, { showWeights: true, active: 'dp1' });
+    expect(fill(createDisplayList(), { ...linear, hover: 'k0.out' }).markCount).toBe(3 + 2);
+    const all = atStep(0, { showWeights: true, active: 'k1.in' });
     expect(fill(createDisplayList(), all).markCount).toBe(13);
   });
 
   it('the active halo is stronger than the hover halo and sits on the handle', () => {
     const list = createDisplayList();
-    const s = atStep(0, { hover: 'p0' });
+    const s = atStep(0, { hover: 'k0' });
     fill(list, s);
     // after the three arrows: the halo
     const halo = mark(list, 3);
-    expectClosePoint([halo[0] ?? 0, halo[1] ?? 0], handlePosition(s.scene, 'p0'));
+    expectClosePoint([halo[0] ?? 0, halo[1] ?? 0], handlePosition(s.scene, 'k0'));
     expect(halo[7]).toBeCloseTo(0.22);
     expect(halo[8]).toBe(20);
-    fill(list, { ...s, active: 'p0' });
+    fill(list, { ...s, active: 'k0' });
     expect(mark(list, 3)[7]).toBeCloseTo(0.35);
   });
 
   it('overflowing the preallocated marks is an error, not a silent drop', () => {
-    const s = atStep(0, { showWeights: true, hover: 'p0' }); // 13 marks
+    const s = atStep(0, { showWeights: true, hover: 'k0' }); // 13 marks
     expect(() => fill(createDisplayList(12), s)).toThrow(/more than 12 marks/);
     expect(fill(createDisplayList(13), s).markCount).toBe(13);
   });
@@ -171,7 +171,7 @@ describe('display list', () => {
         const state = {
           ...initialState(lectureScene(geometry, t, linear ? 'linear' : 'hermite')),
           showWeights,
-          hover: 'dp1' as const,
+          hover: 'k1.in' as const,
         };
         fill(list, state);
         expect(list.markCount).toBeLessThanOrEqual(MAX_MARKS);
