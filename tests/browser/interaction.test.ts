@@ -9,9 +9,9 @@ import type { App } from '../../src/app';
 import { coefficients, curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
 import { formatNumber, formatPoint } from '../../src/model/format';
-import { entryHandle, handlePosition } from '../../src/model/handles';
+import { entryHandle, type HandleId, handlePosition } from '../../src/model/handles';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
-import { sceneSegment, sceneT } from '../../src/model/scene';
+import { type Scene, sceneSegment, sceneT } from '../../src/model/scene';
 import { katexReady } from '../../src/ui/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
@@ -144,6 +144,112 @@ describe('dragging', () => {
     ]);
     await frames(1);
     expect(app.store.state.scene).toBe(before);
+  });
+});
+
+/** A 4-knot manual spline (knot 1 joined C1), u in its first segment. */
+function fourKnots(join: 'C0' | 'G1' | 'C1' = 'C1'): Scene {
+  const pts: [number, number][] = [
+    [-1.5, 0],
+    [-0.5, 0.8],
+    [0.5, -0.8],
+    [1.5, 0],
+  ];
+  const knots = pts.map((p) => ({ p, in: [0.9, 0] as [number, number], out: [0.9, 0] as [number, number], join }));
+  return { spline: { closed: false, rule: { kind: 'manual' }, knots }, u: 0.3, mode: 'hermite' };
+}
+
+/** Any handle's centre in test-iframe client coordinates. */
+function anyHandleClient(id: HandleId): [number, number] {
+  const r = canvas().getBoundingClientRect();
+  const c = worldToCss(app.view, handlePosition(app.store.state.scene, id));
+  return [r.left + c[0], r.top + c[1]];
+}
+
+describe('spline knots', () => {
+  it('a mouse drag of knot 2 of a 4-knot spline moves that knot (and selects it); the others stay', async () => {
+    app.store.dispatch({ type: 'setScene', scene: fourKnots() });
+    await frames(2);
+    const before = app.store.state.scene.spline.knots;
+    const [x, y] = anyHandleClient('k2');
+    await commands.mouseDrag([
+      [x, y],
+      [x + 50, y + 40],
+    ]);
+    await frames(2);
+    const after = app.store.state.scene.spline.knots;
+    const r = canvas().getBoundingClientRect();
+    const expected = cssToWorld(app.view, cssPt(x + 50 - r.left, y + 40 - r.top));
+    expect(after[2]?.p[0]).toBeCloseTo(expected[0], 2);
+    expect(after[2]?.p[1]).toBeCloseTo(expected[1], 2);
+    expect(after[2]?.out).toEqual(before[2]?.out); // a vector: it comes along
+    for (const k of [0, 1, 3]) expect(after[k]).toBe(before[k]);
+    expect(app.store.state.selectedKnot).toBe(2);
+    // its focusable handle followed it
+    const el = document.querySelector<HTMLElement>('[data-handle="k2"]');
+    const c = worldToCss(app.view, handlePosition(app.store.state.scene, 'k2'));
+    expect(el?.style.transform).toBe(`translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`);
+    // one undo step brings it back
+    app.session.undo();
+    expect(app.store.state.scene.spline.knots[2]).toEqual(before[2]);
+  });
+
+  it('dragging one tangent of a C1 knot moves the other with it, live on the canvas overlay', async () => {
+    app.store.dispatch({ type: 'setScene', scene: fourKnots('C1') });
+    await frames(2);
+    const inEl = document.querySelector<HTMLElement>('[data-handle="k2.in"]');
+    const inBefore = inEl?.style.transform;
+    const [x, y] = anyHandleClient('k2.out');
+    await commands.mouseDrag([
+      [x, y],
+      [x + 10, y - 45],
+    ]);
+    await frames(2);
+    const k = app.store.state.scene.spline.knots[2];
+    if (!k) throw new Error('no knot 2');
+    expect(k.out).not.toEqual([0.9, 0]);
+    expect(k.in).toEqual(k.out); // C1: in = out
+    expect(k.join).toBe('C1');
+    // the in-tangent's handle moved to p − in/3 too
+    expect(inEl?.style.transform).not.toBe(inBefore);
+    const c = worldToCss(app.view, handlePosition(app.store.state.scene, 'k2.in'));
+    expect(inEl?.style.transform).toBe(`translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`);
+  });
+
+  it('with more knots the handles are named by knot, in knot order, and Delete removes the focused knot', async () => {
+    app.store.dispatch({ type: 'setScene', scene: fourKnots('G1') });
+    await frames(2);
+    const names = Array.from(document.querySelectorAll<HTMLElement>('#handles [data-handle]')).map((el) =>
+      el.getAttribute('aria-label'),
+    );
+    expect(names.slice(0, 5)).toEqual([
+      'knot 0',
+      'knot 0 out-tangent',
+      'knot 1',
+      'knot 1 in-tangent',
+      'knot 1 out-tangent',
+    ]);
+    expect(names.length).toBe(3 * 4 - 2);
+    // the segment under u keeps the lecture's selectors
+    expect(document.querySelector('[data-entry="p1"]')?.getAttribute('data-handle')).toBe('k1');
+    document.querySelector<HTMLElement>('[data-handle="k2"]')?.focus();
+    expect(app.store.state.selectedKnot).toBe(2);
+    await userEvent.keyboard('{Delete}');
+    await frames(1);
+    expect(app.store.state.scene.spline.knots.map((k) => k.p)).toEqual([
+      [-1.5, 0],
+      [-0.5, 0.8],
+      [1.5, 0],
+    ]);
+    expect(document.querySelectorAll('#handles [data-handle]').length).toBe(3 * 3 - 2);
+  });
+
+  it('Delete at two knots is refused: the scene stays and the notice says why', async () => {
+    const before = app.store.state.scene;
+    document.querySelector<HTMLElement>('[data-entry="p1"]')?.focus();
+    await userEvent.keyboard('{Delete}');
+    expect(app.store.state.scene).toBe(before);
+    expect(text('notice')).toMatch(/at least 2 knots/);
   });
 });
 
