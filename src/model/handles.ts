@@ -15,7 +15,7 @@ import { type CssPt, type View, type WorldPt, worldPt } from '../math/space';
 import type { MutVec2, Vec2 } from '../math/vec';
 import { type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from './scene';
 import type { KnotRole } from './sceneEdit';
-import { knotTangents, segmentCount } from './spline';
+import { type Knot, knotTangents, segmentCount } from './spline';
 
 export type { KnotRole };
 
@@ -148,38 +148,54 @@ export function handleEntry(scene: Scene, knot: number, role: KnotRole): Geometr
   return null;
 }
 
-const scratch: MutVec2 = [0, 0];
-
 /**
  * The handle under a pointer at CSS position `q`: the nearest existing handle within `radius` CSS
  * px, or null. Points are tried first, then tangents, and ties go to the later one (tangent tips
- * sit on top). O(knots), no allocation per knot.
+ * sit on top). O(knots), no allocation; the same positions as `handlePositionInto`.
  */
 export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_CSS): HandleId | null {
-  const n = scene.spline.knots.length;
+  const { knots, closed } = scene.spline;
+  const n = knots.length;
+  const { ins, outs } = knotTangents(scene.spline); // memoised per spline: one lookup per move
+  const hermite = scene.mode === 'hermite';
+  const s = TANGENT_DISPLAY_SCALE;
+  // worldToCss inline, as pointer-relative offsets: no tuple per handle
+  const ox = view.cssWidth / 2 - view.centerX * view.cssPerUnit - q[0];
+  const oy = view.cssHeight / 2 + view.centerY * view.cssPerUnit - q[1];
+  const k = view.cssPerUnit;
   let bestKnot = -1;
   let bestRole: KnotRole = 'p';
   let bestD = radius;
-  const cx = view.cssWidth / 2;
-  const cy = view.cssHeight / 2;
-  for (let pass = 0; pass < 2; pass++) {
-    for (let k = 0; k < n; k++) {
-      for (let r = pass === 0 ? 0 : 1; r < (pass === 0 ? 1 : 3); r++) {
-        const role = KNOT_ROLES[r] as KnotRole;
-        if (!hasHandle(scene, k, role)) continue;
-        handlePositionInto(scene, k, role, scratch);
-        // worldToCss inline: no tuple per handle
-        const x = cx + (scratch[0] - view.centerX) * view.cssPerUnit;
-        const y = cy - (scratch[1] - view.centerY) * view.cssPerUnit;
-        const d = Math.hypot(x - q[0], y - q[1]);
+  for (let i = 0; i < n; i++) {
+    const p = (knots[i] as Knot).p;
+    const d = Math.hypot(ox + p[0] * k, oy - p[1] * k);
+    if (d <= bestD) {
+      bestKnot = i;
+      bestD = d;
+    }
+  }
+  if (hermite)
+    for (let i = 0; i < n; i++) {
+      const p = (knots[i] as Knot).p;
+      const vi = ins[i];
+      if (vi && (closed || i > 0)) {
+        const d = Math.hypot(ox + (p[0] - s * vi[0]) * k, oy - (p[1] - s * vi[1]) * k);
         if (d <= bestD) {
-          bestKnot = k;
-          bestRole = role;
+          bestKnot = i;
+          bestRole = 'in';
+          bestD = d;
+        }
+      }
+      const vo = outs[i];
+      if (vo && (closed || i < n - 1)) {
+        const d = Math.hypot(ox + (p[0] + s * vo[0]) * k, oy - (p[1] + s * vo[1]) * k);
+        if (d <= bestD) {
+          bestKnot = i;
+          bestRole = 'out';
           bestD = d;
         }
       }
     }
-  }
   return bestKnot < 0 ? null : handleId(bestKnot, bestRole);
 }
 

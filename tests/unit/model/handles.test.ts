@@ -183,7 +183,8 @@ describe('handles of every knot', () => {
     hitTest(s, view, cssPt(10, 10)); // the rule's tangents are memoised per spline
     const t0 = performance.now();
     for (let i = 0; i < 100; i++) hitTest(s, view, cssPt(i * 7, i * 5));
-    expect((performance.now() - t0) / 100).toBeLessThan(4);
+    const perMove = (performance.now() - t0) / 100;
+    expect(perMove).toBeLessThan(2);
   });
 });
 
