@@ -158,6 +158,10 @@ export function createHandleControls(
 
   const build = (scene: Scene) => {
     const lecture = isLecture(scene.spline);
+    // A rebuild under the focus (a knot deleted or added from the keyboard) keeps the focus on the
+    // same knot's handle, or the nearest knot's point, instead of dropping it to the page.
+    const active = document.activeElement;
+    const had = active && layer.contains(active) ? parseHandle(active.getAttribute('data-handle') ?? '') : null;
     for (const s of slots) s.el.remove();
     slots = [];
     byId.clear();
@@ -192,6 +196,11 @@ export function createHandleControls(
       byId.set(id, slot);
     }
     layer.append(frag);
+    if (had) {
+      const knot = Math.min(had.knot, scene.spline.knots.length - 1);
+      const slot = byId.get(handleId(knot, had.role)) ?? byId.get(handleId(knot, 'p'));
+      slot?.el.focus({ preventScroll: true });
+    }
   };
 
   return {

@@ -242,6 +242,8 @@ describe('spline knots', () => {
       [1.5, 0],
     ]);
     expect(document.querySelectorAll('#handles [data-handle]').length).toBe(3 * 3 - 2);
+    // the focus stays in the handles: on the knot that took the deleted one's place
+    expect(document.activeElement?.getAttribute('data-handle')).toBe('k2');
   });
 
   it('Delete at two knots is refused: the scene stays and the notice says why', async () => {
