@@ -8,7 +8,7 @@
 import { curvePoint, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import { clampToView, type View, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
-import { entryHandle, handlePosition } from './handles';
+import { entryHandle, handleEntry, handleId, handlePosition } from './handles';
 import { stepAt } from './lecture';
 import { basisFor, sceneSegment, sceneT } from './scene';
 import type { AppState } from './store';
@@ -55,4 +55,34 @@ export function labelAnchor(state: AppState, view: View, id: LabelId, scale: num
   const off = inside[0] !== at[0] || inside[1] !== at[1];
   const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
   return { id, x: inside[0], y: inside[1], r, arrow: off ? (ARROWS[dir] ?? '') : '' };
+}
+
+/** Disc radius of a knot outside the segment under u, CSS px at scale 1 (see displayMarks). */
+export const KNOT_LABEL_RADIUS = 8;
+
+/** A label naming a knot that is not in the segment under u: where, and its text ("k3"). */
+export interface KnotLabel {
+  readonly knot: number;
+  readonly text: string;
+  readonly x: number;
+  readonly y: number;
+  readonly r: number;
+  readonly arrow: string;
+}
+
+/**
+ * The selected knot's name beside it, when it is not one of the segment under u's two knots
+ * (those read p0 and p1) — in Explore only, so the lecture's steps show only the lecture's labels
+ * and a long spline shows one knot name, not a thousand. Null when there is none to show.
+ */
+export function knotLabel(state: AppState, view: View, scale: number): KnotLabel | null {
+  const { scene } = state;
+  const k = state.selectedKnot;
+  if (state.step !== 0 || !scene.spline.knots[k] || handleEntry(scene, k, 'p') !== null) return null;
+  const at = worldToCss(view, handlePosition(scene, handleId(k, 'p')));
+  const r = KNOT_LABEL_RADIUS * scale;
+  const inside = clampToView(view, at, r + 2);
+  const off = inside[0] !== at[0] || inside[1] !== at[1];
+  const dir = Math.round((Math.atan2(inside[1] - at[1], at[0] - inside[0]) / (Math.PI / 4) + 8) % 8);
+  return { knot: k, text: `k${k}`, x: inside[0], y: inside[1], r, arrow: off ? (ARROWS[dir] ?? '') : '' };
 }

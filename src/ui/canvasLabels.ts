@@ -11,7 +11,7 @@ import { type View, visibleWorld, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
 import { gridStep } from '../model/camera';
 import { formatNumber } from '../model/format';
-import { type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
+import { knotLabel, type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import type { AppState } from '../model/store';
@@ -40,6 +40,14 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
     layer.append(el);
     els.set(id, { el, arrow });
   }
+  // The selected knot's name ("k3") when it is outside the segment under u (see knotLabel).
+  const knotEl = h('span', { class: 'canvas-label', 'data-label': 'knot' });
+  const knotText = document.createTextNode('');
+  const knotArrow = h('span', { class: 'canvas-label__arrow' });
+  knotEl.append(knotText, knotArrow);
+  knotEl.style.color = CANVAS_COLOR.knot;
+  knotEl.hidden = true;
+  layer.append(knotEl);
   const xTicks: HTMLElement[] = [];
   const yTicks: HTMLElement[] = [];
   const tick = (pool: HTMLElement[], i: number): HTMLElement => {
@@ -59,11 +67,12 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   let tickH = 14;
   let tickFont = '';
   const anchors: LabelAnchor[] = [];
-  const out: Box[] = ids.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
+  const out: Box[] = [...ids, 'knot'].map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const _pt = vec2();
-  let last: { scene: AppState['scene']; view: View; step: number; projector: boolean } | null = null;
+  let last: { scene: AppState['scene']; view: View; step: number; projector: boolean; selectedKnot: number } | null =
+    null;
 
   const remeasure = (state: AppState, view: View) => {
     const key = `${state.projector}:${view.cssWidth}x${view.cssHeight}`;
@@ -96,7 +105,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         last.scene === state.scene &&
         last.view === view &&
         last.step === state.step &&
-        last.projector === state.projector
+        last.projector === state.projector &&
+        last.selectedKnot === state.selectedKnot
       )
         return;
       const sameFrame =
@@ -105,7 +115,13 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         last.step === state.step &&
         last.projector === state.projector &&
         last.scene.mode === state.scene.mode;
-      last = { scene: state.scene, view, step: state.step, projector: state.projector };
+      last = {
+        scene: state.scene,
+        view,
+        step: state.step,
+        projector: state.projector,
+        selectedKnot: state.selectedKnot,
+      };
       const W = view.cssWidth;
       const H = view.cssHeight;
       // A drag changes only the scene: the axis numbers, the note and the view bar stay where they
@@ -188,7 +204,19 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         anchors.push({ x: a.x, y: a.y, r: a.r, w: s.w + arrowW, h: s.h });
         shown.push(id);
       }
+      const k = knotLabel(state, view, scale);
+      knotEl.hidden = k === null;
+      if (k) {
+        patchText(knotText, k.text);
+        patchText(knotArrow, k.arrow ? ` ${k.arrow}` : '');
+        // a short name: sized from the p0 label's box per character rather than read from layout
+        const s = size.get('p0') ?? { w: 30, h: 18 };
+        const w = Math.ceil((s.w * (k.text.length + (k.arrow ? 2 : 0))) / 2);
+        anchors.push({ x: k.x, y: k.y, r: k.r, w, h: s.h });
+      }
       placeLabels(anchors, obstacles, W, H, out);
+      const kb = k ? out[anchors.length - 1] : undefined;
+      if (kb) knotEl.style.transform = `translate(${kb.x.toFixed(1)}px, ${kb.y.toFixed(1)}px)`;
       for (let i = 0; i < shown.length; i++) {
         const e = els.get(shown[i] as LabelId);
         const b = out[i];
