@@ -15,14 +15,12 @@
  * handles with the lecture's entries (p0, p1, dp0, dp1) — a stable selector for the lecture.
  */
 import type { GeometryKey } from '../math/hermite';
-import { clampToView, cssPt, type View } from '../math/space';
-import type { MutVec2 } from '../math/vec';
+import type { View } from '../math/space';
 import { formatNumber } from '../model/format';
 import {
   type HandleId,
   handleEntry,
   handleId,
-  handlePositionInto,
   hasHandle,
   KNOT_ROLES,
   type KnotRole,
@@ -30,8 +28,8 @@ import {
   parseHandle,
 } from '../model/handles';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, type Scene, segmentIndex } from '../model/scene';
-import type { Spline } from '../model/spline';
+import { COORD_LIMIT, type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from '../model/scene';
+import { type Knot, knotTangents, type Spline } from '../model/spline';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr, patchText } from './dom';
 
@@ -57,6 +55,10 @@ interface Slot {
   entry: GeometryKey | null | undefined;
   shown: boolean | undefined;
 }
+
+// The lecture's entry a handle is when its knot starts or ends the segment under u.
+const ENTRY_AT_START: Readonly<Record<KnotRole, GeometryKey | null>> = { p: 'p0', in: null, out: 'dp0' };
+const ENTRY_AT_END: Readonly<Record<KnotRole, GeometryKey | null>> = { p: 'p1', in: 'dp1', out: null };
 
 const ROLE_NAME: Readonly<Record<KnotRole, string>> = { p: '', in: ' in-tangent', out: ' out-tangent' };
 const RULE_NAME: Readonly<Record<string, string>> = {
@@ -101,7 +103,6 @@ export function createHandleControls(
   let lastMode = '';
   let lastSegment = -1;
   let lastRule = '';
-  const pos: MutVec2 = [0, 0];
 
   // A burst of key presses on one handle is one edit (one undo step), like a drag: the handle is
   // "active" from the first press until 700 ms after the last, or until focus leaves.
@@ -229,9 +230,18 @@ export function createHandleControls(
         for (const slot of slots) if (slot.role !== 'p') patchAttr(slot.el, 'aria-describedby', describedBy);
       }
       const lecture = isLecture(spline);
+      // Per-frame loop over every slot: numbers only (no allocation), DOM writes only for changes.
+      const { knots } = spline;
+      const { ins, outs } = knotTangents(spline);
+      const next = (segment + 1) % knots.length;
+      const ts = TANGENT_DISPLAY_SCALE;
+      const m = 22; // the focus target's half-size: it stays wholly on the canvas
+      const xMax = Math.max(m, view.cssWidth - m);
+      const yMax = Math.max(m, view.cssHeight - m);
       for (const slot of slots) {
         const { el, knot, role } = slot;
-        const entry = handleEntry(scene, knot, role);
+        const entry: GeometryKey | null =
+          knot === segment ? ENTRY_AT_START[role] : knot === next ? ENTRY_AT_END[role] : null;
         if (entry !== slot.entry) {
           slot.entry = entry;
           if (entry) el.setAttribute('data-entry', entry);
@@ -245,28 +255,25 @@ export function createHandleControls(
           el.hidden = !shown;
         }
         if (!shown) continue;
+        const p = (knots[knot] as Knot).p;
+        const v = role === 'p' ? p : ((role === 'in' ? ins[knot] : outs[knot]) ?? p);
+        const k = role === 'p' ? 0 : role === 'out' ? ts : -ts;
         // Never outside the canvas: focusing an element there would scroll the stage away. A handle
         // off the view sits at the edge (its label points to where it is) and keeps working.
-        handlePositionInto(scene, knot, role, pos);
-        const c = clampToView(
-          view,
-          cssPt(
-            view.cssWidth / 2 + (pos[0] - view.centerX) * view.cssPerUnit,
-            view.cssHeight / 2 - (pos[1] - view.centerY) * view.cssPerUnit,
-          ),
-          22,
-        );
-        if (c[0] !== slot.x || c[1] !== slot.y) {
-          slot.x = c[0];
-          slot.y = c[1];
-          el.style.transform = `translate(${c[0].toFixed(1)}px, ${c[1].toFixed(1)}px)`;
+        const cx = view.cssWidth / 2 + (p[0] + k * v[0] - view.centerX) * view.cssPerUnit;
+        const cy = view.cssHeight / 2 - (p[1] + k * v[1] - view.centerY) * view.cssPerUnit;
+        const x = Math.min(Math.max(cx, m), xMax);
+        const y = Math.min(Math.max(cy, m), yMax);
+        if (x !== slot.x || y !== slot.y) {
+          slot.x = x;
+          slot.y = y;
+          el.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
         }
-        const [x, y] = knotValue(scene, knot, role);
-        if (x !== slot.vx || y !== slot.vy) {
-          slot.vx = x;
-          slot.vy = y;
-          el.setAttribute('aria-valuenow', String(x));
-          el.setAttribute('aria-valuetext', `x ${formatNumber(x)}, y ${formatNumber(y)}`);
+        if (v[0] !== slot.vx || v[1] !== slot.vy) {
+          slot.vx = v[0];
+          slot.vy = v[1];
+          el.setAttribute('aria-valuenow', String(v[0]));
+          el.setAttribute('aria-valuetext', `x ${formatNumber(v[0])}, y ${formatNumber(v[1])}`);
         }
       }
     },

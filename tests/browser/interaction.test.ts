@@ -246,6 +246,42 @@ describe('spline knots', () => {
     expect(document.activeElement?.getAttribute('data-handle')).toBe('k2');
   });
 
+  it('1000 knots: the handle layer is built once, and a drag frame touches only the dragged knot’s nodes', async () => {
+    const knots = Array.from({ length: 1000 }, (_, i) => ({
+      p: [-2 + (4 * i) / 999, Math.sin(i / 20)] as [number, number],
+      in: [0.01, 0] as [number, number],
+      out: [0.01, 0] as [number, number],
+      join: 'C1' as const,
+    }));
+    const t0 = performance.now();
+    app.store.dispatch({
+      type: 'setScene',
+      scene: { spline: { closed: false, rule: { kind: 'manual' }, knots }, u: 0, mode: 'hermite' },
+    });
+    app.drawNow();
+    const buildMs = performance.now() - t0;
+    expect(document.querySelectorAll('#handles [data-handle]').length).toBe(2998);
+    const layer = document.getElementById('handles') as HTMLElement;
+    const seen: MutationRecord[] = [];
+    const observer = new MutationObserver((m) => seen.push(...m));
+    observer.observe(layer, { attributes: true, childList: true, subtree: true });
+    app.store.dispatch({ type: 'activate', handle: 'k500' });
+    const t1 = performance.now();
+    for (let f = 0; f < 10; f++) {
+      app.store.dispatch({ type: 'spline', edit: { type: 'setKnot', knot: 500, role: 'p', value: [0.01 * f, 0.5] } });
+      app.drawNow();
+    }
+    const frameMs = (performance.now() - t1) / 10;
+    app.store.dispatch({ type: 'activate', handle: null });
+    await Promise.resolve();
+    const records = seen.splice(0);
+    observer.disconnect();
+    const touched = new Set(records.map((r) => (r.target as Element).getAttribute?.('data-handle')));
+    expect(records.some((r) => r.type === 'childList')).toBe(false); // never rebuilt
+    expect([...touched].sort()).toEqual(['k500', 'k500.in', 'k500.out']);
+    console.log(`1000 knots: build + first frame ${buildMs.toFixed(1)} ms, drag frame ${frameMs.toFixed(2)} ms`);
+  });
+
   it('Delete at two knots is refused: the scene stays and the notice says why', async () => {
     const before = app.store.state.scene;
     document.querySelector<HTMLElement>('[data-entry="p1"]')?.focus();
