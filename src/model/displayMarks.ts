@@ -123,12 +123,14 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   // marksNeeded(knots); see the module note).
   const knots = scene.spline.knots.length;
   const many = knots > 2 || scene.spline.closed;
+  // The selected knot's ring is Explore's: a lecture step shows only what it teaches.
+  const showRing = many && state.step === 0;
   const halo = state.active ?? state.hover;
   const ref = halo ? parseHandle(halo) : null;
   const haloOn = ref !== null && hasHandle(scene, ref.knot, ref.role) && (tangents || ref.role === 'p');
   const own =
     (tangents ? 2 + (step.movingPoint ? 1 : 0) + 4 : 2) +
-    (many ? 1 : 0) +
+    (showRing ? 1 : 0) +
     (haloOn ? 1 : 0) +
     (step.movingPoint ? 1 : 0);
   const others = many ? otherKnotsThatFit(state, tangents, Math.floor(out.length / FLOATS) - n - own) : 0;
@@ -148,8 +150,8 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   }
 
   // The selected knot (what Delete and the spline tools act on) gets a faint ring, once there is
-  // more than the lecture's one segment to choose from.
-  if (many) {
+  // more than the lecture's one segment to choose from (in Explore).
+  if (showRing) {
     handlePositionInto(scene, state.selectedKnot, 'p', hp);
     const e = handleEntry(scene, state.selectedKnot, 'p');
     put(hp[0], hp[1], hp[0], hp[1], e ? ENTRY_RGB[e] : KNOT_RGB, 0.18, 16, 0, 0, 0);
