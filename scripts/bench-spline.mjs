@@ -25,7 +25,10 @@ const quantile = (xs, q) => {
   return s[Math.min(s.length - 1, Math.floor(q * (s.length - 1) + 0.5))];
 };
 const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
-const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length });
+const stats = (xs) =>
+  xs.length === 0
+    ? { median: Number.NaN, p95: Number.NaN, mean: Number.NaN, n: 0 }
+    : { median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length };
 
 /**
  * Open the app (`renderer2d`: with #renderer=2d) and put a spline of `segments` segments on it
@@ -113,7 +116,7 @@ async function playFrames(page) {
 
 /** All rows: [metric, value, target, met]. */
 export async function benchSplines(context, url) {
-  const f = (x) => x.toFixed(3);
+  const f = (x) => (Number.isFinite(x) ? x.toFixed(3) : '—');
   const gl100 = await open(context, url, 100);
   const renderer = await gl100.evaluate(() => window.hermiteLab.renderer);
   const glDrag = await pointerDragKnot(gl100, 50);
