@@ -184,6 +184,7 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     store,
     { undo: () => mustSession().undo(), redo: () => mustSession().redo() },
     byId(el.doc, 'blank', HTMLElement),
+    notice,
   );
 
   const frame = (now: number = performance.now()) => {
@@ -241,8 +242,8 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       store.dispatch({ type: 'setFrame', frame: fitFrame(s.scene) });
   });
   // Both canvases listen; only the visible one (see stage.ts) receives pointer events.
-  const detachInput = attachCanvasInput(el.canvas, store, () => view);
-  const detachInput2d = attachCanvasInput(el.canvas2d, store, () => view);
+  const detachInput = attachCanvasInput(el.canvas, store, () => view, { notice });
+  const detachInput2d = attachCanvasInput(el.canvas2d, store, () => view, { notice });
   const viewControls = createViewControls(el.doc, store, () => view);
 
   performance.mark('hermite:panels-built');

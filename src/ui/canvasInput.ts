@@ -10,6 +10,7 @@ import { type CssPt, cssPt, cssToWorld, fitView, type View, worldPt, worldToCss 
 import { dragValue, gridStep, panBy, roundShown, zoomAt } from '../model/camera';
 import { curveHit } from '../model/curveHit';
 import { type HandleId, type HandleRef, HIT_RADIUS_CSS, handlePosition, hitTest, parseHandle } from '../model/handles';
+import { LECTURE_LENGTH } from '../model/lecture';
 import type { SplineEdit } from '../model/sceneEdit';
 import { sceneEdit } from '../model/sceneEdit';
 import type { Store } from '../model/store';
@@ -168,6 +169,10 @@ export function attachCanvasInput(
   };
   const onDoubleClick = (e: MouseEvent) => {
     if (e.button !== 0) return;
+    // The seed lecture (steps 1–8) teaches one segment: a stray double-click on the projector
+    // must not split it. Explore and the splines lesson add and insert knots.
+    const step = store.state.step;
+    if (step > 0 && step <= LECTURE_LENGTH) return;
     const q = local(e);
     const v = current();
     const scene = store.state.scene;

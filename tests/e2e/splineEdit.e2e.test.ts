@@ -149,3 +149,18 @@ describe('editing the knots of a spline with a real mouse', () => {
     await page.context().close();
   });
 });
+
+describe('the seed lecture keeps its one segment', () => {
+  it('a stray double-click during lecture steps 1–8 adds nothing; in the splines lesson it adds a knot', async () => {
+    const page = await openApp(e, '#step=3');
+    const at = await onPage(page, [1.9, 1.1]);
+    await page.mouse.dblclick(...at);
+    await page.waitForTimeout(100);
+    expect(await knotCount(page)).toBe(2);
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'setStep', step: 9 }));
+    expect(await knotCount(page)).toBe(3); // the lesson's curve
+    await page.mouse.dblclick(...(await onPage(page, [1.9, 1.1])));
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots.length === 4);
+    await page.context().close();
+  });
+});
