@@ -14,6 +14,7 @@ import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
 import type { Notice } from './notice';
 import { createSpeechPanel } from './speechPanel';
+import { createSplinePanel } from './splinePanel';
 import { createTexPanel } from './texPanel';
 import { createToolbar } from './toolbar';
 import { createToolsPanel, type ToolsPanel } from './toolsPanel';
@@ -88,6 +89,7 @@ export function createPanels(
     if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
   });
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
   // The figures are drawn in the view of the last frame (the lecture's until the first one).
   let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
@@ -125,6 +127,7 @@ export function createPanels(
       }
       lecture.update(state);
       tools.update(state);
+      spline.update(state);
       const t6 = performance.now();
       breakdown[0] = t1 - t0;
       breakdown[1] = t2 - t1;

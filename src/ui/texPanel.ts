@@ -164,6 +164,28 @@ function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boole
   }
 }
 
+/**
+ * Typeset `tex` into `host` now, with the panels' options, and fit it to the host's width (the
+ * spline panel's formula, typeset once per rule or knot); false while KaTeX is still loading.
+ */
+export function typesetInto(host: HTMLElement, tex: string): boolean {
+  if (!katexModule) return false;
+  katexModule.render(tex, host, KATEX_OPTIONS);
+  fitSize(host);
+  return true;
+}
+
+/** Fit typeset maths in `host` to its width again (its numbers grew, its column changed). */
+export const fitToWidth = (host: HTMLElement): void => fitSize(host);
+
+const KATEX_OPTIONS = {
+  displayMode: true,
+  throwOnError: false,
+  strict: 'ignore',
+  output: 'html',
+  trust: (ctx: { command?: string }) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
+} as const;
+
 // KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
 const refits = new Set<() => void>();
 if (typeof document !== 'undefined' && document.fonts) {
@@ -201,13 +223,7 @@ export function createTexPanel(
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
   const typeset = (katex: Katex) => {
     panelScene = null; // new slots: the next update must fill them
-    katex.render(content.tex, host, {
-      displayMode: true,
-      throwOnError: false,
-      strict: 'ignore',
-      output: 'html',
-      trust: (ctx) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
-    });
+    katex.render(content.tex, host, KATEX_OPTIONS);
     slots = content.slots.map((s) => {
       const el = host.querySelector(`[id="${s.id}"]`);
       if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);

@@ -1,8 +1,13 @@
-/** The toolbar under the canvas: Linear/Hermite, Play, the t slider, p(t) and p′(t) readouts. */
+/**
+ * The toolbar under the canvas: Linear/Hermite, Play, the parameter slider, p and p′ readouts.
+ * One segment (the lecture): the slider is t ∈ [0, 1] with p(t), p′(t), exactly as the lecture
+ * writes them. A spline of n > 1 segments: the slider is u ∈ [0, n] with p(u), p′(u) and
+ * "segment i, t = …" beside it (p′ per unit u is p′ per unit local t: segments run over unit u).
+ */
 import { basisDerivativeAt, combine, curvePoint } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
 import { formatNumber, formatPoint } from '../model/format';
-import { basisFor, type Mode, sceneSegment, sceneT } from '../model/scene';
+import { basisFor, type Mode, sceneSegment, sceneSegmentCount, sceneT, segmentIndex } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, patchAttr, patchText } from './dom';
 
@@ -24,6 +29,10 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const dpt = byId(root, 'dpt', HTMLOutputElement);
   const weights = byId(root, 'weights', HTMLInputElement);
   const modes = Array.from(root.querySelectorAll<HTMLInputElement>('input[name="mode"]'));
+  // The parameter's printed names (absent in markup that predates splines: then only the slider changes).
+  const name = root.getElementById('t-name');
+  const ptLabel = root.getElementById('pt-label');
+  const dptLabel = root.getElementById('dpt-label');
 
   slider.addEventListener('input', () => store.dispatch({ type: 'setU', u: slider.valueAsNumber }));
   play.addEventListener('click', () => store.dispatch({ type: 'play', on: !store.state.playing }));
@@ -44,15 +53,32 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       if (scene === lastScene) return;
       lastScene = scene;
       const t = sceneT(scene);
-      if (slider.valueAsNumber !== t) slider.value = String(t);
-      patchText(tValue, t.toFixed(3));
+      const n = sceneSegmentCount(scene);
+      const spline = n > 1;
+      const v = spline ? 'u' : 't';
+      patchAttr(slider, 'max', String(Math.max(1, n)));
+      patchAttr(slider, 'aria-label', v);
+      const value = spline ? scene.u : t;
+      if (slider.valueAsNumber !== value) slider.value = String(value);
+      const where = `segment ${segmentIndex(scene)}, t = ${t.toFixed(3)}`;
+      patchText(tValue, spline ? where : t.toFixed(3));
+      patchAttr(tValue, 'aria-label', spline ? 'segment and t' : 't value');
+      if (name) patchText(name, v);
+      if (ptLabel) patchText(ptLabel, `p(${v}) =`);
+      if (dptLabel) patchText(dptLabel, `p′(${v}) =`);
+      patchAttr(pt, 'aria-label', `p(${v})`);
+      patchAttr(dpt, 'aria-label', `p′(${v})`);
       const m = basisFor(scene.mode);
       curvePoint(sceneSegment(scene), t, m, p);
       combine(sceneSegment(scene), basisDerivativeAt(t, m, db), dp);
       patchText(pt, formatPoint(p));
       patchText(dpt, formatPoint(dp));
       for (const r of modes) if (r.checked !== (r.value === scene.mode)) r.checked = r.value === scene.mode;
-      patchAttr(slider, 'aria-valuetext', `t = ${formatNumber(t, 3)}`);
+      patchAttr(
+        slider,
+        'aria-valuetext',
+        spline ? `u = ${formatNumber(scene.u, 3)}, ${where}` : `t = ${formatNumber(t, 3)}`,
+      );
     },
   };
 }
