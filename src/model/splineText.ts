@@ -4,8 +4,11 @@
  * `measureJoin`, with the numbers (|Δp′|, the angle between the tangents, |Δp″|), never only the
  * badge. Allocation convention: fresh strings per call (joins are written when the spline changes).
  */
+
+import type { GeometryKey } from '../math/hermite';
 import type { TangentRule } from '../math/splineRules';
 import { formatNumber, groupDigits } from './format';
+import { ENTRY_COLOR } from './palette';
 import { type JoinMeasure, measureJoin, type Spline, segmentCount } from './spline';
 
 /** "5 knots, 4 segments" (singular where it is one). */
@@ -13,6 +16,22 @@ export function countText(s: Spline): string {
   const k = s.knots.length;
   const n = segmentCount(s);
   return `${groupDigits(k)} knot${k === 1 ? '' : 's'}, ${groupDigits(n)} segment${n === 1 ? '' : 's'}`;
+}
+
+/** "segment 2: knots 2 → 3" (the last segment of a closed curve ends at knot 0). */
+export const segmentName = (i: number, knots: number): string =>
+  `segment ${i}: knots ${i} → ${knots > 0 ? (i + 1) % knots : 0}`;
+
+/**
+ * The colour of a segment entry: one segment (the lecture) keeps the four entry colours; in a
+ * spline the entries take their knot's colour — p0, p′0 knot i's, p1, p′1 knot i + 1's — alternating
+ * by knot parity, so a knot keeps its colour as u crosses a join (style.css .by-knot does the same
+ * for the typeset G rows).
+ */
+export function entryColour(key: GeometryKey, segment: number, segmentsInSpline: number): string {
+  if (segmentsInSpline <= 1) return ENTRY_COLOR[key];
+  const knot = key === 'p0' || key === 'dp0' ? segment : segment + 1;
+  return knot % 2 === 0 ? ENTRY_COLOR.p0 : ENTRY_COLOR.p1;
 }
 
 /** The rules as the menu names them. */

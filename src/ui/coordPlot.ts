@@ -2,13 +2,19 @@
  * The coordinate-functions panel (the lecture's "separate into coordinate functions" step):
  * x(t) and y(t) over t ∈ [0, 1], stacked, each with its end values (p0's and p1's colours) and its
  * end slopes x′0, x′1 (p′0's and p′1's colours), and the current t. Redrawn when the state changes.
+ * A spline of n > 1 segments is plotted over the whole u ∈ [0, n] with a thin line at every join
+ * (integer u); the legend, the end dots and the slopes are those of the segment under u, which the
+ * title names. One segment (the lecture) is drawn exactly as before.
  */
 import { curvePoint, type Geometry, type Mat4 } from '../math/hermite';
 import { vec2 } from '../math/vec';
 import { formatNumber } from '../model/format';
-import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { basisFor, sceneSegment, sceneT } from '../model/scene';
+import { CANVAS_COLOR } from '../model/palette';
+import { basisFor, sceneSegment, sceneSegmentCount, sceneT, segmentIndex } from '../model/scene';
+import { segments } from '../model/spline';
+import { entryColour, segmentName } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
+import { patchAttr, patchText } from './dom';
 import {
   attachScrub,
   createSurface,
@@ -23,8 +29,10 @@ import {
   tToX,
 } from './plotCanvas';
 
-// 40 chords: on a ~300 px plot the chord error of a cubic is < 0.1 px.
+// 40 chords: on a ~300 px plot the chord error of a cubic is < 0.1 px. A spline shares the
+// buffer's chords among its segments (at least 2 each: 1 000 segments fit in the buffer).
 const SAMPLES = 40;
+const MAX_CHORDS = 2000;
 const SLOPE_LEN_PX = 30;
 
 /** The coordinate-functions plot. */
@@ -36,12 +44,17 @@ export interface CoordPlot {
 }
 
 const p = vec2();
-const xs = new Float64Array(SAMPLES + 1);
-const ys = new Float64Array(SAMPLES + 1);
+const xs = new Float64Array(MAX_CHORDS + 1);
+const ys = new Float64Array(MAX_CHORDS + 1);
 
 // Reused legend entries (the texts change with the numbers; the objects do not).
 const items: LegendItem[] = [0, 1, 2, 3].map(() => ({ text: '', color: '' }));
 const linearItems = items.slice(0, 2);
+
+/** Entry colours for the segment under u (knot colours in a spline; see entryColour). */
+let colourSegment = 0;
+let colourSpans = 1;
+const colour = (key: 'p0' | 'p1' | 'dp0' | 'dp1'): string => entryColour(key, colourSegment, colourSpans);
 
 function legendItems(g: Geometry, axis: 0 | 1, n: string, linear: boolean): LegendItem[] {
   const keys = ['p0', 'p1', 'dp0', 'dp1'] as const;
@@ -51,7 +64,7 @@ function legendItems(g: Geometry, axis: 0 | 1, n: string, linear: boolean): Lege
     const key = keys[i];
     if (!it || !key) continue;
     it.text = `${names[i]} = ${formatNumber(g[key][axis])}`;
-    it.color = ENTRY_COLOR[key];
+    it.color = colour(key);
   }
   return linear ? linearItems : items;
 }
@@ -60,18 +73,47 @@ function legendItems(g: Geometry, axis: 0 | 1, n: string, linear: boolean): Lege
 export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): CoordPlot {
   const surface = createSurface(canvas, invalidate);
   let outer: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
+  // Scrubbing: one segment keeps the shared scrub (t inside the segment under u); a spline's
+  // plot spans all of u, so there x maps to u itself.
+  let spans = 1;
   attachScrub(canvas, store, () => outer);
+  canvas.addEventListener(
+    'pointermove',
+    (e) => {
+      if (spans > 1 && e.buttons === 1) scrubSpline(e);
+    },
+    { capture: true },
+  );
+  canvas.addEventListener('pointerdown', (e) => spans > 1 && scrubSpline(e), { capture: true });
+  const scrubSpline = (e: PointerEvent) => {
+    const b = canvas.getBoundingClientRect();
+    const f = Math.min(1, Math.max(0, (e.clientX - b.left - outer.left) / outer.width));
+    e.stopImmediatePropagation(); // the shared scrub would clamp u to the segment under it
+    if (e.type === 'pointerdown') {
+      try {
+        canvas.setPointerCapture(e.pointerId);
+      } catch {
+        // synthetic pointers cannot be captured
+      }
+    }
+    store.dispatch({ type: 'setU', u: f * spans });
+  };
   const labels: PlotLabel[] = [];
   let k = 0; // labels written this update
   // read from CSS on resize only (getComputedStyle forces style)
   let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
 
+  // What the last update sampled: `chords` chords over `spans` segments, `perSpan` each; the
+  // segment under u is `seg` (one segment: 40 chords over 1 span, seg 0 — the lecture's plot).
+  let chords = SAMPLES;
+  let perSpan = SAMPLES;
+  let seg = 0;
   const drawOne = (r: PlotRect, g: Geometry, m: Mat4, axis: 0 | 1, t: number, linear: boolean) => {
     const c = surface.ctx;
     const samples = axis === 0 ? xs : ys;
     let lo = Number.POSITIVE_INFINITY;
     let hi = Number.NEGATIVE_INFINITY;
-    for (let k = 0; k <= SAMPLES; k++) {
+    for (let k = 0; k <= chords; k++) {
       const v = samples[k] ?? 0;
       if (v < lo) lo = v;
       if (v > hi) hi = v;
@@ -90,11 +132,23 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       c.lineTo(r.left + r.width, y(0));
       c.stroke();
     }
+    // the joins: a thin line at every integer u (left out when they would be under 3 px apart)
+    if (spans > 1 && r.width / spans >= 3) {
+      c.strokeStyle = CANVAS_COLOR.gridMajor;
+      c.lineWidth = style.stroke;
+      c.beginPath();
+      for (let j = 1; j < spans; j++) {
+        const x = Math.round(tToX(r, j / spans)) + 0.5;
+        c.moveTo(x, r.top);
+        c.lineTo(x, r.top + r.height);
+      }
+      c.stroke();
+    }
     c.strokeStyle = CANVAS_COLOR.curve;
     c.lineWidth = 2.5 * style.stroke;
     c.beginPath();
-    for (let k = 0; k <= SAMPLES; k++) {
-      const px = tToX(r, k / SAMPLES);
+    for (let k = 0; k <= chords; k++) {
+      const px = tToX(r, k / chords);
       const py = y(samples[k] ?? 0);
       if (k === 0) c.moveTo(px, py);
       else c.lineTo(px, py);
@@ -102,7 +156,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     c.stroke();
     // End slopes x′0 and x′1 as short segments of fixed pixel length.
     if (!linear) {
-      const sx = r.width;
+      const sx = r.width / spans; // px per unit u, which is per unit t
       const sy = r.height / (hi - lo);
       for (const [end, key] of [
         [0, 'dp0'],
@@ -114,9 +168,9 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
         const len = Math.hypot(dx, dy) || 1;
         const ux = (dx / len) * SLOPE_LEN_PX * style.stroke;
         const uy = (dy / len) * SLOPE_LEN_PX * style.stroke;
-        const x0 = tToX(r, end);
-        const y0 = y(samples[end * SAMPLES] ?? 0);
-        c.strokeStyle = ENTRY_COLOR[key];
+        const x0 = tToX(r, (seg + end) / spans);
+        const y0 = y(samples[(seg + end) * perSpan] ?? 0);
+        c.strokeStyle = colour(key);
         c.lineWidth = 3 * style.stroke;
         c.beginPath();
         c.moveTo(x0 - (end === 1 ? ux : 0), y0 - (end === 1 ? uy : 0));
@@ -128,21 +182,45 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       [0, 'p0'],
       [1, 'p1'],
     ] as const) {
-      c.fillStyle = ENTRY_COLOR[key];
+      c.fillStyle = colour(key);
       c.beginPath();
-      c.arc(tToX(r, end), y(samples[end * SAMPLES] ?? 0), 4 + style.stroke, 0, Math.PI * 2);
+      c.arc(tToX(r, (seg + end) / spans), y(samples[(seg + end) * perSpan] ?? 0), 4 + style.stroke, 0, Math.PI * 2);
       c.fill();
     }
     // current t
     curvePoint(g, t, m, p);
-    const xt = drawTLine(c, r, t, style.stroke);
+    const xt = drawTLine(c, r, (seg + t) / spans, style.stroke);
     c.fillStyle = CANVAS_COLOR.point;
     c.beginPath();
     c.arc(xt, y(p[axis]), 3.5 + style.stroke, 0, Math.PI * 2);
     c.fill();
     // the name in the left margin, beside the plot
     c.fillStyle = '#333';
-    k = drawLabel(c, style, labels, k, `${axis === 0 ? 'x' : 'y'}(t)`, 4, r.top + (r.height - style.lineH) / 2);
+    const name = spans > 1 ? (axis === 0 ? 'x(u)' : 'y(u)') : axis === 0 ? 'x(t)' : 'y(t)';
+    k = drawLabel(c, style, labels, k, name, 4, r.top + (r.height - style.lineH) / 2);
+  };
+
+  // The plot's title and accessible name say which parameter and segment it shows.
+  const title = canvas.closest('section')?.querySelector('.plot__title') ?? null;
+  const oneTitle = title?.textContent ?? '';
+  const oneLabel = canvas.getAttribute('aria-label') ?? '';
+  let named = '';
+  const nameTheSegment = (n: number, i: number, knots: number) => {
+    const key = `${n}|${i}`;
+    if (key === named) return;
+    named = key;
+    if (n <= 1) {
+      if (title) patchText(title, oneTitle);
+      patchAttr(canvas, 'aria-label', oneLabel);
+      return;
+    }
+    const which = segmentName(i, knots);
+    if (title) patchText(title, `Coordinate functions x(u), y(u) · segment ${i}`);
+    patchAttr(
+      canvas,
+      'aria-label',
+      `Plot of x(u) and y(u) over u from 0 to ${n}, joins at whole u; ${which} with its end values and end slopes; drag to set u`,
+    );
   };
 
   let lastScene: AppState['scene'] | null = null;
@@ -161,11 +239,20 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       const g = sceneSegment(state.scene);
       const m = basisFor(state.scene.mode);
       const linear = state.scene.mode === 'linear';
-      for (let j = 0; j <= SAMPLES; j++) {
-        curvePoint(g, j / SAMPLES, m, p);
+      spans = Math.max(1, sceneSegmentCount(state.scene));
+      seg = segmentIndex(state.scene);
+      colourSegment = seg;
+      colourSpans = spans;
+      perSpan = Math.max(2, Math.min(SAMPLES, Math.floor(MAX_CHORDS / spans)));
+      chords = spans * perSpan;
+      const all = segments(state.scene.spline);
+      for (let j = 0; j <= chords; j++) {
+        const i = Math.min(spans - 1, Math.floor(j / perSpan));
+        curvePoint(all[i] ?? g, j / perSpan - i, m, p);
         xs[j] = p[0];
         ys[j] = p[1];
       }
+      nameTheSegment(spans, seg, state.scene.spline.knots.length);
       // Each coordinate: a legend of its end values (and end slopes) above its plot, so no label
       // sits on a curve and none overlaps another, whatever the panel's size.
       const width = Math.max(10, w - left - 6);

@@ -13,7 +13,8 @@ const formatEntry = (v: number): string => {
 };
 
 import { ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, entriesFor, sceneSegment } from '../model/scene';
+import { COORD_LIMIT, entriesFor, entryKnot, sceneSegment, sceneSegmentCount, segmentIndex } from '../model/scene';
+import { entryColour } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h } from './dom';
 
@@ -36,6 +37,7 @@ export function createCoordsPanel(
   const inputs = new Map<string, HTMLInputElement>();
   const rows = new Map<GeometryKey, HTMLElement>();
   const cells = new Map<GeometryKey, HTMLElement[]>(KEYS.map((k) => [k, []]));
+  const swatches = new Map<GeometryKey, HTMLElement>();
   const current = (key: GeometryKey, axis: 0 | 1) => sceneSegment(store.state.scene)[key][axis];
 
   const commit = (key: GeometryKey, axis: 0 | 1, input: HTMLInputElement): boolean => {
@@ -66,6 +68,7 @@ export function createCoordsPanel(
       const th = h('th', { scope: 'col', 'data-entry': key });
       const swatch = h('span', { class: 'swatch', 'aria-hidden': 'true' });
       swatch.style.background = ENTRY_COLOR[key];
+      swatches.set(key, swatch);
       th.append(swatch, ...entryLabelNodes(key));
       head.appendChild(th);
       rows.set(key, th);
@@ -110,10 +113,30 @@ export function createCoordsPanel(
     tbody.appendChild(tr);
   }
 
+  // A spline: the swatches take the knot colours (as the G rows do) and the fields name their knot.
+  let lastSegment = '';
+  const nameSegment = (state: AppState) => {
+    const n = sceneSegmentCount(state.scene);
+    const i = segmentIndex(state.scene);
+    const key = `${n}|${i}|${state.scene.spline.knots.length}`;
+    if (key === lastSegment) return;
+    lastSegment = key;
+    for (const k of KEYS) {
+      const swatch = swatches.get(k);
+      if (swatch) swatch.style.background = entryColour(k, i, n);
+      const knot = n > 1 ? `, knot ${entryKnot(state.scene, k)}` : '';
+      for (const axis of [0, 1] as const)
+        inputs
+          .get(`${k}${axis}`)
+          ?.setAttribute('aria-label', `${ENTRY_LABEL[k]} ${axis === 0 ? 'x' : 'y'} (${ENTRY_DESCRIPTION[k]}${knot})`);
+    }
+  };
+
   let lastGeometry: Geometry | null = null;
   let lastMode = '';
   return {
     update(state) {
+      nameSegment(state);
       const g = sceneSegment(state.scene);
       if (g === lastGeometry && state.scene.mode === lastMode) return;
       const previous = lastGeometry;

@@ -2,7 +2,8 @@
 import { fitView, type View } from '../math/space';
 import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
-import { WORLD_FRAME } from '../model/scene';
+import { sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../model/scene';
+import { segmentName } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
 import { createBasisPlot } from './basisPlot';
 import { createCanvasLabels } from './canvasLabels';
@@ -82,6 +83,33 @@ export function createPanels(
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
   );
   const lecture = createLecturePanel(doc, store, invalidate);
+  // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
+  // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
+  const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
+  const side = byId(doc, 'panels', HTMLElement);
+  const basisTitle = byId(doc, 'basis-title', HTMLElement);
+  const basisTitleText = basisTitle.textContent ?? '';
+  let namedSegment = '';
+  const nameSegment = (state: AppState) => {
+    const n = sceneSegmentCount(state.scene);
+    const i = segmentIndex(state.scene);
+    const key = `${n}|${i}|${state.scene.spline.knots.length}`;
+    if (key === namedSegment) return;
+    namedSegment = key;
+    const which = n > 1 ? segmentName(i, state.scene.spline.knots.length) : '';
+    for (const el of segmentNotes) {
+      el.hidden = n <= 1;
+      patchText(
+        el,
+        n > 1
+          ? `${which[0]?.toUpperCase()}${which.slice(1)}: p0, p′0 from knot ${i}; p1, p′1 from knot ${(i + 1) % state.scene.spline.knots.length}`
+          : '',
+      );
+    }
+    patchText(basisTitle, n > 1 ? `${basisTitleText} · ${which}` : basisTitleText);
+    side.classList.toggle('by-knot', n > 1);
+    side.classList.toggle('by-knot--odd', n > 1 && i % 2 === 1);
+  };
   // Click any coordinate of G in the typeset maths to type its exact value.
   byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {
     const target = e.target instanceof Element ? e.target.closest('[data-edit]') : null;
@@ -125,6 +153,7 @@ export function createPanels(
         coef.update(state);
         coefSpeech.update(state);
       }
+      nameSegment(state);
       lecture.update(state);
       tools.update(state);
       spline.update(state);

@@ -10,11 +10,12 @@ import { describe, expect, it } from 'vitest';
 import type { TangentRule } from '../../../src/math/splineRules';
 import type { Vec2 } from '../../../src/math/vec';
 import { formatNumber } from '../../../src/model/format';
+import { ENTRY_COLOR } from '../../../src/model/palette';
 import { knotTangents, type Spline } from '../../../src/model/spline';
 import { withJoin, withRule } from '../../../src/model/splineEdit';
 import { knotNumbers } from '../../../src/model/splineNumbers';
 import { formulaKey, ruleFormula, slotTexts, speakRuleLine } from '../../../src/model/splineTex';
-import { countText, joinBadge, joinRow, joinSummary } from '../../../src/model/splineText';
+import { countText, entryColour, joinBadge, joinRow, joinSummary, segmentName } from '../../../src/model/splineText';
 import { expectClosePoint } from '../helpers';
 
 const POINTS: Vec2[] = [
@@ -132,5 +133,20 @@ describe('join badges', () => {
   it('counts knots and segments', () => {
     expect(countText(spline({ kind: 'manual' }))).toBe('5 knots, 4 segments');
     expect(countText(spline({ kind: 'manual' }, true))).toBe('5 knots, 5 segments');
+  });
+});
+
+describe('naming and colouring the segment under u', () => {
+  it('names the knots a segment runs between (a closed curve’s last one ends at knot 0)', () => {
+    expect(segmentName(2, 5)).toBe('segment 2: knots 2 → 3');
+    expect(segmentName(4, 5)).toBe('segment 4: knots 4 → 0');
+  });
+  it('keeps the lecture’s four colours for one segment; a spline colours entries by their knot', () => {
+    for (const key of ['p0', 'p1', 'dp0', 'dp1'] as const) expect(entryColour(key, 0, 1)).toBe(ENTRY_COLOR[key]);
+    // segment 1: knot 1 (odd) gives p0, p′0; knot 2 (even) gives p1, p′1 — and knot 2 keeps its colour in segment 2
+    expect(entryColour('p0', 1, 3)).toBe(entryColour('dp0', 1, 3));
+    expect(entryColour('p1', 1, 3)).toBe(entryColour('dp1', 1, 3));
+    expect(entryColour('p1', 1, 3)).toBe(entryColour('p0', 2, 3));
+    expect(entryColour('p0', 1, 3)).not.toBe(entryColour('p1', 1, 3));
   });
 });
