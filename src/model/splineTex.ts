@@ -86,11 +86,13 @@ export function ruleFormula(s: Spline, knot: number): RuleFormula {
           : [`The phantom point p ${n} = 2 p ${n - 1} minus p ${n - 2} = `, ...sayPt((k) => k.next)],
       ]
     : [];
-  // Which segments the two tangents belong to (an open end has only one of them).
+  // Which segments the two tangents belong to (an open end has only one of them), as plain text:
+  // a script-size line in the TeX would fall under the projector's legibility floor.
   const count = segmentCount(s);
-  const inPart = s.closed || i > 0 ? `${IN} \\text{ ends segment ${(i - 1 + count) % count}}` : '';
-  const outPart = s.closed || i < n - 1 ? `${OUT} \\text{ starts segment ${i}}` : '';
-  const segNote = [inPart, outPart].filter((x) => x !== '').join('\\text{, }');
+  const sup = (c: string) => (c === '-' ? '⁻' : '⁺');
+  const inPart = s.closed || i > 0 ? `p′${sup('-')} ends segment ${(i - 1 + count) % count}` : '';
+  const outPart = s.closed || i < n - 1 ? `p′${sup('+')} starts segment ${i}` : '';
+  const segNote = `${[inPart, outPart].filter((x) => x !== '').join(', ')}.`;
   const ends = s.closed ? 'Indices wrap around the closed curve.' : PHANTOM_NOTE;
   let lines: string[];
   let speech: RuleSpeechLine[];
@@ -249,8 +251,7 @@ export function ruleFormula(s: Spline, knot: number): RuleFormula {
     }
   }
   const tex = ['\\begin{aligned}', ...lines.filter((l) => l !== ''), '\\end{aligned}'].join('\n');
-  const full = `\\begin{gathered}${tex} \\\\[4pt] \\scriptstyle ${segNote}\\end{gathered}`;
-  return { key: formulaKey(s, i), tex: full, slots, speech, note };
+  return { key: formulaKey(s, i), tex, slots, speech, note: `At knot ${i}: ${segNote} ${note}` };
 }
 
 /** The README's and CURVES.md's convention for open ends, in a sentence. */

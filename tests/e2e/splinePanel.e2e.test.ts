@@ -109,6 +109,32 @@ describe('the parameter u and the spline panel', () => {
     await page.context().close();
   });
 
+  it('typesets the formula once per rule: a parameter drag and knot moves only patch its numbers', async () => {
+    const page = await openApp(e, `${LINK.replace('alpha=0.5', 'alpha=0.3')}`);
+    await page.evaluate(() => document.querySelector('#spline-tex .katex')?.setAttribute('data-mark', 'first'));
+    const before = await formulaNumbers(page);
+    await page.evaluate(async () => {
+      const app = window.hermiteLab;
+      for (let k = 0; k < 10; k++) {
+        app?.store.dispatch({
+          type: 'spline',
+          edit: { type: 'setRule', rule: { kind: 'catmull-rom', alpha: 0.3 + k / 20 } },
+        });
+        app?.store.dispatch({
+          type: 'spline',
+          edit: { type: 'setKnot', knot: 1, role: 'p', value: [-0.5, 0.8 + k / 50] },
+        });
+        app?.drawNow();
+      }
+    });
+    expect(await page.getAttribute('#spline-tex .katex', 'data-mark')).toBe('first'); // the same typeset tree
+    const after = await formulaNumbers(page);
+    expect(after).not.toEqual(before);
+    const s = await spline(page);
+    expect(after).toEqual(slotTexts(ruleFormula(s, 0), knotNumbers(s, 0)));
+    await page.context().close();
+  });
+
   it('a refused delete (2 knots) says why in the notice and keeps the curve', async () => {
     const page = await openApp(e, '#knots=-1,0;1,0&rule=natural');
     await page.getByRole('button', { name: 'Delete knot' }).click();
