@@ -106,11 +106,15 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
   let lastSpoken = Number.NEGATIVE_INFINITY;
   let speechDue = false;
   let dirty = false; // KaTeX arrived: typeset at the next frame even if nothing else changed
+  let built = false;
   whenKatexReady(() => {
     typesetKey = '';
     dirty = true;
-    invalidate();
+    // Already loaded (a second app on the page) calls back at once, before the app's frame loop
+    // exists; the first frame typesets anyway.
+    if (built) invalidate();
   });
+  built = true;
 
   const typeset = (s: Spline, knot: number) => {
     formula = ruleFormula(s, knot);
