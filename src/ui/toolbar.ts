@@ -33,6 +33,7 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const name = root.getElementById('t-name');
   const ptLabel = root.getElementById('pt-label');
   const dptLabel = root.getElementById('dpt-label');
+  const bar = slider.closest('.toolbar');
 
   slider.addEventListener('input', () => store.dispatch({ type: 'setU', u: slider.valueAsNumber }));
   play.addEventListener('click', () => store.dispatch({ type: 'play', on: !store.state.playing }));
@@ -58,6 +59,7 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       const v = spline ? 'u' : 't';
       patchAttr(slider, 'max', String(Math.max(1, n)));
       patchAttr(slider, 'aria-label', v);
+      if (bar) patchAttr(bar, 'data-parameter', v); // style.css: the longer readout takes room from the slider
       const value = spline ? scene.u : t;
       if (slider.valueAsNumber !== value) slider.value = String(value);
       const where = `segment ${segmentIndex(scene)}, t = ${t.toFixed(3)}`;
