@@ -203,6 +203,13 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
   // The plot's title and accessible name say which parameter and segment it shows.
   const title = canvas.closest('section')?.querySelector('.plot__title') ?? null;
   const oneTitle = title?.textContent ?? '';
+  // the segment's name: a span the CSS drops where the plots row is narrow (the toolbar names it too)
+  const titleText = title ? title.ownerDocument.createTextNode(oneTitle) : null;
+  const titleSegment = title ? title.ownerDocument.createElement('span') : null;
+  if (title && titleText && titleSegment) {
+    titleSegment.className = 'plot__segment';
+    title.replaceChildren(titleText, titleSegment);
+  }
   const oneLabel = canvas.getAttribute('aria-label') ?? '';
   let named = '';
   const nameTheSegment = (n: number, i: number, knots: number) => {
@@ -210,12 +217,14 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     if (key === named) return;
     named = key;
     if (n <= 1) {
-      if (title) patchText(title, oneTitle);
+      if (titleText) patchText(titleText, oneTitle);
+      if (titleSegment) patchText(titleSegment, '');
       patchAttr(canvas, 'aria-label', oneLabel);
       return;
     }
     const which = segmentName(i, knots);
-    if (title) patchText(title, `Coordinate functions x(u), y(u) · segment ${i}`);
+    if (titleText) patchText(titleText, 'Coordinate functions x(u), y(u)');
+    if (titleSegment) patchText(titleSegment, ` · segment ${i}`);
     patchAttr(
       canvas,
       'aria-label',

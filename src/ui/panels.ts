@@ -88,7 +88,9 @@ export function createPanels(
   const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
   const side = byId(doc, 'panels', HTMLElement);
   const basisTitle = byId(doc, 'basis-title', HTMLElement);
-  const basisTitleText = basisTitle.textContent ?? '';
+  const basisSegment = doc.createElement('span');
+  basisSegment.className = 'plot__segment';
+  basisTitle.append(basisSegment);
   let namedSegment = '';
   const nameSegment = (state: AppState) => {
     const n = sceneSegmentCount(state.scene);
@@ -106,7 +108,7 @@ export function createPanels(
           : '',
       );
     }
-    patchText(basisTitle, n > 1 ? `${basisTitleText} · ${which}` : basisTitleText);
+    patchText(basisSegment, n > 1 ? ` · ${which}` : '');
     side.classList.toggle('by-knot', n > 1);
     side.classList.toggle('by-knot--odd', n > 1 && i % 2 === 1);
   };
