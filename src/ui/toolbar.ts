@@ -59,11 +59,12 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       const v = spline ? 'u' : 't';
       patchAttr(slider, 'max', String(Math.max(1, n)));
       patchAttr(slider, 'aria-label', v);
-      if (bar) patchAttr(bar, 'data-parameter', v); // style.css: the longer readout takes room from the slider
+      if (bar) patchAttr(bar, 'data-parameter', v); // style.css sets the two-line readout
       const value = spline ? scene.u : t;
       if (slider.valueAsNumber !== value) slider.value = String(value);
       const where = `segment ${segmentIndex(scene)}, t = ${t.toFixed(3)}`;
-      patchText(tValue, spline ? where : t.toFixed(3));
+      // two lines (style.css): "segment i," over "t = …"
+      patchText(tValue, spline ? `segment ${segmentIndex(scene)},\nt = ${t.toFixed(3)}` : t.toFixed(3));
       patchAttr(tValue, 'aria-label', spline ? 'segment and t' : 't value');
       if (name) patchText(name, v);
       if (ptLabel) patchText(ptLabel, `p(${v}) =`);

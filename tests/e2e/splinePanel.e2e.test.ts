@@ -44,7 +44,7 @@ describe('the parameter u and the spline panel', () => {
     expect(await page.getByRole('status', { name: 'p′(u)', exact: true }).textContent()).toBe(
       formatPoint(splineTangent(s, 1.25)),
     );
-    expect(await page.textContent('#t-value')).toBe('segment 1, t = 0.250');
+    expect((await page.textContent('#t-value'))?.replace(/\s+/g, ' ')).toBe('segment 1, t = 0.250');
     const tree = await page.locator('.toolbar').ariaSnapshot();
     expect(tree).toContain('slider "u"');
     expect(tree).toContain('status "p(u)"');
