@@ -34,6 +34,14 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const ptLabel = root.getElementById('pt-label');
   const dptLabel = root.getElementById('dpt-label');
   const bar = slider.closest('.toolbar');
+  // The readout in parts: "segment i, " and "t = " are empty for one segment, so it reads "0.300"
+  // as the lecture always did; style.css lays a spline's out on two lines.
+  const segPart = root.createElement('span');
+  segPart.className = 'readout__segment';
+  const namePart = root.createElement('span');
+  namePart.className = 'readout__name';
+  const valuePart = root.createTextNode(tValue.textContent ?? '');
+  tValue.replaceChildren(segPart, namePart, valuePart);
 
   slider.addEventListener('input', () => store.dispatch({ type: 'setU', u: slider.valueAsNumber }));
   play.addEventListener('click', () => store.dispatch({ type: 'play', on: !store.state.playing }));
@@ -63,8 +71,9 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       const value = spline ? scene.u : t;
       if (slider.valueAsNumber !== value) slider.value = String(value);
       const where = `segment ${segmentIndex(scene)}, t = ${t.toFixed(3)}`;
-      // two lines (style.css): "segment i," over "t = …"
-      patchText(tValue, spline ? `segment ${segmentIndex(scene)},\nt = ${t.toFixed(3)}` : t.toFixed(3));
+      patchText(segPart, spline ? `segment ${segmentIndex(scene)}, ` : '');
+      patchText(namePart, spline ? 't = ' : '');
+      patchText(valuePart, t.toFixed(3));
       patchAttr(tValue, 'aria-label', spline ? 'segment and t' : 't value');
       if (name) patchText(name, v);
       if (ptLabel) patchText(ptLabel, `p(${v}) =`);
