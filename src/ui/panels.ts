@@ -2,7 +2,8 @@
 import { fitView, type View } from '../math/space';
 import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
-import { WORLD_FRAME } from '../model/scene';
+import { sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../model/scene';
+import { segmentName } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
 import { createBasisPlot } from './basisPlot';
 import { createCanvasLabels } from './canvasLabels';
@@ -14,6 +15,7 @@ import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
 import type { Notice } from './notice';
 import { createSpeechPanel } from './speechPanel';
+import { createSplinePanel } from './splinePanel';
 import { createTexPanel } from './texPanel';
 import { createToolbar } from './toolbar';
 import { createToolsPanel, type ToolsPanel } from './toolsPanel';
@@ -81,6 +83,35 @@ export function createPanels(
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
   );
   const lecture = createLecturePanel(doc, store, invalidate);
+  // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
+  // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
+  const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
+  const side = byId(doc, 'panels', HTMLElement);
+  const basisTitle = byId(doc, 'basis-title', HTMLElement);
+  const basisSegment = doc.createElement('span');
+  basisSegment.className = 'plot__segment';
+  basisTitle.append(basisSegment);
+  let namedSegment = '';
+  const nameSegment = (state: AppState) => {
+    const n = sceneSegmentCount(state.scene);
+    const i = segmentIndex(state.scene);
+    const key = `${n}|${i}|${state.scene.spline.knots.length}`;
+    if (key === namedSegment) return;
+    namedSegment = key;
+    const which = n > 1 ? segmentName(i, state.scene.spline.knots.length) : '';
+    for (const el of segmentNotes) {
+      el.hidden = n <= 1;
+      patchText(
+        el,
+        n > 1
+          ? `${which[0]?.toUpperCase()}${which.slice(1)}: p0, p′0 from knot ${i}; p1, p′1 from knot ${(i + 1) % state.scene.spline.knots.length}`
+          : '',
+      );
+    }
+    patchText(basisSegment, n > 1 ? ` · ${which}` : '');
+    side.classList.toggle('by-knot', n > 1);
+    side.classList.toggle('by-knot--odd', n > 1 && i % 2 === 1);
+  };
   // Click any coordinate of G in the typeset maths to type its exact value.
   byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {
     const target = e.target instanceof Element ? e.target.closest('[data-edit]') : null;
@@ -88,6 +119,7 @@ export function createPanels(
     if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
   });
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
   // The figures are drawn in the view of the last frame (the lecture's until the first one).
   let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
@@ -123,8 +155,10 @@ export function createPanels(
         coef.update(state);
         coefSpeech.update(state);
       }
+      nameSegment(state);
       lecture.update(state);
       tools.update(state);
+      spline.update(state);
       const t6 = performance.now();
       breakdown[0] = t1 - t0;
       breakdown[1] = t2 - t1;
