@@ -16,7 +16,7 @@ import { type MutVec2, vec2, vec4 } from '../math/vec';
 import { handleEntry, handlePositionInto, hasHandle, knotValue, parseHandle } from './handles';
 import { stepAt } from './lecture';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
-import { basisFor, sceneSegment, sceneT, TANGENT_DISPLAY_SCALE } from './scene';
+import { basisFor, sceneSegment, sceneSegmentCount, sceneT, segmentIndex, TANGENT_DISPLAY_SCALE } from './scene';
 import type { AppState } from './store';
 
 /** Marks the segment under u can need beyond the knots' own: weights 4, arrows 2, p′(t), halo, ring, tips 2, p(t). */
@@ -29,12 +29,32 @@ export const MARK_FLOATS = 12;
 const FLOATS = MARK_FLOATS;
 
 type Rgb = readonly [number, number, number];
-const ENTRY_RGB: Readonly<Record<GeometryKey, Rgb>> = {
-  p0: rgb(ENTRY_COLOR.p0),
-  p1: rgb(ENTRY_COLOR.p1),
-  dp0: rgb(ENTRY_COLOR.dp0),
-  dp1: rgb(ENTRY_COLOR.dp1),
-};
+/**
+ * The segment's entry colours, the same rule as the panels' (splineText.ts `entryColour`): the
+ * lecture's four colours for one segment; in a spline each knot's colour (alternating, so a knot
+ * keeps its colour across a join) for its point and its tangent. Tables built once; a frame picks
+ * one by the parities of the segment's two knots.
+ */
+const rgbTable = (colour: (key: GeometryKey) => string): Readonly<Record<GeometryKey, Rgb>> => ({
+  p0: rgb(colour('p0')),
+  p1: rgb(colour('p1')),
+  dp0: rgb(colour('dp0')),
+  dp1: rgb(colour('dp1')),
+});
+const LECTURE_RGB = rgbTable((k) => ENTRY_COLOR[k]);
+const KNOT_PARITY_RGB = [0, 1].map((a) =>
+  [0, 1].map((b) => rgbTable((k) => ((k === 'p0' || k === 'dp0' ? a : b) === 0 ? ENTRY_COLOR.p0 : ENTRY_COLOR.p1))),
+);
+/** The entry colours of the segment under u (see above). */
+export function segmentRgb(scene: AppState['scene']): Readonly<Record<GeometryKey, Rgb>> {
+  const count = sceneSegmentCount(scene);
+  if (count <= 1) return LECTURE_RGB;
+  const i = segmentIndex(scene);
+  const a = i % 2;
+  const b = (i + 1) % 2; // as entryColour counts knots (a closed spline's last join is not wrapped)
+  return KNOT_PARITY_RGB[a]?.[b] ?? LECTURE_RGB;
+}
+let ENTRY_RGB = LECTURE_RGB;
 const POINT_RGB: Rgb = rgb(CANVAS_COLOR.point);
 const KNOT_RGB: Rgb = rgb(CANVAS_COLOR.knot);
 const KEYS = GEOMETRY_KEYS;
@@ -89,6 +109,7 @@ function put(
 export function writeMarks(state: AppState, scale: number, out: Float64Array): number {
   const { scene } = state;
   const g = sceneSegment(scene);
+  ENTRY_RGB = segmentRgb(scene);
   target = out;
   px = scale;
   n = 0;

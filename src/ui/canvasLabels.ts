@@ -10,6 +10,7 @@ import { GEOMETRY_KEYS } from '../math/hermite';
 import { type View, visibleWorld, worldToCss } from '../math/space';
 import { vec2 } from '../math/vec';
 import { gridStep } from '../model/camera';
+import { segmentRgb } from '../model/displayMarks';
 import { formatNumber } from '../model/format';
 import { knotLabel, type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
@@ -71,6 +72,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const _pt = vec2();
+  let lastRgbs: ReturnType<typeof segmentRgb> | null = null;
   let last: { scene: AppState['scene']; view: View; step: number; projector: boolean; selectedKnot: number } | null =
     null;
 
@@ -128,6 +130,17 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       // are, so they are laid out (and the layout read) only when the view, step, mode or projector
       // changes — never per drag frame.
       if (!sameFrame) layoutFixed(state, view);
+      // The labels take the segment's entry colours (knot colours in a spline, as the panels do).
+      const rgbs = segmentRgb(state.scene);
+      if (rgbs !== lastRgbs) {
+        lastRgbs = rgbs;
+        for (const key of GEOMETRY_KEYS) {
+          const e = els.get(key);
+          const c = rgbs[key];
+          if (e)
+            e.el.style.color = `rgb(${Math.round(c[0] * 255)}, ${Math.round(c[1] * 255)}, ${Math.round(c[2] * 255)})`;
+        }
+      }
       obstacles.length = 0;
       for (const o of fixed) obstacles.push(o);
       placeMovable(state, view, W, H);

@@ -6,10 +6,21 @@ import { GEOMETRY_KEYS, type Geometry, type GeometryKey } from '../math/hermite'
 import { formatNumber } from '../model/format';
 import { COORD_RANGE, rangeText, readTyped } from '../model/number';
 
-/** Two decimals, or up to six when the value has more (typed values stay exact on screen). */
+/** Two decimals, or up to six when the value has more: what a focused field shows to edit. */
 const formatEntry = (v: number): string => {
   for (const d of [2, 3, 4, 5, 6]) if (Math.abs(Number(v.toFixed(d)) - v) < 1e-12) return formatNumber(v, d);
   return formatNumber(v, 6);
+};
+/**
+ * What a field shows when it is not being edited: two decimals, as every panel shows them, so a
+ * computed tangent (−0.190476…) fits its box at 1024×768. Focusing it shows formatEntry's digits;
+ * a field left with the text it was given changes nothing (the rounding never edits the curve).
+ */
+const formatShown = (v: number): string => formatNumber(v, 2);
+/** Put text in a field and remember it: committing it unchanged is not an edit. */
+const setText = (input: HTMLInputElement, text: string): void => {
+  if (input.value !== text) input.value = text;
+  input.dataset.shown = text;
 };
 
 import { ENTRY_COLOR } from '../model/palette';
@@ -41,6 +52,12 @@ export function createCoordsPanel(
   const current = (key: GeometryKey, axis: 0 | 1) => sceneSegment(store.state.scene)[key][axis];
 
   const commit = (key: GeometryKey, axis: 0 | 1, input: HTMLInputElement): boolean => {
+    if (input.value === input.dataset.shown) {
+      // untouched since it was shown (rounded or not): nothing to apply
+      input.removeAttribute('aria-invalid');
+      error.textContent = '';
+      return true;
+    }
     const read = readTyped(input.value, COORD_LIMIT);
     if (!read.ok) {
       input.setAttribute('aria-invalid', 'true');
@@ -56,7 +73,7 @@ export function createCoordsPanel(
       store.dispatch({ type: 'setEntry', key, value });
       hooks.onCommit?.();
     }
-    input.value = formatEntry(v);
+    setText(input, formatEntry(v));
     return true;
   };
 
@@ -95,15 +112,23 @@ export function createCoordsPanel(
           commit(key, axis, input);
         } else if (e.key === 'Escape') {
           e.preventDefault();
-          input.value = formatEntry(current(key, axis));
+          setText(input, formatEntry(current(key, axis)));
           input.removeAttribute('aria-invalid');
           error.textContent = '';
         }
         e.stopPropagation(); // typing here never steps the lecture
       });
+      input.addEventListener('focus', () => {
+        // The digits to edit replace the rounded text; selecting them all keeps "focus, then
+        // type a number" working (a changed value would otherwise drop the browser's selection).
+        const text = formatEntry(current(key, axis));
+        if (input.value === text) return;
+        setText(input, text);
+        input.select();
+      });
       input.addEventListener('blur', () => {
         if (!commit(key, axis, input)) return;
-        input.value = formatEntry(current(key, axis));
+        setText(input, formatShown(current(key, axis)));
       });
       inputs.set(`${key}${axis}`, input);
       cells.get(key)?.push(td);
@@ -154,8 +179,7 @@ export function createCoordsPanel(
           const input = inputs.get(`${key}${axis}`);
           // Never overwrite what the person is typing.
           if (input && document.activeElement !== input) {
-            const text = formatEntry(g[key][axis]);
-            if (input.value !== text) input.value = text;
+            setText(input, formatShown(g[key][axis]));
           }
         }
       }

@@ -1,11 +1,14 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { GEOMETRY_KEYS } from '../../../src/math/hermite';
 import { MARK_FLOATS, MAX_MARKS } from '../../../src/model/display';
-import { marksNeeded, writeMarks } from '../../../src/model/displayMarks';
+import { marksNeeded, segmentRgb, writeMarks } from '../../../src/model/displayMarks';
 import { allHandles, handlePosition } from '../../../src/model/handles';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../../../src/model/palette';
 import type { Scene } from '../../../src/model/scene';
+import { defaultScene as lectureDefault, sceneSegmentCount, segmentIndex } from '../../../src/model/scene';
 import { MAX_KNOTS, type Spline } from '../../../src/model/spline';
+import { entryColour } from '../../../src/model/splineText';
 import { type AppState, initialState } from '../../../src/model/store';
 import { arbComputedSpline, arbManualSpline } from './splineArbitraries';
 
@@ -35,12 +38,16 @@ describe('marks for every knot', () => {
             id,
           ).toBe(true);
         }
-        // the other knots are neutral; the segment under u keeps the lecture's four colours
+        // the other knots are neutral; the segment under u's four handles are coloured …
         const discs = marks.filter((m) => m[0] === m[2] && m[1] === m[3] && m[7] === 1 && m[9] === 0);
         const neutral = discs.filter((m) => sameRgb(m, CANVAS_COLOR.knot)).length;
         expect(neutral).toBe(spline.knots.length - 2);
-        for (const key of ['p0', 'p1', 'dp0', 'dp1'] as const)
-          expect(discs.filter((m) => sameRgb(m, ENTRY_COLOR[key])).length).toBe(1);
+        // … in the segment's entry colours (the knots' colours in a spline, as the panels show them)
+        const want = segmentRgb(state.scene);
+        const ofSegment = discs.filter((m) =>
+          GEOMETRY_KEYS.some((k) => want[k].every((c, i) => Math.abs((m[4 + i] ?? -1) - c) < 1e-9)),
+        );
+        expect(ofSegment.length).toBe(4);
       }),
     );
   });
@@ -70,9 +77,36 @@ describe('marks for every knot', () => {
         const n = writeMarks(state, 1, out);
         expect(n).toBeLessThanOrEqual(MAX_MARKS);
         const discs = marksOf(out, n).filter((m) => m[0] === m[2] && m[1] === m[3] && m[7] === 1 && m[9] === 0);
-        for (const key of ['p0', 'p1', 'dp0', 'dp1'] as const)
-          expect(discs.filter((m) => sameRgb(m, ENTRY_COLOR[key])).length).toBe(1);
+        // … in the segment's entry colours (the knots' colours in a spline, as the panels show them)
+        const want = segmentRgb(state.scene);
+        const ofSegment = discs.filter((m) =>
+          GEOMETRY_KEYS.some((k) => want[k].every((c, i) => Math.abs((m[4 + i] ?? -1) - c) < 1e-9)),
+        );
+        expect(ofSegment.length).toBe(4);
       }),
     );
+  });
+});
+
+describe('one colour rule for the canvas and the panels', () => {
+  it('the canvas marks take the colour the panels give each entry (entryColour), segment by segment', () => {
+    const knots = [0, 1, 2, 3, 4].map((i) => ({
+      p: [i, i % 2] as [number, number],
+      in: [1, 0] as [number, number],
+      out: [1, 0] as [number, number],
+      join: 'C1' as const,
+    }));
+    for (const closed of [false, true])
+      for (let u = 0.5; u < (closed ? 5 : 4); u += 1) {
+        const scene = { spline: { closed, knots, rule: { kind: 'manual' as const } }, u, mode: 'hermite' as const };
+        const rgbs = segmentRgb(scene);
+        for (const key of GEOMETRY_KEYS)
+          expect(rgbs[key], `${closed} u=${u} ${key}`).toEqual(
+            rgb(entryColour(key, segmentIndex(scene), sceneSegmentCount(scene))),
+          );
+      }
+    // the lecture keeps its four colours
+    const lecture = segmentRgb(lectureDefault());
+    for (const key of GEOMETRY_KEYS) expect(lecture[key]).toEqual(rgb(ENTRY_COLOR[key]));
   });
 });

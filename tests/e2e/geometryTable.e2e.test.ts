@@ -1,0 +1,43 @@
+/**
+ * The Geometry table shows two decimals (as every panel does) so a computed value fits its box at 1024×768;
+ * focusing a field shows the digits to edit, and leaving it untouched never edits the curve.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { appState, type E2E, openApp, startE2E } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+});
+afterAll(async () => {
+  await e.close();
+});
+
+describe('the Geometry table', () => {
+  it('rounds what it shows, not what it holds: focus and leave without typing keeps the exact value', async () => {
+    const page = await openApp(e, '#p0=0.1234567,-0.5&p1=1.5,0.2&dp0=1.5,3&dp1=-0.190476190476,3', {
+      width: 1024,
+      height: 768,
+    });
+    const x = 'input[data-key="p0.x"]';
+    expect(await page.inputValue(x)).toBe('0.12');
+    expect(await page.inputValue('input[data-key="dp1.x"]')).toBe('\u22120.19');
+    await page.focus(x);
+    expect(await page.inputValue(x)).toBe('0.123457');
+    await page.focus('input[data-key="p0.y"]'); // leave p0.x untouched
+    expect((await appState(page)).scene.geometry.p0[0]).toBe(0.1234567);
+    expect(await page.inputValue(x)).toBe('0.12');
+    // a typed value applies exactly
+    await page.fill(x, '0.4444444');
+    await page.press(x, 'Enter');
+    expect((await appState(page)).scene.geometry.p0[0]).toBe(0.4444444);
+    // every field fits its box
+    const overflow = await page.evaluate(() =>
+      [...document.querySelectorAll<HTMLInputElement>('.coord-input')]
+        .filter((i) => i !== document.activeElement && i.scrollWidth > i.clientWidth + 1)
+        .map((i) => i.dataset.key),
+    );
+    expect(overflow).toEqual([]);
+    await page.context().close();
+  });
+});
