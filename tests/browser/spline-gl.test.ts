@@ -229,7 +229,10 @@ describe('large splines', () => {
       big,
     );
     const state = initialState({ spline: spiral, u: 0, mode: 'hermite' });
-    renderer.draw(fillDisplayList(list, state, big), big);
+    // The curve alone: every knot's disc (3 000 marks) would cover the pixels sampled below.
+    const curveOnly = fillDisplayList(list, state, big);
+    curveOnly.markCount = 0;
+    renderer.draw(curveOnly, big);
     expect(renderer.curveBytes).toBe((MAX_KNOTS - 1) * SEGMENT_BYTES);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     const px = readAll(gl);

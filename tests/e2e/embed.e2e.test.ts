@@ -181,7 +181,7 @@ describe('the embedded view', () => {
       focused.push(
         await frame.evaluate(() => {
           const a = document.activeElement as HTMLElement | null;
-          return a?.dataset.handle ?? a?.id ?? '';
+          return a?.dataset.entry ?? a?.id ?? ''; // the lecture's entry names (data-handle is k0, k1.out …)
         }),
       );
     }
