@@ -187,6 +187,16 @@ export function sameSpline(a: Spline, b: Spline): boolean {
 
 /** The spline's size for relative tolerances: the larger of its knots' bounding-box diagonal and its longest tangent. */
 export function splineSize(s: Spline): number {
+  // Memoised per spline: every join's tolerance needs it, so measuring all joins stays O(n).
+  const hit = sizeMemo.get(s);
+  if (hit !== undefined) return hit;
+  const size = computeSize(s);
+  sizeMemo.set(s, size);
+  return size;
+}
+const sizeMemo = new WeakMap<Spline, number>();
+
+function computeSize(s: Spline): number {
   let xMin = Infinity;
   let xMax = -Infinity;
   let yMin = Infinity;
