@@ -111,6 +111,8 @@ describe('the parameter u and the spline panel', () => {
 
   it('typesets the formula once per rule: a parameter drag and knot moves only patch its numbers', async () => {
     const page = await openApp(e, `${LINK.replace('alpha=0.5', 'alpha=0.3')}`);
+    // the formula is typeset when KaTeX arrives (openApp waits only for the matrix panel's)
+    await page.waitForSelector('#spline-tex .katex', { state: 'attached' });
     await page.evaluate(() => document.querySelector('#spline-tex .katex')?.setAttribute('data-mark', 'first'));
     const before = await formulaNumbers(page);
     await page.evaluate(async () => {
