@@ -111,7 +111,8 @@ async function playFrames(page) {
   await page.waitForTimeout(4000);
   await page.evaluate(() => window.hermiteLab.store.dispatch({ type: 'play', on: false }));
   const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
-  return stats(rec.frameMs.slice(WARMUP));
+  // Slow frames are few: drop the first two (start-up), not a fixed warm-up count.
+  return stats(rec.frameMs.length > 2 * WARMUP ? rec.frameMs.slice(WARMUP) : rec.frameMs.slice(2));
 }
 
 /** All rows: [metric, value, target, met]. */
@@ -160,7 +161,7 @@ export async function benchSplines(context, url) {
       ['  JS ratio 1 000 / 10 segments', f(jsRatio), '≤ 1.5', jsRatio <= 1.5],
       [
         '  1 000 segments, Play (u animates): frame ms median / p95',
-        `${f(js.play.median)} / ${f(js.play.p95)}`,
+        `${f(js.play.median)} / ${f(js.play.p95)} (${js.play.n} frames in 4 s)`,
         'p95 ≤ 33',
         js.play.p95 <= 33,
       ],
