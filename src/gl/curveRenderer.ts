@@ -16,6 +16,7 @@ import type { Geometry, Mat4 } from '../math/hermite';
 import { compositeFragment, createCoverageMask } from './coverageMask';
 import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
+import directFragment from './curveDirect.frag?raw';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
@@ -97,6 +98,13 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   });
   const u = { ...strokeUniforms(program), dashes: program.uniform('u_dashes') };
   const up = { ...strokeUniforms(paint), mask: paint.uniform('u_mask'), color: paint.uniform('u_color') };
+  // One opaque segment (the lecture's curve) needs no mask: one pass straight onto the canvas.
+  const direct: Program = createProgram(gl, vertexSource, directFragment, { label: 'curve direct' });
+  const ud = {
+    ...strokeUniforms(direct),
+    dashes: direct.uniform('u_dashes'),
+    color: direct.uniform('u_color'),
+  };
   const slots: (SegmentBuffer | undefined)[] = [];
   const basis = new Float32Array(16);
   const box = new Int32Array(4);
@@ -207,6 +215,17 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       const buffer = bind(p, slot);
       const n = buffer.count;
       if (n === 0) return;
+      if (n === 1 && p.color[3] >= 1) {
+        gl.useProgram(direct.program);
+        strokeUniformsFor(ud, p);
+        gl.uniform1f(ud.dashes, p.dashes ?? 0);
+        gl.uniform4f(ud.color, p.color[0], p.color[1], p.color[2], p.color[3]);
+        gl.enable(gl.BLEND);
+        gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+        gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
+        gl.bindVertexArray(null);
+        return;
+      }
       const b = pixelBox(p, slot);
       if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return;
       mask.begin(b);
@@ -255,6 +274,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     dispose() {
       program.dispose();
       paint.dispose();
+      direct.dispose();
       mask.dispose();
       for (const b of slots) b?.dispose();
       slots.length = 0;
