@@ -185,7 +185,7 @@ export function sameSpline(a: Spline, b: Spline): boolean {
   });
 }
 
-/** The spline's size for relative tolerances: the larger of its knots' bounding-box diagonal and its longest tangent. */
+/** The spline's size for relative tolerances: the larger of its knots' bounding-box diagonal and its longest tangent (floored at 1e-3 of its distance from the origin). */
 export function splineSize(s: Spline): number {
   // Memoised per spline: every join's tolerance needs it, so measuring all joins stays O(n).
   const hit = sizeMemo.get(s);
@@ -209,7 +209,10 @@ function computeSize(s: Spline): number {
   }
   let size = Math.hypot(xMax - xMin, yMax - yMin);
   for (const g of segments(s)) size = Math.max(size, length(g.dp0), length(g.dp1));
-  return size;
+  // Never below what doubles resolve at the curve's coordinates: a curve 1e-4 across at y = −100
+  // carries rounding of ~1e-12 in p″, which a tolerance of 1e-9 × 1e-4 would call a broken join.
+  const far = Math.max(Math.abs(xMin), Math.abs(xMax), Math.abs(yMin), Math.abs(yMax));
+  return Math.max(size, 1e-3 * far);
 }
 
 /** A join "holds" when its jump is at most this fraction of the spline's size (CURVES.md). */

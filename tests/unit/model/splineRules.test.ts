@@ -232,6 +232,20 @@ describe('natural C2', () => {
     );
   });
 
+  it('a tiny curve far from the origin still measures its C2 joins (tolerance floored at the coordinates’ resolution)', () => {
+    // fast-check's counterexample from a CI run: 1.7e-4 across at y ≈ −100
+    const s = splineFrom(
+      [
+        [0, -99.99982946982014],
+        [0, -99.99994315671486],
+        [0, -99.99982946987788],
+      ],
+      { kind: 'natural' },
+      true,
+    );
+    for (let i = 0; i < 3; i++) expect(measureJoin(s, i)?.holds.C2, `knot ${i}`).toBe(true);
+  });
+
   it('closed: p″ is continuous at every knot, knot 0 included', () => {
     fc.assert(
       fc.property(arbPoints, (points) => {
