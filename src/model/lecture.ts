@@ -7,7 +7,7 @@
  */
 import type { TangentRule } from '../math/splineRules';
 import type { Mode } from './scene';
-import type { Knot, Spline } from './spline';
+import { knotOf, type Spline } from './spline';
 
 /** Panels a step can point at. */
 export type PanelId = 'step' | 'basis' | 'coords' | 'matrix' | 'coef' | 'geometry';
@@ -38,13 +38,7 @@ export interface LectureStep {
   readonly start?: Spline;
 }
 
-/** A knot whose in and out tangents are given (join C1 when they are equal, else C0). */
-const knot = (p: [number, number], inT: [number, number], outT: [number, number] = inT): Knot => ({
-  p,
-  in: inT,
-  out: outT,
-  join: inT[0] === outT[0] && inT[1] === outT[1] ? 'C1' : 'C0',
-});
+const knot = knotOf;
 
 /**
  * The splines lesson's curve: three knots, the middle one a C0 corner (in and out differ), so
@@ -78,6 +72,15 @@ const LOOP_START: Spline = {
   rule: { kind: 'catmull-rom', alpha: 0.5 },
   knots: [knot([-1.8, -0.9], [0, 0]), knot([-0.2, 0.9], [0, 0]), knot([0.05, 0.75], [0, 0]), knot([1.8, -0.9], [0, 0])],
 };
+
+/** What every splines step shows: the Hermite curve, its tangents, the moving point and the coordinate plot. */
+const SPLINE_STEP = {
+  mode: 'hermite',
+  tangents: true,
+  movingPoint: true,
+  weights: false,
+  focus: ['step', 'coords'],
+} as const satisfies Partial<LectureStep>;
 
 /** The eight lecture steps; index 0 is "explore". */
 export const STEPS: readonly LectureStep[] = [
@@ -166,55 +169,35 @@ export const STEPS: readonly LectureStep[] = [
   {
     title: 'Joining two segments',
     say: 'A spline is Hermite segments end to end: segment i uses G = [pᵢ, pᵢ₊₁, outᵢ, inᵢ₊₁] and the same matrix M.',
-    mode: 'hermite',
-    tangents: true,
-    movingPoint: true,
-    weights: false,
-    focus: ['step', 'coords'],
+    ...SPLINE_STEP,
     rule: { kind: 'manual' },
     start: JOIN_START,
   },
   {
     title: 'C0, G1, C1',
     say: 'The segments always meet (C0); the join is G1 when in and out point the same way, C1 when they are equal.',
-    mode: 'hermite',
-    tangents: true,
-    movingPoint: true,
-    weights: false,
-    focus: ['step', 'coords'],
+    ...SPLINE_STEP,
     rule: { kind: 'manual' },
     start: JOIN_START,
   },
   {
     title: 'Catmull-Rom: tangents from the neighbours',
     say: 'Let the neighbours choose: the tangent at pᵢ is half the chord from pᵢ₋₁ to pᵢ₊₁, so every join is C1.',
-    mode: 'hermite',
-    tangents: true,
-    movingPoint: true,
-    weights: false,
-    focus: ['step', 'coords'],
+    ...SPLINE_STEP,
     rule: { kind: 'catmull-rom', alpha: 0 },
     start: WAVE_START,
   },
   {
     title: 'Cardinal splines: tension',
     say: 'Scale those tangents by (1 − c): c = 0 is Catmull-Rom, c = 1 gives zero tangents and corners at the knots.',
-    mode: 'hermite',
-    tangents: true,
-    movingPoint: true,
-    weights: false,
-    focus: ['step', 'coords'],
+    ...SPLINE_STEP,
     rule: { kind: 'cardinal', tension: 0.5 },
     start: WAVE_START,
   },
   {
     title: 'Centripetal: no cusps, no loops',
     say: 'Space the knots by distance to the power α: α = ½ (centripetal) never loops within a segment; uniform (α = 0) can.',
-    mode: 'hermite',
-    tangents: true,
-    movingPoint: true,
-    weights: false,
-    focus: ['step', 'coords'],
+    ...SPLINE_STEP,
     rule: { kind: 'catmull-rom', alpha: 0.5 },
     start: LOOP_START,
   },

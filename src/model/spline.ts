@@ -41,6 +41,14 @@ export interface Knot {
   readonly join: JoinKind;
 }
 
+/** A knot with the given tangents (join C1 when in = out, else C0): how the lessons and exercises write theirs. */
+export const knotOf = (p: Vec2, inT: Vec2, outT: Vec2 = inT): Knot => ({
+  p,
+  in: inT,
+  out: outT,
+  join: inT[0] === outT[0] && inT[1] === outT[1] ? 'C1' : 'C0',
+});
+
 /** The spline: open (knots − 1 segments) or closed (as many segments as knots). */
 export interface Spline {
   readonly closed: boolean;

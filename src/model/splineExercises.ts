@@ -5,7 +5,7 @@
  */
 import { formatNumber } from './format';
 import type { Scene } from './scene';
-import { JOIN_TOLERANCE, type Knot, measureJoin, type Spline, segmentCount, splinePoint } from './spline';
+import { JOIN_TOLERANCE, knotOf, measureJoin, type Spline, segmentCount, splinePoint } from './spline';
 
 /** What exercises.ts needs of one (its Exercise interface, without the import cycle). */
 interface SplineExercise {
@@ -23,12 +23,7 @@ interface SplineExercise {
   check(scene: Scene): { pass: boolean; message: string };
 }
 
-const knot = (p: [number, number], inT: [number, number], outT: [number, number] = inT): Knot => ({
-  p,
-  in: inT,
-  out: outT,
-  join: inT[0] === outT[0] && inT[1] === outT[1] ? 'C1' : 'C0',
-});
+const knot = knotOf;
 
 /** Three knots with a C0 corner at knot 1 (the lesson's step-9 curve). */
 const CORNER: Spline = {
