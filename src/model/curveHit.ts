@@ -59,6 +59,24 @@ export function curveHit(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS
     // Refine in the spans either side of the nearest sample (distance is unimodal there).
     let a = Math.max(0, (kBest - 1) / SAMPLES);
     let b = Math.min(1, (kBest + 1) / SAMPLES);
+    // The distance need not be unimodal in those two spans (a cusp or a tight loop inside them):
+    // sample them finely first, then refine around the nearest fine sample.
+    {
+      const FINE = 64;
+      let jBest = 0;
+      let fBest = Number.POSITIVE_INFINITY;
+      for (let j = 0; j <= FINE; j++) {
+        const f = distAt(g, m, a + ((b - a) * j) / FINE, view, q);
+        if (f < fBest) {
+          fBest = f;
+          jBest = j;
+        }
+      }
+      const span = (b - a) / FINE;
+      const mid = a + span * jBest;
+      a = Math.max(0, mid - span);
+      b = Math.min(1, mid + span);
+    }
     const phi = (Math.sqrt(5) - 1) / 2;
     let c = b - phi * (b - a);
     let d = a + phi * (b - a);
