@@ -42,7 +42,7 @@ async function open(context, url, segments, renderer2d = false) {
   await page.evaluate((scene) => {
     const app = window.hermiteLab;
     app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
-    app.store.dispatch({ type: 'setScene', scene });
+    app.store.dispatch({ type: 'setScene', scene: { ...scene, basis: app.store.state.scene.basis } });
     app.drawNow();
   }, splineScene(segments));
   await page.waitForTimeout(200);

@@ -93,17 +93,17 @@ export function rowTimesMatrix(row: Vec4, m: Mat4, out: MutVec4 = vec4()): MutVe
 const scratchRow = vec4();
 
 /** Basis values [H0 H1 H2 H3](t) = [t³ t² t 1] · M. */
-export function basisAt(t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec4 = vec4()): MutVec4 {
+export function basisAt(t: number, m: Mat4, out: MutVec4 = vec4()): MutVec4 {
   return rowTimesMatrix(monomialRow(t, scratchRow), m, out);
 }
 
 /** Basis derivatives [H0′ H1′ H2′ H3′](t) = [3t² 2t 1 0] · M. */
-export function basisDerivativeAt(t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec4 = vec4()): MutVec4 {
+export function basisDerivativeAt(t: number, m: Mat4, out: MutVec4 = vec4()): MutVec4 {
   return rowTimesMatrix(monomialRowDerivative(t, scratchRow), m, out);
 }
 
 /** Basis second derivatives [6t 2 0 0] · M. */
-export function basisSecondDerivativeAt(t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec4 = vec4()): MutVec4 {
+export function basisSecondDerivativeAt(t: number, m: Mat4, out: MutVec4 = vec4()): MutVec4 {
   return rowTimesMatrix(monomialRowSecondDerivative(t, scratchRow), m, out);
 }
 
@@ -117,12 +117,12 @@ export function combine(g: Geometry, w: Vec4, out: MutVec2 = vec2()): MutVec2 {
 const scratchBasis = vec4();
 
 /** The curve point p(t) = [t³ t² t 1] · M · G. */
-export function curvePoint(g: Geometry, t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec2 = vec2()): MutVec2 {
+export function curvePoint(g: Geometry, t: number, m: Mat4, out: MutVec2 = vec2()): MutVec2 {
   return combine(g, basisAt(t, m, scratchBasis), out);
 }
 
 /** The curve's derivative p′(t) = [3t² 2t 1 0] · M · G (world units per unit t). */
-export function curveTangent(g: Geometry, t: number, m: Mat4 = HERMITE_MATRIX, out: MutVec2 = vec2()): MutVec2 {
+export function curveTangent(g: Geometry, t: number, m: Mat4, out: MutVec2 = vec2()): MutVec2 {
   return combine(g, basisDerivativeAt(t, m, scratchBasis), out);
 }
 
@@ -145,7 +145,7 @@ export function coefficientsInto(g: Geometry, m: Mat4, x: MutVec4, y: MutVec4): 
 }
 
 /** The coefficients A–D for x and for y: the rows of M · G. */
-export function coefficients(g: Geometry, m: Mat4 = HERMITE_MATRIX): Coefficients {
+export function coefficients(g: Geometry, m: Mat4): Coefficients {
   const x = vec4();
   const y = vec4();
   coefficientsInto(g, m, x, y);
@@ -153,7 +153,7 @@ export function coefficients(g: Geometry, m: Mat4 = HERMITE_MATRIX): Coefficient
 }
 
 /** The coefficients of basis function Hⱼ as [t³ t² t 1] weights: column j of M. */
-export function basisPolynomial(j: number, m: Mat4 = HERMITE_MATRIX): Vec4 {
+export function basisPolynomial(j: number, m: Mat4): Vec4 {
   return [entry(m, 0, j), entry(m, 1, j), entry(m, 2, j), entry(m, 3, j)];
 }
 

@@ -247,3 +247,10 @@ export const REGISTERED_CHOICES: readonly BasisChoice[] = Object.freeze(
     registeredChoice(b.id),
   ),
 );
+
+/** The lecture's Hermite basis as a choice (the default of every scene; the first of REGISTERED_CHOICES). */
+export const HERMITE_CHOICE: BasisChoice = REGISTERED_CHOICES[0] ?? registeredChoice('hermite');
+
+/** The same basis: the same id and exactly the same entries (a typed matrix equal to Hermite's is still custom). */
+export const sameBasis = (a: BasisChoice, b: BasisChoice): boolean =>
+  a === b || (a.id === b.id && a.entries.length === b.entries.length && a.entries.every((e, i) => e === b.entries[i]));

@@ -38,6 +38,7 @@ import {
 import type { Rows } from './basisGeometry';
 import { quote } from './format';
 import { type Range, readDecimal } from './number';
+import { linkNumber } from './splineLink';
 import type { Parsed } from './validate';
 
 /** One segment in some basis, as a link carries it. */
@@ -120,6 +121,25 @@ export function readBasisKeys(values: ReadonlyMap<string, string>): Parsed<Basis
     return fail(
       `${BASIS_KEYS.filter((k) => values.has(k)).join(', ')} needs basis=… (one of ${CHOICE_IDS.join(', ')}).`,
     );
+  const errors: string[] = [];
+  const chosen = readBasisChoice(values);
+  if (!chosen.ok) errors.push(...chosen.errors);
+  const basis = chosen.ok ? chosen.value : null;
+  const id = basis?.id ?? CHOICE_IDS.find((x) => x === idText) ?? 'hermite';
+  const gText = values.get('g');
+  if (gText === undefined) errors.push(`g is needed with basis=${id}: the segment's four rows x,y separated by “;”.`);
+  const g = gText === undefined ? null : readRows(gText, basis?.rows ?? ['G0', 'G1', 'G2', 'G3']);
+  if (g && !g.ok) errors.push(...g.errors);
+  if (errors.length > 0 || !basis || !g || !g.ok) return { ok: false, errors };
+  return { ok: true, value: { basis, g: g.value } };
+}
+
+/**
+ * The basis alone from basis, s and M (a scene file's "basis" object uses the same keys and
+ * sentences as a link). Without `basis`: Hermite.
+ */
+export function readBasisChoice(values: ReadonlyMap<string, string>): Parsed<BasisChoice> {
+  const idText = values.get('basis') ?? 'hermite';
   const id = CHOICE_IDS.find((x) => x === idText);
   if (id === undefined) return fail(`basis must be one of ${CHOICE_IDS.join(', ')}, not ${quote(idText)}.`);
   const errors: string[] = [];
@@ -128,12 +148,16 @@ export function readBasisKeys(values: ReadonlyMap<string, string>): Parsed<Basis
   if (values.has('M') && id !== 'custom')
     errors.push(`M applies only to basis=custom (a matrix you type), and this link has basis=${id}.`);
   const basis = choiceFor(id, values, errors);
-  const gText = values.get('g');
-  if (gText === undefined) errors.push(`g is needed with basis=${id}: the segment's four rows x,y separated by “;”.`);
-  const g = gText === undefined ? null : readRows(gText, basis?.rows ?? ['G0', 'G1', 'G2', 'G3']);
-  if (g && !g.ok) errors.push(...g.errors);
-  if (errors.length > 0 || !basis || !g || !g.ok) return { ok: false, errors };
-  return { ok: true, value: { basis, g: g.value } };
+  return basis && errors.length === 0 ? { ok: true, value: basis } : { ok: false, errors };
+}
+
+/** The link pairs for the basis alone (basis, and s or M), as readBasisChoice reads them. */
+export function writeBasisChoice(b: BasisChoice): string[] {
+  const parts = [`basis=${b.id}`];
+  const s = b.s ? ratOf(b.s.num, b.s.den) : null;
+  if (b.id === 'cardinal' && s) parts.push(`s=${exactText(s)}`);
+  if (b.id === 'custom') parts.push(`M=${b.entries.join(',')}`);
+  return parts;
 }
 
 function choiceFor(id: ChoiceId, values: ReadonlyMap<string, string>, errors: string[]): BasisChoice | null {
@@ -163,16 +187,11 @@ function choiceFor(id: ChoiceId, values: ReadonlyMap<string, string>, errors: st
   return registeredChoice(id);
 }
 
-/** Exact shortest decimal (String round-trips every double; −0 becomes 0). */
-const num = (v: number): string => String(v === 0 ? 0 : v).replace('e+', 'e');
+const num = linkNumber;
 
 /** The link pairs ("key=value") for one segment in a basis, read back to the same by readBasisKeys. */
 export function writeBasisKeys(link: BasisLink): string[] {
-  const b = link.basis;
-  const parts = [`basis=${b.id}`];
-  const s = b.s ? ratOf(b.s.num, b.s.den) : null;
-  if (b.id === 'cardinal' && s) parts.push(`s=${exactText(s)}`);
-  if (b.id === 'custom') parts.push(`M=${b.entries.join(',')}`);
+  const parts = writeBasisChoice(link.basis);
   parts.push(`g=${link.g.map((p) => `${num(p[0])},${num(p[1])}`).join(';')}`);
   return parts;
 }

@@ -15,7 +15,7 @@ import { gridStep } from './camera';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
 import { exerciseById, exerciseTarget } from './exercises';
 import { CANVAS_COLOR, rgb } from './palette';
-import { basisFor } from './scene';
+import { basisFor, drawMatrix, otherBasis, sceneRowsGeometry } from './scene';
 import { MAX_KNOTS, segments } from './spline';
 import type { AppState } from './store';
 
@@ -131,6 +131,13 @@ export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
 
 const NO_SEGMENTS: readonly Geometry[] = Object.freeze([]);
 
+let rowsListMemo: readonly Geometry[] = NO_SEGMENTS;
+/** The one segment's rows as a list, the same list while the rows are the same object. */
+function rowsList(rows: Geometry): readonly Geometry[] {
+  if (rowsListMemo[0] !== rows) rowsListMemo = Object.freeze([rows]);
+  return rowsListMemo;
+}
+
 function setCurve(
   c: DisplayCurve,
   segs: readonly Geometry[],
@@ -177,9 +184,12 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
       TARGET_COLOR,
       TARGET_DASHES,
     );
-  // The whole spline; in linear mode the lerp matrix makes it the polyline through the knots.
-  const { spline } = state.scene;
-  setCurve(slot(n++), segments(spline), spline.closed, basisFor(state.scene.mode), style.curveWidthCss, CURVE_COLOR, 0);
+  // The whole spline; in linear mode the lerp matrix makes it the polyline through the knots. In
+  // another basis the shader gets that basis's M and the segment's rows in it (the same curve).
+  const { scene } = state;
+  const { spline } = scene;
+  const segs = otherBasis(scene) ? rowsList(sceneRowsGeometry(scene)) : segments(spline);
+  setCurve(slot(n++), segs, spline.closed, drawMatrix(scene), style.curveWidthCss, CURVE_COLOR, 0);
   list.curveCount = n;
   list.markCount = writeMarks(state, style.scale, list.marks);
   list.source = state;

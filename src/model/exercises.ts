@@ -12,7 +12,7 @@ import {
 } from '../math/hermite';
 import { distanceToSegment, vec2 } from '../math/vec';
 import { formatNumber } from './format';
-import { basisFor, ENTRY_LABEL, lectureScene, type Scene, sceneSegment, sceneT } from './scene';
+import { basisFor, ENTRY_LABEL, lectureScene, type Scene, sceneSegment, sceneT, splineScene } from './scene';
 import { type Spline, segments } from './spline';
 import { SPLINE_EXERCISES } from './splineExercises';
 
@@ -48,7 +48,7 @@ export interface Exercise {
 
 /** The scene an exercise starts from (keeping the current local t and mode for the lecture's). */
 export function exerciseStart(e: Exercise, current: Scene): Scene {
-  if (e.spline) return { spline: e.spline.start, u: 0.5, mode: 'hermite' };
+  if (e.spline) return splineScene(e.spline.start, 0.5, 'hermite');
   return lectureScene(e.start, sceneT(current), 'hermite');
 }
 

@@ -6,6 +6,7 @@
  * rule it teaches and the spline it starts from when the canvas holds only the lecture's segment.
  */
 import type { TangentRule } from '../math/splineRules';
+import type { ChoiceId } from './basisChoice';
 import type { Mode } from './scene';
 import { knotOf, type Spline } from './spline';
 
@@ -36,6 +37,11 @@ export interface LectureStep {
   readonly rule?: TangentRule;
   /** Splines lesson only: the spline to start from when the scene is the lecture's single segment. */
   readonly start?: Spline;
+  /**
+   * Bases lesson only: the basis the step shows (set on entering it, keeping the curve). Steps
+   * without one teach the Hermite basis, and show any other basis as Hermite.
+   */
+  readonly basis?: ChoiceId;
 }
 
 const knot = knotOf;

@@ -97,7 +97,7 @@ const LERP_SYMBOLS =
   'p of t equals p zero plus t times, p one minus p zero; equals 1 minus t, times p zero, plus t times p one';
 
 /** The equations of lecture step n (1..8) as sentences, parallel to stepTex(n). */
-export function stepSpeech(n: number, m: Mat4 = HERMITE_MATRIX): Speech {
+export function stepSpeech(n: number, m: Mat4): Speech {
   let lines: SpeechLine[];
   switch (n) {
     case 1:
@@ -213,7 +213,7 @@ export function stepSpeech(n: number, m: Mat4 = HERMITE_MATRIX): Speech {
 }
 
 /** The Explore matrix panel as sentences, parallel to matrixFormTex(). */
-export function matrixFormSpeech(m: Mat4 = HERMITE_MATRIX): Speech {
+export function matrixFormSpeech(m: Mat4): Speech {
   return {
     lines: [
       ['p of t equals the row t cubed, t squared, t, 1, times M times G'],
@@ -227,7 +227,7 @@ export function matrixFormSpeech(m: Mat4 = HERMITE_MATRIX): Speech {
 }
 
 /** The coefficients panel as sentences, parallel to coefficientsTex(). */
-export function coefficientsSpeech(m: Mat4 = HERMITE_MATRIX): Speech {
+export function coefficientsSpeech(m: Mat4): Speech {
   const table = COEF_NAMES.flatMap(
     (name, i): SpeechLine => [`${i === 0 ? '' : '; '}row ${name}: `, coef(i, 0), ', ', coef(i, 1)],
   );

@@ -120,7 +120,7 @@ function rowCombinationLines(
 }
 
 /** The matrix form with live numbers, and the basis form (lecture steps 7 and 8). */
-export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
+export function matrixFormTex(m: Mat4): LectureTex {
   const { slots, slot, signed } = slotter('mf');
   const G = `\\begin{bmatrix}${POINT_TEX.map((p, i) => colored(i, p)).join(' \\\\ ')}\\end{bmatrix}`;
   const row = `\\begin{bmatrix}${[0, 1, 2].map((i) => slot({ kind: 'row', i }, 3, 't')).join(' & ')} & 1\\end{bmatrix}`;
@@ -147,7 +147,7 @@ export function matrixFormTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
 }
 
 /** The coefficients A–D = M·G and the lecture's "solve" formulas with numbers (steps 4–6). */
-export function coefficientsTex(m: Mat4 = HERMITE_MATRIX): LectureTex {
+export function coefficientsTex(m: Mat4): LectureTex {
   const { slots, slot } = slotter('cf');
   const coef = `\\begin{bmatrix}${COEF_NAMES.map(
     (_, i) => `${slot({ kind: 'coef', i, axis: 0 })} & ${slot({ kind: 'coef', i, axis: 1 })}`,
@@ -198,7 +198,7 @@ function pointSlots(slot: ReturnType<typeof slotter>['slot'], key: (typeof KEYS)
  * step writes a symbol a later step introduces: M and G first appear in step 7, the basis
  * polynomials in step 8.
  */
-export function stepTex(n: number, m: Mat4 = HERMITE_MATRIX): LectureTex {
+export function stepTex(n: number, m: Mat4): LectureTex {
   const { slots, slot, signed } = slotter(`st${n}`);
   const P = (i: number) => colored(i, POINT_TEX[i] ?? '');
   const coordSym = (axis: 0 | 1) => (i: number) => colored(i, COORD_TEX(axis)[i] ?? '');

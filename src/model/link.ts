@@ -6,12 +6,17 @@
  * even %-decoded); any invalid value of a known key rejects the whole link with sentences naming
  * the key and the limit, and the caller keeps the current state. Nothing here throws.
  */
+
+import { hermiteOfRows } from './basisGeometry';
+import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
 import { EXERCISES, type ExerciseId } from './exercises';
 import { groupDigits, quote } from './format';
 import { LECTURE_LENGTH, LESSONS, type Lesson, lessonOf, PANEL_IDS, type PanelId } from './lecture';
+import { COORD_LIMIT } from './limits';
 import { readInteger } from './number';
-import { defaultScene, type Mode, type Scene } from './scene';
-import { LEGACY_KEYS, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
+import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from './scene';
+import { sceneBasisRows } from './sceneBasis';
+import { LEGACY_KEYS, linkNumber, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
 import type { Parsed } from './validate';
 
 /** Everything a link carries. */
@@ -105,6 +110,8 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
 /** The spline's keys (splineLink.ts reads them together: which ones may appear depends on the others). */
 const SCENE_KEYS: ReadonlySet<string> = new Set([...SPLINE_KEYS, ...LEGACY_KEYS]);
+/** The basis keys (basisLink.ts reads them together). */
+const BASIS_KEY_SET: ReadonlySet<string> = new Set(BASIS_KEYS);
 
 /** Read one known key into `into` (a generic so the key and its value's type stay paired). */
 function readKey<K extends LinkKey>(key: K, value: string, into: { [P in LinkKey]?: LinkFields[P] }, errors: string[]) {
@@ -115,8 +122,12 @@ function readKey<K extends LinkKey>(key: K, value: string, into: { [P in LinkKey
 
 /** The hash (without '#') for a state: the one writer, always the current version. */
 export function linkFor(s: LinkState): string {
-  // The spline keys (the lecture's one segment is written the old way: p0, p1, dp0, dp1, t).
-  const parts = writeSplineKeys(s.scene.spline, s.scene.u);
+  // The spline keys (the lecture's one segment is written the old way: p0, p1, dp0, dp1, t); a
+  // segment in another basis as that basis's rows g (and t).
+  const parts =
+    s.scene.basis.id === 'hermite'
+      ? writeSplineKeys(s.scene.spline, s.scene.u)
+      : [...writeBasisKeys({ basis: s.scene.basis, g: sceneBasisRows(s.scene) }), `t=${linkNumber(s.scene.u)}`];
   parts.push(`mode=${s.scene.mode}`);
   // Steps count within their lesson: global step 10 is the splines lesson's step 2.
   const lesson = lessonOf(s.step);
@@ -147,11 +158,13 @@ export function parseLink(hash: string): Parsed<LinkState> {
   const fields: { [P in LinkKey]?: LinkFields[P] } = {};
   const seen = new Map<string, number>();
   const sceneValues = new Map<string, string>();
+  const basisValues = new Map<string, string>();
   for (const pair of raw.split('&')) {
     const eq = pair.indexOf('=');
     const key = eq < 0 ? pair : pair.slice(0, eq);
     const sceneKey = SCENE_KEYS.has(key);
-    if (!sceneKey && !isLinkKey(key)) continue; // unknown (or empty) keys are ignored, value and all
+    const basisKey = BASIS_KEY_SET.has(key);
+    if (!sceneKey && !basisKey && !isLinkKey(key)) continue; // unknown (or empty) keys are ignored, value and all
     seen.set(key, (seen.get(key) ?? 0) + 1);
     if (seen.get(key) === 2) errors.push(`${key} is given more than once; give each key once.`);
     if ((seen.get(key) ?? 0) > 1) continue;
@@ -164,15 +177,34 @@ export function parseLink(hash: string): Parsed<LinkState> {
       continue;
     }
     if (sceneKey) sceneValues.set(key, value);
+    else if (basisKey) basisValues.set(key, value);
     else if (isLinkKey(key)) readKey(key, value, fields, errors);
   }
   const spline = readSplineKeys(sceneValues);
+  const basis = readBasisKeys(basisValues);
   // The scene's sentences first: links (and the app's writer) put the scene keys first.
   if (!spline.ok) errors.unshift(...spline.errors);
+  if (basis && !basis.ok) errors.unshift(...basis.errors);
+  const both = [...sceneValues.keys()].filter((k) => k !== 't' && k !== 'u');
+  if (basis?.ok && both.length > 0)
+    errors.unshift(
+      `g gives the segment in basis=${basis.value.basis.id}, so ${both.join(', ')} cannot give it too; use one or the other.`,
+    );
   if (!spline.ok || errors.length > 0) return { ok: false, errors };
   const step = globalStep(fields.lesson, fields.step, errors);
   if (errors.length > 0) return { ok: false, errors };
-  const scene: Scene = { spline: spline.value.spline, u: spline.value.u, mode: fields.mode ?? defaultScene().mode };
+  const mode = fields.mode ?? defaultScene().mode;
+  let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
+  if (basis?.ok) {
+    // The segment the rows draw in their basis, stored as Hermite (the same curve).
+    const g = hermiteOfRows(basis.value.g, basis.value.basis.matrix);
+    const far = [g.p0, g.p1, g.dp0, g.dp1].some((p) => p.some((v) => !(Math.abs(v) <= COORD_LIMIT)));
+    if (far)
+      return fail(
+        `g: in basis=${basis.value.basis.id} these rows give a curve beyond the canvas’s limits (points and tangents within ±1 000 000).`,
+      );
+    scene = { ...lectureScene(g, spline.value.u, mode), basis: basis.value.basis };
+  }
   return {
     ok: true,
     value: {

@@ -15,7 +15,7 @@
  * same function. Nothing here throws.
  */
 import { groupDigits, MINUS, quote } from './format';
-import { COORD_LIMIT } from './scene';
+import { COORD_LIMIT } from './limits';
 import type { Parsed } from './validate';
 
 const DECIMAL = /^-?[0-9]+(?:\.[0-9]+)?(?:[eE][+-]?[0-9]+)?$/;

@@ -6,6 +6,8 @@
  */
 import { type Geometry, type GeometryKey, HERMITE_MATRIX, LERP_MATRIX, type Mat4 } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
+import { type BasisChoice, HERMITE_CHOICE } from './basisChoice';
+import { geometryOfRows, hermiteRows, type Rows, rowsInBasis } from './basisGeometry';
 import { locate, type Spline, type SplineLocation, segmentCount, segments } from './spline';
 import { splineFromGeometry, withKnotMoved, withTangentDragged } from './splineEdit';
 
@@ -18,6 +20,13 @@ export interface Scene {
   /** The spline's parameter, 0 … segment count (segment ⌊u⌋ at local t = u − ⌊u⌋; see spline.ts). */
   readonly u: number;
   readonly mode: Mode;
+  /**
+   * The basis the segment is shown and drawn in (issue 11): the lecture's Hermite, or Bézier,
+   * B-spline, … The spline itself is always stored as Hermite knots (one source of truth); the
+   * segment's rows in this basis are M_b⁻¹ · M_h · G_h (`sceneRows`), the same curve. A basis
+   * other than Hermite holds one segment (two knots, open; see sceneBasis.ts).
+   */
+  readonly basis: BasisChoice;
 }
 
 /**
@@ -26,8 +35,7 @@ export interface Scene {
  */
 export const TANGENT_DISPLAY_SCALE = 1 / 3;
 
-/** Largest coordinate magnitude the app accepts anywhere (typed, dragged, linked). */
-export const COORD_LIMIT = 1e6;
+export { COORD_LIMIT } from './limits';
 
 /** The world rectangle the canvas always shows. */
 export const WORLD_FRAME: WorldFrame = { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 };
@@ -53,8 +61,16 @@ export function defaultScene(): Scene {
 
 /** The lecture's scene: one segment with geometry g at t, as the 2-knot manual spline at u = t. */
 export function lectureScene(g: Geometry, t: number, mode: Mode): Scene {
-  return { spline: splineFromGeometry(g), u: t, mode };
+  return { spline: splineFromGeometry(g), u: t, mode, basis: HERMITE_CHOICE };
 }
+
+/** A scene of a spline in the lecture's Hermite basis (lesson starts, exercises, files). */
+export const splineScene = (spline: Spline, u: number, mode: Mode): Scene => ({
+  spline,
+  u,
+  mode,
+  basis: HERMITE_CHOICE,
+});
 
 /** The scene with its spline replaced by the lecture's one segment g (same local t and mode): presets, exercise starts. */
 export const sceneWithGeometry = (scene: Scene, g: Geometry): Scene => lectureScene(g, sceneT(scene), scene.mode);
@@ -125,8 +141,45 @@ export const ENTRY_DESCRIPTION: Readonly<Record<GeometryKey, string>> = {
   dp1: 'end tangent',
 };
 
-/** The basis matrix a mode draws with: the lecture's Hermite M, or lerp in the same form. */
+/**
+ * The matrix that evaluates the scene's stored Hermite segments in a mode: the lecture's Hermite
+ * M, or lerp in the same form. Whatever the active basis, the stored segment is Hermite, so every
+ * CPU evaluation of the curve (hit tests, plots, exports of points) goes through this one.
+ */
 export const basisFor = (mode: Mode): Mat4 => (mode === 'linear' ? LERP_MATRIX : HERMITE_MATRIX);
+
+/** Is the scene shown in a basis other than the lecture's Hermite (and not in the linear mode)? */
+export const otherBasis = (scene: Scene): boolean => scene.mode === 'hermite' && scene.basis.id !== 'hermite';
+
+/**
+ * The matrix the shader draws the segment under u with, paired with `sceneRows`: lerp in the
+ * linear mode, else the active basis's M (the same curve as basisFor(mode) with the Hermite rows).
+ */
+export const drawMatrix = (scene: Scene): Mat4 => (otherBasis(scene) ? scene.basis.matrix : basisFor(scene.mode));
+
+let rowsMemo: { g: Geometry; basis: BasisChoice; rows: Rows; geometry: Geometry } | null = null;
+
+/**
+ * The rows of G for a Hermite segment in the scene's basis (Hermite: p0, p1, p′0, p′1 themselves;
+ * otherwise M_b⁻¹ · M_h · G_h). Memoised on the segment's and the basis's identity, so a frame
+ * that changes neither allocates nothing.
+ */
+export const rowsOf = (scene: Scene, g: Geometry): Rows => memoRows(scene, g).rows;
+
+function memoRows(scene: Scene, g: Geometry): { rows: Rows; geometry: Geometry } {
+  const basis = otherBasis(scene) ? scene.basis : HERMITE_CHOICE;
+  if (rowsMemo && rowsMemo.g === g && rowsMemo.basis === basis) return rowsMemo;
+  const rows = basis === HERMITE_CHOICE ? hermiteRows(g) : (rowsInBasis(g, basis.matrix) ?? hermiteRows(g));
+  const geometry = basis === HERMITE_CHOICE ? g : Object.freeze(geometryOfRows(rows));
+  rowsMemo = { g, basis, rows, geometry };
+  return rowsMemo;
+}
+
+/** The segment under u's rows in the active basis (`rowsOf` of `sceneSegment`). */
+export const sceneRows = (scene: Scene): Rows => rowsOf(scene, sceneSegment(scene));
+
+/** The segment under u's rows as the renderers take them (fields p0, p1, dp0, dp1 = rows 0…3). */
+export const sceneRowsGeometry = (scene: Scene): Geometry => memoRows(scene, sceneSegment(scene)).geometry;
 
 const LINEAR_ENTRIES: readonly GeometryKey[] = Object.freeze(['p0', 'p1']);
 const HERMITE_ENTRIES: readonly GeometryKey[] = Object.freeze(['p0', 'p1', 'dp0', 'dp1']);

@@ -5,9 +5,12 @@
  */
 import { GEOMETRY_KEYS } from '../math/hermite';
 import type { Vec2 } from '../math/vec';
+import { type BasisChoice, HERMITE_CHOICE } from './basisChoice';
+import { readBasisChoice, writeBasisChoice } from './basisLink';
 import { groupDigits, quote } from './format';
 import type { Scene } from './scene';
-import { defaultScene } from './scene';
+import { defaultScene, splineScene } from './scene';
+import { oneSegmentProblem } from './sceneBasis';
 import type { Knot } from './spline';
 import { readSplineKeys } from './splineLink';
 import { modeFrom, type Parsed, pointFrom, sceneFrom, tFrom } from './validate';
@@ -30,7 +33,23 @@ export function sceneToJson(scene: Scene): string {
   if (r.kind === 'kb') Object.assign(spline, { tension: r.tension, bias: r.bias, continuity: r.continuity });
   if (r.kind === 'manual')
     Object.assign(spline, { in: pts((k) => k.in), out: pts((k) => k.out), joins: sp.knots.map((k) => k.join) });
-  return `${JSON.stringify({ format: FILE_FORMAT, version: FILE_VERSION, spline, u: scene.u, mode: scene.mode }, null, 2)}\n`;
+  const file: Record<string, unknown> = {
+    format: FILE_FORMAT,
+    version: FILE_VERSION,
+    spline,
+    u: scene.u,
+    mode: scene.mode,
+  };
+  // The basis the segment is shown in (the spline stays Hermite, so a reader that ignores it draws
+  // the same curve): the link's keys basis, s, M as strings.
+  if (scene.basis.id !== 'hermite')
+    file.basis = Object.fromEntries(
+      writeBasisChoice(scene.basis).map((pair) => [
+        pair.slice(0, pair.indexOf('=')),
+        pair.slice(pair.indexOf('=') + 1),
+      ]),
+    );
+  return `${JSON.stringify(file, null, 2)}\n`;
 }
 
 /** The sentence for a file over the limit, in exact bytes (100 001 B is not "100 kB, under 100 kB"). */
@@ -105,8 +124,31 @@ const readV2: FileReader = (o) => {
   if (errors.length > 0 || mode === null) return { ok: false, errors };
   const read = readSplineKeys(values);
   if (!read.ok) return read;
-  return { ok: true, value: { spline: read.value.spline, u: read.value.u, mode } };
+  const basis = basisFrom(o.basis);
+  if (!basis.ok) return basis;
+  const scene: Scene = { ...splineScene(read.value.spline, read.value.u, mode), basis: basis.value };
+  if (basis.value.id !== 'hermite') {
+    const problem = oneSegmentProblem(scene);
+    if (problem !== null) return { ok: false, errors: [`The file’s "basis" is ${basis.value.id}: ${problem}`] };
+  }
+  return { ok: true, value: scene };
 };
+
+/** The optional "basis" object: {"basis": "bezier"}, with "s" (cardinal) or "M" (custom) as the link writes them. */
+function basisFrom(v: unknown): Parsed<BasisChoice> {
+  if (v === undefined) return { ok: true, value: HERMITE_CHOICE };
+  if (typeof v !== 'object' || v === null || Array.isArray(v))
+    return { ok: false, errors: ['The file’s "basis" must be an object like {"basis": "bezier"}.'] };
+  const values = new Map<string, string>();
+  for (const key of ['basis', 's', 'M'] as const) {
+    const x = (v as Readonly<Record<string, unknown>>)[key];
+    if (x === undefined) continue;
+    if (typeof x !== 'string')
+      return { ok: false, errors: [`The file’s basis ${key} must be a text, like the link’s.`] };
+    values.set(key, x);
+  }
+  return readBasisChoice(values);
+}
 
 const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);
 /** A JSON number as the link grammar's decimal (the shortest round-trip text; −0 is 0). */

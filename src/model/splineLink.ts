@@ -231,7 +231,9 @@ function readLegacy(values: ReadonlyMap<string, string>): Parsed<SplineLinkState
 }
 
 /** Exact shortest decimal (String round-trips every double; −0 becomes 0; always the grammar within ±1e6). */
-const num = (v: number): string => String(v === 0 ? 0 : v);
+/** A number as links write it: the shortest decimal that reads back to the same double (−0 is 0). */
+export const linkNumber = (v: number): string => String(v === 0 ? 0 : v).replace('e+', 'e');
+const num = linkNumber;
 const pointText = (p: Vec2): string => `${num(p[0])},${num(p[1])}`;
 
 /** Is this spline exactly what an old link means (so it can still be written as one)? */

@@ -4,6 +4,7 @@
  */
 import type { GeometryKey } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
+import { type BasisChoice, HERMITE_CHOICE } from './basisChoice';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
 import { LAST_STEP, lessonOf, stepAt } from './lecture';
@@ -14,8 +15,10 @@ import {
   sceneSegment,
   sceneSegmentCount,
   sceneWithEntry,
+  splineScene,
   WORLD_FRAME,
 } from './scene';
+import { type BasisKeep, withBasis, withBasisRow } from './sceneBasis';
 import { type SplineEdit, sceneEdit } from './sceneEdit';
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
@@ -52,6 +55,10 @@ export type Intent =
   /** The parameter u (for the lecture's one segment, t). */
   | { readonly type: 'setU'; readonly u: number }
   | { readonly type: 'setMode'; readonly mode: Mode }
+  /** Show the segment in another basis, keeping the curve (rows converted) or the numbers (see sceneBasis.ts). */
+  | { readonly type: 'setBasis'; readonly basis: BasisChoice; readonly keep: BasisKeep }
+  /** Row `row` (0 … 3) of the segment's G in the active basis (a Bézier control point, a B-spline point, …). */
+  | { readonly type: 'setBasisRow'; readonly row: number; readonly value: readonly [number, number] }
   /** A spline edit (knots, joins, rule, closed; see sceneEdit.ts): refused edits change nothing. */
   | { readonly type: 'spline'; readonly edit: SplineEdit }
   | { readonly type: 'setScene'; readonly scene: Scene }
@@ -104,6 +111,14 @@ export function reduceScene(s: Scene, intent: Intent): Scene {
       return intent.mode === s.mode ? s : { ...s, mode: intent.mode };
     case 'setScene':
       return intent.scene;
+    case 'setBasis': {
+      const r = withBasis(s, intent.basis, intent.keep);
+      return r.ok ? r.value : s;
+    }
+    case 'setBasisRow': {
+      const r = withBasisRow(s, intent.row, [intent.value[0], intent.value[1]]);
+      return r.ok ? r.value : s;
+    }
     case 'spline': {
       const r = sceneEdit(s, intent.edit);
       return r.ok ? r.value : s;
@@ -194,7 +209,7 @@ function enterStepScene(scene: Scene, step: number, keepRule = false): Scene {
   if (step === 0 || !st.rule) return scene;
   const lone = st.start !== undefined && scene.spline.knots.length < 3;
   if (keepRule && !lone) return scene;
-  const base: Scene = lone && st.start ? { spline: st.start, u: 0.5, mode: 'hermite' } : scene;
+  const base: Scene = lone && st.start ? splineScene(st.start, 0.5, 'hermite') : scene;
   const r = sceneEdit(base, { type: 'setRule', rule: st.rule });
   return r.ok ? r.value : base;
 }
@@ -205,8 +220,12 @@ function enterStepScene(scene: Scene, step: number, keepRule = false): Scene {
  */
 function stepMode(s: AppState): AppState {
   if (s.step === 0) return s;
-  const mode = stepAt(s.step).mode;
-  return s.scene.mode === mode ? s : { ...s, scene: { ...s.scene, mode } };
+  const st = stepAt(s.step);
+  const mode = st.mode;
+  // The seed lecture and the splines lesson teach the Hermite basis: another basis (a link, an
+  // import, undo) is shown as Hermite there; the curve is the same (the spline is stored as Hermite).
+  const basis = st.basis === undefined && s.scene.basis.id !== 'hermite' ? HERMITE_CHOICE : s.scene.basis;
+  return s.scene.mode === mode && s.scene.basis === basis ? s : { ...s, scene: { ...s.scene, mode, basis } };
 }
 
 /** The selected knot stays a knot of the spline (a deleted last knot moves the selection down). */

@@ -1,4 +1,5 @@
 /** All DOM panels, updated together once per frame from the state. */
+import { HERMITE_MATRIX } from '../math/hermite';
 import { fitView, type View } from '../math/space';
 import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
@@ -64,17 +65,21 @@ export function createPanels(
     onNudge: () => hooks.onCommit?.(),
   });
   const matrixHost = byId(doc, 'matrix-tex', HTMLElement);
-  const hermiteMatrix = createTexPanel(doc.createElement('div'), matrixFormTex());
+  const hermiteMatrix = createTexPanel(doc.createElement('div'), matrixFormTex(HERMITE_MATRIX));
   const lerp = createTexPanel(doc.createElement('div'), lerpTex());
   matrixHost.append(hermiteMatrix.element, lerp.element);
   const coefPanel = byId(doc, 'coef-panel', HTMLElement);
-  const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex());
+  const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex(HERMITE_MATRIX));
   // The same equations as sentences for screen readers (the typeset maths is aria-hidden).
   const matrixText = byId(doc, 'matrix-text', HTMLElement);
   const speechBox = () => matrixText.appendChild(doc.createElement('div'));
-  const hermiteSpeech = createSpeechPanel(speechBox(), matrixFormSpeech(), invalidate);
+  const hermiteSpeech = createSpeechPanel(speechBox(), matrixFormSpeech(HERMITE_MATRIX), invalidate);
   const lerpSpeechPanel = createSpeechPanel(speechBox(), lerpSpeech(), invalidate);
-  const coefSpeech = createSpeechPanel(byId(doc, 'coef-text', HTMLElement), coefficientsSpeech(), invalidate);
+  const coefSpeech = createSpeechPanel(
+    byId(doc, 'coef-text', HTMLElement),
+    coefficientsSpeech(HERMITE_MATRIX),
+    invalidate,
+  );
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
   const note = byId(doc, 'scale-note', HTMLElement);
   const canvasLabels = createCanvasLabels(

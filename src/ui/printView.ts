@@ -6,6 +6,7 @@
  * so it is there for `beforeprint`). Ctrl+P prints the current step; "Print step" does the same,
  * "Print all steps" prints steps 1..8 one per page. The sheet is emptied on `afterprint`.
  */
+import { HERMITE_MATRIX } from '../math/hermite';
 import type { View } from '../math/space';
 import { stateSvg } from '../model/figures';
 import { LECTURE_LENGTH, stepAt } from '../model/lecture';
@@ -35,7 +36,10 @@ export function attachPrint(doc: Document, store: Store, view: () => View): void
   const texFor = (n: number): TexPanel => {
     let p = tex.get(n);
     if (!p) {
-      p = createTexPanel(h('div', { class: 'print-page__tex tex' }), n === 0 ? matrixFormTex() : stepTex(n));
+      p = createTexPanel(
+        h('div', { class: 'print-page__tex tex' }),
+        n === 0 ? matrixFormTex(HERMITE_MATRIX) : stepTex(n, HERMITE_MATRIX),
+      );
       tex.set(n, p);
     }
     return p;

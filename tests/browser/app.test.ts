@@ -1,8 +1,9 @@
 /** The app as a whole in a real browser: first frame, sizing, context loss and restore, the 2D fallback. */
+
 import { afterEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
 import type { App } from '../../src/app';
-import { curvePoint, type Geometry } from '../../src/math/hermite';
+import { curvePoint, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
@@ -20,7 +21,7 @@ const isInk = (px: ArrayLike<number>, o = 0) =>
 
 /** The GL canvas's pixel under the CPU curve point p(t). */
 function glPixelAt(gl: WebGL2RenderingContext, view: View, g: Geometry, t: number): Uint8Array {
-  const [x, y] = worldToDeviceBottomUp(view, curvePoint(g, t));
+  const [x, y] = worldToDeviceBottomUp(view, curvePoint(g, t, HERMITE_MATRIX));
   const px = new Uint8Array(4);
   gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
   return px;
@@ -30,7 +31,7 @@ function glPixelAt(gl: WebGL2RenderingContext, view: View, g: Geometry, t: numbe
 function canvas2dPixelAt(canvas: HTMLCanvasElement, view: View, g: Geometry, t: number): Uint8ClampedArray {
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('no 2D context on the fallback canvas');
-  const [x, y] = worldToCss(view, curvePoint(g, t));
+  const [x, y] = worldToCss(view, curvePoint(g, t, HERMITE_MATRIX));
   return ctx.getImageData(Math.floor(x * view.dpr), Math.floor(y * view.dpr), 1, 1).data;
 }
 
@@ -64,7 +65,7 @@ async function editWhileLost(a: App): Promise<Geometry> {
   await frames(3);
   expect(a.loop.frames, 'frames run while the context is lost').toBeGreaterThan(framesBefore);
   const g = sceneSegment(a.store.state.scene);
-  expect(document.getElementById('pt')?.textContent).toBe(formatPoint(curvePoint(g, 0.2)));
+  expect(document.getElementById('pt')?.textContent).toBe(formatPoint(curvePoint(g, 0.2, HERMITE_MATRIX)));
   expect(document.querySelector<HTMLInputElement>('input[data-key="p0.x"]')?.value).toBe(formatNumber(-1.25));
   expect(document.getElementById('matrix-tex')?.textContent).toContain(formatNumber(0.35));
   return g;
@@ -92,7 +93,10 @@ describe('app', () => {
     const canvas = gl.canvas as HTMLCanvasElement;
     expect(canvas.width).toBe(Math.round(canvas.clientWidth * devicePixelRatio));
     expect(app.firstCurveFrameAt).toBeGreaterThan(0);
-    const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(sceneSegment(app.store.state.scene), 0.5));
+    const [x, y] = worldToDeviceBottomUp(
+      app.view,
+      curvePoint(sceneSegment(app.store.state.scene), 0.5, HERMITE_MATRIX),
+    );
     const px = new Uint8Array(4);
     gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
     const ink = rgb(CANVAS_COLOR.curve).map((c) => Math.round(c * 255));

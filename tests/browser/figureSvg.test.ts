@@ -40,6 +40,7 @@ const svgOf = (list: DisplayList) => sceneSvg(list, view, [], { title: 'test' })
 
 function cpuPolyline(g: Geometry, list: DisplayList, n = 2000): Float64Array {
   const m = list.curves[0]?.basis;
+  if (!m) throw new Error('the display list has no curve');
   const poly = new Float64Array(2 * (n + 1));
   for (let k = 0; k <= n; k++) {
     const [x, y] = worldToCss(view, curvePoint(g, k / n, m));

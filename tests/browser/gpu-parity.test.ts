@@ -70,7 +70,7 @@ describe('GPU parity (transform feedback)', () => {
       { p0: [0, 0], p1: [0, 0], dp0: [0, 0], dp1: [0, 0] },
     ];
     // The first really has p′(0.5) = 0 (so sample 128 takes the p″ fallback).
-    expect(curveTangent(cusps[0]!, 0.5)).toEqual([0, 0]);
+    expect(curveTangent(cusps[0]!, 0.5, HERMITE_MATRIX)).toEqual([0, 0]);
     for (const g of cusps) {
       const out = renderer.capture(params(g, new Float32Array([0.4, 0.4, 0, 0]), 12));
       for (let i = 0; i < out.length; i++) expect(Number.isFinite(out[i]!), `captured float ${i}`).toBe(true);
@@ -97,7 +97,7 @@ function rasterise(g: Geometry, widthPx: number) {
   const n = 4000;
   const poly = new Float64Array(2 * (n + 1));
   for (let k = 0; k <= n; k++) {
-    const [x, y] = worldToDeviceBottomUp(view, curvePoint(g, k / n));
+    const [x, y] = worldToDeviceBottomUp(view, curvePoint(g, k / n, HERMITE_MATRIX));
     poly[2 * k] = x;
     poly[2 * k + 1] = y;
   }

@@ -2,12 +2,14 @@
  * End to end in Chromium with real input: drags (mouse and touch), keyboard nudges, the t slider,
  * exact entry, the panels' numbers, pixels, an axe audit, and a full-app screenshot.
  */
+
 import axe from 'axe-core';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { commands, page, userEvent } from 'vitest/browser';
 import type { App } from '../../src/app';
 import { coefficients, curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
+import { HERMITE_CHOICE } from '../../src/model/basisChoice';
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { entryHandle, type HandleId, handlePosition } from '../../src/model/handles';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
@@ -74,7 +76,7 @@ describe('dragging', () => {
     // The tangent came along unchanged (it is a vector).
     expect(g.dp0).toEqual([1.5, 3]);
     // readouts
-    expect(text('pt')).toBe(formatPoint(curvePoint(g, 0.1)));
+    expect(text('pt')).toBe(formatPoint(curvePoint(g, 0.1, HERMITE_MATRIX)));
     // matrix panel: the G rows (the slots of p0.x and p0.y)
     expect(document.querySelector('#matrix-tex [data-edit="p0.x"]')?.textContent).toBe(formatNumber(g.p0[0]));
     expect(document.querySelector('#matrix-tex [data-edit="p0.y"]')?.textContent).toBe(formatNumber(g.p0[1]));
@@ -87,7 +89,7 @@ describe('dragging', () => {
     const field = document.querySelector<HTMLInputElement>('input[data-key="p0.x"]');
     expect(Number(field?.value.replace('\u2212', '-'))).toBeCloseTo(g.p0[0], 2);
     // pixels: the GPU curve passes through the CPU p(0.5) of the new geometry
-    expect(isCurveColoured(pixelAt(curvePoint(g, 0.5)))).toBe(true);
+    expect(isCurveColoured(pixelAt(curvePoint(g, 0.5, HERMITE_MATRIX)))).toBe(true);
   });
 
   it('a drag that leaves the canvas keeps the handle (pointer capture)', async () => {
@@ -156,7 +158,7 @@ function fourKnots(join: 'C0' | 'G1' | 'C1' = 'C1'): Scene {
     [1.5, 0],
   ];
   const knots = pts.map((p) => ({ p, in: [0.9, 0] as [number, number], out: [0.9, 0] as [number, number], join }));
-  return { spline: { closed: false, rule: { kind: 'manual' }, knots }, u: 0.3, mode: 'hermite' };
+  return { spline: { closed: false, rule: { kind: 'manual' }, knots }, u: 0.3, mode: 'hermite', basis: HERMITE_CHOICE };
 }
 
 /** Any handle's centre in test-iframe client coordinates. */
@@ -256,7 +258,12 @@ describe('spline knots', () => {
     const t0 = performance.now();
     app.store.dispatch({
       type: 'setScene',
-      scene: { spline: { closed: false, rule: { kind: 'manual' }, knots }, u: 0, mode: 'hermite' },
+      scene: {
+        spline: { closed: false, rule: { kind: 'manual' }, knots },
+        u: 0,
+        mode: 'hermite',
+        basis: HERMITE_CHOICE,
+      },
     });
     app.drawNow();
     const buildMs = performance.now() - t0;
@@ -293,13 +300,13 @@ describe('spline knots', () => {
 
 describe('keyboard and exact entry', () => {
   it('ArrowRight on p′1 changes A and B by the predicted amounts (+0.1 and −0.1)', async () => {
-    const before = coefficients(sceneSegment(app.store.state.scene));
+    const before = coefficients(sceneSegment(app.store.state.scene), HERMITE_MATRIX);
     const handle = document.querySelector<HTMLElement>('[data-entry="dp1"]');
     handle?.focus();
     expect(document.activeElement).toBe(handle);
     await userEvent.keyboard('{ArrowRight}');
     await frames(1);
-    const after = coefficients(sceneSegment(app.store.state.scene));
+    const after = coefficients(sceneSegment(app.store.state.scene), HERMITE_MATRIX);
     // A = … + x′1 and B = … − x′1, so Δx′1 = 0.1 gives ΔA = +0.1, ΔB = −0.1.
     expect(after.x[0] - before.x[0]).toBeCloseTo(0.1, 9);
     expect(after.x[1] - before.x[1]).toBeCloseTo(-0.1, 9);
@@ -381,7 +388,7 @@ describe('keyboard and exact entry', () => {
     await frames(1);
     const t = sceneT(app.store.state.scene);
     expect(t).toBeCloseTo(0.997, 9);
-    expect(text('pt')).toBe(formatPoint(curvePoint(sceneSegment(app.store.state.scene), t)));
+    expect(text('pt')).toBe(formatPoint(curvePoint(sceneSegment(app.store.state.scene), t, HERMITE_MATRIX)));
     expect(text('t-value')).toBe('0.997');
   });
 
@@ -398,7 +405,7 @@ describe('keyboard and exact entry', () => {
     const t2 = sceneT(app.store.state.scene);
     await frames(10);
     expect(sceneT(app.store.state.scene)).toBe(t2);
-    expect(text('pt')).toBe(formatPoint(curvePoint(sceneSegment(app.store.state.scene), t2)));
+    expect(text('pt')).toBe(formatPoint(curvePoint(sceneSegment(app.store.state.scene), t2, HERMITE_MATRIX)));
   });
 
   it('linear mode shows only p0 and p1 and the lerp formula', async () => {

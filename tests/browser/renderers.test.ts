@@ -3,11 +3,13 @@
  * curve (pixels within ~2 px of it, no gaps), and against each other on the full default scene.
  * readPixels is bottom-up; getImageData is top-down: everything here is compared top-down.
  */
+
 import { afterEach, describe, expect, it } from 'vitest';
 import { createCanvas2dRenderer } from '../../src/canvas2d/canvasRenderer';
 import { createSceneRenderer } from '../../src/gl/sceneRenderer';
-import { curvePoint, type Geometry } from '../../src/math/hermite';
+import { curvePoint, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { fitView, type View, worldToCss } from '../../src/math/space';
+import { HERMITE_CHOICE } from '../../src/model/basisChoice';
 import { createDisplayList, type DisplayList, fillDisplayList, type SceneRenderer } from '../../src/model/display';
 import {
   defaultScene,
@@ -74,6 +76,7 @@ function curveOnly(geometry: Geometry, mode: Mode, extra: Partial<AppState> = {}
 /** The CPU curve in CSS px (= device px here, dpr 1), top-down. */
 function cpuPolyline(g: Geometry, mode: Mode, n = 2000): Float64Array {
   const m = fillDisplayList(createDisplayList(), initialState(lectureScene(g, 0, mode)), view).curves[0]?.basis;
+  if (!m) throw new Error('the display list has no curve');
   const poly = new Float64Array(2 * (n + 1));
   for (let k = 0; k <= n; k++) {
     const [x, y] = worldToCss(view, curvePoint(g, k / n, m));
@@ -162,7 +165,7 @@ describe('both renderers draw every segment of a spline', () => {
     ] as const)
       for (const mode of ['hermite', 'linear'] as const) {
         it(`${kind}, ${name}, ${mode}: ink within 2 px of the CPU spline, no gaps`, () => {
-          const state: AppState = initialState({ spline, u: 1.5, mode });
+          const state: AppState = initialState({ spline, u: 1.5, mode, basis: HERMITE_CHOICE });
           const list = fillDisplayList(createDisplayList(), state, view);
           list.markCount = 0;
           const c = list.curves[0];
@@ -184,7 +187,11 @@ describe('both renderers draw every segment of a spline', () => {
         return [r * Math.cos(a), r * Math.sin(a)];
       }),
     );
-    const list = fillDisplayList(createDisplayList(), initialState({ spline: spiral, u: 0, mode: 'hermite' }), view);
+    const list = fillDisplayList(
+      createDisplayList(),
+      initialState({ spline: spiral, u: 0, mode: 'hermite', basis: HERMITE_CHOICE }),
+      view,
+    );
     list.markCount = 0;
     const canvas = makeCanvas(W, H);
     const ctx = canvas.getContext('2d', { alpha: false });
@@ -214,7 +221,11 @@ describe('both renderers draw every segment of a spline', () => {
 
   it('GL and Canvas 2D agree on a multi-segment spline scene up to anti-aliasing', () => {
     for (const spline of [corner, wavy]) {
-      const list = fillDisplayList(createDisplayList(), initialState({ spline, u: 2.5, mode: 'hermite' }), view);
+      const list = fillDisplayList(
+        createDisplayList(),
+        initialState({ spline, u: 2.5, mode: 'hermite', basis: HERMITE_CHOICE }),
+        view,
+      );
       const a = render('gl', list);
       const b = render('2d', list);
       let far = 0;
@@ -263,8 +274,8 @@ describe('the two renderers agree', () => {
       let on = 0;
       let off = 0;
       for (let k = 1; k < dashes - 1; k++) {
-        const [x1, y1] = worldToCss(view, curvePoint(target, (k + 0.3) / dashes));
-        const [x2, y2] = worldToCss(view, curvePoint(target, (k + 0.8) / dashes));
+        const [x1, y1] = worldToCss(view, curvePoint(target, (k + 0.3) / dashes, HERMITE_MATRIX));
+        const [x2, y2] = worldToCss(view, curvePoint(target, (k + 0.8) / dashes, HERMITE_MATRIX));
         if (inked(px, Math.floor(x1), Math.floor(y1))) on++;
         if (!inked(px, Math.floor(x2), Math.floor(y2))) off++;
       }

@@ -3,10 +3,11 @@
  * scrubbing t is throttled, a keyboard nudge burst is written once when it ends — and cheap:
  * a frame in which the text is not due costs nothing measurable.
  */
+
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { userEvent } from 'vitest/browser';
 import type { App } from '../../src/app';
-import { coefficients } from '../../src/math/hermite';
+import { coefficients, HERMITE_MATRIX } from '../../src/math/hermite';
 import { sceneSegment } from '../../src/model/scene';
 import { spokenNumber } from '../../src/model/speechWords';
 import { SPEECH_THROTTLE_MS } from '../../src/ui/speechPanel';
@@ -50,7 +51,7 @@ function countWrites(...ids: string[]): { readonly writes: number; readonly time
 describe('spoken equations', () => {
   it('are there before anything moves: the matrix row by row, A–D with the numbers', () => {
     expect(textOf('matrix-text')).toContain('Hermite matrix M, 4 by 4: row 1: 2, minus 2, 1, 1; row 2: minus 3, 3');
-    const c = coefficients(sceneSegment(app.store.state.scene));
+    const c = coefficients(sceneSegment(app.store.state.scene), HERMITE_MATRIX);
     expect(textOf('coef-text')).toContain(`row A: ${spokenNumber(c.x[0] ?? 0, 2)}, ${spokenNumber(c.y[0] ?? 0, 2)}`);
   });
 

@@ -3,6 +3,7 @@
  * segment, only changed segments uploaded, context loss, a 1000-knot spline and thousands of
  * marks (the joins are in spline-joins.test.ts). Pixels are read bottom-up (readPixels).
  */
+
 import { afterEach, describe, expect, it } from 'vitest';
 import { rendererName } from '../../src/gl/context';
 import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
@@ -12,6 +13,7 @@ import { SEGMENT_BYTES } from '../../src/gl/segmentBuffer';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../src/math/hermite';
 import { fitView, type View, worldToDeviceBottomUp } from '../../src/math/space';
 import type { TangentRule } from '../../src/math/splineRules';
+import { HERMITE_CHOICE } from '../../src/model/basisChoice';
 import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display';
 import { defaultScene, sceneWithEntry } from '../../src/model/scene';
 import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline';
@@ -130,7 +132,7 @@ describe('uploads only what changed', () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
-    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite' });
+    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     renderer.draw(fillDisplayList(list, base, view), view);
     expect(renderer.curveBytes).toBe(100 * SEGMENT_BYTES); // the first frame uploads everything
     renderer.draw(list, view);
@@ -173,7 +175,11 @@ describe('context loss', () => {
     const lose = gl.getExtension('WEBGL_lose_context');
     if (!lose) throw new Error('WEBGL_lose_context is missing');
     canvas.addEventListener('webglcontextlost', (e) => e.preventDefault()); // allow the restore
-    const list = fillDisplayList(createDisplayList(), initialState({ spline: wave, u: 0.5, mode: 'hermite' }), view);
+    const list = fillDisplayList(
+      createDisplayList(),
+      initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }),
+      view,
+    );
     const first = createSceneRenderer(gl);
     first.draw(list, view);
     const before = readAll(gl);
@@ -223,12 +229,13 @@ describe('large splines', () => {
           ]),
           u: 0,
           mode: 'hermite',
+          basis: HERMITE_CHOICE,
         }),
         big,
       ),
       big,
     );
-    const state = initialState({ spline: spiral, u: 0, mode: 'hermite' });
+    const state = initialState({ spline: spiral, u: 0, mode: 'hermite', basis: HERMITE_CHOICE });
     // The curve alone: every knot's disc (3 000 marks) would cover the pixels sampled below.
     const curveOnly = fillDisplayList(list, state, big);
     curveOnly.markCount = 0;
@@ -250,7 +257,12 @@ describe('large splines', () => {
     const ms: number[] = [];
     const one = new Uint8Array(4);
     for (let f = 0; f < 10; f++) {
-      const s = initialState({ spline: withKnotMoved(spiral, 500, [0.01 * f, 0]), u: 0, mode: 'hermite' });
+      const s = initialState({
+        spline: withKnotMoved(spiral, 500, [0.01 * f, 0]),
+        u: 0,
+        mode: 'hermite',
+        basis: HERMITE_CHOICE,
+      });
       const t0 = performance.now();
       renderer.draw(fillDisplayList(list, s, big), big);
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, one);
@@ -318,5 +330,5 @@ describe('large splines', () => {
 });
 
 function makeSceneFor(spline: Spline) {
-  return { spline, u: 0, mode: 'hermite' as const };
+  return { spline, u: 0, mode: 'hermite' as const, basis: HERMITE_CHOICE };
 }

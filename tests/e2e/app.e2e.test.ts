@@ -3,10 +3,11 @@
  * PNG export, hostile links, the CSP, requests, the single-file build from file:// (no WebGL2 and
  * renderer=2d: canvas2d.e2e.test.ts).
  */
+
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { curvePoint } from '../../src/math/hermite';
+import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { formatPoint } from '../../src/model/format';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
@@ -25,7 +26,7 @@ describe('links', () => {
     expect(s.scene.geometry).toEqual({ p0: [-1, 0.5], p1: [1, -0.5], dp0: [2, 0], dp1: [0, 2] });
     expect(s.scene.t).toBe(0.25);
     expect(s.step).toBe(3);
-    expect(await page.textContent('#pt')).toBe(formatPoint(curvePoint(s.scene.geometry, 0.25)));
+    expect(await page.textContent('#pt')).toBe(formatPoint(curvePoint(s.scene.geometry, 0.25, HERMITE_MATRIX)));
     expect(await page.textContent('#step-indicator')).toBe('3 / 8');
     await page.context().close();
   });

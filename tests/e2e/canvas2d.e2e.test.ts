@@ -2,10 +2,11 @@
  * The Canvas 2D fallback in the production build: a Chromium without WebGL2, and renderer=2d in
  * the link. The panels, drags and steps must work, and the 2D canvas must show the CPU's curve.
  */
+
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium } from '../../scripts/harness.mjs';
-import { curvePoint } from '../../src/math/hermite';
+import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { worldToCss } from '../../src/math/space';
 import { formatPoint } from '../../src/model/format';
 import { sceneSegment } from '../../src/model/scene';
@@ -20,7 +21,7 @@ async function canvas2dInkAt(page: Page, t: number): Promise<boolean> {
     if (!app) throw new Error('no app');
     return { scene: app.store.state.scene, view: app.view };
   });
-  const [x, y] = worldToCss(view, curvePoint(sceneSegment(scene), t));
+  const [x, y] = worldToCss(view, curvePoint(sceneSegment(scene), t, HERMITE_MATRIX));
   const px = await page.evaluate(
     ([dx, dy]) => {
       const c = document.getElementById('canvas-2d') as HTMLCanvasElement;
@@ -57,7 +58,7 @@ describe('Canvas 2D fallback', () => {
       const s = await appState(page);
       await page.waitForFunction(
         (text) => document.getElementById('pt')?.textContent === text,
-        formatPoint(curvePoint(s.scene.geometry, 0.25)),
+        formatPoint(curvePoint(s.scene.geometry, 0.25, HERMITE_MATRIX)),
       );
       // the 2D canvas shows the curve where the CPU says it is
       expect(await canvas2dInkAt(page, 0.6)).toBe(true);

@@ -30,8 +30,8 @@ async function expectedPhrases(page: Page, n: number): Promise<string[]> {
   const g = scene.geometry;
   const t = scene.t;
   const p = curvePoint(g, t, n === 1 ? LERP_MATRIX : HERMITE_MATRIX);
-  const c = coefficients(g);
-  const h = basisAt(t);
+  const c = coefficients(g, HERMITE_MATRIX);
+  const h = basisAt(t, HERMITE_MATRIX);
   const signed = (v: number) => (say3(v).startsWith('minus') ? say3(v) : `plus ${say3(v)}`);
   switch (n) {
     case 1:
@@ -96,7 +96,7 @@ describe('maths for assistive tech', () => {
       expect(at(step.say), `step ${n} sentence`).toBeGreaterThan(at(step.title));
       // between the sentence and the button: this step's sentences, no other step's
       const button = texts.indexOf('Read the equation');
-      expect(button - at(step.say) - 1, `step ${n} sentences`).toBe(stepSpeech(n).lines.length);
+      expect(button - at(step.say) - 1, `step ${n} sentences`).toBe(stepSpeech(n, HERMITE_MATRIX).lines.length);
       for (const phrase of phrases) {
         expect(at(phrase), `step ${n}: ${phrase}`).toBeGreaterThan(at(step.say));
         expect(at(phrase), `step ${n}: ${phrase}`).toBeLessThan(button);
@@ -138,7 +138,7 @@ describe('maths for assistive tech', () => {
   it('Explore’s matrix and coefficient panels read the Hermite matrix row by row and A–D', async () => {
     const page = await openApp(e);
     const { scene } = await appState(page);
-    const c = coefficients(scene.geometry);
+    const c = coefficients(scene.geometry, HERMITE_MATRIX);
     const matrix = await page.locator('#matrix-panel').ariaSnapshot();
     expect(matrix).toContain(
       'Hermite matrix M, 4 by 4: row 1: 2, minus 2, 1, 1; row 2: minus 3, 3, minus 2, minus 1; row 3: 0, 0, 1, 0; row 4: 1, 0, 0, 0',

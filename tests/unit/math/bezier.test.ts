@@ -57,7 +57,7 @@ describe('basis → Bézier through the matrices', () => {
         const [t0, t1] = a < b ? [a, b] : [b, a];
         const whole = bezierFromBasis(g, HERMITE_MATRIX);
         const piece = bezierAsGeometry(bezierPiece(whole, t0, t1, new Float64Array(8)));
-        expectClosePoint(curvePoint(piece, s, BEZIER_MATRIX), curvePoint(g, t0 + s * (t1 - t0)), 1e-7);
+        expectClosePoint(curvePoint(piece, s, BEZIER_MATRIX), curvePoint(g, t0 + s * (t1 - t0), HERMITE_MATRIX), 1e-7);
       }),
     );
   });

@@ -33,10 +33,10 @@ describe('the Hermite matrix', () => {
 
   it('has columns that are the lecture basis polynomials', () => {
     // (2t³−3t²+1), (−2t³+3t²), (t³−2t²+t), (t³−t²) as [t³ t² t 1] weights
-    expect(basisPolynomial(0)).toEqual([2, -3, 0, 1]);
-    expect(basisPolynomial(1)).toEqual([-2, 3, 0, 0]);
-    expect(basisPolynomial(2)).toEqual([1, -2, 1, 0]);
-    expect(basisPolynomial(3)).toEqual([1, -1, 0, 0]);
+    expect(basisPolynomial(0, HERMITE_MATRIX)).toEqual([2, -3, 0, 1]);
+    expect(basisPolynomial(1, HERMITE_MATRIX)).toEqual([-2, 3, 0, 0]);
+    expect(basisPolynomial(2, HERMITE_MATRIX)).toEqual([1, -2, 1, 0]);
+    expect(basisPolynomial(3, HERMITE_MATRIX)).toEqual([1, -1, 0, 0]);
   });
 });
 
@@ -44,26 +44,26 @@ describe('the basis functions', () => {
   it('H0 + H1 = 1 for every t', () => {
     fc.assert(
       fc.property(arbT, (t) => {
-        const [h0, h1] = basisAt(t);
+        const [h0, h1] = basisAt(t, HERMITE_MATRIX);
         expect(h0 + h1).toBeCloseTo(1, 12);
       }),
     );
   });
 
   it('interpolate the ends: H0(0)=1, H1(1)=1, and H2, H3 vanish at both ends', () => {
-    expect(basisAt(0)).toEqual([1, 0, 0, 0]);
-    expect(basisAt(1)).toEqual([0, 1, 0, 0]);
+    expect(basisAt(0, HERMITE_MATRIX)).toEqual([1, 0, 0, 0]);
+    expect(basisAt(1, HERMITE_MATRIX)).toEqual([0, 1, 0, 0]);
   });
 
   it('have derivative 1 at the right end for the tangents: H2′(0)=1, H3′(1)=1, others 0', () => {
-    expect(basisDerivativeAt(0)).toEqual([0, 0, 1, 0]);
-    expect(basisDerivativeAt(1)).toEqual([0, 0, 0, 1]);
+    expect(basisDerivativeAt(0, HERMITE_MATRIX)).toEqual([0, 0, 1, 0]);
+    expect(basisDerivativeAt(1, HERMITE_MATRIX)).toEqual([0, 0, 0, 1]);
   });
 
   it('equal the lecture basis form (2t³−3t²+1, −2t³+3t², t³−2t²+t, t³−t²)', () => {
     fc.assert(
       fc.property(arbT, (t) => {
-        const [h0, h1, h2, h3] = basisAt(t);
+        const [h0, h1, h2, h3] = basisAt(t, HERMITE_MATRIX);
         expect(h0).toBeCloseTo(2 * t ** 3 - 3 * t ** 2 + 1, 12);
         expect(h1).toBeCloseTo(-2 * t ** 3 + 3 * t ** 2, 12);
         expect(h2).toBeCloseTo(t ** 3 - 2 * t ** 2 + t, 12);
@@ -77,10 +77,10 @@ describe('p(t) and p′(t)', () => {
   it('meet the four Hermite conditions for random geometry', () => {
     fc.assert(
       fc.property(arbGeometry, (g) => {
-        expectClosePoint(curvePoint(g, 0), g.p0, TOL);
-        expectClosePoint(curvePoint(g, 1), g.p1, TOL);
-        expectClosePoint(curveTangent(g, 0), g.dp0, TOL);
-        expectClosePoint(curveTangent(g, 1), g.dp1, TOL);
+        expectClosePoint(curvePoint(g, 0, HERMITE_MATRIX), g.p0, TOL);
+        expectClosePoint(curvePoint(g, 1, HERMITE_MATRIX), g.p1, TOL);
+        expectClosePoint(curveTangent(g, 0, HERMITE_MATRIX), g.dp0, TOL);
+        expectClosePoint(curveTangent(g, 1, HERMITE_MATRIX), g.dp1, TOL);
       }),
     );
   });
@@ -88,7 +88,7 @@ describe('p(t) and p′(t)', () => {
   it('matrix form = basis form = polynomial in the lecture A–D', () => {
     fc.assert(
       fc.property(arbGeometry, arbT, (g, t) => {
-        const p = curvePoint(g, t);
+        const p = curvePoint(g, t, HERMITE_MATRIX);
         const basisForm = [0, 1].map(
           (k) =>
             (2 * t ** 3 - 3 * t ** 2 + 1) * g.p0[k]! +
@@ -97,7 +97,7 @@ describe('p(t) and p′(t)', () => {
             (t ** 3 - t ** 2) * g.dp1[k]!,
         ) as [number, number];
         expectClosePoint(p, basisForm, 1e-8);
-        const c = coefficients(g);
+        const c = coefficients(g, HERMITE_MATRIX);
         expectClosePoint(p, [polynomialAt(c.x, t), polynomialAt(c.y, t)], 1e-8);
       }),
     );
@@ -106,7 +106,7 @@ describe('p(t) and p′(t)', () => {
   it('coefficients are the lecture solve formulas A = 2x0 − 2x1 + x′0 + x′1 …', () => {
     fc.assert(
       fc.property(arbGeometry, (g) => {
-        const c = coefficients(g);
+        const c = coefficients(g, HERMITE_MATRIX);
         for (const [k, co] of [
           [0, c.x],
           [1, c.y],
@@ -125,11 +125,11 @@ describe('p(t) and p′(t)', () => {
     fc.assert(
       fc.property(arbGeometry, fc.double({ min: 0.01, max: 0.99, noNaN: true }), (g, t) => {
         const h = 1e-5;
-        const a = curvePoint(g, t - h);
-        const b = curvePoint(g, t + h);
+        const a = curvePoint(g, t - h, HERMITE_MATRIX);
+        const b = curvePoint(g, t + h, HERMITE_MATRIX);
         const fd: [number, number] = [(b[0] - a[0]) / (2 * h), (b[1] - a[1]) / (2 * h)];
         // Truncation error is h²·p‴/6 ≈ 1e-8·|p‴|; rounding ≈ 1e-16·100/1e-5 = 1e-9.
-        expectClosePoint(curveTangent(g, t), fd, 1e-4);
+        expectClosePoint(curveTangent(g, t, HERMITE_MATRIX), fd, 1e-4);
       }),
     );
   });
@@ -144,7 +144,7 @@ describe('p(t) and p′(t)', () => {
         const q2 = lerp(b2, b3, t);
         const r0 = lerp(q0, q1, t);
         const r1 = lerp(q1, q2, t);
-        expectClosePoint(lerp(r0, r1, t), curvePoint(g, t), 1e-8);
+        expectClosePoint(lerp(r0, r1, t), curvePoint(g, t, HERMITE_MATRIX), 1e-8);
       }),
     );
   });

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX, LERP_MATRIX } from '../../../src/math/hermite';
 import { fitView } from '../../../src/math/space';
+import { HERMITE_CHOICE } from '../../../src/model/basisChoice';
 import { gridStep } from '../../../src/model/camera';
 import {
   createDisplayList,
@@ -114,7 +115,7 @@ describe('display list', () => {
       for (const mode of ['hermite', 'linear'] as const) {
         const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0 }, closed);
         if (!made.ok) throw new Error(made.errors.join());
-        const state = initialState({ spline: made.value, u: 1.5, mode });
+        const state = initialState({ spline: made.value, u: 1.5, mode, basis: HERMITE_CHOICE });
         const list = fill(createDisplayList(), state);
         const curve = list.curves[list.curveCount - 1];
         expect(curve?.segments).toBe(segments(made.value)); // shared, not copied
@@ -190,6 +191,10 @@ describe('display list', () => {
       const prevEnd: [number, number] = [mark(list, i - 1)[2] ?? 0, mark(list, i - 1)[3] ?? 0];
       expectClosePoint(start, prevEnd, 1e-12);
     }
-    expectClosePoint([mark(list, 3)[2] ?? 0, mark(list, 3)[3] ?? 0], curvePoint(sceneSegment(scene), 0.3), 1e-12);
+    expectClosePoint(
+      [mark(list, 3)[2] ?? 0, mark(list, 3)[3] ?? 0],
+      curvePoint(sceneSegment(scene), 0.3, HERMITE_MATRIX),
+      1e-12,
+    );
   });
 });

@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { GEOMETRY_KEYS } from '../../../src/math/hermite';
+import { HERMITE_CHOICE } from '../../../src/model/basisChoice';
 import { MARK_FLOATS, MAX_MARKS } from '../../../src/model/display';
 import { marksNeeded, segmentRgb, writeMarks } from '../../../src/model/displayMarks';
 import { allHandles, handlePosition } from '../../../src/model/handles';
@@ -14,7 +15,7 @@ import { arbComputedSpline, arbManualSpline } from './splineArbitraries';
 
 const arbSpline = fc.oneof(arbManualSpline, arbComputedSpline);
 const stateOf = (spline: Spline, u: number, extra: Partial<AppState> = {}): AppState => ({
-  ...initialState({ spline, u, mode: 'hermite' } as Scene),
+  ...initialState({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE } as Scene),
   ...extra,
 });
 const marksOf = (out: Float64Array, count: number) =>
@@ -98,7 +99,12 @@ describe('one colour rule for the canvas and the panels', () => {
     }));
     for (const closed of [false, true])
       for (let u = 0.5; u < (closed ? 5 : 4); u += 1) {
-        const scene = { spline: { closed, knots, rule: { kind: 'manual' as const } }, u, mode: 'hermite' as const };
+        const scene = {
+          spline: { closed, knots, rule: { kind: 'manual' as const } },
+          u,
+          mode: 'hermite' as const,
+          basis: HERMITE_CHOICE,
+        };
         const rgbs = segmentRgb(scene);
         for (const key of GEOMETRY_KEYS)
           expect(rgbs[key], `${closed} u=${u} ${key}`).toEqual(

@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bezierFromBasis, bezierPiece } from '../../../src/math/bezier';
 import { cssPt, cssToWorld, fitView, type View, worldToCss } from '../../../src/math/space';
+import { HERMITE_CHOICE } from '../../../src/model/basisChoice';
 import { createDisplayList, type DisplayList, fillDisplayList } from '../../../src/model/display';
 import { sceneSvg } from '../../../src/model/figureSvg';
 import { escapeXml, figureTexts } from '../../../src/model/figureText';
@@ -185,7 +186,9 @@ describe('sceneSvg of a spline', () => {
       it(`${closed ? 'closed' : 'open'}, ${mode}: one path, one exact C per segment${closed ? ', closed with Z' : ''}`, () => {
         const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0 }, closed);
         if (!made.ok) throw new Error(made.errors.join());
-        const { list, elements, problems } = svgOf(initialState({ spline: made.value, u: 1.5, mode }));
+        const { list, elements, problems } = svgOf(
+          initialState({ spline: made.value, u: 1.5, mode, basis: HERMITE_CHOICE }),
+        );
         expect(problems).toEqual([]);
         const paths = curvePaths(elements);
         expect(paths).toHaveLength(1);

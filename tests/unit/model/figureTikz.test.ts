@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { bezierFromBasis } from '../../../src/math/bezier';
 import { fitView, type View } from '../../../src/math/space';
+import { HERMITE_CHOICE } from '../../../src/model/basisChoice';
 import { createDisplayList, fillDisplayList } from '../../../src/model/display';
 import { figureTexts } from '../../../src/model/figureText';
 import { FIGURE_WIDTH_CM, sceneTikz } from '../../../src/model/figureTikz';
@@ -155,7 +156,9 @@ describe('sceneTikz of a spline', () => {
     it(`${closed ? 'closed' : 'open'}: one \\draw, one exact .. controls .. per segment${closed ? ', -- cycle' : ''}`, () => {
       const made = splineOf(knots, { kind: 'natural' }, closed);
       if (!made.ok) throw new Error(made.errors.join());
-      const { list, tex } = tikzOf(initialState({ spline: made.value, u: 0.5, mode: 'hermite' }));
+      const { list, tex } = tikzOf(
+        initialState({ spline: made.value, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }),
+      );
       const lines = tex.split('\n').filter((l) => l.includes('controls'));
       expect(lines).toHaveLength(1);
       const line = lines[0] ?? '';

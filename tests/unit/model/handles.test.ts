@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, GEOMETRY_KEYS, HERMITE_MATRIX } from '../../../src/math/hermite';
 import { cssPt, fitView, worldPt, worldToCss } from '../../../src/math/space';
+import { HERMITE_CHOICE } from '../../../src/model/basisChoice';
 import { curveHit } from '../../../src/model/curveHit';
 import {
   allHandles,
@@ -22,7 +23,7 @@ import { arbGeometry, expectClosePoint } from '../helpers';
 import { arbComputedSpline, arbManualSpline } from './splineArbitraries';
 
 const view = fitView(WORLD_FRAME, 1200, 800, 2);
-const sceneOf = (spline: Spline, u = 0): Scene => ({ spline, u, mode: 'hermite' });
+const sceneOf = (spline: Spline, u = 0): Scene => ({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE });
 const arbSpline = fc.oneof(arbManualSpline, arbComputedSpline);
 
 describe('handle ids', () => {
@@ -67,7 +68,7 @@ describe('handles of every knot', () => {
         expect(hasHandle(s, 0, 'in')).toBe(spline.closed);
         expect(hasHandle(s, n - 1, 'out')).toBe(spline.closed);
         expect(hasHandle(s, n, 'p')).toBe(false);
-        expect(allHandles({ ...s, mode: 'linear' }).length).toBe(n);
+        expect(allHandles({ ...s, mode: 'linear', basis: HERMITE_CHOICE }).length).toBe(n);
       }),
     );
   });
@@ -166,7 +167,7 @@ describe('handles of every knot', () => {
   });
 
   it('linear mode has no tangent handles', () => {
-    const s: Scene = { ...defaultScene(), mode: 'linear' };
+    const s: Scene = { ...defaultScene(), mode: 'linear', basis: HERMITE_CHOICE };
     const c = worldToCss(view, handlePosition(s, 'k0.out'));
     expect(hitTest(s, view, cssPt(c[0], c[1]))).not.toBe('k0.out');
     expect(hitTest(s, view, worldToCss(view, worldPt(sceneSegment(s).p1[0], sceneSegment(s).p1[1])))).toBe('k1');

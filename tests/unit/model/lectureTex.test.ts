@@ -23,7 +23,7 @@ describe('lecture TeX (generated from the matrix)', () => {
 
   it('has the solve formulas A = 2x0 − 2x1 + x′0 + x′1 and B = −3x0 + 3x1 − 2x′0 − x′1', () => {
     const strip = (s: string) => s.replace(/\\textcolor\{#[0-9A-F]+\}\{([^}]*)\}/g, '$1');
-    const tex = strip(coefficientsTex().tex);
+    const tex = strip(coefficientsTex(HERMITE_MATRIX).tex);
     expect(tex).toContain("A_x &= 2x_0 - 2x_1 + x'_0 + x'_1");
     expect(tex).toContain("B_x &= -3x_0 + 3x_1 - 2x'_0 - x'_1");
     expect(tex).toContain("C_x &= x'_0");
@@ -31,7 +31,7 @@ describe('lecture TeX (generated from the matrix)', () => {
   });
 
   it('every slot id is unique across the panels and appears in its TeX once', () => {
-    const all = [matrixFormTex(), coefficientsTex(), lerpTex()];
+    const all = [matrixFormTex(HERMITE_MATRIX), coefficientsTex(HERMITE_MATRIX), lerpTex()];
     const ids = all.flatMap((p) => p.slots.map((s) => s.id));
     expect(new Set(ids).size).toBe(ids.length);
     for (const p of all) {
@@ -72,7 +72,7 @@ describe('each lecture step shows its slide, in order, with nothing from later s
       .replace(/\\textcolor\{#[0-9A-Fa-f]+\}\{((?:[^{}]|\{[^{}]*\})*)\}/g, '$1')
       .replace(/\\htmlClass\{[^}]*\}\{\\htmlId\{[^}]*\}\{0\.00\}\}/g, '#')
       .replace(/\\mathbin\{\\htmlId\{[^}]*\}\{\+\}\}/g, '±');
-  const step = (n: number) => strip(stepTex(n).tex);
+  const step = (n: number) => strip(stepTex(n, HERMITE_MATRIX).tex);
   const usesM = (tex: string) => /(^|[^A-Za-z\\])M([^A-Za-z]|$)/.test(tex);
 
   it('step 1 separates p(t) into coordinate functions and interpolates each', () => {
@@ -91,7 +91,7 @@ describe('each lecture step shows its slide, in order, with nothing from later s
     const s = step(4);
     expect(s).toContain('x(t) &= At^3 + Bt^2 + Ct + D');
     expect(s).toContain("x'(t) &= 3At^2 + 2Bt + C");
-    expect(stepTex(4).slots.some((x) => x.value.kind === 'tangent')).toBe(true);
+    expect(stepTex(4, HERMITE_MATRIX).slots.some((x) => x.value.kind === 'tangent')).toBe(true);
   });
 
   it('step 5 shows the four conditions as a 4×4 system in A, B, C, D, then its solution', () => {
@@ -120,7 +120,7 @@ describe('each lecture step shows its slide, in order, with nothing from later s
 
   it('every step typesets its own live numbers (slots are unique)', () => {
     for (let n = 1; n <= 8; n++) {
-      const { tex, slots } = stepTex(n);
+      const { tex, slots } = stepTex(n, HERMITE_MATRIX);
       expect(slots.length, `step ${n}`).toBeGreaterThan(0);
       for (const s of slots) expect(tex.split(`{${s.id}}`).length - 1, s.id).toBe(1);
     }

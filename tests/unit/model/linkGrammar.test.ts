@@ -7,6 +7,7 @@
 
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { BASIS_KEYS } from '../../../src/model/basisLink';
 import { EXERCISES } from '../../../src/model/exercises';
 import { linkFor, MAX_LINK_LENGTH, parseLink } from '../../../src/model/link';
 import { defaultScene, lectureScene, sceneSegment, sceneT, sceneWithGeometry } from '../../../src/model/scene';
@@ -28,6 +29,7 @@ const KNOWN = [
   'embed',
   'panels',
   ...SPLINE_KEYS,
+  ...BASIS_KEYS,
 ];
 const errorsOf = (hash: string): string => {
   const r = parseLink(hash);

@@ -3,9 +3,11 @@
  * point, refused edits keep the scene and say why, and the segment entries (p0, p1, p′0, p′1 of
  * the segment under u) edit the knots they come from.
  */
+
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX } from '../../../src/math/hermite';
+import { HERMITE_CHOICE } from '../../../src/model/basisChoice';
 import { defaultScene, entryKnot, type Scene, sceneSegment, sceneT, segmentIndex } from '../../../src/model/scene';
 import { sceneEdit } from '../../../src/model/sceneEdit';
 import { MAX_KNOTS, splinePoint } from '../../../src/model/spline';
@@ -17,6 +19,7 @@ const sceneOf = (knots: [number, number][], u: number, rule = { kind: 'catmull-r
   spline: splineFrom(knots, rule),
   u,
   mode: 'hermite',
+  basis: HERMITE_CHOICE,
 });
 
 describe('the lecture is the 2-knot spline', () => {
@@ -67,7 +70,7 @@ describe('edits', () => {
         fc.double({ min: 0, max: 1, noNaN: true }),
         (spline, t, f) => {
           const n = spline.closed ? spline.knots.length : spline.knots.length - 1;
-          const scene: Scene = { spline, u: f * n, mode: 'hermite' };
+          const scene: Scene = { spline, u: f * n, mode: 'hermite', basis: HERMITE_CHOICE };
           const seg = Math.min(n - 1, Math.floor(f * n));
           const r = sceneEdit(scene, { type: 'insertKnot', segment: seg, t });
           if (spline.knots.length >= MAX_KNOTS) return expect(r.ok).toBe(false);
