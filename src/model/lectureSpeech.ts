@@ -4,7 +4,7 @@
  * and solve formulas come from the same matrix M; the live numbers are the same slot quantities
  * with the same decimals (a unit test checks every typeset number is also spoken).
  */
-import { basisPolynomial, HERMITE_MATRIX, hermiteConditions, type Mat4 } from '../math/hermite';
+import { basisPolynomial, hermiteConditions, type Mat4 } from '../math/hermite';
 import {
   coord,
   coordWords,

@@ -2,7 +2,7 @@
  * The lecture's equations as TeX, generated from the basis matrix (never hand-typed), with
  * numbered slots `\htmlId{hl-…}` where the live numbers go. Typeset once; the UI patches slots.
  */
-import { basisPolynomial, entry, GEOMETRY_KEYS, HERMITE_MATRIX, hermiteConditions, type Mat4 } from '../math/hermite';
+import { basisPolynomial, entry, GEOMETRY_KEYS, hermiteConditions, type Mat4 } from '../math/hermite';
 import { ENTRY_COLOR } from './palette';
 import type { AppState } from './store';
 

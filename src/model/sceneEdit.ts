@@ -47,6 +47,11 @@ const finite = (v: Vec2): boolean =>
 /** Apply a spline edit to a scene; never throws. */
 export function sceneEdit(scene: Scene, edit: SplineEdit): Parsed<Scene> {
   const s = scene.spline;
+  const grows = edit.type === 'addKnot' || edit.type === 'insertKnot' || (edit.type === 'setClosed' && edit.closed);
+  if (grows && scene.basis.id !== 'hermite')
+    return fail(
+      `The ${scene.basis.name} basis shows one segment: switch the basis to Hermite to add knots or close the curve (for a B-spline or Catmull-Rom spline choose that tangent rule).`,
+    );
   switch (edit.type) {
     case 'setKnot': {
       const k = s.knots[edit.knot];

@@ -22,6 +22,7 @@ import {
   WORLD_FRAME,
 } from '../../../src/model/scene';
 import { oneSegmentProblem, sceneBasisRows, withBasis, withBasisRow } from '../../../src/model/sceneBasis';
+import { sceneEdit } from '../../../src/model/sceneEdit';
 import { sceneFromJson, sceneToJson } from '../../../src/model/sceneFile';
 import { knotOf } from '../../../src/model/spline';
 import { createStore, initialState } from '../../../src/model/store';
@@ -212,3 +213,19 @@ function DEFAULT_DP1(): [number, number] {
   const d = sceneSegment(defaultScene()).dp1;
   return [d[0], d[1]];
 }
+
+describe('spline edits in another basis', () => {
+  it('adding, inserting or closing is refused with a sentence while the basis is not Hermite', () => {
+    const s = must(withBasis(defaultScene(), BEZIER, 'curve'));
+    for (const edit of [
+      { type: 'addKnot', at: [1, 1] },
+      { type: 'insertKnot', segment: 0, t: 0.5 },
+      { type: 'setClosed', closed: true },
+    ] as const) {
+      const r = sceneEdit(s, edit);
+      expect(r.ok, edit.type).toBe(false);
+      expect(r.ok ? '' : r.errors[0]).toMatch(/switch the basis to Hermite/);
+    }
+    expect(sceneEdit(defaultScene(), { type: 'addKnot', at: [1, 1] }).ok).toBe(true);
+  });
+});
