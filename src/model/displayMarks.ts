@@ -13,10 +13,28 @@
  */
 import { basisAt, basisDerivativeAt, combine, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import { type MutVec2, vec2, vec4 } from '../math/vec';
-import { handleEntry, handlePositionInto, hasHandle, knotValue, parseHandle } from './handles';
+import {
+  handleEntry,
+  handlePositionInto,
+  hasHandle,
+  type KnotRole,
+  knotValue,
+  parseHandle,
+  rowAnchor,
+  rowPositionInto,
+} from './handles';
 import { stepAt } from './lecture';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
-import { basisFor, sceneSegment, sceneSegmentCount, sceneT, segmentIndex, TANGENT_DISPLAY_SCALE } from './scene';
+import {
+  drawMatrix,
+  otherBasis,
+  sceneRows,
+  sceneRowsGeometry,
+  sceneSegmentCount,
+  sceneT,
+  segmentIndex,
+  TANGENT_DISPLAY_SCALE,
+} from './scene';
 import type { AppState } from './store';
 
 /** Marks the segment under u can need beyond the knots' own: weights 4, arrows 2, p′(t), halo, ring, tips 2, p(t). */
@@ -108,12 +126,14 @@ function put(
 /** Fill `out` with the marks for `state` at size factor `scale`; returns how many were written. */
 export function writeMarks(state: AppState, scale: number, out: Float64Array): number {
   const { scene } = state;
-  const g = sceneSegment(scene);
+  // The segment's rows in the active basis and that basis's M: p(t) and the weights diagram are
+  // the same products the shader forms ([t³ t² t 1] · M · G), whatever the basis.
+  const g = sceneRowsGeometry(scene);
   ENTRY_RGB = segmentRgb(scene);
   target = out;
   px = scale;
   n = 0;
-  const m = basisFor(scene.mode);
+  const m = drawMatrix(scene);
   basisAt(sceneT(scene), m, basis);
   combine(g, basis, p);
   const hermite = scene.mode === 'hermite';
@@ -158,6 +178,10 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   if (others > 0) writeOtherKnots(state, tangents, others, 'arrows');
 
   const s = TANGENT_DISPLAY_SCALE;
+  if (otherBasis(scene)) {
+    writeBasisMarks(state, haloOn ? ref : null, step.movingPoint);
+    return n;
+  }
   if (tangents) {
     // p′0 leaves p0; p′1 arrives at p1 (stopping short of p1's disc).
     put(g.p0[0], g.p0[1], g.p0[0] + s * g.dp0[0], g.p0[1] + s * g.dp0[1], ENTRY_RGB.dp0, 1, 2.5, 16, 1.5, 0);
@@ -198,6 +222,51 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   // The moving point p(t) on top.
   if (step.movingPoint) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
   return n;
+}
+
+/**
+ * The one segment in another basis: the control polygon through the point rows (in row order:
+ * Bézier P0–P1–P2–P3, B-spline and Catmull-Rom their four points), each vector row as an arrow
+ * from the anchor (monomial's A, B, C from D) at a third of its length, the halo, the four row
+ * handles in the lecture's entry colours (row i ↔ p0, p1, p′0, p′1), then p(t) and its tangent.
+ */
+function writeBasisMarks(state: AppState, halo: { knot: number; role: KnotRole } | null, moving: boolean): void {
+  const { scene } = state;
+  const rows = sceneRows(scene);
+  const roles = scene.basis.roles;
+  let last = -1;
+  for (let i = 0; i < 4; i++) {
+    if (roles[i] !== 'point') continue;
+    const a = rows[last];
+    const b = rows[i];
+    if (a && b) put(a[0], a[1], b[0], b[1], KNOT_RGB, 0.7, 1.5, 0, 0, 0);
+    last = i;
+  }
+  for (let i = 0; i < 4; i++) {
+    if (roles[i] !== 'vector') continue;
+    const anchor = rowAnchor(scene);
+    rowPositionInto(scene, i, hp);
+    put(anchor[0], anchor[1], hp[0], hp[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, 2.5, 16, 1.5, 0);
+  }
+  if (moving) {
+    const t = sceneT(scene);
+    const m = drawMatrix(scene);
+    const g = sceneRowsGeometry(scene);
+    basisDerivativeAt(t, m, dbasis);
+    combine(g, dbasis, dp);
+    const s = TANGENT_DISPLAY_SCALE;
+    put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
+  }
+  if (halo) {
+    handlePositionInto(scene, halo.knot, halo.role, hp);
+    const e = handleEntry(scene, halo.knot, halo.role);
+    put(hp[0], hp[1], hp[0], hp[1], e ? ENTRY_RGB[e] : KNOT_RGB, state.active ? 0.35 : 0.22, 20, 0, 0, 0);
+  }
+  for (let i = 0; i < 4; i++) {
+    rowPositionInto(scene, i, hp);
+    put(hp[0], hp[1], hp[0], hp[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, roles[i] === 'point' ? 9 : 7, 0, 2, 0);
+  }
+  if (moving) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
 }
 
 /** Marks knot k draws when it is not part of the segment under u: its disc and its tangent arrows. */

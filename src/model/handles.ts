@@ -13,9 +13,10 @@
 import type { GeometryKey } from '../math/hermite';
 import { type CssPt, type View, type WorldPt, worldPt } from '../math/space';
 import type { MutVec2, Vec2 } from '../math/vec';
-import { type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from './scene';
+import { otherBasis, type Scene, sceneRows, segmentIndex, TANGENT_DISPLAY_SCALE } from './scene';
 import type { KnotRole } from './sceneEdit';
 import { type Knot, knotTangents, segmentCount } from './spline';
+import type { Intent } from './store';
 
 export type { KnotRole };
 
@@ -71,8 +72,52 @@ export function hasHandle(scene: Scene, knot: number, role: KnotRole): boolean {
   return role === 'out' ? knot < n - 1 : knot > 0;
 }
 
-/** The value a handle edits: the knot's point, or its tangent as the rule gives it (world units per unit t). */
+/**
+ * In a basis other than Hermite the one segment's four handles edit the rows of G in that basis:
+ * k0 → row 0, k1 → row 1, k0.out → row 2, k1.in → row 3 (the lecture's p0, p1, p′0, p′1 order,
+ * so the colours and `data-entry` stay). A point row's handle sits at the point; a vector row's
+ * (monomial's A, B, C; a typed matrix's) at anchor + v/3, the anchor being the first point row.
+ * Returns the row, or null in Hermite (or for a handle that is not one of the four).
+ */
+export function handleRow(scene: Scene, knot: number, role: KnotRole): number | null {
+  if (!otherBasis(scene)) return null;
+  if (role === 'p') return knot === 0 ? 0 : knot === 1 ? 1 : null;
+  return knot === 0 && role === 'out' ? 2 : knot === 1 && role === 'in' ? 3 : null;
+}
+
+/** The four handles of the rows, in row order (k0, k1, k0.out, k1.in). */
+export const ROW_HANDLES: readonly (readonly [number, KnotRole])[] = Object.freeze([
+  [0, 'p'],
+  [1, 'p'],
+  [0, 'out'],
+  [1, 'in'],
+] as const);
+
+/** The point a vector row of the active basis is drawn from: the first point row (or the origin). */
+export function rowAnchor(scene: Scene): Vec2 {
+  const rows = sceneRows(scene);
+  const i = scene.basis.roles.indexOf('point');
+  return i >= 0 ? (rows[i] ?? ZERO) : ZERO;
+}
+
+/** Where row `row`'s handle is drawn (see handleRow), into `out`. */
+export function rowPositionInto(scene: Scene, row: number, out: MutVec2): MutVec2 {
+  const v = sceneRows(scene)[row] ?? ZERO;
+  if (scene.basis.roles[row] === 'vector') {
+    const a = rowAnchor(scene);
+    out[0] = a[0] + TANGENT_DISPLAY_SCALE * v[0];
+    out[1] = a[1] + TANGENT_DISPLAY_SCALE * v[1];
+  } else {
+    out[0] = v[0];
+    out[1] = v[1];
+  }
+  return out;
+}
+
+/** The value a handle edits: the knot's point, or its tangent as the rule gives it (world units per unit t); in another basis, its row. */
 export function knotValue(scene: Scene, knot: number, role: KnotRole): Vec2 {
+  const row = handleRow(scene, knot, role);
+  if (row !== null) return sceneRows(scene)[row] ?? ZERO;
   const k = scene.spline.knots[knot];
   if (!k) return ZERO;
   if (role === 'p') return k.p;
@@ -83,6 +128,8 @@ const ZERO: Vec2 = Object.freeze([0, 0]) as Vec2;
 
 /** Where knot `knot`'s `role` handle is drawn, in world coordinates, written into `out`. */
 export function handlePositionInto(scene: Scene, knot: number, role: KnotRole, out: MutVec2): MutVec2 {
+  const row = handleRow(scene, knot, role);
+  if (row !== null) return rowPositionInto(scene, row, out);
   const p = scene.spline.knots[knot]?.p ?? ZERO;
   if (role === 'p') {
     out[0] = p[0];
@@ -112,6 +159,13 @@ export function handlePosition(scene: Scene, id: HandleId): WorldPt {
  */
 export function entryForHandleAt(scene: Scene, id: HandleId, at: WorldPt): [number, number] {
   const r = parseHandle(id);
+  const row = r ? handleRow(scene, r.knot, r.role) : null;
+  if (row !== null) {
+    if (scene.basis.roles[row] !== 'vector') return [at[0], at[1]];
+    const a = rowAnchor(scene);
+    const s = TANGENT_DISPLAY_SCALE;
+    return [(at[0] - a[0]) / s, (at[1] - a[1]) / s];
+  }
   const p = (r && scene.spline.knots[r.knot]?.p) ?? ZERO;
   if (!r || r.role === 'p') return [at[0], at[1]];
   const s = TANGENT_DISPLAY_SCALE;
@@ -154,6 +208,7 @@ export function handleEntry(scene: Scene, knot: number, role: KnotRole): Geometr
  * sit on top). O(knots), no allocation; the same positions as `handlePositionInto`.
  */
 export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_CSS): HandleId | null {
+  if (otherBasis(scene)) return rowHit(scene, view, q, radius);
   const { knots, closed } = scene.spline;
   const n = knots.length;
   const { ins, outs } = knotTangents(scene.spline); // memoised per spline: one lookup per move
@@ -205,4 +260,41 @@ export function allHandles(scene: Scene): HandleId[] {
   for (let k = 0; k < scene.spline.knots.length; k++)
     for (const role of KNOT_ROLES) if (hasHandle(scene, k, role)) out.push(handleId(k, role));
   return out;
+}
+
+const rowScratch: MutVec2 = [0, 0];
+
+/** hitTest in another basis: the nearest of the four row handles (ties to the later one). */
+function rowHit(scene: Scene, view: View, q: CssPt, radius: number): HandleId | null {
+  let best: HandleId | null = null;
+  let bestD = radius;
+  for (let row = 0; row < 4; row++) {
+    const [knot, role] = ROW_HANDLES[row] ?? [0, 'p'];
+    rowPositionInto(scene, row, rowScratch);
+    const x = view.cssWidth / 2 + (rowScratch[0] - view.centerX) * view.cssPerUnit;
+    const y = view.cssHeight / 2 - (rowScratch[1] - view.centerY) * view.cssPerUnit;
+    const d = Math.hypot(x - q[0], y - q[1]);
+    if (d <= bestD) {
+      bestD = d;
+      best = handleId(knot, role);
+    }
+  }
+  return best;
+}
+
+/**
+ * The store intent that puts handle (knot, role) at value `value` (what dragValue or a nudge
+ * computed): a row of G in another basis, else the knot's point or tangent.
+ */
+export function handleIntent(
+  scene: Scene,
+  knot: number,
+  role: KnotRole,
+  value: readonly [number, number],
+): Extract<Intent, { type: 'setBasisRow' } | { type: 'spline' }> {
+  const row = handleRow(scene, knot, role);
+  const v: [number, number] = [value[0], value[1]];
+  return row !== null
+    ? { type: 'setBasisRow', row, value: v }
+    : { type: 'spline', edit: { type: 'setKnot', knot, role, value: v } };
 }

@@ -9,7 +9,15 @@
 import { type CssPt, cssPt, cssToWorld, fitView, type View, worldPt, worldToCss } from '../math/space';
 import { dragValue, gridStep, panBy, roundShown, zoomAt } from '../model/camera';
 import { curveHit } from '../model/curveHit';
-import { type HandleId, type HandleRef, HIT_RADIUS_CSS, handlePosition, hitTest, parseHandle } from '../model/handles';
+import {
+  type HandleId,
+  type HandleRef,
+  HIT_RADIUS_CSS,
+  handleIntent,
+  handlePosition,
+  hitTest,
+  parseHandle,
+} from '../model/handles';
 import { LECTURE_LENGTH } from '../model/lecture';
 import type { SplineEdit } from '../model/sceneEdit';
 import { sceneEdit } from '../model/sceneEdit';
@@ -92,7 +100,7 @@ export function attachCanvasInput(
       const target = cssToWorld(v, cssPt(q[0] + drag.dx, q[1] + drag.dy));
       const snap = store.state.snap ? gridStep(v) : null;
       const value = dragValue(store.state.scene, drag.handle, target, snap);
-      store.dispatch({ type: 'spline', edit: { type: 'setKnot', knot: drag.ref.knot, role: drag.ref.role, value } });
+      store.dispatch(handleIntent(store.state.scene, drag.ref.knot, drag.ref.role, value));
       return;
     }
     const was = loose.get(e.pointerId);

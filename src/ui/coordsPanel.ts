@@ -23,8 +23,18 @@ const setText = (input: HTMLInputElement, text: string): void => {
   input.dataset.shown = text;
 };
 
+import { ROW_RANGE } from '../model/basisLink';
 import { ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, entriesFor, entryKnot, sceneSegment, sceneSegmentCount, segmentIndex } from '../model/scene';
+import {
+  COORD_LIMIT,
+  entriesFor,
+  entryKnot,
+  otherBasis,
+  sceneRowsGeometry,
+  sceneSegmentCount,
+  segmentIndex,
+} from '../model/scene';
+import { withBasisRow } from '../model/sceneBasis';
 import { entryColour } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h } from './dom';
@@ -49,7 +59,8 @@ export function createCoordsPanel(
   const rows = new Map<GeometryKey, HTMLElement>();
   const cells = new Map<GeometryKey, HTMLElement[]>(KEYS.map((k) => [k, []]));
   const swatches = new Map<GeometryKey, HTMLElement>();
-  const current = (key: GeometryKey, axis: 0 | 1) => sceneSegment(store.state.scene)[key][axis];
+  // The table shows the segment's rows in the active basis (the lecture's p0, p1, p′0, p′1 in Hermite).
+  const current = (key: GeometryKey, axis: 0 | 1) => sceneRowsGeometry(store.state.scene)[key][axis];
 
   const commit = (key: GeometryKey, axis: 0 | 1, input: HTMLInputElement): boolean => {
     if (input.value === input.dataset.shown) {
@@ -58,21 +69,34 @@ export function createCoordsPanel(
       error.textContent = '';
       return true;
     }
-    const read = readTyped(input.value, COORD_LIMIT);
+    const scene = store.state.scene;
+    const other = otherBasis(scene);
+    const label = other ? (scene.basis.rows[KEYS.indexOf(key)] ?? key) : ENTRY_LABEL[key];
+    const read = readTyped(input.value, other ? ROW_RANGE.max : COORD_LIMIT);
     if (!read.ok) {
       input.setAttribute('aria-invalid', 'true');
-      error.textContent = `${ENTRY_LABEL[key]} ${axis === 0 ? 'x' : 'y'}: ${read.errors.join('; ')}. Type a value like −1.25 within ${rangeText(COORD_RANGE)}. Nothing was changed.`;
+      error.textContent = `${label} ${axis === 0 ? 'x' : 'y'}: ${read.errors.join('; ')}. Type a value like −1.25 within ${rangeText(other ? ROW_RANGE : COORD_RANGE)}. Nothing was changed.`;
       return false;
     }
     const v = read.value;
-    input.removeAttribute('aria-invalid');
-    error.textContent = '';
-    const old = sceneSegment(store.state.scene)[key];
+    const old = sceneRowsGeometry(scene)[key];
     const value: [number, number] = axis === 0 ? [v, old[1]] : [old[0], v];
     if (value[0] !== old[0] || value[1] !== old[1]) {
-      store.dispatch({ type: 'setEntry', key, value });
+      if (other) {
+        // A row of G in another basis: refused when the curve would leave the limits (say so).
+        const row = KEYS.indexOf(key);
+        const r = withBasisRow(scene, row, value);
+        if (!r.ok) {
+          input.setAttribute('aria-invalid', 'true');
+          error.textContent = `${label} ${axis === 0 ? 'x' : 'y'}: ${r.errors.join(' ')} Nothing was changed.`;
+          return false;
+        }
+        store.dispatch({ type: 'setBasisRow', row, value });
+      } else store.dispatch({ type: 'setEntry', key, value });
       hooks.onCommit?.();
     }
+    input.removeAttribute('aria-invalid');
+    error.textContent = '';
     setText(input, formatEntry(v));
     return true;
   };
@@ -140,14 +164,36 @@ export function createCoordsPanel(
 
   // A spline: the swatches take the knot colours (as the G rows do) and the fields name their knot.
   let lastSegment = '';
+  let namedByBasis = false;
   const nameSegment = (state: AppState) => {
     const n = sceneSegmentCount(state.scene);
     const i = segmentIndex(state.scene);
-    const key = `${n}|${i}|${state.scene.spline.knots.length}`;
+    const other = otherBasis(state.scene);
+    const key = `${n}|${i}|${state.scene.spline.knots.length}|${other ? state.scene.basis.name : ''}`;
     if (key === lastSegment) return;
     lastSegment = key;
+    if (other) {
+      namedByBasis = true;
+      // Another basis: the columns are its rows (P0 … P3; A … D), in the lecture's colours.
+      const b = state.scene.basis;
+      KEYS.forEach((k, row) => {
+        const th = rows.get(k);
+        const swatch = swatches.get(k);
+        if (swatch) swatch.style.background = ENTRY_COLOR[k];
+        if (th && swatch) th.replaceChildren(swatch, b.rows[row] ?? k);
+        for (const axis of [0, 1] as const)
+          inputs
+            .get(`${k}${axis}`)
+            ?.setAttribute('aria-label', `${b.rows[row] ?? k} ${axis === 0 ? 'x' : 'y'} (${b.name} row ${row + 1})`);
+      });
+      return;
+    }
+    const restore = namedByBasis;
+    namedByBasis = false;
     for (const k of KEYS) {
+      const th = rows.get(k);
       const swatch = swatches.get(k);
+      if (restore && th && swatch) th.replaceChildren(swatch, ...entryLabelNodes(k));
       if (swatch) swatch.style.background = entryColour(k, i, n);
       const knot = n > 1 ? `, knot ${entryKnot(state.scene, k)}` : '';
       for (const axis of [0, 1] as const)
@@ -162,7 +208,7 @@ export function createCoordsPanel(
   return {
     update(state) {
       nameSegment(state);
-      const g = sceneSegment(state.scene);
+      const g = sceneRowsGeometry(state.scene);
       if (g === lastGeometry && state.scene.mode === lastMode) return;
       const previous = lastGeometry;
       const modeChanged = state.scene.mode !== lastMode;

@@ -16,11 +16,15 @@
  */
 import type { GeometryKey } from '../math/hermite';
 import type { View } from '../math/space';
+import type { MutVec2, Vec2 } from '../math/vec';
 import { formatNumber } from '../model/format';
 import {
   type HandleId,
   handleEntry,
   handleId,
+  handleIntent,
+  handlePositionInto,
+  handleRow,
   hasHandle,
   KNOT_ROLES,
   type KnotRole,
@@ -28,7 +32,7 @@ import {
   parseHandle,
 } from '../model/handles';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { COORD_LIMIT, type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from '../model/scene';
+import { COORD_LIMIT, otherBasis, type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from '../model/scene';
 import { type Knot, knotTangents, type Spline } from '../model/spline';
 import type { AppState, Store } from '../model/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr, patchText } from './dom';
@@ -68,6 +72,25 @@ const RULE_NAME: Readonly<Record<string, string>> = {
   natural: 'natural',
 };
 
+/** What the handle names depend on: the basis (its rows are the handles' names) in the Hermite mode. */
+const basisKey = (scene: Scene): string =>
+  otherBasis(scene) ? scene.basis.entries.join(',') + scene.basis.id : 'hermite';
+
+/**
+ * The accessible name of one of the one segment's handles: "p0, start point" in Hermite; in
+ * another basis its row's name and role, "P1, Bézier (Bernstein) control point 1".
+ */
+export function handleName(scene: Scene, knot: number, role: KnotRole, entry: GeometryKey): string {
+  const row = handleRow(scene, knot, role);
+  if (row === null) return `${ENTRY_LABEL[entry]}, ${ENTRY_DESCRIPTION[entry]}`;
+  const name = scene.basis.rows[row] ?? `G${row}`;
+  const what =
+    scene.basis.roles[row] === 'vector'
+      ? 'vector, drawn from the first point at a third of its length'
+      : 'control point';
+  return `${name}, ${scene.basis.name} ${what}`;
+}
+
 /** Is this the lecture's one segment (named p0, p1, p′0, p′1 and ordered as the lecture has it)? */
 const isLecture = (s: Spline): boolean => s.knots.length === 2 && !s.closed;
 
@@ -103,6 +126,8 @@ export function createHandleControls(
   let lastMode = '';
   let lastSegment = -1;
   let lastRule = '';
+  let lastBasis: Scene['basis'] | null = null;
+  const at: MutVec2 = [0, 0];
 
   // A burst of key presses on one handle is one edit (one undo step), like a drag: the handle is
   // "active" from the first press until 700 ms after the last, or until focus leaves.
@@ -134,7 +159,7 @@ export function createHandleControls(
       const round = (x: number) => Math.max(-COORD_LIMIT, Math.min(COORD_LIMIT, Math.round(x * 1e6) / 1e6));
       if (store.state.active !== id) store.dispatch({ type: 'activate', handle: id });
       const value: [number, number] = [round(v[0] + dx), round(v[1] + dy)];
-      store.dispatch({ type: 'spline', edit: { type: 'setKnot', knot: slot.knot, role: slot.role, value } });
+      store.dispatch(handleIntent(store.state.scene, slot.knot, slot.role, value));
       clearTimeout(burstTimer);
       burstTimer = window.setTimeout(endBurst, 700);
       hooks.onNudge?.(id);
@@ -208,7 +233,7 @@ export function createHandleControls(
     update(state, view) {
       const { scene } = state;
       const spline = scene.spline;
-      const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}`;
+      const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}:${basisKey(scene)}`;
       if (key !== builtFor) {
         build(scene);
         builtFor = key;
@@ -216,7 +241,15 @@ export function createHandleControls(
         lastRule = '';
       }
       const segment = segmentIndex(scene); // the segment under u names four handles
-      if (spline === lastSpline && view === lastView && scene.mode === lastMode && segment === lastSegment) return;
+      if (
+        spline === lastSpline &&
+        view === lastView &&
+        scene.mode === lastMode &&
+        segment === lastSegment &&
+        scene.basis === lastBasis
+      )
+        return;
+      lastBasis = scene.basis;
       lastSpline = spline;
       lastView = view;
       lastMode = scene.mode;
@@ -247,7 +280,7 @@ export function createHandleControls(
           if (entry) el.setAttribute('data-entry', entry);
           else el.removeAttribute('data-entry');
           el.style.setProperty('--c', entry ? ENTRY_COLOR[entry] : CANVAS_COLOR.knot);
-          if (lecture && entry) el.setAttribute('aria-label', `${ENTRY_LABEL[entry]}, ${ENTRY_DESCRIPTION[entry]}`);
+          if (lecture && entry) el.setAttribute('aria-label', handleName(scene, knot, role, entry));
         }
         const shown = hasHandle(scene, knot, role);
         if (shown !== slot.shown) {
@@ -255,13 +288,22 @@ export function createHandleControls(
           el.hidden = !shown;
         }
         if (!shown) continue;
-        const p = (knots[knot] as Knot).p;
-        const v = role === 'p' ? p : ((role === 'in' ? ins[knot] : outs[knot]) ?? p);
-        const k = role === 'p' ? 0 : role === 'out' ? ts : -ts;
+        let v: Vec2;
+        if (handleRow(scene, knot, role) !== null) {
+          // Another basis: the handle is a row of G (a control point, or a vector from the anchor).
+          handlePositionInto(scene, knot, role, at);
+          v = knotValue(scene, knot, role);
+        } else {
+          const p = (knots[knot] as Knot).p;
+          v = role === 'p' ? p : ((role === 'in' ? ins[knot] : outs[knot]) ?? p);
+          const k = role === 'p' ? 0 : role === 'out' ? ts : -ts;
+          at[0] = p[0] + k * v[0];
+          at[1] = p[1] + k * v[1];
+        }
         // Never outside the canvas: focusing an element there would scroll the stage away. A handle
         // off the view sits at the edge (its label points to where it is) and keeps working.
-        const cx = view.cssWidth / 2 + (p[0] + k * v[0] - view.centerX) * view.cssPerUnit;
-        const cy = view.cssHeight / 2 - (p[1] + k * v[1] - view.centerY) * view.cssPerUnit;
+        const cx = view.cssWidth / 2 + (at[0] - view.centerX) * view.cssPerUnit;
+        const cy = view.cssHeight / 2 - (at[1] - view.centerY) * view.cssPerUnit;
         const x = Math.min(Math.max(cx, m), xMax);
         const y = Math.min(Math.max(cy, m), yMax);
         if (x !== slot.x || y !== slot.y) {
