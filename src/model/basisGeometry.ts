@@ -89,3 +89,18 @@ export function slidingSegments(points: readonly Vec2[], closed: boolean, m: Mat
   }
   return out;
 }
+
+/**
+ * Converted rows as a person reads them: 12 significant digits, and 0 for what is rounding noise
+ * next to the largest coordinate (below 1e-12 of it). Converting G_h → G_b → G_h leaves errors of
+ * a few ulps (−0.8000000000000003, 4.4e-16 for 0); the rows a panel, a handle or a link shows are
+ * a view of the stored Hermite segment, so they are tidied once here (the curve moves by less
+ * than 1e-12 of its size, far below a pixel).
+ */
+export function tidyRows(rows: Rows): Rows {
+  let size = 0;
+  for (const p of rows) size = Math.max(size, Math.abs(p[0]), Math.abs(p[1]));
+  const tidy = (v: number): number => (Math.abs(v) <= size * 1e-12 ? 0 : Number(v.toPrecision(12)));
+  const row = (p: Vec2): Vec2 => [tidy(p[0]), tidy(p[1])];
+  return [row(rows[0]), row(rows[1]), row(rows[2]), row(rows[3])];
+}

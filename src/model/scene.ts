@@ -7,7 +7,7 @@
 import { type Geometry, type GeometryKey, HERMITE_MATRIX, LERP_MATRIX, type Mat4 } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
 import { type BasisChoice, HERMITE_CHOICE } from './basisChoice';
-import { geometryOfRows, hermiteRows, type Rows, rowsInBasis } from './basisGeometry';
+import { geometryOfRows, hermiteRows, type Rows, rowsInBasis, tidyRows } from './basisGeometry';
 import { locate, type Spline, type SplineLocation, segmentCount, segments } from './spline';
 import { splineFromGeometry, withKnotMoved, withTangentDragged } from './splineEdit';
 
@@ -169,7 +169,8 @@ export const rowsOf = (scene: Scene, g: Geometry): Rows => memoRows(scene, g).ro
 function memoRows(scene: Scene, g: Geometry): { rows: Rows; geometry: Geometry } {
   const basis = otherBasis(scene) ? scene.basis : HERMITE_CHOICE;
   if (rowsMemo && rowsMemo.g === g && rowsMemo.basis === basis) return rowsMemo;
-  const rows = basis === HERMITE_CHOICE ? hermiteRows(g) : (rowsInBasis(g, basis.matrix) ?? hermiteRows(g));
+  const converted = basis === HERMITE_CHOICE ? null : rowsInBasis(g, basis.matrix);
+  const rows = converted ? tidyRows(converted) : hermiteRows(g);
   const geometry = basis === HERMITE_CHOICE ? g : Object.freeze(geometryOfRows(rows));
   rowsMemo = { g, basis, rows, geometry };
   return rowsMemo;

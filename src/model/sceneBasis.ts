@@ -15,7 +15,7 @@
 import type { Geometry, GeometryKey } from '../math/hermite';
 import type { Vec2 } from '../math/vec';
 import { type BasisChoice, HERMITE_CHOICE, sameBasis } from './basisChoice';
-import { hermiteOfRows, hermiteRows, type Rows, rowsInBasis } from './basisGeometry';
+import { hermiteOfRows, hermiteRows, type Rows, rowsInBasis, tidyRows } from './basisGeometry';
 import { rowsProblem } from './basisLink';
 import { COORD_LIMIT } from './limits';
 import { type Scene, sceneSegment, sceneWithEntry, sceneWithGeometry } from './scene';
@@ -38,7 +38,9 @@ export function oneSegmentProblem(scene: Scene): string | null {
 
 /** The segment's rows in basis b (Hermite: p0, p1, p′0, p′1), whatever the mode. */
 export function rowsIn(g: Geometry, b: BasisChoice): Rows | null {
-  return b.id === 'hermite' ? hermiteRows(g) : rowsInBasis(g, b.matrix);
+  if (b.id === 'hermite') return hermiteRows(g);
+  const rows = rowsInBasis(g, b.matrix);
+  return rows ? tidyRows(rows) : null;
 }
 
 /** The scene's segment under u in its own basis (whatever the mode: links and files). */

@@ -15,6 +15,7 @@ import { formatNumber } from '../model/format';
 import { knotLabel, type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
+import { otherBasis } from '../model/scene';
 import type { AppState } from '../model/store';
 import { entryLabelNodes, h, patchText } from './dom';
 
@@ -76,7 +77,30 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   let last: { scene: AppState['scene']; view: View; step: number; projector: boolean; selectedKnot: number } | null =
     null;
 
+  // The handles' names: the lecture's p0, p1, p′0, p′1, or the active basis's rows (P0 … P3, A … D).
+  let namedFor = 'hermite';
+  const rename = (scene: AppState['scene']) => {
+    const other = otherBasis(scene);
+    const key = other ? `${scene.basis.id}:${scene.basis.rows.join(',')}` : 'hermite';
+    if (key === namedFor) return;
+    namedFor = key;
+    GEOMETRY_KEYS.forEach((id, row) => {
+      const e = els.get(id);
+      if (!e) return;
+      const name = scene.basis.rows[row] ?? id;
+      const m = /^(.*?)(\d+)$/.exec(name);
+      const nodes = !other
+        ? entryLabelNodes(id)
+        : m
+          ? [document.createTextNode(m[1] ?? ''), h('sub', {}, m[2] ?? '')]
+          : [document.createTextNode(name)];
+      e.el.replaceChildren(...nodes, e.arrow);
+    });
+    fontKey = ''; // the new names have new sizes
+  };
+
   const remeasure = (state: AppState, view: View) => {
+    rename(state.scene);
     const key = `${state.projector}:${view.cssWidth}x${view.cssHeight}`;
     if (key === fontKey) return;
     fontKey = key;
@@ -116,7 +140,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         last.view === view &&
         last.step === state.step &&
         last.projector === state.projector &&
-        last.scene.mode === state.scene.mode;
+        last.scene.mode === state.scene.mode &&
+        last.scene.basis === state.scene.basis;
       last = {
         scene: state.scene,
         view,

@@ -3,7 +3,7 @@ import { HERMITE_MATRIX } from '../math/hermite';
 import { fitView, type View } from '../math/space';
 import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
-import { sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../model/scene';
+import { otherBasis, sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../model/scene';
 import { segmentName } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
 import { createBasisPlot } from './basisPlot';
@@ -147,7 +147,7 @@ export function createPanels(
       handles.update(state, view);
       canvasLabels.update(state, view);
       const t5 = performance.now();
-      note.hidden = !hermite; // linear interpolation draws no tangent arrows
+      note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       hermiteMatrix.element.hidden = !hermite;
       lerp.element.hidden = hermite;
       hermiteSpeech.element.hidden = !hermite;

@@ -138,6 +138,15 @@ describe('the basis in links and files', () => {
     for (const t of [0, 0.25, 0.5, 1]) expectClosePoint(drawn(back, t), drawn(s, t), 1e-12);
   });
 
+  it('a link in another basis reads and writes back to the same text (rows tidied, no rounding noise)', () => {
+    for (const hash of [
+      'basis=bspline&g=-1.5,-0.8;-0.5,0.9;0.5,-0.9;1.5,0.8&t=0.3&mode=hermite',
+      'basis=monomial&g=1,0;-1,0;1.5,1;-1,-0.2&t=0.3&mode=hermite',
+      'basis=catmull-rom&g=-1.7,0.3;-1,-0.2;1.1,0.7;1.9,-0.1&t=0.5&mode=hermite',
+    ])
+      expect(linkFor({ scene: must(parseLink(hash)).scene, step: 0, projector: false, exercise: null })).toBe(hash);
+  });
+
   it('custom and cardinal links carry M and s exactly', () => {
     const m = must(
       customChoice(
