@@ -11,10 +11,20 @@ import type { Mode } from './scene';
 import { knotOf, type Spline } from './spline';
 
 /** Panels a step can point at. */
-export type PanelId = 'step' | 'basis' | 'coords' | 'matrix' | 'coef' | 'geometry';
+export type PanelId = 'step' | 'basis' | 'coords' | 'matrix' | 'coef' | 'geometry' | 'forms' | 'custom' | 'shader';
 
 /** Every panel id, in the page's order (the `panels=` link key takes these). */
-export const PANEL_IDS: readonly PanelId[] = ['step', 'basis', 'coords', 'geometry', 'matrix', 'coef'];
+export const PANEL_IDS: readonly PanelId[] = [
+  'step',
+  'basis',
+  'coords',
+  'geometry',
+  'matrix',
+  'coef',
+  'forms',
+  'custom',
+  'shader',
+];
 
 /** What one step shows. */
 export interface LectureStep {
@@ -41,7 +51,7 @@ export interface LectureStep {
    * Bases lesson only: the basis the step shows (set on entering it, keeping the curve). Steps
    * without one teach the Hermite basis, and show any other basis as Hermite.
    */
-  readonly basis?: ChoiceId;
+  readonly basis?: ChoiceId | 'any';
 }
 
 const knot = knotOf;
@@ -86,6 +96,14 @@ const SPLINE_STEP = {
   movingPoint: true,
   weights: false,
   focus: ['step', 'coords'],
+} as const satisfies Partial<LectureStep>;
+
+/** What every bases step shows: one segment with its handles (the basis's rows), the moving point. */
+const BASES_STEP = {
+  mode: 'hermite',
+  tangents: true,
+  movingPoint: true,
+  weights: false,
 } as const satisfies Partial<LectureStep>;
 
 /** The eight lecture steps; index 0 is "explore". */
@@ -207,26 +225,79 @@ export const STEPS: readonly LectureStep[] = [
     rule: { kind: 'catmull-rom', alpha: 0.5 },
     start: LOOP_START,
   },
+  // ---- Lesson 3: The same matrix, other bases (steps 14–19) ----
+  {
+    title: 'One cubic, many bases',
+    say: 'Any invertible M draws every cubic: the same curve in another basis has G_b = M_b⁻¹ · M · G, and the shader only needs the other M.',
+    ...BASES_STEP,
+    focus: ['step', 'forms'],
+    basis: 'hermite',
+  },
+  {
+    title: 'Bézier: why p0 + p′0/3',
+    say: 'A Bézier curve leaves P0 with velocity 3(P1 − P0); to leave p0 with p′0, put P1 = p0 + p′0/3 (and P2 = p1 − p′1/3).',
+    ...BASES_STEP,
+    focus: ['step', 'basis'],
+    basis: 'bezier',
+  },
+  {
+    title: 'B-spline: near, not through',
+    say: 'The uniform B-spline matrix (⅙ ·) passes near its control points, not through them; in exchange its splines are C2.',
+    ...BASES_STEP,
+    focus: ['step', 'basis'],
+    basis: 'bspline',
+  },
+  {
+    title: 'Catmull-Rom: through the middle two',
+    say: 'Catmull-Rom (½ ·) runs from P1 to P2 with tangents (P2 − P0)/2 and (P3 − P1)/2: Hermite with the tangents taken from the neighbours.',
+    ...BASES_STEP,
+    focus: ['step', 'basis'],
+    basis: 'catmull-rom',
+  },
+  {
+    title: 'Type your own matrix',
+    say: 'Type any invertible M: the matrix itself says whether the curve interpolates its ends and whether it moves with its points.',
+    ...BASES_STEP,
+    focus: ['step', 'custom'],
+    basis: 'custom',
+  },
+  {
+    title: 'The vertex shader',
+    say: 'Per vertex the shader forms [t³ t² t 1] · u_basis · G: the same product in every basis, only the uniform changes.',
+    ...BASES_STEP,
+    focus: ['step', 'shader'],
+    basis: 'any',
+  },
 ];
 
 /** Number of steps of the seed lecture, Hermite curves (excluding explore). */
 export const LECTURE_LENGTH = 8;
+
+/** The splines lesson's last step (the bases lesson follows). */
+export const SPLINES_LAST = 13;
 
 /** The last step of all lessons. */
 export const LAST_STEP = STEPS.length - 1;
 
 /** A lesson: its link name, its title and its steps (global numbers first … last). */
 export interface Lesson {
-  readonly id: 'hermite' | 'splines';
+  readonly id: 'hermite' | 'splines' | 'bases';
   readonly title: string;
   readonly first: number;
   readonly last: number;
 }
 
-/** The lessons in order: the seed lecture, then splines. */
+/** The step of the bases lesson that teaches basis `id`, if one does (Hermite: the lesson's first). */
+export function basisStep(id: ChoiceId): number | null {
+  for (let n = SPLINES_LAST + 1; n <= LAST_STEP; n++) if (stepAt(n).basis === id) return n;
+  return null;
+}
+
+/** The lessons in order: the seed lecture, then splines, then other bases. */
 export const LESSONS: readonly Lesson[] = [
   { id: 'hermite', title: 'Hermite curves', first: 1, last: LECTURE_LENGTH },
-  { id: 'splines', title: 'Splines', first: LECTURE_LENGTH + 1, last: LAST_STEP },
+  { id: 'splines', title: 'Splines', first: LECTURE_LENGTH + 1, last: SPLINES_LAST },
+  { id: 'bases', title: 'Other bases', first: SPLINES_LAST + 1, last: LAST_STEP },
 ];
 
 /** The lesson a (global) step belongs to; explore (0) counts as the first lesson's. */

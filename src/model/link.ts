@@ -86,7 +86,7 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   },
   mode: oneOf<Mode>(['hermite', 'linear']),
   step: (value, key) => about(key, readInteger(value, { min: 0, max: LECTURE_LENGTH })),
-  lesson: oneOf<Lesson['id']>(['hermite', 'splines']),
+  lesson: oneOf<Lesson['id']>(LESSONS.map((l) => l.id)),
   projector: (value, key) =>
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
   ex: oneOf(EXERCISES.map((e) => e.id)),

@@ -4,10 +4,10 @@
  */
 import type { GeometryKey } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
-import { type BasisChoice, HERMITE_CHOICE } from './basisChoice';
+import { type BasisChoice, choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from './basisChoice';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
-import { LAST_STEP, lessonOf, stepAt } from './lecture';
+import { basisStep, LAST_STEP, type LectureStep, lessonOf, stepAt } from './lecture';
 import {
   COORD_LIMIT,
   type Mode,
@@ -15,10 +15,11 @@ import {
   sceneSegment,
   sceneSegmentCount,
   sceneWithEntry,
+  sceneWithGeometry,
   splineScene,
   WORLD_FRAME,
 } from './scene';
-import { type BasisKeep, withBasis, withBasisRow } from './sceneBasis';
+import { type BasisKeep, oneSegmentProblem, withBasis, withBasisRow } from './sceneBasis';
 import { type SplineEdit, sceneEdit } from './sceneEdit';
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
@@ -147,6 +148,17 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
       return { ...s, step, showWeights, scene: enterStepScene(s.scene, step) };
     }
+    case 'setBasis': {
+      // In a lesson step the basis belongs to the step: asking for another moves to the bases
+      // step that teaches it (or to Explore, for a basis no step teaches), so the canvas and the
+      // step's equations never disagree. Refused switches (a spline of many knots) change nothing.
+      const scene = reduceScene(s.scene, intent);
+      if (scene === s.scene) return s;
+      const want = stepAt(s.step).basis ?? 'hermite';
+      if (s.step === 0 || want === 'any' || want === scene.basis.id) return { ...s, scene };
+      const step = basisStep(scene.basis.id) ?? 0;
+      return { ...s, scene, step, showWeights: step > 0 ? stepAt(step).weights : s.showWeights };
+    }
     case 'setMode': {
       // In a lecture step the mode belongs to the step: asking for the other mode moves to the
       // step that teaches it (Linear → step 1, Hermite from step 1 → step 2), so the canvas and
@@ -222,12 +234,30 @@ function stepMode(s: AppState): AppState {
   if (s.step === 0) return s;
   const st = stepAt(s.step);
   const mode = st.mode;
-  // The seed lecture and the splines lesson teach the Hermite basis: another basis (a link, an
-  // import, undo) is shown as Hermite there; the curve is the same (the spline is stored as Hermite).
-  const basis = st.basis === undefined && s.scene.basis.id !== 'hermite' ? HERMITE_CHOICE : s.scene.basis;
-  return s.scene.mode === mode && s.scene.basis === basis ? s : { ...s, scene: { ...s.scene, mode, basis } };
+  // The seed lecture and the splines lesson teach the Hermite basis, each bases step its own: a
+  // scene in another basis (a link, an import, undo) is shown in the step's basis, the same curve.
+  const scene = stepBasis(s.scene.mode === mode ? s.scene : { ...s.scene, mode }, st.basis);
+  return scene === s.scene ? s : { ...s, scene };
 }
 
+/**
+ * The scene shown in a step's basis (see LectureStep.basis), keeping the curve: Hermite when the
+ * step names none, any basis for 'any', a typed matrix for 'custom' (the current M, typed: the
+ * same curve). A spline of many knots becomes its segment under u first (other bases hold one).
+ */
+function stepBasis(scene: Scene, want: LectureStep['basis']): Scene {
+  const id = want ?? 'hermite';
+  if (id === 'any' || scene.basis.id === id) return scene;
+  const choice =
+    id === 'custom'
+      ? customChoice(choiceExact(scene.basis))
+      : { ok: true as const, value: id === 'hermite' ? HERMITE_CHOICE : registeredChoice(id) };
+  if (!choice.ok) return scene;
+  const lone =
+    oneSegmentProblem(scene) === null || id === 'hermite' ? scene : sceneWithGeometry(scene, sceneSegment(scene));
+  const r = withBasis(lone, choice.value, 'curve');
+  return r.ok ? r.value : scene;
+}
 /** The selected knot stays a knot of the spline (a deleted last knot moves the selection down). */
 function selectionInRange(s: AppState): AppState {
   const k = Math.min(s.selectedKnot, s.scene.spline.knots.length - 1);

@@ -18,7 +18,7 @@ import {
   hitTest,
   parseHandle,
 } from '../model/handles';
-import { LECTURE_LENGTH } from '../model/lecture';
+import { lessonOf } from '../model/lecture';
 import type { SplineEdit } from '../model/sceneEdit';
 import { sceneEdit } from '../model/sceneEdit';
 import type { Store } from '../model/store';
@@ -180,7 +180,7 @@ export function attachCanvasInput(
     // The seed lecture (steps 1–8) teaches one segment: a stray double-click on the projector
     // must not split it. Explore and the splines lesson add and insert knots.
     const step = store.state.step;
-    if (step > 0 && step <= LECTURE_LENGTH) return;
+    if (step > 0 && lessonOf(step).id !== 'splines') return;
     const q = local(e);
     const v = current();
     const scene = store.state.scene;

@@ -4,7 +4,7 @@
  * panels that matter highlighted (the others dimmed).
  */
 
-import { LAST_STEP, LECTURE_LENGTH, type PanelId, stepAfter, stepAt, stepLabel } from '../model/lecture';
+import { LAST_STEP, LESSONS, lessonOf, type PanelId, stepAfter, stepAt, stepLabel } from '../model/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../model/lessonContent';
 import type { AppState, Store } from '../model/store';
 import { byId, patchText } from './dom';
@@ -81,8 +81,9 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         patchText(say, step.say);
         prev.disabled = n <= 1;
         next.disabled = n >= LAST_STEP;
-        // The seed lecture's last step leads on to the splines lesson.
-        patchText(next, n === 0 ? 'Start the lecture ▶' : n === LECTURE_LENGTH ? 'Next: Splines ▶' : 'Next ▶');
+        // A lesson's last step leads on to the next lesson.
+        const following = n > 0 && n === lessonOf(n).last ? LESSONS.find((l) => l.first === n + 1) : undefined;
+        patchText(next, n === 0 ? 'Start the lecture ▶' : following ? `Next: ${following.title} ▶` : 'Next ▶');
         explore.hidden = n === 0;
         for (const [k, p] of typeset) p.element.hidden = k !== n;
         for (const [k, p] of spoken) p.element.hidden = k !== n;

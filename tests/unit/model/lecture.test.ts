@@ -34,10 +34,11 @@ describe('the lecture', () => {
     expect(STEPS[1]?.mode).toBe('linear');
   });
 
-  it('next/previous stay within 1 … 13 (explore leads into step 1; the lecture leads into splines)', () => {
+  it('next/previous stay within 1 … 19 (explore leads into step 1; each lesson leads into the next)', () => {
     expect(stepAfter(0, 1)).toBe(1);
     expect(stepAfter(8, 1)).toBe(9);
-    expect(stepAfter(13, 1)).toBe(13);
+    expect(stepAfter(13, 1)).toBe(14);
+    expect(stepAfter(19, 1)).toBe(19);
     expect(stepAfter(1, -1)).toBe(1);
     expect(stepAfter(5, -1)).toBe(4);
   });
@@ -49,7 +50,7 @@ describe('the lecture', () => {
     store.dispatch({ type: 'setStep', step: 7 });
     expect(store.state.scene.mode).toBe('hermite');
     store.dispatch({ type: 'setStep', step: 42 });
-    expect(store.state.step).toBe(13); // the last step of the last lesson
+    expect(store.state.step).toBe(19); // the last step of the last lesson
   });
 });
 

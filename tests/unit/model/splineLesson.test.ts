@@ -27,8 +27,8 @@ const SPLINE_STEPS = [9, 10, 11, 12, 13];
 describe('the splines lesson follows the seed lecture', () => {
   it('has five steps after the eight, counted within their lesson', () => {
     expect(LECTURE_LENGTH).toBe(8);
-    expect(LAST_STEP).toBe(13);
-    expect(STEPS.slice(9).map((s) => s.title)).toEqual([
+    expect(LAST_STEP).toBe(19); // the bases lesson follows (steps 14–19)
+    expect(STEPS.slice(9, 14).map((s) => s.title)).toEqual([
       'Joining two segments',
       'C0, G1, C1',
       'Catmull-Rom: tangents from the neighbours',
@@ -39,7 +39,7 @@ describe('the splines lesson follows the seed lecture', () => {
     expect(stepLabel(10)).toBe('Splines 2 / 5');
     expect(lessonOf(13).id).toBe('splines');
     expect(stepAfter(8, 1)).toBe(9); // the clicker goes on from the last slide
-    expect(stepAfter(13, 1)).toBe(13);
+    expect(stepAfter(13, 1)).toBe(14); // and on into the bases lesson
   });
 
   it('links say lesson=splines&step=k, read back to the same step; out-of-range steps are refused', () => {
