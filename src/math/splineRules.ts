@@ -27,13 +27,20 @@ export type TangentRule =
   | { readonly kind: 'catmull-rom'; readonly alpha: number }
   | { readonly kind: 'cardinal'; readonly tension: number }
   | { readonly kind: 'kb'; readonly tension: number; readonly bias: number; readonly continuity: number }
-  | { readonly kind: 'natural' };
+  | { readonly kind: 'natural' }
+  /**
+   * The knots are the control points of a uniform cubic B-spline (issue 11.6): segment i is drawn
+   * from Pᵢ₋₁ … Pᵢ₊₂ through the B-spline matrix, so the curve approximates its knots and is C2.
+   * As Hermite segments its joints are (Pᵢ₋₁ + 4Pᵢ + Pᵢ₊₁)/6 with tangent (Pᵢ₊₁ − Pᵢ₋₁)/2 (the
+   * uniform Catmull-Rom tangent): the tangents below are those, the joints are `bsplineJoint`.
+   */
+  | { readonly kind: 'bspline' };
 
 /** The rules that compute tangents (every rule but manual). */
 export type ComputedRule = Exclude<TangentRule, { readonly kind: 'manual' }>;
 
 /** The rule names, in the order the link grammar lists them. */
-export const RULE_KINDS = ['manual', 'catmull-rom', 'cardinal', 'kb', 'natural'] as const;
+export const RULE_KINDS = ['manual', 'catmull-rom', 'cardinal', 'kb', 'natural', 'bspline'] as const;
 
 /** Each knot's incoming and outgoing tangent (world units per unit local t). */
 export interface KnotTangents {
@@ -69,7 +76,20 @@ export function ruleTangents(points: readonly Vec2[], closed: boolean, rule: Com
       return kochanekBartelsTangents(points, closed, rule.tension, rule.bias, rule.continuity);
     case 'natural':
       return sameInOut(closed ? naturalClosed(points) : naturalOpen(points));
+    case 'bspline':
+      return sameInOut(points.map((_, j) => chordTangent(points, j, closed, 1 / 2)));
   }
+}
+
+/**
+ * Where a B-spline on control points `points` passes at knot j: (Pⱼ₋₁ + 4Pⱼ + Pⱼ₊₁)/6, with the
+ * ends' phantoms (open: reflection, so the curve starts at P0 and ends at Pₙ₋₁; closed: wrapped).
+ */
+export function bsplineJoint(points: readonly Vec2[], j: number, closed: boolean): Vec2 {
+  const prev = neighbourPoint(points, j - 1, closed);
+  const here = at(points, j);
+  const next = neighbourPoint(points, j + 1, closed);
+  return [(prev[0] + 4 * here[0] + next[0]) / 6, (prev[1] + 4 * here[1] + next[1]) / 6];
 }
 
 const sameInOut = (m: readonly Vec2[]): KnotTangents => ({ ins: m, outs: m });

@@ -138,7 +138,8 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   combine(g, basis, p);
   const hermite = scene.mode === 'hermite';
   const step = stepAt(state.step);
-  const tangents = hermite && step.tangents;
+  const bspline = scene.spline.rule.kind === 'bspline';
+  const tangents = hermite && step.tangents && !bspline;
 
   // The matrix product as geometry: H0·p0, then + H1·p1, + H2·p′0, + H3·p′1, ending at p(t).
   if (state.showWeights) {
@@ -158,6 +159,11 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
       from[0] = to[0];
       from[1] = to[1];
     }
+  }
+
+  if (bspline && hermite) {
+    writeBsplineMarks(state, step.movingPoint);
+    return n;
   }
 
   // The other knots: as many as fit after the segment's own marks (all of them in a list of
@@ -265,6 +271,44 @@ function writeBasisMarks(state: AppState, halo: { knot: number; role: KnotRole }
   for (let i = 0; i < 4; i++) {
     rowPositionInto(scene, i, hp);
     put(hp[0], hp[1], hp[0], hp[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, roles[i] === 'point' ? 9 : 7, 0, 2, 0);
+  }
+  if (moving) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
+}
+
+/**
+ * A B-spline rule's spline: the control polygon through the knots (its control points, off the
+ * curve), the halo, every knot's disc (the segment under u's Pᵢ and Pᵢ₊₁ in p0's and p1's
+ * colours, its outer two Pᵢ₋₁, Pᵢ₊₂ ringed), then p(t) and its tangent. 2 marks per knot + 6.
+ */
+function writeBsplineMarks(state: AppState, moving: boolean): void {
+  const { scene } = state;
+  const { knots, closed } = scene.spline;
+  const count = knots.length;
+  for (let k = 1; k <= (closed ? count : count - 1); k++) {
+    const a = knots[k - 1]?.p;
+    const b = knots[k % count]?.p;
+    if (a && b) put(a[0], a[1], b[0], b[1], KNOT_RGB, 0.7, 1.5, 0, 0, 0);
+  }
+  if (moving) {
+    basisDerivativeAt(sceneT(scene), drawMatrix(scene), dbasis);
+    combine(sceneRowsGeometry(scene), dbasis, dp);
+    const s = TANGENT_DISPLAY_SCALE;
+    put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
+  }
+  const halo = state.active ?? state.hover;
+  const ref = halo ? parseHandle(halo) : null;
+  if (ref && ref.role === 'p' && knots[ref.knot]) {
+    handlePositionInto(scene, ref.knot, 'p', hp);
+    put(hp[0], hp[1], hp[0], hp[1], KNOT_RGB, state.active ? 0.35 : 0.22, 20, 0, 0, 0);
+  }
+  const i = segmentIndex(scene);
+  const wrap = (j: number) => (closed ? (j + count) % count : j);
+  const own = [wrap(i - 1), i, wrap(i + 1), wrap(i + 2)];
+  for (let k = 0; k < count; k++) {
+    const q = knots[k]?.p;
+    if (!q) continue;
+    const c = k === own[1] ? ENTRY_RGB.p0 : k === own[2] ? ENTRY_RGB.p1 : KNOT_RGB;
+    put(q[0], q[1], q[0], q[1], c, 1, k === own[0] || k === own[3] ? 9 : 8, 0, 2, 0);
   }
   if (moving) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
 }

@@ -67,7 +67,8 @@ export function hasHandle(scene: Scene, knot: number, role: KnotRole): boolean {
   const n = scene.spline.knots.length;
   if (!Number.isInteger(knot) || knot < 0 || knot >= n) return false;
   if (role === 'p') return true;
-  if (scene.mode === 'linear') return false;
+  // A B-spline's knots are control points: its tangents follow from them, there is nothing to drag.
+  if (scene.mode === 'linear' || scene.spline.rule.kind === 'bspline') return false;
   if (scene.spline.closed) return true;
   return role === 'out' ? knot < n - 1 : knot > 0;
 }
@@ -212,7 +213,7 @@ export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_
   const { knots, closed } = scene.spline;
   const n = knots.length;
   const { ins, outs } = knotTangents(scene.spline); // memoised per spline: one lookup per move
-  const hermite = scene.mode === 'hermite';
+  const hermite = scene.mode === 'hermite' && scene.spline.rule.kind !== 'bspline';
   const s = TANGENT_DISPLAY_SCALE;
   // worldToCss inline, as pointer-relative offsets: no tuple per handle
   const ox = view.cssWidth / 2 - view.centerX * view.cssPerUnit - q[0];

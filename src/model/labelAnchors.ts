@@ -39,6 +39,9 @@ const pt = vec2();
 export function labelShown(state: AppState, id: LabelId): boolean {
   const step = stepAt(state.step);
   if (id === 'pt') return step.movingPoint;
+  // A B-spline rule's knots are control points off the curve and it has no tangent handles: the
+  // lecture's p0, p1, p′0, p′1 would name points the segment does not start or end at.
+  if (state.scene.spline.rule.kind === 'bspline') return false;
   return id === 'p0' || id === 'p1' || (state.scene.mode === 'hermite' && step.tangents);
 }
 

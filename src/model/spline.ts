@@ -23,7 +23,7 @@ import {
   type Geometry,
   HERMITE_MATRIX,
 } from '../math/hermite';
-import { type KnotTangents, ruleTangents, type TangentRule } from '../math/splineRules';
+import { bsplineJoint, type KnotTangents, ruleTangents, type TangentRule } from '../math/splineRules';
 import { distance, length, type MutVec2, type Vec2, vec2, vec4 } from '../math/vec';
 import { groupDigits } from './format';
 import type { Parsed } from './validate';
@@ -108,12 +108,15 @@ export function segments(s: Spline): readonly Geometry[] {
   const { ins, outs } = knotTangents(s);
   const n = s.knots.length;
   const out: Geometry[] = [];
+  // A B-spline's segments start and end at its joints, not at the knots (its control points).
+  const points = s.rule.kind === 'bspline' ? s.knots.map((k) => k.p) : null;
+  const joints = points ? points.map((_, j) => bsplineJoint(points, j, s.closed)) : null;
   for (let i = 0; i < segmentCount(s); i++) {
     const j = (i + 1) % n;
     const a = s.knots[i];
     const b = s.knots[j];
     if (!a || !b) break;
-    out.push({ p0: a.p, p1: b.p, dp0: outs[i] ?? a.out, dp1: ins[j] ?? b.in });
+    out.push({ p0: joints?.[i] ?? a.p, p1: joints?.[j] ?? b.p, dp0: outs[i] ?? a.out, dp1: ins[j] ?? b.in });
   }
   const frozen = Object.freeze(out);
   segmentMemo.set(s, frozen);

@@ -157,7 +157,7 @@ export function readSplineKeys(values: ReadonlyMap<string, string>): Parsed<Spli
     return text === undefined ? fallback : (take(about(key, readDecimal(text, range))) ?? fallback);
   };
   let rule: TangentRule | undefined;
-  if (kind === 'manual' || kind === 'natural') rule = { kind };
+  if (kind === 'manual' || kind === 'natural' || kind === 'bspline') rule = { kind };
   else if (kind === 'catmull-rom') rule = { kind, alpha: param('alpha', ALPHA_RANGE, DEFAULT_ALPHA) };
   else if (kind === 'cardinal') rule = { kind, tension: param('tension', SHAPE_RANGE, 0) };
   else if (kind === 'kb')

@@ -249,6 +249,28 @@ export function ruleFormula(s: Spline, knot: number): RuleFormula {
         : 'Natural ends: p″ = 0 at both ends (others clamp the end tangents). One tridiagonal system for all knots, uniform parameter: moving one knot moves every tangent.';
       break;
     }
+    case 'bspline': {
+      // The knot is a control point; the curve passes at the joint, with the chord tangent.
+      const joint = (k: KnotNumbers, axis: 0 | 1) => (k.prev[axis] + 4 * k.here[axis] + k.next[axis]) / 6;
+      lines = [
+        phantomTex(),
+        `\\mathbf{p}(u_${sub(i)}) &= \\tfrac{1}{6}(${P(lo)} + 4${P(i)} + ${P(hi)}) = (${slot((k) => joint(k, 0))},\\ ${slot((k) => joint(k, 1))}) \\\\`,
+        `${IN} = ${OUT} &= \\frac{${P(hi)} - ${P(lo)}}{2} = ${pt((k) => k.out)}`,
+      ];
+      speech = [
+        ...phantomSpeech,
+        [
+          `B-spline: the curve passes knot ${i}'s joint at one sixth of (${words(lo)} plus 4 ${words(i)} plus ${words(hi)}) = (`,
+          say((k) => joint(k, 0)),
+          ', ',
+          say((k) => joint(k, 1)),
+          ')',
+        ],
+        [`tangent ${i} = (${words(hi)} minus ${words(lo)}) over 2 = `, ...sayPt((k) => k.out)],
+      ];
+      note = `The knots are control points: each segment takes four of them through the B-spline matrix ⅙·[…], so the curve passes near, not through, them and every join is C2. ${ends}`;
+      break;
+    }
   }
   const tex = ['\\begin{aligned}', ...lines.filter((l) => l !== ''), '\\end{aligned}'].join('\n');
   return { key: formulaKey(s, i), tex, slots, speech, note: `At knot ${i}: ${segNote} ${note}` };

@@ -41,6 +41,7 @@ export const RULE_NAMES: Readonly<Record<TangentRule['kind'], string>> = {
   cardinal: 'Cardinal (tension c)',
   kb: 'Kochanek–Bartels',
   natural: 'Natural C2',
+  bspline: 'B-spline (approximating, C2)',
 };
 
 /** The strongest continuity that holds at a join: C2 (with C1), C1, G1, C0, or none. */

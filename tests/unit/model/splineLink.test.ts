@@ -132,7 +132,7 @@ describe('hostile values', () => {
       ],
       [
         'knots=0,0;1,1&rule=Catmull-Rom',
-        /^rule must be one of manual, catmull-rom, cardinal, kb, natural, not “Catmull-Rom”/,
+        /^rule must be one of manual, catmull-rom, cardinal, kb, natural, bspline, not “Catmull-Rom”/,
       ],
       ['knots=0,0;1,1&rule=manual&out=1,0;1,0', /^in is needed with rule=manual: one tangent x,y per knot/],
       ['knots=0,0;1,1;2,2&rule=manual&in=1,0;1,0&out=1,0;1,0;1,0', 'in: 2 tangents for 3 knots; give one per knot.'],
