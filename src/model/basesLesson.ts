@@ -131,9 +131,11 @@ export function basesStep(n: number): { tex: LectureTex; speech: Speech } {
     case 15:
       body = [
         `M_B &= ${mTex(BEZIER)} \\\\[4pt]`,
-        `\\mathbf{p}(t) &= (1-t)^3 P_0 + 3t(1-t)^2 P_1 + 3t^2(1-t) P_2 + t^3 P_3 \\\\[4pt]`,
-        `\\mathbf{p}'(0) &= 3(P_1 - P_0) = \\mathbf{p}'_0 \\;\\Rightarrow\\; P_1 = \\mathbf{p}_0 + \\tfrac{1}{3}\\mathbf{p}'_0 \\\\[2pt]`,
-        `P_1 &= ${pair(BEZIER, 1)}, \\quad P_2 = \\mathbf{p}_1 - \\tfrac{1}{3}\\mathbf{p}'_1 = ${pair(BEZIER, 2)}`,
+        `\\mathbf{p}(t) &= (1-t)^3 P_0 + 3t(1-t)^2 P_1 \\\\ &\\quad + 3t^2(1-t) P_2 + t^3 P_3 \\\\[4pt]`,
+        `\\mathbf{p}'(0) &= 3(P_1 - P_0) = \\mathbf{p}'_0 \\\\`,
+        `\\Rightarrow P_1 &= \\mathbf{p}_0 + \\tfrac{1}{3}\\mathbf{p}'_0 \\\\[2pt]`,
+        `P_1 &= ${pair(BEZIER, 1)} \\\\`,
+        `P_2 &= \\mathbf{p}_1 - \\tfrac{1}{3}\\mathbf{p}'_1 = ${pair(BEZIER, 2)}`,
       ];
       say(`the Bézier matrix M B is ${spokenExactMatrix(BEZIER)}`);
       say(
@@ -164,7 +166,8 @@ export function basesStep(n: number): { tex: LectureTex; speech: Speech } {
     case 17:
       body = [
         `M_{CR} &= ${mTex(CATMULL)} \\\\[4pt]`,
-        `\\mathbf{p}(0) &= P_1 = ${pair(CATMULL, 1)}, \\quad \\mathbf{p}(1) = P_2 = ${pair(CATMULL, 2)} \\\\`,
+        `\\mathbf{p}(0) &= P_1 = ${pair(CATMULL, 1)} \\\\`,
+        `\\mathbf{p}(1) &= P_2 = ${pair(CATMULL, 2)} \\\\`,
         `\\mathbf{p}'(0) &= \\tfrac{1}{2}(P_2 - P_0) = ${endPair(2)} \\\\`,
         `\\mathbf{p}'(1) &= \\tfrac{1}{2}(P_3 - P_1) = ${endPair(3)}`,
       ];

@@ -84,6 +84,20 @@ export function fitFrame(scene: Scene): WorldFrame {
   return frameAround(cx, cy, hw, hh);
 }
 
+/** Is every handle of `scene` inside the world rectangle `frame`? */
+export const handlesInFrame = (scene: Scene, frame: WorldFrame): boolean =>
+  eachHandle(scene, (h) => h[0] >= frame.xMin && h[0] <= frame.xMax && h[1] >= frame.yMin && h[1] <= frame.yMax);
+
+/**
+ * The frame for a step of another lesson: a bases step shows all four rows of G (a Catmull-Rom
+ * or B-spline control point can lie far outside the lecture's view), so it fits them when one is
+ * outside `frame`; back in a Hermite lesson whose handles fit the lecture's view, that view.
+ */
+export function lessonFrame(scene: Scene, frame: WorldFrame, bases: boolean): WorldFrame {
+  if (bases) return handlesInFrame(scene, frame) ? frame : fitFrame(scene);
+  return handlesInFrame(scene, WORLD_FRAME) ? WORLD_FRAME : frame;
+}
+
 /** Is every handle of `scene` (every knot's) inside `view` (with `marginCss` px to spare)? */
 export function handlesInView(scene: Scene, view: View, marginCss = 0): boolean {
   const vis = visibleWorld(view);

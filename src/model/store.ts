@@ -5,6 +5,7 @@
 import type { GeometryKey } from '../math/hermite';
 import type { WorldFrame } from '../math/space';
 import { type BasisChoice, choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from './basisChoice';
+import { lessonFrame } from './camera';
 import { type ExerciseId, exerciseById } from './exercises';
 import type { HandleId } from './handles';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, stepAt } from './lecture';
@@ -146,7 +147,13 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
       // on screen. A splines step also sets up its curve (see enterStepScene).
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
-      return { ...s, step, showWeights, scene: enterStepScene(s.scene, step) };
+      const entered = { ...s, step, showWeights, scene: enterStepScene(s.scene, step) };
+      // A bases step shows every row of G (they can lie outside the lecture's view); leaving the
+      // lesson returns to the lecture's view when the handles fit it.
+      const bases = lessonOf(step).id === 'bases';
+      const leaving = !bases && s.step > 0 && lessonOf(s.step).id === 'bases';
+      if (step === 0 || !(bases || leaving)) return entered;
+      return { ...entered, frame: lessonFrame(stepMode(entered).scene, s.frame, bases) };
     }
     case 'setBasis': {
       // In a lesson step the basis belongs to the step: asking for another moves to the bases

@@ -7,10 +7,11 @@ import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../../src/math/hermite';
 import { registeredChoice } from '../../../src/model/basisChoice';
+import { handlesInFrame } from '../../../src/model/camera';
 import { basisStep, LAST_STEP, lessonOf, stepAfter, stepLabel } from '../../../src/model/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../../src/model/lessonContent';
 import { linkFor, parseLink } from '../../../src/model/link';
-import { defaultScene, sceneRows, sceneSegment } from '../../../src/model/scene';
+import { defaultScene, sceneRows, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
 import { quantityKey, speechQuantities } from '../../../src/model/speechWords';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
 import { expectClosePoint } from '../helpers';
@@ -75,6 +76,19 @@ describe('the bases lesson follows the splines lesson', () => {
     expect(store.state.step).toBe(0);
     expect(store.state.scene.basis.id).toBe('monomial');
     expect(basisStep('catmull-rom')).toBe(17);
+  });
+});
+
+describe('the view in the bases lesson', () => {
+  it('a step whose rows lie outside the view fits them; back in the lecture the lecture’s view returns', () => {
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: 14 });
+    expect(store.state.frame).toEqual(WORLD_FRAME); // Hermite's handles fit the lecture's view
+    store.dispatch({ type: 'setStep', step: 17 }); // Catmull-Rom's P0 = p1 − 2p′0 is far below
+    expect(handlesInFrame(store.state.scene, WORLD_FRAME)).toBe(false);
+    expect(handlesInFrame(store.state.scene, store.state.frame)).toBe(true);
+    store.dispatch({ type: 'setStep', step: 7 });
+    expect(store.state.frame).toEqual(WORLD_FRAME);
   });
 });
 
