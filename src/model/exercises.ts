@@ -11,13 +11,25 @@ import {
   type Mat4,
 } from '../math/hermite';
 import { distanceToSegment, vec2 } from '../math/vec';
+import { BASES_EXERCISES } from './basesExercises';
+import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from './basisChoice';
 import { formatNumber } from './format';
 import { basisFor, ENTRY_LABEL, lectureScene, type Scene, sceneSegment, sceneT, splineScene } from './scene';
+import { withBasis } from './sceneBasis';
 import { type Spline, segments } from './spline';
 import { SPLINE_EXERCISES } from './splineExercises';
 
 /** The exercises' ids (link key `ex`): the lecture's, then the splines lesson's. */
-export type ExerciseId = 'match' | 'loop' | 'cusp' | 'linear-x' | 'g1-join' | 'closed-c1' | 'match-spline';
+export type ExerciseId =
+  | 'match'
+  | 'loop'
+  | 'cusp'
+  | 'linear-x'
+  | 'g1-join'
+  | 'closed-c1'
+  | 'match-spline'
+  | 'bezier-points'
+  | 'type-matrix';
 
 /** A verdict. */
 export interface Verdict {
@@ -43,13 +55,23 @@ export interface Exercise {
    * may draw a dashed target spline.
    */
   readonly spline?: { readonly start: Spline; readonly target?: Spline };
+  /** A bases-lesson exercise starts in this basis (its start geometry shown in it: the same curve). */
+  readonly basis?: 'bezier' | 'custom';
   check(scene: Scene): Verdict;
 }
 
 /** The scene an exercise starts from (keeping the current local t and mode for the lecture's). */
 export function exerciseStart(e: Exercise, current: Scene): Scene {
   if (e.spline) return splineScene(e.spline.start, 0.5, 'hermite');
-  return lectureScene(e.start, sceneT(current), 'hermite');
+  const lecture = lectureScene(e.start, sceneT(current), 'hermite');
+  if (!e.basis) return lecture;
+  // The lecture's Hermite matrix typed as a custom one (the same curve), or the registered basis.
+  const choice =
+    e.basis === 'custom'
+      ? customChoice(choiceExact(HERMITE_CHOICE))
+      : { ok: true as const, value: registeredChoice(e.basis) };
+  const r = choice.ok ? withBasis(lecture, choice.value, 'curve') : null;
+  return r?.ok ? r.value : lecture;
 }
 
 /** The dashed target's segments, if the exercise has one (shared, memoised; no allocation). */
@@ -252,6 +274,7 @@ export const EXERCISES: readonly Exercise[] = [
     },
   },
   ...SPLINE_EXERCISES,
+  ...BASES_EXERCISES,
 ];
 
 /** An exercise by id. */

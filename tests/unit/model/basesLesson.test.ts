@@ -6,8 +6,9 @@
 import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../../src/math/hermite';
-import { registeredChoice } from '../../../src/model/basisChoice';
+import { choiceExact, customChoice, registeredChoice } from '../../../src/model/basisChoice';
 import { handlesInFrame } from '../../../src/model/camera';
+import { checkExercise, exerciseById, exerciseStart } from '../../../src/model/exercises';
 import { basisStep, LAST_STEP, lessonOf, stepAfter, stepLabel } from '../../../src/model/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../../src/model/lessonContent';
 import { linkFor, parseLink } from '../../../src/model/link';
@@ -130,5 +131,60 @@ describe('the bases lesson’s equations', () => {
     expect(read(17, 'end3.1', cr)).toBeCloseTo(d1[1], 9);
     const sh = at(19);
     expect(read(19, 'active.0.0', sh)).toBeCloseTo(sceneRows(sh.scene)[0][0], 12);
+  });
+});
+
+describe('the bases exercises check themselves', () => {
+  const ex = (id: string) => {
+    const e = exerciseById(id);
+    if (!e) throw new Error(id);
+    return e;
+  };
+
+  it('find the Bézier points: refused until each P is where M_B⁻¹ M_H G_H puts it, then passed', () => {
+    const e = ex('bezier-points');
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: 3 }); // opened from the lecture: it goes to its own step
+    store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
+    store.dispatch({ type: 'setExercise', id: 'bezier-points' });
+    expect(store.state.step).toBe(15);
+    expect(store.state.scene.basis.id).toBe('bezier');
+    const first = checkExercise(e, store.state.scene);
+    expect(first.pass).toBe(false);
+    expect(first.message).toMatch(/P0 .*P0 = p0/);
+    const t = e.target;
+    if (!t) throw new Error('target');
+    const want = [
+      t.p0,
+      [t.p0[0] + t.dp0[0] / 3, t.p0[1] + t.dp0[1] / 3],
+      [t.p1[0] - t.dp1[0] / 3, t.p1[1] - t.dp1[1] / 3],
+      t.p1,
+    ];
+    want.slice(0, 3).forEach((v, row) => {
+      store.dispatch({ type: 'setBasisRow', row, value: [v[0] ?? 0, v[1] ?? 0] });
+    });
+    expect(checkExercise(e, store.state.scene).message).toMatch(/P3/);
+    const last = want[3] ?? [0, 0];
+    store.dispatch({ type: 'setBasisRow', row: 3, value: [last[0] ?? 0, last[1] ?? 0] });
+    expect(checkExercise(e, store.state.scene)).toEqual({ pass: true, message: expect.stringMatching(/^Found/) });
+  });
+
+  it('type the matrix: the Bernstein matrix with the rows kept passes; moving a row or another M does not', () => {
+    const e = ex('type-matrix');
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: 3 });
+    store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
+    store.dispatch({ type: 'setExercise', id: 'type-matrix' });
+    expect(store.state.step).toBe(18);
+    expect(store.state.scene.basis.id).toBe('custom');
+    expect(checkExercise(e, store.state.scene).pass).toBe(false); // Hermite's M typed: another curve
+    const bernstein = customChoice(choiceExact(registeredChoice('bezier')));
+    if (!bernstein.ok) throw new Error('bernstein');
+    const kept = createStore(store.state);
+    kept.dispatch({ type: 'setBasis', basis: bernstein.value, keep: 'numbers' });
+    expect(checkExercise(e, kept.state.scene).pass).toBe(true);
+    const converted = createStore(store.state);
+    converted.dispatch({ type: 'setBasis', basis: bernstein.value, keep: 'curve' });
+    expect(checkExercise(e, converted.state.scene).message).toMatch(/Keep: the numbers/);
   });
 });

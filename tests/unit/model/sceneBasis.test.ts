@@ -10,6 +10,7 @@ import { fitView } from '../../../src/math/space';
 import { customChoice, HERMITE_CHOICE, readExact, registeredChoice } from '../../../src/model/basisChoice';
 import { hermiteRows } from '../../../src/model/basisGeometry';
 import { createDisplayList, fillDisplayList } from '../../../src/model/display';
+import { sceneLatex, sceneText } from '../../../src/model/exportText';
 import { linkFor, parseLink } from '../../../src/model/link';
 import {
   defaultScene,
@@ -236,5 +237,22 @@ describe('spline edits in another basis', () => {
       expect(r.ok ? '' : r.errors[0]).toMatch(/switch the basis to Hermite/);
     }
     expect(sceneEdit(defaultScene(), { type: 'addKnot', at: [1, 1] }).ok).toBe(true);
+  });
+});
+
+describe('exports print the active basis', () => {
+  it('Copy as text in B-spline: its exact matrix (1/6 …), its rows P0 … P3, and the same p(t)', () => {
+    const s = must(withBasis(defaultScene(), BSPLINE, 'curve'));
+    const text = sceneText(s);
+    expect(text).toContain('Uniform cubic B-spline basis');
+    expect(text).toContain('-1/6');
+    expect(text).toContain('2/3');
+    const r = sceneRows(s);
+    expect(text).toContain(`P0 = (${r[0][0].toFixed(4)}, ${r[0][1].toFixed(4)})`);
+    const p = curvePoint(sceneSegment(s), 0.3, HERMITE_MATRIX);
+    expect(text).toContain(`p(t) = (${p[0].toFixed(4)}, ${p[1].toFixed(4)})`);
+    expect(sceneLatex(s)).toContain('\\frac{1}{6}\\begin{bmatrix}');
+    // Hermite exports are as before: the lecture's names and integers.
+    expect(sceneText(defaultScene())).toContain("p'0 = (1.5000, 3.0000)");
   });
 });
