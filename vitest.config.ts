@@ -14,6 +14,9 @@ export default defineConfig({
           name: 'unit',
           include: ['tests/unit/**/*.test.ts'],
           environment: 'node',
+          // The 10 000-case properties take ~3 s alone and over 5 s (the default) while the browser
+          // projects share the 2 cores.
+          testTimeout: 30_000,
         },
       },
       {
