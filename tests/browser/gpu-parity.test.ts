@@ -4,6 +4,8 @@ import { CONTEXT_ATTRIBUTES, rendererName } from '../../src/gl/context';
 import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
 import { curvePoint, curveTangent, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { fitView, worldToClipParams, worldToDeviceBottomUp } from '../../src/math/space';
+import { customChoiceFromNumbers, REGISTERED_CHOICES } from '../../src/model/basisChoice';
+import { geometryOfRows, rowsInBasis } from '../../src/model/basisGeometry';
 import { distanceToPolyline, makeCanvas, randomGeometry, readAll, seededRandom, webgl2 } from './glHelpers';
 
 afterEach(() => {
@@ -56,6 +58,49 @@ describe('GPU parity (transform feedback)', () => {
     expect(compared).toBe(100 * 132);
     expect(maxPointErr).toBeLessThan(1e-5);
     expect(maxTangentErr).toBeLessThan(1e-5);
+    renderer.dispose();
+  });
+
+  it('every registered basis and a typed matrix: the shader with that M and the converted rows draws the same curve as the CPU (30 curves × 64 t each)', () => {
+    const gl = webgl2(makeCanvas(64, 64));
+    const renderer = createCurveRenderer(gl, 63);
+    const worldToClip = new Float32Array([0.4, 0.4, 0, 0]);
+    const typed = customChoiceFromNumbers([-1, 3, -3, 1, 3, -6, 3, 0, -3, 3, 0, 0, 1, 0, 0, 0.5]);
+    if (!typed.ok) throw new Error(typed.errors.join(' '));
+    const rand = seededRandom(1984);
+    const p = [0, 0] as [number, number];
+    const dp = [0, 0] as [number, number];
+    const report: string[] = [];
+    for (const choice of [...REGISTERED_CHOICES, typed.value]) {
+      let maxErr = 0;
+      let compared = 0;
+      for (let c = 0; c < 30; c++) {
+        const g = randomGeometry(rand);
+        const rows = rowsInBasis(g, choice.matrix);
+        if (!rows) throw new Error(`${choice.id} is singular`);
+        const out = renderer.capture({ ...params(geometryOfRows(rows), worldToClip), basis: choice.matrix });
+        // The rows are larger than G_h in some bases (monomial, cardinal): compare relative to them.
+        const size = Math.max(1, ...rows.flat().map(Math.abs));
+        for (let v = 2; v < 130; v += 2) {
+          const t = ((v >> 1) - 1) / 63;
+          curvePoint(g, t, HERMITE_MATRIX, p);
+          curveTangent(g, t, HERMITE_MATRIX, dp);
+          const o = v * CAPTURE_STRIDE;
+          const e = Math.max(
+            Math.abs(out[o]! - p[0]),
+            Math.abs(out[o + 1]! - p[1]),
+            Math.abs(out[o + 2]! - dp[0]),
+            Math.abs(out[o + 3]! - dp[1]),
+          );
+          maxErr = Math.max(maxErr, e / size);
+          compared++;
+        }
+      }
+      report.push(`${choice.id} ${maxErr.toExponential(1)}`);
+      expect(compared, choice.id).toBe(30 * 64);
+      expect(maxErr, choice.id).toBeLessThan(2e-6);
+    }
+    console.info(`basis parity (max |Δ| / row size): ${report.join(', ')}`);
     renderer.dispose();
   });
 
