@@ -156,10 +156,14 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   };
 
   const notice = createNotice(byId(el.doc, 'notice', HTMLElement));
+  const storage = options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null;
   const panels = createPanels(el.doc, store, {
     invalidate: () => loop.invalidate(),
     notice,
     canvas: () => stage.canvas,
+    // the shader exercise runs only while the GPU view draws (not while lost, not on Canvas 2D)
+    gl: () => (stage.kind === 'gl' ? stage.gl : null),
+    storage,
   });
   let session: Session | null = null;
   const bar = createSessionBar(el.doc, store, () => mustSession(), notice);
@@ -171,7 +175,7 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       onDisplaced: (on) => bar.showRestore(on),
       onStorageFailure: (reason) => bar.showStorageWarning(reason),
     },
-    options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null,
+    storage,
     // A link that asked for Canvas 2D keeps asking (the hash follows the work).
     force2d ? { renderer: '2d' } : {},
   );
@@ -300,6 +304,7 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
       detachInput2d();
       resize.disconnect();
       window.removeEventListener('resize', loop.invalidate);
+      panels.shaderExercise.dispose();
       stage.dispose();
     },
   };

@@ -57,6 +57,13 @@ export function fitView(frame: WorldFrame, cssWidth: number, cssHeight: number, 
 export const worldToCss = (v: View, p: readonly [number, number]): CssPt =>
   cssPt(v.cssWidth / 2 + (p[0] - v.centerX) * v.cssPerUnit, v.cssHeight / 2 - (p[1] - v.centerY) * v.cssPerUnit);
 
+/** World (x, y) → CSS pixels written into `out` (per-frame callers: no allocation). */
+export function worldToCssInto(v: View, x: number, y: number, out: [number, number]): [number, number] {
+  out[0] = v.cssWidth / 2 + (x - v.centerX) * v.cssPerUnit;
+  out[1] = v.cssHeight / 2 - (y - v.centerY) * v.cssPerUnit;
+  return out;
+}
+
 /** CSS pixels → world. */
 export const cssToWorld = (v: View, q: CssPt): WorldPt =>
   worldPt(v.centerX + (q[0] - v.cssWidth / 2) / v.cssPerUnit, v.centerY - (q[1] - v.cssHeight / 2) / v.cssPerUnit);

@@ -15,8 +15,11 @@ import { attachFigureExport } from './figureExport';
 import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
 import type { Notice } from './notice';
+import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
+import { createShaderView } from './shaderPanel';
 import { createSpeechPanel } from './speechPanel';
 import { createSplinePanel } from './splinePanel';
+import type { SafeStorage } from './storage';
 import { createTexPanel } from './texPanel';
 import { createToolbar } from './toolbar';
 import { createToolsPanel, type ToolsPanel } from './toolsPanel';
@@ -30,6 +33,8 @@ export interface Panels {
   readonly breakdown: Float64Array;
   /** The exercise tools (their verdict, for the embed). */
   readonly tools: ToolsPanel;
+  /** The shader exercise (its verdict, for tests). */
+  readonly shaderExercise: ShaderExercisePanel;
   /** The plots' label boxes in page (client) CSS px, for tests that prove no two labels overlap. */
   labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[];
   /** Each plot's label size and thinnest curve stroke, CSS px (projector legibility tests). */
@@ -40,8 +45,19 @@ export interface Panels {
 export function createPanels(
   doc: Document,
   store: Store,
-  /** `canvas`: the canvas on screen (GL or the Canvas 2D fallback), for PNG export. */
-  hooks: { onCommit?(): void; invalidate?(): void; notice: Notice; canvas: () => HTMLCanvasElement },
+  /**
+   * `canvas`: the canvas on screen (GL or the Canvas 2D fallback), for PNG export; `gl`: the WebGL2
+   * context while the GPU view draws (the shader exercise runs there); `storage`: where the shader
+   * exercise keeps its text (null: not kept).
+   */
+  hooks: {
+    onCommit?(): void;
+    invalidate?(): void;
+    notice: Notice;
+    canvas: () => HTMLCanvasElement;
+    gl?: () => WebGL2RenderingContext | null;
+    storage?: SafeStorage | null;
+  },
 ): Panels {
   const invalidate = () => hooks.invalidate?.();
   const toolbar = createToolbar(doc, store);
@@ -125,6 +141,22 @@ export function createPanels(
   });
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
   const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
+  // The live vertex shader and its exercise: shown in Explore and in steps that focus 'shader'
+  // (lecturePanel sets is-dim), or in an embed that asks for it (embedView sets is-embedded).
+  const shaderPanel = byId(doc, 'shader-panel', HTMLElement);
+  const shaderView = createShaderView(
+    doc,
+    byId(doc, 'shader-code', HTMLElement),
+    byId(doc, 'shader-values', HTMLElement),
+  );
+  const shaderExercise = createShaderExercisePanel(doc, store, {
+    gl: hooks.gl ?? (() => null),
+    storage: hooks.storage ?? null,
+  });
+  const shaderShown = () =>
+    doc.body.classList.contains('embed')
+      ? shaderPanel.classList.contains('is-embedded')
+      : !shaderPanel.classList.contains('is-dim');
   // The figures are drawn in the view of the last frame (the lecture's until the first one).
   let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
@@ -164,6 +196,10 @@ export function createPanels(
       lecture.update(state);
       tools.update(state);
       spline.update(state);
+      // after lecture.update: it sets the classes that say whether the panel shows
+      const shaderOn = shaderShown();
+      shaderView.update(state, shaderOn);
+      shaderExercise.update(state, view, shaderOn);
       const t6 = performance.now();
       breakdown[0] = t1 - t0;
       breakdown[1] = t2 - t1;
@@ -178,6 +214,7 @@ export function createPanels(
     },
     breakdown,
     tools,
+    shaderExercise,
     labelBoxes() {
       return plots.flatMap(({ plot, canvas }) => {
         if (canvas.getClientRects().length === 0) return [];
