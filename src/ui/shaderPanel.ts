@@ -66,7 +66,8 @@ function codeLines(doc: Document, tokens: readonly GlslToken[], uniforms: Readon
 
 /** Build the panel's code view and uniform values into `host` (code) and `values` (the live numbers). */
 export function createShaderView(doc: Document, code: HTMLElement, values: HTMLElement): ShaderView {
-  const tokens = tokenizeGlsl(curveVertexSource);
+  // the file's final line break would only add an empty numbered line
+  const tokens = tokenizeGlsl(curveVertexSource.replace(/\s+$/, ''));
   const declared: UniformDeclaration[] = uniformDeclarations(tokens);
   code.replaceChildren(codeLines(doc, tokens, new Set(declared.map((d) => d.name))));
   // A scrolling box must be reachable from the keyboard (WCAG 2.1.1), so it is a named, focusable region.
