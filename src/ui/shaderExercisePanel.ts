@@ -68,6 +68,9 @@ export function createShaderExercisePanel(
   const errors = byId(doc, 'shader-ex-errors', HTMLElement);
   const saved = byId(doc, 'shader-ex-saved', HTMLElement);
   const needs = byId(doc, 'shader-ex-needs', HTMLElement);
+  // The exercise lives in a disclosure: closed, it neither checks nor draws (Explore's canvas
+  // shows no dashed curve until a student opens it).
+  const disclosure = byId(doc, 'shader-exercise', HTMLDetailsElement);
   const overlay = createExerciseOverlay(byId(doc, 'shader-overlay', HTMLCanvasElement));
   const ts = exerciseTs();
 
@@ -259,24 +262,31 @@ export function createShaderExercisePanel(
   drawBox.addEventListener('change', () => overlay.invalidate());
   syncGutter();
 
-  let wasShown = false;
+  disclosure.addEventListener('toggle', () => {
+    // opened for the first time: check what is there (a restored text), so the verdict and the curve show
+    if (disclosure.open && verdict === '' && hooks.gl()) {
+      clearTimeout(checkTimer);
+      checkTimer = window.setTimeout(check, 0);
+    }
+    overlay.invalidate();
+  });
+
+  let available: boolean | null = null;
   return {
-    update(state, view, shown) {
+    update(state, view, panelShown) {
+      const shown = panelShown && disclosure.open;
       const gl = hooks.gl();
-      const available = gl !== null;
-      needs.hidden = available;
-      checkButton.disabled = !available;
-      if (!available)
+      if ((gl !== null) !== available) {
+        available = gl !== null;
+        needs.hidden = available;
+        checkButton.disabled = !available;
         patchText(
           needs,
-          'The shader exercise needs WebGL2, and the GPU view is off (Canvas 2D): you can write your text, but it cannot be checked here.',
+          available
+            ? ''
+            : 'The shader exercise needs WebGL2, and the GPU view is off (Canvas 2D): you can write your text, but it cannot be checked here.',
         );
-      if (shown && !wasShown && field.value !== '' && verdict === '' && available) {
-        // first shown: check what was restored, so the verdict and the dashed curve are there
-        clearTimeout(checkTimer);
-        checkTimer = window.setTimeout(check, 0);
       }
-      wasShown = shown;
       const u = shaderUniforms(state);
       // A new basis changes the answer; a new G only the numbers in the message (re-checked once the drag ends).
       if (shown && available && checkedBasis !== null) {

@@ -106,7 +106,14 @@ describe('the live vertex shader', () => {
 });
 
 describe('the shader exercise', () => {
+  it('draws nothing and checks nothing while the exercise is closed', async () => {
+    await frames(3);
+    expect(el('shader-ex-verdict').textContent).toBe('');
+    expect(el<HTMLCanvasElement>('shader-overlay').hidden).toBe(true);
+  });
+
   it('accepts a correct body: max error ≤ 1e-5, and draws the student’s curve on the overlay', async () => {
+    el<HTMLDetailsElement>('shader-exercise').open = true;
     const { verdict, errors } = check(CORRECT);
     expect(errors).toEqual([]);
     const m = /^max error (\S+): correct$/.exec(verdict);
