@@ -18,7 +18,8 @@ out vec4 v_weights; // basis(t, M)
 // The weights [H0 H1 H2 H3](t) = [t^3 t^2 t 1] * M.
 vec4 basis(float t, mat4 M) {
   // <student>
-  // T is the row [t^3 t^2 t 1]; a row times M is T * M.
+  // T is the row [t^3 t^2 t 1];
+  // the weights are T * M.
   vec4 T = vec4(0.0, 0.0, t, 1.0);
   return T * M;
   // </student>

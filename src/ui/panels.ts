@@ -152,6 +152,7 @@ export function createPanels(
   const shaderExercise = createShaderExercisePanel(doc, store, {
     gl: hooks.gl ?? (() => null),
     storage: hooks.storage ?? null,
+    invalidate,
   });
   const shaderShown = () =>
     doc.body.classList.contains('embed')

@@ -46,6 +46,8 @@ export interface ShaderExerciseHooks {
   gl(): WebGL2RenderingContext | null;
   /** Where to save the text; null: not saved (embeds, tests). */
   readonly storage: SafeStorage | null;
+  /** Ask for a frame (a check finished or the overlay's switch changed: the canvas overlay redraws in the frame). */
+  invalidate(): void;
 }
 
 const TEMPLATE = parseTemplate(EXERCISE_TEMPLATE_SOURCE);
@@ -205,11 +207,13 @@ export function createShaderExercisePanel(
       weights = result.weights;
       const v = checkCapture(result, ts, u.geometry, u.basis);
       setVerdict(v.message, v.pass);
-      overlay.invalidate();
     } catch (e) {
       // nothing a student types may break the app: say what happened and carry on
       weights = null;
       setVerdict(`Not checked: ${e instanceof Error ? e.message : String(e)}`, null);
+    } finally {
+      overlay.invalidate();
+      hooks.invalidate();
     }
   };
 
@@ -259,7 +263,10 @@ export function createShaderExercisePanel(
     field.focus();
     edited();
   });
-  drawBox.addEventListener('change', () => overlay.invalidate());
+  drawBox.addEventListener('change', () => {
+    overlay.invalidate();
+    hooks.invalidate();
+  });
   syncGutter();
 
   disclosure.addEventListener('toggle', () => {
@@ -269,6 +276,7 @@ export function createShaderExercisePanel(
       checkTimer = window.setTimeout(check, 0);
     }
     overlay.invalidate();
+    hooks.invalidate();
   });
 
   let available: boolean | null = null;

@@ -134,14 +134,17 @@ export function createShaderView(doc: Document, code: HTMLElement, values: HTMLE
     block(
       'shader-basis-caption',
       basisDecl
-        ? `uniform ${basisDecl.type} ${BASIS_UNIFORM} = M, row by row as the lecture writes it:`
+        ? `uniform ${basisDecl.type} ${BASIS_UNIFORM} = M, by rows as on the slide:`
         : `M (this shader declares no ${BASIS_UNIFORM}):`,
       matrix,
     ),
-    block('shader-g-caption', 'G, the segment under u (sent per segment):', geometry),
+    block('shader-g-caption', 'G of the segment under u:', geometry),
     columnsNote,
     ...(others.length > 0
-      ? [h('p', { class: 'shader-values__note' }, 'Set by the renderer for each draw:'), otherList]
+      ? [
+          h('p', { class: 'shader-values__note shader-values__note--others' }, 'Set by the renderer for each draw:'),
+          otherList,
+        ]
       : []),
   );
 

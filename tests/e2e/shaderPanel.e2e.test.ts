@@ -68,8 +68,8 @@ describe('the shader exercise in the built app', () => {
     const closed = await panel.ariaSnapshot();
     expect(closed).toContain('heading "Vertex shader curve.vert, as the app compiled it"');
     expect(closed).toContain('region "Source of curve.vert, the vertex shader"');
-    expect(closed).toMatch(/table "uniform mat4 u_basis = M, row by row as the lecture writes it:"/);
-    expect(closed).toMatch(/table "G, the segment under u \(sent per segment\):"/);
+    expect(closed).toContain('table "uniform mat4 u_basis = M, by rows as on the slide:"');
+    expect(closed).toContain('table "G of the segment under u:"');
     // the disclosure opens from the keyboard
     await page.locator('#shader-exercise > summary').focus();
     await page.keyboard.press('Enter');
