@@ -6,12 +6,10 @@
  * nodes of numbers that changed (nothing at all while the uniforms are the same objects).
  */
 import curveVertexSource from '../gl/curve.vert?raw';
-import type { GeometryKey } from '../math/hermite';
 import { GEOMETRY_KEYS } from '../math/hermite';
 import { formatNumber } from '../model/format';
 import { type GlslToken, tokenizeGlsl, type UniformDeclaration, uniformDeclarations } from '../model/glsl';
 import { ENTRY_COLOR } from '../model/palette';
-import { ENTRY_LABEL } from '../model/scene';
 import { type ShaderUniforms, shaderUniforms } from '../model/shaderUniforms';
 import type { AppState } from '../model/store';
 import { h, patchText } from './dom';
@@ -108,10 +106,11 @@ export function createShaderView(doc: Document, code: HTMLElement, values: HTMLE
   // G of the segment under u, coloured by entry as everywhere in the app.
   const geometry = h('table', { class: 'shader-geometry' });
   const gCells: Text[] = [];
+  const rowNames: Text[] = [];
   for (const key of GEOMETRY_KEYS) {
     const tr = geometry.appendChild(h('tr'));
     const th = tr.appendChild(h('th', { scope: 'row', class: `shader-geometry__key shader-geometry__key--${key}` }));
-    th.textContent = ENTRY_LABEL[key as GeometryKey];
+    rowNames.push(th.appendChild(doc.createTextNode('')));
     th.style.color = ENTRY_COLOR[key];
     for (let i = 0; i < 2; i++) {
       const node = doc.createTextNode('');
@@ -176,6 +175,10 @@ export function createShaderView(doc: Document, code: HTMLElement, values: HTMLE
         for (let c = 0; c < 4; c++)
           cols.push(`(${[0, 1, 2, 3].map((r) => formatEntry(u.basis[r * 4 + c] ?? 0)).join(', ')})`);
         patchText(columns, `${cols.join(', ')}.`);
+      }
+      for (let k = 0; k < 4; k++) {
+        const name = rowNames[k];
+        if (name) patchText(name, u.rows[k] ?? '');
       }
       const g = u.geometry;
       for (let k = 0; k < 4; k++) {

@@ -8,8 +8,9 @@ import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { commands, page } from 'vitest/browser';
 import type { App } from '../../src/app';
 import curveVertexSource from '../../src/gl/curve.vert?raw';
-import { curvePoint } from '../../src/math/hermite';
+import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
+import { registeredChoice } from '../../src/model/basisChoice';
 import { formatNumber } from '../../src/model/format';
 import { entryHandle, handlePosition } from '../../src/model/handles';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
@@ -46,7 +47,7 @@ function mainViewDrawsCurve(): boolean {
   const gl = app.gl;
   if (!gl) throw new Error('no WebGL2');
   app.drawNow();
-  const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(sceneSegment(app.store.state.scene), 0.5));
+  const [x, y] = worldToDeviceBottomUp(app.view, curvePoint(sceneSegment(app.store.state.scene), 0.5, HERMITE_MATRIX));
   const px = new Uint8Array(4);
   gl.readPixels(Math.floor(x), Math.floor(y), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
   const ink = rgb(CANVAS_COLOR.curve).map((v) => Math.round(v * 255));
@@ -87,6 +88,16 @@ describe('the live vertex shader', () => {
     expect(rows()[2]).toEqual(['−1', '1', '0', '0']);
   });
 
+  it('follows the basis: Bézier’s M and G’s rows P0 … P3; the exercise checks against that M', async () => {
+    app.store.dispatch({ type: 'setBasis', basis: registeredChoice('bezier'), keep: 'curve' });
+    await frames(2);
+    const first = el('shader-values').querySelector('.shader-matrix tr');
+    expect(Array.from(first?.querySelectorAll('td') ?? [], (td) => td.textContent)).toEqual(['−1', '3', '−3', '1']);
+    const names = Array.from(el('shader-values').querySelectorAll('.shader-geometry th'), (th) => th.textContent);
+    expect(names).toEqual(['P0', 'P1', 'P2', 'P3']);
+    expect(check(CORRECT).verdict).toMatch(/correct$/);
+  });
+
   it('follows a dragged point: G’s p0 shows the new value', async () => {
     const canvas = el<HTMLCanvasElement>('canvas');
     const r = canvas.getBoundingClientRect();
@@ -125,7 +136,7 @@ describe('the shader exercise', () => {
     expect(overlay.hidden).toBe(false);
     // the dashed curve passes through p(0.5): some pixel near it is the overlay's orange
     const ctx = overlay.getContext('2d');
-    const q = worldToCss(app.view, curvePoint(sceneSegment(app.store.state.scene), 0.5));
+    const q = worldToCss(app.view, curvePoint(sceneSegment(app.store.state.scene), 0.5, HERMITE_MATRIX));
     const d = app.view.dpr;
     const px =
       ctx?.getImageData(Math.round(q[0] * d) - 8, Math.round(q[1] * d) - 8, 17, 17).data ?? new Uint8ClampedArray();

@@ -46,7 +46,7 @@ describe('the shader exercise’s verdict', () => {
     if (v.pass) return;
     expect(v.t).toBe(1);
     expect(v.wrongCount).toBe(63); // right at t = 0 only
-    expect(v.expected).toEqual([...curvePoint(G, 1)]);
+    expect(v.expected).toEqual([...curvePoint(G, 1, HERMITE_MATRIX)]);
     expect(v.message).toBe(
       'wrong at t = 1: expected (1.50, 0.20), got (0.00, 2.80) (wrong at 63 of 64 values of t; the largest error is here)',
     );
