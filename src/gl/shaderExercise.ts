@@ -3,9 +3,9 @@
  * basis() in shaderExercise.vert) as a program of its own in the app's WebGL2 context, and capture
  * v_point and v_weights by transform feedback at the given values of t. It never touches the
  * renderers' programs or buffers: every object it makes is made and deleted within one `capture`,
- * so nothing of it survives to be broken by a context loss, and it leaves the bindings the
- * renderers rely on as it found them (no program… they set their own; VAO, feedback and buffers
- * unbound; rasterizer discard off).
+ * so nothing of it survives to be broken by a context loss, and it leaves the context as the
+ * renderers expect it: the program it found, no VAO, feedback or array buffer bound, rasterizer
+ * discard off.
  *
  * Allocation convention: `capture` returns fresh arrays (once per check, never per frame).
  */

@@ -9,18 +9,12 @@
 import { createShaderExercise, EXERCISE_TEMPLATE_SOURCE, type ShaderExerciseGl } from '../gl/shaderExercise';
 import type { View } from '../math/space';
 import { checkCapture, exerciseTs } from '../model/shaderCheck';
-import {
-  assembleShader,
-  type BodyProblem,
-  type CompileProblem,
-  mapCompileLog,
-  parseTemplate,
-  validateBody,
-} from '../model/shaderExercise';
+import { assembleShader, mapCompileLog, parseTemplate, validateBody } from '../model/shaderExercise';
 import { shaderUniforms } from '../model/shaderUniforms';
 import type { AppState, Store } from '../model/store';
-import { byId, h, patchText } from './dom';
+import { byId, patchText } from './dom';
 import { createExerciseOverlay } from './exerciseOverlay';
+import { createShaderEditor } from './shaderEditor';
 import type { SafeStorage } from './storage';
 
 /** Where the student's text is kept (its own key, apart from the scene's autosave). */
@@ -89,63 +83,7 @@ export function createShaderExercisePanel(
   const stored = hooks.storage?.read(SHADER_EXERCISE_KEY);
   field.value = typeof stored === 'string' ? stored : SHADER_EXERCISE_STARTER;
 
-  // The gutter: one span per line of the field, so a line with a message can be marked.
-  const gutterSpans: HTMLElement[] = [];
-  let marked = new Set<number>();
-  const syncGutter = () => {
-    const n = Math.max(1, field.value.split('\n').length);
-    if (n === gutterSpans.length) return;
-    while (gutterSpans.length < n) {
-      const i = gutterSpans.length + 1;
-      const span = h('span', { class: marked.has(i) ? 'is-error' : '' }, String(i));
-      if (gutterSpans.length > 0) gutter.append('\n');
-      gutter.append(span);
-      gutterSpans.push(span);
-    }
-    while (gutterSpans.length > n) {
-      gutterSpans.pop()?.remove();
-      gutter.lastChild?.remove(); // its line break
-    }
-  };
-  gutter.replaceChildren();
-  field.addEventListener('scroll', () => {
-    gutter.scrollTop = field.scrollTop;
-  });
-
-  const markLines = (lines: readonly (number | null)[]) => {
-    marked = new Set(lines.filter((l): l is number => l !== null));
-    gutterSpans.forEach((span, i) => {
-      span.classList.toggle('is-error', marked.has(i + 1));
-    });
-    field.setAttribute('aria-invalid', lines.length > 0 ? 'true' : 'false');
-  };
-
-  const goToLine = (line: number) => {
-    const lines = field.value.split('\n');
-    let at = 0;
-    for (let i = 0; i < line - 1 && i < lines.length; i++) at += (lines[i]?.length ?? 0) + 1;
-    field.focus();
-    field.setSelectionRange(at, at + (lines[line - 1]?.length ?? 0));
-  };
-
-  const showProblems = (problems: readonly (BodyProblem | CompileProblem)[]) => {
-    errors.replaceChildren(
-      ...problems.map((p) => {
-        const li = h('li', { class: 'shader-ex__error' });
-        if (p.line !== null) {
-          const line = p.line;
-          const go = h('button', { type: 'button', class: 'button button--link' }, `Line ${line}`);
-          go.addEventListener('click', () => goToLine(line));
-          li.append(go, ': ');
-        }
-        const warning = 'severity' in p && p.severity === 'warning' ? 'warning: ' : '';
-        li.append(`${warning}${p.message}`);
-        return li;
-      }),
-    );
-    errors.hidden = problems.length === 0;
-    markLines(problems.map((p) => p.line));
-  };
+  const { syncGutter, showProblems } = createShaderEditor(field, gutter, errors);
 
   const setVerdict = (text: string, pass: boolean | null) => {
     verdict = text;
