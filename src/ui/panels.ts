@@ -16,6 +16,7 @@ import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
 import type { Notice } from './notice';
 import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
+import { attachShaderFit } from './shaderFit';
 import { createShaderView } from './shaderPanel';
 import { createSpeechPanel } from './speechPanel';
 import { createSplinePanel } from './splinePanel';
@@ -154,6 +155,8 @@ export function createPanels(
     storage: hooks.storage ?? null,
     invalidate,
   });
+  const shaderFit = attachShaderFit(doc, side, byId(doc, 'shader-code', HTMLElement));
+  let fitKey = '';
   const shaderShown = () =>
     doc.body.classList.contains('embed')
       ? shaderPanel.classList.contains('is-embedded')
@@ -199,6 +202,11 @@ export function createPanels(
       spline.update(state);
       // after lecture.update: it sets the classes that say whether the panel shows
       const shaderOn = shaderShown();
+      const key = `${state.step}|${state.projector}`;
+      if (key !== fitKey) {
+        fitKey = key;
+        shaderFit.refit();
+      }
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);
       const t6 = performance.now();

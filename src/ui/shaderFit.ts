@@ -1,0 +1,36 @@
+/**
+ * Projector mode, lecture step: the side column may not scroll, so the code box of the shader panel
+ * gives up height until the column fits (never below two lines), and scrolls to where main()
+ * reads u_basis. It is the last to adjust: the step's maths has already fitted itself (lecturePanel)
+ * when this runs. Measures layout only when the step, the mode or a size changed, never per frame.
+ */
+
+/** Keep `code` (a scrolling box inside `column`) small enough for the column not to scroll. */
+export function attachShaderFit(doc: Document, column: HTMLElement, code: HTMLElement): { refit(): void } {
+  const app = doc.getElementById('app');
+  const active = () => doc.body.classList.contains('projector') && (app?.classList.contains('lecture') ?? false);
+  let scrolled = false;
+  const refit = () => {
+    if (!active() || code.getClientRects().length === 0) {
+      if (code.style.maxHeight !== '') code.style.maxHeight = '';
+      scrolled = false;
+      return;
+    }
+    const overflow = column.scrollHeight - column.clientHeight;
+    const line = Number.parseFloat(getComputedStyle(code).fontSize) * 1.4;
+    const base = 0.22 * (doc.defaultView?.innerHeight ?? 768); // style.css: 22vh
+    const target = Math.max(2 * line + 12, Math.min(base, code.clientHeight - overflow - 2));
+    if (Math.abs(target - code.clientHeight) > 1) code.style.maxHeight = `${Math.floor(target)}px`;
+    if (!scrolled) {
+      // the first line after the declaration that reads u_basis: where the basis is evaluated
+      const uses = code.querySelectorAll<HTMLElement>('.glsl__line--basis');
+      const at = uses[1] ?? uses[0];
+      if (at) code.scrollTop += at.getBoundingClientRect().top - code.getBoundingClientRect().top - line / 2;
+      scrolled = true;
+    }
+  };
+  const observer = new ResizeObserver(() => refit());
+  observer.observe(column);
+  for (const c of column.children) observer.observe(c);
+  return { refit };
+}
