@@ -20,8 +20,9 @@ import {
   type KnotRole,
   knotValue,
   parseHandle,
-  rowAnchor,
+  rowAnchorInto,
   rowPositionInto,
+  rowSign,
 } from './handles';
 import { stepAt } from './lecture';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
@@ -250,9 +251,11 @@ function writeBasisMarks(state: AppState, halo: { knot: number; role: KnotRole }
   }
   for (let i = 0; i < 4; i++) {
     if (roles[i] !== 'vector') continue;
-    const anchor = rowAnchor(scene);
+    rowAnchorInto(scene, i, from);
     rowPositionInto(scene, i, hp);
-    put(anchor[0], anchor[1], hp[0], hp[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, 2.5, 16, 1.5, 0);
+    // A vector leaves its anchor, or (p′(1)) arrives at it, stopping short of the disc like p′1.
+    if (rowSign(scene, i) > 0) put(from[0], from[1], hp[0], hp[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, 2.5, 16, 1.5, 0);
+    else put(hp[0], hp[1], from[0], from[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, 2.5, 16, 1.5, 11);
   }
   if (moving) {
     const t = sceneT(scene);

@@ -10,6 +10,8 @@
  * and `hitTest` write into module scratch, so a pointer move allocates nothing per knot;
  * `handlePosition` and `entryForHandleAt` return fresh tuples (one per call).
  */
+
+import { matrixProperties } from '../math/basis';
 import type { GeometryKey } from '../math/hermite';
 import { type CssPt, type View, type WorldPt, worldPt } from '../math/space';
 import type { MutVec2, Vec2 } from '../math/vec';
@@ -94,20 +96,64 @@ export const ROW_HANDLES: readonly (readonly [number, KnotRole])[] = Object.free
   [1, 'in'],
 ] as const);
 
-/** The point a vector row of the active basis is drawn from: the first point row (or the origin). */
-export function rowAnchor(scene: Scene): Vec2 {
-  const rows = sceneRows(scene);
-  const i = scene.basis.roles.indexOf('point');
-  return i >= 0 ? (rows[i] ?? ZERO) : ZERO;
+/** How a basis draws its vector rows: where each is anchored (weights of G in that point) and which way. */
+interface VectorLayout {
+  readonly anchor: readonly (readonly number[])[];
+  readonly sign: readonly number[];
 }
+const layouts = new WeakMap<Scene['basis'], VectorLayout>();
+
+/**
+ * A vector row that is p′(0) itself is drawn from p(0) (as the lecture's p′0 leaves p0), one that
+ * is p′(1) arrives at p(1) (as p′1 does); any other vector (monomial's A, B) leaves the first
+ * point row. Read from the matrix, so a typed Hermite matrix draws like the lecture.
+ */
+function vectorLayout(basis: Scene['basis']): VectorLayout {
+  const hit = layouts.get(basis);
+  if (hit) return hit;
+  const w = matrixProperties(basis.matrix, basis.roles);
+  const unitRow = (ws: readonly number[]): number => {
+    const i = ws.findIndex((x) => Math.abs(x - 1) < 1e-12);
+    return i >= 0 && ws.every((x, j) => j === i || Math.abs(x) < 1e-12) ? i : -1;
+  };
+  const first = basis.roles.indexOf('point');
+  const firstRow = [0, 1, 2, 3].map((j) => (j === first ? 1 : 0));
+  const start = unitRow(w.dp0);
+  const end = unitRow(w.dp1);
+  const layout: VectorLayout = {
+    anchor: [0, 1, 2, 3].map((i) => (i === start ? w.p0 : i === end ? w.p1 : firstRow)),
+    sign: [0, 1, 2, 3].map((i) => (i === end && i !== start ? -1 : 1)),
+  };
+  layouts.set(basis, layout);
+  return layout;
+}
+
+/** The point vector row `row` is drawn from (or arrives at, see rowSign), into `out`. */
+export function rowAnchorInto(scene: Scene, row: number, out: MutVec2): MutVec2 {
+  const rows = sceneRows(scene);
+  const w = vectorLayout(scene.basis).anchor[row] ?? [];
+  out[0] = 0;
+  out[1] = 0;
+  for (let j = 0; j < 4; j++) {
+    out[0] += (w[j] ?? 0) * (rows[j]?.[0] ?? 0);
+    out[1] += (w[j] ?? 0) * (rows[j]?.[1] ?? 0);
+  }
+  return out;
+}
+
+/** +1: the vector leaves its anchor (handle at anchor + v/3); −1: it arrives there (handle at anchor − v/3). */
+export const rowSign = (scene: Scene, row: number): number => vectorLayout(scene.basis).sign[row] ?? 1;
+
+const anchorScratch: MutVec2 = [0, 0];
 
 /** Where row `row`'s handle is drawn (see handleRow), into `out`. */
 export function rowPositionInto(scene: Scene, row: number, out: MutVec2): MutVec2 {
   const v = sceneRows(scene)[row] ?? ZERO;
   if (scene.basis.roles[row] === 'vector') {
-    const a = rowAnchor(scene);
-    out[0] = a[0] + TANGENT_DISPLAY_SCALE * v[0];
-    out[1] = a[1] + TANGENT_DISPLAY_SCALE * v[1];
+    const a = rowAnchorInto(scene, row, anchorScratch);
+    const k = rowSign(scene, row) * TANGENT_DISPLAY_SCALE;
+    out[0] = a[0] + k * v[0];
+    out[1] = a[1] + k * v[1];
   } else {
     out[0] = v[0];
     out[1] = v[1];
@@ -163,8 +209,8 @@ export function entryForHandleAt(scene: Scene, id: HandleId, at: WorldPt): [numb
   const row = r ? handleRow(scene, r.knot, r.role) : null;
   if (row !== null) {
     if (scene.basis.roles[row] !== 'vector') return [at[0], at[1]];
-    const a = rowAnchor(scene);
-    const s = TANGENT_DISPLAY_SCALE;
+    const a = rowAnchorInto(scene, row, anchorScratch);
+    const s = rowSign(scene, row) * TANGENT_DISPLAY_SCALE;
     return [(at[0] - a[0]) / s, (at[1] - a[1]) / s];
   }
   const p = (r && scene.spline.knots[r.knot]?.p) ?? ZERO;

@@ -86,7 +86,7 @@ export function handleName(scene: Scene, knot: number, role: KnotRole, entry: Ge
   const name = scene.basis.rows[row] ?? `G${row}`;
   const what =
     scene.basis.roles[row] === 'vector'
-      ? 'vector, drawn from the first point at a third of its length'
+      ? 'vector, drawn at a third of its length'
       : 'control point';
   return `${name}, ${scene.basis.name} ${what}`;
 }
