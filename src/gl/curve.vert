@@ -1,23 +1,29 @@
 #version 300 es
-// A chain of cubic segments, one instance per segment, each evaluated per vertex in the
-// lecture's form
-//   p(t) = [t^3 t^2 t 1] * M * [p0 p1 p'0 p'1]^T
-// and extruded into a triangle strip of constant width in device pixels, with round caps at both
-// ends of every segment (overlapping caps are harmless: the strips draw into a max-coverage mask,
-// see curveRenderer.ts). No vertex buffer: vertex pair k+1 (ids 2k+2, 2k+3) is sample k at
-// t = k / u_segments; pair 0 and the last pair repeat t = 0 and t = 1, pushed outward along the
-// curve to make room for the caps. The instance's G comes from the per-segment attributes.
+// How the curve is drawn: every vertex evaluates the cubic itself, in the lecture's form
+//   p(t)  = [t^3 t^2 t 1]  * M * G      with G = [p0 p1 p'0 p'1]^T (one curve segment)
+//   p'(t) = [3t^2 2t 1 0]  * M * G
+// where M is u_basis (the Hermite matrix, or another basis) and G is the segment's geometry.
+// No vertex buffer: gl_VertexID alone says which segment and which t this vertex is, G is
+// fetched from a data texture, and the point is extruded sideways along the normal (from the
+// analytic derivative p') into a triangle strip of constant width in device pixels.
+//
+// Layout of the ids: segment i owns ids i*V .. i*V + V - 1, V = u_segmentVerts. Within a
+// segment, vertex pair k+1 (local ids 2k+2, 2k+3) is sample k at t = k / u_segments; pair 0 and
+// the last pair repeat t = 0 and t = 1, pushed outward along the curve to make round caps
+// (overlapping caps are harmless: the strips draw into a max-coverage mask, see
+// curveRenderer.ts). With u_bridge = 1 each segment's strip also repeats its first and last
+// vertex, so consecutive segments join into one strip through zero-area triangles: the whole
+// spline is ONE draw call (software GL charges per instance, not per vertex).
 precision highp float;
 precision highp int;
 
 uniform mat4 u_basis;        // M, uploaded with transpose = true so u_basis is the slide's matrix
 uniform int u_segments;      // strip segments per curve segment; samples = u_segments + 1
+uniform int u_bridge;        // 1: repeat each segment's first and last vertex (one strip); 0: not
+uniform highp sampler2D u_geometry; // RGBA32F: texel 2i = p0.xy p1.xy, 2i+1 = p'0.xy p'1.xy (world)
 uniform vec4 u_worldToClip;  // clip = world * xy + zw
 uniform vec2 u_viewportPx;   // drawing buffer size, device pixels
 uniform float u_halfWidthPx; // half the stroke width, device pixels
-
-layout(location = 0) in vec4 a_points;   // per instance: p0.xy, p1.xy (world units)
-layout(location = 1) in vec4 a_tangents; // per instance: p'0.xy, p'1.xy (world units per unit t)
 
 out vec2 v_strokePx;         // (along past the end, across) from the centre line, device pixels
 out vec2 v_point;            // p(t), world: captured by transform feedback in the parity tests
@@ -25,13 +31,25 @@ out vec2 v_tangent;          // p'(t), world
 out float v_t;               // the segment's parameter, for dashes
 
 const float AA_PAD_PX = 1.0; // room for the anti-aliased fringe outside the nominal width
+const int ROW_TEXELS = 256;  // texels per row of u_geometry (floatTexture.ts)
+
+vec4 geometryTexel(int texel) {
+  return texelFetch(u_geometry, ivec2(texel % ROW_TEXELS, texel / ROW_TEXELS), 0);
+}
 
 void main() {
-  mat4x2 geometry = mat4x2(a_points.xy, a_points.zw, a_tangents.xy, a_tangents.zw);
-  int pair = gl_VertexID >> 1;
+  int stripVerts = 2 * (u_segments + 3);           // the segment's own strip, caps included
+  int segmentVerts = stripVerts + 2 * u_bridge;    // ids per segment
+  int segment = gl_VertexID / segmentVerts;
+  int local = clamp(gl_VertexID - segment * segmentVerts - u_bridge, 0, stripVerts - 1);
+  vec4 points = geometryTexel(2 * segment);        // p0.xy, p1.xy
+  vec4 tangents = geometryTexel(2 * segment + 1);  // p'0.xy, p'1.xy
+  mat4x2 geometry = mat4x2(points.xy, points.zw, tangents.xy, tangents.zw);
+
+  int pair = local >> 1;
   int k = clamp(pair - 1, 0, u_segments);
   float cap = pair == 0 ? -1.0 : (pair > u_segments + 1 ? 1.0 : 0.0);
-  float side = (gl_VertexID & 1) == 0 ? -1.0 : 1.0;
+  float side = (local & 1) == 0 ? -1.0 : 1.0;
   float t = float(k) / float(u_segments);
 
   vec4 T = vec4(t * t * t, t * t, t, 1.0);

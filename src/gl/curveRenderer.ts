@@ -1,15 +1,16 @@
 /**
- * Draws a chain of cubic segments (a whole spline) in one instanced draw: one instance per
- * segment, its G read from a per-instance buffer (segmentBuffer.ts) that is uploaded only where
- * segments changed; every vertex is evaluated by curve.vert from gl_VertexID with the same
- * `u_basis`. The segments draw their coverage into a mask with MAX blending, then the same strips
- * are drawn again painting the colour through the mask once per pixel (coverageMask.ts), so
- * joins are seamless and never double-blended. Two instanced draws per curve, no per-pixel cost
- * beyond the stroke's area.
+ * Draws a chain of cubic segments (a whole spline) in one non-instanced draw: gl_VertexID picks
+ * the segment and the sample, the segment's G is fetched from a data texture (segmentBuffer.ts)
+ * that is uploaded only where segments changed, and every vertex is evaluated by curve.vert with
+ * the same `u_basis`. (Not instanced: SwiftShader charges ~100 µs per instance of a 170-vertex
+ * strip, ~11 ms a pass for 100 segments; one strip of the same vertices costs a fraction.) The
+ * segments draw their coverage into a mask with MAX blending, then the same strip is drawn again
+ * painting the colour through the mask once per pixel (coverageMask.ts), so joins are seamless
+ * and never double-blended. Two draws per curve, no per-pixel cost beyond the stroke's area.
  *
- * Each display-list slot (the target, the curve) keeps its own instance buffer, so drawing two
+ * Each display-list slot (the target, the curve) keeps its own segment texture, so drawing two
  * curves a frame does not re-upload either. Per frame: uniforms, the changed segments, no
- * allocation.
+ * allocation beyond the upload's views.
  */
 import { bezierFromBasis } from '../math/bezier';
 import type { Geometry, Mat4 } from '../math/hermite';
@@ -17,6 +18,7 @@ import { compositeFragment, createCoverageMask } from './coverageMask';
 import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
 import directFragment from './curveDirect.frag?raw';
+import { accumulateBend, splineSamples } from './curveSamples';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
@@ -45,15 +47,16 @@ export interface CurveRenderer {
   readonly segments: number;
   /** Strip segments per curve segment when a curve has `count` segments. */
   samplesFor(count: number): number;
-  /** Draw the curve from slot `slot`'s instance buffer (updated first where segments changed). */
+  /** Draw the curve from slot `slot`'s segment texture (updated first where segments changed). */
   draw(params: CurveDrawParams, slot?: number): void;
   /** Bytes of segment data the last `draw` uploaded (0 when no segment changed). */
   readonly uploadedBytes: number;
   /**
-   * Run the vertex shader with transform feedback and return, per instance (segment) and strip
-   * vertex, the captured [p.x, p.y, p′.x, p′.y] (world) and gl_Position (clip, 4 floats).
-   * Instance i's vertices start at i · 2(samplesFor(n) + 3); within it vertices 2k+2 and 2k+3
-   * are the two sides of t = k / samplesFor(n); the first and last pairs are the round caps.
+   * Run the vertex shader with transform feedback and return, per segment and strip vertex,
+   * the captured [p.x, p.y, p′.x, p′.y] (world) and gl_Position (clip, 4 floats). Segment i's
+   * vertices start at i · 2(samplesFor(n) + 3); within it vertices 2k+2 and 2k+3 are the two
+   * sides of t = k / samplesFor(n); the first and last pairs are the round caps. (Captured
+   * without the bridging vertices that join the segments' strips when drawing.)
    */
   capture(params: CurveDrawParams): Float32Array;
   dispose(): void;
@@ -69,8 +72,10 @@ export const CAPTURE_STRIDE = 8;
 const VERTEX_BUDGET_FACTOR = 32;
 /** Fewest strip segments per curve segment. */
 const MIN_SAMPLES = 32;
-/** Slots a renderer keeps buffers for (the display list has MAX_CURVES = 2). */
+/** Slots a renderer keeps segment textures for (the display list has MAX_CURVES = 2). */
 const MAX_SLOTS = 8;
+/** Texture unit of the segment texture (unit 0 is the coverage mask's). */
+const GEOMETRY_UNIT = 1;
 /** Slot used by `capture`, apart from the drawing slots. */
 const CAPTURE_SLOT = MAX_SLOTS;
 
@@ -80,18 +85,16 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     label: 'curve',
     captureVaryings: ['v_point', 'v_tangent', 'gl_Position'],
   });
-  const attrs = {
-    points: gl.getAttribLocation(program.program, 'a_points'),
-    tangents: gl.getAttribLocation(program.program, 'a_tangents'),
-  };
-  if ((attrs.points < 0 || attrs.tangents < 0) && !gl.isContextLost())
-    throw new Error('curve vertex shader has no a_points / a_tangents');
+  // No attributes: an empty vertex array, so no buffer size is validated.
+  let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
   const mask = createCoverageMask(gl);
   // The paint pass: the same strips (curve.vert) painting the colour through the mask.
   const paint: Program = createProgram(gl, vertexSource, compositeFragment, { label: 'curve paint' });
   const strokeUniforms = (q: Program) => ({
     basis: q.uniform('u_basis'),
     segments: q.uniform('u_segments'),
+    bridge: q.uniform('u_bridge'),
+    geometry: q.uniform('u_geometry'),
     worldToClip: q.uniform('u_worldToClip'),
     viewport: q.uniform('u_viewportPx'),
     halfWidth: q.uniform('u_halfWidthPx'),
@@ -110,6 +113,9 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   const box = new Int32Array(4);
   // The world box of each slot's curve, cached by segments array and basis identity.
   const boxes = new Float64Array((MAX_SLOTS + 1) * 4);
+  // …and its bend (curveSamples.ts: max |x″|, max |y″|, turning), for the samples it needs.
+  const bends = new Float64Array((MAX_SLOTS + 1) * 3);
+  const bend = new Float64Array(3);
   const boxSegs: (readonly Geometry[] | undefined)[] = [];
   const boxBasis: (Mat4 | undefined)[] = [];
   const ctrl = new Float64Array(8);
@@ -121,34 +127,46 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       Math.min(segments, Math.round((VERTEX_BUDGET_FACTOR * segments) / count)),
     );
   const verticesFor = (count: number) => 2 * (samplesFor(count) + 3);
+  // The whole curve as one strip: each segment's vertices plus its two repeated ends.
+  const stripFor = (count: number, samples: number) => count * (2 * (samples + 3) + 2);
 
   const slotBuffer = (slot: number): SegmentBuffer => {
     if (!Number.isInteger(slot) || slot < 0 || slot > MAX_SLOTS) throw new Error(`curve slot ${slot} out of range`);
     let b = slots[slot];
     if (!b) {
-      b = createSegmentBuffer(gl, attrs);
+      b = createSegmentBuffer(gl);
       slots[slot] = b;
     }
     return b;
   };
 
   /** Set the strip uniforms shared by the coverage and paint programs (the program in use). */
-  function strokeUniformsFor(loc: ReturnType<typeof strokeUniforms>, p: CurveDrawParams): void {
+  function strokeUniformsFor(
+    loc: ReturnType<typeof strokeUniforms>,
+    p: CurveDrawParams,
+    samples: number,
+    bridge = 1,
+  ): void {
     // Row-major in, transpose = true: GLSL sees the slide's matrix (WebGL2 allows transpose).
     gl.uniformMatrix4fv(loc.basis, true, basis);
-    gl.uniform1i(loc.segments, samplesFor(p.segments.length));
+    gl.uniform1i(loc.segments, samples);
+    gl.uniform1i(loc.bridge, bridge);
+    gl.uniform1i(loc.geometry, GEOMETRY_UNIT);
     gl.uniform4fv(loc.worldToClip, p.worldToClip);
     gl.uniform2f(loc.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.uniform1f(loc.halfWidth, p.widthPx / 2);
   }
 
-  function bind(p: CurveDrawParams, slot: number): SegmentBuffer {
+  function bind(p: CurveDrawParams, slot: number, bridge = 1): SegmentBuffer {
     const buffer = slotBuffer(slot);
+    // The segment texture on its own unit (the coverage mask uses unit 0).
+    gl.activeTexture(gl.TEXTURE0 + GEOMETRY_UNIT);
     uploaded = buffer.sync(p.segments);
+    gl.activeTexture(gl.TEXTURE0);
     gl.useProgram(program.program);
-    gl.bindVertexArray(buffer.vao);
+    gl.bindVertexArray(vao);
     for (let i = 0; i < 16; i++) basis[i] = p.basis[i] ?? 0;
-    strokeUniformsFor(u, p);
+    strokeUniformsFor(u, p, samplesFor(p.segments.length), bridge);
     gl.uniform1f(u.dashes, p.dashes ?? 0);
     return buffer;
   }
@@ -162,8 +180,10 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       let y0 = Infinity;
       let x1 = -Infinity;
       let y1 = -Infinity;
+      bend.fill(0);
       for (const g of p.segments) {
         bezierFromBasis(g, p.basis, ctrl);
+        accumulateBend(ctrl, bend);
         for (let k = 0; k < 8; k += 2) {
           const x = ctrl[k] ?? 0;
           const y = ctrl[k + 1] ?? 0;
@@ -177,6 +197,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       boxes[o + 1] = y0;
       boxes[o + 2] = x1;
       boxes[o + 3] = y1;
+      bends.set(bend, slot * 3);
       boxSegs[slot] = p.segments;
       boxBasis[slot] = p.basis;
     }
@@ -205,6 +226,19 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     return box;
   }
 
+  /**
+   * Samples per segment for drawing: a spline gets what its bend needs at this zoom (pixelBox has
+   * measured it; curveSamples.ts), at most samplesFor(n); one segment keeps samplesFor(1).
+   */
+  function screenSamples(p: CurveDrawParams, slot: number, n: number): number {
+    if (n === 1) return samplesFor(1);
+    const m = p.worldToClip;
+    const pxX = Math.abs((m[0] ?? 0) * 0.5 * gl.drawingBufferWidth);
+    const pxY = Math.abs((m[1] ?? 0) * 0.5 * gl.drawingBufferHeight);
+    // Half the width plus the fringe: how far the stroke's edge lies from the centre line.
+    return splineSamples(bends, pxX, pxY, samplesFor(n), slot * 3, p.widthPx / 2 + 1);
+  }
+
   return {
     segments,
     samplesFor,
@@ -216,27 +250,30 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       const n = buffer.count;
       if (n === 0) return;
       if (n === 1 && p.color[3] >= 1) {
+        const samples = samplesFor(1);
         gl.useProgram(direct.program);
-        strokeUniformsFor(ud, p);
+        strokeUniformsFor(ud, p, samples);
         gl.uniform1f(ud.dashes, p.dashes ?? 0);
         gl.uniform4f(ud.color, p.color[0], p.color[1], p.color[2], p.color[3]);
         gl.enable(gl.BLEND);
         gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-        gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
         gl.bindVertexArray(null);
         return;
       }
       const b = pixelBox(p, slot);
       if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return;
+      const samples = screenSamples(p, slot, n);
+      gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
       mask.begin(b);
-      gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
       mask.beginPaint(b);
       if (mask.strips) {
         gl.useProgram(paint.program);
-        strokeUniformsFor(up, p);
+        strokeUniformsFor(up, p, samples);
         gl.uniform1i(up.mask, 0);
         gl.uniform4f(up.color, p.color[0], p.color[1], p.color[2], p.color[3]);
-        gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, verticesFor(n), n);
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
       } else {
         mask.paintBox(p.color);
       }
@@ -244,7 +281,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       gl.bindVertexArray(null);
     },
     capture(p) {
-      const buffer = bind(p, CAPTURE_SLOT);
+      const buffer = bind(p, CAPTURE_SLOT, 0);
       const n = buffer.count;
       const perInstance = verticesFor(n);
       const out = new Float32Array(n * perInstance * CAPTURE_STRIDE);
@@ -256,8 +293,8 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, out.byteLength, gl.STREAM_READ);
       gl.enable(gl.RASTERIZER_DISCARD);
       gl.beginTransformFeedback(gl.POINTS);
-      // Instanced draws capture instance by instance, each instance's vertices in order.
-      gl.drawArraysInstanced(gl.POINTS, 0, perInstance, n);
+      // Segment by segment, each segment's vertices in order (u_bridge = 0: no repeated ends).
+      gl.drawArrays(gl.POINTS, 0, n * perInstance);
       gl.endTransformFeedback();
       gl.disable(gl.RASTERIZER_DISCARD);
       gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
@@ -276,6 +313,8 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       paint.dispose();
       direct.dispose();
       mask.dispose();
+      if (vao) gl.deleteVertexArray(vao);
+      vao = null;
       for (const b of slots) b?.dispose();
       slots.length = 0;
     },

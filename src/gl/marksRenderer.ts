@@ -1,13 +1,16 @@
 /**
- * Handles, arrows and points: one instanced draw, one instance per mark (see marks.vert). Up to
+ * Handles, arrows and points: one non-instanced draw, six vertices per mark (see marks.vert;
+ * SwiftShader charges ~40 µs per instance, so 3 000 instanced marks cost ~100 ms). Up to
  * UNIFORM_MARKS marks travel as a uniform array, as the lecture's few marks always have (a drag
- * frame uploads no buffer bytes); beyond that they come from a per-instance buffer, so a spline
- * of any size draws all its marks. Only marks that changed since the last frame are uploaded (a
- * CPU mirror, compared float by float; changed marks sent in contiguous runs), so dragging one
- * knot of a long spline re-sends that knot's few marks, not thousands. The buffer and mirror grow
+ * frame uploads no buffer bytes); beyond that they come from two data textures (floatTexture.ts),
+ * so a spline of any size draws all its marks. The textures split each mark into its ends (two
+ * RG32F texels: a, b) and its style (two RGBA32F texels: colour, shape), and only texels that
+ * changed since the last frame are uploaded — dragging one knot of a long spline re-sends the ends
+ * that moved (8 bytes each), not the marks' colours or thousands of marks. The textures grow
  * (doubling) when a frame has more marks than ever before; otherwise nothing is allocated.
  */
 import { MARK_FLOATS } from '../model/display';
+import { createFloatTexture } from './floatTexture';
 import marksFragment from './marks.frag?raw';
 import marksVertex from './marks.vert?raw';
 import { must } from './must';
@@ -16,15 +19,17 @@ import { createProgram } from './program';
 /** Floats per mark: three vec4s (the display list's layout, sizes in device px here). */
 export { MARK_FLOATS, marksFragment, marksVertex };
 
-const MARK_BYTES = MARK_FLOATS * 4;
 /** Marks drawn from the uniform array (must match UNIFORM_MARKS in marks.vert). */
 export const UNIFORM_MARKS = 64;
+/** Texture units of the ends and style textures. */
+const ENDS_UNIT = 2;
+const STYLE_UNIT = 3;
 
-/** A marks renderer owning one program and its instance buffer. */
+/** A marks renderer owning one program and its data textures. */
 export interface MarksRenderer {
   /** Draw the first `count` marks of `data` (MARK_FLOATS floats each). */
   draw(data: Float32Array, count: number, worldToClip: Float32Array): void;
-  /** Buffer bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
+  /** Texture bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
   readonly uploadedBytes: number;
   dispose(): void;
 }
@@ -32,49 +37,39 @@ export interface MarksRenderer {
 /** Create the marks renderer. */
 export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   const program = createProgram(gl, marksVertex, marksFragment, { label: 'marks' });
+  // No attributes: an empty vertex array, so no buffer size is validated.
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
-  // No attributes enabled: disabled attributes read a constant, so no buffer size is validated.
-  let uniformVao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
-  let buffer: WebGLBuffer | null = must(gl.createBuffer(), 'could not create a marks buffer');
+  const ends = createFloatTexture(gl, 2, 2);
+  const style = createFloatTexture(gl, 4, 2);
   const u = {
     marks: program.uniform('u_marks'),
-    fromBuffer: program.uniform('u_fromBuffer'),
+    fromTexture: program.uniform('u_fromTexture'),
+    ends: program.uniform('u_ends'),
+    style: program.uniform('u_style'),
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
   };
-  gl.bindVertexArray(vao);
-  gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-  ['a_ends', 'a_color', 'a_shape'].forEach((name, i) => {
-    const loc = gl.getAttribLocation(program.program, name);
-    if (loc < 0) {
-      if (gl.isContextLost()) return;
-      throw new Error(`marks vertex shader has no ${name}`);
-    }
-    gl.enableVertexAttribArray(loc);
-    gl.vertexAttribPointer(loc, 4, gl.FLOAT, false, MARK_BYTES, 16 * i);
-    gl.vertexAttribDivisor(loc, 1);
-  });
-  gl.bindVertexArray(null);
-  let capacity = 0;
   let uploaded = 0;
-  // What the buffer holds (float32, as uploaded); NaN-filled on growth so everything is re-sent.
-  let mirror = new Float32Array(0);
 
-  /** Copy mark m of `data` into the mirror; true when any float changed. */
-  const changed = (data: Float32Array, m: number): boolean => {
-    let diff = false;
-    for (let k = m * MARK_FLOATS; k < (m + 1) * MARK_FLOATS; k++) {
-      const v = data[k] ?? 0;
-      if (mirror[k] !== v) {
-        mirror[k] = v;
-        diff = true;
-      }
+  /** Copy the first n marks of `data` into the textures' mirrors and upload what changed. */
+  const sync = (data: Float32Array, n: number): number => {
+    // Grown textures come back empty (NaN mirrors), so every texel below is sent again.
+    ends.reserve(n);
+    style.reserve(n);
+    for (let m = 0; m < n; m++) {
+      const o = m * MARK_FLOATS;
+      const d = (k: number) => data[o + k] ?? 0;
+      ends.set(2 * m, d(0), d(1));
+      ends.set(2 * m + 1, d(2), d(3));
+      style.set(2 * m, d(4), d(5), d(6), d(7));
+      style.set(2 * m + 1, d(8), d(9), d(10), d(11));
     }
-    return diff;
-  };
-  const upload = (data: Float32Array, from: number, to: number): void => {
-    gl.bufferSubData(gl.ARRAY_BUFFER, from * MARK_BYTES, data, from * MARK_FLOATS, (to - from) * MARK_FLOATS);
-    uploaded += (to - from) * MARK_BYTES;
+    gl.activeTexture(gl.TEXTURE0 + ENDS_UNIT);
+    let bytes = ends.flush();
+    gl.activeTexture(gl.TEXTURE0 + STYLE_UNIT);
+    bytes += style.flush();
+    gl.activeTexture(gl.TEXTURE0);
+    return bytes;
   };
 
   return {
@@ -87,43 +82,28 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
       if (n <= 0) return;
       gl.useProgram(program.program);
-      const fromBuffer = n > UNIFORM_MARKS;
-      gl.uniform1i(u.fromBuffer, fromBuffer ? 1 : 0);
-      if (fromBuffer) {
-        gl.bindBuffer(gl.ARRAY_BUFFER, buffer);
-        if (n > capacity) {
-          capacity = Math.max(n, capacity * 2, 16);
-          gl.bufferData(gl.ARRAY_BUFFER, capacity * MARK_BYTES, gl.DYNAMIC_DRAW);
-          mirror = new Float32Array(capacity * MARK_FLOATS).fill(Number.NaN);
-        }
-        let run = -1;
-        for (let m = 0; m < n; m++) {
-          const dirty = changed(data, m);
-          if (dirty && run < 0) run = m;
-          else if (!dirty && run >= 0) {
-            upload(data, run, m);
-            run = -1;
-          }
-        }
-        if (run >= 0) upload(data, run, n);
-        gl.bindVertexArray(vao);
+      const fromTexture = n > UNIFORM_MARKS;
+      gl.uniform1i(u.fromTexture, fromTexture ? 1 : 0);
+      // Always on their own units, so the samplers never read the coverage mask's unit 0.
+      gl.uniform1i(u.ends, ENDS_UNIT);
+      gl.uniform1i(u.style, STYLE_UNIT);
+      if (fromTexture) {
+        uploaded = sync(data, n);
       } else {
         gl.uniform4fv(u.marks, data, 0, n * MARK_FLOATS);
-        gl.bindVertexArray(uniformVao);
       }
+      gl.bindVertexArray(vao);
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, n);
+      gl.drawArrays(gl.TRIANGLES, 0, 6 * n);
       gl.bindVertexArray(null);
     },
     dispose() {
       program.dispose();
+      ends.dispose();
+      style.dispose();
       if (vao) gl.deleteVertexArray(vao);
-      if (uniformVao) gl.deleteVertexArray(uniformVao);
-      if (buffer) gl.deleteBuffer(buffer);
       vao = null;
-      uniformVao = null;
-      buffer = null;
     },
   };
 }

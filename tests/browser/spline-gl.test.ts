@@ -204,7 +204,7 @@ describe('context loss', () => {
 });
 
 describe('large splines', () => {
-  it(`a ${MAX_KNOTS}-knot spline draws in one instanced draw without error on SwiftShader`, () => {
+  it(`a ${MAX_KNOTS}-knot spline draws in one draw a pass without error on SwiftShader`, () => {
     const gl = webgl2(makeCanvas(480, 320));
     expect(rendererName(gl)).toMatch(/SwiftShader/i);
     const big = fitView({ xMin: -1.6, xMax: 1.6, yMin: -1.1, yMax: 1.1 }, 480, 320, 1);
@@ -217,7 +217,7 @@ describe('large splines', () => {
     );
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
-    // Grow from 3 knots to MAX_KNOTS on the same renderer: the instance buffer grows.
+    // Grow from 3 knots to MAX_KNOTS on the same renderer: the segment texture grows.
     renderer.draw(
       fillDisplayList(
         list,
@@ -277,7 +277,7 @@ describe('large splines', () => {
   });
 
   for (const count of [13, UNIFORM_MARKS, UNIFORM_MARKS + 1, MAX_MARKS])
-    it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, instance buffer beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
+    it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, data textures beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
       const gl = webgl2(makeCanvas(W, H));
       const renderer = createSceneRenderer(gl);
       const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
@@ -305,16 +305,20 @@ describe('large splines', () => {
       }
       expect(red).toBe(count);
       expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
-      // Unchanged marks are not re-sent; moving one re-sends just that one.
+      // Unchanged marks are not re-sent; recolouring one re-sends its colour texel (16 B),
+      // moving one end of one re-sends that end's texel (8 B).
       renderer.draw(list, view);
       expect(renderer.markBytes).toBe(0);
       list.marks[(count - 1) * MARK_FLOATS + 4] = 0.8; // the last mark's red
       renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? MARK_FLOATS * 4 : 0);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 16 : 0);
+      list.marks[(count - 1) * MARK_FLOATS + 2] += 0.01; // the last mark's b.x
+      renderer.draw(list, view);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 8 : 0);
       renderer.dispose();
     });
 
-  it('a lecture drag frame uploads one segment (32 B) and no mark bytes', () => {
+  it('a lecture drag frame uploads at most one segment (16 of its 32 B: p0 and p1) and no mark bytes', () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
@@ -323,7 +327,8 @@ describe('large splines', () => {
     for (let f = 1; f <= 5; f++) {
       state = { ...state, scene: sceneWithEntry(state.scene, 'p0', [-1.5 + 0.05 * f, -0.2]) };
       renderer.draw(fillDisplayList(list, state, view), view);
-      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES, 0]);
+      // Only p0 moved: the segment's points texel (p0, p1: 16 B) goes up, its tangents texel not.
+      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES / 2, 0]);
     }
     renderer.dispose();
   });
