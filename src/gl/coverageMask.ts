@@ -31,12 +31,12 @@ export interface CoverageMask {
   /** Bind the mask as the target, clear `box` to 0 and set MAX blending for coverage. */
   begin(box: PixelBox): void;
   /**
-   * Back to the canvas, ready to paint over `box`: the mask bound to texture unit 0, blending
+   * Back to the canvas (or `target`, a framebuffer of the same size with a stencil), ready to paint over `box`: the mask bound to texture unit 0, blending
    * premultiplied, and (strips) the stencil cleared and set to pass each pixel once. The caller
    * then draws the strips with a program using curveComposite.frag — or, without strips, calls
    * `paintBox`.
    */
-  beginPaint(box: PixelBox): void;
+  beginPaint(box: PixelBox, target?: WebGLFramebuffer | null): void;
   /** The fallback paint: straight RGBA `color` through the mask over the whole box. */
   paintBox(color: readonly [number, number, number, number]): void;
   /** Restore the state the rest of the frame expects (no scissor, no stencil test). */
@@ -94,8 +94,8 @@ export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
       gl.blendEquation(gl.MAX);
       gl.blendFunc(gl.ONE, gl.ONE);
     },
-    beginPaint(box) {
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    beginPaint(box, target = null) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target);
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       scissor(box);
       gl.blendEquation(gl.FUNC_ADD);

@@ -2,8 +2,9 @@
  * Draws a chain of cubic segments (a whole spline) in one non-instanced draw: gl_VertexID picks
  * the segment and the sample, the segment's G is fetched from a data texture (segmentBuffer.ts)
  * that is uploaded only where segments changed, and every vertex is evaluated by curve.vert with
- * the same `u_basis`. (Not instanced: SwiftShader charges ~100 µs per instance of a 170-vertex
- * strip, ~11 ms a pass for 100 segments; one strip of the same vertices costs a fraction.) The
+ * the same `u_basis`. (Measured in SwiftShader: a pass over 100 segments costs ~0.6 µs per
+ * vertex whether instanced or not, so the saving is in vertices — curveSamples.ts gives a
+ * spline's segments only the samples their on-screen bend needs — and one draw call.) The
  * segments draw their coverage into a mask with MAX blending, then the same strip is drawn again
  * painting the colour through the mask once per pixel (coverageMask.ts), so joins are seamless
  * and never double-blended. Two draws per curve, no per-pixel cost beyond the stroke's area.
@@ -47,8 +48,12 @@ export interface CurveRenderer {
   readonly segments: number;
   /** Strip segments per curve segment when a curve has `count` segments. */
   samplesFor(count: number): number;
-  /** Draw the curve from slot `slot`'s segment texture (updated first where segments changed). */
-  draw(params: CurveDrawParams, slot?: number): void;
+  /**
+   * Draw the curve from slot `slot`'s segment texture (updated first where segments changed)
+   * into `target` (default: the canvas; else a framebuffer of the drawing buffer's size, with a
+   * stencil, already bound).
+   */
+  draw(params: CurveDrawParams, slot?: number, target?: WebGLFramebuffer | null): void;
   /** Bytes of segment data the last `draw` uploaded (0 when no segment changed). */
   readonly uploadedBytes: number;
   /**
@@ -245,7 +250,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     get uploadedBytes() {
       return uploaded;
     },
-    draw(p, slot = 0) {
+    draw(p, slot = 0, target = null) {
       const buffer = bind(p, slot);
       const n = buffer.count;
       if (n === 0) return;
@@ -267,7 +272,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
       mask.begin(b);
       gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
-      mask.beginPaint(b);
+      mask.beginPaint(b, target);
       if (mask.strips) {
         gl.useProgram(paint.program);
         strokeUniformsFor(up, p, samples);

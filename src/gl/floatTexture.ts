@@ -7,9 +7,9 @@
  * So a frame that changes a few texels uploads those texels' bytes and nothing else.
  *
  * Why a texture and not an instance buffer: SwiftShader pays ~40 µs per instance of an instanced
- * draw (measured: 306 marks ≈ 12 ms, 100 curve segments ≈ 11 ms a pass at 1267×707), so the
- * renderers draw everything in one non-instanced draw whose gl_VertexID picks the item, and
- * fetch the item's data from here.
+ * draw of small quads (measured at 1267×707: 306 instanced marks ≈ 12 ms, the same marks as one
+ * non-instanced draw ≈ 1–3 ms), so the renderers draw everything in one non-instanced draw whose
+ * gl_VertexID picks the item, and fetch the item's data from here.
  *
  * Allocation convention: the texture and the mirror grow (doubling rows, emptied) when more items
  * than ever before are held, never per frame; `set` and `flush` allocate only the subarray views

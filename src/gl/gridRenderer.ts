@@ -1,4 +1,4 @@
-/** World grid and axes: a clear plus one instanced draw of thin quads (see grid.vert). */
+/** World grid and axes: a clear plus one draw of thin quads, six vertices each (see grid.vert). */
 import type { WorldFrame } from '../math/space';
 import { CANVAS_COLOR, rgb } from '../model/palette';
 import fragmentSource from './grid.frag?raw';
@@ -77,7 +77,7 @@ export function createGridRenderer(gl: WebGL2RenderingContext): GridRenderer {
       gl.uniform1f(u.dpr, dpr);
       gl.enable(gl.BLEND);
       gl.blendEquation(gl.MIN);
-      gl.drawArraysInstanced(gl.TRIANGLE_STRIP, 0, 4, countX + countY);
+      gl.drawArrays(gl.TRIANGLES, 0, 6 * (countX + countY));
       gl.blendEquation(gl.FUNC_ADD);
     },
     dispose() {

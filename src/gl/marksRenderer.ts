@@ -27,8 +27,11 @@ const STYLE_UNIT = 3;
 
 /** A marks renderer owning one program and its data textures. */
 export interface MarksRenderer {
-  /** Draw the first `count` marks of `data` (MARK_FLOATS floats each). */
-  draw(data: Float32Array, count: number, worldToClip: Float32Array): void;
+  /**
+   * Hold the first `count` marks of `data` (MARK_FLOATS floats each) and draw marks
+   * `first` … `count` − 1 of them (the ones below `first` are in a cached layer, or none).
+   */
+  draw(data: Float32Array, count: number, worldToClip: Float32Array, first?: number): void;
   /** Texture bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
   readonly uploadedBytes: number;
   dispose(): void;
@@ -76,7 +79,7 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     get uploadedBytes() {
       return uploaded;
     },
-    draw(data, count, worldToClip) {
+    draw(data, count, worldToClip, first = 0) {
       uploaded = 0;
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
@@ -95,7 +98,8 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       gl.bindVertexArray(vao);
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.drawArrays(gl.TRIANGLES, 0, 6 * n);
+      const from = Math.max(0, Math.min(n, Math.floor(first)));
+      if (from < n) gl.drawArrays(gl.TRIANGLES, 6 * from, 6 * (n - from));
       gl.bindVertexArray(null);
     },
     dispose() {

@@ -1,7 +1,8 @@
 /**
- * The whole spline on the GPU: one instanced draw per curve. Transform-feedback parity for every
- * segment, only changed segments uploaded, context loss, a 1000-knot spline and thousands of
- * marks (the joins are in spline-joins.test.ts). Pixels are read bottom-up (readPixels).
+ * The whole spline on the GPU: one draw per curve pass. Transform-feedback parity for every
+ * segment, only changed segments uploaded, the cached layer when only u moves, context loss, a
+ * 1000-knot spline and thousands of marks (the joins are in spline-joins.test.ts). Pixels are
+ * read bottom-up (readPixels).
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
@@ -168,6 +169,41 @@ describe('uploads only what changed', () => {
   });
 });
 
+describe('cached layer (Play: only u moves)', () => {
+  it('frames where only u moved copy the layer, upload no segment and match a full draw pixel for pixel', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite' });
+    const at = (u: number) => ({ ...base, scene: { ...base.scene, u } });
+    renderer.draw(fillDisplayList(list, at(0.5), view), view); // full draw (first frame)
+    renderer.draw(fillDisplayList(list, at(0.5), view), view); // same backdrop: builds the layer
+    const before = renderer.layerFrames;
+    for (const u of [0.52, 0.56, 0.6, 3.2, 3.25]) {
+      renderer.draw(fillDisplayList(list, at(u), view), view);
+      expect(renderer.curveBytes, `u = ${u}`).toBe(0);
+      const cached = readAll(gl);
+      const fresh = createSceneRenderer(gl); // no layer yet: its first frame draws everything
+      fresh.draw(list, view);
+      const full = readAll(gl);
+      fresh.dispose();
+      let differ = 0;
+      for (let i = 0; i < full.length; i++) if (Math.abs((cached[i] ?? 0) - (full[i] ?? 0)) > 1) differ++;
+      expect(differ, `u = ${u}: bytes that differ from a full draw`).toBe(0);
+    }
+    // u moving within a segment reuses the layer; entering segment 3 rebuilds it once.
+    expect(renderer.layerFrames - before).toBeGreaterThanOrEqual(3);
+    // A moved knot (the backdrop changed) draws everything again, not from the layer.
+    const frames = renderer.layerFrames;
+    const moved = withKnotMoved(wave, 50, [0, 0.5]);
+    renderer.draw(fillDisplayList(list, { ...at(3.25), scene: { ...at(3.25).scene, spline: moved } }, view), view);
+    expect(renderer.layerFrames).toBe(frames);
+    expect(renderer.curveBytes).toBeGreaterThan(0);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
+
 describe('context loss', () => {
   it('a renderer built on the restored context re-uploads every segment and draws the same pixels', async () => {
     const canvas = makeCanvas(W, H);
@@ -312,7 +348,8 @@ describe('large splines', () => {
       list.marks[(count - 1) * MARK_FLOATS + 4] = 0.8; // the last mark's red
       renderer.draw(list, view);
       expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 16 : 0);
-      list.marks[(count - 1) * MARK_FLOATS + 2] += 0.01; // the last mark's b.x
+      const bx = (count - 1) * MARK_FLOATS + 2; // the last mark's b.x
+      list.marks[bx] = (list.marks[bx] ?? 0) + 0.01;
       renderer.draw(list, view);
       expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 8 : 0);
       renderer.dispose();
