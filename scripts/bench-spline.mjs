@@ -5,6 +5,13 @@
 // - JS per synthetic drag frame for 1 000 segments against 10 segments;
 // - 1 000 segments animating u (Play).
 // Medians and p95 over the frames of one run; compare ratios, not absolute ms.
+//
+// Diagnostic rows (no target): the GL rows' frame time ends in a readPixels sync, which also waits
+// for whatever the browser's GPU process is still doing — in headless SwiftShader mostly the
+// display compositor's own frame (SkiaOutputSurfaceImplOnGpu::SwapBuffers reads the whole
+// 1920×1080 page back, 50–1400 ms a frame under load in a Chrome trace). The Canvas 2D rows have no
+// such sync. The "after a GPU sync" rows put one readPixels at the start of each animation frame
+// (timed apart as the wait) so the frame time counts only this frame's work.
 
 const FRAMES = 200;
 const WARMUP = 20;
@@ -48,6 +55,32 @@ async function open(context, url, segments, renderer2d = false) {
   await page.waitForTimeout(200);
   return page;
 }
+
+/**
+ * Diagnostic: every animation frame first waits (readPixels) for the GPU process to finish what
+ * it already had, timed into window.__gpuWaitMs; the app's own frame is then measured alone.
+ */
+async function syncBeforeFrames(page) {
+  await page.evaluate(() => {
+    const gl = window.hermiteLab.gl;
+    const px = new Uint8Array(4);
+    window.__gpuWaitMs = [];
+    const raf = window.requestAnimationFrame.bind(window);
+    let last = Number.NaN;
+    window.requestAnimationFrame = (cb) =>
+      raf((ts) => {
+        if (ts !== last) {
+          // the first callback of each frame (the app's loop, or the bench's own wait)
+          last = ts;
+          const t = performance.now();
+          gl?.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+          window.__gpuWaitMs.push(performance.now() - t);
+        }
+        cb(ts);
+      });
+  });
+}
+const gpuWait = async (page) => stats(await page.evaluate(() => window.__gpuWaitMs ?? []));
 
 /** A real pointer drag of knot `k` (mouse → pointer events → intents → rAF), recorded per frame. */
 async function pointerDragKnot(page, k) {
@@ -121,6 +154,9 @@ export async function benchSplines(context, url) {
   const gl100 = await open(context, url, 100);
   const renderer = await gl100.evaluate(() => window.hermiteLab.renderer);
   const glDrag = await pointerDragKnot(gl100, 50);
+  await syncBeforeFrames(gl100);
+  const glDragSynced = await pointerDragKnot(gl100, 50);
+  const glDragWait = await gpuWait(gl100);
   await gl100.close();
   const c2d100 = await open(context, url, 100, true);
   const c2dDrag = await pointerDragKnot(c2d100, 50);
@@ -130,14 +166,32 @@ export async function benchSplines(context, url) {
   for (const n of [10, 1000]) {
     const page = await open(context, url, n);
     js[n] = stats(await page.evaluate(syntheticKnotDrag, { frames: FRAMES, warmup: WARMUP }));
-    if (n === 1000) js.play = await playFrames(page);
+    if (n === 1000) {
+      js.play = await playFrames(page);
+      await syncBeforeFrames(page);
+      js.playSynced = await playFrames(page);
+      js.playWait = await gpuWait(page);
+    }
     await page.close();
   }
   const ratio = glDrag.frameMs.p95 / c2dDrag.frameMs.p95;
   const perSegment = glDrag.bufferBytesPerFrame / 4;
   const jsRatio = js[1000].mean / js[10].mean;
   return {
-    results: { renderer, glDrag, c2dDrag, js10: js[10], js1000: js[1000], play1000: js.play, ratio, jsRatio },
+    results: {
+      renderer,
+      glDrag,
+      c2dDrag,
+      glDragSynced,
+      glDragWait,
+      js10: js[10],
+      js1000: js[1000],
+      play1000: js.play,
+      play1000Synced: js.playSynced,
+      play1000Wait: js.playWait,
+      ratio,
+      jsRatio,
+    },
     rows: [
       ['SPLINES (issue 10), renderer', renderer, ''],
       [
@@ -152,6 +206,16 @@ export async function benchSplines(context, url) {
         '',
       ],
       ['  GL p95 / Canvas 2D p95', f(ratio), '≤ 1.5', ratio <= 1.5],
+      [
+        '  diagnostic: same GL drag after a GPU sync: frame ms median / p95',
+        `${f(glDragSynced.frameMs.median)} / ${f(glDragSynced.frameMs.p95)} (p95 / Canvas 2D p95 ${f(glDragSynced.frameMs.p95 / c2dDrag.frameMs.p95)})`,
+        '',
+      ],
+      [
+        '  diagnostic: that sync (waiting for the GPU process) ms median / p95',
+        `${f(glDragWait.median)} / ${f(glDragWait.p95)}`,
+        '',
+      ],
       ['  bytes uploaded per drag frame per changed segment (4 change)', f(perSegment), '≤ 64', perSegment <= 64],
       [
         '  JS ms per synthetic knot drag frame, 10 / 1 000 segments (means)',
@@ -164,6 +228,11 @@ export async function benchSplines(context, url) {
         `${f(js.play.median)} / ${f(js.play.p95)} (${js.play.n} frames in 4 s)`,
         'p95 ≤ 33',
         js.play.p95 <= 33,
+      ],
+      [
+        '  diagnostic: same Play after a GPU sync: frame ms median / p95; the sync median / p95',
+        `${f(js.playSynced.median)} / ${f(js.playSynced.p95)} (${js.playSynced.n} frames); ${f(js.playWait.median)} / ${f(js.playWait.p95)}`,
+        '',
       ],
     ],
   };

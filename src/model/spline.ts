@@ -16,6 +16,8 @@
  * everything else returns fresh values.
  */
 import {
+  basisAt,
+  basisDerivativeAt,
   basisSecondDerivativeAt,
   combine,
   curvePoint,
@@ -226,6 +228,18 @@ function computeSize(s: Spline): number {
   return Math.max(size, 1e-3 * far);
 }
 
+/** [t³ t² t 1] · M and its derivatives at t = 0 and t = 1 (M = the Hermite matrix), for measureJoin. */
+const END_ROWS = Object.freeze({
+  point0: basisAt(0, HERMITE_MATRIX),
+  point1: basisAt(1, HERMITE_MATRIX),
+  tangent0: basisDerivativeAt(0, HERMITE_MATRIX),
+  tangent1: basisDerivativeAt(1, HERMITE_MATRIX),
+  second0: basisSecondDerivativeAt(0, HERMITE_MATRIX),
+  second1: basisSecondDerivativeAt(1, HERMITE_MATRIX),
+});
+// measureJoin's scratch points (its result holds only numbers, never these).
+const joinScratch = [vec2(), vec2(), vec2(), vec2(), vec2(), vec2()] as const;
+
 /** A join "holds" when its jump is at most this fraction of the spline's size (CURVES.md). */
 export const JOIN_TOLERANCE = 1e-9;
 
@@ -255,12 +269,14 @@ export function measureJoin(s: Spline, i: number): JoinMeasure | null {
   const after = all[i];
   if (!before || !after) return null;
   const tol = JOIN_TOLERANCE * splineSize(s);
-  const pm = curvePoint(before, 1, HERMITE_MATRIX);
-  const pp = curvePoint(after, 0, HERMITE_MATRIX);
-  const dm = curveTangent(before, 1, HERMITE_MATRIX);
-  const dp = curveTangent(after, 0, HERMITE_MATRIX);
-  const sm = combine(before, basisSecondDerivativeAt(1, HERMITE_MATRIX));
-  const sp = combine(after, basisSecondDerivativeAt(0, HERMITE_MATRIX));
+  // The end rows of the one Hermite matrix, computed once: measuring every join of a 1000-knot
+  // spline each frame (the joins summary) allocates nothing and multiplies no matrices.
+  const pm = combine(before, END_ROWS.point1, joinScratch[0]);
+  const pp = combine(after, END_ROWS.point0, joinScratch[1]);
+  const dm = combine(before, END_ROWS.tangent1, joinScratch[2]);
+  const dp = combine(after, END_ROWS.tangent0, joinScratch[3]);
+  const sm = combine(before, END_ROWS.second1, joinScratch[4]);
+  const sp = combine(after, END_ROWS.second0, joinScratch[5]);
   const c0 = distance(pm, pp);
   const c1 = distance(dm, dp);
   const c2 = distance(sm, sp);
