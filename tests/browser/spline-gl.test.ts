@@ -174,7 +174,7 @@ describe('cached layer (Play: only u moves)', () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
-    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite' });
+    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     const at = (u: number) => ({ ...base, scene: { ...base.scene, u } });
     renderer.draw(fillDisplayList(list, at(0.5), view), view); // full draw (first frame)
     renderer.draw(fillDisplayList(list, at(0.5), view), view); // same backdrop: builds the layer
