@@ -42,7 +42,7 @@ export interface CurveDrawParams {
   readonly dashes?: number;
 }
 
-/** A curve renderer owning one program and one instance buffer per slot. */
+/** A curve renderer owning its programs and one segment texture per slot. */
 export interface CurveRenderer {
   /** Strip segments per curve segment for a one-segment curve (the most). */
   readonly segments: number;

@@ -1,6 +1,6 @@
 /**
  * Handles, arrows and points: one non-instanced draw, six vertices per mark (see marks.vert;
- * SwiftShader charges ~40 µs per instance, so 3 000 instanced marks cost ~100 ms). Up to
+ * SwiftShader charges ~40 µs per instance, so 3 000 instanced marks would cost ~100 ms). Up to
  * UNIFORM_MARKS marks travel as a uniform array, as the lecture's few marks always have (a drag
  * frame uploads no buffer bytes); beyond that they come from two data textures (floatTexture.ts),
  * so a spline of any size draws all its marks. The textures split each mark into its ends (two

@@ -1,5 +1,5 @@
 /**
- * Seamless joins of a spline drawn by the GL curve renderer (all segments in one instanced draw
+ * Seamless joins of a spline drawn by the GL curve renderer (all segments in one draw a pass
  * through the max-coverage mask): no gap and no double-blended overlap at sharp C0 corners, in
  * linear mode's polyline and at C1 joins. A translucent stroke makes a double blend visible on
  * the centre line (alpha(2 − alpha) instead of alpha); an opaque one shows any gap. Pixels are
