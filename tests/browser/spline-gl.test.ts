@@ -1,7 +1,8 @@
 /**
- * The whole spline on the GPU: one instanced draw per curve. Transform-feedback parity for every
- * segment, only changed segments uploaded, context loss, a 1000-knot spline and thousands of
- * marks (the joins are in spline-joins.test.ts). Pixels are read bottom-up (readPixels).
+ * The whole spline on the GPU: one draw per curve pass. Transform-feedback parity for every
+ * segment, only changed segments uploaded, the cached layer when only u moves, context loss, a
+ * 1000-knot spline and thousands of marks (the joins are in spline-joins.test.ts). Pixels are
+ * read bottom-up (readPixels).
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
@@ -168,6 +169,41 @@ describe('uploads only what changed', () => {
   });
 });
 
+describe('cached layer (Play: only u moves)', () => {
+  it('frames where only u moved copy the layer, upload no segment and match a full draw pixel for pixel', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createSceneRenderer(gl);
+    const list = createDisplayList();
+    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
+    const at = (u: number) => ({ ...base, scene: { ...base.scene, u } });
+    renderer.draw(fillDisplayList(list, at(0.5), view), view); // full draw (first frame)
+    renderer.draw(fillDisplayList(list, at(0.5), view), view); // same backdrop: builds the layer
+    const before = renderer.layerFrames;
+    for (const u of [0.52, 0.56, 0.6, 3.2, 3.25]) {
+      renderer.draw(fillDisplayList(list, at(u), view), view);
+      expect(renderer.curveBytes, `u = ${u}`).toBe(0);
+      const cached = readAll(gl);
+      const fresh = createSceneRenderer(gl); // no layer yet: its first frame draws everything
+      fresh.draw(list, view);
+      const full = readAll(gl);
+      fresh.dispose();
+      let differ = 0;
+      for (let i = 0; i < full.length; i++) if (Math.abs((cached[i] ?? 0) - (full[i] ?? 0)) > 1) differ++;
+      expect(differ, `u = ${u}: bytes that differ from a full draw`).toBe(0);
+    }
+    // u moving within a segment reuses the layer; entering segment 3 rebuilds it once.
+    expect(renderer.layerFrames - before).toBeGreaterThanOrEqual(3);
+    // A moved knot (the backdrop changed) draws everything again, not from the layer.
+    const frames = renderer.layerFrames;
+    const moved = withKnotMoved(wave, 50, [0, 0.5]);
+    renderer.draw(fillDisplayList(list, { ...at(3.25), scene: { ...at(3.25).scene, spline: moved } }, view), view);
+    expect(renderer.layerFrames).toBe(frames);
+    expect(renderer.curveBytes).toBeGreaterThan(0);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
+
 describe('context loss', () => {
   it('a renderer built on the restored context re-uploads every segment and draws the same pixels', async () => {
     const canvas = makeCanvas(W, H);
@@ -204,7 +240,7 @@ describe('context loss', () => {
 });
 
 describe('large splines', () => {
-  it(`a ${MAX_KNOTS}-knot spline draws in one instanced draw without error on SwiftShader`, () => {
+  it(`a ${MAX_KNOTS}-knot spline draws in one draw a pass without error on SwiftShader`, () => {
     const gl = webgl2(makeCanvas(480, 320));
     expect(rendererName(gl)).toMatch(/SwiftShader/i);
     const big = fitView({ xMin: -1.6, xMax: 1.6, yMin: -1.1, yMax: 1.1 }, 480, 320, 1);
@@ -217,7 +253,7 @@ describe('large splines', () => {
     );
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
-    // Grow from 3 knots to MAX_KNOTS on the same renderer: the instance buffer grows.
+    // Grow from 3 knots to MAX_KNOTS on the same renderer: the segment texture grows.
     renderer.draw(
       fillDisplayList(
         list,
@@ -277,7 +313,7 @@ describe('large splines', () => {
   });
 
   for (const count of [13, UNIFORM_MARKS, UNIFORM_MARKS + 1, MAX_MARKS])
-    it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, instance buffer beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
+    it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, data textures beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
       const gl = webgl2(makeCanvas(W, H));
       const renderer = createSceneRenderer(gl);
       const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
@@ -305,16 +341,21 @@ describe('large splines', () => {
       }
       expect(red).toBe(count);
       expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
-      // Unchanged marks are not re-sent; moving one re-sends just that one.
+      // Unchanged marks are not re-sent; recolouring one re-sends its colour texel (16 B),
+      // moving one end of one re-sends that end's texel (8 B).
       renderer.draw(list, view);
       expect(renderer.markBytes).toBe(0);
       list.marks[(count - 1) * MARK_FLOATS + 4] = 0.8; // the last mark's red
       renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? MARK_FLOATS * 4 : 0);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 16 : 0);
+      const bx = (count - 1) * MARK_FLOATS + 2; // the last mark's b.x
+      list.marks[bx] = (list.marks[bx] ?? 0) + 0.01;
+      renderer.draw(list, view);
+      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 8 : 0);
       renderer.dispose();
     });
 
-  it('a lecture drag frame uploads one segment (32 B) and no mark bytes', () => {
+  it('a lecture drag frame uploads at most one segment (16 of its 32 B: p0 and p1) and no mark bytes', () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
@@ -323,7 +364,8 @@ describe('large splines', () => {
     for (let f = 1; f <= 5; f++) {
       state = { ...state, scene: sceneWithEntry(state.scene, 'p0', [-1.5 + 0.05 * f, -0.2]) };
       renderer.draw(fillDisplayList(list, state, view), view);
-      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES, 0]);
+      // Only p0 moved: the segment's points texel (p0, p1: 16 B) goes up, its tangents texel not.
+      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES / 2, 0]);
     }
     renderer.dispose();
   });
