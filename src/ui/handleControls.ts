@@ -84,10 +84,7 @@ export function handleName(scene: Scene, knot: number, role: KnotRole, entry: Ge
   const row = handleRow(scene, knot, role);
   if (row === null) return `${ENTRY_LABEL[entry]}, ${ENTRY_DESCRIPTION[entry]}`;
   const name = scene.basis.rows[row] ?? `G${row}`;
-  const what =
-    scene.basis.roles[row] === 'vector'
-      ? 'vector, drawn at a third of its length'
-      : 'control point';
+  const what = scene.basis.roles[row] === 'vector' ? 'vector, drawn at a third of its length' : 'control point';
   return `${name}, ${scene.basis.name} ${what}`;
 }
 
