@@ -67,17 +67,38 @@ const reflect = (a: Vec2, b: Vec2): Vec2 => [2 * a[0] - b[0], 2 * a[1] - b[1]];
 
 /** The tangents a computed rule gives every knot (open: reflected ends; closed: wrapped). */
 export function ruleTangents(points: readonly Vec2[], closed: boolean, rule: ComputedRule): KnotTangents {
+  if (rule.kind === 'natural') return sameInOut(closed ? naturalClosed(points) : naturalOpen(points));
+  const ins: Vec2[] = [];
+  const outs: Vec2[] = [];
+  for (let j = 0; j < points.length; j++) {
+    const t = localTangentsAt(points, closed, rule, j);
+    ins.push(t[0]);
+    outs.push(t[1]);
+  }
+  return { ins, outs };
+}
+
+/** The rules whose tangent at knot j depends only on knots j − 1 … j + 1 (all but natural). */
+export type LocalRule = Exclude<ComputedRule, { readonly kind: 'natural' }>;
+
+/** Is the rule local (moving one knot changes only its own and its neighbours' tangents)? */
+export const isLocalRule = (rule: TangentRule): rule is LocalRule => rule.kind !== 'manual' && rule.kind !== 'natural';
+
+/** Knot j's [in, out] under a local rule (what ruleTangents computes for every knot). */
+export function localTangentsAt(points: readonly Vec2[], closed: boolean, rule: LocalRule, j: number): [Vec2, Vec2] {
   switch (rule.kind) {
     case 'catmull-rom':
-      return catmullRomTangents(points, closed, rule.alpha);
-    case 'cardinal':
-      return sameInOut(points.map((_, j) => chordTangent(points, j, closed, (1 - rule.tension) / 2)));
+      return catmullRomAt(points, closed, rule.alpha, j);
+    case 'cardinal': {
+      const m = chordTangent(points, j, closed, (1 - rule.tension) / 2);
+      return [m, m];
+    }
     case 'kb':
-      return kochanekBartelsTangents(points, closed, rule.tension, rule.bias, rule.continuity);
-    case 'natural':
-      return sameInOut(closed ? naturalClosed(points) : naturalOpen(points));
-    case 'bspline':
-      return sameInOut(points.map((_, j) => chordTangent(points, j, closed, 1 / 2)));
+      return kochanekBartelsAt(points, closed, rule, j);
+    case 'bspline': {
+      const m = chordTangent(points, j, closed, 1 / 2);
+      return [m, m];
+    }
   }
 }
 
@@ -109,10 +130,8 @@ const over = (v: Vec2, d: number): Vec2 => (d > 0 ? [v[0] / d, v[1] / d] : ORIGI
  * inᵢ = dᵢ₋₁·mᵢ. Coincident knots give a zero interval; `over` drops the 0/0 terms, so a doubled
  * knot gets a zero tangent (the α < 1 limit) instead of NaN.
  */
-function catmullRomTangents(points: readonly Vec2[], closed: boolean, alpha: number): KnotTangents {
-  const ins: MutVec2[] = [];
-  const outs: MutVec2[] = [];
-  for (let j = 0; j < points.length; j++) {
+function catmullRomAt(points: readonly Vec2[], closed: boolean, alpha: number, j: number): [Vec2, Vec2] {
+  {
     const prev = neighbourPoint(points, j - 1, closed);
     const here = at(points, j);
     const next = neighbourPoint(points, j + 1, closed);
@@ -125,35 +144,33 @@ function catmullRomTangents(points: readonly Vec2[], closed: boolean, alpha: num
     const b = over(sub(next, prev), d0 + d1);
     const c = over(after, d1);
     const m: Vec2 = [a[0] - b[0] + c[0], a[1] - b[1] + c[1]];
-    ins.push([d0 * m[0], d0 * m[1]]);
-    outs.push([d1 * m[0], d1 * m[1]]);
+    return [
+      [d0 * m[0], d0 * m[1]],
+      [d1 * m[0], d1 * m[1]],
+    ];
   }
-  return { ins, outs };
 }
 
 /** Kochanek–Bartels (uniform), CURVES.md's formulas with Δ⁻ = pᵢ − pᵢ₋₁, Δ⁺ = pᵢ₊₁ − pᵢ. */
-function kochanekBartelsTangents(
+function kochanekBartelsAt(
   points: readonly Vec2[],
   closed: boolean,
-  tension: number,
-  bias: number,
-  continuity: number,
-): KnotTangents {
+  rule: Extract<TangentRule, { readonly kind: 'kb' }>,
+  j: number,
+): [Vec2, Vec2] {
+  const { tension, bias, continuity } = rule;
   const k = (1 - tension) / 2;
   const outMinus = k * (1 + bias) * (1 + continuity);
   const outPlus = k * (1 - bias) * (1 - continuity);
   const inMinus = k * (1 + bias) * (1 - continuity);
   const inPlus = k * (1 - bias) * (1 + continuity);
-  const ins: MutVec2[] = [];
-  const outs: MutVec2[] = [];
-  for (let j = 0; j < points.length; j++) {
-    const here = at(points, j);
-    const dm = sub(here, neighbourPoint(points, j - 1, closed));
-    const dp = sub(neighbourPoint(points, j + 1, closed), here);
-    ins.push([inMinus * dm[0] + inPlus * dp[0], inMinus * dm[1] + inPlus * dp[1]]);
-    outs.push([outMinus * dm[0] + outPlus * dp[0], outMinus * dm[1] + outPlus * dp[1]]);
-  }
-  return { ins, outs };
+  const here = at(points, j);
+  const dm = sub(here, neighbourPoint(points, j - 1, closed));
+  const dp = sub(neighbourPoint(points, j + 1, closed), here);
+  return [
+    [inMinus * dm[0] + inPlus * dp[0], inMinus * dm[1] + inPlus * dp[1]],
+    [outMinus * dm[0] + outPlus * dp[0], outMinus * dm[1] + outPlus * dp[1]],
+  ];
 }
 
 /**

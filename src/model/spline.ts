@@ -25,7 +25,14 @@ import {
   type Geometry,
   HERMITE_MATRIX,
 } from '../math/hermite';
-import { bsplineJoint, type KnotTangents, ruleTangents, type TangentRule } from '../math/splineRules';
+import {
+  bsplineJoint,
+  isLocalRule,
+  type KnotTangents,
+  localTangentsAt,
+  ruleTangents,
+  type TangentRule,
+} from '../math/splineRules';
 import { distance, length, type MutVec2, type Vec2, vec2, vec4 } from '../math/vec';
 import { groupDigits } from './format';
 import type { Parsed } from './validate';
@@ -86,10 +93,56 @@ export const segmentCount = (s: Spline): number => (s.closed ? s.knots.length : 
 const tangentMemo = new WeakMap<Spline, KnotTangents>();
 const segmentMemo = new WeakMap<Spline, readonly Geometry[]>();
 
+/**
+ * Splines made from another by moving one knot (splineEdit's withKnotMoved, i.e. a drag): the
+ * spline it came from and the knot. Under a local rule only that knot's and its neighbours'
+ * tangents change, and only the four segments that touch them: knotTangents and segments patch a
+ * copy of the previous spline's (memoised) results instead of recomputing all of them, so a drag
+ * frame of a 1 000-knot spline costs a few array copies, not 1 000 tangent evaluations.
+ */
+const movedFrom = new WeakMap<Spline, { readonly from: Spline; readonly knot: number }>();
+
+/** Record that `next` is `from` with knot `knot` moved (nothing else changed). */
+export function noteKnotMoved(next: Spline, from: Spline, knot: number): void {
+  movedFrom.set(next, { from, knot });
+}
+
+/** The previous spline and moved knot when `s` is a one-knot move of it under the same local rule and shape. */
+function localOrigin(s: Spline): { readonly from: Spline; readonly knot: number } | null {
+  const o = movedFrom.get(s);
+  if (!o || o.from.closed !== s.closed || o.from.knots.length !== s.knots.length) return null;
+  return sameRule(o.from.rule, s.rule) ? o : null;
+}
+
+/** Indices i + lo … i + hi, wrapped (closed) or clipped to 0 … n − 1 (open), each once. */
+function around(i: number, lo: number, hi: number, n: number, closed: boolean): number[] {
+  const out: number[] = [];
+  for (let d = lo; d <= hi; d++) {
+    const j = closed ? (((i + d) % n) + n) % n : i + d;
+    if (j >= 0 && j < n && !out.includes(j)) out.push(j);
+  }
+  return out;
+}
+
 /** Every knot's tangents as the spline's rule gives them (the manual ones under `manual`). */
 export function knotTangents(s: Spline): KnotTangents {
   const hit = tangentMemo.get(s);
   if (hit) return hit;
+  const origin = localOrigin(s);
+  const before = origin ? tangentMemo.get(origin.from) : undefined;
+  if (origin && before && isLocalRule(s.rule)) {
+    const points = s.knots.map((k) => k.p);
+    const ins = before.ins.slice();
+    const outs = before.outs.slice();
+    for (const j of around(origin.knot, -1, 1, s.knots.length, s.closed)) {
+      const t = localTangentsAt(points, s.closed, s.rule, j);
+      ins[j] = t[0];
+      outs[j] = t[1];
+    }
+    const patched = Object.freeze({ ins: Object.freeze(ins), outs: Object.freeze(outs) });
+    tangentMemo.set(s, patched);
+    return patched;
+  }
   const computed: KnotTangents =
     s.rule.kind === 'manual'
       ? { ins: s.knots.map((k) => k.in), outs: s.knots.map((k) => k.out) }
@@ -109,16 +162,37 @@ export function segments(s: Spline): readonly Geometry[] {
   if (hit) return hit;
   const { ins, outs } = knotTangents(s);
   const n = s.knots.length;
-  const out: Geometry[] = [];
+  const count = segmentCount(s);
   // A B-spline's segments start and end at its joints, not at the knots (its control points).
   const points = s.rule.kind === 'bspline' ? s.knots.map((k) => k.p) : null;
-  const joints = points ? points.map((_, j) => bsplineJoint(points, j, s.closed)) : null;
-  for (let i = 0; i < segmentCount(s); i++) {
+  const segment = (i: number): Geometry | null => {
     const j = (i + 1) % n;
     const a = s.knots[i];
     const b = s.knots[j];
-    if (!a || !b) break;
-    out.push({ p0: joints?.[i] ?? a.p, p1: joints?.[j] ?? b.p, dp0: outs[i] ?? a.out, dp1: ins[j] ?? b.in });
+    if (!a || !b) return null;
+    const p0 = points ? bsplineJoint(points, i, s.closed) : a.p;
+    const p1 = points ? bsplineJoint(points, j, s.closed) : b.p;
+    return { p0, p1, dp0: outs[i] ?? a.out, dp1: ins[j] ?? b.in };
+  };
+  // One knot moved: the segments touching it and its neighbours (i − 2 … i + 1) change, no others
+  // (natural tangents are global: every segment is rebuilt).
+  const origin = localOrigin(s);
+  const before = origin ? segmentMemo.get(origin.from) : undefined;
+  if (origin && before && before.length === count && s.rule.kind !== 'natural') {
+    const out = before.slice();
+    for (const i of around(origin.knot, -2, 1, n, s.closed)) {
+      const g = i < count ? segment(i) : null;
+      if (g) out[i] = g;
+    }
+    const frozen = Object.freeze(out);
+    segmentMemo.set(s, frozen);
+    return frozen;
+  }
+  const out: Geometry[] = [];
+  for (let i = 0; i < count; i++) {
+    const g = segment(i);
+    if (!g) break;
+    out.push(g);
   }
   const frozen = Object.freeze(out);
   segmentMemo.set(s, frozen);

@@ -14,6 +14,7 @@ import {
   type Knot,
   knotCountProblem,
   knotTangents,
+  noteKnotMoved,
   type Spline,
   segmentCount,
   segments,
@@ -68,7 +69,9 @@ const replaceKnot = (s: Spline, i: number, knot: Knot): Spline => ({
 export function withKnotMoved(s: Spline, i: number, p: Vec2): Spline {
   const k = s.knots[i];
   if (!k || (k.p[0] === p[0] && k.p[1] === p[1])) return s;
-  return replaceKnot(s, i, { ...k, p: copy(p) });
+  const next = replaceKnot(s, i, { ...k, p: copy(p) });
+  noteKnotMoved(next, s, i); // only knot i moved: its rule's tangents and segments are patched locally
+  return next;
 }
 
 /** Knot i's join kind set; the tangents are made to satisfy it at once (the out tangent leads). */

@@ -1,0 +1,50 @@
+/**
+ * A drag moves one knot: under a local rule the tangents and segments of the new spline are
+ * patched from the old one's (spline.ts), never recomputed for every knot. They must equal a
+ * full computation exactly, for every rule, open or closed, over a chain of moves.
+ */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import type { TangentRule } from '../../../src/math/splineRules';
+import { knotTangents, type Spline, segments } from '../../../src/model/spline';
+import { withKnotMoved } from '../../../src/model/splineEdit';
+import { arbComputedRule, arbPoint, arbPoints, splineFrom } from './splineArbitraries';
+
+const arbRule: fc.Arbitrary<TangentRule> = fc.oneof(arbComputedRule, fc.constant<TangentRule>({ kind: 'bspline' }));
+
+/** The same spline as a fresh object (no record of where it came from): computed from scratch. */
+const fresh = (s: Spline): Spline => ({ ...s, knots: s.knots.map((k) => ({ ...k })) });
+
+describe('patched tangents and segments after a knot move', () => {
+  it('equal a full computation for every rule, open or closed, over a chain of moves (property)', () => {
+    fc.assert(
+      fc.property(
+        arbPoints,
+        arbRule,
+        fc.boolean(),
+        fc.array(fc.tuple(fc.nat(), arbPoint), { minLength: 1, maxLength: 6 }),
+        (points, rule, closed, moves) => {
+          let s = splineFrom(points, rule, closed);
+          segments(s); // the first spline's results are memoised, as in the app
+          for (const [k, p] of moves) {
+            s = withKnotMoved(s, k % points.length, p);
+            const full = fresh(s);
+            expect(knotTangents(s)).toEqual(knotTangents(full));
+            expect(segments(s)).toEqual(segments(full));
+          }
+        },
+      ),
+      { numRuns: 500 },
+    );
+  });
+
+  it('reuses the untouched segments of a 1 000-knot spline (the same objects) and rebuilds only the four around the knot', () => {
+    const pts = Array.from({ length: 1000 }, (_, i): [number, number] => [i / 100, Math.sin(i)]);
+    const s = splineFrom(pts, { kind: 'catmull-rom', alpha: 0.5 });
+    const before = segments(s);
+    const moved = withKnotMoved(s, 500, [5, 2]);
+    const after = segments(moved);
+    const changed = after.map((g, i) => (g === before[i] ? -1 : i)).filter((i) => i >= 0);
+    expect(changed).toEqual([498, 499, 500, 501]);
+  });
+});
