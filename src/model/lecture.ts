@@ -11,7 +11,17 @@ import type { Mode } from './scene';
 import { knotOf, type Spline } from './spline';
 
 /** Panels a step can point at. */
-export type PanelId = 'step' | 'basis' | 'coords' | 'matrix' | 'coef' | 'geometry' | 'forms' | 'custom' | 'shader';
+export type PanelId =
+  | 'step'
+  | 'basis'
+  | 'coords'
+  | 'matrix'
+  | 'coef'
+  | 'geometry'
+  | 'bases'
+  | 'custom'
+  | 'forms'
+  | 'shader';
 
 /** Every panel id, in the page's order (the `panels=` link key takes these). */
 export const PANEL_IDS: readonly PanelId[] = [
@@ -19,10 +29,11 @@ export const PANEL_IDS: readonly PanelId[] = [
   'basis',
   'coords',
   'geometry',
+  'bases',
+  'custom',
   'matrix',
   'coef',
   'forms',
-  'custom',
   'shader',
 ];
 

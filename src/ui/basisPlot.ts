@@ -1,13 +1,17 @@
 /**
- * The basis panel: H0..H3 over t ∈ [0, 1] (or 1 − t and t in linear mode), each in its geometry
- * entry's colour, with the current t, dots at Hᵢ(t) and their values. Curves come from
- * basisAt (the one matrix). The static layer is cached and redrawn only on resize or mode change.
+ * The basis panel: H0..H3 over t ∈ [0, 1] (or 1 − t and t in linear mode; B0..B3 for Bézier,
+ * b0..b3 for the other bases), each in its geometry row's colour, with the current t, dots at
+ * the functions' values at t and the values. Curves come from basisAt with the matrix the curve is
+ * drawn with (drawMatrix). The static layer is cached and redrawn only on resize, mode or basis
+ * change. The y-range is the lecture's for Hermite and lerp, else the basis's own (basisRange).
  */
-import { basisAt, GEOMETRY_KEYS } from '../math/hermite';
+import { basisAt, GEOMETRY_KEYS, type Mat4 } from '../math/hermite';
 import { vec4 } from '../math/vec';
+import type { BasisChoice } from '../model/basisChoice';
+import { functionLetter } from '../model/basisTex';
 import { formatNumber } from '../model/format';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
-import { basisFor, entriesFor, type Mode, sceneT } from '../model/scene';
+import { drawMatrix, entriesFor, type Mode, otherBasis, type Scene, sceneT } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import {
   attachScrub,
@@ -24,9 +28,37 @@ import {
 const KEYS = GEOMETRY_KEYS;
 const LABELS = ['H₀', 'H₁', 'H₂', 'H₃'];
 const LERP_LABELS = ['1 − t', 't'];
+const SUBSCRIPTS = ['₀', '₁', '₂', '₃'];
 const Y_MIN = -0.25;
 const Y_MAX = 1.1;
 const SAMPLES = 128;
+const PLOT_LABEL = 'Plot of the basis functions over t from 0 to 1; drag to set t';
+
+/** The four functions' names in a basis: H₀…H₃ (Hermite), B₀…B₃ (Bézier), b₀…b₃ (others). */
+export const basisLabels = (id: BasisChoice['id']): string[] =>
+  id === 'hermite' ? [...LABELS] : SUBSCRIPTS.map((d) => `${functionLetter(id)}${d}`);
+
+/**
+ * The plot's y-range for matrix m: the min and max of its four functions on [0, 1] (sampled, the
+ * ends included), widened to hold 0 and 1 (the reference lines), padded by a tenth of the span.
+ */
+export function basisRange(m: Mat4): { min: number; max: number } {
+  let lo = 0;
+  let hi = 1;
+  const v = vec4();
+  for (let j = 0; j <= SAMPLES; j++) {
+    basisAt(j / SAMPLES, m, v);
+    for (const x of v) {
+      lo = Math.min(lo, x);
+      hi = Math.max(hi, x);
+    }
+  }
+  const pad = (hi - lo) / 10;
+  return { min: lo - pad, max: hi + pad };
+}
+
+/** What the plot draws for a scene: the mode, and the basis when it is not the lecture's. */
+const plotBasis = (scene: Scene): BasisChoice | null => (otherBasis(scene) ? scene.basis : null);
 
 /** The basis plot. */
 export interface BasisPlot {
@@ -41,6 +73,11 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   const surface = createSurface(canvas, invalidate);
   const layer = document.createElement('canvas');
   let layerMode: Mode | null = null;
+  let layerBasis: BasisChoice | null = null;
+  let yMin = Y_MIN;
+  let yMax = Y_MAX;
+  let names = LABELS;
+  let matrix: Mat4 = drawMatrix(store.state.scene);
   // read from CSS on resize only (getComputedStyle forces style)
   let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
   let rect: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
@@ -49,10 +86,21 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   const labels: PlotLabel[] = []; // static labels first, then the legend (see staticCount)
   let staticCount = 0;
   const values = vec4();
-  const y = (v: number) => rect.top + ((Y_MAX - v) / (Y_MAX - Y_MIN)) * rect.height;
+  const y = (v: number) => rect.top + ((yMax - v) / (yMax - yMin)) * rect.height;
   attachScrub(canvas, store, () => rect);
 
-  const drawStatic = (mode: Mode) => {
+  const drawStatic = (mode: Mode, basis: BasisChoice | null, m: Mat4) => {
+    matrix = m;
+    const range = basis ? basisRange(m) : { min: Y_MIN, max: Y_MAX };
+    yMin = range.min;
+    yMax = range.max;
+    names = mode === 'linear' ? LERP_LABELS : basis ? basisLabels(basis.id) : LABELS;
+    canvas.setAttribute(
+      'aria-label',
+      basis
+        ? `Plot of the ${basis.name} basis functions ${names.join(', ')} over t from 0 to 1; drag to set t`
+        : PLOT_LABEL,
+    );
     const { cssWidth: w, cssHeight: hgt, dpr } = surface;
     layer.width = canvas.width;
     layer.height = canvas.height;
@@ -63,7 +111,6 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     c.font = style.font;
     // Legend: as many "H₀ = −0.000" per row as fit, measured with the widest value.
     const n = entriesFor(mode).length;
-    const names = mode === 'linear' ? LERP_LABELS : LABELS;
     const itemW = Math.max(...names.slice(0, n).map((l) => c.measureText(`${l} = −0.000`).width)) + style.fontPx;
     const cols = Math.max(1, Math.min(n, Math.floor((w - 8) / itemW)));
     const rows = Math.ceil(n / cols);
@@ -102,7 +149,6 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     k = drawLabel(c, style, labels, k, 't', tToX(rect, 0.75), below, 'center');
     staticCount = k;
     // the basis curves
-    const m = basisFor(mode);
     c.lineWidth = 3 * style.stroke;
     c.lineJoin = 'round';
     for (let i = 0; i < n; i++) {
@@ -119,6 +165,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       c.stroke();
     }
     layerMode = mode;
+    layerBasis = basis;
   };
 
   let lastT = Number.NaN;
@@ -126,17 +173,18 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     update(state) {
       const resized = surface.sync();
       const mode = state.scene.mode;
-      // The plot depends on t and the mode only: dragging a handle never redraws it.
-      if (!resized && mode === layerMode && sceneT(state.scene) === lastT) return;
+      const basis = plotBasis(state.scene);
+      // The plot depends on t, the mode and the basis only: dragging a handle never redraws it.
+      if (!resized && mode === layerMode && basis === layerBasis && sceneT(state.scene) === lastT) return;
       lastT = sceneT(state.scene);
-      if (resized || layerMode !== mode) drawStatic(mode);
+      if (resized || layerMode !== mode || layerBasis !== basis) drawStatic(mode, basis, drawMatrix(state.scene));
       const { ctx, dpr } = surface;
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.drawImage(layer, 0, 0);
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       const t = sceneT(state.scene);
       const x = drawTLine(ctx, rect, t, style.stroke);
-      basisAt(t, basisFor(mode), values);
+      basisAt(t, matrix, values);
       const n = entriesFor(mode).length;
       ctx.font = style.font;
       let k = staticCount;
@@ -150,7 +198,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
         ctx.strokeStyle = '#fff';
         ctx.lineWidth = 1.5;
         ctx.stroke();
-        const label = mode === 'linear' ? LERP_LABELS[i] : LABELS[i];
+        const label = names[i];
         const at = legendAt[i] ?? { x: 8, y: 2 };
         k = drawLabel(ctx, style, labels, k, `${label} = ${formatNumber(v, 3)}`, at.x, at.y);
       }

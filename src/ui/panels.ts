@@ -1,15 +1,17 @@
 /** All DOM panels, updated together once per frame from the state. */
-import { HERMITE_MATRIX } from '../math/hermite';
 import { fitView, type View } from '../math/space';
-import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../model/lectureSpeech';
-import { coefficientsTex, lerpTex, matrixFormTex } from '../model/lectureTex';
+import { lerpSpeech } from '../model/lectureSpeech';
+import { lerpTex } from '../model/lectureTex';
 import { otherBasis, sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../model/scene';
 import { segmentName } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
+import { createBasisPanel } from './basisPanel';
+import { createBasisPanels, lecturePairs } from './basisPanels';
 import { createBasisPlot } from './basisPlot';
 import { createCanvasLabels } from './canvasLabels';
 import { createCoordPlot } from './coordPlot';
 import { createCoordsPanel } from './coordsPanel';
+import { createCustomMatrix } from './customMatrix';
 import { byId, patchText } from './dom';
 import { attachFigureExport } from './figureExport';
 import { createHandleControls } from './handleControls';
@@ -82,21 +84,32 @@ export function createPanels(
     onNudge: () => hooks.onCommit?.(),
   });
   const matrixHost = byId(doc, 'matrix-tex', HTMLElement);
-  const hermiteMatrix = createTexPanel(doc.createElement('div'), matrixFormTex(HERMITE_MATRIX));
-  const lerp = createTexPanel(doc.createElement('div'), lerpTex());
-  matrixHost.append(hermiteMatrix.element, lerp.element);
   const coefPanel = byId(doc, 'coef-panel', HTMLElement);
-  const coef = createTexPanel(byId(doc, 'coef-tex', HTMLElement), coefficientsTex(HERMITE_MATRIX));
   // The same equations as sentences for screen readers (the typeset maths is aria-hidden).
   const matrixText = byId(doc, 'matrix-text', HTMLElement);
-  const speechBox = () => matrixText.appendChild(doc.createElement('div'));
-  const hermiteSpeech = createSpeechPanel(speechBox(), matrixFormSpeech(HERMITE_MATRIX), invalidate);
-  const lerpSpeechPanel = createSpeechPanel(speechBox(), lerpSpeech(), invalidate);
-  const coefSpeech = createSpeechPanel(
-    byId(doc, 'coef-text', HTMLElement),
-    coefficientsSpeech(HERMITE_MATRIX),
+  const texHosts = {
+    matrixTex: matrixHost,
+    matrixText,
+    coefTex: byId(doc, 'coef-tex', HTMLElement),
+    coefText: byId(doc, 'coef-text', HTMLElement),
+  };
+  // The lecture's Hermite panels, and the other bases' (typeset per basis and convention).
+  const lecturePanels = lecturePairs(texHosts, invalidate);
+  const lerp = createTexPanel(doc.createElement('div'), lerpTex());
+  matrixHost.append(lerp.element);
+  const lerpSpeechPanel = createSpeechPanel(matrixText.appendChild(doc.createElement('div')), lerpSpeech(), invalidate);
+  const bases = createBasisPanels(
+    { ...texHosts, formsTex: byId(doc, 'forms-tex', HTMLElement), formsText: byId(doc, 'forms-text', HTMLElement) },
     invalidate,
+    lecturePanels,
   );
+  const basisPanel = createBasisPanel(doc, store, invalidate);
+  const customMatrix = createCustomMatrix(
+    byId(doc, 'custom-grid', HTMLElement),
+    byId(doc, 'custom-error', HTMLElement),
+    store,
+  );
+  const coefSame = byId(doc, 'coef-same', HTMLElement);
   const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
   const note = byId(doc, 'scale-note', HTMLElement);
   const canvasLabels = createCanvasLabels(
@@ -184,17 +197,25 @@ export function createPanels(
       canvasLabels.update(state, view);
       const t5 = performance.now();
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
-      hermiteMatrix.element.hidden = !hermite;
       lerp.element.hidden = hermite;
-      hermiteSpeech.element.hidden = !hermite;
       lerpSpeechPanel.element.hidden = hermite;
       coefPanel.hidden = !hermite;
-      patchText(matrixTitle, hermite ? 'Matrix form and basis functions' : 'Linear interpolation');
-      (hermite ? hermiteMatrix : lerp).update(state);
-      (hermite ? hermiteSpeech : lerpSpeechPanel).update(state);
-      if (hermite) {
-        coef.update(state);
-        coefSpeech.update(state);
+      const other = otherBasis(state.scene);
+      coefSame.hidden = !other;
+      patchText(
+        matrixTitle,
+        !hermite
+          ? 'Linear interpolation'
+          : other
+            ? `Matrix form and basis functions: ${state.scene.basis.name}`
+            : 'Matrix form and basis functions',
+      );
+      basisPanel.update(state);
+      customMatrix.update(state);
+      bases.update(state, basisPanel.convention, hermite);
+      if (!hermite) {
+        lerp.update(state);
+        lerpSpeechPanel.update(state);
       }
       nameSegment(state);
       lecture.update(state);

@@ -18,6 +18,8 @@ export interface TexPanel {
   update(state: AppState): void;
   /** Size the maths to its room again (after the layout around it changed). */
   fit(): void;
+  /** Stop observing and remove the element (a panel replaced by another basis's). */
+  dispose(): void;
 }
 
 // Per-frame scratch, shared by all panels (updates run one after another).
@@ -203,11 +205,12 @@ export function createTexPanel(
   let panelScene: Scene | null = null;
   let panelKnot = -1;
   let lastWidth = -1;
-  new ResizeObserver(() => {
+  const sized = new ResizeObserver(() => {
     if (host.clientWidth === lastWidth) return;
     lastWidth = host.clientWidth;
     refit();
-  }).observe(host);
+  });
+  sized.observe(host);
   // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
   // but not for the change a fit itself made (its result is remembered), so this cannot loop.
   let fitted = -1;
@@ -252,6 +255,12 @@ export function createTexPanel(
   return {
     element: host,
     fit: () => refit(),
+    dispose() {
+      sized.disconnect();
+      own.disconnect();
+      refits.delete(refit);
+      host.remove();
+    },
     update(state) {
       // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
       if (state.scene === panelScene && state.selectedKnot === panelKnot) return;
