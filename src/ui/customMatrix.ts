@@ -70,7 +70,9 @@ export function createCustomMatrix(grid: HTMLElement, error: HTMLElement, store:
     patchText(error, '');
     store.dispatch({ type: 'setBasis', basis: choice.value, keep: 'numbers' });
   };
-  fields.forEach((f, i) => f.addEventListener('input', () => typed(i)));
+  fields.forEach((f, i) => {
+    f.addEventListener('input', () => typed(i));
+  });
 
   let shown: BasisChoice | null = null;
   return {
