@@ -130,7 +130,7 @@ export function basisMatrixFormSpeech(choice: BasisChoice, convention: Conventio
       geometry,
       [...product, ...pointParts(num({ kind: 'point', axis: 0 }), num({ kind: 'point', axis: 1 }))],
       [`p of t equals ${sum}`],
-      [`equals ${letter} 0 to ${letter} 3 of t times the rows: `, ...values],
+      [`equals ${letter} 0 to ${letter} 3 of t times the rows: `, ...values, ', at t equals ', num({ kind: 't' }, 3)],
     ],
   };
 }
