@@ -76,18 +76,18 @@ export function basisMatrixFormTex(choice: BasisChoice, convention: Convention):
     lines = [
       `\\mathbf{p}(t) &= \\mathbf{G}^{\\mathsf{T}} \\underbrace{${M}}_{${name}} ${powerTex('column')} \\\\[4pt]`,
       `\\mathbf{G}^{\\mathsf{T}} &= ${bm([symbols])} = ${bm([0, 1].map((a) => numbers.map((n) => n[a] ?? '')))} \\\\[4pt]`,
-      `\\mathbf{p}(t) &= \\mathbf{G}^{\\mathsf{T}} ${name} ${bm([[live(0)], [live(1)], [live(2)], ['1']])} = ${bm([[result[0] ?? ''], [result[1] ?? '']])} \\\\[6pt]`,
+      `\\mathbf{p}(t) &= \\mathbf{G}^{\\mathsf{T}} ${name} ${bm([[live(0)], [live(1)], [live(2)], ['1']])} \\\\ &= ${bm([[result[0] ?? ''], [result[1] ?? '']])} \\\\[6pt]`,
     ];
   } else {
     const row = convention === 'reversed' ? ['1', live(2), live(1), live(0)] : [live(0), live(1), live(2), '1'];
     lines = [
       `\\mathbf{p}(t) &= ${powerTex(convention)} \\underbrace{${M}}_{${name}} \\, \\mathbf{G} \\\\[4pt]`,
       `\\mathbf{G} &= ${bm(symbols.map((s) => [s]))} = ${bm(numbers)} \\\\[4pt]`,
-      `\\mathbf{p}(t) &= ${bm([row])}\\, ${name} \\, \\mathbf{G} = ${bm([result])} \\\\[6pt]`,
+      `\\mathbf{p}(t) &= ${bm([row])}\\, ${name} \\, \\mathbf{G} \\\\ &= ${bm([result])} \\\\[6pt]`,
     ];
   }
   lines.push(
-    `\\mathbf{p}(t) &= ${polys[0]} + ${polys[1]} \\\\ &\\quad + ${polys[2]} + ${polys[3]} \\\\[4pt]`,
+    `\\mathbf{p}(t) &= ${polys[0]} \\\\ &\\quad + ${polys[1]} \\\\ &\\quad + ${polys[2]} \\\\ &\\quad + ${polys[3]} \\\\[4pt]`,
     `&= ${values.join(' ')} \\\\[2pt]`,
     `&\\phantom{=} ${[0, 1, 2, 3].map((j) => `${letter}_${j}`).join(',\\ ')} \\text{ at } t = ${slot({ kind: 't' }, 3, 'i')}`,
   );
@@ -107,10 +107,10 @@ export function basisCoefficientsTex(choice: BasisChoice, convention: Convention
   let head: string;
   if (convention === 'column') {
     const names = bm([0, 1].map((a) => COEF.map((c) => `${c}_${a === 0 ? 'x' : 'y'}`)));
-    head = `${names} = ${bm([symbols])} ${M} = ${bm([0, 1].map((a) => [0, 1, 2, 3].map((i) => coef(i, a as 0 | 1))))}`;
+    head = `\\begin{aligned} ${names} &= ${bm([symbols])} ${M} \\\\ &= ${bm([0, 1].map((a) => [0, 1, 2, 3].map((i) => coef(i, a as 0 | 1))))} \\end{aligned}`;
   } else {
     const names = bm(order.map((i) => [`${COEF[i]}_x`, `${COEF[i]}_y`]));
-    head = `${names} = ${M} ${bm(symbols.map((s) => [s]))} = ${bm(order.map((i) => [coef(i, 0), coef(i, 1)]))}`;
+    head = `\\begin{aligned} ${names} &= ${M} ${bm(symbols.map((s) => [s]))} \\\\ &= ${bm(order.map((i) => [coef(i, 0), coef(i, 1)]))} \\end{aligned}`;
   }
   const powers = ['t^3', 't^2', 't', ''];
   const poly = (axis: 0 | 1) => {
@@ -148,7 +148,11 @@ export function formTex(choice: BasisChoice, form: FormId): LectureTex {
   const activeNames = bm(choice.rows.map((r, i) => [colored(i, rowSymbolTex(r))]));
   const numbers = bm([0, 1, 2, 3].map((i) => ([0, 1] as const).map((axis) => paint(i, slot(formSlot(form, i, axis))))));
   const c = target ? matrixTex(target.conversion) : '';
-  return { tex: same ? `${names} = ${numbers}` : `${names} = ${c} ${activeNames} = ${numbers}`, slots };
+  // Two lines, so the widest form (a 4×4 conversion and a 4×2 of numbers) fits a projector's column.
+  const tex = same
+    ? `${names} = ${numbers}`
+    : `\\begin{aligned} ${names} &= ${c} ${activeNames} \\\\ &= ${numbers} \\end{aligned}`;
+  return { tex, slots };
 }
 
 const ZERO = [0, 0] as const;

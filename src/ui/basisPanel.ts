@@ -153,6 +153,10 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
         patchText(note, locked ? LECTURE_BASIS_NOTE : '');
       }
       const basis = state.scene.basis;
+      // The menu may say what the user picked before any frame drew it (a clicker press can undo
+      // it first): compare with the DOM, not with what this function last wrote.
+      if (select.value !== basis.id) select.value = basis.id;
+      if (select.value === basis.id) sField.hidden = basis.id !== 'cardinal';
       if (basis === shownBasis) return;
       shownBasis = basis;
       select.value = basis.id;

@@ -98,7 +98,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     canvas.setAttribute(
       'aria-label',
       basis
-        ? `Plot of the ${basis.name} basis functions ${names.join(', ')} over t from 0 to 1; drag to set t`
+        ? `Plot of the ${basis.name} basis functions ${[0, 1, 2, 3].map((i) => `${functionLetter(basis.id)}${i}`).join(', ')} over t from 0 to 1; drag to set t`
         : PLOT_LABEL,
     );
     const { cssWidth: w, cssHeight: hgt, dpr } = surface;
