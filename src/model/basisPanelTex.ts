@@ -16,13 +16,19 @@ import {
   type Convention,
   conventionMatrix,
   functionLetter,
-  matrixTex,
+  matrixTex as exactMatrixTex,
   polynomialTex,
   powerTex,
   rowNameTex,
 } from './basisTex';
 import { coefficientsTex, type LectureTex, matrixFormTex, type SlotValue, slotter } from './lectureTex';
 import { ENTRY_COLOR } from './palette';
+
+/**
+ * A matrix with its common factor at full size (\frac, not basisTex's \tfrac): ⅙ in front of a
+ * 4×4 must read from the back of a lecture hall.
+ */
+export const matrixTex = (m: RatMat4): string => exactMatrixTex(m).replace(/^\\tfrac/, '\\frac');
 
 /** The lecture's own panels are shown for Hermite in the lecture's convention. */
 export const isLectureForm = (choice: BasisChoice, convention: Convention): boolean =>

@@ -21,11 +21,12 @@ import {
   basisCoefficientsTex,
   basisMatrixFormTex,
   formTex,
+  matrixTex,
   panelKey,
   rowSymbolTex,
 } from '../../../src/model/basisPanelTex';
 import { activeBasisValues, formValues, rowSlot } from '../../../src/model/basisSlots';
-import { CONVENTIONS, type Convention, conventionMatrix, matrixTex } from '../../../src/model/basisTex';
+import { CONVENTIONS, type Convention, conventionMatrix } from '../../../src/model/basisTex';
 import { coefficientsSpeech, matrixFormSpeech } from '../../../src/model/lectureSpeech';
 import { coefficientsTex, type LectureTex, matrixFormTex, type SlotValue } from '../../../src/model/lectureTex';
 import { defaultScene, type Scene, sceneRows, sceneSegment, sceneT } from '../../../src/model/scene';
@@ -79,10 +80,10 @@ describe('basis panels (TeX in the active basis, exact, with live slots)', () =>
   it('writes M with its common factor as an exact fraction, never a decimal', () => {
     const tex = basisMatrixFormTex(bspline, 'lecture').tex;
     expect(tex).toContain(
-      '\\tfrac{1}{6}\\begin{bmatrix} -1 & 3 & -3 & 1 \\\\ 3 & -6 & 3 & 0 \\\\ -3 & 0 & 3 & 0 \\\\ 1 & 4 & 1 & 0 \\end{bmatrix}',
+      '\\frac{1}{6}\\begin{bmatrix} -1 & 3 & -3 & 1 \\\\ 3 & -6 & 3 & 0 \\\\ -3 & 0 & 3 & 0 \\\\ 1 & 4 & 1 & 0 \\end{bmatrix}',
     );
     expect(tex).not.toMatch(/0\.1666|0\.333|0\.666/);
-    expect(basisMatrixFormTex(choice('catmull-rom'), 'lecture').tex).toContain('\\tfrac{1}{2}');
+    expect(basisMatrixFormTex(choice('catmull-rom'), 'lecture').tex).toContain('\\frac{1}{2}\\begin');
     expect(basisMatrixFormTex(bezier, 'lecture').tex).toContain('\\mathbf{P}_{3}');
   });
 
