@@ -13,7 +13,7 @@ const errorsOf = (hash: string): string => {
   const r = parseLink(hash);
   return r.ok ? '' : r.errors.join(' ');
 };
-const ALLOWED = 'step, basis, coords, geometry, matrix, coef, forms, custom, shader';
+const ALLOWED = 'step, basis, coords, geometry, bases, custom, matrix, coef, forms, shader';
 
 describe('embed and panels in the link', () => {
   it('reads embed=1 with its panels in the link’s order', () => {
