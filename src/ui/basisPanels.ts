@@ -55,6 +55,19 @@ export function createBasisPanels(
   let coef: Pair | null = null;
   let formsKey = '';
   let forms: Pair[] = [];
+  // The forms sit at the foot of the side column, usually scrolled away while dragging: their
+  // 32 slots are patched only while they are on screen (and catch up when scrolled to).
+  let formsOnScreen = true;
+  if (typeof IntersectionObserver !== 'undefined')
+    new IntersectionObserver((entries) => {
+      const on = entries.some((e) => e.isIntersecting);
+      if (on !== formsOnScreen) {
+        formsOnScreen = on;
+        if (on) invalidate();
+      }
+    }).observe(hosts.formsTex);
+  let lastBasis: AppState['scene']['basis'] | null = null;
+  let lastConvention: Convention | null = null;
   const drop = (p: Pair | null) => {
     p?.tex.dispose();
     p?.speech.element.remove();
@@ -63,7 +76,10 @@ export function createBasisPanels(
   return {
     update(state, convention, matrixShown) {
       const basis = state.scene.basis;
-      const k = panelKey(basis, convention);
+      const changed = basis !== lastBasis || convention !== lastConvention;
+      lastBasis = basis;
+      lastConvention = convention;
+      const k = changed ? panelKey(basis, convention) : key;
       const lectureForm = basis.id === 'hermite' && convention === 'lecture';
       if (k !== key) {
         key = k;
@@ -99,7 +115,7 @@ export function createBasisPanels(
         c.speech.update(state);
       }
       // The four forms: the conversions depend on the basis only, not on how M is written.
-      const fk = panelKey(basis, 'lecture');
+      const fk = changed ? panelKey(basis, 'lecture') : formsKey;
       if (fk !== formsKey) {
         formsKey = fk;
         for (const f of forms) drop(f);
@@ -116,9 +132,10 @@ export function createBasisPanels(
           ]);
         });
       }
+      // (the spoken text is always current: a screen reader reads it wherever the column is scrolled)
       if (matrixShown)
         for (const f of forms) {
-          f.tex.update(state);
+          if (formsOnScreen) f.tex.update(state);
           f.speech.update(state);
         }
     },
