@@ -8,6 +8,7 @@
  */
 import type { Rational } from '../math/rational';
 import { type BasisChoice, customChoice, ENTRY_RANGE, exactText, readExact } from '../model/basisChoice';
+import { stepAt } from '../model/lecture';
 import { withBasis } from '../model/sceneBasis';
 import type { AppState, Store } from '../model/store';
 import { h, patchText } from './dom';
@@ -75,8 +76,15 @@ export function createCustomMatrix(grid: HTMLElement, error: HTMLElement, store:
   });
 
   let shown: BasisChoice | null = null;
+  let shownStep = -1;
   return {
     update(state) {
+      if (state.step !== shownStep) {
+        shownStep = state.step;
+        // a lecture step that teaches Hermite would show a typed matrix as Hermite: no typing there
+        const locked = state.step > 0 && stepAt(state.step).basis === undefined;
+        for (const f of fields) f.disabled = locked;
+      }
       const basis = state.scene.basis;
       if (basis === shown) return;
       shown = basis;
