@@ -15,8 +15,8 @@ import { basisValueSlot, formSlot, rowSlot } from './basisSlots';
 import {
   type Convention,
   conventionMatrix,
-  functionLetter,
   matrixTex as exactMatrixTex,
+  functionLetter,
   polynomialTex,
   powerTex,
   rowNameTex,

@@ -192,11 +192,17 @@ describe('basis slots (the live numbers, memoised)', () => {
     const reference = formValues(defaultScene());
     for (const b of ALL) {
       const forms = formValues(inBasis(b));
-      forms.forEach((rows, f) => rows.forEach((r, i) => expectClosePoint(r, reference[f]?.[i] ?? [0, 0], 1e-9)));
+      forms.forEach((rows, f) => {
+        rows.forEach((r, i) => {
+          expectClosePoint(r, reference[f]?.[i] ?? [0, 0], 1e-9);
+        });
+      });
     }
     const g = sceneSegment(defaultScene());
     const bez = reference[FORM_IDS.indexOf('bezier')];
-    bezierControlPoints(g).forEach((p, i) => expectClosePoint(bez?.[i] ?? [0, 0], p, 1e-12));
+    bezierControlPoints(g).forEach((p, i) => {
+      expectClosePoint(bez?.[i] ?? [0, 0], p, 1e-12);
+    });
     const same = inBasis(bspline);
     expect(formValues(same)).toBe(formValues(same)); // memoised on the rows' identity
   });
