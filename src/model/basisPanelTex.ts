@@ -143,7 +143,7 @@ export const FORM_TITLES: Readonly<Record<FormId, string>> = {
  * One form of the segment: G_form = (M_form⁻¹ · M_active) · G_active = live rows. The active
  * basis's own form is just its rows. The conversion is exact (1/3, not 0.333…).
  */
-export function formTex(choice: BasisChoice, form: FormId): LectureTex {
+export function formTex(choice: BasisChoice, form: FormId, compact = false): LectureTex {
   const { slots, slot } = slotter(`fm-${form}`);
   const target = curveForms([ZERO, ZERO, ZERO, ZERO], choice).find((f) => f.id === form);
   const rows = target?.rows ?? choice.rows;
@@ -152,16 +152,22 @@ export function formTex(choice: BasisChoice, form: FormId): LectureTex {
   const paint = (i: number, tex: string) => (same ? colored(i, tex) : tex);
   const names = bm(rows.map((r, i) => [paint(i, rowSymbolTex(r))]));
   const activeNames = bm(choice.rows.map((r, i) => [colored(i, rowSymbolTex(r))]));
-  const numbers = bm([0, 1, 2, 3].map((i) => ([0, 1] as const).map((axis) => paint(i, slot(formSlot(form, i, axis))))));
+  // built only where typeset: every slot made must be in the TeX
+  const numbers = () =>
+    bm([0, 1, 2, 3].map((i) => ([0, 1] as const).map((axis) => paint(i, slot(formSlot(form, i, axis))))));
   const c = target ? matrixTex(target.conversion) : '';
-  // Two lines, so the widest form (a 4×4 conversion and a 4×2 of numbers) fits a projector's column.
+  // Two lines, so the widest form (a 4×4 conversion and a 4×2 of numbers) fits a projector's column;
+  // compact (a lecture step, whose own maths carries the numbers): the conversion alone.
   const tex = same
-    ? `${names} = ${numbers}`
-    : `\\begin{aligned} ${names} &= ${c} ${activeNames} \\\\ &= ${numbers} \\end{aligned}`;
+    ? `${names} = ${numbers()}`
+    : compact
+      ? `${names} = ${c} ${activeNames}`
+      : `\\begin{aligned} ${names} &= ${c} ${activeNames} \\\\ &= ${numbers()} \\end{aligned}`;
   return { tex, slots };
 }
 
 const ZERO = [0, 0] as const;
 
 /** Every form, in the panel's order. */
-export const formsTex = (choice: BasisChoice): LectureTex[] => FORM_IDS.map((f) => formTex(choice, f));
+export const formsTex = (choice: BasisChoice, compact = false): LectureTex[] =>
+  FORM_IDS.map((f) => formTex(choice, f, compact));

@@ -68,6 +68,7 @@ export function createBasisPanels(
     }).observe(hosts.formsTex);
   let lastBasis: AppState['scene']['basis'] | null = null;
   let lastConvention: Convention | null = null;
+  let lastCompact = false;
   const drop = (p: Pair | null) => {
     p?.tex.dispose();
     p?.speech.element.remove();
@@ -115,12 +116,15 @@ export function createBasisPanels(
         c.speech.update(state);
       }
       // The four forms: the conversions depend on the basis only, not on how M is written.
-      const fk = changed ? panelKey(basis, 'lecture') : formsKey;
+      // In a lecture step the step's own maths carries the numbers: the forms show their conversions only.
+      const compact = state.step > 0;
+      const fk = changed || compact !== lastCompact ? `${panelKey(basis, 'lecture')}|${compact}` : formsKey;
+      lastCompact = compact;
       if (fk !== formsKey) {
         formsKey = fk;
         for (const f of forms) drop(f);
         hosts.formsTex.replaceChildren();
-        const texs = formsTex(basis);
+        const texs = formsTex(basis, compact);
         const speeches = formsSpeech(basis);
         forms = FORM_IDS.map((id, i) => {
           hosts.formsTex.append(h('h3', { class: 'forms__title' }, FORM_TITLES[id]));

@@ -118,6 +118,15 @@ describe('basis panels (TeX in the active basis, exact, with live slots)', () =>
       }
   });
 
+  it('makes no slot it does not typeset (compact forms: the conversions only)', () => {
+    for (const b of ALL)
+      for (const f of FORM_IDS) {
+        const p = formTex(b, f, true);
+        for (const s of p.slots) expect(p.tex.split(`\\htmlId{${s.id}}`).length - 1, `${b.id} ${f}`).toBe(1);
+        if (b.id !== f) expect(p.slots).toEqual([]);
+      }
+  });
+
   it('speaks every number its TeX typesets, with the same decimals', () => {
     for (const b of ALL)
       for (const conv of CONVENTIONS) {
