@@ -168,6 +168,40 @@ export function formTex(choice: BasisChoice, form: FormId, compact = false): Lec
 
 const ZERO = [0, 0] as const;
 
+/**
+ * The four forms' live rows side by side, two by two, without their conversions: a lecture step's
+ * own maths typesets the conversion it teaches, and the four 4×2 tables fit a projector's column.
+ */
+export function formsGridTex(choice: BasisChoice): LectureTex {
+  const { slots, slot } = slotter('fm-grid');
+  const forms = curveForms([ZERO, ZERO, ZERO, ZERO], choice);
+  const cell = (id: FormId) => {
+    const paint = (i: number, tex: string) => (choice.id === id ? colored(i, tex) : tex);
+    return bm([0, 1, 2, 3].map((i) => ([0, 1] as const).map((axis) => paint(i, slot(formSlot(id, i, axis))))));
+  };
+  // the rows' names in the title (the tables carry only numbers, to fit two abreast)
+  const title = (id: FormId) => {
+    const rows = forms.find((f) => f.id === id)?.rows ?? choice.rows;
+    return `\\text{${FORM_SHORT[id]} } ${rowNameTex(rows[0])}\\ldots ${rowNameTex(rows[3])}`;
+  };
+  const tex = [
+    '\\begin{array}{cc}',
+    `${title('hermite')} & ${title('bezier')} \\\\`,
+    `${cell('hermite')} & ${cell('bezier')} \\\\[6pt]`,
+    `${title('monomial')} & ${title('bspline')} \\\\`,
+    `${cell('monomial')} & ${cell('bspline')}`,
+    '\\end{array}',
+  ].join('\n');
+  return { tex, slots };
+}
+
+const FORM_SHORT: Readonly<Record<FormId, string>> = {
+  hermite: 'Hermite',
+  bezier: 'Bézier',
+  monomial: 'monomial',
+  bspline: 'B-spline',
+};
+
 /** Every form, in the panel's order. */
 export const formsTex = (choice: BasisChoice, compact = false): LectureTex[] =>
   FORM_IDS.map((f) => formTex(choice, f, compact));

@@ -8,7 +8,14 @@
 import { HERMITE_MATRIX } from '../math/hermite';
 import { FORM_IDS } from '../model/basisForms';
 import { basisCoefficientsSpeech, basisMatrixFormSpeech, formsSpeech } from '../model/basisPanelSpeech';
-import { basisCoefficientsTex, basisMatrixFormTex, FORM_TITLES, formsTex, panelKey } from '../model/basisPanelTex';
+import {
+  basisCoefficientsTex,
+  basisMatrixFormTex,
+  FORM_TITLES,
+  formsGridTex,
+  formsTex,
+  panelKey,
+} from '../model/basisPanelTex';
 import type { Convention } from '../model/basisTex';
 import { coefficientsSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, matrixFormTex } from '../model/lectureTex';
@@ -22,6 +29,14 @@ interface Pair {
   readonly tex: TexPanel;
   readonly speech: SpeechPanel;
 }
+
+/** A typeset panel that is not there (the compact forms share one block). */
+const NO_TEX: TexPanel = {
+  element: document.createElement('div'),
+  update() {},
+  fit() {},
+  dispose() {},
+};
 
 /** Panels that follow the basis. */
 export interface BasisPanels {
@@ -116,7 +131,7 @@ export function createBasisPanels(
         c.speech.update(state);
       }
       // The four forms: the conversions depend on the basis only, not on how M is written.
-      // In a lecture step the step's own maths carries the numbers: the forms show their conversions only.
+      // In a lecture step the step's own maths typesets the conversion it teaches: the forms show their rows only.
       const compact = state.step > 0;
       const fk = changed || compact !== lastCompact ? `${panelKey(basis, 'lecture')}|${compact}` : formsKey;
       lastCompact = compact;
@@ -124,17 +139,27 @@ export function createBasisPanels(
         formsKey = fk;
         for (const f of forms) drop(f);
         hosts.formsTex.replaceChildren();
-        const texs = formsTex(basis, compact);
+        const texs = formsTex(basis);
         const speeches = formsSpeech(basis);
-        forms = FORM_IDS.map((id, i) => {
-          hosts.formsTex.append(h('h3', { class: 'forms__title' }, FORM_TITLES[id]));
-          const tex = texs[i];
-          const speech = speeches[i];
-          return pair(hosts.formsTex, hosts.formsText, () => [
-            createTexPanel(box(), tex ?? { tex: '', slots: [] }),
-            createSpeechPanel(box(), speech ?? { lines: [] }, invalidate),
-          ]);
-        });
+        if (compact) {
+          // one typeset block of the four rows' tables; the spoken forms as in Explore
+          const grid = createTexPanel(box(), formsGridTex(basis));
+          hosts.formsTex.append(grid.element);
+          forms = speeches.map((speech, i) => {
+            const spoken = createSpeechPanel(box(), speech, invalidate);
+            hosts.formsText.append(spoken.element);
+            return { tex: i === 0 ? grid : NO_TEX, speech: spoken };
+          });
+        } else
+          forms = FORM_IDS.map((id, i) => {
+            hosts.formsTex.append(h('h3', { class: 'forms__title' }, FORM_TITLES[id]));
+            const tex = texs[i];
+            const speech = speeches[i];
+            return pair(hosts.formsTex, hosts.formsText, () => [
+              createTexPanel(box(), tex ?? { tex: '', slots: [] }),
+              createSpeechPanel(box(), speech ?? { lines: [] }, invalidate),
+            ]);
+          });
       }
       // (the spoken text is always current: a screen reader reads it wherever the column is scrolled)
       if (matrixShown)

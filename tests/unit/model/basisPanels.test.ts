@@ -13,6 +13,7 @@ import {
   basisCoefficientsSpeech,
   basisMatrixFormSpeech,
   formSpeech,
+  formsSpeech,
   spokenRational,
   spokenRatMatrix,
   spokenRowName,
@@ -20,6 +21,7 @@ import {
 import {
   basisCoefficientsTex,
   basisMatrixFormTex,
+  formsGridTex,
   formTex,
   matrixTex,
   panelKey,
@@ -125,6 +127,12 @@ describe('basis panels (TeX in the active basis, exact, with live slots)', () =>
         for (const s of p.slots) expect(p.tex.split(`\\htmlId{${s.id}}`).length - 1, `${b.id} ${f}`).toBe(1);
         if (b.id !== f) expect(p.slots).toEqual([]);
       }
+    for (const b of ALL) {
+      const grid = formsGridTex(b);
+      expect(grid.slots).toHaveLength(32);
+      for (const s of grid.slots) expect(grid.tex.split(`\\htmlId{${s.id}}`).length - 1).toBe(1);
+      expect(speechQuantities({ lines: formsSpeech(b).flatMap((x) => x.lines) })).toEqual(texQuantities(grid));
+    }
   });
 
   it('speaks every number its TeX typesets, with the same decimals', () => {
