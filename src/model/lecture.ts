@@ -241,7 +241,7 @@ export const STEPS: readonly LectureStep[] = [
     title: 'One cubic, many bases',
     say: 'Any invertible M draws every cubic: the same curve in another basis has G_b = M_b⁻¹ · M · G, and the shader only needs the other M.',
     ...BASES_STEP,
-    focus: ['step', 'forms'],
+    focus: ['step', 'basis'],
     basis: 'hermite',
   },
   {
