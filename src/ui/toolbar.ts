@@ -6,8 +6,9 @@
  */
 import { basisDerivativeAt, combine, curvePoint } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
+import { functionLetter } from '../model/basisTex';
 import { formatNumber, formatPoint } from '../model/format';
-import { basisFor, type Mode, sceneSegment, sceneSegmentCount, sceneT, segmentIndex } from '../model/scene';
+import { basisFor, type Mode, otherBasis, sceneSegment, sceneSegmentCount, sceneT, segmentIndex } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, patchAttr, patchText } from './dom';
 
@@ -52,6 +53,29 @@ export function createToolbar(root: Document, store: Store): Toolbar {
     });
   }
 
+  // The weights switch names the active basis's functions and rows: Hᵢ(t)·Gᵢ with G = p0 … p′1 in
+  // the lecture, bᵢ(t)·Gᵢ with G = P0 … P3 for a B-spline, and so on.
+  const weightsText = weights.nextSibling?.nodeType === 3 ? weights.nextSibling : null;
+  const weightsHelp = root.getElementById('weights-help');
+  const weightsLabel = weights.closest('label');
+  let namedBasis = '';
+  const nameWeights = (scene: AppState['scene']) => {
+    const other = otherBasis(scene);
+    const key = other ? `${scene.basis.id}:${scene.basis.rows.join(',')}` : 'hermite';
+    if (key === namedBasis) return;
+    namedBasis = key;
+    const letter = other ? functionLetter(scene.basis.id) : 'H';
+    const rows = other ? scene.basis.rows.join(', ') : 'p0, p1, p′0, p′1';
+    if (weightsText) weightsText.textContent = ` ${letter}ᵢ(t)·Gᵢ tip to tail `;
+    if (weightsHelp) patchText(weightsHelp, `(Gᵢ = ${rows})`);
+    if (weightsLabel)
+      patchAttr(
+        weightsLabel,
+        'title',
+        `G = [${rows.replace(/, /g, ' ')}]ᵀ: Gᵢ is its i-th row, ${letter}ᵢ(t) the basis function that weights it`,
+      );
+  };
+
   let lastScene: AppState['scene'] | null = null;
   return {
     update(state) {
@@ -61,6 +85,7 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       const { scene } = state;
       if (scene === lastScene) return;
       lastScene = scene;
+      nameWeights(scene);
       const t = sceneT(scene);
       const n = sceneSegmentCount(scene);
       const spline = n > 1;

@@ -55,6 +55,10 @@ describe('the basis menu', () => {
     const labels = await page.evaluate(() => window.hermiteLab?.panels.labelBoxes().map((b) => b.text) ?? []);
     for (const l of ['B₀', 'B₁', 'B₂', 'B₃']) expect(labels.some((t) => t.startsWith(`${l} =`))).toBe(true);
     expect(labels.some((t) => t.startsWith('H₀'))).toBe(false);
+    // The weights switch names Bézier's functions and rows; the canvas labels name its points.
+    const weightsLabel = (await page.locator('label:has(#weights)').innerText()).replace(/\s+/g, ' ');
+    expect(weightsLabel).toContain('Bᵢ(t)·Gᵢ tip to tail (Gᵢ = P0, P1, P2, P3)');
+    expect(await page.locator('[data-label="p0"]').innerText()).toMatch(/^P\s*0/);
     expect(await curveSamples(page)).toEqual(before.map((p) => p.map((v) => expect.closeTo(v, 9))));
     expect(await text(page, 'pt')).toBe(pt);
     await page.locator('#panels').screenshot({ path: 'tests/artifacts/bases/bezier-panels.png' });
