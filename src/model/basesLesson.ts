@@ -11,7 +11,6 @@
  */
 import type { Geometry } from '../math/hermite';
 import { ratToNumber } from '../math/rational';
-import type { Vec2 } from '../math/vec';
 import { type BasisChoice, choiceExact, HERMITE_CHOICE, registeredChoice } from './basisChoice';
 import { exactConversion } from './basisForms';
 import type { Rows } from './basisGeometry';
@@ -22,9 +21,6 @@ import { sceneSegment } from './scene';
 import { rowsIn } from './sceneBasis';
 import type { Speech, SpeechLine, SpokenSlot } from './speechWords';
 import type { AppState } from './store';
-
-/** The first step of the lesson. */
-export const BASES_FIRST = 14;
 
 const BEZIER = registeredChoice('bezier');
 const BSPLINE = registeredChoice('bspline');
@@ -205,6 +201,3 @@ export function basesStep(n: number): { tex: LectureTex; speech: Speech } {
   const tex = `\\begin{aligned} ${body.join(' ')} \\end{aligned}`;
   return { tex: { tex, slots }, speech: { lines } };
 }
-
-/** The quantities a test can read: the rows of the segment in basis b (for checking the slots). */
-export const basesRows = (state: AppState, b: BasisChoice): readonly Vec2[] => rowsFor(state, b);

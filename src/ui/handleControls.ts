@@ -124,6 +124,9 @@ export function createHandleControls(
   let lastSegment = -1;
   let lastRule = '';
   let lastBasis: Scene['basis'] | null = null;
+  let keyBasis: Scene['basis'] | null = null;
+  let keyMode = '';
+  let keyBasisText = '';
   const at: MutVec2 = [0, 0];
 
   // A burst of key presses on one handle is one edit (one undo step), like a drag: the handle is
@@ -230,7 +233,13 @@ export function createHandleControls(
     update(state, view) {
       const { scene } = state;
       const spline = scene.spline;
-      const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}:${basisKey(scene)}`;
+      // The basis part of the key is rebuilt only when the basis or mode changes (not per frame).
+      if (scene.basis !== keyBasis || scene.mode !== keyMode) {
+        keyBasis = scene.basis;
+        keyMode = scene.mode;
+        keyBasisText = basisKey(scene);
+      }
+      const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}:${keyBasisText}`;
       if (key !== builtFor) {
         build(scene);
         builtFor = key;

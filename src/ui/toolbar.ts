@@ -59,7 +59,13 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const weightsHelp = root.getElementById('weights-help');
   const weightsLabel = weights.closest('label');
   let namedBasis = '';
+  let namedFor: AppState['scene']['basis'] | null = null;
+  let namedMode = '';
   const nameWeights = (scene: AppState['scene']) => {
+    // Per drag frame only two identity checks: the names change with the basis or the mode.
+    if (scene.basis === namedFor && scene.mode === namedMode) return;
+    namedFor = scene.basis;
+    namedMode = scene.mode;
     const other = otherBasis(scene);
     const key = other ? `${scene.basis.id}:${scene.basis.rows.join(',')}` : 'hermite';
     if (key === namedBasis) return;
