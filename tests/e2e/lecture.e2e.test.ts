@@ -4,6 +4,8 @@
  * an exercise's verdict always describes the curve on screen; the exercise menu is above the fold.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { GEOMETRY_KEYS } from '../../src/math/hermite';
+import { ENTRY_COLOR, rgb } from '../../src/model/palette';
 import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
 
 let e: E2E;
@@ -47,6 +49,79 @@ describe('the step decides', () => {
     await page.click('#weights');
     expect((await appState(page)).step).toBe(8);
     expect(await page.evaluate(() => window.hermiteLab?.store.state.showWeights)).toBe(false);
+    await page.context().close();
+  });
+});
+
+describe('what the class reads', () => {
+  it('a title card credits the lecture (CS 418 “Hermite Curves”, John C. Hart) before step 1', async () => {
+    const page = await openApp(e, '#projector=1', { width: 1024, height: 768 });
+    expect(await page.isVisible('#title-card')).toBe(true);
+    const card = ((await page.textContent('#title-card')) ?? '').replace(/\s+/g, ' ');
+    expect(card).toContain('Hermite Curves');
+    expect(card).toContain('CS 418');
+    expect(card).toContain('John C. Hart');
+    // a step's column is the step's own: the card is the cover, not repeated on every slide
+    await page.keyboard.press('PageDown');
+    expect(await page.isVisible('#title-card')).toBe(false);
+    await page.context().close();
+  });
+
+  it('the canvas names p0, p1, p′0, p′1 in their colours beside their handles, p(t), the axis numbers and the ⅓ note, in projector mode', async () => {
+    const page = await openApp(e, '#projector=1&step=3', { width: 1024, height: 768 });
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '3 / 8');
+    const label = (id: string) =>
+      page.evaluate((key) => {
+        const el = document.querySelector<HTMLElement>(`.canvas-label[data-label="${key}"]`);
+        if (!el || el.hidden || el.getClientRects().length === 0) return null;
+        const r = el.getBoundingClientRect();
+        return {
+          text: el.textContent.replace(/\s+/g, ''),
+          color: getComputedStyle(el).color,
+          x: r.left + r.width / 2,
+          y: r.top + r.height / 2,
+        };
+      }, id);
+    const css = (hex: string) =>
+      `rgb(${rgb(hex)
+        .map((c) => Math.round(c * 255))
+        .join(', ')})`;
+    const names = { p0: 'p0', p1: 'p1', dp0: 'p′0', dp1: 'p′1' } as const;
+    for (const key of GEOMETRY_KEYS) {
+      const l = await label(key);
+      expect(l, key).not.toBeNull();
+      expect(l?.text, key).toBe(names[key]);
+      expect(l?.color, key).toBe(css(ENTRY_COLOR[key]));
+      const [hx, hy] = await handleOnPage(page, key);
+      expect(Math.hypot((l?.x ?? 0) - hx, (l?.y ?? 0) - hy), `${key} beside its handle`).toBeLessThan(60);
+    }
+    expect((await label('pt'))?.text).toBe('p(t)');
+    const ticks = await page.$$eval('.axis-label', (els) =>
+      els.filter((el) => el.getClientRects().length > 0).map((el) => el.textContent ?? ''),
+    );
+    expect(ticks.length).toBeGreaterThanOrEqual(4);
+    for (const t of ticks) expect(t).toMatch(/^\u2212?\d+(\.\d+)?$/);
+    expect(await page.isVisible('#scale-note')).toBe(true);
+    expect(await page.textContent('#scale-note')).toContain('⅓ p′');
+    // step 2 has no moving point: no p(t) label either
+    await page.keyboard.press('PageUp');
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '2 / 8');
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(await label('pt')).toBeNull();
+    await page.context().close();
+  });
+
+  it('a lecture step shows no panel but its own: no matrix, coefficients (M) or basis panels before their step', async () => {
+    const page = await openApp(e, '#step=1');
+    const others = ['matrix-panel', 'coef-panel', 'forms-panel', 'basis-panel', 'custom-panel', 'shader-panel'];
+    for (let n = 1; n <= 8; n++) {
+      await page.evaluate((k) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: k }), n);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      for (const id of others) expect(await page.isVisible(`#${id}`), `step ${n}: #${id}`).toBe(false);
+      // the plots' labels use no symbol the step has not introduced (H₀ … H₃ arrive in step 8)
+      const labels = await page.evaluate(() => window.hermiteLab?.panels.labelBoxes().map((b) => b.text) ?? []);
+      if (n < 8) for (const text of labels) expect(text, `step ${n}`).not.toMatch(/[HMG]/);
+    }
     await page.context().close();
   });
 });
