@@ -16,6 +16,7 @@ import {
 import { exerciseById } from '../../../src/model/exercises';
 import { handlePosition } from '../../../src/model/handles';
 import { LECTURE_LENGTH } from '../../../src/model/lecture';
+import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../../../src/model/palette';
 import { defaultScene, lectureScene, sceneSegment, WORLD_FRAME } from '../../../src/model/scene';
 import { MAX_KNOTS, segments, splineOf } from '../../../src/model/spline';
 import { type AppState, createStore, initialState } from '../../../src/model/store';
@@ -87,6 +88,20 @@ describe('display list', () => {
     expect(list.grid.strong).toBe(true);
     expect(list.curves[0]?.widthCss).toBe(PROJECTOR_STYLE.curveWidthCss);
     expect(mark(list, 3)[8]).toBeCloseTo(handle * PROJECTOR_STYLE.scale);
+  });
+
+  it('the dashed target is a neutral grey, far from every entry colour (p0’s blue above all)', () => {
+    const list = fill(createDisplayList(), atStep(0, { exercise: 'match' }));
+    const c = list.curves[0]?.color ?? [0, 0, 0, 0];
+    const bg = rgb(CANVAS_COLOR.background);
+    // as it lands on the canvas: translucent over the background, in 0…255
+    const seen = [0, 1, 2].map((i) => 255 * ((c[i] ?? 0) * (c[3] ?? 1) + (bg[i] ?? 0) * (1 - (c[3] ?? 1))));
+    expect(Math.max(...seen) - Math.min(...seen), 'no hue').toBeLessThan(8);
+    for (const [key, hex] of Object.entries(ENTRY_COLOR)) {
+      const e = rgb(hex).map((x) => 255 * x);
+      const d = Math.hypot(...seen.map((x, i) => x - (e[i] ?? 0)));
+      expect(d, key).toBeGreaterThan(100);
+    }
   });
 
   it('an exercise adds its dashed, wider, translucent target under the curve', () => {
