@@ -9,7 +9,7 @@
  *     KaTeX's subscripts included, and plot strokes are ≥ 4 px.
  * Screenshots of every projector step at 1024×768 are kept in tests/artifacts/projector-1024/.
  */
-import { mkdirSync, writeFileSync } from 'node:fs';
+import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { LAST_STEP } from '../../src/model/lecture';
@@ -158,8 +158,10 @@ describe('layout of every step', () => {
           if (projector && w === 1024)
             await page.screenshot({ path: `tests/artifacts/projector-1024/step${step}.png` });
         }
-        if (problems.length > 0)
-          writeFileSync(`tests/artifacts/layout-${w}x${h}-${projector ? 'proj' : 'norm'}.txt`, problems.join('\n'));
+        // the report is this run's: a passing case removes an earlier run's (stale reports misled)
+        const report = `tests/artifacts/layout-${w}x${h}-${projector ? 'proj' : 'norm'}.txt`;
+        if (problems.length > 0) writeFileSync(report, problems.join('\n'));
+        else rmSync(report, { force: true });
         expect(problems).toEqual([]);
         expect([...canvases], 'the canvas jumps between steps').toHaveLength(1);
         await page.context().close();
