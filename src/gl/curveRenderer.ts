@@ -20,6 +20,7 @@ import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
 import directFragment from './curveDirect.frag?raw';
 import { accumulateBend, splineSamples } from './curveSamples';
+import { addBox, type DamageRect, overlaps, pxX, pxY, runsWhere } from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
@@ -53,7 +54,15 @@ export interface CurveRenderer {
    * into `target` (default: the canvas; else a framebuffer of the drawing buffer's size, with a
    * stencil, already bound).
    */
-  draw(params: CurveDrawParams, slot?: number, target?: WebGLFramebuffer | null): void;
+  draw(params: CurveDrawParams, slot?: number, target?: WebGLFramebuffer | null, clip?: DamageRect | null): void;
+  /**
+   * Grow `rect` (device px) by what drawing `params` into `slot` would change on a canvas that
+   * holds the slot's last draw: the old and new places of the segments that are not the same
+   * objects as last time. False when the curve must be drawn whole instead: first draw, another
+   * segment count or basis, or another number of samples per segment (then every segment's
+   * tessellation moves). Call once per frame before `draw` with the same `params`.
+   */
+  damage(params: CurveDrawParams, slot: number, rect: DamageRect): boolean;
   /** Bytes of segment data the last `draw` uploaded (0 when no segment changed). */
   readonly uploadedBytes: number;
   /**
@@ -77,6 +86,8 @@ export const CAPTURE_STRIDE = 8;
 const VERTEX_BUDGET_FACTOR = 32;
 /** Fewest strip segments per curve segment. */
 const MIN_SAMPLES = 32;
+/** Segment runs of a partial redraw closer than this are drawn as one (damage.ts runsWhere). */
+const RUN_GAP = 16;
 /** Slots a renderer keeps segment textures for (the display list has MAX_CURVES = 2). */
 const MAX_SLOTS = 8;
 /** Texture unit of the segment texture (unit 0 is the coverage mask's). */
@@ -116,14 +127,37 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   const slots: (SegmentBuffer | undefined)[] = [];
   const basis = new Float32Array(16);
   const box = new Int32Array(4);
-  // The world box of each slot's curve, cached by segments array and basis identity.
-  const boxes = new Float64Array((MAX_SLOTS + 1) * 4);
-  // …and its bend (curveSamples.ts: max |x″|, max |y″|, turning), for the samples it needs.
-  const bends = new Float64Array((MAX_SLOTS + 1) * 3);
-  const bend = new Float64Array(3);
-  const boxSegs: (readonly Geometry[] | undefined)[] = [];
-  const boxBasis: (Mat4 | undefined)[] = [];
+  // Per slot: each segment's world box (its Bézier hull) and bend (curveSamples.ts), patched
+  // where segments changed, and their union / maximum; the samples its last draw used.
+  const shapes: (SlotShape | undefined)[] = [];
   const ctrl = new Float64Array(8);
+  const bend1 = new Float64Array(3);
+  // Runs of segments that reach into the clip rectangle (pairs [first, end)).
+  let runs = new Int32Array(0);
+  let runCount = 0;
+  // What the run predicate reads (set before runsWhere; one closure, made once).
+  let hitShape: SlotShape | null = null;
+  let hitClip: DamageRect | null = null;
+  let hitM: Float32Array = new Float32Array(4);
+  let hitPad = 0;
+  const segmentHits = (i: number): boolean => {
+    const b = hitShape?.boxes;
+    const c = hitClip;
+    if (!b || !c) return false;
+    const W = gl.drawingBufferWidth;
+    const H = gl.drawingBufferHeight;
+    const ax = pxX(b[4 * i] ?? 0, hitM, W);
+    const bx = pxX(b[4 * i + 2] ?? 0, hitM, W);
+    const ay = pxY(b[4 * i + 1] ?? 0, hitM, H);
+    const by = pxY(b[4 * i + 3] ?? 0, hitM, H);
+    return overlaps(
+      c,
+      Math.min(ax, bx) - hitPad,
+      Math.min(ay, by) - hitPad,
+      Math.max(ax, bx) + hitPad,
+      Math.max(ay, by) + hitPad,
+    );
+  };
   let uploaded = 0;
 
   const samplesFor = (count: number) =>
@@ -176,48 +210,120 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     return buffer;
   }
 
-  /** The curve's device-px box (bottom-up), padded by the half-width and the AA fringe, into `box`. */
-  function pixelBox(p: CurveDrawParams, slot: number): Int32Array {
-    const o = slot * 4;
-    if (boxSegs[slot] !== p.segments || boxBasis[slot] !== p.basis) {
-      // Every Bézier segment lies in its control points' hull (any basis converts exactly).
-      let x0 = Infinity;
-      let y0 = Infinity;
-      let x1 = -Infinity;
-      let y1 = -Infinity;
-      bend.fill(0);
-      for (const g of p.segments) {
-        bezierFromBasis(g, p.basis, ctrl);
-        accumulateBend(ctrl, bend);
-        for (let k = 0; k < 8; k += 2) {
-          const x = ctrl[k] ?? 0;
-          const y = ctrl[k + 1] ?? 0;
-          x0 = Math.min(x0, x);
-          x1 = Math.max(x1, x);
-          y0 = Math.min(y0, y);
-          y1 = Math.max(y1, y);
-        }
-      }
-      boxes[o] = x0;
-      boxes[o + 1] = y0;
-      boxes[o + 2] = x1;
-      boxes[o + 3] = y1;
-      bends.set(bend, slot * 3);
-      boxSegs[slot] = p.segments;
-      boxBasis[slot] = p.basis;
+  /** Segment i's world box and bend into `shape` (from its Bézier control points). */
+  function measureSegment(shape: SlotShape, g: Geometry, m: Mat4, i: number): void {
+    bezierFromBasis(g, m, ctrl);
+    bend1.fill(0);
+    accumulateBend(ctrl, bend1);
+    shape.bends.set(bend1, 3 * i);
+    let x0 = Infinity;
+    let y0 = Infinity;
+    let x1 = -Infinity;
+    let y1 = -Infinity;
+    for (let k = 0; k < 8; k += 2) {
+      const x = ctrl[k] ?? 0;
+      const y = ctrl[k + 1] ?? 0;
+      x0 = Math.min(x0, x);
+      x1 = Math.max(x1, x);
+      y0 = Math.min(y0, y);
+      y1 = Math.max(y1, y);
     }
+    shape.boxes[4 * i] = x0;
+    shape.boxes[4 * i + 1] = y0;
+    shape.boxes[4 * i + 2] = x1;
+    shape.boxes[4 * i + 3] = y1;
+  }
+
+  /** Grow `rect` by segment i's device-px box in `shape` (padded by `pad`). */
+  function addSegment(rect: DamageRect, shape: SlotShape, i: number, m: Float32Array, pad: number): void {
+    const W = gl.drawingBufferWidth;
+    const H = gl.drawingBufferHeight;
+    const b = shape.boxes;
+    const ax = pxX(b[4 * i] ?? 0, m, W);
+    const bx = pxX(b[4 * i + 2] ?? 0, m, W);
+    const ay = pxY(b[4 * i + 1] ?? 0, m, H);
+    const by = pxY(b[4 * i + 3] ?? 0, m, H);
+    addBox(rect, Math.min(ax, bx) - pad, Math.min(ay, by) - pad, Math.max(ax, bx) + pad, Math.max(ay, by) + pad);
+  }
+
+  /**
+   * Bring slot `slot`'s shape up to `p` (every segment measured again only when the array has
+   * another length or basis; else just the segments that are other objects), growing `rect` by
+   * the old and new boxes of the changed ones when given. Returns whether it was patched (true)
+   * or rebuilt or unchanged (false).
+   */
+  function updateShape(p: CurveDrawParams, slot: number, rect: DamageRect | null): SlotShape {
+    let shape = shapes[slot];
+    const segs = p.segments;
+    const n = segs.length;
+    if (!shape) {
+      shape = {
+        segs: undefined,
+        basis: undefined,
+        boxes: new Float64Array(0),
+        bends: new Float64Array(0),
+        n: 0,
+        all: new Float64Array(4),
+        bend: new Float64Array(3),
+        drawnSamples: -1,
+      };
+      shapes[slot] = shape;
+    }
+    if (shape.segs === segs && shape.basis === p.basis) return shape;
+    const pad = p.widthPx / 2 + 3;
+    const patch = shape.segs !== undefined && shape.basis === p.basis && shape.n === n;
+    if (!patch) {
+      if (shape.boxes.length < 4 * n) {
+        shape.boxes = new Float64Array(4 * n);
+        shape.bends = new Float64Array(3 * n);
+      }
+      for (let i = 0; i < n; i++) {
+        const g = segs[i];
+        if (g) measureSegment(shape, g, p.basis, i);
+      }
+    } else {
+      const old = shape.segs ?? segs;
+      for (let i = 0; i < n; i++) {
+        const g = segs[i];
+        if (!g || g === old[i]) continue;
+        if (rect) addSegment(rect, shape, i, p.worldToClip, pad);
+        measureSegment(shape, g, p.basis, i);
+        if (rect) addSegment(rect, shape, i, p.worldToClip, pad);
+      }
+    }
+    // The union of the boxes and the largest bend (a cheap pass over the stored numbers).
+    const a = shape.all;
+    a[0] = Infinity;
+    a[1] = Infinity;
+    a[2] = -Infinity;
+    a[3] = -Infinity;
+    shape.bend.fill(0);
+    const b = shape.boxes;
+    const d = shape.bends;
+    for (let i = 0; i < n; i++) {
+      a[0] = Math.min(a[0] ?? 0, b[4 * i] ?? 0);
+      a[1] = Math.min(a[1] ?? 0, b[4 * i + 1] ?? 0);
+      a[2] = Math.max(a[2] ?? 0, b[4 * i + 2] ?? 0);
+      a[3] = Math.max(a[3] ?? 0, b[4 * i + 3] ?? 0);
+      for (let k = 0; k < 3; k++) shape.bend[k] = Math.max(shape.bend[k] ?? 0, d[3 * i + k] ?? 0);
+    }
+    shape.segs = segs;
+    shape.basis = p.basis;
+    shape.n = n;
+    return shape;
+  }
+
+  /** The curve's device-px box (bottom-up), padded by the half-width and the AA fringe, into `box`. */
+  function pixelBox(p: CurveDrawParams, shape: SlotShape): Int32Array {
+    const a = shape.all;
     // World → device px, bottom-up: ((world · scale + offset) · ½ + ½) · size.
     const W = gl.drawingBufferWidth;
     const H = gl.drawingBufferHeight;
     const m = p.worldToClip;
-    const sx = (m[0] ?? 0) * 0.5 * W;
-    const ox = ((m[2] ?? 0) * 0.5 + 0.5) * W;
-    const sy = (m[1] ?? 0) * 0.5 * H;
-    const oy = ((m[3] ?? 0) * 0.5 + 0.5) * H;
-    const ax = (boxes[o] ?? 0) * sx + ox;
-    const bx = (boxes[o + 2] ?? 0) * sx + ox;
-    const ay = (boxes[o + 1] ?? 0) * sy + oy;
-    const by = (boxes[o + 3] ?? 0) * sy + oy;
+    const ax = pxX(a[0] ?? 0, m, W);
+    const bx = pxX(a[2] ?? 0, m, W);
+    const ay = pxY(a[1] ?? 0, m, H);
+    const by = pxY(a[3] ?? 0, m, H);
     const pad = p.widthPx / 2 + 3;
     const left = clamp(Math.floor(Math.min(ax, bx) - pad), W);
     const right = clamp(Math.ceil(Math.max(ax, bx) + pad), W);
@@ -231,17 +337,56 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     return box;
   }
 
+  /** `box` cut down to the whole-pixel clip rectangle `clip` (empty boxes get zero size). */
+  function clipBox(b: Int32Array, clip: DamageRect): Int32Array {
+    const x0 = Math.max(b[0] ?? 0, Math.floor(clip[0] ?? 0));
+    const y0 = Math.max(b[1] ?? 0, Math.floor(clip[1] ?? 0));
+    const x1 = Math.min((b[0] ?? 0) + (b[2] ?? 0), Math.ceil(clip[2] ?? 0));
+    const y1 = Math.min((b[1] ?? 0) + (b[3] ?? 0), Math.ceil(clip[3] ?? 0));
+    b[0] = x0;
+    b[1] = y0;
+    b[2] = Math.max(0, x1 - x0);
+    b[3] = Math.max(0, y1 - y0);
+    return b;
+  }
+
+  /** The runs of segments of `shape` that reach into `clip` (into `runs`, `runCount`). */
+  function findRuns(p: CurveDrawParams, shape: SlotShape, clip: DamageRect): void {
+    if (runs.length < 2 * shape.n) runs = new Int32Array(2 * shape.n);
+    hitShape = shape;
+    hitClip = clip;
+    hitM = p.worldToClip;
+    hitPad = p.widthPx / 2 + 3;
+    runCount = runsWhere(shape.n, segmentHits, runs, RUN_GAP);
+    hitShape = null;
+    hitClip = null;
+  }
+
+  /** Draw the strip of every run (all segments when `clip` is null) with the bound program. */
+  function drawStrips(n: number, samples: number, clip: DamageRect | null): void {
+    if (!clip) {
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
+      return;
+    }
+    const per = stripFor(1, samples);
+    for (let r = 0; r < runCount; r++) {
+      const first = runs[2 * r] ?? 0;
+      const end = runs[2 * r + 1] ?? 0;
+      gl.drawArrays(gl.TRIANGLE_STRIP, first * per, (end - first) * per);
+    }
+  }
+
   /**
    * Samples per segment for drawing: a spline gets what its bend needs at this zoom (pixelBox has
    * measured it; curveSamples.ts), at most samplesFor(n); one segment keeps samplesFor(1).
    */
-  function screenSamples(p: CurveDrawParams, slot: number, n: number): number {
+  function screenSamples(p: CurveDrawParams, shape: SlotShape, n: number): number {
     if (n === 1) return samplesFor(1);
     const m = p.worldToClip;
-    const pxX = Math.abs((m[0] ?? 0) * 0.5 * gl.drawingBufferWidth);
-    const pxY = Math.abs((m[1] ?? 0) * 0.5 * gl.drawingBufferHeight);
+    const scaleX = Math.abs((m[0] ?? 0) * 0.5 * gl.drawingBufferWidth);
+    const scaleY = Math.abs((m[1] ?? 0) * 0.5 * gl.drawingBufferHeight);
     // Half the width plus the fringe: how far the stroke's edge lies from the centre line.
-    return splineSamples(bends, pxX, pxY, samplesFor(n), slot * 3, p.widthPx / 2 + 1);
+    return splineSamples(shape.bend, scaleX, scaleY, samplesFor(n), 0, p.widthPx / 2 + 1);
   }
 
   return {
@@ -250,12 +395,22 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     get uploadedBytes() {
       return uploaded;
     },
-    draw(p, slot = 0, target = null) {
+    damage(p, slot, rect) {
+      const before = shapes[slot];
+      const fresh = !before || before.drawnSamples < 0 || before.basis !== p.basis || before.n !== p.segments.length;
+      const shape = updateShape(p, slot, fresh ? null : rect);
+      if (fresh) return false;
+      // Another tessellation moves every segment's pixels a little: draw the curve whole.
+      return screenSamples(p, shape, shape.n) === shape.drawnSamples;
+    },
+    draw(p, slot = 0, target = null, clip = null) {
       const buffer = bind(p, slot);
       const n = buffer.count;
+      const shape = updateShape(p, slot, null);
       if (n === 0) return;
       if (n === 1 && p.color[3] >= 1) {
         const samples = samplesFor(1);
+        shape.drawnSamples = samples;
         gl.useProgram(direct.program);
         strokeUniformsFor(ud, p, samples);
         gl.uniform1f(ud.dashes, p.dashes ?? 0);
@@ -266,19 +421,25 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
         gl.bindVertexArray(null);
         return;
       }
-      const b = pixelBox(p, slot);
+      const b = pixelBox(p, shape);
+      if (clip) clipBox(b, clip);
+      const samples = screenSamples(p, shape, n);
+      shape.drawnSamples = samples;
       if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return;
-      const samples = screenSamples(p, slot, n);
+      if (clip) {
+        findRuns(p, shape, clip);
+        if (runCount === 0) return;
+      }
       gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
       mask.begin(b);
-      gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
+      drawStrips(n, samples, clip);
       mask.beginPaint(b, target);
       if (mask.strips) {
         gl.useProgram(paint.program);
         strokeUniformsFor(up, p, samples);
         gl.uniform1i(up.mask, 0);
         gl.uniform4f(up.color, p.color[0], p.color[1], p.color[2], p.color[3]);
-        gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
+        drawStrips(n, samples, clip);
       } else {
         mask.paintBox(p.color);
       }
@@ -324,6 +485,21 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       slots.length = 0;
     },
   };
+}
+
+/** One slot's curve as last measured: per-segment world boxes and bends, their union and maximum. */
+interface SlotShape {
+  segs: readonly Geometry[] | undefined;
+  basis: Mat4 | undefined;
+  /** 4 per segment: world x0, y0, x1, y1 of its Bézier hull. */
+  boxes: Float64Array;
+  /** 3 per segment: accumulateBend's max |x″|, max |y″|, turning. */
+  bends: Float64Array;
+  n: number;
+  all: Float64Array;
+  bend: Float64Array;
+  /** Samples per segment of the slot's last draw (−1: never drawn). */
+  drawnSamples: number;
 }
 
 /** v clamped to 0 … max. */

@@ -10,6 +10,10 @@
  *     centre, straight between samples) strays reach · θ² / 8 ≤ CHORD_TOL_PX (θ ≤ MAX_TURN_RAD),
  *     counting the control polygon's total turning (a planar Bézier turns no more than its
  *     control polygon).
+ * The count is then rounded up to the next step of a ladder (4, 5, 6, 8, 10, 12, 16, … : steps of
+ * at most ⅓), so a knot drag that bends the sharpest segment a little does not change every
+ * segment's tessellation each frame — which would force a whole redraw instead of a partial one
+ * (sceneRenderer.ts) — while a fresh renderer still picks the same count for the same spline.
  * One segment (the lecture's curve) keeps the renderer's full count; this never exceeds the budget.
  * Pure functions, no allocation.
  */
@@ -68,5 +72,13 @@ export function splineSamples(
   const byTurn = (stats[offset + 2] ?? 0) / turn;
   const need = Math.ceil(Math.max(byChord, byTurn));
   if (!Number.isFinite(need)) return max;
-  return Math.max(Math.min(MIN_SPLINE_SAMPLES, max), Math.min(max, need));
+  return Math.max(Math.min(MIN_SPLINE_SAMPLES, max), Math.min(max, ladderStep(need)));
+}
+
+/** The smallest of 4, 5, 6, 8, 10, 12, 16, 20, 24, 32, … (4, 5 or 6 times a power of two) ≥ n. */
+export function ladderStep(n: number): number {
+  let base = 1;
+  while (6 * base < n) base *= 2;
+  if (4 * base >= n) return 4 * base;
+  return 5 * base >= n ? 5 * base : 6 * base;
 }

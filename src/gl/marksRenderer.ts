@@ -28,10 +28,10 @@ const STYLE_UNIT = 3;
 /** A marks renderer owning one program and its data textures. */
 export interface MarksRenderer {
   /**
-   * Hold the first `count` marks of `data` (MARK_FLOATS floats each) and draw marks
-   * `first` … `count` − 1 of them (the ones below `first` are in a cached layer, or none).
+   * Hold the first `count` marks of `data` (MARK_FLOATS floats each) and draw them all, or only
+   * the `runCount` runs [first, end) listed in `runs` (a partial redraw: damage.ts).
    */
-  draw(data: Float32Array, count: number, worldToClip: Float32Array, first?: number): void;
+  draw(data: Float32Array, count: number, worldToClip: Float32Array, runs?: Int32Array | null, runCount?: number): void;
   /** Texture bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
   readonly uploadedBytes: number;
   dispose(): void;
@@ -79,7 +79,7 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     get uploadedBytes() {
       return uploaded;
     },
-    draw(data, count, worldToClip, first = 0) {
+    draw(data, count, worldToClip, runs = null, runCount = 0) {
       uploaded = 0;
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
@@ -98,8 +98,13 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       gl.bindVertexArray(vao);
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      const from = Math.max(0, Math.min(n, Math.floor(first)));
-      if (from < n) gl.drawArrays(gl.TRIANGLES, 6 * from, 6 * (n - from));
+      if (!runs) gl.drawArrays(gl.TRIANGLES, 0, 6 * n);
+      else
+        for (let r = 0; r < runCount; r++) {
+          const first = Math.max(0, Math.min(n, runs[2 * r] ?? 0));
+          const end = Math.max(first, Math.min(n, runs[2 * r + 1] ?? 0));
+          if (end > first) gl.drawArrays(gl.TRIANGLES, 6 * first, 6 * (end - first));
+        }
       gl.bindVertexArray(null);
     },
     dispose() {

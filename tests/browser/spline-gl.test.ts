@@ -1,6 +1,6 @@
 /**
  * The whole spline on the GPU: one draw per curve pass. Transform-feedback parity for every
- * segment, only changed segments uploaded, the cached layer when only u moves, context loss, a
+ * segment, only changed segments uploaded, partial redraws of what changed, context loss, a
  * 1000-knot spline and thousands of marks (the joins are in spline-joins.test.ts). Pixels are
  * read bottom-up (readPixels).
  */
@@ -169,36 +169,80 @@ describe('uploads only what changed', () => {
   });
 });
 
-describe('cached layer (Play: only u moves)', () => {
-  it('frames where only u moved copy the layer, upload no segment and match a full draw pixel for pixel', () => {
+describe('partial redraws (damage.ts): only the pixels that changed', () => {
+  /** Bytes of `a` that differ from `b` by more than 1 (out of 255). */
+  const differing = (a: Uint8Array, b: Uint8Array): number => {
+    let d = 0;
+    for (let i = 0; i < a.length; i++) if (Math.abs((a[i] ?? 0) - (b[i] ?? 0)) > 1) d++;
+    return d;
+  };
+  /** The canvas after a fresh renderer draws `list` whole (the reference for a partial frame). */
+  const fullDraw = (gl: WebGL2RenderingContext, list: ReturnType<typeof createDisplayList>): Uint8Array => {
+    const fresh = createSceneRenderer(gl);
+    fresh.draw(list, view);
+    const pixels = readAll(gl);
+    fresh.dispose();
+    return pixels;
+  };
+
+  it('Play, a knot drag, a drag into a far segment and the marks moving redraw a rectangle that matches a whole frame pixel for pixel', async () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createSceneRenderer(gl);
     const list = createDisplayList();
     const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
-    const at = (u: number) => ({ ...base, scene: { ...base.scene, u } });
-    renderer.draw(fillDisplayList(list, at(0.5), view), view); // full draw (first frame)
-    renderer.draw(fillDisplayList(list, at(0.5), view), view); // same backdrop: builds the layer
-    const before = renderer.layerFrames;
-    for (const u of [0.52, 0.56, 0.6, 3.2, 3.25]) {
-      renderer.draw(fillDisplayList(list, at(u), view), view);
-      expect(renderer.curveBytes, `u = ${u}`).toBe(0);
-      const cached = readAll(gl);
-      const fresh = createSceneRenderer(gl); // no layer yet: its first frame draws everything
-      fresh.draw(list, view);
-      const full = readAll(gl);
-      fresh.dispose();
-      let differ = 0;
-      for (let i = 0; i < full.length; i++) if (Math.abs((cached[i] ?? 0) - (full[i] ?? 0)) > 1) differ++;
-      expect(differ, `u = ${u}: bytes that differ from a full draw`).toBe(0);
+    let spline = wave;
+    const at = (u: number) => ({ ...base, scene: { ...base.scene, spline, u } });
+    renderer.draw(fillDisplayList(list, at(0.5), view), view); // first frame: whole
+    expect(renderer.drawnPixels).toBe(W * H);
+    const frames: [string, () => void][] = [
+      // Play: u moves within a segment, then into another (whose knots' handles are coloured)
+      ...[0.52, 0.56, 3.2, 3.25].map((u): [string, () => void] => [
+        `u = ${u}`,
+        () => renderer.draw(fillDisplayList(list, at(u), view), view),
+      ]),
+      // a knot drag under Catmull-Rom (a pointer's steps, ~2 px): four segments and the knot's marks move
+      ...[1, 2, 3].map((i): [string, () => void] => [
+        `knot 50 drag ${i}`,
+        () => {
+          const p = spline.knots[50]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, 50, [p[0] + 0.02 * (i % 2 ? 1 : -1), p[1] + 0.01]);
+          renderer.draw(fillDisplayList(list, at(3.25), view), view);
+        },
+      ]),
+      // a drag of a knot at the far end, away from u's segment
+      [
+        'knot 98 drag',
+        () => {
+          const p = spline.knots[98]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, 98, [p[0] - 0.01, p[1] + 0.02]);
+          renderer.draw(fillDisplayList(list, at(3.25), view), view);
+        },
+      ],
+    ];
+    let partial = 0;
+    for (const [name, draw] of frames) {
+      const before = renderer.partialFrames;
+      draw();
+      const drawnPx = renderer.drawnPixels;
+      const wasPartial = renderer.partialFrames > before;
+      // a real frame boundary: the canvas is composited and must keep its pixels
+      await new Promise((r) => requestAnimationFrame(r));
+      const kept = readAll(gl);
+      expect(differing(kept, fullDraw(gl, list)), `${name}: bytes that differ from a whole frame`).toBe(0);
+      if (wasPartial) {
+        partial++;
+        expect(drawnPx, `${name}: a partial frame redraws less than half the canvas`).toBeLessThanOrEqual(0.5 * W * H);
+        expect(drawnPx).toBeGreaterThan(0);
+      }
     }
-    // u moving within a segment reuses the layer; entering segment 3 rebuilds it once.
-    expect(renderer.layerFrames - before).toBeGreaterThanOrEqual(3);
-    // A moved knot (the backdrop changed) draws everything again, not from the layer.
-    const frames = renderer.layerFrames;
-    const moved = withKnotMoved(wave, 50, [0, 0.5]);
-    renderer.draw(fillDisplayList(list, { ...at(3.25), scene: { ...at(3.25).scene, spline: moved } }, view), view);
-    expect(renderer.layerFrames).toBe(frames);
-    expect(renderer.curveBytes).toBeGreaterThan(0);
+    expect(partial, 'Play and a local drag are partial frames').toBe(frames.length);
+    // The same list again: nothing changed, nothing drawn.
+    renderer.draw(list, view);
+    expect(renderer.drawnPixels).toBe(0);
+    // A zoom (another view) draws everything.
+    const zoomed: View = { ...view, cssPerUnit: view.cssPerUnit * 1.1 };
+    renderer.draw(fillDisplayList(list, at(3.25), zoomed), zoomed);
+    expect(renderer.drawnPixels).toBe(W * H);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });

@@ -1,6 +1,12 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { accumulateBend, CHORD_TOL_PX, MIN_SPLINE_SAMPLES, splineSamples } from '../../../src/gl/curveSamples';
+import {
+  accumulateBend,
+  CHORD_TOL_PX,
+  ladderStep,
+  MIN_SPLINE_SAMPLES,
+  splineSamples,
+} from '../../../src/gl/curveSamples';
 
 /** A cubic Bézier's point at t (control points [x0 y0 … x3 y3]). */
 function bezier(c: readonly number[], t: number): [number, number] {
@@ -58,6 +64,15 @@ describe('splineSamples', () => {
     expect(near).toBeGreaterThan(splineSamples(bent, 40, 40, 256));
     expect(splineSamples(bent, 4000, 4000, 32)).toBe(32);
     expect(splineSamples(new Float64Array([Number.NaN, 0, 0]), 1, 1, 77)).toBe(77);
+  });
+
+  it('counts come from a ladder of steps of at most a third: the least step at or above the need', () => {
+    const ladder = [4, 5, 6, 8, 10, 12, 16, 20, 24, 32, 40, 48, 64, 80, 96, 128];
+    for (let n = 1; n <= 128; n++) {
+      const want = ladder.find((s) => s >= n);
+      expect(ladderStep(n), `n = ${n}`).toBe(want);
+    }
+    for (let i = 1; i < ladder.length; i++) expect((ladder[i] ?? 0) / (ladder[i - 1] ?? 1)).toBeLessThanOrEqual(4 / 3);
   });
 
   it('a thick stroke turning sharply gets more samples than a thin one', () => {
