@@ -25,7 +25,7 @@ import { CONVENTION_NOTE, CONVENTIONS, type Convention } from '../model/basisTex
 import { stepAt } from '../model/lecture';
 import { type BasisKeep, withBasis } from '../model/sceneBasis';
 import type { AppState, Store } from '../model/store';
-import { byId, h, patchText } from './dom';
+import { byId, h, patchText, setHidden } from './dom';
 
 /** The menu's names (the registry's, shortened where the menu needs a hint). */
 const MENU_NAMES: Readonly<Record<ChoiceId, string>> = {
@@ -112,14 +112,14 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
     if (!r.ok || !c.ok) {
       showError(r.ok ? '' : r.errors.join(' '));
       select.value = store.state.scene.basis.id; // the menu says what is drawn
-      sField.hidden = select.value !== 'cardinal';
+      setHidden(sField, select.value !== 'cardinal');
       return;
     }
     showError('');
     store.dispatch({ type: 'setBasis', basis: c.value, keep: keep() });
   };
   select.addEventListener('change', () => {
-    sField.hidden = select.value !== 'cardinal';
+    setHidden(sField, select.value !== 'cardinal');
     apply();
   });
   sInput.addEventListener('change', () => {
@@ -149,18 +149,18 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
         shownStep = state.step;
         const locked = state.step > 0 && stepAt(state.step).basis === undefined;
         for (const c of controls) c.disabled = locked;
-        note.hidden = !locked;
+        setHidden(note, !locked);
         patchText(note, locked ? LECTURE_BASIS_NOTE : '');
       }
       const basis = state.scene.basis;
       // The menu may say what the user picked before any frame drew it (a clicker press can undo
       // it first): compare with the DOM, not with what this function last wrote.
       if (select.value !== basis.id) select.value = basis.id;
-      if (select.value === basis.id) sField.hidden = basis.id !== 'cardinal';
+      if (select.value === basis.id) setHidden(sField, basis.id !== 'cardinal');
       if (basis === shownBasis) return;
       shownBasis = basis;
       select.value = basis.id;
-      sField.hidden = basis.id !== 'cardinal';
+      setHidden(sField, basis.id !== 'cardinal');
       if (basis.s && doc.activeElement !== sInput)
         sInput.value = `${basis.s.num}${basis.s.den === 1 ? '' : `/${basis.s.den}`}`;
       const summary = basisSummary(basis);

@@ -20,7 +20,7 @@ import type { Convention } from '../model/basisTex';
 import { coefficientsSpeech, matrixFormSpeech } from '../model/lectureSpeech';
 import { coefficientsTex, matrixFormTex } from '../model/lectureTex';
 import type { AppState } from '../model/store';
-import { h } from './dom';
+import { h, setHidden } from './dom';
 import { createSpeechPanel, type SpeechPanel } from './speechPanel';
 import { createTexPanel, type TexPanel } from './texPanel';
 
@@ -116,13 +116,14 @@ export function createBasisPanels(
       }
       const m = matrix ?? lecture.matrix;
       const c = coef ?? lecture.coef;
-      lecture.matrix.tex.element.hidden = !matrixShown || m !== lecture.matrix;
-      lecture.matrix.speech.element.hidden = lecture.matrix.tex.element.hidden;
-      lecture.coef.tex.element.hidden = c !== lecture.coef;
-      lecture.coef.speech.element.hidden = c !== lecture.coef;
+      const lectureHidden = !matrixShown || m !== lecture.matrix;
+      setHidden(lecture.matrix.tex.element, lectureHidden);
+      setHidden(lecture.matrix.speech.element, lectureHidden);
+      setHidden(lecture.coef.tex.element, c !== lecture.coef);
+      setHidden(lecture.coef.speech.element, c !== lecture.coef);
       if (matrix) {
-        matrix.tex.element.hidden = !matrixShown;
-        matrix.speech.element.hidden = !matrixShown;
+        setHidden(matrix.tex.element, !matrixShown);
+        setHidden(matrix.speech.element, !matrixShown);
       }
       if (matrixShown) {
         m.tex.update(state);

@@ -37,7 +37,7 @@ import {
 import { withBasisRow } from '../model/sceneBasis';
 import { entryColour } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
-import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h } from './dom';
+import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h, setHidden } from './dom';
 
 const KEYS: readonly GeometryKey[] = GEOMETRY_KEYS;
 
@@ -219,7 +219,7 @@ export function createCoordsPanel(
         if (previous && previous[key] === g[key] && !modeChanged) continue; // only the entry that moved
         const shown = visible.includes(key);
         const th = rows.get(key);
-        if (th) th.hidden = !shown;
+        if (th) setHidden(th, !shown);
         for (const td of cells.get(key) ?? []) td.hidden = !shown;
         for (const axis of [0, 1] as const) {
           const input = inputs.get(`${key}${axis}`);

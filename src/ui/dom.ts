@@ -26,6 +26,14 @@ export function patchText(el: Node, text: string): void {
   if (el.textContent !== text) el.textContent = text;
 }
 
+/**
+ * Show or hide `el` only when that changes: writing `hidden` with its current value still
+ * invalidates the element's style, which each frame's panel update would pay for.
+ */
+export function setHidden(el: HTMLElement, hidden: boolean): void {
+  if (el.hidden !== hidden) el.hidden = hidden;
+}
+
 /** Set an attribute only when it changed. */
 export function patchAttr(el: Element, name: string, value: string): void {
   if (el.getAttribute(name) !== value) el.setAttribute(name, value);

@@ -35,7 +35,7 @@ import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import { COORD_LIMIT, otherBasis, type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from '../model/scene';
 import { type Knot, knotTangents, type Spline } from '../model/spline';
 import type { AppState, Store } from '../model/store';
-import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr, patchText } from './dom';
+import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr, patchText, setHidden } from './dom';
 
 /** World units per arrow press (Shift ×10): points move finely, tangents are ~10× longer. */
 export const NUDGE_STEP: Readonly<Record<KnotRole, number>> = { p: 0.01, in: 0.1, out: 0.1 };
@@ -291,7 +291,7 @@ export function createHandleControls(
         const shown = hasHandle(scene, knot, role);
         if (shown !== slot.shown) {
           slot.shown = shown;
-          el.hidden = !shown;
+          setHidden(el, !shown);
         }
         if (!shown) continue;
         let v: Vec2;

@@ -12,7 +12,7 @@ import { createCanvasLabels } from './canvasLabels';
 import { createCoordPlot } from './coordPlot';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
-import { byId, patchText } from './dom';
+import { byId, patchText, setHidden } from './dom';
 import { attachFigureExport } from './figureExport';
 import { createHandleControls } from './handleControls';
 import { createLecturePanel } from './lecturePanel';
@@ -135,7 +135,7 @@ export function createPanels(
     namedSegment = key;
     const which = n > 1 ? segmentName(i, state.scene.spline.knots.length) : '';
     for (const el of segmentNotes) {
-      el.hidden = n <= 1;
+      setHidden(el, n <= 1);
       patchText(
         el,
         n > 1
@@ -197,11 +197,11 @@ export function createPanels(
       canvasLabels.update(state, view);
       const t5 = performance.now();
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
-      lerp.element.hidden = hermite;
-      lerpSpeechPanel.element.hidden = hermite;
-      coefPanel.hidden = !hermite;
+      setHidden(lerp.element, hermite);
+      setHidden(lerpSpeechPanel.element, hermite);
+      setHidden(coefPanel, !hermite);
       const other = otherBasis(state.scene);
-      coefSame.hidden = !other;
+      setHidden(coefSame, !other);
       patchText(
         matrixTitle,
         !hermite

@@ -31,7 +31,10 @@ export interface PlotSurface {
  * forces a synchronous layout by reading clientWidth after the panels have changed text.
  */
 export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = () => {}): PlotSurface {
-  const ctx = canvas.getContext('2d');
+  // A CPU-rasterised canvas (willReadFrequently): a plot is small, and its many-chord paths
+  // cost far more as GPU raster work in software GL (SwiftShader: ~200 ms a frame for the
+  // 1 000-segment coordinate plot) than on the CPU; the browser uploads the few kB it changed.
+  const ctx = canvas.getContext('2d', { willReadFrequently: true });
   if (!ctx) throw new Error('Hermite Lab: no 2D canvas context for the plots');
   let observedW = canvas.clientWidth;
   let observedH = canvas.clientHeight;

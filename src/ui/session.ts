@@ -179,7 +179,12 @@ export function createSession(
   const unsubscribe = store.subscribe((s, prev) => {
     const saved =
       s.scene !== prev.scene || s.step !== prev.step || s.projector !== prev.projector || s.exercise !== prev.exercise;
-    if (saved && timer === 0) timer = window.setTimeout(flush, 250);
+    // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
+    // the browser re-reads the page's favicon on each address change): saved when it ends, and
+    // on pagehide meanwhile.
+    const busy = s.active !== null || s.playing;
+    const ended = !busy && (prev.active !== null || prev.playing);
+    if ((saved || ended) && !busy && timer === 0) timer = window.setTimeout(flush, 250);
     if (restoring) return;
     // One undo step per drag: remember the scene when a drag starts, record it when it ends.
     if (s.active && !prev.active) {

@@ -52,8 +52,9 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
   let lastProjector: boolean | null = null;
   return {
     update(state) {
-      undo.disabled = !session().canUndo;
-      redo.disabled = !session().canRedo;
+      // written only when they change (a write restyles the button, every frame)
+      if (undo.disabled === session().canUndo) undo.disabled = !session().canUndo;
+      if (redo.disabled === session().canRedo) redo.disabled = !session().canRedo;
       if (state.projector !== lastProjector) {
         lastProjector = state.projector;
         patchAttr(projector, 'aria-pressed', String(state.projector));

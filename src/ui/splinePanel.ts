@@ -16,7 +16,7 @@ import { knotNumbers } from '../model/splineNumbers';
 import { formulaKey, type RuleFormula, ruleFormula, slotText, speakRuleLine } from '../model/splineTex';
 import { countText, JOINS_MANUAL_ONLY, joinKnots, joinRow, joinSummary, RULE_NAMES } from '../model/splineText';
 import type { AppState, Store } from '../model/store';
-import { byId, h, patchAttr, patchText } from './dom';
+import { byId, h, patchAttr, patchText, setHidden } from './dom';
 import type { Notice } from './notice';
 import { SPEECH_THROTTLE_MS } from './speechPanel';
 import { createSplineParams } from './splineParams';
@@ -140,7 +140,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
     while (paragraphs.length < formula.speech.length) paragraphs.push(textHost.appendChild(doc.createElement('p')));
     paragraphs.forEach((p, i) => {
       const line = formula?.speech[i];
-      p.hidden = !line;
+      setHidden(p, !line);
       if (line) patchText(p, `${speakRuleLine(line, k)}.`);
     });
   };
@@ -194,7 +194,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
           const kj: JoinKind = s.knots[knot]?.join ?? 'C0';
           if (join.value !== kj) join.value = kj;
           join.disabled = !manual;
-          joinNote.hidden = manual;
+          setHidden(joinNote, manual);
           patchText(formulaTitle, `Tangents at knot ${knot}: ${RULE_NAMES[s.rule.kind]}`);
           const key = formulaKey(s, knot);
           if (key !== typesetKey && typeset(s, knot)) typesetKey = key;
@@ -224,7 +224,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
           const { first, last } = joinKnots(s);
           const joins = Math.max(0, last - first + 1);
           const listed = joins <= MAX_LISTED_JOINS;
-          list.hidden = !listed || joins === 0;
+          setHidden(list, !listed || joins === 0);
           if (listed) {
             if (rows.length !== joins || (rows.length > 0 && rows[0]?.li.dataset.knot !== String(first))) {
               buildRows(first, last);

@@ -25,6 +25,12 @@ afterAll(async () => {
 const B = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite';
 const C = '#p0=0,0.5&p1=1.5,0&dp0=2,2&dp1=-2,2&t=0.25&mode=hermite';
 
+/** The t (or u) a link's hash carries. */
+const linkU = (hash: string): number | undefined => {
+  const m = /[#&](?:t|u)=([^&]*)/.exec(hash);
+  return m ? Number(m[1]) : undefined;
+};
+
 /** Open the app in the page's own context (keeps localStorage), as a fresh load. */
 async function load(page: Page, hash = ''): Promise<void> {
   await page.goto('about:blank');
@@ -90,6 +96,49 @@ describe('a link racing the autosave', () => {
         { timeout: 3000 },
       );
     }
+    await page.context().close();
+  });
+});
+
+describe('the autosave during a drag or Play', () => {
+  it('leaves the address and the saved work alone while Play runs or a handle is held, and saves when it ends', async () => {
+    const page = await openApp(e);
+    await edit(page, 'p0.x', '-0.5');
+    const before = await page.evaluate(
+      (key) => ({ hash: location.hash, saved: localStorage.getItem(key), u: window.hermiteLab?.store.state.scene.u }),
+      SAVE_KEY,
+    );
+    // Play until u has moved for a while (every frame moves it): nothing written
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'play', on: true }));
+    await page.waitForFunction(
+      (u0) => Math.abs((window.hermiteLab?.store.state.scene.u ?? u0) - u0) > 0.05,
+      before.u ?? 0,
+      { timeout: 10_000 },
+    );
+    await page.waitForTimeout(400); // past the autosave's 250 ms
+    const during = await page.evaluate((key) => ({ hash: location.hash, saved: localStorage.getItem(key) }), SAVE_KEY);
+    expect(during.hash).toBe(before.hash);
+    expect(during.saved).toBe(before.saved);
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'play', on: false }));
+    await page.waitForFunction((h) => location.hash !== h, before.hash, { timeout: 3000 });
+    const u = await page.evaluate(() => window.hermiteLab?.store.state.scene.u ?? Number.NaN);
+    const after = await page.evaluate((key) => ({ hash: location.hash, saved: localStorage.getItem(key) }), SAVE_KEY);
+    expect(parseLink(after.hash.slice(1))).toMatchObject({ ok: true }); // the address has the scene with its new u
+    expect(Math.abs((linkU(after.hash) ?? Number.NaN) - u)).toBeLessThan(0.01);
+    expect(after.saved).not.toBe(before.saved);
+    // A held handle (the intents a pointer drag sends): nothing written until it is released
+    const held = await page.evaluate((key) => {
+      const app = window.hermiteLab;
+      if (!app) throw new Error('no app');
+      app.store.dispatch({ type: 'activate', handle: 'k1' });
+      app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.3, 0.2] });
+      return { hash: location.hash, saved: localStorage.getItem(key) };
+    }, SAVE_KEY);
+    await page.waitForTimeout(600);
+    expect(await page.evaluate(() => location.hash)).toBe(held.hash);
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'activate', handle: null }));
+    await page.waitForFunction(() => location.hash.includes('p1=1.3,0.2'), null, { timeout: 3000 });
+    expect(await page.evaluate((key) => localStorage.getItem(key), SAVE_KEY)).toContain('p1=1.3,0.2');
     await page.context().close();
   });
 });
