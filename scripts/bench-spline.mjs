@@ -148,6 +148,27 @@ async function playFrames(page) {
   return stats(rec.frameMs.length > 2 * WARMUP ? rec.frameMs.slice(WARMUP) : rec.frameMs.slice(2));
 }
 
+/**
+ * Diagnostic rows (no targets): the 100-segment pointer drag, GL and Canvas 2D, in `context`'s
+ * browser (the bench runs it in the GPU-less bots' mode as well), each row's name after `prefix`.
+ */
+export async function benchSplineDragRows(context, url, prefix) {
+  const f = (x) => (Number.isFinite(x) ? x.toFixed(3) : '—');
+  const gl = await open(context, url, 100);
+  const glDrag = await pointerDragKnot(gl, 50);
+  await gl.close();
+  const c2d = await open(context, url, 100, true);
+  const c2dDrag = await pointerDragKnot(c2d, 50);
+  await c2d.close();
+  return [
+    [
+      `  ${prefix}100-segment drag, GL / Canvas 2D frame ms median / p95`,
+      `${f(glDrag.frameMs.median)} / ${f(glDrag.frameMs.p95)}; ${f(c2dDrag.frameMs.median)} / ${f(c2dDrag.frameMs.p95)}`,
+      '',
+    ],
+  ];
+}
+
 /** All rows: [metric, value, target, met]. */
 export async function benchSplines(context, url) {
   const f = (x) => (Number.isFinite(x) ? x.toFixed(3) : '—');

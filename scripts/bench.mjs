@@ -1,9 +1,18 @@
 // npm run bench: drive the production build in headless Chromium (SwiftShader) at 1920×1080,
 // DPR 1, and measure a synthetic drag. Prints a table and writes bench/results.json.
+//
+// The browser runs as Chrome does on a machine without a GPU: WebGL on SwiftShader, the page
+// composited and rasterised in software (--disable-gpu-compositing). Chromium's docs/gpu/
+// swiftshader.md calls this "SwiftShader as the WebGL fallback": Chrome "runs in all software
+// mode and only uses SwiftShader to render WebGL content". The tests' flags alone make SwiftShader
+// the GL driver for everything (the GPU-less bots' mode), where compositing each frame of this
+// page costs ~45 ms more than in software (measured: a one-text-node change per frame runs at
+// 64 ms a frame there, 17 ms here); the last rows repeat the 100-segment drag in that mode as a
+// diagnostic. BENCH_GPU_COMPOSITING=1 runs the whole bench in the bots' mode.
 // Numbers are medians and p95 over the frames of ONE run; compare ratios, not absolute ms
 // (2 shared cores, software GL).
 import { mkdirSync, writeFileSync } from 'node:fs';
-import { benchSplines } from './bench-spline.mjs';
+import { benchSplineDragRows, benchSplines } from './bench-spline.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
 
 const FRAMES = 300;
@@ -173,8 +182,10 @@ const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
 // performance.now() is coarsened to 0.1 ms here, so per-frame JS times are also reported as means.
 const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length });
 
+const BOT_MODE = process.env.BENCH_GPU_COMPOSITING === '1';
+const SOFTWARE_COMPOSITING = ['--disable-gpu-compositing'];
 const server = await serveBuild();
-const browser = await launchChromium();
+const browser = await launchChromium(BOT_MODE ? [] : SOFTWARE_COMPOSITING);
 let results;
 try {
   const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
@@ -264,6 +275,18 @@ try {
 
   // Issue 10: splines of 10 … 1 000 segments (bench-spline.mjs).
   const splines = await benchSplines(context, server.url);
+  // Diagnostic: the 100-segment drag again, SwiftShader compositing the page too (the tests' mode).
+  let botRows = [];
+  if (!BOT_MODE) {
+    const bot = await launchChromium();
+    try {
+      const botContext = await bot.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+      await botContext.addInitScript(instrumentGL);
+      botRows = await benchSplineDragRows(botContext, server.url, 'diagnostic, SwiftShader compositing the page: ');
+    } finally {
+      await bot.close();
+    }
+  }
 
   const frame = stats(dflt.frameMs);
   const js64 = stats(n64.jsMs);
@@ -298,6 +321,11 @@ try {
   const rows = [
     ['metric', 'value', 'target', 'met?'],
     ['renderer', renderer.slice(0, 60), ''],
+    [
+      'page compositing',
+      BOT_MODE ? 'SwiftShader (GPU-less bots’ mode)' : 'software (Chrome without a GPU; WebGL on SwiftShader)',
+      '',
+    ],
     ['canvas (device px)', `${canvasSize[0]}×${canvasSize[1]}`, ''],
     ['drag frame ms, median / p95 (N=256)', `${f(frame.median)} / ${f(frame.p95)}`, 'p95 ≤ 8', frame.p95 <= 8],
     ['JS ms per frame N=64, mean / median / p95', `${f(js64.mean)} / ${f(js64.median)} / ${f(js64.p95)}`, ''],
@@ -357,6 +385,7 @@ try {
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
     ...splines.rows,
+    ...botRows,
   ];
   // Every row with a target says whether this run met it; results.json keeps the verdicts too.
   const table = rows.map((r, i) => [r[0], r[1], r[2], i === 0 ? r[3] : r[2] === '' ? '' : r[3] ? 'met' : 'MISSED']);

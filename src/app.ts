@@ -137,13 +137,17 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   const syncPixel = new Uint8Array(4);
 
   // Size from the element's layout size × devicePixelRatio, checked every frame. The 2D canvas is
-  // stacked over the GL one with the same layout box.
+  // stacked over the GL one with the same layout box. The layout size is what the ResizeObserver
+  // below last reported (read once here at start): reading clientWidth each frame would force a
+  // synchronous layout of everything the panels changed (~2 ms a drag frame).
+  let layoutW = el.canvas.clientWidth;
+  let layoutH = el.canvas.clientHeight;
   const syncSize = () => {
     const dpr = window.devicePixelRatio || 1;
     const canvas = stage.canvas;
     const gl = stage.gl;
-    const w = Math.max(1, Math.round(el.canvas.clientWidth * dpr));
-    const h = Math.max(1, Math.round(el.canvas.clientHeight * dpr));
+    const w = Math.max(1, Math.round(layoutW * dpr));
+    const h = Math.max(1, Math.round(layoutH * dpr));
     if (canvas.width !== w) canvas.width = w;
     if (canvas.height !== h) canvas.height = h;
     const bw = gl ? gl.drawingBufferWidth : w;
@@ -230,7 +234,15 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
   const loop = createFrameLoop(frame);
   requestFrame = () => loop.invalidate();
 
-  const resize = new ResizeObserver(() => loop.invalidate());
+  const resize = new ResizeObserver((entries) => {
+    for (const e of entries) {
+      if (e.target !== el.canvas) continue;
+      // clientWidth's whole CSS px, as syncSize used to read them
+      layoutW = Math.round(e.contentRect.width);
+      layoutH = Math.round(e.contentRect.height);
+    }
+    loop.invalidate();
+  });
   resize.observe(el.canvas);
   window.addEventListener('resize', loop.invalidate);
   const unsubscribe = store.subscribe((s, prev) => {

@@ -72,6 +72,7 @@ export interface BasisPlot {
 export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): BasisPlot {
   const surface = createSurface(canvas, invalidate);
   const layer = document.createElement('canvas');
+  let fontSet = '';
   let layerMode: Mode | null = null;
   let layerBasis: BasisChoice | null = null;
   let yMin = Y_MIN;
@@ -186,7 +187,12 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       const x = drawTLine(ctx, rect, t, style.stroke);
       basisAt(t, matrix, values);
       const n = entriesFor(mode).length;
-      ctx.font = style.font;
+      if (resized) fontSet = ''; // a resized canvas's context starts over
+      // Set only when it changes (assigning ctx.font forces a style recalc: see coordPlot.ts).
+      if (fontSet !== style.font) {
+        ctx.font = style.font;
+        fontSet = style.font;
+      }
       let k = staticCount;
       for (let i = 0; i < n; i++) {
         const color = ENTRY_COLOR[KEYS[i] ?? 'p0'];
@@ -203,6 +209,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
         k = drawLabel(ctx, style, labels, k, `${label} = ${formatNumber(v, 3)}`, at.x, at.y);
       }
       labels.length = k;
+      surface.present();
     },
     labels,
     get style() {

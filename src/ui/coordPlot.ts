@@ -6,6 +6,7 @@
  * (integer u); the legend, the end dots and the slopes are those of the segment under u, which the
  * title names. One segment (the lecture) is drawn exactly as before.
  */
+import { decimateM4 } from '../math/decimate';
 import { curvePoint, type Geometry, type Mat4 } from '../math/hermite';
 import { vec2 } from '../math/vec';
 import { formatNumber } from '../model/format';
@@ -26,6 +27,7 @@ import {
   type PlotRect,
   type PlotStyle,
   readPlotStyle,
+  textWidth,
   tToX,
 } from './plotCanvas';
 
@@ -46,6 +48,8 @@ export interface CoordPlot {
 const p = vec2();
 const xs = new Float64Array(MAX_CHORDS + 1);
 const ys = new Float64Array(MAX_CHORDS + 1);
+const keptX = new Float64Array(MAX_CHORDS + 1);
+const keptY = new Float64Array(MAX_CHORDS + 1);
 
 // Reused legend entries (the texts change with the numbers; the objects do not).
 const items: LegendItem[] = [0, 1, 2, 3].map(() => ({ text: '', color: '' }));
@@ -146,13 +150,16 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     }
     c.strokeStyle = CANVAS_COLOR.curve;
     c.lineWidth = 2.5 * style.stroke;
+    c.lineJoin = 'round'; // a dense line turns sharply every column: miter joins would spike (and cost)
     c.beginPath();
-    for (let k = 0; k <= chords; k++) {
-      const px = tToX(r, k / chords);
-      const py = y(samples[k] ?? 0);
-      if (k === 0) c.moveTo(px, py);
-      else c.lineTo(px, py);
-    }
+    // At most four points a device-pixel column (decimate.ts): a 1 000-segment spline has
+    // several chords a column, which would otherwise be stroked one over another.
+    const left = tToX(r, 0);
+    const kept = decimateM4(samples, chords + 1, left, (tToX(r, 1) - left) / chords, 1 / surface.dpr, keptX, keptY);
+    const ky = r.height / (hi - lo);
+    const top = r.top + hi * ky;
+    c.moveTo(keptX[0] ?? left, top - (keptY[0] ?? 0) * ky);
+    for (let k = 1; k < kept; k++) c.lineTo(keptX[k] ?? 0, top - (keptY[k] ?? 0) * ky);
     c.stroke();
     // End slopes x′0 and x′1 as short segments of fixed pixel length.
     if (!linear) {
@@ -233,6 +240,12 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
   };
 
   let lastScene: AppState['scene'] | null = null;
+  let fontSet = '';
+  // What xs/ys hold: segment i's samples come from sampled[i] under this basis and sampling.
+  const sampled: (Geometry | undefined)[] = [];
+  let sampledBasis: Mat4 | null = null;
+  let sampledPerSpan = 0;
+  let sampledSpans = 0;
   return {
     update(state) {
       const resized = surface.sync();
@@ -242,9 +255,17 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       ctx.fillStyle = '#fff';
       ctx.fillRect(0, 0, w, hgt);
-      if (resized) style = readPlotStyle(canvas);
-      ctx.font = style.font;
-      const left = Math.ceil(ctx.measureText('y(t)').width) + 10;
+      if (resized) {
+        style = readPlotStyle(canvas);
+        fontSet = ''; // a resized canvas's context starts over
+      }
+      // Set only when it changes: assigning ctx.font makes the browser compute the document's
+      // style first (a forced style recalc, ~1–4 ms a drag frame with the panels' changes pending).
+      if (fontSet !== style.font) {
+        ctx.font = style.font;
+        fontSet = style.font;
+      }
+      const left = Math.ceil(textWidth('y(t)', style.font)) + 10;
       const g = sceneSegment(state.scene);
       const m = basisFor(state.scene.mode);
       const linear = state.scene.mode === 'linear';
@@ -254,12 +275,24 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       colourSpans = spans;
       perSpan = Math.max(2, Math.min(SAMPLES, Math.floor(MAX_CHORDS / spans)));
       chords = spans * perSpan;
+      // Sampled again only where a segment is another object than last time (a knot drag under
+      // a local rule changes four; Play none), unless the sampling itself changed.
       const all = segments(state.scene.spline);
-      for (let j = 0; j <= chords; j++) {
-        const i = Math.min(spans - 1, Math.floor(j / perSpan));
-        curvePoint(all[i] ?? g, j / perSpan - i, m, p);
-        xs[j] = p[0];
-        ys[j] = p[1];
+      const resample = m !== sampledBasis || perSpan !== sampledPerSpan || spans !== sampledSpans;
+      sampledBasis = m;
+      sampledPerSpan = perSpan;
+      sampledSpans = spans;
+      if (sampled.length !== spans) sampled.length = spans;
+      for (let i = 0; i < spans; i++) {
+        const seg = all[i] ?? g;
+        if (!resample && sampled[i] === seg) continue;
+        sampled[i] = seg;
+        const last = i === spans - 1 ? perSpan : perSpan - 1; // the segment's end is the next one's start
+        for (let k = 0; k <= last; k++) {
+          curvePoint(seg, k / perSpan, m, p);
+          xs[i * perSpan + k] = p[0];
+          ys[i * perSpan + k] = p[1];
+        }
       }
       nameTheSegment(spans, seg, state.scene.spline.knots.length);
       // Each coordinate: a legend of its end values (and end slopes) above its plot, so no label
@@ -278,6 +311,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
         y += legend.height + 1 + ph + 8;
       }
       labels.length = k;
+      surface.present();
     },
     labels,
     get style() {

@@ -14,9 +14,15 @@ export interface PlotRect {
   readonly height: number;
 }
 
-/** A canvas sized for crisp drawing in CSS px units. */
+/**
+ * A canvas sized for crisp drawing in CSS px units. Drawing goes to a backing canvas outside the
+ * document, and `present` copies it onto the page's canvas: text drawn or measured on a canvas in
+ * the document makes the browser compute the document's style first (fillText, measureText,
+ * font), which after the panels have changed their numbers is a forced style recalc every frame.
+ */
 export interface PlotSurface {
   readonly canvas: HTMLCanvasElement;
+  /** The backing canvas's context: draw here, then `present`. */
   readonly ctx: CanvasRenderingContext2D;
   /** CSS size of the canvas at the last `sync`. */
   cssWidth: number;
@@ -24,18 +30,22 @@ export interface PlotSurface {
   dpr: number;
   /** Resize the backing store if the element's size or DPR changed; true when it did. */
   sync(): boolean;
+  /** Copy what was drawn onto the page's canvas. */
+  present(): void;
 }
 
 /**
  * Wrap a canvas as a plot surface. Its CSS size comes from a ResizeObserver, so a frame never
- * forces a synchronous layout by reading clientWidth after the panels have changed text.
+ * forces a synchronous layout by reading clientWidth after the panels have changed text. Both
+ * canvases are CPU-rasterised (willReadFrequently): a plot is small, and its many-chord paths
+ * cost far more as GPU raster work in software GL (SwiftShader: ~200 ms a frame for the
+ * 1 000-segment coordinate plot) than on the CPU.
  */
 export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = () => {}): PlotSurface {
-  // A CPU-rasterised canvas (willReadFrequently): a plot is small, and its many-chord paths
-  // cost far more as GPU raster work in software GL (SwiftShader: ~200 ms a frame for the
-  // 1 000-segment coordinate plot) than on the CPU; the browser uploads the few kB it changed.
-  const ctx = canvas.getContext('2d', { willReadFrequently: true });
-  if (!ctx) throw new Error('Hermite Lab: no 2D canvas context for the plots');
+  const shown = canvas.getContext('2d', { willReadFrequently: true });
+  const backing = canvas.ownerDocument.createElement('canvas');
+  const ctx = backing.getContext('2d', { willReadFrequently: true });
+  if (!ctx || !shown) throw new Error('Hermite Lab: no 2D canvas context for the plots');
   let observedW = canvas.clientWidth;
   let observedH = canvas.clientHeight;
   const ro = new ResizeObserver((entries) => {
@@ -60,7 +70,13 @@ export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = 
       s.dpr = dpr;
       canvas.width = Math.max(1, Math.round(observedW * dpr));
       canvas.height = Math.max(1, Math.round(observedH * dpr));
+      backing.width = canvas.width;
+      backing.height = canvas.height;
       return true;
+    },
+    present() {
+      shown.globalCompositeOperation = 'copy';
+      shown.drawImage(backing, 0, 0);
     },
   };
   return s;
@@ -95,6 +111,24 @@ export interface PlotLabel {
 }
 
 /**
+ * The width of `text` in `font` (CSS px), measured on a canvas outside the document: measureText
+ * on a plot's own canvas makes the browser compute the document's style first (a forced style
+ * recalc each frame, after the panels have changed their numbers). `font` is a resolved CSS font
+ * (readPlotStyle's), so the result is the same.
+ */
+let measurer: CanvasRenderingContext2D | null = null;
+let measurerFont = '';
+export function textWidth(text: string, font: string): number {
+  measurer ??= document.createElement('canvas').getContext('2d');
+  if (!measurer) return text.length * 8;
+  if (measurerFont !== font) {
+    measurer.font = font;
+    measurerFont = font;
+  }
+  return measurer.measureText(text).width;
+}
+
+/**
  * Draw `text` with its box's top-left at (x, y) — or its top-right when `align` is 'right' — and
  * record the box in `out` (reused objects; tests read them to prove no two labels overlap).
  */
@@ -108,7 +142,7 @@ export function drawLabel(
   y: number,
   align: 'left' | 'right' | 'center' = 'left',
 ): number {
-  const width = c.measureText(text).width;
+  const width = textWidth(text, style.font);
   const left = align === 'left' ? x : align === 'right' ? x - width : x - width / 2;
   c.textAlign = 'left';
   c.textBaseline = 'top';
@@ -196,7 +230,7 @@ export function drawLegend(
   width: number,
 ): { index: number; height: number } {
   let widest = 0;
-  for (const it of items) widest = Math.max(widest, c.measureText(it.text).width);
+  for (const it of items) widest = Math.max(widest, textWidth(it.text, style.font));
   const slot = widest + style.fontPx * 0.8;
   const cols = Math.max(1, Math.min(items.length, Math.floor((width + style.fontPx * 0.8) / slot)));
   let k = index;
