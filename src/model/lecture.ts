@@ -323,6 +323,12 @@ export function stepLabel(step: number): string {
   return l.id === 'hermite' ? count : `${l.title} ${count}`;
 }
 
+/**
+ * Whether the "Hᵢ(t)·Gᵢ tip to tail" switch is offered: it names H and G, which step 8 introduces,
+ * so the lecture's steps before it (1–7) leave it out; Explore and every step from 8 on offer it.
+ */
+export const weightsSwitchShown = (step: number): boolean => step === 0 || step >= LECTURE_LENGTH;
+
 /** The step record for a step number (clamped). */
 export const stepAt = (n: number): LectureStep =>
   STEPS[Math.max(0, Math.min(LAST_STEP, n))] ?? (STEPS[0] as LectureStep);

@@ -8,6 +8,7 @@ import { basisDerivativeAt, combine, curvePoint } from '../math/hermite';
 import { vec2, vec4 } from '../math/vec';
 import { functionLetter } from '../model/basisTex';
 import { formatNumber, formatPoint } from '../model/format';
+import { weightsSwitchShown } from '../model/lecture';
 import { basisFor, type Mode, otherBasis, sceneSegment, sceneSegmentCount, sceneT, segmentIndex } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, patchAttr, patchText } from './dom';
@@ -88,6 +89,9 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       patchText(play, state.playing ? 'Pause' : 'Play');
       patchAttr(play, 'aria-pressed', String(state.playing));
       if (weights.checked !== state.showWeights) weights.checked = state.showWeights;
+      // No symbol before its step: the switch names Hᵢ and Gᵢ, which step 8 introduces. It keeps
+      // its room (visibility, not display), so the toolbar's height and the canvas never change.
+      weightsLabel?.classList.toggle('check--later', !weightsSwitchShown(state.step));
       const { scene } = state;
       if (scene === lastScene) return;
       lastScene = scene;

@@ -124,6 +124,34 @@ describe('what the class reads', () => {
     }
     await page.context().close();
   });
+
+  it('no text on screen names Hᵢ or Gᵢ before step 8 (the weights switch waits for its step)', async () => {
+    const page = await openApp(e, '#step=1');
+    // Hᵢ(t), H₀ … H₃, Gᵢ, "G =": the symbols step 8 introduces ("Hermite" is a word, not a symbol)
+    const symbol = /[HG][ᵢ₀₁₂₃]|\bG\s*=|\bH\(t\)/u;
+    const seen = async () =>
+      page.evaluate(() => {
+        const app = document.getElementById('app') as HTMLElement;
+        // only what is rendered (hidden controls and display: none are left out)
+        // biome-ignore lint/performance/useDomNodeTextContent: the rendered text is what is asserted
+        return app.innerText;
+      });
+    for (let n = 0; n <= 9; n++) {
+      await page.evaluate((k) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: k }), n);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const weights = await page.isVisible('#weights');
+      if (n >= 1 && n < 8) {
+        expect((await seen()).match(symbol)?.[0], `step ${n}`).toBeUndefined();
+        expect(weights, `step ${n}: the weights switch`).toBe(false);
+      } else expect(weights, `step ${n}: the weights switch`).toBe(true);
+    }
+    // the lecture's linear step 1 reached by the Linear switch too
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'setStep', step: 5 }));
+    await page.click('label.mode__option:has(input[value="linear"])');
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '1 / 8');
+    expect(await page.isVisible('#weights')).toBe(false);
+    await page.context().close();
+  });
 });
 
 describe('exercises', () => {

@@ -9,7 +9,7 @@ import {
   slowestPoint,
 } from '../../../src/model/exercises';
 import { emptyHistory, record, redo, undo } from '../../../src/model/history';
-import { LECTURE_LENGTH, STEPS, stepAfter } from '../../../src/model/lecture';
+import { LAST_STEP, LECTURE_LENGTH, STEPS, stepAfter, weightsSwitchShown } from '../../../src/model/lecture';
 import { PRESETS, presetById } from '../../../src/model/presets';
 import { defaultScene, type Scene, sceneSegment, sceneWithGeometry } from '../../../src/model/scene';
 import { createStore, initialState } from '../../../src/model/store';
@@ -32,6 +32,13 @@ describe('the lecture', () => {
       'Basis functions',
     ]);
     expect(STEPS[1]?.mode).toBe('linear');
+  });
+
+  it('offers the Hᵢ(t)·Gᵢ switch in Explore and from step 8 on, never before step 8 introduces H and G', () => {
+    const offered = STEPS.map((_, n) => n).filter(weightsSwitchShown);
+    expect(offered).toEqual([0, ...Array.from({ length: LAST_STEP - 7 }, (_, i) => 8 + i)]);
+    // a step that draws the weights always offers the switch that turns them off
+    for (const [n, s] of STEPS.entries()) if (s.weights) expect(weightsSwitchShown(n), `step ${n}`).toBe(true);
   });
 
   it('next/previous stay within 1 … 19 (explore leads into step 1; each lesson leads into the next)', () => {
