@@ -35,6 +35,12 @@ export interface Slot {
 export interface LectureTex {
   readonly tex: string;
   readonly slots: readonly Slot[];
+  /**
+   * The same equations in the same order and notation, with the same slots, broken onto more and
+   * shorter lines: for a tall, narrow column. The panel typesets whichever of the two lets the
+   * maths be larger in its room (the lecture's steps 1–4 in projector mode).
+   */
+  readonly narrow?: string;
 }
 
 const KEYS = GEOMETRY_KEYS;
@@ -207,62 +213,95 @@ export function stepTex(n: number, m: Mat4): LectureTex {
     colored(i, slot({ kind: 'entry', key, axis }, 2, 'i'));
   const t = () => slot({ kind: 't' }, 3, 'i');
   let tex: string;
+  let narrow: string | undefined;
   switch (n) {
     case 1: {
-      const lerpLine = (axis: 0 | 1) => {
-        const c = axis === 0 ? 'x' : 'y';
-        const S = coordSym(axis);
-        return [
-          `${c}(t) &= ${S(0)} + t(${S(1)} - ${S(0)}) = (1-t)\\,${S(0)} + t\\,${S(1)} \\\\`,
-          `&= (1 - ${t()})(${num('p0', axis, 0)}) + ${t()}\\,(${num('p1', axis, 1)}) = ${slot({ kind: 'point', axis }, 2, 'i')}`,
-        ].join('\n');
-      };
-      tex = [
-        '\\begin{aligned}',
+      const head = [
         `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} \\\\`,
         `\\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\[4pt]`,
         `\\mathbf{p}(t) &= (x(t),\\ y(t)) \\\\`,
         `x(0) &= ${X(0)}, \\quad x(1) = ${X(1)} \\\\`,
         `y(0) &= ${coordSym(1)(0)}, \\quad y(1) = ${coordSym(1)(1)} \\\\[4pt]`,
-        `\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)}) = (1-t)\\,${P(0)} + t\\,${P(1)} \\\\[4pt]`,
-        `${lerpLine(0)} \\\\[2pt]`,
-        lerpLine(1),
+      ];
+      // each lerp line's parts once (their slots are shared by the wide and the narrow layout)
+      const lerpParts = ([0, 1] as const).map((axis) => {
+        const S = coordSym(axis);
+        return [
+          `${axis === 0 ? 'x' : 'y'}(t) &= ${S(0)} + t(${S(1)} - ${S(0)})`,
+          `= (1-t)\\,${S(0)} + t\\,${S(1)}`,
+          `= (1 - ${t()})(${num('p0', axis, 0)}) + ${t()}\\,(${num('p1', axis, 1)})`,
+          `= ${slot({ kind: 'point', axis }, 2, 'i')}`,
+        ] as const;
+      });
+      const [x, y] = lerpParts as [(typeof lerpParts)[0], (typeof lerpParts)[0]];
+      const lerp = [`\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)})`, `= (1-t)\\,${P(0)} + t\\,${P(1)}`];
+      tex = [
+        '\\begin{aligned}',
+        ...head,
+        `${lerp.join(' ')} \\\\[4pt]`,
+        `${x[0]} ${x[1]} \\\\ &${x[2]} ${x[3]} \\\\[2pt]`,
+        `${y[0]} ${y[1]} \\\\ &${y[2]} ${y[3]}`,
+        '\\end{aligned}',
+      ].join('\n');
+      narrow = [
+        '\\begin{aligned}',
+        ...head,
+        `${lerp[0]} \\\\ &${lerp[1]} \\\\[4pt]`,
+        `${x[0]} \\\\ &${x[1]} \\\\ &${x[2]} \\\\ &${x[3]} \\\\[2pt]`,
+        `${y[0]} \\\\ &${y[1]} \\\\ &${y[2]} \\\\ &${y[3]}`,
         '\\end{aligned}',
       ].join('\n');
       break;
     }
-    case 2:
-      tex = [
-        '\\begin{aligned}',
-        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} \\\\`,
-        `\\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\`,
-        `\\mathbf{p}'(0) &= ${P(2)} = ${pointSlots(slot, 'dp0', 2)} \\\\`,
-        `\\mathbf{p}'(1) &= ${P(3)} = ${pointSlots(slot, 'dp1', 3)}`,
-        '\\end{aligned}',
-      ].join('\n');
+    case 2: {
+      const ends = ['\\mathbf{p}(0)', '\\mathbf{p}(1)', "\\mathbf{p}'(0)", "\\mathbf{p}'(1)"].map(
+        (lhs, i) => [`${lhs} &= ${P(i)}`, `= ${pointSlots(slot, KEYS[i] ?? 'p0', i)}`] as const,
+      );
+      tex = `\\begin{aligned}${ends.map(([a, b]) => `${a} ${b}`).join(' \\\\\n')}\\end{aligned}`;
+      // each end's value under its name
+      narrow = `\\begin{aligned}${ends.map(([a, b]) => `${a} \\\\ &${b}`).join(' \\\\[6pt]\n')}\\end{aligned}`;
       break;
+    }
     case 3: {
-      const rows = ([0, 1] as const).map((axis) => {
+      // per axis its four conditions x(0), x(1), x′(0), x′(1), in the slide's order
+      const conds = ([0, 1] as const).map((axis) => {
         const c = axis === 0 ? 'x' : 'y';
         const S = coordSym(axis);
-        return [
-          `${c}(0) &= ${S(0)} = ${num('p0', axis, 0)} & ${c}(1) &= ${S(1)} = ${num('p1', axis, 1)} \\\\`,
-          `${c}'(0) &= ${S(2)} = ${num('dp0', axis, 2)} & ${c}'(1) &= ${S(3)} = ${num('dp1', axis, 3)}`,
-        ].join('\n');
+        return ['(0)', '(1)', "'(0)", "'(1)"].map((at, i) => `${c}${at} &= ${S(i)} = ${num(KEYS[i] ?? 'p0', axis, i)}`);
       });
-      tex = `\\begin{aligned}${rows[0]} \\\\[6pt] ${rows[1]}\\end{aligned}`;
+      // two columns: x(0) | x(1) over x′(0) | x′(1); narrow: one column, the same order
+      const pairs = conds.map((q) => `${q[0]} & ${q[1]} \\\\\n${q[2]} & ${q[3]}`);
+      tex = `\\begin{aligned}${pairs[0]} \\\\[6pt] ${pairs[1]}\\end{aligned}`;
+      narrow = `\\begin{aligned}${conds.map((q) => q.join(' \\\\\n')).join(' \\\\[6pt]\n')}\\end{aligned}`;
       break;
     }
     case 4: {
       const c = (i: number) => slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
+      const head = [`x(t) &= At^3 + Bt^2 + Ct + D \\\\`, `x'(t) &= 3At^2 + 2Bt + C \\\\[6pt]`];
+      const xt = `x(t) &= (${c(0)})\\,t^3 + (${c(1)})\\,t^2 \\\\ &\\quad + (${c(2)})\\,t + (${c(3)}) \\\\`;
+      const dx = [`x'(t) &= 3(${c(0)})\\,t^2`, `+ 2(${c(1)})\\,t + (${c(2)})`] as const;
+      const at = [
+        `x(${t()}) &= ${slot({ kind: 'point', axis: 0 }, 2, 'i')},`,
+        `x'(${t()}) = ${slot({ kind: 'tangent', axis: 0 }, 2, 'i')}`,
+      ] as const;
       tex = [
         '\\begin{aligned}',
-        `x(t) &= At^3 + Bt^2 + Ct + D \\\\`,
-        `x'(t) &= 3At^2 + 2Bt + C \\\\[6pt]`,
-        `x(t) &= (${c(0)})\\,t^3 + (${c(1)})\\,t^2 \\\\ &\\quad + (${c(2)})\\,t + (${c(3)}) \\\\`,
-        `x'(t) &= 3(${c(0)})\\,t^2 + 2(${c(1)})\\,t + (${c(2)}) \\\\[6pt]`,
-        `x(${t()}) &= ${slot({ kind: 'point', axis: 0 }, 2, 'i')}, \\quad x'(${t()}) = ${slot({ kind: 'tangent', axis: 0 }, 2, 'i')}`,
+        ...head,
+        xt,
+        `${dx[0]} ${dx[1]} \\\\[6pt]`,
+        `${at[0]} \\quad ${at[1]}`,
         '\\end{aligned}',
+      ].join('\n');
+      // x′(t) after its first term, and x and x′ at t on lines of their own, aligned apart (the
+      // wider x′(0.300) would push the equations above to the right)
+      narrow = [
+        '\\begin{gathered}\\begin{aligned}',
+        ...head,
+        xt,
+        `${dx[0]} \\\\ &\\quad ${dx[1]}`,
+        '\\end{aligned} \\\\[10pt] \\begin{aligned}',
+        `${at[0]} \\\\ ${at[1].replace(' = ', ' &= ')}`,
+        '\\end{aligned}\\end{gathered}',
       ].join('\n');
       break;
     }
@@ -333,5 +372,5 @@ export function stepTex(n: number, m: Mat4): LectureTex {
       ].join('\n');
     }
   }
-  return { tex, slots };
+  return narrow === undefined ? { tex, slots } : { tex, slots, narrow };
 }

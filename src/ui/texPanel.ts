@@ -11,6 +11,7 @@ import type { LectureTex, SlotValue } from '../model/lectureTex';
 import { basisFor, type Scene, sceneSegment, sceneT } from '../model/scene';
 import type { AppState } from '../model/store';
 import { patchText } from './dom';
+import { bestLayout, FILL_GROW, fitSize, layoutFit, MAX_GROW, mathsWidth, type Room } from './texFit';
 
 /** A typeset panel with live slots. */
 export interface TexPanel {
@@ -112,60 +113,6 @@ export function whenKatexReady(onReady: () => void): void {
 /** Resolves once KaTeX is loaded (and every panel waiting for it has typeset). */
 export const katexReady = (): Promise<void> => new Promise((resolve) => whenKatexReady(resolve));
 
-/** Largest factor a panel's maths grows by to fill free room (the step panel in a lecture step). */
-const MAX_GROW = 1.9;
-
-/**
- * Size the typeset maths to its room: shrink it to the host's width when it is wider, never below
- * the CSS custom property --tex-min (in projector mode the legibility floor; then the layout must
- * make room); and, given `room` (the height it may take), grow it to fill the free space of the
- * side column. Reads layout, so it runs on typesetting, on resize and when a number's length
- * changed — never on an ordinary drag frame.
- */
-/** The width of the typeset maths' own line boxes (CSS px; 0 when there are none). */
-function mathsWidth(host: HTMLElement): number {
-  let lo = Number.POSITIVE_INFINITY;
-  let hi = Number.NEGATIVE_INFINITY;
-  for (const b of host.querySelectorAll('.katex-display .katex-html > *')) {
-    const r = b.getBoundingClientRect();
-    lo = Math.min(lo, r.left);
-    hi = Math.max(hi, r.right);
-  }
-  return Number.isFinite(hi - lo) ? hi - lo : 0;
-}
-
-function fitSize(host: HTMLElement, room?: () => { height: number; shrink: boolean }): void {
-  const display = host.querySelector<HTMLElement>('.katex-display');
-  if (!display || host.clientWidth === 0) return;
-  host.style.removeProperty('font-size');
-  const cs = getComputedStyle(host);
-  const base = Number.parseFloat(cs.fontSize);
-  const min = Number.parseFloat(cs.getPropertyValue('--tex-min')) || base * 0.6;
-  // the maths' own width: the union of KaTeX's line boxes (the display block is as wide as the host)
-  const own = mathsWidth(host);
-  const overflow = display.scrollWidth > display.clientWidth + 0.5 ? display.scrollWidth : 0;
-  const need = own > 0 ? Math.max(own, overflow) : display.scrollWidth;
-  const byWidth = display.clientWidth / Math.max(1, need);
-  let k = Math.min(1, byWidth);
-  if (room) {
-    const r = room();
-    const byHeight = r.height / Math.max(1, display.offsetHeight);
-    k = Math.min(byWidth, r.shrink ? byHeight : Math.max(1, byHeight), MAX_GROW);
-  }
-  let size = base;
-  if (Math.abs(k - 1) > 0.02) {
-    size = Math.max(min, Math.floor(base * k * 97) / 100);
-    host.style.fontSize = `${size}px`;
-  }
-  // The line boxes can under-measure (KaTeX's struts, a scrollbar that came with the new size):
-  // while the maths still overflows and may shrink, shrink by the overflow, a few times at most.
-  const over = () => Math.max(display.scrollWidth, host.scrollWidth - (host.clientWidth - display.clientWidth));
-  for (let i = 0; i < 3 && over() > display.clientWidth + 0.5 && size > min; i++) {
-    size = Math.max(min, Math.floor(size * (display.clientWidth / over()) * 98) / 100);
-    host.style.fontSize = `${size}px`;
-  }
-}
-
 /**
  * Typeset `tex` into `host` now, with the panels' options, and fit it to the host's width (the
  * spline panel's formula, typeset once per rule or knot); false while KaTeX is still loading.
@@ -196,14 +143,18 @@ if (typeof document !== 'undefined' && document.fonts) {
   });
 }
 
-/** Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. */
-export function createTexPanel(
-  host: HTMLElement,
-  content: LectureTex,
-  room?: () => { height: number; shrink: boolean },
-): TexPanel {
+/**
+ * Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. Given `room`
+ * and a narrow layout, the fit shows whichever layout lets the maths be larger (re-typesetting
+ * only when that changes: on a step's first fit, a resize, a web font's arrival).
+ */
+export function createTexPanel(host: HTMLElement, content: LectureTex, room?: () => Room): TexPanel {
+  const layouts = content.narrow === undefined ? [content.tex] : [content.tex, content.narrow];
+  let shown = 0;
+  let katex: Katex | null = null;
   let panelScene: Scene | null = null;
   let panelKnot = -1;
+  let lastState: AppState | null = null;
   let lastWidth = -1;
   const sized = new ResizeObserver(() => {
     if (host.clientWidth === lastWidth) return;
@@ -214,19 +165,39 @@ export function createTexPanel(
   // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
   // but not for the change a fit itself made (its result is remembered), so this cannot loop.
   let fitted = -1;
-  const refit = () => {
-    fitSize(host, room);
-    fitted = mathsWidth(host);
-  };
   const own = new ResizeObserver(() => {
     const w = mathsWidth(host);
     if (w > 0 && Math.abs(w - fitted) > 0.5) refit();
   });
-  refits.add(refit);
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
-  const typeset = (katex: Katex) => {
-    panelScene = null; // new slots: the next update must fill them
-    katex.render(content.tex, host, KATEX_OPTIONS);
+
+  /** Patch the slots' numbers; true when one grew longer than it has been (the fit may change). */
+  const fill = (state: AppState): boolean => {
+    computeScratch(state.scene);
+    let longer = false;
+    for (const entry of slots) {
+      const { el, slot } = entry;
+      const v = slotValue(slot.value, state);
+      if (v === entry.last) continue; // unchanged numbers cost nothing
+      entry.last = v;
+      // A sign slot shows + or − for the |value| slot after it (−0.000 counts as +).
+      const text =
+        slot.digits < 0
+          ? formatNumber(v, 3).startsWith(MINUS)
+            ? MINUS
+            : '+'
+          : formatNumber(slot.abs ? Math.abs(v) : v, slot.digits);
+      patchText(el, text);
+      if (entry.chars > 0 && text.length > entry.chars) longer = true;
+      entry.chars = Math.max(entry.chars, text.length);
+    }
+    return longer;
+  };
+
+  /** Typeset layout `i` (both layouts hold the same slots) with the current numbers. */
+  const typesetLayout = (k: Katex, i: number) => {
+    shown = i;
+    k.render(layouts[i] ?? content.tex, host, KATEX_OPTIONS);
     slots = content.slots.map((s) => {
       const el = host.querySelector(`[id="${s.id}"]`);
       if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
@@ -239,8 +210,36 @@ export function createTexPanel(
       }
       return { el, slot: s, last: Number.NaN, chars: 0 };
     });
-    refit();
+    if (lastState) fill(lastState);
+    own.disconnect();
     for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
+  };
+
+  const refit = () => {
+    // Maths with a narrow layout was written to fill a projector's column (room that must not
+    // scroll): there it may grow further and take either layout; elsewhere it keeps the wide one.
+    const fill = layouts.length > 1 && room?.().shrink === true;
+    const grow = fill ? FILL_GROW : MAX_GROW;
+    if (katex && !fill && shown !== 0) typesetLayout(katex, 0);
+    if (katex && room && fill && host.clientWidth > 0) {
+      // how large each layout could be set here, and which fills the room best
+      const before = shown;
+      const fitsOf = layouts.map((_, i) => {
+        if (i !== shown) typesetLayout(katex as Katex, i);
+        return layoutFit(host, room, grow);
+      });
+      const best = bestLayout(fitsOf, before);
+      if (best !== shown) typesetLayout(katex, best);
+    }
+    fitSize(host, room, grow);
+    fitted = mathsWidth(host);
+  };
+  refits.add(refit);
+  const typeset = (k: Katex) => {
+    katex = k;
+    panelScene = null; // new slots: the next update must fill them
+    typesetLayout(k, 0);
+    refit();
     // and again once the fonts this typesetting asked for have arrived
     void document.fonts?.ready.then(refit);
   };
@@ -266,26 +265,9 @@ export function createTexPanel(
       if (state.scene === panelScene && state.selectedKnot === panelKnot) return;
       panelScene = state.scene;
       panelKnot = state.selectedKnot;
-      computeScratch(state.scene);
-      let longer = false;
-      for (const entry of slots) {
-        const { el, slot } = entry;
-        const v = slotValue(slot.value, state);
-        if (v === entry.last) continue; // unchanged numbers cost nothing
-        entry.last = v;
-        // A sign slot shows + or − for the |value| slot after it (−0.000 counts as +).
-        const text =
-          slot.digits < 0
-            ? formatNumber(v, 3).startsWith(MINUS)
-              ? MINUS
-              : '+'
-            : formatNumber(slot.abs ? Math.abs(v) : v, slot.digits);
-        patchText(el, text);
-        if (entry.chars > 0 && text.length > entry.chars) longer = true;
-        entry.chars = Math.max(entry.chars, text.length);
-      }
+      lastState = state;
       // A number grew a digit (9.99 → 10.00): make the maths fit again (rare; reads layout).
-      if (longer) refit();
+      if (fill(state)) refit();
     },
   };
 }

@@ -118,6 +118,28 @@ describe('each lecture step shows its slide, in order, with nothing from later s
     expect(step(8)).toContain('H_0(t)');
   });
 
+  it('steps 1–4 have a narrow layout: the same equations, order, notation and slots, on more lines', () => {
+    // what is read, without the line breaks, alignment points and spacing
+    const flat = (tex: string) =>
+      strip(tex)
+        .replace(/\\\\(\[[^\]]*\])?/g, '')
+        .replace(/\\(begin|end)\{(aligned|gathered)\}/g, '')
+        .replace(/\\quad|&|\s+/g, '');
+    const lines = (tex: string) => tex.split(/\\\\(?:\[[^\]]*\])?/).length;
+    for (let n = 1; n <= 8; n++) {
+      const { tex, slots, narrow } = stepTex(n, HERMITE_MATRIX);
+      if (n > 4) {
+        expect(narrow, `step ${n}`).toBeUndefined(); // the other steps keep their one layout
+        continue;
+      }
+      expect(narrow, `step ${n}`).toBeDefined();
+      if (narrow === undefined) continue;
+      expect(flat(narrow), `step ${n}`).toBe(flat(tex));
+      for (const s of slots) expect(narrow.split(`{${s.id}}`).length - 1, s.id).toBe(1);
+      expect(lines(narrow), `step ${n}`).toBeGreaterThan(lines(tex));
+    }
+  });
+
   it('every step typesets its own live numbers (slots are unique)', () => {
     for (let n = 1; n <= 8; n++) {
       const { tex, slots } = stepTex(n, HERMITE_MATRIX);
