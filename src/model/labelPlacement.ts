@@ -1,8 +1,9 @@
 /**
  * Where the canvas's labels go (pure; CSS px in the canvas, y down). Each label sits beside its
  * anchor — a handle or the moving point — on the first side, of eight, where it overlaps no label
- * placed before it, no other anchor's disc, no obstacle (axis numbers, the arrow note) and stays
- * inside the canvas; if every side is taken, on the side with the least overlap.
+ * placed before it, no other anchor's disc, no obstacle (axis numbers, the arrow note), no drawn
+ * stroke (an arrow's shaft) and stays inside the canvas; if every side is taken, on the side with
+ * the least overlap.
  *
  * Allocation convention: `placeLabels` writes into the `out` boxes it is given.
  */
@@ -22,6 +23,42 @@ export interface LabelAnchor {
   readonly r: number;
   readonly w: number;
   readonly h: number;
+}
+
+/** A drawn stroke a label should not cover (an arrow's shaft): (x0, y0) to (x1, y1), `w` px wide. */
+export interface Stroke {
+  readonly x0: number;
+  readonly y0: number;
+  readonly x1: number;
+  readonly y1: number;
+  readonly w: number;
+}
+
+// The parameter interval [clipT0, clipT1] left by clipping against the edges so far (no allocation).
+let clipT0 = 0;
+let clipT1 = 1;
+
+/** Clip the interval by the edge p·t ≤ q; false when nothing is left. */
+function clipEdge(p: number, q: number): boolean {
+  if (p === 0) return q >= 0;
+  const r = q / p;
+  if (p < 0) clipT0 = Math.max(clipT0, r);
+  else clipT1 = Math.min(clipT1, r);
+  return clipT0 <= clipT1;
+}
+
+/** Length of the segment (x0, y0)–(x1, y1) inside box `b` (Liang–Barsky clipping; 0 when outside). */
+export function segmentInBox(s: Stroke, b: Box): number {
+  const dx = s.x1 - s.x0;
+  const dy = s.y1 - s.y0;
+  clipT0 = 0;
+  clipT1 = 1;
+  const inside =
+    clipEdge(-dx, s.x0 - b.x) &&
+    clipEdge(dx, b.x + b.w - s.x0) &&
+    clipEdge(-dy, s.y0 - b.y) &&
+    clipEdge(dy, b.y + b.h - s.y0);
+  return inside ? (clipT1 - clipT0) * Math.hypot(dx, dy) : 0;
 }
 
 // Sides in order of preference: up-right first (text reads away from the handle), then around.
@@ -54,12 +91,17 @@ function sideBox(a: LabelAnchor, sx: number, sy: number, gap: number, out: Box):
   return out;
 }
 
+/** What a px² of stroke under a label costs against a px² of label, number or note (far less). */
+const STROKE_WEIGHT = 1e-3;
+
 const trial: Box = { x: 0, y: 0, w: 0, h: 0 };
 const disc: Box = { x: 0, y: 0, w: 0, h: 0 };
 
 /**
  * Place `anchors` in order into `out` (same length), avoiding `obstacles` and each other, inside
- * a `width` × `height` canvas. Returns the total overlap area left (0 when every label is clear).
+ * a `width` × `height` canvas, and among the sides that do, `strokes` (a stroke costs its length
+ * under the label times its width). Returns the total overlap area left with the obstacles,
+ * labels, discs and canvas edge (0 when every label is clear of them).
  */
 export function placeLabels(
   anchors: readonly LabelAnchor[],
@@ -68,6 +110,7 @@ export function placeLabels(
   height: number,
   out: Box[],
   gap = 3,
+  strokes: readonly Stroke[] = [],
 ): number {
   let left = 0;
   for (let i = 0; i < anchors.length; i++) {
@@ -75,6 +118,7 @@ export function placeLabels(
     const box = out[i];
     if (!a || !box) continue;
     let best = Number.POSITIVE_INFINITY;
+    let hard = 0;
     for (const [sx, sy] of SIDES) {
       sideBox(a, sx, sy, gap, trial);
       let cost = 0;
@@ -95,16 +139,22 @@ export function placeLabels(
       // leaving the canvas costs what it hides
       const inside = overlapArea(trial, { x: 0, y: 0, w: width, h: height });
       cost += Math.max(0, trial.w * trial.h - inside);
-      if (cost < best - 1e-9) {
-        best = cost;
+      // Strokes only choose among sides equally clear of the rest: a label may lie on an arrow
+      // rather than on another label, an axis number or the note.
+      let soft = 0;
+      for (const st of strokes) soft += segmentInBox(st, trial) * st.w;
+      const key = cost + STROKE_WEIGHT * soft;
+      if (key < best - 1e-9) {
+        best = key;
+        hard = cost;
         box.x = trial.x;
         box.y = trial.y;
         box.w = trial.w;
         box.h = trial.h;
-        if (cost < 1e-6) break;
+        if (key < 1e-6) break;
       }
     }
-    left += best < 1e-6 ? 0 : best;
+    left += hard < 1e-6 ? 0 : hard;
   }
   return left;
 }

@@ -7,13 +7,14 @@
  * font change, never per frame.
  */
 import { GEOMETRY_KEYS } from '../math/hermite';
-import { type View, visibleWorld, worldToCss } from '../math/space';
+import { type View, visibleWorld, worldToCss, worldToCssInto } from '../math/space';
 import { vec2 } from '../math/vec';
 import { gridStep } from '../model/camera';
-import { segmentRgb } from '../model/displayMarks';
+import { MAX_MARKS, styleFor } from '../model/display';
+import { MARK_FLOATS, segmentRgb, writeMarks } from '../model/displayMarks';
 import { formatNumber } from '../model/format';
 import { knotLabel, type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
-import { type Box, type LabelAnchor, placeLabels } from '../model/labelPlacement';
+import { type Box, type LabelAnchor, placeLabels, type Stroke } from '../model/labelPlacement';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../model/palette';
 import { otherBasis } from '../model/scene';
 import type { AppState } from '../model/store';
@@ -73,6 +74,13 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const _pt = vec2();
+  // The arrows the canvas draws (its marks, as the renderers get them), as strokes labels avoid:
+  // one marks array and one stroke pool, reused every frame.
+  const marks = new Float64Array(MAX_MARKS * MARK_FLOATS);
+  const strokes: { x0: number; y0: number; x1: number; y1: number; w: number }[] = [];
+  const drawn: Stroke[] = [];
+  const ca: [number, number] = [0, 0];
+  const cb: [number, number] = [0, 0];
   let lastRgbs: ReturnType<typeof segmentRgb> | null = null;
   let last: { scene: AppState['scene']; view: View; step: number; projector: boolean; selectedKnot: number } | null =
     null;
@@ -223,6 +231,34 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
     }
   }
 
+  /** The drawn arrows' shafts in CSS px (a mark whose two ends differ is an arrow; a disc's do not). */
+  function arrowStrokes(state: AppState, view: View): readonly Stroke[] {
+    const n = writeMarks(state, styleFor(state).scale, marks);
+    drawn.length = 0;
+    for (let i = 0; i < n; i++) {
+      const o = i * MARK_FLOATS;
+      const ax = marks[o] ?? 0;
+      const ay = marks[o + 1] ?? 0;
+      const bx = marks[o + 2] ?? 0;
+      const by = marks[o + 3] ?? 0;
+      if (ax === bx && ay === by) continue;
+      worldToCssInto(view, ax, ay, ca);
+      worldToCssInto(view, bx, by, cb);
+      let st = strokes[drawn.length];
+      if (!st) {
+        st = { x0: 0, y0: 0, x1: 0, y1: 0, w: 0 };
+        strokes.push(st);
+      }
+      st.x0 = ca[0];
+      st.y0 = ca[1];
+      st.x1 = cb[0];
+      st.y1 = cb[1];
+      st.w = 2 * (marks[o + 8] ?? 1) + 2; // the shaft's width (twice its radius) and a pixel each side
+      drawn.push(st);
+    }
+    return drawn;
+  }
+
   function placeMovable(state: AppState, view: View, W: number, H: number): void {
     {
       // Handle and p(t) labels, in order: points, tangents, then p(t).
@@ -252,7 +288,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const w = Math.ceil((s.w * (k.text.length + (k.arrow ? 2 : 0))) / 2);
         anchors.push({ x: k.x, y: k.y, r: k.r, w, h: s.h });
       }
-      placeLabels(anchors, obstacles, W, H, out);
+      placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(state, view));
       const kb = k ? out[anchors.length - 1] : undefined;
       if (kb) knotEl.style.transform = `translate(${kb.x.toFixed(1)}px, ${kb.y.toFixed(1)}px)`;
       for (let i = 0; i < shown.length; i++) {

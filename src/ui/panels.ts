@@ -194,9 +194,10 @@ export function createPanels(
       coords.update(state);
       const t4 = performance.now();
       handles.update(state, view);
+      // before the labels, which lay themselves out around the note when it shows
+      note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view);
       const t5 = performance.now();
-      note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);
       setHidden(coefPanel, !hermite);

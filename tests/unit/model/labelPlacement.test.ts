@@ -1,6 +1,13 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { type Box, type LabelAnchor, overlapArea, placeLabels } from '../../../src/model/labelPlacement';
+import {
+  type Box,
+  type LabelAnchor,
+  overlapArea,
+  placeLabels,
+  type Stroke,
+  segmentInBox,
+} from '../../../src/model/labelPlacement';
 
 const boxes = (n: number): Box[] => Array.from({ length: n }, () => ({ x: 0, y: 0, w: 0, h: 0 }));
 
@@ -20,6 +27,44 @@ describe('canvas label placement', () => {
     const left = placeLabels([a, a], [{ x: 100, y: 60, w: 60, h: 38 }], 400, 300, out);
     expect(left).toBe(0);
     expect(overlapArea(out[0] as Box, out[1] as Box)).toBe(0);
+  });
+
+  it('measures the part of a stroke under a box', () => {
+    const box: Box = { x: 10, y: 10, w: 20, h: 10 };
+    expect(segmentInBox({ x0: 0, y0: 15, x1: 100, y1: 15, w: 1 }, box)).toBeCloseTo(20);
+    expect(segmentInBox({ x0: 15, y0: 15, x1: 15, y1: 100, w: 1 }, box)).toBeCloseTo(5);
+    expect(segmentInBox({ x0: 0, y0: 0, x1: 40, y1: 40, w: 1 }, box)).toBeCloseTo(10 * Math.SQRT2);
+    expect(segmentInBox({ x0: 0, y0: 0, x1: 5, y1: 50, w: 1 }, box)).toBe(0);
+    expect(segmentInBox({ x0: 12, y0: 12, x1: 12, y1: 12, w: 1 }, box)).toBe(0); // a point has no length
+  });
+
+  it('keeps a label off an arrow leaving its handle (p0 beside p′0’s shaft; p(t) beside the last weight)', () => {
+    // the arrow leaves the anchor up-right, through the preferred side
+    const a: LabelAnchor = { x: 100, y: 100, r: 9, w: 26, h: 18 };
+    const shaft: Stroke = { x0: 100, y0: 100, x1: 160, y1: 20, w: 7 };
+    const out = boxes(1);
+    expect(placeLabels([a], [], 400, 300, out)).toBe(0);
+    expect(segmentInBox(shaft, out[0] as Box)).toBeGreaterThan(0); // without strokes: on the shaft
+    expect(placeLabels([a], [], 400, 300, out, undefined, [shaft])).toBe(0);
+    expect(segmentInBox(shaft, out[0] as Box)).toBe(0);
+    // an arrow ending at the anchor from the lower right (the H₃·p′1 weight ending at p(t)), and one leaving it
+    const into: Stroke = { x0: 150, y0: 140, x1: 100, y1: 100, w: 6 };
+    expect(placeLabels([a], [], 400, 300, out, undefined, [shaft, into])).toBe(0);
+    expect(segmentInBox(shaft, out[0] as Box) + segmentInBox(into, out[0] as Box)).toBe(0);
+  });
+
+  it('lies on an arrow rather than on an obstacle: strokes only choose among clear sides', () => {
+    const a: LabelAnchor = { x: 100, y: 100, r: 9, w: 26, h: 18 };
+    const out = boxes(1);
+    // every side but up-right is taken by an obstacle ring; a stroke runs through up-right
+    const ring: Box[] = [
+      { x: 40, y: 104, w: 120, h: 60 },
+      { x: 40, y: 40, w: 58, h: 64 },
+      { x: 40, y: 30, w: 120, h: 10 },
+    ];
+    const shaft: Stroke = { x0: 100, y0: 100, x1: 160, y1: 20, w: 7 };
+    expect(placeLabels([a], ring, 400, 300, out, undefined, [shaft])).toBe(0);
+    expect(segmentInBox(shaft, out[0] as Box)).toBeGreaterThan(0);
   });
 
   it('keeps labels inside the canvas when the anchor is at an edge', () => {
