@@ -170,6 +170,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     if (w > 0 && Math.abs(w - fitted) > 0.5) refit();
   });
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
+  let renders = 0; // typesettings so far: only the latest one's line boxes are watched
 
   /** Patch the slots' numbers; true when one grew longer than it has been (the fit may change). */
   const fill = (state: AppState): boolean => {
@@ -212,7 +213,14 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     });
     if (lastState) fill(lastState);
     own.disconnect();
-    for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
+    // Watched from the next frame: a layout chosen inside a resize callback must not add
+    // observations to the loop delivering it ("ResizeObserver loop completed with undelivered
+    // notifications"); the first notification then finds the fitted width and does nothing.
+    const render = ++renders;
+    requestAnimationFrame(() => {
+      if (render !== renders) return;
+      for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
+    });
   };
 
   const refit = () => {
