@@ -63,6 +63,8 @@ describe('what the class reads', () => {
     expect(card).toContain('John C. Hart');
     // a step's column is the step's own: the card is the cover, not repeated on every slide
     await page.keyboard.press('PageDown');
+    // the step lands on the next frame (checking before it raced the frame)
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '1 / 8');
     expect(await page.isVisible('#title-card')).toBe(false);
     await page.context().close();
   });
