@@ -63,6 +63,8 @@ describe('what the class reads', () => {
     expect(card).toContain('John C. Hart');
     // a step's column is the step's own: the card is the cover, not repeated on every slide
     await page.keyboard.press('PageDown');
+    // the step lands on the next frame (checking before it raced the frame)
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '1 / 8');
     expect(await page.isVisible('#title-card')).toBe(false);
     await page.context().close();
   });
@@ -122,6 +124,34 @@ describe('what the class reads', () => {
       const labels = await page.evaluate(() => window.hermiteLab?.panels.labelBoxes().map((b) => b.text) ?? []);
       if (n < 8) for (const text of labels) expect(text, `step ${n}`).not.toMatch(/[HMG]/);
     }
+    await page.context().close();
+  });
+
+  it('no text on screen names Hᵢ or Gᵢ before step 8 (the weights switch waits for its step)', async () => {
+    const page = await openApp(e, '#step=1');
+    // Hᵢ(t), H₀ … H₃, Gᵢ, "G =": the symbols step 8 introduces ("Hermite" is a word, not a symbol)
+    const symbol = /[HG][ᵢ₀₁₂₃]|\bG\s*=|\bH\(t\)/u;
+    const seen = async () =>
+      page.evaluate(() => {
+        const app = document.getElementById('app') as HTMLElement;
+        // only what is rendered (hidden controls and display: none are left out)
+        // biome-ignore lint/performance/useDomNodeTextContent: the rendered text is what is asserted
+        return app.innerText;
+      });
+    for (let n = 0; n <= 9; n++) {
+      await page.evaluate((k) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: k }), n);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const weights = await page.isVisible('#weights');
+      if (n >= 1 && n < 8) {
+        expect((await seen()).match(symbol)?.[0], `step ${n}`).toBeUndefined();
+        expect(weights, `step ${n}: the weights switch`).toBe(false);
+      } else expect(weights, `step ${n}: the weights switch`).toBe(true);
+    }
+    // the lecture's linear step 1 reached by the Linear switch too
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'setStep', step: 5 }));
+    await page.click('label.mode__option:has(input[value="linear"])');
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '1 / 8');
+    expect(await page.isVisible('#weights')).toBe(false);
     await page.context().close();
   });
 });
