@@ -9,9 +9,10 @@
  */
 
 /**
- * Decimate samples v[0 … n−1] at x = x0 + k·dx into columns `column` wide (the units of x),
- * writing the kept points into outX/outY (each must hold n); returns how many were kept. A line
- * with at most two samples per column is kept whole.
+ * Decimate samples v[from … n−1] at x = x0 + k·dx into columns `column` wide (the units of x,
+ * counted from x0, so a part of a line decimates as it does within the whole), writing the kept
+ * points into outX/outY (each must hold n − from); returns how many were kept. A line with at
+ * most two samples per column is kept whole.
  */
 export function decimateM4(
   v: ArrayLike<number>,
@@ -21,15 +22,16 @@ export function decimateM4(
   column: number,
   outX: Float64Array,
   outY: Float64Array,
+  from = 0,
 ): number {
-  if (n <= 0) return 0;
+  if (n <= from) return 0;
   const step = Math.abs(dx);
   if (!(column > 0) || !(step * 2 < column)) {
-    for (let k = 0; k < n; k++) {
-      outX[k] = x0 + k * dx;
-      outY[k] = v[k] ?? 0;
+    for (let k = from; k < n; k++) {
+      outX[k - from] = x0 + k * dx;
+      outY[k - from] = v[k] ?? 0;
     }
-    return n;
+    return n - from;
   }
   let out = 0;
   let lastKept = -1;
@@ -40,11 +42,11 @@ export function decimateM4(
     out++;
     lastKept = k;
   };
-  let col = 0;
-  let first = 0;
-  let lo = 0;
-  let hi = 0;
-  for (let k = 1; k <= n; k++) {
+  let col = Math.floor((from * step) / column);
+  let first = from;
+  let lo = from;
+  let hi = from;
+  for (let k = from + 1; k <= n; k++) {
     const c = k < n ? Math.floor((k * step) / column) : -1;
     if (c !== col) {
       // indices kept in order: first ≤ min(lo, hi) ≤ max(lo, hi) ≤ last

@@ -28,6 +28,8 @@ export interface CanvasLabels {
 /** Handle disc radii in CSS px at scale 1 (as the marks shader draws them; see sceneMarks). */
 /** Axis numbers: at most this many per axis (more would crowd a small canvas). */
 const MAX_TICKS = 24;
+/** How near (CSS px) to a label's anchor an arrow must come to be kept clear of the label. */
+const NEAR_PX = 240;
 
 /** Build the layer inside `layer` (an element stacked over the canvas). */
 export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewbar: HTMLElement): CanvasLabels {
@@ -231,10 +233,25 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
     }
   }
 
-  /** The drawn arrows' shafts in CSS px (a mark whose two ends differ is an arrow; a disc's do not). */
-  function arrowStrokes(state: AppState, view: View): readonly Stroke[] {
+  /**
+   * The drawn arrows' shafts in CSS px (a mark whose two ends differ is an arrow; a disc's do
+   * not) that come within NEAR_PX of a label's anchor: a label is placed next to its anchor, so
+   * a long spline's far arrows never matter (and testing each label against thousands cost ~1 ms
+   * a frame at 1 000 knots).
+   */
+  function arrowStrokes(state: AppState, view: View, near: readonly { x: number; y: number }[]): readonly Stroke[] {
     const n = writeMarks(state, styleFor(state).scale, marks);
     drawn.length = 0;
+    let nx0 = Number.POSITIVE_INFINITY;
+    let ny0 = Number.POSITIVE_INFINITY;
+    let nx1 = Number.NEGATIVE_INFINITY;
+    let ny1 = Number.NEGATIVE_INFINITY;
+    for (const a of near) {
+      nx0 = Math.min(nx0, a.x - NEAR_PX);
+      ny0 = Math.min(ny0, a.y - NEAR_PX);
+      nx1 = Math.max(nx1, a.x + NEAR_PX);
+      ny1 = Math.max(ny1, a.y + NEAR_PX);
+    }
     for (let i = 0; i < n; i++) {
       const o = i * MARK_FLOATS;
       const ax = marks[o] ?? 0;
@@ -244,6 +261,12 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       if (ax === bx && ay === by) continue;
       worldToCssInto(view, ax, ay, ca);
       worldToCssInto(view, bx, by, cb);
+      const ca0 = ca[0] ?? 0;
+      const ca1 = ca[1] ?? 0;
+      const cb0 = cb[0] ?? 0;
+      const cb1 = cb[1] ?? 0;
+      if (Math.max(ca0, cb0) < nx0 || Math.min(ca0, cb0) > nx1 || Math.max(ca1, cb1) < ny0 || Math.min(ca1, cb1) > ny1)
+        continue;
       let st = strokes[drawn.length];
       if (!st) {
         st = { x0: 0, y0: 0, x1: 0, y1: 0, w: 0 };
@@ -288,7 +311,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const w = Math.ceil((s.w * (k.text.length + (k.arrow ? 2 : 0))) / 2);
         anchors.push({ x: k.x, y: k.y, r: k.r, w, h: s.h });
       }
-      placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(state, view));
+      placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(state, view, anchors));
       const kb = k ? out[anchors.length - 1] : undefined;
       if (kb) knotEl.style.transform = `translate(${kb.x.toFixed(1)}px, ${kb.y.toFixed(1)}px)`;
       for (let i = 0; i < shown.length; i++) {

@@ -56,3 +56,32 @@ describe('decimateM4', () => {
     expect([...outY]).toEqual(v);
   });
 });
+
+describe('decimateM4 from an index', () => {
+  it('decimates a part of a line exactly as it is decimated within the whole (columns counted from x0)', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -10, max: 10, noNaN: true }), { minLength: 2, maxLength: 300 }),
+        fc.double({ min: 0.05, max: 0.45, noNaN: true }),
+        fc.nat(),
+        (vals, dx, at) => {
+          const n = vals.length;
+          const wholeX = new Float64Array(n);
+          const wholeY = new Float64Array(n);
+          const all = decimateM4(vals, n, 0, dx, 1, wholeX, wholeY);
+          // start at a column's first sample: the part's points are the whole's from there on
+          const col = Math.floor(((at % n) * dx) / 1);
+          let from = 0;
+          while (from < n && Math.floor((from * dx) / 1) < col) from++;
+          const partX = new Float64Array(n);
+          const partY = new Float64Array(n);
+          const part = decimateM4(vals, n, 0, dx, 1, partX, partY, from);
+          const startX = from * dx;
+          const tailX = [...wholeX.slice(0, all)].filter((x) => x >= startX - 1e-12);
+          expect([...partX.slice(0, part)]).toEqual(tailX);
+        },
+      ),
+      { seed: 418, numRuns: 200 },
+    );
+  });
+});
