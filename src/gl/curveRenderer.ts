@@ -141,22 +141,9 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   let hitM: Float32Array = new Float32Array(4);
   let hitPad = 0;
   const segmentHits = (i: number): boolean => {
-    const b = hitShape?.boxes;
-    const c = hitClip;
-    if (!b || !c) return false;
-    const W = gl.drawingBufferWidth;
-    const H = gl.drawingBufferHeight;
-    const ax = pxX(b[4 * i] ?? 0, hitM, W);
-    const bx = pxX(b[4 * i + 2] ?? 0, hitM, W);
-    const ay = pxY(b[4 * i + 1] ?? 0, hitM, H);
-    const by = pxY(b[4 * i + 3] ?? 0, hitM, H);
-    return overlaps(
-      c,
-      Math.min(ax, bx) - hitPad,
-      Math.min(ay, by) - hitPad,
-      Math.max(ax, bx) + hitPad,
-      Math.max(ay, by) + hitPad,
-    );
+    if (!hitShape || !hitClip) return false;
+    const b = segmentPx(hitShape, i, hitM, hitPad);
+    return overlaps(hitClip, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
   };
   let uploaded = 0;
 
@@ -234,8 +221,9 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     shape.boxes[4 * i + 3] = y1;
   }
 
-  /** Grow `rect` by segment i's device-px box in `shape` (padded by `pad`). */
-  function addSegment(rect: DamageRect, shape: SlotShape, i: number, m: Float32Array, pad: number): void {
+  /** Segment i's device-px box in `shape`, padded by `pad`, as [x0, y0, x1, y1] (a shared array). */
+  const segPx = new Float64Array(4);
+  function segmentPx(shape: SlotShape, i: number, m: Float32Array, pad: number): Float64Array {
     const W = gl.drawingBufferWidth;
     const H = gl.drawingBufferHeight;
     const b = shape.boxes;
@@ -243,7 +231,17 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     const bx = pxX(b[4 * i + 2] ?? 0, m, W);
     const ay = pxY(b[4 * i + 1] ?? 0, m, H);
     const by = pxY(b[4 * i + 3] ?? 0, m, H);
-    addBox(rect, Math.min(ax, bx) - pad, Math.min(ay, by) - pad, Math.max(ax, bx) + pad, Math.max(ay, by) + pad);
+    segPx[0] = Math.min(ax, bx) - pad;
+    segPx[1] = Math.min(ay, by) - pad;
+    segPx[2] = Math.max(ax, bx) + pad;
+    segPx[3] = Math.max(ay, by) + pad;
+    return segPx;
+  }
+
+  /** Grow `rect` by segment i's device-px box in `shape` (padded by `pad`). */
+  function addSegment(rect: DamageRect, shape: SlotShape, i: number, m: Float32Array, pad: number): void {
+    const b = segmentPx(shape, i, m, pad);
+    addBox(rect, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
   }
 
   /**

@@ -76,11 +76,36 @@ export const pxX = (x: number, m: ArrayLike<number>, w: number): number =>
 export const pxY = (y: number, m: ArrayLike<number>, h: number): number =>
   ((y * (m[1] ?? 0) + (m[3] ?? 0)) * 0.5 + 0.5) * h;
 
+const markBox = new Float64Array(4);
+
 /**
- * Grow `r` by mark `i` of `data` (the marks layout of display.ts: ends a.xy b.xy in world units,
- * colour, then radius, head, ring, inset in device px), drawn on a w × h buffer through `m`: the
- * quad marks.vert gives it (its ends, out by radius + ring + 0.6 · head + 1.5 px).
+ * Mark `i` of `data` (the marks layout of display.ts: ends a.xy b.xy in world units, colour,
+ * then radius, head, ring, inset in device px), drawn on a w × h buffer through `m`: the device
+ * px box of the quad marks.vert gives it (its ends, out by radius + ring + 0.6 · head + 1.5 px),
+ * as [x0, y0, x1, y1] in a shared array (read it before the next call).
  */
+function markBoxOf(
+  data: ArrayLike<number>,
+  i: number,
+  stride: number,
+  m: ArrayLike<number>,
+  w: number,
+  h: number,
+): Float64Array {
+  const o = i * stride;
+  const reach = (data[o + 8] ?? 0) + (data[o + 10] ?? 0) + Math.max((data[o + 9] ?? 0) * 0.6, 0) + 1.5;
+  const ax = pxX(data[o] ?? 0, m, w);
+  const ay = pxY(data[o + 1] ?? 0, m, h);
+  const bx = pxX(data[o + 2] ?? 0, m, w);
+  const by = pxY(data[o + 3] ?? 0, m, h);
+  markBox[0] = Math.min(ax, bx) - reach;
+  markBox[1] = Math.min(ay, by) - reach;
+  markBox[2] = Math.max(ax, bx) + reach;
+  markBox[3] = Math.max(ay, by) + reach;
+  return markBox;
+}
+
+/** Grow `r` by mark `i` of `data` (see markBoxOf). */
 export function addMark(
   r: DamageRect,
   data: ArrayLike<number>,
@@ -90,16 +115,11 @@ export function addMark(
   w: number,
   h: number,
 ): void {
-  const o = i * stride;
-  const reach = (data[o + 8] ?? 0) + (data[o + 10] ?? 0) + Math.max((data[o + 9] ?? 0) * 0.6, 0) + 1.5;
-  const ax = pxX(data[o] ?? 0, m, w);
-  const ay = pxY(data[o + 1] ?? 0, m, h);
-  const bx = pxX(data[o + 2] ?? 0, m, w);
-  const by = pxY(data[o + 3] ?? 0, m, h);
-  addBox(r, Math.min(ax, bx) - reach, Math.min(ay, by) - reach, Math.max(ax, bx) + reach, Math.max(ay, by) + reach);
+  const b = markBoxOf(data, i, stride, m, w, h);
+  addBox(r, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
 }
 
-/** Does mark `i` of `data` (as in addMark) reach into `r`? */
+/** Does mark `i` of `data` (see markBoxOf) reach into `r`? NaN ends overlap nothing. */
 export function markOverlaps(
   r: DamageRect,
   data: ArrayLike<number>,
@@ -109,20 +129,8 @@ export function markOverlaps(
   w: number,
   h: number,
 ): boolean {
-  const o = i * stride;
-  const reach = (data[o + 8] ?? 0) + (data[o + 10] ?? 0) + Math.max((data[o + 9] ?? 0) * 0.6, 0) + 1.5;
-  const ax = pxX(data[o] ?? 0, m, w);
-  const ay = pxY(data[o + 1] ?? 0, m, h);
-  const bx = pxX(data[o + 2] ?? 0, m, w);
-  const by = pxY(data[o + 3] ?? 0, m, h);
-  // NaN ends (never drawn as anything visible) overlap nothing: the comparisons are false.
-  return overlaps(
-    r,
-    Math.min(ax, bx) - reach,
-    Math.min(ay, by) - reach,
-    Math.max(ax, bx) + reach,
-    Math.max(ay, by) + reach,
-  );
+  const b = markBoxOf(data, i, stride, m, w, h);
+  return overlaps(r, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
 }
 
 /**
