@@ -5,6 +5,12 @@
  * `restoreTimeoutMs`. While the context is lost the app keeps running its frames (the panels are
  * CPU maths) and the canvas says it is reconnecting.
  *
+ * With `firstFrames2d` the first frames are drawn by the Canvas 2D renderer (the same display
+ * list, the same maths) while the GL view starts: software GL (SwiftShader) compiles each
+ * pipeline at its first draw, ~50 ms apiece, so a GL first frame reaches the screen ~150 ms after
+ * it was drawn. `startGl()` creates the context and draws; the 2D canvas covers the GL one until
+ * a fence says the GL view's latest frame has finished, then it hides and the GL view shows.
+ *
  * Once on Canvas 2D the app stays there, even if the GL context comes back later: a context
  * that was lost once is likely to be lost again, and switching back and forth would flicker.
  * Reloading the page tries WebGL2 again.
@@ -43,6 +49,8 @@ export interface StageOptions {
   readonly restoreTimeoutMs: number;
   /** Curve samples for the GL renderer. */
   readonly segments: number;
+  /** Draw with Canvas 2D until `startGl()` and the GL view's first frame has finished (above). */
+  readonly firstFrames2d?: boolean;
   /** Ask for a frame (the stage changed what it can draw). */
   invalidate(): void;
 }
@@ -58,6 +66,10 @@ export interface Stage {
   readonly reason: string;
   /** Draw the list; false when nothing could be drawn (context lost, no renderer). */
   draw(list: DisplayList, view: View): boolean;
+  /** With `firstFrames2d`: create the GL view now and draw `list` on it (no-op otherwise). */
+  startGl(list: DisplayList, view: View): void;
+  /** True while Canvas 2D stands in for a GL view that is still starting. */
+  readonly warming: boolean;
   /** Rebuild the GL renderer with `segments` curve samples (the bench's N). */
   setSegments(segments: number): void;
   dispose(): void;
@@ -76,14 +88,43 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   let segments = options.segments;
   let reason = '';
   let timer = 0;
+  // The Canvas 2D stand-in while the GL view starts, the fence of the GL view's latest frame
+  // then, and the timer that polls it.
+  let warm: SceneRenderer | null = null;
+  let fence: WebGLSync | null = null;
+  let poll = 0;
+  let glStarted = false;
 
   const message = (text: string | null) => {
     el.glError.textContent = text ?? '';
     el.glError.hidden = text === null;
   };
 
+  /** The stand-in's time is over: the GL view shows (or Canvas 2D takes over for good: `hide` false). */
+  const endWarm = (hide: boolean) => {
+    clearTimeout(poll);
+    poll = 0;
+    if (fence && gl && !gl.isContextLost()) gl.deleteSync(fence);
+    fence = null;
+    if (!warm) return;
+    warm = null;
+    el.canvas2d.removeAttribute('aria-hidden');
+    if (!hide) return;
+    el.canvas2d.hidden = true;
+    el.canvas2d.width = 1; // its bitmap is not needed unless the GPU view is lost for good
+    el.canvas2d.height = 1;
+    performance.mark('hermite:gl-view-shown');
+  };
+  const checkFence = () => {
+    poll = 0;
+    if (!warm || !gl || !fence) return;
+    if (gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED) endWarm(true);
+    else poll = window.setTimeout(checkFence, 16);
+  };
+
   /** Switch to Canvas 2D because of `why`; `error` (a shader's log) is kept, folded, under the note. */
   const to2d = (why: string, error?: unknown) => {
+    endWarm(false);
     clearTimeout(timer);
     if (renderer && gl && !gl.isContextLost()) renderer.dispose();
     renderer = null;
@@ -122,6 +163,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
 
   const onLost = (e: Event) => {
     e.preventDefault(); // lets the browser restore the context
+    endWarm(true);
     if (kind !== 'gl') return;
     kind = 'lost';
     renderer = null; // its handles died with the context
@@ -140,9 +182,9 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     options.invalidate();
   };
 
-  if (options.force2d) {
-    to2d('the link asks for the Canvas 2D view (renderer=2d)');
-  } else {
+  const startGl = () => {
+    if (glStarted || kind === '2d') return;
+    glStarted = true;
     performance.mark('hermite:getContext-start');
     const context = createContext(el.canvas);
     performance.measure('hermite:getContext', 'hermite:getContext-start');
@@ -154,6 +196,35 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     } else {
       to2d('this browser did not provide WebGL2');
     }
+  };
+
+  /** Draw the GL view; while the stand-in shows, fence this frame and poll until it is done. */
+  const drawGl = (list: DisplayList, view: View): boolean => {
+    if (!renderer || kind === 'lost' || kind === 'none') return false;
+    if (kind === 'gl' && gl?.isContextLost()) return false; // the lost event is on its way
+    renderer.draw(list, view);
+    if (warm && gl && kind === 'gl') {
+      if (fence) gl.deleteSync(fence);
+      fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      gl.flush();
+      if (!poll) poll = window.setTimeout(checkFence, 16);
+    }
+    return true;
+  };
+
+  if (options.force2d) {
+    to2d('the link asks for the Canvas 2D view (renderer=2d)');
+  } else if (options.firstFrames2d) {
+    // CPU-backed (willReadFrequently): a GPU-backed canvas's first frame waits ~75 ms in software
+    // GL for its shared image, which is the wait this stand-in is here to avoid.
+    const ctx = el.canvas2d.getContext('2d', { alpha: false, willReadFrequently: true });
+    if (ctx) {
+      warm = createCanvas2dRenderer(ctx);
+      el.canvas2d.setAttribute('aria-hidden', 'true'); // a picture of the GL canvas, which is named
+      el.canvas2d.hidden = false;
+    } else startGl();
+  } else {
+    startGl();
   }
 
   return {
@@ -169,17 +240,28 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     get reason() {
       return reason;
     },
+    get warming() {
+      return warm !== null;
+    },
     draw(list, view) {
-      if (!renderer || kind === 'lost' || kind === 'none') return false;
-      if (kind === 'gl' && gl?.isContextLost()) return false; // the lost event is on its way
-      renderer.draw(list, view);
+      if (!warm) return drawGl(list, view);
+      const c = el.canvas2d;
+      if (c.width !== el.canvas.width) c.width = el.canvas.width;
+      if (c.height !== el.canvas.height) c.height = el.canvas.height;
+      warm.draw(list, view);
+      drawGl(list, view);
       return true;
+    },
+    startGl(list, view) {
+      startGl();
+      if (warm) drawGl(list, view);
     },
     setSegments(n) {
       segments = n;
       if (kind === 'gl' && gl) buildGl(gl);
     },
     dispose() {
+      endWarm(true);
       clearTimeout(timer);
       el.canvas.removeEventListener('webglcontextlost', onLost);
       el.canvas.removeEventListener('webglcontextrestored', onRestored);

@@ -38,12 +38,17 @@ const tooLarge = (data: unknown): boolean => {
   }
 };
 
-/** Listen for the parent's messages on `win` (the embed's window). */
+/**
+ * Listen for the parent's messages on `win` (the embed's window). `early` are messages that came
+ * while the app was starting (a parent may post on the iframe's load event, before the panels
+ * exist); they are read first, in order, by the same rules.
+ */
 export function attachEmbedApi(
   win: Window,
   store: Store,
   tools: ToolsPanel,
   view: { readonly panels: readonly PanelId[]; readonly renderer?: '2d' | 'gl' },
+  early: readonly MessageEvent[] = [],
 ): EmbedApi {
   let ignored = 0;
   let answered = 0;
@@ -106,6 +111,7 @@ export function attachEmbedApi(
   tools.onVerdict(() => {
     if (parent && parentOrigin !== null) post(parent, parentOrigin, exercise(null));
   });
+  for (const e of early) onMessage(e);
   win.addEventListener('message', onMessage);
   return {
     get ignored() {

@@ -44,3 +44,27 @@ export function createFrameLoop(frame: (now: number) => void): FrameLoop {
     },
   };
 }
+
+/**
+ * Run `f` once after the next frame has been painted: a task posted from requestAnimationFrame
+ * runs after that frame's paint and commit. Hidden pages get no animation frames, so a timer
+ * (`fallbackMs`) runs it there instead; whichever comes first wins.
+ */
+export function afterNextPaint(f: () => void, fallbackMs = 200): void {
+  let done = false;
+  const once = () => {
+    if (done) return;
+    done = true;
+    clearTimeout(timer);
+    f();
+  };
+  const timer = setTimeout(once, fallbackMs);
+  requestAnimationFrame(() => {
+    const channel = new MessageChannel();
+    channel.port1.onmessage = () => {
+      channel.port1.close();
+      once();
+    };
+    channel.port2.postMessage(null);
+  });
+}
