@@ -45,7 +45,7 @@ async function open(context, url, segments, renderer2d = false) {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(`${url}${renderer2d ? '#renderer=2d' : ''}`);
-  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
+  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming);
   await page.evaluate((scene) => {
     const app = window.hermiteLab;
     app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
@@ -82,8 +82,12 @@ async function syncBeforeFrames(page) {
 }
 const gpuWait = async (page) => stats(await page.evaluate(() => window.__gpuWaitMs ?? []));
 
-/** A real pointer drag of knot `k` (mouse → pointer events → intents → rAF), recorded per frame. */
-async function pointerDragKnot(page, k) {
+/**
+ * A real pointer drag of knot `k` (mouse → pointer events → intents → rAF), recorded per frame.
+ * With `sync` (the default) each frame ends in a 1-pixel readback of the canvas on screen (GL
+ * readPixels, Canvas 2D getImageData), so both renderers' frame times include their raster.
+ */
+async function pointerDragKnot(page, k, sync = true) {
   const start = await page.evaluate((knot) => {
     const app = window.hermiteLab;
     const r = app.canvas.getBoundingClientRect();
@@ -96,7 +100,7 @@ async function pointerDragKnot(page, k) {
   }, k);
   await page.mouse.move(start[0], start[1]);
   await page.mouse.down();
-  await page.evaluate(() => window.hermiteLab.startRecording(true));
+  await page.evaluate((s) => window.hermiteLab.startRecording(s), sync);
   const c0 = await page.evaluate(() => ({ ...(window.__glCounters ?? {}), frames: window.hermiteLab.loop.frames }));
   for (let i = 1; i <= FRAMES; i++) {
     const a = (i / 60) * Math.PI * 2;
@@ -181,6 +185,7 @@ export async function benchSplines(context, url) {
   await gl100.close();
   const c2d100 = await open(context, url, 100, true);
   const c2dDrag = await pointerDragKnot(c2d100, 50);
+  const c2dDragUnsynced = await pointerDragKnot(c2d100, 50, false);
   await c2d100.close();
 
   const js = {};
@@ -203,6 +208,7 @@ export async function benchSplines(context, url) {
       renderer,
       glDrag,
       c2dDrag,
+      c2dDragUnsynced,
       glDragSynced,
       glDragWait,
       js10: js[10],
@@ -222,8 +228,13 @@ export async function benchSplines(context, url) {
         glDrag.frameMs.p95 <= 16,
       ],
       [
-        '  same drag, Canvas 2D renderer: frame ms median / p95',
+        '  same drag, Canvas 2D renderer (both end each frame in a 1-px readback): frame ms median / p95',
         `${f(c2dDrag.frameMs.median)} / ${f(c2dDrag.frameMs.p95)}`,
+        '',
+      ],
+      [
+        '  diagnostic: Canvas 2D without the readback (its raster left to the GPU process): median / p95',
+        `${f(c2dDragUnsynced.frameMs.median)} / ${f(c2dDragUnsynced.frameMs.p95)}`,
         '',
       ],
       ['  GL p95 / Canvas 2D p95', f(ratio), '≤ 1.5', ratio <= 1.5],

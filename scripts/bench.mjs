@@ -183,6 +183,7 @@ const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
 const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length });
 
 const BOT_MODE = process.env.BENCH_GPU_COMPOSITING === '1';
+const WARM_PAGES = 7;
 const SOFTWARE_COMPOSITING = ['--disable-gpu-compositing'];
 const server = await serveBuild();
 const browser = await launchChromium(BOT_MODE ? [] : SOFTWARE_COMPOSITING);
@@ -194,19 +195,33 @@ try {
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(server.url);
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
-  const firstFrameMs = await page.evaluate(() => window.hermiteLab.firstCurveFrameAt);
-  const getContextMs = await page.evaluate(
-    () => performance.getEntriesByName('hermite:getContext')[0]?.duration ?? NaN,
-  );
-  // A second navigation in the same browser: the GPU process is already up.
-  const page2 = await context.newPage();
-  await page2.goto(server.url);
-  await page2.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
-  const warmFirstFrameMs = await page2.evaluate(() => window.hermiteLab.firstCurveFrameAt);
-  const warmGetContextMs = await page2.evaluate(
-    () => performance.getEntriesByName('hermite:getContext')[0]?.duration ?? NaN,
-  );
-  await page2.close();
+  const startMarks = () => {
+    const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? Number.NaN;
+    return {
+      drawn: window.hermiteLab.firstCurveFrameAt,
+      painted: at('hermite:first-curve-painted'),
+      glShown: at('hermite:gl-view-shown'),
+      getContextMs: performance.getEntriesByName('hermite:getContext')[0]?.duration ?? Number.NaN,
+    };
+  };
+  await page.waitForFunction(() => !window.hermiteLab.warming);
+  const cold = await page.evaluate(startMarks);
+  // Warm: further navigations in the same browser (the GPU process is up), one at a time, each
+  // page left open until its GL view shows; medians over WARM_PAGES.
+  const warm = [];
+  for (let i = 0; i < WARM_PAGES; i++) {
+    const p2 = await context.newPage();
+    await p2.goto(server.url);
+    await p2.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming);
+    warm.push(await p2.evaluate(startMarks));
+    await p2.close();
+    await new Promise((r) => setTimeout(r, 300));
+  }
+  const warmStat = (k) => stats(warm.map((w) => w[k]));
+  const warmDrawn = warmStat('drawn');
+  const warmPainted = warmStat('painted');
+  const warmGlShown = warmStat('glShown');
+  const warmGetContext = warmStat('getContextMs');
   const renderer = await page.evaluate(() => {
     const gl = window.hermiteLab.gl;
     const ext = gl.getExtension('WEBGL_debug_renderer_info');
@@ -306,10 +321,14 @@ try {
     bufferBytesPerFrame: dflt.bufferBytesPerFrame,
     uniformBytesPerFrame: dflt.uniformBytesPerFrame,
     drawCallsPerFrame: dflt.drawCallsPerFrame,
-    firstCurveFrameMs: firstFrameMs,
-    getContextMs,
-    warmFirstCurveFrameMs: warmFirstFrameMs,
-    warmGetContextMs,
+    coldStart: cold,
+    warmStart: {
+      pages: warm,
+      drawn: warmDrawn,
+      painted: warmPainted,
+      glShown: warmGlShown,
+      getContext: warmGetContext,
+    },
     canvas2dFrameMs: base,
     canvas2dRendererDragFrameMs: stats(drag2d.frameMs),
     pointerDrag: pointer,
@@ -340,10 +359,24 @@ try {
     ],
     ['uniform bytes per frame', String(dflt.uniformBytesPerFrame), ''],
     ['draw calls per frame', String(dflt.drawCallsPerFrame), ''],
-    ['navigation → first curve frame ms (cold browser)', f(firstFrameMs), '≤ 250', firstFrameMs <= 250],
-    ['  of which getContext (GPU process start)', f(getContextMs), ''],
-    ['navigation → first curve frame ms (warm, 2nd page)', f(warmFirstFrameMs), '≤ 250', warmFirstFrameMs <= 250],
-    ['  of which getContext', f(warmGetContextMs), ''],
+    [
+      'navigation → first curve frame on screen ms (cold browser; drawn at)',
+      `${f(cold.painted)} (${f(cold.drawn)})`,
+      '≤ 250',
+      cold.painted <= 250,
+    ],
+    [
+      `navigation → first curve frame on screen ms (warm, ${WARM_PAGES} pages), median / p95`,
+      `${f(warmPainted.median)} / ${f(warmPainted.p95)}`,
+      'median ≤ 250',
+      warmPainted.median <= 250,
+    ],
+    ['  drawn (Canvas 2D stand-in), median / p95', `${f(warmDrawn.median)} / ${f(warmDrawn.p95)}`, ''],
+    [
+      '  GL view on screen (stand-in hidden), median / p95; getContext median',
+      `${f(warmGlShown.median)} / ${f(warmGlShown.p95)}; ${f(warmGetContext.median)}`,
+      '',
+    ],
     ['Canvas 2D baseline ms, median / p95', `${f(base.median)} / ${f(base.p95)}`, ''],
     [
       'Canvas 2D renderer (renderer=2d), drag frame ms, median / p95',

@@ -23,7 +23,9 @@ try {
         const name = `${w}x${h}-${projector ? 'proj' : 'norm'}-step${step}`;
         if (filter && !name.includes(filter)) continue;
         await page.goto(`${server.url}#step=${step}${projector ? '&projector=1' : ''}`);
-        await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
+        await page.waitForFunction(
+          () => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming,
+        );
         await page.waitForSelector('#matrix-tex .katex', { state: 'attached' });
         await page.waitForTimeout(150);
         await page.screenshot({ path: `${out}/${name}.png` });

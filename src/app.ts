@@ -46,6 +46,8 @@ export interface App {
   readonly gl: WebGL2RenderingContext | null;
   /** What draws the canvas: 'gl', 'lost' (waiting for the context), '2d' or 'none'. */
   readonly renderer: StageKind;
+  /** True while the Canvas 2D stand-in covers a GL view that is still starting (`firstFrames2d`). */
+  readonly warming: boolean;
   /** The canvas on screen (the GL one, or the Canvas 2D fallback's). */
   readonly canvas: HTMLCanvasElement;
   /** The view used by the last frame. */
@@ -57,8 +59,9 @@ export interface App {
   /** performance.now() when the first frame with a curve was drawn, or NaN. */
   readonly firstCurveFrameAt: number;
   /**
-   * Record per-frame timings (ms) until `stopRecording`; with `syncGpu` each frame waits for the
-   * GPU (a 1-pixel readPixels) so draw time includes rasterisation. For the bench only.
+   * Record per-frame timings (ms) until `stopRecording`; with `syncGpu` each frame ends in a
+   * 1-pixel readback of the canvas on screen (Stage.sync: GL readPixels, Canvas 2D getImageData)
+   * so draw time includes rasterisation, the same for both renderers. For the bench only.
    */
   startRecording(syncGpu: boolean): void;
   stopRecording(): FrameRecord;
@@ -113,6 +116,9 @@ export interface AppOptions {
  * main.ts calls once that frame has been painted, so the curve is on screen before them.
  */
 export interface AppBoot {
+  readonly store: Store;
+  /** The view the first frame was drawn in. */
+  readonly view: View;
   /** performance.now() when the first curve frame was drawn. */
   readonly firstCurveFrameAt: number;
   /** Build the panels, the session and the input, and run the app (call once). */
@@ -208,7 +214,6 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
     stage.startGl(fillDisplayList(list, store.state, view), view);
     let lastFrameAt = Number.NaN;
     let record: (FrameRecord & { syncGpu: boolean }) | null = null;
-    const syncPixel = new Uint8Array(4);
 
     const notice = createNotice(byId(el.doc, 'notice', HTMLElement));
     const storage = options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null;
@@ -268,8 +273,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       // While the GL context is lost nothing draws, but the panels above stayed live.
       if (!stage.draw(fillDisplayList(list, store.state, view), view)) return;
       if (record) {
-        const gl = stage.gl;
-        if (record.syncGpu && gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, syncPixel);
+        if (record.syncGpu) stage.sync();
         const t2 = performance.now();
         record.frameMs.push(t2 - t0);
         record.panelsMs.push(t1 - t0);
@@ -327,6 +331,9 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       get renderer() {
         return stage.kind;
       },
+      get warming() {
+        return stage.warming;
+      },
       get canvas() {
         return stage.canvas;
       },
@@ -365,6 +372,10 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
     };
   };
   return {
+    store,
+    get view() {
+      return view;
+    },
     get firstCurveFrameAt() {
       return firstCurveFrameAt;
     },

@@ -70,6 +70,11 @@ export interface Stage {
   startGl(list: DisplayList, view: View): void;
   /** True while Canvas 2D stands in for a GL view that is still starting. */
   readonly warming: boolean;
+  /**
+   * Wait until the last frame is rasterised: a 1-pixel readback of the canvas on screen (GL
+   * readPixels, Canvas 2D getImageData). The bench's per-frame sync, the same for both renderers.
+   */
+  sync(): void;
   /** Rebuild the GL renderer with `segments` curve samples (the bench's N). */
   setSegments(segments: number): void;
   dispose(): void;
@@ -94,6 +99,8 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   let fence: WebGLSync | null = null;
   let poll = 0;
   let glStarted = false;
+  let ctx2d: CanvasRenderingContext2D | null = null;
+  const pixel = new Uint8Array(4);
 
   const message = (text: string | null) => {
     el.glError.textContent = text ?? '';
@@ -137,6 +144,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       return;
     }
     kind = '2d';
+    ctx2d = ctx;
     renderer = createCanvas2dRenderer(ctx);
     el.canvas2d.hidden = false;
     el.canvas.style.visibility = 'hidden';
@@ -251,6 +259,10 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       warm.draw(list, view);
       drawGl(list, view);
       return true;
+    },
+    sync() {
+      if (kind === '2d') ctx2d?.getImageData(0, 0, 1, 1);
+      else if (kind === 'gl' && gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
     },
     startGl(list, view) {
       startGl();

@@ -8,7 +8,8 @@ import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/spa
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
 import { sceneSegment } from '../../src/model/scene';
-import { mountApp } from './appHarness';
+import { attachEmbedApi } from '../../src/ui/embedApi';
+import { mountApp, mountBoot } from './appHarness';
 import { frames, nextEvent } from './glHelpers';
 
 const INK = rgb(CANVAS_COLOR.curve).map((c) => Math.round(c * 255));
@@ -240,5 +241,79 @@ describe('app', () => {
     await frames(2);
     expect(isInk(canvas2dPixelAt(canvas2d, app.view, sceneSegment(app.store.state.scene), 0.5))).toBe(true);
     expect(app.firstCurveFrameAt).toBeGreaterThan(0);
+  });
+});
+
+describe('starting in two stages (main.ts: firstFrames2d)', () => {
+  const canvas2d = () => document.getElementById('canvas-2d') as HTMLCanvasElement;
+  const contextsMade = () => performance.getEntriesByName('hermite:getContext-start').length;
+
+  it('draws the first frame with Canvas 2D before any GL context exists; the GL view takes over once its frame is done', async () => {
+    performance.clearMarks('hermite:getContext-start');
+    const boot = mountBoot({ firstFrames2d: true });
+    expect(Number.isFinite(boot.firstCurveFrameAt), 'the first frame is drawn at once').toBe(true);
+    expect(contextsMade(), 'no GL context before finish()').toBe(0);
+    expect(canvas2d().hidden).toBe(false);
+    // a picture of the GL canvas, which keeps the canvas's name for assistive tech
+    expect(canvas2d().getAttribute('aria-hidden')).toBe('true');
+    const g = sceneSegment(boot.store.state.scene);
+    for (const t of [0.2, 0.85])
+      expect(isInk(canvas2dPixelAt(canvas2d(), boot.view, g, t)), `stand-in at t=${t}`).toBe(true);
+
+    app = boot.finish();
+    expect(contextsMade()).toBe(1);
+    expect(app.renderer).toBe('gl');
+    const a = app;
+    await until(() => !a.warming, 10_000, 'the GL view to replace the stand-in');
+    expect(canvas2d().hidden).toBe(true);
+    expect(canvas2d().hasAttribute('aria-hidden')).toBe(false);
+    expect(document.getElementById('renderer-note')?.hidden, 'no "GPU view off" note').toBe(true);
+    const gl = app.gl;
+    if (!gl) throw new Error('no WebGL2');
+    for (const t of [0.2, 0.85]) expect(isInk(glPixelAt(gl, app.view, g, t)), `GL view at t=${t}`).toBe(true);
+  });
+
+  it('a GL view that cannot start: the stand-in stays as the Canvas 2D view and the note says why', async () => {
+    const boot = mountBoot({ firstFrames2d: true });
+    const proto = HTMLCanvasElement.prototype;
+    const getContext = proto.getContext;
+    proto.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
+      if (kind === 'webgl2') return null;
+      return (getContext as (k: string, ...r: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
+    } as typeof proto.getContext;
+    try {
+      app = boot.finish();
+    } finally {
+      proto.getContext = getContext;
+    }
+    expect(app.renderer).toBe('2d');
+    expect(app.warming).toBe(false);
+    expect(canvas2d().hidden).toBe(false);
+    expect(canvas2d().hasAttribute('aria-hidden'), 'the 2D canvas is the view now').toBe(false);
+    expect(document.getElementById('renderer-note')?.textContent).toContain('did not provide WebGL2');
+    app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.2, -0.6] });
+    await frames(2);
+    expect(isInk(canvas2dPixelAt(canvas2d(), app.view, sceneSegment(app.store.state.scene), 0.85))).toBe(true);
+  });
+
+  it('embed: messages the parent posted while the app was starting are read first, in order, by the same rules', () => {
+    app = mountApp();
+    expect(window.parent, 'the test page runs in an iframe, so it has a parent').not.toBe(window);
+    // Answers go to the parent at this (wrong) origin, so the browser drops them: nothing reaches the runner.
+    const from = (data: unknown, source: Window | null = window.parent) =>
+      new MessageEvent('message', { data, origin: 'https://lms.example', source });
+    const early = [
+      from({ hermiteLab: 1, type: 'setStep', id: 1, step: 3 }),
+      from({ hermiteLab: 1, type: 'setStep', id: 2, step: 5 }, window), // not the parent: ignored
+      from({ hermiteLab: 1, type: 'getScene', id: 3 }),
+    ];
+    const api = attachEmbedApi(window, app.store, app.panels.tools, { panels: [] }, early);
+    try {
+      expect(app.store.state.step).toBe(3);
+      expect(api.answered).toBe(2);
+      expect(api.ignored).toBe(1);
+    } finally {
+      api.dispose();
+    }
   });
 });

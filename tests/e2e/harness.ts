@@ -35,9 +35,9 @@ export async function openApp(e: E2E, hash = '', viewport = { width: 1366, heigh
   return page;
 }
 
-/** Wait until the app drew its first curve frame. */
+/** Wait until the app has started and its GL view has replaced the first frames' stand-in. */
 export async function waitReady(page: Page): Promise<void> {
-  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt), null, { timeout: 20_000 });
+  await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 20_000 });
   // and the typeset panels are in (KaTeX arrives as its own chunk)
   await page.waitForSelector('#matrix-tex .katex', { state: 'attached', timeout: 20_000 });
 }
