@@ -52,8 +52,17 @@ interface Received {
   readonly errors?: string[];
 }
 
-/** A parent page with the embed (at `hash`, `width`×`height`) and a sibling iframe on the parent's origin. */
-async function openParent(hash: string, width: number, height: number): Promise<{ page: Page; frame: Frame }> {
+/**
+ * A parent page with the embed (at `hash`, `width`×`height`) and a sibling iframe on the parent's
+ * origin; `onLoad` messages are posted to the embed from the iframe's load event, as README's
+ * example does.
+ */
+async function openParent(
+  hash: string,
+  width: number,
+  height: number,
+  onLoad: readonly unknown[] = [],
+): Promise<{ page: Page; frame: Frame }> {
   const context = await e.browser.newContext({ viewport: { width: width + 40, height: height + 120 } });
   const page = await context.newPage();
   page.on('pageerror', (err) => {
@@ -72,6 +81,7 @@ async function openParent(hash: string, width: number, height: number): Promise<
     if (event.source === embed.contentWindow) window.received.push(event.data);
   });
   window.ask = (message) => embed.contentWindow.postMessage(message, '*');
+  embed.addEventListener('load', () => { for (const m of ${JSON.stringify(onLoad)}) window.ask(m); });
 </script></body></html>`;
   const path = `/parent-${pages.size}.html`;
   pages.set(path, html);
@@ -230,6 +240,22 @@ describe('the postMessage interface', () => {
 
     // an embed is a view of its link: nothing was saved in the embed's storage
     expect(await frame.evaluate(() => localStorage.length)).toBe(0);
+    await page.context().close();
+  });
+
+  it('messages posted on the iframe load event (README) are answered, in order, even while the app starts', async () => {
+    const early = [
+      { hermiteLab: 1, type: 'setStep', id: 'a', step: 4 },
+      { hermiteLab: 1, type: 'getScene', id: 'b' },
+    ];
+    const { page, frame } = await openParent('#embed=1&panels=matrix', 800, 500, early);
+    const got = await answers(page, 2);
+    expect(got.map((m) => [m.type, m.id])).toEqual([
+      ['scene', 'a'],
+      ['scene', 'b'],
+    ]);
+    expect(got[1]?.link).toContain('step=4');
+    expect((await embedState(frame)).step).toBe(4);
     await page.context().close();
   });
 
