@@ -9,6 +9,7 @@ import { createBasisPanel } from './basisPanel';
 import { createBasisPanels, lecturePairs } from './basisPanels';
 import { createBasisPlot } from './basisPlot';
 import { createCanvasLabels } from './canvasLabels';
+import { createCanvasName } from './canvasName';
 import { createCoordPlot } from './coordPlot';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
@@ -179,6 +180,7 @@ export function createPanels(
   attachFigureExport(doc, store, hooks.notice, () => lastView);
   let lastMs = 0;
   const breakdown = new Float64Array(6);
+  const canvasName = createCanvasName(doc);
 
   return {
     update(state, view) {
@@ -197,6 +199,7 @@ export function createPanels(
       // before the labels, which lay themselves out around the note when it shows
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view);
+      canvasName.update(state);
       const t5 = performance.now();
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);

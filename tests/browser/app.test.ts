@@ -5,9 +5,11 @@ import { page } from 'vitest/browser';
 import type { App } from '../../src/app';
 import { curvePoint, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
+import { LECTURE_CANVAS_NAME } from '../../src/model/canvasName';
 import { formatNumber, formatPoint } from '../../src/model/format';
 import { CANVAS_COLOR, rgb } from '../../src/model/palette';
-import { sceneSegment } from '../../src/model/scene';
+import { defaultScene, sceneSegment } from '../../src/model/scene';
+import { splineFromGeometry } from '../../src/model/splineEdit';
 import { attachEmbedApi } from '../../src/ui/embedApi';
 import { mountApp, mountBoot } from './appHarness';
 import { frames, nextEvent } from './glHelpers';
@@ -227,6 +229,33 @@ describe('app', () => {
     await frames(2);
     const canvas2d = document.getElementById('canvas-2d') as HTMLCanvasElement;
     expect(isInk(canvas2dPixelAt(canvas2d, app.view, sceneSegment(app.store.state.scene), 0.5))).toBe(true);
+  });
+
+  it('the canvas is named for what it shows: the lecture segment, a spline, the Linear step', async () => {
+    app = mountApp();
+    await frames(1);
+    const names = () => ['canvas', 'canvas-2d'].map((id) => document.getElementById(id)?.getAttribute('aria-label'));
+    expect(names()).toEqual([LECTURE_CANVAS_NAME, LECTURE_CANVAS_NAME]);
+    const knot = (x: number, y: number) => ({
+      p: [x, y] as const,
+      in: [1, 0] as const,
+      out: [1, 0] as const,
+      join: 'C1' as const,
+    });
+    const spline = {
+      closed: false,
+      rule: { kind: 'catmull-rom' as const, alpha: 0.5 },
+      knots: [knot(-1, 0), knot(0, 1), knot(1, 0)],
+    };
+    app.store.dispatch({ type: 'setScene', scene: { ...app.store.state.scene, spline, u: 0.5 } });
+    await frames(1);
+    for (const n of names()) expect(n).toContain('a spline of 2 Hermite segments through knots 0 to 2');
+    app.store.dispatch({
+      type: 'setScene',
+      scene: { ...app.store.state.scene, spline: splineFromGeometry(sceneSegment(defaultScene())), mode: 'linear' },
+    });
+    await frames(1);
+    for (const n of names()) expect(n).toContain('the line p(t)');
   });
 
   it('renderer 2d: no WebGL context at all, the note says why, the curve is drawn in 2D', async () => {
