@@ -19,23 +19,28 @@ import { patchAttr, patchText } from './dom';
 import {
   attachScrub,
   createSurface,
-  drawLabel,
-  drawLegend,
   drawTLine,
+  fillLabel,
   type LegendItem,
   type PlotLabel,
   type PlotRect,
   type PlotStyle,
+  placeLabel,
+  placeLegend,
   readPlotStyle,
   textWidth,
   tToX,
 } from './plotCanvas';
+import { createStrips } from './plotStrips';
 
 // 40 chords: on a ~300 px plot the chord error of a cubic is < 0.1 px. A spline shares the
 // buffer's chords among its segments (at least 2 each: 1 000 segments fit in the buffer).
 const SAMPLES = 40;
 const MAX_CHORDS = 2000;
 const SLOPE_LEN_PX = 30;
+// CSS px around a strip that its line's points are taken from and a change marks: more than half
+// the line's width plus a pixel of anti-aliasing (its ends' caps and round joins reach that far).
+const HALO = 4;
 
 /** The coordinate-functions plot. */
 export interface CoordPlot {
@@ -43,13 +48,23 @@ export interface CoordPlot {
   /** The labels drawn by the last update (CSS px in the canvas). */
   readonly labels: readonly PlotLabel[];
   readonly style: PlotStyle;
+  /** How many of the canvas's strips (plotStrips.ts) the last update that drew painted. */
+  readonly lastPaint: { readonly strips: number; readonly of: number };
 }
 
 const p = vec2();
-const xs = new Float64Array(MAX_CHORDS + 1);
-const ys = new Float64Array(MAX_CHORDS + 1);
-const keptX = new Float64Array(MAX_CHORDS + 1);
-const keptY = new Float64Array(MAX_CHORDS + 1);
+
+/** The first index k < n with xs[k] ≥ x (n when none): xs is ascending. */
+function firstAtOrAfter(xs: Float64Array, n: number, x: number): number {
+  let lo = 0;
+  let hi = n;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if ((xs[mid] ?? 0) < x) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
 
 // Reused legend entries (the texts change with the numbers; the objects do not).
 const items: LegendItem[] = [0, 1, 2, 3].map(() => ({ text: '', color: '' }));
@@ -76,6 +91,9 @@ function legendItems(g: Geometry, axis: 0 | 1, n: string, linear: boolean): Lege
 /** Create the plot on `canvas`; dragging on it scrubs t. */
 export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): CoordPlot {
   const surface = createSurface(canvas, invalidate);
+  // x(u) and y(u) at the samples (kept between updates: only changed segments are sampled again)
+  const xs = new Float64Array(MAX_CHORDS + 1);
+  const ys = new Float64Array(MAX_CHORDS + 1);
   let outer: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
   // Scrubbing: one segment keeps the shared scrub (t inside the segment under u); a spline's
   // plot spans all of u, so there x maps to u itself.
@@ -103,7 +121,6 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     store.dispatch({ type: 'setU', u: f * spans });
   };
   const labels: PlotLabel[] = [];
-  let k = 0; // labels written this update
   // read from CSS on resize only (getComputedStyle forces style)
   let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
 
@@ -112,20 +129,36 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
   let chords = SAMPLES;
   let perSpan = SAMPLES;
   let seg = 0;
-  const drawOne = (r: PlotRect, g: Geometry, m: Mat4, axis: 0 | 1, t: number, linear: boolean) => {
+  // What the strips paint (plotStrips.ts), laid out once per update: per axis its rectangle, value
+  // range, decimated line (CSS px) and labels; the segment under u, t and the mode.
+  const axes = [0, 1].map((axis) => ({
+    axis: axis as 0 | 1,
+    r: { left: 0, top: 0, width: 1, height: 1 } as PlotRect,
+    lo: 0,
+    hi: 1,
+    lineX: new Float64Array(MAX_CHORDS + 1),
+    lineY: new Float64Array(MAX_CHORDS + 1),
+    kept: 0,
+    legendFrom: 0,
+    legendTo: 0,
+    name: 0,
+  }));
+  const labelColours: string[] = [];
+  let drawnG: Geometry | null = null;
+  let drawnM: Mat4 | null = null;
+  let drawnT = 0;
+  let drawnLinear = false;
+
+  /** Axis `a`'s rectangle contents within CSS-px x ∈ [x0, x1] (the strip being painted). */
+  const paintAxis = (a: (typeof axes)[number], x0: number, x1: number) => {
     const c = surface.ctx;
+    const { r, lo, hi, axis } = a;
+    const g = drawnG;
+    const m = drawnM;
+    if (!g || !m) return;
     const samples = axis === 0 ? xs : ys;
-    let lo = Number.POSITIVE_INFINITY;
-    let hi = Number.NEGATIVE_INFINITY;
-    for (let k = 0; k <= chords; k++) {
-      const v = samples[k] ?? 0;
-      if (v < lo) lo = v;
-      if (v > hi) hi = v;
-    }
-    const pad = Math.max((hi - lo) * 0.12, 0.1);
-    lo -= pad;
-    hi += pad;
     const y = (v: number) => r.top + ((hi - v) / (hi - lo)) * r.height;
+    c.lineJoin = 'round'; // a dense line turns sharply every column: miter joins would spike (and cost)
     c.strokeStyle = CANVAS_COLOR.gridMajor;
     c.lineWidth = style.stroke;
     c.strokeRect(r.left + 0.5, r.top + 0.5, r.width, r.height);
@@ -143,26 +176,26 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       c.beginPath();
       for (let j = 1; j < spans; j++) {
         const x = Math.round(tToX(r, j / spans)) + 0.5;
+        if (x < x0 - HALO || x > x1 + HALO) continue;
         c.moveTo(x, r.top);
         c.lineTo(x, r.top + r.height);
       }
       c.stroke();
     }
+    // The line through the strip: its points from the last before x0 − HALO to the first after
+    // x1 + HALO (the ends' caps and joins fall outside the strip, so it looks as the whole line).
     c.strokeStyle = CANVAS_COLOR.curve;
     c.lineWidth = 2.5 * style.stroke;
-    c.lineJoin = 'round'; // a dense line turns sharply every column: miter joins would spike (and cost)
-    c.beginPath();
-    // At most four points a device-pixel column (decimate.ts): a 1 000-segment spline has
-    // several chords a column, which would otherwise be stroked one over another.
-    const left = tToX(r, 0);
-    const kept = decimateM4(samples, chords + 1, left, (tToX(r, 1) - left) / chords, 1 / surface.dpr, keptX, keptY);
-    const ky = r.height / (hi - lo);
-    const top = r.top + hi * ky;
-    c.moveTo(keptX[0] ?? left, top - (keptY[0] ?? 0) * ky);
-    for (let k = 1; k < kept; k++) c.lineTo(keptX[k] ?? 0, top - (keptY[k] ?? 0) * ky);
-    c.stroke();
+    const from = Math.max(0, firstAtOrAfter(a.lineX, a.kept, x0 - HALO) - 1);
+    const to = Math.min(a.kept - 1, firstAtOrAfter(a.lineX, a.kept, x1 + HALO));
+    if (to > from) {
+      c.beginPath();
+      c.moveTo(a.lineX[from] ?? 0, a.lineY[from] ?? 0);
+      for (let k = from + 1; k <= to; k++) c.lineTo(a.lineX[k] ?? 0, a.lineY[k] ?? 0);
+      c.stroke();
+    }
     // End slopes x′0 and x′1 as short segments of fixed pixel length.
-    if (!linear) {
+    if (!drawnLinear) {
       const sx = r.width / spans; // px per unit u, which is per unit t
       const sy = r.height / (hi - lo);
       for (const [end, key] of [
@@ -175,13 +208,13 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
         const len = Math.hypot(dx, dy) || 1;
         const ux = (dx / len) * SLOPE_LEN_PX * style.stroke;
         const uy = (dy / len) * SLOPE_LEN_PX * style.stroke;
-        const x0 = tToX(r, (seg + end) / spans);
-        const y0 = y(samples[(seg + end) * perSpan] ?? 0);
+        const sx0 = tToX(r, (seg + end) / spans);
+        const sy0 = y(samples[(seg + end) * perSpan] ?? 0);
         c.strokeStyle = colour(key);
         c.lineWidth = 3 * style.stroke;
         c.beginPath();
-        c.moveTo(x0 - (end === 1 ? ux : 0), y0 - (end === 1 ? uy : 0));
-        c.lineTo(x0 + (end === 0 ? ux : 0), y0 + (end === 0 ? uy : 0));
+        c.moveTo(sx0 - (end === 1 ? ux : 0), sy0 - (end === 1 ? uy : 0));
+        c.lineTo(sx0 + (end === 0 ? ux : 0), sy0 + (end === 0 ? uy : 0));
         c.stroke();
       }
     }
@@ -195,17 +228,36 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       c.fill();
     }
     // current t
-    curvePoint(g, t, m, p);
-    const xt = drawTLine(c, r, (seg + t) / spans, style.stroke);
+    curvePoint(g, drawnT, m, p);
+    const xt = drawTLine(c, r, (seg + drawnT) / spans, style.stroke);
     c.fillStyle = CANVAS_COLOR.point;
     c.beginPath();
     c.arc(xt, y(p[axis]), 3.5 + style.stroke, 0, Math.PI * 2);
     c.fill();
-    // the name in the left margin, beside the plot
-    c.fillStyle = '#333';
-    const name = spans > 1 ? (axis === 0 ? 'x(u)' : 'y(u)') : axis === 0 ? 'x(t)' : 'y(t)';
-    k = drawLabel(c, style, labels, k, name, 4, r.top + (r.height - style.lineH) / 2);
   };
+
+  /** Labels from..to−1 that reach into x ∈ [x0, x1] (a glyph may overhang its box by a little). */
+  const paintLabels = (from: number, to: number, x0: number, x1: number) => {
+    const c = surface.ctx;
+    for (let i = from; i < to; i++) {
+      const box = labels[i];
+      if (!box || box.left - style.fontPx > x1 || box.left + box.width + style.fontPx < x0) continue;
+      c.fillStyle = labelColours[i] ?? '#333';
+      fillLabel(c, style, box);
+    }
+  };
+
+  /** One strip: each axis's legend, rectangle and name, in that order. */
+  const paintStrip = (x0: number, x1: number) => {
+    for (const a of axes) {
+      paintLabels(a.legendFrom, a.legendTo, x0, x1);
+      paintAxis(a, x0, x1);
+      paintLabels(a.name, a.name + 1, x0, x1);
+    }
+  };
+  const strips = createStrips(surface);
+  let lastPaint = { strips: 0, of: 0 };
+  const changed: number[] = [];
 
   // The plot's title and accessible name say which parameter and segment it shows.
   const title = canvas.closest('section')?.querySelector('.plot__title') ?? null;
@@ -253,8 +305,6 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       lastScene = state.scene;
       const { ctx, dpr, cssWidth: w, cssHeight: hgt } = surface;
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      ctx.fillStyle = '#fff';
-      ctx.fillRect(0, 0, w, hgt);
       if (resized) {
         style = readPlotStyle(canvas);
         fontSet = ''; // a resized canvas's context starts over
@@ -269,6 +319,8 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       const g = sceneSegment(state.scene);
       const m = basisFor(state.scene.mode);
       const linear = state.scene.mode === 'linear';
+      const t = sceneT(state.scene);
+      const lastSeg = seg;
       spans = Math.max(1, sceneSegmentCount(state.scene));
       seg = segmentIndex(state.scene);
       colourSegment = seg;
@@ -283,10 +335,12 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       sampledPerSpan = perSpan;
       sampledSpans = spans;
       if (sampled.length !== spans) sampled.length = spans;
+      changed.length = 0;
       for (let i = 0; i < spans; i++) {
         const seg = all[i] ?? g;
         if (!resample && sampled[i] === seg) continue;
         sampled[i] = seg;
+        changed.push(i);
         const last = i === spans - 1 ? perSpan : perSpan - 1; // the segment's end is the next one's start
         for (let k = 0; k <= last; k++) {
           curvePoint(seg, k / perSpan, m, p);
@@ -299,19 +353,86 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       // sits on a curve and none overlaps another, whatever the panel's size.
       const width = Math.max(10, w - left - 6);
       outer = { left, top: 2, width, height: hgt - 4 };
-      k = 0;
+      let k = 0;
       let y = 2;
-      for (const axis of [0, 1] as const) {
-        const n = axis === 0 ? 'x' : 'y';
-        const items = legendItems(g, axis, n, linear);
-        const legend = drawLegend(ctx, style, labels, k, items, left, y, width);
+      let rescaled = false;
+      for (const a of axes) {
+        const n = a.axis === 0 ? 'x' : 'y';
+        const items = legendItems(g, a.axis, n, linear);
+        a.legendFrom = k;
+        const legend = placeLegend(style, labels, k, items, left, y, width);
+        for (let i = 0; i < items.length; i++) labelColours[k + i] = items[i]?.color ?? '#333';
         k = legend.index;
+        a.legendTo = k;
         const ph = Math.max(10, (hgt - 2 - 8) / 2 - legend.height - 2);
-        drawOne({ left, top: y + legend.height + 1, width, height: ph }, g, m, axis, sceneT(state.scene), linear);
+        const r = { left, top: y + legend.height + 1, width, height: ph };
+        a.r = r;
+        // the value range: all samples, padded
+        const samples = a.axis === 0 ? xs : ys;
+        let lo = Number.POSITIVE_INFINITY;
+        let hi = Number.NEGATIVE_INFINITY;
+        for (let j = 0; j <= chords; j++) {
+          const v = samples[j] ?? 0;
+          if (v < lo) lo = v;
+          if (v > hi) hi = v;
+        }
+        const pad = Math.max((hi - lo) * 0.12, 0.1);
+        lo -= pad;
+        hi += pad;
+        if (lo !== a.lo || hi !== a.hi) rescaled = true;
+        a.lo = lo;
+        a.hi = hi;
+        // At most four points a device-pixel column (decimate.ts): a 1 000-segment spline has
+        // several chords a column, which would otherwise be stroked one over another.
+        const x0 = tToX(r, 0);
+        a.kept = decimateM4(samples, chords + 1, x0, (tToX(r, 1) - x0) / chords, 1 / dpr, a.lineX, a.lineY);
+        const ky = r.height / (hi - lo);
+        const top = r.top + hi * ky;
+        for (let j = 0; j < a.kept; j++) a.lineY[j] = top - (a.lineY[j] ?? 0) * ky;
+        // the name in the left margin, beside the plot
+        a.name = k;
+        labelColours[k] = '#333';
+        const name = spans > 1 ? (a.axis === 0 ? 'x(u)' : 'y(u)') : a.axis === 0 ? 'x(t)' : 'y(t)';
+        k = placeLabel(style, labels, k, name, 4, r.top + (r.height - style.lineH) / 2);
         y += legend.height + 1 + ph + 8;
       }
       labels.length = k;
-      surface.present();
+      labelColours.length = k;
+      // Paint again only the columns that changed, when that is all that changed: the segments
+      // sampled again (a knot drag: four) and the old and new t line (Play within a segment).
+      // Anything else — size, sampling, the segment under u or its values, a value range — is
+      // every column.
+      const r = axes[0]?.r ?? outer;
+      if (
+        resized ||
+        resample ||
+        rescaled ||
+        g !== drawnG ||
+        m !== drawnM ||
+        linear !== drawnLinear ||
+        seg !== lastSeg
+      ) {
+        strips.markAll();
+      } else {
+        // a changed sample moves the decimated line up to two columns either side (decimate.ts)
+        const reach = 2 / dpr + HALO;
+        for (const i of changed) strips.mark(tToX(r, i / spans) - reach, tToX(r, (i + 1) / spans) + reach);
+        if (t !== drawnT) {
+          const dot = 3.5 + style.stroke + HALO;
+          for (const tt of [drawnT, t]) {
+            const x = tToX(r, (seg + tt) / spans);
+            strips.mark(x - dot, x + dot);
+          }
+        }
+      }
+      drawnG = g;
+      drawnM = m;
+      drawnT = t;
+      drawnLinear = linear;
+      lastPaint = { strips: strips.flush(paintStrip), of: strips.count };
+    },
+    get lastPaint() {
+      return lastPaint;
     },
     labels,
     get style() {

@@ -30,8 +30,11 @@ export interface PlotSurface {
   dpr: number;
   /** Resize the backing store if the element's size or DPR changed; true when it did. */
   sync(): boolean;
-  /** Copy what was drawn onto the page's canvas. */
-  present(): void;
+  /**
+   * Copy what was drawn onto the page's canvas: all of it, or only the device-px column ranges
+   * [x0, x1) listed as pairs in `columns` (plotStrips.ts; the backing must be opaque there).
+   */
+  present(columns?: readonly number[]): void;
 }
 
 /**
@@ -74,9 +77,20 @@ export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = 
       backing.height = canvas.height;
       return true;
     },
-    present() {
-      shown.globalCompositeOperation = 'copy';
-      shown.drawImage(backing, 0, 0);
+    present(columns) {
+      if (!columns) {
+        shown.globalCompositeOperation = 'copy';
+        shown.drawImage(backing, 0, 0);
+        return;
+      }
+      // Read back and put: drawImage from a canvas drawn on since its last copy costs as much
+      // as copying all of it (~2 ms for a 400×220 plot here, whatever the rectangle), reading
+      // and putting back a few columns a fraction of that. Exact: the backing is opaque.
+      for (let i = 0; i + 1 < columns.length; i += 2) {
+        const x0 = columns[i] ?? 0;
+        const cw = (columns[i + 1] ?? 0) - x0;
+        if (cw > 0) shown.putImageData(ctx.getImageData(x0, 0, cw, backing.height), x0, 0);
+      }
     },
   };
   return s;
@@ -142,11 +156,23 @@ export function drawLabel(
   y: number,
   align: 'left' | 'right' | 'center' = 'left',
 ): number {
+  const next = placeLabel(style, out, index, text, x, y, align);
+  fillLabel(c, style, out[index] as PlotLabel);
+  return next;
+}
+
+/** drawLabel's layout alone: record the box of `text` in out[index] and return index + 1. */
+export function placeLabel(
+  style: PlotStyle,
+  out: PlotLabel[],
+  index: number,
+  text: string,
+  x: number,
+  y: number,
+  align: 'left' | 'right' | 'center' = 'left',
+): number {
   const width = textWidth(text, style.font);
   const left = align === 'left' ? x : align === 'right' ? x - width : x - width / 2;
-  c.textAlign = 'left';
-  c.textBaseline = 'top';
-  c.fillText(text, left, y + (style.lineH - style.fontPx) / 2);
   const box = out[index] ?? { text: '', left: 0, top: 0, width: 0, height: 0 };
   box.text = text;
   box.left = left;
@@ -155,6 +181,13 @@ export function drawLabel(
   box.height = style.lineH;
   out[index] = box;
   return index + 1;
+}
+
+/** Draw a label placed by placeLabel, in the context's fill style. */
+export function fillLabel(c: CanvasRenderingContext2D, style: PlotStyle, box: PlotLabel): void {
+  c.textAlign = 'left';
+  c.textBaseline = 'top';
+  c.fillText(box.text, box.left, box.top + (style.lineH - style.fontPx) / 2);
 }
 
 /** Pixel x of parameter t inside a plot rectangle. */
@@ -229,6 +262,27 @@ export function drawLegend(
   y: number,
   width: number,
 ): { index: number; height: number } {
+  const placed = placeLegend(style, out, index, items, x, y, width);
+  for (let i = 0; i < items.length; i++) {
+    const it = items[i];
+    const box = out[index + i];
+    if (!it || !box) continue;
+    c.fillStyle = it.color;
+    fillLabel(c, style, box);
+  }
+  return placed;
+}
+
+/** drawLegend's layout alone: the items' boxes in out[index …] (one per item, in order), nothing drawn. */
+export function placeLegend(
+  style: PlotStyle,
+  out: PlotLabel[],
+  index: number,
+  items: readonly LegendItem[],
+  x: number,
+  y: number,
+  width: number,
+): { index: number; height: number } {
   let widest = 0;
   for (const it of items) widest = Math.max(widest, textWidth(it.text, style.font));
   const slot = widest + style.fontPx * 0.8;
@@ -237,8 +291,7 @@ export function drawLegend(
   for (let i = 0; i < items.length; i++) {
     const it = items[i];
     if (!it) continue;
-    c.fillStyle = it.color;
-    k = drawLabel(c, style, out, k, it.text, x + (i % cols) * slot, y + Math.floor(i / cols) * style.lineH);
+    k = placeLabel(style, out, k, it.text, x + (i % cols) * slot, y + Math.floor(i / cols) * style.lineH);
   }
   return { index: k, height: Math.ceil(items.length / cols) * style.lineH };
 }

@@ -1,0 +1,95 @@
+/**
+ * Partial redraws of a plot by vertical strips of device pixels (issue 10: a knot drag of a
+ * 1 000-segment spline changes a few pixel columns of the coordinate plot, not the whole line).
+ * The canvas is cut into strips STRIP_PX device px wide, and what a strip shows is a function of
+ * the plot's state and that strip alone: `paint` draws on the strip cleared to white and clipped
+ * to it (an integer device-px rectangle, so every pixel is in exactly one strip, wholly), and
+ * draws a line only through its points near the strip. A whole redraw paints every strip; a frame
+ * that changed some columns paints the strips over them. Both run the same code per strip with no
+ * state carried from one strip or frame to the next, so they give the same pixels by construction
+ * (tests/browser/coordPlot.test.ts compares them byte for byte).
+ */
+import type { PlotSurface } from './plotCanvas';
+
+/** Strip width, device px: wide enough that a whole redraw is a few dozen strips. */
+export const STRIP_PX = 64;
+
+/** The dirty strips of one plot surface. */
+export interface Strips {
+  /** Mark the strips over CSS-px x ∈ [a, b] (clamped to the canvas) to be painted. */
+  mark(a: number, b: number): void;
+  /** Mark every strip. */
+  markAll(): void;
+  /**
+   * Paint the marked strips — each cleared to white and clipped, `paint(x0, x1)` with the strip's
+   * CSS-px x-range, the context's transform CSS px → device px — and copy them onto the page's
+   * canvas; clear the marks. Returns how many strips were painted.
+   */
+  flush(paint: (x0: number, x1: number) => void): number;
+  /** How many strips the canvas has now. */
+  readonly count: number;
+}
+
+/** Strips over `surface` (sized from its canvas at each call). */
+export function createStrips(surface: PlotSurface): Strips {
+  let dirty = new Uint8Array(0);
+  let all = false;
+  const runs: number[] = [];
+  const count = () => Math.ceil(surface.canvas.width / STRIP_PX);
+  const sized = () => {
+    const n = count();
+    if (dirty.length !== n) {
+      dirty = new Uint8Array(n);
+      all = true; // a new size: nothing drawn before is kept
+    }
+    return n;
+  };
+  return {
+    mark(a, b) {
+      const n = sized();
+      const dpr = surface.dpr;
+      const first = Math.max(0, Math.floor((a * dpr) / STRIP_PX));
+      const last = Math.min(n - 1, Math.floor((b * dpr) / STRIP_PX));
+      for (let s = first; s <= last; s++) dirty[s] = 1;
+    },
+    markAll() {
+      sized();
+      all = true;
+    },
+    flush(paint) {
+      const n = sized();
+      const { ctx, dpr } = surface;
+      const w = surface.canvas.width;
+      const h = surface.canvas.height;
+      runs.length = 0;
+      let painted = 0;
+      for (let s = 0; s < n; s++) {
+        if (!all && !dirty[s]) continue;
+        const x0 = s * STRIP_PX;
+        const x1 = Math.min(w, x0 + STRIP_PX);
+        ctx.save();
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.beginPath();
+        ctx.rect(x0, 0, x1 - x0, h);
+        ctx.clip();
+        ctx.fillStyle = '#fff';
+        ctx.fillRect(x0, 0, x1 - x0, h);
+        ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+        paint(x0 / dpr, x1 / dpr);
+        ctx.restore();
+        painted++;
+        const end = runs.length - 1;
+        if (end > 0 && runs[end] === x0) runs[end] = x1;
+        else runs.push(x0, x1);
+      }
+      if (painted === n) surface.present();
+      else if (painted > 0) surface.present(runs);
+      dirty.fill(0);
+      all = false;
+      return painted;
+    },
+    get count() {
+      return count();
+    },
+  };
+}
