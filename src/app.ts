@@ -210,7 +210,10 @@ export function createApp(el: AppElements, options: AppOptions = {}): App {
     }
     const t0 = performance.now();
     syncSize();
-    panels.update(store.state, view);
+    // The display list first: the canvas labels keep clear of the arrows it holds (memoised, so
+    // the draw below reuses it).
+    const drawList = fillDisplayList(list, store.state, view);
+    panels.update(store.state, view, drawList);
     bar.update(store.state);
     viewControls.update(store.state);
     const t1 = performance.now();

@@ -95,6 +95,8 @@ function sideBox(a: LabelAnchor, sx: number, sy: number, gap: number, out: Box):
 const STROKE_WEIGHT = 1e-3;
 
 const trial: Box = { x: 0, y: 0, w: 0, h: 0 };
+// placeLabels' scratch: the indices of the strokes near the anchor being placed.
+let near = new Int32Array(64);
 const disc: Box = { x: 0, y: 0, w: 0, h: 0 };
 
 /**
@@ -113,10 +115,26 @@ export function placeLabels(
   strokes: readonly Stroke[] = [],
 ): number {
   let left = 0;
+  if (near.length < strokes.length) near = new Int32Array(strokes.length);
   for (let i = 0; i < anchors.length; i++) {
     const a = anchors[i];
     const box = out[i];
     if (!a || !box) continue;
+    // The strokes that can reach any of the anchor's eight side boxes (the rest add 0 to every
+    // side): a dense spline has hundreds of arrows within NEAR_PX of a label, a few by its sides.
+    const d = a.r + gap;
+    const rx0 = a.x - d - a.w;
+    const rx1 = a.x + d + a.w;
+    const ry0 = a.y - d - a.h;
+    const ry1 = a.y + d + a.h;
+    let nearCount = 0;
+    for (let j = 0; j < strokes.length; j++) {
+      const st = strokes[j];
+      if (!st) continue;
+      if (Math.max(st.x0, st.x1) < rx0 || Math.min(st.x0, st.x1) > rx1) continue;
+      if (Math.max(st.y0, st.y1) < ry0 || Math.min(st.y0, st.y1) > ry1) continue;
+      near[nearCount++] = j;
+    }
     let best = Number.POSITIVE_INFINITY;
     let hard = 0;
     for (const [sx, sy] of SIDES) {
@@ -142,7 +160,10 @@ export function placeLabels(
       // Strokes only choose among sides equally clear of the rest: a label may lie on an arrow
       // rather than on another label, an axis number or the note.
       let soft = 0;
-      for (const st of strokes) soft += segmentInBox(st, trial) * st.w;
+      for (let j = 0; j < nearCount; j++) {
+        const st = strokes[near[j] ?? 0];
+        if (st) soft += segmentInBox(st, trial) * st.w;
+      }
       const key = cost + STROKE_WEIGHT * soft;
       if (key < best - 1e-9) {
         best = key;

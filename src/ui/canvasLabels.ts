@@ -10,8 +10,8 @@ import { GEOMETRY_KEYS } from '../math/hermite';
 import { type View, visibleWorld, worldToCss, worldToCssInto } from '../math/space';
 import { vec2 } from '../math/vec';
 import { gridStep } from '../model/camera';
-import { MAX_MARKS, styleFor } from '../model/display';
-import { MARK_FLOATS, segmentRgb, writeMarks } from '../model/displayMarks';
+import type { DisplayList } from '../model/display';
+import { MARK_FLOATS, segmentRgb } from '../model/displayMarks';
 import { formatNumber } from '../model/format';
 import { knotLabel, type LabelId, labelAnchor, labelShown } from '../model/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels, type Stroke } from '../model/labelPlacement';
@@ -22,7 +22,8 @@ import { entryLabelNodes, h, patchText } from './dom';
 
 /** The label layer. */
 export interface CanvasLabels {
-  update(state: AppState, view: View): void;
+  /** Lay the labels out for `state` in `view`; `list` is the frame's display list (its arrows are kept clear of). */
+  update(state: AppState, view: View, list: DisplayList): void;
 }
 
 /** Handle disc radii in CSS px at scale 1 (as the marks shader draws them; see sceneMarks). */
@@ -76,9 +77,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const _pt = vec2();
-  // The arrows the canvas draws (its marks, as the renderers get them), as strokes labels avoid:
-  // one marks array and one stroke pool, reused every frame.
-  const marks = new Float64Array(MAX_MARKS * MARK_FLOATS);
+  // The arrows the canvas draws (the display list's marks, which the renderers draw), as strokes
+  // labels avoid: one stroke pool, reused every frame.
   const strokes: { x0: number; y0: number; x1: number; y1: number; w: number }[] = [];
   const drawn: Stroke[] = [];
   const ca: [number, number] = [0, 0];
@@ -135,7 +135,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   };
 
   return {
-    update(state, view) {
+    update(state, view, list) {
       if (
         last &&
         last.scene === state.scene &&
@@ -178,7 +178,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       }
       obstacles.length = 0;
       for (const o of fixed) obstacles.push(o);
-      placeMovable(state, view, W, H);
+      placeMovable(state, view, W, H, list);
     },
   };
 
@@ -239,8 +239,9 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
    * a long spline's far arrows never matter (and testing each label against thousands cost ~1 ms
    * a frame at 1 000 knots).
    */
-  function arrowStrokes(state: AppState, view: View, near: readonly { x: number; y: number }[]): readonly Stroke[] {
-    const n = writeMarks(state, styleFor(state).scale, marks);
+  function arrowStrokes(view: View, near: readonly { x: number; y: number }[], list: DisplayList): readonly Stroke[] {
+    const marks = list.marks;
+    const n = list.markCount;
     drawn.length = 0;
     let nx0 = Number.POSITIVE_INFINITY;
     let ny0 = Number.POSITIVE_INFINITY;
@@ -252,6 +253,12 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       nx1 = Math.max(nx1, a.x + NEAR_PX);
       ny1 = Math.max(ny1, a.y + NEAR_PX);
     }
+    // The same box in world units (y up), so the far marks of a long spline are passed over
+    // without converting them to CSS px.
+    const wx0 = view.centerX + (nx0 - view.cssWidth / 2) / view.cssPerUnit;
+    const wx1 = view.centerX + (nx1 - view.cssWidth / 2) / view.cssPerUnit;
+    const wy0 = view.centerY - (ny1 - view.cssHeight / 2) / view.cssPerUnit;
+    const wy1 = view.centerY - (ny0 - view.cssHeight / 2) / view.cssPerUnit;
     for (let i = 0; i < n; i++) {
       const o = i * MARK_FLOATS;
       const ax = marks[o] ?? 0;
@@ -259,14 +266,10 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       const bx = marks[o + 2] ?? 0;
       const by = marks[o + 3] ?? 0;
       if (ax === bx && ay === by) continue;
+      if (Math.max(ax, bx) < wx0 || Math.min(ax, bx) > wx1 || Math.max(ay, by) < wy0 || Math.min(ay, by) > wy1)
+        continue;
       worldToCssInto(view, ax, ay, ca);
       worldToCssInto(view, bx, by, cb);
-      const ca0 = ca[0] ?? 0;
-      const ca1 = ca[1] ?? 0;
-      const cb0 = cb[0] ?? 0;
-      const cb1 = cb[1] ?? 0;
-      if (Math.max(ca0, cb0) < nx0 || Math.min(ca0, cb0) > nx1 || Math.max(ca1, cb1) < ny0 || Math.min(ca1, cb1) > ny1)
-        continue;
       let st = strokes[drawn.length];
       if (!st) {
         st = { x0: 0, y0: 0, x1: 0, y1: 0, w: 0 };
@@ -282,7 +285,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
     return drawn;
   }
 
-  function placeMovable(state: AppState, view: View, W: number, H: number): void {
+  function placeMovable(state: AppState, view: View, W: number, H: number, list: DisplayList): void {
     {
       // Handle and p(t) labels, in order: points, tangents, then p(t).
       const scale = state.projector ? 1.5 : 1;
@@ -311,7 +314,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const w = Math.ceil((s.w * (k.text.length + (k.arrow ? 2 : 0))) / 2);
         anchors.push({ x: k.x, y: k.y, r: k.r, w, h: s.h });
       }
-      placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(state, view, anchors));
+      placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(view, anchors, list));
       const kb = k ? out[anchors.length - 1] : undefined;
       if (kb) knotEl.style.transform = `translate(${kb.x.toFixed(1)}px, ${kb.y.toFixed(1)}px)`;
       for (let i = 0; i < shown.length; i++) {

@@ -1,5 +1,6 @@
 /** All DOM panels, updated together once per frame from the state. */
 import { fitView, type View } from '../math/space';
+import type { DisplayList } from '../model/display';
 import { lerpSpeech } from '../model/lectureSpeech';
 import { lerpTex } from '../model/lectureTex';
 import { otherBasis, sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../model/scene';
@@ -29,7 +30,8 @@ import { createToolsPanel, type ToolsPanel } from './toolsPanel';
 
 /** The panels. */
 export interface Panels {
-  update(state: AppState, view: View): void;
+  /** Update every panel for `state`; `list` is the frame's display list (what the canvas draws). */
+  update(state: AppState, view: View, list: DisplayList): void;
   /** Milliseconds the last update took (the bench reports it). */
   readonly lastUpdateMs: number;
   /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX and lecture/tools. */
@@ -181,7 +183,7 @@ export function createPanels(
   const breakdown = new Float64Array(6);
 
   return {
-    update(state, view) {
+    update(state, view, list) {
       const t0 = performance.now();
       lastView = view;
       const hermite = state.scene.mode === 'hermite';
@@ -196,7 +198,7 @@ export function createPanels(
       handles.update(state, view);
       // before the labels, which lay themselves out around the note when it shows
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
-      canvasLabels.update(state, view);
+      canvasLabels.update(state, view, list);
       const t5 = performance.now();
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);

@@ -98,3 +98,79 @@ describe('canvas label placement', () => {
     );
   });
 });
+
+/** placeLabels as it was before it kept only the strokes near each anchor: every stroke, every side. */
+function placeAllStrokes(anchors: LabelAnchor[], obstacles: Box[], w: number, h: number, out: Box[], strokes: Stroke[]) {
+  const sides = [
+    [1, -1],
+    [1, 1],
+    [-1, -1],
+    [-1, 1],
+    [1, 0],
+    [-1, 0],
+    [0, -1],
+    [0, 1],
+  ] as const;
+  const gap = 3;
+  anchors.forEach((a, i) => {
+    let best = Number.POSITIVE_INFINITY;
+    for (const [sx, sy] of sides) {
+      const d = a.r + gap;
+      const k = sx !== 0 && sy !== 0 ? Math.SQRT1_2 : 1;
+      const t: Box = {
+        w: a.w,
+        h: a.h,
+        x: sx > 0 ? a.x + d * k : sx < 0 ? a.x - d * k - a.w : a.x - a.w / 2,
+        y: sy > 0 ? a.y + d * k : sy < 0 ? a.y - d * k - a.h : a.y - a.h / 2,
+      };
+      let cost = 0;
+      for (const o of obstacles) cost += overlapArea(t, o);
+      anchors.forEach((o, j) => {
+        if (j < i) cost += overlapArea(t, out[j] as Box);
+        if (j !== i) cost += overlapArea(t, { x: o.x - o.r, y: o.y - o.r, w: 2 * o.r, h: 2 * o.r });
+      });
+      cost += Math.max(0, t.w * t.h - overlapArea(t, { x: 0, y: 0, w, h }));
+      let soft = 0;
+      for (const st of strokes) soft += segmentInBox(st, t) * st.w;
+      const key = cost + 1e-3 * soft;
+      if (key < best - 1e-9) {
+        best = key;
+        out[i] = t;
+        if (key < 1e-6) break;
+      }
+    }
+  });
+}
+
+describe('canvas label placement among many strokes', () => {
+  it('equals testing every stroke against every side (the strokes near each anchor are enough; property)', () => {
+    const pt = fc.integer({ min: 0, max: 400 });
+    const arbStroke = fc.record({ x0: pt, y0: pt, x1: pt, y1: pt, w: fc.integer({ min: 1, max: 6 }) });
+    const arbAnchor = fc.record({
+      x: pt,
+      y: pt,
+      r: fc.integer({ min: 0, max: 12 }),
+      w: fc.integer({ min: 5, max: 60 }),
+      h: fc.integer({ min: 5, max: 20 }),
+    });
+    fc.assert(
+      fc.property(
+        fc.array(arbAnchor, { minLength: 1, maxLength: 6 }),
+        fc.array(arbStroke, { maxLength: 80 }),
+        (anchors, strokes) => {
+          // short strokes near the anchors decide among sides; long ones cross many
+          const all = [
+            ...strokes,
+            ...anchors.map((a) => ({ x0: a.x + a.r + 4, y0: a.y - 8, x1: a.x + a.r + 30, y1: a.y - 2, w: 3 })),
+          ];
+          const got = boxes(anchors.length);
+          const want = boxes(anchors.length);
+          placeLabels(anchors, [], 400, 400, got, 3, all);
+          placeAllStrokes(anchors, [], 400, 400, want, all);
+          expect(got).toEqual(want);
+        },
+      ),
+      { numRuns: 2000 },
+    );
+  });
+});
