@@ -5,11 +5,11 @@
  * badge. Allocation convention: fresh strings per call (joins are written when the spline changes).
  */
 
-import type { GeometryKey } from '../math/hermite';
+import type { Geometry, GeometryKey } from '../math/hermite';
 import type { TangentRule } from '../math/splineRules';
 import { formatNumber, groupDigits } from './format';
 import { ENTRY_COLOR } from './palette';
-import { type JoinMeasure, measureJoin, type Spline, segmentCount } from './spline';
+import { type JoinMeasure, measureJoin, type Spline, segmentCount, segments, splineSize } from './spline';
 
 /** "5 knots, 4 segments" (singular where it is one). */
 export function countText(s: Spline): string {
@@ -90,18 +90,59 @@ export function joinRow(s: Spline, knot: number): JoinRow | null {
   return { knot, badge: joinBadge(m), numbers: joinNumbersText(m), spoken: joinSpoken(knot, m) };
 }
 
-/** "12 joins: 3 C2, 8 C1, 1 C0" — the badges counted (for splines with too many joins to list). */
-export function joinSummary(s: Spline): string {
+const BADGES: readonly JoinBadge[] = ['C2', 'C1', 'G1', 'C0', 'none'];
+const NO_JOIN = 255;
+
+/** Every join's badge of one spline, and how many of each (see tallyJoins). */
+export interface JoinTally {
+  readonly spline: Spline;
+  readonly segments: readonly Geometry[];
+  readonly size: number;
+  /** Per knot: its badge's index in BADGES, or NO_JOIN. */
+  readonly badges: Uint8Array;
+  readonly counts: Readonly<Record<JoinBadge, number>>;
+}
+
+/**
+ * Every join's badge of `s`. With `prev` (a tally of a spline of as many knots, as closed and of
+ * the same size) only the joins next to a segment that is another object than prev's are measured
+ * again — a knot drag of a 1 000-knot spline measures five joins, not 999 (segments are memoised
+ * and a drag patches them, spline.ts) — and the rest copied; without, all are measured.
+ */
+export function tallyJoins(s: Spline, prev: JoinTally | null): JoinTally {
+  const segs = segments(s);
+  const size = splineSize(s);
+  const n = s.knots.length;
   const { first, last } = joinKnots(s);
+  const base =
+    prev && prev.badges.length === n && prev.spline.closed === s.closed && prev.size === size && prev.segments.length === segs.length
+      ? prev
+      : null;
+  const badges = base ? base.badges.slice() : new Uint8Array(n).fill(NO_JOIN);
+  for (let i = first; i <= last; i++) {
+    const before = (i - 1 + n) % n;
+    if (base && segs[i] === base.segments[i] && segs[before] === base.segments[before]) continue;
+    const m = measureJoin(s, i);
+    badges[i] = m ? BADGES.indexOf(joinBadge(m)) : NO_JOIN;
+  }
   const counts: Record<JoinBadge, number> = { C2: 0, C1: 0, G1: 0, C0: 0, none: 0 };
   for (let i = first; i <= last; i++) {
-    const m = measureJoin(s, i);
-    if (m) counts[joinBadge(m)]++;
+    const b = BADGES[badges[i] ?? NO_JOIN];
+    if (b) counts[b]++;
   }
+  return { spline: s, segments: segs, size, badges, counts };
+}
+
+// The last spline summarised: the next one (a drag frame) is tallied from it.
+let lastTally: JoinTally | null = null;
+
+/** "12 joins: 3 C2, 8 C1, 1 C0" — the badges counted (for splines with too many joins to list). */
+export function joinSummary(s: Spline): string {
+  const tally = tallyJoins(s, lastTally);
+  lastTally = tally;
+  const { first, last } = joinKnots(s);
   const total = Math.max(0, last - first + 1);
-  const parts = (['C2', 'C1', 'G1', 'C0', 'none'] as const)
-    .filter((b) => counts[b] > 0)
-    .map((b) => `${counts[b]} ${b}`);
+  const parts = BADGES.filter((b) => tally.counts[b] > 0).map((b) => `${tally.counts[b]} ${b}`);
   return `${groupDigits(total)} join${total === 1 ? '' : 's'}${parts.length ? `: ${parts.join(', ')}` : ''}`;
 }
 

@@ -8,6 +8,7 @@ import { describe, expect, it } from 'vitest';
 import type { TangentRule } from '../../../src/math/splineRules';
 import { knotTangents, type Spline, segments } from '../../../src/model/spline';
 import { withKnotMoved } from '../../../src/model/splineEdit';
+import { type JoinTally, joinSummary, tallyJoins } from '../../../src/model/splineText';
 import { arbComputedRule, arbPoint, arbPoints, splineFrom } from './splineArbitraries';
 
 const arbRule: fc.Arbitrary<TangentRule> = fc.oneof(arbComputedRule, fc.constant<TangentRule>({ kind: 'bspline' }));
@@ -47,4 +48,34 @@ describe('patched tangents and segments after a knot move', () => {
     const changed = after.map((g, i) => (g === before[i] ? -1 : i)).filter((i) => i >= 0);
     expect(changed).toEqual([498, 499, 500, 501]);
   });
+});
+
+describe('join badges tallied after a knot move', () => {
+  it('equal a full count over a chain of moves on and off a line (C2 joins become C1 and back; property)', () => {
+    // Evenly spaced collinear knots under uniform Catmull-Rom: every join is C2 (the curve is the
+    // line); a knot moved off it breaks C2 at the joins of the segments it changes.
+    const line = Array.from({ length: 24 }, (_, i): [number, number] => [i / 4, i / 8]);
+    fc.assert(
+      fc.property(
+        fc.boolean(),
+        fc.array(fc.tuple(fc.nat(), fc.boolean(), arbPoint), { minLength: 1, maxLength: 12 }),
+        (closed, moves) => {
+          let s = splineFrom(line, { kind: 'catmull-rom', alpha: 0 }, closed);
+          let tally: JoinTally | null = tallyJoins(s, null);
+          joinSummary(s);
+          for (const [k, back, p] of moves) {
+            const i = k % line.length;
+            s = withKnotMoved(s, i, back ? (line[i] ?? p) : p);
+            tally = tallyJoins(s, tally);
+            const full = tallyJoins(fresh(s), null);
+            expect(tally.counts).toEqual(full.counts);
+            expect(Array.from(tally.badges)).toEqual(Array.from(full.badges));
+            expect(joinSummary(s)).toBe(joinSummary(fresh(s)));
+          }
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+
 });
