@@ -124,6 +124,12 @@ export function createHandleControls(
   let lastSegment = -1;
   let lastRule = '';
   let lastBasis: Scene['basis'] | null = null;
+  // What the slots were last written from: a frame whose spline differs only in some knots'
+  // points or tangents (a drag) rewrites only those knots' slots.
+  let lastKnots: readonly Knot[] = [];
+  let lastIns: readonly Vec2[] = [];
+  let lastOuts: readonly Vec2[] = [];
+  let lastRuleObj: Spline['rule'] | null = null;
   let keyBasis: Scene['basis'] | null = null;
   let keyMode = '';
   let keyBasisText = '';
@@ -255,6 +261,19 @@ export function createHandleControls(
         scene.basis === lastBasis
       )
         return;
+      // Only the spline's knots or tangents changed (same rule, shape, view, mode, segment, basis):
+      // the other knots' slots are as they were. (In another basis a vector row's handle hangs
+      // from another knot's point: every slot is written.)
+      const onlyValues =
+        lastSpline !== null &&
+        !otherBasis(scene) &&
+        spline.rule === lastRuleObj &&
+        spline.closed === lastSpline.closed &&
+        view === lastView &&
+        scene.mode === lastMode &&
+        segment === lastSegment &&
+        scene.basis === lastBasis;
+      lastRuleObj = spline.rule;
       lastBasis = scene.basis;
       lastSpline = spline;
       lastView = view;
@@ -277,8 +296,15 @@ export function createHandleControls(
       const m = 22; // the focus target's half-size: it stays wholly on the canvas
       const xMax = Math.max(m, view.cssWidth - m);
       const yMax = Math.max(m, view.cssHeight - m);
+      const [wasKnots, wasIns, wasOuts] = [lastKnots, lastIns, lastOuts];
+      const sameKnot = (k: number) =>
+        onlyValues && knots[k] === wasKnots[k] && ins[k] === wasIns[k] && outs[k] === wasOuts[k];
+      lastKnots = knots;
+      lastIns = ins;
+      lastOuts = outs;
       for (const slot of slots) {
         const { el, knot, role } = slot;
+        if (sameKnot(knot)) continue;
         const entry: GeometryKey | null =
           knot === segment ? ENTRY_AT_START[role] : knot === next ? ENTRY_AT_END[role] : null;
         if (entry !== slot.entry) {

@@ -1,0 +1,64 @@
+/**
+ * The handle layer rewrites only the slots of knots whose point or tangents changed (a drag of a
+ * 1 000-knot spline touches a few of its 3 000 handles): after any chain of edits every handle's
+ * place, value and visibility equal those of a layer built fresh on the final state.
+ */
+
+import { afterEach, describe, expect, it } from 'vitest';
+import { fitView } from '../../src/math/space';
+import { defaultScene, type Scene, WORLD_FRAME } from '../../src/model/scene';
+import { type AppState, createStore, initialState, reduce } from '../../src/model/store';
+import { createHandleControls } from '../../src/ui/handleControls';
+import { seededRandom } from './glHelpers';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+const view = fitView(WORLD_FRAME, 900, 600, 1);
+
+function spline(n: number, rule: Scene['spline']['rule']): AppState {
+  const knots = Array.from({ length: n }, (_, i) => ({
+    p: [-2 + (4 * i) / (n - 1), 0.5 * Math.sin(i * 0.9)] as const,
+    in: [0.2, 0.1] as const,
+    out: [0.2, -0.1] as const,
+    join: 'C0' as const,
+  }));
+  return initialState({ ...defaultScene(), spline: { closed: false, rule, knots }, u: n / 2 + 0.5 });
+}
+
+/** Every handle's transform, value and hidden flag, by its id. */
+function snapshot(layer: HTMLElement): string[] {
+  return [...layer.querySelectorAll<HTMLElement>('[data-handle]')].map(
+    (el) =>
+      `${el.dataset.handle} ${el.style.transform} ${el.getAttribute('aria-valuenow')} ${el.getAttribute('aria-valuetext')} ${el.hidden} ${el.getAttribute('data-entry')}`,
+  );
+}
+
+function layerFor(state: AppState) {
+  const layer = document.createElement('div');
+  document.body.appendChild(layer);
+  const handles = createHandleControls(layer, createStore(state));
+  handles.update(state, view);
+  return { layer, handles };
+}
+
+describe('handle layer: a frame rewrites only the changed knots’ handles', () => {
+  for (const rule of [{ kind: 'catmull-rom', alpha: 0.5 }, { kind: 'manual' }] as const) {
+    it(`${rule.kind}: after a chain of point and tangent edits, every handle equals a fresh layer's`, () => {
+      let state = spline(200, rule);
+      const { layer, handles } = layerFor(state);
+      const rand = seededRandom(7);
+      for (let step = 0; step < 30; step++) {
+        const knot = Math.floor(rand() * 200);
+        const role = rule.kind === 'manual' ? ((['p', 'in', 'out'] as const)[step % 3] ?? 'p') : 'p';
+        const value: [number, number] = [rand() * 4 - 2, rand() * 2 - 1];
+        state = reduce(state, { type: 'spline', edit: { type: 'setKnot', knot, role, value } });
+        handles.update(state, view);
+        const fresh = layerFor(state);
+        expect(snapshot(layer)).toEqual(snapshot(fresh.layer));
+        fresh.layer.remove();
+      }
+    });
+  }
+});
