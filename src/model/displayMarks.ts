@@ -14,6 +14,8 @@
 import { basisAt, basisDerivativeAt, combine, GEOMETRY_KEYS, type GeometryKey } from '../math/hermite';
 import { type MutVec2, vec2, vec4 } from '../math/vec';
 import {
+  entryAt,
+  entryKnots,
   handleEntry,
   handlePositionInto,
   hasHandle,
@@ -25,6 +27,7 @@ import {
   rowSign,
 } from './handles';
 import { stepAt } from './lecture';
+import { knotTangents } from './spline';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
 import {
   drawMatrix,
@@ -316,13 +319,16 @@ function writeBsplineMarks(state: AppState, moving: boolean): void {
   if (moving) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);
 }
 
-/** Marks knot k draws when it is not part of the segment under u: its disc and its tangent arrows. */
-function otherMarks(state: AppState, tangents: boolean, k: number): number {
+/**
+ * Marks knot k draws when it is not part of the segment under u (from knot i to knot next, see
+ * entryKnots): its disc and its tangent arrows.
+ */
+function otherMarks(state: AppState, tangents: boolean, k: number, i: number, next: number): number {
   const { scene } = state;
-  let c = handleEntry(scene, k, 'p') === null ? 1 : 0;
+  let c = entryAt(i, next, k, 'p') === null ? 1 : 0;
   if (tangents) {
-    if (hasHandle(scene, k, 'in') && handleEntry(scene, k, 'in') === null) c++;
-    if (hasHandle(scene, k, 'out') && handleEntry(scene, k, 'out') === null) c++;
+    if (hasHandle(scene, k, 'in') && entryAt(i, next, k, 'in') === null) c++;
+    if (hasHandle(scene, k, 'out') && entryAt(i, next, k, 'out') === null) c++;
   }
   return c;
 }
@@ -330,9 +336,10 @@ function otherMarks(state: AppState, tangents: boolean, k: number): number {
 /** How many knots (from knot 0) have all their other-knot marks within `room` marks. */
 function otherKnotsThatFit(state: AppState, tangents: boolean, room: number): number {
   const knots = state.scene.spline.knots.length;
+  const [i, next] = entryKnots(state.scene);
   let used = 0;
   for (let k = 0; k < knots; k++) {
-    used += otherMarks(state, tangents, k);
+    used += otherMarks(state, tangents, k, i, next);
     if (used > room) return k;
   }
   return knots;
@@ -345,21 +352,28 @@ function otherKnotsThatFit(state: AppState, tangents: boolean, room: number): nu
 function writeOtherKnots(state: AppState, tangents: boolean, count: number, phase: 'arrows' | 'discs'): void {
   const { scene } = state;
   const s = TANGENT_DISPLAY_SCALE;
+  // Once per call, not per knot: the segment under u's knots, and the tangents (knotValue's,
+  // which in another basis are the rows of G).
+  const [i, next] = entryKnots(scene);
+  const t = otherBasis(scene) ? null : knotTangents(scene.spline);
+  const value = (k: number, role: 'in' | 'out') =>
+    t ? ((role === 'in' ? t.ins[k] : t.outs[k]) ?? ZERO) : knotValue(scene, k, role);
   for (let k = 0; k < count; k++) {
     const q = scene.spline.knots[k]?.p;
     if (!q) continue;
     if (phase === 'discs') {
-      if (handleEntry(scene, k, 'p') === null) put(q[0], q[1], q[0], q[1], KNOT_RGB, 1, 8, 0, 2, 0);
+      if (entryAt(i, next, k, 'p') === null) put(q[0], q[1], q[0], q[1], KNOT_RGB, 1, 8, 0, 2, 0);
       continue;
     }
     if (!tangents) continue;
-    if (hasHandle(scene, k, 'in') && handleEntry(scene, k, 'in') === null) {
-      const v = knotValue(scene, k, 'in');
+    if (hasHandle(scene, k, 'in') && entryAt(i, next, k, 'in') === null) {
+      const v = value(k, 'in');
       put(q[0] - s * v[0], q[1] - s * v[1], q[0], q[1], KNOT_RGB, 1, 2, 14, 1.5, 10);
     }
-    if (hasHandle(scene, k, 'out') && handleEntry(scene, k, 'out') === null) {
-      const v = knotValue(scene, k, 'out');
+    if (hasHandle(scene, k, 'out') && entryAt(i, next, k, 'out') === null) {
+      const v = value(k, 'out');
       put(q[0], q[1], q[0] + s * v[0], q[1] + s * v[1], KNOT_RGB, 1, 2, 14, 1.5, 0);
     }
   }
 }
+const ZERO = Object.freeze([0, 0] as const);

@@ -238,10 +238,20 @@ export function entryHandle(scene: Scene, key: GeometryKey): HandleId {
 
 /** The lecture's entry a handle is in the segment under u, or null for another knot's handle. */
 export function handleEntry(scene: Scene, knot: number, role: KnotRole): GeometryKey | null {
+  const [i, next] = entryKnots(scene);
+  return entryAt(i, next, knot, role);
+}
+
+/** The knots the segment under u runs between ([−1, −1] when there is no segment): handleEntry's, computed once for a loop over knots. */
+export function entryKnots(scene: Scene): readonly [number, number] {
   const n = scene.spline.knots.length;
-  if (segmentCount(scene.spline) <= 0) return null;
+  if (segmentCount(scene.spline) <= 0) return [-1, -1];
   const i = segmentIndex(scene);
-  const next = (i + 1) % n;
+  return [i, (i + 1) % n];
+}
+
+/** handleEntry for a segment under u from knot `i` to knot `next` (see entryKnots). */
+export function entryAt(i: number, next: number, knot: number, role: KnotRole): GeometryKey | null {
   if (knot === i && role === 'p') return 'p0';
   if (knot === i && role === 'out') return 'dp0';
   if (knot === next && role === 'p') return 'p1';
