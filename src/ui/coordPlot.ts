@@ -149,14 +149,13 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
   let drawnT = 0;
   let drawnLinear = false;
 
-  /** Axis `a`'s rectangle contents within CSS-px x ∈ [x0, x1] (the strip being painted). */
-  const paintAxis = (a: (typeof axes)[number], x0: number, x1: number) => {
+  // Axis a's rectangle is painted in three parts, in this order: under the line (frame, zero
+  // line, joins), the line, over it (slopes, end dots, t). A whole repaint draws the labels and
+  // the part under the line once over the canvas (clipped to a strip they give the same pixels)
+  // and the rest strip by strip, as a strip repainted alone does.
+  const paintUnder = (a: (typeof axes)[number]) => {
     const c = surface.ctx;
-    const { r, lo, hi, axis } = a;
-    const g = drawnG;
-    const m = drawnM;
-    if (!g || !m) return;
-    const samples = axis === 0 ? xs : ys;
+    const { r, lo, hi } = a;
     const y = (v: number) => r.top + ((hi - v) / (hi - lo)) * r.height;
     c.lineJoin = 'round'; // a dense line turns sharply every column: miter joins would spike (and cost)
     c.strokeStyle = CANVAS_COLOR.gridMajor;
@@ -176,14 +175,18 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       c.beginPath();
       for (let j = 1; j < spans; j++) {
         const x = Math.round(tToX(r, j / spans)) + 0.5;
-        if (x < x0 - HALO || x > x1 + HALO) continue;
         c.moveTo(x, r.top);
         c.lineTo(x, r.top + r.height);
       }
       c.stroke();
     }
-    // The line through the strip: its points from the last before x0 − HALO to the first after
-    // x1 + HALO (the ends' caps and joins fall outside the strip, so it looks as the whole line).
+  };
+  /** Axis a's line through the strip x ∈ [x0, x1] (CSS px), which the context is clipped to. */
+  const paintLine = (a: (typeof axes)[number], x0: number, x1: number) => {
+    const c = surface.ctx;
+    // its points from the last before x0 − HALO to the first after x1 + HALO (the ends' caps and
+    // joins fall outside the strip, so it looks as the whole line)
+    c.lineJoin = 'round';
     c.strokeStyle = CANVAS_COLOR.curve;
     c.lineWidth = 2.5 * style.stroke;
     const from = Math.max(0, firstAtOrAfter(a.lineX, a.kept, x0 - HALO) - 1);
@@ -194,6 +197,16 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       for (let k = from + 1; k <= to; k++) c.lineTo(a.lineX[k] ?? 0, a.lineY[k] ?? 0);
       c.stroke();
     }
+  };
+  const paintOver = (a: (typeof axes)[number]) => {
+    const c = surface.ctx;
+    const { r, lo, hi, axis } = a;
+    const g = drawnG;
+    const m = drawnM;
+    if (!g || !m) return;
+    const samples = axis === 0 ? xs : ys;
+    const y = (v: number) => r.top + ((hi - v) / (hi - lo)) * r.height;
+    c.lineJoin = 'round';
     // End slopes x′0 and x′1 as short segments of fixed pixel length.
     if (!drawnLinear) {
       const sx = r.width / spans; // px per unit u, which is per unit t
@@ -247,12 +260,33 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     }
   };
 
-  /** One strip: each axis's legend, rectangle and name, in that order. */
+  /** One strip, cleared and clipped: each axis's legend, rectangle and name, in that order. */
   const paintStrip = (x0: number, x1: number) => {
     for (const a of axes) {
       paintLabels(a.legendFrom, a.legendTo, x0, x1);
-      paintAxis(a, x0, x1);
+      paintUnder(a);
+      paintLine(a, x0, x1);
+      paintOver(a);
       paintLabels(a.name, a.name + 1, x0, x1);
+    }
+  };
+  /** The whole canvas, cleared: the pixels of every strip painted (paintStrip), in fewer passes. */
+  const paintWhole = () => {
+    const { ctx, dpr } = surface;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const all = Number.POSITIVE_INFINITY;
+    for (const a of axes) {
+      paintLabels(a.legendFrom, a.legendTo, -all, all);
+      paintUnder(a);
+      // the parts over the line too: clipped, a small disc or line is not always drawn as unclipped
+      strips.each((x0, x1) => {
+        paintLine(a, x0, x1);
+        paintOver(a);
+      });
+      paintLabels(a.name, a.name + 1, -all, all);
     }
   };
   const strips = createStrips(surface);
@@ -429,7 +463,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       drawnM = m;
       drawnT = t;
       drawnLinear = linear;
-      lastPaint = { strips: strips.flush(paintStrip), of: strips.count };
+      lastPaint = { strips: strips.flush(paintStrip, paintWhole), of: strips.count };
     },
     get lastPaint() {
       return lastPaint;
