@@ -6,7 +6,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import type { TangentRule } from '../../../src/math/splineRules';
-import { knotTangents, type Spline, segments } from '../../../src/model/spline';
+import { knotTangents, type Spline, segments, splineSize } from '../../../src/model/spline';
 import { withKnotMoved } from '../../../src/model/splineEdit';
 import { type JoinTally, joinSummary, tallyJoins } from '../../../src/model/splineText';
 import { arbComputedRule, arbPoint, arbPoints, splineFrom } from './splineArbitraries';
@@ -32,6 +32,7 @@ describe('patched tangents and segments after a knot move', () => {
             const full = fresh(s);
             expect(knotTangents(s)).toEqual(knotTangents(full));
             expect(segments(s)).toEqual(segments(full));
+            expect(splineSize(s)).toBe(splineSize(full));
           }
         },
       ),
