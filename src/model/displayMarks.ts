@@ -27,7 +27,6 @@ import {
   rowSign,
 } from './handles';
 import { stepAt } from './lecture';
-import { knotTangents } from './spline';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from './palette';
 import {
   drawMatrix,
@@ -39,6 +38,7 @@ import {
   segmentIndex,
   TANGENT_DISPLAY_SCALE,
 } from './scene';
+import { knotTangents } from './spline';
 import type { AppState } from './store';
 
 /** Marks the segment under u can need beyond the knots' own: weights 4, arrows 2, p′(t), halo, ring, tips 2, p(t). */

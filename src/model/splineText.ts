@@ -115,7 +115,11 @@ export function tallyJoins(s: Spline, prev: JoinTally | null): JoinTally {
   const n = s.knots.length;
   const { first, last } = joinKnots(s);
   const base =
-    prev && prev.badges.length === n && prev.spline.closed === s.closed && prev.size === size && prev.segments.length === segs.length
+    prev &&
+    prev.badges.length === n &&
+    prev.spline.closed === s.closed &&
+    prev.size === size &&
+    prev.segments.length === segs.length
       ? prev
       : null;
   const badges = base ? base.badges.slice() : new Uint8Array(n).fill(NO_JOIN);

@@ -100,7 +100,14 @@ describe('canvas label placement', () => {
 });
 
 /** placeLabels as it was before it kept only the strokes near each anchor: every stroke, every side. */
-function placeAllStrokes(anchors: LabelAnchor[], obstacles: Box[], w: number, h: number, out: Box[], strokes: Stroke[]) {
+function placeAllStrokes(
+  anchors: LabelAnchor[],
+  obstacles: Box[],
+  w: number,
+  h: number,
+  out: Box[],
+  strokes: Stroke[],
+) {
   const sides = [
     [1, -1],
     [1, 1],

@@ -78,5 +78,4 @@ describe('join badges tallied after a knot move', () => {
       { numRuns: 300 },
     );
   });
-
 });
