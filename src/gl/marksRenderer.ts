@@ -29,9 +29,18 @@ const STYLE_UNIT = 3;
 export interface MarksRenderer {
   /**
    * Hold the first `count` marks of `data` (MARK_FLOATS floats each) and draw them all, or only
-   * the `runCount` runs [first, end) listed in `runs` (a partial redraw: damage.ts).
+   * the `runCount` runs [first, end) listed in `runs` (a partial redraw: damage.ts). `changed`
+   * [from, to): the only marks that may differ from the last draw's `data` (the same array, the
+   * same count); the others are not copied again (all are when the count or the array changed).
    */
-  draw(data: Float32Array, count: number, worldToClip: Float32Array, runs?: Int32Array | null, runCount?: number): void;
+  draw(
+    data: Float32Array,
+    count: number,
+    worldToClip: Float32Array,
+    runs?: Int32Array | null,
+    runCount?: number,
+    changed?: readonly [number, number],
+  ): void;
   /** Texture bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
   readonly uploadedBytes: number;
   dispose(): void;
@@ -53,13 +62,19 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     viewport: program.uniform('u_viewportPx'),
   };
   let uploaded = 0;
+  // The data array and count the textures' mirrors hold (null: none, e.g. after a uniform draw).
+  let held: Float32Array | null = null;
+  let heldCount = 0;
 
-  /** Copy the first n marks of `data` into the textures' mirrors and upload what changed. */
-  const sync = (data: Float32Array, n: number): number => {
+  /** Copy marks [from, to) of the first n of `data` into the textures' mirrors and upload what changed. */
+  const sync = (data: Float32Array, n: number, from: number, to: number): number => {
     // Grown textures come back empty (NaN mirrors), so every texel below is sent again.
-    ends.reserve(n);
-    style.reserve(n);
-    for (let m = 0; m < n; m++) {
+    const grew = ends.reserve(n);
+    if (style.reserve(n) || grew) {
+      from = 0;
+      to = n;
+    }
+    for (let m = Math.max(0, from); m < Math.min(n, to); m++) {
       const o = m * MARK_FLOATS;
       const d = (k: number) => data[o + k] ?? 0;
       ends.set(2 * m, d(0), d(1));
@@ -79,7 +94,7 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     get uploadedBytes() {
       return uploaded;
     },
-    draw(data, count, worldToClip, runs = null, runCount = 0) {
+    draw(data, count, worldToClip, runs = null, runCount = 0, changed) {
       uploaded = 0;
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
@@ -91,9 +106,13 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       gl.uniform1i(u.ends, ENDS_UNIT);
       gl.uniform1i(u.style, STYLE_UNIT);
       if (fromTexture) {
-        uploaded = sync(data, n);
+        const same = held === data && heldCount === n && changed;
+        uploaded = sync(data, n, same ? changed[0] : 0, same ? changed[1] : n);
+        held = data;
+        heldCount = n;
       } else {
         gl.uniform4fv(u.marks, data, 0, n * MARK_FLOATS);
+        held = null;
       }
       gl.bindVertexArray(vao);
       gl.uniform4fv(u.worldToClip, worldToClip);

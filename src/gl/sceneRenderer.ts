@@ -60,6 +60,11 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
   let drawnPixels = 0;
   let drawn = false; // has a whole frame been drawn on this canvas yet?
   let lastMarkCount = 0;
+  // The marks that changed since the marks renderer last copied them ([lo, hi), accumulated over
+  // frames that drew nothing), so it copies only those.
+  const changedMarks: [number, number] = [0, 0];
+  let pendingLo = 0;
+  let pendingHi = Number.POSITIVE_INFINITY; // everything, until a first draw
   // Last frame's view, grid and curve styles and bases (not segments: curve.damage tracks those).
   const seen = new Float64Array(9 + 6 * MAX_COMPARED_CURVES).fill(Number.NaN);
   const seenBasis: (Mat4 | undefined)[] = [];
@@ -111,7 +116,11 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-    marks.draw(markData, list.markCount, worldToClip, clipRect ? markRuns : null, runs);
+    changedMarks[0] = pendingLo;
+    changedMarks[1] = Math.min(pendingHi, list.markCount);
+    marks.draw(markData, list.markCount, worldToClip, clipRect ? markRuns : null, runs, changedMarks);
+    pendingLo = Number.POSITIVE_INFINITY;
+    pendingHi = 0;
     markBytes += marks.uploadedBytes;
   }
 
@@ -196,6 +205,10 @@ export function createSceneRenderer(gl: WebGL2RenderingContext, segments = DEFAU
           }
         }
         if (changed && partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+        if (changed) {
+          if (m < pendingLo) pendingLo = m;
+          if (m + 1 > pendingHi) pendingHi = m + 1;
+        }
       }
       lastMarkCount = n;
       // Each curve: the old and new places of its changed segments (or it must be drawn whole).
