@@ -38,8 +38,9 @@ import { createStrips } from './plotStrips';
 const SAMPLES = 40;
 const MAX_CHORDS = 2000;
 const SLOPE_LEN_PX = 30;
-// CSS px around a strip that its line's points are taken from and a change marks: more than half
-// the line's width plus a pixel of anti-aliasing (its ends' caps and round joins reach that far).
+// CSS px (per unit of the plot's stroke scale) around a strip that its line's points are taken
+// from and a change marks: more than half the line's width (1.25) plus a pixel of anti-aliasing,
+// as far as its ends' caps and round joins reach.
 const HALO = 4;
 
 /** The coordinate-functions plot. */
@@ -184,13 +185,14 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
   /** Axis a's line through the strip x ∈ [x0, x1] (CSS px), which the context is clipped to. */
   const paintLine = (a: (typeof axes)[number], x0: number, x1: number) => {
     const c = surface.ctx;
-    // its points from the last before x0 − HALO to the first after x1 + HALO (the ends' caps and
+    // its points from the last before x0 − halo to the first after x1 + halo (the ends' caps and
     // joins fall outside the strip, so it looks as the whole line)
     c.lineJoin = 'round';
     c.strokeStyle = CANVAS_COLOR.curve;
     c.lineWidth = 2.5 * style.stroke;
-    const from = Math.max(0, firstAtOrAfter(a.lineX, a.kept, x0 - HALO) - 1);
-    const to = Math.min(a.kept - 1, firstAtOrAfter(a.lineX, a.kept, x1 + HALO));
+    const halo = HALO * style.stroke;
+    const from = Math.max(0, firstAtOrAfter(a.lineX, a.kept, x0 - halo) - 1);
+    const to = Math.min(a.kept - 1, firstAtOrAfter(a.lineX, a.kept, x1 + halo));
     if (to > from) {
       c.beginPath();
       c.moveTo(a.lineX[from] ?? 0, a.lineY[from] ?? 0);
@@ -449,10 +451,10 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
         strips.markAll();
       } else {
         // a changed sample moves the decimated line up to two columns either side (decimate.ts)
-        const reach = 2 / dpr + HALO;
+        const reach = 2 / dpr + HALO * style.stroke;
         for (const i of changed) strips.mark(tToX(r, i / spans) - reach, tToX(r, (i + 1) / spans) + reach);
         if (t !== drawnT) {
-          const dot = 3.5 + style.stroke + HALO;
+          const dot = 3.5 + style.stroke + HALO * style.stroke;
           for (const tt of [drawnT, t]) {
             const x = tToX(r, (seg + tt) / spans);
             strips.mark(x - dot, x + dot);

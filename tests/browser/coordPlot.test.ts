@@ -31,9 +31,12 @@ const defaultSceneLike = (): Scene => createStore(initialState(freshDefault())).
 
 import { defaultScene as freshDefault } from '../../src/model/scene';
 
+// the plot's stroke scale (CSS --plot-stroke: 1, or 2 in projector mode)
+let stroke = 1;
+
 function plotCanvas(): HTMLCanvasElement {
   const canvas = document.createElement('canvas');
-  canvas.style.cssText = 'display:block;width:467px;height:301px;font-size:13px';
+  canvas.style.cssText = `display:block;width:467px;height:301px;font-size:13px;--plot-stroke:${stroke}`;
   document.body.appendChild(canvas);
   return canvas;
 }
@@ -123,6 +126,20 @@ describe('coordinate plot: partial repaints equal whole ones', () => {
       start,
       Array.from({ length: 24 }, (_, j) => (s: AppState) => reduce(s, { type: 'setU', u: 3.06 + 0.04 * j })),
     );
+  });
+
+  it('projector strokes (--plot-stroke: 2): 300 segments, 40 knots in turn', () => {
+    stroke = 2;
+    try {
+      const start = initialState(wave(300, 0.6, 250.5));
+      const knots = Array.from({ length: 40 }, (_, j) => 100 + j).filter((k) => Math.abs(Math.sin(k * 0.9)) < 0.8);
+      checkPartial(
+        start,
+        knots.map((k) => (s: AppState) => moveKnot(s, k, 0.004, 0.01)),
+      );
+    } finally {
+      stroke = 1;
+    }
   });
 
   it('a change of value range paints every strip', () => {
