@@ -223,8 +223,8 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   if (options.force2d) {
     to2d('the link asks for the Canvas 2D view (renderer=2d)');
   } else if (options.firstFrames2d) {
-    // CPU-backed (willReadFrequently): a GPU-backed canvas's first frame waits ~75 ms in software
-    // GL for its shared image, which is the wait this stand-in is here to avoid.
+    // CPU-backed (willReadFrequently): a GPU-backed canvas's first commit spent ~75 ms (in a Chrome
+    // trace) making its shared image in software GL, the kind of wait this stand-in is here to avoid.
     const ctx = el.canvas2d.getContext('2d', { alpha: false, willReadFrequently: true });
     if (ctx) {
       warm = createCanvas2dRenderer(ctx);
