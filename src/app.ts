@@ -274,7 +274,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       viewControls.update(store.state);
       const t1 = performance.now();
       // While the GL context is lost nothing draws, but the panels above stayed live.
-      if (!stage.draw(fillDisplayList(list, store.state, view), view)) return;
+      if (!stage.draw(drawList, view)) return;
       if (record) {
         if (record.syncGpu) stage.sync();
         const t2 = performance.now();
