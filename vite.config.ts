@@ -2,6 +2,7 @@ import { readFileSync } from 'node:fs';
 import { defineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import { cspPlugin } from './scripts/csp.ts';
+import { renderBlockingPlugin } from './scripts/renderBlocking.ts';
 
 /** In the single-file build the favicon travels inside the HTML too (a data: URI). */
 const inlineFavicon: Plugin = {
@@ -18,7 +19,10 @@ export default defineConfig(({ mode }) => ({
   base: './',
   server: { host: '127.0.0.1', port: 5173 },
   preview: { host: '127.0.0.1', port: 4173 },
-  plugins: mode === 'single' ? [inlineFavicon, viteSingleFile(), cspPlugin()] : [cspPlugin()],
+  plugins:
+    mode === 'single'
+      ? [inlineFavicon, viteSingleFile(), renderBlockingPlugin(), cspPlugin()]
+      : [renderBlockingPlugin(), cspPlugin()],
   // the single file needs nothing from public/
   publicDir: mode === 'single' ? false : 'public',
   build: {

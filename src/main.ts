@@ -1,10 +1,14 @@
-/** Entry point: open the link or the autosaved work, start the app, expose it for tests and the bench. */
+/**
+ * Entry point: open the link or the autosaved work, draw the first curve frame, then load and
+ * start the rest of the app; expose it for tests and the bench.
+ */
 import './style.css';
-import { type App, type AppBoot, bootApp, findElements } from './app';
+import type { App } from './app';
+import { type AppBoot, bootApp, findElements } from './boot';
 import { parseLink, wantsEmbed } from './model/link';
-import { attachEmbedApi, type EmbedApi } from './ui/embedApi';
+import type { EmbedApi } from './ui/embedApi';
 import { showEmbedView } from './ui/embedView';
-import { afterNextPaint } from './ui/frameLoop';
+import { afterFirstContentfulPaint } from './ui/frameLoop';
 import { openingState } from './ui/session';
 import { createSafeStorage } from './ui/storage';
 
@@ -19,16 +23,28 @@ declare global {
 /**
  * Draw the first curve frame now and build the rest once it is on screen: the panels' first
  * build, typesetting and layout take longer than the curve, and a lecture hall sees the curve
- * first. `ready` runs with the whole app.
+ * first. Nothing is rendered before this module has drawn (`blocking="render"` on the built
+ * page's script, scripts/renderBlocking.ts), so the page's first paint shows the curve. The rest
+ * of the app is its own chunk (app.ts), fetched now and started once that paint has been
+ * presented rather than competing with it for the CPU. `ready` runs with the whole app.
  */
-const start = (boot: AppBoot, ready: (app: App) => void) => {
-  afterNextPaint(() => {
+const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
+  afterFirstContentfulPaint(() => {
     performance.mark('hermite:first-curve-painted');
-    const app = boot.finish();
-    ready(app);
-    window.hermiteLab = app;
-    // The app started, so the "could not start" note (index.html) goes.
-    document.getElementById('boot-note')?.remove();
+    import('./app')
+      .then(async ({ finishApp }) => {
+        const app = finishApp(boot);
+        document.documentElement.classList.remove('booting');
+        await ready(app);
+        window.hermiteLab = app;
+        // The app started, so the "could not start" note (index.html) goes.
+        document.getElementById('boot-note')?.remove();
+      })
+      .catch((e: unknown) => {
+        console.error(e);
+        boot.el.glError.textContent = `Hermite Lab could not load the rest of the app (${e instanceof Error ? e.message : String(e)}). Reload the page to try again.`;
+        boot.el.glError.hidden = false;
+      });
   });
 };
 
@@ -45,7 +61,8 @@ if (wantsEmbed(window.location.hash)) {
     if (early.length < 64) early.push(e);
   };
   window.addEventListener('message', keep);
-  start(bootApp(findElements(document), { start: opening, persist: false, firstFrames2d: true }), (app) => {
+  const embedApi = import('./ui/embedApi');
+  start(bootApp(findElements(document), { start: opening, persist: false, firstFramesSvg: true }), async (app) => {
     // The exercise row shows while an exercise is open (from the link or a setScene message).
     showExercise(app.store.state.exercise !== null);
     app.store.subscribe((s, prev) => {
@@ -53,6 +70,7 @@ if (wantsEmbed(window.location.hash)) {
     });
     if (!link.ok)
       app.notice.show(`The link could not be read, so it was not applied: ${link.errors.join(' ')}`, 'error');
+    const { attachEmbedApi } = await embedApi;
     window.removeEventListener('message', keep);
     const view = { panels, renderer: opening?.renderer };
     window.hermiteLabEmbed = attachEmbedApi(window, app.store, app.panels.tools, view, early);
@@ -61,7 +79,7 @@ if (wantsEmbed(window.location.hash)) {
   const storage = createSafeStorage(() => window.localStorage);
   // Decided before the app starts, so a link never autosaves over work it has not kept yet.
   const { start: opening, message } = openingState(window.location.hash, storage);
-  start(bootApp(findElements(document), { start: opening, persist: true, storage, firstFrames2d: true }), (app) => {
+  start(bootApp(findElements(document), { start: opening, persist: true, storage, firstFramesSvg: true }), (app) => {
     if (message) app.notice.show(message.text, message.kind);
   });
 }

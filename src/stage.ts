@@ -5,11 +5,12 @@
  * `restoreTimeoutMs`. While the context is lost the app keeps running its frames (the panels are
  * CPU maths) and the canvas says it is reconnecting.
  *
- * With `firstFrames2d` the first frames are drawn by the Canvas 2D renderer (the same display
- * list, the same maths) while the GL view starts: software GL (SwiftShader) compiles each
+ * The first frames can be an SVG stand-in (`standIn`: boot.ts drew it with ui/svgStandIn.ts, the
+ * same display list as Save SVG) while the GL view starts: software GL (SwiftShader) compiles each
  * pipeline at its first draw, ~50 ms apiece, so a GL first frame reaches the screen ~150 ms after
- * it was drawn. `startGl()` creates the context and draws; the 2D canvas covers the GL one until
- * a fence says the GL view's latest frame has finished, then it hides and the GL view shows.
+ * it was drawn. The stand-in covers the GL canvas until a fence says the GL view's latest frame
+ * has finished, then it goes and the GL view shows. If the GL view cannot start, Canvas 2D takes
+ * over from the stand-in.
  *
  * Once on Canvas 2D the app stays there, even if the GL context comes back later: a context
  * that was lost once is likely to be lost again, and switching back and forth would flicker.
@@ -49,8 +50,8 @@ export interface StageOptions {
   readonly restoreTimeoutMs: number;
   /** Curve samples for the GL renderer. */
   readonly segments: number;
-  /** Draw with Canvas 2D until `startGl()` and the GL view's first frame has finished (above). */
-  readonly firstFrames2d?: boolean;
+  /** The SVG stand-in that drew the first frames (boot.ts): it stays up until the GL view's first frame has finished (above). */
+  readonly standIn?: SceneRenderer | null;
   /** Ask for a frame (the stage changed what it can draw). */
   invalidate(): void;
 }
@@ -66,9 +67,7 @@ export interface Stage {
   readonly reason: string;
   /** Draw the list; false when nothing could be drawn (context lost, no renderer). */
   draw(list: DisplayList, view: View): boolean;
-  /** With `firstFrames2d`: create the GL view now and draw `list` on it (no-op otherwise). */
-  startGl(list: DisplayList, view: View): void;
-  /** True while Canvas 2D stands in for a GL view that is still starting. */
+  /** True while the SVG stand-in covers a GL view that is still starting. */
   readonly warming: boolean;
   /**
    * Wait until the last frame is rasterised: a 1-pixel readback of the canvas on screen (GL
@@ -93,12 +92,11 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   let segments = options.segments;
   let reason = '';
   let timer = 0;
-  // The Canvas 2D stand-in while the GL view starts, the fence of the GL view's latest frame
-  // then, and the timer that polls it.
-  let warm: SceneRenderer | null = null;
+  // The SVG stand-in while the GL view starts, the fence of the GL view's latest frame then, and
+  // the timer that polls it.
+  let warm: SceneRenderer | null = options.standIn ?? null;
   let fence: WebGLSync | null = null;
   let poll = 0;
-  let glStarted = false;
   let ctx2d: CanvasRenderingContext2D | null = null;
   const pixel = new Uint8Array(4);
 
@@ -107,31 +105,28 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     el.glError.hidden = text === null;
   };
 
-  /** The stand-in's time is over: the GL view shows (or Canvas 2D takes over for good: `hide` false). */
-  const endWarm = (hide: boolean) => {
+  /** The stand-in's time is over: the GL view shows, or Canvas 2D takes over (to2d). */
+  const endWarm = () => {
     clearTimeout(poll);
     poll = 0;
     if (fence && gl && !gl.isContextLost()) gl.deleteSync(fence);
     fence = null;
     if (!warm) return;
+    warm.dispose();
     warm = null;
-    el.canvas2d.removeAttribute('aria-hidden');
-    if (!hide) return;
-    el.canvas2d.hidden = true;
-    el.canvas2d.width = 1; // its bitmap is not needed unless the GPU view is lost for good
-    el.canvas2d.height = 1;
-    performance.mark('hermite:gl-view-shown');
   };
   const checkFence = () => {
     poll = 0;
     if (!warm || !gl || !fence) return;
-    if (gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED) endWarm(true);
-    else poll = window.setTimeout(checkFence, 16);
+    if (gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED) {
+      endWarm();
+      performance.mark('hermite:gl-view-shown');
+    } else poll = window.setTimeout(checkFence, 16);
   };
 
   /** Switch to Canvas 2D because of `why`; `error` (a shader's log) is kept, folded, under the note. */
   const to2d = (why: string, error?: unknown) => {
-    endWarm(false);
+    endWarm();
     clearTimeout(timer);
     if (renderer && gl && !gl.isContextLost()) renderer.dispose();
     renderer = null;
@@ -171,7 +166,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
 
   const onLost = (e: Event) => {
     e.preventDefault(); // lets the browser restore the context
-    endWarm(true);
+    endWarm();
     if (kind !== 'gl') return;
     kind = 'lost';
     renderer = null; // its handles died with the context
@@ -191,8 +186,6 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   };
 
   const startGl = () => {
-    if (glStarted || kind === '2d') return;
-    glStarted = true;
     performance.mark('hermite:getContext-start');
     const context = createContext(el.canvas);
     performance.measure('hermite:getContext', 'hermite:getContext-start');
@@ -220,20 +213,8 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     return true;
   };
 
-  if (options.force2d) {
-    to2d('the link asks for the Canvas 2D view (renderer=2d)');
-  } else if (options.firstFrames2d) {
-    // CPU-backed (willReadFrequently): a GPU-backed canvas's first commit spent ~75 ms (in a Chrome
-    // trace) making its shared image in software GL, the kind of wait this stand-in is here to avoid.
-    const ctx = el.canvas2d.getContext('2d', { alpha: false, willReadFrequently: true });
-    if (ctx) {
-      warm = createCanvas2dRenderer(ctx);
-      el.canvas2d.setAttribute('aria-hidden', 'true'); // a picture of the GL canvas, which is named
-      el.canvas2d.hidden = false;
-    } else startGl();
-  } else {
-    startGl();
-  }
+  if (options.force2d) to2d('the link asks for the Canvas 2D view (renderer=2d)');
+  else startGl();
 
   return {
     get kind() {
@@ -253,9 +234,6 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     },
     draw(list, view) {
       if (!warm) return drawGl(list, view);
-      const c = el.canvas2d;
-      if (c.width !== el.canvas.width) c.width = el.canvas.width;
-      if (c.height !== el.canvas.height) c.height = el.canvas.height;
       warm.draw(list, view);
       drawGl(list, view);
       return true;
@@ -264,16 +242,12 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       if (kind === '2d') ctx2d?.getImageData(0, 0, 1, 1);
       else if (kind === 'gl' && gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
     },
-    startGl(list, view) {
-      startGl();
-      if (warm) drawGl(list, view);
-    },
     setSegments(n) {
       segments = n;
       if (kind === 'gl' && gl) buildGl(gl);
     },
     dispose() {
-      endWarm(true);
+      endWarm();
       clearTimeout(timer);
       el.canvas.removeEventListener('webglcontextlost', onLost);
       el.canvas.removeEventListener('webglcontextrestored', onRestored);

@@ -207,8 +207,8 @@ export function textsSvg(texts: readonly FigureText[]): string {
     .join('\n');
 }
 
-/** The whole canvas view as a standalone SVG document (CSS px; width/height/viewBox set). */
-export function sceneSvg(list: DisplayList, view: View, texts: readonly FigureText[], meta: FigureMeta): string {
+/** The whole canvas view as an `<svg>` element's markup (CSS px; width/height/viewBox set). */
+export function sceneSvgElement(list: DisplayList, view: View, texts: readonly FigureText[], meta: FigureMeta): string {
   const W = num(view.cssWidth, 2);
   const H = num(view.cssHeight, 2);
   const curves: string[] = [];
@@ -217,7 +217,6 @@ export function sceneSvg(list: DisplayList, view: View, texts: readonly FigureTe
     if (c) curves.push(curveSvg(c, view));
   }
   return [
-    '<?xml version="1.0" encoding="UTF-8"?>',
     `<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}">`,
     `<title>${escapeXml(meta.title)}</title>`,
     meta.desc ? `<desc>${escapeXml(meta.desc)}</desc>` : '',
@@ -227,11 +226,14 @@ export function sceneSvg(list: DisplayList, view: View, texts: readonly FigureTe
     `<g class="marks">${marksSvg(list, view)}</g>`,
     `<g class="texts">${textsSvg(texts)}</g>`,
     '</svg>',
-    '',
   ]
     .filter((s) => s !== '')
     .join('\n');
 }
+
+/** The whole canvas view as a standalone SVG document (Save SVG). */
+export const sceneSvg = (list: DisplayList, view: View, texts: readonly FigureText[], meta: FigureMeta): string =>
+  `<?xml version="1.0" encoding="UTF-8"?>\n${sceneSvgElement(list, view, texts, meta)}\n`;
 
 /** Where a world point lands in the SVG (CSS px, y down) — for tests and callers. */
 export const svgPoint = (view: View, p: readonly [number, number]): readonly [number, number] => worldToCss(view, p);

@@ -46,25 +46,30 @@ export function createFrameLoop(frame: (now: number) => void): FrameLoop {
 }
 
 /**
- * Run `f` once after the next frame has been painted: a task posted from requestAnimationFrame
- * runs after that frame's paint and commit. Hidden pages get no animation frames, so a timer
- * (`fallbackMs`) runs it there instead; whichever comes first wins.
+ * Run `f` once the page's first contentful paint has been presented (its Paint Timing entry,
+ * which Chrome reports after the frame was shown; at once if it already was). main.ts renders
+ * nothing before the first curve frame is drawn (the built index.html's module script is
+ * `blocking="render"`), so that first paint has the curve in it. A hidden page (a background tab
+ * paints nothing) runs `f` at once; a browser without paint timing, or a paint that never comes,
+ * after `fallbackMs`.
  */
-export function afterNextPaint(f: () => void, fallbackMs = 200): void {
+export function afterFirstContentfulPaint(f: () => void, fallbackMs = 1500): void {
   let done = false;
+  let observer: PerformanceObserver | null = null;
   const once = () => {
     if (done) return;
     done = true;
     clearTimeout(timer);
+    observer?.disconnect();
     f();
   };
   const timer = setTimeout(once, fallbackMs);
-  requestAnimationFrame(() => {
-    const channel = new MessageChannel();
-    channel.port1.onmessage = () => {
-      channel.port1.close();
-      once();
-    };
-    channel.port2.postMessage(null);
+  if (document.visibilityState === 'hidden' || !PerformanceObserver.supportedEntryTypes?.includes('paint')) {
+    once();
+    return;
+  }
+  observer = new PerformanceObserver((list) => {
+    if (list.getEntriesByName('first-contentful-paint').length > 0) once();
   });
+  observer.observe({ type: 'paint', buffered: true });
 }

@@ -2,7 +2,7 @@
 
 import { afterEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
-import type { App } from '../../src/app';
+import { type App, finishApp } from '../../src/app';
 import { curvePoint, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
 import { LECTURE_CANVAS_NAME } from '../../src/model/canvasName';
@@ -273,37 +273,76 @@ describe('app', () => {
   });
 });
 
-describe('starting in two stages (main.ts: firstFrames2d)', () => {
+describe('starting in two stages (main.ts: firstFramesSvg)', () => {
   const canvas2d = () => document.getElementById('canvas-2d') as HTMLCanvasElement;
+  const standIn = () => document.getElementById('stand-in') as HTMLElement;
   const contextsMade = () => performance.getEntriesByName('hermite:getContext-start').length;
 
-  it('draws the first frame with Canvas 2D before any GL context exists; the GL view takes over once its frame is done', async () => {
+  /** The stand-in's SVG, rasterised as an image, at the CPU curve points p(t). */
+  async function standInPixels(view: View, g: Geometry, ts: readonly number[]): Promise<Uint8ClampedArray[]> {
+    const svg = standIn().querySelector('svg');
+    if (!svg) throw new Error('the stand-in has no SVG');
+    const img = new Image();
+    img.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(new XMLSerializer().serializeToString(svg))}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = Math.round(view.cssWidth);
+    c.height = Math.round(view.cssHeight);
+    const ctx = c.getContext('2d', { willReadFrequently: true });
+    if (!ctx) throw new Error('no 2D context');
+    ctx.drawImage(img, 0, 0);
+    return ts.map((t) => {
+      const [x, y] = worldToCss(view, curvePoint(g, t, HERMITE_MATRIX));
+      return ctx.getImageData(Math.floor(x), Math.floor(y), 1, 1).data;
+    });
+  }
+
+  it('draws the first frame as an SVG stand-in before any GL context exists; the GL view takes over once its frame is done', async () => {
     performance.clearMarks('hermite:getContext-start');
-    const boot = mountBoot({ firstFrames2d: true });
+    const boot = mountBoot({ firstFramesSvg: true });
     expect(Number.isFinite(boot.firstCurveFrameAt), 'the first frame is drawn at once').toBe(true);
     expect(contextsMade(), 'no GL context before finish()').toBe(0);
-    expect(canvas2d().hidden).toBe(false);
+    expect(standIn().hidden).toBe(false);
+    expect(canvas2d().hidden, 'no canvas is the stand-in').toBe(true);
     // a picture of the GL canvas, which keeps the canvas's name for assistive tech
-    expect(canvas2d().getAttribute('aria-hidden')).toBe('true');
+    expect(standIn().getAttribute('aria-hidden')).toBe('true');
+    const svg = standIn().querySelector('svg');
+    expect(svg?.getAttribute('width')).toBe(String(Math.round(boot.view.cssWidth * 100) / 100));
+    const box = standIn().getBoundingClientRect();
+    const canvasBox = (document.getElementById('canvas') as HTMLCanvasElement).getBoundingClientRect();
+    expect([box.left, box.top, box.width, box.height]).toEqual([
+      canvasBox.left,
+      canvasBox.top,
+      canvasBox.width,
+      canvasBox.height,
+    ]);
     const g = sceneSegment(boot.store.state.scene);
-    for (const t of [0.2, 0.85])
-      expect(isInk(canvas2dPixelAt(canvas2d(), boot.view, g, t)), `stand-in at t=${t}`).toBe(true);
+    const ts = [0.2, 0.85];
+    const px = await standInPixels(boot.view, g, ts);
+    for (const [i, p] of px.entries()) expect(isInk(p), `stand-in at t=${ts[i]}`).toBe(true);
+    // and not everywhere: a point well off the curve is background
+    const off = await standInPixels(
+      boot.view,
+      { ...g, p0: [g.p0[0], g.p0[1] + 1.5], p1: [g.p1[0], g.p1[1] + 1.5] },
+      [0.5],
+    );
+    expect(isInk(off[0] ?? []), 'background off the curve').toBe(false);
 
-    app = boot.finish();
+    app = finishApp(boot);
     expect(contextsMade()).toBe(1);
     expect(app.renderer).toBe('gl');
     const a = app;
     await until(() => !a.warming, 10_000, 'the GL view to replace the stand-in');
-    expect(canvas2d().hidden).toBe(true);
-    expect(canvas2d().hasAttribute('aria-hidden')).toBe(false);
+    expect(standIn().hidden).toBe(true);
+    expect(standIn().childElementCount, 'the stand-in is emptied').toBe(0);
     expect(document.getElementById('renderer-note')?.hidden, 'no "GPU view off" note').toBe(true);
     const gl = app.gl;
     if (!gl) throw new Error('no WebGL2');
-    for (const t of [0.2, 0.85]) expect(isInk(glPixelAt(gl, app.view, g, t)), `GL view at t=${t}`).toBe(true);
+    for (const t of ts) expect(isInk(glPixelAt(gl, app.view, g, t)), `GL view at t=${t}`).toBe(true);
   });
 
-  it('a GL view that cannot start: the stand-in stays as the Canvas 2D view and the note says why', async () => {
-    const boot = mountBoot({ firstFrames2d: true });
+  it('a GL view that cannot start: Canvas 2D replaces the stand-in in the same task, and the note says why', async () => {
+    const boot = mountBoot({ firstFramesSvg: true });
     const proto = HTMLCanvasElement.prototype;
     const getContext = proto.getContext;
     proto.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
@@ -311,14 +350,17 @@ describe('starting in two stages (main.ts: firstFrames2d)', () => {
       return (getContext as (k: string, ...r: unknown[]) => RenderingContext | null).call(this, kind, ...rest);
     } as typeof proto.getContext;
     try {
-      app = boot.finish();
+      app = finishApp(boot);
     } finally {
       proto.getContext = getContext;
     }
     expect(app.renderer).toBe('2d');
     expect(app.warming).toBe(false);
+    expect(standIn().hidden).toBe(true);
     expect(canvas2d().hidden).toBe(false);
-    expect(canvas2d().hasAttribute('aria-hidden'), 'the 2D canvas is the view now').toBe(false);
+    // drawn already, before any animation frame: no blank frame between the stand-in and Canvas 2D
+    const g = sceneSegment(app.store.state.scene);
+    expect(isInk(canvas2dPixelAt(canvas2d(), app.view, g, 0.5)), 'Canvas 2D drawn in the same task').toBe(true);
     expect(document.getElementById('renderer-note')?.textContent).toContain('did not provide WebGL2');
     app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.2, -0.6] });
     await frames(2);

@@ -1,14 +1,14 @@
 /** Mount the real app (index.html's markup and styles) inside the test page. */
 import indexHtml from '../../index.html?raw';
 import '../../src/style.css';
-import { type App, type AppBoot, type AppOptions, bootApp, findElements } from '../../src/app';
+import { type App, type AppBoot, type AppOptions, bootApp, findElements, finishApp } from '../../src/app';
 
 /** Replace the document body with index.html's body and start the app on it. */
 export function mountApp(options: AppOptions = {}): App {
-  return mountBoot(options).finish();
+  return finishApp(mountBoot(options));
 }
 
-/** As mountApp, but only the first stage (main.ts's start): finish() builds the rest. */
+/** As mountApp, but only the first stage (main.ts's start): finishApp() builds the rest. */
 export function mountBoot(options: AppOptions = {}): AppBoot {
   const doc = new DOMParser().parseFromString(indexHtml, 'text/html');
   for (const s of doc.body.querySelectorAll('script')) s.remove();

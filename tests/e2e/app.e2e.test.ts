@@ -1,7 +1,7 @@
 /**
  * The production build in real Chromium: links, autosave, undo, the lecture clicker, exercises,
- * PNG export, hostile links, the CSP, requests, the single-file build from file:// (no WebGL2 and
- * renderer=2d: canvas2d.e2e.test.ts).
+ * PNG export, hostile links, the CSP, requests, the single-file build from file://, the first paint
+ * (no WebGL2 and renderer=2d: canvas2d.e2e.test.ts).
  */
 
 import { readFileSync } from 'node:fs';
@@ -17,6 +17,49 @@ beforeAll(async () => {
 });
 afterAll(async () => {
   await e.close();
+});
+
+describe('the first paint', () => {
+  // Recorded from the document's start: the first animation frame, and what the stand-in held then.
+  const firstFrameProbe = () => {
+    const w = window as unknown as { firstFrame?: { at: number; curvePaths: number; standInShown: boolean } };
+    requestAnimationFrame(() => {
+      const host = document.getElementById('stand-in');
+      w.firstFrame = {
+        at: performance.now(),
+        curvePaths: host?.querySelectorAll('svg .curves path').length ?? 0,
+        standInShown: host?.hidden === false,
+      };
+    });
+  };
+
+  for (const [build, url] of [
+    ['served build', () => e.url],
+    ['single file from file://', () => `file://${resolve('dist-single/index.html')}`],
+  ] as const)
+    it(`${build}: nothing is rendered before the curve is drawn, so the first paint shows the curve`, async () => {
+      const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
+      await context.addInitScript(firstFrameProbe);
+      const page = await context.newPage();
+      await page.goto(url());
+      await page.waitForFunction(() => window.hermiteLab !== undefined, null, { timeout: 20_000 });
+      await page.waitForFunction(() => performance.getEntriesByName('first-contentful-paint').length > 0, null, {
+        timeout: 20_000,
+      });
+      const r = await page.evaluate(() => ({
+        drawn: performance.getEntriesByName('hermite:first-curve-frame')[0]?.startTime ?? Number.NaN,
+        fcp: performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? Number.NaN,
+        first: (window as unknown as { firstFrame?: { at: number; curvePaths: number; standInShown: boolean } })
+          .firstFrame,
+      }));
+      expect(Number.isFinite(r.drawn), 'the first curve frame was drawn').toBe(true);
+      // The first animation frame runs only once rendering is no longer blocked: after the draw.
+      expect(r.first?.at, 'first animation frame after the curve was drawn').toBeGreaterThan(r.drawn);
+      expect(r.first?.standInShown, 'the stand-in is up in that frame').toBe(true);
+      expect(r.first?.curvePaths, 'with the curve in it').toBeGreaterThan(0);
+      expect(r.fcp, 'the first contentful paint comes after the draw').toBeGreaterThan(r.drawn);
+      await context.close();
+    });
 });
 
 describe('links', () => {
