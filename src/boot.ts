@@ -12,6 +12,7 @@ import type { LinkState } from './model/link';
 import { defaultScene } from './model/scene';
 import { createStore, initialState, reduce, type Store } from './model/store';
 import { byId } from './ui/dom';
+import { showProjector } from './ui/projector';
 import type { SafeStorage } from './ui/storage';
 import { createSvgStandIn } from './ui/svgStandIn';
 
@@ -99,6 +100,9 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
     }),
   );
   performance.mark('hermite:start');
+  // Projector mode sizes the page (a wider side column, a taller toolbar): set before the
+  // canvas is measured, so the first frame is drawn at the size the app then keeps.
+  showProjector(el.doc, store.state.projector);
   const force2d = (options.renderer ?? start?.renderer) === '2d';
   // The layout size is read once here; afterwards a ResizeObserver reports it (app.ts).
   const layoutW = el.canvas.clientWidth;

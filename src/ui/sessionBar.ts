@@ -2,10 +2,12 @@
  * The session buttons: undo/redo/reset, copy link, projector, fullscreen, restore earlier work,
  * and the standing warning when the browser is not keeping the work.
  */
+
 import { defaultScene } from '../model/scene';
 import type { AppState, Store } from '../model/store';
 import { byId, patchAttr } from './dom';
 import type { Notice } from './notice';
+import { showProjector } from './projector';
 import type { Session } from './session';
 import { copyText } from './toolsPanel';
 
@@ -58,7 +60,7 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
       if (state.projector !== lastProjector) {
         lastProjector = state.projector;
         patchAttr(projector, 'aria-pressed', String(state.projector));
-        doc.body.classList.toggle('projector', state.projector);
+        showProjector(doc, state.projector);
       }
     },
     showRestore(on) {

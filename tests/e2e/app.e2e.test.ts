@@ -20,44 +20,67 @@ afterAll(async () => {
 });
 
 describe('the first paint', () => {
-  // Recorded from the document's start: the first animation frame, and what the stand-in held then.
+  interface FirstFrame {
+    at: number;
+    curvePaths: number;
+    standInShown: boolean;
+    canvas: string;
+    toolbar: string;
+  }
+  // Recorded from the document's start: the first animation frame, and what the page held then.
   const firstFrameProbe = () => {
-    const w = window as unknown as { firstFrame?: { at: number; curvePaths: number; standInShown: boolean } };
     requestAnimationFrame(() => {
       const host = document.getElementById('stand-in');
-      w.firstFrame = {
+      const r = document.getElementById('canvas')?.getBoundingClientRect();
+      const toolbar = document.querySelector('.toolbar');
+      (window as unknown as { firstFrame: FirstFrame }).firstFrame = {
         at: performance.now(),
         curvePaths: host?.querySelectorAll('svg .curves path').length ?? 0,
         standInShown: host?.hidden === false,
+        canvas: `${r?.width}×${r?.height}`,
+        toolbar: toolbar ? getComputedStyle(toolbar).visibility : 'none',
       };
     });
   };
 
-  for (const [build, url] of [
-    ['served build', () => e.url],
-    ['single file from file://', () => `file://${resolve('dist-single/index.html')}`],
+  for (const [build, url, file] of [
+    ['served build', () => e.url, 'dist/index.html'],
+    ['served build, a projector link', () => `${e.url}#step=7&projector=1`, 'dist/index.html'],
+    ['single file from file://', () => `file://${resolve('dist-single/index.html')}`, 'dist-single/index.html'],
   ] as const)
-    it(`${build}: nothing is rendered before the curve is drawn, so the first paint shows the curve`, async () => {
+    it(`${build}: nothing is rendered before the curve is drawn, so the first paint shows it, at the size it keeps`, async () => {
+      // The entry module blocks rendering (a fast machine may run it before the first frame
+      // anyway, so the frame check below alone could pass without it).
+      expect(readFileSync(resolve(file), 'utf8')).toMatch(/<script type="module" blocking="render"/);
       const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
       await context.addInitScript(firstFrameProbe);
       const page = await context.newPage();
       await page.goto(url());
-      await page.waitForFunction(() => window.hermiteLab !== undefined, null, { timeout: 20_000 });
+      await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 20_000 });
       await page.waitForFunction(() => performance.getEntriesByName('first-contentful-paint').length > 0, null, {
         timeout: 20_000,
       });
-      const r = await page.evaluate(() => ({
-        drawn: performance.getEntriesByName('hermite:first-curve-frame')[0]?.startTime ?? Number.NaN,
-        fcp: performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? Number.NaN,
-        first: (window as unknown as { firstFrame?: { at: number; curvePaths: number; standInShown: boolean } })
-          .firstFrame,
-      }));
+      const r = await page.evaluate(() => {
+        const box = document.getElementById('canvas')?.getBoundingClientRect();
+        return {
+          drawn: performance.getEntriesByName('hermite:first-curve-frame')[0]?.startTime ?? Number.NaN,
+          fcp: performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? Number.NaN,
+          first: (window as unknown as { firstFrame?: FirstFrame }).firstFrame,
+          canvas: `${box?.width}×${box?.height}`,
+          toolbar: getComputedStyle(document.querySelector('.toolbar') as Element).visibility,
+        };
+      });
       expect(Number.isFinite(r.drawn), 'the first curve frame was drawn').toBe(true);
       // The first animation frame runs only once rendering is no longer blocked: after the draw.
       expect(r.first?.at, 'first animation frame after the curve was drawn').toBeGreaterThan(r.drawn);
       expect(r.first?.standInShown, 'the stand-in is up in that frame').toBe(true);
       expect(r.first?.curvePaths, 'with the curve in it').toBeGreaterThan(0);
       expect(r.fcp, 'the first contentful paint comes after the draw').toBeGreaterThan(r.drawn);
+      // drawn at the size the app keeps (projector mode widens the side column), and no
+      // placeholder numbers on show (the toolbar's readouts are written by the app)
+      expect(r.first?.canvas, 'the canvas box in the first frame is the one it keeps').toBe(r.canvas);
+      expect(r.first?.toolbar, 'the toolbar, with its placeholder numbers, is not shown yet').toBe('hidden');
+      expect(r.toolbar).toBe('visible');
       await context.close();
     });
 });
