@@ -202,8 +202,8 @@ try {
   await context.addInitScript(instrumentGL);
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
-  await page.goto(server.url);
   await context.addInitScript(firstFrameProbe);
+  await page.goto(server.url);
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
   // "On screen" is the page's first contentful paint: Chrome stamps it when the frame was
   // presented. The built page renders nothing before the first curve frame is drawn (its module

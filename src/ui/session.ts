@@ -122,6 +122,10 @@ export function createSession(
   let timer = 0;
   // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
   let known = window.location.hash;
+  // The work has changed since it was last written (or the autosave does not hold it yet). The
+  // pagehide flush writes only then: rewriting an unchanged address cost ~25 ms (replaceState)
+  // of every reload's way out, before the new page could start.
+  let dirty = storage !== null && storage.read(SAVE_KEY) !== linkFor(linkState(store.state));
 
   const push = (before: Scene) => {
     history = record(history, before);
@@ -144,6 +148,7 @@ export function createSession(
     clearTimeout(timer);
     timer = 0;
     if (!storage) return;
+    dirty = false;
     const link = linkFor({ ...linkState(store.state), ...extra });
     if (`#${link}` !== window.location.hash) {
       try {
@@ -171,7 +176,7 @@ export function createSession(
   };
 
   const flush = () => {
-    if (!storage) return;
+    if (!storage || !dirty) return;
     readAddress();
     write();
   };
@@ -182,6 +187,7 @@ export function createSession(
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and
     // on pagehide meanwhile.
+    if (saved) dirty = true;
     const busy = s.active !== null || s.playing;
     const ended = !busy && (prev.active !== null || prev.playing);
     if ((saved || ended) && !busy && timer === 0) timer = window.setTimeout(flush, 250);

@@ -1,0 +1,79 @@
+/** The session's way out: what the pagehide flush writes (the address and the autosave). */
+import { afterEach, describe, expect, it } from 'vitest';
+import { linkFor } from '../../src/model/link';
+import { defaultScene } from '../../src/model/scene';
+import { createStore, initialState, type Store } from '../../src/model/store';
+import { createSession, STORAGE_KEY, type Session } from '../../src/ui/session';
+import type { SafeStorage } from '../../src/ui/storage';
+
+/** An in-memory SafeStorage that records its writes. */
+function memoryStorage(initial: Record<string, string> = {}) {
+  const data = new Map(Object.entries(initial));
+  const writes: [string, string][] = [];
+  const storage: SafeStorage = {
+    read: (k) => data.get(k) ?? null,
+    write: (k, v) => {
+      writes.push([k, v]);
+      data.set(k, v);
+      return true;
+    },
+    remove: (k) => void data.delete(k),
+    failure: null,
+    onFailure: () => {},
+  };
+  return { storage, writes, data };
+}
+
+const quiet = { show: () => {}, clear: () => {} };
+const ui = { onHistory: () => {}, onDisplaced: () => {}, onStorageFailure: () => {} };
+let session: Session | null = null;
+const hashAtStart = window.location.hash;
+
+afterEach(() => {
+  session?.dispose();
+  session = null;
+  history.replaceState(history.state, '', hashAtStart || window.location.pathname + window.location.search);
+});
+
+const start = (store: Store, storage: SafeStorage) => {
+  session = createSession(store, quiet, ui, storage);
+  return session;
+};
+const savedLink = (store: Store) => {
+  const s = store.state;
+  return linkFor({ scene: s.scene, step: s.step, projector: s.projector, exercise: s.exercise });
+};
+const pagehide = () => window.dispatchEvent(new PageTransitionEvent('pagehide'));
+
+describe('leaving the page (pagehide)', () => {
+  it('writes nothing when the work is unchanged and already autosaved (a reload pays nothing on its way out)', () => {
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    start(store, mem.storage);
+    const before = window.location.hash;
+    pagehide();
+    expect(mem.writes).toEqual([]);
+    expect(window.location.hash, 'the address is left alone').toBe(before);
+  });
+
+  it('keeps an edit made during a drag (not yet saved) and writes it to the autosave and the address', () => {
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    start(store, mem.storage);
+    store.dispatch({ type: 'activate', handle: 'k0' });
+    store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.25, 0.5] });
+    expect(mem.writes, 'not while the drag runs').toEqual([]);
+    pagehide();
+    expect(mem.writes).toEqual([[STORAGE_KEY, savedLink(store)]]);
+    expect(mem.data.get(STORAGE_KEY)).toContain('p0=-1.25,0.5');
+    expect(window.location.hash).toContain('p0=-1.25,0.5');
+  });
+
+  it('saves work the autosave does not hold yet (a link opened and left at once)', () => {
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage();
+    start(store, mem.storage);
+    pagehide();
+    expect(mem.writes).toEqual([[STORAGE_KEY, savedLink(store)]]);
+  });
+});
