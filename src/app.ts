@@ -1,10 +1,11 @@
 /**
- * The composition root: builds the store, the canvas renderer and the panels, wires events, and
- * runs one demand-driven rAF loop: intent → store → invalidate() → one frame draws the canvas and
- * updates the panels. Importable without side effects (tests mount it themselves).
+ * The composition root's second stage: takes over what boot.ts started (the store, the sizes, the
+ * stand-in), builds the canvas renderer and the panels, wires events, and runs one demand-driven
+ * rAF loop: intent → store → invalidate() → one frame draws the canvas and updates the panels.
+ * The page loads it as its own chunk after the first paint (main.ts). Importable without side
+ * effects (tests mount it themselves, with createApp).
  */
-import type { AppBoot, AppElements, AppOptions } from './boot';
-import { bootApp } from './boot';
+import { type AppBoot, type AppElements, type AppOptions, bootApp } from './boot';
 import { DEFAULT_CURVE_SEGMENTS } from './gl/sceneRenderer';
 import { fitView, type View } from './math/space';
 import { fitFrame, handlesInView } from './model/camera';
