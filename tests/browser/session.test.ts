@@ -3,7 +3,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { linkFor } from '../../src/model/link';
 import { defaultScene } from '../../src/model/scene';
 import { createStore, initialState, type Store } from '../../src/model/store';
-import { createSession, STORAGE_KEY, type Session } from '../../src/ui/session';
+import { createSession, type Session, STORAGE_KEY } from '../../src/ui/session';
 import type { SafeStorage } from '../../src/ui/storage';
 
 /** An in-memory SafeStorage that records its writes. */
