@@ -89,8 +89,19 @@ function legendItems(g: Geometry, axis: 0 | 1, n: string, linear: boolean): Lege
   return linear ? linearItems : items;
 }
 
+/** How to paint: `marksInEveryStrip` paints the marks over the line in every strip (the reference the tests compare the skipping against). */
+export interface CoordPlotOptions {
+  readonly marksInEveryStrip?: boolean;
+}
+
 /** Create the plot on `canvas`; dragging on it scrubs t. */
-export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): CoordPlot {
+export function createCoordPlot(
+  canvas: HTMLCanvasElement,
+  store: Store,
+  invalidate: () => void = () => {},
+  options: CoordPlotOptions = {},
+): CoordPlot {
+  const everyStrip = options.marksInEveryStrip ?? false;
   const surface = createSurface(canvas, invalidate);
   // x(u) and y(u) at the samples (kept between updates: only changed segments are sampled again)
   const xs = new Float64Array(MAX_CHORDS + 1);
@@ -251,6 +262,25 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
     c.fill();
   };
 
+  /**
+   * Can paintOver(a) draw anything in x ∈ [x0, x1] (CSS px)? Its marks sit at the segment's two
+   * ends (end slopes, end dots) and at t (line and dot); a strip none of them reaches is left
+   * as it is without painting them, the same pixels for a fraction of the draw calls.
+   */
+  const overReaches = (a: (typeof axes)[number], x0: number, x1: number): boolean => {
+    if (everyStrip) return true;
+    const { r } = a;
+    const s = style.stroke;
+    const endReach = Math.max(drawnLinear ? 0 : (SLOPE_LEN_PX + 3) * s, 4 + s) + 2;
+    const tReach = Math.max(2 * s, 3.5 + s) + 2;
+    const near = (x: number, reach: number) => x + reach >= x0 && x - reach <= x1;
+    return (
+      near(tToX(r, seg / spans), endReach) ||
+      near(tToX(r, (seg + 1) / spans), endReach) ||
+      near(tToX(r, (seg + drawnT) / spans), tReach)
+    );
+  };
+
   /** Labels from..to−1 that reach into x ∈ [x0, x1] (a glyph may overhang its box by a little). */
   const paintLabels = (from: number, to: number, x0: number, x1: number) => {
     const c = surface.ctx;
@@ -268,7 +298,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       paintLabels(a.legendFrom, a.legendTo, x0, x1);
       paintUnder(a);
       paintLine(a, x0, x1);
-      paintOver(a);
+      if (overReaches(a, x0, x1)) paintOver(a);
       paintLabels(a.name, a.name + 1, x0, x1);
     }
   };
@@ -286,7 +316,7 @@ export function createCoordPlot(canvas: HTMLCanvasElement, store: Store, invalid
       // the parts over the line too: clipped, a small disc or line is not always drawn as unclipped
       strips.each((x0, x1) => {
         paintLine(a, x0, x1);
-        paintOver(a);
+        if (overReaches(a, x0, x1)) paintOver(a);
       });
       paintLabels(a.name, a.name + 1, -all, all);
     }

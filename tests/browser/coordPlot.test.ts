@@ -153,3 +153,33 @@ describe('coordinate plot: partial repaints equal whole ones', () => {
     expect(differing(pixels(canvas), fresh(lowest))).toBe(0);
   });
 });
+
+describe('coordinate plot: the marks are painted only in the strips they reach', () => {
+  // A whole repaint skips the end slopes, end dots and t's line and dot in the strips they cannot
+  // reach; it must give the pixels of painting them in every strip.
+  const same = (state: AppState) => {
+    const canvas = plotCanvas();
+    const plot = createCoordPlot(canvas, createStore(state), () => {}, { marksInEveryStrip: true });
+    plot.update(state);
+    const reference = pixels(canvas);
+    canvas.remove();
+    expect(differing(fresh(state), reference)).toBe(0);
+  };
+  const lecture = (edit: (s: AppState) => AppState = (s) => s) => edit(initialState(freshDefault()));
+  const setT = (t: number) => (s: AppState) => reduce(s, { type: 'setU', u: t });
+  const steep = (s: AppState) => reduce(s, { type: 'setEntry', key: 'dp1', value: [0.2, -9] });
+
+  for (const k of [1, 2]) {
+    it(`the lecture's segment at t = 0, 0.3, 1, with a steep end tangent and in Linear mode (stroke ${k})`, () => {
+      stroke = k;
+      try {
+        for (const t of [0, 0.3, 1]) same(lecture(setT(t)));
+        same(lecture((s) => setT(0.5)(steep(s))));
+        same(lecture((s) => reduce(s, { type: 'setMode', mode: 'linear' })));
+        same({ ...initialState(wave(10, 1, 3.4)) });
+      } finally {
+        stroke = 1;
+      }
+    });
+  }
+});
