@@ -25,8 +25,9 @@ declare global {
  * build, typesetting and layout take longer than the curve, and a lecture hall sees the curve
  * first. Nothing is rendered before this module has drawn (`blocking="render"` on the built
  * page's script, scripts/renderBlocking.ts), so the page's first paint shows the curve. The rest
- * of the app is its own chunk (app.ts), fetched now and started once that paint has been
- * presented rather than competing with it for the CPU. `ready` runs with the whole app.
+ * of the app is its own chunk (app.ts), fetched and started once that paint has been presented:
+ * imported at once, its compile and stylesheet competed with the paint and made it later (README,
+ * Performance). `ready` runs with the whole app.
  */
 const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
   afterFirstContentfulPaint(() => {
@@ -42,7 +43,8 @@ const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
       })
       .catch((e: unknown) => {
         console.error(e);
-        boot.el.glError.textContent = `Hermite Lab could not load the rest of the app (${e instanceof Error ? e.message : String(e)}). Reload the page to try again.`;
+        // The chunk did not load (offline after an update, a network error) or starting failed.
+        boot.el.glError.textContent = `Hermite Lab could not start (${e instanceof Error ? e.message : String(e)}). Reload the page to try again.`;
         boot.el.glError.hidden = false;
       });
   });

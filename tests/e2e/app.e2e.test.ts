@@ -85,6 +85,26 @@ describe('the first paint', () => {
     });
 });
 
+describe('the rest of the app does not load', () => {
+  it('the first frame stays and the page says it could not start, instead of hanging silently', async () => {
+    const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error') errors.push(m.text());
+    });
+    await page.route('**/assets/app-*.js', (route) => route.abort());
+    await page.goto(e.url);
+    const note = page.locator('#gl-error');
+    await note.waitFor({ state: 'visible', timeout: 20_000 });
+    expect(await note.textContent()).toMatch(/could not start .*Reload the page/);
+    expect(await page.locator('#stand-in svg .curves path').count(), 'the first frame is still up').toBeGreaterThan(0);
+    expect(await page.evaluate(() => window.hermiteLab), 'no app').toBeUndefined();
+    expect(errors.length, 'the failure is logged').toBeGreaterThan(0);
+    await context.close();
+  });
+});
+
 describe('links', () => {
   it('a hand-written link reproduces the scene (readouts match)', async () => {
     const page = await openApp(e, '#p0=-1,0.5&p1=1,-0.5&dp0=2,0&dp1=0,2&t=0.25&mode=hermite&step=3&unknown=ignored');
