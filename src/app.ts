@@ -157,6 +157,7 @@ export function finishApp(boot: AppBoot): App {
     storage,
     // A link that asked for Canvas 2D keeps asking (the hash follows the work).
     force2d ? { renderer: '2d' } : {},
+    boot.openedHash,
   );
   const mustSession = (): Session => {
     if (!session) throw new Error('Hermite Lab: session not ready');

@@ -83,10 +83,13 @@ export interface AppBoot {
   readonly force2d: boolean;
   /** performance.now() when the stand-in drew the first curve frame, or NaN. */
   readonly firstCurveFrameAt: number;
+  /** The address's hash when the app started (the session reads a newer one at once). */
+  readonly openedHash: string;
 }
 
 /** Start Hermite Lab: the store and sizes now, and with `firstFramesSvg` the first curve frame. */
 export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
+  const openedHash = window.location.hash;
   const start = options.start;
   // Opened like any link is applied, so the step's invariants (its mode, its weights) hold.
   const scene = start?.scene ?? defaultScene();
@@ -132,5 +135,5 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
     firstCurveFrameAt = performance.now();
     performance.mark('hermite:first-curve-frame');
   }
-  return { el, options, store, list, layoutW, layoutH, view, standIn, force2d, firstCurveFrameAt };
+  return { el, options, store, list, layoutW, layoutH, view, standIn, force2d, firstCurveFrameAt, openedHash };
 }

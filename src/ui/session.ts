@@ -115,17 +115,27 @@ export function createSession(
   storage: SafeStorage | null = null,
   /** Keys that are not app state but stay in the address's link (e.g. `renderer=2d`; not autosaved). */
   extra: Pick<LinkState, 'renderer'> = {},
+  /**
+   * The address the opening state was read from (boot.ts, before this session existed): if it
+   * has changed since (Back, the address bar, an embedding page), the new one is read at once.
+   */
+  opened: string = window.location.hash,
 ): Session {
   let history: History = emptyHistory();
   let restoring = false;
   let dragStart: Scene | null = null;
   let timer = 0;
   // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
-  let known = window.location.hash;
-  // The work has changed since it was last written (or the autosave does not hold it yet). The
-  // pagehide flush writes only then: rewriting an unchanged address cost ~25 ms (replaceState)
-  // of every reload's way out, before the new page could start.
-  let dirty = storage !== null && storage.read(SAVE_KEY) !== linkFor(linkState(store.state));
+  let known = opened;
+  // The work has changed since it was last written, or the autosave does not hold it, or the
+  // address holds a link that is not what is on screen (one that was refused): the pagehide
+  // flush writes only then. Rewriting an unchanged address cost ~25 ms (replaceState) of every
+  // reload's way out, before the new page could start.
+  const onScreen = linkFor({ ...linkState(store.state), ...extra });
+  let dirty =
+    storage !== null &&
+    (storage.read(SAVE_KEY) !== linkFor(linkState(store.state)) ||
+      (linkHasState(window.location.hash) && window.location.hash !== `#${onScreen}`));
 
   const push = (before: Scene) => {
     history = record(history, before);
@@ -215,6 +225,8 @@ export function createSession(
 
   if (storage) {
     window.addEventListener('hashchange', readAddress);
+    // a hashchange that came while the app was starting had no listener yet
+    if (window.location.hash !== known) readAddress();
     window.addEventListener('pagehide', flush);
     storage.onFailure(ui.onStorageFailure);
     // Earlier work stays offered until the user chooses, across reloads too.

@@ -35,8 +35,8 @@ afterEach(() => {
   history.replaceState(history.state, '', hashAtStart || window.location.pathname + window.location.search);
 });
 
-const start = (store: Store, storage: SafeStorage) => {
-  session = createSession(store, quiet, ui, storage);
+const start = (store: Store, storage: SafeStorage, opened?: string) => {
+  session = createSession(store, quiet, ui, storage, {}, opened);
   return session;
 };
 const savedLink = (store: Store) => {
@@ -75,5 +75,34 @@ describe('leaving the page (pagehide)', () => {
     start(store, mem.storage);
     pagehide();
     expect(mem.writes).toEqual([[STORAGE_KEY, savedLink(store)]]);
+  });
+});
+
+describe('the address while the app was starting', () => {
+  it('a link that came before the session existed (Back, the address bar) is opened when it starts', () => {
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    const opened = window.location.hash; // what boot.ts read
+    history.replaceState(history.state, '', '#p0=-1,0.5&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&step=5');
+    start(store, mem.storage, opened);
+    expect(store.state.step).toBe(5);
+    expect(store.state.scene.spline.knots[0]?.p).toEqual([-1, 0.5]);
+  });
+
+  it('an address the app started on is not read again', () => {
+    history.replaceState(history.state, '', '#step=5');
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    start(store, mem.storage, window.location.hash);
+    expect(store.state.step, 'boot.ts opened it already (here: it did not)').toBe(0);
+  });
+
+  it('a refused link left in the address is replaced by the work on screen when the page goes', () => {
+    history.replaceState(history.state, '', '#p0=abc&step=99');
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    start(store, mem.storage, window.location.hash);
+    pagehide();
+    expect(window.location.hash).toBe(`#${savedLink(store)}`);
   });
 });

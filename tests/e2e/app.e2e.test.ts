@@ -26,6 +26,7 @@ describe('the first paint', () => {
     standInShown: boolean;
     canvas: string;
     toolbar: string;
+    viewbar: string;
   }
   // Recorded from the document's start: the first animation frame, and what the page held then.
   const firstFrameProbe = () => {
@@ -33,12 +34,14 @@ describe('the first paint', () => {
       const host = document.getElementById('stand-in');
       const r = document.getElementById('canvas')?.getBoundingClientRect();
       const toolbar = document.querySelector('.toolbar');
+      const viewbar = document.querySelector('.viewbar');
       (window as unknown as { firstFrame: FirstFrame }).firstFrame = {
         at: performance.now(),
         curvePaths: host?.querySelectorAll('svg .curves path').length ?? 0,
         standInShown: host?.hidden === false,
         canvas: `${r?.width}×${r?.height}`,
         toolbar: toolbar ? getComputedStyle(toolbar).visibility : 'none',
+        viewbar: viewbar ? getComputedStyle(viewbar).visibility : 'none',
       };
     });
   };
@@ -80,6 +83,7 @@ describe('the first paint', () => {
       // placeholder numbers on show (the toolbar's readouts are written by the app)
       expect(r.first?.canvas, 'the canvas box in the first frame is the one it keeps').toBe(r.canvas);
       expect(r.first?.toolbar, 'the toolbar, with its placeholder numbers, is not shown yet').toBe('hidden');
+      expect(r.first?.viewbar, 'nor the view buttons, which do nothing yet').toBe('hidden');
       expect(r.toolbar).toBe('visible');
       await context.close();
     });

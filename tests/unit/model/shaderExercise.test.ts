@@ -30,10 +30,14 @@ describe('validating the student’s body', () => {
     expect(problemsOf(long)[0]?.message).toMatch(/at most 4000/);
     expect(validateBody('x'.repeat(EXERCISE_MAX_CHARS)).ok).toBe(true); // the limit itself is fine
     expect(problemsOf('\n'.repeat(EXERCISE_MAX_LINES) + CORRECT)[0]?.message).toMatch(/at most 120/);
-    // a megabyte is refused at once, without tokenizing it
+    // a megabyte is refused by the length check, before any tokenizing (the message says which
+    // check); the time bound is only a guard against pathological work, loose enough for a
+    // loaded 2-core machine (50 ms failed once at 55 ms with the whole suite and a bench running)
     const t0 = performance.now();
-    expect(validateBody('a'.repeat(1_000_000)).ok).toBe(false);
-    expect(performance.now() - t0).toBeLessThan(50);
+    const mega = validateBody('a'.repeat(1_000_000));
+    expect(performance.now() - t0).toBeLessThan(500);
+    expect(mega.ok).toBe(false);
+    expect(problemsOf('a'.repeat(1_000_000))[0]?.message).toMatch(/1000000 characters long; .* at most 4000/);
   });
 
   it('refuses the preprocessor on the line it is on', () => {
