@@ -97,4 +97,29 @@ describe('Canvas 2D fallback', () => {
     expect(await canvas2dInkAt(page, 0.6)).toBe(true);
     await page.context().close();
   });
+
+  it('the "GPU view off" note keeps clear of the view buttons, down to 1024×768', async () => {
+    for (const viewport of [
+      { width: 1024, height: 768 },
+      { width: 1920, height: 1080 },
+    ]) {
+      const page = await openApp(e, '#renderer=2d', viewport);
+      const boxes = await page.evaluate(() =>
+        ['renderer-note', 'zoom-in', 'snap'].map((id) => {
+          const el = document.getElementById(id);
+          const b = (id === 'snap' ? el?.closest('label') : el)?.getBoundingClientRect();
+          return b ? ([b.left, b.top, b.right, b.bottom] as const) : null;
+        }),
+      );
+      const [note, ...buttons] = boxes;
+      if (!note) throw new Error('no note');
+      for (const b of buttons) {
+        if (!b) throw new Error('no view button');
+        const [l, t, r, bottom] = note;
+        const apart = l >= b[2] || r <= b[0] || t >= b[3] || bottom <= b[1];
+        expect(apart, `note ${note} and button ${b} at ${viewport.width}×${viewport.height}`).toBe(true);
+      }
+      await page.context().close();
+    }
+  });
 });
