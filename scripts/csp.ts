@@ -5,9 +5,8 @@
  * attributes); fonts and images may be data: URIs (the single file inlines them).
  */
 import { createHash } from 'node:crypto';
-import { readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
 import type { Plugin } from 'vite';
+import { rewriteBuiltHtml } from './builtHtml';
 
 /** The policy for a page whose inline scripts have these hashes. */
 export function cspFor(scriptHashes: readonly string[]): string {
@@ -39,23 +38,8 @@ export function inlineScriptHashes(html: string): string[] {
 }
 
 /** The plugin (build only). */
-export function cspPlugin(): Plugin {
-  let outDir = 'dist';
-  return {
-    name: 'hermite-lab-csp',
-    apply: 'build',
-    enforce: 'post',
-    configResolved(config) {
-      outDir = join(config.root, config.build.outDir);
-    },
-    writeBundle() {
-      const file = join(outDir, 'index.html');
-      const html = readFileSync(file, 'utf8');
-      const meta = `<meta http-equiv="Content-Security-Policy" content="${cspFor(inlineScriptHashes(html))}" />`;
-      writeFileSync(
-        file,
-        html.replace(/<meta charset="utf-8" \/>/i, (m) => `${m}\n    ${meta}`),
-      );
-    },
-  };
-}
+export const cspPlugin = (): Plugin =>
+  rewriteBuiltHtml('hermite-lab-csp', (html) => {
+    const meta = `<meta http-equiv="Content-Security-Policy" content="${cspFor(inlineScriptHashes(html))}" />`;
+    return html.replace(/<meta charset="utf-8" \/>/i, (m) => `${m}\n    ${meta}`);
+  });

@@ -5,9 +5,8 @@
  * so the attribute is added to the written file. A browser without render-blocking ignores it;
  * a module that fails to load unblocks rendering, so the "could not start" note still shows.
  */
-import { readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
 import type { Plugin } from 'vite';
+import { rewriteBuiltHtml } from './builtHtml';
 
 /** `html` with its first module script render-blocking; throws if it has none. */
 export function markRenderBlocking(html: string): string {
@@ -17,18 +16,4 @@ export function markRenderBlocking(html: string): string {
 }
 
 /** The plugin (build only). */
-export function renderBlockingPlugin(): Plugin {
-  let outDir = 'dist';
-  return {
-    name: 'hermite-lab-render-blocking',
-    apply: 'build',
-    enforce: 'post',
-    configResolved(config) {
-      outDir = join(config.root, config.build.outDir);
-    },
-    writeBundle() {
-      const file = join(outDir, 'index.html');
-      writeFileSync(file, markRenderBlocking(readFileSync(file, 'utf8')));
-    },
-  };
-}
+export const renderBlockingPlugin = (): Plugin => rewriteBuiltHtml('hermite-lab-render-blocking', markRenderBlocking);

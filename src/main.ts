@@ -31,7 +31,6 @@ declare global {
  */
 const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
   afterFirstContentfulPaint(() => {
-    performance.mark('hermite:first-curve-painted');
     import('./app')
       .then(async ({ finishApp }) => {
         const app = finishApp(boot);

@@ -63,3 +63,15 @@ export function pageNotice(doc: Document): Notice | null {
   notices.set(doc, n);
   return n;
 }
+
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+/** The SVG document `svg` as a node of `doc` (never through innerHTML); null if it does not parse. */
+export function importSvg(doc: Document, svg: string): SVGSVGElement | null {
+  const parsed = new DOMParser().parseFromString(svg, 'image/svg+xml');
+  const root = parsed.documentElement;
+  if (root.namespaceURI !== SVG_NS || root.localName !== 'svg' || parsed.getElementsByTagName('parsererror').length)
+    return null;
+  const node = doc.importNode(root, true);
+  return node instanceof SVGSVGElement ? node : null;
+}

@@ -12,20 +12,8 @@ import { stateSvg } from '../model/figures';
 import { LECTURE_LENGTH, stepAt } from '../model/lecture';
 import { matrixFormTex, stepTex } from '../model/lectureTex';
 import { type AppState, reduce, type Store } from '../model/store';
-import { byId, h } from './dom';
+import { byId, h, importSvg } from './dom';
 import { createTexPanel, type TexPanel } from './texPanel';
-
-const SVG_NS = 'http://www.w3.org/2000/svg';
-
-/** The SVG document `svg` as a node of `doc` (never through innerHTML); null if it does not parse. */
-export function importSvg(doc: Document, svg: string): SVGSVGElement | null {
-  const parsed = new DOMParser().parseFromString(svg, 'image/svg+xml');
-  const root = parsed.documentElement;
-  if (root.namespaceURI !== SVG_NS || root.localName !== 'svg' || parsed.getElementsByTagName('parsererror').length)
-    return null;
-  const node = doc.importNode(root, true);
-  return node instanceof SVGSVGElement ? node : null;
-}
 
 /** Bind printing: Ctrl+P / "Print step" print the current step, "Print all steps" every step. */
 export function attachPrint(doc: Document, store: Store, view: () => View): void {

@@ -8,6 +8,8 @@
 import type { View } from '../math/space';
 import type { DisplayList, SceneRenderer } from '../model/display';
 import { sceneSvgElement } from '../model/figureSvg';
+import type { AppState } from '../model/store';
+import { importSvg } from './dom';
 
 const NO_TEXTS: readonly never[] = [];
 const META = { title: '' } as const;
@@ -15,10 +17,20 @@ const META = { title: '' } as const;
 /** Draw into `host` (stacked over the canvases, same box) until dispose(), which empties and hides it. */
 export function createSvgStandIn(host: HTMLElement): SceneRenderer {
   host.hidden = false;
+  // What the markup shows now: a frame whose list was filled from the same state and view
+  // (the display list is memoised on them) draws the same picture, so it is not built again.
+  let drawnState: AppState | null = null;
+  let drawnView: View | null = null;
   return {
     draw(list: DisplayList, view: View) {
-      // Only while the GL view starts (a few frames): rebuilding the markup is fine there.
-      host.innerHTML = sceneSvgElement(list, view, NO_TEXTS, META);
+      if (list.source !== null && list.source === drawnState && view === drawnView) return;
+      drawnState = list.source;
+      drawnView = view;
+      // Parsed as XML into SVG elements (importSvg: no HTML parsing of a string); it holds no text
+      // of the user's (no labels: NO_TEXTS, an empty title). Only while the GL view starts.
+      const svg = importSvg(host.ownerDocument, sceneSvgElement(list, view, NO_TEXTS, META));
+      if (svg) host.replaceChildren(svg);
+      else host.replaceChildren(); // never: the markup is ours (figureSvg's tests parse it)
     },
     dispose() {
       host.hidden = true;

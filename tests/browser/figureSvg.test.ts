@@ -11,7 +11,7 @@ import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/
 import { sceneSvg } from '../../src/model/figureSvg';
 import { defaultScene, lectureScene, type Mode, sceneSegment, WORLD_FRAME } from '../../src/model/scene';
 import { type AppState, initialState } from '../../src/model/store';
-import { importSvg } from '../../src/ui/printView';
+import { importSvg } from '../../src/ui/dom';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom } from './glHelpers';
 
 afterEach(() => {

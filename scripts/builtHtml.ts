@@ -1,0 +1,21 @@
+/** Vite plugins that edit the built index.html as written (after Vite and the other plugins). */
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Plugin } from 'vite';
+
+/** A build-only plugin named `name` that rewrites the written index.html with `transform`. */
+export function rewriteBuiltHtml(name: string, transform: (html: string) => string): Plugin {
+  let outDir = 'dist';
+  return {
+    name,
+    apply: 'build',
+    enforce: 'post',
+    configResolved(config) {
+      outDir = join(config.root, config.build.outDir);
+    },
+    writeBundle() {
+      const file = join(outDir, 'index.html');
+      writeFileSync(file, transform(readFileSync(file, 'utf8')));
+    },
+  };
+}
