@@ -17,7 +17,7 @@
  *   tangents by neighbouring interval lengths; we do not, so T = B = C = 0 is uniform Catmull-Rom).
  *
  * Allocation convention: every function returns fresh arrays of fresh tuples; callers memoise
- * (src/model/spline.ts does so per spline object), so nothing here runs per frame.
+ * (src/model/spline/spline.ts does so per spline object), so nothing here runs per frame.
  */
 import { type MutVec2, sub, type Vec2 } from './vec';
 

@@ -2,15 +2,15 @@
 
 import { afterEach, describe, expect, it } from 'vitest';
 import { page } from 'vitest/browser';
-import { type App, finishApp } from '../../src/app';
+import { type App, finishApp } from '../../src/app/compose';
 import { curvePoint, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { type View, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
-import { LECTURE_CANVAS_NAME } from '../../src/model/canvasName';
-import { formatNumber, formatPoint } from '../../src/model/format';
-import { CANVAS_COLOR, rgb } from '../../src/model/palette';
-import { defaultScene, sceneSegment } from '../../src/model/scene';
-import { splineFromGeometry } from '../../src/model/splineEdit';
-import { attachEmbedApi } from '../../src/ui/embedApi';
+import { LECTURE_CANVAS_NAME } from '../../src/model/canvas/canvasName';
+import { formatNumber, formatPoint } from '../../src/model/core/format';
+import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
+import { splineFromGeometry } from '../../src/model/spline/splineEdit';
+import { defaultScene, sceneSegment } from '../../src/model/state/scene';
+import { attachEmbedApi } from '../../src/ui/session/embedApi';
 import { mountApp, mountBoot } from './appHarness';
 import { frames, nextEvent } from './glHelpers';
 

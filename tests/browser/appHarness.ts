@@ -1,7 +1,7 @@
 /** Mount the real app (index.html's markup and styles) inside the test page. */
 import indexHtml from '../../index.html?raw';
-import '../../src/style.css';
-import { type App, type AppBoot, type AppOptions, bootApp, findElements, finishApp } from '../../src/app';
+import '../../src/ui/style.css';
+import { type App, type AppBoot, type AppOptions, bootApp, findElements, finishApp } from '../../src/app/compose';
 
 /** Replace the document body with index.html's body and start the app on it. */
 export function mountApp(options: AppOptions = {}): App {

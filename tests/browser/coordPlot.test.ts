@@ -5,9 +5,10 @@
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
-import type { Scene } from '../../src/model/scene';
-import { type AppState, createStore, initialState, reduce } from '../../src/model/store';
-import { createCoordPlot } from '../../src/ui/coordPlot';
+import type { AppState } from '../../src/model/state/intents';
+import type { Scene } from '../../src/model/state/scene';
+import { createStore, initialState, reduce } from '../../src/model/state/store';
+import { createCoordPlot } from '../../src/ui/plots/coordPlot';
 
 afterEach(() => {
   document.body.replaceChildren();
@@ -29,7 +30,7 @@ function wave(n: number, amplitude: number, u: number): Scene {
 }
 const defaultSceneLike = (): Scene => createStore(initialState(freshDefault())).state.scene;
 
-import { defaultScene as freshDefault } from '../../src/model/scene';
+import { defaultScene as freshDefault } from '../../src/model/state/scene';
 
 // the plot's stroke scale (CSS --plot-stroke: 1, or 2 in projector mode)
 let stroke = 1;

@@ -4,14 +4,15 @@
  * renderer up to anti-aliasing — the SVG writer mirrors it from the same display list.
  */
 import { afterEach, describe, expect, it } from 'vitest';
-import { createCanvas2dRenderer } from '../../src/canvas2d/canvasRenderer';
 import { curvePoint, type Geometry } from '../../src/math/hermite';
 import { fitView, type View, worldToCss } from '../../src/math/space';
-import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display';
-import { sceneSvg } from '../../src/model/figureSvg';
-import { defaultScene, lectureScene, type Mode, sceneSegment, WORLD_FRAME } from '../../src/model/scene';
-import { type AppState, initialState } from '../../src/model/store';
-import { importSvg } from '../../src/ui/dom';
+import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display/display';
+import { sceneSvg } from '../../src/model/figures/figureSvg';
+import type { AppState } from '../../src/model/state/intents';
+import { defaultScene, lectureScene, type Mode, sceneSegment, WORLD_FRAME } from '../../src/model/state/scene';
+import { initialState } from '../../src/model/state/store';
+import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
+import { importSvg } from '../../src/ui/kit/dom';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom } from './glHelpers';
 
 afterEach(() => {

@@ -5,8 +5,8 @@
  * breaks on its way into the driver.
  */
 import { afterEach, describe, expect, it } from 'vitest';
-import type { App } from '../../src/app';
-import { GL_FAILURE_SUMMARY } from '../../src/ui/glError';
+import type { App } from '../../src/app/compose';
+import { GL_FAILURE_SUMMARY } from '../../src/ui/canvas/glError';
 import { mountApp } from './appHarness';
 
 const proto = WebGL2RenderingContext.prototype;

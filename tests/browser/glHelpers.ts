@@ -1,6 +1,7 @@
 /** Helpers for GL tests in a real browser: canvases, read-back, seeded randomness. */
-import { CONTEXT_ATTRIBUTES } from '../../src/gl/context';
+
 import type { Geometry } from '../../src/math/hermite';
+import { CONTEXT_ATTRIBUTES } from '../../src/render/gl/context';
 
 /** A canvas of exactly w×h device pixels (CSS size w×h too), attached to the document. */
 export function makeCanvas(w: number, h: number): HTMLCanvasElement {

@@ -1,11 +1,11 @@
 /** The GPU draws what the maths says: shader outputs vs the CPU, then pixels vs the CPU curve. */
 import { afterEach, describe, expect, it } from 'vitest';
-import { CONTEXT_ATTRIBUTES, rendererName } from '../../src/gl/context';
-import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
 import { curvePoint, curveTangent, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { fitView, worldToClipParams, worldToDeviceBottomUp } from '../../src/math/space';
-import { customChoiceFromNumbers, REGISTERED_CHOICES } from '../../src/model/basisChoice';
-import { geometryOfRows, rowsInBasis } from '../../src/model/basisGeometry';
+import { customChoiceFromNumbers, REGISTERED_CHOICES } from '../../src/model/bases/basisChoice';
+import { geometryOfRows, rowsInBasis } from '../../src/model/bases/basisGeometry';
+import { CONTEXT_ATTRIBUTES, rendererName } from '../../src/render/gl/context';
+import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
 import { distanceToPolyline, makeCanvas, randomGeometry, readAll, seededRandom, webgl2 } from './glHelpers';
 
 afterEach(() => {

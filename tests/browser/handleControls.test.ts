@@ -6,9 +6,10 @@
 
 import { afterEach, describe, expect, it } from 'vitest';
 import { fitView } from '../../src/math/space';
-import { defaultScene, type Scene, WORLD_FRAME } from '../../src/model/scene';
-import { type AppState, createStore, initialState, reduce } from '../../src/model/store';
-import { createHandleControls } from '../../src/ui/handleControls';
+import type { AppState } from '../../src/model/state/intents';
+import { defaultScene, type Scene, WORLD_FRAME } from '../../src/model/state/scene';
+import { createStore, initialState, reduce } from '../../src/model/state/store';
+import { createHandleControls } from '../../src/ui/canvas/handleControls';
 import { seededRandom } from './glHelpers';
 
 afterEach(() => {

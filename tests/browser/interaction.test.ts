@@ -6,15 +6,16 @@
 import axe from 'axe-core';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { commands, page, userEvent } from 'vitest/browser';
-import type { App } from '../../src/app';
+import type { App } from '../../src/app/compose';
 import { coefficients, curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
-import { HERMITE_CHOICE } from '../../src/model/basisChoice';
-import { formatNumber, formatPoint } from '../../src/model/format';
-import { entryHandle, type HandleId, handlePosition } from '../../src/model/handles';
-import { CANVAS_COLOR, rgb } from '../../src/model/palette';
-import { type Scene, sceneSegment, sceneT } from '../../src/model/scene';
-import { katexReady } from '../../src/ui/texPanel';
+import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
+import type { HandleId } from '../../src/model/canvas/handleId';
+import { entryHandle, handlePosition } from '../../src/model/canvas/handles';
+import { formatNumber, formatPoint } from '../../src/model/core/format';
+import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
+import { type Scene, sceneSegment, sceneT } from '../../src/model/state/scene';
+import { katexReady } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 

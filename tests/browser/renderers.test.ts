@@ -5,12 +5,12 @@
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
-import { createCanvas2dRenderer } from '../../src/canvas2d/canvasRenderer';
-import { createSceneRenderer } from '../../src/gl/sceneRenderer';
 import { curvePoint, type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
 import { fitView, type View, worldToCss } from '../../src/math/space';
-import { HERMITE_CHOICE } from '../../src/model/basisChoice';
-import { createDisplayList, type DisplayList, fillDisplayList, type SceneRenderer } from '../../src/model/display';
+import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
+import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display/display';
+import { MAX_KNOTS } from '../../src/model/spline/spline';
+import type { AppState } from '../../src/model/state/intents';
 import {
   defaultScene,
   lectureScene,
@@ -18,9 +18,11 @@ import {
   sceneSegment,
   sceneWithGeometry,
   WORLD_FRAME,
-} from '../../src/model/scene';
-import { MAX_KNOTS } from '../../src/model/spline';
-import { type AppState, initialState } from '../../src/model/store';
+} from '../../src/model/state/scene';
+import { initialState } from '../../src/model/state/store';
+import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
+import { createGlRenderer } from '../../src/render/gl/renderer';
+import type { Renderer } from '../../src/render/renderer';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
 import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 
@@ -37,11 +39,11 @@ type Kind = 'gl' | '2d';
 /** Draw `list` with one renderer on a fresh W×H canvas; RGBA rows top-down. */
 function render(kind: Kind, list: DisplayList): Uint8ClampedArray {
   const canvas = makeCanvas(W, H);
-  let renderer: SceneRenderer;
+  let renderer: Renderer;
   let read: () => Uint8ClampedArray;
   if (kind === 'gl') {
     const gl = webgl2(canvas);
-    renderer = createSceneRenderer(gl);
+    renderer = createGlRenderer(gl);
     read = () => {
       const bottomUp = new Uint8Array(W * H * 4);
       gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);

@@ -1,10 +1,10 @@
 /** The session's way out: what the pagehide flush writes (the address and the autosave). */
 import { afterEach, describe, expect, it } from 'vitest';
-import { linkFor } from '../../src/model/link';
-import { defaultScene } from '../../src/model/scene';
-import { createStore, initialState, type Store } from '../../src/model/store';
-import { createSession, type Session, STORAGE_KEY } from '../../src/ui/session';
-import type { SafeStorage } from '../../src/ui/storage';
+import { linkFor } from '../../src/model/io/link';
+import { defaultScene } from '../../src/model/state/scene';
+import { createStore, initialState, type Store } from '../../src/model/state/store';
+import { createSession, type Session, STORAGE_KEY } from '../../src/ui/session/session';
+import type { SafeStorage } from '../../src/ui/session/storage';
 
 /** An in-memory SafeStorage that records its writes. */
 function memoryStorage(initial: Record<string, string> = {}) {

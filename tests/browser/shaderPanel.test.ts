@@ -6,17 +6,17 @@
  */
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { commands, page } from 'vitest/browser';
-import type { App } from '../../src/app';
-import curveVertexSource from '../../src/gl/curve.vert?raw';
+import type { App } from '../../src/app/compose';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { cssPt, cssToWorld, worldToCss, worldToDeviceBottomUp } from '../../src/math/space';
-import { registeredChoice } from '../../src/model/basisChoice';
-import { formatNumber } from '../../src/model/format';
-import { entryHandle, handlePosition } from '../../src/model/handles';
-import { CANVAS_COLOR, rgb } from '../../src/model/palette';
-import { sceneSegment } from '../../src/model/scene';
-import { SHADER_EXERCISE_STARTER } from '../../src/ui/shaderExercisePanel';
-import { katexReady } from '../../src/ui/texPanel';
+import { registeredChoice } from '../../src/model/bases/basisChoice';
+import { entryHandle, handlePosition } from '../../src/model/canvas/handles';
+import { formatNumber } from '../../src/model/core/format';
+import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
+import { sceneSegment } from '../../src/model/state/scene';
+import curveVertexSource from '../../src/render/gl/curve.vert?raw';
+import { katexReady } from '../../src/ui/kit/texPanel';
+import { SHADER_EXERCISE_STARTER } from '../../src/ui/panels/shaderExercisePanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 

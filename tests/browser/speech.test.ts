@@ -6,12 +6,12 @@
 
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { userEvent } from 'vitest/browser';
-import type { App } from '../../src/app';
+import type { App } from '../../src/app/compose';
 import { coefficients, HERMITE_MATRIX } from '../../src/math/hermite';
-import { sceneSegment } from '../../src/model/scene';
-import { spokenNumber } from '../../src/model/speechWords';
-import { SPEECH_THROTTLE_MS } from '../../src/ui/speechPanel';
-import { katexReady } from '../../src/ui/texPanel';
+import { spokenNumber } from '../../src/model/lessons/speechWords';
+import { sceneSegment } from '../../src/model/state/scene';
+import { SPEECH_THROTTLE_MS } from '../../src/ui/kit/speechPanel';
+import { katexReady } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 

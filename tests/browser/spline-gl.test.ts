@@ -6,20 +6,20 @@
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
-import { rendererName } from '../../src/gl/context';
-import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/gl/curveRenderer';
-import { UNIFORM_MARKS } from '../../src/gl/marksRenderer';
-import { createSceneRenderer } from '../../src/gl/sceneRenderer';
-import { SEGMENT_BYTES } from '../../src/gl/segmentBuffer';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../src/math/hermite';
 import { fitView, type View, worldToDeviceBottomUp } from '../../src/math/space';
 import type { TangentRule } from '../../src/math/splineRules';
-import { HERMITE_CHOICE } from '../../src/model/basisChoice';
-import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display';
-import { defaultScene, sceneWithEntry } from '../../src/model/scene';
-import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline';
-import { withKnotMoved } from '../../src/model/splineEdit';
-import { initialState } from '../../src/model/store';
+import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
+import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display/display';
+import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline/spline';
+import { withKnotMoved } from '../../src/model/spline/splineEdit';
+import { defaultScene, sceneWithEntry } from '../../src/model/state/scene';
+import { initialState } from '../../src/model/state/store';
+import { rendererName } from '../../src/render/gl/context';
+import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
+import { UNIFORM_MARKS } from '../../src/render/gl/marksRenderer';
+import { createGlRenderer } from '../../src/render/gl/renderer';
+import { SEGMENT_BYTES } from '../../src/render/gl/segmentBuffer';
 import { makeCanvas, nextEvent, readAll, seededRandom, webgl2 } from './glHelpers';
 import { makeSpline } from './splineHelpers';
 
@@ -131,7 +131,7 @@ function changedSegments(a: Spline, b: Spline): number {
 describe('uploads only what changed', () => {
   it('dragging one knot of a 100-segment Catmull-Rom spline uploads ≤ 64 bytes per changed segment', () => {
     const gl = webgl2(makeCanvas(W, H));
-    const renderer = createSceneRenderer(gl);
+    const renderer = createGlRenderer(gl);
     const list = createDisplayList();
     const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     renderer.draw(fillDisplayList(list, base, view), view);
@@ -178,7 +178,7 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
   };
   /** The canvas after a fresh renderer draws `list` whole (the reference for a partial frame). */
   const fullDraw = (gl: WebGL2RenderingContext, list: ReturnType<typeof createDisplayList>): Uint8Array => {
-    const fresh = createSceneRenderer(gl);
+    const fresh = createGlRenderer(gl);
     fresh.draw(list, view);
     const pixels = readAll(gl);
     fresh.dispose();
@@ -187,7 +187,7 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
 
   it('Play, a knot drag, a drag into a far segment and the marks moving redraw a rectangle that matches a whole frame pixel for pixel', async () => {
     const gl = webgl2(makeCanvas(W, H));
-    const renderer = createSceneRenderer(gl);
+    const renderer = createGlRenderer(gl);
     const list = createDisplayList();
     const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     let spline = wave;
@@ -260,7 +260,7 @@ describe('context loss', () => {
       initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }),
       view,
     );
-    const first = createSceneRenderer(gl);
+    const first = createGlRenderer(gl);
     first.draw(list, view);
     const before = readAll(gl);
     const lost = nextEvent(canvas, 'webglcontextlost');
@@ -271,7 +271,7 @@ describe('context loss', () => {
     const restored = nextEvent(canvas, 'webglcontextrestored');
     lose.restoreContext();
     await restored;
-    const second = createSceneRenderer(gl); // the stage does this on webglcontextrestored
+    const second = createGlRenderer(gl); // the stage does this on webglcontextrestored
     second.draw(list, view);
     expect(second.curveBytes).toBe(100 * SEGMENT_BYTES);
     const after = readAll(gl);
@@ -295,7 +295,7 @@ describe('large splines', () => {
         return [r * Math.cos(a), r * Math.sin(a)];
       }),
     );
-    const renderer = createSceneRenderer(gl);
+    const renderer = createGlRenderer(gl);
     const list = createDisplayList();
     // Grow from 3 knots to MAX_KNOTS on the same renderer: the segment texture grows.
     renderer.draw(
@@ -359,7 +359,7 @@ describe('large splines', () => {
   for (const count of [13, UNIFORM_MARKS, UNIFORM_MARKS + 1, MAX_MARKS])
     it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, data textures beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
       const gl = webgl2(makeCanvas(W, H));
-      const renderer = createSceneRenderer(gl);
+      const renderer = createGlRenderer(gl);
       const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
       list.curveCount = 0;
       // A 60 × 52 lattice of small red discs (MAX_MARKS = 3064 fits), spread over the count.
@@ -401,7 +401,7 @@ describe('large splines', () => {
 
   it('a lecture drag frame uploads at most one segment (16 of its 32 B: p0 and p1) and no mark bytes', () => {
     const gl = webgl2(makeCanvas(W, H));
-    const renderer = createSceneRenderer(gl);
+    const renderer = createGlRenderer(gl);
     const list = createDisplayList();
     let state = initialState(defaultScene());
     renderer.draw(fillDisplayList(list, state, view), view);

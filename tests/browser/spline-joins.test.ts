@@ -6,10 +6,10 @@
  * read bottom-up (readPixels); the CPU reference is mapped the same way.
  */
 import { afterEach, describe, expect, it } from 'vitest';
-import { createCurveRenderer } from '../../src/gl/curveRenderer';
 import { curvePoint, type Geometry, HERMITE_MATRIX, LERP_MATRIX, type Mat4 } from '../../src/math/hermite';
 import { fitView, type View, worldToClipParams, worldToDeviceBottomUp } from '../../src/math/space';
-import { segments } from '../../src/model/spline';
+import { segments } from '../../src/model/spline/spline';
+import { createCurveRenderer } from '../../src/render/gl/curveRenderer';
 import { distanceToPolyline, makeCanvas, readAll, webgl2 } from './glHelpers';
 import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 

@@ -1,8 +1,8 @@
 /** Splines for the renderer tests: made through the model's own constructor, plus CPU references. */
 import { curvePoint, type Geometry, type Mat4 } from '../../src/math/hermite';
 import type { TangentRule } from '../../src/math/splineRules';
-import type { Knot, Spline } from '../../src/model/spline';
-import { splineOf } from '../../src/model/spline';
+import type { Knot, Spline } from '../../src/model/spline/spline';
+import { splineOf } from '../../src/model/spline/spline';
 
 type P = [number, number];
 

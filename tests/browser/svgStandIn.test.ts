@@ -1,10 +1,10 @@
 /** The SVG stand-in renderer on its own: it draws the list, and rebuilds only for a new state or view. */
 import { describe, expect, it } from 'vitest';
 import { fitView } from '../../src/math/space';
-import { createDisplayList, fillDisplayList } from '../../src/model/display';
-import { defaultScene } from '../../src/model/scene';
-import { initialState, reduce } from '../../src/model/store';
-import { createSvgStandIn } from '../../src/ui/svgStandIn';
+import { createDisplayList, fillDisplayList } from '../../src/model/display/display';
+import { defaultScene } from '../../src/model/state/scene';
+import { initialState, reduce } from '../../src/model/state/store';
+import { createSvgStandIn } from '../../src/ui/canvas/svgStandIn';
 
 describe('the SVG stand-in', () => {
   it('draws SVG elements (not HTML), follows a new state, and keeps its picture for the same state and view', () => {

@@ -5,12 +5,12 @@
  */
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { commands, page, userEvent } from 'vitest/browser';
-import type { App } from '../../src/app';
+import type { App } from '../../src/app/compose';
 import { cssPt, cssToWorld, visibleWorld, worldToCss } from '../../src/math/space';
-import { handlesInView } from '../../src/model/camera';
-import { handlePosition } from '../../src/model/handles';
-import { lectureScene, sceneSegment } from '../../src/model/scene';
-import { katexReady } from '../../src/ui/texPanel';
+import { handlesInView } from '../../src/model/canvas/camera';
+import { handlePosition } from '../../src/model/canvas/handles';
+import { lectureScene, sceneSegment } from '../../src/model/state/scene';
+import { katexReady } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 

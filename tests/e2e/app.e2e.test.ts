@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
-import { formatPoint } from '../../src/model/format';
+import { formatPoint } from '../../src/model/core/format';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;

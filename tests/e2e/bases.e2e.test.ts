@@ -9,7 +9,7 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
-import { sceneRows } from '../../src/model/scene';
+import { sceneRows } from '../../src/model/state/scene';
 import { appState, type E2E, openApp, startE2E } from './harness';
 
 let e: E2E;

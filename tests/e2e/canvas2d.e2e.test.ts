@@ -8,8 +8,8 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launchChromium } from '../../scripts/harness.mjs';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { worldToCss } from '../../src/math/space';
-import { formatPoint } from '../../src/model/format';
-import { sceneSegment } from '../../src/model/scene';
+import { formatPoint } from '../../src/model/core/format';
+import { sceneSegment } from '../../src/model/state/scene';
 import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
 /** Is the Canvas 2D fallback's pixel under the CPU p(t) the curve's colour? */

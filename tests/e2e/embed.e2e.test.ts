@@ -7,7 +7,7 @@
 import { createServer, type Server } from 'node:http';
 import type { Frame, Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { sceneSegment } from '../../src/model/scene';
+import { sceneSegment } from '../../src/model/state/scene';
 import { type E2E, startE2E } from './harness';
 
 let e: E2E;

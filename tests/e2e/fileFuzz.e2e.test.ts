@@ -9,8 +9,8 @@
 import fc from 'fast-check';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Geometry } from '../../src/math/hermite';
-import { lectureScene } from '../../src/model/scene';
-import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../src/model/sceneFile';
+import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../src/model/io/sceneFile';
+import { lectureScene } from '../../src/model/state/scene';
 import { type E2E, openApp, startE2E } from './harness';
 
 const FUZZ_N = Number(process.env.FILE_FUZZ_N ?? 100);

@@ -1,7 +1,7 @@
 /** Helpers for end-to-end tests against the production build in headless Chromium. */
 import type { Browser, Page } from 'playwright';
 import { launchChromium, serveBuild } from '../../scripts/harness.mjs';
-import { sceneSegment, sceneT } from '../../src/model/scene';
+import { sceneSegment, sceneT } from '../../src/model/state/scene';
 
 export interface E2E {
   browser: Browser;

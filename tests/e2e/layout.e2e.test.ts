@@ -12,7 +12,7 @@
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { LAST_STEP } from '../../src/model/lecture';
+import { LAST_STEP } from '../../src/model/lessons/lecture';
 import { type E2E, openApp, startE2E } from './harness';
 
 let e: E2E;

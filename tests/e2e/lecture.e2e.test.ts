@@ -5,7 +5,7 @@
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { GEOMETRY_KEYS } from '../../src/math/hermite';
-import { ENTRY_COLOR, rgb } from '../../src/model/palette';
+import { ENTRY_COLOR, rgb } from '../../src/model/display/palette';
 import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
 
 let e: E2E;

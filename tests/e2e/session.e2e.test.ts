@@ -7,11 +7,11 @@
 import fc from 'fast-check';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { EXERCISES } from '../../src/model/exercises';
-import { LECTURE_LENGTH, stepAt } from '../../src/model/lecture';
-import { linkFor, parseLink } from '../../src/model/link';
-import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/savedWork';
-import { lectureScene } from '../../src/model/scene';
+import { EXERCISES } from '../../src/model/exercises/exercises';
+import { linkFor, parseLink } from '../../src/model/io/link';
+import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
+import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
+import { lectureScene } from '../../src/model/state/scene';
 import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;

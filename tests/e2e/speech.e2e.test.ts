@@ -7,10 +7,10 @@
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { basisAt, coefficients, curvePoint, HERMITE_MATRIX, LERP_MATRIX } from '../../src/math/hermite';
-import { stepAt } from '../../src/model/lecture';
-import { stepSpeech } from '../../src/model/lectureSpeech';
-import { spokenNumber } from '../../src/model/speechWords';
-import { knotTangents, measureJoin } from '../../src/model/spline';
+import { stepAt } from '../../src/model/lessons/lecture';
+import { stepSpeech } from '../../src/model/lessons/lectureSpeech';
+import { spokenNumber } from '../../src/model/lessons/speechWords';
+import { knotTangents, measureJoin } from '../../src/model/spline/spline';
 import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
 
 let e: E2E;

@@ -7,10 +7,10 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { type View, worldToCss } from '../../src/math/space';
-import { curveHit } from '../../src/model/curveHit';
-import { handlePosition, hitTest } from '../../src/model/handles';
-import type { Scene } from '../../src/model/scene';
-import { type Spline, sameSpline, segmentCount, segments, splinePoint } from '../../src/model/spline';
+import { curveHit } from '../../src/model/canvas/curveHit';
+import { handlePosition, hitTest } from '../../src/model/canvas/handles';
+import { type Spline, sameSpline, segmentCount, segments, splinePoint } from '../../src/model/spline/spline';
+import type { Scene } from '../../src/model/state/scene';
 import { type E2E, openApp, startE2E } from './harness';
 
 let e: E2E;

@@ -7,10 +7,10 @@
  */
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { formatNumber, formatPoint } from '../../src/model/format';
-import { knotTangents, type Spline, splinePoint, splineTangent } from '../../src/model/spline';
-import { knotNumbers } from '../../src/model/splineNumbers';
-import { ruleFormula, slotTexts } from '../../src/model/splineTex';
+import { formatNumber, formatPoint } from '../../src/model/core/format';
+import { knotTangents, type Spline, splinePoint, splineTangent } from '../../src/model/spline/spline';
+import { knotNumbers } from '../../src/model/spline/splineNumbers';
+import { ruleFormula, slotTexts } from '../../src/model/spline/splineTex';
 import { appState, type E2E, openApp, startE2E } from './harness';
 
 let e: E2E;

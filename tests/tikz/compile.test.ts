@@ -9,11 +9,12 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { fitView } from '../../src/math/space';
-import { createDisplayList, fillDisplayList } from '../../src/model/display';
-import { figureTexts } from '../../src/model/figureText';
-import { sceneTikz } from '../../src/model/figureTikz';
-import { defaultScene, WORLD_FRAME } from '../../src/model/scene';
-import { type AppState, createStore, initialState } from '../../src/model/store';
+import { createDisplayList, fillDisplayList } from '../../src/model/display/display';
+import { figureTexts } from '../../src/model/figures/figureText';
+import { sceneTikz } from '../../src/model/figures/figureTikz';
+import type { AppState } from '../../src/model/state/intents';
+import { defaultScene, WORLD_FRAME } from '../../src/model/state/scene';
+import { createStore, initialState } from '../../src/model/state/store';
 
 function atStep(step: number, extra: Partial<AppState> = {}): AppState {
   const store = createStore(initialState(defaultScene()));

@@ -1,0 +1,297 @@
+/**
+ * The composition root's second stage: takes over what boot.ts started (the store, the sizes, the
+ * stand-in), builds the canvas renderer and the panels, wires events, and runs one demand-driven
+ * rAF loop: intent → store → invalidate() → one frame draws the canvas and updates the panels.
+ * The page loads it as its own chunk after the first paint (main.ts). Importable without side
+ * effects (tests mount it themselves, with createApp).
+ */
+
+import { fitView, type View } from '../math/space';
+import { fitFrame, handlesInView } from '../model/canvas/camera';
+import { fillDisplayList } from '../model/display/display';
+import { sceneSegment, sceneSegmentCount } from '../model/state/scene';
+import type { Store } from '../model/state/store';
+import { DEFAULT_CURVE_SEGMENTS } from '../render/gl/renderer';
+import { attachCanvasInput } from '../ui/canvas/canvasInput';
+import { createViewControls } from '../ui/canvas/viewControls';
+import { byId } from '../ui/kit/dom';
+import { createNotice, type Notice } from '../ui/kit/notice';
+import { whenKatexReady } from '../ui/kit/texPanel';
+import { createPanels, type Panels } from '../ui/panels/panels';
+import { attachKeyboard } from '../ui/session/keyboard';
+import { createSession, type Session } from '../ui/session/session';
+import { createSessionBar } from '../ui/session/sessionBar';
+import { createSafeStorage } from '../ui/session/storage';
+import { type AppBoot, type AppElements, type AppOptions, bootApp } from './boot';
+import { createFrameLoop, type FrameLoop } from './frameLoop';
+import { createStage, RESTORE_TIMEOUT_MS, type StageKind } from './stage';
+
+export type { AppBoot, AppElements, AppOptions } from './boot';
+export { bootApp, findElements } from './boot';
+
+/** A running app, exposed to tests and the bench as `window.hermiteLab`. */
+export interface App {
+  readonly store: Store;
+  readonly session: Session;
+  readonly notice: Notice;
+  readonly loop: FrameLoop;
+  readonly panels: Panels;
+  /** The WebGL2 context while it draws (or is lost and awaited), else null (Canvas 2D). */
+  readonly gl: WebGL2RenderingContext | null;
+  /** What draws the canvas: 'gl', 'lost' (waiting for the context), '2d' or 'none'. */
+  readonly renderer: StageKind;
+  /** True while the SVG stand-in covers a GL view that is still starting (`firstFramesSvg`). */
+  readonly warming: boolean;
+  /** The canvas on screen (the GL one, or the Canvas 2D fallback's). */
+  readonly canvas: HTMLCanvasElement;
+  /** The view used by the last frame. */
+  readonly view: View;
+  /** Draw now, synchronously (bench and tests; the app itself only draws from rAF). */
+  drawNow(): void;
+  /** Rebuild the renderer with `n` curve segments (the bench's N). */
+  setCurveSegments(n: number): void;
+  /** performance.now() when the first frame with a curve was drawn, or NaN. */
+  readonly firstCurveFrameAt: number;
+  /**
+   * Record per-frame timings (ms) until `stopRecording`; with `syncGpu` each frame ends in a
+   * 1-pixel readback of the canvas on screen (Stage.sync: GL readPixels, Canvas 2D getImageData)
+   * so draw time includes rasterisation, the same for both renderers. For the bench only.
+   */
+  startRecording(syncGpu: boolean): void;
+  stopRecording(): FrameRecord;
+  dispose(): void;
+}
+
+/** Per-frame timings recorded for the bench. */
+export interface FrameRecord {
+  readonly frameMs: number[];
+  readonly panelsMs: number[];
+  readonly drawMs: number[];
+  /** Summed ms per panel part (see Panels.breakdown) over the recorded frames. */
+  readonly partsMs: number[];
+}
+
+/** Seconds for t to run from 0 to 1 when playing. */
+const PLAY_PERIOD_S = 4;
+
+/** Start Hermite Lab on the given elements, synchronously (tests; main.ts boots first, then finishes). */
+export function createApp(el: AppElements, options: AppOptions = {}): App {
+  return finishApp(bootApp(el, options));
+}
+
+const finished = new WeakSet<AppBoot>();
+
+/**
+ * The second stage of starting: the renderer (taking over from the stand-in, if the boot drew
+ * one), the panels, the session and the input, and the frame loop. Call once per boot.
+ */
+export function finishApp(boot: AppBoot): App {
+  if (finished.has(boot)) throw new Error('Hermite Lab: finishApp() was called twice');
+  finished.add(boot);
+  const { el, options, store, list, force2d } = boot;
+  let layoutW = boot.layoutW;
+  let layoutH = boot.layoutH;
+  let view = boot.view;
+  let viewFrame = store.state.frame;
+  let requestFrame = () => {};
+  const stage = createStage(el, {
+    force2d,
+    restoreTimeoutMs: options.restoreTimeoutMs ?? RESTORE_TIMEOUT_MS,
+    segments: DEFAULT_CURVE_SEGMENTS,
+    standIn: boot.standIn,
+    invalidate: () => requestFrame(),
+  });
+
+  // Size from the element's layout size × devicePixelRatio, checked every frame. The layout size
+  // is what the ResizeObserver below last reported: reading clientWidth each frame would force a
+  // synchronous layout of everything the panels changed (~2 ms a drag frame).
+  const syncSize = () => {
+    const dpr = window.devicePixelRatio || 1;
+    const canvas = stage.canvas;
+    const gl = stage.gl;
+    const w = Math.max(1, Math.round(layoutW * dpr));
+    const h = Math.max(1, Math.round(layoutH * dpr));
+    if (canvas.width !== w) canvas.width = w;
+    if (canvas.height !== h) canvas.height = h;
+    const bw = gl ? gl.drawingBufferWidth : w;
+    const bh = gl ? gl.drawingBufferHeight : h;
+    const frame = store.state.frame;
+    if (view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr || view.dpr !== dpr || frame !== viewFrame) {
+      viewFrame = frame;
+      view = fitView(frame, bw / dpr, bh / dpr, dpr);
+    }
+  };
+
+  let firstCurveFrameAt = boot.firstCurveFrameAt;
+  /** After each drawn frame: the first is the one the bench times from navigation. */
+  const noteCurveFrame = () => {
+    if (!Number.isNaN(firstCurveFrameAt)) return;
+    firstCurveFrameAt = performance.now();
+    performance.mark('hermite:first-curve-frame');
+  };
+  // The GL view draws first, so its pipelines compile while the panels are built.
+  syncSize();
+  if (stage.draw(fillDisplayList(list, store.state, view), view)) noteCurveFrame();
+  let lastFrameAt = Number.NaN;
+  let record: (FrameRecord & { syncGpu: boolean }) | null = null;
+
+  const notice = createNotice(byId(el.doc, 'notice', HTMLElement));
+  const storage = options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null;
+  const panels = createPanels(el.doc, store, {
+    invalidate: () => loop.invalidate(),
+    notice,
+    canvas: () => stage.canvas,
+    // the shader exercise runs only while the GPU view draws (not while lost, not on Canvas 2D)
+    gl: () => (stage.kind === 'gl' ? stage.gl : null),
+    storage,
+  });
+  let session: Session | null = null;
+  const bar = createSessionBar(el.doc, store, () => mustSession(), notice);
+  session = createSession(
+    store,
+    notice,
+    {
+      onHistory: () => loop.invalidate(),
+      onDisplaced: (on) => bar.showRestore(on),
+      onStorageFailure: (reason) => bar.showStorageWarning(reason),
+    },
+    storage,
+    // A link that asked for Canvas 2D keeps asking (the hash follows the work).
+    force2d ? { renderer: '2d' } : {},
+    boot.openedHash,
+  );
+  const mustSession = (): Session => {
+    if (!session) throw new Error('Hermite Lab: session not ready');
+    return session;
+  };
+  const detachKeys = attachKeyboard(
+    el.doc,
+    store,
+    { undo: () => mustSession().undo(), redo: () => mustSession().redo() },
+    byId(el.doc, 'blank', HTMLElement),
+    notice,
+  );
+
+  const frame = (now: number = performance.now()) => {
+    const s = store.state;
+    if (s.playing) {
+      const dt = Number.isNaN(lastFrameAt) ? 0 : Math.min(0.1, (now - lastFrameAt) / 1000);
+      // Play runs at one segment per PLAY_PERIOD_S and loops over the whole spline.
+      const n = sceneSegmentCount(s.scene);
+      const u = s.scene.u + dt / PLAY_PERIOD_S;
+      store.dispatch({ type: 'setU', u: u >= n ? u - n : u });
+      lastFrameAt = now;
+      loop.invalidate();
+    } else {
+      lastFrameAt = Number.NaN;
+    }
+    const t0 = performance.now();
+    syncSize();
+    // The display list first: the canvas labels keep clear of the arrows it holds (memoised, so
+    // the draw below reuses it).
+    const drawList = fillDisplayList(list, store.state, view);
+    panels.update(store.state, view, drawList);
+    bar.update(store.state);
+    viewControls.update(store.state);
+    const t1 = performance.now();
+    // While the GL context is lost nothing draws, but the panels above stayed live.
+    if (!stage.draw(drawList, view)) return;
+    if (record) {
+      if (record.syncGpu) stage.sync();
+      const t2 = performance.now();
+      record.frameMs.push(t2 - t0);
+      record.panelsMs.push(t1 - t0);
+      record.drawMs.push(t2 - t1);
+      for (let i = 0; i < panels.breakdown.length; i++)
+        record.partsMs[i] = (record.partsMs[i] ?? 0) + (panels.breakdown[i] ?? 0);
+    }
+    noteCurveFrame();
+  };
+  const loop = createFrameLoop(frame);
+  requestFrame = () => loop.invalidate();
+
+  const resize = new ResizeObserver((entries) => {
+    for (const e of entries) {
+      if (e.target !== el.canvas) continue;
+      // clientWidth's whole CSS px, as syncSize used to read them
+      layoutW = Math.round(e.contentRect.width);
+      layoutH = Math.round(e.contentRect.height);
+    }
+    loop.invalidate();
+  });
+  resize.observe(el.canvas);
+  window.addEventListener('resize', loop.invalidate);
+  const unsubscribe = store.subscribe((s, prev) => {
+    loop.invalidate();
+    // A new scene that is not a drag (a preset, a link, a typed value, undo) with a handle off
+    // the view: fit the view to it, so a 1000-long tangent or a loop never leaves handles unseen.
+    if (
+      sceneSegment(s.scene) !== sceneSegment(prev.scene) &&
+      !s.active &&
+      !prev.active &&
+      !handlesInView(s.scene, view, 4)
+    )
+      store.dispatch({ type: 'setFrame', frame: fitFrame(s.scene) });
+  });
+  // Both canvases listen; only the visible one (see stage.ts) receives pointer events.
+  const detachInput = attachCanvasInput(el.canvas, store, () => view, { notice });
+  const detachInput2d = attachCanvasInput(el.canvas2d, store, () => view, { notice });
+  const viewControls = createViewControls(el.doc, store, () => view);
+
+  performance.mark('hermite:panels-built');
+  frame();
+  // Typeset panels fill in when KaTeX's chunk arrives.
+  whenKatexReady(() => loop.invalidate());
+
+  return {
+    store,
+    session: mustSession(),
+    notice,
+    loop,
+    panels,
+    get gl() {
+      return stage.gl;
+    },
+    get renderer() {
+      return stage.kind;
+    },
+    get warming() {
+      return stage.warming;
+    },
+    get canvas() {
+      return stage.canvas;
+    },
+    get view() {
+      return view;
+    },
+    drawNow: () => frame(),
+    setCurveSegments(n) {
+      stage.setSegments(Math.max(1, Math.floor(n)));
+      loop.invalidate();
+    },
+    get firstCurveFrameAt() {
+      return firstCurveFrameAt;
+    },
+    startRecording(syncGpu) {
+      record = { frameMs: [], panelsMs: [], drawMs: [], partsMs: [], syncGpu };
+    },
+    stopRecording() {
+      const r = record ?? { frameMs: [], panelsMs: [], drawMs: [], partsMs: [] };
+      record = null;
+      return { frameMs: r.frameMs, panelsMs: r.panelsMs, drawMs: r.drawMs, partsMs: r.partsMs };
+    },
+    dispose() {
+      loop.stop();
+      mustSession().dispose();
+      detachKeys();
+      unsubscribe();
+      detachInput();
+      viewControls.dispose();
+      detachInput2d();
+      resize.disconnect();
+      window.removeEventListener('resize', loop.invalidate);
+      panels.shaderExercise.dispose();
+      stage.dispose();
+    },
+  };
+}

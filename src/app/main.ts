@@ -1,0 +1,86 @@
+/**
+ * Entry point: open the link or the autosaved work, draw the first curve frame, then load and
+ * start the rest of the app; expose it for tests and the bench.
+ */
+import '../ui/style.css';
+import { parseLink, wantsEmbed } from '../model/io/link';
+import type { EmbedApi } from '../ui/session/embedApi';
+import { showEmbedView } from '../ui/session/embedView';
+import { openingState } from '../ui/session/session';
+import { createSafeStorage } from '../ui/session/storage';
+import { type AppBoot, bootApp, findElements } from './boot';
+import type { App } from './compose';
+import { afterFirstContentfulPaint } from './frameLoop';
+
+declare global {
+  interface Window {
+    hermiteLab?: App;
+    /** The postMessage interface, in the embedded view only. */
+    hermiteLabEmbed?: EmbedApi;
+  }
+}
+
+/**
+ * Draw the first curve frame now and build the rest once it is on screen: the panels' first
+ * build, typesetting and layout take longer than the curve, and a lecture hall sees the curve
+ * first. Nothing is rendered before this module has drawn (`blocking="render"` on the built
+ * page's script, scripts/renderBlocking.ts), so the page's first paint shows the curve. The rest
+ * of the app is its own chunk (app.ts), fetched and started once that paint has been presented:
+ * imported at once, its compile and stylesheet competed with the paint and made it later (README,
+ * Performance). `ready` runs with the whole app.
+ */
+const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
+  afterFirstContentfulPaint(() => {
+    import('./compose')
+      .then(async ({ finishApp }) => {
+        const app = finishApp(boot);
+        document.documentElement.classList.remove('booting');
+        await ready(app);
+        window.hermiteLab = app;
+        // The app started, so the "could not start" note (index.html) goes.
+        document.getElementById('boot-note')?.remove();
+      })
+      .catch((e: unknown) => {
+        console.error(e);
+        // The chunk did not load (offline after an update, a network error) or starting failed.
+        boot.el.glError.textContent = `Hermite Lab could not start (${e instanceof Error ? e.message : String(e)}). Reload the page to try again.`;
+        boot.el.glError.hidden = false;
+      });
+  });
+};
+
+if (wantsEmbed(window.location.hash)) {
+  // An embed is a view of its link: it neither reads nor writes the student's saved work (a
+  // refused link opens the default scene, never the autosave) and does not follow the address.
+  const link = parseLink(window.location.hash);
+  const opening = link.ok ? link.value : null;
+  const panels = opening?.panels ?? [];
+  const showExercise = showEmbedView(document, panels);
+  // Messages posted before the app has finished starting are kept and read once it has.
+  const early: MessageEvent[] = [];
+  const keep = (e: MessageEvent) => {
+    if (early.length < 64) early.push(e);
+  };
+  window.addEventListener('message', keep);
+  const embedApi = import('../ui/session/embedApi');
+  start(bootApp(findElements(document), { start: opening, persist: false, firstFramesSvg: true }), async (app) => {
+    // The exercise row shows while an exercise is open (from the link or a setScene message).
+    showExercise(app.store.state.exercise !== null);
+    app.store.subscribe((s, prev) => {
+      if (s.exercise !== prev.exercise) showExercise(s.exercise !== null);
+    });
+    if (!link.ok)
+      app.notice.show(`The link could not be read, so it was not applied: ${link.errors.join(' ')}`, 'error');
+    const { attachEmbedApi } = await embedApi;
+    window.removeEventListener('message', keep);
+    const view = { panels, renderer: opening?.renderer };
+    window.hermiteLabEmbed = attachEmbedApi(window, app.store, app.panels.tools, view, early);
+  });
+} else {
+  const storage = createSafeStorage(() => window.localStorage);
+  // Decided before the app starts, so a link never autosaves over work it has not kept yet.
+  const { start: opening, message } = openingState(window.location.hash, storage);
+  start(bootApp(findElements(document), { start: opening, persist: true, storage, firstFramesSvg: true }), (app) => {
+    if (message) app.notice.show(message.text, message.kind);
+  });
+}

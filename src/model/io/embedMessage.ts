@@ -1,0 +1,138 @@
+/**
+ * The embed's postMessage interface, pure: what a parent page may ask and what the embed answers.
+ * Requests are plain objects `{ hermiteLab: 1, type, id?, … }` with exactly the keys their type
+ * allows; a scene travels as a link in the link grammar (`src/model/io/link.ts` reads it, so a
+ * message and a link are refused for the same reasons). Anything else reads as `ignore`: the
+ * embed does not answer it at all. The README ("Embedding") documents it.
+ */
+import { LECTURE_LENGTH } from '../lessons/lecture';
+import { type LinkState, MAX_LINK_LENGTH, parseLink } from './link';
+
+/** A request's id, echoed in the answer: a short string or a safe integer. */
+export type MessageId = string | number;
+
+/** Longest id string accepted. */
+export const MAX_ID_LENGTH = 64;
+
+/** What a parent may ask. */
+export type EmbedRequest =
+  | { readonly type: 'setScene'; readonly id: MessageId | null; readonly link: LinkState }
+  | { readonly type: 'setStep'; readonly id: MessageId | null; readonly step: number }
+  | { readonly type: 'getScene'; readonly id: MessageId | null }
+  | { readonly type: 'getExercise'; readonly id: MessageId | null };
+
+/** How a message reads: a request, a well-shaped request that is refused (answered with an error), or nothing. */
+export type ReadMessage =
+  | { readonly kind: 'request'; readonly request: EmbedRequest }
+  | { readonly kind: 'refuse'; readonly id: MessageId | null; readonly errors: readonly string[] }
+  | { readonly kind: 'ignore' };
+
+/** What the embed answers (and posts, unasked, when a verdict is shown: `exercise`). */
+export type EmbedReply =
+  | { readonly hermiteLab: 1; readonly type: 'scene'; readonly id: MessageId | null; readonly link: string }
+  | {
+      readonly hermiteLab: 1;
+      readonly type: 'exercise';
+      readonly id: MessageId | null;
+      readonly exercise: string | null;
+      readonly pass: boolean | null;
+      readonly message: string | null;
+    }
+  | { readonly hermiteLab: 1; readonly type: 'error'; readonly id: MessageId | null; readonly errors: string[] };
+
+const IGNORE: ReadMessage = { kind: 'ignore' };
+
+/** The keys each request type may carry besides `hermiteLab`, `type` and `id`. */
+const EXTRA_KEYS = {
+  setScene: ['link'],
+  setStep: ['step'],
+  getScene: [],
+  getExercise: [],
+} as const satisfies Record<EmbedRequest['type'], readonly string[]>;
+type RequestType = keyof typeof EXTRA_KEYS;
+
+const isRequestType = (t: unknown): t is RequestType => typeof t === 'string' && Object.hasOwn(EXTRA_KEYS, t);
+
+/** A plain object (not an array, not a class instance, no getters are run: own data keys only). */
+function plainRecord(data: unknown): Record<string, unknown> | null {
+  if (typeof data !== 'object' || data === null || Array.isArray(data)) return null;
+  const proto: unknown = Object.getPrototypeOf(data);
+  if (proto !== Object.prototype && proto !== null) return null;
+  const out: Record<string, unknown> = {};
+  for (const key of Reflect.ownKeys(data)) {
+    if (typeof key !== 'string') return null;
+    const d = Object.getOwnPropertyDescriptor(data, key);
+    if (!d || !('value' in d)) return null;
+    out[key] = d.value;
+  }
+  return out;
+}
+
+const readId = (v: unknown): MessageId | null | undefined => {
+  if (v === undefined) return null;
+  if (typeof v === 'string' && v.length <= MAX_ID_LENGTH) return v;
+  if (typeof v === 'number' && Number.isSafeInteger(v)) return v;
+  return undefined; // a bad id: the message is ignored
+};
+
+/** Read a received message's data. Never throws. */
+export function readMessage(data: unknown): ReadMessage {
+  const m = plainRecord(data);
+  if (m?.hermiteLab !== 1 || !isRequestType(m.type)) return IGNORE;
+  const type = m.type;
+  const allowed: readonly string[] = ['hermiteLab', 'type', 'id', ...EXTRA_KEYS[type]];
+  const keys = Object.keys(m);
+  if (keys.length > allowed.length || keys.some((k) => !allowed.includes(k))) return IGNORE;
+  const id = readId(m.id);
+  if (id === undefined) return IGNORE;
+  switch (type) {
+    case 'setScene': {
+      const link = m.link;
+      if (typeof link !== 'string' || link.length > MAX_LINK_LENGTH + 1) return IGNORE;
+      const r = parseLink(link);
+      return r.ok
+        ? { kind: 'request', request: { type, id, link: r.value } }
+        : { kind: 'refuse', id, errors: r.errors };
+    }
+    case 'setStep': {
+      const step = m.step;
+      if (typeof step !== 'number' || !Number.isInteger(step)) return IGNORE;
+      if (step < 0 || step > LECTURE_LENGTH)
+        return { kind: 'refuse', id, errors: [`step: ${step} is outside 0 … ${LECTURE_LENGTH}.`] };
+      return { kind: 'request', request: { type, id, step } };
+    }
+    case 'getScene':
+    case 'getExercise':
+      return { kind: 'request', request: { type, id } };
+  }
+}
+
+/** The `scene` answer. */
+export const sceneReply = (id: MessageId | null, link: string): EmbedReply => ({
+  hermiteLab: 1,
+  type: 'scene',
+  id,
+  link,
+});
+
+/** The `exercise` answer: the verdict on screen (pass and message null while none is shown). */
+export const exerciseReply = (
+  id: MessageId | null,
+  exercise: string | null,
+  verdict: { readonly pass: boolean; readonly message: string } | null,
+): EmbedReply => ({
+  hermiteLab: 1,
+  type: 'exercise',
+  id,
+  exercise,
+  pass: verdict ? verdict.pass : null,
+  message: verdict ? verdict.message : null,
+});
+
+/** The `error` answer to a well-shaped request that was refused. */
+export const errorReply = (id: MessageId | null, errors: readonly string[]): EmbedReply => ({
+  hermiteLab: 1,
+  type: 'error',
+  id,
+  errors: [...errors],
+});

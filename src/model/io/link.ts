@@ -1,0 +1,242 @@
+/**
+ * The shareable link: the URL hash holds the whole scene, in a form a lecturer can write by hand:
+ *   #p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.5&mode=hermite&step=3&projector=1&ex=loop
+ * The grammar is written down in the README ("Links"); this file follows it exactly. Missing
+ * keys take the default scene's values; unknown keys are ignored entirely (their values are not
+ * even %-decoded); any invalid value of a known key rejects the whole link with sentences naming
+ * the key and the limit, and the caller keeps the current state. Nothing here throws.
+ */
+
+import { hermiteOfRows } from '../bases/basisGeometry';
+import { groupDigits, quote } from '../core/format';
+import { COORD_LIMIT } from '../core/limits';
+import { readInteger } from '../core/number';
+import type { Parsed } from '../core/parsed';
+import { EXERCISES, type ExerciseId } from '../exercises/exercises';
+import { LECTURE_LENGTH, LESSONS, type Lesson, lessonOf, PANEL_IDS, type PanelId } from '../lessons/lecture';
+import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
+import { sceneBasisRows } from '../state/sceneBasis';
+import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
+import { LEGACY_KEYS, linkNumber, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
+
+/** Everything a link carries. */
+export interface LinkState {
+  readonly scene: Scene;
+  readonly step: number;
+  readonly projector: boolean;
+  readonly exercise: ExerciseId | null;
+  /** `renderer=2d` asks for the Canvas 2D view instead of WebGL2 (read at start; absent = gl). */
+  readonly renderer?: 'gl' | '2d';
+  /** The chrome-free view for an iframe or a slide (`embed=1`); absent: false. */
+  readonly embed?: boolean;
+  /** The panels an embed shows beside the canvas (`panels=`), in the link's order; absent: none. */
+  readonly panels?: readonly PanelId[];
+}
+
+/** Longest hash accepted (characters, without the '#'). */
+export const MAX_LINK_LENGTH = 2000;
+
+/** The link version this app writes (links carry no `v` while it is 1, so they stay short). */
+export const LINK_VERSION = 1;
+
+/** The value each known key reads to. */
+interface LinkFields {
+  readonly v: number;
+  readonly mode: Mode;
+  readonly step: number;
+  readonly lesson: Lesson['id'];
+  readonly projector: boolean;
+  readonly ex: ExerciseId;
+  readonly renderer: 'gl' | '2d';
+  readonly embed: boolean;
+  readonly panels: readonly PanelId[];
+}
+type LinkKey = keyof LinkFields;
+
+/** Reads one key's (already %-decoded) value; errors are whole sentences naming the key. */
+type KeyReader<T> = (value: string, key: string) => Parsed<T>;
+
+const fail = (error: string): Parsed<never> => ({ ok: false, errors: [error] });
+const ok = <T>(value: T): Parsed<T> => ({ ok: true, value });
+/** Prefix a reader's fragments with the key: "t: 2 is outside 0 … 1." */
+const about = <T>(key: string, r: Parsed<T>): Parsed<T> =>
+  r.ok ? r : { ok: false, errors: r.errors.map((e) => `${key}: ${e}.`) };
+
+/** One of a fixed list of words, exactly (case matters). */
+const oneOf =
+  <T extends string>(words: readonly T[]): KeyReader<T> =>
+  (value, key) => {
+    const found = words.find((w) => w === value);
+    return found !== undefined ? ok(found) : fail(`${key} must be one of ${words.join(', ')}, not ${quote(value)}.`);
+  };
+
+/**
+ * Version 1's keys and how each is read. Adding a key is one entry here (plus its field in
+ * LinkFields, and a line in `linkFor` if the app writes it).
+ */
+const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
+  v: (value, key) => {
+    const n = /^[0-9]+$/.test(value) ? Number(value) : Number.NaN; // v = digits
+    if (n === LINK_VERSION) return ok(n);
+    if (n > LINK_VERSION)
+      return fail(
+        `This link was made by a newer Hermite Lab (link version ${value}); this one reads version ${LINK_VERSION}.`,
+      );
+    return fail(`${key} must be the link version ${LINK_VERSION}, not ${quote(value)}.`);
+  },
+  mode: oneOf<Mode>(['hermite', 'linear']),
+  step: (value, key) => about(key, readInteger(value, { min: 0, max: LECTURE_LENGTH })),
+  lesson: oneOf<Lesson['id']>(LESSONS.map((l) => l.id)),
+  projector: (value, key) =>
+    value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
+  ex: oneOf(EXERCISES.map((e) => e.id)),
+  renderer: oneOf<'gl' | '2d'>(['gl', '2d']),
+  embed: (value, key) =>
+    value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
+  panels: (value, key) => {
+    // panels = panel *( "," panel ), each once; read always, used only with embed=1
+    const ids: PanelId[] = [];
+    for (const part of value.split(',')) {
+      const id = PANEL_IDS.find((p) => p === part);
+      if (id === undefined)
+        return fail(`${key} must be a comma-separated list of ${PANEL_IDS.join(', ')}, not ${quote(value)}.`);
+      if (ids.includes(id)) return fail(`${key} names ${id} more than once; name each panel once.`);
+      ids.push(id);
+    }
+    return ok(ids);
+  },
+};
+
+const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
+/** The spline's keys (splineLink.ts reads them together: which ones may appear depends on the others). */
+const SCENE_KEYS: ReadonlySet<string> = new Set([...SPLINE_KEYS, ...LEGACY_KEYS]);
+/** The basis keys (basisLink.ts reads them together). */
+const BASIS_KEY_SET: ReadonlySet<string> = new Set(BASIS_KEYS);
+
+/** Read one known key into `into` (a generic so the key and its value's type stay paired). */
+function readKey<K extends LinkKey>(key: K, value: string, into: { [P in LinkKey]?: LinkFields[P] }, errors: string[]) {
+  const r = READERS[key](value, key);
+  if (r.ok) into[key] = r.value;
+  else errors.push(...r.errors);
+}
+
+/** The hash (without '#') for a state: the one writer, always the current version. */
+export function linkFor(s: LinkState): string {
+  // The spline keys (the lecture's one segment is written the old way: p0, p1, dp0, dp1, t); a
+  // segment in another basis as that basis's rows g (and t).
+  const parts =
+    s.scene.basis.id === 'hermite'
+      ? writeSplineKeys(s.scene.spline, s.scene.u)
+      : [...writeBasisKeys({ basis: s.scene.basis, g: sceneBasisRows(s.scene) }), `t=${linkNumber(s.scene.u)}`];
+  parts.push(`mode=${s.scene.mode}`);
+  // Steps count within their lesson: global step 10 is the splines lesson's step 2.
+  const lesson = lessonOf(s.step);
+  if (lesson.id !== 'hermite') parts.push(`lesson=${lesson.id}`, `step=${s.step - lesson.first + 1}`);
+  else if (s.step > 0) parts.push(`step=${s.step}`);
+  if (s.projector) parts.push('projector=1');
+  if (s.exercise) parts.push(`ex=${s.exercise}`);
+  if (s.renderer === '2d') parts.push('renderer=2d');
+  if (s.embed) {
+    parts.push('embed=1');
+    if (s.panels && s.panels.length > 0) parts.push(`panels=${s.panels.join(',')}`);
+  }
+  return parts.join('&');
+}
+
+/** Does this hash say anything about a scene? (An empty hash means "no link".) */
+export const linkHasState = (hash: string): boolean => hash.replace(/^#/, '').trim().length > 0;
+
+/** Parse a hash (with or without '#'). Never throws. */
+export function parseLink(hash: string): Parsed<LinkState> {
+  const raw = hash.replace(/^#/, '');
+  if (raw.length > MAX_LINK_LENGTH) {
+    return fail(
+      `This link is ${groupDigits(raw.length)} characters long; links of more than ${groupDigits(MAX_LINK_LENGTH)} characters are not read.`,
+    );
+  }
+  const errors: string[] = [];
+  const fields: { [P in LinkKey]?: LinkFields[P] } = {};
+  const seen = new Map<string, number>();
+  const sceneValues = new Map<string, string>();
+  const basisValues = new Map<string, string>();
+  for (const pair of raw.split('&')) {
+    const eq = pair.indexOf('=');
+    const key = eq < 0 ? pair : pair.slice(0, eq);
+    const sceneKey = SCENE_KEYS.has(key);
+    const basisKey = BASIS_KEY_SET.has(key);
+    if (!sceneKey && !basisKey && !isLinkKey(key)) continue; // unknown (or empty) keys are ignored, value and all
+    seen.set(key, (seen.get(key) ?? 0) + 1);
+    if (seen.get(key) === 2) errors.push(`${key} is given more than once; give each key once.`);
+    if ((seen.get(key) ?? 0) > 1) continue;
+    const encoded = eq < 0 ? '' : pair.slice(eq + 1);
+    let value: string;
+    try {
+      value = decodeURIComponent(encoded);
+    } catch {
+      errors.push(`${key}: ${quote(encoded)} has a broken %-escape (a % must start a UTF-8 byte like %2C).`);
+      continue;
+    }
+    if (sceneKey) sceneValues.set(key, value);
+    else if (basisKey) basisValues.set(key, value);
+    else if (isLinkKey(key)) readKey(key, value, fields, errors);
+  }
+  const spline = readSplineKeys(sceneValues);
+  const basis = readBasisKeys(basisValues);
+  // The scene's sentences first: links (and the app's writer) put the scene keys first.
+  if (!spline.ok) errors.unshift(...spline.errors);
+  if (basis && !basis.ok) errors.unshift(...basis.errors);
+  const both = [...sceneValues.keys()].filter((k) => k !== 't' && k !== 'u');
+  if (basis?.ok && both.length > 0)
+    errors.unshift(
+      `g gives the segment in basis=${basis.value.basis.id}, so ${both.join(', ')} cannot give it too; use one or the other.`,
+    );
+  if (!spline.ok || errors.length > 0) return { ok: false, errors };
+  const step = globalStep(fields.lesson, fields.step, errors);
+  if (errors.length > 0) return { ok: false, errors };
+  const mode = fields.mode ?? defaultScene().mode;
+  let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
+  if (basis?.ok) {
+    // The segment the rows draw in their basis, stored as Hermite (the same curve).
+    const g = hermiteOfRows(basis.value.g, basis.value.basis.matrix);
+    const far = [g.p0, g.p1, g.dp0, g.dp1].some((p) => p.some((v) => !(Math.abs(v) <= COORD_LIMIT)));
+    if (far)
+      return fail(
+        `g: in basis=${basis.value.basis.id} these rows give a curve beyond the canvas’s limits (points and tangents within ±1 000 000).`,
+      );
+    scene = { ...lectureScene(g, spline.value.u, mode), basis: basis.value.basis };
+  }
+  return {
+    ok: true,
+    value: {
+      scene,
+      step,
+      projector: fields.projector ?? false,
+      exercise: fields.ex ?? null,
+      ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
+      ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
+    },
+  };
+}
+
+/**
+ * The app's step number for a lesson and its step: `lesson=splines&step=2` is step 10. Without
+ * `lesson` (or lesson=hermite), step is the seed lecture's 0 … 8; the splines lesson's steps are
+ * 1 … its length (no step means its first).
+ */
+function globalStep(lesson: Lesson['id'] | undefined, step: number | undefined, errors: string[]): number {
+  const l = LESSONS.find((x) => x.id === (lesson ?? 'hermite')) ?? LESSONS[0];
+  if (!l || l.id === 'hermite') return step ?? 0;
+  const length = l.last - l.first + 1;
+  const k = step ?? 1;
+  if (k < 1 || k > length) {
+    errors.push(`step: ${k} is outside 1 … ${length} (the ${l.title.toLowerCase()} lesson has ${length} steps).`);
+    return 0;
+  }
+  return l.first + k - 1;
+}
+
+/**
+ * Does this hash ask for the embedded view (an exact `embed=1` pair)? Checked before the link is
+ * read, so an embed whose link is refused still never opens the student's saved work.
+ */
+export const wantsEmbed = (hash: string): boolean => hash.replace(/^#/, '').split('&').includes('embed=1');

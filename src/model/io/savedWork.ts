@@ -1,0 +1,129 @@
+/**
+ * What the browser keeps for the user, decided in pure code (src/ui/session/session.ts does the storage):
+ * the autosave and whether it can be read, the earlier work a link displaced (a small stack, kept
+ * until the user chooses), and where an unreadable autosave is copied so it can still be recovered.
+ * All stored values are link texts (`linkFor`), one per line in the stack.
+ */
+import { GEOMETRY_KEYS } from '../../math/hermite';
+import { quote } from '../core/format';
+import { sameSpline } from '../spline/spline';
+import { defaultScene, type Scene } from '../state/scene';
+import { type LinkState, linkFor, parseLink } from './link';
+
+/** The autosave (a link text). */
+export const SAVE_KEY = 'hermite-lab/v1/work';
+/** Earlier work displaced by links, oldest first, one link text per line. */
+export const PREVIOUS_KEY = 'hermite-lab/v1/previous';
+/** The last link opened, as written back by `linkFor` (an unedited link scene is not work to keep). */
+export const OPENED_KEY = 'hermite-lab/v1/opened';
+/** Where an unreadable autosave is copied; further ones go to `…-2`, `…-3`, … */
+export const RECOVERY_KEY = 'hermite-lab/v1/unreadable';
+/** Pieces of earlier work kept at most (the oldest goes first). */
+export const EARLIER_LIMIT = 8;
+/** Recovery keys tried before giving up. */
+export const RECOVERY_SLOTS = 10;
+
+/** Same curve (spline and mode)? u, step and projector are not work. */
+export const sameWork = (a: Scene, b: Scene): boolean => a.mode === b.mode && sameSpline(a.spline, b.spline);
+
+/** The autosave as read back. */
+export type SaveReading =
+  | { readonly kind: 'none' }
+  | { readonly kind: 'ok'; readonly value: LinkState }
+  | { readonly kind: 'unreadable'; readonly reason: string };
+
+/**
+ * Read an autosave. The app always writes the whole curve — all four geometry entries of the
+ * lecture's segment, or a spline's knots — so a value with neither (e.g. `garbage`, which as a
+ * link would mean "the default scene") is not a save: never report the default scene as "your
+ * work restored".
+ */
+export function readSave(text: string | null): SaveReading {
+  if (text === null) return { kind: 'none' };
+  const keys = new Set(text.split('&').map((pair) => pair.split('=', 1)[0]));
+  if (!keys.has('knots') && !GEOMETRY_KEYS.every((k) => keys.has(k)))
+    return { kind: 'unreadable', reason: `it is not a scene: ${quote(text)}` };
+  const parsed = parseLink(text);
+  return parsed.ok ? { kind: 'ok', value: parsed.value } : { kind: 'unreadable', reason: parsed.errors.join(' ') };
+}
+
+/** The stored stack of earlier work (unreadable lines are dropped). */
+export function earlierFrom(text: string | null): LinkState[] {
+  if (!text) return [];
+  const kept: LinkState[] = [];
+  for (const line of text.split('\n')) {
+    const r = readSave(line);
+    if (r.kind === 'ok') kept.push(r.value);
+  }
+  return kept;
+}
+
+/** The stack as stored. */
+export const earlierText = (kept: readonly LinkState[]): string => kept.map(linkFor).join('\n');
+
+/** What opening a link does to what is kept. */
+export interface Displacement {
+  /** The new stack of earlier work (most recent last). */
+  readonly kept: readonly LinkState[];
+  /** The link now open (to store under OPENED_KEY). */
+  readonly opened: LinkState;
+}
+
+/**
+ * Open `link` over `work` (what is on screen, or the autosave on a fresh load). Returns null when
+ * it displaces nothing (the same curve, e.g. a reload of the app's own address). The work is kept
+ * unless it can be had again without it: the unedited scene of the last link opened (so link C
+ * after link B keeps A, not B), or the untouched default scene (Reset). Edited link scenes are work.
+ */
+export function displace(
+  kept: readonly LinkState[],
+  opened: LinkState | null,
+  work: LinkState | null,
+  link: LinkState,
+): Displacement | null {
+  if (work && sameWork(work.scene, link.scene)) return null;
+  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene()))
+    return { kept, opened: link };
+  const rest = kept.filter((k) => !sameWork(k.scene, work.scene));
+  return { kept: [...rest, work].slice(-EARLIER_LIMIT), opened: link };
+}
+
+/** Where a recovery of `text` goes. */
+export type RecoverySlot =
+  /** Already kept there: write nothing (reloading over the same unreadable save makes no copies). */
+  | { readonly key: string; readonly write: false }
+  /** A free key: copy it there (never over an earlier, different recovery). */
+  | { readonly key: string; readonly write: true }
+  /** Every slot holds something else. */
+  | null;
+
+/** The recovery key for `text`, given what each key holds now. */
+export function recoverySlot(text: string, holds: (key: string) => string | null): RecoverySlot {
+  let free: string | null = null;
+  for (let i = 1; i <= RECOVERY_SLOTS; i++) {
+    const key = i === 1 ? RECOVERY_KEY : `${RECOVERY_KEY}-${i}`;
+    const v = holds(key);
+    if (v === text) return { key, write: false };
+    if (v === null && free === null) free = key;
+  }
+  return free === null ? null : { key: free, write: true };
+}
+
+/**
+ * Bring back the most recent earlier work over `work`. What is on screen, if it is work (see
+ * displace), goes to the bottom of the stack, so pressing Restore again walks through everything
+ * kept and never drops the scene it replaces. Null when nothing is kept.
+ */
+export function restoreTop(
+  kept: readonly LinkState[],
+  opened: LinkState | null,
+  work: LinkState,
+): { readonly restored: LinkState; readonly kept: readonly LinkState[] } | null {
+  const restored = kept[kept.length - 1];
+  if (!restored) return null;
+  const rest = kept.slice(0, -1);
+  const d = displace(rest, opened, work, restored);
+  const pushed = d && d.kept.length > 0 && d.kept !== rest ? d.kept[d.kept.length - 1] : undefined;
+  const others = rest.filter((k) => !pushed || !sameWork(k.scene, pushed.scene));
+  return { restored, kept: pushed ? [pushed, ...others].slice(0, EARLIER_LIMIT) : rest };
+}

@@ -1,0 +1,73 @@
+/**
+ * What the app's state is and what may be asked of it: the types the store (store.ts) applies and
+ * every reader (canvas, panels, renderers) and writer of intents shares. Types only, so that any
+ * model module may name an intent without importing the store.
+ */
+import type { GeometryKey } from '../../math/hermite';
+import type { WorldFrame } from '../../math/space';
+import type { BasisChoice } from '../bases/basisChoice';
+import type { HandleId } from '../canvas/handleId';
+import type { ExerciseId } from '../exercises/exercises';
+import type { Mode, Scene } from './scene';
+import type { BasisKeep } from './sceneBasis';
+import type { SplineEdit } from './sceneEdit';
+
+/** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
+export interface AppState {
+  readonly scene: Scene;
+  /** The handle under the pointer, for hover feedback. */
+  readonly hover: HandleId | null;
+  /** The handle being dragged. */
+  readonly active: HandleId | null;
+  /** Show H0·p0, H1·p1, H2·p′0, H3·p′1 tip to tail on the canvas. */
+  readonly showWeights: boolean;
+  /** t is animating. */
+  readonly playing: boolean;
+  /** Lecture step 1..8, or 0 for free exploration. */
+  readonly step: number;
+  /** Projector mode: high contrast, large maths, thick curve, no chrome. */
+  readonly projector: boolean;
+  /** The open exercise, if any. */
+  readonly exercise: ExerciseId | null;
+  /** The world rectangle the canvas shows (zoom and pan; see camera.ts). */
+  readonly frame: WorldFrame;
+  /** Drags snap handles to the grid. */
+  readonly snap: boolean;
+  /**
+   * The knot the spline tools act on (Delete, the join menu, the rule's formula): the last knot
+   * clicked, focused or added. Always a knot of the scene's spline (kept in range by `reduce`).
+   */
+  readonly selectedKnot: number;
+}
+
+/** Something the user (or a test) wants to happen. */
+export type Intent =
+  | { readonly type: 'setEntry'; readonly key: GeometryKey; readonly value: readonly [number, number] }
+  /** The parameter u (for the lecture's one segment, t). */
+  | { readonly type: 'setU'; readonly u: number }
+  | { readonly type: 'setMode'; readonly mode: Mode }
+  /** Show the segment in another basis, keeping the curve (rows converted) or the numbers (see sceneBasis.ts). */
+  | { readonly type: 'setBasis'; readonly basis: BasisChoice; readonly keep: BasisKeep }
+  /** Row `row` (0 … 3) of the segment's G in the active basis (a Bézier control point, a B-spline point, …). */
+  | { readonly type: 'setBasisRow'; readonly row: number; readonly value: readonly [number, number] }
+  /** A spline edit (knots, joins, rule, closed; see sceneEdit.ts): refused edits change nothing. */
+  | { readonly type: 'spline'; readonly edit: SplineEdit }
+  | { readonly type: 'setScene'; readonly scene: Scene }
+  | { readonly type: 'hover'; readonly handle: HandleId | null }
+  | { readonly type: 'activate'; readonly handle: HandleId | null }
+  | { readonly type: 'showWeights'; readonly on: boolean }
+  | { readonly type: 'play'; readonly on: boolean }
+  | { readonly type: 'setStep'; readonly step: number }
+  | { readonly type: 'setProjector'; readonly on: boolean }
+  | { readonly type: 'setExercise'; readonly id: ExerciseId | null }
+  | { readonly type: 'setFrame'; readonly frame: WorldFrame }
+  | { readonly type: 'setSnap'; readonly on: boolean }
+  | { readonly type: 'selectKnot'; readonly knot: number }
+  /** Everything a link or saved session holds, at once (one undo step). */
+  | {
+      readonly type: 'load';
+      readonly scene: Scene;
+      readonly step: number;
+      readonly projector: boolean;
+      readonly exercise: ExerciseId | null;
+    };

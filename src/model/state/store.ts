@@ -1,0 +1,257 @@
+/**
+ * The store: the only place state changes. UI and renderers read `state` and send intents;
+ * listeners are told after every change (and only when something changed).
+ */
+
+import type { GeometryKey } from '../../math/hermite';
+import type { WorldFrame } from '../../math/space';
+import { type BasisChoice, choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
+import { lessonFrame } from '../canvas/camera';
+import type { HandleId } from '../canvas/handleId';
+import { type ExerciseId, exerciseById } from '../exercises/exercises';
+import { basisStep, LAST_STEP, type LectureStep, lessonOf, stepAt } from '../lessons/lecture';
+import type { AppState, Intent } from './intents';
+import {
+  COORD_LIMIT,
+  type Mode,
+  type Scene,
+  sceneSegment,
+  sceneSegmentCount,
+  sceneWithEntry,
+  sceneWithGeometry,
+  splineScene,
+  WORLD_FRAME,
+} from './scene';
+import { type BasisKeep, oneSegmentProblem, withBasis, withBasisRow } from './sceneBasis';
+import { type SplineEdit, sceneEdit } from './sceneEdit';
+
+/** A listener gets the new and the previous state. */
+export type Listener = (state: AppState, previous: AppState) => void;
+
+/** A minimal intent store. */
+export interface Store {
+  readonly state: AppState;
+  dispatch(intent: Intent): void;
+  subscribe(listener: Listener): () => void;
+}
+
+const valid = (v: readonly [number, number]): boolean =>
+  Number.isFinite(v[0]) && Number.isFinite(v[1]) && Math.abs(v[0]) <= COORD_LIMIT && Math.abs(v[1]) <= COORD_LIMIT;
+
+/** Apply an intent to a scene; returns the same object when nothing changes or it is invalid. */
+export function reduceScene(s: Scene, intent: Intent): Scene {
+  switch (intent.type) {
+    case 'setEntry': {
+      const old = sceneSegment(s)[intent.key];
+      if (!valid(intent.value) || (old[0] === intent.value[0] && old[1] === intent.value[1])) return s;
+      return sceneWithEntry(s, intent.key, intent.value);
+    }
+    case 'setU': {
+      if (!Number.isFinite(intent.u)) return s;
+      const u = Math.min(sceneSegmentCount(s), Math.max(0, intent.u));
+      return u === s.u ? s : { ...s, u };
+    }
+    case 'setMode':
+      return intent.mode === s.mode ? s : { ...s, mode: intent.mode };
+    case 'setScene':
+      return intent.scene;
+    case 'setBasis': {
+      const r = withBasis(s, intent.basis, intent.keep);
+      return r.ok ? r.value : s;
+    }
+    case 'setBasisRow': {
+      const r = withBasisRow(s, intent.row, [intent.value[0], intent.value[1]]);
+      return r.ok ? r.value : s;
+    }
+    case 'spline': {
+      const r = sceneEdit(s, intent.edit);
+      return r.ok ? r.value : s;
+    }
+    default:
+      return s;
+  }
+}
+
+function reduceApp(s: AppState, intent: Intent): AppState {
+  switch (intent.type) {
+    case 'hover':
+      return s.hover === intent.handle ? s : { ...s, hover: intent.handle };
+    case 'activate':
+      return s.active === intent.handle ? s : { ...s, active: intent.handle };
+    case 'showWeights':
+      return s.showWeights === intent.on ? s : { ...s, showWeights: intent.on };
+    case 'play':
+      return s.playing === intent.on ? s : { ...s, playing: intent.on };
+    case 'setStep': {
+      if (!Number.isInteger(intent.step)) return s;
+      const step = Math.max(0, Math.min(LAST_STEP, intent.step));
+      if (step === s.step) return s;
+      // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
+      // on screen. A splines step also sets up its curve (see enterStepScene).
+      const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
+      const entered = { ...s, step, showWeights, scene: enterStepScene(s.scene, step) };
+      // A bases step shows every row of G (they can lie outside the lecture's view); leaving the
+      // lesson returns to the lecture's view when the handles fit it.
+      const bases = lessonOf(step).id === 'bases';
+      const leaving = !bases && s.step > 0 && lessonOf(s.step).id === 'bases';
+      if (step === 0 || !(bases || leaving)) return entered;
+      return { ...entered, frame: lessonFrame(stepMode(entered).scene, s.frame, bases) };
+    }
+    case 'setBasis': {
+      // In a lesson step the basis belongs to the step: asking for another moves to the bases
+      // step that teaches it (or to Explore, for a basis no step teaches), so the canvas and the
+      // step's equations never disagree. Refused switches (a spline of many knots) change nothing.
+      const scene = reduceScene(s.scene, intent);
+      if (scene === s.scene) return s;
+      const want = stepAt(s.step).basis ?? 'hermite';
+      if (s.step === 0 || want === 'any' || want === scene.basis.id) return { ...s, scene };
+      const step = basisStep(scene.basis.id) ?? 0;
+      return { ...s, scene, step, showWeights: step > 0 ? stepAt(step).weights : s.showWeights };
+    }
+    case 'setMode': {
+      // In a lecture step the mode belongs to the step: asking for the other mode moves to the
+      // step that teaches it (Linear → step 1, Hermite from step 1 → step 2), so the canvas and
+      // the equations never disagree.
+      if (s.step === 0 || intent.mode === stepAt(s.step).mode) break;
+      const step = intent.mode === 'linear' ? 1 : 2;
+      return { ...s, step, showWeights: stepAt(step).weights };
+    }
+    case 'setFrame': {
+      const f = intent.frame;
+      const ok = [f.xMin, f.xMax, f.yMin, f.yMax].every(Number.isFinite) && f.xMax > f.xMin && f.yMax > f.yMin;
+      return ok ? { ...s, frame: f } : s;
+    }
+    case 'setSnap':
+      return s.snap === intent.on ? s : { ...s, snap: intent.on };
+    case 'spline': {
+      // A new knot is selected: the tools act on what was just made.
+      const scene = reduceScene(s.scene, intent);
+      if (scene === s.scene) return s;
+      const e = intent.edit;
+      const selectedKnot =
+        e.type === 'addKnot' ? scene.spline.knots.length - 1 : e.type === 'insertKnot' ? e.segment + 1 : s.selectedKnot;
+      return { ...s, scene, selectedKnot };
+    }
+    case 'selectKnot':
+      if (!Number.isInteger(intent.knot) || !s.scene.spline.knots[intent.knot]) return s;
+      return s.selectedKnot === intent.knot ? s : { ...s, selectedKnot: intent.knot };
+    case 'setProjector':
+      return s.projector === intent.on ? s : { ...s, projector: intent.on };
+    case 'setExercise': {
+      if (s.exercise === intent.id) return s;
+      // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
+      // splines exercise opened during the seed lecture (or the other way round) goes to its lesson.
+      const home = exerciseById(intent.id)?.step ?? s.step;
+      const elsewhere = stepAt(s.step).mode !== stepAt(home).mode || lessonOf(s.step) !== lessonOf(home);
+      const step = s.step > 0 && elsewhere ? home : s.step;
+      return { ...s, exercise: intent.id, step };
+    }
+    case 'load': {
+      const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LAST_STEP, intent.step)) : 0;
+      const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
+      const scene = enterStepScene(intent.scene, step, true);
+      return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
+    }
+  }
+  const scene = reduceScene(s.scene, intent);
+  return scene === s.scene ? s : { ...s, scene };
+}
+
+/**
+ * The scene on entering step `step`: a splines step that starts from a spline replaces the
+ * lecture's lone segment (fewer than 3 knots) with its own, and sets the rule it teaches (a
+ * manual rule bakes the current tangents in, so the curve does not jump). The student's own
+ * spline of 3 or more knots is kept. Other steps leave the scene alone. A link or a file (`load`,
+ * `keepRule`) keeps its own spline and rule; only a lone segment is replaced by the step's start
+ * (so `#lesson=splines&step=3` opens on the lesson's curve).
+ */
+function enterStepScene(scene: Scene, step: number, keepRule = false): Scene {
+  const st = stepAt(step);
+  if (step === 0 || !st.rule) return scene;
+  const lone = st.start !== undefined && scene.spline.knots.length < 3;
+  if (keepRule && !lone) return scene;
+  const base: Scene = lone && st.start ? splineScene(st.start, 0.5, 'hermite') : scene;
+  const r = sceneEdit(base, { type: 'setRule', rule: st.rule });
+  return r.ok ? r.value : base;
+}
+
+/**
+ * The one invariant between the lecture and the scene: in a lecture step the scene is drawn in
+ * the step's mode, whatever put it there (a preset, a link, an import, undo, an exercise).
+ */
+function stepMode(s: AppState): AppState {
+  if (s.step === 0) return s;
+  const st = stepAt(s.step);
+  const mode = st.mode;
+  // The seed lecture and the splines lesson teach the Hermite basis, each bases step its own: a
+  // scene in another basis (a link, an import, undo) is shown in the step's basis, the same curve.
+  const scene = stepBasis(s.scene.mode === mode ? s.scene : { ...s.scene, mode }, st.basis);
+  return scene === s.scene ? s : { ...s, scene };
+}
+
+/**
+ * The scene shown in a step's basis (see LectureStep.basis), keeping the curve: Hermite when the
+ * step names none, any basis for 'any', a typed matrix for 'custom' (the current M, typed: the
+ * same curve). A spline of many knots becomes its segment under u first (other bases hold one).
+ */
+function stepBasis(scene: Scene, want: LectureStep['basis']): Scene {
+  const id = want ?? 'hermite';
+  if (id === 'any' || scene.basis.id === id) return scene;
+  const choice =
+    id === 'custom'
+      ? customChoice(choiceExact(scene.basis))
+      : { ok: true as const, value: id === 'hermite' ? HERMITE_CHOICE : registeredChoice(id) };
+  if (!choice.ok) return scene;
+  const lone =
+    oneSegmentProblem(scene) === null || id === 'hermite' ? scene : sceneWithGeometry(scene, sceneSegment(scene));
+  const r = withBasis(lone, choice.value, 'curve');
+  return r.ok ? r.value : scene;
+}
+/** The selected knot stays a knot of the spline (a deleted last knot moves the selection down). */
+function selectionInRange(s: AppState): AppState {
+  const k = Math.min(s.selectedKnot, s.scene.spline.knots.length - 1);
+  return k === s.selectedKnot ? s : { ...s, selectedKnot: k };
+}
+
+/** Apply an intent to the whole app state (same object when nothing changes). */
+export function reduce(s: AppState, intent: Intent): AppState {
+  const next = reduceApp(s, intent);
+  return next === s ? s : selectionInRange(stepMode(next));
+}
+
+/** The app state around a scene, with no interaction going on. */
+export const initialState = (scene: Scene): AppState => ({
+  scene,
+  hover: null,
+  active: null,
+  showWeights: false,
+  playing: false,
+  step: 0,
+  projector: false,
+  exercise: null,
+  frame: WORLD_FRAME,
+  snap: false,
+  selectedKnot: 0,
+});
+
+/** Create a store holding `initial`. */
+export function createStore(initial: AppState): Store {
+  let state = initial;
+  const listeners = new Set<Listener>();
+  return {
+    get state() {
+      return state;
+    },
+    dispatch(intent) {
+      const previous = state;
+      const next = reduce(state, intent);
+      if (next === previous) return;
+      state = next;
+      for (const l of listeners) l(state, previous);
+    },
+    subscribe(listener) {
+      listeners.add(listener);
+      return () => listeners.delete(listener);
+    },
+  };
+}

@@ -1,0 +1,148 @@
+/**
+ * The Canvas 2D renderer: draws the same display list as the WebGL2 renderer, from the same maths
+ * — the fallback when WebGL2 is missing, fails or is lost (and `renderer=2d` in the link). Each
+ * segment of a curve is converted to a cubic Bézier through the basis matrices
+ * (src/math/bezier.ts) and the whole chain is one path of `bezierCurveTo`s, stroked once; the grid, widths, caps, dashes and marks follow the shaders.
+ * World → device px (y down) is the View's affine map, under which Bézier curves stay Bézier.
+ */
+import { bezierFromBasis, bezierPiece } from '../../math/bezier';
+import { type View, visibleWorld } from '../../math/space';
+import type { DisplayCurve, DisplayList } from '../../model/display/display';
+import { CANVAS_COLOR } from '../../model/display/palette';
+import type { Renderer } from '../renderer';
+import { cssColor, drawMarks } from './marks';
+
+const GRID_COLORS = {
+  normal: [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis],
+  strong: [CANVAS_COLOR.gridMinorStrong, CANVAS_COLOR.gridMajorStrong, CANVAS_COLOR.axisStrong],
+} as const;
+/** Grid half-widths in CSS px for minor, major and axis lines (as grid.vert). */
+const GRID_HALF_WIDTH = [0.5, 0.75, 1] as const;
+/** Dash length as a fraction of each 1/dashes of t (curve.frag keeps fract(t·dashes) ≤ 0.6). */
+const DASH_ON = 0.6;
+
+/** Create the Canvas 2D renderer on a 2D context (its canvas sized by the caller). */
+export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer {
+  let view: View | null = null;
+  const x = (wx: number) => (view ? (view.cssWidth / 2 + (wx - view.centerX) * view.cssPerUnit) * view.dpr : 0);
+  const y = (wy: number) => (view ? (view.cssHeight / 2 - (wy - view.centerY) * view.cssPerUnit) * view.dpr : 0);
+  const ctrl = new Float64Array(8);
+  const piece = new Float64Array(8);
+
+  const grid = (list: DisplayList, v: View) => {
+    const w = ctx.canvas.width;
+    const h = ctx.canvas.height;
+    const visible = visibleWorld(v);
+    const step = list.grid.step;
+    const colors = GRID_COLORS[list.grid.strong ? 'strong' : 'normal'];
+    const x0 = Math.ceil(visible.xMin / step);
+    const x1 = Math.floor(visible.xMax / step);
+    const y0 = Math.ceil(visible.yMin / step);
+    const y1 = Math.floor(visible.yMax / step);
+    if (x1 - x0 + 1 + (y1 - y0 + 1) > 4096) return;
+    // Where lines cross the darker wins whatever the order (grid.frag blends with MIN).
+    ctx.globalCompositeOperation = 'darken';
+    for (let pass = 0; pass < 2; pass++) {
+      const [k0, k1] = pass === 0 ? [x0, x1] : [y0, y1];
+      for (let k = k0; k <= k1; k++) {
+        const ki = Math.round(Math.abs(k));
+        const kind = ki === 0 ? 2 : ki % 4 === 0 ? 1 : 0;
+        const hw = GRID_HALF_WIDTH[kind] * v.dpr;
+        ctx.fillStyle = colors[kind];
+        if (pass === 0) ctx.fillRect(x(k * step) - hw, 0, 2 * hw, h);
+        else ctx.fillRect(0, y(k * step) - hw, w, 2 * hw);
+      }
+    }
+    ctx.globalCompositeOperation = 'source-over';
+  };
+
+  const bezierTo = (c: Float64Array, move: boolean) => {
+    if (move) ctx.moveTo(x(c[0] ?? 0), y(c[1] ?? 0));
+    ctx.bezierCurveTo(x(c[2] ?? 0), y(c[3] ?? 0), x(c[4] ?? 0), y(c[5] ?? 0), x(c[6] ?? 0), y(c[7] ?? 0));
+  };
+
+  /** A half-disc cap at control point `end` (0: t = 0, 3: t = 1), facing away from the curve. */
+  const cap = (c: Float64Array, end: 0 | 3, r: number) => {
+    const px = x(c[2 * end] ?? 0);
+    const py = y(c[2 * end + 1] ?? 0);
+    // Outward direction: away from the nearest distinct control point.
+    let dx = 0;
+    let dy = 0;
+    for (const k of end === 0 ? [1, 2, 3] : [2, 1, 0]) {
+      dx = px - x(c[2 * k] ?? 0);
+      dy = py - y(c[2 * k + 1] ?? 0);
+      if (Math.hypot(dx, dy) > 1e-6) break;
+    }
+    const a = Math.atan2(dy, dx);
+    ctx.beginPath();
+    ctx.arc(px, py, r, a - Math.PI / 2, a + Math.PI / 2);
+    ctx.closePath();
+    ctx.fill();
+  };
+
+  /** The chain's outward end direction at one of its two ends, for a dashed curve's caps. */
+  const chainCap = (c: DisplayCurve, end: 0 | 3, r: number) => {
+    const g = end === 0 ? c.segments[0] : c.segments[c.segments.length - 1];
+    if (!g) return;
+    bezierFromBasis(g, c.basis, ctrl);
+    cap(ctrl, end, r);
+  };
+
+  const curve = (c: DisplayCurve, v: View) => {
+    const width = c.widthCss * v.dpr;
+    ctx.lineWidth = width;
+    ctx.strokeStyle = ctx.fillStyle = cssColor(c.color[0], c.color[1], c.color[2], c.color[3]);
+    ctx.beginPath();
+    if (c.dashes <= 0) {
+      // Every segment in one path, stroked once: joins are round and overlaps count once (as the
+      // GL coverage mask), the spline's two ends get round caps.
+      ctx.lineCap = 'round';
+      ctx.lineJoin = 'round';
+      let endX = Number.NaN;
+      let endY = Number.NaN;
+      for (const g of c.segments) {
+        bezierFromBasis(g, c.basis, ctrl);
+        bezierTo(ctrl, ctrl[0] !== endX || ctrl[1] !== endY);
+        endX = ctrl[6] ?? 0;
+        endY = ctrl[7] ?? 0;
+      }
+      if (c.closed) ctx.closePath();
+      ctx.stroke();
+      return;
+    }
+    // Dashes measured along each segment's t, like the shader; flat dash ends, round caps only
+    // at the chain's two ends.
+    ctx.lineCap = 'butt';
+    for (const g of c.segments) {
+      bezierFromBasis(g, c.basis, ctrl);
+      for (let k = 0; k < c.dashes; k++) {
+        bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + DASH_ON) / c.dashes), piece);
+        bezierTo(piece, true);
+      }
+    }
+    ctx.stroke();
+    if (c.closed) return;
+    chainCap(c, 0, width / 2);
+    chainCap(c, 3, width / 2);
+  };
+
+  return {
+    draw(list, v) {
+      view = v;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.globalAlpha = 1;
+      ctx.globalCompositeOperation = 'source-over';
+      ctx.fillStyle = CANVAS_COLOR.background;
+      ctx.fillRect(0, 0, ctx.canvas.width, ctx.canvas.height);
+      grid(list, v);
+      for (let i = 0; i < list.curveCount; i++) {
+        const c = list.curves[i];
+        if (c) curve(c, v);
+      }
+      drawMarks(ctx, list.marks, list.markCount, x, y, v.dpr);
+    },
+    dispose() {
+      view = null;
+    },
+  };
+}

@@ -1,0 +1,250 @@
+/**
+ * The WebGL2 renderer: draws a display list (src/model/display/display.ts) — grid, curves, marks. Owns its
+ * GL resources and rebuilds nothing per frame; per draw it uploads uniforms, the curve segments
+ * that changed (per display slot, segmentBuffer.ts) and the marks that changed. The canvas keeps
+ * its last frame (preserveDrawingBuffer), so when the view, the grid and every curve's basis and
+ * style are the last frame's, only the pixels that changed are drawn again (damage.ts): the old
+ * and new places of the segments that are other objects (a knot drag under a local rule changes
+ * four) and of the marks that moved (Play moves the point at u), grid, segments and marks that
+ * reach into that rectangle drawn scissored to it, in the usual order. A change that moves more
+ * than half the canvas, or a new tessellation, draws everything. Sizes arrive in CSS px and
+ * become device px here (× view.dpr). Restorable: a new renderer on a restored context draws its
+ * first list whole.
+ */
+import { type Geometry, HERMITE_MATRIX, type Mat4 } from '../../math/hermite';
+import { type View, visibleWorld, worldToClipParams } from '../../math/space';
+import type { DisplayList, Rgba } from '../../model/display/display';
+import type { Renderer } from '../renderer';
+import { createCurveRenderer } from './curveRenderer';
+import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } from './damage';
+import { createGridRenderer } from './gridRenderer';
+import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
+
+/** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
+export const DEFAULT_CURVE_SEGMENTS = 256;
+
+/** The GL renderer, with what its last draw uploaded and redrew (for the bench and tests). */
+export interface GlRenderer extends Renderer {
+  /** Bytes of curve segment data the last draw uploaded (all curves). */
+  readonly curveBytes: number;
+  /** Bytes of mark data the last draw uploaded. */
+  readonly markBytes: number;
+  /** Frames drawn as a partial redraw (only the rectangle that changed). */
+  readonly partialFrames: number;
+  /** Device pixels the last draw redrew: the whole buffer, the damage rectangle, or 0. */
+  readonly drawnPixels: number;
+}
+
+/** Curves whose style the renderer compares frame to frame (the display list has 2). */
+const MAX_COMPARED_CURVES = 4;
+/** A partial redraw covering more than this share of the canvas draws everything instead. */
+const MAX_PARTIAL_SHARE = 0.5;
+/** Mark runs of a partial redraw closer than this are drawn as one (damage.ts runsWhere). */
+const MARK_RUN_GAP = 32;
+/** Device px added around the damage (rounding, and the 1 px anti-aliased fringe). */
+const DAMAGE_PAD_PX = 2;
+
+/** Create the WebGL2 renderer for a context. */
+export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_CURVE_SEGMENTS): GlRenderer {
+  const grid = createGridRenderer(gl);
+  const curve = createCurveRenderer(gl, segments);
+  const marks = createMarksRenderer(gl);
+  const worldToClip = new Float32Array(4);
+  // The marks in device px, as marks.vert wants them (grown to the list's capacity, then reused):
+  // what the canvas shows after the last draw.
+  let markData = new Float32Array(0);
+  let curveBytes = 0;
+  let markBytes = 0;
+  let partialFrames = 0;
+  let drawnPixels = 0;
+  let drawn = false; // has a whole frame been drawn on this canvas yet?
+  let lastMarkCount = 0;
+  // The marks that changed since the marks renderer last copied them ([lo, hi), accumulated over
+  // frames that drew nothing), so it copies only those.
+  const changedMarks: [number, number] = [0, 0];
+  let pendingLo = 0;
+  let pendingHi = Number.POSITIVE_INFINITY; // everything, until a first draw
+  // Last frame's view, grid and curve styles and bases (not segments: curve.damage tracks those).
+  const seen = new Float64Array(9 + 6 * MAX_COMPARED_CURVES).fill(Number.NaN);
+  const seenBasis: (Mat4 | undefined)[] = [];
+  let seenCurves = -1;
+  // The damage rectangle, its scissor box, as a clip rectangle, and the runs of marks inside it.
+  const damage = createRect();
+  const scissor = new Int32Array(4);
+  const clip = createRect();
+  let markRuns = new Int32Array(0);
+  const markHits = (i: number): boolean =>
+    markOverlaps(clip, markData, i, MARK_FLOATS, worldToClip, gl.drawingBufferWidth, gl.drawingBufferHeight);
+  // One reused parameter object per curve slot.
+  const params: {
+    segments: readonly Geometry[];
+    basis: Mat4;
+    worldToClip: Float32Array;
+    widthPx: number;
+    color: Rgba;
+    dashes: number;
+  }[] = [];
+  const paramsFor = (list: DisplayList, i: number, view: View) => {
+    let p = params[i];
+    if (!p) {
+      p = { segments: [], basis: HERMITE_MATRIX, worldToClip, widthPx: 1, color: [0, 0, 0, 1], dashes: 0 };
+      params[i] = p;
+    }
+    const c = list.curves[i];
+    if (c) {
+      p.segments = c.segments;
+      p.basis = c.basis;
+      p.widthPx = c.widthCss * view.dpr;
+      p.color = c.color;
+      p.dashes = c.dashes;
+    }
+    return p;
+  };
+
+  /** Grid, curves (clipped to `clipRect` when given) and marks (all, or the runs) into the canvas. */
+  function drawScene(list: DisplayList, view: View, clipRect: Float64Array | null, runs: number): void {
+    grid.draw(worldToClip, visibleWorld(view), view.dpr, list.grid.strong, list.grid.step);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    for (let i = 0; i < list.curveCount; i++) {
+      if (!list.curves[i]) continue;
+      curve.draw(paramsFor(list, i, view), i, null, clipRect); // slot i: its own segment texture
+      curveBytes += curve.uploadedBytes;
+      if (clipRect) setScissor(); // the curve's paint pass scissors to its own box, then turns it off
+    }
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    changedMarks[0] = pendingLo;
+    changedMarks[1] = Math.min(pendingHi, list.markCount);
+    marks.draw(markData, list.markCount, worldToClip, clipRect ? markRuns : null, runs, changedMarks);
+    pendingLo = Number.POSITIVE_INFINITY;
+    pendingHi = 0;
+    markBytes += marks.uploadedBytes;
+  }
+
+  const setScissor = () => {
+    gl.enable(gl.SCISSOR_TEST);
+    gl.scissor(scissor[0] ?? 0, scissor[1] ?? 0, scissor[2] ?? 0, scissor[3] ?? 0);
+  };
+
+  /**
+   * Are this frame's drawing buffer size, view, grid and every curve's basis and style the last
+   * frame's? Remembers this frame's for the next call. Bases compare by identity.
+   */
+  function sameView(list: DisplayList, view: View): boolean {
+    let same = list.curveCount === seenCurves && list.curveCount <= MAX_COMPARED_CURVES;
+    let k = 0;
+    const put = (v: number) => {
+      if (seen[k] !== v) same = false;
+      seen[k++] = v;
+    };
+    put(gl.drawingBufferWidth);
+    put(gl.drawingBufferHeight);
+    put(view.dpr);
+    for (let i = 0; i < 4; i++) put(worldToClip[i] ?? 0);
+    put(list.grid.step);
+    put(list.grid.strong ? 1 : 0);
+    for (let i = 0; i < Math.min(list.curveCount, MAX_COMPARED_CURVES); i++) {
+      const c = list.curves[i];
+      if (!c) continue;
+      if (seenBasis[i] !== c.basis) same = false;
+      seenBasis[i] = c.basis;
+      put(c.widthCss);
+      for (let j = 0; j < 4; j++) put(c.color[j] ?? 0);
+      put(c.dashes);
+    }
+    seenCurves = list.curveCount;
+    return same;
+  }
+
+  return {
+    get curveBytes() {
+      return curveBytes;
+    },
+    get markBytes() {
+      return markBytes;
+    },
+    get partialFrames() {
+      return partialFrames;
+    },
+    get drawnPixels() {
+      return drawnPixels;
+    },
+    draw(list, view) {
+      worldToClipParams(view, worldToClip);
+      const W = gl.drawingBufferWidth;
+      const H = gl.drawingBufferHeight;
+      let partial = sameView(list, view) && drawn;
+      clearRect(damage);
+      // The marks in device px; each that changed damages its old and its new place.
+      const n = list.markCount;
+      const src = list.marks;
+      if (markData.length < Math.max(n, lastMarkCount) * MARK_FLOATS) {
+        const grown = new Float32Array(Math.max(src.length, n * MARK_FLOATS)).fill(Number.NaN);
+        grown.set(markData.subarray(0, Math.min(markData.length, grown.length)));
+        markData = grown;
+      }
+      for (let m = 0; m < Math.max(n, lastMarkCount); m++) {
+        const o = m * MARK_FLOATS;
+        if (m >= n) {
+          // a mark that went: its old place, then forget it
+          if (partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+          markData.fill(Number.NaN, o, o + MARK_FLOATS);
+          continue;
+        }
+        let changed = false;
+        for (let k = 0; k < MARK_FLOATS; k++) {
+          // floats 8..11 of each mark are sizes: CSS px → device px
+          const v = Math.fround(k >= 8 ? (src[o + k] ?? 0) * view.dpr : (src[o + k] ?? 0));
+          if (markData[o + k] !== v) {
+            if (!changed && partial && m < lastMarkCount) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+            changed = true;
+            markData[o + k] = v;
+          }
+        }
+        if (changed && partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+        if (changed) {
+          if (m < pendingLo) pendingLo = m;
+          if (m + 1 > pendingHi) pendingHi = m + 1;
+        }
+      }
+      lastMarkCount = n;
+      // Each curve: the old and new places of its changed segments (or it must be drawn whole).
+      for (let i = 0; i < list.curveCount && partial; i++) {
+        if (list.curves[i] && !curve.damage(paramsFor(list, i, view), i, damage)) partial = false;
+      }
+      curveBytes = 0;
+      markBytes = 0;
+      const area = partial ? scissorBox(damage, DAMAGE_PAD_PX, W, H, scissor) : W * H;
+      if (partial && area === 0) {
+        drawnPixels = 0; // nothing on the canvas changed
+        return;
+      }
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.viewport(0, 0, W, H);
+      if (!partial || area > MAX_PARTIAL_SHARE * W * H) {
+        drawScene(list, view, null, 0);
+        drawn = true;
+        drawnPixels = W * H;
+        return;
+      }
+      clip[0] = scissor[0] ?? 0;
+      clip[1] = scissor[1] ?? 0;
+      clip[2] = (scissor[0] ?? 0) + (scissor[2] ?? 0);
+      clip[3] = (scissor[1] ?? 0) + (scissor[3] ?? 0);
+      if (markRuns.length < 2 * n) markRuns = new Int32Array(2 * n);
+      const runs = runsWhere(n, markHits, markRuns, MARK_RUN_GAP);
+      setScissor();
+      drawScene(list, view, clip, runs);
+      gl.disable(gl.SCISSOR_TEST);
+      partialFrames++;
+      drawnPixels = area;
+    },
+    dispose() {
+      grid.dispose();
+      curve.dispose();
+      marks.dispose();
+    },
+  };
+}

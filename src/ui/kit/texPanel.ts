@@ -1,0 +1,281 @@
+/**
+ * KaTeX panels, typeset once; live numbers are patched into their slots (textContent only), so
+ * nothing is re-typeset while dragging. Numbers use fixed decimals and U+2212; slot boxes have a
+ * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter.
+ */
+import 'katex/dist/katex.min.css';
+import { basisAt, basisDerivativeAt, coefficientsInto, combine } from '../../math/hermite';
+import { vec2, vec4 } from '../../math/vec';
+import { formatNumber, MINUS } from '../../model/core/format';
+import type { LectureTex, SlotValue } from '../../model/lessons/lectureTex';
+import type { AppState } from '../../model/state/intents';
+import { basisFor, type Scene, sceneSegment, sceneT } from '../../model/state/scene';
+import { patchText } from './dom';
+import { bestLayout, FILL_GROW, fitSize, layoutFit, MAX_GROW, mathsWidth, type Room } from './texFit';
+
+/** A typeset panel with live slots. */
+export interface TexPanel {
+  readonly element: HTMLElement;
+  update(state: AppState): void;
+  /** Size the maths to its room again (after the layout around it changed). */
+  fit(): void;
+  /** Stop observing and remove the element (a panel replaced by another basis's). */
+  dispose(): void;
+}
+
+// Per-frame scratch, shared by all panels (updates run one after another).
+const row = vec4();
+const basis = vec4();
+const cx = vec4();
+const cy = vec4();
+const p = vec2();
+const dp = vec2();
+const dbasis = vec4();
+
+// The scene the shared scratch was last computed for: several panels update in one frame.
+let scratchScene: Scene | null = null;
+
+function computeScratch(scene: Scene): void {
+  if (scene === scratchScene) return;
+  scratchScene = scene;
+  const t = sceneT(scene);
+  const m = basisFor(scene.mode);
+  row[0] = t * t * t;
+  row[1] = t * t;
+  row[2] = t;
+  row[3] = 1;
+  basisAt(t, m, basis);
+  combine(sceneSegment(scene), basis, p);
+  combine(sceneSegment(scene), basisDerivativeAt(t, m, dbasis), dp);
+  coefficientsInto(sceneSegment(scene), m, cx, cy);
+}
+
+function slotValue(v: SlotValue, state: AppState): number {
+  const g = sceneSegment(state.scene);
+  switch (v.kind) {
+    case 'row':
+      return row[v.i] ?? 0;
+    case 'entry':
+      return g[v.key][v.axis];
+    case 'point':
+      return p[v.axis];
+    case 'tangent':
+      return dp[v.axis];
+    case 'basis':
+      return basis[v.i] ?? 0;
+    case 'coef':
+      return (v.axis === 0 ? cx : cy)[v.i] ?? 0;
+    case 't':
+      return sceneT(state.scene);
+    case 'live':
+      return v.read(state);
+  }
+}
+
+/** A slot quantity's current value (the spoken equations read the very numbers typeset). */
+export function slotNumber(v: SlotValue, state: AppState): number {
+  computeScratch(state.scene);
+  return slotValue(v, state);
+}
+
+type Katex = typeof import('katex').default;
+let katexModule: Katex | null = null;
+let katexLoading: Promise<Katex | null> | null = null;
+const waiting = new Set<() => void>();
+const failures = new Set<() => void>();
+
+/**
+ * KaTeX is loaded as its own chunk, so the canvas draws before ~270 kB of typesetting code has
+ * been parsed; panels typeset as soon as it arrives. `onReady` runs once it has.
+ */
+export function whenKatexReady(onReady: () => void): void {
+  if (katexModule) {
+    onReady();
+    return;
+  }
+  waiting.add(onReady);
+  katexLoading ??= import('katex').then(
+    (m) => {
+      katexModule = m.default;
+      for (const f of waiting) f();
+      waiting.clear();
+      return m.default;
+    },
+    (e: unknown) => {
+      // Never a blank panel: say what happened; the numbers stay in the readouts and the table.
+      console.error('Hermite Lab: KaTeX failed to load', e);
+      for (const f of failures) f();
+      return null;
+    },
+  );
+}
+
+/** Resolves once KaTeX is loaded (and every panel waiting for it has typeset). */
+export const katexReady = (): Promise<void> => new Promise((resolve) => whenKatexReady(resolve));
+
+/**
+ * Typeset `tex` into `host` now, with the panels' options, and fit it to the host's width (the
+ * spline panel's formula, typeset once per rule or knot); false while KaTeX is still loading.
+ */
+export function typesetInto(host: HTMLElement, tex: string): boolean {
+  if (!katexModule) return false;
+  katexModule.render(tex, host, KATEX_OPTIONS);
+  fitSize(host);
+  return true;
+}
+
+/** Fit typeset maths in `host` to its width again (its numbers grew, its column changed). */
+export const fitToWidth = (host: HTMLElement): void => fitSize(host);
+
+const KATEX_OPTIONS = {
+  displayMode: true,
+  throwOnError: false,
+  strict: 'ignore',
+  output: 'html',
+  trust: (ctx: { command?: string }) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
+} as const;
+
+// KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
+const refits = new Set<() => void>();
+if (typeof document !== 'undefined' && document.fonts) {
+  document.fonts.addEventListener('loadingdone', () => {
+    for (const f of refits) f();
+  });
+}
+
+/**
+ * Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. Given `room`
+ * and a narrow layout, the fit shows whichever layout lets the maths be larger (re-typesetting
+ * only when that changes: on a step's first fit, a resize, a web font's arrival).
+ */
+export function createTexPanel(host: HTMLElement, content: LectureTex, room?: () => Room): TexPanel {
+  const layouts = content.narrow === undefined ? [content.tex] : [content.tex, content.narrow];
+  let shown = 0;
+  let katex: Katex | null = null;
+  let panelScene: Scene | null = null;
+  let panelKnot = -1;
+  let lastState: AppState | null = null;
+  let lastWidth = -1;
+  const sized = new ResizeObserver(() => {
+    if (host.clientWidth === lastWidth) return;
+    lastWidth = host.clientWidth;
+    refit();
+  });
+  sized.observe(host);
+  // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
+  // but not for the change a fit itself made (its result is remembered), so this cannot loop.
+  let fitted = -1;
+  const own = new ResizeObserver(() => {
+    const w = mathsWidth(host);
+    if (w > 0 && Math.abs(w - fitted) > 0.5) refit();
+  });
+  let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
+  let renders = 0; // typesettings so far: only the latest one's line boxes are watched
+
+  /** Patch the slots' numbers; true when one grew longer than it has been (the fit may change). */
+  const fill = (state: AppState): boolean => {
+    computeScratch(state.scene);
+    let longer = false;
+    for (const entry of slots) {
+      const { el, slot } = entry;
+      const v = slotValue(slot.value, state);
+      if (v === entry.last) continue; // unchanged numbers cost nothing
+      entry.last = v;
+      // A sign slot shows + or − for the |value| slot after it (−0.000 counts as +).
+      const text =
+        slot.digits < 0
+          ? formatNumber(v, 3).startsWith(MINUS)
+            ? MINUS
+            : '+'
+          : formatNumber(slot.abs ? Math.abs(v) : v, slot.digits);
+      patchText(el, text);
+      if (entry.chars > 0 && text.length > entry.chars) longer = true;
+      entry.chars = Math.max(entry.chars, text.length);
+    }
+    return longer;
+  };
+
+  /** Typeset layout `i` (both layouts hold the same slots) with the current numbers. */
+  const typesetLayout = (k: Katex, i: number) => {
+    shown = i;
+    k.render(layouts[i] ?? content.tex, host, KATEX_OPTIONS);
+    slots = content.slots.map((s) => {
+      const el = host.querySelector(`[id="${s.id}"]`);
+      if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
+      // The placeholder "0.00" was typeset as separate glyph spans; one text node replaces them.
+      el.textContent = '';
+      // A coordinate of G can be clicked to type its exact value (see panels.ts).
+      if (s.value.kind === 'entry') {
+        el.setAttribute('data-edit', `${s.value.key}.${s.value.axis === 0 ? 'x' : 'y'}`);
+        el.setAttribute('title', 'Click to type an exact value');
+      }
+      return { el, slot: s, last: Number.NaN, chars: 0 };
+    });
+    if (lastState) fill(lastState);
+    own.disconnect();
+    // Watched from the next frame: a layout chosen inside a resize callback must not add
+    // observations to the loop delivering it ("ResizeObserver loop completed with undelivered
+    // notifications"); the first notification then finds the fitted width and does nothing.
+    const render = ++renders;
+    requestAnimationFrame(() => {
+      if (render !== renders) return;
+      for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
+    });
+  };
+
+  const refit = () => {
+    // Maths with a narrow layout was written to fill a projector's column (room that must not
+    // scroll): there it may grow further and take either layout; elsewhere it keeps the wide one.
+    const fill = layouts.length > 1 && room?.().shrink === true;
+    const grow = fill ? FILL_GROW : MAX_GROW;
+    if (katex && !fill && shown !== 0) typesetLayout(katex, 0);
+    if (katex && room && fill && host.clientWidth > 0) {
+      // how large each layout could be set here, and which fills the room best
+      const before = shown;
+      const fitsOf = layouts.map((_, i) => {
+        if (i !== shown) typesetLayout(katex as Katex, i);
+        return layoutFit(host, room, grow);
+      });
+      const best = bestLayout(fitsOf, before);
+      if (best !== shown) typesetLayout(katex, best);
+    }
+    fitSize(host, room, grow);
+    fitted = mathsWidth(host);
+  };
+  refits.add(refit);
+  const typeset = (k: Katex) => {
+    katex = k;
+    panelScene = null; // new slots: the next update must fill them
+    typesetLayout(k, 0);
+    refit();
+    // and again once the fonts this typesetting asked for have arrived
+    void document.fonts?.ready.then(refit);
+  };
+  if (katexModule) typeset(katexModule);
+  else {
+    failures.add(() => {
+      host.textContent =
+        'The typeset maths could not be loaded; the live numbers are in the readouts and the Geometry table.';
+    });
+    whenKatexReady(() => katexModule && typeset(katexModule));
+  }
+  return {
+    element: host,
+    fit: () => refit(),
+    dispose() {
+      sized.disconnect();
+      own.disconnect();
+      refits.delete(refit);
+      host.remove();
+    },
+    update(state) {
+      // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
+      if (state.scene === panelScene && state.selectedKnot === panelKnot) return;
+      panelScene = state.scene;
+      panelKnot = state.selectedKnot;
+      lastState = state;
+      // A number grew a digit (9.99 → 10.00): make the maths fit again (rare; reads layout).
+      if (fill(state)) refit();
+    },
+  };
+}

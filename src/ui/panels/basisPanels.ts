@@ -1,0 +1,196 @@
+/**
+ * The matrix-form, coefficient and four-forms panels in the active basis and convention (issue
+ * 11.2, 11.3, 11.5). The lecture's Hermite panels are built once and kept; another basis's are
+ * typeset when the basis or the convention changes (never per drag frame: their numbers are
+ * patched slots) and replace the previous other-basis panels, whose slot ids they reuse. The
+ * spoken twins follow the same keys.
+ */
+import { HERMITE_MATRIX } from '../../math/hermite';
+import { FORM_IDS } from '../../model/bases/basisForms';
+import { basisCoefficientsSpeech, basisMatrixFormSpeech, formsSpeech } from '../../model/bases/basisPanelSpeech';
+import {
+  basisCoefficientsTex,
+  basisMatrixFormTex,
+  FORM_TITLES,
+  formsGridTex,
+  formsTex,
+  panelKey,
+} from '../../model/bases/basisPanelTex';
+import type { Convention } from '../../model/bases/basisTex';
+import { coefficientsSpeech, matrixFormSpeech } from '../../model/lessons/lectureSpeech';
+import { coefficientsTex, matrixFormTex } from '../../model/lessons/lectureTex';
+import type { AppState } from '../../model/state/intents';
+import { h, setHidden } from '../kit/dom';
+import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
+import { createTexPanel, type TexPanel } from '../kit/texPanel';
+
+/** A typeset panel and its spoken twin. */
+interface Pair {
+  readonly tex: TexPanel;
+  readonly speech: SpeechPanel;
+}
+
+/** A typeset panel that is not there (the compact forms share one block). */
+const NO_TEX: TexPanel = {
+  element: document.createElement('div'),
+  update() {},
+  fit() {},
+  dispose() {},
+};
+
+/** Panels that follow the basis. */
+export interface BasisPanels {
+  /** Show the panels of the state's basis in `convention` (typesetting them if new) and patch their numbers. */
+  update(state: AppState, convention: Convention, matrixShown: boolean): void;
+}
+
+/** Build on the matrix panel's and coefficient panel's hosts, and the forms panel's. */
+export function createBasisPanels(
+  hosts: {
+    matrixTex: HTMLElement;
+    matrixText: HTMLElement;
+    coefTex: HTMLElement;
+    coefText: HTMLElement;
+    formsTex: HTMLElement;
+    formsText: HTMLElement;
+  },
+  invalidate: () => void,
+  lecture: { matrix: Pair; coef: Pair },
+): BasisPanels {
+  const doc = hosts.matrixTex.ownerDocument;
+  const pair = (texHost: HTMLElement, textHost: HTMLElement, made: () => [Pair['tex'], Pair['speech']]) => {
+    const [tex, speech] = made();
+    texHost.append(tex.element);
+    textHost.append(speech.element);
+    return { tex, speech };
+  };
+  const box = () => doc.createElement('div');
+  let key = 'hermite|lecture';
+  let matrix: Pair | null = null;
+  let coef: Pair | null = null;
+  let formsKey = '';
+  let forms: Pair[] = [];
+  // The forms sit at the foot of the side column, usually scrolled away while dragging: their
+  // 32 slots are patched only while they are on screen (and catch up when scrolled to).
+  let formsOnScreen = true;
+  if (typeof IntersectionObserver !== 'undefined')
+    new IntersectionObserver((entries) => {
+      const on = entries.some((e) => e.isIntersecting);
+      if (on !== formsOnScreen) {
+        formsOnScreen = on;
+        if (on) invalidate();
+      }
+    }).observe(hosts.formsTex);
+  let lastBasis: AppState['scene']['basis'] | null = null;
+  let lastConvention: Convention | null = null;
+  let lastCompact = false;
+  const drop = (p: Pair | null) => {
+    p?.tex.dispose();
+    p?.speech.element.remove();
+  };
+
+  return {
+    update(state, convention, matrixShown) {
+      const basis = state.scene.basis;
+      const changed = basis !== lastBasis || convention !== lastConvention;
+      lastBasis = basis;
+      lastConvention = convention;
+      const k = changed ? panelKey(basis, convention) : key;
+      const lectureForm = basis.id === 'hermite' && convention === 'lecture';
+      if (k !== key) {
+        key = k;
+        drop(matrix);
+        drop(coef);
+        matrix = null;
+        coef = null;
+        if (!lectureForm) {
+          matrix = pair(hosts.matrixTex, hosts.matrixText, () => [
+            createTexPanel(box(), basisMatrixFormTex(basis, convention)),
+            createSpeechPanel(box(), basisMatrixFormSpeech(basis, convention), invalidate),
+          ]);
+          coef = pair(hosts.coefTex, hosts.coefText, () => [
+            createTexPanel(box(), basisCoefficientsTex(basis, convention)),
+            createSpeechPanel(box(), basisCoefficientsSpeech(basis, convention), invalidate),
+          ]);
+        }
+      }
+      const m = matrix ?? lecture.matrix;
+      const c = coef ?? lecture.coef;
+      const lectureHidden = !matrixShown || m !== lecture.matrix;
+      setHidden(lecture.matrix.tex.element, lectureHidden);
+      setHidden(lecture.matrix.speech.element, lectureHidden);
+      setHidden(lecture.coef.tex.element, c !== lecture.coef);
+      setHidden(lecture.coef.speech.element, c !== lecture.coef);
+      if (matrix) {
+        setHidden(matrix.tex.element, !matrixShown);
+        setHidden(matrix.speech.element, !matrixShown);
+      }
+      if (matrixShown) {
+        m.tex.update(state);
+        m.speech.update(state);
+        c.tex.update(state);
+        c.speech.update(state);
+      }
+      // The four forms: the conversions depend on the basis only, not on how M is written.
+      // In a lecture step the step's own maths typesets the conversion it teaches: the forms show their rows only.
+      const compact = state.step > 0;
+      const fk = changed || compact !== lastCompact ? `${panelKey(basis, 'lecture')}|${compact}` : formsKey;
+      lastCompact = compact;
+      if (fk !== formsKey) {
+        formsKey = fk;
+        for (const f of forms) drop(f);
+        hosts.formsTex.replaceChildren();
+        const texs = formsTex(basis);
+        const speeches = formsSpeech(basis);
+        if (compact) {
+          // one typeset block of the four rows' tables; the spoken forms as in Explore
+          const grid = createTexPanel(box(), formsGridTex(basis));
+          hosts.formsTex.append(grid.element);
+          forms = speeches.map((speech, i) => {
+            const spoken = createSpeechPanel(box(), speech, invalidate);
+            hosts.formsText.append(spoken.element);
+            return { tex: i === 0 ? grid : NO_TEX, speech: spoken };
+          });
+        } else
+          forms = FORM_IDS.map((id, i) => {
+            hosts.formsTex.append(h('h3', { class: 'forms__title' }, FORM_TITLES[id]));
+            const tex = texs[i];
+            const speech = speeches[i];
+            return pair(hosts.formsTex, hosts.formsText, () => [
+              createTexPanel(box(), tex ?? { tex: '', slots: [] }),
+              createSpeechPanel(box(), speech ?? { lines: [] }, invalidate),
+            ]);
+          });
+      }
+      // (the spoken text is always current: a screen reader reads it wherever the column is scrolled)
+      if (matrixShown)
+        for (const f of forms) {
+          if (formsOnScreen) f.tex.update(state);
+          f.speech.update(state);
+        }
+    },
+  };
+}
+
+/** The lecture's own matrix and coefficient panels (built once; unchanged from before the bases). */
+export function lecturePairs(
+  hosts: { matrixTex: HTMLElement; matrixText: HTMLElement; coefTex: HTMLElement; coefText: HTMLElement },
+  invalidate: () => void,
+): { matrix: Pair; coef: Pair } {
+  const doc = hosts.matrixTex.ownerDocument;
+  const matrixTex = createTexPanel(doc.createElement('div'), matrixFormTex(HERMITE_MATRIX));
+  hosts.matrixTex.append(matrixTex.element);
+  const matrixSpeech = createSpeechPanel(
+    hosts.matrixText.appendChild(doc.createElement('div')),
+    matrixFormSpeech(HERMITE_MATRIX),
+    invalidate,
+  );
+  const coefTex = createTexPanel(doc.createElement('div'), coefficientsTex(HERMITE_MATRIX));
+  hosts.coefTex.append(coefTex.element);
+  const coefSpeech = createSpeechPanel(
+    hosts.coefText.appendChild(doc.createElement('div')),
+    coefficientsSpeech(HERMITE_MATRIX),
+    invalidate,
+  );
+  return { matrix: { tex: matrixTex, speech: matrixSpeech }, coef: { tex: coefTex, speech: coefSpeech } };
+}

@@ -1,0 +1,122 @@
+/**
+ * The lecture panel: "3 / 8 · Coordinate functions", what to say, the step's equations with live
+ * numbers (typeset the first time the step is shown, then only patched), previous/next, and the
+ * panels that matter highlighted (the others dimmed).
+ */
+
+import { LAST_STEP, LESSONS, lessonOf, type PanelId, stepAfter, stepAt, stepLabel } from '../../model/lessons/lecture';
+import { lessonStepSpeech, lessonStepTex } from '../../model/lessons/lessonContent';
+import type { AppState } from '../../model/state/intents';
+import type { Store } from '../../model/state/store';
+import { byId, patchText } from '../kit/dom';
+import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
+import { createTexPanel, type TexPanel } from '../kit/texPanel';
+
+/** The lecture panel. */
+export interface LecturePanel {
+  update(state: AppState): void;
+}
+
+/** Bind the lecture panel markup; `invalidate` asks for a frame (the spoken text's throttle). */
+export function createLecturePanel(doc: Document, store: Store, invalidate: () => void): LecturePanel {
+  const indicator = byId(doc, 'step-indicator', HTMLElement);
+  const title = byId(doc, 'step-title', HTMLElement);
+  const say = byId(doc, 'step-say', HTMLElement);
+  const host = byId(doc, 'step-tex', HTMLElement);
+  const prev = byId(doc, 'step-prev', HTMLButtonElement);
+  const next = byId(doc, 'step-next', HTMLButtonElement);
+  const explore = byId(doc, 'step-explore', HTMLButtonElement);
+  const panels = Array.from(doc.querySelectorAll<HTMLElement>('[data-panel]'));
+  const app = byId(doc, 'app', HTMLElement);
+  const typeset = new Map<number, TexPanel>();
+  // The step's equations as sentences, after the title and the sentence in reading order (the
+  // typeset maths is aria-hidden); "Read the equation" announces them on request.
+  const speechHost = byId(doc, 'step-text', HTMLElement);
+  const read = byId(doc, 'step-read', HTMLButtonElement);
+  const announce = byId(doc, 'step-announce', HTMLElement);
+  const spoken = new Map<number, SpeechPanel>();
+  read.addEventListener('click', () => {
+    const text = spoken.get(store.state.step)?.text(store.state) ?? '';
+    // emptied first, so asking twice for the same equation announces it twice
+    announce.textContent = '';
+    setTimeout(() => {
+      announce.textContent = text;
+    }, 50);
+  });
+
+  prev.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, -1) }));
+  next.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, 1) }));
+  explore.addEventListener('click', () => store.dispatch({ type: 'setStep', step: 0 }));
+
+  // The side column, and the height the step's maths may take in it: all of it but what the
+  // rest of the column needs. In projector mode nothing may scroll, so the maths also shrinks
+  // (to its legibility floor) to fit; in normal mode it only grows into free room.
+  const column = host.closest<HTMLElement>('.panels');
+  const room = (el: HTMLElement) => {
+    if (!column) return { height: 0, shrink: false };
+    // the column's content height (its scrollHeight is never less than its own height)
+    let bottom = 0;
+    for (const c of column.children)
+      if (c instanceof HTMLElement && c.offsetParent) bottom = Math.max(bottom, c.offsetTop + c.offsetHeight);
+    const others = bottom + Number.parseFloat(getComputedStyle(column).paddingBottom) - el.offsetHeight;
+    return { height: column.clientHeight - others - 16, shrink: doc.body.classList.contains('projector') };
+  };
+  if (column) {
+    let lastH = -1;
+    new ResizeObserver(() => {
+      if (column.clientHeight === lastH) return;
+      lastH = column.clientHeight;
+      typeset.get(lastStep)?.fit();
+    }).observe(column);
+  }
+
+  let lastStep = -1;
+  return {
+    update(state) {
+      const n = state.step;
+      if (n !== lastStep) {
+        lastStep = n;
+        const step = stepAt(n);
+        patchText(indicator, stepLabel(n));
+        patchText(title, step.title);
+        patchText(say, step.say);
+        prev.disabled = n <= 1;
+        next.disabled = n >= LAST_STEP;
+        // A lesson's last step leads on to the next lesson.
+        const following = n > 0 && n === lessonOf(n).last ? LESSONS.find((l) => l.first === n + 1) : undefined;
+        patchText(next, n === 0 ? 'Start the lecture ▶' : following ? `Next: ${following.title} ▶` : 'Next ▶');
+        explore.hidden = n === 0;
+        for (const [k, p] of typeset) p.element.hidden = k !== n;
+        for (const [k, p] of spoken) p.element.hidden = k !== n;
+        read.hidden = n === 0;
+        announce.textContent = '';
+        if (n > 0 && !typeset.has(n)) {
+          const el = doc.createElement('div');
+          host.appendChild(el);
+          typeset.set(
+            n,
+            createTexPanel(el, lessonStepTex(n), () => room(el)),
+          );
+          spoken.set(
+            n,
+            createSpeechPanel(speechHost.appendChild(doc.createElement('div')), lessonStepSpeech(n), invalidate),
+          );
+        }
+        app.classList.toggle('lecture', n > 0);
+        app.dataset.step = String(n);
+        const focus: readonly PanelId[] = step.focus;
+        for (const p of panels) {
+          const id = p.dataset.panel as PanelId;
+          p.classList.toggle('is-focus', n > 0 && focus.includes(id));
+          p.classList.toggle('is-dim', n > 0 && !focus.includes(id));
+        }
+        // A new step starts at the top of the side column (its title and maths), its maths as
+        // large as the column's free room allows.
+        column?.scrollTo({ top: 0 });
+        typeset.get(n)?.fit();
+      }
+      typeset.get(n)?.update(state);
+      spoken.get(n)?.update(state);
+    },
+  };
+}

@@ -1,0 +1,271 @@
+/** All DOM panels, updated together once per frame from the state. */
+import { fitView, type View } from '../../math/space';
+import type { DisplayList } from '../../model/display/display';
+import { lerpSpeech } from '../../model/lessons/lectureSpeech';
+import { lerpTex } from '../../model/lessons/lectureTex';
+import { segmentName } from '../../model/spline/splineText';
+import type { AppState } from '../../model/state/intents';
+import { otherBasis, sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../../model/state/scene';
+import type { Store } from '../../model/state/store';
+import { createCanvasLabels } from '../canvas/canvasLabels';
+import { createCanvasName } from '../canvas/canvasName';
+import { createHandleControls } from '../canvas/handleControls';
+import { byId, patchText, setHidden } from '../kit/dom';
+import type { Notice } from '../kit/notice';
+import { createSpeechPanel } from '../kit/speechPanel';
+import { createTexPanel } from '../kit/texPanel';
+import { createBasisPlot } from '../plots/basisPlot';
+import { createCoordPlot } from '../plots/coordPlot';
+import { attachFigureExport } from '../session/figureExport';
+import type { SafeStorage } from '../session/storage';
+import { createToolsPanel, type ToolsPanel } from '../session/toolsPanel';
+import { createBasisPanel } from './basisPanel';
+import { createBasisPanels, lecturePairs } from './basisPanels';
+import { createCoordsPanel } from './coordsPanel';
+import { createCustomMatrix } from './customMatrix';
+import { createLecturePanel } from './lecturePanel';
+import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
+import { attachShaderFit } from './shaderFit';
+import { createShaderView } from './shaderPanel';
+import { createSplinePanel } from './splinePanel';
+import { createToolbar } from './toolbar';
+
+/** The panels. */
+export interface Panels {
+  /** Update every panel for `state`; `list` is the frame's display list (what the canvas draws). */
+  update(state: AppState, view: View, list: DisplayList): void;
+  /** Milliseconds the last update took (the bench reports it). */
+  readonly lastUpdateMs: number;
+  /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX and lecture/tools. */
+  readonly breakdown: Float64Array;
+  /** The exercise tools (their verdict, for the embed). */
+  readonly tools: ToolsPanel;
+  /** The shader exercise (its verdict, for tests). */
+  readonly shaderExercise: ShaderExercisePanel;
+  /** The plots' label boxes in page (client) CSS px, for tests that prove no two labels overlap. */
+  labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[];
+  /** Each plot's label size and thinnest curve stroke, CSS px (projector legibility tests). */
+  plotStyles(): { name: string; shown: boolean; fontPx: number; strokePx: number }[];
+}
+
+/** Build every panel on index.html's markup. */
+export function createPanels(
+  doc: Document,
+  store: Store,
+  /**
+   * `canvas`: the canvas on screen (GL or the Canvas 2D fallback), for PNG export; `gl`: the WebGL2
+   * context while the GPU view draws (the shader exercise runs there); `storage`: where the shader
+   * exercise keeps its text (null: not kept).
+   */
+  hooks: {
+    onCommit?(): void;
+    invalidate?(): void;
+    notice: Notice;
+    canvas: () => HTMLCanvasElement;
+    gl?: () => WebGL2RenderingContext | null;
+    storage?: SafeStorage | null;
+  },
+): Panels {
+  const invalidate = () => hooks.invalidate?.();
+  const toolbar = createToolbar(doc, store);
+  const basisCanvas = byId(doc, 'basis-plot', HTMLCanvasElement);
+  const coordCanvas = byId(doc, 'coord-plot', HTMLCanvasElement);
+  const basisPlot = createBasisPlot(basisCanvas, store, invalidate);
+  const coordPlot = createCoordPlot(coordCanvas, store, invalidate);
+  // the thinnest curve each plot draws, in units of its stroke scale (see basisPlot, coordPlot)
+  const plots = [
+    { name: 'basis', plot: basisPlot, canvas: basisCanvas, thinnest: 3 },
+    { name: 'coordinate', plot: coordPlot, canvas: coordCanvas, thinnest: 2.5 },
+  ];
+  const coords = createCoordsPanel(
+    byId(doc, 'coords', HTMLTableElement).tBodies[0] ?? doc.createElement('tbody'),
+    byId(doc, 'coords-error', HTMLElement),
+    store,
+    hooks,
+  );
+  const handles = createHandleControls(byId(doc, 'handles', HTMLElement), store, {
+    onEnter: (id) => coords.focus(id),
+    onNudge: () => hooks.onCommit?.(),
+  });
+  const matrixHost = byId(doc, 'matrix-tex', HTMLElement);
+  const coefPanel = byId(doc, 'coef-panel', HTMLElement);
+  // The same equations as sentences for screen readers (the typeset maths is aria-hidden).
+  const matrixText = byId(doc, 'matrix-text', HTMLElement);
+  const texHosts = {
+    matrixTex: matrixHost,
+    matrixText,
+    coefTex: byId(doc, 'coef-tex', HTMLElement),
+    coefText: byId(doc, 'coef-text', HTMLElement),
+  };
+  // The lecture's Hermite panels, and the other bases' (typeset per basis and convention).
+  const lecturePanels = lecturePairs(texHosts, invalidate);
+  const lerp = createTexPanel(doc.createElement('div'), lerpTex());
+  matrixHost.append(lerp.element);
+  const lerpSpeechPanel = createSpeechPanel(matrixText.appendChild(doc.createElement('div')), lerpSpeech(), invalidate);
+  const bases = createBasisPanels(
+    { ...texHosts, formsTex: byId(doc, 'forms-tex', HTMLElement), formsText: byId(doc, 'forms-text', HTMLElement) },
+    invalidate,
+    lecturePanels,
+  );
+  const basisPanel = createBasisPanel(doc, store, invalidate);
+  const customMatrix = createCustomMatrix(
+    byId(doc, 'custom-grid', HTMLElement),
+    byId(doc, 'custom-error', HTMLElement),
+    store,
+  );
+  const coefSame = byId(doc, 'coef-same', HTMLElement);
+  const matrixTitle = byId(doc, 'matrix-title', HTMLElement);
+  const note = byId(doc, 'scale-note', HTMLElement);
+  const canvasLabels = createCanvasLabels(
+    byId(doc, 'canvas-labels', HTMLElement),
+    note,
+    doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
+  );
+  const lecture = createLecturePanel(doc, store, invalidate);
+  // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
+  // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
+  const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
+  const side = byId(doc, 'panels', HTMLElement);
+  const basisTitle = byId(doc, 'basis-title', HTMLElement);
+  const basisSegment = doc.createElement('span');
+  basisSegment.className = 'plot__segment';
+  basisTitle.append(basisSegment);
+  let namedSegment = '';
+  const nameSegment = (state: AppState) => {
+    const n = sceneSegmentCount(state.scene);
+    const i = segmentIndex(state.scene);
+    const key = `${n}|${i}|${state.scene.spline.knots.length}`;
+    if (key === namedSegment) return;
+    namedSegment = key;
+    const which = n > 1 ? segmentName(i, state.scene.spline.knots.length) : '';
+    for (const el of segmentNotes) {
+      setHidden(el, n <= 1);
+      patchText(
+        el,
+        n > 1
+          ? `${which[0]?.toUpperCase()}${which.slice(1)}: p0, p′0 from knot ${i}; p1, p′1 from knot ${(i + 1) % state.scene.spline.knots.length}`
+          : '',
+      );
+    }
+    patchText(basisSegment, n > 1 ? ` · ${which}` : '');
+    side.classList.toggle('by-knot', n > 1);
+    side.classList.toggle('by-knot--odd', n > 1 && i % 2 === 1);
+  };
+  // Click any coordinate of G in the typeset maths to type its exact value.
+  byId(doc, 'panels', HTMLElement).addEventListener('click', (e) => {
+    const target = e.target instanceof Element ? e.target.closest('[data-edit]') : null;
+    const [key, axis] = (target?.getAttribute('data-edit') ?? '').split('.');
+    if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
+  });
+  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
+  // The live vertex shader and its exercise: shown in Explore and in steps that focus 'shader'
+  // (lecturePanel sets is-dim), or in an embed that asks for it (embedView sets is-embedded).
+  const shaderPanel = byId(doc, 'shader-panel', HTMLElement);
+  const shaderView = createShaderView(
+    doc,
+    byId(doc, 'shader-code', HTMLElement),
+    byId(doc, 'shader-values', HTMLElement),
+  );
+  const shaderExercise = createShaderExercisePanel(doc, store, {
+    gl: hooks.gl ?? (() => null),
+    storage: hooks.storage ?? null,
+    invalidate,
+  });
+  const shaderFit = attachShaderFit(doc, side, byId(doc, 'shader-code', HTMLElement));
+  let fitKey = '';
+  const shaderShown = () =>
+    doc.body.classList.contains('embed')
+      ? shaderPanel.classList.contains('is-embedded')
+      : !shaderPanel.classList.contains('is-dim');
+  // The figures are drawn in the view of the last frame (the lecture's until the first one).
+  let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
+  attachFigureExport(doc, store, hooks.notice, () => lastView);
+  let lastMs = 0;
+  const breakdown = new Float64Array(6);
+  const canvasName = createCanvasName(doc);
+
+  return {
+    update(state, view, list) {
+      const t0 = performance.now();
+      lastView = view;
+      const hermite = state.scene.mode === 'hermite';
+      toolbar.update(state);
+      const t1 = performance.now();
+      basisPlot.update(state);
+      const t2 = performance.now();
+      coordPlot.update(state);
+      const t3 = performance.now();
+      coords.update(state);
+      const t4 = performance.now();
+      handles.update(state, view);
+      // before the labels, which lay themselves out around the note when it shows
+      note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
+      canvasLabels.update(state, view, list);
+      canvasName.update(state);
+      const t5 = performance.now();
+      setHidden(lerp.element, hermite);
+      setHidden(lerpSpeechPanel.element, hermite);
+      setHidden(coefPanel, !hermite);
+      const other = otherBasis(state.scene);
+      setHidden(coefSame, !other);
+      patchText(
+        matrixTitle,
+        !hermite
+          ? 'Linear interpolation'
+          : other
+            ? `Matrix form and basis functions: ${state.scene.basis.name}`
+            : 'Matrix form and basis functions',
+      );
+      basisPanel.update(state);
+      customMatrix.update(state);
+      bases.update(state, basisPanel.convention, hermite);
+      if (!hermite) {
+        lerp.update(state);
+        lerpSpeechPanel.update(state);
+      }
+      nameSegment(state);
+      lecture.update(state);
+      tools.update(state);
+      spline.update(state);
+      // after lecture.update: it sets the classes that say whether the panel shows
+      const shaderOn = shaderShown();
+      const key = `${state.step}|${state.projector}`;
+      if (key !== fitKey) {
+        fitKey = key;
+        shaderFit.refit();
+      }
+      shaderView.update(state, shaderOn);
+      shaderExercise.update(state, view, shaderOn);
+      const t6 = performance.now();
+      breakdown[0] = t1 - t0;
+      breakdown[1] = t2 - t1;
+      breakdown[2] = t3 - t2;
+      breakdown[3] = t4 - t3;
+      breakdown[4] = t5 - t4;
+      breakdown[5] = t6 - t5;
+      lastMs = t6 - t0;
+    },
+    get lastUpdateMs() {
+      return lastMs;
+    },
+    breakdown,
+    tools,
+    shaderExercise,
+    labelBoxes() {
+      return plots.flatMap(({ plot, canvas }) => {
+        if (canvas.getClientRects().length === 0) return [];
+        const r = canvas.getBoundingClientRect();
+        return plot.labels.map((b) => ({ ...b, left: r.left + b.left, top: r.top + b.top }));
+      });
+    },
+    plotStyles() {
+      return plots.map(({ name, plot, canvas, thinnest }) => ({
+        name,
+        shown: canvas.getClientRects().length > 0,
+        fontPx: plot.style.fontPx,
+        strokePx: thinnest * plot.style.stroke,
+      }));
+    },
+  };
+}

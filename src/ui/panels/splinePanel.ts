@@ -1,0 +1,277 @@
+/**
+ * The spline panel (explore only; hidden in lecture steps so the lecture is unchanged): the
+ * tangent rule and its parameters, open/closed, the selected knot's join and Delete, the rule's
+ * formula with the selected knot's live numbers, and every join's measured badge.
+ *
+ * The formula is typeset once per `formulaKey` (rule kind, knot, closure, knot count) and its
+ * numbers are patched into slots (textContent) on every change; its spoken twin is rewritten when
+ * a drag ends or at most every SPEECH_THROTTLE_MS. Refused edits are explained by the notice with
+ * `sceneEdit`'s sentence.
+ */
+import { RULE_KINDS, type TangentRule } from '../../math/splineRules';
+import { DEFAULT_ALPHA } from '../../model/io/splineLink';
+import { JOIN_KINDS, type JoinKind, type Spline } from '../../model/spline/spline';
+import { knotNumbers } from '../../model/spline/splineNumbers';
+import { formulaKey, type RuleFormula, ruleFormula, slotText, speakRuleLine } from '../../model/spline/splineTex';
+import {
+  countText,
+  JOINS_MANUAL_ONLY,
+  joinKnots,
+  joinRow,
+  joinSummary,
+  RULE_NAMES,
+} from '../../model/spline/splineText';
+import type { AppState } from '../../model/state/intents';
+import { type SplineEdit, sceneEdit } from '../../model/state/sceneEdit';
+import type { Store } from '../../model/state/store';
+import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
+import type { Notice } from '../kit/notice';
+import { SPEECH_THROTTLE_MS } from '../kit/speechPanel';
+import { fitToWidth, typesetInto, whenKatexReady } from '../kit/texPanel';
+import { createSplineParams } from './splineParams';
+
+/** At most this many joins are listed; beyond, the selected knot's and a count of the badges. */
+export const MAX_LISTED_JOINS = 20;
+
+/** The spline panel. */
+export interface SplinePanel {
+  update(state: AppState): void;
+}
+
+/** A rule of `kind` with the parameters it had last (or the defaults). */
+function ruleOfKind(kind: TangentRule['kind'], remembered: Map<string, TangentRule>): TangentRule {
+  const r = remembered.get(kind);
+  if (r) return r;
+  switch (kind) {
+    case 'catmull-rom':
+      return { kind, alpha: DEFAULT_ALPHA };
+    case 'cardinal':
+      return { kind, tension: 0 };
+    case 'kb':
+      return { kind, tension: 0, bias: 0, continuity: 0 };
+    default:
+      return { kind };
+  }
+}
+
+/** Bind index.html's #spline-panel. */
+export function createSplinePanel(doc: Document, store: Store, notice: Notice, invalidate: () => void): SplinePanel {
+  const root = byId(doc, 'spline-panel', HTMLElement);
+  const count = byId(doc, 'spline-count', HTMLElement);
+  const ruleSelect = byId(doc, 'spline-rule', HTMLSelectElement);
+  const closed = byId(doc, 'spline-closed', HTMLInputElement);
+  const knotInput = byId(doc, 'spline-knot', HTMLInputElement);
+  const join = byId(doc, 'spline-join', HTMLSelectElement);
+  const del = byId(doc, 'spline-delete', HTMLButtonElement);
+  const joinNote = byId(doc, 'spline-join-note', HTMLElement);
+  const badge = byId(doc, 'spline-badge', HTMLElement);
+  const formulaTitle = byId(doc, 'spline-formula-title', HTMLElement);
+  const texHost = byId(doc, 'spline-tex', HTMLElement);
+  const textHost = byId(doc, 'spline-text', HTMLElement);
+  const note = byId(doc, 'spline-note', HTMLElement);
+  const list = byId(doc, 'spline-joins', HTMLUListElement);
+  const summary = byId(doc, 'spline-joins-summary', HTMLElement);
+  const params = createSplineParams(byId(doc, 'spline-params', HTMLElement), store, notice);
+  patchText(joinNote, JOINS_MANUAL_ONLY);
+  for (const kind of RULE_KINDS) ruleSelect.append(h('option', { value: kind }, RULE_NAMES[kind]));
+
+  /** Apply an edit, or say why it was refused (the store would silently keep the scene). */
+  const edit = (e: SplineEdit) => {
+    const r = sceneEdit(store.state.scene, e);
+    if (!r.ok) notice.show(r.errors.join(' '), 'error');
+    else store.dispatch({ type: 'spline', edit: e });
+  };
+  const remembered = new Map<string, TangentRule>();
+  ruleSelect.addEventListener('change', () => {
+    const kind = RULE_KINDS.find((k) => k === ruleSelect.value) ?? 'manual';
+    edit({ type: 'setRule', rule: ruleOfKind(kind, remembered) });
+  });
+  closed.addEventListener('change', () => edit({ type: 'setClosed', closed: closed.checked }));
+  knotInput.addEventListener('change', () => {
+    const k = Math.round(knotInput.valueAsNumber);
+    const n = store.state.scene.spline.knots.length;
+    if (!Number.isFinite(k) || k < 0 || k >= n) {
+      notice.show(`There is no knot ${knotInput.value} (knots are 0 … ${n - 1}).`, 'error');
+      knotInput.value = String(store.state.selectedKnot);
+      return;
+    }
+    store.dispatch({ type: 'selectKnot', knot: k });
+  });
+  knotInput.addEventListener('keydown', (e) => e.stopPropagation()); // typing never steps the lecture
+  join.addEventListener('change', () => {
+    const kind = JOIN_KINDS.find((j) => j === join.value);
+    if (kind) edit({ type: 'setJoin', knot: store.state.selectedKnot, join: kind });
+  });
+  del.addEventListener('click', () => edit({ type: 'deleteKnot', knot: store.state.selectedKnot }));
+
+  // The formula: typeset per key; slots found once per typesetting.
+  let formula: RuleFormula | null = null;
+  let typesetKey = '';
+  let slotEls: { el: Element; last: string }[] = [];
+  const paragraphs: HTMLParagraphElement[] = [];
+  let spokenFor: Spline | null = null;
+  let spokenKnot = -1;
+  let lastSpoken = Number.NEGATIVE_INFINITY;
+  let speechDue = false;
+  let dirty = false; // KaTeX arrived: typeset at the next frame even if nothing else changed
+  let built = false;
+  whenKatexReady(() => {
+    typesetKey = '';
+    dirty = true;
+    // Already loaded (a second app on the page) calls back at once, before the app's frame loop
+    // exists; the first frame typesets anyway.
+    if (built) invalidate();
+  });
+  built = true;
+
+  const typeset = (s: Spline, knot: number) => {
+    formula = ruleFormula(s, knot);
+    spokenFor = null;
+    if (!typesetInto(texHost, formula.tex)) {
+      slotEls = [];
+      return false;
+    }
+    slotEls = formula.slots.map((slot) => {
+      const el = texHost.querySelector(`[id="${slot.id}"]`) ?? doc.createElement('span');
+      el.textContent = '';
+      return { el, last: '' };
+    });
+    return true;
+  };
+
+  const writeSpeech = (s: Spline, knot: number) => {
+    if (!formula) return;
+    spokenFor = s;
+    spokenKnot = knot;
+    lastSpoken = performance.now();
+    const k = knotNumbers(s, knot);
+    while (paragraphs.length < formula.speech.length) paragraphs.push(textHost.appendChild(doc.createElement('p')));
+    paragraphs.forEach((p, i) => {
+      const line = formula?.speech[i];
+      setHidden(p, !line);
+      if (line) patchText(p, `${speakRuleLine(line, k)}.`);
+    });
+  };
+
+  // Join rows, rebuilt when the number of joins changes (a knot added or removed, closed toggled).
+  let rows: { li: HTMLLIElement; badge: HTMLElement; numbers: HTMLElement; spoken: HTMLElement }[] = [];
+  const buildRows = (first: number, last: number) => {
+    list.replaceChildren();
+    rows = [];
+    for (let i = first; i <= last; i++) {
+      const li = h('li', { class: 'join' });
+      const name = h('span', { class: 'join__knot', 'aria-hidden': 'true' }, `knot ${i}`);
+      const b = h('span', { class: 'join__badge', 'aria-hidden': 'true' });
+      const numbers = h('span', { class: 'join__numbers', 'aria-hidden': 'true' });
+      const spoken = h('span', { class: 'sr-only' });
+      li.append(name, b, numbers, spoken);
+      list.append(li);
+      rows.push({ li, badge: b, numbers, spoken });
+    }
+  };
+
+  let lastScene: AppState['scene'] | null = null;
+  let lastKnot = -1;
+  let lastStep = -1;
+  let summaryFor: Spline | null = null;
+  return {
+    update(state) {
+      if (state.step !== lastStep) {
+        lastStep = state.step;
+        root.hidden = state.step > 0; // the lecture's steps are the 2-knot lecture, unchanged
+      }
+      if (root.hidden) return;
+      const s = state.scene.spline;
+      const knot = state.selectedKnot;
+      const settled = state.active === null;
+      if (state.scene !== lastScene || knot !== lastKnot || dirty) {
+        const newSpline = dirty || lastScene === null || state.scene.spline !== lastScene.spline;
+        dirty = false;
+        lastScene = state.scene;
+        const knotChanged = knot !== lastKnot;
+        lastKnot = knot;
+        if (newSpline || knotChanged) {
+          const manual = s.rule.kind === 'manual';
+          if (s.rule.kind !== 'manual') remembered.set(s.rule.kind, s.rule);
+          patchText(count, countText(s));
+          if (ruleSelect.value !== s.rule.kind) ruleSelect.value = s.rule.kind;
+          if (closed.checked !== s.closed) closed.checked = s.closed;
+          params.update(s.rule);
+          patchAttr(knotInput, 'max', String(s.knots.length - 1));
+          if (doc.activeElement !== knotInput && knotInput.value !== String(knot)) knotInput.value = String(knot);
+          const kj: JoinKind = s.knots[knot]?.join ?? 'C0';
+          if (join.value !== kj) join.value = kj;
+          join.disabled = !manual;
+          setHidden(joinNote, manual);
+          patchText(formulaTitle, `Tangents at knot ${knot}: ${RULE_NAMES[s.rule.kind]}`);
+          const key = formulaKey(s, knot);
+          if (key !== typesetKey && typeset(s, knot)) typesetKey = key;
+          if (formula) {
+            patchText(note, formula.note);
+            const k = knotNumbers(s, knot);
+            let longer = false;
+            formula.slots.forEach((slot, i) => {
+              const entry = slotEls[i];
+              if (!entry) return;
+              const text = slotText(slot, k);
+              if (text === entry.last) return;
+              if (entry.last !== '' && text.length > entry.last.length) longer = true;
+              entry.last = text;
+              patchText(entry.el, text);
+            });
+            if (longer) fitToWidth(texHost); // a number grew a digit: rare, reads layout
+          }
+          // The selected knot's join, prominently.
+          const own = joinRow(s, knot);
+          patchText(
+            badge,
+            own ? `Knot ${knot}: ${own.badge} · ${own.numbers}` : `Knot ${knot} is an end of the open curve: no join.`,
+          );
+          patchAttr(badge, 'data-badge', own?.badge ?? 'end');
+          patchAttr(badge, 'aria-label', own ? own.spoken : `Knot ${knot} is an end of the open curve: no join.`);
+          const { first, last } = joinKnots(s);
+          const joins = Math.max(0, last - first + 1);
+          const listed = joins <= MAX_LISTED_JOINS;
+          setHidden(list, !listed || joins === 0);
+          if (listed) {
+            if (rows.length !== joins || (rows.length > 0 && rows[0]?.li.dataset.knot !== String(first))) {
+              buildRows(first, last);
+              rows.forEach((r, j) => {
+                r.li.dataset.knot = String(first + j);
+              });
+            }
+            rows.forEach((r, j) => {
+              const row = joinRow(s, first + j);
+              if (!row) return;
+              patchText(r.badge, row.badge);
+              patchAttr(r.badge, 'data-badge', row.badge);
+              patchText(r.numbers, row.numbers);
+              patchText(r.spoken, row.spoken);
+              patchAttr(r.li, 'aria-current', String(first + j === knot));
+            });
+            patchText(summary, joins === 0 ? 'One segment: no joins.' : '');
+          }
+        }
+      }
+      // Many joins: the count of each badge costs O(knots²) (measureJoin sizes the spline), so it
+      // is written when a drag ends, not per frame.
+      const { first, last } = joinKnots(s);
+      if (last - first + 1 > MAX_LISTED_JOINS && settled && summaryFor !== s) {
+        summaryFor = s;
+        patchText(summary, joinSummary(s));
+      }
+      // The spoken formula: when a drag ends, or at most every SPEECH_THROTTLE_MS.
+      if (formula && (spokenFor !== s || spokenKnot !== knot) && settled) {
+        const wait = lastSpoken + SPEECH_THROTTLE_MS - performance.now();
+        if (wait <= 0) writeSpeech(s, knot);
+        else if (!speechDue) {
+          speechDue = true;
+          setTimeout(() => {
+            speechDue = false;
+            invalidate();
+          }, wait);
+        }
+      }
+    },
+  };
+}

@@ -1,0 +1,220 @@
+/**
+ * The basis panel: H0..H3 over t ∈ [0, 1] (or 1 − t and t in linear mode; B0..B3 for Bézier,
+ * b0..b3 for the other bases), each in its geometry row's colour, with the current t, dots at
+ * the functions' values at t and the values. Curves come from basisAt with the matrix the curve is
+ * drawn with (drawMatrix). The static layer is cached and redrawn only on resize, mode or basis
+ * change. The y-range is the lecture's for Hermite and lerp, else the basis's own (basisRange).
+ */
+import { basisAt, GEOMETRY_KEYS, type Mat4 } from '../../math/hermite';
+import { vec4 } from '../../math/vec';
+import type { BasisChoice } from '../../model/bases/basisChoice';
+import { functionLetter } from '../../model/bases/basisTex';
+import { formatNumber } from '../../model/core/format';
+import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
+import type { AppState } from '../../model/state/intents';
+import { drawMatrix, entriesFor, type Mode, otherBasis, type Scene, sceneT } from '../../model/state/scene';
+import type { Store } from '../../model/state/store';
+import {
+  attachScrub,
+  createSurface,
+  drawLabel,
+  drawTLine,
+  type PlotLabel,
+  type PlotRect,
+  type PlotStyle,
+  readPlotStyle,
+  tToX,
+} from './plotCanvas';
+
+const KEYS = GEOMETRY_KEYS;
+const LABELS = ['H₀', 'H₁', 'H₂', 'H₃'];
+const LERP_LABELS = ['1 − t', 't'];
+const SUBSCRIPTS = ['₀', '₁', '₂', '₃'];
+const Y_MIN = -0.25;
+const Y_MAX = 1.1;
+const SAMPLES = 128;
+const PLOT_LABEL = 'Plot of the basis functions over t from 0 to 1; drag to set t';
+
+/** The four functions' names in a basis: H₀…H₃ (Hermite), B₀…B₃ (Bézier), b₀…b₃ (others). */
+export const basisLabels = (id: BasisChoice['id']): string[] =>
+  id === 'hermite' ? [...LABELS] : SUBSCRIPTS.map((d) => `${functionLetter(id)}${d}`);
+
+/**
+ * The plot's y-range for matrix m: the min and max of its four functions on [0, 1] (sampled, the
+ * ends included), widened to hold 0 and 1 (the reference lines), padded by a tenth of the span.
+ */
+export function basisRange(m: Mat4): { min: number; max: number } {
+  let lo = 0;
+  let hi = 1;
+  const v = vec4();
+  for (let j = 0; j <= SAMPLES; j++) {
+    basisAt(j / SAMPLES, m, v);
+    for (const x of v) {
+      lo = Math.min(lo, x);
+      hi = Math.max(hi, x);
+    }
+  }
+  const pad = (hi - lo) / 10;
+  return { min: lo - pad, max: hi + pad };
+}
+
+/** What the plot draws for a scene: the mode, and the basis when it is not the lecture's. */
+const plotBasis = (scene: Scene): BasisChoice | null => (otherBasis(scene) ? scene.basis : null);
+
+/** The basis plot. */
+export interface BasisPlot {
+  update(state: AppState): void;
+  /** The labels drawn by the last update (CSS px in the canvas). */
+  readonly labels: readonly PlotLabel[];
+  readonly style: PlotStyle;
+}
+
+/** Create the basis plot on `canvas`; dragging on it scrubs t. */
+export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalidate: () => void = () => {}): BasisPlot {
+  const surface = createSurface(canvas, invalidate);
+  const layer = document.createElement('canvas');
+  let fontSet = '';
+  let layerMode: Mode | null = null;
+  let layerBasis: BasisChoice | null = null;
+  let yMin = Y_MIN;
+  let yMax = Y_MAX;
+  let names = LABELS;
+  let matrix: Mat4 = drawMatrix(store.state.scene);
+  // read from CSS on resize only (getComputedStyle forces style)
+  let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
+  let rect: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
+  // Legend slots: where "H₀ = 0.500" … go, laid out once per resize from the widest value text.
+  const legendAt: { x: number; y: number }[] = [];
+  const labels: PlotLabel[] = []; // static labels first, then the legend (see staticCount)
+  let staticCount = 0;
+  const values = vec4();
+  const y = (v: number) => rect.top + ((yMax - v) / (yMax - yMin)) * rect.height;
+  attachScrub(canvas, store, () => rect);
+
+  const drawStatic = (mode: Mode, basis: BasisChoice | null, m: Mat4) => {
+    matrix = m;
+    const range = basis ? basisRange(m) : { min: Y_MIN, max: Y_MAX };
+    yMin = range.min;
+    yMax = range.max;
+    names = mode === 'linear' ? LERP_LABELS : basis ? basisLabels(basis.id) : LABELS;
+    canvas.setAttribute(
+      'aria-label',
+      basis
+        ? `Plot of the ${basis.name} basis functions ${[0, 1, 2, 3].map((i) => `${functionLetter(basis.id)}${i}`).join(', ')} over t from 0 to 1; drag to set t`
+        : PLOT_LABEL,
+    );
+    const { cssWidth: w, cssHeight: hgt, dpr } = surface;
+    layer.width = canvas.width;
+    layer.height = canvas.height;
+    const c = layer.getContext('2d');
+    if (!c) return;
+    c.setTransform(dpr, 0, 0, dpr, 0, 0);
+    style = readPlotStyle(canvas);
+    c.font = style.font;
+    // Legend: as many "H₀ = −0.000" per row as fit, measured with the widest value.
+    const n = entriesFor(mode).length;
+    const itemW = Math.max(...names.slice(0, n).map((l) => c.measureText(`${l} = −0.000`).width)) + style.fontPx;
+    const cols = Math.max(1, Math.min(n, Math.floor((w - 8) / itemW)));
+    const rows = Math.ceil(n / cols);
+    legendAt.length = 0;
+    for (let i = 0; i < n; i++) legendAt.push({ x: 8 + (i % cols) * itemW, y: 2 + Math.floor(i / cols) * style.lineH });
+    const legendH = rows * style.lineH + 4;
+    const axisW = c.measureText('0.5').width + 10;
+    rect = {
+      left: axisW,
+      top: legendH + style.fontPx / 2,
+      width: Math.max(10, w - axisW - c.measureText('1').width),
+      height: Math.max(10, hgt - legendH - style.fontPx / 2 - style.lineH - 4),
+    };
+    c.fillStyle = '#fff';
+    c.fillRect(0, 0, w, hgt);
+    // axes and reference lines at H = 0, ½ and 1
+    c.strokeStyle = CANVAS_COLOR.gridMajor;
+    c.lineWidth = style.stroke;
+    for (const v of [0, 0.5, 1]) {
+      c.beginPath();
+      c.moveTo(rect.left, Math.round(y(v)) + 0.5);
+      c.lineTo(rect.left + rect.width, Math.round(y(v)) + 0.5);
+      c.stroke();
+    }
+    c.strokeStyle = CANVAS_COLOR.axis;
+    c.beginPath();
+    c.moveTo(rect.left + 0.5, rect.top);
+    c.lineTo(rect.left + 0.5, rect.top + rect.height);
+    c.stroke();
+    c.fillStyle = '#333';
+    let k = 0;
+    for (const v of [0, 1])
+      k = drawLabel(c, style, labels, k, String(v), rect.left - 5, y(v) - style.lineH / 2, 'right');
+    const below = rect.top + rect.height + 2;
+    for (const t of [0, 0.5, 1]) k = drawLabel(c, style, labels, k, String(t), tToX(rect, t), below, 'center');
+    k = drawLabel(c, style, labels, k, 't', tToX(rect, 0.75), below, 'center');
+    staticCount = k;
+    // the basis curves
+    c.lineWidth = 3 * style.stroke;
+    c.lineJoin = 'round';
+    for (let i = 0; i < n; i++) {
+      c.strokeStyle = ENTRY_COLOR[KEYS[i] ?? 'p0'];
+      c.beginPath();
+      for (let j = 0; j <= SAMPLES; j++) {
+        const t = j / SAMPLES;
+        basisAt(t, m, values);
+        const px = tToX(rect, t);
+        const py = y(values[i] ?? 0);
+        if (j === 0) c.moveTo(px, py);
+        else c.lineTo(px, py);
+      }
+      c.stroke();
+    }
+    layerMode = mode;
+    layerBasis = basis;
+  };
+
+  let lastT = Number.NaN;
+  return {
+    update(state) {
+      const resized = surface.sync();
+      const mode = state.scene.mode;
+      const basis = plotBasis(state.scene);
+      // The plot depends on t, the mode and the basis only: dragging a handle never redraws it.
+      if (!resized && mode === layerMode && basis === layerBasis && sceneT(state.scene) === lastT) return;
+      lastT = sceneT(state.scene);
+      if (resized || layerMode !== mode || layerBasis !== basis) drawStatic(mode, basis, drawMatrix(state.scene));
+      const { ctx, dpr } = surface;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.drawImage(layer, 0, 0);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      const t = sceneT(state.scene);
+      const x = drawTLine(ctx, rect, t, style.stroke);
+      basisAt(t, matrix, values);
+      const n = entriesFor(mode).length;
+      if (resized) fontSet = ''; // a resized canvas's context starts over
+      // Set only when it changes (assigning ctx.font forces a style recalc: see coordPlot.ts).
+      if (fontSet !== style.font) {
+        ctx.font = style.font;
+        fontSet = style.font;
+      }
+      let k = staticCount;
+      for (let i = 0; i < n; i++) {
+        const color = ENTRY_COLOR[KEYS[i] ?? 'p0'];
+        const v = values[i] ?? 0;
+        ctx.fillStyle = color;
+        ctx.beginPath();
+        ctx.arc(x, y(v), 4 + style.stroke, 0, Math.PI * 2);
+        ctx.fill();
+        ctx.strokeStyle = '#fff';
+        ctx.lineWidth = 1.5;
+        ctx.stroke();
+        const label = names[i];
+        const at = legendAt[i] ?? { x: 8, y: 2 };
+        k = drawLabel(ctx, style, labels, k, `${label} = ${formatNumber(v, 3)}`, at.x, at.y);
+      }
+      labels.length = k;
+      surface.present();
+    },
+    labels,
+    get style() {
+      return style;
+    },
+  };
+}

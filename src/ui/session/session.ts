@@ -1,0 +1,283 @@
+/**
+ * Never lose work: undo/redo (one step per drag, per typed value, per preset…), autosave to
+ * localStorage, the URL hash following the scene (debounced replaceState, no history spam), and
+ * links clicked from slides (hashchange). The decisions are pure (model/hashSync, model/savedWork);
+ * this file reads and writes the address and the storage. Everything read back is validated.
+ */
+import { readHash } from '../../model/io/hashSync';
+import { type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
+import {
+  displace,
+  earlierFrom,
+  earlierText,
+  OPENED_KEY,
+  PREVIOUS_KEY,
+  readSave,
+  recoverySlot,
+  restoreTop,
+  SAVE_KEY,
+  sameWork,
+} from '../../model/io/savedWork';
+import { emptyHistory, type History, record, redo, undo } from '../../model/state/history';
+import type { AppState } from '../../model/state/intents';
+import type { Scene } from '../../model/state/scene';
+import type { Store } from '../../model/state/store';
+import type { Notice } from '../kit/notice';
+import type { SafeStorage } from './storage';
+
+/** localStorage keys (the autosave, and the earlier work links displaced). */
+export const STORAGE_KEY = SAVE_KEY;
+export { PREVIOUS_KEY };
+
+/** The session services. */
+export interface Session {
+  undo(): void;
+  redo(): void;
+  readonly canUndo: boolean;
+  readonly canRedo: boolean;
+  /** Restore the most recent work a link displaced (kept one click away). */
+  restorePrevious(): void;
+  /** The user keeps the link's scene: forget the earlier work. */
+  dismissPrevious(): void;
+  /** Open a link found in the address, then write the hash and the autosave now (tests, unload). */
+  flush(): void;
+  dispose(): void;
+}
+
+const linkState = (s: AppState): LinkState => ({
+  scene: s.scene,
+  step: s.step,
+  projector: s.projector,
+  exercise: s.exercise,
+});
+
+/** Apply a parsed link to the store. */
+export function applyLink(store: Store, l: LinkState): void {
+  store.dispatch({ type: 'load', scene: l.scene, step: l.step, projector: l.projector, exercise: l.exercise });
+}
+
+/** Keep what `link` displaces from `work` (none: the unedited last link, the default). True when something is kept. */
+function keepDisplaced(storage: SafeStorage, work: LinkState | null, link: LinkState): boolean {
+  const before = earlierFrom(storage.read(PREVIOUS_KEY));
+  const opened = readSave(storage.read(OPENED_KEY));
+  const d = displace(before, opened.kind === 'ok' ? opened.value : null, work, link);
+  if (!d) return before.length > 0;
+  if (d.kept !== before) storage.write(PREVIOUS_KEY, earlierText(d.kept));
+  storage.write(OPENED_KEY, linkFor(d.opened));
+  return d.kept.length > 0;
+}
+
+/** How the app opens: the state to start with and one message for the user (or null). */
+export interface Opening {
+  readonly start: LinkState | null;
+  readonly message: { readonly text: string; readonly kind: 'info' | 'error' } | null;
+}
+
+/**
+ * Decide the starting state: the address's link if valid, else the autosave, else the default.
+ * Work a link displaces is kept (see displace); an unreadable autosave is copied to a recovery key.
+ */
+export function openingState(hash: string, storage: SafeStorage): Opening {
+  const savedText = storage.read(SAVE_KEY);
+  const saved = readSave(savedText);
+  const said: string[] = [];
+  let error = false;
+  if (saved.kind === 'unreadable' && savedText !== null) {
+    error = true;
+    const slot = recoverySlot(savedText, (k) => storage.read(k));
+    const kept = slot !== null && (!slot.write || storage.write(slot.key, savedText));
+    said.push(
+      kept
+        ? `Your saved work could not be read (${saved.reason}); it is kept under ${slot.key} in this browser’s storage.`
+        : `Your saved work could not be read (${saved.reason}), and it could not be copied aside: it stays under ${SAVE_KEY} until the scene changes.`,
+    );
+  }
+  const work = saved.kind === 'ok' ? saved.value : null;
+  let start = work;
+  if (linkHasState(hash)) {
+    const link = parseLink(hash);
+    if (link.ok) {
+      keepDisplaced(storage, work, link.value);
+      start = link.value;
+    } else {
+      error = true;
+      said.push(`The link could not be read, so it was not applied: ${link.errors.join(' ')}`);
+    }
+  } else if (work) said.push('Restored your work from last time.');
+  if (saved.kind === 'unreadable' && start === null) said.push('Starting from the default scene.');
+  return { start, message: said.length > 0 ? { text: said.join(' '), kind: error ? 'error' : 'info' } : null };
+}
+
+/** Start the session services on a store; `storage` null: follow neither the address nor storage. */
+export function createSession(
+  store: Store,
+  notice: Notice,
+  ui: { onHistory(): void; onDisplaced(show: boolean): void; onStorageFailure(reason: string): void },
+  storage: SafeStorage | null = null,
+  /** Keys that are not app state but stay in the address's link (e.g. `renderer=2d`; not autosaved). */
+  extra: Pick<LinkState, 'renderer'> = {},
+  /**
+   * The address the opening state was read from (boot.ts, before this session existed): if it
+   * has changed since (Back, the address bar, an embedding page), the new one is read at once.
+   */
+  opened: string = window.location.hash,
+): Session {
+  let history: History = emptyHistory();
+  let restoring = false;
+  let dragStart: Scene | null = null;
+  let timer = 0;
+  // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
+  let known = opened;
+  // The work has changed since it was last written, or the autosave does not hold it, or the
+  // address holds a link that is not what is on screen (one that was refused): the pagehide
+  // flush writes only then. Rewriting an unchanged address cost ~25 ms (replaceState) of every
+  // reload's way out, before the new page could start.
+  const onScreen = linkFor({ ...linkState(store.state), ...extra });
+  let dirty =
+    storage !== null &&
+    (storage.read(SAVE_KEY) !== linkFor(linkState(store.state)) ||
+      (linkHasState(window.location.hash) && window.location.hash !== `#${onScreen}`));
+
+  const push = (before: Scene) => {
+    history = record(history, before);
+    ui.onHistory();
+  };
+
+  const openLink = (link: LinkState) => {
+    const keeping = storage ? keepDisplaced(storage, linkState(store.state), link) : false;
+    applyLink(store, link); // recorded in history like any edit: undo brings the old scene back
+    ui.onDisplaced(keeping);
+    notice.show(
+      keeping
+        ? 'Opened the scene from the link. Your earlier work is kept: “Restore my earlier work” brings it back.'
+        : 'Opened the scene from the link. Undo brings back what you had.',
+    );
+  };
+
+  // Write the scene to the address and the autosave.
+  const write = () => {
+    clearTimeout(timer);
+    timer = 0;
+    if (!storage) return;
+    dirty = false;
+    const link = linkFor({ ...linkState(store.state), ...extra });
+    if (`#${link}` !== window.location.hash) {
+      try {
+        window.history.replaceState(window.history.state, '', `#${link}`);
+      } catch {
+        // some file:// contexts refuse; the autosave still has the work
+      }
+    }
+    known = window.location.hash; // as the browser spells it
+    // The autosave is the work only: a renderer choice stays with the link that made it.
+    storage.write(SAVE_KEY, linkFor(linkState(store.state)));
+  };
+
+  // Read the address before anything overwrites it: a link that arrived (even one whose
+  // hashchange event has not run yet) is opened or refused now, never written over.
+  const readAddress = () => {
+    const hash = window.location.hash;
+    const r = readHash(known, hash);
+    known = hash;
+    if (r.kind === 'open') openLink(r.link);
+    else if (r.kind === 'refuse') {
+      notice.show(`That link could not be read, so nothing changed: ${r.errors.join(' ')}`, 'error');
+      write(); // the address shows what is on screen again, so opening the same link again says so again
+    }
+  };
+
+  const flush = () => {
+    if (!storage || !dirty) return;
+    readAddress();
+    write();
+  };
+
+  const unsubscribe = store.subscribe((s, prev) => {
+    const saved =
+      s.scene !== prev.scene || s.step !== prev.step || s.projector !== prev.projector || s.exercise !== prev.exercise;
+    // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
+    // the browser re-reads the page's favicon on each address change): saved when it ends, and
+    // on pagehide meanwhile.
+    if (saved) dirty = true;
+    const busy = s.active !== null || s.playing;
+    const ended = !busy && (prev.active !== null || prev.playing);
+    if ((saved || ended) && !busy && timer === 0) timer = window.setTimeout(flush, 250);
+    if (restoring) return;
+    // One undo step per drag: remember the scene when a drag starts, record it when it ends.
+    if (s.active && !prev.active) {
+      dragStart = prev.scene;
+      return;
+    }
+    if (s.active) return;
+    if (prev.active && !s.active) {
+      if (dragStart && !sameWork(dragStart, s.scene)) push(dragStart);
+      dragStart = null;
+      return;
+    }
+    if (s.scene !== prev.scene && !sameWork(s.scene, prev.scene)) push(prev.scene);
+  });
+
+  const replace = (scene: Scene) => {
+    restoring = true;
+    store.dispatch({ type: 'setScene', scene });
+    restoring = false;
+    ui.onHistory();
+  };
+
+  if (storage) {
+    window.addEventListener('hashchange', readAddress);
+    // a hashchange that came while the app was starting had no listener yet
+    if (window.location.hash !== known) readAddress();
+    window.addEventListener('pagehide', flush);
+    storage.onFailure(ui.onStorageFailure);
+    // Earlier work stays offered until the user chooses, across reloads too.
+    ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
+  }
+
+  return {
+    undo() {
+      const r = undo(history, store.state.scene);
+      if (!r) return;
+      history = r.history;
+      replace(r.scene);
+    },
+    redo() {
+      const r = redo(history, store.state.scene);
+      if (!r) return;
+      history = r.history;
+      replace(r.scene);
+    },
+    get canUndo() {
+      return history.past.length > 0;
+    },
+    get canRedo() {
+      return history.future.length > 0;
+    },
+    restorePrevious() {
+      const kept = storage ? earlierFrom(storage.read(PREVIOUS_KEY)) : [];
+      const opened = storage ? readSave(storage.read(OPENED_KEY)) : null;
+      const r = restoreTop(kept, opened?.kind === 'ok' ? opened.value : null, linkState(store.state));
+      ui.onDisplaced(r !== null && r.kept.length > 0);
+      if (!r) {
+        notice.show('The earlier work could not be read.', 'error');
+        return;
+      }
+      if (r.kept.length > 0) storage?.write(PREVIOUS_KEY, earlierText(r.kept));
+      else storage?.remove(PREVIOUS_KEY);
+      store.dispatch({ type: 'setScene', scene: r.restored.scene });
+      const more = r.kept.length > 0 ? ` ${r.kept.length} more kept (Restore again to see them).` : '';
+      notice.show(`Your earlier work is back. Undo returns to the link’s scene.${more}`);
+    },
+    dismissPrevious() {
+      storage?.remove(PREVIOUS_KEY);
+      ui.onDisplaced(false);
+    },
+    flush,
+    dispose() {
+      flush();
+      unsubscribe();
+      window.removeEventListener('hashchange', readAddress);
+      window.removeEventListener('pagehide', flush);
+    },
+  };
+}

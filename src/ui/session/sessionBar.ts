@@ -1,0 +1,76 @@
+/**
+ * The session buttons: undo/redo/reset, copy link, projector, fullscreen, restore earlier work,
+ * and the standing warning when the browser is not keeping the work.
+ */
+
+import type { AppState } from '../../model/state/intents';
+import { defaultScene } from '../../model/state/scene';
+import type { Store } from '../../model/state/store';
+import { byId, patchAttr } from '../kit/dom';
+import type { Notice } from '../kit/notice';
+import { showProjector } from './projector';
+import type { Session } from './session';
+import { copyText } from './toolsPanel';
+
+/** The session bar. */
+export interface SessionBar {
+  update(state: AppState): void;
+  /** Show or hide the "restore earlier work" offer. */
+  showRestore(on: boolean): void;
+  /** Say (once, until reload) that work is not being saved, with a Save scene (JSON) button. */
+  showStorageWarning(reason: string): void;
+}
+
+/** Bind the session bar markup. */
+export function createSessionBar(doc: Document, store: Store, session: () => Session, notice: Notice): SessionBar {
+  const undo = byId(doc, 'undo', HTMLButtonElement);
+  const redo = byId(doc, 'redo', HTMLButtonElement);
+  const projector = byId(doc, 'projector', HTMLButtonElement);
+  const fullscreen = byId(doc, 'fullscreen', HTMLButtonElement);
+  const restore = byId(doc, 'restore', HTMLElement);
+  const warning = byId(doc, 'storage-warning', HTMLElement);
+  const warningText = byId(doc, 'storage-warning-text', HTMLElement);
+  // The same export as the tools panel's button, so there is one JSON writer.
+  byId(doc, 'storage-save', HTMLButtonElement).addEventListener('click', () =>
+    byId(doc, 'export-json', HTMLButtonElement).click(),
+  );
+  undo.addEventListener('click', () => session().undo());
+  redo.addEventListener('click', () => session().redo());
+  byId(doc, 'reset', HTMLButtonElement).addEventListener('click', () => {
+    store.dispatch({ type: 'setScene', scene: defaultScene() });
+    notice.show('Back to the default S-curve. Undo brings back what you had.');
+  });
+  byId(doc, 'copy-link', HTMLButtonElement).addEventListener('click', () => {
+    session().flush();
+    void copyText(window.location.href, notice, 'Link');
+  });
+  projector.addEventListener('click', () => store.dispatch({ type: 'setProjector', on: !store.state.projector }));
+  fullscreen.hidden = !doc.fullscreenEnabled;
+  fullscreen.addEventListener('click', () => {
+    if (doc.fullscreenElement) void doc.exitFullscreen();
+    else void doc.documentElement.requestFullscreen().catch(() => notice.show('Fullscreen was refused.', 'error'));
+  });
+  byId(doc, 'restore-yes', HTMLButtonElement).addEventListener('click', () => session().restorePrevious());
+  byId(doc, 'restore-no', HTMLButtonElement).addEventListener('click', () => session().dismissPrevious());
+  let lastProjector: boolean | null = null;
+  return {
+    update(state) {
+      // written only when they change (a write restyles the button, every frame)
+      if (undo.disabled === session().canUndo) undo.disabled = !session().canUndo;
+      if (redo.disabled === session().canRedo) redo.disabled = !session().canRedo;
+      if (state.projector !== lastProjector) {
+        lastProjector = state.projector;
+        patchAttr(projector, 'aria-pressed', String(state.projector));
+        showProjector(doc, state.projector);
+      }
+    },
+    showRestore(on) {
+      restore.hidden = !on;
+    },
+    showStorageWarning(reason) {
+      if (!warning.hidden) return;
+      warningText.textContent = `Your work is not being saved in this browser (${reason}). Save scene (JSON) keeps a copy.`;
+      warning.hidden = false;
+    },
+  };
+}

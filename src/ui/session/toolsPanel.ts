@@ -1,0 +1,225 @@
+/**
+ * Presets, exercises, and export/import: PNG of the canvas, the scene as JSON (and back), the
+ * matrix and coefficients as LaTeX or plain text. Files are size-checked and validated; nothing
+ * read from a file reaches innerHTML.
+ */
+import {
+  checkExercise,
+  EXERCISES,
+  type ExerciseId,
+  exerciseById,
+  exerciseStart,
+} from '../../model/exercises/exercises';
+import { sceneLatex, sceneText } from '../../model/figures/exportText';
+import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../model/io/sceneFile';
+import type { AppState } from '../../model/state/intents';
+import { PRESETS, presetById } from '../../model/state/presets';
+import { lectureScene, type Scene, sceneT } from '../../model/state/scene';
+import type { Store } from '../../model/state/store';
+import { byId, h, patchText } from '../kit/dom';
+import type { Notice } from '../kit/notice';
+
+/** The tools panel. */
+export interface ToolsPanel {
+  update(state: AppState): void;
+  /** The exercise verdict on screen, or null while none is shown. */
+  readonly verdict: ExerciseVerdict | null;
+  /** Call `fn` each time a verdict is shown (the embed posts it to its parent). */
+  onVerdict(fn: (v: ExerciseVerdict) => void): void;
+}
+
+/** A verdict shown for an exercise. */
+export interface ExerciseVerdict {
+  readonly exercise: ExerciseId;
+  readonly pass: boolean;
+  readonly message: string;
+}
+
+/** Offer `blob` as a download called `name`. */
+export function download(doc: Document, blob: Blob, name: string): void {
+  const url = URL.createObjectURL(blob);
+  const a = doc.createElement('a');
+  a.href = url;
+  a.download = name;
+  doc.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+/** Copy text, falling back to a selected text field where the clipboard API is unavailable. */
+export async function copyText(text: string, notice: Notice, what: string): Promise<void> {
+  try {
+    await navigator.clipboard.writeText(text);
+    notice.show(`${what} copied to the clipboard.`);
+  } catch {
+    notice.show(`${what}: the clipboard is not available here; select and copy it from the box below.`, 'error');
+    const box = document.getElementById('copy-fallback');
+    if (box instanceof HTMLTextAreaElement) {
+      box.hidden = false;
+      box.value = text;
+      box.select();
+    }
+  }
+}
+
+/**
+ * The whole view as one PNG for homework: the canvas, the two plots beneath it, and the matrix,
+ * coefficients and numbers as text on the right (the same text "Copy as text" gives).
+ */
+export function composeViewPng(doc: Document, canvas: HTMLCanvasElement, text: string): Promise<Blob | null> {
+  const plots = ['basis-plot', 'coord-plot']
+    .map((id) => doc.getElementById(id))
+    .filter((c): c is HTMLCanvasElement => c instanceof HTMLCanvasElement && c.width > 1);
+  const scale = canvas.width / Math.max(1, canvas.clientWidth); // device px per CSS px
+  const plotH = Math.max(0, ...plots.map((p) => p.height));
+  const textW = Math.round(660 * scale);
+  const out = doc.createElement('canvas');
+  out.width = canvas.width + textW;
+  out.height = Math.max(canvas.height + plotH, Math.round(520 * scale));
+  const c = out.getContext('2d');
+  if (!c) return Promise.resolve(null);
+  c.fillStyle = '#ffffff';
+  c.fillRect(0, 0, out.width, out.height);
+  c.drawImage(canvas, 0, 0);
+  let x = 0;
+  for (const p of plots) {
+    c.drawImage(p, x, canvas.height);
+    x += p.width;
+  }
+  c.fillStyle = '#1f2430';
+  c.font = `${Math.round(15 * scale)}px ui-monospace, "DejaVu Sans Mono", monospace`;
+  c.textBaseline = 'top';
+  text.split('\n').forEach((line, i) => {
+    c.fillText(line, canvas.width + 16 * scale, (16 + i * 22) * scale, textW - 24 * scale);
+  });
+  return new Promise((resolve) => out.toBlob(resolve, 'image/png'));
+}
+
+/** Bind the tools markup. */
+export function createToolsPanel(
+  doc: Document,
+  store: Store,
+  canvas: () => HTMLCanvasElement,
+  notice: Notice,
+): ToolsPanel {
+  const preset = byId(doc, 'preset', HTMLSelectElement);
+  const presetSays = byId(doc, 'preset-says', HTMLElement);
+  const exercise = byId(doc, 'exercise', HTMLSelectElement);
+  const exerciseText = byId(doc, 'exercise-text', HTMLElement);
+  const check = byId(doc, 'exercise-check', HTMLButtonElement);
+  const feedback = byId(doc, 'exercise-feedback', HTMLElement);
+  const fileInput = byId(doc, 'import-file', HTMLInputElement);
+
+  preset.append(h('option', { value: '' }, 'Choose a preset…'));
+  for (const p of PRESETS) preset.append(h('option', { value: p.id }, p.name));
+  preset.addEventListener('change', () => {
+    const p = presetById(preset.value);
+    if (!p) return;
+    // A preset is a geometry: the mode stays the step's (in explore, presets are Hermite curves).
+    const mode = store.state.step > 0 ? store.state.scene.mode : 'hermite';
+    // Presets are one-segment curves: they replace the spline with the lecture's segment.
+    store.dispatch({ type: 'setScene', scene: lectureScene(p.geometry, sceneT(store.state.scene), mode) });
+    presetSays.textContent = p.says;
+  });
+
+  exercise.append(h('option', { value: '' }, 'No exercise'));
+  // The lecture's exercises, then the splines lesson's under their own heading.
+  const splines = h('optgroup', { label: 'Splines' });
+  for (const e of EXERCISES) (e.spline ? splines : exercise).append(h('option', { value: e.id }, e.title));
+  exercise.append(splines);
+  // The verdict on screen is always about the curve on screen: once Check was pressed, every
+  // finished edit (a drag released, a typed value) re-checks; while dragging it is cleared.
+  let checkedScene: Scene | null = null;
+  let asked = false; // Check was pressed for the open exercise
+  let verdict: ExerciseVerdict | null = null;
+  const verdictListeners: ((v: ExerciseVerdict) => void)[] = [];
+  const showVerdict = (scene: Scene) => {
+    const e = exerciseById(store.state.exercise);
+    if (!e) return;
+    const v = checkExercise(e, scene);
+    checkedScene = scene;
+    patchText(feedback, `${v.pass ? '✓ Passed. ' : '✗ '}${v.message}`);
+    feedback.dataset.pass = String(v.pass);
+    verdict = { exercise: e.id, pass: v.pass, message: v.message };
+    for (const fn of verdictListeners) fn(verdict);
+  };
+  const clearVerdict = () => {
+    verdict = null;
+    patchText(feedback, '');
+    delete feedback.dataset.pass;
+  };
+  exercise.addEventListener('change', () => {
+    const e = exerciseById(exercise.value);
+    store.dispatch({ type: 'setExercise', id: e ? e.id : null });
+    if (e) store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
+    asked = false;
+    clearVerdict();
+  });
+  check.addEventListener('click', () => {
+    asked = true;
+    showVerdict(store.state.scene);
+  });
+
+  byId(doc, 'export-png', HTMLButtonElement).addEventListener('click', () => {
+    canvas().toBlob((blob) => {
+      if (blob) download(doc, blob, 'hermite-lab.png');
+      else notice.show('The canvas could not be saved as PNG.', 'error');
+    }, 'image/png');
+  });
+  byId(doc, 'export-view', HTMLButtonElement).addEventListener('click', async () => {
+    const blob = await composeViewPng(doc, canvas(), sceneText(store.state.scene));
+    if (blob) download(doc, blob, 'hermite-lab-view.png');
+    else notice.show('The view could not be saved as PNG.', 'error');
+  });
+  byId(doc, 'export-json', HTMLButtonElement).addEventListener('click', () => {
+    download(doc, new Blob([sceneToJson(store.state.scene)], { type: 'application/json' }), 'hermite-lab-scene.json');
+  });
+  byId(doc, 'copy-latex', HTMLButtonElement).addEventListener('click', () => {
+    void copyText(sceneLatex(store.state.scene), notice, 'LaTeX');
+  });
+  byId(doc, 'copy-text', HTMLButtonElement).addEventListener('click', () => {
+    void copyText(sceneText(store.state.scene), notice, 'Plain text');
+  });
+  fileInput.addEventListener('change', async () => {
+    const file = fileInput.files?.[0];
+    fileInput.value = '';
+    if (!file) return;
+    if (file.size > MAX_FILE_BYTES) {
+      notice.show(`That file could not be imported, so nothing changed: ${fileTooLarge(file.size)}`, 'error');
+      return;
+    }
+    const parsed = sceneFromJson(await file.text());
+    if (!parsed.ok) {
+      notice.show(`That file could not be imported, so nothing changed: ${parsed.errors.join(' ')}`, 'error');
+      return;
+    }
+    store.dispatch({ type: 'setScene', scene: parsed.value });
+    notice.show('Scene imported. Undo brings back what you had.');
+  });
+
+  let lastExercise: ExerciseId | null | undefined;
+  return {
+    update(state) {
+      const seen = checkedScene;
+      if (asked && seen && (state.scene.spline !== seen.spline || state.scene.mode !== seen.mode)) {
+        if (!state.active) showVerdict(state.scene);
+        else if (feedback.textContent !== '') clearVerdict();
+      }
+      if (state.exercise === lastExercise) return;
+      lastExercise = state.exercise;
+      const e = exerciseById(state.exercise);
+      if (exercise.value !== (e?.id ?? '')) exercise.value = e?.id ?? '';
+      patchText(exerciseText, e ? e.instructions : 'Pick an exercise: each checks itself.');
+      check.hidden = !e;
+      asked = false;
+      clearVerdict();
+    },
+    get verdict() {
+      return verdict;
+    },
+    onVerdict(fn) {
+      verdictListeners.push(fn);
+    },
+  };
+}

@@ -1,0 +1,196 @@
+/** Hostile input: every parser validates, never throws, and valid scenes round-trip. */
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { EXERCISES } from '../../../../src/model/exercises/exercises';
+import { type LinkState, linkFor, MAX_LINK_LENGTH, parseLink } from '../../../../src/model/io/link';
+import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../../../src/model/io/sceneFile';
+import { LECTURE_LENGTH } from '../../../../src/model/lessons/lecture';
+import { defaultScene, lectureScene, sceneSegment, sceneT } from '../../../../src/model/state/scene';
+
+const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
+const point = fc.tuple(coord, coord);
+const arbScene = fc
+  .record({
+    geometry: fc.record({ p0: point, p1: point, dp0: point, dp1: point }),
+    t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
+    mode: fc.constantFrom('linear' as const, 'hermite' as const),
+  })
+  .map((r) => lectureScene(r.geometry, r.t, r.mode));
+const arbLink: fc.Arbitrary<LinkState> = fc.record({
+  scene: arbScene,
+  step: fc.integer({ min: 0, max: LECTURE_LENGTH }),
+  projector: fc.boolean(),
+  exercise: fc.constantFrom(null, ...EXERCISES.map((e) => e.id)),
+});
+const RUNS = { numRuns: 10_000 };
+
+describe('links', () => {
+  it('valid states round-trip through the hash (10 000 cases)', () => {
+    fc.assert(
+      fc.property(arbLink, (l) => {
+        const back = parseLink(`#${linkFor(l)}`);
+        expect(back.ok).toBe(true);
+        if (back.ok) expect(back.value).toEqual(l);
+      }),
+      RUNS,
+    );
+  });
+
+  it('arbitrary strings never throw and never yield a non-finite or out-of-range value (10 000 cases)', () => {
+    const keyish = fc.constantFrom('p0', 'p1', 'dp0', 'dp1', 't', 'mode', 'step', 'ex', 'projector', 'zz');
+    const valueish = fc.oneof(
+      fc.string({ maxLength: 30 }),
+      fc.constantFrom(
+        'NaN',
+        'Infinity',
+        '-Infinity',
+        '1e999',
+        '1,2,3',
+        ',',
+        '%E0%A4%A',
+        '<script>alert(1)</script>',
+        '1e6,1e6',
+        '1000001,0',
+      ),
+    );
+    const hostile = fc.oneof(
+      fc.string({ maxLength: 200 }),
+      fc.array(fc.tuple(keyish, valueish), { maxLength: 8 }).map((kv) => kv.map(([k, v]) => `${k}=${v}`).join('&')),
+    );
+    fc.assert(
+      fc.property(hostile, (h) => {
+        const r = parseLink(h);
+        if (!r.ok) {
+          expect(r.errors.length).toBeGreaterThan(0);
+          return;
+        }
+        const g = sceneSegment(r.value.scene);
+        for (const v of [...g.p0, ...g.p1, ...g.dp0, ...g.dp1, sceneT(r.value.scene)]) {
+          expect(Number.isFinite(v) && Math.abs(v) <= 1e6).toBe(true);
+        }
+        expect(sceneT(r.value.scene) >= 0 && sceneT(r.value.scene) <= 1).toBe(true);
+      }),
+      RUNS,
+    );
+  });
+
+  it('says what is wrong, keeps defaults for missing keys, ignores unknown ones', () => {
+    expect(parseLink('#step=3').ok && parseLink('#step=3')).toMatchObject({
+      value: { step: 3, scene: defaultScene() },
+    });
+    const bad = parseLink('#p0=1,NaN&t=2&mode=bezier&step=99');
+    expect(bad.ok).toBe(false);
+    if (!bad.ok) {
+      expect(bad.errors).toEqual([
+        'p0 y: “NaN” is not a decimal number like 1.5, 0.25 or 2e3, with “-” in front for negatives.',
+        't: 2 is outside 0 … 1.',
+        'mode must be one of hermite, linear, not “bezier”.',
+        'step: 99 is outside 0 … 8.',
+      ]);
+    }
+    expect(parseLink('#p0=1e7,0').ok).toBe(false);
+    expect(parseLink(`#${'a'.repeat(MAX_LINK_LENGTH + 1)}`).ok).toBe(false);
+    expect(parseLink('#whatever=1&p1=0.5,0.25').ok).toBe(true);
+  });
+});
+
+/** A version-1 file as the app wrote them before splines: the lecture's one segment. */
+const V1_GOOD = {
+  format: 'hermite-lab-scene',
+  version: 1,
+  p0: [-1.5, -0.2],
+  p1: [1.5, 0.2],
+  dp0: [1.5, 3],
+  dp1: [1.5, 3],
+  t: 0.3,
+  mode: 'hermite',
+};
+
+describe('scene files', () => {
+  it('valid scenes round-trip through JSON (10 000 cases)', () => {
+    fc.assert(
+      fc.property(arbScene, (s) => {
+        const back = sceneFromJson(sceneToJson(s));
+        expect(back).toEqual({ ok: true, value: s });
+      }),
+      RUNS,
+    );
+  });
+
+  it('arbitrary text and JSON values never throw (10 000 cases)', () => {
+    fc.assert(
+      fc.property(
+        fc.oneof(
+          fc.string({ maxLength: 300 }),
+          fc.jsonValue().map((v) => JSON.stringify(v)),
+        ),
+        (text) => {
+          const r = sceneFromJson(text);
+          expect(typeof r.ok).toBe('boolean');
+        },
+      ),
+      RUNS,
+    );
+  });
+
+  it('rejects missing keys, NaN-ish numbers, huge values, wrong shapes and huge files (version 1)', () => {
+    const good = V1_GOOD;
+    const cases = [
+      { ...good, p0: undefined },
+      { ...good, p1: ['1', 2] },
+      { ...good, dp0: [1e7, 0] },
+      { ...good, dp1: [1, 2, 3] },
+      { ...good, t: -0.5 },
+      { ...good, mode: 'spline' },
+      { ...good, format: 'something-else' },
+    ];
+    for (const c of cases) expect(sceneFromJson(JSON.stringify(c)).ok, JSON.stringify(c)).toBe(false);
+    expect(sceneFromJson('{"format":"hermite-lab-scene","p0":[1e999,0]}').ok).toBe(false);
+    expect(sceneFromJson('not json').ok).toBe(false);
+    expect(sceneFromJson(' '.repeat(200_000)).ok).toBe(false);
+    expect(sceneFromJson(JSON.stringify({ ...good, extra: 'ignored' })).ok).toBe(true);
+  });
+});
+
+describe('scene file versions and limits', () => {
+  const good = V1_GOOD;
+  const errorsOf = (o: unknown) => {
+    const r = sceneFromJson(JSON.stringify(o));
+    return r.ok ? '' : r.errors.join(' ');
+  };
+
+  it('reads exactly versions 1 and 2, and says why any other version is refused', () => {
+    expect(errorsOf(good)).toBe('');
+    expect(errorsOf(JSON.parse(sceneToJson(defaultScene())))).toBe('');
+    expect(errorsOf({ ...good, version: 99 })).toBe(
+      'The file was made by a newer Hermite Lab (version 99); this one reads version 2.',
+    );
+    expect(errorsOf({ ...good, version: '1' })).toBe(
+      'The file\u2019s "version" is the text “1”, not a number; Hermite Lab scene files say "version": 2.',
+    );
+    expect(errorsOf({ ...good, version: null })).toMatch(/"version" is null, not a number/);
+    expect(errorsOf({ ...good, version: undefined })).toMatch(/^The file has no "version"; .* "version": 2\.$/);
+    expect(errorsOf({ ...good, version: 0.5 })).toMatch(/"version" 0.5 is not a Hermite Lab version/);
+    expect(errorsOf({ ...good, version: 0 })).toMatch(/"version" 0 is not a Hermite Lab version/);
+  });
+
+  it('numbers out of range name the entry and the limit', () => {
+    expect(errorsOf({ ...good, dp0: [2e6, 0] })).toBe('dp0 x: 2000000 is outside ±1 000 000.');
+    expect(errorsOf({ ...good, p1: [0, -3e6] })).toBe('p1 y: \u22123000000 is outside ±1 000 000.');
+    expect(errorsOf({ ...good, t: 1.5 })).toBe('t: 1.5 is outside 0 … 1.');
+  });
+
+  it('a file over the limit is told its exact size in bytes and the limit', () => {
+    const text = `${sceneToJson(defaultScene()).trimEnd()}${' '.repeat(MAX_FILE_BYTES + 1 - sceneToJson(defaultScene()).trimEnd().length)}`;
+    expect(text.length).toBe(100_001);
+    expect(sceneFromJson(text)).toEqual({
+      ok: false,
+      errors: ['The file is 100 001 bytes; scene files can be at most 100 000 bytes.'],
+    });
+    expect(fileTooLarge(100_001)).toBe('The file is 100 001 bytes; scene files can be at most 100 000 bytes.');
+    // the limit counts UTF-8 bytes (as File.size does), not UTF-16 characters
+    const wide = JSON.stringify({ ...good, note: 'é'.repeat(50_001) }); // 2 bytes each in UTF-8
+    expect(wide.length).toBeLessThan(MAX_FILE_BYTES);
+    expect(sceneFromJson(wide).ok).toBe(false);
+  });
+});

@@ -1,0 +1,112 @@
+/** What is kept for the user: readable autosaves, earlier work displaced by links, recovery slots. */
+import { describe, expect, it } from 'vitest';
+import { type LinkState, linkFor, parseLink } from '../../../../src/model/io/link';
+import {
+  displace,
+  EARLIER_LIMIT,
+  earlierFrom,
+  earlierText,
+  RECOVERY_KEY,
+  RECOVERY_SLOTS,
+  readSave,
+  recoverySlot,
+  restoreTop,
+} from '../../../../src/model/io/savedWork';
+import { defaultScene, sceneSegment } from '../../../../src/model/state/scene';
+
+const link = (hash: string): LinkState => {
+  const r = parseLink(hash);
+  if (!r.ok) throw new Error(r.errors.join(' '));
+  return r.value;
+};
+const A = link('p0=-1,-1&p1=1,1&dp0=1,0&dp1=1,0');
+const B = link('p0=0,0&p1=1,0&dp0=0,1&dp1=0,1');
+const C = link('p0=0,0.5&p1=1.5,0&dp0=2,2&dp1=-2,2');
+const B2 = link('p0=0,0.75&p1=1,0&dp0=0,1&dp1=0,1'); // B, edited
+const p0 = (l: LinkState | undefined) => (l ? sceneSegment(l.scene).p0 : undefined);
+
+describe('readSave', () => {
+  it('reads what the app writes', () => {
+    const r = readSave(linkFor(A));
+    expect(r.kind).toBe('ok');
+  });
+  it('reads a saved spline (knots, no p0 … dp1) back to the same spline', () => {
+    const spline = parseLink('#knots=0,0;1,1;2,0&rule=natural&u=1.5');
+    if (!spline.ok) throw new Error('link');
+    const r = readSave(linkFor(spline.value));
+    expect(r.kind).toBe('ok');
+    expect(r.kind === 'ok' && r.value.scene).toEqual(spline.value.scene);
+  });
+  it('nothing stored is none; text that is not a whole scene is unreadable, never "the default scene"', () => {
+    expect(readSave(null)).toEqual({ kind: 'none' });
+    for (const bad of ['garbage', '', '{"p0":[1,2]}', 'step=3', `${linkFor(A)}`.replace('p0=-1,-1', 'p0=x,1')])
+      expect(readSave(bad).kind).toBe('unreadable');
+    const r = readSave('garbage');
+    if (r.kind === 'unreadable') expect(r.reason).toContain('garbage');
+  });
+});
+
+describe('displace (earlier work, a small stack)', () => {
+  it('a link over work keeps the work; over the same curve it displaces nothing', () => {
+    expect(displace([], null, A, B)?.kept).toEqual([A]);
+    expect(displace([], null, A, { ...A, step: 3 })).toBeNull(); // a reload of the own address
+  });
+  it('link C after an unanswered link B keeps A, not B (a) — on a fresh load or a hashchange alike', () => {
+    const afterB = displace([], null, A, B);
+    const afterC = afterB && displace(afterB.kept, afterB.opened, B, C);
+    expect(afterC?.kept).toEqual([A]);
+    expect(afterC?.opened).toEqual(C);
+  });
+  it('an edited link scene is work: it is kept too, on top', () => {
+    const afterB = displace([], null, A, B);
+    const afterC = afterB && displace(afterB.kept, afterB.opened, B2, C);
+    expect(afterC?.kept.map(p0)).toEqual([p0(A), p0(B2)]);
+  });
+  it('the untouched default scene and "no work" keep nothing; duplicates are kept once; the stack is bounded', () => {
+    const d = { scene: defaultScene(), step: 0, projector: false, exercise: null };
+    expect(displace([], null, d, B)?.kept).toEqual([]);
+    expect(displace([], null, null, B)?.kept).toEqual([]);
+    expect(displace([A], null, A, B)?.kept).toEqual([A]);
+    let kept: readonly LinkState[] = [];
+    for (let i = 0; i < EARLIER_LIMIT + 3; i++) {
+      const work = link(`p0=${i},0&p1=1,0&dp0=0,1&dp1=0,1`);
+      kept = displace(kept, null, work, C)?.kept ?? kept;
+    }
+    expect(kept.length).toBe(EARLIER_LIMIT);
+    expect(p0(kept[kept.length - 1])).toEqual([EARLIER_LIMIT + 2, 0]);
+  });
+  it('round-trips through storage text; unreadable lines are dropped', () => {
+    expect(earlierFrom(earlierText([A, B2]))).toEqual([A, B2]);
+    expect(earlierFrom(`garbage\n${linkFor(A)}`)).toEqual([A]);
+    expect(earlierFrom(null)).toEqual([]);
+  });
+});
+
+describe('restoreTop', () => {
+  it('brings back the most recent; an unedited link scene on screen is not kept', () => {
+    const r = restoreTop([A], C, C);
+    expect(r?.restored).toEqual(A);
+    expect(r?.kept).toEqual([]);
+    expect(restoreTop([], C, C)).toBeNull();
+  });
+  it('work on screen goes to the bottom, so Restore again walks through everything and loses nothing', () => {
+    const first = restoreTop([A, B2], C, C);
+    expect(first?.restored).toEqual(B2);
+    const second = first && restoreTop(first.kept, C, first.restored);
+    expect(second?.restored).toEqual(A);
+    expect(second?.kept.map(p0)).toEqual([p0(B2)]);
+  });
+});
+
+describe('recoverySlot', () => {
+  it('copies to the first free key, reuses the key already holding the same text, never overwrites', () => {
+    const store = new Map<string, string>();
+    const holds = (k: string) => store.get(k) ?? null;
+    expect(recoverySlot('garbage', holds)).toEqual({ key: RECOVERY_KEY, write: true });
+    store.set(RECOVERY_KEY, 'garbage');
+    expect(recoverySlot('garbage', holds)).toEqual({ key: RECOVERY_KEY, write: false });
+    expect(recoverySlot('other', holds)).toEqual({ key: `${RECOVERY_KEY}-2`, write: true });
+    for (let i = 2; i <= RECOVERY_SLOTS; i++) store.set(`${RECOVERY_KEY}-${i}`, `x${i}`);
+    expect(recoverySlot('other', holds)).toBeNull();
+  });
+});
