@@ -1,19 +1,10 @@
-/**
- * The store: the only place state changes. UI and renderers read `state` and send intents;
- * listeners are told after every change (and only when something changed).
- */
-
-import type { GeometryKey } from '../../math/hermite';
-import type { WorldFrame } from '../../math/space';
-import { type BasisChoice, choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
+import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
 import { lessonFrame } from '../canvas/camera';
-import type { HandleId } from '../canvas/handleId';
-import { type ExerciseId, exerciseById } from '../exercises/exercises';
+import { exerciseById } from '../exercises/exercises';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, stepAt } from '../lessons/lecture';
 import type { AppState, Intent } from './intents';
 import {
   COORD_LIMIT,
-  type Mode,
   type Scene,
   sceneSegment,
   sceneSegmentCount,
@@ -22,8 +13,8 @@ import {
   splineScene,
   WORLD_FRAME,
 } from './scene';
-import { type BasisKeep, oneSegmentProblem, withBasis, withBasisRow } from './sceneBasis';
-import { type SplineEdit, sceneEdit } from './sceneEdit';
+import { oneSegmentProblem, withBasis, withBasisRow } from './sceneBasis';
+import { sceneEdit } from './sceneEdit';
 
 /** A listener gets the new and the previous state. */
 export type Listener = (state: AppState, previous: AppState) => void;
