@@ -97,7 +97,7 @@ describe('the rest of the app does not load', () => {
     page.on('console', (m) => {
       if (m.type() === 'error') errors.push(m.text());
     });
-    await page.route('**/assets/app-*.js', (route) => route.abort());
+    await page.route('**/assets/compose-*.js', (route) => route.abort());
     await page.goto(e.url);
     const note = page.locator('#gl-error');
     await note.waitFor({ state: 'visible', timeout: 20_000 });
