@@ -1,7 +1,7 @@
 // Where to find a Chromium, and the flags that give WebGL2 headless (SwiftShader through ANGLE).
 import { existsSync } from 'node:fs';
 
-/** Candidate executables, in the order README documents. */
+/** Candidate executables, in the order docs/development.md documents. */
 export const CHROMIUM_CANDIDATES = [
   '/usr/bin/chromium',
   '/usr/bin/chromium-browser',

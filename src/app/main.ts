@@ -25,9 +25,9 @@ declare global {
  * build, typesetting and layout take longer than the curve, and a lecture hall sees the curve
  * first. Nothing is rendered before this module has drawn (`blocking="render"` on the built
  * page's script, scripts/renderBlocking.ts), so the page's first paint shows the curve. The rest
- * of the app is its own chunk (app.ts), fetched and started once that paint has been presented:
- * imported at once, its compile and stylesheet competed with the paint and made it later (README,
- * Performance). `ready` runs with the whole app.
+ * of the app is its own chunk (compose.ts), fetched and started once that paint has been presented:
+ * imported at once, its compile and stylesheet competed with the paint and made it later
+ * (docs/renderers.md, "The first frames"). `ready` runs with the whole app.
  */
 const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
   afterFirstContentfulPaint(() => {

@@ -1,5 +1,5 @@
 /**
- * The basis registry (issue 11, ../shared/CURVES.md): every cubic basis as data, in the lecture's
+ * The basis registry (docs/bases.md, ../shared/CURVES.md): every cubic basis as data, in the lecture's
  * layout p(t) = [t³ t² t 1] · M · G with M row-major. Each basis has exact rational entries (integer
  * numerators over one common denominator, so a panel prints ⅙ and ½, never 0.1666…), the names
  * and roles of its four geometry rows (a point, or a vector such as a tangent), how a spline takes
@@ -140,7 +140,7 @@ export function basisById(id: BasisId): Basis {
   return b;
 }
 
-/** What the matrix itself says about a basis (issue 11.4), for the registry and a typed matrix. */
+/** What the matrix itself says about a basis (docs/bases.md, "What this matrix says"), for the registry and a typed matrix. */
 export interface MatrixProperties {
   /** Weights of G's rows in p(0), p(1), p′(0), p′(1): rows of [0 0 0 1]·M, [1 1 1 1]·M, [0 0 1 0]·M, [3 2 1 0]·M. */
   readonly p0: readonly number[];

@@ -1,5 +1,5 @@
 /**
- * Exact rationals for the basis matrices (issue 11): every registered basis, the conversions
+ * Exact rationals for the basis matrices (docs/bases.md): every registered basis, the conversions
  * M_to⁻¹ · M_from between them and a matrix typed as fractions are rational, so a panel can print
  * 1/3 and −1/6 instead of 0.333… . Numerator and denominator are bigints, so inverting a typed
  * 4×4 of 9-digit fractions never overflows; the value is always reduced (gcd 1, den > 0).

@@ -29,7 +29,7 @@ export type TangentRule =
   | { readonly kind: 'kb'; readonly tension: number; readonly bias: number; readonly continuity: number }
   | { readonly kind: 'natural' }
   /**
-   * The knots are the control points of a uniform cubic B-spline (issue 11.6): segment i is drawn
+   * The knots are the control points of a uniform cubic B-spline (docs/splines.md, "B-spline"): segment i is drawn
    * from Pᵢ₋₁ … Pᵢ₊₂ through the B-spline matrix, so the curve approximates its knots and is C2.
    * As Hermite segments its joints are (Pᵢ₋₁ + 4Pᵢ + Pᵢ₊₁)/6 with tangent (Pᵢ₊₁ − Pᵢ₋₁)/2 (the
    * uniform Catmull-Rom tangent): the tangents below are those, the joints are `bsplineJoint`.

@@ -1,5 +1,5 @@
 /**
- * The live vertex shader and the shader exercise in the real app (issue 11.7, 11.8): the panel
+ * The live vertex shader and the shader exercise in the real app (docs/shader.md): the panel
  * shows curve.vert and its uniforms' values as they change; the exercise compiles a student's
  * basis() in a program of its own, checks it by transform feedback against the CPU, maps compile
  * errors to the student's lines, survives hostile text, and the main view still draws afterwards.

@@ -1,7 +1,7 @@
 /**
  * View control with real input: the wheel zooms about the pointer, a drag on empty canvas pans,
  * two fingers pinch, Fit and auto-fit bring far handles on screen, snapping and rounding, and an
- * off-canvas handle that gets focus never scrolls the stage (issue: Tab to p′0 = (30, 0)).
+ * off-canvas handle that gets focus never scrolls the stage (as Tab to p′0 = (30, 0) once did).
  */
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
 import { commands, page, userEvent } from 'vitest/browser';

@@ -1,5 +1,5 @@
 /**
- * The basis panels on the production build (issue 11.2–11.5): the Basis menu, keep the curve or
+ * The basis panels on the production build (docs/bases.md): the Basis menu, keep the curve or
  * the numbers, exact fractions in the matrix panel's spoken text, the basis plot's labels, the
  * typed matrix (a singular one refused, a good one drawn), the conventions toggle (the typeset
  * matrix changes, the link does not), the clicker with the menu focused, and the layout of the

@@ -54,8 +54,8 @@ interface Received {
 
 /**
  * A parent page with the embed (at `hash`, `width`×`height`) and a sibling iframe on the parent's
- * origin; `onLoad` messages are posted to the embed from the iframe's load event, as README's
- * example does.
+ * origin; `onLoad` messages are posted to the embed from the iframe's load event, as the example in
+ * docs/embedding.md does.
  */
 async function openParent(
   hash: string,

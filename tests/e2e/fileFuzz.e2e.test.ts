@@ -1,6 +1,6 @@
 /**
- * Fuzzed scene files through the real file input of the production build (issue 8's adversarial
- * suite at a size CI can afford): valid scenes, near misses of them (a character dropped or
+ * Fuzzed scene files through the real file input of the production build (an adversarial suite
+ * at a size CI can afford): valid scenes, near misses of them (a character dropped or
  * added, a value swapped for a hostile one, every kind of "version"), arbitrary JSON and text,
  * markup payloads, and files one byte over the limit. Each file is either imported exactly as the
  * reader says, or refused with the reader's own sentence while the scene stays; nothing throws,

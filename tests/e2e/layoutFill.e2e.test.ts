@@ -1,5 +1,5 @@
 /**
- * The maths uses the side column (issue 7.4): in projector mode, in the lecture's steps 1–4 (short
+ * The maths uses the side column (docs/teaching.md, "Projector mode"): in projector mode, in the lecture's steps 1–4 (short
  * equations that used to sit in the top third of the column), the share of the side column left
  * empty stays small at 1920×1080 and at a 4:3 1024×768 projector, on the production build.
  *

@@ -1,6 +1,7 @@
 /**
- * Focus never moves the stage (issue 8.4), with the issue's own links and real Tab presses on the
- * production build: a handle far outside the view is shown inside the canvas and stays operable.
+ * Focus never moves the stage (docs/teaching.md, "The canvas names things"), with the links that
+ * first showed it moving and real Tab presses on the production build: a handle far outside the
+ * view is shown inside the canvas and stays operable.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { appState, type E2E, openApp, startE2E } from './harness';

@@ -1,5 +1,5 @@
 /**
- * Every installed package must run on the Node the README promises (package.json `engines`), so
+ * Every installed package must run on the Node docs/development.md promises (package.json `engines`), so
  * `npm ci` on Node 20 never warns (EBADENGINE) and `.npmrc`'s engine-strict never refuses it.
  */
 import { readFileSync } from 'node:fs';

@@ -1,5 +1,5 @@
 /**
- * The active basis as the app will hold it (issue 11): a registered basis, the cardinal basis at
+ * The active basis as the app will hold it (docs/bases.md): a registered basis, the cardinal basis at
  * an exact s, or a matrix the user typed. Every choice carries its 16 entries exactly (as the
  * link's texts, so the state stays plain JSON — no bigint), the doubles the shader gets, the
  * names and roles of G's rows, and is invertible: a basis the scene can convert its Hermite

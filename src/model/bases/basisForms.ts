@@ -1,5 +1,5 @@
 /**
- * "One curve, four forms" (issue 11.3): the segment under u as Hermite [p0 p1 p′0 p′1], Bézier
+ * "One curve, four forms" (docs/bases.md): the segment under u as Hermite [p0 p1 p′0 p′1], Bézier
  * [P0 P1 P2 P3], monomial [A B C D] and B-spline control points, each with the exact conversion
  * M_to⁻¹ · M_from from the active basis (the conversions between these bases are rational, so the
  * panel prints 1/3, not 0.333…). The rows are computed through the same exact matrix, as doubles.

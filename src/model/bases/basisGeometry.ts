@@ -1,5 +1,5 @@
 /**
- * The scene's Hermite segments in another basis and back (issue 11.3, CURVES.md "Conversions"):
+ * The scene's Hermite segments in another basis and back (docs/bases.md, CURVES.md "Conversions"):
  * the same cubic has G_b = M_b⁻¹ · M_h · G_h in basis b, so switching the basis moves no point of
  * the curve. The alternative, "keep the numbers", reads the same four rows in the new basis (the
  * curve changes; the table does not). And the sliding-window bases (B-spline, Catmull-Rom,

@@ -1,5 +1,5 @@
 /**
- * The Explore panels' TeX in the active basis (issue 11.2, 11.3, 11.5): the matrix form
+ * The Explore panels' TeX in the active basis (docs/bases.md): the matrix form
  * p(t) = [t³ t² t 1] · M · G with M's exact fractions (⅙ · […]) and G's row names of the basis,
  * the coefficients A–D = M·G (the same cubic in any basis), and the four forms of the segment with
  * their exact conversions — each in the chosen convention, with live slots (basisSlots.ts).

@@ -1,5 +1,5 @@
 /**
- * The live numbers of the basis panels (issue 11.2–11.3) as TeX/speech slot values: the segment's
+ * The live numbers of the basis panels (docs/bases.md) as TeX/speech slot values: the segment's
  * rows of G in the active basis, the active basis functions at t, and the four forms' rows. Each
  * reader is memoised on the scene (or its rows) and the basis, so the slots of one frame share one
  * computation and a frame that changes neither computes nothing.

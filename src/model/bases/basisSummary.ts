@@ -1,5 +1,5 @@
 /**
- * What a basis matrix says about its curve, as the sentences a property panel shows (issue 11.4):
+ * What a basis matrix says about its curve, as the sentences a property panel shows (docs/bases.md):
  * whether the curve interpolates its end points, whether the point rows' weights sum to 1
  * (affine invariance), and p(0), p(1), p′(0), p′(1) in terms of G — exactly, from the rational
  * entries: "p(0) = (1/6)P0 + (2/3)P1 + (1/6)P2". The flags come from basis.ts's matrixProperties

@@ -1,5 +1,5 @@
 /**
- * TeX for the active basis with exact fractions (issue 11.2, 11.5): M with its common factor
+ * TeX for the active basis with exact fractions (docs/bases.md): M with its common factor
  * outside (\tfrac{1}{6}\begin{bmatrix}…\end{bmatrix}), G's rows in that basis's notation, the basis
  * polynomials, and the whole p(t) in one of three conventions — pure rewriting, the stored maths
  * stays in the lecture's form:

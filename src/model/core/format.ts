@@ -21,5 +21,5 @@ export const formatPoint = (p: readonly [number, number], digits = 2): string =>
 /** Show at most 40 characters of untrusted text inside a message (it is only ever textContent). */
 export const quote = (s: string): string => `“${s.length > 40 ? `${s.slice(0, 40)}…` : s}”`;
 
-/** An integer in groups of three, as the README writes limits: 1000000 → "1 000 000". */
+/** An integer in groups of three, as docs/links.md writes limits: 1000000 → "1 000 000". */
 export const groupDigits = (n: number): string => String(Math.trunc(n)).replace(/\B(?=(\d{3})+(?!\d))/g, ' ');

@@ -1,5 +1,5 @@
 /**
- * The one number grammar of Hermite Lab (README "Links"), and the range checks links, scene
+ * The one number grammar of Hermite Lab (docs/links.md), and the range checks links, scene
  * files and typed values share:
  *
  *   decimal = [ "-" ] digits [ "." digits ] [ ( "e" | "E" ) [ "+" | "-" ] digits ]

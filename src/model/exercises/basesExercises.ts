@@ -1,5 +1,5 @@
 /**
- * The bases lesson's exercises (issue 11.9), each checking itself from the curve: "find the
+ * The bases lesson's exercises (docs/lessons.md), each checking itself from the curve: "find the
  * Bézier points of this Hermite curve" (each control point against P = M_B⁻¹ · M_H · G_H, with
  * the first one that is off named) and "type the matrix that draws this curve" (the rows G stay
  * as given; the curve your M draws against the dashed target, sampled densely). Pure. Listed after

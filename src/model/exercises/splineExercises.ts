@@ -1,5 +1,5 @@
 /**
- * The splines lesson's exercises (issue 10 item 9): each checks itself from the spline's own
+ * The splines lesson's exercises (docs/lessons.md): each checks itself from the spline's own
  * measured joins (measureJoin: the two segments' polynomials, not the stored tangents) or from
  * dense samples of the whole curve. Pure. Listed after the lecture's in exercises.ts.
  */

@@ -1,5 +1,5 @@
 /**
- * The basis keys in a link (issue 11.2), in the grammar of link.ts, number.ts and basisChoice.ts:
+ * The basis keys in a link (docs/links.md), in the grammar of link.ts, number.ts and basisChoice.ts:
  *
  *   basis = "hermite" | "bezier" | "bspline" | "catmull-rom" | "cardinal" | "monomial" | "custom"
  *   g     = point ";" point ";" point ";" point      required with basis: the segment's four rows

@@ -3,7 +3,7 @@
  * Requests are plain objects `{ hermiteLab: 1, type, id?, … }` with exactly the keys their type
  * allows; a scene travels as a link in the link grammar (`src/model/io/link.ts` reads it, so a
  * message and a link are refused for the same reasons). Anything else reads as `ignore`: the
- * embed does not answer it at all. The README ("Embedding") documents it.
+ * embed does not answer it at all. docs/embedding.md documents it.
  */
 import { LECTURE_LENGTH } from '../lessons/lecture';
 import { type LinkState, MAX_LINK_LENGTH, parseLink } from './link';

@@ -1,7 +1,7 @@
 /**
  * The shareable link: the URL hash holds the whole scene, in a form a lecturer can write by hand:
  *   #p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.5&mode=hermite&step=3&projector=1&ex=loop
- * The grammar is written down in the README ("Links"); this file follows it exactly. Missing
+ * The grammar is written down in docs/links.md; this file follows it exactly. Missing
  * keys take the default scene's values; unknown keys are ignored entirely (their values are not
  * even %-decoded); any invalid value of a known key rejects the whole link with sentences naming
  * the key and the limit, and the caller keeps the current state. Nothing here throws.

@@ -1,5 +1,5 @@
 /**
- * The spline's keys in a link, in the grammar of link.ts and number.ts (README "Links"):
+ * The spline's keys in a link, in the grammar of link.ts and number.ts (docs/links.md):
  *
  *   knots      = point *( ";" point )                2 … 1 000 points, each x,y within ±1 000 000
  *   rule       = "manual" | "catmull-rom" | "cardinal" | "kb" | "natural"   (default catmull-rom)

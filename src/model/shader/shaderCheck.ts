@@ -1,5 +1,5 @@
 /**
- * The shader exercise's verdict (issue 11.8), pure: the student's basis(t, M), captured by
+ * The shader exercise's verdict (docs/shader.md), pure: the student's basis(t, M), captured by
  * transform feedback at 64 values of t, against the CPU maths (src/math/hermite.ts). The GPU
  * computes in float32, so "correct" allows float32 rounding (1e-5, scaled by the size of the
  * numbers); the t values compared are the float32 ones the GPU was given.

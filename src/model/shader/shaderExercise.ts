@@ -1,5 +1,5 @@
 /**
- * The shader exercise's text handling (issue 11.8), pure: what a student may type as the body of
+ * The shader exercise's text handling (docs/shader.md), pure: what a student may type as the body of
  * `vec4 basis(float t, mat4 M)`, how it goes into the template vertex shader (src/gl/
  * shaderExercise.vert), and how the compiler's "ERROR: 0:12: …" lines map back to the student's
  * own line numbers.

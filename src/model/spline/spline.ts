@@ -1,5 +1,5 @@
 /**
- * A spline as the scene will hold it (issue 10): knots, each a point with an incoming and an
+ * A spline as the scene will hold it (docs/splines.md): knots, each a point with an incoming and an
  * outgoing tangent and a join kind; open or closed; a tangent rule. Segments are derived, never
  * stored: segment i is the lecture's Hermite segment G = [pᵢ, pᵢ₊₁, outᵢ, inᵢ₊₁] (CURVES.md), and
  * the lecture's single segment (p0, p1, p′0, p′1) is the 2-knot manual spline. The global

@@ -276,7 +276,7 @@ export function ruleFormula(s: Spline, knot: number): RuleFormula {
   return { key: formulaKey(s, i), tex, slots, speech, note: `At knot ${i}: ${segNote} ${note}` };
 }
 
-/** The README's and CURVES.md's convention for open ends, in a sentence. */
+/** docs/splines.md's and CURVES.md's convention for open ends, in a sentence. */
 export const PHANTOM_NOTE =
   'Open ends use phantom points by reflection, p₋₁ = 2p₀ − p₁ (some books repeat the end point instead).';
 

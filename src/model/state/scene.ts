@@ -21,7 +21,7 @@ export interface Scene {
   readonly u: number;
   readonly mode: Mode;
   /**
-   * The basis the segment is shown and drawn in (issue 11): the lecture's Hermite, or Bézier,
+   * The basis the segment is shown and drawn in (docs/bases.md): the lecture's Hermite, or Bézier,
    * B-spline, … The spline itself is always stored as Hermite knots (one source of truth); the
    * segment's rows in this basis are M_b⁻¹ · M_h · G_h (`sceneRows`), the same curve. A basis
    * other than Hermite holds one segment (two knots, open; see sceneBasis.ts).

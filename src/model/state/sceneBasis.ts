@@ -1,5 +1,5 @@
 /**
- * The scene's basis (issue 11): switching it and editing the segment's rows in it. The spline is
+ * The scene's basis (docs/bases.md): switching it and editing the segment's rows in it. The spline is
  * always stored as Hermite knots; a basis other than Hermite is a way of showing, drawing and
  * editing the lecture's one segment (two knots, open): its rows are M_b⁻¹ · M_h · G_h, and an
  * edited row comes back as G_h = M_h⁻¹ · M_b · G_b. Splines of many knots through other bases are

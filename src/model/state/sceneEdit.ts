@@ -1,5 +1,5 @@
 /**
- * Spline edits on a scene (issue 10): the intents the store applies to the spline, with u kept on
+ * Spline edits on a scene (docs/splines.md): the intents the store applies to the spline, with u kept on
  * the same point of the curve where it can be (inserting a knot before u shifts u; deleting one
  * clamps it). Each edit returns the new scene, the same scene when nothing changed, or the
  * sentence saying why it cannot be done (too many knots, no such knot) — the store keeps the

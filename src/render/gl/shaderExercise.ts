@@ -1,5 +1,5 @@
 /**
- * The shader exercise's GPU side (issue 11.8): compile the assembled template (a student's
+ * The shader exercise's GPU side (docs/shader.md): compile the assembled template (a student's
  * basis() in shaderExercise.vert) as a program of its own in the app's WebGL2 context, and capture
  * v_point and v_weights by transform feedback at the given values of t. It never touches the
  * renderers' programs or buffers: every object it makes is made and deleted within one `capture`,

@@ -1,5 +1,5 @@
 #version 300 es
-// The shader exercise's template (issue 11.8): the student writes the body of basis(); the app
+// The shader exercise's template (docs/shader.md): the student writes the body of basis(); the app
 // puts it between the two marker lines (src/model/shader/shaderExercise.ts), compiles this in a program
 // of its own, and captures v_point and v_weights by transform feedback, one vertex per t.
 // What stands between the markers here is the starting text the student sees (it is wrong on

@@ -1,5 +1,5 @@
 /**
- * The basis panel (issue 11.2, 11.4, 11.5): choose the basis the segment is shown and drawn in
+ * The basis panel (docs/bases.md): choose the basis the segment is shown and drawn in
  * (Hermite first, Bézier, B-spline, Catmull-Rom, cardinal with an exact s, monomial, a typed
  * matrix), whether switching keeps the curve or the numbers, how the product is written (a
  * display preference, kept in localStorage, never in the link), and what the active matrix says

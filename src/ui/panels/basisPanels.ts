@@ -1,6 +1,6 @@
 /**
- * The matrix-form, coefficient and four-forms panels in the active basis and convention (issue
- * 11.2, 11.3, 11.5). The lecture's Hermite panels are built once and kept; another basis's are
+ * The matrix-form, coefficient and four-forms panels in the active basis and convention
+ * (docs/bases.md). The lecture's Hermite panels are built once and kept; another basis's are
  * typeset when the basis or the convention changes (never per drag frame: their numbers are
  * patched slots) and replace the previous other-basis panels, whose slot ids they reuse. The
  * spoken twins follow the same keys.

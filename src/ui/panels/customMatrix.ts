@@ -1,5 +1,5 @@
 /**
- * Type your own M (issue 11.4): a 4×4 grid of text fields, "M row r, column c", showing the active
+ * Type your own M (docs/bases.md, "Type M"): a 4×4 grid of text fields, "M row r, column c", showing the active
  * basis's exact entries. Typing numbers or fractions ("-1/2", "0.25", "3") makes the basis a
  * custom one at once when all 16 read and M is invertible, keeping G's numbers (the rows stay, the
  * matrix changes, so the curve changes: that is the point of typing one). A field that does not

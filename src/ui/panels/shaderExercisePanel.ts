@@ -1,5 +1,5 @@
 /**
- * The shader exercise (issue 11.8), DOM side: the student's body of basis(t, M) in a textarea with
+ * The shader exercise (docs/shader.md), DOM side: the student's body of basis(t, M) in a textarea with
  * line numbers, checked on a debounce after typing and by the Check button; the compiler's messages
  * on the student's lines beside the code; the verdict against the CPU; the student's curve dashed
  * over the reference on an overlay canvas; the text saved under its own storage key. Anything the

@@ -1,5 +1,5 @@
 /**
- * The live vertex shader (issue 11.7): the source of src/render/gl/curve.vert — the very file the curve
+ * The live vertex shader (docs/shader.md): the source of src/render/gl/curve.vert — the very file the curve
  * renderer compiles, imported the same way — highlighted, with the values its uniforms have now:
  * u_basis as the active 4×4 matrix (row-major as the lecture writes M, and by column as GLSL
  * stores it) and G of the segment under u. The code is built once; a frame only patches the text

@@ -1,5 +1,5 @@
 /**
- * Partial redraws of a plot by vertical strips of device pixels (issue 10: a knot drag of a
+ * Partial redraws of a plot by vertical strips of device pixels (for splines: a knot drag of a
  * 1 000-segment spline changes a few pixel columns of the coordinate plot, not the whole line).
  * The canvas is cut into strips STRIP_PX device px wide, and what a strip shows is a function of
  * the plot's state and that strip alone: `paint` draws on the strip cleared to white and clipped

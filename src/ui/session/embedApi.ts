@@ -1,5 +1,5 @@
 /**
- * The embed's postMessage interface (README, "Embedding"): reads requests from the embedding
+ * The embed's postMessage interface (docs/embedding.md): reads requests from the embedding
  * parent window only, answers to that window at the origin it came from, and posts each exercise
  * verdict shown. The shape rules are pure (model/embedMessage); everything else is ignored
  * silently (counted in `ignored`, for tests).

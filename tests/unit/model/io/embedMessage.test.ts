@@ -127,7 +127,7 @@ describe('everything else is ignored', () => {
       fc.anything(),
     );
     const types = ['setScene', 'setStep', 'getScene', 'getExercise'];
-    // The README's rule, written independently of the reader.
+    // docs/embedding.md's rule, written independently of the reader.
     const shaped = (m: Record<string, unknown>): boolean => {
       if (m.hermiteLab !== 1 || typeof m.type !== 'string' || !types.includes(m.type)) return false;
       const extra = m.type === 'setScene' ? ['link'] : m.type === 'setStep' ? ['step'] : [];

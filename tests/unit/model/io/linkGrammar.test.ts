@@ -1,5 +1,5 @@
 /**
- * The link reader follows the README's grammar exactly: strings generated from the grammar are
+ * The link reader follows docs/links.md's grammar exactly: strings generated from the grammar are
  * read to the right values, near misses (hex, binary, "+", a trailing ".", spaces, huge or tiny
  * exponents, empty values, bad %-escapes) are refused with a sentence naming the key and the
  * limit, and unknown keys are ignored however malformed they are.

@@ -1,5 +1,5 @@
 /**
- * The B-spline rule (issue 11.6): the knots are control points, each segment is the uniform
+ * The B-spline rule (docs/splines.md): the knots are control points, each segment is the uniform
  * B-spline matrix applied to four of them, converted to a Hermite segment for the renderers, the
  * badges and the link — so it is the same curve as basisGeometry's sliding window, it is C2 at
  * every join, it passes near (not through) its interior knots and starts and ends at the open

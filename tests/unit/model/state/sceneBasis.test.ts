@@ -1,5 +1,5 @@
 /**
- * The scene's basis (issue 11): switching keeps the curve (or the numbers, on request), a row
+ * The scene's basis (docs/bases.md): switching keeps the curve (or the numbers, on request), a row
  * edit in another basis moves the curve as that basis says, links and files carry the basis, the
  * lecture's steps show Hermite, and a spline of many knots refuses other bases with a sentence.
  */
