@@ -1,0 +1,29 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { woff2OnlyCss } from '../../../scripts/woff2Only';
+
+const faces = (css: string) => css.match(/@font-face\s*\{[^}]*\}/g) ?? [];
+
+describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
+  const katex = readFileSync('node_modules/katex/dist/katex.min.css', 'utf8');
+
+  it("keeps each of KaTeX's faces with its woff2 source and nothing else", () => {
+    const before = faces(katex);
+    const after = faces(woff2OnlyCss(katex));
+    expect(before.length).toBeGreaterThan(10);
+    expect(after.length).toBe(before.length);
+    for (const face of after) {
+      expect(face).toMatch(/src:url\(fonts\/KaTeX_[\w-]+\.woff2\) format\("woff2"\)[;}]/);
+      expect(face).not.toMatch(/\.woff\)|\.ttf\)|truetype|format\("woff"\)/);
+    }
+    // the rest of the stylesheet is untouched
+    expect(woff2OnlyCss(katex).replace(/@font-face\{[^}]*\}/g, '')).toBe(katex.replace(/@font-face\{[^}]*\}/g, ''));
+  });
+
+  it('reads the format from the extension when there is no hint, and keeps a face with no woff2 as it was', () => {
+    const css = '@font-face{font-family:A;src:url(\'a.ttf\'),url("a.woff2?v=1"),url(a.woff)}';
+    expect(woff2OnlyCss(css)).toBe('@font-face{font-family:A;src:url("a.woff2?v=1")}');
+    const none = '@font-face{font-family:B;src:url(b.woff) format("woff"),url(b.ttf) format("truetype")}';
+    expect(woff2OnlyCss(none)).toBe(none);
+  });
+});
