@@ -13,6 +13,7 @@
 // (2 shared cores, software GL).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { benchSplineDragRows, benchSplines } from './bench-spline.mjs';
+import { buildSizeRows } from './buildSize.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
 
 const FRAMES = 300;
@@ -203,6 +204,9 @@ try {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await context.addInitScript(firstFrameProbe);
+  // Which JavaScript the opening page fetches (the build-size rows weigh it).
+  const requested = [];
+  page.on('request', (r) => requested.push(r.url()));
   await page.goto(server.url);
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
   // "On screen" is the page's first contentful paint: Chrome stamps it when the frame was
@@ -232,6 +236,9 @@ try {
     );
   await ready(page);
   const cold = await page.evaluate(startMarks);
+  // The opening page has loaded what it shows once its matrix is typeset (KaTeX is a chunk).
+  await page.waitForSelector('#matrix-tex .katex', { state: 'attached' });
+  const buildSize = buildSizeRows(requested.filter((u) => u.endsWith('.js')));
   // Warm: further navigations in the same browser (the GPU process is up, the build cached), one
   // at a time, each page left until its GL view shows; medians over WARM_PAGES. Two kinds: the
   // tab that shows the app opens its link again (a reload, a link followed in place: the row with
@@ -380,6 +387,7 @@ try {
     pointerDragWithoutTypesetMaths: pointerNoTex,
     glOverCanvas2dMedian: frame.median / base.median,
     splines: splines.results,
+    buildSize: buildSize.results,
   };
   const f = (x) => x.toFixed(3);
   const rows = [
@@ -471,6 +479,7 @@ try {
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
     ...splines.rows,
     ...botRows,
+    ...buildSize.rows,
   ];
   // Every row with a target says whether this run met it; results.json keeps the verdicts too.
   const table = rows.map((r, i) => [r[0], r[1], r[2], i === 0 ? r[3] : r[2] === '' ? '' : r[3] ? 'met' : 'MISSED']);

@@ -1,6 +1,6 @@
 /** Vite plugins that edit the built index.html as written (after Vite and the other plugins). */
 import { readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 import type { Plugin } from 'vite';
 
 /** A build-only plugin named `name` that rewrites the written index.html with `transform`. */
@@ -11,7 +11,7 @@ export function rewriteBuiltHtml(name: string, transform: (html: string) => stri
     apply: 'build',
     enforce: 'post',
     configResolved(config) {
-      outDir = join(config.root, config.build.outDir);
+      outDir = resolve(config.root, config.build.outDir); // outDir may be absolute (scripts/chunk-sizes.mjs)
     },
     writeBundle() {
       const file = join(outDir, 'index.html');
