@@ -1,6 +1,8 @@
 /**
- * A state's figures, ready to save: the canvas view as SVG or TikZ, and the plots as SVG — each
- * from a display list filled from the state (the same list the renderers draw). Pure.
+ * A state's canvas view as an SVG document, from a display list filled from the state (the same
+ * list the renderers draw), and what every figure shares (its title, its list). Pure. The TikZ
+ * and plots documents are in figureDocs.ts: only their buttons need them, so the page loads them
+ * when those are about to be used (ui/session/figureExport.ts).
  */
 import type { View } from '../../math/space';
 import { createDisplayList, fillDisplayList } from '../display/display';
@@ -10,8 +12,6 @@ import type { AppState } from '../state/intents';
 import { sceneSegmentCount, sceneT } from '../state/scene';
 import { type FigureMeta, sceneSvg } from './figureSvg';
 import { figureTexts } from './figureText';
-import { sceneTikz } from './figureTikz';
-import { plotsSvg } from './plotSvg';
 
 /** The figure's title: the step (and the exercise, if one is open). */
 export function figureMeta(state: AppState): FigureMeta {
@@ -30,15 +30,9 @@ export function figureMeta(state: AppState): FigureMeta {
   };
 }
 
-const listFor = (state: AppState, view: View) => fillDisplayList(createDisplayList(), state, view);
+/** A fresh display list of `state` in `view` (a figure's; the frame's own list is reused in place). */
+export const figureList = (state: AppState, view: View) => fillDisplayList(createDisplayList(), state, view);
 
 /** The canvas view of `state` in `view` as a standalone SVG document. */
 export const stateSvg = (state: AppState, view: View): string =>
-  sceneSvg(listFor(state, view), view, figureTexts(state, view), figureMeta(state));
-
-/** The canvas view of `state` in `view` as a standalone TikZ document. */
-export const stateTikz = (state: AppState, view: View): string =>
-  sceneTikz(listFor(state, view), view, figureTexts(state, view), figureMeta(state));
-
-/** The basis and coordinate plots of `state` as a standalone SVG document. */
-export const statePlotsSvg = (state: AppState): string => plotsSvg(state.scene, `${figureMeta(state).title} — plots`);
+  sceneSvg(figureList(state, view), view, figureTexts(state, view), figureMeta(state));
