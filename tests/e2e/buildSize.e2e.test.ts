@@ -48,6 +48,8 @@ describe('the served build', () => {
     expect(js.filter((f) => f.startsWith('figureDocs-'))).toHaveLength(1);
     const eager = js.filter((f) => f.startsWith('index-') || f.startsWith('compose-'));
     expect(eager).toHaveLength(2);
-    for (const f of eager) expect(readFileSync(`dist/assets/${f}`, 'utf8')).not.toContain('\\begin{tikzpicture}');
+    // a boolean, so a failure names the chunk instead of printing it
+    for (const f of eager)
+      expect(readFileSync(`dist/assets/${f}`, 'utf8').includes('\\begin{tikzpicture}'), f).toBe(false);
   });
 });
