@@ -1,5 +1,5 @@
 /** The session's way out: what the pagehide flush writes (the address and the autosave). */
-import { afterEach, describe, expect, it } from 'vitest';
+import { afterEach, describe, expect, it, vi } from 'vitest';
 import { linkFor } from '../../src/model/io/link';
 import { defaultScene } from '../../src/model/state/scene';
 import { createStore, initialState, type Store } from '../../src/model/state/store';
@@ -104,5 +104,34 @@ describe('the address while the app was starting', () => {
     start(store, mem.storage, window.location.hash);
     pagehide();
     expect(window.location.hash).toBe(`#${savedLink(store)}`);
+  });
+});
+
+describe('the autosave after a click that moved nothing', () => {
+  it('keeps following the work: a press and release on a handle, then step changes and a drag, are all saved', () => {
+    vi.useFakeTimers();
+    try {
+      const store = createStore(initialState(defaultScene()));
+      const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+      start(store, mem.storage);
+      store.dispatch({ type: 'setStep', step: 4 });
+      vi.advanceTimersByTime(300);
+      expect(mem.data.get(STORAGE_KEY)).toBe(savedLink(store));
+      // a click on p0 without moving: activate, then release
+      store.dispatch({ type: 'activate', handle: 'k0' });
+      store.dispatch({ type: 'activate', handle: null });
+      vi.advanceTimersByTime(300);
+      store.dispatch({ type: 'setStep', step: 6 });
+      vi.advanceTimersByTime(300);
+      expect(mem.data.get(STORAGE_KEY), 'the step after the click is saved').toBe(savedLink(store));
+      store.dispatch({ type: 'activate', handle: 'k1' });
+      store.dispatch({ type: 'setEntry', key: 'p1', value: [1.25, -0.5] });
+      store.dispatch({ type: 'activate', handle: null });
+      vi.advanceTimersByTime(300);
+      expect(mem.data.get(STORAGE_KEY), 'the drag after it is saved').toBe(savedLink(store));
+      expect(window.location.hash).toBe(`#${savedLink(store)}`);
+    } finally {
+      vi.useRealTimers();
+    }
   });
 });

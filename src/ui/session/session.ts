@@ -187,6 +187,11 @@ export function createSession(
   };
 
   const flush = () => {
+    // The debounce has run (or is overtaken): a later change must be able to schedule the next
+    // one. A timer left set by a flush that had nothing to write froze the autosave and the
+    // address for good (a click on a handle that moved nothing did it).
+    clearTimeout(timer);
+    timer = 0;
     if (!storage || !dirty) return;
     readAddress();
     write();
