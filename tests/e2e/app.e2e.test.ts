@@ -340,15 +340,15 @@ describe('export', () => {
     await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('could not be imported'));
     expect(await page.textContent('#notice')).toContain('p0 x: Infinity is outside ±1 000 000.');
     expect((await appState(page)).scene).toEqual(before.scene);
-    // one byte over the limit is told in exact bytes, never "100 kB; files are under 100 kB"
+    // one byte over the limit is told in exact bytes, never "1 MB; files are under 1 MB"
     await page.setInputFiles('#import-file', {
       name: 'big.json',
       mimeType: 'application/json',
-      buffer: Buffer.alloc(100_001, 0x20),
+      buffer: Buffer.alloc(1_000_001, 0x20),
     });
-    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('100 001 bytes'));
+    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('1 000 001 bytes'));
     expect(await page.textContent('#notice')).toBe(
-      'That file could not be imported, so nothing changed: The file is 100 001 bytes; scene files can be at most 100 000 bytes.',
+      'That file could not be imported, so nothing changed: The file is 1 000 001 bytes; scene files can be at most 1 000 000 bytes.',
     );
     expect((await appState(page)).scene).toEqual(before.scene);
     await page.context().close();

@@ -10,6 +10,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../src/model/exercises/exercises';
 import { linkFor, parseLink } from '../../src/model/io/link';
 import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
+import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
 import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
@@ -203,6 +204,53 @@ describe('earlier work stays one click away', () => {
     await page.click('#restore-yes');
     expect((await appState(page)).scene.geometry.p0).toEqual([0, 0.75]);
     await page.context().close();
+  });
+});
+
+describe('work longer than a link, or in another basis, survives a reload', () => {
+  it('a 66-knot scene file: reload restores it from the autosave; the address is bare; Copy link offers Save scene', async () => {
+    const page = await openApp(e);
+    const d = lectureScene({ p0: [0, 0], p1: [1, 0], dp0: [1, 0], dp1: [1, 0] }, 0.5, 'hermite');
+    const knots = Array.from({ length: 66 }, (_, i) => ({
+      p: [i / 4 - 8, (i % 5) / 3] as const,
+      in: [0.25, 0.5] as const,
+      out: [0.25, 0.5] as const,
+      join: 'C1' as const,
+    }));
+    const file = sceneToJson({ ...d, u: 0.5, spline: { ...d.spline, knots } });
+    await page.setInputFiles('#import-file', {
+      name: 'long.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(file),
+    });
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots.length === 66);
+    await page.evaluate(() => window.hermiteLab?.session.flush());
+    expect(await page.evaluate(() => location.hash), 'no link no reader accepts').toBe('');
+    const saved = await page.evaluate((k) => localStorage.getItem(k), SAVE_KEY);
+    expect(saved?.length ?? 0).toBeGreaterThan(2000);
+    await load(page);
+    expect(await page.textContent('#notice')).toBe('Restored your work from last time.');
+    const knotsBack = await page.evaluate(() => window.hermiteLab?.store.state.scene.spline.knots.map((k) => k.p));
+    expect(knotsBack).toEqual(knots.map((k) => k.p));
+    await page.click('#copy-link');
+    await page.waitForSelector('#link-too-long:not([hidden])');
+    expect(await page.textContent('#link-too-long-text')).toMatch(
+      /too long for a link \([0-9 ]+ characters; links hold at most 2 000\)/,
+    );
+    expect(await page.evaluate(() => document.activeElement?.id)).toBe('link-too-long-save');
+    await page.close();
+  });
+
+  it('a scene in the Bézier basis: the bare address restores it, basis and rows', async () => {
+    const page = await openApp(e);
+    await load(page, '#basis=bezier&g=0,0;1,1;2,1;3,0');
+    await page.evaluate(() => window.hermiteLab?.session.flush());
+    await load(page, '');
+    expect(await page.textContent('#notice')).toBe('Restored your work from last time.');
+    const s = await appState(page);
+    expect(s.scene.basis.id).toBe('bezier');
+    expect(s.scene.geometry).toEqual({ p0: [0, 0], p1: [3, 0], dp0: [3, 3], dp1: [3, -3] });
+    await page.close();
   });
 });
 

@@ -146,12 +146,21 @@ export function linkFor(s: LinkState): string {
 /** Does this hash say anything about a scene? (An empty hash means "no link".) */
 export const linkHasState = (hash: string): boolean => hash.replace(/^#/, '').trim().length > 0;
 
-/** Parse a hash (with or without '#'). Never throws. */
-export function parseLink(hash: string): Parsed<LinkState> {
+/** Can `text` (a `linkFor` result) travel as a link: the address, Copy link, an embed message? */
+export const fitsInLink = (text: string): boolean => text.replace(/^#/, '').length <= MAX_LINK_LENGTH;
+
+/**
+ * Parse a hash (with or without '#'). Never throws. `maxLength` is the medium's limit: links are
+ * read up to MAX_LINK_LENGTH; the browser's own storage of the same text allows more
+ * (savedWork.ts), since a 1 000-knot spline is far longer than any link.
+ */
+export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Parsed<LinkState> {
   const raw = hash.replace(/^#/, '');
-  if (raw.length > MAX_LINK_LENGTH) {
+  if (raw.length > maxLength) {
     return fail(
-      `This link is ${groupDigits(raw.length)} characters long; links of more than ${groupDigits(MAX_LINK_LENGTH)} characters are not read.`,
+      maxLength === MAX_LINK_LENGTH
+        ? `This link is ${groupDigits(raw.length)} characters long; links of more than ${groupDigits(MAX_LINK_LENGTH)} characters are not read.`
+        : `This text is ${groupDigits(raw.length)} characters long; at most ${groupDigits(maxLength)} are read.`,
     );
   }
   const errors: string[] = [];

@@ -2,7 +2,9 @@
  * What the browser keeps for the user, decided in pure code (src/ui/session/session.ts does the storage):
  * the autosave and whether it can be read, the earlier work a link displaced (a small stack, kept
  * until the user chooses), and where an unreadable autosave is copied so it can still be recovered.
- * All stored values are link texts (`linkFor`), one per line in the stack.
+ * All stored values are link texts (`linkFor`), one per line in the stack, read with a limit made
+ * for storage (MAX_SAVED_LENGTH), not the address's: whatever the app writes here it reads back,
+ * a 1 000-knot spline included (about 100 000 characters at full precision).
  */
 import { GEOMETRY_KEYS } from '../../math/hermite';
 import { quote } from '../core/format';
@@ -22,6 +24,11 @@ export const RECOVERY_KEY = 'hermite-lab/v1/unreadable';
 export const EARLIER_LIMIT = 8;
 /** Recovery keys tried before giving up. */
 export const RECOVERY_SLOTS = 10;
+/**
+ * Longest saved text read, characters: a scene of MAX_KNOTS manual knots at full float precision
+ * is ~100 000, so ten times that leaves room; a browser's storage quota (~5 MB) is larger still.
+ */
+export const MAX_SAVED_LENGTH = 1_000_000;
 
 /** Same curve (spline and mode)? u, step and projector are not work. */
 export const sameWork = (a: Scene, b: Scene): boolean => a.mode === b.mode && sameSpline(a.spline, b.spline);
@@ -41,9 +48,14 @@ export type SaveReading =
 export function readSave(text: string | null): SaveReading {
   if (text === null) return { kind: 'none' };
   const keys = new Set(text.split('&').map((pair) => pair.split('=', 1)[0]));
-  if (!keys.has('knots') && !GEOMETRY_KEYS.every((k) => keys.has(k)))
-    return { kind: 'unreadable', reason: `it is not a scene: ${quote(text)}` };
-  const parsed = parseLink(text);
+  // the three forms linkFor writes a curve in: a spline's knots, the lecture's four entries, or a
+  // segment's rows in another basis (basis=…&g=…)
+  if (!keys.has('knots') && !(keys.has('basis') && keys.has('g')) && !GEOMETRY_KEYS.every((k) => keys.has(k)))
+    return {
+      kind: 'unreadable',
+      reason: `it is not a scene: ${quote(text.length > 200 ? `${text.slice(0, 200)}…` : text)}`,
+    };
+  const parsed = parseLink(text, MAX_SAVED_LENGTH);
   return parsed.ok ? { kind: 'ok', value: parsed.value } : { kind: 'unreadable', reason: parsed.errors.join(' ') };
 }
 

@@ -16,8 +16,11 @@ import { readBasisChoice, writeBasisChoice } from './basisLink';
 import { readSplineKeys } from './splineLink';
 import { modeFrom, pointFrom, sceneFrom, tFrom } from './validate';
 
-/** Largest file read, bytes (UTF-8). */
-export const MAX_FILE_BYTES = 100_000;
+/**
+ * Largest file read, bytes (UTF-8). The app writes up to ~210 000 (MAX_KNOTS manual knots at full
+ * float precision, pretty-printed), and every file it writes it must read back: 1 MB leaves room.
+ */
+export const MAX_FILE_BYTES = 1_000_000;
 /** The format tag written into every file. */
 export const FILE_FORMAT = 'hermite-lab-scene';
 /** The version this app writes. */

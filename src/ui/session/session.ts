@@ -5,7 +5,7 @@
  * this file reads and writes the address and the storage. Everything read back is validated.
  */
 import { readHash } from '../../model/io/hashSync';
-import { type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
+import { fitsInLink, type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
 import {
   displace,
   earlierFrom,
@@ -161,9 +161,13 @@ export function createSession(
     if (!storage) return;
     dirty = false;
     const link = linkFor({ ...linkState(store.state), ...extra });
-    if (`#${link}` !== window.location.hash) {
+    // A scene too long for a link (a long spline) leaves the address bare rather than holding a
+    // link no reader accepts: a reload then restores it from the autosave, which reads it whole.
+    const address = fitsInLink(link) ? `#${link}` : '';
+    if (address !== window.location.hash) {
       try {
-        window.history.replaceState(window.history.state, '', `#${link}`);
+        const bare = window.location.pathname + window.location.search;
+        window.history.replaceState(window.history.state, '', address || bare);
       } catch {
         // some file:// contexts refuse; the autosave still has the work
       }

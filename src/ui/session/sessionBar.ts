@@ -3,6 +3,8 @@
  * and the standing warning when the browser is not keeping the work.
  */
 
+import { groupDigits } from '../../model/core/format';
+import { fitsInLink, linkFor, MAX_LINK_LENGTH } from '../../model/io/link';
 import type { AppState } from '../../model/state/intents';
 import { defaultScene } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
@@ -30,6 +32,8 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
   const restore = byId(doc, 'restore', HTMLElement);
   const warning = byId(doc, 'storage-warning', HTMLElement);
   const warningText = byId(doc, 'storage-warning-text', HTMLElement);
+  const long = byId(doc, 'link-too-long', HTMLElement);
+  const longText = byId(doc, 'link-too-long-text', HTMLElement);
   // The same export as the tools panel's button, so there is one JSON writer.
   byId(doc, 'storage-save', HTMLButtonElement).addEventListener('click', () =>
     byId(doc, 'export-json', HTMLButtonElement).click(),
@@ -42,8 +46,23 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
   });
   byId(doc, 'copy-link', HTMLButtonElement).addEventListener('click', () => {
     session().flush();
+    const s = store.state;
+    const link = linkFor({ scene: s.scene, step: s.step, projector: s.projector, exercise: s.exercise });
+    if (!fitsInLink(link)) {
+      // a link no reader would open is not copied; the scene file holds any scene
+      longText.textContent = `This scene is too long for a link (${groupDigits(link.length)} characters; links hold at most ${groupDigits(MAX_LINK_LENGTH)}). Save it as a scene file instead: Open scene reads it back whole.`;
+      long.hidden = false;
+      byId(doc, 'link-too-long-save', HTMLButtonElement).focus();
+      return;
+    }
+    long.hidden = true;
     void copyText(window.location.href, notice, 'Link');
   });
+  byId(doc, 'link-too-long-save', HTMLButtonElement).addEventListener('click', () => {
+    long.hidden = true;
+    byId(doc, 'export-json', HTMLButtonElement).click();
+  });
+  byId(doc, 'link-too-long-close', HTMLButtonElement).addEventListener('click', () => (long.hidden = true));
   projector.addEventListener('click', () => store.dispatch({ type: 'setProjector', on: !store.state.projector }));
   fullscreen.hidden = !doc.fullscreenEnabled;
   fullscreen.addEventListener('click', () => {

@@ -180,16 +180,31 @@ describe('scene file versions and limits', () => {
     expect(errorsOf({ ...good, t: 1.5 })).toBe('t: 1.5 is outside 0 … 1.');
   });
 
+  it('reads back the longest file the app writes: 1 000 manual knots at full precision', () => {
+    const d = defaultScene();
+    const knots = Array.from({ length: 1000 }, (_, i) => ({
+      p: [i * 0.123456789012345 - 60, Math.sin(i + 0.5) * -3.333333333333333] as const,
+      in: [Math.cos(i) / -3, 0.7777777777777777] as const,
+      out: [Math.cos(i) / 7, -0.1111111111111111] as const,
+      join: 'G1' as const,
+    }));
+    const scene = { ...d, spline: { ...d.spline, knots } };
+    const text = sceneToJson(scene);
+    expect(text.length).toBeGreaterThan(100_000);
+    const r = sceneFromJson(text);
+    expect(r.ok && r.value.spline.knots).toEqual(knots);
+  });
+
   it('a file over the limit is told its exact size in bytes and the limit', () => {
     const text = `${sceneToJson(defaultScene()).trimEnd()}${' '.repeat(MAX_FILE_BYTES + 1 - sceneToJson(defaultScene()).trimEnd().length)}`;
-    expect(text.length).toBe(100_001);
+    expect(text.length).toBe(1_000_001);
     expect(sceneFromJson(text)).toEqual({
       ok: false,
-      errors: ['The file is 100 001 bytes; scene files can be at most 100 000 bytes.'],
+      errors: ['The file is 1 000 001 bytes; scene files can be at most 1 000 000 bytes.'],
     });
-    expect(fileTooLarge(100_001)).toBe('The file is 100 001 bytes; scene files can be at most 100 000 bytes.');
+    expect(fileTooLarge(1_000_001)).toBe('The file is 1 000 001 bytes; scene files can be at most 1 000 000 bytes.');
     // the limit counts UTF-8 bytes (as File.size does), not UTF-16 characters
-    const wide = JSON.stringify({ ...good, note: 'é'.repeat(50_001) }); // 2 bytes each in UTF-8
+    const wide = JSON.stringify({ ...good, note: 'é'.repeat(500_001) }); // 2 bytes each in UTF-8
     expect(wide.length).toBeLessThan(MAX_FILE_BYTES);
     expect(sceneFromJson(wide).ok).toBe(false);
   });

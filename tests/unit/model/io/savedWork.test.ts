@@ -1,16 +1,18 @@
 /** What is kept for the user: readable autosaves, earlier work displaced by links, recovery slots. */
 import { describe, expect, it } from 'vitest';
-import { type LinkState, linkFor, parseLink } from '../../../../src/model/io/link';
+import { fitsInLink, type LinkState, linkFor, parseLink } from '../../../../src/model/io/link';
 import {
   displace,
   EARLIER_LIMIT,
   earlierFrom,
   earlierText,
+  MAX_SAVED_LENGTH,
   RECOVERY_KEY,
   RECOVERY_SLOTS,
   readSave,
   recoverySlot,
   restoreTop,
+  sameWork,
 } from '../../../../src/model/io/savedWork';
 import { defaultScene, sceneSegment } from '../../../../src/model/state/scene';
 
@@ -24,6 +26,46 @@ const B = link('p0=0,0&p1=1,0&dp0=0,1&dp1=0,1');
 const C = link('p0=0,0.5&p1=1.5,0&dp0=2,2&dp1=-2,2');
 const B2 = link('p0=0,0.75&p1=1,0&dp0=0,1&dp1=0,1'); // B, edited
 const p0 = (l: LinkState | undefined) => (l ? sceneSegment(l.scene).p0 : undefined);
+
+/** A manual spline of `n` knots at full float precision (the longest texts the app writes). */
+function longSpline(n: number): LinkState {
+  const d = defaultScene();
+  const knots = Array.from({ length: n }, (_, i) => ({
+    p: [i * 0.123456789012 - 20, Math.sin(i) * 3.33333333333] as const,
+    in: [Math.cos(i) / 3, 0.777777777777] as const,
+    out: [Math.cos(i) / 3, 0.777777777777] as const,
+    join: 'C1' as const,
+  }));
+  return { scene: { ...d, spline: { ...d.spline, knots } }, step: 0, projector: false, exercise: null };
+}
+
+describe('readSave: whatever the app writes, it reads back', () => {
+  it.each([66, 300, 1000])('a manual spline of %i knots, far longer than a link, reads back whole', (n) => {
+    const work = longSpline(n);
+    const text = linkFor(work);
+    expect(fitsInLink(text), 'longer than a link').toBe(false);
+    expect(parseLink(text).ok, 'a link of it is refused').toBe(false);
+    const r = readSave(text);
+    expect(r.kind).toBe('ok');
+    expect(r.kind === 'ok' && sameWork(r.value.scene, work.scene)).toBe(true);
+  });
+  it('a scene in another basis (basis=…&g=…) reads back, and stays in the earlier-work stack', () => {
+    const bezier = link('basis=bezier&g=0,0;1,1;2,1;3,0');
+    const text = linkFor(bezier);
+    const r = readSave(text);
+    expect(r.kind).toBe('ok');
+    expect(r.kind === 'ok' && r.value.scene.basis.id).toBe('bezier');
+    expect(r.kind === 'ok' && sameWork(r.value.scene, bezier.scene)).toBe(true);
+    const kept = earlierFrom(earlierText([A, bezier, longSpline(300)]));
+    expect(kept.map((k) => k.scene.basis.id)).toEqual(['hermite', 'bezier', 'hermite']);
+    expect(kept[2]?.scene.spline.knots.length).toBe(300);
+  });
+  it('a text over the storage limit is unreadable with a sentence, not a crash', () => {
+    const r = readSave(`knots=${'0,0;'.repeat(MAX_SAVED_LENGTH / 4)}1,1`);
+    expect(r.kind).toBe('unreadable');
+    expect(r.kind === 'unreadable' && r.reason).toMatch(/characters long; at most 1 000 000/);
+  });
+});
 
 describe('readSave', () => {
   it('reads what the app writes', () => {
