@@ -299,24 +299,35 @@ describe('spline knots', () => {
   });
 });
 
+const expectClose = (a: readonly number[], b: readonly number[]) => {
+  expect(a[0]).toBeCloseTo(b[0] ?? Number.NaN, 9);
+  expect(a[1]).toBeCloseTo(b[1] ?? Number.NaN, 9);
+};
+
 describe('keyboard and exact entry', () => {
-  it('ArrowRight on p′1 changes A and B by the predicted amounts (+0.1 and −0.1)', async () => {
+  it('ArrowRight on p′1 moves its handle right, as a drag would: x′1 − 0.1, so A − 0.1 and B + 0.1', async () => {
     const before = coefficients(sceneSegment(app.store.state.scene), HERMITE_MATRIX);
+    const drawnBefore = handlePosition(app.store.state.scene, entryHandle(app.store.state.scene, 'dp1'));
     const handle = document.querySelector<HTMLElement>('[data-entry="dp1"]');
     handle?.focus();
     expect(document.activeElement).toBe(handle);
     await userEvent.keyboard('{ArrowRight}');
     await frames(1);
     const after = coefficients(sceneSegment(app.store.state.scene), HERMITE_MATRIX);
-    // A = … + x′1 and B = … − x′1, so Δx′1 = 0.1 gives ΔA = +0.1, ΔB = −0.1.
-    expect(after.x[0] - before.x[0]).toBeCloseTo(0.1, 9);
-    expect(after.x[1] - before.x[1]).toBeCloseTo(-0.1, 9);
-    expect(slotText('cf-0')).toBe(formatNumber(before.x[0] + 0.1));
-    expect(slotText('cf-2')).toBe(formatNumber(before.x[1] - 0.1));
+    // p′1's handle is drawn at p1 − p′1/3: moving it right makes x′1 smaller by the step.
+    // A = … + x′1 and B = … − x′1, so Δx′1 = −0.1 gives ΔA = −0.1, ΔB = +0.1.
+    expect(after.x[0] - before.x[0]).toBeCloseTo(-0.1, 9);
+    expect(after.x[1] - before.x[1]).toBeCloseTo(0.1, 9);
+    expect(slotText('cf-0')).toBe(formatNumber(before.x[0] - 0.1));
+    expect(slotText('cf-2')).toBe(formatNumber(before.x[1] + 0.1));
+    const drawnAfter = handlePosition(app.store.state.scene, entryHandle(app.store.state.scene, 'dp1'));
+    expect(drawnAfter[0]).toBeGreaterThan(drawnBefore[0]);
+    expect(drawnAfter[1]).toBeCloseTo(drawnBefore[1], 12);
     await userEvent.keyboard('{Shift>}{ArrowUp}{/Shift}');
     await frames(1);
-    expect(sceneSegment(app.store.state.scene).dp1[1]).toBeCloseTo(3 + 1, 9);
-    expect(handle?.getAttribute('aria-valuetext')).toBe(`x ${formatNumber(1.6)}, y ${formatNumber(4)}`);
+    expect(sceneSegment(app.store.state.scene).dp1[1]).toBeCloseTo(3 - 1, 9);
+    // the announced value stays the true p′1
+    expect(handle?.getAttribute('aria-valuetext')).toBe(`x ${formatNumber(1.4)}, y ${formatNumber(2)}`);
   });
 
   it('a burst of arrow presses is one undo step', async () => {
@@ -328,6 +339,23 @@ describe('keyboard and exact entry', () => {
     handle?.blur(); // ends the burst
     app.session.undo();
     expect(sceneSegment(app.store.state.scene).p0).toEqual(before);
+  });
+
+  it('Ctrl+Z right after a nudge (inside the burst) undoes that nudge, and Ctrl+Shift+Z redoes it', async () => {
+    const handle = document.querySelector<HTMLElement>('[data-entry="p1"]');
+    handle?.focus();
+    const start = sceneSegment(app.store.state.scene).p1;
+    await userEvent.keyboard('{ArrowUp}');
+    const edited = sceneSegment(app.store.state.scene).p1;
+    await userEvent.keyboard('{ArrowRight}'); // a second burst press, no pause
+    const nudged = sceneSegment(app.store.state.scene).p1;
+    expectClose(nudged, [start[0] + 0.01, start[1] + 0.01]);
+    expectClose(edited, [start[0], start[1] + 0.01]);
+    await userEvent.keyboard('{Control>}z{/Control}'); // well inside the 700 ms burst
+    expect(sceneSegment(app.store.state.scene).p1, 'the whole burst is undone').toEqual(start);
+    await userEvent.keyboard('{Control>}{Shift>}z{/Shift}{/Control}');
+    expect(sceneSegment(app.store.state.scene).p1, 'and redone').toEqual(nudged);
+    handle?.blur();
   });
 
   it('Shift+Arrow past ±1 000 000 stops at the limit instead of doing nothing', async () => {

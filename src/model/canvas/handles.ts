@@ -188,6 +188,18 @@ export function handlePositionInto(scene: Scene, knot: number, role: KnotRole, o
   return out;
 }
 
+/**
+ * How a handle moves on screen when its value grows: +1 or −1 on both axes. A point or an
+ * out-tangent's tip moves with its value; an in-tangent is drawn behind its knot (p − s·in), so
+ * it moves against it; a vector row as its basis draws it. A keyboard nudge multiplies by this, so
+ * the arrows move every handle the way they point, as a drag would.
+ */
+export function nudgeSign(scene: Scene, knot: number, role: KnotRole): 1 | -1 {
+  const row = handleRow(scene, knot, role);
+  if (row !== null) return scene.basis.roles[row] === 'vector' && rowSign(scene, row) < 0 ? -1 : 1;
+  return role === 'in' ? -1 : 1;
+}
+
 /** Where a handle is drawn, in world coordinates (the origin for an id that names no knot). */
 export function handlePosition(scene: Scene, id: HandleId): WorldPt {
   const r = parseHandle(id);

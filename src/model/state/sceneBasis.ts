@@ -91,5 +91,6 @@ export function withBasisRow(scene: Scene, row: number, value: Vec2): Parsed<Sce
   if (big) return fail(big);
   const h = hermiteOfRows(next, scene.basis.matrix);
   if (!inLimits(h)) return fail(LIMIT_TEXT);
-  return { ok: true, value: sceneWithGeometry(scene, h) };
+  // the segment stays shown in its basis: editing P1 of a Bézier curve does not make it Hermite
+  return { ok: true, value: { ...sceneWithGeometry(scene, h), basis: scene.basis } };
 }

@@ -28,6 +28,7 @@ import {
   KNOT_ROLES,
   type KnotRole,
   knotValue,
+  nudgeSign,
   parseHandle,
 } from '../../model/canvas/handles';
 import { formatNumber } from '../../model/core/format';
@@ -154,7 +155,8 @@ export function createHandleControls(
     const slot = slotOf(e);
     if (!slot) return;
     const id = handleId(slot.knot, slot.role);
-    const step = NUDGE_STEP[slot.role] * (e.shiftKey ? 10 : 1);
+    // the handle moves the way the arrow points, whichever way its value then changes
+    const step = NUDGE_STEP[slot.role] * (e.shiftKey ? 10 : 1) * nudgeSign(store.state.scene, slot.knot, slot.role);
     const dx = e.key === 'ArrowLeft' ? -step : e.key === 'ArrowRight' ? step : 0;
     const dy = e.key === 'ArrowDown' ? -step : e.key === 'ArrowUp' ? step : 0;
     if (dx !== 0 || dy !== 0) {

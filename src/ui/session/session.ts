@@ -243,14 +243,23 @@ export function createSession(
     ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
   }
 
+  // Undo or redo during a drag or a burst of nudges ends it first, so the edit in progress is
+  // recorded and is what Undo takes back (a nudge joined the history only 700 ms later, and
+  // Undo before that took back the edit before it).
+  const settle = () => {
+    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
+  };
+
   return {
     undo() {
+      settle();
       const r = undo(history, store.state.scene);
       if (!r) return;
       history = r.history;
       replace(r.scene);
     },
     redo() {
+      settle();
       const r = redo(history, store.state.scene);
       if (!r) return;
       history = r.history;

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, GEOMETRY_KEYS, HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { cssPt, fitView, worldPt, worldToCss } from '../../../../src/math/space';
-import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
+import { HERMITE_CHOICE, registeredChoice } from '../../../../src/model/bases/basisChoice';
 import { curveHit } from '../../../../src/model/canvas/curveHit';
 import {
   allHandles,
@@ -11,10 +11,12 @@ import {
   HIT_RADIUS_CSS,
   handleEntry,
   handleId,
+  handleIntent,
   handlePosition,
   hasHandle,
   hitTest,
   knotValue,
+  nudgeSign,
   parseHandle,
 } from '../../../../src/model/canvas/handles';
 import { knotTangents, type Spline, segments } from '../../../../src/model/spline/spline';
@@ -25,6 +27,8 @@ import {
   sceneWithGeometry,
   WORLD_FRAME,
 } from '../../../../src/model/state/scene';
+import { withBasis } from '../../../../src/model/state/sceneBasis';
+import { reduceScene } from '../../../../src/model/state/store';
 import { arbGeometry, expectClosePoint } from '../../helpers';
 import { arbComputedSpline, arbManualSpline } from '../spline/splineArbitraries';
 
@@ -255,6 +259,50 @@ describe('double-click on the curve', () => {
       expect(hit?.segment).toBe(segment);
       expect(hit?.t ?? 0).toBeCloseTo(t, 6);
       expect(curveHit(s, view, cssPt(q[0], q[1] + 200))).toBeNull();
+    }
+  });
+});
+
+describe('a keyboard nudge moves the handle the way the arrow points', () => {
+  const bezier = (() => {
+    const r = withBasis(defaultScene(), registeredChoice('bezier'), 'curve');
+    if (!r.ok) throw new Error('bezier');
+    return r.value;
+  })();
+  const scenes: [string, Scene][] = [
+    ['the lecture', defaultScene()],
+    ['the Bézier basis', bezier],
+    [
+      'a manual spline',
+      {
+        ...defaultScene(),
+        spline: {
+          ...defaultScene().spline,
+          knots: [
+            { p: [0, 0], in: [1, 2], out: [1, 2], join: 'C1' },
+            { p: [1, 1], in: [2, -1], out: [0.5, 0.5], join: 'G1' },
+            { p: [2, 0], in: [1, 0], out: [1, 0], join: 'C0' },
+          ],
+        },
+      },
+    ],
+  ];
+  it.each(scenes)('%s: → moves every handle right, ↑ moves it up', (_, scene) => {
+    for (const id of allHandles(scene)) {
+      const r = parseHandle(id);
+      if (!r) throw new Error(id);
+      const v = knotValue(scene, r.knot, r.role);
+      const sign = nudgeSign(scene, r.knot, r.role);
+      for (const [dx, dy] of [
+        [0.1, 0],
+        [0, 0.1],
+      ] as const) {
+        const moved = reduceScene(scene, handleIntent(scene, r.knot, r.role, [v[0] + sign * dx, v[1] + sign * dy]));
+        const a = handlePosition(scene, id);
+        const b = handlePosition(moved, id);
+        expect(Math.sign(b[0] - a[0]), `${id} x`).toBe(Math.sign(dx));
+        expect(Math.sign(b[1] - a[1]), `${id} y`).toBe(Math.sign(dy));
+      }
     }
   });
 });

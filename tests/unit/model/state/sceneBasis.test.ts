@@ -256,3 +256,22 @@ describe('exports print the active basis', () => {
     expect(sceneText(defaultScene())).toContain("p'0 = (1.5000, 3.0000)");
   });
 });
+
+describe('editing a row in another basis keeps that basis', () => {
+  it.each(['bezier', 'bspline', 'catmull-rom', 'cardinal', 'monomial'] as const)(
+    '%s: each row typed or dragged stays a row of the same basis, with the value given',
+    (id) => {
+      const shown = withBasis(defaultScene(), registeredChoice(id), 'curve');
+      if (!shown.ok) throw new Error(shown.errors.join(' '));
+      let scene = shown.value;
+      for (let row = 0; row < 4; row++) {
+        const value: [number, number] = [0.25 * row - 0.5, 0.125 * row];
+        const r = withBasisRow(scene, row, value);
+        if (!r.ok) throw new Error(r.errors.join(' '));
+        scene = r.value;
+        expect(scene.basis.id, `after row ${row}`).toBe(id);
+        expectClosePoint(sceneBasisRows(scene)[row] ?? [Number.NaN, 0], value, 1e-9);
+      }
+    },
+  );
+});
