@@ -5,7 +5,7 @@
  * this file reads and writes the address and the storage. Everything read back is validated.
  */
 import { readHash } from '../../model/io/hashSync';
-import { type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
+import { fitsInLink, type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
 import {
   displace,
   earlierFrom,
@@ -161,9 +161,13 @@ export function createSession(
     if (!storage) return;
     dirty = false;
     const link = linkFor({ ...linkState(store.state), ...extra });
-    if (`#${link}` !== window.location.hash) {
+    // A scene too long for a link (a long spline) leaves the address bare rather than holding a
+    // link no reader accepts: a reload then restores it from the autosave, which reads it whole.
+    const address = fitsInLink(link) ? `#${link}` : '';
+    if (address !== window.location.hash) {
       try {
-        window.history.replaceState(window.history.state, '', `#${link}`);
+        const bare = window.location.pathname + window.location.search;
+        window.history.replaceState(window.history.state, '', address || bare);
       } catch {
         // some file:// contexts refuse; the autosave still has the work
       }
@@ -187,6 +191,11 @@ export function createSession(
   };
 
   const flush = () => {
+    // The debounce has run (or is overtaken): a later change must be able to schedule the next
+    // one. A timer left set by a flush that had nothing to write froze the autosave and the
+    // address for good (a click on a handle that moved nothing did it).
+    clearTimeout(timer);
+    timer = 0;
     if (!storage || !dirty) return;
     readAddress();
     write();
@@ -234,14 +243,23 @@ export function createSession(
     ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
   }
 
+  // Undo or redo during a drag or a burst of nudges ends it first, so the edit in progress is
+  // recorded and is what Undo takes back (a nudge joined the history only 700 ms later, and
+  // Undo before that took back the edit before it).
+  const settle = () => {
+    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
+  };
+
   return {
     undo() {
+      settle();
       const r = undo(history, store.state.scene);
       if (!r) return;
       history = r.history;
       replace(r.scene);
     },
     redo() {
+      settle();
       const r = redo(history, store.state.scene);
       if (!r) return;
       history = r.history;
