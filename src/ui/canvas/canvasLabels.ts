@@ -19,6 +19,7 @@ import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
 import { otherBasis } from '../../model/state/scene';
 import { entryLabelNodes, h, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 /** The label layer. */
 export interface CanvasLabels {
@@ -83,9 +84,10 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const drawn: Stroke[] = [];
   const ca: [number, number] = [0, 0];
   const cb: [number, number] = [0, 0];
-  let lastRgbs: ReturnType<typeof segmentRgb> | null = null;
-  let last: { scene: AppState['scene']; view: View; step: number; projector: boolean; selectedKnot: number } | null =
-    null;
+  const coloured = createMemo<[ReturnType<typeof segmentRgb>]>();
+  // What the labels were placed for, and what their fixed layout (axis numbers, note, view bar) was.
+  const placed = createMemo<[AppState['scene'], View, number, boolean, number]>();
+  const laidOut = createMemo<[View, number, boolean, AppState['scene']['mode'], AppState['scene']['basis']]>();
 
   // The handles' names: the lecture's p0, p1, p′0, p′1, or the active basis's rows (P0 … P3, A … D).
   let namedFor = 'hermite';
@@ -136,29 +138,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
 
   return {
     update(state, view, list) {
-      if (
-        last &&
-        last.scene === state.scene &&
-        last.view === view &&
-        last.step === state.step &&
-        last.projector === state.projector &&
-        last.selectedKnot === state.selectedKnot
-      )
-        return;
-      const sameFrame =
-        last !== null &&
-        last.view === view &&
-        last.step === state.step &&
-        last.projector === state.projector &&
-        last.scene.mode === state.scene.mode &&
-        last.scene.basis === state.scene.basis;
-      last = {
-        scene: state.scene,
-        view,
-        step: state.step,
-        projector: state.projector,
-        selectedKnot: state.selectedKnot,
-      };
+      if (!placed.changed(state.scene, view, state.step, state.projector, state.selectedKnot)) return;
+      const sameFrame = !laidOut.changed(view, state.step, state.projector, state.scene.mode, state.scene.basis);
       const W = view.cssWidth;
       const H = view.cssHeight;
       // A drag changes only the scene: the axis numbers, the note and the view bar stay where they
@@ -167,8 +148,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       if (!sameFrame) layoutFixed(state, view);
       // The labels take the segment's entry colours (knot colours in a spline, as the panels do).
       const rgbs = segmentRgb(state.scene);
-      if (rgbs !== lastRgbs) {
-        lastRgbs = rgbs;
+      if (coloured.changed(rgbs)) {
         for (const key of GEOMETRY_KEYS) {
           const e = els.get(key);
           const c = rgbs[key];

@@ -10,6 +10,7 @@
 import type { Geometry } from '../../math/hermite';
 import { type View, worldToCssInto } from '../../math/space';
 import { CANVAS_COLOR } from '../../model/display/palette';
+import { createMemo } from '../kit/memo';
 
 /** The overlay. */
 export interface ExerciseOverlay {
@@ -24,19 +25,10 @@ export interface ExerciseOverlay {
 export function createExerciseOverlay(canvas: HTMLCanvasElement): ExerciseOverlay {
   const ctx = canvas.getContext('2d');
   const q: [number, number] = [0, 0];
-  let lastWeights: Float32Array | null = null;
-  let lastG: Geometry | null = null;
-  let lastView: View | null = null;
-  let lastProjector = false;
-  let dirty = true;
+  const drawn = createMemo<[Float32Array | null, Geometry, View, boolean]>();
   return {
     draw(weights, g, view, projector) {
-      if (!dirty && weights === lastWeights && g === lastG && view === lastView && projector === lastProjector) return;
-      dirty = false;
-      lastWeights = weights;
-      lastG = g;
-      lastView = view;
-      lastProjector = projector;
+      if (!drawn.changed(weights, g, view, projector)) return;
       if (!weights || !ctx) {
         if (!canvas.hidden) canvas.hidden = true;
         return;
@@ -79,7 +71,7 @@ export function createExerciseOverlay(canvas: HTMLCanvasElement): ExerciseOverla
       ctx.stroke();
     },
     invalidate() {
-      dirty = true;
+      drawn.forget();
     },
     dispose() {
       canvas.hidden = true;

@@ -37,6 +37,7 @@ import type { AppState } from '../../model/state/intents';
 import { COORD_LIMIT, otherBasis, type Scene, segmentIndex, TANGENT_DISPLAY_SCALE } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, h, patchAttr, patchText, setHidden } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 /** World units per arrow press (Shift ×10): points move finely, tangents are ~10× longer. */
 export const NUDGE_STEP: Readonly<Record<KnotRole, number>> = { p: 0.01, in: 0.1, out: 0.1 };
@@ -64,6 +65,8 @@ interface Slot {
 // The lecture's entry a handle is when its knot starts or ends the segment under u.
 const ENTRY_AT_START: Readonly<Record<KnotRole, GeometryKey | null>> = { p: 'p0', in: null, out: 'dp0' };
 const ENTRY_AT_END: Readonly<Record<KnotRole, GeometryKey | null>> = { p: 'p1', in: 'dp1', out: null };
+
+const NONE: readonly never[] = []; // no knots written yet
 
 const ROLE_NAME: Readonly<Record<KnotRole, string>> = { p: '', in: ' in-tangent', out: ' out-tangent' };
 const RULE_NAME: Readonly<Record<string, string>> = {
@@ -119,20 +122,15 @@ export function createHandleControls(
   let slots: Slot[] = [];
   const byId = new Map<HandleId, Slot>();
   let builtFor = '';
-  let lastSpline: Spline | null = null;
-  let lastView: View | null = null;
-  let lastMode = '';
-  let lastSegment = -1;
-  let lastRule = '';
-  let lastBasis: Scene['basis'] | null = null;
-  // What the slots were last written from: a frame whose spline differs only in some knots'
-  // points or tangents (a drag) rewrites only those knots' slots.
-  let lastKnots: readonly Knot[] = [];
-  let lastIns: readonly Vec2[] = [];
-  let lastOuts: readonly Vec2[] = [];
-  let lastRuleObj: Spline['rule'] | null = null;
-  let keyBasis: Scene['basis'] | null = null;
-  let keyMode = '';
+  // What the slots were written for; a frame with the same inputs writes nothing.
+  const frame = createMemo<[Spline, View, Scene['mode'], number, Scene['basis']]>();
+  // Everything but the spline's knots and tangents: while it holds, a frame whose spline differs
+  // only in some knots' points or tangents (a drag) rewrites only those knots' slots.
+  const context = createMemo<[View, Scene['mode'], number, Scene['basis'], Spline['rule'], boolean]>();
+  // What the slots were last written from, compared knot by knot.
+  const written = createMemo<[readonly Knot[], readonly Vec2[], readonly Vec2[]]>();
+  const ruleKind = createMemo<[Spline['rule']['kind']]>();
+  const keyInputs = createMemo<[Scene['basis'], Scene['mode']]>();
   let keyBasisText = '';
   const at: MutVec2 = [0, 0];
 
@@ -241,48 +239,25 @@ export function createHandleControls(
       const { scene } = state;
       const spline = scene.spline;
       // The basis part of the key is rebuilt only when the basis or mode changes (not per frame).
-      if (scene.basis !== keyBasis || scene.mode !== keyMode) {
-        keyBasis = scene.basis;
-        keyMode = scene.mode;
-        keyBasisText = basisKey(scene);
-      }
+      if (keyInputs.changed(scene.basis, scene.mode)) keyBasisText = basisKey(scene);
       const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}:${keyBasisText}`;
       if (key !== builtFor) {
         build(scene);
         builtFor = key;
-        lastSpline = null;
-        lastRule = '';
+        // new slots: every one is written, and the rule's help goes on them
+        frame.forget();
+        context.forget();
+        ruleKind.forget();
       }
       const segment = segmentIndex(scene); // the segment under u names four handles
-      if (
-        spline === lastSpline &&
-        view === lastView &&
-        scene.mode === lastMode &&
-        segment === lastSegment &&
-        scene.basis === lastBasis
-      )
-        return;
+      if (!frame.changed(spline, view, scene.mode, segment, scene.basis)) return;
       // Only the spline's knots or tangents changed (same rule, shape, view, mode, segment, basis):
       // the other knots' slots are as they were. (In another basis a vector row's handle hangs
       // from another knot's point: every slot is written.)
       const onlyValues =
-        lastSpline !== null &&
-        !otherBasis(scene) &&
-        spline.rule === lastRuleObj &&
-        spline.closed === lastSpline.closed &&
-        view === lastView &&
-        scene.mode === lastMode &&
-        segment === lastSegment &&
-        scene.basis === lastBasis;
-      lastRuleObj = spline.rule;
-      lastBasis = scene.basis;
-      lastSpline = spline;
-      lastView = view;
-      lastMode = scene.mode;
-      lastSegment = segment;
+        !context.changed(view, scene.mode, segment, scene.basis, spline.rule, spline.closed) && !otherBasis(scene);
       const rule = spline.rule.kind;
-      if (rule !== lastRule) {
-        lastRule = rule;
+      if (ruleKind.changed(rule)) {
         const name = RULE_NAME[rule];
         patchText(ruleHelp, name ? `Its tangents follow the ${name} rule: moving one makes the spline manual.` : '');
         const describedBy = name ? 'handles-help handles-rule-help' : 'handles-help';
@@ -297,12 +272,12 @@ export function createHandleControls(
       const m = 22; // the focus target's half-size: it stays wholly on the canvas
       const xMax = Math.max(m, view.cssWidth - m);
       const yMax = Math.max(m, view.cssHeight - m);
-      const [wasKnots, wasIns, wasOuts] = [lastKnots, lastIns, lastOuts];
+      const wasKnots = written.last(0) ?? NONE;
+      const wasIns = written.last(1) ?? NONE;
+      const wasOuts = written.last(2) ?? NONE;
       const sameKnot = (k: number) =>
         onlyValues && knots[k] === wasKnots[k] && ins[k] === wasIns[k] && outs[k] === wasOuts[k];
-      lastKnots = knots;
-      lastIns = ins;
-      lastOuts = outs;
+      written.remember(knots, ins, outs);
       for (const slot of slots) {
         const { el, knot, role } = slot;
         if (sameKnot(knot)) continue;
