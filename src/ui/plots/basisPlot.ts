@@ -14,6 +14,7 @@ import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
 import { drawMatrix, entriesFor, type Mode, otherBasis, type Scene, sceneT } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
+import { createMemo } from '../kit/memo';
 import {
   attachScrub,
   createSurface,
@@ -74,8 +75,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   const surface = createSurface(canvas, invalidate);
   const layer = document.createElement('canvas');
   let fontSet = '';
-  let layerMode: Mode | null = null;
-  let layerBasis: BasisChoice | null = null;
+  const layerFor = createMemo<[Mode, BasisChoice | null]>(); // what the static layer was drawn for
   let yMin = Y_MIN;
   let yMax = Y_MAX;
   let names = LABELS;
@@ -166,20 +166,20 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       }
       c.stroke();
     }
-    layerMode = mode;
-    layerBasis = basis;
+    layerFor.remember(mode, basis);
   };
 
-  let lastT = Number.NaN;
+  const shownT = createMemo<[number]>();
   return {
     update(state) {
       const resized = surface.sync();
       const mode = state.scene.mode;
       const basis = plotBasis(state.scene);
       // The plot depends on t, the mode and the basis only: dragging a handle never redraws it.
-      if (!resized && mode === layerMode && basis === layerBasis && sceneT(state.scene) === lastT) return;
-      lastT = sceneT(state.scene);
-      if (resized || layerMode !== mode || layerBasis !== basis) drawStatic(mode, basis, drawMatrix(state.scene));
+      const moved = shownT.changed(sceneT(state.scene));
+      const layerStale = layerFor.differs(mode, basis);
+      if (!resized && !layerStale && !moved) return;
+      if (resized || layerStale) drawStatic(mode, basis, drawMatrix(state.scene));
       const { ctx, dpr } = surface;
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.drawImage(layer, 0, 0);

@@ -17,6 +17,7 @@ import type { AppState } from '../../model/state/intents';
 import { basisFor, sceneSegment, sceneSegmentCount, sceneT, segmentIndex } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
 import { patchAttr, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import {
   attachScrub,
   createSurface,
@@ -358,18 +359,17 @@ export function createCoordPlot(
     );
   };
 
-  let lastScene: AppState['scene'] | null = null;
+  const plotted = createMemo<[AppState['scene']]>();
   let fontSet = '';
   // What xs/ys hold: segment i's samples come from sampled[i] under this basis and sampling.
   const sampled: (Geometry | undefined)[] = [];
-  let sampledBasis: Mat4 | null = null;
-  let sampledPerSpan = 0;
-  let sampledSpans = 0;
+  const sampling = createMemo<[Mat4, number, number]>(); // basis, chords a span, spans
+  const segShown = createMemo<[number]>(); // the segment under u the plot was painted for
   return {
     update(state) {
       const resized = surface.sync();
-      if (!resized && state.scene === lastScene) return;
-      lastScene = state.scene;
+      const changedScene = plotted.changed(state.scene);
+      if (!resized && !changedScene) return;
       const { ctx, dpr, cssWidth: w, cssHeight: hgt } = surface;
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       if (resized) {
@@ -387,9 +387,9 @@ export function createCoordPlot(
       const m = basisFor(state.scene.mode);
       const linear = state.scene.mode === 'linear';
       const t = sceneT(state.scene);
-      const lastSeg = seg;
       spans = Math.max(1, sceneSegmentCount(state.scene));
       seg = segmentIndex(state.scene);
+      const segMoved = segShown.changed(seg);
       colourSegment = seg;
       colourSpans = spans;
       perSpan = Math.max(2, Math.min(SAMPLES, Math.floor(MAX_CHORDS / spans)));
@@ -397,10 +397,7 @@ export function createCoordPlot(
       // Sampled again only where a segment is another object than last time (a knot drag under
       // a local rule changes four; Play none), unless the sampling itself changed.
       const all = segments(state.scene.spline);
-      const resample = m !== sampledBasis || perSpan !== sampledPerSpan || spans !== sampledSpans;
-      sampledBasis = m;
-      sampledPerSpan = perSpan;
-      sampledSpans = spans;
+      const resample = sampling.changed(m, perSpan, spans);
       if (sampled.length !== spans) sampled.length = spans;
       changed.length = 0;
       for (let i = 0; i < spans; i++) {
@@ -470,15 +467,7 @@ export function createCoordPlot(
       // Anything else — size, sampling, the segment under u or its values, a value range — is
       // every column.
       const r = axes[0]?.r ?? outer;
-      if (
-        resized ||
-        resample ||
-        rescaled ||
-        g !== drawnG ||
-        m !== drawnM ||
-        linear !== drawnLinear ||
-        seg !== lastSeg
-      ) {
+      if (resized || resample || rescaled || g !== drawnG || m !== drawnM || linear !== drawnLinear || segMoved) {
         strips.markAll();
       } else {
         // a changed sample moves the decimated line up to two columns either side (decimate.ts)
