@@ -12,6 +12,7 @@
 import { type Speech, speakLine } from '../../model/lessons/speechWords';
 import type { AppState } from '../../model/state/intents';
 import { patchText } from './dom';
+import { createMemo } from './memo';
 import { slotNumber } from './texPanel';
 
 /** Least time between two rewrites of a settled panel's text, ms. */
@@ -34,14 +35,13 @@ export interface SpeechPanel {
 export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate: () => void): SpeechPanel {
   const doc = host.ownerDocument;
   const paragraphs = speech.lines.map(() => host.appendChild(doc.createElement('p')));
-  let writtenScene: AppState['scene'] | null = null;
-  let writtenKnot = -1;
+  // The scene and selected knot the text was written for (a throttled update may not write yet).
+  const written = createMemo<[AppState['scene'], number]>();
   let lastWrite = Number.NEGATIVE_INFINITY;
   let due = false; // a throttled write has a frame coming
 
   const write = (state: AppState) => {
-    writtenScene = state.scene;
-    writtenKnot = state.selectedKnot;
+    written.remember(state.scene, state.selectedKnot);
     lastWrite = performance.now();
     const valueAt = (v: Parameters<typeof slotNumber>[0]) => slotNumber(v, state);
     speech.lines.forEach((line, i) => {
@@ -57,7 +57,7 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
   return {
     element: host,
     update(state) {
-      if (state.scene === writtenScene && state.selectedKnot === writtenKnot) return;
+      if (!written.differs(state.scene, state.selectedKnot)) return;
       if (state.active !== null) return; // mid-drag or nudge burst: the release writes
       const wait = lastWrite + SPEECH_THROTTLE_MS - performance.now();
       if (wait <= 0) write(state);
@@ -67,7 +67,7 @@ export function createSpeechPanel(host: HTMLElement, speech: Speech, invalidate:
       }
     },
     text(state) {
-      if (state.scene !== writtenScene || state.selectedKnot !== writtenKnot) write(state);
+      if (written.differs(state.scene, state.selectedKnot)) write(state);
       return paragraphs.map((p) => p.textContent ?? '').join(' ');
     },
   };

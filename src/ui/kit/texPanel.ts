@@ -11,6 +11,7 @@ import type { LectureTex, SlotValue } from '../../model/lessons/lectureTex';
 import type { AppState } from '../../model/state/intents';
 import { basisFor, type Scene, sceneSegment, sceneT } from '../../model/state/scene';
 import { patchText } from './dom';
+import { createMemo } from './memo';
 import { bestLayout, FILL_GROW, fitSize, layoutFit, MAX_GROW, mathsWidth, type Room } from './texFit';
 
 /** A typeset panel with live slots. */
@@ -152,14 +153,12 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
   const layouts = content.narrow === undefined ? [content.tex] : [content.tex, content.narrow];
   let shown = 0;
   let katex: Katex | null = null;
-  let panelScene: Scene | null = null;
-  let panelKnot = -1;
-  let lastState: AppState | null = null;
-  let lastWidth = -1;
+  // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
+  const filled = createMemo<[Scene, number]>();
+  let lastState: AppState | null = null; // what the numbers were filled from, for new slots
+  const width = createMemo<[number]>();
   const sized = new ResizeObserver(() => {
-    if (host.clientWidth === lastWidth) return;
-    lastWidth = host.clientWidth;
-    refit();
+    if (width.changed(host.clientWidth)) refit();
   });
   sized.observe(host);
   // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
@@ -245,7 +244,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
   refits.add(refit);
   const typeset = (k: Katex) => {
     katex = k;
-    panelScene = null; // new slots: the next update must fill them
+    filled.forget(); // new slots: the next update must fill them
     typesetLayout(k, 0);
     refit();
     // and again once the fonts this typesetting asked for have arrived
@@ -269,10 +268,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
       host.remove();
     },
     update(state) {
-      // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
-      if (state.scene === panelScene && state.selectedKnot === panelKnot) return;
-      panelScene = state.scene;
-      panelKnot = state.selectedKnot;
+      if (!filled.changed(state.scene, state.selectedKnot)) return;
       lastState = state;
       // A number grew a digit (9.99 → 10.00): make the maths fit again (rare; reads layout).
       if (fill(state)) refit();
