@@ -21,6 +21,7 @@ import { coefficientsSpeech, matrixFormSpeech } from '../../model/lessons/lectur
 import { coefficientsTex, matrixFormTex } from '../../model/lessons/lectureTex';
 import type { AppState } from '../../model/state/intents';
 import { h, setHidden } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
 import { createTexPanel, type TexPanel } from '../kit/texPanel';
 
@@ -81,9 +82,8 @@ export function createBasisPanels(
         if (on) invalidate();
       }
     }).observe(hosts.formsTex);
-  let lastBasis: AppState['scene']['basis'] | null = null;
-  let lastConvention: Convention | null = null;
-  let lastCompact = false;
+  const written = createMemo<[AppState['scene']['basis'], Convention]>();
+  const compactness = createMemo<[boolean]>();
   const drop = (p: Pair | null) => {
     p?.tex.dispose();
     p?.speech.element.remove();
@@ -92,9 +92,7 @@ export function createBasisPanels(
   return {
     update(state, convention, matrixShown) {
       const basis = state.scene.basis;
-      const changed = basis !== lastBasis || convention !== lastConvention;
-      lastBasis = basis;
-      lastConvention = convention;
+      const changed = written.changed(basis, convention);
       const k = changed ? panelKey(basis, convention) : key;
       const lectureForm = basis.id === 'hermite' && convention === 'lecture';
       if (k !== key) {
@@ -134,8 +132,8 @@ export function createBasisPanels(
       // The four forms: the conversions depend on the basis only, not on how M is written.
       // In a lecture step the step's own maths typesets the conversion it teaches: the forms show their rows only.
       const compact = state.step > 0;
-      const fk = changed || compact !== lastCompact ? `${panelKey(basis, 'lecture')}|${compact}` : formsKey;
-      lastCompact = compact;
+      const compactChanged = compactness.changed(compact);
+      const fk = changed || compactChanged ? `${panelKey(basis, 'lecture')}|${compact}` : formsKey;
       if (fk !== formsKey) {
         formsKey = fk;
         for (const f of forms) drop(f);

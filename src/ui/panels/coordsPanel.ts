@@ -39,6 +39,7 @@ import {
 import { withBasisRow } from '../../model/state/sceneBasis';
 import type { Store } from '../../model/state/store';
 import { ENTRY_DESCRIPTION, ENTRY_LABEL, entryLabelNodes, h, setHidden } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 const KEYS: readonly GeometryKey[] = GEOMETRY_KEYS;
 
@@ -164,15 +165,13 @@ export function createCoordsPanel(
   }
 
   // A spline: the swatches take the knot colours (as the G rows do) and the fields name their knot.
-  let lastSegment = '';
+  const named = createMemo<[number, number, number, string]>();
   let namedByBasis = false;
   const nameSegment = (state: AppState) => {
     const n = sceneSegmentCount(state.scene);
     const i = segmentIndex(state.scene);
     const other = otherBasis(state.scene);
-    const key = `${n}|${i}|${state.scene.spline.knots.length}|${other ? state.scene.basis.name : ''}`;
-    if (key === lastSegment) return;
-    lastSegment = key;
+    if (!named.changed(n, i, state.scene.spline.knots.length, other ? state.scene.basis.name : '')) return;
     if (other) {
       namedByBasis = true;
       // Another basis: the columns are its rows (P0 … P3; A … D), in the lecture's colours.
@@ -204,17 +203,14 @@ export function createCoordsPanel(
     }
   };
 
-  let lastGeometry: Geometry | null = null;
-  let lastMode = '';
+  const shown = createMemo<[Geometry, AppState['scene']['mode']]>();
   return {
     update(state) {
       nameSegment(state);
       const g = sceneRowsGeometry(state.scene);
-      if (g === lastGeometry && state.scene.mode === lastMode) return;
-      const previous = lastGeometry;
-      const modeChanged = state.scene.mode !== lastMode;
-      lastGeometry = g;
-      lastMode = state.scene.mode;
+      const previous = shown.last(0);
+      const modeChanged = state.scene.mode !== shown.last(1);
+      if (!shown.changed(g, state.scene.mode)) return;
       const visible = entriesFor(state.scene.mode);
       for (const key of KEYS) {
         if (previous && previous[key] === g[key] && !modeChanged) continue; // only the entry that moved

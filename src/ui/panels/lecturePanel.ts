@@ -9,6 +9,7 @@ import { lessonStepSpeech, lessonStepTex } from '../../model/lessons/lessonConte
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
 import { createTexPanel, type TexPanel } from '../kit/texPanel';
 
@@ -62,20 +63,17 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
     return { height: column.clientHeight - others - 16, shrink: doc.body.classList.contains('projector') };
   };
   if (column) {
-    let lastH = -1;
+    const height = createMemo<[number]>();
     new ResizeObserver(() => {
-      if (column.clientHeight === lastH) return;
-      lastH = column.clientHeight;
-      typeset.get(lastStep)?.fit();
+      if (height.changed(column.clientHeight)) typeset.get(shownStep.last(0) ?? -1)?.fit();
     }).observe(column);
   }
 
-  let lastStep = -1;
+  const shownStep = createMemo<[number]>();
   return {
     update(state) {
       const n = state.step;
-      if (n !== lastStep) {
-        lastStep = n;
+      if (shownStep.changed(n)) {
         const step = stepAt(n);
         patchText(indicator, stepLabel(n));
         patchText(title, step.title);

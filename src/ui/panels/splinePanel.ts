@@ -25,6 +25,7 @@ import type { AppState } from '../../model/state/intents';
 import { type SplineEdit, sceneEdit } from '../../model/state/sceneEdit';
 import type { Store } from '../../model/state/store';
 import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 import { SPEECH_THROTTLE_MS } from '../kit/speechPanel';
 import { fitToWidth, typesetInto, whenKatexReady } from '../kit/texPanel';
@@ -109,8 +110,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
   let typesetKey = '';
   let slotEls: { el: Element; last: string }[] = [];
   const paragraphs: HTMLParagraphElement[] = [];
-  let spokenFor: Spline | null = null;
-  let spokenKnot = -1;
+  const spoken = createMemo<[Spline, number]>(); // the spline and knot the formula was spoken for
   let lastSpoken = Number.NEGATIVE_INFINITY;
   let speechDue = false;
   let dirty = false; // KaTeX arrived: typeset at the next frame even if nothing else changed
@@ -126,7 +126,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
 
   const typeset = (s: Spline, knot: number) => {
     formula = ruleFormula(s, knot);
-    spokenFor = null;
+    spoken.forget();
     if (!typesetInto(texHost, formula.tex)) {
       slotEls = [];
       return false;
@@ -141,8 +141,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
 
   const writeSpeech = (s: Spline, knot: number) => {
     if (!formula) return;
-    spokenFor = s;
-    spokenKnot = knot;
+    spoken.remember(s, knot);
     lastSpoken = performance.now();
     const k = knotNumbers(s, knot);
     while (paragraphs.length < formula.speech.length) paragraphs.push(textHost.appendChild(doc.createElement('p')));
@@ -170,98 +169,90 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
     }
   };
 
-  let lastScene: AppState['scene'] | null = null;
-  let lastKnot = -1;
-  let lastStep = -1;
-  let summaryFor: Spline | null = null;
+  const shownStep = createMemo<[number]>();
+  const shown = createMemo<[Spline, number]>(); // the spline and knot the panel shows
+  const summaryFor = createMemo<[Spline]>();
   return {
     update(state) {
-      if (state.step !== lastStep) {
-        lastStep = state.step;
+      if (shownStep.changed(state.step)) {
         root.hidden = state.step > 0; // the lecture's steps are the 2-knot lecture, unchanged
       }
       if (root.hidden) return;
       const s = state.scene.spline;
       const knot = state.selectedKnot;
       const settled = state.active === null;
-      if (state.scene !== lastScene || knot !== lastKnot || dirty) {
-        const newSpline = dirty || lastScene === null || state.scene.spline !== lastScene.spline;
+      // Another spline or knot (a frame that moves only t changes neither), or KaTeX arrived.
+      if (shown.changed(s, knot) || dirty) {
         dirty = false;
-        lastScene = state.scene;
-        const knotChanged = knot !== lastKnot;
-        lastKnot = knot;
-        if (newSpline || knotChanged) {
-          const manual = s.rule.kind === 'manual';
-          if (s.rule.kind !== 'manual') remembered.set(s.rule.kind, s.rule);
-          patchText(count, countText(s));
-          if (ruleSelect.value !== s.rule.kind) ruleSelect.value = s.rule.kind;
-          if (closed.checked !== s.closed) closed.checked = s.closed;
-          params.update(s.rule);
-          patchAttr(knotInput, 'max', String(s.knots.length - 1));
-          if (doc.activeElement !== knotInput && knotInput.value !== String(knot)) knotInput.value = String(knot);
-          const kj: JoinKind = s.knots[knot]?.join ?? 'C0';
-          if (join.value !== kj) join.value = kj;
-          join.disabled = !manual;
-          setHidden(joinNote, manual);
-          patchText(formulaTitle, `Tangents at knot ${knot}: ${RULE_NAMES[s.rule.kind]}`);
-          const key = formulaKey(s, knot);
-          if (key !== typesetKey && typeset(s, knot)) typesetKey = key;
-          if (formula) {
-            patchText(note, formula.note);
-            const k = knotNumbers(s, knot);
-            let longer = false;
-            formula.slots.forEach((slot, i) => {
-              const entry = slotEls[i];
-              if (!entry) return;
-              const text = slotText(slot, k);
-              if (text === entry.last) return;
-              if (entry.last !== '' && text.length > entry.last.length) longer = true;
-              entry.last = text;
-              patchText(entry.el, text);
-            });
-            if (longer) fitToWidth(texHost); // a number grew a digit: rare, reads layout
-          }
-          // The selected knot's join, prominently.
-          const own = joinRow(s, knot);
-          patchText(
-            badge,
-            own ? `Knot ${knot}: ${own.badge} · ${own.numbers}` : `Knot ${knot} is an end of the open curve: no join.`,
-          );
-          patchAttr(badge, 'data-badge', own?.badge ?? 'end');
-          patchAttr(badge, 'aria-label', own ? own.spoken : `Knot ${knot} is an end of the open curve: no join.`);
-          const { first, last } = joinKnots(s);
-          const joins = Math.max(0, last - first + 1);
-          const listed = joins <= MAX_LISTED_JOINS;
-          setHidden(list, !listed || joins === 0);
-          if (listed) {
-            if (rows.length !== joins || (rows.length > 0 && rows[0]?.li.dataset.knot !== String(first))) {
-              buildRows(first, last);
-              rows.forEach((r, j) => {
-                r.li.dataset.knot = String(first + j);
-              });
-            }
+        const manual = s.rule.kind === 'manual';
+        if (s.rule.kind !== 'manual') remembered.set(s.rule.kind, s.rule);
+        patchText(count, countText(s));
+        if (ruleSelect.value !== s.rule.kind) ruleSelect.value = s.rule.kind;
+        if (closed.checked !== s.closed) closed.checked = s.closed;
+        params.update(s.rule);
+        patchAttr(knotInput, 'max', String(s.knots.length - 1));
+        if (doc.activeElement !== knotInput && knotInput.value !== String(knot)) knotInput.value = String(knot);
+        const kj: JoinKind = s.knots[knot]?.join ?? 'C0';
+        if (join.value !== kj) join.value = kj;
+        join.disabled = !manual;
+        setHidden(joinNote, manual);
+        patchText(formulaTitle, `Tangents at knot ${knot}: ${RULE_NAMES[s.rule.kind]}`);
+        const key = formulaKey(s, knot);
+        if (key !== typesetKey && typeset(s, knot)) typesetKey = key;
+        if (formula) {
+          patchText(note, formula.note);
+          const k = knotNumbers(s, knot);
+          let longer = false;
+          formula.slots.forEach((slot, i) => {
+            const entry = slotEls[i];
+            if (!entry) return;
+            const text = slotText(slot, k);
+            if (text === entry.last) return;
+            if (entry.last !== '' && text.length > entry.last.length) longer = true;
+            entry.last = text;
+            patchText(entry.el, text);
+          });
+          if (longer) fitToWidth(texHost); // a number grew a digit: rare, reads layout
+        }
+        // The selected knot's join, prominently.
+        const own = joinRow(s, knot);
+        patchText(
+          badge,
+          own ? `Knot ${knot}: ${own.badge} · ${own.numbers}` : `Knot ${knot} is an end of the open curve: no join.`,
+        );
+        patchAttr(badge, 'data-badge', own?.badge ?? 'end');
+        patchAttr(badge, 'aria-label', own ? own.spoken : `Knot ${knot} is an end of the open curve: no join.`);
+        const { first, last } = joinKnots(s);
+        const joins = Math.max(0, last - first + 1);
+        const listed = joins <= MAX_LISTED_JOINS;
+        setHidden(list, !listed || joins === 0);
+        if (listed) {
+          if (rows.length !== joins || (rows.length > 0 && rows[0]?.li.dataset.knot !== String(first))) {
+            buildRows(first, last);
             rows.forEach((r, j) => {
-              const row = joinRow(s, first + j);
-              if (!row) return;
-              patchText(r.badge, row.badge);
-              patchAttr(r.badge, 'data-badge', row.badge);
-              patchText(r.numbers, row.numbers);
-              patchText(r.spoken, row.spoken);
-              patchAttr(r.li, 'aria-current', String(first + j === knot));
+              r.li.dataset.knot = String(first + j);
             });
-            patchText(summary, joins === 0 ? 'One segment: no joins.' : '');
           }
+          rows.forEach((r, j) => {
+            const row = joinRow(s, first + j);
+            if (!row) return;
+            patchText(r.badge, row.badge);
+            patchAttr(r.badge, 'data-badge', row.badge);
+            patchText(r.numbers, row.numbers);
+            patchText(r.spoken, row.spoken);
+            patchAttr(r.li, 'aria-current', String(first + j === knot));
+          });
+          patchText(summary, joins === 0 ? 'One segment: no joins.' : '');
         }
       }
       // Many joins: the count of each badge costs O(knots²) (measureJoin sizes the spline), so it
       // is written when a drag ends, not per frame.
       const { first, last } = joinKnots(s);
-      if (last - first + 1 > MAX_LISTED_JOINS && settled && summaryFor !== s) {
-        summaryFor = s;
+      if (last - first + 1 > MAX_LISTED_JOINS && settled && summaryFor.changed(s)) {
         patchText(summary, joinSummary(s));
       }
       // The spoken formula: when a drag ends, or at most every SPEECH_THROTTLE_MS.
-      if (formula && (spokenFor !== s || spokenKnot !== knot) && settled) {
+      if (formula && spoken.differs(s, knot) && settled) {
         const wait = lastSpoken + SPEECH_THROTTLE_MS - performance.now();
         if (wait <= 0) writeSpeech(s, knot);
         else if (!speechDue) {

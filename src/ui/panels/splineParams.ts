@@ -9,6 +9,7 @@ import { readTyped } from '../../model/core/number';
 import { ruleProblem } from '../../model/state/sceneEdit';
 import type { Store } from '../../model/state/store';
 import { h, patchAttr } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 
 type Field = 'alpha' | 'tension' | 'bias' | 'continuity';
@@ -108,11 +109,10 @@ export function createSplineParams(host: HTMLElement, store: Store, notice: Noti
     return { spec, row, range, number };
   });
 
-  let lastRule: TangentRule | null = null;
+  const shown = createMemo<[TangentRule]>();
   return {
     update(rule) {
-      if (rule === lastRule) return;
-      lastRule = rule;
+      if (!shown.changed(rule)) return;
       for (const { spec, row, range, number } of rows) {
         const v = fieldOf(rule, spec.field);
         row.hidden = rule.kind !== spec.rule || v === undefined;

@@ -21,6 +21,7 @@ import {
 } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
 import { byId, patchAttr, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 /** The toolbar's live parts. */
 export interface Toolbar {
@@ -69,13 +70,10 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const weightsHelp = root.getElementById('weights-help');
   const weightsLabel = weights.closest('label');
   let namedBasis = '';
-  let namedFor: AppState['scene']['basis'] | null = null;
-  let namedMode = '';
+  const namedFor = createMemo<[AppState['scene']['basis'], AppState['scene']['mode']]>();
   const nameWeights = (scene: AppState['scene']) => {
     // Per drag frame only two identity checks: the names change with the basis or the mode.
-    if (scene.basis === namedFor && scene.mode === namedMode) return;
-    namedFor = scene.basis;
-    namedMode = scene.mode;
+    if (!namedFor.changed(scene.basis, scene.mode)) return;
     const other = otherBasis(scene);
     const key = other ? `${scene.basis.id}:${scene.basis.rows.join(',')}` : 'hermite';
     if (key === namedBasis) return;
@@ -92,7 +90,7 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       );
   };
 
-  let lastScene: AppState['scene'] | null = null;
+  const shown = createMemo<[AppState['scene']]>();
   return {
     update(state) {
       patchText(play, state.playing ? 'Pause' : 'Play');
@@ -102,8 +100,7 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       // its room (visibility, not display), so the toolbar's height and the canvas never change.
       weightsLabel?.classList.toggle('check--later', !weightsSwitchShown(state.step));
       const { scene } = state;
-      if (scene === lastScene) return;
-      lastScene = scene;
+      if (!shown.changed(scene)) return;
       nameWeights(scene);
       const t = sceneT(scene);
       const n = sceneSegmentCount(scene);

@@ -7,6 +7,7 @@ import type { AppState } from '../../model/state/intents';
 import { defaultScene } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
 import { byId, patchAttr } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 import { showProjector } from './projector';
 import type { Session } from './session';
@@ -52,14 +53,13 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
   });
   byId(doc, 'restore-yes', HTMLButtonElement).addEventListener('click', () => session().restorePrevious());
   byId(doc, 'restore-no', HTMLButtonElement).addEventListener('click', () => session().dismissPrevious());
-  let lastProjector: boolean | null = null;
+  const projectorShown = createMemo<[boolean]>();
   return {
     update(state) {
       // written only when they change (a write restyles the button, every frame)
       if (undo.disabled === session().canUndo) undo.disabled = !session().canUndo;
       if (redo.disabled === session().canRedo) redo.disabled = !session().canRedo;
-      if (state.projector !== lastProjector) {
-        lastProjector = state.projector;
+      if (projectorShown.changed(state.projector)) {
         patchAttr(projector, 'aria-pressed', String(state.projector));
         showProjector(doc, state.projector);
       }

@@ -17,6 +17,7 @@ import { PRESETS, presetById } from '../../model/state/presets';
 import { lectureScene, type Scene, sceneT } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
 import { byId, h, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 
 /** The tools panel. */
@@ -198,7 +199,7 @@ export function createToolsPanel(
     notice.show('Scene imported. Undo brings back what you had.');
   });
 
-  let lastExercise: ExerciseId | null | undefined;
+  const shownExercise = createMemo<[ExerciseId | null]>();
   return {
     update(state) {
       const seen = checkedScene;
@@ -206,8 +207,7 @@ export function createToolsPanel(
         if (!state.active) showVerdict(state.scene);
         else if (feedback.textContent !== '') clearVerdict();
       }
-      if (state.exercise === lastExercise) return;
-      lastExercise = state.exercise;
+      if (!shownExercise.changed(state.exercise)) return;
       const e = exerciseById(state.exercise);
       if (exercise.value !== (e?.id ?? '')) exercise.value = e?.id ?? '';
       patchText(exerciseText, e ? e.instructions : 'Pick an exercise: each checks itself.');
