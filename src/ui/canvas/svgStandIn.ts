@@ -11,6 +11,7 @@ import { sceneSvgElement } from '../../model/figures/figureSvg';
 import type { AppState } from '../../model/state/intents';
 import type { Renderer } from '../../render/renderer';
 import { importSvg } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 const NO_TEXTS: readonly never[] = [];
 const META = { title: '' } as const;
@@ -20,13 +21,12 @@ export function createSvgStandIn(host: HTMLElement): Renderer {
   host.hidden = false;
   // What the markup shows now: a frame whose list was filled from the same state and view
   // (the display list is memoised on them) draws the same picture, so it is not built again.
-  let drawnState: AppState | null = null;
-  let drawnView: View | null = null;
+  const drawn = createMemo<[AppState | null, View]>();
   return {
     draw(list: DisplayList, view: View) {
-      if (list.source !== null && list.source === drawnState && view === drawnView) return;
-      drawnState = list.source;
-      drawnView = view;
+      // remembered even for a list of no state, which is always drawn
+      const same = !drawn.changed(list.source, view);
+      if (list.source !== null && same) return;
       // Parsed as XML into SVG elements (importSvg: no HTML parsing of a string); it holds no text
       // of the user's (no labels: NO_TEXTS, an empty title). Only while the GL view starts.
       const svg = importSvg(host.ownerDocument, sceneSvgElement(list, view, NO_TEXTS, META));

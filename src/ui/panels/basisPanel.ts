@@ -27,6 +27,7 @@ import type { AppState } from '../../model/state/intents';
 import { type BasisKeep, withBasis } from '../../model/state/sceneBasis';
 import type { Store } from '../../model/state/store';
 import { byId, h, patchText, setHidden } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 /** The menu's names (the registry's, shortened where the menu needs a hint). */
 const MENU_NAMES: Readonly<Record<ChoiceId, string>> = {
@@ -137,8 +138,8 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
     changed();
   });
 
-  let shownBasis: BasisChoice | null = null;
-  let shownStep = -1;
+  const shownBasis = createMemo<[BasisChoice]>();
+  const shownStep = createMemo<[number]>();
   const controls = [select, sInput, ...keepSet.querySelectorAll('input')];
   return {
     get convention() {
@@ -146,8 +147,7 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
     },
     showError,
     update(state) {
-      if (state.step !== shownStep) {
-        shownStep = state.step;
+      if (shownStep.changed(state.step)) {
         const locked = state.step > 0 && stepAt(state.step).basis === undefined;
         for (const c of controls) c.disabled = locked;
         setHidden(note, !locked);
@@ -158,8 +158,7 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
       // it first): compare with the DOM, not with what this function last wrote.
       if (select.value !== basis.id) select.value = basis.id;
       if (select.value === basis.id) setHidden(sField, basis.id !== 'cardinal');
-      if (basis === shownBasis) return;
-      shownBasis = basis;
+      if (!shownBasis.changed(basis)) return;
       select.value = basis.id;
       setHidden(sField, basis.id !== 'cardinal');
       if (basis.s && doc.activeElement !== sInput)

@@ -13,6 +13,7 @@ import type { AppState } from '../../model/state/intents';
 import { withBasis } from '../../model/state/sceneBasis';
 import type { Store } from '../../model/state/store';
 import { h, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 /** The grid panel. */
 export interface CustomMatrix {
@@ -76,19 +77,17 @@ export function createCustomMatrix(grid: HTMLElement, error: HTMLElement, store:
     f.addEventListener('input', () => typed(i));
   });
 
-  let shown: BasisChoice | null = null;
-  let shownStep = -1;
+  const shown = createMemo<[BasisChoice]>();
+  const shownStep = createMemo<[number]>();
   return {
     update(state) {
-      if (state.step !== shownStep) {
-        shownStep = state.step;
+      if (shownStep.changed(state.step)) {
         // a lecture step that teaches Hermite would show a typed matrix as Hermite: no typing there
         const locked = state.step > 0 && stepAt(state.step).basis === undefined;
         for (const f of fields) f.disabled = locked;
       }
       const basis = state.scene.basis;
-      if (basis === shown) return;
-      shown = basis;
+      if (!shown.changed(basis)) return;
       const active = grid.ownerDocument.activeElement;
       fields.forEach((f, i) => {
         const entry = basis.entries[i] ?? '0';
