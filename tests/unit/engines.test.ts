@@ -41,7 +41,9 @@ function satisfies(version: string, range: string): boolean {
         case '~':
           return v[0] === w[0] && v[1] === w[1] && cmp(v, w) >= 0;
         default:
-          return (m[2] ?? '').includes('x') || p === '*' ? v[0] === w[0] : cmp(v, w) === 0;
+          // "*" is any version (buffer-crc32, under puppeteer-core, says so); "20.x" is that major
+          if (p === '*') return true;
+          return (m[2] ?? '').includes('x') ? v[0] === w[0] : cmp(v, w) === 0;
       }
     });
   });
@@ -62,6 +64,9 @@ describe('Node version', () => {
     expect(satisfies('20.19.0', '^20.19.0 || >=22.12.0')).toBe(true);
     expect(satisfies('20.19.0', '>= 12.0.0')).toBe(true);
     expect(satisfies('20.18.9', '^20.19.0 || >=22.12.0')).toBe(false);
+    expect(satisfies('20.19.0', '*')).toBe(true);
+    expect(satisfies('20.19.0', '20.x')).toBe(true);
+    expect(satisfies('20.19.0', '22.x')).toBe(false);
   });
   it('every locked package supports the minimum Node (and the Node running this test)', () => {
     const bad: string[] = [];
