@@ -1,7 +1,8 @@
 /**
  * Legible from the back row, nothing cut off: for every step of both lessons × {normal, projector} ×
- * {1920×1080, 1366×768, 1024×768} on the production build —
- *   • no element's content overflows its box (no horizontal scroll anywhere, nothing clipped);
+ * {1920×1080, 1400×862, 1366×768, 1024×768} on the production build —
+ *   • no element's content overflows its box (no horizontal scroll anywhere, nothing clipped, no
+ *     maths box that scrolls vertically);
  *   • no two labels overlap (canvas labels, axis numbers, the arrow note, plot labels);
  *   • the canvas keeps its place and size from step to step;
  *   • in projector mode every text a class reads is ≥ 24 px at 1920×1080 (scaled in proportion,
@@ -61,6 +62,10 @@ function layoutProblems(page: Page, projector: boolean) {
       const mustNotScroll = projector && step > 0 && el.id === 'panels';
       if ((clipsY || mustNotScroll) && el.scrollHeight > el.clientHeight + 1)
         problems.push(`${name(el)} cuts off or scrolls vertically (${el.scrollHeight} > ${el.clientHeight})`);
+      // Maths boxes scroll sideways for wide maths only: a vertical overflow of a few px is a
+      // scrollbar in Firefox (KaTeX's last row hanging below the box, 1400×862 projector).
+      if (el.classList.contains('tex') && cs.overflowY !== 'visible' && el.scrollHeight > el.clientHeight + 1)
+        problems.push(`${name(el)} scrolls vertically (${el.scrollHeight} > ${el.clientHeight})`);
       // A text outside the window is cut off — unless a scrolling column holds it (Explore's
       // side column scrolls vertically; a lecture step's must not, see above).
       const r = el.getBoundingClientRect();
@@ -137,6 +142,7 @@ const canvasBox = (page: Page) =>
 
 const SIZES = [
   [1920, 1080],
+  [1400, 862],
   [1366, 768],
   [1024, 768],
 ] as const;

@@ -76,6 +76,7 @@ function sideColumnEmpty(page: Page): Promise<{ below: number; area: number }> {
 
 const SIZES = [
   [1920, 1080],
+  [1400, 862],
   [1024, 768],
 ] as const;
 

@@ -104,6 +104,7 @@ export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): 
   const display = host.querySelector<HTMLElement>('.katex-display');
   if (!display || host.clientWidth === 0) return;
   host.style.removeProperty('font-size');
+  host.style.removeProperty('padding-bottom');
   const cs = getComputedStyle(host);
   const base = Number.parseFloat(cs.fontSize);
   const min = Number.parseFloat(cs.getPropertyValue('--tex-min')) || base * 0.6;
@@ -122,4 +123,11 @@ export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): 
     size = Math.max(min, Math.floor(size * (display.clientWidth / over()) * 98) / 100);
     host.style.fontSize = `${size}px`;
   }
+  // KaTeX places a formula's rows by relative offsets, so the last row's line box can hang a few
+  // px below the display's margin box: the maths box (`.tex`, a scroller for wide maths) then
+  // scrolls vertically by that much, a scrollbar in Firefox (1400×862 projector, steps 3 and 8).
+  // Pad the host by exactly the spill; more than half a line is not this and is left to show.
+  const spill = host.scrollHeight - host.clientHeight;
+  if (spill > 0 && spill <= size / 2)
+    host.style.paddingBottom = `${Number.parseFloat(cs.paddingBottom) + spill}px`;
 }
