@@ -49,6 +49,77 @@ export const marksNeeded = (knots: number): number => 3 * knots + SEGMENT_MARKS;
 /** Floats per mark (the layout is documented in display.ts). */
 export const MARK_FLOATS = 12;
 const FLOATS = MARK_FLOATS;
+/**
+ * Where each field of a mark sits within its MARK_FLOATS floats: the ends a, b (world), the
+ * straight colour (0..1), then the sizes in CSS px (radius, arrow-head length, white outline,
+ * how far b is pulled back toward a). `put` writes them; `markAt` is the one reader of the 2D
+ * outputs; marks.vert reads the same layout as three vec4s.
+ */
+export const MARK_FIELD = {
+  ax: 0,
+  ay: 1,
+  bx: 2,
+  by: 3,
+  r: 4,
+  g: 5,
+  b: 6,
+  alpha: 7,
+  radius: 8,
+  head: 9,
+  ring: 10,
+  inset: 11,
+} as const;
+const F = MARK_FIELD;
+
+/** One mark, decoded: world ends, straight colour 0..1, sizes in CSS px (see MARK_FIELD). */
+export interface Mark {
+  ax: number;
+  ay: number;
+  bx: number;
+  by: number;
+  r: number;
+  g: number;
+  b: number;
+  alpha: number;
+  radius: number;
+  head: number;
+  ring: number;
+  inset: number;
+}
+
+/** A record for `markAt` to fill (make one per consumer, not per mark). */
+export const createMark = (): Mark => ({
+  ax: 0,
+  ay: 0,
+  bx: 0,
+  by: 0,
+  r: 0,
+  g: 0,
+  b: 0,
+  alpha: 0,
+  radius: 0,
+  head: 0,
+  ring: 0,
+  inset: 0,
+});
+
+/** Mark `i` of `marks` (MARK_FLOATS floats each) into `out`, which it returns; no allocation. */
+export function markAt(marks: ArrayLike<number>, i: number, out: Mark): Mark {
+  const o = i * FLOATS;
+  out.ax = marks[o + F.ax] ?? 0;
+  out.ay = marks[o + F.ay] ?? 0;
+  out.bx = marks[o + F.bx] ?? 0;
+  out.by = marks[o + F.by] ?? 0;
+  out.r = marks[o + F.r] ?? 0;
+  out.g = marks[o + F.g] ?? 0;
+  out.b = marks[o + F.b] ?? 0;
+  out.alpha = marks[o + F.alpha] ?? 0;
+  out.radius = marks[o + F.radius] ?? 0;
+  out.head = marks[o + F.head] ?? 0;
+  out.ring = marks[o + F.ring] ?? 0;
+  out.inset = marks[o + F.inset] ?? 0;
+  return out;
+}
 
 type Rgb = readonly [number, number, number];
 /**
@@ -112,18 +183,18 @@ function put(
   const o = n * FLOATS;
   if (o + FLOATS > target.length)
     throw new Error(`display list: more than ${target.length / FLOATS} marks (the preallocated array is full)`);
-  target[o] = ax;
-  target[o + 1] = ay;
-  target[o + 2] = bx;
-  target[o + 3] = by;
-  target[o + 4] = c[0];
-  target[o + 5] = c[1];
-  target[o + 6] = c[2];
-  target[o + 7] = alpha;
-  target[o + 8] = radius * px;
-  target[o + 9] = head * px;
-  target[o + 10] = ring * px;
-  target[o + 11] = inset * px;
+  target[o + F.ax] = ax;
+  target[o + F.ay] = ay;
+  target[o + F.bx] = bx;
+  target[o + F.by] = by;
+  target[o + F.r] = c[0];
+  target[o + F.g] = c[1];
+  target[o + F.b] = c[2];
+  target[o + F.alpha] = alpha;
+  target[o + F.radius] = radius * px;
+  target[o + F.head] = head * px;
+  target[o + F.ring] = ring * px;
+  target[o + F.inset] = inset * px;
   n++;
 }
 

@@ -10,11 +10,10 @@
  * Every text goes through escapeXml. Pure: returns a string.
  */
 import { bezierFromBasis, bezierPiece } from '../../math/bezier';
-import type { Geometry } from '../../math/hermite';
 import { type View, visibleWorld, worldToCss } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
-import { MARK_FLOATS } from '../display/displayMarks';
 import { CANVAS_COLOR } from '../display/palette';
+import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
 import { escapeXml, type FigureText, hexColor, num } from './figureText';
 
 const GRID_COLORS = {
@@ -116,53 +115,46 @@ export function curveSvg(c: DisplayCurve, view: View): string {
     }
   }
   const r = c.widthCss / 2;
-  const cap = (g: Geometry | undefined, end: 0 | 3) => {
-    if (!g) return '';
-    bezierFromBasis(g, c.basis, ctrl);
-    const px = x(ctrl[2 * end] ?? 0);
-    const py = y(ctrl[2 * end + 1] ?? 0);
-    let dx = 0;
-    let dy = 0;
-    for (const k of end === 0 ? [1, 2, 3] : [2, 1, 0]) {
-      dx = px - x(ctrl[2 * k] ?? 0);
-      dy = py - y(ctrl[2 * k + 1] ?? 0);
-      if (Math.hypot(dx, dy) > 1e-6) break;
-    }
-    const a = Math.atan2(dy, dx);
+  const end = new Float64Array(4);
+  const cap = (which: 'start' | 'end') => {
+    if (!curveEndInto(c, which, view.cssPerUnit, ctrl, end)) return '';
+    const px = x(end[0] ?? 0);
+    const py = y(end[1] ?? 0);
+    // CSS px are y down: the outward direction's y flips.
+    const a = Math.atan2(-(end[3] ?? 0), end[2] ?? 0);
     // From a − 90° through a to a + 90°: increasing angle, SVG's sweep flag 1 (y down).
     const on = (t: number) => `${num(px + r * Math.cos(t), 3)} ${num(py + r * Math.sin(t), 3)}`;
     const R = num(r, 3);
     return `M${on(a - Math.PI / 2)}A${R} ${R} 0 0 1 ${on(a)}A${R} ${R} 0 0 1 ${on(a + Math.PI / 2)}Z`;
   };
   const fill = `fill="${color}" fill-opacity="${num(c.color[3], 3)}"`;
-  const caps = c.closed ? '' : `${cap(c.segments[0], 0)}${cap(c.segments[c.segments.length - 1], 3)}`;
+  const caps = c.closed ? '' : `${cap('start')}${cap('end')}`;
   return `<g class="curve curve--dashed"><path d="${d.join('')}" fill="none" ${paint} stroke-linecap="butt"/>${caps ? `<path d="${caps}" ${fill}/>` : ''}</g>`;
 }
 
-/** The marks as SVG (shaped as marks2d.ts draws them: outlined discs, capsules, arrow heads). */
+/** The marks as SVG (shaped as the Canvas 2D renderer draws them: outlined discs, capsules, arrow heads). */
 export function marksSvg(list: DisplayList, view: View): string {
   const { x, y } = cssMap(view);
   const out: string[] = [];
+  const shape = createMarkShape();
   for (let i = 0; i < list.markCount; i++) {
-    const o = i * MARK_FLOATS;
-    const m = (k: number) => list.marks[o + k] ?? 0;
-    const ax = x(m(0));
-    const ay = y(m(1));
-    const dx = x(m(2)) - ax;
-    const dy = y(m(3)) - ay;
-    let len = Math.hypot(dx, dy);
-    const ux = len > 1e-3 ? dx / len : 1;
-    const uy = len > 1e-3 ? dy / len : 0;
-    const r = m(8);
-    const ring = m(10);
-    len = Math.max(len - m(11), 0);
-    const h = Math.min(m(9), len);
-    const hw = Math.max(h * 0.55, r * 1.8);
-    const shaft = h > 0 ? Math.max(len - h * 0.8, 0) : len;
-    const alpha = num(m(7), 3);
-    const color = hexColor(m(4), m(5), m(6));
+    const {
+      ax,
+      ay,
+      ux,
+      uy,
+      len,
+      radius: r,
+      ring,
+      head: h,
+      headHalfWidth: hw,
+      shaft,
+      mark,
+    } = markShapeAt(list.marks, i, x, y, 1, shape);
+    const alpha = num(mark.alpha, 3);
+    const color = hexColor(mark.r, mark.g, mark.b);
     const P = (s: number, t: number) => `${num(ax + ux * s - uy * t, 3)},${num(ay + uy * s + ux * t, 3)}`;
-    if (h <= 0 && shaft < 1e-6) {
+    if (shape.disc) {
       // A handle, the moving point or a halo: a disc with its white outline as the stroke.
       const outline = ring > 0 ? ` stroke="#FFFFFF" stroke-opacity="${alpha}" stroke-width="${num(ring, 3)}"` : '';
       out.push(

@@ -11,8 +11,8 @@
 import { bezierFromBasis, bezierPiece } from '../../math/bezier';
 import type { View } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
-import { MARK_FLOATS } from '../display/displayMarks';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
+import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
 import type { FigureMeta } from './figureSvg';
 import { type FigureText, hexColor, num } from './figureText';
 
@@ -99,6 +99,7 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
   // Curves: one path per curve, `.. controls (a) and (b) ..` per segment (`-- cycle` when closed).
   const controls = (b: Float64Array) =>
     ` .. controls ${pt(b[2] ?? 0, b[3] ?? 0)} and ${pt(b[4] ?? 0, b[5] ?? 0)} .. ${pt(b[6] ?? 0, b[7] ?? 0)}`;
+  const end = new Float64Array(4);
   const curve = (cv: DisplayCurve) => {
     const ctrl = new Float64Array(8);
     const col = color(hexColor(cv.color[0], cv.color[1], cv.color[2]));
@@ -135,20 +136,12 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     body.push(`\\draw[${style}, line cap=butt] ${pieces.join(' ')};`);
     if (cv.closed) return;
     // Half-disc caps at the chain's two ends, facing away from the curve (as the Canvas 2D renderer).
-    for (const end of [0, 3] as const) {
-      const g = end === 0 ? cv.segments[0] : cv.segments[cv.segments.length - 1];
-      if (!g) continue;
-      bezierFromBasis(g, cv.basis, ctrl);
-      const px = ctrl[2 * end] ?? 0;
-      const py = ctrl[2 * end + 1] ?? 0;
-      let dx = 0;
-      let dy = 0;
-      for (const j of end === 0 ? [1, 2, 3] : [2, 1, 0]) {
-        dx = px - (ctrl[2 * j] ?? 0);
-        dy = py - (ctrl[2 * j + 1] ?? 0);
-        if (Math.hypot(dx, dy) * view.cssPerUnit > 1e-6) break;
-      }
-      const a = (Math.atan2(dy, dx) * 180) / Math.PI;
+    for (const which of ['start', 'end'] as const) {
+      if (!curveEndInto(cv, which, view.cssPerUnit, ctrl, end)) continue;
+      const px = end[0] ?? 0;
+      const py = end[1] ?? 0;
+      // TikZ is y up, as the world is: the direction needs no flip.
+      const a = (Math.atan2(end[3] ?? 0, end[2] ?? 0) * 180) / Math.PI;
       const r = (cv.widthCss / 2) * k;
       const sx = X(px) + r * Math.cos(((a - 90) * Math.PI) / 180);
       const sy = Y(py) + r * Math.sin(((a - 90) * Math.PI) / 180);
@@ -162,29 +155,30 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     if (cv) curve(cv);
   }
 
-  // Marks, in paint order (sizes are CSS px; the geometry is in cm, y up).
+  // Marks, in paint order, shaped in CSS px (y up, as TikZ) and written in cm.
+  const cssX = (wx: number) => W / 2 + (wx - view.centerX) * view.cssPerUnit;
+  const cssY = (wy: number) => H / 2 + (wy - view.centerY) * view.cssPerUnit;
+  const shape = createMarkShape();
   for (let i = 0; i < list.markCount; i++) {
-    const o = i * MARK_FLOATS;
-    const m = (j: number) => list.marks[o + j] ?? 0;
-    const ax = X(m(0));
-    const ay = Y(m(1));
-    const dx = X(m(2)) - ax;
-    const dy = Y(m(3)) - ay;
-    let len = Math.hypot(dx, dy) / k; // CSS px
-    const ux = len > 1e-3 ? dx / k / len : 1;
-    const uy = len > 1e-3 ? dy / k / len : 0;
-    const r = m(8);
-    const ring = m(10);
-    len = Math.max(len - m(11), 0);
-    const hd = Math.min(m(9), len);
-    const hw = Math.max(hd * 0.55, r * 1.8);
-    const shaft = hd > 0 ? Math.max(len - hd * 0.8, 0) : len;
-    const op = num(m(7), 3);
-    const col = color(hexColor(m(4), m(5), m(6)));
+    const {
+      ux,
+      uy,
+      len,
+      radius: r,
+      ring,
+      head: hd,
+      headHalfWidth: hw,
+      shaft,
+      mark,
+    } = markShapeAt(list.marks, i, cssX, cssY, 1, shape);
+    const ax = shape.ax * k;
+    const ay = shape.ay * k;
+    const op = num(mark.alpha, 3);
+    const col = color(hexColor(mark.r, mark.g, mark.b));
     // A point s px along the mark and t px across it (left of the direction, y up).
     const P = (s: number, t: number) => `(${c(ax + (ux * s - uy * t) * k)},${c(ay + (uy * s + ux * t) * k)})`;
     const a = `(${c(ax)},${c(ay)})`;
-    if (hd <= 0 && shaft < 1e-6) {
+    if (shape.disc) {
       if (ring > 0) body.push(`\\fill[white, opacity=${op}] ${a} circle[radius=${cm(r + ring)}];`);
       body.push(`\\fill[${col}, opacity=${op}] ${a} circle[radius=${cm(r)}];`);
       continue;

@@ -1,10 +1,8 @@
 /**
  * The display list's marks (handles, arrows, points, halos) in Canvas 2D, shaped as marks.frag
- * draws them: a capsule of half-width `radius` from a to b (a disc when a == b), or an arrow (a
- * capsule shaft to len − 0.8·head plus a triangular head with its tip at b, half-width
- * max(0.55·head, 1.8·radius)), under a white outline `ring` px wide. Device px, y down.
+ * draws them (the shapes are model/display/shapes.ts's). Device px, y down.
  */
-import { MARK_FLOATS } from '../../model/display/display';
+import { createMarkShape, markShapeAt } from '../../model/display/shapes';
 
 const TAU = Math.PI * 2;
 const colorCache = new Map<number, string>();
@@ -54,6 +52,8 @@ function head(ctx: CanvasRenderingContext2D, len: number, h: number, hw: number,
   }
 }
 
+const shape = createMarkShape();
+
 /**
  * Draw `count` marks from `marks` (world positions, CSS-px sizes) with `toDevice` mapping world →
  * device px (y down) and sizes scaled by `dpr`. Leaves the transform at identity.
@@ -67,34 +67,20 @@ export function drawMarks(
   dpr: number,
 ): void {
   for (let i = 0; i < count; i++) {
-    const o = i * MARK_FLOATS;
-    const m = (k: number) => marks[o + k] ?? 0;
-    const ax = toDeviceX(m(0));
-    const ay = toDeviceY(m(1));
-    const dx = toDeviceX(m(2)) - ax;
-    const dy = toDeviceY(m(3)) - ay;
-    let len = Math.hypot(dx, dy);
-    const ux = len > 1e-3 ? dx / len : 1;
-    const uy = len > 1e-3 ? dy / len : 0;
-    const r = m(8) * dpr;
-    const ring = m(10) * dpr;
-    len = Math.max(len - m(11) * dpr, 0);
-    const h = Math.min(m(9) * dpr, len);
-    const hw = Math.max(h * 0.55, r * 1.8);
-    const shaft = h > 0 ? Math.max(len - h * 0.8, 0) : len;
-    const alpha = m(7);
+    const s = markShapeAt(marks, i, toDeviceX, toDeviceY, dpr, shape);
+    const m = s.mark;
     // Local frame: x along a→b, y across (a rotation: widths stay in device px).
-    ctx.setTransform(ux, uy, -uy, ux, ax, ay);
+    ctx.setTransform(s.ux, s.uy, -s.uy, s.ux, s.ax, s.ay);
     // White outline first, then the colour over it (all ringed marks are opaque, so painting the
     // two in turn equals marks.frag's premultiplied "colour over its outline").
-    if (ring > 0) {
-      ctx.fillStyle = ctx.strokeStyle = cssColor(1, 1, 1, alpha);
-      capsule(ctx, shaft, r + ring);
-      if (h > 0) head(ctx, len, h, hw, ring);
+    if (s.ring > 0) {
+      ctx.fillStyle = ctx.strokeStyle = cssColor(1, 1, 1, m.alpha);
+      capsule(ctx, s.shaft, s.radius + s.ring);
+      if (s.head > 0) head(ctx, s.len, s.head, s.headHalfWidth, s.ring);
     }
-    ctx.fillStyle = cssColor(m(4), m(5), m(6), alpha);
-    capsule(ctx, shaft, r);
-    if (h > 0) head(ctx, len, h, hw, 0);
+    ctx.fillStyle = cssColor(m.r, m.g, m.b, m.alpha);
+    capsule(ctx, s.shaft, s.radius);
+    if (s.head > 0) head(ctx, s.len, s.head, s.headHalfWidth, 0);
   }
   ctx.setTransform(1, 0, 0, 1, 0, 0);
 }

@@ -9,6 +9,7 @@ import { bezierFromBasis, bezierPiece } from '../../math/bezier';
 import { type View, visibleWorld } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../../model/display/display';
 import { CANVAS_COLOR } from '../../model/display/palette';
+import { curveEndInto } from '../../model/display/shapes';
 import type { Renderer } from '../renderer';
 import { cssColor, drawMarks } from './marks';
 
@@ -61,31 +62,16 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
     ctx.bezierCurveTo(x(c[2] ?? 0), y(c[3] ?? 0), x(c[4] ?? 0), y(c[5] ?? 0), x(c[6] ?? 0), y(c[7] ?? 0));
   };
 
-  /** A half-disc cap at control point `end` (0: t = 0, 3: t = 1), facing away from the curve. */
-  const cap = (c: Float64Array, end: 0 | 3, r: number) => {
-    const px = x(c[2 * end] ?? 0);
-    const py = y(c[2 * end + 1] ?? 0);
-    // Outward direction: away from the nearest distinct control point.
-    let dx = 0;
-    let dy = 0;
-    for (const k of end === 0 ? [1, 2, 3] : [2, 1, 0]) {
-      dx = px - x(c[2 * k] ?? 0);
-      dy = py - y(c[2 * k + 1] ?? 0);
-      if (Math.hypot(dx, dy) > 1e-6) break;
-    }
-    const a = Math.atan2(dy, dx);
+  const end = new Float64Array(4);
+  /** A half-disc cap of radius `r` (device px) at one end of the chain, facing away from it. */
+  const chainCap = (c: DisplayCurve, which: 'start' | 'end', r: number, v: View) => {
+    if (!curveEndInto(c, which, v.cssPerUnit * v.dpr, ctrl, end)) return;
+    // Device px are y down: the outward direction's y flips.
+    const a = Math.atan2(-(end[3] ?? 0), end[2] ?? 0);
     ctx.beginPath();
-    ctx.arc(px, py, r, a - Math.PI / 2, a + Math.PI / 2);
+    ctx.arc(x(end[0] ?? 0), y(end[1] ?? 0), r, a - Math.PI / 2, a + Math.PI / 2);
     ctx.closePath();
     ctx.fill();
-  };
-
-  /** The chain's outward end direction at one of its two ends, for a dashed curve's caps. */
-  const chainCap = (c: DisplayCurve, end: 0 | 3, r: number) => {
-    const g = end === 0 ? c.segments[0] : c.segments[c.segments.length - 1];
-    if (!g) return;
-    bezierFromBasis(g, c.basis, ctrl);
-    cap(ctrl, end, r);
   };
 
   const curve = (c: DisplayCurve, v: View) => {
@@ -122,8 +108,8 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
     }
     ctx.stroke();
     if (c.closed) return;
-    chainCap(c, 0, width / 2);
-    chainCap(c, 3, width / 2);
+    chainCap(c, 'start', width / 2, v);
+    chainCap(c, 'end', width / 2, v);
   };
 
   return {

@@ -9,6 +9,7 @@
  * Rectangles are device px, bottom-up (GL window coordinates, as gl.scissor takes them), held as
  * [x0, y0, x1, y1] in a Float64Array; an empty one has x0 > x1. Pure functions, no allocation.
  */
+import { MARK_FIELD as F } from '../../model/display/displayMarks';
 
 /** A device-px rectangle [x0, y0, x1, y1]; empty when x0 > x1. */
 export type DamageRect = Float64Array;
@@ -93,11 +94,11 @@ function markBoxOf(
   h: number,
 ): Float64Array {
   const o = i * stride;
-  const reach = (data[o + 8] ?? 0) + (data[o + 10] ?? 0) + Math.max((data[o + 9] ?? 0) * 0.6, 0) + 1.5;
-  const ax = pxX(data[o] ?? 0, m, w);
-  const ay = pxY(data[o + 1] ?? 0, m, h);
-  const bx = pxX(data[o + 2] ?? 0, m, w);
-  const by = pxY(data[o + 3] ?? 0, m, h);
+  const reach = (data[o + F.radius] ?? 0) + (data[o + F.ring] ?? 0) + Math.max((data[o + F.head] ?? 0) * 0.6, 0) + 1.5;
+  const ax = pxX(data[o + F.ax] ?? 0, m, w);
+  const ay = pxY(data[o + F.ay] ?? 0, m, h);
+  const bx = pxX(data[o + F.bx] ?? 0, m, w);
+  const by = pxY(data[o + F.by] ?? 0, m, h);
   markBox[0] = Math.min(ax, bx) - reach;
   markBox[1] = Math.min(ay, by) - reach;
   markBox[2] = Math.max(ax, bx) + reach;

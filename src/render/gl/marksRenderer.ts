@@ -10,6 +10,7 @@
  * (doubling) when a frame has more marks than ever before; otherwise nothing is allocated.
  */
 import { MARK_FLOATS } from '../../model/display/display';
+import { MARK_FIELD as F } from '../../model/display/displayMarks';
 import { createFloatTexture } from './floatTexture';
 import marksFragment from './marks.frag?raw';
 import marksVertex from './marks.vert?raw';
@@ -77,10 +78,10 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     for (let m = Math.max(0, from); m < Math.min(n, to); m++) {
       const o = m * MARK_FLOATS;
       const d = (k: number) => data[o + k] ?? 0;
-      ends.set(2 * m, d(0), d(1));
-      ends.set(2 * m + 1, d(2), d(3));
-      style.set(2 * m, d(4), d(5), d(6), d(7));
-      style.set(2 * m + 1, d(8), d(9), d(10), d(11));
+      ends.set(2 * m, d(F.ax), d(F.ay));
+      ends.set(2 * m + 1, d(F.bx), d(F.by));
+      style.set(2 * m, d(F.r), d(F.g), d(F.b), d(F.alpha));
+      style.set(2 * m + 1, d(F.radius), d(F.head), d(F.ring), d(F.inset));
     }
     gl.activeTexture(gl.TEXTURE0 + ENDS_UNIT);
     let bytes = ends.flush();

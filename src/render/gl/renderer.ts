@@ -14,6 +14,7 @@
 import { type Geometry, HERMITE_MATRIX, type Mat4 } from '../../math/hermite';
 import { type View, visibleWorld, worldToClipParams } from '../../math/space';
 import type { DisplayList, Rgba } from '../../model/display/display';
+import { MARK_FIELD } from '../../model/display/displayMarks';
 import type { Renderer } from '../renderer';
 import { createCurveRenderer } from './curveRenderer';
 import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } from './damage';
@@ -195,8 +196,8 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
         }
         let changed = false;
         for (let k = 0; k < MARK_FLOATS; k++) {
-          // floats 8..11 of each mark are sizes: CSS px → device px
-          const v = Math.fround(k >= 8 ? (src[o + k] ?? 0) * view.dpr : (src[o + k] ?? 0));
+          // the last four fields (radius … inset) are sizes: CSS px → device px
+          const v = Math.fround(k >= MARK_FIELD.radius ? (src[o + k] ?? 0) * view.dpr : (src[o + k] ?? 0));
           if (markData[o + k] !== v) {
             if (!changed && partial && m < lastMarkCount) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
             changed = true;
