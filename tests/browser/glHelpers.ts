@@ -2,6 +2,7 @@
 
 import type { Geometry } from '../../src/math/hermite';
 import { CONTEXT_ATTRIBUTES } from '../../src/render/gl/context';
+import type { GlDrawObserver } from '../../src/render/gl/renderer';
 
 /** A canvas of exactly w×h device pixels (CSS size w×h too), attached to the document. */
 export function makeCanvas(w: number, h: number): HTMLCanvasElement {
@@ -71,4 +72,49 @@ export const nextEvent = (target: EventTarget, type: string): Promise<Event> =>
 /** Resolve after `n` animation frames. */
 export async function frames(n = 1): Promise<void> {
   for (let i = 0; i < n; i++) await new Promise((r) => requestAnimationFrame(r));
+}
+
+/** What a GL renderer's draws did, as counted by `drawCounters` from its observer hook. */
+export interface DrawCounts {
+  /** Bytes of curve segment data the last draw uploaded (all curves). */
+  readonly curveBytes: number;
+  /** Bytes of mark data the last draw uploaded. */
+  readonly markBytes: number;
+  /** Draws so far that were partial redraws (only the rectangle that changed). */
+  readonly partialFrames: number;
+  /** Device pixels the last draw redrew: the whole buffer, the damage rectangle, or 0. */
+  readonly drawnPixels: number;
+}
+
+/** An observer for createGlRenderer that counts uploads and redrawn pixels per draw. */
+export function drawCounters(): GlDrawObserver & DrawCounts {
+  let curve = 0;
+  let marks = 0;
+  const counts = { curveBytes: 0, markBytes: 0, partialFrames: 0, drawnPixels: 0 };
+  return {
+    uploaded(kind, bytes) {
+      if (kind === 'curve') curve += bytes;
+      else marks += bytes;
+    },
+    drawn(pixels, partial) {
+      counts.curveBytes = curve;
+      counts.markBytes = marks;
+      counts.drawnPixels = pixels;
+      if (partial) counts.partialFrames++;
+      curve = 0;
+      marks = 0;
+    },
+    get curveBytes() {
+      return counts.curveBytes;
+    },
+    get markBytes() {
+      return counts.markBytes;
+    },
+    get partialFrames() {
+      return counts.partialFrames;
+    },
+    get drawnPixels() {
+      return counts.drawnPixels;
+    },
+  };
 }

@@ -5,7 +5,8 @@ import { fitView, worldToClipParams, worldToDeviceBottomUp } from '../../src/mat
 import { customChoiceFromNumbers, REGISTERED_CHOICES } from '../../src/model/bases/basisChoice';
 import { geometryOfRows, rowsInBasis } from '../../src/model/bases/basisGeometry';
 import { CONTEXT_ATTRIBUTES, rendererName } from '../../src/render/gl/context';
-import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
+import { CAPTURE_STRIDE, captureCurve } from '../../src/render/gl/curveCapture';
+import { type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
 import { distanceToPolyline, makeCanvas, randomGeometry, readAll, seededRandom, webgl2 } from './glHelpers';
 
 afterEach(() => {
@@ -40,7 +41,7 @@ describe('GPU parity (transform feedback)', () => {
     const dp = [0, 0] as [number, number];
     for (let c = 0; c < 100; c++) {
       const g = randomGeometry(rand);
-      const out = renderer.capture(params(g, worldToClip));
+      const out = captureCurve(gl, renderer, params(g, worldToClip));
       expect(out.length).toBe(2 * 66 * CAPTURE_STRIDE);
       for (let v = 0; v < 132; v++) {
         const t = Math.min(63, Math.max(0, (v >> 1) - 1)) / 63; // pairs 0 and 65 are the caps
@@ -78,7 +79,7 @@ describe('GPU parity (transform feedback)', () => {
         const g = randomGeometry(rand);
         const rows = rowsInBasis(g, choice.matrix);
         if (!rows) throw new Error(`${choice.id} is singular`);
-        const out = renderer.capture({ ...params(geometryOfRows(rows), worldToClip), basis: choice.matrix });
+        const out = captureCurve(gl, renderer, { ...params(geometryOfRows(rows), worldToClip), basis: choice.matrix });
         // The rows are larger than G_h in some bases (monomial, cardinal): compare relative to them.
         const size = Math.max(1, ...rows.flat().map(Math.abs));
         for (let v = 2; v < 130; v += 2) {
@@ -117,7 +118,7 @@ describe('GPU parity (transform feedback)', () => {
     // The first really has p′(0.5) = 0 (so sample 128 takes the p″ fallback).
     expect(curveTangent(cusps[0]!, 0.5, HERMITE_MATRIX)).toEqual([0, 0]);
     for (const g of cusps) {
-      const out = renderer.capture(params(g, new Float32Array([0.4, 0.4, 0, 0]), 12));
+      const out = captureCurve(gl, renderer, params(g, new Float32Array([0.4, 0.4, 0, 0]), 12));
       for (let i = 0; i < out.length; i++) expect(Number.isFinite(out[i]!), `captured float ${i}`).toBe(true);
     }
     renderer.dispose();

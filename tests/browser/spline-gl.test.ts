@@ -16,11 +16,12 @@ import { withKnotMoved } from '../../src/model/spline/splineEdit';
 import { defaultScene, sceneWithEntry } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
 import { rendererName } from '../../src/render/gl/context';
-import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
+import { CAPTURE_STRIDE, captureCurve } from '../../src/render/gl/curveCapture';
+import { type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
 import { UNIFORM_MARKS } from '../../src/render/gl/marksRenderer';
-import { createGlRenderer } from '../../src/render/gl/renderer';
+import { createGlRenderer, DEFAULT_CURVE_SEGMENTS } from '../../src/render/gl/renderer';
 import { SEGMENT_BYTES } from '../../src/render/gl/segmentBuffer';
-import { makeCanvas, nextEvent, readAll, seededRandom, webgl2 } from './glHelpers';
+import { drawCounters, makeCanvas, nextEvent, readAll, seededRandom, webgl2 } from './glHelpers';
 import { makeSpline } from './splineHelpers';
 
 afterEach(() => {
@@ -74,7 +75,7 @@ describe('GPU parity for every segment (transform feedback)', () => {
       const samples = renderer.samplesFor(all.length);
       expect(samples).toBe(63);
       const perInstance = 2 * (samples + 3);
-      const out = renderer.capture(params);
+      const out = captureCurve(gl, renderer, params);
       expect(out.length).toBe(all.length * perInstance * CAPTURE_STRIDE);
       all.forEach((g, i) => {
         for (let v = 0; v < perInstance; v++) {
@@ -131,13 +132,14 @@ function changedSegments(a: Spline, b: Spline): number {
 describe('uploads only what changed', () => {
   it('dragging one knot of a 100-segment Catmull-Rom spline uploads ≤ 64 bytes per changed segment', () => {
     const gl = webgl2(makeCanvas(W, H));
-    const renderer = createGlRenderer(gl);
+    const counts = drawCounters();
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
     const list = createDisplayList();
     const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     renderer.draw(fillDisplayList(list, base, view), view);
-    expect(renderer.curveBytes).toBe(100 * SEGMENT_BYTES); // the first frame uploads everything
+    expect(counts.curveBytes).toBe(100 * SEGMENT_BYTES); // the first frame uploads everything
     renderer.draw(list, view);
-    expect(renderer.curveBytes).toBe(0); // the same list: nothing
+    expect(counts.curveBytes).toBe(0); // the same list: nothing
     let spline = wave;
     const report: string[] = [];
     for (const [k, frames] of [
@@ -153,16 +155,16 @@ describe('uploads only what changed', () => {
         const changed = changedSegments(spline, moved);
         spline = moved;
         renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline } }, view), view);
-        report.push(`knot ${k}: ${changed} segments, ${renderer.curveBytes} B`);
+        report.push(`knot ${k}: ${changed} segments, ${counts.curveBytes} B`);
         expect(changed).toBeGreaterThan(0);
         expect(changed).toBeLessThanOrEqual(4);
-        expect(renderer.curveBytes, `knot ${k}`).toBeLessThanOrEqual(64 * changed);
-        expect(renderer.curveBytes).toBeGreaterThan(0);
+        expect(counts.curveBytes, `knot ${k}`).toBeLessThanOrEqual(64 * changed);
+        expect(counts.curveBytes).toBeGreaterThan(0);
       }
     }
     // A new state with the same spline (u moved): segments unchanged, nothing uploaded.
     renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline, u: 3.2 } }, view), view);
-    expect(renderer.curveBytes).toBe(0);
+    expect(counts.curveBytes).toBe(0);
     console.info(`drag frames: ${[...new Set(report)].join('; ')}`);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
@@ -187,13 +189,14 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
 
   it('Play, a knot drag, a drag into a far segment and the marks moving redraw a rectangle that matches a whole frame pixel for pixel', async () => {
     const gl = webgl2(makeCanvas(W, H));
-    const renderer = createGlRenderer(gl);
+    const counts = drawCounters();
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
     const list = createDisplayList();
     const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     let spline = wave;
     const at = (u: number) => ({ ...base, scene: { ...base.scene, spline, u } });
     renderer.draw(fillDisplayList(list, at(0.5), view), view); // first frame: whole
-    expect(renderer.drawnPixels).toBe(W * H);
+    expect(counts.drawnPixels).toBe(W * H);
     const frames: [string, () => void][] = [
       // Play: u moves within a segment, then into another (whose knots' handles are coloured)
       ...[0.52, 0.56, 3.2, 3.25].map((u): [string, () => void] => [
@@ -221,10 +224,10 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
     ];
     let partial = 0;
     for (const [name, draw] of frames) {
-      const before = renderer.partialFrames;
+      const before = counts.partialFrames;
       draw();
-      const drawnPx = renderer.drawnPixels;
-      const wasPartial = renderer.partialFrames > before;
+      const drawnPx = counts.drawnPixels;
+      const wasPartial = counts.partialFrames > before;
       // a real frame boundary: the canvas is composited and must keep its pixels
       await new Promise((r) => requestAnimationFrame(r));
       const kept = readAll(gl);
@@ -238,11 +241,11 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
     expect(partial, 'Play and a local drag are partial frames').toBe(frames.length);
     // The same list again: nothing changed, nothing drawn.
     renderer.draw(list, view);
-    expect(renderer.drawnPixels).toBe(0);
+    expect(counts.drawnPixels).toBe(0);
     // A zoom (another view) draws everything.
     const zoomed: View = { ...view, cssPerUnit: view.cssPerUnit * 1.1 };
     renderer.draw(fillDisplayList(list, at(3.25), zoomed), zoomed);
-    expect(renderer.drawnPixels).toBe(W * H);
+    expect(counts.drawnPixels).toBe(W * H);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });
@@ -271,9 +274,10 @@ describe('context loss', () => {
     const restored = nextEvent(canvas, 'webglcontextrestored');
     lose.restoreContext();
     await restored;
-    const second = createGlRenderer(gl); // the stage does this on webglcontextrestored
+    const counts = drawCounters();
+    const second = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts); // the stage does this on webglcontextrestored
     second.draw(list, view);
-    expect(second.curveBytes).toBe(100 * SEGMENT_BYTES);
+    expect(counts.curveBytes).toBe(100 * SEGMENT_BYTES);
     const after = readAll(gl);
     let differ = 0;
     for (let i = 0; i < before.length; i++) if (before[i] !== after[i]) differ++;
@@ -295,7 +299,8 @@ describe('large splines', () => {
         return [r * Math.cos(a), r * Math.sin(a)];
       }),
     );
-    const renderer = createGlRenderer(gl);
+    const counts = drawCounters();
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
     const list = createDisplayList();
     // Grow from 3 knots to MAX_KNOTS on the same renderer: the segment texture grows.
     renderer.draw(
@@ -320,7 +325,7 @@ describe('large splines', () => {
     const curveOnly = fillDisplayList(list, state, big);
     curveOnly.markCount = 0;
     renderer.draw(curveOnly, big);
-    expect(renderer.curveBytes).toBe((MAX_KNOTS - 1) * SEGMENT_BYTES);
+    expect(counts.curveBytes).toBe((MAX_KNOTS - 1) * SEGMENT_BYTES);
     expect(gl.getError()).toBe(gl.NO_ERROR);
     const px = readAll(gl);
     let inked = 0;
@@ -359,7 +364,8 @@ describe('large splines', () => {
   for (const count of [13, UNIFORM_MARKS, UNIFORM_MARKS + 1, MAX_MARKS])
     it(`draws all ${count} marks (uniform array up to ${UNIFORM_MARKS}, data textures beyond; MAX_MARKS = ${MAX_MARKS})`, () => {
       const gl = webgl2(makeCanvas(W, H));
-      const renderer = createGlRenderer(gl);
+      const counts = drawCounters();
+      const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
       const list = fillDisplayList(createDisplayList(), initialState(makeSceneFor(wave)), view);
       list.curveCount = 0;
       // A 60 × 52 lattice of small red discs (MAX_MARKS = 3064 fits), spread over the count.
@@ -384,24 +390,25 @@ describe('large splines', () => {
         if ((px[o] ?? 0) > 150 && (px[o + 1] ?? 255) < 100) red++;
       }
       expect(red).toBe(count);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
+      expect(counts.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
       // Unchanged marks are not re-sent; recolouring one re-sends its colour texel (16 B),
       // moving one end of one re-sends that end's texel (8 B).
       renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(0);
+      expect(counts.markBytes).toBe(0);
       list.marks[(count - 1) * MARK_FLOATS + 4] = 0.8; // the last mark's red
       renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 16 : 0);
+      expect(counts.markBytes).toBe(count > UNIFORM_MARKS ? 16 : 0);
       const bx = (count - 1) * MARK_FLOATS + 2; // the last mark's b.x
       list.marks[bx] = (list.marks[bx] ?? 0) + 0.01;
       renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 8 : 0);
+      expect(counts.markBytes).toBe(count > UNIFORM_MARKS ? 8 : 0);
       renderer.dispose();
     });
 
   it('a lecture drag frame uploads at most one segment (16 of its 32 B: p0 and p1) and no mark bytes', () => {
     const gl = webgl2(makeCanvas(W, H));
-    const renderer = createGlRenderer(gl);
+    const counts = drawCounters();
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
     const list = createDisplayList();
     let state = initialState(defaultScene());
     renderer.draw(fillDisplayList(list, state, view), view);
@@ -409,7 +416,7 @@ describe('large splines', () => {
       state = { ...state, scene: sceneWithEntry(state.scene, 'p0', [-1.5 + 0.05 * f, -0.2]) };
       renderer.draw(fillDisplayList(list, state, view), view);
       // Only p0 moved: the segment's points texel (p0, p1: 16 B) goes up, its tangents texel not.
-      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES / 2, 0]);
+      expect([counts.curveBytes, counts.markBytes]).toEqual([SEGMENT_BYTES / 2, 0]);
     }
     renderer.dispose();
   });

@@ -52,9 +52,9 @@ export interface CurveRenderer {
   /**
    * Draw the curve from slot `slot`'s segment texture (updated first where segments changed)
    * into `target` (default: the canvas; else a framebuffer of the drawing buffer's size, with a
-   * stencil, already bound).
+   * stencil, already bound). Returns the bytes of segment data it uploaded (0 when no segment changed).
    */
-  draw(params: CurveDrawParams, slot?: number, target?: WebGLFramebuffer | null, clip?: DamageRect | null): void;
+  draw(params: CurveDrawParams, slot?: number, target?: WebGLFramebuffer | null, clip?: DamageRect | null): number;
   /**
    * Grow `rect` (device px) by what drawing `params` into `slot` would change on a canvas that
    * holds the slot's last draw: the old and new places of the segments that are not the same
@@ -63,21 +63,15 @@ export interface CurveRenderer {
    * tessellation moves). Call once per frame before `draw` with the same `params`.
    */
   damage(params: CurveDrawParams, slot: number, rect: DamageRect): boolean;
-  /** Bytes of segment data the last `draw` uploaded (0 when no segment changed). */
-  readonly uploadedBytes: number;
   /**
-   * Run the vertex shader with transform feedback and return, per segment and strip vertex,
-   * the captured [p.x, p.y, p′.x, p′.y] (world) and gl_Position (clip, 4 floats). Segment i's
-   * vertices start at i · 2(samplesFor(n) + 3); within it vertices 2k+2 and 2k+3 are the two
-   * sides of t = k / samplesFor(n); the first and last pairs are the round caps. (Captured
-   * without the bridging vertices that join the segments' strips when drawing.)
+   * Bind the stroke program for one pass over `params`' segments (uploaded into a slot of their
+   * own) that runs each segment's vertices alone, without the bridging vertices that join the
+   * strips when drawing, and return how many vertices that pass has: what curveCapture.ts runs
+   * as points under transform feedback. Segment i's vertices start at i · 2(samplesFor(n) + 3).
    */
-  capture(params: CurveDrawParams): Float32Array;
+  bindPoints(params: CurveDrawParams): number;
   dispose(): void;
 }
-
-/** Floats per captured vertex: v_point (vec2), v_tangent (vec2), gl_Position (vec4). */
-export const CAPTURE_STRIDE = 8;
 
 /**
  * Strip vertices a whole curve may use before segments get fewer samples each (software GL
@@ -92,8 +86,8 @@ const RUN_GAP = 16;
 const MAX_SLOTS = 8;
 /** Texture unit of the segment texture (unit 0 is the coverage mask's). */
 const GEOMETRY_UNIT = 1;
-/** Slot used by `capture`, apart from the drawing slots. */
-const CAPTURE_SLOT = MAX_SLOTS;
+/** Slot used by `bindPoints`, apart from the drawing slots. */
+const POINTS_SLOT = MAX_SLOTS;
 
 /** Create a renderer that draws `segments` strip segments per curve segment (fewer for long splines). */
 export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256): CurveRenderer {
@@ -145,8 +139,6 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     const b = segmentPx(hitShape, i, hitM, hitPad);
     return overlaps(hitClip, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
   };
-  let uploaded = 0;
-
   const samplesFor = (count: number) =>
     Math.max(
       Math.min(MIN_SAMPLES, segments),
@@ -183,18 +175,19 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     gl.uniform1f(loc.halfWidth, p.widthPx / 2);
   }
 
-  function bind(p: CurveDrawParams, slot: number, bridge = 1): SegmentBuffer {
+  /** Bind the coverage program for `p` on slot `slot`'s texture; returns the segment bytes uploaded. */
+  function bind(p: CurveDrawParams, slot: number, bridge = 1): number {
     const buffer = slotBuffer(slot);
     // The segment texture on its own unit (the coverage mask uses unit 0).
     gl.activeTexture(gl.TEXTURE0 + GEOMETRY_UNIT);
-    uploaded = buffer.sync(p.segments);
+    const uploaded = buffer.sync(p.segments);
     gl.activeTexture(gl.TEXTURE0);
     gl.useProgram(program.program);
     gl.bindVertexArray(vao);
     for (let i = 0; i < 16; i++) basis[i] = p.basis[i] ?? 0;
     strokeUniformsFor(u, p, samplesFor(p.segments.length), bridge);
     gl.uniform1f(u.dashes, p.dashes ?? 0);
-    return buffer;
+    return uploaded;
   }
 
   /** Segment i's world box and bend into `shape` (from its Bézier control points). */
@@ -390,9 +383,6 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   return {
     segments,
     samplesFor,
-    get uploadedBytes() {
-      return uploaded;
-    },
     damage(p, slot, rect) {
       const before = shapes[slot];
       const fresh = !before || before.drawnSamples < 0 || before.basis !== p.basis || before.n !== p.segments.length;
@@ -402,10 +392,10 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       return screenSamples(p, shape, shape.n) === shape.drawnSamples;
     },
     draw(p, slot = 0, target = null, clip = null) {
-      const buffer = bind(p, slot);
-      const n = buffer.count;
+      const uploaded = bind(p, slot);
+      const n = slotBuffer(slot).count;
       const shape = updateShape(p, slot, null);
-      if (n === 0) return;
+      if (n === 0) return uploaded;
       if (n === 1 && p.color[3] >= 1) {
         const samples = samplesFor(1);
         shape.drawnSamples = samples;
@@ -417,16 +407,16 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
         gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
         gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
         gl.bindVertexArray(null);
-        return;
+        return uploaded;
       }
       const b = pixelBox(p, shape);
       if (clip) clipBox(b, clip);
       const samples = screenSamples(p, shape, n);
       shape.drawnSamples = samples;
-      if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return;
+      if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return uploaded;
       if (clip) {
         findRuns(p, shape, clip);
-        if (runCount === 0) return;
+        if (runCount === 0) return uploaded;
       }
       gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
       mask.begin(b);
@@ -443,34 +433,12 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       }
       mask.endPaint();
       gl.bindVertexArray(null);
+      return uploaded;
     },
-    capture(p) {
-      const buffer = bind(p, CAPTURE_SLOT, 0);
-      const n = buffer.count;
-      const perInstance = verticesFor(n);
-      const out = new Float32Array(n * perInstance * CAPTURE_STRIDE);
-      if (n === 0) return out;
-      const tfBuffer = must(gl.createBuffer(), 'could not create a capture buffer');
-      const tf = must(gl.createTransformFeedback(), 'could not create transform feedback');
-      gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, tf);
-      gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, tfBuffer);
-      gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, out.byteLength, gl.STREAM_READ);
-      gl.enable(gl.RASTERIZER_DISCARD);
-      gl.beginTransformFeedback(gl.POINTS);
-      // Segment by segment, each segment's vertices in order (u_bridge = 0: no repeated ends).
-      gl.drawArrays(gl.POINTS, 0, n * perInstance);
-      gl.endTransformFeedback();
-      gl.disable(gl.RASTERIZER_DISCARD);
-      gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
-      gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
-      // Read through COPY_READ_BUFFER: a buffer may not be read while bound for feedback.
-      gl.bindBuffer(gl.COPY_READ_BUFFER, tfBuffer);
-      gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, out);
-      gl.bindBuffer(gl.COPY_READ_BUFFER, null);
-      gl.deleteTransformFeedback(tf);
-      gl.deleteBuffer(tfBuffer);
-      gl.bindVertexArray(null);
-      return out;
+    bindPoints(p) {
+      bind(p, POINTS_SLOT, 0);
+      const n = slotBuffer(POINTS_SLOT).count;
+      return n * verticesFor(n);
     },
     dispose() {
       program.dispose();

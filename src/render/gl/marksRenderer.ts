@@ -33,6 +33,7 @@ export interface MarksRenderer {
    * the `runCount` runs [first, end) listed in `runs` (a partial redraw: damage.ts). `changed`
    * [from, to): the only marks that may differ from the last draw's `data` (the same array, the
    * same count); the others are not copied again (all are when the count or the array changed).
+   * Returns the texture bytes it uploaded (0 when the marks fit the uniform array).
    */
   draw(
     data: Float32Array,
@@ -41,9 +42,7 @@ export interface MarksRenderer {
     runs?: Int32Array | null,
     runCount?: number,
     changed?: readonly [number, number],
-  ): void;
-  /** Texture bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
-  readonly uploadedBytes: number;
+  ): number;
   dispose(): void;
 }
 
@@ -62,7 +61,6 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
   };
-  let uploaded = 0;
   // The data array and count the textures' mirrors hold (null: none, e.g. after a uniform draw).
   let held: Float32Array | null = null;
   let heldCount = 0;
@@ -92,14 +90,11 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   };
 
   return {
-    get uploadedBytes() {
-      return uploaded;
-    },
     draw(data, count, worldToClip, runs = null, runCount = 0, changed) {
-      uploaded = 0;
+      let uploaded = 0;
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
-      if (n <= 0) return;
+      if (n <= 0) return uploaded;
       gl.useProgram(program.program);
       const fromTexture = n > UNIFORM_MARKS;
       gl.uniform1i(u.fromTexture, fromTexture ? 1 : 0);
@@ -126,6 +121,7 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
           if (end > first) gl.drawArrays(gl.TRIANGLES, 6 * first, 6 * (end - first));
         }
       gl.bindVertexArray(null);
+      return uploaded;
     },
     dispose() {
       program.dispose();

@@ -24,16 +24,16 @@ import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
 export const DEFAULT_CURVE_SEGMENTS = 256;
 
-/** The GL renderer, with what its last draw uploaded and redrew (for the bench and tests). */
-export interface GlRenderer extends Renderer {
-  /** Bytes of curve segment data the last draw uploaded (all curves). */
-  readonly curveBytes: number;
-  /** Bytes of mark data the last draw uploaded. */
-  readonly markBytes: number;
-  /** Frames drawn as a partial redraw (only the rectangle that changed). */
-  readonly partialFrames: number;
-  /** Device pixels the last draw redrew: the whole buffer, the damage rectangle, or 0. */
-  readonly drawnPixels: number;
+/**
+ * What a draw can tell someone watching from outside (the browser tests attach one, see
+ * tests/browser/glHelpers.ts; the app attaches none), so the renderer itself keeps no counters.
+ * Called with numbers only: nothing is allocated for it.
+ */
+export interface GlDrawObserver {
+  /** `bytes` of curve segment data (`'curve'`) or mark data (`'marks'`) went to the GPU in the draw under way. */
+  uploaded(kind: 'curve' | 'marks', bytes: number): void;
+  /** A draw ended, having redrawn `pixels` device px: the whole buffer, the damage rectangle (`partial`), or 0. */
+  drawn(pixels: number, partial: boolean): void;
 }
 
 /** Curves whose style the renderer compares frame to frame (the display list has 2). */
@@ -45,8 +45,12 @@ const MARK_RUN_GAP = 32;
 /** Device px added around the damage (rounding, and the 1 px anti-aliased fringe). */
 const DAMAGE_PAD_PX = 2;
 
-/** Create the WebGL2 renderer for a context. */
-export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_CURVE_SEGMENTS): GlRenderer {
+/** Create the WebGL2 renderer for a context (`observer`: told what each draw uploaded and redrew). */
+export function createGlRenderer(
+  gl: WebGL2RenderingContext,
+  segments = DEFAULT_CURVE_SEGMENTS,
+  observer: GlDrawObserver | null = null,
+): Renderer {
   const grid = createGridRenderer(gl);
   const curve = createCurveRenderer(gl, segments);
   const marks = createMarksRenderer(gl);
@@ -54,10 +58,6 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
   // The marks in device px, as marks.vert wants them (grown to the list's capacity, then reused):
   // what the canvas shows after the last draw.
   let markData = new Float32Array(0);
-  let curveBytes = 0;
-  let markBytes = 0;
-  let partialFrames = 0;
-  let drawnPixels = 0;
   let drawn = false; // has a whole frame been drawn on this canvas yet?
   let lastMarkCount = 0;
   // The marks that changed since the marks renderer last copied them ([lo, hi), accumulated over
@@ -109,8 +109,8 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     for (let i = 0; i < list.curveCount; i++) {
       if (!list.curves[i]) continue;
-      curve.draw(paramsFor(list, i, view), i, null, clipRect); // slot i: its own segment texture
-      curveBytes += curve.uploadedBytes;
+      const bytes = curve.draw(paramsFor(list, i, view), i, null, clipRect); // slot i: its own segment texture
+      observer?.uploaded('curve', bytes);
       if (clipRect) setScissor(); // the curve's paint pass scissors to its own box, then turns it off
     }
     gl.enable(gl.BLEND);
@@ -118,10 +118,10 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     changedMarks[0] = pendingLo;
     changedMarks[1] = Math.min(pendingHi, list.markCount);
-    marks.draw(markData, list.markCount, worldToClip, clipRect ? markRuns : null, runs, changedMarks);
+    const bytes = marks.draw(markData, list.markCount, worldToClip, clipRect ? markRuns : null, runs, changedMarks);
     pendingLo = Number.POSITIVE_INFINITY;
     pendingHi = 0;
-    markBytes += marks.uploadedBytes;
+    observer?.uploaded('marks', bytes);
   }
 
   const setScissor = () => {
@@ -160,18 +160,6 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
   }
 
   return {
-    get curveBytes() {
-      return curveBytes;
-    },
-    get markBytes() {
-      return markBytes;
-    },
-    get partialFrames() {
-      return partialFrames;
-    },
-    get drawnPixels() {
-      return drawnPixels;
-    },
     draw(list, view) {
       worldToClipParams(view, worldToClip);
       const W = gl.drawingBufferWidth;
@@ -215,11 +203,9 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
       for (let i = 0; i < list.curveCount && partial; i++) {
         if (list.curves[i] && !curve.damage(paramsFor(list, i, view), i, damage)) partial = false;
       }
-      curveBytes = 0;
-      markBytes = 0;
       const area = partial ? scissorBox(damage, DAMAGE_PAD_PX, W, H, scissor) : W * H;
       if (partial && area === 0) {
-        drawnPixels = 0; // nothing on the canvas changed
+        observer?.drawn(0, false); // nothing on the canvas changed
         return;
       }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -227,7 +213,7 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
       if (!partial || area > MAX_PARTIAL_SHARE * W * H) {
         drawScene(list, view, null, 0);
         drawn = true;
-        drawnPixels = W * H;
+        observer?.drawn(W * H, false);
         return;
       }
       clip[0] = scissor[0] ?? 0;
@@ -239,8 +225,7 @@ export function createGlRenderer(gl: WebGL2RenderingContext, segments = DEFAULT_
       setScissor();
       drawScene(list, view, clip, runs);
       gl.disable(gl.SCISSOR_TEST);
-      partialFrames++;
-      drawnPixels = area;
+      observer?.drawn(area, true);
     },
     dispose() {
       grid.dispose();

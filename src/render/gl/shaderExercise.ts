@@ -1,7 +1,7 @@
 /**
  * The shader exercise's GPU side (issue 11.8): compile the assembled template (a student's
  * basis() in shaderExercise.vert) as a program of its own in the app's WebGL2 context, and capture
- * v_point and v_weights by transform feedback at the given values of t. It never touches the
+ * v_point and v_weights by transform feedback (feedback.ts) at the given values of t. It never touches the
  * renderers' programs or buffers: every object it makes is made and deleted within one `capture`,
  * so nothing of it survives to be broken by a context loss, and it leaves the context as the
  * renderers expect it: the program it found, no VAO, feedback or array buffer bound, rasterizer
@@ -10,6 +10,7 @@
  * Allocation convention: `capture` returns fresh arrays (once per check, never per frame).
  */
 import type { Geometry, Mat4 } from '../../math/hermite';
+import { captureFeedback } from './feedback';
 import fragmentSource from './shaderExercise.frag?raw';
 import templateSource from './shaderExercise.vert?raw';
 
@@ -74,15 +75,8 @@ export function createShaderExercise(gl: WebGL2RenderingContext): ShaderExercise
         }
         const vao = gl.createVertexArray();
         const tBuffer = gl.createBuffer();
-        const outBuffer = gl.createBuffer();
-        const tf = gl.createTransformFeedback();
-        if (!vao || !tBuffer || !outBuffer || !tf) return { ok: false, stage: 'gpu', log: 'out of GPU objects' };
-        made.push(
-          { del: () => gl.deleteVertexArray(vao) },
-          { del: () => gl.deleteBuffer(tBuffer) },
-          { del: () => gl.deleteBuffer(outBuffer) },
-          { del: () => gl.deleteTransformFeedback(tf) },
-        );
+        if (!vao || !tBuffer) return { ok: false, stage: 'gpu', log: 'out of GPU objects' };
+        made.push({ del: () => gl.deleteVertexArray(vao) }, { del: () => gl.deleteBuffer(tBuffer) });
         gl.useProgram(program);
         // M row-major as the slide writes it; transpose = true makes u_basis that matrix in GLSL.
         for (let i = 0; i < 16; i++) basis[i] = m[i] ?? 0;
@@ -95,21 +89,8 @@ export function createShaderExercise(gl: WebGL2RenderingContext): ShaderExercise
         gl.enableVertexAttribArray(0);
         gl.vertexAttribPointer(0, 1, gl.FLOAT, false, 0, 0);
         gl.bindBuffer(gl.ARRAY_BUFFER, null);
-        const out = new Float32Array(ts.length * STRIDE);
-        gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, tf);
-        gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, outBuffer);
-        gl.bufferData(gl.TRANSFORM_FEEDBACK_BUFFER, out.byteLength, gl.STREAM_READ);
-        gl.enable(gl.RASTERIZER_DISCARD);
-        gl.beginTransformFeedback(gl.POINTS);
-        gl.drawArrays(gl.POINTS, 0, ts.length);
-        gl.endTransformFeedback();
-        gl.disable(gl.RASTERIZER_DISCARD);
-        gl.bindBufferBase(gl.TRANSFORM_FEEDBACK_BUFFER, 0, null);
-        gl.bindTransformFeedback(gl.TRANSFORM_FEEDBACK, null);
-        // Read through COPY_READ_BUFFER: a buffer may not be read while bound for feedback.
-        gl.bindBuffer(gl.COPY_READ_BUFFER, outBuffer);
-        gl.getBufferSubData(gl.COPY_READ_BUFFER, 0, out);
-        gl.bindBuffer(gl.COPY_READ_BUFFER, null);
+        const out = captureFeedback(gl, ts.length, STRIDE);
+        if (!out) return { ok: false, stage: 'gpu', log: 'out of GPU objects' };
         const error = gl.getError();
         if (gl.isContextLost()) return { ok: false, stage: 'gpu', log: 'the WebGL context was lost during the check' };
         if (error !== gl.NO_ERROR) return { ok: false, stage: 'gpu', log: `WebGL error 0x${error.toString(16)}` };
