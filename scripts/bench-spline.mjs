@@ -100,7 +100,7 @@ async function pointerDragKnot(page, k, sync = true) {
   }, k);
   await page.mouse.move(start[0], start[1]);
   await page.mouse.down();
-  await page.evaluate((s) => window.hermiteLab.startRecording(s), sync);
+  await page.evaluate((s) => window.hermiteLabRecorder.start(s), sync);
   const c0 = await page.evaluate(() => ({ ...(window.__glCounters ?? {}), frames: window.hermiteLab.loop.frames }));
   for (let i = 1; i <= FRAMES; i++) {
     const a = (i / 60) * Math.PI * 2;
@@ -108,7 +108,7 @@ async function pointerDragKnot(page, k, sync = true) {
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
   }
   const c1 = await page.evaluate(() => ({ ...(window.__glCounters ?? {}), frames: window.hermiteLab.loop.frames }));
-  const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+  const rec = await page.evaluate(() => window.hermiteLabRecorder.stop());
   await page.mouse.up();
   const moved = await page.evaluate((knot) => window.hermiteLab.store.state.scene.spline.knots[knot].p.join(','), k);
   const n = c1.frames - c0.frames;
@@ -143,11 +143,11 @@ function syntheticKnotDrag({ frames, warmup }) {
 
 /** Play over 1 000 segments: frame times of the real rAF loop, GPU-synced. */
 async function playFrames(page) {
-  await page.evaluate(() => window.hermiteLab.startRecording(true));
+  await page.evaluate(() => window.hermiteLabRecorder.start(true));
   await page.evaluate(() => window.hermiteLab.store.dispatch({ type: 'play', on: true }));
   await page.waitForTimeout(4000);
   await page.evaluate(() => window.hermiteLab.store.dispatch({ type: 'play', on: false }));
-  const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+  const rec = await page.evaluate(() => window.hermiteLabRecorder.stop());
   // Slow frames are few: drop the first two (start-up), not a fixed warm-up count.
   return stats(rec.frameMs.length > 2 * WARMUP ? rec.frameMs.slice(WARMUP) : rec.frameMs.slice(2));
 }

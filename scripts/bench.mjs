@@ -302,7 +302,7 @@ try {
     });
     await page.mouse.move(start[0], start[1]);
     await page.mouse.down();
-    await page.evaluate(() => window.hermiteLab.startRecording(true));
+    await page.evaluate(() => window.hermiteLabRecorder.start(true));
     const c0 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
     for (let i = 1; i <= FRAMES; i++) {
       const a = (i / 60) * Math.PI * 2;
@@ -310,7 +310,7 @@ try {
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(null))));
     }
     const c1 = await page.evaluate(() => ({ ...window.__glCounters, frames: window.hermiteLab.loop.frames }));
-    const rec = await page.evaluate(() => window.hermiteLab.stopRecording());
+    const rec = await page.evaluate(() => window.hermiteLabRecorder.stop());
     await page.mouse.up();
     const n = c1.frames - c0.frames;
     const names = ['toolbar', 'basis plot', 'coord plot', 'table', 'handles', 'TeX + lecture + tools'];

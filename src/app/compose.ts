@@ -52,23 +52,27 @@ export interface App {
   setCurveSegments(n: number): void;
   /** performance.now() when the first frame with a curve was drawn, or NaN. */
   readonly firstCurveFrameAt: number;
+  /** Watch every frame's phases (null: stop); the bench's recorder attaches here (frameRecorder.ts). */
+  observe(observer: FrameObserver | null): void;
   /**
-   * Record per-frame timings (ms) until `stopRecording`; with `syncGpu` each frame ends in a
-   * 1-pixel readback of the canvas on screen (Stage.sync: GL readPixels, Canvas 2D getImageData)
-   * so draw time includes rasterisation, the same for both renderers. For the bench only.
+   * Wait until the last frame is rasterised: a 1-pixel readback of the canvas on screen (GL
+   * readPixels, Canvas 2D getImageData), the same for both renderers (Stage.sync).
    */
-  startRecording(syncGpu: boolean): void;
-  stopRecording(): FrameRecord;
+  sync(): void;
   dispose(): void;
 }
 
-/** Per-frame timings recorded for the bench. */
-export interface FrameRecord {
-  readonly frameMs: number[];
-  readonly panelsMs: number[];
-  readonly drawMs: number[];
-  /** Summed ms per panel part (see Panels.breakdown) over the recorded frames. */
-  readonly partsMs: number[];
+/**
+ * Told where each frame has got to, so a bench can time frames from outside; the app keeps no
+ * clocks for it. Each drawn frame calls the three in order.
+ */
+export interface FrameObserver {
+  /** A frame starts: sizing, the display list and the panels come first. */
+  frameStart(): void;
+  /** The panels and bars are up to date; the canvas draws next. */
+  panelsDone(): void;
+  /** The canvas was drawn (not called when nothing could draw, e.g. while the context is lost). */
+  frameDrawn(): void;
 }
 
 /** Seconds for t to run from 0 to 1 when playing. */
@@ -133,7 +137,7 @@ export function finishApp(boot: AppBoot): App {
   syncSize();
   if (stage.draw(fillDisplayList(list, store.state, view), view)) noteCurveFrame();
   let lastFrameAt = Number.NaN;
-  let record: (FrameRecord & { syncGpu: boolean }) | null = null;
+  let observer: FrameObserver | null = null;
 
   const notice = createNotice(byId(el.doc, 'notice', HTMLElement));
   const storage = options.persist ? (options.storage ?? createSafeStorage(() => window.localStorage)) : null;
@@ -185,7 +189,7 @@ export function finishApp(boot: AppBoot): App {
     } else {
       lastFrameAt = Number.NaN;
     }
-    const t0 = performance.now();
+    observer?.frameStart();
     syncSize();
     // The display list first: the canvas labels keep clear of the arrows it holds (memoised, so
     // the draw below reuses it).
@@ -193,18 +197,10 @@ export function finishApp(boot: AppBoot): App {
     panels.update(store.state, view, drawList);
     bar.update(store.state);
     viewControls.update(store.state);
-    const t1 = performance.now();
+    observer?.panelsDone();
     // While the GL context is lost nothing draws, but the panels above stayed live.
     if (!stage.draw(drawList, view)) return;
-    if (record) {
-      if (record.syncGpu) stage.sync();
-      const t2 = performance.now();
-      record.frameMs.push(t2 - t0);
-      record.panelsMs.push(t1 - t0);
-      record.drawMs.push(t2 - t1);
-      for (let i = 0; i < panels.breakdown.length; i++)
-        record.partsMs[i] = (record.partsMs[i] ?? 0) + (panels.breakdown[i] ?? 0);
-    }
+    observer?.frameDrawn();
     noteCurveFrame();
   };
   const loop = createFrameLoop(frame);
@@ -272,14 +268,10 @@ export function finishApp(boot: AppBoot): App {
     get firstCurveFrameAt() {
       return firstCurveFrameAt;
     },
-    startRecording(syncGpu) {
-      record = { frameMs: [], panelsMs: [], drawMs: [], partsMs: [], syncGpu };
+    observe(o) {
+      observer = o;
     },
-    stopRecording() {
-      const r = record ?? { frameMs: [], panelsMs: [], drawMs: [], partsMs: [] };
-      record = null;
-      return { frameMs: r.frameMs, panelsMs: r.panelsMs, drawMs: r.drawMs, partsMs: r.partsMs };
-    },
+    sync: () => stage.sync(),
     dispose() {
       loop.stop();
       mustSession().dispose();

@@ -1,6 +1,7 @@
 /**
  * Entry point: open the link or the autosaved work, draw the first curve frame, then load and
- * start the rest of the app; expose it for tests and the bench.
+ * start the rest of the app; expose it for tests and the bench, with the bench's probes attached
+ * here from outside the app (the frame recorder; GL byte counts are the bench's own wrapper).
  */
 import '../ui/style.css';
 import { parseLink, wantsEmbed } from '../model/io/link';
@@ -11,10 +12,13 @@ import { createSafeStorage } from '../ui/session/storage';
 import { type AppBoot, bootApp, findElements } from './boot';
 import type { App } from './compose';
 import { afterFirstContentfulPaint } from './frameLoop';
+import { attachFrameRecorder, type FrameRecorder } from './frameRecorder';
 
 declare global {
   interface Window {
     hermiteLab?: App;
+    /** Records frame timings for the bench (scripts/bench.mjs). */
+    hermiteLabRecorder?: FrameRecorder;
     /** The postMessage interface, in the embedded view only. */
     hermiteLabEmbed?: EmbedApi;
   }
@@ -36,6 +40,7 @@ const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
         const app = finishApp(boot);
         document.documentElement.classList.remove('booting');
         await ready(app);
+        window.hermiteLabRecorder = attachFrameRecorder(app);
         window.hermiteLab = app;
         // The app started, so the "could not start" note (index.html) goes.
         document.getElementById('boot-note')?.remove();

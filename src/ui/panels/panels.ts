@@ -30,14 +30,31 @@ import { createShaderView } from './shaderPanel';
 import { createSplinePanel } from './splinePanel';
 import { createToolbar } from './toolbar';
 
+/** The parts of an update, in order (the bench times each; see PanelsObserver). */
+export const PANEL_PARTS = [
+  'toolbar',
+  'basis plot',
+  'coord plot',
+  'table',
+  'handles',
+  'TeX + lecture + tools',
+] as const;
+
+/**
+ * Told where each update has got to, so timing can be attached from outside (the bench's frame
+ * recorder, app/frameRecorder.ts); the panels themselves keep no clocks.
+ */
+export interface PanelsObserver {
+  /** Part `part` of PANEL_PARTS starts now; `PANEL_PARTS.length`: the update is done. */
+  part(part: number): void;
+}
+
 /** The panels. */
 export interface Panels {
   /** Update every panel for `state`; `list` is the frame's display list (what the canvas draws). */
   update(state: AppState, view: View, list: DisplayList): void;
-  /** Milliseconds the last update took (the bench reports it). */
-  readonly lastUpdateMs: number;
-  /** The last update's ms per part: toolbar, basis plot, coordinate plot, table, handles, TeX and lecture/tools. */
-  readonly breakdown: Float64Array;
+  /** Watch every update's parts (null: stop). */
+  observe(observer: PanelsObserver | null): void;
   /** The exercise tools (their verdict, for the embed). */
   readonly tools: ToolsPanel;
   /** The shader exercise (its verdict, for tests). */
@@ -181,29 +198,28 @@ export function createPanels(
   // The figures are drawn in the view of the last frame (the lecture's until the first one).
   let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
-  let lastMs = 0;
-  const breakdown = new Float64Array(6);
+  let observer: PanelsObserver | null = null;
   const canvasName = createCanvasName(doc);
 
   return {
     update(state, view, list) {
-      const t0 = performance.now();
+      observer?.part(0);
       lastView = view;
       const hermite = state.scene.mode === 'hermite';
       toolbar.update(state);
-      const t1 = performance.now();
+      observer?.part(1);
       basisPlot.update(state);
-      const t2 = performance.now();
+      observer?.part(2);
       coordPlot.update(state);
-      const t3 = performance.now();
+      observer?.part(3);
       coords.update(state);
-      const t4 = performance.now();
+      observer?.part(4);
       handles.update(state, view);
       // before the labels, which lay themselves out around the note when it shows
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view, list);
       canvasName.update(state);
-      const t5 = performance.now();
+      observer?.part(5);
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);
       setHidden(coefPanel, !hermite);
@@ -237,19 +253,11 @@ export function createPanels(
       }
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);
-      const t6 = performance.now();
-      breakdown[0] = t1 - t0;
-      breakdown[1] = t2 - t1;
-      breakdown[2] = t3 - t2;
-      breakdown[3] = t4 - t3;
-      breakdown[4] = t5 - t4;
-      breakdown[5] = t6 - t5;
-      lastMs = t6 - t0;
+      observer?.part(PANEL_PARTS.length);
     },
-    get lastUpdateMs() {
-      return lastMs;
+    observe(o) {
+      observer = o;
     },
-    breakdown,
     tools,
     shaderExercise,
     labelBoxes() {

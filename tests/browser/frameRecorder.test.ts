@@ -1,0 +1,35 @@
+/** The bench's frame recorder, attached from outside through the app's and the panels' observer hooks. */
+import { afterEach, describe, expect, it } from 'vitest';
+import { attachFrameRecorder } from '../../src/app/frameRecorder';
+import { PANEL_PARTS } from '../../src/ui/panels/panels';
+import { mountApp } from './appHarness';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+describe('frame recorder', () => {
+  it('records one entry per drawn frame, every panel part, and nothing once stopped', () => {
+    const app = mountApp();
+    try {
+      const recorder = attachFrameRecorder(app);
+      recorder.start(true);
+      for (let i = 0; i < 3; i++) app.drawNow();
+      const r = recorder.stop();
+      expect([r.frameMs.length, r.panelsMs.length, r.drawMs.length]).toEqual([3, 3, 3]);
+      expect(r.partsMs.length).toBe(PANEL_PARTS.length);
+      for (const [i, ms] of r.frameMs.entries()) {
+        expect(ms).toBeGreaterThanOrEqual(r.panelsMs[i] ?? Number.NaN);
+        expect(ms).toBeCloseTo((r.panelsMs[i] ?? 0) + (r.drawMs[i] ?? 0), 6);
+      }
+      for (const ms of r.partsMs) expect(ms).toBeGreaterThanOrEqual(0);
+      // Stopped: the hooks are off, and the next recording holds only its own frames.
+      app.drawNow();
+      recorder.start(false);
+      app.drawNow();
+      expect(recorder.stop().frameMs.length).toBe(1);
+    } finally {
+      app.dispose();
+    }
+  });
+});
