@@ -10,6 +10,7 @@
  * (doubling) when a frame has more marks than ever before; otherwise nothing is allocated.
  */
 import { MARK_FLOATS } from '../../model/display/display';
+import { MARK_FIELD as F } from '../../model/display/displayMarks';
 import { createFloatTexture } from './floatTexture';
 import marksFragment from './marks.frag?raw';
 import marksVertex from './marks.vert?raw';
@@ -32,6 +33,7 @@ export interface MarksRenderer {
    * the `runCount` runs [first, end) listed in `runs` (a partial redraw: damage.ts). `changed`
    * [from, to): the only marks that may differ from the last draw's `data` (the same array, the
    * same count); the others are not copied again (all are when the count or the array changed).
+   * Returns the texture bytes it uploaded (0 when the marks fit the uniform array).
    */
   draw(
     data: Float32Array,
@@ -40,9 +42,7 @@ export interface MarksRenderer {
     runs?: Int32Array | null,
     runCount?: number,
     changed?: readonly [number, number],
-  ): void;
-  /** Texture bytes the last `draw` uploaded (0 when its marks fit the uniform array). */
-  readonly uploadedBytes: number;
+  ): number;
   dispose(): void;
 }
 
@@ -61,7 +61,6 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
   };
-  let uploaded = 0;
   // The data array and count the textures' mirrors hold (null: none, e.g. after a uniform draw).
   let held: Float32Array | null = null;
   let heldCount = 0;
@@ -77,10 +76,10 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     for (let m = Math.max(0, from); m < Math.min(n, to); m++) {
       const o = m * MARK_FLOATS;
       const d = (k: number) => data[o + k] ?? 0;
-      ends.set(2 * m, d(0), d(1));
-      ends.set(2 * m + 1, d(2), d(3));
-      style.set(2 * m, d(4), d(5), d(6), d(7));
-      style.set(2 * m + 1, d(8), d(9), d(10), d(11));
+      ends.set(2 * m, d(F.ax), d(F.ay));
+      ends.set(2 * m + 1, d(F.bx), d(F.by));
+      style.set(2 * m, d(F.r), d(F.g), d(F.b), d(F.alpha));
+      style.set(2 * m + 1, d(F.radius), d(F.head), d(F.ring), d(F.inset));
     }
     gl.activeTexture(gl.TEXTURE0 + ENDS_UNIT);
     let bytes = ends.flush();
@@ -91,14 +90,11 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   };
 
   return {
-    get uploadedBytes() {
-      return uploaded;
-    },
     draw(data, count, worldToClip, runs = null, runCount = 0, changed) {
-      uploaded = 0;
+      let uploaded = 0;
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
       if (n < count) throw new Error(`marks: ${count} marks, but the data holds ${n}`);
-      if (n <= 0) return;
+      if (n <= 0) return uploaded;
       gl.useProgram(program.program);
       const fromTexture = n > UNIFORM_MARKS;
       gl.uniform1i(u.fromTexture, fromTexture ? 1 : 0);
@@ -125,6 +121,7 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
           if (end > first) gl.drawArrays(gl.TRIANGLES, 6 * first, 6 * (end - first));
         }
       gl.bindVertexArray(null);
+      return uploaded;
     },
     dispose() {
       program.dispose();
