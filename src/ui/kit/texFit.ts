@@ -128,6 +128,5 @@ export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): 
   // scrolls vertically by that much, a scrollbar in Firefox (1400×862 projector, steps 3 and 8).
   // Pad the host by exactly the spill; more than half a line is not this and is left to show.
   const spill = host.scrollHeight - host.clientHeight;
-  if (spill > 0 && spill <= size / 2)
-    host.style.paddingBottom = `${Number.parseFloat(cs.paddingBottom) + spill}px`;
+  if (spill > 0 && spill <= size / 2) host.style.paddingBottom = `${Number.parseFloat(cs.paddingBottom) + spill}px`;
 }
