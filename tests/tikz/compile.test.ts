@@ -42,10 +42,6 @@ const compile = (tex: string): { ok: boolean; log: string; pdf: Buffer | null } 
 };
 
 describe('Copy TikZ compiles with pdflatex', () => {
-  it('pdflatex is installed (required for this script)', () => {
-    expect(execFileSync('pdflatex', ['--version']).toString()).toMatch(/pdfTeX/);
-  });
-
   const cases: [string, AppState][] = [
     ['explore', atStep(0)],
     ['linear step', atStep(1)],
