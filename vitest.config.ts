@@ -3,7 +3,19 @@ import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, findChromium } from './scripts/chromium.mjs';
 import { inputCommands } from './tests/browser/commands.ts';
 
-// Two projects: pure maths/model in node, and everything GL/DOM in a real headless Chromium.
+/** A real headless Chromium (the tests' flags: WebGL2 on SwiftShader), one per browser project. */
+const chromium = () => ({
+  enabled: true,
+  headless: true,
+  screenshotFailures: false,
+  provider: playwright({ launchOptions: { executablePath: findChromium(), args: CHROMIUM_ARGS } }),
+  instances: [{ browser: 'chromium' as const, viewport: { width: 1280, height: 800 } }],
+  commands: inputCommands,
+});
+
+// Pure maths/model in node, everything GL/DOM in a real headless Chromium, and the same split for
+// tests/perf (byte counts, allocation, memo identity: what keeps a frame cheap, not what it shows).
+// No project asserts wall-clock timings; those are bench rows (scripts/bench.mjs).
 export default defineConfig({
   // Pre-bundled up front, so Vite does not reload the test page mid-run when it discovers them.
   optimizeDeps: { include: ['katex', 'axe-core', 'fast-check'] },
@@ -21,6 +33,15 @@ export default defineConfig({
       },
       {
         test: {
+          name: 'perf',
+          include: ['tests/perf/**/*.test.ts'],
+          exclude: ['tests/perf/**/*.browser.test.ts'],
+          environment: 'node',
+          testTimeout: 30_000,
+        },
+      },
+      {
+        test: {
           name: 'e2e',
           include: ['tests/e2e/**/*.test.ts'],
           environment: 'node',
@@ -31,20 +52,14 @@ export default defineConfig({
         },
       },
       {
+        test: { name: 'browser', include: ['tests/browser/**/*.test.ts'], testTimeout: 20_000, browser: chromium() },
+      },
+      {
         test: {
-          name: 'browser',
-          include: ['tests/browser/**/*.test.ts'],
+          name: 'perf-browser',
+          include: ['tests/perf/**/*.browser.test.ts'],
           testTimeout: 20_000,
-          browser: {
-            enabled: true,
-            headless: true,
-            screenshotFailures: false,
-            provider: playwright({
-              launchOptions: { executablePath: findChromium(), args: CHROMIUM_ARGS },
-            }),
-            instances: [{ browser: 'chromium', viewport: { width: 1280, height: 800 } }],
-            commands: inputCommands,
-          },
+          browser: chromium(),
         },
       },
     ],

@@ -12,6 +12,7 @@
 // Numbers are medians and p95 over the frames of ONE run; compare ratios, not absolute ms
 // (2 shared cores, software GL).
 import { mkdirSync, writeFileSync } from 'node:fs';
+import { benchModel } from './bench-model.mjs';
 import { benchSplineDragRows, benchSplines } from './bench-spline.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
 
@@ -194,6 +195,8 @@ const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mea
 const BOT_MODE = process.env.BENCH_GPU_COMPOSITING === '1';
 const WARM_PAGES = 7;
 const SOFTWARE_COMPOSITING = ['--disable-gpu-compositing'];
+// The model rows first, in Node, before the browser takes the cores.
+const modelRows = await benchModel();
 const server = await serveBuild();
 const browser = await launchChromium(BOT_MODE ? [] : SOFTWARE_COMPOSITING);
 let results;
@@ -470,6 +473,7 @@ try {
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
     ...splines.rows,
+    ...modelRows,
     ...botRows,
   ];
   // Every row with a target says whether this run met it; results.json keeps the verdicts too.

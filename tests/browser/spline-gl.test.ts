@@ -1,8 +1,8 @@
 /**
  * The whole spline on the GPU: one draw per curve pass. Transform-feedback parity for every
- * segment, only changed segments uploaded, partial redraws of what changed, context loss, a
- * 1000-knot spline and thousands of marks (the joins are in spline-joins.test.ts). Pixels are
- * read bottom-up (readPixels).
+ * segment, partial redraws of what changed, context loss, a
+ * 1000-knot spline and thousands of marks (the joins are in spline-joins.test.ts; what each frame
+ * uploads is in tests/perf/render/gl/renderer.browser.test.ts). Pixels are read bottom-up (readPixels).
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
@@ -13,7 +13,6 @@ import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
 import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display/display';
 import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline/spline';
 import { withKnotMoved } from '../../src/model/spline/splineEdit';
-import { defaultScene, sceneWithEntry } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
 import { rendererName } from '../../src/render/gl/context';
 import { CAPTURE_STRIDE, type CurveDrawParams, createCurveRenderer } from '../../src/render/gl/curveRenderer';
@@ -109,65 +108,6 @@ const view: View = fitView({ xMin: -2, xMax: 2, yMin: -1.5, yMax: 1.5 }, W, H, 1
 
 /** A 101-knot (100-segment) open Catmull-Rom spline. */
 const wave = makeSpline(Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.7)]));
-
-/** Segments whose values differ between two splines of the same count. */
-function changedSegments(a: Spline, b: Spline): number {
-  const sa = segments(a);
-  const sb = segments(b);
-  let n = 0;
-  sa.forEach((g, i) => {
-    const h = sb[i];
-    const same =
-      !!h &&
-      [g.p0, g.p1, g.dp0, g.dp1].every((v, k) => {
-        const w = [h.p0, h.p1, h.dp0, h.dp1][k] ?? [Number.NaN, Number.NaN];
-        return Math.fround(v[0]) === Math.fround(w[0]) && Math.fround(v[1]) === Math.fround(w[1]);
-      });
-    if (!same) n++;
-  });
-  return n;
-}
-
-describe('uploads only what changed', () => {
-  it('dragging one knot of a 100-segment Catmull-Rom spline uploads ≤ 64 bytes per changed segment', () => {
-    const gl = webgl2(makeCanvas(W, H));
-    const renderer = createGlRenderer(gl);
-    const list = createDisplayList();
-    const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
-    renderer.draw(fillDisplayList(list, base, view), view);
-    expect(renderer.curveBytes).toBe(100 * SEGMENT_BYTES); // the first frame uploads everything
-    renderer.draw(list, view);
-    expect(renderer.curveBytes).toBe(0); // the same list: nothing
-    let spline = wave;
-    const report: string[] = [];
-    for (const [k, frames] of [
-      [50, 10],
-      [0, 3],
-      [100, 3],
-      [7, 3],
-    ] as const) {
-      for (let f = 1; f <= frames; f++) {
-        const knot = spline.knots[k];
-        if (!knot) throw new Error('no knot');
-        const moved = withKnotMoved(spline, k, [knot.p[0] + 0.01, knot.p[1] - 0.02 * f]);
-        const changed = changedSegments(spline, moved);
-        spline = moved;
-        renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline } }, view), view);
-        report.push(`knot ${k}: ${changed} segments, ${renderer.curveBytes} B`);
-        expect(changed).toBeGreaterThan(0);
-        expect(changed).toBeLessThanOrEqual(4);
-        expect(renderer.curveBytes, `knot ${k}`).toBeLessThanOrEqual(64 * changed);
-        expect(renderer.curveBytes).toBeGreaterThan(0);
-      }
-    }
-    // A new state with the same spline (u moved): segments unchanged, nothing uploaded.
-    renderer.draw(fillDisplayList(list, { ...base, scene: { ...base.scene, spline, u: 3.2 } }, view), view);
-    expect(renderer.curveBytes).toBe(0);
-    console.info(`drag frames: ${[...new Set(report)].join('; ')}`);
-    expect(gl.getError()).toBe(gl.NO_ERROR);
-    renderer.dispose();
-  });
-});
 
 describe('partial redraws (damage.ts): only the pixels that changed', () => {
   /** Bytes of `a` that differ from `b` by more than 1 (out of 255). */
@@ -384,35 +324,8 @@ describe('large splines', () => {
         if ((px[o] ?? 0) > 150 && (px[o + 1] ?? 255) < 100) red++;
       }
       expect(red).toBe(count);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? count * MARK_FLOATS * 4 : 0);
-      // Unchanged marks are not re-sent; recolouring one re-sends its colour texel (16 B),
-      // moving one end of one re-sends that end's texel (8 B).
-      renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(0);
-      list.marks[(count - 1) * MARK_FLOATS + 4] = 0.8; // the last mark's red
-      renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 16 : 0);
-      const bx = (count - 1) * MARK_FLOATS + 2; // the last mark's b.x
-      list.marks[bx] = (list.marks[bx] ?? 0) + 0.01;
-      renderer.draw(list, view);
-      expect(renderer.markBytes).toBe(count > UNIFORM_MARKS ? 8 : 0);
       renderer.dispose();
     });
-
-  it('a lecture drag frame uploads at most one segment (16 of its 32 B: p0 and p1) and no mark bytes', () => {
-    const gl = webgl2(makeCanvas(W, H));
-    const renderer = createGlRenderer(gl);
-    const list = createDisplayList();
-    let state = initialState(defaultScene());
-    renderer.draw(fillDisplayList(list, state, view), view);
-    for (let f = 1; f <= 5; f++) {
-      state = { ...state, scene: sceneWithEntry(state.scene, 'p0', [-1.5 + 0.05 * f, -0.2]) };
-      renderer.draw(fillDisplayList(list, state, view), view);
-      // Only p0 moved: the segment's points texel (p0, p1: 16 B) goes up, its tangents texel not.
-      expect([renderer.curveBytes, renderer.markBytes]).toEqual([SEGMENT_BYTES / 2, 0]);
-    }
-    renderer.dispose();
-  });
 });
 
 function makeSceneFor(spline: Spline) {

@@ -225,7 +225,5 @@ describe('basis slots (the live numbers, memoised)', () => {
     bezierControlPoints(g).forEach((p, i) => {
       expectClosePoint(bez?.[i] ?? [0, 0], p, 1e-12);
     });
-    const same = inBasis(bspline);
-    expect(formValues(same)).toBe(formValues(same)); // memoised on the rows' identity
   });
 });

@@ -178,25 +178,6 @@ describe('handles of every knot', () => {
     expect(hitTest(s, view, cssPt(c[0], c[1]))).not.toBe('k0.out');
     expect(hitTest(s, view, worldToCss(view, worldPt(sceneSegment(s).p1[0], sceneSegment(s).p1[1])))).toBe('k1');
   });
-
-  it('a pointer move over 1000 knots stays fast (well under a frame)', () => {
-    const knots = Array.from({ length: 1000 }, (_, i) => ({
-      p: [Math.cos(i) * 2, Math.sin(i * 1.3)] as const,
-      in: [0.3, 0.1] as const,
-      out: [0.3, 0.1] as const,
-      join: 'C1' as const,
-    }));
-    const s = sceneOf({ closed: false, rule: { kind: 'catmull-rom', alpha: 0.5 }, knots });
-    hitTest(s, view, cssPt(10, 10)); // the rule's tangents are memoised per spline
-    // the best of a few batches: the suite shares two cores, so one batch can be descheduled
-    let best = Number.POSITIVE_INFINITY;
-    for (let b = 0; b < 5; b++) {
-      const t0 = performance.now();
-      for (let i = 0; i < 20; i++) hitTest(s, view, cssPt(i * 7, i * 5));
-      best = Math.min(best, (performance.now() - t0) / 20);
-    }
-    expect(best).toBeLessThan(2); // measured ≈ 0.16 ms
-  });
 });
 
 describe('double-click on the curve', () => {

@@ -119,7 +119,7 @@ describe('display list', () => {
     expect(target?.widthCss).toBeGreaterThan(curve?.widthCss ?? Number.POSITIVE_INFINITY);
   });
 
-  it('the curve is the whole spline: the memoised segments array itself, its closure and mode', () => {
+  it('the curve is the whole spline: its segments, its closure and mode', () => {
     const points: [number, number][] = [
       [-1.5, 0],
       [-0.5, 0.8],
@@ -134,24 +134,20 @@ describe('display list', () => {
         const state = initialState({ spline: made.value, u: 1.5, mode, basis: HERMITE_CHOICE });
         const list = fill(createDisplayList(), state);
         const curve = list.curves[list.curveCount - 1];
-        expect(curve?.segments).toBe(segments(made.value)); // shared, not copied
+        expect(curve?.segments).toEqual(segments(made.value));
         expect(curve?.segments).toHaveLength(closed ? 4 : 3);
         expect(curve?.closed).toBe(closed);
         expect(curve?.basis).toBe(mode === 'linear' ? LERP_MATRIX : HERMITE_MATRIX);
-        // Refilling from a new state with the same spline keeps the same array (nothing to upload).
-        const before = curve?.segments;
-        fill(list, { ...state, scene: { ...state.scene, u: 0.25 } });
-        expect(list.curves[list.curveCount - 1]?.segments).toBe(before);
       }
   });
 
-  it("a spline exercise's dashed target is its whole target spline (the memoised segments)", () => {
+  it("a spline exercise's dashed target is its whole target spline", () => {
     const ex = exerciseById('match-spline');
     const target = ex?.spline?.target;
     if (!target) throw new Error('match-spline has no target spline');
     const list = fill(createDisplayList(), atStep(0, { exercise: 'match-spline' }));
     expect(list.curveCount).toBe(2);
-    expect(list.curves[0]?.segments).toBe(segments(target));
+    expect(list.curves[0]?.segments).toEqual(segments(target));
     expect(list.curves[0]?.segments.length).toBeGreaterThan(1);
     expect(list.curves[0]?.closed).toBe(target.closed);
     expect(list.curves[0]?.dashes).toBeGreaterThan(0);

@@ -31,12 +31,8 @@ describe('validating the student’s body', () => {
     expect(validateBody('x'.repeat(EXERCISE_MAX_CHARS)).ok).toBe(true); // the limit itself is fine
     expect(problemsOf('\n'.repeat(EXERCISE_MAX_LINES) + CORRECT)[0]?.message).toMatch(/at most 120/);
     // a megabyte is refused by the length check, before any tokenizing (the message says which
-    // check); the time bound is only a guard against pathological work, loose enough for a
-    // loaded 2-core machine (50 ms failed once at 55 ms with the whole suite and a bench running)
-    const t0 = performance.now();
-    const mega = validateBody('a'.repeat(1_000_000));
-    expect(performance.now() - t0).toBeLessThan(500);
-    expect(mega.ok).toBe(false);
+    // check; how long it takes is a bench row, scripts/bench-model.mjs)
+    expect(validateBody('a'.repeat(1_000_000)).ok).toBe(false);
     expect(problemsOf('a'.repeat(1_000_000))[0]?.message).toMatch(/1000000 characters long; .* at most 4000/);
   });
 

@@ -3,13 +3,7 @@ import { BEZIER_MATRIX } from '../../../../src/math/bezier';
 import { HERMITE_MATRIX, LERP_MATRIX } from '../../../../src/math/hermite';
 import { registeredChoice } from '../../../../src/model/bases/basisChoice';
 import { shaderUniforms } from '../../../../src/model/shader/shaderUniforms';
-import {
-  defaultScene,
-  drawMatrix,
-  sceneRowsGeometry,
-  sceneSegment,
-  sceneWithEntry,
-} from '../../../../src/model/state/scene';
+import { defaultScene, drawMatrix, sceneRowsGeometry, sceneSegment } from '../../../../src/model/state/scene';
 
 describe('shaderUniforms', () => {
   it('is the mode’s basis matrix and the segment under u', () => {
@@ -17,16 +11,6 @@ describe('shaderUniforms', () => {
     expect(shaderUniforms({ scene }).basis).toBe(HERMITE_MATRIX);
     expect(shaderUniforms({ scene: { ...scene, mode: 'linear' } }).basis).toBe(LERP_MATRIX);
     expect(shaderUniforms({ scene }).geometry).toBe(sceneSegment(scene));
-  });
-
-  it('returns the same object while nothing changed, a new one when G or M did', () => {
-    const scene = defaultScene();
-    const a = shaderUniforms({ scene });
-    expect(shaderUniforms({ scene: { ...scene, u: 0.7 } })).toBe(a); // same segment, same matrix
-    const moved = sceneWithEntry(scene, 'p0', [0.25, -1]);
-    const b = shaderUniforms({ scene: moved });
-    expect(b).not.toBe(a);
-    expect(b.geometry.p0).toEqual([0.25, -1]);
   });
 
   it('in another basis: that basis’s M and G’s rows in it, named as that basis names them (what the renderer draws)', () => {

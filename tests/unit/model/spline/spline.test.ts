@@ -112,21 +112,6 @@ describe('segments', () => {
       RUNS,
     );
   });
-
-  it('are derived once per spline object and shared (a drag frame without a change costs nothing)', () => {
-    const s = splineFrom(
-      [
-        [0, 0],
-        [1, 1],
-        [2, 0],
-      ],
-      { kind: 'natural' },
-    );
-    expect(segments(s)).toBe(segments(s));
-    expect(Object.isFrozen(segments(s))).toBe(true);
-    expect(segments({ ...s })).not.toBe(segments(s));
-    expect(segments({ ...s })).toEqual(segments(s));
-  });
 });
 
 describe('measureJoin', () => {
@@ -189,38 +174,20 @@ describe('size limits', () => {
     expect(splineOf(many(MAX_KNOTS), { kind: 'manual' }, true).ok).toBe(true);
   });
 
-  it('derives 1 000 knots’ segments for every rule in a few milliseconds (reported)', () => {
-    const rules: [string, { kind: 'manual' } | ComputedRule][] = [
-      ['manual', { kind: 'manual' }],
-      ['catmull-rom α=0.5', { kind: 'catmull-rom', alpha: 0.5 }],
-      ['cardinal', { kind: 'cardinal', tension: 0.3 }],
-      ['kb', { kind: 'kb', tension: 0.1, bias: 0.2, continuity: -0.3 }],
-      ['natural', { kind: 'natural' }],
+  // How long this takes is a bench row (scripts/bench-model.mjs), not an assertion here.
+  it('derives 1 000 knots’ segments for every rule, open and closed', () => {
+    const rules: ({ kind: 'manual' } | ComputedRule)[] = [
+      { kind: 'manual' },
+      { kind: 'catmull-rom', alpha: 0.5 },
+      { kind: 'cardinal', tension: 0.3 },
+      { kind: 'kb', tension: 0.1, bias: 0.2, continuity: -0.3 },
+      { kind: 'natural' },
     ];
-    const report: string[] = [];
     for (const closed of [false, true])
-      for (const [name, rule] of rules) {
-        const knots = many(MAX_KNOTS);
-        // Best of 10 fresh splines (the memo is per object): the cost of one real edit; single runs
-        // on the shared cores spike to 10–50 ms from GC and other processes, the minimum does not.
-        let best = Infinity;
-        for (let k = 0; k < 10; k++) {
-          const s = { closed, knots, rule };
-          const start = performance.now();
-          const all = segments(s);
-          best = Math.min(best, performance.now() - start);
-          expect(all.length).toBe(closed ? 1000 : 999);
-        }
-        const s = { closed, knots, rule };
-        segments(s);
-        const start = performance.now();
-        for (let k = 0; k < 1000; k++) segments(s);
-        const memoised = (performance.now() - start) / 1000;
-        report.push(
-          `${name}${closed ? ' closed' : ''}: ${best.toFixed(3)} ms, memoised ${(memoised * 1000).toFixed(2)} µs`,
-        );
-        expect(best).toBeLessThan(50); // a 60 Hz frame is 16 ms; this is a generous ceiling on 2 shared cores
+      for (const rule of rules) {
+        const all = segments({ closed, knots: many(MAX_KNOTS), rule });
+        expect(all.length).toBe(closed ? 1000 : 999);
+        expect(all.every((g) => [g.p0, g.p1, g.dp0, g.dp1].flat().every(Number.isFinite))).toBe(true);
       }
-    console.log(`1 000-knot segment derivation:\n  ${report.join('\n  ')}`);
   });
 });

@@ -39,16 +39,6 @@ describe('patched tangents and segments after a knot move', () => {
       { numRuns: 500 },
     );
   });
-
-  it('reuses the untouched segments of a 1 000-knot spline (the same objects) and rebuilds only the four around the knot', () => {
-    const pts = Array.from({ length: 1000 }, (_, i): [number, number] => [i / 100, Math.sin(i)]);
-    const s = splineFrom(pts, { kind: 'catmull-rom', alpha: 0.5 });
-    const before = segments(s);
-    const moved = withKnotMoved(s, 500, [5, 2]);
-    const after = segments(moved);
-    const changed = after.map((g, i) => (g === before[i] ? -1 : i)).filter((i) => i >= 0);
-    expect(changed).toEqual([498, 499, 500, 501]);
-  });
 });
 
 describe('join badges tallied after a knot move', () => {
