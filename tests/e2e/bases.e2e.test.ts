@@ -191,8 +191,19 @@ describe('the conventions toggle', () => {
     );
     expect(await text(page, 'matrix-tex')).not.toBe(typesetBefore);
     expect(await text(page, 'matrix-tex')).toContain('M′');
-    await page.waitForTimeout(400); // the link is written after edits; none happened
-    expect(await page.evaluate(() => location.hash)).toBe(link);
+    // The link is written (debounced) after edits, and the toggle is not one. A sentinel edit after
+    // it (t moves) is written by the same debounce: once its link is in the address, anything the
+    // toggle had put in the link would be there too, so the link may differ only in t.
+    const u = await page.evaluate(() => {
+      const store = window.hermiteLab?.store;
+      if (!store) throw new Error('no app');
+      const next = store.state.scene.u < 0.5 ? 0.75 : 0.25;
+      store.dispatch({ type: 'setU', u: next });
+      return next;
+    });
+    await page.waitForFunction((before) => location.hash !== before, link);
+    const changed = (await page.evaluate(() => location.hash)).split('&').filter((kv) => !link.split('&').includes(kv));
+    expect(changed).toEqual([`t=${u}`]);
     await page.selectOption('#basis-convention', 'column');
     await frame(page);
     expect(await text(page, 'matrix-text')).toContain('G transposed');
