@@ -1,27 +1,45 @@
 /**
- * The spline model: the lecture's segment is the 2-knot manual spline exactly; u locates
- * segments as the issue says; segments are derived once per spline object; joins are measured
- * from the polynomials; 1 000 knots are cheap and 1 001 are refused with a sentence.
+ * The spline model (spline.ts): the lecture's segment is the 2-knot manual spline exactly; u
+ * locates segments as the issue says; joins are measured from the polynomials; 1 000 knots are
+ * derived and 1 001 are refused with a sentence. After a knot move the patched tangents and
+ * segments equal a full computation exactly, for every rule, open or closed. The B-spline rule:
+ * the knots are control points, each segment is the uniform B-spline matrix applied to four of
+ * them, converted to a Hermite segment — the same curve as basisGeometry's sliding window, C2 at
+ * every join, near (not through) its interior knots, starting and ending at the open ends' knots.
+ * (Memo identity and segment reuse: tests/perf/model/spline.)
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../../../src/math/hermite';
-import type { ComputedRule } from '../../../../src/math/splineRules';
+import { fitView } from '../../../../src/math/space';
+import type { ComputedRule, TangentRule } from '../../../../src/math/splineRules';
 import type { Vec2 } from '../../../../src/math/vec';
+import { registeredChoice } from '../../../../src/model/bases/basisChoice';
+import { slidingSegments } from '../../../../src/model/bases/basisGeometry';
+import { hasHandle } from '../../../../src/model/canvas/handles';
+import { createDisplayList, fillDisplayList } from '../../../../src/model/display/display';
+import { parseLink } from '../../../../src/model/io/link';
+import { readSplineKeys, writeSplineKeys } from '../../../../src/model/io/splineLink';
 import {
   type Knot,
+  knotTangents,
   locate,
   MAX_KNOTS,
   measureJoin,
+  type Spline,
   segmentCount,
   segments,
   splineOf,
   splinePoint,
+  splineSize,
   splineTangent,
 } from '../../../../src/model/spline/spline';
-import { geometryFromSpline, splineFromGeometry } from '../../../../src/model/spline/splineEdit';
-import { arbGeometry, arbT } from '../../helpers';
-import { arbManualSpline, splineFrom } from './splineArbitraries';
+import { geometryFromSpline, splineFromGeometry, withKnotMoved } from '../../../../src/model/spline/splineEdit';
+import { ruleFormula } from '../../../../src/model/spline/splineTex';
+import { splineScene, WORLD_FRAME } from '../../../../src/model/state/scene';
+import { initialState } from '../../../../src/model/state/store';
+import { arbGeometry, arbT, expectClosePoint } from '../../helpers';
+import { arbComputedRule, arbManualSpline, arbPoint, arbPoints, relTol, splineFrom } from './splineArbitraries';
 
 const RUNS = { numRuns: 500 };
 
@@ -189,5 +207,127 @@ describe('size limits', () => {
         expect(all.length).toBe(closed ? 1000 : 999);
         expect(all.every((g) => [g.p0, g.p1, g.dp0, g.dp1].flat().every(Number.isFinite))).toBe(true);
       }
+  });
+});
+
+describe('after a knot move', () => {
+  const arbRule: fc.Arbitrary<TangentRule> = fc.oneof(arbComputedRule, fc.constant<TangentRule>({ kind: 'bspline' }));
+
+  /** The same spline as a fresh object (no record of where it came from): computed from scratch. */
+  const fresh = (s: Spline): Spline => ({ ...s, knots: s.knots.map((k) => ({ ...k })) });
+
+  describe('patched tangents and segments after a knot move', () => {
+    it('equal a full computation for every rule, open or closed, over a chain of moves (property)', () => {
+      fc.assert(
+        fc.property(
+          arbPoints,
+          arbRule,
+          fc.boolean(),
+          fc.array(fc.tuple(fc.nat(), arbPoint), { minLength: 1, maxLength: 6 }),
+          (points, rule, closed, moves) => {
+            let s = splineFrom(points, rule, closed);
+            segments(s); // the first spline's results are memoised, as in the app
+            for (const [k, p] of moves) {
+              s = withKnotMoved(s, k % points.length, p);
+              const full = fresh(s);
+              expect(knotTangents(s)).toEqual(knotTangents(full));
+              expect(segments(s)).toEqual(segments(full));
+              expect(splineSize(s)).toBe(splineSize(full));
+            }
+          },
+        ),
+        { numRuns: 500 },
+      );
+    });
+  });
+});
+
+describe('bspline rule', () => {
+  const BSPLINE_M = registeredChoice('bspline').matrix;
+
+  describe('the B-spline rule', () => {
+    it('draws the uniform B-spline of its knots: the same curve as the sliding window through M_BS (property)', () => {
+      fc.assert(
+        fc.property(arbPoints, fc.boolean(), (points, closed) => {
+          const s = splineFrom(points, { kind: 'bspline' }, closed);
+          const mine = segments(s);
+          const window = slidingSegments(points, closed, BSPLINE_M);
+          expect(mine).toHaveLength(window.length);
+          const tol = relTol(s) * 10;
+          mine.forEach((g, i) => {
+            const w = window[i];
+            if (!w) throw new Error('no window segment');
+            for (const t of [0, 0.37, 1])
+              expectClosePoint(curvePoint(g, t, HERMITE_MATRIX), curvePoint(w, t, HERMITE_MATRIX), tol);
+          });
+        }),
+      );
+    });
+
+    it('is C2 at every join (the badges measure it) and starts and ends at the open ends’ knots', () => {
+      fc.assert(
+        fc.property(arbPoints, (points) => {
+          const s = splineFrom(points, { kind: 'bspline' }, false);
+          for (let j = 1; j < points.length - 1; j++) {
+            const m = measureJoin(s, j);
+            expect(m?.c1 ?? 1).toBeLessThanOrEqual(relTol(s) * 10);
+            expect(m?.c2 ?? 1).toBeLessThanOrEqual(relTol(s) * 100);
+          }
+          const segs = segments(s);
+          expectClosePoint(segs[0]?.p0 ?? [Number.NaN, 0], points[0] ?? [0, 0], relTol(s));
+          expectClosePoint(
+            segs[segs.length - 1]?.p1 ?? [Number.NaN, 0],
+            points[points.length - 1] ?? [0, 0],
+            relTol(s),
+          );
+        }),
+      );
+    });
+
+    it('approximates: an interior knot off the line of its neighbours is not on the curve; Catmull-Rom passes through it', () => {
+      const pts: [number, number][] = [
+        [0, 0],
+        [1, 1],
+        [2, 0],
+        [3, 1],
+      ];
+      const bs = segments(splineFrom(pts, { kind: 'bspline' }));
+      const cr = segments(splineFrom(pts, { kind: 'catmull-rom', alpha: 0 }));
+      expect(Math.hypot((bs[1]?.p0[0] ?? 0) - 1, (bs[1]?.p0[1] ?? 0) - 1)).toBeGreaterThan(0.2); // (P0 + 4P1 + P2)/6
+      expectClosePoint(cr[1]?.p0 ?? [0, 0], [1, 1], 1e-12);
+      // Same tangents at the joints: (Pᵢ₊₁ − Pᵢ₋₁)/2, uniform Catmull-Rom's.
+      expectClosePoint(bs[1]?.dp0 ?? [0, 0], cr[1]?.dp0 ?? [1, 1], 1e-12);
+    });
+
+    it('has no tangent handles; its links say rule=bspline and read back; its formula has live numbers', () => {
+      const s = splineFrom(
+        [
+          [-1, 0],
+          [0, 1],
+          [1, 0],
+        ],
+        { kind: 'bspline' },
+      );
+      const scene = splineScene(s, 0.5, 'hermite');
+      expect(hasHandle(scene, 1, 'p')).toBe(true);
+      expect(hasHandle(scene, 1, 'in')).toBe(false);
+      expect(hasHandle(scene, 1, 'out')).toBe(false);
+      const keys = writeSplineKeys(s, 0.5);
+      expect(keys.join('&')).toContain('rule=bspline');
+      const back = readSplineKeys(new Map(keys.map((k) => k.split('=') as [string, string])));
+      expect(back.ok && back.value.spline.rule).toEqual({ kind: 'bspline' });
+      expect(parseLink('#knots=0,0;1,1;2,0&rule=bspline&u=1').ok).toBe(true);
+      const f = ruleFormula(s, 1);
+      expect(f.tex).toContain('\\tfrac{1}{6}');
+      expect(f.slots.length).toBeGreaterThanOrEqual(4);
+    });
+
+    it('the canvas shows the control polygon and every knot, within the marks a spline may need', () => {
+      const pts = Array.from({ length: 50 }, (_, i): [number, number] => [i / 10 - 2, Math.sin(i)]);
+      const state = initialState(splineScene(splineFrom(pts, { kind: 'bspline' }), 10.5, 'hermite'));
+      const list = fillDisplayList(createDisplayList(), state, fitView(WORLD_FRAME, 1000, 700, 1));
+      // 49 polygon edges + 50 discs + p′(t) and p(t) (no hover): exactly.
+      expect(list.markCount).toBe(49 + 50 + 2);
+    });
   });
 });

@@ -1,11 +1,8 @@
-/** Hostile input: every parser validates, never throws, and valid scenes round-trip. */
+/** Hostile scene files: the reader validates, never throws, and valid scenes round-trip. */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { EXERCISES } from '../../../../src/model/exercises/exercises';
-import { type LinkState, linkFor, MAX_LINK_LENGTH, parseLink } from '../../../../src/model/io/link';
 import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../../../src/model/io/sceneFile';
-import { LECTURE_LENGTH } from '../../../../src/model/lessons/lecture';
-import { defaultScene, lectureScene, sceneSegment, sceneT } from '../../../../src/model/state/scene';
+import { defaultScene, lectureScene } from '../../../../src/model/state/scene';
 
 const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
 const point = fc.tuple(coord, coord);
@@ -16,83 +13,7 @@ const arbScene = fc
     mode: fc.constantFrom('linear' as const, 'hermite' as const),
   })
   .map((r) => lectureScene(r.geometry, r.t, r.mode));
-const arbLink: fc.Arbitrary<LinkState> = fc.record({
-  scene: arbScene,
-  step: fc.integer({ min: 0, max: LECTURE_LENGTH }),
-  projector: fc.boolean(),
-  exercise: fc.constantFrom(null, ...EXERCISES.map((e) => e.id)),
-});
 const RUNS = { numRuns: 10_000 };
-
-describe('links', () => {
-  it('valid states round-trip through the hash (10 000 cases)', () => {
-    fc.assert(
-      fc.property(arbLink, (l) => {
-        const back = parseLink(`#${linkFor(l)}`);
-        expect(back.ok).toBe(true);
-        if (back.ok) expect(back.value).toEqual(l);
-      }),
-      RUNS,
-    );
-  });
-
-  it('arbitrary strings never throw and never yield a non-finite or out-of-range value (10 000 cases)', () => {
-    const keyish = fc.constantFrom('p0', 'p1', 'dp0', 'dp1', 't', 'mode', 'step', 'ex', 'projector', 'zz');
-    const valueish = fc.oneof(
-      fc.string({ maxLength: 30 }),
-      fc.constantFrom(
-        'NaN',
-        'Infinity',
-        '-Infinity',
-        '1e999',
-        '1,2,3',
-        ',',
-        '%E0%A4%A',
-        '<script>alert(1)</script>',
-        '1e6,1e6',
-        '1000001,0',
-      ),
-    );
-    const hostile = fc.oneof(
-      fc.string({ maxLength: 200 }),
-      fc.array(fc.tuple(keyish, valueish), { maxLength: 8 }).map((kv) => kv.map(([k, v]) => `${k}=${v}`).join('&')),
-    );
-    fc.assert(
-      fc.property(hostile, (h) => {
-        const r = parseLink(h);
-        if (!r.ok) {
-          expect(r.errors.length).toBeGreaterThan(0);
-          return;
-        }
-        const g = sceneSegment(r.value.scene);
-        for (const v of [...g.p0, ...g.p1, ...g.dp0, ...g.dp1, sceneT(r.value.scene)]) {
-          expect(Number.isFinite(v) && Math.abs(v) <= 1e6).toBe(true);
-        }
-        expect(sceneT(r.value.scene) >= 0 && sceneT(r.value.scene) <= 1).toBe(true);
-      }),
-      RUNS,
-    );
-  });
-
-  it('says what is wrong, keeps defaults for missing keys, ignores unknown ones', () => {
-    expect(parseLink('#step=3').ok && parseLink('#step=3')).toMatchObject({
-      value: { step: 3, scene: defaultScene() },
-    });
-    const bad = parseLink('#p0=1,NaN&t=2&mode=bezier&step=99');
-    expect(bad.ok).toBe(false);
-    if (!bad.ok) {
-      expect(bad.errors).toEqual([
-        'p0 y: “NaN” is not a decimal number like 1.5, 0.25 or 2e3, with “-” in front for negatives.',
-        't: 2 is outside 0 … 1.',
-        'mode must be one of hermite, linear, not “bezier”.',
-        'step: 99 is outside 0 … 8.',
-      ]);
-    }
-    expect(parseLink('#p0=1e7,0').ok).toBe(false);
-    expect(parseLink(`#${'a'.repeat(MAX_LINK_LENGTH + 1)}`).ok).toBe(false);
-    expect(parseLink('#whatever=1&p1=0.5,0.25').ok).toBe(true);
-  });
-});
 
 /** A version-1 file as the app wrote them before splines: the lecture's one segment. */
 const V1_GOOD = {

@@ -1,5 +1,9 @@
+/**
+ * Basis panels (basisPanelTex.ts, with basisPanelSpeech.ts): TeX in the active basis, exact
+ * fractions, each convention's matrix, unique live slots, and speech with the same numbers.
+ */
 import { describe, expect, it } from 'vitest';
-import { bezierControlPoints, curvePoint, HERMITE_MATRIX } from '../../../../src/math/hermite';
+import { HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { ratOf } from '../../../../src/math/rational';
 import {
   type BasisChoice,
@@ -27,7 +31,6 @@ import {
   panelKey,
   rowSymbolTex,
 } from '../../../../src/model/bases/basisPanelTex';
-import { activeBasisValues, formValues, rowSlot } from '../../../../src/model/bases/basisSlots';
 import { CONVENTIONS, type Convention, conventionMatrix } from '../../../../src/model/bases/basisTex';
 import { coefficientsSpeech, matrixFormSpeech } from '../../../../src/model/lessons/lectureSpeech';
 import {
@@ -37,10 +40,9 @@ import {
   type SlotValue,
 } from '../../../../src/model/lessons/lectureTex';
 import { quantityKey, type Speech, speakLine, speechQuantities } from '../../../../src/model/lessons/speechWords';
-import { defaultScene, type Scene, sceneRows, sceneSegment, sceneT } from '../../../../src/model/state/scene';
+import { defaultScene, type Scene } from '../../../../src/model/state/scene';
 import { withBasis } from '../../../../src/model/state/sceneBasis';
 import { initialState } from '../../../../src/model/state/store';
-import { expectClosePoint } from '../../helpers';
 
 const choice = (id: string): BasisChoice => {
   const c = REGISTERED_CHOICES.find((b) => b.id === id);
@@ -186,44 +188,5 @@ describe('basis panels (TeX in the active basis, exact, with live slots)', () =>
     expect(panelKey(typed, 'lecture')).not.toBe(panelKey(choice('hermite'), 'lecture')); // custom is custom
     const conv: Convention = 'column';
     expect(panelKey(cardinal, conv)).toContain('cardinal');
-  });
-});
-
-describe('basis slots (the live numbers, memoised)', () => {
-  it('reads the segment’s rows in the active basis, and the same curve', () => {
-    const scene = inBasis(bezier);
-    const state = initialState(scene);
-    const read = (i: number, axis: 0 | 1) => {
-      const v = rowSlot(i, axis);
-      return v.kind === 'live' ? v.read(state) : Number.NaN;
-    };
-    const expected = bezierControlPoints(sceneSegment(scene));
-    for (let i = 0; i < 4; i++) expectClosePoint([read(i, 0), read(i, 1)], expected[i] ?? [0, 0], 1e-12);
-    // Σ bᵢ(t) Pᵢ is the point of the Hermite curve at t
-    const b = activeBasisValues(scene);
-    const rows = sceneRows(scene);
-    const p: [number, number] = [0, 0];
-    rows.forEach((r, i) => {
-      p[0] += (b[i] ?? 0) * r[0];
-      p[1] += (b[i] ?? 0) * r[1];
-    });
-    expectClosePoint(p, curvePoint(sceneSegment(scene), sceneT(scene), HERMITE_MATRIX), 1e-12);
-  });
-
-  it('gives the four forms of one curve, whatever the active basis', () => {
-    const reference = formValues(defaultScene());
-    for (const b of ALL) {
-      const forms = formValues(inBasis(b));
-      forms.forEach((rows, f) => {
-        rows.forEach((r, i) => {
-          expectClosePoint(r, reference[f]?.[i] ?? [0, 0], 1e-9);
-        });
-      });
-    }
-    const g = sceneSegment(defaultScene());
-    const bez = reference[FORM_IDS.indexOf('bezier')];
-    bezierControlPoints(g).forEach((p, i) => {
-      expectClosePoint(bez?.[i] ?? [0, 0], p, 1e-12);
-    });
   });
 });
