@@ -8,7 +8,6 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { basisAt, coefficients, curvePoint, HERMITE_MATRIX, LERP_MATRIX } from '../../src/math/hermite';
 import { stepAt } from '../../src/model/lessons/lecture';
-import { stepSpeech } from '../../src/model/lessons/lectureSpeech';
 import { spokenNumber } from '../../src/model/lessons/speechWords';
 import { knotTangents, measureJoin } from '../../src/model/spline/spline';
 import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
@@ -96,7 +95,7 @@ describe('maths for assistive tech', () => {
       expect(at(step.say), `step ${n} sentence`).toBeGreaterThan(at(step.title));
       // between the sentence and the button: this step's sentences, no other step's
       const button = texts.indexOf('Read the equation');
-      expect(button - at(step.say) - 1, `step ${n} sentences`).toBe(stepSpeech(n, HERMITE_MATRIX).lines.length);
+      expect(button - at(step.say) - 1, `step ${n} sentences`).toBe(step.speech(HERMITE_MATRIX).lines.length);
       for (const phrase of phrases) {
         expect(at(phrase), `step ${n}: ${phrase}`).toBeGreaterThan(at(step.say));
         expect(at(phrase), `step ${n}: ${phrase}`).toBeLessThan(button);

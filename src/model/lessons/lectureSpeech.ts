@@ -96,119 +96,123 @@ function lerpCoordLine(axis: 0 | 1): SpeechLine {
 const LERP_SYMBOLS =
   'p of t equals p zero plus t times, p one minus p zero; equals 1 minus t, times p zero, plus t times p one';
 
-/** The equations of lecture step n (1..8) as sentences, parallel to stepTex(n). */
-export function stepSpeech(n: number, m: Mat4): Speech {
-  let lines: SpeechLine[];
-  switch (n) {
-    case 1:
-      lines = [
-        ['p of 0 equals p zero, equals ', ...pointAt(0)],
-        ['p of 1 equals p one, equals ', ...pointAt(1)],
-        ['p of t equals, x of t, y of t'],
-        ['x of 0 equals x zero, and x of 1 equals x one; y of 0 equals y zero, and y of 1 equals y one'],
-        [LERP_SYMBOLS],
-        lerpCoordLine(0),
-        lerpCoordLine(1),
-      ];
-      break;
-    case 2:
-      lines = [
-        ['p of 0 equals p zero, equals ', ...pointAt(0)],
-        ['p of 1 equals p one, equals ', ...pointAt(1)],
-        ['p prime of 0 equals p prime zero, equals ', ...pointAt(2)],
-        ['p prime of 1 equals p prime one, equals ', ...pointAt(3)],
-      ];
-      break;
-    case 3:
-      lines = ([0, 1] as const).flatMap((axis): SpeechLine[] => {
-        const c = axis === 0 ? 'x' : 'y';
-        return [
-          [
-            `${c} of 0 equals ${c} zero, equals `,
-            coord(0, axis),
-            `; ${c} of 1 equals ${c} one, equals `,
-            coord(1, axis),
-          ],
-          [
-            `${c} prime of 0 equals ${c} prime zero, equals `,
-            coord(2, axis),
-            `; ${c} prime of 1 equals ${c} prime one, equals `,
-            coord(3, axis),
-          ],
-        ];
-      });
-      break;
-    case 4:
-      lines = [
-        ['x of t equals A t cubed plus B t squared plus C t plus D'],
-        ['x prime of t equals 3 A t squared plus 2 B t plus C'],
-        [
-          'x of t equals ',
-          coef(0, 0),
-          ' t cubed, plus ',
-          coef(1, 0),
-          ' t squared, plus ',
-          coef(2, 0),
-          ' t, plus ',
-          coef(3, 0),
-        ],
-        [
-          'x prime of t equals 3 times ',
-          coef(0, 0),
-          ', t squared, plus 2 times ',
-          coef(1, 0),
-          ', t, plus ',
-          coef(2, 0),
-        ],
-        ['x of ', t(), ' equals ', point(0), '; x prime of ', t(), ' equals ', num({ kind: 'tangent', axis: 0 })],
-      ];
-      break;
-    case 5:
-      lines = [
-        [
-          `The conditions x of 0, x of 1, x prime of 0, x prime of 1: the column x zero, x one, x prime zero, x prime one equals the matrix ${spokenMatrix(hermiteConditions())}; times the column A, B, C, D`,
-        ],
-        ...COEF_NAMES.map((name, i) => solveLine(m, i, name)),
-      ];
-      break;
-    case 6: {
-      const terms = COEF_NAMES.map((_, i) => {
-        const comb = spokenRow(m, i, (j) => [POINT_WORDS[j] ?? '']);
-        const power = POWER_WORDS[i] ?? '';
-        if (rowTerms(m, i) === 1) return power === '' ? comb : [...comb, `, times ${power}`];
-        return [...comb, `, all times ${power}`];
-      });
-      const nums = COEF_NAMES.flatMap(
-        (_, i): SpeechLine => [
-          i === 0 ? '' : ', plus ',
-          ...pointParts(coef(i, 0), coef(i, 1)),
-          POWER_WORDS[i] ? ` ${POWER_WORDS[i]}` : '',
-        ],
-      );
-      lines = [
-        ['p of t equals ', ...terms.flatMap((x, i): SpeechLine => [i === 0 ? '' : '; plus ', ...x])],
-        ['equals ', ...nums],
-        ['p of ', t(), ' equals ', ...curvePointParts()],
-      ];
-      break;
-    }
-    case 7:
-      lines = [
-        ['p of t equals the row t cubed, t squared, t, 1, times M times G'],
-        [`${matrixLine(m)}; M is the inverse of the matrix ${spokenMatrix(hermiteConditions())}`],
-        geometryLine(),
-        rowLine(['p of ', t()]),
-      ];
-      break;
-    default:
-      lines = [
-        [basisSumLine(m)],
-        [
-          'equals H 0 of t times p zero, plus H 1 of t times p one, plus H 2 of t times p prime zero, plus H 3 of t times p prime one',
-        ],
-        ['p of ', t(), ' equals ', ...basisNumbers()],
-      ];
-  }
+/** Step 1 spoken, parallel to linearStepTex. */
+export function linearStepSpeech(_m: Mat4): Speech {
+  const lines: SpeechLine[] = [
+    ['p of 0 equals p zero, equals ', ...pointAt(0)],
+    ['p of 1 equals p one, equals ', ...pointAt(1)],
+    ['p of t equals, x of t, y of t'],
+    ['x of 0 equals x zero, and x of 1 equals x one; y of 0 equals y zero, and y of 1 equals y one'],
+    [LERP_SYMBOLS],
+    lerpCoordLine(0),
+    lerpCoordLine(1),
+  ];
+  return { lines };
+}
+
+/** Step 2 spoken, parallel to hermiteStepTex. */
+export function hermiteStepSpeech(_m: Mat4): Speech {
+  const lines: SpeechLine[] = [
+    ['p of 0 equals p zero, equals ', ...pointAt(0)],
+    ['p of 1 equals p one, equals ', ...pointAt(1)],
+    ['p prime of 0 equals p prime zero, equals ', ...pointAt(2)],
+    ['p prime of 1 equals p prime one, equals ', ...pointAt(3)],
+  ];
+  return { lines };
+}
+
+/** Step 3 spoken, parallel to coordinatesStepTex. */
+export function coordinatesStepSpeech(_m: Mat4): Speech {
+  const lines: SpeechLine[] = ([0, 1] as const).flatMap((axis): SpeechLine[] => {
+    const c = axis === 0 ? 'x' : 'y';
+    return [
+      [`${c} of 0 equals ${c} zero, equals `, coord(0, axis), `; ${c} of 1 equals ${c} one, equals `, coord(1, axis)],
+      [
+        `${c} prime of 0 equals ${c} prime zero, equals `,
+        coord(2, axis),
+        `; ${c} prime of 1 equals ${c} prime one, equals `,
+        coord(3, axis),
+      ],
+    ];
+  });
+  return { lines };
+}
+
+/** Step 4 spoken, parallel to cubicStepTex. */
+export function cubicStepSpeech(_m: Mat4): Speech {
+  const lines: SpeechLine[] = [
+    ['x of t equals A t cubed plus B t squared plus C t plus D'],
+    ['x prime of t equals 3 A t squared plus 2 B t plus C'],
+    [
+      'x of t equals ',
+      coef(0, 0),
+      ' t cubed, plus ',
+      coef(1, 0),
+      ' t squared, plus ',
+      coef(2, 0),
+      ' t, plus ',
+      coef(3, 0),
+    ],
+    ['x prime of t equals 3 times ', coef(0, 0), ', t squared, plus 2 times ', coef(1, 0), ', t, plus ', coef(2, 0)],
+    ['x of ', t(), ' equals ', point(0), '; x prime of ', t(), ' equals ', num({ kind: 'tangent', axis: 0 })],
+  ];
+  return { lines };
+}
+
+/** Step 5 spoken, parallel to solveStepTex. */
+export function solveStepSpeech(m: Mat4): Speech {
+  const lines: SpeechLine[] = [
+    [
+      `The conditions x of 0, x of 1, x prime of 0, x prime of 1: the column x zero, x one, x prime zero, x prime one equals the matrix ${spokenMatrix(hermiteConditions())}; times the column A, B, C, D`,
+    ],
+    ...COEF_NAMES.map((name, i) => solveLine(m, i, name)),
+  ];
+  return { lines };
+}
+
+/** Step 6 spoken, parallel to polynomialStepTex. */
+export function polynomialStepSpeech(m: Mat4): Speech {
+  const terms = COEF_NAMES.map((_, i) => {
+    const comb = spokenRow(m, i, (j) => [POINT_WORDS[j] ?? '']);
+    const power = POWER_WORDS[i] ?? '';
+    if (rowTerms(m, i) === 1) return power === '' ? comb : [...comb, `, times ${power}`];
+    return [...comb, `, all times ${power}`];
+  });
+  const nums = COEF_NAMES.flatMap(
+    (_, i): SpeechLine => [
+      i === 0 ? '' : ', plus ',
+      ...pointParts(coef(i, 0), coef(i, 1)),
+      POWER_WORDS[i] ? ` ${POWER_WORDS[i]}` : '',
+    ],
+  );
+  const lines: SpeechLine[] = [
+    ['p of t equals ', ...terms.flatMap((x, i): SpeechLine => [i === 0 ? '' : '; plus ', ...x])],
+    ['equals ', ...nums],
+    ['p of ', t(), ' equals ', ...curvePointParts()],
+  ];
+  return { lines };
+}
+
+/** Step 7 spoken, parallel to matrixStepTex. */
+export function matrixStepSpeech(m: Mat4): Speech {
+  const lines: SpeechLine[] = [
+    ['p of t equals the row t cubed, t squared, t, 1, times M times G'],
+    [`${matrixLine(m)}; M is the inverse of the matrix ${spokenMatrix(hermiteConditions())}`],
+    geometryLine(),
+    rowLine(['p of ', t()]),
+  ];
+  return { lines };
+}
+
+/** Step 8 spoken, parallel to basisStepTex. */
+export function basisStepSpeech(m: Mat4): Speech {
+  const lines: SpeechLine[] = [
+    [basisSumLine(m)],
+    [
+      'equals H 0 of t times p zero, plus H 1 of t times p one, plus H 2 of t times p prime zero, plus H 3 of t times p prime one',
+    ],
+    ['p of ', t(), ' equals ', ...basisNumbers()],
+  ];
   return { lines };
 }
 

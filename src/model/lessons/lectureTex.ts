@@ -199,178 +199,200 @@ function pointSlots(slot: ReturnType<typeof slotter>['slot'], key: (typeof KEYS)
 }
 
 /**
- * The equations of lecture step n (1..8) with live numbers, in the slides' order and notation.
- * Each step is self-contained (in a lecture step the side column shows only the step), and no
- * step writes a symbol a later step introduces: M and G first appear in step 7, the basis
- * polynomials in step 8.
+ * The seed lecture's steps' equations with live numbers, one function per step (lectureSteps.ts
+ * names them in each step's record), in the slides' order and notation. Each step is
+ * self-contained (in a lecture step the side column shows only the step), and no step writes a
+ * symbol a later step introduces: M and G first appear in step 7, the basis polynomials in
+ * step 8. `prefix` makes the step's slot ids unique on the page (lecture.ts hands it out).
  */
-export function stepTex(n: number, m: Mat4): LectureTex {
-  const { slots, slot, signed } = slotter(`st${n}`);
+function stepKit(prefix: string) {
+  const { slots, slot, signed } = slotter(prefix);
   const P = (i: number) => colored(i, POINT_TEX[i] ?? '');
   const coordSym = (axis: 0 | 1) => (i: number) => colored(i, COORD_TEX(axis)[i] ?? '');
   const X = coordSym(0);
   const num = (key: (typeof KEYS)[number], axis: 0 | 1, i: number) =>
     colored(i, slot({ kind: 'entry', key, axis }, 2, 'i'));
   const t = () => slot({ kind: 't' }, 3, 'i');
-  let tex: string;
-  let narrow: string | undefined;
-  switch (n) {
-    case 1: {
-      const head = [
-        `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} \\\\`,
-        `\\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\[4pt]`,
-        `\\mathbf{p}(t) &= (x(t),\\ y(t)) \\\\`,
-        `x(0) &= ${X(0)}, \\quad x(1) = ${X(1)} \\\\`,
-        `y(0) &= ${coordSym(1)(0)}, \\quad y(1) = ${coordSym(1)(1)} \\\\[4pt]`,
-      ];
-      // each lerp line's parts once (their slots are shared by the wide and the narrow layout)
-      const lerpParts = ([0, 1] as const).map((axis) => {
-        const S = coordSym(axis);
-        return [
-          `${axis === 0 ? 'x' : 'y'}(t) &= ${S(0)} + t(${S(1)} - ${S(0)})`,
-          `= (1-t)\\,${S(0)} + t\\,${S(1)}`,
-          `= (1 - ${t()})(${num('p0', axis, 0)}) + ${t()}\\,(${num('p1', axis, 1)})`,
-          `= ${slot({ kind: 'point', axis }, 2, 'i')}`,
-        ] as const;
-      });
-      const [x, y] = lerpParts as [(typeof lerpParts)[0], (typeof lerpParts)[0]];
-      const lerp = [`\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)})`, `= (1-t)\\,${P(0)} + t\\,${P(1)}`];
-      tex = [
-        '\\begin{aligned}',
-        ...head,
-        `${lerp.join(' ')} \\\\[4pt]`,
-        `${x[0]} ${x[1]} \\\\ &${x[2]} ${x[3]} \\\\[2pt]`,
-        `${y[0]} ${y[1]} \\\\ &${y[2]} ${y[3]}`,
-        '\\end{aligned}',
-      ].join('\n');
-      narrow = [
-        '\\begin{aligned}',
-        ...head,
-        `${lerp[0]} \\\\ &${lerp[1]} \\\\[4pt]`,
-        `${x[0]} \\\\ &${x[1]} \\\\ &${x[2]} \\\\ &${x[3]} \\\\[2pt]`,
-        `${y[0]} \\\\ &${y[1]} \\\\ &${y[2]} \\\\ &${y[3]}`,
-        '\\end{aligned}',
-      ].join('\n');
-      break;
-    }
-    case 2: {
-      const ends = ['\\mathbf{p}(0)', '\\mathbf{p}(1)', "\\mathbf{p}'(0)", "\\mathbf{p}'(1)"].map(
-        (lhs, i) => [`${lhs} &= ${P(i)}`, `= ${pointSlots(slot, KEYS[i] ?? 'p0', i)}`] as const,
-      );
-      tex = `\\begin{aligned}${ends.map(([a, b]) => `${a} ${b}`).join(' \\\\\n')}\\end{aligned}`;
-      // each end's value under its name
-      narrow = `\\begin{aligned}${ends.map(([a, b]) => `${a} \\\\ &${b}`).join(' \\\\[6pt]\n')}\\end{aligned}`;
-      break;
-    }
-    case 3: {
-      // per axis its four conditions x(0), x(1), x′(0), x′(1), in the slide's order
-      const conds = ([0, 1] as const).map((axis) => {
-        const c = axis === 0 ? 'x' : 'y';
-        const S = coordSym(axis);
-        return ['(0)', '(1)', "'(0)", "'(1)"].map((at, i) => `${c}${at} &= ${S(i)} = ${num(KEYS[i] ?? 'p0', axis, i)}`);
-      });
-      // two columns: x(0) | x(1) over x′(0) | x′(1); narrow: one column, the same order
-      const pairs = conds.map((q) => `${q[0]} & ${q[1]} \\\\\n${q[2]} & ${q[3]}`);
-      tex = `\\begin{aligned}${pairs[0]} \\\\[6pt] ${pairs[1]}\\end{aligned}`;
-      narrow = `\\begin{aligned}${conds.map((q) => q.join(' \\\\\n')).join(' \\\\[6pt]\n')}\\end{aligned}`;
-      break;
-    }
-    case 4: {
-      const c = (i: number) => slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
-      const head = [`x(t) &= At^3 + Bt^2 + Ct + D \\\\`, `x'(t) &= 3At^2 + 2Bt + C \\\\[6pt]`];
-      const xt = `x(t) &= (${c(0)})\\,t^3 + (${c(1)})\\,t^2 \\\\ &\\quad + (${c(2)})\\,t + (${c(3)}) \\\\`;
-      const dx = [`x'(t) &= 3(${c(0)})\\,t^2`, `+ 2(${c(1)})\\,t + (${c(2)})`] as const;
-      const at = [
-        `x(${t()}) &= ${slot({ kind: 'point', axis: 0 }, 2, 'i')},`,
-        `x'(${t()}) = ${slot({ kind: 'tangent', axis: 0 }, 2, 'i')}`,
-      ] as const;
-      tex = [
-        '\\begin{aligned}',
-        ...head,
-        xt,
-        `${dx[0]} ${dx[1]} \\\\[6pt]`,
-        `${at[0]} \\quad ${at[1]}`,
-        '\\end{aligned}',
-      ].join('\n');
-      // x′(t) after its first term, and x and x′ at t on lines of their own, aligned apart (the
-      // wider x′(0.300) would push the equations above to the right)
-      narrow = [
-        '\\begin{gathered}\\begin{aligned}',
-        ...head,
-        xt,
-        `${dx[0]} \\\\ &\\quad ${dx[1]}`,
-        '\\end{aligned} \\\\[10pt] \\begin{aligned}',
-        `${at[0]} \\\\ ${at[1].replace(' = ', ' &= ')}`,
-        '\\end{aligned}\\end{gathered}',
-      ].join('\n');
-      break;
-    }
-    case 5: {
-      const cond = hermiteConditions();
-      const lhs = `\\begin{bmatrix}${[0, 1, 2, 3].map(X).join(' \\\\ ')}\\end{bmatrix}`;
-      const conds = "\\begin{matrix}x(0) \\\\ x(1) \\\\ x'(0) \\\\ x'(1)\\end{matrix}";
-      const system = `${conds} \\;\\; ${lhs} = ${matrixTex(cond)} \\begin{bmatrix}A \\\\ B \\\\ C \\\\ D\\end{bmatrix}`;
-      const lines = COEF_NAMES.map((name, i) => {
-        const symbolic = rowCombination(m, i, (j) => X(j));
-        const value = slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
-        const terms = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length;
-        if (terms <= 1) return `${name} &= ${symbolic} = ${value}`;
-        // the numbers substituted, two terms a line, so the step fits a projector's column
-        const [first, rest] = rowCombinationLines(m, i, (j) => `(${num(KEYS[j] ?? 'p0', 0, j)})`, 2);
-        return `${name} &= ${symbolic} \\\\ &= ${first} \\\\ &\\quad ${rest} = ${value}`;
-      });
-      tex = `\\begin{gathered}${system} \\\\[10pt] \\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}\\end{gathered}`;
-      break;
-    }
-    case 6: {
-      const powers = ['t^3', 't^2', 't', '(1)'];
-      const terms = COEF_NAMES.map((_, i) => {
-        const comb = rowCombination(m, i, (j) => P(j));
-        const single = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length === 1;
-        return `${single ? comb : `(${comb})`}\\,${powers[i]}`;
-      });
-      const nums = COEF_NAMES.map(
-        (_, i) =>
-          `(${slot({ kind: 'coef', i, axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'coef', i, axis: 1 }, 2, 'i')})\\,${powers[i]}`,
-      );
-      tex = [
-        '\\begin{aligned}',
-        `\\mathbf{p}(t) &= ${terms[0]} \\\\ &+ ${terms[1]} \\\\ &+ ${terms[2]} + ${terms[3]} \\\\[6pt]`,
-        `&= ${nums[0]} \\\\ &+ ${nums[1]} \\\\ &+ ${nums[2]} \\\\ &+ ${nums[3]} \\\\[4pt]`,
-        `\\mathbf{p}(${t()}) &= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
-        '\\end{aligned}',
-      ].join('\n');
-      break;
-    }
-    case 7: {
-      const G = `\\begin{bmatrix}${[0, 1, 2, 3].map(P).join(' \\\\ ')}\\end{bmatrix}`;
-      const row = `\\begin{bmatrix}${[0, 1, 2].map((i) => slot({ kind: 'row', i }, 3, 't')).join(' & ')} & 1\\end{bmatrix}`;
-      const Gnum = `\\begin{bmatrix}${KEYS.map(
-        (key, i) =>
-          `${colored(i, slot({ kind: 'entry', key, axis: 0 }))} & ${colored(i, slot({ kind: 'entry', key, axis: 1 }))}`,
-      ).join(' \\\\ ')}\\end{bmatrix}`;
-      tex = [
-        '\\begin{aligned}',
-        `\\mathbf{p}(t) &= \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} M \\, \\mathbf{G} \\\\[6pt]`,
-        `M &= ${matrixTex(m)} \\\\ &= ${matrixTex(hermiteConditions())}^{-1} \\\\[6pt]`,
-        `\\mathbf{G} &= ${G} = ${Gnum} \\\\[6pt]`,
-        `\\mathbf{p}(${t()}) &= ${row}\\, M \\, \\mathbf{G} \\\\ &= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
-        '\\end{aligned}',
-      ].join('\n');
-      break;
-    }
-    default: {
-      const basis = KEYS.map((_, j) => `(${polynomialTex(basisPolynomial(j, m))})\\,${P(j)}`);
-      const h = (j: number) =>
-        `${j === 0 ? slot({ kind: 'basis', i: j }, 3, 'i') : signed({ kind: 'basis', i: j }, 3)}\\,${P(j)}`;
-      tex = [
-        '\\begin{aligned}',
-        `\\mathbf{p}(t) &= ${basis[0]} \\\\ &+ ${basis[1]} \\\\ &+ ${basis[2]} \\\\ &+ ${basis[3]} \\\\[6pt]`,
-        `&= H_0(t)\\,${P(0)} + H_1(t)\\,${P(1)} \\\\ &+ H_2(t)\\,${P(2)} + H_3(t)\\,${P(3)} \\\\[6pt]`,
-        `\\mathbf{p}(${t()}) &= ${h(0)} ${h(1)} \\\\ &\\quad ${h(2)} ${h(3)}`,
-        '\\end{aligned}',
-      ].join('\n');
-    }
-  }
-  return narrow === undefined ? { tex, slots } : { tex, slots, narrow };
+  return { slots, slot, signed, P, coordSym, X, num, t };
+}
+
+/** Step 1, linear interpolation: p(0), p(1), x(t) and y(t) by lerp. */
+export function linearStepTex(_m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, P, coordSym, X, num, t } = stepKit(prefix);
+  const head = [
+    `\\mathbf{p}(0) &= ${P(0)} = ${pointSlots(slot, 'p0', 0)} \\\\`,
+    `\\mathbf{p}(1) &= ${P(1)} = ${pointSlots(slot, 'p1', 1)} \\\\[4pt]`,
+    `\\mathbf{p}(t) &= (x(t),\\ y(t)) \\\\`,
+    `x(0) &= ${X(0)}, \\quad x(1) = ${X(1)} \\\\`,
+    `y(0) &= ${coordSym(1)(0)}, \\quad y(1) = ${coordSym(1)(1)} \\\\[4pt]`,
+  ];
+  // each lerp line's parts once (their slots are shared by the wide and the narrow layout)
+  const lerpParts = ([0, 1] as const).map((axis) => {
+    const S = coordSym(axis);
+    return [
+      `${axis === 0 ? 'x' : 'y'}(t) &= ${S(0)} + t(${S(1)} - ${S(0)})`,
+      `= (1-t)\\,${S(0)} + t\\,${S(1)}`,
+      `= (1 - ${t()})(${num('p0', axis, 0)}) + ${t()}\\,(${num('p1', axis, 1)})`,
+      `= ${slot({ kind: 'point', axis }, 2, 'i')}`,
+    ] as const;
+  });
+  const [x, y] = lerpParts as [(typeof lerpParts)[0], (typeof lerpParts)[0]];
+  const lerp = [`\\mathbf{p}(t) &= ${P(0)} + t(${P(1)} - ${P(0)})`, `= (1-t)\\,${P(0)} + t\\,${P(1)}`];
+  const tex = [
+    '\\begin{aligned}',
+    ...head,
+    `${lerp.join(' ')} \\\\[4pt]`,
+    `${x[0]} ${x[1]} \\\\ &${x[2]} ${x[3]} \\\\[2pt]`,
+    `${y[0]} ${y[1]} \\\\ &${y[2]} ${y[3]}`,
+    '\\end{aligned}',
+  ].join('\n');
+  const narrow = [
+    '\\begin{aligned}',
+    ...head,
+    `${lerp[0]} \\\\ &${lerp[1]} \\\\[4pt]`,
+    `${x[0]} \\\\ &${x[1]} \\\\ &${x[2]} \\\\ &${x[3]} \\\\[2pt]`,
+    `${y[0]} \\\\ &${y[1]} \\\\ &${y[2]} \\\\ &${y[3]}`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots, narrow };
+}
+
+/** Step 2, Hermite interpolation: the two points and two tangents. */
+export function hermiteStepTex(_m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, P } = stepKit(prefix);
+  const ends = ['\\mathbf{p}(0)', '\\mathbf{p}(1)', "\\mathbf{p}'(0)", "\\mathbf{p}'(1)"].map(
+    (lhs, i) => [`${lhs} &= ${P(i)}`, `= ${pointSlots(slot, KEYS[i] ?? 'p0', i)}`] as const,
+  );
+  const tex = `\\begin{aligned}${ends.map(([a, b]) => `${a} ${b}`).join(' \\\\\n')}\\end{aligned}`;
+  // each end's value under its name
+  const narrow = `\\begin{aligned}${ends.map(([a, b]) => `${a} \\\\ &${b}`).join(' \\\\[6pt]\n')}\\end{aligned}`;
+  return { tex, slots, narrow };
+}
+
+/** Step 3, coordinate functions: each axis's four end conditions. */
+export function coordinatesStepTex(_m: Mat4, prefix: string): LectureTex {
+  const { slots, coordSym, num } = stepKit(prefix);
+  // per axis its four conditions x(0), x(1), x′(0), x′(1), in the slide's order
+  const conds = ([0, 1] as const).map((axis) => {
+    const c = axis === 0 ? 'x' : 'y';
+    const S = coordSym(axis);
+    return ['(0)', '(1)', "'(0)", "'(1)"].map((at, i) => `${c}${at} &= ${S(i)} = ${num(KEYS[i] ?? 'p0', axis, i)}`);
+  });
+  // two columns: x(0) | x(1) over x′(0) | x′(1); narrow: one column, the same order
+  const pairs = conds.map((q) => `${q[0]} & ${q[1]} \\\\\n${q[2]} & ${q[3]}`);
+  const tex = `\\begin{aligned}${pairs[0]} \\\\[6pt] ${pairs[1]}\\end{aligned}`;
+  const narrow = `\\begin{aligned}${conds.map((q) => q.join(' \\\\\n')).join(' \\\\[6pt]\n')}\\end{aligned}`;
+  return { tex, slots, narrow };
+}
+
+/** Step 4, a cubic is needed: x(t) = At³ + Bt² + Ct + D and x′(t), live. */
+export function cubicStepTex(_m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, t } = stepKit(prefix);
+  const c = (i: number) => slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
+  const head = [`x(t) &= At^3 + Bt^2 + Ct + D \\\\`, `x'(t) &= 3At^2 + 2Bt + C \\\\[6pt]`];
+  const xt = `x(t) &= (${c(0)})\\,t^3 + (${c(1)})\\,t^2 \\\\ &\\quad + (${c(2)})\\,t + (${c(3)}) \\\\`;
+  const dx = [`x'(t) &= 3(${c(0)})\\,t^2`, `+ 2(${c(1)})\\,t + (${c(2)})`] as const;
+  const at = [
+    `x(${t()}) &= ${slot({ kind: 'point', axis: 0 }, 2, 'i')},`,
+    `x'(${t()}) = ${slot({ kind: 'tangent', axis: 0 }, 2, 'i')}`,
+  ] as const;
+  const tex = [
+    '\\begin{aligned}',
+    ...head,
+    xt,
+    `${dx[0]} ${dx[1]} \\\\[6pt]`,
+    `${at[0]} \\quad ${at[1]}`,
+    '\\end{aligned}',
+  ].join('\n');
+  // x′(t) after its first term, and x and x′ at t on lines of their own, aligned apart (the
+  // wider x′(0.300) would push the equations above to the right)
+  const narrow = [
+    '\\begin{gathered}\\begin{aligned}',
+    ...head,
+    xt,
+    `${dx[0]} \\\\ &\\quad ${dx[1]}`,
+    '\\end{aligned} \\\\[10pt] \\begin{aligned}',
+    `${at[0]} \\\\ ${at[1].replace(' = ', ' &= ')}`,
+    '\\end{aligned}\\end{gathered}',
+  ].join('\n');
+  return { tex, slots, narrow };
+}
+
+/** Step 5, solve for A, B, C, D: the conditions matrix and the solve formulas. */
+export function solveStepTex(m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, X, num } = stepKit(prefix);
+  const cond = hermiteConditions();
+  const lhs = `\\begin{bmatrix}${[0, 1, 2, 3].map(X).join(' \\\\ ')}\\end{bmatrix}`;
+  const conds = "\\begin{matrix}x(0) \\\\ x(1) \\\\ x'(0) \\\\ x'(1)\\end{matrix}";
+  const system = `${conds} \\;\\; ${lhs} = ${matrixTex(cond)} \\begin{bmatrix}A \\\\ B \\\\ C \\\\ D\\end{bmatrix}`;
+  const lines = COEF_NAMES.map((name, i) => {
+    const symbolic = rowCombination(m, i, (j) => X(j));
+    const value = slot({ kind: 'coef', i, axis: 0 }, 2, 'i');
+    const terms = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length;
+    if (terms <= 1) return `${name} &= ${symbolic} = ${value}`;
+    // the numbers substituted, two terms a line, so the step fits a projector's column
+    const [first, rest] = rowCombinationLines(m, i, (j) => `(${num(KEYS[j] ?? 'p0', 0, j)})`, 2);
+    return `${name} &= ${symbolic} \\\\ &= ${first} \\\\ &\\quad ${rest} = ${value}`;
+  });
+  const tex = `\\begin{gathered}${system} \\\\[10pt] \\begin{aligned}${lines.join(' \\\\ ')}\\end{aligned}\\end{gathered}`;
+  return { tex, slots };
+}
+
+/** Step 6, the polynomial in the points. */
+export function polynomialStepTex(m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, P, t } = stepKit(prefix);
+  const powers = ['t^3', 't^2', 't', '(1)'];
+  const terms = COEF_NAMES.map((_, i) => {
+    const comb = rowCombination(m, i, (j) => P(j));
+    const single = [0, 1, 2, 3].filter((j) => entry(m, i, j) !== 0).length === 1;
+    return `${single ? comb : `(${comb})`}\\,${powers[i]}`;
+  });
+  const nums = COEF_NAMES.map(
+    (_, i) =>
+      `(${slot({ kind: 'coef', i, axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'coef', i, axis: 1 }, 2, 'i')})\\,${powers[i]}`,
+  );
+  const tex = [
+    '\\begin{aligned}',
+    `\\mathbf{p}(t) &= ${terms[0]} \\\\ &+ ${terms[1]} \\\\ &+ ${terms[2]} + ${terms[3]} \\\\[6pt]`,
+    `&= ${nums[0]} \\\\ &+ ${nums[1]} \\\\ &+ ${nums[2]} \\\\ &+ ${nums[3]} \\\\[4pt]`,
+    `\\mathbf{p}(${t()}) &= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots };
+}
+
+/** Step 7, the matrix form [t³ t² t 1] · M · G. */
+export function matrixStepTex(m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, P, t } = stepKit(prefix);
+  const G = `\\begin{bmatrix}${[0, 1, 2, 3].map(P).join(' \\\\ ')}\\end{bmatrix}`;
+  const row = `\\begin{bmatrix}${[0, 1, 2].map((i) => slot({ kind: 'row', i }, 3, 't')).join(' & ')} & 1\\end{bmatrix}`;
+  const Gnum = `\\begin{bmatrix}${KEYS.map(
+    (key, i) =>
+      `${colored(i, slot({ kind: 'entry', key, axis: 0 }))} & ${colored(i, slot({ kind: 'entry', key, axis: 1 }))}`,
+  ).join(' \\\\ ')}\\end{bmatrix}`;
+  const tex = [
+    '\\begin{aligned}',
+    `\\mathbf{p}(t) &= \\begin{bmatrix}t^3 & t^2 & t & 1\\end{bmatrix} M \\, \\mathbf{G} \\\\[6pt]`,
+    `M &= ${matrixTex(m)} \\\\ &= ${matrixTex(hermiteConditions())}^{-1} \\\\[6pt]`,
+    `\\mathbf{G} &= ${G} = ${Gnum} \\\\[6pt]`,
+    `\\mathbf{p}(${t()}) &= ${row}\\, M \\, \\mathbf{G} \\\\ &= (${slot({ kind: 'point', axis: 0 }, 2, 'i')},\\ ${slot({ kind: 'point', axis: 1 }, 2, 'i')})`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots };
+}
+
+/** Step 8, the basis functions Hᵢ(t). */
+export function basisStepTex(m: Mat4, prefix: string): LectureTex {
+  const { slots, slot, signed, P, t } = stepKit(prefix);
+  const basis = KEYS.map((_, j) => `(${polynomialTex(basisPolynomial(j, m))})\\,${P(j)}`);
+  const h = (j: number) =>
+    `${j === 0 ? slot({ kind: 'basis', i: j }, 3, 'i') : signed({ kind: 'basis', i: j }, 3)}\\,${P(j)}`;
+  const tex = [
+    '\\begin{aligned}',
+    `\\mathbf{p}(t) &= ${basis[0]} \\\\ &+ ${basis[1]} \\\\ &+ ${basis[2]} \\\\ &+ ${basis[3]} \\\\[6pt]`,
+    `&= H_0(t)\\,${P(0)} + H_1(t)\\,${P(1)} \\\\ &+ H_2(t)\\,${P(2)} + H_3(t)\\,${P(3)} \\\\[6pt]`,
+    `\\mathbf{p}(${t()}) &= ${h(0)} ${h(1)} \\\\ &\\quad ${h(2)} ${h(3)}`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots };
 }

@@ -1,5 +1,5 @@
 /**
- * The splines lesson's equations (steps 9–13, lecture.ts), as TeX with live slots and as the
+ * The splines lesson's equations (its records are in splineSteps.ts), as TeX with live slots and as the
  * spoken twin, sentence for sentence. Every number is read from the spline itself: the knot the
  * formulas are about is the selected knot if it is a join (an interior knot, or any knot of a
  * closed spline), else knot 1; its neighbours follow the rules' end convention (reflection past
@@ -105,9 +105,9 @@ const Q = {
   oneMinusC: live('1-c', (f) => 1 - f.tension),
 };
 
-/** The TeX and the speech of splines step n (global 9 … 13), built side by side. */
-export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
-  const { slots, slot } = slotter(`sp${n}`);
+/** The helpers a step's equations are written with: slots for the TeX, `say` for the speech. */
+function splineKit(prefix: string) {
+  const { slots, slot } = slotter(prefix);
   const lines: SpeechLine[] = [];
   const say = (...parts: (string | SpokenSlot)[]) => lines.push(parts);
   const s = (v: SlotValue, digits = 2): SpokenSlot => ({ value: v, digits });
@@ -129,98 +129,117 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
   };
   const spokenVec = (f: (axis: 0 | 1) => SlotValue): SpeechLine => ['(', s(f(0)), ', ', s(f(1)), ')'];
   const knotWord = (offset: number): SpeechLine => ['p ', s(Q.index(offset), 0)];
-  let body: string[];
-  switch (n) {
-    case 9:
-      body = [
-        `\\mathbf{p}(u) &= [t^3\\ t^2\\ t\\ 1]\\; M\\; G_i, \\quad i = \\lfloor u \\rfloor,\\ t = u - i \\\\[4pt]`,
-        `G_{${idx(-1)}} &= \\begin{bmatrix} ${P(-1)} \\\\ ${P(0)} \\\\ \\mathrm{out}_{${idx(-1)}} \\\\ \\mathrm{in}_{${idx(0)}} \\end{bmatrix} = ${col(-1, 0, Q.outPrev, Q.inT)} \\\\[4pt]`,
-        `G_{${idx(0)}} &= \\begin{bmatrix} ${P(0)} \\\\ ${P(1)} \\\\ \\mathrm{out}_{${idx(0)}} \\\\ \\mathrm{in}_{${idx(1)}} \\end{bmatrix} = ${col(0, 1, Q.outT, Q.inNext)} \\\\[4pt]`,
-        `\\text{join: } ${P(0)} &= ${pt(0)}`,
-      ];
-      say(
-        'p of u equals the row t cubed, t squared, t, 1, times M, times G i, where i is the whole part of u and t is u minus i',
-      );
-      say(
-        'segment ',
-        s(Q.index(-1), 0),
-        ' has G equal to ',
-        ...knotWord(-1),
-        ', ',
-        ...knotWord(0),
-        ', out ',
-        s(Q.index(-1), 0),
-        ', in ',
-        s(Q.index(0), 0),
-        '; equals ',
-        ...spokenPt(-1),
-        ', ',
-        ...spokenPt(0),
-        ', ',
-        ...spokenVec(Q.outPrev),
-        ', ',
-        ...spokenVec(Q.inT),
-      );
-      say(
-        'segment ',
-        s(Q.index(0), 0),
-        ' has G equal to ',
-        ...knotWord(0),
-        ', ',
-        ...knotWord(1),
-        ', out ',
-        s(Q.index(0), 0),
-        ', in ',
-        s(Q.index(1), 0),
-        '; equals ',
-        ...spokenPt(0),
-        ', ',
-        ...spokenPt(1),
-        ', ',
-        ...spokenVec(Q.outT),
-        ', ',
-        ...spokenVec(Q.inNext),
-      );
-      say(
-        'the join ',
-        ...knotWord(0),
-        ' equals ',
-        ...spokenPt(0),
-        ', the end of one segment and the start of the next',
-      );
-      break;
-    case 10:
-      body = [
-        `\\mathbf{p}'(u^-) &= \\mathrm{in}_{${idx(0)}} = ${vec(Q.inT)} \\\\`,
-        `\\mathbf{p}'(u^+) &= \\mathrm{out}_{${idx(0)}} = ${vec(Q.outT)} \\\\[4pt]`,
-        `|\\mathbf{p}'(u^+) - \\mathbf{p}'(u^-)| &= ${slot(Q.c1, 3, 'i')} \\\\`,
-        `\\angle(\\mathrm{in}, \\mathrm{out}) &= ${slot(Q.angle, 1, 'i')}^\\circ, \\quad |\\Delta \\mathbf{p}''| = ${slot(Q.c2, 2, 'i')} \\\\[4pt]`,
-        `\\text{C0: } & \\mathbf{p}(u^-) = \\mathbf{p}(u^+) \\text{ (always)} \\\\`,
-        `\\text{G1: } & \\angle = 0^\\circ \\qquad \\text{C1: } \\mathrm{in} = \\mathrm{out}`,
-      ];
-      say(
-        'at knot ',
-        s(Q.index(0), 0),
-        ', p prime from the left is in equals ',
-        ...spokenVec(Q.inT),
-        '; from the right, out equals ',
-        ...spokenVec(Q.outT),
-      );
-      say(
-        'the jump in p prime is ',
-        s(Q.c1, 3),
-        '; the angle between them is ',
-        s(Q.angle, 1),
-        ' degrees; the jump in p double prime is ',
-        s(Q.c2, 2),
-      );
-      say('C0: the segments meet, always. G1: the angle is 0 degrees. C1: in equals out');
-      break;
-    case 11:
-    case 12: {
-      const cardinal = n === 12;
+  return { slots, slot, lines, say, s, idx, P, pt, vec, spokenPt, col, spokenVec, knotWord };
+}
+
+type Kit = ReturnType<typeof splineKit>;
+
+/** The TeX and the speech of one step, built side by side from its body (the TeX lines; `say` fills the speech). */
+function build(prefix: string, body: (k: Kit) => string[]): { tex: LectureTex; speech: Speech } {
+  const k = splineKit(prefix);
+  const { slots, lines } = k;
+  const texLines = body(k);
+  const tex = ['\\begin{aligned}', ...texLines, '\\end{aligned}'].join('\n');
+  return { tex: { tex, slots }, speech: { lines } };
+}
+
+/** Joining two segments: G of the segments either side of the knot. */
+export const joinStep = (prefix: string): { tex: LectureTex; speech: Speech } =>
+  build(prefix, (k) => {
+    const { say, s, idx, P, pt, spokenPt, col, spokenVec, knotWord } = k;
+    const body = [
+      `\\mathbf{p}(u) &= [t^3\\ t^2\\ t\\ 1]\\; M\\; G_i, \\quad i = \\lfloor u \\rfloor,\\ t = u - i \\\\[4pt]`,
+      `G_{${idx(-1)}} &= \\begin{bmatrix} ${P(-1)} \\\\ ${P(0)} \\\\ \\mathrm{out}_{${idx(-1)}} \\\\ \\mathrm{in}_{${idx(0)}} \\end{bmatrix} = ${col(-1, 0, Q.outPrev, Q.inT)} \\\\[4pt]`,
+      `G_{${idx(0)}} &= \\begin{bmatrix} ${P(0)} \\\\ ${P(1)} \\\\ \\mathrm{out}_{${idx(0)}} \\\\ \\mathrm{in}_{${idx(1)}} \\end{bmatrix} = ${col(0, 1, Q.outT, Q.inNext)} \\\\[4pt]`,
+      `\\text{join: } ${P(0)} &= ${pt(0)}`,
+    ];
+    say(
+      'p of u equals the row t cubed, t squared, t, 1, times M, times G i, where i is the whole part of u and t is u minus i',
+    );
+    say(
+      'segment ',
+      s(Q.index(-1), 0),
+      ' has G equal to ',
+      ...knotWord(-1),
+      ', ',
+      ...knotWord(0),
+      ', out ',
+      s(Q.index(-1), 0),
+      ', in ',
+      s(Q.index(0), 0),
+      '; equals ',
+      ...spokenPt(-1),
+      ', ',
+      ...spokenPt(0),
+      ', ',
+      ...spokenVec(Q.outPrev),
+      ', ',
+      ...spokenVec(Q.inT),
+    );
+    say(
+      'segment ',
+      s(Q.index(0), 0),
+      ' has G equal to ',
+      ...knotWord(0),
+      ', ',
+      ...knotWord(1),
+      ', out ',
+      s(Q.index(0), 0),
+      ', in ',
+      s(Q.index(1), 0),
+      '; equals ',
+      ...spokenPt(0),
+      ', ',
+      ...spokenPt(1),
+      ', ',
+      ...spokenVec(Q.outT),
+      ', ',
+      ...spokenVec(Q.inNext),
+    );
+    say('the join ', ...knotWord(0), ' equals ', ...spokenPt(0), ', the end of one segment and the start of the next');
+    return body;
+  });
+
+/** C0, G1, C1: the tangents either side of the join, measured. */
+export const continuityStep = (prefix: string): { tex: LectureTex; speech: Speech } =>
+  build(prefix, (k) => {
+    const { slot, say, s, idx, vec, spokenVec } = k;
+    const body = [
+      `\\mathbf{p}'(u^-) &= \\mathrm{in}_{${idx(0)}} = ${vec(Q.inT)} \\\\`,
+      `\\mathbf{p}'(u^+) &= \\mathrm{out}_{${idx(0)}} = ${vec(Q.outT)} \\\\[4pt]`,
+      `|\\mathbf{p}'(u^+) - \\mathbf{p}'(u^-)| &= ${slot(Q.c1, 3, 'i')} \\\\`,
+      `\\angle(\\mathrm{in}, \\mathrm{out}) &= ${slot(Q.angle, 1, 'i')}^\\circ, \\quad |\\Delta \\mathbf{p}''| = ${slot(Q.c2, 2, 'i')} \\\\[4pt]`,
+      `\\text{C0: } & \\mathbf{p}(u^-) = \\mathbf{p}(u^+) \\text{ (always)} \\\\`,
+      `\\text{G1: } & \\angle = 0^\\circ \\qquad \\text{C1: } \\mathrm{in} = \\mathrm{out}`,
+    ];
+    say(
+      'at knot ',
+      s(Q.index(0), 0),
+      ', p prime from the left is in equals ',
+      ...spokenVec(Q.inT),
+      '; from the right, out equals ',
+      ...spokenVec(Q.outT),
+    );
+    say(
+      'the jump in p prime is ',
+      s(Q.c1, 3),
+      '; the angle between them is ',
+      s(Q.angle, 1),
+      ' degrees; the jump in p double prime is ',
+      s(Q.c2, 2),
+    );
+    say('C0: the segments meet, always. G1: the angle is 0 degrees. C1: in equals out');
+    return body;
+  });
+
+/** Catmull-Rom and cardinal: the tangent from the neighbours (cardinal: times 1 − c). */
+const neighbourStep =
+  (cardinal: boolean) =>
+  (prefix: string): { tex: LectureTex; speech: Speech } =>
+    build(prefix, (k) => {
+      const { slot, say, s, idx, P, pt, vec, spokenPt, spokenVec, knotWord } = k;
       const factor = cardinal ? `(1 - ${slot(Q.tension, 2, 'i')})` : '';
-      body = [
+      const body = [
         `\\mathbf{m}_{${idx(0)}} &= ${cardinal ? '(1 - c)\\,' : ''}\\tfrac{1}{2}\\,(${P(1)} - ${P(-1)}) \\\\`,
         ...(cardinal
           ? [`&= ${factor}\\tfrac{1}{2}\\,[\\,${pt(1)} \\\\ &\\qquad - ${pt(-1)}\\,] \\\\`]
@@ -252,38 +271,46 @@ export function splineStep(n: number): { tex: LectureTex; speech: Speech } {
         ', the in and the out tangent',
       );
       if (cardinal) say('c equals ', s(Q.tension), '; c equal to 0 is Catmull-Rom; c equal to 1 gives zero tangents');
-      break;
-    }
-    default:
-      body = [
-        `d_k &= |\\mathbf{p}_{k+1} - \\mathbf{p}_k|^{\\alpha}, \\quad \\alpha = ${slot(Q.alpha, 2, 'i')} \\\\`,
-        `d_{${idx(-1)}} &= ${slot(Q.d(0), 3, 'i')},\\ \\ d_{${idx(0)}} = ${slot(Q.d(1), 3, 'i')},\\ \\ d_{${idx(1)}} = ${slot(Q.d(2), 3, 'i')} \\\\[4pt]`,
-        `\\mathbf{m}_{${idx(0)}} &= \\frac{${P(0)} - ${P(-1)}}{d_{${idx(-1)}}} - \\frac{${P(1)} - ${P(-1)}}{d_{${idx(-1)}} + d_{${idx(0)}}} + \\frac{${P(1)} - ${P(0)}}{d_{${idx(0)}}} \\\\[4pt]`,
-        `\\mathrm{out}_{${idx(0)}} &= d_{${idx(0)}}\\,\\mathbf{m}_{${idx(0)}} = ${vec(Q.outT)} \\\\`,
-        `\\alpha &= 0 \\text{ uniform},\\ \\ 1 \\text{ chordal} \\\\`,
-        `\\alpha &= \\tfrac12 \\text{ centripetal: no loops}`,
-      ];
-      say('d k equals the distance from p k to p k plus 1, to the power alpha; alpha equals ', s(Q.alpha));
-      say(
-        'd ',
-        s(Q.index(-1), 0),
-        ' equals ',
-        s(Q.d(0), 3),
-        ', d ',
-        s(Q.index(0), 0),
-        ' equals ',
-        s(Q.d(1), 3),
-        ', d ',
-        s(Q.index(1), 0),
-        ' equals ',
-        s(Q.d(2), 3),
-      );
-      say(
-        'the tangent over the knot parameter, m, is the difference quotient to the left over d before, minus the chord over both intervals, plus the difference quotient to the right',
-      );
-      say('out ', s(Q.index(0), 0), ' equals d times m, equals ', ...spokenVec(Q.outT));
-      say('alpha 0 is uniform, one half is centripetal, which never loops within a segment, 1 is chordal');
-  }
-  const tex = ['\\begin{aligned}', ...body, '\\end{aligned}'].join('\n');
-  return { tex: { tex, slots }, speech: { lines } };
-}
+      return body;
+    });
+
+/** Centripetal: the knot intervals |Δp|^α and the non-uniform tangent. */
+export const centripetalStep = (prefix: string): { tex: LectureTex; speech: Speech } =>
+  build(prefix, (k) => {
+    const { slot, say, s, idx, P, vec, spokenVec } = k;
+    const body = [
+      `d_k &= |\\mathbf{p}_{k+1} - \\mathbf{p}_k|^{\\alpha}, \\quad \\alpha = ${slot(Q.alpha, 2, 'i')} \\\\`,
+      `d_{${idx(-1)}} &= ${slot(Q.d(0), 3, 'i')},\\ \\ d_{${idx(0)}} = ${slot(Q.d(1), 3, 'i')},\\ \\ d_{${idx(1)}} = ${slot(Q.d(2), 3, 'i')} \\\\[4pt]`,
+      `\\mathbf{m}_{${idx(0)}} &= \\frac{${P(0)} - ${P(-1)}}{d_{${idx(-1)}}} - \\frac{${P(1)} - ${P(-1)}}{d_{${idx(-1)}} + d_{${idx(0)}}} + \\frac{${P(1)} - ${P(0)}}{d_{${idx(0)}}} \\\\[4pt]`,
+      `\\mathrm{out}_{${idx(0)}} &= d_{${idx(0)}}\\,\\mathbf{m}_{${idx(0)}} = ${vec(Q.outT)} \\\\`,
+      `\\alpha &= 0 \\text{ uniform},\\ \\ 1 \\text{ chordal} \\\\`,
+      `\\alpha &= \\tfrac12 \\text{ centripetal: no loops}`,
+    ];
+    say('d k equals the distance from p k to p k plus 1, to the power alpha; alpha equals ', s(Q.alpha));
+    say(
+      'd ',
+      s(Q.index(-1), 0),
+      ' equals ',
+      s(Q.d(0), 3),
+      ', d ',
+      s(Q.index(0), 0),
+      ' equals ',
+      s(Q.d(1), 3),
+      ', d ',
+      s(Q.index(1), 0),
+      ' equals ',
+      s(Q.d(2), 3),
+    );
+    say(
+      'the tangent over the knot parameter, m, is the difference quotient to the left over d before, minus the chord over both intervals, plus the difference quotient to the right',
+    );
+    say('out ', s(Q.index(0), 0), ' equals d times m, equals ', ...spokenVec(Q.outT));
+    say('alpha 0 is uniform, one half is centripetal, which never loops within a segment, 1 is chordal');
+    return body;
+  });
+
+/** Catmull-Rom: the tangent from the neighbours. */
+export const catmullRomStep = neighbourStep(false);
+
+/** Cardinal splines: the same tangent times 1 − c. */
+export const cardinalStep = neighbourStep(true);

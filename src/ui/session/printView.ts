@@ -6,11 +6,10 @@
  * so it is there for `beforeprint`). Ctrl+P prints the current step; "Print step" does the same,
  * "Print all steps" prints steps 1..8 one per page. The sheet is emptied on `afterprint`.
  */
-import { HERMITE_MATRIX } from '../../math/hermite';
 import type { View } from '../../math/space';
 import { stateSvg } from '../../model/figures/figures';
 import { LECTURE_LENGTH, stepAt } from '../../model/lessons/lecture';
-import { matrixFormTex, stepTex } from '../../model/lessons/lectureTex';
+import { lessonStepTex } from '../../model/lessons/lessonContent';
 import type { AppState } from '../../model/state/intents';
 import { reduce, type Store } from '../../model/state/store';
 import { byId, h, importSvg } from '../kit/dom';
@@ -25,10 +24,7 @@ export function attachPrint(doc: Document, store: Store, view: () => View): void
   const texFor = (n: number): TexPanel => {
     let p = tex.get(n);
     if (!p) {
-      p = createTexPanel(
-        h('div', { class: 'print-page__tex tex' }),
-        n === 0 ? matrixFormTex(HERMITE_MATRIX) : stepTex(n, HERMITE_MATRIX),
-      );
+      p = createTexPanel(h('div', { class: 'print-page__tex tex' }), lessonStepTex(n));
       tex.set(n, p);
     }
     return p;

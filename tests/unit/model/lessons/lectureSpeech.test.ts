@@ -1,18 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { HERMITE_MATRIX, hermiteConditions, type Mat4 } from '../../../../src/math/hermite';
-import {
-  coefficientsSpeech,
-  lerpSpeech,
-  matrixFormSpeech,
-  stepSpeech,
-} from '../../../../src/model/lessons/lectureSpeech';
+import { stepAt } from '../../../../src/model/lessons/lecture';
+import { coefficientsSpeech, lerpSpeech, matrixFormSpeech } from '../../../../src/model/lessons/lectureSpeech';
 import {
   coefficientsTex,
   type LectureTex,
   lerpTex,
   matrixFormTex,
   type SlotValue,
-  stepTex,
 } from '../../../../src/model/lessons/lectureTex';
 import {
   quantityKey,
@@ -31,6 +26,10 @@ const texQuantities = (tex: LectureTex) =>
 /** A speech's text with fixed, distinguishable values: entries 1.25, everything else −0.5. */
 const spoken = (speech: Speech, valueAt: (v: SlotValue) => number = () => -0.5) =>
   speech.lines.map((l) => speakLine(l, valueAt)).join('. ');
+
+/** Lecture step n's TeX and speech from its record (the slot ids the app gives it). */
+const stepTex = (n: number, m: Mat4) => stepAt(n).tex(m, `st${n}`);
+const stepSpeech = (n: number, m: Mat4) => stepAt(n).speech(m);
 
 const STEPS = [1, 2, 3, 4, 5, 6, 7, 8];
 

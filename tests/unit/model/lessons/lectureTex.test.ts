@@ -1,13 +1,16 @@
 import { describe, expect, it } from 'vitest';
-import { HERMITE_MATRIX } from '../../../../src/math/hermite';
+import { HERMITE_MATRIX, type Mat4 } from '../../../../src/math/hermite';
+import { stepAt } from '../../../../src/model/lessons/lecture';
 import {
   coefficientsTex,
   lerpTex,
   matrixFormTex,
   matrixTex,
   polynomialTex,
-  stepTex,
 } from '../../../../src/model/lessons/lectureTex';
+
+/** Lecture step n's TeX from its record, with the slot ids the app gives it. */
+const stepTex = (n: number, m: Mat4) => stepAt(n).tex(m, `st${n}`);
 
 describe('lecture TeX (generated from the matrix)', () => {
   it('writes the basis polynomials as the lecture does', () => {

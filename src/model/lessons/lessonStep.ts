@@ -1,0 +1,108 @@
+/**
+ * What a lesson step is: one record holding everything the step says and shows — its stable id,
+ * title, sentence, mode, canvas switches, panels, the rule or basis it enforces, and its
+ * equations as TeX and as speech. A lesson is a readonly list of these records
+ * (hermiteSteps.ts, splineSteps.ts, basesSteps.ts); lecture.ts derives the step numbers, the
+ * clicker order and the lookups from the lists, so adding a step is adding a record.
+ */
+import type { Mat4 } from '../../math/hermite';
+import type { TangentRule } from '../../math/splineRules';
+import type { ChoiceId } from '../bases/basisChoice';
+import type { Spline } from '../spline/spline';
+import type { Mode } from '../state/scene';
+import type { LectureTex } from './lectureTex';
+import type { Speech } from './speechWords';
+
+/** Panels a step can point at. */
+export type PanelId =
+  | 'step'
+  | 'basis'
+  | 'coords'
+  | 'matrix'
+  | 'coef'
+  | 'geometry'
+  | 'bases'
+  | 'custom'
+  | 'forms'
+  | 'shader';
+
+/** Every panel id, in the page's order (the `panels=` link key takes these). */
+export const PANEL_IDS: readonly PanelId[] = [
+  'step',
+  'basis',
+  'coords',
+  'geometry',
+  'bases',
+  'custom',
+  'matrix',
+  'coef',
+  'forms',
+  'shader',
+];
+
+/** A lesson's link name. */
+export type LessonId = 'hermite' | 'splines' | 'bases';
+
+/** One step, whole. */
+export interface LectureStep {
+  /**
+   * The step's name in links (`step=matrix-form`): lowercase words joined by hyphens, unique
+   * across all lessons, never a number, and never renamed (links and saved work name it).
+   */
+  readonly id: string;
+  readonly title: string;
+  /** One sentence for the lecturer to say (shown under the title). */
+  readonly say: string;
+  readonly mode: Mode;
+  /** Canvas: the tangent arrows and handles, the moving point p(t) and its tangent, the weights. */
+  readonly tangents: boolean;
+  readonly movingPoint: boolean;
+  readonly weights: boolean;
+  /**
+   * The panels this step shows. In a lecture step the side column holds only the step (its TeX
+   * carries all of the slide's maths); under the canvas only these plots show, in a row of fixed
+   * height, so the canvas never moves between steps. (The Geometry table stays as an input tool
+   * in normal mode; Explore shows everything.)
+   */
+  readonly focus: readonly PanelId[];
+  /** Splines lesson only: the rule the step teaches (set on entering the step). */
+  readonly rule?: TangentRule;
+  /** Splines lesson only: the spline to start from when the scene is the lecture's single segment. */
+  readonly start?: Spline;
+  /**
+   * Bases lesson only: the basis the step shows (set on entering it, keeping the curve). Steps
+   * without one teach the Hermite basis, and show any other basis as Hermite.
+   */
+  readonly basis?: ChoiceId | 'any';
+  /**
+   * The step's equations with live slots, from the lecture's matrix M (the app passes the
+   * Hermite matrix; tests pass others to show nothing is hand-typed). `prefix` makes the slot
+   * ids unique on the page; lecture.ts hands it out (`lessonStepTex`).
+   */
+  readonly tex: (m: Mat4, prefix: string) => LectureTex;
+  /** The same equations as sentences, parallel to `tex`. */
+  readonly speech: (m: Mat4) => Speech;
+}
+
+/** Alias: every lesson's steps are the same kind of record. */
+export type LessonStep = LectureStep;
+
+/** A lesson as written: its link name, title, slot-id prefix and its steps in order. */
+export interface LessonSpec {
+  readonly id: LessonId;
+  readonly title: string;
+  /** Slot ids of its steps are `${slotPrefix}${global number}-k` (st, sp, bs: as they have always been). */
+  readonly slotPrefix: string;
+  readonly steps: readonly LectureStep[];
+}
+
+/**
+ * The `tex` and `speech` fields of a step whose equations are built side by side by one function
+ * (the splines and bases lessons): each field builds and keeps its half.
+ */
+export const sideBySide = (
+  build: (prefix: string) => { readonly tex: LectureTex; readonly speech: Speech },
+): Pick<LectureStep, 'tex' | 'speech'> => ({
+  tex: (_m, prefix) => build(prefix).tex,
+  speech: () => build('speech').speech,
+});

@@ -1,0 +1,103 @@
+/**
+ * The second lesson, Splines: it goes on from the seed lecture's last slide with the same
+ * navigation and clicker keys. Each step names the tangent rule it teaches and the spline it
+ * starts from when the canvas holds only the lecture's segment; its equations are in
+ * splineLesson.ts.
+ */
+import { knotOf, type Spline } from '../spline/spline';
+import type { LectureStep } from './lessonStep';
+import { sideBySide } from './lessonStep';
+import { cardinalStep, catmullRomStep, centripetalStep, continuityStep, joinStep } from './splineLesson';
+
+const knot = knotOf;
+
+/**
+ * The splines lesson's curve: three knots, the middle one a C0 corner (in and out differ), so
+ * the first step shows two segments meeting and the second has something to repair.
+ */
+const JOIN_START: Spline = {
+  closed: false,
+  rule: { kind: 'manual' },
+  knots: [knot([-1.6, -0.6], [1.5, 2]), knot([0, 0.4], [2, 0.5], [1, -1.5]), knot([1.6, -0.4], [1.5, 1])],
+};
+
+/** Five knots for the neighbour rules (Catmull-Rom and cardinal): a wave. */
+const WAVE_START: Spline = {
+  closed: false,
+  rule: { kind: 'catmull-rom', alpha: 0 },
+  knots: [
+    knot([-1.8, -0.5], [0, 0]),
+    knot([-0.9, 0.6], [0, 0]),
+    knot([0, -0.4], [0, 0]),
+    knot([0.9, 0.7], [0, 0]),
+    knot([1.8, -0.3], [0, 0]),
+  ],
+};
+
+/**
+ * Uneven spacing for the centripetal step: two knots close together between long chords. Uniform Catmull-Rom
+ * overshoots into a loop there; centripetal (α = ½) does not (Yuksel et al. 2011).
+ */
+const LOOP_START: Spline = {
+  closed: false,
+  rule: { kind: 'catmull-rom', alpha: 0.5 },
+  knots: [knot([-1.8, -0.9], [0, 0]), knot([-0.2, 0.9], [0, 0]), knot([0.05, 0.75], [0, 0]), knot([1.8, -0.9], [0, 0])],
+};
+
+/** What every splines step shows: the Hermite curve, its tangents, the moving point and the coordinate plot. */
+const SPLINE_STEP = {
+  mode: 'hermite',
+  tangents: true,
+  movingPoint: true,
+  weights: false,
+  focus: ['step', 'coords'],
+} as const;
+
+/** The splines lesson's steps, in order. */
+export const SPLINE_STEPS: readonly LectureStep[] = [
+  {
+    id: 'joins',
+    title: 'Joining two segments',
+    say: 'A spline is Hermite segments end to end: segment i uses G = [pᵢ, pᵢ₊₁, outᵢ, inᵢ₊₁] and the same matrix M.',
+    ...SPLINE_STEP,
+    rule: { kind: 'manual' },
+    start: JOIN_START,
+    ...sideBySide(joinStep),
+  },
+  {
+    id: 'continuity',
+    title: 'C0, G1, C1',
+    say: 'The segments always meet (C0); the join is G1 when in and out point the same way, C1 when they are equal.',
+    ...SPLINE_STEP,
+    rule: { kind: 'manual' },
+    start: JOIN_START,
+    ...sideBySide(continuityStep),
+  },
+  {
+    id: 'neighbours',
+    title: 'Catmull-Rom: tangents from the neighbours',
+    say: 'Let the neighbours choose: the tangent at pᵢ is half the chord from pᵢ₋₁ to pᵢ₊₁, so every join is C1.',
+    ...SPLINE_STEP,
+    rule: { kind: 'catmull-rom', alpha: 0 },
+    start: WAVE_START,
+    ...sideBySide(catmullRomStep),
+  },
+  {
+    id: 'tension',
+    title: 'Cardinal splines: tension',
+    say: 'Scale those tangents by (1 − c): c = 0 is Catmull-Rom, c = 1 gives zero tangents and corners at the knots.',
+    ...SPLINE_STEP,
+    rule: { kind: 'cardinal', tension: 0.5 },
+    start: WAVE_START,
+    ...sideBySide(cardinalStep),
+  },
+  {
+    id: 'centripetal',
+    title: 'Centripetal: no cusps, no loops',
+    say: 'Space the knots by distance to the power α: α = ½ (centripetal) never loops within a segment; uniform (α = 0) can.',
+    ...SPLINE_STEP,
+    rule: { kind: 'catmull-rom', alpha: 0.5 },
+    start: LOOP_START,
+    ...sideBySide(centripetalStep),
+  },
+];
