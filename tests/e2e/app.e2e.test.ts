@@ -223,7 +223,7 @@ describe('lecture', () => {
     expect((await appState(page)).step).toBe(4);
     await page.keyboard.press('ArrowLeft');
     expect((await appState(page)).step).toBe(3);
-    await page.waitForFunction(() => location.hash.includes('step=3'));
+    await page.waitForFunction(() => location.hash.includes('step=coordinates'));
     // the clicker keeps working after the lecturer touched the t slider (PageDown would move t)
     const t = (await appState(page)).scene.t;
     await page.focus('#t');

@@ -206,7 +206,7 @@ describe('the postMessage interface', () => {
     await ask(page, { hermiteLab: 1, type: 'setStep', id: 's', step: 3 });
     let got = await answers(page, 1);
     expect(got[0]).toMatchObject({ hermiteLab: 1, type: 'scene', id: 's' });
-    expect(got[0]?.link).toMatch(/&step=3&embed=1&panels=matrix,basis$/);
+    expect(got[0]?.link).toMatch(/&step=coordinates&embed=1&panels=matrix,basis$/);
     expect((await embedState(frame)).step).toBe(3);
 
     await ask(page, { hermiteLab: 1, type: 'setScene', id: 7, link: 'p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.25&step=2' });
@@ -223,7 +223,7 @@ describe('the postMessage interface', () => {
       hermiteLab: 1,
       type: 'scene',
       id: 'g',
-      link: 'p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.25&mode=hermite&step=2&embed=1&panels=matrix,basis',
+      link: 'p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.25&mode=hermite&step=hermite&embed=1&panels=matrix,basis',
     });
 
     await ask(page, { hermiteLab: 1, type: 'setScene', id: 'bad', link: 't=2' });
@@ -254,7 +254,7 @@ describe('the postMessage interface', () => {
       ['scene', 'a'],
       ['scene', 'b'],
     ]);
-    expect(got[1]?.link).toContain('step=4');
+    expect(got[1]?.link).toContain('step=cubic');
     expect((await embedState(frame)).step).toBe(4);
     await page.context().close();
   });

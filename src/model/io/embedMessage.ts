@@ -5,8 +5,9 @@
  * message and a link are refused for the same reasons). Anything else reads as `ignore`: the
  * embed does not answer it at all. The README ("Embedding") documents it.
  */
-import { LECTURE_LENGTH } from '../lessons/lecture';
+import { COURSE } from '../lessons/lecture';
 import { type LinkState, MAX_LINK_LENGTH, parseLink } from './link';
+import { MAX_NUMBERED_STEP, stepOfKey } from './stepKey';
 
 /** A request's id, echoed in the answer: a short string or a safe integer. */
 export type MessageId = string | number;
@@ -17,6 +18,7 @@ export const MAX_ID_LENGTH = 64;
 /** What a parent may ask. */
 export type EmbedRequest =
   | { readonly type: 'setScene'; readonly id: MessageId | null; readonly link: LinkState }
+  /** `step`: the app's step number, read from the message's step id or old number (stepKey.ts). */
   | { readonly type: 'setStep'; readonly id: MessageId | null; readonly step: number }
   | { readonly type: 'getScene'; readonly id: MessageId | null }
   | { readonly type: 'getExercise'; readonly id: MessageId | null };
@@ -95,11 +97,17 @@ export function readMessage(data: unknown): ReadMessage {
         : { kind: 'refuse', id, errors: r.errors };
     }
     case 'setStep': {
+      // A step's id, as links write it (`'matrix-form'`), or the seed lecture's number 0 … 8 as
+      // messages carried before steps had ids. Any other string is not a request (as before).
       const step = m.step;
-      if (typeof step !== 'number' || !Number.isInteger(step)) return IGNORE;
-      if (step < 0 || step > LECTURE_LENGTH)
-        return { kind: 'refuse', id, errors: [`step: ${step} is outside 0 … ${LECTURE_LENGTH}.`] };
-      return { kind: 'request', request: { type, id, step } };
+      const named = typeof step === 'string' && COURSE.numbers.has(step);
+      if (!named && (typeof step !== 'number' || !Number.isInteger(step))) return IGNORE;
+      if (typeof step === 'number' && (step < 0 || step > MAX_NUMBERED_STEP))
+        return { kind: 'refuse', id, errors: [`step: ${step} is outside 0 … ${MAX_NUMBERED_STEP}.`] };
+      const r = stepOfKey(COURSE, undefined, named ? { kind: 'id', id: step } : { kind: 'number', n: Number(step) });
+      return r.ok
+        ? { kind: 'request', request: { type, id, step: r.value } }
+        : { kind: 'refuse', id, errors: r.errors };
     }
     case 'getScene':
     case 'getExercise':

@@ -1,6 +1,8 @@
 /**
  * The shareable link: the URL hash holds the whole scene, in a form a lecturer can write by hand:
- *   #p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.5&mode=hermite&step=3&projector=1&ex=loop
+ *   #p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.5&mode=hermite&step=coordinates&projector=1&ex=loop
+ * A step is named by its stable id (`step=coordinates`); the numbered forms links carried before
+ * (`step=3`, `lesson=splines&step=2`) still open the same steps (stepKey.ts has the grammar).
  * The grammar is written down in the README ("Links"); this file follows it exactly. Missing
  * keys take the default scene's values; unknown keys are ignored entirely (their values are not
  * even %-decoded); any invalid value of a known key rejects the whole link with sentences naming
@@ -10,14 +12,14 @@
 import { hermiteOfRows } from '../bases/basisGeometry';
 import { groupDigits, quote } from '../core/format';
 import { COORD_LIMIT } from '../core/limits';
-import { readInteger } from '../core/number';
 import type { Parsed } from '../core/parsed';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
-import { LECTURE_LENGTH, LESSONS, type Lesson, lessonOf, PANEL_IDS, type PanelId } from '../lessons/lecture';
+import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
 import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
 import { LEGACY_KEYS, linkNumber, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
+import { readStepKey, type StepKey, stepKeyFor, stepOfKey } from './stepKey';
 
 /** Everything a link carries. */
 export interface LinkState {
@@ -43,8 +45,8 @@ export const LINK_VERSION = 1;
 interface LinkFields {
   readonly v: number;
   readonly mode: Mode;
-  readonly step: number;
-  readonly lesson: Lesson['id'];
+  readonly step: StepKey;
+  readonly lesson: LessonId;
   readonly projector: boolean;
   readonly ex: ExerciseId;
   readonly renderer: 'gl' | '2d';
@@ -85,8 +87,8 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
     return fail(`${key} must be the link version ${LINK_VERSION}, not ${quote(value)}.`);
   },
   mode: oneOf<Mode>(['hermite', 'linear']),
-  step: (value, key) => about(key, readInteger(value, { min: 0, max: LECTURE_LENGTH })),
-  lesson: oneOf<Lesson['id']>(LESSONS.map((l) => l.id)),
+  step: (value, key) => about(key, readStepKey(value)),
+  lesson: oneOf<LessonId>(LESSONS.map((l) => l.id)),
   projector: (value, key) =>
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
   ex: oneOf(EXERCISES.map((e) => e.id)),
@@ -129,10 +131,9 @@ export function linkFor(s: LinkState): string {
       ? writeSplineKeys(s.scene.spline, s.scene.u)
       : [...writeBasisKeys({ basis: s.scene.basis, g: sceneBasisRows(s.scene) }), `t=${linkNumber(s.scene.u)}`];
   parts.push(`mode=${s.scene.mode}`);
-  // Steps count within their lesson: global step 10 is the splines lesson's step 2.
-  const lesson = lessonOf(s.step);
-  if (lesson.id !== 'hermite') parts.push(`lesson=${lesson.id}`, `step=${s.step - lesson.first + 1}`);
-  else if (s.step > 0) parts.push(`step=${s.step}`);
+  // The step by its id, which names it in every lesson (Explore writes none).
+  const step = stepKeyFor(COURSE, s.step);
+  if (step !== null) parts.push(`step=${step}`);
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
@@ -191,8 +192,9 @@ export function parseLink(hash: string): Parsed<LinkState> {
       `g gives the segment in basis=${basis.value.basis.id}, so ${both.join(', ')} cannot give it too; use one or the other.`,
     );
   if (!spline.ok || errors.length > 0) return { ok: false, errors };
-  const step = globalStep(fields.lesson, fields.step, errors);
-  if (errors.length > 0) return { ok: false, errors };
+  const opened = stepOfKey(COURSE, fields.lesson, fields.step);
+  if (!opened.ok) return opened;
+  const step = opened.value;
   const mode = fields.mode ?? defaultScene().mode;
   let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
   if (basis?.ok) {
@@ -216,23 +218,6 @@ export function parseLink(hash: string): Parsed<LinkState> {
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },
   };
-}
-
-/**
- * The app's step number for a lesson and its step: `lesson=splines&step=2` is step 10. Without
- * `lesson` (or lesson=hermite), step is the seed lecture's 0 … 8; the splines lesson's steps are
- * 1 … its length (no step means its first).
- */
-function globalStep(lesson: Lesson['id'] | undefined, step: number | undefined, errors: string[]): number {
-  const l = LESSONS.find((x) => x.id === (lesson ?? 'hermite')) ?? LESSONS[0];
-  if (!l || l.id === 'hermite') return step ?? 0;
-  const length = l.last - l.first + 1;
-  const k = step ?? 1;
-  if (k < 1 || k > length) {
-    errors.push(`step: ${k} is outside 1 … ${length} (the ${l.title.toLowerCase()} lesson has ${length} steps).`);
-    return 0;
-  }
-  return l.first + k - 1;
 }
 
 /**

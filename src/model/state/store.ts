@@ -9,7 +9,7 @@ import { type BasisChoice, choiceExact, customChoice, HERMITE_CHOICE, registered
 import { lessonFrame } from '../canvas/camera';
 import type { HandleId } from '../canvas/handleId';
 import { type ExerciseId, exerciseById } from '../exercises/exercises';
-import { basisStep, LAST_STEP, type LectureStep, lessonOf, stepAt } from '../lessons/lecture';
+import { basisStep, LAST_STEP, type LectureStep, lessonOf, modeStep, stepAt } from '../lessons/lecture';
 import type { AppState, Intent } from './intents';
 import {
   COORD_LIMIT,
@@ -110,10 +110,10 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     }
     case 'setMode': {
       // In a lecture step the mode belongs to the step: asking for the other mode moves to the
-      // step that teaches it (Linear → step 1, Hermite from step 1 → step 2), so the canvas and
-      // the equations never disagree.
+      // lecture's first step in that mode (Linear → linear interpolation, Hermite from there →
+      // Hermite interpolation), so the canvas and the equations never disagree.
       if (s.step === 0 || intent.mode === stepAt(s.step).mode) break;
-      const step = intent.mode === 'linear' ? 1 : 2;
+      const step = modeStep(intent.mode);
       return { ...s, step, showWeights: stepAt(step).weights };
     }
     case 'setFrame': {
@@ -163,7 +163,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
  * manual rule bakes the current tangents in, so the curve does not jump). The student's own
  * spline of 3 or more knots is kept. Other steps leave the scene alone. A link or a file (`load`,
  * `keepRule`) keeps its own spline and rule; only a lone segment is replaced by the step's start
- * (so `#lesson=splines&step=3` opens on the lesson's curve).
+ * (so `#step=neighbours` opens on the lesson's curve).
  */
 function enterStepScene(scene: Scene, step: number, keepRule = false): Scene {
   const st = stepAt(step);

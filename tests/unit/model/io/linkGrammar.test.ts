@@ -3,6 +3,11 @@
  * read to the right values, near misses (hex, binary, "+", a trailing ".", spaces, huge or tiny
  * exponents, empty values, bad %-escapes) are refused with a sentence naming the key and the
  * limit, and unknown keys are ignored however malformed they are.
+ *
+ * The step key: step = id | digits. An id is a step's stable name, lowercase words joined by
+ * hyphens (`step=matrix-form`, any lesson's step; the app writes only this form); digits are the
+ * numbers links carried before ids (the seed lecture's 0 … 8, or 1 … n after `lesson=`), read
+ * through a frozen table (src/model/io/stepKey.ts), so they open the same steps forever.
  */
 
 import fc from 'fast-check';
@@ -11,6 +16,8 @@ import { EXERCISES } from '../../../../src/model/exercises/exercises';
 import { BASIS_KEYS } from '../../../../src/model/io/basisLink';
 import { linkFor, MAX_LINK_LENGTH, parseLink } from '../../../../src/model/io/link';
 import { SPLINE_KEYS } from '../../../../src/model/io/splineLink';
+import { NUMBERED_STEPS } from '../../../../src/model/io/stepKey';
+import { STEPS, stepNumber } from '../../../../src/model/lessons/lecture';
 import { defaultScene, lectureScene, sceneSegment, sceneT, sceneWithGeometry } from '../../../../src/model/state/scene';
 
 const RUNS = { numRuns: 2000 };
@@ -66,6 +73,8 @@ describe('the issue’s cases', () => {
       ['step=', /^step: “” is not a whole number from 0 to 8/],
       ['step=0x3', /^step: “0x3” is not a whole number from 0 to 8/],
       ['step=8.0000000000000001', /^step: “8\.0000000000000001” is not a whole number from 0 to 8/],
+      ['step=Matrix-form', /^step: “Matrix-form” is not a whole number from 0 to 8 .* nor the name of a step/],
+      ['step=eight', /^step: “eight” is not a whole number from 0 to 8 .* nor the name of a step/],
       ['dp0=1e-400,0', /^dp0 x: 1e−400 is too close to 0 to be stored/],
       ['dp0=1e-400,+5.', /^dp0 x: 1e−400 is too close to 0 .* dp0 y: “\+5\.” is not a decimal number/],
       ['dp0=0,+5.', /^dp0 y: “\+5\.” is not a decimal number/],
@@ -144,7 +153,8 @@ describe('fuzzed against the grammar', () => {
         dp1: fc.tuple(coordLiteral, coordLiteral),
         t: tLiteral,
         mode: fc.constantFrom('hermite', 'linear'),
-        step: fc.stringMatching(/^0{0,2}[0-8]$/),
+        // step = id | digits (an old number, read through the frozen table)
+        step: fc.oneof(fc.stringMatching(/^0{0,2}[0-8]$/), fc.constantFrom(...STEPS.map((s) => s.id))),
         projector: fc.constantFrom('0', '1'),
         ex: fc.constantFrom(...EXERCISES.map((e) => e.id)),
         v: fc.constant('1'),
@@ -182,7 +192,12 @@ describe('fuzzed against the grammar', () => {
             f.t === undefined ? sceneT(d) : meaning(f.t),
             f.mode ?? d.mode,
           ),
-          step: f.step === undefined ? 0 : Number(f.step),
+          step:
+            f.step === undefined
+              ? 0
+              : /^[0-9]+$/.test(f.step)
+                ? stepNumber(NUMBERED_STEPS.hermite[Number(f.step)] ?? '')
+                : stepNumber(f.step),
           projector: f.projector === '1',
           exercise: f.ex ?? null,
         });

@@ -58,7 +58,7 @@ describe('the bases lesson follows the splines lesson', () => {
     }
   });
 
-  it('links say lesson=bases&step=k and read back to the step and its basis', () => {
+  it('links say step=<id> (old links lesson=bases&step=k still read) and read back to the step and its basis', () => {
     const r = parseLink('#lesson=bases&step=3');
     expect(r.ok && r.value.step).toBe(16);
     const store = createStore(initialState(defaultScene()));
@@ -66,7 +66,7 @@ describe('the bases lesson follows the splines lesson', () => {
     expect(store.state.scene.basis.id).toBe('bspline');
     const hash = linkFor({ scene: store.state.scene, step: store.state.step, projector: false, exercise: null });
     expect(hash).toContain('basis=bspline');
-    expect(hash).toContain('lesson=bases&step=3');
+    expect(hash).toContain('&step=b-spline');
   });
 
   it('asking for another basis in a lesson step moves to the step that teaches it (or to Explore)', () => {

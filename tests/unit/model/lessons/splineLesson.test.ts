@@ -50,11 +50,12 @@ describe('the splines lesson follows the seed lecture', () => {
     expect(stepAfter(13, 1)).toBe(14); // and on into the bases lesson
   });
 
-  it('links say lesson=splines&step=k, read back to the same step; out-of-range steps are refused', () => {
+  it('links say step=<id> (old links lesson=splines&step=k still read), read back to the same step; out-of-range steps are refused', () => {
     const r = parseLink('#lesson=splines&step=2');
     expect(r.ok && r.value.step).toBe(10);
     const l = { scene: defaultScene(), step: 12, projector: false, exercise: null };
-    expect(linkFor(l)).toContain('lesson=splines&step=4');
+    expect(linkFor(l)).toContain('&step=tension');
+    expect(linkFor(l)).not.toContain('lesson=');
     const back = parseLink(`#${linkFor(l)}`);
     expect(back.ok && back.value.step).toBe(12);
     expect(parseLink('#lesson=splines&step=6')).toEqual({
