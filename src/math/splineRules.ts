@@ -36,6 +36,9 @@ export type TangentRule =
    */
   | { readonly kind: 'bspline' };
 
+/** A rule's name (`rule=` in links). */
+export type RuleKind = TangentRule['kind'];
+
 /** The rules that compute tangents (every rule but manual). */
 export type ComputedRule = Exclude<TangentRule, { readonly kind: 'manual' }>;
 
@@ -65,13 +68,52 @@ const ORIGIN: Vec2 = [0, 0];
 /** 2a − b: b mirrored through a. */
 const reflect = (a: Vec2, b: Vec2): Vec2 => [2 * a[0] - b[0], 2 * a[1] - b[1]];
 
+/** Every rule's parameters, 0 where a rule has none (α of Catmull-Rom; tension, bias, continuity). */
+export interface RuleParams {
+  readonly alpha: number;
+  readonly tension: number;
+  readonly bias: number;
+  readonly continuity: number;
+}
+
+/** The parameters of a rule (0 for those it does not have). */
+export const ruleParams = (rule: TangentRule): RuleParams => ({
+  alpha: 'alpha' in rule ? rule.alpha : 0,
+  tension: 'tension' in rule ? rule.tension : 0,
+  bias: 'bias' in rule ? rule.bias : 0,
+  continuity: 'continuity' in rule ? rule.continuity : 0,
+});
+
+/** Knot j's [in, out] from its neighbours, under a local rule's parameters. */
+type LocalTangents = (points: readonly Vec2[], closed: boolean, p: RuleParams, j: number) => [Vec2, Vec2];
+
+/** How a rule computes tangents: knot by knot from the neighbours (local), all at once, or not at all (manual). */
+export interface RuleMaths {
+  /** A local rule's knot j tangents (they depend only on knots j − 1 … j + 1); null otherwise. */
+  readonly at: LocalTangents | null;
+  /** A global rule's tangents for every knot at once (one linear system); null otherwise. */
+  readonly all: ((points: readonly Vec2[], closed: boolean) => KnotTangents) | null;
+}
+
+/** One record per rule: adding a rule is adding an entry here (and its name, formula and link word). */
+export const RULE_MATHS: Readonly<Record<RuleKind, RuleMaths>> = {
+  manual: { at: null, all: null },
+  'catmull-rom': { at: (points, closed, p, j) => catmullRomAt(points, closed, p.alpha, j), all: null },
+  cardinal: { at: (points, closed, p, j) => same(chordTangent(points, j, closed, (1 - p.tension) / 2)), all: null },
+  kb: { at: (points, closed, p, j) => kochanekBartelsAt(points, closed, p, j), all: null },
+  natural: { at: null, all: (points, closed) => sameInOut(closed ? naturalClosed(points) : naturalOpen(points)) },
+  bspline: { at: (points, closed, _p, j) => same(chordTangent(points, j, closed, 1 / 2)), all: null },
+};
+
 /** The tangents a computed rule gives every knot (open: reflected ends; closed: wrapped). */
 export function ruleTangents(points: readonly Vec2[], closed: boolean, rule: ComputedRule): KnotTangents {
-  if (rule.kind === 'natural') return sameInOut(closed ? naturalClosed(points) : naturalOpen(points));
+  const { at: local, all } = RULE_MATHS[rule.kind];
+  if (all) return all(points, closed);
+  const p = ruleParams(rule);
   const ins: Vec2[] = [];
   const outs: Vec2[] = [];
   for (let j = 0; j < points.length; j++) {
-    const t = localTangentsAt(points, closed, rule, j);
+    const t = local ? local(points, closed, p, j) : same(ORIGIN);
     ins.push(t[0]);
     outs.push(t[1]);
   }
@@ -82,25 +124,16 @@ export function ruleTangents(points: readonly Vec2[], closed: boolean, rule: Com
 export type LocalRule = Exclude<ComputedRule, { readonly kind: 'natural' }>;
 
 /** Is the rule local (moving one knot changes only its own and its neighbours' tangents)? */
-export const isLocalRule = (rule: TangentRule): rule is LocalRule => rule.kind !== 'manual' && rule.kind !== 'natural';
+export const isLocalRule = (rule: TangentRule): rule is LocalRule => RULE_MATHS[rule.kind].at !== null;
 
 /** Knot j's [in, out] under a local rule (what ruleTangents computes for every knot). */
 export function localTangentsAt(points: readonly Vec2[], closed: boolean, rule: LocalRule, j: number): [Vec2, Vec2] {
-  switch (rule.kind) {
-    case 'catmull-rom':
-      return catmullRomAt(points, closed, rule.alpha, j);
-    case 'cardinal': {
-      const m = chordTangent(points, j, closed, (1 - rule.tension) / 2);
-      return [m, m];
-    }
-    case 'kb':
-      return kochanekBartelsAt(points, closed, rule, j);
-    case 'bspline': {
-      const m = chordTangent(points, j, closed, 1 / 2);
-      return [m, m];
-    }
-  }
+  const local = RULE_MATHS[rule.kind].at;
+  return local ? local(points, closed, ruleParams(rule), j) : same(ORIGIN);
 }
+
+/** One tangent as both in and out. */
+const same = (m: Vec2): [Vec2, Vec2] => [m, m];
 
 /**
  * Where a B-spline on control points `points` passes at knot j: (Pⱼ₋₁ + 4Pⱼ + Pⱼ₊₁)/6, with the
@@ -152,13 +185,8 @@ function catmullRomAt(points: readonly Vec2[], closed: boolean, alpha: number, j
 }
 
 /** Kochanek–Bartels (uniform), CURVES.md's formulas with Δ⁻ = pᵢ − pᵢ₋₁, Δ⁺ = pᵢ₊₁ − pᵢ. */
-function kochanekBartelsAt(
-  points: readonly Vec2[],
-  closed: boolean,
-  rule: Extract<TangentRule, { readonly kind: 'kb' }>,
-  j: number,
-): [Vec2, Vec2] {
-  const { tension, bias, continuity } = rule;
+function kochanekBartelsAt(points: readonly Vec2[], closed: boolean, p: RuleParams, j: number): [Vec2, Vec2] {
+  const { tension, bias, continuity } = p;
   const k = (1 - tension) / 2;
   const outMinus = k * (1 + bias) * (1 + continuity);
   const outPlus = k * (1 - bias) * (1 - continuity);

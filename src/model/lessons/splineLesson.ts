@@ -9,7 +9,7 @@
  * Allocation convention: the per-spline quantities are computed once per spline object and knot
  * (a one-entry cache), so the many slots of one frame share one computation.
  */
-import { neighbourPoint } from '../../math/splineRules';
+import { neighbourPoint, ruleParams } from '../../math/splineRules';
 import type { Vec2 } from '../../math/vec';
 import { knotTangents, measureJoin, type Spline } from '../spline/spline';
 import type { AppState } from '../state/intents';
@@ -55,7 +55,7 @@ function facts(state: AppState): KnotFacts {
   const at = (i: number): Vec2 => neighbourPoint(points, i, s.closed);
   const { ins, outs } = knotTangents(s);
   const m = measureJoin(s, j);
-  const alpha = s.rule.kind === 'catmull-rom' ? s.rule.alpha : 0;
+  const { alpha, tension } = ruleParams(s.rule);
   const interval = (a: Vec2, b: Vec2) => Math.hypot(b[0] - a[0], b[1] - a[1]) ** alpha;
   const pts: [Vec2, Vec2, Vec2, Vec2] = [at(j - 1), at(j), at(j + 1), at(j + 2)];
   cacheFacts = {
@@ -69,7 +69,7 @@ function facts(state: AppState): KnotFacts {
     c2: m?.c2 ?? 0,
     d: [interval(pts[0], pts[1]), interval(pts[1], pts[2]), interval(pts[2], pts[3])],
     alpha,
-    tension: s.rule.kind === 'cardinal' || s.rule.kind === 'kb' ? s.rule.tension : 0,
+    tension,
   };
   cacheSpline = s;
   cacheKnot = j;

@@ -7,7 +7,7 @@
  * Allocation convention: one fresh record per (spline, knot), memoised per spline object (a
  * spline is immutable, so a drag frame that changed nothing computes nothing).
  */
-import { neighbourPoint, type TangentRule } from '../../math/splineRules';
+import { neighbourPoint, ruleParams } from '../../math/splineRules';
 import type { Vec2 } from '../../math/vec';
 import { knotTangents, type Spline } from './spline';
 
@@ -58,15 +58,6 @@ const ZERO: Vec2 = Object.freeze([0, 0]) as Vec2;
 const diff = (a: Vec2, b: Vec2): Vec2 => [a[0] - b[0], a[1] - b[1]];
 const over = (v: Vec2, d: number): Vec2 => (d > 0 ? [v[0] / d, v[1] / d] : ZERO);
 
-function parameters(rule: TangentRule) {
-  return {
-    alpha: rule.kind === 'catmull-rom' ? rule.alpha : 0,
-    tension: rule.kind === 'cardinal' || rule.kind === 'kb' ? rule.tension : 0,
-    bias: rule.kind === 'kb' ? rule.bias : 0,
-    continuity: rule.kind === 'kb' ? rule.continuity : 0,
-  };
-}
-
 /** The numbers of knot i's tangent formula under the spline's rule (i clamped to the knots). */
 export function knotNumbers(s: Spline, knot: number): KnotNumbers {
   let perKnot = memo.get(s);
@@ -86,7 +77,7 @@ export function knotNumbers(s: Spline, knot: number): KnotNumbers {
   const after = diff(next, here);
   const chord = diff(next, prev);
   const { ins, outs } = knotTangents(s);
-  const { alpha, tension, bias, continuity } = parameters(s.rule);
+  const { alpha, tension, bias, continuity } = ruleParams(s.rule);
   // Catmull-Rom α, term by term as CURVES.md writes mᵢ (and as splineRules.ts computes it).
   const d0 = Math.hypot(before[0], before[1]) ** alpha;
   const d1 = Math.hypot(after[0], after[1]) ** alpha;
