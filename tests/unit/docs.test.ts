@@ -77,9 +77,9 @@ describe('documentation', () => {
   });
 });
 
-/** A tests/unit folder mirrors src/ (or scripts/): it is mapped when the folder it mirrors is. */
+/** A tests/unit or tests/perf folder mirrors src/ (or scripts/): it is mapped when the folder it mirrors is. */
 function coveredByParent(map: string, folder: string): boolean {
-  const mirrored = /^tests\/unit\/(.+)$/.exec(folder)?.[1];
+  const mirrored = /^tests\/(?:unit|perf)\/(.+)$/.exec(folder)?.[1];
   if (mirrored === undefined) return false;
   return map.includes(`\`src/${mirrored}/\``) || (mirrored === 'scripts' && map.includes('`scripts/`'));
 }
