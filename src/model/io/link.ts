@@ -15,6 +15,7 @@ import { COORD_LIMIT } from '../core/limits';
 import type { Parsed } from '../core/parsed';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
 import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
+import { defaultWorkspaceFor, WORKSPACE_IDS, type WorkspaceId } from '../lessons/workspaces';
 import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
@@ -33,6 +34,8 @@ export interface LinkState {
   readonly embed?: boolean;
   /** The panels an embed shows beside the canvas (`panels=`), in the link's order; absent: none. */
   readonly panels?: readonly PanelId[];
+  /** The side column's workspace in Explore (`view=`); absent: the scene's own (workspaces.ts). */
+  readonly view?: WorkspaceId;
 }
 
 /** Longest hash accepted (characters, without the '#'). */
@@ -52,6 +55,7 @@ interface LinkFields {
   readonly renderer: 'gl' | '2d';
   readonly embed: boolean;
   readonly panels: readonly PanelId[];
+  readonly view: WorkspaceId;
 }
 type LinkKey = keyof LinkFields;
 
@@ -107,6 +111,7 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
     }
     return ok(ids);
   },
+  view: oneOf(WORKSPACE_IDS),
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -136,6 +141,9 @@ export function linkFor(s: LinkState): string {
   if (step !== null) parts.push(`step=${step}`);
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
+  // The workspace only when it is not the one the scene opens in anyway (links stay short).
+  const home = defaultWorkspaceFor(s.scene.spline.knots.length, s.scene.basis.id === 'hermite');
+  if (s.view !== undefined && s.view !== home) parts.push(`view=${s.view}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
   if (s.embed) {
     parts.push('embed=1');
@@ -223,6 +231,7 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
       step,
       projector: fields.projector ?? false,
       exercise: fields.ex ?? null,
+      ...(fields.view !== undefined ? { view: fields.view } : {}),
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },

@@ -8,6 +8,7 @@ import type { WorldFrame } from '../../math/space';
 import type { BasisChoice } from '../bases/basisChoice';
 import type { HandleId } from '../canvas/handleId';
 import type { ExerciseId } from '../exercises/exercises';
+import type { WorkspaceId } from '../lessons/workspaceId';
 import type { Mode, Scene } from './scene';
 import type { BasisKeep } from './sceneBasis';
 import type { SplineEdit } from './sceneEdit';
@@ -38,6 +39,8 @@ export interface AppState {
    * clicked, focused or added. Always a knot of the scene's spline (kept in range by `reduce`).
    */
   readonly selectedKnot: number;
+  /** Explore's workspace in the side column (a lecture step shows its own; see workspaces.ts). */
+  readonly workspace: WorkspaceId;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -63,6 +66,7 @@ export type Intent =
   | { readonly type: 'setFrame'; readonly frame: WorldFrame }
   | { readonly type: 'setSnap'; readonly on: boolean }
   | { readonly type: 'selectKnot'; readonly knot: number }
+  | { readonly type: 'setWorkspace'; readonly workspace: WorkspaceId }
   /** Everything a link or saved session holds, at once (one undo step). */
   | {
       readonly type: 'load';
@@ -70,4 +74,6 @@ export type Intent =
       readonly step: number;
       readonly projector: boolean;
       readonly exercise: ExerciseId | null;
+      /** Absent: the scene's own (workspaces.ts, defaultWorkspaceFor). */
+      readonly workspace?: WorkspaceId;
     };

@@ -6,6 +6,7 @@ import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../
 import { lessonFrame } from '../canvas/camera';
 import { exerciseById } from '../exercises/exercises';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, modeStep, stepAt } from '../lessons/lecture';
+import { DEFAULT_WORKSPACE, defaultWorkspaceFor } from '../lessons/workspaces';
 import type { AppState, Intent } from './intents';
 import {
   COORD_LIMIT,
@@ -130,6 +131,8 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     case 'selectKnot':
       if (!Number.isInteger(intent.knot) || !s.scene.spline.knots[intent.knot]) return s;
       return s.selectedKnot === intent.knot ? s : { ...s, selectedKnot: intent.knot };
+    case 'setWorkspace':
+      return s.workspace === intent.workspace ? s : { ...s, workspace: intent.workspace };
     case 'setProjector':
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
     case 'setExercise': {
@@ -145,7 +148,9 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LAST_STEP, intent.step)) : 0;
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
       const scene = enterStepScene(intent.scene, step, true);
-      return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
+      const workspace =
+        intent.workspace ?? defaultWorkspaceFor(intent.scene.spline.knots.length, intent.scene.basis.id === 'hermite');
+      return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights, workspace };
     }
   }
   const scene = reduceScene(s.scene, intent);
@@ -211,7 +216,17 @@ function selectionInRange(s: AppState): AppState {
 /** Apply an intent to the whole app state (same object when nothing changes). */
 export function reduce(s: AppState, intent: Intent): AppState {
   const next = reduceApp(s, intent);
-  return next === s ? s : selectionInRange(stepMode(next));
+  return next === s ? s : selectionInRange(stepMode(intent.type === 'load' ? next : splineAsked(s, next)));
+}
+
+/**
+ * A scene that grows past the lecture's two knots (a knot added, a spline opened) is the user
+ * asking for a spline: Explore's side column turns to the Spline workspace, where its controls are
+ * (a link or a saved session says its own workspace: `load` sets it).
+ */
+function splineAsked(prev: AppState, next: AppState): AppState {
+  const grew = prev.scene.spline.knots.length <= 2 && next.scene.spline.knots.length > 2;
+  return grew && next.workspace !== 'spline' ? { ...next, workspace: 'spline' } : next;
 }
 
 /** The app state around a scene, with no interaction going on. */
@@ -227,6 +242,7 @@ export const initialState = (scene: Scene): AppState => ({
   frame: WORLD_FRAME,
   snap: false,
   selectedKnot: 0,
+  workspace: DEFAULT_WORKSPACE,
 });
 
 /** Create a store holding `initial`. */

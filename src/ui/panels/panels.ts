@@ -11,6 +11,7 @@ import { createCanvasLabels } from '../canvas/canvasLabels';
 import { createCanvasName } from '../canvas/canvasName';
 import { createHandleControls } from '../canvas/handleControls';
 import { byId, patchText, setHidden } from '../kit/dom';
+import { attachMenuButton } from '../kit/menuButton';
 import type { Notice } from '../kit/notice';
 import { createSpeechPanel } from '../kit/speechPanel';
 import { createTexPanel } from '../kit/texPanel';
@@ -29,6 +30,7 @@ import { attachShaderFit } from './shaderFit';
 import { createShaderView } from './shaderPanel';
 import { createSplinePanel } from './splinePanel';
 import { createToolbar } from './toolbar';
+import { createWorkspaceTabs } from './workspaceTabs';
 
 /** The parts of an update, in order (the bench times each; see PanelsObserver). */
 export const PANEL_PARTS = [
@@ -175,6 +177,8 @@ export function createPanels(
     if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
   });
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  const workspaces = createWorkspaceTabs(doc, store);
+  attachMenuButton(byId(doc, 'export-button', HTMLButtonElement), byId(doc, 'export-menu', HTMLElement));
   const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
   // The live vertex shader and its exercise: shown in Explore and in steps that focus 'shader'
   // (lecturePanel sets is-dim), or in an embed that asks for it (embedView sets is-embedded).
@@ -194,7 +198,7 @@ export function createPanels(
   const shaderShown = () =>
     doc.body.classList.contains('embed')
       ? shaderPanel.classList.contains('is-embedded')
-      : !shaderPanel.classList.contains('is-dim');
+      : !shaderPanel.hidden && !shaderPanel.classList.contains('is-dim');
   // The figures are drawn in the view of the last frame (the lecture's until the first one).
   let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
@@ -241,6 +245,7 @@ export function createPanels(
         lerpSpeechPanel.update(state);
       }
       nameSegment(state);
+      workspaces.update(state); // before the panels that skip their work while hidden
       lecture.update(state);
       tools.update(state);
       spline.update(state);

@@ -1,5 +1,5 @@
 /**
- * The spline panel (explore only; hidden in lecture steps so the lecture is unchanged): the
+ * The spline panel (the Spline workspace, in Explore only; see workspaceTabs.ts): the
  * tangent rule and its parameters, open/closed, the selected knot's join and Delete, the rule's
  * formula with the selected knot's live numbers, and every join's measured badge.
  *
@@ -169,14 +169,11 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
     }
   };
 
-  const shownStep = createMemo<[number]>();
   const shown = createMemo<[Spline, number]>(); // the spline and knot the panel shows
   const summaryFor = createMemo<[Spline]>();
   return {
     update(state) {
-      if (shownStep.changed(state.step)) {
-        root.hidden = state.step > 0; // the lecture's steps are the 2-knot lecture, unchanged
-      }
+      // workspaceTabs.ts shows it (Spline workspace, Explore only: the steps are the lecture's 2 knots)
       if (root.hidden) return;
       const s = state.scene.spline;
       const knot = state.selectedKnot;

@@ -5,10 +5,11 @@
  * Clicker keys (presentation remotes send these):
  *   PageDown / PageUp   next / previous step, whatever has focus;
  *   → / ←               next / previous, unless focus is in something that moves with arrows
- *                       (a handle, the t slider, a radio group, a text field);
+ *                       (a handle, the t slider, a radio group, a text field, a tab bar, a menu);
  *   Space / Shift+Space next / previous, unless focus is in a text field, a checkbox or a radio
  *                       (they keep Space: it is their only keyboard toggle);
- *   . or b              blank the screen (again, Escape or any clicker key brings it back).
+ *   . or b              blank the screen (again, Escape or any clicker key brings it back);
+ *                       an open menu keeps Space, ".", b and every letter (its type-ahead).
  * Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo — everywhere but in text fields, which keep
  * their own undo. Delete / Backspace delete the focused handle's knot, or else the selected knot
  * (never while typing); a refused delete (the last two knots) changes nothing and says why.
@@ -37,11 +38,15 @@ const isTextEntry = (el: EventTarget | null): boolean =>
 const isToggle = (el: EventTarget | null): boolean =>
   el instanceof HTMLInputElement && (el.type === 'checkbox' || el.type === 'radio');
 
-/** Controls that move with the arrow keys. */
+/** Inside an open menu (kit/menuButton.ts): it keeps its arrows, Space, Enter and type-ahead letters. */
+const inMenu = (el: EventTarget | null): boolean => el instanceof Element && el.closest('[role="menu"]') !== null;
+
+/** Controls that move with the arrow keys (a tab bar's tabs move between tabs, as on a slider). */
 const ownsArrows = (el: EventTarget | null): boolean =>
   isTextEntry(el) ||
+  inMenu(el) ||
   (el instanceof HTMLInputElement && (el.type === 'range' || el.type === 'radio')) ||
-  (el instanceof HTMLElement && el.getAttribute('role') === 'slider');
+  (el instanceof HTMLElement && (el.getAttribute('role') === 'slider' || el.getAttribute('role') === 'tab'));
 
 /** What a key does in the lecture, given where focus is (pure; exported for tests). */
 export function lectureKey(e: Pick<KeyboardEvent, 'key' | 'shiftKey' | 'target'>): 1 | -1 | 'blank' | null {
@@ -55,11 +60,11 @@ export function lectureKey(e: Pick<KeyboardEvent, 'key' | 'shiftKey' | 'target'>
     case 'ArrowLeft':
       return ownsArrows(e.target) ? null : -1;
     case ' ':
-      return isTextEntry(e.target) || isToggle(e.target) ? null : e.shiftKey ? -1 : 1;
+      return isTextEntry(e.target) || isToggle(e.target) || inMenu(e.target) ? null : e.shiftKey ? -1 : 1;
     case '.':
     case 'b':
     case 'B':
-      return isTextEntry(e.target) ? null : 'blank';
+      return isTextEntry(e.target) || inMenu(e.target) ? null : 'blank';
     default:
       return null;
   }

@@ -49,11 +49,19 @@ const linkState = (s: AppState): LinkState => ({
   step: s.step,
   projector: s.projector,
   exercise: s.exercise,
+  view: s.workspace,
 });
 
 /** Apply a parsed link to the store. */
 export function applyLink(store: Store, l: LinkState): void {
-  store.dispatch({ type: 'load', scene: l.scene, step: l.step, projector: l.projector, exercise: l.exercise });
+  store.dispatch({
+    type: 'load',
+    scene: l.scene,
+    step: l.step,
+    projector: l.projector,
+    exercise: l.exercise,
+    ...(l.view !== undefined ? { workspace: l.view } : {}),
+  });
 }
 
 /** Keep what `link` displaces from `work` (none: the unedited last link, the default). True when something is kept. */
@@ -203,7 +211,11 @@ export function createSession(
 
   const unsubscribe = store.subscribe((s, prev) => {
     const saved =
-      s.scene !== prev.scene || s.step !== prev.step || s.projector !== prev.projector || s.exercise !== prev.exercise;
+      s.scene !== prev.scene ||
+      s.step !== prev.step ||
+      s.projector !== prev.projector ||
+      s.exercise !== prev.exercise ||
+      s.workspace !== prev.workspace;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and
     // on pagehide meanwhile.

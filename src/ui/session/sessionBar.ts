@@ -48,7 +48,13 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
   byId(doc, 'copy-link', HTMLButtonElement).addEventListener('click', () => {
     session().flush();
     const s = store.state;
-    const link = linkFor({ scene: s.scene, step: s.step, projector: s.projector, exercise: s.exercise });
+    const link = linkFor({
+      scene: s.scene,
+      step: s.step,
+      projector: s.projector,
+      exercise: s.exercise,
+      view: s.workspace,
+    });
     if (!fitsInLink(link)) {
       // a link no reader would open is not copied; the scene file holds any scene
       longText.textContent = `This scene is too long for a link (${groupDigits(link.length)} characters; links hold at most ${groupDigits(MAX_LINK_LENGTH)}). Save it as a scene file instead: Open scene reads it back whole.`;

@@ -1,5 +1,5 @@
 /**
- * Presets, exercises, and export/import: PNG of the canvas, the scene as JSON (and back), the
+ * Presets, exercises, and the Export menu's items (index.html): PNG of the canvas, the scene as JSON (and back), the
  * matrix and coefficients as LaTeX or plain text. Files are size-checked and validated; nothing
  * read from a file reaches innerHTML.
  */
@@ -111,6 +111,8 @@ export function createToolsPanel(
   const check = byId(doc, 'exercise-check', HTMLButtonElement);
   const feedback = byId(doc, 'exercise-feedback', HTMLElement);
   const fileInput = byId(doc, 'import-file', HTMLInputElement);
+  // The Export menu's "Open scene…" item opens the file chooser (the input is not in the menu).
+  byId(doc, 'import-scene', HTMLButtonElement).addEventListener('click', () => fileInput.click());
 
   preset.append(h('option', { value: '' }, 'Choose a preset…'));
   for (const p of PRESETS) preset.append(h('option', { value: p.id }, p.name));

@@ -1,0 +1,86 @@
+/**
+ * The side column's workspaces: it shows one at a time, chosen from a tab bar (docs/links.md:
+ * `view=`). A workspace is the panels one purpose needs and nothing else; a lecture step shows
+ * its own workspace (the one holding the panels it focuses), Explore the one the user chose.
+ */
+import type { LessonId, PanelId } from './lessonStep';
+
+import type { WorkspaceId } from './workspaceId';
+
+export type { WorkspaceId } from './workspaceId';
+
+/** A panel of the side column (each is one section of index.html). */
+export type SidePanel = 'tools' | 'matrix' | 'coef' | 'spline' | 'bases' | 'custom' | 'forms' | 'shader';
+
+/** One workspace: its link name, its tab's label and the panels it holds, in the page's order. */
+export interface Workspace {
+  readonly id: WorkspaceId;
+  readonly label: string;
+  readonly panels: readonly SidePanel[];
+}
+
+/**
+ * The workspaces, in the tab bar's order. The matrix form (the lecture's star) leads the Hermite
+ * workspace so it is on the first screen; presets and exercises follow, since they change the
+ * curve the matrix shows (the splines and bases exercises too).
+ */
+export const WORKSPACES: readonly Workspace[] = [
+  { id: 'hermite', label: 'Hermite', panels: ['matrix', 'coef', 'tools'] },
+  { id: 'spline', label: 'Spline', panels: ['spline', 'matrix', 'coef', 'tools'] },
+  { id: 'bases', label: 'Bases', panels: ['bases', 'custom', 'forms', 'matrix', 'tools'] },
+  { id: 'shader', label: 'Shader', panels: ['shader'] },
+];
+
+/** Every workspace id, in the tab bar's order (the `view=` link key takes these). */
+export const WORKSPACE_IDS: readonly WorkspaceId[] = WORKSPACES.map((w) => w.id);
+
+/** Explore's workspace when nothing asks for another. */
+export const DEFAULT_WORKSPACE: WorkspaceId = 'hermite';
+
+/** The workspace called `id` (the default one for an id that is none). */
+export const workspaceById = (id: WorkspaceId): Workspace =>
+  WORKSPACES.find((w) => w.id === id) ?? (WORKSPACES[0] as Workspace);
+
+/** Lesson steps' panel ids that live in the side column, as the side column names them. */
+const STEP_PANELS: Partial<Record<PanelId, SidePanel>> = {
+  matrix: 'matrix',
+  coef: 'coef',
+  bases: 'bases',
+  custom: 'custom',
+  forms: 'forms',
+  shader: 'shader',
+};
+
+/** Each lesson's own workspace, for steps that focus no side panel. */
+const LESSON_WORKSPACE: Record<LessonId, WorkspaceId> = { hermite: 'hermite', splines: 'spline', bases: 'bases' };
+
+/**
+ * A lesson step's workspace: the first one holding every side panel the step focuses, else its
+ * lesson's.
+ */
+export function stepWorkspace(lesson: LessonId, focus: readonly PanelId[]): WorkspaceId {
+  const wanted = focus.flatMap((p) => {
+    const side = STEP_PANELS[p];
+    return side ? [side] : [];
+  });
+  if (wanted.length === 0) return LESSON_WORKSPACE[lesson];
+  const home = WORKSPACES.find((w) => wanted.every((p) => w.panels.includes(p)));
+  return home?.id ?? LESSON_WORKSPACE[lesson];
+}
+
+/**
+ * The workspace a scene of `knots` knots in a basis (`hermite`: the lecture's) opens in when no
+ * link names one: a spline of more than the lecture's two knots is a spline, so its controls
+ * show; a segment in another basis opens where that basis is chosen.
+ */
+export const defaultWorkspaceFor = (knots: number, hermite: boolean): WorkspaceId =>
+  knots > 2 ? 'spline' : hermite ? DEFAULT_WORKSPACE : 'bases';
+
+/**
+ * The side panels shown for workspace `id`; in a lecture step (`inStep`) the spline panel stays
+ * hidden (the steps are the lecture's two knots; the step's maths carries the rest).
+ */
+export function shownPanels(id: WorkspaceId, inStep: boolean): readonly SidePanel[] {
+  const panels = workspaceById(id).panels;
+  return inStep ? panels.filter((p) => p !== 'spline') : panels;
+}
