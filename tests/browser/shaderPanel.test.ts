@@ -24,6 +24,7 @@ let app: App;
 beforeEach(async () => {
   await page.viewport(1280, 800);
   app = mountApp();
+  app.store.dispatch({ type: 'setWorkspace', workspace: 'shader' }); // the panel shows in its workspace
   await katexReady();
   await frames(2);
 });

@@ -9,7 +9,7 @@ import { resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { formatPoint } from '../../src/model/core/format';
-import { appState, type E2E, handleOnPage, openApp, startE2E, waitReady } from './harness';
+import { appState, type E2E, exportItem, handleOnPage, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -295,7 +295,10 @@ describe('exercises', () => {
 describe('export', () => {
   it('the PNG export decodes and holds curve pixels', async () => {
     const page = await openApp(e);
-    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      (await exportItem(page, 'export-png')).click(),
+    ]);
     const path = await download.path();
     const bytes = readFileSync(path);
     expect(bytes.subarray(1, 4).toString()).toBe('PNG');
@@ -314,7 +317,7 @@ describe('export', () => {
     }, Array.from(bytes));
     expect(dark).toBeGreaterThan(1000); // the 5 px curve is thousands of dark pixels
     // the whole view: canvas + plots + the numbers, wider and taller than the canvas alone
-    const [view] = await Promise.all([page.waitForEvent('download'), page.click('#export-view')]);
+    const [view] = await Promise.all([page.waitForEvent('download'), (await exportItem(page, 'export-view')).click()]);
     const viewBytes = readFileSync(await view.path());
     const size = await page.evaluate(async (b) => {
       const img = await createImageBitmap(new Blob([new Uint8Array(b)], { type: 'image/png' }));
@@ -323,7 +326,7 @@ describe('export', () => {
     }, Array.from(viewBytes));
     expect(size[0]).toBeGreaterThan(100);
     expect(size[1]).toBeGreaterThan(50);
-    const [json] = await Promise.all([page.waitForEvent('download'), page.click('#export-json')]);
+    const [json] = await Promise.all([page.waitForEvent('download'), (await exportItem(page, 'export-json')).click()]);
     const text = readFileSync(await json.path(), 'utf8');
     expect(JSON.parse(text).spline.knots[0]).toEqual([-1.5, -0.2]); // version 2: the spline
     await page.context().close();

@@ -10,7 +10,14 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
 import { sceneRows } from '../../src/model/state/scene';
-import { appState, type E2E, openApp, startE2E } from './harness';
+import { appState, type E2E, openApp as openExplore, openWorkspace, startE2E } from './harness';
+
+/** The app on its Bases workspace, where the basis menu and the typed M are. */
+const openApp = async (...args: Parameters<typeof openExplore>) => {
+  const page = await openExplore(...args);
+  await openWorkspace(page, 'bases');
+  return page;
+};
 
 let e: E2E;
 beforeAll(async () => {

@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { appState, type E2E, openApp, startE2E } from './harness';
+import { appState, type E2E, exportItem, openApp, startE2E } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -48,7 +48,7 @@ async function printPdf<T>(page: Page, button: string, inspect: () => Promise<T>
       w.printCalls++;
     };
   });
-  await page.click(button);
+  await (await exportItem(page, button.slice(1))).click();
   await page.emulateMedia({ media: 'print' });
   const seen = await inspect();
   const pdf = await page.pdf({ format: 'A4', printBackground: true });
@@ -60,7 +60,10 @@ async function printPdf<T>(page: Page, button: string, inspect: () => Promise<T>
 describe('figures', () => {
   it('Save SVG downloads the canvas view: a standalone SVG with the curve and its labels', async () => {
     const page = await openApp(e);
-    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-svg')]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      (await exportItem(page, 'export-svg')).click(),
+    ]);
     expect(download.suggestedFilename()).toBe('hermite-lab.svg');
     const svg = readFileSync(await download.path(), 'utf8');
     const r = await inspectSvg(page, svg);
@@ -78,7 +81,10 @@ describe('figures', () => {
 
   it('Save plots SVG downloads both plots, the basis functions as four curves', async () => {
     const page = await openApp(e);
-    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-plots-svg')]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      (await exportItem(page, 'export-plots-svg')).click(),
+    ]);
     expect(download.suggestedFilename()).toBe('hermite-lab-plots.svg');
     const r = await inspectSvg(page, readFileSync(await download.path(), 'utf8'));
     expect(r.error).toBe(0);
@@ -90,7 +96,7 @@ describe('figures', () => {
   it('Copy TikZ puts a standalone tikzpicture on the clipboard', async () => {
     const page = await openApp(e);
     await page.context().grantPermissions(['clipboard-read', 'clipboard-write'], { origin: e.url });
-    await page.click('#copy-tikz');
+    await (await exportItem(page, 'copy-tikz')).click();
     await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('TikZ'));
     expect(await page.textContent('#notice')).toBe('TikZ copied to the clipboard.');
     const tex = await page.evaluate(() => navigator.clipboard.readText());

@@ -1,6 +1,7 @@
 /** Helpers for end-to-end tests against the production build in headless Chromium. */
-import type { Browser, Page } from 'playwright';
+import type { Browser, Locator, Page } from 'playwright';
 import { launchChromium, serveBuild } from '../../scripts/harness.mjs';
+import type { WorkspaceId } from '../../src/model/lessons/workspaces';
 import { sceneSegment, sceneT } from '../../src/model/state/scene';
 
 export interface E2E {
@@ -65,3 +66,15 @@ export const handleOnPage = (page: Page, id: 'p0' | 'p1' | 'dp0' | 'dp1') =>
     const m = /translate\(([-\d.]+)px, ([-\d.]+)px\)/.exec(el.style.transform);
     return [r.left + Number(m?.[1]), r.top + Number(m?.[2])] as [number, number];
   }, id);
+
+/** Show a workspace of the side column by clicking its tab (panels it does not hold are hidden). */
+export async function openWorkspace(page: Page, id: WorkspaceId): Promise<void> {
+  await page.click(`#tab-${id}`);
+  await page.waitForFunction((w) => document.getElementById('workspace')?.dataset.workspace === w, id);
+}
+
+/** An item of the session bar's Export menu, the menu opened first (a click chooses it). */
+export async function exportItem(page: Page, id: string): Promise<Locator> {
+  if ((await page.getAttribute('#export-button', 'aria-expanded')) !== 'true') await page.click('#export-button');
+  return page.locator(`#${id}`);
+}

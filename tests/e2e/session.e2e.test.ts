@@ -13,7 +13,7 @@ import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
 import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
-import { appState, type E2E, openApp, startE2E, waitReady } from './harness';
+import { appState, type E2E, exportItem, openApp, startE2E, waitReady } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -232,7 +232,7 @@ describe('work longer than a link, or in another basis, survives a reload', () =
     expect(await page.textContent('#notice')).toBe('Restored your work from last time.');
     const knotsBack = await page.evaluate(() => window.hermiteLab?.store.state.scene.spline.knots.map((k) => k.p));
     expect(knotsBack).toEqual(knots.map((k) => k.p));
-    await page.click('#copy-link');
+    await (await exportItem(page, 'copy-link')).click();
     await page.waitForSelector('#link-too-long:not([hidden])');
     expect(await page.textContent('#link-too-long-text')).toMatch(
       /too long for a link \([0-9 ]+ characters; links hold at most 2 000\)/,

@@ -4,7 +4,7 @@
  * their names in the accessibility tree, and the exercise checks from the keyboard.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type E2E, openApp, startE2E, waitReady } from './harness';
+import { type E2E, openApp, openWorkspace, startE2E, waitReady } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -19,7 +19,7 @@ const BODY = 'vec4 T = vec4(t * t * t, t * t, t, 1.0);\nreturn T * M; // mine';
 
 describe('the shader exercise in the built app', () => {
   it('keeps the student’s text across a reload, under its own key, and checks it', async () => {
-    const page = await openApp(e, '', { width: 1920, height: 1080 });
+    const page = await openApp(e, '#view=shader', { width: 1920, height: 1080 });
     await page.evaluate(() => {
       (document.getElementById('shader-exercise') as HTMLDetailsElement).open = true;
     });
@@ -48,7 +48,7 @@ describe('the shader exercise in the built app', () => {
       `Storage.prototype.setItem = function () { throw new DOMException('full', 'QuotaExceededError'); };`,
     );
     const page = await context.newPage();
-    await page.goto(e.url);
+    await page.goto(`${e.url}#view=shader`);
     await waitReady(page);
     await page.evaluate(() => {
       (document.getElementById('shader-exercise') as HTMLDetailsElement).open = true;
@@ -64,6 +64,7 @@ describe('the shader exercise in the built app', () => {
 
   it('names its controls in the accessibility tree, and checks from the keyboard', async () => {
     const page = await openApp(e, '', { width: 1366, height: 768 });
+    await openWorkspace(page, 'shader');
     const panel = page.locator('#shader-panel');
     const closed = await panel.ariaSnapshot();
     expect(closed).toContain('heading "Vertex shader curve.vert, as the app compiled it"');

@@ -11,7 +11,7 @@ import { formatNumber, formatPoint } from '../../src/model/core/format';
 import { knotTangents, type Spline, splinePoint, splineTangent } from '../../src/model/spline/spline';
 import { knotNumbers } from '../../src/model/spline/splineNumbers';
 import { ruleFormula, slotTexts } from '../../src/model/spline/splineTex';
-import { appState, type E2E, openApp, startE2E } from './harness';
+import { appState, type E2E, openApp, openWorkspace, startE2E } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -154,6 +154,9 @@ describe('the parameter u and the spline panel', () => {
     expect(await page.isVisible('#spline-panel')).toBe(false);
     await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'setStep', step: 0 }));
     await frames(page);
+    // Explore with the lecture's one segment shows no spline controls until they are asked for
+    expect(await page.isVisible('#spline-panel')).toBe(false);
+    await openWorkspace(page, 'spline');
     expect(await page.isVisible('#spline-panel')).toBe(true);
     await page.context().close();
   });

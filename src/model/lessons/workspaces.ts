@@ -22,12 +22,15 @@ export interface Workspace {
 /**
  * The workspaces, in the tab bar's order. The matrix form (the lecture's star) leads the Hermite
  * workspace so it is on the first screen; presets and exercises follow, since they change the
- * curve the matrix shows (the splines and bases exercises too).
+ * curve the matrix shows (the splines exercises too). Every workspace's column stays within two
+ * screens at 1366×768, which is why the four forms (the tallest panel) are a workspace of their
+ * own beside the Bases one (choose a basis or type M).
  */
 export const WORKSPACES: readonly Workspace[] = [
   { id: 'hermite', label: 'Hermite', panels: ['matrix', 'coef', 'tools'] },
-  { id: 'spline', label: 'Spline', panels: ['spline', 'matrix', 'coef', 'tools'] },
-  { id: 'bases', label: 'Bases', panels: ['bases', 'custom', 'forms', 'matrix', 'tools'] },
+  { id: 'spline', label: 'Spline', panels: ['spline', 'matrix', 'tools'] },
+  { id: 'bases', label: 'Bases', panels: ['bases', 'custom'] },
+  { id: 'forms', label: 'Four forms', panels: ['forms'] },
   { id: 'shader', label: 'Shader', panels: ['shader'] },
 ];
 
@@ -78,9 +81,9 @@ export const defaultWorkspaceFor = (knots: number, hermite: boolean): WorkspaceI
 
 /**
  * The side panels shown for workspace `id`; in a lecture step (`inStep`) the spline panel stays
- * hidden (the steps are the lecture's two knots; the step's maths carries the rest).
+ * hidden (the steps are the lecture's two knots; the step's maths carries the rest), and in
+ * linear mode (`hermite` false) the coefficients A–D, which belong to the cubic.
  */
-export function shownPanels(id: WorkspaceId, inStep: boolean): readonly SidePanel[] {
-  const panels = workspaceById(id).panels;
-  return inStep ? panels.filter((p) => p !== 'spline') : panels;
+export function shownPanels(id: WorkspaceId, inStep: boolean, hermite: boolean): readonly SidePanel[] {
+  return workspaceById(id).panels.filter((p) => !(inStep && p === 'spline') && (hermite || p !== 'coef'));
 }

@@ -226,7 +226,7 @@ export function createPanels(
       observer?.part(5);
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);
-      setHidden(coefPanel, !hermite);
+      if (doc.body.classList.contains('embed')) setHidden(coefPanel, !hermite); // else workspaceTabs.ts
       const other = otherBasis(state.scene);
       setHidden(coefSame, !other);
       patchText(

@@ -84,14 +84,15 @@ export function createWorkspaceTabs(doc: Document, store: Store): WorkspaceTabs 
     choose(to);
   });
 
-  const shown = createMemo<[WorkspaceId, boolean, boolean]>();
+  const shown = createMemo<[WorkspaceId, boolean, boolean, boolean]>();
   return {
     update(state) {
       const id = workspaceShown(state);
       // An embed shows the panels its link asks for, whatever the workspace (embedView.ts).
       const embed = doc.body.classList.contains('embed');
-      if (!shown.changed(id, state.step > 0, embed)) return;
-      const on = shownPanels(id, state.step > 0);
+      const hermite = state.scene.mode === 'hermite';
+      if (!shown.changed(id, state.step > 0, embed, hermite)) return;
+      const on = shownPanels(id, state.step > 0, hermite);
       for (const { id: p, el } of sections) el.hidden = !embed && !on.includes(p);
       WORKSPACES.forEach((w, i) => {
         const tab = tabs[i];

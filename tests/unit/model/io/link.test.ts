@@ -491,3 +491,22 @@ describe('hostile links', () => {
     });
   });
 });
+
+describe('view= (the side column’s workspace)', () => {
+  const base: LinkState = { scene: defaultScene(), step: 0, projector: false, exercise: null };
+  it('round-trips every workspace, and writes none for the scene’s own', () => {
+    for (const view of ['hermite', 'spline', 'bases', 'forms', 'shader'] as const) {
+      const text = linkFor({ ...base, view });
+      expect(text.includes('view='), view).toBe(view !== 'hermite');
+      const back = parseLink(text);
+      expect(back.ok && (back.value.view ?? 'hermite')).toBe(view);
+    }
+    expect(linkFor(base)).not.toContain('view=');
+  });
+  it('refuses an unknown workspace with a sentence naming the key', () => {
+    const r = parseLink('p1=1,0&view=derivatives');
+    expect(r.ok).toBe(false);
+    if (!r.ok)
+      expect(r.errors).toEqual(['view must be one of hermite, spline, bases, forms, shader, not “derivatives”.']);
+  });
+});
