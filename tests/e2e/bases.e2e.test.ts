@@ -214,6 +214,7 @@ describe('the conventions toggle', () => {
     await page.selectOption('#basis-convention', 'column');
     await frame(page);
     expect(await text(page, 'matrix-text')).toContain('G transposed');
+    await openWorkspace(page, 'hermite'); // the matrix form's own workspace
     await page.locator('#matrix-panel').screenshot({ path: 'tests/artifacts/bases/bezier-column.png' });
     await page.selectOption('#basis-convention', 'lecture');
     await page.context().close();
@@ -230,7 +231,14 @@ describe('layout of the basis panels', () => {
         const page = await openApp(e, projector ? '#projector=1' : '', { width: w, height: h });
         await page.selectOption('#basis-select', 'bspline');
         await frame(page);
-        for (const id of ['basis-panel', 'custom-panel', 'matrix-panel', 'coef-panel', 'forms-panel']) {
+        for (const [id, workspace] of [
+          ['basis-panel', 'bases'],
+          ['custom-panel', 'bases'],
+          ['matrix-panel', 'hermite'],
+          ['coef-panel', 'hermite'],
+          ['forms-panel', 'forms'],
+        ] as const) {
+          await openWorkspace(page, workspace); // each panel is laid out in its own workspace
           await page.evaluate((id) => document.getElementById(id)?.scrollIntoView(), id);
           await frame(page);
           const problems = await page.evaluate((id) => {

@@ -142,7 +142,7 @@ export function linkFor(s: LinkState): string {
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
   // The workspace only when it is not the one the scene opens in anyway (links stay short).
-  const home = defaultWorkspaceFor(s.scene.spline.knots.length, s.scene.basis.id === 'hermite');
+  const home = defaultWorkspaceFor(s.scene);
   if (s.view !== undefined && s.view !== home) parts.push(`view=${s.view}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
   if (s.embed) {

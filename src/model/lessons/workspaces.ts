@@ -3,8 +3,9 @@
  * `view=`). A workspace is the panels one purpose needs and nothing else; a lecture step shows
  * its own workspace (the one holding the panels it focuses), Explore the one the user chose.
  */
-import type { LessonId, PanelId } from './lessonStep';
 
+import type { Scene } from '../state/scene';
+import type { LessonId, PanelId } from './lessonStep';
 import type { WorkspaceId } from './workspaceId';
 
 export type { WorkspaceId } from './workspaceId';
@@ -20,17 +21,17 @@ export interface Workspace {
 }
 
 /**
- * The workspaces, in the tab bar's order. The matrix form (the lecture's star) leads the Hermite
- * workspace so it is on the first screen; presets and exercises follow, since they change the
- * curve the matrix shows (the splines exercises too). Every workspace's column stays within two
+ * The workspaces, in the tab bar's order. Presets and exercises (one short panel, two menus) sit
+ * above the matrix form, so both are on the first screen; they change the curve the matrix shows
+ * (the splines exercises too). Every workspace's column stays within two
  * screens at 1366×768, which is why the four forms (the tallest panel) are a workspace of their
  * own beside the Bases one (choose a basis or type M).
  */
 export const WORKSPACES: readonly Workspace[] = [
-  { id: 'hermite', label: 'Hermite', panels: ['matrix', 'coef', 'tools'] },
-  { id: 'spline', label: 'Spline', panels: ['spline', 'matrix', 'tools'] },
+  { id: 'hermite', label: 'Hermite', panels: ['tools', 'matrix', 'coef'] },
+  { id: 'spline', label: 'Spline', panels: ['spline', 'tools', 'matrix'] },
   { id: 'bases', label: 'Bases', panels: ['bases', 'custom'] },
-  { id: 'forms', label: 'Four forms', panels: ['forms'] },
+  { id: 'forms', label: 'Forms', panels: ['forms'] },
   { id: 'shader', label: 'Shader', panels: ['shader'] },
 ];
 
@@ -72,12 +73,15 @@ export function stepWorkspace(lesson: LessonId, focus: readonly PanelId[]): Work
 }
 
 /**
- * The workspace a scene of `knots` knots in a basis (`hermite`: the lecture's) opens in when no
- * link names one: a spline of more than the lecture's two knots is a spline, so its controls
- * show; a segment in another basis opens where that basis is chosen.
+ * The workspace a scene opens in when no link names one: anything but the lecture's segment (two
+ * knots, hand-drawn tangents, open) is a spline, so its controls show; a segment in another
+ * basis opens where that basis is chosen.
  */
-export const defaultWorkspaceFor = (knots: number, hermite: boolean): WorkspaceId =>
-  knots > 2 ? 'spline' : hermite ? DEFAULT_WORKSPACE : 'bases';
+export function defaultWorkspaceFor(scene: Pick<Scene, 'spline' | 'basis'>): WorkspaceId {
+  const s = scene.spline;
+  if (s.knots.length > 2 || s.closed || s.rule.kind !== 'manual') return 'spline';
+  return scene.basis.id === 'hermite' ? DEFAULT_WORKSPACE : 'bases';
+}
 
 /**
  * The side panels shown for workspace `id`; in a lecture step (`inStep`) the spline panel stays

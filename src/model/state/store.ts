@@ -148,8 +148,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LAST_STEP, intent.step)) : 0;
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
       const scene = enterStepScene(intent.scene, step, true);
-      const workspace =
-        intent.workspace ?? defaultWorkspaceFor(intent.scene.spline.knots.length, intent.scene.basis.id === 'hermite');
+      const workspace = intent.workspace ?? defaultWorkspaceFor(intent.scene);
       return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights, workspace };
     }
   }

@@ -1,4 +1,5 @@
 import { describe, expect, it } from 'vitest';
+import { registeredChoice } from '../../../../src/model/bases/basisChoice';
 import { LESSONS, stepAt } from '../../../../src/model/lessons/lecture';
 import {
   DEFAULT_WORKSPACE,
@@ -8,11 +9,12 @@ import {
   WORKSPACE_IDS,
   WORKSPACES,
 } from '../../../../src/model/lessons/workspaces';
+import { defaultScene } from '../../../../src/model/state/scene';
 
 describe('workspaces', () => {
-  it('Explore opens on Hermite, whose first panel is the matrix form; ids are unique', () => {
+  it('Explore opens on Hermite, which holds the matrix form; ids are unique', () => {
     expect(DEFAULT_WORKSPACE).toBe('hermite');
-    expect(WORKSPACES[0]?.panels[0]).toBe('matrix');
+    expect(WORKSPACES[0]?.panels).toContain('matrix');
     expect(new Set(WORKSPACE_IDS).size).toBe(WORKSPACES.length);
   });
 
@@ -34,9 +36,17 @@ describe('workspaces', () => {
       }
   });
 
-  it('a spline of more than two knots opens on Spline, another basis on Bases', () => {
-    expect(defaultWorkspaceFor(2, true)).toBe('hermite');
-    expect(defaultWorkspaceFor(3, true)).toBe('spline');
-    expect(defaultWorkspaceFor(2, false)).toBe('bases');
+  it('a spline (more knots, closed, a rule) opens on Spline, another basis on Bases', () => {
+    const lone = defaultScene();
+    expect(defaultWorkspaceFor(lone)).toBe('hermite');
+    const knot = lone.spline.knots[0];
+    if (!knot) throw new Error('no knot');
+    expect(defaultWorkspaceFor({ ...lone, spline: { ...lone.spline, knots: [...lone.spline.knots, knot] } })).toBe(
+      'spline',
+    );
+    expect(defaultWorkspaceFor({ ...lone, spline: { ...lone.spline, rule: { kind: 'natural' } } })).toBe('spline');
+    expect(defaultWorkspaceFor({ ...lone, spline: { ...lone.spline, closed: true } })).toBe('spline');
+    const bezier = registeredChoice('bezier');
+    expect(defaultWorkspaceFor({ ...lone, basis: bezier })).toBe('bases');
   });
 });
