@@ -14,13 +14,15 @@ import { knotLabel, type LabelId, labelAnchor, labelShown } from '../../model/ca
 import { type Box, type LabelAnchor, placeLabels, type Stroke } from '../../model/canvas/labelPlacement';
 import { formatNumber } from '../../model/core/format';
 import type { DisplayList } from '../../model/display/display';
-import { MARK_FLOATS, segmentRgb } from '../../model/display/displayMarks';
+import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
 import { otherBasis } from '../../model/state/scene';
 import { entryLabelNodes, h, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 
+/** The one record the stroke pass decodes marks into (no allocation per mark or frame). */
+const mark = createMark();
 /** The label layer. */
 export interface CanvasLabels {
   /** Lay the labels out for `state` in `view`; `list` is the frame's display list (its arrows are kept clear of). */
@@ -240,11 +242,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
     const wy0 = view.centerY - (ny1 - view.cssHeight / 2) / view.cssPerUnit;
     const wy1 = view.centerY - (ny0 - view.cssHeight / 2) / view.cssPerUnit;
     for (let i = 0; i < n; i++) {
-      const o = i * MARK_FLOATS;
-      const ax = marks[o] ?? 0;
-      const ay = marks[o + 1] ?? 0;
-      const bx = marks[o + 2] ?? 0;
-      const by = marks[o + 3] ?? 0;
+      const { ax, ay, bx, by, radius } = markAt(marks, i, mark);
       if (ax === bx && ay === by) continue;
       if (Math.max(ax, bx) < wx0 || Math.min(ax, bx) > wx1 || Math.max(ay, by) < wy0 || Math.min(ay, by) > wy1)
         continue;
@@ -259,7 +257,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       st.y0 = ca[1];
       st.x1 = cb[0];
       st.y1 = cb[1];
-      st.w = 2 * (marks[o + 8] ?? 1) + 2; // the shaft's width (twice its radius) and a pixel each side
+      st.w = 2 * radius + 2; // the shaft's width (twice its radius) and a pixel each side
       drawn.push(st);
     }
     return drawn;
