@@ -58,14 +58,48 @@ function plainRecord(data: unknown): Record<string, unknown> | null {
   if (typeof data !== 'object' || data === null || Array.isArray(data)) return null;
   const proto: unknown = Object.getPrototypeOf(data);
   if (proto !== Object.prototype && proto !== null) return null;
-  const out: Record<string, unknown> = {};
+  // No prototype and defineProperty: an own "__proto__" key stays a key the shape check sees
+  // (plain assignment would run Object.prototype's setter and hide it).
+  const out: Record<string, unknown> = Object.create(null);
   for (const key of Reflect.ownKeys(data)) {
     if (typeof key !== 'string') return null;
     const d = Object.getOwnPropertyDescriptor(data, key);
     if (!d || !('value' in d)) return null;
-    out[key] = d.value;
+    Object.defineProperty(out, key, { value: d.value, enumerable: true, writable: true, configurable: true });
   }
   return out;
+}
+
+/** Messages whose data is larger than this (as JSON) are not read (the link itself is ≤ 2 000). */
+export const MAX_MESSAGE_CHARS = 4096;
+
+/**
+ * Whether a message is too large (or of a shape none of ours has) to read, decided from its
+ * shape first so a 50 MB value is never stringified: ours are plain objects of a few keys whose
+ * values are primitives. Never throws.
+ */
+export function messageTooLarge(data: unknown): boolean {
+  if (typeof data !== 'object' || data === null || Array.isArray(data)) return true;
+  let keys: (string | symbol)[];
+  try {
+    keys = Reflect.ownKeys(data);
+  } catch {
+    return true; // a revoked proxy
+  }
+  if (keys.length > 8) return true;
+  let chars = 2;
+  for (const key of keys) {
+    if (typeof key !== 'string') return true;
+    const d = Object.getOwnPropertyDescriptor(data, key);
+    if (!d || !('value' in d)) return true; // getters are never run
+    const v: unknown = d.value;
+    chars += key.length + 4;
+    if (typeof v === 'string') chars += v.length + 2;
+    else if (typeof v === 'number' || typeof v === 'boolean' || v === null || v === undefined) chars += 24;
+    else return true; // nested values: no request of ours has them
+    if (chars > MAX_MESSAGE_CHARS) return true;
+  }
+  return false;
 }
 
 const readId = (v: unknown): MessageId | null | undefined => {

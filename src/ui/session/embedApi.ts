@@ -9,6 +9,7 @@ import {
   errorReply,
   exerciseReply,
   type MessageId,
+  messageTooLarge,
   readMessage,
   sceneReply,
 } from '../../model/io/embedMessage';
@@ -26,17 +27,6 @@ export interface EmbedApi {
   readonly answered: number;
   dispose(): void;
 }
-
-/** Messages whose data is larger than this (as JSON) are not read (the link itself is ≤ 2 000). */
-export const MAX_MESSAGE_CHARS = 4096;
-
-const tooLarge = (data: unknown): boolean => {
-  try {
-    return (JSON.stringify(data)?.length ?? 0) > MAX_MESSAGE_CHARS;
-  } catch {
-    return true; // cycles, BigInt: not a message of ours
-  }
-};
 
 /**
  * Listen for the parent's messages on `win` (the embed's window). `early` are messages that came
@@ -76,7 +66,7 @@ export function attachEmbedApi(
   const exercise = (id: MessageId | null) => exerciseReply(id, store.state.exercise, tools.verdict);
 
   const onMessage = (event: MessageEvent) => {
-    if (parent === null || event.source !== parent || tooLarge(event.data)) {
+    if (parent === null || event.source !== parent || messageTooLarge(event.data)) {
       ignored++;
       return;
     }

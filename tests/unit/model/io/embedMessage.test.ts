@@ -5,11 +5,13 @@
  * links) is ignored. Fuzzed with fast-check.
  */
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   errorReply,
   exerciseReply,
   MAX_ID_LENGTH,
+  MAX_MESSAGE_CHARS,
+  messageTooLarge,
   readMessage,
   sceneReply,
 } from '../../../../src/model/io/embedMessage';
@@ -180,5 +182,36 @@ describe('everything else is ignored', () => {
       }),
       RUNS,
     );
+  });
+});
+
+describe('shape before size', () => {
+  it('an own "__proto__" key is an extra key, not a way past the key check', () => {
+    const data = JSON.parse('{"hermiteLab":1,"type":"getScene","__proto__":{"x":1}}');
+    expect(kindOf(data)).toBe('ignore');
+    const viaDefine = { hermiteLab: 1, type: 'setStep', step: 2 };
+    Object.defineProperty(viaDefine, '__proto__', { value: null, enumerable: true });
+    expect(kindOf(viaDefine)).toBe('ignore');
+  });
+
+  it('a 50 MB message is too large without being stringified', () => {
+    const spy = vi.spyOn(JSON, 'stringify');
+    try {
+      const huge = { hermiteLab: 1, type: 'setScene', link: 'x'.repeat(50_000_000) };
+      expect(messageTooLarge(huge)).toBe(true);
+      expect(messageTooLarge({ hermiteLab: 1, type: 'getScene', nested: { a: 1 } })).toBe(true);
+      expect(messageTooLarge(Object.fromEntries(Array.from({ length: 100 }, (_, i) => [`k${i}`, i])))).toBe(true);
+      expect(spy).not.toHaveBeenCalled();
+    } finally {
+      spy.mockRestore();
+    }
+  });
+
+  it('every request of ours is small enough, and a link at the limit still is', () => {
+    expect(messageTooLarge({ hermiteLab: 1, type: 'getScene', id: 'q'.repeat(MAX_ID_LENGTH) })).toBe(false);
+    expect(messageTooLarge({ hermiteLab: 1, type: 'setStep', id: 3, step: 2 })).toBe(false);
+    const link = `#${'a'.repeat(MAX_LINK_LENGTH)}`;
+    expect(messageTooLarge({ hermiteLab: 1, type: 'setScene', id: 'x', link })).toBe(false);
+    expect(messageTooLarge({ hermiteLab: 1, type: 'setScene', link: 'x'.repeat(MAX_MESSAGE_CHARS) })).toBe(true);
   });
 });
