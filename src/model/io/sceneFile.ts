@@ -114,7 +114,8 @@ const readV2: FileReader = (o) => {
   if (typeof fields.rule === 'string') values.set('rule', fields.rule);
   else errors.push('spline rule must be a name like "manual" or "catmull-rom".');
   if (fields.joins !== undefined) {
-    if (Array.isArray(fields.joins) && fields.joins.every((j) => typeof j === 'string'))
+    // Each entry is one join: a ";" inside one would read as two once the list is joined.
+    if (Array.isArray(fields.joins) && fields.joins.every((j) => typeof j === 'string' && !j.includes(';')))
       values.set('joins', fields.joins.join(';'));
     else errors.push('spline joins must be a list of "C0", "G1" or "C1".');
   }

@@ -174,6 +174,18 @@ describe('scene file versions and limits', () => {
     expect(errorsOf({ ...good, version: 0 })).toMatch(/"version" 0 is not a Hermite Lab version/);
   });
 
+  it('a joins entry is one join: "C1;C1" is not two for a 2-knot spline', () => {
+    const v2 = JSON.parse(sceneToJson(defaultScene()));
+    const manual = {
+      ...v2,
+      spline: { knots: [[0, 0], [1, 1]], rule: 'manual', in: [[1, 0], [1, 0]], out: [[1, 0], [1, 0]] },
+    };
+    expect(errorsOf({ ...manual, spline: { ...manual.spline, joins: ['C1', 'C0'] } })).toBe('');
+    expect(errorsOf({ ...manual, spline: { ...manual.spline, joins: ['C1;C1'] } })).toBe(
+      'spline joins must be a list of "C0", "G1" or "C1".',
+    );
+  });
+
   it('numbers out of range name the entry and the limit', () => {
     expect(errorsOf({ ...good, dp0: [2e6, 0] })).toBe('dp0 x: 2000000 is outside ±1 000 000.');
     expect(errorsOf({ ...good, p1: [0, -3e6] })).toBe('p1 y: \u22123000000 is outside ±1 000 000.');
