@@ -18,6 +18,10 @@ function memoryStorage(initial: Record<string, string> = {}) {
       return true;
     },
     remove: (k) => void data.delete(k),
+    writeOwn: (k, v) => {
+      data.set(k, v);
+      return null;
+    },
     failure: null,
     onFailure: () => {},
   };

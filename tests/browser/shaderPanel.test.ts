@@ -16,7 +16,9 @@ import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
 import { sceneSegment } from '../../src/model/state/scene';
 import curveVertexSource from '../../src/render/gl/curve.vert?raw';
 import { katexReady } from '../../src/ui/kit/texPanel';
-import { SHADER_EXERCISE_STARTER } from '../../src/ui/panels/shaderExercisePanel';
+import { SHADER_EXERCISE_KEY, SHADER_EXERCISE_STARTER } from '../../src/ui/panels/shaderExercisePanel';
+import { STORAGE_KEY } from '../../src/ui/session/session';
+import { createSafeStorage } from '../../src/ui/session/storage';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 
@@ -243,5 +245,53 @@ describe('without WebGL2', () => {
     app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1, 1] });
     await frames(2);
     expect(el('shader-values').querySelectorAll('.shader-geometry tr')[1]?.textContent).toContain('1.00');
+  });
+});
+
+describe('the exercise’s saved text', () => {
+  /** An in-memory Storage; setItem for `full` throws the browser's quota error. */
+  function memory(initial: Record<string, string>, full: string | null = null): Storage {
+    const m = new Map(Object.entries(initial));
+    return {
+      get length() {
+        return m.size;
+      },
+      clear: () => m.clear(),
+      key: (i) => [...m.keys()][i] ?? null,
+      getItem: (k) => m.get(k) ?? null,
+      setItem: (k, v) => {
+        if (k === full) throw new DOMException('full', 'QuotaExceededError');
+        m.set(k, v);
+      },
+      removeItem: (k) => void m.delete(k),
+    };
+  }
+  const remount = (backing: Storage) => {
+    app.dispose();
+    app = mountApp({ persist: true, storage: createSafeStorage(() => backing) });
+  };
+
+  it('text longer than the field holds is not loaded (the starter is, with a sentence saying why)', () => {
+    const long = 'x;\n'.repeat(300_000);
+    const backing = memory({ [SHADER_EXERCISE_KEY]: long });
+    remount(backing);
+    expect(field().value).toBe(SHADER_EXERCISE_STARTER);
+    const saved = el('shader-ex-saved');
+    expect(saved.hidden).toBe(false);
+    expect(saved.textContent).toMatch(/900 000 characters, more than the 20 000 this field holds/);
+    expect(backing.getItem(SHADER_EXERCISE_KEY)).toBe(long); // left as it was until an edit
+  });
+
+  it('a quota failure on the shader text is said below the field, not as the scene autosave’s warning', async () => {
+    const backing = memory({}, SHADER_EXERCISE_KEY);
+    remount(backing);
+    field().value = CORRECT;
+    field().dispatchEvent(new Event('input'));
+    window.dispatchEvent(new Event('pagehide')); // flushes the shader text and the scene now
+    await frames(1);
+    expect(el('shader-ex-saved').hidden).toBe(false);
+    expect(el('shader-ex-saved').textContent).toMatch(/^Not saved: its storage is full\./);
+    expect(backing.getItem(STORAGE_KEY)).not.toBeNull(); // the scene autosave works…
+    expect(el('storage-warning').hidden).toBe(true); // …so nothing says it does not
   });
 });

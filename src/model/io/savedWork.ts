@@ -56,7 +56,11 @@ export function readSave(text: string | null): SaveReading {
       reason: `it is not a scene: ${quote(text.length > 200 ? `${text.slice(0, 200)}…` : text)}`,
     };
   const parsed = parseLink(text, MAX_SAVED_LENGTH);
-  return parsed.ok ? { kind: 'ok', value: parsed.value } : { kind: 'unreadable', reason: parsed.errors.join(' ') };
+  if (!parsed.ok) return { kind: 'unreadable', reason: parsed.errors.join(' ') };
+  // Saved work is the work only: a renderer=2d in it (an older autosave, a hand edit) is not a
+  // link asking for Canvas 2D, so it does not choose the renderer.
+  const { renderer: _renderer, ...work } = parsed.value;
+  return { kind: 'ok', value: work };
 }
 
 /** The stored stack of earlier work (unreadable lines are dropped). */

@@ -8,6 +8,7 @@
  */
 
 import type { View } from '../../math/space';
+import { groupDigits } from '../../model/core/format';
 import { checkCapture, exerciseTs } from '../../model/shader/shaderCheck';
 import { assembleShader, mapCompileLog, parseTemplate, validateBody } from '../../model/shader/shaderExercise';
 import { shaderUniforms } from '../../model/shader/shaderUniforms';
@@ -83,9 +84,19 @@ export function createShaderExercisePanel(
   let beforeReset: string | null = null;
 
   const stored = hooks.storage?.read(SHADER_EXERCISE_KEY);
-  field.value = typeof stored === 'string' ? stored : SHADER_EXERCISE_STARTER;
+  // Longer than the field takes (its maxlength) is not text the panel wrote: loading it would
+  // tie the page up highlighting it (300 000 lines: 16 s), so it is left where it is, unread.
+  const oversize = typeof stored === 'string' && stored.length > field.maxLength && field.maxLength > 0;
+  field.value = typeof stored === 'string' && !oversize ? stored : SHADER_EXERCISE_STARTER;
 
   const { syncGutter, showProblems } = createShaderEditor(field, gutter, errors);
+  if (oversize) {
+    patchText(
+      saved,
+      `The shader text saved in this browser is ${groupDigits(stored.length)} characters, more than the ${groupDigits(field.maxLength)} this field holds, so it was not loaded; the starter is shown, and your first edit replaces it.`,
+    );
+    saved.hidden = false;
+  }
 
   const setVerdict = (text: string, pass: boolean | null) => {
     verdict = text;
@@ -160,14 +171,14 @@ export function createShaderExercisePanel(
   const save = () => {
     clearTimeout(saveTimer);
     if (!hooks.storage) return;
-    const ok = hooks.storage.write(SHADER_EXERCISE_KEY, field.value);
+    // Its own message below the field says when this text is not kept; the scene's autosave
+    // (and the session bar's warning about it) is another matter.
+    const refused = hooks.storage.writeOwn(SHADER_EXERCISE_KEY, field.value);
     patchText(
       saved,
-      ok
-        ? ''
-        : `Not saved: ${hooks.storage.failure ?? 'storage refused it'}. Your text stays in the field; copy it before you close the page.`,
+      refused === null ? '' : `Not saved: ${refused}. Your text stays in the field; copy it before you close the page.`,
     );
-    saved.hidden = ok;
+    saved.hidden = refused === null;
   };
 
   const edited = () => {

@@ -10,6 +10,11 @@ export interface SafeStorage {
   /** Store a value; false when it was not kept. */
   write(key: string, value: string): boolean;
   remove(key: string): void;
+  /**
+   * Store a value whose failure its own panel reports: null when kept, else the reason. It does
+   * not set `failure`, so it never raises the "work is not being saved" warning about the scene.
+   */
+  writeOwn(key: string, value: string): string | null;
   /** Why storage is failing (for the user), or null while it works. */
   readonly failure: string | null;
   /** Be told once when storage first fails (at once if it already has). */
@@ -63,6 +68,16 @@ export function createSafeStorage(get: () => Storage | null | undefined): SafeSt
         fail(reasonFor(e, 'save'));
       }
       return false;
+    },
+    writeOwn(key, value) {
+      try {
+        const s = get();
+        if (!s) return 'storage is turned off';
+        s.setItem(key, value);
+        return s.getItem(key) === value ? null : 'storage does not keep what is written';
+      } catch (e) {
+        return reasonFor(e, 'save');
+      }
     },
     remove(key) {
       try {

@@ -178,7 +178,21 @@ describe('scene file versions and limits', () => {
     const v2 = JSON.parse(sceneToJson(defaultScene()));
     const manual = {
       ...v2,
-      spline: { knots: [[0, 0], [1, 1]], rule: 'manual', in: [[1, 0], [1, 0]], out: [[1, 0], [1, 0]] },
+      spline: {
+        knots: [
+          [0, 0],
+          [1, 1],
+        ],
+        rule: 'manual',
+        in: [
+          [1, 0],
+          [1, 0],
+        ],
+        out: [
+          [1, 0],
+          [1, 0],
+        ],
+      },
     };
     expect(errorsOf({ ...manual, spline: { ...manual.spline, joins: ['C1', 'C0'] } })).toBe('');
     expect(errorsOf({ ...manual, spline: { ...manual.spline, joins: ['C1;C1'] } })).toBe(

@@ -49,6 +49,12 @@ describe('readSave: whatever the app writes, it reads back', () => {
     expect(r.kind).toBe('ok');
     expect(r.kind === 'ok' && sameWork(r.value.scene, work.scene)).toBe(true);
   });
+  it('a renderer=2d in saved work is dropped: only a link chooses the renderer', () => {
+    const r = readSave('p0=0,0&p1=1,1&dp0=1,0&dp1=1,0&t=0.5&renderer=2d');
+    expect(r.kind).toBe('ok');
+    expect(r.kind === 'ok' && 'renderer' in r.value).toBe(false);
+    expect(r.kind === 'ok' && r.value.scene.spline.knots.length).toBe(2);
+  });
   it('a scene in another basis (basis=…&g=…) reads back, and stays in the earlier-work stack', () => {
     const bezier = link('basis=bezier&g=0,0;1,1;2,1;3,0');
     const text = linkFor(bezier);

@@ -70,4 +70,22 @@ describe('createSafeStorage', () => {
     s.onFailure((r) => told.push(r));
     expect(told).toEqual(['storage is turned off']);
   });
+
+  it('writeOwn says why a value was not kept without raising the shared failure', () => {
+    const backing = memory();
+    backing.setItem = (k, v) => {
+      if (k === 'big') throw new DOMException('full', 'QuotaExceededError');
+      throw new Error(`unexpected write ${k}=${v}`);
+    };
+    const s = createSafeStorage(() => backing);
+    const told: string[] = [];
+    s.onFailure((r) => told.push(r));
+    expect(s.writeOwn('big', 'x')).toBe('its storage is full');
+    expect(s.failure).toBeNull();
+    expect(told).toEqual([]);
+    const kept = memory();
+    const ok = createSafeStorage(() => kept);
+    expect(ok.writeOwn('k', 'v')).toBeNull();
+    expect(ok.read('k')).toBe('v');
+  });
 });
