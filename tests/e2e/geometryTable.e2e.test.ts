@@ -40,4 +40,43 @@ describe('the Geometry table', () => {
     expect(overflow).toEqual([]);
     await page.context().close();
   });
+
+  it('keeps up while focused, takes fractions, and a long message wraps under it at 1024×768', async () => {
+    const page = await openApp(e, '#p0=0,0&p1=1.5,0.2&dp0=1.5,3&dp1=-1,3', { width: 1024, height: 768 });
+    const x = 'input[data-key="p0.x"]';
+    await page.focus(x);
+    expect(await page.inputValue(x)).toBe('0.00');
+    // a drag or a load while the field has focus (and nothing typed in it): the field follows
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'setEntry', key: 'p0', value: [3.43, 0] }));
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(await page.inputValue(x)).toBe('3.43');
+    // …but what the person is typing stays
+    await page.fill(x, '7');
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'setEntry', key: 'p0', value: [2, 0] }));
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(await page.inputValue(x)).toBe('7');
+    // fractions, as the Type-M grid takes them
+    await page.fill(x, '1/3');
+    await page.press(x, 'Enter');
+    expect((await appState(page)).scene.geometry.p0[0]).toBe(1 / 3);
+    await page.fill(x, '\u22121/2');
+    await page.press(x, 'Enter');
+    expect((await appState(page)).scene.geometry.p0[0]).toBe(-0.5);
+    // a typing error wraps under the table instead of widening it past the canvas column
+    const box = () =>
+      page.evaluate(() => {
+        const panel = document.querySelector('.plot--coords')?.getBoundingClientRect();
+        const message = document.getElementById('coords-error')?.getBoundingClientRect();
+        const canvas = document.getElementById('canvas')?.getBoundingClientRect();
+        return { panel: panel?.width ?? 0, message: message?.right ?? 0, canvas: canvas?.right ?? 0 };
+      });
+    const before = await box();
+    await page.fill(x, '2000000');
+    await page.press(x, 'Enter');
+    expect(await page.textContent('#coords-error')).toMatch(/outside ±1 000 000\. Type a value like/);
+    const after = await box();
+    expect(after.panel).toBeCloseTo(before.panel, 0);
+    expect(after.message).toBeLessThanOrEqual(after.canvas + 1);
+    await page.context().close();
+  });
 });

@@ -11,7 +11,7 @@
  * rounds to 0 (1e-400) is refused rather than silently becoming 0, and one beyond the caller's
  * range (including overflow to ±Infinity) is refused with the range in the message.
  * Typed values (the Geometry table) are friendlier: `readTyped` tidies what people type
- * (U+2212, "+", spaces, a decimal comma, ".5", "5.") into this grammar and reads it with the
+ * (U+2212, "+", spaces, a decimal comma, ".5", "5.", fractions) into this grammar and reads it with the
  * same function. Nothing here throws.
  */
 import { groupDigits, MINUS, quote } from './format';
@@ -74,7 +74,8 @@ export function readInteger(text: string, range: Range): Parsed<number> {
 
 /**
  * A number typed by a person, within ±`limit`: accepts U+2212 or "–" for minus, a leading "+",
- * surrounding spaces, ".5", "5.", and a decimal comma when there is no dot; then the grammar.
+ * surrounding spaces, ".5", "5.", a decimal comma when there is no dot, and a fraction like
+ * 1/3 or −1/2; then the grammar.
  */
 export function readTyped(text: string, limit: number = COORD_LIMIT): Parsed<number> {
   if (text.length > 64) return fail(`${quote(text)} is longer than 64 characters`);
@@ -84,8 +85,18 @@ export function readTyped(text: string, limit: number = COORD_LIMIT): Parsed<num
     .replace(/^\+/, '')
     .replace(/^(-?)\./, '$10.')
     .replace(/^(-?\d+)\.(?=$|[eE])/, '$1');
+  const range = { min: -limit, max: limit };
+  // A fraction, as the Type-M grid takes it (src/model/bases/basisChoice.ts readExact): digits
+  // over digits, read as the nearest double of the quotient.
+  const f = /^(-?)([0-9]+)\s*\/\s*([0-9]+)$/.exec(s);
+  if (f) {
+    const d = Number(f[3]);
+    if (d === 0) return fail(`${showNumber(s)} divides by 0`);
+    const v = Number(f[2]) / d;
+    return inRange(f[1] === '-' ? -v : v, s, range);
+  }
   if (!DECIMAL.test(s)) return fail(`${quote(text)} is not a number`);
-  return readDecimal(s, { min: -limit, max: limit });
+  return readDecimal(s, range);
 }
 
 /** `readTyped` as a value or null (the Geometry table's old contract). */

@@ -76,7 +76,7 @@ export function createCoordsPanel(
     const read = readTyped(input.value, other ? ROW_RANGE.max : COORD_LIMIT);
     if (!read.ok) {
       input.setAttribute('aria-invalid', 'true');
-      error.textContent = `${label} ${axis === 0 ? 'x' : 'y'}: ${read.errors.join('; ')}. Type a value like −1.25 within ${rangeText(other ? ROW_RANGE : COORD_RANGE)}. Nothing was changed.`;
+      error.textContent = `${label} ${axis === 0 ? 'x' : 'y'}: ${read.errors.join('; ')}. Type a value like −1.25 or 1/3 within ${rangeText(other ? ROW_RANGE : COORD_RANGE)}. Nothing was changed.`;
       return false;
     }
     const v = read.value;
@@ -224,10 +224,11 @@ export function createCoordsPanel(
         for (const td of cells.get(key) ?? []) td.hidden = !shown;
         for (const axis of [0, 1] as const) {
           const input = inputs.get(`${key}${axis}`);
-          // Never overwrite what the person is typing.
-          if (input && document.activeElement !== input) {
-            setText(input, formatShown(g[key][axis]));
-          }
+          if (!input) continue;
+          if (document.activeElement !== input) setText(input, formatShown(g[key][axis]));
+          // A focused field follows a drag or a load until the person types in it (then what
+          // they typed stays): it shows the digits to edit, as focusing it does.
+          else if (input.value === input.dataset.shown) setText(input, formatEntry(g[key][axis]));
         }
       }
     },

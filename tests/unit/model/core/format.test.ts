@@ -36,6 +36,20 @@ describe('parseNumber', () => {
     expect(readTyped('0x10')).toEqual({ ok: false, errors: ['“0x10” is not a number'] });
   });
 
+  it('takes fractions as the Type-M grid does: 1/3, −1/2, +3/4, 2 / 8; refuses 1/0 and out-of-range ones', () => {
+    expect(parseNumber('1/3')).toBe(1 / 3);
+    expect(parseNumber(`${MINUS}1/2`)).toBe(-0.5);
+    expect(parseNumber('-1/2')).toBe(-0.5);
+    expect(parseNumber('+3/4')).toBe(0.75);
+    expect(parseNumber(' 2 / 8 ')).toBe(0.25);
+    expect(parseNumber('-0/5')).toBe(0);
+    expect(Object.is(parseNumber('-0/5'), -0)).toBe(false);
+    expect(readTyped('1/0')).toEqual({ ok: false, errors: ['1/0 divides by 0'] });
+    expect(readTyped('3000000/2')).toEqual({ ok: false, errors: ['3000000/2 is outside ±1 000 000'] });
+    expect(readTyped('3/2', 1)).toEqual({ ok: false, errors: ['3/2 is outside ±1'] });
+    for (const bad of ['1/', '/2', '1/2/3', '1.5/2', '1/-2', '1//2']) expect(parseNumber(bad), bad).toBeNull();
+  });
+
   it('rejects non-numbers, NaN, Infinity, huge values and long strings', () => {
     for (const bad of [
       '',
