@@ -329,6 +329,41 @@ describe('export', () => {
     await page.context().close();
   });
 
+  it('Save PNG holds the labels and axis numbers the canvas shows (a DOM layer over it on screen)', async () => {
+    const page = await openApp(e);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+    const bytes = readFileSync(await download.path());
+    // Pixels that differ from the bare canvas (the old export differs nowhere): the texts, some
+    // in p₀'s label colour (its handle is on the bare canvas too, so it is no such difference).
+    const changed = await page.evaluate(async (b) => {
+      const img = await createImageBitmap(new Blob([new Uint8Array(b)], { type: 'image/png' }));
+      const canvas = document.getElementById('canvas') as HTMLCanvasElement;
+      const read = (src: CanvasImageSource) => {
+        const c = new OffscreenCanvas(canvas.width, canvas.height);
+        const ctx = c.getContext('2d');
+        if (!ctx) throw new Error('no 2d');
+        ctx.drawImage(src, 0, 0);
+        return ctx.getImageData(0, 0, c.width, c.height).data;
+      };
+      const png = read(img);
+      const bare = read(canvas);
+      const label = document.querySelector('.canvas-label[data-label="p0"]');
+      const ink = (label ? getComputedStyle(label).color : '').match(/\d+/g)?.map(Number) ?? [];
+      let any = 0;
+      let p0 = 0;
+      for (let i = 0; i < png.length; i += 4) {
+        const d = [0, 1, 2].reduce((sum, k) => sum + Math.abs((png[i + k] ?? 0) - (bare[i + k] ?? 0)), 0);
+        if (d < 60) continue;
+        any++;
+        if ([0, 1, 2].reduce((sum, k) => sum + Math.abs((png[i + k] ?? 0) - (ink[k] ?? -999)), 0) < 60) p0++;
+      }
+      return { any, p0 };
+    }, Array.from(bytes));
+    expect(changed.any).toBeGreaterThan(300);
+    expect(changed.p0).toBeGreaterThan(10);
+    await page.context().close();
+  });
+
   it('importing a broken JSON file says why and keeps the scene', async () => {
     const page = await openApp(e);
     const before = await appState(page);

@@ -157,7 +157,9 @@ export function createPanels(
     const [key, axis] = (target?.getAttribute('data-edit') ?? '').split('.');
     if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
   });
-  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  // The figures are drawn in the view of the last frame (the lecture's until the first one).
+  let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
+  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice, () => lastView);
   const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
   // The live vertex shader and its exercise: shown in Explore and in steps that focus 'shader'
   // (lecturePanel sets is-dim), or in an embed that asks for it (embedView sets is-embedded).
@@ -178,8 +180,6 @@ export function createPanels(
     doc.body.classList.contains('embed')
       ? shaderPanel.classList.contains('is-embedded')
       : !shaderPanel.classList.contains('is-dim');
-  // The figures are drawn in the view of the last frame (the lecture's until the first one).
-  let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
   let lastMs = 0;
   const breakdown = new Float64Array(6);

@@ -3,6 +3,9 @@
  * matrix and coefficients as LaTeX or plain text. Files are size-checked and validated; nothing
  * read from a file reaches innerHTML.
  */
+
+import type { View } from '../../math/space';
+import { CANVAS_COLOR } from '../../model/display/palette';
 import {
   checkExercise,
   EXERCISES,
@@ -11,6 +14,7 @@ import {
   exerciseStart,
 } from '../../model/exercises/exercises';
 import { sceneLatex, sceneText } from '../../model/figures/exportText';
+import { type FigureText, figureTexts } from '../../model/figures/figureText';
 import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../model/io/sceneFile';
 import type { AppState } from '../../model/state/intents';
 import { PRESETS, presetById } from '../../model/state/presets';
@@ -64,10 +68,54 @@ export async function copyText(text: string, notice: Notice, what: string): Prom
 }
 
 /**
+ * The canvas with its labels and axis numbers drawn in: on screen they are a DOM layer over it
+ * (ui/canvas/canvasLabels.ts), so the bare canvas has none. `texts` are in CSS px (figureText.ts),
+ * drawn as the SVG figure draws them (figureSvg.ts textsSvg), scaled to device px.
+ */
+export function labelledCanvas(
+  doc: Document,
+  canvas: HTMLCanvasElement,
+  texts: readonly FigureText[],
+): HTMLCanvasElement {
+  const out = doc.createElement('canvas');
+  out.width = canvas.width;
+  out.height = canvas.height;
+  const c = out.getContext('2d');
+  if (!c) return canvas;
+  const scale = canvas.width / Math.max(1, canvas.clientWidth); // device px per CSS px
+  c.drawImage(canvas, 0, 0);
+  c.scale(scale, scale);
+  c.textBaseline = 'alphabetic';
+  for (const t of texts) {
+    const label = t.kind !== 'axis';
+    if (label) {
+      c.globalAlpha = 0.8;
+      c.fillStyle = CANVAS_COLOR.background;
+      c.beginPath();
+      c.roundRect(t.x, t.y, t.w, t.h, 3);
+      c.fill();
+      c.globalAlpha = 1;
+    }
+    c.font = label
+      ? `700 ${t.size}px KaTeX_Main, Georgia, "Times New Roman", serif`
+      : `${t.size}px system-ui, "DejaVu Sans", Arial, sans-serif`;
+    c.fillStyle = t.color;
+    // Baseline ~0.8 em below the top of a 1.2-line box, as in the SVG figure.
+    c.fillText(t.text, t.x + 2, t.y + (t.h - t.size) / 2 + t.size * 0.8);
+  }
+  return out;
+}
+
+/**
  * The whole view as one PNG for homework: the canvas, the two plots beneath it, and the matrix,
  * coefficients and numbers as text on the right (the same text "Copy as text" gives).
  */
-export function composeViewPng(doc: Document, canvas: HTMLCanvasElement, text: string): Promise<Blob | null> {
+export function composeViewPng(
+  doc: Document,
+  canvas: HTMLCanvasElement,
+  text: string,
+  picture: HTMLCanvasElement = canvas,
+): Promise<Blob | null> {
   const plots = ['basis-plot', 'coord-plot']
     .map((id) => doc.getElementById(id))
     .filter((c): c is HTMLCanvasElement => c instanceof HTMLCanvasElement && c.width > 1);
@@ -81,7 +129,7 @@ export function composeViewPng(doc: Document, canvas: HTMLCanvasElement, text: s
   if (!c) return Promise.resolve(null);
   c.fillStyle = '#ffffff';
   c.fillRect(0, 0, out.width, out.height);
-  c.drawImage(canvas, 0, 0);
+  c.drawImage(picture, 0, 0); // the canvas with its texts (labelledCanvas); sizes come from the one on screen
   let x = 0;
   for (const p of plots) {
     c.drawImage(p, x, canvas.height);
@@ -102,6 +150,7 @@ export function createToolsPanel(
   store: Store,
   canvas: () => HTMLCanvasElement,
   notice: Notice,
+  view: () => View,
 ): ToolsPanel {
   const preset = byId(doc, 'preset', HTMLSelectElement);
   const presetSays = byId(doc, 'preset-says', HTMLElement);
@@ -162,13 +211,15 @@ export function createToolsPanel(
   });
 
   byId(doc, 'export-png', HTMLButtonElement).addEventListener('click', () => {
-    canvas().toBlob((blob) => {
+    labelledCanvas(doc, canvas(), figureTexts(store.state, view())).toBlob((blob) => {
       if (blob) download(doc, blob, 'hermite-lab.png');
       else notice.show('The canvas could not be saved as PNG.', 'error');
     }, 'image/png');
   });
   byId(doc, 'export-view', HTMLButtonElement).addEventListener('click', async () => {
-    const blob = await composeViewPng(doc, canvas(), sceneText(store.state.scene));
+    const shown = canvas();
+    const picture = labelledCanvas(doc, shown, figureTexts(store.state, view()));
+    const blob = await composeViewPng(doc, shown, sceneText(store.state.scene), picture);
     if (blob) download(doc, blob, 'hermite-lab-view.png');
     else notice.show('The view could not be saved as PNG.', 'error');
   });
