@@ -3,7 +3,8 @@
 // - bytes uploaded per drag frame per changed segment (Catmull-Rom is local: moving knot j changes
 //   segments j − 2 … j + 1);
 // - JS per synthetic drag frame for 1 000 segments against 10 segments;
-// - 1 000 segments animating u (Play).
+// - 1 000 segments animating u (Play);
+// - the longest task of a 1 000-knot file import, and of an arrow-key nudge after it (target 100 ms).
 // Medians and p95 over the frames of one run; compare ratios, not absolute ms.
 //
 // Diagnostic rows (no target): the GL rows' frame time ends in a readPixels sync, which also waits
@@ -173,6 +174,47 @@ export async function benchSplineDragRows(context, url, prefix) {
   ];
 }
 
+/** A scene file of `n` manual knots (as Save scene writes one), as a setInputFiles payload. */
+function manualSceneFile(n) {
+  const knots = Array.from({ length: n }, (_, i) => [-2 + (4 * i) / (n - 1), 0.5 * Math.sin(i * 0.9)]);
+  const json = JSON.stringify({
+    format: 'hermite-lab-scene',
+    version: 2,
+    spline: { knots, rule: 'manual', in: knots.map(() => [1, 0]), out: knots.map(() => [1, 0]) },
+    u: 0.5,
+    mode: 'hermite',
+  });
+  return { name: 'spline.json', mimeType: 'application/json', buffer: Buffer.from(json) };
+}
+
+/**
+ * The longest main-thread task (longtask entries, ms; 0 when none reached 50 ms) of importing a
+ * 1 000-knot file through the Import button, and of one arrow-key nudge of p0's handle after it.
+ */
+export async function benchImport1000(context, url) {
+  const page = await context.newPage();
+  page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
+  await page.goto(url);
+  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming);
+  await page.evaluate(() => {
+    window.__benchTasks = [];
+    new PerformanceObserver((l) => {
+      for (const e of l.getEntries()) window.__benchTasks.push(e.duration);
+    }).observe({ type: 'longtask' });
+  });
+  const longest = () => page.evaluate(() => Math.max(0, ...window.__benchTasks.splice(0)));
+  await page.setInputFiles('#import-file', manualSceneFile(1000));
+  await page.waitForFunction(() => window.hermiteLab.store.state.scene.spline.knots.length === 1000);
+  await page.waitForTimeout(1500);
+  const importMs = await longest();
+  await page.focus('[data-entry="p0"][tabindex]');
+  await page.keyboard.press('ArrowRight');
+  await page.waitForTimeout(1000);
+  const nudgeMs = await longest();
+  await page.close();
+  return { importMs, nudgeMs };
+}
+
 /** All rows: [metric, value, target, met]. */
 export async function benchSplines(context, url) {
   const f = (x) => (Number.isFinite(x) ? x.toFixed(3) : '—');
@@ -200,6 +242,7 @@ export async function benchSplines(context, url) {
     }
     await page.close();
   }
+  const imported = await benchImport1000(context, url);
   const ratio = glDrag.frameMs.p95 / c2dDrag.frameMs.p95;
   const perSegment = glDrag.bufferBytesPerFrame / 4;
   const jsRatio = js[1000].mean / js[10].mean;
@@ -218,6 +261,7 @@ export async function benchSplines(context, url) {
       play1000Wait: js.playWait,
       ratio,
       jsRatio,
+      imported,
     },
     rows: [
       ['SPLINES (issue 10), renderer', renderer, ''],
@@ -266,6 +310,8 @@ export async function benchSplines(context, url) {
         `${f(js.playSynced.median)} / ${f(js.playSynced.p95)} (${js.playSynced.n} frames); ${f(js.playWait.median)} / ${f(js.playWait.p95)}`,
         '',
       ],
+      ['  1 000-knot file import: longest task ms', f(imported.importMs), '≤ 100', imported.importMs <= 100],
+      ['  an arrow-key nudge after it: longest task ms', f(imported.nudgeMs), '≤ 100', imported.nudgeMs <= 100],
     ],
   };
 }
