@@ -3,7 +3,7 @@ import { afterEach, describe, expect, it, vi } from 'vitest';
 import { linkFor } from '../../src/model/io/link';
 import { defaultScene } from '../../src/model/state/scene';
 import { createStore, initialState, type Store } from '../../src/model/state/store';
-import { createSession, type Session, STORAGE_KEY } from '../../src/ui/session/session';
+import { createSession, PREVIOUS_KEY, type Session, STORAGE_KEY } from '../../src/ui/session/session';
 import type { SafeStorage } from '../../src/ui/session/storage';
 
 /** An in-memory SafeStorage that records its writes. */
@@ -133,5 +133,56 @@ describe('the autosave after a click that moved nothing', () => {
     } finally {
       vi.useRealTimers();
     }
+  });
+});
+
+describe('two tabs (the storage event)', () => {
+  const other = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite'.slice(1); // another tab's work
+  /** Another tab of the same origin writes `value` under `key` (its storage event reaches this tab). */
+  const otherTabWrites = (data: Map<string, string>, key: string, value: string) => {
+    const oldValue = data.get(key) ?? null;
+    data.set(key, value);
+    window.dispatchEvent(new StorageEvent('storage', { key, oldValue, newValue: value }));
+  };
+
+  it('keeps this tab’s work when another tab saves over it, says so, and keeps theirs before saving over it', async () => {
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    const said: string[] = [];
+    const offered: boolean[] = [];
+    session = createSession(
+      store,
+      { show: (t: string) => void said.push(t), clear: () => {} },
+      { ...ui, onDisplaced: (show) => void offered.push(show) },
+      mem.storage,
+    );
+    store.dispatch({ type: 'setEntry', key: 'dp1', value: [1, -2.5] }); // A's edit
+    session.flush();
+    const a1 = savedLink(store);
+    expect(mem.data.get(STORAGE_KEY)).toBe(a1);
+    otherTabWrites(mem.data, STORAGE_KEY, other); // B's save
+    expect(mem.data.get(PREVIOUS_KEY), 'A’s work is on the stack').toBe(a1);
+    expect(said.at(-1)).toContain('Another tab saved its work over this tab’s');
+    expect(said.at(-1)).toContain('Restore my earlier work');
+    expect(offered.at(-1)).toBe(true);
+    expect(savedLink(store), 'the screen stays as it was').toBe(a1);
+    store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.5, 0] }); // A edits again
+    session.flush();
+    expect(mem.data.get(STORAGE_KEY)).toBe(savedLink(store));
+    expect(mem.data.get(PREVIOUS_KEY)?.split('\n'), 'B’s work is kept too').toEqual([a1, other]);
+    expect(said.at(-1)).toContain('saved over work another tab had saved');
+    // the lock's second pass finds both already there
+    await navigator.locks.request(PREVIOUS_KEY, () => {});
+    expect(mem.data.get(PREVIOUS_KEY)?.split('\n')).toEqual([a1, other]);
+  });
+
+  it('says nothing and keeps nothing when this tab’s screen holds no work (the untouched default) or the same work', () => {
+    const store = createStore(initialState(defaultScene()));
+    const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+    const said: string[] = [];
+    session = createSession(store, { show: (t: string) => void said.push(t), clear: () => {} }, ui, mem.storage);
+    otherTabWrites(mem.data, STORAGE_KEY, other);
+    expect(mem.data.has(PREVIOUS_KEY)).toBe(false);
+    expect(said).toEqual([]);
   });
 });

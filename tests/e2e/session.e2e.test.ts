@@ -9,7 +9,7 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../src/model/exercises/exercises';
 import { linkFor, parseLink } from '../../src/model/io/link';
-import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
+import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
 import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
@@ -141,6 +141,44 @@ describe('the autosave during a drag or Play', () => {
     await page.waitForFunction(() => location.hash.includes('p1=1.3,0.2'), null, { timeout: 3000 });
     expect(await page.evaluate((key) => localStorage.getItem(key), SAVE_KEY)).toContain('p1=1.3,0.2');
     await page.context().close();
+  });
+});
+
+describe('two tabs of one browser (shared localStorage)', () => {
+  it('A edits, B edits, A edits again: a new tab restores A’s scene, and B’s and A’s earlier work are one click away', async () => {
+    const a = await openApp(e);
+    const b = await a.context().newPage();
+    await b.goto(e.url);
+    await waitReady(b);
+    await edit(a, 'dp1.y', '-2.5'); // A's work
+    await edit(b, 'p0.y', '0.75'); // B's, saved over A's
+    // A is told, and keeps its own work on the earlier-work stack
+    await a.waitForFunction((k) => (localStorage.getItem(k) ?? '').includes('dp1=1.5,-2.5'), PREVIOUS_KEY);
+    await a.waitForSelector('#notice:has-text("Another tab saved its work over this tab’s")');
+    expect(await a.isVisible('#restore')).toBe(true);
+    expect((await appState(a)).scene.geometry.dp1, 'A’s screen is left alone').toEqual([1.5, -2.5]);
+    await edit(a, 'p0.x', '-0.5'); // A again: B's save is kept before A writes over it
+    expect(await a.textContent('#notice')).toContain('saved over work another tab had saved');
+
+    // A and B close (an open tab would keep its own screen again whenever C's autosave changes)
+    const context = a.context();
+    await a.close();
+    await b.close();
+    const c = await context.newPage();
+    await c.goto(e.url);
+    await waitReady(c);
+    const now = (await appState(c)).scene.geometry;
+    expect(now.p0, 'A’s last edit').toEqual([-0.5, -0.2]);
+    expect(now.dp1).toEqual([1.5, -2.5]);
+    await c.click('#restore-yes'); // the most recent: B's work
+    const bWork = (await appState(c)).scene.geometry;
+    expect(bWork.p0).toEqual([-1.5, 0.75]);
+    expect(bWork.dp1).toEqual([1.5, 3]);
+    await c.click('#restore-yes'); // then A's first edit
+    const aWork = (await appState(c)).scene.geometry;
+    expect(aWork.p0).toEqual([-1.5, -0.2]);
+    expect(aWork.dp1).toEqual([1.5, -2.5]);
+    await context.close();
   });
 });
 

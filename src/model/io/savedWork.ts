@@ -94,10 +94,40 @@ export function displace(
   link: LinkState,
 ): Displacement | null {
   if (work && sameWork(work.scene, link.scene)) return null;
-  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene()))
-    return { kept, opened: link };
+  return { kept: keepWork(kept, opened, work), opened: link };
+}
+
+/**
+ * The stack with `work` on top, if it is work worth keeping (see displace); `kept` itself when
+ * it is not. Applying it twice gives the same stack, so a tab may re-apply it after a race.
+ */
+export function keepWork(
+  kept: readonly LinkState[],
+  opened: LinkState | null,
+  work: LinkState | null,
+): readonly LinkState[] {
+  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene())) return kept;
   const rest = kept.filter((k) => !sameWork(k.scene, work.scene));
-  return { kept: [...rest, work].slice(-EARLIER_LIMIT), opened: link };
+  return [...rest, work].slice(-EARLIER_LIMIT);
+}
+
+/**
+ * Is the autosave text `stored` another tab's different work? Each tab knows the text it last
+ * wrote or read (`mine`); a different text holding other work than this tab's `own` means another
+ * tab saved over it. Returns that save, read (`theirs` null when it is gone or unreadable), or
+ * null when it is this tab's own save or the same work. The caller keeps whichever side would
+ * otherwise be unreachable: its own work when told of their save (the `storage` event), theirs
+ * before its next autosave writes over it.
+ */
+export function otherTabsSave(
+  mine: string | null,
+  stored: string | null,
+  own: LinkState,
+): { readonly theirs: LinkState | null } | null {
+  if (stored === mine) return null;
+  const r = readSave(stored);
+  if (r.kind === 'ok' && sameWork(r.value.scene, own.scene)) return null;
+  return { theirs: r.kind === 'ok' ? r.value : null };
 }
 
 /** Where a recovery of `text` goes. */

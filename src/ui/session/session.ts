@@ -8,9 +8,12 @@ import { readHash } from '../../model/io/hashSync';
 import { fitsInLink, type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
 import {
   displace,
+  EARLIER_LIMIT,
   earlierFrom,
   earlierText,
+  keepWork,
   OPENED_KEY,
+  otherTabsSave,
   PREVIOUS_KEY,
   readSave,
   recoverySlot,
@@ -23,6 +26,7 @@ import type { AppState } from '../../model/state/intents';
 import type { Scene } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
 import type { Notice } from '../kit/notice';
+import { updateShared } from './sharedUpdate';
 import type { SafeStorage } from './storage';
 
 /** localStorage keys (the autosave, and the earlier work links displaced). */
@@ -56,13 +60,40 @@ export function applyLink(store: Store, l: LinkState): void {
   store.dispatch({ type: 'load', scene: l.scene, step: l.step, projector: l.projector, exercise: l.exercise });
 }
 
+/** The last link opened, as stored (an unedited link scene is not work to keep). */
+const openedLink = (storage: SafeStorage): LinkState | null => {
+  const r = readSave(storage.read(OPENED_KEY));
+  return r.kind === 'ok' ? r.value : null;
+};
+
+/**
+ * Change the earlier-work stack as other tabs may change it too (sharedUpdate.ts): `change`
+ * maps the stack as stored now, never the one this tab read before, so their entries stay.
+ */
+const changeStack = (storage: SafeStorage, change: (kept: readonly LinkState[]) => readonly LinkState[]) =>
+  updateShared(storage, PREVIOUS_KEY, (text) => {
+    const kept = earlierFrom(text);
+    const next = change(kept);
+    if (next === kept) return text;
+    return next.length > 0 ? earlierText(next) : null;
+  });
+
+/** Put `work` on the stack if it is work worth keeping (keepWork). True when it is. */
+function keepOnStack(storage: SafeStorage, work: LinkState): boolean {
+  const opened = openedLink(storage);
+  const kept = earlierFrom(storage.read(PREVIOUS_KEY));
+  if (keepWork(kept, opened, work) === kept) return false;
+  changeStack(storage, (now) => keepWork(now, opened, work));
+  return true;
+}
+
 /** Keep what `link` displaces from `work` (none: the unedited last link, the default). True when something is kept. */
 function keepDisplaced(storage: SafeStorage, work: LinkState | null, link: LinkState): boolean {
   const before = earlierFrom(storage.read(PREVIOUS_KEY));
-  const opened = readSave(storage.read(OPENED_KEY));
-  const d = displace(before, opened.kind === 'ok' ? opened.value : null, work, link);
+  const opened = openedLink(storage);
+  const d = displace(before, opened, work, link);
   if (!d) return before.length > 0;
-  if (d.kept !== before) storage.write(PREVIOUS_KEY, earlierText(d.kept));
+  if (d.kept !== before) changeStack(storage, (now) => keepWork(now, opened, work));
   storage.write(OPENED_KEY, linkFor(d.opened));
   return d.kept.length > 0;
 }
@@ -128,6 +159,8 @@ export function createSession(
   let timer = 0;
   // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
   let known = opened;
+  // The autosave text this tab last wrote (or found): any other text there is another tab's save.
+  let mine = storage?.read(SAVE_KEY) ?? null;
   // The work has changed since it was last written, or the autosave does not hold it, or the
   // address holds a link that is not what is on screen (one that was refused): the pagehide
   // flush writes only then. Rewriting an unchanged address cost ~25 ms (replaceState) of every
@@ -173,8 +206,31 @@ export function createSession(
       }
     }
     known = window.location.hash; // as the browser spells it
+    // Another tab's save, if it is there, is kept before this one writes over it: the storage
+    // event kept this tab's work, and neither may become unreachable.
+    const own = linkState(store.state);
+    const other = otherTabsSave(mine, storage.read(SAVE_KEY), own);
+    if (other?.theirs && keepOnStack(storage, other.theirs)) {
+      ui.onDisplaced(true);
+      notice.show(
+        'This tab saved over work another tab had saved. That work is kept: “Restore my earlier work” brings it back.',
+      );
+    }
     // The autosave is the work only: a renderer choice stays with the link that made it.
-    storage.write(SAVE_KEY, linkFor(linkState(store.state)));
+    mine = linkFor(own);
+    storage.write(SAVE_KEY, mine);
+  };
+
+  // Another tab wrote (docs/links.md, "Two tabs"): if it saved its work over this tab's, this
+  // tab's work goes on the earlier-work stack and the tab says so; the screen stays as it is.
+  const onStorage = (e: StorageEvent) => {
+    if (!storage) return;
+    if (e.key === PREVIOUS_KEY || e.key === null) ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
+    if (e.key !== SAVE_KEY && e.key !== null) return;
+    const own = linkState(store.state);
+    if (!otherTabsSave(mine, storage.read(SAVE_KEY), own) || !keepOnStack(storage, own)) return;
+    ui.onDisplaced(true);
+    notice.show('Another tab saved its work over this tab’s. Yours is kept: “Restore my earlier work” brings it back.');
   };
 
   // Read the address before anything overwrites it: a link that arrived (even one whose
@@ -238,6 +294,7 @@ export function createSession(
     // a hashchange that came while the app was starting had no listener yet
     if (window.location.hash !== known) readAddress();
     window.addEventListener('pagehide', flush);
+    window.addEventListener('storage', onStorage);
     storage.onFailure(ui.onStorageFailure);
     // Earlier work stays offered until the user chooses, across reloads too.
     ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
@@ -273,21 +330,31 @@ export function createSession(
     },
     restorePrevious() {
       const kept = storage ? earlierFrom(storage.read(PREVIOUS_KEY)) : [];
-      const opened = storage ? readSave(storage.read(OPENED_KEY)) : null;
-      const r = restoreTop(kept, opened?.kind === 'ok' ? opened.value : null, linkState(store.state));
+      const r = restoreTop(kept, storage ? openedLink(storage) : null, linkState(store.state));
       ui.onDisplaced(r !== null && r.kept.length > 0);
       if (!r) {
         notice.show('The earlier work could not be read.', 'error');
         return;
       }
-      if (r.kept.length > 0) storage?.write(PREVIOUS_KEY, earlierText(r.kept));
-      else storage?.remove(PREVIOUS_KEY);
+      // The scene it replaces, if it was kept (restoreTop puts it at the bottom).
+      const first = r.kept[0];
+      const pushed = first && !kept.includes(first) ? first : undefined;
+      const restored = r.restored;
+      if (storage)
+        changeStack(storage, (now) => {
+          const others = now.filter(
+            (k) => !sameWork(k.scene, restored.scene) && !(pushed && sameWork(k.scene, pushed.scene)),
+          );
+          return pushed ? [pushed, ...others].slice(0, EARLIER_LIMIT) : others;
+        });
       store.dispatch({ type: 'setScene', scene: r.restored.scene });
       const more = r.kept.length > 0 ? ` ${r.kept.length} more kept (Restore again to see them).` : '';
       notice.show(`Your earlier work is back. Undo returns to the link’s scene.${more}`);
     },
     dismissPrevious() {
-      storage?.remove(PREVIOUS_KEY);
+      // Only what this tab offered goes: an entry another tab adds meanwhile is that tab's work.
+      const offered = storage ? earlierFrom(storage.read(PREVIOUS_KEY)) : [];
+      if (storage) changeStack(storage, (now) => now.filter((k) => !offered.some((o) => sameWork(o.scene, k.scene))));
       ui.onDisplaced(false);
     },
     flush,
@@ -296,6 +363,7 @@ export function createSession(
       unsubscribe();
       window.removeEventListener('hashchange', readAddress);
       window.removeEventListener('pagehide', flush);
+      window.removeEventListener('storage', onStorage);
     },
   };
 }

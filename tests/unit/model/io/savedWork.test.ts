@@ -6,7 +6,9 @@ import {
   EARLIER_LIMIT,
   earlierFrom,
   earlierText,
+  keepWork,
   MAX_SAVED_LENGTH,
+  otherTabsSave,
   RECOVERY_KEY,
   RECOVERY_SLOTS,
   readSave,
@@ -121,6 +123,42 @@ describe('displace (earlier work, a small stack)', () => {
     expect(earlierFrom(earlierText([A, B2]))).toEqual([A, B2]);
     expect(earlierFrom(`garbage\n${linkFor(A)}`)).toEqual([A]);
     expect(earlierFrom(null)).toEqual([]);
+  });
+});
+
+describe('two tabs: otherTabsSave and keepWork', () => {
+  const text = (l: LinkState) => linkFor(l);
+  it('a different save of other work is another tab’s; this tab’s own text, or the same work, is not', () => {
+    expect(otherTabsSave(text(A), text(A), A), 'what this tab wrote').toBeNull();
+    expect(otherTabsSave(null, null, A), 'nothing written by anyone').toBeNull();
+    expect(otherTabsSave(text(A), text({ ...A, step: 3 }), A), 'the same curve, another step').toBeNull();
+    expect(p0(otherTabsSave(text(A), text(B), A)?.theirs ?? undefined)).toEqual(p0(B));
+    expect(otherTabsSave(null, text(B), A)?.theirs, 'a tab that wrote nothing yet').toBeDefined();
+    expect(otherTabsSave(text(A), null, A), 'removed: this tab’s work is no longer saved').toEqual({ theirs: null });
+  });
+
+  it('keepWork puts work on top once, keeps nothing that is not work, and can be applied again', () => {
+    const once = keepWork([B], null, A);
+    expect(once.map(p0)).toEqual([p0(B), p0(A)]);
+    expect(keepWork(once, null, A).map(p0), 'applied again: the same stack').toEqual(once.map(p0));
+    const kept = [B];
+    expect(keepWork(kept, null, link('')), 'the default scene').toBe(kept);
+    expect(keepWork(kept, C, C), 'the unedited last link').toBe(kept);
+    expect(keepWork(kept, null, null)).toBe(kept);
+  });
+
+  it('A edits, B edits, A edits again: both tabs’ work stays reachable', () => {
+    // B saves b over a (B keeps a); A is told (A keeps its a); A saves a2 over b (A keeps b)
+    const a = A;
+    const b = B;
+    const a2 = B2;
+    let stack: readonly LinkState[] = [];
+    const byB = otherTabsSave(null, text(a), b);
+    if (byB?.theirs) stack = keepWork(stack, null, byB.theirs);
+    if (otherTabsSave(text(a), text(b), a)) stack = keepWork(stack, null, a);
+    const byA = otherTabsSave(text(a), text(b), a2);
+    if (byA?.theirs) stack = keepWork(stack, null, byA.theirs);
+    expect(stack.map(p0)).toEqual([p0(a), p0(b)]);
   });
 });
 
