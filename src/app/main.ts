@@ -3,6 +3,7 @@
  * start the rest of the app; expose it for tests and the bench.
  */
 import '../ui/style.css';
+import { EARLY_LIMIT, earlyOverflowReply } from '../model/io/embedMessage';
 import { parseLink, wantsEmbed } from '../model/io/link';
 import type { EmbedApi } from '../ui/session/embedApi';
 import { showEmbedView } from '../ui/session/embedView';
@@ -56,10 +57,19 @@ if (wantsEmbed(window.location.hash)) {
   const opening = link.ok ? link.value : null;
   const panels = opening?.panels ?? [];
   const showExercise = showEmbedView(document, panels);
-  // Messages posted before the app has finished starting are kept and read once it has.
+  // Messages the parent posts before the app has finished starting are kept and read once it
+  // has. Only the parent's: embedApi.ts hears no one else, and a sibling posting junk filled the
+  // queue and silenced the parent's requests (docs/embedding.md, "While the embed starts").
   const early: MessageEvent[] = [];
+  const parentWindow = window.parent !== window ? window.parent : null;
   const keep = (e: MessageEvent) => {
-    if (early.length < 64) early.push(e);
+    if (parentWindow === null || e.source !== parentWindow) return;
+    if (early.length < EARLY_LIMIT) {
+      early.push(e);
+      return;
+    }
+    const refused = earlyOverflowReply(e.data);
+    if (refused) parentWindow.postMessage(refused, e.origin === 'null' ? '*' : e.origin);
   };
   window.addEventListener('message', keep);
   const embedApi = import('../ui/session/embedApi');

@@ -259,6 +259,74 @@ describe('the postMessage interface', () => {
     await page.context().close();
   });
 
+  it('while the app starts, a sibling’s 100 junk messages do not crowd out the parent’s getExercise + setScene; overflow is refused; a 3 000-character link gets its error', async () => {
+    const context = await e.browser.newContext({ viewport: { width: 840, height: 620 } });
+    // hold the app's main chunk until the parent has posted, so every message comes while it starts
+    let release = () => {};
+    const gate = new Promise<void>((done) => {
+      release = done;
+    });
+    await context.route(
+      (url) => url.pathname.includes('/assets/compose-'),
+      async (route) => {
+        await gate;
+        await route.continue();
+      },
+    );
+    const page = await context.newPage();
+    page.on('pageerror', (err) => {
+      throw err;
+    });
+    const html = `<!doctype html><html><body>
+<iframe id="embed" title="Hermite Lab" style="width:800px;height:500px;border:0" src="${e.url}#embed=1&panels=matrix"></iframe>
+<iframe id="sibling" title="another frame" srcdoc="<script>addEventListener('message', () => { for (let i = 0; i < 100; i++) parent.frames[0].postMessage({ junk: i }, '*'); parent.postMessage('done', '*'); });</script>"></iframe>
+<script>
+  window.received = [];
+  const embed = document.getElementById('embed');
+  window.addEventListener('message', (event) => {
+    if (event.source === embed.contentWindow) window.received.push(event.data);
+    if (event.data !== 'done') return;
+    embed.contentWindow.postMessage({ hermiteLab: 1, type: 'getExercise', id: 1 }, '*');
+    embed.contentWindow.postMessage({ hermiteLab: 1, type: 'setScene', id: 2, link: 'p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.5' }, '*');
+    for (let i = 0; i < 64; i++) embed.contentWindow.postMessage({ hermiteLab: 1, type: 'getScene', id: 'q' + i }, '*');
+    window.asked = true;
+  });
+  window.ask = (message) => embed.contentWindow.postMessage(message, '*');
+</script></body></html>`;
+    const path = `/parent-${pages.size}.html`;
+    pages.set(path, html);
+    await page.goto(`${parentOrigin}${path}`);
+    const frame = page.frames().find((f) => f.url().startsWith(e.url));
+    if (!frame) throw new Error('no embed frame');
+    // main.ts (and its early queue) has run; the app itself waits for the held chunk
+    await frame.waitForFunction(() => document.readyState !== 'loading');
+    expect(await frame.evaluate(() => window.hermiteLab === undefined)).toBe(true);
+    await page.evaluate(() =>
+      (document.getElementById('sibling') as HTMLIFrameElement).contentWindow?.postMessage('go', '*'),
+    );
+    await page.waitForFunction(() => (window as unknown as { asked?: boolean }).asked === true);
+    release();
+    const got = await answers(page, 66);
+    // 66 requests, 64 kept: the last two are refused at once (so they come first), not dropped
+    const kept = got.filter((m) => m.type !== 'error');
+    expect(kept.slice(0, 2).map((m) => [m.type, m.id])).toEqual([
+      ['exercise', 1],
+      ['scene', 2],
+    ]);
+    expect(kept.slice(2).map((m) => m.id)).toEqual(Array.from({ length: 62 }, (_, i) => `q${i}`));
+    const refused = got.filter((m) => m.type === 'error');
+    expect(refused.map((m) => m.id)).toEqual(['q62', 'q63']);
+    expect(refused[0]?.errors?.[0]).toContain('still starting');
+    expect(sceneSegment((await embedState(frame)).scene).p1).toEqual([1, 1]);
+
+    await ask(page, { hermiteLab: 1, type: 'setScene', id: 'long', link: `t=0.5&${'x'.repeat(2994)}` });
+    const long = (await answers(page, 67)).at(-1);
+    expect(long?.type).toBe('error');
+    expect(long?.id).toBe('long');
+    expect(long?.errors?.join(' ')).toContain('This link is 3 000 characters long; links of more than 2 000');
+    await context.close();
+  });
+
   it('a message from a sibling frame, or of the wrong shape, is ignored: no answer, no change', async () => {
     const { page, frame } = await openParent('#embed=1&panels=matrix', 800, 500);
     const before = await embedState(frame);
@@ -274,7 +342,7 @@ describe('the postMessage interface', () => {
       { hermiteLab: 2, type: 'setStep', step: 6 },
       { type: 'setStep', step: 6 },
       'setStep 6',
-      { hermiteLab: 1, type: 'setScene', link: `t=0.5&junk=${'x'.repeat(5000)}` },
+      { hermiteLab: 1, type: 'setScene', link: `t=0.5&junk=${'x'.repeat(9000)}` }, // data over 8 192 characters
     ])
       await ask(page, bad);
     await ask(page, { hermiteLab: 1, type: 'getScene', id: 'last' }); // a good one, to know the rest arrived

@@ -6,7 +6,26 @@
  * embed does not answer it at all. docs/embedding.md documents it.
  */
 import { LECTURE_LENGTH } from '../lessons/lecture';
-import { type LinkState, MAX_LINK_LENGTH, parseLink } from './link';
+import { type LinkState, parseLink } from './link';
+
+/**
+ * Messages whose data is larger than this (as JSON) are not read. Room for a setScene whose link
+ * is twice too long (4 000 characters, MAX_LINK_LENGTH is 2 000) with a long id and some
+ * escapes, so a link that is too long gets its error (the link's sentence), never silence.
+ */
+export const MAX_MESSAGE_CHARS = 8192;
+
+/** Messages kept while the embed starts (from its parent only); a further request is refused. */
+export const EARLY_LIMIT = 64;
+
+/** Is `data` too large to read (or not serialisable at all)? */
+export const tooLarge = (data: unknown): boolean => {
+  try {
+    return (JSON.stringify(data)?.length ?? 0) > MAX_MESSAGE_CHARS;
+  } catch {
+    return true; // cycles, BigInt: not a message of ours
+  }
+};
 
 /** A request's id, echoed in the answer: a short string or a safe integer. */
 export type MessageId = string | number;
@@ -88,7 +107,8 @@ export function readMessage(data: unknown): ReadMessage {
   switch (type) {
     case 'setScene': {
       const link = m.link;
-      if (typeof link !== 'string' || link.length > MAX_LINK_LENGTH + 1) return IGNORE;
+      if (typeof link !== 'string') return IGNORE;
+      // a link too long is refused by parseLink with its sentence (the length, the limit)
       const r = parseLink(link);
       return r.ok
         ? { kind: 'request', request: { type, id, link: r.value } }
@@ -136,3 +156,17 @@ export const errorReply = (id: MessageId | null, errors: readonly string[]): Emb
   id,
   errors: [...errors],
 });
+
+/**
+ * The answer to a request that came while the embed was starting, once EARLY_LIMIT were kept
+ * already: refused with an error (the parent can send it again), never dropped in silence. Null
+ * for anything that is not a request (no answer, as ever).
+ */
+export function earlyOverflowReply(data: unknown): EmbedReply | null {
+  if (tooLarge(data)) return null;
+  const r = readMessage(data);
+  if (r.kind === 'ignore') return null;
+  return errorReply(r.kind === 'refuse' ? r.id : r.request.id, [
+    `The embed was still starting and had ${EARLY_LIMIT} messages waiting, so this one was not applied. Send it again once an earlier one is answered.`,
+  ]);
+}

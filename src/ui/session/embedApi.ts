@@ -11,6 +11,7 @@ import {
   type MessageId,
   readMessage,
   sceneReply,
+  tooLarge,
 } from '../../model/io/embedMessage';
 import { linkFor } from '../../model/io/link';
 import type { PanelId } from '../../model/lessons/lecture';
@@ -26,17 +27,6 @@ export interface EmbedApi {
   readonly answered: number;
   dispose(): void;
 }
-
-/** Messages whose data is larger than this (as JSON) are not read (the link itself is ≤ 2 000). */
-export const MAX_MESSAGE_CHARS = 4096;
-
-const tooLarge = (data: unknown): boolean => {
-  try {
-    return (JSON.stringify(data)?.length ?? 0) > MAX_MESSAGE_CHARS;
-  } catch {
-    return true; // cycles, BigInt: not a message of ours
-  }
-};
 
 /**
  * Listen for the parent's messages on `win` (the embed's window). `early` are messages that came

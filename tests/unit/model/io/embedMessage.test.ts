@@ -1,15 +1,18 @@
 /**
  * The embed's message reader: each well-shaped request is read, a well-shaped request with a bad
  * scene or step is refused (with the link reader's sentences), and every other value (wrong
- * type, wrong marker, extra or missing keys, bad ids, getters, arrays, class instances, huge
- * links) is ignored. Fuzzed with fast-check.
+ * type, wrong marker, extra or missing keys, bad ids, getters, arrays, class instances) is
+ * ignored; a link too long is refused with its sentence. Fuzzed with fast-check.
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
+  EARLY_LIMIT,
+  earlyOverflowReply,
   errorReply,
   exerciseReply,
   MAX_ID_LENGTH,
+  MAX_MESSAGE_CHARS,
   readMessage,
   sceneReply,
 } from '../../../../src/model/io/embedMessage';
@@ -57,6 +60,30 @@ describe('good requests', () => {
     });
   });
 
+  it('refuses a link too long (2 002 … 4 000 characters) with the link reader’s sentence, never silence', () => {
+    for (const n of [MAX_LINK_LENGTH + 2, 3000, 4000]) {
+      const link = `t=0.5&${'x'.repeat(n - 6)}`;
+      const data = { hermiteLab: 1, type: 'setScene', id: 'x'.repeat(MAX_ID_LENGTH), link };
+      expect(JSON.stringify(data).length, 'it fits in a message').toBeLessThanOrEqual(MAX_MESSAGE_CHARS);
+      expect(readMessage(data)).toEqual({
+        kind: 'refuse',
+        id: 'x'.repeat(MAX_ID_LENGTH),
+        errors: [
+          `This link is ${n.toLocaleString('en').replace(',', ' ')} characters long; links of more than 2 000 characters are not read.`,
+        ],
+      });
+    }
+  });
+
+  it('a request beyond the start-up queue is refused with an error echoing its id; anything else gets nothing', () => {
+    const r = earlyOverflowReply({ hermiteLab: 1, type: 'getScene', id: 7 });
+    expect(r).toMatchObject({ hermiteLab: 1, type: 'error', id: 7 });
+    expect(r?.type === 'error' ? r.errors[0] : '').toContain(`${EARLY_LIMIT} messages waiting`);
+    expect(earlyOverflowReply({ hermiteLab: 1, type: 'setStep', id: 'a', step: 99 })).toMatchObject({ id: 'a' });
+    expect(earlyOverflowReply({ junk: 1 })).toBeNull();
+    expect(earlyOverflowReply({ hermiteLab: 1, type: 'getScene', id: 'x'.repeat(MAX_MESSAGE_CHARS) })).toBeNull();
+  });
+
   it('builds the answers', () => {
     expect(sceneReply('x', 't=0.5')).toEqual({ hermiteLab: 1, type: 'scene', id: 'x', link: 't=0.5' });
     expect(exerciseReply(null, 'loop', { pass: true, message: 'A loop.' })).toEqual({
@@ -100,7 +127,6 @@ describe('everything else is ignored', () => {
       { hermiteLab: 1, type: 'getScene', link: '' },
       { hermiteLab: 1, type: 'setScene', link: 5 },
       { hermiteLab: 1, type: 'setScene' },
-      { hermiteLab: 1, type: 'setScene', link: `t=0.5&${'x'.repeat(MAX_LINK_LENGTH)}` },
       { ...good, id: null },
       { ...good, id: 1.5 },
       { ...good, id: 2 ** 60 },
