@@ -153,7 +153,9 @@ describe('two tabs of one browser (shared localStorage)', () => {
     await edit(a, 'dp1.y', '-2.5'); // A's work
     await edit(b, 'p0.y', '0.75'); // B's, saved over A's
     // A is told, and keeps its own work on the earlier-work stack
-    await a.waitForFunction((k) => (localStorage.getItem(k) ?? '').includes('dp1=1.5,-2.5'), PREVIOUS_KEY);
+    await a.waitForFunction((k) => (localStorage.getItem(k) ?? '').includes('dp1=1.5,-2.5'), PREVIOUS_KEY, {
+      polling: 50,
+    });
     await a.waitForSelector('#notice:has-text("Another tab saved its work over this tab’s")');
     expect(await a.isVisible('#restore')).toBe(true);
     expect((await appState(a)).scene.geometry.dp1, 'A’s screen is left alone').toEqual([1.5, -2.5]);
@@ -178,6 +180,50 @@ describe('two tabs of one browser (shared localStorage)', () => {
     const aWork = (await appState(c)).scene.geometry;
     expect(aWork.p0).toEqual([-1.5, -0.2]);
     expect(aWork.dp1).toEqual([1.5, -2.5]);
+    await context.close();
+  });
+});
+
+describe('two tabs and the shader exercise’s text', () => {
+  const KEY = 'hermite-lab/v1/shader-exercise';
+  const EARLIER = 'hermite-lab/v1/shader-exercise-earlier';
+  /** Type `text` into the exercise (as an input event) and wait for its save. */
+  const type = async (page: Page, text: string) => {
+    await page.evaluate((t) => {
+      const field = document.getElementById('shader-ex-body') as HTMLTextAreaElement;
+      field.value = t;
+      field.dispatchEvent(new Event('input', { bubbles: true }));
+    }, text);
+    await page.waitForFunction((kt) => localStorage.getItem(kt.k) === kt.t, { k: KEY, t: text }, { polling: 50 });
+  };
+  const field = (page: Page) =>
+    page.evaluate(() => (document.getElementById('shader-ex-body') as HTMLTextAreaElement).value);
+  const restore = (page: Page) => page.evaluate(() => document.getElementById('shader-ex-restore')?.click());
+
+  it('A types, B types, A types again: a new tab shows A’s text, and B’s and A’s first are a Restore away', async () => {
+    const a = await openApp(e);
+    const b = await a.context().newPage();
+    await b.goto(e.url);
+    await waitReady(b);
+    await type(a, '// A\nreturn vec4(0.0);');
+    await type(b, '// B\nreturn vec4(1.0);');
+    await a.waitForFunction((k) => (localStorage.getItem(k) ?? '').includes('// A'), EARLIER, { polling: 50 });
+    expect(await a.textContent('#shader-ex-saved')).toContain('Another tab saved its text over this one');
+    expect(await field(a), 'A’s field is left alone').toContain('// A');
+    await type(a, '// A2\nreturn vec4(0.5);');
+    expect(await a.textContent('#shader-ex-saved')).toContain('Saved over a text another tab had saved');
+    const context = a.context();
+    await a.close();
+    await b.close();
+    const c = await context.newPage();
+    await c.goto(e.url);
+    await waitReady(c);
+    expect(await field(c)).toContain('// A2');
+    expect(await c.evaluate(() => document.getElementById('shader-ex-restore')?.hidden)).toBe(false);
+    await restore(c);
+    expect(await field(c)).toContain('// B');
+    await restore(c);
+    expect(await field(c)).toContain('// A\n');
     await context.close();
   });
 });

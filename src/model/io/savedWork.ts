@@ -169,3 +169,26 @@ export function restoreTop(
   const others = rest.filter((k) => !pushed || !sameWork(k.scene, pushed.scene));
   return { restored, kept: pushed ? [pushed, ...others].slice(0, EARLIER_LIMIT) : rest };
 }
+
+/** Earlier texts of the shader exercise another tab's save displaced, oldest first (a JSON array). */
+export const SHADER_EARLIER_KEY = 'hermite-lab/v1/shader-exercise-earlier';
+
+/** The stored earlier texts (anything but an array of strings reads as none). */
+export function earlierTexts(stored: string | null): string[] {
+  if (!stored || stored.length > MAX_SAVED_LENGTH) return [];
+  try {
+    const v: unknown = JSON.parse(stored);
+    return Array.isArray(v) ? v.filter((t): t is string => typeof t === 'string') : [];
+  } catch {
+    return [];
+  }
+}
+
+/**
+ * The texts with `text` on top, unless it is not work (the template's `starter`, or empty) or
+ * is on top already: then `kept` itself. Applying it twice gives the same list (sharedUpdate.ts).
+ */
+export function keepText(kept: readonly string[], text: string, starter: string): readonly string[] {
+  if (text.trim() === '' || text === starter || kept[kept.length - 1] === text) return kept;
+  return [...kept.filter((k) => k !== text), text].slice(-EARLIER_LIMIT);
+}

@@ -8,6 +8,7 @@
  */
 
 import type { View } from '../../math/space';
+import { EARLIER_LIMIT, earlierTexts, keepText, SHADER_EARLIER_KEY } from '../../model/io/savedWork';
 import { checkCapture, exerciseTs } from '../../model/shader/shaderCheck';
 import { assembleShader, mapCompileLog, parseTemplate, validateBody } from '../../model/shader/shaderExercise';
 import { shaderUniforms } from '../../model/shader/shaderUniforms';
@@ -16,6 +17,7 @@ import type { Store } from '../../model/state/store';
 import { createShaderExercise, EXERCISE_TEMPLATE_SOURCE, type ShaderExerciseGl } from '../../render/gl/shaderExercise';
 import { createExerciseOverlay } from '../canvas/exerciseOverlay';
 import { byId, patchText } from '../kit/dom';
+import { updateShared } from '../session/sharedUpdate';
 import type { SafeStorage } from '../session/storage';
 import { createShaderEditor } from './shaderEditor';
 
@@ -25,6 +27,8 @@ export const SHADER_EXERCISE_KEY = 'hermite-lab/v1/shader-exercise';
 /** Milliseconds after the last keystroke before the text is checked / saved. */
 const CHECK_DELAY_MS = 800;
 const SAVE_DELAY_MS = 300;
+/** Earlier texts kept at most (as for the scenes). */
+const EARLIER_TEXTS = EARLIER_LIMIT;
 
 /** The exercise panel. */
 export interface ShaderExercisePanel {
@@ -61,6 +65,7 @@ export function createShaderExercisePanel(
   const checkButton = byId(doc, 'shader-ex-check', HTMLButtonElement);
   const resetButton = byId(doc, 'shader-ex-reset', HTMLButtonElement);
   const undoReset = byId(doc, 'shader-ex-undo-reset', HTMLButtonElement);
+  const restoreButton = byId(doc, 'shader-ex-restore', HTMLButtonElement);
   const drawBox = byId(doc, 'shader-ex-draw', HTMLInputElement);
   const verdictEl = byId(doc, 'shader-ex-verdict', HTMLElement);
   const errors = byId(doc, 'shader-ex-errors', HTMLElement);
@@ -84,6 +89,31 @@ export function createShaderExercisePanel(
 
   const stored = hooks.storage?.read(SHADER_EXERCISE_KEY);
   field.value = typeof stored === 'string' ? stored : SHADER_EXERCISE_STARTER;
+  // The text this tab last wrote (or found): any other text there is another tab's save, and
+  // neither tab's text may become unreachable (docs/links.md, "Two tabs").
+  let mine = stored ?? null;
+  const storage = hooks.storage;
+  const earlier = () => earlierTexts(storage?.read(SHADER_EARLIER_KEY) ?? null);
+  const showRestore = () => {
+    restoreButton.hidden = earlier().length === 0;
+  };
+  /** Put `text` on the earlier texts; true when it is work (not the template, not blank). */
+  const keep = (text: string): boolean => {
+    if (!storage) return false;
+    const kept = earlier();
+    if (keepText(kept, text, SHADER_EXERCISE_STARTER) === kept) return kept.at(-1) === text; // on top already
+    updateShared(storage, SHADER_EARLIER_KEY, (now) => {
+      const kept = earlierTexts(now);
+      const next = keepText(kept, text, SHADER_EXERCISE_STARTER);
+      return next === kept ? now : JSON.stringify(next);
+    });
+    return true;
+  };
+  const say = (text: string) => {
+    patchText(saved, text);
+    saved.hidden = text === '';
+  };
+  showRestore();
 
   const { syncGutter, showProblems } = createShaderEditor(field, gutter, errors);
 
@@ -159,16 +189,58 @@ export function createShaderExercisePanel(
 
   const save = () => {
     clearTimeout(saveTimer);
+    // Saved: the pagehide flush has nothing left to write (it used to write the field again on
+    // every close, over whatever another tab had saved since).
+    saveTimer = 0;
     if (!hooks.storage) return;
+    const now = hooks.storage.read(SHADER_EXERCISE_KEY);
+    const over = now !== null && now !== mine && now !== field.value && keep(now);
+    mine = field.value;
     const ok = hooks.storage.write(SHADER_EXERCISE_KEY, field.value);
-    patchText(
-      saved,
-      ok
-        ? ''
-        : `Not saved: ${hooks.storage.failure ?? 'storage refused it'}. Your text stays in the field; copy it before you close the page.`,
+    if (over) showRestore();
+    say(
+      !ok
+        ? `Not saved: ${hooks.storage.failure ?? 'storage refused it'}. Your text stays in the field; copy it before you close the page.`
+        : over
+          ? 'Saved over a text another tab had saved. That text is kept: “Restore earlier text” brings it back.'
+          : '',
     );
-    saved.hidden = ok;
   };
+
+  // Another tab saved its text: this tab's stays in the field, and is kept in case this tab
+  // never saves again (closed, or the other tab's text is what a reload shows).
+  const onStorage = (e: StorageEvent) => {
+    if (!storage) return;
+    if (e.key === SHADER_EARLIER_KEY || e.key === null) showRestore();
+    if (e.key !== SHADER_EXERCISE_KEY && e.key !== null) return;
+    const now = storage.read(SHADER_EXERCISE_KEY);
+    if (now === mine || now === field.value || !keep(field.value)) return;
+    showRestore();
+    say(
+      'Another tab saved its text over this one. Yours stays here and is kept: “Restore earlier text” brings it back.',
+    );
+  };
+  window.addEventListener('storage', onStorage);
+  // The most recent earlier text comes back; the one in the field goes to the bottom, so pressing
+  // again walks through them all and drops none.
+  restoreButton.addEventListener('click', () => {
+    if (!storage) return;
+    const top = earlier().at(-1);
+    if (top === undefined) return;
+    const current = field.value;
+    const work = current !== SHADER_EXERCISE_STARTER && current.trim() !== '';
+    updateShared(storage, SHADER_EARLIER_KEY, (now) => {
+      const rest = earlierTexts(now).filter((t) => t !== top && t !== current);
+      const next = work ? [current, ...rest].slice(0, EARLIER_TEXTS) : rest;
+      return next.length > 0 ? JSON.stringify(next) : null;
+    });
+    field.value = top;
+    beforeReset = null;
+    undoReset.hidden = true;
+    showRestore();
+    say('');
+    edited();
+  });
 
   const edited = () => {
     syncGutter();
@@ -256,6 +328,7 @@ export function createShaderExercisePanel(
       clearTimeout(checkTimer);
       flush();
       window.removeEventListener('pagehide', flush);
+      window.removeEventListener('storage', onStorage);
       runner?.dispose();
       overlay.dispose();
     },

@@ -6,6 +6,8 @@ import {
   EARLIER_LIMIT,
   earlierFrom,
   earlierText,
+  earlierTexts,
+  keepText,
   keepWork,
   MAX_SAVED_LENGTH,
   otherTabsSave,
@@ -188,5 +190,21 @@ describe('recoverySlot', () => {
     expect(recoverySlot('other', holds)).toEqual({ key: `${RECOVERY_KEY}-2`, write: true });
     for (let i = 2; i <= RECOVERY_SLOTS; i++) store.set(`${RECOVERY_KEY}-${i}`, `x${i}`);
     expect(recoverySlot('other', holds)).toBeNull();
+  });
+});
+
+describe('the shader exercise’s earlier texts', () => {
+  it('reads back what is written; keeps work once, on top; the starter and blanks are not work', () => {
+    const once = keepText([], 'return a;', 'starter');
+    expect(once).toEqual(['return a;']);
+    expect(keepText(once, 'return a;', 'starter'), 'applied again').toBe(once);
+    expect(keepText(once, 'starter', 'starter')).toBe(once);
+    expect(keepText(once, '  \n', 'starter')).toBe(once);
+    const two = keepText(once, 'return b;', 'starter');
+    expect(keepText(two, 'return a;', 'starter')).toEqual(['return b;', 'return a;']);
+    expect(earlierTexts(JSON.stringify(two))).toEqual(two);
+    expect(earlierTexts('not json')).toEqual([]);
+    expect(earlierTexts('{"a":1}')).toEqual([]);
+    expect(earlierTexts(null)).toEqual([]);
   });
 });
