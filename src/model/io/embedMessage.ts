@@ -6,7 +6,7 @@
  * embed does not answer it at all. docs/embedding.md documents it.
  */
 import { COURSE } from '../lessons/lecture';
-import { type LinkState, MAX_LINK_LENGTH, parseLink } from './link';
+import { type LinkState, parseLink } from './link';
 import { MAX_NUMBERED_STEP, stepOfKey } from './stepKey';
 
 /** A request's id, echoed in the answer: a short string or a safe integer. */
@@ -72,8 +72,15 @@ function plainRecord(data: unknown): Record<string, unknown> | null {
   return out;
 }
 
-/** Messages whose data is larger than this (as JSON) are not read (the link itself is ≤ 2 000). */
-export const MAX_MESSAGE_CHARS = 4096;
+/**
+ * Messages whose data is larger than this (as JSON) are not read. Room for a setScene whose link
+ * is twice too long (4 000 characters, MAX_LINK_LENGTH is 2 000) with a long id and some
+ * escapes, so a link that is too long gets its error (the link's sentence), never silence.
+ */
+export const MAX_MESSAGE_CHARS = 8192;
+
+/** Messages kept while the embed starts (from its parent only); a further request is refused. */
+export const EARLY_LIMIT = 64;
 
 /**
  * Whether a message is too large (or of a shape none of ours has) to read, decided from its
@@ -124,7 +131,8 @@ export function readMessage(data: unknown): ReadMessage {
   switch (type) {
     case 'setScene': {
       const link = m.link;
-      if (typeof link !== 'string' || link.length > MAX_LINK_LENGTH + 1) return IGNORE;
+      if (typeof link !== 'string') return IGNORE;
+      // a link too long is refused by parseLink with its sentence (the length, the limit)
       const r = parseLink(link);
       return r.ok
         ? { kind: 'request', request: { type, id, link: r.value } }
@@ -178,3 +186,17 @@ export const errorReply = (id: MessageId | null, errors: readonly string[]): Emb
   id,
   errors: [...errors],
 });
+
+/**
+ * The answer to a request that came while the embed was starting, once EARLY_LIMIT were kept
+ * already: refused with an error (the parent can send it again), never dropped in silence. Null
+ * for anything that is not a request (no answer, as ever).
+ */
+export function earlyOverflowReply(data: unknown): EmbedReply | null {
+  if (messageTooLarge(data)) return null;
+  const r = readMessage(data);
+  if (r.kind === 'ignore') return null;
+  return errorReply(r.kind === 'refuse' ? r.id : r.request.id, [
+    `The embed was still starting and had ${EARLY_LIMIT} messages waiting, so this one was not applied. Send it again once an earlier one is answered.`,
+  ]);
+}

@@ -98,10 +98,40 @@ export function displace(
   link: LinkState,
 ): Displacement | null {
   if (work && sameWork(work.scene, link.scene)) return null;
-  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene()))
-    return { kept, opened: link };
+  return { kept: keepWork(kept, opened, work), opened: link };
+}
+
+/**
+ * The stack with `work` on top, if it is work worth keeping (see displace); `kept` itself when
+ * it is not. Applying it twice gives the same stack, so a tab may re-apply it after a race.
+ */
+export function keepWork(
+  kept: readonly LinkState[],
+  opened: LinkState | null,
+  work: LinkState | null,
+): readonly LinkState[] {
+  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene())) return kept;
   const rest = kept.filter((k) => !sameWork(k.scene, work.scene));
-  return { kept: [...rest, work].slice(-EARLIER_LIMIT), opened: link };
+  return [...rest, work].slice(-EARLIER_LIMIT);
+}
+
+/**
+ * Is the autosave text `stored` another tab's different work? Each tab knows the text it last
+ * wrote or read (`mine`); a different text holding other work than this tab's `own` means another
+ * tab saved over it. Returns that save, read (`theirs` null when it is gone or unreadable), or
+ * null when it is this tab's own save or the same work. The caller keeps whichever side would
+ * otherwise be unreachable: its own work when told of their save (the `storage` event), theirs
+ * before its next autosave writes over it.
+ */
+export function otherTabsSave(
+  mine: string | null,
+  stored: string | null,
+  own: LinkState,
+): { readonly theirs: LinkState | null } | null {
+  if (stored === mine) return null;
+  const r = readSave(stored);
+  if (r.kind === 'ok' && sameWork(r.value.scene, own.scene)) return null;
+  return { theirs: r.kind === 'ok' ? r.value : null };
 }
 
 /** Where a recovery of `text` goes. */
@@ -142,4 +172,27 @@ export function restoreTop(
   const pushed = d && d.kept.length > 0 && d.kept !== rest ? d.kept[d.kept.length - 1] : undefined;
   const others = rest.filter((k) => !pushed || !sameWork(k.scene, pushed.scene));
   return { restored, kept: pushed ? [pushed, ...others].slice(0, EARLIER_LIMIT) : rest };
+}
+
+/** Earlier texts of the shader exercise another tab's save displaced, oldest first (a JSON array). */
+export const SHADER_EARLIER_KEY = 'hermite-lab/v1/shader-exercise-earlier';
+
+/** The stored earlier texts (anything but an array of strings reads as none). */
+export function earlierTexts(stored: string | null): string[] {
+  if (!stored || stored.length > MAX_SAVED_LENGTH) return [];
+  try {
+    const v: unknown = JSON.parse(stored);
+    return Array.isArray(v) ? v.filter((t): t is string => typeof t === 'string') : [];
+  } catch {
+    return [];
+  }
+}
+
+/**
+ * The texts with `text` on top, unless it is not work (the template's `starter`, or empty) or
+ * is on top already: then `kept` itself. Applying it twice gives the same list (sharedUpdate.ts).
+ */
+export function keepText(kept: readonly string[], text: string, starter: string): readonly string[] {
+  if (text.trim() === '' || text === starter || kept[kept.length - 1] === text) return kept;
+  return [...kept.filter((k) => k !== text), text].slice(-EARLIER_LIMIT);
 }

@@ -9,6 +9,7 @@
 
 import type { View } from '../../math/space';
 import { groupDigits } from '../../model/core/format';
+import { EARLIER_LIMIT, earlierTexts, keepText, SHADER_EARLIER_KEY } from '../../model/io/savedWork';
 import { checkCapture, exerciseTs } from '../../model/shader/shaderCheck';
 import { assembleShader, mapCompileLog, parseTemplate, validateBody } from '../../model/shader/shaderExercise';
 import { shaderUniforms } from '../../model/shader/shaderUniforms';
@@ -17,6 +18,7 @@ import type { Store } from '../../model/state/store';
 import { createShaderExercise, EXERCISE_TEMPLATE_SOURCE, type ShaderExerciseGl } from '../../render/gl/shaderExercise';
 import { createExerciseOverlay } from '../canvas/exerciseOverlay';
 import { byId, patchText } from '../kit/dom';
+import { updateShared } from '../session/sharedUpdate';
 import type { SafeStorage } from '../session/storage';
 import { createShaderEditor } from './shaderEditor';
 
@@ -26,6 +28,8 @@ export const SHADER_EXERCISE_KEY = 'hermite-lab/v1/shader-exercise';
 /** Milliseconds after the last keystroke before the text is checked / saved. */
 const CHECK_DELAY_MS = 800;
 const SAVE_DELAY_MS = 300;
+/** Earlier texts kept at most (as for the scenes). */
+const EARLIER_TEXTS = EARLIER_LIMIT;
 
 /** The exercise panel. */
 export interface ShaderExercisePanel {
@@ -62,6 +66,7 @@ export function createShaderExercisePanel(
   const checkButton = byId(doc, 'shader-ex-check', HTMLButtonElement);
   const resetButton = byId(doc, 'shader-ex-reset', HTMLButtonElement);
   const undoReset = byId(doc, 'shader-ex-undo-reset', HTMLButtonElement);
+  const restoreButton = byId(doc, 'shader-ex-restore', HTMLButtonElement);
   const drawBox = byId(doc, 'shader-ex-draw', HTMLInputElement);
   const verdictEl = byId(doc, 'shader-ex-verdict', HTMLElement);
   const errors = byId(doc, 'shader-ex-errors', HTMLElement);
@@ -88,6 +93,31 @@ export function createShaderExercisePanel(
   // tie the page up highlighting it (300 000 lines: 16 s), so it is left where it is, unread.
   const oversize = typeof stored === 'string' && stored.length > field.maxLength && field.maxLength > 0;
   field.value = typeof stored === 'string' && !oversize ? stored : SHADER_EXERCISE_STARTER;
+  // The text this tab last wrote (or found): any other text there is another tab's save, and
+  // neither tab's text may become unreachable (docs/links.md, "Two tabs").
+  let mine = stored ?? null;
+  const storage = hooks.storage;
+  const earlier = () => earlierTexts(storage?.read(SHADER_EARLIER_KEY) ?? null);
+  const showRestore = () => {
+    restoreButton.hidden = earlier().length === 0;
+  };
+  /** Put `text` on the earlier texts; true when it is work (not the template, not blank). */
+  const keep = (text: string): boolean => {
+    if (!storage) return false;
+    const kept = earlier();
+    if (keepText(kept, text, SHADER_EXERCISE_STARTER) === kept) return kept.at(-1) === text; // on top already
+    updateShared(storage, SHADER_EARLIER_KEY, (now) => {
+      const kept = earlierTexts(now);
+      const next = keepText(kept, text, SHADER_EXERCISE_STARTER);
+      return next === kept ? now : JSON.stringify(next);
+    });
+    return true;
+  };
+  const say = (text: string) => {
+    patchText(saved, text);
+    saved.hidden = text === '';
+  };
+  showRestore();
 
   const { syncGutter, showProblems } = createShaderEditor(field, gutter, errors);
   if (oversize) {
@@ -170,16 +200,60 @@ export function createShaderExercisePanel(
 
   const save = () => {
     clearTimeout(saveTimer);
+    // Saved: the pagehide flush has nothing left to write (it used to write the field again on
+    // every close, over whatever another tab had saved since).
+    saveTimer = 0;
     if (!hooks.storage) return;
+    const now = hooks.storage.read(SHADER_EXERCISE_KEY);
+    const over = now !== null && now !== mine && now !== field.value && keep(now);
+    mine = field.value;
     // Its own message below the field says when this text is not kept; the scene's autosave
     // (and the session bar's warning about it) is another matter.
     const refused = hooks.storage.writeOwn(SHADER_EXERCISE_KEY, field.value);
-    patchText(
-      saved,
-      refused === null ? '' : `Not saved: ${refused}. Your text stays in the field; copy it before you close the page.`,
+    if (over) showRestore();
+    say(
+      refused !== null
+        ? `Not saved: ${refused}. Your text stays in the field; copy it before you close the page.`
+        : over
+          ? 'Saved over a text another tab had saved. That text is kept: “Restore earlier text” brings it back.'
+          : '',
     );
-    saved.hidden = refused === null;
   };
+
+  // Another tab saved its text: this tab's stays in the field, and is kept in case this tab
+  // never saves again (closed, or the other tab's text is what a reload shows).
+  const onStorage = (e: StorageEvent) => {
+    if (!storage) return;
+    if (e.key === SHADER_EARLIER_KEY || e.key === null) showRestore();
+    if (e.key !== SHADER_EXERCISE_KEY && e.key !== null) return;
+    const now = storage.read(SHADER_EXERCISE_KEY);
+    if (now === mine || now === field.value || !keep(field.value)) return;
+    showRestore();
+    say(
+      'Another tab saved its text over this one. Yours stays here and is kept: “Restore earlier text” brings it back.',
+    );
+  };
+  window.addEventListener('storage', onStorage);
+  // The most recent earlier text comes back; the one in the field goes to the bottom, so pressing
+  // again walks through them all and drops none.
+  restoreButton.addEventListener('click', () => {
+    if (!storage) return;
+    const top = earlier().at(-1);
+    if (top === undefined) return;
+    const current = field.value;
+    const work = current !== SHADER_EXERCISE_STARTER && current.trim() !== '';
+    updateShared(storage, SHADER_EARLIER_KEY, (now) => {
+      const rest = earlierTexts(now).filter((t) => t !== top && t !== current);
+      const next = work ? [current, ...rest].slice(0, EARLIER_TEXTS) : rest;
+      return next.length > 0 ? JSON.stringify(next) : null;
+    });
+    field.value = top;
+    beforeReset = null;
+    undoReset.hidden = true;
+    showRestore();
+    say('');
+    edited();
+  });
 
   const edited = () => {
     syncGutter();
@@ -267,6 +341,7 @@ export function createShaderExercisePanel(
       clearTimeout(checkTimer);
       flush();
       window.removeEventListener('pagehide', flush);
+      window.removeEventListener('storage', onStorage);
       runner?.dispose();
       overlay.dispose();
     },

@@ -6,7 +6,11 @@ import {
   EARLIER_LIMIT,
   earlierFrom,
   earlierText,
+  earlierTexts,
+  keepText,
+  keepWork,
   MAX_SAVED_LENGTH,
+  otherTabsSave,
   RECOVERY_KEY,
   RECOVERY_SLOTS,
   readSave,
@@ -130,6 +134,42 @@ describe('displace (earlier work, a small stack)', () => {
   });
 });
 
+describe('two tabs: otherTabsSave and keepWork', () => {
+  const text = (l: LinkState) => linkFor(l);
+  it('a different save of other work is another tab’s; this tab’s own text, or the same work, is not', () => {
+    expect(otherTabsSave(text(A), text(A), A), 'what this tab wrote').toBeNull();
+    expect(otherTabsSave(null, null, A), 'nothing written by anyone').toBeNull();
+    expect(otherTabsSave(text(A), text({ ...A, step: 3 }), A), 'the same curve, another step').toBeNull();
+    expect(p0(otherTabsSave(text(A), text(B), A)?.theirs ?? undefined)).toEqual(p0(B));
+    expect(otherTabsSave(null, text(B), A)?.theirs, 'a tab that wrote nothing yet').toBeDefined();
+    expect(otherTabsSave(text(A), null, A), 'removed: this tab’s work is no longer saved').toEqual({ theirs: null });
+  });
+
+  it('keepWork puts work on top once, keeps nothing that is not work, and can be applied again', () => {
+    const once = keepWork([B], null, A);
+    expect(once.map(p0)).toEqual([p0(B), p0(A)]);
+    expect(keepWork(once, null, A).map(p0), 'applied again: the same stack').toEqual(once.map(p0));
+    const kept = [B];
+    expect(keepWork(kept, null, link('')), 'the default scene').toBe(kept);
+    expect(keepWork(kept, C, C), 'the unedited last link').toBe(kept);
+    expect(keepWork(kept, null, null)).toBe(kept);
+  });
+
+  it('A edits, B edits, A edits again: both tabs’ work stays reachable', () => {
+    // B saves b over a (B keeps a); A is told (A keeps its a); A saves a2 over b (A keeps b)
+    const a = A;
+    const b = B;
+    const a2 = B2;
+    let stack: readonly LinkState[] = [];
+    const byB = otherTabsSave(null, text(a), b);
+    if (byB?.theirs) stack = keepWork(stack, null, byB.theirs);
+    if (otherTabsSave(text(a), text(b), a)) stack = keepWork(stack, null, a);
+    const byA = otherTabsSave(text(a), text(b), a2);
+    if (byA?.theirs) stack = keepWork(stack, null, byA.theirs);
+    expect(stack.map(p0)).toEqual([p0(a), p0(b)]);
+  });
+});
+
 describe('restoreTop', () => {
   it('brings back the most recent; an unedited link scene on screen is not kept', () => {
     const r = restoreTop([A], C, C);
@@ -156,5 +196,21 @@ describe('recoverySlot', () => {
     expect(recoverySlot('other', holds)).toEqual({ key: `${RECOVERY_KEY}-2`, write: true });
     for (let i = 2; i <= RECOVERY_SLOTS; i++) store.set(`${RECOVERY_KEY}-${i}`, `x${i}`);
     expect(recoverySlot('other', holds)).toBeNull();
+  });
+});
+
+describe('the shader exercise’s earlier texts', () => {
+  it('reads back what is written; keeps work once, on top; the starter and blanks are not work', () => {
+    const once = keepText([], 'return a;', 'starter');
+    expect(once).toEqual(['return a;']);
+    expect(keepText(once, 'return a;', 'starter'), 'applied again').toBe(once);
+    expect(keepText(once, 'starter', 'starter')).toBe(once);
+    expect(keepText(once, '  \n', 'starter')).toBe(once);
+    const two = keepText(once, 'return b;', 'starter');
+    expect(keepText(two, 'return a;', 'starter')).toEqual(['return b;', 'return a;']);
+    expect(earlierTexts(JSON.stringify(two))).toEqual(two);
+    expect(earlierTexts('not json')).toEqual([]);
+    expect(earlierTexts('{"a":1}')).toEqual([]);
+    expect(earlierTexts(null)).toEqual([]);
   });
 });
