@@ -208,7 +208,13 @@ export async function smoke(b, url, expect) {
 
   // 4. PageDown: the next step, whatever has focus (the clicker's key).
   await b.key('PageDown');
-  await until(b, 'PageDown to step 4', readouts, (s) => s.step === '4 / 8' && linkValue(s.hash, 'step') === 4);
+  // links name steps by their stable id (docs/links.md, "Step ids"): step 4 is `cubic`
+  await until(
+    b,
+    'PageDown to step 4',
+    readouts,
+    (s) => s.step === '4 / 8' && new URLSearchParams(s.hash.replace(/^#/, '')).get('step') === 'cubic',
+  );
 
   // 5. Projector on, by its button; the step's maths box must not scroll (a scrollbar in Firefox).
   const button = await b.evaluate(() => {
