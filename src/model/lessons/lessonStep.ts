@@ -11,6 +11,7 @@ import type { ChoiceId } from '../bases/basisChoice';
 import type { Spline } from '../spline/spline';
 import type { Mode } from '../state/scene';
 import type { LectureTex } from './lectureTex';
+import type { LessonId } from './lessonId';
 import type { Speech } from './speechWords';
 
 /** Panels a step can point at. */
@@ -40,8 +41,7 @@ export const PANEL_IDS: readonly PanelId[] = [
   'shader',
 ];
 
-/** A lesson's link name. */
-export type LessonId = 'hermite' | 'splines' | 'bases';
+export type { LessonId } from './lessonId';
 
 /** One step, whole. */
 export interface LectureStep {

@@ -8,9 +8,19 @@ import type { WorldFrame } from '../../math/space';
 import type { BasisChoice } from '../bases/basisChoice';
 import type { HandleId } from '../canvas/handleId';
 import type { ExerciseId } from '../exercises/exercises';
+import type { LessonId } from '../lessons/lessonId';
 import type { Mode, Scene } from './scene';
 import type { BasisKeep } from './sceneBasis';
 import type { SplineEdit } from './sceneEdit';
+
+/** A lesson's scene as the user left it, and the step it was left at (lessonScenes.ts). */
+export interface LeftScene {
+  readonly scene: Scene;
+  readonly step: number;
+}
+
+/** The scenes of the lessons not on screen, by lesson id (the one on screen is `AppState.scene`; lessonScenes.ts). */
+export type LessonScenes = Readonly<Partial<Record<LessonId, LeftScene>>>;
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
 export interface AppState {
@@ -38,6 +48,8 @@ export interface AppState {
    * clicked, focused or added. Always a knot of the scene's spline (kept in range by `reduce`).
    */
   readonly selectedKnot: number;
+  /** The scene each lesson not on screen was left with (lessonScenes.ts; saved with the work). */
+  readonly lessonScenes: LessonScenes;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -63,6 +75,8 @@ export type Intent =
   | { readonly type: 'setFrame'; readonly frame: WorldFrame }
   | { readonly type: 'setSnap'; readonly on: boolean }
   | { readonly type: 'selectKnot'; readonly knot: number }
+  /** The current lesson's scene back to how the lesson starts (one undo step). */
+  | { readonly type: 'resetLesson' }
   /** Everything a link or saved session holds, at once (one undo step). */
   | {
       readonly type: 'load';
@@ -70,4 +84,6 @@ export type Intent =
       readonly step: number;
       readonly projector: boolean;
       readonly exercise: ExerciseId | null;
+      /** Every other lesson's scene (an autosave); absent: a link, which carries its own lesson's only. */
+      readonly lessons?: LessonScenes;
     };

@@ -6,7 +6,8 @@ import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../
 import { lessonFrame } from '../canvas/camera';
 import { exerciseById } from '../exercises/exercises';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, modeStep, stepAt } from '../lessons/lecture';
-import type { AppState, Intent } from './intents';
+import type { AppState, Intent, LeftScene } from './intents';
+import { enteredScene, keptFor, stepOwnScene, stepStartScene, withoutLesson } from './lessonScenes';
 import {
   COORD_LIMIT,
   type Scene,
@@ -14,7 +15,6 @@ import {
   sceneSegmentCount,
   sceneWithEntry,
   sceneWithGeometry,
-  splineScene,
   WORLD_FRAME,
 } from './scene';
 import { oneSegmentProblem, withBasis, withBasisRow } from './sceneBasis';
@@ -82,9 +82,11 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       const step = Math.max(0, Math.min(LAST_STEP, intent.step));
       if (step === s.step) return s;
       // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
-      // on screen. A splines step also sets up its curve (see enterStepScene).
+      // on screen. Each lesson keeps its own scene, and a step with its own curve sets it up
+      // (lessonScenes.ts).
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
-      const entered = { ...s, step, showWeights, scene: enterStepScene(s.scene, step) };
+      const moved = enteredScene(s.scene, s.lessonScenes, s.step, step);
+      const entered = { ...s, step, showWeights, scene: moved.scene, lessonScenes: moved.lessons };
       // A bases step shows every row of G (they can lie outside the lecture's view); leaving the
       // lesson returns to the lecture's view when the handles fit it.
       const bases = lessonOf(step).id === 'bases';
@@ -144,8 +146,22 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     case 'load': {
       const step = Number.isInteger(intent.step) ? Math.max(0, Math.min(LAST_STEP, intent.step)) : 0;
       const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
-      const scene = enterStepScene(intent.scene, step, true);
-      return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights };
+      // A link carries the scene of its step's lesson only: the lesson on screen until now keeps
+      // its scene; an autosave brings every lesson's back (savedWork.ts).
+      const here = lessonOf(s.step).id;
+      const there = lessonOf(step).id;
+      const lessons =
+        intent.lessons ??
+        (here === there ? s.lessonScenes : { ...s.lessonScenes, [here]: { scene: s.scene, step: s.step } });
+      const scene = loadedScene(intent.scene, step, here === there ? undefined : lessons[there]);
+      const lessonScenes = withoutLesson(lessons, there);
+      return { ...s, scene, step, projector: intent.projector, exercise: intent.exercise, showWeights, lessonScenes };
+    }
+    case 'resetLesson': {
+      // The lesson as it starts, for a lecturer after a rehearsal: the step's own curve, else the
+      // lesson's first; the other steps' curves are set up again when they are entered.
+      const scene = stepStartScene(s.step);
+      return { ...s, scene, lessonScenes: withoutLesson(s.lessonScenes, lessonOf(s.step).id) };
     }
   }
   const scene = reduceScene(s.scene, intent);
@@ -153,21 +169,15 @@ function reduceApp(s: AppState, intent: Intent): AppState {
 }
 
 /**
- * The scene on entering step `step`: a splines step that starts from a spline replaces the
- * lecture's lone segment (fewer than 3 knots) with its own, and sets the rule it teaches (a
- * manual rule bakes the current tangents in, so the curve does not jump). The student's own
- * spline of 3 or more knots is kept. Other steps leave the scene alone. A link or a file (`load`,
- * `keepRule`) keeps its own spline and rule; only a lone segment is replaced by the step's start
- * (so `#step=neighbours` opens on the lesson's curve).
+ * The scene a link or a file opens in step `step`: its own spline and rule, except that the
+ * lecture's lone segment (fewer than 3 knots, what a bare `#step=neighbours` holds) becomes what
+ * the clicker shows there: the lesson's scene as it was left (`left`, see keptFor), else the
+ * step's own curve.
  */
-function enterStepScene(scene: Scene, step: number, keepRule = false): Scene {
-  const st = stepAt(step);
-  if (step === 0 || !st.rule) return scene;
-  const lone = st.start !== undefined && scene.spline.knots.length < 3;
-  if (keepRule && !lone) return scene;
-  const base: Scene = lone && st.start ? splineScene(st.start, 0.5, 'hermite') : scene;
-  const r = sceneEdit(base, { type: 'setRule', rule: st.rule });
-  return r.ok ? r.value : base;
+function loadedScene(scene: Scene, step: number, left: LeftScene | undefined): Scene {
+  if (step === 0 || !stepAt(step).rule) return scene;
+  const own = stepOwnScene(step);
+  return own && scene.spline.knots.length < 3 ? (keptFor(left, step) ?? own) : scene;
 }
 
 /**
@@ -227,6 +237,7 @@ export const initialState = (scene: Scene): AppState => ({
   frame: WORLD_FRAME,
   snap: false,
   selectedKnot: 0,
+  lessonScenes: {},
 });
 
 /** Create a store holding `initial`. */

@@ -77,12 +77,13 @@ describe('entering a splines step', () => {
     expect(store.state.scene.spline.rule.kind).toBe('manual');
     store.dispatch({ type: 'setStep', step: 11 });
     expect(store.state.scene.spline.rule).toEqual({ kind: 'catmull-rom', alpha: 0 });
-    expect(store.state.scene.spline.knots).toHaveLength(3); // the student's spline is kept
+    expect(store.state.scene.spline.knots).toHaveLength(5); // the step's own wave
     store.dispatch({ type: 'setStep', step: 12 });
     expect(store.state.scene.spline.rule).toEqual({ kind: 'cardinal', tension: 0.5 });
-    // the seed lecture's steps leave the scene alone
-    const before = store.state.scene;
+    // within the seed lecture the scene is left alone
     store.dispatch({ type: 'setStep', step: 3 });
+    const before = store.state.scene;
+    store.dispatch({ type: 'setStep', step: 5 });
     expect(store.state.scene.spline).toBe(before.spline);
   });
 
