@@ -101,6 +101,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       step: start?.step ?? 0,
       projector: start?.projector ?? false,
       exercise: start?.exercise ?? null,
+      ...(start?.lessons ? { lessons: start.lessons } : {}),
     }),
   );
   performance.mark('hermite:start');

@@ -15,6 +15,7 @@ import { COORD_LIMIT } from '../core/limits';
 import type { Parsed } from '../core/parsed';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
 import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
+import type { LessonScenes } from '../state/intents';
 import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
@@ -33,6 +34,8 @@ export interface LinkState {
   readonly embed?: boolean;
   /** The panels an embed shows beside the canvas (`panels=`), in the link's order; absent: none. */
   readonly panels?: readonly PanelId[];
+  /** The other lessons' scenes: the autosave carries them (savedWork.ts), a link never does. */
+  readonly lessons?: LessonScenes;
 }
 
 /** Longest hash accepted (characters, without the '#'). */

@@ -8,7 +8,9 @@
  */
 import { GEOMETRY_KEYS } from '../../math/hermite';
 import { quote } from '../core/format';
+import type { LessonId } from '../lessons/lessonId';
 import { sameSpline } from '../spline/spline';
+import type { LeftScene, LessonScenes } from '../state/intents';
 import { defaultScene, type Scene } from '../state/scene';
 import { type LinkState, linkFor, parseLink } from './link';
 
@@ -30,6 +32,44 @@ export const RECOVERY_SLOTS = 10;
  */
 export const MAX_SAVED_LENGTH = 1_000_000;
 
+/** The key prefix of a lesson's kept scene in the autosave: `kept-splines=<its link text, %-escaped>`. */
+const KEPT_PREFIX = 'kept-';
+
+/**
+ * The autosave's text: the link of what is on screen, then each other lesson's scene as it was
+ * left (`kept-<lesson>=…`, a link text with its step, %-escaped). Links ignore unknown keys, so a
+ * reader without lessons reads the scene on screen; an autosave written before lessons kept
+ * their scenes has no `kept-` keys and reads as before.
+ */
+export function saveText(work: LinkState): string {
+  const kept = Object.entries(work.lessons ?? {}).map(
+    ([id, left]) =>
+      `${KEPT_PREFIX}${id}=${encodeURIComponent(linkFor({ scene: left.scene, step: left.step, projector: false, exercise: null }))}`,
+  );
+  return [linkFor({ ...work, lessons: undefined }), ...kept].join('&');
+}
+
+const LESSON_IDS: ReadonlySet<string> = new Set<LessonId>(['hermite', 'splines', 'bases']);
+
+/** The `kept-` pairs of an autosave read back (an unreadable one is dropped: the scene on screen is the work). */
+function keptLessons(pairs: readonly string[]): LessonScenes {
+  const out: { [K in LessonId]?: LeftScene } = {};
+  for (const pair of pairs) {
+    const eq = pair.indexOf('=');
+    const id = pair.slice(KEPT_PREFIX.length, eq < 0 ? pair.length : eq);
+    if (!LESSON_IDS.has(id) || eq < 0) continue;
+    let text: string;
+    try {
+      text = decodeURIComponent(pair.slice(eq + 1));
+    } catch {
+      continue;
+    }
+    const r = parseLink(text, MAX_SAVED_LENGTH);
+    if (r.ok) out[id as LessonId] = { scene: r.value.scene, step: r.value.step };
+  }
+  return out;
+}
+
 /** Same curve (spline and mode)? u, step and projector are not work. */
 export const sameWork = (a: Scene, b: Scene): boolean => a.mode === b.mode && sameSpline(a.spline, b.spline);
 
@@ -45,8 +85,11 @@ export type SaveReading =
  * link would mean "the default scene") is not a save: never report the default scene as "your
  * work restored".
  */
-export function readSave(text: string | null): SaveReading {
-  if (text === null) return { kind: 'none' };
+export function readSave(saved: string | null): SaveReading {
+  if (saved === null) return { kind: 'none' };
+  const all = saved.split('&');
+  const keptPairs = all.filter((p) => p.startsWith(KEPT_PREFIX));
+  const text = keptPairs.length > 0 ? all.filter((p) => !p.startsWith(KEPT_PREFIX)).join('&') : saved;
   const keys = new Set(text.split('&').map((pair) => pair.split('=', 1)[0]));
   // the three forms linkFor writes a curve in: a spline's knots, the lecture's four entries, or a
   // segment's rows in another basis (basis=…&g=…)
@@ -56,7 +99,11 @@ export function readSave(text: string | null): SaveReading {
       reason: `it is not a scene: ${quote(text.length > 200 ? `${text.slice(0, 200)}…` : text)}`,
     };
   const parsed = parseLink(text, MAX_SAVED_LENGTH);
-  return parsed.ok ? { kind: 'ok', value: parsed.value } : { kind: 'unreadable', reason: parsed.errors.join(' ') };
+  if (!parsed.ok) return { kind: 'unreadable', reason: parsed.errors.join(' ') };
+  return {
+    kind: 'ok',
+    value: keptPairs.length > 0 ? { ...parsed.value, lessons: keptLessons(keptPairs) } : parsed.value,
+  };
 }
 
 /** The stored stack of earlier work (unreadable lines are dropped). */

@@ -17,6 +17,7 @@ import {
   restoreTop,
   SAVE_KEY,
   sameWork,
+  saveText,
 } from '../../model/io/savedWork';
 import { emptyHistory, type History, record, redo, undo } from '../../model/state/history';
 import type { AppState } from '../../model/state/intents';
@@ -50,6 +51,9 @@ const linkState = (s: AppState): LinkState => ({
   projector: s.projector,
   exercise: s.exercise,
 });
+
+/** What the autosave holds: the link's state and every other lesson's scene (saveText). */
+const workText = (s: AppState): string => saveText({ ...linkState(s), lessons: s.lessonScenes });
 
 /** Apply a parsed link to the store. */
 export function applyLink(store: Store, l: LinkState): void {
@@ -135,7 +139,7 @@ export function createSession(
   const onScreen = linkFor({ ...linkState(store.state), ...extra });
   let dirty =
     storage !== null &&
-    (storage.read(SAVE_KEY) !== linkFor(linkState(store.state)) ||
+    (storage.read(SAVE_KEY) !== workText(store.state) ||
       (linkHasState(window.location.hash) && window.location.hash !== `#${onScreen}`));
 
   const push = (before: Scene) => {
@@ -174,7 +178,7 @@ export function createSession(
     }
     known = window.location.hash; // as the browser spells it
     // The autosave is the work only: a renderer choice stays with the link that made it.
-    storage.write(SAVE_KEY, linkFor(linkState(store.state)));
+    storage.write(SAVE_KEY, workText(store.state));
   };
 
   // Read the address before anything overwrites it: a link that arrived (even one whose
@@ -203,7 +207,11 @@ export function createSession(
 
   const unsubscribe = store.subscribe((s, prev) => {
     const saved =
-      s.scene !== prev.scene || s.step !== prev.step || s.projector !== prev.projector || s.exercise !== prev.exercise;
+      s.scene !== prev.scene ||
+      s.step !== prev.step ||
+      s.projector !== prev.projector ||
+      s.exercise !== prev.exercise ||
+      s.lessonScenes !== prev.lessonScenes;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and
     // on pagehide meanwhile.

@@ -13,7 +13,10 @@ import {
   recoverySlot,
   restoreTop,
   sameWork,
+  saveText,
 } from '../../../../src/model/io/savedWork';
+import { stepNumber } from '../../../../src/model/lessons/lecture';
+import { stepOwnScene } from '../../../../src/model/state/lessonScenes';
 import { defaultScene, sceneSegment } from '../../../../src/model/state/scene';
 
 const link = (hash: string): LinkState => {
@@ -150,5 +153,40 @@ describe('recoverySlot', () => {
     expect(recoverySlot('other', holds)).toEqual({ key: `${RECOVERY_KEY}-2`, write: true });
     for (let i = 2; i <= RECOVERY_SLOTS; i++) store.set(`${RECOVERY_KEY}-${i}`, `x${i}`);
     expect(recoverySlot('other', holds)).toBeNull();
+  });
+});
+
+describe('the autosave carries every lesson’s scene', () => {
+  const tension = stepNumber('tension') ?? 0;
+  const wave = stepOwnScene(tension);
+  if (!wave) throw new Error('tension has its own curve');
+  const work: LinkState = {
+    ...A,
+    step: 3,
+    lessons: { splines: { scene: wave, step: tension }, bases: { scene: B.scene, step: 15 } },
+  };
+
+  it('reads back what it writes: the scene on screen and each kept lesson’s scene and step', () => {
+    const r = readSave(saveText(work));
+    if (r.kind !== 'ok') throw new Error(r.kind);
+    expect(p0(r.value)).toEqual(p0(A));
+    expect(r.value.step).toBe(3);
+    expect(r.value.lessons?.splines?.step).toBe(tension);
+    expect(r.value.lessons?.splines?.scene.spline).toEqual(wave.spline);
+    expect(sceneSegment(r.value.lessons?.bases?.scene ?? defaultScene()).p0).toEqual(sceneSegment(B.scene).p0);
+  });
+
+  it('the scene on screen is the link (readers that ignore the kept lessons read the same work); an older autosave reads as before', () => {
+    const text = saveText(work);
+    expect(text.startsWith(`${linkFor({ ...work, lessons: undefined })}&kept-`)).toBe(true);
+    const parsed = parseLink(text, MAX_SAVED_LENGTH);
+    expect(parsed.ok && p0(parsed.value)).toEqual(p0(A));
+    const old = readSave(linkFor(A));
+    expect(old.kind === 'ok' && old.value.lessons).toBeUndefined();
+  });
+
+  it('an unreadable kept lesson is dropped, the work on screen still read', () => {
+    const r = readSave(`${linkFor(A)}&kept-splines=knots%3Dgarbage&kept-nope=p0%3D1,1`);
+    expect(r.kind === 'ok' && r.value.lessons).toEqual({});
   });
 });
