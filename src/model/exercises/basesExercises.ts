@@ -26,6 +26,19 @@ interface BasesExercise {
   check(scene: Scene): { pass: boolean; message: string };
 }
 
+/**
+ * Why a switch to basis `id` (keeping `keep`: the curve or the numbers) is refused while exercise
+ * `exercise` is open, or null. "Find the Bézier points" stays in the Bézier basis, so the rows
+ * that pass are the student's own P0 … P3: typing the Hermite numbers and converting them to
+ * Bézier (keeping the curve) passed with none of them. Only a switch to Bézier that keeps the
+ * numbers as they are is let through (it converts nothing).
+ */
+export function basisSwitchRefusal(exercise: string | null, id: string, keep: 'curve' | 'numbers'): string | null {
+  return exercise === 'bezier-points' && (id !== 'bezier' || keep === 'curve')
+    ? 'The exercise “Find the Bézier points” stays in the Bézier basis: the points that pass must be your own P0 … P3, not converted from the Hermite numbers. Close the exercise to switch.'
+    : null;
+}
+
 /** Pass tolerance, world units (as the lecture's "match" exercise). */
 export const BASES_TOLERANCE = 0.05;
 

@@ -4,6 +4,7 @@
  */
 import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
 import { lessonFrame } from '../canvas/camera';
+import { basisSwitchRefusal } from '../exercises/basesExercises';
 import { exerciseById } from '../exercises/exercises';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, modeStep, stepAt } from '../lessons/lecture';
 import type { AppState, Intent, LeftScene } from './intents';
@@ -97,7 +98,9 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     case 'setBasis': {
       // In a lesson step the basis belongs to the step: asking for another moves to the bases
       // step that teaches it (or to Explore, for a basis no step teaches), so the canvas and the
-      // step's equations never disagree. Refused switches (a spline of many knots) change nothing.
+      // step's equations never disagree. Refused switches (a spline of many knots, an exercise
+      // that stays in its basis) change nothing.
+      if (basisSwitchRefusal(s.exercise, intent.basis.id, intent.keep) !== null) return s;
       const scene = reduceScene(s.scene, intent);
       if (scene === s.scene) return s;
       const want = stepAt(s.step).basis ?? 'hermite';

@@ -22,6 +22,8 @@ import {
 } from '../../model/bases/basisChoice';
 import { basisSummary } from '../../model/bases/basisSummary';
 import { CONVENTION_NOTE, CONVENTIONS, type Convention } from '../../model/bases/basisTex';
+import type { Parsed } from '../../model/core/parsed';
+import { basisSwitchRefusal } from '../../model/exercises/basesExercises';
 import { stepAt } from '../../model/lessons/lecture';
 import type { AppState } from '../../model/state/intents';
 import { type BasisKeep, withBasis } from '../../model/state/sceneBasis';
@@ -109,7 +111,8 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
 
   const apply = () => {
     const id = CHOICE_IDS.find((c) => c === select.value) ?? 'hermite';
-    const c = chosen(id);
+    const refusal = basisSwitchRefusal(store.state.exercise, id, keep());
+    const c: Parsed<BasisChoice> = refusal === null ? chosen(id) : { ok: false, errors: [refusal] };
     const r = c.ok ? withBasis(store.state.scene, c.value, keep()) : c;
     if (!r.ok || !c.ok) {
       showError(r.ok ? '' : r.errors.join(' '));

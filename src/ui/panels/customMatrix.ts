@@ -8,6 +8,7 @@
  */
 import type { Rational } from '../../math/rational';
 import { type BasisChoice, customChoice, ENTRY_RANGE, exactText, readExact } from '../../model/bases/basisChoice';
+import { basisSwitchRefusal } from '../../model/exercises/basesExercises';
 import { stepAt } from '../../model/lessons/lecture';
 import type { AppState } from '../../model/state/intents';
 import { withBasis } from '../../model/state/sceneBasis';
@@ -62,7 +63,8 @@ export function createCustomMatrix(grid: HTMLElement, error: HTMLElement, store:
       patchText(error, `${errors.join(' ')} The last good matrix is kept.`);
       return;
     }
-    const choice = customChoice(exact);
+    const refusal = basisSwitchRefusal(store.state.exercise, 'custom', 'numbers');
+    const choice = refusal === null ? customChoice(exact) : { ok: false as const, errors: [refusal] };
     const r = choice.ok ? withBasis(store.state.scene, choice.value, 'numbers') : choice;
     if (!r.ok || !choice.ok) {
       mark(new Set([edited]));

@@ -8,13 +8,14 @@ import { describe, expect, it } from 'vitest';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { choiceExact, customChoice, registeredChoice } from '../../../../src/model/bases/basisChoice';
 import { handlesInFrame } from '../../../../src/model/canvas/camera';
+import { basisSwitchRefusal } from '../../../../src/model/exercises/basesExercises';
 import { checkExercise, exerciseById, exerciseStart } from '../../../../src/model/exercises/exercises';
 import { linkFor, parseLink } from '../../../../src/model/io/link';
 import { basisStep, LAST_STEP, lessonOf, stepAfter, stepLabel } from '../../../../src/model/lessons/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../../../src/model/lessons/lessonContent';
 import { quantityKey, speechQuantities } from '../../../../src/model/lessons/speechWords';
 import type { AppState } from '../../../../src/model/state/intents';
-import { defaultScene, sceneRows, sceneSegment, WORLD_FRAME } from '../../../../src/model/state/scene';
+import { defaultScene, lectureScene, sceneRows, sceneSegment, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
 import { expectClosePoint } from '../../helpers';
 
@@ -168,6 +169,30 @@ describe('the bases exercises check themselves', () => {
     const last = want[3] ?? [0, 0];
     store.dispatch({ type: 'setBasisRow', row: 3, value: [last[0] ?? 0, last[1] ?? 0] });
     expect(checkExercise(e, store.state.scene)).toEqual({ pass: true, message: expect.stringMatching(/^Found/) });
+  });
+
+  it('find the Bézier points: the Hermite numbers typed and then converted to Bézier do not pass (the basis stays Bézier)', () => {
+    const e = ex('bezier-points');
+    const t = e.target;
+    if (!t) throw new Error('target');
+    // Explore, the exercise open: the Hermite numbers typed in the Hermite basis, then Bézier asked for
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setExercise', id: 'bezier-points' });
+    store.dispatch({ type: 'setScene', scene: lectureScene(t, 0.5, 'hermite') });
+    store.dispatch({ type: 'setBasis', basis: registeredChoice('bezier'), keep: 'curve' });
+    expect(store.state.scene.basis.id).toBe('hermite');
+    expect(checkExercise(e, store.state.scene).pass).toBe(false);
+    // and from the exercise's own start, the basis cannot be left for Hermite and back
+    store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
+    expect(store.state.scene.basis.id).toBe('bezier');
+    store.dispatch({ type: 'setBasis', basis: registeredChoice('hermite'), keep: 'curve' });
+    expect(store.state.scene.basis.id).toBe('bezier');
+    expect(basisSwitchRefusal('bezier-points', 'hermite', 'curve')).toMatch(/stays in the Bézier basis/);
+    expect(basisSwitchRefusal(null, 'hermite', 'curve')).toBeNull();
+    // closed, the basis is free again
+    store.dispatch({ type: 'setExercise', id: null });
+    store.dispatch({ type: 'setBasis', basis: registeredChoice('hermite'), keep: 'curve' });
+    expect(store.state.scene.basis.id).toBe('hermite');
   });
 
   it('type the matrix: the Bernstein matrix with the rows kept passes; moving a row or another M does not', () => {
