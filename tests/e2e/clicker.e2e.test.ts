@@ -136,3 +136,49 @@ describe('the clicker', () => {
     await page.context().close();
   });
 });
+
+describe('each lesson keeps its scene across the clicker', () => {
+  it('step 8 → PageDown → PageUp shows the lecture’s curve again, edits and all', async () => {
+    const page = await openApp(e, '#step=basis-functions&p0=-1.25,0.75');
+    const lecture = (await appState(page)).scene.spline;
+    await page.focus('#step-next');
+    await page.keyboard.press('PageDown');
+    const splines = await appState(page);
+    expect(splines.step).toBe(9);
+    expect(splines.scene.spline.knots.length).toBe(3);
+    await page.keyboard.press('PageUp');
+    const back = await appState(page);
+    expect(back.step).toBe(8);
+    expect(back.scene.spline).toEqual(lecture);
+    // the panel shows the step on the next frame
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === '8 / 8');
+    await page.context().close();
+  });
+
+  it('step 13 by clicker equals step 13 by its link (the uneven knots whose uniform curve loops)', async () => {
+    const page = await openApp(e, '#step=tension');
+    await page.focus('#step-next');
+    await page.keyboard.press('PageDown');
+    const clicked = await appState(page);
+    await page.context().close();
+    const linked = await openApp(e, '#step=centripetal');
+    const opened = await appState(linked);
+    expect(clicked.step).toBe(13);
+    expect(opened.step).toBe(13);
+    expect(clicked.scene.spline).toEqual(opened.scene.spline);
+    expect(clicked.scene.spline.knots.length).toBe(4);
+    await linked.context().close();
+  });
+
+  it('Reset lesson brings the lesson’s curve back, and one Undo brings the edited one back', async () => {
+    const page = await openApp(e, '#step=coordinates&p0=-1.25,0.75');
+    const edited = (await appState(page)).scene.geometry;
+    await page.click('#step-reset');
+    const reset = await appState(page);
+    expect(reset.step).toBe(3);
+    expect(reset.scene.geometry.p0).not.toEqual(edited.p0);
+    await page.keyboard.press('Control+z');
+    expect((await appState(page)).scene.geometry).toEqual(edited);
+    await page.context().close();
+  });
+});

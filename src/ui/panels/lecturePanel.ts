@@ -27,6 +27,7 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   const prev = byId(doc, 'step-prev', HTMLButtonElement);
   const next = byId(doc, 'step-next', HTMLButtonElement);
   const explore = byId(doc, 'step-explore', HTMLButtonElement);
+  const reset = byId(doc, 'step-reset', HTMLButtonElement);
   const panels = Array.from(doc.querySelectorAll<HTMLElement>('[data-panel]'));
   const app = byId(doc, 'app', HTMLElement);
   const typeset = new Map<number, TexPanel>();
@@ -48,6 +49,8 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   prev.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, -1) }));
   next.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, 1) }));
   explore.addEventListener('click', () => store.dispatch({ type: 'setStep', step: 0 }));
+  // For a lecturer after a rehearsal: one intent, so one undo step (session.ts records it).
+  reset.addEventListener('click', () => store.dispatch({ type: 'resetLesson' }));
 
   // The side column, and the height the step's maths may take in it: all of it but what the
   // rest of the column needs. In projector mode nothing may scroll, so the maths also shrinks
@@ -84,6 +87,7 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         const following = n > 0 && n === lessonOf(n).last ? LESSONS.find((l) => l.first === n + 1) : undefined;
         patchText(next, n === 0 ? 'Start the lecture ▶' : following ? `Next: ${following.title} ▶` : 'Next ▶');
         explore.hidden = n === 0;
+        reset.hidden = n === 0;
         for (const [k, p] of typeset) p.element.hidden = k !== n;
         for (const [k, p] of spoken) p.element.hidden = k !== n;
         read.hidden = n === 0;
