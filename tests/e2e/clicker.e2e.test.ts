@@ -181,4 +181,23 @@ describe('each lesson keeps its scene across the clicker', () => {
     expect((await appState(page)).scene.geometry).toEqual(edited);
     await page.context().close();
   });
+
+  it('steps 12–13 show the parameter they talk about: α to uniform live in the centripetal step', async () => {
+    const page = await openApp(e, '#step=centripetal');
+    const row = page.locator('#step-params .spline-param:not([hidden])');
+    await row.first().waitFor();
+    expect(await row.count()).toBe(1);
+    await page.click('#step-params button[data-value="0"]');
+    expect((await appState(page)).scene.spline.rule).toEqual({ kind: 'catmull-rom', alpha: 0 });
+    await page.fill('#step-params .spline-param:not([hidden]) input[type="number"]', '0.5');
+    await page.press('#step-params .spline-param:not([hidden]) input[type="number"]', 'Enter');
+    expect((await appState(page)).scene.spline.rule).toEqual({ kind: 'catmull-rom', alpha: 0.5 });
+    await page.context().close();
+    const tension = await openApp(e, '#step=tension');
+    await tension.locator('#step-params .spline-param:not([hidden])').first().waitFor();
+    await tension.fill('#step-params .spline-param:not([hidden]) input[type="number"]', '0.25');
+    await tension.press('#step-params .spline-param:not([hidden]) input[type="number"]', 'Enter');
+    expect((await appState(tension)).scene.spline.rule).toEqual({ kind: 'cardinal', tension: 0.25 });
+    await tension.context().close();
+  });
 });

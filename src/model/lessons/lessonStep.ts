@@ -67,6 +67,11 @@ export interface LectureStep {
   readonly focus: readonly PanelId[];
   /** Splines lesson only: the rule the step teaches (set on entering the step). */
   readonly rule?: TangentRule;
+  /**
+   * Splines lesson only: the step's panel shows its rule's parameter (cardinal c, Catmull-Rom α)
+   * as a slider, so the lecturer can change what the step talks about live.
+   */
+  readonly ruleControl?: boolean;
   /** Splines lesson only: the spline to start from when the scene is the lecture's single segment. */
   readonly start?: Spline;
   /**

@@ -10,16 +10,21 @@ import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
+import type { Notice } from '../kit/notice';
 import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
 import { createTexPanel, type TexPanel } from '../kit/texPanel';
+import { createSplineParams } from './splineParams';
 
 /** The lecture panel. */
 export interface LecturePanel {
   update(state: AppState): void;
 }
 
-/** Bind the lecture panel markup; `invalidate` asks for a frame (the spoken text's throttle). */
-export function createLecturePanel(doc: Document, store: Store, invalidate: () => void): LecturePanel {
+/**
+ * Bind the lecture panel markup; `invalidate` asks for a frame (the spoken text's throttle);
+ * `notice` explains a refused parameter value.
+ */
+export function createLecturePanel(doc: Document, store: Store, invalidate: () => void, notice: Notice): LecturePanel {
   const indicator = byId(doc, 'step-indicator', HTMLElement);
   const title = byId(doc, 'step-title', HTMLElement);
   const say = byId(doc, 'step-say', HTMLElement);
@@ -28,6 +33,10 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   const next = byId(doc, 'step-next', HTMLButtonElement);
   const explore = byId(doc, 'step-explore', HTMLButtonElement);
   const reset = byId(doc, 'step-reset', HTMLButtonElement);
+  // The spline panel's parameter control, again, for the steps that talk about c or α (the
+  // side column shows only the step then): the lecturer moves it live.
+  const paramsHost = byId(doc, 'step-params', HTMLElement);
+  const params = createSplineParams(paramsHost, store, notice, 'step-param');
   const panels = Array.from(doc.querySelectorAll<HTMLElement>('[data-panel]'));
   const app = byId(doc, 'app', HTMLElement);
   const typeset = new Map<number, TexPanel>();
@@ -88,6 +97,7 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         patchText(next, n === 0 ? 'Start the lecture ▶' : following ? `Next: ${following.title} ▶` : 'Next ▶');
         explore.hidden = n === 0;
         reset.hidden = n === 0;
+        paramsHost.hidden = step.ruleControl !== true;
         for (const [k, p] of typeset) p.element.hidden = k !== n;
         for (const [k, p] of spoken) p.element.hidden = k !== n;
         read.hidden = n === 0;
@@ -119,6 +129,7 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
       }
       typeset.get(n)?.update(state);
       spoken.get(n)?.update(state);
+      if (!paramsHost.hidden) params.update(state.scene.spline.rule);
     },
   };
 }

@@ -138,7 +138,7 @@ export function createPanels(
     note,
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
   );
-  const lecture = createLecturePanel(doc, store, invalidate);
+  const lecture = createLecturePanel(doc, store, invalidate, hooks.notice);
   // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
   // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
   const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];

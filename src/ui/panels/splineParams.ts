@@ -50,8 +50,13 @@ export interface SplineParams {
 const fieldOf = (rule: TangentRule, field: Field): number | undefined =>
   (rule as unknown as Partial<Record<Field, number>>)[field];
 
-/** Build the rows into `host`. */
-export function createSplineParams(host: HTMLElement, store: Store, notice: Notice): SplineParams {
+/** Build the rows into `host`; `idPrefix` keeps the ids unique when a lesson step shows a second copy. */
+export function createSplineParams(
+  host: HTMLElement,
+  store: Store,
+  notice: Notice,
+  idPrefix = 'spline-param',
+): SplineParams {
   const setField = (spec: ParamSpec, v: number) => {
     const rule = store.state.scene.spline.rule;
     if (rule.kind !== spec.rule) return;
@@ -64,7 +69,7 @@ export function createSplineParams(host: HTMLElement, store: Store, notice: Noti
     store.dispatch({ type: 'spline', edit: { type: 'setRule', rule: next } });
   };
   const rows = SPECS.map((spec, n) => {
-    const id = `spline-param-${n}`;
+    const id = `${idPrefix}-${n}`;
     const row = h('div', { class: 'spline-param' });
     const label = h('label', { for: id, class: 'spline-param__label' }, spec.label);
     const range = h('input', {
