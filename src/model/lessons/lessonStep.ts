@@ -11,6 +11,7 @@ import type { ChoiceId } from '../bases/basisChoice';
 import type { Spline } from '../spline/spline';
 import type { Mode } from '../state/scene';
 import type { LectureTex } from './lectureTex';
+import type { LessonId } from './lessonId';
 import type { Speech } from './speechWords';
 
 /** Panels a step can point at. */
@@ -40,8 +41,7 @@ export const PANEL_IDS: readonly PanelId[] = [
   'shader',
 ];
 
-/** A lesson's link name. */
-export type LessonId = 'hermite' | 'splines' | 'bases';
+export type { LessonId } from './lessonId';
 
 /** One step, whole. */
 export interface LectureStep {
@@ -67,6 +67,11 @@ export interface LectureStep {
   readonly focus: readonly PanelId[];
   /** Splines lesson only: the rule the step teaches (set on entering the step). */
   readonly rule?: TangentRule;
+  /**
+   * Splines lesson only: the step's panel shows its rule's parameter (cardinal c, Catmull-Rom α)
+   * as a slider, so the lecturer can change what the step talks about live.
+   */
+  readonly ruleControl?: boolean;
   /** Splines lesson only: the spline to start from when the scene is the lecture's single segment. */
   readonly start?: Spline;
   /**

@@ -20,6 +20,7 @@ import {
   restoreTop,
   SAVE_KEY,
   sameWork,
+  saveText,
 } from '../../model/io/savedWork';
 import { emptyHistory, type History, record, redo, undo } from '../../model/state/history';
 import type { AppState } from '../../model/state/intents';
@@ -54,6 +55,9 @@ const linkState = (s: AppState): LinkState => ({
   projector: s.projector,
   exercise: s.exercise,
 });
+
+/** What the autosave holds: the link's state and every other lesson's scene (saveText). */
+const workText = (s: AppState): string => saveText({ ...linkState(s), lessons: s.lessonScenes });
 
 /** Apply a parsed link to the store. */
 export function applyLink(store: Store, l: LinkState): void {
@@ -168,7 +172,7 @@ export function createSession(
   const onScreen = linkFor({ ...linkState(store.state), ...extra });
   let dirty =
     storage !== null &&
-    (storage.read(SAVE_KEY) !== linkFor(linkState(store.state)) ||
+    (storage.read(SAVE_KEY) !== workText(store.state) ||
       (linkHasState(window.location.hash) && window.location.hash !== `#${onScreen}`));
 
   const push = (before: Scene) => {
@@ -217,7 +221,7 @@ export function createSession(
       );
     }
     // The autosave is the work only: a renderer choice stays with the link that made it.
-    mine = linkFor(own);
+    mine = workText(store.state);
     storage.write(SAVE_KEY, mine);
   };
 
@@ -259,7 +263,11 @@ export function createSession(
 
   const unsubscribe = store.subscribe((s, prev) => {
     const saved =
-      s.scene !== prev.scene || s.step !== prev.step || s.projector !== prev.projector || s.exercise !== prev.exercise;
+      s.scene !== prev.scene ||
+      s.step !== prev.step ||
+      s.projector !== prev.projector ||
+      s.exercise !== prev.exercise ||
+      s.lessonScenes !== prev.lessonScenes;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and
     // on pagehide meanwhile.
