@@ -102,6 +102,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       projector: start?.projector ?? false,
       exercise: start?.exercise ?? null,
       ...(start?.view !== undefined ? { workspace: start.view } : {}),
+      ...(start?.lessons ? { lessons: start.lessons } : {}),
     }),
   );
   performance.mark('hermite:start');

@@ -9,7 +9,7 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { EXERCISES } from '../../src/model/exercises/exercises';
 import { linkFor, parseLink } from '../../src/model/io/link';
-import { RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
+import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWork';
 import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
@@ -141,6 +141,90 @@ describe('the autosave during a drag or Play', () => {
     await page.waitForFunction(() => location.hash.includes('p1=1.3,0.2'), null, { timeout: 3000 });
     expect(await page.evaluate((key) => localStorage.getItem(key), SAVE_KEY)).toContain('p1=1.3,0.2');
     await page.context().close();
+  });
+});
+
+describe('two tabs of one browser (shared localStorage)', () => {
+  it('A edits, B edits, A edits again: a new tab restores A’s scene, and B’s and A’s earlier work are one click away', async () => {
+    const a = await openApp(e);
+    const b = await a.context().newPage();
+    await b.goto(e.url);
+    await waitReady(b);
+    await edit(a, 'dp1.y', '-2.5'); // A's work
+    await edit(b, 'p0.y', '0.75'); // B's, saved over A's
+    // A is told, and keeps its own work on the earlier-work stack
+    await a.waitForFunction((k) => (localStorage.getItem(k) ?? '').includes('dp1=1.5,-2.5'), PREVIOUS_KEY, {
+      polling: 50,
+    });
+    await a.waitForSelector('#notice:has-text("Another tab saved its work over this tab’s")');
+    expect(await a.isVisible('#restore')).toBe(true);
+    expect((await appState(a)).scene.geometry.dp1, 'A’s screen is left alone').toEqual([1.5, -2.5]);
+    await edit(a, 'p0.x', '-0.5'); // A again: B's save is kept before A writes over it
+    expect(await a.textContent('#notice')).toContain('saved over work another tab had saved');
+
+    // A and B close (an open tab would keep its own screen again whenever C's autosave changes)
+    const context = a.context();
+    await a.close();
+    await b.close();
+    const c = await context.newPage();
+    await c.goto(e.url);
+    await waitReady(c);
+    const now = (await appState(c)).scene.geometry;
+    expect(now.p0, 'A’s last edit').toEqual([-0.5, -0.2]);
+    expect(now.dp1).toEqual([1.5, -2.5]);
+    await c.click('#restore-yes'); // the most recent: B's work
+    const bWork = (await appState(c)).scene.geometry;
+    expect(bWork.p0).toEqual([-1.5, 0.75]);
+    expect(bWork.dp1).toEqual([1.5, 3]);
+    await c.click('#restore-yes'); // then A's first edit
+    const aWork = (await appState(c)).scene.geometry;
+    expect(aWork.p0).toEqual([-1.5, -0.2]);
+    expect(aWork.dp1).toEqual([1.5, -2.5]);
+    await context.close();
+  });
+});
+
+describe('two tabs and the shader exercise’s text', () => {
+  const KEY = 'hermite-lab/v1/shader-exercise';
+  const EARLIER = 'hermite-lab/v1/shader-exercise-earlier';
+  /** Type `text` into the exercise (as an input event) and wait for its save. */
+  const type = async (page: Page, text: string) => {
+    await page.evaluate((t) => {
+      const field = document.getElementById('shader-ex-body') as HTMLTextAreaElement;
+      field.value = t;
+      field.dispatchEvent(new Event('input', { bubbles: true }));
+    }, text);
+    await page.waitForFunction((kt) => localStorage.getItem(kt.k) === kt.t, { k: KEY, t: text }, { polling: 50 });
+  };
+  const field = (page: Page) =>
+    page.evaluate(() => (document.getElementById('shader-ex-body') as HTMLTextAreaElement).value);
+  const restore = (page: Page) => page.evaluate(() => document.getElementById('shader-ex-restore')?.click());
+
+  it('A types, B types, A types again: a new tab shows A’s text, and B’s and A’s first are a Restore away', async () => {
+    const a = await openApp(e);
+    const b = await a.context().newPage();
+    await b.goto(e.url);
+    await waitReady(b);
+    await type(a, '// A\nreturn vec4(0.0);');
+    await type(b, '// B\nreturn vec4(1.0);');
+    await a.waitForFunction((k) => (localStorage.getItem(k) ?? '').includes('// A'), EARLIER, { polling: 50 });
+    expect(await a.textContent('#shader-ex-saved')).toContain('Another tab saved its text over this one');
+    expect(await field(a), 'A’s field is left alone').toContain('// A');
+    await type(a, '// A2\nreturn vec4(0.5);');
+    expect(await a.textContent('#shader-ex-saved')).toContain('Saved over a text another tab had saved');
+    const context = a.context();
+    await a.close();
+    await b.close();
+    const c = await context.newPage();
+    await c.goto(e.url);
+    await waitReady(c);
+    expect(await field(c)).toContain('// A2');
+    expect(await c.evaluate(() => document.getElementById('shader-ex-restore')?.hidden)).toBe(false);
+    await restore(c);
+    expect(await field(c)).toContain('// B');
+    await restore(c);
+    expect(await field(c)).toContain('// A\n');
+    await context.close();
   });
 });
 

@@ -16,6 +16,7 @@ import type { Parsed } from '../core/parsed';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
 import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
 import { defaultWorkspaceFor, WORKSPACE_IDS, type WorkspaceId } from '../lessons/workspaces';
+import type { LessonScenes } from '../state/intents';
 import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
@@ -36,6 +37,8 @@ export interface LinkState {
   readonly panels?: readonly PanelId[];
   /** The side column's workspace in Explore (`view=`); absent: the scene's own (workspaces.ts). */
   readonly view?: WorkspaceId;
+  /** The other lessons' scenes: the autosave carries them (savedWork.ts), a link never does. */
+  readonly lessons?: LessonScenes;
 }
 
 /** Longest hash accepted (characters, without the '#'). */

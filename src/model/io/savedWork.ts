@@ -8,7 +8,9 @@
  */
 import { GEOMETRY_KEYS } from '../../math/hermite';
 import { quote } from '../core/format';
+import type { LessonId } from '../lessons/lessonId';
 import { sameSpline } from '../spline/spline';
+import type { LeftScene, LessonScenes } from '../state/intents';
 import { defaultScene, type Scene } from '../state/scene';
 import { type LinkState, linkFor, parseLink } from './link';
 
@@ -30,6 +32,44 @@ export const RECOVERY_SLOTS = 10;
  */
 export const MAX_SAVED_LENGTH = 1_000_000;
 
+/** The key prefix of a lesson's kept scene in the autosave: `kept-splines=<its link text, %-escaped>`. */
+const KEPT_PREFIX = 'kept-';
+
+/**
+ * The autosave's text: the link of what is on screen, then each other lesson's scene as it was
+ * left (`kept-<lesson>=…`, a link text with its step, %-escaped). Links ignore unknown keys, so a
+ * reader without lessons reads the scene on screen; an autosave written before lessons kept
+ * their scenes has no `kept-` keys and reads as before.
+ */
+export function saveText(work: LinkState): string {
+  const kept = Object.entries(work.lessons ?? {}).map(
+    ([id, left]) =>
+      `${KEPT_PREFIX}${id}=${encodeURIComponent(linkFor({ scene: left.scene, step: left.step, projector: false, exercise: null }))}`,
+  );
+  return [linkFor({ ...work, lessons: undefined }), ...kept].join('&');
+}
+
+const LESSON_IDS: ReadonlySet<string> = new Set<LessonId>(['hermite', 'splines', 'bases']);
+
+/** The `kept-` pairs of an autosave read back (an unreadable one is dropped: the scene on screen is the work). */
+function keptLessons(pairs: readonly string[]): LessonScenes {
+  const out: { [K in LessonId]?: LeftScene } = {};
+  for (const pair of pairs) {
+    const eq = pair.indexOf('=');
+    const id = pair.slice(KEPT_PREFIX.length, eq < 0 ? pair.length : eq);
+    if (!LESSON_IDS.has(id) || eq < 0) continue;
+    let text: string;
+    try {
+      text = decodeURIComponent(pair.slice(eq + 1));
+    } catch {
+      continue;
+    }
+    const r = parseLink(text, MAX_SAVED_LENGTH);
+    if (r.ok) out[id as LessonId] = { scene: r.value.scene, step: r.value.step };
+  }
+  return out;
+}
+
 /** Same curve (spline and mode)? u, step and projector are not work. */
 export const sameWork = (a: Scene, b: Scene): boolean => a.mode === b.mode && sameSpline(a.spline, b.spline);
 
@@ -45,8 +85,11 @@ export type SaveReading =
  * link would mean "the default scene") is not a save: never report the default scene as "your
  * work restored".
  */
-export function readSave(text: string | null): SaveReading {
-  if (text === null) return { kind: 'none' };
+export function readSave(saved: string | null): SaveReading {
+  if (saved === null) return { kind: 'none' };
+  const all = saved.split('&');
+  const keptPairs = all.filter((p) => p.startsWith(KEPT_PREFIX));
+  const text = keptPairs.length > 0 ? all.filter((p) => !p.startsWith(KEPT_PREFIX)).join('&') : saved;
   const keys = new Set(text.split('&').map((pair) => pair.split('=', 1)[0]));
   // the three forms linkFor writes a curve in: a spline's knots, the lecture's four entries, or a
   // segment's rows in another basis (basis=…&g=…)
@@ -56,7 +99,11 @@ export function readSave(text: string | null): SaveReading {
       reason: `it is not a scene: ${quote(text.length > 200 ? `${text.slice(0, 200)}…` : text)}`,
     };
   const parsed = parseLink(text, MAX_SAVED_LENGTH);
-  return parsed.ok ? { kind: 'ok', value: parsed.value } : { kind: 'unreadable', reason: parsed.errors.join(' ') };
+  if (!parsed.ok) return { kind: 'unreadable', reason: parsed.errors.join(' ') };
+  // Saved work is the work only: a renderer=2d in it (an older autosave, a hand edit) is not a
+  // link asking for Canvas 2D, so it does not choose the renderer.
+  const { renderer: _renderer, ...work } = parsed.value;
+  return { kind: 'ok', value: keptPairs.length > 0 ? { ...work, lessons: keptLessons(keptPairs) } : work };
 }
 
 /** The stored stack of earlier work (unreadable lines are dropped). */
@@ -94,10 +141,40 @@ export function displace(
   link: LinkState,
 ): Displacement | null {
   if (work && sameWork(work.scene, link.scene)) return null;
-  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene()))
-    return { kept, opened: link };
+  return { kept: keepWork(kept, opened, work), opened: link };
+}
+
+/**
+ * The stack with `work` on top, if it is work worth keeping (see displace); `kept` itself when
+ * it is not. Applying it twice gives the same stack, so a tab may re-apply it after a race.
+ */
+export function keepWork(
+  kept: readonly LinkState[],
+  opened: LinkState | null,
+  work: LinkState | null,
+): readonly LinkState[] {
+  if (!work || (opened && sameWork(work.scene, opened.scene)) || sameWork(work.scene, defaultScene())) return kept;
   const rest = kept.filter((k) => !sameWork(k.scene, work.scene));
-  return { kept: [...rest, work].slice(-EARLIER_LIMIT), opened: link };
+  return [...rest, work].slice(-EARLIER_LIMIT);
+}
+
+/**
+ * Is the autosave text `stored` another tab's different work? Each tab knows the text it last
+ * wrote or read (`mine`); a different text holding other work than this tab's `own` means another
+ * tab saved over it. Returns that save, read (`theirs` null when it is gone or unreadable), or
+ * null when it is this tab's own save or the same work. The caller keeps whichever side would
+ * otherwise be unreachable: its own work when told of their save (the `storage` event), theirs
+ * before its next autosave writes over it.
+ */
+export function otherTabsSave(
+  mine: string | null,
+  stored: string | null,
+  own: LinkState,
+): { readonly theirs: LinkState | null } | null {
+  if (stored === mine) return null;
+  const r = readSave(stored);
+  if (r.kind === 'ok' && sameWork(r.value.scene, own.scene)) return null;
+  return { theirs: r.kind === 'ok' ? r.value : null };
 }
 
 /** Where a recovery of `text` goes. */
@@ -138,4 +215,27 @@ export function restoreTop(
   const pushed = d && d.kept.length > 0 && d.kept !== rest ? d.kept[d.kept.length - 1] : undefined;
   const others = rest.filter((k) => !pushed || !sameWork(k.scene, pushed.scene));
   return { restored, kept: pushed ? [pushed, ...others].slice(0, EARLIER_LIMIT) : rest };
+}
+
+/** Earlier texts of the shader exercise another tab's save displaced, oldest first (a JSON array). */
+export const SHADER_EARLIER_KEY = 'hermite-lab/v1/shader-exercise-earlier';
+
+/** The stored earlier texts (anything but an array of strings reads as none). */
+export function earlierTexts(stored: string | null): string[] {
+  if (!stored || stored.length > MAX_SAVED_LENGTH) return [];
+  try {
+    const v: unknown = JSON.parse(stored);
+    return Array.isArray(v) ? v.filter((t): t is string => typeof t === 'string') : [];
+  } catch {
+    return [];
+  }
+}
+
+/**
+ * The texts with `text` on top, unless it is not work (the template's `starter`, or empty) or
+ * is on top already: then `kept` itself. Applying it twice gives the same list (sharedUpdate.ts).
+ */
+export function keepText(kept: readonly string[], text: string, starter: string): readonly string[] {
+  if (text.trim() === '' || text === starter || kept[kept.length - 1] === text) return kept;
+  return [...kept.filter((k) => k !== text), text].slice(-EARLIER_LIMIT);
 }

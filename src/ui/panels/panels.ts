@@ -140,7 +140,7 @@ export function createPanels(
     note,
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
   );
-  const lecture = createLecturePanel(doc, store, invalidate);
+  const lecture = createLecturePanel(doc, store, invalidate, hooks.notice);
   // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
   // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
   const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
@@ -176,7 +176,9 @@ export function createPanels(
     const [key, axis] = (target?.getAttribute('data-edit') ?? '').split('.');
     if (key === 'p0' || key === 'p1' || key === 'dp0' || key === 'dp1') coords.focus(key, axis === 'y' ? 1 : 0);
   });
-  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice);
+  // The figures are drawn in the view of the last frame (the lecture's until the first one).
+  let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
+  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice, () => lastView);
   const workspaces = createWorkspaceTabs(doc, store);
   attachMenuButton(byId(doc, 'export-button', HTMLButtonElement), byId(doc, 'export-menu', HTMLElement));
   const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
@@ -199,8 +201,6 @@ export function createPanels(
     doc.body.classList.contains('embed')
       ? shaderPanel.classList.contains('is-embedded')
       : !shaderPanel.hidden && !shaderPanel.classList.contains('is-dim');
-  // The figures are drawn in the view of the last frame (the lecture's until the first one).
-  let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
   attachFigureExport(doc, store, hooks.notice, () => lastView);
   let observer: PanelsObserver | null = null;
   const canvasName = createCanvasName(doc);

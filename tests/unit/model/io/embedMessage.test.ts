@@ -1,15 +1,19 @@
 /**
  * The embed's message reader: each well-shaped request is read, a well-shaped request with a bad
  * scene or step is refused (with the link reader's sentences), and every other value (wrong
- * type, wrong marker, extra or missing keys, bad ids, getters, arrays, class instances, huge
- * links) is ignored. Fuzzed with fast-check.
+ * type, wrong marker, extra or missing keys, bad ids, getters, arrays, class instances) is
+ * ignored; a link too long is refused with its sentence. Fuzzed with fast-check.
  */
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
+  EARLY_LIMIT,
+  earlyOverflowReply,
   errorReply,
   exerciseReply,
   MAX_ID_LENGTH,
+  MAX_MESSAGE_CHARS,
+  messageTooLarge,
   readMessage,
   sceneReply,
 } from '../../../../src/model/io/embedMessage';
@@ -57,6 +61,30 @@ describe('good requests', () => {
     });
   });
 
+  it('refuses a link too long (2 002 … 4 000 characters) with the link reader’s sentence, never silence', () => {
+    for (const n of [MAX_LINK_LENGTH + 2, 3000, 4000]) {
+      const link = `t=0.5&${'x'.repeat(n - 6)}`;
+      const data = { hermiteLab: 1, type: 'setScene', id: 'x'.repeat(MAX_ID_LENGTH), link };
+      expect(JSON.stringify(data).length, 'it fits in a message').toBeLessThanOrEqual(MAX_MESSAGE_CHARS);
+      expect(readMessage(data)).toEqual({
+        kind: 'refuse',
+        id: 'x'.repeat(MAX_ID_LENGTH),
+        errors: [
+          `This link is ${n.toLocaleString('en').replace(',', ' ')} characters long; links of more than 2 000 characters are not read.`,
+        ],
+      });
+    }
+  });
+
+  it('a request beyond the start-up queue is refused with an error echoing its id; anything else gets nothing', () => {
+    const r = earlyOverflowReply({ hermiteLab: 1, type: 'getScene', id: 7 });
+    expect(r).toMatchObject({ hermiteLab: 1, type: 'error', id: 7 });
+    expect(r?.type === 'error' ? r.errors[0] : '').toContain(`${EARLY_LIMIT} messages waiting`);
+    expect(earlyOverflowReply({ hermiteLab: 1, type: 'setStep', id: 'a', step: 99 })).toMatchObject({ id: 'a' });
+    expect(earlyOverflowReply({ junk: 1 })).toBeNull();
+    expect(earlyOverflowReply({ hermiteLab: 1, type: 'getScene', id: 'x'.repeat(MAX_MESSAGE_CHARS) })).toBeNull();
+  });
+
   it('builds the answers', () => {
     expect(sceneReply('x', 't=0.5')).toEqual({ hermiteLab: 1, type: 'scene', id: 'x', link: 't=0.5' });
     expect(exerciseReply(null, 'loop', { pass: true, message: 'A loop.' })).toEqual({
@@ -100,7 +128,6 @@ describe('everything else is ignored', () => {
       { hermiteLab: 1, type: 'getScene', link: '' },
       { hermiteLab: 1, type: 'setScene', link: 5 },
       { hermiteLab: 1, type: 'setScene' },
-      { hermiteLab: 1, type: 'setScene', link: `t=0.5&${'x'.repeat(MAX_LINK_LENGTH)}` },
       { ...good, id: null },
       { ...good, id: 1.5 },
       { ...good, id: 2 ** 60 },
@@ -180,5 +207,36 @@ describe('everything else is ignored', () => {
       }),
       RUNS,
     );
+  });
+});
+
+describe('shape before size', () => {
+  it('an own "__proto__" key is an extra key, not a way past the key check', () => {
+    const data = JSON.parse('{"hermiteLab":1,"type":"getScene","__proto__":{"x":1}}');
+    expect(kindOf(data)).toBe('ignore');
+    const viaDefine = { hermiteLab: 1, type: 'setStep', step: 2 };
+    Object.defineProperty(viaDefine, '__proto__', { value: null, enumerable: true });
+    expect(kindOf(viaDefine)).toBe('ignore');
+  });
+
+  it('a 50 MB message is too large without being stringified', () => {
+    const spy = vi.spyOn(JSON, 'stringify');
+    try {
+      const huge = { hermiteLab: 1, type: 'setScene', link: 'x'.repeat(50_000_000) };
+      expect(messageTooLarge(huge)).toBe(true);
+      expect(messageTooLarge({ hermiteLab: 1, type: 'getScene', nested: { a: 1 } })).toBe(true);
+      expect(messageTooLarge(Object.fromEntries(Array.from({ length: 100 }, (_, i) => [`k${i}`, i])))).toBe(true);
+      expect(spy).not.toHaveBeenCalled();
+    } finally {
+      spy.mockRestore();
+    }
+  });
+
+  it('every request of ours is small enough, and a link at the limit still is', () => {
+    expect(messageTooLarge({ hermiteLab: 1, type: 'getScene', id: 'q'.repeat(MAX_ID_LENGTH) })).toBe(false);
+    expect(messageTooLarge({ hermiteLab: 1, type: 'setStep', id: 3, step: 2 })).toBe(false);
+    const link = `#${'a'.repeat(MAX_LINK_LENGTH)}`;
+    expect(messageTooLarge({ hermiteLab: 1, type: 'setScene', id: 'x', link })).toBe(false);
+    expect(messageTooLarge({ hermiteLab: 1, type: 'setScene', link: 'x'.repeat(MAX_MESSAGE_CHARS) })).toBe(true);
   });
 });

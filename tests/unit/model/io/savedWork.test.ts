@@ -6,14 +6,21 @@ import {
   EARLIER_LIMIT,
   earlierFrom,
   earlierText,
+  earlierTexts,
+  keepText,
+  keepWork,
   MAX_SAVED_LENGTH,
+  otherTabsSave,
   RECOVERY_KEY,
   RECOVERY_SLOTS,
   readSave,
   recoverySlot,
   restoreTop,
   sameWork,
+  saveText,
 } from '../../../../src/model/io/savedWork';
+import { stepNumber } from '../../../../src/model/lessons/lecture';
+import { stepOwnScene } from '../../../../src/model/state/lessonScenes';
 import { defaultScene, sceneSegment } from '../../../../src/model/state/scene';
 
 const link = (hash: string): LinkState => {
@@ -48,6 +55,12 @@ describe('readSave: whatever the app writes, it reads back', () => {
     const r = readSave(text);
     expect(r.kind).toBe('ok');
     expect(r.kind === 'ok' && sameWork(r.value.scene, work.scene)).toBe(true);
+  });
+  it('a renderer=2d in saved work is dropped: only a link chooses the renderer', () => {
+    const r = readSave('p0=0,0&p1=1,1&dp0=1,0&dp1=1,0&t=0.5&renderer=2d');
+    expect(r.kind).toBe('ok');
+    expect(r.kind === 'ok' && 'renderer' in r.value).toBe(false);
+    expect(r.kind === 'ok' && r.value.scene.spline.knots.length).toBe(2);
   });
   it('a scene in another basis (basis=…&g=…) reads back, and stays in the earlier-work stack', () => {
     const bezier = link('basis=bezier&g=0,0;1,1;2,1;3,0');
@@ -124,6 +137,42 @@ describe('displace (earlier work, a small stack)', () => {
   });
 });
 
+describe('two tabs: otherTabsSave and keepWork', () => {
+  const text = (l: LinkState) => linkFor(l);
+  it('a different save of other work is another tab’s; this tab’s own text, or the same work, is not', () => {
+    expect(otherTabsSave(text(A), text(A), A), 'what this tab wrote').toBeNull();
+    expect(otherTabsSave(null, null, A), 'nothing written by anyone').toBeNull();
+    expect(otherTabsSave(text(A), text({ ...A, step: 3 }), A), 'the same curve, another step').toBeNull();
+    expect(p0(otherTabsSave(text(A), text(B), A)?.theirs ?? undefined)).toEqual(p0(B));
+    expect(otherTabsSave(null, text(B), A)?.theirs, 'a tab that wrote nothing yet').toBeDefined();
+    expect(otherTabsSave(text(A), null, A), 'removed: this tab’s work is no longer saved').toEqual({ theirs: null });
+  });
+
+  it('keepWork puts work on top once, keeps nothing that is not work, and can be applied again', () => {
+    const once = keepWork([B], null, A);
+    expect(once.map(p0)).toEqual([p0(B), p0(A)]);
+    expect(keepWork(once, null, A).map(p0), 'applied again: the same stack').toEqual(once.map(p0));
+    const kept = [B];
+    expect(keepWork(kept, null, link('')), 'the default scene').toBe(kept);
+    expect(keepWork(kept, C, C), 'the unedited last link').toBe(kept);
+    expect(keepWork(kept, null, null)).toBe(kept);
+  });
+
+  it('A edits, B edits, A edits again: both tabs’ work stays reachable', () => {
+    // B saves b over a (B keeps a); A is told (A keeps its a); A saves a2 over b (A keeps b)
+    const a = A;
+    const b = B;
+    const a2 = B2;
+    let stack: readonly LinkState[] = [];
+    const byB = otherTabsSave(null, text(a), b);
+    if (byB?.theirs) stack = keepWork(stack, null, byB.theirs);
+    if (otherTabsSave(text(a), text(b), a)) stack = keepWork(stack, null, a);
+    const byA = otherTabsSave(text(a), text(b), a2);
+    if (byA?.theirs) stack = keepWork(stack, null, byA.theirs);
+    expect(stack.map(p0)).toEqual([p0(a), p0(b)]);
+  });
+});
+
 describe('restoreTop', () => {
   it('brings back the most recent; an unedited link scene on screen is not kept', () => {
     const r = restoreTop([A], C, C);
@@ -150,5 +199,56 @@ describe('recoverySlot', () => {
     expect(recoverySlot('other', holds)).toEqual({ key: `${RECOVERY_KEY}-2`, write: true });
     for (let i = 2; i <= RECOVERY_SLOTS; i++) store.set(`${RECOVERY_KEY}-${i}`, `x${i}`);
     expect(recoverySlot('other', holds)).toBeNull();
+  });
+});
+
+describe('the shader exercise’s earlier texts', () => {
+  it('reads back what is written; keeps work once, on top; the starter and blanks are not work', () => {
+    const once = keepText([], 'return a;', 'starter');
+    expect(once).toEqual(['return a;']);
+    expect(keepText(once, 'return a;', 'starter'), 'applied again').toBe(once);
+    expect(keepText(once, 'starter', 'starter')).toBe(once);
+    expect(keepText(once, '  \n', 'starter')).toBe(once);
+    const two = keepText(once, 'return b;', 'starter');
+    expect(keepText(two, 'return a;', 'starter')).toEqual(['return b;', 'return a;']);
+    expect(earlierTexts(JSON.stringify(two))).toEqual(two);
+    expect(earlierTexts('not json')).toEqual([]);
+    expect(earlierTexts('{"a":1}')).toEqual([]);
+    expect(earlierTexts(null)).toEqual([]);
+  });
+});
+
+describe('the autosave carries every lesson’s scene', () => {
+  const tension = stepNumber('tension') ?? 0;
+  const wave = stepOwnScene(tension);
+  if (!wave) throw new Error('tension has its own curve');
+  const work: LinkState = {
+    ...A,
+    step: 3,
+    lessons: { splines: { scene: wave, step: tension }, bases: { scene: B.scene, step: 15 } },
+  };
+
+  it('reads back what it writes: the scene on screen and each kept lesson’s scene and step', () => {
+    const r = readSave(saveText(work));
+    if (r.kind !== 'ok') throw new Error(r.kind);
+    expect(p0(r.value)).toEqual(p0(A));
+    expect(r.value.step).toBe(3);
+    expect(r.value.lessons?.splines?.step).toBe(tension);
+    expect(r.value.lessons?.splines?.scene.spline).toEqual(wave.spline);
+    expect(sceneSegment(r.value.lessons?.bases?.scene ?? defaultScene()).p0).toEqual(sceneSegment(B.scene).p0);
+  });
+
+  it('the scene on screen is the link (readers that ignore the kept lessons read the same work); an older autosave reads as before', () => {
+    const text = saveText(work);
+    expect(text.startsWith(`${linkFor({ ...work, lessons: undefined })}&kept-`)).toBe(true);
+    const parsed = parseLink(text, MAX_SAVED_LENGTH);
+    expect(parsed.ok && p0(parsed.value)).toEqual(p0(A));
+    const old = readSave(linkFor(A));
+    expect(old.kind === 'ok' && old.value.lessons).toBeUndefined();
+  });
+
+  it('an unreadable kept lesson is dropped, the work on screen still read', () => {
+    const r = readSave(`${linkFor(A)}&kept-splines=knots%3Dgarbage&kept-nope=p0%3D1,1`);
+    expect(r.kind === 'ok' && r.value.lessons).toEqual({});
   });
 });
