@@ -121,6 +121,7 @@ describe('the basis menu', () => {
     await page.evaluate(() =>
       window.hermiteLab?.store.dispatch({ type: 'spline', edit: { type: 'addKnot', at: [1.8, -1] } }),
     );
+    await openWorkspace(page, 'bases'); // a third knot opened the Spline workspace
     await page.selectOption('#basis-select', 'bezier');
     await frame(page);
     expect(await text(page, 'basis-error')).toContain('Other bases show one segment');
@@ -216,6 +217,7 @@ describe('the conventions toggle', () => {
     expect(await text(page, 'matrix-text')).toContain('G transposed');
     await openWorkspace(page, 'hermite'); // the matrix form's own workspace
     await page.locator('#matrix-panel').screenshot({ path: 'tests/artifacts/bases/bezier-column.png' });
+    await openWorkspace(page, 'bases'); // the convention menu lives with the basis menu
     await page.selectOption('#basis-convention', 'lecture');
     await page.context().close();
   });
