@@ -236,6 +236,7 @@ describe('without WebGL2', () => {
   it('renderer=2d: the panel says the exercise needs WebGL2; the code view and the app still work', async () => {
     app.dispose();
     app = mountApp({ renderer: '2d' });
+    app.store.dispatch({ type: 'setWorkspace', workspace: 'shader' }); // the panel shows in its workspace
     await frames(2);
     expect(app.renderer).toBe('2d');
     expect(el('shader-ex-needs').hidden).toBe(false);

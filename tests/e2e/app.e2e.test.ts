@@ -334,7 +334,10 @@ describe('export', () => {
 
   it('Save PNG holds the labels and axis numbers the canvas shows (a DOM layer over it on screen)', async () => {
     const page = await openApp(e);
-    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      (await exportItem(page, 'export-png')).click(),
+    ]);
     const bytes = readFileSync(await download.path());
     // Pixels that differ from the bare canvas (the old export differs nowhere): the texts, some
     // in p₀'s label colour (its handle is on the bare canvas too, so it is no such difference).
