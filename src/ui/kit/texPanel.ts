@@ -157,8 +157,18 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
   const filled = createMemo<[Scene, number]>();
   let lastState: AppState | null = null; // what the numbers were filled from, for new slots
   const width = createMemo<[number]>();
+  // Refits run in the next frame, never inside the observer's callback: a refit changes layout,
+  // and a change made there is a "ResizeObserver loop" error in WebKit and Chromium.
+  let refitFrame = 0;
+  const refitSoon = () => {
+    if (refitFrame === 0)
+      refitFrame = requestAnimationFrame(() => {
+        refitFrame = 0;
+        refit();
+      });
+  };
   const sized = new ResizeObserver(() => {
-    if (width.changed(host.clientWidth)) refit();
+    if (width.changed(host.clientWidth)) refitSoon();
   });
   sized.observe(host);
   // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
@@ -166,7 +176,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
   let fitted = -1;
   const own = new ResizeObserver(() => {
     const w = mathsWidth(host);
-    if (w > 0 && Math.abs(w - fitted) > 0.5) refit();
+    if (w > 0 && Math.abs(w - fitted) > 0.5) refitSoon();
   });
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
   let renders = 0; // typesettings so far: only the latest one's line boxes are watched

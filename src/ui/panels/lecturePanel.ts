@@ -76,8 +76,14 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   };
   if (column) {
     const height = createMemo<[number]>();
+    // in the next frame: a fit inside the observer's callback is a "ResizeObserver loop" error
+    let frame = 0;
     new ResizeObserver(() => {
-      if (height.changed(column.clientHeight)) typeset.get(shownStep.last(0) ?? -1)?.fit();
+      if (!height.changed(column.clientHeight) || frame !== 0) return;
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        typeset.get(shownStep.last(0) ?? -1)?.fit();
+      });
     }).observe(column);
   }
 

@@ -29,7 +29,15 @@ export function attachShaderFit(doc: Document, column: HTMLElement, code: HTMLEl
       scrolled = true;
     }
   };
-  const observer = new ResizeObserver(() => refit());
+  // in the next frame: a refit inside the observer's callback is a "ResizeObserver loop" error
+  let frame = 0;
+  const observer = new ResizeObserver(() => {
+    if (frame === 0)
+      frame = requestAnimationFrame(() => {
+        frame = 0;
+        refit();
+      });
+  });
   observer.observe(column);
   for (const c of column.children) observer.observe(c);
   return { refit };
