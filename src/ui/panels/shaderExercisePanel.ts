@@ -2,14 +2,12 @@
  * The shader exercise (docs/shader.md), DOM side: the student's body of basis(t, M) in a textarea with
  * line numbers, checked on a debounce after typing and by the Check button; the compiler's messages
  * on the student's lines beside the code; the verdict against the CPU; the student's curve dashed
- * over the reference on an overlay canvas; the text saved under its own storage key. Anything the
+ * over the reference on an overlay canvas; the text kept under its own storage key (./shaderTextKeeper.ts). Anything the
  * student types is bounded and validated first (src/model/shader/shaderExercise.ts) and every GPU step is
  * caught (src/render/gl/shaderExercise.ts): a hostile text never breaks the main view or hangs the page.
  */
 
 import type { View } from '../../math/space';
-import { groupDigits } from '../../model/core/format';
-import { EARLIER_LIMIT, earlierTexts, keepText, SHADER_EARLIER_KEY } from '../../model/io/savedWork';
 import { checkCapture, exerciseTs } from '../../model/shader/shaderCheck';
 import { assembleShader, mapCompileLog, parseTemplate, validateBody } from '../../model/shader/shaderExercise';
 import { shaderUniforms } from '../../model/shader/shaderUniforms';
@@ -18,18 +16,14 @@ import type { Store } from '../../model/state/store';
 import { createShaderExercise, EXERCISE_TEMPLATE_SOURCE, type ShaderExerciseGl } from '../../render/gl/shaderExercise';
 import { createExerciseOverlay } from '../canvas/exerciseOverlay';
 import { byId, patchText } from '../kit/dom';
-import { updateShared } from '../session/sharedUpdate';
 import type { SafeStorage } from '../session/storage';
 import { createShaderEditor } from './shaderEditor';
+import { keepShaderText } from './shaderTextKeeper';
 
-/** Where the student's text is kept (its own key, apart from the scene's autosave). */
-export const SHADER_EXERCISE_KEY = 'hermite-lab/v1/shader-exercise';
+export { SHADER_EXERCISE_KEY } from './shaderTextKeeper';
 
-/** Milliseconds after the last keystroke before the text is checked / saved. */
+/** Milliseconds after the last keystroke before the text is checked. */
 const CHECK_DELAY_MS = 800;
-const SAVE_DELAY_MS = 300;
-/** Earlier texts kept at most (as for the scenes). */
-const EARLIER_TEXTS = EARLIER_LIMIT;
 
 /** The exercise panel. */
 export interface ShaderExercisePanel {
@@ -66,11 +60,9 @@ export function createShaderExercisePanel(
   const checkButton = byId(doc, 'shader-ex-check', HTMLButtonElement);
   const resetButton = byId(doc, 'shader-ex-reset', HTMLButtonElement);
   const undoReset = byId(doc, 'shader-ex-undo-reset', HTMLButtonElement);
-  const restoreButton = byId(doc, 'shader-ex-restore', HTMLButtonElement);
   const drawBox = byId(doc, 'shader-ex-draw', HTMLInputElement);
   const verdictEl = byId(doc, 'shader-ex-verdict', HTMLElement);
   const errors = byId(doc, 'shader-ex-errors', HTMLElement);
-  const saved = byId(doc, 'shader-ex-saved', HTMLElement);
   const needs = byId(doc, 'shader-ex-needs', HTMLElement);
   // The exercise lives in a disclosure: closed, it neither checks nor draws (Explore's canvas
   // shows no dashed curve until a student opens it).
@@ -81,53 +73,19 @@ export function createShaderExercisePanel(
   let runner: ShaderExerciseGl | null = null;
   let runnerGl: WebGL2RenderingContext | null = null;
   let checkTimer = 0;
-  let saveTimer = 0;
   let weights: Float32Array | null = null;
   let checkedBasis: readonly number[] | null = null;
   let checkedGeometry: unknown = null;
   let verdict = '';
   let beforeReset: string | null = null;
 
-  const stored = hooks.storage?.read(SHADER_EXERCISE_KEY);
-  // Longer than the field takes (its maxlength) is not text the panel wrote: loading it would
-  // tie the page up highlighting it (300 000 lines: 16 s), so it is left where it is, unread.
-  const oversize = typeof stored === 'string' && stored.length > field.maxLength && field.maxLength > 0;
-  field.value = typeof stored === 'string' && !oversize ? stored : SHADER_EXERCISE_STARTER;
-  // The text this tab last wrote (or found): any other text there is another tab's save, and
-  // neither tab's text may become unreachable (docs/links.md, "Two tabs").
-  let mine = stored ?? null;
-  const storage = hooks.storage;
-  const earlier = () => earlierTexts(storage?.read(SHADER_EARLIER_KEY) ?? null);
-  const showRestore = () => {
-    restoreButton.hidden = earlier().length === 0;
-  };
-  /** Put `text` on the earlier texts; true when it is work (not the template, not blank). */
-  const keep = (text: string): boolean => {
-    if (!storage) return false;
-    const kept = earlier();
-    if (keepText(kept, text, SHADER_EXERCISE_STARTER) === kept) return kept.at(-1) === text; // on top already
-    updateShared(storage, SHADER_EARLIER_KEY, (now) => {
-      const kept = earlierTexts(now);
-      const next = keepText(kept, text, SHADER_EXERCISE_STARTER);
-      return next === kept ? now : JSON.stringify(next);
-    });
-    return true;
-  };
-  const say = (text: string) => {
-    patchText(saved, text);
-    saved.hidden = text === '';
-  };
-  showRestore();
+  const kept = keepShaderText(doc, field, SHADER_EXERCISE_STARTER, hooks.storage, () => {
+    beforeReset = null;
+    undoReset.hidden = true;
+    edited();
+  });
 
   const { syncGutter, showProblems } = createShaderEditor(field, gutter, errors);
-  if (oversize) {
-    patchText(
-      saved,
-      `The shader text saved in this browser is ${groupDigits(stored.length)} characters, more than the ${groupDigits(field.maxLength)} this field holds, so it was not loaded; the starter is shown, and your first edit replaces it.`,
-    );
-    saved.hidden = false;
-  }
-
   const setVerdict = (text: string, pass: boolean | null) => {
     verdict = text;
     patchText(verdictEl, text);
@@ -198,67 +156,9 @@ export function createShaderExercisePanel(
     }
   };
 
-  const save = () => {
-    clearTimeout(saveTimer);
-    // Saved: the pagehide flush has nothing left to write (it used to write the field again on
-    // every close, over whatever another tab had saved since).
-    saveTimer = 0;
-    if (!hooks.storage) return;
-    const now = hooks.storage.read(SHADER_EXERCISE_KEY);
-    const over = now !== null && now !== mine && now !== field.value && keep(now);
-    mine = field.value;
-    // Its own message below the field says when this text is not kept; the scene's autosave
-    // (and the session bar's warning about it) is another matter.
-    const refused = hooks.storage.writeOwn(SHADER_EXERCISE_KEY, field.value);
-    if (over) showRestore();
-    say(
-      refused !== null
-        ? `Not saved: ${refused}. Your text stays in the field; copy it before you close the page.`
-        : over
-          ? 'Saved over a text another tab had saved. That text is kept: “Restore earlier text” brings it back.'
-          : '',
-    );
-  };
-
-  // Another tab saved its text: this tab's stays in the field, and is kept in case this tab
-  // never saves again (closed, or the other tab's text is what a reload shows).
-  const onStorage = (e: StorageEvent) => {
-    if (!storage) return;
-    if (e.key === SHADER_EARLIER_KEY || e.key === null) showRestore();
-    if (e.key !== SHADER_EXERCISE_KEY && e.key !== null) return;
-    const now = storage.read(SHADER_EXERCISE_KEY);
-    if (now === mine || now === field.value || !keep(field.value)) return;
-    showRestore();
-    say(
-      'Another tab saved its text over this one. Yours stays here and is kept: “Restore earlier text” brings it back.',
-    );
-  };
-  window.addEventListener('storage', onStorage);
-  // The most recent earlier text comes back; the one in the field goes to the bottom, so pressing
-  // again walks through them all and drops none.
-  restoreButton.addEventListener('click', () => {
-    if (!storage) return;
-    const top = earlier().at(-1);
-    if (top === undefined) return;
-    const current = field.value;
-    const work = current !== SHADER_EXERCISE_STARTER && current.trim() !== '';
-    updateShared(storage, SHADER_EARLIER_KEY, (now) => {
-      const rest = earlierTexts(now).filter((t) => t !== top && t !== current);
-      const next = work ? [current, ...rest].slice(0, EARLIER_TEXTS) : rest;
-      return next.length > 0 ? JSON.stringify(next) : null;
-    });
-    field.value = top;
-    beforeReset = null;
-    undoReset.hidden = true;
-    showRestore();
-    say('');
-    edited();
-  });
-
   const edited = () => {
     syncGutter();
-    clearTimeout(saveTimer);
-    saveTimer = window.setTimeout(save, SAVE_DELAY_MS);
+    kept.edited();
     clearTimeout(checkTimer);
     checkTimer = window.setTimeout(check, CHECK_DELAY_MS);
   };
@@ -267,11 +167,6 @@ export function createShaderExercisePanel(
     undoReset.hidden = true;
     edited();
   });
-  // A page closed within the save delay still keeps the last keystrokes.
-  const flush = () => {
-    if (saveTimer) save();
-  };
-  window.addEventListener('pagehide', flush);
   checkButton.addEventListener('click', () => check());
   resetButton.addEventListener('click', () => {
     if (field.value === SHADER_EXERCISE_STARTER) return;
@@ -339,9 +234,7 @@ export function createShaderExercisePanel(
     },
     dispose() {
       clearTimeout(checkTimer);
-      flush();
-      window.removeEventListener('pagehide', flush);
-      window.removeEventListener('storage', onStorage);
+      kept.dispose();
       runner?.dispose();
       overlay.dispose();
     },
