@@ -3,6 +3,7 @@ import { defineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import { cspPlugin } from './scripts/csp.ts';
 import { renderBlockingPlugin } from './scripts/renderBlocking.ts';
+import { texTablePlugin } from './scripts/texTable.ts';
 import { woff2OnlyPlugin } from './scripts/woff2Only.ts';
 
 /** In the single-file build the favicon travels inside the HTML too (a data: URI). */
@@ -22,8 +23,15 @@ export default defineConfig(({ mode }) => ({
   preview: { host: '127.0.0.1', port: 4173 },
   plugins:
     mode === 'single'
-      ? [woff2OnlyPlugin(), inlineFavicon, viteSingleFile(), renderBlockingPlugin(), cspPlugin()]
-      : [woff2OnlyPlugin(), renderBlockingPlugin(), cspPlugin()],
+      ? [
+          woff2OnlyPlugin(),
+          texTablePlugin({ empty: true }),
+          inlineFavicon,
+          viteSingleFile(),
+          renderBlockingPlugin(),
+          cspPlugin(),
+        ]
+      : [woff2OnlyPlugin(), texTablePlugin(), renderBlockingPlugin(), cspPlugin()],
   // the single file needs nothing from public/
   publicDir: mode === 'single' ? false : 'public',
   build: {

@@ -1,6 +1,7 @@
 import { playwright } from '@vitest/browser-playwright';
 import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, findChromium } from './scripts/chromium.mjs';
+import { texTablePlugin } from './scripts/texTable.ts';
 import { inputCommands } from './tests/browser/commands.ts';
 
 /** A real headless Chromium (the tests' flags: WebGL2 on SwiftShader), one per browser project. */
@@ -52,9 +53,12 @@ export default defineConfig({
         },
       },
       {
+        // the build's table of typeset maths, as the app is built with it (vite.config.ts)
+        plugins: [texTablePlugin()],
         test: { name: 'browser', include: ['tests/browser/**/*.test.ts'], testTimeout: 20_000, browser: chromium() },
       },
       {
+        plugins: [texTablePlugin()],
         test: {
           name: 'perf-browser',
           include: ['tests/perf/**/*.browser.test.ts'],

@@ -16,7 +16,7 @@ import { attachCanvasInput } from '../ui/canvas/canvasInput';
 import { createViewControls } from '../ui/canvas/viewControls';
 import { byId } from '../ui/kit/dom';
 import { createNotice, type Notice } from '../ui/kit/notice';
-import { whenKatexReady } from '../ui/kit/texPanel';
+import { onKatexLoaded } from '../ui/kit/texPanel';
 import { createPanels, type Panels } from '../ui/panels/panels';
 import { attachKeyboard } from '../ui/session/keyboard';
 import { createSession, type Session } from '../ui/session/session';
@@ -236,8 +236,8 @@ export function finishApp(boot: AppBoot): App {
 
   performance.mark('hermite:panels-built');
   frame();
-  // Typeset panels fill in when KaTeX's chunk arrives.
-  whenKatexReady(() => loop.invalidate());
+  // Maths outside the build's table is typeset when KaTeX's chunk arrives: draw the panels again then.
+  onKatexLoaded(() => loop.invalidate());
 
   return {
     store,

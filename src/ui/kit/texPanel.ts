@@ -4,9 +4,11 @@
  * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter.
  */
 import 'katex/dist/katex.min.css';
+import TEX_TABLE from 'virtual:tex-table';
 import { basisAt, basisDerivativeAt, coefficientsInto, combine } from '../../math/hermite';
 import { vec2, vec4 } from '../../math/vec';
 import { formatNumber, MINUS } from '../../model/core/format';
+import { TEX_OPTIONS, texKey } from '../../model/core/texKey';
 import type { LectureTex, SlotValue } from '../../model/lessons/lectureTex';
 import type { AppState } from '../../model/state/intents';
 import { basisFor, type Scene, sceneSegment, sceneT } from '../../model/state/scene';
@@ -81,60 +83,95 @@ export function slotNumber(v: SlotValue, state: AppState): number {
 
 type Katex = typeof import('katex').default;
 let katexModule: Katex | null = null;
-let katexLoading: Promise<Katex | null> | null = null;
+let katexLoading: Promise<void> | null = null;
 const waiting = new Set<() => void>();
+const listeners = new Set<() => void>();
 const failures = new Set<() => void>();
 
 /**
- * KaTeX is loaded as its own chunk, so the canvas draws before ~270 kB of typesetting code has
- * been parsed; panels typeset as soon as it arrives. `onReady` runs once it has.
+ * KaTeX (~77 kB gzip) is its own chunk, loaded only when maths outside the build's table is to be
+ * typeset (docs/performance.md, "Maths typeset at build time"): another basis, a typed matrix, a
+ * spline formula. Each function waiting for it runs once when it has arrived.
  */
-export function whenKatexReady(onReady: () => void): void {
-  if (katexModule) {
-    onReady();
-    return;
-  }
-  waiting.add(onReady);
+function loadKatex(): void {
   katexLoading ??= import('katex').then(
     (m) => {
       katexModule = m.default;
       for (const f of waiting) f();
       waiting.clear();
-      return m.default;
+      for (const f of listeners) f();
     },
     (e: unknown) => {
       // Never a blank panel: say what happened; the numbers stay in the readouts and the table.
       console.error('Hermite Lab: KaTeX failed to load', e);
       for (const f of failures) f();
-      return null;
     },
   );
 }
 
-/** Resolves once KaTeX is loaded (and every panel waiting for it has typeset). */
-export const katexReady = (): Promise<void> => new Promise((resolve) => whenKatexReady(resolve));
+/** Run `f` once KaTeX has arrived, loading it if it is not on its way yet. */
+function afterKatex(f: () => void): void {
+  waiting.add(f);
+  loadKatex();
+}
+
+/** Run `f` every time KaTeX arrives (it never loads it: the app redraws once maths was typeset late). */
+export const onKatexLoaded = (f: () => void): void => {
+  listeners.add(f);
+};
+
+/**
+ * Resolves once no maths waits for KaTeX: at once when every panel was typeset from the build's
+ * table, else once KaTeX has loaded (and every panel waiting for it has typeset).
+ */
+export const katexReady = (): Promise<void> => katexLoading ?? Promise.resolve();
+
+/** Whether KaTeX's chunk has been asked for (tests: the lecture never needs it). */
+export const katexRequested = (): boolean => katexLoading !== null;
+
+/**
+ * Put the typeset `tex` into `host`: the build's rendering when the table has it, else KaTeX's
+ * (once it is loaded). False while KaTeX is still loading; the host is left as it was.
+ */
+function renderTex(host: HTMLElement, tex: string): boolean {
+  const html = TEX_TABLE[texKey(tex)];
+  if (html !== undefined) {
+    // KaTeX's own markup for the app's own TeX, made at build time: no user data is in it.
+    host.innerHTML = html;
+    return true;
+  }
+  if (!katexModule) return false;
+  katexModule.render(tex, host, TEX_OPTIONS);
+  return true;
+}
+
+/** While KaTeX loads, the panel shows its TeX as text: never a blank panel or a half-typeset one. */
+function showSource(host: HTMLElement, tex: string): void {
+  host.replaceChildren(host.ownerDocument.createElement('code'));
+  const code = host.firstElementChild;
+  if (code) {
+    code.className = 'tex-source';
+    code.textContent = tex;
+  }
+}
 
 /**
  * Typeset `tex` into `host` now, with the panels' options, and fit it to the host's width (the
- * spline panel's formula, typeset once per rule or knot); false while KaTeX is still loading.
+ * spline panel's formula, typeset once per rule or knot). False when it needs KaTeX, which is
+ * still loading: the host shows the TeX as text meanwhile and `later` runs once KaTeX is here.
  */
-export function typesetInto(host: HTMLElement, tex: string): boolean {
-  if (!katexModule) return false;
-  katexModule.render(tex, host, KATEX_OPTIONS);
+export function typesetInto(host: HTMLElement, tex: string, later: () => void): boolean {
+  if (!renderTex(host, tex)) {
+    showSource(host, tex);
+    afterKatex(later);
+    return false;
+  }
   fitSize(host);
   return true;
 }
 
 /** Fit typeset maths in `host` to its width again (its numbers grew, its column changed). */
 export const fitToWidth = (host: HTMLElement): void => fitSize(host);
-
-const KATEX_OPTIONS = {
-  displayMode: true,
-  throwOnError: false,
-  strict: 'ignore',
-  output: 'html',
-  trust: (ctx: { command?: string }) => ctx.command === '\\htmlId' || ctx.command === '\\htmlClass',
-} as const;
 
 // KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
 const refits = new Set<() => void>();
@@ -152,7 +189,7 @@ if (typeof document !== 'undefined' && document.fonts) {
 export function createTexPanel(host: HTMLElement, content: LectureTex, room?: () => Room): TexPanel {
   const layouts = content.narrow === undefined ? [content.tex] : [content.tex, content.narrow];
   let shown = 0;
-  let katex: Katex | null = null;
+  let ready = false; // typeset (from the build's table or by KaTeX)
   // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
   const filled = createMemo<[Scene, number]>();
   let lastState: AppState | null = null; // what the numbers were filled from, for new slots
@@ -204,10 +241,16 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     return longer;
   };
 
-  /** Typeset layout `i` (both layouts hold the same slots) with the current numbers. */
-  const typesetLayout = (k: Katex, i: number) => {
+  /**
+   * Typeset layout `i` (both layouts hold the same slots) with the current numbers; false when
+   * that needs KaTeX, still loading (the host keeps what it showed).
+   */
+  const typesetLayout = (i: number): boolean => {
+    if (!renderTex(host, layouts[i] ?? content.tex)) {
+      afterKatex(refitSoon);
+      return false;
+    }
     shown = i;
-    k.render(layouts[i] ?? content.tex, host, KATEX_OPTIONS);
     slots = content.slots.map((s) => {
       const el = host.querySelector(`[id="${s.id}"]`);
       if (!el) throw new Error(`Hermite Lab: TeX slot ${s.id} did not render`);
@@ -230,6 +273,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
       if (render !== renders) return;
       for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
     });
+    return true;
   };
 
   const refit = () => {
@@ -237,36 +281,38 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     // scroll): there it may grow further and take either layout; elsewhere it keeps the wide one.
     const fill = layouts.length > 1 && room?.().shrink === true;
     const grow = fill ? FILL_GROW : MAX_GROW;
-    if (katex && !fill && shown !== 0) typesetLayout(katex, 0);
-    if (katex && room && fill && host.clientWidth > 0) {
+    if (ready && !fill && shown !== 0) typesetLayout(0);
+    if (ready && room && fill && host.clientWidth > 0) {
       // how large each layout could be set here, and which fills the room best
       const before = shown;
       const fitsOf = layouts.map((_, i) => {
-        if (i !== shown) typesetLayout(katex as Katex, i);
+        if (i !== shown && !typesetLayout(i)) return null;
         return layoutFit(host, room, grow);
       });
       const best = bestLayout(fitsOf, before);
-      if (best !== shown) typesetLayout(katex, best);
+      if (best !== shown) typesetLayout(best);
     }
     fitSize(host, room, grow);
     fitted = mathsWidth(host);
   };
   refits.add(refit);
-  const typeset = (k: Katex) => {
-    katex = k;
+  /** Typeset the wide layout and fit it; false while that waits for KaTeX. */
+  const typeset = (): boolean => {
+    if (!typesetLayout(0)) return false;
+    ready = true;
     filled.forget(); // new slots: the next update must fill them
-    typesetLayout(k, 0);
     refit();
     // and again once the fonts this typesetting asked for have arrived
     void document.fonts?.ready.then(refit);
+    return true;
   };
-  if (katexModule) typeset(katexModule);
-  else {
+  if (!typeset()) {
+    showSource(host, content.tex);
     failures.add(() => {
       host.textContent =
         'The typeset maths could not be loaded; the live numbers are in the readouts and the Geometry table.';
     });
-    whenKatexReady(() => katexModule && typeset(katexModule));
+    afterKatex(typeset);
   }
   return {
     element: host,

@@ -28,7 +28,7 @@ import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 import { SPEECH_THROTTLE_MS } from '../kit/speechPanel';
-import { fitToWidth, typesetInto, whenKatexReady } from '../kit/texPanel';
+import { fitToWidth, typesetInto } from '../kit/texPanel';
 import { createSplineParams } from './splineParams';
 
 /** At most this many joins are listed; beyond, the selected knot's and a count of the badges. */
@@ -114,20 +114,17 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
   let lastSpoken = Number.NEGATIVE_INFINITY;
   let speechDue = false;
   let dirty = false; // KaTeX arrived: typeset at the next frame even if nothing else changed
-  let built = false;
-  whenKatexReady(() => {
+  // A formula is not in the build's table (its knot numbers vary): it waits for KaTeX once.
+  const katexArrived = () => {
     typesetKey = '';
     dirty = true;
-    // Already loaded (a second app on the page) calls back at once, before the app's frame loop
-    // exists; the first frame typesets anyway.
-    if (built) invalidate();
-  });
-  built = true;
+    invalidate();
+  };
 
   const typeset = (s: Spline, knot: number) => {
     formula = ruleFormula(s, knot);
     spoken.forget();
-    if (!typesetInto(texHost, formula.tex)) {
+    if (!typesetInto(texHost, formula.tex, katexArrived)) {
       slotEls = [];
       return false;
     }
