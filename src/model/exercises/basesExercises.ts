@@ -12,6 +12,7 @@ import { geometryOfRows, hermiteOfRows, type Rows, rowsInBasis } from '../bases/
 import { formatNumber } from '../core/format';
 import type { Scene } from '../state/scene';
 import { drawMatrix, otherBasis, sceneRows, sceneRowsGeometry } from '../state/scene';
+import { isPlaced, type PlacedRows } from './placedRows';
 
 /** What exercises.ts needs of one. */
 interface BasesExercise {
@@ -23,7 +24,7 @@ interface BasesExercise {
   readonly step: number;
   /** The basis the exercise starts in (the start geometry is shown in it, the same curve). */
   readonly basis: 'bezier' | 'custom';
-  check(scene: Scene): { pass: boolean; message: string };
+  check(scene: Scene, placed: PlacedRows): { pass: boolean; message: string };
 }
 
 /**
@@ -83,7 +84,7 @@ export const BASES_EXERCISES: readonly BasesExercise[] = [
     target: HERMITE_TARGET,
     step: 15,
     basis: 'bezier',
-    check(scene) {
+    check(scene, placed) {
       if (scene.basis.id !== 'bezier' || !otherBasis(scene))
         return { pass: false, message: 'Show the curve in the Bézier basis: the exercise is about P0 … P3.' };
       const want = rowsInBasis(HERMITE_TARGET, BEZIER.matrix);
@@ -100,6 +101,14 @@ export const BASES_EXERCISES: readonly BasesExercise[] = [
             }.`,
           };
       }
+      // Right, but are they the student's? Rows a conversion produced (the Hermite numbers typed
+      // in a Hermite step, then this step again) were placed by no one.
+      const unplaced = have.findIndex((h, i) => !isPlaced(placed, i, h));
+      if (unplaced >= 0)
+        return {
+          pass: false,
+          message: `P${unplaced} is right, but it was converted from another basis, not placed by you: drag or type each of P0 … P3 in the Bézier basis.`,
+        };
       return { pass: true, message: 'Found: P0 = p0, P1 = p0 + p′0/3, P2 = p1 − p′1/3, P3 = p1 — the same curve.' };
     },
   },

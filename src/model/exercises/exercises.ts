@@ -17,6 +17,7 @@ import { type Spline, segments } from '../spline/spline';
 import { basisFor, ENTRY_LABEL, lectureScene, type Scene, sceneSegment, sceneT, splineScene } from '../state/scene';
 import { withBasis } from '../state/sceneBasis';
 import { BASES_EXERCISES } from './basesExercises';
+import { NO_PLACED, type PlacedRows } from './placedRows';
 import { SPLINE_EXERCISES } from './splineExercises';
 
 /** The exercises' ids (link key `ex`): the lecture's, then the splines lesson's. */
@@ -57,7 +58,8 @@ export interface Exercise {
   readonly spline?: { readonly start: Spline; readonly target?: Spline };
   /** A bases-lesson exercise starts in this basis (its start geometry shown in it: the same curve). */
   readonly basis?: 'bezier' | 'custom';
-  check(scene: Scene): Verdict;
+  /** `placed`: the rows the student placed since the exercise opened (placedRows.ts). */
+  check(scene: Scene, placed: PlacedRows): Verdict;
 }
 
 /** The scene an exercise starts from (keeping the current local t and mode for the lecture's). */
@@ -91,7 +93,7 @@ const memoTarget = (e: Exercise, g: Geometry): readonly Geometry[] => {
  * Check `scene` against exercise `e`: first that only the allowed entries changed from the start,
  * then the exercise's own test, with the curve drawn in the scene's own mode.
  */
-export function checkExercise(e: Exercise, scene: Scene): Verdict {
+export function checkExercise(e: Exercise, scene: Scene, placed: PlacedRows = NO_PLACED): Verdict {
   if (e.edits) {
     const moved = GEOMETRY_KEYS.filter(
       (k) =>
@@ -106,7 +108,7 @@ export function checkExercise(e: Exercise, scene: Scene): Verdict {
       };
     }
   }
-  return e.check(scene);
+  return e.check(scene, placed);
 }
 
 const SAMPLES = 200;

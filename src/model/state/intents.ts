@@ -8,6 +8,7 @@ import type { WorldFrame } from '../../math/space';
 import type { BasisChoice } from '../bases/basisChoice';
 import type { HandleId } from '../canvas/handleId';
 import type { ExerciseId } from '../exercises/exercises';
+import type { PlacedRows } from '../exercises/placedRows';
 import type { LessonId } from '../lessons/lessonId';
 import type { WorkspaceId } from '../lessons/workspaceId';
 import type { Mode, Scene } from './scene';
@@ -53,6 +54,8 @@ export interface AppState {
   readonly workspace: WorkspaceId;
   /** The scene each lesson not on screen was left with (lessonScenes.ts; saved with the work). */
   readonly lessonScenes: LessonScenes;
+  /** The rows of G the user placed while the open exercise runs (placedRows.ts; not saved). */
+  readonly placedRows: PlacedRows;
 }
 
 /** Something the user (or a test) wants to happen. */

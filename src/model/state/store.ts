@@ -6,6 +6,7 @@ import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../
 import { lessonFrame } from '../canvas/camera';
 import { basisSwitchRefusal } from '../exercises/basesExercises';
 import { exerciseById } from '../exercises/exercises';
+import { NO_PLACED, sameRow, withPlaced } from '../exercises/placedRows';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, modeStep, stepAt } from '../lessons/lecture';
 import { DEFAULT_WORKSPACE, defaultWorkspaceFor } from '../lessons/workspaces';
 import type { AppState, Intent, LeftScene } from './intents';
@@ -13,6 +14,7 @@ import { enteredScene, keptFor, stepOwnScene, stepStartScene, withoutLesson } fr
 import {
   COORD_LIMIT,
   type Scene,
+  sceneRows,
   sceneSegment,
   sceneSegmentCount,
   sceneWithEntry,
@@ -237,7 +239,27 @@ function selectionInRange(s: AppState): AppState {
 /** Apply an intent to the whole app state (same object when nothing changes). */
 export function reduce(s: AppState, intent: Intent): AppState {
   const next = reduceApp(s, intent);
-  return next === s ? s : selectionInRange(stepMode(intent.type === 'load' ? next : splineAsked(s, next)));
+  // A row typed as it already is changes no scene, but the student placed it.
+  if (next === s && intent.type === 'setBasisRow') return placedFor(s, intent, s);
+  return next === s
+    ? s
+    : placedFor(s, intent, selectionInRange(stepMode(intent.type === 'load' ? next : splineAsked(s, next))));
+}
+
+/**
+ * Keep the rows the user placed (placedRows.ts) for the exercise open: a row edit in the same basis
+ * adds its value as the scene now holds it (a value typed as it already is, too); opening or closing an exercise forgets them. Every
+ * other path that changes the rows (a step's basis conversion, a link, an import, undo) adds none.
+ */
+function placedFor(prev: AppState, intent: Intent, next: AppState): AppState {
+  if (next.exercise === null || next.exercise !== prev.exercise)
+    return next.placedRows === NO_PLACED ? next : { ...next, placedRows: NO_PLACED };
+  if (intent.type !== 'setBasisRow' || next.scene.basis.id !== prev.scene.basis.id) return next;
+  // only a value the scene took (a refused one, beyond the limits, places nothing)
+  const row = sceneRows(next.scene)[intent.row];
+  return row && sameRow(row, intent.value)
+    ? { ...next, placedRows: withPlaced(next.placedRows, intent.row, row) }
+    : next;
 }
 
 /**
@@ -265,6 +287,7 @@ export const initialState = (scene: Scene): AppState => ({
   selectedKnot: 0,
   workspace: DEFAULT_WORKSPACE,
   lessonScenes: {},
+  placedRows: NO_PLACED,
 });
 
 /** Create a store holding `initial`. */

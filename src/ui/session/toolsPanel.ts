@@ -189,7 +189,7 @@ export function createToolsPanel(
   const showVerdict = (scene: Scene) => {
     const e = exerciseById(store.state.exercise);
     if (!e) return;
-    const v = checkExercise(e, scene);
+    const v = checkExercise(e, scene, store.state.placedRows);
     checkedScene = scene;
     patchText(feedback, `${v.pass ? '✓ Passed. ' : '✗ '}${v.message}`);
     feedback.dataset.pass = String(v.pass);

@@ -168,7 +168,46 @@ describe('the bases exercises check themselves', () => {
     expect(checkExercise(e, store.state.scene).message).toMatch(/P3/);
     const last = want[3] ?? [0, 0];
     store.dispatch({ type: 'setBasisRow', row: 3, value: [last[0] ?? 0, last[1] ?? 0] });
-    expect(checkExercise(e, store.state.scene)).toEqual({ pass: true, message: expect.stringMatching(/^Found/) });
+    expect(checkExercise(e, store.state.scene, store.state.placedRows)).toEqual({
+      pass: true,
+      message: expect.stringMatching(/^Found/),
+    });
+    // Undo and Redo of the student's own rows keep them the student's
+    const solved = store.state.scene;
+    store.dispatch({ type: 'setBasisRow', row: 1, value: [0, 0] });
+    store.dispatch({ type: 'setScene', scene: solved });
+    expect(checkExercise(e, store.state.scene, store.state.placedRows).pass).toBe(true);
+  });
+
+  it('find the Bézier points: the Hermite numbers typed in a Hermite step, then the exercise step again, do not pass', () => {
+    const e = ex('bezier-points');
+    const t = e.target;
+    if (!t) throw new Error('target');
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: 15 });
+    store.dispatch({ type: 'setExercise', id: 'bezier-points' });
+    store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
+    // one row placed honestly, the rest converted
+    const p0 = t.p0;
+    store.dispatch({ type: 'setBasisRow', row: 0, value: [p0[0], p0[1]] });
+    store.dispatch({ type: 'setStep', step: 14 }); // a Hermite step: the curve is shown in Hermite
+    expect(store.state.scene.basis.id).toBe('hermite');
+    for (const key of ['p0', 'p1', 'dp0', 'dp1'] as const)
+      store.dispatch({ type: 'setEntry', key, value: [t[key][0], t[key][1]] });
+    store.dispatch({ type: 'setStep', step: 15 }); // converted back to Bézier, not by setBasis
+    expect(store.state.exercise).toBe('bezier-points');
+    expect(store.state.scene.basis.id).toBe('bezier');
+    const v = checkExercise(e, store.state.scene, store.state.placedRows);
+    expect(v.pass).toBe(false);
+    expect(v.message).toMatch(/P1 is right, but it was converted/);
+    // a scene in another basis put there by undo, a link or an import is converted too
+    store.dispatch({ type: 'setScene', scene: lectureScene(t, 0.5, 'hermite') });
+    expect(store.state.scene.basis.id).toBe('bezier');
+    expect(checkExercise(e, store.state.scene, store.state.placedRows).pass).toBe(false);
+    // placing each point in the Bézier basis passes
+    for (const [row, v] of sceneRows(store.state.scene).entries())
+      store.dispatch({ type: 'setBasisRow', row, value: [v[0], v[1]] });
+    expect(checkExercise(e, store.state.scene, store.state.placedRows).pass).toBe(true);
   });
 
   it('find the Bézier points: the Hermite numbers typed and then converted to Bézier do not pass (the basis stays Bézier)', () => {

@@ -69,7 +69,7 @@ describe('presets and exercises', () => {
     const cusp = slowestPoint(sceneSegment(withGeometry('cusp')), HERMITE_MATRIX);
     expect(cusp.relativeSpeed).toBeLessThan(0.01);
     expect(cusp.t).toBeCloseTo(0.5, 2);
-    expect(exerciseById('linear-x')?.check(withGeometry('line')).pass).toBe(true);
+    expect(exerciseById('linear-x')?.check(withGeometry('line'), []).pass).toBe(true);
   });
 
   it('exercises pass when solved and fail when not', () => {
