@@ -158,6 +158,11 @@ export function finishApp(boot: AppBoot): App {
       onHistory: () => loop.invalidate(),
       onDisplaced: (on) => bar.showRestore(on),
       onStorageFailure: (reason) => bar.showStorageWarning(reason),
+      // On the root element, where anything outside the app (tests, an embedding page's probe)
+      // can wait for the autosave to settle instead of sleeping past its debounce.
+      onSaveState: (state) => {
+        el.doc.documentElement.dataset.saveState = state;
+      },
     },
     storage,
     // A link that asked for Canvas 2D keeps asking (the hash follows the work).

@@ -44,6 +44,14 @@ export async function waitReady(page: Page): Promise<void> {
 }
 
 /**
+ * Wait until the autosave is in `state` (the session's `data-save-state` on the root element:
+ * 'idle' nothing waits to be written, 'pending' the debounce runs, 'held' a drag or Play holds it).
+ */
+export async function waitSaveState(page: Page, state: 'idle' | 'pending' | 'held', timeout = 10_000): Promise<void> {
+  await page.waitForFunction((s) => document.documentElement.dataset.saveState === s, state, { timeout });
+}
+
+/**
  * The store's scene and presentation state. The scene is a spline; `geometry` and `t` are the
  * segment under u in the lecture's names, derived here by the app's own model code.
  */

@@ -13,7 +13,7 @@ import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWo
 import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
-import { appState, type E2E, exportItem, openApp, startE2E, waitReady } from './harness';
+import { appState, type E2E, exportItem, openApp, startE2E, waitReady, waitSaveState } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -39,6 +39,28 @@ async function load(page: Page, hash = ''): Promise<void> {
   await waitReady(page);
 }
 
+/**
+ * In one task: set u to `before` (null: not), set the address to `hash`, flush the autosave (it
+ * fires before the hashchange event is dispatched), set u to `after`; then wait for the hashchange
+ * event (a listener added after the app's, so the app's own handler has run when it fires).
+ * Returns the autosave's state just before the address changed.
+ */
+async function hashThen(page: Page, hash: string, before: number | null, after: number | null): Promise<string> {
+  return page.evaluate(
+    ([h, u0, u1]) =>
+      new Promise<string>((resolve) => {
+        const app = window.hermiteLab;
+        if (u0 !== null) app?.store.dispatch({ type: 'setU', u: u0 });
+        const state = document.documentElement.dataset.saveState ?? '';
+        window.addEventListener('hashchange', () => resolve(state), { once: true });
+        location.hash = h;
+        app?.session.flush();
+        if (u1 !== null) app?.store.dispatch({ type: 'setU', u: u1 });
+      }),
+    [hash, before, after] as const,
+  );
+}
+
 /** Type a value into the geometry table (an edit, as the user makes it) and autosave now. */
 async function edit(page: Page, key: string, value: string): Promise<void> {
   await page.fill(`input[data-key="${key}"]`, value);
@@ -50,14 +72,8 @@ describe('a link racing the autosave', () => {
   it('is applied when the autosave runs between the URL change and hashchange', async () => {
     const page = await openApp(e);
     await edit(page, 'p0.x', '-1.25'); // own hash in the URL, nothing pending
-    await page.evaluate((b) => {
-      const app = window.hermiteLab;
-      app?.store.dispatch({ type: 'setU', u: 0.3 }); // an autosave is pending
-      location.hash = b;
-      app?.session.flush(); // it fires before the hashchange event is dispatched
-    }, B);
-    await page.waitForFunction(() => !location.hash.includes('p0=-1.25'), null, { timeout: 5000 });
-    await page.waitForTimeout(50); // the hashchange event has run
+    expect(await hashThen(page, B, 0.35, null)).toBe('pending'); // an autosave was pending (the default u is 0.3)
+    expect(await page.evaluate(() => location.hash)).not.toContain('p0=-1.25');
     expect((await appState(page)).scene.geometry).toEqual({ p0: [0, 0], p1: [1, 0], dp0: [0, 1], dp1: [0, 1] });
     expect(await page.evaluate(() => location.hash)).toContain('p1=1,0');
     expect(await page.isVisible('#storage-warning')).toBe(false); // working storage: no warning
@@ -66,21 +82,11 @@ describe('a link racing the autosave', () => {
 
   it('never re-applies its own stale hash (t does not jump back), and a bad link still gets a message', async () => {
     const page = await openApp(e);
-    await page.evaluate((b) => {
-      const app = window.hermiteLab;
-      location.hash = b;
-      app?.session.flush();
-      app?.store.dispatch({ type: 'setU', u: 0.9 }); // Play moved t on after the autosave
-    }, B);
-    await page.waitForTimeout(50);
+    await hashThen(page, B, null, 0.9); // Play moved t on after the autosave
     let s = await appState(page);
     expect(s.scene.t).toBe(0.9);
     expect(s.scene.geometry.p1).toEqual([1, 0]);
-    await page.evaluate(() => {
-      location.hash = '#p0=oops&t=0.5';
-      window.hermiteLab?.session.flush();
-    });
-    await page.waitForTimeout(50);
+    await hashThen(page, '#p0=oops&t=0.5', null, null);
     expect(await page.textContent('#notice')).toContain('could not be read');
     s = await appState(page);
     expect(s.scene.geometry.p1).toEqual([1, 0]);
@@ -105,6 +111,7 @@ describe('the autosave during a drag or Play', () => {
   it('leaves the address and the saved work alone while Play runs or a handle is held, and saves when it ends', async () => {
     const page = await openApp(e);
     await edit(page, 'p0.x', '-0.5');
+    await waitSaveState(page, 'idle');
     const before = await page.evaluate(
       (key) => ({ hash: location.hash, saved: localStorage.getItem(key), u: window.hermiteLab?.store.state.scene.u }),
       SAVE_KEY,
@@ -116,12 +123,13 @@ describe('the autosave during a drag or Play', () => {
       before.u ?? 0,
       { timeout: 10_000 },
     );
-    await page.waitForTimeout(400); // past the autosave's 250 ms
+    // the session holds the write (no debounce is running) until Play ends
+    await waitSaveState(page, 'held');
     const during = await page.evaluate((key) => ({ hash: location.hash, saved: localStorage.getItem(key) }), SAVE_KEY);
     expect(during.hash).toBe(before.hash);
     expect(during.saved).toBe(before.saved);
     await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'play', on: false }));
-    await page.waitForFunction((h) => location.hash !== h, before.hash, { timeout: 3000 });
+    await waitSaveState(page, 'idle');
     const u = await page.evaluate(() => window.hermiteLab?.store.state.scene.u ?? Number.NaN);
     const after = await page.evaluate((key) => ({ hash: location.hash, saved: localStorage.getItem(key) }), SAVE_KEY);
     expect(parseLink(after.hash.slice(1))).toMatchObject({ ok: true }); // the address has the scene with its new u
@@ -135,10 +143,11 @@ describe('the autosave during a drag or Play', () => {
       app.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.3, 0.2] });
       return { hash: location.hash, saved: localStorage.getItem(key) };
     }, SAVE_KEY);
-    await page.waitForTimeout(600);
+    await waitSaveState(page, 'held');
     expect(await page.evaluate(() => location.hash)).toBe(held.hash);
     await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'activate', handle: null }));
-    await page.waitForFunction(() => location.hash.includes('p1=1.3,0.2'), null, { timeout: 3000 });
+    await waitSaveState(page, 'idle');
+    expect(await page.evaluate(() => location.hash)).toContain('p1=1.3,0.2');
     expect(await page.evaluate((key) => localStorage.getItem(key), SAVE_KEY)).toContain('p1=1.3,0.2');
     await page.context().close();
   });

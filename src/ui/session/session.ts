@@ -151,11 +151,24 @@ export function openingState(hash: string, storage: SafeStorage): Opening {
   return { start, message: said.length > 0 ? { text: said.join(' '), kind: error ? 'error' : 'info' } : null };
 }
 
+/**
+ * Where the autosave stands (docs/links.md): 'idle' nothing is waiting to be written, 'pending'
+ * a write is due when the debounce runs, 'held' the work changed during a drag or Play and is
+ * written when it ends. An observable signal for what waits on the autosave (tests, a save badge).
+ */
+export type SaveState = 'idle' | 'pending' | 'held';
+
 /** Start the session services on a store; `storage` null: follow neither the address nor storage. */
 export function createSession(
   store: Store,
   notice: Notice,
-  ui: { onHistory(): void; onDisplaced(show: boolean): void; onStorageFailure(reason: string): void },
+  ui: {
+    onHistory(): void;
+    onDisplaced(show: boolean): void;
+    onStorageFailure(reason: string): void;
+    /** The autosave's state changed (SaveState). */
+    onSaveState?(state: SaveState): void;
+  },
   storage: SafeStorage | null = null,
   /** Keys that are not app state but stay in the address's link (e.g. `renderer=2d`; not autosaved). */
   extra: Pick<LinkState, 'renderer'> = {},
@@ -182,6 +195,15 @@ export function createSession(
     storage !== null &&
     (storage.read(SAVE_KEY) !== workText(store.state) ||
       (linkHasState(window.location.hash) && window.location.hash !== `#${onScreen}`));
+
+  let saveState: SaveState = 'idle';
+  const report = () => {
+    const busy = store.state.active !== null || store.state.playing;
+    const now: SaveState = timer !== 0 ? 'pending' : dirty && busy ? 'held' : 'idle';
+    if (now === saveState) return;
+    saveState = now;
+    ui.onSaveState?.(now);
+  };
 
   const push = (before: Scene) => {
     history = record(history, before);
@@ -231,6 +253,7 @@ export function createSession(
     // The autosave is the work only: a renderer choice stays with the link that made it.
     mine = workText(store.state);
     storage.write(SAVE_KEY, mine);
+    report();
   };
 
   // Another tab wrote (docs/links.md, "Two tabs"): if it saved its work over this tab's, this
@@ -264,9 +287,11 @@ export function createSession(
     // address for good (a click on a handle that moved nothing did it).
     clearTimeout(timer);
     timer = 0;
-    if (!storage || !dirty) return;
-    readAddress();
-    write();
+    if (storage && dirty) {
+      readAddress();
+      write();
+    }
+    report();
   };
 
   const unsubscribe = store.subscribe((s, prev) => {
@@ -284,6 +309,7 @@ export function createSession(
     const busy = s.active !== null || s.playing;
     const ended = !busy && (prev.active !== null || prev.playing);
     if ((saved || ended) && !busy && timer === 0) timer = window.setTimeout(flush, 250);
+    if (saved || ended) report();
     if (restoring) return;
     // One undo step per drag: remember the scene when a drag starts, record it when it ends.
     if (s.active && !prev.active) {
@@ -306,6 +332,7 @@ export function createSession(
     ui.onHistory();
   };
 
+  ui.onSaveState?.(saveState);
   if (storage) {
     window.addEventListener('hashchange', readAddress);
     // a hashchange that came while the app was starting had no listener yet
