@@ -107,9 +107,9 @@ describe('nothing off screen', () => {
   });
 
   it('the loop preset is fully on screen', async () => {
-    const preset = document.getElementById('preset') as HTMLSelectElement;
-    preset.value = 'loop';
-    preset.dispatchEvent(new Event('change'));
+    const item = document.getElementById('preset-loop');
+    if (!item) throw new Error('no loop preset item');
+    item.click();
     await frames(3);
     expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
   });

@@ -43,9 +43,75 @@ describe('the clicker', () => {
     const s = await appState(page);
     expect(s.step).toBe(4);
     expect(s.scene.geometry).toEqual(before);
-    expect(await page.inputValue('#preset')).toBe('');
+    expect(await page.getAttribute('#preset', 'aria-expanded')).toBe('false');
     await page.keyboard.press('PageDown');
     expect(await step(page)).toBe(5);
+    await page.context().close();
+  });
+
+  it('step 6 at 1024×768: click Preset, PageDown, click the canvas: the lecture moved, the curve is kept', async () => {
+    // A native <select> popup swallowed the PageDown and applied the option under the next click.
+    const page = await openApp(e, '#step=6', { width: 1024, height: 768 });
+    const before = (await appState(page)).scene.spline;
+    await page.click('#preset');
+    expect(await page.isVisible('#preset-menu')).toBe(true);
+    await page.keyboard.press('PageDown');
+    expect(await step(page)).toBe(7);
+    expect(await page.isVisible('#preset-menu')).toBe(false);
+    expect(await page.getAttribute('#preset', 'aria-expanded')).toBe('false');
+    const box = await page.locator('#canvas').boundingBox();
+    if (!box) throw new Error('no canvas');
+    await page.mouse.click(box.x + box.width * 0.5, box.y + box.height * 0.85);
+    const s = await appState(page);
+    expect(s.step).toBe(7);
+    expect(s.scene.spline).toEqual(before);
+    await page.context().close();
+  });
+
+  it('the preset and exercise menus by keyboard: arrows, Home/End, type-ahead, Enter, Space, Escape', async () => {
+    const page = await openApp(e);
+    const focused = () => page.evaluate(() => document.activeElement?.id ?? '');
+    await page.focus('#preset');
+    await page.keyboard.press('Enter');
+    expect(await focused()).toBe('preset-s-curve');
+    await page.keyboard.press('End');
+    expect(await focused()).toBe('preset-reversed');
+    await page.keyboard.press('ArrowDown'); // wraps
+    expect(await focused()).toBe('preset-s-curve');
+    await page.keyboard.press('Home');
+    await page.keyboard.press('ArrowUp');
+    expect(await focused()).toBe('preset-reversed');
+    // "b" and "." are type-ahead here: they neither blank the screen nor leave the menu
+    await page.keyboard.press('b');
+    await page.keyboard.press('.');
+    expect(await page.isHidden('#blank')).toBe(true);
+    expect(await page.isVisible('#preset-menu')).toBe(true);
+    await page.keyboard.press('l'); // Loop
+    expect(await focused()).toBe('preset-loop');
+    await page.keyboard.press('Escape');
+    expect([await page.isVisible('#preset-menu'), await focused()]).toEqual([false, 'preset']);
+    expect((await appState(page)).scene.geometry.p0).not.toEqual([-0.6, -0.6]);
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press('l');
+    await page.keyboard.press('Enter');
+    expect((await appState(page)).scene.geometry.p0).toEqual([-0.6, -0.6]);
+    expect([await page.isVisible('#preset-menu'), await focused()]).toEqual([false, 'preset']);
+    // the exercise menu is a choice: Space picks, the menu reopens on the checked item
+    await page.focus('#exercise');
+    await page.keyboard.press('ArrowDown');
+    expect(await focused()).toBe('exercise-none');
+    await page.keyboard.press('ArrowDown');
+    await page.keyboard.press(' ');
+    expect((await appState(page)).exercise).toBe('match');
+    // the menu shows the choice on the next frame (the panels update there)
+    await page.waitForFunction(
+      () => document.getElementById('exercise-match')?.getAttribute('aria-checked') === 'true',
+    );
+    expect(await page.textContent('#exercise-value')).toBe('Match the dashed curve');
+    await page.keyboard.press('Enter');
+    expect(await focused()).toBe('exercise-match');
+    await page.keyboard.press('Tab');
+    expect(await page.isVisible('#exercise-menu')).toBe(false);
     await page.context().close();
   });
 

@@ -73,6 +73,18 @@ export async function openWorkspace(page: Page, id: WorkspaceId): Promise<void> 
   await page.waitForFunction((w) => document.getElementById('workspace')?.dataset.workspace === w, id);
 }
 
+/** Choose preset `id` from the Presets menu button, as a user does: open it, click the item. */
+export async function pickPreset(page: Page, id: string): Promise<void> {
+  await page.click('#preset');
+  await page.click(`#preset-${id}`);
+}
+
+/** Choose exercise `id` (null: "No exercise") from the Exercises menu button. */
+export async function pickExercise(page: Page, id: string | null): Promise<void> {
+  await page.click('#exercise');
+  await page.click(`#exercise-${id ?? 'none'}`);
+}
+
 /** An item of the session bar's Export menu, the menu opened first (a click chooses it). */
 export async function exportItem(page: Page, id: string): Promise<Locator> {
   if ((await page.getAttribute('#export-button', 'aria-expanded')) !== 'true') await page.click('#export-button');

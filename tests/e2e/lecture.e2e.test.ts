@@ -6,7 +6,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { GEOMETRY_KEYS } from '../../src/math/hermite';
 import { ENTRY_COLOR, rgb } from '../../src/model/display/palette';
-import { appState, type E2E, handleOnPage, openApp, startE2E } from './harness';
+import { appState, type E2E, handleOnPage, openApp, pickExercise, pickPreset, startE2E } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -19,7 +19,7 @@ afterAll(async () => {
 describe('the step decides', () => {
   it('in step 1 (linear) a preset changes the points but the curve stays a lerp, as the equations say', async () => {
     const page = await openApp(e, '#step=1');
-    await page.selectOption('#preset', 'loop');
+    await pickPreset(page, 'loop');
     const s = await appState(page);
     expect([s.step, s.scene.mode]).toEqual([1, 'linear']);
     expect(s.scene.geometry.p0).toEqual([-0.6, -0.6]);
@@ -159,7 +159,7 @@ describe('what the class reads', () => {
 describe('exercises', () => {
   it('“✓ Passed” never outlives the curve it was for', async () => {
     const page = await openApp(e);
-    await page.selectOption('#exercise', 'match');
+    await pickExercise(page, 'match');
     // put the curve on the target exactly, through the table
     const target = { p0: [-1.2, -0.7], p1: [1.3, 0.5], dp0: [0.6, 4.2], dp1: [3, -1.5] } as const;
     for (const [key, v] of Object.entries(target)) {
@@ -186,7 +186,7 @@ describe('exercises', () => {
 
   it('“change only the tangents” refuses a curve whose points moved, and says which', async () => {
     const page = await openApp(e);
-    await page.selectOption('#exercise', 'loop');
+    await pickExercise(page, 'loop');
     await page.fill('input[data-key="p0.x"]', '-1');
     await page.press('input[data-key="p0.x"]', 'Enter');
     await page.click('#exercise-check');

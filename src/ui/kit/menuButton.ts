@@ -4,7 +4,11 @@
  * last; in it the arrows, Home/End and type-ahead move, Enter/Space choose, Escape and Tab close.
  * PageDown/PageUp close it without choosing and go on to the lecture's keys (keyboard.ts steps
  * the lecture): a clicker must never leave a menu open to be chosen from by the next click.
+ * Items are `menuitem`s (actions) or `menuitemradio`s (a choice: the menu opens on the checked one).
  */
+
+/** What counts as an item of the menu. */
+const ITEM = '[role="menuitem"], [role="menuitemradio"]';
 
 /** A bound menu button. */
 export interface MenuButton {
@@ -19,7 +23,7 @@ export function attachMenuButton(button: HTMLButtonElement, menu: HTMLElement): 
   const doc = button.ownerDocument;
   const win = doc.defaultView;
   const items = () =>
-    Array.from(menu.querySelectorAll<HTMLElement>('[role="menuitem"]')).filter(
+    Array.from(menu.querySelectorAll<HTMLElement>(ITEM)).filter(
       (el) => !el.hidden && !(el instanceof HTMLButtonElement && el.disabled),
     );
   const isOpen = () => !menu.hidden;
@@ -31,7 +35,8 @@ export function attachMenuButton(button: HTMLButtonElement, menu: HTMLElement): 
   const show = (at: 'first' | 'last') => {
     menu.hidden = false;
     button.setAttribute('aria-expanded', 'true');
-    focusItem(at === 'first' ? 0 : -1);
+    const checked = items().findIndex((el) => el.getAttribute('aria-checked') === 'true');
+    focusItem(checked >= 0 ? checked : at === 'first' ? 0 : -1);
   };
   const close = (focusButton = true) => {
     if (!isOpen()) return;
@@ -95,7 +100,7 @@ export function attachMenuButton(button: HTMLButtonElement, menu: HTMLElement): 
   };
   // Bubbling, so the item's own click handler has run: choosing closes the menu.
   const onMenuClick = (e: MouseEvent) => {
-    if (e.target instanceof Element && e.target.closest('[role="menuitem"]')) close();
+    if (e.target instanceof Element && e.target.closest(ITEM)) close();
   };
   // Before the page's capture-phase keys (which take PageDown/PageUp for the lecture).
   const onPageKey = (e: KeyboardEvent) => {

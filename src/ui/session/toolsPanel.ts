@@ -17,12 +17,16 @@ import { sceneLatex, sceneText } from '../../model/figures/exportText';
 import { type FigureText, figureTexts } from '../../model/figures/figureText';
 import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../model/io/sceneFile';
 import type { AppState } from '../../model/state/intents';
-import { PRESETS, presetById } from '../../model/state/presets';
+import { PRESETS } from '../../model/state/presets';
 import { lectureScene, type Scene, sceneT } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
-import { byId, h, patchText } from '../kit/dom';
+import { byId, h, patchAttr, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
+import { attachMenuButton } from '../kit/menuButton';
 import type { Notice } from '../kit/notice';
+
+/** The exercise menu's first item, and its button's label while no exercise is open. */
+const NO_EXERCISE = 'No exercise';
 
 /** The tools panel. */
 export interface ToolsPanel {
@@ -153,9 +157,12 @@ export function createToolsPanel(
   notice: Notice,
   view: () => View,
 ): ToolsPanel {
-  const preset = byId(doc, 'preset', HTMLSelectElement);
+  const presetButton = byId(doc, 'preset', HTMLButtonElement);
+  const presetMenu = byId(doc, 'preset-menu', HTMLElement);
   const presetSays = byId(doc, 'preset-says', HTMLElement);
-  const exercise = byId(doc, 'exercise', HTMLSelectElement);
+  const exerciseButton = byId(doc, 'exercise', HTMLButtonElement);
+  const exerciseMenu = byId(doc, 'exercise-menu', HTMLElement);
+  const exerciseValue = byId(doc, 'exercise-value', HTMLElement);
   const exerciseText = byId(doc, 'exercise-text', HTMLElement);
   const check = byId(doc, 'exercise-check', HTMLButtonElement);
   const feedback = byId(doc, 'exercise-feedback', HTMLElement);
@@ -163,23 +170,34 @@ export function createToolsPanel(
   // The Export menu's "Open scene…" item opens the file chooser (the input is not in the menu).
   byId(doc, 'import-scene', HTMLButtonElement).addEventListener('click', () => fileInput.click());
 
-  preset.append(h('option', { value: '' }, 'Choose a preset…'));
-  for (const p of PRESETS) preset.append(h('option', { value: p.id }, p.name));
-  preset.addEventListener('change', () => {
-    const p = presetById(preset.value);
-    if (!p) return;
-    // A preset is a geometry: the mode stays the step's (in explore, presets are Hermite curves).
-    const mode = store.state.step > 0 ? store.state.scene.mode : 'hermite';
-    // Presets are one-segment curves: they replace the spline with the lecture's segment.
-    store.dispatch({ type: 'setScene', scene: lectureScene(p.geometry, sceneT(store.state.scene), mode) });
-    presetSays.textContent = p.says;
-  });
+  // Menu buttons, not <select>s: a native popup swallows PageDown and then applies the option
+  // under the next click (kit/menuButton.ts closes its menu on the clicker's keys instead).
+  const menuItem = (role: 'menuitem' | 'menuitemradio', id: string, label: string) =>
+    h('button', { type: 'button', class: 'menu__item', role, tabindex: '-1', id }, label);
+  for (const p of PRESETS) {
+    const item = menuItem('menuitem', `preset-${p.id}`, p.name);
+    item.addEventListener('click', () => {
+      // A preset is a geometry: the mode stays the step's (in explore, presets are Hermite curves).
+      const mode = store.state.step > 0 ? store.state.scene.mode : 'hermite';
+      // Presets are one-segment curves: they replace the spline with the lecture's segment.
+      store.dispatch({ type: 'setScene', scene: lectureScene(p.geometry, sceneT(store.state.scene), mode) });
+      presetSays.textContent = p.says;
+    });
+    presetMenu.append(item);
+  }
+  attachMenuButton(presetButton, presetMenu);
 
-  exercise.append(h('option', { value: '' }, 'No exercise'));
   // The lecture's exercises, then the splines lesson's under their own heading.
-  const splines = h('optgroup', { label: 'Splines' });
-  for (const e of EXERCISES) (e.spline ? splines : exercise).append(h('option', { value: e.id }, e.title));
-  exercise.append(splines);
+  const exerciseItems: { id: ExerciseId | null; el: HTMLButtonElement }[] = [
+    { id: null, el: menuItem('menuitemradio', 'exercise-none', NO_EXERCISE) },
+  ];
+  for (const e of EXERCISES)
+    exerciseItems.push({ id: e.id, el: menuItem('menuitemradio', `exercise-${e.id}`, e.title) });
+  const splines = h('div', { role: 'group', class: 'menu__group', 'aria-labelledby': 'exercise-splines' });
+  splines.append(h('div', { class: 'menu__heading', id: 'exercise-splines', role: 'presentation' }, 'Splines'));
+  for (const { id, el } of exerciseItems) (exerciseById(id)?.spline ? splines : exerciseMenu).append(el);
+  exerciseMenu.append(h('div', { role: 'separator', class: 'menu__separator' }), splines);
+  attachMenuButton(exerciseButton, exerciseMenu);
   // The verdict on screen is always about the curve on screen: once Check was pressed, every
   // finished edit (a drag released, a typed value) re-checks; while dragging it is cleared.
   let checkedScene: Scene | null = null;
@@ -201,13 +219,15 @@ export function createToolsPanel(
     patchText(feedback, '');
     delete feedback.dataset.pass;
   };
-  exercise.addEventListener('change', () => {
-    const e = exerciseById(exercise.value);
-    store.dispatch({ type: 'setExercise', id: e ? e.id : null });
-    if (e) store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
-    asked = false;
-    clearVerdict();
-  });
+  for (const { id, el } of exerciseItems) {
+    el.addEventListener('click', () => {
+      const e = exerciseById(id);
+      store.dispatch({ type: 'setExercise', id: e ? e.id : null });
+      if (e) store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
+      asked = false;
+      clearVerdict();
+    });
+  }
   check.addEventListener('click', () => {
     asked = true;
     showVerdict(store.state.scene);
@@ -262,7 +282,8 @@ export function createToolsPanel(
       }
       if (!shownExercise.changed(state.exercise)) return;
       const e = exerciseById(state.exercise);
-      if (exercise.value !== (e?.id ?? '')) exercise.value = e?.id ?? '';
+      for (const item of exerciseItems) patchAttr(item.el, 'aria-checked', String(item.id === (e?.id ?? null)));
+      patchText(exerciseValue, e ? e.title : NO_EXERCISE);
       patchText(exerciseText, e ? e.instructions : 'Pick an exercise: each checks itself.');
       check.hidden = !e;
       asked = false;
