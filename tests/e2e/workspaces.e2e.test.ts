@@ -73,13 +73,26 @@ describe('the tab bar', () => {
     expect(await selectedTab(page)).toBe('tab-spline');
     expect(await focusedId(page)).toBe('tab-spline');
     expect(await page.isVisible('#spline-panel')).toBe(true);
-    expect(await page.getAttribute('#workspace', 'aria-labelledby')).toBe('tab-spline');
+    // one tabpanel per workspace, named by its tab, which controls it; the others are hidden
+    const spline = page.getByRole('tabpanel', { name: 'Spline' });
+    expect(await spline.count()).toBe(1);
+    expect(await page.getByRole('tabpanel').count()).toBe(1);
+    expect(await page.getAttribute('#tab-spline', 'aria-controls')).toBe(await spline.getAttribute('id'));
+    expect(await spline.locator('#spline-panel').isVisible()).toBe(true);
+    expect(await spline.locator('#matrix-panel').isVisible()).toBe(true); // shared with Hermite
+    expect(await spline.getAttribute('tabindex')).toBe('0'); // its first content is a heading
+    expect(await page.locator('#tools-panel').evaluate((el) => el.closest('[role="tabpanel"]')?.id)).toBe(
+      'workspace-spline',
+    );
     expect((await appState(page)).step).toBe(0); // the arrow moved the tab, not the lecture
     await page.keyboard.press('End');
     await frames(page);
     expect(await selectedTab(page)).toBe('tab-shader');
     expect(await page.isVisible('#shader-panel')).toBe(true);
     expect(await page.isVisible('#spline-panel')).toBe(false);
+    expect(await page.getByRole('complementary', { name: 'Lecture panels' }).ariaSnapshot()).toMatch(
+      /- tab "Shader" \[selected\][\s\S]*- tabpanel "Shader":[\s\S]*heading "Vertex shader/,
+    );
     await page.keyboard.press('ArrowRight'); // wraps round
     await frames(page);
     expect(await selectedTab(page)).toBe('tab-hermite');

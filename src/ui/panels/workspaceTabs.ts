@@ -1,9 +1,11 @@
 /**
  * The side column's tab bar (the WAI-ARIA tabs pattern, automatic activation): one tab per
  * workspace (model/lessons/workspaces.ts), ←/→ (and ↑/↓) move between tabs as on a slider,
- * Home/End to the ends; PageDown/PageUp still step the lecture (keyboard.ts). The panels a
- * workspace does not hold are `hidden`, so they are not laid out at all; a lecture step shows its
- * own workspace (style.css hides the bar there), an embed the panels its link names (embedView.ts).
+ * Home/End to the ends; PageDown/PageUp still step the lecture (keyboard.ts). Each workspace is
+ * one `tabpanel` (labelled by its tab, which controls it); a panel two workspaces share (the
+ * tools, the matrix form) is moved into the one shown, in the page's order, and the panels it
+ * does not hold are `hidden`, so they are not laid out at all. A lecture step shows its own
+ * workspace (style.css hides the bar there), an embed the panels its link names (embedView.ts).
  */
 import { lessonOf, stepAt } from '../../model/lessons/lecture';
 import {
@@ -34,6 +36,12 @@ const PANEL_ELEMENT: Record<SidePanel, string> = {
 export const workspaceShown = (state: AppState): WorkspaceId =>
   state.step > 0 ? stepWorkspace(lessonOf(state.step).id, stepAt(state.step).focus) : state.workspace;
 
+/** Whether `el` takes focus from the keyboard by itself. */
+const isFocusable = (el: HTMLElement): boolean =>
+  el.matches(
+    'a[href], button:not([disabled]), input:not([disabled]), select:not([disabled]), textarea, [tabindex="0"]',
+  );
+
 /** The tab bar. */
 export interface WorkspaceTabs {
   update(state: AppState): void;
@@ -42,19 +50,29 @@ export interface WorkspaceTabs {
 /** Build the tabs into #workspace-tabs and bind them. */
 export function createWorkspaceTabs(doc: Document, store: Store): WorkspaceTabs {
   const bar = byId(doc, 'workspace-tabs', HTMLElement);
-  const panel = byId(doc, 'workspace', HTMLElement);
-  const sections = Object.entries(PANEL_ELEMENT).map(([id, el]) => ({
-    id: id as SidePanel,
-    el: byId(doc, el, HTMLElement),
-  }));
+  const holder = byId(doc, 'workspace', HTMLElement);
+  // In the page's order (index.html), which is every workspace's order too.
+  const sections = Object.entries(PANEL_ELEMENT)
+    .map(([id, el]) => ({ id: id as SidePanel, el: byId(doc, el, HTMLElement) }))
+    .sort((a, b) => (a.el.compareDocumentPosition(b.el) & Node.DOCUMENT_POSITION_FOLLOWING ? -1 : 1));
   const tabs = WORKSPACES.map((w) =>
     h(
       'button',
-      { type: 'button', role: 'tab', class: 'workspace-tab', id: `tab-${w.id}`, 'aria-controls': 'workspace' },
+      { type: 'button', role: 'tab', class: 'workspace-tab', id: `tab-${w.id}`, 'aria-controls': `workspace-${w.id}` },
       w.label,
     ),
   );
   bar.append(...tabs);
+  const tabpanels = WORKSPACES.map((w) =>
+    h('div', {
+      role: 'tabpanel',
+      class: 'workspace__panel',
+      id: `workspace-${w.id}`,
+      'aria-labelledby': `tab-${w.id}`,
+    }),
+  );
+  for (const p of tabpanels) p.hidden = true;
+  holder.append(...tabpanels);
   const choose = (i: number) => {
     const n = tabs.length;
     const k = ((i % n) + n) % n;
@@ -93,16 +111,32 @@ export function createWorkspaceTabs(doc: Document, store: Store): WorkspaceTabs 
       const hermite = state.scene.mode === 'hermite';
       if (!shown.changed(id, state.step > 0, embed, hermite)) return;
       const on = shownPanels(id, state.step > 0, hermite);
-      for (const { id: p, el } of sections) el.hidden = !embed && !on.includes(p);
-      WORKSPACES.forEach((w, i) => {
-        const tab = tabs[i];
-        if (!tab) return;
-        const selected = w.id === id;
+      const k = WORKSPACES.findIndex((w) => w.id === id);
+      const target = tabpanels[k];
+      if (!target) return;
+      // Every section lives in the panel on screen (hidden when it is not this workspace's), so
+      // moving them never leaves one behind in a hidden panel, and an embed can show any of them.
+      const focused = doc.activeElement;
+      for (const { id: p, el } of sections) {
+        el.hidden = !embed && !on.includes(p);
+        target.append(el);
+      }
+      // Moving a node blurs what had focus in it (a step change from the clicker, say): put it back.
+      if (focused instanceof HTMLElement && focused !== doc.activeElement && target.contains(focused))
+        focused.focus({ preventScroll: true });
+      const first = target.querySelector<HTMLElement>('section:not([hidden]) > *');
+      // The APG tabs pattern: a panel whose first content is not focusable takes the focus itself.
+      target.tabIndex = first && isFocusable(first) ? -1 : 0;
+      tabs.forEach((tab, i) => {
+        const tabpanel = tabpanels[i];
+        if (!tabpanel) return;
+        const selected = i === k;
         tab.setAttribute('aria-selected', String(selected));
         tab.tabIndex = selected ? 0 : -1;
-        if (selected) panel.setAttribute('aria-labelledby', tab.id);
+        tabpanel.hidden = !selected;
+        if (!selected) tabpanel.removeAttribute('tabindex');
       });
-      panel.dataset.workspace = id;
+      holder.dataset.workspace = id;
     },
   };
 }
