@@ -11,6 +11,7 @@
  * Until the renderers take that many, a smaller list shows the segment under u whole and as many
  * of the other knots' marks as fit after it (knot order); the segment's own marks never overflow.
  */
+import type { Basis } from '../../math/basis';
 import { basisAt, basisDerivativeAt, combine, GEOMETRY_KEYS, type GeometryKey } from '../../math/hermite';
 import { type MutVec2, vec2, vec4 } from '../../math/vec';
 import {
@@ -152,6 +153,14 @@ const POINT_RGB: Rgb = rgb(CANVAS_COLOR.point);
 const KNOT_RGB: Rgb = rgb(CANVAS_COLOR.knot);
 const KEYS = GEOMETRY_KEYS;
 
+/** The weights chain's order of rows: as written, or the lecture's with each point's tangent after it. */
+const ROW_CHAIN = [0, 1, 2, 3] as const;
+const HERMITE_CHAIN = [0, 2, 1, 3] as const;
+/** CSS px the chain's last arrow stops before p(t): the disc's radius (7) and ring (2). */
+const CHAIN_END_INSET = 9;
+const isHermiteLayout = (roles: Basis['roles']): boolean =>
+  roles[0] === 'point' && roles[1] === 'point' && roles[2] === 'vector' && roles[3] === 'vector';
+
 const basis = vec4();
 const dbasis = vec4();
 const partial = vec4();
@@ -216,12 +225,17 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   const bspline = scene.spline.rule.kind === 'bspline';
   const tangents = hermite && step.tangents && !bspline;
 
-  // The matrix product as geometry: H0·p0, then + H1·p1, + H2·p′0, + H3·p′1, ending at p(t).
+  // The matrix product as geometry, tip to tail from the origin and ending at p(t). The lecture's
+  // rows are added as H0·p0, + H2·p′0, + H1·p1, + H3·p′1: in the row order the two point terms of
+  // the lecture's symmetric curve (p1 = −p0) lie on one line and the second hid the first. The
+  // last arrow stops short of the p(t) disc drawn over its tip.
   if (state.showWeights) {
     from[0] = 0;
     from[1] = 0;
     const keys = hermite ? 4 : 2;
-    for (let i = 0; i < keys; i++) {
+    const order = keys === 4 && isHermiteLayout(scene.basis.roles) ? HERMITE_CHAIN : ROW_CHAIN;
+    for (let j = 0; j < keys; j++) {
+      const i = order[j] ?? j;
       partial[0] = i === 0 ? (basis[0] ?? 0) : 0;
       partial[1] = i === 1 ? (basis[1] ?? 0) : 0;
       partial[2] = i === 2 ? (basis[2] ?? 0) : 0;
@@ -230,7 +244,8 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
       to[0] += from[0];
       to[1] += from[1];
       const key = KEYS[i] ?? 'p0';
-      put(from[0], from[1], to[0], to[1], ENTRY_RGB[key], 1, 2.5, 14, 1.5, 0);
+      const last = j === keys - 1 && step.movingPoint;
+      put(from[0], from[1], to[0], to[1], ENTRY_RGB[key], 1, 2.5, 14, 1.5, last ? CHAIN_END_INSET : 0);
       from[0] = to[0];
       from[1] = to[1];
     }

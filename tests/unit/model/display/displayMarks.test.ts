@@ -117,3 +117,42 @@ describe('one colour rule for the canvas and the panels', () => {
     for (const key of GEOMETRY_KEYS) expect(lecture[key]).toEqual(rgb(ENTRY_COLOR[key]));
   });
 });
+
+describe('the weights drawn tip to tail (the lecture’s basis-functions step)', () => {
+  // The lecture's own curve: p1 = −p0, so the two point terms lie on one line through the origin.
+  const state: AppState = { ...initialState(lectureDefault()), step: 8, showWeights: true };
+  const out = new Float64Array(MAX_MARKS * MARK_FLOATS);
+  const chain = marksOf(out, writeMarks(state, 1, out)).slice(0, 4);
+  const end = (m: number[] | undefined): [number, number] => [m?.[2] ?? Number.NaN, m?.[3] ?? Number.NaN];
+  const start = (m: number[] | undefined): [number, number] => [m?.[0] ?? Number.NaN, m?.[1] ?? Number.NaN];
+
+  it('runs p0, p′0, p1, p′1 from the origin, each arrow starting where the last ended', () => {
+    expect(start(chain[0])).toEqual([0, 0]);
+    for (let i = 1; i < 4; i++) expect(start(chain[i])).toEqual(end(chain[i - 1]));
+    const colours = ['p0', 'dp0', 'p1', 'dp1'] as const;
+    chain.forEach((m, i) => expect(sameRgb(m, ENTRY_COLOR[colours[i] ?? 'p0']), colours[i]).toBe(true));
+  });
+
+  it('no arrow lies on another, and the last stops short of the p(t) disc', () => {
+    // distance from point q to segment m (world units)
+    const dist = (q: [number, number], m: number[]) => {
+      const [ax, ay] = start(m);
+      const [bx, by] = end(m);
+      const l2 = (bx - ax) ** 2 + (by - ay) ** 2;
+      const k = l2 === 0 ? 0 : Math.max(0, Math.min(1, ((q[0] - ax) * (bx - ax) + (q[1] - ay) * (by - ay)) / l2));
+      return Math.hypot(q[0] - ax - k * (bx - ax), q[1] - ay - k * (by - ay));
+    };
+    for (const [i, a] of chain.entries())
+      for (const [j, b] of chain.entries()) {
+        if (i === j) continue;
+        // a's middle is clear of b by 0.1 (a tenth of the grid's unit), or a third of a's length
+        // when a is short (neighbours share an end: a short arrow's middle is near its neighbour)
+        const [ax, ay] = start(a);
+        const [bx, by] = end(a);
+        const need = Math.min(0.1, Math.hypot(bx - ax, by - ay) / 3);
+        expect(dist([(ax + bx) / 2, (ay + by) / 2], b), `arrow ${i} on arrow ${j}`).toBeGreaterThan(need);
+      }
+    expect(chain[3]?.[11]).toBeGreaterThanOrEqual(9);
+    expect(chain[0]?.[11]).toBe(0);
+  });
+});
