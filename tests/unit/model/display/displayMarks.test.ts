@@ -130,7 +130,7 @@ describe('the weights drawn tip to tail (the lecture’s basis-functions step)',
     expect(start(chain[0])).toEqual([0, 0]);
     for (let i = 1; i < 4; i++) expect(start(chain[i])).toEqual(end(chain[i - 1]));
     const colours = ['p0', 'dp0', 'p1', 'dp1'] as const;
-    chain.forEach((m, i) => expect(sameRgb(m, ENTRY_COLOR[colours[i] ?? 'p0']), colours[i]).toBe(true));
+    for (const [i, m] of chain.entries()) expect(sameRgb(m, ENTRY_COLOR[colours[i] ?? 'p0']), colours[i]).toBe(true);
   });
 
   it('no arrow lies on another, and the last stops short of the p(t) disc', () => {
