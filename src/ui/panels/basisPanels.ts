@@ -39,10 +39,28 @@ const NO_TEX: TexPanel = {
   dispose() {},
 };
 
+/**
+ * Which of the three panels show (their section is in the workspace on screen) and which are also
+ * scrolled into view: a panel not shown does no work; one scrolled away keeps only its spoken
+ * twin current (a screen reader reads it wherever the column is scrolled). Each catches up when it
+ * shows, since its memo still holds what it last drew.
+ */
+export interface BasisPanelsShown {
+  matrix: boolean;
+  matrixInView: boolean;
+  coef: boolean;
+  coefInView: boolean;
+  forms: boolean;
+  formsInView: boolean;
+}
+
 /** Panels that follow the basis. */
 export interface BasisPanels {
-  /** Show the panels of the state's basis in `convention` (typesetting them if new) and patch their numbers. */
-  update(state: AppState, convention: Convention, matrixShown: boolean): void;
+  /**
+   * Show the panels of the state's basis in `convention` (typesetting them if new) and patch the
+   * numbers of those `on` shows; `matrixShown`: the scene is a Hermite-form one (not linear).
+   */
+  update(state: AppState, convention: Convention, matrixShown: boolean, on: BasisPanelsShown): void;
 }
 
 /** Build on the matrix panel's and coefficient panel's hosts, and the forms panel's. */
@@ -71,17 +89,6 @@ export function createBasisPanels(
   let coef: Pair | null = null;
   let formsKey = '';
   let forms: Pair[] = [];
-  // The forms sit at the foot of the side column, usually scrolled away while dragging: their
-  // 32 slots are patched only while they are on screen (and catch up when scrolled to).
-  let formsOnScreen = true;
-  if (typeof IntersectionObserver !== 'undefined')
-    new IntersectionObserver((entries) => {
-      const on = entries.some((e) => e.isIntersecting);
-      if (on !== formsOnScreen) {
-        formsOnScreen = on;
-        if (on) invalidate();
-      }
-    }).observe(hosts.formsTex);
   const written = createMemo<[AppState['scene']['basis'], Convention]>();
   const compactness = createMemo<[boolean]>();
   const drop = (p: Pair | null) => {
@@ -90,7 +97,7 @@ export function createBasisPanels(
   };
 
   return {
-    update(state, convention, matrixShown) {
+    update(state, convention, matrixShown, on) {
       const basis = state.scene.basis;
       const changed = written.changed(basis, convention);
       const k = changed ? panelKey(basis, convention) : key;
@@ -124,10 +131,14 @@ export function createBasisPanels(
         setHidden(matrix.speech.element, !matrixShown);
       }
       if (matrixShown) {
-        m.tex.update(state);
-        m.speech.update(state);
-        c.tex.update(state);
-        c.speech.update(state);
+        if (on.matrix) {
+          if (on.matrixInView) m.tex.update(state);
+          m.speech.update(state);
+        }
+        if (on.coef) {
+          if (on.coefInView) c.tex.update(state);
+          c.speech.update(state);
+        }
       }
       // The four forms: the conversions depend on the basis only, not on how M is written.
       // In a lecture step the step's own maths typesets the conversion it teaches: the forms show their rows only.
@@ -161,9 +172,9 @@ export function createBasisPanels(
           });
       }
       // (the spoken text is always current: a screen reader reads it wherever the column is scrolled)
-      if (matrixShown)
+      if (matrixShown && on.forms)
         for (const f of forms) {
-          if (formsOnScreen) f.tex.update(state);
+          if (on.formsInView) f.tex.update(state);
           f.speech.update(state);
         }
     },

@@ -13,6 +13,7 @@ import { createHandleControls } from '../canvas/handleControls';
 import { byId, patchText, setHidden } from '../kit/dom';
 import { attachMenuButton } from '../kit/menuButton';
 import type { Notice } from '../kit/notice';
+import { createOnScreen } from '../kit/onScreen';
 import { createSpeechPanel } from '../kit/speechPanel';
 import { createTexPanel } from '../kit/texPanel';
 import { createBasisPlot } from '../plots/basisPlot';
@@ -21,7 +22,7 @@ import { attachFigureExport } from '../session/figureExport';
 import type { SafeStorage } from '../session/storage';
 import { createToolsPanel, type ToolsPanel } from '../session/toolsPanel';
 import { createBasisPanel } from './basisPanel';
-import { createBasisPanels, lecturePairs } from './basisPanels';
+import { type BasisPanelsShown, createBasisPanels, lecturePairs } from './basisPanels';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
 import { createLecturePanel } from './lecturePanel';
@@ -43,12 +44,33 @@ export const PANEL_PARTS = [
 ] as const;
 
 /**
+ * The panels whose per-frame work depends on being on screen: a section of a workspace not shown
+ * does none, and the plots and typeset maths scrolled out of view are not repainted (each catches
+ * up when it shows; docs/performance.md, "Only what is on screen").
+ */
+export const GATED_PANELS = [
+  'basis plot',
+  'coord plot',
+  'matrix',
+  'coef',
+  'forms',
+  'tools',
+  'bases',
+  'custom',
+] as const;
+
+/** One of GATED_PANELS. */
+export type GatedPanel = (typeof GATED_PANELS)[number];
+
+/**
  * Told where each update has got to, so timing can be attached from outside (the bench's frame
  * recorder, app/frameRecorder.ts); the panels themselves keep no clocks.
  */
 export interface PanelsObserver {
   /** Part `part` of PANEL_PARTS starts now; `PANEL_PARTS.length`: the update is done. */
   part(part: number): void;
+  /** This update asked `panel` to do its work (`ran`), or skipped it because it is not on screen. */
+  gated?(panel: GatedPanel, ran: boolean): void;
 }
 
 /** The panels. */
@@ -204,17 +226,42 @@ export function createPanels(
   attachFigureExport(doc, store, hooks.notice, () => lastView);
   let observer: PanelsObserver | null = null;
   const canvasName = createCanvasName(doc);
+  // What is on screen: the workspace's sections (workspaceTabs.ts sets \`hidden\`, in this frame)
+  // and, among those, what is scrolled into view (an observer, reported after layout).
+  const section = (id: string) => byId(doc, id, HTMLElement);
+  const matrixSection = section('matrix-panel');
+  const formsSection = section('forms-panel');
+  const toolsSection = section('tools-panel');
+  const basesSection = section('basis-panel');
+  const customSection = section('custom-panel');
+  const scrolled = createOnScreen(invalidate);
+  for (const el of [basisCanvas, coordCanvas, matrixSection, coefPanel, formsSection]) scrolled.watch(el);
+  const gate = (panel: GatedPanel, on: boolean): boolean => {
+    observer?.gated?.(panel, on);
+    return on;
+  };
+  // One object, refilled each frame (no allocation per frame).
+  const basisShown: BasisPanelsShown = {
+    matrix: true,
+    matrixInView: true,
+    coef: true,
+    coefInView: true,
+    forms: true,
+    formsInView: true,
+  };
 
   return {
     update(state, view, list) {
       observer?.part(0);
       lastView = view;
       const hermite = state.scene.mode === 'hermite';
+      // first: it decides which sections show, which the panels below skip the work of
+      workspaces.update(state);
       toolbar.update(state);
       observer?.part(1);
-      basisPlot.update(state);
+      if (gate('basis plot', scrolled.shown(basisCanvas))) basisPlot.update(state);
       observer?.part(2);
-      coordPlot.update(state);
+      if (gate('coord plot', scrolled.shown(coordCanvas))) coordPlot.update(state);
       observer?.part(3);
       coords.update(state);
       observer?.part(4);
@@ -237,17 +284,22 @@ export function createPanels(
             ? `Matrix form and basis functions: ${state.scene.basis.name}`
             : 'Matrix form and basis functions',
       );
-      basisPanel.update(state);
-      customMatrix.update(state);
-      bases.update(state, basisPanel.convention, hermite);
-      if (!hermite) {
-        lerp.update(state);
+      if (gate('bases', !basesSection.hidden)) basisPanel.update(state);
+      if (gate('custom', !customSection.hidden)) customMatrix.update(state);
+      basisShown.matrix = !matrixSection.hidden;
+      basisShown.matrixInView = gate('matrix', basisShown.matrix && scrolled.shown(matrixSection));
+      basisShown.coef = !coefPanel.hidden;
+      basisShown.coefInView = gate('coef', basisShown.coef && scrolled.shown(coefPanel));
+      basisShown.forms = !formsSection.hidden;
+      basisShown.formsInView = gate('forms', basisShown.forms && scrolled.shown(formsSection));
+      bases.update(state, basisPanel.convention, hermite, basisShown);
+      if (!hermite && basisShown.matrix) {
+        if (basisShown.matrixInView) lerp.update(state);
         lerpSpeechPanel.update(state);
       }
       nameSegment(state);
-      workspaces.update(state); // before the panels that skip their work while hidden
       lecture.update(state);
-      tools.update(state);
+      if (gate('tools', !toolsSection.hidden)) tools.update(state);
       spline.update(state);
       // after lecture.update: it sets the classes that say whether the panel shows
       const shaderOn = shaderShown();
