@@ -32,6 +32,17 @@ const text = (page: Page, id: string) => page.evaluate((id) => document.getEleme
 /** Wait for a frame to have run (panels update in the frame after a dispatch). */
 const frame = (page: Page) =>
   page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+/**
+ * The text of a panel of another workspace, read with that workspace shown (a hidden workspace's
+ * panels are not updated until they show; docs/performance.md), then back to the Bases workspace.
+ */
+const shownText = async (page: Page, id: string, workspace: 'hermite' | 'forms' = 'hermite') => {
+  await openWorkspace(page, workspace);
+  await frame(page);
+  const t = await text(page, id);
+  await openWorkspace(page, 'bases');
+  return t;
+};
 /** The curve at 9 values of t, from the stored Hermite segment (what every renderer draws). */
 const curveSamples = async (page: Page) => {
   const g = (await appState(page)).scene.geometry;
@@ -53,7 +64,7 @@ describe('the basis menu', () => {
     await page.selectOption('#basis-select', 'bezier');
     await frame(page);
     expect((await appState(page)).scene.basis.id).toBe('bezier');
-    const spoken = await text(page, 'matrix-text');
+    const spoken = await shownText(page, 'matrix-text');
     expect(spoken).toContain(
       'matrix M, 4 by 4: row 1: minus 1, 3, minus 3, 1; row 2: 3, minus 6, 3, 0; row 3: minus 3, 3, 0, 0; row 4: 1, 0, 0, 0',
     );
@@ -78,7 +89,7 @@ describe('the basis menu', () => {
     const pt = await text(page, 'pt');
     await page.selectOption('#basis-select', 'bspline');
     await frame(page);
-    const spoken = await text(page, 'matrix-text');
+    const spoken = await shownText(page, 'matrix-text');
     expect(spoken).toContain(
       '1/6 times the matrix, 4 by 4: row 1: minus 1, 3, minus 3, 1; row 2: 3, minus 6, 3, 0; row 3: minus 3, 0, 3, 0; row 4: 1, 4, 1, 0',
     );
@@ -86,7 +97,9 @@ describe('the basis menu', () => {
     expect(await page.locator('#basis-props').textContent()).toContain('p(0) = (1/6)P0 + (2/3)P1 + (1/6)P2');
     expect(await text(page, 'pt')).toBe(pt);
     expect(await curveSamples(page)).toEqual(before.map((p) => p.map((v) => expect.closeTo(v, 9))));
-    expect(await text(page, 'forms-text')).toContain('Bézier (Bernstein): P zero, P one, P two, P three equal');
+    expect(await shownText(page, 'forms-text', 'forms')).toContain(
+      'Bézier (Bernstein): P zero, P one, P two, P three equal',
+    );
     await page.context().close();
   });
 
@@ -189,19 +202,21 @@ describe('the conventions toggle', () => {
     await frame(page);
     await page.waitForFunction(() => location.hash.includes('basis=bezier'));
     const link = await page.evaluate(() => location.hash);
-    const typesetBefore = await text(page, 'matrix-tex');
+    const typesetBefore = await shownText(page, 'matrix-tex');
     await page.selectOption('#basis-convention', 'reversed');
     await frame(page);
-    const spoken = await text(page, 'matrix-text');
+    const spoken = await shownText(page, 'matrix-text');
     expect(spoken).toContain('row 1, t, t squared, t cubed, times M prime times G');
     expect(spoken).toContain(
       '4 by 4: row 1: 1, 0, 0, 0; row 2: minus 3, 3, 0, 0; row 3: 3, minus 6, 3, 0; row 4: minus 1, 3, minus 3, 1',
     );
-    expect(await text(page, 'matrix-tex')).not.toBe(typesetBefore);
-    expect(await text(page, 'matrix-tex')).toContain('M′');
+    expect(await shownText(page, 'matrix-tex')).not.toBe(typesetBefore);
+    expect(await shownText(page, 'matrix-tex')).toContain('M′');
     // The link is written (debounced) after edits, and the toggle is not one. A sentinel edit after
     // it (t moves) is written by the same debounce: once its link is in the address, anything the
     // toggle had put in the link would be there too, so the link may differ only in t.
+    // (reading the matrix panel showed the Hermite workspace, which the link names while it shows)
+    await page.waitForFunction((l) => location.hash === l, link);
     const u = await page.evaluate(() => {
       const store = window.hermiteLab?.store;
       if (!store) throw new Error('no app');
@@ -214,7 +229,7 @@ describe('the conventions toggle', () => {
     expect(changed).toEqual([`t=${u}`]);
     await page.selectOption('#basis-convention', 'column');
     await frame(page);
-    expect(await text(page, 'matrix-text')).toContain('G transposed');
+    expect(await shownText(page, 'matrix-text')).toContain('G transposed');
     await openWorkspace(page, 'hermite'); // the matrix form's own workspace
     await page.locator('#matrix-panel').screenshot({ path: 'tests/artifacts/bases/bezier-column.png' });
     await openWorkspace(page, 'bases'); // the convention menu lives with the basis menu
