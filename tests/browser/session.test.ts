@@ -140,6 +140,38 @@ describe('the autosave after a click that moved nothing', () => {
   });
 });
 
+describe('the autosave while t is scrubbed (no drag state)', () => {
+  it('is written once the changes pause, not every 250 ms of them; a scrub that never pauses still every 2 s', () => {
+    vi.useFakeTimers();
+    try {
+      const store = createStore(initialState(defaultScene()));
+      const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+      start(store, mem.storage);
+      /** Frames of a scrub, 50 ms apart; how many times the autosave was written meanwhile. */
+      const scrub = (frames: number, from: number) => {
+        let last = mem.data.get(STORAGE_KEY);
+        let writes = 0;
+        for (let i = 0; i < frames; i++) {
+          store.dispatch({ type: 'setU', u: from + i / 1000 });
+          vi.advanceTimersByTime(50);
+          const now = mem.data.get(STORAGE_KEY);
+          if (now !== last) writes++;
+          last = now;
+        }
+        return writes;
+      };
+      expect(scrub(20, 0.1), 'nothing written during a 1 s scrub').toBe(0);
+      vi.advanceTimersByTime(300);
+      expect(mem.data.get(STORAGE_KEY), 'written once it paused').toBe(savedLink(store));
+      const long = scrub(100, 0.5); // 5 s without a pause
+      expect(long).toBeGreaterThanOrEqual(2);
+      expect(long).toBeLessThanOrEqual(3);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+});
+
 describe('two tabs (the storage event)', () => {
   const other = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite'.slice(1); // another tab's work
   /** Another tab of the same origin writes `value` under `key` (its storage event reaches this tab). */

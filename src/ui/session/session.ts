@@ -32,7 +32,13 @@ import type { SafeStorage } from './storage';
 
 /** localStorage keys (the autosave, and the earlier work links displaced). */
 export const STORAGE_KEY = SAVE_KEY;
+
 export { PREVIOUS_KEY };
+
+/** The pause (ms) after the last change before the address and the autosave are written. */
+const SAVE_PAUSE_MS = 250;
+/** Changes that never pause (a long scrub) are still written at least this often (ms). */
+const SAVE_MAX_WAIT_MS = 2000;
 
 /** The session services. */
 export interface Session {
@@ -169,6 +175,7 @@ export function createSession(
   let restoring = false;
   let dragStart: Scene | null = null;
   let timer = 0;
+  let pendingSince = 0; // when the oldest change not yet written was made (Date.now, ms)
   // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
   let known = opened;
   // The autosave text this tab last wrote (or found): any other text there is another tab's save.
@@ -283,7 +290,17 @@ export function createSession(
     if (saved) dirty = true;
     const busy = s.active !== null || s.playing;
     const ended = !busy && (prev.active !== null || prev.playing);
-    if ((saved || ended) && !busy && timer === 0) timer = window.setTimeout(flush, 250);
+    // Written once the changes pause: scrubbing the t slider is no drag, and a write every 250 ms
+    // of it cost the scrub a replaceState, a favicon reload and a localStorage write each time
+    // (docs/performance.md). A long run of changes is still written every SAVE_MAX_WAIT_MS.
+    if ((saved || ended) && !busy) {
+      const now = Date.now();
+      if (timer === 0) pendingSince = now;
+      if (timer === 0 || now - pendingSince < SAVE_MAX_WAIT_MS) {
+        clearTimeout(timer);
+        timer = window.setTimeout(flush, SAVE_PAUSE_MS);
+      }
+    }
     if (restoring) return;
     // One undo step per drag: remember the scene when a drag starts, record it when it ends.
     if (s.active && !prev.active) {
