@@ -18,7 +18,7 @@ import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
 import { otherBasis } from '../../model/state/scene';
-import { entryLabelNodes, h, patchText } from '../kit/dom';
+import { entryLabelNodes, h, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 
 /** The one record the stroke pass decodes marks into (no allocation per mark or frame). */
@@ -87,6 +87,15 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const ca: [number, number] = [0, 0];
   const cb: [number, number] = [0, 0];
   const coloured = createMemo<[ReturnType<typeof segmentRgb>]>();
+  // Each label's last transform: a t-scrub moves only p(t)'s label, and writing the others' same
+  // transform again would still dirty their inline style (a style recalc per frame for nothing).
+  const transforms = new WeakMap<HTMLElement, string>();
+  const place = (el: HTMLElement, b: Box) => {
+    const t = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
+    if (transforms.get(el) === t) return;
+    transforms.set(el, t);
+    el.style.transform = t;
+  };
   // What the labels were placed for, and what their fixed layout (axis numbers, note, view bar) was.
   const placed = createMemo<[AppState['scene'], View, number, boolean, number]>();
   const laidOut = createMemo<[View, number, boolean, AppState['scene']['mode'], AppState['scene']['basis']]>();
@@ -273,7 +282,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const e = els.get(id);
         if (!e) continue;
         const on = labelShown(state, id);
-        e.el.hidden = !on;
+        setHidden(e.el, !on);
         if (!on) continue;
         const a = labelAnchor(state, view, id, scale);
         patchText(e.arrow, a.arrow ? ` ${a.arrow}` : '');
@@ -283,7 +292,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         shown.push(id);
       }
       const k = knotLabel(state, view, scale);
-      knotEl.hidden = k === null;
+      setHidden(knotEl, k === null);
       if (k) {
         patchText(knotText, k.text);
         patchText(knotArrow, k.arrow ? ` ${k.arrow}` : '');
@@ -294,11 +303,11 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       }
       placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(view, anchors, list));
       const kb = k ? out[anchors.length - 1] : undefined;
-      if (kb) knotEl.style.transform = `translate(${kb.x.toFixed(1)}px, ${kb.y.toFixed(1)}px)`;
+      if (kb) place(knotEl, kb);
       for (let i = 0; i < shown.length; i++) {
         const e = els.get(shown[i] as LabelId);
         const b = out[i];
-        if (e && b) e.el.style.transform = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
+        if (e && b) place(e.el, b);
       }
     }
   }

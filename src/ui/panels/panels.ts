@@ -267,7 +267,7 @@ export function createPanels(
       observer?.part(4);
       handles.update(state, view);
       // before the labels, which lay themselves out around the note when it shows
-      note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
+      setHidden(note, !hermite || otherBasis(state.scene)); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view, list);
       canvasName.update(state);
       observer?.part(5);
