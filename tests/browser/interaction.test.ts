@@ -26,7 +26,10 @@ beforeEach(async () => {
   await katexReady();
   await frames(2);
 });
-afterEach(() => app.dispose());
+afterEach(() => {
+  app.dispose();
+  window.scrollTo(0, 0); // a test that scrolled a panel into view leaves the next one at the top
+});
 
 const canvas = () => document.getElementById('canvas') as HTMLCanvasElement;
 const text = (id: string) => document.getElementById(id)?.textContent ?? '';
@@ -56,6 +59,15 @@ const isCurveColoured = (c: [number, number, number]) => {
 /** Text of a KaTeX slot, by panel prefix and index (see lectureTex.ts). */
 const slotText = (id: string) => document.getElementById(id)?.textContent ?? '';
 
+/**
+ * Scroll the coefficient panel into view: below the matrix form it is out of view at this size,
+ * and maths out of view is not repainted per frame (it catches up when shown).
+ */
+async function showCoefficients(): Promise<void> {
+  document.getElementById('coef-panel')?.scrollIntoView();
+  await frames(2);
+}
+
 describe('dragging', () => {
   it('a mouse drag of p0 moves it; readouts, matrix numbers and pixels agree with the maths', async () => {
     app.store.dispatch({ type: 'setU', u: 0.1 });
@@ -83,7 +95,8 @@ describe('dragging', () => {
     expect(document.querySelector('#matrix-tex [data-edit="p0.y"]')?.textContent).toBe(formatNumber(g.p0[1]));
     // coefficient panel: A_x, B_x, D_y
     const c = coefficients(g, HERMITE_MATRIX);
-    expect(slotText('cf-0')).toBe(formatNumber(c.x[0]));
+    await showCoefficients();
+    await expect.poll(() => slotText('cf-0')).toBe(formatNumber(c.x[0]));
     expect(slotText('cf-2')).toBe(formatNumber(c.x[1]));
     expect(slotText('cf-7')).toBe(formatNumber(c.y[3]));
     // the exact-entry field followed
@@ -318,7 +331,8 @@ describe('keyboard and exact entry', () => {
     // A = … + x′1 and B = … − x′1, so Δx′1 = −0.1 gives ΔA = −0.1, ΔB = +0.1.
     expect(after.x[0] - before.x[0]).toBeCloseTo(-0.1, 9);
     expect(after.x[1] - before.x[1]).toBeCloseTo(0.1, 9);
-    expect(slotText('cf-0')).toBe(formatNumber(before.x[0] - 0.1));
+    await showCoefficients();
+    await expect.poll(() => slotText('cf-0')).toBe(formatNumber(before.x[0] - 0.1));
     expect(slotText('cf-2')).toBe(formatNumber(before.x[1] + 0.1));
     const drawnAfter = handlePosition(app.store.state.scene, entryHandle(app.store.state.scene, 'dp1'));
     expect(drawnAfter[0]).toBeGreaterThan(drawnBefore[0]);
