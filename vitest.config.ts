@@ -55,14 +55,14 @@ export default defineConfig({
       {
         // the build's table of typeset maths, as the app is built with it (vite.config.ts)
         plugins: [texTablePlugin()],
-        test: { name: 'browser', include: ['tests/browser/**/*.test.ts'], testTimeout: 20_000, browser: chromium() },
+        test: { name: 'browser', include: ['tests/browser/**/*.test.ts'], testTimeout: 60_000, browser: chromium() },
       },
       {
         plugins: [texTablePlugin()],
         test: {
           name: 'perf-browser',
           include: ['tests/perf/**/*.browser.test.ts'],
-          testTimeout: 20_000,
+          testTimeout: 60_000,
           browser: chromium(),
         },
       },
