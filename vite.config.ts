@@ -38,5 +38,8 @@ export default defineConfig(({ mode }) => ({
     target: 'es2022',
     sourcemap: mode !== 'single',
     outDir: mode === 'single' ? 'dist-single' : 'dist',
+    // compose's chunk carries the build's typeset maths (~540 kB of KaTeX markup, ~17 kB gzip:
+    // docs/performance.md); the default 500 kB warning would fire on every build
+    chunkSizeWarningLimit: 800,
   },
 }));

@@ -239,8 +239,10 @@ try {
     );
   await ready(page);
   const cold = await page.evaluate(startMarks);
-  // The opening page has loaded what it shows once its matrix is typeset (KaTeX is a chunk).
+  // The opening page has loaded what it shows once its matrix is typeset and the network is quiet
+  // (so a chunk asked for just after the first frames, KaTeX's say, is counted).
   await page.waitForSelector('#matrix-tex .katex', { state: 'attached' });
+  await page.waitForLoadState('networkidle');
   const buildSize = buildSizeRows(requested.filter((u) => u.endsWith('.js')));
   // Warm: further navigations in the same browser (the GPU process is up, the build cached), one
   // at a time, each page left until its GL view shows; medians over WARM_PAGES. Two kinds: the

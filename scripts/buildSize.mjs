@@ -48,6 +48,8 @@ export function buildSizeRows(loaded, { distDir = 'dist', singleFile = 'dist-sin
   const atStart = names.reduce((a, f) => a + (chunks[f] ?? 0), 0);
   const list = (fs) => fs.map((f) => `${f.replace(/-[\w-]{8}\.js$/, '')} ${kB(chunks[f] ?? 0)}`).join(', ');
   const later = Object.keys(chunks).filter((f) => !names.includes(f));
+  // KaTeX is loaded only for maths outside the build's table (docs/performance.md)
+  const katex = Object.keys(chunks).filter((f) => f.startsWith('katex-'));
   const rows = [
     ['BUILD SIZE', '', ''],
     [
@@ -65,6 +67,13 @@ export function buildSizeRows(loaded, { distDir = 'dist', singleFile = 'dist-sin
     ],
     ['    loaded at start', list(names), ''],
     ['    loaded when opened', list(later), ''],
+    [
+      "    KaTeX's chunk (only for maths outside the build's table)",
+      katex.length === 0
+        ? 'none'
+        : `${list(katex)}, ${katex.some((f) => names.includes(f)) ? 'loaded at start' : 'not loaded at start'}`,
+      '',
+    ],
   ];
   return {
     rows,
