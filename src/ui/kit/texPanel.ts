@@ -1,7 +1,9 @@
 /**
  * KaTeX panels, typeset once; live numbers are patched into their slots (textContent only), so
  * nothing is re-typeset while dragging. Numbers use fixed decimals and U+2212; slot boxes have a
- * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter.
+ * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter. The lessons' and Explore's maths
+ * was typeset at build time (virtual:tex-table, docs/performance.md); KaTeX itself is loaded only
+ * for TeX outside that table.
  */
 import 'katex/dist/katex.min.css';
 import TEX_TABLE from 'virtual:tex-table';
@@ -182,7 +184,8 @@ if (typeof document !== 'undefined' && document.fonts) {
 }
 
 /**
- * Typeset `content` into `host` (as soon as KaTeX is loaded) and patch its numbers. Given `room`
+ * Typeset `content` into `host` (from the build's table, else once KaTeX is loaded; its TeX as
+ * text meanwhile) and patch its numbers. Given `room`
  * and a narrow layout, the fit shows whichever layout lets the maths be larger (re-typesetting
  * only when that changes: on a step's first fit, a resize, a web font's arrival).
  */
