@@ -8,7 +8,7 @@ import { LAST_STEP, LESSONS, lessonOf, type PanelId, stepAfter, stepAt, stepLabe
 import { lessonStepSpeech, lessonStepTex } from '../../model/lessons/lessonContent';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
-import { byId, patchText } from '../kit/dom';
+import { byId, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
@@ -66,7 +66,8 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   // (to its legibility floor) to fit; in normal mode it only grows into free room.
   const column = host.closest<HTMLElement>('.panels');
   const room = (el: HTMLElement) => {
-    if (!column) return { height: 0, shrink: false };
+    // a step's maths typeset ahead, not yet in the page: nothing to measure (it fits when shown)
+    if (!column || !el.isConnected) return { height: 0, shrink: doc.body.classList.contains('projector') };
     // the column's content height (its scrollHeight is never less than its own height)
     let bottom = 0;
     for (const c of column.children)
@@ -87,6 +88,34 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
     }).observe(column);
   }
 
+  /**
+   * Typeset step n's maths and its spoken twin, off the page: a step's first showing then only
+   * puts them in and fits them (typesetting a step took tens of ms of the clicker's frame).
+   */
+  const build = (n: number) => {
+    if (n <= 0 || typeset.has(n)) return;
+    const el = doc.createElement('div');
+    typeset.set(
+      n,
+      createTexPanel(el, lessonStepTex(n), () => room(el)),
+    );
+    spoken.set(n, createSpeechPanel(doc.createElement('div'), lessonStepSpeech(n), invalidate));
+  };
+  // The step a clicker goes to next is typeset while the lecturer talks (when the page is idle):
+  // the step after the one shown when the idle time comes.
+  let ahead = 0;
+  const typesetAhead = () => {
+    if (ahead !== 0) return;
+    const run = () => {
+      ahead = 0;
+      build(stepAfter(shownStep.last(0) ?? 0, 1));
+    };
+    ahead =
+      typeof requestIdleCallback === 'function'
+        ? requestIdleCallback(run, { timeout: 2000 })
+        : window.setTimeout(run, 200);
+  };
+
   const shownStep = createMemo<[number]>();
   return {
     update(state) {
@@ -104,22 +133,15 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         explore.hidden = n === 0;
         reset.hidden = n === 0;
         paramsHost.hidden = step.ruleControl !== true;
-        for (const [k, p] of typeset) p.element.hidden = k !== n;
-        for (const [k, p] of spoken) p.element.hidden = k !== n;
+        build(n);
+        const tex = typeset.get(n)?.element;
+        if (tex && !tex.isConnected) host.appendChild(tex);
+        const sentences = spoken.get(n)?.element;
+        if (sentences && !sentences.isConnected) speechHost.appendChild(sentences);
+        for (const [k, p] of typeset) setHidden(p.element, k !== n);
+        for (const [k, p] of spoken) setHidden(p.element, k !== n);
         read.hidden = n === 0;
         announce.textContent = '';
-        if (n > 0 && !typeset.has(n)) {
-          const el = doc.createElement('div');
-          host.appendChild(el);
-          typeset.set(
-            n,
-            createTexPanel(el, lessonStepTex(n), () => room(el)),
-          );
-          spoken.set(
-            n,
-            createSpeechPanel(speechHost.appendChild(doc.createElement('div')), lessonStepSpeech(n), invalidate),
-          );
-        }
         app.classList.toggle('lecture', n > 0);
         app.dataset.step = String(n);
         const focus: readonly PanelId[] = step.focus;
@@ -132,6 +154,7 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         // large as the column's free room allows.
         column?.scrollTo({ top: 0 });
         typeset.get(n)?.fit();
+        typesetAhead();
       }
       typeset.get(n)?.update(state);
       spoken.get(n)?.update(state);
