@@ -73,6 +73,8 @@ export function readTrace(buffer, from, to) {
     by[k].n++;
     by[k].ms += e.dur / 1000;
     if ((k === 'Layout' || k === 'UpdateLayoutTree') && inScript(e)) by[k].forced++;
+    // how much each layout had to lay out
+    if (k === 'Layout') by[k].objects = (by[k].objects ?? 0) + (e.args?.beginData?.dirtyObjects ?? 0);
   }
   return {
     busyMs: busy / 1000,
@@ -92,6 +94,7 @@ function perUpdate(trace, updates) {
     styleRecalcs: per(k('UpdateLayoutTree').n),
     forcedStyleRecalcs: per(k('UpdateLayoutTree').forced),
     layouts: per(k('Layout').n),
+    layoutObjects: per(k('Layout').objects ?? 0),
     forcedLayouts: per(k('Layout').forced),
     ms: {
       script: per(trace.scriptMs),
@@ -110,13 +113,34 @@ function perUpdate(trace, updates) {
 function scrubInPage({ n, warmup, selector }) {
   const slider = document.querySelector(selector);
   if (!(slider instanceof HTMLInputElement)) throw new Error(`no slider ${selector}`);
+  // DOM writes per update, and those that wrote an attribute its old value (style included).
+  let records = 0;
+  let same = 0;
+  const count = (list) => {
+    for (const r of list) {
+      records++;
+      if (r.type === 'attributes' && r.target.getAttribute(r.attributeName) === r.oldValue) same++;
+    }
+  };
+  const mo = new MutationObserver(count);
   return new Promise((resolve) => {
     let i = 0;
     const step = () => {
-      if (i === warmup) performance.mark('scrub:start');
+      if (i === warmup) {
+        performance.mark('scrub:start');
+        mo.observe(document.body, {
+          subtree: true,
+          attributes: true,
+          attributeOldValue: true,
+          childList: true,
+          characterData: true,
+        });
+      }
       if (i === warmup + n) {
         performance.mark('scrub:end');
-        resolve(null);
+        count(mo.takeRecords());
+        mo.disconnect();
+        resolve({ mutations: records / n, sameValueWrites: same / n });
         return;
       }
       // a triangle wave over [0.05, 0.95]: every update a new t
@@ -150,9 +174,9 @@ s.addEventListener('input', () => { if (!pending) pending = requestAnimationFram
 
 async function tracedScrub(browser, page, selector) {
   await browser.startTracing(page, { categories: CATEGORIES });
-  await page.evaluate(scrubInPage, { n: SCRUB_UPDATES, warmup: SCRUB_WARMUP, selector });
+  const dom = await page.evaluate(scrubInPage, { n: SCRUB_UPDATES, warmup: SCRUB_WARMUP, selector });
   const buffer = await browser.stopTracing();
-  return perUpdate(readTrace(buffer, 'scrub:start', 'scrub:end'), SCRUB_UPDATES);
+  return { ...perUpdate(readTrace(buffer, 'scrub:start', 'scrub:end'), SCRUB_UPDATES), ...dom };
 }
 
 const ready = (page) =>
@@ -239,7 +263,8 @@ export async function benchUpdates(browser, url) {
 
   const f = (x) => x.toFixed(2);
   const counts = (u) =>
-    `style ${f(u.styleRecalcs)} (forced ${f(u.forcedStyleRecalcs)}), layout ${f(u.layouts)} (forced ${f(u.forcedLayouts)})`;
+    `style ${f(u.styleRecalcs)} (forced ${f(u.forcedStyleRecalcs)}), layout ${f(u.layouts)} (forced ${f(u.forcedLayouts)}; ${f(u.layoutObjects)} objects)` +
+    (u.mutations === undefined ? '' : `, DOM mutations ${f(u.mutations)} (same value ${f(u.sameValueWrites)})`);
   const split = (u) =>
     Object.entries(u.ms)
       .map(([k, v]) => `${k} ${f(v)}`)

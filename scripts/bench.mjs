@@ -14,6 +14,7 @@
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { benchModel } from './bench-model.mjs';
 import { benchSplineDragRows, benchSplines } from './bench-spline.mjs';
+import { benchUpdates } from './bench-update.mjs';
 import { buildSizeRows } from './buildSize.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
 
@@ -342,6 +343,8 @@ try {
 
   // Issue 10: splines of 10 … 1 000 segments (bench-spline.mjs).
   const splines = await benchSplines(context, server.url);
+  // Issue 21: the t-scrub and the clicker step change, read from Chrome traces (bench-update.mjs).
+  const updates = await benchUpdates(browser, server.url);
   // Diagnostic: the 100-segment drag again, SwiftShader compositing the page too (the tests' mode).
   let botRows = [];
   if (!BOT_MODE) {
@@ -390,6 +393,7 @@ try {
     pointerDragWithoutTypesetMaths: pointerNoTex,
     glOverCanvas2dMedian: frame.median / base.median,
     splines: splines.results,
+    updates: updates.results,
     buildSize: buildSize.results,
   };
   const f = (x) => x.toFixed(3);
@@ -481,6 +485,7 @@ try {
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
     ...splines.rows,
+    ...updates.rows,
     ...modelRows,
     ...botRows,
     ...buildSize.rows,
