@@ -8,9 +8,11 @@
  */
 import { GEOMETRY_KEYS } from '../../math/hermite';
 import { quote } from '../core/format';
+import { LAST_STEP } from '../lessons/lecture';
 import type { LessonId } from '../lessons/lessonId';
 import { sameSpline } from '../spline/spline';
 import type { LeftScene, LessonScenes } from '../state/intents';
+import { stepSceneKey } from '../state/lessonScenes';
 import { defaultScene, type Scene } from '../state/scene';
 import { type LinkState, linkFor, parseLink } from './link';
 
@@ -42,9 +44,10 @@ const KEPT_PREFIX = 'kept-';
  * their scenes has no `kept-` keys and reads as before.
  */
 export function saveText(work: LinkState): string {
-  const kept = Object.entries(work.lessons ?? {}).map(
-    ([id, left]) =>
-      `${KEPT_PREFIX}${id}=${encodeURIComponent(linkFor({ scene: left.scene, step: left.step, projector: false, exercise: null }))}`,
+  const kept = Object.entries(work.lessons ?? {}).flatMap(([id, left]) =>
+    left === undefined
+      ? []
+      : `${KEPT_PREFIX}${id}=${encodeURIComponent(linkFor({ scene: left.scene, step: left.step, projector: false, exercise: null }))}`,
   );
   return [linkFor({ ...work, lessons: undefined }), ...kept].join('&');
 }
@@ -53,11 +56,17 @@ const LESSON_IDS: ReadonlySet<string> = new Set<LessonId>(['hermite', 'splines',
 
 /** The `kept-` pairs of an autosave read back (an unreadable one is dropped: the scene on screen is the work). */
 function keptLessons(pairs: readonly string[]): LessonScenes {
-  const out: { [K in LessonId]?: LeftScene } = {};
+  const out: Partial<Record<keyof LessonScenes, LeftScene>> = {};
   for (const pair of pairs) {
     const eq = pair.indexOf('=');
     const id = pair.slice(KEPT_PREFIX.length, eq < 0 ? pair.length : eq);
-    if (!LESSON_IDS.has(id) || eq < 0) continue;
+    // a lesson's scene, or a step's own curve as left (step-<n>, n a step that sets one up)
+    if (
+      (!LESSON_IDS.has(id) &&
+        !(/^step-\d{1,3}$/.test(id) && Number(id.slice(5)) <= LAST_STEP && stepSceneKey(Number(id.slice(5))) === id)) ||
+      eq < 0
+    )
+      continue;
     let text: string;
     try {
       text = decodeURIComponent(pair.slice(eq + 1));
@@ -65,7 +74,7 @@ function keptLessons(pairs: readonly string[]): LessonScenes {
       continue;
     }
     const r = parseLink(text, MAX_SAVED_LENGTH);
-    if (r.ok) out[id as LessonId] = { scene: r.value.scene, step: r.value.step };
+    if (r.ok) out[id as keyof LessonScenes] = { scene: r.value.scene, step: r.value.step };
   }
   return out;
 }

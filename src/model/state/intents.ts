@@ -21,8 +21,17 @@ export interface LeftScene {
   readonly step: number;
 }
 
-/** The scenes of the lessons not on screen, by lesson id (the one on screen is `AppState.scene`; lessonScenes.ts). */
-export type LessonScenes = Readonly<Partial<Record<LessonId, LeftScene>>>;
+/**
+ * Where a step that sets up its own curve keeps the user's edits of it: `step-<n>`, n the first
+ * step of those that share that curve (lessonScenes.ts).
+ */
+export type StepSceneKey = `step-${number}`;
+
+/**
+ * The scenes not on screen: each lesson's as it was left, by lesson id (the one on screen is
+ * `AppState.scene`), and each own-curve step's as it was left, by StepSceneKey (lessonScenes.ts).
+ */
+export type LessonScenes = Readonly<Partial<Record<LessonId | StepSceneKey, LeftScene>>>;
 
 /** Everything on screen: the scene (saved, shared) and the interaction around it (not saved). */
 export interface AppState {

@@ -2,12 +2,14 @@
  * Each lesson's own scene (docs/lessons.md): the scene a lesson was left with is kept under its
  * id, so coming back (clicker, link, menu) shows it as the user left it; a step that sets up its
  * own curve (a `start` in its record) shows that curve however it is reached, so the clicker and
- * the step's link agree. Pure: the store (store.ts) applies these on 'setStep', 'load' and
+ * the step's link agree; once the user has edited it, coming back to it (within the session, or
+ * after a reload: the kept scenes are saved with the work) shows their edits, kept under the step's
+ * StepSceneKey; "Reset lesson" forgets them all. Pure: the store (store.ts) applies these on 'setStep', 'load' and
  * 'resetLesson'.
  */
 import { lessonById, lessonOf, stepAt } from '../lessons/lecture';
 import type { LessonId } from '../lessons/lessonStep';
-import type { LeftScene, LessonScenes } from './intents';
+import type { LeftScene, LessonScenes, StepSceneKey } from './intents';
 import { defaultScene, type Scene, splineScene } from './scene';
 import { sceneEdit } from './sceneEdit';
 
@@ -43,6 +45,34 @@ export const stepStartScene = (step: number): Scene =>
   stepOwnScene(step) ?? (step === 0 ? defaultScene() : lessonStartScene(lessonOf(step).id));
 
 /**
+ * The key step `step`'s own curve is kept under (the first step sharing its start), or null for a
+ * step that sets up none.
+ */
+export function stepSceneKey(step: number): StepSceneKey | null {
+  const start = step > 0 ? stepAt(step).start : undefined;
+  if (start === undefined) return null;
+  let first = step;
+  const lesson = lessonOf(step);
+  while (first > lesson.first && stepAt(first - 1).start === start) first--;
+  return `step-${first}`;
+}
+
+/** `lessons` with `scene` kept as step `step`'s own curve left (unchanged for a step without one). */
+function keepStep(lessons: LessonScenes, step: number, scene: Scene): LessonScenes {
+  const key = stepSceneKey(step);
+  return key ? { ...lessons, [key]: { scene, step } } : lessons;
+}
+
+/** The user's edits of step `to`'s own curve, if kept, and `lessons` without them (they go on screen). */
+function takeStep(lessons: LessonScenes, to: number): { scene: Scene | null; lessons: LessonScenes } {
+  const key = stepSceneKey(to);
+  const left = key ? lessons[key] : undefined;
+  if (!key || !left) return { scene: null, lessons };
+  const { [key]: _on, ...rest } = lessons;
+  return { scene: withStepRule(left.scene, to), lessons: rest };
+}
+
+/**
  * The scene a lesson left with `left` shows again on entering step `to`: the kept scene, unless
  * `to` sets up its own curve and the scene was left at a step with another one (the clicker then
  * shows the step's curve, as its link does).
@@ -69,12 +99,41 @@ export function enteredScene(
   const left = lessonOf(from).id;
   const entered = lessonOf(to).id;
   const crossing = left !== entered;
-  const kept: LessonScenes = crossing ? withoutLesson({ ...lessons, [left]: { scene, step: from } }, entered) : lessons;
-  if (to === 0) return { scene, lessons: kept };
+  if (to === 0)
+    return {
+      scene,
+      lessons: crossing ? withoutLesson({ ...lessons, [left]: { scene, step: from } }, entered) : lessons,
+    };
   const own = stepOwnScene(to);
-  if (crossing) return { scene: keptFor(lessons[entered], to) ?? own ?? lessonStartScene(entered), lessons: kept };
+  if (crossing) {
+    const kept = withoutLesson({ ...lessons, [left]: { scene, step: from } }, entered);
+    const back = keptFor(lessons[entered], to);
+    if (back) return { scene: back, lessons: kept };
+    // The lesson was left at a step with another curve: that step keeps it, for when it comes back.
+    const was = lessons[entered];
+    const parked = was ? keepStep(kept, was.step, was.scene) : kept;
+    const mine = takeStep(parked, to);
+    return { scene: mine.scene ?? own ?? lessonStartScene(entered), lessons: mine.lessons };
+  }
   const shared = own !== null && stepAt(from).start === stepAt(to).start;
-  return { scene: own && !shared ? own : withStepRule(scene, to), lessons: kept };
+  if (!own || shared) return { scene: withStepRule(scene, to), lessons };
+  // Another curve of the lesson: the one left is kept for its step, the one entered is the user's
+  // edits of it if they were kept (this session, or the autosave), else the step's own.
+  const mine = takeStep(keepStep(lessons, from, scene), to);
+  return { scene: mine.scene ?? own, lessons: mine.lessons };
+}
+
+/** `lessons` without lesson `id`'s scenes: its own and its steps' ("Reset lesson"). */
+export function withoutLessonSteps(lessons: LessonScenes, id: LessonId): LessonScenes {
+  const lesson = lessonById(id);
+  const out: { -readonly [K in keyof LessonScenes]: LessonScenes[K] } = {};
+  let dropped = false;
+  for (const [key, left] of Object.entries(lessons)) {
+    const step = key.startsWith('step-') ? Number(key.slice(5)) : Number.NaN;
+    if (key === id || (step >= lesson.first && step <= lesson.last)) dropped = true;
+    else out[key as keyof LessonScenes] = left;
+  }
+  return dropped ? out : lessons;
 }
 
 /** `lessons` without lesson `id`'s entry (it is on screen). */

@@ -10,7 +10,7 @@ import { NO_PLACED, sameRow, withPlaced } from '../exercises/placedRows';
 import { basisStep, LAST_STEP, type LectureStep, lessonOf, modeStep, stepAt } from '../lessons/lecture';
 import { DEFAULT_WORKSPACE, defaultWorkspaceFor } from '../lessons/workspaces';
 import type { AppState, Intent, LeftScene } from './intents';
-import { enteredScene, keptFor, stepOwnScene, stepStartScene, withoutLesson } from './lessonScenes';
+import { enteredScene, keptFor, stepOwnScene, stepStartScene, withoutLesson, withoutLessonSteps } from './lessonScenes';
 import {
   COORD_LIMIT,
   type Scene,
@@ -179,7 +179,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       // The lesson as it starts, for a lecturer after a rehearsal: the step's own curve, else the
       // lesson's first; the other steps' curves are set up again when they are entered.
       const scene = stepStartScene(s.step);
-      return { ...s, scene, lessonScenes: withoutLesson(s.lessonScenes, lessonOf(s.step).id) };
+      return { ...s, scene, lessonScenes: withoutLessonSteps(s.lessonScenes, lessonOf(s.step).id) };
     }
   }
   const scene = reduceScene(s.scene, intent);

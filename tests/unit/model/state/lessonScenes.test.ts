@@ -1,9 +1,11 @@
 /**
  * Each lesson keeps its own scene (lessonScenes.ts): leaving a lesson and coming back shows it as
  * it was left; a step that sets up its own curve shows it by clicker and by link alike; "Reset
- * lesson" brings the lesson back to how it starts.
+ * lesson" brings the lesson back to how it starts; a step with its own curve shows the user's edits
+ * of it on coming back.
  */
 import { describe, expect, it } from 'vitest';
+import { readSave, saveText } from '../../../../src/model/io/savedWork';
 import { lessonById, stepNumber } from '../../../../src/model/lessons/lecture';
 import type { Intent } from '../../../../src/model/state/intents';
 import { lessonStartScene, stepOwnScene } from '../../../../src/model/state/lessonScenes';
@@ -100,6 +102,64 @@ describe('a step with its own scene shows it by clicker and by link', () => {
     store.dispatch({ type: 'setStep', step: num('centripetal') });
     expect(store.state.scene.spline.knots).toHaveLength(4);
     expect(store.state.scene.spline.rule).toEqual({ kind: 'catmull-rom', alpha: 0.5 });
+  });
+});
+
+describe('a step with its own scene shows the user’s edits of it on coming back', () => {
+  const moveKnot = (value: [number, number]): Intent => ({
+    type: 'spline',
+    edit: { type: 'setKnot', knot: 1, role: 'p', value },
+  });
+
+  it('within the lesson (joins → neighbours → joins, and the step sharing its curve), and across lessons', () => {
+    const store = at(num('joins'));
+    store.dispatch(moveKnot([0.3, 0.9]));
+    const joins = store.state.scene.spline.knots;
+    store.dispatch({ type: 'setStep', step: num('neighbours') });
+    expect(store.state.scene.spline).toEqual(stepOwnScene(num('neighbours'))?.spline); // its own, fresh
+    store.dispatch(moveKnot([-0.4, -0.8]));
+    const neighbours = store.state.scene.spline.knots;
+    store.dispatch({ type: 'setStep', step: num('joins') + 1 }); // C0, G1, C1 shares the joins curve
+    expect(store.state.scene.spline.knots).toEqual(joins);
+    store.dispatch({ type: 'setStep', step: num('joins') });
+    expect(store.state.scene.spline.knots).toEqual(joins);
+    store.dispatch({ type: 'setStep', step: num('neighbours') });
+    expect(store.state.scene.spline.knots).toEqual(neighbours);
+    // out of the lesson at neighbours, back in by the menu at joins: both kept
+    store.dispatch({ type: 'setStep', step: 2 });
+    store.dispatch({ type: 'setStep', step: num('joins') });
+    expect(store.state.scene.spline.knots).toEqual(joins);
+    store.dispatch({ type: 'setStep', step: num('neighbours') });
+    expect(store.state.scene.spline.knots).toEqual(neighbours);
+  });
+
+  it('after a reload: the autosave keeps each step’s edits', () => {
+    const store = at(num('joins'));
+    store.dispatch(moveKnot([0.3, 0.9]));
+    const joins = store.state.scene.spline.knots;
+    store.dispatch({ type: 'setStep', step: num('neighbours') });
+    const s = store.state;
+    const text = saveText({ scene: s.scene, step: s.step, projector: false, exercise: null, lessons: s.lessonScenes });
+    expect(text).toContain(`kept-step-${num('joins')}=`);
+    const saved = readSave(text);
+    if (saved.kind !== 'ok') throw new Error('unreadable');
+    const fresh = createStore(initialState(defaultScene()));
+    fresh.dispatch({ type: 'load', ...saved.value });
+    fresh.dispatch({ type: 'setStep', step: num('joins') });
+    expect(fresh.state.scene.spline.knots).toEqual(joins);
+    // an unknown or non-first step key is not read
+    const odd = readSave(`${text}&kept-step-${num('joins') + 1}=x&kept-step-999=y`);
+    const steps = odd.kind === 'ok' ? Object.keys(odd.value.lessons ?? {}).filter((k) => k.startsWith('step-')) : [];
+    expect(steps).toEqual([`step-${num('joins')}`]);
+  });
+
+  it('Reset lesson forgets every step’s edits of the lesson', () => {
+    const store = at(num('joins'));
+    store.dispatch(moveKnot([0.3, 0.9]));
+    store.dispatch({ type: 'setStep', step: num('neighbours') });
+    store.dispatch({ type: 'resetLesson' });
+    store.dispatch({ type: 'setStep', step: num('joins') });
+    expect(store.state.scene.spline).toEqual(stepOwnScene(num('joins'))?.spline);
   });
 });
 
