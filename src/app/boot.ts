@@ -6,12 +6,13 @@
  * comes from. Importable without side effects.
  */
 import { fitView, type View } from '../math/space';
-import { fitFrame, handlesInView } from '../model/canvas/camera';
+import { handlesClear, sceneClearFrame } from '../model/canvas/clearView';
 import { createDisplayList, type DisplayList, fillDisplayList } from '../model/display/display';
 import type { LinkState } from '../model/io/link';
 import { defaultScene } from '../model/state/scene';
 import { createStore, initialState, reduce, type Store } from '../model/state/store';
 import type { Renderer } from '../render/renderer';
+import { canvasOverlays } from '../ui/canvas/overlays';
 import { createSvgStandIn } from '../ui/canvas/svgStandIn';
 import { byId } from '../ui/kit/dom';
 import { showProjector } from '../ui/session/projector';
@@ -124,9 +125,14 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
   }
   const fitted = () => fitView(store.state.frame, deviceW / dpr, deviceH / dpr, dpr);
   let view = fitted();
-  // Fitted first if the opening scene (a link, the autosave) has a handle off the lecture's view.
-  if (!handlesInView(store.state.scene, view, 4)) {
-    store.dispatch({ type: 'setFrame', frame: fitFrame(store.state.scene) });
+  // Fitted first if the opening scene (a link, the autosave) has a handle off the lecture's view
+  // or under the view bar or a note (#dp1=6,-3 put p′1 under "Snap to grid").
+  const overlays = canvasOverlays(el.canvas);
+  if (!handlesClear(store.state.scene, view, overlays)) {
+    store.dispatch({
+      type: 'setFrame',
+      frame: sceneClearFrame(store.state.scene, store.state.frame, view.cssWidth, view.cssHeight, overlays),
+    });
     view = fitted();
   }
   const list = createDisplayList();

@@ -7,12 +7,13 @@
  */
 
 import { fitView, type View } from '../math/space';
-import { fitFrame, handlesInView } from '../model/canvas/camera';
+import { clearFrame, handlesClear, sceneClearFrame } from '../model/canvas/clearView';
 import { fillDisplayList } from '../model/display/display';
 import { sceneSegment, sceneSegmentCount } from '../model/state/scene';
 import type { Store } from '../model/state/store';
 import { DEFAULT_CURVE_SEGMENTS } from '../render/gl/renderer';
 import { attachCanvasInput } from '../ui/canvas/canvasInput';
+import { canvasOverlays } from '../ui/canvas/overlays';
 import { createViewControls } from '../ui/canvas/viewControls';
 import { byId } from '../ui/kit/dom';
 import { createNotice, type Notice } from '../ui/kit/notice';
@@ -121,9 +122,20 @@ export function finishApp(boot: AppBoot): App {
     const bh = gl ? gl.drawingBufferHeight : h;
     const frame = store.state.frame;
     if (view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr || view.dpr !== dpr || frame !== viewFrame) {
+      const resized = view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr;
+      const was = view;
       viewFrame = frame;
       view = fitView(frame, bw / dpr, bh / dpr, dpr);
+      if (resized && !store.state.active) keepReachable(was);
     }
+  };
+  // A new canvas size (the panels built beside it, a window resized) never leaves a handle that
+  // was clear of the overlays under one: the view is nudged (clearView.ts), in the next frame.
+  const keepReachable = (was: View) => {
+    const s = store.state;
+    const overlays = canvasOverlays(el.canvas);
+    if (handlesClear(s.scene, view, overlays) || !handlesClear(s.scene, was, [])) return;
+    store.dispatch({ type: 'setFrame', frame: clearFrame(s.scene, s.frame, view.cssWidth, view.cssHeight, overlays) });
   };
 
   let firstCurveFrameAt = boot.firstCurveFrameAt;
@@ -219,15 +231,16 @@ export function finishApp(boot: AppBoot): App {
   window.addEventListener('resize', loop.invalidate);
   const unsubscribe = store.subscribe((s, prev) => {
     loop.invalidate();
-    // A new scene that is not a drag (a preset, a link, a typed value, undo) with a handle off
-    // the view: fit the view to it, so a 1000-long tangent or a loop never leaves handles unseen.
-    if (
-      sceneSegment(s.scene) !== sceneSegment(prev.scene) &&
-      !s.active &&
-      !prev.active &&
-      !handlesInView(s.scene, view, 4)
-    )
-      store.dispatch({ type: 'setFrame', frame: fitFrame(s.scene) });
+    // A new scene that is not a drag (a preset, a link, a typed value, undo, an exercise's start)
+    // with a handle off the view or under an overlay: fit the view to it, clear of the overlays,
+    // so a 1000-long tangent or a loop never leaves a handle unseen or out of the pointer's reach.
+    if (sceneSegment(s.scene) === sceneSegment(prev.scene) || s.active || prev.active) return;
+    const overlays = canvasOverlays(el.canvas);
+    if (!handlesClear(s.scene, view, overlays))
+      store.dispatch({
+        type: 'setFrame',
+        frame: sceneClearFrame(s.scene, s.frame, view.cssWidth, view.cssHeight, overlays),
+      });
   });
   // Both canvases listen; only the visible one (see stage.ts) receives pointer events.
   const detachInput = attachCanvasInput(el.canvas, store, () => view, { notice });
@@ -236,6 +249,17 @@ export function finishApp(boot: AppBoot): App {
 
   performance.mark('hermite:panels-built');
   frame();
+  // The opening scene again once the view bar and the notes are laid out: boot fitted it while
+  // they had no box (main.ts shows them when this returns, so in the next frame).
+  requestAnimationFrame(() => {
+    const s = store.state;
+    const overlays = canvasOverlays(el.canvas);
+    if (!handlesClear(s.scene, view, overlays))
+      store.dispatch({
+        type: 'setFrame',
+        frame: sceneClearFrame(s.scene, s.frame, view.cssWidth, view.cssHeight, overlays),
+      });
+  });
   // Typeset panels fill in when KaTeX's chunk arrives.
   whenKatexReady(() => loop.invalidate());
 

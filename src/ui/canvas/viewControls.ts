@@ -3,10 +3,12 @@
  * frame, snap to grid — buttons over the canvas and the keys + − F 0 (not while typing).
  */
 import { cssPt, fitView, type View } from '../../math/space';
-import { defaultFrame, fitFrame, zoomAt } from '../../model/canvas/camera';
+import { defaultFrame, zoomAt } from '../../model/canvas/camera';
+import { fitClearFrame } from '../../model/canvas/clearView';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId } from '../kit/dom';
+import { canvasOverlays } from './overlays';
 
 /** The view bar. */
 export interface ViewControls {
@@ -24,7 +26,13 @@ export function createViewControls(doc: Document, store: Store, view: () => View
     const cur = fitView(store.state.frame, v.cssWidth, v.cssHeight, v.dpr);
     store.dispatch({ type: 'setFrame', frame: zoomAt(cur, cssPt(cur.cssWidth / 2, cur.cssHeight / 2), factor) });
   };
-  const fit = () => store.dispatch({ type: 'setFrame', frame: fitFrame(store.state.scene) });
+  // the curve's fit, moved so that no handle is left under the view bar or a note
+  const fit = () => {
+    const v = view();
+    const canvas = doc.getElementById('canvas');
+    const overlays = canvas ? canvasOverlays(canvas) : [];
+    store.dispatch({ type: 'setFrame', frame: fitClearFrame(store.state.scene, v.cssWidth, v.cssHeight, overlays) });
+  };
   const reset = () => store.dispatch({ type: 'setFrame', frame: defaultFrame() });
   byId(doc, 'zoom-in', HTMLButtonElement).addEventListener('click', () => zoom(ZOOM_STEP));
   byId(doc, 'zoom-out', HTMLButtonElement).addEventListener('click', () => zoom(1 / ZOOM_STEP));

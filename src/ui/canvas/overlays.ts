@@ -1,0 +1,23 @@
+/**
+ * The boxes drawn over the canvas that a handle must keep clear of (model/canvas/clearView.ts):
+ * the view bar, the arrows note, the GPU-off note — each in canvas CSS px, when shown. Reads
+ * layout, so it is called when a view is fitted (Fit, a new scene off the view), never per frame.
+ */
+import type { Box } from '../../model/canvas/labelPlacement';
+
+const OVERLAYS = '.viewbar, .stage__note, .stage__renderer-note';
+
+/** The shown overlays of `canvas`'s stage, relative to the canvas's top left corner. */
+export function canvasOverlays(canvas: HTMLElement): Box[] {
+  const stage = canvas.closest('.stage') ?? canvas.parentElement;
+  if (!stage) return [];
+  const c = canvas.getBoundingClientRect();
+  const out: Box[] = [];
+  for (const el of stage.querySelectorAll<HTMLElement>(OVERLAYS)) {
+    if (el.hidden || el.getClientRects().length === 0 || getComputedStyle(el).visibility === 'hidden') continue;
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 || r.height === 0) continue;
+    out.push({ x: r.left - c.left, y: r.top - c.top, w: r.width, h: r.height });
+  }
+  return out;
+}
