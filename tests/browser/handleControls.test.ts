@@ -5,11 +5,13 @@
  */
 
 import { afterEach, describe, expect, it } from 'vitest';
+import { userEvent } from 'vitest/browser';
 import { fitView } from '../../src/math/space';
+import { handleId, hasHandle, KNOT_ROLES } from '../../src/model/canvas/handles';
 import type { AppState } from '../../src/model/state/intents';
 import { defaultScene, type Scene, WORLD_FRAME } from '../../src/model/state/scene';
 import { createStore, initialState, reduce } from '../../src/model/state/store';
-import { createHandleControls } from '../../src/ui/canvas/handleControls';
+import { createHandleControls, WINDOW } from '../../src/ui/canvas/handleControls';
 import { seededRandom } from './glHelpers';
 
 afterEach(() => {
@@ -62,4 +64,32 @@ describe('handle layer: a frame rewrites only the changed knots’ handles', () 
       }
     });
   }
+});
+
+describe('handle layer: a long spline builds a window of handles, and Tab still walks them all', () => {
+  it('300 knots: few elements; Tab and Shift+Tab visit every handle in knot order with the same names', async () => {
+    const n = 300;
+    const state = spline(n, { kind: 'manual' });
+    const { layer } = layerFor(state);
+    const built = layer.querySelectorAll('[data-handle]').length;
+    expect(built).toBeLessThan(3 * (2 * WINDOW + 6));
+    const order: string[] = [];
+    for (let k = 0; k < n; k++)
+      for (const role of KNOT_ROLES) if (hasHandle(state.scene, k, role)) order.push(handleId(k, role));
+    const first = layer.querySelector<HTMLElement>('[data-handle]');
+    first?.focus();
+    const seen = [document.activeElement?.getAttribute('data-handle')];
+    const names = [document.activeElement?.getAttribute('aria-label')];
+    const steps = 3 * 2 * WINDOW + 10; // past the first window
+    for (let i = 0; i < steps; i++) {
+      await userEvent.keyboard('{Tab}');
+      seen.push(document.activeElement?.getAttribute('data-handle'));
+      names.push(document.activeElement?.getAttribute('aria-label'));
+    }
+    expect(seen).toEqual(order.slice(0, steps + 1));
+    expect(names.slice(0, 4)).toEqual(['knot 0', 'knot 0 out-tangent', 'knot 1', 'knot 1 in-tangent']);
+    for (let i = 0; i < steps; i++) await userEvent.keyboard('{Shift>}{Tab}{/Shift}');
+    expect(document.activeElement?.getAttribute('data-handle')).toBe(order[0]);
+    expect(layer.querySelectorAll('[data-handle]').length).toBeLessThan(3 * (2 * WINDOW + 6));
+  });
 });

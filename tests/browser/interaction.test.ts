@@ -15,6 +15,7 @@ import { entryHandle, handlePosition } from '../../src/model/canvas/handles';
 import { formatNumber, formatPoint } from '../../src/model/core/format';
 import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
 import { type Scene, sceneSegment, sceneT } from '../../src/model/state/scene';
+import { WINDOW } from '../../src/ui/canvas/handleControls';
 import { katexReady } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
@@ -268,7 +269,12 @@ describe('spline knots', () => {
     });
     app.drawNow();
     const buildMs = performance.now() - t0;
-    expect(document.querySelectorAll('#handles [data-handle]').length).toBe(2998);
+    // a window of them is built (handleControls.ts), not all 2 998
+    const built = document.querySelectorAll('#handles [data-handle]').length;
+    expect(built).toBeGreaterThan(3 * WINDOW);
+    expect(built).toBeLessThan(200);
+    app.store.dispatch({ type: 'selectKnot', knot: 500 }); // the window follows the selected knot
+    app.drawNow();
     const layer = document.getElementById('handles') as HTMLElement;
     const seen: MutationRecord[] = [];
     const observer = new MutationObserver((m) => seen.push(...m));

@@ -1,6 +1,6 @@
 /**
- * Keyboard and assistive-technology access to the handles: one focusable element per handle of
- * every knot, laid over the canvas at the handle (so the focus ring is where the handle is). Each
+ * Keyboard and assistive-technology access to the handles: one focusable element per handle,
+ * laid over the canvas at the handle (so the focus ring is where the handle is). Each
  * is a role=slider whose value text gives both coordinates; ←/→ nudge x, ↑/↓ nudge y, Shift ×10,
  * Enter jumps to the exact-entry field (for the segment under u). Focusing one selects its knot.
  *
@@ -8,6 +8,14 @@
  * lecture's naming) and patched otherwise: per frame only handles whose position, value or role
  * in the segment under u changed are touched, so a drag on a 1000-knot spline writes a few nodes.
  * Events are delegated to the layer (no listeners per node).
+ *
+ * A long spline has elements only for some knots' handles (creating 3 000 of them cost a ~140 ms
+ * forced layout on a 1 000-knot import): the first and last knot, WINDOW knots either side of the
+ * focused, dragged or selected knot, the segment under u, and every knot on screen when at most
+ * ON_SCREEN_KNOTS are. Tab order is unchanged: the focused handle's neighbours in the order are
+ * always built, and focusing one moves the window at once (in the focusin handler, before the
+ * next key press), so Tab and Shift+Tab still walk every knot's handles in order. Elements leaving
+ * the window go to a pool and are reused.
  *
  * Names: the 2-knot lecture keeps its names (p0, start point; …) and its order (points, then
  * tangents); longer splines say "knot i", "knot i in-tangent", "knot i out-tangent" in knot order.
@@ -46,7 +54,7 @@ export const NUDGE_STEP: Readonly<Record<KnotRole, number>> = { p: 0.01, in: 0.1
 /** The overlay of focusable handles. */
 export interface HandleControls {
   update(state: AppState, view: View): void;
-  /** The element of handle `id` (throws when the spline has no such handle). */
+  /** The element of handle `id` (throws when it is not built: a long spline builds a window of them). */
   element(id: HandleId): HTMLElement;
 }
 
@@ -62,6 +70,13 @@ interface Slot {
   entry: GeometryKey | null | undefined;
   shown: boolean | undefined;
 }
+
+/** Knots either side of the focused (else dragged, else selected) knot whose handles are built. */
+export const WINDOW = 8;
+/** A spline of at most this many knots, or a view showing at most this many, has all of them built. */
+export const ON_SCREEN_KNOTS = 100;
+/** Detached elements kept for reuse. */
+const POOL_SIZE = 3 * (2 * WINDOW + 5);
 
 // The lecture's entry a handle is when its knot starts or ends the segment under u.
 const ENTRY_AT_START: Readonly<Record<KnotRole, GeometryKey | null>> = { p: 'p0', in: null, out: 'dp0' };
@@ -96,8 +111,11 @@ export function handleName(scene: Scene, knot: number, role: KnotRole, entry: Ge
 /** Is this the lecture's one segment (named p0, p1, p′0, p′1 and ordered as the lecture has it)? */
 const isLecture = (s: Spline): boolean => s.knots.length === 2 && !s.closed;
 
-/** The handles a spline has, in Tab order (mode aside: linear mode hides the tangents). */
-function handleOrder(scene: Scene): { knot: number; role: KnotRole }[] {
+/**
+ * The handles of knots `knots` (ascending), in Tab order (mode aside: linear mode hides the
+ * tangents). The lecture's one segment: all of them, points first.
+ */
+function handleOrder(scene: Scene, knots: readonly number[]): { knot: number; role: KnotRole }[] {
   const hermite: Scene = scene.mode === 'hermite' ? scene : { ...scene, mode: 'hermite' };
   const out: { knot: number; role: KnotRole }[] = [];
   const n = scene.spline.knots.length;
@@ -106,9 +124,30 @@ function handleOrder(scene: Scene): { knot: number; role: KnotRole }[] {
       for (let k = 0; k < n; k++) if (hasHandle(hermite, k, role)) out.push({ knot: k, role });
     return out;
   }
-  for (let k = 0; k < n; k++)
-    for (const role of KNOT_ROLES) if (hasHandle(hermite, k, role)) out.push({ knot: k, role });
+  for (const k of knots) for (const role of KNOT_ROLES) if (hasHandle(hermite, k, role)) out.push({ knot: k, role });
   return out;
+}
+
+/**
+ * The knots whose handles are built (ascending): see the module comment. `anchor` is the focused,
+ * dragged or selected knot; `segment` the segment under u. The view is scanned only for a long
+ * spline (numbers only, once per change of view or shape).
+ */
+export function builtKnots(spline: Spline, view: View, anchor: number, segment: number): number[] {
+  const n = spline.knots.length;
+  const all = Array.from({ length: n }, (_, k) => k);
+  if (n <= ON_SCREEN_KNOTS) return all;
+  const want = new Set<number>([0, n - 1, segment, (segment + 1) % n]);
+  for (let k = Math.max(0, anchor - WINDOW); k <= Math.min(n - 1, anchor + WINDOW); k++) want.add(k);
+  const seen: number[] = [];
+  const halfW = view.cssWidth / 2 / view.cssPerUnit;
+  const halfH = view.cssHeight / 2 / view.cssPerUnit;
+  for (let k = 0; k < n && seen.length <= ON_SCREEN_KNOTS; k++) {
+    const p = (spline.knots[k] as Knot).p;
+    if (Math.abs(p[0] - view.centerX) <= halfW && Math.abs(p[1] - view.centerY) <= halfH) seen.push(k);
+  }
+  if (seen.length <= ON_SCREEN_KNOTS) for (const k of seen) want.add(k);
+  return [...want].sort((a, b) => a - b);
 }
 
 /** Build the handle elements inside `layer`. */
@@ -131,6 +170,8 @@ export function createHandleControls(
   // What the slots were last written from, compared knot by knot.
   const written = createMemo<[readonly Knot[], readonly Vec2[], readonly Vec2[]]>();
   const ruleKind = createMemo<[Spline['rule']['kind']]>();
+  // What the built window follows (the view only for a spline long enough to be windowed by it).
+  const window_ = createMemo<[number, number, View | null]>();
   const keyInputs = createMemo<[Scene['basis'], Scene['mode']]>();
   let keyBasisText = '';
   const at: MutVec2 = [0, 0];
@@ -182,6 +223,9 @@ export function createHandleControls(
     if (!slot) return;
     store.dispatch({ type: 'selectKnot', knot: slot.knot });
     store.dispatch({ type: 'hover', handle: handleId(slot.knot, slot.role) });
+    // The window follows the focus now, not at the next frame: a Tab pressed before it must find
+    // the next handle in order already built. (Only this layer's nodes are written here.)
+    if (lastView) api.update(store.state, lastView);
   });
   layer.addEventListener('focusout', (e) => {
     if (!slotOf(e)) return;
@@ -189,69 +233,128 @@ export function createHandleControls(
     store.dispatch({ type: 'hover', handle: null });
   });
 
-  const build = (scene: Scene) => {
-    const lecture = isLecture(scene.spline);
-    // A rebuild under the focus (a knot deleted or added from the keyboard) keeps the focus on the
-    // same knot's handle, or the nearest knot's point, instead of dropping it to the page.
-    const active = document.activeElement;
-    const had = active && layer.contains(active) ? parseHandle(active.getAttribute('data-handle') ?? '') : null;
-    for (const s of slots) s.el.remove();
-    slots = [];
-    byId.clear();
-    const frag = document.createDocumentFragment();
-    for (const { knot, role } of handleOrder(scene)) {
-      const id = handleId(knot, role);
-      const el = h('div', {
+  // Elements out of the window, kept for reuse (their attributes are rewritten when taken).
+  const pool: HTMLElement[] = [];
+  let builtList = ''; // the knots built, as a key
+  let lastView: View | null = null;
+  const describedBy = (role: KnotRole, rule: Spline['rule']['kind']): string =>
+    role !== 'p' && RULE_NAME[rule] ? 'handles-help handles-rule-help' : 'handles-help';
+  const release = (slot: Slot) => {
+    slot.el.remove();
+    if (pool.length < POOL_SIZE) pool.push(slot.el);
+  };
+  const take = (scene: Scene, knot: number, role: KnotRole, lecture: boolean): Slot => {
+    const id = handleId(knot, role);
+    const el =
+      pool.pop() ??
+      h('div', {
         class: 'handle',
         role: 'slider',
         tabindex: '0',
         'aria-valuemin': '-1000000',
         'aria-valuemax': '1000000',
         'aria-roledescription': '2D handle',
-        'data-handle': id,
-        'data-knot': String(knot),
-        'aria-describedby': 'handles-help',
       });
-      if (!lecture) el.setAttribute('aria-label', `knot ${knot}${ROLE_NAME[role]}`);
-      frag.append(el);
-      const slot: Slot = {
-        el,
-        knot,
-        role,
-        x: Number.NaN,
-        y: 0,
-        vx: Number.NaN,
-        vy: 0,
-        entry: undefined,
-        shown: undefined,
-      };
-      slots.push(slot);
-      byId.set(id, slot);
+    el.setAttribute('data-handle', id);
+    el.setAttribute('data-knot', String(knot));
+    el.setAttribute('aria-describedby', describedBy(role, scene.spline.rule.kind));
+    el.removeAttribute('data-entry');
+    el.removeAttribute('aria-valuenow');
+    el.removeAttribute('aria-valuetext');
+    if (lecture) el.removeAttribute('aria-label');
+    else el.setAttribute('aria-label', `knot ${knot}${ROLE_NAME[role]}`);
+    return { el, knot, role, x: Number.NaN, y: 0, vx: Number.NaN, vy: 0, entry: undefined, shown: undefined };
+  };
+
+  /**
+   * Make the built slots those of `knots`, in Tab order: kept slots keep their element (the
+   * focused one is never moved, so it keeps the focus), new ones are inserted in place. Returns
+   * the slots that are new (every one of their attributes is to be written).
+   */
+  const sync = (scene: Scene, knots: readonly number[]): Set<Slot> => {
+    const lecture = isLecture(scene.spline);
+    const next: Slot[] = [];
+    const fresh = new Set<Slot>();
+    const keep = new Set<Slot>();
+    for (const { knot, role } of handleOrder(scene, knots)) {
+      const old = byId.get(handleId(knot, role));
+      if (old) {
+        keep.add(old);
+        next.push(old);
+      } else {
+        const slot = take(scene, knot, role, lecture);
+        fresh.add(slot);
+        next.push(slot);
+      }
     }
-    layer.append(frag);
+    for (const slot of slots) if (!keep.has(slot)) release(slot);
+    // kept elements are in order already: walk them, inserting the new ones before the next kept
+    let ref: ChildNode | null = ruleHelp.nextSibling;
+    for (const slot of next) {
+      if (slot.el === ref) ref = slot.el.nextSibling;
+      else layer.insertBefore(slot.el, ref);
+    }
+    slots = next;
+    byId.clear();
+    for (const slot of slots) byId.set(handleId(slot.knot, slot.role), slot);
+    return fresh;
+  };
+
+  /** The knot the window follows: the focused handle's, else the dragged one's, else the selected. */
+  const anchorOf = (state: AppState): number => {
+    const active = document.activeElement;
+    const focused = active && layer.contains(active) ? parseHandle(active.getAttribute('data-handle') ?? '') : null;
+    const dragged = state.active !== null ? parseHandle(state.active) : null;
+    return focused?.knot ?? dragged?.knot ?? state.selectedKnot;
+  };
+
+  // A new shape (knot count, closed, the lecture's naming, the basis) rebuilds every slot. A
+  // rebuild under the focus (a knot deleted or added from the keyboard) keeps the focus on the
+  // same knot's handle, or the nearest knot's point, instead of dropping it to the page.
+  const rebuild = (scene: Scene, view: View, anchor: number, segment: number): Set<Slot> => {
+    const active = document.activeElement;
+    const had = active && layer.contains(active) ? parseHandle(active.getAttribute('data-handle') ?? '') : null;
+    for (const slot of slots) release(slot);
+    slots = [];
+    byId.clear();
+    const n = scene.spline.knots.length;
+    const knots = builtKnots(scene.spline, view, Math.min(had?.knot ?? anchor, n - 1), segment);
+    builtList = knots.join(',');
+    const fresh = sync(scene, knots);
     if (had) {
-      const knot = Math.min(had.knot, scene.spline.knots.length - 1);
+      const knot = Math.min(had.knot, n - 1);
       const slot = byId.get(handleId(knot, had.role)) ?? byId.get(handleId(knot, 'p'));
       slot?.el.focus({ preventScroll: true });
     }
+    return fresh;
   };
 
-  return {
+  const api: HandleControls = {
     update(state, view) {
       const { scene } = state;
       const spline = scene.spline;
       // The basis part of the key is rebuilt only when the basis or mode changes (not per frame).
       if (keyInputs.changed(scene.basis, scene.mode)) keyBasisText = basisKey(scene);
       const key = `${spline.knots.length}:${spline.closed}:${isLecture(spline)}:${keyBasisText}`;
+      const segment = segmentIndex(scene); // the segment under u names four handles
+      lastView = view;
+      let fresh: Set<Slot> | null = null;
       if (key !== builtFor) {
-        build(scene);
+        fresh = rebuild(scene, view, anchorOf(state), segment);
         builtFor = key;
         // new slots: every one is written, and the rule's help goes on them
         frame.forget();
         context.forget();
         ruleKind.forget();
+      } else if (window_.changed(anchorOf(state), segment, spline.knots.length > ON_SCREEN_KNOTS ? view : null)) {
+        const knots = builtKnots(spline, view, anchorOf(state), segment);
+        const list = knots.join(',');
+        if (list !== builtList) {
+          builtList = list;
+          fresh = sync(scene, knots);
+          frame.forget();
+        }
       }
-      const segment = segmentIndex(scene); // the segment under u names four handles
       if (!frame.changed(spline, view, scene.mode, segment, scene.basis)) return;
       // Only the spline's knots or tangents changed (same rule, shape, view, mode, segment, basis):
       // the other knots' slots are as they were. (In another basis a vector row's handle hangs
@@ -262,8 +365,7 @@ export function createHandleControls(
       if (ruleKind.changed(rule)) {
         const name = RULE_NAME[rule];
         patchText(ruleHelp, name ? `Its tangents follow the ${name} rule: moving one makes the spline manual.` : '');
-        const describedBy = name ? 'handles-help handles-rule-help' : 'handles-help';
-        for (const slot of slots) if (slot.role !== 'p') patchAttr(slot.el, 'aria-describedby', describedBy);
+        for (const slot of slots) patchAttr(slot.el, 'aria-describedby', describedBy(slot.role, rule));
       }
       const lecture = isLecture(spline);
       // Per-frame loop over every slot: numbers only (no allocation), DOM writes only for changes.
@@ -282,7 +384,7 @@ export function createHandleControls(
       written.remember(knots, ins, outs);
       for (const slot of slots) {
         const { el, knot, role } = slot;
-        if (sameKnot(knot)) continue;
+        if (sameKnot(knot) && !fresh?.has(slot)) continue;
         const entry: GeometryKey | null =
           knot === segment ? ENTRY_AT_START[role] : knot === next ? ENTRY_AT_END[role] : null;
         if (entry !== slot.entry) {
@@ -335,4 +437,5 @@ export function createHandleControls(
       return slot.el;
     },
   };
+  return api;
 }
