@@ -1,0 +1,106 @@
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { BASES, cardinalBasis } from '../../../src/math/basis';
+import { BEZIER_MATRIX, bezierAsGeometry, bezierFromBasis } from '../../../src/math/bezier';
+import {
+  CASTELJAU_FLOATS,
+  casteljauHalves,
+  casteljauOfBasis,
+  casteljauOfBezier,
+  casteljauPoint,
+} from '../../../src/math/casteljau';
+import { curvePoint, type Geometry, type Mat4 } from '../../../src/math/hermite';
+import type { Vec2 } from '../../../src/math/vec';
+import { arbGeometry, arbT, expectClosePoint } from '../helpers';
+
+// fast-check's doubles lean towards 0, 1 and tiny values, where a wrong lerp still lands within
+// 1e-9; points a grid step apart and t inside (0, 1) make every level's error visible.
+const spread = fc.integer({ min: -2000, max: 2000 }).map((n) => n / 20);
+const spreadPoint = fc.tuple(spread, spread);
+const arbSpreadGeometry: fc.Arbitrary<Geometry> = fc.record({
+  p0: spreadPoint,
+  p1: spreadPoint,
+  dp0: spreadPoint,
+  dp1: spreadPoint,
+});
+const arbInnerT = fc.integer({ min: 1, max: 999 }).map((n) => n / 1000);
+const arbAnyGeometry = fc.oneof(arbGeometry, arbSpreadGeometry);
+const arbAnyT = fc.oneof(arbT, arbInnerT);
+
+/** A second de Casteljau, written independently: recursive lerps over point tuples. */
+function levelsByRecursion(points: readonly Vec2[], t: number): Vec2[][] {
+  if (points.length === 1) return [points.slice()];
+  const next: Vec2[] = [];
+  for (let i = 0; i + 1 < points.length; i++) {
+    const a = points[i] as Vec2;
+    const b = points[i + 1] as Vec2;
+    next.push([(1 - t) * a[0] + t * b[0], (1 - t) * a[1] + t * b[1]]);
+  }
+  return [points.slice(), ...levelsByRecursion(next, t)];
+}
+
+const pointsOf = (c: Float64Array): Vec2[] => [0, 1, 2, 3].map((i) => [c[2 * i] ?? 0, c[2 * i + 1] ?? 0] as const);
+const arbBasis = fc.constantFrom<Mat4>(
+  ...BASES.map((b) => b.matrix),
+  cardinalBasis(1, 3).matrix,
+  cardinalBasis(3, 2).matrix,
+);
+
+describe('de Casteljau at t', () => {
+  it('the last point is p(t) from the matrix form, in every basis', () => {
+    fc.assert(
+      fc.property(arbAnyGeometry, arbAnyT, arbBasis, (g: Geometry, t, m) => {
+        const c = casteljauOfBasis(g, m, t, new Float64Array(CASTELJAU_FLOATS));
+        expectClosePoint(casteljauPoint(c, 3, 0, [0, 0]), curvePoint(g, t, m), 1e-9);
+      }),
+    );
+  });
+
+  it('its levels are the lerps of lerps an independent construction makes', () => {
+    fc.assert(
+      fc.property(arbAnyGeometry, arbAnyT, arbBasis, (g, t, m) => {
+        const ctrl = bezierFromBasis(g, m);
+        const c = casteljauOfBezier(ctrl, t, new Float64Array(CASTELJAU_FLOATS));
+        const levels = levelsByRecursion(pointsOf(ctrl), t);
+        expect(levels.map((l) => l.length)).toEqual([4, 3, 2, 1]);
+        levels.forEach((level, k) => {
+          level.forEach((q, i) => {
+            expectClosePoint(casteljauPoint(c, k as 0 | 1 | 2 | 3, i, [0, 0]), q, 1e-9);
+          });
+        });
+      }),
+    );
+  });
+
+  it('the two halves draw the original curve over [0, t] and [t, 1]', () => {
+    fc.assert(
+      fc.property(arbAnyGeometry, arbAnyT, arbBasis, arbAnyT, (g, t, m, s) => {
+        const c = casteljauOfBasis(g, m, t, new Float64Array(CASTELJAU_FLOATS));
+        const left = new Float64Array(8);
+        const right = new Float64Array(8);
+        casteljauHalves(c, left, right);
+        expectClosePoint(curvePoint(bezierAsGeometry(left), s, BEZIER_MATRIX), curvePoint(g, s * t, m), 1e-9);
+        expectClosePoint(
+          curvePoint(bezierAsGeometry(right), s, BEZIER_MATRIX),
+          curvePoint(g, t + s * (1 - t), m),
+          1e-9,
+        );
+      }),
+    );
+  });
+
+  it('at t = 0 and t = 1 the construction collapses onto the end points', () => {
+    const g: Geometry = { p0: [-1, 0], p1: [1, 0], dp0: [0, 3], dp1: [0, -3] };
+    const m = BASES[0]?.matrix ?? [];
+    const c0 = casteljauOfBasis(g, m, 0, new Float64Array(CASTELJAU_FLOATS));
+    const c1 = casteljauOfBasis(g, m, 1, new Float64Array(CASTELJAU_FLOATS));
+    for (const [level, i] of [
+      [1, 0],
+      [2, 0],
+      [3, 0],
+    ] as const)
+      expectClosePoint(casteljauPoint(c0, level, i, [0, 0]), [-1, 0]);
+    expectClosePoint(casteljauPoint(c1, 3, 0, [0, 0]), [1, 0]);
+    expectClosePoint(casteljauPoint(c1, 1, 2, [0, 0]), [1, 0]);
+  });
+});
