@@ -103,6 +103,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       exercise: start?.exercise ?? null,
       ...(start?.view !== undefined ? { workspace: start.view } : {}),
       ...(start?.lessons ? { lessons: start.lessons } : {}),
+      casteljau: start?.casteljau ?? false,
     }),
   );
   performance.mark('hermite:start');

@@ -16,6 +16,7 @@ import { exerciseById, exerciseTarget } from '../exercises/exercises';
 import { MAX_KNOTS, segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
 import { basisFor, drawMatrix, otherBasis, sceneRowsGeometry } from '../state/scene';
+import { writeCasteljauMarks } from './casteljauMarks';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
 import { CANVAS_COLOR, rgb } from './palette';
 
@@ -184,7 +185,9 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   const segs = otherBasis(scene) ? rowsList(sceneRowsGeometry(scene)) : segments(spline);
   setCurve(slot(n++), segs, spline.closed, drawMatrix(scene), style.curveWidthCss, CURVE_COLOR, 0);
   list.curveCount = n;
-  list.markCount = writeMarks(state, style.scale, list.marks);
+  // De Casteljau's construction under every other mark (casteljauMarks.ts; 0 marks when off).
+  const under = writeCasteljauMarks(state, style.scale, view.cssPerUnit, list.marks);
+  list.markCount = writeMarks(state, style.scale, list.marks, under);
   list.source = state;
   list.sourceView = view;
   return list;

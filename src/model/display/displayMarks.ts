@@ -198,8 +198,11 @@ function put(
   n++;
 }
 
-/** Fill `out` with the marks for `state` at size factor `scale`; returns how many were written. */
-export function writeMarks(state: AppState, scale: number, out: Float64Array): number {
+/**
+ * Fill `out` with the marks for `state` at size factor `scale`, from mark `start` (marks drawn
+ * under these, e.g. de Casteljau's construction, come first); returns the count written in all.
+ */
+export function writeMarks(state: AppState, scale: number, out: Float64Array, start = 0): number {
   const { scene } = state;
   // The segment's rows in the active basis and that basis's M: p(t) and the weights diagram are
   // the same products the shader forms ([t³ t² t 1] · M · G), whatever the basis.
@@ -207,7 +210,7 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array): n
   ENTRY_RGB = segmentRgb(scene);
   target = out;
   px = scale;
-  n = 0;
+  n = start;
   const m = drawMatrix(scene);
   basisAt(sceneT(scene), m, basis);
   combine(g, basis, p);

@@ -39,7 +39,12 @@ export interface LinkState {
   readonly view?: WorkspaceId;
   /** The other lessons' scenes: the autosave carries them (savedWork.ts), a link never does. */
   readonly lessons?: LessonScenes;
+  /** De Casteljau's construction is drawn (`casteljau=1`); absent: off. */
+  readonly casteljau?: boolean;
 }
+
+/** The workspace `casteljau=1` opens (its toggle and list live there) unless `view=` names another. */
+const CASTELJAU_WORKSPACE: WorkspaceId = 'bases';
 
 /** Longest hash accepted (characters, without the '#'). */
 export const MAX_LINK_LENGTH = 2000;
@@ -59,6 +64,7 @@ interface LinkFields {
   readonly embed: boolean;
   readonly panels: readonly PanelId[];
   readonly view: WorkspaceId;
+  readonly casteljau: boolean;
 }
 type LinkKey = keyof LinkFields;
 
@@ -115,6 +121,8 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
     return ok(ids);
   },
   view: oneOf(WORKSPACE_IDS),
+  casteljau: (value, key) =>
+    value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -144,8 +152,10 @@ export function linkFor(s: LinkState): string {
   if (step !== null) parts.push(`step=${step}`);
   if (s.projector) parts.push('projector=1');
   if (s.exercise) parts.push(`ex=${s.exercise}`);
-  // The workspace only when it is not the one the scene opens in anyway (links stay short).
-  const home = defaultWorkspaceFor(s.scene);
+  // The workspace only when it is not the one the scene opens in anyway (links stay short); the
+  // construction opens where its toggle and list are.
+  if (s.casteljau) parts.push('casteljau=1');
+  const home = s.casteljau ? CASTELJAU_WORKSPACE : defaultWorkspaceFor(s.scene);
   if (s.view !== undefined && s.view !== home) parts.push(`view=${s.view}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
   if (s.embed) {
@@ -215,6 +225,8 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
   const opened = stepOfKey(COURSE, fields.lesson, fields.step);
   if (!opened.ok) return opened;
   const step = opened.value;
+  const casteljau = fields.casteljau ?? false;
+  const view = fields.view ?? (casteljau ? CASTELJAU_WORKSPACE : undefined);
   const mode = fields.mode ?? defaultScene().mode;
   let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
   if (basis?.ok) {
@@ -234,7 +246,8 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
       step,
       projector: fields.projector ?? false,
       exercise: fields.ex ?? null,
-      ...(fields.view !== undefined ? { view: fields.view } : {}),
+      ...(view !== undefined ? { view } : {}),
+      ...(casteljau ? { casteljau } : {}),
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },

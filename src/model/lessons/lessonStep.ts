@@ -80,6 +80,11 @@ export interface LectureStep {
    */
   readonly basis?: ChoiceId | 'any';
   /**
+   * Bases lesson: the step draws de Casteljau's construction at t (casteljauMarks.ts), and with
+   * 'halves' the two halves' control polygons too, whatever the toggles say.
+   */
+  readonly casteljau?: 'construction' | 'halves';
+  /**
    * The step's equations with live slots, from the lecture's matrix M (the app passes the
    * Hermite matrix; tests pass others to show nothing is hand-typed). `prefix` makes the slot
    * ids unique on the page; lecture.ts hands it out (`lessonStepTex`).

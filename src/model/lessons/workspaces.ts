@@ -11,7 +11,17 @@ import type { WorkspaceId } from './workspaceId';
 export type { WorkspaceId } from './workspaceId';
 
 /** A panel of the side column (each is one section of index.html). */
-export type SidePanel = 'tools' | 'matrix' | 'coef' | 'spline' | 'bases' | 'custom' | 'forms' | 'shader';
+export type SidePanel =
+  | 'tools'
+  | 'matrix'
+  | 'coef'
+  | 'spline'
+  | 'bases'
+  | 'custom'
+  | 'forms'
+  | 'shader'
+  // de Casteljau's construction (casteljauPanel.ts)
+  | 'casteljau';
 
 /** One workspace: its link name, its tab's label and the panels it holds, in the page's order. */
 export interface Workspace {
@@ -30,7 +40,7 @@ export interface Workspace {
 export const WORKSPACES: readonly Workspace[] = [
   { id: 'hermite', label: 'Hermite', panels: ['tools', 'matrix', 'coef'] },
   { id: 'spline', label: 'Spline', panels: ['spline', 'tools', 'matrix'] },
-  { id: 'bases', label: 'Bases', panels: ['bases', 'custom'] },
+  { id: 'bases', label: 'Bases', panels: ['bases', 'casteljau', 'custom'] },
   { id: 'forms', label: 'Forms', panels: ['forms'] },
   { id: 'shader', label: 'Shader', panels: ['shader'] },
 ];

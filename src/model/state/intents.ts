@@ -53,6 +53,10 @@ export interface AppState {
   readonly workspace: WorkspaceId;
   /** The scene each lesson not on screen was left with (lessonScenes.ts; saved with the work). */
   readonly lessonScenes: LessonScenes;
+  /** De Casteljau's construction at t is drawn and listed (docs/bases.md; `casteljau=1` in links). */
+  readonly casteljau: boolean;
+  /** With the construction: the two halves' control polygons (a view; not saved). */
+  readonly casteljauHalves: boolean;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -79,6 +83,9 @@ export type Intent =
   | { readonly type: 'setSnap'; readonly on: boolean }
   | { readonly type: 'selectKnot'; readonly knot: number }
   | { readonly type: 'setWorkspace'; readonly workspace: WorkspaceId }
+  /** De Casteljau's construction on or off, and its two halves (views: the scene stays). */
+  | { readonly type: 'casteljau'; readonly on: boolean }
+  | { readonly type: 'casteljauHalves'; readonly on: boolean }
   /** The current lesson's scene back to how the lesson starts (one undo step). */
   | { readonly type: 'resetLesson' }
   /** Everything a link or saved session holds, at once (one undo step). */
@@ -92,4 +99,6 @@ export type Intent =
       readonly workspace?: WorkspaceId;
       /** Every other lesson's scene (an autosave); absent: a link, which carries its own lesson's only. */
       readonly lessons?: LessonScenes;
+      /** De Casteljau's construction (`casteljau=1`); absent: as it is. */
+      readonly casteljau?: boolean;
     };

@@ -140,6 +140,11 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return s.workspace === intent.workspace ? s : { ...s, workspace: intent.workspace };
     case 'setProjector':
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
+    // De Casteljau's construction and its halves are views of the segment under u: no scene changes.
+    case 'casteljau':
+      return s.casteljau === intent.on ? s : { ...s, casteljau: intent.on };
+    case 'casteljauHalves':
+      return s.casteljauHalves === intent.on ? s : { ...s, casteljauHalves: intent.on };
     case 'setExercise': {
       if (s.exercise === intent.id) return s;
       // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
@@ -171,6 +176,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
         showWeights,
         lessonScenes,
         workspace,
+        casteljau: intent.casteljau ?? s.casteljau,
       };
     }
     case 'resetLesson': {
@@ -265,6 +271,8 @@ export const initialState = (scene: Scene): AppState => ({
   selectedKnot: 0,
   workspace: DEFAULT_WORKSPACE,
   lessonScenes: {},
+  casteljau: false,
+  casteljauHalves: false,
 });
 
 /** Create a store holding `initial`. */

@@ -22,6 +22,7 @@ import type { SafeStorage } from '../session/storage';
 import { createToolsPanel, type ToolsPanel } from '../session/toolsPanel';
 import { createBasisPanel } from './basisPanel';
 import { createBasisPanels, lecturePairs } from './basisPanels';
+import { createCasteljauPanel } from './casteljauPanel';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
 import { createLecturePanel } from './lecturePanel';
@@ -141,6 +142,8 @@ export function createPanels(
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
   );
   const lecture = createLecturePanel(doc, store, invalidate, hooks.notice);
+  // de Casteljau's construction: its toggles, its list and its canvas labels (Bases workspace)
+  const casteljau = createCasteljauPanel(doc, store, invalidate);
   // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
   // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
   const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
@@ -223,6 +226,7 @@ export function createPanels(
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view, list);
       canvasName.update(state);
+      casteljau.update(state, view);
       observer?.part(5);
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);

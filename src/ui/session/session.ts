@@ -55,6 +55,7 @@ const linkState = (s: AppState): LinkState => ({
   projector: s.projector,
   exercise: s.exercise,
   view: s.workspace,
+  ...(s.casteljau ? { casteljau: true } : {}),
 });
 
 /** What the autosave holds: the link's state and every other lesson's scene (saveText). */
@@ -69,6 +70,7 @@ export function applyLink(store: Store, l: LinkState): void {
     projector: l.projector,
     exercise: l.exercise,
     ...(l.view !== undefined ? { workspace: l.view } : {}),
+    casteljau: l.casteljau ?? false,
   });
 }
 
@@ -276,6 +278,7 @@ export function createSession(
       s.projector !== prev.projector ||
       s.exercise !== prev.exercise ||
       s.workspace !== prev.workspace ||
+      s.casteljau !== prev.casteljau ||
       s.lessonScenes !== prev.lessonScenes;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and

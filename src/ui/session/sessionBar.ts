@@ -54,6 +54,7 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
       projector: s.projector,
       exercise: s.exercise,
       view: s.workspace,
+      casteljau: s.casteljau,
     });
     if (!fitsInLink(link)) {
       // a link no reader would open is not copied; the scene file holds any scene

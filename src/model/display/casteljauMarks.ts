@@ -1,0 +1,156 @@
+/**
+ * De Casteljau's construction at t on the canvas, as display-list marks (so the GL and Canvas 2D
+ * renderers, SVG, PNG and TikZ draw it like every other mark): the segment under u's Bézier
+ * control polygon (level 0, thin solid), level 1's three points and two dashed segments, level
+ * 2's two points and dotted segment, and a ring round p(t) (level 3); with the halves on, the
+ * two halves' control polygons under it all, the left in p0's colour and the right in p1's.
+ * Written before the other marks, so the handles and p(t) stay on top (display.ts).
+ *
+ * Each level has its own colour *and* line style, so the levels read apart without colour. Dashes
+ * and dots are short capsules and discs along the segment, spaced in CSS px (`cssPerUnit`) and
+ * capped per segment, so the construction never needs more than CASTELJAU_MARKS marks.
+ *
+ * Allocation convention: world points go through module-level buffers; nothing allocates per frame.
+ */
+import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../math/casteljau';
+import { stepAt } from '../lessons/lecture';
+import type { AppState } from '../state/intents';
+import { drawMatrix, sceneRowsGeometry, sceneT } from '../state/scene';
+import { MARK_FIELD, MARK_FLOATS } from './displayMarks';
+import { ENTRY_COLOR, rgb } from './palette';
+
+/**
+ * The construction's colours, as CSS hex: level 0 a neutral dark grey, level 1 olive, level 2
+ * indigo, the ring round p(t) near-black (the moving point keeps its orange). Each ≥ 4.5:1 on
+ * white and on the canvas background, so the panel's list can print its points in them.
+ */
+export const CASTELJAU_COLOR = {
+  level0: '#55554F',
+  level1: '#6B6B00',
+  level2: '#3A2A91',
+  level3: '#1F2430',
+} as const;
+
+/** The most marks the construction writes (polygon, levels, ring, halves; see the module note). */
+export const CASTELJAU_MARKS = 48;
+/** Dashes per level-1 segment and dots on level 2's segment, at most. */
+const MAX_DASHES = 8;
+const MAX_DOTS = 12;
+/** Dash period and dot period along a segment, CSS px at scale 1. */
+const DASH_PERIOD_PX = 14;
+const DOT_PERIOD_PX = 9;
+
+type Rgb = readonly [number, number, number];
+const L0: Rgb = rgb(CASTELJAU_COLOR.level0);
+const L1: Rgb = rgb(CASTELJAU_COLOR.level1);
+const L2: Rgb = rgb(CASTELJAU_COLOR.level2);
+const L3: Rgb = rgb(CASTELJAU_COLOR.level3);
+const LEFT_HALF: Rgb = rgb(ENTRY_COLOR.p0);
+const RIGHT_HALF: Rgb = rgb(ENTRY_COLOR.p1);
+
+/** Is the construction on the canvas and in the panel for `state`: its toggle, or a step that shows it. */
+export const casteljauShown = (state: AppState): boolean =>
+  state.casteljau || stepAt(state.step).casteljau !== undefined;
+/** Are the two halves shown (the toggle with the construction, or a step that ends with them)? */
+export const casteljauHalvesShown = (state: AppState): boolean =>
+  casteljauShown(state) && (state.casteljauHalves || stepAt(state.step).casteljau === 'halves');
+
+const c = new Float64Array(CASTELJAU_FLOATS);
+let target: Float64Array = new Float64Array(0);
+let n = 0;
+let px = 1;
+
+function put(ax: number, ay: number, bx: number, by: number, col: Rgb, alpha: number, radius: number, ring: number) {
+  const o = n * MARK_FLOATS;
+  if (o + MARK_FLOATS > target.length)
+    throw new Error(`display list: more than ${target.length / MARK_FLOATS} marks (the preallocated array is full)`);
+  const F = MARK_FIELD;
+  target[o + F.ax] = ax;
+  target[o + F.ay] = ay;
+  target[o + F.bx] = bx;
+  target[o + F.by] = by;
+  target[o + F.r] = col[0];
+  target[o + F.g] = col[1];
+  target[o + F.b] = col[2];
+  target[o + F.alpha] = alpha;
+  target[o + F.radius] = radius * px;
+  target[o + F.head] = 0;
+  target[o + F.ring] = ring * px;
+  target[o + F.inset] = 0;
+  n++;
+}
+
+const at = (i: number): number => c[i] ?? 0;
+
+/** A segment between the points at float indices i and j, as one capsule. */
+function solid(i: number, j: number, col: Rgb, alpha: number, radius: number) {
+  put(at(i), at(i + 1), at(j), at(j + 1), col, alpha, radius, 0);
+}
+
+/** Dashes (capsules on 55 % of each period) from point i to point j. */
+function dashed(i: number, j: number, col: Rgb, cssPerUnit: number) {
+  const ax = at(i);
+  const ay = at(i + 1);
+  const dx = at(j) - ax;
+  const dy = at(j + 1) - ay;
+  const len = Math.hypot(dx, dy) * cssPerUnit;
+  const k = Math.max(1, Math.min(MAX_DASHES, Math.round(len / (DASH_PERIOD_PX * px))));
+  for (let d = 0; d < k; d++) {
+    const s0 = d / k;
+    const s1 = (d + 0.55) / k;
+    put(ax + s0 * dx, ay + s0 * dy, ax + s1 * dx, ay + s1 * dy, col, 1, 1.5, 0);
+  }
+}
+
+/** Dots (discs) from point i to point j, both ends included. */
+function dotted(i: number, j: number, col: Rgb, cssPerUnit: number) {
+  const ax = at(i);
+  const ay = at(i + 1);
+  const dx = at(j) - ax;
+  const dy = at(j + 1) - ay;
+  const len = Math.hypot(dx, dy) * cssPerUnit;
+  const k = Math.max(1, Math.min(MAX_DOTS - 1, Math.round(len / (DOT_PERIOD_PX * px))));
+  for (let d = 0; d <= k; d++)
+    put(ax + (d / k) * dx, ay + (d / k) * dy, ax + (d / k) * dx, ay + (d / k) * dy, col, 1, 1.8, 0);
+}
+
+/** A point of the construction (float index i) as a disc with a white outline. */
+function disc(i: number, col: Rgb, radius: number) {
+  put(at(i), at(i + 1), at(i), at(i + 1), col, 1, radius, 1.5);
+}
+
+/**
+ * Write the construction's marks for `state` into `out` from mark 0 (sizes × `scale`; dashes
+ * spaced at `cssPerUnit` CSS px per world unit); returns how many were written (0 when it is off).
+ */
+export function writeCasteljauMarks(state: AppState, scale: number, cssPerUnit: number, out: Float64Array): number {
+  if (!casteljauShown(state)) return 0;
+  const { scene } = state;
+  casteljauOfBasis(sceneRowsGeometry(scene), drawMatrix(scene), sceneT(scene), c);
+  target = out;
+  n = 0;
+  px = scale;
+  if (casteljauHalvesShown(state)) {
+    // Left half P0 Q0 R0 S, right half S R1 Q2 P3 (casteljau.ts), wide and translucent underneath.
+    solid(0, 8, LEFT_HALF, 0.4, 4.5);
+    solid(8, 14, LEFT_HALF, 0.4, 4.5);
+    solid(14, 18, LEFT_HALF, 0.4, 4.5);
+    solid(18, 16, RIGHT_HALF, 0.4, 4.5);
+    solid(16, 12, RIGHT_HALF, 0.4, 4.5);
+    solid(12, 6, RIGHT_HALF, 0.4, 4.5);
+  }
+  // Level 0: the control polygon P0 P1 P2 P3.
+  solid(0, 2, L0, 0.85, 1.2);
+  solid(2, 4, L0, 0.85, 1.2);
+  solid(4, 6, L0, 0.85, 1.2);
+  // Level 1: Q0 Q1 and Q1 Q2, dashed; level 2: R0 R1, dotted.
+  dashed(8, 10, L1, cssPerUnit);
+  dashed(10, 12, L1, cssPerUnit);
+  dotted(14, 16, L2, cssPerUnit);
+  for (let i = 0; i <= 6; i += 2) disc(i, L0, 4);
+  for (let i = 8; i <= 12; i += 2) disc(i, L1, 5);
+  for (let i = 14; i <= 16; i += 2) disc(i, L2, 5);
+  // Level 3 is p(t): a ring the moving point's own disc sits in.
+  disc(18, L3, 10);
+  return n;
+}
