@@ -109,7 +109,8 @@ export const BASES_EXERCISES: readonly BasesExercise[] = [
     instructions: `The rows G0 … G3 are given and stay put (choose “Keep: the numbers”). Type a 4×4 matrix M so that [t³ t² t 1] · M · G draws the dashed curve (within ${BASES_TOLERANCE}). Hint: the dashed curve starts at G0 and ends at G3.`,
     start: geometryOfRows(GIVEN),
     target: GIVEN_TARGET,
-    step: 18,
+    // custom-matrix; a step inserted before it moves this number (a unit test checks the id)
+    step: 19,
     basis: 'custom',
     check(scene) {
       if (!otherBasis(scene))

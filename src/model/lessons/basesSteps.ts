@@ -10,6 +10,7 @@ import {
   manyBasesStep,
   vertexShaderStep,
 } from './basesLesson';
+import { repeatedLerpStep } from './casteljauLesson';
 import { type LectureStep, sideBySide } from './lessonStep';
 
 /** What every bases step shows: one segment with its handles (the basis's rows), the moving point. */
@@ -39,6 +40,16 @@ export const BASES_STEPS: readonly LectureStep[] = [
     focus: ['step', 'basis'],
     basis: 'bezier',
     ...sideBySide(bezierStep),
+  },
+  {
+    id: 'repeated-lerp',
+    title: 'Bézier as repeated lerp',
+    say: 'Lerp the four Bézier points at t, then the three results, then the two: the lecture’s step 1 three times over lands on p(t), and the outer points are the two halves.',
+    ...BASES_STEP,
+    focus: ['step', 'basis'],
+    basis: 'bezier',
+    casteljau: 'halves',
+    ...sideBySide(repeatedLerpStep),
   },
   {
     id: 'b-spline',

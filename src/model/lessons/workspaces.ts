@@ -94,10 +94,13 @@ export function defaultWorkspaceFor(scene: Pick<Scene, 'spline' | 'basis'>): Wor
 }
 
 /**
- * The side panels shown for workspace `id`; in a lecture step (`inStep`) the spline panel stays
- * hidden (the steps are the lecture's two knots; the step's maths carries the rest), and in
+ * The side panels shown for workspace `id`; in a lecture step (`inStep`) the spline and de
+ * Casteljau panels stay hidden (the steps are the lecture's two knots; the step's maths carries the rest), and in
  * linear mode (`hermite` false) the coefficients A–D, which belong to the cubic.
  */
 export function shownPanels(id: WorkspaceId, inStep: boolean, hermite: boolean): readonly SidePanel[] {
-  return workspaceById(id).panels.filter((p) => !(inStep && p === 'spline') && (hermite || p !== 'coef'));
+  // de Casteljau's panel too: a step's TeX carries its construction (casteljauLesson.ts)
+  return workspaceById(id).panels.filter(
+    (p) => !(inStep && (p === 'spline' || p === 'casteljau')) && (hermite || p !== 'coef'),
+  );
 }

@@ -13,6 +13,7 @@ import { gridStep } from '../../model/canvas/camera';
 import { knotLabel, type LabelId, labelAnchor, labelShown } from '../../model/canvas/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels, type Stroke } from '../../model/canvas/labelPlacement';
 import { formatNumber } from '../../model/core/format';
+import { casteljauShown } from '../../model/display/casteljauMarks';
 import type { DisplayList } from '../../model/display/display';
 import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
@@ -20,6 +21,7 @@ import type { AppState } from '../../model/state/intents';
 import { otherBasis } from '../../model/state/scene';
 import { entryLabelNodes, h, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
+import { createCasteljauLabels } from './casteljauLabels';
 
 /** The one record the stroke pass decodes marks into (no allocation per mark or frame). */
 const mark = createMark();
@@ -57,6 +59,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   knotEl.style.color = CANVAS_COLOR.knot;
   knotEl.hidden = true;
   layer.append(knotEl);
+  // de Casteljau's construction's names, placed with the others (casteljauLabels.ts)
+  const casteljau = createCasteljauLabels(layer);
   const xTicks: HTMLElement[] = [];
   const yTicks: HTMLElement[] = [];
   const tick = (pool: HTMLElement[], i: number): HTMLElement => {
@@ -76,7 +80,12 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   let tickH = 14;
   let tickFont = '';
   const anchors: LabelAnchor[] = [];
-  const out: Box[] = [...ids, 'knot'].map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
+  const out: Box[] = [...ids, 'knot', ...Array.from({ length: casteljau.count }, () => '')].map(() => ({
+    x: 0,
+    y: 0,
+    w: 0,
+    h: 0,
+  }));
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const _pt = vec2();
@@ -88,7 +97,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   const cb: [number, number] = [0, 0];
   const coloured = createMemo<[ReturnType<typeof segmentRgb>]>();
   // What the labels were placed for, and what their fixed layout (axis numbers, note, view bar) was.
-  const placed = createMemo<[AppState['scene'], View, number, boolean, number]>();
+  const placed = createMemo<[AppState['scene'], View, number, boolean, number, boolean]>();
   const laidOut = createMemo<[View, number, boolean, AppState['scene']['mode'], AppState['scene']['basis']]>();
 
   // The handles' names: the lecture's p0, p1, p′0, p′1, or the active basis's rows (P0 … P3, A … D).
@@ -126,6 +135,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       size.set(id, { w: e.el.offsetWidth + 2, h: e.el.offsetHeight });
       e.el.hidden = hidden;
     }
+    casteljau.measure();
     const probe = tick(xTicks, 0);
     const cs = getComputedStyle(probe);
     tickFont = `${cs.fontSize} ${cs.fontFamily}`;
@@ -140,7 +150,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
 
   return {
     update(state, view, list) {
-      if (!placed.changed(state.scene, view, state.step, state.projector, state.selectedKnot)) return;
+      if (!placed.changed(state.scene, view, state.step, state.projector, state.selectedKnot, casteljauShown(state)))
+        return;
       const sameFrame = !laidOut.changed(view, state.step, state.projector, state.scene.mode, state.scene.basis);
       const W = view.cssWidth;
       const H = view.cssHeight;
@@ -282,6 +293,9 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         anchors.push({ x: a.x, y: a.y, r: a.r, w: s.w + arrowW, h: s.h });
         shown.push(id);
       }
+      // the construction's names after the handles' and p(t)'s, before the knot's (the last)
+      const castFrom = anchors.length;
+      const castCount = casteljau.anchors(state, view, scale, anchors);
       const k = knotLabel(state, view, scale);
       knotEl.hidden = k === null;
       if (k) {
@@ -293,6 +307,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         anchors.push({ x: k.x, y: k.y, r: k.r, w, h: s.h });
       }
       placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(view, anchors, list));
+      casteljau.place(out, castFrom, castCount);
       const kb = k ? out[anchors.length - 1] : undefined;
       if (kb) knotEl.style.transform = `translate(${kb.x.toFixed(1)}px, ${kb.y.toFixed(1)}px)`;
       for (let i = 0; i < shown.length; i++) {

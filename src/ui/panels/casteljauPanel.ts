@@ -1,41 +1,36 @@
 /**
  * The Bases workspace's de Casteljau panel: the construction's toggle, the two halves' toggle
- * (with the sentence naming their points), the list "de Casteljau construction" (one item per
- * level, casteljauText.ts), and the construction's labels on the canvas (Q0 … Q2, R0, R1 in
- * their level's colour; p(t) and the handles keep their own labels).
+ * (with the sentence naming their points), Split at t (button and key S), and the list "de
+ * Casteljau construction" (one item per level, casteljauText.ts). Its canvas labels are
+ * canvasLabels.ts's (casteljauLabels.ts).
  *
  * The list is text for reading, not a live region: like the spoken panels (speechPanel.ts) it is
  * rewritten when a drag ends, when it is first shown, and otherwise at most every
  * SPEECH_THROTTLE_MS while t is scrubbed or played, with a trailing write so the last value lands.
- * The labels follow every frame the scene or view changes (a transform per label, no layout read).
  */
-import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../math/casteljau';
-import { type View, worldToCssInto } from '../../math/space';
-import { CASTELJAU_HALVES_TEXT, CASTELJAU_NAMES, casteljauItems } from '../../model/bases/casteljauText';
-import { CASTELJAU_COLOR, casteljauHalvesShown, casteljauShown } from '../../model/display/casteljauMarks';
-import { stepAt } from '../../model/lessons/lecture';
+import { CASTELJAU_HALVES_TEXT, casteljauItems } from '../../model/bases/casteljauText';
+import { casteljauHalvesShown, casteljauShown } from '../../model/display/casteljauMarks';
+import { stepAt, stepNumber } from '../../model/lessons/lecture';
+import { splitAtT } from '../../model/state/casteljauSplit';
 import type { AppState } from '../../model/state/intents';
-import { drawMatrix, sceneRowsGeometry, sceneT } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
-import { byId, h, patchText, setHidden } from '../kit/dom';
+import { byId, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
+import type { Notice } from '../kit/notice';
 import { SPEECH_THROTTLE_MS } from '../kit/speechPanel';
 
 /** The panel. */
 export interface CasteljauPanel {
-  update(state: AppState, view: View): void;
+  update(state: AppState): void;
 }
 
-/** Labelled points: level 1's three and level 2's two (float index in a construction, name, colour). */
-const LABELLED: readonly { readonly at: number; readonly name: string; readonly color: string }[] = [
-  ...[0, 1, 2].map((i) => ({ at: 8 + 2 * i, name: CASTELJAU_NAMES[1]?.[i] ?? '', color: CASTELJAU_COLOR.level1 })),
-  ...[0, 1].map((i) => ({ at: 14 + 2 * i, name: CASTELJAU_NAMES[2]?.[i] ?? '', color: CASTELJAU_COLOR.level2 })),
-];
-/** How far a label sits from its point, CSS px (up and to the left, clear of the 5 px disc). */
-const LABEL_OFFSET_PX = 8;
-
 /** Build the panel on index.html's #casteljau-panel and the canvas label layer. */
-export function createCasteljauPanel(doc: Document, store: Store, invalidate: () => void): CasteljauPanel {
+export function createCasteljauPanel(
+  doc: Document,
+  store: Store,
+  invalidate: () => void,
+  notice: Notice,
+): CasteljauPanel {
   const on = byId(doc, 'casteljau-on', HTMLInputElement);
   const halves = byId(doc, 'casteljau-halves', HTMLInputElement);
   const halvesField = byId(doc, 'casteljau-halves-field', HTMLElement);
@@ -44,23 +39,37 @@ export function createCasteljauPanel(doc: Document, store: Store, invalidate: ()
   patchText(halvesNote, CASTELJAU_HALVES_TEXT);
   on.addEventListener('change', () => store.dispatch({ type: 'casteljau', on: on.checked }));
   halves.addEventListener('change', () => store.dispatch({ type: 'casteljauHalves', on: halves.checked }));
+  // Split at t: the pure check first, so a refusal changes nothing and says why (casteljauSplit.ts).
+  const split = () => {
+    const before = store.state;
+    const r = splitAtT(before);
+    if (!r.ok) {
+      notice.show(r.errors.join(' '), 'error');
+      return;
+    }
+    store.dispatch({ type: 'spline', edit: r.value });
+    // The split was asked for here: Explore stays in this workspace (a third knot would open Spline).
+    if (before.step === 0 && before.workspace === 'bases') store.dispatch({ type: 'setWorkspace', workspace: 'bases' });
+    notice.show(
+      'Split at t: the two halves are two segments now, meeting at p(t) and drawing the same curve. Undo joins them again.',
+    );
+  };
+  byId(doc, 'casteljau-split', HTMLButtonElement).addEventListener('click', split);
+  doc.addEventListener('keydown', (e) => {
+    // only while the construction is drawn: S then means the split it shows
+    if (casteljauShown(store.state) && splitKey(e)) {
+      e.preventDefault();
+      split();
+    }
+  });
+  // Level 1 is the lecture's step 1 three times: one click goes there (the clicker comes back).
+  const step1 = byId(doc, 'casteljau-step1', HTMLElement);
+  byId(doc, 'casteljau-step1-go', HTMLButtonElement).addEventListener('click', () =>
+    store.dispatch({ type: 'setStep', step: stepNumber('linear') ?? 1 }),
+  );
   const items = [0, 1, 2, 3].map(() => list.appendChild(doc.createElement('li')));
 
-  const layer = byId(doc, 'canvas-labels', HTMLElement);
-  const labels = LABELLED.map(({ name, color }) => {
-    const m = /^(.*?)(\d+)$/.exec(name);
-    const el = h('span', { class: 'canvas-label canvas-label--casteljau', 'data-label': `casteljau-${name}` });
-    el.append(m?.[1] ?? name, h('sub', {}, m?.[2] ?? ''));
-    el.style.color = color;
-    el.hidden = true;
-    layer.append(el);
-    return el;
-  });
-  const k = new Float64Array(CASTELJAU_FLOATS);
-  const css: [number, number] = [0, 0];
-
   const toggles = createMemo<[boolean, boolean, boolean, boolean]>();
-  const placed = createMemo<[AppState['scene'], View, boolean]>();
   const written = createMemo<[AppState['scene']]>();
   let lastWrite = Number.NEGATIVE_INFINITY;
   let due = false;
@@ -78,7 +87,7 @@ export function createCasteljauPanel(doc: Document, store: Store, invalidate: ()
   };
 
   return {
-    update(state, view) {
+    update(state) {
       const shown = casteljauShown(state);
       const halvesOn = casteljauHalvesShown(state);
       // A step that draws the construction owns it: its toggles show what the step shows.
@@ -91,18 +100,8 @@ export function createCasteljauPanel(doc: Document, store: Store, invalidate: ()
         setHidden(halvesField, false);
         setHidden(halvesNote, !halvesOn);
         setHidden(list, !shown);
+        setHidden(step1, !shown);
         if (!shown) written.forget();
-      }
-      if (placed.changed(state.scene, view, shown)) {
-        if (shown) casteljauOfBasis(sceneRowsGeometry(state.scene), drawMatrix(state.scene), sceneT(state.scene), k);
-        LABELLED.forEach(({ at }, i) => {
-          const el = labels[i];
-          if (!el) return;
-          el.hidden = !shown;
-          if (!shown) return;
-          worldToCssInto(view, k[at] ?? 0, k[at + 1] ?? 0, css);
-          el.style.transform = `translate(calc(${(css[0] - LABEL_OFFSET_PX).toFixed(1)}px - 100%), calc(${(css[1] - LABEL_OFFSET_PX).toFixed(1)}px - 100%))`;
-        });
       }
       if (!shown || !written.differs(state.scene)) return;
       if (state.active !== null) return; // mid-drag: the release writes
@@ -114,4 +113,21 @@ export function createCasteljauPanel(doc: Document, store: Store, invalidate: ()
       }
     },
   };
+}
+
+const TEXT_TYPES = new Set(['text', 'number', 'search', 'email', 'url', 'tel', 'password']);
+
+/** Is `e` the Split at t key: S, with no modifier, outside text fields and menus (their type-ahead)? */
+export function splitKey(
+  e: Pick<KeyboardEvent, 'key' | 'ctrlKey' | 'metaKey' | 'altKey' | 'target' | 'defaultPrevented'>,
+): boolean {
+  if (e.defaultPrevented || e.ctrlKey || e.metaKey || e.altKey || (e.key !== 's' && e.key !== 'S')) return false;
+  const el = e.target;
+  if (!(el instanceof HTMLElement)) return true;
+  const typing =
+    el.isContentEditable ||
+    el instanceof HTMLTextAreaElement ||
+    el instanceof HTMLSelectElement ||
+    (el instanceof HTMLInputElement && TEXT_TYPES.has(el.type));
+  return !typing && el.closest('[role="menu"]') === null;
 }

@@ -143,7 +143,7 @@ export function createPanels(
   );
   const lecture = createLecturePanel(doc, store, invalidate, hooks.notice);
   // de Casteljau's construction: its toggles, its list and its canvas labels (Bases workspace)
-  const casteljau = createCasteljauPanel(doc, store, invalidate);
+  const casteljau = createCasteljauPanel(doc, store, invalidate, hooks.notice);
   // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
   // the knot they come from (style.css: .by-knot). One segment keeps the lecture's look.
   const segmentNotes = [byId(doc, 'matrix-segment', HTMLElement), byId(doc, 'coef-segment', HTMLElement)];
@@ -226,7 +226,7 @@ export function createPanels(
       note.hidden = !hermite || otherBasis(state.scene); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view, list);
       canvasName.update(state);
-      casteljau.update(state, view);
+      casteljau.update(state);
       observer?.part(5);
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);

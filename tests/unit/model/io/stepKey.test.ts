@@ -38,10 +38,10 @@ const OLD_LINKS: readonly [hash: string, step: number, title: string][] = [
   ['#lesson=bases', 14, 'One cubic, many bases'],
   ['#lesson=bases&step=1', 14, 'One cubic, many bases'],
   ['#lesson=bases&step=2', 15, 'Bézier: why p0 + p′0/3'],
-  ['#lesson=bases&step=3', 16, 'B-spline: near, not through'],
-  ['#lesson=bases&step=4', 17, 'Catmull-Rom: through the middle two'],
-  ['#lesson=bases&step=5', 18, 'Type your own matrix'],
-  ['#lesson=bases&step=6', 19, 'The vertex shader'],
+  ['#lesson=bases&step=3', 17, 'B-spline: near, not through'], // after the inserted 16, 'Bézier as repeated lerp'
+  ['#lesson=bases&step=4', 18, 'Catmull-Rom: through the middle two'],
+  ['#lesson=bases&step=5', 19, 'Type your own matrix'],
+  ['#lesson=bases&step=6', 20, 'The vertex shader'],
 ];
 
 const stepOf = (hash: string): number | string => {

@@ -1,5 +1,5 @@
 /**
- * The bases lesson (steps 14–19): it follows the splines lesson, its links name the lesson,
+ * The bases lesson (steps 14–20): it follows the splines lesson, its links name the lesson,
  * entering a step shows the curve in the step's basis (the curve stays), asking for another basis
  * moves to the step that teaches it, and every typeset number is computed from the curve.
  */
@@ -19,7 +19,7 @@ import { defaultScene, lectureScene, sceneRows, sceneSegment, WORLD_FRAME } from
 import { createStore, initialState } from '../../../../src/model/state/store';
 import { expectClosePoint } from '../../helpers';
 
-const BASES_STEPS = [14, 15, 16, 17, 18, 19];
+const BASES_STEPS = [14, 15, 16, 17, 18, 19, 20];
 
 const at = (step: number): AppState => {
   const store = createStore(initialState(defaultScene()));
@@ -35,14 +35,15 @@ const read = (n: number, name: string, st: AppState): number => {
 };
 
 describe('the bases lesson follows the splines lesson', () => {
-  it('has six steps, counted within their lesson, each showing its basis', () => {
-    expect(LAST_STEP).toBe(19);
+  it('has seven steps, counted within their lesson, each showing its basis', () => {
+    expect(LAST_STEP).toBe(20);
     expect(lessonOf(14).id).toBe('bases');
-    expect(stepLabel(15)).toBe('Other bases 2 / 6');
+    expect(stepLabel(15)).toBe('Other bases 2 / 7');
     expect(stepAfter(13, 1)).toBe(14);
     expect(BASES_STEPS.map((n) => at(n).scene.basis.id)).toEqual([
       'hermite',
       'bezier',
+      'bezier', // Bézier as repeated lerp: the construction through the Bézier points
       'bspline',
       'catmull-rom',
       'custom', // the current matrix, typed: the same curve
@@ -61,7 +62,7 @@ describe('the bases lesson follows the splines lesson', () => {
 
   it('links say step=<id> (old links lesson=bases&step=k still read) and read back to the step and its basis', () => {
     const r = parseLink('#lesson=bases&step=3');
-    expect(r.ok && r.value.step).toBe(16);
+    expect(r.ok && r.value.step).toBe(17); // b-spline, after the inserted repeated-lerp step
     const store = createStore(initialState(defaultScene()));
     if (r.ok) store.dispatch({ type: 'load', ...r.value });
     expect(store.state.scene.basis.id).toBe('bspline');
@@ -78,7 +79,7 @@ describe('the bases lesson follows the splines lesson', () => {
     store.dispatch({ type: 'setBasis', basis: registeredChoice('monomial'), keep: 'curve' });
     expect(store.state.step).toBe(0);
     expect(store.state.scene.basis.id).toBe('monomial');
-    expect(basisStep('catmull-rom')).toBe(17);
+    expect(basisStep('catmull-rom')).toBe(18);
   });
 });
 
@@ -87,7 +88,7 @@ describe('the view in the bases lesson', () => {
     const store = createStore(initialState(defaultScene()));
     store.dispatch({ type: 'setStep', step: 14 });
     expect(store.state.frame).toEqual(WORLD_FRAME); // Hermite's handles fit the lecture's view
-    store.dispatch({ type: 'setStep', step: 17 }); // Catmull-Rom's P0 = p1 − 2p′0 is far below
+    store.dispatch({ type: 'setStep', step: 18 }); // Catmull-Rom's P0 = p1 − 2p′0 is far below
     expect(handlesInFrame(store.state.scene, WORLD_FRAME)).toBe(false);
     expect(handlesInFrame(store.state.scene, store.state.frame)).toBe(true);
     store.dispatch({ type: 'setStep', step: 7 });
@@ -111,8 +112,8 @@ describe('the bases lesson’s equations', () => {
   });
 
   it('the matrices are exact: ⅙ and ½ outside, never 0.1666…', () => {
-    expect(lessonStepTex(16).tex).toContain('\\tfrac{1}{6}\\begin{bmatrix}');
-    expect(lessonStepTex(17).tex).toContain('\\tfrac{1}{2}\\begin{bmatrix}');
+    expect(lessonStepTex(17).tex).toContain('\\tfrac{1}{6}\\begin{bmatrix}');
+    expect(lessonStepTex(18).tex).toContain('\\tfrac{1}{2}\\begin{bmatrix}');
     for (const n of BASES_STEPS) expect(lessonStepTex(n).tex).not.toMatch(/0\.16|0\.33|0\.5\b/);
   });
 
@@ -121,18 +122,18 @@ describe('the bases lesson’s equations', () => {
     const bz = at(15);
     expect(read(15, 'bezier.1.0', bz)).toBeCloseTo(g.p0[0] + g.dp0[0] / 3, 12);
     expect(read(15, 'bezier.1.1', bz)).toBeCloseTo(g.p0[1] + g.dp0[1] / 3, 12);
-    const bs = at(16);
+    const bs = at(17);
     const p0 = curvePoint(g, 0, HERMITE_MATRIX);
-    expect(read(16, 'end0.0', bs)).toBeCloseTo(p0[0], 9);
-    expect(read(16, 'end0.1', bs)).toBeCloseTo(p0[1], 9);
-    expect(Math.abs(read(16, 'bspline.1.0', bs) - p0[0])).toBeGreaterThan(0.1);
-    const cr = at(17);
-    expect(read(17, 'catmull-rom.1.0', cr)).toBeCloseTo(p0[0], 9);
+    expect(read(17, 'end0.0', bs)).toBeCloseTo(p0[0], 9);
+    expect(read(17, 'end0.1', bs)).toBeCloseTo(p0[1], 9);
+    expect(Math.abs(read(17, 'bspline.1.0', bs) - p0[0])).toBeGreaterThan(0.1);
+    const cr = at(18);
+    expect(read(18, 'catmull-rom.1.0', cr)).toBeCloseTo(p0[0], 9);
     const d1 = curveTangent(g, 1, HERMITE_MATRIX);
-    expect(read(17, 'end3.0', cr)).toBeCloseTo(d1[0], 9);
-    expect(read(17, 'end3.1', cr)).toBeCloseTo(d1[1], 9);
-    const sh = at(19);
-    expect(read(19, 'active.0.0', sh)).toBeCloseTo(sceneRows(sh.scene)[0][0], 12);
+    expect(read(18, 'end3.0', cr)).toBeCloseTo(d1[0], 9);
+    expect(read(18, 'end3.1', cr)).toBeCloseTo(d1[1], 9);
+    const sh = at(20);
+    expect(read(20, 'active.0.0', sh)).toBeCloseTo(sceneRows(sh.scene)[0][0], 12);
   });
 });
 
@@ -201,7 +202,7 @@ describe('the bases exercises check themselves', () => {
     store.dispatch({ type: 'setStep', step: 3 });
     store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
     store.dispatch({ type: 'setExercise', id: 'type-matrix' });
-    expect(store.state.step).toBe(18);
+    expect(store.state.step).toBe(19);
     expect(store.state.scene.basis.id).toBe('custom');
     expect(checkExercise(e, store.state.scene).pass).toBe(false); // Hermite's M typed: another curve
     const bernstein = customChoice(choiceExact(registeredChoice('bezier')));

@@ -35,7 +35,7 @@ const SPLINE_STEPS = [9, 10, 11, 12, 13];
 describe('the splines lesson follows the seed lecture', () => {
   it('has five steps after the eight, counted within their lesson', () => {
     expect(LECTURE_LENGTH).toBe(8);
-    expect(LAST_STEP).toBe(19); // the bases lesson follows (steps 14–19)
+    expect(LAST_STEP).toBe(20); // the bases lesson follows (steps 14–20)
     expect(STEPS.slice(9, 14).map((s) => s.title)).toEqual([
       'Joining two segments',
       'C0, G1, C1',
