@@ -29,6 +29,21 @@ const listItems = (page: Page) =>
   page.locator('ol[aria-label="de Casteljau construction"] > li').evaluateAll((els) => els.map((el) => el.textContent));
 
 describe('de Casteljau’s construction', () => {
+  it('Split at t makes two segments meeting at p(t); Undo joins them; elsewhere it says why', async () => {
+    const page = await openApp(e, '#casteljau=1');
+    await page.click('#casteljau-split');
+    expect((await scene(page)).spline.knots).toHaveLength(3);
+    expect(await page.getAttribute('#tab-bases', 'aria-selected')).toBe('true');
+    await page.keyboard.press('Control+z');
+    expect((await scene(page)).spline.knots).toHaveLength(2);
+    await page.selectOption('#basis-select', 'bezier');
+    await page.locator('#casteljau-on').focus();
+    await page.keyboard.press('s');
+    expect((await scene(page)).spline.knots).toHaveLength(2);
+    expect(await page.textContent('#notice')).toContain('Switch the basis to Hermite');
+    await page.context().close();
+  });
+
   it('opens from its link, and its list follows a real slider move', async () => {
     const page = await openApp(e, '#casteljau=1');
     expect(await page.getAttribute('#tab-bases', 'aria-selected')).toBe('true');
@@ -52,21 +67,6 @@ describe('de Casteljau’s construction', () => {
     const items = await listItems(page);
     expect(items).toEqual(casteljauItems(await scene(page)));
     expect(items[3]).toMatch(/^Level 3, the lerp at t = 0\.[67]\d of level 2, on the curve: p\(t\) = \(−?\d/);
-    await page.context().close();
-  });
-
-  it('Split at t makes two segments meeting at p(t); Undo joins them; elsewhere it says why', async () => {
-    const page = await openApp(e, '#casteljau=1');
-    await page.click('#casteljau-split');
-    expect((await scene(page)).spline.knots).toHaveLength(3);
-    expect(await page.getAttribute('#tab-bases', 'aria-selected')).toBe('true');
-    await page.keyboard.press('Control+z');
-    expect((await scene(page)).spline.knots).toHaveLength(2);
-    await page.selectOption('#basis-select', 'bezier');
-    await page.locator('#casteljau-on').focus();
-    await page.keyboard.press('s');
-    expect((await scene(page)).spline.knots).toHaveLength(2);
-    expect(await page.textContent('#notice')).toContain('Switch the basis to Hermite');
     await page.context().close();
   });
 

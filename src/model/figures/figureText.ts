@@ -10,13 +10,14 @@ import { gridStep } from '../canvas/camera';
 import { LABEL_IDS, type LabelId, labelAnchor, labelShown } from '../canvas/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from '../canvas/labelPlacement';
 import { formatNumber, MINUS } from '../core/format';
+import { casteljauFigureAnchors } from '../display/casteljauLabels';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
 import type { AppState } from '../state/intents';
 
 /** One positioned text of a figure. */
 export interface FigureText {
   /** What it names: a handle, the moving point, or an axis number. */
-  readonly kind: GeometryKey | 'pt' | 'axis';
+  readonly kind: GeometryKey | 'pt' | 'axis' | 'casteljau';
   /** Plain Unicode text (p₀, p′₁, p(t), −1). */
   readonly text: string;
   /** The same in LaTeX (math mode included), in the lecture's notation. */
@@ -99,12 +100,20 @@ export function figureTexts(state: AppState, view: View): FigureText[] {
     anchors.push({ x: a.x, y: a.y, r: a.r, w: width(text, labelSize), h });
     shown.push({ id, text });
   }
+  // de Casteljau's level points, placed with the others as on screen (casteljauLabels.ts)
+  const castFrom = anchors.length;
+  const cast = casteljauFigureAnchors(state, view, scale, (t) => width(t, labelSize), Math.ceil(labelSize * 1.2));
+  for (const c of cast) anchors.push(c.anchor);
   const boxes: Box[] = anchors.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
   placeLabels(anchors, obstacles, W, H, boxes);
   shown.forEach(({ id, text }, i) => {
     const b = boxes[i] ?? { x: 0, y: 0, w: 0, h: 0 };
     const color = id === 'pt' ? CANVAS_COLOR.pointText : ENTRY_COLOR[id];
     out.push({ kind: id, text, tex: LABEL_TEX[id], x: b.x, y: b.y, w: b.w, h: b.h, size: labelSize, color });
+  });
+  cast.forEach(({ text, tex, color }, i) => {
+    const b = boxes[castFrom + i] ?? { x: 0, y: 0, w: 0, h: 0 };
+    out.push({ kind: 'casteljau', text, tex, x: b.x, y: b.y, w: b.w, h: b.h, size: labelSize, color });
   });
   return out;
 }
