@@ -142,6 +142,11 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return s.workspace === intent.workspace ? s : { ...s, workspace: intent.workspace };
     case 'setProjector':
       return s.projector === intent.on ? s : { ...s, projector: intent.on };
+    // De Casteljau's construction and its halves are views of the segment under u: no scene changes.
+    case 'casteljau':
+      return s.casteljau === intent.on ? s : { ...s, casteljau: intent.on };
+    case 'casteljauHalves':
+      return s.casteljauHalves === intent.on ? s : { ...s, casteljauHalves: intent.on };
     case 'setExercise': {
       if (s.exercise === intent.id) return s;
       // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
@@ -173,6 +178,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
         showWeights,
         lessonScenes,
         workspace,
+        casteljau: intent.casteljau ?? s.casteljau,
       };
     }
     case 'resetLesson': {
@@ -288,6 +294,8 @@ export const initialState = (scene: Scene): AppState => ({
   workspace: DEFAULT_WORKSPACE,
   lessonScenes: {},
   placedRows: NO_PLACED,
+  casteljau: false,
+  casteljauHalves: false,
 });
 
 /** Create a store holding `initial`. */
