@@ -535,10 +535,10 @@ describe('accessibility and look', () => {
     const c = canvas().getBoundingClientRect();
     const rect = (id: string) => document.getElementById(id)?.getBoundingClientRect() ?? new DOMRect();
     expect(c.width).toBeGreaterThan(380);
-    // the title and the lecture's navigation come first, then the canvas, then the plots and the rest
-    expect(rect('step-panel').bottom).toBeLessThanOrEqual(c.top);
-    expect(rect('step-next').bottom).toBeLessThanOrEqual(c.top);
+    // the canvas comes first, then the plots, then the lecture's navigation and the rest
     expect(rect('basis-plot').top).toBeGreaterThanOrEqual(c.bottom);
+    expect(rect('step-panel').top).toBeGreaterThanOrEqual(rect('basis-plot').bottom);
+    expect(rect('step-next').top).toBeGreaterThanOrEqual(rect('basis-plot').bottom);
     expect(rect('tools-panel').top).toBeGreaterThanOrEqual(c.bottom);
     expect(document.documentElement.scrollWidth).toBeLessThanOrEqual(390);
   });

@@ -3,8 +3,10 @@
  * capture, so a fast drag or one that leaves the canvas keeps its handle. The grab offset is kept,
  * so a handle never jumps to the pointer. Any knot's handle drags (a `setKnot` spline edit; the
  * other tangent follows the knot's join, a computed rule becomes manual) and pressing one selects
- * its knot. Off the handles: drag pans, two fingers pinch-zoom, the wheel zooms about the pointer;
- * a double-click on the curve inserts a knot there (the shape stays), elsewhere appends one.
+ * its knot. Off the handles: a mouse or pen drag pans, two fingers pan and zoom (model/canvas/
+ * pinch.ts), the wheel zooms about the pointer; one finger on empty canvas is left to the page,
+ * which scrolls (style.css: touch-action pan-y), so a phone's long page is never trapped under the
+ * canvas. A double-click on the curve inserts a knot there (the shape stays), elsewhere appends one.
  */
 import { type CssPt, cssPt, cssToWorld, fitView, type View, worldPt, worldToCss } from '../../math/space';
 import { dragValue, gridStep, panBy, roundShown, zoomAt } from '../../model/canvas/camera';
@@ -18,6 +20,7 @@ import {
   hitTest,
   parseHandle,
 } from '../../model/canvas/handles';
+import { pinchFrame } from '../../model/canvas/pinch';
 import { lessonOf } from '../../model/lessons/lecture';
 import type { SplineEdit } from '../../model/state/sceneEdit';
 import { sceneEdit } from '../../model/state/sceneEdit';
@@ -105,26 +108,13 @@ export function attachCanvasInput(
     }
     const was = loose.get(e.pointerId);
     if (was) {
-      const cur = current();
       if (loose.size === 1) {
-        store.dispatch({ type: 'setFrame', frame: panBy(cur, q[0] - was[0], q[1] - was[1]) });
+        // one finger is the page's scroll (the browser takes it); a mouse or a pen pans
+        if (e.pointerType !== 'touch')
+          store.dispatch({ type: 'setFrame', frame: panBy(current(), q[0] - was[0], q[1] - was[1]) });
       } else {
-        // pinch: the midpoint follows the fingers, the scale follows their distance
-        const [a, b] = [...loose.entries()];
-        const other = a && a[0] !== e.pointerId ? a[1] : b?.[1];
-        if (other) {
-          const mid0 = cssPt((was[0] + other[0]) / 2, (was[1] + other[1]) / 2);
-          const mid1 = cssPt((q[0] + other[0]) / 2, (q[1] + other[1]) / 2);
-          const d0 = Math.hypot(was[0] - other[0], was[1] - other[1]);
-          const d1 = Math.hypot(q[0] - other[0], q[1] - other[1]);
-          const panned = fitView(
-            panBy(cur, mid1[0] - mid0[0], mid1[1] - mid0[1]),
-            cur.cssWidth,
-            cur.cssHeight,
-            cur.dpr,
-          );
-          store.dispatch({ type: 'setFrame', frame: zoomAt(panned, mid1, d0 > 4 ? d1 / d0 : 1) });
-        }
+        const other = [...loose.entries()].find(([id]) => id !== e.pointerId)?.[1];
+        if (other) store.dispatch({ type: 'setFrame', frame: pinchFrame(current(), [was, other], [q, other]) });
       }
       loose.set(e.pointerId, q);
       return;
@@ -199,6 +189,15 @@ export function attachCanvasInput(
   };
   canvas.addEventListener('dblclick', onDoubleClick);
 
+  // A finger on a handle drags it, two fingers pinch: neither may start the page's scroll, which
+  // touch-action pan-y would otherwise begin (and cancel the pointers with). Touch events are
+  // the only ones whose default is the scroll, so these two listeners are not passive.
+  const onTouch = (e: TouchEvent) => {
+    if ((drag || loose.size >= 2 || e.touches.length >= 2) && e.cancelable) e.preventDefault();
+  };
+  canvas.addEventListener('touchstart', onTouch, { passive: false });
+  canvas.addEventListener('touchmove', onTouch, { passive: false });
+
   const listeners: [string, (e: PointerEvent) => void][] = [
     ['pointerdown', onDown],
     ['pointermove', onMove],
@@ -211,6 +210,8 @@ export function attachCanvasInput(
   return () => {
     for (const [type, f] of listeners) canvas.removeEventListener(type, f as EventListener);
     canvas.removeEventListener('wheel', onWheel);
+    canvas.removeEventListener('touchstart', onTouch);
+    canvas.removeEventListener('touchmove', onTouch);
     canvas.removeEventListener('dblclick', onDoubleClick);
   };
 }
