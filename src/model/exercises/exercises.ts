@@ -1,6 +1,9 @@
 /**
  * Exercises that check themselves. Each check is pure: a scene in, a verdict and a sentence out.
  */
+
+import { arcLengthOf } from '../../math/arcLength';
+import { CUSP_TOLERANCE, cuspsOf } from '../../math/features';
 import {
   coefficients,
   curvePoint,
@@ -239,16 +242,21 @@ export const EXERCISES: readonly Exercise[] = [
     start: START,
     step: 2,
     check(scene) {
-      const s = slowestPoint(sceneSegment(scene), basisFor(scene.mode));
-      const pass = s.relativeSpeed < 0.06 && s.turnDegrees > 120;
-      return pass
+      // The features list's own test (one cusp tolerance, src/math/features.ts), so the exercise
+      // passes exactly when the Derivatives workspace lists a cusp.
+      const g = sceneSegment(scene);
+      const m = basisFor(scene.mode);
+      const cusp = cuspsOf(arcLengthOf(g, m))[0];
+      const s = slowestPoint(g, m);
+      const need = formatNumber(CUSP_TOLERANCE * 100, 0);
+      return cusp !== undefined
         ? {
             pass: true,
-            message: `A cusp at t ≈ ${formatNumber(s.t, 2)}: the speed drops to ${formatNumber(s.relativeSpeed * 100, 1)}% of its mean and the curve turns ${formatNumber(s.turnDegrees, 0)}°.`,
+            message: `A cusp at t ≈ ${formatNumber(cusp, 2)}: the speed drops to ${formatNumber(s.relativeSpeed * 100, 1)}% of its mean and the curve turns back.`,
           }
         : {
             pass: false,
-            message: `Slowest at t ≈ ${formatNumber(s.t, 2)} with ${formatNumber(s.relativeSpeed * 100, 0)}% of the mean speed (need < 6%) and a ${formatNumber(s.turnDegrees, 0)}° turn (need > 120°). Hint: p′(½) = 1.5(p1 − p0) − 0.25(p′0 + p′1).`,
+            message: `Slowest at t ≈ ${formatNumber(s.t, 2)} with ${formatNumber(s.relativeSpeed * 100, 0)}% of the mean speed (need ≤ ${need}%, with the curve turning back there). Hint: p′(½) = 1.5(p1 − p0) − 0.25(p′0 + p′1).`,
           };
     },
   },
