@@ -53,7 +53,7 @@ describe('the first view', () => {
 
   it('every workspace’s side column is at most two screens tall at 1366×768', async () => {
     const page = await openApp(e);
-    for (const id of ['hermite', 'spline', 'bases', 'forms', 'shader']) {
+    for (const id of ['hermite', 'spline', 'bases', 'forms', 'shader', 'derivatives']) {
       await page.click(`#tab-${id}`);
       await frames(page);
       const tall = await page.evaluate(() => document.getElementById('panels')?.scrollHeight ?? 0);
@@ -77,15 +77,15 @@ describe('the tab bar', () => {
     expect((await appState(page)).step).toBe(0); // the arrow moved the tab, not the lecture
     await page.keyboard.press('End');
     await frames(page);
-    expect(await selectedTab(page)).toBe('tab-shader');
-    expect(await page.isVisible('#shader-panel')).toBe(true);
+    expect(await selectedTab(page)).toBe('tab-derivatives');
+    expect(await page.isVisible('#derivatives-panel')).toBe(true);
     expect(await page.isVisible('#spline-panel')).toBe(false);
     await page.keyboard.press('ArrowRight'); // wraps round
     await frames(page);
     expect(await selectedTab(page)).toBe('tab-hermite');
     await page.keyboard.press('ArrowLeft');
     await frames(page);
-    expect(await selectedTab(page)).toBe('tab-shader');
+    expect(await selectedTab(page)).toBe('tab-derivatives');
     await page.keyboard.press('Home');
     await frames(page);
     expect(await selectedTab(page)).toBe('tab-hermite');
@@ -114,8 +114,10 @@ describe('view= in the link', () => {
   });
 
   it('an unknown workspace refuses the link with a sentence naming the key', async () => {
-    const page = await openApp(e, '#p1=1,0&view=derivatives');
-    expect(await page.textContent('#notice')).toContain('view must be one of hermite, spline, bases, forms, shader');
+    const page = await openApp(e, '#p1=1,0&view=hodograph');
+    expect(await page.textContent('#notice')).toContain(
+      'view must be one of hermite, spline, bases, forms, shader, derivatives',
+    );
     expect((await appState(page)).scene.geometry.p1).not.toEqual([1, 0]);
     expect(await selectedTab(page)).toBe('tab-hermite');
     await page.context().close();

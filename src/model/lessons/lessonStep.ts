@@ -25,7 +25,8 @@ export type PanelId =
   | 'bases'
   | 'custom'
   | 'forms'
-  | 'shader';
+  | 'shader'
+  | 'derivatives';
 
 /** Every panel id, in the page's order (the `panels=` link key takes these). */
 export const PANEL_IDS: readonly PanelId[] = [
@@ -39,6 +40,7 @@ export const PANEL_IDS: readonly PanelId[] = [
   'coef',
   'forms',
   'shader',
+  'derivatives',
 ];
 
 export type { LessonId } from './lessonId';

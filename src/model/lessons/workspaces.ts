@@ -11,7 +11,16 @@ import type { WorkspaceId } from './workspaceId';
 export type { WorkspaceId } from './workspaceId';
 
 /** A panel of the side column (each is one section of index.html). */
-export type SidePanel = 'tools' | 'matrix' | 'coef' | 'spline' | 'bases' | 'custom' | 'forms' | 'shader';
+export type SidePanel =
+  | 'tools'
+  | 'matrix'
+  | 'coef'
+  | 'spline'
+  | 'bases'
+  | 'custom'
+  | 'forms'
+  | 'shader'
+  | 'derivatives';
 
 /** One workspace: its link name, its tab's label and the panels it holds, in the page's order. */
 export interface Workspace {
@@ -33,6 +42,8 @@ export const WORKSPACES: readonly Workspace[] = [
   { id: 'bases', label: 'Bases', panels: ['bases', 'custom'] },
   { id: 'forms', label: 'Forms', panels: ['forms'] },
   { id: 'shader', label: 'Shader', panels: ['shader'] },
+  // the derivative views (docs/derivatives.md)
+  { id: 'derivatives', label: 'Derivatives', panels: ['derivatives'] },
 ];
 
 /** Every workspace id, in the tab bar's order (the `view=` link key takes these). */
@@ -53,6 +64,7 @@ const STEP_PANELS: Partial<Record<PanelId, SidePanel>> = {
   custom: 'custom',
   forms: 'forms',
   shader: 'shader',
+  derivatives: 'derivatives',
 };
 
 /** Each lesson's own workspace, for steps that focus no side panel. */

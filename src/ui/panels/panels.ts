@@ -24,6 +24,7 @@ import { createBasisPanel } from './basisPanel';
 import { createBasisPanels, lecturePairs } from './basisPanels';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
+import { createDerivativesPanel } from './derivativesPanel';
 import { createLecturePanel } from './lecturePanel';
 import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
 import { attachShaderFit } from './shaderFit';
@@ -204,6 +205,7 @@ export function createPanels(
   attachFigureExport(doc, store, hooks.notice, () => lastView);
   let observer: PanelsObserver | null = null;
   const canvasName = createCanvasName(doc);
+  const derivatives = createDerivativesPanel(doc);
 
   return {
     update(state, view, list) {
@@ -258,6 +260,7 @@ export function createPanels(
       }
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);
+      derivatives.update(state); // after workspaces.update: it skips its work while hidden
       observer?.part(PANEL_PARTS.length);
     },
     observe(o) {

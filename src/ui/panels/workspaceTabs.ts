@@ -28,6 +28,7 @@ const PANEL_ELEMENT: Record<SidePanel, string> = {
   custom: 'custom-panel',
   forms: 'forms-panel',
   shader: 'shader-panel',
+  derivatives: 'derivatives-panel',
 };
 
 /** The workspace on screen: a step's own, else the one chosen in Explore. */

@@ -284,7 +284,7 @@ describe('embed keys', () => {
     const r = parseLink(hash);
     return r.ok ? '' : r.errors.join(' ');
   };
-  const ALLOWED = 'step, basis, coords, geometry, bases, custom, matrix, coef, forms, shader';
+  const ALLOWED = 'step, basis, coords, geometry, bases, custom, matrix, coef, forms, shader, derivatives';
 
   describe('embed and panels in the link', () => {
     it('reads embed=1 with its panels in the link’s order', () => {
@@ -495,7 +495,7 @@ describe('hostile links', () => {
 describe('view= (the side column’s workspace)', () => {
   const base: LinkState = { scene: defaultScene(), step: 0, projector: false, exercise: null };
   it('round-trips every workspace, and writes none for the scene’s own', () => {
-    for (const view of ['hermite', 'spline', 'bases', 'forms', 'shader'] as const) {
+    for (const view of ['hermite', 'spline', 'bases', 'forms', 'shader', 'derivatives'] as const) {
       const text = linkFor({ ...base, view });
       expect(text.includes('view='), view).toBe(view !== 'hermite');
       const back = parseLink(text);
@@ -504,9 +504,11 @@ describe('view= (the side column’s workspace)', () => {
     expect(linkFor(base)).not.toContain('view=');
   });
   it('refuses an unknown workspace with a sentence naming the key', () => {
-    const r = parseLink('p1=1,0&view=derivatives');
+    const r = parseLink('p1=1,0&view=hodograph');
     expect(r.ok).toBe(false);
     if (!r.ok)
-      expect(r.errors).toEqual(['view must be one of hermite, spline, bases, forms, shader, not “derivatives”.']);
+      expect(r.errors).toEqual([
+        'view must be one of hermite, spline, bases, forms, shader, derivatives, not “hodograph”.',
+      ]);
   });
 });

@@ -1,0 +1,79 @@
+/**
+ * The Derivatives workspace's panel (docs/derivatives.md): the derivative's matrix form (typeset
+ * once, live slots), the readouts |p′|, s, length and κ as `<output>`s named for the parameter
+ * (t, or u on a spline), the features list, and the three plots. It does its work only while it
+ * is on screen.
+ *
+ * Allocation convention: one readouts record reused every frame; the features list's items are
+ * rebuilt only when the curve changes (they are memoised per curve in the model).
+ */
+import { HERMITE_MATRIX } from '../../math/hermite';
+import { formatNumber } from '../../model/core/format';
+import { derivativeTex } from '../../model/derivatives/derivativeTex';
+import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../model/derivatives/derivativeViews';
+import type { AppState } from '../../model/state/intents';
+import { byId, patchAttr, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
+import { createTexPanel } from '../kit/texPanel';
+import { createDerivativePlots } from '../plots/derivativePlots';
+
+/** The panel. */
+export interface DerivativesPanel {
+  update(state: AppState): void;
+}
+
+/** Build the panel on index.html's #derivatives-panel. */
+export function createDerivativesPanel(doc: Document): DerivativesPanel {
+  const section = byId(doc, 'derivatives-panel', HTMLElement);
+  const tex = createTexPanel(byId(doc, 'derivatives-tex', HTMLElement), derivativeTex(HERMITE_MATRIX));
+  const none = byId(doc, 'deriv-none', HTMLElement);
+  const out = {
+    speed: byId(doc, 'deriv-speed', HTMLOutputElement),
+    s: byId(doc, 'deriv-s', HTMLOutputElement),
+    length: byId(doc, 'deriv-length', HTMLOutputElement),
+    kappa: byId(doc, 'deriv-kappa', HTMLOutputElement),
+  };
+  const names = {
+    speed: byId(doc, 'deriv-speed-name', HTMLElement),
+    s: byId(doc, 'deriv-s-name', HTMLElement),
+    kappa: byId(doc, 'deriv-kappa-name', HTMLElement),
+  };
+  const list = byId(doc, 'deriv-features', HTMLUListElement);
+  const plots = createDerivativePlots({
+    hodograph: {
+      canvas: byId(doc, 'hodograph-plot', HTMLCanvasElement),
+      text: byId(doc, 'hodograph-text', HTMLElement),
+    },
+    speed: { canvas: byId(doc, 'speed-plot', HTMLCanvasElement), text: byId(doc, 'speed-text', HTMLElement) },
+    kappa: { canvas: byId(doc, 'kappa-plot', HTMLCanvasElement), text: byId(doc, 'kappa-text', HTMLElement) },
+  });
+  const r = emptyReadouts();
+  const named = createMemo<[string]>();
+  const curve = createMemo<[unknown, unknown]>();
+  return {
+    update(state) {
+      if (section.hidden) return;
+      tex.update(state);
+      readoutsInto(state.scene, r);
+      if (named.changed(r.param)) {
+        const p = r.param;
+        patchAttr(out.speed, 'aria-label', `|p′(${p})|`);
+        patchAttr(out.s, 'aria-label', `s(${p})`);
+        patchAttr(out.kappa, 'aria-label', `κ(${p})`);
+        patchText(names.speed, `|p′(${p})|`);
+        patchText(names.s, `s(${p})`);
+        patchText(names.kappa, `κ(${p})`);
+      }
+      patchText(out.speed, formatNumber(r.speed, 3));
+      patchText(out.s, formatNumber(r.s, 3));
+      patchText(out.length, formatNumber(r.length, 3));
+      patchText(out.kappa, kappaText(r.kappa));
+      const d = sceneDerivatives(state.scene);
+      if (curve.changed(d, state.scene.mode)) {
+        list.replaceChildren(...d.items.map((text) => Object.assign(doc.createElement('li'), { textContent: text })));
+        none.hidden = d.items.length > 0;
+      }
+      plots.update(state);
+    },
+  };
+}
