@@ -3,7 +3,8 @@
  */
 
 import { arcLengthOf } from '../../math/arcLength';
-import { CUSP_TOLERANCE, cuspsOf } from '../../math/features';
+import { derivativeOf } from '../../math/derivative';
+import { CUSP_TOLERANCE, cuspsOf, inflectionsOf } from '../../math/features';
 import {
   coefficients,
   curvePoint,
@@ -28,6 +29,7 @@ export type ExerciseId =
   | 'loop'
   | 'cusp'
   | 'linear-x'
+  | 'one-inflection'
   | 'g1-join'
   | 'closed-c1'
   | 'match-spline'
@@ -278,6 +280,27 @@ export const EXERCISES: readonly Exercise[] = [
         : {
             pass: false,
             message: `A = ${formatNumber(a)}, B = ${formatNumber(b)} for x; both must be 0 (within 0.02). Hint: x′0 = x′1 = x1 − x0.`,
+          };
+    },
+  },
+  {
+    id: 'one-inflection',
+    title: 'Make exactly one inflection',
+    instructions:
+      'Starting from a curve that bends one way only, move the tangents until it bends first one way, then the other: exactly one inflection (the Derivatives workspace lists them).',
+    start: { p0: [-1.5, -0.2], p1: [1.5, 0.2], dp0: [1.5, 3], dp1: [1.5, -3] },
+    step: 2,
+    check(scene) {
+      // The features list's own root finding (src/math/features.ts): x′y″ − y′x″ changes sign.
+      const found = inflectionsOf(derivativeOf(sceneSegment(scene), basisFor(scene.mode)));
+      return found.length === 1
+        ? {
+            pass: true,
+            message: `One inflection, at t = ${formatNumber(found[0] ?? 0, 3)}: the curve turns the other way there.`,
+          }
+        : {
+            pass: false,
+            message: `${found.length === 0 ? 'No inflection yet' : `${found.length} inflections`}: need exactly one. Hint: tangents pointing to the same side of the chord make an S.`,
           };
     },
   },

@@ -24,3 +24,14 @@ describe('Make a cusp', () => {
     expect(verdicts).toEqual([true, true, false, false, false]);
   });
 });
+
+describe('Make exactly one inflection', () => {
+  it('fails on its start (a C) and passes on an S', () => {
+    const e = exerciseById('one-inflection');
+    if (!e) throw new Error('the exercise exists');
+    const at = (g: Geometry) => checkExercise(e, sceneWithGeometry(defaultScene(), g)).pass;
+    expect(at(e.start)).toBe(false);
+    expect(at({ p0: [-1.5, -0.2], p1: [1.5, 0.2], dp0: [1.5, 3], dp1: [1.5, 3] })).toBe(true);
+    expect(at({ p0: [0, 0], p1: [1, 0], dp0: [1, 6], dp1: [1, 6] })).toBe(true);
+  });
+});
