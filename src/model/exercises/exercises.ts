@@ -1,6 +1,10 @@
 /**
  * Exercises that check themselves. Each check is pure: a scene in, a verdict and a sentence out.
  */
+
+import { arcLengthOf } from '../../math/arcLength';
+import { derivativeOf } from '../../math/derivative';
+import { CUSP_TOLERANCE, cuspsOf, inflectionsOf } from '../../math/features';
 import {
   coefficients,
   curvePoint,
@@ -26,6 +30,7 @@ export type ExerciseId =
   | 'loop'
   | 'cusp'
   | 'linear-x'
+  | 'one-inflection'
   | 'g1-join'
   | 'closed-c1'
   | 'match-spline'
@@ -241,16 +246,21 @@ export const EXERCISES: readonly Exercise[] = [
     start: START,
     step: 2,
     check(scene) {
-      const s = slowestPoint(sceneSegment(scene), basisFor(scene.mode));
-      const pass = s.relativeSpeed < 0.06 && s.turnDegrees > 120;
-      return pass
+      // The features list's own test (one cusp tolerance, src/math/features.ts), so the exercise
+      // passes exactly when the Derivatives workspace lists a cusp.
+      const g = sceneSegment(scene);
+      const m = basisFor(scene.mode);
+      const cusp = cuspsOf(arcLengthOf(g, m))[0];
+      const s = slowestPoint(g, m);
+      const need = formatNumber(CUSP_TOLERANCE * 100, 0);
+      return cusp !== undefined
         ? {
             pass: true,
-            message: `A cusp at t ≈ ${formatNumber(s.t, 2)}: the speed drops to ${formatNumber(s.relativeSpeed * 100, 1)}% of its mean and the curve turns ${formatNumber(s.turnDegrees, 0)}°.`,
+            message: `A cusp at t ≈ ${formatNumber(cusp, 2)}: the speed drops to ${formatNumber(s.relativeSpeed * 100, 1)}% of its mean and the curve turns back.`,
           }
         : {
             pass: false,
-            message: `Slowest at t ≈ ${formatNumber(s.t, 2)} with ${formatNumber(s.relativeSpeed * 100, 0)}% of the mean speed (need < 6%) and a ${formatNumber(s.turnDegrees, 0)}° turn (need > 120°). Hint: p′(½) = 1.5(p1 − p0) − 0.25(p′0 + p′1).`,
+            message: `Slowest at t ≈ ${formatNumber(s.t, 2)} with ${formatNumber(s.relativeSpeed * 100, 0)}% of the mean speed (need ≤ ${need}%, with the curve turning back there). Hint: p′(½) = 1.5(p1 − p0) − 0.25(p′0 + p′1).`,
           };
     },
   },
@@ -272,6 +282,27 @@ export const EXERCISES: readonly Exercise[] = [
         : {
             pass: false,
             message: `A = ${formatNumber(a)}, B = ${formatNumber(b)} for x; both must be 0 (within 0.02). Hint: x′0 = x′1 = x1 − x0.`,
+          };
+    },
+  },
+  {
+    id: 'one-inflection',
+    title: 'Make exactly one inflection',
+    instructions:
+      'Starting from a curve that bends one way only, move the tangents until it bends first one way, then the other: exactly one inflection (the Derivatives workspace lists them).',
+    start: { p0: [-1.5, -0.2], p1: [1.5, 0.2], dp0: [1.5, 3], dp1: [1.5, -3] },
+    step: 2,
+    check(scene) {
+      // The features list's own root finding (src/math/features.ts): x′y″ − y′x″ changes sign.
+      const found = inflectionsOf(derivativeOf(sceneSegment(scene), basisFor(scene.mode)));
+      return found.length === 1
+        ? {
+            pass: true,
+            message: `One inflection, at t = ${formatNumber(found[0] ?? 0, 3)}: the curve turns the other way there.`,
+          }
+        : {
+            pass: false,
+            message: `${found.length === 0 ? 'No inflection yet' : `${found.length} inflections`}: need exactly one. Hint: tangents pointing to the same side of the chord make an S.`,
           };
     },
   },

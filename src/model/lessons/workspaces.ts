@@ -21,7 +21,8 @@ export type SidePanel =
   | 'forms'
   | 'shader'
   // de Casteljau's construction (casteljauPanel.ts)
-  | 'casteljau';
+  | 'casteljau'
+  | 'derivatives';
 
 /** One workspace: its link name, its tab's label and the panels it holds, in the page's order. */
 export interface Workspace {
@@ -43,6 +44,8 @@ export const WORKSPACES: readonly Workspace[] = [
   { id: 'bases', label: 'Bases', panels: ['bases', 'casteljau', 'custom'] },
   { id: 'forms', label: 'Forms', panels: ['forms'] },
   { id: 'shader', label: 'Shader', panels: ['shader'] },
+  // the derivative views (docs/derivatives.md)
+  { id: 'derivatives', label: 'Derivatives', panels: ['derivatives'] },
 ];
 
 /** Every workspace id, in the tab bar's order (the `view=` link key takes these). */
@@ -63,6 +66,7 @@ const STEP_PANELS: Partial<Record<PanelId, SidePanel>> = {
   custom: 'custom',
   forms: 'forms',
   shader: 'shader',
+  derivatives: 'derivatives',
 };
 
 /** Each lesson's own workspace, for steps that focus no side panel. */

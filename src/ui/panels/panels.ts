@@ -26,6 +26,7 @@ import { type BasisPanelsShown, createBasisPanels, lecturePairs } from './basisP
 import { createCasteljauPanel } from './casteljauPanel';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
+import { createDerivativesPanel } from './derivativesPanel';
 import { createLecturePanel } from './lecturePanel';
 import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
 import { attachShaderFit } from './shaderFit';
@@ -252,6 +253,7 @@ export function createPanels(
     forms: true,
     formsInView: true,
   };
+  const derivatives = createDerivativesPanel(doc);
 
   return {
     update(state, view, list) {
@@ -314,6 +316,7 @@ export function createPanels(
       }
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);
+      derivatives.update(state); // after workspaces.update: it skips its work while hidden
       observer?.part(PANEL_PARTS.length);
     },
     observe(o) {

@@ -31,6 +31,7 @@ const PANEL_ELEMENT: Record<SidePanel, string> = {
   forms: 'forms-panel',
   shader: 'shader-panel',
   casteljau: 'casteljau-panel',
+  derivatives: 'derivatives-panel',
 };
 
 /** The workspace on screen: a step's own, else the one chosen in Explore. */
