@@ -1,6 +1,6 @@
 /**
  * Projector mode, lecture step: the side column may not scroll, so the code box of the shader panel
- * gives up height until the column fits (never below two lines), and scrolls to where main()
+ * takes the height the column leaves (never below two lines), and scrolls to where main()
  * reads u_basis. It is the last to adjust: the step's maths has already fitted itself (lecturePanel)
  * when this runs. Measures layout only when the step, the mode or a size changed, never per frame.
  */
@@ -17,15 +17,16 @@ export function attachShaderFit(doc: Document, column: HTMLElement, code: HTMLEl
       return;
     }
     const overflow = column.scrollHeight - column.clientHeight;
-    const line = Number.parseFloat(getComputedStyle(code).fontSize) * 1.4;
-    const base = 0.22 * (doc.defaultView?.innerHeight ?? 768); // style.css: 22vh
-    const target = Math.max(2 * line + 12, Math.min(base, code.clientHeight - overflow - 2));
+    const line = Number.parseFloat(getComputedStyle(code).fontSize) * 1.2; // style.css line-height
+    const target = Math.max(2 * line + 12, code.clientHeight - overflow - 2);
     if (Math.abs(target - code.clientHeight) > 1) code.style.maxHeight = `${Math.floor(target)}px`;
     if (!scrolled) {
-      // the first line after the declaration that reads u_basis: where the basis is evaluated
+      // the first line after the declaration that reads u_basis (where the basis is evaluated),
+      // 40 % of the way down: T and dT are built on the lines above it
       const uses = code.querySelectorAll<HTMLElement>('.glsl__line--basis');
       const at = uses[1] ?? uses[0];
-      if (at) code.scrollTop += at.getBoundingClientRect().top - code.getBoundingClientRect().top - line / 2;
+      if (at)
+        code.scrollTop += at.getBoundingClientRect().top - code.getBoundingClientRect().top - code.clientHeight * 0.4;
       scrolled = true;
     }
   };

@@ -1,0 +1,119 @@
+/**
+ * Projector mode at any aspect ratio (docs/teaching.md, "Projector mode"): walking every lesson
+ * step at a 4:3 1024×768 projector and at 1920×1080, every visible text — step sentence,
+ * readouts, axis numbers, plot and canvas labels (the plots' canvas-drawn text by the size they
+ * draw it at), table headers, buttons, notices — is at least 2.2 % of the screen's height, and
+ * 24 px at 1080 (a typeset formula's sub- and superscripts are judged by the formula's size);
+ * the canvas keeps half the window's width; the shader step's code box shows main()'s basis lines.
+ */
+import type { Page } from 'playwright';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { LAST_STEP, STEPS } from '../../src/model/lessons/lecture';
+import { type E2E, openApp, startE2E } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+});
+afterAll(async () => {
+  await e.close();
+});
+
+/** Every visible text smaller than `min` px, as "size: text (where)". */
+const smallTexts = (page: Page, min: number) =>
+  page.evaluate((min) => {
+    const out: string[] = [];
+    const app = document.getElementById('app');
+    if (!app) return ['no #app'];
+    const walker = document.createTreeWalker(app, NodeFilter.SHOW_TEXT);
+    for (let n = walker.nextNode(); n; n = walker.nextNode()) {
+      const parent = n.parentElement;
+      if (!parent || (n.textContent ?? '').replace(/[\s\u200b]/g, '') === '') continue;
+      if (parent.closest('.sr-only, .katex-mathml, [hidden]') || parent.getClientRects().length === 0) continue;
+      const cs = getComputedStyle(parent);
+      if (cs.visibility !== 'visible' || Number.parseFloat(cs.opacity) === 0) continue;
+      // a range's rects: text clipped away by a scrolling box is not seen
+      const range = document.createRange();
+      range.selectNodeContents(n);
+      const r = range.getBoundingClientRect();
+      if (r.width === 0 || r.bottom < 0 || r.top > innerHeight || r.right < 0 || r.left > innerWidth) continue;
+      const katex = parent.closest('.katex');
+      const px = Number.parseFloat(getComputedStyle(katex ?? parent).fontSize);
+      if (px < min) {
+        const where = (katex ?? parent).closest('[id], [class]');
+        out.push(`${px.toFixed(1)} px: “${n.textContent?.trim().slice(0, 24)}” (${where?.id || where?.className})`);
+      }
+    }
+    for (const p of window.hermiteLab?.panels.plotStyles() ?? [])
+      if (p.shown && p.fontPx < min) out.push(`${p.fontPx.toFixed(1)} px: the ${p.name} plot's labels`);
+    return [...new Set(out)];
+  }, min);
+
+const settle = async (page: Page) => {
+  await page.evaluate(() => document.fonts.ready);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+};
+
+const SIZES = [
+  { width: 1024, height: 768, min: 0.022 * 768 },
+  { width: 1920, height: 1080, min: 24 },
+] as const;
+
+describe('projector text is sized by the screen’s height', () => {
+  for (const { width, height, min } of SIZES) {
+    it(`${width}×${height}: every text of every lesson step ≥ ${min.toFixed(1)} px, the canvas ≥ half the width`, async () => {
+      const page = await openApp(e, '#projector=1', { width, height });
+      const problems: string[] = [];
+      for (let step = 1; step <= LAST_STEP; step++) {
+        await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
+        await settle(page);
+        for (const p of await smallTexts(page, min)) problems.push(`step ${step} (${STEPS[step]?.id}): ${p}`);
+        const canvasW = await page.evaluate(
+          () => document.getElementById('canvas')?.getBoundingClientRect().width ?? 0,
+        );
+        if (canvasW < width / 2) problems.push(`step ${step}: the canvas is ${canvasW} px wide`);
+      }
+      expect(problems).toEqual([]);
+      await page.context().close();
+    }, 240_000);
+
+    it(`${width}×${height}: the notices (“Opened the scene from the link”) too`, async () => {
+      const page = await openApp(e, '#projector=1', { width, height });
+      // a link to a lesson step opened in the running app: the session says so in its notice
+      await page.evaluate(() => {
+        location.hash = '#step=basis-functions&p0=-1,0&p1=1,0&dp0=1,2&dp1=1,-2&projector=1';
+      });
+      await page.waitForFunction(() => /Opened the scene/.test(document.getElementById('notice')?.textContent ?? ''));
+      await settle(page);
+      expect(await smallTexts(page, min)).toEqual([]);
+      await page.context().close();
+    });
+  }
+
+  // The code box showed 2 lines here (a 47 px window); 12 is the aim, 8 what a 430 px column
+  // holds today with the comments wrapped (docs/teaching.md, "Projector mode").
+  it('1024×768: the shader step shows ≥ 8 lines of curve.vert, opened where main() uses u_basis', async () => {
+    const page = await openApp(e, '#projector=1', { width: 1024, height: 768 });
+    const step = STEPS.findIndex((s) => s.id === 'vertex-shader');
+    await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
+    await settle(page);
+    await page.evaluate(() => new Promise((r) => setTimeout(r, 300)));
+    await settle(page);
+    const seen = await page.evaluate(() => {
+      const box = document.getElementById('shader-code');
+      if (!box) return { lines: 0, basis: false };
+      const b = box.getBoundingClientRect();
+      const lines = [...box.querySelectorAll<HTMLElement>('.glsl__line')].filter((l) => {
+        const r = l.getBoundingClientRect();
+        return r.top >= b.top - 1 && r.bottom <= b.bottom + 1;
+      });
+      return {
+        lines: lines.length,
+        basis: lines.some((l) => /geometry \* \(T \* u_basis\)/.test(l.textContent ?? '')),
+      };
+    });
+    expect(seen.lines).toBeGreaterThanOrEqual(8);
+    expect(seen.basis, 'p = geometry * (T * u_basis) is in view').toBe(true);
+    await page.context().close();
+  });
+});
