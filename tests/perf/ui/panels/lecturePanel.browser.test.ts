@@ -1,7 +1,8 @@
 /**
  * The clicker's step change does not typeset (ui/panels/lecturePanel.ts): the next step's maths
  * is typeset while the page is idle after a step shows, so PageDown only puts it in and fits it.
- * Counted through KaTeX's own render calls; no timings.
+ * Counted through both ways maths is typeset (ui/kit/texPanel.ts): KaTeX's render calls and the
+ * build's table put in with innerHTML; no timings.
  */
 import katex from 'katex';
 import { afterEach, describe, expect, it, vi } from 'vitest';
@@ -24,15 +25,17 @@ describe('the next step is typeset ahead', () => {
       app.drawNow();
       await idle();
       const render = vi.spyOn(katex, 'render');
+      const table = vi.spyOn(Element.prototype, 'innerHTML', 'set');
+      const typesets = () => render.mock.calls.length + table.mock.calls.length;
       app.store.dispatch({ type: 'setStep', step: 2 });
       app.drawNow();
-      expect(render).not.toHaveBeenCalled();
+      expect(typesets()).toBe(0);
       // step 2's maths is on the page, with its numbers
       const shown = [...document.querySelectorAll<HTMLElement>('#step-tex > div')].filter((d) => !d.hidden);
       expect(shown.length).toBe(1);
       expect(shown[0]?.querySelector('.katex')).not.toBeNull();
       await idle();
-      expect(render).toHaveBeenCalledTimes(1); // step 3, ahead of its key press
+      expect(typesets()).toBe(1); // step 3, ahead of its key press
     } finally {
       app.dispose();
     }
