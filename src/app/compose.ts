@@ -118,8 +118,10 @@ export function finishApp(boot: AppBoot): App {
     const h = Math.max(1, Math.round(layoutH * dpr));
     if (canvas.width !== w) canvas.width = w;
     if (canvas.height !== h) canvas.height = h;
-    const bw = gl ? gl.drawingBufferWidth : w;
-    const bh = gl ? gl.drawingBufferHeight : h;
+    // A lost context's drawing buffer is 0×0: that is no new size (the view stays for the restore).
+    const live = gl !== null && !gl.isContextLost();
+    const bw = live ? gl.drawingBufferWidth : w;
+    const bh = live ? gl.drawingBufferHeight : h;
     const frame = store.state.frame;
     if (view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr || view.dpr !== dpr || frame !== viewFrame) {
       const resized = view.cssWidth !== bw / dpr || view.cssHeight !== bh / dpr;

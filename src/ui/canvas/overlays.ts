@@ -13,8 +13,12 @@ export function canvasOverlays(canvas: HTMLElement): Box[] {
   if (!stage) return [];
   const c = canvas.getBoundingClientRect();
   const out: Box[] = [];
+  // While the page boots the view bar is laid out but kept out of sight (style.css, `.booting`):
+  // it counts, so the opening view is clear of it from the first frame (no jump once it shows).
+  const booting = canvas.ownerDocument.documentElement.classList.contains('booting');
   for (const el of stage.querySelectorAll<HTMLElement>(OVERLAYS)) {
-    if (el.hidden || el.getClientRects().length === 0 || getComputedStyle(el).visibility === 'hidden') continue;
+    if (el.hidden || el.getClientRects().length === 0) continue;
+    if (!booting && getComputedStyle(el).visibility === 'hidden') continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
     out.push({ x: r.left - c.left, y: r.top - c.top, w: r.width, h: r.height });
