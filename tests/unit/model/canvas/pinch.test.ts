@@ -8,7 +8,7 @@ import { expectClosePoint } from '../../helpers';
 
 const view = fitView(WORLD_FRAME, 390, 500, 2);
 const pair = (ax: number, ay: number, bx: number, by: number): FingerPair => [cssPt(ax, ay), cssPt(bx, by)];
-const after = (from: FingerPair, to: FingerPair) => fitView(pinchFrame(view, from, to), 390, 500, 2);
+const pinched = (from: FingerPair, to: FingerPair) => fitView(pinchFrame(view, from, to), 390, 500, 2);
 const halfHeight = (v: typeof view) => {
   const f = visibleWorld(v);
   return (f.yMax - f.yMin) / 2;
@@ -24,14 +24,14 @@ describe('two-finger pan and zoom', () => {
         const k = Math.hypot(cx - dx, cy - dy) / Math.hypot(ax - bx, ay - by);
         fc.pre(Math.hypot(ax - bx, ay - by) >= 20 && k > 0.2 && k < 5);
         const was = cssToWorld(view, cssPt((ax + bx) / 2, (ay + by) / 2));
-        const now = cssToWorld(after(from, to), cssPt((cx + dx) / 2, (cy + dy) / 2));
+        const now = cssToWorld(pinched(from, to), cssPt((cx + dx) / 2, (cy + dy) / 2));
         expectClosePoint(now, was, 1e-9);
       }),
     );
   });
 
   it('fingers twice as far apart zoom in twice; back together zoom out again', () => {
-    const v = after(pair(150, 250, 250, 250), pair(100, 250, 300, 250));
+    const v = pinched(pair(150, 250, 250, 250), pair(100, 250, 300, 250));
     expect(v.cssPerUnit / view.cssPerUnit).toBeCloseTo(2, 9);
     const back = fitView(pinchFrame(v, pair(100, 250, 300, 250), pair(150, 250, 250, 250)), 390, 500, 2);
     expect(back.cssPerUnit).toBeCloseTo(view.cssPerUnit, 9);
@@ -39,19 +39,19 @@ describe('two-finger pan and zoom', () => {
   });
 
   it('both fingers moved together pan the picture with them, at the same scale', () => {
-    const v = after(pair(100, 100, 200, 200), pair(130, 60, 230, 160));
+    const v = pinched(pair(100, 100, 200, 200), pair(130, 60, 230, 160));
     expect(v.cssPerUnit).toBeCloseTo(view.cssPerUnit, 9);
     expectClosePoint(cssToWorld(v, cssPt(130, 60)), cssToWorld(view, cssPt(100, 100)), 1e-9);
   });
 
   it('fingers on top of each other only pan (no division by a zero span)', () => {
-    const v = after(pair(100, 100, 100, 100), pair(110, 100, 150, 100));
+    const v = pinched(pair(100, 100, 100, 100), pair(110, 100, 150, 100));
     expect(v.cssPerUnit).toBeCloseTo(view.cssPerUnit, 9);
     expect(Number.isFinite(v.centerX)).toBe(true);
   });
 
   it('keeps to the zoom limits however far the fingers spread', () => {
-    expect(halfHeight(after(pair(195, 250, 196, 255), pair(0, 0, 390, 500)))).toBeGreaterThanOrEqual(
+    expect(halfHeight(pinched(pair(195, 250, 196, 255), pair(0, 0, 390, 500)))).toBeGreaterThanOrEqual(
       MIN_HALF_HEIGHT - 1e-12,
     );
     let v = view;
