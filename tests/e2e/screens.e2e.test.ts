@@ -48,6 +48,16 @@ describe('the session bar', () => {
       expect(bar.rows).toBe(1);
       expect(bar.height).toBeCloseTo(bar.row, 0);
       expect(bar.inside).toBe(true);
+      // and every workspace tab on one row, each a 44 px target
+      const tabs = await page.evaluate(() =>
+        Array.from(document.querySelectorAll('[role="tab"]'), (t) => t.getBoundingClientRect()).map((r) => ({
+          top: Math.round(r.top),
+          height: r.height,
+        })),
+      );
+      expect(tabs.length).toBeGreaterThanOrEqual(6);
+      expect(new Set(tabs.map((t) => t.top)).size).toBe(1);
+      for (const t of tabs) expect(t.height).toBeGreaterThanOrEqual(44);
       await page.context().close();
     });
   }
