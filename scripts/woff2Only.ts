@@ -2,16 +2,31 @@
  * Vite plugin: KaTeX's stylesheet lists each font as woff2, woff and ttf; keep only the woff2
  * source. Every browser that has WebGL2 reads woff2, so the other two were never fetched, but the
  * single-file build inlined all three as data: URIs (1.1 MB of its 2.06 MB). Applied in both
- * builds, so the served build also stops shipping font files nobody loads (README, Performance).
+ * builds, so the served build also stops shipping font files nobody loads (docs/performance.md).
  */
 import type { Plugin } from 'vite';
 
 /** One `src:` list entry: `url(…) format("…")`, its format read from the hint or the extension. */
 const SRC_ENTRY = /url\(\s*(["']?)([^"')]+)\1\s*\)(?:\s*format\(\s*(["']?)([^"')]+)\3\s*\))?/g;
 
-/** `css` with every @font-face `src` list cut down to its woff2 entries; a face without one is kept as it was. */
+/**
+ * KaTeX's faces for \mathcal, \mathfrak and \mathscr, which no TeX of the app uses (a unit test
+ * scans src/ for them): left out, they save 61 kB of the single file's inlined fonts.
+ */
+export const UNUSED_FACES: readonly string[] = ['KaTeX_Caligraphic', 'KaTeX_Fraktur', 'KaTeX_Script'];
+
+/** The TeX commands that would need one of UNUSED_FACES. */
+export const UNUSED_FACE_COMMANDS = /\\(?:mathcal|mathfrak|mathscr|frak|cal)\b/;
+
+/**
+ * `css` with every @font-face `src` list cut down to its woff2 entries (a face without one is kept as
+ * it was), and the faces of UNUSED_FACES left out.
+ */
 export function woff2OnlyCss(css: string): string {
-  return css.replace(/(@font-face\s*\{[^}]*?\bsrc\s*:\s*)([^;}]+)/g, (whole, head: string, list: string) => {
+  const used = css.replace(/@font-face\s*\{[^}]*\}/g, (face) =>
+    UNUSED_FACES.some((f) => new RegExp(`font-family:\\s*["']?${f}["']?[;}]`).test(face)) ? '' : face,
+  );
+  return used.replace(/(@font-face\s*\{[^}]*?\bsrc\s*:\s*)([^;}]+)/g, (whole, head: string, list: string) => {
     const woff2 = [...list.matchAll(SRC_ENTRY)]
       .filter((m) => (m[4] ?? '').toLowerCase() === 'woff2' || /\.woff2(?:[?#]|$)/i.test(m[2] ?? ''))
       .map((m) => m[0]);

@@ -66,10 +66,12 @@ describe("KaTeX's chunk", () => {
     const katex = katexRequests(page);
     await openWorkspace(page, 'bases');
     await page.selectOption('#basis-select', 'bezier');
+    // the matrix form is in the Hermite workspace: a hidden workspace's panels catch up when shown
+    await openWorkspace(page, 'hermite');
     await page.waitForFunction(() => document.getElementById('bmfl-0')?.closest('.katex') != null);
     expect(katex.length).toBe(1);
     expect(await page.locator('#matrix-tex .tex-source').count()).toBe(0);
-    expect(await page.textContent('#bmfl-0')).toMatch(/^−?\d+\.\d+$/);
+    await page.waitForFunction(() => /^−?\d+\.\d+$/.test(document.getElementById('bmfl-0')?.textContent ?? ''));
     await page.context().close();
   }, 120_000);
 

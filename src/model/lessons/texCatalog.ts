@@ -11,6 +11,7 @@
 import { HERMITE_MATRIX } from '../../math/hermite';
 import { HERMITE_CHOICE } from '../bases/basisChoice';
 import { formsGridTex, formsTex } from '../bases/basisPanelTex';
+import { derivativeTex } from '../derivatives/derivativeTex';
 import { LAST_STEP, stepAt } from './lecture';
 import { coefficientsTex, type LectureTex, lerpTex, matrixFormTex } from './lectureTex';
 import { lessonStepTex } from './lessonContent';
@@ -20,7 +21,8 @@ export const texLayouts = (t: LectureTex): string[] => (t.narrow === undefined ?
 
 /**
  * Explore's Hermite workspace (the first page): the lecture's matrix form, coefficients and lerp,
- * and the four forms of the segment (as Explore shows them, and as the one grid a step shows).
+ * the four forms of the segment (as Explore shows them, and as the one grid a step shows), and the
+ * Derivatives workspace's matrix form (its panel is built with the page).
  */
 export function exploreTex(): string[] {
   return [
@@ -29,6 +31,7 @@ export function exploreTex(): string[] {
     lerpTex(),
     ...formsTex(HERMITE_CHOICE),
     formsGridTex(HERMITE_CHOICE),
+    derivativeTex(HERMITE_MATRIX),
   ].flatMap(texLayouts);
 }
 

@@ -1,17 +1,22 @@
-import { readFileSync } from 'node:fs';
+import { readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { woff2OnlyCss } from '../../../scripts/woff2Only';
+import { UNUSED_FACE_COMMANDS, UNUSED_FACES, woff2OnlyCss } from '../../../scripts/woff2Only';
 
 const faces = (css: string) => css.match(/@font-face\s*\{[^}]*\}/g) ?? [];
 
 describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
   const katex = readFileSync('node_modules/katex/dist/katex.min.css', 'utf8');
 
-  it("keeps each of KaTeX's faces with its woff2 source and nothing else", () => {
+  const unused = (face: string) => UNUSED_FACES.some((f) => face.includes(`font-family:${f};`));
+
+  it("keeps each of KaTeX's faces the app uses with its woff2 source and nothing else", () => {
     const before = faces(katex);
     const after = faces(woff2OnlyCss(katex));
     expect(before.length).toBeGreaterThan(10);
-    expect(after.length).toBe(before.length);
+    expect(before.filter(unused).length).toBe(5); // Caligraphic ×2, Fraktur ×2, Script
+    expect(after.length).toBe(before.length - 5);
+    expect(after.filter(unused)).toEqual([]);
     for (const face of after) {
       expect(face).toMatch(/src:url\(fonts\/KaTeX_[\w-]+\.woff2\) format\("woff2"\)[;}]/);
       expect(face).not.toMatch(/\.woff\)|\.ttf\)|truetype|format\("woff"\)/);
@@ -25,5 +30,15 @@ describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
     expect(woff2OnlyCss(css)).toBe('@font-face{font-family:A;src:url("a.woff2?v=1")}');
     const none = '@font-face{font-family:B;src:url(b.woff) format("woff"),url(b.ttf) format("truetype")}';
     expect(woff2OnlyCss(none)).toBe(none);
+  });
+
+  it('leaves out only faces no TeX of the app needs (no \\mathcal, \\mathfrak, \\mathscr in src/)', () => {
+    const files = (dir: string): string[] =>
+      readdirSync(dir, { withFileTypes: true }).flatMap((d) =>
+        d.isDirectory() ? files(join(dir, d.name)) : d.name.endsWith('.ts') ? [join(dir, d.name)] : [],
+      );
+    const users = files('src').filter((f) => UNUSED_FACE_COMMANDS.test(readFileSync(f, 'utf8')));
+    expect(users).toEqual([]);
+    expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathcal{B}`)).toBe(true);
   });
 });
