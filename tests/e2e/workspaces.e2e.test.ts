@@ -91,7 +91,7 @@ describe('the tab bar', () => {
     expect(await page.isVisible('#derivatives-panel')).toBe(true);
     expect(await page.isVisible('#spline-panel')).toBe(false);
     expect(await page.getByRole('complementary', { name: 'Lecture panels' }).ariaSnapshot()).toMatch(
-      /- tab "Shader" \[selected\][\s\S]*- tabpanel "Shader":[\s\S]*heading "Vertex shader/,
+      /- tab "Derivatives" \[selected\][\s\S]*- tabpanel "Derivatives":[\s\S]*heading "Derivatives from the same matrix M"/,
     );
     await page.keyboard.press('ArrowRight'); // wraps round
     await frames(page);
