@@ -6,9 +6,12 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { SINGLE_FILE_TARGET_BYTES } from '../../scripts/buildSize.mjs';
+import { UNUSED_FACES } from '../../scripts/woff2Only';
 
-const katexFaces = (readFileSync('node_modules/katex/dist/katex.min.css', 'utf8').match(/@font-face\s*\{/g) ?? [])
-  .length;
+// KaTeX's faces but those no TeX of the app uses (scripts/woff2Only.ts leaves them out)
+const katexFaces = (
+  readFileSync('node_modules/katex/dist/katex.min.css', 'utf8').match(/@font-face\s*\{[^}]*\}/g) ?? []
+).filter((face) => !UNUSED_FACES.some((f) => face.includes(`font-family:${f};`))).length;
 // A woff, ttf or otf font in any of the MIME spellings Vite and others use, not woff2.
 const OLD_FONT_DATA = /data:(?:font|application)\/(?:x-font-|font-)?(?:woff|ttf|truetype|otf|opentype|sfnt)(?!2)[;,]/i;
 const OLD_FONT_URL = /url\([^)]*\.(?:woff|ttf|otf)(?:[?#][^)]*)?\)/i;
@@ -16,7 +19,7 @@ const OLD_FONT_URL = /url\([^)]*\.(?:woff|ttf|otf)(?:[?#][^)]*)?\)/i;
 describe('the single file', () => {
   const html = readFileSync('dist-single/index.html', 'utf8');
 
-  it('inlines each KaTeX face as woff2 and no woff or ttf font data', () => {
+  it('inlines each KaTeX face the app uses as woff2 and no woff or ttf font data', () => {
     expect(katexFaces).toBeGreaterThan(10);
     // the first match only, so a failure does not print the whole file
     expect(OLD_FONT_DATA.exec(html)?.[0] ?? null).toBeNull();

@@ -157,7 +157,9 @@ describe('layout of every step', () => {
         const canvases = new Set<string>();
         for (let step = 0; step <= LAST_STEP; step++) {
           await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
-          // what a viewer sees once the step's fonts have arrived (KaTeX loads its fonts lazily)
+          // what a viewer sees once the step's maths is typeset (a step in another basis waits for
+          // KaTeX's chunk, showing its TeX as text meanwhile) and its fonts have arrived
+          await page.waitForFunction(() => document.querySelector('.tex-source') === null, null, { timeout: 60_000 });
           await page.evaluate(() => document.fonts.ready);
           await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
           for (const p of await layoutProblems(page, projector)) problems.push(`step ${step}: ${p}`);

@@ -200,6 +200,11 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         ? { x: viewbar.offsetLeft, y: viewbar.offsetTop, w: viewbar.offsetWidth, h: viewbar.offsetHeight }
         : null;
       if (bar) obstacles.push(bar);
+      // the arrows note, when it shows, wraps onto two lines on a narrow canvas (1024 px windows)
+      const noted = !note.hidden && note.offsetParent !== null;
+      const noteBox = noted
+        ? { x: note.offsetLeft, y: note.offsetTop, w: note.offsetWidth, h: note.offsetHeight }
+        : null;
       let nx = 0;
       let ny = 0;
       const yColumn = textWidth(formatNumber(-88, digits)) + 4;
@@ -221,6 +226,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
         const y = worldToCss(view, [0, k])[1] - tickH / 2;
         if (y < 2 || y + tickH > H - tickH - 4) continue; // clear of the x numbers' row
         if (bar && y < bar.y + bar.h && y + tickH > bar.y && 4 < bar.x + bar.w) continue;
+        if (noteBox && y < noteBox.y + noteBox.h && y + tickH > noteBox.y && 4 < noteBox.x + noteBox.w) continue;
         const el = tick(yTicks, ny++);
         el.hidden = false;
         patchText(el, text);
@@ -229,9 +235,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       }
       for (let i = nx; i < xTicks.length; i++) (xTicks[i] as HTMLElement).hidden = true;
       for (let i = ny; i < yTicks.length; i++) (yTicks[i] as HTMLElement).hidden = true;
-      if (!note.hidden && note.offsetParent) {
-        obstacles.push({ x: note.offsetLeft, y: note.offsetTop, w: note.offsetWidth, h: note.offsetHeight });
-      }
+      if (noteBox) obstacles.push(noteBox);
     }
   }
 
