@@ -159,6 +159,7 @@ describe('layout of every step', () => {
           await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
           // what a viewer sees once the step's maths is typeset (a step in another basis waits for
           // KaTeX's chunk, showing its TeX as text meanwhile) and its fonts have arrived
+          await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
           await page.waitForFunction(() => document.querySelector('.tex-source') === null, null, { timeout: 60_000 });
           await page.evaluate(() => document.fonts.ready);
           await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
