@@ -54,6 +54,12 @@ const settle = async (page: Page) => {
   await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 };
 
+/** The step's frame, then its maths typeset (a step in another basis shows its TeX as text until KaTeX's chunk has arrived). */
+const settleMaths = async (page: Page) => {
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.waitForFunction(() => document.querySelector('.tex-source') === null, null, { timeout: 60_000 });
+  await settle(page);
+};
 const SIZES = [
   { width: 1024, height: 768, min: 0.022 * 768 },
   { width: 1920, height: 1080, min: 24 },
@@ -66,7 +72,7 @@ describe('projector text is sized by the screen’s height', () => {
       const problems: string[] = [];
       for (let step = 1; step <= LAST_STEP; step++) {
         await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
-        await settle(page);
+        await settleMaths(page);
         for (const p of await smallTexts(page, min)) problems.push(`step ${step} (${STEPS[step]?.id}): ${p}`);
         const canvasW = await page.evaluate(
           () => document.getElementById('canvas')?.getBoundingClientRect().width ?? 0,
