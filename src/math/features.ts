@@ -89,9 +89,30 @@ function reverses(d: Derivative, t: number, slow: number): boolean {
   return v[0] * w[0] + v[1] * w[1] < 0;
 }
 
-/** The inflections: roots of x′y″ − y′x″ in (0, 1) where it changes sign. */
+/**
+ * The inflections: roots of x′y″ − y′x″ in (0, 1) where it changes sign. A quadratic whose
+ * discriminant is within its coefficients' rounding of zero touches zero (a double root, e.g.
+ * p′1 = 0 makes it (t − 1)²·(q × q′)) and has no sign change, though rounding may split the
+ * touch into two roots 1e-5 apart: those are not inflections.
+ */
 export function inflectionsOf(d: Derivative): number[] {
-  const n = rootsIn(turnPolynomial(d, poly), 3, END, 1 - END, found);
+  turnPolynomial(d, poly);
+  const a = Math.hypot(d.x[0], d.y[0]);
+  const b = Math.hypot(d.x[1], d.y[1]);
+  const c = Math.hypot(d.x[2], d.y[2]);
+  // Each coefficient's rounding: a few ulps of the products it is the difference of.
+  const noise0 = 64 * Number.EPSILON * 6 * a * b;
+  const noise1 = 64 * Number.EPSILON * 6 * c * a;
+  const noise2 = 64 * Number.EPSILON * 2 * c * b;
+  const q0 = poly[0] ?? 0;
+  const q1 = poly[1] ?? 0;
+  const q2 = poly[2] ?? 0;
+  if (Math.abs(q0) > noise0) {
+    const disc = q1 * q1 - 4 * q0 * q2;
+    const discNoise = 2 * Math.abs(q1) * noise1 + 4 * Math.abs(q0) * noise2 + 4 * Math.abs(q2) * noise0;
+    if (disc <= discNoise) return [];
+  }
+  const n = rootsIn(poly, 3, END, 1 - END, found);
   return Array.from(found.subarray(0, n));
 }
 

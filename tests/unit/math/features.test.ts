@@ -103,6 +103,12 @@ describe('inflections', () => {
     );
   });
 
+  it('an end at rest (p′1 = 0) makes the turn touch zero at t = 1: no inflection, whatever rounding says', () => {
+    // fast-check's counterexample: x′y″ − y′x″ = (t − 1)²·(q × q′); rounding split the touch in two.
+    const g: Geometry = { p0: [0.342652, 0], p1: [0, 0.467089], dp0: [-0.000001, 0], dp1: [0, 0] };
+    expect(inflectionsOf(derivativeOf(g, H))).toEqual([]);
+  });
+
   it('a C-shaped arc has none; every reported one changes the turn’s sign', () => {
     const arc: Geometry = { p0: [-1, 0], p1: [1, 0], dp0: [0, 3], dp1: [0, -3] };
     expect(inflectionsOf(derivativeOf(arc, H))).toEqual([]);
