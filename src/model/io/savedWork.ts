@@ -8,11 +8,10 @@
  */
 import { GEOMETRY_KEYS } from '../../math/hermite';
 import { quote } from '../core/format';
-import { LAST_STEP } from '../lessons/lecture';
 import type { LessonId } from '../lessons/lessonId';
 import { sameSpline } from '../spline/spline';
 import type { LeftScene, LessonScenes } from '../state/intents';
-import { stepSceneKey } from '../state/lessonScenes';
+import { stepOfSceneKey, stepSceneKey } from '../state/lessonScenes';
 import { defaultScene, type Scene } from '../state/scene';
 import { type LinkState, linkFor, parseLink } from './link';
 
@@ -60,13 +59,11 @@ function keptLessons(pairs: readonly string[]): LessonScenes {
   for (const pair of pairs) {
     const eq = pair.indexOf('=');
     const id = pair.slice(KEPT_PREFIX.length, eq < 0 ? pair.length : eq);
-    // a lesson's scene, or a step's own curve as left (step-<n>, n a step that sets one up)
-    if (
-      (!LESSON_IDS.has(id) &&
-        !(/^step-\d{1,3}$/.test(id) && Number(id.slice(5)) <= LAST_STEP && stepSceneKey(Number(id.slice(5))) === id)) ||
-      eq < 0
-    )
-      continue;
+    // a lesson's scene, or a step's own curve as left: step-<id>, id the first step sharing that
+    // curve; step-<n> as the build before step ids wrote it, n a global step number, is read
+    // through the kept link's own step (written as its id, so a step inserted since moves nothing)
+    const step = id.startsWith('step-') && (stepOfSceneKey(id) !== undefined || /^step-\d{1,3}$/.test(id));
+    if ((!LESSON_IDS.has(id) && !step) || eq < 0) continue;
     let text: string;
     try {
       text = decodeURIComponent(pair.slice(eq + 1));
@@ -74,7 +71,11 @@ function keptLessons(pairs: readonly string[]): LessonScenes {
       continue;
     }
     const r = parseLink(text, MAX_SAVED_LENGTH);
-    if (r.ok) out[id as keyof LessonScenes] = { scene: r.value.scene, step: r.value.step };
+    if (!r.ok) continue;
+    const key = step ? stepSceneKey(r.value.step) : (id as keyof LessonScenes);
+    // a step's curve kept under another step's key (or left at a step with none) is not that step's
+    if (key === null || (step && !/^step-\d/.test(id) && key !== id)) continue;
+    out[key] = { scene: r.value.scene, step: r.value.step };
   }
   return out;
 }

@@ -22,10 +22,11 @@ export interface LeftScene {
 }
 
 /**
- * Where a step that sets up its own curve keeps the user's edits of it: `step-<n>`, n the first
- * step of those that share that curve (lessonScenes.ts).
+ * Where a step that sets up its own curve keeps the user's edits of it: `step-<id>`, id the stable
+ * id of the first step of those that share that curve (lessonScenes.ts), so a step inserted into a
+ * lesson later never moves the edits kept in an autosave onto another step.
  */
-export type StepSceneKey = `step-${number}`;
+export type StepSceneKey = `step-${string}`;
 
 /**
  * The scenes not on screen: each lesson's as it was left, by lesson id (the one on screen is

@@ -7,7 +7,7 @@
  * StepSceneKey; "Reset lesson" forgets them all. Pure: the store (store.ts) applies these on 'setStep', 'load' and
  * 'resetLesson'.
  */
-import { lessonById, lessonOf, stepAt } from '../lessons/lecture';
+import { lessonById, lessonOf, stepAt, stepNumber } from '../lessons/lecture';
 import type { LessonId } from '../lessons/lessonStep';
 import type { LeftScene, LessonScenes, StepSceneKey } from './intents';
 import { defaultScene, type Scene, splineScene } from './scene';
@@ -54,7 +54,14 @@ export function stepSceneKey(step: number): StepSceneKey | null {
   let first = step;
   const lesson = lessonOf(step);
   while (first > lesson.first && stepAt(first - 1).start === start) first--;
-  return `step-${first}`;
+  return `step-${stepAt(first).id}`;
+}
+
+/** The step a StepSceneKey names (its first step), or undefined for a key that names none. */
+export function stepOfSceneKey(key: string): number | undefined {
+  if (!key.startsWith('step-')) return undefined;
+  const n = stepNumber(key.slice(5));
+  return n !== undefined && n > 0 && stepSceneKey(n) === key ? n : undefined;
 }
 
 /** `lessons` with `scene` kept as step `step`'s own curve left (unchanged for a step without one). */
@@ -129,7 +136,7 @@ export function withoutLessonSteps(lessons: LessonScenes, id: LessonId): LessonS
   const out: { -readonly [K in keyof LessonScenes]: LessonScenes[K] } = {};
   let dropped = false;
   for (const [key, left] of Object.entries(lessons)) {
-    const step = key.startsWith('step-') ? Number(key.slice(5)) : Number.NaN;
+    const step = stepOfSceneKey(key) ?? Number.NaN;
     if (key === id || (step >= lesson.first && step <= lesson.last)) dropped = true;
     else out[key as keyof LessonScenes] = left;
   }

@@ -140,7 +140,9 @@ describe('a step with its own scene shows the user’s edits of it on coming bac
     store.dispatch({ type: 'setStep', step: num('neighbours') });
     const s = store.state;
     const text = saveText({ scene: s.scene, step: s.step, projector: false, exercise: null, lessons: s.lessonScenes });
-    expect(text).toContain(`kept-step-${num('joins')}=`);
+    // by the step's id, never its number: a step inserted later moves nothing
+    expect(text).toContain('kept-step-joins=');
+    expect(text).not.toMatch(/kept-step-\d/);
     const saved = readSave(text);
     if (saved.kind !== 'ok') throw new Error('unreadable');
     const fresh = createStore(initialState(defaultScene()));
@@ -148,9 +150,28 @@ describe('a step with its own scene shows the user’s edits of it on coming bac
     fresh.dispatch({ type: 'setStep', step: num('joins') });
     expect(fresh.state.scene.spline.knots).toEqual(joins);
     // an unknown or non-first step key is not read
-    const odd = readSave(`${text}&kept-step-${num('joins') + 1}=x&kept-step-999=y`);
+    const odd = readSave(`${text}&kept-step-continuity=x&kept-step-999=y&kept-step-nowhere=z`);
     const steps = odd.kind === 'ok' ? Object.keys(odd.value.lessons ?? {}).filter((k) => k.startsWith('step-')) : [];
-    expect(steps).toEqual([`step-${num('joins')}`]);
+    expect(steps).toEqual(['step-joins']);
+  });
+
+  it('reads the numbered step keys the build before step ids wrote, through the kept link’s own step', () => {
+    const store = at(num('joins'));
+    store.dispatch(moveKnot([0.3, 0.9]));
+    const joins = store.state.scene.spline.knots;
+    store.dispatch({ type: 'setStep', step: num('neighbours') });
+    const s = store.state;
+    const text = saveText({ scene: s.scene, step: s.step, projector: false, exercise: null, lessons: s.lessonScenes });
+    // as that build wrote it: the global number of the step, the kept link naming its step by id
+    const old = text.replace('kept-step-joins=', `kept-step-${num('joins')}=`);
+    expect(old).not.toBe(text);
+    const saved = readSave(old);
+    if (saved.kind !== 'ok') throw new Error('unreadable');
+    expect(Object.keys(saved.value.lessons ?? {}).filter((k) => k.startsWith('step-'))).toEqual(['step-joins']);
+    const fresh = createStore(initialState(defaultScene()));
+    fresh.dispatch({ type: 'load', ...saved.value });
+    fresh.dispatch({ type: 'setStep', step: num('joins') });
+    expect(fresh.state.scene.spline.knots).toEqual(joins);
   });
 
   it('Reset lesson forgets every step’s edits of the lesson', () => {
