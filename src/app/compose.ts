@@ -9,7 +9,7 @@
 import { fitView, type View } from '../math/space';
 import { clearFrame, handlesClear, sceneClearFrame } from '../model/canvas/clearView';
 import { fillDisplayList } from '../model/display/display';
-import { sceneSegment, sceneSegmentCount } from '../model/state/scene';
+import { sceneSegmentCount } from '../model/state/scene';
 import type { Store } from '../model/state/store';
 import { DEFAULT_CURVE_SEGMENTS } from '../render/gl/renderer';
 import { attachCanvasInput } from '../ui/canvas/canvasInput';
@@ -241,7 +241,11 @@ export function finishApp(boot: AppBoot): App {
     // A new scene that is not a drag (a preset, a link, a typed value, undo, an exercise's start)
     // with a handle off the view or under an overlay: fit the view to it, clear of the overlays,
     // so a 1000-long tangent or a loop never leaves a handle unseen or out of the pointer's reach.
-    if (sceneSegment(s.scene) === sceneSegment(prev.scene) || s.active || prev.active) return;
+    // The curve itself, not the segment under u: Play and the t slider cross knots (another
+    // segment, the same curve), and a zoomed-in view must not jump to Fit there.
+    const same =
+      s.scene.spline === prev.scene.spline && s.scene.mode === prev.scene.mode && s.scene.basis === prev.scene.basis;
+    if (same || s.active || prev.active || s.playing) return;
     const overlays = canvasOverlays(el.canvas);
     if (!handlesClear(s.scene, view, overlays))
       store.dispatch({

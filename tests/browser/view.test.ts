@@ -9,6 +9,7 @@ import type { App } from '../../src/app/compose';
 import { cssPt, cssToWorld, visibleWorld, worldToCss } from '../../src/math/space';
 import { handlesInView } from '../../src/model/canvas/camera';
 import { handlePosition } from '../../src/model/canvas/handles';
+import { parseLink } from '../../src/model/io/link';
 import { lectureScene, sceneSegment } from '../../src/model/state/scene';
 import { katexReady } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
@@ -104,6 +105,29 @@ describe('nothing off screen', () => {
     await frames(3);
     expect(sceneSegment(app.store.state.scene).dp0[0]).toBe(1000);
     expect(handlesInView(app.store.state.scene, app.view)).toBe(true);
+  });
+
+  it('Play and the t slider crossing a knot leave a zoomed-in view alone (another segment, the same curve)', async () => {
+    const link = parseLink('knots=-1.5,0;0,1;1.5,0;3,1&u=0.9');
+    if (!link.ok) throw new Error(link.errors.join(' '));
+    app.store.dispatch({ type: 'load', ...link.value });
+    await frames(3);
+    // zoomed in on the first knot: most handles are off the view
+    const frame = { xMin: -1.8, xMax: -1.2, yMin: -0.3, yMax: 0.3 };
+    app.store.dispatch({ type: 'setFrame', frame });
+    await frames(2);
+    expect(handlesInView(app.store.state.scene, app.view)).toBe(false);
+    for (const u of [1.1, 2.05, 0.5]) {
+      app.store.dispatch({ type: 'setU', u });
+      await frames(2);
+      expect(app.store.state.frame).toEqual(frame);
+    }
+    app.store.dispatch({ type: 'play', on: true });
+    await frames(2);
+    app.store.dispatch({ type: 'setU', u: 1.5 });
+    await frames(2);
+    app.store.dispatch({ type: 'play', on: false });
+    expect(app.store.state.frame).toEqual(frame);
   });
 
   it('the loop preset is fully on screen', async () => {
