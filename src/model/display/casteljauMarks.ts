@@ -48,12 +48,16 @@ const L3: Rgb = rgb(CASTELJAU_COLOR.level3);
 const LEFT_HALF: Rgb = rgb(ENTRY_COLOR.p0);
 const RIGHT_HALF: Rgb = rgb(ENTRY_COLOR.p1);
 
-/** Is the construction on the canvas and in the panel for `state`: its toggle, or a step that shows it. */
+/**
+ * Is the construction on the canvas and in the panel for `state`: in Explore its toggle, in a
+ * lecture step only if the step shows it (the toggle's panel is not in the steps, so a toggle left
+ * on in Explore must not draw over a step where nothing could turn it off).
+ */
 export const casteljauShown = (state: AppState): boolean =>
-  state.casteljau || stepAt(state.step).casteljau !== undefined;
-/** Are the two halves shown (the toggle with the construction, or a step that ends with them)? */
+  state.step > 0 ? stepAt(state.step).casteljau !== undefined : state.casteljau;
+/** Are the two halves shown (in Explore the toggle with the construction; in a step, a step that ends with them)? */
 export const casteljauHalvesShown = (state: AppState): boolean =>
-  casteljauShown(state) && (state.casteljauHalves || stepAt(state.step).casteljau === 'halves');
+  state.step > 0 ? stepAt(state.step).casteljau === 'halves' : state.casteljau && state.casteljauHalves;
 
 const c = new Float64Array(CASTELJAU_FLOATS);
 let target: Float64Array = new Float64Array(0);

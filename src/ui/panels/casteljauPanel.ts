@@ -54,10 +54,15 @@ export function createCasteljauPanel(
       'Split at t: the two halves are two segments now, meeting at p(t) and drawing the same curve. Undo joins them again.',
     );
   };
-  byId(doc, 'casteljau-split', HTMLButtonElement).addEventListener('click', split);
+  const splitButton = byId(doc, 'casteljau-split', HTMLButtonElement);
+  const section = byId(doc, 'casteljau-panel', HTMLElement);
+  splitButton.addEventListener('click', split);
   doc.addEventListener('keydown', (e) => {
-    // only while the construction is drawn: S then means the split it shows
-    if (casteljauShown(store.state) && splitKey(e)) {
+    // Only where its button is: Explore, the construction drawn, its panel shown. S then means
+    // the split on screen; in a lecture step (a spline lesson's manual curve) it would edit the
+    // lesson's curve with no control in sight.
+    const s = store.state;
+    if (s.step === 0 && casteljauShown(s) && !section.hidden && !splitButton.disabled && splitKey(e)) {
       e.preventDefault();
       split();
     }

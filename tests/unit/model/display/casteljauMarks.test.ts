@@ -13,6 +13,7 @@ import { CASTELJAU_COLOR, CASTELJAU_MARKS } from '../../../../src/model/display/
 import { createDisplayList, fillDisplayList, MARK_FLOATS } from '../../../../src/model/display/display';
 import { createMark, markAt } from '../../../../src/model/display/displayMarks';
 import { rgb } from '../../../../src/model/display/palette';
+import { stepNumber } from '../../../../src/model/lessons/lecture';
 import { MAX_KNOTS, splineOf } from '../../../../src/model/spline/spline';
 import type { AppState } from '../../../../src/model/state/intents';
 import { defaultScene, drawMatrix, sceneRowsGeometry, sceneT, WORLD_FRAME } from '../../../../src/model/state/scene';
@@ -48,6 +49,16 @@ describe('de Casteljau’s marks', () => {
     expectClosePoint([last.ax, last.ay], curvePoint(sceneRowsGeometry(s.scene), sceneT(s.scene), drawMatrix(s.scene)));
     const first = markAt(list.marks, 0, createMark());
     expect([first.r, first.g, first.b]).toEqual(rgb(CASTELJAU_COLOR.level0));
+  });
+
+  it('a toggle left on in Explore draws nothing over a lecture step that does not show it; a step that does shows it', () => {
+    const s = on(initialState(defaultScene()), true);
+    const count = (state: AppState) => fillDisplayList(createDisplayList(), state, view).markCount;
+    const bare = (step: number) => count({ ...s, step, casteljau: false, casteljauHalves: false });
+    for (const id of ['linear', 'matrix-form', 'joins', 'bezier'])
+      expect(count({ ...s, step: stepNumber(id) ?? -1 }), id).toBe(bare(stepNumber(id) ?? -1));
+    const lerps = stepNumber('repeated-lerp') ?? -1;
+    expect(count({ ...s, step: lerps, casteljau: false })).toBeGreaterThan(bare(0) + 9);
   });
 
   // Every basis a scene can be shown in, and the lecture's linear mode (a lerp is a cubic too).
