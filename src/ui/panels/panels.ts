@@ -279,7 +279,9 @@ export function createPanels(
       observer?.part(5);
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);
-      if (doc.body.classList.contains('embed')) setHidden(coefPanel, !hermite); // else workspaceTabs.ts
+      // else workspaceTabs.ts
+      if (doc.body.classList.contains('embed'))
+        setHidden(coefPanel, !hermite || !coefPanel.classList.contains('is-embedded'));
       const other = otherBasis(state.scene);
       setHidden(coefSame, !other);
       patchText(

@@ -120,7 +120,10 @@ export function createWorkspaceTabs(doc: Document, store: Store): WorkspaceTabs 
       // moving them never leaves one behind in a hidden panel, and an embed can show any of them.
       const focused = doc.activeElement;
       for (const { id: p, el } of sections) {
-        el.hidden = !embed && !on.includes(p);
+        // An embed shows the panels its link names (embedView.ts marks them is-embedded) and
+        // hides the others, so the panels' gates (which read `hidden`) skip their work there too;
+        // a section without data-panel (tools: an open exercise) is laid out by style.css.
+        el.hidden = embed ? el.dataset.panel !== undefined && !el.classList.contains('is-embedded') : !on.includes(p);
         target.append(el);
       }
       // Moving a node blurs what had focus in it (a step change from the clicker, say): put it back.

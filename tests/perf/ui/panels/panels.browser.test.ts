@@ -8,6 +8,7 @@ import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../../../src/app/compose';
 import type { WorkspaceId } from '../../../../src/model/lessons/workspaces';
 import { GATED_PANELS, type GatedPanel } from '../../../../src/ui/panels/panels';
+import { showEmbedView } from '../../../../src/ui/session/embedView';
 import { mountApp } from '../../../browser/appHarness';
 
 afterEach(() => {
@@ -84,6 +85,33 @@ describe('a hidden workspace does no work', () => {
       expect(seen).toBe(0);
     } finally {
       app.dispose();
+    }
+  });
+
+  it('in an embed, the panels its link does not name do no work (their sections are hidden too)', async () => {
+    const app = mountApp();
+    try {
+      await typeset();
+      showEmbedView(document, ['matrix', 'basis']);
+      app.drawNow();
+      const ran = new Map<GatedPanel, number>(GATED_PANELS.map((p) => [p, 0]));
+      app.panels.observe({
+        part() {},
+        gated(panel, on) {
+          if (on) ran.set(panel, (ran.get(panel) ?? 0) + 1);
+        },
+      });
+      scrubAndDrag(app);
+      app.panels.observe(null);
+      for (const id of ['coef-panel', 'forms-panel', 'basis-panel', 'custom-panel', 'derivatives-panel'])
+        expect(document.getElementById(id)?.hidden, id).toBe(true);
+      expect(document.getElementById('matrix-panel')?.hidden).toBe(false);
+      const counts = Object.fromEntries(ran);
+      expect(counts.matrix).toBe(27);
+      expect([counts.coef, counts.forms, counts.bases, counts.custom]).toEqual([0, 0, 0, 0]);
+    } finally {
+      app.dispose();
+      document.body.classList.remove('embed');
     }
   });
 
