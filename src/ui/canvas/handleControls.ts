@@ -135,8 +135,7 @@ function handleOrder(scene: Scene, knots: readonly number[]): { knot: number; ro
  */
 export function builtKnots(spline: Spline, view: View, anchor: number, segment: number): number[] {
   const n = spline.knots.length;
-  const all = Array.from({ length: n }, (_, k) => k);
-  if (n <= ON_SCREEN_KNOTS) return all;
+  if (n <= ON_SCREEN_KNOTS) return Array.from({ length: n }, (_, k) => k);
   const want = new Set<number>([0, n - 1, segment, (segment + 1) % n]);
   for (let k = Math.max(0, anchor - WINDOW); k <= Math.min(n - 1, anchor + WINDOW); k++) want.add(k);
   const seen: number[] = [];
