@@ -18,8 +18,10 @@ export interface OnScreen {
 }
 
 /**
- * Watch elements against the viewport, `margin` CSS px around it (so a panel about to scroll in
- * is already current); `onShow` runs when one comes into view.
+ * Watch elements against the viewport, `margin` CSS px around it (so a panel about to scroll
+ * into the page's view is already current); `onShow` runs when one comes into view. The margin
+ * widens the viewport only: a panel scrolled into the side column's own scroll box is reported as
+ * it enters, and so is current one frame later (the observer asks for that frame).
  */
 export function createOnScreen(onShow: () => void, margin = 200): OnScreen {
   const out = new WeakSet<Element>();
