@@ -38,7 +38,9 @@ export async function openApp(e: E2E, hash = '', viewport = { width: 1366, heigh
 
 /** Wait until the app has started and its GL view has replaced the first frames' stand-in. */
 export async function waitReady(page: Page): Promise<void> {
-  await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 20_000 });
+  // 40 s: under a loaded 2-core machine the first frames of a fresh context took over 20 s (the
+  // test itself has 60 s); a quiet machine takes well under 1 s
+  await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 40_000 });
   // and the typeset panels are in (KaTeX arrives as its own chunk)
   await page.waitForSelector('#matrix-tex .katex', { state: 'attached', timeout: 20_000 });
 }
