@@ -180,6 +180,30 @@ describe('the Export menu', () => {
     await page.context().close();
   });
 
+  it('Space on a focused, closed menu button opens its menu and does not step the lecture', async () => {
+    // The page's clicker takes Space as "next" everywhere else; the menu button pattern opens on it.
+    for (const [hash, id, first] of [
+      ['#step=3', 'export-button', 'export-png'],
+      ['', 'preset', 'preset-s-curve'],
+      ['', 'exercise', 'exercise-none'],
+    ] as const) {
+      const page = await openApp(e, hash, { width: 1024, height: 768 });
+      const before = (await appState(page)).step;
+      await page.focus(`#${id}`);
+      await page.keyboard.press('Space');
+      await frames(page);
+      expect([id, await page.getAttribute(`#${id}`, 'aria-expanded'), await focusedId(page)]).toEqual([
+        id,
+        'true',
+        first,
+      ]);
+      expect((await appState(page)).step).toBe(before);
+      await page.keyboard.press('Escape');
+      expect([await page.getAttribute(`#${id}`, 'aria-expanded'), await focusedId(page)]).toEqual(['false', id]);
+      await page.context().close();
+    }
+  });
+
   it('PageDown with the menu open closes it without choosing and steps the lecture', async () => {
     const page = await openApp(e, '#step=6', { width: 1024, height: 768 });
     const before = (await appState(page)).scene;

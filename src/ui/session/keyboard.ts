@@ -7,7 +7,8 @@
  *   → / ←               next / previous, unless focus is in something that moves with arrows
  *                       (a handle, the t slider, a radio group, a text field, a tab bar, a menu);
  *   Space / Shift+Space next / previous, unless focus is in a text field, a checkbox or a radio
- *                       (they keep Space: it is their only keyboard toggle);
+ *                       (they keep Space: it is their only keyboard toggle) or on a menu button
+ *                       (Space opens its menu, as the WAI-ARIA menu button pattern says);
  *   . or b              blank the screen (again, Escape or any clicker key brings it back);
  *                       an open menu keeps Space, ".", b and every letter (its type-ahead).
  * Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo — everywhere but in text fields, which keep
@@ -41,6 +42,10 @@ const isToggle = (el: EventTarget | null): boolean =>
 /** Inside an open menu (kit/menuButton.ts): it keeps its arrows, Space, Enter and type-ahead letters. */
 const inMenu = (el: EventTarget | null): boolean => el instanceof Element && el.closest('[role="menu"]') !== null;
 
+/** A menu button (kit/menuButton.ts), open or closed: Enter, Space and ↓ open its menu. */
+const isMenuButton = (el: EventTarget | null): boolean =>
+  el instanceof HTMLButtonElement && el.getAttribute('aria-haspopup') === 'menu';
+
 /** Controls that move with the arrow keys (a tab bar's tabs move between tabs, as on a slider). */
 const ownsArrows = (el: EventTarget | null): boolean =>
   isTextEntry(el) ||
@@ -60,7 +65,11 @@ export function lectureKey(e: Pick<KeyboardEvent, 'key' | 'shiftKey' | 'target'>
     case 'ArrowLeft':
       return ownsArrows(e.target) ? null : -1;
     case ' ':
-      return isTextEntry(e.target) || isToggle(e.target) || inMenu(e.target) ? null : e.shiftKey ? -1 : 1;
+      return isTextEntry(e.target) || isToggle(e.target) || inMenu(e.target) || isMenuButton(e.target)
+        ? null
+        : e.shiftKey
+          ? -1
+          : 1;
     case '.':
     case 'b':
     case 'B':
