@@ -14,7 +14,7 @@ import { basisMatrixFormTex } from '../../src/model/bases/basisPanelTex';
 import { TEX_OPTIONS, texKey } from '../../src/model/core/texKey';
 import { lessonById } from '../../src/model/lessons/lecture';
 import { texCatalog } from '../../src/model/lessons/texCatalog';
-import { katexReady, katexRequested } from '../../src/ui/kit/texPanel';
+import { katexReady, katexRequested, tableTex } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
 
@@ -76,6 +76,28 @@ describe('maths typeset at build time', () => {
       b.innerHTML = TEX_TABLE[texKey(tex)] ?? '';
       expect(firstDifference(normalised(a), normalised(b)), tex.slice(0, 80)).toBeNull();
       expect(b.isEqualNode(a)).toBe(true);
+    }
+  });
+
+  it('the panels build that DOM from each entry parsed once: every copy is whole and its own', () => {
+    for (const tex of texCatalog()) {
+      const a = document.createElement('div');
+      katex.render(tex, a, TEX_OPTIONS);
+      const copies = [0, 1].map(() => {
+        const host = document.createElement('div');
+        host.append(tableTex(document, tex) ?? '');
+        return host;
+      });
+      const [first, second] = copies;
+      if (!first || !second) throw new Error('two copies');
+      expect(firstDifference(normalised(a), normalised(first)), tex.slice(0, 80)).toBeNull();
+      // the second comes from the parsed entry, and patching one copy's slot leaves the other's
+      expect(normalised(second).isEqualNode(first)).toBe(true);
+      const slot = second.querySelector('[id]');
+      if (slot) {
+        slot.textContent = 'patched';
+        expect(first.querySelector(`[id="${slot.id}"]`)?.textContent).not.toBe('patched');
+      }
     }
   });
 

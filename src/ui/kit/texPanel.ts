@@ -131,15 +131,35 @@ export const katexReady = (): Promise<void> => katexLoading ?? Promise.resolve()
 /** Whether KaTeX's chunk has been asked for (tests: the lecture never needs it). */
 export const katexRequested = (): boolean => katexLoading !== null;
 
+// Each table entry's markup parsed once, on first use: a step change or a refit that typesets
+// again clones the parsed tree instead of parsing the HTML again.
+const parsedTable = new Map<string, HTMLTemplateElement>();
+
+/**
+ * A fresh copy of the build's typesetting of `tex` for `doc` (null when the table lacks it). The
+ * markup is KaTeX's own for the app's own TeX, made at build time: no user data is in it.
+ */
+export function tableTex(doc: Document, tex: string): DocumentFragment | null {
+  const key = texKey(tex);
+  let template = parsedTable.get(key);
+  if (template === undefined) {
+    const html = TEX_TABLE[key];
+    if (html === undefined) return null;
+    template = doc.createElement('template');
+    template.innerHTML = html;
+    parsedTable.set(key, template);
+  }
+  return doc.importNode(template.content, true);
+}
+
 /**
  * Put the typeset `tex` into `host`: the build's rendering when the table has it, else KaTeX's
  * (once it is loaded). False while KaTeX is still loading; the host is left as it was.
  */
 function renderTex(host: HTMLElement, tex: string): boolean {
-  const html = TEX_TABLE[texKey(tex)];
-  if (html !== undefined) {
-    // KaTeX's own markup for the app's own TeX, made at build time: no user data is in it.
-    host.innerHTML = html;
+  const fromTable = tableTex(host.ownerDocument, tex);
+  if (fromTable !== null) {
+    host.replaceChildren(fromTable);
     return true;
   }
   if (!katexModule) return false;
