@@ -32,6 +32,9 @@ export interface HandleRef {
 /** Smallest hit radius in CSS px: a 44 px target. */
 export const HIT_RADIUS_CSS = 22;
 
+/** A finger's hit radius in CSS px: touch gets a slightly larger target than the 44 px minimum. */
+export const TOUCH_HIT_RADIUS_CSS = HIT_RADIUS_CSS + 8;
+
 /** The roles in a knot's order (point, then the tangent arriving, then the one leaving). */
 export const KNOT_ROLES: readonly KnotRole[] = Object.freeze(['p', 'in', 'out']);
 

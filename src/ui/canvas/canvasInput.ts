@@ -19,6 +19,7 @@ import {
   handlePosition,
   hitTest,
   parseHandle,
+  TOUCH_HIT_RADIUS_CSS,
 } from '../../model/canvas/handles';
 import { pinchFrame } from '../../model/canvas/pinch';
 import { lessonOf } from '../../model/lessons/lecture';
@@ -56,8 +57,7 @@ export function attachCanvasInput(
     const r = canvas.getBoundingClientRect();
     return cssPt(e.clientX - r.left, e.clientY - r.top);
   };
-  // Touch gets a slightly larger target than the 44 px minimum.
-  const radius = (e: PointerEvent) => (e.pointerType === 'touch' ? HIT_RADIUS_CSS + 8 : HIT_RADIUS_CSS);
+  const radius = (e: PointerEvent) => (e.pointerType === 'touch' ? TOUCH_HIT_RADIUS_CSS : HIT_RADIUS_CSS);
 
   const setCursor = (c: string) => {
     if (canvas.style.cursor !== c) canvas.style.cursor = c;

@@ -3,6 +3,8 @@
  * the view bar, the arrows note, the GPU-off note — each in canvas CSS px, when shown. Reads
  * layout, so it is called when a view is fitted (Fit, a new scene off the view), never per frame.
  */
+import { HANDLE_CLEAR_PX } from '../../model/canvas/clearView';
+import { TOUCH_HIT_RADIUS_CSS } from '../../model/canvas/handles';
 import type { Box } from '../../model/canvas/labelPlacement';
 
 const OVERLAYS = '.viewbar, .stage__note, .stage__renderer-note';
@@ -16,12 +18,17 @@ export function canvasOverlays(canvas: HTMLElement): Box[] {
   // While the page boots the view bar is laid out but kept out of sight (style.css, `.booting`):
   // it counts, so the opening view is clear of it from the first frame (no jump once it shows).
   const booting = canvas.ownerDocument.documentElement.classList.contains('booting');
+  // Where the pointer is a finger, a handle is taken from TOUCH_HIT_RADIUS_CSS around its centre:
+  // each overlay counts that much larger than the usual clearance, so a finger on a handle never
+  // lands on the view bar (at 844×390 p′0 sat right beside "Snap to grid").
+  const coarse = canvas.ownerDocument.defaultView?.matchMedia('(pointer: coarse)').matches === true;
+  const grow = coarse ? TOUCH_HIT_RADIUS_CSS - HANDLE_CLEAR_PX : 0;
   for (const el of stage.querySelectorAll<HTMLElement>(OVERLAYS)) {
     if (el.hidden || el.getClientRects().length === 0) continue;
     if (!booting && getComputedStyle(el).visibility === 'hidden') continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 || r.height === 0) continue;
-    out.push({ x: r.left - c.left, y: r.top - c.top, w: r.width, h: r.height });
+    out.push({ x: r.left - c.left - grow, y: r.top - c.top - grow, w: r.width + 2 * grow, h: r.height + 2 * grow });
   }
   return out;
 }
