@@ -104,6 +104,14 @@ describe('the tab bar', () => {
     expect(await selectedTab(page)).toBe('tab-hermite');
     expect(await page.getAttribute('#tab-spline', 'aria-selected')).toBe('false');
     expect(await page.getAttribute('#tab-spline', 'tabindex')).toBe('-1');
+    // Space activates a tab in the tabs pattern (this one is active already): no lecture step
+    await page.keyboard.press('Space');
+    await frames(page);
+    expect([(await appState(page)).step, await selectedTab(page), await focusedId(page)]).toEqual([
+      0,
+      'tab-hermite',
+      'tab-hermite',
+    ]);
     await page.keyboard.press('PageDown');
     expect((await appState(page)).step).toBe(1);
     await page.context().close();

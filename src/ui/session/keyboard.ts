@@ -7,8 +7,10 @@
  *   → / ←               next / previous, unless focus is in something that moves with arrows
  *                       (a handle, the t slider, a radio group, a text field, a tab bar, a menu);
  *   Space / Shift+Space next / previous, unless focus is in a text field, a checkbox or a radio
- *                       (they keep Space: it is their only keyboard toggle) or on a menu button
- *                       (Space opens its menu, as the WAI-ARIA menu button pattern says);
+ *                       (they keep Space: it is their only keyboard toggle), on a menu button
+ *                       (Space opens its menu, as the WAI-ARIA menu button pattern says) or on
+ *                       a workspace tab (Space activates a tab in the tabs pattern: it must not
+ *                       start the lecture from Explore's tab bar);
  *   . or b              blank the screen (again, Escape or any clicker key brings it back);
  *                       an open menu keeps Space, ".", b and every letter (its type-ahead).
  * Ctrl/Cmd+Z undoes, Ctrl+Shift+Z and Ctrl+Y redo — everywhere but in text fields, which keep
@@ -46,6 +48,9 @@ const inMenu = (el: EventTarget | null): boolean => el instanceof Element && el.
 const isMenuButton = (el: EventTarget | null): boolean =>
   el instanceof HTMLButtonElement && el.getAttribute('aria-haspopup') === 'menu';
 
+/** A tab of a tab bar (workspaceTabs.ts): Space is its activation key. */
+const isTab = (el: EventTarget | null): boolean => el instanceof HTMLElement && el.getAttribute('role') === 'tab';
+
 /** Controls that move with the arrow keys (a tab bar's tabs move between tabs, as on a slider). */
 const ownsArrows = (el: EventTarget | null): boolean =>
   isTextEntry(el) ||
@@ -65,7 +70,11 @@ export function lectureKey(e: Pick<KeyboardEvent, 'key' | 'shiftKey' | 'target'>
     case 'ArrowLeft':
       return ownsArrows(e.target) ? null : -1;
     case ' ':
-      return isTextEntry(e.target) || isToggle(e.target) || inMenu(e.target) || isMenuButton(e.target)
+      return isTextEntry(e.target) ||
+        isToggle(e.target) ||
+        inMenu(e.target) ||
+        isMenuButton(e.target) ||
+        isTab(e.target)
         ? null
         : e.shiftKey
           ? -1
