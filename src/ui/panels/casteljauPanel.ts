@@ -21,7 +21,8 @@ import { SPEECH_THROTTLE_MS } from '../kit/speechPanel';
 
 /** The panel. */
 export interface CasteljauPanel {
-  update(state: AppState): void;
+  /** Bring the panel up to `state`; true when that took any work (false: nothing it shows changed). */
+  update(state: AppState): boolean;
 }
 
 /** Build the panel on index.html's #casteljau-panel and the canvas label layer. */
@@ -73,8 +74,12 @@ export function createCasteljauPanel(
   const written = createMemo<[AppState['scene']]>();
   let lastWrite = Number.NEGATIVE_INFINITY;
   let due = false;
+  // What the panel last looked at; `stale` when a throttled write fell due (same state, new frame).
+  const inputs = createMemo<[number, boolean, boolean, AppState['scene'], AppState['active']]>();
+  let stale = false;
   const wake = () => {
     due = false;
+    stale = true;
     invalidate();
   };
   const write = (state: AppState) => {
@@ -88,6 +93,9 @@ export function createCasteljauPanel(
 
   return {
     update(state) {
+      const changed = inputs.changed(state.step, state.casteljau, state.casteljauHalves, state.scene, state.active);
+      if (!changed && !stale) return false;
+      stale = false;
       const shown = casteljauShown(state);
       const halvesOn = casteljauHalvesShown(state);
       // A step that draws the construction owns it: its toggles show what the step shows.
@@ -103,14 +111,15 @@ export function createCasteljauPanel(
         setHidden(step1, !shown);
         if (!shown) written.forget();
       }
-      if (!shown || !written.differs(state.scene)) return;
-      if (state.active !== null) return; // mid-drag: the release writes
+      if (!shown || !written.differs(state.scene)) return true;
+      if (state.active !== null) return true; // mid-drag: the release writes
       const wait = lastWrite + SPEECH_THROTTLE_MS - performance.now();
       if (wait <= 0 || written.last(0) === undefined) write(state);
       else if (!due) {
         due = true; // the last value of a scrub still lands
         setTimeout(wake, wait);
       }
+      return true;
     },
   };
 }

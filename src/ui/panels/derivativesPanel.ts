@@ -5,7 +5,9 @@
  * is on screen.
  *
  * Allocation convention: one readouts record reused every frame; the features list's items are
- * rebuilt only when the curve changes (they are memoised per curve in the model).
+ * rebuilt only when the curve changes (they are memoised per curve in the model). A frame whose
+ * inputs (scene, projector) are those of the last one does no work at all, unless a plot was
+ * resized or KaTeX arrived since (docs/performance.md, "Only what is on screen").
  */
 import { HERMITE_MATRIX } from '../../math/hermite';
 import { formatNumber } from '../../model/core/format';
@@ -14,16 +16,17 @@ import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../
 import type { AppState } from '../../model/state/intents';
 import { byId, patchAttr, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
-import { createTexPanel } from '../kit/texPanel';
+import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
 
 /** The panel. */
 export interface DerivativesPanel {
-  update(state: AppState): void;
+  /** Bring the panel up to `state`; true when that took any work (false: hidden, or nothing changed). */
+  update(state: AppState): boolean;
 }
 
-/** Build the panel on index.html's #derivatives-panel. */
-export function createDerivativesPanel(doc: Document): DerivativesPanel {
+/** Build the panel on index.html's #derivatives-panel; `invalidate` asks for a frame (a plot resized). */
+export function createDerivativesPanel(doc: Document, invalidate: () => void = () => {}): DerivativesPanel {
   const section = byId(doc, 'derivatives-panel', HTMLElement);
   const tex = createTexPanel(byId(doc, 'derivatives-tex', HTMLElement), derivativeTex(HERMITE_MATRIX));
   const none = byId(doc, 'deriv-none', HTMLElement);
@@ -39,20 +42,39 @@ export function createDerivativesPanel(doc: Document): DerivativesPanel {
     kappa: byId(doc, 'deriv-kappa-name', HTMLElement),
   };
   const list = byId(doc, 'deriv-features', HTMLUListElement);
-  const plots = createDerivativePlots({
-    hodograph: {
-      canvas: byId(doc, 'hodograph-plot', HTMLCanvasElement),
-      text: byId(doc, 'hodograph-text', HTMLElement),
+  const plots = createDerivativePlots(
+    {
+      hodograph: {
+        canvas: byId(doc, 'hodograph-plot', HTMLCanvasElement),
+        text: byId(doc, 'hodograph-text', HTMLElement),
+      },
+      speed: { canvas: byId(doc, 'speed-plot', HTMLCanvasElement), text: byId(doc, 'speed-text', HTMLElement) },
+      kappa: { canvas: byId(doc, 'kappa-plot', HTMLCanvasElement), text: byId(doc, 'kappa-text', HTMLElement) },
     },
-    speed: { canvas: byId(doc, 'speed-plot', HTMLCanvasElement), text: byId(doc, 'speed-text', HTMLElement) },
-    kappa: { canvas: byId(doc, 'kappa-plot', HTMLCanvasElement), text: byId(doc, 'kappa-text', HTMLElement) },
-  });
+    resized,
+  );
   const r = emptyReadouts();
+  // What the panel last did its work for; `stale` when something outside the state changed.
+  const inputs = createMemo<[AppState['scene'], boolean]>();
+  let stale = true;
+  function resized() {
+    stale = true;
+    invalidate();
+  }
+  onKatexLoaded(() => {
+    stale = true;
+  });
   const named = createMemo<[string]>();
   const curve = createMemo<[unknown, unknown]>();
   return {
     update(state) {
-      if (section.hidden) return;
+      if (section.hidden) {
+        inputs.forget(); // shown again, it catches up at once
+        return false;
+      }
+      const changed = inputs.changed(state.scene, state.projector);
+      if (!changed && !stale) return false;
+      stale = false;
       tex.update(state);
       readoutsInto(state.scene, r);
       if (named.changed(r.param)) {
@@ -74,6 +96,7 @@ export function createDerivativesPanel(doc: Document): DerivativesPanel {
         none.hidden = d.items.length > 0;
       }
       plots.update(state);
+      return true;
     },
   };
 }

@@ -73,7 +73,12 @@ export interface PanelsObserver {
   part(part: number): void;
   /** This update asked `panel` to do its work (`ran`), or skipped it because it is not on screen. */
   gated?(panel: GatedPanel, ran: boolean): void;
+  /** This update's `panel` did work (`worked`), or found its inputs those of its last frame (tests/perf). */
+  memo?(panel: MemoPanel, worked: boolean): void;
 }
+
+/** The panels memoised on their inputs as a whole: a frame with nothing new for them does no work. */
+export type MemoPanel = 'casteljau' | 'derivatives';
 
 /** The panels. */
 export interface Panels {
@@ -253,7 +258,7 @@ export function createPanels(
     forms: true,
     formsInView: true,
   };
-  const derivatives = createDerivativesPanel(doc);
+  const derivatives = createDerivativesPanel(doc, invalidate);
 
   return {
     update(state, view, list) {
@@ -275,7 +280,8 @@ export function createPanels(
       setHidden(note, !hermite || otherBasis(state.scene)); // no tangent arrows: linear, or another basis's rows
       canvasLabels.update(state, view, list);
       canvasName.update(state);
-      casteljau.update(state);
+      const castWorked = casteljau.update(state); // called first: `observer?.` would skip its argument
+      observer?.memo?.('casteljau', castWorked);
       observer?.part(5);
       setHidden(lerp.element, hermite);
       setHidden(lerpSpeechPanel.element, hermite);
@@ -316,7 +322,9 @@ export function createPanels(
       }
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);
-      derivatives.update(state); // after workspaces.update: it skips its work while hidden
+      // after workspaces.update: it skips its work while hidden
+      const derivWorked = derivatives.update(state);
+      observer?.memo?.('derivatives', derivWorked);
       observer?.part(PANEL_PARTS.length);
     },
     observe(o) {

@@ -35,9 +35,15 @@ const hodo = new Float64Array(6);
 
 type Draw = (c: CanvasRenderingContext2D, s: PlotSurface, style: PlotStyle, scene: Scene) => void;
 
-function createPlot(canvas: HTMLCanvasElement, text: HTMLElement, draw: Draw, say: (scene: Scene) => string) {
+function createPlot(
+  canvas: HTMLCanvasElement,
+  text: HTMLElement,
+  draw: Draw,
+  say: (scene: Scene) => string,
+  onResize: () => void,
+) {
   let style: PlotStyle | null = null;
-  const surface = createSurface(canvas);
+  const surface = createSurface(canvas, onResize);
   const memo = createMemo<[Scene, number, number]>();
   const spoken = createMemo<[unknown]>();
   return {
@@ -174,21 +180,28 @@ const drawHodograph: Draw = (c, s, style, scene) => {
 
 const param = (scene: Scene) => (sceneSegmentCount(scene) > 1 ? 'u' : 't');
 
-/** Build the three plots on their canvases, each with its text alternative. */
+/** Build the three plots on their canvases, each with its text alternative; `onResize` when one is resized. */
 export function createDerivativePlots(
   hosts: Readonly<Record<'hodograph' | 'speed' | 'kappa', { canvas: HTMLCanvasElement; text: HTMLElement }>>,
+  onResize: () => void = () => {},
 ): DerivativePlot {
   const plots = [
-    createPlot(hosts.hodograph.canvas, hosts.hodograph.text, drawHodograph, (scene) => {
-      const { pieces } = sceneDerivatives(scene).arc;
-      return pieces
-        .map((p, i) => {
-          hodographControls(p.d, hodo);
-          const name = pieces.length > 1 ? `Segment ${i}: ` : '';
-          return `${name}the hodograph p′ is a parabola from p′0 = ${formatPoint([hodo[0] ?? 0, hodo[1] ?? 0])} to p′1 = ${formatPoint([hodo[4] ?? 0, hodo[5] ?? 0])}, its middle Bézier point ${formatPoint([hodo[2] ?? 0, hodo[3] ?? 0])}.`;
-        })
-        .join(' ');
-    }),
+    createPlot(
+      hosts.hodograph.canvas,
+      hosts.hodograph.text,
+      drawHodograph,
+      (scene) => {
+        const { pieces } = sceneDerivatives(scene).arc;
+        return pieces
+          .map((p, i) => {
+            hodographControls(p.d, hodo);
+            const name = pieces.length > 1 ? `Segment ${i}: ` : '';
+            return `${name}the hodograph p′ is a parabola from p′0 = ${formatPoint([hodo[0] ?? 0, hodo[1] ?? 0])} to p′1 = ${formatPoint([hodo[4] ?? 0, hodo[5] ?? 0])}, its middle Bézier point ${formatPoint([hodo[2] ?? 0, hodo[3] ?? 0])}.`;
+          })
+          .join(' ');
+      },
+      onResize,
+    ),
     createPlot(
       hosts.speed.canvas,
       hosts.speed.text,
@@ -205,6 +218,7 @@ export function createDerivativePlots(
           }
         return `Speed |p′(${param(scene)})| from ${formatNumber(lo)} to ${formatNumber(hi)}; length ${formatNumber(d.arc.length, 3)}.`;
       },
+      onResize,
     ),
     createPlot(
       hosts.kappa.canvas,
@@ -217,6 +231,7 @@ export function createDerivativePlots(
         const turns = sceneDerivatives(scene).features.filter((f) => f.kind === 'inflection').length;
         return `Curvature κ(${param(scene)}), drawn within ±${KAPPA_CLAMP}; it changes sign ${turns} time${turns === 1 ? '' : 's'} (the inflections).`;
       },
+      onResize,
     ),
   ];
   return {
