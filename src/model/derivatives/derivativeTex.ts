@@ -11,7 +11,7 @@ import type { Mat4 } from '../../math/hermite';
 import { vec2 } from '../../math/vec';
 import { type LectureTex, matrixTex, slotter } from '../lessons/lectureTex';
 import type { AppState } from '../state/intents';
-import { basisFor, sceneSegment, sceneT } from '../state/scene';
+import { basisFor, type Mode, sceneSegment, sceneT } from '../state/scene';
 
 const scratch = vec2();
 const first = (axis: 0 | 1) => (s: AppState) =>
@@ -37,3 +37,26 @@ export function derivativeTex(m: Mat4): LectureTex {
   ].join('\n');
   return { tex, slots };
 }
+
+/**
+ * The derivatives in linear mode, as the matrix panel shows linear interpolation (lerpTex): the
+ * curve is the line p0 + t(p1 − p0), so p′(t) = p1 − p0 for every t and p″(t) = 0 (slot ids
+ * `dl-…`). The live numbers are the same rows times the lerp matrix (`basisFor('linear')`).
+ */
+export function derivativeLinearTex(): LectureTex {
+  const { slots, slot } = slotter('dl');
+  const live = (name: string, read: (s: AppState) => number) => slot({ kind: 'live', name, read }, 2, 'i');
+  const tex = [
+    '\\begin{aligned}',
+    `\\mathbf{p}'(t) &= \\mathbf{p}_1 - \\mathbf{p}_0 = (${live("x'", first(0))},\\ ${live("y'", first(1))}) \\\\[6pt]`,
+    `\\mathbf{p}''(t) &= \\mathbf{0}`,
+    '\\end{aligned}',
+  ].join('\n');
+  return { tex, slots };
+}
+
+/** The derivative's matrix form as the spoken twin says it, for the scene's mode (index.html's #derivatives-text). */
+export const derivativeWords = (mode: Mode): string =>
+  mode === 'linear'
+    ? 'Linear interpolation: the curve is the line from p0 to p1, so p′(t) is p1 minus p0 at every t and p″(t) is 0.'
+    : 'p′(t) is the row 3t², 2t, 1, 0 times M times G; p″(t) is the row 6t, 2, 0, 0 times M times G: the derivatives come from the same matrix as the curve.';

@@ -11,7 +11,7 @@
 import { HERMITE_MATRIX } from '../../math/hermite';
 import { HERMITE_CHOICE } from '../bases/basisChoice';
 import { formsGridTex, formsTex } from '../bases/basisPanelTex';
-import { derivativeTex } from '../derivatives/derivativeTex';
+import { derivativeLinearTex, derivativeTex } from '../derivatives/derivativeTex';
 import { LAST_STEP, stepAt } from './lecture';
 import { coefficientsTex, type LectureTex, lerpTex, matrixFormTex } from './lectureTex';
 import { lessonStepTex } from './lessonContent';
@@ -32,6 +32,7 @@ export function exploreTex(): string[] {
     ...formsTex(HERMITE_CHOICE),
     formsGridTex(HERMITE_CHOICE),
     derivativeTex(HERMITE_MATRIX),
+    derivativeLinearTex(),
   ].flatMap(texLayouts);
 }
 

@@ -11,10 +11,10 @@
  */
 import { HERMITE_MATRIX } from '../../math/hermite';
 import { formatNumber } from '../../model/core/format';
-import { derivativeTex } from '../../model/derivatives/derivativeTex';
+import { derivativeLinearTex, derivativeTex, derivativeWords } from '../../model/derivatives/derivativeTex';
 import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import type { AppState } from '../../model/state/intents';
-import { byId, patchAttr, patchText } from '../kit/dom';
+import { byId, patchAttr, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
@@ -28,7 +28,12 @@ export interface DerivativesPanel {
 /** Build the panel on index.html's #derivatives-panel; `invalidate` asks for a frame (a plot resized). */
 export function createDerivativesPanel(doc: Document, invalidate: () => void = () => {}): DerivativesPanel {
   const section = byId(doc, 'derivatives-panel', HTMLElement);
-  const tex = createTexPanel(byId(doc, 'derivatives-tex', HTMLElement), derivativeTex(HERMITE_MATRIX));
+  // The cubic's rows times M, or in linear mode p′ = p1 − p0 (as the matrix panel shows the lerp).
+  const texHost = byId(doc, 'derivatives-tex', HTMLElement);
+  const cubicTex = createTexPanel(texHost.appendChild(doc.createElement('div')), derivativeTex(HERMITE_MATRIX));
+  const linearTex = createTexPanel(texHost.appendChild(doc.createElement('div')), derivativeLinearTex());
+  const texWords = byId(doc, 'derivatives-text', HTMLElement);
+  const mode = createMemo<[AppState['scene']['mode']]>();
   const none = byId(doc, 'deriv-none', HTMLElement);
   const out = {
     speed: byId(doc, 'deriv-speed', HTMLOutputElement),
@@ -75,7 +80,13 @@ export function createDerivativesPanel(doc: Document, invalidate: () => void = (
       const changed = inputs.changed(state.scene, state.projector);
       if (!changed && !stale) return false;
       stale = false;
-      tex.update(state);
+      const linear = state.scene.mode === 'linear';
+      if (mode.changed(state.scene.mode)) {
+        setHidden(cubicTex.element, linear);
+        setHidden(linearTex.element, !linear);
+        patchText(texWords, derivativeWords(state.scene.mode));
+      }
+      (linear ? linearTex : cubicTex).update(state);
       readoutsInto(state.scene, r);
       if (named.changed(r.param)) {
         const p = r.param;
