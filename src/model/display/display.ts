@@ -18,6 +18,7 @@ import type { AppState } from '../state/intents';
 import { basisFor, drawMatrix, otherBasis, sceneRowsGeometry } from '../state/scene';
 import { writeCasteljauMarks } from './casteljauMarks';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
+import { FEATURE_MARKS, writeFeatureMarks } from './featureMarks';
 import { CANVAS_COLOR, rgb } from './palette';
 
 /** Straight (not premultiplied) RGBA, 0..1. */
@@ -52,10 +53,11 @@ export interface DisplayCurve {
 export { MARK_FLOATS };
 /**
  * Marks a list holds by default: a handle, an in- and an out-arrow for every knot of the largest
- * spline, plus room for the lecture's extras (weights, halo, p(t), p′(t)). The renderers draw any
+ * spline, plus room for the lecture's extras (weights, halo, p(t), p′(t)) and the curve's features
+ * (featureMarks.ts). The renderers draw any
  * count (GL from an instance buffer), so this is the only limit.
  */
-export const MAX_MARKS = 3 * MAX_KNOTS + 64;
+export const MAX_MARKS = 3 * MAX_KNOTS + 64 + FEATURE_MARKS;
 /** Curves a list can hold: the exercise's target and the curve itself. */
 export const MAX_CURVES = 2;
 
@@ -187,7 +189,9 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   list.curveCount = n;
   // De Casteljau's construction under every other mark (casteljauMarks.ts; 0 marks when off).
   const under = writeCasteljauMarks(state, style.scale, view.cssPerUnit, list.marks);
-  list.markCount = writeMarks(state, style.scale, list.marks, under);
+  // The curve's features over it and under the handles (featureMarks.ts; none unless shown).
+  const featured = writeFeatureMarks(state, style.scale, list.marks, under);
+  list.markCount = writeMarks(state, style.scale, list.marks, featured);
   list.source = state;
   list.sourceView = view;
   return list;

@@ -10,6 +10,7 @@ import { gridStep } from '../canvas/camera';
 import { LABEL_IDS, type LabelId, labelAnchor, labelShown } from '../canvas/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels } from '../canvas/labelPlacement';
 import { formatNumber, MINUS } from '../core/format';
+import { featureFigureAnchors } from '../derivatives/featureLabels';
 import { casteljauFigureAnchors } from '../display/casteljauLabels';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
 import type { AppState } from '../state/intents';
@@ -17,7 +18,7 @@ import type { AppState } from '../state/intents';
 /** One positioned text of a figure. */
 export interface FigureText {
   /** What it names: a handle, the moving point, or an axis number. */
-  readonly kind: GeometryKey | 'pt' | 'axis' | 'casteljau';
+  readonly kind: GeometryKey | 'pt' | 'axis' | 'casteljau' | 'feature';
   /** Plain Unicode text (p₀, p′₁, p(t), −1). */
   readonly text: string;
   /** The same in LaTeX (math mode included), in the lecture's notation. */
@@ -104,6 +105,10 @@ export function figureTexts(state: AppState, view: View): FigureText[] {
   const castFrom = anchors.length;
   const cast = casteljauFigureAnchors(state, view, scale, (t) => width(t, labelSize), Math.ceil(labelSize * 1.2));
   for (const c of cast) anchors.push(c.anchor);
+  // the curve's features, named beside their marks as on screen (derivatives/featureLabels.ts)
+  const featureFrom = anchors.length;
+  const feats = featureFigureAnchors(state, view, scale, (t) => width(t, labelSize), Math.ceil(labelSize * 1.2));
+  for (const f of feats) anchors.push(f.anchor);
   const boxes: Box[] = anchors.map(() => ({ x: 0, y: 0, w: 0, h: 0 }));
   placeLabels(anchors, obstacles, W, H, boxes);
   shown.forEach(({ id, text }, i) => {
@@ -114,6 +119,20 @@ export function figureTexts(state: AppState, view: View): FigureText[] {
   cast.forEach(({ text, tex, color }, i) => {
     const b = boxes[castFrom + i] ?? { x: 0, y: 0, w: 0, h: 0 };
     out.push({ kind: 'casteljau', text, tex, x: b.x, y: b.y, w: b.w, h: b.h, size: labelSize, color });
+  });
+  feats.forEach(({ text, tex }, i) => {
+    const b = boxes[featureFrom + i] ?? { x: 0, y: 0, w: 0, h: 0 };
+    out.push({
+      kind: 'feature',
+      text,
+      tex,
+      x: b.x,
+      y: b.y,
+      w: b.w,
+      h: b.h,
+      size: labelSize,
+      color: CANVAS_COLOR.curve,
+    });
   });
   return out;
 }

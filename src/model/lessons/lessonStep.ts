@@ -87,6 +87,11 @@ export interface LectureStep {
    */
   readonly casteljau?: 'construction' | 'halves';
   /**
+   * The step marks and names the curve's features on the canvas (cusp, inflection, loop, extrema;
+   * derivatives/featureLabels.ts), as the Derivatives workspace does, whatever workspace it shows.
+   */
+  readonly features?: boolean;
+  /**
    * The step's equations with live slots, from the lecture's matrix M (the app passes the
    * Hermite matrix; tests pass others to show nothing is hand-typed). `prefix` makes the slot
    * ids unique on the page; lecture.ts hands it out (`lessonStepTex`).

@@ -13,6 +13,7 @@ import { gridStep } from '../../model/canvas/camera';
 import { knotLabel, type LabelId, labelAnchor, labelShown } from '../../model/canvas/labelAnchors';
 import { type Box, type LabelAnchor, placeLabels, type Stroke } from '../../model/canvas/labelPlacement';
 import { formatNumber } from '../../model/core/format';
+import { featuresShown } from '../../model/derivatives/featureLabels';
 import { casteljauShown } from '../../model/display/casteljauMarks';
 import type { DisplayList } from '../../model/display/display';
 import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks';
@@ -22,6 +23,7 @@ import { otherBasis } from '../../model/state/scene';
 import { entryLabelNodes, h, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createCasteljauLabels } from './casteljauLabels';
+import { createFeatureLabels } from './featureLabels';
 
 /** The one record the stroke pass decodes marks into (no allocation per mark or frame). */
 const mark = createMark();
@@ -61,6 +63,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   layer.append(knotEl);
   // de Casteljau's construction's names, placed with the others (casteljauLabels.ts)
   const casteljau = createCasteljauLabels(layer);
+  // the curve's features' names while the Derivatives workspace shows (featureLabels.ts)
+  const features = createFeatureLabels(layer);
   const xTicks: HTMLElement[] = [];
   const yTicks: HTMLElement[] = [];
   const tick = (pool: HTMLElement[], i: number): HTMLElement => {
@@ -80,12 +84,14 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   let tickH = 14;
   let tickFont = '';
   const anchors: LabelAnchor[] = [];
-  const out: Box[] = [...ids, 'knot', ...Array.from({ length: casteljau.count }, () => '')].map(() => ({
-    x: 0,
-    y: 0,
-    w: 0,
-    h: 0,
-  }));
+  const out: Box[] = [...ids, 'knot', ...Array.from({ length: casteljau.count + features.count }, () => '')].map(
+    () => ({
+      x: 0,
+      y: 0,
+      w: 0,
+      h: 0,
+    }),
+  );
   const obstacles: Box[] = [];
   const fixed: Box[] = []; // the axis numbers, the note, the view bar: laid out per view, not per frame
   const _pt = vec2();
@@ -106,7 +112,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
     el.style.transform = t;
   };
   // What the labels were placed for, and what their fixed layout (axis numbers, note, view bar) was.
-  const placed = createMemo<[AppState['scene'], View, number, boolean, number, boolean]>();
+  // (the last: which of de Casteljau's construction (1) and the features (2) are shown)
+  const placed = createMemo<[AppState['scene'], View, number, boolean, number, number]>();
   const laidOut = createMemo<[View, number, boolean, AppState['scene']['mode'], AppState['scene']['basis']]>();
 
   // The handles' names: the lecture's p0, p1, p′0, p′1, or the active basis's rows (P0 … P3, A … D).
@@ -145,6 +152,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       e.el.hidden = hidden;
     }
     casteljau.measure();
+    features.measure();
     const probe = tick(xTicks, 0);
     const cs = getComputedStyle(probe);
     tickFont = `${cs.fontSize} ${cs.fontFamily}`;
@@ -159,8 +167,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
 
   return {
     update(state, view, list) {
-      if (!placed.changed(state.scene, view, state.step, state.projector, state.selectedKnot, casteljauShown(state)))
-        return;
+      const extras = (casteljauShown(state) ? 1 : 0) | (featuresShown(state) ? 2 : 0);
+      if (!placed.changed(state.scene, view, state.step, state.projector, state.selectedKnot, extras)) return;
       const sameFrame = !laidOut.changed(view, state.step, state.projector, state.scene.mode, state.scene.basis);
       const W = view.cssWidth;
       const H = view.cssHeight;
@@ -309,6 +317,8 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       // the construction's names after the handles' and p(t)'s, before the knot's (the last)
       const castFrom = anchors.length;
       const castCount = casteljau.anchors(state, view, scale, anchors);
+      const featureFrom = anchors.length;
+      const featureCount = features.anchors(state, view, scale, anchors);
       const k = knotLabel(state, view, scale);
       setHidden(knotEl, k === null);
       if (k) {
@@ -321,6 +331,7 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       }
       placeLabels(anchors, obstacles, W, H, out, undefined, arrowStrokes(view, anchors, list));
       casteljau.place(out, castFrom, castCount);
+      features.place(out, featureFrom, featureCount);
       const kb = k ? out[anchors.length - 1] : undefined;
       if (kb) place(knotEl, kb);
       for (let i = 0; i < shown.length; i++) {

@@ -14,6 +14,7 @@ import {
   MAX_MARKS,
   PROJECTOR_STYLE,
 } from '../../../../src/model/display/display';
+import { FEATURE_MARKS } from '../../../../src/model/display/featureMarks';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../../../../src/model/display/palette';
 import { exerciseById } from '../../../../src/model/exercises/exercises';
 import { LECTURE_LENGTH } from '../../../../src/model/lessons/lecture';
@@ -153,8 +154,8 @@ describe('display list', () => {
     expect(list.curves[0]?.dashes).toBeGreaterThan(0);
   });
 
-  it('holds marks for the largest spline: 3 per knot plus extras', () => {
-    expect(MAX_MARKS).toBe(3 * MAX_KNOTS + 64);
+  it('holds marks for the largest spline: 3 per knot plus extras, plus the features', () => {
+    expect(MAX_MARKS).toBe(3 * MAX_KNOTS + 64 + FEATURE_MARKS);
     expect(createDisplayList().marks.length).toBe(MAX_MARKS * MARK_FLOATS);
   });
 
