@@ -21,6 +21,7 @@ import { type Spline, segments } from '../spline/spline';
 import { basisFor, ENTRY_LABEL, lectureScene, type Scene, sceneSegment, sceneT, splineScene } from '../state/scene';
 import { withBasis } from '../state/sceneBasis';
 import { BASES_EXERCISES } from './basesExercises';
+import { CLOSE_LOOP } from './featureExercises';
 import { NO_PLACED, type PlacedRows } from './placedRows';
 import { SPLINE_EXERCISES } from './splineExercises';
 
@@ -31,6 +32,7 @@ export type ExerciseId =
   | 'cusp'
   | 'linear-x'
   | 'one-inflection'
+  | 'close-loop'
   | 'g1-join'
   | 'closed-c1'
   | 'match-spline'
@@ -306,6 +308,7 @@ export const EXERCISES: readonly Exercise[] = [
           };
     },
   },
+  CLOSE_LOOP,
   ...SPLINE_EXERCISES,
   ...BASES_EXERCISES,
 ];

@@ -1,5 +1,6 @@
 /** Ready-made curves, each showing one idea, with the sentence that says which. */
 import type { Geometry } from '../../math/hermite';
+import type { WorkspaceId } from '../lessons/workspaceId';
 
 /** A named geometry. */
 export interface Preset {
@@ -7,6 +8,8 @@ export interface Preset {
   readonly name: string;
   readonly says: string;
   readonly geometry: Geometry;
+  /** In Explore, the workspace the preset opens (a lecturer's one-click demo); absent: it stays. */
+  readonly workspace?: WorkspaceId;
 }
 
 /** The presets, in the order the menu lists them. */
@@ -52,6 +55,22 @@ export const PRESETS: readonly Preset[] = [
     name: 'Reversed tangents',
     says: 'Tangents pointing backwards: the curve leaves p0 going away from p1 and arrives at p1 from beyond it.',
     geometry: { p0: [-1, 0], p1: [1, 0], dp0: [-3, 2], dp1: [-3, 2] },
+  },
+  // The Derivatives workspace's one-click demos (docs/derivatives.md): each opens the workspace,
+  // whose plots, features list and canvas labels then show the point.
+  {
+    id: 'zero-velocity',
+    name: 'Zero velocity makes a cusp',
+    says: 'p′(½) = 1.5(p1 − p0) − 0.25(p′0 + p′1) = 0: the hodograph passes through the origin, the speed drops to 0 and the curve stops and turns back — a cusp, named on the canvas.',
+    geometry: { p0: [-1, -0.5], p1: [1, -0.5], dp0: [6, 4.5], dp1: [6, -4.5] },
+    workspace: 'derivatives',
+  },
+  {
+    id: 'uneven-speed',
+    name: 'Equal t is not equal distance',
+    says: 'A short p′0 and a long p′1: the point crawls away from p0 and races into p1, so equal steps of t cover very unequal lengths (the speed plot rises from 0.5 to 8).',
+    geometry: { p0: [-1.5, -0.5], p1: [1.5, 0.5], dp0: [0.5, 0], dp1: [8, 0] },
+    workspace: 'derivatives',
   },
 ];
 

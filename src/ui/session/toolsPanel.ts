@@ -181,6 +181,8 @@ export function createToolsPanel(
       const mode = store.state.step > 0 ? store.state.scene.mode : 'hermite';
       // Presets are one-segment curves: they replace the spline with the lecture's segment.
       store.dispatch({ type: 'setScene', scene: lectureScene(p.geometry, sceneT(store.state.scene), mode) });
+      // a demo preset opens its workspace in Explore (a lecture step keeps its own)
+      if (p.workspace && store.state.step === 0) store.dispatch({ type: 'setWorkspace', workspace: p.workspace });
       presetSays.textContent = p.says;
     });
     presetMenu.append(item);

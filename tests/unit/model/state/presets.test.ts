@@ -1,7 +1,10 @@
 /** Presets and the default scene say what they show (presets.ts, scene.ts); checking an exercise is pure. */
 import { describe, expect, it } from 'vitest';
+import { arcLengthAt } from '../../../../src/math/arcLength';
+import { speedAt } from '../../../../src/math/derivative';
 import { curvePoint } from '../../../../src/math/hermite';
 import { vec2 } from '../../../../src/math/vec';
+import { sceneDerivatives } from '../../../../src/model/derivatives/derivativeViews';
 import { checkExercise, exerciseById, selfIntersects } from '../../../../src/model/exercises/exercises';
 import { presetById } from '../../../../src/model/state/presets';
 import {
@@ -45,5 +48,21 @@ describe('presets and the default say what they show', () => {
     const on = sceneWithGeometry(defaultScene(), e.target);
     expect(checkExercise(e, on).pass).toBe(true);
     expect(checkExercise(e, sceneWithGeometry(on, { ...e.target, p0: [0, 0] })).pass).toBe(false);
+  });
+
+  it('the Derivatives demos open that workspace: a zero velocity lists a cusp; uneven speed varies 16-fold', () => {
+    const zero = presetById('zero-velocity');
+    const uneven = presetById('uneven-speed');
+    if (!zero || !uneven) throw new Error('the demo presets exist');
+    expect([zero.workspace, uneven.workspace]).toEqual(['derivatives', 'derivatives']);
+    expect(sceneDerivatives(sceneWithGeometry(defaultScene(), zero.geometry)).items).toContain('cusp, t = 0.500');
+    const { pieces } = sceneDerivatives(sceneWithGeometry(defaultScene(), uneven.geometry)).arc;
+    const d = pieces[0]?.d;
+    if (!d) throw new Error('one segment');
+    expect(speedAt(d, 1) / speedAt(d, 0)).toBeCloseTo(16, 9);
+    // the first tenth of t covers far less than a tenth of the length
+    const a = pieces[0];
+    if (!a) throw new Error('one segment');
+    expect(arcLengthAt(a, 0.1) / a.length).toBeLessThan(0.05);
   });
 });
