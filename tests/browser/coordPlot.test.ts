@@ -6,7 +6,7 @@
 
 import { afterEach, describe, expect, it } from 'vitest';
 import type { AppState } from '../../src/model/state/intents';
-import type { Scene } from '../../src/model/state/scene';
+import { type Scene, segmentIndex } from '../../src/model/state/scene';
 import { createStore, initialState, reduce } from '../../src/model/state/store';
 import { createCoordPlot } from '../../src/ui/plots/coordPlot';
 
@@ -71,7 +71,10 @@ const moveKnot = (s: AppState, knot: number, dx: number, dy: number): AppState =
   return reduce(s, { type: 'spline', edit: { type: 'setKnot', knot, role: 'p', value: [p[0] + dx, p[1] + dy] } });
 };
 
-/** Run `steps` on one plot; after each, it painted some strips, not all, and equals a fresh plot. */
+/**
+ * Run `steps` on one plot; after each, it painted some strips, not all — none when only t moved
+ * within the segment (then only the t marker is drawn: plotMarker.ts) — and equals a fresh plot.
+ */
 function checkPartial(start: AppState, steps: ((s: AppState) => AppState)[]): void {
   const canvas = plotCanvas();
   const plot = createCoordPlot(canvas, createStore(start));
@@ -79,10 +82,18 @@ function checkPartial(start: AppState, steps: ((s: AppState) => AppState)[]): vo
   let state = start;
   let before = pixels(canvas);
   for (const [i, step] of steps.entries()) {
+    const last = state;
     state = step(state);
+    const tOnly = state.scene.spline === last.scene.spline && segmentIndex(state.scene) === segmentIndex(last.scene);
+    const { pictures, markers } = plot.paints;
     plot.update(state);
-    expect(plot.lastPaint.strips, `step ${i}`).toBeGreaterThan(0);
-    expect(plot.lastPaint.strips, `step ${i}`).toBeLessThan(plot.lastPaint.of);
+    if (tOnly) {
+      expect(plot.lastPaint.strips, `step ${i}`).toBe(0);
+      expect(plot.paints, `step ${i}`).toEqual({ pictures, markers: markers + 1 });
+    } else {
+      expect(plot.lastPaint.strips, `step ${i}`).toBeGreaterThan(0);
+      expect(plot.lastPaint.strips, `step ${i}`).toBeLessThan(plot.lastPaint.of);
+    }
     const now = pixels(canvas);
     expect(differing(now, before)).toBeGreaterThan(0); // the step changed the plot
     expect(differing(now, fresh(state))).toBe(0);

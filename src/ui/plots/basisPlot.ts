@@ -26,6 +26,7 @@ import {
   readPlotStyle,
   tToX,
 } from './plotCanvas';
+import { createPlotMarker } from './plotMarker';
 
 const KEYS = GEOMETRY_KEYS;
 const LABELS = ['H₀', 'H₁', 'H₂', 'H₃'];
@@ -68,6 +69,8 @@ export interface BasisPlot {
   /** The labels drawn by the last update (CSS px in the canvas). */
   readonly labels: readonly PlotLabel[];
   readonly style: PlotStyle;
+  /** Draws so far of the static picture (curves, axes, labels) and of the t marker. */
+  readonly paints: { readonly pictures: number; readonly markers: number };
 }
 
 /** Create the basis plot on `canvas`; dragging on it scrubs t. */
@@ -87,6 +90,8 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   const legendAt: { x: number; y: number }[] = [];
   const labels: PlotLabel[] = []; // static labels first, then the legend (see staticCount)
   let staticCount = 0;
+  // Rows above this (CSS px) are the legend's, which t changes; the marker is drawn below it.
+  let bandBottom = 0;
   const values = vec4();
   const y = (v: number) => rect.top + ((yMax - v) / (yMax - yMin)) * rect.height;
   attachScrub(canvas, store, () => rect);
@@ -106,7 +111,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     const { cssWidth: w, cssHeight: hgt, dpr } = surface;
     layer.width = canvas.width;
     layer.height = canvas.height;
-    const c = layer.getContext('2d');
+    const c = layer.getContext('2d', { willReadFrequently: true });
     if (!c) return;
     c.setTransform(dpr, 0, 0, dpr, 0, 0);
     style = readPlotStyle(canvas);
@@ -119,6 +124,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     legendAt.length = 0;
     for (let i = 0; i < n; i++) legendAt.push({ x: 8 + (i % cols) * itemW, y: 2 + Math.floor(i / cols) * style.lineH });
     const legendH = rows * style.lineH + 4;
+    bandBottom = legendH + style.fontPx / 4; // the legend's rows, clear of the plot's top (legendH + fontPx / 2)
     const axisW = c.measureText('0.5').width + 10;
     rect = {
       left: axisW,
@@ -170,6 +176,62 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   };
 
   const shownT = createMemo<[number]>();
+  // The static layer is the picture under the marker; the legend, which t changes, is drawn on a
+  // canvas of its rows outside the document (text there forces no style recalc) and copied over.
+  const marker = createPlotMarker(surface, () => layer);
+  const legend = document.createElement('canvas');
+  const legendCtx = legend.getContext('2d', { willReadFrequently: true });
+  let pictures = 0;
+  /** The legend "H₀ = 0.500" … at t over the static layer's band, copied onto the page's canvas. */
+  const drawLegend = (mode: Mode, k0: number): number => {
+    const { dpr } = surface;
+    const band = Math.max(1, Math.ceil(bandBottom * dpr));
+    if (!legendCtx) return k0;
+    if (legend.width !== layer.width || legend.height !== band) {
+      legend.width = layer.width;
+      legend.height = band;
+      fontSet = ''; // a resized canvas's context starts over
+    }
+    // Set only when it changes (assigning ctx.font costs a font parse each time).
+    if (fontSet !== style.font) {
+      legendCtx.font = style.font;
+      fontSet = style.font;
+    }
+    legendCtx.setTransform(1, 0, 0, 1, 0, 0);
+    legendCtx.drawImage(layer, 0, 0, layer.width, band, 0, 0, layer.width, band);
+    legendCtx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    let k = k0;
+    for (let i = 0; i < entriesFor(mode).length; i++) {
+      legendCtx.fillStyle = ENTRY_COLOR[KEYS[i] ?? 'p0'];
+      const at = legendAt[i] ?? { x: 8, y: 2 };
+      k = drawLabel(legendCtx, style, labels, k, `${names[i]} = ${formatNumber(values[i] ?? 0, 3)}`, at.x, at.y);
+    }
+    // opaque (the layer's band under the text): drawn over, it replaces the band's pixels
+    const page = marker.ctx;
+    page.setTransform(1, 0, 0, 1, 0, 0);
+    page.globalCompositeOperation = 'source-over';
+    page.imageSmoothingEnabled = false;
+    page.drawImage(legend, 0, 0);
+    return k;
+  };
+  /** The line at t and the functions' dots, on the page's canvas (plotMarker.ts). */
+  const drawMarker = (mode: Mode, t: number, fresh: boolean) => {
+    const reach = 4 + style.stroke + 3; // the dots' radius, their white rim and a pixel of anti-aliasing
+    const x = tToX(rect, t);
+    marker.begin(x - reach, bandBottom, x + reach, surface.cssHeight, fresh);
+    const c = marker.ctx;
+    drawTLine(c, rect, t, style.stroke);
+    for (let i = 0; i < entriesFor(mode).length; i++) {
+      c.fillStyle = ENTRY_COLOR[KEYS[i] ?? 'p0'];
+      c.beginPath();
+      c.arc(x, y(values[i] ?? 0), 4 + style.stroke, 0, Math.PI * 2);
+      c.fill();
+      c.strokeStyle = '#fff';
+      c.lineWidth = 1.5;
+      c.stroke();
+    }
+    marker.end();
+  };
   return {
     update(state) {
       const resized = surface.sync();
@@ -179,38 +241,25 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
       const moved = shownT.changed(sceneT(state.scene));
       const layerStale = layerFor.differs(mode, basis);
       if (!resized && !layerStale && !moved) return;
-      if (resized || layerStale) drawStatic(mode, basis, drawMatrix(state.scene));
-      const { ctx, dpr } = surface;
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
-      ctx.drawImage(layer, 0, 0);
-      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      const whole = resized || layerStale;
+      if (whole) drawStatic(mode, basis, drawMatrix(state.scene));
       const t = sceneT(state.scene);
-      const x = drawTLine(ctx, rect, t, style.stroke);
       basisAt(t, matrix, values);
-      const n = entriesFor(mode).length;
-      if (resized) fontSet = ''; // a resized canvas's context starts over
-      // Set only when it changes (assigning ctx.font forces a style recalc: see coordPlot.ts).
-      if (fontSet !== style.font) {
-        ctx.font = style.font;
-        fontSet = style.font;
+      if (whole) {
+        // the static picture copied whole (a resized canvas starts blank)
+        const page = marker.ctx;
+        page.setTransform(1, 0, 0, 1, 0, 0);
+        page.globalCompositeOperation = 'copy';
+        page.drawImage(layer, 0, 0);
+        page.globalCompositeOperation = 'source-over';
+        pictures++;
       }
-      let k = staticCount;
-      for (let i = 0; i < n; i++) {
-        const color = ENTRY_COLOR[KEYS[i] ?? 'p0'];
-        const v = values[i] ?? 0;
-        ctx.fillStyle = color;
-        ctx.beginPath();
-        ctx.arc(x, y(v), 4 + style.stroke, 0, Math.PI * 2);
-        ctx.fill();
-        ctx.strokeStyle = '#fff';
-        ctx.lineWidth = 1.5;
-        ctx.stroke();
-        const label = names[i];
-        const at = legendAt[i] ?? { x: 8, y: 2 };
-        k = drawLabel(ctx, style, labels, k, `${label} = ${formatNumber(v, 3)}`, at.x, at.y);
-      }
-      labels.length = k;
-      surface.present();
+      // the legend's band and the marker; t alone draws nothing else
+      labels.length = drawLegend(mode, staticCount);
+      drawMarker(mode, t, whole);
+    },
+    get paints() {
+      return { pictures, markers: marker.drawn };
     },
     labels,
     get style() {

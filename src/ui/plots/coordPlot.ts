@@ -33,6 +33,7 @@ import {
   textWidth,
   tToX,
 } from './plotCanvas';
+import { createPlotMarker } from './plotMarker';
 import { createStrips } from './plotStrips';
 
 // 40 chords: on a ~300 px plot the chord error of a cubic is < 0.1 px. A spline shares the
@@ -53,6 +54,8 @@ export interface CoordPlot {
   readonly style: PlotStyle;
   /** How many of the canvas's strips (plotStrips.ts) the last update that drew painted. */
   readonly lastPaint: { readonly strips: number; readonly of: number };
+  /** Updates so far that painted the picture (curves, axes, labels: any strip), and t markers drawn. */
+  readonly paints: { readonly pictures: number; readonly markers: number };
 }
 
 const p = vec2();
@@ -255,32 +258,20 @@ export function createCoordPlot(
       c.arc(tToX(r, (seg + end) / spans), y(samples[(seg + end) * perSpan] ?? 0), 4 + style.stroke, 0, Math.PI * 2);
       c.fill();
     }
-    // current t
-    curvePoint(g, drawnT, m, p);
-    const xt = drawTLine(c, r, (seg + drawnT) / spans, style.stroke);
-    c.fillStyle = CANVAS_COLOR.point;
-    c.beginPath();
-    c.arc(xt, y(p[axis]), 3.5 + style.stroke, 0, Math.PI * 2);
-    c.fill();
   };
 
   /**
    * Can paintOver(a) draw anything in x ∈ [x0, x1] (CSS px)? Its marks sit at the segment's two
-   * ends (end slopes, end dots) and at t (line and dot); a strip none of them reaches is left
-   * as it is without painting them, the same pixels for a fraction of the draw calls.
+   * ends (end slopes, end dots); a strip neither reaches is left as it is without painting them,
+   * the same pixels for a fraction of the draw calls. (t's line and dots are the marker.)
    */
   const overReaches = (a: (typeof axes)[number], x0: number, x1: number): boolean => {
     if (everyStrip) return true;
     const { r } = a;
     const s = style.stroke;
     const endReach = Math.max(drawnLinear ? 0 : (SLOPE_LEN_PX + 3) * s, 4 + s) + 2;
-    const tReach = Math.max(2 * s, 3.5 + s) + 2;
     const near = (x: number, reach: number) => x + reach >= x0 && x - reach <= x1;
-    return (
-      near(tToX(r, seg / spans), endReach) ||
-      near(tToX(r, (seg + 1) / spans), endReach) ||
-      near(tToX(r, (seg + drawnT) / spans), tReach)
-    );
+    return near(tToX(r, seg / spans), endReach) || near(tToX(r, (seg + 1) / spans), endReach);
   };
 
   /** Labels from..to−1 that reach into x ∈ [x0, x1] (a glyph may overhang its box by a little). */
@@ -324,6 +315,30 @@ export function createCoordPlot(
     }
   };
   const strips = createStrips(surface);
+  const marker = createPlotMarker(surface, () => surface.ctx.canvas);
+  let pictures = 0;
+  let marked = false;
+  /** t's line and dot on each axis, on the page's canvas (plotMarker.ts); `fresh`: the page was just copied whole. */
+  const drawMarker = (g: Geometry, m: Mat4, fresh: boolean) => {
+    const first = axes[0];
+    if (!first) return;
+    const s = style.stroke;
+    const x = tToX(first.r, (seg + drawnT) / spans);
+    const reach = Math.max(s, 3.5 + s) + 2; // the line's half width, the dot, a pixel of anti-aliasing
+    marker.begin(x - reach, first.r.top - reach, x + reach, surface.cssHeight, fresh);
+    const c = marker.ctx;
+    curvePoint(g, drawnT, m, p);
+    for (const a of axes) {
+      const { r, lo, hi, axis } = a;
+      const xt = drawTLine(c, r, (seg + drawnT) / spans, s);
+      c.fillStyle = CANVAS_COLOR.point;
+      c.beginPath();
+      c.arc(xt, r.top + ((hi - p[axis]) / (hi - lo)) * r.height, 3.5 + s, 0, Math.PI * 2);
+      c.fill();
+    }
+    marker.end();
+    marked = true;
+  };
   let lastPaint = { strips: 0, of: 0 };
   const changed: number[] = [];
 
@@ -473,19 +488,21 @@ export function createCoordPlot(
         // a changed sample moves the decimated line up to two columns either side (decimate.ts)
         const reach = 2 / dpr + HALO * style.stroke;
         for (const i of changed) strips.mark(tToX(r, i / spans) - reach, tToX(r, (i + 1) / spans) + reach);
-        if (t !== drawnT) {
-          const dot = 3.5 + style.stroke + HALO * style.stroke;
-          for (const tt of [drawnT, t]) {
-            const x = tToX(r, (seg + tt) / spans);
-            strips.mark(x - dot, x + dot);
-          }
-        }
       }
+      const movedT = t !== drawnT;
       drawnG = g;
       drawnM = m;
       drawnT = t;
       drawnLinear = linear;
-      lastPaint = { strips: strips.flush(paintStrip, paintWhole), of: strips.count };
+      const painted = strips.flush(paintStrip, paintWhole);
+      lastPaint = { strips: painted, of: strips.count };
+      if (painted > 0) pictures++;
+      // t's line and dots over the picture: again where the picture was painted (it may have
+      // covered them) or t moved; a t-only move paints no strip at all
+      if (painted > 0 || movedT || !marked) drawMarker(g, m, painted === strips.count);
+    },
+    get paints() {
+      return { pictures, markers: marker.drawn };
     },
     get lastPaint() {
       return lastPaint;

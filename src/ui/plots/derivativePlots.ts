@@ -6,7 +6,8 @@
  * a text alternative, patched only when the curve changes.
  *
  * Allocation convention: sampling writes into one scratch vector; a frame that changes nothing
- * (same scene, same size) draws nothing; a frame that moves only t redraws with no allocation.
+ * (same scene, same size) draws nothing; a frame that moves only t draws the marker alone
+ * (plotMarker.ts), with no allocation.
  */
 
 import type { ArcLength } from '../../math/arcLength';
@@ -20,6 +21,7 @@ import { type Scene, sceneSegmentCount, sceneT, segmentIndex } from '../../model
 import { patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createSurface, type PlotStyle, type PlotSurface, readPlotStyle } from './plotCanvas';
+import { createPlotMarker } from './plotMarker';
 
 /** Samples per segment for the plots' polylines (the maths is exact; this is only the drawing). */
 const SAMPLES = 96;
@@ -28,149 +30,212 @@ const PAD = 8;
 /** A derivative plot. */
 export interface DerivativePlot {
   update(state: AppState): void;
+  /** Per plot (hodograph, speed, κ): draws so far of its picture and of its t marker. */
+  readonly paints: readonly { readonly pictures: number; readonly markers: number }[];
 }
 
 const v = vec2();
 const hodo = new Float64Array(6);
 
-type Draw = (c: CanvasRenderingContext2D, s: PlotSurface, style: PlotStyle, scene: Scene) => void;
+/**
+ * How a plot draws: its picture (axes, curves, fixed dots: what t does not move) on the backing,
+ * and its marker at t on the page's canvas (plotMarker.ts), after `begin` with the marker's box.
+ */
+interface Draw {
+  picture(c: CanvasRenderingContext2D, s: PlotSurface, style: PlotStyle, scene: Scene): void;
+  marker(
+    c: CanvasRenderingContext2D,
+    s: PlotSurface,
+    style: PlotStyle,
+    scene: Scene,
+    begin: (x0: number, y0: number, x1: number, y1: number) => void,
+  ): void;
+}
 
 function createPlot(canvas: HTMLCanvasElement, text: HTMLElement, draw: Draw, say: (scene: Scene) => string) {
   let style: PlotStyle | null = null;
   const surface = createSurface(canvas);
-  const memo = createMemo<[Scene, number, number]>();
+  const marker = createPlotMarker(surface, () => surface.ctx.canvas);
+  // the picture: the curve (its spline and matrix), the segment under u (the hodograph's dots), the size
+  const pictured = createMemo<[Scene['spline'], Scene['mode'], number, number, number]>();
+  const shown = createMemo<[Scene]>();
   const spoken = createMemo<[unknown]>();
+  let pictures = 0;
   return {
     update(state: AppState) {
       const resized = surface.sync();
       if (resized || !style) style = readPlotStyle(canvas);
-      if (!memo.changed(state.scene, surface.cssWidth, surface.cssHeight) && !resized) return;
-      const c = surface.ctx;
-      c.setTransform(surface.dpr, 0, 0, surface.dpr, 0, 0);
-      c.fillStyle = CANVAS_COLOR.background;
-      c.fillRect(0, 0, surface.cssWidth, surface.cssHeight);
-      if (surface.cssWidth > 2 * PAD && surface.cssHeight > 2 * PAD) draw(c, surface, style, state.scene);
-      surface.present();
+      const scene = state.scene;
+      const big = surface.cssWidth > 2 * PAD && surface.cssHeight > 2 * PAD;
+      const whole =
+        pictured.changed(scene.spline, scene.mode, segmentIndex(scene), surface.cssWidth, surface.cssHeight) || resized;
+      if (!shown.changed(scene) && !whole) return;
+      if (whole) {
+        const c = surface.ctx;
+        c.setTransform(surface.dpr, 0, 0, surface.dpr, 0, 0);
+        c.fillStyle = CANVAS_COLOR.background;
+        c.fillRect(0, 0, surface.cssWidth, surface.cssHeight);
+        if (big) draw.picture(c, surface, style, scene);
+        surface.present();
+        pictures++;
+      }
+      // t alone moves only the marker: the picture under its last box is put back
+      const at = style;
+      let begun = false;
+      if (big)
+        draw.marker(marker.ctx, surface, at, scene, (x0, y0, x1, y1) => {
+          marker.begin(x0, y0, x1, y1, whole);
+          begun = true;
+        });
+      if (begun) marker.end();
       // The spoken twin follows the curve, not every t (a screen reader reads the outputs for t).
-      if (spoken.changed(state.scene.spline)) patchText(text, say(state.scene));
+      if (spoken.changed(scene.spline)) patchText(text, say(scene));
+    },
+    get paints() {
+      return { pictures, markers: marker.drawn };
     },
   };
 }
 
 /** A plot of f over the parameter (every segment side by side), with the current t's line. */
 function drawOverU(f: (piece: ArcLength, t: number) => number, color: string): Draw {
-  return (c, s, style, scene) => {
-    const { pieces } = sceneDerivatives(scene).arc;
-    const n = pieces.length;
-    let lo = 0;
-    let hi = 0;
-    for (const p of pieces)
-      for (let k = 0; k <= SAMPLES; k++) {
-        const y = f(p, k / SAMPLES);
-        if (Number.isFinite(y)) {
-          lo = Math.min(lo, y);
-          hi = Math.max(hi, y);
+  // the picture's mapping u → x (CSS px), kept for the marker
+  let span = 1;
+  return {
+    picture(c, s, style, scene) {
+      const { pieces } = sceneDerivatives(scene).arc;
+      const n = pieces.length;
+      let lo = 0;
+      let hi = 0;
+      for (const p of pieces)
+        for (let k = 0; k <= SAMPLES; k++) {
+          const y = f(p, k / SAMPLES);
+          if (Number.isFinite(y)) {
+            lo = Math.min(lo, y);
+            hi = Math.max(hi, y);
+          }
         }
-      }
-    if (hi - lo < 1e-12) hi = lo + 1;
-    const w = s.cssWidth - 2 * PAD;
-    const h = s.cssHeight - 2 * PAD;
-    const X = (u: number) => PAD + (u / Math.max(1, n)) * w;
-    const Y = (y: number) => PAD + h - ((y - lo) / (hi - lo)) * h;
-    c.strokeStyle = CANVAS_COLOR.axis;
-    c.lineWidth = style.stroke;
-    c.beginPath();
-    c.moveTo(PAD, Y(0));
-    c.lineTo(PAD + w, Y(0));
-    c.stroke();
-    c.strokeStyle = color;
-    c.lineWidth = 2 * style.stroke;
-    pieces.forEach((p, i) => {
+      if (hi - lo < 1e-12) hi = lo + 1;
+      const w = s.cssWidth - 2 * PAD;
+      const h = s.cssHeight - 2 * PAD;
+      span = Math.max(1, n);
+      const X = (u: number) => PAD + (u / span) * w;
+      const Y = (y: number) => PAD + h - ((y - lo) / (hi - lo)) * h;
+      c.strokeStyle = CANVAS_COLOR.axis;
+      c.lineWidth = style.stroke;
       c.beginPath();
-      let pen = false;
-      for (let k = 0; k <= SAMPLES; k++) {
-        const y = f(p, k / SAMPLES);
-        // κ is undefined at a cusp: the line breaks there instead of spiking to infinity
-        if (!Number.isFinite(y)) {
-          pen = false;
-          continue;
-        }
-        const x = X(i + k / SAMPLES);
-        const yy = Y(Math.max(lo, Math.min(hi, y)));
-        if (pen) c.lineTo(x, yy);
-        else c.moveTo(x, yy);
-        pen = true;
-      }
+      c.moveTo(PAD, Y(0));
+      c.lineTo(PAD + w, Y(0));
       c.stroke();
-    });
-    const u = segmentIndex(scene) + sceneT(scene);
-    c.strokeStyle = CANVAS_COLOR.point;
-    c.lineWidth = 2 * style.stroke;
-    c.beginPath();
-    c.moveTo(X(u), PAD);
-    c.lineTo(X(u), PAD + h);
-    c.stroke();
+      c.strokeStyle = color;
+      c.lineWidth = 2 * style.stroke;
+      pieces.forEach((p, i) => {
+        c.beginPath();
+        let pen = false;
+        for (let k = 0; k <= SAMPLES; k++) {
+          const y = f(p, k / SAMPLES);
+          // κ is undefined at a cusp: the line breaks there instead of spiking to infinity
+          if (!Number.isFinite(y)) {
+            pen = false;
+            continue;
+          }
+          const x = X(i + k / SAMPLES);
+          const yy = Y(Math.max(lo, Math.min(hi, y)));
+          if (pen) c.lineTo(x, yy);
+          else c.moveTo(x, yy);
+          pen = true;
+        }
+        c.stroke();
+      });
+    },
+    marker(c, s, style, scene, begin) {
+      const h = s.cssHeight - 2 * PAD;
+      const x = PAD + ((segmentIndex(scene) + sceneT(scene)) / span) * (s.cssWidth - 2 * PAD);
+      const reach = style.stroke + 2; // half the line's width and a pixel of anti-aliasing
+      begin(x - reach, PAD - 2, x + reach, PAD + h + 2);
+      c.strokeStyle = CANVAS_COLOR.point;
+      c.lineWidth = 2 * style.stroke;
+      c.beginPath();
+      c.moveTo(x, PAD);
+      c.lineTo(x, PAD + h);
+      c.stroke();
+    },
   };
 }
 
 /** κ clamped for drawing: a near-cusp's huge |κ| would flatten the rest of the plot. */
 const KAPPA_CLAMP = 20;
 
-const drawHodograph: Draw = (c, s, style, scene) => {
+/** One scale for x and y (a hodograph's angles mean something), the origin always in view. */
+function hodographScale(s: PlotSurface, scene: Scene) {
   const { pieces } = sceneDerivatives(scene).arc;
-  // One scale for x and y (a hodograph's angles mean something), the origin always in view.
   let r = 1e-9;
   for (const p of pieces) {
     hodographControls(p.d, hodo);
     for (let k = 0; k < 6; k++) r = Math.max(r, Math.abs(hodo[k] ?? 0));
   }
   const half = Math.min(s.cssWidth, s.cssHeight) / 2 - PAD;
-  const cx = s.cssWidth / 2;
-  const cy = s.cssHeight / 2;
-  const k = half / r;
-  const X = (x: number) => cx + x * k;
-  const Y = (y: number) => cy - y * k;
-  c.strokeStyle = CANVAS_COLOR.axis;
-  c.lineWidth = style.stroke;
-  c.beginPath();
-  c.moveTo(PAD, cy);
-  c.lineTo(s.cssWidth - PAD, cy);
-  c.moveTo(cx, PAD);
-  c.lineTo(cx, s.cssHeight - PAD);
-  c.stroke();
-  // Each segment's hodograph on its own: a spline's C0/G1 joins are where one ends and the next
-  // does not begin (a gap); at a C1 join they meet.
-  c.strokeStyle = CANVAS_COLOR.curve;
-  c.lineWidth = 2 * style.stroke;
-  for (const p of pieces) {
+  return { pieces, cx: s.cssWidth / 2, cy: s.cssHeight / 2, k: half / r };
+}
+
+const drawHodograph: Draw = {
+  picture(c, s, style, scene) {
+    const { pieces, cx, cy, k } = hodographScale(s, scene);
+    const X = (x: number) => cx + x * k;
+    const Y = (y: number) => cy - y * k;
+    c.strokeStyle = CANVAS_COLOR.axis;
+    c.lineWidth = style.stroke;
     c.beginPath();
-    for (let j = 0; j <= SAMPLES; j++) {
-      velocityAt(p.d, j / SAMPLES, v);
-      if (j === 0) c.moveTo(X(v[0]), Y(v[1]));
-      else c.lineTo(X(v[0]), Y(v[1]));
-    }
+    c.moveTo(PAD, cy);
+    c.lineTo(s.cssWidth - PAD, cy);
+    c.moveTo(cx, PAD);
+    c.lineTo(cx, s.cssHeight - PAD);
     c.stroke();
-  }
-  const here = pieces[segmentIndex(scene)];
-  if (!here) return;
-  const dot = (x: number, y: number, color: string) => {
-    c.fillStyle = color;
+    // Each segment's hodograph on its own: a spline's C0/G1 joins are where one ends and the next
+    // does not begin (a gap); at a C1 join they meet.
+    c.strokeStyle = CANVAS_COLOR.curve;
+    c.lineWidth = 2 * style.stroke;
+    for (const p of pieces) {
+      c.beginPath();
+      for (let j = 0; j <= SAMPLES; j++) {
+        velocityAt(p.d, j / SAMPLES, v);
+        if (j === 0) c.moveTo(X(v[0]), Y(v[1]));
+        else c.lineTo(X(v[0]), Y(v[1]));
+      }
+      c.stroke();
+    }
+    const here = pieces[segmentIndex(scene)];
+    if (!here) return;
+    hodographControls(here.d, hodo);
+    hodographDot(c, style, X(hodo[0] ?? 0), Y(hodo[1] ?? 0), ENTRY_COLOR.dp0);
+    hodographDot(c, style, X(hodo[4] ?? 0), Y(hodo[5] ?? 0), ENTRY_COLOR.dp1);
+  },
+  // the current vector p′ from the origin, and its tip
+  marker(c, s, style, scene, begin) {
+    const { pieces, cx, cy, k } = hodographScale(s, scene);
+    const here = pieces[segmentIndex(scene)];
+    if (!here) return;
+    velocityAt(here.d, sceneT(scene), v);
+    const x = cx + v[0] * k;
+    const y = cy - v[1] * k;
+    const reach = 4 * style.stroke + 2; // the tip's radius (wider than the line) and a pixel of anti-aliasing
+    begin(Math.min(cx, x) - reach, Math.min(cy, y) - reach, Math.max(cx, x) + reach, Math.max(cy, y) + reach);
+    c.strokeStyle = CANVAS_COLOR.point;
+    c.lineWidth = 2 * style.stroke;
     c.beginPath();
-    c.arc(X(x), Y(y), 4 * style.stroke, 0, 2 * Math.PI);
-    c.fill();
-  };
-  hodographControls(here.d, hodo);
-  dot(hodo[0] ?? 0, hodo[1] ?? 0, ENTRY_COLOR.dp0);
-  dot(hodo[4] ?? 0, hodo[5] ?? 0, ENTRY_COLOR.dp1);
-  velocityAt(here.d, sceneT(scene), v);
-  c.strokeStyle = CANVAS_COLOR.point;
-  c.lineWidth = 2 * style.stroke;
-  c.beginPath();
-  c.moveTo(cx, cy);
-  c.lineTo(X(v[0]), Y(v[1]));
-  c.stroke();
-  dot(v[0], v[1], CANVAS_COLOR.point);
+    c.moveTo(cx, cy);
+    c.lineTo(x, y);
+    c.stroke();
+    hodographDot(c, style, x, y, CANVAS_COLOR.point);
+  },
 };
+
+function hodographDot(c: CanvasRenderingContext2D, style: PlotStyle, x: number, y: number, color: string): void {
+  c.fillStyle = color;
+  c.beginPath();
+  c.arc(x, y, 4 * style.stroke, 0, 2 * Math.PI);
+  c.fill();
+}
 
 const param = (scene: Scene) => (sceneSegmentCount(scene) > 1 ? 'u' : 't');
 
@@ -222,6 +287,9 @@ export function createDerivativePlots(
   return {
     update(state) {
       for (const p of plots) p.update(state);
+    },
+    get paints() {
+      return plots.map((p) => p.paints);
     },
   };
 }
