@@ -10,6 +10,8 @@ import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../src/math/hermite
 import { fitView, type View, worldToDeviceBottomUp } from '../../src/math/space';
 import type { TangentRule } from '../../src/math/splineRules';
 import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
+import type { HandleId } from '../../src/model/canvas/handleId';
+import { handleId } from '../../src/model/canvas/handles';
 import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../src/model/display/display';
 import { MAX_KNOTS, type Spline, segments } from '../../src/model/spline/spline';
 import { withKnotMoved } from '../../src/model/spline/splineEdit';
@@ -133,7 +135,8 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
     const list = createDisplayList();
     const base = initialState({ spline: wave, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     let spline = wave;
-    const at = (u: number) => ({ ...base, scene: { ...base.scene, spline, u } });
+    let hover: HandleId | null = null;
+    const at = (u: number) => ({ ...base, scene: { ...base.scene, spline, u }, hover });
     renderer.draw(fillDisplayList(list, at(0.5), view), view); // first frame: whole
     expect(counts.drawnPixels).toBe(W * H);
     const frames: [string, () => void][] = [
@@ -160,6 +163,35 @@ describe('partial redraws (damage.ts): only the pixels that changed', () => {
           renderer.draw(fillDisplayList(list, at(3.25), view), view);
         },
       ],
+      // a hover halo comes and goes: one mark more or fewer, drawn under the 100 other knots' discs
+      // (the marks after it move up or down one place in the list, their pixels do not)
+      ...(
+        [
+          ['hover knot 3', handleId(3, 'p')],
+          ['hover knot 60', handleId(60, 'p')],
+          ['hover gone', null],
+        ] as const
+      ).map(([name, id]): [string, () => void] => [
+        name,
+        () => {
+          hover = id;
+          renderer.draw(fillDisplayList(list, at(3.25), view), view);
+        },
+      ]),
+      // the halo comes while a knot moves (both in one frame), then goes while another moves
+      ...[
+        [handleId(4, 'p'), 6],
+        [null, 8],
+      ].map(([id, k]): [string, () => void] => [
+        `hover ${id} with knot ${k} moving`,
+        () => {
+          hover = id as HandleId | null;
+          const knot = Number(k);
+          const p = spline.knots[knot]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, knot, [p[0] + 0.01, p[1] - 0.02]);
+          renderer.draw(fillDisplayList(list, at(3.25), view), view);
+        },
+      ]),
     ];
     let partial = 0;
     for (const [name, draw] of frames) {

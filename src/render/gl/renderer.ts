@@ -74,6 +74,9 @@ export function createGlRenderer(
   const scissor = new Int32Array(4);
   const clip = createRect();
   let markRuns = new Int32Array(0);
+  // syncMarks' scratch: the held marks it rewrites, and which marks differ from the shifted held ones.
+  let held = new Float32Array(0);
+  let shiftedDiffers = new Uint8Array(0);
   const markHits = (i: number): boolean =>
     markOverlaps(clip, markData, i, MARK_FLOATS, worldToClip, gl.drawingBufferWidth, gl.drawingBufferHeight);
   // One reused parameter object per curve slot.
@@ -159,6 +162,128 @@ export function createGlRenderer(
     return same;
   }
 
+  /** Mark `m` of the list, field `k`, as markData holds it: float32, sizes in device px. */
+  const deviceValue = (src: Float64Array, m: number, k: number, dpr: number): number => {
+    const v = src[m * MARK_FLOATS + k] ?? 0;
+    // the last four fields (radius … inset) are sizes: CSS px → device px
+    return Math.fround(k >= MARK_FIELD.radius ? v * dpr : v);
+  };
+  /** Is the list's mark `m` the mark markData holds at `held`? */
+  const sameMark = (src: Float64Array, m: number, held: number, dpr: number): boolean => {
+    const o = held * MARK_FLOATS;
+    for (let k = 0; k < MARK_FLOATS; k++) if (markData[o + k] !== deviceValue(src, m, k, dpr)) return false;
+    return true;
+  };
+  const copyMark = (src: Float64Array, m: number, dpr: number): void => {
+    for (let k = 0; k < MARK_FLOATS; k++) markData[m * MARK_FLOATS + k] = deviceValue(src, m, k, dpr);
+  };
+  /** Damage (when `partial`) the held mark `held` and the list's mark `m`, which replaces it at `m`. */
+  const replaceMark = (
+    src: Float64Array,
+    m: number,
+    held: number,
+    dpr: number,
+    partial: boolean,
+    W: number,
+    H: number,
+  ) => {
+    if (partial) addMark(damage, markData, held, MARK_FLOATS, worldToClip, W, H);
+    copyMark(src, m, dpr);
+    if (partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+  };
+  const pending = (lo: number, hi: number) => {
+    if (lo < pendingLo) pendingLo = lo;
+    if (hi > pendingHi) pendingHi = hi;
+  };
+
+  /**
+   * Bring markData (what the canvas shows) up to the list's marks, each that changed damaging its
+   * old and its new place when `partial`. A frame with another number of marks (a hover halo that
+   * comes or goes, drawn under a long spline's thousand knot discs) is matched as one run of marks
+   * inserted or removed, where that leaves the fewest marks unmatched: the marks before it against
+   * the held ones at the same index, the marks after it against the held ones as many places
+   * earlier or later. So a mark that comes or goes damages its own place, not every mark after it
+   * (which made the hover of a 1 000-knot spline's handle redraw the whole canvas). Matched marks
+   * keep their order among themselves, so every pixel outside the damage is as it was.
+   */
+  function syncMarks(list: DisplayList, view: View, partial: boolean, W: number, H: number): void {
+    const n = list.markCount;
+    const src = list.marks;
+    const dpr = view.dpr;
+    const last = lastMarkCount;
+    lastMarkCount = n;
+    if (markData.length < Math.max(n, last) * MARK_FLOATS) {
+      const grown = new Float32Array(Math.max(src.length, n * MARK_FLOATS)).fill(Number.NaN);
+      grown.set(markData.subarray(0, Math.min(markData.length, grown.length)));
+      markData = grown;
+    }
+    const shift = n - last;
+    if (shift === 0 || !partial) {
+      for (let m = 0; m < Math.max(n, last); m++) {
+        if (m >= n) {
+          // a mark that went: its old place, then forget it
+          if (partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+          markData.fill(Number.NaN, m * MARK_FLOATS, (m + 1) * MARK_FLOATS);
+          continue;
+        }
+        if (sameMark(src, m, m, dpr)) continue;
+        replaceMark(src, m, m, dpr, partial, W, H);
+        pending(m, m + 1);
+      }
+      return;
+    }
+    // The first mark that differs; the held marks from there on, kept aside while markData is rewritten.
+    let f = 0;
+    while (f < Math.min(n, last) && sameMark(src, f, f, dpr)) f++;
+    if (held.length < (last - f) * MARK_FLOATS) held = new Float32Array(markData.length);
+    held.set(markData.subarray(f * MARK_FLOATS, last * MARK_FLOATS));
+    const sameHeld = (m: number, j: number): boolean => {
+      const o = (j - f) * MARK_FLOATS;
+      for (let k = 0; k < MARK_FLOATS; k++) if (held[o + k] !== deviceValue(src, m, k, dpr)) return false;
+      return true;
+    };
+    const heldPlace = (j: number) => addMark(damage, held, j - f, MARK_FLOATS, worldToClip, W, H);
+    const newPlace = (m: number) => {
+      copyMark(src, m, dpr);
+      addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
+    };
+    // Where the marks came or went: the place i that leaves the fewest marks unmatched, marks
+    // before i matched with the held mark at the same index, marks from i + shift⁺ on with the
+    // held mark `shift` places away.
+    const after = Math.max(shift, 0);
+    if (shiftedDiffers.length < n) shiftedDiffers = new Uint8Array(markData.length / MARK_FLOATS);
+    let cost = 0;
+    for (let m = f + after; m < n; m++) {
+      const d = sameHeld(m, m - shift) ? 0 : 1;
+      shiftedDiffers[m] = d;
+      cost += d;
+    }
+    let best = cost;
+    let at = f;
+    for (let i = f; i < Math.min(n, last); i++) {
+      cost += (sameHeld(i, i) ? 0 : 1) - (shiftedDiffers[i + after] ?? 0);
+      if (cost < best) {
+        best = cost;
+        at = i + 1;
+      }
+    }
+    for (let m = f; m < at; m++) {
+      if (sameHeld(m, m)) continue;
+      heldPlace(m);
+      newPlace(m);
+    }
+    if (shift > 0) for (let m = at; m < at + shift; m++) newPlace(m);
+    else for (let j = at; j < at - shift; j++) heldPlace(j);
+    for (let m = at + after; m < n; m++) {
+      if (shiftedDiffers[m]) {
+        heldPlace(m - shift);
+        newPlace(m);
+      } else copyMark(src, m, dpr);
+    }
+    markData.fill(Number.NaN, n * MARK_FLOATS, Math.max(n, last) * MARK_FLOATS);
+    pending(f, n);
+  }
+
   return {
     draw(list, view) {
       worldToClipParams(view, worldToClip);
@@ -166,43 +291,12 @@ export function createGlRenderer(
       const H = gl.drawingBufferHeight;
       let partial = sameView(list, view) && drawn;
       clearRect(damage);
-      // The marks in device px; each that changed damages its old and its new place.
-      const n = list.markCount;
-      const src = list.marks;
-      if (markData.length < Math.max(n, lastMarkCount) * MARK_FLOATS) {
-        const grown = new Float32Array(Math.max(src.length, n * MARK_FLOATS)).fill(Number.NaN);
-        grown.set(markData.subarray(0, Math.min(markData.length, grown.length)));
-        markData = grown;
-      }
-      for (let m = 0; m < Math.max(n, lastMarkCount); m++) {
-        const o = m * MARK_FLOATS;
-        if (m >= n) {
-          // a mark that went: its old place, then forget it
-          if (partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
-          markData.fill(Number.NaN, o, o + MARK_FLOATS);
-          continue;
-        }
-        let changed = false;
-        for (let k = 0; k < MARK_FLOATS; k++) {
-          // the last four fields (radius … inset) are sizes: CSS px → device px
-          const v = Math.fround(k >= MARK_FIELD.radius ? (src[o + k] ?? 0) * view.dpr : (src[o + k] ?? 0));
-          if (markData[o + k] !== v) {
-            if (!changed && partial && m < lastMarkCount) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
-            changed = true;
-            markData[o + k] = v;
-          }
-        }
-        if (changed && partial) addMark(damage, markData, m, MARK_FLOATS, worldToClip, W, H);
-        if (changed) {
-          if (m < pendingLo) pendingLo = m;
-          if (m + 1 > pendingHi) pendingHi = m + 1;
-        }
-      }
-      lastMarkCount = n;
       // Each curve: the old and new places of its changed segments (or it must be drawn whole).
+      // Curves first: a frame drawn whole needs no mark's damage measured.
       for (let i = 0; i < list.curveCount && partial; i++) {
         if (list.curves[i] && !curve.damage(paramsFor(list, i, view), i, damage)) partial = false;
       }
+      syncMarks(list, view, partial, W, H);
       const area = partial ? scissorBox(damage, DAMAGE_PAD_PX, W, H, scissor) : W * H;
       if (partial && area === 0) {
         observer?.drawn(0, false); // nothing on the canvas changed
@@ -220,8 +314,8 @@ export function createGlRenderer(
       clip[1] = scissor[1] ?? 0;
       clip[2] = (scissor[0] ?? 0) + (scissor[2] ?? 0);
       clip[3] = (scissor[1] ?? 0) + (scissor[3] ?? 0);
-      if (markRuns.length < 2 * n) markRuns = new Int32Array(2 * n);
-      const runs = runsWhere(n, markHits, markRuns, MARK_RUN_GAP);
+      if (markRuns.length < 2 * list.markCount) markRuns = new Int32Array(2 * list.markCount);
+      const runs = runsWhere(list.markCount, markHits, markRuns, MARK_RUN_GAP);
       setScissor();
       drawScene(list, view, clip, runs);
       gl.disable(gl.SCISSOR_TEST);

@@ -6,6 +6,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { fitView, type View } from '../../../../src/math/space';
 import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
+import { handleId } from '../../../../src/model/canvas/handles';
 import { createDisplayList, fillDisplayList, MARK_FLOATS, MAX_MARKS } from '../../../../src/model/display/display';
 import { type Spline, segments } from '../../../../src/model/spline/spline';
 import { withKnotMoved } from '../../../../src/model/spline/splineEdit';
@@ -140,6 +141,33 @@ describe('lecture uploads', () => {
       // Only p0 moved: the segment's points texel (p0, p1: 16 B) goes up, its tangents texel not.
       expect([counts.curveBytes, counts.markBytes]).toEqual([SEGMENT_BYTES / 2, 0]);
     }
+    renderer.dispose();
+  });
+});
+
+describe('a mark that comes or goes', () => {
+  it('the hover halo of a 1 000-knot spline (drawn under 999 knot discs) redraws its own place, not the canvas', () => {
+    const w = 960;
+    const h = 540;
+    const wide: View = fitView({ xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 }, w, h, 1);
+    const gl = webgl2(makeCanvas(w, h));
+    const counts = drawCounters();
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
+    const list = createDisplayList();
+    const long = makeSpline(Array.from({ length: 1000 }, (_, i): P => [-2 + (4 * i) / 999, 0.5 * Math.sin(i * 0.9)]));
+    const base = initialState({ spline: long, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
+    renderer.draw(fillDisplayList(list, base, wide), wide);
+    const marks = list.markCount;
+    const sizes: string[] = [];
+    for (const hover of [handleId(0, 'p'), null, handleId(700, 'p'), null] as const) {
+      renderer.draw(fillDisplayList(list, { ...base, hover }, wide), wide);
+      expect(list.markCount).toBe(hover ? marks + 1 : marks);
+      sizes.push(`${hover ?? 'none'}: ${counts.drawnPixels} px`);
+      // the halo is 20 px in radius: its box, the padding and the rounding, nowhere near the canvas
+      expect(counts.drawnPixels, sizes.join('; ')).toBeGreaterThan(0);
+      expect(counts.drawnPixels, sizes.join('; ')).toBeLessThanOrEqual(60 * 60);
+    }
+    expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });
 });
