@@ -192,6 +192,14 @@ function manualSceneFile(n) {
  * 1 000-knot file through the Import button, and of one arrow-key nudge of p0's handle after it.
  */
 export async function benchImport1000(context, url) {
+  return benchImportSteps(context, url, (_name, _page, run) => run());
+}
+
+/**
+ * benchImport1000 with each of its two steps ('import', 'nudge') run inside `around(name, page,
+ * run)`, so a diagnostic can profile them (scripts/profile-import.mjs), for a file of `knots` knots.
+ */
+export async function benchImportSteps(context, url, around, knots = 1000) {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(url);
@@ -203,13 +211,17 @@ export async function benchImport1000(context, url) {
     }).observe({ type: 'longtask' });
   });
   const longest = () => page.evaluate(() => Math.max(0, ...window.__benchTasks.splice(0)));
-  await page.setInputFiles('#import-file', manualSceneFile(1000));
-  await page.waitForFunction(() => window.hermiteLab.store.state.scene.spline.knots.length === 1000);
-  await page.waitForTimeout(1500);
+  await around('import', page, async () => {
+    await page.setInputFiles('#import-file', manualSceneFile(knots));
+    await page.waitForFunction((n) => window.hermiteLab.store.state.scene.spline.knots.length === n, knots);
+    await page.waitForTimeout(1500);
+  });
   const importMs = await longest();
-  await page.focus('[data-entry="p0"][tabindex]');
-  await page.keyboard.press('ArrowRight');
-  await page.waitForTimeout(1000);
+  await around('nudge', page, async () => {
+    await page.focus('[data-entry="p0"][tabindex]');
+    await page.keyboard.press('ArrowRight');
+    await page.waitForTimeout(1000);
+  });
   const nudgeMs = await longest();
   await page.close();
   return { importMs, nudgeMs };
