@@ -1,11 +1,14 @@
 // Diagnostic (not part of npm run bench): the bench's 1 000-knot import and nudge (PROFILE_KNOTS
-// knots), each under a CPU profile (written to bench/import.cpuprofile, bench/nudge.cpuprofile:
-// open them in Chrome DevTools) and a Chrome trace. Prints every main-thread task of 50 ms or more
-// with what it spent its time on (script, style, layout, paint, the compositor commit, which
-// waits for the GPU process in software compositing) and what the other threads did meanwhile,
-// then the self time per function and the total time per function in each long task
-// (PROFILE_TOP rows). Run on a built dist/ (`npx vite build --minify false` keeps the names).
-import { mkdirSync, writeFileSync } from 'node:fs';
+// knots), each under a CPU profile (written to $TMPDIR/hermite-import.cpuprofile and
+// hermite-nudge.cpuprofile: open them in Chrome DevTools) and a Chrome trace. Prints every
+// main-thread task of 50 ms or more with what it spent its time on (script, style, layout, paint,
+// the compositor commit, which waits for the GPU process in software compositing) and what the
+// other threads did meanwhile, then the self time per function and the total time per function in
+// each long task (PROFILE_TOP rows). Run on a built dist/ (`npx vite build --minify false` keeps
+// the names).
+import { writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { benchImportSteps } from './bench-spline.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
 
@@ -109,7 +112,6 @@ const server = await serveBuild();
 const browser = await launchChromium(['--disable-gpu-compositing']);
 try {
   const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
-  mkdirSync('bench', { recursive: true });
   const result = await benchImportSteps(
     context,
     server.url,
@@ -127,7 +129,7 @@ try {
       console.log(`\n${name}: long tasks`);
       const tasks = longTasks(trace);
       for (const t of tasks) console.log(`  ${t.line}`);
-      writeFileSync(`bench/${name}.cpuprofile`, JSON.stringify(profile));
+      writeFileSync(join(tmpdir(), `hermite-${name}.cpuprofile`), JSON.stringify(profile));
       console.log(`\n${name}: self ms`);
       for (const [k, v] of selfTimes(profile)) console.log(`  ${v.toFixed(1).padStart(8)}  ${k}`);
       const top = Number(process.env.PROFILE_TOP ?? 30);
