@@ -165,6 +165,18 @@ export function linkFor(s: LinkState): string {
   return parts.join('&');
 }
 
+/**
+ * Is a state's link surely longer than MAX_LINK_LENGTH, without writing it? Every knot writes at
+ * least "x,y" and a separator (4 characters) into `knots`, and into `in` and `out` too under the
+ * manual rule. The autosave asks before writing the address, so a 1 000-knot spline's pause does
+ * not write a link of ~40 000 characters only to leave the address bare.
+ */
+export function linkSurelyTooLong(s: LinkState): boolean {
+  if (s.scene.basis.id !== 'hermite') return false;
+  const { knots, rule } = s.scene.spline;
+  return (4 * knots.length - 1) * (rule.kind === 'manual' ? 3 : 1) > MAX_LINK_LENGTH;
+}
+
 /** Does this hash say anything about a scene? (An empty hash means "no link".) */
 export const linkHasState = (hash: string): boolean => hash.replace(/^#/, '').trim().length > 0;
 

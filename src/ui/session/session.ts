@@ -5,7 +5,7 @@
  * this file reads and writes the address and the storage. Everything read back is validated.
  */
 import { readHash } from '../../model/io/hashSync';
-import { fitsInLink, type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
+import { fitsInLink, type LinkState, linkFor, linkHasState, linkSurelyTooLong, parseLink } from '../../model/io/link';
 import {
   displace,
   EARLIER_LIMIT,
@@ -236,10 +236,11 @@ export function createSession(
     timer = 0;
     if (!storage) return;
     dirty = false;
-    const link = linkFor({ ...linkState(store.state), ...extra });
+    const shown = { ...linkState(store.state), ...extra };
+    const link = linkSurelyTooLong(shown) ? null : linkFor(shown);
     // A scene too long for a link (a long spline) leaves the address bare rather than holding a
     // link no reader accepts: a reload then restores it from the autosave, which reads it whole.
-    const address = fitsInLink(link) ? `#${link}` : '';
+    const address = link !== null && fitsInLink(link) ? `#${link}` : '';
     if (address !== window.location.hash) {
       try {
         const bare = window.location.pathname + window.location.search;

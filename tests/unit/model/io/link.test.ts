@@ -13,12 +13,21 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import type { TangentRule } from '../../../../src/math/splineRules';
 import { EXERCISES } from '../../../../src/model/exercises/exercises';
 import { BASIS_KEYS } from '../../../../src/model/io/basisLink';
-import { type LinkState, linkFor, MAX_LINK_LENGTH, parseLink, wantsEmbed } from '../../../../src/model/io/link';
+import {
+  type LinkState,
+  linkFor,
+  linkSurelyTooLong,
+  MAX_LINK_LENGTH,
+  parseLink,
+  wantsEmbed,
+} from '../../../../src/model/io/link';
 import { SPLINE_KEYS } from '../../../../src/model/io/splineLink';
 import { NUMBERED_STEPS } from '../../../../src/model/io/stepKey';
 import { LECTURE_LENGTH, PANEL_IDS, STEPS, stepNumber } from '../../../../src/model/lessons/lecture';
+import type { Knot, Spline } from '../../../../src/model/spline/spline';
 import { defaultScene, lectureScene, sceneSegment, sceneT, sceneWithGeometry } from '../../../../src/model/state/scene';
 
 describe('the README grammar', () => {
@@ -510,5 +519,57 @@ describe('view= (the side column’s workspace)', () => {
       expect(r.errors).toEqual([
         'view must be one of hermite, spline, bases, forms, shader, derivatives, not “hodograph”.',
       ]);
+  });
+});
+
+describe('linkSurelyTooLong (the autosave skips writing an address link that cannot fit)', () => {
+  // Digits 0 … 9 write the shortest points ("3,0"): the splines where the bound is tightest.
+  const digit = fc.integer({ min: 0, max: 9 });
+  const point = fc.tuple(digit, digit);
+  const arbLong = fc
+    .tuple(
+      fc.integer({ min: 150, max: 560 }),
+      fc.oneof(
+        fc.constant<TangentRule>({ kind: 'manual' }),
+        fc.constant<TangentRule>({ kind: 'catmull-rom', alpha: 0 }),
+        fc.constant<TangentRule>({ kind: 'natural' }),
+      ),
+      fc.boolean(),
+      point,
+    )
+    .chain(([n, rule, closed, first]) =>
+      fc.array(fc.tuple(point, point), { minLength: n, maxLength: n }).map((rest) => ({
+        closed,
+        rule,
+        knots: rest.map(([p, t], i): Knot => ({ p: i === 0 ? first : p, in: t, out: t, join: 'C1' })),
+      })),
+    );
+  const state = (spline: Spline): LinkState => ({
+    scene: { ...defaultScene(), spline, u: 0 },
+    step: 0,
+    projector: false,
+    exercise: null,
+  });
+
+  it('only says so of links that are longer than MAX_LINK_LENGTH (shortest points, every knot count near the bound)', () => {
+    let said = 0;
+    fc.assert(
+      fc.property(arbLong, (spline) => {
+        const s = state(spline);
+        if (!linkSurelyTooLong(s)) return;
+        said++;
+        expect(linkFor(s).length).toBeGreaterThan(MAX_LINK_LENGTH);
+      }),
+      { numRuns: 300 },
+    );
+    expect(said).toBeGreaterThan(0);
+  });
+
+  it('says so of a 1 000-knot manual spline and of 501 knots under a computed rule, not of the lecture', () => {
+    const knots = (n: number): Knot[] =>
+      Array.from({ length: n }, (_, i): Knot => ({ p: [i % 10, 0], in: [1, 0], out: [1, 0], join: 'C1' }));
+    expect(linkSurelyTooLong(state({ closed: false, rule: { kind: 'manual' }, knots: knots(1000) }))).toBe(true);
+    expect(linkSurelyTooLong(state({ closed: false, rule: { kind: 'natural' }, knots: knots(501) }))).toBe(true);
+    expect(linkSurelyTooLong(state(defaultScene().spline))).toBe(false);
   });
 });
