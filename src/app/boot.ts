@@ -105,6 +105,8 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       ...(start?.view !== undefined ? { workspace: start.view } : {}),
       ...(start?.lessons ? { lessons: start.lessons } : {}),
       casteljau: start?.casteljau ?? false,
+      ...(start?.dots ? { dots: start.dots } : {}),
+      ...(start?.playBy ? { playBy: start.playBy } : {}),
     }),
   );
   performance.mark('hermite:start');

@@ -18,6 +18,7 @@ import type { AppState } from '../state/intents';
 import { basisFor, drawMatrix, otherBasis, sceneRowsGeometry } from '../state/scene';
 import { writeCasteljauMarks } from './casteljauMarks';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
+import { createDisplayDots, type DisplayDots, writeDots } from './dotsDisplay';
 import { CANVAS_COLOR, rgb } from './palette';
 
 /** Straight (not premultiplied) RGBA, 0..1. */
@@ -69,6 +70,8 @@ export interface DisplayList {
   /** MARK_FLOATS floats per mark; the first `markCount` are drawn, in paint order. */
   readonly marks: Float64Array;
   markCount: number;
+  /** The equal-t and equal-distance dots, drawn over the curves and under the marks (dotsDisplay.ts). */
+  readonly dots: DisplayDots;
   /** The state and view the list was last filled from (refilling from both is skipped). */
   source: AppState | null;
   sourceView: View | null;
@@ -118,6 +121,7 @@ export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
     curveCount: 0,
     marks: new Float64Array(maxMarks * MARK_FLOATS),
     markCount: 0,
+    dots: createDisplayDots(),
     source: null,
     sourceView: null,
   };
@@ -183,7 +187,8 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   const { scene } = state;
   const { spline } = scene;
   const segs = otherBasis(scene) ? rowsList(sceneRowsGeometry(scene)) : segments(spline);
-  setCurve(slot(n++), segs, spline.closed, drawMatrix(scene), style.curveWidthCss, CURVE_COLOR, 0);
+  setCurve(slot(n), segs, spline.closed, drawMatrix(scene), style.curveWidthCss, CURVE_COLOR, 0);
+  writeDots(list.dots, state, n++, style.scale);
   list.curveCount = n;
   // De Casteljau's construction under every other mark (casteljauMarks.ts; 0 marks when off).
   const under = writeCasteljauMarks(state, style.scale, view.cssPerUnit, list.marks);

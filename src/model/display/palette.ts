@@ -32,6 +32,10 @@ export const CANVAS_COLOR = {
   knot: '#55554F',
   // an exercise's dashed target curve: neutral grey, so it is never mistaken for an entry's colour
   target: '#7C7C7C',
+  // the dots at equal steps of t and at equal arc length (dotsDisplay.ts): Okabe–Ito sky blue and
+  // yellow deepened to 3.4:1 and 3.3:1 on the background (graphics need 3:1), outlined in white
+  dotEqualT: '#2C8FCB',
+  dotEqualS: '#9A8C00',
 } as const;
 
 /** A CSS hex colour as linear-free [r, g, b] in 0..1 (the canvas is sRGB, no conversion). */

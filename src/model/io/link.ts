@@ -13,6 +13,7 @@ import { hermiteOfRows } from '../bases/basisGeometry';
 import { groupDigits, quote } from '../core/format';
 import { COORD_LIMIT } from '../core/limits';
 import type { Parsed } from '../core/parsed';
+import type { DotsOptions, PlayBy } from '../derivatives/dotsOptions';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
 import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
 import { defaultWorkspaceFor, WORKSPACE_IDS, type WorkspaceId } from '../lessons/workspaces';
@@ -20,6 +21,7 @@ import type { LessonScenes } from '../state/intents';
 import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
+import { dotsOfKeys, readDotsCount, readDotsOn, readPlayBy, writeDotsKeys } from './dotsLink';
 import { LEGACY_KEYS, linkNumber, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
 import { readStepKey, type StepKey, stepKeyFor, stepOfKey } from './stepKey';
 
@@ -41,6 +43,10 @@ export interface LinkState {
   readonly lessons?: LessonScenes;
   /** De Casteljau's construction is drawn (`casteljau=1`); absent: off. */
   readonly casteljau?: boolean;
+  /** The equal-t and equal-distance dots (`dots=1`, `dotsN=`; dotsLink.ts); absent: off, the default count. */
+  readonly dots?: DotsOptions;
+  /** Play's pace (`play=arc`); absent: by t. */
+  readonly playBy?: PlayBy;
 }
 
 /** The workspace `casteljau=1` opens (its toggle and list live there) unless `view=` names another. */
@@ -65,6 +71,9 @@ interface LinkFields {
   readonly panels: readonly PanelId[];
   readonly view: WorkspaceId;
   readonly casteljau: boolean;
+  readonly dots: boolean;
+  readonly dotsN: number;
+  readonly play: PlayBy;
 }
 type LinkKey = keyof LinkFields;
 
@@ -123,6 +132,9 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   view: oneOf(WORKSPACE_IDS),
   casteljau: (value, key) =>
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
+  dots: readDotsOn,
+  dotsN: readDotsCount,
+  play: readPlayBy,
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -157,6 +169,7 @@ export function linkFor(s: LinkState): string {
   if (s.casteljau) parts.push('casteljau=1');
   const home = s.casteljau ? CASTELJAU_WORKSPACE : defaultWorkspaceFor(s.scene);
   if (s.view !== undefined && s.view !== home) parts.push(`view=${s.view}`);
+  parts.push(...writeDotsKeys(s.dots, s.playBy));
   if (s.renderer === '2d') parts.push('renderer=2d');
   if (s.embed) {
     parts.push('embed=1');
@@ -248,6 +261,10 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
       exercise: fields.ex ?? null,
       ...(view !== undefined ? { view } : {}),
       ...(casteljau ? { casteljau } : {}),
+      ...(fields.dots !== undefined || fields.dotsN !== undefined
+        ? { dots: dotsOfKeys(fields.dots, fields.dotsN) }
+        : {}),
+      ...(fields.play === 'arc' ? { playBy: fields.play } : {}),
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },

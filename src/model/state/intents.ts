@@ -7,6 +7,7 @@ import type { GeometryKey } from '../../math/hermite';
 import type { WorldFrame } from '../../math/space';
 import type { BasisChoice } from '../bases/basisChoice';
 import type { HandleId } from '../canvas/handleId';
+import type { DotsOptions, PlayBy } from '../derivatives/dotsOptions';
 import type { ExerciseId } from '../exercises/exercises';
 import type { PlacedRows } from '../exercises/placedRows';
 import type { LessonId } from '../lessons/lessonId';
@@ -69,6 +70,10 @@ export interface AppState {
   readonly casteljau: boolean;
   /** With the construction: the two halves' control polygons (a view; not saved). */
   readonly casteljauHalves: boolean;
+  /** The equal-t and equal-distance dots on the canvas (docs/derivatives.md; `dots=1&dotsN=` in links). */
+  readonly dots: DotsOptions;
+  /** Play by t, or at constant speed along the curve (`play=arc` in links). */
+  readonly playBy: PlayBy;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -98,6 +103,9 @@ export type Intent =
   /** De Casteljau's construction on or off, and its two halves (views: the scene stays). */
   | { readonly type: 'casteljau'; readonly on: boolean }
   | { readonly type: 'casteljauHalves'; readonly on: boolean }
+  /** The dots on or off and/or their count (a count outside DOTS_MIN … DOTS_MAX changes nothing). */
+  | { readonly type: 'setDots'; readonly on?: boolean; readonly count?: number }
+  | { readonly type: 'setPlayBy'; readonly by: PlayBy }
   /** The current lesson's scene back to how the lesson starts (one undo step). */
   | { readonly type: 'resetLesson' }
   /** Everything a link or saved session holds, at once (one undo step). */
@@ -113,4 +121,7 @@ export type Intent =
       readonly lessons?: LessonScenes;
       /** De Casteljau's construction (`casteljau=1`); absent: as it is. */
       readonly casteljau?: boolean;
+      /** The dots (`dots=`, `dotsN=`) and Play's pace (`play=`); absent: as they are. */
+      readonly dots?: DotsOptions;
+      readonly playBy?: PlayBy;
     };

@@ -4,6 +4,7 @@
  */
 import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
 import { lessonFrame } from '../canvas/camera';
+import { DOTS_OFF, withDots } from '../derivatives/dotsOptions';
 import { basisSwitchRefusal } from '../exercises/basesExercises';
 import { exerciseById } from '../exercises/exercises';
 import { NO_PLACED, sameRow, withPlaced } from '../exercises/placedRows';
@@ -147,6 +148,13 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return s.casteljau === intent.on ? s : { ...s, casteljau: intent.on };
     case 'casteljauHalves':
       return s.casteljauHalves === intent.on ? s : { ...s, casteljauHalves: intent.on };
+    // The dots and Play's pace are views too (dotsOptions.ts).
+    case 'setDots': {
+      const dots = withDots(s.dots, intent.on, intent.count);
+      return dots === s.dots ? s : { ...s, dots };
+    }
+    case 'setPlayBy':
+      return s.playBy === intent.by || (intent.by !== 't' && intent.by !== 'arc') ? s : { ...s, playBy: intent.by };
     case 'setExercise': {
       if (s.exercise === intent.id) return s;
       // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
@@ -179,6 +187,8 @@ function reduceApp(s: AppState, intent: Intent): AppState {
         lessonScenes,
         workspace,
         casteljau: intent.casteljau ?? s.casteljau,
+        dots: intent.dots ?? s.dots,
+        playBy: intent.playBy ?? s.playBy,
       };
     }
     case 'resetLesson': {
@@ -296,6 +306,8 @@ export const initialState = (scene: Scene): AppState => ({
   placedRows: NO_PLACED,
   casteljau: false,
   casteljauHalves: false,
+  dots: DOTS_OFF,
+  playBy: 't',
 });
 
 /** Create a store holding `initial`. */

@@ -4,6 +4,7 @@
  * links clicked from slides (hashchange). The decisions are pure (model/hashSync, model/savedWork);
  * this file reads and writes the address and the storage. Everything read back is validated.
  */
+import { DOTS_OFF, type DotsOptions, type PlayBy } from '../../model/derivatives/dotsOptions';
 import { readHash } from '../../model/io/hashSync';
 import { fitsInLink, type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
 import {
@@ -62,6 +63,8 @@ const linkState = (s: AppState): LinkState => ({
   exercise: s.exercise,
   view: s.workspace,
   ...(s.casteljau ? { casteljau: true } : {}),
+  dots: s.dots,
+  playBy: s.playBy,
 });
 
 /** What the autosave holds: the link's state and every other lesson's scene (saveText). */
@@ -77,8 +80,15 @@ export function applyLink(store: Store, l: LinkState): void {
     exercise: l.exercise,
     ...(l.view !== undefined ? { workspace: l.view } : {}),
     casteljau: l.casteljau ?? false,
+    ...dotsOfLink(l),
   });
 }
+
+/** The dots and Play's pace a link asks for (absent keys: off, the default count, by t). */
+const dotsOfLink = (l: LinkState): { dots: DotsOptions; playBy: PlayBy } => ({
+  dots: l.dots ?? DOTS_OFF,
+  playBy: l.playBy ?? 't',
+});
 
 /** The last link opened, as stored (an unedited link scene is not work to keep). */
 const openedLink = (storage: SafeStorage): LinkState | null => {
@@ -311,6 +321,8 @@ export function createSession(
       s.exercise !== prev.exercise ||
       s.workspace !== prev.workspace ||
       s.casteljau !== prev.casteljau ||
+      s.dots !== prev.dots ||
+      s.playBy !== prev.playBy ||
       s.lessonScenes !== prev.lessonScenes;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and

@@ -55,6 +55,8 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
       exercise: s.exercise,
       view: s.workspace,
       casteljau: s.casteljau,
+      dots: s.dots,
+      playBy: s.playBy,
     });
     if (!fitsInLink(link)) {
       // a link no reader would open is not copied; the scene file holds any scene
