@@ -94,7 +94,7 @@ export function drawCounters(): GlDrawObserver & DrawCounts {
   return {
     uploaded(kind, bytes) {
       if (kind === 'curve') curve += bytes;
-      else marks += bytes;
+      else if (kind === 'marks') marks += bytes;
     },
     drawn(pixels, partial) {
       counts.curveBytes = curve;

@@ -14,6 +14,7 @@ import { type View, visibleWorld, worldToCss } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
 import { CANVAS_COLOR } from '../display/palette';
 import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
+import { dotsSvg } from './dotsFigure';
 import { escapeXml, type FigureText, hexColor, num } from './figureText';
 
 const GRID_COLORS = {
@@ -215,6 +216,7 @@ export function sceneSvgElement(list: DisplayList, view: View, texts: readonly F
     `<rect width="${W}" height="${H}" fill="${CANVAS_COLOR.background}"/>`,
     `<g class="grid">${gridSvg(list, view)}</g>`,
     `<g class="curves">${curves.join('\n')}</g>`,
+    dotsSvg(list, view), // over the curves, under the marks, as on the canvas
     `<g class="marks">${marksSvg(list, view)}</g>`,
     `<g class="texts">${textsSvg(texts)}</g>`,
     '</svg>',

@@ -13,6 +13,7 @@ import type { View } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
 import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
+import { dotsTikz } from './dotsFigure';
 import type { FigureMeta } from './figureSvg';
 import { type FigureText, hexColor, num } from './figureText';
 
@@ -154,6 +155,9 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     const cv = list.curves[i];
     if (cv) curve(cv);
   }
+
+  // The equal-t and equal-distance dots over the curves, under the marks (dotsFigure.ts).
+  body.push(...dotsTikz(list, X, Y, cm, color));
 
   // Marks, in paint order, shaped in CSS px (y up, as TikZ) and written in cm.
   const cssX = (wx: number) => W / 2 + (wx - view.centerX) * view.cssPerUnit;

@@ -11,6 +11,7 @@ import type { DisplayCurve, DisplayList } from '../../model/display/display';
 import { CANVAS_COLOR } from '../../model/display/palette';
 import { curveEndInto } from '../../model/display/shapes';
 import type { Renderer } from '../renderer';
+import { drawDots } from './dots';
 import { cssColor, drawMarks } from './marks';
 
 const GRID_COLORS = {
@@ -125,6 +126,7 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
         const c = list.curves[i];
         if (c) curve(c, v);
       }
+      drawDots(ctx, list, x, y, v.dpr); // over the curves, under the marks (dots.ts)
       drawMarks(ctx, list.marks, list.markCount, x, y, v.dpr);
     },
     dispose() {

@@ -70,6 +70,8 @@ export interface CurveRenderer {
    * as points under transform feedback. Segment i's vertices start at i · 2(samplesFor(n) + 3).
    */
   bindPoints(params: CurveDrawParams): number;
+  /** Slot `slot`'s segment texture as its last draw left it (null before one): the dots read it (dotsRenderer.ts). */
+  geometryTexture(slot: number): WebGLTexture | null;
   dispose(): void;
 }
 
@@ -439,6 +441,9 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       bind(p, POINTS_SLOT, 0);
       const n = slotBuffer(POINTS_SLOT).count;
       return n * verticesFor(n);
+    },
+    geometryTexture(slot) {
+      return slots[slot]?.texture ?? null;
     },
     dispose() {
       program.dispose();

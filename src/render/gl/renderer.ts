@@ -18,6 +18,7 @@ import { MARK_FIELD } from '../../model/display/displayMarks';
 import type { Renderer } from '../renderer';
 import { createCurveRenderer } from './curveRenderer';
 import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } from './damage';
+import { createDotsRenderer } from './dotsRenderer';
 import { createGridRenderer } from './gridRenderer';
 import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
 
@@ -30,8 +31,8 @@ export const DEFAULT_CURVE_SEGMENTS = 256;
  * Called with numbers only: nothing is allocated for it.
  */
 export interface GlDrawObserver {
-  /** `bytes` of curve segment data (`'curve'`) or mark data (`'marks'`) went to the GPU in the draw under way. */
-  uploaded(kind: 'curve' | 'marks', bytes: number): void;
+  /** `bytes` of curve segment data (`'curve'`), mark data (`'marks'`) or dot parameters (`'dots'`) went to the GPU in the draw under way. */
+  uploaded(kind: 'curve' | 'marks' | 'dots', bytes: number): void;
   /** A draw ended, having redrawn `pixels` device px: the whole buffer, the damage rectangle (`partial`), or 0. */
   drawn(pixels: number, partial: boolean): void;
 }
@@ -54,6 +55,7 @@ export function createGlRenderer(
   const grid = createGridRenderer(gl);
   const curve = createCurveRenderer(gl, segments);
   const marks = createMarksRenderer(gl);
+  const dots = createDotsRenderer(gl);
   const worldToClip = new Float32Array(4);
   // The marks in device px, as marks.vert wants them (grown to the list's capacity, then reused):
   // what the canvas shows after the last draw.
@@ -113,6 +115,9 @@ export function createGlRenderer(
       observer?.uploaded('curve', bytes);
       if (clipRect) setScissor(); // the curve's paint pass scissors to its own box, then turns it off
     }
+    // The dots over their curve, from its segment texture (dotsRenderer.ts), under the marks.
+    const dotBytes = dots.draw(list, view, worldToClip, curve.geometryTexture(list.dots.curve));
+    observer?.uploaded('dots', dotBytes);
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -164,7 +169,9 @@ export function createGlRenderer(
       worldToClipParams(view, worldToClip);
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
-      let partial = sameView(list, view) && drawn;
+      // Dots that changed draw the frame whole (dotsRenderer.ts: their old places are not known).
+      const dotsChanged = dots.changed(list);
+      let partial = sameView(list, view) && !dotsChanged && drawn;
       clearRect(damage);
       // The marks in device px; each that changed damages its old and its new place.
       const n = list.markCount;
@@ -231,6 +238,7 @@ export function createGlRenderer(
       grid.dispose();
       curve.dispose();
       marks.dispose();
+      dots.dispose();
     },
   };
 }
