@@ -8,8 +8,10 @@
 
 import { fitView, type View } from '../math/space';
 import { clearFrame, handlesClear, sceneClearFrame } from '../model/canvas/clearView';
+import { nextPlayU } from '../model/derivatives/constantSpeed';
 import { fillDisplayList } from '../model/display/display';
-import { sceneSegment, sceneSegmentCount } from '../model/state/scene';
+import { segments } from '../model/spline/spline';
+import { basisFor, sceneSegment } from '../model/state/scene';
 import type { Store } from '../model/state/store';
 import { DEFAULT_CURVE_SEGMENTS } from '../render/gl/renderer';
 import { attachCanvasInput } from '../ui/canvas/canvasInput';
@@ -199,10 +201,13 @@ export function finishApp(boot: AppBoot): App {
     const s = store.state;
     if (s.playing) {
       const dt = Number.isNaN(lastFrameAt) ? 0 : Math.min(0.1, (now - lastFrameAt) / 1000);
-      // Play runs at one segment per PLAY_PERIOD_S and loops over the whole spline.
-      const n = sceneSegmentCount(s.scene);
-      const u = s.scene.u + dt / PLAY_PERIOD_S;
-      store.dispatch({ type: 'setU', u: u >= n ? u - n : u });
+      // Play runs at one segment per PLAY_PERIOD_S and loops over the whole spline, by t or at
+      // constant speed along it (constantSpeed.ts).
+      const segs = segments(s.scene.spline);
+      store.dispatch({
+        type: 'setU',
+        u: nextPlayU(segs, basisFor(s.scene.mode), s.scene.u, dt, PLAY_PERIOD_S, s.playBy),
+      });
       lastFrameAt = now;
       loop.invalidate();
     } else {

@@ -1,5 +1,5 @@
 /**
- * The equal-t and equal-distance dots in Save SVG and Copy TikZ (docs/derivatives.md), drawn as
+ * The equal-t and equal-distance dots in Save SVG (and, through dotsTikz.ts, Copy TikZ; docs/derivatives.md), drawn as
  * the renderers draw them: the same curve at the same parameter values (dotsDisplay.ts), each set
  * a disc of its colour inside a white outline, the equal-t set first. Pure; returns text.
  */
@@ -9,8 +9,8 @@ import type { DisplayList } from '../display/display';
 import { dotPointInto } from '../display/dotsDisplay';
 import { hexColor, num } from './figureText';
 
-/** One dot: its set, its parameter, its centre in world units, radius and outline in CSS px, colour. */
-interface FigureDot {
+/** One dot of a figure: its set, its parameter, its centre in world units, radius and outline in CSS px, colour. */
+export interface FigureDot {
   set: 't' | 's';
   u: number;
   x: number;
@@ -21,7 +21,7 @@ interface FigureDot {
 }
 
 /** The list's dots in paint order (none when it has none). */
-function figureDots(list: DisplayList): FigureDot[] {
+export function figureDots(list: DisplayList): FigureDot[] {
   const d = list.dots;
   const c = list.curves[d.curve];
   if (!d.params || !c || d.curve >= list.curveCount || c.segments.length === 0) return [];
@@ -51,24 +51,4 @@ export function dotsSvg(list: DisplayList, view: View): string {
       `<circle class="dot dot--${d.set}" data-u="${num(d.u, 6)}" cx="${num(x(d.x), 3)}" cy="${num(y(d.y), 3)}" r="${num(d.r + d.ring / 2, 3)}" fill="${d.color}" stroke="#FFFFFF" stroke-width="${num(d.ring, 3)}"/>`,
   );
   return `<g class="dots" aria-label="equal-t and equal-distance dots">${circles.join('')}</g>`;
-}
-
-/**
- * The dots as TikZ commands: `X`, `Y` map world to cm, `cm` a CSS px size to a TikZ length,
- * `color` a hex colour to its \definecolor'd name.
- */
-export function dotsTikz(
-  list: DisplayList,
-  X: (wx: number) => number,
-  Y: (wy: number) => number,
-  cm: (px: number) => string,
-  color: (hex: string) => string,
-): string[] {
-  return figureDots(list).flatMap((d) => {
-    const at = `(${num(X(d.x), 5)},${num(Y(d.y), 5)})`;
-    return [
-      `\\fill[white] ${at} circle[radius=${cm(d.r + d.ring)}];`,
-      `\\fill[${color(d.color)}] ${at} circle[radius=${cm(d.r)}]; % dot, equal ${d.set === 't' ? 't' : 'arc length'}`,
-    ];
-  });
 }

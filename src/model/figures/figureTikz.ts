@@ -13,7 +13,7 @@ import type { View } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
 import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
-import { dotsTikz } from './dotsFigure';
+import { dotsTikz } from './dotsTikz';
 import type { FigureMeta } from './figureSvg';
 import { type FigureText, hexColor, num } from './figureText';
 

@@ -27,6 +27,7 @@ import { createCasteljauPanel } from './casteljauPanel';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
 import { createDerivativesPanel } from './derivativesPanel';
+import { createDotsControls } from './dotsControls';
 import { createLecturePanel } from './lecturePanel';
 import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
 import { attachShaderFit } from './shaderFit';
@@ -254,6 +255,7 @@ export function createPanels(
     formsInView: true,
   };
   const derivatives = createDerivativesPanel(doc);
+  const dotsControls = createDotsControls(doc, store);
 
   return {
     update(state, view, list) {
@@ -317,6 +319,7 @@ export function createPanels(
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);
       derivatives.update(state); // after workspaces.update: it skips its work while hidden
+      dotsControls.update(state); // after workspaces.update too: Play's option shows with the workspace
       observer?.part(PANEL_PARTS.length);
     },
     observe(o) {

@@ -1,0 +1,96 @@
+/**
+ * The equal-t and equal-distance dots and constant-speed Play (docs/derivatives.md) in Chromium:
+ * `#view=derivatives&dots=1&dotsN=…&play=arc` opens with the toggle on, N and the Play option as
+ * the link says; Save SVG has the 2N dots; the dots are on the canvas where the SVG puts them;
+ * turning the toggle off leaves the address without `dots=1`; Play at constant speed moves the
+ * point.
+ */
+import { readFileSync } from 'node:fs';
+import type { Page } from 'playwright';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type E2E, exportItem, openApp, startE2E } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+  // The first page of a run compiles the GL pipelines from cold: open it once here.
+  const warm = await openApp(e).catch(() => null);
+  await warm?.context().close();
+}, 120_000);
+afterAll(async () => {
+  await e.close();
+});
+
+/** The default S-curve (fast at the ends, slow in the middle) with the dots on. */
+const LINK = '#t=0.3&view=derivatives&dots=1&dotsN=12&play=arc';
+
+const saveSvg = async (page: Page): Promise<string> => {
+  const [download] = await Promise.all([page.waitForEvent('download'), (await exportItem(page, 'export-svg')).click()]);
+  return readFileSync(await download.path(), 'utf8');
+};
+
+describe('the dots and constant-speed Play', () => {
+  it('open from the link: the toggle on, N, the Play option; Save SVG has 2N dots, drawn on the canvas there', async () => {
+    const page = await openApp(e, LINK);
+    const toggle = page.getByRole('checkbox', { name: 'Equal-t and equal-distance dots' });
+    expect(await toggle.isChecked()).toBe(true);
+    const n = page.getByRole('spinbutton', { name: 'dots per set' });
+    expect(await n.inputValue()).toBe('12');
+    const box = await n.boundingBox();
+    expect(box?.height ?? 0).toBeGreaterThanOrEqual(44);
+    const play = page.getByRole('checkbox', { name: 'at constant speed' });
+    expect(await play.isVisible()).toBe(true);
+    expect(await play.isChecked()).toBe(true);
+
+    await page.screenshot({ path: 'tests/artifacts/dots/link.png' });
+    const svg = await saveSvg(page);
+    const dots = [
+      ...svg.matchAll(/<circle class="dot dot--(t|s)" data-u="[^"]+" cx="([^"]+)" cy="([^"]+)"[^>]*fill="([^"]+)"/g),
+    ];
+    expect(dots.filter((m) => m[1] === 't')).toHaveLength(12);
+    expect(dots.filter((m) => m[1] === 's')).toHaveLength(12);
+    // The canvas (GL) shows each equal-distance dot's colour where the SVG (the CPU maths) puts it.
+    const canvas = await page.locator('#canvas').boundingBox();
+    if (!canvas) throw new Error('no canvas');
+    const shot = await page.screenshot({ clip: canvas });
+    const colours = await page.evaluate(
+      async ({ png, at }) => {
+        const img = new Image();
+        img.src = `data:image/png;base64,${png}`;
+        await img.decode();
+        const c = document.createElement('canvas');
+        c.width = img.width;
+        c.height = img.height;
+        const ctx = c.getContext('2d');
+        if (!ctx) throw new Error('no 2D');
+        ctx.drawImage(img, 0, 0);
+        return at.map(([x, y]) => Array.from(ctx.getImageData(Math.floor(x), Math.floor(y), 1, 1).data.slice(0, 3)));
+      },
+      {
+        png: shot.toString('base64'),
+        at: dots.filter((m) => m[1] === 's').map((m) => [Number(m[2]), Number(m[3])] as [number, number]),
+      },
+    );
+    const want = [0x9a, 0x8c, 0x00];
+    const hits = colours.filter((c) => c.every((v, i) => Math.abs(v - (want[i] ?? 0)) <= 40)).length;
+    // (the handles, p(t) and its p′(t) arrow are drawn over the dots and may cover a few)
+    expect(hits, JSON.stringify(colours)).toBeGreaterThanOrEqual(8);
+    await page.context().close();
+  });
+
+  it('the toggle off leaves the address without dots=1, N follows the field, Play at constant speed moves the point', async () => {
+    const page = await openApp(e, LINK);
+    await page.getByRole('checkbox', { name: 'Equal-t and equal-distance dots' }).click();
+    await page.getByRole('spinbutton', { name: 'dots per set' }).fill('30');
+    await page.waitForFunction(() => !location.hash.includes('dots=1') && location.hash.includes('dotsN=30'));
+    expect(await saveSvg(page)).not.toContain('class="dot');
+    const t = async () => Number(await page.locator('#t').inputValue());
+    const before = await t();
+    await page.getByRole('button', { name: 'Play' }).click();
+    await page.waitForFunction((b) => Number((document.getElementById('t') as HTMLInputElement).value) !== b, before);
+    await page.getByRole('button', { name: 'Pause' }).click();
+    expect(await t()).not.toBe(before);
+    await page.waitForFunction(() => location.hash.includes('play=arc'));
+    await page.context().close();
+  });
+});
