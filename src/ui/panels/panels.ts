@@ -27,6 +27,7 @@ import { createCasteljauPanel } from './casteljauPanel';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
 import { createDerivativesPanel } from './derivativesPanel';
+import { createDotsControls } from './dotsControls';
 import { createLecturePanel } from './lecturePanel';
 import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
 import { attachShaderFit } from './shaderFit';
@@ -259,6 +260,7 @@ export function createPanels(
     formsInView: true,
   };
   const derivatives = createDerivativesPanel(doc, invalidate);
+  const dotsControls = createDotsControls(doc, store);
 
   return {
     update(state, view, list) {
@@ -327,6 +329,7 @@ export function createPanels(
       // after workspaces.update: it skips its work while hidden
       const derivWorked = derivatives.update(state);
       observer?.memo?.('derivatives', derivWorked);
+      dotsControls.update(state); // after workspaces.update too: Play's option shows with the workspace
       observer?.part(PANEL_PARTS.length);
     },
     observe(o) {
