@@ -309,6 +309,31 @@ describe('large splines', () => {
       if ((px[4 * (Math.floor(y) * 480 + Math.floor(x))] ?? 255) < 80) inked++;
     }
     expect(inked).toBe(checked);
+    // Nothing is painted off the curve: every pixel that differs from the grid alone lies within
+    // the stroke's half-width (and its 1 px fringe, and a pixel of rounding) of the CPU curve —
+    // whichever way the paint pass covers the strokes (the strips again, or the box: coverageMask.ts).
+    const gridOnly = fillDisplayList(createDisplayList(), state, big);
+    gridOnly.markCount = 0;
+    gridOnly.curveCount = 0;
+    const fresh = createGlRenderer(gl);
+    fresh.draw(gridOnly, big);
+    const grid = readAll(gl);
+    fresh.dispose();
+    const near = new Uint8Array(480 * 320);
+    const reach = (curveOnly.curves[0]?.widthCss ?? 5) / 2 + 2;
+    const pt: [number, number] = [0, 0];
+    for (const g of segments(spiral))
+      for (let k = 0; k <= 32; k++) {
+        curvePoint(g, k / 32, HERMITE_MATRIX, pt);
+        const [cx, cy] = worldToDeviceBottomUp(big, pt);
+        for (let y = Math.floor(cy - reach); y <= Math.ceil(cy + reach); y++)
+          for (let x = Math.floor(cx - reach); x <= Math.ceil(cx + reach); x++)
+            if (x >= 0 && x < 480 && y >= 0 && y < 320 && Math.hypot(x + 0.5 - cx, y + 0.5 - cy) <= reach)
+              near[y * 480 + x] = 1;
+      }
+    let stray = 0;
+    for (let i = 0; i < 480 * 320; i++) if (!near[i] && Math.abs((px[4 * i] ?? 0) - (grid[4 * i] ?? 0)) > 2) stray++;
+    expect(stray, 'pixels painted away from the curve').toBe(0);
     // Draw time with the pixels read back (a forced sync), median of 10 frames, every segment changed.
     const ms: number[] = [];
     const one = new Uint8Array(4);

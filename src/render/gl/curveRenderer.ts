@@ -82,6 +82,11 @@ const VERTEX_BUDGET_FACTOR = 32;
 const MIN_SAMPLES = 32;
 /** Segment runs of a partial redraw closer than this are drawn as one (damage.ts runsWhere). */
 const RUN_GAP = 16;
+/**
+ * Box pixels the paint pass covers for the cost of one strip vertex (SwiftShader: ~0.6 µs a vertex,
+ * ~7 ns a pixel of the composite shader): beyond it the box is cheaper than the strips.
+ */
+const BOX_PX_PER_VERTEX = 80;
 /** Slots a renderer keeps segment textures for (the display list has MAX_CURVES = 2). */
 const MAX_SLOTS = 8;
 /** Texture unit of the segment texture (unit 0 is the coverage mask's). */
@@ -353,18 +358,21 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     hitClip = null;
   }
 
-  /** Draw the strip of every run (all segments when `clip` is null) with the bound program. */
-  function drawStrips(n: number, samples: number, clip: DamageRect | null): void {
+  /** Draw the strip of every run (all segments when `clip` is null) with the bound program; returns the vertices drawn. */
+  function drawStrips(n: number, samples: number, clip: DamageRect | null): number {
     if (!clip) {
       gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(n, samples));
-      return;
+      return stripFor(n, samples);
     }
     const per = stripFor(1, samples);
+    let vertices = 0;
     for (let r = 0; r < runCount; r++) {
       const first = runs[2 * r] ?? 0;
       const end = runs[2 * r + 1] ?? 0;
       gl.drawArrays(gl.TRIANGLE_STRIP, first * per, (end - first) * per);
+      vertices += (end - first) * per;
     }
+    return vertices;
   }
 
   /**
@@ -420,9 +428,13 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       }
       gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
       mask.begin(b);
-      drawStrips(n, samples, clip);
+      const vertices = drawStrips(n, samples, clip);
       mask.beginPaint(b, target);
-      if (mask.strips) {
+      // The paint pass: the strips again (one fragment per stroke pixel), unless running their
+      // vertices costs more than covering the box (a long spline: 1 000 segments are ~72 000
+      // vertices, ~40 ms a pass in SwiftShader, where the box costs a few ms). Same pixels: the
+      // mask is 0 outside the strokes.
+      if (mask.strips && vertices * BOX_PX_PER_VERTEX < (b[2] ?? 0) * (b[3] ?? 0)) {
         gl.useProgram(paint.program);
         strokeUniformsFor(up, p, samples);
         gl.uniform1i(up.mask, 0);

@@ -171,3 +171,33 @@ describe('a mark that comes or goes', () => {
     renderer.dispose();
   });
 });
+
+describe('vertices per frame', () => {
+  it('a 1 000-segment curve runs its strip once: the paint pass covers the box instead of running ~70 000 vertices again', () => {
+    const w = 960;
+    const h = 540;
+    const wide: View = fitView({ xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 }, w, h, 1);
+    const gl = webgl2(makeCanvas(w, h));
+    const draws: number[] = [];
+    const drawArrays = gl.drawArrays.bind(gl);
+    gl.drawArrays = (mode, first, count) => {
+      draws.push(count);
+      drawArrays(mode, first, count);
+    };
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS);
+    const list = createDisplayList();
+    const long = makeSpline(Array.from({ length: 1000 }, (_, i): P => [-2 + (4 * i) / 999, 0.5 * Math.sin(i * 0.9)]));
+    const state = initialState({ spline: long, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
+    const curveOnly = fillDisplayList(list, state, wide);
+    curveOnly.markCount = 0;
+    renderer.draw(curveOnly, wide);
+    const strip = Math.max(...draws);
+    expect(strip).toBeGreaterThan(999 * 10);
+    expect(
+      draws.filter((c) => c === strip),
+      `draw calls' vertices: ${draws.join(', ')}`,
+    ).toHaveLength(1);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
