@@ -105,6 +105,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       ...(start?.view !== undefined ? { workspace: start.view } : {}),
       ...(start?.lessons ? { lessons: start.lessons } : {}),
       casteljau: start?.casteljau ?? false,
+      ...(start?.overlays ? { overlays: start.overlays } : {}),
     }),
   );
   performance.mark('hermite:start');

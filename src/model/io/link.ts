@@ -13,6 +13,7 @@ import { hermiteOfRows } from '../bases/basisGeometry';
 import { groupDigits, quote } from '../core/format';
 import { COORD_LIMIT } from '../core/limits';
 import type { Parsed } from '../core/parsed';
+import type { DerivOverlays } from '../derivatives/overlays';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
 import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
 import { defaultWorkspaceFor, WORKSPACE_IDS, type WorkspaceId } from '../lessons/workspaces';
@@ -20,6 +21,7 @@ import type { LessonScenes } from '../state/intents';
 import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '../state/scene';
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
+import { OVERLAY_READERS, overlaysOfFields, overlaysOpenDerivatives, writeOverlayKeys } from './overlayLink';
 import { LEGACY_KEYS, linkNumber, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
 import { readStepKey, type StepKey, stepKeyFor, stepOfKey } from './stepKey';
 
@@ -41,10 +43,15 @@ export interface LinkState {
   readonly lessons?: LessonScenes;
   /** De Casteljau's construction is drawn (`casteljau=1`); absent: off. */
   readonly casteljau?: boolean;
+  /** The curvature overlays (`comb=1`, `combScale=`, `osc=1`, `bbox=1`; overlayLink.ts); absent: none. */
+  readonly overlays?: DerivOverlays;
 }
 
 /** The workspace `casteljau=1` opens (its toggle and list live there) unless `view=` names another. */
 const CASTELJAU_WORKSPACE: WorkspaceId = 'bases';
+
+/** The workspace the curvature overlays open (their toggles live there) unless `view=` or `casteljau=1` names another. */
+const OVERLAYS_WORKSPACE: WorkspaceId = 'derivatives';
 
 /** Longest hash accepted (characters, without the '#'). */
 export const MAX_LINK_LENGTH = 2000;
@@ -65,6 +72,11 @@ interface LinkFields {
   readonly panels: readonly PanelId[];
   readonly view: WorkspaceId;
   readonly casteljau: boolean;
+  // The curvature overlays (overlayLink.ts).
+  readonly comb: boolean;
+  readonly combScale: number;
+  readonly osc: boolean;
+  readonly bbox: boolean;
 }
 type LinkKey = keyof LinkFields;
 
@@ -123,6 +135,7 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   view: oneOf(WORKSPACE_IDS),
   casteljau: (value, key) =>
     value === '1' ? ok(true) : value === '0' ? ok(false) : fail(`${key} must be 0 or 1, not ${quote(value)}.`),
+  ...OVERLAY_READERS,
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -155,7 +168,12 @@ export function linkFor(s: LinkState): string {
   // The workspace only when it is not the one the scene opens in anyway (links stay short); the
   // construction opens where its toggle and list are.
   if (s.casteljau) parts.push('casteljau=1');
-  const home = s.casteljau ? CASTELJAU_WORKSPACE : defaultWorkspaceFor(s.scene);
+  parts.push(...writeOverlayKeys(s.overlays));
+  const home = s.casteljau
+    ? CASTELJAU_WORKSPACE
+    : overlaysOpenDerivatives(s.overlays)
+      ? OVERLAYS_WORKSPACE
+      : defaultWorkspaceFor(s.scene);
   if (s.view !== undefined && s.view !== home) parts.push(`view=${s.view}`);
   if (s.renderer === '2d') parts.push('renderer=2d');
   if (s.embed) {
@@ -226,7 +244,10 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
   if (!opened.ok) return opened;
   const step = opened.value;
   const casteljau = fields.casteljau ?? false;
-  const view = fields.view ?? (casteljau ? CASTELJAU_WORKSPACE : undefined);
+  const overlays = overlaysOfFields(fields);
+  const view =
+    fields.view ??
+    (casteljau ? CASTELJAU_WORKSPACE : overlaysOpenDerivatives(overlays) ? OVERLAYS_WORKSPACE : undefined);
   const mode = fields.mode ?? defaultScene().mode;
   let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
   if (basis?.ok) {
@@ -248,6 +269,7 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
       exercise: fields.ex ?? null,
       ...(view !== undefined ? { view } : {}),
       ...(casteljau ? { casteljau } : {}),
+      ...(overlays ? { overlays } : {}),
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },

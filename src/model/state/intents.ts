@@ -7,6 +7,7 @@ import type { GeometryKey } from '../../math/hermite';
 import type { WorldFrame } from '../../math/space';
 import type { BasisChoice } from '../bases/basisChoice';
 import type { HandleId } from '../canvas/handleId';
+import type { DerivOverlays } from '../derivatives/overlays';
 import type { ExerciseId } from '../exercises/exercises';
 import type { PlacedRows } from '../exercises/placedRows';
 import type { LessonId } from '../lessons/lessonId';
@@ -69,6 +70,8 @@ export interface AppState {
   readonly casteljau: boolean;
   /** With the construction: the two halves' control polygons (a view; not saved). */
   readonly casteljauHalves: boolean;
+  /** The Derivatives workspace's canvas overlays: comb, osculating circle, bounding box (overlays.ts). */
+  readonly overlays: DerivOverlays;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -98,6 +101,8 @@ export type Intent =
   /** De Casteljau's construction on or off, and its two halves (views: the scene stays). */
   | { readonly type: 'casteljau'; readonly on: boolean }
   | { readonly type: 'casteljauHalves'; readonly on: boolean }
+  /** Turn the curvature overlays on or off, or set the comb scale (views: the scene stays). */
+  | { readonly type: 'overlays'; readonly change: Partial<DerivOverlays> }
   /** The current lesson's scene back to how the lesson starts (one undo step). */
   | { readonly type: 'resetLesson' }
   /** Everything a link or saved session holds, at once (one undo step). */
@@ -113,4 +118,6 @@ export type Intent =
       readonly lessons?: LessonScenes;
       /** De Casteljau's construction (`casteljau=1`); absent: as it is. */
       readonly casteljau?: boolean;
+      /** The curvature overlays (`comb=1`, `osc=1`, `bbox=1`, `combScale=`); absent: as they are. */
+      readonly overlays?: DerivOverlays;
     };

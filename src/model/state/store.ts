@@ -4,6 +4,7 @@
  */
 import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
 import { lessonFrame } from '../canvas/camera';
+import { NO_OVERLAYS, withOverlays } from '../derivatives/overlays';
 import { basisSwitchRefusal } from '../exercises/basesExercises';
 import { exerciseById } from '../exercises/exercises';
 import { NO_PLACED, sameRow, withPlaced } from '../exercises/placedRows';
@@ -147,6 +148,10 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       return s.casteljau === intent.on ? s : { ...s, casteljau: intent.on };
     case 'casteljauHalves':
       return s.casteljauHalves === intent.on ? s : { ...s, casteljauHalves: intent.on };
+    case 'overlays': {
+      const overlays = withOverlays(s.overlays, intent.change);
+      return overlays === s.overlays ? s : { ...s, overlays };
+    }
     case 'setExercise': {
       if (s.exercise === intent.id) return s;
       // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
@@ -179,6 +184,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
         lessonScenes,
         workspace,
         casteljau: intent.casteljau ?? s.casteljau,
+        overlays: intent.overlays ?? s.overlays,
       };
     }
     case 'resetLesson': {
@@ -296,6 +302,7 @@ export const initialState = (scene: Scene): AppState => ({
   placedRows: NO_PLACED,
   casteljau: false,
   casteljauHalves: false,
+  overlays: NO_OVERLAYS,
 });
 
 /** Create a store holding `initial`. */

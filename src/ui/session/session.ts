@@ -4,8 +4,10 @@
  * links clicked from slides (hashchange). The decisions are pure (model/hashSync, model/savedWork);
  * this file reads and writes the address and the storage. Everything read back is validated.
  */
+import { NO_OVERLAYS } from '../../model/derivatives/overlays';
 import { readHash } from '../../model/io/hashSync';
 import { fitsInLink, type LinkState, linkFor, linkHasState, parseLink } from '../../model/io/link';
+import { anyOverlayKey } from '../../model/io/overlayLink';
 import {
   displace,
   EARLIER_LIMIT,
@@ -62,6 +64,7 @@ const linkState = (s: AppState): LinkState => ({
   exercise: s.exercise,
   view: s.workspace,
   ...(s.casteljau ? { casteljau: true } : {}),
+  ...(anyOverlayKey(s.overlays) ? { overlays: s.overlays } : {}),
 });
 
 /** What the autosave holds: the link's state and every other lesson's scene (saveText). */
@@ -77,6 +80,7 @@ export function applyLink(store: Store, l: LinkState): void {
     exercise: l.exercise,
     ...(l.view !== undefined ? { workspace: l.view } : {}),
     casteljau: l.casteljau ?? false,
+    overlays: l.overlays ?? NO_OVERLAYS,
   });
 }
 
@@ -311,6 +315,7 @@ export function createSession(
       s.exercise !== prev.exercise ||
       s.workspace !== prev.workspace ||
       s.casteljau !== prev.casteljau ||
+      s.overlays !== prev.overlays ||
       s.lessonScenes !== prev.lessonScenes;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and

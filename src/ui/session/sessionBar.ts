@@ -55,6 +55,7 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
       exercise: s.exercise,
       view: s.workspace,
       casteljau: s.casteljau,
+      overlays: s.overlays,
     });
     if (!fitsInLink(link)) {
       // a link no reader would open is not copied; the scene file holds any scene
