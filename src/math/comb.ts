@@ -29,22 +29,17 @@ export function combToothInto(d: Derivative, t: number, scale: number, maxLength
     return out;
   }
   const s = Math.sqrt(s2);
-  // κ / |p′| = cross / |p′|⁴: the unnormalised perp(p′) times it is n · κ.
-  const k = ((v[0] * a[1] - v[1] * a[0]) / (s2 * s2)) * scale;
-  let tx = -v[1] * k;
-  let ty = v[0] * k;
-  const len = Math.hypot(tx, ty);
-  if (len > maxLength) {
-    tx *= maxLength / len;
-    ty *= maxLength / len;
-  } else if (!Number.isFinite(len)) {
-    // |p′|⁴ underflowed: the tooth points the way the curve turns, at its longest.
-    const c = Math.sign(v[0] * a[1] - v[1] * a[0]) * maxLength;
-    tx = (-v[1] / s) * c;
-    ty = (v[0] / s) * c;
-  }
-  out[0] = tx;
-  out[1] = ty;
+  // |κ| · scale = |cross| · scale / |p′|³, compared with the clamp before dividing, so a tiny
+  // |p′| (whose cube may underflow) gives the longest tooth, never Infinity or NaN. comb.vert
+  // does the same in float32.
+  const cross = v[0] * a[1] - v[1] * a[0];
+  const wanted = Math.abs(cross) * scale;
+  const limit = maxLength * s2 * s;
+  const len = wanted >= limit ? (wanted > 0 ? maxLength : 0) : wanted / (s2 * s);
+  // Along the unit left normal perp(p′)/|p′|, turned by κ's sign.
+  const k = (Math.sign(cross) * len) / s;
+  out[0] = -v[1] * k;
+  out[1] = v[0] * k;
   return out;
 }
 

@@ -12,6 +12,7 @@
 import type { Geometry, Mat4 } from '../../math/hermite';
 import type { View } from '../../math/space';
 import { gridStep } from '../canvas/camera';
+import { createDisplayOverlays, type DisplayOverlays, fillDisplayOverlays } from '../derivatives/overlayDisplay';
 import { exerciseById, exerciseTarget } from '../exercises/exercises';
 import { MAX_KNOTS, segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
@@ -69,6 +70,8 @@ export interface DisplayList {
   /** MARK_FLOATS floats per mark; the first `markCount` are drawn, in paint order. */
   readonly marks: Float64Array;
   markCount: number;
+  /** The curvature overlays (comb, osculating circle, bounding box), over the curves, under the marks. */
+  readonly overlays: DisplayOverlays;
   /** The state and view the list was last filled from (refilling from both is skipped). */
   source: AppState | null;
   sourceView: View | null;
@@ -118,6 +121,7 @@ export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
     curveCount: 0,
     marks: new Float64Array(maxMarks * MARK_FLOATS),
     markCount: 0,
+    overlays: createDisplayOverlays(basisFor('hermite')),
     source: null,
     sourceView: null,
   };
@@ -185,6 +189,7 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   const segs = otherBasis(scene) ? rowsList(sceneRowsGeometry(scene)) : segments(spline);
   setCurve(slot(n++), segs, spline.closed, drawMatrix(scene), style.curveWidthCss, CURVE_COLOR, 0);
   list.curveCount = n;
+  fillDisplayOverlays(list.overlays, state, view, segs, drawMatrix(scene), style.scale);
   // De Casteljau's construction under every other mark (casteljauMarks.ts; 0 marks when off).
   const under = writeCasteljauMarks(state, style.scale, view.cssPerUnit, list.marks);
   list.markCount = writeMarks(state, style.scale, list.marks, under);

@@ -12,6 +12,7 @@ import { CANVAS_COLOR } from '../../model/display/palette';
 import { curveEndInto } from '../../model/display/shapes';
 import type { Renderer } from '../renderer';
 import { cssColor, drawMarks } from './marks';
+import { createOverlayDrawer } from './overlays';
 
 const GRID_COLORS = {
   normal: [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis],
@@ -29,6 +30,8 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
   const y = (wy: number) => (view ? (view.cssHeight / 2 - (wy - view.centerY) * view.cssPerUnit) * view.dpr : 0);
   const ctrl = new Float64Array(8);
   const piece = new Float64Array(8);
+  // The curvature overlays (overlays.ts): over the curves, under the marks.
+  const drawOverlays = createOverlayDrawer(ctx);
 
   const grid = (list: DisplayList, v: View) => {
     const w = ctx.canvas.width;
@@ -125,6 +128,7 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
         const c = list.curves[i];
         if (c) curve(c, v);
       }
+      drawOverlays(list.overlays, x, y, v.cssPerUnit * v.dpr, v.dpr);
       drawMarks(ctx, list.marks, list.markCount, x, y, v.dpr);
     },
     dispose() {

@@ -20,6 +20,7 @@ import { createCurveRenderer } from './curveRenderer';
 import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } from './damage';
 import { createGridRenderer } from './gridRenderer';
 import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
+import { createOverlayRenderer } from './overlayRenderer';
 
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
 export const DEFAULT_CURVE_SEGMENTS = 256;
@@ -54,6 +55,8 @@ export function createGlRenderer(
   const grid = createGridRenderer(gl);
   const curve = createCurveRenderer(gl, segments);
   const marks = createMarksRenderer(gl);
+  // The curvature overlays (overlayRenderer.ts): over the curves, under the marks.
+  const overlays = createOverlayRenderer(gl);
   const worldToClip = new Float32Array(4);
   // The marks in device px, as marks.vert wants them (grown to the list's capacity, then reused):
   // what the canvas shows after the last draw.
@@ -113,6 +116,8 @@ export function createGlRenderer(
       observer?.uploaded('curve', bytes);
       if (clipRect) setScissor(); // the curve's paint pass scissors to its own box, then turns it off
     }
+    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr);
+    if (combBytes > 0) observer?.uploaded('curve', combBytes);
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -165,6 +170,8 @@ export function createGlRenderer(
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
       let partial = sameView(list, view) && drawn;
+      // Overlays that moved (a new t moves the circle, a drag the comb) are drawn whole.
+      if (!overlays.same(list.overlays, worldToClip, view.dpr)) partial = false;
       clearRect(damage);
       // The marks in device px; each that changed damages its old and its new place.
       const n = list.markCount;
@@ -231,6 +238,7 @@ export function createGlRenderer(
       grid.dispose();
       curve.dispose();
       marks.dispose();
+      overlays.dispose();
     },
   };
 }

@@ -1,0 +1,101 @@
+/**
+ * The curvature overlays of a display list on the GPU (docs/derivatives.md, "Overlays"): the comb
+ * (combRenderer.ts), the osculating circle with its centre and the bounding box
+ * (shapeRenderer.ts), drawn over the curves and under the marks. `same` tells the GL renderer
+ * whether the overlays are the last frame's, so that a partial redraw (damage.ts) is only taken
+ * when they did not move: an overlay that changed makes the frame draw whole.
+ *
+ * Allocation convention: everything is made once; `same` and `draw` allocate nothing.
+ */
+import type { Geometry, Mat4 } from '../../math/hermite';
+import type { DisplayOverlays } from '../../model/derivatives/overlayDisplay';
+import { createCombRenderer } from './combRenderer';
+import { createShapeRenderer } from './shapeRenderer';
+
+/** The overlays renderer. */
+export interface OverlayRenderer {
+  /** Are `o` (in the view `worldToClip`, at `dpr`) the overlays drawn last time? Remembers them for the next call. */
+  same(o: DisplayOverlays, worldToClip: Float32Array, dpr: number): boolean;
+  /** Draw the overlays that are on; returns the comb's segment bytes uploaded. */
+  draw(o: DisplayOverlays, worldToClip: Float32Array, dpr: number): number;
+  dispose(): void;
+}
+
+/** Numbers compared frame to frame (flags, the comb's scalars, the circle, the box, the view). */
+const SEEN = 24;
+
+/** Create the overlays renderer. */
+export function createOverlayRenderer(gl: WebGL2RenderingContext): OverlayRenderer {
+  const comb = createCombRenderer(gl);
+  const shapes = createShapeRenderer(gl);
+  const seen = new Float64Array(SEEN).fill(Number.NaN);
+  let seenSegments: readonly Geometry[] | null = null;
+  let seenBasis: Mat4 | null = null;
+
+  // World → device px, bottom-up, from the clip map: ((world · s + o) · ½ + ½) · size.
+  const pxX = (wx: number, m: Float32Array) => ((wx * (m[0] ?? 0) + (m[2] ?? 0)) * 0.5 + 0.5) * gl.drawingBufferWidth;
+  const pxY = (wy: number, m: Float32Array) => ((wy * (m[1] ?? 0) + (m[3] ?? 0)) * 0.5 + 0.5) * gl.drawingBufferHeight;
+
+  return {
+    same(o, m, dpr) {
+      const c = o.comb;
+      let same = true;
+      let k = 0;
+      const put = (v: number) => {
+        if (seen[k] !== v) same = false;
+        seen[k++] = v;
+      };
+      put(c.on ? 1 : 0);
+      put(o.osc.on ? 1 : 0);
+      put(o.bbox.on ? 1 : 0);
+      if (c.on) {
+        if (seenSegments !== c.segments || seenBasis !== c.basis) same = false;
+        seenSegments = c.segments;
+        seenBasis = c.basis;
+        put(c.samples);
+        put(c.scale);
+        put(c.maxTooth);
+        put(c.toothWidthCss);
+        put(c.outlineWidthCss);
+      }
+      if (o.osc.on) {
+        put(o.osc.cx);
+        put(o.osc.cy);
+        put(o.osc.r);
+        put(o.osc.widthCss);
+      }
+      if (o.bbox.on) {
+        put(o.bbox.x0);
+        put(o.bbox.y0);
+        put(o.bbox.x1);
+        put(o.bbox.y1);
+        put(o.bbox.widthCss);
+      }
+      if (c.on || o.osc.on || o.bbox.on) {
+        put(dpr);
+        for (let i = 0; i < 4; i++) put(m[i] ?? 0);
+      }
+      return same;
+    },
+    draw(o, m, dpr) {
+      let uploaded = 0;
+      if (o.comb.on) uploaded = comb.draw(o.comb, m, dpr);
+      const b = o.bbox;
+      if (b.on) shapes.rect(pxX(b.x0, m), pxY(b.y0, m), pxX(b.x1, m), pxY(b.y1, m), (b.widthCss * dpr) / 2, b.color);
+      const c = o.osc;
+      if (c.on) {
+        const cx = pxX(c.cx, m);
+        const cy = pxY(c.cy, m);
+        // The view is isotropic: one world unit is the same number of px on both axes.
+        const r = c.r * Math.abs((m[0] ?? 0) * 0.5 * gl.drawingBufferWidth);
+        shapes.ring(cx, cy, r, (c.widthCss * dpr) / 2, c.color);
+        shapes.disc(cx, cy, c.dotCss * dpr, c.color);
+      }
+      return uploaded;
+    },
+    dispose() {
+      comb.dispose();
+      shapes.dispose();
+    },
+  };
+}
