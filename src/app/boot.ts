@@ -107,6 +107,7 @@ export function bootApp(el: AppElements, options: AppOptions = {}): AppBoot {
       casteljau: start?.casteljau ?? false,
       ...(start?.dots ? { dots: start.dots } : {}),
       ...(start?.playBy ? { playBy: start.playBy } : {}),
+      ...(start?.overlays ? { overlays: start.overlays } : {}),
     }),
   );
   performance.mark('hermite:start');

@@ -12,6 +12,7 @@
 import type { Geometry, Mat4 } from '../../math/hermite';
 import type { View } from '../../math/space';
 import { gridStep } from '../canvas/camera';
+import { createDisplayOverlays, type DisplayOverlays, fillDisplayOverlays } from '../derivatives/overlayDisplay';
 import { exerciseById, exerciseTarget } from '../exercises/exercises';
 import { MAX_KNOTS, segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
@@ -74,6 +75,8 @@ export interface DisplayList {
   markCount: number;
   /** The equal-t and equal-distance dots, drawn over the curves and under the marks (dotsDisplay.ts). */
   readonly dots: DisplayDots;
+  /** The curvature overlays (comb, osculating circle, bounding box), over the curves, under the marks. */
+  readonly overlays: DisplayOverlays;
   /** The state and view the list was last filled from (refilling from both is skipped). */
   source: AppState | null;
   sourceView: View | null;
@@ -124,6 +127,7 @@ export function createDisplayList(maxMarks = MAX_MARKS): DisplayList {
     marks: new Float64Array(maxMarks * MARK_FLOATS),
     markCount: 0,
     dots: createDisplayDots(),
+    overlays: createDisplayOverlays(basisFor('hermite')),
     source: null,
     sourceView: null,
   };
@@ -192,6 +196,7 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   setCurve(slot(n), segs, spline.closed, drawMatrix(scene), style.curveWidthCss, CURVE_COLOR, 0);
   writeDots(list.dots, state, n++, style.scale);
   list.curveCount = n;
+  fillDisplayOverlays(list.overlays, state, view, segs, drawMatrix(scene), style.scale);
   // De Casteljau's construction under every other mark (casteljauMarks.ts; 0 marks when off).
   const under = writeCasteljauMarks(state, style.scale, view.cssPerUnit, list.marks);
   // The curve's features over it and under the handles (featureMarks.ts; none unless shown).

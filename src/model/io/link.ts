@@ -14,6 +14,7 @@ import { groupDigits, quote } from '../core/format';
 import { COORD_LIMIT } from '../core/limits';
 import type { Parsed } from '../core/parsed';
 import type { DotsOptions, PlayBy } from '../derivatives/dotsOptions';
+import type { DerivOverlays } from '../derivatives/overlays';
 import { EXERCISES, type ExerciseId } from '../exercises/exercises';
 import { COURSE, LESSONS, type LessonId, PANEL_IDS, type PanelId } from '../lessons/lecture';
 import { defaultWorkspaceFor, WORKSPACE_IDS, type WorkspaceId } from '../lessons/workspaces';
@@ -22,6 +23,7 @@ import { defaultScene, lectureScene, type Mode, type Scene, splineScene } from '
 import { sceneBasisRows } from '../state/sceneBasis';
 import { BASIS_KEYS, readBasisKeys, writeBasisKeys } from './basisLink';
 import { dotsOfKeys, readDotsCount, readDotsOn, readPlayBy, writeDotsKeys } from './dotsLink';
+import { OVERLAY_READERS, overlaysOfFields, overlaysOpenDerivatives, writeOverlayKeys } from './overlayLink';
 import { LEGACY_KEYS, linkNumber, readSplineKeys, SPLINE_KEYS, writeSplineKeys } from './splineLink';
 import { readStepKey, type StepKey, stepKeyFor, stepOfKey } from './stepKey';
 
@@ -47,10 +49,15 @@ export interface LinkState {
   readonly dots?: DotsOptions;
   /** Play's pace (`play=arc`); absent: by t. */
   readonly playBy?: PlayBy;
+  /** The curvature overlays (`comb=1`, `combScale=`, `osc=1`, `bbox=1`; overlayLink.ts); absent: none. */
+  readonly overlays?: DerivOverlays;
 }
 
 /** The workspace `casteljau=1` opens (its toggle and list live there) unless `view=` names another. */
 const CASTELJAU_WORKSPACE: WorkspaceId = 'bases';
+
+/** The workspace the curvature overlays open (their toggles live there) unless `view=` or `casteljau=1` names another. */
+const OVERLAYS_WORKSPACE: WorkspaceId = 'derivatives';
 
 /** Longest hash accepted (characters, without the '#'). */
 export const MAX_LINK_LENGTH = 2000;
@@ -74,6 +81,11 @@ interface LinkFields {
   readonly dots: boolean;
   readonly dotsN: number;
   readonly play: PlayBy;
+  // The curvature overlays (overlayLink.ts).
+  readonly comb: boolean;
+  readonly combScale: number;
+  readonly osc: boolean;
+  readonly bbox: boolean;
 }
 type LinkKey = keyof LinkFields;
 
@@ -135,6 +147,7 @@ const READERS: { readonly [K in LinkKey]: KeyReader<LinkFields[K]> } = {
   dots: readDotsOn,
   dotsN: readDotsCount,
   play: readPlayBy,
+  ...OVERLAY_READERS,
 };
 
 const isLinkKey = (key: string): key is LinkKey => Object.hasOwn(READERS, key);
@@ -167,7 +180,12 @@ export function linkFor(s: LinkState): string {
   // The workspace only when it is not the one the scene opens in anyway (links stay short); the
   // construction opens where its toggle and list are.
   if (s.casteljau) parts.push('casteljau=1');
-  const home = s.casteljau ? CASTELJAU_WORKSPACE : defaultWorkspaceFor(s.scene);
+  parts.push(...writeOverlayKeys(s.overlays));
+  const home = s.casteljau
+    ? CASTELJAU_WORKSPACE
+    : overlaysOpenDerivatives(s.overlays)
+      ? OVERLAYS_WORKSPACE
+      : defaultWorkspaceFor(s.scene);
   if (s.view !== undefined && s.view !== home) parts.push(`view=${s.view}`);
   parts.push(...writeDotsKeys(s.dots, s.playBy));
   if (s.renderer === '2d') parts.push('renderer=2d');
@@ -251,7 +269,10 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
   if (!opened.ok) return opened;
   const step = opened.value;
   const casteljau = fields.casteljau ?? false;
-  const view = fields.view ?? (casteljau ? CASTELJAU_WORKSPACE : undefined);
+  const overlays = overlaysOfFields(fields);
+  const view =
+    fields.view ??
+    (casteljau ? CASTELJAU_WORKSPACE : overlaysOpenDerivatives(overlays) ? OVERLAYS_WORKSPACE : undefined);
   const mode = fields.mode ?? defaultScene().mode;
   let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
   if (basis?.ok) {
@@ -277,6 +298,7 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
         ? { dots: dotsOfKeys(fields.dots, fields.dotsN) }
         : {}),
       ...(fields.play === 'arc' ? { playBy: fields.play } : {}),
+      ...(overlays ? { overlays } : {}),
       ...(fields.renderer === '2d' ? { renderer: '2d' as const } : {}),
       ...(fields.embed ? { embed: true, panels: fields.panels ?? [] } : {}),
     },

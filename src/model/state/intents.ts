@@ -8,6 +8,7 @@ import type { WorldFrame } from '../../math/space';
 import type { BasisChoice } from '../bases/basisChoice';
 import type { HandleId } from '../canvas/handleId';
 import type { DotsOptions, PlayBy } from '../derivatives/dotsOptions';
+import type { DerivOverlays } from '../derivatives/overlays';
 import type { ExerciseId } from '../exercises/exercises';
 import type { PlacedRows } from '../exercises/placedRows';
 import type { LessonId } from '../lessons/lessonId';
@@ -75,6 +76,8 @@ export interface AppState {
   readonly dots: DotsOptions;
   /** Play by t, or at constant speed along the curve (`play=arc` in links). */
   readonly playBy: PlayBy;
+  /** The Derivatives workspace's canvas overlays: comb, osculating circle, bounding box (overlays.ts). */
+  readonly overlays: DerivOverlays;
 }
 
 /** Something the user (or a test) wants to happen. */
@@ -107,6 +110,8 @@ export type Intent =
   /** The dots on or off and/or their count (a count outside DOTS_MIN … DOTS_MAX changes nothing). */
   | { readonly type: 'setDots'; readonly on?: boolean; readonly count?: number }
   | { readonly type: 'setPlayBy'; readonly by: PlayBy }
+  /** Turn the curvature overlays on or off, or set the comb scale (views: the scene stays). */
+  | { readonly type: 'overlays'; readonly change: Partial<DerivOverlays> }
   /** The current lesson's scene back to how the lesson starts (one undo step). */
   | { readonly type: 'resetLesson' }
   /** Everything a link or saved session holds, at once (one undo step). */
@@ -125,4 +130,6 @@ export type Intent =
       /** The dots (`dots=`, `dotsN=`) and Play's pace (`play=`); absent: as they are. */
       readonly dots?: DotsOptions;
       readonly playBy?: PlayBy;
+      /** The curvature overlays (`comb=1`, `osc=1`, `bbox=1`, `combScale=`); absent: as they are. */
+      readonly overlays?: DerivOverlays;
     };

@@ -5,6 +5,7 @@
 import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
 import { lessonFrame } from '../canvas/camera';
 import { DOTS_OFF, withDots } from '../derivatives/dotsOptions';
+import { NO_OVERLAYS, withOverlays } from '../derivatives/overlays';
 import { basisSwitchRefusal } from '../exercises/basesExercises';
 import { exerciseById } from '../exercises/exercises';
 import { NO_PLACED, sameRow, withPlaced } from '../exercises/placedRows';
@@ -155,6 +156,10 @@ function reduceApp(s: AppState, intent: Intent): AppState {
     }
     case 'setPlayBy':
       return s.playBy === intent.by || (intent.by !== 't' && intent.by !== 'arc') ? s : { ...s, playBy: intent.by };
+    case 'overlays': {
+      const overlays = withOverlays(s.overlays, intent.change);
+      return overlays === s.overlays ? s : { ...s, overlays };
+    }
     case 'setExercise': {
       if (s.exercise === intent.id) return s;
       // Exercises are Hermite curves: opened from the linear step, they go to their own step; a
@@ -189,6 +194,7 @@ function reduceApp(s: AppState, intent: Intent): AppState {
         casteljau: intent.casteljau ?? s.casteljau,
         dots: intent.dots ?? s.dots,
         playBy: intent.playBy ?? s.playBy,
+        overlays: intent.overlays ?? s.overlays,
       };
     }
     case 'resetLesson': {
@@ -308,6 +314,7 @@ export const initialState = (scene: Scene): AppState => ({
   casteljauHalves: false,
   dots: DOTS_OFF,
   playBy: 't',
+  overlays: NO_OVERLAYS,
 });
 
 /** Create a store holding `initial`. */

@@ -21,6 +21,7 @@ import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } f
 import { createDotsRenderer } from './dotsRenderer';
 import { createGridRenderer } from './gridRenderer';
 import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
+import { createOverlayRenderer } from './overlayRenderer';
 
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
 export const DEFAULT_CURVE_SEGMENTS = 256;
@@ -56,6 +57,8 @@ export function createGlRenderer(
   const curve = createCurveRenderer(gl, segments);
   const marks = createMarksRenderer(gl);
   const dots = createDotsRenderer(gl);
+  // The curvature overlays (overlayRenderer.ts): over the curves, under the marks.
+  const overlays = createOverlayRenderer(gl);
   const worldToClip = new Float32Array(4);
   // The marks in device px, as marks.vert wants them (grown to the list's capacity, then reused):
   // what the canvas shows after the last draw.
@@ -121,6 +124,8 @@ export function createGlRenderer(
     // The dots over their curve, from its segment texture (dotsRenderer.ts), under the marks.
     const dotBytes = dots.draw(list, view, worldToClip, curve.geometryTexture(list.dots.curve));
     observer?.uploaded('dots', dotBytes);
+    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr);
+    if (combBytes > 0) observer?.uploaded('curve', combBytes);
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -297,6 +302,8 @@ export function createGlRenderer(
       // Dots that changed draw the frame whole (dotsRenderer.ts: their old places are not known).
       const dotsChanged = dots.changed(list);
       let partial = sameView(list, view) && !dotsChanged && drawn;
+      // Overlays that moved (a new t moves the circle, a drag the comb) are drawn whole.
+      if (!overlays.same(list.overlays, worldToClip, view.dpr)) partial = false;
       clearRect(damage);
       // Each curve: the old and new places of its changed segments (or it must be drawn whole).
       // Curves first: a frame drawn whole needs no mark's damage measured.
@@ -333,6 +340,7 @@ export function createGlRenderer(
       curve.dispose();
       marks.dispose();
       dots.dispose();
+      overlays.dispose();
     },
   };
 }

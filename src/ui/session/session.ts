@@ -5,8 +5,10 @@
  * this file reads and writes the address and the storage. Everything read back is validated.
  */
 import { DOTS_OFF, type DotsOptions, type PlayBy } from '../../model/derivatives/dotsOptions';
+import { NO_OVERLAYS } from '../../model/derivatives/overlays';
 import { readHash } from '../../model/io/hashSync';
 import { fitsInLink, type LinkState, linkFor, linkHasState, linkSurelyTooLong, parseLink } from '../../model/io/link';
+import { anyOverlayKey } from '../../model/io/overlayLink';
 import {
   displace,
   EARLIER_LIMIT,
@@ -65,6 +67,7 @@ const linkState = (s: AppState): LinkState => ({
   ...(s.casteljau ? { casteljau: true } : {}),
   dots: s.dots,
   playBy: s.playBy,
+  ...(anyOverlayKey(s.overlays) ? { overlays: s.overlays } : {}),
 });
 
 /** What the autosave holds: the link's state and every other lesson's scene (saveText). */
@@ -81,6 +84,7 @@ export function applyLink(store: Store, l: LinkState): void {
     ...(l.view !== undefined ? { workspace: l.view } : {}),
     casteljau: l.casteljau ?? false,
     ...dotsOfLink(l),
+    overlays: l.overlays ?? NO_OVERLAYS,
   });
 }
 
@@ -324,6 +328,7 @@ export function createSession(
       s.casteljau !== prev.casteljau ||
       s.dots !== prev.dots ||
       s.playBy !== prev.playBy ||
+      s.overlays !== prev.overlays ||
       s.lessonScenes !== prev.lessonScenes;
     // Not while a drag or Play runs (every frame would rewrite the address and the autosave, and
     // the browser re-reads the page's favicon on each address change): saved when it ends, and

@@ -57,6 +57,7 @@ export function createSessionBar(doc: Document, store: Store, session: () => Ses
       casteljau: s.casteljau,
       dots: s.dots,
       playBy: s.playBy,
+      overlays: s.overlays,
     });
     if (!fitsInLink(link)) {
       // a link no reader would open is not copied; the scene file holds any scene
