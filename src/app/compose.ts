@@ -11,7 +11,7 @@ import { clearFrame, handlesClear, sceneClearFrame } from '../model/canvas/clear
 import { nextPlayU } from '../model/derivatives/constantSpeed';
 import { fillDisplayList } from '../model/display/display';
 import { segments } from '../model/spline/spline';
-import { basisFor, sceneSegmentCount } from '../model/state/scene';
+import { basisFor } from '../model/state/scene';
 import type { Store } from '../model/state/store';
 import { DEFAULT_CURVE_SEGMENTS } from '../render/gl/renderer';
 import { attachCanvasInput } from '../ui/canvas/canvasInput';
