@@ -8,18 +8,18 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { combToothInto } from '../../src/math/comb';
 import { derivativeOf, pointAt } from '../../src/math/derivative';
 import { type Geometry, HERMITE_MATRIX } from '../../src/math/hermite';
-import { fitView, type View, worldToClipParams, worldToCss } from '../../src/math/space';
+import { fitView, type View, worldToCss } from '../../src/math/space';
 import { vec2 } from '../../src/math/vec';
 import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
+import { type DerivOverlays, NO_OVERLAYS, withOverlays } from '../../src/model/derivatives/overlays';
+import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display/display';
 import {
   COMB_SAMPLE_FLOATS,
   COMB_SAMPLES,
   combSamplesInto,
   createDisplayOverlays,
   type DisplayComb,
-} from '../../src/model/derivatives/overlayDisplay';
-import { type DerivOverlays, NO_OVERLAYS, withOverlays } from '../../src/model/derivatives/overlays';
-import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display/display';
+} from '../../src/model/display/overlays';
 import type { AppState } from '../../src/model/state/intents';
 import { defaultScene, lectureScene, WORLD_FRAME } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';

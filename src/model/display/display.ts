@@ -12,13 +12,13 @@
 import type { Geometry, Mat4 } from '../../math/hermite';
 import type { View } from '../../math/space';
 import { gridStep } from '../canvas/camera';
-import { createDisplayOverlays, type DisplayOverlays, fillDisplayOverlays } from '../derivatives/overlayDisplay';
 import { exerciseById, exerciseTarget } from '../exercises/exercises';
 import { MAX_KNOTS, segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
 import { basisFor, drawMatrix, otherBasis, sceneRowsGeometry } from '../state/scene';
 import { writeCasteljauMarks } from './casteljauMarks';
 import { MARK_FLOATS, writeMarks } from './displayMarks';
+import { createDisplayOverlays, type DisplayOverlays, fillDisplayOverlays } from './overlays';
 import { CANVAS_COLOR, rgb } from './palette';
 
 /** Straight (not premultiplied) RGBA, 0..1. */

@@ -15,6 +15,7 @@ import type { DisplayCurve, DisplayList } from '../display/display';
 import { CANVAS_COLOR } from '../display/palette';
 import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
 import { escapeXml, type FigureText, hexColor, num } from './figureText';
+import { overlaysSvg } from './overlayFigures';
 
 const GRID_COLORS = {
   normal: [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis],
@@ -208,6 +209,7 @@ export function sceneSvgElement(list: DisplayList, view: View, texts: readonly F
     const c = list.curves[i];
     if (c) curves.push(curveSvg(c, view));
   }
+  const overlays = overlaysSvg(list.overlays, view);
   return [
     `<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}">`,
     `<title>${escapeXml(meta.title)}</title>`,
@@ -215,6 +217,8 @@ export function sceneSvgElement(list: DisplayList, view: View, texts: readonly F
     `<rect width="${W}" height="${H}" fill="${CANVAS_COLOR.background}"/>`,
     `<g class="grid">${gridSvg(list, view)}</g>`,
     `<g class="curves">${curves.join('\n')}</g>`,
+    // The curvature overlays (overlayFigures.ts): over the curves, under the marks.
+    overlays ? `<g class="overlays">${overlays}</g>` : '',
     `<g class="marks">${marksSvg(list, view)}</g>`,
     `<g class="texts">${textsSvg(texts)}</g>`,
     '</svg>',

@@ -15,6 +15,7 @@ import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
 import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
 import type { FigureMeta } from './figureSvg';
 import { type FigureText, hexColor, num } from './figureText';
+import { overlaysTikz } from './overlayFigures';
 
 /** The figure's width in cm (a slide's text width is ~12 cm). */
 export const FIGURE_WIDTH_CM = 12;
@@ -154,6 +155,10 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     const cv = list.curves[i];
     if (cv) curve(cv);
   }
+  // The curvature overlays (overlayFigures.ts): over the curves, under the marks.
+  body.push(
+    ...overlaysTikz(list.overlays, { pt, cm, worldCm: (wl) => `${num(wl * view.cssPerUnit * k, 5)}cm`, color }),
+  );
 
   // Marks, in paint order, shaped in CSS px (y up, as TikZ) and written in cm.
   const cssX = (wx: number) => W / 2 + (wx - view.centerX) * view.cssPerUnit;

@@ -1,13 +1,13 @@
 /**
  * The curvature overlays in Canvas 2D (docs/derivatives.md, "Overlays"), drawn like the GL
  * renderer draws them (overlayRenderer.ts): the comb's teeth and outline from the same teeth
- * (overlayDisplay.ts `combSamplesInto`, the CPU twin of comb.vert), square caps; the osculating
+ * (display/overlays.ts `combSamplesInto`, the CPU twin of comb.vert), square caps; the osculating
  * circle and a disc at its centre; the bounding box's outline. Device px, y down.
  *
  * Allocation convention: the teeth go through one buffer per renderer, grown only when a comb has
  * more samples than ever before.
  */
-import { COMB_SAMPLE_FLOATS, combSamplesInto, type DisplayOverlays } from '../../model/derivatives/overlayDisplay';
+import { COMB_SAMPLE_FLOATS, combSamplesInto, type DisplayOverlays } from '../../model/display/overlays';
 import { cssColor } from './marks';
 
 /** World → device px (y down) for one coordinate. */

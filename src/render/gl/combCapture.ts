@@ -3,7 +3,7 @@
  * computes with the CPU maths (math/comb.ts). Not part of drawing (the app never imports it): it
  * uses the comb renderer's `bindCapture` seam and the one transform-feedback runner (feedback.ts).
  */
-import type { DisplayComb } from '../../model/derivatives/overlayDisplay';
+import type { DisplayComb } from '../../model/display/overlays';
 import type { CombRenderer } from './combRenderer';
 import { captureFeedback } from './feedback';
 import { must } from './must';

@@ -9,7 +9,7 @@
  * Allocation convention: the program, the vertex array and the segment texture are made once;
  * `draw` allocates nothing.
  */
-import type { DisplayComb } from '../../model/derivatives/overlayDisplay';
+import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
 import { must } from './must';

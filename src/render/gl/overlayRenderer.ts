@@ -8,7 +8,7 @@
  * Allocation convention: everything is made once; `same` and `draw` allocate nothing.
  */
 import type { Geometry, Mat4 } from '../../math/hermite';
-import type { DisplayOverlays } from '../../model/derivatives/overlayDisplay';
+import type { DisplayOverlays } from '../../model/display/overlays';
 import { createCombRenderer } from './combRenderer';
 import { createShapeRenderer } from './shapeRenderer';
 

@@ -12,18 +12,20 @@ import { formatNumber } from '../../model/core/format';
 import { derivativeTex } from '../../model/derivatives/derivativeTex';
 import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import type { AppState } from '../../model/state/intents';
+import type { Store } from '../../model/state/store';
 import { byId, patchAttr, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createTexPanel } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
+import { createOverlayControls } from './overlayControls';
 
 /** The panel. */
 export interface DerivativesPanel {
   update(state: AppState): void;
 }
 
-/** Build the panel on index.html's #derivatives-panel. */
-export function createDerivativesPanel(doc: Document): DerivativesPanel {
+/** Build the panel on index.html's #derivatives-panel (`store`: the overlay toggles' intents go there). */
+export function createDerivativesPanel(doc: Document, store: Store): DerivativesPanel {
   const section = byId(doc, 'derivatives-panel', HTMLElement);
   const tex = createTexPanel(byId(doc, 'derivatives-tex', HTMLElement), derivativeTex(HERMITE_MATRIX));
   const none = byId(doc, 'deriv-none', HTMLElement);
@@ -47,12 +49,15 @@ export function createDerivativesPanel(doc: Document): DerivativesPanel {
     speed: { canvas: byId(doc, 'speed-plot', HTMLCanvasElement), text: byId(doc, 'speed-text', HTMLElement) },
     kappa: { canvas: byId(doc, 'kappa-plot', HTMLCanvasElement), text: byId(doc, 'kappa-text', HTMLElement) },
   });
+  // The canvas overlays' toggles and comb scale (overlayControls.ts).
+  const overlays = createOverlayControls(doc, store);
   const r = emptyReadouts();
   const named = createMemo<[string]>();
   const curve = createMemo<[unknown, unknown]>();
   return {
     update(state) {
       if (section.hidden) return;
+      overlays.update(state);
       tex.update(state);
       readoutsInto(state.scene, r);
       if (named.changed(r.param)) {

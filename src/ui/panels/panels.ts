@@ -253,7 +253,7 @@ export function createPanels(
     forms: true,
     formsInView: true,
   };
-  const derivatives = createDerivativesPanel(doc);
+  const derivatives = createDerivativesPanel(doc, store);
 
   return {
     update(state, view, list) {

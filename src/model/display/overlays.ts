@@ -15,12 +15,12 @@ import { tightBoundsInto } from '../../math/features';
 import type { Geometry, Mat4 } from '../../math/hermite';
 import type { View } from '../../math/space';
 import { vec2, vec4 } from '../../math/vec';
-import { rgb } from '../display/palette';
+import { type CurveDerivatives, sceneDerivatives } from '../derivatives/derivativeViews';
 import type { AppState } from '../state/intents';
 import { type Scene, sceneT, segmentIndex } from '../state/scene';
-import { type CurveDerivatives, sceneDerivatives } from './derivativeViews';
+import { rgb } from './palette';
 
-/** Straight RGBA, 0..1 (the display list's Rgba). */
+/** Straight RGBA, 0..1 (display.ts's Rgba; written out here, as display.ts imports this file). */
 type Rgba = readonly [number, number, number, number];
 
 /**

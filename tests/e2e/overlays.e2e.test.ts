@@ -1,0 +1,122 @@
+/**
+ * The curvature overlays (docs/derivatives.md, "Overlays") in Chromium: a link with
+ * `view=derivatives&comb=1&combScale=…&osc=1&bbox=1` opens them on, their controls named and at
+ * least 44 px tall; a real drag of p′1 moves the comb and the circle on the canvas and the link
+ * keeps the keys (reopened, it draws them again); a toggle turns its overlay off; a bad value is
+ * refused with the key.
+ */
+import type { Page } from 'playwright';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { type E2E, handleOnPage, openApp, startE2E, waitSaveState } from './harness';
+
+let e: E2E;
+beforeAll(async () => {
+  e = await startE2E();
+  // A cold browser's first page compiles the GL pipelines slowly on a shared machine.
+  const warm = await openApp(e).catch(() => null);
+  await warm?.context().close();
+}, 120_000);
+afterAll(async () => {
+  await e.close();
+});
+
+const LINK = '#p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.3&view=derivatives&comb=1&combScale=0.8&osc=1&bbox=1';
+
+/** Canvas pixels within 20 (per channel) of each overlay's colour, read from the GL canvas. */
+const overlayInk = (page: Page) =>
+  page.evaluate(async () => {
+    // The frame the store's state asks for is drawn by the next animation frame.
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const gl = document.getElementById('canvas') as HTMLCanvasElement;
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d');
+    if (!ctx) throw new Error('no 2D context');
+    ctx.drawImage(gl, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    const near = (i: number, r: number, g: number, b: number) =>
+      Math.abs((px[i] ?? 0) - r) < 20 && Math.abs((px[i + 1] ?? 0) - g) < 20 && Math.abs((px[i + 2] ?? 0) - b) < 20;
+    let comb = 0;
+    let osc = 0;
+    let sum = 0;
+    for (let i = 0; i < px.length; i += 4) {
+      if (near(i, 0x7a, 0x4a, 0x3a)) {
+        comb++;
+        sum += i;
+      } else if (near(i, 0x4b, 0x3b, 0x8f)) osc++;
+    }
+    return { comb, osc, where: comb > 0 ? sum / comb : 0 };
+  });
+
+describe('the curvature overlays', () => {
+  it('open from the link, named and reachable, and follow a real drag; the link keeps them', async () => {
+    const page = await openApp(e, LINK);
+    expect(await page.getAttribute('#tab-derivatives', 'aria-selected')).toBe('true');
+    const comb = page.getByRole('checkbox', { name: 'Curvature comb' });
+    const osc = page.getByRole('checkbox', { name: 'Osculating circle at t' });
+    const bbox = page.getByRole('checkbox', { name: 'Tight bounding box' });
+    const scale = page.getByRole('slider', { name: 'comb scale' });
+    expect(await comb.isChecked()).toBe(true);
+    expect(await osc.isChecked()).toBe(true);
+    expect(await bbox.isChecked()).toBe(true);
+    expect(await scale.inputValue()).toBe('0.8');
+    for (const target of [comb, osc, bbox, scale]) {
+      const label = target.locator('xpath=ancestor::label');
+      const box = await label.boundingBox();
+      expect(box?.height ?? 0).toBeGreaterThanOrEqual(44);
+    }
+    const before = await overlayInk(page);
+    expect(before.comb).toBeGreaterThan(500);
+    expect(before.osc).toBeGreaterThan(100);
+    await page.screenshot({ path: 'tests/artifacts/overlays/opened.png' });
+
+    const [x, y] = await handleOnPage(page, 'dp1');
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x - 50, y + 90, { steps: 8 });
+    await page.mouse.up();
+    const after = await overlayInk(page);
+    expect(after.comb).toBeGreaterThan(500);
+    expect(Math.abs(after.where - before.where) + Math.abs(after.comb - before.comb)).toBeGreaterThan(100);
+    await page.screenshot({ path: 'tests/artifacts/overlays/after-drag.png' });
+
+    await waitSaveState(page, 'idle');
+    const hash = await page.evaluate(() => window.location.hash);
+    for (const key of ['comb=1', 'combScale=0.8', 'osc=1', 'bbox=1']) expect(hash).toContain(key);
+    expect(hash).not.toContain('view=');
+    // The same link in a new page draws the same overlays.
+    const again = await openApp(e, hash);
+    expect(await again.getByRole('checkbox', { name: 'Curvature comb' }).isChecked()).toBe(true);
+    expect(await again.evaluate(() => window.hermiteLab?.store.state.overlays)).toEqual({
+      comb: true,
+      combScale: 0.8,
+      osc: true,
+      bbox: true,
+    });
+    // (its view may be fitted otherwise: the drag left p′1 near the canvas's edge)
+    expect((await overlayInk(again)).comb).toBeGreaterThan(500);
+    await again.context().close();
+
+    // Off: the comb leaves the canvas and the link.
+    await comb.uncheck();
+    expect((await overlayInk(page)).comb).toBeLessThan(20);
+    await waitSaveState(page, 'idle');
+    expect(await page.evaluate(() => window.location.hash)).not.toContain('comb=1');
+    // The slider sets the scale (and shows the comb).
+    await scale.focus();
+    await page.keyboard.press('ArrowRight');
+    expect(await comb.isChecked()).toBe(true);
+    expect(await page.textContent('#deriv-comb-scale-value')).toBe('0.85');
+    await page.context().close();
+  });
+
+  it('a bad value is refused with the key and the limit, the scene kept', async () => {
+    const page = await openApp(e, '#p0=0.5,0.5&comb=1&combScale=9');
+    expect(await page.textContent('#notice')).toBe(
+      'The link could not be read, so it was not applied: combScale: 9 is outside 0.05 … 4.',
+    );
+    expect(await page.getByRole('checkbox', { name: 'Curvature comb', includeHidden: true }).isChecked()).toBe(false);
+    await page.context().close();
+  });
+});
