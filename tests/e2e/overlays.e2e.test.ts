@@ -70,6 +70,7 @@ describe('the curvature overlays', () => {
     expect(before.comb).toBeGreaterThan(500);
     expect(before.osc).toBeGreaterThan(100);
     await page.screenshot({ path: 'tests/artifacts/overlays/opened.png' });
+    await page.locator('#deriv-overlays').screenshot({ path: 'tests/artifacts/overlays/controls.png' });
 
     const [x, y] = await handleOnPage(page, 'dp1');
     await page.mouse.move(x, y);
