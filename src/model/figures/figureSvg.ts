@@ -16,6 +16,7 @@ import { CANVAS_COLOR } from '../display/palette';
 import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
 import { dotsSvg } from './dotsFigure';
 import { escapeXml, type FigureText, hexColor, num } from './figureText';
+import { overlaysSvg } from './overlayFigures';
 
 const GRID_COLORS = {
   normal: [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis],
@@ -209,6 +210,7 @@ export function sceneSvgElement(list: DisplayList, view: View, texts: readonly F
     const c = list.curves[i];
     if (c) curves.push(curveSvg(c, view));
   }
+  const overlays = overlaysSvg(list.overlays, view);
   return [
     `<svg xmlns="http://www.w3.org/2000/svg" version="1.1" width="${W}" height="${H}" viewBox="0 0 ${W} ${H}">`,
     `<title>${escapeXml(meta.title)}</title>`,
@@ -217,6 +219,8 @@ export function sceneSvgElement(list: DisplayList, view: View, texts: readonly F
     `<g class="grid">${gridSvg(list, view)}</g>`,
     `<g class="curves">${curves.join('\n')}</g>`,
     dotsSvg(list, view), // over the curves, under the marks, as on the canvas
+    // The curvature overlays (overlayFigures.ts): over the curves, under the marks.
+    overlays ? `<g class="overlays">${overlays}</g>` : '',
     `<g class="marks">${marksSvg(list, view)}</g>`,
     `<g class="texts">${textsSvg(texts)}</g>`,
     '</svg>',

@@ -16,6 +16,7 @@ import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
 import { dotsTikz } from './dotsTikz';
 import type { FigureMeta } from './figureSvg';
 import { type FigureText, hexColor, num } from './figureText';
+import { overlaysTikz } from './overlayFigures';
 
 /** The figure's width in cm (a slide's text width is ~12 cm). */
 export const FIGURE_WIDTH_CM = 12;
@@ -155,6 +156,10 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     const cv = list.curves[i];
     if (cv) curve(cv);
   }
+  // The curvature overlays (overlayFigures.ts): over the curves, under the marks.
+  body.push(
+    ...overlaysTikz(list.overlays, { pt, cm, worldCm: (wl) => `${num(wl * view.cssPerUnit * k, 5)}cm`, color }),
+  );
 
   // The equal-t and equal-distance dots over the curves, under the marks (dotsFigure.ts).
   body.push(...dotsTikz(list, X, Y, cm, color));

@@ -14,10 +14,12 @@ import { formatNumber } from '../../model/core/format';
 import { derivativeLinearTex, derivativeTex, derivativeWords } from '../../model/derivatives/derivativeTex';
 import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import type { AppState } from '../../model/state/intents';
+import type { Store } from '../../model/state/store';
 import { byId, patchAttr, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
+import { createOverlayControls } from './overlayControls';
 
 /** The panel. */
 export interface DerivativesPanel {
@@ -25,8 +27,15 @@ export interface DerivativesPanel {
   update(state: AppState): boolean;
 }
 
-/** Build the panel on index.html's #derivatives-panel; `invalidate` asks for a frame (a plot resized). */
-export function createDerivativesPanel(doc: Document, invalidate: () => void = () => {}): DerivativesPanel {
+/**
+ * Build the panel on index.html's #derivatives-panel (`store`: the overlay toggles' intents go
+ * there); `invalidate` asks for a frame (a plot resized).
+ */
+export function createDerivativesPanel(
+  doc: Document,
+  store: Store,
+  invalidate: () => void = () => {},
+): DerivativesPanel {
   const section = byId(doc, 'derivatives-panel', HTMLElement);
   // The cubic's rows times M, or in linear mode p′ = p1 − p0 (as the matrix panel shows the lerp).
   const texHost = byId(doc, 'derivatives-tex', HTMLElement);
@@ -58,6 +67,8 @@ export function createDerivativesPanel(doc: Document, invalidate: () => void = (
     },
     resized,
   );
+  // The canvas overlays' toggles and comb scale (overlayControls.ts).
+  const overlays = createOverlayControls(doc, store);
   const r = emptyReadouts();
   // What the panel last did its work for; `stale` when something outside the state changed.
   const inputs = createMemo<[AppState['scene'], boolean]>();
@@ -77,6 +88,7 @@ export function createDerivativesPanel(doc: Document, invalidate: () => void = (
         inputs.forget(); // shown again, it catches up at once
         return false;
       }
+      overlays.update(state); // the toggles follow the state (a link, undo), whatever the curve does
       const changed = inputs.changed(state.scene, state.projector);
       if (!changed && !stale) return false;
       stale = false;

@@ -259,7 +259,7 @@ export function createPanels(
     forms: true,
     formsInView: true,
   };
-  const derivatives = createDerivativesPanel(doc, invalidate);
+  const derivatives = createDerivativesPanel(doc, store, invalidate);
   const dotsControls = createDotsControls(doc, store);
 
   return {
