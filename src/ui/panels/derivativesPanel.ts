@@ -11,11 +11,13 @@
  */
 import { HERMITE_MATRIX } from '../../math/hermite';
 import { formatNumber } from '../../model/core/format';
+import { readoutsSpeech } from '../../model/derivatives/derivativeSpeech';
 import { derivativeLinearTex, derivativeTex, derivativeWords } from '../../model/derivatives/derivativeTex';
 import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import type { AppState } from '../../model/state/intents';
-import { byId, patchAttr, patchText, setHidden } from '../kit/dom';
+import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
+import { createSpeechThrottle } from '../kit/speechThrottle';
 import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
 
@@ -60,7 +62,7 @@ export function createDerivativesPanel(doc: Document, invalidate: () => void = (
   );
   const r = emptyReadouts();
   // What the panel last did its work for; `stale` when something outside the state changed.
-  const inputs = createMemo<[AppState['scene'], boolean]>();
+  const inputs = createMemo<[AppState['scene'], boolean, AppState['active']]>();
   let stale = true;
   function resized() {
     stale = true;
@@ -69,15 +71,23 @@ export function createDerivativesPanel(doc: Document, invalidate: () => void = (
   onKatexLoaded(() => {
     stale = true;
   });
+  // The spoken twins of the readouts and the plots (derivativeSpeech.ts): not live regions, and
+  // rewritten at most twice a second while t is scrubbed, on release after a drag.
+  const readoutsText = section.insertBefore(
+    h('p', { class: 'sr-only', id: 'deriv-readouts-text' }),
+    byId(doc, 'deriv-features-title', HTMLElement),
+  );
+  const spoken = createSpeechThrottle(resized);
   const named = createMemo<[string]>();
   const curve = createMemo<[unknown, unknown]>();
   return {
     update(state) {
       if (section.hidden) {
         inputs.forget(); // shown again, it catches up at once
+        spoken.forget();
         return false;
       }
-      const changed = inputs.changed(state.scene, state.projector);
+      const changed = inputs.changed(state.scene, state.projector, state.active);
       if (!changed && !stale) return false;
       stale = false;
       const linear = state.scene.mode === 'linear';
@@ -107,6 +117,10 @@ export function createDerivativesPanel(doc: Document, invalidate: () => void = (
         none.hidden = d.items.length > 0;
       }
       plots.update(state);
+      if (spoken.due(state)) {
+        patchText(readoutsText, readoutsSpeech(state.scene, r));
+        plots.speak(state.scene);
+      }
       return true;
     },
   };

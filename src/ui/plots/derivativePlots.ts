@@ -3,7 +3,8 @@
  * plot surface (plotCanvas.ts): the hodograph p′ as a curve of its own with the current vector
  * from the origin and its ends p′0, p′1 in their handles' colours (every spline segment, so the
  * jumps at C0/G1 joins show as gaps); the speed |p′| and the curvature κ over t (or u). Each has
- * a text alternative, patched only when the curve changes.
+ * a text alternative (the curve as a whole, then its value at t), rewritten when the panel's
+ * throttle says so (at most twice a second while t is scrubbed; ui/kit/speechThrottle.ts).
  *
  * Allocation convention: sampling writes into one scratch vector; a frame that changes nothing
  * (same scene, same size) draws nothing; a frame that moves only t redraws with no allocation.
@@ -13,6 +14,7 @@ import type { ArcLength } from '../../math/arcLength';
 import { curvatureAt, hodographControls, speedAt, velocityAt } from '../../math/derivative';
 import { vec2 } from '../../math/vec';
 import { formatNumber, formatPoint } from '../../model/core/format';
+import { plotsNowSpeech } from '../../model/derivatives/derivativeSpeech';
 import { sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
@@ -28,6 +30,8 @@ const PAD = 8;
 /** A derivative plot. */
 export interface DerivativePlot {
   update(state: AppState): void;
+  /** Rewrite the three text alternatives for `scene` (the panel throttles this; see speechThrottle.ts). */
+  speak(scene: Scene): void;
 }
 
 const v = vec2();
@@ -45,8 +49,11 @@ function createPlot(
   let style: PlotStyle | null = null;
   const surface = createSurface(canvas, onResize);
   const memo = createMemo<[Scene, number, number]>();
-  const spoken = createMemo<[unknown]>();
   return {
+    /** Write the text alternative: the whole curve's description, then the value at t (`now`). */
+    speak(scene: Scene, now: string) {
+      patchText(text, `${say(scene)} ${now}`);
+    },
     update(state: AppState) {
       const resized = surface.sync();
       if (resized || !style) style = readPlotStyle(canvas);
@@ -57,8 +64,6 @@ function createPlot(
       c.fillRect(0, 0, surface.cssWidth, surface.cssHeight);
       if (surface.cssWidth > 2 * PAD && surface.cssHeight > 2 * PAD) draw(c, surface, style, state.scene);
       surface.present();
-      // The spoken twin follows the curve, not every t (a screen reader reads the outputs for t).
-      if (spoken.changed(state.scene.spline)) patchText(text, say(state.scene));
     },
   };
 }
@@ -234,9 +239,16 @@ export function createDerivativePlots(
       onResize,
     ),
   ];
+  const [hodograph, speed, kappa] = plots;
   return {
     update(state) {
       for (const p of plots) p.update(state);
+    },
+    speak(scene) {
+      const now = plotsNowSpeech(scene);
+      hodograph?.speak(scene, now.hodograph);
+      speed?.speak(scene, now.speed);
+      kappa?.speak(scene, now.kappa);
     },
   };
 }
