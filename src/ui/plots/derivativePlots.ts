@@ -3,7 +3,8 @@
  * plot surface (plotCanvas.ts): the hodograph p′ as a curve of its own with the current vector
  * from the origin and its ends p′0, p′1 in their handles' colours (every spline segment, so the
  * jumps at C0/G1 joins show as gaps); the speed |p′| and the curvature κ over t (or u). Each has
- * a text alternative, patched only when the curve changes.
+ * a text alternative (the curve as a whole, then its value at t), rewritten when the panel's
+ * throttle says so (at most twice a second while t is scrubbed; ui/kit/speechThrottle.ts).
  *
  * Allocation convention: sampling writes into one scratch vector; a frame that changes nothing
  * (same scene, same size) draws nothing; a frame that moves only t draws the marker alone
@@ -14,6 +15,7 @@ import type { ArcLength } from '../../math/arcLength';
 import { curvatureAt, hodographControls, speedAt, velocityAt } from '../../math/derivative';
 import { vec2 } from '../../math/vec';
 import { formatNumber, formatPoint } from '../../model/core/format';
+import { plotsNowSpeech } from '../../model/derivatives/derivativeSpeech';
 import { sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
@@ -32,6 +34,8 @@ export interface DerivativePlot {
   update(state: AppState): void;
   /** Per plot (hodograph, speed, κ): draws so far of its picture and of its t marker. */
   readonly paints: readonly { readonly pictures: number; readonly markers: number }[];
+  /** Rewrite the three text alternatives for `scene` (the panel throttles this; see speechThrottle.ts). */
+  speak(scene: Scene): void;
 }
 
 const v = vec2();
@@ -65,9 +69,12 @@ function createPlot(
   // the picture: the curve (its spline and matrix), the segment under u (the hodograph's dots), the size
   const pictured = createMemo<[Scene['spline'], Scene['mode'], number, number, number]>();
   const shown = createMemo<[Scene]>();
-  const spoken = createMemo<[unknown]>();
   let pictures = 0;
   return {
+    /** Write the text alternative: the whole curve's description, then the value at t (`now`). */
+    speak(scene: Scene, now: string) {
+      patchText(text, `${say(scene)} ${now}`);
+    },
     update(state: AppState) {
       const resized = surface.sync();
       if (resized || !style) style = readPlotStyle(canvas);
@@ -94,8 +101,6 @@ function createPlot(
           begun = true;
         });
       if (begun) marker.end();
-      // The spoken twin follows the curve, not every t (a screen reader reads the outputs for t).
-      if (spoken.changed(scene.spline)) patchText(text, say(scene));
     },
     get paints() {
       return { pictures, markers: marker.drawn };
@@ -299,12 +304,19 @@ export function createDerivativePlots(
       onResize,
     ),
   ];
+  const [hodograph, speed, kappa] = plots;
   return {
     update(state) {
       for (const p of plots) p.update(state);
     },
     get paints() {
       return plots.map((p) => p.paints);
+    },
+    speak(scene) {
+      const now = plotsNowSpeech(scene);
+      hodograph?.speak(scene, now.hodograph);
+      speed?.speak(scene, now.speed);
+      kappa?.speak(scene, now.kappa);
     },
   };
 }
