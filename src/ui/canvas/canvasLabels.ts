@@ -37,8 +37,16 @@ const MAX_TICKS = 24;
 /** How near (CSS px) to a label's anchor an arrow must come to be kept clear of the label. */
 const NEAR_PX = 240;
 
-/** Build the layer inside `layer` (an element stacked over the canvas). */
-export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewbar: HTMLElement): CanvasLabels {
+/**
+ * Build the layer inside `layer` (an element stacked over the canvas); `invalidate` asks for a
+ * frame (the view bar or the note changed size: the axis numbers make way in the next one).
+ */
+export function createCanvasLabels(
+  layer: HTMLElement,
+  note: HTMLElement,
+  viewbar: HTMLElement,
+  invalidate: () => void = () => {},
+): CanvasLabels {
   const ids: readonly LabelId[] = [...GEOMETRY_KEYS, 'pt'];
   const els = new Map<LabelId, { el: HTMLElement; arrow: HTMLElement }>();
   for (const id of ids) {
@@ -108,6 +116,32 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
   // What the labels were placed for, and what their fixed layout (axis numbers, note, view bar) was.
   const placed = createMemo<[AppState['scene'], View, number, boolean, number, boolean]>();
   const laidOut = createMemo<[View, number, boolean, AppState['scene']['mode'], AppState['scene']['basis']]>();
+
+  // The view bar's and the note's boxes (offset px in the stage), read when one of them or the
+  // layer changes size: in a ResizeObserver's callback layout is clean, while read in the frame
+  // (after the panels' writes, a step change's) each read was a forced layout of the page.
+  let barBox: Box | null = null;
+  let noteRead: Box | null = null;
+  let boxesRead = false;
+  const readBoxes = () => {
+    barBox = viewbar.offsetParent
+      ? { x: viewbar.offsetLeft, y: viewbar.offsetTop, w: viewbar.offsetWidth, h: viewbar.offsetHeight }
+      : null;
+    noteRead =
+      !note.hidden && note.offsetParent !== null
+        ? { x: note.offsetLeft, y: note.offsetTop, w: note.offsetWidth, h: note.offsetHeight }
+        : null;
+    boxesRead = true;
+  };
+  const boxes = new ResizeObserver(() => {
+    const before = `${JSON.stringify(barBox)}|${JSON.stringify(noteRead)}`;
+    readBoxes();
+    if (`${JSON.stringify(barBox)}|${JSON.stringify(noteRead)}` === before) return;
+    laidOut.forget();
+    placed.forget();
+    invalidate();
+  });
+  for (const el of [layer, note, viewbar]) boxes.observe(el);
 
   // The handles' names: the lecture's p0, p1, p′0, p′1, or the active basis's rows (P0 … P3, A … D).
   let namedFor = 'hermite';
@@ -196,15 +230,12 @@ export function createCanvasLabels(layer: HTMLElement, note: HTMLElement, viewba
       const major = 4 * gridStep(view);
       const digits = Math.max(0, -Math.floor(Math.log10(major) + 1e-9));
       const vis = visibleWorld(view);
-      const bar = viewbar.offsetParent
-        ? { x: viewbar.offsetLeft, y: viewbar.offsetTop, w: viewbar.offsetWidth, h: viewbar.offsetHeight }
-        : null;
+      if (!boxesRead) readBoxes(); // the first frame, before any observation
+      const bar = barBox;
       if (bar) obstacles.push(bar);
-      // the arrows note, when it shows, wraps onto two lines on a narrow canvas (1024 px windows)
-      const noted = !note.hidden && note.offsetParent !== null;
-      const noteBox = noted
-        ? { x: note.offsetLeft, y: note.offsetTop, w: note.offsetWidth, h: note.offsetHeight }
-        : null;
+      // the arrows note, when it shows, wraps onto two lines on a narrow canvas (1024 px windows);
+      // hidden since its box was read: no box (shown since: its box comes with the next frame)
+      const noteBox = note.hidden ? null : noteRead;
       let nx = 0;
       let ny = 0;
       const yColumn = textWidth(formatNumber(-88, digits)) + 4;

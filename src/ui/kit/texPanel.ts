@@ -212,10 +212,27 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
   });
   sized.observe(host);
   // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
-  // but not for the change a fit itself made (its result is remembered), so this cannot loop.
+  // but not for the change a fit itself made, so this cannot loop. The width a fit left is read
+  // here, in the observer's callback, where layout is clean (read at the end of the fit it was a
+  // layout forced after the fit's writes): the first notification after a fit, in the fit's own
+  // frame, adopts it; one frame later a notification is news again.
   let fitted = -1;
+  let adopt = false;
+  let adoptions = 0;
+  /** The notifications of this frame are the fit's (or a new observation's) own: adopt them. */
+  const adoptThisFrame = () => {
+    adopt = true;
+    const n = ++adoptions;
+    requestAnimationFrame(() => {
+      if (n === adoptions) adopt = false;
+    });
+  };
   const own = new ResizeObserver(() => {
     const w = mathsWidth(host);
+    if (adopt) {
+      fitted = w;
+      return;
+    }
     if (w > 0 && Math.abs(w - fitted) > 0.5) refitSoon();
   });
   let slots: { el: Element; slot: LectureTex['slots'][number]; last: number; chars: number }[] = [];
@@ -275,6 +292,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     requestAnimationFrame(() => {
       if (render !== renders) return;
       for (const b of host.querySelectorAll('.katex-display .katex-html > *')) own.observe(b);
+      adoptThisFrame(); // a first observation notifies at once, with the width already fitted
     });
     return true;
   };
@@ -296,7 +314,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
       if (best !== shown) typesetLayout(best);
     }
     fitSize(host, room, grow);
-    fitted = mathsWidth(host);
+    adoptThisFrame();
   };
   refits.add(refit);
   /** Typeset the wide layout and fit it; false while that waits for KaTeX. */

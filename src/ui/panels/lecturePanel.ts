@@ -75,6 +75,15 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
     const others = bottom + Number.parseFloat(getComputedStyle(column).paddingBottom) - el.offsetHeight;
     return { height: column.clientHeight - others - 16, shrink: doc.body.classList.contains('projector') };
   };
+  // Whether the column is scrolled, kept by its scroll events (read there, layout is clean).
+  let columnScrolled = false;
+  column?.addEventListener(
+    'scroll',
+    () => {
+      columnScrolled = column.scrollTop > 0;
+    },
+    { passive: true },
+  );
   if (column) {
     const height = createMemo<[number]>();
     // in the next frame: a fit inside the observer's callback is a "ResizeObserver loop" error
@@ -152,7 +161,8 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         }
         // A new step starts at the top of the side column (its title and maths), its maths as
         // large as the column's free room allows.
-        column?.scrollTo({ top: 0 });
+        // (only when it is scrolled: scrollTo lays the page out first, a forced layout per step)
+        if (column && columnScrolled) column.scrollTo({ top: 0 });
         typeset.get(n)?.fit();
         typesetAhead();
       }

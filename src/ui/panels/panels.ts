@@ -163,6 +163,7 @@ export function createPanels(
     byId(doc, 'canvas-labels', HTMLElement),
     note,
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
+    invalidate,
   );
   const lecture = createLecturePanel(doc, store, invalidate, hooks.notice);
   // de Casteljau's construction: its toggles, its list and its canvas labels (Bases workspace)
@@ -309,10 +310,10 @@ export function createPanels(
       spline.update(state);
       // after lecture.update: it sets the classes that say whether the panel shows
       const shaderOn = shaderShown();
-      const key = `${state.step}|${state.projector}`;
+      const key = `${state.step}|${state.projector}|${shaderOn}`;
       if (key !== fitKey) {
         fitKey = key;
-        shaderFit.refit();
+        shaderFit.refit(shaderOn);
       }
       shaderView.update(state, shaderOn);
       shaderExercise.update(state, view, shaderOn);

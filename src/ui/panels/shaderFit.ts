@@ -6,12 +6,18 @@
  */
 
 /** Keep `code` (a scrolling box inside `column`) small enough for the column not to scroll. */
-export function attachShaderFit(doc: Document, column: HTMLElement, code: HTMLElement): { refit(): void } {
+export function attachShaderFit(
+  doc: Document,
+  column: HTMLElement,
+  code: HTMLElement,
+): { refit(shown?: boolean): void } {
   const app = doc.getElementById('app');
   const active = () => doc.body.classList.contains('projector') && (app?.classList.contains('lecture') ?? false);
   let scrolled = false;
-  const refit = () => {
-    if (!active() || code.getClientRects().length === 0) {
+  // `shown: false` (the panel's classes say it is not on screen) skips the layout read: a step
+  // change without the shader panel lays nothing out for it.
+  const refit = (shown = true) => {
+    if (!shown || !active() || code.getClientRects().length === 0) {
       if (code.style.maxHeight !== '') code.style.maxHeight = '';
       scrolled = false;
       return;
