@@ -38,8 +38,12 @@ const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
   afterFirstContentfulPaint(() => {
     import('./compose')
       .then(async ({ finishApp }) => {
-        const app = finishApp(boot);
+        // Shown before the panels are built: building them measures them (the maths' fit, the
+        // plots' style), and a measure inside `content-visibility: hidden` (style.css, .booting)
+        // renders the hidden subtree anyway, with a console warning for each. The first frame,
+        // which .booting was for, is on screen already.
         document.documentElement.classList.remove('booting');
+        const app = finishApp(boot);
         await ready(app);
         window.hermiteLabRecorder = attachFrameRecorder(app);
         window.hermiteLab = app;
