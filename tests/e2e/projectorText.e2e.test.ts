@@ -96,9 +96,9 @@ describe('projector text is sized by the screen’s height', () => {
     });
   }
 
-  // The code box showed 2 lines here (a 47 px window); 12 is the aim, 8 what a 430 px column
-  // holds today with the comments wrapped (docs/teaching.md, "Projector mode").
-  it('1024×768: the shader step shows ≥ 8 lines of curve.vert, opened where main() uses u_basis', async () => {
+  // The code box showed 2 lines here (a 47 px window), then 8; 12 is the aim (docs/teaching.md,
+  // "Projector mode"): the box may scroll and long lines wrap, its text stays at the floor.
+  it('1024×768: the shader step shows ≥ 12 lines of curve.vert, opened where main() builds T and uses u_basis', async () => {
     const page = await openApp(e, '#projector=1', { width: 1024, height: 768 });
     const step = STEPS.findIndex((s) => s.id === 'vertex-shader');
     await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
@@ -107,19 +107,30 @@ describe('projector text is sized by the screen’s height', () => {
     await settle(page);
     const seen = await page.evaluate(() => {
       const box = document.getElementById('shader-code');
-      if (!box) return { lines: 0, basis: false };
+      if (!box) return { lines: [], fontPx: 0, columnScrolls: true };
       const b = box.getBoundingClientRect();
-      const lines = [...box.querySelectorAll<HTMLElement>('.glsl__line')].filter((l) => {
-        const r = l.getBoundingClientRect();
-        return r.top >= b.top - 1 && r.bottom <= b.bottom + 1;
-      });
+      // a line counts when every row of it is inside the box (a wrapped line whole)
+      const lines = [...box.querySelectorAll<HTMLElement>('.glsl__line')]
+        .filter((l) => {
+          const r = l.getBoundingClientRect();
+          return r.top >= b.top - 1 && r.bottom <= b.bottom + 1;
+        })
+        .map((l) => l.querySelector('.glsl__text')?.textContent ?? '');
+      const column = document.getElementById('panels');
       return {
-        lines: lines.length,
-        basis: lines.some((l) => /geometry \* \(T \* u_basis\)/.test(l.textContent ?? '')),
+        lines,
+        fontPx: Number.parseFloat(getComputedStyle(box).fontSize),
+        columnScrolls: column ? column.scrollHeight > column.clientHeight + 1 : true,
       };
     });
-    expect(seen.lines).toBeGreaterThanOrEqual(8);
-    expect(seen.basis, 'p = geometry * (T * u_basis) is in view').toBe(true);
+    expect(seen.lines.length, seen.lines.join('\n')).toBeGreaterThanOrEqual(12);
+    for (const want of [/vec4 T = vec4\(t \* t \* t/, /geometry \* \(T \* u_basis\)/, /geometry \* \(dT \* u_basis\)/])
+      expect(
+        seen.lines.some((l) => want.test(l)),
+        `${want} is in view`,
+      ).toBe(true);
+    expect(seen.fontPx).toBeGreaterThanOrEqual(0.022 * 768 - 0.01);
+    expect(seen.columnScrolls, 'the side column does not scroll').toBe(false);
     await page.context().close();
   });
 });

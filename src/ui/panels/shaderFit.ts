@@ -1,45 +1,51 @@
 /**
  * Projector mode, lecture step: the side column may not scroll, so the code box of the shader panel
- * takes the height the column leaves (never below two lines), and scrolls to where main()
- * reads u_basis. It is the last to adjust: the step's maths has already fitted itself (lecturePanel)
- * when this runs. Measures layout only when the step, the mode or a size changed, never per frame.
+ * takes the height the column leaves (never below two lines) — growing back into room an earlier
+ * layout took (a step's maths, a shorter window) as well as shrinking — and scrolls so the lines
+ * where main() builds [t³ t² t 1] and reads u_basis end at its bottom, with as many of the lines
+ * before them (the segment's geometry, t) as fit above. It is the last to adjust: the step's maths
+ * has already fitted itself (lecturePanel) when this runs. Measures layout only when the step, the
+ * mode or a size changed, never per frame.
  */
 
 /** Keep `code` (a scrolling box inside `column`) small enough for the column not to scroll. */
 export function attachShaderFit(doc: Document, column: HTMLElement, code: HTMLElement): { refit(): void } {
   const app = doc.getElementById('app');
   const active = () => doc.body.classList.contains('projector') && (app?.classList.contains('lecture') ?? false);
-  let scrolled = false;
   const refit = () => {
     if (!active() || code.getClientRects().length === 0) {
       if (code.style.maxHeight !== '') code.style.maxHeight = '';
-      scrolled = false;
       return;
     }
-    const overflow = column.scrollHeight - column.clientHeight;
-    const line = Number.parseFloat(getComputedStyle(code).fontSize) * 1.2; // style.css line-height
-    const target = Math.max(2 * line + 12, code.clientHeight - overflow - 2);
-    if (Math.abs(target - code.clientHeight) > 1) code.style.maxHeight = `${Math.floor(target)}px`;
-    if (!scrolled) {
-      // the first line after the declaration that reads u_basis (where the basis is evaluated),
-      // 40 % of the way down: T and dT are built on the lines above it
-      const uses = code.querySelectorAll<HTMLElement>('.glsl__line--basis');
-      const at = uses[1] ?? uses[0];
-      if (at)
-        code.scrollTop += at.getBoundingClientRect().top - code.getBoundingClientRect().top - code.clientHeight * 0.4;
-      scrolled = true;
-    }
+    // measured at the height style.css allows, so the box can grow as well as shrink
+    code.style.maxHeight = '';
+    const overflow = Math.max(0, column.scrollHeight - column.clientHeight);
+    const cs = getComputedStyle(code);
+    const line = Number.parseFloat(cs.lineHeight) || Number.parseFloat(cs.fontSize) * 1.2;
+    const target = Math.floor(Math.max(2 * line + 12, code.clientHeight - overflow - 2));
+    code.style.maxHeight = `${target}px`;
+    // Aligned again on every refit (a step change, a size change: the web fonts' arrival rewraps
+    // the lines); scrolling the box by hand causes none, so it stays where the reader put it.
+    // The box's last line: main()'s second line reading u_basis (dp = geometry * (dT * u_basis));
+    // the first of the marked lines is the uniform's declaration, the second p's line.
+    const uses = code.querySelectorAll<HTMLElement>('.glsl__line--basis');
+    const end = uses[2] ?? uses[uses.length - 1];
+    const bottom = code.getBoundingClientRect().bottom - Number.parseFloat(cs.borderBottomWidth) - 2;
+    if (end) code.scrollTop += end.getBoundingClientRect().bottom - bottom;
   };
   // in the next frame: a refit inside the observer's callback is a "ResizeObserver loop" error
   let frame = 0;
-  const observer = new ResizeObserver(() => {
+  const refitSoon = () => {
     if (frame === 0)
       frame = requestAnimationFrame(() => {
         frame = 0;
         refit();
       });
-  });
+  };
+  const observer = new ResizeObserver(refitSoon);
   observer.observe(column);
   for (const c of column.children) observer.observe(c);
+  // A web font's arrival rewraps the code inside a box of the same size: no resize reports it.
+  doc.fonts?.addEventListener('loadingdone', refitSoon);
   return { refit };
 }
