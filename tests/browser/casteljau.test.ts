@@ -6,58 +6,25 @@
  */
 import { afterEach, describe, expect, it } from 'vitest';
 import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../src/math/casteljau';
-import { fitView, type View, worldToCss } from '../../src/math/space';
+import { type View, worldToCss } from '../../src/math/space';
 import { registeredChoice } from '../../src/model/bases/basisChoice';
 import { createDisplayList, type DisplayList, fillDisplayList } from '../../src/model/display/display';
-import {
-  defaultScene,
-  drawMatrix,
-  type Scene,
-  sceneRowsGeometry,
-  sceneT,
-  WORLD_FRAME,
-} from '../../src/model/state/scene';
+import { defaultScene, drawMatrix, type Scene, sceneRowsGeometry, sceneT } from '../../src/model/state/scene';
 import { withBasis } from '../../src/model/state/sceneBasis';
 import { initialState } from '../../src/model/state/store';
-import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
-import { createGlRenderer } from '../../src/render/gl/renderer';
-import type { Renderer } from '../../src/render/renderer';
-import { distanceToPolyline, makeCanvas, webgl2 } from './glHelpers';
+import { distanceToPolyline } from './glHelpers';
+import { PIXEL_VIEW, type RendererKind, renderPixels } from './renderHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
 });
 
-const W = 480;
-const H = 320;
-const view: View = fitView(WORLD_FRAME, W, H, 1);
+const view: View = PIXEL_VIEW;
+const W = view.cssWidth;
+const H = view.cssHeight;
 
-function render(kind: 'gl' | '2d', list: DisplayList): Uint8ClampedArray {
-  const canvas = makeCanvas(W, H);
-  let renderer: Renderer;
-  let read: () => Uint8ClampedArray;
-  if (kind === 'gl') {
-    const gl = webgl2(canvas);
-    renderer = createGlRenderer(gl);
-    read = () => {
-      const bottomUp = new Uint8Array(W * H * 4);
-      gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
-      const out = new Uint8ClampedArray(W * H * 4);
-      for (let j = 0; j < H; j++) out.set(bottomUp.subarray((H - 1 - j) * W * 4, (H - j) * W * 4), j * W * 4);
-      return out;
-    };
-  } else {
-    const ctx = canvas.getContext('2d', { alpha: false });
-    if (!ctx) throw new Error('no Canvas 2D');
-    renderer = createCanvas2dRenderer(ctx);
-    read = () => ctx.getImageData(0, 0, W, H).data;
-  }
-  renderer.draw(list, view);
-  const px = read();
-  renderer.dispose();
-  canvas.remove();
-  return px;
-}
+/** Draw `list` with one renderer in the tests' view; RGBA rows top-down. */
+const render = (kind: RendererKind, list: DisplayList): Uint8ClampedArray => renderPixels(kind, list, view);
 
 /** The construction's marks only (no curve, no handles). */
 function constructionOnly(scene: Scene): DisplayList {

@@ -21,48 +21,20 @@ import {
 } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
 import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
-import { createGlRenderer } from '../../src/render/gl/renderer';
-import type { Renderer } from '../../src/render/renderer';
-import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
+import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom } from './glHelpers';
+import { PIXEL_VIEW, type RendererKind, renderPixels } from './renderHelpers';
 import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
 });
 
-const W = 480;
-const H = 320;
-const view: View = fitView(WORLD_FRAME, W, H, 1);
+const view: View = PIXEL_VIEW;
+const W = view.cssWidth;
+const H = view.cssHeight;
 
-type Kind = 'gl' | '2d';
-
-/** Draw `list` with one renderer on a fresh W×H canvas; RGBA rows top-down. */
-function render(kind: Kind, list: DisplayList): Uint8ClampedArray {
-  const canvas = makeCanvas(W, H);
-  let renderer: Renderer;
-  let read: () => Uint8ClampedArray;
-  if (kind === 'gl') {
-    const gl = webgl2(canvas);
-    renderer = createGlRenderer(gl);
-    read = () => {
-      const bottomUp = new Uint8Array(W * H * 4);
-      gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
-      const out = new Uint8ClampedArray(W * H * 4);
-      for (let j = 0; j < H; j++) out.set(bottomUp.subarray((H - 1 - j) * W * 4, (H - j) * W * 4), j * W * 4);
-      return out;
-    };
-  } else {
-    const ctx = canvas.getContext('2d', { alpha: false });
-    if (!ctx) throw new Error('no Canvas 2D');
-    renderer = createCanvas2dRenderer(ctx);
-    read = () => ctx.getImageData(0, 0, W, H).data;
-  }
-  renderer.draw(list, view);
-  const px = read();
-  renderer.dispose();
-  canvas.remove();
-  return px;
-}
+/** Draw `list` with one renderer in the tests' view; RGBA rows top-down. */
+const render = (kind: RendererKind, list: DisplayList): Uint8ClampedArray => renderPixels(kind, list, view);
 
 /** A list with the curve (and grid) only: marks are checked against the other renderer. */
 function curveOnly(geometry: Geometry, mode: Mode, extra: Partial<AppState> = {}): DisplayList {
