@@ -114,26 +114,25 @@ export function attachMenuButton(button: HTMLButtonElement, menu: HTMLElement): 
     const to = e.relatedTarget;
     if (isOpen() && to instanceof Node && !menu.contains(to) && to !== button) close(false);
   };
-  button.addEventListener('click', onButtonClick);
-  button.addEventListener('keydown', onButtonKey);
-  menu.addEventListener('keydown', onMenuKey);
-  menu.addEventListener('click', onMenuClick);
-  menu.addEventListener('focusout', onFocusOut);
-  win?.addEventListener('keydown', onPageKey, true);
-  doc.addEventListener('pointerdown', onOutside, true);
+  // One table for binding and unbinding, so dispose() removes exactly what was added.
+  const listeners: readonly [EventTarget | null, string, (e: never) => void, boolean][] = [
+    [button, 'click', onButtonClick, false],
+    [button, 'keydown', onButtonKey, false],
+    [menu, 'keydown', onMenuKey, false],
+    [menu, 'click', onMenuClick, false],
+    [menu, 'focusout', onFocusOut, false],
+    [win, 'keydown', onPageKey, true],
+    [doc, 'pointerdown', onOutside, true],
+  ];
+  for (const [target, type, f, capture] of listeners) target?.addEventListener(type, f as EventListener, capture);
   return {
     get open() {
       return isOpen();
     },
     close,
     dispose() {
-      button.removeEventListener('click', onButtonClick);
-      button.removeEventListener('keydown', onButtonKey);
-      menu.removeEventListener('keydown', onMenuKey);
-      menu.removeEventListener('click', onMenuClick);
-      menu.removeEventListener('focusout', onFocusOut);
-      win?.removeEventListener('keydown', onPageKey, true);
-      doc.removeEventListener('pointerdown', onOutside, true);
+      for (const [target, type, f, capture] of listeners)
+        target?.removeEventListener(type, f as EventListener, capture);
     },
   };
 }
