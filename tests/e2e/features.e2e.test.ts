@@ -83,6 +83,19 @@ describe('features on the canvas and their exercise', () => {
     await page.screenshot({ path: 'tests/artifacts/features/zero-velocity.png' });
     await page.context().close();
   });
+
+  it('“Equal t is not equal distance” shows it in one click: the workspace and both sets of dots', async () => {
+    const page = await openApp(e);
+    expect(await page.isChecked('#dots-toggle')).toBe(false);
+    await pickPreset(page, 'uneven-speed');
+    await page.waitForFunction(() => document.getElementById('workspace')?.dataset.workspace === 'derivatives');
+    await page.waitForFunction(
+      () => (document.getElementById('dots-toggle') as HTMLInputElement | null)?.checked === true,
+    );
+    expect((await page.evaluate(() => window.hermiteLab?.store.state.dots))?.on).toBe(true);
+    await page.screenshot({ path: 'tests/artifacts/features/uneven-speed.png' });
+    await page.context().close();
+  });
 });
 
 describe('the Derivatives workspace’s spoken twins', () => {

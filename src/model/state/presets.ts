@@ -10,6 +10,8 @@ export interface Preset {
   readonly geometry: Geometry;
   /** In Explore, the workspace the preset opens (a lecturer's one-click demo); absent: it stays. */
   readonly workspace?: WorkspaceId;
+  /** The preset turns the equal-t and equal-distance dots on (its point is how far equal steps of t go). */
+  readonly dots?: true;
 }
 
 /** The presets, in the order the menu lists them. */
@@ -71,6 +73,7 @@ export const PRESETS: readonly Preset[] = [
     says: 'A short p′0 and a long p′1: the point crawls away from p0 and races into p1, so equal steps of t cover very unequal lengths (the speed plot rises from 0.5 to 8).',
     geometry: { p0: [-1.5, -0.5], p1: [1.5, 0.5], dp0: [0.5, 0], dp1: [8, 0] },
     workspace: 'derivatives',
+    dots: true,
   },
 ];
 

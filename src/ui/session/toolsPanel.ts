@@ -183,6 +183,8 @@ export function createToolsPanel(
       store.dispatch({ type: 'setScene', scene: lectureScene(p.geometry, sceneT(store.state.scene), mode) });
       // a demo preset opens its workspace in Explore (a lecture step keeps its own)
       if (p.workspace && store.state.step === 0) store.dispatch({ type: 'setWorkspace', workspace: p.workspace });
+      // and the view it is about (a view: undo of the preset leaves it on, as the toggle would)
+      if (p.dots) store.dispatch({ type: 'setDots', on: true });
       presetSays.textContent = p.says;
     });
     presetMenu.append(item);
