@@ -60,7 +60,9 @@ export const createDisplayDots = (): DisplayDots => ({
 
 /** Fill `out` from `state`: the dots on curve slot `curve` at size factor `scale`, or none. */
 export function writeDots(out: DisplayDots, state: AppState, curve: number, scale: number): void {
-  if (!state.dots.on) {
+  // Explore's toggle only: the dots' controls are not in the lecture steps, so a toggle left on
+  // there must not draw over a step (as de Casteljau's construction and the overlays).
+  if (!state.dots.on || state.step > 0) {
     out.params = null;
     return;
   }

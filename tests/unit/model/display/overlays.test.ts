@@ -42,6 +42,20 @@ describe('the overlays in the display list', () => {
     expect([o.comb.on, o.osc.on, o.bbox.on]).toEqual([false, false, false]);
   });
 
+  it('toggles left on in Explore draw nothing over a lecture step (the toggles are not there), dots included', () => {
+    const on = { ...stateWith({ comb: true, osc: true, bbox: true }), dots: { on: true, count: 16 } };
+    const explore = fillDisplayList(createDisplayList(), on, view);
+    expect([explore.overlays.comb.on, explore.overlays.osc.on, explore.overlays.bbox.on]).toEqual([true, true, true]);
+    expect(explore.dots.params).not.toBeNull();
+    for (const step of [1, 7, 8]) {
+      const list = fillDisplayList(createDisplayList(), { ...on, step }, view);
+      expect(
+        [list.overlays.comb.on, list.overlays.osc.on, list.overlays.bbox.on, list.dots.params],
+        `step ${step}`,
+      ).toEqual([false, false, false, null]);
+    }
+  });
+
   it('the comb is the drawn curve’s, 128 samples per segment, clamped at 120 CSS px in the view', () => {
     const list = fillDisplayList(createDisplayList(), stateWith({ comb: true, combScale: 1.5 }), view);
     const c = list.overlays.comb;
