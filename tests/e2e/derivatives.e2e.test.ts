@@ -4,20 +4,10 @@
  * drag of p′1 changes the speed, the length, κ and the features together.
  */
 import type { Page } from 'playwright';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type E2E, handleOnPage, openApp, startE2E } from './harness';
+import { describe, expect, it } from 'vitest';
+import { handleOnPage, openApp, warmE2E } from './harness';
 
-let e: E2E;
-beforeAll(async () => {
-  e = await startE2E();
-  // The first page of a run compiles the GL pipelines from cold (slow on a shared 2-core
-  // machine): open it once here, under beforeAll's longer timeout, so the tests time the app.
-  const warm = await openApp(e).catch(() => null);
-  await warm?.context().close();
-}, 120_000);
-afterAll(async () => {
-  await e.close();
-});
+const e2e = warmE2E();
 
 const CUSP = '#p0=-1,-0.5&p1=1,-0.5&dp0=6,4.5&dp1=6,-4.5&t=0.5&view=derivatives';
 
@@ -29,7 +19,7 @@ const features = (page: Page) =>
 
 describe('the Derivatives workspace', () => {
   it('opens from the link with its outputs and the cusp in the features list', async () => {
-    const page = await openApp(e, CUSP);
+    const page = await openApp(e2e(), CUSP);
     expect(await page.isVisible('#derivatives-panel')).toBe(true);
     expect(await page.getAttribute('#tab-derivatives', 'aria-selected')).toBe('true');
     expect(await output(page, '|p′(t)|')).toBe('0.000');
@@ -40,7 +30,7 @@ describe('the Derivatives workspace', () => {
   });
 
   it('a real drag of p′1 changes speed, length, κ and the features together', async () => {
-    const page = await openApp(e, CUSP);
+    const page = await openApp(e2e(), CUSP);
     const before = {
       speed: await output(page, '|p′(t)|'),
       length: await output(page, 'length'),

@@ -7,22 +7,16 @@
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type E2E, exportItem, openApp, startE2E } from './harness';
+import { describe, expect, it } from 'vitest';
+import { exportItem, openApp, warmE2E } from './harness';
 
-let e: E2E;
-beforeAll(async () => {
-  e = await startE2E();
-  // The first page of a run compiles the GL pipelines from cold: open it once here.
-  const warm = await openApp(e).catch(() => null);
-  await warm?.context().close();
-}, 120_000);
-afterAll(async () => {
-  await e.close();
-});
+const e2e = warmE2E();
 
-/** The default S-curve (fast at the ends, slow in the middle) with the dots on. */
-const LINK = '#t=0.3&view=derivatives&dots=1&dotsN=12&play=arc';
+/**
+ * A left turn with no inflection and no interior extremum (x′ and y′ vanish only at the ends), so
+ * no feature bead sits over a dot, faster in the middle than at the ends, with the dots on.
+ */
+const LINK = '#p0=-1.5,-1&p1=1.5,1&dp0=3,0&dp1=0,3&t=0.3&view=derivatives&dots=1&dotsN=12&play=arc';
 
 const saveSvg = async (page: Page): Promise<string> => {
   const [download] = await Promise.all([page.waitForEvent('download'), (await exportItem(page, 'export-svg')).click()]);
@@ -31,7 +25,7 @@ const saveSvg = async (page: Page): Promise<string> => {
 
 describe('the dots and constant-speed Play', () => {
   it('open from the link: the toggle on, N, the Play option; Save SVG has 2N dots, drawn on the canvas there', async () => {
-    const page = await openApp(e, LINK);
+    const page = await openApp(e2e(), LINK);
     const toggle = page.getByRole('checkbox', { name: 'Equal-t and equal-distance dots' });
     expect(await toggle.isChecked()).toBe(true);
     const n = page.getByRole('spinbutton', { name: 'dots per set' });
@@ -79,7 +73,7 @@ describe('the dots and constant-speed Play', () => {
   });
 
   it('the toggle off leaves the address without dots=1, N follows the field, Play at constant speed moves the point', async () => {
-    const page = await openApp(e, LINK);
+    const page = await openApp(e2e(), LINK);
     await page.getByRole('checkbox', { name: 'Equal-t and equal-distance dots' }).click();
     await page.getByRole('spinbutton', { name: 'dots per set' }).fill('30');
     await page.waitForFunction(() => !location.hash.includes('dots=1') && location.hash.includes('dotsN=30'));

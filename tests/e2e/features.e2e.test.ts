@@ -6,27 +6,10 @@
  * but not at every step of it.
  */
 import type { Page } from 'playwright';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import {
-  appState,
-  type E2E,
-  handleOnPage,
-  openApp,
-  openWorkspace,
-  pickExercise,
-  pickPreset,
-  startE2E,
-} from './harness';
+import { describe, expect, it } from 'vitest';
+import { appState, handleOnPage, openApp, openWorkspace, pickExercise, pickPreset, warmE2E } from './harness';
 
-let e: E2E;
-beforeAll(async () => {
-  e = await startE2E();
-  const warm = await openApp(e).catch(() => null);
-  await warm?.context().close();
-}, 120_000);
-afterAll(async () => {
-  await e.close();
-});
+const e2e = warmE2E();
 
 /** Drag handle `id` by (dx, dy) CSS px with real pointer events. */
 async function drag(page: Page, id: 'dp1', dx: number, dy: number): Promise<void> {
@@ -46,7 +29,7 @@ const featureLabels = (page: Page) =>
 
 describe('features on the canvas and their exercise', () => {
   it('Close the loop into a cusp: a real drag of p′1 closes it, Check passes, the canvas names the cusp', async () => {
-    const page = await openApp(e);
+    const page = await openApp(e2e());
     await pickExercise(page, 'close-loop');
     await page.click('#exercise-check');
     expect(await page.getAttribute('#exercise-feedback', 'data-pass')).toBe('false');
@@ -71,7 +54,7 @@ describe('features on the canvas and their exercise', () => {
   });
 
   it('the demo preset opens the Derivatives workspace in one click, the cusp named on the canvas', async () => {
-    const page = await openApp(e);
+    const page = await openApp(e2e());
     await pickPreset(page, 'zero-velocity');
     await page.waitForFunction(() => document.getElementById('workspace')?.dataset.workspace === 'derivatives');
     expect(await page.getAttribute('#tab-derivatives', 'aria-selected')).toBe('true');
@@ -85,7 +68,7 @@ describe('features on the canvas and their exercise', () => {
   });
 
   it('“Equal t is not equal distance” shows it in one click: the workspace and both sets of dots', async () => {
-    const page = await openApp(e);
+    const page = await openApp(e2e());
     expect(await page.isChecked('#dots-toggle')).toBe(false);
     await pickPreset(page, 'uneven-speed');
     await page.waitForFunction(() => document.getElementById('workspace')?.dataset.workspace === 'derivatives');
@@ -100,7 +83,7 @@ describe('features on the canvas and their exercise', () => {
 
 describe('the Derivatives workspace’s spoken twins', () => {
   it('a screen reader gets the readouts’ and the plots’ words, current after a scrub of t', async () => {
-    const page = await openApp(e, '#p0=-1,-0.5&p1=1,-0.5&dp0=6,4.5&dp1=6,-4.5&t=0.5&view=derivatives');
+    const page = await openApp(e2e(), '#p0=-1,-0.5&p1=1,-0.5&dp0=6,4.5&dp1=6,-4.5&t=0.5&view=derivatives');
     const panel = page.locator('#derivatives-panel');
     await page.waitForFunction(() => document.getElementById('deriv-readouts-text')?.textContent !== '');
     const snap = await panel.ariaSnapshot();

@@ -1,5 +1,6 @@
 /** Helpers for end-to-end tests against the production build in headless Chromium. */
 import type { Browser, Locator, Page } from 'playwright';
+import { afterAll, beforeAll } from 'vitest';
 import { launchChromium, serveBuild } from '../../scripts/harness.mjs';
 import type { WorkspaceId } from '../../src/model/lessons/workspaces';
 import { sceneSegment, sceneT } from '../../src/model/state/scene';
@@ -21,6 +22,28 @@ export async function startE2E(): Promise<E2E> {
       await browser.close();
       await server.close();
     },
+  };
+}
+
+/**
+ * Serve the build and launch Chromium for a test file, opening one page first and closing it: the
+ * first page of a run compiles the GL pipelines from cold (slow on a shared 2-core machine), which
+ * then happens under beforeAll's longer timeout rather than in a test's. Call it at the file's top
+ * level; the returned function gives the running E2E inside the tests.
+ */
+export function warmE2E(): () => E2E {
+  let e: E2E | null = null;
+  beforeAll(async () => {
+    e = await startE2E();
+    const warm = await openApp(e).catch(() => null);
+    await warm?.context().close();
+  }, 120_000);
+  afterAll(async () => {
+    await e?.close();
+  });
+  return () => {
+    if (!e) throw new Error('e2e: not started (warmE2E runs in beforeAll)');
+    return e;
   };
 }
 

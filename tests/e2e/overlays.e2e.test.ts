@@ -6,19 +6,10 @@
  * refused with the key.
  */
 import type { Page } from 'playwright';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type E2E, handleOnPage, openApp, startE2E, waitSaveState } from './harness';
+import { describe, expect, it } from 'vitest';
+import { handleOnPage, openApp, waitSaveState, warmE2E } from './harness';
 
-let e: E2E;
-beforeAll(async () => {
-  e = await startE2E();
-  // A cold browser's first page compiles the GL pipelines slowly on a shared machine.
-  const warm = await openApp(e).catch(() => null);
-  await warm?.context().close();
-}, 120_000);
-afterAll(async () => {
-  await e.close();
-});
+const e2e = warmE2E();
 
 const LINK = '#p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.3&view=derivatives&comb=1&combScale=0.8&osc=1&bbox=1';
 
@@ -51,7 +42,7 @@ const overlayInk = (page: Page) =>
 
 describe('the curvature overlays', () => {
   it('open from the link, named and reachable, and follow a real drag; the link keeps them', async () => {
-    const page = await openApp(e, LINK);
+    const page = await openApp(e2e(), LINK);
     expect(await page.getAttribute('#tab-derivatives', 'aria-selected')).toBe('true');
     const comb = page.getByRole('checkbox', { name: 'Curvature comb' });
     const osc = page.getByRole('checkbox', { name: 'Osculating circle at t' });
@@ -87,7 +78,7 @@ describe('the curvature overlays', () => {
     for (const key of ['comb=1', 'combScale=0.8', 'osc=1', 'bbox=1']) expect(hash).toContain(key);
     expect(hash).not.toContain('view=');
     // The same link in a new page draws the same overlays.
-    const again = await openApp(e, hash);
+    const again = await openApp(e2e(), hash);
     expect(await again.getByRole('checkbox', { name: 'Curvature comb' }).isChecked()).toBe(true);
     expect(await again.evaluate(() => window.hermiteLab?.store.state.overlays)).toEqual({
       comb: true,
@@ -113,7 +104,7 @@ describe('the curvature overlays', () => {
   });
 
   it('a bad value is refused with the key and the limit, the scene kept', async () => {
-    const page = await openApp(e, '#p0=0.5,0.5&comb=1&combScale=9');
+    const page = await openApp(e2e(), '#p0=0.5,0.5&comb=1&combScale=9');
     expect(await page.textContent('#notice')).toBe(
       'The link could not be read, so it was not applied: combScale: 9 is outside 0.05 … 4.',
     );
