@@ -4,6 +4,7 @@
  * handle — and no control acts on a lecture key. Real keyboard input on the production build.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PRESETS } from '../../src/model/state/presets';
 import { appState, type E2E, openApp, startE2E } from './harness';
 
 let e: E2E;
@@ -74,13 +75,14 @@ describe('the clicker', () => {
     await page.focus('#preset');
     await page.keyboard.press('Enter');
     expect(await focused()).toBe('preset-s-curve');
+    const last = `preset-${PRESETS[PRESETS.length - 1]?.id}`;
     await page.keyboard.press('End');
-    expect(await focused()).toBe('preset-reversed');
+    expect(await focused()).toBe(last);
     await page.keyboard.press('ArrowDown'); // wraps
     expect(await focused()).toBe('preset-s-curve');
     await page.keyboard.press('Home');
     await page.keyboard.press('ArrowUp');
-    expect(await focused()).toBe('preset-reversed');
+    expect(await focused()).toBe(last);
     // "b" and "." are type-ahead here: they neither blank the screen nor leave the menu
     await page.keyboard.press('b');
     await page.keyboard.press('.');
