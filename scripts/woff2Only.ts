@@ -15,17 +15,36 @@ const SRC_ENTRY = /url\(\s*(["']?)([^"')]+)\1\s*\)(?:\s*format\(\s*(["']?)([^"')
  */
 export const UNUSED_FACES: readonly string[] = ['KaTeX_Caligraphic', 'KaTeX_Fraktur', 'KaTeX_Script'];
 
-/** The TeX commands that would need one of UNUSED_FACES. */
-export const UNUSED_FACE_COMMANDS = /\\(?:mathcal|mathfrak|mathscr|frak|cal)\b/;
+/**
+ * Single faces of families the app does use, left out too: KaTeX_SansSerif's bold and italic
+ * (the app's only sans-serif is an upright \mathsf{T}, the transpose; bold or italic sans needs
+ * \textsf with \textbf or \textit, or \mathsf inside \mathbf, which a unit test looks for in src/).
+ * 33 kB of the single file.
+ */
+export const UNUSED_STYLED_FACES: readonly { family: string; weight: string; style: string }[] = [
+  { family: 'KaTeX_SansSerif', weight: '700', style: 'normal' },
+  { family: 'KaTeX_SansSerif', weight: '400', style: 'italic' },
+];
+
+/** Is the @font-face rule `face` one the app leaves out (UNUSED_FACES, UNUSED_STYLED_FACES)? */
+export function isUnusedFace(face: string): boolean {
+  const family = (f: string) => new RegExp(`font-family:\\s*["']?${f}["']?[;}]`).test(face);
+  const prop = (name: string) => face.match(new RegExp(`font-${name}:\\s*([^;}]+)`))?.[1]?.trim();
+  return (
+    UNUSED_FACES.some(family) ||
+    UNUSED_STYLED_FACES.some((f) => family(f.family) && prop('weight') === f.weight && prop('style') === f.style)
+  );
+}
+
+/** The TeX commands that would need one of the faces left out. */
+export const UNUSED_FACE_COMMANDS = /\\(?:mathcal|mathfrak|mathscr|frak|cal|textsf|sf)\b|\\mathbf\{[^}]*\\mathsf/;
 
 /**
  * `css` with every @font-face `src` list cut down to its woff2 entries (a face without one is kept as
  * it was), and the faces of UNUSED_FACES left out.
  */
 export function woff2OnlyCss(css: string): string {
-  const used = css.replace(/@font-face\s*\{[^}]*\}/g, (face) =>
-    UNUSED_FACES.some((f) => new RegExp(`font-family:\\s*["']?${f}["']?[;}]`).test(face)) ? '' : face,
-  );
+  const used = css.replace(/@font-face\s*\{[^}]*\}/g, (face) => (isUnusedFace(face) ? '' : face));
   return used.replace(/(@font-face\s*\{[^}]*?\bsrc\s*:\s*)([^;}]+)/g, (whole, head: string, list: string) => {
     const woff2 = [...list.matchAll(SRC_ENTRY)]
       .filter((m) => (m[4] ?? '').toLowerCase() === 'woff2' || /\.woff2(?:[?#]|$)/i.test(m[2] ?? ''))

@@ -6,12 +6,12 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { SINGLE_FILE_TARGET_BYTES } from '../../scripts/buildSize.mjs';
-import { UNUSED_FACES } from '../../scripts/woff2Only';
+import { isUnusedFace } from '../../scripts/woff2Only';
 
 // KaTeX's faces but those no TeX of the app uses (scripts/woff2Only.ts leaves them out)
 const katexFaces = (
   readFileSync('node_modules/katex/dist/katex.min.css', 'utf8').match(/@font-face\s*\{[^}]*\}/g) ?? []
-).filter((face) => !UNUSED_FACES.some((f) => face.includes(`font-family:${f};`))).length;
+).filter((face) => !isUnusedFace(face)).length;
 // A woff, ttf or otf font in any of the MIME spellings Vite and others use, not woff2.
 const OLD_FONT_DATA = /data:(?:font|application)\/(?:x-font-|font-)?(?:woff|ttf|truetype|otf|opentype|sfnt)(?!2)[;,]/i;
 const OLD_FONT_URL = /url\([^)]*\.(?:woff|ttf|otf)(?:[?#][^)]*)?\)/i;

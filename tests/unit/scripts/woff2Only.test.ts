@@ -1,21 +1,23 @@
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { UNUSED_FACE_COMMANDS, UNUSED_FACES, woff2OnlyCss } from '../../../scripts/woff2Only';
+import { isUnusedFace, UNUSED_FACE_COMMANDS, woff2OnlyCss } from '../../../scripts/woff2Only';
 
 const faces = (css: string) => css.match(/@font-face\s*\{[^}]*\}/g) ?? [];
 
 describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
   const katex = readFileSync('node_modules/katex/dist/katex.min.css', 'utf8');
 
-  const unused = (face: string) => UNUSED_FACES.some((f) => face.includes(`font-family:${f};`));
+  const unused = isUnusedFace;
 
   it("keeps each of KaTeX's faces the app uses with its woff2 source and nothing else", () => {
     const before = faces(katex);
     const after = faces(woff2OnlyCss(katex));
     expect(before.length).toBeGreaterThan(10);
-    expect(before.filter(unused).length).toBe(5); // Caligraphic ×2, Fraktur ×2, Script
-    expect(after.length).toBe(before.length - 5);
+    // Caligraphic ×2, Fraktur ×2, Script; SansSerif bold and italic
+    expect(before.filter(unused).length).toBe(7);
+    expect(before.filter((f) => /font-family:"?KaTeX_SansSerif"?;/.test(f) && !unused(f))).toHaveLength(1);
+    expect(after.length).toBe(before.length - 7);
     expect(after.filter(unused)).toEqual([]);
     for (const face of after) {
       expect(face).toMatch(/src:url\(fonts\/KaTeX_[\w-]+\.woff2\) format\("woff2"\)[;}]/);
@@ -40,5 +42,7 @@ describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
     const users = files('src').filter((f) => UNUSED_FACE_COMMANDS.test(readFileSync(f, 'utf8')));
     expect(users).toEqual([]);
     expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathcal{B}`)).toBe(true);
+    expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathbf{x \mathsf{T}}`)).toBe(true);
+    expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathbf{G}^{\mathsf{T}}`)).toBe(false);
   });
 });
