@@ -98,8 +98,12 @@ describe('the curvature overlays', () => {
     // The slider sets the scale (and shows the comb).
     await scale.focus();
     await page.keyboard.press('ArrowRight');
+    // the toggle follows the state in the next frame (the panel's update), not within the key event
+    await page.waitForFunction(
+      () => (document.getElementById('deriv-comb') as HTMLInputElement | null)?.checked === true,
+    );
     expect(await comb.isChecked()).toBe(true);
-    expect(await page.textContent('#deriv-comb-scale-value')).toBe('0.85');
+    await page.waitForFunction(() => document.getElementById('deriv-comb-scale-value')?.textContent === '0.85');
     await page.context().close();
   });
 
