@@ -4,6 +4,7 @@
  * geometry in the GL renderer, and Canvas 2D drawing the same pixels up to anti-aliasing.
  * readPixels is bottom-up; getImageData is top-down: everything here is compared top-down.
  */
+
 import { afterEach, describe, expect, it } from 'vitest';
 import { combToothInto } from '../../src/math/comb';
 import { derivativeOf, pointAt } from '../../src/math/derivative';
@@ -23,12 +24,11 @@ import {
 import type { AppState } from '../../src/model/state/intents';
 import { defaultScene, lectureScene, WORLD_FRAME } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
-import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
 import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
 import { createGlRenderer } from '../../src/render/gl/renderer';
-import type { Renderer } from '../../src/render/renderer';
 import { makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
+import { type RendererKind, renderPixels } from './renderHelpers';
 import { makeSpline } from './splineHelpers';
 
 afterEach(() => {
@@ -114,35 +114,10 @@ describe('comb parity (transform feedback)', () => {
   });
 });
 
-type Kind = 'gl' | '2d';
+type Kind = RendererKind;
 
-/** Draw `list` with one renderer on a fresh W×H canvas; RGBA rows top-down. */
-function render(kind: Kind, list: DisplayList): Uint8ClampedArray {
-  const canvas = makeCanvas(W, H);
-  let renderer: Renderer;
-  let read: () => Uint8ClampedArray;
-  if (kind === 'gl') {
-    const gl = webgl2(canvas);
-    renderer = createGlRenderer(gl);
-    read = () => {
-      const bottomUp = new Uint8Array(W * H * 4);
-      gl.readPixels(0, 0, W, H, gl.RGBA, gl.UNSIGNED_BYTE, bottomUp);
-      const out = new Uint8ClampedArray(W * H * 4);
-      for (let j = 0; j < H; j++) out.set(bottomUp.subarray((H - 1 - j) * W * 4, (H - j) * W * 4), j * W * 4);
-      return out;
-    };
-  } else {
-    const ctx = canvas.getContext('2d', { alpha: false });
-    if (!ctx) throw new Error('no Canvas 2D');
-    renderer = createCanvas2dRenderer(ctx);
-    read = () => ctx.getImageData(0, 0, W, H).data;
-  }
-  renderer.draw(list, view);
-  const px = read();
-  renderer.dispose();
-  canvas.remove();
-  return px;
-}
+/** Draw `list` with one renderer in this file's view (renderHelpers.ts); RGBA rows top-down. */
+const render = (kind: Kind, list: DisplayList): Uint8ClampedArray => renderPixels(kind, list, view);
 
 // A curve with a clear bend both ways, an inflection and a tight turn near its end.
 const bent: Geometry = { p0: [-1.6, -0.4], p1: [1.5, 0.3], dp0: [2.5, 4], dp1: [3, -3.5] };
