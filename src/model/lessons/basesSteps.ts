@@ -74,7 +74,7 @@ export const BASES_STEPS: readonly LectureStep[] = [
     title: 'Type your own matrix',
     say: 'Type any invertible M: the matrix itself says whether the curve interpolates its ends and whether it moves with its points.',
     ...BASES_STEP,
-    focus: ['step', 'custom'],
+    focus: ['step', 'custom', 'basis'],
     basis: 'custom',
     ...sideBySide(customMatrixStep),
   },

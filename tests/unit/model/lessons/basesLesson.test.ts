@@ -11,7 +11,14 @@ import { handlesInFrame } from '../../../../src/model/canvas/camera';
 import { basisSwitchRefusal } from '../../../../src/model/exercises/basesExercises';
 import { checkExercise, exerciseById, exerciseStart } from '../../../../src/model/exercises/exercises';
 import { linkFor, parseLink } from '../../../../src/model/io/link';
-import { basisStep, LAST_STEP, lessonOf, stepAfter, stepLabel } from '../../../../src/model/lessons/lecture';
+import {
+  basisStep,
+  LAST_STEP,
+  lessonById,
+  lessonOf,
+  stepAfter,
+  stepLabel,
+} from '../../../../src/model/lessons/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../../../src/model/lessons/lessonContent';
 import { quantityKey, speechQuantities } from '../../../../src/model/lessons/speechWords';
 import type { AppState } from '../../../../src/model/state/intents';
@@ -49,6 +56,14 @@ describe('the bases lesson follows the splines lesson', () => {
       'custom', // the current matrix, typed: the same curve
       'hermite', // the shader step keeps the basis on screen (here the default scene's)
     ]);
+  });
+
+  it('every step that shows a basis plots its basis functions, the typed matrix included', () => {
+    const plotted = lessonById('bases')
+      .steps.filter((s) => s.basis !== 'any')
+      .map((s) => [s.id, s.focus.includes('basis')]);
+    expect(plotted).toEqual(plotted.map(([id]) => [id, true]));
+    expect(plotted.map(([id]) => id)).toContain('custom-matrix');
   });
 
   it('entering a step keeps the curve where it is', () => {
