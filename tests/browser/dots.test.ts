@@ -22,6 +22,7 @@ import { captureFeedback } from '../../src/render/gl/feedback';
 import { createGlRenderer, type GlDrawObserver } from '../../src/render/gl/renderer';
 import { createSegmentBuffer } from '../../src/render/gl/segmentBuffer';
 import { makeCanvas, webgl2 } from './glHelpers';
+import { farPixels } from './renderHelpers';
 import { makeSpline } from './splineHelpers';
 
 afterEach(() => {
@@ -139,15 +140,7 @@ describe('the dots, drawn by the GPU from a uniform array of parameter values', 
       const list = dotsList({ ...lecture(eased), projector }, 20);
       const a = render('gl', list);
       const b = render('2d', list);
-      let far = 0;
-      for (let i = 0; i < a.length; i += 4) {
-        const d = Math.max(
-          Math.abs((a[i] ?? 0) - (b[i] ?? 0)),
-          Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)),
-          Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)),
-        );
-        if (d > 64) far++;
-      }
+      const far = farPixels(a, b);
       expect(far, `projector ${projector}`).toBeLessThan(W * H * 0.002);
     }
   });

@@ -14,6 +14,7 @@ import { initialState } from '../../src/model/state/store';
 import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { importSvg } from '../../src/ui/kit/dom';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom } from './glHelpers';
+import { farPixels } from './renderHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
@@ -100,15 +101,7 @@ describe('the SVG figure in the browser', () => {
       if (!ctx) throw new Error('no Canvas 2D');
       createCanvas2dRenderer(ctx).draw(list, view);
       const b = ctx.getImageData(0, 0, W, H).data;
-      let far = 0;
-      for (let i = 0; i < a.length; i += 4) {
-        const d = Math.max(
-          Math.abs((a[i] ?? 0) - (b[i] ?? 0)),
-          Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)),
-          Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)),
-        );
-        if (d > 64) far++;
-      }
+      const far = farPixels(a, b);
       expect(far, `pixels differing by > 64 for ${JSON.stringify(extra)}`).toBeLessThan(W * H * 0.003);
     }
   });

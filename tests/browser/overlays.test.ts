@@ -28,7 +28,7 @@ import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCaptur
 import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
 import { createGlRenderer } from '../../src/render/gl/renderer';
 import { makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
-import { type RendererKind, renderPixels } from './renderHelpers';
+import { farPixels, type RendererKind, renderPixels } from './renderHelpers';
 import { makeSpline } from './splineHelpers';
 
 afterEach(() => {
@@ -289,15 +289,7 @@ describe('Canvas 2D draws the same overlays', () => {
       const inkA = changed(a, render('gl', listWith({}, extra)));
       const inkB = changed(b, render('2d', listWith({}, extra)));
       expect(inkA.length).toBeGreaterThan(50);
-      let far = 0;
-      for (let i = 0; i < a.length; i += 4) {
-        const d = Math.max(
-          Math.abs((a[i] ?? 0) - (b[i] ?? 0)),
-          Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)),
-          Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)),
-        );
-        if (d > 64) far++;
-      }
+      const far = farPixels(a, b);
       // Only edge pixels may differ: a small share of the overlay's own ink.
       expect(far, `pixels differing by > 64 (overlay ink ${inkA.length} GL, ${inkB.length} 2D)`).toBeLessThan(
         Math.max(40, inkA.length * 0.25),

@@ -1,6 +1,6 @@
 /**
  * Drawing a display list with either renderer on a fresh canvas and reading its pixels back, for
- * the tests that compare renderers with the CPU maths (renderers.test.ts, casteljau.test.ts).
+ * the tests that compare renderers with the CPU maths and with each other.
  */
 import { fitView, type View } from '../../src/math/space';
 import type { DisplayList } from '../../src/model/display/display';
@@ -47,4 +47,21 @@ export function renderPixels(kind: RendererKind, list: DisplayList, view: View):
   renderer.dispose();
   canvas.remove();
   return px;
+}
+
+/**
+ * How many pixels of two same-sized RGBA images differ by more than `tolerance` in a colour
+ * channel: the renderer-agreement tests allow only anti-aliased edges to differ.
+ */
+export function farPixels(a: ArrayLike<number>, b: ArrayLike<number>, tolerance = 64): number {
+  let far = 0;
+  for (let i = 0; i < a.length; i += 4) {
+    const d = Math.max(
+      Math.abs((a[i] ?? 0) - (b[i] ?? 0)),
+      Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)),
+      Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)),
+    );
+    if (d > tolerance) far++;
+  }
+  return far;
 }

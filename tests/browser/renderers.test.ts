@@ -22,7 +22,7 @@ import {
 import { initialState } from '../../src/model/state/store';
 import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { distanceToPolyline, makeCanvas, randomGeometry, seededRandom } from './glHelpers';
-import { PIXEL_VIEW, type RendererKind, renderPixels } from './renderHelpers';
+import { farPixels, PIXEL_VIEW, type RendererKind, renderPixels } from './renderHelpers';
 import { chainPolyline, cornerSpline, makeSpline } from './splineHelpers';
 
 afterEach(() => {
@@ -221,15 +221,7 @@ describe('the two renderers agree', () => {
       const list = fillDisplayList(createDisplayList(), { ...initialState(defaultScene()), ...extra }, view);
       const a = render('gl', list);
       const b = render('2d', list);
-      let far = 0;
-      for (let i = 0; i < a.length; i += 4) {
-        const d = Math.max(
-          Math.abs((a[i] ?? 0) - (b[i] ?? 0)),
-          Math.abs((a[i + 1] ?? 0) - (b[i + 1] ?? 0)),
-          Math.abs((a[i + 2] ?? 0) - (b[i + 2] ?? 0)),
-        );
-        if (d > 64) far++;
-      }
+      const far = farPixels(a, b);
       // Only edge pixels may differ (each API anti-aliases its own way): < 0.2 % of the canvas.
       expect(far, `pixels differing by > 64 for ${JSON.stringify(extra)}`).toBeLessThan(W * H * 0.002);
     }
