@@ -1,7 +1,7 @@
 /**
  * Figures for slides and handouts in the production build: "Save SVG" and "Save plots SVG"
  * download standalone SVG that the browser parses and draws, "Copy TikZ" copies the document,
- * and printing (Chromium's PDF) gives one page for the current step and eight for all steps.
+ * and printing (Chromium’s PDF) gives one page for the current step and one per step of its lesson for all steps.
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright';
@@ -155,6 +155,23 @@ describe('figures', () => {
       expect(p.curves).toBe(1);
     }
     expect(new Set(pages.map((p) => p.title)).size).toBe(8);
+    await page.context().close();
+  });
+
+  it('in a later lesson the pages are headed as the screen counts, and Print all steps prints that lesson', async () => {
+    const page = await openApp(e, '#step=repeated-lerp');
+    const one = await printPdf(page, '#print-step', () =>
+      page.evaluate(() => document.querySelector('#print-sheet .print-page__indicator')?.textContent),
+    );
+    expect(one.seen).toBe(await page.textContent('#step-indicator'));
+    expect(one.seen).toBe('Other bases 3 / 7');
+    const all = await printPdf(page, '#print-all', () =>
+      page.evaluate(() =>
+        Array.from(document.querySelectorAll('#print-sheet .print-page__indicator'), (p) => p.textContent),
+      ),
+    );
+    expect(pdfPages(all.pdf)).toBe(7);
+    expect(all.seen).toEqual([1, 2, 3, 4, 5, 6, 7].map((k) => `Other bases ${k} / 7`));
     await page.context().close();
   });
 

@@ -7,20 +7,23 @@
 import type { View } from '../../math/space';
 import { createDisplayList, fillDisplayList } from '../display/display';
 import { exerciseById } from '../exercises/exercises';
-import { stepAt, stepLabel } from '../lessons/lecture';
+import { stepAt, stepHeading } from '../lessons/lecture';
 import type { AppState } from '../state/intents';
 import { sceneSegmentCount, sceneT } from '../state/scene';
 import { type FigureMeta, sceneSvg } from './figureSvg';
 import { figureTexts } from './figureText';
 
+/** A parameter as the t readout writes it (three decimals): Play leaves t at values like 0.92917499…98. */
+const decimals = (x: number): string => x.toFixed(3);
+
 /** The figure's title: the step (and the exercise, if one is open). */
 export function figureMeta(state: AppState): FigureMeta {
   const n = state.step;
-  const step = n === 0 ? 'Explore' : `Step ${stepLabel(n)}: ${stepAt(n).title}`;
+  const step = n === 0 ? 'Explore' : `${stepHeading(n)}: ${stepAt(n).title}`;
   const exercise = exerciseById(state.exercise);
   return {
     title: `Hermite Lab — ${step}${exercise ? ` — exercise: ${exercise.title}` : ''}`,
-    desc: `${sceneSegmentCount(state.scene) > 1 ? `u = ${state.scene.u}` : `t = ${sceneT(state.scene)}`}; ${
+    desc: `${sceneSegmentCount(state.scene) > 1 ? `u = ${decimals(state.scene.u)}` : `t = ${decimals(sceneT(state.scene))}`}; ${
       state.scene.mode === 'linear'
         ? 'linear interpolation'
         : sceneSegmentCount(state.scene) > 1

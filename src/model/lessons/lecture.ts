@@ -97,6 +97,12 @@ export function stepLabel(step: number): string {
   return l.id === 'hermite' ? count : `${l.title} ${count}`;
 }
 
+/** A step as a heading (a print page's, a figure's title): "Step 3 / 8", "Other bases 3 / 7", "Explore". */
+export function stepHeading(step: number): string {
+  const label = stepLabel(step);
+  return lessonOf(step).id === 'hermite' && step !== 0 ? `Step ${label}` : label;
+}
+
 /**
  * Whether the "Hᵢ(t)·Gᵢ tip to tail" switch is offered: it names H and G, which the basis
  * functions step introduces, so the lecture's steps before it leave it out; Explore and every

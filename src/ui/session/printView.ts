@@ -4,18 +4,20 @@
  * the current curve) and the canvas view as an SVG figure (a WebGL canvas has no drawing buffer
  * to print, so the figure is the SVG writer's, inserted with DOMParser + importNode: synchronous,
  * so it is there for `beforeprint`). Ctrl+P prints the current step; "Print step" does the same,
- * "Print all steps" prints steps 1..8 one per page. The sheet is emptied on `afterprint`.
+ * "Print all steps" prints the current lesson's steps one per page (from Explore: the lecture's
+ * eight). Each page is headed with the step as the screen counts it. The sheet is emptied on
+ * `afterprint`.
  */
 import type { View } from '../../math/space';
 import { stateSvg } from '../../model/figures/figures';
-import { LECTURE_LENGTH, stepAt } from '../../model/lessons/lecture';
+import { lessonOf, stepAt, stepHeading } from '../../model/lessons/lecture';
 import { lessonStepTex } from '../../model/lessons/lessonContent';
 import type { AppState } from '../../model/state/intents';
 import { reduce, type Store } from '../../model/state/store';
 import { byId, h, importSvg } from '../kit/dom';
 import { createTexPanel, type TexPanel } from '../kit/texPanel';
 
-/** Bind printing: Ctrl+P / "Print step" print the current step, "Print all steps" every step. */
+/** Bind printing: Ctrl+P / "Print step" print the current step, "Print all steps" every step of its lesson. */
 export function attachPrint(doc: Document, store: Store, view: () => View): void {
   const sheet = h('div', { class: 'print-sheet', id: 'print-sheet' });
   doc.body.append(sheet);
@@ -35,7 +37,7 @@ export function attachPrint(doc: Document, store: Store, view: () => View): void
     const step = stepAt(n);
     const el = h('section', { class: 'print-page', 'data-step': String(n) });
     el.append(
-      h('p', { class: 'print-page__indicator' }, n === 0 ? 'Explore' : `Step ${n} / ${LECTURE_LENGTH}`),
+      h('p', { class: 'print-page__indicator' }, stepHeading(n)),
       h('h2', { class: 'print-page__title' }, step.title),
       h('p', { class: 'print-page__say' }, step.say),
     );
@@ -74,7 +76,8 @@ export function attachPrint(doc: Document, store: Store, view: () => View): void
     window.print();
   });
   byId(doc, 'print-all', HTMLButtonElement).addEventListener('click', () => {
-    fill(Array.from({ length: LECTURE_LENGTH }, (_, i) => i + 1));
+    const lesson = lessonOf(store.state.step);
+    fill(Array.from({ length: lesson.last - lesson.first + 1 }, (_, i) => lesson.first + i));
     window.print();
   });
 }

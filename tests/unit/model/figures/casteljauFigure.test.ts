@@ -2,8 +2,9 @@
 import { describe, expect, it } from 'vitest';
 import { fitView } from '../../../../src/math/space';
 import { stateTikz } from '../../../../src/model/figures/figureDocs';
-import { stateSvg } from '../../../../src/model/figures/figures';
+import { figureMeta, stateSvg } from '../../../../src/model/figures/figures';
 import { figureTexts } from '../../../../src/model/figures/figureText';
+import { stepNumber } from '../../../../src/model/lessons/lecture';
 import { defaultScene, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { initialState } from '../../../../src/model/state/store';
 
@@ -40,5 +41,23 @@ describe('the construction in the figures', () => {
     const tikz = stateTikz(on, view);
     expect(tikz).toContain('$Q_1$');
     expect(tikz.length).toBeGreaterThan(stateTikz(off, view).length);
+  });
+});
+
+describe('a figure’s title and description', () => {
+  it('write t as the readout does, three decimals, whatever Play left in it', () => {
+    const played = { ...off, scene: { ...off.scene, u: 0.9291749999999998 } };
+    const meta = figureMeta(played);
+    expect(meta.desc).toMatch(/^t = 0\.929; /);
+    expect(stateTikz(played, view)).toContain('% t = 0.929;');
+  });
+
+  it('name the step as the lesson bar counts it', () => {
+    expect(figureMeta(off).title).toBe('Hermite Lab — Explore');
+    const lerp = stepNumber('repeated-lerp') ?? -1;
+    expect(figureMeta({ ...off, step: lerp }).title).toBe('Hermite Lab — Other bases 3 / 7: Bézier as repeated lerp');
+    expect(figureMeta({ ...off, step: stepNumber('solve') ?? -1 }).title).toBe(
+      'Hermite Lab — Step 5 / 8: Solve for A, B, C, D',
+    );
   });
 });
