@@ -45,7 +45,7 @@ export function casteljauItems(scene: Scene): readonly string[] {
   return [
     `Control points (Bézier): ${points(0)}`,
     `Level 1, lerps at t = ${t} of neighbouring control points: ${points(1)}`,
-    `Level 2, lerps at t = ${t} of level 1: ${points(2)}`,
+    `Level 2, lerps at t = ${t} of level 1 (R0 to R1 is the tangent at p(t): R1 − R0 = p′(t)/3): ${points(2)}`,
     `Level 3, the lerp at t = ${t} of level 2, on the curve: p(t) = ${formatPoint([k[18] ?? 0, k[19] ?? 0])}`,
   ];
 }

@@ -210,8 +210,10 @@ function put(
 /**
  * Fill `out` with the marks for `state` at size factor `scale`, from mark `start` (marks drawn
  * under these, e.g. de Casteljau's construction, come first); returns the count written in all.
+ * `velocity` false leaves out the arrow p′(t)/3 at the moving point: de Casteljau's level 2 draws
+ * that same line (R₁ − R₀ = p′(t)/3, through p(t)), and the arrow over it hid R₁.
  */
-export function writeMarks(state: AppState, scale: number, out: Float64Array, start = 0): number {
+export function writeMarks(state: AppState, scale: number, out: Float64Array, start = 0, velocity = true): number {
   const { scene } = state;
   // The segment's rows in the active basis and that basis's M: p(t) and the weights diagram are
   // the same products the shader forms ([t³ t² t 1] · M · G), whatever the basis.
@@ -269,7 +271,7 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array, st
   const ref = halo ? parseHandle(halo) : null;
   const haloOn = ref !== null && hasHandle(scene, ref.knot, ref.role) && (tangents || ref.role === 'p');
   const own =
-    (tangents ? 2 + (step.movingPoint ? 1 : 0) + 4 : 2) +
+    (tangents ? 2 + (step.movingPoint && velocity ? 1 : 0) + 4 : 2) +
     (showRing ? 1 : 0) +
     (haloOn ? 1 : 0) +
     (step.movingPoint ? 1 : 0);
@@ -278,7 +280,7 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array, st
 
   const s = TANGENT_DISPLAY_SCALE;
   if (otherBasis(scene)) {
-    writeBasisMarks(state, haloOn ? ref : null, step.movingPoint);
+    writeBasisMarks(state, haloOn ? ref : null, step.movingPoint, velocity);
     return n;
   }
   if (tangents) {
@@ -286,7 +288,7 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array, st
     put(g.p0[0], g.p0[1], g.p0[0] + s * g.dp0[0], g.p0[1] + s * g.dp0[1], ENTRY_RGB.dp0, 1, 2.5, 16, 1.5, 0);
     put(g.p1[0] - s * g.dp1[0], g.p1[1] - s * g.dp1[1], g.p1[0], g.p1[1], ENTRY_RGB.dp1, 1, 2.5, 16, 1.5, 11);
     // The tangent at the moving point, at the same display scale.
-    if (step.movingPoint) {
+    if (step.movingPoint && velocity) {
       basisDerivativeAt(sceneT(scene), m, dbasis);
       combine(g, dbasis, dp);
       put(p[0], p[1], p[0] + s * dp[0], p[1] + s * dp[1], POINT_RGB, 1, 2, 13, 1.5, 0);
@@ -329,7 +331,12 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array, st
  * from the anchor (monomial's A, B, C from D) at a third of its length, the halo, the four row
  * handles in the lecture's entry colours (row i ↔ p0, p1, p′0, p′1), then p(t) and its tangent.
  */
-function writeBasisMarks(state: AppState, halo: { knot: number; role: KnotRole } | null, moving: boolean): void {
+function writeBasisMarks(
+  state: AppState,
+  halo: { knot: number; role: KnotRole } | null,
+  moving: boolean,
+  velocity: boolean,
+): void {
   const { scene } = state;
   const rows = sceneRows(scene);
   const roles = scene.basis.roles;
@@ -349,7 +356,7 @@ function writeBasisMarks(state: AppState, halo: { knot: number; role: KnotRole }
     if (rowSign(scene, i) > 0) put(from[0], from[1], hp[0], hp[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, 2.5, 16, 1.5, 0);
     else put(hp[0], hp[1], from[0], from[1], ENTRY_RGB[KEYS[i] ?? 'p0'], 1, 2.5, 16, 1.5, 11);
   }
-  if (moving) {
+  if (moving && velocity) {
     const t = sceneT(scene);
     const m = drawMatrix(scene);
     const g = sceneRowsGeometry(scene);

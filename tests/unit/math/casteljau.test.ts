@@ -9,7 +9,7 @@ import {
   casteljauOfBezier,
   casteljauPoint,
 } from '../../../src/math/casteljau';
-import { curvePoint, type Geometry, type Mat4 } from '../../../src/math/hermite';
+import { curvePoint, curveTangent, type Geometry, type Mat4 } from '../../../src/math/hermite';
 import type { Vec2 } from '../../../src/math/vec';
 import { arbGeometry, arbT, expectClosePoint } from '../helpers';
 
@@ -68,6 +68,18 @@ describe('de Casteljau at t', () => {
             expectClosePoint(casteljauPoint(c, k as 0 | 1 | 2 | 3, i, [0, 0]), q, 1e-9);
           });
         });
+      }),
+    );
+  });
+
+  it('level 2 is the tangent at p(t): R1 − R0 = p′(t)/3, in every basis (the list says so)', () => {
+    fc.assert(
+      fc.property(arbAnyGeometry, arbAnyT, arbBasis, (g, t, m) => {
+        const c = casteljauOfBasis(g, m, t, new Float64Array(CASTELJAU_FLOATS));
+        const r0 = casteljauPoint(c, 2, 0, [0, 0]);
+        const r1 = casteljauPoint(c, 2, 1, [0, 0]);
+        const d = curveTangent(g, t, m);
+        expectClosePoint([3 * (r1[0] - r0[0]), 3 * (r1[1] - r0[1])], d, 1e-9 * Math.max(1, Math.hypot(d[0], d[1])));
       }),
     );
   });

@@ -16,7 +16,9 @@ describe('the construction as a list', () => {
     expect(items[1]).toBe(
       'Level 1, lerps at t = 0.50 of neighbouring control points: Q0 (−1.00, 0.50), Q1 (0.00, 1.00), Q2 (1.00, 0.50)',
     );
-    expect(items[2]).toBe('Level 2, lerps at t = 0.50 of level 1: R0 (−0.50, 0.75), R1 (0.50, 0.75)');
+    expect(items[2]).toBe(
+      'Level 2, lerps at t = 0.50 of level 1 (R0 to R1 is the tangent at p(t): R1 − R0 = p′(t)/3): R0 (−0.50, 0.75), R1 (0.50, 0.75)',
+    );
     const p = curvePoint(sceneRowsGeometry(scene), sceneT(scene), drawMatrix(scene));
     expect(items[3]).toBe(`Level 3, the lerp at t = 0.50 of level 2, on the curve: p(t) = ${formatPoint(p)}`);
     expect(items[3]).toContain('(0.00, 0.75)');

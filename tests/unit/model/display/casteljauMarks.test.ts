@@ -12,7 +12,7 @@ import { registeredChoice } from '../../../../src/model/bases/basisChoice';
 import { CASTELJAU_COLOR, CASTELJAU_MARKS } from '../../../../src/model/display/casteljauMarks';
 import { createDisplayList, fillDisplayList, MARK_FLOATS } from '../../../../src/model/display/display';
 import { createMark, markAt } from '../../../../src/model/display/displayMarks';
-import { rgb } from '../../../../src/model/display/palette';
+import { CANVAS_COLOR, rgb } from '../../../../src/model/display/palette';
 import { stepNumber } from '../../../../src/model/lessons/lecture';
 import { MAX_KNOTS, splineOf } from '../../../../src/model/spline/spline';
 import type { AppState } from '../../../../src/model/state/intents';
@@ -99,6 +99,27 @@ describe('de Casteljau’s marks', () => {
       for (const p of want(14, 2)) expect(dots.some((q) => Math.hypot(q[0] - p[0], q[1] - p[1]) < 1e-12)).toBe(true);
     });
   }
+
+  it('leaves out the p′(t) arrow while on: level 2 draws that line, and the arrow over it hid R₁', () => {
+    const [r, g, b] = rgb(CANVAS_COLOR.point);
+    const arrows = (state: AppState) => {
+      const list = fillDisplayList(createDisplayList(), state, view);
+      const m = createMark();
+      let k = 0;
+      for (let i = 0; i < list.markCount; i++) {
+        markAt(list.marks, i, m);
+        if ((m.ax !== m.bx || m.ay !== m.by) && m.r === r && m.g === g && m.b === b) k++;
+      }
+      return k;
+    };
+    const bezier = withBasis(defaultScene(), registeredChoice('bezier'), 'curve');
+    if (!bezier.ok) throw new Error(bezier.errors.join(' '));
+    for (const s of [initialState(defaultScene()), initialState(bezier.value)]) {
+      expect(arrows(s), s.scene.basis.id).toBe(1);
+      expect(arrows(on(s)), s.scene.basis.id).toBe(0);
+    }
+    expect(arrows({ ...initialState(defaultScene()), step: stepNumber('repeated-lerp') ?? -1 })).toBe(0);
+  });
 
   it('stays within CASTELJAU_MARKS at any zoom and size, with the halves', () => {
     for (const scale of [0.01, 1, 30, 1e4]) {
