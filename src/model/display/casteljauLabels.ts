@@ -10,7 +10,7 @@ import { type View, worldToCss } from '../../math/space';
 import type { LabelAnchor } from '../canvas/labelPlacement';
 import type { AppState } from '../state/intents';
 import { drawMatrix, sceneRowsGeometry, sceneT } from '../state/scene';
-import { CASTELJAU_COLOR, casteljauShown } from './casteljauMarks';
+import { CASTELJAU_COLOR, casteljauCollapsed, casteljauShown } from './casteljauMarks';
 
 /** One figure label of the construction. */
 export interface CasteljauFigureLabel {
@@ -38,7 +38,7 @@ export function casteljauFigureAnchors(
   width: (text: string) => number,
   height: number,
 ): CasteljauFigureLabel[] {
-  if (!casteljauShown(state)) return [];
+  if (!casteljauShown(state) || casteljauCollapsed(state.scene)) return [];
   const s = state.scene;
   const c = casteljauOfBasis(sceneRowsGeometry(s), drawMatrix(s), sceneT(s), new Float64Array(CASTELJAU_FLOATS));
   return POINTS.map(({ at, text, tex, color }) => {

@@ -13,9 +13,11 @@
  * Allocation convention: world points go through module-level buffers; nothing allocates per frame.
  */
 import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../math/casteljau';
+import type { Geometry } from '../../math/hermite';
 import { stepAt } from '../lessons/lecture';
+import { segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
-import { drawMatrix, sceneRowsGeometry, sceneT } from '../state/scene';
+import { drawMatrix, otherBasis, type Scene, sceneRowsGeometry, sceneT, segmentIndex } from '../state/scene';
 import { MARK_FIELD, MARK_FLOATS } from './displayMarks';
 import { ENTRY_COLOR, rgb } from './palette';
 
@@ -59,7 +61,34 @@ export const casteljauShown = (state: AppState): boolean =>
 export const casteljauHalvesShown = (state: AppState): boolean =>
   state.step > 0 ? stepAt(state.step).casteljau === 'halves' : state.casteljau && state.casteljauHalves;
 
+/** How near an end of its segment t makes the construction one point (every level on P0 or P3). */
+const COLLAPSED = 1e-9;
+
+/**
+ * Is the construction collapsed onto an end of its segment (t = 0 or 1: every level is P0 or P3)?
+ * Split at t leaves u there, on the new knot. Its levels and their names are then left out; the
+ * halves are the two segments that meet at the knot (casteljauNeighbour).
+ */
+export const casteljauCollapsed = (scene: Scene): boolean => {
+  const t = sceneT(scene);
+  return t <= COLLAPSED || t >= 1 - COLLAPSED;
+};
+
+/**
+ * With the construction collapsed on a knot between two segments, the other one: the segment
+ * ending there (t = 0) or starting there (t = 1). Null at an open end or in another basis (one segment).
+ */
+function casteljauNeighbour(scene: Scene): Geometry | null {
+  if (otherBasis(scene)) return null;
+  const all = segments(scene.spline);
+  const i = segmentIndex(scene) + (sceneT(scene) <= COLLAPSED ? -1 : 1);
+  const k = scene.spline.closed ? (i + all.length) % all.length : i;
+  return all.length > 1 ? (all[k] ?? null) : null;
+}
+
 const c = new Float64Array(CASTELJAU_FLOATS);
+/** The neighbouring segment's construction (its control points are its first 8 floats). */
+const other = new Float64Array(CASTELJAU_FLOATS);
 let target: Float64Array = new Float64Array(0);
 let n = 0;
 let px = 1;
@@ -89,6 +118,12 @@ const at = (i: number): number => c[i] ?? 0;
 /** A segment between the points at float indices i and j, as one capsule. */
 function solid(i: number, j: number, col: Rgb, alpha: number, radius: number) {
   put(at(i), at(i + 1), at(j), at(j + 1), col, alpha, radius, 0);
+}
+
+/** The neighbouring segment's control polygon as a half (wide, translucent, like the halves). */
+function otherPolygon(col: Rgb) {
+  for (let i = 0; i < 6; i += 2)
+    put(other[i] ?? 0, other[i + 1] ?? 0, other[i + 2] ?? 0, other[i + 3] ?? 0, col, 0.4, 4.5, 0);
 }
 
 /** Dashes (capsules on 55 % of each period) from point i to point j. */
@@ -134,7 +169,20 @@ export function writeCasteljauMarks(state: AppState, scale: number, cssPerUnit: 
   target = out;
   n = 0;
   px = scale;
-  if (casteljauHalvesShown(state)) {
+  const collapsed = casteljauCollapsed(scene);
+  if (casteljauHalvesShown(state) && collapsed) {
+    // On a knot (after Split at t): the halves are the two segments meeting there, each its own
+    // Bézier polygon; the segment under u is one, the neighbour the other.
+    const before = sceneT(scene) <= COLLAPSED;
+    solid(0, 2, before ? RIGHT_HALF : LEFT_HALF, 0.4, 4.5);
+    solid(2, 4, before ? RIGHT_HALF : LEFT_HALF, 0.4, 4.5);
+    solid(4, 6, before ? RIGHT_HALF : LEFT_HALF, 0.4, 4.5);
+    const g = casteljauNeighbour(scene);
+    if (g) {
+      casteljauOfBasis(g, drawMatrix(scene), 0, other);
+      otherPolygon(before ? LEFT_HALF : RIGHT_HALF);
+    }
+  } else if (casteljauHalvesShown(state)) {
     // Left half P0 Q0 R0 S, right half S R1 Q2 P3 (casteljau.ts), wide and translucent underneath.
     solid(0, 8, LEFT_HALF, 0.4, 4.5);
     solid(8, 14, LEFT_HALF, 0.4, 4.5);
@@ -147,13 +195,17 @@ export function writeCasteljauMarks(state: AppState, scale: number, cssPerUnit: 
   solid(0, 2, L0, 0.85, 1.2);
   solid(2, 4, L0, 0.85, 1.2);
   solid(4, 6, L0, 0.85, 1.2);
-  // Level 1: Q0 Q1 and Q1 Q2, dashed; level 2: R0 R1, dotted.
-  dashed(8, 10, L1, cssPerUnit);
-  dashed(10, 12, L1, cssPerUnit);
-  dotted(14, 16, L2, cssPerUnit);
+  // Level 1: Q0 Q1 and Q1 Q2, dashed; level 2: R0 R1, dotted (collapsed, all on an end point).
+  if (!collapsed) {
+    dashed(8, 10, L1, cssPerUnit);
+    dashed(10, 12, L1, cssPerUnit);
+    dotted(14, 16, L2, cssPerUnit);
+  }
   for (let i = 0; i <= 6; i += 2) disc(i, L0, 4);
-  for (let i = 8; i <= 12; i += 2) disc(i, L1, 5);
-  for (let i = 14; i <= 16; i += 2) disc(i, L2, 5);
+  if (!collapsed) {
+    for (let i = 8; i <= 12; i += 2) disc(i, L1, 5);
+    for (let i = 14; i <= 16; i += 2) disc(i, L2, 5);
+  }
   // Level 3 is p(t): a ring the moving point's own disc sits in.
   disc(18, L3, 10);
   return n;

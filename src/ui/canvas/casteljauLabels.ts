@@ -10,7 +10,7 @@ import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../math/casteljau';
 import { type View, worldToCssInto } from '../../math/space';
 import { CASTELJAU_NAMES } from '../../model/bases/casteljauText';
 import type { Box, LabelAnchor } from '../../model/canvas/labelPlacement';
-import { CASTELJAU_COLOR, casteljauShown } from '../../model/display/casteljauMarks';
+import { CASTELJAU_COLOR, casteljauCollapsed, casteljauShown } from '../../model/display/casteljauMarks';
 import type { AppState } from '../../model/state/intents';
 import { drawMatrix, sceneRowsGeometry, sceneT } from '../../model/state/scene';
 import { h } from '../kit/dom';
@@ -65,7 +65,8 @@ export function createCasteljauLabels(layer: HTMLElement): CasteljauLabels {
       });
     },
     anchors(state, view, scale, into) {
-      const on = casteljauShown(state);
+      // Collapsed on an end point (t = 0 or 1), the levels are one point: no names to pile up there.
+      const on = casteljauShown(state) && !casteljauCollapsed(state.scene);
       for (const el of els) el.hidden = !on;
       if (!on) return 0;
       const s = state.scene;

@@ -9,16 +9,25 @@ import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../../../src/math/castelj
 import { curvePoint } from '../../../../src/math/hermite';
 import { fitView } from '../../../../src/math/space';
 import { registeredChoice } from '../../../../src/model/bases/basisChoice';
+import { casteljauFigureAnchors } from '../../../../src/model/display/casteljauLabels';
 import { CASTELJAU_COLOR, CASTELJAU_MARKS } from '../../../../src/model/display/casteljauMarks';
 import { createDisplayList, fillDisplayList, MARK_FLOATS } from '../../../../src/model/display/display';
 import { createMark, markAt } from '../../../../src/model/display/displayMarks';
-import { CANVAS_COLOR, rgb } from '../../../../src/model/display/palette';
+import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../../../../src/model/display/palette';
 import { stepNumber } from '../../../../src/model/lessons/lecture';
 import { MAX_KNOTS, splineOf } from '../../../../src/model/spline/spline';
+import { splitAtT } from '../../../../src/model/state/casteljauSplit';
 import type { AppState } from '../../../../src/model/state/intents';
-import { defaultScene, drawMatrix, sceneRowsGeometry, sceneT, WORLD_FRAME } from '../../../../src/model/state/scene';
+import {
+  defaultScene,
+  drawMatrix,
+  sceneRowsGeometry,
+  sceneSegmentCount,
+  sceneT,
+  WORLD_FRAME,
+} from '../../../../src/model/state/scene';
 import { withBasis } from '../../../../src/model/state/sceneBasis';
-import { initialState } from '../../../../src/model/state/store';
+import { createStore, initialState } from '../../../../src/model/state/store';
 import { expectClosePoint } from '../../helpers';
 
 const view = fitView(WORLD_FRAME, 1000, 700, 1);
@@ -119,6 +128,46 @@ describe('de Casteljau’s marks', () => {
       expect(arrows(on(s)), s.scene.basis.id).toBe(0);
     }
     expect(arrows({ ...initialState(defaultScene()), step: stepNumber('repeated-lerp') ?? -1 })).toBe(0);
+  });
+
+  it('after Split at t it shows the two new segments as the halves, with no collapsed levels or their names', () => {
+    const store = createStore(on(initialState(defaultScene()), true));
+    const predicted = fillDisplayList(createDisplayList(), store.state, view);
+    const wide = (list: ReturnType<typeof createDisplayList>, hex: string) => {
+      const [r, g, b] = rgb(hex);
+      const m = createMark();
+      const out: [number, number][] = [];
+      for (let i = 0; i < list.markCount; i++) {
+        markAt(list.marks, i, m);
+        if (m.r === r && m.g === g && m.b === b && m.alpha < 0.5 && (m.ax !== m.bx || m.ay !== m.by))
+          out.push([m.ax, m.ay], [m.bx, m.by]);
+      }
+      return out;
+    };
+    const halves = (list: ReturnType<typeof createDisplayList>) =>
+      [ENTRY_COLOR.p0, ENTRY_COLOR.p1].map((hex) => wide(list, hex));
+    const before = halves(predicted);
+    const edit = splitAtT(store.state);
+    if (!edit.ok) throw new Error(edit.errors.join(' '));
+    store.dispatch({ type: 'spline', edit: edit.value });
+    expect(sceneSegmentCount(store.state.scene)).toBe(2);
+    expect(sceneT(store.state.scene)).toBe(0);
+    const after = fillDisplayList(createDisplayList(), store.state, view);
+    // the same two polygons, each of the six points matched (the halves predicted the segments)
+    halves(after).forEach((points, side) => {
+      expect(points.length, `side ${side}`).toBe(6);
+      for (const q of before[side] ?? [])
+        expect(
+          points.some((p) => Math.hypot(p[0] - q[0], p[1] - q[1]) < 1e-9),
+          `side ${side}`,
+        ).toBe(true);
+    });
+    expect(discs(after, CASTELJAU_COLOR.level1)).toEqual([]);
+    expect(discs(after, CASTELJAU_COLOR.level2)).toEqual([]);
+    expect(casteljauFigureAnchors(store.state, view, 1, () => 20, 16)).toEqual([]);
+    // t back inside a segment: the construction is whole again
+    store.dispatch({ type: 'setU', u: 0.5 });
+    expect(discs(fillDisplayList(createDisplayList(), store.state, view), CASTELJAU_COLOR.level1)).toHaveLength(3);
   });
 
   it('stays within CASTELJAU_MARKS at any zoom and size, with the halves', () => {
