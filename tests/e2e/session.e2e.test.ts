@@ -334,6 +334,46 @@ describe('work longer than a link, or in another basis, survives a reload', () =
     await page.close();
   });
 
+  it('a 1 000-knot scene file: its autosave lands by itself, undo brings back the lecture, and a reload restores every knot exactly', async () => {
+    const page = await openApp(e);
+    const d = lectureScene({ p0: [0, 0], p1: [1, 0], dp0: [1, 0], dp1: [1, 0] }, 0.5, 'hermite');
+    // Full-precision numbers and every join kind (C1 where in = out, as a link's default would be).
+    const knots = Array.from({ length: 1000 }, (_, i) => {
+      const t: readonly [number, number] = [Math.cos(i / 7) / 3, Math.sin(i / 3) / 7];
+      const join = (['C0', 'G1', 'C1'] as const)[i % 3] ?? 'C0';
+      return {
+        p: [-2 + (4 * i) / 999, 0.5 * Math.sin(i * 0.9)] as const,
+        in: t,
+        out: join === 'C1' ? t : ([t[0] * 2, t[1] * 2] as const),
+        join,
+      };
+    });
+    const file = sceneToJson({ ...d, u: 0.5, spline: { ...d.spline, rule: { kind: 'manual' }, knots } });
+    await page.setInputFiles('#import-file', {
+      name: 'long.json',
+      mimeType: 'application/json',
+      buffer: Buffer.from(file),
+    });
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots.length === 1000);
+    await waitSaveState(page, 'idle'); // no flush: the debounced write itself
+    // the join count, measured after the import's frame, is written
+    await page.waitForFunction(() =>
+      /^998 joins: \d/.test(document.getElementById('spline-joins-summary')?.textContent ?? ''),
+    );
+    const saved = await page.evaluate((k) => localStorage.getItem(k), SAVE_KEY);
+    await page.click('#undo');
+    expect((await appState(page)).scene.spline.knots.length).toBe(2);
+    await page.click('#redo');
+    expect((await appState(page)).scene.spline.knots.length).toBe(1000);
+    await waitSaveState(page, 'idle');
+    expect(await page.evaluate((k) => localStorage.getItem(k), SAVE_KEY)).toBe(saved);
+    await load(page);
+    expect(await page.textContent('#notice')).toBe('Restored your work from last time.');
+    const back = await page.evaluate(() => window.hermiteLab?.store.state.scene.spline.knots);
+    expect(back).toEqual(knots.map((k) => ({ p: [...k.p], in: [...k.in], out: [...k.out], join: k.join })));
+    await page.close();
+  }, 120_000);
+
   it('a scene in the Bézier basis: the bare address restores it, basis and rows', async () => {
     const page = await openApp(e);
     await load(page, '#basis=bezier&g=0,0;1,1;2,1;3,0');

@@ -104,12 +104,23 @@ export interface JoinTally {
 }
 
 /**
- * Every join's badge of `s`. With `prev` (a tally of a spline of as many knots, as closed and of
- * the same size) only the joins next to a segment that is another object than prev's are measured
- * again — a knot drag of a 1 000-knot spline measures five joins, not 999 (segments are memoised
- * and a drag patches them, spline.ts) — and the rest copied; without, all are measured.
+ * A tally of `s`'s joins measured a slice at a time, so a long spline's count can be spread over
+ * idle tasks (the spline panel, after an import). With `prev` (a tally of a spline of as many
+ * knots, as closed and of the same size) only the joins next to a segment that is another object
+ * than prev's are measured again — a knot drag of a 1 000-knot spline measures five joins, not
+ * 999 (segments are memoised and a drag patches them, spline.ts) — and the rest copied; without,
+ * all are measured.
  */
-export function tallyJoins(s: Spline, prev: JoinTally | null): JoinTally {
+export interface JoinTallyWork {
+  readonly spline: Spline;
+  /** Joins measured so far (measureJoin calls): what the work has cost. */
+  readonly measured: number;
+  /** Measure at most `budget` more joins: the finished tally, or null while joins are left. */
+  step(budget: number): JoinTally | null;
+}
+
+/** Start tallying `s`'s joins (nothing is measured until `step`). */
+export function joinTallyWork(s: Spline, prev: JoinTally | null): JoinTallyWork {
   const segs = segments(s);
   const size = splineSize(s);
   const n = s.knots.length;
@@ -123,18 +134,59 @@ export function tallyJoins(s: Spline, prev: JoinTally | null): JoinTally {
       ? prev
       : null;
   const badges = base ? base.badges.slice() : new Uint8Array(n).fill(NO_JOIN);
-  for (let i = first; i <= last; i++) {
-    const before = (i - 1 + n) % n;
-    if (base && segs[i] === base.segments[i] && segs[before] === base.segments[before]) continue;
-    const m = measureJoin(s, i);
-    badges[i] = m ? BADGES.indexOf(joinBadge(m)) : NO_JOIN;
-  }
-  const counts: Record<JoinBadge, number> = { C2: 0, C1: 0, G1: 0, C0: 0, none: 0 };
-  for (let i = first; i <= last; i++) {
-    const b = BADGES[badges[i] ?? NO_JOIN];
-    if (b) counts[b]++;
-  }
-  return { spline: s, segments: segs, size, badges, counts };
+  let next = first; // the next join to look at
+  let measured = 0;
+  let done: JoinTally | null = null;
+  return {
+    spline: s,
+    get measured() {
+      return measured;
+    },
+    step(budget) {
+      let spent = 0;
+      for (; next <= last && spent < budget; next++) {
+        const i = next;
+        const before = (i - 1 + n) % n;
+        if (base && segs[i] === base.segments[i] && segs[before] === base.segments[before]) continue;
+        const m = measureJoin(s, i);
+        badges[i] = m ? BADGES.indexOf(joinBadge(m)) : NO_JOIN;
+        spent++;
+        measured++;
+      }
+      if (next <= last) return null;
+      if (!done) {
+        const counts: Record<JoinBadge, number> = { C2: 0, C1: 0, G1: 0, C0: 0, none: 0 };
+        for (let i = first; i <= last; i++) {
+          const b = BADGES[badges[i] ?? NO_JOIN];
+          if (b) counts[b]++;
+        }
+        done = { spline: s, segments: segs, size, badges, counts };
+      }
+      return done;
+    },
+  };
+}
+
+/** Every join's badge of `s`, measured at once (see joinTallyWork for `prev`). */
+export function tallyJoins(s: Spline, prev: JoinTally | null): JoinTally {
+  const tally = joinTallyWork(s, prev).step(Number.POSITIVE_INFINITY);
+  if (!tally) throw new Error('Hermite Lab: an unbounded join tally stopped early');
+  return tally;
+}
+
+/** "12 joins: 3 C2, 8 C1, 1 C0" — a finished tally's badges counted. */
+export function tallySummary(tally: JoinTally): string {
+  const { first, last } = joinKnots(tally.spline);
+  const total = Math.max(0, last - first + 1);
+  const parts = BADGES.filter((b) => tally.counts[b] > 0).map((b) => `${tally.counts[b]} ${b}`);
+  return `${groupDigits(total)} join${total === 1 ? '' : 's'}${parts.length ? `: ${parts.join(', ')}` : ''}`;
+}
+
+/** What the summary says while a long spline's joins are still being measured. */
+export function tallyPending(s: Spline): string {
+  const { first, last } = joinKnots(s);
+  const total = Math.max(0, last - first + 1);
+  return `${groupDigits(total)} join${total === 1 ? '' : 's'}: measuring…`;
 }
 
 // The last spline summarised: the next one (a drag frame) is tallied from it.
@@ -144,10 +196,7 @@ let lastTally: JoinTally | null = null;
 export function joinSummary(s: Spline): string {
   const tally = tallyJoins(s, lastTally);
   lastTally = tally;
-  const { first, last } = joinKnots(s);
-  const total = Math.max(0, last - first + 1);
-  const parts = BADGES.filter((b) => tally.counts[b] > 0).map((b) => `${tally.counts[b]} ${b}`);
-  return `${groupDigits(total)} join${total === 1 ? '' : 's'}${parts.length ? `: ${parts.join(', ')}` : ''}`;
+  return tallySummary(tally);
 }
 
 /** The hint under the panel's title. */

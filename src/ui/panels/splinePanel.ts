@@ -16,10 +16,14 @@ import { formulaKey, type RuleFormula, ruleFormula, slotText, speakRuleLine } fr
 import {
   countText,
   JOINS_MANUAL_ONLY,
+  type JoinTally,
+  type JoinTallyWork,
   joinKnots,
   joinRow,
-  joinSummary,
+  joinTallyWork,
   RULE_NAMES,
+  tallyPending,
+  tallySummary,
 } from '../../model/spline/splineText';
 import type { AppState } from '../../model/state/intents';
 import { type SplineEdit, sceneEdit } from '../../model/state/sceneEdit';
@@ -33,6 +37,20 @@ import { createSplineParams } from './splineParams';
 
 /** At most this many joins are listed; beyond, the selected knot's and a count of the badges. */
 export const MAX_LISTED_JOINS = 20;
+/**
+ * The badge count measures at most this many joins inside a frame (a drag's few changed joins);
+ * a longer count — a new long spline, an import — goes on in idle slices of JOINS_PER_SLICE after
+ * the frame (docs/performance.md, "A 1 000-knot scene file").
+ */
+export const JOINS_IN_FRAME = 64;
+/** Joins measured per idle slice (each a few ms: measureJoin sizes two segments' polynomials). */
+export const JOINS_PER_SLICE = 200;
+
+/** Run `fn` when the main thread is idle (soon in any case: the count is on screen). */
+const whenIdle = (fn: () => void): void => {
+  if (typeof requestIdleCallback === 'function') requestIdleCallback(fn, { timeout: 250 });
+  else setTimeout(fn, 0);
+};
 
 /** The spline panel. */
 export interface SplinePanel {
@@ -168,6 +186,22 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
 
   const shown = createMemo<[Spline, number]>(); // the spline and knot the panel shows
   const summaryFor = createMemo<[Spline]>();
+  // The badge count: the work under way, its finished tally, the one on screen, the one to start
+  // the next count from (a drag's spline is counted from its predecessor's).
+  let tallying: JoinTallyWork | null = null;
+  let counted: JoinTally | null = null;
+  let summarised: JoinTally | null = null;
+  let lastTally: JoinTally | null = null;
+  const measureLater = (work: JoinTallyWork) =>
+    whenIdle(() => {
+      if (work !== tallying) return; // another spline's count replaced it
+      const tally = work.step(JOINS_PER_SLICE);
+      if (!tally) measureLater(work);
+      else {
+        counted = tally;
+        invalidate(); // written by the next frame, as everything the panel shows
+      }
+    });
   return {
     update(state) {
       // workspaceTabs.ts shows it (Spline workspace, Explore only: the steps are the lecture's 2 knots)
@@ -239,11 +273,23 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
           patchText(summary, joins === 0 ? 'One segment: no joins.' : '');
         }
       }
-      // Many joins: the count of each badge costs O(knots²) (measureJoin sizes the spline), so it
-      // is written when a drag ends, not per frame.
+      // Many joins: the count of each badge measures every join, so it is written when a drag ends,
+      // not per frame; a drag measures only the few joins it changed (from the last tally), a new
+      // long spline all of them, in idle slices after this frame ("measuring…" meanwhile).
       const { first, last } = joinKnots(s);
       if (last - first + 1 > MAX_LISTED_JOINS && settled && summaryFor.changed(s)) {
-        patchText(summary, joinSummary(s));
+        tallying = joinTallyWork(s, lastTally);
+        const tally = tallying.step(JOINS_IN_FRAME);
+        if (tally) counted = tally;
+        else {
+          patchText(summary, tallyPending(s));
+          measureLater(tallying);
+        }
+      }
+      if (counted && counted.spline === s && counted !== summarised) {
+        summarised = counted;
+        lastTally = counted;
+        patchText(summary, tallySummary(counted));
       }
       // The spoken formula: when a drag ends, or at most every SPEECH_THROTTLE_MS.
       if (formula && spoken.differs(s, knot) && settled) {
