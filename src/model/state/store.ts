@@ -290,9 +290,14 @@ function placedFor(prev: AppState, intent: Intent, next: AppState): AppState {
  * (a link or a saved session says its own workspace: `load` sets it).
  */
 function splineAsked(prev: AppState, next: AppState): AppState {
-  const grew = prev.scene.spline.knots.length <= 2 && next.scene.spline.knots.length > 2;
-  return grew && next.workspace !== 'spline' ? { ...next, workspace: 'spline' } : next;
+  return opensSplineWorkspace(prev, next.scene) && next.workspace !== 'spline'
+    ? { ...next, workspace: 'spline' }
+    : next;
 }
+
+/** Whether `scene` replacing `state`'s grows past the lecture's two knots (see splineAsked). */
+export const opensSplineWorkspace = (state: AppState, scene: Scene): boolean =>
+  state.scene.spline.knots.length <= 2 && scene.spline.knots.length > 2;
 
 /** The app state around a scene, with no interaction going on. */
 export const initialState = (scene: Scene): AppState => ({

@@ -19,7 +19,7 @@ import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../
 import type { AppState } from '../../model/state/intents';
 import { PRESETS } from '../../model/state/presets';
 import { lectureScene, type Scene, sceneT } from '../../model/state/scene';
-import type { Store } from '../../model/state/store';
+import { opensSplineWorkspace, type Store } from '../../model/state/store';
 import { byId, h, patchAttr, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { attachMenuButton } from '../kit/menuButton';
@@ -271,6 +271,18 @@ export function createToolsPanel(
     if (!parsed.ok) {
       notice.show(`That file could not be imported, so nothing changed: ${parsed.errors.join(' ')}`, 'error');
       return;
+    }
+    // A long spline opens the Spline workspace (store.ts, splineAsked). In Explore it is opened one
+    // frame before the scene arrives, so the side column's new layout and the canvas's first
+    // drawing of every segment are two frames, not one long task (docs/performance.md, "A 1 000-knot
+    // scene file"); the scene, the undo entry and the autosave are those of one import.
+    if (
+      store.state.step === 0 &&
+      store.state.workspace !== 'spline' &&
+      opensSplineWorkspace(store.state, parsed.value)
+    ) {
+      store.dispatch({ type: 'setWorkspace', workspace: 'spline' });
+      await new Promise((done) => requestAnimationFrame(() => setTimeout(done, 0)));
     }
     store.dispatch({ type: 'setScene', scene: parsed.value });
     notice.show('Scene imported. Undo brings back what you had.');

@@ -2,8 +2,10 @@
  * A 1 000-knot scene file imported through the Import button: the frame that first shows it
  * builds no join rows (beyond MAX_LISTED_JOINS the list is hidden) and measures none of its 998
  * joins for the badge count (splinePanel.ts JOINS_IN_FRAME: the count is measured in idle slices
- * after the frame, "measuring…" meanwhile); once measured, the count is the eager one. Work is
- * counted in what the panel shows after one frame; no timings.
+ * after the frame, "measuring…" meanwhile); once measured, the count is the eager one. And the
+ * Spline workspace it opens is opened a frame before the scene arrives (toolsPanel.ts), so the side
+ * column's new layout and the canvas's first drawing of 999 segments are not one task. Work is
+ * counted in what the panel shows after one frame and in frames between two changes; no timings.
  */
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../../../src/app/compose';
@@ -45,10 +47,28 @@ describe('a 1 000-knot import, the Spline workspace', () => {
         out: i % 2 === 0 ? ([1, 0] as const) : ([2, 0] as const),
         join: i % 2 === 0 ? ('C1' as const) : ('G1' as const),
       }));
+      // animation frames seen, and the frame in which the workspace and the scene changed
+      let frames = 0;
+      let counting = true;
+      const tick = () => {
+        frames++;
+        if (counting) requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+      const changed: { workspace?: number; scene?: number } = {};
+      const stop = app.store.subscribe((st, prev) => {
+        if (st.workspace !== prev.workspace) changed.workspace = frames;
+        if (st.scene !== prev.scene) changed.scene = frames;
+      });
       importFile(sceneToJson({ ...d, u: 0.5, spline: { ...d.spline, rule: { kind: 'manual' }, knots } }));
       // file.text() resolves in a later task; the import's frame is the first one after it
       await until(app, () => app.store.state.scene.spline.knots.length === 1000);
       expect(app.store.state.scene.spline.knots.length).toBe(1000);
+      stop();
+      counting = false;
+      expect(changed.workspace, 'the workspace opened before the scene, in an earlier frame').toBeLessThan(
+        changed.scene ?? 0,
+      );
       app.drawNow();
       const summary = () => document.getElementById('spline-joins-summary')?.textContent ?? '';
       const list = document.getElementById('spline-joins');
