@@ -172,6 +172,31 @@ describe('the autosave while t is scrubbed (no drag state)', () => {
   });
 });
 
+describe('the autosave timer while t is scrubbed', () => {
+  it('is armed once per pause and waits out the rest, not re-armed per frame; the last value lands', () => {
+    vi.useFakeTimers();
+    try {
+      const store = createStore(initialState(defaultScene()));
+      const mem = memoryStorage({ [STORAGE_KEY]: savedLink(store) });
+      start(store, mem.storage);
+      const timers = vi.spyOn(window, 'setTimeout');
+      // one second of a scrub at 60 frames a second
+      for (let i = 0; i < 60; i++) {
+        store.dispatch({ type: 'setU', u: 0.2 + i / 100 });
+        vi.advanceTimersByTime(16);
+      }
+      // one timer, and one more each time it fired before the changes paused (every ~250 ms)
+      expect(timers.mock.calls.length).toBeLessThanOrEqual(6);
+      expect(mem.data.get(STORAGE_KEY), 'nothing written mid-scrub').not.toBe(savedLink(store));
+      vi.advanceTimersByTime(260);
+      expect(mem.data.get(STORAGE_KEY), 'the last value, once it paused').toBe(savedLink(store));
+      timers.mockRestore();
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+});
+
 describe('two tabs (the storage event)', () => {
   const other = '#p0=0,0&p1=1,0&dp0=0,1&dp1=0,1&t=0.5&mode=hermite'.slice(1); // another tab's work
   /** Another tab of the same origin writes `value` under `key` (its storage event reaches this tab). */

@@ -205,6 +205,7 @@ export function createSession(
   let dragStart: Scene | null = null;
   let timer = 0;
   let pendingSince = 0; // when the oldest change not yet written was made (Date.now, ms)
+  let lastChangeAt = 0; // when the latest one was (Date.now, ms)
   // The exact hash the app last wrote or already handled; any other hash is a link (hashSync).
   let known = opened;
   // The autosave text this tab last wrote (or found): any other text there is another tab's save.
@@ -305,6 +306,15 @@ export function createSession(
     }
   };
 
+  // The debounce's timer: SAVE_PAUSE_MS after the last change, or SAVE_MAX_WAIT_MS after the
+  // oldest unwritten one, whichever comes first, it flushes.
+  const saveWhenPaused = () => {
+    const now = Date.now();
+    const wait = Math.min(lastChangeAt + SAVE_PAUSE_MS, pendingSince + SAVE_MAX_WAIT_MS) - now;
+    if (wait > 0) timer = window.setTimeout(saveWhenPaused, wait);
+    else flush();
+  };
+
   const flush = () => {
     // The debounce has run (or is overtaken): a later change must be able to schedule the next
     // one. A timer left set by a flush that had nothing to write froze the autosave and the
@@ -339,12 +349,14 @@ export function createSession(
     // Written once the changes pause: scrubbing the t slider is no drag, and a write every 250 ms
     // of it cost the scrub a replaceState, a favicon reload and a localStorage write each time
     // (docs/performance.md). A long run of changes is still written every SAVE_MAX_WAIT_MS.
+    // The timer is armed once per pause, not re-armed per change (a scrub's change per frame was
+    // a clearTimeout and a setTimeout each): when it fires early it waits out the rest (saveWhenPaused).
     if ((saved || ended) && !busy) {
       const now = Date.now();
-      if (timer === 0) pendingSince = now;
-      if (timer === 0 || now - pendingSince < SAVE_MAX_WAIT_MS) {
-        clearTimeout(timer);
-        timer = window.setTimeout(flush, SAVE_PAUSE_MS);
+      lastChangeAt = now;
+      if (timer === 0) {
+        pendingSince = now;
+        timer = window.setTimeout(saveWhenPaused, SAVE_PAUSE_MS);
       }
     }
     if (saved || ended) report();
