@@ -20,7 +20,7 @@ import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
 import { otherBasis } from '../../model/state/scene';
-import { entryLabelNodes, h, patchText, setHidden } from '../kit/dom';
+import { entryLabelNodes, h, patchText, setHidden, translateTo } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createCasteljauLabels } from './casteljauLabels';
 import { createFeatureLabels } from './featureLabels';
@@ -110,15 +110,8 @@ export function createCanvasLabels(
   const ca: [number, number] = [0, 0];
   const cb: [number, number] = [0, 0];
   const coloured = createMemo<[ReturnType<typeof segmentRgb>]>();
-  // Each label's last transform: a t-scrub moves only p(t)'s label, and writing the others' same
-  // transform again would still dirty their inline style (a style recalc per frame for nothing).
-  const transforms = new WeakMap<HTMLElement, string>();
-  const place = (el: HTMLElement, b: Box) => {
-    const t = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
-    if (transforms.get(el) === t) return;
-    transforms.set(el, t);
-    el.style.transform = t;
-  };
+  // A t-scrub moves only p(t)'s label: the others' transforms are not written again (translateTo).
+  const place = (el: HTMLElement, b: Box) => translateTo(el, b.x, b.y);
   // What the labels were placed for, and what their fixed layout (axis numbers, note, view bar) was.
   // (the last: which of de Casteljau's construction (1) and the features (2) are shown)
   const placed = createMemo<[AppState['scene'], View, number, boolean, number, number]>();

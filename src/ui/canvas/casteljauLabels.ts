@@ -13,7 +13,7 @@ import type { Box, LabelAnchor } from '../../model/canvas/labelPlacement';
 import { CASTELJAU_COLOR, casteljauShown } from '../../model/display/casteljauMarks';
 import type { AppState } from '../../model/state/intents';
 import { drawMatrix, sceneRowsGeometry, sceneT } from '../../model/state/scene';
-import { h } from '../kit/dom';
+import { h, setHidden, translateTo } from '../kit/dom';
 
 /** Labelled points: float index in a construction, name, colour, disc radius (CSS px at scale 1). */
 const LABELLED: readonly { readonly at: number; readonly name: string; readonly color: string }[] = [
@@ -66,7 +66,7 @@ export function createCasteljauLabels(layer: HTMLElement): CasteljauLabels {
     },
     anchors(state, view, scale, into) {
       const on = casteljauShown(state);
-      for (const el of els) el.hidden = !on;
+      for (const el of els) setHidden(el, !on);
       if (!on) return 0;
       const s = state.scene;
       casteljauOfBasis(sceneRowsGeometry(s), drawMatrix(s), sceneT(s), k);
@@ -88,7 +88,7 @@ export function createCasteljauLabels(layer: HTMLElement): CasteljauLabels {
       for (let i = 0; i < count; i++) {
         const b = out[from + i];
         const el = els[i];
-        if (b && el) el.style.transform = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
+        if (b && el) translateTo(el, b.x, b.y);
       }
     },
   };

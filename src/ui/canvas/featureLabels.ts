@@ -14,7 +14,7 @@ import type { Box, LabelAnchor } from '../../model/canvas/labelPlacement';
 import { FEATURE_LABELS, FEATURE_RADIUS, FEATURE_WORD, featurePoints } from '../../model/derivatives/featureLabels';
 import { CANVAS_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
-import { h, patchText } from '../kit/dom';
+import { h, patchText, setHidden, translateTo } from '../kit/dom';
 
 /** The features' labels. */
 export interface FeatureLabels {
@@ -62,7 +62,7 @@ export function createFeatureLabels(layer: HTMLElement): FeatureLabels {
       const points = featurePoints(state);
       for (let i = points.length; i < shown; i++) {
         const el = els[i];
-        if (el) el.hidden = true;
+        if (el) setHidden(el, true);
       }
       shown = points.length;
       for (let i = 0; i < points.length; i++) {
@@ -71,7 +71,7 @@ export function createFeatureLabels(layer: HTMLElement): FeatureLabels {
         const el = els[i];
         if (!f || !a || !el) continue;
         patchText(el, f.text);
-        el.hidden = false;
+        setHidden(el, false);
         const size = sizes.get(f.kind) ?? { w: 60, h: 18 };
         worldToCssInto(view, f.x, f.y, css);
         a.x = css[0];
@@ -87,7 +87,7 @@ export function createFeatureLabels(layer: HTMLElement): FeatureLabels {
       for (let i = 0; i < count; i++) {
         const b = out[from + i];
         const el = els[i];
-        if (b && el) el.style.transform = `translate(${b.x.toFixed(1)}px, ${b.y.toFixed(1)}px)`;
+        if (b && el) translateTo(el, b.x, b.y);
       }
     },
   };

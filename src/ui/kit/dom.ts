@@ -21,9 +21,29 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
-/** Set textContent only when it changed (no layout work for unchanged numbers). */
+/**
+ * Set textContent only when it changed (no layout work for unchanged numbers). An element that
+ * holds one text node keeps it and has its data changed: setting textContent would replace the
+ * node, and with it its layout object, on every frame a live number changes.
+ */
 export function patchText(el: Node, text: string): void {
-  if (el.textContent !== text) el.textContent = text;
+  if (el.textContent === text) return;
+  const only = el.firstChild;
+  if (text !== '' && only !== null && only === el.lastChild && only.nodeType === Node.TEXT_NODE)
+    (only as Text).data = text;
+  else el.textContent = text;
+}
+
+// Each element's last transform, as translateTo wrote it (reading style.transform back would
+// give the browser's serialisation, not the string written).
+const transforms = new WeakMap<HTMLElement, string>();
+
+/** Move `el` to (x, y) CSS px with a transform, written only when its text (0.1 px) changed. */
+export function translateTo(el: HTMLElement, x: number, y: number): void {
+  const t = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+  if (transforms.get(el) === t) return;
+  transforms.set(el, t);
+  el.style.transform = t;
 }
 
 /**
