@@ -11,6 +11,7 @@ import { createCanvasLabels } from '../canvas/canvasLabels';
 import { createCanvasName } from '../canvas/canvasName';
 import { createHandleControls } from '../canvas/handleControls';
 import { byId, patchText, setHidden } from '../kit/dom';
+import { lazyPanel } from '../kit/lazy';
 import { attachMenuButton } from '../kit/menuButton';
 import type { Notice } from '../kit/notice';
 import { createOnScreen } from '../kit/onScreen';
@@ -26,13 +27,10 @@ import { type BasisPanelsShown, createBasisPanels, lecturePairs } from './basisP
 import { createCasteljauPanel } from './casteljauPanel';
 import { createCoordsPanel } from './coordsPanel';
 import { createCustomMatrix } from './customMatrix';
-import { createDerivativesPanel } from './derivativesPanel';
 import { createDotsControls } from './dotsControls';
 import { createLecturePanel } from './lecturePanel';
-import { createShaderExercisePanel, type ShaderExercisePanel } from './shaderExercisePanel';
-import { attachShaderFit } from './shaderFit';
-import { createShaderView } from './shaderPanel';
-import { createSplinePanel } from './splinePanel';
+import { derivativesChunk, shaderChunk, splineChunk } from './panelChunks';
+import type { ShaderExercisePanel } from './shaderExercisePanel';
 import { createToolbar } from './toolbar';
 import { createWorkspaceTabs } from './workspaceTabs';
 
@@ -214,22 +212,37 @@ export function createPanels(
   const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice, () => lastView);
   const workspaces = createWorkspaceTabs(doc, store);
   attachMenuButton(byId(doc, 'export-button', HTMLButtonElement), byId(doc, 'export-menu', HTMLElement));
-  const spline = createSplinePanel(doc, store, hooks.notice, invalidate);
+  // The Spline, Shader and Derivatives workspaces' code loads when each first shows (panelChunks.ts).
+  const splineSection = byId(doc, 'spline-panel', HTMLElement);
+  const spline = lazyPanel(
+    splineChunk,
+    splineSection,
+    (m) => m.createSplinePanel(doc, store, hooks.notice, invalidate),
+    invalidate,
+  );
   // The live vertex shader and its exercise: shown in Explore and in steps that focus 'shader'
   // (lecturePanel sets is-dim), or in an embed that asks for it (embedView sets is-embedded).
   const shaderPanel = byId(doc, 'shader-panel', HTMLElement);
-  const shaderView = createShaderView(
-    doc,
-    byId(doc, 'shader-code', HTMLElement),
-    byId(doc, 'shader-values', HTMLElement),
-  );
-  const shaderExercise = createShaderExercisePanel(doc, store, {
-    gl: hooks.gl ?? (() => null),
-    storage: hooks.storage ?? null,
+  const shader = lazyPanel(
+    shaderChunk,
+    shaderPanel,
+    (m) =>
+      m.createShaderWorkspace(doc, store, side, {
+        gl: hooks.gl ?? (() => null),
+        storage: hooks.storage ?? null,
+        invalidate,
+      }),
     invalidate,
-  });
-  const shaderFit = attachShaderFit(doc, side, byId(doc, 'shader-code', HTMLElement));
-  let fitKey = '';
+  );
+  // What tests and the app hold of the exercise, before and after its chunk has arrived.
+  const shaderExercise: ShaderExercisePanel = {
+    update: (state, view, shown) => shader.panel?.exercise.update(state, view, shown),
+    check: () => shader.want()?.exercise.check(),
+    get verdict() {
+      return shader.panel?.exercise.verdict ?? '';
+    },
+    dispose: () => shader.panel?.exercise.dispose(),
+  };
   const shaderShown = () =>
     doc.body.classList.contains('embed')
       ? shaderPanel.classList.contains('is-embedded')
@@ -260,7 +273,13 @@ export function createPanels(
     forms: true,
     formsInView: true,
   };
-  const derivatives = createDerivativesPanel(doc, store, invalidate);
+  const derivativesSection = section('derivatives-panel');
+  const derivatives = lazyPanel(
+    derivativesChunk,
+    derivativesSection,
+    (m) => m.createDerivativesPanel(doc, store, invalidate),
+    invalidate,
+  );
   const dotsControls = createDotsControls(doc, store);
 
   return {
@@ -317,18 +336,14 @@ export function createPanels(
       nameSegment(state);
       lecture.update(state);
       if (gate('tools', !toolsSection.hidden)) tools.update(state);
-      spline.update(state);
+      // after workspaces.update, which hides the sections not shown: a hidden one loads nothing
+      (splineSection.hidden ? spline.panel : spline.want())?.update(state);
       // after lecture.update: it sets the classes that say whether the panel shows
       const shaderOn = shaderShown();
-      const key = `${state.step}|${state.projector}|${shaderOn}`;
-      if (key !== fitKey) {
-        fitKey = key;
-        shaderFit.refit(shaderOn);
-      }
-      shaderView.update(state, shaderOn);
-      shaderExercise.update(state, view, shaderOn);
+      // a dimmed panel is on screen too, so its code is wanted (no blank panel)
+      (shaderPanel.hidden && !shaderOn ? shader.panel : shader.want())?.update(state, view, shaderOn);
       // after workspaces.update: it skips its work while hidden
-      const derivWorked = derivatives.update(state);
+      const derivWorked = (derivativesSection.hidden ? derivatives.panel : derivatives.want())?.update(state) ?? false;
       observer?.memo?.('derivatives', derivWorked);
       dotsControls.update(state); // after workspaces.update too: Play's option shows with the workspace
       observer?.part(PANEL_PARTS.length);
