@@ -22,7 +22,8 @@ export const texLayouts = (t: LectureTex): string[] => (t.narrow === undefined ?
 /**
  * Explore's Hermite workspace (the first page): the lecture's matrix form, coefficients and lerp,
  * the four forms of the segment (as Explore shows them, and as the one grid a step shows), and the
- * Derivatives workspace's matrix form (its panel is built with the page).
+ * Derivatives workspace's matrix form (its panel is a chunk loaded when first shown, ui/panels/panelChunks.ts;
+ * its maths is here so that opening it does not load KaTeX too).
  */
 export function exploreTex(): string[] {
   return [
