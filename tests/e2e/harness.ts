@@ -66,6 +66,8 @@ export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 40_000 });
   // and the typeset panels are in (KaTeX arrives as its own chunk)
   await page.waitForSelector('#matrix-tex .katex', { state: 'attached', timeout: 20_000 });
+  // and a panel on screen whose code is a chunk of its own has it (ui/panels/panelChunks.ts)
+  await page.waitForFunction(() => document.querySelector('.panel__loading') === null, null, { timeout: 20_000 });
 }
 
 /**

@@ -102,6 +102,8 @@ describe('projector text is sized by the screen’s height', () => {
     const page = await openApp(e, '#projector=1', { width: 1024, height: 768 });
     const step = STEPS.findIndex((s) => s.id === 'vertex-shader');
     await page.evaluate((n) => window.hermiteLab?.store.dispatch({ type: 'setStep', step: n }), step);
+    // the shader panel's code is a chunk loaded when it first shows (ui/panels/panelChunks.ts)
+    await page.waitForFunction(() => document.querySelector('#shader-code .glsl__line') !== null);
     await settle(page);
     await page.evaluate(() => new Promise((r) => setTimeout(r, 300)));
     await settle(page);

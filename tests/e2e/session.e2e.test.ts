@@ -209,10 +209,13 @@ describe('two tabs and the shader exercise’s text', () => {
     page.evaluate(() => (document.getElementById('shader-ex-body') as HTMLTextAreaElement).value);
   const restore = (page: Page) => page.evaluate(() => document.getElementById('shader-ex-restore')?.click());
 
+  // The Shader workspace shows in each tab: its exercise is built when its panel first shows
+  // (ui/panels/panelChunks.ts), as where a student types.
+  const SHADER = '#view=shader';
   it('A types, B types, A types again: a new tab shows A’s text, and B’s and A’s first are a Restore away', async () => {
-    const a = await openApp(e);
+    const a = await openApp(e, SHADER);
     const b = await a.context().newPage();
-    await b.goto(e.url);
+    await b.goto(`${e.url}${SHADER}`);
     await waitReady(b);
     await type(a, '// A\nreturn vec4(0.0);');
     await type(b, '// B\nreturn vec4(1.0);');
@@ -225,7 +228,7 @@ describe('two tabs and the shader exercise’s text', () => {
     await a.close();
     await b.close();
     const c = await context.newPage();
-    await c.goto(e.url);
+    await c.goto(`${e.url}${SHADER}`);
     await waitReady(c);
     expect(await field(c)).toContain('// A2');
     expect(await c.evaluate(() => document.getElementById('shader-ex-restore')?.hidden)).toBe(false);

@@ -66,9 +66,19 @@ export function lazyPanel<M, P>(
 ): LazyPanel<P> {
   let panel: P | null = null;
   let note: HTMLElement | null = null;
-  const make = (m: M): P => {
+  // While the code is on its way the panel's static controls do nothing, so they take no input
+  // (a field typed into then would lose its text to the panel's own when it is built).
+  const waiting: HTMLElement[] = [];
+  // "Loading…" goes in the frame that first updates the panel (the caller updates what `want`
+  // returns at once), so the static markup's placeholder numbers never show as if they were live.
+  const shown = (p: P): P => {
     note?.remove();
     note = null;
+    for (const el of waiting) el.inert = false;
+    waiting.length = 0;
+    return p;
+  };
+  const make = (m: M): P => {
     panel ??= build(m);
     return panel;
   };
@@ -87,10 +97,15 @@ export function lazyPanel<M, P>(
       return panel;
     },
     want() {
-      if (panel) return panel;
-      if (chunk.value) return make(chunk.value);
+      if (panel) return note ? shown(panel) : panel;
+      if (chunk.value) return shown(make(chunk.value));
       if (!asked) {
         asked = true;
+        for (const el of section.children)
+          if (el instanceof HTMLElement && el !== section.firstElementChild && !el.inert) {
+            el.inert = true;
+            waiting.push(el);
+          }
         say('Loading…');
         chunk.load().then(
           (m) => {
