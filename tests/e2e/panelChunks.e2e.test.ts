@@ -83,7 +83,8 @@ describe("the Derivatives workspace's chunk", () => {
       await held;
       await route.continue();
     });
-    await openWorkspace(page, 'derivatives');
+    // the tab itself: openWorkspace would wait for the chunk held back here
+    await page.click('#tab-derivatives');
     await page.waitForFunction(
       () => document.querySelector('#derivatives-panel .panel__loading')?.textContent === 'Loading…',
     );
