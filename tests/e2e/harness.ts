@@ -66,6 +66,8 @@ export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 40_000 });
   // and the typeset panels are in (KaTeX arrives as its own chunk)
   await page.waitForSelector('#matrix-tex .katex', { state: 'attached', timeout: 20_000 });
+  // and a panel on screen whose code is a chunk of its own has it (ui/panels/panelChunks.ts)
+  await page.waitForFunction(() => document.querySelector('.panel__loading') === null, null, { timeout: 20_000 });
 }
 
 /**
@@ -104,6 +106,8 @@ export const handleOnPage = (page: Page, id: 'p0' | 'p1' | 'dp0' | 'dp1') =>
 export async function openWorkspace(page: Page, id: WorkspaceId): Promise<void> {
   await page.click(`#tab-${id}`);
   await page.waitForFunction((w) => document.getElementById('workspace')?.dataset.workspace === w, id);
+  // and its panels are built (a workspace whose code is a chunk of its own: ui/panels/panelChunks.ts)
+  await page.waitForFunction(() => document.querySelector('.panel__loading') === null, null, { timeout: 20_000 });
 }
 
 /** Choose preset `id` from the Presets menu button, as a user does: open it, click the item. */
