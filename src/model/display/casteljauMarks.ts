@@ -18,7 +18,7 @@ import { stepAt } from '../lessons/lecture';
 import { segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
 import { drawMatrix, otherBasis, type Scene, sceneRowsGeometry, sceneT, segmentIndex } from '../state/scene';
-import { MARK_FIELD, MARK_FLOATS } from './displayMarks';
+import { writeMark } from './displayMarks';
 import { ENTRY_COLOR, rgb } from './palette';
 
 /**
@@ -93,24 +93,9 @@ let target: Float64Array = new Float64Array(0);
 let n = 0;
 let px = 1;
 
+/** Append one mark (a capsule, or a disc when a = b) to the list's array; sizes in CSS px before the scale. */
 function put(ax: number, ay: number, bx: number, by: number, col: Rgb, alpha: number, radius: number, ring: number) {
-  const o = n * MARK_FLOATS;
-  if (o + MARK_FLOATS > target.length)
-    throw new Error(`display list: more than ${target.length / MARK_FLOATS} marks (the preallocated array is full)`);
-  const F = MARK_FIELD;
-  target[o + F.ax] = ax;
-  target[o + F.ay] = ay;
-  target[o + F.bx] = bx;
-  target[o + F.by] = by;
-  target[o + F.r] = col[0];
-  target[o + F.g] = col[1];
-  target[o + F.b] = col[2];
-  target[o + F.alpha] = alpha;
-  target[o + F.radius] = radius * px;
-  target[o + F.head] = 0;
-  target[o + F.ring] = ring * px;
-  target[o + F.inset] = 0;
-  n++;
+  writeMark(target, n++, px, ax, ay, bx, by, col, alpha, radius, 0, ring, 0);
 }
 
 const at = (i: number): number => c[i] ?? 0;

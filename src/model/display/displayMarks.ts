@@ -176,7 +176,43 @@ let target: Float64Array = new Float64Array(0);
 let px = 1;
 let n = 0;
 
-/** Append one mark (sizes in CSS px before the style's scale); throws when the array is full. */
+/**
+ * Write one mark at index `i` of `out`, its sizes (CSS px) times `scale`; throws when the array is
+ * full. The one writer of the mark layout (MARK_FIELD): every module that writes marks calls it.
+ */
+export function writeMark(
+  out: Float64Array,
+  i: number,
+  scale: number,
+  ax: number,
+  ay: number,
+  bx: number,
+  by: number,
+  c: Rgb,
+  alpha: number,
+  radius: number,
+  head: number,
+  ring: number,
+  inset: number,
+): void {
+  const o = i * FLOATS;
+  if (o + FLOATS > out.length)
+    throw new Error(`display list: more than ${out.length / FLOATS} marks (the preallocated array is full)`);
+  out[o + F.ax] = ax;
+  out[o + F.ay] = ay;
+  out[o + F.bx] = bx;
+  out[o + F.by] = by;
+  out[o + F.r] = c[0];
+  out[o + F.g] = c[1];
+  out[o + F.b] = c[2];
+  out[o + F.alpha] = alpha;
+  out[o + F.radius] = radius * scale;
+  out[o + F.head] = head * scale;
+  out[o + F.ring] = ring * scale;
+  out[o + F.inset] = inset * scale;
+}
+
+/** Append one mark to `target` (sizes in CSS px before the style's scale). */
 function put(
   ax: number,
   ay: number,
@@ -189,21 +225,7 @@ function put(
   ring: number,
   inset: number,
 ): void {
-  const o = n * FLOATS;
-  if (o + FLOATS > target.length)
-    throw new Error(`display list: more than ${target.length / FLOATS} marks (the preallocated array is full)`);
-  target[o + F.ax] = ax;
-  target[o + F.ay] = ay;
-  target[o + F.bx] = bx;
-  target[o + F.by] = by;
-  target[o + F.r] = c[0];
-  target[o + F.g] = c[1];
-  target[o + F.b] = c[2];
-  target[o + F.alpha] = alpha;
-  target[o + F.radius] = radius * px;
-  target[o + F.head] = head * px;
-  target[o + F.ring] = ring * px;
-  target[o + F.inset] = inset * px;
+  writeMark(target, n, px, ax, ay, bx, by, c, alpha, radius, head, ring, inset);
   n++;
 }
 
