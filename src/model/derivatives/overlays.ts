@@ -32,14 +32,6 @@ export const NO_OVERLAYS: DerivOverlays = Object.freeze({
 export const validCombScale = (scale: number): boolean =>
   Number.isFinite(scale) && scale >= COMB_SCALE.min && scale <= COMB_SCALE.max;
 
-/**
- * The overlays drawn for a state in step `step` with toggles `toggles`: in Explore the toggles;
- * in a lecture step none (the Derivatives workspace, where they are turned on and off, is not in
- * the steps, so a toggle left on in Explore must not draw over a step — as de Casteljau's).
- */
-export const overlaysShown = (step: number, toggles: DerivOverlays): DerivOverlays =>
-  step > 0 ? NO_OVERLAYS : toggles;
-
 /** Is any overlay drawn? */
 export const anyOverlay = (o: DerivOverlays): boolean => o.comb || o.osc || o.bbox;
 

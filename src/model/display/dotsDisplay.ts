@@ -11,6 +11,7 @@
 import { curvePoint, type Geometry, type Mat4 } from '../../math/hermite';
 import type { MutVec2 } from '../../math/vec';
 import { type DotParameters, dotParameters } from '../derivatives/dots';
+import { dotsShown } from '../lessons/stepViews';
 import { segments } from '../spline/spline';
 import type { AppState } from '../state/intents';
 import { basisFor } from '../state/scene';
@@ -60,15 +61,15 @@ export const createDisplayDots = (): DisplayDots => ({
 
 /** Fill `out` from `state`: the dots on curve slot `curve` at size factor `scale`, or none. */
 export function writeDots(out: DisplayDots, state: AppState, curve: number, scale: number): void {
-  // Explore's toggle only: the dots' controls are not in the lecture steps, so a toggle left on
-  // there must not draw over a step (as de Casteljau's construction and the overlays).
-  if (!state.dots.on || state.step > 0) {
+  // Explore's toggle, a step's record (stepViews.ts): a toggle left on in Explore never draws over a step.
+  const dots = dotsShown(state);
+  if (!dots.on) {
     out.params = null;
     return;
   }
   // The stored Hermite segments in the mode's matrix: the same curve, and the same parameter, as
   // the slot draws (in another basis its one segment's rows convert exactly, see scene.ts).
-  out.params = dotParameters(segments(state.scene.spline), basisFor(state.scene.mode), state.dots.count);
+  out.params = dotParameters(segments(state.scene.spline), basisFor(state.scene.mode), dots.count);
   out.curve = curve;
   out.radiusT = DOT_RADIUS_T * scale;
   out.radiusS = DOT_RADIUS_S * scale;

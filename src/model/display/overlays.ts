@@ -16,7 +16,7 @@ import type { Geometry, Mat4 } from '../../math/hermite';
 import type { View } from '../../math/space';
 import { vec2, vec4 } from '../../math/vec';
 import { type CurveDerivatives, sceneDerivatives } from '../derivatives/derivativeViews';
-import { overlaysShown } from '../derivatives/overlays';
+import { overlaysShown } from '../lessons/stepViews';
 import type { AppState } from '../state/intents';
 import { type Scene, sceneT, segmentIndex } from '../state/scene';
 import { rgb } from './palette';
@@ -146,7 +146,7 @@ export function fillDisplayOverlays(
   basis: Mat4,
   scale: number,
 ): DisplayOverlays {
-  const o = overlaysShown(state.step, state.overlays);
+  const o = overlaysShown(state);
   const { comb, osc, bbox } = out;
   comb.on = o.comb && segs.length > 0;
   comb.segments = segs;

@@ -6,6 +6,7 @@
  * clicker order and the lookups from the lists, so adding a step is adding a record.
  */
 import type { Mat4 } from '../../math/hermite';
+import type { WorldFrame } from '../../math/space';
 import type { TangentRule } from '../../math/splineRules';
 import type { ChoiceId } from '../bases/basisChoice';
 import type { Spline } from '../spline/spline';
@@ -92,6 +93,20 @@ export interface LectureStep {
    */
   readonly features?: boolean;
   /**
+   * The equal-t and equal-distance dots the step draws, `n` of each (2 … 64): the step's own, so
+   * they show whatever Explore's toggle says (stepViews.ts reads this and the toggles alike).
+   */
+  readonly dots?: StepDots;
+  /** The curvature overlays the step draws (comb, osculating circle at t, tight box), whatever the toggles say. */
+  readonly overlays?: StepOverlays;
+  /**
+   * The t the step opens at (the lecture's one segment), on every entry — clicker, link, menu —
+   * unless a link gives its own t; the lesson's t comes back on leaving it (store.ts, 'setStep').
+   */
+  readonly t?: number;
+  /** The world rectangle the step opens in (with its t): its drawing reads there (camera.ts fits handles outside it). */
+  readonly view?: WorldFrame;
+  /**
    * The step's equations with live slots, from the lecture's matrix M (the app passes the
    * Hermite matrix; tests pass others to show nothing is hand-typed). `prefix` makes the slot
    * ids unique on the page; lecture.ts hands it out (`lessonStepTex`).
@@ -99,6 +114,19 @@ export interface LectureStep {
   readonly tex: (m: Mat4, prefix: string) => LectureTex;
   /** The same equations as sentences, parallel to `tex`. */
   readonly speech: (m: Mat4) => Speech;
+}
+
+/** The dots a step draws: `n` at equal steps of t and `n` at equal arc length. */
+export interface StepDots {
+  readonly n: number;
+}
+
+/** The overlays a step draws (absent: off) and the comb's scale (absent: the toggles' default). */
+export interface StepOverlays {
+  readonly comb?: boolean;
+  readonly osc?: boolean;
+  readonly bbox?: boolean;
+  readonly combScale?: number;
 }
 
 /** Alias: every lesson's steps are the same kind of record. */

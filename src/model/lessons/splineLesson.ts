@@ -9,10 +9,14 @@
  * Allocation convention: the per-spline quantities are computed once per spline object and knot
  * (a one-entry cache), so the many slots of one frame share one computation.
  */
+import { derivativeRowAt } from '../../math/derivative';
+import { HERMITE_MATRIX } from '../../math/hermite';
 import { neighbourPoint, ruleParams } from '../../math/splineRules';
 import type { Vec2 } from '../../math/vec';
+import { vec2 } from '../../math/vec';
 import { knotTangents, measureJoin, type Spline } from '../spline/spline';
 import type { AppState } from '../state/intents';
+import { sceneSegment, sceneT } from '../state/scene';
 import { type LectureTex, type SlotValue, slotter } from './lectureTex';
 import type { Speech, SpeechLine, SpokenSlot } from './speechWords';
 
@@ -42,6 +46,8 @@ interface KnotFacts {
   readonly alpha: number;
   readonly tension: number;
 }
+
+const velocity = vec2();
 
 let cacheSpline: Spline | null = null;
 let cacheKnot = -1;
@@ -103,6 +109,14 @@ const Q = {
   alpha: live('alpha', (f) => f.alpha),
   tension: live('tension', (f) => f.tension),
   oneMinusC: live('1-c', (f) => 1 - f.tension),
+  /** |m_j|: the speed at the knot (the lessons' splines are Hermite segments; t and u agree). */
+  knotSpeed: live('knotSpeed', (f) => Math.hypot(f.outT[0], f.outT[1])),
+  /** u and the speed |p′(u)| there (the segment under u's own derivative row). */
+  u: live('u', (_f, st) => st.scene.u),
+  speed: live('speed', (_f, st) => {
+    const v = derivativeRowAt(sceneSegment(st.scene), HERMITE_MATRIX, sceneT(st.scene), velocity);
+    return Math.hypot(v[0], v[1]);
+  }),
 };
 
 /** The helpers a step's equations are written with: slots for the TeX, `say` for the speech. */
@@ -314,3 +328,34 @@ export const catmullRomStep = neighbourStep(false);
 
 /** Cardinal splines: the same tangent times 1 − c. */
 export const cardinalStep = neighbourStep(true);
+
+/**
+ * The speed step: the point moves at |p′|, so equal steps of u cover |p′| Δu each; the cardinal
+ * tangent (1 − c)·½(p_{j+1} − p_{j−1}) is the speed at the knot, and c → 1 stops the point there.
+ */
+export const speedStep = (prefix: string): { tex: LectureTex; speech: Speech } =>
+  build(prefix, (k) => {
+    const { slot, say, s, idx, P } = k;
+    const body = [
+      `\\Delta s &\\approx |\\mathbf{p}'(u)|\\,\\Delta u \\\\`,
+      `|\\mathbf{p}'(u)| &= ${slot(Q.speed, 2, 'i')}, \\quad u = ${slot(Q.u, 3, 'i')} \\\\[4pt]`,
+      `\\mathbf{p}'(${idx(0)}) &= \\mathbf{m}_{${idx(0)}} = (1 - c)\\,\\tfrac{1}{2}\\,(${P(1)} - ${P(-1)}) \\\\`,
+      `|\\mathbf{m}_{${idx(0)}}| &= ${slot(Q.knotSpeed, 2, 'i')}, \\quad c = ${slot(Q.tension, 2, 'i')} \\\\[4pt]`,
+      `c \\to 1 &: \\mathbf{m} \\to 0, \\ \\text{a corner}`,
+    ];
+    say('the arc length covered, delta s, is about the speed, the length of p prime of u, times delta u');
+    say('the speed is ', s(Q.speed), ', at u equal to ', s(Q.u, 3));
+    say(
+      'p prime at knot ',
+      s(Q.index(0), 0),
+      ' is m ',
+      s(Q.index(0), 0),
+      ', 1 minus c, times one half of p ',
+      s(Q.index(1), 0),
+      ' minus p ',
+      s(Q.index(-1), 0),
+    );
+    say('its length is ', s(Q.knotSpeed), '; c equals ', s(Q.tension));
+    say('as c goes to 1, m goes to 0: the point stops at the knot, and the curve can turn a corner there');
+    return body;
+  });

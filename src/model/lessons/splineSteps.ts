@@ -7,7 +7,7 @@
 import { knotOf, type Spline } from '../spline/spline';
 import type { LectureStep } from './lessonStep';
 import { sideBySide } from './lessonStep';
-import { cardinalStep, catmullRomStep, centripetalStep, continuityStep, joinStep } from './splineLesson';
+import { cardinalStep, catmullRomStep, centripetalStep, continuityStep, joinStep, speedStep } from './splineLesson';
 
 const knot = knotOf;
 
@@ -91,6 +91,20 @@ export const SPLINE_STEPS: readonly LectureStep[] = [
     ruleControl: true,
     start: WAVE_START,
     ...sideBySide(cardinalStep),
+  },
+  {
+    // The tension step's curve and rule, pushed toward c = 1 (the slider goes on to it): the dots
+    // and the comb show what the tangents' length does, in one click (docs/lessons.md).
+    id: 'slow-knots',
+    title: 'Speed: equal t is not equal distance',
+    say: 'The point moves at speed |p′|: as c → 1 it slows to a stop at every knot, so equal steps of t bunch there (the larger dots) and equal distances do not; the comb’s teeth grow until a zero tangent turns a corner.',
+    ...SPLINE_STEP,
+    rule: { kind: 'cardinal', tension: 0.8 },
+    ruleControl: true,
+    start: WAVE_START,
+    dots: { n: 17 },
+    overlays: { comb: true, combScale: 0.1 },
+    ...sideBySide(speedStep),
   },
   {
     id: 'centripetal',

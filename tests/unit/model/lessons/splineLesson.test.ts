@@ -1,5 +1,5 @@
 /**
- * The splines lesson (steps 9–13): it follows the seed lecture, its links name the lesson, entering
+ * The splines lesson (steps 9–14): it follows the seed lecture, its links name the lesson, entering
  * a step sets up its curve and rule, and every typeset number is the spline's own.
  */
 import { describe, expect, it } from 'vitest';
@@ -21,6 +21,7 @@ import {
   stepAfter,
   stepAt,
   stepLabel,
+  stepNumber,
 } from '../../../../src/model/lessons/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../../../src/model/lessons/lessonContent';
 import { quantityKey, speechQuantities } from '../../../../src/model/lessons/speechWords';
@@ -30,24 +31,25 @@ import { defaultScene } from '../../../../src/model/state/scene';
 import type { SplineEdit } from '../../../../src/model/state/sceneEdit';
 import { createStore, initialState } from '../../../../src/model/state/store';
 
-const SPLINE_STEPS = [9, 10, 11, 12, 13];
+const SPLINE_STEPS = [9, 10, 11, 12, 13, 14];
 
 describe('the splines lesson follows the seed lecture', () => {
-  it('has five steps after the eight, counted within their lesson', () => {
+  it('has six steps after the eight, counted within their lesson', () => {
     expect(LECTURE_LENGTH).toBe(8);
-    expect(LAST_STEP).toBe(20); // the bases lesson follows (steps 14–20)
-    expect(STEPS.slice(9, 14).map((s) => s.title)).toEqual([
+    expect(LAST_STEP).toBe(21); // the bases lesson follows (steps 15–21)
+    expect(STEPS.slice(9, 15).map((s) => s.title)).toEqual([
       'Joining two segments',
       'C0, G1, C1',
       'Catmull-Rom: tangents from the neighbours',
       'Cardinal splines: tension',
+      'Speed: equal t is not equal distance',
       'Centripetal: no cusps, no loops',
     ]);
     expect(stepLabel(3)).toBe('3 / 8');
-    expect(stepLabel(10)).toBe('Splines 2 / 5');
-    expect(lessonOf(13).id).toBe('splines');
+    expect(stepLabel(10)).toBe('Splines 2 / 6');
+    expect(lessonOf(14).id).toBe('splines');
     expect(stepAfter(8, 1)).toBe(9); // the clicker goes on from the last slide
-    expect(stepAfter(13, 1)).toBe(14); // and on into the bases lesson
+    expect(stepAfter(14, 1)).toBe(15); // and on into the bases lesson
   });
 
   it('links say step=<id> (old links lesson=splines&step=k still read), read back to the same step; out-of-range steps are refused', () => {
@@ -87,9 +89,9 @@ describe('entering a splines step', () => {
     expect(store.state.scene.spline).toBe(before.spline);
   });
 
-  it('step 13’s curve loops under uniform Catmull-Rom and not under centripetal (what the step claims)', () => {
-    const start = stepAt(13).start;
-    if (!start) throw new Error('step 13 has a start spline');
+  it('the centripetal step’s curve loops under uniform Catmull-Rom and not under centripetal (what the step claims)', () => {
+    const start = stepAt(stepNumber('centripetal') ?? -1).start;
+    if (!start) throw new Error('the centripetal step has a start spline');
     const loops = (s: Spline) => segments(s).some((g) => selfIntersects(g, HERMITE_MATRIX));
     expect(loops({ ...start, rule: { kind: 'catmull-rom', alpha: 0 } })).toBe(true);
     expect(loops({ ...start, rule: { kind: 'catmull-rom', alpha: 0.5 } })).toBe(false);
