@@ -4,6 +4,7 @@
  * handle — and no control acts on a lecture key. Real keyboard input on the production build.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { stepNumber } from '../../src/model/lessons/lecture';
 import { PRESETS } from '../../src/model/state/presets';
 import { appState, type E2E, openApp, startE2E } from './harness';
 
@@ -198,7 +199,7 @@ describe('the clicker', () => {
     expect(seen[0]?.[2]).toBe('1 / 8');
     // the last PageDown goes on from the lecture into the splines lesson, and PageUp comes back
     expect(await step(page)).toBe(9);
-    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === 'Splines 1 / 5');
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === 'Splines 1 / 6');
     await page.keyboard.press('PageUp');
     expect(await step(page)).toBe(8);
     await page.context().close();
@@ -223,16 +224,16 @@ describe('each lesson keeps its scene across the clicker', () => {
     await page.context().close();
   });
 
-  it('step 13 by clicker equals step 13 by its link (the uneven knots whose uniform curve loops)', async () => {
-    const page = await openApp(e, '#step=tension');
+  it('the centripetal step by clicker equals it by its link (the uneven knots whose uniform curve loops)', async () => {
+    const page = await openApp(e, '#step=slow-knots');
     await page.focus('#step-next');
     await page.keyboard.press('PageDown');
     const clicked = await appState(page);
     await page.context().close();
     const linked = await openApp(e, '#step=centripetal');
     const opened = await appState(linked);
-    expect(clicked.step).toBe(13);
-    expect(opened.step).toBe(13);
+    expect(clicked.step).toBe(stepNumber('centripetal'));
+    expect(opened.step).toBe(stepNumber('centripetal'));
     expect(clicked.scene.spline).toEqual(opened.scene.spline);
     expect(clicked.scene.spline.knots.length).toBe(4);
     await linked.context().close();

@@ -108,10 +108,10 @@ describe('maths for assistive tech', () => {
   it('the clicker goes on from the lecture into the splines lesson, and each splines step is heard with its numbers', async () => {
     const page = await openApp(e, '#step=8');
     expect(await page.textContent('#step-next')).toBe('Next: Splines ▶');
-    for (let n = 9; n <= 13; n++) {
+    for (let n = 9; n <= 14; n++) {
       await page.keyboard.press('PageDown');
       await page.waitForFunction(
-        (k) => document.getElementById('step-indicator')?.textContent === `Splines ${k} / 5`,
+        (k) => document.getElementById('step-indicator')?.textContent === `Splines ${k} / 6`,
         n - 8,
       );
       const { scene } = await appState(page);
@@ -124,6 +124,7 @@ describe('maths for assistive tech', () => {
         `the jump in p prime is ${say3(measureJoin(sp, 1)?.c1 ?? Number.NaN)}`,
         `equals one half of ${pt(k[2]?.p)} minus ${pt(k[0]?.p)}; equals ${pt(m)}, the in and the out tangent`,
         `c equals ${say2(0.5)}`,
+        `c equals ${say2(0.8)}`,
         `out 1 equals d times m, equals ${pt(m)}`,
       ][n - 9];
       const texts = (await axTexts(page, '#step-panel')).join('\n');

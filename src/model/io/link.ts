@@ -274,7 +274,11 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
     fields.view ??
     (casteljau ? CASTELJAU_WORKSPACE : overlaysOpenDerivatives(overlays) ? OVERLAYS_WORKSPACE : undefined);
   const mode = fields.mode ?? defaultScene().mode;
-  let scene: Scene = splineScene(spline.value.spline, spline.value.u, mode);
+  // A link that gives no t (u) opens a step with its own t at it (`#step=basis-functions`), as
+  // the clicker does; a link that gives one keeps it (the link written in the step round-trips).
+  const given = sceneValues.has('t') || sceneValues.has('u');
+  const u = given ? spline.value.u : (COURSE.steps[step]?.t ?? spline.value.u);
+  let scene: Scene = splineScene(spline.value.spline, u, mode);
   if (basis?.ok) {
     // The segment the rows draw in their basis, stored as Hermite (the same curve).
     const g = hermiteOfRows(basis.value.g, basis.value.basis.matrix);
@@ -283,7 +287,7 @@ export function parseLink(hash: string, maxLength: number = MAX_LINK_LENGTH): Pa
       return fail(
         `g: in basis=${basis.value.basis.id} these rows give a curve beyond the canvas’s limits (points and tangents within ±1 000 000).`,
       );
-    scene = { ...lectureScene(g, spline.value.u, mode), basis: basis.value.basis };
+    scene = { ...lectureScene(g, u, mode), basis: basis.value.basis };
   }
   return {
     ok: true,

@@ -3,6 +3,8 @@
  * slides, and Explore, free exploration with everything on (not a lesson step: step 0). Each
  * record names its equations (lectureTex.ts, lectureSpeech.ts).
  */
+
+import { WORLD_FRAME } from '../state/scene';
 import {
   basisStepSpeech,
   coordinatesStepSpeech,
@@ -136,6 +138,11 @@ export const HERMITE_STEPS: readonly LectureStep[] = [
     movingPoint: true,
     weights: true,
     focus: ['step', 'basis'],
+    // Tip to tail at 0.6 on the lecture's curve, in the lecture's view: the four weighted arrows
+    // separate (at ½ p(t) is the origin and the chain walks out and back; at the default 0.3 the
+    // short H3·p′1 arrow hides under the p(t) disc).
+    t: 0.6,
+    view: WORLD_FRAME,
     tex: basisStepTex,
     speech: basisStepSpeech,
   },

@@ -78,6 +78,11 @@ export interface AppState {
   readonly playBy: PlayBy;
   /** The Derivatives workspace's canvas overlays: comb, osculating circle, bounding box (overlays.ts). */
   readonly overlays: DerivOverlays;
+  /**
+   * While a step with its own t is on screen (LectureStep.t): the t (u) and view its lesson had
+   * when it was entered, given back on leaving it for another step (store.ts); else null. Not saved.
+   */
+  readonly beforeStepT: { readonly u: number; readonly frame: WorldFrame } | null;
 }
 
 /** Something the user (or a test) wants to happen. */

@@ -3,7 +3,7 @@
  * listeners are told after every change (and only when something changed).
  */
 import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
-import { lessonFrame } from '../canvas/camera';
+import { fitFrame, handlesInFrame, lessonFrame } from '../canvas/camera';
 import { DOTS_OFF, withDots } from '../derivatives/dotsOptions';
 import { NO_OVERLAYS, withOverlays } from '../derivatives/overlays';
 import { basisSwitchRefusal } from '../exercises/basesExercises';
@@ -87,18 +87,8 @@ function reduceApp(s: AppState, intent: Intent): AppState {
       if (!Number.isInteger(intent.step)) return s;
       const step = Math.max(0, Math.min(LAST_STEP, intent.step));
       if (step === s.step) return s;
-      // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
-      // on screen. Each lesson keeps its own scene, and a step with its own curve sets it up
-      // (lessonScenes.ts).
-      const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
-      const moved = enteredScene(s.scene, s.lessonScenes, s.step, step);
-      const entered = { ...s, step, showWeights, scene: moved.scene, lessonScenes: moved.lessons };
-      // A bases step shows every row of G (they can lie outside the lecture's view); leaving the
-      // lesson returns to the lecture's view when the handles fit it.
-      const bases = lessonOf(step).id === 'bases';
-      const leaving = !bases && s.step > 0 && lessonOf(s.step).id === 'bases';
-      if (step === 0 || !(bases || leaving)) return entered;
-      return { ...entered, frame: lessonFrame(stepMode(entered).scene, s.frame, bases) };
+      const from = leftStepT(s, step);
+      return withStepT(from, enterStep(from, step));
     }
     case 'setBasis': {
       // In a lesson step the basis belongs to the step: asking for another moves to the bases
@@ -195,6 +185,10 @@ function reduceApp(s: AppState, intent: Intent): AppState {
         dots: intent.dots ?? s.dots,
         playBy: intent.playBy ?? s.playBy,
         overlays: intent.overlays ?? s.overlays,
+        // A link opens a step with its own t at the link's t (link.ts: the step's when it gives
+        // none) and in the step's view; there is no earlier t of the lesson to give back.
+        frame: step > 0 ? stepView(scene, stepAt(step).view, s.frame) : s.frame,
+        beforeStepT: null,
       };
     }
     case 'resetLesson': {
@@ -207,6 +201,52 @@ function reduceApp(s: AppState, intent: Intent): AppState {
   const scene = reduceScene(s.scene, intent);
   return scene === s.scene ? s : { ...s, scene };
 }
+
+/** Step `step` entered from `s` (the same step number checked by the caller): mode, weights, scene and view. */
+function enterStep(s: AppState, step: number): AppState {
+  // A lecture step decides the mode and the weights diagram; leaving to explore keeps what is
+  // on screen. Each lesson keeps its own scene, and a step with its own curve sets it up
+  // (lessonScenes.ts).
+  const showWeights = step > 0 ? stepAt(step).weights : s.showWeights;
+  const moved = enteredScene(s.scene, s.lessonScenes, s.step, step);
+  const entered = { ...s, step, showWeights, scene: moved.scene, lessonScenes: moved.lessons };
+  // A bases step shows every row of G (they can lie outside the lecture's view); leaving the
+  // lesson returns to the lecture's view when the handles fit it.
+  const bases = lessonOf(step).id === 'bases';
+  const leaving = !bases && s.step > 0 && lessonOf(s.step).id === 'bases';
+  if (step === 0 || !(bases || leaving)) return entered;
+  return { ...entered, frame: lessonFrame(stepMode(entered).scene, s.frame, bases) };
+}
+
+/**
+ * Leaving a step with its own t for step `to`: another lesson step gets back the t and view the
+ * lesson had before (a lecturer who scrubbed t in step 7, looked at step 8 and went back finds
+ * step 7 as they left it, and the lesson kept on leaving it holds that t); Explore keeps what is
+ * on screen, as it always does.
+ */
+function leftStepT(s: AppState, to: number): AppState {
+  const was = s.beforeStepT;
+  if (was === null || (to > 0 && stepAt(to).t !== undefined)) return s;
+  if (to === 0) return { ...s, beforeStepT: null };
+  return { ...s, scene: reduceScene(s.scene, { type: 'setU', u: was.u }), frame: was.frame, beforeStepT: null };
+}
+
+/**
+ * A step with its own t (LectureStep.t) opens at it, in its own view, on every entry (clicker,
+ * menu, embed API): like a slide, it looks the same each time it is shown, whatever t was
+ * scrubbed to there before. The t and view it replaces are kept for leftStepT.
+ */
+function withStepT(from: AppState, next: AppState): AppState {
+  const own = next.step > 0 ? stepAt(next.step) : null;
+  if (own?.t === undefined) return next;
+  const beforeStepT = from.beforeStepT ?? { u: next.scene.u, frame: next.frame };
+  const scene = reduceScene(next.scene, { type: 'setU', u: own.t });
+  return { ...next, scene, frame: stepView(scene, own.view, next.frame), beforeStepT };
+}
+
+/** A step's own view for `scene`: `view` when every handle is inside it, else the handles' fit (none hides). */
+const stepView = (scene: Scene, view: LectureStep['view'], frame: AppState['frame']): AppState['frame'] =>
+  view === undefined ? frame : handlesInFrame(scene, view) ? view : fitFrame(scene);
 
 /**
  * The scene a link or a file opens in step `step`: its own spline and rule, except that the
@@ -315,6 +355,7 @@ export const initialState = (scene: Scene): AppState => ({
   dots: DOTS_OFF,
   playBy: 't',
   overlays: NO_OVERLAYS,
+  beforeStepT: null,
 });
 
 /** Create a store holding `initial`. */

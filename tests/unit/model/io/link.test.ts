@@ -192,6 +192,12 @@ describe('the README grammar', () => {
           expect(r.ok, hash).toBe(true);
           if (!r.ok) return;
           const d = defaultScene();
+          const step =
+            f.step === undefined
+              ? 0
+              : /^[0-9]+$/.test(f.step)
+                ? stepNumber(NUMBERED_STEPS.hermite[Number(f.step)] ?? '')
+                : stepNumber(f.step);
           const pt = (
             p: [string, string] | undefined,
             fallback: readonly [number, number],
@@ -204,15 +210,11 @@ describe('the README grammar', () => {
                 dp0: pt(f.dp0, sceneSegment(d).dp0),
                 dp1: pt(f.dp1, sceneSegment(d).dp1),
               },
-              f.t === undefined ? sceneT(d) : meaning(f.t),
+              // no t: a step with its own t opens at it (basis-functions), any other at the default
+              f.t === undefined ? (STEPS[step ?? 0]?.t ?? sceneT(d)) : meaning(f.t),
               f.mode ?? d.mode,
             ),
-            step:
-              f.step === undefined
-                ? 0
-                : /^[0-9]+$/.test(f.step)
-                  ? stepNumber(NUMBERED_STEPS.hermite[Number(f.step)] ?? '')
-                  : stepNumber(f.step),
+            step,
             projector: f.projector === '1',
             exercise: f.ex ?? null,
           });
