@@ -42,17 +42,21 @@ const stats = (xs) =>
  * Open the app (`renderer2d`: with #renderer=2d) and put a spline of `segments` segments on it
  * through the store (1 000 knots are more than a 2 000-character link holds).
  */
-async function open(context, url, segments, renderer2d = false) {
+async function open(context, url, segments, renderer2d = false, overlays = null) {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(`${url}${renderer2d ? '#renderer=2d' : ''}`);
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming);
-  await page.evaluate((scene) => {
-    const app = window.hermiteLab;
-    app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
-    app.store.dispatch({ type: 'setScene', scene: { ...scene, basis: app.store.state.scene.basis } });
-    app.drawNow();
-  }, splineScene(segments));
+  await page.evaluate(
+    ({ overlays, ...scene }) => {
+      const app = window.hermiteLab;
+      app.store.dispatch({ type: 'setFrame', frame: { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 } });
+      app.store.dispatch({ type: 'setScene', scene: { ...scene, basis: app.store.state.scene.basis } });
+      if (overlays) app.store.dispatch({ type: 'overlays', change: overlays });
+      app.drawNow();
+    },
+    { ...splineScene(segments), overlays },
+  );
   await page.waitForTimeout(200);
   return page;
 }
@@ -170,6 +174,40 @@ export async function benchSplineDragRows(context, url, prefix) {
       `  ${prefix}100-segment drag, GL / Canvas 2D frame ms median / p95`,
       `${f(glDrag.frameMs.median)} / ${f(glDrag.frameMs.p95)}; ${f(c2dDrag.frameMs.median)} / ${f(c2dDrag.frameMs.p95)}`,
       '',
+    ],
+  ];
+}
+
+/**
+ * The curvature comb's rows (docs/derivatives.md, "Overlays"), not part of the full bench: the
+ * 100-segment pointer drag and the 1 000-segment Play of benchSplines with the comb on, GL and
+ * (drag) Canvas 2D, against the same targets. Run with scripts/bench-comb.mjs.
+ */
+export async function benchCombRows(context, url) {
+  const f = (x) => (Number.isFinite(x) ? x.toFixed(3) : '—');
+  const comb = { comb: true };
+  const gl100 = await open(context, url, 100, false, comb);
+  const glDrag = await pointerDragKnot(gl100, 50);
+  await gl100.close();
+  const c2d100 = await open(context, url, 100, true, comb);
+  const c2dDrag = await pointerDragKnot(c2d100, 50);
+  await c2d100.close();
+  const gl1000 = await open(context, url, 1000, false, comb);
+  const play = await playFrames(gl1000);
+  await gl1000.close();
+  return [
+    [
+      '  comb on, 100 segments, pointer drag of knot 50: GL frame ms median / p95',
+      `${f(glDrag.frameMs.median)} / ${f(glDrag.frameMs.p95)} (${glDrag.frames} frames)`,
+      'p95 ≤ 16',
+      glDrag.frameMs.p95 <= 16,
+    ],
+    ['  same drag, Canvas 2D: frame ms median / p95', `${f(c2dDrag.frameMs.median)} / ${f(c2dDrag.frameMs.p95)}`, ''],
+    [
+      '  comb on, 1 000 segments, Play (u animates): frame ms median / p95',
+      `${f(play.median)} / ${f(play.p95)} (${play.n} frames in 4 s)`,
+      'p95 ≤ 33',
+      play.p95 <= 33,
     ],
   ];
 }

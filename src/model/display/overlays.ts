@@ -34,21 +34,19 @@ export const OVERLAY_COLOR = {
   bbox: '#5F5F58',
 } as const;
 
-/** Samples (intervals) of t per segment for the comb: at least this many up to COMB_BUDGET / it segments. */
+/**
+ * Samples (intervals) of t per segment for the comb, on every segment however long the spline
+ * (docs/derivatives.md): the GPU draws only the segments a frame redraws (combRenderer.ts).
+ */
 export const COMB_SAMPLES = 128;
-/** Comb samples a whole curve may use before its segments get fewer each (software GL pays per vertex). */
-export const COMB_BUDGET = 64 * COMB_SAMPLES;
-/** Fewest comb samples per segment, however long the spline. */
-const MIN_COMB_SAMPLES = 8;
 /**
  * The longest tooth, CSS px: near a cusp κ grows without bound, and a tooth longer than this
  * would cross the canvas. Teeth are clamped to it (keeping their direction).
  */
 export const COMB_MAX_TOOTH_CSS = 120;
 
-/** Comb samples per segment for a curve of `count` segments. */
-export const combSamplesFor = (count: number): number =>
-  count <= COMB_BUDGET / COMB_SAMPLES ? COMB_SAMPLES : Math.max(MIN_COMB_SAMPLES, Math.floor(COMB_BUDGET / count));
+/** Comb samples per segment for a curve of `count` segments: COMB_SAMPLES, whatever the count. */
+export const combSamplesFor = (_count: number): number => COMB_SAMPLES;
 
 /** The comb: teeth at `samples + 1` values of t per segment, joined by the outline through their tips. */
 export interface DisplayComb {

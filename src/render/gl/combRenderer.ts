@@ -3,15 +3,20 @@
  * TRIANGLES whose every vertex comb.vert evaluates from gl_VertexID, the curve's segment data (a
  * segment texture of its own, segmentBuffer.ts: uploaded only where segments changed) and the
  * same basis matrix as the curve. No vertex buffer, no per-frame vertex upload: per frame only
- * uniforms and the changed segments. `bindCapture` is the seam the transform-feedback parity test
- * uses (combCapture.ts).
+ * uniforms and the changed segments. Every segment has its 128 teeth however long the spline, so
+ * a frame draws only the runs of segments whose comb reaches into the rectangle it redraws (or
+ * the canvas): gl_VertexID starts at drawArrays' `first`, so a run is one range of ids
+ * (combBoxes.ts). `bindCapture` is the seam the transform-feedback parity test uses
+ * (combCapture.ts).
  *
- * Allocation convention: the program, the vertex array and the segment texture are made once;
- * `draw` allocates nothing.
+ * Allocation convention: the program, the vertex array, the segment texture and the run list are
+ * made once (the runs grow with the most segments seen); `draw` allocates nothing.
  */
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
+import { createCombBoxes } from './combBoxes';
+import { createRect, type DamageRect, runsWhere } from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer } from './segmentBuffer';
@@ -24,10 +29,25 @@ const GEOMETRY_UNIT = 4;
 /** Vertices of a comb of `segments` segments with `samples` intervals each (6 per piece). */
 export const combVertices = (segments: number, samples: number): number => segments * 6 * (2 * samples + 1);
 
+/** Device px a piece reaches past its ends and sides beyond its half-width: comb.vert's AA_PAD_PX, plus float32's slack. */
+const PIECE_PAD_PX = 2;
+/** Runs of segments at most this many apart are drawn as one (damage.ts runsWhere). */
+const RUN_GAP = 4;
+
 /** The comb renderer. */
 export interface CombRenderer {
-  /** Draw `comb` (on or not: the caller asks) into the bound framebuffer; returns the segment bytes uploaded. */
-  draw(comb: DisplayComb, worldToClip: Float32Array, dpr: number): number;
+  /**
+   * Draw `comb` (on or not: the caller asks) into the bound framebuffer, only the segments that
+   * reach into `clip` (device px, bottom-up; null: the canvas); returns the segment bytes uploaded.
+   */
+  draw(comb: DisplayComb, worldToClip: Float32Array, dpr: number, clip?: DamageRect | null): number;
+  /**
+   * Grow `damage` by the old and new places of the comb's segments that changed since the last
+   * call; false when the comb must be drawn whole (its segment count or basis changed).
+   */
+  damage(comb: DisplayComb, worldToClip: Float32Array, dpr: number, damage: DamageRect): boolean;
+  /** Vertices the last `draw` ran (the culled comb's cost). */
+  readonly drawnVertices: number;
   /**
    * Bind the comb program with `comb`'s uniforms and segments, as `draw` would, and return its
    * vertex count: what combCapture.ts runs under transform feedback.
@@ -45,6 +65,10 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
   const buffer = createSegmentBuffer(gl);
   const basis = new Float32Array(16);
+  const boxes = createCombBoxes();
+  const canvas = createRect();
+  let runs = new Int32Array(0);
+  let drawnVertices = 0;
   const u = {
     basis: program.uniform('u_basis'),
     samples: program.uniform('u_samples'),
@@ -79,15 +103,62 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     return uploaded;
   }
 
+  /** How far a segment's comb reaches past its curve's box, device px: the longest tooth, then the pieces' half-width and caps. */
+  const reachPx = (c: DisplayComb, m: Float32Array, dpr: number): number =>
+    c.maxTooth * Math.abs((m[0] ?? 0) * 0.5 * gl.drawingBufferWidth) +
+    (Math.max(c.toothWidthCss, c.outlineWidthCss) * dpr) / 2 +
+    PIECE_PAD_PX;
+
+  // The clip and view of the `draw` under way, for `hit` (no closure made per frame).
+  let hitClip: DamageRect = canvas;
+  let hitM: Float32Array = new Float32Array(4);
+  let hitReach = 0;
+  const hit = (i: number): boolean =>
+    boxes.hits(i, hitClip, hitM, gl.drawingBufferWidth, gl.drawingBufferHeight, hitReach);
+
   return {
-    draw(c, worldToClip, dpr) {
+    get drawnVertices() {
+      return drawnVertices;
+    },
+    draw(c, worldToClip, dpr, clip = null) {
       const uploaded = bind(c, worldToClip, dpr);
+      const W = gl.drawingBufferWidth;
+      const H = gl.drawingBufferHeight;
+      const n = buffer.count;
+      hitReach = reachPx(c, worldToClip, dpr);
+      boxes.sync(c.segments, c.basis, null, worldToClip, W, H, hitReach);
+      canvas[0] = 0;
+      canvas[1] = 0;
+      canvas[2] = W;
+      canvas[3] = H;
+      hitClip = clip ?? canvas;
+      hitM = worldToClip;
+      if (runs.length < 2 * n) runs = new Int32Array(2 * n);
+      const count = runsWhere(n, hit, runs, RUN_GAP);
       gl.enable(gl.BLEND);
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      gl.drawArrays(gl.TRIANGLES, 0, combVertices(buffer.count, c.samples));
+      const perSegment = combVertices(1, c.samples);
+      drawnVertices = 0;
+      for (let r = 0; r < count; r++) {
+        const first = runs[2 * r] ?? 0;
+        const end = runs[2 * r + 1] ?? 0;
+        gl.drawArrays(gl.TRIANGLES, first * perSegment, (end - first) * perSegment);
+        drawnVertices += (end - first) * perSegment;
+      }
       gl.bindVertexArray(null);
       return uploaded;
+    },
+    damage(c, worldToClip, dpr, rect) {
+      return boxes.sync(
+        c.segments,
+        c.basis,
+        rect,
+        worldToClip,
+        gl.drawingBufferWidth,
+        gl.drawingBufferHeight,
+        reachPx(c, worldToClip, dpr),
+      );
     },
     bindCapture(c, worldToClip, dpr) {
       bind(c, worldToClip, dpr);

@@ -1,23 +1,30 @@
 /**
  * The curvature overlays of a display list on the GPU (docs/derivatives.md, "Overlays"): the comb
  * (combRenderer.ts), the osculating circle with its centre and the bounding box
- * (shapeRenderer.ts), drawn over the curves and under the marks. `same` tells the GL renderer
- * whether the overlays are the last frame's, so that a partial redraw (damage.ts) is only taken
- * when they did not move: an overlay that changed makes the frame draw whole.
+ * (shapeRenderer.ts), drawn over the curves and under the marks. `damage` tells the GL renderer
+ * where the overlays changed, so that a partial redraw (damage.ts) is taken when it can: the
+ * comb's segments that changed (a knot drag) damage their old and new places, and the comb is
+ * drawn only where the frame redraws; any other change (a toggle, the comb's scale, the circle
+ * at a new t, the box) makes the frame draw whole.
  *
- * Allocation convention: everything is made once; `same` and `draw` allocate nothing.
+ * Allocation convention: everything is made once; `damage` and `draw` allocate nothing.
  */
-import type { Geometry, Mat4 } from '../../math/hermite';
 import type { DisplayOverlays } from '../../model/display/overlays';
 import { createCombRenderer } from './combRenderer';
+import type { DamageRect } from './damage';
 import { createShapeRenderer } from './shapeRenderer';
 
 /** The overlays renderer. */
 export interface OverlayRenderer {
-  /** Are `o` (in the view `worldToClip`, at `dpr`) the overlays drawn last time? Remembers them for the next call. */
-  same(o: DisplayOverlays, worldToClip: Float32Array, dpr: number): boolean;
-  /** Draw the overlays that are on; returns the comb's segment bytes uploaded. */
-  draw(o: DisplayOverlays, worldToClip: Float32Array, dpr: number): number;
+  /**
+   * Grow `damage` by where `o` (in the view `worldToClip`, at `dpr`) differs from the overlays
+   * drawn last time; false when the frame must be drawn whole. Remembers them for the next call.
+   */
+  damage(o: DisplayOverlays, worldToClip: Float32Array, dpr: number, damage: DamageRect): boolean;
+  /** Draw the overlays that are on (the comb only where it reaches into `clip`, device px; null: everywhere); returns the comb's segment bytes uploaded. */
+  draw(o: DisplayOverlays, worldToClip: Float32Array, dpr: number, clip: DamageRect | null): number;
+  /** Vertices the comb's last draw ran. */
+  readonly combVertices: number;
   dispose(): void;
 }
 
@@ -29,15 +36,16 @@ export function createOverlayRenderer(gl: WebGL2RenderingContext): OverlayRender
   const comb = createCombRenderer(gl);
   const shapes = createShapeRenderer(gl);
   const seen = new Float64Array(SEEN).fill(Number.NaN);
-  let seenSegments: readonly Geometry[] | null = null;
-  let seenBasis: Mat4 | null = null;
 
   // World → device px, bottom-up, from the clip map: ((world · s + o) · ½ + ½) · size.
   const pxX = (wx: number, m: Float32Array) => ((wx * (m[0] ?? 0) + (m[2] ?? 0)) * 0.5 + 0.5) * gl.drawingBufferWidth;
   const pxY = (wy: number, m: Float32Array) => ((wy * (m[1] ?? 0) + (m[3] ?? 0)) * 0.5 + 0.5) * gl.drawingBufferHeight;
 
   return {
-    same(o, m, dpr) {
+    get combVertices() {
+      return comb.drawnVertices;
+    },
+    damage(o, m, dpr, rect) {
       const c = o.comb;
       let same = true;
       let k = 0;
@@ -49,9 +57,7 @@ export function createOverlayRenderer(gl: WebGL2RenderingContext): OverlayRender
       put(o.osc.on ? 1 : 0);
       put(o.bbox.on ? 1 : 0);
       if (c.on) {
-        if (seenSegments !== c.segments || seenBasis !== c.basis) same = false;
-        seenSegments = c.segments;
-        seenBasis = c.basis;
+        if (!comb.damage(c, m, dpr, rect)) same = false;
         put(c.samples);
         put(c.scale);
         put(c.maxTooth);
@@ -77,9 +83,9 @@ export function createOverlayRenderer(gl: WebGL2RenderingContext): OverlayRender
       }
       return same;
     },
-    draw(o, m, dpr) {
+    draw(o, m, dpr, clip) {
       let uploaded = 0;
-      if (o.comb.on) uploaded = comb.draw(o.comb, m, dpr);
+      if (o.comb.on) uploaded = comb.draw(o.comb, m, dpr, clip);
       const b = o.bbox;
       if (b.on) shapes.rect(pxX(b.x0, m), pxY(b.y0, m), pxX(b.x1, m), pxY(b.y1, m), (b.widthCss * dpr) / 2, b.color);
       const c = o.osc;

@@ -124,7 +124,7 @@ export function createGlRenderer(
     // The dots over their curve, from its segment texture (dotsRenderer.ts), under the marks.
     const dotBytes = dots.draw(list, view, worldToClip, curve.geometryTexture(list.dots.curve));
     observer?.uploaded('dots', dotBytes);
-    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr);
+    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr, clipRect);
     if (combBytes > 0) observer?.uploaded('curve', combBytes);
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
@@ -302,9 +302,10 @@ export function createGlRenderer(
       // Dots that changed draw the frame whole (dotsRenderer.ts: their old places are not known).
       const dotsChanged = dots.changed(list);
       let partial = sameView(list, view) && !dotsChanged && drawn;
-      // Overlays that moved (a new t moves the circle, a drag the comb) are drawn whole.
-      if (!overlays.same(list.overlays, worldToClip, view.dpr)) partial = false;
       clearRect(damage);
+      // The comb's changed segments damage their old and new places; any other overlay that
+      // moved (a new t moves the circle) draws the frame whole.
+      if (!overlays.damage(list.overlays, worldToClip, view.dpr, damage)) partial = false;
       // Each curve: the old and new places of its changed segments (or it must be drawn whole).
       // Curves first: a frame drawn whole needs no mark's damage measured.
       for (let i = 0; i < list.curveCount && partial; i++) {

@@ -11,6 +11,7 @@ import { tightBoundsInto } from '../../../../src/math/features';
 import { type Geometry, HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { fitView } from '../../../../src/math/space';
 import { vec2 } from '../../../../src/math/vec';
+import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
 import { type DerivOverlays, NO_OVERLAYS, withOverlays } from '../../../../src/model/derivatives/overlays';
 import { createDisplayList, fillDisplayList } from '../../../../src/model/display/display';
 import {
@@ -23,6 +24,7 @@ import {
 import { stateSvg } from '../../../../src/model/figures/figures';
 import { figureTexts } from '../../../../src/model/figures/figureText';
 import { sceneTikz } from '../../../../src/model/figures/figureTikz';
+import { splineOf } from '../../../../src/model/spline/spline';
 import type { AppState } from '../../../../src/model/state/intents';
 import { lectureScene, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { initialState } from '../../../../src/model/state/store';
@@ -78,11 +80,31 @@ describe('the overlays in the display list', () => {
     }
   });
 
-  it('long splines share a budget of samples (at least 8 per segment)', () => {
-    expect(combSamplesFor(1)).toBe(128);
-    expect(combSamplesFor(64)).toBe(128);
-    expect(combSamplesFor(128)).toBe(64);
-    expect(combSamplesFor(999)).toBe(8);
+  it('every segment of a long spline gets the 128 samples (1, 64, 100 and 1 000 segments)', () => {
+    for (const n of [1, 64, 65, 100, 1000]) {
+      // Closed: n knots are n segments (a spline holds at most 1 000 knots).
+      const knots = Array.from({ length: Math.max(n, 2) }, (_, i) => ({
+        p: [2 * Math.cos((2 * Math.PI * i) / n), Math.sin((2 * Math.PI * i) / n) + 0.1 * Math.sin(i * 0.9)] as [
+          number,
+          number,
+        ],
+        in: [0, 0] as [number, number],
+        out: [0, 0] as [number, number],
+        join: 'C1' as const,
+      }));
+      const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0.5 }, n > 1);
+      if (!made.ok) throw new Error(made.errors.join(' '));
+      const state: AppState = {
+        ...initialState({ spline: made.value, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }),
+        overlays: withOverlays(NO_OVERLAYS, { comb: true }),
+      };
+      const c = fillDisplayList(createDisplayList(), state, view).overlays.comb;
+      expect(c.segments.length, `${n} segments`).toBe(n);
+      expect(c.samples, `${n} segments`).toBeGreaterThanOrEqual(128);
+      expect(combSamplesFor(n)).toBeGreaterThanOrEqual(128);
+      // The CPU's teeth (Canvas 2D, SVG, TikZ) as many: samples + 1 per segment.
+      expect(combSamplesInto(c, new Float64Array(0)).length).toBe(COMB_SAMPLE_FLOATS * (c.samples + 1) * n);
+    }
   });
 
   it('the circle sits at p + n/κ with radius 1/|κ| at the scene’s t, and follows t', () => {

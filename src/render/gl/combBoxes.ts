@@ -1,0 +1,99 @@
+/**
+ * Where each segment's curvature comb can reach (docs/derivatives.md, "Overlays"), so that a
+ * frame draws only the comb segments that reach into the rectangle it redraws (damage.ts): Play
+ * redraws round the moving point, a knot drag round the segments that changed. Every segment has
+ * 128 teeth however long the spline, so drawing every segment's comb each frame would cost
+ * software GL ~1.5 million vertices at 1 000 segments.
+ *
+ * A segment's comb lies within its tight box (world units, math/features.ts) grown by the longest
+ * tooth, then by the strokes' half-width and caps (the caller's `reachPx`, device px). Boxes are
+ * kept per segment by identity (segments are immutable): a drag frame recomputes the ones that
+ * changed, a Play frame none.
+ *
+ * Allocation convention: the box array grows (doubling) with the most segments seen, never per frame.
+ */
+import { type Derivative, derivativeInto } from '../../math/derivative';
+import { tightBoundsInto } from '../../math/features';
+import type { Geometry, Mat4 } from '../../math/hermite';
+import { vec4 } from '../../math/vec';
+import { addBox, type DamageRect, overlaps, pxX, pxY } from './damage';
+
+/** The per-segment reach of one comb. */
+export interface CombBoxes {
+  /**
+   * Bring the boxes up to `segs` in `basis`. With `damage`, grow it by the old and the new reach
+   * (device px on a w × h buffer through `m`, `reachPx` beyond the teeth) of every segment that
+   * changed. False when the segments are all new (another count or basis, or the first call):
+   * the caller then draws the frame whole.
+   */
+  sync(
+    segs: readonly Geometry[],
+    basis: Mat4,
+    damage: DamageRect | null,
+    m: ArrayLike<number>,
+    w: number,
+    h: number,
+    reachPx: number,
+  ): boolean;
+  /** Does segment `i`'s comb (last `sync`) reach into `clip` (device px, as `sync`)? */
+  hits(i: number, clip: DamageRect, m: ArrayLike<number>, w: number, h: number, reachPx: number): boolean;
+}
+
+/** Create an empty set of comb boxes. */
+export function createCombBoxes(): CombBoxes {
+  let boxes = new Float64Array(0); // [x0, y0, x1, y1] per segment, world units, with the tooth
+  let held: (Geometry | undefined)[] = [];
+  let last: readonly Geometry[] | null = null;
+  let lastBasis: Mat4 | null = null;
+  const d: Derivative = { x: vec4(), y: vec4() };
+  const one = new Float64Array(4);
+
+  const px = new Float64Array(4);
+  /** Segment i's box in device px, grown by `reachPx`, into `px` (ordered: the view may flip an axis). */
+  const pxBox = (i: number, m: ArrayLike<number>, w: number, h: number, reachPx: number): Float64Array => {
+    const ax = pxX(boxes[4 * i] ?? 0, m, w);
+    const bx = pxX(boxes[4 * i + 2] ?? 0, m, w);
+    const ay = pxY(boxes[4 * i + 1] ?? 0, m, h);
+    const by = pxY(boxes[4 * i + 3] ?? 0, m, h);
+    px[0] = Math.min(ax, bx) - reachPx;
+    px[1] = Math.min(ay, by) - reachPx;
+    px[2] = Math.max(ax, bx) + reachPx;
+    px[3] = Math.max(ay, by) + reachPx;
+    return px;
+  };
+  const addPx = (r: DamageRect, i: number, m: ArrayLike<number>, w: number, h: number, reachPx: number) => {
+    const b = pxBox(i, m, w, h, reachPx);
+    addBox(r, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
+  };
+
+  return {
+    sync(segs, basis, damage, m, w, h, reachPx) {
+      if (segs === last && basis === lastBasis) return true;
+      const n = segs.length;
+      const fresh = last === null || basis !== lastBasis || n !== last.length;
+      if (boxes.length < 4 * n) {
+        let size = Math.max(4, boxes.length);
+        while (size < 4 * n) size *= 2;
+        boxes = new Float64Array(size);
+        held = new Array(n);
+      }
+      if (fresh) held.fill(undefined);
+      for (let i = 0; i < n; i++) {
+        const g = segs[i];
+        if (!g || held[i] === g) continue;
+        if (damage && !fresh) addPx(damage, i, m, w, h, reachPx);
+        held[i] = g;
+        tightBoundsInto(derivativeInto(g, basis, d), one);
+        for (let k = 0; k < 4; k++) boxes[4 * i + k] = one[k] ?? 0;
+        if (damage && !fresh) addPx(damage, i, m, w, h, reachPx);
+      }
+      last = segs;
+      lastBasis = basis;
+      return !fresh;
+    },
+    hits(i, clip, m, w, h, reachPx) {
+      const b = pxBox(i, m, w, h, reachPx);
+      return overlaps(clip, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
+    },
+  };
+}

@@ -1,0 +1,148 @@
+/**
+ * A long spline's curvature comb on the GPU (docs/derivatives.md, "Overlays"): every segment has
+ * its 128 teeth (transform feedback over 100 segments against the CPU maths), and a frame draws
+ * only the segments whose comb reaches into what it redraws — Play and a knot drag with the comb
+ * on are partial frames that match a whole frame pixel for pixel.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import { combToothInto } from '../../src/math/comb';
+import { derivativeOf, pointAt } from '../../src/math/derivative';
+import { HERMITE_MATRIX } from '../../src/math/hermite';
+import { fitView, type View, worldToClipParams } from '../../src/math/space';
+import { vec2 } from '../../src/math/vec';
+import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
+import { NO_OVERLAYS, withOverlays } from '../../src/model/derivatives/overlays';
+import { createDisplayList, fillDisplayList } from '../../src/model/display/display';
+import { COMB_SAMPLES } from '../../src/model/display/overlays';
+import type { Spline } from '../../src/model/spline/spline';
+import { withKnotMoved } from '../../src/model/spline/splineEdit';
+import type { AppState } from '../../src/model/state/intents';
+import { WORLD_FRAME } from '../../src/model/state/scene';
+import { initialState } from '../../src/model/state/store';
+import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
+import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
+import { createRect } from '../../src/render/gl/damage';
+import { createGlRenderer, DEFAULT_CURVE_SEGMENTS } from '../../src/render/gl/renderer';
+import { drawCounters, makeCanvas, readAll, webgl2 } from './glHelpers';
+import { makeSpline } from './splineHelpers';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+type P = [number, number];
+// Large enough that a drag's damage (four segments and their 120 px teeth) is under half of it.
+const W = 1200;
+const H = 800;
+const view: View = fitView(WORLD_FRAME, W, H, 1);
+const wave = makeSpline(
+  Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.7)]),
+  { kind: 'catmull-rom', alpha: 0.5 },
+);
+const stateOf = (spline: Spline, u: number): AppState => ({
+  ...initialState({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE }),
+  overlays: withOverlays(NO_OVERLAYS, { comb: true }),
+});
+
+describe('a 100-segment comb', () => {
+  it('has 128 samples on every segment, and comb.vert’s points and tips equal the CPU maths (transform feedback)', () => {
+    const gl = webgl2(makeCanvas(64, 64));
+    const renderer = createCombRenderer(gl);
+    const comb = fillDisplayList(createDisplayList(), stateOf(wave, 0.5), view).overlays.comb;
+    expect(comb.segments.length).toBe(100);
+    const S = comb.samples;
+    expect(S).toBeGreaterThanOrEqual(COMB_SAMPLES);
+    const out = captureComb(gl, renderer, comb, new Float32Array([0.4, 0.4, 0, 0]));
+    expect(out.length).toBe(combVertices(100, S) * COMB_CAPTURE_STRIDE);
+    const perSegment = 6 * (2 * S + 1);
+    const p = vec2();
+    const tooth = vec2();
+    let maxBase = 0;
+    let maxTip = 0;
+    let teeth = 0;
+    comb.segments.forEach((g, i) => {
+      const d = derivativeOf(g, HERMITE_MATRIX);
+      for (let v = 0; v < perSegment; v++) {
+        const piece = Math.floor(v / 6);
+        const corner = v % 6;
+        const k = piece <= S ? piece : piece - S - 1 + (corner === 1 || corner === 4 || corner === 5 ? 1 : 0);
+        if (piece <= S && corner === 0) teeth++;
+        pointAt(d, k / S, p);
+        combToothInto(d, k / S, comb.scale, comb.maxTooth, tooth);
+        const o = (i * perSegment + v) * COMB_CAPTURE_STRIDE;
+        const at = (j: number) => out[o + j] ?? Number.NaN;
+        maxBase = Math.max(maxBase, Math.abs(at(0) - p[0]), Math.abs(at(1) - p[1]));
+        maxTip = Math.max(maxTip, Math.abs(at(2) - p[0] - tooth[0]), Math.abs(at(3) - p[1] - tooth[1]));
+      }
+    });
+    console.info(
+      `100-segment comb parity: ${teeth} teeth, max |Δp| ${maxBase.toExponential(2)}, max |Δtip| ${maxTip.toExponential(2)}`,
+    );
+    expect(teeth).toBe(100 * (S + 1));
+    expect(maxBase).toBeLessThan(1e-5);
+    expect(maxTip).toBeLessThan(5e-5);
+    renderer.dispose();
+  });
+
+  it('draws only the segments whose comb reaches into the clip', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createCombRenderer(gl);
+    const comb = fillDisplayList(createDisplayList(), stateOf(wave, 0.5), view).overlays.comb;
+    const m = worldToClipParams(view, new Float32Array(4));
+    renderer.draw(comb, m, 1);
+    expect(renderer.drawnVertices).toBe(combVertices(100, comb.samples));
+    // A 20 px square in the middle of the canvas: the teeth within 120 px of it, a few segments.
+    const clip = createRect();
+    clip.set([W / 2 - 10, H / 2 - 10, W / 2 + 10, H / 2 + 10]);
+    renderer.draw(comb, m, 1, clip);
+    expect(renderer.drawnVertices).toBeGreaterThan(0);
+    expect(renderer.drawnVertices).toBeLessThan(combVertices(40, comb.samples));
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+
+  it('Play and knot drags with the comb on are partial frames that match a whole frame pixel for pixel', async () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const counts = drawCounters();
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, counts);
+    const list = createDisplayList();
+    let spline = wave;
+    renderer.draw(fillDisplayList(list, stateOf(spline, 0.5), view), view);
+    expect(counts.drawnPixels).toBe(W * H);
+    const fullDraw = (): Uint8Array => {
+      const fresh = createGlRenderer(gl);
+      fresh.draw(list, view);
+      const pixels = readAll(gl);
+      fresh.dispose();
+      return pixels;
+    };
+    const frames: [string, () => void][] = [
+      ...[0.52, 0.56, 40.2, 40.3].map((u): [string, () => void] => [
+        `u = ${u}`,
+        () => renderer.draw(fillDisplayList(list, stateOf(spline, u), view), view),
+      ]),
+      ...[50, 50, 51, 97].map((k, i): [string, () => void] => [
+        `knot ${k} drag ${i}`,
+        () => {
+          const p = spline.knots[k]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, k, [p[0] + 0.01 * (i % 2 ? 1 : -1), p[1] + 0.04]);
+          renderer.draw(fillDisplayList(list, stateOf(spline, 40.3), view), view);
+        },
+      ]),
+    ];
+    for (const [name, draw] of frames) {
+      const before = counts.partialFrames;
+      draw();
+      expect(counts.partialFrames, `${name} is a partial frame`).toBe(before + 1);
+      expect(counts.drawnPixels, `${name} redraws less than half the canvas`).toBeLessThanOrEqual(0.5 * W * H);
+      await new Promise((r) => requestAnimationFrame(r));
+      const kept = readAll(gl);
+      const whole = fullDraw();
+      let differing = 0;
+      for (let i = 0; i < kept.length; i++) if (Math.abs((kept[i] ?? 0) - (whole[i] ?? 0)) > 1) differing++;
+      expect(differing, `${name}: bytes that differ from a whole frame`).toBe(0);
+    }
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
