@@ -11,7 +11,10 @@
  * - Loop: p(t₁) = p(t₂), t₁ < t₂. Dividing p(t₂) − p(t₁) by t₂ − t₁ leaves
  *   A(σ² − π) + Bσ + C = 0 with σ = t₁ + t₂, π = t₁t₂; crossing with A leaves σ alone (see
  *   `loopOf`), then t₁, t₂ are the roots of z² − σz + π: a closed form.
- * - Extrema: x′ = 0 and y′ = 0 with a sign change (quadratics).
+ * - Extrema: x′ = 0 and y′ = 0 with a sign change (quadratics). At a cusp p′ = 0, so x′ = y′ = 0
+ *   there too: an extremum (or an inflection) that is part of a cusp — `partOfCusp`: the point
+ *   stays within the cusp tolerance's speed all the way from the cusp to it — or lies on a loop
+ *   collapsing into one is the cusp, not a feature of its own.
  *
  * Allocation convention: `segmentFeatures` returns fresh, frozen values (call it once per
  * geometry; the model memoises it); `tightBoundsInto` writes into a caller's array.
@@ -155,19 +158,47 @@ export function loopOf(d: Derivative): readonly [number, number] | null {
 }
 
 /**
+ * Is the extremum at `t` part of the cusp at `cusp`: the speed at most CUSP_TOLERANCE of the mean
+ * speed from the cusp all the way to t? Between two turning points of the speed (roots of p′ · p″)
+ * the speed is monotone, so that is: slow enough at t, and no turning point strictly between
+ * (a speed maximum between them would make them two places the point slows down). The same
+ * tolerance as `cuspsOf`, so a near-cusp whose extrema sit a little off it lists one feature.
+ */
+export function partOfCusp(a: ArcLength, cusp: number, t: number): boolean {
+  if (!(speedAt(a.d, t) <= CUSP_TOLERANCE * a.length)) return false;
+  const lo = Math.min(cusp, t);
+  const hi = Math.max(cusp, t);
+  const n = rootsIn(speedSlopePolynomial(a.d, poly), 4, END, 1 - END, found);
+  for (let i = 0; i < n; i++) {
+    const r = found[i] ?? 0;
+    // The cusp is itself a turning point (and so, within rounding, may t be): only those strictly inside count.
+    if (r > lo + 1e-9 && r < hi - 1e-9) return false;
+  }
+  return true;
+}
+
+/**
  * Every feature of the segment g in basis m, in order of t: cusps, inflections, the loop (left
  * out when a cusp lies inside it: that loop is collapsing into the cusp, one feature), extrema.
+ * Inflections and extrema on that collapsing loop, or part of a cusp (`partOfCusp`), are the
+ * cusp and are left out too: one feature.
  */
 export function segmentFeatures(g: Geometry, m: Mat4, a: ArcLength = arcLengthOf(g, m)): readonly Feature[] {
   const d = a.d;
   const list: Feature[] = [];
   const cusps = cuspsOf(a);
   for (const t of cusps) list.push({ kind: 'cusp', t });
-  for (const t of inflectionsOf(d)) list.push({ kind: 'inflection', t });
   const loop = loopOf(d);
-  if (loop && !cusps.some((t) => t > loop[0] && t < loop[1])) list.push({ kind: 'loop', t: loop[0], t2: loop[1] });
-  for (const t of extremaOf(d, 0)) list.push({ kind: 'x-extremum', t });
-  for (const t of extremaOf(d, 1)) list.push({ kind: 'y-extremum', t });
+  const collapsing = loop !== null && cusps.some((t) => t > loop[0] && t < loop[1]);
+  if (loop && !collapsing) list.push({ kind: 'loop', t: loop[0], t2: loop[1] });
+  // A point of a cusp's own (on the loop collapsing into it, or as slow as it from the cusp on)
+  // is that cusp: rounding splits an exact cusp's double root of the turn into two inflections
+  // beside it, and x′ = y′ = 0 there.
+  const own = (t: number) =>
+    !(collapsing && loop && t >= loop[0] && t <= loop[1]) && !cusps.some((c) => partOfCusp(a, c, t));
+  for (const t of inflectionsOf(d)) if (own(t)) list.push({ kind: 'inflection', t });
+  for (const t of extremaOf(d, 0)) if (own(t)) list.push({ kind: 'x-extremum', t });
+  for (const t of extremaOf(d, 1)) if (own(t)) list.push({ kind: 'y-extremum', t });
   list.sort((p, q) => p.t - q.t);
   return Object.freeze(list.map((f) => Object.freeze(f)));
 }

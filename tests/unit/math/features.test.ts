@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { arcLengthOf } from '../../../src/math/arcLength';
-import { derivativeOf } from '../../../src/math/derivative';
+import { derivativeOf, speedAt } from '../../../src/math/derivative';
 import {
   CUSP_TOLERANCE,
   cuspsOf,
@@ -58,6 +58,52 @@ describe('cusps', () => {
       ),
       { numRuns: 300 },
     );
+  });
+
+  it('a curve built with p′(t₀) = 0 lists exactly one feature at t₀, the cusp, and no extremum that is part of it', () => {
+    let checked = 0;
+    fc.assert(
+      fc.property(
+        coord(0.05, 0.95),
+        fc.tuple(coord(-20, 20), coord(-20, 20)),
+        fc.tuple(coord(-20, 20), coord(-20, 20)),
+        (t0, a, b) => {
+          const na = Math.hypot(...a);
+          const nb = Math.hypot(...b);
+          fc.pre(nb > 0.05 * na && nb > 1e-3);
+          fc.pre(Math.abs(a[0] * b[1] - a[1] * b[0]) > 0.05 * na * nb || nb > 2 * na);
+          const arc = arcLengthOf(cuspAt(t0, a, b), H);
+          const features = segmentFeatures(cuspAt(t0, a, b), H, arc);
+          // At t₀ (x′ = y′ = 0 there): the cusp alone.
+          const near = features.filter((f) => Math.abs(f.t - t0) < 1e-3 || Math.abs((f.t2 ?? -1) - t0) < 1e-3);
+          expect(near.map((f) => f.kind)).toEqual(['cusp']);
+          // An extremum listed is a place of its own: between it and t₀ the point goes faster than
+          // the cusp tolerance somewhere (sampled here, independently of the root finding).
+          const slow = CUSP_TOLERANCE * arc.length;
+          for (const f of features) {
+            if (f.kind !== 'x-extremum' && f.kind !== 'y-extremum') continue;
+            let fastest = 0;
+            for (let k = 0; k <= 400; k++) fastest = Math.max(fastest, speedAt(arc.d, t0 + ((f.t - t0) * k) / 400));
+            expect(fastest, `${f.kind} at ${f.t}`).toBeGreaterThan(slow);
+            checked++;
+          }
+        },
+      ),
+      { numRuns: 300 },
+    );
+    // The property saw extrema of their own too, not only curves whose extrema were all the cusp.
+    expect(checked).toBeGreaterThan(0);
+  });
+
+  it('a near-cusp whose extrema sit a little off it (on its tiny loop) lists the cusp alone; a curve without a cusp keeps its extrema', () => {
+    // The Cusp preset with p′1 a little longer: a tiny loop, the cusp (as the loop collapsing into
+    // it); y′ = 0 falls near, not at, the cusp, and x′ = 0 at the loop's sides.
+    const g: Geometry = { p0: [-1, -0.5], p1: [1, -0.5], dp0: [6, 4.5], dp1: [6.3, -4.5] };
+    const kinds = segmentFeatures(g, H).map((f) => f.kind);
+    expect(kinds).toEqual(['cusp']);
+    // Far from it, the extrema stay: the Cusp preset's y extrema at the tips of its arches.
+    const arch: Geometry = { p0: [-1, -0.5], p1: [1, -0.5], dp0: [6, 4.5], dp1: [-6, -4.5] };
+    expect(segmentFeatures(arch, H).some((f) => f.kind === 'y-extremum')).toBe(true);
   });
 
   it('the Cusp preset has one at t = ½, and nothing else gets in the way', () => {

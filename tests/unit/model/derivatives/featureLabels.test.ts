@@ -45,9 +45,9 @@ describe('features on the canvas', () => {
     // one mark per feature of the list, in its order, and memoised per curve
     const d = sceneDerivatives(state.scene);
     expect(curveFeaturePoints(d).map((f) => f.kind)).toEqual(d.features.map((f) => f.kind));
-    // the Cusp preset lists an extremum at its cusp (x′ = y′ = 0 there): one mark, the cusp
+    // at the Cusp preset's cusp x′ = y′ = 0: the list names the cusp alone there, one mark
     const c = sceneDerivatives(preset('cusp').scene);
-    expect(c.features.filter((f) => Math.abs(f.t - 0.5) < 1e-6).length).toBeGreaterThan(1);
+    expect(c.features.filter((f) => Math.abs(f.t - 0.5) < 1e-6).map((f) => f.kind)).toEqual(['cusp']);
     expect(
       curveFeaturePoints(c)
         .filter((f) => Math.abs(f.x - half[0]) < 1e-9 && Math.abs(f.y - half[1]) < 1e-9)
