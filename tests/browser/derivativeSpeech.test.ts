@@ -68,4 +68,51 @@ describe('derivative spoken twins, throttled', () => {
       app.dispose();
     }
   });
+
+  it('the overlays’ twin: written at once when a toggle changes, at most once per period while t is scrubbed, the last value landing', async () => {
+    let now = 10_000;
+    vi.spyOn(performance, 'now').mockImplementation(() => now);
+    const app = mountApp();
+    const overlaysSaid = () => document.getElementById('deriv-overlays-text')?.textContent ?? '';
+    try {
+      app.store.dispatch({ type: 'setWorkspace', workspace: 'derivatives' });
+      app.store.dispatch({ type: 'setU', u: 0.2 });
+      app.drawNow();
+      expect(overlaysSaid()).toBe('');
+      // The group of toggles is described by it (a screen reader finds it beside them).
+      expect(document.getElementById('deriv-overlays')?.getAttribute('aria-describedby')).toBe('deriv-overlays-text');
+      app.store.dispatch({ type: 'overlays', change: { osc: true } });
+      app.drawNow();
+      expect(overlaysSaid()).toMatch(/^Osculating circle at t = 0\.200: radius/);
+      const writes: string[] = [];
+      const mo = new MutationObserver(() => writes.push(overlaysSaid()));
+      const host = document.getElementById('deriv-overlays-text');
+      if (host) mo.observe(host, { childList: true, characterData: true, subtree: true });
+      for (let i = 1; i <= 20; i++) {
+        now += SPEECH_THROTTLE_MS / 25;
+        app.store.dispatch({ type: 'setU', u: 0.2 + i / 100 });
+        app.drawNow();
+      }
+      await Promise.resolve();
+      expect(writes).toEqual([]);
+      now += SPEECH_THROTTLE_MS;
+      await new Promise((r) => setTimeout(r, SPEECH_THROTTLE_MS + 100));
+      app.drawNow();
+      await Promise.resolve();
+      expect(overlaysSaid()).toMatch(/^Osculating circle at t = 0\.400:/);
+      expect(writes).toHaveLength(1);
+      // a toggle is spoken in its own frame, throttle or not
+      app.store.dispatch({ type: 'overlays', change: { bbox: true } });
+      app.drawNow();
+      await Promise.resolve();
+      expect(writes).toHaveLength(2);
+      expect(overlaysSaid()).toContain('Bounding box: x from');
+      app.store.dispatch({ type: 'setDots', on: true, count: 12 });
+      app.drawNow();
+      expect(document.getElementById('dots-text')?.textContent).toMatch(/^12 equal-t dots and 12 equal-distance dots/);
+      mo.disconnect();
+    } finally {
+      app.dispose();
+    }
+  });
 });

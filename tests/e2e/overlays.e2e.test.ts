@@ -115,4 +115,30 @@ describe('the curvature overlays', () => {
     expect(await page.getByRole('checkbox', { name: 'Curvature comb', includeHidden: true }).isChecked()).toBe(false);
     await page.context().close();
   });
+
+  it('a screen reader finds what each overlay shows beside its toggles (the accessibility tree), current after a scrub of t', async () => {
+    const page = await openApp(e2e(), `${LINK}&dots=1&dotsN=12`);
+    const group = page.getByRole('group', { name: 'Draw on the canvas' });
+    await page.waitForFunction(() => document.getElementById('deriv-overlays-text')?.textContent !== '');
+    const snap = await group.ariaSnapshot();
+    expect(snap).toMatch(/Curvature comb on: the curve bends (left|right)/);
+    expect(snap).toContain('Osculating circle at t = 0.300: radius');
+    expect(snap).toContain('Bounding box: x from');
+    const dots = await page.locator('.deriv-dots').ariaSnapshot();
+    expect(dots).toContain('12 equal-t dots and 12 equal-distance dots');
+    // Scrub t with the keyboard: the circle's sentence follows, the last value landing.
+    await page.focus('#t');
+    for (let i = 0; i < 10; i++) await page.keyboard.press('ArrowRight');
+    const t = await page.evaluate(() => window.hermiteLab?.store.state.scene.u ?? Number.NaN);
+    expect(t).toBeGreaterThan(0.3);
+    const want = `Osculating circle at t = ${t.toFixed(3)}:`;
+    await page.waitForFunction((w) => document.getElementById('deriv-overlays-text')?.textContent?.includes(w), want);
+    expect(await group.ariaSnapshot()).toContain(want);
+    // Off: nothing is said for it.
+    await page.getByRole('checkbox', { name: 'Osculating circle at t' }).uncheck();
+    await page.waitForFunction(
+      () => !document.getElementById('deriv-overlays-text')?.textContent?.includes('Osculating'),
+    );
+    await page.context().close();
+  });
 });

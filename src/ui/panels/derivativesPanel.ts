@@ -22,6 +22,7 @@ import { createSpeechThrottle } from '../kit/speechThrottle';
 import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
 import { createOverlayControls } from './overlayControls';
+import { createOverlaySpeech } from './overlaySpeech';
 
 /** The panel. */
 export interface DerivativesPanel {
@@ -71,6 +72,8 @@ export function createDerivativesPanel(
   );
   // The canvas overlays' toggles and comb scale (overlayControls.ts).
   const overlays = createOverlayControls(doc, store);
+  // What the overlays and the dots show, spoken beside their toggles (overlaySpeech.ts).
+  const overlaysSpoken = createOverlaySpeech(doc, invalidate);
   const r = emptyReadouts();
   // What the panel last did its work for; `stale` when something outside the state changed.
   const inputs = createMemo<[AppState['scene'], boolean, AppState['active']]>();
@@ -96,9 +99,11 @@ export function createDerivativesPanel(
       if (section.hidden) {
         inputs.forget(); // shown again, it catches up at once
         spoken.forget();
+        overlaysSpoken.forget();
         return false;
       }
       overlays.update(state); // the toggles follow the state (a link, undo), whatever the curve does
+      overlaysSpoken.update(state);
       const changed = inputs.changed(state.scene, state.projector, state.active);
       if (!changed && !stale) return false;
       stale = false;
