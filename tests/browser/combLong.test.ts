@@ -84,19 +84,24 @@ describe('a 100-segment comb', () => {
     renderer.dispose();
   });
 
-  it('draws only the segments whose comb reaches into the clip', () => {
+  it('keeps its layer: the same comb again runs no vertex; a changed segment redraws only the segments reaching its places', () => {
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createCombRenderer(gl);
-    const comb = fillDisplayList(createDisplayList(), stateOf(wave, 0.5), view).overlays.comb;
+    const list = createDisplayList();
+    const comb = fillDisplayList(list, stateOf(wave, 0.5), view).overlays.comb;
     const m = worldToClipParams(view, new Float32Array(4));
     renderer.draw(comb, m, 1);
     expect(renderer.drawnVertices).toBe(combVertices(100, comb.samples));
-    // A 20 px square in the middle of the canvas: the teeth within 120 px of it, a few segments.
-    const clip = createRect();
-    clip.set([W / 2 - 10, H / 2 - 10, W / 2 + 10, H / 2 + 10]);
-    renderer.draw(comb, m, 1, clip);
+    renderer.draw(comb, m, 1);
+    expect(renderer.drawnVertices).toBe(0);
+    // Knot 50 moves: four segments change; their old and new combs' places are redrawn in the layer.
+    const p = wave.knots[50]?.p ?? [0, 0];
+    const moved = fillDisplayList(list, stateOf(withKnotMoved(wave, 50, [p[0], p[1] + 0.02]), 0.5), view).overlays.comb;
+    const damage = createRect();
+    expect(renderer.damage(moved, m, 1, damage)).toBe(true);
+    renderer.draw(moved, m, 1, damage);
     expect(renderer.drawnVertices).toBeGreaterThan(0);
-    expect(renderer.drawnVertices).toBeLessThan(combVertices(40, comb.samples));
+    expect(renderer.drawnVertices).toBeLessThan(combVertices(60, comb.samples));
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });

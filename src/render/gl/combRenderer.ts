@@ -4,19 +4,22 @@
  * segment texture of its own, segmentBuffer.ts: uploaded only where segments changed) and the
  * same basis matrix as the curve. No vertex buffer, no per-frame vertex upload: per frame only
  * uniforms and the changed segments. Every segment has its 128 teeth however long the spline, so
- * a frame draws only the runs of segments whose comb reaches into the rectangle it redraws (or
- * the canvas): gl_VertexID starts at drawArrays' `first`, so a run is one range of ids
- * (combBoxes.ts). `bindCapture` is the seam the transform-feedback parity test uses
+ * the comb is drawn into a coverage layer of its own (coverageMask.ts) kept between frames and
+ * painted through it: a frame where the comb did not change runs no comb vertex, and a drag
+ * redraws the layer only round the segments that changed — the runs of segments whose comb
+ * reaches there (gl_VertexID starts at drawArrays' `first`, so a run is one range of ids;
+ * combBoxes.ts). `bindCapture` is the seam the transform-feedback parity test uses
  * (combCapture.ts).
  *
- * Allocation convention: the program, the vertex array, the segment texture and the run list are
+ * Allocation convention: the program, the vertex array, the segment texture, the layer and the run list are
  * made once (the runs grow with the most segments seen); `draw` allocates nothing.
  */
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
 import { createCombBoxes } from './combBoxes';
-import { createRect, type DamageRect, runsWhere } from './damage';
+import { createCoverageMask } from './coverageMask';
+import { addBox, clearRect, createRect, type DamageRect, isEmpty, runsWhere, scissorBox } from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer } from './segmentBuffer';
@@ -66,6 +69,14 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   const buffer = createSegmentBuffer(gl);
   const basis = new Float32Array(16);
   const boxes = createCombBoxes();
+  // The comb's own layer: its coverage (R8, the drawing buffer's size), kept between frames, so
+  // a frame where the comb did not change (Play) paints it through the layer without running a
+  // vertex; a drag redraws the layer only round the segments that changed (`pending`).
+  const layer = createCoverageMask(gl);
+  let layerValid = false;
+  const pending = createRect();
+  const layerSeen = new Float64Array(12).fill(Number.NaN);
+  const box = new Int32Array(4);
   const canvas = createRect();
   let runs = new Int32Array(0);
   let drawnVertices = 0;
@@ -126,39 +137,73 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       const H = gl.drawingBufferHeight;
       const n = buffer.count;
       hitReach = reachPx(c, worldToClip, dpr);
-      boxes.sync(c.segments, c.basis, null, worldToClip, W, H, hitReach);
+      if (!boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, hitReach)) layerValid = false;
+      // Anything but the segments that changes the comb's pixels redraws the whole layer.
+      let k = 0;
+      const put = (v: number) => {
+        if (layerSeen[k] !== v) layerValid = false;
+        layerSeen[k++] = v;
+      };
+      put(c.samples);
+      put(c.scale);
+      put(c.maxTooth);
+      put(c.toothWidthCss);
+      put(c.outlineWidthCss);
+      put(dpr);
+      put(W);
+      put(H);
+      for (let i = 0; i < 4; i++) put(worldToClip[i] ?? 0);
       canvas[0] = 0;
       canvas[1] = 0;
       canvas[2] = W;
       canvas[3] = H;
-      hitClip = clip ?? canvas;
+      if (!layerValid) {
+        clearRect(pending);
+        addBox(pending, 0, 0, W, H);
+      }
       hitM = worldToClip;
-      if (runs.length < 2 * n) runs = new Int32Array(2 * n);
-      const count = runsWhere(n, hit, runs, RUN_GAP);
-      gl.enable(gl.BLEND);
-      gl.blendEquation(gl.FUNC_ADD);
-      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      const perSegment = combVertices(1, c.samples);
       drawnVertices = 0;
-      for (let r = 0; r < count; r++) {
-        const first = runs[2 * r] ?? 0;
-        const end = runs[2 * r + 1] ?? 0;
-        gl.drawArrays(gl.TRIANGLES, first * perSegment, (end - first) * perSegment);
-        drawnVertices += (end - first) * perSegment;
+      if (!isEmpty(pending) && scissorBox(pending, 0, W, H, box) > 0) {
+        // Coverage into the layer (white: the pieces' alpha lands in its one channel, MAX-blended
+        // so a joint is not darker), only the runs of segments reaching the redrawn box.
+        layer.begin(box);
+        gl.useProgram(program.program);
+        gl.bindVertexArray(vao);
+        gl.uniform4f(u.color, 1, 1, 1, 1);
+        hitClip = pending;
+        if (runs.length < 2 * n) runs = new Int32Array(2 * n);
+        const count = runsWhere(n, hit, runs, RUN_GAP);
+        const perSegment = combVertices(1, c.samples);
+        for (let r = 0; r < count; r++) {
+          const first = runs[2 * r] ?? 0;
+          const end = runs[2 * r + 1] ?? 0;
+          gl.drawArrays(gl.TRIANGLES, first * perSegment, (end - first) * perSegment);
+          drawnVertices += (end - first) * perSegment;
+        }
+      }
+      clearRect(pending);
+      layerValid = true;
+      // Paint the comb's colour through the layer over what this frame redraws.
+      scissorBox(clip ?? canvas, 0, W, H, box);
+      layer.beginPaint(box, null);
+      layer.paintBox(c.color);
+      layer.endPaint();
+      // A partial frame goes on scissored to its box (endPaint turned the scissor off).
+      if (clip) {
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(box[0] ?? 0, box[1] ?? 0, box[2] ?? 0, box[3] ?? 0);
       }
       gl.bindVertexArray(null);
       return uploaded;
     },
     damage(c, worldToClip, dpr, rect) {
-      return boxes.sync(
-        c.segments,
-        c.basis,
-        rect,
-        worldToClip,
-        gl.drawingBufferWidth,
-        gl.drawingBufferHeight,
-        reachPx(c, worldToClip, dpr),
-      );
+      const W = gl.drawingBufferWidth;
+      const H = gl.drawingBufferHeight;
+      const kept = boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr));
+      if (!kept) layerValid = false;
+      // The layer's region to redraw is the frame's damage too.
+      if (!isEmpty(pending)) addBox(rect, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
+      return kept;
     },
     bindCapture(c, worldToClip, dpr) {
       bind(c, worldToClip, dpr);
@@ -169,6 +214,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       if (vao) gl.deleteVertexArray(vao);
       vao = null;
       buffer.dispose();
+      layer.dispose();
     },
   };
 }
