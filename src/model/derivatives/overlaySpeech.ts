@@ -14,10 +14,10 @@ import { curvatureAt } from '../../math/derivative';
 import { inflectionsOf, tightBoundsInto } from '../../math/features';
 import { COMB_SAMPLES } from '../display/overlays';
 import { spokenNumber } from '../lessons/speechWords';
+import { dotsShown, overlaysShown } from '../lessons/stepViews';
 import type { AppState } from '../state/intents';
 import { type Scene, sceneSegmentCount, sceneT, segmentIndex } from '../state/scene';
 import { type CurveDerivatives, sceneDerivatives } from './derivativeViews';
-import { overlaysShown } from './overlays';
 
 const say = (x: number) => spokenNumber(x, 3);
 /** Sides named before the rest is summed up as "and changes side N more times". */
@@ -120,7 +120,7 @@ const boxMemo = new WeakMap<CurveDerivatives, string>();
 
 /** The overlays' sentences for `state`, those that are on, in the toggles' order ('' when none is). */
 export function overlaysSpeech(state: AppState): string {
-  const o = overlaysShown(state.step, state.overlays);
+  const o = overlaysShown(state);
   if (!o.comb && !o.osc && !o.bbox) return '';
   const d = sceneDerivatives(state.scene);
   const out: string[] = [];
@@ -146,7 +146,8 @@ export function overlaysSpeech(state: AppState): string {
 
 /** "16 equal-t dots and 16 equal-distance dots on the curve." ('' when the dots are off). */
 export function dotsSpeech(state: AppState): string {
-  if (!state.dots.on || state.step > 0) return '';
-  const n = state.dots.count;
+  const dots = dotsShown(state);
+  if (!dots.on) return '';
+  const n = dots.count;
   return `${n} equal-t dots and ${n} equal-distance dots on the curve: equal steps of ${sceneSegmentCount(state.scene) > 1 ? 'u' : 't'} bunch where the point is slow, equal arc length never does.`;
 }
