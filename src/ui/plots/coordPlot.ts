@@ -295,7 +295,12 @@ export function createCoordPlot(
       paintLabels(a.name, a.name + 1, x0, x1);
     }
   };
-  /** The whole canvas, cleared: the pixels of every strip painted (paintStrip), in fewer passes. */
+  /**
+   * The whole canvas, cleared: the pixels of every strip painted (paintStrip), in fewer passes.
+   * One segment is never painted in part (`update` repaints all of it or none), so its line and
+   * marks are stroked once over the whole canvas: clipped strip by strip they cost the raster
+   * twice as much (docs/performance.md, "Why the misses remain").
+   */
   const paintWhole = () => {
     const { ctx, dpr } = surface;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
@@ -306,11 +311,16 @@ export function createCoordPlot(
     for (const a of axes) {
       paintLabels(a.legendFrom, a.legendTo, -all, all);
       paintUnder(a);
+      if (spans === 1) {
+        paintLine(a, -all, all);
+        paintOver(a);
+      }
       // the parts over the line too: clipped, a small disc or line is not always drawn as unclipped
-      strips.each((x0, x1) => {
-        paintLine(a, x0, x1);
-        if (overReaches(a, x0, x1)) paintOver(a);
-      });
+      else
+        strips.each((x0, x1) => {
+          paintLine(a, x0, x1);
+          if (overReaches(a, x0, x1)) paintOver(a);
+        });
       paintLabels(a.name, a.name + 1, -all, all);
     }
   };
@@ -484,6 +494,9 @@ export function createCoordPlot(
       const r = axes[0]?.r ?? outer;
       if (resized || resample || rescaled || g !== drawnG || m !== drawnM || linear !== drawnLinear || segMoved) {
         strips.markAll();
+      } else if (spans === 1) {
+        // one segment is painted whole or not at all (paintWhole strokes it unclipped)
+        if (changed.length > 0) strips.markAll();
       } else {
         // a changed sample moves the decimated line up to two columns either side (decimate.ts)
         const reach = 2 / dpr + HALO * style.stroke;
