@@ -3,7 +3,8 @@
  * u ∈ [0, n] (segment ⌊u⌋ at local t = u − ⌊u⌋, CURVES.md): s(u) runs over every segment.
  *
  * Allocation convention: a `SplineArc` is built once per list of segments (the model memoises it
- * by the segments' identity); s(u), u(s) and the equal-spacing fills allocate nothing.
+ * by the segments' identity, and each segment's piece by that segment's); s(u), u(s) and the
+ * equal-spacing fills allocate nothing.
  */
 import { type ArcLength, arcLengthAt, arcLengthOf, parameterAtLength } from './arcLength';
 import { type Feature, segmentFeatures } from './features';
@@ -19,7 +20,11 @@ export interface SplineArc {
 
 /** A spline's arc length over segments `segs` in basis m. */
 export function splineArcOf(segs: readonly Geometry[], m: Mat4): SplineArc {
-  const pieces = segs.map((g) => arcLengthOf(g, m));
+  return splineArcFrom(segs.map((g) => arcLengthOf(g, m)));
+}
+
+/** A spline's arc length from its segments' own, in order (`pieces` is kept, not copied). */
+export function splineArcFrom(pieces: readonly ArcLength[]): SplineArc {
   const cumulative = new Float64Array(pieces.length + 1);
   for (let i = 0; i < pieces.length; i++) cumulative[i + 1] = (cumulative[i] ?? 0) + (pieces[i]?.length ?? 0);
   return { pieces, cumulative, length: cumulative[pieces.length] ?? 0 };
@@ -80,9 +85,14 @@ export interface SplineFeature extends Feature {
 
 /** Every segment's features, in order of u (each names its segment and local t). */
 export function splineFeatures(segs: readonly Geometry[], m: Mat4, arc: SplineArc): readonly SplineFeature[] {
+  return splineFeaturesFrom(segs.map((g, segment) => segmentFeatures(g, m, arc.pieces[segment])));
+}
+
+/** The spline's features from every segment's own (`segmentFeatures`, in order of the segments). */
+export function splineFeaturesFrom(perSegment: readonly (readonly Feature[])[]): readonly SplineFeature[] {
   const out: SplineFeature[] = [];
-  segs.forEach((g, segment) => {
-    for (const f of segmentFeatures(g, m, arc.pieces[segment])) out.push(Object.freeze({ ...f, segment }));
+  perSegment.forEach((list, segment) => {
+    for (const f of list) out.push(Object.freeze({ ...f, segment }));
   });
   return Object.freeze(out);
 }

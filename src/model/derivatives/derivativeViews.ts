@@ -6,15 +6,15 @@
  * (as the toolbar's p(u)); speed and κ on u are the segment's at its local t (d/du = d/dt there).
  *
  * Allocation convention: the arc length and the features are built once per (segments, basis
- * matrix) pair and memoised by their identities (segments are shared and frozen per spline, the
+ * matrix) pair — each segment's once per (segment, matrix) — and memoised by their identities (segments are shared and frozen per spline, the
  * matrices are frozen constants), so a frame that only moves t allocates nothing; `readoutsInto`
  * writes into a caller's record.
  */
-import { type ArcLength, arcLengthAt } from '../../math/arcLength';
+import { type ArcLength, arcLengthAt, arcLengthOf } from '../../math/arcLength';
 import { curvatureAt, speedAt } from '../../math/derivative';
-import type { FeatureKind } from '../../math/features';
+import { type Feature, type FeatureKind, segmentFeatures } from '../../math/features';
 import type { Geometry, Mat4 } from '../../math/hermite';
-import { type SplineArc, type SplineFeature, splineArcOf, splineFeatures } from '../../math/splineArc';
+import { type SplineArc, type SplineFeature, splineArcFrom, splineFeaturesFrom } from '../../math/splineArc';
 import { formatNumber } from '../core/format';
 import { segments } from '../spline/spline';
 import { basisFor, type Scene, sceneSegmentCount, sceneT, segmentIndex } from '../state/scene';
@@ -29,13 +29,39 @@ export interface CurveDerivatives {
 
 const memo = new WeakMap<readonly Geometry[], WeakMap<Mat4, CurveDerivatives>>();
 
+/** One segment's arc length and features. */
+interface SegmentDerivatives {
+  readonly arc: ArcLength;
+  readonly features: readonly Feature[];
+}
+
+// By the segment's identity too: a knot drag makes a new segment list every frame but new
+// segments only where it changed them (four under a local rule), so the quadrature and the root
+// finding run for those alone, not for every segment of a long spline.
+const bySegment = new WeakMap<Geometry, WeakMap<Mat4, SegmentDerivatives>>();
+
+function segmentDerivatives(g: Geometry, m: Mat4): SegmentDerivatives {
+  let byMatrix = bySegment.get(g);
+  const hit = byMatrix?.get(m);
+  if (hit) return hit;
+  const arc = arcLengthOf(g, m);
+  const made: SegmentDerivatives = { arc, features: segmentFeatures(g, m, arc) };
+  if (!byMatrix) {
+    byMatrix = new WeakMap();
+    bySegment.set(g, byMatrix);
+  }
+  byMatrix.set(m, made);
+  return made;
+}
+
 /** The curve's derivatives for segments `segs` drawn with basis m (memoised). */
 export function curveDerivatives(segs: readonly Geometry[], m: Mat4): CurveDerivatives {
   let byMatrix = memo.get(segs);
   const hit = byMatrix?.get(m);
   if (hit) return hit;
-  const arc = splineArcOf(segs, m);
-  const features = splineFeatures(segs, m, arc);
+  const each = segs.map((g) => segmentDerivatives(g, m));
+  const arc = splineArcFrom(each.map((d) => d.arc));
+  const features = splineFeaturesFrom(each.map((d) => d.features));
   const items = Object.freeze(features.map((f) => featureItem(f, segs.length > 1)));
   const made = Object.freeze({ arc, features, items });
   if (!byMatrix) {
