@@ -4,8 +4,9 @@
  * (t, or u on a spline), the features list, and the three plots. It does its work only while it
  * is on screen.
  *
- * Allocation convention: one readouts record reused every frame; the features list's items are
- * rebuilt only when the curve changes (they are memoised per curve in the model). A frame whose
+ * Allocation convention: one readouts record reused every frame; the features list's elements
+ * are kept and their texts patched when the curve's items change (memoised per curve in the
+ * model); elements are made only when the list grows. A frame whose
  * inputs (scene, projector) are those of the last one does no work at all, unless a plot was
  * resized or KaTeX arrived since (docs/performance.md, "Only what is on screen").
  */
@@ -18,6 +19,7 @@ import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
+import { createOnScreen } from '../kit/onScreen';
 import { createSpeechThrottle } from '../kit/speechThrottle';
 import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
@@ -58,22 +60,35 @@ export function createDerivativesPanel(
     kappa: byId(doc, 'deriv-kappa-name', HTMLElement),
   };
   const list = byId(doc, 'deriv-features', HTMLUListElement);
+  const plotCanvases = [
+    byId(doc, 'hodograph-plot', HTMLCanvasElement),
+    byId(doc, 'speed-plot', HTMLCanvasElement),
+    byId(doc, 'kappa-plot', HTMLCanvasElement),
+  ] as const;
+  const [hodographCanvas, speedCanvas, kappaCanvas] = plotCanvases;
   const plots = createDerivativePlots(
     {
-      hodograph: {
-        canvas: byId(doc, 'hodograph-plot', HTMLCanvasElement),
-        text: byId(doc, 'hodograph-text', HTMLElement),
-      },
-      speed: { canvas: byId(doc, 'speed-plot', HTMLCanvasElement), text: byId(doc, 'speed-text', HTMLElement) },
-      kappa: { canvas: byId(doc, 'kappa-plot', HTMLCanvasElement), text: byId(doc, 'kappa-text', HTMLElement) },
+      hodograph: { canvas: hodographCanvas, text: byId(doc, 'hodograph-text', HTMLElement) },
+      speed: { canvas: speedCanvas, text: byId(doc, 'speed-text', HTMLElement) },
+      kappa: { canvas: kappaCanvas, text: byId(doc, 'kappa-text', HTMLElement) },
     },
     resized,
   );
+  // The plots and the typeset maths scrolled out of view are not drawn (panels.ts does the same
+  // for the other workspaces; docs/performance.md, "Only what is on screen"); coming back, they
+  // catch up in the frame the observer asks for. The features list and the spoken twins are
+  // read wherever the column is scrolled, so they stay current.
+  const scrolled = createOnScreen(resized);
+  for (const el of [...plotCanvases, texHost]) scrolled.watch(el);
+  const plotsInView = (): boolean => {
+    for (const c of plotCanvases) if (scrolled.shown(c)) return true;
+    return false;
+  };
   // The canvas overlays' toggles and comb scale (overlayControls.ts).
   const overlays = createOverlayControls(doc, store);
   const r = emptyReadouts();
   // What the panel last did its work for; `stale` when something outside the state changed.
-  const inputs = createMemo<[AppState['scene'], boolean, AppState['active']]>();
+  const inputs = createMemo<[AppState['scene'], boolean, AppState['active'], AppState['overlays']]>();
   let stale = true;
   function resized() {
     stale = true;
@@ -98,17 +113,18 @@ export function createDerivativesPanel(
         spoken.forget();
         return false;
       }
-      overlays.update(state); // the toggles follow the state (a link, undo), whatever the curve does
-      const changed = inputs.changed(state.scene, state.projector, state.active);
+      // the overlays are an input too: their toggles follow the state (a link, undo) whatever the curve does
+      const changed = inputs.changed(state.scene, state.projector, state.active, state.overlays);
       if (!changed && !stale) return false;
       stale = false;
+      overlays.update(state);
       const linear = state.scene.mode === 'linear';
       if (mode.changed(state.scene.mode)) {
         setHidden(cubicTex.element, linear);
         setHidden(linearTex.element, !linear);
         patchText(texWords, derivativeWords(state.scene.mode));
       }
-      (linear ? linearTex : cubicTex).update(state);
+      if (scrolled.shown(texHost)) (linear ? linearTex : cubicTex).update(state);
       readoutsInto(state.scene, r);
       if (named.changed(r.param)) {
         const p = r.param;
@@ -124,11 +140,19 @@ export function createDerivativesPanel(
       patchText(out.length, formatNumber(r.length, 3));
       patchText(out.kappa, kappaText(r.kappa));
       const d = sceneDerivatives(state.scene);
-      if (curve.changed(d, state.scene.mode)) {
-        list.replaceChildren(...d.items.map((text) => Object.assign(doc.createElement('li'), { textContent: text })));
-        none.hidden = d.items.length > 0;
+      if (curve.changed(d.items, state.scene.mode)) {
+        // the list's items are kept and their text patched: a drag of a long spline changes a
+        // few of them, not the hundreds of elements a rebuilt list would make every frame
+        const items = d.items;
+        while (list.children.length > items.length) list.lastElementChild?.remove();
+        while (list.children.length < items.length) list.append(doc.createElement('li'));
+        for (let i = 0; i < items.length; i++) {
+          const li = list.children[i];
+          if (li) patchText(li, items[i] ?? '');
+        }
+        none.hidden = items.length > 0;
       }
-      plots.update(state);
+      if (plotsInView()) plots.update(state);
       if (spoken.due(state)) {
         patchText(readoutsText, readoutsSpeech(state.scene, r));
         plots.speak(state.scene);

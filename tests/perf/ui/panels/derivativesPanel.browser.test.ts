@@ -1,0 +1,217 @@
+/**
+ * The Derivatives workspace does no work while it is not shown (derivativesPanel.ts): hidden, a
+ * drag neither runs the panel nor writes in it nor draws its plots; scrolled out of view, its
+ * plots are not drawn. Shown again — its tab, or scrolled back — it has the texts and the pixels
+ * of an app that showed it all along. Counts, DOM records and pixels; no timings.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import type { App } from '../../../../src/app/compose';
+import { mountApp } from '../../../browser/appHarness';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+const PLOTS = ['hodograph-plot', 'speed-plot', 'kappa-plot'];
+const TEXTS = [
+  'deriv-speed',
+  'deriv-s',
+  'deriv-length',
+  'deriv-kappa',
+  'deriv-features',
+  'derivatives-tex',
+  'deriv-readouts-text',
+  'hodograph-text',
+  'speed-text',
+  'kappa-text',
+];
+
+/** Frames until the layout settled (the plots' first sizes, the observers' first reports). */
+async function settle(app: App): Promise<void> {
+  for (let i = 0; i < 6; i++) {
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 30)));
+    app.drawNow();
+  }
+}
+
+/** Past the spoken twins' throttle (speechThrottle.ts), and the frame their held-back write asks for. */
+async function landed(app: App): Promise<void> {
+  await new Promise((r) => setTimeout(r, 700));
+  await settle(app);
+}
+
+/** Draw calls on the three plots' page canvases while `run` runs. */
+function plotDraws(run: () => void): number {
+  const proto = CanvasRenderingContext2D.prototype;
+  const saved = {
+    drawImage: proto.drawImage,
+    stroke: proto.stroke,
+    fill: proto.fill,
+    putImageData: proto.putImageData,
+  };
+  let n = 0;
+  const ours = (c: CanvasRenderingContext2D) => PLOTS.includes(c.canvas.id);
+  for (const key of Object.keys(saved) as (keyof typeof saved)[]) {
+    const original = saved[key];
+    Object.defineProperty(proto, key, {
+      configurable: true,
+      writable: true,
+      value(this: CanvasRenderingContext2D, ...a: unknown[]) {
+        if (ours(this)) n++;
+        return Reflect.apply(original, this, a);
+      },
+    });
+  }
+  try {
+    run();
+  } finally {
+    Object.assign(proto, saved);
+  }
+  return n;
+}
+
+/** How many frames the derivatives panel did work in while `run` runs. */
+function worked(app: App, run: () => void): number {
+  let n = 0;
+  app.panels.observe({
+    part() {},
+    memo(panel, did) {
+      if (panel === 'derivatives' && did) n++;
+    },
+  });
+  run();
+  app.panels.observe(null);
+  return n;
+}
+
+/** A drag of p0, five frames (every number the panel shows changes). */
+function drag(app: App): void {
+  for (let i = 1; i <= 5; i++) {
+    app.store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.5 + 0.1 * i, -0.2 - 0.05 * i] });
+    app.drawNow();
+  }
+}
+
+const show = (app: App, workspace: 'derivatives' | 'hermite') => {
+  app.store.dispatch({ type: 'setWorkspace', workspace });
+  app.drawNow();
+};
+
+/** The panel's texts and its plots' pixels. */
+function seen(): { texts: string[]; pixels: number[][] } {
+  return {
+    texts: TEXTS.map((id) => document.getElementById(id)?.textContent ?? ''),
+    pixels: PLOTS.map((id) => {
+      const c = document.getElementById(id);
+      if (!(c instanceof HTMLCanvasElement)) throw new Error(id);
+      const ctx = c.getContext('2d', { willReadFrequently: true });
+      if (!ctx) throw new Error(id);
+      return Array.from(ctx.getImageData(0, 0, c.width, c.height).data);
+    }),
+  };
+}
+
+describe('the Derivatives workspace, not shown', () => {
+  it('hidden: a drag runs no panel work, writes nothing in it and draws none of its plots', async () => {
+    const app = mountApp();
+    try {
+      show(app, 'derivatives');
+      await settle(app);
+      show(app, 'hermite');
+      const section = document.getElementById('derivatives-panel');
+      expect(section?.hidden).toBe(true);
+      const mo = new MutationObserver(() => {});
+      if (section) mo.observe(section, { subtree: true, childList: true, characterData: true, attributes: true });
+      let frames = 0;
+      const draws = plotDraws(() => {
+        frames = worked(app, () => drag(app));
+      });
+      const writes = mo.takeRecords().length;
+      mo.disconnect();
+      expect({ frames, draws, writes }).toEqual({ frames: 0, draws: 0, writes: 0 });
+    } finally {
+      app.dispose();
+    }
+  });
+
+  it('shown: one piece of work per change, none for a frame with nothing new; the features list kept', async () => {
+    const app = mountApp();
+    try {
+      show(app, 'derivatives');
+      await settle(app);
+      const items = () => Array.from(document.getElementById('deriv-features')?.children ?? []);
+      const before = items();
+      expect(worked(app, () => drag(app))).toBe(5);
+      // the features list keeps its elements (their texts patched), as many as the curve has
+      expect(before.length).toBeGreaterThan(0);
+      if (items().length === before.length) expect(items().every((li, i) => li === before[i])).toBe(true);
+      const idle = () => {
+        for (let i = 0; i < 3; i++) app.drawNow();
+      };
+      expect(worked(app, idle)).toBe(0);
+    } finally {
+      app.dispose();
+    }
+  });
+
+  it('hidden during a drag, then shown: the texts and pixels of an app that showed it all along', async () => {
+    const run = async (hideFirst: boolean) => {
+      const app = mountApp();
+      try {
+        show(app, 'derivatives');
+        await settle(app);
+        const before = seen();
+        if (hideFirst) show(app, 'hermite');
+        drag(app);
+        show(app, 'derivatives');
+        await landed(app);
+        return { before, after: seen() };
+      } finally {
+        app.dispose();
+      }
+    };
+    const hidden = await run(true);
+    const shown = await run(false);
+    expect(hidden.after.texts).toEqual(shown.after.texts);
+    expect(hidden.after.pixels).toEqual(shown.after.pixels);
+    expect(hidden.after.texts.slice(0, 4)).not.toEqual(hidden.before.texts.slice(0, 4)); // the drag changed them
+  });
+
+  it('plots scrolled out of view are not drawn, and scrolled back they equal an app that drew them all along', async () => {
+    const plot = () => document.getElementById('hodograph-plot');
+    const top = () => plot()?.getBoundingClientRect().top ?? 0;
+    const run = async (scrollAway: boolean) => {
+      const app = mountApp();
+      try {
+        show(app, 'derivatives');
+        await settle(app);
+        // the column opens at its top, the plots below the page (so no size changes: only the scroll)
+        if (!scrollAway) plot()?.scrollIntoView({ block: 'start' });
+        await settle(app);
+        const away = top() > window.innerHeight + 200;
+        // held, as a pointer drag is: the spoken twins wait for the release (which redraws the panel)
+        app.store.dispatch({ type: 'activate', handle: 'k0' });
+        const draws = plotDraws(() => drag(app));
+        plot()?.scrollIntoView({ block: 'start' });
+        await settle(app); // the observer reports them back and asks for the frame that draws them
+        const pixels = seen().pixels;
+        app.store.dispatch({ type: 'activate', handle: null });
+        await landed(app);
+        // and the typeset maths at the panel's top, scrolled into view in turn
+        document.getElementById('derivatives-tex')?.scrollIntoView({ block: 'start' });
+        await settle(app);
+        return { away, draws, pixels, after: seen() };
+      } finally {
+        app.dispose();
+      }
+    };
+    const away = await run(true);
+    const shown = await run(false);
+    expect([away.away, shown.away]).toEqual([true, false]);
+    expect(away.draws).toBe(0);
+    expect(shown.draws).toBeGreaterThan(0);
+    expect(away.pixels).toEqual(shown.pixels);
+    expect(away.after.pixels).toEqual(shown.after.pixels);
+    expect(away.after.texts).toEqual(shown.after.texts);
+  });
+});
