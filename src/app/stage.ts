@@ -12,6 +12,11 @@
  * has finished, then it goes and the GL view shows. If the GL view cannot start, Canvas 2D takes
  * over from the stand-in.
  *
+ * Once the GL view shows, the renderer warms up while the page is idle (Renderer.warm: the
+ * pipelines a spline's first frame would build, invisibly), so the frame that first draws a long
+ * spline — a file import — does not build them too (docs/performance.md, the import section); a
+ * `hermite:gl-warmed` performance mark says it has run.
+ *
  * Once on Canvas 2D the app stays there, even if the GL context comes back later: a context
  * that was lost once is likely to be lost again, and switching back and forth would flicker.
  * Reloading the page tries WebGL2 again.
@@ -83,6 +88,8 @@ export interface Stage {
 
 /** Default wait for a lost context (ms): long enough for a driver reset, short enough to notice. */
 export const RESTORE_TIMEOUT_MS = 2500;
+/** Longest wait (ms) for an idle moment to warm the GL renderer in. */
+const WARM_TIMEOUT_MS = 3000;
 
 const firstLine = (s: string) => (s.split('\n')[0] ?? s).replace(/:\s*$/, '');
 
@@ -101,6 +108,30 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   let poll = 0;
   let ctx2d: CanvasRenderingContext2D | null = null;
   const pixel = new Uint8Array(4);
+  // The idle callback (or, without requestIdleCallback, the timer) that will warm the GL renderer.
+  let warmIdle = 0;
+  let warmTimer = 0;
+  const cancelWarmUp = () => {
+    if (warmIdle) window.cancelIdleCallback(warmIdle);
+    clearTimeout(warmTimer);
+    warmIdle = 0;
+    warmTimer = 0;
+  };
+  /** Warm the GL renderer at the next idle moment after the stand-in has gone (see the top). */
+  const warmUpSoon = () => {
+    cancelWarmUp();
+    const run = () => {
+      warmIdle = 0;
+      warmTimer = 0;
+      if (warm) return warmUpSoon(); // the GL view's first frame is still on its way: that first
+      if (kind !== 'gl' || !gl || gl.isContextLost() || !renderer?.warm) return;
+      renderer.warm();
+      performance.mark('hermite:gl-warmed');
+    };
+    if (typeof window.requestIdleCallback === 'function')
+      warmIdle = window.requestIdleCallback(run, { timeout: WARM_TIMEOUT_MS });
+    else warmTimer = window.setTimeout(run, 250);
+  };
 
   const message = (text: string | null) => {
     el.glError.textContent = text ?? '';
@@ -158,6 +189,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       renderer = createGlRenderer(context, segments);
       kind = 'gl';
       message(null);
+      warmUpSoon();
     } catch (e) {
       const text = e instanceof Error ? e.message : String(e);
       console.error(`Hermite Lab: ${text}`);
@@ -250,6 +282,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     },
     dispose() {
       endWarm();
+      cancelWarmUp();
       clearTimeout(timer);
       el.canvas.removeEventListener('webglcontextlost', onLost);
       el.canvas.removeEventListener('webglcontextrestored', onRestored);

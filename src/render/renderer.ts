@@ -10,5 +10,11 @@ import type { DisplayList } from '../model/display/display';
 export interface Renderer {
   /** Draw `list` in `view` (the caller has sized the drawing surface to the view). */
   draw(list: DisplayList, view: View): void;
+  /**
+   * Set up, while the page is idle, what a later frame would otherwise set up the first time it
+   * needs it (the GL renderer: software GL builds each pipeline at its first draw). Draws nothing
+   * that shows; optional (Canvas 2D and the stand-in have nothing to warm).
+   */
+  warm?(): void;
   dispose(): void;
 }

@@ -14,7 +14,8 @@
  * allocation beyond the upload's views.
  */
 import { bezierFromBasis } from '../../math/bezier';
-import type { Geometry, Mat4 } from '../../math/hermite';
+import { type Geometry, HERMITE_MATRIX, type Mat4 } from '../../math/hermite';
+import { MAX_KNOTS } from '../../model/spline/spline';
 import { compositeFragment, createCoverageMask } from './coverageMask';
 import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
@@ -70,6 +71,15 @@ export interface CurveRenderer {
    * as points under transform feedback. Segment i's vertices start at i · 2(samplesFor(n) + 3).
    */
   bindPoints(params: CurveDrawParams): number;
+  /**
+   * Draw a two-segment curve once with every program and state a spline's draw uses (coverage
+   * into the mask, both paint passes), invisibly: 1 device px at the corner of `target` (a
+   * framebuffer like the canvas's, with a stencil), transparent. Software GL builds each
+   * pipeline at its first draw (~0.5 s for the coverage pass on this machine under load), so
+   * the app calls this while idle rather than in the frame that first shows a spline
+   * (docs/performance.md, the import section). Leaves the canvas and every slot as they were.
+   */
+  warm(target: WebGLFramebuffer): void;
   /** Slot `slot`'s segment texture as its last draw left it (null before one): the dots read it (dotsRenderer.ts). */
   geometryTexture(slot: number): WebGLTexture | null;
   dispose(): void;
@@ -95,6 +105,14 @@ const MAX_SLOTS = 8;
 const GEOMETRY_UNIT = 1;
 /** Slot used by `bindPoints`, apart from the drawing slots. */
 const POINTS_SLOT = MAX_SLOTS;
+/** Slot used by `warm`, apart from the others. */
+const WARM_SLOT = MAX_SLOTS + 1;
+/** Two short segments through device px (0, 0) when world = clip (WARM_CLIP): what `warm` draws. */
+const WARM_SEGMENTS: readonly Geometry[] = [
+  { p0: [-1, -1], p1: [-0.99, -0.99], dp0: [0.01, 0.01], dp1: [0.01, 0.01] },
+  { p0: [-0.99, -0.99], p1: [-1, -0.98], dp0: [0.01, 0.01], dp1: [-0.01, 0.01] },
+];
+const WARM_CLIP = new Float32Array([1, 1, 0, 0]);
 
 /** Create a renderer that draws `segments` strip segments per curve segment (fewer for long splines). */
 export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256): CurveRenderer {
@@ -156,10 +174,11 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   const stripFor = (count: number, samples: number) => count * (2 * (samples + 3) + 2);
 
   const slotBuffer = (slot: number): SegmentBuffer => {
-    if (!Number.isInteger(slot) || slot < 0 || slot > MAX_SLOTS) throw new Error(`curve slot ${slot} out of range`);
+    if (!Number.isInteger(slot) || slot < 0 || slot > WARM_SLOT) throw new Error(`curve slot ${slot} out of range`);
     let b = slots[slot];
     if (!b) {
-      b = createSegmentBuffer(gl);
+      // Room for the longest spline (a closed one has MAX_KNOTS segments) from the start: see floatTexture.ts.
+      b = createSegmentBuffer(gl, slot === WARM_SLOT ? WARM_SEGMENTS.length : MAX_KNOTS);
       slots[slot] = b;
     }
     return b;
@@ -453,6 +472,40 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       bind(p, POINTS_SLOT, 0);
       const n = slotBuffer(POINTS_SLOT).count;
       return n * verticesFor(n);
+    },
+    warm(target) {
+      const p: CurveDrawParams = {
+        segments: WARM_SEGMENTS,
+        basis: HERMITE_MATRIX,
+        worldToClip: WARM_CLIP,
+        widthPx: 2,
+        color: [0, 0, 0, 0],
+      };
+      bind(p, WARM_SLOT);
+      const samples = samplesFor(WARM_SEGMENTS.length);
+      gl.uniform1i(u.segments, samples);
+      box[0] = 0;
+      box[1] = 0;
+      box[2] = 1;
+      box[3] = 1;
+      mask.begin(box);
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(WARM_SEGMENTS.length, samples));
+      // Both paint passes, as draw() picks them (strips for a short curve, the box for a long one).
+      mask.beginPaint(box, target);
+      if (mask.strips) {
+        gl.useProgram(paint.program);
+        strokeUniformsFor(up, p, samples);
+        gl.uniform1i(up.mask, 0);
+        gl.uniform4f(up.color, 0, 0, 0, 0);
+        gl.bindVertexArray(vao);
+        gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(WARM_SEGMENTS.length, samples));
+      }
+      mask.endPaint();
+      mask.beginPaint(box, target);
+      mask.paintBox(p.color);
+      mask.endPaint();
+      gl.bindVertexArray(null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     },
     geometryTexture(slot) {
       return slots[slot]?.texture ?? null;

@@ -11,9 +11,11 @@
  * non-instanced draw ≈ 1–3 ms), so the renderers draw everything in one non-instanced draw whose
  * gl_VertexID picks the item, and fetch the item's data from here.
  *
- * Allocation convention: the texture and the mirror grow (doubling rows, emptied) when more items
- * than ever before are held, never per frame; `set` and `flush` allocate only the subarray views
- * handed to texSubImage2D (one per run).
+ * Allocation convention: the texture and the mirror are made for `items` items at creation (the
+ * renderers pass their most, so a long spline's first frame allocates nothing: a new texture is a
+ * new image for software GL to set up in that frame); they grow (doubling rows, emptied) only when
+ * more items than that are held, never per frame; `set` and `flush` allocate only the subarray
+ * views handed to texSubImage2D (one per run).
  */
 import { must } from './must';
 
@@ -33,8 +35,13 @@ export interface FloatTexture {
   dispose(): void;
 }
 
-/** Create a data texture of `channels` (2 or 4) float32 channels, `texelsPerItem` texels an item. */
-export function createFloatTexture(gl: WebGL2RenderingContext, channels: 2 | 4, texelsPerItem: number): FloatTexture {
+/** Create a data texture of `channels` (2 or 4) float32 channels, `texelsPerItem` texels an item, with room for `items`. */
+export function createFloatTexture(
+  gl: WebGL2RenderingContext,
+  channels: 2 | 4,
+  texelsPerItem: number,
+  items = 0,
+): FloatTexture {
   const internal = channels === 4 ? gl.RGBA32F : gl.RG32F;
   const format = channels === 4 ? gl.RGBA : gl.RG;
   let texture: WebGLTexture | null = null;
@@ -59,7 +66,7 @@ export function createFloatTexture(gl: WebGL2RenderingContext, channels: 2 | 4, 
     gl.bindTexture(gl.TEXTURE_2D, null);
     if (oldTexture) gl.deleteTexture(oldTexture);
   };
-  allocate(1);
+  allocate(Math.max(1, Math.ceil((items * texelsPerItem) / ROW_TEXELS)));
 
   const upload = (from: number, to: number): number => {
     let bytes = 0;

@@ -6,10 +6,10 @@
  * so a spline of any size draws all its marks. The textures split each mark into its ends (two
  * RG32F texels: a, b) and its style (two RGBA32F texels: colour, shape), and only texels that
  * changed since the last frame are uploaded — dragging one knot of a long spline re-sends the ends
- * that moved (8 bytes each), not the marks' colours or thousands of marks. The textures grow
- * (doubling) when a frame has more marks than ever before; otherwise nothing is allocated.
+ * that moved (8 bytes each), not the marks' colours or thousands of marks. The textures are made
+ * for MAX_MARKS at creation (floatTexture.ts) and grow only past it; otherwise nothing is allocated.
  */
-import { MARK_FLOATS } from '../../model/display/display';
+import { MARK_FLOATS, MAX_MARKS } from '../../model/display/display';
 import { MARK_FIELD as F } from '../../model/display/displayMarks';
 import { createFloatTexture } from './floatTexture';
 import marksFragment from './marks.frag?raw';
@@ -43,6 +43,12 @@ export interface MarksRenderer {
     runCount?: number,
     changed?: readonly [number, number],
   ): number;
+  /**
+   * Draw UNIFORM_MARKS + 1 transparent marks from the textures into the bound framebuffer (the
+   * caller scissors it to a pixel and sets the marks' blending), so software GL has set up the
+   * texture path before a long spline's first frame needs it (curveRenderer.ts `warm`).
+   */
+  warm(): void;
   dispose(): void;
 }
 
@@ -51,8 +57,8 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   const program = createProgram(gl, marksVertex, marksFragment, { label: 'marks' });
   // No attributes: an empty vertex array, so no buffer size is validated.
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
-  const ends = createFloatTexture(gl, 2, 2);
-  const style = createFloatTexture(gl, 4, 2);
+  const ends = createFloatTexture(gl, 2, 2, MAX_MARKS);
+  const style = createFloatTexture(gl, 4, 2, MAX_MARKS);
   const u = {
     marks: program.uniform('u_marks'),
     fromTexture: program.uniform('u_fromTexture'),
@@ -89,7 +95,7 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
     return bytes;
   };
 
-  return {
+  const api: MarksRenderer = {
     draw(data, count, worldToClip, runs = null, runCount = 0, changed) {
       let uploaded = 0;
       const n = Math.min(count, Math.floor(data.length / MARK_FLOATS));
@@ -123,6 +129,20 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       gl.bindVertexArray(null);
       return uploaded;
     },
+    warm() {
+      // Discs of radius 1 device px at world = clip (−1, −1), the bottom-left pixel; alpha 0.
+      const n = UNIFORM_MARKS + 1;
+      const data = new Float32Array(n * MARK_FLOATS);
+      for (let m = 0; m < n; m++) {
+        const o = m * MARK_FLOATS;
+        data[o + F.ax] = -1;
+        data[o + F.ay] = -1;
+        data[o + F.bx] = -1;
+        data[o + F.by] = -1;
+        data[o + F.radius] = 1;
+      }
+      api.draw(data, n, WARM_CLIP);
+    },
     dispose() {
       program.dispose();
       ends.dispose();
@@ -131,4 +151,8 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       vao = null;
     },
   };
+  return api;
 }
+
+/** World → clip for `warm`: world = clip. */
+const WARM_CLIP = new Float32Array([1, 1, 0, 0]);

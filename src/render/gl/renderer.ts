@@ -21,6 +21,7 @@ import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } f
 import { createDotsRenderer } from './dotsRenderer';
 import { createGridRenderer } from './gridRenderer';
 import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
+import { must } from './must';
 import { createOverlayRenderer } from './overlayRenderer';
 
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
@@ -334,6 +335,40 @@ export function createGlRenderer(
       drawScene(list, view, clip, runs);
       gl.disable(gl.SCISSOR_TEST);
       observer?.drawn(area, true);
+    },
+    warm() {
+      // Into a framebuffer of the canvas's kind (its colour format — RGB when opaque, where ANGLE
+      // masks the alpha writes — and a stencil), 1 px: the canvas is not touched, so the
+      // compositor does not wait for these first draws either.
+      const opaque = gl.getContextAttributes()?.alpha === false;
+      const fb = must(gl.createFramebuffer(), 'could not create a framebuffer');
+      const colour = must(gl.createRenderbuffer(), 'could not create a renderbuffer');
+      const stencil = must(gl.createRenderbuffer(), 'could not create a renderbuffer');
+      gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
+      gl.renderbufferStorage(gl.RENDERBUFFER, opaque ? gl.RGB8 : gl.RGBA8, 1, 1);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, stencil);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH24_STENCIL8, 1, 1);
+      gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
+      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_STENCIL_ATTACHMENT, gl.RENDERBUFFER, stencil);
+      gl.enable(gl.BLEND);
+      gl.blendEquation(gl.FUNC_ADD);
+      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      curve.warm(fb);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
+      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      gl.enable(gl.SCISSOR_TEST);
+      gl.scissor(0, 0, 1, 1);
+      gl.enable(gl.BLEND);
+      gl.blendEquation(gl.FUNC_ADD);
+      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      marks.warm();
+      gl.disable(gl.SCISSOR_TEST);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      gl.deleteFramebuffer(fb);
+      gl.deleteRenderbuffer(colour);
+      gl.deleteRenderbuffer(stencil);
     },
     dispose() {
       grid.dispose();

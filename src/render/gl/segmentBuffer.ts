@@ -7,8 +7,8 @@
  * texels are sent in contiguous runs with texSubImage2D. Dragging one knot under a local rule
  * changes at most 4 segments, so a drag frame uploads at most 4 × 32 bytes.
  *
- * Allocation convention: the texture and its mirror grow (doubling) when a curve has more
- * segments than ever before, never per frame; `sync` allocates only texSubImage2D's views.
+ * Allocation convention: the texture and its mirror are made for `capacity` segments and grow
+ * (doubling) only when a curve has more, never per frame; `sync` allocates only texSubImage2D's views.
  */
 import type { Geometry } from '../../math/hermite';
 import { createFloatTexture } from './floatTexture';
@@ -29,9 +29,9 @@ export interface SegmentBuffer {
   dispose(): void;
 }
 
-/** Create an (empty) segment texture. */
-export function createSegmentBuffer(gl: WebGL2RenderingContext): SegmentBuffer {
-  const tex = createFloatTexture(gl, 4, 2);
+/** Create an (empty) segment texture with room for `capacity` segments. */
+export function createSegmentBuffer(gl: WebGL2RenderingContext, capacity = 0): SegmentBuffer {
+  const tex = createFloatTexture(gl, 4, 2, capacity);
   // What each slot holds, by identity (stale slots past `count` still match their mirror values).
   let held: (Geometry | undefined)[] = [];
   let last: readonly Geometry[] | null = null;
