@@ -204,6 +204,15 @@ export async function benchImportSteps(context, url, around, knots = 1000) {
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(url);
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming);
+  // A student opens a file on a page that has been idle a moment: by then the GL renderer has
+  // warmed up (app/stage.ts; a build without the mark is given the same 5 s).
+  await page
+    .waitForFunction(
+      () => performance.getEntriesByName('hermite:gl-warmed').length > 0 || window.hermiteLab.renderer !== 'gl',
+      null,
+      { timeout: 5000 },
+    )
+    .catch(() => {});
   await page.evaluate(() => {
     window.__benchTasks = [];
     new PerformanceObserver((l) => {
