@@ -19,11 +19,15 @@ export const UNUSED_FACES: readonly string[] = ['KaTeX_Caligraphic', 'KaTeX_Frak
  * Single faces of families the app does use, left out too: KaTeX_SansSerif's bold and italic
  * (the app's only sans-serif is an upright \mathsf{T}, the transpose; bold or italic sans needs
  * \textsf with \textbf or \textit, or \mathsf inside \mathbf, which a unit test looks for in src/).
- * 33 kB of the single file.
+ * 33 kB of the single file. Bold italic likewise (below): 44 kB.
  */
 export const UNUSED_STYLED_FACES: readonly { family: string; weight: string; style: string }[] = [
   { family: 'KaTeX_SansSerif', weight: '700', style: 'normal' },
   { family: 'KaTeX_SansSerif', weight: '400', style: 'italic' },
+  // bold italic: \boldsymbol / \bm (KaTeX_Math) and \textbf with \textit (KaTeX_Main); the app's
+  // bold is upright \mathbf (KaTeX_Main bold) and .katex resets the weight of the page around it
+  { family: 'KaTeX_Math', weight: '700', style: 'italic' },
+  { family: 'KaTeX_Main', weight: '700', style: 'italic' },
 ];
 
 /** Is the @font-face rule `face` one the app leaves out (UNUSED_FACES, UNUSED_STYLED_FACES)? */
@@ -37,7 +41,8 @@ export function isUnusedFace(face: string): boolean {
 }
 
 /** The TeX commands that would need one of the faces left out. */
-export const UNUSED_FACE_COMMANDS = /\\(?:mathcal|mathfrak|mathscr|frak|cal|textsf|sf)\b|\\mathbf\{[^}]*\\mathsf/;
+export const UNUSED_FACE_COMMANDS =
+  /\\(?:mathcal|mathfrak|mathscr|frak|cal|textsf|sf|boldsymbol|bm|pmb)\b|\\mathbf\{[^}]*\\mathsf|\\textbf\{[^}]*\\textit|\\textit\{[^}]*\\textbf/;
 
 /**
  * `css` with every @font-face `src` list cut down to its woff2 entries (a face without one is kept as

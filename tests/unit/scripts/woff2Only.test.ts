@@ -14,10 +14,23 @@ describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
     const before = faces(katex);
     const after = faces(woff2OnlyCss(katex));
     expect(before.length).toBeGreaterThan(10);
-    // Caligraphic ×2, Fraktur ×2, Script; SansSerif bold and italic
-    expect(before.filter(unused).length).toBe(7);
+    // Caligraphic ×2, Fraktur ×2, Script; SansSerif bold and italic; Math and Main bold italic
+    expect(before.filter(unused).length).toBe(9);
+    // the faces the app's TeX uses stay: Main regular, bold and italic, Math italic
+    for (const [family, weight, style] of [
+      ['KaTeX_Main', '400', 'normal'],
+      ['KaTeX_Main', '700', 'normal'],
+      ['KaTeX_Main', '400', 'italic'],
+      ['KaTeX_Math', '400', 'italic'],
+    ])
+      expect(
+        after.some(
+          (f) => f.includes(family) && f.includes(`font-weight:${weight}`) && f.includes(`font-style:${style}`),
+        ),
+        `${family} ${weight} ${style}`,
+      ).toBe(true);
     expect(before.filter((f) => /font-family:"?KaTeX_SansSerif"?;/.test(f) && !unused(f))).toHaveLength(1);
-    expect(after.length).toBe(before.length - 7);
+    expect(after.length).toBe(before.length - 9);
     expect(after.filter(unused)).toEqual([]);
     for (const face of after) {
       expect(face).toMatch(/src:url\(fonts\/KaTeX_[\w-]+\.woff2\) format\("woff2"\)[;}]/);
@@ -44,5 +57,7 @@ describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
     expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathcal{B}`)).toBe(true);
     expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathbf{x \mathsf{T}}`)).toBe(true);
     expect(UNUSED_FACE_COMMANDS.test(String.raw`\mathbf{G}^{\mathsf{T}}`)).toBe(false);
+    expect(UNUSED_FACE_COMMANDS.test(String.raw`\boldsymbol{\kappa}`)).toBe(true);
+    expect(UNUSED_FACE_COMMANDS.test(String.raw`\textbf{a \textit{b}}`)).toBe(true);
   });
 });

@@ -97,6 +97,16 @@ const show = (app: App, workspace: 'derivatives' | 'hermite') => {
   app.drawNow();
 };
 
+/** Per plot, how many channel values differ (a count: a failing deep-equal of whole images takes minutes to print). */
+const differing = (a: number[][], b: number[][]): number[] =>
+  PLOTS.map((_, k) => {
+    const x = a[k] ?? [];
+    const y = b[k] ?? [];
+    let n = Math.abs(x.length - y.length);
+    for (let i = 0; i < Math.min(x.length, y.length); i++) if (x[i] !== y[i]) n++;
+    return n;
+  });
+
 /** The panel's texts and its plots' pixels. */
 function seen(): { texts: string[]; pixels: number[][] } {
   return {
@@ -168,12 +178,16 @@ describe('the Derivatives workspace, not shown', () => {
         return { before, after: seen() };
       } finally {
         app.dispose();
+        // the next app's column starts at the page's top again, its plots on screen as in the first
+        document.body.replaceChildren();
       }
     };
     const hidden = await run(true);
     const shown = await run(false);
     expect(hidden.after.texts).toEqual(shown.after.texts);
-    expect(hidden.after.pixels).toEqual(shown.after.pixels);
+    // both apps drew their plots (two blank canvases would be equal too)
+    expect(shown.after.pixels.map((p) => p.some((v) => v !== 0))).toEqual(PLOTS.map(() => true));
+    expect(differing(hidden.after.pixels, shown.after.pixels)).toEqual(PLOTS.map(() => 0));
     expect(hidden.after.texts.slice(0, 4)).not.toEqual(hidden.before.texts.slice(0, 4)); // the drag changed them
   });
 
@@ -210,8 +224,8 @@ describe('the Derivatives workspace, not shown', () => {
     expect([away.away, shown.away]).toEqual([true, false]);
     expect(away.draws).toBe(0);
     expect(shown.draws).toBeGreaterThan(0);
-    expect(away.pixels).toEqual(shown.pixels);
-    expect(away.after.pixels).toEqual(shown.after.pixels);
+    expect(differing(away.pixels, shown.pixels)).toEqual(PLOTS.map(() => 0));
+    expect(differing(away.after.pixels, shown.after.pixels)).toEqual(PLOTS.map(() => 0));
     expect(away.after.texts).toEqual(shown.after.texts);
   });
 });
