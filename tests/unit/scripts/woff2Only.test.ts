@@ -22,7 +22,7 @@ describe('woff2OnlyCss (KaTeX fonts: woff2 only)', () => {
       ['KaTeX_Main', '700', 'normal'],
       ['KaTeX_Main', '400', 'italic'],
       ['KaTeX_Math', '400', 'italic'],
-    ])
+    ] as const)
       expect(
         after.some(
           (f) => f.includes(family) && f.includes(`font-weight:${weight}`) && f.includes(`font-style:${style}`),
