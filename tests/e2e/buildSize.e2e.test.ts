@@ -43,7 +43,9 @@ describe('the served build', () => {
 
   it('ships the KaTeX fonts as woff2 files only', () => {
     expect(assets.filter((f) => /\.(?:woff|ttf|otf)$/.test(f))).toEqual([]);
-    expect(assets.filter((f) => f.endsWith('.woff2')).length).toBeGreaterThan(10);
+    // KaTeX's 20 faces less the 9 no TeX of the app needs (scripts/woff2Only.ts): 11, of which Vite
+    // inlines the one under its 4 kB asset limit (Size3), so 10 files
+    expect(assets.filter((f) => f.endsWith('.woff2')).length).toBeGreaterThanOrEqual(10);
   });
 
   it('keeps the TikZ and plots writers out of the chunks every page loads', () => {
