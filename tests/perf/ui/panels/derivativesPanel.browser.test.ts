@@ -169,11 +169,14 @@ describe('the Derivatives workspace, not shown', () => {
       const app = mountApp();
       try {
         show(app, 'derivatives');
+        // the plots on screen in both apps (they are drawn only there), wherever the column ends
+        document.getElementById('hodograph-plot')?.scrollIntoView({ block: 'start' });
         await settle(app);
         const before = seen();
         if (hideFirst) show(app, 'hermite');
         drag(app);
         show(app, 'derivatives');
+        document.getElementById('hodograph-plot')?.scrollIntoView({ block: 'start' });
         await landed(app);
         return { before, after: seen() };
       } finally {
