@@ -41,5 +41,12 @@ export default defineConfig(({ mode }) => ({
     // compose's chunk carries the build's typeset maths (~540 kB of KaTeX markup, ~17 kB gzip:
     // docs/performance.md); the default 500 kB warning would fire on every build
     chunkSizeWarningLimit: 800,
+    // The lazy chunks (compose, panels) list the entry chunk and its CSS among their dependencies;
+    // the page has loaded both already (the entry by its <script>, which Vite's preload helper does
+    // not look for), so a <link rel=modulepreload> for the entry is a second fetch at best, and
+    // Firefox fires `error` on it. Preload only what the page does not hold yet.
+    modulePreload: {
+      resolveDependencies: (_file, deps) => deps.filter((d) => !/(^|\/)index-[\w-]+\.(js|css)$/.test(d)),
+    },
   },
 }));

@@ -6,7 +6,7 @@
  */
 import { createHash } from 'node:crypto';
 import type { Plugin } from 'vite';
-import { rewriteBuiltHtml } from './builtHtml';
+import { rewriteBuiltHtml } from './builtHtml.ts';
 
 /** The policy for a page whose inline scripts have these hashes. */
 export function cspFor(scriptHashes: readonly string[]): string {

@@ -6,7 +6,7 @@
  * a module that fails to load unblocks rendering, so the "could not start" note still shows.
  */
 import type { Plugin } from 'vite';
-import { rewriteBuiltHtml } from './builtHtml';
+import { rewriteBuiltHtml } from './builtHtml.ts';
 
 /** `html` with its first module script render-blocking; throws if it has none. */
 export function markRenderBlocking(html: string): string {

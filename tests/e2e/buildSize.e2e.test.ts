@@ -57,4 +57,17 @@ describe('the served build', () => {
     for (const f of eager)
       expect(readFileSync(`dist/assets/${f}`, 'utf8').includes('\\begin{tikzpicture}'), f).toBe(false);
   });
+
+  it('never preloads the entry chunk the page has already run (Firefox fires `error` on that link)', () => {
+    const entry = assets.find((f) => /^index-.*\.js$/.test(f));
+    expect(entry).toBeDefined();
+    for (const f of assets.filter((a) => a.endsWith('.js'))) {
+      const deps = /__vite__mapDeps=.*?m\.f=(\[[^\]]*\])/.exec(readFileSync(`dist/assets/${f}`, 'utf8'))?.[1];
+      if (deps) expect(JSON.parse(deps).includes(`./${entry}`), f).toBe(false);
+    }
+    // the scan found the lazy chunks' lists at all
+    expect(
+      assets.filter((a) => a.endsWith('.js') && readFileSync(`dist/assets/${a}`, 'utf8').includes('__vite__mapDeps=')),
+    ).not.toHaveLength(0);
+  });
 });
