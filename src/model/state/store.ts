@@ -325,12 +325,14 @@ function placedFor(prev: AppState, intent: Intent, next: AppState): AppState {
 }
 
 /**
- * A scene that grows past the lecture's two knots (a knot added, a spline opened) is the user
- * asking for a spline: Explore's side column turns to the Spline workspace, where its controls are
+ * A scene that grows past the lecture's two knots (a knot added, a spline opened) without a step
+ * change is the user asking for a spline: Explore's side column turns to the Spline workspace, where its controls are
  * (a link or a saved session says its own workspace: `load` sets it).
  */
 function splineAsked(prev: AppState, next: AppState): AppState {
-  return opensSplineWorkspace(prev, next.scene) && next.workspace !== 'spline'
+  // A step's own scene is the lesson's, not the user asking (and the step picks its own panels):
+  // only a scene that grows while the step stays put opens the workspace.
+  return next.step === prev.step && opensSplineWorkspace(prev, next.scene) && next.workspace !== 'spline'
     ? { ...next, workspace: 'spline' }
     : next;
 }

@@ -5,7 +5,7 @@
 import fc from 'fast-check';
 import { describe, expect, it, vi } from 'vitest';
 import { EXERCISES, exerciseById } from '../../../../src/model/exercises/exercises';
-import { stepAt } from '../../../../src/model/lessons/lecture';
+import { stepAt, stepNumber } from '../../../../src/model/lessons/lecture';
 import type { Intent } from '../../../../src/model/state/intents';
 import { defaultScene, lectureScene, sceneSegment, sceneT } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
@@ -123,5 +123,27 @@ describe('steps', () => {
         { numRuns: 2000 },
       );
     });
+  });
+});
+
+describe('the Spline workspace opens when the user asks for a spline, never because of a step', () => {
+  it('stepping from the lecture into the splines lesson and back leaves Explore in its workspace', () => {
+    const store = createStore(initialState(defaultScene()));
+    const last = stepNumber('basis-functions');
+    expect(last).toBeDefined();
+    store.dispatch({ type: 'setStep', step: last ?? 0 });
+    store.dispatch({ type: 'setStep', step: (last ?? 0) + 1 });
+    // the step after the lecture's last is a spline's (more than two knots)
+    expect(store.state.scene.spline.knots.length).toBeGreaterThan(2);
+    store.dispatch({ type: 'setStep', step: last ?? 0 });
+    store.dispatch({ type: 'setStep', step: 0 });
+    expect(store.state.workspace).toBe(initialState(defaultScene()).workspace);
+  });
+
+  it('a knot added in Explore still opens it', () => {
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'spline', edit: { type: 'insertKnot', segment: 0, t: 0.5 } });
+    expect(store.state.scene.spline.knots.length).toBe(3);
+    expect(store.state.workspace).toBe('spline');
   });
 });
