@@ -42,7 +42,7 @@ const stats = (xs) =>
  * Open the app (`renderer2d`: with #renderer=2d) and put a spline of `segments` segments on it
  * through the store (1 000 knots are more than a 2 000-character link holds).
  */
-async function open(context, url, segments, renderer2d = false, overlays = null) {
+export async function open(context, url, segments, renderer2d = false, overlays = null) {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(`${url}${renderer2d ? '#renderer=2d' : ''}`);
@@ -92,7 +92,7 @@ const gpuWait = async (page) => stats(await page.evaluate(() => window.__gpuWait
  * With `sync` (the default) each frame ends in a 1-pixel readback of the canvas on screen (GL
  * readPixels, Canvas 2D getImageData), so both renderers' frame times include their raster.
  */
-async function pointerDragKnot(page, k, sync = true) {
+export async function pointerDragKnot(page, k, sync = true) {
   const start = await page.evaluate((knot) => {
     const app = window.hermiteLab;
     const r = app.canvas.getBoundingClientRect();
@@ -147,7 +147,7 @@ function syntheticKnotDrag({ frames, warmup }) {
 }
 
 /** Play over 1 000 segments: frame times of the real rAF loop, GPU-synced. */
-async function playFrames(page) {
+export async function playFrames(page) {
   await page.evaluate(() => window.hermiteLabRecorder.start(true));
   await page.evaluate(() => window.hermiteLab.store.dispatch({ type: 'play', on: true }));
   await page.waitForTimeout(4000);

@@ -1,6 +1,7 @@
 /**
- * Handles, arrows and points: one non-instanced draw, six vertices per mark (see marks.vert;
- * SwiftShader charges ~40 µs per instance, so 3 000 instanced marks would cost ~100 ms). Up to
+ * Handles, arrows and points: one non-instanced draw, MARK_VERTICES vertices per mark (see
+ * marks.vert: a narrow cover for an arrow's shaft, another for its head; SwiftShader charges
+ * ~40 µs per instance, so 3 000 instanced marks would cost ~100 ms). Up to
  * UNIFORM_MARKS marks travel as a uniform array, as the lecture's few marks always have (a drag
  * frame uploads no buffer bytes); beyond that they come from two data textures (floatTexture.ts),
  * so a spline of any size draws all its marks. The textures split each mark into its ends (two
@@ -20,6 +21,8 @@ import { createProgram } from './program';
 /** Floats per mark: three vec4s (the display list's layout, sizes in device px here). */
 export { MARK_FLOATS, marksFragment, marksVertex };
 
+/** Vertices per mark: three pieces of cover (must match MARK_VERTS in marks.vert). */
+export const MARK_VERTICES = 15;
 /** Marks drawn from the uniform array (must match UNIFORM_MARKS in marks.vert). */
 export const UNIFORM_MARKS = 64;
 /** Texture units of the ends and style textures. */
@@ -119,12 +122,12 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
       gl.bindVertexArray(vao);
       gl.uniform4fv(u.worldToClip, worldToClip);
       gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      if (!runs) gl.drawArrays(gl.TRIANGLES, 0, 6 * n);
+      if (!runs) gl.drawArrays(gl.TRIANGLES, 0, MARK_VERTICES * n);
       else
         for (let r = 0; r < runCount; r++) {
           const first = Math.max(0, Math.min(n, runs[2 * r] ?? 0));
           const end = Math.max(first, Math.min(n, runs[2 * r + 1] ?? 0));
-          if (end > first) gl.drawArrays(gl.TRIANGLES, 6 * first, 6 * (end - first));
+          if (end > first) gl.drawArrays(gl.TRIANGLES, MARK_VERTICES * first, MARK_VERTICES * (end - first));
         }
       gl.bindVertexArray(null);
       return uploaded;
