@@ -104,11 +104,33 @@ function loadKatex(): void {
       for (const f of listeners) f();
     },
     (e: unknown) => {
-      // Never a blank panel: say what happened; the numbers stay in the readouts and the table.
-      console.error('Hermite Lab: KaTeX failed to load', e);
-      for (const f of failures) f();
+      // A page that is being left aborts the chunk's fetch: that is no failure to report. A
+      // document that has gone runs no more timers, so the report waits for one task.
+      const left = (): boolean => {
+        // kept to be asked again if the page comes back from the back-forward cache
+        if (leaving) katexLoading = null;
+        return leaving;
+      };
+      if (left()) return;
+      setTimeout(() => {
+        if (left()) return;
+        // Never a blank panel: say what happened; the numbers stay in the readouts and the table.
+        console.error('Hermite Lab: KaTeX failed to load', e);
+        for (const f of failures) f();
+      }, 0);
     },
   );
+}
+
+let leaving = false;
+if (typeof window !== 'undefined') {
+  window.addEventListener('pagehide', () => {
+    leaving = true;
+  });
+  window.addEventListener('pageshow', () => {
+    leaving = false;
+    if (waiting.size > 0) loadKatex();
+  });
 }
 
 /** Run `f` once KaTeX has arrived, loading it if it is not on its way yet. */
