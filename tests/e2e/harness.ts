@@ -127,3 +127,37 @@ export async function exportItem(page: Page, id: string): Promise<Locator> {
   if ((await page.getAttribute('#export-button', 'aria-expanded')) !== 'true') await page.click('#export-button');
   return page.locator(`#${id}`);
 }
+
+/** How much of one colour the GL canvas shows: its pixel count and their mean byte offset (where). */
+export interface CanvasInk {
+  readonly count: number;
+  /** The mean offset into the RGBA bytes of the matching pixels (0 with none): it moves when the ink does. */
+  readonly where: number;
+}
+
+/**
+ * The GL canvas's pixels within 20 per channel of each of `hexes` (`#rrggbb`), after the next
+ * frame: the frame the store's state asks for is drawn by the next animation frame.
+ */
+export const canvasInk = (page: Page, hexes: readonly string[]): Promise<CanvasInk[]> =>
+  page.evaluate(async (hs) => {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const gl = document.getElementById('canvas') as HTMLCanvasElement;
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d');
+    if (!ctx) throw new Error('no 2D context');
+    ctx.drawImage(gl, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    const rgb = hs.map((h) => [1, 3, 5].map((i) => Number.parseInt(h.slice(i, i + 2), 16)));
+    const counts = hs.map(() => 0);
+    const sums = hs.map(() => 0);
+    for (let i = 0; i < px.length; i += 4)
+      rgb.forEach((c3, k) => {
+        if (!c3.every((v, j) => Math.abs((px[i + j] ?? 0) - v) < 20)) return;
+        counts[k] = (counts[k] ?? 0) + 1;
+        sums[k] = (sums[k] ?? 0) + i;
+      });
+    return counts.map((count, k) => ({ count, where: count > 0 ? (sums[k] ?? 0) / count : 0 }));
+  }, hexes);

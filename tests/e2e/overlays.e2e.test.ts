@@ -7,38 +7,18 @@
  */
 import type { Page } from 'playwright';
 import { describe, expect, it } from 'vitest';
-import { handleOnPage, openApp, waitSaveState, warmE2E } from './harness';
+import { OVERLAY_COLOR } from '../../src/model/display/overlays';
+import { canvasInk, handleOnPage, openApp, waitSaveState, warmE2E } from './harness';
 
 const e2e = warmE2E();
 
 const LINK = '#p0=-1.5,-0.2&p1=1.5,0.2&dp0=1.5,3&dp1=1.5,3&t=0.3&view=derivatives&comb=1&combScale=0.8&osc=1&bbox=1';
 
-/** Canvas pixels within 20 (per channel) of each overlay's colour, read from the GL canvas. */
-const overlayInk = (page: Page) =>
-  page.evaluate(async () => {
-    // The frame the store's state asks for is drawn by the next animation frame.
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const gl = document.getElementById('canvas') as HTMLCanvasElement;
-    const c = document.createElement('canvas');
-    c.width = gl.width;
-    c.height = gl.height;
-    const ctx = c.getContext('2d');
-    if (!ctx) throw new Error('no 2D context');
-    ctx.drawImage(gl, 0, 0);
-    const px = ctx.getImageData(0, 0, c.width, c.height).data;
-    const near = (i: number, r: number, g: number, b: number) =>
-      Math.abs((px[i] ?? 0) - r) < 20 && Math.abs((px[i + 1] ?? 0) - g) < 20 && Math.abs((px[i + 2] ?? 0) - b) < 20;
-    let comb = 0;
-    let osc = 0;
-    let sum = 0;
-    for (let i = 0; i < px.length; i += 4) {
-      if (near(i, 0x7a, 0x4a, 0x3a)) {
-        comb++;
-        sum += i;
-      } else if (near(i, 0x4b, 0x3b, 0x8f)) osc++;
-    }
-    return { comb, osc, where: comb > 0 ? sum / comb : 0 };
-  });
+/** The comb's and the osculating circle's ink on the GL canvas (and where the comb's is). */
+const overlayInk = async (page: Page) => {
+  const [comb, osc] = await canvasInk(page, [OVERLAY_COLOR.comb, OVERLAY_COLOR.osc]);
+  return { comb: comb?.count ?? 0, osc: osc?.count ?? 0, where: comb?.where ?? 0 };
+};
 
 describe('the curvature overlays', () => {
   it('open from the link, named and reachable, and follow a real drag; the link keeps them', async () => {

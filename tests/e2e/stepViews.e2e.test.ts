@@ -13,31 +13,13 @@ import type { View } from '../../src/math/space';
 import { OVERLAY_COLOR } from '../../src/model/display/overlays';
 import { CANVAS_COLOR } from '../../src/model/display/palette';
 import { stepNumber } from '../../src/model/lessons/lecture';
-import { appState, openApp, warmE2E } from './harness';
+import { appState, canvasInk, openApp, warmE2E } from './harness';
 
 const e2e = warmE2E();
 const PROJECTOR = { width: 1024, height: 768 };
 
 /** Canvas pixels within 20 per channel of `hexes` (one count each), after the next frame. */
-const ink = (page: Page, hexes: readonly string[]) =>
-  page.evaluate(async (hs) => {
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const gl = document.getElementById('canvas') as HTMLCanvasElement;
-    const c = document.createElement('canvas');
-    c.width = gl.width;
-    c.height = gl.height;
-    const ctx = c.getContext('2d');
-    if (!ctx) throw new Error('no 2D context');
-    ctx.drawImage(gl, 0, 0);
-    const px = ctx.getImageData(0, 0, c.width, c.height).data;
-    const rgb = hs.map((h) => [1, 3, 5].map((i) => Number.parseInt(h.slice(i, i + 2), 16)));
-    const counts = hs.map(() => 0);
-    for (let i = 0; i < px.length; i += 4)
-      rgb.forEach((c3, k) => {
-        if (c3.every((v, j) => Math.abs((px[i + j] ?? 0) - v) < 20)) counts[k] = (counts[k] ?? 0) + 1;
-      });
-    return counts;
-  }, hexes);
+const ink = async (page: Page, hexes: readonly string[]) => (await canvasInk(page, hexes)).map((i) => i.count);
 
 const stepShown = (page: Page, label: string) =>
   page.waitForFunction((l) => document.getElementById('step-indicator')?.textContent === l, label);
