@@ -79,3 +79,39 @@ export function casteljauHalves(c: ArrayLike<number>, left: Float64Array, right:
     right[2 * j + 1] = c[(RIGHT[j] ?? 0) + 1] ?? 0;
   }
 }
+
+/**
+ * How near an end of its segment t must be for the construction to count as collapsed there
+ * (a tolerance on t, which runs 0 … 1).
+ */
+export const CASTELJAU_KNOT_EPS = 1e-9;
+
+/** Which end of its segment t is on: −1 the start (t = 0), 1 the end (t = 1), 0 neither. */
+export type KnotSide = -1 | 0 | 1;
+
+/**
+ * The end of its segment the construction at `t` has collapsed onto: at t = 0 every level is P0,
+ * at t = 1 every level is P3, so the construction is one point, the knot (Split at t leaves t
+ * there). 0 when t is inside the segment.
+ */
+export const casteljauKnotSide = (t: number): KnotSide =>
+  t <= CASTELJAU_KNOT_EPS ? -1 : t >= 1 - CASTELJAU_KNOT_EPS ? 1 : 0;
+
+/**
+ * At a knot, the two halves of the construction are the two segments meeting there: the one
+ * before the knot is the left half, the one after it the right. Which half is the segment under
+ * t, on `side` of it (its start: the right half; its end: the left)?
+ */
+export const casteljauKnotHalf = (side: -1 | 1): 'left' | 'right' => (side < 0 ? 'right' : 'left');
+
+/**
+ * The other segment meeting segment `index` (of `count`) at the knot on `side`: the one before it
+ * at its start, the one after it at its end, round the ends of a closed spline. Null inside the
+ * segment, at an open spline's end, or when there is one segment.
+ */
+export function casteljauNeighbourIndex(index: number, count: number, closed: boolean, side: KnotSide): number | null {
+  if (side === 0 || count < 2) return null;
+  const i = index + side;
+  if (closed) return (i + count) % count;
+  return i >= 0 && i < count ? i : null;
+}

@@ -12,7 +12,15 @@
  *
  * Allocation convention: world points go through module-level buffers; nothing allocates per frame.
  */
-import { CASTELJAU_FLOATS, casteljauOfBasis } from '../../math/casteljau';
+import { bezierFromBasis } from '../../math/bezier';
+import {
+  CASTELJAU_FLOATS,
+  casteljauKnotHalf,
+  casteljauKnotSide,
+  casteljauNeighbourIndex,
+  casteljauOfBasis,
+  type KnotSide,
+} from '../../math/casteljau';
 import type { Geometry } from '../../math/hermite';
 import { stepAt } from '../lessons/lecture';
 import { segments } from '../spline/spline';
@@ -61,34 +69,26 @@ export const casteljauShown = (state: AppState): boolean =>
 export const casteljauHalvesShown = (state: AppState): boolean =>
   state.step > 0 ? stepAt(state.step).casteljau === 'halves' : state.casteljau && state.casteljauHalves;
 
-/** How near an end of its segment t makes the construction one point (every level on P0 or P3). */
-const COLLAPSED = 1e-9;
+/**
+ * Is the construction collapsed onto an end of its segment (casteljauKnotSide)? Its levels and
+ * their names are then left out; the halves are the two segments that meet at the knot.
+ */
+export const casteljauCollapsed = (scene: Scene): boolean => casteljauKnotSide(sceneT(scene)) !== 0;
 
 /**
- * Is the construction collapsed onto an end of its segment (t = 0 or 1: every level is P0 or P3)?
- * Split at t leaves u there, on the new knot. Its levels and their names are then left out; the
- * halves are the two segments that meet at the knot (casteljauNeighbour).
+ * The other segment at the knot the construction collapsed onto (casteljauNeighbourIndex); null
+ * when there is none, and in another basis (one segment).
  */
-export const casteljauCollapsed = (scene: Scene): boolean => {
-  const t = sceneT(scene);
-  return t <= COLLAPSED || t >= 1 - COLLAPSED;
-};
-
-/**
- * With the construction collapsed on a knot between two segments, the other one: the segment
- * ending there (t = 0) or starting there (t = 1). Null at an open end or in another basis (one segment).
- */
-function casteljauNeighbour(scene: Scene): Geometry | null {
+function neighbourSegment(scene: Scene, side: KnotSide): Geometry | null {
   if (otherBasis(scene)) return null;
   const all = segments(scene.spline);
-  const i = segmentIndex(scene) + (sceneT(scene) <= COLLAPSED ? -1 : 1);
-  const k = scene.spline.closed ? (i + all.length) % all.length : i;
-  return all.length > 1 ? (all[k] ?? null) : null;
+  const k = casteljauNeighbourIndex(segmentIndex(scene), all.length, scene.spline.closed, side);
+  return k === null ? null : (all[k] ?? null);
 }
 
 const c = new Float64Array(CASTELJAU_FLOATS);
-/** The neighbouring segment's construction (its control points are its first 8 floats). */
-const other = new Float64Array(CASTELJAU_FLOATS);
+/** The neighbouring segment's Bézier control points (8 floats). */
+const other = new Float64Array(8);
 let target: Float64Array = new Float64Array(0);
 let n = 0;
 let px = 1;
@@ -154,18 +154,19 @@ export function writeCasteljauMarks(state: AppState, scale: number, cssPerUnit: 
   target = out;
   n = 0;
   px = scale;
-  const collapsed = casteljauCollapsed(scene);
-  if (casteljauHalvesShown(state) && collapsed) {
+  const side = casteljauKnotSide(sceneT(scene));
+  const collapsed = side !== 0;
+  if (casteljauHalvesShown(state) && side !== 0) {
     // On a knot (after Split at t): the halves are the two segments meeting there, each its own
     // Bézier polygon; the segment under u is one, the neighbour the other.
-    const before = sceneT(scene) <= COLLAPSED;
-    solid(0, 2, before ? RIGHT_HALF : LEFT_HALF, 0.4, 4.5);
-    solid(2, 4, before ? RIGHT_HALF : LEFT_HALF, 0.4, 4.5);
-    solid(4, 6, before ? RIGHT_HALF : LEFT_HALF, 0.4, 4.5);
-    const g = casteljauNeighbour(scene);
+    const mine = casteljauKnotHalf(side) === 'left' ? LEFT_HALF : RIGHT_HALF;
+    solid(0, 2, mine, 0.4, 4.5);
+    solid(2, 4, mine, 0.4, 4.5);
+    solid(4, 6, mine, 0.4, 4.5);
+    const g = neighbourSegment(scene, side);
     if (g) {
-      casteljauOfBasis(g, drawMatrix(scene), 0, other);
-      otherPolygon(before ? LEFT_HALF : RIGHT_HALF);
+      bezierFromBasis(g, drawMatrix(scene), other);
+      otherPolygon(mine === LEFT_HALF ? RIGHT_HALF : LEFT_HALF);
     }
   } else if (casteljauHalvesShown(state)) {
     // Left half P0 Q0 R0 S, right half S R1 Q2 P3 (casteljau.ts), wide and translucent underneath.

@@ -4,7 +4,11 @@ import { BASES, cardinalBasis } from '../../../src/math/basis';
 import { BEZIER_MATRIX, bezierAsGeometry, bezierFromBasis } from '../../../src/math/bezier';
 import {
   CASTELJAU_FLOATS,
+  CASTELJAU_KNOT_EPS,
   casteljauHalves,
+  casteljauKnotHalf,
+  casteljauKnotSide,
+  casteljauNeighbourIndex,
   casteljauOfBasis,
   casteljauOfBezier,
   casteljauPoint,
@@ -114,5 +118,69 @@ describe('de Casteljau at t', () => {
       expectClosePoint(casteljauPoint(c0, level, i, [0, 0]), [-1, 0]);
     expectClosePoint(casteljauPoint(c1, 3, 0, [0, 0]), [1, 0]);
     expectClosePoint(casteljauPoint(c1, 1, 2, [0, 0]), [1, 0]);
+  });
+});
+
+describe('the construction at a knot', () => {
+  it('collapses at either end of its segment and nowhere inside', () => {
+    expect(casteljauKnotSide(0)).toBe(-1);
+    expect(casteljauKnotSide(CASTELJAU_KNOT_EPS / 2)).toBe(-1);
+    expect(casteljauKnotSide(1)).toBe(1);
+    expect(casteljauKnotSide(1 - CASTELJAU_KNOT_EPS / 2)).toBe(1);
+    fc.assert(fc.property(arbInnerT, (t) => casteljauKnotSide(t) === 0));
+    // a millionth of the way in is a real construction, not a collapsed one
+    expect(casteljauKnotSide(1e-6)).toBe(0);
+    expect(casteljauKnotSide(1 - 1e-6)).toBe(0);
+  });
+
+  it('where it collapses, every level is the knot it names', () => {
+    fc.assert(
+      fc.property(arbAnyGeometry, arbBasis, fc.constantFrom(0, 1), (g, m, t) => {
+        const c = casteljauOfBasis(g, m, t, new Float64Array(CASTELJAU_FLOATS));
+        const side = casteljauKnotSide(t);
+        const knot = casteljauPoint(c, 0, side < 0 ? 0 : 3, [0, 0]);
+        for (const [level, count] of [
+          [1, 3],
+          [2, 2],
+          [3, 1],
+        ] as const) {
+          // the end of each level on the knot's side is the knot itself
+          expectClosePoint(casteljauPoint(c, level, side < 0 ? 0 : count - 1, [0, 0]), knot, 1e-9);
+        }
+        expectClosePoint(casteljauPoint(c, 3, 0, [0, 0]), curvePoint(g, t, m), 1e-9);
+      }),
+    );
+  });
+
+  it('names the segment before the knot the left half and the one after it the right', () => {
+    expect(casteljauKnotHalf(-1)).toBe('right');
+    expect(casteljauKnotHalf(1)).toBe('left');
+  });
+
+  it('finds the other segment at the knot, round a closed spline and not past an open end', () => {
+    expect(casteljauNeighbourIndex(2, 5, false, -1)).toBe(1);
+    expect(casteljauNeighbourIndex(2, 5, false, 1)).toBe(3);
+    expect(casteljauNeighbourIndex(0, 5, false, -1)).toBeNull();
+    expect(casteljauNeighbourIndex(4, 5, false, 1)).toBeNull();
+    expect(casteljauNeighbourIndex(0, 5, true, -1)).toBe(4);
+    expect(casteljauNeighbourIndex(4, 5, true, 1)).toBe(0);
+    expect(casteljauNeighbourIndex(2, 5, true, 0)).toBeNull();
+    expect(casteljauNeighbourIndex(0, 1, true, 1)).toBeNull();
+    expect(casteljauNeighbourIndex(0, 1, false, -1)).toBeNull();
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 2, max: 50 }),
+        fc.boolean(),
+        fc.nat(),
+        fc.constantFrom(-1, 1),
+        (n, closed, j, side) => {
+          const i = j % n;
+          const k = casteljauNeighbourIndex(i, n, closed, side as -1 | 1);
+          if (k === null) return !closed && (i + side < 0 || i + side >= n);
+          // the neighbour's far end is this segment's knot: it sits one step along, modulo n when closed
+          return k >= 0 && k < n && k !== i && (closed ? (i + side + n) % n === k : i + side === k);
+        },
+      ),
+    );
   });
 });
