@@ -26,7 +26,7 @@ export const BASES_STEPS: readonly LectureStep[] = [
   {
     id: 'other-bases',
     title: 'One cubic, many bases',
-    say: 'Any invertible M draws every cubic: the same curve in another basis has G_b = M_b⁻¹ · M · G, and the shader only needs the other M.',
+    say: 'Any invertible M draws every cubic: the same curve in another basis has Gb = Mb⁻¹ · M · G, and the shader only needs the other M.',
     ...BASES_STEP,
     focus: ['step', 'basis'],
     basis: 'hermite',
