@@ -1,9 +1,10 @@
 /**
  * The documentation stays findable: every relative link in README.md, docs/ and the src/ folders'
  * README.md files resolves to a file; every src/ folder says what it owns (its README.md); and
- * docs/architecture.md maps every folder of src/ and tests/ (docs/architecture.md, "The folder map").
+ * docs/architecture.md maps every folder of src/ and tests/ and no folder that is gone (docs/architecture.md,
+ * "The folder map").
  */
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
@@ -74,6 +75,15 @@ describe('documentation', () => {
     const folders = [...sourceFolders('src'), ...sourceFolders('tests')].filter((d) => d !== 'src');
     const unmapped = folders.filter((d) => !map.includes(`\`${d}/\``) && !coveredByParent(map, d));
     expect(unmapped).toEqual([]);
+  });
+
+  it('docs/architecture.md maps no folder that is not there (a moved or removed folder leaves the map)', () => {
+    const map = readFileSync(join(root, 'docs', 'architecture.md'), 'utf8');
+    // The maps' rows: a table row whose first cell is one folder in a code span.
+    const rows = [...map.matchAll(/^\| `([^`*{}<>]+\/)` +\|/gm)].map((m) => m[1] ?? '');
+    expect(rows.length).toBeGreaterThan(20);
+    const stale = rows.filter((d) => !existsSync(join(root, d)) || !statSync(join(root, d)).isDirectory());
+    expect(stale).toEqual([]);
   });
 });
 
