@@ -213,7 +213,7 @@ export async function benchCombRows(context, url) {
 }
 
 /** A scene file of `n` manual knots (as Save scene writes one), as a setInputFiles payload. */
-function manualSceneFile(n) {
+export function manualSceneFile(n) {
   const knots = Array.from({ length: n }, (_, i) => [-2 + (4 * i) / (n - 1), 0.5 * Math.sin(i * 0.9)]);
   const json = JSON.stringify({
     format: 'hermite-lab-scene',

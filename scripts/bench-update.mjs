@@ -110,7 +110,7 @@ function perUpdate(trace, updates) {
 
 // Runs in the page: move the t slider once per animation frame, `n` times, with marks around the
 // timed part; resolves with the per-update times the page itself saw (rAF to rAF).
-function scrubInPage({ n, warmup, selector }) {
+export function scrubInPage({ n, warmup, selector }) {
   const slider = document.querySelector(selector);
   if (!(slider instanceof HTMLInputElement)) throw new Error(`no slider ${selector}`);
   // DOM writes per update, and those that wrote an attribute its old value (style included).

@@ -5,31 +5,17 @@
 // scissor and target (fb=1: a framebuffer, here the coverage mask). PRE=<knots> first draws a
 // spline of that many knots (a manual warm-up). Run on a built dist/. docs/performance.md, the
 // import section, has what it found.
-import { launchChromium, serveBuild } from './harness.mjs';
-
-function manualSceneFile(n) {
-  const knots = Array.from({ length: n }, (_, i) => [-2 + (4 * i) / (n - 1), 0.5 * Math.sin(i * 0.9)]);
-  const json = JSON.stringify({
-    format: 'hermite-lab-scene',
-    version: 2,
-    spline: { knots, rule: 'manual', in: knots.map(() => [1, 0]), out: knots.map(() => [1, 0]) },
-    u: 0.5,
-    mode: 'hermite',
-  });
-  return { name: 'spline.json', mimeType: 'application/json', buffer: Buffer.from(json) };
-}
+import { manualSceneFile } from './bench-spline.mjs';
+import { benchContext, launchChromium, openAppPage, serveBuild } from './harness.mjs';
 
 const server = await serveBuild();
 const browser = await launchChromium(['--disable-gpu-compositing']);
 try {
-  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
-  const page = await context.newPage();
-  page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
+  const context = await benchContext(browser);
+  const page = await openAppPage(context, server.url);
   page.on('console', (m) => {
     if (m.type() === 'error') console.error('[console]', m.text());
   });
-  await page.goto(server.url);
-  await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt) && !window.hermiteLab.warming);
   await page.waitForTimeout(1500);
   console.log('warmed:', await page.evaluate(() => performance.getEntriesByName('hermite:gl-warmed').length));
   await page.evaluate(() => {

@@ -10,7 +10,7 @@ import { writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { benchImportSteps } from './bench-spline.mjs';
-import { launchChromium, serveBuild } from './harness.mjs';
+import { benchContext, launchChromium, serveBuild } from './harness.mjs';
 
 /** The top `n` functions by self time (ms) in a CDP profile. */
 function selfTimes(profile, n = 25) {
@@ -111,7 +111,7 @@ function totalTimes(profile, n = 40, from = -Infinity, to = Infinity) {
 const server = await serveBuild();
 const browser = await launchChromium(['--disable-gpu-compositing']);
 try {
-  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+  const context = await benchContext(browser);
   const result = await benchImportSteps(
     context,
     server.url,

@@ -1,6 +1,6 @@
-// Diagnostic (not part of npm run bench): the update bench's t-scrub (scripts/bench-update.mjs,
-// 1920×1080, software compositing) under a CPU profile and a Chrome trace with the compositor's
-// and GPU client's categories. Prints, per update: the main thread's exclusive time by trace
+// Diagnostic (not part of npm run bench): the update bench's t-scrub (scripts/bench-update.mjs:
+// its own scrubInPage, 1920×1080, software compositing) under a CPU profile and a Chrome trace
+// with the compositor's and GPU client's categories. Prints, per update: the main thread's exclusive time by trace
 // event (script, style, layout, paint, the commit and the WebGL canvas's readback in it), and the
 // script's time by the app's parts (inclusive time of named functions, from the CPU profile),
 // then the top functions by self time. Run on an unminified build so the names survive:
@@ -10,8 +10,8 @@
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { preview } from 'vite';
-import { launchChromium } from './harness.mjs';
+import { scrubInPage } from './bench-update.mjs';
+import { benchContext, launchChromium, openAppPage, serveBuild } from './harness.mjs';
 
 const UPDATES = Number(process.env.PROFILE_UPDATES ?? 200);
 const WARMUP = 20;
@@ -168,46 +168,12 @@ function profileParts(profile) {
   return { self, parts, totalByFn, byModule, selfByModule };
 }
 
-function scrubInPage({ n, warmup }) {
-  const slider = document.querySelector('#t');
-  return new Promise((resolve) => {
-    let i = 0;
-    const step = () => {
-      if (i === warmup) performance.mark('scrub:start');
-      if (i === warmup + n) {
-        performance.mark('scrub:end');
-        resolve();
-        return;
-      }
-      const f = (i % 100) / 100;
-      slider.value = String(0.05 + 0.9 * (f < 0.5 ? 2 * f : 2 - 2 * f));
-      slider.dispatchEvent(new Event('input', { bubbles: true }));
-      i++;
-      requestAnimationFrame(step);
-    };
-    requestAnimationFrame(step);
-  });
-}
-
 const outDir = process.env.PROFILE_DIST ?? 'dist';
-const server = await preview({
-  build: { outDir },
-  preview: { host: '127.0.0.1', port: 0 },
-  logLevel: 'silent',
-});
-const url = server.resolvedUrls?.local?.[0];
+const server = await serveBuild({ outDir });
 const browser = await launchChromium(['--disable-gpu-compositing']);
 try {
-  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
-  const page = await context.newPage();
-  page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
-  await page.goto(url);
-  await page.waitForFunction(
-    () =>
-      Number.isFinite(window.hermiteLab?.firstCurveFrameAt) &&
-      !window.hermiteLab.warming &&
-      document.querySelector('#matrix-tex .katex') !== null,
-  );
+  const context = await benchContext(browser);
+  const page = await openAppPage(context, server.url, { typeset: true });
   if (process.env.PROFILE_SIDE_HIDDEN) await page.addStyleTag({ content: '#panels { display: none !important; }' });
   await page.waitForTimeout(500);
   const cdp = await context.newCDPSession(page);
@@ -215,7 +181,7 @@ try {
   await cdp.send('Profiler.setSamplingInterval', { interval: 100 });
   await browser.startTracing(page, { categories: CATEGORIES });
   await cdp.send('Profiler.start');
-  await page.evaluate(scrubInPage, { n: UPDATES, warmup: WARMUP });
+  await page.evaluate(scrubInPage, { n: UPDATES, warmup: WARMUP, selector: '#t' });
   const { profile } = await cdp.send('Profiler.stop');
   const buffer = await browser.stopTracing();
   writeFileSync(join(tmpdir(), 'hermite-scrub.cpuprofile'), JSON.stringify(profile));
