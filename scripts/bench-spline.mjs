@@ -1,4 +1,4 @@
-// Issue 10's bench rows (npm run bench): splines of many Hermite segments, 1920×1080, SwiftShader.
+// The splines' bench rows (npm run bench): splines of many Hermite segments, 1920×1080, SwiftShader.
 // - a real pointer drag of one knot of a 100-segment spline, GL and Canvas 2D in the same run;
 // - bytes uploaded per drag frame per changed segment (Catmull-Rom is local: moving knot j changes
 //   segments j − 2 … j + 1);

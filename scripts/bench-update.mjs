@@ -1,4 +1,4 @@
-// Issue 21's update rows (npm run bench; alone: `node scripts/bench-update.mjs` on an existing
+// The update bench rows (npm run bench; alone: `node scripts/bench-update.mjs` on an existing
 // dist/): what one update costs the page's main thread, read from a Chrome trace (Playwright's
 // CDP tracing), so style recalcs and layouts the app causes are counted, not guessed.
 // - t-scrub at 1920×1080: the t slider moved once per animation frame (its `input` event, the

@@ -343,9 +343,9 @@ try {
   await page.addStyleTag({ content: '.tex { display: none !important; }' });
   const pointerNoTex = await pointerDrag();
 
-  // Issue 10: splines of 10 … 1 000 segments (bench-spline.mjs).
+  // Splines of 10 … 1 000 segments (bench-spline.mjs).
   const splines = await benchSplines(context, server.url);
-  // Issue 21: the t-scrub and the clicker step change, read from Chrome traces (bench-update.mjs).
+  // The t-scrub and the clicker step change, read from Chrome traces (bench-update.mjs).
   const updates = await benchUpdates(browser, server.url);
   // Diagnostic: the 100-segment drag again, SwiftShader compositing the page too (the tests' mode).
   let botRows = [];

@@ -1,6 +1,6 @@
 // node scripts/chunk-sizes.mjs [rows]: build the app into a scratch folder and list what each
 // JavaScript chunk carries, module by module, minified and gzipped (module by module, so the sum
-// is a little more than the chunk's own gzip). For deciding what to load later (README, Performance).
+// is a little more than the chunk's own gzip). For deciding what to load later (docs/performance.md).
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';

@@ -1,6 +1,6 @@
 /**
  * The Derivatives workspace (docs/derivatives.md) in Chromium: `view=derivatives` opens it, the
- * readouts are outputs named as the issue names them, the Cusp preset lists its cusp, and a real
+ * readouts are outputs named as that page names them, the Cusp preset lists its cusp, and a real
  * drag of p′1 changes the speed, the length, κ and the features together, to the dragged curve's
  * own values (computed in the test from the basis functions' derivatives, Simpson for lengths).
  */

@@ -243,7 +243,7 @@ describe('the postMessage interface', () => {
     await page.context().close();
   });
 
-  it('messages posted on the iframe load event (README) are answered, in order, even while the app starts', async () => {
+  it('messages posted on the iframe load event (docs/embedding.md) are answered, in order, even while the app starts', async () => {
     const early = [
       { hermiteLab: 1, type: 'setStep', id: 'a', step: 4 },
       { hermiteLab: 1, type: 'getScene', id: 'b' },

@@ -34,7 +34,7 @@ describe('tabbing to a handle outside the canvas', () => {
       const page = await openApp(e, hash);
       const key = hash.startsWith('#dp0') ? 'dp0' : 'p0';
       // The app opens fitted; the lecture's own frame ("0", Reset view) puts the handle far off it,
-      // as the issue found it. Its label says so with an arrow at the edge.
+      // where a user once lost it. Its label says so with an arrow at the edge.
       await page.keyboard.press('0');
       await page.waitForFunction(
         (k) => /[←→↑↓↖↗↘↙]/.test(document.querySelector(`.canvas-label[data-label="${k}"]`)?.textContent ?? ''),

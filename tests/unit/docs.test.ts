@@ -93,3 +93,30 @@ function coveredByParent(map: string, folder: string): boolean {
   if (mirrored === undefined) return false;
   return map.includes(`\`src/${mirrored}/\``) || (mirrored === 'scripts' && map.includes('`scripts/`'));
 }
+
+/** Every file under `dir` (relative to the root) whose name ends in one of `ends`. */
+function filesUnder(dir: string, ends: RegExp): string[] {
+  return readdirSync(join(root, dir), { withFileTypes: true }).flatMap((e) => {
+    if (e.isDirectory())
+      return /^(__screenshots__|artifacts|node_modules)$/.test(e.name) ? [] : filesUnder(`${dir}/${e.name}`, ends);
+    return ends.test(e.name) ? [`${dir}/${e.name}`] : [];
+  });
+}
+
+describe('code comments', () => {
+  it('point to docs/, never to an issue number or a README section', () => {
+    const files = ['src', 'tests', 'scripts'].flatMap((d) => filesUnder(d, /\.(ts|mts|mjs|js|css|vert|frag)$/));
+    expect(files.length).toBeGreaterThan(300);
+    const cites = /\bissues? #?\d+|\(#\d+\)|\bREADME ['"‘“]/i;
+    const found = files.flatMap((f) =>
+      readFileSync(join(root, f), 'utf8')
+        .split('\n')
+        .map((line, i) => ({ line, at: `${f}:${i + 1}` }))
+        // a comment line, or the comment at the end of a code line
+        .filter(({ line }) => /^\s*(\/\/|\/?\*)/.test(line) || /\s\/\/\s/.test(line))
+        .filter(({ line }) => cites.test(line))
+        .map(({ at, line }) => `${at} ${line.trim()}`),
+    );
+    expect(found).toEqual([]);
+  });
+});
