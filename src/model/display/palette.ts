@@ -43,3 +43,9 @@ export function rgb(hex: string): [number, number, number] {
   const n = Number.parseInt(hex.slice(1), 16);
   return [((n >> 16) & 255) / 255, ((n >> 8) & 255) / 255, (n & 255) / 255];
 }
+
+/** The grid's colours for its minor lines, major lines (every fourth) and axes; `strong` in projector mode. */
+export const GRID_COLORS = {
+  normal: [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis],
+  strong: [CANVAS_COLOR.gridMinorStrong, CANVAS_COLOR.gridMajorStrong, CANVAS_COLOR.axisStrong],
+} as const;

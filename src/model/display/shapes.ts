@@ -15,6 +15,22 @@ import { bezierFromBasis } from '../../math/bezier';
 import type { DisplayCurve } from './display';
 import { createMark, type Mark, markAt } from './displayMarks';
 
+/** Of a dashed curve, the part of each 1/dashes of t that is drawn (curve.frag keeps fract(t·dashes) ≤ 0.6). */
+export const CURVE_DASH_ON = 0.6;
+/** Grid line widths in CSS px for minor, major and axis lines (twice grid.vert's half-widths). */
+export const GRID_LINE_WIDTH = [1, 1.5, 2] as const;
+/** A grid of more lines than this in view is left out (as the renderers do). */
+export const MAX_GRID_LINES = 4096;
+
+/**
+ * Which kind of grid line the k-th is (it stands k grid steps from an axis): 2 the axis, 1 a major
+ * line (every fourth), 0 a minor one — the index into GRID_COLORS and GRID_LINE_WIDTH.
+ */
+export function gridLineKind(k: number): 0 | 1 | 2 {
+  const ki = Math.round(Math.abs(k));
+  return ki === 0 ? 2 : ki % 4 === 0 ? 1 : 0;
+}
+
 /** A mark as an output draws it, in that output's px (see the module note). */
 export interface MarkShape {
   /** The mark's fields as stored (colour and alpha are read from here). */

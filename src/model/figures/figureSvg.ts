@@ -12,22 +12,19 @@
 import { bezierFromBasis, bezierPiece } from '../../math/bezier';
 import { type View, visibleWorld, worldToCss } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
-import { CANVAS_COLOR } from '../display/palette';
-import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
+import { CANVAS_COLOR, GRID_COLORS } from '../display/palette';
+import {
+  CURVE_DASH_ON,
+  createMarkShape,
+  curveEndInto,
+  GRID_LINE_WIDTH,
+  gridLineKind,
+  MAX_GRID_LINES,
+  markShapeAt,
+} from '../display/shapes';
 import { dotsSvg } from './dotsFigure';
 import { escapeXml, type FigureText, hexColor, num } from './figureText';
 import { overlaysSvg } from './overlayFigures';
-
-const GRID_COLORS = {
-  normal: [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis],
-  strong: [CANVAS_COLOR.gridMinorStrong, CANVAS_COLOR.gridMajorStrong, CANVAS_COLOR.axisStrong],
-} as const;
-/** Grid line widths in CSS px for minor, major and axis lines (twice grid.vert's half-widths). */
-const GRID_WIDTH = [1, 1.5, 2] as const;
-/** Dash length as a fraction of each 1/dashes of t (as curve.frag and the Canvas 2D renderer). */
-const DASH_ON = 0.6;
-/** Grids denser than this are left out (as the renderers do). */
-const MAX_GRID_LINES = 4096;
 
 /** A figure's title and description (plain text; escaped here). */
 export interface FigureMeta {
@@ -57,14 +54,12 @@ export function gridSvg(list: DisplayList, view: View): string {
   const H = num(view.cssHeight);
   const kinds: string[][] = [[], [], []];
   for (let k = x0; k <= x1; k++) {
-    const ki = Math.round(Math.abs(k));
-    const kind = ki === 0 ? 2 : ki % 4 === 0 ? 1 : 0;
+    const kind = gridLineKind(k);
     const px = num(x(k * step), 3);
     kinds[kind]?.push(`M${px} 0V${H}`);
   }
   for (let k = y0; k <= y1; k++) {
-    const ki = Math.round(Math.abs(k));
-    const kind = ki === 0 ? 2 : ki % 4 === 0 ? 1 : 0;
+    const kind = gridLineKind(k);
     const py = num(y(k * step), 3);
     kinds[kind]?.push(`M0 ${py}H${W}`);
   }
@@ -72,7 +67,7 @@ export function gridSvg(list: DisplayList, view: View): string {
   return kinds
     .map((d, i) =>
       d.length
-        ? `<path class="grid-${names[i]}" d="${d.join('')}" fill="none" stroke="${colors[i]}" stroke-width="${GRID_WIDTH[i]}"/>`
+        ? `<path class="grid-${names[i]}" d="${d.join('')}" fill="none" stroke="${colors[i]}" stroke-width="${GRID_LINE_WIDTH[i]}"/>`
         : '',
     )
     .join('\n');
@@ -112,7 +107,7 @@ export function curveSvg(c: DisplayCurve, view: View): string {
   for (const g of c.segments) {
     bezierFromBasis(g, c.basis, ctrl);
     for (let k = 0; k < c.dashes; k++) {
-      bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + DASH_ON) / c.dashes), piece);
+      bezierPiece(ctrl, k / c.dashes, Math.min(1, (k + CURVE_DASH_ON) / c.dashes), piece);
       d.push(`M${at(piece, 0)}${cubic(piece)}`);
     }
   }

@@ -11,8 +11,16 @@
 import { bezierFromBasis, bezierPiece } from '../../math/bezier';
 import type { View } from '../../math/space';
 import type { DisplayCurve, DisplayList } from '../display/display';
-import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
-import { createMarkShape, curveEndInto, markShapeAt } from '../display/shapes';
+import { CANVAS_COLOR, ENTRY_COLOR, GRID_COLORS } from '../display/palette';
+import {
+  CURVE_DASH_ON,
+  createMarkShape,
+  curveEndInto,
+  GRID_LINE_WIDTH,
+  gridLineKind,
+  MAX_GRID_LINES,
+  markShapeAt,
+} from '../display/shapes';
 import { dotsTikz } from './dotsTikz';
 import type { FigureMeta } from './figureSvg';
 import { type FigureText, hexColor, num } from './figureText';
@@ -20,8 +28,6 @@ import { overlaysTikz } from './overlayFigures';
 
 /** The figure's width in cm (a slide's text width is ~12 cm). */
 export const FIGURE_WIDTH_CM = 12;
-const DASH_ON = 0.6;
-const GRID_WIDTH = [1, 1.5, 2] as const;
 /** Points per cm. */
 const PT_PER_CM = 72.27 / 2.54;
 
@@ -78,23 +84,20 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
   // Grid: minor, major, axes (in that order, so the darker paints last).
   const step = list.grid.step;
   const strong = list.grid.strong;
-  const gridColors = strong
-    ? [CANVAS_COLOR.gridMinorStrong, CANVAS_COLOR.gridMajorStrong, CANVAS_COLOR.axisStrong]
-    : [CANVAS_COLOR.gridMinor, CANVAS_COLOR.gridMajor, CANVAS_COLOR.axis];
+  const gridColors = GRID_COLORS[strong ? 'strong' : 'normal'];
   const halfW = W / 2 / view.cssPerUnit;
   const halfH = H / 2 / view.cssPerUnit;
   const x0 = Math.ceil((view.centerX - halfW) / step);
   const x1 = Math.floor((view.centerX + halfW) / step);
   const y0 = Math.ceil((view.centerY - halfH) / step);
   const y1 = Math.floor((view.centerY + halfH) / step);
-  if (x1 - x0 + y1 - y0 + 2 <= 4096) {
+  if (x1 - x0 + y1 - y0 + 2 <= MAX_GRID_LINES) {
     const lines: string[][] = [[], [], []];
-    const kind = (i: number) => (Math.round(Math.abs(i)) === 0 ? 2 : Math.round(Math.abs(i)) % 4 === 0 ? 1 : 0);
-    for (let i = x0; i <= x1; i++) lines[kind(i)]?.push(`(${c(X(i * step))},0) -- (${c(X(i * step))},${hgt})`);
-    for (let i = y0; i <= y1; i++) lines[kind(i)]?.push(`(0,${c(Y(i * step))}) -- (${w},${c(Y(i * step))})`);
+    for (let i = x0; i <= x1; i++) lines[gridLineKind(i)]?.push(`(${c(X(i * step))},0) -- (${c(X(i * step))},${hgt})`);
+    for (let i = y0; i <= y1; i++) lines[gridLineKind(i)]?.push(`(0,${c(Y(i * step))}) -- (${w},${c(Y(i * step))})`);
     lines.forEach((l, i) => {
       const col = gridColors[i] ?? CANVAS_COLOR.axis;
-      if (l.length) body.push(`\\draw[${color(col)}, line width=${cm(GRID_WIDTH[i] ?? 1)}] ${l.join(' ')};`);
+      if (l.length) body.push(`\\draw[${color(col)}, line width=${cm(GRID_LINE_WIDTH[i] ?? 1)}] ${l.join(' ')};`);
     });
   }
 
@@ -130,7 +133,7 @@ export function sceneTikz(list: DisplayList, view: View, texts: readonly FigureT
     for (const g of cv.segments) {
       bezierFromBasis(g, cv.basis, ctrl);
       for (let i = 0; i < cv.dashes; i++) {
-        bezierPiece(ctrl, i / cv.dashes, Math.min(1, (i + DASH_ON) / cv.dashes), piece);
+        bezierPiece(ctrl, i / cv.dashes, Math.min(1, (i + CURVE_DASH_ON) / cv.dashes), piece);
         pieces.push(`${pt(piece[0] ?? 0, piece[1] ?? 0)}${controls(piece)}`);
       }
     }

@@ -4,7 +4,7 @@ import { HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { fitView } from '../../../../src/math/space';
 import { createDisplayList, type DisplayCurve, fillDisplayList } from '../../../../src/model/display/display';
 import { createMark, MARK_FIELD, MARK_FLOATS, markAt } from '../../../../src/model/display/displayMarks';
-import { createMarkShape, curveEndInto, markShapeAt } from '../../../../src/model/display/shapes';
+import { createMarkShape, curveEndInto, gridLineKind, markShapeAt } from '../../../../src/model/display/shapes';
 import { defaultScene, sceneSegment, TANGENT_DISPLAY_SCALE, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { initialState } from '../../../../src/model/state/store';
 import { arbGeometry, expectClosePoint } from '../../helpers';
@@ -110,5 +110,14 @@ describe('curveEndInto: the round caps’ ends', () => {
     expect(curveEndInto(curveOf([g]), 'start', 100, ctrl, out)).toBe(true);
     expect(Math.sign(out[2] ?? 0)).toBe(-1); // away from p1, the next distinct control point
     expect(curveEndInto(curveOf([]), 'end', 100, ctrl, out)).toBe(false);
+  });
+});
+
+describe('the grid’s lines', () => {
+  it('are the axis at 0, major every fourth step either side, minor between', () => {
+    expect([-8, -5, -4, -1, 0, 1, 3, 4, 12].map(gridLineKind)).toEqual([1, 0, 1, 0, 2, 0, 0, 1, 1]);
+    // an index that a float division left a hair off a whole number is still that line
+    expect(gridLineKind(3.9999999999)).toBe(1);
+    expect(gridLineKind(-1e-12)).toBe(2);
   });
 });
