@@ -111,31 +111,40 @@ function otherPolygon(col: Rgb) {
     put(other[i] ?? 0, other[i + 1] ?? 0, other[i + 2] ?? 0, other[i + 3] ?? 0, col, 0.4, 4.5, 0);
 }
 
+/** The segment `pieces` last measured: its start and its direction, world units. */
+let sx = 0;
+let sy = 0;
+let sdx = 0;
+let sdy = 0;
+
+/**
+ * How many pieces of `periodPx` CSS px (at scale 1) the segment from point i to point j holds, at
+ * least 1 and at most `most`; leaves the segment in sx, sy, sdx, sdy for the pieces' ends.
+ */
+function pieces(i: number, j: number, periodPx: number, most: number, cssPerUnit: number): number {
+  sx = at(i);
+  sy = at(i + 1);
+  sdx = at(j) - sx;
+  sdy = at(j + 1) - sy;
+  const len = Math.hypot(sdx, sdy) * cssPerUnit;
+  return Math.max(1, Math.min(most, Math.round(len / (periodPx * px))));
+}
+
 /** Dashes (capsules on 55 % of each period) from point i to point j. */
 function dashed(i: number, j: number, col: Rgb, cssPerUnit: number) {
-  const ax = at(i);
-  const ay = at(i + 1);
-  const dx = at(j) - ax;
-  const dy = at(j + 1) - ay;
-  const len = Math.hypot(dx, dy) * cssPerUnit;
-  const k = Math.max(1, Math.min(MAX_DASHES, Math.round(len / (DASH_PERIOD_PX * px))));
+  const k = pieces(i, j, DASH_PERIOD_PX, MAX_DASHES, cssPerUnit);
   for (let d = 0; d < k; d++) {
     const s0 = d / k;
     const s1 = (d + 0.55) / k;
-    put(ax + s0 * dx, ay + s0 * dy, ax + s1 * dx, ay + s1 * dy, col, 1, 1.5, 0);
+    put(sx + s0 * sdx, sy + s0 * sdy, sx + s1 * sdx, sy + s1 * sdy, col, 1, 1.5, 0);
   }
 }
 
 /** Dots (discs) from point i to point j, both ends included. */
 function dotted(i: number, j: number, col: Rgb, cssPerUnit: number) {
-  const ax = at(i);
-  const ay = at(i + 1);
-  const dx = at(j) - ax;
-  const dy = at(j + 1) - ay;
-  const len = Math.hypot(dx, dy) * cssPerUnit;
-  const k = Math.max(1, Math.min(MAX_DOTS - 1, Math.round(len / (DOT_PERIOD_PX * px))));
+  const k = pieces(i, j, DOT_PERIOD_PX, MAX_DOTS - 1, cssPerUnit);
   for (let d = 0; d <= k; d++)
-    put(ax + (d / k) * dx, ay + (d / k) * dy, ax + (d / k) * dx, ay + (d / k) * dy, col, 1, 1.8, 0);
+    put(sx + (d / k) * sdx, sy + (d / k) * sdy, sx + (d / k) * sdx, sy + (d / k) * sdy, col, 1, 1.8, 0);
 }
 
 /** A point of the construction (float index i) as a disc with a white outline. */
