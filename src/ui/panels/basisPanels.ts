@@ -18,7 +18,8 @@ import {
 } from '../../model/bases/basisPanelTex';
 import type { Convention } from '../../model/bases/basisTex';
 import { coefficientsSpeech, matrixFormSpeech } from '../../model/lessons/lectureSpeech';
-import { coefficientsTex, matrixFormTex } from '../../model/lessons/lectureTex';
+import { coefficientsTex, type LectureTex, matrixFormTex } from '../../model/lessons/lectureTex';
+import type { Speech } from '../../model/lessons/speechWords';
 import type { AppState } from '../../model/state/intents';
 import { h, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
@@ -181,25 +182,39 @@ export function createBasisPanels(
   };
 }
 
+/** A typeset panel in `texHost` and its spoken twin in `textHost`, each in a box of its own. */
+function pairIn(
+  texHost: HTMLElement,
+  textHost: HTMLElement,
+  tex: LectureTex,
+  speech: Speech,
+  invalidate: () => void,
+): Pair {
+  const doc = texHost.ownerDocument;
+  const panel = createTexPanel(doc.createElement('div'), tex);
+  texHost.append(panel.element);
+  return { tex: panel, speech: createSpeechPanel(textHost.appendChild(doc.createElement('div')), speech, invalidate) };
+}
+
 /** The lecture's own matrix and coefficient panels (built once; unchanged from before the bases). */
 export function lecturePairs(
   hosts: { matrixTex: HTMLElement; matrixText: HTMLElement; coefTex: HTMLElement; coefText: HTMLElement },
   invalidate: () => void,
 ): { matrix: Pair; coef: Pair } {
-  const doc = hosts.matrixTex.ownerDocument;
-  const matrixTex = createTexPanel(doc.createElement('div'), matrixFormTex(HERMITE_MATRIX));
-  hosts.matrixTex.append(matrixTex.element);
-  const matrixSpeech = createSpeechPanel(
-    hosts.matrixText.appendChild(doc.createElement('div')),
-    matrixFormSpeech(HERMITE_MATRIX),
-    invalidate,
-  );
-  const coefTex = createTexPanel(doc.createElement('div'), coefficientsTex(HERMITE_MATRIX));
-  hosts.coefTex.append(coefTex.element);
-  const coefSpeech = createSpeechPanel(
-    hosts.coefText.appendChild(doc.createElement('div')),
-    coefficientsSpeech(HERMITE_MATRIX),
-    invalidate,
-  );
-  return { matrix: { tex: matrixTex, speech: matrixSpeech }, coef: { tex: coefTex, speech: coefSpeech } };
+  return {
+    matrix: pairIn(
+      hosts.matrixTex,
+      hosts.matrixText,
+      matrixFormTex(HERMITE_MATRIX),
+      matrixFormSpeech(HERMITE_MATRIX),
+      invalidate,
+    ),
+    coef: pairIn(
+      hosts.coefTex,
+      hosts.coefText,
+      coefficientsTex(HERMITE_MATRIX),
+      coefficientsSpeech(HERMITE_MATRIX),
+      invalidate,
+    ),
+  };
 }
