@@ -59,6 +59,15 @@ describe('documentation', () => {
     expect(readme.split('\n').length).toBeLessThanOrEqual(100);
   });
 
+  it('the README and docs/README.md link to every page of docs/', () => {
+    const pages = readdirSync(join(root, 'docs')).filter((f) => f.endsWith('.md') && f !== 'README.md');
+    const readme = relativeLinks(readFileSync(join(root, 'README.md'), 'utf8'));
+    const index = relativeLinks(readFileSync(join(root, 'docs', 'README.md'), 'utf8'));
+    expect(pages.filter((p) => !readme.includes(`docs/${p}`))).toEqual([]);
+    expect(pages.filter((p) => !index.includes(p))).toEqual([]);
+    expect(readme).toContain('docs/README.md');
+  });
+
   it('every src/ folder has a README.md saying what it owns and may import', () => {
     const folders = ['src', ...sourceFolders('src')];
     const missing = [...new Set(folders)].filter((d) => {
