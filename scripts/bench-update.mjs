@@ -1,4 +1,4 @@
-// Issue 21's update rows (npm run bench; alone: `node scripts/bench-update.mjs` on an existing
+// The update bench rows (npm run bench; alone: `node scripts/bench-update.mjs` on an existing
 // dist/): what one update costs the page's main thread, read from a Chrome trace (Playwright's
 // CDP tracing), so style recalcs and layouts the app causes are counted, not guessed.
 // - t-scrub at 1920×1080: the t slider moved once per animation frame (its `input` event, the
@@ -110,7 +110,7 @@ function perUpdate(trace, updates) {
 
 // Runs in the page: move the t slider once per animation frame, `n` times, with marks around the
 // timed part; resolves with the per-update times the page itself saw (rAF to rAF).
-function scrubInPage({ n, warmup, selector }) {
+export function scrubInPage({ n, warmup, selector }) {
   const slider = document.querySelector(selector);
   if (!(slider instanceof HTMLInputElement)) throw new Error(`no slider ${selector}`);
   // DOM writes per update, and those that wrote an attribute its old value (style included).

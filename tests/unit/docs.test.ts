@@ -1,9 +1,10 @@
 /**
  * The documentation stays findable: every relative link in README.md, docs/ and the src/ folders'
  * README.md files resolves to a file; every src/ folder says what it owns (its README.md); and
- * docs/architecture.md maps every folder of src/ and tests/ (docs/architecture.md, "The folder map").
+ * docs/architecture.md maps every folder of src/ and tests/ and no folder that is gone (docs/architecture.md,
+ * "The folder map").
  */
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
@@ -58,6 +59,15 @@ describe('documentation', () => {
     expect(readme.split('\n').length).toBeLessThanOrEqual(100);
   });
 
+  it('the README and docs/README.md link to every page of docs/', () => {
+    const pages = readdirSync(join(root, 'docs')).filter((f) => f.endsWith('.md') && f !== 'README.md');
+    const readme = relativeLinks(readFileSync(join(root, 'README.md'), 'utf8'));
+    const index = relativeLinks(readFileSync(join(root, 'docs', 'README.md'), 'utf8'));
+    expect(pages.filter((p) => !readme.includes(`docs/${p}`))).toEqual([]);
+    expect(pages.filter((p) => !index.includes(p))).toEqual([]);
+    expect(readme).toContain('docs/README.md');
+  });
+
   it('every src/ folder has a README.md saying what it owns and may import', () => {
     const folders = ['src', ...sourceFolders('src')];
     const missing = [...new Set(folders)].filter((d) => {
@@ -75,6 +85,15 @@ describe('documentation', () => {
     const unmapped = folders.filter((d) => !map.includes(`\`${d}/\``) && !coveredByParent(map, d));
     expect(unmapped).toEqual([]);
   });
+
+  it('docs/architecture.md maps no folder that is not there (a moved or removed folder leaves the map)', () => {
+    const map = readFileSync(join(root, 'docs', 'architecture.md'), 'utf8');
+    // The maps' rows: a table row whose first cell is one folder in a code span.
+    const rows = [...map.matchAll(/^\| `([^`*{}<>]+\/)` +\|/gm)].map((m) => m[1] ?? '');
+    expect(rows.length).toBeGreaterThan(20);
+    const stale = rows.filter((d) => !existsSync(join(root, d)) || !statSync(join(root, d)).isDirectory());
+    expect(stale).toEqual([]);
+  });
 });
 
 /** A tests/unit or tests/perf folder mirrors src/ (or scripts/): it is mapped when the folder it mirrors is. */
@@ -83,3 +102,30 @@ function coveredByParent(map: string, folder: string): boolean {
   if (mirrored === undefined) return false;
   return map.includes(`\`src/${mirrored}/\``) || (mirrored === 'scripts' && map.includes('`scripts/`'));
 }
+
+/** Every file under `dir` (relative to the root) whose name ends in one of `ends`. */
+function filesUnder(dir: string, ends: RegExp): string[] {
+  return readdirSync(join(root, dir), { withFileTypes: true }).flatMap((e) => {
+    if (e.isDirectory())
+      return /^(__screenshots__|artifacts|node_modules)$/.test(e.name) ? [] : filesUnder(`${dir}/${e.name}`, ends);
+    return ends.test(e.name) ? [`${dir}/${e.name}`] : [];
+  });
+}
+
+describe('code comments', () => {
+  it('point to docs/, never to an issue number or a README section', () => {
+    const files = ['src', 'tests', 'scripts'].flatMap((d) => filesUnder(d, /\.(ts|mts|mjs|js|css|vert|frag)$/));
+    expect(files.length).toBeGreaterThan(300);
+    const cites = /\bissues? #?\d+|\(#\d+\)|\bREADME ['"‘“]/i;
+    const found = files.flatMap((f) =>
+      readFileSync(join(root, f), 'utf8')
+        .split('\n')
+        .map((line, i) => ({ line, at: `${f}:${i + 1}` }))
+        // a comment line, or the comment at the end of a code line
+        .filter(({ line }) => /^\s*(\/\/|\/?\*)/.test(line) || /\s\/\/\s/.test(line))
+        .filter(({ line }) => cites.test(line))
+        .map(({ at, line }) => `${at} ${line.trim()}`),
+    );
+    expect(found).toEqual([]);
+  });
+});
