@@ -160,7 +160,7 @@ export function finishApp(boot: AppBoot): App {
   const panels = createPanels(el.doc, store, {
     invalidate: () => loop.invalidate(),
     notice,
-    canvas: () => stage.canvas,
+    canvas: () => stage.whole(), // the whole picture, the moving marks' layer drawn in (stage.ts)
     // the shader exercise runs only while the GPU view draws (not while lost, not on Canvas 2D)
     gl: () => (stage.kind === 'gl' ? stage.gl : null),
     storage,

@@ -33,6 +33,7 @@ import { createContext } from '../render/gl/context';
 import { createGlRenderer } from '../render/gl/renderer';
 import type { Renderer } from '../render/renderer';
 import { foldedLog, showGlFailure } from '../ui/canvas/glError';
+import { createMarkLayer } from '../ui/canvas/markLayer';
 
 /** What draws the canvas now: WebGL2, nothing while the context is lost, Canvas 2D, or nothing at all. */
 export type StageKind = 'gl' | 'lost' | '2d' | 'none';
@@ -83,6 +84,13 @@ export interface Stage {
   sync(): void;
   /** Rebuild the GL renderer with `segments` curve samples (the bench's N). */
   setSegments(segments: number): void;
+  /**
+   * The canvas on screen holding the whole picture: while the moving marks' layer shows
+   * (ui/canvas/markLayer.ts), the last list is first drawn whole into the canvas, at once (Save PNG).
+   */
+  whole(): HTMLCanvasElement;
+  /** The moving marks' layer canvas while it shows, else null (tests). */
+  readonly markLayer: HTMLCanvasElement | null;
   dispose(): void;
 }
 
@@ -108,6 +116,10 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   let poll = 0;
   let ctx2d: CanvasRenderingContext2D | null = null;
   const pixel = new Uint8Array(4);
+  // The moving marks' layer over the GL canvas (markLayer.ts), and the last list and view drawn.
+  const layer = createMarkLayer(el.canvas, () => options.invalidate());
+  let lastList: DisplayList | null = null;
+  let lastView: View | null = null;
   // The idle callback (or, without requestIdleCallback, the timer) that will warm the GL renderer.
   let warmIdle = 0;
   let warmTimer = 0;
@@ -174,6 +186,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     kind = '2d';
     ctx2d = ctx;
     renderer = createCanvas2dRenderer(ctx);
+    layer.dispose();
     el.canvas2d.hidden = false;
     el.canvas.style.visibility = 'hidden';
     message(null);
@@ -186,6 +199,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   const buildGl = (context: WebGL2RenderingContext) => {
     try {
       renderer?.dispose();
+      layer.reset(); // a new renderer draws its first list whole
       renderer = createGlRenderer(context, segments);
       kind = 'gl';
       message(null);
@@ -233,11 +247,26 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     }
   };
 
-  /** Draw the GL view; while the stand-in shows, fence this frame and poll until it is done. */
+  /**
+   * Draw the GL view: the list, or (while only some marks move, markLayer.ts) its base into the
+   * canvas and the moving marks into their layer. While the stand-in shows, fence this frame and
+   * poll until it is done.
+   */
   const drawGl = (list: DisplayList, view: View): boolean => {
-    if (!renderer || kind === 'lost' || kind === 'none') return false;
-    if (kind === 'gl' && gl?.isContextLost()) return false; // the lost event is on its way
-    renderer.draw(list, view);
+    if (!renderer || kind === 'lost' || kind === 'none') {
+      layer.hide();
+      return false;
+    }
+    if (kind === 'gl' && gl?.isContextLost()) {
+      layer.hide();
+      return false; // the lost event is on its way
+    }
+    lastList = list;
+    lastView = view;
+    if (kind === 'gl' && !warm) {
+      renderer.draw(layer.split(list, view), view);
+      layer.show(list, view);
+    } else renderer.draw(list, view);
     if (warm && gl && kind === 'gl') {
       if (fence) gl.deleteSync(fence);
       fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
@@ -280,6 +309,16 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       segments = n;
       if (kind === 'gl' && gl) buildGl(gl);
     },
+    whole() {
+      if (kind === 'gl' && layer.on && lastList && lastView) {
+        layer.reset();
+        drawGl(lastList, lastView);
+      }
+      return kind === '2d' ? el.canvas2d : el.canvas;
+    },
+    get markLayer() {
+      return layer.on ? layer.element : null;
+    },
     dispose() {
       endWarm();
       cancelWarmUp();
@@ -288,6 +327,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       el.canvas.removeEventListener('webglcontextrestored', onRestored);
       if (!(kind === 'gl' && gl?.isContextLost())) renderer?.dispose();
       renderer = null;
+      layer.dispose();
     },
   };
 }

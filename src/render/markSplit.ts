@@ -1,0 +1,342 @@
+/**
+ * Which marks of a display list move on their own (docs/performance.md, "Where a t-scrub update
+ * goes"): while frame after frame only some marks change — scrubbing t or Play moves p(t), the
+ * p′(t) arrow, the weights chain, de Casteljau's points — and the grid, the curves, the dots, the
+ * overlays and every other mark stay as they are, those moving marks are drawn in a small layer
+ * of their own over the canvas, and the canvas keeps a *base*: the same list with the moving
+ * marks made transparent. The big canvas is then not drawn into at all on such a frame, so in
+ * software compositing it is not read back either (the readback was the frame's largest part).
+ *
+ * The picture stays that of the list drawn whole, in its paint order: a mark the canvas keeps
+ * that comes later in the list than a layer mark and reaches it (p1's disc, once p′(t) runs into
+ * it near t = 1) joins the layer, so it is still drawn over it. A layer of more than
+ * MAX_LAYER_MARKS marks or over a quarter of the canvas draws whole instead. A split starts on the
+ * second consecutive frame that moves only marks, so a single change of t still draws whole.
+ *
+ * Pure: no DOM. Allocation convention: the base's arrays grow to the largest list seen, then
+ * are reused; `split` allocates nothing.
+ */
+import { type View, worldToCssInto } from '../math/space';
+import type { DisplayList } from '../model/display/display';
+import { MARK_FIELD, MARK_FLOATS } from '../model/display/displayMarks';
+import { createMarkShape, markShapeAt } from '../model/display/shapes';
+
+/** CSS px added around a mark's box: the anti-aliased fringe and rounding. */
+const BOX_PAD_CSS = 1.5;
+/** The most marks the layer takes, and the largest share of the canvas it covers (else: draw whole). */
+const MAX_LAYER_MARKS = 32;
+const MAX_LAYER_SHARE = 0.25;
+/** Floats per capsule: ax, ay, bx, by, radius. */
+const CAPSULE = 5;
+/** Numbers compared frame to frame besides the identities (grid, curves, dots, overlays). */
+const SEEN_NUMBERS = 64;
+const SEEN_REFS = 16;
+
+/** This frame's split, as `split` decided it. */
+export interface MarkSplit {
+  /**
+   * Decide this frame: the list the canvas renderer draws — `list` itself (drawn whole; no layer),
+   * or the base (the moving marks transparent) while the layer shows the moving marks.
+   */
+  split(list: DisplayList, view: View): DisplayList;
+  /** Is the layer on (the last split returned the base)? */
+  readonly on: boolean;
+  /** The moving marks' indices in the list (the first `count`), in paint order. */
+  readonly moving: Int32Array;
+  readonly count: number;
+  /** The moving marks' box in CSS px of the canvas: x0, y0, x1, y1 (empty when x1 ≤ x0). */
+  readonly box: Float64Array;
+  /** The next split draws whole and starts over (an export, a new renderer, a pause). */
+  reset(): void;
+}
+
+/** Create a split (one per canvas). */
+export function createMarkSplit(): MarkSplit {
+  let base: DisplayList | null = null;
+  let baseMarks = new Float64Array(0);
+  let of: DisplayList | null = null; // the list `base` shares its parts with
+  // Each mark as the canvas holds it, as a capsule (CSS px: ax ay bx by radius), for the overlap test.
+  let capsules = new Float64Array(0);
+  let moving = new Int32Array(0);
+  let isMoving = new Uint8Array(0);
+  let count = 0;
+  let on = false;
+  let streak = 0; // consecutive frames that moved only marks
+  let heldCount = -1; // marks the canvas holds (−1: unknown, draw whole)
+  const box = new Float64Array(4);
+  const mine = new Float64Array(CAPSULE);
+  const seen = new Float64Array(SEEN_NUMBERS).fill(Number.NaN);
+  const seenRefs: unknown[] = new Array(SEEN_REFS).fill(null);
+  let seenView: View | null = null;
+  const shape = createMarkShape();
+  const pt: [number, number] = [0, 0];
+  let view: View | null = null;
+  const toX = (wx: number) => {
+    if (!view) return 0;
+    worldToCssInto(view, wx, 0, pt);
+    return pt[0];
+  };
+  const toY = (wy: number) => {
+    if (!view) return 0;
+    worldToCssInto(view, 0, wy, pt);
+    return pt[1];
+  };
+
+  /** Are the list's grid, curves, dots and overlays, and the view, the last call's? Remembers these. */
+  function sameParts(list: DisplayList, v: View): boolean {
+    let same = v === seenView;
+    seenView = v;
+    let k = 0;
+    let r = 0;
+    const num = (x: number) => {
+      if (seen[k] !== x) same = false;
+      seen[k++] = x;
+    };
+    const ref = (x: unknown) => {
+      if (seenRefs[r] !== x) same = false;
+      seenRefs[r++] = x;
+    };
+    num(list.grid.step);
+    num(list.grid.strong ? 1 : 0);
+    num(list.curveCount);
+    for (let i = 0; i < Math.min(list.curveCount, 2); i++) {
+      const c = list.curves[i];
+      ref(c?.segments);
+      ref(c?.basis);
+      ref(c?.color);
+      num(c?.widthCss ?? 0);
+      num(c?.dashes ?? 0);
+      num(c?.closed ? 1 : 0);
+    }
+    if (list.curveCount > 2) same = false;
+    const d = list.dots;
+    ref(d.params);
+    ref(d.colorT);
+    ref(d.colorS);
+    num(d.curve);
+    num(d.radiusT);
+    num(d.radiusS);
+    num(d.ring);
+    const { comb, osc, bbox } = list.overlays;
+    num(comb.on ? 1 : 0);
+    ref(comb.segments);
+    ref(comb.basis);
+    ref(comb.color);
+    num(comb.samples);
+    num(comb.scale);
+    num(comb.maxTooth);
+    num(comb.toothWidthCss);
+    num(comb.outlineWidthCss);
+    ref(bbox.color);
+    num(bbox.on ? 1 : 0);
+    num(bbox.x0);
+    num(bbox.y0);
+    num(bbox.x1);
+    num(bbox.y1);
+    num(bbox.widthCss);
+    ref(osc.color);
+    num(osc.on ? 1 : 0);
+    num(osc.cx);
+    num(osc.cy);
+    num(osc.r);
+    num(osc.widthCss);
+    num(osc.dotCss);
+    return same;
+  }
+
+  /**
+   * Mark `i` of `marks` as a capsule in CSS px into `out` at `o`: its shaft's ends a, b and the
+   * radius around them that holds every pixel it paints (−1 for a transparent mark).
+   */
+  function capsuleOf(marks: Float64Array, i: number, out: Float64Array, o: number): void {
+    if ((marks[i * MARK_FLOATS + MARK_FIELD.alpha] ?? 0) <= 0) {
+      out[o + 4] = -1;
+      return;
+    }
+    const s = markShapeAt(marks, i, toX, toY, 1, shape);
+    out[o] = s.ax;
+    out[o + 1] = s.ay;
+    out[o + 2] = s.ax + s.ux * s.len;
+    out[o + 3] = s.ay + s.uy * s.len;
+    out[o + 4] = Math.max(s.radius, s.head > 0 ? s.headHalfWidth : 0) + s.ring + BOX_PAD_CSS;
+  }
+
+  const sameMark = (list: DisplayList, i: number): boolean => {
+    const o = i * MARK_FLOATS;
+    for (let k = 0; k < MARK_FLOATS; k++) if (list.marks[o + k] !== baseMarks[o + k]) return false;
+    return true;
+  };
+
+  /** Draw whole from here on: the canvas will hold `list` as it is. */
+  const whole = (list: DisplayList): DisplayList => {
+    on = false;
+    count = 0;
+    const n = list.markCount;
+    grow(list);
+    baseMarks.set(list.marks.subarray(0, n * MARK_FLOATS));
+    isMoving.fill(0, 0, n);
+    heldCount = n;
+    return list;
+  };
+
+  const grow = (list: DisplayList) => {
+    const n = list.markCount;
+    if (baseMarks.length < list.marks.length) {
+      baseMarks = new Float64Array(list.marks.length);
+      capsules = new Float64Array((list.marks.length / MARK_FLOATS) * CAPSULE);
+      moving = new Int32Array(list.marks.length / MARK_FLOATS);
+      isMoving = new Uint8Array(list.marks.length / MARK_FLOATS);
+    }
+    if (base === null || of !== list || base.marks !== baseMarks) {
+      of = list;
+      base = {
+        grid: list.grid,
+        curves: list.curves,
+        curveCount: list.curveCount,
+        marks: baseMarks,
+        markCount: n,
+        dots: list.dots,
+        overlays: list.overlays,
+        source: null,
+        sourceView: null,
+      };
+    }
+  };
+
+  return {
+    split(list, v) {
+      view = v;
+      const n = list.markCount;
+      if (!sameParts(list, v) || n !== heldCount || of !== list) {
+        streak = 0;
+        return whole(list);
+      }
+      // The moving marks: those moving already, and those that differ from what the canvas holds
+      // (marked 2 until the split is taken).
+      let c = 0;
+      let fresh = false;
+      for (let i = 0; i < n; i++) {
+        if (isMoving[i]) moving[c++] = i;
+        else if (!sameMark(list, i)) {
+          isMoving[i] = 2;
+          moving[c++] = i;
+          fresh = true;
+        }
+      }
+      if (!fresh && !on) {
+        streak = 0; // nothing moved: the canvas holds the list already
+        return list;
+      }
+      streak++;
+      if (streak < 2 && !on) return whole(list);
+      // The capsules of the marks the canvas keeps (they change only when the base does).
+      if (fresh) for (let i = 0; i < n; i++) if (!isMoving[i]) capsuleOf(baseMarks, i, capsules, CAPSULE * i);
+      // A later mark the canvas keeps that a layer mark reaches joins the layer too, so the layer's
+      // marks are over it as in the list's paint order (see the top). In index order, so a mark
+      // that joins is itself checked against the marks after it.
+      box[0] = box[1] = Number.POSITIVE_INFINITY;
+      box[2] = box[3] = Number.NEGATIVE_INFINITY;
+      c = 0;
+      for (let m = 0; m < n; m++) {
+        if (!isMoving[m]) continue;
+        moving[c++] = m;
+        capsuleOf(list.marks, m, mine, 0);
+        const r = mine[4] ?? -1;
+        if (r < 0) continue;
+        const ax = mine[0] ?? 0;
+        const ay = mine[1] ?? 0;
+        const bx = mine[2] ?? 0;
+        const by = mine[3] ?? 0;
+        for (let i = m + 1; i < n; i++) {
+          const o = CAPSULE * i;
+          const ri = capsules[o + 4] ?? -1;
+          if (isMoving[i] || ri < 0) continue;
+          const cx = capsules[o] ?? 0;
+          const cy = capsules[o + 1] ?? 0;
+          if (segmentDistance(ax, ay, bx, by, cx, cy, capsules[o + 2] ?? 0, capsules[o + 3] ?? 0) < r + ri) {
+            isMoving[i] = 2;
+          }
+        }
+        box[0] = Math.min(box[0] ?? 0, ax - r, bx - r);
+        box[1] = Math.min(box[1] ?? 0, ay - r, by - r);
+        box[2] = Math.max(box[2] ?? 0, ax + r, bx + r);
+        box[3] = Math.max(box[3] ?? 0, ay + r, by + r);
+      }
+      // A layer of many marks, or over much of the canvas, is no cheaper than drawing whole.
+      const area = Math.max(0, (box[2] ?? 0) - (box[0] ?? 0)) * Math.max(0, (box[3] ?? 0) - (box[1] ?? 0));
+      if (c > MAX_LAYER_MARKS || area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight) {
+        streak = 0;
+        return whole(list);
+      }
+      const b = base;
+      if (!b) return whole(list);
+      // The base: the newly moving marks become transparent where the canvas drew them.
+      for (let j = 0; j < c; j++) {
+        const m = moving[j] ?? 0;
+        if (isMoving[m] !== 2) continue;
+        isMoving[m] = 1;
+        baseMarks.set(list.marks.subarray(m * MARK_FLOATS, (m + 1) * MARK_FLOATS), m * MARK_FLOATS);
+        baseMarks[m * MARK_FLOATS + MARK_FIELD.alpha] = 0;
+      }
+      count = c;
+      on = true;
+      b.curveCount = list.curveCount;
+      b.markCount = n;
+      return b;
+    },
+    get on() {
+      return on;
+    },
+    get moving() {
+      return moving;
+    },
+    get count() {
+      return count;
+    },
+    box,
+    reset() {
+      on = false;
+      count = 0;
+      streak = 0;
+      heldCount = -1;
+      seenView = null;
+    },
+  };
+}
+
+/** Distance from (px, py) to the segment a–b. */
+function pointSegment(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
+  const dx = bx - ax;
+  const dy = by - ay;
+  const l2 = dx * dx + dy * dy;
+  const t = l2 > 0 ? Math.max(0, Math.min(1, ((px - ax) * dx + (py - ay) * dy) / l2)) : 0;
+  return Math.hypot(px - ax - t * dx, py - ay - t * dy);
+}
+
+/** Which side of the line p→q the point r lies on (the sign), times twice the triangle's area. */
+const side = (px: number, py: number, qx: number, qy: number, rx: number, ry: number): number =>
+  (qx - px) * (ry - py) - (qy - py) * (rx - px);
+
+/** The shortest distance between the segments a–b and c–d (0 when they cross). */
+export function segmentDistance(
+  ax: number,
+  ay: number,
+  bx: number,
+  by: number,
+  cx: number,
+  cy: number,
+  dx: number,
+  dy: number,
+): number {
+  const d1 = side(ax, ay, bx, by, cx, cy);
+  const d2 = side(ax, ay, bx, by, dx, dy);
+  const d3 = side(cx, cy, dx, dy, ax, ay);
+  const d4 = side(cx, cy, dx, dy, bx, by);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0;
+  return Math.min(
+    pointSegment(ax, ay, cx, cy, dx, dy),
+    pointSegment(bx, by, cx, cy, dx, dy),
+    pointSegment(cx, cy, ax, ay, bx, by),
+    pointSegment(dx, dy, ax, ay, bx, by),
+  );
+}

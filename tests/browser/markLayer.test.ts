@@ -1,0 +1,152 @@
+/**
+ * The moving marks' layer (ui/canvas/markLayer.ts, render/markSplit.ts; docs/performance.md,
+ * "Where a t-scrub update goes"): while t is scrubbed, the WebGL canvas is not drawn into (draw
+ * calls counted on the app's own context, wrapped from outside), and the canvas with the layer
+ * over it shows the pixels of the list drawn whole, which the canvas holds again once the scrub
+ * pauses. No timings.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import type { App } from '../../src/app/compose';
+import { curvePoint, HERMITE_MATRIX } from '../../src/math/hermite';
+import { worldToCss } from '../../src/math/space';
+import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
+import { sceneSegment, sceneT } from '../../src/model/state/scene';
+import { SETTLE_MS } from '../../src/ui/canvas/markLayer';
+import { mountApp } from './appHarness';
+
+let app: App | undefined;
+afterEach(() => {
+  app?.dispose();
+  app = undefined;
+  document.body.replaceChildren();
+});
+
+const frame = () => new Promise<void>((r) => requestAnimationFrame(() => r()));
+async function until(ok: () => boolean, ms: number, what: string): Promise<void> {
+  const end = performance.now() + ms;
+  while (!ok()) {
+    if (performance.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await frame();
+  }
+}
+
+/** Count the draw calls and clears `gl` runs from now on. */
+function countDraws(gl: WebGL2RenderingContext): { readonly n: number } {
+  const counter = { n: 0 };
+  const wrap = <K extends 'drawArrays' | 'drawElements' | 'drawArraysInstanced' | 'clear'>(name: K) => {
+    const original = gl[name].bind(gl) as (...args: unknown[]) => void;
+    Object.defineProperty(gl, name, {
+      configurable: true,
+      value: (...args: unknown[]) => {
+        counter.n++;
+        original(...args);
+      },
+    });
+  };
+  wrap('drawArrays');
+  wrap('drawElements');
+  wrap('drawArraysInstanced');
+  wrap('clear');
+  return counter;
+}
+
+const layerCanvas = (): HTMLCanvasElement | null => document.querySelector<HTMLCanvasElement>('canvas.stage__marks');
+
+/** The GL canvas, with the layer (when shown) drawn over it where it sits on the page: RGBA, rows top-down. */
+function composite(a: App): Uint8ClampedArray {
+  const gl = a.gl;
+  if (!gl) throw new Error('no WebGL2');
+  const canvas = gl.canvas as HTMLCanvasElement;
+  const out = document.createElement('canvas');
+  out.width = canvas.width;
+  out.height = canvas.height;
+  const ctx = out.getContext('2d');
+  if (!ctx) throw new Error('no 2D context');
+  ctx.drawImage(canvas, 0, 0);
+  const layer = layerCanvas();
+  if (layer && !layer.hidden) {
+    const c = canvas.getBoundingClientRect();
+    const l = layer.getBoundingClientRect();
+    const dpr = canvas.width / c.width;
+    ctx.drawImage(layer, Math.round((l.left - c.left) * dpr), Math.round((l.top - c.top) * dpr));
+  }
+  return ctx.getImageData(0, 0, out.width, out.height).data;
+}
+
+async function mountGl(): Promise<App> {
+  const a = mountApp();
+  await until(() => !a.warming, 10_000, 'the GL view');
+  if (a.renderer !== 'gl' || !a.gl) throw new Error('WebGL2 is unavailable: this test cannot run');
+  await frame();
+  return a;
+}
+
+/**
+ * Scrub t from `from` in `frames` steps, each drawn at once (synchronously, as the bench's frames
+ * are: no pause between them lets the layer settle); the draw calls of each frame.
+ */
+function scrub(a: App, from: number, frames: number, draws: { readonly n: number }): number[] {
+  const per: number[] = [];
+  for (let i = 0; i < frames; i++) {
+    const before = draws.n;
+    a.store.dispatch({ type: 'setU', u: from + 0.01 * i });
+    a.drawNow();
+    per.push(draws.n - before);
+  }
+  return per;
+}
+
+describe('the moving marks’ layer', () => {
+  it('a t-scrub draws into the WebGL canvas only while it starts; the layer moves p(t)', async () => {
+    app = await mountGl();
+    const gl = app.gl;
+    if (!gl) throw new Error('no WebGL2');
+    const draws = countDraws(gl);
+    const per = scrub(app, 0.3, 12, draws);
+    // The first change draws whole, the second the base (p(t) and p′(t) transparent); then none.
+    expect(per.slice(3), `draw calls per frame: ${per.join(', ')}`).toEqual(new Array(per.length - 3).fill(0));
+    const layer = layerCanvas();
+    expect(layer?.hidden).toBe(false);
+    // A change that is not t's (the curve moves) draws the canvas whole again and the layer goes.
+    const before = draws.n;
+    app.store.dispatch({ type: 'setEntry', key: 'p0', value: [-1.2, 0.1] });
+    app.drawNow();
+    expect(draws.n).toBeGreaterThan(before);
+    expect(layer?.hidden).toBe(true);
+  });
+
+  it('the canvas with the layer over it shows the pixels of the list drawn whole', async () => {
+    app = await mountGl();
+    const a = app;
+    scrub(a, 0.35, 8, { n: 0 });
+    expect(layerCanvas()?.hidden).toBe(false);
+    const layered = composite(a);
+    // Once t rests the canvas is drawn whole again and holds every mark itself.
+    await new Promise((r) => setTimeout(r, SETTLE_MS + 50));
+    await until(() => layerCanvas()?.hidden === true, 5000, 'the layer to settle');
+    const whole = composite(a);
+    // The layer's marks are the Canvas 2D painter's (render/canvas2d/marks.ts), so their
+    // anti-aliased edges differ from marks.frag's by up to ~70 levels (as the renderers' own
+    // agreement tests allow); a mark missing or doubled differs by far more, over its whole area.
+    let edges = 0;
+    let far = 0;
+    for (let k = 0; k < whole.length; k += 4) {
+      const d = Math.max(
+        Math.abs((layered[k] ?? 0) - (whole[k] ?? 0)),
+        Math.abs((layered[k + 1] ?? 0) - (whole[k + 1] ?? 0)),
+        Math.abs((layered[k + 2] ?? 0) - (whole[k + 2] ?? 0)),
+      );
+      if (d > 2) edges++;
+      if (d > 100) far++;
+    }
+    expect(far, 'pixels off by more than 100 levels').toBe(0);
+    expect(edges, 'pixels off at all: only the moving marks’ edges').toBeLessThan(1500);
+    // …and p(t) is there, on the canvas itself now (Save PNG reads the canvas).
+    const v = a.view;
+    const scene = a.store.state.scene;
+    const [x, y] = worldToCss(v, curvePoint(sceneSegment(scene), sceneT(scene), HERMITE_MATRIX));
+    const at = 4 * (Math.floor(y * v.dpr) * Math.round(v.cssWidth * v.dpr) + Math.floor(x * v.dpr));
+    const ink = rgb(CANVAS_COLOR.point).map((c) => Math.round(c * 255));
+    for (let c = 0; c < 3; c++) expect(Math.abs((whole[at + c] ?? 0) - (ink[c] ?? 0))).toBeLessThan(12);
+  });
+});
