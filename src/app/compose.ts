@@ -15,7 +15,7 @@ import { basisFor } from '../model/state/scene';
 import type { Store } from '../model/state/store';
 import { DEFAULT_CURVE_SEGMENTS } from '../render/gl/renderer';
 import { attachCanvasInput } from '../ui/canvas/canvasInput';
-import { canvasOverlays } from '../ui/canvas/overlays';
+import { cachedCanvasOverlays } from '../ui/canvas/overlays';
 import { createViewControls } from '../ui/canvas/viewControls';
 import { byId } from '../ui/kit/dom';
 import { createNotice, type Notice } from '../ui/kit/notice';
@@ -133,11 +133,13 @@ export function finishApp(boot: AppBoot): App {
       if (resized && !store.state.active) keepReachable(was);
     }
   };
+  // The overlays' boxes, read again only when they may have moved (reading them forces a layout).
+  const overlayBoxes = cachedCanvasOverlays(el.canvas);
   // A new canvas size (the panels built beside it, a window resized) never leaves a handle that
   // was clear of the overlays under one: the view is nudged (clearView.ts), in the next frame.
   const keepReachable = (was: View) => {
     const s = store.state;
-    const overlays = canvasOverlays(el.canvas);
+    const overlays = overlayBoxes.read();
     if (handlesClear(s.scene, view, overlays) || !handlesClear(s.scene, was, [])) return;
     store.dispatch({ type: 'setFrame', frame: clearFrame(s.scene, s.frame, view.cssWidth, view.cssHeight, overlays) });
   };
@@ -251,7 +253,7 @@ export function finishApp(boot: AppBoot): App {
     const same =
       s.scene.spline === prev.scene.spline && s.scene.mode === prev.scene.mode && s.scene.basis === prev.scene.basis;
     if (same || s.active || prev.active || s.playing) return;
-    const overlays = canvasOverlays(el.canvas);
+    const overlays = overlayBoxes.read();
     if (!handlesClear(s.scene, view, overlays))
       store.dispatch({
         type: 'setFrame',
@@ -269,7 +271,7 @@ export function finishApp(boot: AppBoot): App {
   // they had no box (main.ts shows them when this returns, so in the next frame).
   requestAnimationFrame(() => {
     const s = store.state;
-    const overlays = canvasOverlays(el.canvas);
+    const overlays = overlayBoxes.read();
     if (!handlesClear(s.scene, view, overlays))
       store.dispatch({
         type: 'setFrame',
@@ -321,6 +323,7 @@ export function finishApp(boot: AppBoot): App {
       viewControls.dispose();
       detachInput2d();
       resize.disconnect();
+      overlayBoxes.dispose();
       window.removeEventListener('resize', loop.invalidate);
       panels.shaderExercise.dispose();
       stage.dispose();
