@@ -173,7 +173,7 @@ export function createMarkSplit(): MarkSplit {
     count = 0;
     const n = list.markCount;
     grow(list);
-    baseMarks.set(list.marks.subarray(0, n * MARK_FLOATS));
+    for (let k = 0; k < n * MARK_FLOATS; k++) baseMarks[k] = list.marks[k] ?? 0; // (no subarray view per frame)
     isMoving.fill(0, 0, n);
     heldCount = n;
     return list;
@@ -275,7 +275,7 @@ export function createMarkSplit(): MarkSplit {
         const m = moving[j] ?? 0;
         if (isMoving[m] !== 2) continue;
         isMoving[m] = 1;
-        baseMarks.set(list.marks.subarray(m * MARK_FLOATS, (m + 1) * MARK_FLOATS), m * MARK_FLOATS);
+        for (let k = m * MARK_FLOATS; k < (m + 1) * MARK_FLOATS; k++) baseMarks[k] = list.marks[k] ?? 0;
         baseMarks[m * MARK_FLOATS + MARK_FIELD.alpha] = 0;
       }
       count = c;

@@ -33,7 +33,7 @@ export function createMovingMarksPainter(ctx: CanvasRenderingContext2D) {
     if (picked.length < count * MARK_FLOATS) picked = new Float64Array(count * MARK_FLOATS);
     for (let j = 0; j < count; j++) {
       const m = indices[j] ?? 0;
-      picked.set(list.marks.subarray(m * MARK_FLOATS, (m + 1) * MARK_FLOATS), j * MARK_FLOATS);
+      for (let k = 0; k < MARK_FLOATS; k++) picked[j * MARK_FLOATS + k] = list.marks[m * MARK_FLOATS + k] ?? 0;
     }
     view = v;
     ox = left;
