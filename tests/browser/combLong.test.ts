@@ -126,7 +126,7 @@ describe('a 100-segment comb', () => {
         `u = ${u}`,
         () => renderer.draw(fillDisplayList(list, stateOf(spline, u), view), view),
       ]),
-      ...[50, 50, 51, 97].map((k, i): [string, () => void] => [
+      ...[50, 50, 50, 51, 97, 97].map((k, i): [string, () => void] => [
         `knot ${k} drag ${i}`,
         () => {
           const p = spline.knots[k]?.p ?? [0, 0];

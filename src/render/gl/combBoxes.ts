@@ -8,7 +8,7 @@
  * A segment's comb lies within its tight box (world units, math/features.ts) grown by the longest
  * tooth, then by the strokes' half-width and caps (the caller's `reachPx`, device px). Boxes are
  * kept per segment by identity (segments are immutable): a drag frame recomputes the ones that
- * changed, a Play frame none.
+ * changed, a Play frame none; a new segment object with its old numbers counts as unchanged.
  *
  * Allocation convention: the box array grows (doubling) with the most segments seen, never per frame.
  */
@@ -16,7 +16,7 @@ import { type Derivative, derivativeInto } from '../../math/derivative';
 import { tightBoundsInto } from '../../math/features';
 import type { Geometry, Mat4 } from '../../math/hermite';
 import { vec4 } from '../../math/vec';
-import { addBox, type DamageRect, overlaps, pxX, pxY } from './damage';
+import { addBox, type DamageRect, overlaps, worldBoxPx } from './damage';
 
 /** The per-segment reach of one comb. */
 export interface CombBoxes {
@@ -34,9 +34,12 @@ export interface CombBoxes {
     w: number,
     h: number,
     reachPx: number,
+    dirty: Uint8Array,
   ): boolean;
   /** Does segment `i`'s comb (last `sync`) reach into `clip` (device px, as `sync`)? */
   hits(i: number, clip: DamageRect, m: ArrayLike<number>, w: number, h: number, reachPx: number): boolean;
+  /** Grow `r` by segment `i`'s comb's reach (last `sync`; device px, as `sync`). */
+  add(r: DamageRect, i: number, m: ArrayLike<number>, w: number, h: number, reachPx: number): void;
 }
 
 /** Create an empty set of comb boxes. */
@@ -49,25 +52,13 @@ export function createCombBoxes(): CombBoxes {
   const one = new Float64Array(4);
 
   const px = new Float64Array(4);
-  /** Segment i's box in device px, grown by `reachPx`, into `px` (ordered: the view may flip an axis). */
-  const pxBox = (i: number, m: ArrayLike<number>, w: number, h: number, reachPx: number): Float64Array => {
-    const ax = pxX(boxes[4 * i] ?? 0, m, w);
-    const bx = pxX(boxes[4 * i + 2] ?? 0, m, w);
-    const ay = pxY(boxes[4 * i + 1] ?? 0, m, h);
-    const by = pxY(boxes[4 * i + 3] ?? 0, m, h);
-    px[0] = Math.min(ax, bx) - reachPx;
-    px[1] = Math.min(ay, by) - reachPx;
-    px[2] = Math.max(ax, bx) + reachPx;
-    px[3] = Math.max(ay, by) + reachPx;
-    return px;
-  };
   const addPx = (r: DamageRect, i: number, m: ArrayLike<number>, w: number, h: number, reachPx: number) => {
-    const b = pxBox(i, m, w, h, reachPx);
+    const b = worldBoxPx(boxes, 4 * i, m, w, h, reachPx, px);
     addBox(r, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
   };
 
   return {
-    sync(segs, basis, damage, m, w, h, reachPx) {
+    sync(segs, basis, damage, m, w, h, reachPx, dirty) {
       if (segs === last && basis === lastBasis) return true;
       const n = segs.length;
       const fresh = last === null || basis !== lastBasis || n !== last.length;
@@ -81,6 +72,14 @@ export function createCombBoxes(): CombBoxes {
       for (let i = 0; i < n; i++) {
         const g = segs[i];
         if (!g || held[i] === g) continue;
+        const was = held[i];
+        if (!fresh && was && sameGeometry(was, g)) {
+          // A new object with the same numbers (a local rule's patch rebuilds i − 2 … i + 1,
+          // model/spline/spline.ts; under the manual rule only two of them move): the same comb.
+          held[i] = g;
+          continue;
+        }
+        if (!fresh) dirty[i] = 1;
         if (damage && !fresh) addPx(damage, i, m, w, h, reachPx);
         held[i] = g;
         tightBoundsInto(derivativeInto(g, basis, d), one);
@@ -92,8 +91,20 @@ export function createCombBoxes(): CombBoxes {
       return !fresh;
     },
     hits(i, clip, m, w, h, reachPx) {
-      const b = pxBox(i, m, w, h, reachPx);
+      const b = worldBoxPx(boxes, 4 * i, m, w, h, reachPx, px);
       return overlaps(clip, b[0] ?? 0, b[1] ?? 0, b[2] ?? 0, b[3] ?? 0);
     },
+    add: addPx,
   };
 }
+
+/** Do `a` and `b` hold the same numbers (so the same comb)? */
+const sameGeometry = (a: Geometry, b: Geometry): boolean =>
+  a.p0[0] === b.p0[0] &&
+  a.p0[1] === b.p0[1] &&
+  a.p1[0] === b.p1[0] &&
+  a.p1[1] === b.p1[1] &&
+  a.dp0[0] === b.dp0[0] &&
+  a.dp0[1] === b.dp0[1] &&
+  a.dp1[0] === b.dp1[0] &&
+  a.dp1[1] === b.dp1[1];

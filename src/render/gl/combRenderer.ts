@@ -4,21 +4,23 @@
  * segment texture of its own, segmentBuffer.ts: uploaded only where segments changed) and the
  * same basis matrix as the curve. No vertex buffer, no per-frame vertex upload: per frame only
  * uniforms and the changed segments. Every segment has its 128 teeth however long the spline, so
- * the comb is drawn into a coverage layer of its own (coverageMask.ts) kept between frames and
- * painted through it: a frame where the comb did not change runs no comb vertex, and a drag
- * redraws the layer only round the segments that changed — the runs of segments whose comb
- * reaches there (gl_VertexID starts at drawArrays' `first`, so a run is one range of ids;
- * combBoxes.ts). `bindCapture` is the seam the transform-feedback parity test uses
+ * the comb is drawn into coverage layers of its own (combLayers.ts) kept between frames and
+ * painted through them: a frame where the comb did not change runs no comb vertex, and a drag
+ * draws only the few segments it changes (the hot set) over a copy of the layer that holds all
+ * the others — not every comb reaching into their places, which in a dense comb is 30-odd
+ * segments for a 4-segment change. Runs of segments are ranges of ids (gl_VertexID starts at
+ * drawArrays' `first`); which segments reach where is combBoxes.ts. `bindCapture` is the seam the transform-feedback parity test uses
  * (combCapture.ts).
  *
- * Allocation convention: the program, the vertex array, the segment texture, the layer and the run list are
- * made once (the runs grow with the most segments seen); `draw` allocates nothing.
+ * Allocation convention: the program, the vertex array, the segment texture, the layers and the
+ * per-segment arrays are made once (the arrays grow with the most segments seen); `draw`
+ * allocates nothing.
  */
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
 import { createCombBoxes } from './combBoxes';
-import { createCoverageMask } from './coverageMask';
+import { type CombLayer, createCombLayers } from './combLayers';
 import { addBox, clearRect, createRect, type DamageRect, isEmpty, runsWhere, scissorBox } from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
@@ -36,6 +38,15 @@ export const combVertices = (segments: number, samples: number): number => segme
 const PIECE_PAD_PX = 2;
 /** Runs of segments at most this many apart are drawn as one (damage.ts runsWhere). */
 const RUN_GAP = 4;
+/**
+ * The most segments a drag may change for them to be kept apart as the hot set (combLayers.ts):
+ * a knot under a local rule changes 1 to 4; a natural spline's knot changes them all, and then
+ * the comb is redrawn round them in one layer as before.
+ */
+const HOT_MAX = 16;
+
+/** Every segment. */
+const ALL = (): boolean => true;
 
 /** The comb renderer. */
 export interface CombRenderer {
@@ -72,12 +83,19 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   // The comb's own layer: its coverage (R8, the drawing buffer's size), kept between frames, so
   // a frame where the comb did not change (Play) paints it through the layer without running a
   // vertex; a drag redraws the layer only round the segments that changed (`pending`).
-  const layer = createCoverageMask(gl);
+  const layers = createCombLayers(gl);
   let layerValid = false;
   const pending = createRect();
   const layerSeen = new Float64Array(12).fill(Number.NaN);
   const box = new Int32Array(4);
   const canvas = createRect();
+  // Per segment: changed since the layers were last brought up to date (combBoxes.ts sets it),
+  // and hot (drawn in the `all` layer only, not in `rest`: combLayers.ts).
+  let dirty = new Uint8Array(0);
+  let hot = new Uint8Array(0);
+  let hotCount = 0;
+  // The region a frame redraws in a layer: `pending` grown by the segments leaving the hot set.
+  const region = createRect();
   let runs = new Int32Array(0);
   let drawnVertices = 0;
   const u = {
@@ -120,12 +138,100 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     (Math.max(c.toothWidthCss, c.outlineWidthCss) * dpr) / 2 +
     PIECE_PAD_PX;
 
-  // The clip and view of the `draw` under way, for `hit` (no closure made per frame).
+  // The clip and view of the `draw` under way, for the run predicates (no closure made per frame).
   let hitClip: DamageRect = canvas;
   let hitM: Float32Array = new Float32Array(4);
   let hitReach = 0;
   const hit = (i: number): boolean =>
     boxes.hits(i, hitClip, hitM, gl.drawingBufferWidth, gl.drawingBufferHeight, hitReach);
+  const restHit = (i: number): boolean => hot[i] === 0 && hit(i);
+  const hotHit = (i: number): boolean => hot[i] === 1 && hit(i);
+  const isHot = (i: number): boolean => hot[i] === 1;
+  // `box` (whole pixels) as a rectangle: segments are tested against what the scissor lets through.
+  const boxRect = createRect();
+  const clipToBox = (): DamageRect => {
+    boxRect[0] = box[0] ?? 0;
+    boxRect[1] = box[1] ?? 0;
+    boxRect[2] = (box[0] ?? 0) + (box[2] ?? 0);
+    boxRect[3] = (box[1] ?? 0) + (box[3] ?? 0);
+    return boxRect;
+  };
+
+  /** Room for `n` segments in the per-segment arrays (new ones come with a new count: drawn whole). */
+  const ensure = (n: number) => {
+    if (dirty.length >= n) return;
+    dirty = new Uint8Array(n);
+    hot = new Uint8Array(n);
+    hotCount = 0;
+    runs = new Int32Array(2 * n);
+  };
+
+  /** Draw the segments `which(i)` picks (runs `gap` apart merged) into `layer` over `box` (cleared first when `clear`). */
+  function drawInto(
+    layer: CombLayer,
+    clear: boolean,
+    n: number,
+    samples: number,
+    which: (i: number) => boolean,
+    gap: number,
+  ) {
+    layers.begin(layer, box, clear);
+    gl.useProgram(program.program);
+    gl.bindVertexArray(vao);
+    // Coverage (white: the pieces' alpha lands in the layer's one channel, MAX-blended so a joint is not darker).
+    gl.uniform4f(u.color, 1, 1, 1, 1);
+    const count = runsWhere(n, which, runs, gap);
+    const perSegment = combVertices(1, samples);
+    for (let r = 0; r < count; r++) {
+      const first = runs[2 * r] ?? 0;
+      const end = runs[2 * r + 1] ?? 0;
+      gl.drawArrays(gl.TRIANGLES, first * perSegment, (end - first) * perSegment);
+      drawnVertices += (end - first) * perSegment;
+    }
+  }
+
+  /**
+   * Bring the layers up to the segments that changed (`dirty`, their old and new places in
+   * `pending`). The same few again (a drag's frames): `rest` is right, so copy it into `all`
+   * over their places and draw only them there. Others: they become the hot set — `rest` is
+   * cleared round the old and new places of every segment entering or leaving it and redrawn
+   * there without the hot ones, and `all` is `rest` plus the hot ones, everywhere.
+   */
+  function update(n: number, samples: number, W: number, H: number) {
+    let changed = 0;
+    let steady = hotCount > 0;
+    for (let i = 0; i < n; i++) {
+      if (dirty[i] !== 1) continue;
+      changed++;
+      if (hot[i] !== 1) steady = false;
+    }
+    if (changed === 0) return;
+    if (steady) {
+      if (scissorBox(pending, 0, W, H, box) > 0) {
+        layers.copyRest(box);
+        hitClip = clipToBox();
+        drawInto(1, false, n, samples, hotHit, RUN_GAP);
+      }
+    } else {
+      clearRect(region);
+      if (!isEmpty(pending)) addBox(region, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
+      for (let i = 0; i < n; i++) if (hot[i] === 1 && dirty[i] !== 1) boxes.add(region, i, hitM, W, H, hitReach);
+      const keep = changed <= HOT_MAX;
+      hotCount = keep ? changed : 0;
+      for (let i = 0; i < n; i++) hot[i] = keep ? (dirty[i] ?? 0) : 0;
+      if (scissorBox(region, 0, W, H, box) > 0) {
+        hitClip = clipToBox();
+        // No run may bridge a hot segment: `rest` must not hold one.
+        drawInto(0, true, n, samples, restHit, hotCount > 0 ? 0 : RUN_GAP);
+      }
+      if (hotCount > 0) {
+        scissorBox(canvas, 0, W, H, box);
+        layers.copyRest(box);
+        drawInto(1, false, n, samples, isHot, RUN_GAP);
+      }
+    }
+    dirty.fill(0, 0, n);
+  }
 
   return {
     get drawnVertices() {
@@ -137,7 +243,9 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       const H = gl.drawingBufferHeight;
       const n = buffer.count;
       hitReach = reachPx(c, worldToClip, dpr);
-      if (!boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, hitReach)) layerValid = false;
+      hitM = worldToClip;
+      ensure(c.segments.length);
+      if (!boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, hitReach, dirty)) layerValid = false;
       // Anything but the segments that changes the comb's pixels redraws the whole layer.
       let k = 0;
       const put = (v: number) => {
@@ -157,38 +265,20 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       canvas[1] = 0;
       canvas[2] = W;
       canvas[3] = H;
-      if (!layerValid) {
-        clearRect(pending);
-        addBox(pending, 0, 0, W, H);
-      }
-      hitM = worldToClip;
       drawnVertices = 0;
-      if (!isEmpty(pending) && scissorBox(pending, 0, W, H, box) > 0) {
-        // Coverage into the layer (white: the pieces' alpha lands in its one channel, MAX-blended
-        // so a joint is not darker), only the runs of segments reaching the redrawn box.
-        layer.begin(box);
-        gl.useProgram(program.program);
-        gl.bindVertexArray(vao);
-        gl.uniform4f(u.color, 1, 1, 1, 1);
-        hitClip = pending;
-        if (runs.length < 2 * n) runs = new Int32Array(2 * n);
-        const count = runsWhere(n, hit, runs, RUN_GAP);
-        const perSegment = combVertices(1, c.samples);
-        for (let r = 0; r < count; r++) {
-          const first = runs[2 * r] ?? 0;
-          const end = runs[2 * r + 1] ?? 0;
-          gl.drawArrays(gl.TRIANGLES, first * perSegment, (end - first) * perSegment);
-          drawnVertices += (end - first) * perSegment;
-        }
-      }
+      if (!layerValid) {
+        // Every segment into `rest`, none hot.
+        hot.fill(0);
+        hotCount = 0;
+        dirty.fill(0);
+        if (scissorBox(canvas, 0, W, H, box) > 0) drawInto(0, true, n, c.samples, ALL, 0);
+      } else update(n, c.samples, W, H);
       clearRect(pending);
       layerValid = true;
-      // Paint the comb's colour through the layer over what this frame redraws.
+      // Paint the comb's colour through the current layer over what this frame redraws.
       scissorBox(clip ?? canvas, 0, W, H, box);
-      layer.beginPaint(box, null);
-      layer.paintBox(c.color);
-      layer.endPaint();
-      // A partial frame goes on scissored to its box (endPaint turned the scissor off).
+      layers.paint(hotCount > 0 ? 1 : 0, box, c.color);
+      // A partial frame goes on scissored to its box (the paint turned the scissor off).
       if (clip) {
         gl.enable(gl.SCISSOR_TEST);
         gl.scissor(box[0] ?? 0, box[1] ?? 0, box[2] ?? 0, box[3] ?? 0);
@@ -199,7 +289,8 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     damage(c, worldToClip, dpr, rect) {
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
-      const kept = boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr));
+      ensure(c.segments.length);
+      const kept = boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr), dirty);
       if (!kept) layerValid = false;
       // The layer's region to redraw is the frame's damage too.
       if (!isEmpty(pending)) addBox(rect, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
@@ -214,7 +305,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       if (vao) gl.deleteVertexArray(vao);
       vao = null;
       buffer.dispose();
-      layer.dispose();
+      layers.dispose();
     },
   };
 }

@@ -21,7 +21,7 @@ import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
 import directFragment from './curveDirect.frag?raw';
 import { accumulateBend, splineSamples } from './curveSamples';
-import { addBox, type DamageRect, overlaps, pxX, pxY, runsWhere } from './damage';
+import { addBox, type DamageRect, overlaps, pxX, pxY, runsWhere, worldBoxPx } from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
@@ -243,18 +243,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
   /** Segment i's device-px box in `shape`, padded by `pad`, as [x0, y0, x1, y1] (a shared array). */
   const segPx = new Float64Array(4);
   function segmentPx(shape: SlotShape, i: number, m: Float32Array, pad: number): Float64Array {
-    const W = gl.drawingBufferWidth;
-    const H = gl.drawingBufferHeight;
-    const b = shape.boxes;
-    const ax = pxX(b[4 * i] ?? 0, m, W);
-    const bx = pxX(b[4 * i + 2] ?? 0, m, W);
-    const ay = pxY(b[4 * i + 1] ?? 0, m, H);
-    const by = pxY(b[4 * i + 3] ?? 0, m, H);
-    segPx[0] = Math.min(ax, bx) - pad;
-    segPx[1] = Math.min(ay, by) - pad;
-    segPx[2] = Math.max(ax, bx) + pad;
-    segPx[3] = Math.max(ay, by) + pad;
-    return segPx;
+    return worldBoxPx(shape.boxes, 4 * i, m, gl.drawingBufferWidth, gl.drawingBufferHeight, pad, segPx);
   }
 
   /** Grow `rect` by segment i's device-px box in `shape` (padded by `pad`). */

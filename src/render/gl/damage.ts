@@ -77,6 +77,31 @@ export const pxX = (x: number, m: ArrayLike<number>, w: number): number =>
 export const pxY = (y: number, m: ArrayLike<number>, h: number): number =>
   ((y * (m[1] ?? 0) + (m[3] ?? 0)) * 0.5 + 0.5) * h;
 
+/**
+ * The world box [x0, y0, x1, y1] at `boxes[o … o + 3]` in device px (bottom-up) on a w × h buffer
+ * through `m`, grown by `pad` px on every side, into `out` as [x0, y0, x1, y1], ordered (a view
+ * may flip an axis); returns `out`. The one segment box the curve and the comb both test.
+ */
+export function worldBoxPx(
+  boxes: ArrayLike<number>,
+  o: number,
+  m: ArrayLike<number>,
+  w: number,
+  h: number,
+  pad: number,
+  out: Float64Array,
+): Float64Array {
+  const ax = pxX(boxes[o] ?? 0, m, w);
+  const bx = pxX(boxes[o + 2] ?? 0, m, w);
+  const ay = pxY(boxes[o + 1] ?? 0, m, h);
+  const by = pxY(boxes[o + 3] ?? 0, m, h);
+  out[0] = Math.min(ax, bx) - pad;
+  out[1] = Math.min(ay, by) - pad;
+  out[2] = Math.max(ax, bx) + pad;
+  out[3] = Math.max(ay, by) + pad;
+  return out;
+}
+
 const markBox = new Float64Array(4);
 
 /**

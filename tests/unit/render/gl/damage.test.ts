@@ -7,8 +7,11 @@ import {
   createRect,
   isEmpty,
   markOverlaps,
+  pxX,
+  pxY,
   runsWhere,
   scissorBox,
+  worldBoxPx,
 } from '../../../../src/render/gl/damage';
 
 describe('damage rectangles', () => {
@@ -27,6 +30,31 @@ describe('damage rectangles', () => {
     expect([...box]).toEqual([0, 0, 100, 80]);
     clearRect(r);
     expect(isEmpty(r)).toBe(true);
+  });
+
+  it('a world box in device px holds its corners’ pixels, grown by the pad, ordered under a flipped axis', () => {
+    const out = new Float64Array(4);
+    const boxes = new Float64Array([9, 9, 9, 9, -1, -0.5, 2, 0.25]);
+    fc.assert(
+      fc.property(
+        fc.double({ min: -2, max: 2, noNaN: true }).filter((v) => Math.abs(v) > 1e-3),
+        fc.double({ min: -2, max: 2, noNaN: true }).filter((v) => Math.abs(v) > 1e-3),
+        fc.double({ min: 0, max: 20, noNaN: true }),
+        (sx, sy, pad) => {
+          const m = [sx, sy, 0.1, -0.2];
+          const b = worldBoxPx(boxes, 4, m, 640, 480, pad, out);
+          expect(b).toBe(out);
+          expect(out[0] ?? 0).toBeLessThanOrEqual(out[2] ?? 0);
+          expect(out[1] ?? 0).toBeLessThanOrEqual(out[3] ?? 0);
+          const xs = [pxX(-1, m, 640), pxX(2, m, 640)];
+          const ys = [pxY(-0.5, m, 480), pxY(0.25, m, 480)];
+          expect(out[0]).toBeCloseTo(Math.min(...xs) - pad, 9);
+          expect(out[2]).toBeCloseTo(Math.max(...xs) + pad, 9);
+          expect(out[1]).toBeCloseTo(Math.min(...ys) - pad, 9);
+          expect(out[3]).toBeCloseTo(Math.max(...ys) + pad, 9);
+        },
+      ),
+    );
   });
 
   it('a non-finite box damages everything (NaN never shrinks the damage)', () => {

@@ -1,0 +1,112 @@
+/**
+ * What a knot drag with the curvature comb on costs the GPU (combRenderer.ts, combLayers.ts):
+ * after the drag's first frame, each frame runs the comb vertices of the segments that really
+ * changed and no others, however many other combs reach into their places. Counts of vertices,
+ * no timings; the pixels of the same frames are checked in tests/browser/combLong.test.ts.
+ */
+import { afterEach, describe, expect, it } from 'vitest';
+import { fitView, type View, worldToClipParams } from '../../../../src/math/space';
+import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
+import { NO_OVERLAYS, withOverlays } from '../../../../src/model/derivatives/overlays';
+import { createDisplayList, fillDisplayList } from '../../../../src/model/display/display';
+import type { Spline } from '../../../../src/model/spline/spline';
+import { withKnotMoved } from '../../../../src/model/spline/splineEdit';
+import type { AppState } from '../../../../src/model/state/intents';
+import { WORLD_FRAME } from '../../../../src/model/state/scene';
+import { initialState } from '../../../../src/model/state/store';
+import { combVertices, createCombRenderer } from '../../../../src/render/gl/combRenderer';
+import { createRect } from '../../../../src/render/gl/damage';
+import { makeCanvas, webgl2 } from '../../../browser/glHelpers';
+import { makeSpline } from '../../../browser/splineHelpers';
+
+afterEach(() => {
+  document.body.replaceChildren();
+});
+
+type P = [number, number];
+const W = 1200;
+const H = 800;
+const view: View = fitView(WORLD_FRAME, W, H, 1);
+// A dense comb: 100 segments of a steep wave, knots 0.036 apart, so each comb reaches over many
+// neighbours (the bench's scene is of this kind, scripts/bench-spline.mjs).
+const points = Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.9)]);
+const manual = makeSpline(
+  points,
+  { kind: 'manual' },
+  false,
+  points.map((): [P, P] => [
+    [0.05, 0.4],
+    [0.05, 0.4],
+  ]),
+);
+const catmullRom = makeSpline(points, { kind: 'catmull-rom', alpha: 0.5 });
+const stateOf = (spline: Spline): AppState => ({
+  ...initialState({ spline, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }),
+  overlays: withOverlays(NO_OVERLAYS, { comb: true }),
+});
+
+/** Comb vertices run by each of `frames` drag frames of knot `k` (after the comb was drawn whole once). */
+function dragVertices(start: Spline, k: number, frames: number): number[] {
+  const gl = webgl2(makeCanvas(W, H));
+  const renderer = createCombRenderer(gl);
+  const list = createDisplayList();
+  const m = worldToClipParams(view, new Float32Array(4));
+  renderer.draw(fillDisplayList(list, stateOf(start), view).overlays.comb, m, 1);
+  let spline = start;
+  const out: number[] = [];
+  for (let i = 1; i <= frames; i++) {
+    const p = spline.knots[k]?.p ?? [0, 0];
+    spline = withKnotMoved(spline, k, [p[0] + 0.004 * Math.cos(i), p[1] + 0.01 * Math.sin(i)]);
+    const comb = fillDisplayList(list, stateOf(spline), view).overlays.comb;
+    const damage = createRect();
+    expect(renderer.damage(comb, m, 1, damage)).toBe(true);
+    renderer.draw(comb, m, 1, damage);
+    out.push(renderer.drawnVertices);
+  }
+  expect(gl.getError()).toBe(gl.NO_ERROR);
+  renderer.dispose();
+  return out;
+}
+
+describe('a knot drag with the comb on', () => {
+  const S = fillDisplayList(createDisplayList(), stateOf(manual), view).overlays.comb.samples;
+  const per = combVertices(1, S);
+
+  it('under the manual rule redraws only the two segments the knot joins, after the first frame', () => {
+    const [first = 0, ...rest] = dragVertices(manual, 50, 6);
+    console.info(
+      `manual-rule drag: first frame ${first / per} segments' combs, then ${rest.map((v) => v / per).join(', ')}`,
+    );
+    // The first frame rebuilds the layer without them round their places (every comb reaching there).
+    expect(first).toBeGreaterThan(4 * per);
+    for (const v of rest) expect(v).toBe(2 * per);
+  });
+
+  it('under Catmull-Rom redraws only the four segments that move', () => {
+    const [, ...rest] = dragVertices(catmullRom, 50, 6);
+    for (const v of rest) expect(v).toBe(4 * per);
+  });
+
+  it('dragging another knot next moves the hot set: again only the changed segments after its first frame', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createCombRenderer(gl);
+    const list = createDisplayList();
+    const m = worldToClipParams(view, new Float32Array(4));
+    let spline = manual;
+    renderer.draw(fillDisplayList(list, stateOf(spline), view).overlays.comb, m, 1);
+    const seen: number[] = [];
+    for (const k of [50, 50, 50, 20, 20, 20]) {
+      const p = spline.knots[k]?.p ?? [0, 0];
+      spline = withKnotMoved(spline, k, [p[0], p[1] + 0.01]);
+      const comb = fillDisplayList(list, stateOf(spline), view).overlays.comb;
+      renderer.damage(comb, m, 1, createRect());
+      renderer.draw(comb, m, 1, null);
+      seen.push(renderer.drawnVertices / per);
+    }
+    expect(seen[1]).toBe(2);
+    expect(seen[2]).toBe(2);
+    expect(seen[4]).toBe(2);
+    expect(seen[5]).toBe(2);
+    renderer.dispose();
+  });
+});
