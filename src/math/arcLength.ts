@@ -12,10 +12,17 @@
  * Allocation convention: an `ArcLength` is built once per geometry (`arcLengthOf`, or
  * `arcLengthInto` reusing one); s(t), t(s) and the length allocate nothing.
  */
-import { type Derivative, derivativeInto, speedAt, speedSlopePolynomial } from './derivative';
+import {
+  accelerationAt,
+  type Derivative,
+  derivativeInto,
+  speedAt,
+  speedSlopePolynomial,
+  velocityAt,
+} from './derivative';
 import type { Geometry, Mat4 } from './hermite';
 import { rootsIn } from './roots';
-import { vec4 } from './vec';
+import { vec2, vec4 } from './vec';
 
 // Gauss–Legendre, 8 points on [−1, 1] (Abramowitz & Stegun 25.4.30).
 const NODES = [0.1834346424956498, 0.525532409916329, 0.7966664774136267, 0.9602898564975363] as const;
@@ -34,7 +41,16 @@ export interface ArcLength {
   length: number;
 }
 
+/**
+ * Work counted for the tests that hold the dots' work down (tests/perf; the app never reads it):
+ * Newton steps of `parameterAtLength` (each one quadrature) and 8-point rules evaluated by
+ * anything here.
+ */
+export const arcSolverWork = { steps: 0, rules: 0 };
+
 const slope = new Float64Array(4);
+const vel = vec2();
+const acc = vec2();
 const roots = new Float64Array(4);
 
 /** A fresh ArcLength for g in basis m. */
@@ -70,6 +86,7 @@ export function arcLengthInto(g: Geometry, m: Mat4, out: ArcLength): ArcLength {
 
 /** ∫ₐᵇ |p′| by the 8-point rule. */
 function gauss(d: Derivative, a: number, b: number): number {
+  arcSolverWork.rules++;
   const h = 0.5 * (b - a);
   const c = 0.5 * (a + b);
   let s = 0;
@@ -109,21 +126,38 @@ export function arcLengthAt(a: ArcLength, t: number): number {
 /**
  * The t with s(t) = s (s clamped to [0, length]): Newton's method on the quadrature inside the
  * piece holding s, falling back to bisection when a step leaves the piece or the speed is ~0.
+ * With a known point (`fromT`, `fromS` = s(fromT), fromS ≤ s) in that piece — the previous dot
+ * of an equal-distance fill — the quadrature runs from there, not from the piece's start, and
+ * Newton starts one step from it: the same root, for less work.
  */
-export function parameterAtLength(a: ArcLength, s: number): number {
+export function parameterAtLength(a: ArcLength, s: number, fromT = 0, fromS = 0): number {
   if (!(s > 0) || !(a.length > 0)) return 0;
   if (s >= a.length) return 1;
   let i = 0;
   while (i + 2 < a.count && s > (a.cumulative[i + 1] ?? a.length)) i++;
   let lo = a.breaks[i] ?? 0;
   let hi = a.breaks[i + 1] ?? 1;
-  const s0 = a.cumulative[i] ?? 0;
   const s1 = a.cumulative[i + 1] ?? a.length;
   const tol = 1e-12 * a.length;
-  // Start where the piece's chord in (t, s) puts s.
+  // The base the quadrature runs from: the known point when it lies in this piece before s.
+  const warm = fromT > lo && fromT < hi && fromS <= s;
+  const base = warm ? fromT : lo;
+  const s0 = warm ? fromS : (a.cumulative[i] ?? 0);
+  if (warm) lo = fromT;
+  // Start from the known point by t(s)'s Taylor series to second order (dt/ds = 1/v,
+  // d²t/ds² = −v′/v³ with v′ = p′ · p″ / v), or where the piece's chord in (t, s) puts s.
   let t = s1 > s0 ? lo + ((s - s0) / (s1 - s0)) * (hi - lo) : lo;
+  if (warm) {
+    velocityAt(a.d, fromT, vel);
+    accelerationAt(a.d, fromT, acc);
+    const v2 = vel[0] * vel[0] + vel[1] * vel[1];
+    const ds = s - s0;
+    if (v2 > 0) t = fromT + ds / Math.sqrt(v2) - (ds * ds * (vel[0] * acc[0] + vel[1] * acc[1])) / (2 * v2 * v2);
+  }
+  if (!(t >= lo && t <= hi)) t = 0.5 * (lo + hi);
   for (let k = 0; k < 100; k++) {
-    const f = s0 + adaptive(a.d, a.breaks[i] ?? 0, t, 1e-13 * a.length, 0) - s;
+    arcSolverWork.steps++;
+    const f = s0 + adaptive(a.d, base, t, 1e-13 * a.length, 0) - s;
     if (Math.abs(f) <= tol) return t;
     if (f > 0) hi = t;
     else lo = t;

@@ -73,9 +73,30 @@ export function equalLengthFill(a: SplineArc, count: number, out: Float32Array |
     equalParameterFill(a, count, out);
     return;
   }
-  for (let k = 0; k < count; k++) out[k] = splineParameterAtLength(a, (a.length * k) / (count - 1));
+  // In order of s, each dot warm-starts from the one before when they share a segment (the
+  // quadrature then runs over the gap between them, not from the segment's start:
+  // arcLength.ts parameterAtLength), and the segment is found by walking the cumulative lengths
+  // on from the last one.
+  const n = a.pieces.length;
+  let seg = 0;
+  let prevSeg = -1;
+  let prevT = 0;
+  let prevS = 0;
+  out[0] = 0;
+  for (let k = 1; k < count - 1; k++) {
+    const s = (a.length * k) / (count - 1);
+    while (seg < n - 1 && (a.cumulative[seg + 1] ?? a.length) < s) seg++;
+    const p = a.pieces[seg];
+    const local = s - (a.cumulative[seg] ?? 0);
+    const t = p ? (seg === prevSeg ? parameterAtLength(p, local, prevT, prevS) : parameterAtLength(p, local)) : 0;
+    out[k] = seg + t;
+    prevSeg = seg;
+    prevT = t;
+    // s(t) as the solver left it (within its tolerance of `local`), the next dot's base.
+    prevS = local;
+  }
   // length·k/k need not round back to the length: the last dot is the end, exactly.
-  out[count - 1] = a.pieces.length;
+  out[count - 1] = n;
 }
 
 /** A feature of a spline: the segment (from 0) it is in and the feature in that segment's local t. */
