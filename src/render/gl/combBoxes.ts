@@ -5,30 +5,35 @@
  * 128 teeth however long the spline, so drawing every segment's comb each frame would cost
  * software GL ~1.5 million vertices at 1 000 segments.
  *
- * A segment's comb lies within its tight box (world units, math/features.ts) grown by the longest
- * tooth, then by the strokes' half-width and caps (the caller's `reachPx`, device px). Boxes are
- * kept per segment by identity (segments are immutable): a drag frame recomputes the ones that
- * changed, a Play frame none; a new segment object with its old numbers counts as unchanged.
+ * A segment's comb is straight pieces between its teeth's bases and tips (comb.vert), so it lies
+ * within the box of those points (world units, math/comb.ts's teeth at the same t = k / samples),
+ * grown by the strokes' half-width and caps (the caller's `reachPx`, device px). A box round the
+ * curve grown by the longest tooth (120 px) instead made a 4-segment drag's damage twice as wide
+ * in a dense comb. Boxes are kept per segment by identity (segments are immutable): a drag frame
+ * recomputes the ones that changed, a Play frame none; a new segment object with its old numbers
+ * counts as unchanged. Another scale, longest tooth or sample count recomputes them all (the
+ * layer is then drawn whole anyway).
  *
  * Allocation convention: the box array grows (doubling) with the most segments seen, never per frame.
  */
-import { type Derivative, derivativeInto } from '../../math/derivative';
-import { tightBoundsInto } from '../../math/features';
+import { combToothInto } from '../../math/comb';
+import { type Derivative, derivativeInto, pointAt } from '../../math/derivative';
 import type { Geometry, Mat4 } from '../../math/hermite';
-import { vec4 } from '../../math/vec';
+import { vec2, vec4 } from '../../math/vec';
+import type { DisplayComb } from '../../model/display/overlays';
 import { addBox, type DamageRect, overlaps, worldBoxPx } from './damage';
 
 /** The per-segment reach of one comb. */
 export interface CombBoxes {
   /**
-   * Bring the boxes up to `segs` in `basis`. With `damage`, grow it by the old and the new reach
-   * (device px on a w × h buffer through `m`, `reachPx` beyond the teeth) of every segment that
-   * changed. False when the segments are all new (another count or basis, or the first call):
-   * the caller then draws the frame whole.
+   * Bring the boxes up to comb `c`'s segments. With `damage`, grow it by the old and the new
+   * reach (device px on a w × h buffer through `m`, `reachPx` beyond the teeth) of every segment
+   * that changed, and set `dirty[i]` = 1 for each (`dirty` holds at least the segments). False
+   * when the segments are all new (another count, basis, scale, longest tooth or sample count,
+   * or the first call): the caller then draws the frame whole.
    */
   sync(
-    segs: readonly Geometry[],
-    basis: Mat4,
+    c: DisplayComb,
     damage: DamageRect | null,
     m: ArrayLike<number>,
     w: number,
@@ -48,8 +53,37 @@ export function createCombBoxes(): CombBoxes {
   let held: (Geometry | undefined)[] = [];
   let last: readonly Geometry[] | null = null;
   let lastBasis: Mat4 | null = null;
+  let lastScale = Number.NaN;
+  let lastTooth = Number.NaN;
+  let lastSamples = -1;
   const d: Derivative = { x: vec4(), y: vec4() };
-  const one = new Float64Array(4);
+  const p = vec2();
+  const tooth = vec2();
+
+  /** Segment i's comb's box (its teeth's bases and tips, world units) into `boxes`. */
+  const measure = (i: number, g: Geometry, basis: Mat4, c: DisplayComb) => {
+    derivativeInto(g, basis, d);
+    let x0 = Number.POSITIVE_INFINITY;
+    let y0 = Number.POSITIVE_INFINITY;
+    let x1 = Number.NEGATIVE_INFINITY;
+    let y1 = Number.NEGATIVE_INFINITY;
+    for (let k = 0; k <= c.samples; k++) {
+      // t as comb.vert computes it, float(k) / float(S)
+      const t = k / c.samples;
+      pointAt(d, t, p);
+      combToothInto(d, t, c.scale, c.maxTooth, tooth);
+      const tx = p[0] + tooth[0];
+      const ty = p[1] + tooth[1];
+      x0 = Math.min(x0, p[0], tx);
+      y0 = Math.min(y0, p[1], ty);
+      x1 = Math.max(x1, p[0], tx);
+      y1 = Math.max(y1, p[1], ty);
+    }
+    boxes[4 * i] = x0;
+    boxes[4 * i + 1] = y0;
+    boxes[4 * i + 2] = x1;
+    boxes[4 * i + 3] = y1;
+  };
 
   const px = new Float64Array(4);
   const addPx = (r: DamageRect, i: number, m: ArrayLike<number>, w: number, h: number, reachPx: number) => {
@@ -58,10 +92,13 @@ export function createCombBoxes(): CombBoxes {
   };
 
   return {
-    sync(segs, basis, damage, m, w, h, reachPx, dirty) {
-      if (segs === last && basis === lastBasis) return true;
+    sync(c, damage, m, w, h, reachPx, dirty) {
+      const segs = c.segments;
+      const basis = c.basis;
+      const same = c.scale === lastScale && c.maxTooth === lastTooth && c.samples === lastSamples;
+      if (segs === last && basis === lastBasis && same) return true;
       const n = segs.length;
-      const fresh = last === null || basis !== lastBasis || n !== last.length;
+      const fresh = last === null || basis !== lastBasis || n !== last.length || !same;
       if (boxes.length < 4 * n) {
         let size = Math.max(4, boxes.length);
         while (size < 4 * n) size *= 2;
@@ -82,12 +119,14 @@ export function createCombBoxes(): CombBoxes {
         if (!fresh) dirty[i] = 1;
         if (damage && !fresh) addPx(damage, i, m, w, h, reachPx);
         held[i] = g;
-        tightBoundsInto(derivativeInto(g, basis, d), one);
-        for (let k = 0; k < 4; k++) boxes[4 * i + k] = one[k] ?? 0;
+        measure(i, g, basis, c);
         if (damage && !fresh) addPx(damage, i, m, w, h, reachPx);
       }
       last = segs;
       lastBasis = basis;
+      lastScale = c.scale;
+      lastTooth = c.maxTooth;
+      lastSamples = c.samples;
       return !fresh;
     },
     hits(i, clip, m, w, h, reachPx) {

@@ -34,8 +34,10 @@ const GEOMETRY_UNIT = 4;
 /** Vertices of a comb of `segments` segments with `samples` intervals each (6 per piece). */
 export const combVertices = (segments: number, samples: number): number => segments * 6 * (2 * samples + 1);
 
-/** Device px a piece reaches past its ends and sides beyond its half-width: comb.vert's AA_PAD_PX, plus float32's slack. */
-const PIECE_PAD_PX = 2;
+/** comb.vert's AA_PAD_PX: device px a piece's quad reaches past its half-width. */
+const AA_PAD_PX = 1;
+/** Float32's slack (the GPU's teeth against the CPU's), device px. */
+const PIECE_PAD_PX = 1;
 /** Runs of segments at most this many apart are drawn as one (damage.ts runsWhere). */
 const RUN_GAP = 4;
 /**
@@ -132,11 +134,13 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     return uploaded;
   }
 
-  /** How far a segment's comb reaches past its curve's box, device px: the longest tooth, then the pieces' half-width and caps. */
-  const reachPx = (c: DisplayComb, m: Float32Array, dpr: number): number =>
-    c.maxTooth * Math.abs((m[0] ?? 0) * 0.5 * gl.drawingBufferWidth) +
-    (Math.max(c.toothWidthCss, c.outlineWidthCss) * dpr) / 2 +
-    PIECE_PAD_PX;
+  /**
+   * How far a segment's comb reaches past its teeth's box (combBoxes.ts), device px: a piece's
+   * quad reaches half-width + AA pad across and past its ends (comb.vert), so a corner of it up
+   * to √2 times that along an axis.
+   */
+  const reachPx = (c: DisplayComb, _m: Float32Array, dpr: number): number =>
+    Math.SQRT2 * ((Math.max(c.toothWidthCss, c.outlineWidthCss) * dpr) / 2 + AA_PAD_PX) + PIECE_PAD_PX;
 
   // The clip and view of the `draw` under way, for the run predicates (no closure made per frame).
   let hitClip: DamageRect = canvas;
@@ -245,7 +249,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       hitReach = reachPx(c, worldToClip, dpr);
       hitM = worldToClip;
       ensure(c.segments.length);
-      if (!boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, hitReach, dirty)) layerValid = false;
+      if (!boxes.sync(c, pending, worldToClip, W, H, hitReach, dirty)) layerValid = false;
       // Anything but the segments that changes the comb's pixels redraws the whole layer.
       let k = 0;
       const put = (v: number) => {
@@ -290,7 +294,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
       ensure(c.segments.length);
-      const kept = boxes.sync(c.segments, c.basis, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr), dirty);
+      const kept = boxes.sync(c, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr), dirty);
       if (!kept) layerValid = false;
       // The layer's region to redraw is the frame's damage too.
       if (!isEmpty(pending)) addBox(rect, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
