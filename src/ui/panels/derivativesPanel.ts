@@ -88,10 +88,18 @@ export function createDerivativesPanel(
   // The canvas overlays' toggles and comb scale (overlayControls.ts).
   const overlays = createOverlayControls(doc, store);
   // What the overlays and the dots show, spoken beside their toggles (overlaySpeech.ts).
-  const overlaysSpoken = createOverlaySpeech(doc, invalidate);
+  // Its held-back write comes in a frame of its own, which must get past the panel's memo.
+  let speechWoken = false;
+  const overlaysSpoken = createOverlaySpeech(doc, () => {
+    speechWoken = true;
+    invalidate();
+  });
   const r = emptyReadouts();
   // What the panel last did its work for; `stale` when something outside the state changed.
-  const inputs = createMemo<[AppState['scene'], boolean, AppState['active'], AppState['overlays']]>();
+  const inputs =
+    createMemo<
+      [AppState['scene'], boolean, AppState['active'], AppState['overlays'], AppState['dots'], AppState['step']]
+    >();
   let stale = true;
   function resized() {
     stale = true;
@@ -117,10 +125,21 @@ export function createDerivativesPanel(
         overlaysSpoken.forget();
         return false;
       }
-      // spoken beside the toggles, throttled on its own (the dots' toggle is not an input below)
-      overlaysSpoken.update(state);
-      // the overlays are an input too: their toggles follow the state (a link, undo) whatever the curve does
-      const changed = inputs.changed(state.scene, state.projector, state.active, state.overlays);
+      // the overlays are an input too: their toggles follow the state (a link, undo) whatever the
+      // curve does; the dots and the step for the overlays' spoken twins
+      const changed = inputs.changed(
+        state.scene,
+        state.projector,
+        state.active,
+        state.overlays,
+        state.dots,
+        state.step,
+      );
+      // spoken beside the toggles, throttled on its own (and when its held-back write falls due)
+      if (changed || stale || speechWoken) {
+        speechWoken = false;
+        overlaysSpoken.update(state);
+      }
       if (!changed && !stale) return false;
       stale = false;
       overlays.update(state);
