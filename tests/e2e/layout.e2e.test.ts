@@ -180,3 +180,36 @@ describe('layout of every step', () => {
     }
   }
 });
+
+// The coordinate plot's x(t) and y(t) strips, CSS px: 40 is what a 1024×768 window can give each
+// under its legend (the canvas keeps its height); a 10 px strip shows no curve at all.
+const MIN_STRIP = 40;
+
+describe('the strip of plots and the tab bar, no link', () => {
+  for (const projector of [false, true]) {
+    it(`1024×768 ${projector ? 'projector' : 'normal'}: each coordinate strip is usable, its legends are inside the plot, the tabs are one row`, async () => {
+      const page = await openApp(e, projector ? '#projector=1' : '', { width: 1024, height: 768 });
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const m = await page.evaluate(() => {
+        const plot = (document.getElementById('coord-plot') as HTMLElement).getBoundingClientRect();
+        const labels = window.hermiteLab?.panels.labelBoxes() ?? [];
+        return {
+          strips: (window.hermiteLab?.panels.coordAreas() ?? []).map((a) => a.height),
+          // the coordinate plot's labels (its legends and x(t), y(t)) that stick out of its canvas
+          cut: labels
+            .filter((b) => b.left >= plot.left - 0.5 && b.left < plot.right)
+            .filter((b) => b.top < plot.top - 0.5 || b.top + b.height > plot.bottom + 0.5)
+            .map((b) => b.text),
+          tabRows: new Set(
+            [...document.querySelectorAll('[role="tab"]')].map((t) => Math.round(t.getBoundingClientRect().top)),
+          ).size,
+        };
+      });
+      expect(m.strips).toHaveLength(2);
+      for (const h of m.strips) expect(h).toBeGreaterThanOrEqual(MIN_STRIP);
+      expect(m.cut).toEqual([]);
+      expect(m.tabRows).toBe(1);
+      await page.context().close();
+    });
+  }
+});

@@ -93,6 +93,8 @@ export interface Panels {
   labelBoxes(): { text: string; left: number; top: number; width: number; height: number }[];
   /** Each plot's label size and thinnest curve stroke, CSS px (projector legibility tests). */
   plotStyles(): { name: string; shown: boolean; fontPx: number; strokePx: number }[];
+  /** The coordinate plot's x(t) and y(t) rectangles in page (client) CSS px (layout tests: each strip's usable height). */
+  coordAreas(): { left: number; top: number; width: number; height: number }[];
 }
 
 /** Build every panel on index.html's markup. */
@@ -359,6 +361,11 @@ export function createPanels(
         const r = canvas.getBoundingClientRect();
         return plot.labels.map((b) => ({ ...b, left: r.left + b.left, top: r.top + b.top }));
       });
+    },
+    coordAreas() {
+      if (coordCanvas.getClientRects().length === 0) return [];
+      const r = coordCanvas.getBoundingClientRect();
+      return coordPlot.areas.map((a) => ({ ...a, left: r.left + a.left, top: r.top + a.top }));
     },
     plotStyles() {
       return plots.map(({ name, plot, canvas, thinnest }) => ({

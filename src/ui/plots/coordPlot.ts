@@ -51,6 +51,8 @@ export interface CoordPlot {
   update(state: AppState): void;
   /** The labels drawn by the last update (CSS px in the canvas). */
   readonly labels: readonly PlotLabel[];
+  /** The x(t) and y(t) plot rectangles laid out by the last update (CSS px in the canvas): the tests' strip heights. */
+  readonly areas: readonly PlotRect[];
   readonly style: PlotStyle;
   /** How many of the canvas's strips (plotStrips.ts) the last update that drew painted. */
   readonly lastPaint: { readonly strips: number; readonly of: number };
@@ -521,6 +523,9 @@ export function createCoordPlot(
       return lastPaint;
     },
     labels,
+    get areas() {
+      return axes.map((a) => a.r);
+    },
     get style() {
       return style;
     },
