@@ -28,18 +28,21 @@ describe('the first view', () => {
     [1366, 768],
     [1920, 1080],
   ] as const) {
-    it(`${w}×${h}, no link: the matrix form starts on the first screen, no spline control shows`, async () => {
+    it(`${w}×${h}, no link: the whole matrix form is on the first screen, no spline control shows`, async () => {
       const page = await openApp(e, '', { width: w, height: h });
       const m = await page.evaluate(() => {
         const box = (id: string) => document.getElementById(id)?.getBoundingClientRect();
         return {
           matrix: box('matrix-panel')?.top ?? Number.POSITIVE_INFINITY,
+          // its last row is the live p(t) = [t³ t² t 1]·M·G: the panel's bottom, not only its top
+          matrixEnd: box('matrix-panel')?.bottom ?? Number.POSITIVE_INFINITY,
           plot: box('basis-plot')?.bottom ?? Number.POSITIVE_INFINITY,
           t: box('t')?.bottom ?? Number.POSITIVE_INFINITY,
           column: document.getElementById('panels')?.scrollHeight ?? Number.POSITIVE_INFINITY,
         };
       });
       expect(m.matrix).toBeLessThan(h - 100); // its title and the first rows of M, not just an edge
+      expect(m.matrixEnd).toBeLessThanOrEqual(h);
       expect(m.plot).toBeLessThanOrEqual(h);
       expect(m.t).toBeLessThanOrEqual(h);
       if (w === 1366) expect(m.column).toBeLessThanOrEqual(2 * h);
