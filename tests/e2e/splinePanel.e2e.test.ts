@@ -137,6 +137,16 @@ describe('the parameter u and the spline panel', () => {
     await page.context().close();
   });
 
+  it('the moving point’s canvas label says p(u) on a spline, as the readouts do, and p(t) on one segment', async () => {
+    const label = (page: Page) => page.textContent('.canvas-label[data-label="pt"]');
+    const page = await openApp(e, '#knots=-1,0;0,1;1,0&rule=natural');
+    expect(await label(page)).toBe('p(u)');
+    await page.context().close();
+    const one = await openApp(e);
+    expect(await label(one)).toBe('p(t)');
+    await one.context().close();
+  });
+
   it('a refused delete (2 knots) says why in the notice and keeps the curve', async () => {
     const page = await openApp(e, '#knots=-1,0;1,0&rule=natural');
     await page.getByRole('button', { name: 'Delete knot' }).click();

@@ -19,7 +19,7 @@ import type { DisplayList } from '../../model/display/display';
 import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
-import { otherBasis } from '../../model/state/scene';
+import { otherBasis, sceneSegmentCount } from '../../model/state/scene';
 import { entryLabelNodes, h, patchText, setHidden, translateTo } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createCasteljauLabels } from './casteljauLabels';
@@ -51,9 +51,11 @@ export function createCanvasLabels(
 ): CanvasLabels {
   const ids: readonly LabelId[] = [...GEOMETRY_KEYS, 'pt'];
   const els = new Map<LabelId, { el: HTMLElement; arrow: HTMLElement }>();
+  // p(t) on one segment, p(u) on a spline: the toolbar's readouts' name for the same point
+  const ptText = document.createTextNode('p(t)');
   for (const id of ids) {
     const el = h('span', { class: 'canvas-label', 'data-label': id });
-    if (id === 'pt') el.append('p(t)');
+    if (id === 'pt') el.append(ptText);
     else el.append(...entryLabelNodes(id));
     const arrow = h('span', { class: 'canvas-label__arrow' });
     el.append(arrow);
@@ -203,6 +205,8 @@ export function createCanvasLabels(
       // are, so they are laid out (and the layout read) only when the view, step, mode or projector
       // changes — never per drag frame.
       if (!sameFrame) layoutFixed(state, view);
+      const ptName = sceneSegmentCount(state.scene) > 1 ? 'p(u)' : 'p(t)';
+      if (ptText.data !== ptName) ptText.data = ptName;
       // The labels take the segment's entry colours (knot colours in a spline, as the panels do).
       const rgbs = segmentRgb(state.scene);
       if (coloured.changed(rgbs)) {
