@@ -177,16 +177,49 @@ function drawOverU(f: (piece: ArcLength, t: number) => number, color: string): D
 /** κ clamped for drawing: a near-cusp's huge |κ| would flatten the rest of the plot. */
 const KAPPA_CLAMP = 20;
 
-/** One scale for x and y (a hodograph's angles mean something), the origin always in view. */
+/**
+ * Where the hodograph's origin goes and its scale, CSS px: one scale for x and y (its angles mean
+ * something), fitted to the box of its control points and the origin (the box holds the curve: a
+ * quadratic lies in the hull of its control points), centred in the plot — not the origin in the
+ * middle, which left an S-curve's hodograph a third of the plot. `box` is [xMin, xMax, yMin, yMax].
+ */
+export function hodographFit(
+  box: readonly [number, number, number, number],
+  width: number,
+  height: number,
+  pad: number,
+): { cx: number; cy: number; k: number } {
+  const x0 = Math.min(0, box[0]);
+  const x1 = Math.max(0, box[1]);
+  const y0 = Math.min(0, box[2]);
+  const y1 = Math.max(0, box[3]);
+  const w = Math.max(1, width - 2 * pad);
+  const h = Math.max(1, height - 2 * pad);
+  const k = Math.min(w / Math.max(x1 - x0, 1e-9), h / Math.max(y1 - y0, 1e-9));
+  return { cx: pad + (w - (x1 - x0) * k) / 2 - x0 * k, cy: pad + (h - (y1 - y0) * k) / 2 + y1 * k, k };
+}
+
+const hodoBox: [number, number, number, number] = [0, 0, 0, 0];
+
+/** The hodograph's placement on surface `s` (hodographFit over every segment's control points). */
 function hodographScale(s: PlotSurface, scene: Scene) {
   const { pieces } = sceneDerivatives(scene).arc;
-  let r = 1e-9;
+  hodoBox[0] = 0;
+  hodoBox[1] = 0;
+  hodoBox[2] = 0;
+  hodoBox[3] = 0;
   for (const p of pieces) {
     hodographControls(p.d, hodo);
-    for (let k = 0; k < 6; k++) r = Math.max(r, Math.abs(hodo[k] ?? 0));
+    for (let k = 0; k < 6; k += 2) {
+      const x = hodo[k] ?? 0;
+      const y = hodo[k + 1] ?? 0;
+      hodoBox[0] = Math.min(hodoBox[0], x);
+      hodoBox[1] = Math.max(hodoBox[1], x);
+      hodoBox[2] = Math.min(hodoBox[2], y);
+      hodoBox[3] = Math.max(hodoBox[3], y);
+    }
   }
-  const half = Math.min(s.cssWidth, s.cssHeight) / 2 - PAD;
-  return { pieces, cx: s.cssWidth / 2, cy: s.cssHeight / 2, k: half / r };
+  return { pieces, ...hodographFit(hodoBox, s.cssWidth, s.cssHeight, PAD) };
 }
 
 const drawHodograph: Draw = {
