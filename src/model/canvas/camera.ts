@@ -4,12 +4,9 @@
  * curve, the grid step for a scale, and the values a drag writes (rounded as displayed, or
  * snapped to the grid). World units throughout, except where a name says css.
  */
-
-import { curvePoint } from '../../math/hermite';
 import { type CssPt, cssToWorld, type View, visibleWorld, type WorldFrame, type WorldPt } from '../../math/space';
 import { type MutVec2, vec2 } from '../../math/vec';
-import { segments } from '../spline/spline';
-import { basisFor, COORD_LIMIT, type Scene, WORLD_FRAME } from '../state/scene';
+import { COORD_LIMIT, type Scene, WORLD_FRAME } from '../state/scene';
 import type { HandleId } from './handleId';
 import { entryForHandleAt, handlePositionInto, hasHandle, KNOT_ROLES } from './handles';
 
@@ -98,62 +95,8 @@ export const handlesInFrame = (scene: Scene, frame: WorldFrame): boolean =>
  * outside `frame`; back in a Hermite lesson whose handles fit the lecture's view, that view.
  */
 export function lessonFrame(scene: Scene, frame: WorldFrame, bases: boolean): WorldFrame {
-  if (bases) return handlesInFrame(scene, frame) ? frame : basesFrame(scene);
+  if (bases) return handlesInFrame(scene, frame) ? frame : fitFrame(scene);
   return handlesInFrame(scene, WORLD_FRAME) ? WORLD_FRAME : frame;
-}
-
-// How far the view reaches past the curve for its far handles, in curve-box half-sizes: at most 2,
-// so the curve spans at least ~40 % of the frame; a handle farther out is drawn at the
-// canvas edge with its direction (off-view handles, docs/teaching.md) instead of shrinking the
-// curve to a few px under the p(t) dot (a B-spline's P0 of the lecture's curve lies near x = −8).
-const BASES_REACH = 2;
-const CURVE_SAMPLES = 64;
-const sample = vec2();
-
-/** The world box of the curve itself (every segment sampled, the mode's matrix), as [xMin, xMax, yMin, yMax]. */
-function curveBox(scene: Scene): [number, number, number, number] {
-  const m = basisFor(scene.mode);
-  const box: [number, number, number, number] = [
-    Number.POSITIVE_INFINITY,
-    Number.NEGATIVE_INFINITY,
-    Number.POSITIVE_INFINITY,
-    Number.NEGATIVE_INFINITY,
-  ];
-  for (const g of segments(scene.spline))
-    for (let k = 0; k <= CURVE_SAMPLES; k++) {
-      curvePoint(g, k / CURVE_SAMPLES, m, sample);
-      box[0] = Math.min(box[0], sample[0]);
-      box[1] = Math.max(box[1], sample[0]);
-      box[2] = Math.min(box[2], sample[1]);
-      box[3] = Math.max(box[3], sample[1]);
-    }
-  return box;
-}
-
-/**
- * A bases step's frame: every row of G when they lie near the curve (fitFrame), else the curve's
- * box widened towards the handles by at most BASES_REACH of its own size, so the curve stays
- * legible and the far rows are shown at the edge.
- */
-export function basesFrame(scene: Scene): WorldFrame {
-  const all = fitFrame(scene);
-  const [x0, x1, y0, y1] = curveBox(scene);
-  if (!Number.isFinite(x0) || !Number.isFinite(y0)) return all;
-  // the curve's half-sizes, never below the floor fitFrame keeps around a tiny curve
-  const hw = Math.max((x1 - x0) / 2, (WORLD_FRAME.xMax - WORLD_FRAME.xMin) / 20) * 1.15 + 0.05;
-  const hh = Math.max((y1 - y0) / 2, (WORLD_FRAME.yMax - WORLD_FRAME.yMin) / 20) * 1.15 + 0.05;
-  const cx = (x0 + x1) / 2;
-  const cy = (y0 + y1) / 2;
-  const rx = BASES_REACH * hw;
-  const ry = BASES_REACH * hh;
-  if (all.xMin >= cx - rx && all.xMax <= cx + rx && all.yMin >= cy - ry && all.yMax <= cy + ry) return all;
-  // each side of the handles' frame, clamped to the reach around the curve's centre
-  const clamp = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
-  const xMin = clamp(all.xMin, cx - rx, cx - hw);
-  const xMax = clamp(all.xMax, cx + hw, cx + rx);
-  const yMin = clamp(all.yMin, cy - ry, cy - hh);
-  const yMax = clamp(all.yMax, cy + hh, cy + ry);
-  return frameAround((xMin + xMax) / 2, (yMin + yMax) / 2, (xMax - xMin) / 2, (yMax - yMin) / 2);
 }
 
 /** Is every handle of `scene` (every knot's) inside `view` (with `marginCss` px to spare)? */

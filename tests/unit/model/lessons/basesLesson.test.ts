@@ -7,7 +7,7 @@ import katex from 'katex';
 import { describe, expect, it } from 'vitest';
 import { curvePoint, curveTangent, HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { choiceExact, customChoice, registeredChoice } from '../../../../src/model/bases/basisChoice';
-import { basesFrame, handlesInFrame } from '../../../../src/model/canvas/camera';
+import { handlesInFrame } from '../../../../src/model/canvas/camera';
 import { basisSwitchRefusal } from '../../../../src/model/exercises/basesExercises';
 import { checkExercise, exerciseById, exerciseStart } from '../../../../src/model/exercises/exercises';
 import { linkFor, parseLink } from '../../../../src/model/io/link';
@@ -99,15 +99,13 @@ describe('the bases lesson follows the splines lesson', () => {
 });
 
 describe('the view in the bases lesson', () => {
-  it('a step whose rows lie outside the view fits the curve and reaches towards them; back in the lecture the lecture’s view returns', () => {
+  it('a step whose rows lie outside the view fits them; back in the lecture the lecture’s view returns', () => {
     const store = createStore(initialState(defaultScene()));
     store.dispatch({ type: 'setStep', step: 15 });
     expect(store.state.frame).toEqual(WORLD_FRAME); // Hermite's handles fit the lecture's view
     store.dispatch({ type: 'setStep', step: 19 }); // Catmull-Rom's P0 = p1 − 2p′0 is far below
     expect(handlesInFrame(store.state.scene, WORLD_FRAME)).toBe(false);
-    // the curve kept legible, the rows beyond reach drawn at the canvas edge (basesFrame.test.ts)
-    expect(store.state.frame).toEqual(basesFrame(store.state.scene));
-    expect(store.state.frame).not.toEqual(WORLD_FRAME);
+    expect(handlesInFrame(store.state.scene, store.state.frame)).toBe(true);
     store.dispatch({ type: 'setStep', step: 7 });
     expect(store.state.frame).toEqual(WORLD_FRAME);
   });
