@@ -7,7 +7,10 @@ const H = 200;
 const PAD = 8;
 
 /** Where world point (x, y) lands, CSS px. */
-const at = (f: { cx: number; cy: number; k: number }, x: number, y: number) => [f.cx + x * f.k, f.cy - y * f.k];
+const at = (f: { cx: number; cy: number; k: number }, x: number, y: number): [number, number] => [
+  f.cx + x * f.k,
+  f.cy - y * f.k,
+];
 
 describe('hodographFit', () => {
   it('an S-curve’s hodograph off to one side of the origin fills the plot’s height, origin included', () => {
