@@ -10,6 +10,7 @@ import { fitView, type View } from '../math/space';
 import { clearFrame, handlesClear, sceneClearFrame } from '../model/canvas/clearView';
 import { nextPlayU } from '../model/derivatives/constantSpeed';
 import { fillDisplayList } from '../model/display/display';
+import { playByShown } from '../model/lessons/stepViews';
 import { segments } from '../model/spline/spline';
 import { basisFor } from '../model/state/scene';
 import type { Store } from '../model/state/store';
@@ -202,11 +203,11 @@ export function finishApp(boot: AppBoot): App {
     if (s.playing) {
       const dt = Number.isNaN(lastFrameAt) ? 0 : Math.min(0.1, (now - lastFrameAt) / 1000);
       // Play runs at one segment per PLAY_PERIOD_S and loops over the whole spline, by t or at
-      // constant speed along it (constantSpeed.ts).
+      // constant speed along it (constantSpeed.ts); a lesson step's record sets the pace (stepViews.ts).
       const segs = segments(s.scene.spline);
       store.dispatch({
         type: 'setU',
-        u: nextPlayU(segs, basisFor(s.scene.mode), s.scene.u, dt, PLAY_PERIOD_S, s.playBy),
+        u: nextPlayU(segs, basisFor(s.scene.mode), s.scene.u, dt, PLAY_PERIOD_S, playByShown(s)),
       });
       lastFrameAt = now;
       loop.invalidate();

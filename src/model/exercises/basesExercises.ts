@@ -82,7 +82,7 @@ export const BASES_EXERCISES: readonly BasesExercise[] = [
     instructions: `The dashed curve is the Hermite curve p0 = ${pt(HERMITE_TARGET.p0)}, p1 = ${pt(HERMITE_TARGET.p1)}, p′0 = ${pt(HERMITE_TARGET.dp0)}, p′1 = ${pt(HERMITE_TARGET.dp1)}. Drag (or type) the Bézier points P0 … P3 so your curve is the same curve (each point within ${BASES_TOLERANCE}).`,
     start: FLAT,
     target: HERMITE_TARGET,
-    step: 16,
+    step: 17,
     basis: 'bezier',
     check(scene, placed) {
       if (scene.basis.id !== 'bezier' || !otherBasis(scene))
@@ -119,7 +119,7 @@ export const BASES_EXERCISES: readonly BasesExercise[] = [
     start: geometryOfRows(GIVEN),
     target: GIVEN_TARGET,
     // custom-matrix; a step inserted before it moves this number (a unit test checks the id)
-    step: 20,
+    step: 21,
     basis: 'custom',
     check(scene) {
       if (!otherBasis(scene))

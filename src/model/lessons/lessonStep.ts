@@ -46,6 +46,24 @@ export const PANEL_IDS: readonly PanelId[] = [
 
 export type { LessonId } from './lessonId';
 
+/**
+ * The Derivatives panel's views a step can show one by one (docs/derivatives.md): the
+ * derivative's matrix form, the readouts |p′|, s, length and κ, the features list, and the
+ * hodograph, speed and κ plots. The panel's controls (the dots' and overlays' toggles) are not
+ * among them: in a step the record decides what the canvas draws (`dots`, `overlays`).
+ */
+export type DerivativeView = 'matrix' | 'readouts' | 'features' | 'hodograph' | 'speed' | 'kappa';
+
+/** Every derivative view, in the panel's order (Explore's Derivatives workspace shows them all). */
+export const DERIVATIVE_VIEWS: readonly DerivativeView[] = [
+  'matrix',
+  'readouts',
+  'features',
+  'hodograph',
+  'speed',
+  'kappa',
+];
+
 /** One step, whole. */
 export interface LectureStep {
   /**
@@ -93,6 +111,11 @@ export interface LectureStep {
    */
   readonly features?: boolean;
   /**
+   * The Derivatives panel's views the step shows when it focuses 'derivatives' (absent: all of
+   * them, the panel whole); stepViews.ts reads it, the panel shows exactly those.
+   */
+  readonly derivatives?: readonly DerivativeView[];
+  /**
    * The equal-t and equal-distance dots the step draws, `n` of each (2 … 64): the step's own, so
    * they show whatever Explore's toggle says (stepViews.ts reads this and the toggles alike).
    */
@@ -116,9 +139,13 @@ export interface LectureStep {
   readonly speech: (m: Mat4) => Speech;
 }
 
-/** The dots a step draws: `n` at equal steps of t and `n` at equal arc length. */
+/**
+ * The dots a step draws: `n` at equal steps of t and `n` at equal arc length; with `arc`, Play
+ * moves the point at constant speed (by arc length) in the step, else by equal steps of t.
+ */
 export interface StepDots {
   readonly n: number;
+  readonly arc?: boolean;
 }
 
 /** The overlays a step draws (absent: off) and the comb's scale (absent: the toggles' default). */

@@ -5,6 +5,7 @@
  * splineLesson.ts.
  */
 import { knotOf, type Spline } from '../spline/spline';
+import { cuspStep } from './cuspLesson';
 import type { LectureStep } from './lessonStep';
 import { sideBySide } from './lessonStep';
 import { cardinalStep, catmullRomStep, centripetalStep, continuityStep, joinStep, speedStep } from './splineLesson';
@@ -42,6 +43,16 @@ const LOOP_START: Spline = {
   closed: false,
   rule: { kind: 'catmull-rom', alpha: 0.5 },
   knots: [knot([-1.8, -0.9], [0, 0]), knot([-0.2, 0.9], [0, 0]), knot([0.05, 0.75], [0, 0]), knot([1.8, -0.9], [0, 0])],
+};
+
+/**
+ * One segment, the Cusp preset's (presets.ts): p′0 + p′1 = 6(p1 − p0), so p′(½) = 0 and the
+ * curve stops and turns back at t = ½.
+ */
+const CUSP_START: Spline = {
+  closed: false,
+  rule: { kind: 'manual' },
+  knots: [knot([-1, -0.5], [6, 4.5]), knot([1, -0.5], [6, -4.5])],
 };
 
 /** What every splines step shows: the Hermite curve, its tangents, the moving point and the coordinate plot. */
@@ -104,7 +115,24 @@ export const SPLINE_STEPS: readonly LectureStep[] = [
     start: WAVE_START,
     dots: { n: 17 },
     overlays: { comb: true, combScale: 0.1 },
+    // the speed plot beside the dots: |p′| dips toward 0 at every knot (docs/lessons.md)
+    focus: ['step', 'coords', 'derivatives'],
+    derivatives: ['speed'],
     ...sideBySide(speedStep),
+  },
+  {
+    // Where the speed step's tangents end up: a zero velocity, inside one segment (docs/lessons.md).
+    id: 'zero-tangent',
+    title: 'A zero tangent makes a cusp',
+    say: 'Where p′(t) = 0 the point stops and can turn back: a cusp. On one segment p′(½) = 0 exactly when p′0 + p′1 = 6(p1 − p0); the hodograph passes through the origin there and the speed drops to 0.',
+    ...SPLINE_STEP,
+    focus: ['step', 'derivatives'],
+    derivatives: ['hodograph', 'speed', 'features'],
+    features: true,
+    rule: { kind: 'manual' },
+    start: CUSP_START,
+    tex: (m, prefix) => cuspStep(m, prefix).tex,
+    speech: (m) => cuspStep(m, 'speech').speech,
   },
   {
     id: 'centripetal',

@@ -2,7 +2,7 @@
  * The Derivatives workspace's panel (docs/derivatives.md): the derivative's matrix form (typeset
  * once, live slots), the readouts |p′|, s, length and κ as `<output>`s named for the parameter
  * (t, or u on a spline), the features list, and the three plots. It does its work only while it
- * is on screen.
+ * is on screen, and only for the views shown (a lesson step shows its own; derivativesViews.ts).
  *
  * Allocation convention: one readouts record reused every frame; the features list's elements
  * are kept and their texts patched when the curve's items change (memoised per curve in the
@@ -23,6 +23,7 @@ import { createOnScreen } from '../kit/onScreen';
 import { createSpeechThrottle } from '../kit/speechThrottle';
 import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
+import { createDerivativesViews } from './derivativesViews';
 import { createOverlayControls } from './overlayControls';
 import { createOverlaySpeech } from './overlaySpeech';
 
@@ -107,6 +108,8 @@ export function createDerivativesPanel(
     byId(doc, 'deriv-features-title', HTMLElement),
   );
   const spoken = createSpeechThrottle(resized);
+  // which views show (a step's record, or all); a view shown again catches up at once
+  const views = createDerivativesViews(section);
   const named = createMemo<[string]>();
   const curve = createMemo<[unknown, unknown]>();
   return {
@@ -117,6 +120,11 @@ export function createDerivativesPanel(
         overlaysSpoken.forget();
         return false;
       }
+      if (views.update(state)) {
+        stale = true;
+        spoken.forget();
+      }
+      const shown = views.shown;
       // spoken beside the toggles, throttled on its own (the dots' toggle is not an input below)
       overlaysSpoken.update(state);
       // the overlays are an input too: their toggles follow the state (a link, undo) whatever the curve does
@@ -130,23 +138,25 @@ export function createDerivativesPanel(
         setHidden(linearTex.element, !linear);
         patchText(texWords, derivativeWords(state.scene.mode));
       }
-      if (scrolled.shown(texHost)) (linear ? linearTex : cubicTex).update(state);
-      readoutsInto(state.scene, r);
-      if (named.changed(r.param)) {
-        const p = r.param;
-        patchAttr(out.speed, 'aria-label', `|p′(${p})|`);
-        patchAttr(out.s, 'aria-label', `s(${p})`);
-        patchAttr(out.kappa, 'aria-label', `κ(${p})`);
-        patchText(names.speed, `|p′(${p})|`);
-        patchText(names.s, `s(${p})`);
-        patchText(names.kappa, `κ(${p})`);
+      if (shown.matrix && scrolled.shown(texHost)) (linear ? linearTex : cubicTex).update(state);
+      if (shown.readouts) {
+        readoutsInto(state.scene, r);
+        if (named.changed(r.param)) {
+          const p = r.param;
+          patchAttr(out.speed, 'aria-label', `|p′(${p})|`);
+          patchAttr(out.s, 'aria-label', `s(${p})`);
+          patchAttr(out.kappa, 'aria-label', `κ(${p})`);
+          patchText(names.speed, `|p′(${p})|`);
+          patchText(names.s, `s(${p})`);
+          patchText(names.kappa, `κ(${p})`);
+        }
+        patchText(out.speed, formatNumber(r.speed, 3));
+        patchText(out.s, formatNumber(r.s, 3));
+        patchText(out.length, formatNumber(r.length, 3));
+        patchText(out.kappa, kappaText(r.kappa));
       }
-      patchText(out.speed, formatNumber(r.speed, 3));
-      patchText(out.s, formatNumber(r.s, 3));
-      patchText(out.length, formatNumber(r.length, 3));
-      patchText(out.kappa, kappaText(r.kappa));
       const d = sceneDerivatives(state.scene);
-      if (curve.changed(d.items, state.scene.mode)) {
+      if (shown.features && curve.changed(d.items, state.scene.mode)) {
         // the list's items are kept and their text patched: a drag of a long spline changes a
         // few of them, not the hundreds of elements a rebuilt list would make every frame
         const items = d.items;
@@ -158,10 +168,10 @@ export function createDerivativesPanel(
         }
         none.hidden = items.length > 0;
       }
-      if (plotsInView()) plots.update(state);
+      if (plotsInView()) plots.update(state, shown);
       if (spoken.due(state)) {
-        patchText(readoutsText, readoutsSpeech(state.scene, r));
-        plots.speak(state.scene);
+        if (shown.readouts) patchText(readoutsText, readoutsSpeech(state.scene, r));
+        plots.speak(state.scene, shown);
       }
       return true;
     },

@@ -3,9 +3,11 @@
  * and N, dots per set — and "at constant speed" beside Play (docs/derivatives.md). They send
  * intents and show the state; the canvas draws the dots (the display list, dotsDisplay.ts). The
  * Play option shows while the Derivatives workspace does, or while it is on (so a link's
- * `play=arc` never changes Play out of sight).
+ * `play=arc` never changes Play out of sight); in a lesson step it shows the step's pace
+ * (stepViews.ts), checked and disabled when the step plays at constant speed, else not at all.
  */
 import { DOTS_MAX, DOTS_MIN, dotsCountOk } from '../../model/derivatives/dotsOptions';
+import { playByShown } from '../../model/lessons/stepViews';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId, setHidden } from '../kit/dom';
@@ -42,9 +44,13 @@ export function createDotsControls(doc: Document, store: Store): DotsControls {
       // not while the field is being typed into (the user's text stays until it is left)
       if (doc.activeElement !== count && count.valueAsNumber !== state.dots.count)
         count.value = String(state.dots.count);
-      const arc = state.playBy === 'arc';
+      // a lesson step's pace is its record's (stepViews.ts): shown, not changed, there
+      const arc = playByShown(state) === 'arc';
       if (playArc.checked !== arc) playArc.checked = arc;
-      setHidden(playLabel, section.hidden && !arc);
+      const inStep = state.step > 0;
+      if (playArc.disabled !== inStep) playArc.disabled = inStep;
+      // in a step only when it plays at constant speed (the step's own option, not the user's)
+      setHidden(playLabel, (inStep || section.hidden) && !arc);
     },
   };
 }

@@ -29,13 +29,19 @@ import { createPlotMarker } from './plotMarker';
 const SAMPLES = 96;
 const PAD = 8;
 
+/** Which of the three plots are on screen (a lesson step shows some; docs/derivatives.md). */
+export type PlotsShown = Readonly<Record<'hodograph' | 'speed' | 'kappa', boolean>>;
+
+const ALL_PLOTS: PlotsShown = Object.freeze({ hodograph: true, speed: true, kappa: true });
+
 /** A derivative plot. */
 export interface DerivativePlot {
-  update(state: AppState): void;
+  /** Draw the plots `shown` for `state`; one not shown draws nothing and catches up when it is. */
+  update(state: AppState, shown?: PlotsShown): void;
   /** Per plot (hodograph, speed, κ): draws so far of its picture and of its t marker. */
   readonly paints: readonly { readonly pictures: number; readonly markers: number }[];
-  /** Rewrite the three text alternatives for `scene` (the panel throttles this; see speechThrottle.ts). */
-  speak(scene: Scene): void;
+  /** Rewrite the text alternatives of the plots `shown` for `scene` (the panel throttles this; see speechThrottle.ts). */
+  speak(scene: Scene, shown?: PlotsShown): void;
 }
 
 const v = vec2();
@@ -306,17 +312,19 @@ export function createDerivativePlots(
   ];
   const [hodograph, speed, kappa] = plots;
   return {
-    update(state) {
-      for (const p of plots) p.update(state);
+    update(state, shown = ALL_PLOTS) {
+      if (shown.hodograph) hodograph?.update(state);
+      if (shown.speed) speed?.update(state);
+      if (shown.kappa) kappa?.update(state);
     },
     get paints() {
       return plots.map((p) => p.paints);
     },
-    speak(scene) {
+    speak(scene, shown = ALL_PLOTS) {
       const now = plotsNowSpeech(scene);
-      hodograph?.speak(scene, now.hodograph);
-      speed?.speak(scene, now.speed);
-      kappa?.speak(scene, now.kappa);
+      if (shown.hodograph) hodograph?.speak(scene, now.hodograph);
+      if (shown.speed) speed?.speak(scene, now.speed);
+      if (shown.kappa) kappa?.speak(scene, now.kappa);
     },
   };
 }

@@ -34,14 +34,14 @@ const OLD_LINKS: readonly [hash: string, step: number, title: string][] = [
   ['#lesson=splines&step=2', 10, 'C0, G1, C1'],
   ['#lesson=splines&step=3', 11, 'Catmull-Rom: tangents from the neighbours'],
   ['#lesson=splines&step=4', 12, 'Cardinal splines: tension'],
-  ['#lesson=splines&step=5', 14, 'Centripetal: no cusps, no loops'],
-  ['#lesson=bases', 15, 'One cubic, many bases'],
-  ['#lesson=bases&step=1', 15, 'One cubic, many bases'],
-  ['#lesson=bases&step=2', 16, 'Bézier: why p0 + p′0/3'],
-  ['#lesson=bases&step=3', 18, 'B-spline: near, not through'], // after the inserted 17, 'Bézier as repeated lerp'
-  ['#lesson=bases&step=4', 19, 'Catmull-Rom: through the middle two'],
-  ['#lesson=bases&step=5', 20, 'Type your own matrix'],
-  ['#lesson=bases&step=6', 21, 'The vertex shader'],
+  ['#lesson=splines&step=5', 15, 'Centripetal: no cusps, no loops'], // after the inserted 13 and 14, the speed and cusp steps
+  ['#lesson=bases', 16, 'One cubic, many bases'],
+  ['#lesson=bases&step=1', 16, 'One cubic, many bases'],
+  ['#lesson=bases&step=2', 17, 'Bézier: why p0 + p′0/3'],
+  ['#lesson=bases&step=3', 19, 'B-spline: near, not through'], // after the inserted 18, 'Bézier as repeated lerp'
+  ['#lesson=bases&step=4', 20, 'Catmull-Rom: through the middle two'],
+  ['#lesson=bases&step=5', 21, 'Type your own matrix'],
+  ['#lesson=bases&step=6', 22, 'The vertex shader'],
 ];
 
 const stepOf = (hash: string): number | string => {

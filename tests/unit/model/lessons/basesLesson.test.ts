@@ -1,5 +1,5 @@
 /**
- * The bases lesson (steps 15–21): it follows the splines lesson, its links name the lesson,
+ * The bases lesson (steps 16–22): it follows the splines lesson, its links name the lesson,
  * entering a step shows the curve in the step's basis (the curve stays), asking for another basis
  * moves to the step that teaches it, and every typeset number is computed from the curve.
  */
@@ -26,7 +26,7 @@ import { defaultScene, lectureScene, sceneRows, sceneSegment, WORLD_FRAME } from
 import { createStore, initialState } from '../../../../src/model/state/store';
 import { expectClosePoint } from '../../helpers';
 
-const BASES_STEPS = [15, 16, 17, 18, 19, 20, 21];
+const BASES_STEPS = [16, 17, 18, 19, 20, 21, 22];
 
 const at = (step: number): AppState => {
   const store = createStore(initialState(defaultScene()));
@@ -43,10 +43,10 @@ const read = (n: number, name: string, st: AppState): number => {
 
 describe('the bases lesson follows the splines lesson', () => {
   it('has seven steps, counted within their lesson, each showing its basis', () => {
-    expect(LAST_STEP).toBe(21);
-    expect(lessonOf(15).id).toBe('bases');
-    expect(stepLabel(16)).toBe('Other bases 2 / 7');
-    expect(stepAfter(14, 1)).toBe(15);
+    expect(LAST_STEP).toBe(22);
+    expect(lessonOf(16).id).toBe('bases');
+    expect(stepLabel(17)).toBe('Other bases 2 / 7');
+    expect(stepAfter(15, 1)).toBe(16);
     expect(BASES_STEPS.map((n) => at(n).scene.basis.id)).toEqual([
       'hermite',
       'bezier',
@@ -77,7 +77,7 @@ describe('the bases lesson follows the splines lesson', () => {
 
   it('links say step=<id> (old links lesson=bases&step=k still read) and read back to the step and its basis', () => {
     const r = parseLink('#lesson=bases&step=3');
-    expect(r.ok && r.value.step).toBe(18); // b-spline, after the inserted repeated-lerp step
+    expect(r.ok && r.value.step).toBe(19); // b-spline, after the inserted repeated-lerp step
     const store = createStore(initialState(defaultScene()));
     if (r.ok) store.dispatch({ type: 'load', ...r.value });
     expect(store.state.scene.basis.id).toBe('bspline');
@@ -90,20 +90,20 @@ describe('the bases lesson follows the splines lesson', () => {
     const store = createStore(initialState(defaultScene()));
     store.dispatch({ type: 'setStep', step: 7 });
     store.dispatch({ type: 'setBasis', basis: registeredChoice('bezier'), keep: 'curve' });
-    expect(store.state.step).toBe(16);
+    expect(store.state.step).toBe(17);
     store.dispatch({ type: 'setBasis', basis: registeredChoice('monomial'), keep: 'curve' });
     expect(store.state.step).toBe(0);
     expect(store.state.scene.basis.id).toBe('monomial');
-    expect(basisStep('catmull-rom')).toBe(19);
+    expect(basisStep('catmull-rom')).toBe(20);
   });
 });
 
 describe('the view in the bases lesson', () => {
   it('a step whose rows lie outside the view fits them; back in the lecture the lecture’s view returns', () => {
     const store = createStore(initialState(defaultScene()));
-    store.dispatch({ type: 'setStep', step: 15 });
+    store.dispatch({ type: 'setStep', step: 16 });
     expect(store.state.frame).toEqual(WORLD_FRAME); // Hermite's handles fit the lecture's view
-    store.dispatch({ type: 'setStep', step: 19 }); // Catmull-Rom's P0 = p1 − 2p′0 is far below
+    store.dispatch({ type: 'setStep', step: 20 }); // Catmull-Rom's P0 = p1 − 2p′0 is far below
     expect(handlesInFrame(store.state.scene, WORLD_FRAME)).toBe(false);
     expect(handlesInFrame(store.state.scene, store.state.frame)).toBe(true);
     store.dispatch({ type: 'setStep', step: 7 });
@@ -127,28 +127,28 @@ describe('the bases lesson’s equations', () => {
   });
 
   it('the matrices are exact: ⅙ and ½ outside, never 0.1666…', () => {
-    expect(lessonStepTex(18).tex).toContain('\\tfrac{1}{6}\\begin{bmatrix}');
-    expect(lessonStepTex(19).tex).toContain('\\tfrac{1}{2}\\begin{bmatrix}');
+    expect(lessonStepTex(19).tex).toContain('\\tfrac{1}{6}\\begin{bmatrix}');
+    expect(lessonStepTex(20).tex).toContain('\\tfrac{1}{2}\\begin{bmatrix}');
     for (const n of BASES_STEPS) expect(lessonStepTex(n).tex).not.toMatch(/0\.16|0\.33|0\.5\b/);
   });
 
   it('the numbers are the curve’s: Bézier P1 = p0 + p′0/3, B-spline p(0) ≠ P1, Catmull-Rom p(0) = P1', () => {
     const g = sceneSegment(defaultScene());
-    const bz = at(16);
-    expect(read(16, 'bezier.1.0', bz)).toBeCloseTo(g.p0[0] + g.dp0[0] / 3, 12);
-    expect(read(16, 'bezier.1.1', bz)).toBeCloseTo(g.p0[1] + g.dp0[1] / 3, 12);
-    const bs = at(18);
+    const bz = at(17);
+    expect(read(17, 'bezier.1.0', bz)).toBeCloseTo(g.p0[0] + g.dp0[0] / 3, 12);
+    expect(read(17, 'bezier.1.1', bz)).toBeCloseTo(g.p0[1] + g.dp0[1] / 3, 12);
+    const bs = at(19);
     const p0 = curvePoint(g, 0, HERMITE_MATRIX);
-    expect(read(18, 'end0.0', bs)).toBeCloseTo(p0[0], 9);
-    expect(read(18, 'end0.1', bs)).toBeCloseTo(p0[1], 9);
-    expect(Math.abs(read(18, 'bspline.1.0', bs) - p0[0])).toBeGreaterThan(0.1);
-    const cr = at(19);
-    expect(read(19, 'catmull-rom.1.0', cr)).toBeCloseTo(p0[0], 9);
+    expect(read(19, 'end0.0', bs)).toBeCloseTo(p0[0], 9);
+    expect(read(19, 'end0.1', bs)).toBeCloseTo(p0[1], 9);
+    expect(Math.abs(read(19, 'bspline.1.0', bs) - p0[0])).toBeGreaterThan(0.1);
+    const cr = at(20);
+    expect(read(20, 'catmull-rom.1.0', cr)).toBeCloseTo(p0[0], 9);
     const d1 = curveTangent(g, 1, HERMITE_MATRIX);
-    expect(read(19, 'end3.0', cr)).toBeCloseTo(d1[0], 9);
-    expect(read(19, 'end3.1', cr)).toBeCloseTo(d1[1], 9);
-    const sh = at(21);
-    expect(read(21, 'active.0.0', sh)).toBeCloseTo(sceneRows(sh.scene)[0][0], 12);
+    expect(read(20, 'end3.0', cr)).toBeCloseTo(d1[0], 9);
+    expect(read(20, 'end3.1', cr)).toBeCloseTo(d1[1], 9);
+    const sh = at(22);
+    expect(read(22, 'active.0.0', sh)).toBeCloseTo(sceneRows(sh.scene)[0][0], 12);
   });
 });
 
@@ -165,7 +165,7 @@ describe('the bases exercises check themselves', () => {
     store.dispatch({ type: 'setStep', step: 3 }); // opened from the lecture: it goes to its own step
     store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
     store.dispatch({ type: 'setExercise', id: 'bezier-points' });
-    expect(store.state.step).toBe(16);
+    expect(store.state.step).toBe(17);
     expect(store.state.scene.basis.id).toBe('bezier');
     const first = checkExercise(e, store.state.scene);
     expect(first.pass).toBe(false);
@@ -200,17 +200,17 @@ describe('the bases exercises check themselves', () => {
     const t = e.target;
     if (!t) throw new Error('target');
     const store = createStore(initialState(defaultScene()));
-    store.dispatch({ type: 'setStep', step: 16 });
+    store.dispatch({ type: 'setStep', step: 17 });
     store.dispatch({ type: 'setExercise', id: 'bezier-points' });
     store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
     // one row placed honestly, the rest converted
     const p0 = t.p0;
     store.dispatch({ type: 'setBasisRow', row: 0, value: [p0[0], p0[1]] });
-    store.dispatch({ type: 'setStep', step: 15 }); // a Hermite step: the curve is shown in Hermite
+    store.dispatch({ type: 'setStep', step: 16 }); // a Hermite step: the curve is shown in Hermite
     expect(store.state.scene.basis.id).toBe('hermite');
     for (const key of ['p0', 'p1', 'dp0', 'dp1'] as const)
       store.dispatch({ type: 'setEntry', key, value: [t[key][0], t[key][1]] });
-    store.dispatch({ type: 'setStep', step: 16 }); // converted back to Bézier, not by setBasis
+    store.dispatch({ type: 'setStep', step: 17 }); // converted back to Bézier, not by setBasis
     expect(store.state.exercise).toBe('bezier-points');
     expect(store.state.scene.basis.id).toBe('bezier');
     const v = checkExercise(e, store.state.scene, store.state.placedRows);
@@ -256,7 +256,7 @@ describe('the bases exercises check themselves', () => {
     store.dispatch({ type: 'setStep', step: 3 });
     store.dispatch({ type: 'setScene', scene: exerciseStart(e, store.state.scene) });
     store.dispatch({ type: 'setExercise', id: 'type-matrix' });
-    expect(store.state.step).toBe(20);
+    expect(store.state.step).toBe(21);
     expect(store.state.scene.basis.id).toBe('custom');
     expect(checkExercise(e, store.state.scene).pass).toBe(false); // Hermite's M typed: another curve
     const bernstein = customChoice(choiceExact(registeredChoice('bezier')));

@@ -41,11 +41,11 @@ describe('the lecture', () => {
     for (const [n, s] of STEPS.entries()) if (s.weights) expect(weightsSwitchShown(n), `step ${n}`).toBe(true);
   });
 
-  it('next/previous stay within 1 … 21 (explore leads into step 1; each lesson leads into the next)', () => {
+  it('next/previous stay within 1 … 22 (explore leads into step 1; each lesson leads into the next)', () => {
     expect(stepAfter(0, 1)).toBe(1);
     expect(stepAfter(8, 1)).toBe(9);
-    expect(stepAfter(14, 1)).toBe(15);
-    expect(stepAfter(21, 1)).toBe(21);
+    expect(stepAfter(15, 1)).toBe(16);
+    expect(stepAfter(22, 1)).toBe(22);
     expect(stepAfter(1, -1)).toBe(1);
     expect(stepAfter(5, -1)).toBe(4);
   });
@@ -57,7 +57,7 @@ describe('the lecture', () => {
     store.dispatch({ type: 'setStep', step: 7 });
     expect(store.state.scene.mode).toBe('hermite');
     store.dispatch({ type: 'setStep', step: 42 });
-    expect(store.state.step).toBe(21); // the last step of the last lesson
+    expect(store.state.step).toBe(22); // the last step of the last lesson
   });
 });
 

@@ -1,5 +1,5 @@
 /**
- * The splines lesson (steps 9–14): it follows the seed lecture, its links name the lesson, entering
+ * The splines lesson (steps 9–15): it follows the seed lecture, its links name the lesson, entering
  * a step sets up its curve and rule, and every typeset number is the spline's own.
  */
 import { describe, expect, it } from 'vitest';
@@ -31,25 +31,26 @@ import { defaultScene } from '../../../../src/model/state/scene';
 import type { SplineEdit } from '../../../../src/model/state/sceneEdit';
 import { createStore, initialState } from '../../../../src/model/state/store';
 
-const SPLINE_STEPS = [9, 10, 11, 12, 13, 14];
+const SPLINE_STEPS = [9, 10, 11, 12, 13, 14, 15];
 
 describe('the splines lesson follows the seed lecture', () => {
-  it('has six steps after the eight, counted within their lesson', () => {
+  it('has seven steps after the eight, counted within their lesson', () => {
     expect(LECTURE_LENGTH).toBe(8);
-    expect(LAST_STEP).toBe(21); // the bases lesson follows (steps 15–21)
-    expect(STEPS.slice(9, 15).map((s) => s.title)).toEqual([
+    expect(LAST_STEP).toBe(22); // the bases lesson follows (steps 16–22)
+    expect(STEPS.slice(9, 16).map((s) => s.title)).toEqual([
       'Joining two segments',
       'C0, G1, C1',
       'Catmull-Rom: tangents from the neighbours',
       'Cardinal splines: tension',
       'Speed: equal t is not equal distance',
+      'A zero tangent makes a cusp',
       'Centripetal: no cusps, no loops',
     ]);
     expect(stepLabel(3)).toBe('3 / 8');
-    expect(stepLabel(10)).toBe('Splines 2 / 6');
-    expect(lessonOf(14).id).toBe('splines');
+    expect(stepLabel(10)).toBe('Splines 2 / 7');
+    expect(lessonOf(15).id).toBe('splines');
     expect(stepAfter(8, 1)).toBe(9); // the clicker goes on from the last slide
-    expect(stepAfter(14, 1)).toBe(15); // and on into the bases lesson
+    expect(stepAfter(15, 1)).toBe(16); // and on into the bases lesson
   });
 
   it('links say step=<id> (old links lesson=splines&step=k still read), read back to the same step; out-of-range steps are refused', () => {

@@ -6,15 +6,33 @@
  * knots as the tension nears 1.
  */
 import { describe, expect, it } from 'vitest';
+import { BEZIER_MATRIX } from '../../../../src/math/bezier';
+import { derivativeRowAt } from '../../../../src/math/derivative';
+import { HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { fitView } from '../../../../src/math/space';
+import { sceneDerivatives } from '../../../../src/model/derivatives/derivativeViews';
 import { DOTS_OFF } from '../../../../src/model/derivatives/dotsOptions';
 import { NO_OVERLAYS, withOverlays } from '../../../../src/model/derivatives/overlays';
 import { createDisplayList, fillDisplayList } from '../../../../src/model/display/display';
 import { linkFor, parseLink } from '../../../../src/model/io/link';
 import { NUMBERED_STEPS } from '../../../../src/model/io/stepKey';
-import { STEPS, stepAfter, stepAt, stepNumber } from '../../../../src/model/lessons/lecture';
-import { dotsShown, overlaysShown, stepDots, stepOverlays } from '../../../../src/model/lessons/stepViews';
-import { defaultScene, WORLD_FRAME } from '../../../../src/model/state/scene';
+import { LAST_STEP, lessonOf, STEPS, stepAfter, stepAt, stepNumber } from '../../../../src/model/lessons/lecture';
+import { lessonStepTex } from '../../../../src/model/lessons/lessonContent';
+import { DERIVATIVE_VIEWS, type LectureStep } from '../../../../src/model/lessons/lessonStep';
+import {
+  ALL_DERIVATIVE_VIEWS,
+  derivativeViewsShown,
+  dotsShown,
+  overlaysShown,
+  playByShown,
+  stepDerivativeViews,
+  stepDots,
+  stepOverlays,
+  stepPlayBy,
+} from '../../../../src/model/lessons/stepViews';
+import { stepWorkspace } from '../../../../src/model/lessons/workspaces';
+import { stepOwnScene } from '../../../../src/model/state/lessonScenes';
+import { defaultScene, sceneSegment, sceneT, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
 
 const view = fitView(WORLD_FRAME, 800, 500, 1);
@@ -23,7 +41,7 @@ const speed = stepNumber('slow-knots') ?? -1;
 describe('a step’s record decides the dots and overlays it draws', () => {
   it('the speed step follows the tension step, shares its curve, and draws its dots and comb whatever the toggles say', () => {
     expect(stepAfter(stepNumber('tension') ?? -1, 1)).toBe(speed);
-    expect(stepAfter(speed, 1)).toBe(stepNumber('centripetal'));
+    expect(stepAfter(speed, 1)).toBe(stepNumber('zero-tangent'));
     expect(stepAt(speed).start).toBe(stepAt(stepNumber('tension') ?? -1).start);
     const store = createStore(initialState(defaultScene()));
     store.dispatch({ type: 'setStep', step: speed });
@@ -87,5 +105,106 @@ describe('a step’s record decides the dots and overlays it draws', () => {
       const r = parseLink(`#lesson=splines&step=${k + 1}`);
       expect(r.ok && stepAt(r.value.step).id).toBe(id);
     });
+  });
+});
+
+const cusp = stepNumber('zero-tangent') ?? -1;
+
+describe('a step’s record decides the Derivatives panel’s views and Play’s pace', () => {
+  it('each step names its views: the speed step the speed plot, the cusp step the hodograph, speed and features; Explore all', () => {
+    const shownOf = (n: number) =>
+      Object.entries(derivativeViewsShown({ step: n }))
+        .filter(([, on]) => on)
+        .map(([v]) => v);
+    expect(shownOf(0)).toEqual([...DERIVATIVE_VIEWS]);
+    expect(derivativeViewsShown({ step: 0 })).toBe(ALL_DERIVATIVE_VIEWS);
+    expect(shownOf(speed)).toEqual(['speed']);
+    expect(shownOf(cusp)).toEqual(['features', 'hodograph', 'speed']);
+    // a step that lists views shows the panel (its workspace is Derivatives); one without shows none of it
+    for (const [n, step] of STEPS.entries()) {
+      if (n === 0) continue;
+      expect(step.derivatives !== undefined, step.id).toBe(step.focus.includes('derivatives'));
+      if (step.derivatives) expect(stepWorkspace(lessonOf(n).id, step.focus), step.id).toBe('derivatives');
+    }
+    expect(stepDerivativeViews(stepAt(cusp))).toBe(stepDerivativeViews(stepAt(cusp))); // built once
+  });
+
+  it('Play goes by t in a step unless its dots say arc, whatever Explore’s option says; Explore keeps the option', () => {
+    const arc = { ...initialState(defaultScene()), playBy: 'arc' as const };
+    expect(playByShown(arc)).toBe('arc');
+    for (const [n, step] of STEPS.entries())
+      if (n > 0) expect(playByShown({ ...arc, step: n }), step.id).toBe(step.dots?.arc ? 'arc' : 't');
+    const record: LectureStep = { ...stepAt(speed), dots: { n: 9, arc: true } };
+    expect(stepPlayBy(record)).toBe('arc');
+    expect(stepDots(record)).toEqual({ on: true, count: 9 });
+    expect(stepPlayBy(stepAt(speed))).toBe('t'); // its point slows at the knots: that is the lesson
+  });
+
+  it('the cusp step follows the speed step and opens on its one segment at the cusp: p′(½) = 0, the hodograph through the origin, the list says so', () => {
+    expect(stepAfter(speed, 1)).toBe(cusp);
+    expect(stepAfter(cusp, 1)).toBe(stepNumber('centripetal'));
+    expect(lessonOf(cusp).id).toBe('splines');
+    const store = createStore(initialState(defaultScene()));
+    store.dispatch({ type: 'setStep', step: speed });
+    store.dispatch({ type: 'setStep', step: cusp }); // by the clicker, from the speed step's wave
+    const s = store.state;
+    expect(s.scene.spline.knots.length).toBe(2);
+    expect(sceneT(s.scene)).toBe(0.5);
+    const g = sceneSegment(s.scene);
+    expect(g.dp0[0] + g.dp1[0]).toBeCloseTo(6 * (g.p1[0] - g.p0[0]), 12);
+    expect(g.dp0[1] + g.dp1[1]).toBeCloseTo(6 * (g.p1[1] - g.p0[1]), 12);
+    const v = derivativeRowAt(g, HERMITE_MATRIX, 0.5);
+    expect(Math.hypot(v[0], v[1])).toBeLessThan(1e-12);
+    expect(sceneDerivatives(s.scene).items).toContain('cusp, t = 0.500');
+    expect(stepAt(cusp).features).toBe(true); // named on the canvas too
+    expect(dotsShown(s).on).toBe(false);
+    // its live numbers: p′(½) is zero, and p′0 + p′1 equals 6(p1 − p0)
+    const tex = lessonStepTex(cusp);
+    const read = (name: string) => {
+      const slot = tex.slots.find((x) => x.value.kind === 'live' && x.value.name === `cusp.${name}`);
+      if (slot?.value.kind !== 'live') throw new Error(`no slot ${name}`);
+      return slot.value.read(s);
+    };
+    expect(Math.abs(read('v.0')) + Math.abs(read('v.1'))).toBeLessThan(1e-12);
+    expect(read('speed')).toBeLessThan(1e-12);
+    expect(read('tangents.0')).toBeCloseTo(read('chord.0'), 12);
+    expect(read('tangents.1')).toBeCloseTo(read('chord.1'), 12);
+  });
+
+  it('its equations come from M: the Hermite weights at ½ and the factor 6; another matrix gives other words', () => {
+    const tex = stepAt(cusp).tex(HERMITE_MATRIX, 'x').tex;
+    expect(tex).toContain(
+      "-\\tfrac{3}{2}\\,\\mathbf{p}_0 + \\tfrac{3}{2}\\,\\mathbf{p}_1 - \\tfrac{1}{4}\\,\\mathbf{p}'_0 - \\tfrac{1}{4}\\,\\mathbf{p}'_1",
+    );
+    expect(tex).toContain("\\mathbf{p}'_0 + \\mathbf{p}'_1 = 6\\,(\\mathbf{p}_1 - \\mathbf{p}_0)");
+    const words = stepAt(cusp)
+      .speech(HERMITE_MATRIX)
+      .lines.map((l) => l.filter((p) => typeof p === 'string').join(''));
+    expect(words.join(' ')).toContain(
+      'minus 3 halves p zero, plus 3 halves p one, minus one quarter p prime zero, minus one quarter p prime one',
+    );
+    expect(words.join(' ')).toContain('equals 6 times p one minus p zero');
+    const bezier = stepAt(cusp).tex(BEZIER_MATRIX, 'x').tex;
+    expect(bezier).not.toContain('6\\,(');
+    expect(bezier).toContain('\\tfrac{3}{4}\\,\\mathbf{p}_1'); // Bernstein at ½: 3/4 (P2 − P0)
+  });
+
+  it('its link names it and reads back, at the cusp; the clicker goes through it', () => {
+    const store = createStore(initialState(defaultScene()));
+    const path: string[] = [];
+    for (let n = 1; n <= LAST_STEP; n = stepAfter(n, 1)) {
+      store.dispatch({ type: 'setStep', step: n });
+      path.push(stepAt(store.state.step).id);
+      if (n === LAST_STEP) break;
+    }
+    expect(path).toContain('zero-tangent');
+    const l = { scene: stepOwnScene(cusp) ?? defaultScene(), step: cusp, projector: false, exercise: null };
+    const hash = linkFor(l);
+    expect(hash.split('&')).toContain('step=zero-tangent');
+    const back = parseLink(`#${hash}`);
+    expect(back.ok && back.value.step).toBe(cusp);
+    expect(back.ok && back.value.scene.spline).toEqual(l.scene.spline);
+    expect(parseLink('#step=zero-tangent').ok).toBe(true);
+    expect(NUMBERED_STEPS.splines).not.toContain('zero-tangent');
   });
 });
