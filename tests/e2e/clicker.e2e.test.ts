@@ -199,7 +199,7 @@ describe('the clicker', () => {
     expect(seen[0]?.[2]).toBe('1 / 8');
     // the last PageDown goes on from the lecture into the splines lesson, and PageUp comes back
     expect(await step(page)).toBe(9);
-    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === 'Splines 1 / 6');
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === 'Splines 1 / 7');
     await page.keyboard.press('PageUp');
     expect(await step(page)).toBe(8);
     await page.context().close();

@@ -48,7 +48,7 @@ describe('a step’s record draws the dots and the comb', () => {
     const [combBefore] = await ink(clicked, [OVERLAY_COLOR.comb]);
     expect(combBefore).toBe(0); // the tension step draws none
     await clicked.keyboard.press('PageDown');
-    await stepShown(clicked, 'Splines 5 / 6');
+    await stepShown(clicked, 'Splines 5 / 7');
     expect((await appState(clicked)).step).toBe(stepNumber('slow-knots'));
     const [comb, dotT] = await ink(clicked, [OVERLAY_COLOR.comb, CANVAS_COLOR.dotEqualT]);
     expect(comb).toBeGreaterThan(500);
@@ -56,7 +56,7 @@ describe('a step’s record draws the dots and the comb', () => {
     await clicked.context().close();
 
     const page = await openApp(e2e(), '#step=slow-knots&projector=1', PROJECTOR);
-    await stepShown(page, 'Splines 5 / 6');
+    await stepShown(page, 'Splines 5 / 7');
     const [linkComb, linkDots] = await ink(page, [OVERLAY_COLOR.comb, CANVAS_COLOR.dotEqualT]);
     expect(linkComb).toBeGreaterThan(500);
     expect(linkDots).toBeGreaterThan(200);

@@ -2,7 +2,7 @@
  * The features on the canvas (docs/derivatives.md, "Features on the canvas"): each feature the
  * Derivatives workspace lists — cusp, inflection, loop (at its crossing, p(t₁) = p(t₂)), the x and
  * y extrema — marked at its point and named there ("cusp", "inflection", "loop", "x extremum"),
- * while the workspace is shown or a lesson step asks for them (`features` in its record). The
+ * while Explore's workspace is shown or a lesson step asks for them (`features` in its record). The
  * marks are display-list marks (display/featureMarks.ts), so both renderers, SVG, PNG and TikZ
  * draw them; the names are placed with the canvas's other labels (labelPlacement.ts), on screen by
  * ui/canvas/featureLabels.ts and in figures by `featureFigureAnchors`. Pure.
@@ -15,8 +15,7 @@ import type { FeatureKind } from '../../math/features';
 import { type View, worldToCss } from '../../math/space';
 import { vec2 } from '../../math/vec';
 import type { LabelAnchor } from '../canvas/labelPlacement';
-import { lessonOf, stepAt } from '../lessons/lecture';
-import { stepWorkspace } from '../lessons/workspaces';
+import { stepAt } from '../lessons/lecture';
 import type { AppState } from '../state/intents';
 import { type CurveDerivatives, sceneDerivatives } from './derivativeViews';
 
@@ -43,13 +42,13 @@ export interface FeaturePoint {
 }
 
 /**
- * Are the features marked and named for `state`: the Derivatives workspace on screen (Explore's
- * choice, or the workspace of a step that focuses the derivatives), or a step that asks for them.
+ * Are the features marked and named for `state`: Explore's Derivatives workspace on screen, or a
+ * lesson step whose record asks for them (a step showing only the speed plot keeps its canvas
+ * clear; model/lessons/stepViews.ts decides its panel's views the same way).
  */
 export function featuresShown(state: AppState): boolean {
   if (state.step === 0) return state.workspace === 'derivatives';
-  const step = stepAt(state.step);
-  return step.features === true || stepWorkspace(lessonOf(state.step).id, step.focus) === 'derivatives';
+  return stepAt(state.step).features === true;
 }
 
 const memo = new WeakMap<CurveDerivatives, readonly FeaturePoint[]>();

@@ -106,21 +106,23 @@ export function cuspStep(m: Mat4, prefix: string): { tex: LectureTex; speech: Sp
     ? `\\mathbf{p}'_0 + \\mathbf{p}'_1 = ${kTex}\\,(\\mathbf{p}_1 - \\mathbf{p}_0)`
     : `${sum.tex} = \\mathbf{0}`;
   const body = [
-    `\\mathbf{p}'(t) &= [3t^2\\ \\ 2t\\ \\ 1\\ \\ 0]\\; M\\; G \\\\[4pt]`,
-    `\\mathbf{p}'(\\tfrac12) &= ${sum.tex} \\\\`,
-    `&= ${pair(velocityHalf)} \\\\[4pt]`,
-    `\\mathbf{p}'(\\tfrac12) = \\mathbf{0} &\\iff ${condition} \\\\`,
-    ...(symmetric
-      ? [
-          `\\mathbf{p}'_0 + \\mathbf{p}'_1 &= ${pair(tangents)} \\\\`,
-          `${kTex}\\,(\\mathbf{p}_1 - \\mathbf{p}_0) &= ${pair(chord)} \\\\[4pt]`,
-        ]
-      : []),
-    `|\\mathbf{p}'(t)| &= ${slot(speed, 2, 'i')}, \\quad t = ${slot({ kind: 't' }, 3, 'i')} \\\\[4pt]`,
-    `\\mathbf{p}' = \\mathbf{0} &: \\text{the point stops and turns back: a cusp}`,
+    `\\mathbf{p}'(\\tfrac12) &= [\\tfrac34\\ \\ 1\\ \\ 1\\ \\ 0]\\; M\\; G \\\\`,
+    `&= ${sum.tex} \\\\`,
+    `&= ${pair(velocityHalf)}, \\quad |\\mathbf{p}'(t)| = ${slot(speed, 2, 'i')} \\text{ at } t = ${slot({ kind: 't' }, 3, 'i')} \\\\[4pt]`,
+    `\\mathbf{p}'(\\tfrac12) = \\mathbf{0} &\\iff ${condition}${symmetric ? ' \\\\' : ''}`,
+    // the step's sentence says what p′ = 0 does (the column stays within one projector screen)
+    ...(symmetric ? [`&\\phantom{\\iff}\\ ${pair(tangents)} = ${pair(chord)}`] : []),
   ];
-  say('p prime of t equals the row 3 t squared, 2 t, 1, 0, times M, times G');
-  say('at t equal to one half, p prime equals ', sum.words, '; equals ', ...spokenPair(velocityHalf));
+  say(
+    'p prime of one half equals the row 3 quarters, 1, 1, 0, times M, times G, equals ',
+    sum.words,
+    '; equals ',
+    ...spokenPair(velocityHalf),
+  );
+  say('the speed, the length of p prime of t, is ', { value: speed, digits: 2 }, ', at t equal to ', {
+    value: { kind: 't' },
+    digits: 3,
+  });
   if (symmetric) {
     const kWords =
       magnitudeWords(k)
@@ -130,18 +132,14 @@ export function cuspStep(m: Mat4, prefix: string): { tex: LectureTex; speech: Sp
       `so p prime of one half is zero exactly when p prime zero plus p prime one equals ${kWords} times p one minus p zero`,
     );
     say(
-      'p prime zero plus p prime one is ',
+      'here p prime zero plus p prime one is ',
       ...spokenPair(tangents),
-      `; ${kWords} times p one minus p zero is `,
+      `, and ${kWords} times p one minus p zero is `,
       ...spokenPair(chord),
     );
   } else {
     say('so p prime of one half is zero exactly when ', sum.words, ' is zero');
   }
-  say('the speed, the length of p prime of t, is ', { value: speed, digits: 2 }, ', at t equal to ', {
-    value: { kind: 't' },
-    digits: 3,
-  });
   say(
     'where p prime is zero the point stops, and the curve can turn back: a cusp; the hodograph passes through the origin there',
   );

@@ -124,10 +124,11 @@ export const SPLINE_STEPS: readonly LectureStep[] = [
     // Where the speed step's tangents end up: a zero velocity, inside one segment (docs/lessons.md).
     id: 'zero-tangent',
     title: 'A zero tangent makes a cusp',
-    say: 'Where p′(t) = 0 the point stops and can turn back: a cusp. On one segment p′(½) = 0 exactly when p′0 + p′1 = 6(p1 − p0); the hodograph passes through the origin there and the speed drops to 0.',
+    say: 'Where p′(t) = 0 the point stops and can turn back: a cusp. Here p′0 + p′1 = 6(p1 − p0), so p′(½) = 0 and the hodograph passes through the origin.',
     ...SPLINE_STEP,
     focus: ['step', 'derivatives'],
-    derivatives: ['hodograph', 'speed', 'features'],
+    // the hodograph through the origin and the list naming the cusp; the TeX carries the speed
+    derivatives: ['features', 'hodograph'],
     features: true,
     rule: { kind: 'manual' },
     start: CUSP_START,

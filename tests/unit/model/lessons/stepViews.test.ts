@@ -111,7 +111,7 @@ describe('a step’s record decides the dots and overlays it draws', () => {
 const cusp = stepNumber('zero-tangent') ?? -1;
 
 describe('a step’s record decides the Derivatives panel’s views and Play’s pace', () => {
-  it('each step names its views: the speed step the speed plot, the cusp step the hodograph, speed and features; Explore all', () => {
+  it('each step names its views: the speed step the speed plot, the cusp step the features and the hodograph; Explore all', () => {
     const shownOf = (n: number) =>
       Object.entries(derivativeViewsShown({ step: n }))
         .filter(([, on]) => on)
@@ -119,7 +119,7 @@ describe('a step’s record decides the Derivatives panel’s views and Play’s
     expect(shownOf(0)).toEqual([...DERIVATIVE_VIEWS]);
     expect(derivativeViewsShown({ step: 0 })).toBe(ALL_DERIVATIVE_VIEWS);
     expect(shownOf(speed)).toEqual(['speed']);
-    expect(shownOf(cusp)).toEqual(['features', 'hodograph', 'speed']);
+    expect(shownOf(cusp)).toEqual(['features', 'hodograph']);
     // a step that lists views shows the panel (its workspace is Derivatives); one without shows none of it
     for (const [n, step] of STEPS.entries()) {
       if (n === 0) continue;
