@@ -225,7 +225,7 @@ describe('each lesson keeps its scene across the clicker', () => {
   });
 
   it('the centripetal step by clicker equals it by its link (the uneven knots whose uniform curve loops)', async () => {
-    const page = await openApp(e, '#step=slow-knots');
+    const page = await openApp(e, '#step=zero-tangent');
     await page.focus('#step-next');
     await page.keyboard.press('PageDown');
     const clicked = await appState(page);
