@@ -199,7 +199,7 @@ describe('the clicker', () => {
     expect(seen[0]?.[2]).toBe('1 / 8');
     // the last PageDown goes on from the lecture into the splines lesson, and PageUp comes back
     expect(await step(page)).toBe(9);
-    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === 'Splines 1 / 6');
+    await page.waitForFunction(() => document.getElementById('step-indicator')?.textContent === 'Splines 1 / 7');
     await page.keyboard.press('PageUp');
     expect(await step(page)).toBe(8);
     await page.context().close();
@@ -225,7 +225,7 @@ describe('each lesson keeps its scene across the clicker', () => {
   });
 
   it('the centripetal step by clicker equals it by its link (the uneven knots whose uniform curve loops)', async () => {
-    const page = await openApp(e, '#step=slow-knots');
+    const page = await openApp(e, '#step=zero-tangent');
     await page.focus('#step-next');
     await page.keyboard.press('PageDown');
     const clicked = await appState(page);
