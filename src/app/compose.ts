@@ -49,7 +49,7 @@ export interface App {
   readonly canvas: HTMLCanvasElement;
   /** The view used by the last frame. */
   readonly view: View;
-  /** Draw now, synchronously (bench and tests; the app itself only draws from rAF). */
+  /** Draw now, synchronously and whole (bench and tests; the app itself only draws from rAF). */
   drawNow(): void;
   /** Rebuild the renderer with `n` curve segments (the bench's N). */
   setCurveSegments(n: number): void;
@@ -160,7 +160,11 @@ export function finishApp(boot: AppBoot): App {
   const panels = createPanels(el.doc, store, {
     invalidate: () => loop.invalidate(),
     notice,
-    canvas: () => stage.canvas,
+    // the exports read the canvas: with every mark of a long list's first picture on it
+    canvas: () => {
+      stage.settle();
+      return stage.canvas;
+    },
     // the shader exercise runs only while the GPU view draws (not while lost, not on Canvas 2D)
     gl: () => (stage.kind === 'gl' ? stage.gl : null),
     storage,
@@ -300,7 +304,10 @@ export function finishApp(boot: AppBoot): App {
     get view() {
       return view;
     },
-    drawNow: () => frame(),
+    drawNow: () => {
+      frame();
+      stage.settle();
+    },
     setCurveSegments(n) {
       stage.setSegments(Math.max(1, Math.floor(n)));
       loop.invalidate();

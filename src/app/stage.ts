@@ -30,7 +30,7 @@ import type { View } from '../math/space';
 import type { DisplayList } from '../model/display/display';
 import { createCanvas2dRenderer } from '../render/canvas2d/renderer';
 import { createContext } from '../render/gl/context';
-import { createGlRenderer } from '../render/gl/renderer';
+import { createGlRenderer, MARKS_PER_FRAME } from '../render/gl/renderer';
 import type { Renderer } from '../render/renderer';
 import { foldedLog, showGlFailure } from '../ui/canvas/glError';
 
@@ -81,6 +81,8 @@ export interface Stage {
    * readPixels, Canvas 2D getImageData). The bench's per-frame sync, the same for both renderers.
    */
   sync(): void;
+  /** Draw now what the last frame left for the next ones (Renderer.settle), before the canvas is read. */
+  settle(): void;
   /** Rebuild the GL renderer with `segments` curve samples (the bench's N). */
   setSegments(segments: number): void;
   dispose(): void;
@@ -186,7 +188,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   const buildGl = (context: WebGL2RenderingContext) => {
     try {
       renderer?.dispose();
-      renderer = createGlRenderer(context, segments);
+      renderer = createGlRenderer(context, segments, null, MARKS_PER_FRAME);
       kind = 'gl';
       message(null);
       warmUpSoon();
@@ -238,6 +240,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     if (!renderer || kind === 'lost' || kind === 'none') return false;
     if (kind === 'gl' && gl?.isContextLost()) return false; // the lost event is on its way
     renderer.draw(list, view);
+    if (renderer.pending?.()) options.invalidate(); // the rest of a long list's marks, next frame
     if (warm && gl && kind === 'gl') {
       if (fence) gl.deleteSync(fence);
       fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
@@ -275,6 +278,10 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     sync() {
       if (kind === '2d') ctx2d?.getImageData(0, 0, 1, 1);
       else if (kind === 'gl' && gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    },
+    settle() {
+      if (kind === 'gl' && gl?.isContextLost()) return;
+      renderer?.settle?.();
     },
     setSegments(n) {
       segments = n;

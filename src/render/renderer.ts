@@ -16,5 +16,13 @@ export interface Renderer {
    * that shows; optional (Canvas 2D and the stand-in have nothing to warm).
    */
   warm?(): void;
+  /**
+   * Did the last draw leave part of its picture for later frames (the GL renderer splits a long
+   * list's first marks: render/gl/renderer.ts)? Then the caller asks for another frame, whose
+   * draw goes on with it. Optional: a renderer without it draws each picture whole.
+   */
+  pending?(): boolean;
+  /** Draw now what the last draw left for later frames, so the canvas holds the whole picture (Save PNG, tests). */
+  settle?(): void;
   dispose(): void;
 }

@@ -26,6 +26,13 @@ import { createOverlayRenderer } from './overlayRenderer';
 
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
 export const DEFAULT_CURVE_SEGMENTS = 256;
+/**
+ * Marks a frame draws at most when a long list's first picture is split across frames (the app's
+ * budget, app/stage.ts): 1 000 marks are 15 000 vertices, so a 1 000-knot spline's 3 003 marks take
+ * three frames after the one with the grid and curves, and the 100-segment spline's ~300 marks
+ * stay in one (docs/performance.md, the import section).
+ */
+export const MARKS_PER_FRAME = 1000;
 
 /**
  * What a draw can tell someone watching from outside (the browser tests attach one, see
@@ -48,11 +55,18 @@ const MARK_RUN_GAP = 32;
 /** Device px added around the damage (rounding, and the 1 px anti-aliased fringe). */
 const DAMAGE_PAD_PX = 2;
 
-/** Create the WebGL2 renderer for a context (`observer`: told what each draw uploaded and redrew). */
+/**
+ * Create the WebGL2 renderer for a context (`observer`: told what each draw uploaded and redrew).
+ * `marksPerFrame` > 0: a whole redraw of a new list with more marks than that (a long spline just
+ * imported) draws the grid, curves and overlays in its frame and the marks over the next frames,
+ * that many a frame, the last frame's picture equal to one whole draw (`pending`, `settle`); 0
+ * draws every frame whole.
+ */
 export function createGlRenderer(
   gl: WebGL2RenderingContext,
   segments = DEFAULT_CURVE_SEGMENTS,
   observer: GlDrawObserver | null = null,
+  marksPerFrame = 0,
 ): Renderer {
   const grid = createGridRenderer(gl);
   const curve = createCurveRenderer(gl, segments);
@@ -66,6 +80,12 @@ export function createGlRenderer(
   let markData = new Float32Array(0);
   let drawn = false; // has a whole frame been drawn on this canvas yet?
   let lastMarkCount = 0;
+  // The marks the canvas holds, [0, marksShown) of markData: fewer than lastMarkCount while a
+  // whole redraw's marks are still being drawn over the next frames (drawMarkSlice). A partial
+  // redraw meanwhile redraws only the marks already shown inside its damage; the later slices
+  // draw the rest over it, in order, so no mark is drawn twice over a pixel or missed.
+  let marksShown = 0;
+  const sliceRun = new Int32Array(2);
   // The marks that changed since the marks renderer last copied them ([lo, hi), accumulated over
   // frames that drew nothing), so it copies only those.
   const changedMarks: [number, number] = [0, 0];
@@ -111,8 +131,17 @@ export function createGlRenderer(
     return p;
   };
 
-  /** Grid, curves (clipped to `clipRect` when given) and marks (all, or the runs) into the canvas. */
-  function drawScene(list: DisplayList, view: View, clipRect: Float64Array | null, runs: number): void {
+  /**
+   * Grid, curves (clipped to `clipRect` when given) and marks (all when `runList` is null, else
+   * its first `runs` runs; the textures get every changed mark either way) into the canvas.
+   */
+  function drawScene(
+    list: DisplayList,
+    view: View,
+    clipRect: Float64Array | null,
+    runList: Int32Array | null,
+    runs: number,
+  ): void {
     grid.draw(worldToClip, visibleWorld(view), view.dpr, list.grid.strong, list.grid.step);
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -132,10 +161,32 @@ export function createGlRenderer(
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     changedMarks[0] = pendingLo;
     changedMarks[1] = Math.min(pendingHi, list.markCount);
-    const bytes = marks.draw(markData, list.markCount, worldToClip, clipRect ? markRuns : null, runs, changedMarks);
+    const bytes = marks.draw(markData, list.markCount, worldToClip, runList, runs, changedMarks);
     pendingLo = Number.POSITIVE_INFINITY;
     pendingHi = 0;
     observer?.uploaded('marks', bytes);
+  }
+
+  /** Draw the next `count` marks not yet shown (of the last draw's markData and view) over the whole canvas. */
+  function drawMarkSlice(count: number): void {
+    const n = lastMarkCount;
+    if (marksShown >= n) return;
+    const end = Math.min(n, marksShown + count);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    gl.disable(gl.SCISSOR_TEST);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    sliceRun[0] = marksShown;
+    sliceRun[1] = end;
+    changedMarks[0] = pendingLo;
+    changedMarks[1] = Math.min(pendingHi, n);
+    const bytes = marks.draw(markData, n, worldToClip, sliceRun, 1, changedMarks);
+    pendingLo = Number.POSITIVE_INFINITY;
+    pendingHi = 0;
+    observer?.uploaded('marks', bytes);
+    marksShown = end;
   }
 
   const setScissor = () => {
@@ -285,6 +336,8 @@ export function createGlRenderer(
     }
     if (shift > 0) for (let m = at; m < at + shift; m++) newPlace(m);
     else for (let j = at; j < at - shift; j++) heldPlace(j);
+    // The shown marks after `at` moved `shift` places; those that came or went are in the damage.
+    if (marksShown > at) marksShown = Math.max(at, marksShown + shift);
     for (let m = at + after; m < n; m++) {
       if (shiftedDiffers[m]) {
         heldPlace(m - shift);
@@ -303,6 +356,9 @@ export function createGlRenderer(
       // Dots that changed draw the frame whole (dotsRenderer.ts: their old places are not known).
       const dotsChanged = dots.changed(list);
       let partial = sameView(list, view) && !dotsChanged && drawn;
+      // A list with another number of marks than the canvas shows (a spline imported): its first
+      // whole redraw may be split (marksPerFrame).
+      const newMarks = !drawn || list.markCount !== lastMarkCount;
       clearRect(damage);
       // The comb's changed segments damage their old and new places; any other overlay that
       // moved (a new t moves the circle) draws the frame whole.
@@ -315,13 +371,18 @@ export function createGlRenderer(
       syncMarks(list, view, partial, W, H);
       const area = partial ? scissorBox(damage, DAMAGE_PAD_PX, W, H, scissor) : W * H;
       if (partial && area === 0) {
-        observer?.drawn(0, false); // nothing on the canvas changed
+        drawMarkSlice(marksPerFrame);
+        observer?.drawn(0, false); // nothing on the canvas changed (but marks still to come)
         return;
       }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.viewport(0, 0, W, H);
       if (!partial || area > MAX_PARTIAL_SHARE * W * H) {
-        drawScene(list, view, null, 0);
+        // Split only a new list's first picture: a whole redraw of the same marks (a zoom, a
+        // pan) draws them all, so a gesture never shows the marks half drawn.
+        const split = marksPerFrame > 0 && newMarks && list.markCount > marksPerFrame;
+        marksShown = split ? 0 : list.markCount;
+        drawScene(list, view, null, split ? sliceRun : null, 0);
         drawn = true;
         observer?.drawn(W * H, false);
         return;
@@ -331,11 +392,19 @@ export function createGlRenderer(
       clip[2] = (scissor[0] ?? 0) + (scissor[2] ?? 0);
       clip[3] = (scissor[1] ?? 0) + (scissor[3] ?? 0);
       if (markRuns.length < 2 * list.markCount) markRuns = new Int32Array(2 * list.markCount);
-      const runs = runsWhere(list.markCount, markHits, markRuns, MARK_RUN_GAP);
+      // Only the marks already shown: the slices to come draw the others over the whole canvas.
+      const runs = runsWhere(Math.min(marksShown, list.markCount), markHits, markRuns, MARK_RUN_GAP);
       setScissor();
-      drawScene(list, view, clip, runs);
+      drawScene(list, view, clip, markRuns, runs);
       gl.disable(gl.SCISSOR_TEST);
+      drawMarkSlice(marksPerFrame);
       observer?.drawn(area, true);
+    },
+    pending() {
+      return marksShown < lastMarkCount;
+    },
+    settle() {
+      drawMarkSlice(lastMarkCount);
     },
     warm() {
       // Into a framebuffer of the canvas's kind (its colour format — RGB when opaque, where ANGLE
