@@ -7,7 +7,8 @@
  * and new places of the segments that are other objects (a knot drag under a local rule changes
  * four) and of the marks that moved (Play moves the point at u), grid, segments and marks that
  * reach into that rectangle drawn scissored to it, in the usual order. A change that moves more
- * than half the canvas, or a new tessellation, draws everything. Sizes arrive in CSS px and
+ * than half the canvas, or a new tessellation, draws everything; a new list's first whole picture
+ * with many marks may come over several frames (`marksPerFrame`). Sizes arrive in CSS px and
  * become device px here (× view.dpr). Restorable: a new renderer on a restored context draws its
  * first list whole.
  */
