@@ -50,7 +50,7 @@ export interface App {
   readonly canvas: HTMLCanvasElement;
   /** The view used by the last frame. */
   readonly view: View;
-  /** Draw now, synchronously (bench and tests; the app itself only draws from rAF). */
+  /** Draw now, synchronously and whole (bench and tests; the app itself only draws from rAF). */
   drawNow(): void;
   /** Rebuild the renderer with `n` curve segments (the bench's N). */
   setCurveSegments(n: number): void;
@@ -163,7 +163,8 @@ export function finishApp(boot: AppBoot): App {
   const panels = createPanels(el.doc, store, {
     invalidate: () => loop.invalidate(),
     notice,
-    canvas: () => stage.whole(), // the whole picture, the moving marks' layer drawn in (stage.ts)
+    // the whole picture, the moving marks' layer drawn in and a long list's marks all drawn (stage.ts)
+    canvas: () => stage.whole(),
     // the shader exercise runs only while the GPU view draws (not while lost, not on Canvas 2D)
     gl: () => (stage.kind === 'gl' ? stage.gl : null),
     storage,
@@ -303,7 +304,10 @@ export function finishApp(boot: AppBoot): App {
     get view() {
       return view;
     },
-    drawNow: () => frame(),
+    drawNow: () => {
+      frame();
+      stage.settle();
+    },
     setCurveSegments(n) {
       stage.setSegments(Math.max(1, Math.floor(n)));
       loop.invalidate();

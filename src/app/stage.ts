@@ -30,7 +30,7 @@ import type { View } from '../math/space';
 import type { DisplayList } from '../model/display/display';
 import { createCanvas2dRenderer } from '../render/canvas2d/renderer';
 import { createContext } from '../render/gl/context';
-import { createGlRenderer } from '../render/gl/renderer';
+import { createGlRenderer, MARKS_PER_FRAME } from '../render/gl/renderer';
 import type { Renderer } from '../render/renderer';
 import { foldedLog, showGlFailure } from '../ui/canvas/glError';
 import { createMarkLayer } from '../ui/canvas/markLayer';
@@ -82,6 +82,8 @@ export interface Stage {
    * readPixels, Canvas 2D getImageData). The bench's per-frame sync, the same for both renderers.
    */
   sync(): void;
+  /** Draw now what the last frame left for the next ones (Renderer.settle), before the canvas is read. */
+  settle(): void;
   /** Rebuild the GL renderer with `segments` curve samples (the bench's N). */
   setSegments(segments: number): void;
   /**
@@ -200,7 +202,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     try {
       renderer?.dispose();
       layer.reset(); // a new renderer draws its first list whole
-      renderer = createGlRenderer(context, segments);
+      renderer = createGlRenderer(context, segments, null, MARKS_PER_FRAME);
       kind = 'gl';
       message(null);
       warmUpSoon();
@@ -267,6 +269,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       renderer.draw(layer.split(list, view), view);
       layer.show(list, view);
     } else renderer.draw(list, view);
+    if (renderer.pending?.()) options.invalidate(); // the rest of a long list's marks, next frame
     if (warm && gl && kind === 'gl') {
       if (fence) gl.deleteSync(fence);
       fence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
@@ -305,6 +308,10 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       if (kind === '2d') ctx2d?.getImageData(0, 0, 1, 1);
       else if (kind === 'gl' && gl) gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
     },
+    settle() {
+      if (kind === 'gl' && gl?.isContextLost()) return;
+      renderer?.settle?.();
+    },
     setSegments(n) {
       segments = n;
       if (kind === 'gl' && gl) buildGl(gl);
@@ -314,6 +321,8 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
         layer.reset();
         drawGl(lastList, lastView);
       }
+      // with every mark of a long list's first picture on it (Renderer.settle)
+      if (!(kind === 'gl' && gl?.isContextLost())) renderer?.settle?.();
       return kind === '2d' ? el.canvas2d : el.canvas;
     },
     get markLayer() {
