@@ -14,6 +14,7 @@ import { type ShaderUniforms, shaderUniforms } from '../../model/shader/shaderUn
 import type { AppState } from '../../model/state/intents';
 import curveVertexSource from '../../render/gl/curve.vert?raw';
 import { h, patchText } from '../kit/dom';
+import { createMemo } from '../kit/memo';
 
 /** The uniform the panel prints as the basis matrix. */
 const BASIS_UNIFORM = 'u_basis';
@@ -151,17 +152,16 @@ export function createShaderView(doc: Document, code: HTMLElement, values: HTMLE
   // The numbers on screen, to patch only what changed.
   const shownBasis = new Float64Array(16).fill(Number.NaN);
   const shownG = new Float64Array(8).fill(Number.NaN);
-  let last: ShaderUniforms | null = null;
+  const uniforms = createMemo<[ShaderUniforms]>();
 
   return {
     update(state, shown) {
       if (!shown) {
-        last = null; // shown again: compare afresh
+        uniforms.forget(); // shown again: compare afresh
         return;
       }
       const u = shaderUniforms(state);
-      if (u === last) return;
-      last = u;
+      if (!uniforms.changed(u)) return;
       let basisChanged = false;
       for (let i = 0; i < 16; i++) {
         const v = u.basis[i] ?? 0;
