@@ -1,6 +1,6 @@
 /**
  * The hodograph plot draws p′(t): its end dots sit at p′0 and p′1 (in their handles' colours) on
- * one scale with the origin at the centre, and its dark curve passes through p′(s) computed here
+ * one scale about the origin (wherever the fit puts it), and its dark curve passes through p′(s) computed here
  * from the lecture's derivative basis functions — and not through the mirror image of those points.
  */
 import { afterEach, describe, expect, it } from 'vitest';
@@ -61,19 +61,21 @@ describe('the hodograph plot', () => {
       expect(n, hex).toBeGreaterThan(10);
       return [sx / n / ratio, sy / n / ratio];
     };
-    const c = 120; // the origin is the plot's centre (CSS px)
     const a = centroid(ENTRY_COLOR.dp0);
     const b = centroid(ENTRY_COLOR.dp1);
-    // one scale k for x and y, the same for both ends: dot = centre + k·(x, −y)
-    const k = Math.hypot(a[0] - c, a[1] - c) / Math.hypot(G.dp0[0], G.dp0[1]);
+    // one scale k for x and y, the same for both ends: dot = origin + k·(x, −y); k from the ends'
+    // distance, the origin from p′0's dot, and p′1's dot must then agree
+    const k = Math.hypot(a[0] - b[0], a[1] - b[1]) / Math.hypot(G.dp0[0] - G.dp1[0], G.dp0[1] - G.dp1[1]);
     expect(k).toBeGreaterThan(5);
-    for (const [dot, v] of [
-      [a, G.dp0],
-      [b, G.dp1],
-    ] as const) {
-      expect(Math.abs(dot[0] - (c + k * v[0]))).toBeLessThan(1.5);
-      expect(Math.abs(dot[1] - (c - k * v[1]))).toBeLessThan(1.5);
-    }
+    const ox = a[0] - k * G.dp0[0];
+    const oy = a[1] + k * G.dp0[1];
+    // the origin is in the plot (the fit keeps it in view)
+    expect(ox).toBeGreaterThan(0);
+    expect(ox).toBeLessThan(240);
+    expect(oy).toBeGreaterThan(0);
+    expect(oy).toBeLessThan(240);
+    expect(Math.abs(b[0] - (ox + k * G.dp1[0]))).toBeLessThan(1.5);
+    expect(Math.abs(b[1] - (oy - k * G.dp1[1]))).toBeLessThan(1.5);
     const dark = (x: number, y: number) => {
       for (let dy = -2; dy <= 2; dy++)
         for (let dx = -2; dx <= 2; dx++) {
@@ -86,9 +88,9 @@ describe('the hodograph plot', () => {
     };
     for (const s of [0.15, 0.3, 0.7, 0.85]) {
       const v = velocity(s);
-      expect(dark(c + k * v[0], c - k * v[1]), `p′(${s})`).toBe(true);
+      expect(dark(ox + k * v[0], oy - k * v[1]), `p′(${s})`).toBe(true);
       // the mirror image across the x axis is not drawn: the curve is p′, not some parabola near it
-      expect(dark(c + k * v[0], c + k * v[1]), `mirror of p′(${s})`).toBe(false);
+      expect(dark(ox + k * v[0], oy + k * v[1]), `mirror of p′(${s})`).toBe(false);
     }
   });
 });

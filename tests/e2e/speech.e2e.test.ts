@@ -108,10 +108,10 @@ describe('maths for assistive tech', () => {
   it('the clicker goes on from the lecture into the splines lesson, and each splines step is heard with its numbers', async () => {
     const page = await openApp(e, '#step=8');
     expect(await page.textContent('#step-next')).toBe('Next: Splines ▶');
-    for (let n = 9; n <= 14; n++) {
+    for (let n = 9; n <= 15; n++) {
       await page.keyboard.press('PageDown');
       await page.waitForFunction(
-        (k) => document.getElementById('step-indicator')?.textContent === `Splines ${k} / 6`,
+        (k) => document.getElementById('step-indicator')?.textContent === `Splines ${k} / 7`,
         n - 8,
       );
       const { scene } = await appState(page);
@@ -125,6 +125,8 @@ describe('maths for assistive tech', () => {
         `equals one half of ${pt(k[2]?.p)} minus ${pt(k[0]?.p)}; equals ${pt(m)}, the in and the out tangent`,
         `c equals ${say2(0.5)}`,
         `c equals ${say2(0.8)}`,
+        // the cusp step opens at t = ½, where p′ is zero
+        `the speed, the length of p prime of t, is ${say2(0)}, at t equal to ${say3(0.5)}`,
         `out 1 equals d times m, equals ${pt(m)}`,
       ][n - 9];
       const texts = (await axTexts(page, '#step-panel')).join('\n');
