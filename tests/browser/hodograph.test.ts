@@ -18,11 +18,7 @@ afterEach(() => {
 
 const G: Geometry = { p0: [-1, 0], p1: [1, 0.2], dp0: [2, 3], dp1: [3, -2] };
 /** p′(s) = (6s² − 6s)p0 + (−6s² + 6s)p1 + (3s² − 4s + 1)p′0 + (3s² − 2s)p′1. */
-const velocity = (s: number): [number, number] => {
-  const w = [6 * s * s - 6 * s, -6 * s * s + 6 * s, 3 * s * s - 4 * s + 1, 3 * s * s - 2 * s] as const;
-  const at = (i: 0 | 1) => w[0] * G.p0[i] + w[1] * G.p1[i] + w[2] * G.dp0[i] + w[3] * G.dp1[i];
-  return [at(0), at(1)];
-};
+const velocity = (s: number): [number, number] => hermiteVelocity(G, s);
 
 function plotPixels(scene: Scene = lectureScene(G, 0.5, 'hermite')) {
   const canvas = document.createElement('canvas');
@@ -93,30 +89,8 @@ const hermiteVelocity = (g: Geometry, s: number): [number, number] => {
 describe('the hodograph plot', () => {
   it('draws p′(t) to one scale about the origin, its ends in p′0’s and p′1’s colours', () => {
     const plot = plotPixels();
-    const { data, width, height, ratio } = plot;
-    const centroid = (hex: string): [number, number] => {
-      const [r, g, b] = rgb(hex);
-      let sx = 0;
-      let sy = 0;
-      let n = 0;
-      for (let y = 0; y < height; y++)
-        for (let x = 0; x < width; x++) {
-          const i = 4 * (y * width + x);
-          const near =
-            Math.abs((data[i] ?? 0) - 255 * r) +
-            Math.abs((data[i + 1] ?? 0) - 255 * g) +
-            Math.abs((data[i + 2] ?? 0) - 255 * b);
-          if (near < 24) {
-            sx += x;
-            sy += y;
-            n++;
-          }
-        }
-      expect(n, hex).toBeGreaterThan(10);
-      return [sx / n / ratio, sy / n / ratio];
-    };
-    const a = centroid(ENTRY_COLOR.dp0);
-    const b = centroid(ENTRY_COLOR.dp1);
+    const a = centroidOf(plot, ENTRY_COLOR.dp0);
+    const b = centroidOf(plot, ENTRY_COLOR.dp1);
     // one scale k for x and y, the same for both ends: dot = origin + k·(x, −y); k from the ends'
     // distance, the origin from p′0's dot, and p′1's dot must then agree
     const k = Math.hypot(a[0] - b[0], a[1] - b[1]) / Math.hypot(G.dp0[0] - G.dp1[0], G.dp0[1] - G.dp1[1]);
@@ -135,16 +109,7 @@ describe('the hodograph plot', () => {
     const tip: [number, number] = [ox + k * now[0], oy - k * now[1]];
     expect(colourNear(plot, ...tip, CANVAS_COLOR.point), 'p′(t)’s tip').toBe(true);
     expect(colourNear(plot, (ox + tip[0]) / 2, (oy + tip[1]) / 2, CANVAS_COLOR.point), 'p′(t)’s shaft').toBe(true);
-    const dark = (x: number, y: number) => {
-      for (let dy = -2; dy <= 2; dy++)
-        for (let dx = -2; dx <= 2; dx++) {
-          const px = Math.round((x + dx) * ratio);
-          const py = Math.round((y + dy) * ratio);
-          const i = 4 * (py * width + px);
-          if ((data[i] ?? 255) < 110 && (data[i + 1] ?? 255) < 110 && (data[i + 2] ?? 255) < 120) return true;
-        }
-      return false;
-    };
+    const dark = (x: number, y: number) => darkNear(plot, x, y);
     for (const s of [0.15, 0.3, 0.7, 0.85]) {
       const v = velocity(s);
       expect(dark(ox + k * v[0], oy - k * v[1]), `p′(${s})`).toBe(true);
