@@ -15,7 +15,7 @@
  * Once the GL view shows, the renderer warms up while the page is idle (Renderer.warm: the
  * pipelines a spline's first frame would build, invisibly), so the frame that first draws a long
  * spline — a file import — does not build them too (docs/performance.md, the import section); a
- * `hermite:gl-warmed` performance mark says it has run.
+ * `hermite:gl-warmed` performance mark says the GPU has run it.
  *
  * Once on Canvas 2D the app stays there, even if the GL context comes back later: a context
  * that was lost once is likely to be lost again, and switching back and forth would flicker.
@@ -125,11 +125,29 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   // The idle callback (or, without requestIdleCallback, the timer) that will warm the GL renderer.
   let warmIdle = 0;
   let warmTimer = 0;
+  // The warm-up's fence and the timer that polls it.
+  let warmFence: WebGLSync | null = null;
+  let warmPoll = 0;
   const cancelWarmUp = () => {
     if (warmIdle) window.cancelIdleCallback(warmIdle);
     clearTimeout(warmTimer);
+    clearTimeout(warmPoll);
     warmIdle = 0;
     warmTimer = 0;
+    warmPoll = 0;
+    if (warmFence && gl && !gl.isContextLost()) gl.deleteSync(warmFence);
+    warmFence = null;
+  };
+  const checkWarmFence = () => {
+    warmPoll = 0;
+    if (!warmFence || !gl) return;
+    if (gl.getSyncParameter(warmFence, gl.SYNC_STATUS) !== gl.SIGNALED) {
+      warmPoll = window.setTimeout(checkWarmFence, 16);
+      return;
+    }
+    gl.deleteSync(warmFence);
+    warmFence = null;
+    performance.mark('hermite:gl-warmed');
   };
   /** Warm the GL renderer at the next idle moment after the stand-in has gone (see the top). */
   const warmUpSoon = () => {
@@ -140,7 +158,12 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       if (warm) return warmUpSoon(); // the GL view's first frame is still on its way: that first
       if (kind !== 'gl' || !gl || gl.isContextLost() || !renderer?.warm) return;
       renderer.warm();
-      performance.mark('hermite:gl-warmed');
+      // A fence and a flush make the GPU run the warm-up now, while the page is idle: without
+      // them ANGLE keeps its draws queued until the next frame's readback, and that frame — the
+      // first step change, often — waits ~130 ms for the pipelines (docs/performance.md).
+      warmFence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+      gl.flush();
+      checkWarmFence();
     };
     if (typeof window.requestIdleCallback === 'function')
       warmIdle = window.requestIdleCallback(run, { timeout: WARM_TIMEOUT_MS });

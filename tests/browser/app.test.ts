@@ -341,6 +341,50 @@ describe('starting in two stages (main.ts: firstFramesSvg)', () => {
     for (const t of ts) expect(isInk(glPixelAt(gl, app.view, g, t)), `GL view at t=${t}`).toBe(true);
   });
 
+  it('the idle warm-up is sent to the GPU at once (a fence and a flush), and gl-warmed waits for the fence', async () => {
+    performance.clearMarks('hermite:gl-warmed');
+    const boot = mountBoot({ firstFramesSvg: true });
+    const a = finishApp(boot);
+    app = a;
+    const gl = a.gl;
+    if (!gl) throw new Error('no WebGL2');
+    // The order of the calls that matter, and a fence held unsignalled for its first 5 polls.
+    const calls: string[] = [];
+    let fence: WebGLSync | null = null;
+    let polls = 0;
+    const fenceSync = gl.fenceSync.bind(gl);
+    const flush = gl.flush.bind(gl);
+    const status = gl.getSyncParameter.bind(gl);
+    const drawArrays = gl.drawArrays.bind(gl);
+    gl.fenceSync = (c, f) => {
+      const made = fenceSync(c, f);
+      // the stand-in's fences come while it shows; the warm-up's after it has gone
+      if (!fence && !a.warming) fence = made;
+      calls.push('fence');
+      return made;
+    };
+    gl.flush = () => {
+      calls.push('flush');
+      flush();
+    };
+    gl.drawArrays = (m, first, n) => {
+      if (calls.at(-1) !== 'draw') calls.push('draw');
+      drawArrays(m, first, n);
+    };
+    gl.getSyncParameter = (s, p) => {
+      if (s !== fence || p !== gl.SYNC_STATUS) return status(s, p);
+      polls++;
+      return polls <= 5 ? gl.UNSIGNALED : status(s, p);
+    };
+    const warmed = () => performance.getEntriesByName('hermite:gl-warmed').length > 0;
+    await until(() => polls > 0, 10_000, 'the warm-up');
+    // the warm-up's draws, then at once its fence and a flush, in one task
+    expect(calls.join(' ')).toMatch(/draw fence flush$/);
+    expect(warmed(), 'no mark while the GPU has not run it').toBe(false);
+    await until(warmed, 5_000, 'the gl-warmed mark');
+    expect(polls, 'the mark came once the fence signalled').toBeGreaterThan(5);
+  });
+
   it('a GL view that cannot start: Canvas 2D replaces the stand-in in the same task, and the note says why', async () => {
     const boot = mountBoot({ firstFramesSvg: true });
     const proto = HTMLCanvasElement.prototype;
