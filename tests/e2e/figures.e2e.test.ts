@@ -107,6 +107,23 @@ describe('figures', () => {
     await page.context().close();
   });
 
+  it('without a clipboard, Copy TikZ shows its text in a named box; until then no stray "Text to copy" is read out', async () => {
+    const page = await openApp(e);
+    const session = page.getByRole('complementary', { name: 'Lecture panels' });
+    expect(await session.ariaSnapshot()).not.toContain('Text to copy');
+    await page.evaluate(() => {
+      Object.defineProperty(navigator, 'clipboard', {
+        value: { writeText: () => Promise.reject(new Error('no clipboard')) },
+      });
+    });
+    await (await exportItem(page, 'copy-tikz')).click();
+    const box = page.getByRole('textbox', { name: 'Text to copy' });
+    await box.waitFor();
+    expect(await box.inputValue()).toContain('\\begin{tikzpicture}');
+    expect(await page.textContent('#notice')).toContain('select and copy it from the box below');
+    await page.context().close();
+  });
+
   it('Print step prints one page: the step title, its equations and the curve as SVG; no chrome', async () => {
     const page = await openApp(e, '#step=3');
     expect((await appState(page)).step).toBe(3);
