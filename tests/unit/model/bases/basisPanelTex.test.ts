@@ -5,13 +5,7 @@
 import { describe, expect, it } from 'vitest';
 import { HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { ratOf } from '../../../../src/math/rational';
-import {
-  type BasisChoice,
-  cardinalChoice,
-  choiceExact,
-  customChoice,
-  REGISTERED_CHOICES,
-} from '../../../../src/model/bases/basisChoice';
+import { choiceExact } from '../../../../src/model/bases/basisChoice';
 import { FORM_IDS } from '../../../../src/model/bases/basisForms';
 import {
   basisCoefficientsSpeech,
@@ -33,49 +27,12 @@ import {
 } from '../../../../src/model/bases/basisPanelTex';
 import { CONVENTIONS, type Convention, conventionMatrix } from '../../../../src/model/bases/basisTex';
 import { coefficientsSpeech, matrixFormSpeech } from '../../../../src/model/lessons/lectureSpeech';
-import {
-  coefficientsTex,
-  type LectureTex,
-  matrixFormTex,
-  type SlotValue,
-} from '../../../../src/model/lessons/lectureTex';
-import { quantityKey, type Speech, speakLine, speechQuantities } from '../../../../src/model/lessons/speechWords';
-import { defaultScene, type Scene } from '../../../../src/model/state/scene';
-import { withBasis } from '../../../../src/model/state/sceneBasis';
-import { initialState } from '../../../../src/model/state/store';
+import { coefficientsTex, matrixFormTex } from '../../../../src/model/lessons/lectureTex';
+import { speechQuantities } from '../../../../src/model/lessons/speechWords';
+import { ALL, cardinal, choice, inBasis, spoken, texQuantities, typed } from './basisFixtures';
 
-const choice = (id: string): BasisChoice => {
-  const c = REGISTERED_CHOICES.find((b) => b.id === id);
-  if (!c) throw new Error(id);
-  return c;
-};
-const inBasis = (b: BasisChoice): Scene => {
-  const r = withBasis(defaultScene(), b, 'curve');
-  if (!r.ok) throw new Error(r.errors.join(' '));
-  return r.value;
-};
-const texQuantities = (tex: LectureTex) =>
-  new Set(tex.slots.filter((s) => s.digits >= 0).map((s) => quantityKey(s.value, s.digits)));
-const spoken = (speech: Speech, scene: Scene) => {
-  const state = initialState(scene);
-  const valueAt = (v: SlotValue) => (v.kind === 'live' ? v.read(state) : -0.5);
-  return speech.lines.map((l) => speakLine(l, valueAt)).join('. ');
-};
 const bspline = choice('bspline');
 const bezier = choice('bezier');
-const typed = (() => {
-  const r = customChoice(
-    [2, -2, 1, 1, -3, 3, -2, -1, 0, 0, 1, 0, 1, 0, 0, 1].map((n) => ratOf(n) ?? { num: 0n, den: 1n }),
-  );
-  if (!r.ok) throw new Error(r.errors.join(' '));
-  return r.value;
-})();
-const cardinal = (() => {
-  const r = cardinalChoice(ratOf(1, 3) ?? { num: 0n, den: 1n });
-  if (!r.ok) throw new Error(r.errors.join(' '));
-  return r.value;
-})();
-const ALL: BasisChoice[] = [...REGISTERED_CHOICES, typed, cardinal];
 
 describe('basis panels (TeX in the active basis, exact, with live slots)', () => {
   it('is the lecture’s own panel for Hermite in the lecture’s convention (today’s look, unchanged)', () => {

@@ -1,54 +1,14 @@
 /** Basis slots (basisSlots.ts): the live numbers of the basis panels, the same curve in every form. */
 import { describe, it } from 'vitest';
 import { bezierControlPoints, curvePoint, HERMITE_MATRIX } from '../../../../src/math/hermite';
-import { ratOf } from '../../../../src/math/rational';
-import {
-  type BasisChoice,
-  cardinalChoice,
-  customChoice,
-  REGISTERED_CHOICES,
-} from '../../../../src/model/bases/basisChoice';
 import { FORM_IDS } from '../../../../src/model/bases/basisForms';
 import { activeBasisValues, formValues, rowSlot } from '../../../../src/model/bases/basisSlots';
-import type { LectureTex, SlotValue } from '../../../../src/model/lessons/lectureTex';
-import { quantityKey, type Speech, speakLine } from '../../../../src/model/lessons/speechWords';
-import { defaultScene, type Scene, sceneRows, sceneSegment, sceneT } from '../../../../src/model/state/scene';
-import { withBasis } from '../../../../src/model/state/sceneBasis';
+import { defaultScene, sceneRows, sceneSegment, sceneT } from '../../../../src/model/state/scene';
 import { initialState } from '../../../../src/model/state/store';
 import { expectClosePoint } from '../../helpers';
+import { ALL, choice, inBasis } from './basisFixtures';
 
-const choice = (id: string): BasisChoice => {
-  const c = REGISTERED_CHOICES.find((b) => b.id === id);
-  if (!c) throw new Error(id);
-  return c;
-};
-const inBasis = (b: BasisChoice): Scene => {
-  const r = withBasis(defaultScene(), b, 'curve');
-  if (!r.ok) throw new Error(r.errors.join(' '));
-  return r.value;
-};
-const _texQuantities = (tex: LectureTex) =>
-  new Set(tex.slots.filter((s) => s.digits >= 0).map((s) => quantityKey(s.value, s.digits)));
-const _spoken = (speech: Speech, scene: Scene) => {
-  const state = initialState(scene);
-  const valueAt = (v: SlotValue) => (v.kind === 'live' ? v.read(state) : -0.5);
-  return speech.lines.map((l) => speakLine(l, valueAt)).join('. ');
-};
-const _bspline = choice('bspline');
 const bezier = choice('bezier');
-const typed = (() => {
-  const r = customChoice(
-    [2, -2, 1, 1, -3, 3, -2, -1, 0, 0, 1, 0, 1, 0, 0, 1].map((n) => ratOf(n) ?? { num: 0n, den: 1n }),
-  );
-  if (!r.ok) throw new Error(r.errors.join(' '));
-  return r.value;
-})();
-const cardinal = (() => {
-  const r = cardinalChoice(ratOf(1, 3) ?? { num: 0n, den: 1n });
-  if (!r.ok) throw new Error(r.errors.join(' '));
-  return r.value;
-})();
-const ALL: BasisChoice[] = [...REGISTERED_CHOICES, typed, cardinal];
 
 describe('basis slots (the live numbers, memoised)', () => {
   it('reads the segment’s rows in the active basis, and the same curve', () => {
