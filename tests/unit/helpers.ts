@@ -24,3 +24,18 @@ export const arbGeometry: fc.Arbitrary<Geometry> = fc.record({
 });
 /** Arbitrary t in [0, 1]. */
 export const arbT = fc.double({ min: 0, max: 1, noNaN: true });
+
+/** Four knots of a wave through y = 0, ±0.8 with zero tangents and C1 joins: the figure tests' spline. */
+export const WAVE_KNOTS = (
+  [
+    [-1.5, 0],
+    [-0.5, 0.8],
+    [0.5, -0.8],
+    [1.5, 0],
+  ] as const
+).map(([x, y]) => ({ p: [x, y] as Vec2, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+
+/** For `segments[0] ?? noSegment()`: a curve the test made always has a segment, so this never runs. */
+export function noSegment(): never {
+  throw new Error('the curve has no segment');
+}

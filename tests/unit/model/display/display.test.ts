@@ -22,7 +22,7 @@ import { MAX_KNOTS, segments, splineOf } from '../../../../src/model/spline/spli
 import type { AppState } from '../../../../src/model/state/intents';
 import { defaultScene, lectureScene, sceneSegment, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
-import { arbGeometry, arbT, expectClosePoint } from '../../helpers';
+import { arbGeometry, arbT, expectClosePoint, WAVE_KNOTS } from '../../helpers';
 
 /** The state after the lecture's step `step` (the store decides the step's mode). */
 function atStep(step: number, extra: Partial<AppState> = {}): AppState {
@@ -121,13 +121,7 @@ describe('display list', () => {
   });
 
   it('the curve is the whole spline: its segments, its closure and mode', () => {
-    const points: [number, number][] = [
-      [-1.5, 0],
-      [-0.5, 0.8],
-      [0.5, -0.8],
-      [1.5, 0],
-    ];
-    const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+    const knots = WAVE_KNOTS;
     for (const closed of [false, true])
       for (const mode of ['hermite', 'linear'] as const) {
         const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0 }, closed);

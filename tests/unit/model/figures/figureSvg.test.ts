@@ -10,7 +10,7 @@ import { splineOf } from '../../../../src/model/spline/spline';
 import type { AppState } from '../../../../src/model/state/intents';
 import { defaultScene, sceneSegment, sceneWithGeometry, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
-import { arbGeometry, expectClosePoint } from '../../helpers';
+import { arbGeometry, expectClosePoint, noSegment, WAVE_KNOTS } from '../../helpers';
 import { checkXml, unescapeXml, type XmlElement } from '../../xmlCheck';
 
 const view = fitView(WORLD_FRAME, 960, 640, 2);
@@ -69,7 +69,7 @@ describe('sceneSvg', () => {
         expect(segs).toHaveLength(1);
         const curve = list.curves[0];
         if (!curve) throw new Error('no curve');
-        const expected = bezierFromBasis(curve.segments[0] ?? arbitrary(), curve.basis);
+        const expected = bezierFromBasis(curve.segments[0] ?? noSegment(), curve.basis);
         for (const [k, p] of toWorld(v, segs[0] ?? []).entries())
           expectClosePoint(
             p,
@@ -114,7 +114,7 @@ describe('sceneSvg', () => {
     expect(dashed).toHaveLength(1);
     const segs = segments(dashed[0]?.attrs.d ?? '');
     expect(segs).toHaveLength(target.dashes);
-    const ctrl = bezierFromBasis(target.segments[0] ?? arbitrary(), target.basis);
+    const ctrl = bezierFromBasis(target.segments[0] ?? noSegment(), target.basis);
     const piece = bezierPiece(ctrl, 5 / target.dashes, 5.6 / target.dashes, new Float64Array(8));
     toWorld(view, segs[5] ?? []).forEach((p, k) => {
       expectClosePoint(p, [piece[2 * k] ?? 0, piece[2 * k + 1] ?? 0]);
@@ -169,19 +169,8 @@ describe('sceneSvg', () => {
   });
 });
 
-/** A stand-in geometry, only for the type checker: the curves above always have a segment. */
-function arbitrary(): never {
-  throw new Error('the curve has no segment');
-}
-
 describe('sceneSvg of a spline', () => {
-  const points: [number, number][] = [
-    [-1.5, 0],
-    [-0.5, 0.8],
-    [0.5, -0.8],
-    [1.5, 0],
-  ];
-  const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+  const knots = WAVE_KNOTS;
   for (const closed of [false, true])
     for (const mode of ['hermite', 'linear'] as const)
       it(`${closed ? 'closed' : 'open'}, ${mode}: one path, one exact C per segment${closed ? ', closed with Z' : ''}`, () => {

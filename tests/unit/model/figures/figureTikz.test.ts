@@ -10,7 +10,7 @@ import { splineOf } from '../../../../src/model/spline/spline';
 import type { AppState } from '../../../../src/model/state/intents';
 import { defaultScene, sceneWithGeometry, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
-import { arbGeometry } from '../../helpers';
+import { arbGeometry, noSegment, WAVE_KNOTS } from '../../helpers';
 
 const view = fitView(WORLD_FRAME, 960, 640, 2);
 
@@ -85,7 +85,7 @@ describe('sceneTikz', () => {
         expect(solid[0]?.segs).toHaveLength(1);
         const curve = list.curves[0];
         if (!curve) throw new Error('no curve');
-        const b = bezierFromBasis(curve.segments[0] ?? arbitrary(), curve.basis);
+        const b = bezierFromBasis(curve.segments[0] ?? noSegment(), curve.basis);
         const got = solid[0]?.segs[0] ?? [];
         for (let i = 0; i < 4; i++) {
           const [x, y] = toCm(v, b[2 * i] ?? 0, b[2 * i + 1] ?? 0);
@@ -140,19 +140,8 @@ describe('sceneTikz', () => {
   });
 });
 
-/** A stand-in geometry, only for the type checker: the curves above always have a segment. */
-function arbitrary(): never {
-  throw new Error('the curve has no segment');
-}
-
 describe('sceneTikz of a spline', () => {
-  const points: [number, number][] = [
-    [-1.5, 0],
-    [-0.5, 0.8],
-    [0.5, -0.8],
-    [1.5, 0],
-  ];
-  const knots = points.map((p) => ({ p, in: [0, 0] as const, out: [0, 0] as const, join: 'C1' as const }));
+  const knots = WAVE_KNOTS;
   for (const closed of [false, true])
     it(`${closed ? 'closed' : 'open'}: one \\draw, one exact .. controls .. per segment${closed ? ', -- cycle' : ''}`, () => {
       const made = splineOf(knots, { kind: 'natural' }, closed);
