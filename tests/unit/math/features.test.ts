@@ -38,24 +38,31 @@ describe('roots', () => {
   });
 });
 
+/** t₀ and the vectors a, b of `cuspAt(t₀, a, b)`: a curve with p′(t₀) = 0. */
+const ONE_CUSP = [
+  coord(0.05, 0.95),
+  fc.tuple(coord(-20, 20), coord(-20, 20)),
+  fc.tuple(coord(-20, 20), coord(-20, 20)),
+] as const;
+
+/** Keep the cases whose p′ has its one zero at t₀ in [0, 1] and p″(t₀) well away from 0. */
+function oneCuspOnly(a: readonly [number, number], b: readonly [number, number]): void {
+  const na = Math.hypot(...a);
+  const nb = Math.hypot(...b);
+  fc.pre(nb > 0.05 * na && nb > 1e-3);
+  // b ∥ a gives p′ a second zero at t₀ − |b|/|a| (a second cusp): keep it off [0, 1].
+  fc.pre(Math.abs(a[0] * b[1] - a[1] * b[0]) > 0.05 * na * nb || nb > 2 * na);
+}
+
 describe('cusps', () => {
   it('a curve built with p′(t₀) = 0 (and p″(t₀) ≠ 0) reports a cusp at t₀', () => {
     fc.assert(
-      fc.property(
-        coord(0.05, 0.95),
-        fc.tuple(coord(-20, 20), coord(-20, 20)),
-        fc.tuple(coord(-20, 20), coord(-20, 20)),
-        (t0, a, b) => {
-          const na = Math.hypot(...a);
-          const nb = Math.hypot(...b);
-          fc.pre(nb > 0.05 * na && nb > 1e-3);
-          // b ∥ a gives p′ a second zero at t₀ − |b|/|a| (a second cusp): keep it off [0, 1].
-          fc.pre(Math.abs(a[0] * b[1] - a[1] * b[0]) > 0.05 * na * nb || nb > 2 * na);
-          const found = cuspsOf(arcLengthOf(cuspAt(t0, a, b), H));
-          expect(found).toHaveLength(1);
-          expect(Math.abs((found[0] ?? -1) - t0)).toBeLessThan(1e-6);
-        },
-      ),
+      fc.property(...ONE_CUSP, (t0, a, b) => {
+        oneCuspOnly(a, b);
+        const found = cuspsOf(arcLengthOf(cuspAt(t0, a, b), H));
+        expect(found).toHaveLength(1);
+        expect(Math.abs((found[0] ?? -1) - t0)).toBeLessThan(1e-6);
+      }),
       { numRuns: 300 },
     );
   });
@@ -63,32 +70,24 @@ describe('cusps', () => {
   it('a curve built with p′(t₀) = 0 lists exactly one feature at t₀, the cusp, and no extremum that is part of it', () => {
     let checked = 0;
     fc.assert(
-      fc.property(
-        coord(0.05, 0.95),
-        fc.tuple(coord(-20, 20), coord(-20, 20)),
-        fc.tuple(coord(-20, 20), coord(-20, 20)),
-        (t0, a, b) => {
-          const na = Math.hypot(...a);
-          const nb = Math.hypot(...b);
-          fc.pre(nb > 0.05 * na && nb > 1e-3);
-          fc.pre(Math.abs(a[0] * b[1] - a[1] * b[0]) > 0.05 * na * nb || nb > 2 * na);
-          const arc = arcLengthOf(cuspAt(t0, a, b), H);
-          const features = segmentFeatures(cuspAt(t0, a, b), H, arc);
-          // At t₀ (x′ = y′ = 0 there): the cusp alone.
-          const near = features.filter((f) => Math.abs(f.t - t0) < 1e-3 || Math.abs((f.t2 ?? -1) - t0) < 1e-3);
-          expect(near.map((f) => f.kind)).toEqual(['cusp']);
-          // An extremum listed is a place of its own: between it and t₀ the point goes faster than
-          // the cusp tolerance somewhere (sampled here, independently of the root finding).
-          const slow = CUSP_TOLERANCE * arc.length;
-          for (const f of features) {
-            if (f.kind !== 'x-extremum' && f.kind !== 'y-extremum') continue;
-            let fastest = 0;
-            for (let k = 0; k <= 400; k++) fastest = Math.max(fastest, speedAt(arc.d, t0 + ((f.t - t0) * k) / 400));
-            expect(fastest, `${f.kind} at ${f.t}`).toBeGreaterThan(slow);
-            checked++;
-          }
-        },
-      ),
+      fc.property(...ONE_CUSP, (t0, a, b) => {
+        oneCuspOnly(a, b);
+        const arc = arcLengthOf(cuspAt(t0, a, b), H);
+        const features = segmentFeatures(cuspAt(t0, a, b), H, arc);
+        // At t₀ (x′ = y′ = 0 there): the cusp alone.
+        const near = features.filter((f) => Math.abs(f.t - t0) < 1e-3 || Math.abs((f.t2 ?? -1) - t0) < 1e-3);
+        expect(near.map((f) => f.kind)).toEqual(['cusp']);
+        // An extremum listed is a place of its own: between it and t₀ the point goes faster than
+        // the cusp tolerance somewhere (sampled here, independently of the root finding).
+        const slow = CUSP_TOLERANCE * arc.length;
+        for (const f of features) {
+          if (f.kind !== 'x-extremum' && f.kind !== 'y-extremum') continue;
+          let fastest = 0;
+          for (let k = 0; k <= 400; k++) fastest = Math.max(fastest, speedAt(arc.d, t0 + ((f.t - t0) * k) / 400));
+          expect(fastest, `${f.kind} at ${f.t}`).toBeGreaterThan(slow);
+          checked++;
+        }
+      }),
       { numRuns: 300 },
     );
     // The property saw extrema of their own too, not only curves whose extrema were all the cusp.
