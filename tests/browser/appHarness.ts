@@ -22,3 +22,45 @@ export function mountBoot(options: AppOptions = {}): AppBoot {
   document.body.replaceChildren(...nodes.map((n) => document.adoptNode(n)));
   return bootApp(findElements(document), options);
 }
+
+/** Frames until the layout settled (the plots' first sizes, the observers' first reports). */
+export async function settleApp(app: App): Promise<void> {
+  for (let i = 0; i < 6; i++) {
+    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 30)));
+    app.drawNow();
+  }
+}
+
+/**
+ * The drawing calls (drawImage, stroke, fill, putImageData) made on each of the page canvases
+ * `ids` while `run` runs.
+ */
+export function drawCallsOn<Id extends string>(ids: readonly Id[], run: () => void): Record<Id, number> {
+  const proto = CanvasRenderingContext2D.prototype;
+  const saved = {
+    drawImage: proto.drawImage,
+    stroke: proto.stroke,
+    fill: proto.fill,
+    putImageData: proto.putImageData,
+  };
+  const n = Object.fromEntries(ids.map((id) => [id, 0])) as Record<Id, number>;
+  const counted = new Set<string>(ids);
+  for (const key of Object.keys(saved) as (keyof typeof saved)[]) {
+    const original = saved[key];
+    Object.defineProperty(proto, key, {
+      configurable: true,
+      writable: true,
+      value(this: CanvasRenderingContext2D, ...a: unknown[]) {
+        const id = this.canvas.id;
+        if (counted.has(id)) n[id as Id]++;
+        return Reflect.apply(original, this, a);
+      },
+    });
+  }
+  try {
+    run();
+  } finally {
+    Object.assign(proto, saved);
+  }
+  return n;
+}

@@ -7,7 +7,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../../../src/app/compose';
 import { stepNumber } from '../../../../src/model/lessons/lecture';
-import { mountApp } from '../../../browser/appHarness';
+import { drawCallsOn, mountApp, settleApp as settle } from '../../../browser/appHarness';
 
 afterEach(() => {
   document.body.replaceChildren();
@@ -15,42 +15,7 @@ afterEach(() => {
 
 const PLOTS = ['hodograph-plot', 'speed-plot', 'kappa-plot'] as const;
 
-async function settle(app: App): Promise<void> {
-  for (let i = 0; i < 6; i++) {
-    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 30)));
-    app.drawNow();
-  }
-}
-
-/** Draw calls on each plot's page canvas while `run` runs. */
-function drawsPerPlot(run: () => void): Record<(typeof PLOTS)[number], number> {
-  const proto = CanvasRenderingContext2D.prototype;
-  const saved = {
-    drawImage: proto.drawImage,
-    stroke: proto.stroke,
-    fill: proto.fill,
-    putImageData: proto.putImageData,
-  };
-  const n = { 'hodograph-plot': 0, 'speed-plot': 0, 'kappa-plot': 0 };
-  for (const key of Object.keys(saved) as (keyof typeof saved)[]) {
-    const original = saved[key];
-    Object.defineProperty(proto, key, {
-      configurable: true,
-      writable: true,
-      value(this: CanvasRenderingContext2D, ...a: unknown[]) {
-        const id = this.canvas.id;
-        if (id === 'hodograph-plot' || id === 'speed-plot' || id === 'kappa-plot') n[id]++;
-        return Reflect.apply(original, this, a);
-      },
-    });
-  }
-  try {
-    run();
-  } finally {
-    Object.assign(proto, saved);
-  }
-  return n;
-}
+const drawsPerPlot = (run: () => void) => drawCallsOn(PLOTS, run);
 
 const scrub = (app: App) => {
   for (let i = 1; i <= 5; i++) {

@@ -6,13 +6,13 @@
  */
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../../../src/app/compose';
-import { mountApp } from '../../../browser/appHarness';
+import { drawCallsOn, mountApp, settleApp as settle } from '../../../browser/appHarness';
 
 afterEach(() => {
   document.body.replaceChildren();
 });
 
-const PLOTS = ['hodograph-plot', 'speed-plot', 'kappa-plot'];
+const PLOTS = ['hodograph-plot', 'speed-plot', 'kappa-plot'] as const;
 const TEXTS = [
   'deriv-speed',
   'deriv-s',
@@ -26,14 +26,6 @@ const TEXTS = [
   'kappa-text',
 ];
 
-/** Frames until the layout settled (the plots' first sizes, the observers' first reports). */
-async function settle(app: App): Promise<void> {
-  for (let i = 0; i < 6; i++) {
-    await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 30)));
-    app.drawNow();
-  }
-}
-
 /** Past the spoken twins' throttle (speechThrottle.ts), and the frame their held-back write asks for. */
 async function landed(app: App): Promise<void> {
   await new Promise((r) => setTimeout(r, 700));
@@ -42,32 +34,8 @@ async function landed(app: App): Promise<void> {
 
 /** Draw calls on the three plots' page canvases while `run` runs. */
 function plotDraws(run: () => void): number {
-  const proto = CanvasRenderingContext2D.prototype;
-  const saved = {
-    drawImage: proto.drawImage,
-    stroke: proto.stroke,
-    fill: proto.fill,
-    putImageData: proto.putImageData,
-  };
-  let n = 0;
-  const ours = (c: CanvasRenderingContext2D) => PLOTS.includes(c.canvas.id);
-  for (const key of Object.keys(saved) as (keyof typeof saved)[]) {
-    const original = saved[key];
-    Object.defineProperty(proto, key, {
-      configurable: true,
-      writable: true,
-      value(this: CanvasRenderingContext2D, ...a: unknown[]) {
-        if (ours(this)) n++;
-        return Reflect.apply(original, this, a);
-      },
-    });
-  }
-  try {
-    run();
-  } finally {
-    Object.assign(proto, saved);
-  }
-  return n;
+  const n = drawCallsOn(PLOTS, run);
+  return PLOTS.reduce((sum, id) => sum + n[id], 0);
 }
 
 /** How many frames the derivatives panel did work in while `run` runs. */
