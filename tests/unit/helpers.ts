@@ -2,6 +2,7 @@ import fc from 'fast-check';
 import { expect } from 'vitest';
 import type { Geometry } from '../../src/math/hermite';
 import type { Vec2 } from '../../src/math/vec';
+import { lectureScene } from '../../src/model/state/scene';
 
 /** Assert two points agree within `tol` on both coordinates, with a readable failure. */
 export function expectClosePoint(actual: Vec2, expected: Vec2, tol = 1e-9): void {
@@ -39,3 +40,15 @@ export const WAVE_KNOTS = (
 export function noSegment(): never {
   throw new Error('the curve has no segment');
 }
+
+/** A number in ±1e6 with at most six decimals (what a link or a file writes back exactly). */
+const storedCoord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
+const storedPoint = fc.tuple(storedCoord, storedCoord);
+/** Arbitrary lecture scenes whose numbers survive a link or a scene file exactly. */
+export const arbStoredScene = fc
+  .record({
+    geometry: fc.record({ p0: storedPoint, p1: storedPoint, dp0: storedPoint, dp1: storedPoint }),
+    t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
+    mode: fc.constantFrom('linear' as const, 'hermite' as const),
+  })
+  .map((r) => lectureScene(r.geometry, r.t, r.mode));

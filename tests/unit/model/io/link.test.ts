@@ -32,6 +32,7 @@ import type { Knot, Spline } from '../../../../src/model/spline/spline';
 import { defaultScene, lectureScene, sceneSegment, sceneT, sceneWithGeometry } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
 import { applyLink } from '../../../../src/ui/session/session';
+import { arbStoredScene } from '../../helpers';
 
 describe('the README grammar', () => {
   const RUNS = { numRuns: 2000 };
@@ -418,15 +419,7 @@ describe('renderer key', () => {
 });
 
 describe('hostile links', () => {
-  const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
-  const point = fc.tuple(coord, coord);
-  const arbScene = fc
-    .record({
-      geometry: fc.record({ p0: point, p1: point, dp0: point, dp1: point }),
-      t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
-      mode: fc.constantFrom('linear' as const, 'hermite' as const),
-    })
-    .map((r) => lectureScene(r.geometry, r.t, r.mode));
+  const arbScene = arbStoredScene;
   const arbLink: fc.Arbitrary<LinkState> = fc.record({
     scene: arbScene,
     step: fc.integer({ min: 0, max: LECTURE_LENGTH }),

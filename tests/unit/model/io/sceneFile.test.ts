@@ -2,17 +2,10 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { fileTooLarge, MAX_FILE_BYTES, sceneFromJson, sceneToJson } from '../../../../src/model/io/sceneFile';
-import { defaultScene, lectureScene } from '../../../../src/model/state/scene';
+import { defaultScene } from '../../../../src/model/state/scene';
+import { arbStoredScene } from '../../helpers';
 
-const coord = fc.double({ min: -1e6, max: 1e6, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0);
-const point = fc.tuple(coord, coord);
-const arbScene = fc
-  .record({
-    geometry: fc.record({ p0: point, p1: point, dp0: point, dp1: point }),
-    t: fc.double({ min: 0, max: 1, noNaN: true }).map((v) => Math.round(v * 1e6) / 1e6 || 0),
-    mode: fc.constantFrom('linear' as const, 'hermite' as const),
-  })
-  .map((r) => lectureScene(r.geometry, r.t, r.mode));
+const arbScene = arbStoredScene;
 const RUNS = { numRuns: 10_000 };
 
 /** A version-1 file as the app wrote them before splines: the lecture's one segment. */
