@@ -13,6 +13,13 @@
  * MAX_LAYER_MARKS marks or over a quarter of the canvas draws whole instead. A split starts on the
  * second consecutive frame that moves only marks, so a single change of t still draws whole.
  *
+ * A refused split is not tried again on the next frames: Play along a 1 000-knot spline moves
+ * p(u) through hundreds of knot marks, so every try refused, and each try measured all 3 000
+ * marks and checked each joining mark against every later one (~2.5 million distances; Play's
+ * p95 tripled, docs/performance.md, "Play along 1 000 segments"). A try now stops as soon as the
+ * layer is over MAX_LAYER_MARKS, and after a refusal the split draws whole without comparing
+ * anything for RETRY_FRAMES frames, doubling with each refusal in a row up to MAX_RETRY_FRAMES.
+ *
  * Pure: no DOM. Allocation convention: the base's arrays grow to the largest list seen, then
  * are reused; `split` allocates nothing.
  */
@@ -26,6 +33,9 @@ const BOX_PAD_CSS = 1.5;
 /** The most marks the layer takes, and the largest share of the canvas it covers (else: draw whole). */
 const MAX_LAYER_MARKS = 32;
 const MAX_LAYER_SHARE = 0.25;
+/** Frames a refused split waits before it is tried again, and the most that doubles to. */
+const RETRY_FRAMES = 2;
+const MAX_RETRY_FRAMES = 64;
 /** Floats per capsule: ax, ay, bx, by, radius. */
 const CAPSULE = 5;
 /** Numbers compared frame to frame besides the identities (grid, curves, dots, overlays). */
@@ -48,6 +58,8 @@ export interface MarkSplit {
   readonly box: Float64Array;
   /** The next split draws whole and starts over (an export, a new renderer, a pause). */
   reset(): void;
+  /** Splits tried that compared the list's marks with the canvas's (tests count them). */
+  readonly tries: number;
 }
 
 /** Create a split (one per canvas). */
@@ -63,6 +75,9 @@ export function createMarkSplit(): MarkSplit {
   let on = false;
   let streak = 0; // consecutive frames that moved only marks
   let heldCount = -1; // marks the canvas holds (−1: unknown, draw whole)
+  let refused = 0; // refusals in a row (too many marks, too large a box)
+  let wait = 0; // frames left before a refused split is tried again
+  let tries = 0;
   const box = new Float64Array(4);
   const mine = new Float64Array(CAPSULE);
   const seen = new Float64Array(SEEN_NUMBERS).fill(Number.NaN);
@@ -207,10 +222,18 @@ export function createMarkSplit(): MarkSplit {
     split(list, v) {
       view = v;
       const n = list.markCount;
-      if (!sameParts(list, v) || n !== heldCount || of !== list) {
+      const same = sameParts(list, v);
+      if (!same) refused = wait = 0; // another scene: its marks may well fit the layer
+      if (!same || n !== heldCount || of !== list) {
         streak = 0;
         return whole(list);
       }
+      if (wait > 0) {
+        // Drawn whole as the list is; the canvas's copy is stale, so the next try starts whole.
+        if (--wait === 0) heldCount = -1;
+        return list;
+      }
+      tries++;
       // The moving marks: those moving already, and those that differ from what the canvas holds
       // (marked 2 until the split is taken).
       let c = 0;
@@ -237,7 +260,9 @@ export function createMarkSplit(): MarkSplit {
       box[0] = box[1] = Number.POSITIVE_INFINITY;
       box[2] = box[3] = Number.NEGATIVE_INFINITY;
       c = 0;
-      for (let m = 0; m < n; m++) {
+      let layered = 0; // marks in the layer so far: the moving ones and those that joined
+      for (let i = 0; i < n; i++) if (isMoving[i]) layered++;
+      for (let m = 0; m < n && layered <= MAX_LAYER_MARKS; m++) {
         if (!isMoving[m]) continue;
         moving[c++] = m;
         capsuleOf(list.marks, m, mine, 0);
@@ -255,6 +280,7 @@ export function createMarkSplit(): MarkSplit {
           const cy = capsules[o + 1] ?? 0;
           if (segmentDistance(ax, ay, bx, by, cx, cy, capsules[o + 2] ?? 0, capsules[o + 3] ?? 0) < r + ri) {
             isMoving[i] = 2;
+            if (++layered > MAX_LAYER_MARKS) break;
           }
         }
         box[0] = Math.min(box[0] ?? 0, ax - r, bx - r);
@@ -264,8 +290,10 @@ export function createMarkSplit(): MarkSplit {
       }
       // A layer of many marks, or over much of the canvas, is no cheaper than drawing whole.
       const area = Math.max(0, (box[2] ?? 0) - (box[0] ?? 0)) * Math.max(0, (box[3] ?? 0) - (box[1] ?? 0));
-      if (c > MAX_LAYER_MARKS || area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight) {
+      if (layered > MAX_LAYER_MARKS || area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight) {
         streak = 0;
+        wait = Math.min(MAX_RETRY_FRAMES, RETRY_FRAMES * 2 ** refused);
+        refused = Math.min(refused + 1, 16);
         return whole(list);
       }
       const b = base;
@@ -280,6 +308,7 @@ export function createMarkSplit(): MarkSplit {
       }
       count = c;
       on = true;
+      refused = 0;
       b.curveCount = list.curveCount;
       b.markCount = n;
       return b;
@@ -294,7 +323,11 @@ export function createMarkSplit(): MarkSplit {
       return count;
     },
     box,
+    get tries() {
+      return tries;
+    },
     reset() {
+      refused = wait = 0;
       on = false;
       count = 0;
       streak = 0;

@@ -6,8 +6,10 @@
  */
 import { describe, expect, it } from 'vitest';
 import { fitView } from '../../../src/math/space';
+import { HERMITE_CHOICE } from '../../../src/model/bases/basisChoice';
 import { createDisplayList, type DisplayList, fillDisplayList, MARK_FLOATS } from '../../../src/model/display/display';
 import { MARK_FIELD } from '../../../src/model/display/displayMarks';
+import { splineOf } from '../../../src/model/spline/spline';
 import type { AppState } from '../../../src/model/state/intents';
 import { defaultScene, WORLD_FRAME } from '../../../src/model/state/scene';
 import { initialState, reduce } from '../../../src/model/state/store';
@@ -58,6 +60,38 @@ describe('the moving marks’ split', () => {
     expect(split.on).toBe(true);
     // Near t = 1 p(t) sits on p1's disc and p′(t) on the arrow p′1: more than the two move layers.
     expect(split.count).toBeGreaterThan(2);
+  });
+
+  it('Play along 1 000 knots: the refused split is tried again rarely, not every frame', () => {
+    // The bench's Play scene (scripts/bench-spline.mjs splineScene): p(u) runs through the knots'
+    // marks, so the layer would take hundreds of them and every try is refused.
+    const knots = Array.from({ length: 1000 }, (_, i) => ({
+      p: [-2 + (4 * i) / 999, 0.4 * Math.sin(i * 0.9)] as [number, number],
+      in: [0, 0] as [number, number],
+      out: [0, 0] as [number, number],
+      join: 'C1' as const,
+    }));
+    const made = splineOf(knots, { kind: 'catmull-rom', alpha: 0.5 }, false);
+    if (!made.ok) throw new Error(made.errors.join(' '));
+    const wide = fitView({ xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 }, 1300, 760, 1);
+    let s = initialState({ spline: made.value, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
+    const list = createDisplayList();
+    const split = createMarkSplit();
+    const frames = 120;
+    for (let f = 0; f < frames; f++) {
+      s = atT(s, 0.5 + 0.05 * f);
+      expect(split.split(fillDisplayList(list, s, wide), wide), `frame ${f}`).toBe(list);
+    }
+    expect(split.on).toBe(false);
+    // Refusals in a row wait 2, 4, 8 … 64 frames: about one try in twenty frames, not one a frame.
+    expect(split.tries).toBeLessThanOrEqual(frames / 10);
+    // Another scene is tried at once: the lecture's two knots split from their third frame.
+    let lecture = atT(initialState(defaultScene()), 0.4);
+    for (const u of [0.4, 0.41, 0.42]) {
+      lecture = atT(lecture, u);
+      split.split(fillDisplayList(list, lecture, view), view);
+    }
+    expect(split.on).toBe(true);
   });
 
   it('measures segment distances', () => {
