@@ -15,7 +15,12 @@
  * Once the GL view shows, the renderer warms up while the page is idle (Renderer.warm: the
  * pipelines a spline's first frame would build, invisibly), so the frame that first draws a long
  * spline — a file import — does not build them too (docs/performance.md, the import section); a
- * `hermite:gl-warmed` performance mark says the GPU has run it.
+ * `hermite:gl-warmed` performance mark says the GPU has run it. It goes piece by piece, each
+ * piece at an idle moment once the GPU has run the last and the stage has drawn nothing for
+ * WARM_QUIET_MS: run at the first idle moment, its pipelines kept the GPU process busy for a few
+ * hundred ms just when a reload or a link followed in the same tab started the next page, whose
+ * first frame waited for them (docs/performance.md, "The first frame after the warm-up came in").
+ * While frames come (a clicker, a drag, Play) it waits, so none of them waits for it either.
  *
  * Once on Canvas 2D the app stays there, even if the GL context comes back later: a context
  * that was lost once is likely to be lost again, and switching back and forth would flicker.
@@ -100,6 +105,12 @@ export interface Stage {
 export const RESTORE_TIMEOUT_MS = 2500;
 /** Longest wait (ms) for an idle moment to warm the GL renderer in. */
 const WARM_TIMEOUT_MS = 3000;
+/**
+ * Time (ms) without a frame before a warm-up piece is sent: a page reopened within it of its
+ * last frame (a reload, a link followed) finds the GPU idle. A file import, which the warm-up is
+ * for, takes a file picker first.
+ */
+const WARM_QUIET_MS = 1500;
 
 const firstLine = (s: string) => (s.split('\n')[0] ?? s).replace(/:\s*$/, '');
 
@@ -125,9 +136,13 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
   // The idle callback (or, without requestIdleCallback, the timer) that will warm the GL renderer.
   let warmIdle = 0;
   let warmTimer = 0;
-  // The warm-up's fence and the timer that polls it.
+  // The warm-up's next piece, the fence of the last one and the timer that polls it.
+  let warmPiece = 0;
   let warmFence: WebGLSync | null = null;
   let warmPoll = 0;
+  // When the stage last drew, or the GL view showed (performance.now()): a warm-up piece waits
+  // WARM_QUIET_MS after it.
+  let lastDrawAt = 0;
   const cancelWarmUp = () => {
     if (warmIdle) window.cancelIdleCallback(warmIdle);
     clearTimeout(warmTimer);
@@ -147,27 +162,42 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     }
     gl.deleteSync(warmFence);
     warmFence = null;
-    performance.mark('hermite:gl-warmed');
+    warmPiece++;
+    whenIdle(runWarmPiece);
   };
-  /** Warm the GL renderer at the next idle moment after the stand-in has gone (see the top). */
+  /** Run `f` at the next idle moment (or, without requestIdleCallback, after a timer). */
+  const whenIdle = (f: () => void) => {
+    if (typeof window.requestIdleCallback === 'function')
+      warmIdle = window.requestIdleCallback(f, { timeout: WARM_TIMEOUT_MS });
+    else warmTimer = window.setTimeout(f, 250);
+  };
+  /** Warm-up piece `warmPiece`, or the mark once none is left (see the top). */
+  const runWarmPiece = () => {
+    warmIdle = 0;
+    warmTimer = 0;
+    if (warm) return warmUpSoon(); // the GL view's first frame is still on its way
+    const rest = WARM_QUIET_MS - (performance.now() - lastDrawAt);
+    if (rest > 1) {
+      warmTimer = window.setTimeout(() => whenIdle(runWarmPiece), rest);
+      return;
+    }
+    if (kind !== 'gl' || !gl || gl.isContextLost() || !renderer?.warm) return;
+    if (!renderer.warm(warmPiece)) {
+      performance.mark('hermite:gl-warmed');
+      return;
+    }
+    // A fence and a flush make the GPU run the piece now, while the page is idle: without them
+    // ANGLE keeps its draws queued until the next frame's readback, and that frame — the first
+    // step change, often — waits ~130 ms for the pipelines (docs/performance.md).
+    warmFence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
+    gl.flush();
+    checkWarmFence();
+  };
+  /** Warm the GL renderer from its first piece, once the stand-in has gone and the stage is quiet (see the top). */
   const warmUpSoon = () => {
     cancelWarmUp();
-    const run = () => {
-      warmIdle = 0;
-      warmTimer = 0;
-      if (warm) return warmUpSoon(); // the GL view's first frame is still on its way: that first
-      if (kind !== 'gl' || !gl || gl.isContextLost() || !renderer?.warm) return;
-      renderer.warm();
-      // A fence and a flush make the GPU run the warm-up now, while the page is idle: without
-      // them ANGLE keeps its draws queued until the next frame's readback, and that frame — the
-      // first step change, often — waits ~130 ms for the pipelines (docs/performance.md).
-      warmFence = gl.fenceSync(gl.SYNC_GPU_COMMANDS_COMPLETE, 0);
-      gl.flush();
-      checkWarmFence();
-    };
-    if (typeof window.requestIdleCallback === 'function')
-      warmIdle = window.requestIdleCallback(run, { timeout: WARM_TIMEOUT_MS });
-    else warmTimer = window.setTimeout(run, 250);
+    warmPiece = 0;
+    whenIdle(runWarmPiece);
   };
 
   const message = (text: string | null) => {
@@ -190,6 +220,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     if (!warm || !gl || !fence) return;
     if (gl.getSyncParameter(fence, gl.SYNC_STATUS) === gl.SIGNALED) {
       endWarm();
+      lastDrawAt = performance.now(); // the GL view's first frame reaches the screen now
       performance.mark('hermite:gl-view-shown');
     } else poll = window.setTimeout(checkFence, 16);
   };
@@ -322,6 +353,7 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
       return warm !== null;
     },
     draw(list, view) {
+      lastDrawAt = performance.now();
       if (!warm) return drawGl(list, view);
       warm.draw(list, view);
       drawGl(list, view);

@@ -12,10 +12,12 @@ export interface Renderer {
   draw(list: DisplayList, view: View): void;
   /**
    * Set up, while the page is idle, what a later frame would otherwise set up the first time it
-   * needs it (the GL renderer: software GL builds each pipeline at its first draw). Draws nothing
-   * that shows; optional (Canvas 2D and the stand-in have nothing to warm).
+   * needs it (the GL renderer: software GL builds each pipeline at its first draw), in pieces 0,
+   * 1, … so the GPU can run one before the next is sent; false when there is no piece `piece`
+   * (nothing was drawn). Draws nothing that shows; optional (Canvas 2D and the stand-in have
+   * nothing to warm).
    */
-  warm?(): void;
+  warm?(piece: number): boolean;
   /**
    * Did the last draw leave part of its picture for later frames (the GL renderer splits a long
    * list's first marks: render/gl/renderer.ts)? Then the caller asks for another frame, whose

@@ -341,7 +341,7 @@ describe('starting in two stages (main.ts: firstFramesSvg)', () => {
     for (const t of ts) expect(isInk(glPixelAt(gl, app.view, g, t)), `GL view at t=${t}`).toBe(true);
   });
 
-  it('the idle warm-up is sent to the GPU at once (a fence and a flush), and gl-warmed waits for the fence', async () => {
+  it('the idle warm-up waits after the view shows, then goes piece by piece, each sent at once (a fence and a flush); gl-warmed waits for the last fence', async () => {
     performance.clearMarks('hermite:gl-warmed');
     const boot = mountBoot({ firstFramesSvg: true });
     const a = finishApp(boot);
@@ -352,13 +352,14 @@ describe('starting in two stages (main.ts: firstFramesSvg)', () => {
     const calls: string[] = [];
     let fence: WebGLSync | null = null;
     let polls = 0;
+    let warmFences = 0; // the stand-in's fences come while it shows; the warm-up's pieces' after
     const fenceSync = gl.fenceSync.bind(gl);
     const flush = gl.flush.bind(gl);
     const status = gl.getSyncParameter.bind(gl);
     const drawArrays = gl.drawArrays.bind(gl);
     gl.fenceSync = (c, f) => {
       const made = fenceSync(c, f);
-      // the stand-in's fences come while it shows; the warm-up's after it has gone
+      if (!a.warming) warmFences++;
       if (!fence && !a.warming) fence = made;
       calls.push('fence');
       return made;
@@ -377,12 +378,28 @@ describe('starting in two stages (main.ts: firstFramesSvg)', () => {
       return polls <= 5 ? gl.UNSIGNALED : status(s, p);
     };
     const warmed = () => performance.getEntriesByName('hermite:gl-warmed').length > 0;
+    // Not at the first idle moment after the view shows, but once no frame has come for a while
+    // (a reload then finds the GPU idle): with the page's clock held, idle moments pass and no
+    // piece is sent; the clock let go, the first piece comes.
+    await until(() => !a.warming, 10_000, 'the GL view to replace the stand-in');
+    const now = performance.now.bind(performance);
+    const held = now();
+    performance.now = () => held;
+    try {
+      for (let i = 0; i < 3; i++) await new Promise((r) => requestIdleCallback(r));
+      expect(warmFences, 'no warm-up at the idle moments after the view showed').toBe(0);
+    } finally {
+      performance.now = now;
+    }
     await until(() => polls > 0, 10_000, 'the warm-up');
-    // the warm-up's draws, then at once its fence and a flush, in one task
+    // the first piece's draws, then at once its fence and a flush, in one task
     expect(calls.join(' ')).toMatch(/draw fence flush$/);
+    // the next piece waits for the GPU to have run this one
+    await until(() => polls > 5, 5_000, 'the held fence');
+    expect(warmFences, 'one piece while its fence is held').toBe(1);
     expect(warmed(), 'no mark while the GPU has not run it').toBe(false);
     await until(warmed, 5_000, 'the gl-warmed mark');
-    expect(polls, 'the mark came once the fence signalled').toBeGreaterThan(5);
+    expect(warmFences, 'two pieces: the curve, then the marks').toBe(2);
   });
 
   it('a GL view that cannot start: Canvas 2D replaces the stand-in in the same task, and the note says why', async () => {

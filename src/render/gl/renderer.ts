@@ -407,7 +407,10 @@ export function createGlRenderer(
     settle() {
       drawMarkSlice(lastMarkCount);
     },
-    warm() {
+    warm(piece) {
+      // Two pieces, so the GPU runs one at a time (app/stage.ts): the curve's three pipelines
+      // (coverage, both paint passes), then the marks' texture path.
+      if (piece < 0 || piece > 1) return false;
       // Into a framebuffer of the canvas's kind (its colour format — RGB when opaque, where ANGLE
       // masks the alpha writes — and a stencil), 1 px: the canvas is not touched, so the
       // compositor does not wait for these first draws either.
@@ -426,20 +429,19 @@ export function createGlRenderer(
       gl.enable(gl.BLEND);
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      curve.warm(fb);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
-      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(0, 0, 1, 1);
-      gl.enable(gl.BLEND);
-      gl.blendEquation(gl.FUNC_ADD);
-      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      marks.warm();
-      gl.disable(gl.SCISSOR_TEST);
+      if (piece === 0) curve.warm(fb);
+      else {
+        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(0, 0, 1, 1);
+        marks.warm();
+        gl.disable(gl.SCISSOR_TEST);
+      }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.deleteFramebuffer(fb);
       gl.deleteRenderbuffer(colour);
       gl.deleteRenderbuffer(stencil);
+      return true;
     },
     dispose() {
       grid.dispose();

@@ -100,7 +100,8 @@ describe('a long spline’s first frame sets nothing up (renderer.ts warm)', () 
     const lecture = initialState(defaultScene());
     renderer.draw(fillDisplayList(list, lecture, view), view);
     renderer.draw(fillDisplayList(list, lecture, panned), panned);
-    if (warm) renderer.warm?.();
+    // every piece, as the stage sends them one idle moment apart
+    if (warm) for (let piece = 0; renderer.warm?.(piece); piece++);
     watch.reset();
     const imported = initialState({ spline: longSpline, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE });
     renderer.draw(fillDisplayList(list, imported, view), view);
