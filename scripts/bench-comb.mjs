@@ -15,7 +15,8 @@ import { launchChromium } from './harness.mjs';
 const args = process.argv.slice(2);
 const at = args.indexOf('--rounds');
 const rounds = at >= 0 ? Number(args[at + 1]) : 1;
-const dirs = args.filter((a, i) => a !== '--rounds' && i !== at + 1);
+// Without --rounds, `at + 1` is 0: only a value that follows --rounds is skipped.
+const dirs = args.filter((a, i) => a !== '--rounds' && !(at >= 0 && i === at + 1));
 if (dirs.length === 0) dirs.push('dist');
 const load = () =>
   loadavg()

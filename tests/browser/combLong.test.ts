@@ -54,7 +54,7 @@ describe('a 100-segment comb', () => {
     expect(S).toBeGreaterThanOrEqual(COMB_SAMPLES);
     const out = captureComb(gl, renderer, comb, new Float32Array([0.4, 0.4, 0, 0]));
     expect(out.length).toBe(combVertices(100, S) * COMB_CAPTURE_STRIDE);
-    const perSegment = 6 * (2 * S + 1);
+    const perSegment = 4 * (2 * S + 1);
     const p = vec2();
     const tooth = vec2();
     let maxBase = 0;
@@ -63,9 +63,9 @@ describe('a 100-segment comb', () => {
     comb.segments.forEach((g, i) => {
       const d = derivativeOf(g, HERMITE_MATRIX);
       for (let v = 0; v < perSegment; v++) {
-        const piece = Math.floor(v / 6);
-        const corner = v % 6;
-        const k = piece <= S ? piece : piece - S - 1 + (corner === 1 || corner === 4 || corner === 5 ? 1 : 0);
+        const piece = Math.floor(v / 4);
+        const corner = v % 4;
+        const k = piece <= S ? piece : piece - S - 1 + (corner & 1);
         if (piece <= S && corner === 0) teeth++;
         pointAt(d, k / S, p);
         combToothInto(d, k / S, comb.scale, comb.maxTooth, tooth);

@@ -85,13 +85,13 @@ describe('comb parity (transform feedback)', () => {
       const S = comb.samples;
       expect(S).toBe(COMB_SAMPLES);
       expect(out.length).toBe(combVertices(segs.length, S) * COMB_CAPTURE_STRIDE);
-      const perSegment = 6 * (2 * S + 1);
+      const perSegment = 4 * (2 * S + 1);
       segs.forEach((g, i) => {
         const d = derivativeOf(g, HERMITE_MATRIX);
         for (let v = 0; v < perSegment; v++) {
-          const piece = Math.floor(v / 6);
-          const corner = v % 6;
-          const k = piece <= S ? piece : piece - S - 1 + (corner === 1 || corner === 4 || corner === 5 ? 1 : 0);
+          const piece = Math.floor(v / 4);
+          const corner = v % 4;
+          const k = piece <= S ? piece : piece - S - 1 + (corner & 1);
           const t = k / S;
           pointAt(d, t, p);
           combToothInto(d, t, comb.scale, comb.maxTooth, tooth);
@@ -106,7 +106,7 @@ describe('comb parity (transform feedback)', () => {
     console.info(
       `comb parity: ${compared} vertices, max |Δp| = ${maxBase.toExponential(2)}, max |Δtip| = ${maxTip.toExponential(2)}`,
     );
-    expect(compared).toBeGreaterThan(60 * 6 * 257);
+    expect(compared).toBeGreaterThan(60 * 4 * 257);
     expect(maxBase).toBeLessThan(1e-5);
     // float32 κ near a cusp: the tooth's direction there rests on a small p′.
     expect(maxTip).toBeLessThan(5e-5);

@@ -7,16 +7,20 @@
 // its length clamped to u_maxTooth (world units) so a near-cusp cannot cross the screen; where
 // p' = 0 there is no tooth (math/comb.ts combToothInto is the same formula in double).
 //
-// Layout of the ids: segment i owns ids i*V .. i*V + V - 1 with V = 6 * (2 * u_samples + 1).
-// Within a segment, piece q (6 ids: two triangles) is tooth q (from p to the tip at t = q/S,
+// Layout of the ids: segment i owns ids i*V .. i*V + V - 1 with V = 4 * (2 * u_samples + 1), or
+// (the renderer's instanced draw) instance j is segment u_firstSegment + j with ids 0 .. V - 1.
+// Within a segment, piece q (4 ids: its corners) is tooth q (from p to the tip at t = q/S,
 // S = u_samples) for q = 0 .. S, then outline piece j = q - S - 1 (from tip j to tip j + 1).
 // Each piece is a quad of constant width in device pixels, its ends pushed out by the half-width
-// (square caps), so the outline's pieces overlap where they meet.
+// (square caps), so the outline's pieces overlap where they meet. The renderer draws each quad
+// as two indexed triangles (corners 0 1 2, 2 1 3): four runs of this shader a piece, not six
+// (software GL pays ~0.6 us a vertex; the index buffer repeats two corners from its cache).
 precision highp float;
 precision highp int;
 
 uniform mat4 u_basis;               // M, uploaded with transpose = true (as curve.vert)
 uniform int u_samples;              // S: teeth at t = k / S, k = 0 .. S
+uniform int u_firstSegment;         // the segment of instance 0 (0 when not instanced)
 uniform highp sampler2D u_geometry; // RGBA32F: texel 2i = p0.xy p1.xy, 2i+1 = p'0.xy p'1.xy (world)
 uniform vec4 u_worldToClip;         // clip = world * xy + zw
 uniform vec2 u_viewportPx;          // drawing buffer size, device pixels
@@ -60,18 +64,19 @@ vec4 sampleAt(int k) {
 
 void main() {
   int pieces = 2 * u_samples + 1;
-  int segmentVerts = 6 * pieces;
-  int segment = gl_VertexID / segmentVerts;
-  int local = gl_VertexID - segment * segmentVerts;
-  int piece = local / 6;
-  int corner = local - piece * 6;
+  int segmentVerts = 4 * pieces;
+  int before = gl_VertexID / segmentVerts; // segments before this one in a non-instanced draw (the capture)
+  int local = gl_VertexID - before * segmentVerts;
+  int segment = u_firstSegment + gl_InstanceID + before;
+  int piece = local / 4;
+  int corner = local - piece * 4;
   vec4 points = geometryTexel(2 * segment);
   vec4 tangents = geometryTexel(2 * segment + 1);
   geometry = mat4x2(points.xy, points.zw, tangents.xy, tangents.zw);
 
-  // Corners of the two triangles: (end, side) = (0,-) (1,-) (0,+) (0,+) (1,-) (1,+).
-  int end = (corner == 1 || corner == 4 || corner == 5) ? 1 : 0;
-  float side = (corner == 2 || corner == 3 || corner == 5) ? 1.0 : -1.0;
+  // The quad's corners: (end, side) = (0,-) (1,-) (0,+) (1,+).
+  int end = corner & 1;
+  float side = corner >= 2 ? 1.0 : -1.0;
 
   vec2 a;
   vec2 b;

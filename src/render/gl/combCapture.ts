@@ -14,9 +14,9 @@ export const COMB_CAPTURE_STRIDE = 8;
 /**
  * Run `comb`'s vertex shader with transform feedback and return, per vertex, the captured
  * [p.x, p.y, tip.x, tip.y] (world) at the sample the vertex sits on, then gl_Position (clip).
- * Segment i's vertices start at i · 6(2S + 1), S = comb.samples; piece q's six at 6q within it:
- * tooth q (sample q) for q ≤ S, else outline piece j = q − S − 1, whose corners 1, 4 and 5 sit on
- * sample j + 1 and the others on sample j.
+ * Segment i's vertices start at i · 4(2S + 1), S = comb.samples; piece q's four corners at 4q
+ * within it: tooth q (sample q) for q ≤ S, else outline piece j = q − S − 1, whose odd corners
+ * (its end 1) sit on sample j + 1 and the others on sample j.
  */
 export function captureComb(
   gl: WebGL2RenderingContext,

@@ -1,6 +1,7 @@
 /**
- * The curvature comb on the GPU (docs/derivatives.md, "Overlays"): one non-instanced draw of
- * TRIANGLES whose every vertex comb.vert evaluates from gl_VertexID, the curve's segment data (a
+ * The curvature comb on the GPU (docs/derivatives.md, "Overlays"): one instanced draw of indexed
+ * TRIANGLES per run of segments (instance = segment, a static index buffer of one segment's quads,
+ * four vertices a piece) whose every vertex comb.vert evaluates from its ids, the curve's segment data (a
  * segment texture of its own, segmentBuffer.ts: uploaded only where segments changed) and the
  * same basis matrix as the curve. No vertex buffer, no per-frame vertex upload: per frame only
  * uniforms and the changed segments. Every segment has its 128 teeth however long the spline, so
@@ -8,13 +9,13 @@
  * painted through them: a frame where the comb did not change runs no comb vertex, and a drag
  * draws only the few segments it changes (the hot set) over a copy of the layer that holds all
  * the others — not every comb reaching into their places, which in a dense comb is 30-odd
- * segments for a 4-segment change. Runs of segments are ranges of ids (gl_VertexID starts at
- * drawArrays' `first`); which segments reach where is combBoxes.ts. `bindCapture` is the seam the transform-feedback parity test uses
+ * segments for a 4-segment change. A run of segments is a range of instances (u_firstSegment
+ * says where it starts); which segments reach where is combBoxes.ts. `bindCapture` is the seam the transform-feedback parity test uses
  * (combCapture.ts).
  *
- * Allocation convention: the program, the vertex array, the segment texture, the layers and the
- * per-segment arrays are made once (the arrays grow with the most segments seen); `draw`
- * allocates nothing.
+ * Allocation convention: the program, the vertex array, the index buffer (again for another
+ * sample count), the segment texture, the layers and the per-segment arrays are made once (the
+ * arrays grow with the most segments seen); `draw` allocates nothing.
  */
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
@@ -31,8 +32,14 @@ export { combFragment, combVertex };
 /** Texture unit of the comb's segment texture (0: coverage mask, 1: curve, 2 and 3: marks). */
 const GEOMETRY_UNIT = 4;
 
-/** Vertices of a comb of `segments` segments with `samples` intervals each (6 per piece). */
-export const combVertices = (segments: number, samples: number): number => segments * 6 * (2 * samples + 1);
+/**
+ * Vertices comb.vert runs for a comb of `segments` segments with `samples` intervals each: 4 a
+ * piece (its quad's corners; the draw's index buffer names each twice or once).
+ */
+export const combVertices = (segments: number, samples: number): number => segments * 4 * (2 * samples + 1);
+
+/** Indices of one segment's quads (two triangles a piece, corners 0 1 2 and 2 1 3, comb.vert). */
+export const combIndices = (samples: number): number => 6 * (2 * samples + 1);
 
 /** comb.vert's AA_PAD_PX: device px a piece's quad reaches past its half-width. */
 const AA_PAD_PX = 1;
@@ -79,6 +86,10 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     captureVaryings: ['v_base', 'v_tip', 'gl_Position'],
   });
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
+  // One segment's quads as indexed triangles, in the vertex array (ELEMENT_ARRAY_BUFFER is
+  // vertex array state); made for the sample count in use.
+  let indices: WebGLBuffer | null = must(gl.createBuffer(), 'could not create a buffer');
+  let indexSamples = -1;
   const buffer = createSegmentBuffer(gl);
   const basis = new Float32Array(16);
   const boxes = createCombBoxes();
@@ -103,6 +114,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   const u = {
     basis: program.uniform('u_basis'),
     samples: program.uniform('u_samples'),
+    first: program.uniform('u_firstSegment'),
     geometry: program.uniform('u_geometry'),
     worldToClip: program.uniform('u_worldToClip'),
     viewport: program.uniform('u_viewportPx'),
@@ -123,6 +135,15 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     // Row-major in, transpose = true: GLSL sees the slide's matrix (as the curve renderer).
     gl.uniformMatrix4fv(u.basis, true, basis);
     gl.uniform1i(u.samples, c.samples);
+    gl.uniform1i(u.first, 0);
+    if (indexSamples !== c.samples) {
+      const pieces = 2 * c.samples + 1;
+      const ids = new Uint16Array(6 * pieces);
+      for (let q = 0; q < pieces; q++) ids.set([4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 2, 4 * q + 1, 4 * q + 3], 6 * q);
+      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indices);
+      gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, ids, gl.STATIC_DRAW);
+      indexSamples = c.samples;
+    }
     gl.uniform1i(u.geometry, GEOMETRY_UNIT);
     gl.uniform4fv(u.worldToClip, worldToClip);
     gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
@@ -186,10 +207,12 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     gl.uniform4f(u.color, 1, 1, 1, 1);
     const count = runsWhere(n, which, runs, gap);
     const perSegment = combVertices(1, samples);
+    const perInstance = combIndices(samples);
     for (let r = 0; r < count; r++) {
       const first = runs[2 * r] ?? 0;
       const end = runs[2 * r + 1] ?? 0;
-      gl.drawArrays(gl.TRIANGLES, first * perSegment, (end - first) * perSegment);
+      gl.uniform1i(u.first, first);
+      gl.drawElementsInstanced(gl.TRIANGLES, perInstance, gl.UNSIGNED_SHORT, 0, end - first);
       drawnVertices += (end - first) * perSegment;
     }
   }
@@ -307,7 +330,10 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     dispose() {
       program.dispose();
       if (vao) gl.deleteVertexArray(vao);
+      if (indices) gl.deleteBuffer(indices);
       vao = null;
+      indices = null;
+      indexSamples = -1;
       buffer.dispose();
       layers.dispose();
     },
