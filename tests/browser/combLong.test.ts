@@ -19,6 +19,7 @@ import { withKnotMoved } from '../../src/model/spline/splineEdit';
 import type { AppState } from '../../src/model/state/intents';
 import { WORLD_FRAME } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
+import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
 import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
 import { createRect } from '../../src/render/gl/damage';
@@ -150,4 +151,55 @@ describe('a 100-segment comb', () => {
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });
+
+  it('in Canvas 2D, a drag with the comb on (its layer kept, the hot segments stroked over it) matches a whole draw', () => {
+    const canvas = makeCanvas(W, H);
+    const ctx = canvas.getContext('2d', { alpha: false });
+    if (!ctx) throw new Error('no Canvas 2D');
+    const renderer = createCanvas2dRenderer(ctx);
+    const other = makeCanvas(W, H).getContext('2d', { alpha: false });
+    if (!other) throw new Error('no Canvas 2D');
+    const list = createDisplayList();
+    let spline = wave;
+    renderer.draw(fillDisplayList(list, stateOf(spline, 0.5), view), view);
+    const frames: [string, () => void][] = [
+      ['u = 40.3', () => renderer.draw(fillDisplayList(list, stateOf(spline, 40.3), view), view)],
+      ...[50, 50, 51, 20].map((k, i): [string, () => void] => [
+        `knot ${k} drag ${i}`,
+        () => {
+          const p = spline.knots[k]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, k, [p[0] + 0.01 * (i % 2 ? 1 : -1), p[1] + 0.04]);
+          renderer.draw(fillDisplayList(list, stateOf(spline, 40.3), view), view);
+        },
+      ]),
+    ];
+    let worst = 0;
+    let most = 0;
+    for (const [name, draw] of frames) {
+      draw();
+      const kept = ctx.getImageData(0, 0, W, H).data;
+      const fresh = createCanvas2dRenderer(other);
+      fresh.draw(list, view);
+      fresh.dispose();
+      const whole = other.getImageData(0, 0, W, H).data;
+      // Chrome's canvas anti-aliases overlapping strokes in one surface together (its multisampled
+      // paths): where a hot tooth's fringe crosses another comb's, the kept layer's pixel is the two
+      // fringes composited one over the other, a whole draw's their union. Those few pixels may
+      // differ, by an anti-aliasing step; a tooth missing or drawn twice differs by far more.
+      let differing = 0;
+      for (let i = 0; i < kept.length; i += 4) {
+        let d = 0;
+        for (let ch = 0; ch < 3; ch++) d = Math.max(d, Math.abs((kept[i + ch] ?? 0) - (whole[i + ch] ?? 0)));
+        worst = Math.max(worst, d);
+        if (d > 1) differing++;
+      }
+      most = Math.max(most, differing);
+      expect(differing, `${name}: pixels that differ from a whole draw by more than 1`).toBeLessThanOrEqual(600);
+    }
+    console.info(
+      `Canvas 2D comb, kept layers against a whole draw: at most ${most} pixels differ a frame, by at most ${worst}`,
+    );
+    expect(worst, 'largest difference in a colour channel').toBeLessThanOrEqual(64);
+    renderer.dispose();
+  }, 120_000);
 });

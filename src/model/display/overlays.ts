@@ -212,18 +212,27 @@ export function combSamplesInto(c: DisplayComb, out: Float64Array): Float64Array
   const per = c.samples + 1;
   const need = COMB_SAMPLE_FLOATS * per * c.segments.length;
   const buf = out.length >= need ? out : new Float64Array(need);
-  let o = 0;
-  for (const g of c.segments) {
-    derivativeInto(g, c.basis, sampleD);
-    for (let k = 0; k <= c.samples; k++) {
-      const t = k / c.samples;
-      pointAt(sampleD, t, p);
-      combToothInto(sampleD, t, c.scale, c.maxTooth, tooth);
-      buf[o++] = p[0];
-      buf[o++] = p[1];
-      buf[o++] = p[0] + tooth[0];
-      buf[o++] = p[1] + tooth[1];
-    }
-  }
+  for (let i = 0; i < c.segments.length; i++) combSegmentInto(c, i, buf, COMB_SAMPLE_FLOATS * per * i);
   return buf;
+}
+
+/**
+ * Segment `i`'s teeth alone, as `combSamplesInto` lays them out, from float offset `at` of `out`
+ * (which must hold COMB_SAMPLE_FLOATS · (samples + 1) floats from there): what a renderer that
+ * redraws only the segments that changed samples (render/canvas2d/comb.ts).
+ */
+export function combSegmentInto(c: DisplayComb, i: number, out: Float64Array, at = 0): void {
+  const g = c.segments[i];
+  if (!g) return;
+  derivativeInto(g, c.basis, sampleD);
+  let o = at;
+  for (let k = 0; k <= c.samples; k++) {
+    const t = k / c.samples;
+    pointAt(sampleD, t, p);
+    combToothInto(sampleD, t, c.scale, c.maxTooth, tooth);
+    out[o++] = p[0];
+    out[o++] = p[1];
+    out[o++] = p[0] + tooth[0];
+    out[o++] = p[1] + tooth[1];
+  }
 }

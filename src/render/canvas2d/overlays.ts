@@ -1,49 +1,38 @@
 /**
  * The curvature overlays in Canvas 2D (docs/derivatives.md, "Overlays"), drawn like the GL
  * renderer draws them (overlayRenderer.ts): the comb's teeth and outline from the same teeth
- * (display/overlays.ts `combSamplesInto`, the CPU twin of comb.vert), square caps; the osculating
- * circle and a disc at its centre; the bounding box's outline. Device px, y down.
+ * (display/overlays.ts `combSegmentInto`, the CPU twin of comb.vert), square caps, kept in a layer
+ * of its own between frames (comb.ts); the osculating circle and a disc at its centre; the
+ * bounding box's outline. Device px, y down.
  *
- * Allocation convention: the teeth go through one buffer per renderer, grown only when a comb has
- * more samples than ever before.
+ * Allocation convention: the comb's layer and buffers are the comb drawer's (comb.ts); the
+ * circle and the box allocate nothing.
  */
-import { COMB_SAMPLE_FLOATS, combSamplesInto, type DisplayOverlays } from '../../model/display/overlays';
+import type { View } from '../../math/space';
+import type { DisplayOverlays } from '../../model/display/overlays';
+import { type CombDrawer, createCombDrawer } from './comb';
 import { cssColor } from './marks';
 
 /** World → device px (y down) for one coordinate. */
 type ToPx = (w: number) => number;
 
-/** A drawer of the overlays, keeping its teeth buffer between frames. */
-export function createOverlayDrawer(ctx: CanvasRenderingContext2D) {
-  let teeth: Float64Array = new Float64Array(0);
-  /** Draw the overlays that are on; `unit` is device px per world unit. */
-  return function drawOverlays(o: DisplayOverlays, x: ToPx, y: ToPx, unit: number, dpr: number): void {
+/** A drawer of the overlays, keeping the comb's layer between frames. */
+export interface OverlayDrawer {
+  /** Draw the overlays that are on, in `view`; `unit` is device px per world unit. */
+  draw(o: DisplayOverlays, x: ToPx, y: ToPx, unit: number, view: View): void;
+  /** The comb's drawer (what its last draw stroked: tests). */
+  readonly comb: CombDrawer;
+}
+
+/** Create the overlays' drawer for the frames of `ctx`. */
+export function createOverlayDrawer(ctx: CanvasRenderingContext2D): OverlayDrawer {
+  const comb = createCombDrawer(ctx);
+  return { comb, draw };
+  function draw(o: DisplayOverlays, x: ToPx, y: ToPx, unit: number, view: View): void {
+    const dpr = view.dpr;
     const c = o.comb;
-    if (c.on) {
-      teeth = combSamplesInto(c, teeth);
-      const per = c.samples + 1;
-      const n = c.segments.length;
-      ctx.strokeStyle = cssColor(c.color[0], c.color[1], c.color[2], c.color[3]);
-      ctx.lineCap = 'square';
-      ctx.lineJoin = 'miter';
-      ctx.lineWidth = c.toothWidthCss * dpr;
-      ctx.beginPath();
-      for (let i = 0; i < n * per; i++) {
-        const f = i * COMB_SAMPLE_FLOATS;
-        ctx.moveTo(x(teeth[f] ?? 0), y(teeth[f + 1] ?? 0));
-        ctx.lineTo(x(teeth[f + 2] ?? 0), y(teeth[f + 3] ?? 0));
-      }
-      ctx.stroke();
-      ctx.lineWidth = c.outlineWidthCss * dpr;
-      ctx.beginPath();
-      for (let s = 0; s < n; s++)
-        for (let k = 0; k < per; k++) {
-          const f = (s * per + k) * COMB_SAMPLE_FLOATS;
-          if (k === 0) ctx.moveTo(x(teeth[f + 2] ?? 0), y(teeth[f + 3] ?? 0));
-          else ctx.lineTo(x(teeth[f + 2] ?? 0), y(teeth[f + 3] ?? 0));
-        }
-      ctx.stroke();
-    }
+    if (c.on) comb.draw(c, view);
+    else comb.skip();
     const b = o.bbox;
     if (b.on) {
       ctx.strokeStyle = cssColor(b.color[0], b.color[1], b.color[2], b.color[3]);
@@ -66,5 +55,5 @@ export function createOverlayDrawer(ctx: CanvasRenderingContext2D) {
       ctx.arc(cx, cy, circle.dotCss * dpr, 0, 2 * Math.PI);
       ctx.fill();
     }
-  };
+  }
 }

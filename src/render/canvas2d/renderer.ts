@@ -32,7 +32,7 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
   const ctrl = new Float64Array(8);
   const piece = new Float64Array(8);
   // The curvature overlays (overlays.ts): over the curves, under the marks.
-  const drawOverlays = createOverlayDrawer(ctx);
+  const overlays = createOverlayDrawer(ctx);
 
   const grid = (list: DisplayList, v: View) => {
     const w = ctx.canvas.width;
@@ -130,7 +130,7 @@ export function createCanvas2dRenderer(ctx: CanvasRenderingContext2D): Renderer 
         if (c) curve(c, v);
       }
       drawDots(ctx, list, x, y, v.dpr); // over the curves, under the marks (dots.ts)
-      drawOverlays(list.overlays, x, y, v.cssPerUnit * v.dpr, v.dpr);
+      overlays.draw(list.overlays, x, y, v.cssPerUnit * v.dpr, v);
       drawMarks(ctx, list.marks, list.markCount, x, y, v.dpr);
     },
     dispose() {

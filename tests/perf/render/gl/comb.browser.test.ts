@@ -14,8 +14,8 @@ import { withKnotMoved } from '../../../../src/model/spline/splineEdit';
 import type { AppState } from '../../../../src/model/state/intents';
 import { WORLD_FRAME } from '../../../../src/model/state/scene';
 import { initialState } from '../../../../src/model/state/store';
-import { combVertices, createCombRenderer } from '../../../../src/render/gl/combRenderer';
-import { createRect } from '../../../../src/render/gl/damage';
+import { combIndices, combVertices, createCombRenderer } from '../../../../src/render/gl/combRenderer';
+import { createRect, isEmpty } from '../../../../src/render/gl/damage';
 import { makeCanvas, webgl2 } from '../../../browser/glHelpers';
 import { makeSpline } from '../../../browser/splineHelpers';
 
@@ -40,8 +40,8 @@ const manual = makeSpline(
   ]),
 );
 const catmullRom = makeSpline(points, { kind: 'catmull-rom', alpha: 0.5 });
-const stateOf = (spline: Spline): AppState => ({
-  ...initialState({ spline, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }),
+const stateOf = (spline: Spline, u = 0.5): AppState => ({
+  ...initialState({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE }),
   overlays: withOverlays(NO_OVERLAYS, { comb: true }),
 });
 
@@ -107,6 +107,53 @@ describe('a knot drag with the comb on', () => {
     expect(seen[2]).toBe(2);
     expect(seen[4]).toBe(2);
     expect(seen[5]).toBe(2);
+    renderer.dispose();
+  });
+
+  it('runs four vertices a piece: the index buffer names two corners of each quad twice', () => {
+    expect(per).toBe(4 * (2 * S + 1));
+    expect(combIndices(S)).toBe(6 * (2 * S + 1));
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createCombRenderer(gl);
+    const m = worldToClipParams(view, new Float32Array(4));
+    const calls = { drawArrays: 0, instances: 0 };
+    const instanced = gl.drawElementsInstanced.bind(gl);
+    gl.drawElementsInstanced = (mode, count, type, offset, n) => {
+      expect(count).toBe(combIndices(S));
+      calls.instances += n;
+      instanced(mode, count, type, offset, n);
+    };
+    const arrays = gl.drawArrays.bind(gl);
+    gl.drawArrays = (mode, first, count) => {
+      calls.drawArrays += count;
+      arrays(mode, first, count);
+    };
+    renderer.draw(fillDisplayList(createDisplayList(), stateOf(manual), view).overlays.comb, m, 1);
+    expect(calls.instances, 'one instance a segment').toBe(100);
+    expect(renderer.drawnVertices).toBe(100 * per);
+    // The only unindexed draw is the layer's paint (a triangle).
+    expect(calls.drawArrays).toBe(3);
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
+});
+
+describe('Play with the comb on', () => {
+  it('redraws no comb: the comb does not depend on t, so a new u damages nothing and runs no comb vertex', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createCombRenderer(gl);
+    const list = createDisplayList();
+    const m = worldToClipParams(view, new Float32Array(4));
+    const atU = (u: number) => fillDisplayList(list, stateOf(catmullRom, u), view).overlays.comb;
+    renderer.draw(atU(0.5), m, 1);
+    for (const u of [0.6, 12.3, 50.5, 99.9]) {
+      const comb = atU(u);
+      const damage = createRect();
+      expect(renderer.damage(comb, m, 1, damage)).toBe(true);
+      expect(isEmpty(damage), `u = ${u} damages nothing of the comb`).toBe(true);
+      renderer.draw(comb, m, 1, damage);
+      expect(renderer.drawnVertices, `u = ${u}`).toBe(0);
+    }
     renderer.dispose();
   });
 });
