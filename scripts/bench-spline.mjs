@@ -179,9 +179,9 @@ export async function benchSplineDragRows(context, url, prefix) {
 }
 
 /**
- * The curvature comb's rows (docs/derivatives.md, "Overlays"), not part of the full bench: the
+ * The curvature comb's rows (docs/derivatives.md, "Overlays"; npm run bench prints them too): the
  * 100-segment pointer drag and the 1 000-segment Play of benchSplines with the comb on, GL and
- * (drag) Canvas 2D, against the same targets. Run with scripts/bench-comb.mjs.
+ * (drag) Canvas 2D, against the same targets. scripts/bench-comb.mjs runs them alone (A/B).
  */
 export async function benchCombRows(context, url) {
   const f = (x) => (Number.isFinite(x) ? x.toFixed(3) : '—');

@@ -13,7 +13,7 @@
 // (2 shared cores, software GL).
 import { mkdirSync, writeFileSync } from 'node:fs';
 import { benchModel } from './bench-model.mjs';
-import { benchSplineDragRows, benchSplines } from './bench-spline.mjs';
+import { benchCombRows, benchSplineDragRows, benchSplines } from './bench-spline.mjs';
 import { benchUpdates } from './bench-update.mjs';
 import { buildSizeRows } from './buildSize.mjs';
 import { launchChromium, serveBuild } from './harness.mjs';
@@ -345,6 +345,8 @@ try {
 
   // Splines of 10 … 1 000 segments (bench-spline.mjs).
   const splines = await benchSplines(context, server.url);
+  // The same drag and Play with the curvature comb on (~40 s; bench-comb.mjs runs them alone, for A/B).
+  const combRows = await benchCombRows(context, server.url);
   // The t-scrub and the clicker step change, read from Chrome traces (bench-update.mjs).
   const updates = await benchUpdates(browser, server.url);
   // Diagnostic: the 100-segment drag again, SwiftShader compositing the page too (the tests' mode).
@@ -487,6 +489,8 @@ try {
     ],
     ['WebGL / Canvas 2D (medians)', f(results.glOverCanvas2dMedian), ''],
     ...splines.rows,
+    ['CURVATURE COMB (issue 22)', '', ''],
+    ...combRows,
     ...updates.rows,
     ...modelRows,
     ...botRows,
