@@ -19,6 +19,7 @@ import { withKnotMoved } from '../../src/model/spline/splineEdit';
 import type { AppState } from '../../src/model/state/intents';
 import { WORLD_FRAME } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
+import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
 import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
 import { createRect } from '../../src/render/gl/damage';
@@ -54,7 +55,7 @@ describe('a 100-segment comb', () => {
     expect(S).toBeGreaterThanOrEqual(COMB_SAMPLES);
     const out = captureComb(gl, renderer, comb, new Float32Array([0.4, 0.4, 0, 0]));
     expect(out.length).toBe(combVertices(100, S) * COMB_CAPTURE_STRIDE);
-    const perSegment = 6 * (2 * S + 1);
+    const perSegment = 4 * (2 * S + 1);
     const p = vec2();
     const tooth = vec2();
     let maxBase = 0;
@@ -63,9 +64,9 @@ describe('a 100-segment comb', () => {
     comb.segments.forEach((g, i) => {
       const d = derivativeOf(g, HERMITE_MATRIX);
       for (let v = 0; v < perSegment; v++) {
-        const piece = Math.floor(v / 6);
-        const corner = v % 6;
-        const k = piece <= S ? piece : piece - S - 1 + (corner === 1 || corner === 4 || corner === 5 ? 1 : 0);
+        const piece = Math.floor(v / 4);
+        const corner = v % 4;
+        const k = piece <= S ? piece : piece - S - 1 + (corner & 1);
         if (piece <= S && corner === 0) teeth++;
         pointAt(d, k / S, p);
         combToothInto(d, k / S, comb.scale, comb.maxTooth, tooth);
@@ -150,4 +151,55 @@ describe('a 100-segment comb', () => {
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });
+
+  it('in Canvas 2D, a drag with the comb on (its layer kept, the hot segments stroked over it) matches a whole draw', () => {
+    const canvas = makeCanvas(W, H);
+    const ctx = canvas.getContext('2d', { alpha: false });
+    if (!ctx) throw new Error('no Canvas 2D');
+    const renderer = createCanvas2dRenderer(ctx);
+    const other = makeCanvas(W, H).getContext('2d', { alpha: false });
+    if (!other) throw new Error('no Canvas 2D');
+    const list = createDisplayList();
+    let spline = wave;
+    renderer.draw(fillDisplayList(list, stateOf(spline, 0.5), view), view);
+    const frames: [string, () => void][] = [
+      ['u = 40.3', () => renderer.draw(fillDisplayList(list, stateOf(spline, 40.3), view), view)],
+      ...[50, 50, 51, 20].map((k, i): [string, () => void] => [
+        `knot ${k} drag ${i}`,
+        () => {
+          const p = spline.knots[k]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, k, [p[0] + 0.01 * (i % 2 ? 1 : -1), p[1] + 0.04]);
+          renderer.draw(fillDisplayList(list, stateOf(spline, 40.3), view), view);
+        },
+      ]),
+    ];
+    let worst = 0;
+    let most = 0;
+    for (const [name, draw] of frames) {
+      draw();
+      const kept = ctx.getImageData(0, 0, W, H).data;
+      const fresh = createCanvas2dRenderer(other);
+      fresh.draw(list, view);
+      fresh.dispose();
+      const whole = other.getImageData(0, 0, W, H).data;
+      // Chrome's canvas anti-aliases overlapping strokes in one surface together (its multisampled
+      // paths): where a hot tooth's fringe crosses another comb's, the kept layer's pixel is the two
+      // fringes composited one over the other, a whole draw's their union. Those few pixels may
+      // differ, by an anti-aliasing step; a tooth missing or drawn twice differs by far more.
+      let differing = 0;
+      for (let i = 0; i < kept.length; i += 4) {
+        let d = 0;
+        for (let ch = 0; ch < 3; ch++) d = Math.max(d, Math.abs((kept[i + ch] ?? 0) - (whole[i + ch] ?? 0)));
+        worst = Math.max(worst, d);
+        if (d > 1) differing++;
+      }
+      most = Math.max(most, differing);
+      expect(differing, `${name}: pixels that differ from a whole draw by more than 1`).toBeLessThanOrEqual(600);
+    }
+    console.info(
+      `Canvas 2D comb, kept layers against a whole draw: at most ${most} pixels differ a frame, by at most ${worst}`,
+    );
+    expect(worst, 'largest difference in a colour channel').toBeLessThanOrEqual(64);
+    renderer.dispose();
+  }, 120_000);
 });
