@@ -3,6 +3,7 @@ import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, findChromium } from './scripts/chromium.mjs';
 import { texTablePlugin } from './scripts/texTable.ts';
 import { inputCommands } from './tests/browser/commands.ts';
+import { traceCommands } from './tests/perf/traceCommands.ts';
 
 /** A real headless Chromium (the tests' flags: WebGL2 on SwiftShader), one per browser project. */
 const chromium = () => ({
@@ -63,7 +64,8 @@ export default defineConfig({
           name: 'perf-browser',
           include: ['tests/perf/**/*.browser.test.ts'],
           testTimeout: 60_000,
-          browser: chromium(),
+          // and a trace of what the page laid out (tests/perf/traceCommands.ts)
+          browser: { ...chromium(), commands: { ...inputCommands, ...traceCommands } },
         },
       },
     ],

@@ -16,6 +16,7 @@ import type { AppState } from '../../model/state/intents';
 import { basisFor, type Scene, sceneSegment, sceneT } from '../../model/state/scene';
 import { patchText } from './dom';
 import { createMemo } from './memo';
+import { boxSlot } from './slotBox';
 import { bestLayout, FILL_GROW, fitSize, layoutFit, MAX_GROW, mathsWidth, type Room } from './texFit';
 
 /** A typeset panel with live slots. */
@@ -297,6 +298,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
             : '+'
           : formatNumber(slot.abs ? Math.abs(v) : v, slot.digits);
       patchText(el, text);
+      boxSlot(el, text);
       if (entry.chars > 0 && text.length > entry.chars) longer = true;
       entry.chars = Math.max(entry.chars, text.length);
     }

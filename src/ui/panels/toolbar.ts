@@ -32,6 +32,17 @@ const p = vec2();
 const dp = vec2();
 const db = vec4();
 
+// "(−10.00, −10.00)", the text .readout's minimum width was made for: a readout no longer than
+// it keeps that width as a fixed box (.readout--boxed, a relayout boundary); a longer one grows.
+const BOXED_CHARS = 16;
+
+/** Write a point readout, with its box fixed while the text fits the readout's minimum width. */
+function readout(el: HTMLOutputElement, text: string): void {
+  patchText(el, text);
+  const boxed = text.length <= BOXED_CHARS;
+  if (el.classList.contains('readout--boxed') !== boxed) el.classList.toggle('readout--boxed', boxed);
+}
+
 /** Wire the toolbar markup in `root` to the store. */
 export function createToolbar(root: Document, store: Store): Toolbar {
   const slider = byId(root, 't', HTMLInputElement);
@@ -53,7 +64,12 @@ export function createToolbar(root: Document, store: Store): Toolbar {
   const namePart = root.createElement('span');
   namePart.className = 'readout__name';
   const valuePart = root.createTextNode(tValue.textContent ?? '');
-  tValue.replaceChildren(segPart, namePart, valuePart);
+  // t's digits in a box of their own that style.css fixes to the readout's width: a relayout
+  // boundary, so a new t lays out and repaints only that box (docs/performance.md).
+  const valueBox = root.createElement('span');
+  valueBox.className = 'readout__value';
+  valueBox.append(valuePart);
+  tValue.replaceChildren(segPart, namePart, valueBox);
 
   slider.addEventListener('input', () => store.dispatch({ type: 'setU', u: slider.valueAsNumber }));
   play.addEventListener('click', () => store.dispatch({ type: 'play', on: !store.state.playing }));
@@ -124,8 +140,8 @@ export function createToolbar(root: Document, store: Store): Toolbar {
       const m = basisFor(scene.mode);
       curvePoint(sceneSegment(scene), t, m, p);
       combine(sceneSegment(scene), basisDerivativeAt(t, m, db), dp);
-      patchText(pt, formatPoint(p));
-      patchText(dpt, formatPoint(dp));
+      readout(pt, formatPoint(p));
+      readout(dpt, formatPoint(dp));
       for (const r of modes) if (r.checked !== (r.value === scene.mode)) r.checked = r.value === scene.mode;
       patchAttr(
         slider,
