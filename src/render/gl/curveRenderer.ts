@@ -64,6 +64,24 @@ export interface CurveRenderer {
    * tessellation moves). Call once per frame before `draw` with the same `params`.
    */
   damage(params: CurveDrawParams, slot: number, rect: DamageRect): boolean;
+  /** The strip vertices one segment of `params` queues when drawn into `slot` now (every segment queues as many). */
+  segmentVertices(params: CurveDrawParams, slot: number): number;
+  /**
+   * Draw segments [first, end) of `params` into the canvas (or `target`) as one slice of the
+   * curve's first picture over several frames (coverageMask.ts keeps the coverage drawn so far):
+   * slice 0 clears the curve's box, each slice paints only what it adds, and the last leaves what
+   * one `draw` leaves. With `clip` (a partial redraw while slices are still to come), segments
+   * [0, end) inside `clip` instead, the first `end` being those the canvas shows. Returns the
+   * bytes of segment data it uploaded.
+   */
+  drawSlice(
+    params: CurveDrawParams,
+    slot: number,
+    first: number,
+    end: number,
+    clip: DamageRect | null,
+    target?: WebGLFramebuffer | null,
+  ): number;
   /**
    * Bind the stroke program for one pass over `params`' segments (uploaded into a slot of their
    * own) that runs each segment's vertices alone, without the bridging vertices that join the
@@ -77,7 +95,8 @@ export interface CurveRenderer {
    * framebuffer like the canvas's, with a stencil), transparent. Software GL builds each
    * pipeline at its first draw (~0.5 s for the coverage pass on this machine under load), so
    * the app calls this while idle rather than in the frame that first shows a spline
-   * (docs/performance.md, the import section). Leaves the canvas and every slot as they were.
+   * (docs/performance.md, the import section); a slice (drawSlice) too. Leaves the canvas and
+   * every slot as they were (the coverage mask's corner pixel aside).
    */
   warm(target: WebGLFramebuffer): void;
   /** Slot `slot`'s segment texture as its last draw left it (null before one): the dots read it (dotsRenderer.ts). */
@@ -356,14 +375,14 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     return b;
   }
 
-  /** The runs of segments of `shape` that reach into `clip` (into `runs`, `runCount`). */
-  function findRuns(p: CurveDrawParams, shape: SlotShape, clip: DamageRect): void {
+  /** The runs of the first `count` segments of `shape` that reach into `clip` (into `runs`, `runCount`). */
+  function findRuns(p: CurveDrawParams, shape: SlotShape, clip: DamageRect, count = shape.n): void {
     if (runs.length < 2 * shape.n) runs = new Int32Array(2 * shape.n);
     hitShape = shape;
     hitClip = clip;
     hitM = p.worldToClip;
     hitPad = p.widthPx / 2 + 3;
-    runCount = runsWhere(shape.n, segmentHits, runs, RUN_GAP);
+    runCount = runsWhere(Math.min(count, shape.n), segmentHits, runs, RUN_GAP);
     hitShape = null;
     hitClip = null;
   }
@@ -383,6 +402,35 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       vertices += (end - first) * per;
     }
     return vertices;
+  }
+
+  /** Segments [first, end) of `shape`'s device-px boxes, padded, as whole pixels clipped to the buffer, into `sliceBox`. */
+  const sliceBox = new Int32Array(4);
+  function segmentsBox(p: CurveDrawParams, shape: SlotShape, first: number, end: number): Int32Array {
+    const pad = p.widthPx / 2 + 3;
+    let x0 = Infinity;
+    let y0 = Infinity;
+    let x1 = -Infinity;
+    let y1 = -Infinity;
+    for (let i = first; i < end; i++) {
+      const b = segmentPx(shape, i, p.worldToClip, pad);
+      x0 = Math.min(x0, b[0] ?? 0);
+      y0 = Math.min(y0, b[1] ?? 0);
+      x1 = Math.max(x1, b[2] ?? 0);
+      y1 = Math.max(y1, b[3] ?? 0);
+    }
+    const W = gl.drawingBufferWidth;
+    const H = gl.drawingBufferHeight;
+    const left = clamp(Math.floor(x0), W);
+    const bottom = clamp(Math.floor(y0), H);
+    const width = clamp(Math.ceil(x1), W) - left;
+    const height = clamp(Math.ceil(y1), H) - bottom;
+    // A NaN box (non-finite data) paints nothing rather than everything.
+    sliceBox[0] = Number.isFinite(left) ? left : 0;
+    sliceBox[1] = Number.isFinite(bottom) ? bottom : 0;
+    sliceBox[2] = Number.isFinite(width) ? Math.max(0, width) : 0;
+    sliceBox[3] = Number.isFinite(height) ? Math.max(0, height) : 0;
+    return sliceBox;
   }
 
   /**
@@ -408,6 +456,40 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       if (fresh) return false;
       // Another tessellation moves every segment's pixels a little: draw the curve whole.
       return screenSamples(p, shape, shape.n) === shape.drawnSamples;
+    },
+    segmentVertices(p, slot) {
+      const shape = updateShape(p, slot, null);
+      if (shape.n === 0) return 0;
+      return stripFor(1, shape.n === 1 ? samplesFor(1) : screenSamples(p, shape, shape.n));
+    },
+    drawSlice(p, slot, first, end, clip, target = null) {
+      const uploaded = bind(p, slot);
+      const n = slotBuffer(slot).count;
+      const shape = updateShape(p, slot, null);
+      const last = Math.min(end, n);
+      if (n === 0) return uploaded;
+      const samples = screenSamples(p, shape, n);
+      shape.drawnSamples = samples;
+      const b = pixelBox(p, shape);
+      if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return uploaded;
+      gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
+      if (clip) {
+        // What the canvas shows inside the clip, the mask and `shown` made to hold it there.
+        clipBox(b, clip);
+        if ((b[2] ?? 0) <= 0 || (b[3] ?? 0) <= 0) return uploaded;
+        findRuns(p, shape, clip, last);
+        mask.beginSlice(b, b);
+        drawStrips(n, samples, clip);
+        mask.paintSlice(b, p.color, target);
+      } else if (last > first) {
+        const s = segmentsBox(p, shape, first, last);
+        mask.beginSlice(s, first === 0 ? b : null);
+        const per = stripFor(1, samples);
+        gl.drawArrays(gl.TRIANGLE_STRIP, first * per, (last - first) * per);
+        mask.paintSlice(s, p.color, target);
+      }
+      gl.bindVertexArray(null);
+      return uploaded;
     },
     draw(p, slot = 0, target = null, clip = null) {
       const uploaded = bind(p, slot);
@@ -493,6 +575,12 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       mask.beginPaint(box, target);
       mask.paintBox(p.color);
       mask.endPaint();
+      // And a slice of a long curve's first picture (drawSlice): its paint program and the copy.
+      bind(p, WARM_SLOT);
+      gl.uniform1i(u.segments, samples);
+      mask.beginSlice(box, box);
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(WARM_SEGMENTS.length, samples));
+      mask.paintSlice(box, p.color, target);
       gl.bindVertexArray(null);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     },

@@ -8,7 +8,8 @@
  * four) and of the marks that moved (Play moves the point at u), grid, segments and marks that
  * reach into that rectangle drawn scissored to it, in the usual order. A change that moves more
  * than half the canvas, or a new tessellation, draws everything; a new list's first whole picture
- * with many marks may come over several frames (`marksPerFrame`). Sizes arrive in CSS px and
+ * of a long curve or many marks may come over several frames (`marksPerFrame`): the curve in
+ * slices of segments, then the dots and overlays, then the marks. Sizes arrive in CSS px and
  * become device px here (× view.dpr). Restorable: a new renderer on a restored context draws its
  * first list whole.
  */
@@ -21,7 +22,7 @@ import { createCurveRenderer } from './curveRenderer';
 import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } from './damage';
 import { createDotsRenderer } from './dotsRenderer';
 import { createGridRenderer } from './gridRenderer';
-import { createMarksRenderer, MARK_FLOATS } from './marksRenderer';
+import { createMarksRenderer, MARK_FLOATS, MARK_VERTICES } from './marksRenderer';
 import { must } from './must';
 import { createOverlayRenderer } from './overlayRenderer';
 
@@ -34,6 +35,16 @@ export const DEFAULT_CURVE_SEGMENTS = 256;
  * stay in one (docs/performance.md, the import section).
  */
 export const MARKS_PER_FRAME = 1000;
+/**
+ * The share of a split frame's vertex budget (`marksPerFrame` marks' vertices, 15 000 for the
+ * app) that a slice of a long curve's coverage strips may take, about: the rest is for the grid
+ * and the slice's paint, and slices are made equal (a 1 000-knot spline's ~72 000 strip vertices
+ * come in six of ~12 000). The lecture's one segment (~520) and a curve under the share are drawn
+ * whole.
+ */
+const CURVE_SHARE = 0.8;
+/** `curveAt` when no curve is coming in slices. */
+const NOT_SLICING = Number.MAX_SAFE_INTEGER;
 
 /**
  * What a draw can tell someone watching from outside (the browser tests attach one, see
@@ -87,6 +98,17 @@ export function createGlRenderer(
   // draw the rest over it, in order, so no mark is drawn twice over a pixel or missed.
   let marksShown = 0;
   const sliceRun = new Int32Array(2);
+  // A long curve's first picture in slices of segments (curveRenderer.ts drawSlice), drawn from
+  // the last draw's list and view: the curves before slot `curveAt` are whole on the canvas, its
+  // first `segShown` segments are, the curves after it are not yet; the dots and overlays come
+  // when every curve is whole (`overShown`), the marks after them (marksShown stays 0 until then).
+  // A partial redraw meanwhile draws only what is shown, so every pixel ends as one whole draw.
+  let curveAt = NOT_SLICING;
+  let segShown = 0;
+  let overShown = true;
+  const curveBudget = CURVE_SHARE * marksPerFrame * MARK_VERTICES;
+  let lastList: DisplayList | null = null;
+  let lastView: View | null = null;
   // The marks that changed since the marks renderer last copied them ([lo, hi), accumulated over
   // frames that drew nothing), so it copies only those.
   const changedMarks: [number, number] = [0, 0];
@@ -147,16 +169,15 @@ export function createGlRenderer(
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
     for (let i = 0; i < list.curveCount; i++) {
-      if (!list.curves[i]) continue;
-      const bytes = curve.draw(paramsFor(list, i, view), i, null, clipRect); // slot i: its own segment texture
+      // While a curve comes in slices: the curves before it, and its segments shown so far.
+      if (!list.curves[i] || i > curveAt || (i === curveAt && segShown === 0)) continue;
+      const p = paramsFor(list, i, view);
+      // slot i: its own segment texture
+      const bytes = i < curveAt ? curve.draw(p, i, null, clipRect) : curve.drawSlice(p, i, 0, segShown, clipRect);
       observer?.uploaded('curve', bytes);
       if (clipRect) setScissor(); // the curve's paint pass scissors to its own box, then turns it off
     }
-    // The dots over their curve, from its segment texture (dotsRenderer.ts), under the marks.
-    const dotBytes = dots.draw(list, view, worldToClip, curve.geometryTexture(list.dots.curve));
-    observer?.uploaded('dots', dotBytes);
-    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr, clipRect);
-    if (combBytes > 0) observer?.uploaded('curve', combBytes);
+    if (overShown) drawOver(list, view, clipRect);
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
@@ -166,6 +187,74 @@ export function createGlRenderer(
     pendingLo = Number.POSITIVE_INFINITY;
     pendingHi = 0;
     observer?.uploaded('marks', bytes);
+  }
+
+  /** The dots over their curve, from its segment texture (dotsRenderer.ts), and the overlays: over the curves, under the marks. */
+  function drawOver(list: DisplayList, view: View, clipRect: Float64Array | null): void {
+    const dotBytes = dots.draw(list, view, worldToClip, curve.geometryTexture(list.dots.curve));
+    observer?.uploaded('dots', dotBytes);
+    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr, clipRect);
+    if (combBytes > 0) observer?.uploaded('curve', combBytes);
+  }
+
+  /** Does a curve of `list` queue more strip vertices than a slice may (so its first picture is sliced)? */
+  function longCurve(list: DisplayList, view: View): boolean {
+    for (let i = 0; i < list.curveCount; i++) {
+      const c = list.curves[i];
+      if (c && curve.segmentVertices(paramsFor(list, i, view), i) * c.segments.length > curveBudget) return true;
+    }
+    return false;
+  }
+
+  /**
+   * The next part of a sliced picture's curves, over the whole canvas, within curveBudget: the
+   * next slice of the curve at `curveAt`, and the curves after it (whole when under the budget,
+   * else their first slice); once every curve is whole, the dots and overlays.
+   */
+  function drawCurveSlice(list: DisplayList, view: View): void {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    gl.disable(gl.SCISSOR_TEST);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    let budget = curveBudget;
+    while (curveAt < list.curveCount) {
+      const c = list.curves[curveAt];
+      const p = c ? paramsFor(list, curveAt, view) : null;
+      const per = p ? curve.segmentVertices(p, curveAt) : 0;
+      const n = c ? c.segments.length : 0;
+      if (!p || (segShown === 0 && per * n <= budget)) {
+        const bytes = p ? curve.draw(p, curveAt) : 0; // (drawn whether or not anyone observes)
+        observer?.uploaded('curve', bytes);
+        budget -= per * n;
+        curveAt++;
+        continue;
+      }
+      // Slices of equal size, as few as the budget allows (1 000 segments: six of 167).
+      const left = n - segShown;
+      const size = Math.ceil(left / Math.ceil((left * per) / curveBudget));
+      if (size * per > budget && budget < curveBudget) break; // after a whole curve: the next frame
+      const end = Math.min(n, segShown + size);
+      const bytes = curve.drawSlice(p, curveAt, segShown, end, null);
+      observer?.uploaded('curve', bytes);
+      budget -= (end - segShown) * per;
+      segShown = end;
+      if (segShown < n) break;
+      curveAt++;
+      segShown = 0;
+    }
+    if (curveAt < list.curveCount) return;
+    curveAt = NOT_SLICING;
+    segShown = 0;
+    if (!overShown) drawOver(list, view, null);
+    overShown = true;
+  }
+
+  /** The next part of a split picture: the curves' while any is left, else a slice of the marks. */
+  function drawSlice(list: DisplayList, view: View): void {
+    if (curveAt !== NOT_SLICING || !overShown) drawCurveSlice(list, view);
+    else drawMarkSlice(marksPerFrame);
   }
 
   /** Draw the next `count` marks not yet shown (of the last draw's markData and view) over the whole canvas. */
@@ -351,6 +440,8 @@ export function createGlRenderer(
 
   return {
     draw(list, view) {
+      lastList = list;
+      lastView = view;
       worldToClipParams(view, worldToClip);
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
@@ -372,8 +463,8 @@ export function createGlRenderer(
       syncMarks(list, view, partial, W, H);
       const area = partial ? scissorBox(damage, DAMAGE_PAD_PX, W, H, scissor) : W * H;
       if (partial && area === 0) {
-        drawMarkSlice(marksPerFrame);
-        observer?.drawn(0, false); // nothing on the canvas changed (but marks still to come)
+        drawSlice(list, view);
+        observer?.drawn(0, false); // nothing on the canvas changed (but curves or marks still to come)
         return;
       }
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
@@ -381,9 +472,21 @@ export function createGlRenderer(
       if (!partial || area > MAX_PARTIAL_SHARE * W * H) {
         // Split only a new list's first picture: a whole redraw of the same marks (a zoom, a
         // pan) draws them all, so a gesture never shows the marks half drawn.
-        const split = marksPerFrame > 0 && newMarks && list.markCount > marksPerFrame;
-        marksShown = split ? 0 : list.markCount;
-        drawScene(list, view, null, split ? sliceRun : null, 0);
+        const split = marksPerFrame > 0 && newMarks;
+        curveAt = NOT_SLICING;
+        segShown = 0;
+        overShown = true;
+        if (split && longCurve(list, view)) {
+          // The grid whole (the last picture goes at once), then the curves' first slice over it.
+          curveAt = 0;
+          overShown = false;
+          marksShown = 0;
+          grid.draw(worldToClip, visibleWorld(view), view.dpr, list.grid.strong, list.grid.step);
+          drawCurveSlice(list, view);
+        } else {
+          marksShown = split && list.markCount > marksPerFrame ? 0 : list.markCount;
+          drawScene(list, view, null, marksShown === 0 ? sliceRun : null, 0);
+        }
         drawn = true;
         observer?.drawn(W * H, false);
         return;
@@ -398,13 +501,15 @@ export function createGlRenderer(
       setScissor();
       drawScene(list, view, clip, markRuns, runs);
       gl.disable(gl.SCISSOR_TEST);
-      drawMarkSlice(marksPerFrame);
+      drawSlice(list, view);
       observer?.drawn(area, true);
     },
     pending() {
-      return marksShown < lastMarkCount;
+      return curveAt !== NOT_SLICING || !overShown || marksShown < lastMarkCount;
     },
     settle() {
+      // From the last draw's list and view: settle completes the picture that draw began.
+      while ((curveAt !== NOT_SLICING || !overShown) && lastList && lastView) drawCurveSlice(lastList, lastView);
       drawMarkSlice(lastMarkCount);
     },
     warm() {
