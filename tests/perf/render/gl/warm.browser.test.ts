@@ -115,8 +115,9 @@ describe('a long spline’s first frame sets nothing up (renderer.ts warm)', () 
 
   it('without it, that frame is the first to use the spline’s pipelines (what the warm-up takes away)', () => {
     const watch = startUp(false);
-    // the coverage mask (its data textures were made for the longest spline anyway) …
-    expect(watch.allocations).toEqual(['texStorage2D']);
+    // the coverage mask and what a sliced curve has shown of it (its data textures were made for
+    // the longest spline anyway) …
+    expect(watch.allocations).toEqual(['texStorage2D', 'texStorage2D']);
     // … and the coverage pass into it and the paint through it
     expect(watch.fresh.length).toBeGreaterThanOrEqual(2);
   });
