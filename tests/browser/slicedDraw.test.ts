@@ -133,6 +133,15 @@ describe('a long list first drawn over several frames', () => {
     expect(count.take()).toBe(0);
     expect(r.pending?.()).toBe(false);
     r.dispose();
+
+    // Settled after its first frame (drawNow, Save PNG): the whole picture at once.
+    const settled = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS, null, MARKS_PER_FRAME);
+    settled.draw(list, view);
+    expect(settled.pending?.()).toBe(true);
+    settled.settle?.();
+    expect(settled.pending?.()).toBe(false);
+    expect(differingPixels(readAll(gl), reference), 'pixels differing after settle').toBe(0);
+    settled.dispose();
   });
 
   it('a self-crossing 1 000-knot curve, and knot drags between its slices: where slices cross, the last picture equals one whole draw', () => {

@@ -508,8 +508,19 @@ export function createGlRenderer(
       return curveAt !== NOT_SLICING || !overShown || marksShown < lastMarkCount;
     },
     settle() {
-      // From the last draw's list and view: settle completes the picture that draw began.
-      while ((curveAt !== NOT_SLICING || !overShown) && lastList && lastView) drawCurveSlice(lastList, lastView);
+      // While curves are still to come: the last draw's list and view drawn whole at once (one
+      // coverage pass per curve, no slice's paint or copy), as that draw would have drawn them.
+      if ((curveAt !== NOT_SLICING || !overShown) && lastList && lastView) {
+        curveAt = NOT_SLICING;
+        segShown = 0;
+        overShown = true;
+        marksShown = lastMarkCount;
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+        gl.disable(gl.SCISSOR_TEST);
+        drawScene(lastList, lastView, null, null, 0);
+        return;
+      }
       drawMarkSlice(lastMarkCount);
     },
     warm() {
