@@ -93,7 +93,10 @@ export interface LectureStep {
    * as a slider, so the lecturer can change what the step talks about live.
    */
   readonly ruleControl?: boolean;
-  /** Splines lesson only: the spline to start from when the scene is the lecture's single segment. */
+  /**
+   * The spline the step starts from (lessonScenes.ts): a splines step's when the scene is the
+   * lecture's single segment, a bases step's (the lesson's one arch) in place of the lecture's curve.
+   */
   readonly start?: Spline;
   /**
    * Bases lesson only: the basis the step shows (set on entering it, keeping the curve). Steps

@@ -15,6 +15,7 @@ import type { AppState, Intent, LeftScene } from './intents';
 import { enteredScene, keptFor, stepOwnScene, stepStartScene, withoutLesson, withoutLessonSteps } from './lessonScenes';
 import {
   COORD_LIMIT,
+  DEFAULT_GEOMETRY,
   type Scene,
   sceneRows,
   sceneSegment,
@@ -250,14 +251,27 @@ const stepView = (scene: Scene, view: LectureStep['view'], frame: AppState['fram
 
 /**
  * The scene a link or a file opens in step `step`: its own spline and rule, except that the
- * lecture's lone segment (fewer than 3 knots, what a bare `#step=neighbours` holds) becomes what
- * the clicker shows there: the lesson's scene as it was left (`left`, see keptFor), else the
+ * lecture's lone segment (fewer than 3 knots, what a bare `#step=neighbours` holds; in a bases
+ * step the lecture's curve, what a bare `#step=b-spline` holds) becomes what the clicker shows there: the lesson's scene as it was left (`left`, see keptFor), else the
  * step's own curve.
  */
 function loadedScene(scene: Scene, step: number, left: LeftScene | undefined): Scene {
-  if (step === 0 || !stepAt(step).rule) return scene;
-  const own = stepOwnScene(step);
-  return own && scene.spline.knots.length < 3 ? (keptFor(left, step) ?? own) : scene;
+  const own = step === 0 ? null : stepOwnScene(step);
+  if (!own) return scene;
+  // A splines step (it has a rule) holds many knots; a bases step holds the lesson's arch, and the
+  // lecture's own curve is what a bare `#step=b-spline` holds (basesSteps.ts).
+  const bare = stepAt(step).rule ? scene.spline.knots.length < 3 : isLectureCurve(scene);
+  return bare ? (keptFor(left, step) ?? own) : scene;
+}
+
+/** Is `scene` the lecture's curve as a link without scene keys opens it (its default segment, in Hermite)? */
+function isLectureCurve(scene: Scene): boolean {
+  const { knots, closed, rule } = scene.spline;
+  if (scene.basis.id !== 'hermite' || knots.length !== 2 || closed || rule.kind !== 'manual') return false;
+  const g = sceneSegment(scene);
+  const d = DEFAULT_GEOMETRY;
+  const same = (a: readonly number[], b: readonly number[]) => a[0] === b[0] && a[1] === b[1];
+  return same(g.p0, d.p0) && same(g.p1, d.p1) && same(g.dp0, d.dp0) && same(g.dp1, d.dp1);
 }
 
 /**

@@ -22,6 +22,7 @@ import {
 import { lessonStepSpeech, lessonStepTex } from '../../../../src/model/lessons/lessonContent';
 import { quantityKey, speechQuantities } from '../../../../src/model/lessons/speechWords';
 import type { AppState } from '../../../../src/model/state/intents';
+import { lessonStartScene } from '../../../../src/model/state/lessonScenes';
 import { defaultScene, lectureScene, sceneRows, sceneSegment, WORLD_FRAME } from '../../../../src/model/state/scene';
 import { createStore, initialState } from '../../../../src/model/state/store';
 import { expectClosePoint } from '../../helpers';
@@ -66,8 +67,8 @@ describe('the bases lesson follows the splines lesson', () => {
     expect(plotted.map(([id]) => id)).toContain('custom-matrix');
   });
 
-  it('entering a step keeps the curve where it is', () => {
-    const g = sceneSegment(defaultScene());
+  it('every step shows the lesson’s one curve, in its basis (the curve stays)', () => {
+    const g = sceneSegment(lessonStartScene('bases'));
     for (const n of BASES_STEPS) {
       const st = at(n);
       for (const t of [0, 0.3, 1])
@@ -84,6 +85,21 @@ describe('the bases lesson follows the splines lesson', () => {
     const hash = linkFor({ scene: store.state.scene, step: store.state.step, projector: false, exercise: null });
     expect(hash).toContain('basis=bspline');
     expect(hash).toContain('&step=b-spline');
+  });
+
+  it('a bare link opens the lesson’s arch, as the clicker shows it; a link with its own curve keeps it', () => {
+    const open = (hash: string) => {
+      const r = parseLink(hash);
+      const store = createStore(initialState(defaultScene()));
+      if (r.ok) store.dispatch({ type: 'load', ...r.value });
+      return sceneSegment(store.state.scene);
+    };
+    const arch = sceneSegment(lessonStartScene('bases'));
+    expectClosePoint(open('#step=b-spline').p0, arch.p0, 1e-12);
+    expectClosePoint(open('#lesson=bases&step=1').dp0, arch.dp0, 1e-12);
+    expectClosePoint(open('#p0=-1,0&p1=1,0.5&dp0=1,1&dp1=1,-1&step=b-spline').p0, [-1, 0], 1e-12);
+    // the lecture's steps keep the lecture's curve
+    expectClosePoint(open('#step=matrix-form').p0, sceneSegment(defaultScene()).p0, 0);
   });
 
   it('asking for another basis in a lesson step moves to the step that teaches it (or to Explore)', () => {
@@ -133,7 +149,7 @@ describe('the bases lesson’s equations', () => {
   });
 
   it('the numbers are the curve’s: Bézier P1 = p0 + p′0/3, B-spline p(0) ≠ P1, Catmull-Rom p(0) = P1', () => {
-    const g = sceneSegment(defaultScene());
+    const g = sceneSegment(lessonStartScene('bases'));
     const bz = at(17);
     expect(read(17, 'bezier.1.0', bz)).toBeCloseTo(g.p0[0] + g.dp0[0] / 3, 12);
     expect(read(17, 'bezier.1.1', bz)).toBeCloseTo(g.p0[1] + g.dp0[1] / 3, 12);

@@ -196,8 +196,10 @@ describe('Reset lesson', () => {
     expect(sp.state.scene.spline).toEqual(stepOwnScene(num('tension'))?.spline);
   });
 
-  it('the splines lesson starts from its first step’s curve; the others from the lecture’s', () => {
+  it('the splines and bases lessons start from their first step’s curve; the lecture from its own', () => {
     expect(lessonStartScene('splines').spline).toEqual(stepOwnScene(num('joins'))?.spline);
-    expect(lessonStartScene('bases').spline).toEqual(defaultScene().spline);
+    expect(lessonStartScene('bases').spline).toEqual(stepOwnScene(num('other-bases'))?.spline);
+    expect(lessonStartScene('bases').spline).not.toEqual(defaultScene().spline);
+    expect(lessonStartScene('hermite').spline).toEqual(defaultScene().spline);
   });
 });
