@@ -109,7 +109,7 @@ describe('projector text is sized by the screen’s height', () => {
     await settle(page);
     const seen = await page.evaluate(() => {
       const box = document.getElementById('shader-code');
-      if (!box) return { lines: [], fontPx: 0, columnScrolls: true };
+      if (!box) return { cut: 1, lines: [], fontPx: 0, columnScrolls: true };
       const b = box.getBoundingClientRect();
       // a line counts when every row of it is inside the box (a wrapped line whole)
       const lines = [...box.querySelectorAll<HTMLElement>('.glsl__line')]
@@ -119,13 +119,22 @@ describe('projector text is sized by the screen’s height', () => {
         })
         .map((l) => l.querySelector('.glsl__text')?.textContent ?? '');
       const column = document.getElementById('panels');
+      // the box opens on a whole line: no line's top is above the box's inner top edge while its
+      // bottom is below it (a half line cut off at the top)
+      const clip = b.top + Number.parseFloat(getComputedStyle(box).borderTopWidth);
+      const cut = [...box.querySelectorAll<HTMLElement>('.glsl__line')].filter((l) => {
+        const r = l.getBoundingClientRect();
+        return r.top < clip - 0.5 && r.bottom > clip + 0.5;
+      }).length;
       return {
+        cut,
         lines,
         fontPx: Number.parseFloat(getComputedStyle(box).fontSize),
         columnScrolls: column ? column.scrollHeight > column.clientHeight + 1 : true,
       };
     });
     expect(seen.lines.length, seen.lines.join('\n')).toBeGreaterThanOrEqual(12);
+    expect(seen.cut, 'lines cut at the top of the code box').toBe(0);
     for (const want of [/vec4 T = vec4\(t \* t \* t/, /geometry \* \(T \* u_basis\)/, /geometry \* \(dT \* u_basis\)/])
       expect(
         seen.lines.some((l) => want.test(l)),
