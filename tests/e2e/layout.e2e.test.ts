@@ -186,9 +186,14 @@ describe('layout of every step', () => {
 const MIN_STRIP = 40;
 
 describe('the strip of plots and the tab bar, no link', () => {
-  for (const projector of [false, true]) {
-    it(`1024×768 ${projector ? 'projector' : 'normal'}: each coordinate strip is usable, its legends are inside the plot, the tabs are one row`, async () => {
-      const page = await openApp(e, projector ? '#projector=1' : '', { width: 1024, height: 768 });
+  // a 1366×768 laptop's strips were 32 px (the plots' row 24vh under two-line legends): as at 1024×768 now
+  for (const [width, projector, min] of [
+    [1024, false, MIN_STRIP],
+    [1024, true, MIN_STRIP],
+    [1366, false, 42],
+  ] as const) {
+    it(`${width}×768 ${projector ? 'projector' : 'normal'}: each coordinate strip is ≥ ${min} px, its legends are inside the plot, the tabs are one row`, async () => {
+      const page = await openApp(e, projector ? '#projector=1' : '', { width, height: 768 });
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       const m = await page.evaluate(() => {
         const plot = (document.getElementById('coord-plot') as HTMLElement).getBoundingClientRect();
@@ -206,7 +211,7 @@ describe('the strip of plots and the tab bar, no link', () => {
         };
       });
       expect(m.strips).toHaveLength(2);
-      for (const h of m.strips) expect(h).toBeGreaterThanOrEqual(MIN_STRIP);
+      for (const h of m.strips) expect(h).toBeGreaterThanOrEqual(min);
       expect(m.cut).toEqual([]);
       expect(m.tabRows).toBe(1);
       await page.context().close();

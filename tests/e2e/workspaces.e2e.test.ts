@@ -67,6 +67,32 @@ describe('the first view', () => {
 });
 
 describe('the tab bar', () => {
+  // a 390 px phone wrapped Derivatives onto a second row of its own
+  it('390×844 touch: the six tabs are one row inside the screen, each named in full', async () => {
+    const context = await e.browser.newContext({
+      viewport: { width: 390, height: 844 },
+      hasTouch: true,
+      isMobile: true,
+    });
+    const page = await context.newPage();
+    await page.goto(e.url);
+    await page.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 40_000 });
+    const tabs = await page.evaluate(() =>
+      [...document.querySelectorAll<HTMLElement>('[role="tab"]')].map((t) => {
+        const r = t.getBoundingClientRect();
+        return { name: t.textContent, top: Math.round(r.top), left: r.left, right: r.right, height: r.height };
+      }),
+    );
+    expect(tabs.map((t) => t.name)).toEqual(['Hermite', 'Spline', 'Bases', 'Forms', 'Shader', 'Derivatives']);
+    expect(new Set(tabs.map((t) => t.top)).size, JSON.stringify(tabs)).toBe(1);
+    for (const t of tabs) {
+      expect(t.left).toBeGreaterThanOrEqual(0);
+      expect(t.right).toBeLessThanOrEqual(390);
+      expect(t.height).toBeGreaterThanOrEqual(44);
+    }
+    await context.close();
+  });
+
   it('arrows, Home and End move between tabs (aria-selected follows); PageDown steps the lecture', async () => {
     const page = await openApp(e);
     expect(await page.getByRole('tablist', { name: 'Workspaces' }).count()).toBe(1);
