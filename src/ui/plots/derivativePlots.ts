@@ -22,7 +22,15 @@ import type { AppState } from '../../model/state/intents';
 import { type Scene, sceneSegmentCount, sceneT, segmentIndex } from '../../model/state/scene';
 import { patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
-import { createSurface, type PlotStyle, type PlotSurface, readPlotStyle } from './plotCanvas';
+import {
+  createSurface,
+  drawLabel,
+  type PlotLabel,
+  type PlotStyle,
+  type PlotSurface,
+  readPlotStyle,
+  textWidth,
+} from './plotCanvas';
 import { createPlotMarker } from './plotMarker';
 
 /** Samples per segment for the plots' polylines (the maths is exact; this is only the drawing). */
@@ -114,10 +122,49 @@ function createPlot(
   };
 }
 
-/** A plot of f over the parameter (every segment side by side), with the current t's line. */
+/**
+ * A "nice" axis end at or beyond |v| (1, 2, 2.5 or 5 × 10ᵏ), so the number printed at the axis's
+ * end reads at a glance (the basis plot prints 0 and 1); 0 for 0.
+ */
+export function niceEnd(v: number): number {
+  const a = Math.abs(v);
+  if (!(a > 1e-12) || !Number.isFinite(a)) return 0;
+  const p = 10 ** Math.floor(Math.log10(a));
+  const m = [1, 2, 2.5, 5, 10].find((k) => k * p >= a * (1 - 1e-9)) ?? 10;
+  return Math.sign(v) * m * p;
+}
+
+/** The y axis of a plot of values from `lo` ≤ 0 to `hi` ≥ 0: its nice ends (niceEnd), never empty. */
+export function plotRange(lo: number, hi: number): [number, number] {
+  const a = niceEnd(Math.min(0, lo));
+  const b = niceEnd(Math.max(0, hi));
+  return a === b ? [a, a + 1] : [a, b];
+}
+
+/** An axis number as printed: up to 2 decimals, trailing zeros dropped, U+2212 for minus. */
+export const axisNumber = (v: number): string => `${v < 0 ? '\u2212' : ''}${Number(Math.abs(v).toFixed(2))}`;
+
+/** The parameter's numbers under a plot over u ∈ [0, n]: 0, ½, 1 for one segment, else whole u (at most ~6). */
+function paramTicks(n: number): number[] {
+  if (n <= 1) return [0, 0.5, 1];
+  const step = Math.max(1, Math.ceil(n / 6));
+  const out: number[] = [];
+  for (let u = 0; u <= n; u += step) out.push(u);
+  if (out[out.length - 1] !== n) out.push(n);
+  return out;
+}
+
+const labelBoxes: PlotLabel[] = [];
+
+/**
+ * A plot of f over the parameter (every segment side by side), with the current t's line, and axis
+ * numbers as the basis plot has them: the value axis's nice ends (and 0) at the left, the
+ * parameter's under the plot with its name (t, or u on a spline).
+ */
 function drawOverU(f: (piece: ArcLength, t: number) => number, color: string): Draw {
-  // the picture's mapping u → x (CSS px), kept for the marker
+  // the picture's plot rectangle and mapping u → x (CSS px), kept for the marker
   let span = 1;
+  let rect = { left: PAD, top: PAD, width: 1, height: 1 };
   return {
     picture(c, s, style, scene) {
       const { pieces } = sceneDerivatives(scene).arc;
@@ -132,18 +179,41 @@ function drawOverU(f: (piece: ArcLength, t: number) => number, color: string): D
             hi = Math.max(hi, y);
           }
         }
-      if (hi - lo < 1e-12) hi = lo + 1;
-      const w = s.cssWidth - 2 * PAD;
-      const h = s.cssHeight - 2 * PAD;
+      [lo, hi] = plotRange(lo, hi);
+      c.font = style.font;
+      const values = lo < 0 ? [lo, 0, hi] : [0, hi];
+      const axisW = Math.max(...values.map((y) => textWidth(axisNumber(y), style.font))) + 6;
       span = Math.max(1, n);
-      const X = (u: number) => PAD + (u / span) * w;
-      const Y = (y: number) => PAD + h - ((y - lo) / (hi - lo)) * h;
+      // the last number under the plot is centred on its end: half of it must fit on the right
+      const right = textWidth(axisNumber(span), style.font) / 2 + 2;
+      const top = Math.ceil(style.lineH / 2);
+      rect = {
+        left: axisW,
+        top,
+        width: Math.max(1, s.cssWidth - axisW - right),
+        height: Math.max(1, s.cssHeight - top - style.lineH - 2),
+      };
+      const r = rect;
+      const X = (u: number) => r.left + (u / span) * r.width;
+      const Y = (y: number) => r.top + r.height - ((y - lo) / (hi - lo)) * r.height;
       c.strokeStyle = CANVAS_COLOR.axis;
       c.lineWidth = style.stroke;
       c.beginPath();
-      c.moveTo(PAD, Y(0));
-      c.lineTo(PAD + w, Y(0));
+      c.moveTo(r.left, Math.round(Y(0)) + 0.5);
+      c.lineTo(r.left + r.width, Math.round(Y(0)) + 0.5);
+      c.moveTo(Math.round(r.left) + 0.5, r.top);
+      c.lineTo(Math.round(r.left) + 0.5, r.top + r.height);
       c.stroke();
+      c.fillStyle = '#333';
+      let k = 0;
+      for (const y of values)
+        k = drawLabel(c, style, labelBoxes, k, axisNumber(y), r.left - 4, Y(y) - style.lineH / 2, 'right');
+      const below = r.top + r.height + 2;
+      const ticks = paramTicks(span);
+      for (const u of ticks) k = drawLabel(c, style, labelBoxes, k, axisNumber(u), X(u), below, 'center');
+      // the parameter's name between the last two numbers, as the basis plot's "t"
+      const a = ticks[ticks.length - 2] ?? 0;
+      k = drawLabel(c, style, labelBoxes, k, param(scene), X((a + span) / 2), below, 'center');
       c.strokeStyle = color;
       c.lineWidth = 2 * style.stroke;
       pieces.forEach((p, i) => {
@@ -165,16 +235,16 @@ function drawOverU(f: (piece: ArcLength, t: number) => number, color: string): D
         c.stroke();
       });
     },
-    marker(c, s, style, scene, begin) {
-      const h = s.cssHeight - 2 * PAD;
-      const x = PAD + ((segmentIndex(scene) + sceneT(scene)) / span) * (s.cssWidth - 2 * PAD);
+    marker(c, _s, style, scene, begin) {
+      const r = rect;
+      const x = r.left + ((segmentIndex(scene) + sceneT(scene)) / span) * r.width;
       const reach = style.stroke + 2; // half the line's width and a pixel of anti-aliasing
-      begin(x - reach, PAD - 2, x + reach, PAD + h + 2);
+      begin(x - reach, r.top - 2, x + reach, r.top + r.height + 2);
       c.strokeStyle = CANVAS_COLOR.point;
       c.lineWidth = 2 * style.stroke;
       c.beginPath();
-      c.moveTo(x, PAD);
-      c.lineTo(x, PAD + h);
+      c.moveTo(x, r.top);
+      c.lineTo(x, r.top + r.height);
       c.stroke();
     },
   };
@@ -289,6 +359,9 @@ function hodographDot(c: CanvasRenderingContext2D, style: PlotStyle, x: number, 
 
 const param = (scene: Scene) => (sceneSegmentCount(scene) > 1 ? 'u' : 't');
 
+/** The parameter's span under the plots, spoken: "t from 0 to 1", "u from 0 to 4". */
+const axisSpan = (scene: Scene) => `${param(scene)} from 0 to ${Math.max(1, sceneSegmentCount(scene))}`;
+
 /** Build the three plots on their canvases, each with its text alternative; `onResize` when one is resized. */
 export function createDerivativePlots(
   hosts: Readonly<Record<'hodograph' | 'speed' | 'kappa', { canvas: HTMLCanvasElement; text: HTMLElement }>>,
@@ -325,7 +398,8 @@ export function createDerivativePlots(
             lo = Math.min(lo, sp);
             hi = Math.max(hi, sp);
           }
-        return `Speed |p′(${param(scene)})| from ${formatNumber(lo)} to ${formatNumber(hi)}; length ${formatNumber(d.arc.length, 3)}.`;
+        const [, top] = plotRange(0, hi);
+        return `Speed |p′(${param(scene)})| over ${axisSpan(scene)}, on an axis from 0 to ${axisNumber(top)}: from ${formatNumber(lo)} to ${formatNumber(hi)}; length ${formatNumber(d.arc.length, 3)}.`;
       },
       onResize,
     ),
@@ -337,8 +411,19 @@ export function createDerivativePlots(
         return Number.isFinite(k) ? Math.max(-KAPPA_CLAMP, Math.min(KAPPA_CLAMP, k)) : k;
       }, ENTRY_COLOR.dp1),
       (scene) => {
-        const turns = sceneDerivatives(scene).features.filter((f) => f.kind === 'inflection').length;
-        return `Curvature κ(${param(scene)}), drawn within ±${KAPPA_CLAMP}; it changes sign ${turns} time${turns === 1 ? '' : 's'} (the inflections).`;
+        const d = sceneDerivatives(scene);
+        const turns = d.features.filter((f) => f.kind === 'inflection').length;
+        let lo = 0;
+        let hi = 0;
+        for (const p of d.arc.pieces)
+          for (let k = 0; k <= SAMPLES; k++) {
+            const c = curvatureAt(p.d, k / SAMPLES);
+            if (!Number.isFinite(c)) continue;
+            lo = Math.min(lo, Math.max(-KAPPA_CLAMP, c));
+            hi = Math.max(hi, Math.min(KAPPA_CLAMP, c));
+          }
+        const [a, b] = plotRange(lo, hi);
+        return `Curvature κ(${param(scene)}) over ${axisSpan(scene)}, on an axis from ${axisNumber(a)} to ${axisNumber(b)} (drawn within ±${KAPPA_CLAMP}); it changes sign ${turns} time${turns === 1 ? '' : 's'} (the inflections).`;
       },
       onResize,
     ),
