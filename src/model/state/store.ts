@@ -260,8 +260,12 @@ function loadedScene(scene: Scene, step: number, left: LeftScene | undefined): S
   if (!own) return scene;
   // A splines step (it has a rule) holds many knots; a bases step holds the lesson's arch, and the
   // lecture's own curve is what a bare `#step=b-spline` holds (basesSteps.ts).
-  const bare = stepAt(step).rule ? scene.spline.knots.length < 3 : isLectureCurve(scene);
-  return bare ? (keptFor(left, step) ?? own) : scene;
+  const splines = stepAt(step).rule !== undefined;
+  const bare = splines ? scene.spline.knots.length < 3 : isLectureCurve(scene);
+  if (!bare) return scene;
+  const shown = keptFor(left, step) ?? own;
+  // a bases step keeps the link's t (its own t when the link gives none), as its clicker does
+  return splines ? shown : reduceScene(shown, { type: 'setU', u: scene.u });
 }
 
 /** Is `scene` the lecture's curve as a link without scene keys opens it (its default segment, in Hermite)? */

@@ -96,6 +96,11 @@ describe('the bases lesson follows the splines lesson', () => {
     };
     const arch = sceneSegment(lessonStartScene('bases'));
     expectClosePoint(open('#step=b-spline').p0, arch.p0, 1e-12);
+    // at the step's own t, as the clicker opens it
+    const linked = createStore(initialState(defaultScene()));
+    const r = parseLink('#step=vertex-shader');
+    if (r.ok) linked.dispatch({ type: 'load', ...r.value });
+    expect(linked.state.scene.u).toBe(0.3);
     expectClosePoint(open('#lesson=bases&step=1').dp0, arch.dp0, 1e-12);
     expectClosePoint(open('#p0=-1,0&p1=1,0.5&dp0=1,1&dp1=1,-1&step=b-spline').p0, [-1, 0], 1e-12);
     // the lecture's steps keep the lecture's curve
