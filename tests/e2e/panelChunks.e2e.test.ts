@@ -1,7 +1,7 @@
 /**
  * The panels loaded when first shown (docs/performance.md, "Loaded when opened"; ui/panels/panelChunks.ts),
  * on the production build: the opening page and the lecture's steps never request the Derivatives
- * workspace's chunk (unless a step shows that workspace); its tab does, says "Loading…" while the
+ * workspace's chunk (unless a step shows that workspace, or the next one does); its tab does, says "Loading…" while the
  * chunk is on its way, and its panels then work; a `view=derivatives&dots=1` link works from a
  * cold load; a link's overlays are drawn and kept while the chunk is not loaded; the single file
  * (chunks inlined) shows the workspace offline from file://.
@@ -63,8 +63,11 @@ describe("the Derivatives workspace's chunk", () => {
       // generous: entering the lecture lays the column out again, seconds on 2 shared cores
       await page.waitForFunction((k) => window.hermiteLab?.store.state.step === k, n, { timeout: 60_000 });
       shown ||= stepWorkspace(lessonOf(n).id, stepAt(n).focus) === 'derivatives';
+      // the step before one that shows it may ask for it too, once the page is idle (the clicker's
+      // next step is prepared ahead, ui/panels/lecturePanel.ts)
+      const ahead = n < LAST_STEP && stepWorkspace(lessonOf(n + 1).id, stepAt(n + 1).focus) === 'derivatives';
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-      expect({ step: n, requested: seen.length > 0 }).toEqual({ step: n, requested: shown });
+      if (!ahead) expect({ step: n, requested: seen.length > 0 }).toEqual({ step: n, requested: shown });
       if (n < LAST_STEP) await page.click('#step-next');
     }
     await context.close();

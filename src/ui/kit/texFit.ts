@@ -60,8 +60,10 @@ export interface LayoutFit {
  */
 export function layoutFit(host: HTMLElement, room: () => Room, grow = MAX_GROW): LayoutFit | null {
   const display = host.querySelector<HTMLElement>('.katex-display');
-  if (!display || host.clientWidth === 0) return null;
+  if (!display || !host.isConnected) return null;
+  // cleared before any read: the reads below then share one layout
   host.style.removeProperty('font-size');
+  if (host.clientWidth === 0) return null;
   const cs = getComputedStyle(host);
   const base = Number.parseFloat(cs.fontSize);
   const min = Number.parseFloat(cs.getPropertyValue('--tex-min')) || base * 0.6;
@@ -99,12 +101,23 @@ export function bestLayout(fitsOf: readonly (LayoutFit | null)[], current: numbe
  * the CSS custom property --tex-min (in projector mode the legibility floor; then the layout must
  * make room); and, given `room` (the height it may take), grow it to fill the free space of the
  * side column, by at most `grow`.
+ *
+ * Measured once, written once: every read comes after the one write that clears the last fit, so
+ * a fit forces one layout (a step change's whole page, which the frame would lay out anyway), and
+ * the size is computed from the measurements at the CSS size (KaTeX sets everything in em, so
+ * widths and heights scale with the font size). What a prediction cannot see — the maths' last
+ * row hanging below its box, a strut wider than the line boxes — is checked after the frame's
+ * layout, where reading costs nothing (`settleFit`, from a ResizeObserver). Returns the host's
+ * width it fitted to (CSS px; 0: nothing was fitted).
  */
-export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): void {
+export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): number {
+  // A host off the page has no layout: reading one would lay out the whole document for nothing.
+  if (!host.isConnected) return 0;
   const display = host.querySelector<HTMLElement>('.katex-display');
-  if (!display || host.clientWidth === 0) return;
+  if (!display) return 0;
   host.style.removeProperty('font-size');
-  host.style.removeProperty('padding-bottom');
+  const hostWidth = host.clientWidth;
+  if (hostWidth === 0) return 0;
   const cs = getComputedStyle(host);
   const base = Number.parseFloat(cs.fontSize);
   const min = Number.parseFloat(cs.getPropertyValue('--tex-min')) || base * 0.6;
@@ -116,17 +129,98 @@ export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): 
     size = Math.max(min, Math.floor(base * k * 97) / 100);
     host.style.fontSize = `${size}px`;
   }
-  // The line boxes can under-measure (KaTeX's struts, a scrollbar that came with the new size):
-  // while the maths still overflows and may shrink, shrink by the overflow, a few times at most.
-  const over = () => Math.max(display.scrollWidth, host.scrollWidth - (host.clientWidth - display.clientWidth));
-  for (let i = 0; i < 3 && over() > display.clientWidth + 0.5 && size > min; i++) {
-    size = Math.max(min, Math.floor(size * (display.clientWidth / over()) * 98) / 100);
-    host.style.fontSize = `${size}px`;
+  // a new size: its spill is measured afresh (settleFit), without the last size's padding
+  const was = fitted.get(host);
+  if (was && was.size !== size && (padded.get(host) ?? 0) > 0) {
+    host.style.removeProperty('padding-bottom');
+    padded.delete(host);
+  }
+  fitted.set(host, { size, min });
+  watchFit(host, display);
+  return hostWidth;
+}
+
+// What the last fit of each host set (CSS px), for the check after layout.
+const fitted = new WeakMap<HTMLElement, { size: number; min: number }>();
+// The spill padding each host was given (CSS px).
+const padded = new WeakMap<HTMLElement, number>();
+// The display each host's check watches, and the host of each watched display.
+const watchedOf = new WeakMap<HTMLElement, HTMLElement>();
+const hostOf = new WeakMap<Element, HTMLElement>();
+
+// Watches each fitted display's box: a new size (a fit changed it, or a new typesetting) is
+// reported after layout, where the checks read for free. Created on first use (tests run in node).
+let settler: ResizeObserver | null = null;
+function watchFit(host: HTMLElement, display: HTMLElement): void {
+  if (typeof ResizeObserver === 'undefined') return;
+  settler ??= new ResizeObserver((entries) => {
+    for (const e of entries) {
+      const h = hostOf.get(e.target);
+      if (h) settleFit(h);
+    }
+  });
+  const was = watchedOf.get(host);
+  if (was === display) return;
+  if (was) settler.unobserve(was);
+  watchedOf.set(host, display);
+  hostOf.set(display, host);
+  settler.observe(display);
+}
+
+/** How wide the maths reaches (CSS px): the display's scroll width, or the host's beyond it. */
+const over = (host: HTMLElement, display: HTMLElement): number =>
+  Math.max(display.scrollWidth, host.scrollWidth - (host.clientWidth - display.clientWidth));
+
+/**
+ * After layout, at the fitted size: shrink the maths again if it still overflows (glyph advances
+ * do not scale exactly with the font size, KaTeX's struts can reach past the line boxes), and pad
+ * the host by the maths' spill below its box. Reads layout where it is clean (the ResizeObserver's
+ * callback `fitSize` arranges) and writes in the next frame: a write inside a ResizeObserver's
+ * callback that resizes an observed box is a "ResizeObserver loop" error.
+ */
+export function settleFit(host: HTMLElement): void {
+  const fit = fitted.get(host);
+  const display = host.querySelector<HTMLElement>('.katex-display');
+  if (!fit || !display || !host.isConnected || host.clientWidth === 0) return;
+  const reach = over(host, display);
+  const width = display.clientWidth;
+  if (reach > width + 0.5 && fit.size > fit.min) {
+    // shrink by the overflow; the next notification checks the new size
+    const size = Math.max(fit.min, Math.floor(fit.size * (width / reach) * 98) / 100);
+    fitted.set(host, { size, min: fit.min });
+    later(host, () => {
+      host.style.fontSize = `${size}px`;
+    });
+    return;
   }
   // KaTeX places a formula's rows by relative offsets, so the last row's line box can hang a few
   // px below the display's margin box: the maths box (`.tex`, a scroller for wide maths) then
   // scrolls vertically by that much, a scrollbar in Firefox (1400×862 projector, steps 3 and 8).
   // Pad the host by exactly the spill; more than half a line is not this and is left to show.
-  const spill = host.scrollHeight - host.clientHeight;
-  if (spill > 0 && spill <= size / 2) host.style.paddingBottom = `${Number.parseFloat(cs.paddingBottom) + spill}px`;
+  const pad = padded.get(host) ?? 0;
+  const cssPad = Number.parseFloat(getComputedStyle(host).paddingBottom) - pad;
+  // with the padding in place the box hides that much of the spill (it can only have grown)
+  const seen = host.scrollHeight - host.clientHeight;
+  const spill = seen > 0 ? seen + pad : pad;
+  const want = spill > 0 && spill <= fit.size / 2 ? spill : 0;
+  if (Math.abs(want - pad) <= 0.5) return;
+  padded.set(host, want);
+  later(host, () => {
+    if (want > 0) host.style.paddingBottom = `${cssPad + want}px`;
+    else host.style.removeProperty('padding-bottom');
+  });
+}
+
+// Writes of the checks, made in the next frame (one per host, the latest).
+const writes = new Map<HTMLElement, () => void>();
+let writeFrame = 0;
+function later(host: HTMLElement, write: () => void): void {
+  writes.set(host, write);
+  if (writeFrame !== 0) return;
+  writeFrame = requestAnimationFrame(() => {
+    writeFrame = 0;
+    const all = [...writes.values()];
+    writes.clear();
+    for (const w of all) w();
+  });
 }

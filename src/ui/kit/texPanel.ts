@@ -215,7 +215,9 @@ export function typesetInto(host: HTMLElement, tex: string, later: () => void): 
 }
 
 /** Fit typeset maths in `host` to its width again (its numbers grew, its column changed). */
-export const fitToWidth = (host: HTMLElement): void => fitSize(host);
+export const fitToWidth = (host: HTMLElement): void => {
+  fitSize(host);
+};
 
 // KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
 const refits = new Set<() => void>();
@@ -238,7 +240,9 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
   // Only the scene and the selected knot (the splines lesson's formulas) are on a TeX panel.
   const filled = createMemo<[Scene, number]>();
   let lastState: AppState | null = null; // what the numbers were filled from, for new slots
-  const width = createMemo<[number]>();
+  // The host's width the last fit measured (CSS px): a resize notification of that same width
+  // (the first one after the host is put in the page, already fitted) is no news.
+  let fittedWidth = -1;
   // Refits run in the next frame, never inside the observer's callback: a refit changes layout,
   // and a change made there is a "ResizeObserver loop" error in WebKit and Chromium.
   let refitFrame = 0;
@@ -250,7 +254,8 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
       });
   };
   const sized = new ResizeObserver(() => {
-    if (width.changed(host.clientWidth)) refitSoon();
+    const w = host.clientWidth;
+    if (w > 0 && Math.abs(w - fittedWidth) > 0.5) refitSoon();
   });
   sized.observe(host);
   // The maths' own boxes change width when a web font arrives (or a number grows): refit then,
@@ -355,7 +360,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
       const best = bestLayout(fitsOf, before);
       if (best !== shown) typesetLayout(best);
     }
-    fitSize(host, room, grow);
+    fittedWidth = fitSize(host, room, grow);
     adoptThisFrame();
   };
   refits.add(refit);
@@ -365,8 +370,9 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     ready = true;
     filled.forget(); // new slots: the next update must fill them
     refit();
-    // and again once the fonts this typesetting asked for have arrived
-    void document.fonts?.ready.then(refit);
+    // Fonts this typesetting asks for arrive later: the `loadingdone` listener above refits then.
+    // (Not `document.fonts.ready`: reading it lays out the whole page, a forced layout for every
+    // panel made in a frame.)
     return true;
   };
   if (!typeset()) {

@@ -21,7 +21,7 @@ import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createOnScreen } from '../kit/onScreen';
 import { createSpeechThrottle } from '../kit/speechThrottle';
-import { createTexPanel, onKatexLoaded } from '../kit/texPanel';
+import { createTexPanel, onKatexLoaded, type TexPanel } from '../kit/texPanel';
 import { createDerivativePlots } from '../plots/derivativePlots';
 import { createDerivativesViews } from './derivativesViews';
 import { createOverlayControls } from './overlayControls';
@@ -44,9 +44,17 @@ export function createDerivativesPanel(
 ): DerivativesPanel {
   const section = byId(doc, 'derivatives-panel', HTMLElement);
   // The cubic's rows times M, or in linear mode p′ = p1 − p0 (as the matrix panel shows the lerp).
+  // Typeset the first time the matrix view shows: a lesson step that shows only a plot (the
+  // speed step) does not typeset and fit maths it hides, in the frame of its key press.
   const texHost = byId(doc, 'derivatives-tex', HTMLElement);
-  const cubicTex = createTexPanel(texHost.appendChild(doc.createElement('div')), derivativeTex(HERMITE_MATRIX));
-  const linearTex = createTexPanel(texHost.appendChild(doc.createElement('div')), derivativeLinearTex());
+  let tex: { cubic: TexPanel; linear: TexPanel } | null = null;
+  const typeset = () => {
+    tex ??= {
+      cubic: createTexPanel(texHost.appendChild(doc.createElement('div')), derivativeTex(HERMITE_MATRIX)),
+      linear: createTexPanel(texHost.appendChild(doc.createElement('div')), derivativeLinearTex()),
+    };
+    return tex;
+  };
   const texWords = byId(doc, 'derivatives-text', HTMLElement);
   const mode = createMemo<[AppState['scene']['mode']]>();
   const none = byId(doc, 'deriv-none', HTMLElement);
@@ -152,12 +160,13 @@ export function createDerivativesPanel(
       stale = false;
       overlays.update(state);
       const linear = state.scene.mode === 'linear';
-      if (mode.changed(state.scene.mode)) {
-        setHidden(cubicTex.element, linear);
-        setHidden(linearTex.element, !linear);
-        patchText(texWords, derivativeWords(state.scene.mode));
+      if (mode.changed(state.scene.mode)) patchText(texWords, derivativeWords(state.scene.mode));
+      if (shown.matrix) {
+        const { cubic, linear: lerp } = typeset();
+        setHidden(cubic.element, linear);
+        setHidden(lerp.element, !linear);
+        if (scrolled.shown(texHost)) (linear ? lerp : cubic).update(state);
       }
-      if (shown.matrix && scrolled.shown(texHost)) (linear ? linearTex : cubicTex).update(state);
       if (shown.readouts) {
         readoutsInto(state.scene, r);
         if (named.changed(r.param)) {

@@ -6,6 +6,7 @@
 
 import { LAST_STEP, LESSONS, lessonOf, type PanelId, stepAfter, stepAt, stepLabel } from '../../model/lessons/lecture';
 import { lessonStepSpeech, lessonStepTex } from '../../model/lessons/lessonContent';
+import { stepWorkspace } from '../../model/lessons/workspaces';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId, patchText, setHidden } from '../kit/dom';
@@ -13,6 +14,7 @@ import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
 import { createTexPanel, type TexPanel } from '../kit/texPanel';
+import { derivativesChunk } from './panelChunks';
 import { createSplineParams } from './splineParams';
 
 /** The lecture panel. */
@@ -117,7 +119,12 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
     if (ahead !== 0) return;
     const run = () => {
       ahead = 0;
-      build(stepAfter(shownStep.last(0) ?? 0, 1));
+      const next = stepAfter(shownStep.last(0) ?? 0, 1);
+      build(next);
+      // and the code of a workspace it shows that has not loaded yet (panelChunks.ts): its first
+      // showing then builds the panel in the key's frame instead of "Loading…" and a later frame
+      if (next > 0 && stepWorkspace(lessonOf(next).id, stepAt(next).focus) === 'derivatives')
+        void derivativesChunk.load().catch(() => {}); // a failure is retried when the panel shows
     };
     ahead =
       typeof requestIdleCallback === 'function'
@@ -129,7 +136,8 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   return {
     update(state) {
       const n = state.step;
-      if (shownStep.changed(n)) {
+      const changed = shownStep.changed(n);
+      if (changed) {
         const step = stepAt(n);
         patchText(indicator, stepLabel(n));
         patchText(title, step.title);
@@ -163,10 +171,11 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         // large as the column's free room allows.
         // (only when it is scrolled: scrollTo lays the page out first, a forced layout per step)
         if (column && columnScrolled) column.scrollTo({ top: 0 });
-        typeset.get(n)?.fit();
         typesetAhead();
       }
       typeset.get(n)?.update(state);
+      // fitted with its numbers in (a step typeset ahead has none yet): once, at the sizes it shows
+      if (changed) typeset.get(n)?.fit();
       spoken.get(n)?.update(state);
       if (!paramsHost.hidden) params.update(state.scene.spline.rule);
     },
