@@ -23,7 +23,6 @@ import {
   type PlotLabel,
   type PlotRect,
   type PlotStyle,
-  readPlotStyle,
   tToX,
 } from './plotCanvas';
 import { createPlotMarker } from './plotMarker';
@@ -83,7 +82,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
   let yMax = Y_MAX;
   let names = LABELS;
   let matrix: Mat4 = drawMatrix(store.state.scene);
-  // read from CSS on resize only (getComputedStyle forces style)
+  // read from CSS after a resize or a change of the page's classes (surface.style)
   let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
   let rect: PlotRect = { left: 0, top: 0, width: 1, height: 1 };
   // Legend slots: where "H₀ = 0.500" … go, laid out once per resize from the widest value text.
@@ -114,7 +113,7 @@ export function createBasisPlot(canvas: HTMLCanvasElement, store: Store, invalid
     const c = layer.getContext('2d', { willReadFrequently: true });
     if (!c) return;
     c.setTransform(dpr, 0, 0, dpr, 0, 0);
-    style = readPlotStyle(canvas);
+    style = surface.style();
     c.font = style.font;
     // Legend: as many "H₀ = −0.000" per row as fit, measured with the widest value.
     const n = entriesFor(mode).length;

@@ -29,7 +29,6 @@ import {
   type PlotStyle,
   placeLabel,
   placeLegend,
-  readPlotStyle,
   textWidth,
   tToX,
 } from './plotCanvas';
@@ -140,7 +139,7 @@ export function createCoordPlot(
     store.dispatch({ type: 'setU', u: f * spans });
   };
   const labels: PlotLabel[] = [];
-  // read from CSS on resize only (getComputedStyle forces style)
+  // the surface's, read from CSS after a resize or a change of the page's classes
   let style: PlotStyle = { font: '13px sans-serif', fontPx: 13, lineH: 17, stroke: 1 };
 
   // What the last update sampled: `chords` chords over `spans` segments, `perSpan` each; the
@@ -399,10 +398,8 @@ export function createCoordPlot(
       if (!resized && !changedScene) return;
       const { ctx, dpr, cssWidth: w, cssHeight: hgt } = surface;
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-      if (resized) {
-        style = readPlotStyle(canvas);
-        fontSet = ''; // a resized canvas's context starts over
-      }
+      style = surface.style();
+      if (resized) fontSet = ''; // a resized canvas's context starts over
       // Set only when it changes: assigning ctx.font makes the browser compute the document's
       // style first (a forced style recalc, ~1–4 ms a drag frame with the panels' changes pending).
       if (fontSet !== style.font) {

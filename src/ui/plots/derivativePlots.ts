@@ -22,7 +22,7 @@ import type { AppState } from '../../model/state/intents';
 import { type Scene, sceneSegmentCount, sceneT, segmentIndex } from '../../model/state/scene';
 import { patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
-import { createSurface, type PlotStyle, type PlotSurface, readPlotStyle } from './plotCanvas';
+import { createSurface, type PlotStyle, type PlotSurface } from './plotCanvas';
 import { createPlotMarker } from './plotMarker';
 
 /** Samples per segment for the plots' polylines (the maths is exact; this is only the drawing). */
@@ -69,8 +69,8 @@ function createPlot(
   say: (scene: Scene) => string,
   onResize: () => void,
 ) {
-  let style: PlotStyle | null = null;
-  const surface = createSurface(canvas, onResize);
+  // built with the Derivatives panel, in the frame that first shows it: sized by its observer
+  const surface = createSurface(canvas, onResize, false);
   const marker = createPlotMarker(surface, () => surface.ctx.canvas);
   // the picture: the curve (its spline and matrix), the segment under u (the hodograph's dots), the size
   const pictured = createMemo<[Scene['spline'], Scene['mode'], number, number, number]>();
@@ -83,7 +83,6 @@ function createPlot(
     },
     update(state: AppState) {
       const resized = surface.sync();
-      if (resized || !style) style = readPlotStyle(canvas);
       const scene = state.scene;
       const big = surface.cssWidth > 2 * PAD && surface.cssHeight > 2 * PAD;
       const whole =
@@ -94,15 +93,14 @@ function createPlot(
         c.setTransform(surface.dpr, 0, 0, surface.dpr, 0, 0);
         c.fillStyle = CANVAS_COLOR.background;
         c.fillRect(0, 0, surface.cssWidth, surface.cssHeight);
-        if (big) draw.picture(c, surface, style, scene);
+        if (big) draw.picture(c, surface, surface.style(), scene);
         surface.present();
         pictures++;
       }
       // t alone moves only the marker: the picture under its last box is put back
-      const at = style;
       let begun = false;
       if (big)
-        draw.marker(marker.ctx, surface, at, scene, (x0, y0, x1, y1) => {
+        draw.marker(marker.ctx, surface, surface.style(), scene, (x0, y0, x1, y1) => {
           marker.begin(x0, y0, x1, y1, whole);
           begun = true;
         });

@@ -28,6 +28,12 @@ export interface PlotSurface {
   cssWidth: number;
   cssHeight: number;
   dpr: number;
+  /**
+   * How the plot draws text and lines (readPlotStyle), read after layout when the canvas is
+   * resized and again after the page's classes change (projector mode, an embed), never on a
+   * redraw: reading a computed style in a frame that changed the page forces a style recalc.
+   */
+  style(): PlotStyle;
   /** Resize the backing store if the element's size or DPR changed; true when it did. */
   sync(): boolean;
   /**
@@ -44,18 +50,32 @@ export interface PlotSurface {
  * cost far more as GPU raster work in software GL (SwiftShader: ~200 ms a frame for the
  * 1 000-segment coordinate plot) than on the CPU.
  */
-export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = () => {}): PlotSurface {
+export function createSurface(
+  canvas: HTMLCanvasElement,
+  onResize: () => void = () => {},
+  /**
+   * false: do not read the canvas's size now but wait for the observer's first report (a plot
+   * built in a frame that changed the page, where reading it forces a layout; it draws from the
+   * next frame, which `onResize` asks for).
+   */
+  sizeNow = true,
+): PlotSurface {
   const shown = canvas.getContext('2d', { willReadFrequently: true });
   const backing = canvas.ownerDocument.createElement('canvas');
   const ctx = backing.getContext('2d', { willReadFrequently: true });
   if (!ctx || !shown) throw new Error('Hermite Lab: no 2D canvas context for the plots');
-  let observedW = canvas.clientWidth;
-  let observedH = canvas.clientHeight;
+  let observedW = sizeNow ? canvas.clientWidth : 0;
+  let observedH = sizeNow ? canvas.clientHeight : 0;
+  let style: PlotStyle | null = null;
+  let styleRead = -1; // the page classes' generation the style was read in
   const ro = new ResizeObserver((entries) => {
     for (const e of entries) {
       observedW = e.contentRect.width;
       observedH = e.contentRect.height;
     }
+    // here, after layout, the computed style is up to date: reading it costs no recalc
+    style = readPlotStyle(canvas);
+    styleRead = pageClasses();
     onResize();
   });
   ro.observe(canvas);
@@ -65,6 +85,14 @@ export function createSurface(canvas: HTMLCanvasElement, onResize: () => void = 
     cssWidth: 0,
     cssHeight: 0,
     dpr: 1,
+    style() {
+      const now = pageClasses();
+      if (style === null || styleRead !== now) {
+        style = readPlotStyle(canvas);
+        styleRead = now;
+      }
+      return style;
+    },
     sync() {
       const dpr = window.devicePixelRatio || 1;
       if (observedW === s.cssWidth && observedH === s.cssHeight && dpr === s.dpr) return false;
@@ -105,6 +133,20 @@ export interface PlotStyle {
   readonly lineH: number;
   /** Stroke width multiplier: 1 normally, larger in projector mode (CSS --plot-stroke). */
   readonly stroke: number;
+}
+
+// How many times the body's classes changed (projector mode, an embed): a plot's font size and
+// stroke scale follow them (style.css), so a change makes every plot read its style again.
+let classChanges = 0;
+let classWatch: MutationObserver | null = null;
+function pageClasses(): number {
+  if (classWatch === null && typeof MutationObserver !== 'undefined' && typeof document !== 'undefined') {
+    classWatch = new MutationObserver(() => {
+      classChanges++;
+    });
+    classWatch.observe(document.body, { attributes: true, attributeFilter: ['class'] });
+  }
+  return classChanges;
 }
 
 /** The plot's label font and stroke scale from its canvas element's computed style. */
