@@ -10,11 +10,18 @@
 // - clicker step change: PageDown pressed through the lecture; on screen = two animation frames
 //   after the new step's title is in the page (a MutationObserver sees it), from the key event's
 //   own timeStamp. At 1024×768 in projector mode and at 1920×1080.
+// - the same with every capability on (the issue's "both targets hold with every capability of
+//   the later issues turned on"): the link EVERYTHING (the Derivatives workspace in Explore, the
+//   equal-t and equal-distance dots, the curvature comb, the osculating circle, de Casteljau's
+//   construction; docs/links.md), t-scrubbed at 1920×1080 and clicked through from step 1 with it
+//   at both sizes (a step picks its own workspace; the link's overlays stay on where it lets them).
 // Medians and p95/p90 of one run; times on this shared 2-core machine are noisy, counts are not.
 
 const SCRUB_UPDATES = 120;
 const SCRUB_WARMUP = 20;
 const CLICKS = 12;
+/** The link keys that turn every capability on (docs/links.md). */
+export const EVERYTHING = 'view=derivatives&dots=1&comb=1&osc=1&casteljau=1';
 
 const quantile = (xs, q) => {
   const s = [...xs].sort((a, b) => a - b);
@@ -214,10 +221,10 @@ function installStepProbe() {
 }
 
 /** Press PageDown CLICKS times from step 1 of the lecture, traced; latencies and per-step trace counts. */
-async function clickerRun(browser, context, url, projector) {
+async function clickerRun(browser, context, url, projector, extra = '') {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
-  await page.goto(`${url}#step=1${projector ? '&projector=1' : ''}`);
+  await page.goto(`${url}#step=1${projector ? '&projector=1' : ''}${extra ? `&${extra}` : ''}`);
   await ready(page);
   await page.evaluate(installStepProbe);
   await page.waitForTimeout(500);
@@ -255,10 +262,20 @@ export async function benchUpdates(browser, url) {
   await page.waitForTimeout(300);
   const scrubNoSide = await tracedScrub(browser, page, '#t');
   await page.close();
+  // every capability on: the same scrub with the link's views and overlays shown
+  const all = await big.newPage();
+  all.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
+  await all.goto(`${url}#${EVERYTHING}`);
+  await ready(all);
+  await all.waitForTimeout(500);
+  const scrubAll = await tracedScrub(browser, all, '#t');
+  await all.close();
   const clicker1080 = await clickerRun(browser, big, url, false);
+  const clickerAll1080 = await clickerRun(browser, big, url, false, EVERYTHING);
   await big.close();
   const small = await browser.newContext({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
   const clicker768 = await clickerRun(browser, small, url, true);
+  const clickerAll768 = await clickerRun(browser, small, url, true, EVERYTHING);
   await small.close();
 
   const f = (x) => x.toFixed(2);
@@ -298,8 +315,20 @@ export async function benchUpdates(browser, url) {
     [`  diagnostic: side column display:none: main ms per update; ${counts(scrubNoSide)}`, f(scrubNoSide.mainMs), ''],
     ...clickRow('1024×768 projector', clicker768),
     ...clickRow('1920×1080', clicker1080),
+    [
+      `T-SCRUB with every capability on (${EVERYTHING}), main thread per update, 1920×1080, ms`,
+      f(scrubAll.mainMs),
+      '≤ 8',
+      scrubAll.mainMs <= 8,
+    ],
+    [`  per update: ${counts(scrubAll)}`, '', ''],
+    ...clickRow('1024×768 projector, every capability on', clickerAll768),
+    ...clickRow('1920×1080, every capability on', clickerAll1080),
   ];
-  return { rows, results: { scrub, baseline, scrubNoSide, clicker768, clicker1080 } };
+  return {
+    rows,
+    results: { scrub, baseline, scrubNoSide, clicker768, clicker1080, scrubAll, clickerAll768, clickerAll1080 },
+  };
 }
 
 // Alone: serve the existing dist/ and print the rows.
