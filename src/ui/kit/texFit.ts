@@ -125,23 +125,35 @@ export function fitSize(host: HTMLElement, room?: () => Room, grow = MAX_GROW): 
   let k = Math.min(1, f.byWidth);
   if (f.roomed) k = Math.min(f.byWidth, f.shrink ? f.byHeight : Math.max(1, f.byHeight), grow);
   let size = base;
-  if (Math.abs(k - 1) > 0.02) {
-    size = Math.max(min, Math.floor(base * k * 97) / 100);
-    host.style.fontSize = `${size}px`;
+  if (Math.abs(k - 1) > 0.02) size = Math.max(min, Math.floor(base * k * 97) / 100);
+  else {
+    // left at its CSS size, yet wider than its box (by less than 2 %): shrink by the overflow,
+    // measured here at that very size
+    const reach = over(host, display);
+    if (reach > display.clientWidth + 0.5 && size > min)
+      size = Math.max(min, Math.floor(size * (display.clientWidth / reach) * 98) / 100);
   }
+  // A size the check after layout corrected, for these same measurements, is the size (else a
+  // refit would predict the overflowing one again, and the check correct it again, each frame).
+  const key = `${base}|${display.clientWidth}|${f.byWidth}|${f.byHeight}`;
+  const fix = corrected.get(host);
+  if (fix && fix.key === key) size = fix.size;
+  if (size !== base) host.style.fontSize = `${size}px`;
   // a new size: its spill is measured afresh (settleFit), without the last size's padding
   const was = fitted.get(host);
   if (was && was.size !== size && (padded.get(host) ?? 0) > 0) {
     host.style.removeProperty('padding-bottom');
     padded.delete(host);
   }
-  fitted.set(host, { size, min });
+  fitted.set(host, { size, min, key });
   watchFit(host, display);
   return hostWidth;
 }
 
 // What the last fit of each host set (CSS px), for the check after layout.
-const fitted = new WeakMap<HTMLElement, { size: number; min: number }>();
+const fitted = new WeakMap<HTMLElement, { size: number; min: number; key: string }>();
+// The sizes the check corrected, with the measurements they were predicted from.
+const corrected = new WeakMap<HTMLElement, { key: string; size: number }>();
 // The spill padding each host was given (CSS px).
 const padded = new WeakMap<HTMLElement, number>();
 // The display each host's check watches, and the host of each watched display.
@@ -187,7 +199,8 @@ export function settleFit(host: HTMLElement): void {
   if (reach > width + 0.5 && fit.size > fit.min) {
     // shrink by the overflow; the next notification checks the new size
     const size = Math.max(fit.min, Math.floor(fit.size * (width / reach) * 98) / 100);
-    fitted.set(host, { size, min: fit.min });
+    fitted.set(host, { ...fit, size });
+    corrected.set(host, { key: fit.key, size });
     later(host, () => {
       host.style.fontSize = `${size}px`;
     });

@@ -174,8 +174,12 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
         typesetAhead();
       }
       typeset.get(n)?.update(state);
-      // fitted with its numbers in (a step typeset ahead has none yet): once, at the sizes it shows
-      if (changed) typeset.get(n)?.fit();
+      // Fitted with its numbers in (a step typeset ahead has none yet), once, after the rest of
+      // the frame's panels (a workspace built in this frame changes the room): a microtask.
+      if (changed)
+        queueMicrotask(() => {
+          if (shownStep.last(0) === n) typeset.get(n)?.fit();
+        });
       spoken.get(n)?.update(state);
       if (!paramsHost.hidden) params.update(state.scene.spline.rule);
     },

@@ -47,7 +47,7 @@ const METHODS: [object, string][] = [
  * a DOM change (each a layout the browser did for the read), by the first app source file on
  * the stack.
  */
-function layoutReads(run: () => void): { forced: string[]; styleReadsOf: Element[] } {
+async function layoutReads(run: () => void): Promise<{ forced: string[]; styleReadsOf: Element[] }> {
   const forced: string[] = [];
   const styleReadsOf: Element[] = [];
   const changes = new MutationObserver(() => {});
@@ -98,6 +98,7 @@ function layoutReads(run: () => void): { forced: string[]; styleReadsOf: Element
   });
   try {
     run();
+    await Promise.resolve(); // the frame's microtasks (the step's fit) run here
   } finally {
     for (const r of restore) r();
     changes.disconnect();
@@ -118,7 +119,7 @@ describe('a clicker step change', () => {
       app.store.dispatch({ type: 'setStep', step: speed - 1 });
       await settle(app);
       await idle(); // the speed step is typeset ahead, as between two key presses
-      const { forced } = layoutReads(() => {
+      const { forced } = await layoutReads(() => {
         app.store.dispatch({ type: 'setStep', step: speed });
         app.drawNow();
       });
@@ -145,7 +146,7 @@ describe('a clicker step change', () => {
       await settle(app);
       const plots = ['basis-plot', 'coord-plot'].map((id) => document.getElementById(id));
       const before = app.panels.plotStyles();
-      const { styleReadsOf } = layoutReads(() => {
+      const { styleReadsOf } = await layoutReads(() => {
         app.store.dispatch({ type: 'setMode', mode: 'linear' });
         app.drawNow();
         app.store.dispatch({ type: 'setMode', mode: 'hermite' });
