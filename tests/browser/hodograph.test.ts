@@ -20,20 +20,27 @@ const G: Geometry = { p0: [-1, 0], p1: [1, 0.2], dp0: [2, 3], dp1: [3, -2] };
 /** p′(s) = (6s² − 6s)p0 + (−6s² + 6s)p1 + (3s² − 4s + 1)p′0 + (3s² − 2s)p′1. */
 const velocity = (s: number): [number, number] => hermiteVelocity(G, s);
 
-function plotPixels(scene: Scene = lectureScene(G, 0.5, 'hermite')) {
+/** The plot drawn once its canvas's ResizeObserver has reported its size (plotCanvas.ts), as in the app. */
+async function plotPixels(scene: Scene = lectureScene(G, 0.5, 'hermite')) {
   const canvas = document.createElement('canvas');
   canvas.style.cssText = 'display:block;width:240px;height:240px;font-size:13px;--plot-stroke:1';
   document.body.appendChild(canvas);
   const text = document.body.appendChild(document.createElement('p'));
   const box = () => ({ canvas: document.createElement('canvas'), text: document.createElement('p') });
-  createDerivativePlots({ hodograph: { canvas, text }, speed: box(), kappa: box() }).update(initialState(scene));
+  let resized = false;
+  const plots = createDerivativePlots({ hodograph: { canvas, text }, speed: box(), kappa: box() }, () => {
+    resized = true;
+  });
+  for (let i = 0; i < 20 && !resized; i++) await new Promise((r) => requestAnimationFrame(r));
+  expect(resized, 'the observer reported the size').toBe(true);
+  plots.update(initialState(scene));
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('no 2D context');
   const { width, height } = canvas;
   return { data: ctx.getImageData(0, 0, width, height).data, width, height, ratio: width / 240 };
 }
 
-type Pixels = ReturnType<typeof plotPixels>;
+type Pixels = Awaited<ReturnType<typeof plotPixels>>;
 /** The centre (CSS px) of the pixels within a small distance of colour `hex`. */
 function centroidOf({ data, width, height, ratio }: Pixels, hex: string): [number, number] {
   const [r, g, b] = rgb(hex);
@@ -87,8 +94,8 @@ const hermiteVelocity = (g: Geometry, s: number): [number, number] => {
 };
 
 describe('the hodograph plot', () => {
-  it('draws p′(t) to one scale about the origin, its ends in p′0’s and p′1’s colours', () => {
-    const plot = plotPixels();
+  it('draws p′(t) to one scale about the origin, its ends in p′0’s and p′1’s colours', async () => {
+    const plot = await plotPixels();
     const a = centroidOf(plot, ENTRY_COLOR.dp0);
     const b = centroidOf(plot, ENTRY_COLOR.dp1);
     // one scale k for x and y, the same for both ends: dot = origin + k·(x, −y); k from the ends'
@@ -118,14 +125,14 @@ describe('the hodograph plot', () => {
     }
   });
 
-  it('a spline: each segment’s hodograph on its own, a gap where p′ jumps at a C0 join', () => {
+  it('a spline: each segment’s hodograph on its own, a gap where p′ jumps at a C0 join', async () => {
     // knot 1's in tangent (1, 1) and out tangent (3, 3): p′ jumps from (1, 1) to (3, 3) there
     const knots = [knotOf([-1, 0], [1, 2]), knotOf([0, 0.5], [1, 1], [3, 3]), knotOf([1, 0], [1, -2])];
     const segs: Geometry[] = [
       { p0: [-1, 0], p1: [0, 0.5], dp0: [1, 2], dp1: [1, 1] },
       { p0: [0, 0.5], p1: [1, 0], dp0: [3, 3], dp1: [1, -2] },
     ];
-    const px = plotPixels(splineScene({ closed: false, rule: { kind: 'manual' }, knots }, 0.25, 'hermite'));
+    const px = await plotPixels(splineScene({ closed: false, rule: { kind: 'manual' }, knots }, 0.25, 'hermite'));
     // the end dots are segment 0's (u = 0.25 is on it): p′0 = (1, 2), p′1 = (1, 1); one scale k
     const a = centroidOf(px, ENTRY_COLOR.dp0);
     const b = centroidOf(px, ENTRY_COLOR.dp1);

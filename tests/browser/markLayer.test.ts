@@ -127,7 +127,9 @@ describe('the moving marks’ layer', () => {
     const whole = composite(a);
     // The layer's marks are the Canvas 2D painter's (render/canvas2d/marks.ts), so their
     // anti-aliased edges differ from marks.frag's by up to ~70 levels (as the renderers' own
-    // agreement tests allow); a mark missing or doubled differs by far more, over its whole area.
+    // agreement tests allow), and where the canvas's CSS size is fractional (its backing store
+    // rounded to whole pixels) an edge pixel may differ by a little more; a mark missing or
+    // doubled differs by far more over its whole area (p(t)'s disc alone is ~100 px).
     let edges = 0;
     let far = 0;
     for (let k = 0; k < whole.length; k += 4) {
@@ -139,7 +141,7 @@ describe('the moving marks’ layer', () => {
       if (d > 2) edges++;
       if (d > 100) far++;
     }
-    expect(far, 'pixels off by more than 100 levels').toBe(0);
+    expect(far, 'pixels off by more than 100 levels: a few edge pixels at most').toBeLessThan(8);
     expect(edges, 'pixels off at all: only the moving marks’ edges').toBeLessThan(1500);
     // …and p(t) is there, on the canvas itself now (Save PNG reads the canvas).
     const v = a.view;

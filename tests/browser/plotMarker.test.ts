@@ -98,9 +98,19 @@ describe('derivative plots: t moves the marker only', () => {
   };
   const shot = (hosts: ReturnType<typeof hostsOf>) =>
     [hosts.hodograph, hosts.speed, hosts.kappa].map((h) => pixels(h.canvas));
-  const fresh = (state: AppState) => {
+  /** The plots once each canvas's ResizeObserver has reported its size (plotCanvas.ts), as in the app. */
+  const built = async (hosts: ReturnType<typeof hostsOf>) => {
+    let reports = 0;
+    const plots = createDerivativePlots(hosts, () => {
+      reports++;
+    });
+    for (let i = 0; i < 20 && reports < 3; i++) await new Promise((r) => requestAnimationFrame(r));
+    expect(reports, 'each plot’s size reported').toBeGreaterThanOrEqual(3);
+    return plots;
+  };
+  const fresh = async (state: AppState) => {
     const hosts = hostsOf();
-    createDerivativePlots(hosts).update(state);
+    (await built(hosts)).update(state);
     const px = shot(hosts);
     for (const h of Object.values(hosts)) {
       h.canvas.remove();
@@ -113,10 +123,10 @@ describe('derivative plots: t moves the marker only', () => {
     ['the lecture segment', setT(lecture(), 0.2), [0.25, 0.6, 0.95, 0.02]],
     ['three segments, t within segment 1', setT(spline(), 1.1), [1.3, 1.7, 1.95]],
   ] as const) {
-    it(`${name}: pictures drawn once, a marker per update, equal to fresh plots`, () => {
+    it(`${name}: pictures drawn once, a marker per update, equal to fresh plots`, async () => {
       let state = start;
       const hosts = hostsOf();
-      const plots = createDerivativePlots(hosts);
+      const plots = await built(hosts);
       plots.update(state);
       expect(plots.paints.map((p) => p.pictures)).toEqual([1, 1, 1]);
       for (const [i, u] of us.entries()) {
@@ -124,7 +134,7 @@ describe('derivative plots: t moves the marker only', () => {
         plots.update(state);
         expect(plots.paints, `u = ${u}`).toEqual([0, 1, 2].map(() => ({ pictures: 1, markers: 2 + i })));
         const now = shot(hosts);
-        const ref = fresh(state);
+        const ref = await fresh(state);
         for (const k of [0, 1, 2])
           expect(
             differing(now[k] ?? new Uint8ClampedArray(), ref[k] ?? new Uint8ClampedArray()),
@@ -134,15 +144,15 @@ describe('derivative plots: t moves the marker only', () => {
     });
   }
 
-  it('moving to another segment draws the hodograph picture again (its end dots are that segment’s)', () => {
+  it('moving to another segment draws the hodograph picture again (its end dots are that segment’s)', async () => {
     let state = setT(spline(), 0.5);
     const hosts = hostsOf();
-    const plots = createDerivativePlots(hosts);
+    const plots = await built(hosts);
     plots.update(state);
     state = setT(state, 1.5);
     plots.update(state);
     expect(plots.paints.map((p) => p.pictures)).toEqual([2, 2, 2]);
-    const ref = fresh(state);
+    const ref = await fresh(state);
     for (const [k, px] of shot(hosts).entries()) expect(differing(px, ref[k] ?? new Uint8ClampedArray())).toBe(0);
   });
 });
