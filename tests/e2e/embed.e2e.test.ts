@@ -120,6 +120,18 @@ describe('the embedded view', () => {
   ] as const) {
     it(`at ${width}×${height}: no chrome, only the chosen panels, nothing overflows, the canvas shows`, async () => {
       const { page, frame } = await openParent('#embed=1&panels=matrix,basis', width, height);
+      // The maths is fitted to its box in a frame or two (texFit.ts: a correction the first
+      // measure could not predict lands in the next frame); on a loaded machine that can be late.
+      await frame
+        .waitForFunction(
+          () =>
+            ['#canvas', '#matrix-panel', '#basis-plot'].every(
+              (sel) => (document.querySelector(sel)?.getBoundingClientRect().bottom ?? 0) <= window.innerHeight + 0.5,
+            ),
+          null,
+          { timeout: 5000 },
+        )
+        .catch(() => {}); // the assertions below say what is still wrong
       const r = await frame.evaluate(() => {
         const shown = (sel: string) =>
           Array.from(document.querySelectorAll<HTMLElement>(sel)).some((el) => el.getClientRects().length > 0);
