@@ -113,19 +113,34 @@ function loadKatex(): void {
         return leaving;
       };
       if (left()) return;
+      // Firefox stops a page's loads when a navigation starts, before that page's pagehide:
+      // wait a little for it, so an abort on the way out is not reported as a failure.
       setTimeout(() => {
         if (left()) return;
         // Never a blank panel: say what happened; the numbers stay in the readouts and the table.
         console.error('Hermite Lab: KaTeX failed to load', e);
         for (const f of failures) f();
-      }, 0);
+      }, FAILURE_REPORT_MS);
     },
   );
 }
 
+/** How long a failed KaTeX load waits to be reported (ms): the page may be on its way out. */
+const FAILURE_REPORT_MS = 1500;
 let leaving = false;
 if (typeof window !== 'undefined') {
+  // beforeunload comes when a navigation starts (before its loads are stopped); if the page is
+  // still here a while later the navigation did not happen after all.
+  let stay = 0;
+  window.addEventListener('beforeunload', () => {
+    leaving = true;
+    clearTimeout(stay);
+    stay = window.setTimeout(() => {
+      leaving = false;
+    }, 2 * FAILURE_REPORT_MS);
+  });
   window.addEventListener('pagehide', () => {
+    clearTimeout(stay);
     leaving = true;
   });
   window.addEventListener('pageshow', () => {
