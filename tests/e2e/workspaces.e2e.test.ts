@@ -59,6 +59,12 @@ describe('the first view', () => {
     for (const id of ['hermite', 'spline', 'bases', 'forms', 'shader', 'derivatives']) {
       await page.click(`#tab-${id}`);
       await frames(page);
+      // A workspace's maths is fitted in a frame or two after it shows (texFit.ts); wait for it.
+      await page
+        .waitForFunction(() => (document.getElementById('panels')?.scrollHeight ?? 0) <= 2 * 768, null, {
+          timeout: 5000,
+        })
+        .catch(() => {}); // the assertion below says how tall it stayed
       const tall = await page.evaluate(() => document.getElementById('panels')?.scrollHeight ?? 0);
       expect(tall, id).toBeLessThanOrEqual(2 * 768);
     }
