@@ -12,9 +12,10 @@
  * has finished, then it goes and the GL view shows. If the GL view cannot start, Canvas 2D takes
  * over from the stand-in.
  *
- * Once the GL view shows, the renderer warms up while the page is idle (Renderer.warm: the
- * pipelines a spline's first frame would build, invisibly), so the frame that first draws a long
- * spline — a file import — does not build them too (docs/performance.md, the import section); a
+ * Once the GL view shows, the renderer warms up while the page is idle (Renderer.warm: every
+ * pipeline a frame can draw but the grid's, invisibly), so the frame that first draws a long
+ * spline — a file import — or first shows the dots or the comb — the clicker's speed step — does
+ * not build them too (docs/performance.md, the import section and "The clicker"); a
  * `hermite:gl-warmed` performance mark says the GPU has run it. It goes piece by piece, each
  * piece at an idle moment once the GPU has run the last and the stage has drawn nothing for
  * WARM_QUIET_MS: run at the first idle moment, its pipelines kept the GPU process busy for a few

@@ -399,7 +399,7 @@ describe('starting in two stages (main.ts: firstFramesSvg)', () => {
     expect(warmFences, 'one piece while its fence is held').toBe(1);
     expect(warmed(), 'no mark while the GPU has not run it').toBe(false);
     await until(warmed, 5_000, 'the gl-warmed mark');
-    expect(warmFences, 'two pieces: the curve, then the marks').toBe(2);
+    expect(warmFences, 'four pieces: the curve, the marks, the dots and shapes, the comb').toBe(4);
   });
 
   it('a GL view that cannot start: Canvas 2D replaces the stand-in in the same task, and the note says why', async () => {

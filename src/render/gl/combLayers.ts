@@ -27,6 +27,12 @@ export interface CombLayers {
   copyRest(box: PixelBox): void;
   /** Paint straight RGBA `color` through `layer` onto the canvas over `box`; leaves no scissor on. */
   paint(layer: CombLayer, box: PixelBox, color: readonly [number, number, number, number]): void;
+  /**
+   * The layers' pipelines, built before a frame needs them (renderer.ts `warm`): `coverage`
+   * draws into a 1 px layer of their own (MAX blending), copied to another, which is painted
+   * transparent onto `target`; the two layers in use are not touched.
+   */
+  warm(target: WebGLFramebuffer, coverage: () => void): void;
   dispose(): void;
 }
 
@@ -52,6 +58,11 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
     const bw = gl.drawingBufferWidth;
     const bh = gl.drawingBufferHeight;
     if (l.texture && l.fbo && l.w === bw && l.h === bh) return l;
+    return make(l, bw, bh);
+  };
+
+  /** (Re)make `l`'s texture at bw × bh, and its framebuffer if it has none. */
+  const make = (l: Layer, bw: number, bh: number): Layer => {
     if (l.texture) gl.deleteTexture(l.texture);
     l.texture = must(gl.createTexture(), 'could not create a comb layer');
     l.fbo ??= must(gl.createFramebuffer(), 'could not create a framebuffer');
@@ -71,9 +82,50 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
     return l;
   };
 
+  const box1 = new Int32Array(4); // the warm-up's 1 px box
   const scissor = (box: PixelBox) => {
     gl.enable(gl.SCISSOR_TEST);
     gl.scissor(box[0] ?? 0, box[1] ?? 0, box[2] ?? 0, box[3] ?? 0);
+  };
+
+  const drop = (l: Layer) => {
+    if (l.texture) gl.deleteTexture(l.texture);
+    if (l.fbo) gl.deleteFramebuffer(l.fbo);
+    l.texture = null;
+    l.fbo = null;
+    l.w = 0;
+    l.h = 0;
+  };
+
+  /** Blend coverage into a layer's channel: MAX, so a joint is not darker. */
+  const coverageBlend = () => {
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.MAX);
+    gl.blendFunc(gl.ONE, gl.ONE);
+  };
+
+  /** Paint `color` through `texture` onto the canvas (or `target`), scissored to `box`. */
+  const paintThrough = (
+    texture: WebGLTexture | null,
+    target: WebGLFramebuffer | null,
+    box: PixelBox,
+    color: readonly [number, number, number, number],
+  ) => {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    scissor(box);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.useProgram(program.program);
+    gl.bindVertexArray(vao);
+    gl.uniform1i(u.mask, 0);
+    gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.disable(gl.SCISSOR_TEST);
   };
 
   return {
@@ -86,9 +138,7 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
         gl.clearColor(0, 0, 0, 0);
         gl.clear(gl.COLOR_BUFFER_BIT);
       }
-      gl.enable(gl.BLEND);
-      gl.blendEquation(gl.MAX);
-      gl.blendFunc(gl.ONE, gl.ONE);
+      coverageBlend();
     },
     copyRest(box) {
       const from = ready(0);
@@ -106,35 +156,31 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
       gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
     },
     paint(which, box, color) {
-      const l = ready(which);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      scissor(box);
-      gl.enable(gl.BLEND);
-      gl.blendEquation(gl.FUNC_ADD);
-      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.bindTexture(gl.TEXTURE_2D, l.texture);
-      gl.useProgram(program.program);
-      gl.bindVertexArray(vao);
-      gl.uniform1i(u.mask, 0);
-      gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
-      gl.drawArrays(gl.TRIANGLES, 0, 3);
-      gl.bindTexture(gl.TEXTURE_2D, null);
-      gl.disable(gl.SCISSOR_TEST);
+      paintThrough(ready(which).texture, null, box, color);
+    },
+    warm(target, coverage) {
+      const a = make({ texture: null, fbo: null, w: 0, h: 0 }, 1, 1);
+      const b = make({ texture: null, fbo: null, w: 0, h: 0 }, 1, 1);
+      gl.bindFramebuffer(gl.FRAMEBUFFER, a.fbo);
+      gl.viewport(0, 0, 1, 1);
+      coverageBlend();
+      coverage();
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, a.fbo);
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, b.fbo);
+      gl.blitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+      gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      box1[2] = 1;
+      box1[3] = 1;
+      paintThrough(b.texture, target, box1, [0, 0, 0, 0]);
+      drop(a);
+      drop(b);
     },
     dispose() {
       program.dispose();
       if (vao) gl.deleteVertexArray(vao);
       vao = null;
-      for (const l of layers) {
-        if (l.texture) gl.deleteTexture(l.texture);
-        if (l.fbo) gl.deleteFramebuffer(l.fbo);
-        l.texture = null;
-        l.fbo = null;
-        l.w = 0;
-        l.h = 0;
-      }
+      for (const l of layers) drop(l);
     },
   };
 }

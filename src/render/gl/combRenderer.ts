@@ -17,6 +17,7 @@
  * sample count), the segment texture, the layers and the per-segment arrays are made once (the
  * arrays grow with the most segments seen); `draw` allocates nothing.
  */
+import { HERMITE_MATRIX } from '../../math/hermite';
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
@@ -25,7 +26,8 @@ import { type CombLayer, createCombLayers } from './combLayers';
 import { addBox, clearRect, createRect, type DamageRect, isEmpty, runsWhere, scissorBox } from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
-import { createSegmentBuffer } from './segmentBuffer';
+import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
+import { WARM_CLIP, WARM_SEGMENTS } from './warmUp';
 
 export { combFragment, combVertex };
 
@@ -76,10 +78,29 @@ export interface CombRenderer {
    * vertex count: what combCapture.ts runs under transform feedback.
    */
   bindCapture(comb: DisplayComb, worldToClip: Float32Array, dpr: number): number;
+  /**
+   * Draw a transparent comb of WARM_SEGMENTS through a 1 px layer of its own onto `target`, so
+   * software GL builds the comb's pipelines before a frame needs them (renderer.ts `warm`); the
+   * comb's own layers and segments are not touched.
+   */
+  warm(target: WebGLFramebuffer): void;
   dispose(): void;
 }
 
 /** Create the comb renderer (its program captures v_base, v_tip and gl_Position for the parity test). */
+/** The warm-up's comb (`warm`): a few teeth on WARM_SEGMENTS, transparent. */
+const WARM_COMB: DisplayComb = {
+  on: true,
+  segments: WARM_SEGMENTS,
+  basis: HERMITE_MATRIX,
+  samples: 2,
+  scale: 0.01,
+  maxTooth: 0.01,
+  color: [0, 0, 0, 0],
+  toothWidthCss: 1,
+  outlineWidthCss: 1,
+};
+
 export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   const program: Program = createProgram(gl, combVertex, combFragment, {
     label: 'comb',
@@ -125,9 +146,9 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     color: program.uniform('u_color'),
   };
 
-  function bind(c: DisplayComb, worldToClip: Float32Array, dpr: number): number {
+  function bind(c: DisplayComb, worldToClip: Float32Array, dpr: number, from: SegmentBuffer = buffer): number {
     gl.activeTexture(gl.TEXTURE0 + GEOMETRY_UNIT);
-    const uploaded = buffer.sync(c.segments);
+    const uploaded = from.sync(c.segments);
     gl.activeTexture(gl.TEXTURE0);
     gl.useProgram(program.program);
     gl.bindVertexArray(vao);
@@ -322,6 +343,16 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       // The layer's region to redraw is the frame's damage too.
       if (!isEmpty(pending)) addBox(rect, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
       return kept;
+    },
+    warm(target) {
+      const geometry = createSegmentBuffer(gl, WARM_SEGMENTS.length);
+      layers.warm(target, () => {
+        bind(WARM_COMB, WARM_CLIP, 1, geometry);
+        gl.uniform4f(u.color, 1, 1, 1, 1);
+        gl.drawElementsInstanced(gl.TRIANGLES, combIndices(WARM_COMB.samples), gl.UNSIGNED_SHORT, 0, 1);
+        gl.bindVertexArray(null);
+      });
+      geometry.dispose();
     },
     bindCapture(c, worldToClip, dpr) {
       bind(c, worldToClip, dpr);

@@ -25,6 +25,7 @@ import { addBox, type DamageRect, overlaps, pxX, pxY, runsWhere, worldBoxPx } fr
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
+import { WARM_CLIP, WARM_SEGMENTS } from './warmUp';
 
 export { fragmentSource as curveFragmentSource, vertexSource as curveVertexSource };
 
@@ -126,12 +127,6 @@ const GEOMETRY_UNIT = 1;
 const POINTS_SLOT = MAX_SLOTS;
 /** Slot used by `warm`, apart from the others. */
 const WARM_SLOT = MAX_SLOTS + 1;
-/** Two short segments through device px (0, 0) when world = clip (WARM_CLIP): what `warm` draws. */
-const WARM_SEGMENTS: readonly Geometry[] = [
-  { p0: [-1, -1], p1: [-0.99, -0.99], dp0: [0.01, 0.01], dp1: [0.01, 0.01] },
-  { p0: [-0.99, -0.99], p1: [-1, -0.98], dp0: [0.01, 0.01], dp1: [-0.01, 0.01] },
-];
-const WARM_CLIP = new Float32Array([1, 1, 0, 0]);
 
 /** Create a renderer that draws `segments` strip segments per curve segment (fewer for long splines). */
 export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256): CurveRenderer {
@@ -552,6 +547,14 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
         widthPx: 2,
         color: [0, 0, 0, 0],
       };
+      bind(p, WARM_SLOT);
+      // The one opaque segment's direct pass (draw(), n = 1), into the target: the lecture's curve.
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+      gl.useProgram(direct.program);
+      strokeUniformsFor(ud, p, samplesFor(1));
+      gl.uniform1f(ud.dashes, 0);
+      gl.uniform4f(ud.color, 0, 0, 0, 0);
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(1, samplesFor(1)));
       bind(p, WARM_SLOT);
       const samples = samplesFor(WARM_SEGMENTS.length);
       gl.uniform1i(u.segments, samples);

@@ -9,6 +9,7 @@
  *
  * Allocation convention: the uniform mirror is made once; `draw` and `changed` allocate nothing.
  */
+import { HERMITE_MATRIX } from '../../math/hermite';
 import type { View } from '../../math/space';
 import type { DotParameters } from '../../model/derivatives/dots';
 import { DOTS_MAX } from '../../model/derivatives/dotsOptions';
@@ -17,6 +18,7 @@ import fragmentSource from './dots.frag?raw';
 import vertexSource from './dots.vert?raw';
 import { must } from './must';
 import { createProgram } from './program';
+import { WARM_CLIP, WARM_SEGMENTS } from './warmUp';
 
 export { fragmentSource as dotsFragmentSource, vertexSource as dotsVertexSource };
 
@@ -43,6 +45,12 @@ export interface DotsRenderer {
    * is captured, one per vertex; six vertices a dot) and return its vertex count (tests).
    */
   bindPoints(list: DisplayList, view: View, worldToClip: Float32Array, geometry: WebGLTexture | null): number;
+  /**
+   * Draw two transparent dots at device px (0, 0) of the bound framebuffer (world = clip) on the
+   * curve in `geometry` (WARM_SEGMENTS), so software GL builds the dots' pipeline before a frame
+   * needs it (renderer.ts `warm`); the next draw uploads its parameters again.
+   */
+  warm(geometry: WebGLTexture): void;
   dispose(): void;
 }
 
@@ -142,6 +150,30 @@ export function createDotsRenderer(gl: WebGL2RenderingContext): DotsRenderer {
     bindPoints(list, view, worldToClip, geometry) {
       const [count] = bind(list, view, worldToClip, geometry);
       return 6 * 2 * count;
+    },
+    warm(geometry) {
+      gl.useProgram(program.program);
+      values.fill(0);
+      gl.uniform4fv(u.params, values);
+      gl.uniform1i(u.count, 1);
+      held = null;
+      for (let i = 0; i < 16; i++) basis[i] = HERMITE_MATRIX[i] ?? 0;
+      gl.uniformMatrix4fv(u.basis, true, basis);
+      gl.uniform1i(u.segmentCount, WARM_SEGMENTS.length);
+      gl.activeTexture(gl.TEXTURE0 + GEOMETRY_UNIT);
+      gl.bindTexture(gl.TEXTURE_2D, geometry);
+      gl.activeTexture(gl.TEXTURE0);
+      gl.uniform1i(u.geometry, GEOMETRY_UNIT);
+      gl.uniform4fv(u.worldToClip, WARM_CLIP);
+      gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      gl.uniform4f(u.colorT, 0, 0, 0, 0);
+      gl.uniform4f(u.colorS, 0, 0, 0, 0);
+      gl.uniform3f(u.size, 1, 1, 0);
+      gl.bindVertexArray(vao);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.drawArrays(gl.TRIANGLES, 0, 6 * 2);
+      gl.bindVertexArray(null);
     },
     dispose() {
       program.dispose();

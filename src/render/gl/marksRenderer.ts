@@ -17,6 +17,7 @@ import marksFragment from './marks.frag?raw';
 import marksVertex from './marks.vert?raw';
 import { must } from './must';
 import { createProgram } from './program';
+import { WARM_CLIP } from './warmUp';
 
 /** Floats per mark: three vec4s (the display list's layout, sizes in device px here). */
 export { MARK_FLOATS, marksFragment, marksVertex };
@@ -156,6 +157,3 @@ export function createMarksRenderer(gl: WebGL2RenderingContext): MarksRenderer {
   };
   return api;
 }
-
-/** World → clip for `warm`: world = clip. */
-const WARM_CLIP = new Float32Array([1, 1, 0, 0]);

@@ -23,10 +23,17 @@ export interface OverlayRenderer {
   damage(o: DisplayOverlays, worldToClip: Float32Array, dpr: number, damage: DamageRect): boolean;
   /** Draw the overlays that are on (the comb only where it reaches into `clip`, device px; null: everywhere); returns the comb's segment bytes uploaded. */
   draw(o: DisplayOverlays, worldToClip: Float32Array, dpr: number, clip: DamageRect | null): number;
+  /**
+   * Draw each overlay's pipelines transparent onto `target` (a 1 px framebuffer of the canvas's
+   * kind): the shapes now, the comb in a piece of its own (`comb` true) — renderer.ts `warm`.
+   */
+  warm(target: WebGLFramebuffer, comb: boolean): void;
   /** Vertices the comb's last draw ran. */
   readonly combVertices: number;
   dispose(): void;
 }
+
+const TRANSPARENT = Object.freeze([0, 0, 0, 0] as const);
 
 /** Numbers compared frame to frame (flags, the comb's scalars, the circle, the box, the view). */
 const SEEN = 24;
@@ -98,6 +105,16 @@ export function createOverlayRenderer(gl: WebGL2RenderingContext): OverlayRender
         shapes.disc(cx, cy, c.dotCss * dpr, c.color);
       }
       return uploaded;
+    },
+    warm(target, combPiece) {
+      if (combPiece) {
+        comb.warm(target);
+        return;
+      }
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+      shapes.ring(0, 0, 1, 0.5, TRANSPARENT);
+      shapes.disc(0, 0, 1, TRANSPARENT);
+      shapes.rect(0, 0, 1, 1, 0.5, TRANSPARENT);
     },
     dispose() {
       comb.dispose();

@@ -25,6 +25,8 @@ import { createGridRenderer } from './gridRenderer';
 import { createMarksRenderer, MARK_FLOATS, MARK_VERTICES } from './marksRenderer';
 import { must } from './must';
 import { createOverlayRenderer } from './overlayRenderer';
+import { createSegmentBuffer } from './segmentBuffer';
+import { WARM_SEGMENTS } from './warmUp';
 
 /** Curve samples per segment: enough for a smooth thick curve at 4K; the bench varies it. */
 export const DEFAULT_CURVE_SEGMENTS = 256;
@@ -524,9 +526,11 @@ export function createGlRenderer(
       drawMarkSlice(lastMarkCount);
     },
     warm(piece) {
-      // Two pieces, so the GPU runs one at a time (app/stage.ts): the curve's three pipelines
-      // (coverage, both paint passes), then the marks' texture path.
-      if (piece < 0 || piece > 1) return false;
+      // Pieces, so the GPU runs one at a time (app/stage.ts): the curve's pipelines (the direct
+      // pass, coverage, both paint passes, the slice), the marks' texture path, the dots and the
+      // overlay shapes, the comb's layers — every pipeline a frame draws but the grid's, which
+      // every first frame draws (tests/browser/glWarm.test.ts).
+      if (piece < 0 || piece > 3) return false;
       // Into a framebuffer of the canvas's kind (its colour format — RGB when opaque, where ANGLE
       // masks the alpha writes — and a stencil), 1 px: the canvas is not touched, so the
       // compositor does not wait for these first draws either.
@@ -545,14 +549,23 @@ export function createGlRenderer(
       gl.enable(gl.BLEND);
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       if (piece === 0) curve.warm(fb);
-      else {
-        gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      else if (piece === 1) {
         gl.enable(gl.SCISSOR_TEST);
         gl.scissor(0, 0, 1, 1);
         marks.warm();
         gl.disable(gl.SCISSOR_TEST);
-      }
+      } else if (piece === 2) {
+        const geometry = createSegmentBuffer(gl, WARM_SEGMENTS.length);
+        // (on the curve's geometry unit, which every curve and dots draw binds again)
+        gl.activeTexture(gl.TEXTURE1);
+        geometry.sync(WARM_SEGMENTS);
+        gl.activeTexture(gl.TEXTURE0);
+        dots.warm(geometry.texture);
+        overlays.warm(fb, false);
+        geometry.dispose();
+      } else overlays.warm(fb, true);
       gl.bindFramebuffer(gl.FRAMEBUFFER, null);
       gl.deleteFramebuffer(fb);
       gl.deleteRenderbuffer(colour);
