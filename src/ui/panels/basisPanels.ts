@@ -6,6 +6,7 @@
  * spoken twins follow the same keys.
  */
 import { HERMITE_MATRIX } from '../../math/hermite';
+import type { BasisChoice } from '../../model/bases/basisChoice';
 import { FORM_IDS } from '../../model/bases/basisForms';
 import { basisCoefficientsSpeech, basisMatrixFormSpeech, formsSpeech } from '../../model/bases/basisPanelSpeech';
 import {
@@ -62,6 +63,13 @@ export interface BasisPanels {
    * numbers of those `on` shows; `matrixShown`: the scene is a Hermite-form one (not linear).
    */
   update(state: AppState, convention: Convention, matrixShown: boolean, on: BasisPanelsShown): void;
+  /**
+   * Typeset `basis`'s panels in `convention` now, out of the page, for an `update` to put in
+   * place later: the basis the clicker's next step shows (lecturePanel.ts, "typeset ahead"), so
+   * that step's key press does not wait for KaTeX (docs/performance.md, "The clicker"). Kept
+   * until used or another basis is prepared.
+   */
+  prepare(basis: BasisChoice, convention: Convention): void;
 }
 
 /** Build on the matrix panel's and coefficient panel's hosts, and the forms panel's. */
@@ -96,6 +104,20 @@ export function createBasisPanels(
     p?.tex.dispose();
     p?.speech.element.remove();
   };
+  const matrixPair = (basis: BasisChoice, convention: Convention): Pair => ({
+    tex: createTexPanel(box(), basisMatrixFormTex(basis, convention)),
+    speech: createSpeechPanel(box(), basisMatrixFormSpeech(basis, convention), invalidate),
+  });
+  const coefPair = (basis: BasisChoice, convention: Convention): Pair => ({
+    tex: createTexPanel(box(), basisCoefficientsTex(basis, convention)),
+    speech: createSpeechPanel(box(), basisCoefficientsSpeech(basis, convention), invalidate),
+  });
+  const place = (texHost: HTMLElement, textHost: HTMLElement, p: Pair): Pair =>
+    pair(texHost, textHost, () => [p.tex, p.speech]);
+  // What `prepare` typeset ahead: the matrix and coefficient panels (for `key`), and a step's
+  // compact forms grid (for the forms' key), each taken by the first update that wants it.
+  let ahead: { key: string; matrix: Pair; coef: Pair } | null = null;
+  let aheadGrid: { key: string; grid: TexPanel } | null = null;
 
   return {
     update(state, convention, matrixShown, on) {
@@ -110,14 +132,10 @@ export function createBasisPanels(
         matrix = null;
         coef = null;
         if (!lectureForm) {
-          matrix = pair(hosts.matrixTex, hosts.matrixText, () => [
-            createTexPanel(box(), basisMatrixFormTex(basis, convention)),
-            createSpeechPanel(box(), basisMatrixFormSpeech(basis, convention), invalidate),
-          ]);
-          coef = pair(hosts.coefTex, hosts.coefText, () => [
-            createTexPanel(box(), basisCoefficientsTex(basis, convention)),
-            createSpeechPanel(box(), basisCoefficientsSpeech(basis, convention), invalidate),
-          ]);
+          const made = ahead?.key === k ? ahead : null;
+          ahead = null;
+          matrix = place(hosts.matrixTex, hosts.matrixText, made?.matrix ?? matrixPair(basis, convention));
+          coef = place(hosts.coefTex, hosts.coefText, made?.coef ?? coefPair(basis, convention));
         }
       }
       const m = matrix ?? lecture.matrix;
@@ -154,7 +172,9 @@ export function createBasisPanels(
         const speeches = formsSpeech(basis);
         if (compact) {
           // one typeset block of the four rows' tables; the spoken forms as in Explore
-          const grid = createTexPanel(box(), formsGridTex(basis));
+          const made = aheadGrid?.key === fk ? aheadGrid.grid : null;
+          aheadGrid = null;
+          const grid = made ?? createTexPanel(box(), formsGridTex(basis));
           hosts.formsTex.append(grid.element);
           forms = speeches.map((speech, i) => {
             const spoken = createSpeechPanel(box(), speech, invalidate);
@@ -178,6 +198,20 @@ export function createBasisPanels(
           if (on.formsInView) f.tex.update(state);
           f.speech.update(state);
         }
+    },
+    prepare(basis, convention) {
+      const k = panelKey(basis, convention);
+      if ((basis.id === 'hermite' && convention === 'lecture') || k === key || ahead?.key === k) return;
+      if (ahead) {
+        drop(ahead.matrix);
+        drop(ahead.coef);
+      }
+      ahead = { key: k, matrix: matrixPair(basis, convention), coef: coefPair(basis, convention) };
+      // a lesson step's forms are the compact grid (update: compact when state.step > 0)
+      const fk = `${panelKey(basis, 'lecture')}|true`;
+      if (fk === formsKey || aheadGrid?.key === fk) return;
+      aheadGrid?.grid.dispose();
+      aheadGrid = { key: fk, grid: createTexPanel(box(), formsGridTex(basis)) };
     },
   };
 }

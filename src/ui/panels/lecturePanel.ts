@@ -24,9 +24,16 @@ export interface LecturePanel {
 
 /**
  * Bind the lecture panel markup; `invalidate` asks for a frame (the spoken text's throttle);
- * `notice` explains a refused parameter value.
+ * `notice` explains a refused parameter value; `ahead` is told the step a clicker goes to next
+ * when its maths is typeset ahead, at an idle moment.
  */
-export function createLecturePanel(doc: Document, store: Store, invalidate: () => void, notice: Notice): LecturePanel {
+export function createLecturePanel(
+  doc: Document,
+  store: Store,
+  invalidate: () => void,
+  notice: Notice,
+  ahead: (next: number) => void = () => {},
+): LecturePanel {
   const indicator = byId(doc, 'step-indicator', HTMLElement);
   const title = byId(doc, 'step-title', HTMLElement);
   const say = byId(doc, 'step-say', HTMLElement);
@@ -114,19 +121,20 @@ export function createLecturePanel(doc: Document, store: Store, invalidate: () =
   };
   // The step a clicker goes to next is typeset while the lecturer talks (when the page is idle):
   // the step after the one shown when the idle time comes.
-  let ahead = 0;
+  let aheadIdle = 0;
   const typesetAhead = () => {
-    if (ahead !== 0) return;
+    if (aheadIdle !== 0) return;
     const run = () => {
-      ahead = 0;
+      aheadIdle = 0;
       const next = stepAfter(shownStep.last(0) ?? 0, 1);
       build(next);
+      ahead(next); // what other panels typeset for it (panels.ts: another basis's)
       // and the code of a workspace it shows that has not loaded yet (panelChunks.ts): its first
       // showing then builds the panel in the key's frame instead of "Loading…" and a later frame
       if (next > 0 && stepWorkspace(lessonOf(next).id, stepAt(next).focus) === 'derivatives')
         void derivativesChunk.load().catch(() => {}); // a failure is retried when the panel shows
     };
-    ahead =
+    aheadIdle =
       typeof requestIdleCallback === 'function'
         ? requestIdleCallback(run, { timeout: 2000 })
         : window.setTimeout(run, 200);

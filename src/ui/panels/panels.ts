@@ -1,6 +1,9 @@
 /** All DOM panels, updated together once per frame from the state. */
+
 import { fitView, type View } from '../../math/space';
+import { registeredChoice } from '../../model/bases/basisChoice';
 import type { DisplayList } from '../../model/display/display';
+import { stepAt } from '../../model/lessons/lecture';
 import { lerpSpeech } from '../../model/lessons/lectureSpeech';
 import { lerpTex } from '../../model/lessons/lectureTex';
 import { segmentName } from '../../model/spline/splineText';
@@ -171,7 +174,13 @@ export function createPanels(
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
     invalidate,
   );
-  const lecture = createLecturePanel(doc, store, invalidate, hooks.notice);
+  // The clicker's next step in another registered basis (the bases lesson): its panels typeset
+  // ahead with the step's own maths (a typed matrix, 'custom', is only known when it is reached).
+  const lecture = createLecturePanel(doc, store, invalidate, hooks.notice, (next) => {
+    const id = stepAt(next).basis;
+    if (id !== undefined && id !== 'any' && id !== 'custom' && id !== 'hermite')
+      bases.prepare(registeredChoice(id), basisPanel.convention);
+  });
   // de Casteljau's construction: its toggles, its list and its canvas labels (Bases workspace)
   const casteljau = createCasteljauPanel(doc, store, invalidate, hooks.notice);
   // A spline's segment under u, named where the panels teach one segment; its G rows coloured by
