@@ -35,7 +35,7 @@ const view = fitView({ xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 }, W, H, 1);
 
 /**
  * Wrap `gl` so that each draw call adds its pipeline's key to `into` (unless `into` is null):
- * which program (by creation order), into what (the canvas, a renderbuffer framebuffer — the
+ * which program (by its fragment shader's first comment), into what (the canvas, a renderbuffer framebuffer — the
  * warm-up's stand-in for the canvas — counts as the canvas; a texture's framebuffer as a
  * texture), blending on or off with its equation and factors, the stencil test, the primitive.
  */
@@ -58,6 +58,7 @@ function recordPipelines(gl: WebGL2RenderingContext) {
   let target: WebGLFramebuffer | null = null;
   let blend = false;
   let stencil = false;
+  let scissor = false;
   let equation: number = gl.FUNC_ADD;
   let factors = `${gl.ONE},${gl.ZERO}`;
   const state = { into: null as Set<string> | null };
@@ -87,6 +88,7 @@ function recordPipelines(gl: WebGL2RenderingContext) {
   const flag = (on: boolean) => (a: unknown[]) => {
     if (a[0] === gl.BLEND) blend = on;
     if (a[0] === gl.STENCIL_TEST) stencil = on;
+    if (a[0] === gl.SCISSOR_TEST) scissor = on;
   };
   wrap('enable', flag(true));
   wrap('disable', flag(false));
@@ -102,6 +104,14 @@ function recordPipelines(gl: WebGL2RenderingContext) {
     const blending = blend ? `blend ${equation} ${factors}` : 'no blend';
     state.into.add(`${name(program)} → ${into}, ${blending}, stencil ${stencil}, mode ${a[0]}`);
   };
+  // A scissored clear is a draw too in ANGLE (a whole-target clear is not), with its own pipeline.
+  wrap('clear', (a) => {
+    if (!state.into || !scissor) return;
+    const bits = [a[0] === gl.COLOR_BUFFER_BIT ? 'colour' : '', Number(a[0]) & gl.STENCIL_BUFFER_BIT ? 'stencil' : ''];
+    state.into.add(
+      `scissored ${bits.filter(Boolean).join('+')} clear → ${target === null ? 'canvas' : (targetKind.get(target) ?? 'unknown')}`,
+    );
+  });
   for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced']) wrap(name, draw);
   return { state };
 }
@@ -146,8 +156,19 @@ describe('the GL warm-up', () => {
     renderer.draw(list, view);
     for (let i = 0; i < 20 && renderer.pending?.(); i++) renderer.draw(list, view);
     expect(renderer.pending?.() ?? false, 'the sliced picture is whole').toBe(false);
-    const dragged = { ...long, scene: { ...long.scene, spline: withKnotMoved(wave, 500, [0, 0.9]) } };
-    renderer.draw(fillDisplayList(createDisplayList(), dragged, view), view);
+    // A knot drag with the comb alone (a change of the dots, the circle or the box draws a frame
+    // whole): a partial redraw.
+    const still = { ...long, dots: { on: false, count: 12 }, overlays: withOverlays(NO_OVERLAYS, { comb: true }) };
+    renderer.draw(fillDisplayList(list, still, view), view);
+    for (let i = 0; i < 20 && renderer.pending?.(); i++) renderer.draw(list, view);
+    const k = wave.knots[500]?.p ?? [0, 0];
+    const nudged: P = [k[0] + 0.01, k[1] + 0.04];
+    const dragged = { ...still, scene: { ...still.scene, spline: withKnotMoved(wave, 500, nudged) } };
+    renderer.draw(fillDisplayList(list, dragged, view), view);
+    expect(
+      real.has('scissored colour clear → canvas'),
+      `the drag is a partial redraw: ${[...real].filter((k) => k.includes('clear'))}`,
+    ).toBe(true);
     rec.state.into = null;
 
     // Every first frame draws the grid, so the warm-up leaves it out.

@@ -532,16 +532,18 @@ export function createGlRenderer(
       // every first frame draws (tests/browser/glWarm.test.ts).
       if (piece < 0 || piece > 3) return false;
       // Into a framebuffer of the canvas's kind (its colour format — RGB when opaque, where ANGLE
-      // masks the alpha writes — and a stencil), 1 px: the canvas is not touched, so the
-      // compositor does not wait for these first draws either.
+      // masks the alpha writes — and a stencil), 2 × 2 px: the canvas is not touched, so the
+      // compositor does not wait for these first draws either. Two px wide so that a scissored
+      // clear of one pixel is a partial one: ANGLE draws a partial clear with a pipeline of its
+      // own (the first partial redraw's clear, a step change's, waited ~35 ms for it).
       const opaque = gl.getContextAttributes()?.alpha === false;
       const fb = must(gl.createFramebuffer(), 'could not create a framebuffer');
       const colour = must(gl.createRenderbuffer(), 'could not create a renderbuffer');
       const stencil = must(gl.createRenderbuffer(), 'could not create a renderbuffer');
       gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
-      gl.renderbufferStorage(gl.RENDERBUFFER, opaque ? gl.RGB8 : gl.RGBA8, 1, 1);
+      gl.renderbufferStorage(gl.RENDERBUFFER, opaque ? gl.RGB8 : gl.RGBA8, 2, 2);
       gl.bindRenderbuffer(gl.RENDERBUFFER, stencil);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH24_STENCIL8, 1, 1);
+      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH24_STENCIL8, 2, 2);
       gl.bindRenderbuffer(gl.RENDERBUFFER, null);
       gl.bindFramebuffer(gl.FRAMEBUFFER, fb);
       gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
@@ -550,8 +552,15 @@ export function createGlRenderer(
       gl.blendEquation(gl.FUNC_ADD);
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      if (piece === 0) curve.warm(fb);
-      else if (piece === 1) {
+      if (piece === 0) {
+        // a partial redraw's clear (drawScene under a scissor), then the curve's pipelines
+        gl.enable(gl.SCISSOR_TEST);
+        gl.scissor(0, 0, 1, 1);
+        gl.clearColor(0, 0, 0, 0);
+        gl.clear(gl.COLOR_BUFFER_BIT);
+        gl.disable(gl.SCISSOR_TEST);
+        curve.warm(fb);
+      } else if (piece === 1) {
         gl.enable(gl.SCISSOR_TEST);
         gl.scissor(0, 0, 1, 1);
         marks.warm();
