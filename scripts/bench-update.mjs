@@ -7,9 +7,13 @@
 //   (UpdateLayoutTree), layouts, and the forced ones among them (run inside script: the app read
 //   layout after writing). The baseline row is a bare Canvas 2D page scrubbed the same way in the
 //   same run (a slider, one readout, the curve drawn with bezierCurveTo): compare ratios.
-// - clicker step change: PageDown pressed through the lecture; on screen = two animation frames
-//   after the new step's title is in the page (a MutationObserver sees it), from the key event's
-//   own timeStamp. At 1024×768 in projector mode and at 1920×1080.
+// - clicker step change: PageDown pressed through the course, step 1 to the last; on screen = two
+//   animation frames after the new step's title is in the page (a MutationObserver sees it), from
+//   the key event's own timeStamp. At 1024×768 in projector mode and at 1920×1080. The first key
+//   comes once the app's GL warm-up has run (the `hermite:gl-warmed` mark; app/stage.ts): in a
+//   lecture the first slide is up for longer than the 1.5 s without a frame it waits for. A
+//   diagnostic row presses from 0.5 s after load instead, before it (the pipelines the warm-up
+//   builds are then built by the first step that draws each).
 // - the same with every capability on (the issue's "both targets hold with every capability of
 //   the later issues turned on"): the link EVERYTHING (the Derivatives workspace in Explore, the
 //   equal-t and equal-distance dots, the curvature comb, the osculating circle, de Casteljau's
@@ -19,7 +23,8 @@
 
 const SCRUB_UPDATES = 120;
 const SCRUB_WARMUP = 20;
-const CLICKS = 12;
+/** Step 1 to the last step of the course (model/lessons/lecture.ts LAST_STEP = 22). */
+const CLICKS = 21;
 /** The link keys that turn every capability on (docs/links.md). */
 export const EVERYTHING = 'view=derivatives&dots=1&comb=1&osc=1&casteljau=1';
 
@@ -220,12 +225,25 @@ function installStepProbe() {
   }).observe(title, { childList: true, characterData: true, subtree: true });
 }
 
-/** Press PageDown CLICKS times from step 1 of the lecture, traced; latencies and per-step trace counts. */
-async function clickerRun(browser, context, url, projector, extra = '') {
+/** The app's GL warm-up has run (app/stage.ts), or 15 s have gone. */
+const warmed = (page) =>
+  page
+    .waitForFunction(() => performance.getEntriesByName('hermite:gl-warmed').length > 0, null, { timeout: 15_000 })
+    .then(
+      () => true,
+      () => false,
+    );
+
+/**
+ * Press PageDown CLICKS times from step 1 of the lecture, traced; latencies and per-step trace
+ * counts. `early`: from 0.5 s after load, not waiting for the GL warm-up.
+ */
+async function clickerRun(browser, context, url, projector, extra = '', early = false) {
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
   await page.goto(`${url}#step=1${projector ? '&projector=1' : ''}${extra ? `&${extra}` : ''}`);
   await ready(page);
+  if (!early && !(await warmed(page))) console.error('[bench] no hermite:gl-warmed mark within 15 s');
   await page.evaluate(installStepProbe);
   await page.waitForTimeout(500);
   await browser.startTracing(page, { categories: CATEGORIES });
@@ -238,6 +256,8 @@ async function clickerRun(browser, context, url, projector, extra = '') {
   await page.evaluate(() => performance.mark('steps:end'));
   const buffer = await browser.stopTracing();
   const steps = await page.evaluate(() => window.__steps);
+  if (steps.length !== CLICKS || steps.at(-1)?.text === steps.at(-2)?.text)
+    throw new Error(`the clicker did not step through the course: ${steps.map((x) => x.text).join(' | ')}`);
   await page.close();
   const trace = perUpdate(readTrace(buffer, 'steps:start', 'steps:end'), CLICKS);
   return { onScreen: stats(steps.map((s) => s.onScreenMs)), inPage: stats(steps.map((s) => s.inPageMs)), trace };
@@ -271,6 +291,7 @@ export async function benchUpdates(browser, url) {
   const scrubAll = await tracedScrub(browser, all, '#t');
   await all.close();
   const clicker1080 = await clickerRun(browser, big, url, false);
+  const clickerEarly1080 = await clickerRun(browser, big, url, false, '', true);
   const clickerAll1080 = await clickerRun(browser, big, url, false, EVERYTHING);
   await big.close();
   const small = await browser.newContext({ viewport: { width: 1024, height: 768 }, deviceScaleFactor: 1 });
@@ -316,6 +337,11 @@ export async function benchUpdates(browser, url) {
     ...clickRow('1024×768 projector', clicker768),
     ...clickRow('1920×1080', clicker1080),
     [
+      '  diagnostic: 1920×1080 pressed from 0.5 s after load, before the GL warm-up, median / p90 ms',
+      `${f(clickerEarly1080.onScreen.median)} / ${f(clickerEarly1080.onScreen.p90)}`,
+      '',
+    ],
+    [
       `T-SCRUB with every capability on (${EVERYTHING}), main thread per update, 1920×1080, ms`,
       f(scrubAll.mainMs),
       '≤ 8',
@@ -327,7 +353,17 @@ export async function benchUpdates(browser, url) {
   ];
   return {
     rows,
-    results: { scrub, baseline, scrubNoSide, clicker768, clicker1080, scrubAll, clickerAll768, clickerAll1080 },
+    results: {
+      scrub,
+      baseline,
+      scrubNoSide,
+      clicker768,
+      clicker1080,
+      clickerEarly1080,
+      scrubAll,
+      clickerAll768,
+      clickerAll1080,
+    },
   };
 }
 
