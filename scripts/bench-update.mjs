@@ -184,7 +184,7 @@ const draw = () => { pending = 0;
 s.addEventListener('input', () => { if (!pending) pending = requestAnimationFrame(draw); });
 </script>`;
 
-async function tracedScrub(browser, page, selector) {
+export async function tracedScrub(browser, page, selector) {
   await browser.startTracing(page, { categories: CATEGORIES });
   const dom = await page.evaluate(scrubInPage, { n: SCRUB_UPDATES, warmup: SCRUB_WARMUP, selector });
   const buffer = await browser.stopTracing();

@@ -6,7 +6,8 @@
 // then the top functions by self time. Run on an unminified build so the names survive:
 // `npx vite build --minify false --outDir /tmp/hermite-prof` then
 // `PROFILE_DIST=/tmp/hermite-prof node scripts/profile-scrub.mjs` (default dist/).
-// PROFILE_SIDE_HIDDEN=1 hides the side column first, as the bench's diagnostic row does.
+// PROFILE_SIDE_HIDDEN=1 hides the side column first, as the bench's diagnostic row does;
+// PROFILE_HASH=… opens that link (e.g. the bench's EVERYTHING: view=derivatives&dots=1&comb=1&osc=1&casteljau=1).
 import { existsSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -173,7 +174,8 @@ const server = await serveBuild({ outDir });
 const browser = await launchChromium(['--disable-gpu-compositing']);
 try {
   const context = await benchContext(browser);
-  const page = await openAppPage(context, server.url, { typeset: true });
+  const hash = process.env.PROFILE_HASH;
+  const page = await openAppPage(context, hash ? `${server.url}#${hash}` : server.url, { typeset: true });
   if (process.env.PROFILE_SIDE_HIDDEN) await page.addStyleTag({ content: '#panels { display: none !important; }' });
   await page.waitForTimeout(500);
   const cdp = await context.newCDPSession(page);

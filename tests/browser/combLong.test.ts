@@ -107,6 +107,44 @@ describe('a 100-segment comb', () => {
     renderer.dispose();
   });
 
+  it('paints its colour only over the box the comb reaches: every comb pixel inside, the rest of the canvas not covered', () => {
+    const gl = webgl2(makeCanvas(W, H));
+    const renderer = createCombRenderer(gl);
+    const comb = fillDisplayList(createDisplayList(), stateOf(wave, 0.5), view).overlays.comb;
+    const m = worldToClipParams(view, new Float32Array(4));
+    // The scissor box in force at the paint pass (the one draw onto the canvas: a triangle of 3).
+    let painted = [0, 0, 0, 0];
+    let current = [0, 0, W, H];
+    const scissor = gl.scissor.bind(gl);
+    gl.scissor = (x, y, w, h) => {
+      current = [x, y, w, h];
+      scissor(x, y, w, h);
+    };
+    const drawArrays = gl.drawArrays.bind(gl);
+    gl.drawArrays = (mode, first, count) => {
+      if (count === 3 && gl.getParameter(gl.FRAMEBUFFER_BINDING) === null) painted = current;
+      drawArrays(mode, first, count);
+    };
+    gl.clearColor(0, 0, 0, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    renderer.draw(comb, m, 1);
+    const [x = 0, y = 0, w = 0, h = 0] = painted;
+    expect(w * h, 'the paint covers less than the canvas').toBeLessThan(0.6 * W * H);
+    const px = readAll(gl);
+    let inked = 0;
+    let outside = 0;
+    for (let j = 0; j < H; j++)
+      for (let i = 0; i < W; i++) {
+        const o = 4 * (j * W + i);
+        if ((px[o] ?? 0) + (px[o + 1] ?? 0) + (px[o + 2] ?? 0) === 0) continue;
+        inked++;
+        if (i < x || i >= x + w || j < y || j >= y + h) outside++;
+      }
+    expect(inked, 'the comb is drawn').toBeGreaterThan(1000);
+    expect(outside).toBe(0);
+    renderer.dispose();
+  });
+
   it('Play and knot drags with the comb on are partial frames that match a whole frame pixel for pixel', async () => {
     const gl = webgl2(makeCanvas(W, H));
     const counts = drawCounters();

@@ -17,13 +17,22 @@
  * sample count), the segment texture, the layers and the per-segment arrays are made once (the
  * arrays grow with the most segments seen); `draw` allocates nothing.
  */
-import { HERMITE_MATRIX } from '../../math/hermite';
+import { type Geometry, HERMITE_MATRIX } from '../../math/hermite';
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
 import { createCombBoxes } from './combBoxes';
 import { type CombLayer, createCombLayers } from './combLayers';
-import { addBox, clearRect, createRect, type DamageRect, isEmpty, runsWhere, scissorBox } from './damage';
+import {
+  addBox,
+  clearRect,
+  createRect,
+  type DamageRect,
+  intersectInto,
+  isEmpty,
+  runsWhere,
+  scissorBox,
+} from './damage';
 import { must } from './must';
 import { createProgram, type Program } from './program';
 import { createSegmentBuffer, type SegmentBuffer } from './segmentBuffer';
@@ -123,6 +132,12 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   const layerSeen = new Float64Array(12).fill(Number.NaN);
   const box = new Int32Array(4);
   const canvas = createRect();
+  // Where the comb reaches (every segment's box, device px), for the segments `extentFor`, and
+  // the part of it a frame paints.
+  const extent = createRect();
+  let extentFor: readonly Geometry[] | null = null;
+  const paintRect = createRect();
+  const paintBox = new Int32Array(4);
   // Per segment: changed since the layers were last brought up to date (combBoxes.ts sets it),
   // and hot (drawn in the `all` layer only, not in `rest`: combLayers.ts).
   let dirty = new Uint8Array(0);
@@ -323,9 +338,18 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       } else update(n, c.samples, W, H);
       clearRect(pending);
       layerValid = true;
-      // Paint the comb's colour through the current layer over what this frame redraws.
+      // Paint the comb's colour through the current layer over what this frame redraws, no wider
+      // than the comb reaches: the paint pass samples the layer at every pixel it covers (a whole
+      // 1267 × 707 canvas cost SwiftShader ~16 ms a frame while t moved the osculating circle).
+      if (drawnVertices > 0 || extentFor !== c.segments) {
+        clearRect(extent);
+        for (let i = 0; i < n; i++) boxes.add(extent, i, worldToClip, W, H, hitReach);
+        extentFor = c.segments;
+      }
+      intersectInto(clip ?? canvas, extent, paintRect);
+      scissorBox(paintRect, 0, W, H, paintBox);
+      layers.paint(hotCount > 0 ? 1 : 0, paintBox, c.color);
       scissorBox(clip ?? canvas, 0, W, H, box);
-      layers.paint(hotCount > 0 ? 1 : 0, box, c.color);
       // A partial frame goes on scissored to its box (the paint turned the scissor off).
       if (clip) {
         gl.enable(gl.SCISSOR_TEST);

@@ -47,6 +47,20 @@ export function addBox(r: DamageRect, x0: number, y0: number, x1: number, y1: nu
   r[3] = Math.max(r[3] ?? 0, y0, y1);
 }
 
+/** `a` ∩ `b` into `out` (empty when they do not meet); `out` may be either. */
+export function intersectInto(a: DamageRect, b: DamageRect, out: DamageRect): DamageRect {
+  const x0 = Math.max(a[0] ?? 0, b[0] ?? 0);
+  const y0 = Math.max(a[1] ?? 0, b[1] ?? 0);
+  const x1 = Math.min(a[2] ?? 0, b[2] ?? 0);
+  const y1 = Math.min(a[3] ?? 0, b[3] ?? 0);
+  if (isEmpty(a) || isEmpty(b) || x1 < x0 || y1 < y0) return clearRect(out);
+  out[0] = x0;
+  out[1] = y0;
+  out[2] = x1;
+  out[3] = y1;
+  return out;
+}
+
 /** Does the box x0…x1 × y0…y1 (x0 ≤ x1, y0 ≤ y1) overlap `r`? */
 export const overlaps = (r: DamageRect, x0: number, y0: number, x1: number, y1: number): boolean =>
   x1 >= (r[0] ?? 0) && x0 <= (r[2] ?? 0) && y1 >= (r[1] ?? 0) && y0 <= (r[3] ?? 0);

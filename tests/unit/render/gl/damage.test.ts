@@ -5,6 +5,7 @@ import {
   addMark,
   clearRect,
   createRect,
+  intersectInto,
   isEmpty,
   markOverlaps,
   pxX,
@@ -55,6 +56,19 @@ describe('damage rectangles', () => {
         },
       ),
     );
+  });
+
+  it('the intersection of two rectangles, empty when either is or when they do not meet', () => {
+    const a = createRect();
+    addBox(a, 0, 0, 10, 10);
+    const b = createRect();
+    addBox(b, 5, -5, 20, 8);
+    expect([...intersectInto(a, b, createRect())]).toEqual([5, 0, 10, 8]);
+    const far = createRect();
+    addBox(far, 30, 30, 40, 40);
+    expect(isEmpty(intersectInto(a, far, createRect()))).toBe(true);
+    expect(isEmpty(intersectInto(a, createRect(), createRect()))).toBe(true);
+    expect([...intersectInto(a, b, a)], 'into one of its inputs').toEqual([5, 0, 10, 8]);
   });
 
   it('a non-finite box damages everything (NaN never shrinks the damage)', () => {
