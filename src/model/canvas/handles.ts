@@ -35,6 +35,28 @@ export const HIT_RADIUS_CSS = 22;
 /** A finger's hit radius in CSS px: touch gets a slightly larger target than the 44 px minimum. */
 export const TOUCH_HIT_RADIUS_CSS = HIT_RADIUS_CSS + 8;
 
+/**
+ * The handle discs as displayMarks draws them, CSS px at handle scale 1 (the projector's is 1.5):
+ * the segment under u's knots, its tangent tips, and the white outline around each.
+ */
+export const HANDLE_DISC_CSS = Object.freeze({ knot: 9, tangent: 7, ring: 2 });
+
+/** Closer than this to its knot (CSS px at handle scale 1), a tangent tip's disc would overlap the knot's. */
+const FOLD_CSS = HANDLE_DISC_CSS.knot + HANDLE_DISC_CSS.tangent + 2 * HANDLE_DISC_CSS.ring;
+
+/**
+ * Is the tangent (vx, vy) (world units per unit t) folded into its knot? It is when the rule
+ * derives it (the tension slider is what changes it) and its tip is drawn closer to the knot
+ * than the two discs' radii at `cssPerUnit` and handle scale `scale`: the canvas draws no tip
+ * disc then (its arrow stays) and a press there takes the knot. A manual tangent never folds, so
+ * a zero one stays grabbable on its knot (ties go to the tangent, see hitTest). The one rule
+ * displayMarks and hitTest both ask.
+ */
+export function tangentFolded(scene: Scene, vx: number, vy: number, cssPerUnit: number, scale: number): boolean {
+  if (scene.spline.rule.kind === 'manual' || otherBasis(scene)) return false;
+  return TANGENT_DISPLAY_SCALE * Math.hypot(vx, vy) * cssPerUnit < FOLD_CSS * scale;
+}
+
 /** The roles in a knot's order (point, then the tangent arriving, then the one leaving). */
 export const KNOT_ROLES: readonly KnotRole[] = Object.freeze(['p', 'in', 'out']);
 
@@ -174,6 +196,13 @@ export function knotValue(scene: Scene, knot: number, role: KnotRole): Vec2 {
 }
 const ZERO: Vec2 = Object.freeze([0, 0]) as Vec2;
 
+/** Is knot `knot`'s `role` handle a tangent folded into its knot (tangentFolded; a point never is)? */
+export function handleFolded(scene: Scene, knot: number, role: KnotRole, cssPerUnit: number, scale: number): boolean {
+  if (role === 'p') return false;
+  const v = knotValue(scene, knot, role);
+  return tangentFolded(scene, v[0], v[1], cssPerUnit, scale);
+}
+
 /** Where knot `knot`'s `role` handle is drawn, in world coordinates, written into `out`. */
 export function handlePositionInto(scene: Scene, knot: number, role: KnotRole, out: MutVec2): MutVec2 {
   const row = handleRow(scene, knot, role);
@@ -275,9 +304,11 @@ export function entryAt(i: number, next: number, knot: number, role: KnotRole): 
 /**
  * The handle under a pointer at CSS position `q`: the nearest existing handle within `radius` CSS
  * px, or null. Points are tried first, then tangents, and ties go to the later one (tangent tips
- * sit on top). O(knots), no allocation; the same positions as `handlePositionInto`.
+ * sit on top). A tangent folded into its knot at handle scale `scale` (tangentFolded: the canvas
+ * draws no tip for it) is not a target. O(knots), no allocation; the same positions as
+ * `handlePositionInto`.
  */
-export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_CSS): HandleId | null {
+export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_CSS, scale = 1): HandleId | null {
   if (otherBasis(scene)) return rowHit(scene, view, q, radius);
   const { knots, closed } = scene.spline;
   const n = knots.length;
@@ -303,7 +334,7 @@ export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_
     for (let i = 0; i < n; i++) {
       const p = (knots[i] as Knot).p;
       const vi = ins[i];
-      if (vi && (closed || i > 0)) {
+      if (vi && (closed || i > 0) && !tangentFolded(scene, vi[0], vi[1], k, scale)) {
         const d = Math.hypot(ox + (p[0] - s * vi[0]) * k, oy - (p[1] - s * vi[1]) * k);
         if (d <= bestD) {
           bestKnot = i;
@@ -312,7 +343,7 @@ export function hitTest(scene: Scene, view: View, q: CssPt, radius = HIT_RADIUS_
         }
       }
       const vo = outs[i];
-      if (vo && (closed || i < n - 1)) {
+      if (vo && (closed || i < n - 1) && !tangentFolded(scene, vo[0], vo[1], k, scale)) {
         const d = Math.hypot(ox + (p[0] + s * vo[0]) * k, oy - (p[1] + s * vo[1]) * k);
         if (d <= bestD) {
           bestKnot = i;

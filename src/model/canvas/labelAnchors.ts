@@ -11,7 +11,15 @@ import { vec2 } from '../../math/vec';
 import { stepAt } from '../lessons/lecture';
 import type { AppState } from '../state/intents';
 import { basisFor, sceneSegment, sceneT } from '../state/scene';
-import { entryHandle, handleEntry, handleId, handlePosition } from './handles';
+import {
+  entryHandle,
+  HANDLE_DISC_CSS,
+  handleEntry,
+  handleFolded,
+  handleId,
+  handlePosition,
+  parseHandle,
+} from './handles';
 
 /** A label's id: a geometry entry, or the moving point. */
 export type LabelId = GeometryKey | 'pt';
@@ -20,7 +28,13 @@ export type LabelId = GeometryKey | 'pt';
 export const LABEL_IDS: readonly LabelId[] = [...GEOMETRY_KEYS, 'pt'];
 
 /** Handle disc radii in CSS px at scale 1 (as the marks are drawn; see displayMarks). */
-export const LABEL_RADIUS: Readonly<Record<LabelId, number>> = { p0: 9, p1: 9, dp0: 7, dp1: 7, pt: 7 };
+export const LABEL_RADIUS: Readonly<Record<LabelId, number>> = {
+  p0: HANDLE_DISC_CSS.knot,
+  p1: HANDLE_DISC_CSS.knot,
+  dp0: HANDLE_DISC_CSS.tangent,
+  dp1: HANDLE_DISC_CSS.tangent,
+  pt: 7,
+};
 
 const ARROWS = ['→', '↗', '↑', '↖', '←', '↙', '↓', '↘'];
 
@@ -35,14 +49,20 @@ export interface ShownAnchor {
 
 const pt = vec2();
 
-/** Is label `id` shown in `state`? */
-export function labelShown(state: AppState, id: LabelId): boolean {
+/**
+ * Is label `id` shown in `state` seen through `view` at handle scale `scale`? A tangent folded into
+ * its knot (handles.ts tangentFolded) has no tip drawn, so no label names one.
+ */
+export function labelShown(state: AppState, id: LabelId, view: View, scale: number): boolean {
   const step = stepAt(state.step);
   if (id === 'pt') return step.movingPoint;
   // A B-spline rule's knots are control points off the curve and it has no tangent handles: the
   // lecture's p0, p1, p′0, p′1 would name points the segment does not start or end at.
   if (state.scene.spline.rule.kind === 'bspline') return false;
-  return id === 'p0' || id === 'p1' || (state.scene.mode === 'hermite' && step.tangents);
+  if (id === 'p0' || id === 'p1') return true;
+  if (state.scene.mode !== 'hermite' || !step.tangents) return false;
+  const ref = parseHandle(entryHandle(state.scene, id));
+  return ref === null || !handleFolded(state.scene, ref.knot, ref.role, view.cssPerUnit, scale);
 }
 
 /** The anchor of a shown label (`scale`: the projector's handle size factor). */

@@ -201,7 +201,7 @@ export function fillDisplayList(list: DisplayList, state: AppState, view: View):
   const under = writeCasteljauMarks(state, style.scale, view.cssPerUnit, list.marks);
   // The curve's features over it and under the handles (featureMarks.ts; none unless shown).
   const featured = writeFeatureMarks(state, style.scale, list.marks, under);
-  list.markCount = writeMarks(state, style.scale, list.marks, featured, under === 0);
+  list.markCount = writeMarks(state, style.scale, view.cssPerUnit, list.marks, featured, under === 0);
   list.source = state;
   list.sourceView = view;
   return list;

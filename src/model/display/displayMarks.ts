@@ -6,7 +6,7 @@
  * halo, the other knots' discs, the segment's handles, p(t).
  *
  * The segment under u is drawn as the lecture draws its one segment (p0, p1, p′0, p′1 in their
- * colours, tangent tips as discs); every other knot costs at most three marks (a neutral disc and
+ * colours, tangent tips as discs unless a derived one folds into its knot, see tangentFolded); every other knot costs at most three marks (a neutral disc and
  * its tangent arrows, whose heads are the tangent handles), so a spline needs 3 · knots + 16.
  * Until the renderers take that many, a smaller list shows the segment under u whole and as many
  * of the other knots' marks as fit after it (knot order); the segment's own marks never overflow.
@@ -17,6 +17,7 @@ import { type MutVec2, vec2, vec4 } from '../../math/vec';
 import {
   entryAt,
   entryKnots,
+  HANDLE_DISC_CSS,
   handleEntry,
   handlePositionInto,
   hasHandle,
@@ -26,6 +27,7 @@ import {
   rowAnchorInto,
   rowPositionInto,
   rowSign,
+  tangentFolded,
 } from '../canvas/handles';
 import { stepAt } from '../lessons/lecture';
 import { knotTangents } from '../spline/spline';
@@ -230,12 +232,21 @@ function put(
 }
 
 /**
- * Fill `out` with the marks for `state` at size factor `scale`, from mark `start` (marks drawn
- * under these, e.g. de Casteljau's construction, come first); returns the count written in all.
+ * Fill `out` with the marks for `state` at size factor `scale` seen at `cssPerUnit` (CSS px per
+ * world unit: a derived tangent too short to clear its knot's disc gets no tip disc, see
+ * tangentFolded), from mark `start` (marks drawn under these, e.g. de Casteljau's construction,
+ * come first); returns the count written in all.
  * `velocity` false leaves out the arrow p′(t)/3 at the moving point: de Casteljau's level 2 draws
  * that same line (R₁ − R₀ = p′(t)/3, through p(t)), and the arrow over it hid R₁.
  */
-export function writeMarks(state: AppState, scale: number, out: Float64Array, start = 0, velocity = true): number {
+export function writeMarks(
+  state: AppState,
+  scale: number,
+  cssPerUnit: number,
+  out: Float64Array,
+  start = 0,
+  velocity = true,
+): number {
   const { scene } = state;
   // The segment's rows in the active basis and that basis's M: p(t) and the weights diagram are
   // the same products the shader forms ([t³ t² t 1] · M · G), whatever the basis.
@@ -292,8 +303,13 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array, st
   const halo = state.active ?? state.hover;
   const ref = halo ? parseHandle(halo) : null;
   const haloOn = ref !== null && hasHandle(scene, ref.knot, ref.role) && (tangents || ref.role === 'p');
+  // The segment's tangent tips that fold into their knots (drawn as the arrow alone).
+  const tip0 = tangents && !tangentFolded(scene, g.dp0[0], g.dp0[1], cssPerUnit, scale);
+  const tip1 = tangents && !tangentFolded(scene, g.dp1[0], g.dp1[1], cssPerUnit, scale);
   const own =
-    (tangents ? 2 + (step.movingPoint && velocity ? 1 : 0) + 4 : 2) +
+    (tangents ? 2 + (step.movingPoint && velocity ? 1 : 0) + 2 : 2) +
+    (tip0 ? 1 : 0) +
+    (tip1 ? 1 : 0) +
     (showRing ? 1 : 0) +
     (haloOn ? 1 : 0) +
     (step.movingPoint ? 1 : 0);
@@ -332,15 +348,18 @@ export function writeMarks(state: AppState, scale: number, out: Float64Array, st
     put(hp[0], hp[1], hp[0], hp[1], e ? ENTRY_RGB[e] : KNOT_RGB, state.active ? 0.35 : 0.22, 20, 0, 0, 0);
   }
   if (others > 0) writeOtherKnots(state, tangents, others, 'discs');
-  put(g.p0[0], g.p0[1], g.p0[0], g.p0[1], ENTRY_RGB.p0, 1, 9, 0, 2, 0);
-  put(g.p1[0], g.p1[1], g.p1[0], g.p1[1], ENTRY_RGB.p1, 1, 9, 0, 2, 0);
-  if (tangents) {
+  const { knot: kr, tangent: tr, ring } = HANDLE_DISC_CSS;
+  put(g.p0[0], g.p0[1], g.p0[0], g.p0[1], ENTRY_RGB.p0, 1, kr, 0, ring, 0);
+  put(g.p1[0], g.p1[1], g.p1[0], g.p1[1], ENTRY_RGB.p1, 1, kr, 0, ring, 0);
+  if (tip0) {
     const x0 = g.p0[0] + s * g.dp0[0];
     const y0 = g.p0[1] + s * g.dp0[1];
+    put(x0, y0, x0, y0, ENTRY_RGB.dp0, 1, tr, 0, ring, 0);
+  }
+  if (tip1) {
     const x1 = g.p1[0] - s * g.dp1[0];
     const y1 = g.p1[1] - s * g.dp1[1];
-    put(x0, y0, x0, y0, ENTRY_RGB.dp0, 1, 7, 0, 2, 0);
-    put(x1, y1, x1, y1, ENTRY_RGB.dp1, 1, 7, 0, 2, 0);
+    put(x1, y1, x1, y1, ENTRY_RGB.dp1, 1, tr, 0, ring, 0);
   }
   // The moving point p(t) on top.
   if (step.movingPoint) put(p[0], p[1], p[0], p[1], POINT_RGB, 1, 7, 0, 2, 0);

@@ -94,7 +94,7 @@ export function figureTexts(state: AppState, view: View): FigureText[] {
   const anchors: LabelAnchor[] = [];
   const shown: { id: LabelId; text: string }[] = [];
   for (const id of LABEL_IDS) {
-    if (!labelShown(state, id)) continue;
+    if (!labelShown(state, id, view, scale)) continue;
     const a = labelAnchor(state, view, id, scale);
     const text = a.arrow ? `${LABEL_TEXT[id]} ${a.arrow}` : LABEL_TEXT[id];
     const h = Math.ceil(labelSize * 1.2);

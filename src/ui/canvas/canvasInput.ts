@@ -22,6 +22,7 @@ import {
   TOUCH_HIT_RADIUS_CSS,
 } from '../../model/canvas/handles';
 import { pinchFrame } from '../../model/canvas/pinch';
+import { styleFor } from '../../model/display/display';
 import { lessonOf } from '../../model/lessons/lecture';
 import type { SplineEdit } from '../../model/state/sceneEdit';
 import { sceneEdit } from '../../model/state/sceneEdit';
@@ -58,6 +59,9 @@ export function attachCanvasInput(
     return cssPt(e.clientX - r.left, e.clientY - r.top);
   };
   const radius = (e: PointerEvent) => (e.pointerType === 'touch' ? TOUCH_HIT_RADIUS_CSS : HIT_RADIUS_CSS);
+  // The handles' size as drawn (projector mode's are larger): a derived tangent folds into its
+  // knot by the same rule on screen and under the pointer (tangentFolded).
+  const handleScale = () => styleFor(store.state).scale;
 
   const setCursor = (c: string) => {
     if (canvas.style.cursor !== c) canvas.style.cursor = c;
@@ -67,7 +71,7 @@ export function attachCanvasInput(
     if (drag || (e.pointerType === 'mouse' && e.button !== 0)) return;
     const q = local(e);
     const v = view();
-    const handle = loose.size === 0 ? hitTest(store.state.scene, v, q, radius(e)) : null;
+    const handle = loose.size === 0 ? hitTest(store.state.scene, v, q, radius(e), handleScale()) : null;
     if (!handle) {
       // empty canvas: pan (or, with a second finger, pinch)
       e.preventDefault();
@@ -120,7 +124,7 @@ export function attachCanvasInput(
       return;
     }
     if (drag || e.pointerType !== 'mouse') return;
-    const hover = hitTest(store.state.scene, v, q);
+    const hover = hitTest(store.state.scene, v, q, HIT_RADIUS_CSS, handleScale());
     store.dispatch({ type: 'hover', handle: hover });
     setCursor(hover ? 'grab' : 'default');
   };
@@ -174,7 +178,7 @@ export function attachCanvasInput(
     const q = local(e);
     const v = current();
     const scene = store.state.scene;
-    if (hitTest(scene, v, q)) return;
+    if (hitTest(scene, v, q, HIT_RADIUS_CSS, handleScale())) return;
     e.preventDefault();
     const on = curveHit(scene, v, q);
     if (on && on.t > 1e-6 && on.t < 1 - 1e-6) {

@@ -332,7 +332,7 @@ export function createCanvasLabels(
       for (const id of ids) {
         const e = els.get(id);
         if (!e) continue;
-        const on = labelShown(state, id);
+        const on = labelShown(state, id, view, scale);
         setHidden(e.el, !on);
         if (!on) continue;
         const a = labelAnchor(state, view, id, scale);

@@ -2,7 +2,7 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { GEOMETRY_KEYS } from '../../../../src/math/hermite';
 import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
-import { allHandles, handlePosition } from '../../../../src/model/canvas/handles';
+import { allHandles, handlePosition, tangentFolded } from '../../../../src/model/canvas/handles';
 import { MARK_FLOATS, MAX_MARKS } from '../../../../src/model/display/display';
 import { marksNeeded, segmentRgb, writeMarks } from '../../../../src/model/display/displayMarks';
 import { CANVAS_COLOR, ENTRY_COLOR, rgb } from '../../../../src/model/display/palette';
@@ -10,7 +10,12 @@ import { MAX_KNOTS, type Spline } from '../../../../src/model/spline/spline';
 import { entryColour } from '../../../../src/model/spline/splineText';
 import type { AppState } from '../../../../src/model/state/intents';
 import type { Scene } from '../../../../src/model/state/scene';
-import { defaultScene as lectureDefault, sceneSegmentCount, segmentIndex } from '../../../../src/model/state/scene';
+import {
+  defaultScene as lectureDefault,
+  sceneSegment,
+  sceneSegmentCount,
+  segmentIndex,
+} from '../../../../src/model/state/scene';
 import { initialState } from '../../../../src/model/state/store';
 import { arbComputedSpline, arbManualSpline } from '../spline/splineArbitraries';
 
@@ -21,6 +26,12 @@ const stateOf = (spline: Spline, u: number, extra: Partial<AppState> = {}): AppS
 });
 const marksOf = (out: Float64Array, count: number) =>
   Array.from({ length: count }, (_, i) => Array.from(out.subarray(i * MARK_FLOATS, (i + 1) * MARK_FLOATS)));
+/** The segment under u's discs: p0, p1 and each tangent tip that does not fold into its knot at 100 px per unit. */
+const segmentDiscs = (state: AppState): number => {
+  const g = sceneSegment(state.scene);
+  const tips = [g.dp0, g.dp1].filter((v) => !tangentFolded(state.scene, v[0], v[1], 100, 1)).length;
+  return 2 + tips;
+};
 const sameRgb = (m: number[], hex: string) => rgb(hex).every((c, i) => Math.abs((m[4 + i] ?? -1) - c) < 1e-9);
 
 describe('marks for every knot', () => {
@@ -29,7 +40,7 @@ describe('marks for every knot', () => {
       fc.property(arbSpline, fc.double({ min: 0, max: 12, noNaN: true }), (spline, u) => {
         const state = stateOf(spline, u);
         const out = new Float64Array(marksNeeded(spline.knots.length) * MARK_FLOATS);
-        const n = writeMarks(state, 1, out);
+        const n = writeMarks(state, 1, 100, out);
         expect(n).toBeLessThanOrEqual(marksNeeded(spline.knots.length));
         const marks = marksOf(out, n);
         for (const id of allHandles(state.scene)) {
@@ -49,7 +60,7 @@ describe('marks for every knot', () => {
         const ofSegment = discs.filter((m) =>
           GEOMETRY_KEYS.some((k) => want[k].every((c, i) => Math.abs((m[4 + i] ?? -1) - c) < 1e-9)),
         );
-        expect(ofSegment.length).toBe(4);
+        expect(ofSegment.length).toBe(segmentDiscs(state));
       }),
     );
   });
@@ -68,7 +79,7 @@ describe('marks for every knot', () => {
     });
     const out = new Float64Array(marksNeeded(MAX_KNOTS) * MARK_FLOATS);
     // closed: 3 per knot, of which the segment's 4 handles are drawn as the lecture draws them
-    expect(writeMarks(state, 1, out)).toBe(3 * MAX_KNOTS - 4 + 4 + 2 + 1 + 1 + 1 + 4 + 1);
+    expect(writeMarks(state, 1, 100, out)).toBe(3 * MAX_KNOTS - 4 + 4 + 2 + 1 + 1 + 1 + 4 + 1);
   });
 
   it('a list of today’s 16 marks never overflows: the segment under u whole, other knots as they fit', () => {
@@ -76,7 +87,7 @@ describe('marks for every knot', () => {
       fc.property(arbSpline, fc.double({ min: 0, max: 12, noNaN: true }), fc.boolean(), (spline, u, weights) => {
         const state = stateOf(spline, u, { showWeights: weights, hover: 'k1' });
         const out = new Float64Array(MAX_MARKS * MARK_FLOATS);
-        const n = writeMarks(state, 1, out);
+        const n = writeMarks(state, 1, 100, out);
         expect(n).toBeLessThanOrEqual(MAX_MARKS);
         const discs = marksOf(out, n).filter((m) => m[0] === m[2] && m[1] === m[3] && m[7] === 1 && m[9] === 0);
         // … in the segment's entry colours (the knots' colours in a spline, as the panels show them)
@@ -84,7 +95,7 @@ describe('marks for every knot', () => {
         const ofSegment = discs.filter((m) =>
           GEOMETRY_KEYS.some((k) => want[k].every((c, i) => Math.abs((m[4 + i] ?? -1) - c) < 1e-9)),
         );
-        expect(ofSegment.length).toBe(4);
+        expect(ofSegment.length).toBe(segmentDiscs(state));
       }),
     );
   });
@@ -122,7 +133,7 @@ describe('the weights drawn tip to tail (the lecture’s basis-functions step)',
   // The lecture's own curve: p1 = −p0, so the two point terms lie on one line through the origin.
   const state: AppState = { ...initialState(lectureDefault()), step: 8, showWeights: true };
   const out = new Float64Array(MAX_MARKS * MARK_FLOATS);
-  const chain = marksOf(out, writeMarks(state, 1, out)).slice(0, 4);
+  const chain = marksOf(out, writeMarks(state, 1, 100, out)).slice(0, 4);
   const end = (m: number[] | undefined): [number, number] => [m?.[2] ?? Number.NaN, m?.[3] ?? Number.NaN];
   const start = (m: number[] | undefined): [number, number] => [m?.[0] ?? Number.NaN, m?.[1] ?? Number.NaN];
 
