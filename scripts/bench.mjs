@@ -16,7 +16,15 @@ import { benchModel } from './bench-model.mjs';
 import { benchCombRows, benchSplineDragRows, benchSplines } from './bench-spline.mjs';
 import { benchUpdates } from './bench-update.mjs';
 import { buildSizeRows } from './buildSize.mjs';
-import { launchChromium, serveBuild } from './harness.mjs';
+import {
+  benchContext,
+  launchChromium,
+  quantile,
+  SOFTWARE_COMPOSITING,
+  serveBuild,
+  startMarks,
+  waitAppReady,
+} from './harness.mjs';
 
 const FRAMES = 300;
 const WARMUP = 30;
@@ -186,24 +194,19 @@ function measureDrag2d({ frames, warmup }) {
   return { renderer: app.renderer, frameMs };
 }
 
-const quantile = (xs, q) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.min(s.length - 1, Math.floor(q * (s.length - 1) + 0.5))];
-};
 const mean = (xs) => xs.reduce((a, b) => a + b, 0) / xs.length;
 // performance.now() is coarsened to 0.1 ms here, so per-frame JS times are also reported as means.
 const stats = (xs) => ({ median: quantile(xs, 0.5), p95: quantile(xs, 0.95), mean: mean(xs), n: xs.length });
 
 const BOT_MODE = process.env.BENCH_GPU_COMPOSITING === '1';
 const WARM_PAGES = 7;
-const SOFTWARE_COMPOSITING = ['--disable-gpu-compositing'];
 // The model rows first, in Node, before the browser takes the cores.
 const modelRows = await benchModel();
 const server = await serveBuild();
 const browser = await launchChromium(BOT_MODE ? [] : SOFTWARE_COMPOSITING);
 let results;
 try {
-  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+  const context = await benchContext(browser);
   await context.addInitScript(instrumentGL);
   const page = await context.newPage();
   page.on('pageerror', (e) => console.error(`[page error] ${e.message}`));
@@ -213,31 +216,9 @@ try {
   page.on('request', (r) => requested.push(r.url()));
   await page.goto(server.url);
   await page.waitForFunction(() => Number.isFinite(window.hermiteLab?.firstCurveFrameAt));
-  // "On screen" is the page's first contentful paint: Chrome stamps it when the frame was
-  // presented. The built page renders nothing before the first curve frame is drawn (its module
-  // script is render-blocking), so that paint has the curve in it; `inFirstPaint` checks it on
-  // every page (the first animation frame ran after the draw, with the stand-in's curve up).
-  const startMarks = () => {
-    const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? Number.NaN;
-    const drawn = window.hermiteLab.firstCurveFrameAt;
-    const first = window.__firstFrame;
-    const onScreen = at('first-contentful-paint');
-    return {
-      drawn,
-      onScreen,
-      inFirstPaint: Boolean(first && first.at > drawn && first.curvePaths > 0 && onScreen > drawn),
-      panels: at('hermite:panels-built'),
-      glShown: at('hermite:gl-view-shown'),
-      getContextMs: performance.getEntriesByName('hermite:getContext')[0]?.duration ?? Number.NaN,
-    };
-  };
-  const ready = (p) =>
-    p.waitForFunction(
-      () =>
-        Number.isFinite(window.hermiteLab?.firstCurveFrameAt) &&
-        !window.hermiteLab.warming &&
-        performance.getEntriesByName('first-contentful-paint').length > 0,
-    );
+  // Every page's start marks (harness.mjs startMarks: "on screen" is the first contentful paint,
+  // which has the curve in it; `inFirstPaint` checks that on every page).
+  const ready = (p) => waitAppReady(p, { painted: true });
   await ready(page);
   const cold = await page.evaluate(startMarks);
   // The opening page has loaded what it shows once its matrix is typeset and the network is quiet
@@ -354,7 +335,7 @@ try {
   if (!BOT_MODE) {
     const bot = await launchChromium();
     try {
-      const botContext = await bot.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+      const botContext = await benchContext(bot);
       await botContext.addInitScript(instrumentGL);
       botRows = await benchSplineDragRows(botContext, server.url, 'diagnostic, SwiftShader compositing the page: ');
     } finally {

@@ -8,8 +8,15 @@
 // and the load average. An entry `dir@warmed` waits, before each next page, for the GL warm-up's
 // `hermite:gl-warmed` mark as well (is the next page's first frame slowed by this page's warm-up?).
 import { loadavg } from 'node:os';
-import { preview } from 'vite';
-import { launchChromium } from './harness.mjs';
+import {
+  benchContext,
+  launchChromium,
+  median,
+  SOFTWARE_COMPOSITING,
+  serveBuild,
+  startMarks,
+  waitAppReady,
+} from './harness.mjs';
 
 const entries = (process.env.AB_DIRS ?? '/tmp/ff-old,dist').split(',');
 const dirs = entries.map((e) => e.replace(/@warmed$/, ''));
@@ -17,51 +24,16 @@ const waitWarmed = entries.map((e) => e.endsWith('@warmed'));
 const rounds = Number(process.env.AB_ROUNDS ?? 5);
 const pages = Number(process.env.AB_PAGES ?? 7);
 
-async function serve(outDir) {
-  const server = await preview({
-    build: { outDir },
-    preview: { host: '127.0.0.1', port: 0, strictPort: false },
-    logLevel: 'silent',
-  });
-  const url = server.resolvedUrls?.local?.[0];
-  if (!url) throw new Error('vite preview did not report a URL');
-  return { url, close: () => server.close() };
-}
-
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)] ?? Number.NaN;
-};
-
-const marks = () => {
-  const at = (name) => performance.getEntriesByName(name)[0]?.startTime ?? Number.NaN;
-  const nav = performance.getEntriesByType('navigation')[0];
-  return {
-    onScreen: at('first-contentful-paint'),
-    drawn: window.hermiteLab.firstCurveFrameAt,
-    // The navigation's phases (Navigation Timing, ms from its start): where a slower page lost time.
-    phases: nav
-      ? [nav.fetchStart, nav.responseEnd, nav.unloadEventEnd, nav.domInteractive].map((x) => Math.round(x))
-      : [],
-  };
-};
-const ready = (p) =>
-  p.waitForFunction(
-    () =>
-      Number.isFinite(window.hermiteLab?.firstCurveFrameAt) &&
-      !window.hermiteLab.warming &&
-      performance.getEntriesByName('first-contentful-paint').length > 0,
-    null,
-    { timeout: 120_000 },
-  );
+// The bench's "ready", with a long timeout: a shared machine's load can stall one page for long.
+const ready = (p) => waitAppReady(p, { painted: true, timeout: 120_000 });
 
 const warmed = (p) =>
   p.waitForFunction(() => performance.getEntriesByName('hermite:gl-warmed').length > 0, null, { timeout: 120_000 });
-const servers = await Promise.all(dirs.map(serve));
-const browser = await launchChromium(['--disable-gpu-compositing']);
+const servers = await Promise.all(dirs.map((outDir) => serveBuild({ outDir })));
+const browser = await launchChromium(SOFTWARE_COMPOSITING);
 const got = dirs.map(() => ({ onScreen: [], drawn: [], phases: [] }));
 try {
-  const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+  const context = await benchContext(browser);
   const tabs = [];
   for (const s of servers) {
     const tab = await context.newPage();
@@ -91,7 +63,7 @@ try {
           console.log(`  ${entries[i]}: a page not ready in 120 s, left out`);
           continue;
         }
-        const m = await tab.evaluate(marks);
+        const m = await tab.evaluate(startMarks, true);
         round.push(m.onScreen);
         got[i]?.onScreen.push(m.onScreen);
         got[i]?.drawn.push(m.drawn);

@@ -5,37 +5,20 @@
 // alternating the builds in one browser, so a shared machine's load falls on both. Prints each
 // round, the medians, each round's ratio new / old and the load average.
 import { loadavg } from 'node:os';
-import { preview } from 'vite';
 import { benchImport1000, open, playFrames, pointerDragKnot } from './bench-spline.mjs';
-import { launchChromium } from './harness.mjs';
+import { benchContext, launchChromium, median, SOFTWARE_COMPOSITING, serveBuild } from './harness.mjs';
 
 const dirs = { old: process.env.AB_OLD ?? '/tmp/imp-old', new: process.env.AB_NEW ?? 'dist' };
 const rounds = Number(process.env.AB_ROUNDS ?? 3);
 const rows = (process.env.AB_ROWS ?? 'import,drag,play').split(',');
 
-async function serve(outDir) {
-  const server = await preview({
-    build: { outDir },
-    preview: { host: '127.0.0.1', port: 0, strictPort: false },
-    logLevel: 'silent',
-  });
-  const url = server.resolvedUrls?.local?.[0];
-  if (!url) throw new Error('vite preview did not report a URL');
-  return { url, close: () => server.close() };
-}
-
-const median = (xs) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.floor(s.length / 2)] ?? Number.NaN;
-};
-
-const servers = { old: await serve(dirs.old), new: await serve(dirs.new) };
-const browser = await launchChromium(['--disable-gpu-compositing']);
+const servers = { old: await serveBuild({ outDir: dirs.old }), new: await serveBuild({ outDir: dirs.new }) };
+const browser = await launchChromium(SOFTWARE_COMPOSITING);
 const got = { old: [], new: [] };
 try {
   for (let r = 0; r < rounds; r++) {
     for (const which of r % 2 === 0 ? ['old', 'new'] : ['new', 'old']) {
-      const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
+      const context = await benchContext(browser);
       const url = servers[which].url;
       const row = { load: loadavg()[0] };
       if (rows.includes('import')) Object.assign(row, await benchImport1000(context, url));
