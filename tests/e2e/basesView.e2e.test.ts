@@ -10,7 +10,7 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { describe, expect, it } from 'vitest';
 import { lessonById, STEPS } from '../../src/model/lessons/lecture';
-import { openApp, waitReady, warmE2E } from './harness';
+import { canvasPixels, openApp, waitReady, warmE2E } from './harness';
 
 const e = warmE2E();
 const PROJECTOR = { width: 1024, height: 768 };
@@ -27,37 +27,29 @@ const settle = (page: Page) =>
  * px and its larger share of the canvas; and every handle that is off the canvas, under something
  * or nearer than HANDLE_CLEAR_PX to the canvas edge or the view bar.
  */
-const measure = (page: Page) =>
-  page.evaluate((clear) => {
+async function measure(page: Page) {
+  const { width, cssPerPx: k, data: px } = await canvasPixels(page);
+  let x0 = Number.POSITIVE_INFINITY;
+  let x1 = Number.NEGATIVE_INFINITY;
+  let y0 = Number.POSITIVE_INFINITY;
+  let y1 = Number.NEGATIVE_INFINITY;
+  for (let i = 0; i < px.length; i += 4) {
+    const ink =
+      Math.abs((px[i] ?? 0) - 0x1f) < 24 &&
+      Math.abs((px[i + 1] ?? 0) - 0x24) < 24 &&
+      Math.abs((px[i + 2] ?? 0) - 0x30) < 24;
+    if (!ink) continue;
+    const x = (i / 4) % width;
+    const y = Math.floor(i / 4 / width);
+    x0 = Math.min(x0, x);
+    x1 = Math.max(x1, x);
+    y0 = Math.min(y0, y);
+    y1 = Math.max(y1, y);
+  }
+  const box = { left: x0 * k, right: (x1 + 1) * k, top: y0 * k, bottom: (y1 + 1) * k };
+  const handles = await page.evaluate((clear) => {
     const gl = document.getElementById('canvas') as HTMLCanvasElement;
-    const c = document.createElement('canvas');
-    c.width = gl.width;
-    c.height = gl.height;
-    const ctx = c.getContext('2d');
-    if (!ctx) throw new Error('no 2D context');
-    ctx.drawImage(gl, 0, 0);
-    const px = ctx.getImageData(0, 0, c.width, c.height).data;
-    let x0 = Number.POSITIVE_INFINITY;
-    let x1 = Number.NEGATIVE_INFINITY;
-    let y0 = Number.POSITIVE_INFINITY;
-    let y1 = Number.NEGATIVE_INFINITY;
-    for (let i = 0; i < px.length; i += 4) {
-      const ink =
-        Math.abs((px[i] ?? 0) - 0x1f) < 24 &&
-        Math.abs((px[i + 1] ?? 0) - 0x24) < 24 &&
-        Math.abs((px[i + 2] ?? 0) - 0x30) < 24;
-      if (!ink) continue;
-      const x = (i / 4) % c.width;
-      const y = Math.floor(i / 4 / c.width);
-      x0 = Math.min(x0, x);
-      x1 = Math.max(x1, x);
-      y0 = Math.min(y0, y);
-      y1 = Math.max(y1, y);
-    }
     const r = gl.getBoundingClientRect();
-    const k = r.width / c.width; // CSS px per device px
-    const box = { left: x0 * k, right: (x1 + 1) * k, top: y0 * k, bottom: (y1 + 1) * k };
-    const share = Math.max((box.right - box.left) / r.width, (box.bottom - box.top) / r.height);
     const problems: string[] = [];
     const bar = document.querySelector<HTMLElement>('.viewbar');
     const barBox = bar && !bar.hidden && bar.getClientRects().length > 0 ? bar.getBoundingClientRect() : null;
@@ -79,8 +71,11 @@ const measure = (page: Page) =>
         if (d < clear) problems.push(`${name} is ${d.toFixed(0)} px from the view bar`);
       }
     }
-    return { box, share, width: r.width, height: r.height, problems };
+    return { width: r.width, height: r.height, problems };
   }, HANDLE_CLEAR_PX);
+  const share = Math.max((box.right - box.left) / handles.width, (box.bottom - box.top) / handles.height);
+  return { box, share, ...handles };
+}
 
 /** The step's curve is large and whole, and its handles reachable; a screenshot to look at. */
 async function check(page: Page, id: string, how: string): Promise<void> {

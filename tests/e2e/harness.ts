@@ -128,6 +128,42 @@ export async function exportItem(page: Page, id: string): Promise<Locator> {
   return page.locator(`#${id}`);
 }
 
+/** The GL canvas's pixels, read back through a 2D canvas (so the top row comes first, unlike readPixels). */
+export interface CanvasPixels {
+  /** Device px. */
+  readonly width: number;
+  readonly height: number;
+  /** CSS px per device px (the canvas's box over its drawing buffer). */
+  readonly cssPerPx: number;
+  /** RGBA bytes, row by row. */
+  readonly data: Uint8Array;
+}
+
+/**
+ * The GL canvas's pixels; with `nextFrame`, read after the next frame, in the same task as the wait
+ * (the frame the store's state asks for is drawn by the next animation frame). The bytes cross to
+ * Node as base64: a plain array of them would be ~10× the size.
+ */
+export async function canvasPixels(page: Page, { nextFrame = false } = {}): Promise<CanvasPixels> {
+  const got = await page.evaluate(async (wait) => {
+    if (wait) await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const gl = document.getElementById('canvas') as HTMLCanvasElement;
+    const c = document.createElement('canvas');
+    c.width = gl.width;
+    c.height = gl.height;
+    const ctx = c.getContext('2d');
+    if (!ctx) throw new Error('no 2D context');
+    ctx.drawImage(gl, 0, 0);
+    const px = ctx.getImageData(0, 0, c.width, c.height).data;
+    // in chunks: one String.fromCharCode call takes only so many arguments
+    let bin = '';
+    for (let i = 0; i < px.length; i += 0x8000) bin += String.fromCharCode(...px.subarray(i, i + 0x8000));
+    return { width: c.width, height: c.height, cssPerPx: gl.getBoundingClientRect().width / c.width, bytes: btoa(bin) };
+  }, nextFrame);
+  const { bytes, ...size } = got;
+  return { ...size, data: new Uint8Array(Buffer.from(bytes, 'base64')) };
+}
+
 /** How much of one colour the GL canvas shows: its pixel count and their mean byte offset (where). */
 export interface CanvasInk {
   readonly count: number;
@@ -137,27 +173,18 @@ export interface CanvasInk {
 
 /**
  * The GL canvas's pixels within 20 per channel of each of `hexes` (`#rrggbb`), after the next
- * frame: the frame the store's state asks for is drawn by the next animation frame.
+ * frame (canvasPixels).
  */
-export const canvasInk = (page: Page, hexes: readonly string[]): Promise<CanvasInk[]> =>
-  page.evaluate(async (hs) => {
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    const gl = document.getElementById('canvas') as HTMLCanvasElement;
-    const c = document.createElement('canvas');
-    c.width = gl.width;
-    c.height = gl.height;
-    const ctx = c.getContext('2d');
-    if (!ctx) throw new Error('no 2D context');
-    ctx.drawImage(gl, 0, 0);
-    const px = ctx.getImageData(0, 0, c.width, c.height).data;
-    const rgb = hs.map((h) => [1, 3, 5].map((i) => Number.parseInt(h.slice(i, i + 2), 16)));
-    const counts = hs.map(() => 0);
-    const sums = hs.map(() => 0);
-    for (let i = 0; i < px.length; i += 4)
-      rgb.forEach((c3, k) => {
-        if (!c3.every((v, j) => Math.abs((px[i + j] ?? 0) - v) < 20)) return;
-        counts[k] = (counts[k] ?? 0) + 1;
-        sums[k] = (sums[k] ?? 0) + i;
-      });
-    return counts.map((count, k) => ({ count, where: count > 0 ? (sums[k] ?? 0) / count : 0 }));
-  }, hexes);
+export async function canvasInk(page: Page, hexes: readonly string[]): Promise<CanvasInk[]> {
+  const px = (await canvasPixels(page, { nextFrame: true })).data;
+  const rgb = hexes.map((h) => [1, 3, 5].map((i) => Number.parseInt(h.slice(i, i + 2), 16)));
+  const counts = hexes.map(() => 0);
+  const sums = hexes.map(() => 0);
+  for (let i = 0; i < px.length; i += 4)
+    rgb.forEach((c3, k) => {
+      if (!c3.every((v, j) => Math.abs((px[i + j] ?? 0) - v) < 20)) return;
+      counts[k] = (counts[k] ?? 0) + 1;
+      sums[k] = (sums[k] ?? 0) + i;
+    });
+  return counts.map((count, k) => ({ count, where: count > 0 ? (sums[k] ?? 0) / count : 0 }));
+}
