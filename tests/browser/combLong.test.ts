@@ -8,42 +8,24 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { combToothInto } from '../../src/math/comb';
 import { derivativeOf, pointAt } from '../../src/math/derivative';
 import { HERMITE_MATRIX } from '../../src/math/hermite';
-import { fitView, type View, worldToClipParams } from '../../src/math/space';
+import { worldToClipParams } from '../../src/math/space';
 import { vec2 } from '../../src/math/vec';
-import { HERMITE_CHOICE } from '../../src/model/bases/basisChoice';
-import { NO_OVERLAYS, withOverlays } from '../../src/model/derivatives/overlays';
 import { createDisplayList, fillDisplayList } from '../../src/model/display/display';
 import { COMB_SAMPLES } from '../../src/model/display/overlays';
-import type { Spline } from '../../src/model/spline/spline';
 import { withKnotMoved } from '../../src/model/spline/splineEdit';
-import type { AppState } from '../../src/model/state/intents';
-import { WORLD_FRAME } from '../../src/model/state/scene';
-import { initialState } from '../../src/model/state/store';
 import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
 import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
 import { createRect } from '../../src/render/gl/damage';
 import { createGlRenderer, DEFAULT_CURVE_SEGMENTS } from '../../src/render/gl/renderer';
+import { combWave, COMB_H as H, combState as stateOf, COMB_VIEW as view, COMB_W as W } from './combHelpers';
 import { drawCounters, makeCanvas, readAll, webgl2 } from './glHelpers';
-import { makeSpline } from './splineHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
 });
 
-type P = [number, number];
-// Large enough that a drag's damage (four segments and their 120 px teeth) is under half of it.
-const W = 1200;
-const H = 800;
-const view: View = fitView(WORLD_FRAME, W, H, 1);
-const wave = makeSpline(
-  Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.7)]),
-  { kind: 'catmull-rom', alpha: 0.5 },
-);
-const stateOf = (spline: Spline, u: number): AppState => ({
-  ...initialState({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE }),
-  overlays: withOverlays(NO_OVERLAYS, { comb: true }),
-});
+const wave = combWave(0.7, { kind: 'catmull-rom', alpha: 0.5 });
 
 describe('a 100-segment comb', () => {
   it('has 128 samples on every segment, and comb.vert’s points and tips equal the CPU maths (transform feedback)', () => {

@@ -5,43 +5,24 @@
  * stroked, no timings; the pixels of the same frames are checked in tests/browser/combLong.test.ts.
  */
 import { afterEach, describe, expect, it } from 'vitest';
-import { fitView, type View } from '../../../../src/math/space';
-import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
-import { NO_OVERLAYS, withOverlays } from '../../../../src/model/derivatives/overlays';
 import { createDisplayList, fillDisplayList } from '../../../../src/model/display/display';
 import type { Spline } from '../../../../src/model/spline/spline';
 import { withKnotMoved } from '../../../../src/model/spline/splineEdit';
-import type { AppState } from '../../../../src/model/state/intents';
-import { WORLD_FRAME } from '../../../../src/model/state/scene';
-import { initialState } from '../../../../src/model/state/store';
 import { createCombDrawer } from '../../../../src/render/canvas2d/comb';
+import {
+  denseCombWaves,
+  COMB_H as H,
+  combState as stateOf,
+  COMB_VIEW as view,
+  COMB_W as W,
+} from '../../../browser/combHelpers';
 import { makeCanvas } from '../../../browser/glHelpers';
-import { makeSpline } from '../../../browser/splineHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
 });
 
-type P = [number, number];
-const W = 1200;
-const H = 800;
-const view: View = fitView(WORLD_FRAME, W, H, 1);
-// The dense comb of tests/perf/render/gl/comb.browser.test.ts.
-const points = Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.9)]);
-const manual = makeSpline(
-  points,
-  { kind: 'manual' },
-  false,
-  points.map((): [P, P] => [
-    [0.05, 0.4],
-    [0.05, 0.4],
-  ]),
-);
-const catmullRom = makeSpline(points, { kind: 'catmull-rom', alpha: 0.5 });
-const stateOf = (spline: Spline, u = 0.5): AppState => ({
-  ...initialState({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE }),
-  overlays: withOverlays(NO_OVERLAYS, { comb: true }),
-});
+const { manual, catmullRom } = denseCombWaves();
 
 function context(): CanvasRenderingContext2D {
   const ctx = makeCanvas(W, H).getContext('2d', { alpha: false });

@@ -5,45 +5,26 @@
  * no timings; the pixels of the same frames are checked in tests/browser/combLong.test.ts.
  */
 import { afterEach, describe, expect, it } from 'vitest';
-import { fitView, type View, worldToClipParams } from '../../../../src/math/space';
-import { HERMITE_CHOICE } from '../../../../src/model/bases/basisChoice';
-import { NO_OVERLAYS, withOverlays } from '../../../../src/model/derivatives/overlays';
+import { worldToClipParams } from '../../../../src/math/space';
 import { createDisplayList, fillDisplayList } from '../../../../src/model/display/display';
 import type { Spline } from '../../../../src/model/spline/spline';
 import { withKnotMoved } from '../../../../src/model/spline/splineEdit';
-import type { AppState } from '../../../../src/model/state/intents';
-import { WORLD_FRAME } from '../../../../src/model/state/scene';
-import { initialState } from '../../../../src/model/state/store';
 import { combIndices, combVertices, createCombRenderer } from '../../../../src/render/gl/combRenderer';
 import { createRect, isEmpty } from '../../../../src/render/gl/damage';
+import {
+  denseCombWaves,
+  COMB_H as H,
+  combState as stateOf,
+  COMB_VIEW as view,
+  COMB_W as W,
+} from '../../../browser/combHelpers';
 import { makeCanvas, webgl2 } from '../../../browser/glHelpers';
-import { makeSpline } from '../../../browser/splineHelpers';
 
 afterEach(() => {
   document.body.replaceChildren();
 });
 
-type P = [number, number];
-const W = 1200;
-const H = 800;
-const view: View = fitView(WORLD_FRAME, W, H, 1);
-// A dense comb: 100 segments of a steep wave, knots 0.036 apart, so each comb reaches over many
-// neighbours (the bench's scene is of this kind, scripts/bench-spline.mjs).
-const points = Array.from({ length: 101 }, (_, i): P => [-1.8 + (3.6 * i) / 100, 0.6 * Math.sin(i * 0.9)]);
-const manual = makeSpline(
-  points,
-  { kind: 'manual' },
-  false,
-  points.map((): [P, P] => [
-    [0.05, 0.4],
-    [0.05, 0.4],
-  ]),
-);
-const catmullRom = makeSpline(points, { kind: 'catmull-rom', alpha: 0.5 });
-const stateOf = (spline: Spline, u = 0.5): AppState => ({
-  ...initialState({ spline, u, mode: 'hermite', basis: HERMITE_CHOICE }),
-  overlays: withOverlays(NO_OVERLAYS, { comb: true }),
-});
+const { manual, catmullRom } = denseCombWaves();
 
 /** Comb vertices run by each of `frames` drag frames of knot `k` (after the comb was drawn whole once). */
 function dragVertices(start: Spline, k: number, frames: number): number[] {
