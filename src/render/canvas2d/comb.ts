@@ -22,13 +22,12 @@
  * count grows; a frame allocates nothing.
  */
 import { type View, worldToClipParams } from '../../math/space';
+import { createCombHotSet } from '../../model/display/combHotSet';
 import { COMB_SAMPLE_FLOATS, combSegmentInto, type DisplayComb } from '../../model/display/overlays';
 import { createCombBoxes } from '../gl/combBoxes';
 import { addBox, clearRect, createRect, scissorBox } from '../gl/damage';
 import { cssColor } from './marks';
 
-/** The most segments a change may move for them to be kept out of the layer (as combRenderer.ts). */
-const HOT_MAX = 16;
 /** Canvas 2D's default miter limit: a miter joint reaches this × half the width past the tip. */
 const MITER_LIMIT = 10;
 /** Device px of slack round a segment's box (anti-aliasing, the canvas's rounding of its size). */
@@ -56,9 +55,8 @@ export function createCombDrawer(ctx: CanvasRenderingContext2D): CombDrawer {
   let valid = false;
   // What the layer was drawn with besides the segments: view, canvas, comb style.
   const seen = new Float64Array(17).fill(Number.NaN);
-  let dirty = new Uint8Array(0);
-  let hot = new Uint8Array(0);
-  let hotCount = 0;
+  // Which segments changed and which are hot (model/display/combHotSet.ts, as combRenderer.ts).
+  const hotSet = createCombHotSet();
   let teeth = new Float64Array(0);
   const m = new Float32Array(4);
   const region = createRect();
@@ -147,14 +145,9 @@ export function createCombDrawer(ctx: CanvasRenderingContext2D): CombDrawer {
       worldToClipParams(v, m);
       const reach = (MITER_LIMIT * Math.max(c.toothWidthCss, c.outlineWidthCss) * v.dpr) / 2 + PAD_PX;
       const n = c.segments.length;
-      if (dirty.length < n) {
-        dirty = new Uint8Array(n);
-        hot = new Uint8Array(n);
-        hotCount = 0;
-        valid = false;
-      }
+      if (hotSet.ensure(n)) valid = false;
       clearRect(region);
-      if (!boxes.sync(c, region, m, w, h, reach, dirty)) valid = false;
+      if (!boxes.sync(c, region, m, w, h, reach, hotSet.dirty)) valid = false;
       let k = 0;
       const put = (x: number) => {
         if (seen[k] !== x) valid = false;
@@ -176,8 +169,7 @@ export function createCombDrawer(ctx: CanvasRenderingContext2D): CombDrawer {
       for (let j = 0; j < 4; j++) put(c.color[j] ?? 0);
       if (!valid) {
         // Every segment into the layer, none hot.
-        hot.fill(0);
-        hotCount = 0;
+        hotSet.clear();
         style(g, c);
         g.clearRect(0, 0, W, H);
         clearRect(extent);
@@ -187,35 +179,27 @@ export function createCombDrawer(ctx: CanvasRenderingContext2D): CombDrawer {
         }
         valid = true;
       } else {
-        let changed = 0;
-        let steady = hotCount > 0;
-        for (let i = 0; i < n; i++) {
-          if (dirty[i] !== 1) continue;
-          changed++;
-          if (hot[i] !== 1) steady = false;
-        }
-        if (changed > 0 && steady) {
+        const changed = hotSet.scan(n);
+        if (changed > 0 && hotSet.steady) {
           // The same few again (a drag's frames): `rest` is right; `all` is `rest` again over
           // their old and new places, with them stroked there.
           copyRest(a, W, H, region);
           strokeHot(a, c, n, v, w, h, reach, H);
         } else if (changed > 0) {
           // The segments leaving the hot set go back into `rest`, at their places now.
-          for (let i = 0; i < n; i++) if (hot[i] === 1 && dirty[i] !== 1) boxes.add(region, i, m, w, h, reach);
-          const keep = changed <= HOT_MAX;
-          hotCount = keep ? changed : 0;
-          for (let i = 0; i < n; i++) hot[i] = keep ? (dirty[i] ?? 0) : 0;
+          for (let i = 0; i < n; i++) if (hotSet.leaving(i)) boxes.add(region, i, m, w, h, reach);
+          hotSet.promote(n, changed);
           redrawRegion(g, c, v, n, w, h, reach, W, H);
-          if (hotCount > 0) {
+          if (hotSet.count > 0) {
             // `all` afresh: `rest` everywhere it holds anything, the hot segments over it.
             copyRest(a, W, H, extent);
             strokeHot(a, c, n, v, w, h, reach, H);
           }
         }
       }
-      dirty.fill(0, 0, n);
+      hotSet.settle(n);
       // The layer onto the frame, over what it holds (texel for texel: no smoothing).
-      const from = hotCount > 0 ? all.canvas : rest.canvas;
+      const from = hotSet.count > 0 ? all.canvas : rest.canvas;
       if (scissorBox(extent, PAD_PX, W, H, box) > 0) {
         ctx.imageSmoothingEnabled = false;
         const y0 = top(H);
@@ -251,6 +235,7 @@ export function createCombDrawer(ctx: CanvasRenderingContext2D): CombDrawer {
     a.beginPath();
     a.rect(box[0] ?? 0, top(H), box[2] ?? 0, box[3] ?? 0);
     a.clip();
+    const hot = hotSet.hot;
     for (let i = 0; i < n; i++) {
       if (hot[i] !== 1 || !boxes.hits(i, hitRect, m, w, h, reach)) continue;
       strokeSegment(a, c, i, v.dpr);
@@ -284,6 +269,7 @@ export function createCombDrawer(ctx: CanvasRenderingContext2D): CombDrawer {
     g.rect(box[0] ?? 0, top(H), box[2] ?? 0, box[3] ?? 0);
     g.clip();
     g.clearRect(box[0] ?? 0, top(H), box[2] ?? 0, box[3] ?? 0);
+    const hot = hotSet.hot;
     for (let i = 0; i < n; i++) {
       if (hot[i] === 1 || !boxes.hits(i, hitRect, m, w, h, reach)) continue;
       strokeSegment(g, c, i, v.dpr);

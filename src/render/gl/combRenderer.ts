@@ -17,6 +17,7 @@
  * sample count), the segment texture, the layers and the per-segment arrays are made once (the
  * arrays grow with the most segments seen); `draw` allocates nothing.
  */
+import { createCombHotSet } from '../../model/display/combHotSet';
 import type { DisplayComb } from '../../model/display/overlays';
 import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
@@ -47,12 +48,6 @@ const AA_PAD_PX = 1;
 const PIECE_PAD_PX = 1;
 /** Runs of segments at most this many apart are drawn as one (damage.ts runsWhere). */
 const RUN_GAP = 4;
-/**
- * The most segments a drag may change for them to be kept apart as the hot set (combLayers.ts):
- * a knot under a local rule changes 1 to 4; a natural spline's knot changes them all, and then
- * the comb is redrawn round them in one layer as before.
- */
-const HOT_MAX = 16;
 
 /** Every segment. */
 const ALL = (): boolean => true;
@@ -103,10 +98,8 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   const box = new Int32Array(4);
   const canvas = createRect();
   // Per segment: changed since the layers were last brought up to date (combBoxes.ts sets it),
-  // and hot (drawn in the `all` layer only, not in `rest`: combLayers.ts).
-  let dirty = new Uint8Array(0);
-  let hot = new Uint8Array(0);
-  let hotCount = 0;
+  // and hot (drawn in the `all` layer only, not in `rest`: combLayers.ts, model/display/combHotSet.ts).
+  const hotSet = createCombHotSet();
   // The region a frame redraws in a layer: `pending` grown by the segments leaving the hot set.
   const region = createRect();
   let runs = new Int32Array(0);
@@ -169,9 +162,9 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
   let hitReach = 0;
   const hit = (i: number): boolean =>
     boxes.hits(i, hitClip, hitM, gl.drawingBufferWidth, gl.drawingBufferHeight, hitReach);
-  const restHit = (i: number): boolean => hot[i] === 0 && hit(i);
-  const hotHit = (i: number): boolean => hot[i] === 1 && hit(i);
-  const isHot = (i: number): boolean => hot[i] === 1;
+  const restHit = (i: number): boolean => hotSet.hot[i] === 0 && hit(i);
+  const hotHit = (i: number): boolean => hotSet.hot[i] === 1 && hit(i);
+  const isHot = (i: number): boolean => hotSet.hot[i] === 1;
   // `box` (whole pixels) as a rectangle: segments are tested against what the scissor lets through.
   const boxRect = createRect();
   const clipToBox = (): DamageRect => {
@@ -184,11 +177,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
 
   /** Room for `n` segments in the per-segment arrays (new ones come with a new count: drawn whole). */
   const ensure = (n: number) => {
-    if (dirty.length >= n) return;
-    dirty = new Uint8Array(n);
-    hot = new Uint8Array(n);
-    hotCount = 0;
-    runs = new Int32Array(2 * n);
+    if (hotSet.ensure(n)) runs = new Int32Array(2 * n);
   };
 
   /** Draw the segments `which(i)` picks (runs `gap` apart merged) into `layer` over `box` (cleared first when `clear`). */
@@ -225,15 +214,9 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
    * there without the hot ones, and `all` is `rest` plus the hot ones, everywhere.
    */
   function update(n: number, samples: number, W: number, H: number) {
-    let changed = 0;
-    let steady = hotCount > 0;
-    for (let i = 0; i < n; i++) {
-      if (dirty[i] !== 1) continue;
-      changed++;
-      if (hot[i] !== 1) steady = false;
-    }
+    const changed = hotSet.scan(n);
     if (changed === 0) return;
-    if (steady) {
+    if (hotSet.steady) {
       if (scissorBox(pending, 0, W, H, box) > 0) {
         layers.copyRest(box);
         hitClip = clipToBox();
@@ -242,22 +225,20 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     } else {
       clearRect(region);
       if (!isEmpty(pending)) addBox(region, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
-      for (let i = 0; i < n; i++) if (hot[i] === 1 && dirty[i] !== 1) boxes.add(region, i, hitM, W, H, hitReach);
-      const keep = changed <= HOT_MAX;
-      hotCount = keep ? changed : 0;
-      for (let i = 0; i < n; i++) hot[i] = keep ? (dirty[i] ?? 0) : 0;
+      for (let i = 0; i < n; i++) if (hotSet.leaving(i)) boxes.add(region, i, hitM, W, H, hitReach);
+      hotSet.promote(n, changed);
       if (scissorBox(region, 0, W, H, box) > 0) {
         hitClip = clipToBox();
         // No run may bridge a hot segment: `rest` must not hold one.
-        drawInto(0, true, n, samples, restHit, hotCount > 0 ? 0 : RUN_GAP);
+        drawInto(0, true, n, samples, restHit, hotSet.count > 0 ? 0 : RUN_GAP);
       }
-      if (hotCount > 0) {
+      if (hotSet.count > 0) {
         scissorBox(canvas, 0, W, H, box);
         layers.copyRest(box);
         drawInto(1, false, n, samples, isHot, RUN_GAP);
       }
     }
-    dirty.fill(0, 0, n);
+    hotSet.settle(n);
   }
 
   return {
@@ -272,7 +253,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       hitReach = reachPx(c, worldToClip, dpr);
       hitM = worldToClip;
       ensure(c.segments.length);
-      if (!boxes.sync(c, pending, worldToClip, W, H, hitReach, dirty)) layerValid = false;
+      if (!boxes.sync(c, pending, worldToClip, W, H, hitReach, hotSet.dirty)) layerValid = false;
       // Anything but the segments that changes the comb's pixels redraws the whole layer.
       let k = 0;
       const put = (v: number) => {
@@ -295,16 +276,15 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       drawnVertices = 0;
       if (!layerValid) {
         // Every segment into `rest`, none hot.
-        hot.fill(0);
-        hotCount = 0;
-        dirty.fill(0);
+        hotSet.clear();
+        hotSet.settle(hotSet.dirty.length);
         if (scissorBox(canvas, 0, W, H, box) > 0) drawInto(0, true, n, c.samples, ALL, 0);
       } else update(n, c.samples, W, H);
       clearRect(pending);
       layerValid = true;
       // Paint the comb's colour through the current layer over what this frame redraws.
       scissorBox(clip ?? canvas, 0, W, H, box);
-      layers.paint(hotCount > 0 ? 1 : 0, box, c.color);
+      layers.paint(hotSet.count > 0 ? 1 : 0, box, c.color);
       // A partial frame goes on scissored to its box (the paint turned the scissor off).
       if (clip) {
         gl.enable(gl.SCISSOR_TEST);
@@ -317,7 +297,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
       ensure(c.segments.length);
-      const kept = boxes.sync(c, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr), dirty);
+      const kept = boxes.sync(c, pending, worldToClip, W, H, reachPx(c, worldToClip, dpr), hotSet.dirty);
       if (!kept) layerValid = false;
       // The layer's region to redraw is the frame's damage too.
       if (!isEmpty(pending)) addBox(rect, pending[0] ?? 0, pending[1] ?? 0, pending[2] ?? 0, pending[3] ?? 0);
