@@ -207,17 +207,25 @@ export function createGlRenderer(
   }
 
   /**
-   * The next part of a sliced picture's curves, over the whole canvas, within curveBudget: the
-   * next slice of the curve at `curveAt`, and the curves after it (whole when under the budget,
-   * else their first slice); once every curve is whole, the dots and overlays.
+   * Where a slice of a sliced picture draws: the canvas's own framebuffer, all of it (no scissor),
+   * premultiplied colour blended over what the earlier slices left there.
    */
-  function drawCurveSlice(list: DisplayList, view: View): void {
+  function sliceTarget(): void {
     gl.bindFramebuffer(gl.FRAMEBUFFER, null);
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.disable(gl.SCISSOR_TEST);
     gl.enable(gl.BLEND);
     gl.blendEquation(gl.FUNC_ADD);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+  }
+
+  /**
+   * The next part of a sliced picture's curves, over the whole canvas, within curveBudget: the
+   * next slice of the curve at `curveAt`, and the curves after it (whole when under the budget,
+   * else their first slice); once every curve is whole, the dots and overlays.
+   */
+  function drawCurveSlice(list: DisplayList, view: View): void {
+    sliceTarget();
     let budget = curveBudget;
     while (curveAt < list.curveCount) {
       const c = list.curves[curveAt];
@@ -262,12 +270,7 @@ export function createGlRenderer(
     const n = lastMarkCount;
     if (marksShown >= n) return;
     const end = Math.min(n, marksShown + count);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-    gl.disable(gl.SCISSOR_TEST);
-    gl.enable(gl.BLEND);
-    gl.blendEquation(gl.FUNC_ADD);
-    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    sliceTarget();
     sliceRun[0] = marksShown;
     sliceRun[1] = end;
     changedMarks[0] = pendingLo;
