@@ -26,6 +26,12 @@ export interface ShapeRenderer {
   dispose(): void;
 }
 
+/**
+ * Pieces of the ring's band (shape.vert): its outer corners reach (r + h)(1 / cos(π / pieces) − 1)
+ * past the ring, ~7 px at r = 10⁵ px, so even a nearly straight curve's circle covers a thin band.
+ */
+const RING_PIECES = 256;
+
 /** Create the shape renderer. */
 export function createShapeRenderer(gl: WebGL2RenderingContext): ShapeRenderer {
   const program: Program = createProgram(gl, shapeVertex, shapeFragment, { label: 'overlay shape' });
@@ -39,6 +45,8 @@ export function createShapeRenderer(gl: WebGL2RenderingContext): ShapeRenderer {
     rect: program.uniform('u_rectPx'),
     half: program.uniform('u_halfPx'),
     color: program.uniform('u_color'),
+    pieces: program.uniform('u_ringPieces'),
+    reach: program.uniform('u_reachPx'),
   };
 
   /** Draw kind `kind` over the box [x0, x1] × [y0, y1] (device px), cut to the viewport. */
@@ -51,6 +59,7 @@ export function createShapeRenderer(gl: WebGL2RenderingContext): ShapeRenderer {
     const by1 = Math.min(H, Math.ceil(y1));
     if (!(bx1 > bx0 && by1 > by0)) return;
     gl.uniform1i(u.kind, kind);
+    gl.uniform1i(u.pieces, 0);
     gl.uniform4f(u.box, bx0, by0, bx1, by1);
     gl.uniform2f(u.viewport, W, H);
     gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
@@ -79,7 +88,15 @@ export function createShapeRenderer(gl: WebGL2RenderingContext): ShapeRenderer {
       gl.uniform2f(u.center, cx, cy);
       gl.uniform1f(u.radius, r);
       gl.uniform1f(u.half, half);
-      quad(0, cx - reach, cy - reach, cx + reach, cy + reach, color);
+      gl.uniform1f(u.reach, half + 1);
+      gl.uniform1i(u.kind, 0);
+      gl.uniform1i(u.pieces, RING_PIECES);
+      gl.uniform2f(u.viewport, W, H);
+      gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
+      gl.enable(gl.BLEND);
+      gl.blendEquation(gl.FUNC_ADD);
+      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.drawArrays(gl.TRIANGLE_STRIP, 0, 2 * RING_PIECES + 2);
       gl.bindVertexArray(null);
     },
     disc(cx, cy, r, color) {
