@@ -2,6 +2,7 @@ import { readFileSync } from 'node:fs';
 import { defineConfig, type Plugin } from 'vite';
 import { viteSingleFile } from 'vite-plugin-singlefile';
 import { cspPlugin } from './scripts/csp.ts';
+import { glslCommentsPlugin } from './scripts/glslComments.ts';
 import { renderBlockingPlugin } from './scripts/renderBlocking.ts';
 import { texTablePlugin } from './scripts/texTable.ts';
 import { woff2OnlyPlugin } from './scripts/woff2Only.ts';
@@ -25,13 +26,14 @@ export default defineConfig(({ mode }) => ({
     mode === 'single'
       ? [
           woff2OnlyPlugin(),
+          glslCommentsPlugin(),
           texTablePlugin({ empty: true }),
           inlineFavicon,
           viteSingleFile(),
           renderBlockingPlugin(),
           cspPlugin(),
         ]
-      : [woff2OnlyPlugin(), texTablePlugin(), renderBlockingPlugin(), cspPlugin()],
+      : [woff2OnlyPlugin(), glslCommentsPlugin(), texTablePlugin(), renderBlockingPlugin(), cspPlugin()],
   // the single file needs nothing from public/
   publicDir: mode === 'single' ? false : 'public',
   build: {

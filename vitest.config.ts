@@ -1,6 +1,7 @@
 import { playwright } from '@vitest/browser-playwright';
 import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, findChromium } from './scripts/chromium.mjs';
+import { glslCommentsPlugin } from './scripts/glslComments.ts';
 import { texTablePlugin } from './scripts/texTable.ts';
 import { inputCommands } from './tests/browser/commands.ts';
 import { traceCommands } from './tests/perf/traceCommands.ts';
@@ -54,12 +55,12 @@ export default defineConfig({
         },
       },
       {
-        // the build's table of typeset maths, as the app is built with it (vite.config.ts)
-        plugins: [texTablePlugin()],
+        // the build's table of typeset maths and its comment-free shaders, as the app is built (vite.config.ts)
+        plugins: [glslCommentsPlugin(), texTablePlugin()],
         test: { name: 'browser', include: ['tests/browser/**/*.test.ts'], testTimeout: 60_000, browser: chromium() },
       },
       {
-        plugins: [texTablePlugin()],
+        plugins: [glslCommentsPlugin(), texTablePlugin()],
         test: {
           name: 'perf-browser',
           include: ['tests/perf/**/*.browser.test.ts'],

@@ -35,20 +35,26 @@ const view = fitView({ xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 }, W, H, 1);
 
 /**
  * Wrap `gl` so that each draw call adds its pipeline's key to `into` (unless `into` is null):
- * which program (by its fragment shader's first comment), into what (the canvas, a renderbuffer framebuffer — the
+ * which program (by its sources), into what (the canvas, a renderbuffer framebuffer — the
  * warm-up's stand-in for the canvas — counts as the canvas; a texture's framebuffer as a
  * texture), blending on or off with its equation and factors, the stencil test, the primitive.
  */
 function recordPipelines(gl: WebGL2RenderingContext) {
-  // Each program by its fragment shader's first comment line (which says what it draws).
+  // Each program by its sources (the same sources, the same pipeline), named for a failure's
+  // message by its fragment shader's first uniform. The grid's has u_background.
   const programs = new Map<WebGLProgram, string>();
+  const sources = new Map<string, number>();
   const name = (p: WebGLProgram): string => {
     let n = programs.get(p);
     if (n === undefined) {
-      const fragment = (gl.getAttachedShaders(p) ?? []).find(
-        (sh) => gl.getShaderParameter(sh, gl.SHADER_TYPE) === gl.FRAGMENT_SHADER,
-      );
-      n = (fragment ? (gl.getShaderSource(fragment) ?? '') : '').split('\n').find((l) => l.startsWith('//')) ?? '?';
+      const shaders = gl.getAttachedShaders(p) ?? [];
+      const text = shaders.map((sh) => gl.getShaderSource(sh) ?? '').join('\n');
+      const fragment = shaders.find((sh) => gl.getShaderParameter(sh, gl.SHADER_TYPE) === gl.FRAGMENT_SHADER);
+      const first = (fragment ? (gl.getShaderSource(fragment) ?? '') : '')
+        .split('\n')
+        .find((l) => l.startsWith('uniform'));
+      if (!sources.has(text)) sources.set(text, sources.size);
+      n = `program ${sources.get(text)} (${first ?? 'no uniform'}; ${text.includes('u_background') ? 'grid' : 'not the grid'})`;
       programs.set(p, n);
     }
     return n;
@@ -172,7 +178,7 @@ describe('the GL warm-up', () => {
     rec.state.into = null;
 
     // Every first frame draws the grid, so the warm-up leaves it out.
-    const missing = [...real].filter((k) => !k.includes('An anti-aliased grid line') && !warmed.has(k));
+    const missing = [...real].filter((k) => !k.includes('; grid)') && !warmed.has(k));
     expect(missing, 'pipelines a real frame builds that the warm-up does not').toEqual([]);
     expect(real.size, 'the real frames draw more than the grid').toBeGreaterThan(4);
     renderer.dispose();
