@@ -13,6 +13,13 @@
  * MAX_LAYER_MARKS marks or over a quarter of the canvas draws whole instead. A split starts on the
  * second consecutive frame that moves only marks, so a single change of t still draws whole.
  *
+ * The osculating circle moves with t too: while it is on and only it and marks move, it is drawn
+ * in the layer under the layer's marks and the base has it off, and every mark the canvas keeps
+ * that its ring or centre disc reaches joins the layer (the marks come after the overlays in the
+ * paint order). Its box is not held to the quarter: a ring is a thin line however large, and the
+ * canvas drawn whole for it (the comb, the grid, the curve, read back) cost a t-scrub with every
+ * capability on ~11 ms of SwiftShader a frame (docs/performance.md).
+ *
  * A refused split is not tried again on the next frames: Play along a 1 000-knot spline moves
  * p(u) through hundreds of knot marks, so every try refused, and each try measured all 3 000
  * marks and checked each joining mark against every later one (~2.5 million distances; Play's
@@ -26,6 +33,7 @@
 import { type View, worldToCssInto } from '../math/space';
 import type { DisplayList } from '../model/display/display';
 import { MARK_FIELD, MARK_FLOATS } from '../model/display/displayMarks';
+import type { DisplayBox, DisplayCircle, DisplayComb } from '../model/display/overlays';
 import { createMarkShape, markShapeAt } from '../model/display/shapes';
 
 /** CSS px added around a mark's box: the anti-aliased fringe and rounding. */
@@ -56,6 +64,8 @@ export interface MarkSplit {
   readonly count: number;
   /** The moving marks' box in CSS px of the canvas: x0, y0, x1, y1 (empty when x1 ≤ x0). */
   readonly box: Float64Array;
+  /** Does the layer hold the list's osculating circle (it moves with t; the base has it off)? */
+  readonly circle: boolean;
   /** The next split draws whole and starts over (an export, a new renderer, a pause). */
   reset(): void;
   /** Splits tried that compared the list's marks with the canvas's (tests count them). */
@@ -78,6 +88,20 @@ export function createMarkSplit(): MarkSplit {
   let refused = 0; // refusals in a row (too many marks, too large a box)
   let wait = 0; // frames left before a refused split is tried again
   let tries = 0;
+  // The circle as the canvas holds it (cx, cy, r; NaN: not on the canvas), whether the layer has
+  // it, and the base's overlays: the list's, with the circle off while the layer has it.
+  const circleHeld = new Float64Array(3).fill(Number.NaN);
+  let circle = false;
+  const circleOff: DisplayCircle = {
+    on: false,
+    cx: 0,
+    cy: 0,
+    r: 0,
+    color: [0, 0, 0, 0],
+    widthCss: 0,
+    dotCss: 0,
+  };
+  let baseOverlays: { comb: DisplayComb; osc: DisplayCircle; bbox: DisplayBox } | null = null;
   const box = new Float64Array(4);
   const mine = new Float64Array(CAPSULE);
   const seen = new Float64Array(SEEN_NUMBERS).fill(Number.NaN);
@@ -151,9 +175,7 @@ export function createMarkSplit(): MarkSplit {
     num(bbox.widthCss);
     ref(osc.color);
     num(osc.on ? 1 : 0);
-    num(osc.cx);
-    num(osc.cy);
-    num(osc.r);
+    // (its centre and radius move with t: split() follows them, as it does the marks)
     num(osc.widthCss);
     num(osc.dotCss);
     return same;
@@ -191,7 +213,21 @@ export function createMarkSplit(): MarkSplit {
     for (let k = 0; k < n * MARK_FLOATS; k++) baseMarks[k] = list.marks[k] ?? 0; // (no subarray view per frame)
     isMoving.fill(0, 0, n);
     heldCount = n;
+    circle = false;
+    holdCircle(list);
     return list;
+  };
+
+  /** The canvas holds `list`'s circle where it is now (or none). */
+  const holdCircle = (list: DisplayList) => {
+    const o = list.overlays.osc;
+    circleHeld[0] = o.on ? o.cx : Number.NaN;
+    circleHeld[1] = o.on ? o.cy : Number.NaN;
+    circleHeld[2] = o.on ? o.r : Number.NaN;
+  };
+  const circleMoved = (list: DisplayList): boolean => {
+    const o = list.overlays.osc;
+    return o.on && (o.cx !== circleHeld[0] || o.cy !== circleHeld[1] || o.r !== circleHeld[2]);
   };
 
   const grow = (list: DisplayList) => {
@@ -204,6 +240,7 @@ export function createMarkSplit(): MarkSplit {
     }
     if (base === null || of !== list || base.marks !== baseMarks) {
       of = list;
+      baseOverlays = { comb: list.overlays.comb, osc: list.overlays.osc, bbox: list.overlays.bbox };
       base = {
         grid: list.grid,
         curves: list.curves,
@@ -211,12 +248,42 @@ export function createMarkSplit(): MarkSplit {
         marks: baseMarks,
         markCount: n,
         dots: list.dots,
-        overlays: list.overlays,
+        overlays: baseOverlays,
         source: null,
         sourceView: null,
       };
     }
   };
+
+  /**
+   * Mark (isMoving = 2) every mark the canvas keeps that the circle's ring or centre disc reaches;
+   * returns how many joined. In CSS px, as the capsules.
+   */
+  function circleJoins(list: DisplayList, n: number): number {
+    const o = list.overlays.osc;
+    const cx = toX(o.cx);
+    const cy = toY(o.cy);
+    const r = o.r * (view?.cssPerUnit ?? 0);
+    const half = o.widthCss / 2 + BOX_PAD_CSS;
+    const dot = o.dotCss + BOX_PAD_CSS;
+    let joined = 0;
+    for (let i = 0; i < n; i++) {
+      const k = CAPSULE * i;
+      const ri = capsules[k + 4] ?? -1;
+      if (isMoving[i] || ri < 0) continue;
+      const ax = capsules[k] ?? 0;
+      const ay = capsules[k + 1] ?? 0;
+      const bx = capsules[k + 2] ?? 0;
+      const by = capsules[k + 3] ?? 0;
+      const near = pointSegment(cx, cy, ax, ay, bx, by) - ri;
+      const far = Math.max(Math.hypot(ax - cx, ay - cy), Math.hypot(bx - cx, by - cy)) + ri;
+      if (near <= dot || (near <= r + half && far >= r - half)) {
+        isMoving[i] = 2;
+        joined++;
+      }
+    }
+    return joined;
+  }
 
   return {
     split(list, v) {
@@ -231,6 +298,8 @@ export function createMarkSplit(): MarkSplit {
       if (wait > 0) {
         // Drawn whole as the list is; the canvas's copy is stale, so the next try starts whole.
         if (--wait === 0) heldCount = -1;
+        circle = false;
+        holdCircle(list);
         return list;
       }
       tries++;
@@ -246,6 +315,8 @@ export function createMarkSplit(): MarkSplit {
           fresh = true;
         }
       }
+      const withCircle = circle || circleMoved(list);
+      if (withCircle && !circle) fresh = true;
       if (!fresh && !on) {
         streak = 0; // nothing moved: the canvas holds the list already
         return list;
@@ -254,13 +325,16 @@ export function createMarkSplit(): MarkSplit {
       if (streak < 2 && !on) return whole(list);
       // The capsules of the marks the canvas keeps (they change only when the base does).
       if (fresh) for (let i = 0; i < n; i++) if (!isMoving[i]) capsuleOf(baseMarks, i, capsules, CAPSULE * i);
+      let layered = 0; // marks in the layer so far: the moving ones and those that joined
+      // The marks the circle's ring or centre disc reaches join the layer (they paint over it).
+      if (withCircle) layered += circleJoins(list, n);
       // A later mark the canvas keeps that a layer mark reaches joins the layer too, so the layer's
       // marks are over it as in the list's paint order (see the top). In index order, so a mark
       // that joins is itself checked against the marks after it.
       box[0] = box[1] = Number.POSITIVE_INFINITY;
       box[2] = box[3] = Number.NEGATIVE_INFINITY;
       c = 0;
-      let layered = 0; // marks in the layer so far: the moving ones and those that joined
+      layered = 0;
       for (let i = 0; i < n; i++) if (isMoving[i]) layered++;
       for (let m = 0; m < n && layered <= MAX_LAYER_MARKS; m++) {
         if (!isMoving[m]) continue;
@@ -290,14 +364,31 @@ export function createMarkSplit(): MarkSplit {
       }
       // A layer of many marks, or over much of the canvas, is no cheaper than drawing whole.
       const area = Math.max(0, (box[2] ?? 0) - (box[0] ?? 0)) * Math.max(0, (box[3] ?? 0) - (box[1] ?? 0));
-      if (layered > MAX_LAYER_MARKS || area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight) {
+      // (with the circle the layer is large anyway: only the count holds it)
+      if (layered > MAX_LAYER_MARKS || (!withCircle && area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight)) {
         streak = 0;
         wait = Math.min(MAX_RETRY_FRAMES, RETRY_FRAMES * 2 ** refused);
         refused = Math.min(refused + 1, 16);
         return whole(list);
       }
       const b = base;
-      if (!b) return whole(list);
+      if (!b || !baseOverlays) return whole(list);
+      const o = list.overlays;
+      baseOverlays.comb = o.comb;
+      baseOverlays.bbox = o.bbox;
+      baseOverlays.osc = withCircle ? circleOff : o.osc;
+      if (withCircle) {
+        // The layer holds the ring whole (cut to the canvas): box ∪ the circle's box.
+        const cx = toX(o.osc.cx);
+        const cy = toY(o.osc.cy);
+        const reach = Math.max(o.osc.r * v.cssPerUnit + o.osc.widthCss / 2, o.osc.dotCss) + BOX_PAD_CSS;
+        box[0] = Math.max(0, Math.min(box[0] ?? 0, cx - reach));
+        box[1] = Math.max(0, Math.min(box[1] ?? 0, cy - reach));
+        box[2] = Math.min(v.cssWidth, Math.max(box[2] ?? 0, cx + reach));
+        box[3] = Math.min(v.cssHeight, Math.max(box[3] ?? 0, cy + reach));
+        circle = true;
+        circleHeld.fill(Number.NaN); // the base has none
+      }
       // The base: the newly moving marks become transparent where the canvas drew them.
       for (let j = 0; j < c; j++) {
         const m = moving[j] ?? 0;
@@ -323,12 +414,17 @@ export function createMarkSplit(): MarkSplit {
       return count;
     },
     box,
+    get circle() {
+      return circle;
+    },
     get tries() {
       return tries;
     },
     reset() {
       refused = wait = 0;
       on = false;
+      circle = false;
+      circleHeld.fill(Number.NaN);
       count = 0;
       streak = 0;
       heldCount = -1;

@@ -151,4 +151,38 @@ describe('the moving marks’ layer', () => {
     const ink = rgb(CANVAS_COLOR.point).map((c) => Math.round(c * 255));
     for (let c = 0; c < 3; c++) expect(Math.abs((whole[at + c] ?? 0) - (ink[c] ?? 0))).toBeLessThan(12);
   });
+
+  it('with the osculating circle and the comb on, a t-scrub moves the circle in the layer: the canvas is not drawn, and the picture is the list drawn whole', async () => {
+    app = await mountGl();
+    const a = app;
+    const gl = a.gl;
+    if (!gl) throw new Error('no WebGL2');
+    a.store.dispatch({ type: 'overlays', change: { osc: true, comb: true } });
+    a.drawNow();
+    const draws = countDraws(gl);
+    const per = scrub(a, 0.3, 12, draws);
+    expect(per.slice(3), `draw calls per frame: ${per.join(', ')}`).toEqual(new Array(per.length - 3).fill(0));
+    expect(layerCanvas()?.hidden).toBe(false);
+    const layered = composite(a);
+    await new Promise((r) => setTimeout(r, SETTLE_MS + 50));
+    await until(() => layerCanvas()?.hidden === true, 5000, 'the layer to settle');
+    const whole = composite(a);
+    // The ring is the Canvas 2D painter's in the layer and shape.frag's on the canvas: they agree
+    // up to anti-aliasing along its edges (overlays.test.ts); a ring missing or drawn twice, or a
+    // mark under it, differs along its whole length by far more.
+    let edges = 0;
+    let far = 0;
+    for (let k = 0; k < whole.length; k += 4) {
+      const d = Math.max(
+        Math.abs((layered[k] ?? 0) - (whole[k] ?? 0)),
+        Math.abs((layered[k + 1] ?? 0) - (whole[k + 1] ?? 0)),
+        Math.abs((layered[k + 2] ?? 0) - (whole[k + 2] ?? 0)),
+      );
+      if (d > 2) edges++;
+      if (d > 100) far++;
+    }
+    console.info(`circle in the layer: ${edges} pixels off at all, ${far} by more than 100 levels`);
+    expect(far, 'pixels off by more than 100 levels').toBeLessThan(40);
+    expect(edges, 'pixels off at all: the edges of the ring and the moving marks').toBeLessThan(4000);
+  });
 });

@@ -9,7 +9,7 @@
  * circle and the box allocate nothing.
  */
 import type { View } from '../../math/space';
-import type { DisplayOverlays } from '../../model/display/overlays';
+import type { DisplayCircle, DisplayOverlays } from '../../model/display/overlays';
 import { type CombDrawer, createCombDrawer } from './comb';
 import { cssColor } from './marks';
 
@@ -42,18 +42,27 @@ export function createOverlayDrawer(ctx: CanvasRenderingContext2D): OverlayDrawe
       const top = y(b.y1);
       ctx.strokeRect(left, top, x(b.x1) - left, y(b.y0) - top);
     }
-    const circle = o.osc;
-    if (circle.on) {
-      ctx.strokeStyle = ctx.fillStyle = cssColor(circle.color[0], circle.color[1], circle.color[2], circle.color[3]);
-      ctx.lineWidth = circle.widthCss * dpr;
-      const cx = x(circle.cx);
-      const cy = y(circle.cy);
-      ctx.beginPath();
-      ctx.arc(cx, cy, circle.r * unit, 0, 2 * Math.PI);
-      ctx.stroke();
-      ctx.beginPath();
-      ctx.arc(cx, cy, circle.dotCss * dpr, 0, 2 * Math.PI);
-      ctx.fill();
-    }
+    if (o.osc.on) drawCircle(ctx, o.osc, x, y, unit, dpr);
   }
+}
+
+/** The osculating circle and the disc at its centre (also the moving marks' layer's, movingMarks.ts). */
+export function drawCircle(
+  ctx: CanvasRenderingContext2D,
+  circle: DisplayCircle,
+  x: ToPx,
+  y: ToPx,
+  unit: number,
+  dpr: number,
+): void {
+  ctx.strokeStyle = ctx.fillStyle = cssColor(circle.color[0], circle.color[1], circle.color[2], circle.color[3]);
+  ctx.lineWidth = circle.widthCss * dpr;
+  const cx = x(circle.cx);
+  const cy = y(circle.cy);
+  ctx.beginPath();
+  ctx.arc(cx, cy, circle.r * unit, 0, 2 * Math.PI);
+  ctx.stroke();
+  ctx.beginPath();
+  ctx.arc(cx, cy, circle.dotCss * dpr, 0, 2 * Math.PI);
+  ctx.fill();
 }

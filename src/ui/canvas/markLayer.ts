@@ -129,7 +129,7 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
         top = y0;
         layer.style.transform = `translate(${x0 / dpr}px, ${y0 / dpr}px)`;
       }
-      paint(list, split.moving, split.count, view, x0, y0);
+      paint(list, split.moving, split.count, view, x0, y0, split.circle);
       setHidden(layer, false);
     },
     get on() {

@@ -5,8 +5,9 @@
  * draws whole. Pure: display lists made from the app's state.
  */
 import { describe, expect, it } from 'vitest';
-import { fitView } from '../../../src/math/space';
+import { fitView, worldToCss } from '../../../src/math/space';
 import { HERMITE_CHOICE } from '../../../src/model/bases/basisChoice';
+import { NO_OVERLAYS, withOverlays } from '../../../src/model/derivatives/overlays';
 import { createDisplayList, type DisplayList, fillDisplayList, MARK_FLOATS } from '../../../src/model/display/display';
 import { MARK_FIELD } from '../../../src/model/display/displayMarks';
 import { splineOf } from '../../../src/model/spline/spline';
@@ -60,6 +61,45 @@ describe('the moving marks’ split', () => {
     expect(split.on).toBe(true);
     // Near t = 1 p(t) sits on p1's disc and p′(t) on the arrow p′1: more than the two move layers.
     expect(split.count).toBeGreaterThan(2);
+  });
+
+  it('with the osculating circle on: the circle moves with t in the layer, the base has it off, and the marks its ring reaches join', () => {
+    const list = createDisplayList();
+    const split = createMarkSplit();
+    let s: AppState = { ...initialState(defaultScene()), overlays: withOverlays(NO_OVERLAYS, { osc: true }) };
+    for (const u of [0.3, 0.31, 0.32]) {
+      s = atT(s, u);
+      split.split(fillDisplayList(list, s, view), view);
+    }
+    s = atT(s, 0.33);
+    const base = split.split(fillDisplayList(list, s, view), view);
+    expect(list.overlays.osc.on, 'the list has its circle').toBe(true);
+    expect(base, 'the base').not.toBe(list);
+    expect(split.circle).toBe(true);
+    expect(base.overlays.osc.on, 'the base has no circle').toBe(false);
+    expect(base.overlays.comb, 'the rest of the overlays are the list’s').toBe(list.overlays.comb);
+    // the layer's box holds the circle (cut to the canvas)
+    const [cx, cy] = worldToCss(view, [list.overlays.osc.cx, list.overlays.osc.cy]);
+    const r = list.overlays.osc.r * view.cssPerUnit;
+    expect(split.box[0]).toBeLessThanOrEqual(Math.max(0, cx - r));
+    expect(split.box[2]).toBeGreaterThanOrEqual(Math.min(view.cssWidth, cx + r));
+    expect(split.box[1]).toBeLessThanOrEqual(Math.max(0, cy - r));
+    expect(split.box[3]).toBeGreaterThanOrEqual(Math.min(view.cssHeight, cy + r));
+    // every kept mark is clear of the ring and its centre disc; every one it reaches is in the layer
+    const moving = new Set(split.moving.subarray(0, split.count));
+    for (let i = 0; i < list.markCount; i++) {
+      if (alpha(list, i) <= 0 || moving.has(i)) continue;
+      const [mx, my] = worldToCss(view, [
+        list.marks[i * MARK_FLOATS + MARK_FIELD.ax] ?? 0,
+        list.marks[i * MARK_FLOATS + MARK_FIELD.ay] ?? 0,
+      ]);
+      const d = Math.hypot(mx - cx, my - cy);
+      expect(Math.abs(d - r) > 2 && d > 2, `kept mark ${i} is clear of the circle`).toBe(true);
+    }
+    // t rests, another change: whole again, the circle back on the canvas
+    s = reduce(s, { type: 'setEntry', key: 'p0', value: [-1.3, 0.2] });
+    expect(split.split(fillDisplayList(list, s, view), view)).toBe(list);
+    expect(split.circle).toBe(false);
   });
 
   it('Play along 1 000 knots: the refused split is tried again rarely, not every frame', () => {
