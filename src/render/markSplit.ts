@@ -38,8 +38,12 @@ import { createMarkShape, markShapeAt } from '../model/display/shapes';
 
 /** CSS px added around a mark's box: the anti-aliased fringe and rounding. */
 const BOX_PAD_CSS = 1.5;
-/** The most marks the layer takes, and the largest share of the canvas it covers (else: draw whole). */
-const MAX_LAYER_MARKS = 32;
+/**
+ * The most marks the layer takes, and the largest share of the canvas it covers (else: draw
+ * whole). De Casteljau's construction moves 33 marks with t (its levels' lines, dashes and
+ * points), p(t) and p′(t) two more.
+ */
+const MAX_LAYER_MARKS = 64;
 const MAX_LAYER_SHARE = 0.25;
 /** Frames a refused split waits before it is tried again, and the most that doubles to. */
 const RETRY_FRAMES = 2;

@@ -152,12 +152,14 @@ describe('the moving marks’ layer', () => {
     for (let c = 0; c < 3; c++) expect(Math.abs((whole[at + c] ?? 0) - (ink[c] ?? 0))).toBeLessThan(12);
   });
 
-  it('with the osculating circle and the comb on, a t-scrub moves the circle in the layer: the canvas is not drawn, and the picture is the list drawn whole', async () => {
+  it('with the osculating circle, the comb and de Casteljau on, a t-scrub moves the circle and the construction in the layer: the canvas is not drawn, and the picture is the list drawn whole', async () => {
     app = await mountGl();
     const a = app;
     const gl = a.gl;
     if (!gl) throw new Error('no WebGL2');
     a.store.dispatch({ type: 'overlays', change: { osc: true, comb: true } });
+    // and de Casteljau's construction, whose 33 marks move with t too
+    a.store.dispatch({ type: 'casteljau', on: true });
     a.drawNow();
     const draws = countDraws(gl);
     const per = scrub(a, 0.3, 12, draws);
@@ -183,6 +185,6 @@ describe('the moving marks’ layer', () => {
     }
     console.info(`circle in the layer: ${edges} pixels off at all, ${far} by more than 100 levels`);
     expect(far, 'pixels off by more than 100 levels').toBeLessThan(40);
-    expect(edges, 'pixels off at all: the edges of the ring and the moving marks').toBeLessThan(4000);
+    expect(edges, 'pixels off at all: the edges of the ring and the ~35 moving marks').toBeLessThan(6000);
   });
 });
