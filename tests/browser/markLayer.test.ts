@@ -73,6 +73,22 @@ function composite(a: App): Uint8ClampedArray {
   return ctx.getImageData(0, 0, out.width, out.height).data;
 }
 
+/** Pixels of `a` and `b` (RGBA) whose colour differs at all (by more than 2 levels) and by more than 100. */
+function differing(a: Uint8ClampedArray, b: Uint8ClampedArray): { edges: number; far: number } {
+  let edges = 0;
+  let far = 0;
+  for (let k = 0; k < b.length; k += 4) {
+    const d = Math.max(
+      Math.abs((a[k] ?? 0) - (b[k] ?? 0)),
+      Math.abs((a[k + 1] ?? 0) - (b[k + 1] ?? 0)),
+      Math.abs((a[k + 2] ?? 0) - (b[k + 2] ?? 0)),
+    );
+    if (d > 2) edges++;
+    if (d > 100) far++;
+  }
+  return { edges, far };
+}
+
 async function mountGl(): Promise<App> {
   const a = mountApp();
   await until(() => !a.warming, 10_000, 'the GL view');
@@ -130,17 +146,7 @@ describe('the moving marks’ layer', () => {
     // agreement tests allow), and where the canvas's CSS size is fractional (its backing store
     // rounded to whole pixels) an edge pixel may differ by a little more; a mark missing or
     // doubled differs by far more over its whole area (p(t)'s disc alone is ~100 px).
-    let edges = 0;
-    let far = 0;
-    for (let k = 0; k < whole.length; k += 4) {
-      const d = Math.max(
-        Math.abs((layered[k] ?? 0) - (whole[k] ?? 0)),
-        Math.abs((layered[k + 1] ?? 0) - (whole[k + 1] ?? 0)),
-        Math.abs((layered[k + 2] ?? 0) - (whole[k + 2] ?? 0)),
-      );
-      if (d > 2) edges++;
-      if (d > 100) far++;
-    }
+    const { edges, far } = differing(layered, whole);
     expect(far, 'pixels off by more than 100 levels: a few edge pixels at most').toBeLessThan(8);
     expect(edges, 'pixels off at all: only the moving marks’ edges').toBeLessThan(1500);
     // …and p(t) is there, on the canvas itself now (Save PNG reads the canvas).
@@ -172,17 +178,7 @@ describe('the moving marks’ layer', () => {
     // The ring is the Canvas 2D painter's in the layer and shape.frag's on the canvas: they agree
     // up to anti-aliasing along its edges (overlays.test.ts); a ring missing or drawn twice, or a
     // mark under it, differs along its whole length by far more.
-    let edges = 0;
-    let far = 0;
-    for (let k = 0; k < whole.length; k += 4) {
-      const d = Math.max(
-        Math.abs((layered[k] ?? 0) - (whole[k] ?? 0)),
-        Math.abs((layered[k + 1] ?? 0) - (whole[k + 1] ?? 0)),
-        Math.abs((layered[k + 2] ?? 0) - (whole[k + 2] ?? 0)),
-      );
-      if (d > 2) edges++;
-      if (d > 100) far++;
-    }
+    const { edges, far } = differing(layered, whole);
     console.info(`circle in the layer: ${edges} pixels off at all, ${far} by more than 100 levels`);
     expect(far, 'pixels off by more than 100 levels').toBeLessThan(40);
     expect(edges, 'pixels off at all: the edges of the ring and the ~35 moving marks').toBeLessThan(6000);

@@ -13,7 +13,7 @@ import { HERMITE_MATRIX } from '../../math/hermite';
 import type { View } from '../../math/space';
 import type { DotParameters } from '../../model/derivatives/dots';
 import { DOTS_MAX } from '../../model/derivatives/dotsOptions';
-import type { DisplayList } from '../../model/display/display';
+import type { DisplayList, Rgba } from '../../model/display/display';
 import fragmentSource from './dots.frag?raw';
 import vertexSource from './dots.vert?raw';
 import { must } from './must';
@@ -21,6 +21,8 @@ import { createProgram } from './program';
 import { WARM_CLIP, WARM_SEGMENTS } from './warmUp';
 
 export { fragmentSource as dotsFragmentSource, vertexSource as dotsVertexSource };
+
+const TRANSPARENT: Rgba = Object.freeze([0, 0, 0, 0] as const);
 
 /** Texture unit the segment texture is read from (the curve renderer's GEOMETRY_UNIT). */
 const GEOMETRY_UNIT = 1;
@@ -100,22 +102,34 @@ export function createDotsRenderer(gl: WebGL2RenderingContext): DotsRenderer {
       held = p;
       bytes = values.byteLength;
     }
-    for (let i = 0; i < 16; i++) basis[i] = c.basis[i] ?? 0;
+    curveUniforms(c.basis, c.segments.length, geometry, worldToClip, d.colorT, d.colorS);
+    gl.uniform3f(u.size, d.radiusT * view.dpr, d.radiusS * view.dpr, d.ring * view.dpr);
+    gl.bindVertexArray(vao);
+    return [p.count, bytes] as const;
+  };
+
+  /** The curve the dots lie on (its basis, segment count and texture), the view and the two colours. */
+  function curveUniforms(
+    m: ArrayLike<number>,
+    segmentCount: number,
+    geometry: WebGLTexture,
+    worldToClip: Float32Array,
+    colorT: Rgba,
+    colorS: Rgba,
+  ): void {
+    for (let i = 0; i < 16; i++) basis[i] = m[i] ?? 0;
     // Row-major in, transpose = true: GLSL sees the slide's matrix (as curve.vert).
     gl.uniformMatrix4fv(u.basis, true, basis);
-    gl.uniform1i(u.segmentCount, c.segments.length);
+    gl.uniform1i(u.segmentCount, segmentCount);
     gl.activeTexture(gl.TEXTURE0 + GEOMETRY_UNIT);
     gl.bindTexture(gl.TEXTURE_2D, geometry);
     gl.activeTexture(gl.TEXTURE0);
     gl.uniform1i(u.geometry, GEOMETRY_UNIT);
     gl.uniform4fv(u.worldToClip, worldToClip);
     gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-    gl.uniform4f(u.colorT, d.colorT[0], d.colorT[1], d.colorT[2], d.colorT[3]);
-    gl.uniform4f(u.colorS, d.colorS[0], d.colorS[1], d.colorS[2], d.colorS[3]);
-    gl.uniform3f(u.size, d.radiusT * view.dpr, d.radiusS * view.dpr, d.ring * view.dpr);
-    gl.bindVertexArray(vao);
-    return [p.count, bytes] as const;
-  };
+    gl.uniform4f(u.colorT, colorT[0], colorT[1], colorT[2], colorT[3]);
+    gl.uniform4f(u.colorS, colorS[0], colorS[1], colorS[2], colorS[3]);
+  }
 
   return {
     changed(list) {
@@ -157,17 +171,7 @@ export function createDotsRenderer(gl: WebGL2RenderingContext): DotsRenderer {
       gl.uniform4fv(u.params, values);
       gl.uniform1i(u.count, 1);
       held = null;
-      for (let i = 0; i < 16; i++) basis[i] = HERMITE_MATRIX[i] ?? 0;
-      gl.uniformMatrix4fv(u.basis, true, basis);
-      gl.uniform1i(u.segmentCount, WARM_SEGMENTS.length);
-      gl.activeTexture(gl.TEXTURE0 + GEOMETRY_UNIT);
-      gl.bindTexture(gl.TEXTURE_2D, geometry);
-      gl.activeTexture(gl.TEXTURE0);
-      gl.uniform1i(u.geometry, GEOMETRY_UNIT);
-      gl.uniform4fv(u.worldToClip, WARM_CLIP);
-      gl.uniform2f(u.viewport, gl.drawingBufferWidth, gl.drawingBufferHeight);
-      gl.uniform4f(u.colorT, 0, 0, 0, 0);
-      gl.uniform4f(u.colorS, 0, 0, 0, 0);
+      curveUniforms(HERMITE_MATRIX, WARM_SEGMENTS.length, geometry, WARM_CLIP, TRANSPARENT, TRANSPARENT);
       gl.uniform3f(u.size, 1, 1, 0);
       gl.bindVertexArray(vao);
       gl.enable(gl.BLEND);

@@ -85,17 +85,35 @@ describe('the moving marks’ split', () => {
     expect(split.box[2]).toBeGreaterThanOrEqual(Math.min(view.cssWidth, cx + r));
     expect(split.box[1]).toBeLessThanOrEqual(Math.max(0, cy - r));
     expect(split.box[3]).toBeGreaterThanOrEqual(Math.min(view.cssHeight, cy + r));
-    // every kept mark is clear of the ring and its centre disc; every one it reaches is in the layer
-    const moving = new Set(split.moving.subarray(0, split.count));
-    for (let i = 0; i < list.markCount; i++) {
-      if (alpha(list, i) <= 0 || moving.has(i)) continue;
-      const [mx, my] = worldToCss(view, [
-        list.marks[i * MARK_FLOATS + MARK_FIELD.ax] ?? 0,
-        list.marks[i * MARK_FLOATS + MARK_FIELD.ay] ?? 0,
-      ]);
-      const d = Math.hypot(mx - cx, my - cy);
-      expect(Math.abs(d - r) > 2 && d > 2, `kept mark ${i} is clear of the circle`).toBe(true);
+    // Over a sweep of t: every mark the canvas keeps is clear of the ring and its centre disc
+    // (its capsule, CSS px), and some frames take a mark the ring reaches into the layer.
+    let joined = 0;
+    for (let k = 0; k <= 60; k++) {
+      s = atT(s, 0.34 + 0.01 * k);
+      split.split(fillDisplayList(list, s, view), view);
+      if (!split.on || !split.circle) continue;
+      const o = list.overlays.osc;
+      const [ox, oy] = worldToCss(view, [o.cx, o.cy]);
+      const R = o.r * view.cssPerUnit;
+      const layer = new Set(split.moving.subarray(0, split.count));
+      for (let i = 0; i < list.markCount; i++) {
+        const f = (j: number) => list.marks[i * MARK_FLOATS + j] ?? 0;
+        if (f(MARK_FIELD.alpha) <= 0) continue;
+        const [ax, ay] = worldToCss(view, [f(MARK_FIELD.ax), f(MARK_FIELD.ay)]);
+        const [bx, by] = worldToCss(view, [f(MARK_FIELD.bx), f(MARK_FIELD.by)]);
+        const rad = f(MARK_FIELD.radius) + f(MARK_FIELD.ring);
+        const near = segmentDistance(ox, oy, ox, oy, ax, ay, bx, by) - rad;
+        const far = Math.max(Math.hypot(ax - ox, ay - oy), Math.hypot(bx - ox, by - oy)) + rad;
+        const reached = near <= o.dotCss || (near <= R + o.widthCss / 2 && far >= R - o.widthCss / 2);
+        if (!reached) continue;
+        expect(
+          layer.has(i),
+          `t = ${(0.34 + 0.01 * k).toFixed(2)}: mark ${i}, which the circle reaches, is in the layer`,
+        ).toBe(true);
+        if (i < list.markCount - 2) joined++; // not p(t) or p′(t), which move anyway
+      }
     }
+    expect(joined, 'marks the ring reached joined the layer').toBeGreaterThan(0);
     // t rests, another change: whole again, the circle back on the canvas
     s = reduce(s, { type: 'setEntry', key: 'p0', value: [-1.3, 0.2] });
     expect(split.split(fillDisplayList(list, s, view), view)).toBe(list);
