@@ -38,6 +38,17 @@ export function patchText(el: Node, text: string): void {
 // give the browser's serialisation, not the string written).
 const transforms = new WeakMap<HTMLElement, string>();
 
+/**
+ * Write a live number whose element is a fixed box (`boxClass`, a relayout boundary in
+ * style.css) while the text has at most `maxChars` characters, the width that box was made for,
+ * and sizes itself again when longer (docs/performance.md, "Relayout boundaries").
+ */
+export function patchBoxedText(el: HTMLElement, text: string, maxChars: number, boxClass: string): void {
+  patchText(el, text);
+  const boxed = text.length <= maxChars;
+  if (el.classList.contains(boxClass) !== boxed) el.classList.toggle(boxClass, boxed);
+}
+
 /** Move `el` to (x, y) CSS px with a transform, written only when its text (0.1 px) changed. */
 export function translateTo(el: HTMLElement, x: number, y: number): void {
   const t = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;

@@ -17,7 +17,7 @@ import { derivativeLinearTex, derivativeTex, derivativeWords } from '../../model
 import { emptyReadouts, kappaText, readoutsInto, sceneDerivatives } from '../../model/derivatives/derivativeViews';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
-import { byId, h, patchAttr, patchText, setHidden } from '../kit/dom';
+import { byId, h, patchAttr, patchBoxedText, patchText, setHidden } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 import { createOnScreen } from '../kit/onScreen';
 import { createSpeechThrottle } from '../kit/speechThrottle';
@@ -26,6 +26,13 @@ import { createDerivativePlots } from '../plots/derivativePlots';
 import { createDerivativesViews } from './derivativesViews';
 import { createOverlayControls } from './overlayControls';
 import { createOverlaySpeech } from './overlaySpeech';
+
+// A readout of at most this many characters ("−1234.567") fits the fixed box style.css gives
+// `.deriv-readout--boxed` (a relayout boundary: a new t lays out only that box); a longer one,
+// as "undefined (p′ = 0)", grows.
+const BOXED_CHARS = 9;
+const readout = (el: HTMLOutputElement, text: string): void =>
+  patchBoxedText(el, text, BOXED_CHARS, 'deriv-readout--boxed');
 
 /** The panel. */
 export interface DerivativesPanel {
@@ -178,10 +185,10 @@ export function createDerivativesPanel(
           patchText(names.s, `s(${p})`);
           patchText(names.kappa, `κ(${p})`);
         }
-        patchText(out.speed, formatNumber(r.speed, 3));
-        patchText(out.s, formatNumber(r.s, 3));
-        patchText(out.length, formatNumber(r.length, 3));
-        patchText(out.kappa, kappaText(r.kappa));
+        readout(out.speed, formatNumber(r.speed, 3));
+        readout(out.s, formatNumber(r.s, 3));
+        readout(out.length, formatNumber(r.length, 3));
+        readout(out.kappa, kappaText(r.kappa));
       }
       const d = sceneDerivatives(state.scene);
       if (shown.features && curve.changed(d.items, state.scene.mode)) {

@@ -20,7 +20,7 @@ import {
   segmentIndex,
 } from '../../model/state/scene';
 import type { Store } from '../../model/state/store';
-import { byId, patchAttr, patchText } from '../kit/dom';
+import { byId, patchAttr, patchBoxedText, patchText } from '../kit/dom';
 import { createMemo } from '../kit/memo';
 
 /** The toolbar's live parts. */
@@ -37,11 +37,7 @@ const db = vec4();
 const BOXED_CHARS = 16;
 
 /** Write a point readout, with its box fixed while the text fits the readout's minimum width. */
-function readout(el: HTMLOutputElement, text: string): void {
-  patchText(el, text);
-  const boxed = text.length <= BOXED_CHARS;
-  if (el.classList.contains('readout--boxed') !== boxed) el.classList.toggle('readout--boxed', boxed);
-}
+const readout = (el: HTMLOutputElement, text: string): void => patchBoxedText(el, text, BOXED_CHARS, 'readout--boxed');
 
 /** Wire the toolbar markup in `root` to the store. */
 export function createToolbar(root: Document, store: Store): Toolbar {
