@@ -328,7 +328,10 @@ try {
   const splines = await benchSplines(context, server.url);
   // The same drag and Play with the curvature comb on (~40 s; bench-comb.mjs runs them alone, for A/B).
   const combRows = await benchCombRows(context, server.url);
-  // The t-scrub and the clicker step change, read from Chrome traces (bench-update.mjs).
+  // The t-scrub and the clicker step change, read from Chrome traces (bench-update.mjs), with no
+  // other page open: the rows above leave theirs (the pointer drag's 256-segment curve), and
+  // `node scripts/bench-update.mjs` measures alone too.
+  await context.close();
   const updates = await benchUpdates(browser, server.url);
   // Diagnostic: the 100-segment drag again, SwiftShader compositing the page too (the tests' mode).
   let botRows = [];
