@@ -13,12 +13,13 @@
  * MAX_LAYER_MARKS marks or over a quarter of the canvas draws whole instead. A split starts on the
  * second consecutive frame that moves only marks, so a single change of t still draws whole.
  *
- * The osculating circle moves with t too: while it is on and only it and marks move, it is drawn
- * in the layer under the layer's marks and the base has it off, and every mark the canvas keeps
- * that its ring or centre disc reaches joins the layer (the marks come after the overlays in the
- * paint order). Its box is not held to the quarter: a ring is a thin line however large, and the
- * canvas drawn whole for it (the comb, the grid, the curve, read back) cost a t-scrub with every
- * capability on ~11 ms of SwiftShader a frame (docs/performance.md).
+ * The osculating circle moves with t too: while it is on and only it and marks move, the layer
+ * holds it (drawn under the layer's marks, by the layer's owner: ui/canvas/markLayer.ts draws it
+ * as an SVG ring, outside `box`) and the base has it off, and every mark the canvas keeps that its
+ * ring or centre disc reaches joins the layer (the marks come after the overlays in the paint
+ * order). With the circle the quarter does not hold: the canvas drawn whole for it (the comb, the
+ * grid, the curve, read back) cost a t-scrub with every capability on ~11 ms of SwiftShader a
+ * frame (docs/performance.md).
  *
  * A refused split is not tried again on the next frames: Play along a 1 000-knot spline moves
  * p(u) through hundreds of knot marks, so every try refused, and each try measured all 3 000
@@ -66,9 +67,15 @@ export interface MarkSplit {
   /** The moving marks' indices in the list (the first `count`), in paint order. */
   readonly moving: Int32Array;
   readonly count: number;
-  /** The moving marks' box in CSS px of the canvas: x0, y0, x1, y1 (empty when x1 ≤ x0). */
+  /**
+   * The moving marks' box in CSS px of the canvas: x0, y0, x1, y1 (empty when x1 ≤ x0); the
+   * circle's ring, when `circle`, is not in it.
+   */
   readonly box: Float64Array;
-  /** Does the layer hold the list's osculating circle (it moves with t; the base has it off)? */
+  /**
+   * Does the layer hold the list's osculating circle (it moves with t; the base has it off)? Its
+   * owner then draws the list's circle under the layer's marks.
+   */
   readonly circle: boolean;
   /** The next split draws whole and starts over (an export, a new renderer, a pause). */
   reset(): void;
@@ -368,7 +375,7 @@ export function createMarkSplit(): MarkSplit {
       }
       // A layer of many marks, or over much of the canvas, is no cheaper than drawing whole.
       const area = Math.max(0, (box[2] ?? 0) - (box[0] ?? 0)) * Math.max(0, (box[3] ?? 0) - (box[1] ?? 0));
-      // (with the circle the layer is large anyway: only the count holds it)
+      // (with the circle, drawing whole would draw the canvas for the ring every frame: only the count holds it)
       if (layered > MAX_LAYER_MARKS || (!withCircle && area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight)) {
         streak = 0;
         wait = Math.min(MAX_RETRY_FRAMES, RETRY_FRAMES * 2 ** refused);
@@ -382,14 +389,8 @@ export function createMarkSplit(): MarkSplit {
       baseOverlays.bbox = o.bbox;
       baseOverlays.osc = withCircle ? circleOff : o.osc;
       if (withCircle) {
-        // The layer holds the ring whole (cut to the canvas): box ∪ the circle's box.
-        const cx = toX(o.osc.cx);
-        const cy = toY(o.osc.cy);
-        const reach = Math.max(o.osc.r * v.cssPerUnit + o.osc.widthCss / 2, o.osc.dotCss) + BOX_PAD_CSS;
-        box[0] = Math.max(0, Math.min(box[0] ?? 0, cx - reach));
-        box[1] = Math.max(0, Math.min(box[1] ?? 0, cy - reach));
-        box[2] = Math.min(v.cssWidth, Math.max(box[2] ?? 0, cx + reach));
-        box[3] = Math.min(v.cssHeight, Math.max(box[3] ?? 0, cy + reach));
+        // The layer's owner draws the ring (the list's circle) under the layer's marks; `box`
+        // stays the marks' own (markLayer.ts: the ring is not pixels of the layer).
         circle = true;
         circleHeld.fill(Number.NaN); // the base has none
       }

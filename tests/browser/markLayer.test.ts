@@ -52,8 +52,28 @@ function countDraws(gl: WebGL2RenderingContext): { readonly n: number } {
 
 const layerCanvas = (): HTMLCanvasElement | null => document.querySelector<HTMLCanvasElement>('canvas.stage__marks');
 
-/** The GL canvas, with the layer (when shown) drawn over it where it sits on the page: RGBA, rows top-down. */
-function composite(a: App): Uint8ClampedArray {
+const ringSvg = (): SVGSVGElement | null => document.querySelector<SVGSVGElement>('svg.stage__ring');
+const ringShown = (): boolean => {
+  const svg = ringSvg();
+  return svg !== null && svg.style.display !== 'none';
+};
+
+/** The ring's SVG as an image (it is drawn by the browser, not into a canvas). */
+async function ringImage(svg: SVGSVGElement): Promise<HTMLImageElement> {
+  const copy = svg.cloneNode(true) as SVGSVGElement;
+  copy.setAttribute('xmlns', 'http://www.w3.org/2000/svg');
+  copy.removeAttribute('style');
+  const img = new Image();
+  img.src = `data:image/svg+xml;charset=utf-8,${encodeURIComponent(new XMLSerializer().serializeToString(copy))}`;
+  await img.decode();
+  return img;
+}
+
+/**
+ * The GL canvas, with the ring and the layer (when shown) drawn over it where they sit on the
+ * page, in that order: RGBA, rows top-down.
+ */
+async function composite(a: App): Promise<Uint8ClampedArray> {
   const gl = a.gl;
   if (!gl) throw new Error('no WebGL2');
   const canvas = gl.canvas as HTMLCanvasElement;
@@ -63,6 +83,12 @@ function composite(a: App): Uint8ClampedArray {
   const ctx = out.getContext('2d');
   if (!ctx) throw new Error('no 2D context');
   ctx.drawImage(canvas, 0, 0);
+  const svg = ringSvg();
+  if (svg && ringShown()) {
+    const c = canvas.getBoundingClientRect();
+    const dpr = canvas.width / c.width;
+    ctx.drawImage(await ringImage(svg), 0, 0, svg.width.baseVal.value * dpr, svg.height.baseVal.value * dpr);
+  }
   const layer = layerCanvas();
   if (layer && !layer.hidden) {
     const c = canvas.getBoundingClientRect();
@@ -136,11 +162,11 @@ describe('the moving marks’ layer', () => {
     const a = app;
     scrub(a, 0.35, 8, { n: 0 });
     expect(layerCanvas()?.hidden).toBe(false);
-    const layered = composite(a);
+    const layered = await composite(a);
     // Once t rests the canvas is drawn whole again and holds every mark itself.
     await new Promise((r) => setTimeout(r, SETTLE_MS + 50));
     await until(() => layerCanvas()?.hidden === true, 5000, 'the layer to settle');
-    const whole = composite(a);
+    const whole = await composite(a);
     // The layer's marks are the Canvas 2D painter's (render/canvas2d/marks.ts), so their
     // anti-aliased edges differ from marks.frag's by up to ~70 levels (as the renderers' own
     // agreement tests allow), and where the canvas's CSS size is fractional (its backing store
@@ -171,10 +197,34 @@ describe('the moving marks’ layer', () => {
     const per = scrub(a, 0.3, 12, draws);
     expect(per.slice(3), `draw calls per frame: ${per.join(', ')}`).toEqual(new Array(per.length - 3).fill(0));
     expect(layerCanvas()?.hidden).toBe(false);
-    const layered = composite(a);
+    expect(ringShown(), 'the ring over the canvas').toBe(true);
+    // The layer canvas holds the marks, not the ring (markLayer.ts): points of the ring on the
+    // canvas lie outside it (a layer that held the ring covered the ring's box whole).
+    const layer = layerCanvas();
+    const ring = ringSvg()?.querySelector('circle');
+    const v = a.view;
+    const [cx, cy, r] = [ring?.cx.baseVal.value ?? 0, ring?.cy.baseVal.value ?? 0, ring?.r.baseVal.value ?? 0];
+    const c = a.canvas.getBoundingClientRect();
+    const l = layer?.getBoundingClientRect();
+    let onCanvas = 0;
+    let outside = 0;
+    for (let k = 0; k < 256; k++) {
+      const x = cx + r * Math.cos((k / 256) * 2 * Math.PI);
+      const y = cy + r * Math.sin((k / 256) * 2 * Math.PI);
+      if (x < 0 || y < 0 || x > v.cssWidth || y > v.cssHeight) continue;
+      onCanvas++;
+      const px = c.left + x;
+      const py = c.top + y;
+      if (!l || px < l.left || px > l.right || py < l.top || py > l.bottom) outside++;
+    }
+    console.info(`ring: ${onCanvas} of 256 points on the canvas, ${outside} outside the layer`);
+    expect(onCanvas).toBeGreaterThan(8);
+    expect(outside, 'ring points on the canvas outside the layer canvas').toBeGreaterThan(onCanvas / 4);
+    const layered = await composite(a);
     await new Promise((r) => setTimeout(r, SETTLE_MS + 50));
     await until(() => layerCanvas()?.hidden === true, 5000, 'the layer to settle');
-    const whole = composite(a);
+    expect(ringShown(), 'the ring goes with the layer').toBe(false);
+    const whole = await composite(a);
     // The ring is the Canvas 2D painter's in the layer and shape.frag's on the canvas: they agree
     // up to anti-aliasing along its edges (overlays.test.ts); a ring missing or drawn twice, or a
     // mark under it, differs along its whole length by far more.

@@ -1,6 +1,6 @@
 /**
- * The moving marks' layer in Canvas 2D (render/markSplit.ts): some marks of a display list (and
- * the osculating circle when it moves with t), in their paint order, drawn by the Canvas 2D renderer's own mark painter (marks.ts) into a small
+ * The moving marks' layer in Canvas 2D (render/markSplit.ts): some marks of a display list, in
+ * their paint order, drawn by the Canvas 2D renderer's own mark painter (marks.ts) into a small
  * canvas whose top left corner is the big canvas's device pixel (`ox`, `oy`). Both renderers so
  * draw the same marks from the same display list.
  *
@@ -11,7 +11,6 @@ import type { View } from '../../math/space';
 import type { DisplayList } from '../../model/display/display';
 import { MARK_FLOATS } from '../../model/display/displayMarks';
 import { drawMarks } from './marks';
-import { drawCircle } from './overlays';
 
 /** A painter of picked marks into one 2D context. */
 export function createMovingMarksPainter(ctx: CanvasRenderingContext2D) {
@@ -24,8 +23,7 @@ export function createMovingMarksPainter(ctx: CanvasRenderingContext2D) {
   const y = (wy: number) => (view ? (view.cssHeight / 2 - (wy - view.centerY) * view.cssPerUnit) * view.dpr - oy : 0);
   /**
    * Clear the layer and draw marks `indices[0 … count)` of `list` in `v`, the layer's corner at
-   * device px (`left`, `top`); first the list's osculating circle when `circle` (it is under the
-   * marks in the list's paint order).
+   * device px (`left`, `top`).
    */
   return function paint(
     list: DisplayList,
@@ -34,7 +32,6 @@ export function createMovingMarksPainter(ctx: CanvasRenderingContext2D) {
     v: View,
     left: number,
     top: number,
-    circle = false,
   ): void {
     if (picked.length < count * MARK_FLOATS) picked = new Float64Array(count * MARK_FLOATS);
     for (let j = 0; j < count; j++) {
@@ -48,7 +45,6 @@ export function createMovingMarksPainter(ctx: CanvasRenderingContext2D) {
     ctx.globalAlpha = 1;
     ctx.globalCompositeOperation = 'source-over';
     ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-    if (circle) drawCircle(ctx, list.overlays.osc, x, y, v.cssPerUnit * v.dpr, v.dpr);
     drawMarks(ctx, picked, count, x, y, v.dpr);
   };
 }

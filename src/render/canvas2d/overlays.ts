@@ -46,8 +46,8 @@ export function createOverlayDrawer(ctx: CanvasRenderingContext2D): OverlayDrawe
   }
 }
 
-/** The osculating circle and the disc at its centre (also the moving marks' layer's, movingMarks.ts). */
-export function drawCircle(
+/** The osculating circle and the disc at its centre. */
+function drawCircle(
   ctx: CanvasRenderingContext2D,
   circle: DisplayCircle,
   x: ToPx,

@@ -5,15 +5,25 @@
  * painter. While it shows, the WebGL canvas holds the rest of the picture and is not drawn into,
  * so software compositing does not read the whole canvas back each frame.
  *
+ * The osculating circle, when it moves with t (markSplit's `circle`), is an SVG ring between the
+ * WebGL canvas and the layer, not pixels of the layer: a ring of radius 1/|κ| spans most of the
+ * canvas near an inflection, and a layer canvas that large is cleared, redrawn and copied for the
+ * compositor whole every frame (~1.3 ms of the main thread at 1920×1080). An SVG circle is three
+ * numbers; the browser rasterises it off the main thread. The marks its ring reaches are in the
+ * layer (markSplit), so they are painted over it, as in the list's paint order.
+ *
  * Once the marks stop moving for SETTLE_MS the next frame draws the list whole into the WebGL
- * canvas again and the layer goes, so the canvas on its own is the whole picture (Save PNG reads
- * it; `whole` in stage.ts does the same at once). One timer per pause, not one per frame.
+ * canvas again and the layer and the ring go, so the canvas on its own is the whole picture (Save
+ * PNG reads it; `whole` in stage.ts does the same at once). One timer per pause, not one per frame.
  *
  * Allocation convention: the layer canvas grows to the largest box seen (in 64 px steps), then
- * is reused; a frame allocates only the transform's text when the box moved.
+ * is reused; a frame allocates only the transform's text when the box moved (the ring's numbers
+ * are set through the SVG DOM's lengths, no text).
  */
-import type { View } from '../../math/space';
+import { type View, worldToCssInto } from '../../math/space';
 import type { DisplayList } from '../../model/display/display';
+import type { DisplayCircle } from '../../model/display/overlays';
+import { cssColor } from '../../render/canvas2d/marks';
 import { createMovingMarksPainter } from '../../render/canvas2d/movingMarks';
 import { createMarkSplit } from '../../render/markSplit';
 import { setHidden } from '../kit/dom';
@@ -37,6 +47,8 @@ export interface MarkLayer {
   hide(): void;
   /** The layer canvas (null until first used); tests read its pixels. */
   readonly element: HTMLCanvasElement | null;
+  /** The osculating circle's ring under it (null until first used); tests draw it. */
+  readonly ring: SVGSVGElement | null;
   dispose(): void;
 }
 
@@ -83,8 +95,72 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
     return el;
   };
 
+  // The ring: an SVG over the WebGL canvas's CSS box, under the layer (see the top).
+  const SVG_NS = 'http://www.w3.org/2000/svg';
+  let ring: { svg: SVGSVGElement; line: SVGCircleElement; dot: SVGCircleElement } | null = null;
+  let ringColor = '';
+  let ringW = Number.NaN;
+  let ringH = Number.NaN;
+  const at: [number, number] = [0, 0];
+  const createRing = () => {
+    const doc = canvas.ownerDocument;
+    const svg = doc.createElementNS(SVG_NS, 'svg');
+    svg.setAttribute('aria-hidden', 'true');
+    svg.setAttribute('class', 'stage__ring');
+    const s = svg.style;
+    s.position = 'absolute';
+    s.left = '0';
+    s.top = '0';
+    s.pointerEvents = 'none';
+    s.overflow = 'hidden';
+    const line = doc.createElementNS(SVG_NS, 'circle');
+    line.setAttribute('fill', 'none');
+    const dot = doc.createElementNS(SVG_NS, 'circle');
+    dot.setAttribute('stroke', 'none');
+    svg.append(line, dot);
+    canvas.after(svg);
+    return { svg, line, dot };
+  };
+  /** Show `o` (the list's circle, on) as the ring, in `view`'s CSS px. */
+  const showRing = (o: DisplayCircle, view: View) => {
+    ring ??= createRing();
+    const { svg, line, dot } = ring;
+    // (as attributes: the outer svg's lengths start as percentages, which `value` would keep)
+    if (ringW !== view.cssWidth || ringH !== view.cssHeight) {
+      ringW = view.cssWidth;
+      ringH = view.cssHeight;
+      svg.setAttribute('width', String(ringW));
+      svg.setAttribute('height', String(ringH));
+    }
+    const color = cssColor(o.color[0], o.color[1], o.color[2], o.color[3]);
+    if (color !== ringColor) {
+      ringColor = color;
+      line.setAttribute('stroke', color);
+      dot.setAttribute('fill', color);
+    }
+    worldToCssInto(view, o.cx, o.cy, at);
+    const set = (c: SVGCircleElement, r: number) => {
+      if (c.cx.baseVal.value !== at[0]) c.cx.baseVal.value = at[0];
+      if (c.cy.baseVal.value !== at[1]) c.cy.baseVal.value = at[1];
+      if (c.r.baseVal.value !== r) c.r.baseVal.value = r;
+    };
+    set(line, o.r * view.cssPerUnit);
+    set(dot, o.dotCss);
+    if (line.style.strokeWidth !== `${o.widthCss}px`) line.style.strokeWidth = `${o.widthCss}px`;
+    setHiddenSvg(svg, false);
+  };
+  // (no stylesheet needed, as for the layer: an SVG element has no `hidden` property)
+  const setHiddenSvg = (svg: SVGSVGElement, hidden: boolean) => {
+    const display = hidden ? 'none' : '';
+    if (svg.style.display !== display) svg.style.display = display;
+  };
+  const hideRing = () => {
+    if (ring) setHiddenSvg(ring.svg, true);
+  };
+
   const hide = () => {
     if (layer) setHidden(layer, true);
+    hideRing();
   };
 
   return {
@@ -110,8 +186,10 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
         invalidate();
         return;
       }
+      if (split.circle) showRing(list.overlays.osc, view);
+      else hideRing();
       if (x1 <= x0 || y1 <= y0) {
-        hide(); // every moving mark is off the canvas
+        setHidden(layer, true); // every moving mark is off the canvas
         return;
       }
       const w = x1 - x0;
@@ -129,7 +207,7 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
         top = y0;
         layer.style.transform = `translate(${x0 / dpr}px, ${y0 / dpr}px)`;
       }
-      paint(list, split.moving, split.count, view, x0, y0, split.circle);
+      paint(list, split.moving, split.count, view, x0, y0);
       setHidden(layer, false);
     },
     get on() {
@@ -145,11 +223,16 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
     get element() {
       return layer;
     },
+    get ring() {
+      return ring?.svg ?? null;
+    },
     dispose() {
       clearTimeout(timer);
       timer = 0;
       layer?.remove();
       layer = null;
+      ring?.svg.remove();
+      ring = null;
       paint = null;
     },
   };

@@ -78,13 +78,26 @@ describe('the moving marks’ split', () => {
     expect(split.circle).toBe(true);
     expect(base.overlays.osc.on, 'the base has no circle').toBe(false);
     expect(base.overlays.comb, 'the rest of the overlays are the list’s').toBe(list.overlays.comb);
-    // the layer's box holds the circle (cut to the canvas)
+    // The box is the layer's marks' (their owner draws the ring apart, ui/canvas/markLayer.ts):
+    // p(t) is in it, and it is smaller than the ring's box on the canvas.
     const [cx, cy] = worldToCss(view, [list.overlays.osc.cx, list.overlays.osc.cy]);
     const r = list.overlays.osc.r * view.cssPerUnit;
-    expect(split.box[0]).toBeLessThanOrEqual(Math.max(0, cx - r));
-    expect(split.box[2]).toBeGreaterThanOrEqual(Math.min(view.cssWidth, cx + r));
-    expect(split.box[1]).toBeLessThanOrEqual(Math.max(0, cy - r));
-    expect(split.box[3]).toBeGreaterThanOrEqual(Math.min(view.cssHeight, cy + r));
+    const [px, py] = worldToCss(view, [
+      list.marks[(list.markCount - 2) * MARK_FLOATS + MARK_FIELD.ax] ?? 0,
+      list.marks[(list.markCount - 2) * MARK_FLOATS + MARK_FIELD.ay] ?? 0,
+    ]);
+    expect(split.box[0]).toBeLessThan(px);
+    expect(split.box[2]).toBeGreaterThan(px);
+    expect(split.box[1]).toBeLessThan(py);
+    expect(split.box[3]).toBeGreaterThan(py);
+    const area = (x0: number, y0: number, x1: number, y1: number) => Math.max(0, x1 - x0) * Math.max(0, y1 - y0);
+    const ringBox = area(
+      Math.max(0, cx - r),
+      Math.max(0, cy - r),
+      Math.min(view.cssWidth, cx + r),
+      Math.min(view.cssHeight, cy + r),
+    );
+    expect(area(split.box[0] ?? 0, split.box[1] ?? 0, split.box[2] ?? 0, split.box[3] ?? 0)).toBeLessThan(ringBox);
     // Over a sweep of t: every mark the canvas keeps is clear of the ring and its centre disc
     // (its capsule, CSS px), and some frames take a mark the ring reaches into the layer.
     let joined = 0;
