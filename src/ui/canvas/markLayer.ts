@@ -90,7 +90,7 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
     s.transformOrigin = '0 0';
     el.width = 0;
     el.height = 0;
-    canvas.after(el);
+    (ring?.svg ?? canvas).after(el); // over the ring, if it came first
     paint = createMovingMarksPainter(ctx);
     return el;
   };
