@@ -6,6 +6,7 @@
 import '../ui/style.css';
 import { EARLY_LIMIT, earlyOverflowReply } from '../model/io/embedMessage';
 import { parseLink, wantsEmbed } from '../model/io/link';
+import { lessonTexTable } from '../ui/kit/lessonTexTable';
 import type { EmbedApi } from '../ui/session/embedApi';
 import { showEmbedView } from '../ui/session/embedView';
 import { openingState } from '../ui/session/session';
@@ -36,8 +37,13 @@ declare global {
  */
 const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
   afterFirstContentfulPaint(() => {
-    import('./compose')
-      .then(async ({ finishApp }) => {
+    // A page opened on a lesson step shows the lessons' typeset maths in its first frame: that
+    // table's chunk (lessonTexTable.ts) comes with the rest of the app, and the app waits for both.
+    // Explore fetches it later, at idle (lecturePanel.ts). A table that fails to load is left to
+    // the panels (texPanel.ts: KaTeX typesets the step instead).
+    const lessons = boot.store.state.step > 0 ? lessonTexTable.load().catch(() => null) : null;
+    Promise.all([import('./compose'), lessons])
+      .then(async ([{ finishApp }]) => {
         // Shown before the panels are built: building them measures them (the maths' fit, the
         // plots' style), and a measure inside `content-visibility: hidden` (style.css, .booting)
         // renders the hidden subtree anyway, with a console warning for each. The first frame,

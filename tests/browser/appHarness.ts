@@ -2,12 +2,14 @@
 import indexHtml from '../../index.html?raw';
 import '../../src/ui/style.css';
 import { type App, type AppBoot, type AppOptions, bootApp, findElements, finishApp } from '../../src/app/compose';
+import { lessonTexTable } from '../../src/ui/kit/lessonTexTable';
 import { loadPanelChunks } from '../../src/ui/panels/panelChunks';
 
-// The panels loaded when first shown (panelChunks.ts) are here before any app mounts, so a test
-// that shows one and reads it in the same frame sees it built, as on a page where it has loaded.
-// tests/e2e/panelChunks.e2e.test.ts covers the loading itself, on the production build.
-await loadPanelChunks();
+// The panels loaded when first shown (panelChunks.ts) and the lessons' typeset maths
+// (lessonTexTable.ts) are here before any app mounts, so a test that shows one and reads it in the
+// same frame sees it built, as on a page where it has loaded. tests/e2e/panelChunks.e2e.test.ts
+// and tests/e2e/katexChunk.e2e.test.ts cover the loading itself, on the production build.
+await Promise.all([loadPanelChunks(), lessonTexTable.load()]);
 
 /** Replace the document body with index.html's body and start the app on it. */
 export function mountApp(options: AppOptions = {}): App {

@@ -1,11 +1,13 @@
 /**
  * The maths typeset at build time (docs/performance.md, "Maths typeset at build time") in real
- * Chromium: the first page and the Hermite lesson typeset from the table without asking for
- * KaTeX's chunk; the table's markup builds the very DOM `katex.render` builds; maths outside it
- * shows its TeX as text until KaTeX has loaded and typeset it.
+ * Chromium: the first page and the Hermite lesson typeset from the tables (Explore's, and the
+ * lessons', which the harness has loaded) without asking for KaTeX's chunk; the tables' markup
+ * builds the very DOM `katex.render` builds; maths outside them shows its TeX as text until KaTeX
+ * has loaded and typeset it.
  */
 
-import TEX_TABLE from 'virtual:tex-table';
+import EXPLORE_TABLE from 'virtual:tex-table';
+import LESSON_TABLE from 'virtual:tex-table-lessons';
 import katex from 'katex';
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../src/app/compose';
@@ -13,10 +15,13 @@ import { registeredChoice } from '../../src/model/bases/basisChoice';
 import { basisMatrixFormTex } from '../../src/model/bases/basisPanelTex';
 import { TEX_OPTIONS, texKey } from '../../src/model/core/texKey';
 import { lessonById } from '../../src/model/lessons/lecture';
-import { texCatalog } from '../../src/model/lessons/texCatalog';
+import { exploreCatalog, lessonCatalog, texCatalog } from '../../src/model/lessons/texCatalog';
 import { katexReady, katexRequested, tableTex } from '../../src/ui/kit/texPanel';
 import { mountApp } from './appHarness';
 import { frames } from './glHelpers';
+
+/** Both tables, as the page has them once the lessons' has arrived. */
+const TEX_TABLE: Readonly<Record<string, string>> = { ...EXPLORE_TABLE, ...LESSON_TABLE };
 
 let app: App | null = null;
 afterEach(() => {
@@ -62,10 +67,15 @@ function firstDifference(a: Node, b: Node): string | null {
 }
 
 describe('maths typeset at build time', () => {
-  it('the table holds the catalog, as the build made it', () => {
-    const catalog = texCatalog();
-    expect(Object.keys(TEX_TABLE).length).toBe(catalog.length);
-    for (const tex of catalog) expect(TEX_TABLE[texKey(tex)], tex.slice(0, 80)).toBeDefined();
+  it('the tables hold the catalog, as the build made it, each string in one of them', () => {
+    for (const [table, catalog] of [
+      [EXPLORE_TABLE, exploreCatalog()],
+      [LESSON_TABLE, lessonCatalog()],
+    ] as const) {
+      expect(Object.keys(table).length).toBe(catalog.length);
+      for (const tex of catalog) expect(table[texKey(tex)], tex.slice(0, 80)).toBeDefined();
+    }
+    expect(Object.keys(TEX_TABLE).length).toBe(texCatalog().length);
   });
 
   it('is the DOM katex.render builds: same elements, classes, ids, text and styles', () => {

@@ -1,7 +1,8 @@
 /**
  * The TeX strings the build typesets in Node (scripts/texTable.ts), so the page needs no KaTeX for
  * them (docs/performance.md, "Maths typeset at build time"): everything Explore's Hermite
- * workspace and the lesson steps typeset (stepInTable), each layout of each. Anything else —
+ * workspace and the lesson steps typeset (stepInTable), each layout of each, in two tables:
+ * Explore's (exploreCatalog) and the lessons' (lessonCatalog). Anything else —
  * another basis's panels, a typed matrix, a cardinal s, a spline formula — is typeset in the browser by KaTeX,
  * loaded on demand. Other bases' panels are left out on purpose: 66 layouts, ~47 kB gzip, more
  * than half of KaTeX itself, for a workspace most sessions never open.
@@ -12,7 +13,7 @@ import { HERMITE_MATRIX } from '../../math/hermite';
 import { HERMITE_CHOICE } from '../bases/basisChoice';
 import { formsGridTex, formsTex } from '../bases/basisPanelTex';
 import { derivativeLinearTex, derivativeTex } from '../derivatives/derivativeTex';
-import { LAST_STEP, stepAt } from './lecture';
+import { LAST_STEP, stepAfter, stepAt } from './lecture';
 import { coefficientsTex, type LectureTex, lerpTex, matrixFormTex } from './lectureTex';
 import { lessonStepTex } from './lessonContent';
 
@@ -54,5 +55,29 @@ export function lessonTex(): string[] {
   return out;
 }
 
-/** The whole catalog, each TeX string once, in a stable order. */
-export const texCatalog = (): string[] => [...new Set([...exploreTex(), ...lessonTex()])];
+/**
+ * The step Explore leads to: "Start the lecture", the clicker's first press and de Casteljau's
+ * "step 1" button all go there, so its maths is in Explore's table and that first step never
+ * waits for the lessons' chunk.
+ */
+export const FIRST_STEP = stepAfter(0, 1);
+
+/**
+ * Explore's table, each string once: the opening page's maths and the first step's, in the page's
+ * first chunks.
+ */
+export const exploreCatalog = (): string[] => [...new Set([...exploreTex(), ...texLayouts(lessonStepTex(FIRST_STEP))])];
+
+/**
+ * The lessons' table, each string once: the steps' layouts Explore's table lacks. It is a chunk of
+ * its own (ui/kit/lessonTexTable.ts), fetched when a step is shown, when a page opens on one, or
+ * when the Export menu (Print all steps) opens; Explore, the opening page, never asks for it
+ * (docs/performance.md, "Maths typeset at build time").
+ */
+export function lessonCatalog(): string[] {
+  const explore = new Set(exploreCatalog());
+  return [...new Set(lessonTex())].filter((tex) => !explore.has(tex));
+}
+
+/** The whole catalog, each TeX string once, in a stable order: Explore's table, then the lessons'. */
+export const texCatalog = (): string[] => [...exploreCatalog(), ...lessonCatalog()];

@@ -1,12 +1,13 @@
 /**
  * KaTeX panels, typeset once; live numbers are patched into their slots (textContent only), so
  * nothing is re-typeset while dragging. Numbers use fixed decimals and U+2212; slot boxes have a
- * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter. The lessons' and Explore's maths
- * was typeset at build time (virtual:tex-table, docs/performance.md); KaTeX itself is loaded only
- * for TeX outside that table.
+ * minimum width (CSS .hl-n / .hl-t) so the layout does not jitter. Explore's and the lessons' maths
+ * was typeset at build time (docs/performance.md, "Maths typeset at build time"): Explore's table
+ * (virtual:tex-table) is here, the lessons' is a chunk (lessonTexTable.ts) that TeX missing from
+ * Explore's waits for; KaTeX itself is loaded only for TeX in neither table.
  */
 import 'katex/dist/katex.min.css';
-import TEX_TABLE from 'virtual:tex-table';
+import TEX_TABLE, { lessonKeys } from 'virtual:tex-table';
 import { basisAt, basisDerivativeAt, coefficientsInto, combine } from '../../math/hermite';
 import { vec2, vec4 } from '../../math/vec';
 import { formatNumber, MINUS } from '../../model/core/format';
@@ -15,6 +16,7 @@ import type { LectureTex, SlotValue } from '../../model/lessons/lectureTex';
 import type { AppState } from '../../model/state/intents';
 import { basisFor, type Scene, sceneSegment, sceneT } from '../../model/state/scene';
 import { patchText } from './dom';
+import { lessonTexTable } from './lessonTexTable';
 import { createMemo } from './memo';
 import { boxSlot } from './slotBox';
 import { bestLayout, FILL_GROW, fitSize, layoutFit, MAX_GROW, mathsWidth, type Room } from './texFit';
@@ -145,6 +147,7 @@ if (typeof window !== 'undefined') {
   });
   window.addEventListener('pageshow', () => {
     leaving = false;
+    if (lessonWaiting.size > 0) loadLessons();
     if (waiting.size > 0) loadKatex();
   });
 }
@@ -155,16 +158,64 @@ function afterKatex(f: () => void): void {
   loadKatex();
 }
 
-/** Run `f` every time KaTeX arrives (it never loads it: the app redraws once maths was typeset late). */
+// The lessons' table (lessonTexTable.ts): TeX it holds waits for it, so a lesson step shown before
+// it has arrived never loads KaTeX; other TeX missing from Explore's asks for KaTeX at once.
+const LESSON_KEYS = new Set(lessonKeys);
+let lessonsLoading: Promise<void> | null = null;
+let lessonsFailed = false;
+const lessonWaiting = new Set<() => void>();
+
+function loadLessons(): void {
+  lessonsLoading ??= lessonTexTable.load().then(
+    () => lessonsArrived(),
+    (e: unknown) => {
+      // a fetch aborted on the way out is asked again if the page comes back (bfcache)
+      if (leaving) {
+        lessonsLoading = null;
+        return;
+      }
+      // Offline after an update, say: KaTeX typesets those steps instead (or its failure shows).
+      console.warn("Hermite Lab: the lessons' typeset maths failed to load; KaTeX typesets it instead", e);
+      lessonsFailed = true;
+      lessonsArrived();
+    },
+  );
+}
+
+function lessonsArrived(): void {
+  const fs = [...lessonWaiting];
+  lessonWaiting.clear();
+  for (const f of fs) f();
+  for (const f of listeners) f();
+}
+
+/**
+ * Run `f` once `tex`, which could not be typeset yet, can be: when the lessons' table has arrived
+ * if it holds `tex`, else when KaTeX has.
+ */
+function afterMaths(tex: string, f: () => void): void {
+  if (lessonTexTable.value === null && !lessonsFailed && LESSON_KEYS.has(texKey(tex))) {
+    lessonWaiting.add(f);
+    loadLessons();
+  } else afterKatex(f);
+}
+
+/**
+ * Run `f` every time maths that panels waited for arrives: the lessons' table or KaTeX (it never
+ * loads either: the app redraws once maths was typeset late).
+ */
 export const onKatexLoaded = (f: () => void): void => {
   listeners.add(f);
 };
 
 /**
- * Resolves once no maths waits for KaTeX: at once when every panel was typeset from the build's
- * table, else once KaTeX has loaded (and every panel waiting for it has typeset).
+ * Resolves once no maths waits for the lessons' table or KaTeX: at once when every panel was
+ * typeset from a table here, else once what they wait for has loaded (and they have typeset).
  */
-export const katexReady = (): Promise<void> => katexLoading ?? Promise.resolve();
+export const katexReady = async (): Promise<void> => {
+  await lessonsLoading;
+  await katexLoading;
+};
 
 /** Whether KaTeX's chunk has been asked for (tests: the lecture never needs it). */
 export const katexRequested = (): boolean => katexLoading !== null;
@@ -174,14 +225,15 @@ export const katexRequested = (): boolean => katexLoading !== null;
 const parsedTable = new Map<string, HTMLTemplateElement>();
 
 /**
- * A fresh copy of the build's typesetting of `tex` for `doc` (null when the table lacks it). The
- * markup is KaTeX's own for the app's own TeX, made at build time: no user data is in it.
+ * A fresh copy of the build's typesetting of `tex` for `doc` (null when neither Explore's table
+ * nor the lessons', if it has arrived, has it). The markup is KaTeX's own for the app's own TeX,
+ * made at build time: no user data is in it.
  */
 export function tableTex(doc: Document, tex: string): DocumentFragment | null {
   const key = texKey(tex);
   let template = parsedTable.get(key);
   if (template === undefined) {
-    const html = TEX_TABLE[key];
+    const html = TEX_TABLE[key] ?? lessonTexTable.value?.[key];
     if (html === undefined) return null;
     template = doc.createElement('template');
     template.innerHTML = html;
@@ -191,8 +243,9 @@ export function tableTex(doc: Document, tex: string): DocumentFragment | null {
 }
 
 /**
- * Put the typeset `tex` into `host`: the build's rendering when the table has it, else KaTeX's
- * (once it is loaded). False while KaTeX is still loading; the host is left as it was.
+ * Put the typeset `tex` into `host`: the build's rendering when a table has it, else KaTeX's
+ * (once it is loaded). False while the lessons' table or KaTeX is still loading; the host is left
+ * as it was.
  */
 function renderTex(host: HTMLElement, tex: string): boolean {
   const fromTable = tableTex(host.ownerDocument, tex);
@@ -217,13 +270,14 @@ function showSource(host: HTMLElement, tex: string): void {
 
 /**
  * Typeset `tex` into `host` now, with the panels' options, and fit it to the host's width (the
- * spline panel's formula, typeset once per rule or knot). False when it needs KaTeX, which is
- * still loading: the host shows the TeX as text meanwhile and `later` runs once KaTeX is here.
+ * spline panel's formula, typeset once per rule or knot). False when it needs the lessons' table
+ * or KaTeX, still loading: the host shows the TeX as text meanwhile and `later` runs once that is
+ * here (and may be told false again: the lessons' table lacked it, KaTeX is next).
  */
 export function typesetInto(host: HTMLElement, tex: string, later: () => void): boolean {
   if (!renderTex(host, tex)) {
     showSource(host, tex);
-    afterKatex(later);
+    afterMaths(tex, later);
     return false;
   }
   fitSize(host);
@@ -327,11 +381,12 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
 
   /**
    * Typeset layout `i` (both layouts hold the same slots) with the current numbers; false when
-   * that needs KaTeX, still loading (the host keeps what it showed).
+   * that needs the lessons' table or KaTeX, still loading (the host keeps what it showed).
    */
   const typesetLayout = (i: number): boolean => {
-    if (!renderTex(host, layouts[i] ?? content.tex)) {
-      afterKatex(refitSoon);
+    const tex = layouts[i] ?? content.tex;
+    if (!renderTex(host, tex)) {
+      afterMaths(tex, refitSoon);
       return false;
     }
     shown = i;
@@ -392,13 +447,17 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     // panel made in a frame.)
     return true;
   };
+  // Until the lessons' table (and, for TeX outside it, KaTeX) is here: its TeX as text.
+  const typesetLater = () => {
+    if (!typeset()) afterMaths(content.tex, typesetLater);
+  };
   if (!typeset()) {
     showSource(host, content.tex);
     failures.add(() => {
       host.textContent =
         'The typeset maths could not be loaded; the live numbers are in the readouts and the Geometry table.';
     });
-    afterKatex(typeset);
+    afterMaths(content.tex, typesetLater);
   }
   return {
     element: host,

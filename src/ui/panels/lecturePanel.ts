@@ -10,6 +10,7 @@ import { stepWorkspace } from '../../model/lessons/workspaces';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
 import { byId, patchText, setHidden } from '../kit/dom';
+import { prefetchLessonTex } from '../kit/lessonTexTable';
 import { createMemo } from '../kit/memo';
 import type { Notice } from '../kit/notice';
 import { createSpeechPanel, type SpeechPanel } from '../kit/speechPanel';
@@ -67,6 +68,11 @@ export function createLecturePanel(
   prev.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, -1) }));
   next.addEventListener('click', () => store.dispatch({ type: 'setStep', step: stepAfter(store.state.step, 1) }));
   explore.addEventListener('click', () => store.dispatch({ type: 'setStep', step: 0 }));
+  // The lessons' typeset maths (a chunk, lessonTexTable.ts) is fetched once a step shows (below);
+  // on Explore already when the pointer or focus reaches "Start the lecture": its first step's
+  // maths is in Explore's table, the steps after it are not.
+  next.addEventListener('pointerenter', prefetchLessonTex, { once: true });
+  next.addEventListener('focus', prefetchLessonTex, { once: true });
   // For a lecturer after a rehearsal: one intent, so one undo step (session.ts records it).
   reset.addEventListener('click', () => store.dispatch({ type: 'resetLesson' }));
 
@@ -158,6 +164,8 @@ export function createLecturePanel(
         explore.hidden = n === 0;
         reset.hidden = n === 0;
         paramsHost.hidden = step.ruleControl !== true;
+        // the steps after this one need the lessons' maths (the first step's is Explore's)
+        if (n > 0) prefetchLessonTex();
         build(n);
         const tex = typeset.get(n)?.element;
         if (tex && !tex.isConnected) host.appendChild(tex);

@@ -15,6 +15,7 @@ import { lessonStepTex } from '../../model/lessons/lessonContent';
 import type { AppState } from '../../model/state/intents';
 import { reduce, type Store } from '../../model/state/store';
 import { byId, h, importSvg } from '../kit/dom';
+import { lessonTexTable, prefetchLessonTex } from '../kit/lessonTexTable';
 import { createTexPanel, type TexPanel } from '../kit/texPanel';
 
 /** Bind printing: Ctrl+P / "Print step" print the current step, "Print all steps" every step of its lesson. */
@@ -75,9 +76,17 @@ export function attachPrint(doc: Document, store: Store, view: () => View): void
     fill([store.state.step]);
     window.print();
   });
+  // Every step's maths is typeset from the build's tables, the lessons' a chunk of its own
+  // (lessonTexTable.ts): opening the Export menu, where Print all steps is, asks for it, and a
+  // click before it has arrived prints once it has (or failed: KaTeX typesets the pages then).
+  byId(doc, 'export-button', HTMLButtonElement).addEventListener('click', prefetchLessonTex);
   byId(doc, 'print-all', HTMLButtonElement).addEventListener('click', () => {
     const lesson = lessonOf(store.state.step);
-    fill(Array.from({ length: lesson.last - lesson.first + 1 }, (_, i) => lesson.first + i));
-    window.print();
+    const print = () => {
+      fill(Array.from({ length: lesson.last - lesson.first + 1 }, (_, i) => lesson.first + i));
+      window.print();
+    };
+    if (lessonTexTable.value !== null) print();
+    else lessonTexTable.load().then(print, print);
   });
 }
