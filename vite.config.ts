@@ -40,8 +40,9 @@ export default defineConfig(({ mode }) => ({
     target: 'es2022',
     sourcemap: mode !== 'single',
     outDir: mode === 'single' ? 'dist-single' : 'dist',
-    // compose's chunk carries the build's typeset maths (~540 kB of KaTeX markup, ~17 kB gzip:
-    // docs/performance.md); the default 500 kB warning would fire on every build
+    // compose's chunk carries Explore's typeset maths (~283 kB of KaTeX markup, ~8 kB gzip) and the
+    // lessons' chunk the rest (~352 kB, docs/performance.md): compose is ~460 kB, close to the
+    // default 500 kB warning
     chunkSizeWarningLimit: 800,
     // The lazy chunks (compose, panels) list the entry chunk and its CSS among their dependencies;
     // the page has loaded both already (the entry by its <script>, which Vite's preload helper does
