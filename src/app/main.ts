@@ -39,8 +39,8 @@ const start = (boot: AppBoot, ready: (app: App) => Promise<void> | void) => {
   afterFirstContentfulPaint(() => {
     // A page opened on a lesson step shows the lessons' typeset maths in its first frame: that
     // table's chunk (lessonTexTable.ts) comes with the rest of the app, and the app waits for both.
-    // Explore fetches it later, at idle (lecturePanel.ts). A table that fails to load is left to
-    // the panels (texPanel.ts: KaTeX typesets the step instead).
+    // Explore does not fetch it until a step is on its way (lessonTexTable.ts). A table that fails
+    // to load is left to the panels (texPanel.ts: KaTeX typesets the step instead).
     const lessons = boot.store.state.step > 0 ? lessonTexTable.load().catch(() => null) : null;
     Promise.all([import('./compose'), lessons])
       .then(async ([{ finishApp }]) => {
