@@ -106,8 +106,10 @@ export const handleOnPage = (page: Page, id: 'p0' | 'p1' | 'dp0' | 'dp1') =>
 export async function openWorkspace(page: Page, id: WorkspaceId): Promise<void> {
   await page.click(`#tab-${id}`);
   await page.waitForFunction((w) => document.getElementById('workspace')?.dataset.workspace === w, id);
-  // and its panels are built (a workspace whose code is a chunk of its own: ui/panels/panelChunks.ts)
-  await page.waitForFunction(() => document.querySelector('.panel__loading') === null, null, { timeout: 20_000 });
+  // and its panels are built (a workspace whose code is a chunk of its own: ui/panels/panelChunks.ts;
+  // the Bases workspace loads KaTeX too and typesets its forms, which took over 20 s once on the
+  // 2 cores shared with other jobs)
+  await page.waitForFunction(() => document.querySelector('.panel__loading') === null, null, { timeout: 45_000 });
 }
 
 /** Choose preset `id` from the Presets menu button, as a user does: open it, click the item. */
