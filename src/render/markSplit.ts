@@ -185,8 +185,8 @@ export function createMarkSplit(): MarkSplit {
     num(bbox.y1);
     num(bbox.widthCss);
     ref(osc.color);
-    num(osc.on ? 1 : 0);
-    // (its centre and radius move with t: split() follows them, as it does the marks)
+    // (its centre and radius move with t, and near an inflection it goes and comes back, hidden
+    // where κ ≈ 0: split() follows all three, as it does the marks)
     num(osc.widthCss);
     num(osc.dotCss);
     return same;
@@ -236,9 +236,11 @@ export function createMarkSplit(): MarkSplit {
     circleHeld[1] = o.on ? o.cy : Number.NaN;
     circleHeld[2] = o.on ? o.r : Number.NaN;
   };
+  /** Does the circle differ from the canvas's: moved, shown, or gone where the canvas has one? */
   const circleMoved = (list: DisplayList): boolean => {
     const o = list.overlays.osc;
-    return o.on && (o.cx !== circleHeld[0] || o.cy !== circleHeld[1] || o.r !== circleHeld[2]);
+    if (!o.on) return !Number.isNaN(circleHeld[0]);
+    return o.cx !== circleHeld[0] || o.cy !== circleHeld[1] || o.r !== circleHeld[2];
   };
 
   const grow = (list: DisplayList) => {
@@ -272,6 +274,7 @@ export function createMarkSplit(): MarkSplit {
    */
   function circleJoins(list: DisplayList, n: number): number {
     const o = list.overlays.osc;
+    if (!o.on) return 0; // hidden (κ ≈ 0): no ring to be over
     const cx = toX(o.cx);
     const cy = toY(o.cy);
     const r = o.r * (view?.cssPerUnit ?? 0);

@@ -138,6 +138,20 @@ function scrub(a: App, from: number, frames: number, draws: { readonly n: number
   return per;
 }
 
+/** As scrub, from `from` by `step`: per frame, the draw calls and whether the ring shows. */
+function scrubRing(a: App, from: number, step: number, frames: number, draws: { readonly n: number }) {
+  const per: number[] = [];
+  const ring: boolean[] = [];
+  for (let i = 0; i < frames; i++) {
+    const before = draws.n;
+    a.store.dispatch({ type: 'setU', u: from + step * i });
+    a.drawNow();
+    per.push(draws.n - before);
+    ring.push(ringShown());
+  }
+  return { per, ring };
+}
+
 describe('the moving marks’ layer', () => {
   it('a t-scrub draws into the WebGL canvas only while it starts; the layer moves p(t)', async () => {
     app = await mountGl();
@@ -232,5 +246,19 @@ describe('the moving marks’ layer', () => {
     console.info(`circle in the layer: ${edges} pixels off at all, ${far} by more than 100 levels`);
     expect(far, 'pixels off by more than 100 levels').toBeLessThan(40);
     expect(edges, 'pixels off at all: the edges of the ring and the ~35 moving marks').toBeLessThan(6000);
+  });
+  it('across an inflection, where the circle is hidden (κ ≈ 0) and comes back, the canvas is not drawn either', async () => {
+    app = await mountGl();
+    const a = app;
+    const gl = a.gl;
+    if (!gl) throw new Error('no WebGL2');
+    a.store.dispatch({ type: 'overlays', change: { osc: true } });
+    a.drawNow();
+    const draws = countDraws(gl);
+    // the lecture's curve has its inflection at t ≈ 0.519
+    const { per, ring } = scrubRing(a, 0.44, 0.004, 40, draws);
+    expect(ring.slice(3).includes(false), `the ring hides near the inflection: ${ring.join(' ')}`).toBe(true);
+    expect(ring.at(-1), 'and is back after it').toBe(true);
+    expect(per.slice(3), `draw calls per frame: ${per.join(', ')}`).toEqual(new Array(per.length - 3).fill(0));
   });
 });

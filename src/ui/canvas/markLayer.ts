@@ -186,7 +186,8 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
         invalidate();
         return;
       }
-      if (split.circle) showRing(list.overlays.osc, view);
+      // (the layer keeps the circle while it is hidden near an inflection, κ ≈ 0: no ring then)
+      if (split.circle && list.overlays.osc.on) showRing(list.overlays.osc, view);
       else hideRing();
       if (x1 <= x0 || y1 <= y0) {
         setHidden(layer, true); // every moving mark is off the canvas
