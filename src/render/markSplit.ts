@@ -10,16 +10,18 @@
  * The picture stays that of the list drawn whole, in its paint order: a mark the canvas keeps
  * that comes later in the list than a layer mark and reaches it (p1's disc, once p′(t) runs into
  * it near t = 1) joins the layer, so it is still drawn over it. A layer of more than
- * MAX_LAYER_MARKS marks or over a quarter of the canvas draws whole instead. A split starts on the
- * second consecutive frame that moves only marks, so a single change of t still draws whole.
+ * MAX_LAYER_MARKS marks draws whole instead; a large box does not: a layer canvas over most of the
+ * canvas still costs far less than the WebGL canvas drawn and read back (de Casteljau's
+ * construction alone, 832×448 device px: 5.3 instead of 9.9 ms of main thread a t update,
+ * docs/performance.md). A split starts on the second consecutive frame that moves only marks, so a
+ * single change of t still draws whole.
  *
  * The osculating circle moves with t too: while it is on and only it and marks move, the layer
  * holds it (drawn under the layer's marks, by the layer's owner: ui/canvas/markLayer.ts draws it
  * as an SVG ring, outside `box`) and the base has it off, and every mark the canvas keeps that its
  * ring or centre disc reaches joins the layer (the marks come after the overlays in the paint
- * order). With the circle the quarter does not hold: the canvas drawn whole for it (the comb, the
- * grid, the curve, read back) cost a t-scrub with every capability on ~11 ms of SwiftShader a
- * frame (docs/performance.md).
+ * order). Drawn whole instead, the canvas (the comb, the grid, the curve, read back) cost a
+ * t-scrub with every capability on ~11 ms of SwiftShader a frame (docs/performance.md).
  *
  * A refused split is not tried again on the next frames: Play along a 1 000-knot spline moves
  * p(u) through hundreds of knot marks, so every try refused, and each try measured all 3 000
@@ -40,12 +42,10 @@ import { createMarkShape, markShapeAt } from '../model/display/shapes';
 /** CSS px added around a mark's box: the anti-aliased fringe and rounding. */
 const BOX_PAD_CSS = 1.5;
 /**
- * The most marks the layer takes, and the largest share of the canvas it covers (else: draw
- * whole). De Casteljau's construction moves 33 marks with t (its levels' lines, dashes and
- * points), p(t) and p′(t) two more.
+ * The most marks the layer takes (else: draw whole). De Casteljau's construction moves 33 marks
+ * with t (its levels' lines, dashes and points), p(t) and p′(t) two more.
  */
 const MAX_LAYER_MARKS = 64;
-const MAX_LAYER_SHARE = 0.25;
 /** Frames a refused split waits before it is tried again, and the most that doubles to. */
 const RETRY_FRAMES = 2;
 const MAX_RETRY_FRAMES = 64;
@@ -96,7 +96,7 @@ export function createMarkSplit(): MarkSplit {
   let on = false;
   let streak = 0; // consecutive frames that moved only marks
   let heldCount = -1; // marks the canvas holds (−1: unknown, draw whole)
-  let refused = 0; // refusals in a row (too many marks, too large a box)
+  let refused = 0; // refusals in a row (too many marks)
   let wait = 0; // frames left before a refused split is tried again
   let tries = 0;
   // The circle as the canvas holds it (cx, cy, r; NaN: not on the canvas), whether the layer has
@@ -376,10 +376,8 @@ export function createMarkSplit(): MarkSplit {
         box[2] = Math.max(box[2] ?? 0, ax + r, bx + r);
         box[3] = Math.max(box[3] ?? 0, ay + r, by + r);
       }
-      // A layer of many marks, or over much of the canvas, is no cheaper than drawing whole.
-      const area = Math.max(0, (box[2] ?? 0) - (box[0] ?? 0)) * Math.max(0, (box[3] ?? 0) - (box[1] ?? 0));
-      // (with the circle, drawing whole would draw the canvas for the ring every frame: only the count holds it)
-      if (layered > MAX_LAYER_MARKS || (!withCircle && area > MAX_LAYER_SHARE * v.cssWidth * v.cssHeight)) {
+      // A layer of many marks is no cheaper than drawing whole (Play along 1 000 knots, above).
+      if (layered > MAX_LAYER_MARKS) {
         streak = 0;
         wait = Math.min(MAX_RETRY_FRAMES, RETRY_FRAMES * 2 ** refused);
         refused = Math.min(refused + 1, 16);

@@ -261,4 +261,19 @@ describe('the moving marks’ layer', () => {
     expect(ring.at(-1), 'and is back after it').toBe(true);
     expect(per.slice(3), `draw calls per frame: ${per.join(', ')}`).toEqual(new Array(per.length - 3).fill(0));
   });
+  it('de Casteljau’s construction alone, over much of the canvas, moves in the layer too: the canvas is not drawn', async () => {
+    app = await mountGl();
+    const a = app;
+    const gl = a.gl;
+    if (!gl) throw new Error('no WebGL2');
+    a.store.dispatch({ type: 'casteljau', on: true });
+    a.drawNow();
+    const draws = countDraws(gl);
+    const per = scrub(a, 0.3, 12, draws);
+    const layer = layerCanvas();
+    const c = a.canvas;
+    console.info(`construction's layer ${layer?.width}×${layer?.height} of the canvas's ${c.width}×${c.height}`);
+    expect(per.slice(3), `draw calls per frame: ${per.join(', ')}`).toEqual(new Array(per.length - 3).fill(0));
+    expect(layer?.hidden).toBe(false);
+  });
 });
