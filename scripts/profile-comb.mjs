@@ -75,8 +75,10 @@ try {
         if (prog && !labels.has(prog)) {
           const shaders = gl.getAttachedShaders(prog) ?? [];
           const src = shaders.map((s) => gl.getShaderSource(s) ?? '').join('\n');
-          const line = src.split('\n').find((l) => l.startsWith('//')) ?? '?';
-          labels.set(prog, line.slice(3, 60));
+          // (the build strips the app's shader comments but curve.vert's: name the rest by their uniforms)
+          const line = src.split('\n').find((l) => l.startsWith('//'));
+          const uniforms = [...src.matchAll(/uniform\s+\w+\s+(\w+)/g)].map((m) => m[1]).slice(0, 4);
+          labels.set(prog, line ? line.slice(3, 60) : `uniforms ${uniforms.join(' ')}`);
         }
         current = prog ? labels.get(prog) : 'none';
         useProgram(prog);
@@ -96,7 +98,14 @@ try {
           counts[key] = (counts[key] ?? 0) + (name.startsWith('draw') ? (args[2] ?? 0) : 1);
         };
       };
-      for (const name of ['drawArrays', 'drawArraysInstanced', 'drawElements', 'blitFramebuffer', 'clear'])
+      for (const name of [
+        'drawArrays',
+        'drawArraysInstanced',
+        'drawElements',
+        'drawElementsInstanced',
+        'blitFramebuffer',
+        'clear',
+      ])
         if (gl[name]) wrap(name);
       let readback = 0;
       for (let f = 0; f < frames; f++) {
