@@ -32,6 +32,19 @@ function katexRequests(page: Page): string[] {
 /** The lessons' table's chunk (src/ui/kit/lessonTexTable.ts). */
 const LESSONS_CHUNK = /\/_virtual_tex-table-lessons-[\w-]+\.js(?:\?|$)/;
 
+/** Hold the lessons' table's chunk back from `page` until the returned function is called. */
+async function holdLessons(page: Page): Promise<() => void> {
+  let release = () => {};
+  const released = new Promise<void>((r) => {
+    release = r;
+  });
+  await page.route(LESSONS_CHUNK, async (route) => {
+    await released;
+    await route.continue();
+  });
+  return release;
+}
+
 /** The URLs of the lessons' table's chunk the page requests from now on. */
 function lessonRequests(page: Page): string[] {
   const seen: string[] = [];
@@ -144,14 +157,7 @@ describe("KaTeX's chunk", () => {
       throw err;
     });
     // the lessons' table held back until released
-    let release = () => {};
-    const released = new Promise<void>((r) => {
-      release = r;
-    });
-    await page.route(LESSONS_CHUNK, async (route) => {
-      await released;
-      await route.continue();
-    });
+    const release = await holdLessons(page);
     await page.goto(e.url);
     await waitReady(page);
     await page.click('#step-next');
@@ -186,14 +192,7 @@ describe("KaTeX's chunk", () => {
     page.on('pageerror', (err) => {
       throw err;
     });
-    let release = () => {};
-    const released = new Promise<void>((r) => {
-      release = r;
-    });
-    await page.route(LESSONS_CHUNK, async (route) => {
-      await released;
-      await route.continue();
-    });
+    const release = await holdLessons(page);
     await page.goto(e.url);
     await waitReady(page);
     await page.evaluate(() => {

@@ -52,6 +52,18 @@ export interface MarkLayer {
   dispose(): void;
 }
 
+/**
+ * Inline, so the layer and the ring need no stylesheet: over the WebGL canvas's top left corner,
+ * never taking a pointer event. Returns `s`.
+ */
+function overCanvas(s: CSSStyleDeclaration): CSSStyleDeclaration {
+  s.position = 'absolute';
+  s.left = '0';
+  s.top = '0';
+  s.pointerEvents = 'none';
+  return s;
+}
+
 /** Create the layer for `canvas` (the WebGL one); `invalidate` asks for a frame. */
 export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => void): MarkLayer {
   const split = createMarkSplit();
@@ -80,14 +92,8 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
     if (!ctx) return null;
     el.setAttribute('aria-hidden', 'true');
     el.className = 'stage__marks';
-    // Inline, so the layer needs no stylesheet: over the WebGL canvas's top left corner, never
-    // taking a pointer event, moved by its transform only (no layout).
-    const s = el.style;
-    s.position = 'absolute';
-    s.left = '0';
-    s.top = '0';
-    s.pointerEvents = 'none';
-    s.transformOrigin = '0 0';
+    // moved by its transform only (no layout)
+    overCanvas(el.style).transformOrigin = '0 0';
     el.width = 0;
     el.height = 0;
     (ring?.svg ?? canvas).after(el); // over the ring, if it came first
@@ -107,12 +113,7 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
     const svg = doc.createElementNS(SVG_NS, 'svg');
     svg.setAttribute('aria-hidden', 'true');
     svg.setAttribute('class', 'stage__ring');
-    const s = svg.style;
-    s.position = 'absolute';
-    s.left = '0';
-    s.top = '0';
-    s.pointerEvents = 'none';
-    s.overflow = 'hidden';
+    overCanvas(svg.style).overflow = 'hidden';
     const line = doc.createElementNS(SVG_NS, 'circle');
     line.setAttribute('fill', 'none');
     const dot = doc.createElementNS(SVG_NS, 'circle');
