@@ -70,6 +70,10 @@ const watchSteps = (page: Page) =>
   });
 const flashes = (page: Page) => page.evaluate(() => (window as unknown as { texFlashes: string[] }).texFlashes);
 
+/** Until the lecture panel shows step `n` of the Hermite lesson (in the frame after the store has it). */
+const stepOnScreen = (page: Page, n: number, timeout = 60_000) =>
+  page.waitForFunction((k) => document.getElementById('step-indicator')?.textContent === `${k} / 8`, n, { timeout });
+
 /** The shown step's maths: typeset (KaTeX's classes), no TeX source left, no NaN. */
 const stepMaths = (page: Page) =>
   page.evaluate(() => {
@@ -106,7 +110,7 @@ describe("KaTeX's chunk", () => {
     await page.click('#step-next'); // "Start the lecture"
     for (let n = 1; n <= 8; n++) {
       // generous: entering the lecture lays the column out again, seconds on 2 shared cores
-      await page.waitForFunction((k) => window.hermiteLab?.store.state.step === k, n, { timeout: 60_000 });
+      await stepOnScreen(page, n, 60_000);
       await page.waitForFunction(() => document.querySelector('#step-tex > div:not([hidden]) .katex') !== null);
       expect(await stepMaths(page)).toEqual({ shown: 1, typeset: true, source: false, nan: false });
       if (n === 1) {
@@ -142,7 +146,7 @@ describe("KaTeX's chunk", () => {
     expect(lessons.length).toBe(1);
     expect(await flashes(page)).toEqual([]);
     await page.click('#step-next');
-    await page.waitForFunction(() => window.hermiteLab?.store.state.step === 5);
+    await stepOnScreen(page, 5);
     expect(await stepMaths(page)).toEqual({ shown: 1, typeset: true, source: false, nan: false });
     expect(await flashes(page)).toEqual([]);
     expect(katex).toEqual([]);
@@ -161,11 +165,11 @@ describe("KaTeX's chunk", () => {
     await page.goto(e.url);
     await waitReady(page);
     await page.click('#step-next');
-    await page.waitForFunction(() => window.hermiteLab?.store.state.step === 1, null, { timeout: 60_000 });
+    await stepOnScreen(page, 1, 60_000);
     // step 1 is typeset from Explore's table: nothing to wait for
     expect(await stepMaths(page)).toEqual({ shown: 1, typeset: true, source: false, nan: false });
     await page.click('#step-next');
-    await page.waitForFunction(() => window.hermiteLab?.store.state.step === 2);
+    await stepOnScreen(page, 2);
     // never blank: the step's TeX as text, KaTeX not asked for
     const held = await page.evaluate(() => {
       const shown = document.querySelector('#step-tex > div:not([hidden])');
