@@ -190,3 +190,19 @@ export async function canvasInk(page: Page, hexes: readonly string[]): Promise<C
     });
   return counts.map((count, k) => ({ count, where: count > 0 ? (sums[k] ?? 0) / count : 0 }));
 }
+
+/** The lessons' typeset maths chunk (src/ui/kit/lessonTexTable.ts), by its URL. */
+export const LESSONS_CHUNK = /\/_virtual_tex-table-lessons-[\w-]+\.js(?:\?|$)/;
+
+/** Hold the lessons' table's chunk back from `page` until the returned function is called. */
+export async function holdLessons(page: Page): Promise<() => void> {
+  let release = () => {};
+  const released = new Promise<void>((r) => {
+    release = r;
+  });
+  await page.route(LESSONS_CHUNK, async (route) => {
+    await released;
+    await route.continue();
+  });
+  return release;
+}

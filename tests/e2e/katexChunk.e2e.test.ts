@@ -10,7 +10,16 @@
 import { resolve } from 'node:path';
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { type E2E, exportItem, openApp, openWorkspace, startE2E, waitReady } from './harness';
+import {
+  type E2E,
+  exportItem,
+  holdLessons,
+  LESSONS_CHUNK,
+  openApp,
+  openWorkspace,
+  startE2E,
+  waitReady,
+} from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -27,22 +36,6 @@ function katexRequests(page: Page): string[] {
     if (/\/katex-[\w-]+\.js(?:\?|$)/.test(r.url())) seen.push(r.url());
   });
   return seen;
-}
-
-/** The lessons' table's chunk (src/ui/kit/lessonTexTable.ts). */
-const LESSONS_CHUNK = /\/_virtual_tex-table-lessons-[\w-]+\.js(?:\?|$)/;
-
-/** Hold the lessons' table's chunk back from `page` until the returned function is called. */
-async function holdLessons(page: Page): Promise<() => void> {
-  let release = () => {};
-  const released = new Promise<void>((r) => {
-    release = r;
-  });
-  await page.route(LESSONS_CHUNK, async (route) => {
-    await released;
-    await route.continue();
-  });
-  return release;
 }
 
 /** The URLs of the lessons' table's chunk the page requests from now on. */

@@ -9,7 +9,7 @@
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { LAST_STEP, STEPS } from '../../src/model/lessons/lecture';
-import { type E2E, openApp, startE2E } from './harness';
+import { type E2E, holdLessons, openApp, startE2E } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -85,13 +85,18 @@ describe('projector text is sized by the screen’s height', () => {
 
     it(`${width}×${height}: the notices (“Opened the scene from the link”) too`, async () => {
       const page = await openApp(e, '#projector=1', { width, height });
+      // The lessons' typeset maths held back (a slow network): the step shows its TeX as text
+      // meanwhile (texPanel.ts), which must keep the floor too.
+      const release = await holdLessons(page);
       // a link to a lesson step opened in the running app: the session says so in its notice
       await page.evaluate(() => {
         location.hash = '#step=basis-functions&p0=-1,0&p1=1,0&dp0=1,2&dp1=1,-2&projector=1';
       });
       await page.waitForFunction(() => /Opened the scene/.test(document.getElementById('notice')?.textContent ?? ''));
       await settle(page);
+      expect(await page.locator('#step-tex .tex-source').count(), 'the step’s TeX shown as text').toBeGreaterThan(0);
       expect(await smallTexts(page, min)).toEqual([]);
+      release();
       await page.context().close();
     });
   }
