@@ -95,6 +95,8 @@ describe('a step shows only the derivative views its record names', () => {
     });
     expect(fit.bottom).toBeLessThanOrEqual(PROJECTOR.height);
     expect(fit.overflow).toBeLessThanOrEqual(1);
+    // the address is written once changes pause (at most every 2 s: ui/session/session.ts)
+    await clicked.waitForFunction(() => location.hash.includes('step=zero-tangent'), null, { timeout: 10_000 });
     expect(await clicked.evaluate(() => location.hash)).toContain('step=zero-tangent');
     await clicked.context().close();
 
