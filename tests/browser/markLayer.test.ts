@@ -13,6 +13,7 @@ import { CANVAS_COLOR, rgb } from '../../src/model/display/palette';
 import { sceneSegment, sceneT } from '../../src/model/state/scene';
 import { SETTLE_MS } from '../../src/ui/canvas/markLayer';
 import { mountApp } from './appHarness';
+import { farPixels } from './renderHelpers';
 
 let app: App | undefined;
 afterEach(() => {
@@ -100,20 +101,10 @@ async function composite(a: App): Promise<Uint8ClampedArray> {
 }
 
 /** Pixels of `a` and `b` (RGBA) whose colour differs at all (by more than 2 levels) and by more than 100. */
-function differing(a: Uint8ClampedArray, b: Uint8ClampedArray): { edges: number; far: number } {
-  let edges = 0;
-  let far = 0;
-  for (let k = 0; k < b.length; k += 4) {
-    const d = Math.max(
-      Math.abs((a[k] ?? 0) - (b[k] ?? 0)),
-      Math.abs((a[k + 1] ?? 0) - (b[k + 1] ?? 0)),
-      Math.abs((a[k + 2] ?? 0) - (b[k + 2] ?? 0)),
-    );
-    if (d > 2) edges++;
-    if (d > 100) far++;
-  }
-  return { edges, far };
-}
+const differing = (a: Uint8ClampedArray, b: Uint8ClampedArray) => ({
+  edges: farPixels(a, b, 2),
+  far: farPixels(a, b, 100),
+});
 
 async function mountGl(): Promise<App> {
   const a = mountApp();

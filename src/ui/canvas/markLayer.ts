@@ -107,6 +107,7 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
   let ringColor = '';
   let ringW = Number.NaN;
   let ringH = Number.NaN;
+  let ringWidth = Number.NaN; // the ring's stroke, CSS px, as last written (no text per frame)
   const at: [number, number] = [0, 0];
   const createRing = () => {
     const doc = canvas.ownerDocument;
@@ -147,7 +148,10 @@ export function createMarkLayer(canvas: HTMLCanvasElement, invalidate: () => voi
     };
     set(line, o.r * view.cssPerUnit);
     set(dot, o.dotCss);
-    if (line.style.strokeWidth !== `${o.widthCss}px`) line.style.strokeWidth = `${o.widthCss}px`;
+    if (ringWidth !== o.widthCss) {
+      ringWidth = o.widthCss;
+      line.style.strokeWidth = `${ringWidth}px`;
+    }
     setHiddenSvg(svg, false);
   };
   // (no stylesheet needed, as for the layer: an SVG element has no `hidden` property)
