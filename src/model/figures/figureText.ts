@@ -12,6 +12,7 @@ import { type Box, type LabelAnchor, placeLabels } from '../canvas/labelPlacemen
 import { formatNumber, MINUS } from '../core/format';
 import { featureFigureAnchors } from '../derivatives/featureLabels';
 import { casteljauFigureAnchors } from '../display/casteljauLabels';
+import { styleFor } from '../display/display';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../display/palette';
 import type { AppState } from '../state/intents';
 
@@ -54,7 +55,7 @@ const numberTex = (s: string): string => `$${s.replace(MINUS, '-')}$`;
 export function figureTexts(state: AppState, view: View): FigureText[] {
   const W = view.cssWidth;
   const H = view.cssHeight;
-  const scale = state.projector ? 1.5 : 1;
+  const scale = styleFor(state).scale; // the marks' scale (display.ts): labels keep their distance from the discs
   const tickSize = 12.8 * scale;
   const tickH = Math.ceil(tickSize * 1.25);
   const labelSize = 16.8 * scale;

@@ -15,7 +15,7 @@ import { type Box, type LabelAnchor, placeLabels, type Stroke } from '../../mode
 import { formatNumber } from '../../model/core/format';
 import { featuresShown } from '../../model/derivatives/featureLabels';
 import { casteljauShown } from '../../model/display/casteljauMarks';
-import type { DisplayList } from '../../model/display/display';
+import { type DisplayList, styleFor } from '../../model/display/display';
 import { createMark, markAt, segmentRgb } from '../../model/display/displayMarks';
 import { CANVAS_COLOR, ENTRY_COLOR } from '../../model/display/palette';
 import type { AppState } from '../../model/state/intents';
@@ -326,7 +326,7 @@ export function createCanvasLabels(
   function placeMovable(state: AppState, view: View, W: number, H: number, list: DisplayList): void {
     {
       // Handle and p(t) labels, in order: points, tangents, then p(t).
-      const scale = state.projector ? 1.5 : 1;
+      const scale = styleFor(state).scale; // the marks' scale (display.ts): labels keep their distance from the discs
       anchors.length = 0;
       const shown: LabelId[] = [];
       for (const id of ids) {
