@@ -172,6 +172,90 @@ describe('a 100-segment comb', () => {
     renderer.dispose();
   });
 
+  it('paints the curve with the comb in one pass when no dots sit between: the pixels of the two paints (within 1 level)', async () => {
+    // The same frames drawn twice: as they are (comb on, no dots: the curve's paint goes with the
+    // comb's, combLayers.ts), and with dots on but transparent (they paint nothing, but sit between
+    // the curve and the comb, so the two are painted apart, as before the merged pass).
+    const render = (withDots: boolean) => {
+      const gl = webgl2(makeCanvas(W, H));
+      const renderer = createGlRenderer(gl);
+      const list = createDisplayList();
+      // Draws of the merged pass (its program reads the curve's mask, `u_under`), per frame.
+      let current: WebGLProgram | null = null;
+      let merged = 0;
+      const useProgram = gl.useProgram.bind(gl);
+      gl.useProgram = (p) => {
+        current = p;
+        useProgram(p);
+      };
+      const drawArrays = gl.drawArrays.bind(gl);
+      gl.drawArrays = (mode, first, count) => {
+        if (current && gl.getUniformLocation(current, 'u_under') !== null) merged++;
+        drawArrays(mode, first, count);
+      };
+      const fill = (spline: typeof wave, u: number) => {
+        const state = stateOf(spline, u);
+        fillDisplayList(list, withDots ? { ...state, dots: { on: true, count: 16 } } : state, view);
+        if (withDots) {
+          expect(list.dots.params, 'the dots are on').not.toBeNull();
+          list.dots.colorT = [0, 0, 0, 0];
+          list.dots.colorS = [0, 0, 0, 0];
+        }
+        return list;
+      };
+      let spline = wave;
+      const out: { pixels: Uint8Array; merged: number }[] = [];
+      const frame = (draw: () => void) => {
+        merged = 0;
+        draw();
+        out.push({ pixels: readAll(gl), merged });
+      };
+      frame(() => renderer.draw(fill(spline, 0.5), view));
+      for (const [i, k] of [50, 50, 51, 97].entries())
+        frame(() => {
+          const p = spline.knots[k]?.p ?? [0, 0];
+          spline = withKnotMoved(spline, k, [p[0] + 0.01 * (i % 2 ? 1 : -1), p[1] + 0.04]);
+          renderer.draw(fill(spline, 40.3), view);
+        });
+      // The wave flattened (a whole frame): its teeth reach past its box, over pixels where the
+      // curve's mask still holds the tall wave — a merged pass must not paint that coverage.
+      for (let k = 0; k < spline.knots.length; k++) {
+        const p = spline.knots[k]?.p ?? [0, 0];
+        spline = withKnotMoved(spline, k, [p[0], 0.1 * p[1]]);
+      }
+      frame(() => renderer.draw(fill(spline, 40.3), view));
+      frame(() => {
+        const p = spline.knots[30]?.p ?? [0, 0];
+        spline = withKnotMoved(spline, 30, [p[0], p[1] - 0.02]);
+        renderer.draw(fill(spline, 40.3), view);
+      });
+      expect(gl.getError()).toBe(gl.NO_ERROR);
+      renderer.dispose();
+      return out;
+    };
+    const one = render(false);
+    const two = render(true);
+    let worst = 0;
+    for (const [f, a] of one.entries()) {
+      const b = two[f];
+      if (!b) throw new Error(`no frame ${f} with dots`);
+      expect(a.merged, `frame ${f}: one merged paint`).toBe(1);
+      expect(b.merged, `frame ${f} with dots: no merged paint`).toBe(0);
+      let differing = 0;
+      let inked = 0;
+      for (let i = 0; i < a.pixels.length; i++) {
+        const d = Math.abs((a.pixels[i] ?? 0) - (b.pixels[i] ?? 0));
+        worst = Math.max(worst, d);
+        if (d > 1) differing++;
+        if (i % 4 === 0 && (a.pixels[i] ?? 0) < 128) inked++;
+      }
+      expect(inked, `frame ${f}: the curve and the comb are drawn`).toBeGreaterThan(1000);
+      expect(differing, `frame ${f}: bytes more than 1 level from the two paints'`).toBe(0);
+    }
+    console.info(`merged curve-and-comb paint against the two paints: largest difference ${worst} (of 255)`);
+    await new Promise((r) => requestAnimationFrame(r));
+  });
+
   it('in Canvas 2D, a drag with the comb on (its layer kept, the hot segments stroked over it) matches a whole draw', () => {
     const canvas = makeCanvas(W, H);
     const ctx = canvas.getContext('2d', { alpha: false });

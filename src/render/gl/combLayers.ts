@@ -8,13 +8,28 @@
  * quantised coverage give the same bytes as drawing everything into one layer, so the paint pass
  * (curveComposite.frag, through whichever layer is current) paints the pixels a whole frame would.
  *
+ * When nothing is drawn between the curve and the comb (no dots: renderer.ts), the curve's paint
+ * is deferred to this one (coverageMask.ts `DeferredPaint`): one pass over the union of the two
+ * boxes reads both masks and paints comb over curve (combOverCurve.frag), the two blends' result
+ * up to one 8-bit rounding — one box pass fewer a drag frame (docs/performance.md, "Fourth pass").
+ *
  * Allocation convention: each layer's texture and framebuffer are made at its first use and
  * again only when the drawing buffer's size changes (its contents are then undefined: the
  * caller redraws it whole).
  */
-import { compositeFragment, compositeVertex, type PixelBox } from './coverageMask';
+import combOverCurveFragment from './combOverCurve.frag?raw';
+import {
+  compositeFragment,
+  compositeVertex,
+  createDeferredPaint,
+  type DeferredPaint,
+  type PixelBox,
+} from './coverageMask';
 import { must } from './must';
 import { createProgram } from './program';
+
+/** Texture unit of a deferred curve paint's mask while the comb's paint reads it (0 is the layer's). */
+const UNDER_UNIT = 2;
 
 /** Which layer: 0 `rest`, 1 `all`. */
 export type CombLayer = 0 | 1;
@@ -25,8 +40,19 @@ export interface CombLayers {
   begin(layer: CombLayer, box: PixelBox, clear: boolean): void;
   /** Copy `rest` into `all` over `box` (texel for texel); leaves the canvas bound, no scissor. */
   copyRest(box: PixelBox): void;
-  /** Paint straight RGBA `color` through `layer` onto the canvas over `box`; leaves no scissor on. */
-  paint(layer: CombLayer, box: PixelBox, color: readonly [number, number, number, number]): void;
+  /**
+   * Paint straight RGBA `color` through `layer` onto the canvas over `box`; leaves no scissor on.
+   * With `under` pending (a curve's paint deferred to this one), one pass paints both, the comb
+   * over the curve, over the union of the two boxes (combOverCurve.frag), and clears `under`:
+   * the layer and `under`'s mask must both be right over that union (the layer is right
+   * everywhere once brought up to date; `under`'s mask is cleared over the whole damage).
+   */
+  paint(
+    layer: CombLayer,
+    box: PixelBox,
+    color: readonly [number, number, number, number],
+    under?: DeferredPaint | null,
+  ): void;
   /**
    * The layers' pipelines, built before a frame needs them (renderer.ts `warm`): `coverage`
    * draws into a 1 px layer of their own (MAX blending), copied to another, which is painted
@@ -47,6 +73,14 @@ interface Layer {
 export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
   const program = createProgram(gl, compositeVertex, compositeFragment, { label: 'comb composite' });
   const u = { mask: program.uniform('u_mask'), color: program.uniform('u_color') };
+  const fused = createProgram(gl, compositeVertex, combOverCurveFragment, { label: 'comb over curve' });
+  const uf = {
+    mask: fused.uniform('u_mask'),
+    color: fused.uniform('u_color'),
+    under: fused.uniform('u_under'),
+    underColor: fused.uniform('u_underColor'),
+  };
+  const union = new Int32Array(4);
   let vao: WebGLVertexArrayObject | null = must(gl.createVertexArray(), 'could not create a vertex array');
   const layers: [Layer, Layer] = [
     { texture: null, fbo: null, w: 0, h: 0 },
@@ -83,6 +117,7 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
   };
 
   const box1 = new Int32Array(4); // the warm-up's 1 px box
+  const warmUnder = createDeferredPaint(); // the warm-up's curve under the comb
   const scissor = (box: PixelBox) => {
     gl.enable(gl.SCISSOR_TEST);
     gl.scissor(box[0] ?? 0, box[1] ?? 0, box[2] ?? 0, box[3] ?? 0);
@@ -128,6 +163,53 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
     gl.disable(gl.SCISSOR_TEST);
   };
 
+  /** Paint `color` through `texture` and `under`'s colour through its mask (combOverCurve.frag) onto `target`. */
+  const paintOver = (
+    texture: WebGLTexture | null,
+    target: WebGLFramebuffer | null,
+    box: PixelBox,
+    color: readonly [number, number, number, number],
+    under: DeferredPaint,
+  ) => {
+    const b = under.box;
+    const bx0 = box[0] ?? 0;
+    const by0 = box[1] ?? 0;
+    const bx1 = bx0 + (box[2] ?? 0);
+    const by1 = by0 + (box[3] ?? 0);
+    const ux0 = b[0] ?? 0;
+    const uy0 = b[1] ?? 0;
+    const ux1 = ux0 + (b[2] ?? 0);
+    const uy1 = uy0 + (b[3] ?? 0);
+    const empty = bx1 <= bx0 || by1 <= by0;
+    union[0] = empty ? ux0 : Math.min(bx0, ux0);
+    union[1] = empty ? uy0 : Math.min(by0, uy0);
+    union[2] = (empty ? ux1 : Math.max(bx1, ux1)) - (union[0] ?? 0);
+    union[3] = (empty ? uy1 : Math.max(by1, uy1)) - (union[1] ?? 0);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    scissor(union);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.activeTexture(gl.TEXTURE0 + UNDER_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, under.mask);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, texture);
+    gl.useProgram(fused.program);
+    gl.bindVertexArray(vao);
+    gl.uniform1i(uf.mask, 0);
+    gl.uniform1i(uf.under, UNDER_UNIT);
+    gl.uniform4f(uf.color, color[0], color[1], color[2], color[3]);
+    gl.uniform4f(uf.underColor, under.color[0], under.color[1], under.color[2], under.color[3]);
+    gl.drawArrays(gl.TRIANGLES, 0, 3);
+    gl.activeTexture(gl.TEXTURE0 + UNDER_UNIT);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.activeTexture(gl.TEXTURE0);
+    gl.bindTexture(gl.TEXTURE_2D, null);
+    gl.disable(gl.SCISSOR_TEST);
+    under.pending = false;
+  };
+
   return {
     begin(which, box, clear) {
       const l = ready(which);
@@ -155,8 +237,9 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
       gl.bindFramebuffer(gl.READ_FRAMEBUFFER, null);
       gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
     },
-    paint(which, box, color) {
-      paintThrough(ready(which).texture, null, box, color);
+    paint(which, box, color, under = null) {
+      if (under?.pending) paintOver(ready(which).texture, null, box, color, under);
+      else paintThrough(ready(which).texture, null, box, color);
     },
     warm(target, coverage) {
       const a = make({ texture: null, fbo: null, w: 0, h: 0 }, 1, 1);
@@ -173,11 +256,18 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
       box1[2] = 1;
       box1[3] = 1;
       paintThrough(b.texture, target, box1, [0, 0, 0, 0]);
+      // and the paint with a curve's under it (its mask: `a`, transparent)
+      warmUnder.mask = a.texture;
+      warmUnder.box.set(box1);
+      warmUnder.pending = true;
+      paintOver(b.texture, target, box1, [0, 0, 0, 0], warmUnder);
+      warmUnder.mask = null;
       drop(a);
       drop(b);
     },
     dispose() {
       program.dispose();
+      fused.dispose();
       if (vao) gl.deleteVertexArray(vao);
       vao = null;
       for (const l of layers) drop(l);

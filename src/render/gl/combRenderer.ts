@@ -10,7 +10,8 @@
  * draws only the few segments it changes (the hot set) over a copy of the layer that holds all
  * the others — not every comb reaching into their places, which in a dense comb is 30-odd
  * segments for a 4-segment change. A run of segments is a range of instances (u_firstSegment
- * says where it starts); which segments reach where is combBoxes.ts. `bindCapture` is the seam the transform-feedback parity test uses
+ * says where it starts); which segments reach where is combBoxes.ts. The layer's paint also
+ * paints a curve's deferred paint under the comb (combLayers.ts). `bindCapture` is the seam the transform-feedback parity test uses
  * (combCapture.ts).
  *
  * Allocation convention: the program, the vertex array, the index buffer (again for another
@@ -24,6 +25,7 @@ import combFragment from './comb.frag?raw';
 import combVertex from './comb.vert?raw';
 import { createCombBoxes } from './combBoxes';
 import { type CombLayer, createCombLayers } from './combLayers';
+import type { DeferredPaint } from './coverageMask';
 import {
   addBox,
   clearRect,
@@ -68,8 +70,16 @@ export interface CombRenderer {
   /**
    * Draw `comb` (on or not: the caller asks) into the bound framebuffer, only the segments that
    * reach into `clip` (device px, bottom-up; null: the canvas); returns the segment bytes uploaded.
+   * A curve's paint deferred to this one (`under`, pending) is painted in the comb's paint pass,
+   * under the comb (combLayers.ts), always — whether or not the comb reaches into `clip`.
    */
-  draw(comb: DisplayComb, worldToClip: Float32Array, dpr: number, clip?: DamageRect | null): number;
+  draw(
+    comb: DisplayComb,
+    worldToClip: Float32Array,
+    dpr: number,
+    clip?: DamageRect | null,
+    under?: DeferredPaint | null,
+  ): number;
   /**
    * Grow `damage` by the old and new places of the comb's segments that changed since the last
    * call; false when the comb must be drawn whole (its segment count or basis changed).
@@ -281,7 +291,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     get drawnVertices() {
       return drawnVertices;
     },
-    draw(c, worldToClip, dpr, clip = null) {
+    draw(c, worldToClip, dpr, clip = null, under = null) {
       const uploaded = bind(c, worldToClip, dpr);
       const W = gl.drawingBufferWidth;
       const H = gl.drawingBufferHeight;
@@ -328,7 +338,7 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
       }
       intersectInto(clip ?? canvas, extent, paintRect);
       scissorBox(paintRect, 0, W, H, paintBox);
-      layers.paint(hotSet.count > 0 ? 1 : 0, paintBox, c.color);
+      layers.paint(hotSet.count > 0 ? 1 : 0, paintBox, c.color, under);
       scissorBox(clip ?? canvas, 0, W, H, box);
       // A partial frame goes on scissored to its box (the paint turned the scissor off).
       if (clip) {

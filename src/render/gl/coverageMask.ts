@@ -10,7 +10,10 @@
  * The paint pass: with a stencil buffer, the caller draws the same strips again with
  * curveComposite.frag under a stencil test that lets only the first fragment of each pixel through
  * (cost: the stroke's area, twice). Without one, a triangle over the curve's box (cost: the box's
- * area, ~15 ms at 1080p in SwiftShader — the fallback only). Both are scissored to the box.
+ * area, ~15 ms at 1080p in SwiftShader — the fallback only). Both are scissored to the box; the
+ * box paint runs without the stencil, so its clear is not paid either. Or the paint is deferred
+ * (`DeferredPaint`): the comb's paint pass paints the curve with the comb (combLayers.ts), and the
+ * mask is then cleared over the whole damage, which that pass may cover.
  *
  * A long curve's first picture may come in slices over several frames (renderer.ts): the mask
  * then keeps the coverage of the segments drawn so far across frames, a second R8 texture
@@ -34,21 +37,56 @@ const SHOWN_UNIT = 2;
 /** A device-pixel box [x, y, w, h] (bottom-up, as gl.scissor takes it). */
 export type PixelBox = Int32Array;
 
+/**
+ * A curve's paint left for a later pass to do with its own (`CurveRenderer.draw`'s `defer`): the
+ * comb's paint (combLayers.ts) paints the curve's colour through this mask and the comb's through
+ * its layer in one pass over the damage, comb over curve, when nothing is drawn between them.
+ */
+export interface DeferredPaint {
+  /** Is a paint waiting? Set by the curve renderer, cleared by the pass that paints it. */
+  pending: boolean;
+  /** The curve's coverage (R8, the drawing buffer's size). */
+  mask: WebGLTexture | null;
+  /**
+   * The curve's box (its pixels are inside), whole device px [x, y, w, h] bottom-up; the mask is
+   * the curve's coverage (0 outside its strokes) over the whole damage the frame redraws.
+   */
+  readonly box: PixelBox;
+  /** Straight RGBA. */
+  readonly color: [number, number, number, number];
+}
+
+/** A deferred paint with none waiting. */
+export function createDeferredPaint(): DeferredPaint {
+  return { pending: false, mask: null, box: new Int32Array(4), color: [0, 0, 0, 0] };
+}
+
 /** The mask and its paint pass. */
 export interface CoverageMask {
   /** Does the paint pass redraw the strips (true: stencil) or cover the box (false)? */
   readonly strips: boolean;
-  /** Bind the mask as the target, clear `box` to 0 and set MAX blending for coverage. */
-  begin(box: PixelBox): void;
+  /** The mask's texture (null before a first `begin`): what a deferred paint reads. */
+  readonly texture: WebGLTexture | null;
   /**
-   * Back to the canvas (or `target`, a framebuffer of the same size with a stencil), ready to paint over `box`: the mask bound to texture unit 0, blending
-   * premultiplied, and (strips) the stencil cleared and set to pass each pixel once. The caller
-   * then draws the strips with a program using curveComposite.frag — or, without strips, calls
-   * `paintBox`.
+   * Bind the mask as the target, clear `box` (or `clear`, a box holding it) to 0, scissor to
+   * `box` and set MAX blending for coverage.
    */
-  beginPaint(box: PixelBox, target?: WebGLFramebuffer | null): void;
+  begin(box: PixelBox, clear?: PixelBox | null): void;
+  /**
+   * Back to the canvas (or `target`, a framebuffer of the same size with a stencil), ready to
+   * paint over `box`: the mask bound to texture unit 0, blending premultiplied, and with
+   * `withStrips` (default: `strips`) the stencil cleared and set to pass each pixel once. The
+   * caller then draws the strips with a program using curveComposite.frag — or, without strips,
+   * calls `paintBox` (no stencil: its clear, a pass over the box, is not paid).
+   */
+  beginPaint(box: PixelBox, target?: WebGLFramebuffer | null, withStrips?: boolean): void;
   /** The fallback paint: straight RGBA `color` through the mask over the whole box. */
   paintBox(color: readonly [number, number, number, number]): void;
+  /**
+   * Back to the canvas (or `target`) without painting (the paint is deferred): blending
+   * premultiplied, no scissor, as endPaint leaves it; the mask keeps the coverage.
+   */
+  endCoverage(target?: WebGLFramebuffer | null): void;
   /** Restore the state the rest of the frame expects (no scissor, no stencil test). */
   endPaint(): void;
   /**
@@ -116,18 +154,22 @@ export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
 
   return {
     strips,
-    begin(box) {
+    get texture() {
+      return texture;
+    },
+    begin(box, clear = null) {
       ensureSize();
       gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
       gl.viewport(0, 0, w, h);
-      scissor(box);
+      scissor(clear ?? box);
       gl.clearColor(0, 0, 0, 0);
       gl.clear(gl.COLOR_BUFFER_BIT);
+      if (clear) scissor(box);
       gl.enable(gl.BLEND);
       gl.blendEquation(gl.MAX);
       gl.blendFunc(gl.ONE, gl.ONE);
     },
-    beginPaint(box, target = null) {
+    beginPaint(box, target = null, withStrips = strips) {
       gl.bindFramebuffer(gl.FRAMEBUFFER, target);
       gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
       scissor(box);
@@ -135,7 +177,7 @@ export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
       gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
       gl.activeTexture(gl.TEXTURE0);
       gl.bindTexture(gl.TEXTURE_2D, texture);
-      if (!strips) return;
+      if (!strips || !withStrips) return;
       gl.stencilMask(0xff);
       gl.clearStencil(0);
       gl.clear(gl.STENCIL_BUFFER_BIT);
@@ -150,6 +192,13 @@ export function createCoverageMask(gl: WebGL2RenderingContext): CoverageMask {
       gl.uniform1i(u.mask, 0);
       gl.uniform4f(u.color, color[0], color[1], color[2], color[3]);
       gl.drawArrays(gl.TRIANGLES, 0, 3);
+    },
+    endCoverage(target = null) {
+      gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+      gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+      gl.blendEquation(gl.FUNC_ADD);
+      gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+      gl.disable(gl.SCISSOR_TEST);
     },
     endPaint() {
       gl.bindTexture(gl.TEXTURE_2D, null);

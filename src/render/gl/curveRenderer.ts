@@ -16,7 +16,7 @@
 import { bezierFromBasis } from '../../math/bezier';
 import { type Geometry, HERMITE_MATRIX, type Mat4 } from '../../math/hermite';
 import { MAX_KNOTS } from '../../model/spline/spline';
-import { compositeFragment, createCoverageMask } from './coverageMask';
+import { compositeFragment, createCoverageMask, type DeferredPaint } from './coverageMask';
 import fragmentSource from './curve.frag?raw';
 import vertexSource from './curve.vert?raw';
 import directFragment from './curveDirect.frag?raw';
@@ -55,8 +55,17 @@ export interface CurveRenderer {
    * Draw the curve from slot `slot`'s segment texture (updated first where segments changed)
    * into `target` (default: the canvas; else a framebuffer of the drawing buffer's size, with a
    * stencil, already bound). Returns the bytes of segment data it uploaded (0 when no segment changed).
+   * With `defer`, a curve drawn through the coverage mask is not painted: its coverage stays in
+   * the mask and `defer` says where and in what colour (pending), for the comb's paint to paint
+   * with its own (combLayers.ts); nothing else may use the mask before that.
    */
-  draw(params: CurveDrawParams, slot?: number, target?: WebGLFramebuffer | null, clip?: DamageRect | null): number;
+  draw(
+    params: CurveDrawParams,
+    slot?: number,
+    target?: WebGLFramebuffer | null,
+    clip?: DamageRect | null,
+    defer?: DeferredPaint | null,
+  ): number;
   /**
    * Grow `rect` (device px) by what drawing `params` into `slot` would change on a canvas that
    * holds the slot's last draw: the old and new places of the segments that are not the same
@@ -357,6 +366,22 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
     return box;
   }
 
+  /** The whole-pixel clip rectangle `clip` (null: the drawing buffer) as a box, clipped to the buffer. */
+  const clearBox = new Int32Array(4);
+  function damageBox(clip: DamageRect | null): Int32Array {
+    const W = gl.drawingBufferWidth;
+    const H = gl.drawingBufferHeight;
+    const x0 = clip ? clamp(Math.floor(clip[0] ?? 0), W) : 0;
+    const y0 = clip ? clamp(Math.floor(clip[1] ?? 0), H) : 0;
+    const x1 = clip ? clamp(Math.ceil(clip[2] ?? 0), W) : W;
+    const y1 = clip ? clamp(Math.ceil(clip[3] ?? 0), H) : H;
+    clearBox[0] = x0;
+    clearBox[1] = y0;
+    clearBox[2] = Math.max(0, x1 - x0);
+    clearBox[3] = Math.max(0, y1 - y0);
+    return clearBox;
+  }
+
   /** `box` cut down to the whole-pixel clip rectangle `clip` (empty boxes get zero size). */
   function clipBox(b: Int32Array, clip: DamageRect): Int32Array {
     const x0 = Math.max(b[0] ?? 0, Math.floor(clip[0] ?? 0));
@@ -486,7 +511,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
       gl.bindVertexArray(null);
       return uploaded;
     },
-    draw(p, slot = 0, target = null, clip = null) {
+    draw(p, slot = 0, target = null, clip = null, defer = null) {
       const uploaded = bind(p, slot);
       const n = slotBuffer(slot).count;
       const shape = updateShape(p, slot, null);
@@ -514,14 +539,25 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
         if (runCount === 0) return uploaded;
       }
       gl.uniform1i(u.segments, samples); // the coverage program is in use (bind)
-      mask.begin(b);
+      // A deferred paint may cover anything the frame redraws: the mask is cleared there.
+      mask.begin(b, defer ? damageBox(clip) : null);
       const vertices = drawStrips(n, samples, clip);
-      mask.beginPaint(b, target);
+      if (defer) {
+        mask.endCoverage(target);
+        defer.pending = true;
+        defer.mask = mask.texture;
+        defer.box.set(b);
+        for (let k = 0; k < 4; k++) defer.color[k] = p.color[k] ?? 0;
+        gl.bindVertexArray(null);
+        return uploaded;
+      }
       // The paint pass: the strips again (one fragment per stroke pixel), unless running their
       // vertices costs more than covering the box (a long spline: 1 000 segments are ~72 000
       // vertices, ~40 ms a pass in SwiftShader, where the box costs a few ms). Same pixels: the
-      // mask is 0 outside the strokes.
-      if (mask.strips && vertices * BOX_PX_PER_VERTEX < (b[2] ?? 0) * (b[3] ?? 0)) {
+      // mask is 0 outside the strokes. The box needs no stencil (nor its clear).
+      const strips = mask.strips && vertices * BOX_PX_PER_VERTEX < (b[2] ?? 0) * (b[3] ?? 0);
+      mask.beginPaint(b, target, strips);
+      if (strips) {
         gl.useProgram(paint.program);
         strokeUniformsFor(up, p, samples);
         gl.uniform1i(up.mask, 0);
@@ -575,7 +611,7 @@ export function createCurveRenderer(gl: WebGL2RenderingContext, segments = 256):
         gl.drawArrays(gl.TRIANGLE_STRIP, 0, stripFor(WARM_SEGMENTS.length, samples));
       }
       mask.endPaint();
-      mask.beginPaint(box, target);
+      mask.beginPaint(box, target, false);
       mask.paintBox(p.color);
       mask.endPaint();
       // And a slice of a long curve's first picture (drawSlice): its paint program and the copy.

@@ -42,6 +42,8 @@ export interface DotsRenderer {
    * Returns the bytes of parameter values written to the uniform array (0 when they are the last draw's).
    */
   draw(list: DisplayList, view: View, worldToClip: Float32Array, geometry: WebGLTexture | null): number;
+  /** Might `draw` draw any dot of `list` (false: it surely draws none)? */
+  draws(list: DisplayList): boolean;
   /**
    * Bind the program with `list`'s dots for a pass under transform feedback (dots.vert's v_point
    * is captured, one per vertex; six vertices a dot) and return its vertex count (tests).
@@ -160,6 +162,11 @@ export function createDotsRenderer(gl: WebGL2RenderingContext): DotsRenderer {
       gl.drawArrays(gl.TRIANGLES, 0, 6 * 2 * count);
       gl.bindVertexArray(null);
       return bytes;
+    },
+    draws(list) {
+      const d = list.dots;
+      const c = list.curves[d.curve];
+      return !!d.params && d.params.count > 0 && !!c && c.segments.length > 0 && d.curve < list.curveCount;
     },
     bindPoints(list, view, worldToClip, geometry) {
       const [count] = bind(list, view, worldToClip, geometry);

@@ -11,6 +11,7 @@
  */
 import type { DisplayOverlays } from '../../model/display/overlays';
 import { createCombRenderer } from './combRenderer';
+import type { DeferredPaint } from './coverageMask';
 import type { DamageRect } from './damage';
 import { createShapeRenderer } from './shapeRenderer';
 
@@ -21,8 +22,18 @@ export interface OverlayRenderer {
    * drawn last time; false when the frame must be drawn whole. Remembers them for the next call.
    */
   damage(o: DisplayOverlays, worldToClip: Float32Array, dpr: number, damage: DamageRect): boolean;
-  /** Draw the overlays that are on (the comb only where it reaches into `clip`, device px; null: everywhere); returns the comb's segment bytes uploaded. */
-  draw(o: DisplayOverlays, worldToClip: Float32Array, dpr: number, clip: DamageRect | null): number;
+  /**
+   * Draw the overlays that are on (the comb only where it reaches into `clip`, device px; null:
+   * everywhere); returns the comb's segment bytes uploaded. `under`: a curve's paint deferred to
+   * the comb's (only while the comb is on), painted with it (combLayers.ts).
+   */
+  draw(
+    o: DisplayOverlays,
+    worldToClip: Float32Array,
+    dpr: number,
+    clip: DamageRect | null,
+    under?: DeferredPaint | null,
+  ): number;
   /**
    * Draw each overlay's pipelines transparent onto `target` (a 1 px framebuffer of the canvas's
    * kind): the shapes now, the comb in a piece of its own (`comb` true) — renderer.ts `warm`.
@@ -90,9 +101,9 @@ export function createOverlayRenderer(gl: WebGL2RenderingContext): OverlayRender
       }
       return same;
     },
-    draw(o, m, dpr, clip) {
+    draw(o, m, dpr, clip, under = null) {
       let uploaded = 0;
-      if (o.comb.on) uploaded = comb.draw(o.comb, m, dpr, clip);
+      if (o.comb.on) uploaded = comb.draw(o.comb, m, dpr, clip, under);
       const b = o.bbox;
       if (b.on) shapes.rect(pxX(b.x0, m), pxY(b.y0, m), pxX(b.x1, m), pxY(b.y1, m), (b.widthCss * dpr) / 2, b.color);
       const c = o.osc;

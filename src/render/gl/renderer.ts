@@ -9,7 +9,9 @@
  * reach into that rectangle drawn scissored to it, in the usual order. A change that moves more
  * than half the canvas, or a new tessellation, draws everything; a new list's first whole picture
  * of a long curve or many marks may come over several frames (`marksPerFrame`): the curve in
- * slices of segments, then the dots and overlays, then the marks. Sizes arrive in CSS px and
+ * slices of segments, then the dots and overlays, then the marks. With the comb on and no dots,
+ * the last curve's paint is done in the comb's paint pass (combLayers.ts), one pass over the
+ * damage instead of two; the pixels are the two passes' (within one 8-bit rounding). Sizes arrive in CSS px and
  * become device px here (× view.dpr). Restorable: a new renderer on a restored context draws its
  * first list whole.
  */
@@ -18,6 +20,7 @@ import { type View, visibleWorld, worldToClipParams } from '../../math/space';
 import type { DisplayList, Rgba } from '../../model/display/display';
 import { MARK_FIELD } from '../../model/display/displayMarks';
 import type { Renderer } from '../renderer';
+import { createDeferredPaint } from './coverageMask';
 import { createCurveRenderer } from './curveRenderer';
 import { addMark, clearRect, createRect, markOverlaps, runsWhere, scissorBox } from './damage';
 import { createDotsRenderer } from './dotsRenderer';
@@ -88,6 +91,8 @@ export function createGlRenderer(
   const dots = createDotsRenderer(gl);
   // The curvature overlays (overlayRenderer.ts): over the curves, under the marks.
   const overlays = createOverlayRenderer(gl);
+  // A curve's paint left to the comb's paint pass (drawScene): painted there, under the comb.
+  const deferred = createDeferredPaint();
   const worldToClip = new Float32Array(4);
   // The marks in device px, as marks.vert wants them (grown to the list's capacity, then reused):
   // what the canvas shows after the last draw.
@@ -170,12 +175,21 @@ export function createGlRenderer(
     grid.draw(worldToClip, visibleWorld(view), view.dpr, list.grid.strong, list.grid.step);
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    // The last curve's paint goes with the comb's (one pass over the damage instead of two,
+    // combLayers.ts) when nothing is drawn between them: the comb on, no dots.
+    deferred.pending = false;
+    let fuseAt = -1;
+    if (overShown && list.overlays.comb.on && !dots.draws(list))
+      for (let i = 0; i < list.curveCount; i++) if (list.curves[i]) fuseAt = i;
     for (let i = 0; i < list.curveCount; i++) {
       // While a curve comes in slices: the curves before it, and its segments shown so far.
       if (!list.curves[i] || i > curveAt || (i === curveAt && segShown === 0)) continue;
       const p = paramsFor(list, i, view);
       // slot i: its own segment texture
-      const bytes = i < curveAt ? curve.draw(p, i, null, clipRect) : curve.drawSlice(p, i, 0, segShown, clipRect);
+      const bytes =
+        i < curveAt
+          ? curve.draw(p, i, null, clipRect, i === fuseAt ? deferred : null)
+          : curve.drawSlice(p, i, 0, segShown, clipRect);
       observer?.uploaded('curve', bytes);
       if (clipRect) setScissor(); // the curve's paint pass scissors to its own box, then turns it off
     }
@@ -195,7 +209,7 @@ export function createGlRenderer(
   function drawOver(list: DisplayList, view: View, clipRect: Float64Array | null): void {
     const dotBytes = dots.draw(list, view, worldToClip, curve.geometryTexture(list.dots.curve));
     observer?.uploaded('dots', dotBytes);
-    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr, clipRect);
+    const combBytes = overlays.draw(list.overlays, worldToClip, view.dpr, clipRect, deferred.pending ? deferred : null);
     if (combBytes > 0) observer?.uploaded('curve', combBytes);
   }
 

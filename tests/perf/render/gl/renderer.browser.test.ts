@@ -200,4 +200,40 @@ describe('vertices per frame', () => {
     expect(gl.getError()).toBe(gl.NO_ERROR);
     renderer.dispose();
   });
+
+  it("a curve painted through its box clears no stencil (only the strips' paint uses it)", () => {
+    const w = 960;
+    const h = 540;
+    const wide: View = fitView({ xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 }, w, h, 1);
+    const gl = webgl2(makeCanvas(w, h));
+    let stencilClears = 0;
+    let stencilTests = 0;
+    const clear = gl.clear.bind(gl);
+    gl.clear = (mask) => {
+      if (mask & gl.STENCIL_BUFFER_BIT) stencilClears++;
+      clear(mask);
+    };
+    const enable = gl.enable.bind(gl);
+    gl.enable = (cap) => {
+      if (cap === gl.STENCIL_TEST) stencilTests++;
+      enable(cap);
+    };
+    const renderer = createGlRenderer(gl, DEFAULT_CURVE_SEGMENTS);
+    const list = createDisplayList();
+    // 1 000 segments: the box paint (the test above); a 5-segment spline: the strips'.
+    const long = makeSpline(Array.from({ length: 1000 }, (_, i): P => [-2 + (4 * i) / 999, 0.5 * Math.sin(i * 0.9)]));
+    const short = makeSpline(Array.from({ length: 6 }, (_, i): P => [-2 + (4 * i) / 5, 0.5 * Math.sin(i * 0.9)]));
+    const drawOf = (spline: Spline) => {
+      const l = fillDisplayList(list, initialState({ spline, u: 0.5, mode: 'hermite', basis: HERMITE_CHOICE }), wide);
+      l.markCount = 0;
+      stencilClears = 0;
+      stencilTests = 0;
+      renderer.draw(l, wide);
+      return { stencilClears, stencilTests };
+    };
+    expect(drawOf(long), 'the box paint').toEqual({ stencilClears: 0, stencilTests: 0 });
+    expect(drawOf(short), "the strips' paint").toEqual({ stencilClears: 1, stencilTests: 1 });
+    expect(gl.getError()).toBe(gl.NO_ERROR);
+    renderer.dispose();
+  });
 });
