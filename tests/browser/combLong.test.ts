@@ -15,7 +15,12 @@ import { COMB_SAMPLES } from '../../src/model/display/overlays';
 import { withKnotMoved } from '../../src/model/spline/splineEdit';
 import { createCanvas2dRenderer } from '../../src/render/canvas2d/renderer';
 import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
-import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
+import {
+  COMB_TOOTH_VERTICES,
+  combVertexSample,
+  combVertices,
+  createCombRenderer,
+} from '../../src/render/gl/combRenderer';
 import { createRect } from '../../src/render/gl/damage';
 import { createGlRenderer, DEFAULT_CURVE_SEGMENTS } from '../../src/render/gl/renderer';
 import { combWave, COMB_H as H, combState as stateOf, COMB_VIEW as view, COMB_W as W } from './combHelpers';
@@ -37,7 +42,7 @@ describe('a 100-segment comb', () => {
     expect(S).toBeGreaterThanOrEqual(COMB_SAMPLES);
     const out = captureComb(gl, renderer, comb, new Float32Array([0.4, 0.4, 0, 0]));
     expect(out.length).toBe(combVertices(100, S) * COMB_CAPTURE_STRIDE);
-    const perSegment = 4 * (2 * S + 1);
+    const perSegment = combVertices(1, S);
     const p = vec2();
     const tooth = vec2();
     let maxBase = 0;
@@ -46,10 +51,8 @@ describe('a 100-segment comb', () => {
     comb.segments.forEach((g, i) => {
       const d = derivativeOf(g, HERMITE_MATRIX);
       for (let v = 0; v < perSegment; v++) {
-        const piece = Math.floor(v / 4);
-        const corner = v % 4;
-        const k = piece <= S ? piece : piece - S - 1 + (corner & 1);
-        if (piece <= S && corner === 0) teeth++;
+        const k = combVertexSample(v, S);
+        if (v < COMB_TOOTH_VERTICES * (S + 1) && v % COMB_TOOTH_VERTICES === 0) teeth++;
         pointAt(d, k / S, p);
         combToothInto(d, k / S, comb.scale, comb.maxTooth, tooth);
         const o = (i * perSegment + v) * COMB_CAPTURE_STRIDE;

@@ -25,7 +25,7 @@ import type { AppState } from '../../src/model/state/intents';
 import { defaultScene, lectureScene, WORLD_FRAME } from '../../src/model/state/scene';
 import { initialState } from '../../src/model/state/store';
 import { COMB_CAPTURE_STRIDE, captureComb } from '../../src/render/gl/combCapture';
-import { combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
+import { combVertexSample, combVertices, createCombRenderer } from '../../src/render/gl/combRenderer';
 import { createGlRenderer } from '../../src/render/gl/renderer';
 import { makeCanvas, randomGeometry, seededRandom, webgl2 } from './glHelpers';
 import { farPixels, type RendererKind, renderPixels } from './renderHelpers';
@@ -85,13 +85,11 @@ describe('comb parity (transform feedback)', () => {
       const S = comb.samples;
       expect(S).toBe(COMB_SAMPLES);
       expect(out.length).toBe(combVertices(segs.length, S) * COMB_CAPTURE_STRIDE);
-      const perSegment = 4 * (2 * S + 1);
+      const perSegment = combVertices(1, S);
       segs.forEach((g, i) => {
         const d = derivativeOf(g, HERMITE_MATRIX);
         for (let v = 0; v < perSegment; v++) {
-          const piece = Math.floor(v / 4);
-          const corner = v % 4;
-          const k = piece <= S ? piece : piece - S - 1 + (corner & 1);
+          const k = combVertexSample(v, S);
           const t = k / S;
           pointAt(d, t, p);
           combToothInto(d, t, comb.scale, comb.maxTooth, tooth);
@@ -106,7 +104,7 @@ describe('comb parity (transform feedback)', () => {
     console.info(
       `comb parity: ${compared} vertices, max |Δp| = ${maxBase.toExponential(2)}, max |Δtip| = ${maxTip.toExponential(2)}`,
     );
-    expect(compared).toBeGreaterThan(60 * 4 * 257);
+    expect(compared).toBeGreaterThan(60 * combVertices(1, COMB_SAMPLES));
     expect(maxBase).toBeLessThan(1e-5);
     // float32 κ near a cusp: the tooth's direction there rests on a small p′.
     expect(maxTip).toBeLessThan(5e-5);

@@ -7,14 +7,19 @@
 // its length clamped to u_maxTooth (world units) so a near-cusp cannot cross the screen; where
 // p' = 0 there is no tooth (math/comb.ts combToothInto is the same formula in double).
 //
-// Layout of the ids: segment i owns ids i*V .. i*V + V - 1 with V = 4 * (2 * u_samples + 1), or
-// (the renderer's instanced draw) instance j is segment u_firstSegment + j with ids 0 .. V - 1.
-// Within a segment, piece q (4 ids: its corners) is tooth q (from p to the tip at t = q/S,
-// S = u_samples) for q = 0 .. S, then outline piece j = q - S - 1 (from tip j to tip j + 1).
-// Each piece is a quad of constant width in device pixels, its ends pushed out by the half-width
-// (square caps), so the outline's pieces overlap where they meet. The renderer draws each quad
-// as two indexed triangles (corners 0 1 2, 2 1 3): four runs of this shader a piece, not six
-// (software GL pays ~0.6 us a vertex; the index buffer repeats two corners from its cache).
+// Layout of the ids: segment i owns ids i*V .. i*V + V - 1 with V = 4 * (S + 1) + 3 * S
+// (S = u_samples), or (the renderer's instanced draw) instance j is segment u_firstSegment + j
+// with ids 0 .. V - 1. Within a segment come first the S + 1 teeth, 4 ids each: tooth q from p
+// to the tip at t = q/S; then the S outline pieces, 3 ids each: piece j from
+// tip j to tip j + 1. Each piece is a rectangle of constant width in device pixels, its ends
+// pushed out by the half-width (square caps), so the outline's pieces overlap where they meet.
+// A tooth (long) is drawn as a quad, two indexed triangles (corners 0 1 2, 2 1 3: four runs of
+// this shader, not six; the index buffer repeats two corners from its cache); an outline piece
+// (a few px long) as one triangle holding its rectangle — corners 0 and 1 at its start, 2 past
+// its end — comb.frag's coverage being 0 outside the rectangle: three vertices and one
+// triangle, not four and two (software GL pays ~0.6 us a vertex, much of it the triangle's setup),
+// for twice the rectangle's area of cheap fragments. (A tooth drawn so too — up to ~120 px
+// long, twice its area — measured no faster; docs/performance.md, "Fourth pass".)
 precision highp float;
 precision highp int;
 
@@ -36,6 +41,8 @@ flat out float v_lengthPx;          // the piece's length, device pixels
 flat out float v_halfPx;            // its half-width, device pixels
 
 const float AA_PAD_PX = 1.0;
+const int TOOTH_IDS = 4;            // ids a tooth (its quad's corners)
+const int LINK_IDS = 3;             // ids an outline piece (its triangle's corners)
 const int ROW_TEXELS = 256;         // texels per row of u_geometry (floatTexture.ts)
 
 mat4x2 geometry;
@@ -63,34 +70,35 @@ vec4 sampleAt(int k) {
 }
 
 void main() {
-  int pieces = 2 * u_samples + 1;
-  int segmentVerts = 4 * pieces;
+  int teethIds = TOOTH_IDS * (u_samples + 1);
+  int segmentVerts = teethIds + LINK_IDS * u_samples;
   int before = gl_VertexID / segmentVerts; // segments before this one in a non-instanced draw (the capture)
   int local = gl_VertexID - before * segmentVerts;
   int segment = u_firstSegment + gl_InstanceID + before;
-  int piece = local / 4;
-  int corner = local - piece * 4;
+  bool isTooth = local < teethIds;
+  int k = isTooth ? local / TOOTH_IDS : (local - teethIds) / LINK_IDS; // the tooth, or the outline piece
+  int corner = isTooth ? local - k * TOOTH_IDS : local - teethIds - LINK_IDS * k;
+  bool quad = isTooth;
   vec4 points = geometryTexel(2 * segment);
   vec4 tangents = geometryTexel(2 * segment + 1);
   geometry = mat4x2(points.xy, points.zw, tangents.xy, tangents.zw);
 
-  // The quad's corners: (end, side) = (0,-) (1,-) (0,+) (1,+).
-  int end = corner & 1;
-  float side = corner >= 2 ? 1.0 : -1.0;
+  // A quad's corners: (end, side) = (0,-) (1,-) (0,+) (1,+); a triangle's: (0,-) (0,+) (1, 0).
+  int end = quad ? corner & 1 : (corner == 2 ? 1 : 0);
+  float side = quad ? (corner >= 2 ? 1.0 : -1.0) : (corner == 1 ? 1.0 : -1.0);
 
   vec2 a;
   vec2 b;
   vec4 here;
   float halfPx;
-  if (piece <= u_samples) {
-    here = sampleAt(piece);
+  if (isTooth) {
+    here = sampleAt(k);
     a = here.xy;
     b = here.zw;
     halfPx = u_toothHalfPx;
   } else {
-    int j = piece - u_samples - 1;
-    vec4 first = sampleAt(j);
-    vec4 second = sampleAt(j + 1);
+    vec4 first = sampleAt(k);
+    vec4 second = sampleAt(k + 1);
     a = first.zw;
     b = second.zw;
     here = end == 0 ? first : second;
@@ -103,14 +111,19 @@ void main() {
   vec2 along = lengthPx > 1e-6 ? dir / lengthPx : vec2(1.0, 0.0);
   vec2 normal = vec2(-along.y, along.x);
   float reach = halfPx + AA_PAD_PX;
-  vec2 from = end == 0 ? a : b;
-  float beyond = end == 0 ? -reach : reach;
-  vec2 offsetPx = normal * side * reach + along * beyond;
+  // The corner in (along from a, across), device px: the rectangle is [-reach, length + reach] x
+  // [-reach, reach]; the least triangle holding it, (-reach, +-2 reach) and (2 length + 3 reach, 0).
+  vec2 stroke = quad ? vec2(end == 0 ? -reach : lengthPx + reach, side * reach)
+                     : (end == 0 ? vec2(-reach, 2.0 * side * reach) : vec2(2.0 * lengthPx + 3.0 * reach, 0.0));
+  // (a quad's far corners are placed from b, as they always were)
+  vec2 from = quad && end == 1 ? b : a;
+  float beyond = quad && end == 1 ? reach : stroke.x;
+  vec2 offsetPx = normal * stroke.y + along * beyond;
   vec2 clip = from * u_worldToClip.xy + u_worldToClip.zw + offsetPx / (u_viewportPx * 0.5);
   gl_Position = vec4(clip, 0.0, 1.0);
   v_base = here.xy;
   v_tip = here.zw;
-  v_strokePx = vec2(end == 0 ? -reach : lengthPx + reach, side * reach);
+  v_strokePx = stroke;
   v_lengthPx = lengthPx;
   v_halfPx = halfPx;
 }

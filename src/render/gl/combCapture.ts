@@ -14,9 +14,10 @@ export const COMB_CAPTURE_STRIDE = 8;
 /**
  * Run `comb`'s vertex shader with transform feedback and return, per vertex, the captured
  * [p.x, p.y, tip.x, tip.y] (world) at the sample the vertex sits on, then gl_Position (clip).
- * Segment i's vertices start at i · 4(2S + 1), S = comb.samples; piece q's four corners at 4q
- * within it: tooth q (sample q) for q ≤ S, else outline piece j = q − S − 1, whose odd corners
- * (its end 1) sit on sample j + 1 and the others on sample j.
+ * Segment i's vertices start at i · combVertices(1, S), S = comb.samples: first the S + 1 teeth,
+ * four corners each, all on the tooth's sample; then the S outline pieces, three corners each
+ * (one triangle), piece j's corners 0 and 1 on sample j and corner 2 on sample j + 1
+ * (combRenderer.ts combVertexSample).
  */
 export function captureComb(
   gl: WebGL2RenderingContext,

@@ -1,7 +1,8 @@
 /**
  * The curvature comb on the GPU (docs/derivatives.md, "Overlays"): one instanced draw of indexed
- * TRIANGLES per run of segments (instance = segment, a static index buffer of one segment's quads,
- * four vertices a piece) whose every vertex comb.vert evaluates from its ids, the curve's segment data (a
+ * TRIANGLES per run of segments (instance = segment, a static index buffer of one segment's
+ * pieces: a tooth a quad of four vertices, an outline piece one triangle of three holding its
+ * rectangle) whose every vertex comb.vert evaluates from its ids, the curve's segment data (a
  * segment texture of its own, segmentBuffer.ts: uploaded only where segments changed) and the
  * same basis matrix as the curve. No vertex buffer, no per-frame vertex upload: per frame only
  * uniforms and the changed segments. Every segment has its 128 teeth however long the spline, so
@@ -46,14 +47,33 @@ export { combFragment, combVertex };
 /** Texture unit of the comb's segment texture (0: coverage mask, 1: curve, 2 and 3: marks). */
 const GEOMETRY_UNIT = 4;
 
-/**
- * Vertices comb.vert runs for a comb of `segments` segments with `samples` intervals each: 4 a
- * piece (its quad's corners; the draw's index buffer names each twice or once).
- */
-export const combVertices = (segments: number, samples: number): number => segments * 4 * (2 * samples + 1);
+/** Vertices of a tooth (comb.vert's TOOTH_IDS: its quad's four corners). */
+export const COMB_TOOTH_VERTICES = 4;
+/** Vertices of an outline piece (comb.vert's LINK_IDS: one triangle holding its rectangle). */
+export const COMB_LINK_VERTICES = 3;
 
-/** Indices of one segment's quads (two triangles a piece, corners 0 1 2 and 2 1 3, comb.vert). */
-export const combIndices = (samples: number): number => 6 * (2 * samples + 1);
+/**
+ * Vertices comb.vert runs for a comb of `segments` segments with `samples` intervals each: a
+ * tooth's four (its quad's corners; the draw's index buffer names each twice or once) for each
+ * of the samples + 1 teeth, an outline piece's three for each of the samples pieces.
+ */
+export const combVertices = (segments: number, samples: number): number =>
+  segments * (COMB_TOOTH_VERTICES * (samples + 1) + COMB_LINK_VERTICES * samples);
+
+/** Indices of one segment: two triangles a tooth (corners 0 1 2 and 2 1 3), one an outline piece (comb.vert). */
+export const combIndices = (samples: number): number => 6 * (samples + 1) + 3 * samples;
+
+/**
+ * The comb sample a vertex of a segment sits on (`v` in 0 … combVertices(1, samples) − 1),
+ * for the capture's readers (combCapture.ts): a tooth's every corner on its sample, an outline
+ * piece's corners 0 and 1 on its first sample, corner 2 on the next.
+ */
+export function combVertexSample(v: number, samples: number): number {
+  const teeth = COMB_TOOTH_VERTICES * (samples + 1);
+  if (v < teeth) return Math.floor(v / COMB_TOOTH_VERTICES);
+  const j = Math.floor((v - teeth) / COMB_LINK_VERTICES);
+  return j + (v - teeth - COMB_LINK_VERTICES * j === 2 ? 1 : 0);
+}
 
 /** comb.vert's AA_PAD_PX: device px a piece's quad reaches past its half-width. */
 const AA_PAD_PX = 1;
@@ -176,9 +196,19 @@ export function createCombRenderer(gl: WebGL2RenderingContext): CombRenderer {
     gl.uniform1i(u.samples, c.samples);
     gl.uniform1i(u.first, 0);
     if (indexSamples !== c.samples) {
-      const pieces = 2 * c.samples + 1;
-      const ids = new Uint16Array(6 * pieces);
-      for (let q = 0; q < pieces; q++) ids.set([4 * q, 4 * q + 1, 4 * q + 2, 4 * q + 2, 4 * q + 1, 4 * q + 3], 6 * q);
+      const S = c.samples;
+      const ids = new Uint16Array(combIndices(S));
+      let o = 0;
+      for (let q = 0; q <= S; q++) {
+        const v = COMB_TOOTH_VERTICES * q;
+        ids.set([v, v + 1, v + 2, v + 2, v + 1, v + 3], o);
+        o += 6;
+      }
+      for (let j = 0; j < S; j++) {
+        const v = COMB_TOOTH_VERTICES * (S + 1) + COMB_LINK_VERTICES * j;
+        ids.set([v, v + 1, v + 2], o);
+        o += 3;
+      }
       gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, indices);
       gl.bufferData(gl.ELEMENT_ARRAY_BUFFER, ids, gl.STATIC_DRAW);
       indexSamples = c.samples;

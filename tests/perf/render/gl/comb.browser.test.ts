@@ -91,9 +91,9 @@ describe('a knot drag with the comb on', () => {
     renderer.dispose();
   });
 
-  it('runs four vertices a piece: the index buffer names two corners of each quad twice', () => {
-    expect(per).toBe(4 * (2 * S + 1));
-    expect(combIndices(S)).toBe(6 * (2 * S + 1));
+  it('runs four vertices a tooth (the index buffer names two corners of its quad twice) and three an outline piece (one triangle)', () => {
+    expect(per).toBe(4 * (S + 1) + 3 * S);
+    expect(combIndices(S)).toBe(6 * (S + 1) + 3 * S);
     const gl = webgl2(makeCanvas(W, H));
     const renderer = createCombRenderer(gl);
     const m = worldToClipParams(view, new Float32Array(4));
