@@ -95,7 +95,11 @@ try {
           gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
           const key = `${name}${name.startsWith('draw') ? ` [${current}]` : ''}`;
           sums[key] = (sums[key] ?? 0) + performance.now() - t;
-          counts[key] = (counts[key] ?? 0) + (name.startsWith('draw') ? (args[2] ?? 0) : 1);
+          // Vertices (drawArrays*: its count) or indices (drawElements*: its count, args[1]; args[2]
+          // is the index type) per call, times the instances.
+          const n = name.startsWith('drawElements') ? (args[1] ?? 0) : (args[2] ?? 0);
+          const instances = name === 'drawArraysInstanced' ? args[3] : name === 'drawElementsInstanced' ? args[4] : 1;
+          counts[key] = (counts[key] ?? 0) + (name.startsWith('draw') ? n * (instances ?? 1) : 1);
         };
       };
       for (const name of [
