@@ -108,8 +108,14 @@ export async function openWorkspace(page: Page, id: WorkspaceId): Promise<void> 
   await page.waitForFunction((w) => document.getElementById('workspace')?.dataset.workspace === w, id);
   // and its panels are built (a workspace whose code is a chunk of its own: ui/panels/panelChunks.ts;
   // the Bases workspace loads KaTeX too and typesets its forms, which took over 20 s once on the
-  // 2 cores shared with other jobs)
-  await page.waitForFunction(() => document.querySelector('.panel__loading') === null, null, { timeout: 45_000 });
+  // 2 cores shared with other jobs). Only the panels on screen: a workspace left while its chunk
+  // was on its way keeps its "Loading…" until it is shown again (ui/kit/lazy.ts), which waiting
+  // for every note on the page never saw end (CI: a knot added opened Spline, then Bases).
+  await page.waitForFunction(
+    () => [...document.querySelectorAll<HTMLElement>('.panel__loading')].every((n) => n.getClientRects().length === 0),
+    null,
+    { timeout: 45_000 },
+  );
 }
 
 /** Choose preset `id` from the Presets menu button, as a user does: open it, click the item. */

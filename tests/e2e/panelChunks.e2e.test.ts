@@ -117,6 +117,34 @@ describe("the Derivatives workspace's chunk", () => {
     await page.context().close();
   }, 120_000);
 
+  it('left while its chunk is on its way: another workspace opens, and back its panel is built', async () => {
+    const page = await openApp(e);
+    let release = () => {};
+    const held = new Promise<void>((r) => {
+      release = r;
+    });
+    await page.route(CHUNK, async (route) => {
+      await held;
+      await route.continue();
+    });
+    await page.click('#tab-derivatives');
+    await page.waitForFunction(
+      () => document.querySelector('#derivatives-panel .panel__loading')?.textContent === 'Loading…',
+    );
+    // the Hermite workspace while the chunk is held, then the chunk lands with its workspace hidden
+    await openWorkspace(page, 'hermite');
+    release();
+    await page.waitForFunction(() => window.hermiteLab?.store.state.workspace === 'hermite');
+    await page.waitForTimeout(500);
+    // its "Loading…" waits, hidden, for the workspace to show again (ui/kit/lazy.ts): not on screen
+    expect(
+      await page.locator('.panel__loading').evaluateAll((ns) => ns.filter((n) => n.getClientRects().length > 0).length),
+    ).toBe(0);
+    await openWorkspace(page, 'derivatives');
+    await panelBuilt(page);
+    await page.context().close();
+  }, 120_000);
+
   it('a view=derivatives&dots=1 link works from a cold load', async () => {
     const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
     const page = await context.newPage();
