@@ -200,15 +200,18 @@ export async function canvasInk(page: Page, hexes: readonly string[]): Promise<C
 /** The lessons' typeset maths chunk (src/ui/kit/lessonTexTable.ts), by its URL. */
 export const LESSONS_CHUNK = /\/_virtual_tex-table-lessons-[\w-]+\.js(?:\?|$)/;
 
-/** Hold the lessons' table's chunk back from `page` until the returned function is called. */
-export async function holdLessons(page: Page): Promise<() => void> {
+/** Hold the requests matching `chunk` back from `page` until the returned function is called. */
+export async function holdChunk(page: Page, chunk: RegExp): Promise<() => void> {
   let release = () => {};
   const released = new Promise<void>((r) => {
     release = r;
   });
-  await page.route(LESSONS_CHUNK, async (route) => {
+  await page.route(chunk, async (route) => {
     await released;
     await route.continue();
   });
   return release;
 }
+
+/** Hold the lessons' table's chunk back from `page` until the returned function is called. */
+export const holdLessons = (page: Page): Promise<() => void> => holdChunk(page, LESSONS_CHUNK);

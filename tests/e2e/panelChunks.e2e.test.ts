@@ -11,7 +11,7 @@ import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { LAST_STEP, lessonOf, stepAt } from '../../src/model/lessons/lecture';
 import { stepWorkspace } from '../../src/model/lessons/workspaces';
-import { type E2E, openApp, openWorkspace, startE2E, waitReady } from './harness';
+import { type E2E, holdChunk, openApp, openWorkspace, startE2E, waitReady } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -78,14 +78,7 @@ describe("the Derivatives workspace's chunk", () => {
     const seen = chunkRequests(page);
     expect(seen).toEqual([]);
     // hold the chunk back until the page has shown that it is loading
-    let release = () => {};
-    const held = new Promise<void>((r) => {
-      release = r;
-    });
-    await page.route(CHUNK, async (route) => {
-      await held;
-      await route.continue();
-    });
+    const release = await holdChunk(page, CHUNK);
     // the tab itself: openWorkspace would wait for the chunk held back here
     await page.click('#tab-derivatives');
     await page.waitForFunction(
@@ -119,14 +112,7 @@ describe("the Derivatives workspace's chunk", () => {
 
   it('left while its chunk is on its way: another workspace opens, and back its panel is built', async () => {
     const page = await openApp(e);
-    let release = () => {};
-    const held = new Promise<void>((r) => {
-      release = r;
-    });
-    await page.route(CHUNK, async (route) => {
-      await held;
-      await route.continue();
-    });
+    const release = await holdChunk(page, CHUNK);
     await page.click('#tab-derivatives');
     await page.waitForFunction(
       () => document.querySelector('#derivatives-panel .panel__loading')?.textContent === 'Loading…',
