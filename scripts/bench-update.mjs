@@ -68,6 +68,25 @@ export function readTrace(buffer, from, to) {
     end = Math.max(end, e2);
     longest = Math.max(longest, t.dur);
   }
+  // CPU time (thread time) of the same tasks, and of the display compositor's (viz) tasks in the
+  // same window: on 2 cores the compositor's software draw competes with the main thread.
+  const cpuMs = tasks.reduce((sum, t) => sum + (t.tdur ?? 0), 0) / 1000;
+  const viz = new Set(
+    events
+      .filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'VizCompositorThread')
+      .map((e) => `${e.pid}:${e.tid}`),
+  );
+  const vizCpuMs =
+    events
+      .filter(
+        (e) =>
+          e.ph === 'X' &&
+          viz.has(`${e.pid}:${e.tid}`) &&
+          e.cat.includes('toplevel') &&
+          e.ts >= a.ts &&
+          e.ts + (e.dur ?? 0) <= b.ts,
+      )
+      .reduce((sum, e) => sum + (e.tdur ?? 0), 0) / 1000;
   const scripts = within.filter((e) => SCRIPT_EVENTS.has(e.name));
   const inScript = (e) => scripts.some((s) => s !== e && s.ts <= e.ts && s.ts + s.dur >= e.ts + e.dur);
   // Script time: the union of the script events (an input dispatched in a rAF callback nests).
@@ -90,6 +109,8 @@ export function readTrace(buffer, from, to) {
   }
   return {
     busyMs: busy / 1000,
+    cpuMs,
+    vizCpuMs,
     scriptMs: scriptUs / 1000,
     windowMs: (b.ts - a.ts) / 1000,
     longestTaskMs: longest / 1000,
@@ -103,6 +124,8 @@ function perUpdate(trace, updates) {
   const per = (x) => x / updates;
   return {
     mainMs: per(trace.busyMs),
+    mainCpuMs: per(trace.cpuMs),
+    vizCpuMs: per(trace.vizCpuMs),
     styleRecalcs: per(k('UpdateLayoutTree').n),
     forcedStyleRecalcs: per(k('UpdateLayoutTree').forced),
     layouts: per(k('Layout').n),
@@ -318,6 +341,7 @@ export async function benchUpdates(browser, url) {
     [`  main thread per step ms; per step: ${counts(c.trace)}`, f(c.trace.mainMs), ''],
     [`  per step ms: ${split(c.trace)}`, '', ''],
   ];
+  const cpuRow = '  per update, CPU ms: main thread / display compositor (viz thread; software draw of the damage)';
   const rows = [
     [
       `T-SCRUB main thread per update, 1920×1080 (${SCRUB_UPDATES} updates), ms`,
@@ -327,6 +351,7 @@ export async function benchUpdates(browser, url) {
     ],
     [`  per update: ${counts(scrub)}`, '', ''],
     [`  per update ms: ${split(scrub)}`, '', ''],
+    [cpuRow, `${f(scrub.mainCpuMs)} / ${f(scrub.vizCpuMs)}`, ''],
     [
       '  baseline, a bare Canvas 2D page scrubbed the same way: main ms; ratio app / baseline',
       `${f(baseline.mainMs)}; ${f(scrub.mainMs / baseline.mainMs)}`,
@@ -348,6 +373,7 @@ export async function benchUpdates(browser, url) {
       scrubAll.mainMs <= 8,
     ],
     [`  per update: ${counts(scrubAll)}`, '', ''],
+    [cpuRow, `${f(scrubAll.mainCpuMs)} / ${f(scrubAll.vizCpuMs)}`, ''],
     ...clickRow('1024×768 projector, every capability on', clickerAll768),
     ...clickRow('1920×1080, every capability on', clickerAll1080),
   ];
