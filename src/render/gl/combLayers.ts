@@ -139,6 +139,16 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
     gl.blendFunc(gl.ONE, gl.ONE);
   };
 
+  /** A paint onto `target` within `box`: the whole buffer's viewport, premultiplied over. */
+  const beginPaint = (target: WebGLFramebuffer | null, box: PixelBox) => {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
+    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
+    scissor(box);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+  };
+
   /** Paint `color` through `texture` onto the canvas (or `target`), scissored to `box`. */
   const paintThrough = (
     texture: WebGLTexture | null,
@@ -146,12 +156,7 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
     box: PixelBox,
     color: readonly [number, number, number, number],
   ) => {
-    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
-    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-    scissor(box);
-    gl.enable(gl.BLEND);
-    gl.blendEquation(gl.FUNC_ADD);
-    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    beginPaint(target, box);
     gl.activeTexture(gl.TEXTURE0);
     gl.bindTexture(gl.TEXTURE_2D, texture);
     gl.useProgram(program.program);
@@ -185,12 +190,7 @@ export function createCombLayers(gl: WebGL2RenderingContext): CombLayers {
     union[1] = empty ? uy0 : Math.min(by0, uy0);
     union[2] = (empty ? ux1 : Math.max(bx1, ux1)) - (union[0] ?? 0);
     union[3] = (empty ? uy1 : Math.max(by1, uy1)) - (union[1] ?? 0);
-    gl.bindFramebuffer(gl.FRAMEBUFFER, target);
-    gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
-    scissor(union);
-    gl.enable(gl.BLEND);
-    gl.blendEquation(gl.FUNC_ADD);
-    gl.blendFunc(gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    beginPaint(target, union);
     gl.activeTexture(gl.TEXTURE0 + UNDER_UNIT);
     gl.bindTexture(gl.TEXTURE_2D, under.mask);
     gl.activeTexture(gl.TEXTURE0);
