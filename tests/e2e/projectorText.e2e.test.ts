@@ -9,7 +9,7 @@
 import type { Page } from 'playwright';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { LAST_STEP, STEPS } from '../../src/model/lessons/lecture';
-import { type E2E, holdLessons, openApp, startE2E } from './harness';
+import { type E2E, holdChunk, holdLessons, openApp, startE2E } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -100,6 +100,41 @@ describe('projector text is sized by the screen’s height', () => {
       await page.context().close();
     });
   }
+
+  // A link to a step that shows the Derivatives panel: its maths was fitted while the panel's
+  // chunk loaded (its static markup, every view, 787 px tall) and stayed at the floor (20 px at
+  // 1920×1080) once the panel came in at 181 px, with 300 px free under it; a resize fitted it at 45.
+  for (const id of ['slow-knots', 'zero-tangent'])
+    it(`1920×1080: ${id} by its link, its maths fitted to the room the Derivatives panel leaves once built`, async () => {
+      const context = await e.browser.newContext({ viewport: { width: 1920, height: 1080 } });
+      const page = await context.newPage();
+      const release = await holdChunk(page, /\/derivativesPanel-[\w-]+\.js(?:\?|$)/);
+      await page.goto(`${e.url}#step=${id}&projector=1`);
+      await page.waitForFunction(
+        () => document.querySelector('#derivatives-panel .panel__loading')?.textContent === 'Loading…',
+      );
+      await settleMaths(page);
+      release();
+      await page.waitForFunction(() => document.querySelector('.panel__loading') === null);
+      await settleMaths(page);
+      const mathsPx = () =>
+        page.evaluate(() => {
+          const shown = [...(document.getElementById('step-tex')?.children ?? [])].find(
+            (d) => d instanceof HTMLElement && !d.hidden,
+          );
+          return shown instanceof HTMLElement ? Number.parseFloat(shown.style.fontSize) : 0;
+        });
+      const fitted = await mathsPx();
+      // a fit from scratch in the same room: the window a pixel shorter and back
+      await page.setViewportSize({ width: 1920, height: 1079 });
+      await settleMaths(page);
+      await page.setViewportSize({ width: 1920, height: 1080 });
+      await settleMaths(page);
+      const refitted = await mathsPx();
+      expect(refitted, 'the refit maths is above the floor').toBeGreaterThan(21);
+      expect(fitted).toBeCloseTo(refitted, 0);
+      await context.close();
+    }, 120_000);
 
   // The code box showed 2 lines here (a 47 px window), then 8; 12 is the aim (docs/teaching.md,
   // "Projector mode"): the box may scroll and long lines wrap, its text stays at the floor.

@@ -100,16 +100,24 @@ export function createLecturePanel(
     { passive: true },
   );
   if (column) {
-    const height = createMemo<[number]>();
+    // The column's height, and the height of what else is in it: a panel built after the step's
+    // maths was fitted (a chunk that landed, ui/kit/lazy.ts) changes the room as a resize does.
+    const height = createMemo<[number, number]>();
+    const others = Array.from(column.children).filter(
+      (c): c is HTMLElement => c instanceof HTMLElement && !c.contains(host),
+    );
+    const othersHeight = () => others.reduce((sum, c) => sum + c.offsetHeight, 0);
     // in the next frame: a fit inside the observer's callback is a "ResizeObserver loop" error
     let frame = 0;
-    new ResizeObserver(() => {
-      if (!height.changed(column.clientHeight) || frame !== 0) return;
+    const observer = new ResizeObserver(() => {
+      if (!height.changed(column.clientHeight, othersHeight()) || frame !== 0) return;
       frame = requestAnimationFrame(() => {
         frame = 0;
         typeset.get(shownStep.last(0) ?? -1)?.fit();
       });
-    }).observe(column);
+    });
+    observer.observe(column);
+    for (const c of others) observer.observe(c);
   }
 
   /**
