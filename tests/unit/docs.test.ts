@@ -8,6 +8,7 @@ import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { describe, expect, it } from 'vitest';
+import { STEPS } from '../../src/model/lessons/lecture';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 
@@ -66,6 +67,13 @@ describe('documentation', () => {
     expect(pages.filter((p) => !readme.includes(`docs/${p}`))).toEqual([]);
     expect(pages.filter((p) => !index.includes(p))).toEqual([]);
     expect(readme).toContain('docs/README.md');
+  });
+
+  it('docs/links.md names every step’s id in its "Step ids" list (zero-tangent was missing)', () => {
+    const links = readFileSync(join(root, 'docs', 'links.md'), 'utf8');
+    const section = links.slice(links.indexOf('## Step ids'), links.indexOf('## Scene files'));
+    const listed = [...section.matchAll(/`([a-z][a-z-]*)`/g)].map((m) => m[1]);
+    expect(STEPS.map((s) => s.id).filter((id) => !listed.includes(id))).toEqual([]);
   });
 
   it('every src/ folder has a README.md saying what it owns and may import', () => {
