@@ -71,8 +71,9 @@ function endWeights(b: BasisChoice): readonly (readonly number[])[] {
   return w;
 }
 
+/** A column of row names; the lecture's p0, p1, p′0, p′1 bold, as the lecture and the other steps write them. */
 const colVec = (names: readonly string[]): string =>
-  `\\begin{bmatrix} ${names.map(rowNameTex).join(' \\\\ ')} \\end{bmatrix}`;
+  `\\begin{bmatrix} ${names.map((n) => rowNameTex(n).replace(/^p/, '\\mathbf{p}')).join(' \\\\ ')} \\end{bmatrix}`;
 
 /** A rational matrix spoken: "one sixth times 4 by 4: row 1: minus 1, 3, minus 3, 1; …". */
 export function spokenExactMatrix(b: BasisChoice): string {

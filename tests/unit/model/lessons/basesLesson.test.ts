@@ -153,6 +153,11 @@ describe('the bases lesson’s equations', () => {
     for (const n of BASES_STEPS) expect(lessonStepTex(n).tex).not.toMatch(/0\.16|0\.33|0\.5\b/);
   });
 
+  it('the lecture’s p0, p1, p′0, p′1 are bold in every step, as the lecture and step 17 write them (step 16’s G column had them italic)', () => {
+    for (const n of BASES_STEPS) expect(lessonStepTex(n).tex).not.toMatch(/(^|[^{a-z])p'?_\{?[01]\b/);
+    expect(lessonStepTex(16).tex).toContain("\\mathbf{p}'_{0}");
+  });
+
   it('the numbers are the curve’s: Bézier P1 = p0 + p′0/3, B-spline p(0) ≠ P1, Catmull-Rom p(0) = P1', () => {
     const g = sceneSegment(lessonStartScene('bases'));
     const bz = at(17);
