@@ -224,7 +224,7 @@ const ready = (page) =>
 
 // Runs in the page: from now on, each step change is timed from its key event to two animation
 // frames after the new step title is in the page.
-function installStepProbe() {
+export function installStepProbe() {
   const title = document.getElementById('step-title');
   window.__steps = [];
   let keyAt = Number.NaN;

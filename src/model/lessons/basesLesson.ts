@@ -127,8 +127,8 @@ export const manyBasesStep = (prefix: string): { tex: LectureTex; speech: Speech
     const { say, pair, spokenPair, power } = k;
     const c = exactConversion(choiceExact(HERMITE_CHOICE), choiceExact(BEZIER));
     const body = [
-      `\\mathbf{p}(t) &= ${power}\\, M\\, G = ${power}\\, M_b\\, G_b \\\\[4pt]`,
-      `G_b &= M_b^{-1} M\\, G \\\\[4pt]`,
+      `\\mathbf{p}(t) &= ${power}\\, M\\, \\mathbf{G} = ${power}\\, M_b\\, \\mathbf{G}_b \\\\[4pt]`,
+      `\\mathbf{G}_b &= M_b^{-1} M\\, \\mathbf{G} \\\\[4pt]`,
       `${colVec(BEZIER.rows)} &= ${c ? matrixTex(c) : ''} ${colVec(HERMITE_CHOICE.rows)} \\\\[4pt]`,
       `P_1 &= ${pair(BEZIER, 1)}, \\quad P_2 = ${pair(BEZIER, 2)}`,
     ];
@@ -209,11 +209,11 @@ export const customMatrixStep = (prefix: string): { tex: LectureTex; speech: Spe
   build(prefix, (k) => {
     const { say, endPair, spokenEnd, power } = k;
     const body = [
-      `\\mathbf{p}(t) &= ${power}\\, M\\, G, \\quad \\det M \\neq 0 \\\\[4pt]`,
-      `\\mathbf{p}(0) &= [0\\ 0\\ 0\\ 1]\\, M\\, G = ${endPair(0)} \\\\`,
-      `\\mathbf{p}(1) &= [1\\ 1\\ 1\\ 1]\\, M\\, G = ${endPair(1)} \\\\`,
-      `\\mathbf{p}'(0) &= [0\\ 0\\ 1\\ 0]\\, M\\, G = ${endPair(2)} \\\\`,
-      `\\mathbf{p}'(1) &= [3\\ 2\\ 1\\ 0]\\, M\\, G = ${endPair(3)}`,
+      `\\mathbf{p}(t) &= ${power}\\, M\\, \\mathbf{G}, \\quad \\det M \\neq 0 \\\\[4pt]`,
+      `\\mathbf{p}(0) &= [0\\ 0\\ 0\\ 1]\\, M\\, \\mathbf{G} = ${endPair(0)} \\\\`,
+      `\\mathbf{p}(1) &= [1\\ 1\\ 1\\ 1]\\, M\\, \\mathbf{G} = ${endPair(1)} \\\\`,
+      `\\mathbf{p}'(0) &= [0\\ 0\\ 1\\ 0]\\, M\\, \\mathbf{G} = ${endPair(2)} \\\\`,
+      `\\mathbf{p}'(1) &= [3\\ 2\\ 1\\ 0]\\, M\\, \\mathbf{G} = ${endPair(3)}`,
     ];
     say('p of t equals the row t cubed, t squared, t, 1, times M, times G, for any M whose determinant is not 0');
     say('p of 0 is the row 0, 0, 0, 1 times M times G, equals ', ...spokenEnd(0));
@@ -229,9 +229,9 @@ export const vertexShaderStep = (prefix: string): { tex: LectureTex; speech: Spe
     const { say, pair, spokenPair } = k;
     const body = [
       `\\texttt{T} &= (t^3,\\ t^2,\\ t,\\ 1) \\\\`,
-      `\\mathbf{p} &= \\texttt{T} \\cdot \\texttt{u\\_basis} \\cdot G \\\\[4pt]`,
-      `G_0 &= ${pair('active', 0)}, \\quad G_1 = ${pair('active', 1)} \\\\`,
-      `G_2 &= ${pair('active', 2)}, \\quad G_3 = ${pair('active', 3)}`,
+      `\\mathbf{p} &= \\texttt{T} \\cdot \\texttt{u\\_basis} \\cdot \\mathbf{G} \\\\[4pt]`,
+      `\\mathbf{G}_0 &= ${pair('active', 0)}, \\quad \\mathbf{G}_1 = ${pair('active', 1)} \\\\`,
+      `\\mathbf{G}_2 &= ${pair('active', 2)}, \\quad \\mathbf{G}_3 = ${pair('active', 3)}`,
     ];
     say('per vertex, T is t cubed, t squared, t, 1');
     say('p equals T times u basis times G');

@@ -106,7 +106,7 @@ export function cuspStep(m: Mat4, prefix: string): { tex: LectureTex; speech: Sp
     ? `\\mathbf{p}'_0 + \\mathbf{p}'_1 = ${kTex}\\,(\\mathbf{p}_1 - \\mathbf{p}_0)`
     : `${sum.tex} = \\mathbf{0}`;
   const body = [
-    `\\mathbf{p}'(\\tfrac12) &= [\\tfrac34\\ \\ 1\\ \\ 1\\ \\ 0]\\; M\\; G \\\\`,
+    `\\mathbf{p}'(\\tfrac12) &= [\\tfrac34\\ \\ 1\\ \\ 1\\ \\ 0]\\; M\\; \\mathbf{G} \\\\`,
     `&= ${sum.tex} \\\\`,
     `&= ${pair(velocityHalf)}, \\quad |\\mathbf{p}'(t)| = ${slot(speed, 2, 'i')} \\text{ at } t = ${slot({ kind: 't' }, 3, 'i')} \\\\[4pt]`,
     `\\mathbf{p}'(\\tfrac12) = \\mathbf{0} &\\iff ${condition}${symmetric ? ' \\\\' : ''}`,

@@ -162,9 +162,9 @@ export const joinStep = (prefix: string): { tex: LectureTex; speech: Speech } =>
   build(prefix, (k) => {
     const { say, s, idx, P, pt, spokenPt, col, spokenVec, knotWord } = k;
     const body = [
-      `\\mathbf{p}(u) &= [t^3\\ t^2\\ t\\ 1]\\; M\\; G_i, \\quad i = \\lfloor u \\rfloor,\\ t = u - i \\\\[4pt]`,
-      `G_{${idx(-1)}} &= \\begin{bmatrix} ${P(-1)} \\\\ ${P(0)} \\\\ \\mathrm{out}_{${idx(-1)}} \\\\ \\mathrm{in}_{${idx(0)}} \\end{bmatrix} = ${col(-1, 0, Q.outPrev, Q.inT)} \\\\[4pt]`,
-      `G_{${idx(0)}} &= \\begin{bmatrix} ${P(0)} \\\\ ${P(1)} \\\\ \\mathrm{out}_{${idx(0)}} \\\\ \\mathrm{in}_{${idx(1)}} \\end{bmatrix} = ${col(0, 1, Q.outT, Q.inNext)} \\\\[4pt]`,
+      `\\mathbf{p}(u) &= [t^3\\ t^2\\ t\\ 1]\\; M\\; \\mathbf{G}_i, \\quad i = \\lfloor u \\rfloor,\\ t = u - i \\\\[4pt]`,
+      `\\mathbf{G}_{${idx(-1)}} &= \\begin{bmatrix} ${P(-1)} \\\\ ${P(0)} \\\\ \\mathrm{out}_{${idx(-1)}} \\\\ \\mathrm{in}_{${idx(0)}} \\end{bmatrix} = ${col(-1, 0, Q.outPrev, Q.inT)} \\\\[4pt]`,
+      `\\mathbf{G}_{${idx(0)}} &= \\begin{bmatrix} ${P(0)} \\\\ ${P(1)} \\\\ \\mathrm{out}_{${idx(0)}} \\\\ \\mathrm{in}_{${idx(1)}} \\end{bmatrix} = ${col(0, 1, Q.outT, Q.inNext)} \\\\[4pt]`,
       `\\text{join: } ${P(0)} &= ${pt(0)}`,
     ];
     say(

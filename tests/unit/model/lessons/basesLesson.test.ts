@@ -158,6 +158,14 @@ describe('the bases lesson’s equations', () => {
     expect(lessonStepTex(16).tex).toContain("\\mathbf{p}'_{0}");
   });
 
+  it('the geometry vector G is bold in every step of the course, as the lecture writes it (the bases lesson had an italic G, G_b, G_0…G_3, the splines lesson G_i)', () => {
+    for (let n = 1; n <= LAST_STEP; n++)
+      expect(lessonStepTex(n).tex, `step ${n}`).not.toMatch(/(^|[^{a-zA-Z\\])G(_|\b)/);
+    expect(lessonStepTex(9).tex).toContain('\\mathbf{G}_i');
+    expect(lessonStepTex(16).tex).toContain('\\mathbf{G}_b');
+    expect(lessonStepTex(22).tex).toContain('\\mathbf{G}_0');
+  });
+
   it('the numbers are the curve’s: Bézier P1 = p0 + p′0/3, B-spline p(0) ≠ P1, Catmull-Rom p(0) = P1', () => {
     const g = sceneSegment(lessonStartScene('bases'));
     const bz = at(17);
