@@ -148,6 +148,22 @@ describe('editing the knots of a spline with a real mouse', () => {
     expect(sameSpline((await sceneOf(page)).spline, before.spline)).toBe(true);
     await page.context().close();
   });
+
+  it('Delete on a focused knot’s handle removes it and the focus stays on a handle, without a page error', async () => {
+    // The handles are rebuilt under the focus, and the refocus runs the layer's focusin, which
+    // updated the handles again: a rebuild inside the rebuild, until the stack ran out.
+    const page = await openApp(e, LINK);
+    const errors: string[] = [];
+    page.removeAllListeners('pageerror'); // collected here, so the test itself fails (openApp's throws outside it)
+    page.on('pageerror', (err) => errors.push(String(err)));
+    await page.focus('[data-handle="k1"]');
+    await page.keyboard.press('Delete');
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots.length === 3);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(errors).toEqual([]);
+    expect(await page.evaluate(() => document.activeElement?.getAttribute('data-handle'))).toBe('k1');
+    await page.context().close();
+  });
 });
 
 describe('the seed lecture keeps its one segment', () => {

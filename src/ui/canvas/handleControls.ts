@@ -339,8 +339,10 @@ export function createHandleControls(
       lastView = view;
       let fresh: Set<Slot> | null = null;
       if (key !== builtFor) {
-        fresh = rebuild(scene, view, anchorOf(state), segment);
+        // marked built first: the rebuild's refocus runs focusin, which updates again, and must
+        // find the slots built rather than rebuild them under itself (until the stack ran out)
         builtFor = key;
+        fresh = rebuild(scene, view, anchorOf(state), segment);
         // new slots: every one is written, and the rule's help goes on them
         frame.forget();
         context.forget();
