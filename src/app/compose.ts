@@ -175,7 +175,9 @@ export function finishApp(boot: AppBoot): App {
     store,
     notice,
     {
-      onHistory: () => loop.invalidate(),
+      // through requestFrame: a link that came while the app was starting is opened as the session
+      // is made, before the frame loop below exists (its first frame draws that scene anyway)
+      onHistory: () => requestFrame(),
       onDisplaced: (on) => bar.showRestore(on),
       onStorageFailure: (reason) => bar.showStorageWarning(reason),
       // On the root element, where anything outside the app (tests, an embedding page's probe)

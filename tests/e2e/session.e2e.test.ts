@@ -13,7 +13,7 @@ import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWo
 import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
-import { appState, type E2E, exportItem, openApp, startE2E, waitReady, waitSaveState } from './harness';
+import { appState, type E2E, exportItem, holdChunk, openApp, startE2E, waitReady, waitSaveState } from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -104,6 +104,28 @@ describe('a link racing the autosave', () => {
       );
     }
     await page.context().close();
+  });
+
+  it('a link that arrives while the app is starting (after its first frame) is opened, and the app starts', async () => {
+    // The session reads such a link as it is made, before the frame loop existed: its redraw
+    // request hit the loop's declaration (a ReferenceError) and the app said it could not start.
+    const context = await e.browser.newContext({ viewport: { width: 1366, height: 768 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (err) => errors.push(String(err)));
+    const release = await holdChunk(page, /\/assets\/compose-[\w-]+\.js(?:\?|$)/);
+    const asked = page.waitForRequest(/\/assets\/compose-[\w-]+\.js/);
+    await page.goto(e.url);
+    await asked; // the first frame is drawn: the rest of the app is on its way
+    await page.evaluate((h) => {
+      location.hash = h;
+    }, B);
+    release();
+    await waitReady(page);
+    expect(errors).toEqual([]);
+    expect((await appState(page)).scene.geometry).toEqual({ p0: [0, 0], p1: [1, 0], dp0: [0, 1], dp1: [0, 1] });
+    expect(await page.textContent('#notice')).toContain('Opened the scene from the link');
+    await context.close();
   });
 });
 
