@@ -13,7 +13,17 @@ import { PREVIOUS_KEY, RECOVERY_KEY, SAVE_KEY } from '../../src/model/io/savedWo
 import { sceneToJson } from '../../src/model/io/sceneFile';
 import { LECTURE_LENGTH, stepAt } from '../../src/model/lessons/lecture';
 import { lectureScene } from '../../src/model/state/scene';
-import { appState, type E2E, exportItem, holdChunk, openApp, startE2E, waitReady, waitSaveState } from './harness';
+import {
+  appState,
+  type E2E,
+  exportItem,
+  handleOnPage,
+  holdChunk,
+  openApp,
+  startE2E,
+  waitReady,
+  waitSaveState,
+} from './harness';
 
 let e: E2E;
 beforeAll(async () => {
@@ -171,6 +181,57 @@ describe('the autosave during a drag or Play', () => {
     await waitSaveState(page, 'idle');
     expect(await page.evaluate(() => location.hash)).toContain('p1=1.3,0.2');
     expect(await page.evaluate((key) => localStorage.getItem(key), SAVE_KEY)).toContain('p1=1.3,0.2');
+    await page.context().close();
+  });
+});
+
+/** Press the mouse on p0's handle and move it right by `steps` × 10 px; the button stays down. */
+async function dragP0(page: Page, steps: number): Promise<[number, number]> {
+  const at = await handleOnPage(page, 'p0');
+  await page.mouse.move(at[0], at[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; i++) await page.mouse.move(at[0] + 10 * i, at[1]);
+  return at;
+}
+
+describe('a drag that Undo or a link ends', () => {
+  it('Ctrl+Z during a mouse drag takes the drag back, and the pointer moving on moves nothing', async () => {
+    // The canvas kept dragging after the session ended the drag: each later move was an edit of
+    // its own (five undo steps), and the redo of the drag was gone.
+    const page = await openApp(e);
+    const start = (await appState(page)).scene.geometry.p0;
+    const at = await dragP0(page, 4);
+    const dragged = (await appState(page)).scene.geometry.p0;
+    expect(dragged[0]).toBeGreaterThan(start[0]);
+    await page.keyboard.press('Control+z');
+    expect((await appState(page)).scene.geometry.p0).toEqual(start);
+    for (let i = 5; i <= 9; i++) await page.mouse.move(at[0] + 10 * i, at[1]);
+    await page.mouse.up();
+    expect((await appState(page)).scene.geometry.p0, 'the moves after Undo move nothing').toEqual(start);
+    await page.keyboard.press('Control+Shift+z');
+    expect((await appState(page)).scene.geometry.p0, 'and Redo brings the drag back').toEqual(dragged);
+    await page.context().close();
+  });
+
+  it('a link opened during a drag ends it: the link’s scene stays as opened, and Undo brings back the dragged one', async () => {
+    // The drag went on in the link's scene, moving whichever handle had the old one's id.
+    const page = await openApp(e);
+    const start = (await appState(page)).scene.geometry;
+    const at = await dragP0(page, 4);
+    const dragged = (await appState(page)).scene.geometry;
+    await page.evaluate((h) => {
+      location.hash = h;
+    }, C);
+    await page.waitForFunction(() => document.getElementById('notice')?.textContent?.includes('Opened'));
+    const opened = (await appState(page)).scene.geometry;
+    expect(opened).toEqual({ p0: [0, 0.5], p1: [1.5, 0], dp0: [2, 2], dp1: [-2, 2] });
+    for (let i = 5; i <= 9; i++) await page.mouse.move(at[0] + 10 * i, at[1] + 5 * i);
+    await page.mouse.up();
+    expect((await appState(page)).scene.geometry, 'the link’s scene, untouched by the pointer').toEqual(opened);
+    await page.keyboard.press('Control+z');
+    expect((await appState(page)).scene.geometry, 'the dragged scene is not lost').toEqual(dragged);
+    await page.keyboard.press('Control+z');
+    expect((await appState(page)).scene.geometry).toEqual(start);
     await page.context().close();
   });
 });

@@ -103,6 +103,14 @@ export function attachCanvasInput(
   const onMove = (e: PointerEvent) => {
     const q = local(e);
     const v = view();
+    if (drag && e.pointerId === drag.id && store.state.active !== drag.handle) {
+      // The drag was ended elsewhere (Undo, Redo, a link opened: the session settles it first),
+      // so the button still held moves nothing until it is pressed again.
+      if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+      drag = null;
+      setCursor('default');
+      return;
+    }
     if (drag && e.pointerId === drag.id) {
       const target = cssToWorld(v, cssPt(q[0] + drag.dx, q[1] + drag.dy));
       const snap = store.state.snap ? gridStep(v) : null;

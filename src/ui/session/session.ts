@@ -234,7 +234,18 @@ export function createSession(
     ui.onHistory();
   };
 
+  // Undo, redo or a link during a drag or a burst of nudges ends it first, so the edit in
+  // progress is recorded and is what Undo takes back (a nudge joined the history only 700 ms
+  // later, and Undo before that took back the edit before it). Defined before the first
+  // openLink: a link that came while the app was starting is opened as the session is made.
+  const settle = () => {
+    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
+  };
+
   const openLink = (link: LinkState) => {
+    // A drag in progress ends first, so it is its own undo step and the link's scene is left as
+    // opened (the held button moves nothing more: canvasInput.ts)
+    settle();
     const keeping = storage ? keepDisplaced(storage, linkState(store.state), link) : false;
     applyLink(store, link); // recorded in history like any edit: undo brings the old scene back
     ui.onDisplaced(keeping);
@@ -393,13 +404,6 @@ export function createSession(
     // Earlier work stays offered until the user chooses, across reloads too.
     ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
   }
-
-  // Undo or redo during a drag or a burst of nudges ends it first, so the edit in progress is
-  // recorded and is what Undo takes back (a nudge joined the history only 700 ms later, and
-  // Undo before that took back the edit before it).
-  const settle = () => {
-    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
-  };
 
   return {
     undo() {
