@@ -213,6 +213,28 @@ describe('the embedded view', () => {
 });
 
 describe('the postMessage interface', () => {
+  it('a setScene during a drag in the embed ends the drag: the scene stays as sent', async () => {
+    // The drag went on in the sent scene, moving its handle of the old one's id.
+    const { page, frame } = await openParent('#embed=1', 800, 500);
+    await frame.waitForFunction(() => window.hermiteLab?.warming === false, null, { timeout: 40_000 });
+    // the iframe sits at the parent's top left (margin 0), so its coordinates are the page's
+    const at = await frame.evaluate(() => {
+      const r = document.querySelector('[data-entry="p0"]')?.getBoundingClientRect();
+      if (!r) throw new Error('no p0 handle');
+      return [r.left + r.width / 2, r.top + r.height / 2] as const;
+    });
+    await page.mouse.move(at[0], at[1]);
+    await page.mouse.down();
+    for (let i = 1; i <= 4; i++) await page.mouse.move(at[0] + 10 * i, at[1]);
+    expect(await frame.evaluate(() => window.hermiteLab?.store.state.active)).toBe('k0');
+    await ask(page, { hermiteLab: 1, type: 'setScene', id: 1, link: 'p0=0,0&p1=1,1&dp0=1,0&dp1=0,1&t=0.25' });
+    await answers(page, 1);
+    for (let i = 5; i <= 9; i++) await page.mouse.move(at[0] + 10 * i, at[1] + 5 * i);
+    await page.mouse.up();
+    expect(sceneSegment((await embedState(frame)).scene)).toEqual({ p0: [0, 0], p1: [1, 1], dp0: [1, 0], dp1: [0, 1] });
+    await page.context().close();
+  });
+
   it('setStep, setScene and getScene from the parent change and read the state; answers carry the id', async () => {
     const { page, frame } = await openParent('#embed=1&panels=matrix,basis', 800, 500);
     await ask(page, { hermiteLab: 1, type: 'setStep', id: 's', step: 3 });

@@ -75,6 +75,10 @@ const workText = (s: AppState): string => saveText({ ...linkState(s), lessons: s
 
 /** Apply a parsed link to the store. */
 export function applyLink(store: Store, l: LinkState): void {
+  // A drag in progress ends first (an address's link or an embed's setScene), so it is an undo
+  // step of its own and the link's scene is left as it came (the held button moves nothing
+  // more: canvasInput.ts)
+  if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
   store.dispatch({
     type: 'load',
     scene: l.scene,
@@ -234,18 +238,14 @@ export function createSession(
     ui.onHistory();
   };
 
-  // Undo, redo or a link during a drag or a burst of nudges ends it first, so the edit in
-  // progress is recorded and is what Undo takes back (a nudge joined the history only 700 ms
-  // later, and Undo before that took back the edit before it). Defined before the first
-  // openLink: a link that came while the app was starting is opened as the session is made.
+  // Undo or redo during a drag or a burst of nudges ends it first, so the edit in progress is
+  // recorded and is what Undo takes back (a nudge joined the history only 700 ms later, and
+  // Undo before that took back the edit before it). A link ends it too (applyLink).
   const settle = () => {
     if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
   };
 
   const openLink = (link: LinkState) => {
-    // A drag in progress ends first, so it is its own undo step and the link's scene is left as
-    // opened (the held button moves nothing more: canvasInput.ts)
-    settle();
     const keeping = storage ? keepDisplaced(storage, linkState(store.state), link) : false;
     applyLink(store, link); // recorded in history like any edit: undo brings the old scene back
     ui.onDisplaced(keeping);
