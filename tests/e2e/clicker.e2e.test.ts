@@ -258,14 +258,14 @@ describe('each lesson keeps its scene across the clicker', () => {
     expect(await row.count()).toBe(1);
     await page.click('#step-params button[data-value="0"]');
     expect((await appState(page)).scene.spline.rule).toEqual({ kind: 'catmull-rom', alpha: 0 });
-    await page.fill('#step-params .spline-param:not([hidden]) input[type="number"]', '0.5');
-    await page.press('#step-params .spline-param:not([hidden]) input[type="number"]', 'Enter');
+    await page.fill('#step-params .spline-param:not([hidden]) .spline-number', '0.5');
+    await page.press('#step-params .spline-param:not([hidden]) .spline-number', 'Enter');
     expect((await appState(page)).scene.spline.rule).toEqual({ kind: 'catmull-rom', alpha: 0.5 });
     await page.context().close();
     const tension = await openApp(e, '#step=tension');
     await tension.locator('#step-params .spline-param:not([hidden])').first().waitFor();
-    await tension.fill('#step-params .spline-param:not([hidden]) input[type="number"]', '0.25');
-    await tension.press('#step-params .spline-param:not([hidden]) input[type="number"]', 'Enter');
+    await tension.fill('#step-params .spline-param:not([hidden]) .spline-number', '0.25');
+    await tension.press('#step-params .spline-param:not([hidden]) .spline-number', 'Enter');
     expect((await appState(tension)).scene.spline.rule).toEqual({ kind: 'cardinal', tension: 0.25 });
     await tension.context().close();
   });

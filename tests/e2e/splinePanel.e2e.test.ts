@@ -62,7 +62,7 @@ describe('the parameter u and the spline panel', () => {
   it('cardinal c = 0.5 through the UI: the link says so and the formula has knotTangents’ numbers', async () => {
     const page = await openApp(e, LINK);
     await page.selectOption('#spline-rule', 'cardinal');
-    const tension = page.getByRole('spinbutton', { name: 'Tension c, exact value' });
+    const tension = page.getByRole('textbox', { name: 'Tension c, exact value' });
     await tension.fill('0.5');
     await tension.press('Tab');
     await page.waitForFunction(() => /rule=cardinal/.test(location.hash) && /tension=0\.5(&|$)/.test(location.hash));
@@ -145,6 +145,28 @@ describe('the parameter u and the spline panel', () => {
     const one = await openApp(e);
     expect(await label(one)).toBe('p(t)');
     await one.context().close();
+  });
+
+  it('a parameter’s exact field reads what was pasted: “−0.5” (U+2212, as the panels write it) is −0.5', async () => {
+    // A number field dropped the characters it does not know: U+2212 or "–" went, and −0.5 became
+    // 0.5 without a word; "1,5e-2" became 15e-2.
+    const page = await openApp(e, '#knots=0,0;1,1;2,0;3,1&rule=kb');
+    await openWorkspace(page, 'spline');
+    const field = page.locator('#spline-params .spline-param:not([hidden]) .spline-number').first();
+    expect(await field.getAttribute('aria-label')).toBe('Tension T, exact value');
+    for (const [pasted, tension] of [
+      ['\u22120.5', -0.5],
+      ['\u20130.25', -0.25],
+      ['1,5e-2', -0.25], // refused with a sentence, not read as 15e-2: the tension stays
+    ] as const) {
+      await field.click();
+      await page.keyboard.press('Control+a');
+      await page.keyboard.insertText(pasted); // as a paste puts it in
+      await page.keyboard.press('Enter');
+      const rule = (await appState(page)).scene.spline.rule;
+      expect(rule.kind === 'kb' ? rule.tension : Number.NaN, pasted).toBe(tension);
+    }
+    await page.context().close();
   });
 
   it('a refused delete (2 knots) says why in the notice and keeps the curve', async () => {

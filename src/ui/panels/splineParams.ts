@@ -80,11 +80,13 @@ export function createSplineParams(
       step: '0.01',
       class: 'spline-range',
     });
+    // Text, as the Geometry table's fields: a number field drops what it does not know before
+    // readTyped sees it, so a pasted "−0.5" (U+2212, as the panels write it) became 0.5.
     const number = h('input', {
-      type: 'number',
-      min: String(spec.min),
-      max: String(spec.max),
-      step: '0.01',
+      type: 'text',
+      inputmode: 'decimal',
+      autocomplete: 'off',
+      spellcheck: 'false',
       class: 'spline-number',
       'aria-label': `${spec.label}, exact value`,
     });
