@@ -79,4 +79,22 @@ describe('the Geometry table', () => {
     expect(after.message).toBeLessThanOrEqual(after.canvas + 1);
     await page.context().close();
   });
+
+  it('a refused value’s message goes when Undo puts another value in its field', async () => {
+    // The field showed Undo's value while the sentence under it still said "“abc” is not a number".
+    const page = await openApp(e);
+    const field = 'input[data-key="p0.x"]';
+    await page.fill(field, '1');
+    await page.press(field, 'Enter');
+    await page.fill(field, 'abc');
+    await page.press(field, 'Enter');
+    expect(await page.textContent('#coords-error')).toContain('“abc” is not a number');
+    await page.click('#undo');
+    await page.waitForFunction(() => window.hermiteLab?.store.state.scene.spline.knots[0]?.p[0] === -1.5);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+    expect(await page.inputValue(field)).toBe('\u22121.50');
+    expect(await page.textContent('#coords-error')).toBe('');
+    expect(await page.getAttribute(field, 'aria-invalid')).toBeNull();
+    await page.context().close();
+  });
 });

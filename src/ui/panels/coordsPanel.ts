@@ -221,7 +221,14 @@ export function createCoordsPanel(
         for (const axis of [0, 1] as const) {
           const input = inputs.get(`${key}${axis}`);
           if (!input) continue;
-          if (document.activeElement !== input) setText(input, formatShown(g[key][axis]));
+          if (document.activeElement !== input) {
+            // The refused text a message was about is replaced (Undo, a drag, a link): so is the message.
+            if (input.hasAttribute('aria-invalid')) {
+              input.removeAttribute('aria-invalid');
+              error.textContent = '';
+            }
+            setText(input, formatShown(g[key][axis]));
+          }
           // A focused field follows a drag or a load until the person types in it (then what
           // they typed stays): it shows the digits to edit, as focusing it does.
           else if (input.value === input.dataset.shown) setText(input, formatEntry(g[key][axis]));
