@@ -75,6 +75,10 @@ const workText = (s: AppState): string => saveText({ ...linkState(s), lessons: s
 
 /** Apply a parsed link to the store. */
 export function applyLink(store: Store, l: LinkState): void {
+  // A drag in progress ends first (an address's link or an embed's setScene), so it is an undo
+  // step of its own and the link's scene is left as it came (the held button moves nothing
+  // more: canvasInput.ts)
+  if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
   store.dispatch({
     type: 'load',
     scene: l.scene,
@@ -232,6 +236,13 @@ export function createSession(
   const push = (before: Scene) => {
     history = record(history, before);
     ui.onHistory();
+  };
+
+  // Undo or redo during a drag or a burst of nudges ends it first, so the edit in progress is
+  // recorded and is what Undo takes back (a nudge joined the history only 700 ms later, and
+  // Undo before that took back the edit before it). A link ends it too (applyLink).
+  const settle = () => {
+    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
   };
 
   const openLink = (link: LinkState) => {
@@ -393,13 +404,6 @@ export function createSession(
     // Earlier work stays offered until the user chooses, across reloads too.
     ui.onDisplaced(earlierFrom(storage.read(PREVIOUS_KEY)).length > 0);
   }
-
-  // Undo or redo during a drag or a burst of nudges ends it first, so the edit in progress is
-  // recorded and is what Undo takes back (a nudge joined the history only 700 ms later, and
-  // Undo before that took back the edit before it).
-  const settle = () => {
-    if (store.state.active !== null) store.dispatch({ type: 'activate', handle: null });
-  };
 
   return {
     undo() {
