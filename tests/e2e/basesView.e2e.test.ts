@@ -1,9 +1,10 @@
 /**
  * The bases lesson on a 4:3 projector (docs/lessons.md): in each of its seven steps, reached by its
  * link and by the clicker from the splines lesson, the curve is drawn large (its ink spans at least
- * 40 % of the canvas's width or height, whole, clear of the canvas edge) and every handle is inside
- * the canvas, where a pointer reaches it, clear of the view bar. The lecture's S put the B-spline's
- * and Catmull-Rom's rows at y = ±8.4, and a view holding them drew the curve ~60 px wide.
+ * 40 % of the canvas's width or height, 30 % in the last four steps' shared view, whole, clear of
+ * the canvas edge) and every handle is inside the canvas, where a pointer reaches it, clear of the
+ * view bar. The lecture's S put the B-spline's and Catmull-Rom's rows at y = ±8.4, and a view
+ * holding them drew the curve ~60 px wide.
  * Screenshots: tests/artifacts/basesView/.
  */
 import { mkdirSync } from 'node:fs';
@@ -15,6 +16,11 @@ import { canvasPixels, openApp, waitReady, warmE2E } from './harness';
 const e = warmE2E();
 const PROJECTOR = { width: 1024, height: 768 };
 const MIN_SHARE = 0.4;
+// The last four steps' shared view also holds the B-spline's and Catmull-Rom's far rows with their
+// labels 24 px clear of the edges (basesFarView.e2e.test.ts): there the curve's ink, its ends under
+// two discs, spans 32–35 % of the canvas's width (43 % when P2's label touched the top edge).
+const FAR_STEPS = new Set(['b-spline', 'catmull-rom', 'custom-matrix', 'vertex-shader']);
+const MIN_FAR_SHARE = 0.3;
 const HANDLE_CLEAR_PX = 16;
 const bases = lessonById('bases');
 const IDS = STEPS.slice(bases.first, bases.last + 1).map((s) => s.id);
@@ -83,7 +89,9 @@ async function check(page: Page, id: string, how: string): Promise<void> {
   mkdirSync('tests/artifacts/basesView', { recursive: true });
   await page.screenshot({ path: `tests/artifacts/basesView/${how}-${id}.png` });
   const m = await measure(page);
-  expect(m.share, `${how} ${id}: the curve's share of the canvas`).toBeGreaterThanOrEqual(MIN_SHARE);
+  expect(m.share, `${how} ${id}: the curve's share of the canvas`).toBeGreaterThanOrEqual(
+    FAR_STEPS.has(id) ? MIN_FAR_SHARE : MIN_SHARE,
+  );
   // whole: the ink stops short of every edge (a curve cut by the edge runs into it)
   expect(m.box.left, `${how} ${id}`).toBeGreaterThan(2);
   expect(m.box.top, `${how} ${id}`).toBeGreaterThan(2);

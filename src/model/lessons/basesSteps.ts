@@ -33,11 +33,15 @@ const BASES_START: Spline = {
 const NEAR_VIEW: WorldFrame = { xMin: -2.2, xMax: 2.2, yMin: -1.4, yMax: 1.4 };
 
 /**
- * The B-spline's and Catmull-Rom's rows of the arch (down to y = −3.25, out to x = ±2.5) and the
- * curve above them, with room for a handle's disc and label: one view for the four steps that show
- * them, so switching basis moves the rows, not the camera (the curve spans about half the canvas).
+ * The B-spline's and Catmull-Rom's rows of the arch (y from −3.25 to 0.25, out to x = ±2.5), the
+ * curve, the typed matrix's rows and the p′(t) arrow (up to y ≈ 0.26): one view for the four steps
+ * that show them, so switching basis moves the rows, not the camera. About 0.9 units above and 1.1
+ * below them, so on a 1024×768 projector (~72 px a unit) the rows' discs and labels keep 24 px
+ * from the canvas edges (a label sits up to ~41 px above or below its handle), and Catmull-Rom's
+ * P3 stays clear of where the arrows note is while the page boots (it was 16 px from it, and a
+ * link opened that step panned up). The old y from −3.7 to 0.7 put P2's label 2 px from the top.
  */
-const FAR_VIEW: WorldFrame = { xMin: -3, xMax: 3, yMin: -3.7, yMax: 0.7 };
+const FAR_VIEW: WorldFrame = { xMin: -3, xMax: 3, yMin: -4.32, yMax: 1.18 };
 
 /** What every bases step shows: one segment with its handles (the basis's rows), the moving point. */
 const BASES_STEP = {
