@@ -169,6 +169,32 @@ describe('the parameter u and the spline panel', () => {
     await page.context().close();
   });
 
+  it('a knot number the field cannot read (1e400, "abc") is refused with a sentence that says so, and the selection stays', async () => {
+    const page = await openApp(e, '#knots=-1.5,0;-0.5,0.8;0.5,-0.8;1.5,0&rule=catmull-rom');
+    await openWorkspace(page, 'spline');
+    const field = page.locator('#spline-knot');
+    const selected = () => page.evaluate(() => window.hermiteLab?.store.state.selectedKnot);
+    await page.evaluate(() => window.hermiteLab?.store.dispatch({ type: 'selectKnot', knot: 2 }));
+    const before = await selected();
+    expect(before).toBe(2);
+    for (const typed of ['1e400', 'abc', '7']) {
+      await field.fill(typed === '7' ? '7' : '');
+      if (typed !== '7') {
+        await field.click();
+        await page.keyboard.insertText(typed);
+      }
+      await field.press('Enter');
+      await field.evaluate((el) => el.dispatchEvent(new Event('change', { bubbles: true })));
+      const notice = (await page.textContent('#notice')) ?? '';
+      expect(notice, typed).not.toMatch(/knot {2}/); // never a blank where the value goes
+      expect(notice, typed).toMatch(
+        typed === '7' ? /There is no knot 7 \(knots are 0 … 3\)/ : /not a knot number.*0 … 3/,
+      );
+      expect(await selected(), typed).toBe(before);
+    }
+    await page.context().close();
+  });
+
   it('a refused delete (2 knots) says why in the notice and keeps the curve', async () => {
     const page = await openApp(e, '#knots=-1,0;1,0&rule=natural');
     await page.getByRole('button', { name: 'Delete knot' }).click();

@@ -110,7 +110,13 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
     const k = Math.round(knotInput.valueAsNumber);
     const n = store.state.scene.spline.knots.length;
     if (!Number.isFinite(k) || k < 0 || k >= n) {
-      notice.show(`There is no knot ${knotInput.value} (knots are 0 … ${n - 1}).`, 'error');
+      // A number field holds '' for what it cannot read (1e400, letters): no value to name.
+      notice.show(
+        knotInput.value === ''
+          ? `That is not a knot number: knots are 0 … ${n - 1}.`
+          : `There is no knot ${knotInput.value} (knots are 0 … ${n - 1}).`,
+        'error',
+      );
       knotInput.value = String(store.state.selectedKnot);
       return;
     }
