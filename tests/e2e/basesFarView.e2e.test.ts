@@ -12,7 +12,7 @@
 import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { describe, expect, it } from 'vitest';
-import { canvasPixels, openApp, warmE2E } from './harness';
+import { curveInkBox, openApp, warmE2E } from './harness';
 
 const e = warmE2E();
 const IDS = ['b-spline', 'catmull-rom', 'custom-matrix', 'vertex-shader'] as const;
@@ -23,26 +23,6 @@ const SIZES = [
 
 const settle = (page: Page) =>
   page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-
-/** The curve's ink (palette.curve, #1F2430, within 24 per channel) on the GL canvas: its top and bottom, CSS px. */
-async function curveRows(page: Page): Promise<{ top: number; bottom: number; count: number }> {
-  const { width, cssPerPx: k, data: px } = await canvasPixels(page, { nextFrame: true });
-  let y0 = Number.POSITIVE_INFINITY;
-  let y1 = Number.NEGATIVE_INFINITY;
-  let count = 0;
-  for (let i = 0; i < px.length; i += 4) {
-    const ink =
-      Math.abs((px[i] ?? 0) - 0x1f) < 24 &&
-      Math.abs((px[i + 1] ?? 0) - 0x24) < 24 &&
-      Math.abs((px[i + 2] ?? 0) - 0x30) < 24;
-    if (!ink) continue;
-    const y = Math.floor(i / 4 / width);
-    y0 = Math.min(y0, y);
-    y1 = Math.max(y1, y);
-    count++;
-  }
-  return { top: y0 * k, bottom: (y1 + 1) * k, count };
-}
 
 /**
  * Everything that is nearer than `margin` to the canvas edge: handles (their hit boxes), labels,
@@ -102,7 +82,7 @@ describe('the bases lesson’s shared far view on a projector: the whole curve, 
         await settle(page);
         await page.screenshot({ path: `tests/artifacts/basesFarView/${size.width}x${size.height}-${id}.png` });
         const m = await crowded(page, size.margin);
-        const curve = await curveRows(page);
+        const curve = await curveInkBox(page, { nextFrame: true });
         expect(curve.count, `${id}: the curve is drawn`).toBeGreaterThan(100);
         if (curve.top < size.margin) problems.push(`${id}: the curve's ink is ${curve.top.toFixed(0)} px from the top`);
         if (m.height - curve.bottom < size.margin)

@@ -11,7 +11,7 @@ import { mkdirSync } from 'node:fs';
 import type { Page } from 'playwright';
 import { describe, expect, it } from 'vitest';
 import { lessonById, STEPS } from '../../src/model/lessons/lecture';
-import { canvasPixels, openApp, waitReady, warmE2E } from './harness';
+import { curveInkBox, openApp, waitReady, warmE2E } from './harness';
 
 const e = warmE2E();
 const PROJECTOR = { width: 1024, height: 768 };
@@ -34,25 +34,7 @@ const settle = (page: Page) =>
  * or nearer than HANDLE_CLEAR_PX to the canvas edge or the view bar.
  */
 async function measure(page: Page) {
-  const { width, cssPerPx: k, data: px } = await canvasPixels(page);
-  let x0 = Number.POSITIVE_INFINITY;
-  let x1 = Number.NEGATIVE_INFINITY;
-  let y0 = Number.POSITIVE_INFINITY;
-  let y1 = Number.NEGATIVE_INFINITY;
-  for (let i = 0; i < px.length; i += 4) {
-    const ink =
-      Math.abs((px[i] ?? 0) - 0x1f) < 24 &&
-      Math.abs((px[i + 1] ?? 0) - 0x24) < 24 &&
-      Math.abs((px[i + 2] ?? 0) - 0x30) < 24;
-    if (!ink) continue;
-    const x = (i / 4) % width;
-    const y = Math.floor(i / 4 / width);
-    x0 = Math.min(x0, x);
-    x1 = Math.max(x1, x);
-    y0 = Math.min(y0, y);
-    y1 = Math.max(y1, y);
-  }
-  const box = { left: x0 * k, right: (x1 + 1) * k, top: y0 * k, bottom: (y1 + 1) * k };
+  const box = await curveInkBox(page);
   const handles = await page.evaluate((clear) => {
     const gl = document.getElementById('canvas') as HTMLCanvasElement;
     const r = gl.getBoundingClientRect();

@@ -172,6 +172,34 @@ export async function canvasPixels(page: Page, { nextFrame = false } = {}): Prom
   return { ...size, data: new Uint8Array(Buffer.from(bytes, 'base64')) };
 }
 
+/** The curve's ink on the GL canvas (palette.curve, #1F2430, within 24 per channel): its box in CSS px and its pixel count. */
+export async function curveInkBox(
+  page: Page,
+  { nextFrame = false } = {},
+): Promise<{ left: number; right: number; top: number; bottom: number; count: number }> {
+  const { width, cssPerPx: k, data: px } = await canvasPixels(page, { nextFrame });
+  let x0 = Number.POSITIVE_INFINITY;
+  let x1 = Number.NEGATIVE_INFINITY;
+  let y0 = Number.POSITIVE_INFINITY;
+  let y1 = Number.NEGATIVE_INFINITY;
+  let count = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    const ink =
+      Math.abs((px[i] ?? 0) - 0x1f) < 24 &&
+      Math.abs((px[i + 1] ?? 0) - 0x24) < 24 &&
+      Math.abs((px[i + 2] ?? 0) - 0x30) < 24;
+    if (!ink) continue;
+    const x = (i / 4) % width;
+    const y = Math.floor(i / 4 / width);
+    x0 = Math.min(x0, x);
+    x1 = Math.max(x1, x);
+    y0 = Math.min(y0, y);
+    y1 = Math.max(y1, y);
+    count++;
+  }
+  return { left: x0 * k, right: (x1 + 1) * k, top: y0 * k, bottom: (y1 + 1) * k, count };
+}
+
 /** How much of one colour the GL canvas shows: its pixel count and their mean byte offset (where). */
 export interface CanvasInk {
   readonly count: number;
