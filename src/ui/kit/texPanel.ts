@@ -289,10 +289,15 @@ export const fitToWidth = (host: HTMLElement): void => {
   fitSize(host);
 };
 
-// KaTeX's web fonts arrive after the first typesetting and change every width: refit then.
+// KaTeX's web fonts arrive after the first typesetting and change every width: each panel is
+// told, and refits (in the next frame, or when it is shown again: panels in a hidden step or
+// workspace are many, and each fit reads layout).
 const refits = new Set<() => void>();
 if (typeof document !== 'undefined' && document.fonts) {
-  document.fonts.addEventListener('loadingdone', () => {
+  document.fonts.addEventListener('loadingdone', (e) => {
+    // only KaTeX's own faces change the maths (the shader step's code font does not)
+    const faces = (e as FontFaceSetLoadEvent).fontfaces;
+    if (faces && !faces.some((f) => f.family.replace(/["']/g, '').startsWith('KaTeX'))) return;
     for (const f of refits) f();
   });
 }
@@ -435,7 +440,15 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     fittedWidth = fitSize(host, room, grow);
     adoptThisFrame();
   };
-  refits.add(refit);
+  // A web font arrived. A panel inside a hidden element (another step's maths, a hidden
+  // workspace's) has no layout to fit to: it forgets its fitted width instead, so its host's
+  // resize notification when it is shown again refits it. (Refitting every panel in the event,
+  // each a layout read after a write, laid the page out once per typeset step.)
+  const fontArrived = () => {
+    if (host.closest('[hidden]') !== null) fittedWidth = -1;
+    else refitSoon();
+  };
+  refits.add(fontArrived);
   /** Typeset the wide layout and fit it; false while that waits for KaTeX. */
   const typeset = (): boolean => {
     if (!typesetLayout(0)) return false;
@@ -465,7 +478,7 @@ export function createTexPanel(host: HTMLElement, content: LectureTex, room?: ()
     dispose() {
       sized.disconnect();
       own.disconnect();
-      refits.delete(refit);
+      refits.delete(fontArrived);
       host.remove();
     },
     update(state) {

@@ -80,6 +80,15 @@ export function createLecturePanel(
   // rest of the column needs. In projector mode nothing may scroll, so the maths also shrinks
   // (to its legibility floor) to fit; in normal mode it only grows into free room.
   const column = host.closest<HTMLElement>('.panels');
+  // The column's height and the height of what else is in it, as the last fit saw them: a panel
+  // built after the step's maths was fitted (a chunk that landed, ui/kit/lazy.ts) changes the
+  // room as a resize does (the observer below), but the new step's own panels, which the step's
+  // fit already measured, do not (that refit, in the next frame, laid the page out twice more).
+  const seen = createMemo<[number, number]>();
+  const others = column
+    ? Array.from(column.children).filter((c): c is HTMLElement => c instanceof HTMLElement && !c.contains(host))
+    : [];
+  const othersHeight = () => others.reduce((sum, c) => sum + c.offsetHeight, 0);
   const room = (el: HTMLElement) => {
     // a step's maths typeset ahead, not yet in the page: nothing to measure (it fits when shown)
     if (!column || !el.isConnected) return { height: 0, shrink: doc.body.classList.contains('projector') };
@@ -88,6 +97,8 @@ export function createLecturePanel(
     for (const c of column.children)
       if (c instanceof HTMLElement && c.offsetParent) bottom = Math.max(bottom, c.offsetTop + c.offsetHeight);
     const others = bottom + Number.parseFloat(getComputedStyle(column).paddingBottom) - el.offsetHeight;
+    // (read where the fit reads: its layout is clean)
+    seen.remember(column.clientHeight, othersHeight());
     return { height: column.clientHeight - others - 16, shrink: doc.body.classList.contains('projector') };
   };
   // Whether the column is scrolled, kept by its scroll events (read there, layout is clean).
@@ -100,17 +111,10 @@ export function createLecturePanel(
     { passive: true },
   );
   if (column) {
-    // The column's height, and the height of what else is in it: a panel built after the step's
-    // maths was fitted (a chunk that landed, ui/kit/lazy.ts) changes the room as a resize does.
-    const height = createMemo<[number, number]>();
-    const others = Array.from(column.children).filter(
-      (c): c is HTMLElement => c instanceof HTMLElement && !c.contains(host),
-    );
-    const othersHeight = () => others.reduce((sum, c) => sum + c.offsetHeight, 0);
     // in the next frame: a fit inside the observer's callback is a "ResizeObserver loop" error
     let frame = 0;
     const observer = new ResizeObserver(() => {
-      if (!height.changed(column.clientHeight, othersHeight()) || frame !== 0) return;
+      if (!seen.changed(column.clientHeight, othersHeight()) || frame !== 0) return;
       frame = requestAnimationFrame(() => {
         frame = 0;
         typeset.get(shownStep.last(0) ?? -1)?.fit();
