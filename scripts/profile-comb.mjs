@@ -7,7 +7,8 @@
 //   shader's first comment line) — the GPU's share of each pass, serialised.
 // `npx vite build --outDir /tmp/hermite-prof` then `node scripts/profile-comb.mjs /tmp/hermite-prof`
 // (default dist/); PROFILE_COMB=0 profiles the same drag with the comb off, PROFILE_RENDERER=2d
-// the Canvas 2D renderer (JS and readback only).
+// the Canvas 2D renderer (JS and readback only); PROFILE_SPLIT=1 also times each draw call again
+// with the rasteriser off (RASTERIZER_DISCARD: its vertex work alone).
 import { preview } from 'vite';
 import { open } from './bench-spline.mjs';
 import { launchChromium } from './harness.mjs';
@@ -28,7 +29,7 @@ try {
   const context = await browser.newContext({ viewport: { width: 1920, height: 1080 }, deviceScaleFactor: 1 });
   const page = await open(context, url, 100, renderer2d, comb ? { comb: true } : null);
   const out = await page.evaluate(
-    ({ frames, instrument }) => {
+    ({ frames, instrument, split }) => {
       const app = window.hermiteLab;
       const gl = app.gl;
       const knots = app.store.state.scene.spline.knots;
@@ -100,6 +101,18 @@ try {
           const n = name.startsWith('drawElements') ? (args[1] ?? 0) : (args[2] ?? 0);
           const instances = name === 'drawArraysInstanced' ? args[3] : name === 'drawElementsInstanced' ? args[4] : 1;
           counts[key] = (counts[key] ?? 0) + (name.startsWith('draw') ? n * (instances ?? 1) : 1);
+          if (split && name.startsWith('draw')) {
+            // The same call again with the rasteriser off: its vertex work alone (a repeat draws
+            // the same coverage, so with MAX blending or an opaque paint the frame is unchanged).
+            gl.enable(gl.RASTERIZER_DISCARD);
+            const tv = performance.now();
+            f(...args);
+            gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+            const kv = `${key} — vertices only`;
+            sums[kv] = (sums[kv] ?? 0) + performance.now() - tv;
+            counts[kv] = counts[key];
+            gl.disable(gl.RASTERIZER_DISCARD);
+          }
         };
       };
       for (const name of [
@@ -124,7 +137,7 @@ try {
       result.passes['readback at the end of the frame'] = `${(readback / frames).toFixed(3)} ms`;
       return result;
     },
-    { frames: FRAMES, instrument: !renderer2d },
+    { frames: FRAMES, instrument: !renderer2d, split: process.env.PROFILE_SPLIT === '1' },
   );
   console.log(`${renderer2d ? 'Canvas 2D' : 'GL'}, comb ${comb ? 'on' : 'off'}, ${FRAMES} synthetic drag frames:`);
   console.log(`  JS (drawNow) median ${out.js.toFixed(3)} ms; with the readback ${out.synced.toFixed(3)} ms`);
