@@ -40,7 +40,10 @@ out vec2 v_strokePx;                // (along from the piece's start, across), d
 flat out float v_lengthPx;          // the piece's length, device pixels
 flat out float v_halfPx;            // its half-width, device pixels
 
-const float AA_PAD_PX = 1.0;
+// A piece's coverage (comb.frag) is 0 from its half-width + 0.5 px on: its quad reaches exactly
+// there (a wider one ran the fragment shader on a ring of pixels it then left at 0 — a third of a
+// 1 px tooth's fragments, and the teeth's fill is most of a comb-on drag frame's GPU time).
+const float AA_PAD_PX = 0.5;
 const int TOOTH_IDS = 4;            // ids a tooth (its quad's corners)
 const int LINK_IDS = 3;             // ids an outline piece (its triangle's corners)
 const int ROW_TEXELS = 256;         // texels per row of u_geometry (floatTexture.ts)

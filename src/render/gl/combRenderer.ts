@@ -76,7 +76,7 @@ export function combVertexSample(v: number, samples: number): number {
 }
 
 /** comb.vert's AA_PAD_PX: device px a piece's quad reaches past its half-width. */
-const AA_PAD_PX = 1;
+const AA_PAD_PX = 0.5;
 /** Float32's slack (the GPU's teeth against the CPU's), device px. */
 const PIECE_PAD_PX = 1;
 /** Runs of segments at most this many apart are drawn as one (damage.ts runsWhere). */
