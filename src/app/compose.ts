@@ -68,14 +68,16 @@ export interface App {
 
 /**
  * Told where each frame has got to, so a bench can time frames from outside; the app keeps no
- * clocks for it. Each drawn frame calls the three in order.
+ * clocks for it. Each drawn frame calls the four in order.
  */
 export interface FrameObserver {
-  /** A frame starts: sizing, the display list and the panels come first. */
+  /** A frame starts: sizing, the display list and the canvas's draw calls come first. */
   frameStart(): void;
-  /** The panels and bars are up to date; the canvas draws next. */
+  /** The canvas's draw calls are issued (the GPU runs them while the panels update). */
+  drawIssued(): void;
+  /** The panels and bars are up to date. */
   panelsDone(): void;
-  /** The canvas was drawn (not called when nothing could draw, e.g. while the context is lost). */
+  /** The frame is done (not called when nothing could draw, e.g. while the context is lost). */
   frameDrawn(): void;
 }
 
@@ -222,14 +224,19 @@ export function finishApp(boot: AppBoot): App {
     observer?.frameStart();
     syncSize();
     // The display list first: the canvas labels keep clear of the arrows it holds (memoised, so
-    // the draw below reuses it).
+    // the panels below reuse it).
     const drawList = fillDisplayList(list, store.state, view);
+    // Then the canvas, its GL work flushed (stage.ts): software GL rasterises it on other
+    // threads while this one updates the panels, instead of after them (docs/performance.md,
+    // "The canvas before the panels").
+    const drawn = stage.draw(drawList, view);
+    observer?.drawIssued();
     panels.update(store.state, view, drawList);
     bar.update(store.state);
     viewControls.update(store.state);
     observer?.panelsDone();
     // While the GL context is lost nothing draws, but the panels above stayed live.
-    if (!stage.draw(drawList, view)) return;
+    if (!drawn) return;
     observer?.frameDrawn();
     noteCurveFrame();
   };

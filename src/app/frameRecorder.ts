@@ -10,9 +10,10 @@ import type { App } from './compose';
 
 /** Per-frame timings recorded for the bench. */
 export interface FrameRecord {
-  /** Whole frames: panels, then the canvas draw (and the GPU sync when asked). */
+  /** Whole frames: the canvas's draw calls, the panels, then (when asked) the GPU sync. */
   readonly frameMs: number[];
   readonly panelsMs: number[];
+  /** The canvas's draw calls, and the sync's wait for their raster when asked. */
   readonly drawMs: number[];
   /** Summed ms per panel part (ui/panels/panels.ts PANEL_PARTS) over the recorded frames. */
   readonly partsMs: number[];
@@ -33,6 +34,7 @@ export function attachFrameRecorder(app: App): FrameRecorder {
   let record: FrameRecord | null = null;
   let sync = false;
   let t0 = 0;
+  let tDraw = 0;
   let t1 = 0;
   let partAt = 0;
   // This frame's panel parts (room for more than PANEL_PARTS has), added to the record only when
@@ -44,6 +46,9 @@ export function attachFrameRecorder(app: App): FrameRecorder {
       t0 = performance.now();
       parts.fill(0);
     },
+    drawIssued() {
+      tDraw = performance.now();
+    },
     panelsDone() {
       t1 = performance.now();
     },
@@ -52,8 +57,8 @@ export function attachFrameRecorder(app: App): FrameRecorder {
       if (sync) app.sync();
       const t2 = performance.now();
       record.frameMs.push(t2 - t0);
-      record.panelsMs.push(t1 - t0);
-      record.drawMs.push(t2 - t1);
+      record.panelsMs.push(t1 - tDraw);
+      record.drawMs.push(tDraw - t0 + (t2 - t1));
       for (let i = 0; i < partCount; i++) record.partsMs[i] = (record.partsMs[i] ?? 0) + (parts[i] ?? 0);
     },
   };

@@ -323,6 +323,9 @@ export function createStage(el: StageElements, options: StageOptions): Stage {
     if (kind === 'gl' && !warm) {
       renderer.draw(layer.split(list, view), view);
       layer.show(list, view);
+      // to the GPU now: ANGLE would keep the draws queued until the frame's end, after the
+      // panels' work (app/compose.ts draws the canvas first for this)
+      gl?.flush();
     } else renderer.draw(list, view);
     if (renderer.pending?.()) options.invalidate(); // the rest of a long list's marks, next frame
     if (warm && gl && kind === 'gl') {
