@@ -2,7 +2,7 @@
 import { afterEach, describe, expect, it } from 'vitest';
 import { attachFrameRecorder } from '../../src/app/frameRecorder';
 import { PANEL_PARTS } from '../../src/ui/panels/panels';
-import { mountApp } from './appHarness';
+import { mountApp, settleApp } from './appHarness';
 
 afterEach(() => {
   document.body.replaceChildren();
@@ -28,6 +28,35 @@ describe('frame recorder', () => {
       recorder.start(false);
       app.drawNow();
       expect(recorder.stop().frameMs.length).toBe(1);
+    } finally {
+      app.dispose();
+    }
+  });
+
+  it('a frame sends the canvas to the GPU (issued and flushed) before it updates the panels', async () => {
+    // Software GL rasterises on other threads while the main thread updates the panels; drawn
+    // after them (or queued unflushed until the frame's end, as ANGLE does) it started later.
+    const app = mountApp();
+    try {
+      await settleApp(app);
+      const gl = app.gl;
+      expect(gl, 'WebGL2').not.toBeNull();
+      expect(app.warming).toBe(false);
+      if (!gl) return;
+      const order: string[] = [];
+      const flush = gl.flush.bind(gl);
+      gl.flush = () => {
+        order.push('flush');
+        flush();
+      };
+      const update = app.panels.update.bind(app.panels);
+      app.panels.update = (...args: Parameters<typeof update>) => {
+        order.push('panels');
+        update(...args);
+      };
+      app.store.dispatch({ type: 'setU', u: 0.25 });
+      app.drawNow();
+      expect(order.slice(0, 2)).toEqual(['flush', 'panels']);
     } finally {
       app.dispose();
     }
