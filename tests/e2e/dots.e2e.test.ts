@@ -87,4 +87,35 @@ describe('the dots and constant-speed Play', () => {
     await page.waitForFunction(() => location.hash.includes('play=arc'));
     await page.context().close();
   });
+
+  it('N refuses what is not a count with a message and keeps the count; a count takes effect; ↑ / ↓ step it', async () => {
+    const page = await openApp(e2e(), LINK);
+    const n = page.getByRole('spinbutton', { name: 'dots per set' });
+    const count = () => page.evaluate(() => window.hermiteLab?.store.state.dots.count);
+    // typed, then the field left (Tab), as a student would; a pasted "−5" (U+2212) kept its sign
+    for (const [typed, says] of [
+      ['\u22125', '−5 is outside 2 … 64'],
+      ['100', '100 is outside 2 … 64'],
+      ['1e400', '1e400 is outside 2 … 64'],
+      ['2.5', '2.5 is not a whole number of dots'],
+      ['abc', '“abc” is not a number'],
+    ] as const) {
+      await n.fill(typed);
+      await n.press('Tab');
+      expect(await page.textContent('#notice'), typed).toContain(`Dots per set: ${says}`);
+      expect(await page.textContent('#notice'), typed).toContain('Nothing was changed.');
+      expect(await count(), typed).toBe(12);
+      expect(await n.inputValue(), typed).toBe('12');
+    }
+    await n.fill('20');
+    await page.waitForFunction(() => location.hash.includes('dotsN=20'));
+    await n.press('ArrowUp');
+    expect(await count()).toBe(21);
+    expect(await n.getAttribute('aria-valuenow')).toBe('21');
+    await n.press('ArrowDown');
+    await n.press('ArrowDown');
+    expect(await n.inputValue()).toBe('19');
+    expect(await count()).toBe(19);
+    await page.context().close();
+  });
 });

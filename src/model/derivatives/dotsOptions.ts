@@ -26,6 +26,16 @@ export type PlayBy = 't' | 'arc';
 /** Is `n` a count the dots take (an integer DOTS_MIN … DOTS_MAX)? */
 export const dotsCountOk = (n: number): boolean => Number.isInteger(n) && n >= DOTS_MIN && n <= DOTS_MAX;
 
+/**
+ * What is wrong with a count typed as `value` (readTyped's reading of the field), or null when it
+ * is one: a sentence fragment for the field's message.
+ */
+export function dotsCountProblem(value: number, shown: string): string | null {
+  if (!Number.isInteger(value)) return `${shown} is not a whole number of dots`;
+  if (value < DOTS_MIN || value > DOTS_MAX) return `${shown} is outside ${DOTS_MIN} … ${DOTS_MAX}`;
+  return null;
+}
+
 /** `options` with `on` and/or `count` changed (the same object when nothing changes or the count is refused). */
 export function withDots(options: DotsOptions, on: boolean | undefined, count: number | undefined): DotsOptions {
   const nextOn = on ?? options.on;

@@ -6,44 +6,75 @@
  * `play=arc` never changes Play out of sight); in a lesson step it shows the step's pace
  * (stepViews.ts), checked and disabled when the step plays at constant speed, else not at all.
  */
-import { DOTS_MAX, DOTS_MIN, dotsCountOk } from '../../model/derivatives/dotsOptions';
+import { readTyped, showNumber } from '../../model/core/number';
+import { DOTS_MAX, DOTS_MIN, dotsCountProblem } from '../../model/derivatives/dotsOptions';
 import { playByShown } from '../../model/lessons/stepViews';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
-import { byId, setHidden } from '../kit/dom';
+import { byId, patchAttr, setHidden } from '../kit/dom';
+import type { Notice } from '../kit/notice';
 
 /** The controls' live parts. */
 export interface DotsControls {
   update(state: AppState): void;
 }
 
-/** Wire index.html's #dots-toggle, #dots-count and #play-arc to the store. */
-export function createDotsControls(doc: Document, store: Store): DotsControls {
+/** The count typed in the field, or what is wrong with it. */
+function readCount(text: string): { ok: true; value: number } | { ok: false; problem: string } {
+  // read within the counts' own range, so a number past it (100, 1e400) is told that range
+  const read = readTyped(text, DOTS_MAX);
+  if (!read.ok) {
+    const outside = readTyped(text, Number.MAX_VALUE);
+    if (outside.ok || /is outside/.test(outside.errors.join(' ')))
+      return { ok: false, problem: `${showNumber(text.trim())} is outside ${DOTS_MIN} … ${DOTS_MAX}` };
+    return { ok: false, problem: read.errors.join('; ') };
+  }
+  const problem = dotsCountProblem(read.value, showNumber(text.trim()));
+  return problem === null ? { ok: true, value: read.value } : { ok: false, problem };
+}
+
+/**
+ * Wire index.html's #dots-toggle, #dots-count and #play-arc to the store; `notice` explains a
+ * refused count.
+ */
+export function createDotsControls(doc: Document, store: Store, notice: Notice): DotsControls {
   const toggle = byId(doc, 'dots-toggle', HTMLInputElement);
   const count = byId(doc, 'dots-count', HTMLInputElement);
   const playArc = byId(doc, 'play-arc', HTMLInputElement);
   const playLabel = playArc.closest('label') ?? playArc;
   const section = byId(doc, 'derivatives-panel', HTMLElement);
   toggle.addEventListener('change', () => store.dispatch({ type: 'setDots', on: toggle.checked }));
-  // Every whole number in range takes effect as it is typed or stepped; anything else waits for
-  // the field to be left, then comes back into range (or to the count shown).
+  // N is a text field with the spinbutton role, as the Geometry table's fields are text: a
+  // number field drops what it does not know before the app sees it (a pasted "−5", U+2212,
+  // became 5) and put 100 back to 64 without a word. Every whole number in range takes effect as
+  // it is typed; anything else is refused with a message when the field is left, and the field
+  // shows the count again. ↑ / ↓ step it by one, as a number field's arrows did.
   count.addEventListener('input', () => {
-    const n = count.valueAsNumber;
-    if (dotsCountOk(n)) store.dispatch({ type: 'setDots', count: n });
+    const read = readCount(count.value);
+    if (read.ok) store.dispatch({ type: 'setDots', count: read.value });
   });
   count.addEventListener('change', () => {
-    const n = count.valueAsNumber;
-    const fixed = Number.isFinite(n) ? Math.min(DOTS_MAX, Math.max(DOTS_MIN, Math.round(n))) : store.state.dots.count;
-    store.dispatch({ type: 'setDots', count: fixed });
+    const read = readCount(count.value);
+    if (read.ok) store.dispatch({ type: 'setDots', count: read.value });
+    else notice.show(`Dots per set: ${read.problem}. Nothing was changed.`, 'error');
     count.value = String(store.state.dots.count);
+  });
+  count.addEventListener('keydown', (e) => {
+    if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
+    e.preventDefault();
+    const n = store.state.dots.count + (e.key === 'ArrowUp' ? 1 : -1);
+    if (n < DOTS_MIN || n > DOTS_MAX) return;
+    store.dispatch({ type: 'setDots', count: n });
+    count.value = String(n);
   });
   playArc.addEventListener('change', () => store.dispatch({ type: 'setPlayBy', by: playArc.checked ? 'arc' : 't' }));
   return {
     update(state) {
       if (toggle.checked !== state.dots.on) toggle.checked = state.dots.on;
       // not while the field is being typed into (the user's text stays until it is left)
-      if (doc.activeElement !== count && count.valueAsNumber !== state.dots.count)
+      if (doc.activeElement !== count && count.value !== String(state.dots.count))
         count.value = String(state.dots.count);
+      patchAttr(count, 'aria-valuenow', String(state.dots.count));
       // a lesson step's pace is its record's (stepViews.ts): shown, not changed, there
       const arc = playByShown(state) === 'arc';
       if (playArc.checked !== arc) playArc.checked = arc;

@@ -291,7 +291,7 @@ export function createPanels(
     (m) => m.createDerivativesPanel(doc, store, invalidate),
     invalidate,
   );
-  const dotsControls = createDotsControls(doc, store);
+  const dotsControls = createDotsControls(doc, store, hooks.notice);
 
   return {
     update(state, view, list) {

@@ -9,7 +9,13 @@ import { describe, expect, it } from 'vitest';
 import { type Geometry, HERMITE_MATRIX } from '../../../../src/math/hermite';
 import { nextPlayU } from '../../../../src/model/derivatives/constantSpeed';
 import { dotParameters } from '../../../../src/model/derivatives/dots';
-import { DOTS_MAX, DOTS_MIN, DOTS_OFF, withDots } from '../../../../src/model/derivatives/dotsOptions';
+import {
+  DOTS_MAX,
+  DOTS_MIN,
+  DOTS_OFF,
+  dotsCountProblem,
+  withDots,
+} from '../../../../src/model/derivatives/dotsOptions';
 import { arbGeometry } from '../../helpers';
 import { refSpeed, simpson } from '../../math/derivativeRefs';
 
@@ -70,6 +76,14 @@ describe('the dots’ parameter values', () => {
     for (const bad of [1, 65, 2.5, Number.NaN]) expect(withDots(DOTS_OFF, undefined, bad)).toBe(DOTS_OFF);
     expect(withDots(DOTS_OFF, undefined, 64).count).toBe(64);
     expect(withDots(DOTS_OFF, false, DOTS_OFF.count)).toBe(DOTS_OFF);
+  });
+
+  it('says what is wrong with a typed count, and nothing for one it takes (the same counts withDots takes)', () => {
+    expect(dotsCountProblem(2.5, '2.5')).toBe('2.5 is not a whole number of dots');
+    expect(dotsCountProblem(-5, '−5')).toBe('−5 is outside 2 … 64');
+    expect(dotsCountProblem(65, '65')).toBe('65 is outside 2 … 64');
+    for (let n = -3; n <= 70; n++)
+      expect(dotsCountProblem(n, String(n)) === null, String(n)).toBe(withDots(DOTS_OFF, undefined, n).count === n);
   });
 });
 
