@@ -193,6 +193,23 @@ describe('the typed matrix', () => {
     expect(await page.locator('#basis-props').textContent()).toContain('p′(0) = ');
     await page.context().close();
   });
+
+  it('a cell forgives what the Geometry table does: “–” (en dash) or “−” for minus, a decimal comma, a leading +', async () => {
+    const page = await openApp(e);
+    const cell = page.getByRole('textbox', { name: 'M row 3, column 3' });
+    for (const [typed, entry] of [
+      ['\u20132', '-2'],
+      ['\u22121/2', '-0.5'],
+      ['2,5', '2.5'],
+      ['+3', '3'],
+    ] as const) {
+      await cell.fill(typed);
+      await frame(page);
+      expect(await text(page, 'custom-error'), typed).toBe('');
+      expect((await appState(page)).scene.basis.entries[10], typed).toBe(entry);
+    }
+    await page.context().close();
+  });
 });
 
 describe('the conventions toggle', () => {

@@ -73,18 +73,27 @@ export function readInteger(text: string, range: Range): Parsed<number> {
 }
 
 /**
- * A number typed by a person, within ±`limit`: accepts U+2212 or "–" for minus, a leading "+",
- * surrounding spaces, ".5", "5.", a decimal comma when there is no dot, and a fraction like
+ * What a person typed, as the grammar writes it: U+2212 or "–" for minus, a leading "+",
+ * surrounding spaces, ".5", "5.", a decimal comma when there is no dot. Every field that reads a
+ * typed number goes through it (readTyped; the Type-M grid and the s field before readExact), so
+ * all of them forgive the same things.
+ */
+export function typedLiteral(text: string): string {
+  let s = text.trim().replace(/[\u2212\u2013]/g, '-');
+  if (!s.includes('.') && /^[+-]?\d+,\d+$/.test(s)) s = s.replace(',', '.');
+  return s
+    .replace(/^\+/, '')
+    .replace(/^(-?)\./, '$10.')
+    .replace(/^(-?\d+)\.(?=$|[eE])/, '$1');
+}
+
+/**
+ * A number typed by a person, within ±`limit`: what `typedLiteral` forgives, and a fraction like
  * 1/3 or −1/2; then the grammar.
  */
 export function readTyped(text: string, limit: number = COORD_LIMIT): Parsed<number> {
   if (text.length > 64) return fail(`${quote(text)} is longer than 64 characters`);
-  let s = text.trim().replace(/[\u2212\u2013]/g, '-');
-  if (!s.includes('.') && /^[+-]?\d+,\d+$/.test(s)) s = s.replace(',', '.');
-  s = s
-    .replace(/^\+/, '')
-    .replace(/^(-?)\./, '$10.')
-    .replace(/^(-?\d+)\.(?=$|[eE])/, '$1');
+  const s = typedLiteral(text);
   const range = { min: -limit, max: limit };
   // A fraction, as the Type-M grid takes it (src/model/bases/basisChoice.ts readExact): digits
   // over digits, read as the nearest double of the quotient.

@@ -10,6 +10,7 @@
  * Hermite) the panel is hidden with the other unfocused panels; if a step focuses it without
  * choosing a basis of its own, the controls are disabled with a note saying why.
  */
+
 import {
   type BasisChoice,
   CHOICE_IDS,
@@ -22,6 +23,7 @@ import {
 } from '../../model/bases/basisChoice';
 import { basisSummary } from '../../model/bases/basisSummary';
 import { CONVENTION_NOTE, CONVENTIONS, type Convention } from '../../model/bases/basisTex';
+import { typedLiteral } from '../../model/core/number';
 import type { Parsed } from '../../model/core/parsed';
 import { basisSwitchRefusal } from '../../model/exercises/basesExercises';
 import { stepAt } from '../../model/lessons/lecture';
@@ -94,7 +96,7 @@ export function createBasisPanel(doc: Document, store: Store, changed: () => voi
   /** The choice the menu names now, or the sentence saying why there is none. */
   const chosen = (id: ChoiceId): { ok: true; value: BasisChoice } | { ok: false; errors: string[] } => {
     if (id === 'cardinal') {
-      const s = readExact(sInput.value.trim().replace(/\u2212/g, '-'), S_RANGE);
+      const s = readExact(typedLiteral(sInput.value), S_RANGE);
       return s.ok ? cardinalChoice(s.value) : { ok: false, errors: [`s: ${s.errors.join(' ')}.`] };
     }
     if (id === 'custom') {

@@ -6,8 +6,10 @@
  * read, a singular M, or one that would throw the curve past the limits: the sentence, the field
  * marked aria-invalid, and the last good matrix kept (the scene is not touched).
  */
+
 import type { Rational } from '../../math/rational';
 import { type BasisChoice, customChoice, ENTRY_RANGE, exactText, readExact } from '../../model/bases/basisChoice';
+import { typedLiteral } from '../../model/core/number';
 import { basisSwitchRefusal } from '../../model/exercises/basesExercises';
 import { stepAt } from '../../model/lessons/lecture';
 import type { AppState } from '../../model/state/intents';
@@ -21,8 +23,8 @@ export interface CustomMatrix {
   update(state: AppState): void;
 }
 
-/** Read a field as the grammar wants it (U+2212 and spaces forgiven). */
-const fieldText = (el: HTMLInputElement): string => el.value.trim().replace(/\u2212/g, '-');
+/** Read a field as the grammar wants it (what every typed number forgives: number.ts typedLiteral). */
+const fieldText = (el: HTMLInputElement): string => typedLiteral(el.value);
 
 /** Bind the grid host and its status line. */
 export function createCustomMatrix(grid: HTMLElement, error: HTMLElement, store: Store): CustomMatrix {

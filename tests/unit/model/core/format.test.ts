@@ -1,7 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { formatNumber, formatPoint, MINUS } from '../../../../src/model/core/format';
-import { parseNumber, readTyped } from '../../../../src/model/core/number';
+import { parseNumber, readTyped, typedLiteral } from '../../../../src/model/core/number';
 
 describe('formatNumber', () => {
   it('uses U+2212, fixed decimals, and never shows −0.00, NaN or Infinity', () => {
@@ -85,5 +85,17 @@ describe('parseNumber', () => {
         expect(parseNumber(shown)).toBeCloseTo(Number(x.toFixed(2)), 9);
       }),
     );
+  });
+});
+
+describe('typedLiteral', () => {
+  it('writes what a person types as the grammar does', () => {
+    expect(typedLiteral(' \u22122 ')).toBe('-2');
+    expect(typedLiteral('\u20130.5')).toBe('-0.5');
+    expect(typedLiteral('2,5')).toBe('2.5');
+    expect(typedLiteral('1,000.5')).toBe('1,000.5'); // a comma beside a dot is not a decimal comma
+    expect(typedLiteral('+.5')).toBe('0.5');
+    expect(typedLiteral('5.')).toBe('5');
+    expect(typedLiteral('-1/2')).toBe('-1/2');
   });
 });
