@@ -22,7 +22,7 @@ import { createMemo } from '../kit/memo';
 import { createOnScreen } from '../kit/onScreen';
 import { createSpeechThrottle } from '../kit/speechThrottle';
 import { createTexPanel, onKatexLoaded, type TexPanel } from '../kit/texPanel';
-import { createDerivativePlots } from '../plots/derivativePlots';
+import { createDerivativePlots, type PlotsShown } from '../plots/derivativePlots';
 import { createDerivativesViews } from './derivativesViews';
 import { createOverlayControls } from './overlayControls';
 import { createOverlaySpeech } from './overlaySpeech';
@@ -97,9 +97,14 @@ export function createDerivativesPanel(
   // read wherever the column is scrolled, so they stay current.
   const scrolled = createOnScreen(resized);
   for (const el of [...plotCanvases, texHost]) scrolled.watch(el);
-  const plotsInView = (): boolean => {
-    for (const c of plotCanvases) if (scrolled.shown(c)) return true;
-    return false;
+  // each plot drawn only while its own canvas is in view: the hodograph at the column's foot
+  // leaves the speed and κ plots below it out of the scroll box (kept, not made per frame)
+  const inView = { hodograph: false, speed: false, kappa: false };
+  const plotsInView = (shown: PlotsShown): boolean => {
+    inView.hodograph = shown.hodograph && scrolled.shown(hodographCanvas);
+    inView.speed = shown.speed && scrolled.shown(speedCanvas);
+    inView.kappa = shown.kappa && scrolled.shown(kappaCanvas);
+    return inView.hodograph || inView.speed || inView.kappa;
   };
   // The canvas overlays' toggles and comb scale (overlayControls.ts).
   const overlays = createOverlayControls(doc, store);
@@ -203,7 +208,7 @@ export function createDerivativesPanel(
         }
         none.hidden = items.length > 0;
       }
-      if (plotsInView()) plots.update(state, shown);
+      if (plotsInView(shown)) plots.update(state, inView);
       if (spoken.due(state)) {
         if (shown.readouts) patchText(readoutsText, readoutsSpeech(state.scene, r));
         plots.speak(state.scene, shown);

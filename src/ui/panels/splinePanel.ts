@@ -228,7 +228,7 @@ export function createSplinePanel(doc: Document, store: Store, notice: Notice, i
         if (doc.activeElement !== knotInput && knotInput.value !== String(knot)) knotInput.value = String(knot);
         const kj: JoinKind = s.knots[knot]?.join ?? 'C0';
         if (join.value !== kj) join.value = kj;
-        join.disabled = !manual;
+        if (join.disabled !== !manual) join.disabled = !manual;
         setHidden(joinNote, manual);
         patchText(formulaTitle, `Tangents at knot ${knot}: ${RULE_NAMES[s.rule.kind]}`);
         const key = formulaKey(s, knot);

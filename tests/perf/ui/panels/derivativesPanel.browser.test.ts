@@ -162,6 +162,42 @@ describe('the Derivatives workspace, not shown', () => {
     expect(hidden.after.texts.slice(0, 4)).not.toEqual(hidden.before.texts.slice(0, 4)); // the drag changed them
   });
 
+  it('each plot by its own place: the hodograph in view is drawn, the plots below it out of the column are not, and catch up', async () => {
+    const run = async (foot: boolean) => {
+      const app = mountApp();
+      try {
+        show(app, 'derivatives');
+        await settle(app);
+        // foot: the hodograph's foot at the column's foot, the speed and κ plots below it out of
+        // the column's scroll box; else the κ plot's foot there, the three in view
+        document.getElementById(foot ? 'hodograph-plot' : 'kappa-plot')?.scrollIntoView({ block: 'end' });
+        await settle(app);
+        const topOf = (id: string) => document.getElementById(id)?.getBoundingClientRect().top ?? 0;
+        const bottom = Math.min(document.getElementById('panels')?.getBoundingClientRect().bottom ?? 0, innerHeight);
+        const below = PLOTS.map((id) => topOf(id) >= bottom);
+        app.store.dispatch({ type: 'activate', handle: 'k0' });
+        const draws = drawCallsOn(PLOTS, () => drag(app));
+        document.getElementById('kappa-plot')?.scrollIntoView({ block: 'end' });
+        await settle(app); // the observer reports them back and asks for the frame that draws them
+        const pixels = seen().pixels;
+        app.store.dispatch({ type: 'activate', handle: null });
+        return { below, draws: PLOTS.map((id) => draws[id]), pixels };
+      } finally {
+        app.dispose();
+      }
+    };
+    const foot = await run(true);
+    const all = await run(false);
+    expect(foot.below).toEqual([false, true, true]);
+    expect(all.below).toEqual([false, false, false]);
+    expect(foot.draws[0]).toBeGreaterThan(0);
+    expect(foot.draws.slice(1)).toEqual([0, 0]);
+    expect(all.draws.every((n) => n > 0)).toBe(true);
+    // caught up, they are the pixels of an app that drew them all along (and not blank)
+    expect(all.pixels.map((p) => p.some((v) => v !== 0))).toEqual(PLOTS.map(() => true));
+    expect(differing(foot.pixels, all.pixels)).toEqual(PLOTS.map(() => 0));
+  });
+
   it('plots scrolled out of view are not drawn, and scrolled back they equal an app that drew them all along', async () => {
     const plot = () => document.getElementById('hodograph-plot');
     const top = () => plot()?.getBoundingClientRect().top ?? 0;
