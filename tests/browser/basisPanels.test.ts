@@ -132,4 +132,27 @@ describe('another basis’s panels typeset ahead', () => {
       'the Bézier matrix form shown',
     ).not.toBeNull();
   });
+
+  it('in the app: on the step before "Type your own matrix", its typed M (the current matrix) is typeset ahead, and the step change typesets nothing', async () => {
+    await katexLoaded();
+    const a = mountApp();
+    app = a;
+    const custom = stepNumber('custom-matrix') ?? 0;
+    expect(custom).toBeGreaterThan(0);
+    const render = vi.spyOn(katex, 'render');
+    a.store.dispatch({ type: 'setStep', step: custom - 1 });
+    await settleApp(a);
+    for (let i = 0; i < 4; i++) await new Promise((r) => requestIdleCallback(r, { timeout: 2000 }));
+    // (step 20's own Catmull-Rom panels were typeset in this wait too: only the change is counted)
+    render.mockClear();
+    a.store.dispatch({ type: 'setStep', step: custom });
+    a.drawNow();
+    expect(a.store.state.scene.basis.id).toBe('custom');
+    const typeset = render.mock.calls.map((c) => String(c[0]).slice(0, 60));
+    expect(typeset, 'typeset in the step change').toEqual([]);
+    expect(
+      document.querySelector('#matrix-tex div:not([hidden]) .katex'),
+      'the typed matrix’s form shown',
+    ).not.toBeNull();
+  });
 });

@@ -2,7 +2,7 @@
  * The store: the only place state changes. UI and renderers read `state` and send intents;
  * listeners are told after every change (and only when something changed).
  */
-import { choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
+import { type BasisChoice, choiceExact, customChoice, HERMITE_CHOICE, registeredChoice } from '../bases/basisChoice';
 import { fitFrame, handlesInFrame, lessonFrame } from '../canvas/camera';
 import { DOTS_OFF, withDots } from '../derivatives/dotsOptions';
 import { NO_OVERLAYS, withOverlays } from '../derivatives/overlays';
@@ -298,17 +298,27 @@ function stepMode(s: AppState): AppState {
  * same curve). A spline of many knots becomes its segment under u first (other bases hold one).
  */
 function stepBasis(scene: Scene, want: LectureStep['basis']): Scene {
-  const id = want ?? 'hermite';
-  if (id === 'any' || scene.basis.id === id) return scene;
-  const choice =
-    id === 'custom'
-      ? customChoice(choiceExact(scene.basis))
-      : { ok: true as const, value: id === 'hermite' ? HERMITE_CHOICE : registeredChoice(id) };
-  if (!choice.ok) return scene;
+  const choice = stepBasisChoice(scene, want);
+  if (!choice) return scene;
   const lone =
-    oneSegmentProblem(scene) === null || id === 'hermite' ? scene : sceneWithGeometry(scene, sceneSegment(scene));
-  const r = withBasis(lone, choice.value, 'curve');
+    oneSegmentProblem(scene) === null || choice.id === 'hermite'
+      ? scene
+      : sceneWithGeometry(scene, sceneSegment(scene));
+  const r = withBasis(lone, choice, 'curve');
   return r.ok ? r.value : scene;
+}
+
+/**
+ * The basis a step asking for `want` shows `scene` in, or null when it keeps the scene's (see
+ * stepBasis): what a step change will typeset, known before the key (panels.ts typesets it ahead).
+ */
+export function stepBasisChoice(scene: Scene, want: LectureStep['basis']): BasisChoice | null {
+  const id = want ?? 'hermite';
+  if (id === 'any' || scene.basis.id === id) return null;
+  if (id === 'hermite') return HERMITE_CHOICE;
+  if (id !== 'custom') return registeredChoice(id);
+  const typed = customChoice(choiceExact(scene.basis));
+  return typed.ok ? typed.value : null;
 }
 /** The selected knot stays a knot of the spline (a deleted last knot moves the selection down). */
 function selectionInRange(s: AppState): AppState {

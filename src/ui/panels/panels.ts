@@ -1,7 +1,6 @@
 /** All DOM panels, updated together once per frame from the state. */
 
 import { fitView, type View } from '../../math/space';
-import { registeredChoice } from '../../model/bases/basisChoice';
 import type { DisplayList } from '../../model/display/display';
 import { stepAt } from '../../model/lessons/lecture';
 import { lerpSpeech } from '../../model/lessons/lectureSpeech';
@@ -9,7 +8,7 @@ import { lerpTex } from '../../model/lessons/lectureTex';
 import { segmentName } from '../../model/spline/splineText';
 import type { AppState } from '../../model/state/intents';
 import { otherBasis, sceneSegmentCount, segmentIndex, WORLD_FRAME } from '../../model/state/scene';
-import type { Store } from '../../model/state/store';
+import { type Store, stepBasisChoice } from '../../model/state/store';
 import { createCanvasLabels } from '../canvas/canvasLabels';
 import { createCanvasName } from '../canvas/canvasName';
 import { createHandleControls } from '../canvas/handleControls';
@@ -174,12 +173,12 @@ export function createPanels(
     doc.querySelector<HTMLElement>('.viewbar') ?? doc.createElement('div'),
     invalidate,
   );
-  // The clicker's next step in another registered basis (the bases lesson): its panels typeset
-  // ahead with the step's own maths (a typed matrix, 'custom', is only known when it is reached).
+  // The clicker's next step in another basis (the bases lesson): its panels typeset ahead with
+  // the step's own maths — for "Type your own matrix" ('custom') the current M typed, as the step
+  // will show it (store.ts stepBasisChoice); a matrix typed before the key is typeset then.
   const lecture = createLecturePanel(doc, store, invalidate, hooks.notice, (next) => {
-    const id = stepAt(next).basis;
-    if (id !== undefined && id !== 'any' && id !== 'custom' && id !== 'hermite')
-      bases.prepare(registeredChoice(id), basisPanel.convention);
+    const choice = stepBasisChoice(store.state.scene, stepAt(next).basis);
+    if (choice && choice.id !== 'hermite') bases.prepare(choice, basisPanel.convention);
   });
   // de Casteljau's construction: its toggles, its list and its canvas labels (Bases workspace)
   const casteljau = createCasteljauPanel(doc, store, invalidate, hooks.notice);
