@@ -50,6 +50,10 @@ describe('the speed and κ plots have axis numbers and say them', () => {
     mkdirSync('tests/artifacts/derivativeAxes', { recursive: true });
     await page.locator('#derivatives-panel').screenshot({ path: 'tests/artifacts/derivativeAxes/workspace.png' });
     for (const id of ['speed-plot', 'kappa-plot']) {
+      // a plot is drawn while it is in view (docs/performance.md, "Only what is on screen"): as a
+      // student reads it, scrolled to; the observer's report, then the frame that draws it
+      await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       const m = await ink(page, id);
       expect(m.left, `${id}: numbers left of the value axis`).toBeGreaterThan(20);
       expect(m.bottom, `${id}: numbers under the parameter axis`).toBeGreaterThan(20);

@@ -65,7 +65,10 @@ export function createDotsControls(doc: Document, store: Store, notice: Notice):
     const n = store.state.dots.count + (e.key === 'ArrowUp' ? 1 : -1);
     if (n < DOTS_MIN || n > DOTS_MAX) return;
     store.dispatch({ type: 'setDots', count: n });
-    count.value = String(n);
+    // the field's value and its spoken value with the key (a screen reader reads them now, not a frame later)
+    const now = String(store.state.dots.count);
+    count.value = now;
+    patchAttr(count, 'aria-valuenow', now);
   });
   playArc.addEventListener('change', () => store.dispatch({ type: 'setPlayBy', by: playArc.checked ? 'arc' : 't' }));
   return {
