@@ -332,6 +332,51 @@ describe('export', () => {
     await page.context().close();
   });
 
+  it('PNG with panels holds the plots of the state it saves, though they were scrolled out of view (390×844, the workspace read)', async () => {
+    const page = await openApp(e, '', { width: 390, height: 844 });
+    // down at the workspace under the plots, more than the observer's margin past them: the
+    // plots are not drawn per frame while the curve changes
+    const away = await page.evaluate(() => {
+      window.scrollTo(0, document.documentElement.scrollHeight);
+      return -(document.getElementById('coord-plot')?.getBoundingClientRect().bottom ?? 0);
+    });
+    expect(away).toBeGreaterThan(200);
+    await page.evaluate(async () => {
+      window.hermiteLab?.store.dispatch({ type: 'setU', u: 0.85 });
+      window.hermiteLab?.store.dispatch({ type: 'setEntry', key: 'p1', value: [1.2, 0.9] });
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    });
+    const [view] = await Promise.all([
+      page.waitForEvent('download'),
+      page.evaluate(() => document.getElementById('export-view')?.click()),
+    ]);
+    const bytes = Array.from(readFileSync(await view.path()));
+    // the same plots drawn on screen for the same state: scrolled to, the frame that draws them
+    const differing = await page.evaluate(async (b) => {
+      document.getElementById('basis-plot')?.scrollIntoView();
+      for (let i = 0; i < 3; i++) await new Promise((r) => requestAnimationFrame(r));
+      const img = await createImageBitmap(new Blob([new Uint8Array(b)], { type: 'image/png' }));
+      const out = new OffscreenCanvas(img.width, img.height).getContext('2d');
+      if (!out) throw new Error('no 2D context');
+      out.drawImage(img, 0, 0);
+      const stage = document.getElementById('canvas') as HTMLCanvasElement;
+      let x = 0;
+      const counts: number[] = [];
+      for (const id of ['basis-plot', 'coord-plot']) {
+        const plot = document.getElementById(id) as HTMLCanvasElement;
+        const shown = plot.getContext('2d')?.getImageData(0, 0, plot.width, plot.height).data;
+        const saved = out.getImageData(x, stage.height, plot.width, plot.height).data;
+        let n = 0;
+        for (let i = 0; i < saved.length; i++) if (saved[i] !== shown?.[i]) n++;
+        counts.push(n);
+        x += plot.width;
+      }
+      return counts;
+    }, bytes);
+    expect(differing).toEqual([0, 0]);
+    await page.context().close();
+  });
+
   it('Save PNG holds the labels and axis numbers the canvas shows (a DOM layer over it on screen)', async () => {
     const page = await openApp(e);
     const [download] = await Promise.all([

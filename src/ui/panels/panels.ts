@@ -219,7 +219,17 @@ export function createPanels(
   });
   // The figures are drawn in the view of the last frame (the lecture's until the first one).
   let lastView: View = fitView(WORLD_FRAME, 960, 640, 1);
-  const tools = createToolsPanel(doc, store, hooks.canvas, hooks.notice, () => lastView);
+  const tools = createToolsPanel(
+    doc,
+    store,
+    hooks.canvas,
+    hooks.notice,
+    () => lastView,
+    () => {
+      basisPlot.update(store.state);
+      coordPlot.update(store.state);
+    },
+  );
   const workspaces = createWorkspaceTabs(doc, store);
   attachMenuButton(byId(doc, 'export-button', HTMLButtonElement), byId(doc, 'export-menu', HTMLElement));
   // The Spline, Shader and Derivatives workspaces' code loads when each first shows (panelChunks.ts).

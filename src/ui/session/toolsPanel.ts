@@ -156,6 +156,7 @@ export function createToolsPanel(
   canvas: () => HTMLCanvasElement,
   notice: Notice,
   view: () => View,
+  plotsCurrent: () => void = () => {},
 ): ToolsPanel {
   const presetButton = byId(doc, 'preset', HTMLButtonElement);
   const presetMenu = byId(doc, 'preset-menu', HTMLElement);
@@ -244,6 +245,8 @@ export function createToolsPanel(
     }, 'image/png');
   });
   byId(doc, 'export-view', HTMLButtonElement).addEventListener('click', async () => {
+    // the plots the picture copies, brought up to the state (one scrolled out of view is not drawn per frame)
+    plotsCurrent();
     const shown = canvas();
     const picture = labelledCanvas(doc, shown, figureTexts(store.state, view()));
     const blob = await composeViewPng(doc, shown, sceneText(store.state.scene), picture);

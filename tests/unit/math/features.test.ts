@@ -88,7 +88,9 @@ describe('cusps', () => {
           checked++;
         }
       }),
-      { numRuns: 300 },
+      // and always one curve with an extremum of its own (x′ = 0 again at t = 0.8): a random run
+      // of 300 could miss them all (it did, in CI, once)
+      { numRuns: 300, examples: [[0.3, [10, 4], [-5, 3]]] },
     );
     // The property saw extrema of their own too, not only curves whose extrema were all the cusp.
     expect(checked).toBeGreaterThan(0);
