@@ -65,6 +65,28 @@ async function katexLoaded(): Promise<void> {
   document.body.replaceChildren();
 }
 
+/**
+ * In the app (kept in `app`): the step before `id`, a few idle moments there (the typeset-ahead
+ * runs in one, lecturePanel.ts), then the step change and its frame. KaTeX's renders during the
+ * wait (`ahead`) and the TeX typeset in the change.
+ */
+async function stepAfterIdle(id: string): Promise<{ ahead: number; typeset: string[] }> {
+  await katexLoaded();
+  const a = mountApp();
+  app = a;
+  const n = stepNumber(id) ?? 0;
+  expect(n, id).toBeGreaterThan(1);
+  const render = vi.spyOn(katex, 'render');
+  a.store.dispatch({ type: 'setStep', step: n - 1 });
+  await settleApp(a);
+  for (let i = 0; i < 4; i++) await new Promise((r) => requestIdleCallback(r, { timeout: 2000 }));
+  const ahead = render.mock.calls.length;
+  render.mockClear();
+  a.store.dispatch({ type: 'setStep', step: n });
+  a.drawNow();
+  return { ahead, typeset: render.mock.calls.map((c) => String(c[0]).slice(0, 60)) };
+}
+
 describe('another basis’s panels typeset ahead', () => {
   it('the Bézier step after prepare: its panels in place, the numbers patched, and KaTeX runs for none of them', async () => {
     await katexLoaded();
@@ -112,20 +134,9 @@ describe('another basis’s panels typeset ahead', () => {
   });
 
   it('in the app: on the step before the Bézier one, the idle moment typesets its panels, and the step change typesets nothing', async () => {
-    await katexLoaded();
-    const a = mountApp();
-    app = a;
-    const render = vi.spyOn(katex, 'render');
-    a.store.dispatch({ type: 'setStep', step: stepNumber('other-bases') ?? 0 });
-    await settleApp(a);
-    // the typeset-ahead runs at an idle moment (lecturePanel.ts): let a few pass
-    for (let i = 0; i < 4; i++) await new Promise((r) => requestIdleCallback(r, { timeout: 2000 }));
-    expect(render.mock.calls.length, 'the Bézier panels typeset ahead').toBeGreaterThanOrEqual(3);
-    render.mockClear();
-    a.store.dispatch({ type: 'setStep', step: stepNumber('bezier') ?? 0 });
-    a.drawNow();
+    const { ahead, typeset } = await stepAfterIdle('bezier');
+    expect(ahead, 'the Bézier panels typeset ahead').toBeGreaterThanOrEqual(3);
     // the step's own maths was typeset ahead too (lecturePanel.ts): nothing is left for the key's frame
-    const typeset = render.mock.calls.map((c) => String(c[0]).slice(0, 60));
     expect(typeset, 'typeset in the step change').toEqual([]);
     expect(
       document.querySelector('#matrix-tex div:not([hidden]) .katex'),
@@ -134,21 +145,9 @@ describe('another basis’s panels typeset ahead', () => {
   });
 
   it('in the app: on the step before "Type your own matrix", its typed M (the current matrix) is typeset ahead, and the step change typesets nothing', async () => {
-    await katexLoaded();
-    const a = mountApp();
-    app = a;
-    const custom = stepNumber('custom-matrix') ?? 0;
-    expect(custom).toBeGreaterThan(0);
-    const render = vi.spyOn(katex, 'render');
-    a.store.dispatch({ type: 'setStep', step: custom - 1 });
-    await settleApp(a);
-    for (let i = 0; i < 4; i++) await new Promise((r) => requestIdleCallback(r, { timeout: 2000 }));
-    // (step 20's own Catmull-Rom panels were typeset in this wait too: only the change is counted)
-    render.mockClear();
-    a.store.dispatch({ type: 'setStep', step: custom });
-    a.drawNow();
-    expect(a.store.state.scene.basis.id).toBe('custom');
-    const typeset = render.mock.calls.map((c) => String(c[0]).slice(0, 60));
+    // (the wait on the step before typesets that step's own Catmull-Rom panels too: only the change is counted)
+    const { typeset } = await stepAfterIdle('custom-matrix');
+    expect(app?.store.state.scene.basis.id).toBe('custom');
     expect(typeset, 'typeset in the step change').toEqual([]);
     expect(
       document.querySelector('#matrix-tex div:not([hidden]) .katex'),

@@ -7,7 +7,7 @@
  * (stepViews.ts), checked and disabled when the step plays at constant speed, else not at all.
  */
 import { readTyped, showNumber } from '../../model/core/number';
-import { DOTS_MAX, DOTS_MIN, dotsCountProblem } from '../../model/derivatives/dotsOptions';
+import { DOTS_MAX, DOTS_MIN, dotsCountOk, dotsCountProblem } from '../../model/derivatives/dotsOptions';
 import { playByShown } from '../../model/lessons/stepViews';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
@@ -63,7 +63,7 @@ export function createDotsControls(doc: Document, store: Store, notice: Notice):
     if (e.key !== 'ArrowUp' && e.key !== 'ArrowDown') return;
     e.preventDefault();
     const n = store.state.dots.count + (e.key === 'ArrowUp' ? 1 : -1);
-    if (n < DOTS_MIN || n > DOTS_MAX) return;
+    if (!dotsCountOk(n)) return;
     store.dispatch({ type: 'setDots', count: n });
     // the field's value and its spoken value with the key (a screen reader reads them now, not a frame later)
     const now = String(store.state.dots.count);
