@@ -116,6 +116,13 @@ describe('the dots and constant-speed Play', () => {
     await n.press('ArrowDown');
     expect(await n.inputValue()).toBe('19');
     expect(await count()).toBe(19);
+    // the spoken value is the key's own, not the next frame's: read in the key's task
+    const withTheKey = await page.evaluate(() => {
+      const el = document.getElementById('dots-count');
+      el?.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowUp', bubbles: true, cancelable: true }));
+      return el?.getAttribute('aria-valuenow');
+    });
+    expect(withTheKey).toBe('20');
     await page.context().close();
   });
 });
