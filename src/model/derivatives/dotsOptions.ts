@@ -31,9 +31,10 @@ export const dotsCountOk = (n: number): boolean => Number.isInteger(n) && n >= D
  * is one: a sentence fragment for the field's message.
  */
 export function dotsCountProblem(value: number, shown: string): string | null {
+  const outside = `${shown} is outside ${DOTS_MIN} … ${DOTS_MAX}`;
+  if (!(Math.abs(value) <= DOTS_MAX)) return outside; // far past it (100, 1e400) before its fraction
   if (!Number.isInteger(value)) return `${shown} is not a whole number of dots`;
-  if (value < DOTS_MIN || value > DOTS_MAX) return `${shown} is outside ${DOTS_MIN} … ${DOTS_MAX}`;
-  return null;
+  return value < DOTS_MIN ? outside : null;
 }
 
 /** `options` with `on` and/or `count` changed (the same object when nothing changes or the count is refused). */

@@ -7,7 +7,7 @@
  * (stepViews.ts), checked and disabled when the step plays at constant speed, else not at all.
  */
 import { readTyped, showNumber } from '../../model/core/number';
-import { DOTS_MAX, DOTS_MIN, dotsCountOk, dotsCountProblem } from '../../model/derivatives/dotsOptions';
+import { dotsCountOk, dotsCountProblem } from '../../model/derivatives/dotsOptions';
 import { playByShown } from '../../model/lessons/stepViews';
 import type { AppState } from '../../model/state/intents';
 import type { Store } from '../../model/state/store';
@@ -21,14 +21,9 @@ export interface DotsControls {
 
 /** The count typed in the field, or what is wrong with it. */
 function readCount(text: string): { ok: true; value: number } | { ok: false; problem: string } {
-  // read within the counts' own range, so a number past it (100, 1e400) is told that range
-  const read = readTyped(text, DOTS_MAX);
-  if (!read.ok) {
-    const outside = readTyped(text, Number.MAX_VALUE);
-    if (outside.ok || /is outside/.test(outside.errors.join(' ')))
-      return { ok: false, problem: `${showNumber(text.trim())} is outside ${DOTS_MIN} … ${DOTS_MAX}` };
-    return { ok: false, problem: read.errors.join('; ') };
-  }
+  // any number at all (1e400 reads as Infinity): dotsCountProblem tells the counts' range
+  const read = readTyped(text, Number.POSITIVE_INFINITY);
+  if (!read.ok) return { ok: false, problem: read.errors.join('; ') };
   const problem = dotsCountProblem(read.value, showNumber(text.trim()));
   return problem === null ? { ok: true, value: read.value } : { ok: false, problem };
 }
